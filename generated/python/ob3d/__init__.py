@@ -1,0 +1,70 @@
+# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+"""FORM OB3D IFF 3-D Object Format (revision 1): the generated Python codec.
+
+``decode(data)`` reads an OB3D file into a ``Document``; ``encode(doc)``
+writes it back byte for byte; ``to_json`` / ``from_json`` convert to and
+from the canonical OB3D-JSON text (docs/ob3d-json.md).
+"""
+
+from ._runtime import (
+    CharString,
+    FloatValue,
+    IeeeDouble,
+    IeeeExtended,
+    IeeeSingle,
+    Ob3dError,
+    UInt8,
+    UInt16,
+    UInt32,
+)
+from .codec import Settings, decode, encode, settings_of
+from .errors import (
+    BadFormError,
+    BadModelError,
+    BadPrefError,
+    BadSizeError,
+    CountMismatchError,
+    LeftoverBytesError,
+    TooLargeError,
+    TruncatedError,
+    UnknownTagError,
+)
+from .jsonform import from_json, to_json
+from .model import Chunk, Document, RawChunk, Tag
+from .schema import ERRATA_LEVEL, SCHEMA_NAME, SCHEMA_VERSION, SPEC_REVISION, TagId
+
+__all__ = [
+    "ERRATA_LEVEL",
+    "SCHEMA_NAME",
+    "SCHEMA_VERSION",
+    "SPEC_REVISION",
+    "BadFormError",
+    "BadModelError",
+    "BadPrefError",
+    "BadSizeError",
+    "CharString",
+    "Chunk",
+    "CountMismatchError",
+    "Document",
+    "FloatValue",
+    "IeeeDouble",
+    "IeeeExtended",
+    "IeeeSingle",
+    "LeftoverBytesError",
+    "Ob3dError",
+    "RawChunk",
+    "Settings",
+    "Tag",
+    "TagId",
+    "TooLargeError",
+    "TruncatedError",
+    "UInt8",
+    "UInt16",
+    "UInt32",
+    "UnknownTagError",
+    "decode",
+    "encode",
+    "from_json",
+    "settings_of",
+    "to_json",
+]

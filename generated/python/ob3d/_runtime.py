@@ -1,0 +1,620 @@
+# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Copied from generator/ob3dgen/runtime/python/_runtime.py.
+"""Target-generic runtime of the generated Python OB3D codec.
+
+Hand-written and format-agnostic: big-endian readers, the float variant
+encodings, the error base class, PREF line parsing (R12, R31) and the
+OB3D-JSON lexical helpers.  Everything that names a chunk or a tag is
+generated from the schema into the modules beside this one.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import struct
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import ClassVar, NoReturn, TypeAlias
+
+# ---------------------------------------------------------------- errors
+
+
+class Ob3dError(Exception):
+    """Base of the codec's errors; each subclass is one schema error category."""
+
+    category: ClassVar[str] = ""
+
+    def __init__(self, offset: int | None, message: str, path: str = "", where: str = "") -> None:
+        self.offset = offset
+        self.message = message
+        self.path = path
+        self.where = where
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        at = f"offset {self.offset}" if self.offset is not None else (self.where or "/")
+        tail = f" ({self.path})" if self.path else ""
+        return f"{self.category} at {at}: {self.message}{tail}"
+
+
+class DecodeError(Ob3dError):
+    """Input the decoder cannot read as OB3D; ``offset`` is where."""
+
+
+class EncodeError(Ob3dError):
+    """A model the encoder cannot write faithfully; ``where`` is its path."""
+
+
+_CATEGORIES: dict[str, type[Ob3dError]] = {}
+
+
+def register_error(cls: type[Ob3dError]) -> type[Ob3dError]:
+    _CATEGORIES[cls.category] = cls
+    return cls
+
+
+def error_class(category: str) -> type[Ob3dError]:
+    return _CATEGORIES[category]
+
+
+def fail(category: str, offset: int | None, message: str, path: str = "") -> NoReturn:
+    raise _CATEGORIES[category](offset, message, path)
+
+
+def fail_model(where: str, message: str, path: str = "") -> NoReturn:
+    raise _CATEGORIES["bad-model"](None, message, path, where)
+
+
+class ModelProblem(Exception):
+    """Raised inside encoders; the caller adds the model path and re-raises
+    it as bad-model, so the hot path never builds path strings."""
+
+    def __init__(self, message: str, field: str = "") -> None:
+        super().__init__(message)
+        self.message = message
+        self.path = f"/{field}" if field else ""
+
+    def within(self, segment: str) -> ModelProblem:
+        """Prefix the path with an enclosing step (``/records/3``)."""
+        self.path = segment + self.path
+        return self
+
+
+# ---------------------------------------------------------------- floats
+
+
+class IeeeSingle:
+    """IEEE 754 binary32, kept as its 32 bits (NaN payloads and -0.0 survive)."""
+
+    __slots__ = ("bits",)
+    encoding: ClassVar[str] = "ieee-single"
+
+    def __init__(self, bits: int) -> None:
+        self.bits = bits
+
+    @classmethod
+    def from_float(cls, x: float) -> IeeeSingle:
+        return cls(struct.unpack(">I", struct.pack(">f", x))[0])
+
+    @property
+    def value(self) -> float:
+        return float(struct.unpack(">f", self.bits.to_bytes(4, "big"))[0])
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is IeeeSingle and other.bits == self.bits
+
+    def __hash__(self) -> int:
+        return hash((1, self.bits))
+
+    def __repr__(self) -> str:
+        return f"IeeeSingle(0x{self.bits:08x})"
+
+
+class IeeeDouble:
+    """IEEE 754 binary64, kept as its 64 bits."""
+
+    __slots__ = ("bits",)
+    encoding: ClassVar[str] = "ieee-double"
+
+    def __init__(self, bits: int) -> None:
+        self.bits = bits
+
+    @classmethod
+    def from_float(cls, x: float) -> IeeeDouble:
+        return cls(struct.unpack(">Q", struct.pack(">d", x))[0])
+
+    @property
+    def value(self) -> float:
+        return float(struct.unpack(">d", self.bits.to_bytes(8, "big"))[0])
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is IeeeDouble and other.bits == self.bits
+
+    def __hash__(self) -> int:
+        return hash((2, self.bits))
+
+    def __repr__(self) -> str:
+        return f"IeeeDouble(0x{self.bits:016x})"
+
+
+_EXT_BIAS = 16383
+_MANT_MASK = (1 << 64) - 1
+
+
+def extended_to_float(bits: int) -> float:
+    """Nearest double of a 68881 96-bit extended value (R7).
+
+    Value = mantissa * 2**(exponent - 16383 - 63) for every finite exponent,
+    exponent 0 included (68881 denormals scale by 2**-16383, not x87's).
+
+    >>> extended_to_float(0x3FFF0000_80000000_00000000)
+    1.0
+    >>> extended_to_float(0xC0000000_C0000000_00000000)
+    -3.0
+    """
+    sign = -1.0 if bits >> 95 else 1.0
+    exponent = (bits >> 80) & 0x7FFF
+    mantissa = bits & _MANT_MASK
+    if exponent == 0x7FFF:
+        if mantissa & ((1 << 63) - 1) == 0:
+            return sign * math.inf
+        return math.nan
+    if mantissa == 0:
+        return sign * 0.0
+    scale = exponent - _EXT_BIAS - 63
+    exact = Fraction(mantissa) * (Fraction(2) ** scale)
+    try:
+        return sign * float(exact)
+    except OverflowError:
+        return sign * math.inf
+
+
+def float_to_extended(x: float) -> int:
+    """The exact 96-bit extended encoding of a double (spare bits zero).
+
+    >>> hex(float_to_extended(1.0))
+    '0x3fff00008000000000000000'
+    """
+    bits: int = struct.unpack(">Q", struct.pack(">d", x))[0]
+    sign = bits >> 63
+    exp = (bits >> 52) & 0x7FF
+    frac = bits & ((1 << 52) - 1)
+    if exp == 0x7FF:
+        mantissa = (1 << 63) | (frac << 11)
+        return (sign << 95) | (0x7FFF << 80) | mantissa
+    if exp == 0:
+        if frac == 0:
+            return sign << 95
+        shift = 53 - frac.bit_length()
+        frac <<= shift
+        exp = 1 - shift
+    else:
+        frac |= 1 << 52
+    e = exp - 1023 + _EXT_BIAS
+    return (sign << 95) | (e << 80) | (frac << 11)
+
+
+class IeeeExtended:
+    """Motorola 68881 96-bit extended, kept as all 96 bits (R7): the 16
+    spare bits and unnormal encodings round-trip."""
+
+    __slots__ = ("bits",)
+    encoding: ClassVar[str] = "m68k-extended"
+
+    def __init__(self, bits: int) -> None:
+        self.bits = bits
+
+    @classmethod
+    def from_float(cls, x: float) -> IeeeExtended:
+        return cls(float_to_extended(x))
+
+    @property
+    def value(self) -> float:
+        return extended_to_float(self.bits)
+
+    @property
+    def spare(self) -> int:
+        return (self.bits >> 64) & 0xFFFF
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is IeeeExtended and other.bits == self.bits
+
+    def __hash__(self) -> int:
+        return hash((3, self.bits))
+
+    def __repr__(self) -> str:
+        return f"IeeeExtended(0x{self.bits:024x})"
+
+
+_DECIMAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
+
+
+class CharString:
+    """A number written as text (R8), kept exactly."""
+
+    __slots__ = ("text",)
+    encoding: ClassVar[str] = "charstring"
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    @property
+    def value(self) -> float | None:
+        """The number, or None when the text is not a decimal number."""
+        return float(self.text) if _DECIMAL.match(self.text) else None
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is CharString and other.text == self.text
+
+    def __hash__(self) -> int:
+        return hash((4, self.text))
+
+    def __repr__(self) -> str:
+        return f"CharString({self.text!r})"
+
+
+class _UInt:
+    __slots__ = ("n",)
+    encoding: ClassVar[str] = ""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+
+    @property
+    def value(self) -> float:
+        """The integer itself; ``divided`` applies TIMEBASE or ATTBASE."""
+        return float(self.n)
+
+    def divided(self, divisor: float) -> float:
+        return self.n / divisor
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _UInt) and type(other) is type(self) and other.n == self.n
+
+    def __hash__(self) -> int:
+        return hash((self.encoding, self.n))
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.n})"
+
+
+class UInt8(_UInt):
+    """An 8-bit integer variant (ATTFLOAT UBYTE), meaning n / divisor."""
+
+    __slots__ = ()
+    encoding: ClassVar[str] = "uint8"
+
+
+class UInt16(_UInt):
+    """A 16-bit integer variant (UWORDINT), meaning n / divisor."""
+
+    __slots__ = ()
+    encoding: ClassVar[str] = "uint16"
+
+
+class UInt32(_UInt):
+    """A 32-bit integer variant (ULONGINT), meaning n / divisor."""
+
+    __slots__ = ()
+    encoding: ClassVar[str] = "uint32"
+
+
+FloatValue: TypeAlias = IeeeSingle | IeeeDouble | IeeeExtended | CharString | UInt8 | UInt16 | UInt32
+
+# ---------------------------------------------------------------- reading
+
+_U16 = struct.Struct(">H")
+_I16 = struct.Struct(">h")
+_U32 = struct.Struct(">I")
+_I32 = struct.Struct(">i")
+_INT_FORMATS = {(1, False): "B", (2, False): "H", (2, True): "h", (4, False): "I", (4, True): "i"}
+
+
+class Reader:
+    """A bounded cursor over the input: ``end`` is the current chunk's end,
+    and every read checks it first."""
+
+    __slots__ = ("buf", "end", "pos")
+
+    def __init__(self, buf: bytes, pos: int, end: int) -> None:
+        self.buf = buf
+        self.pos = pos
+        self.end = end
+
+    def need(self, n: int, path: str) -> None:
+        if self.end - self.pos < n:
+            fail("truncated", self.pos, f"{n} bytes needed, {self.end - self.pos} left in the chunk", path)
+
+    def read_int(self, size: int, signed: bool, path: str) -> int:
+        pos = self.pos
+        if self.end - pos < size:
+            fail("truncated", pos, f"{size} bytes needed, {self.end - pos} left in the chunk", path)
+        self.pos = pos + size
+        return int.from_bytes(self.buf[pos : pos + size], "big", signed=signed)
+
+    def u32(self, path: str) -> int:
+        pos = self.pos
+        if self.end - pos < 4:
+            fail("truncated", pos, f"4 bytes needed, {self.end - pos} left in the chunk", path)
+        self.pos = pos + 4
+        return int(_U32.unpack_from(self.buf, pos)[0])
+
+    def check_count(self, n: int, elem_min: int, path: str, what: str) -> None:
+        """R28: n elements of at least elem_min bytes must fit in what remains."""
+        left = self.end - self.pos
+        if n * elem_min > left:
+            fail("too-large", self.pos, f"{what} {n} needs at least {n * elem_min} bytes, {left} left", path)
+
+    def ints(self, size: int, signed: bool, n: int, path: str) -> list[int]:
+        nbytes = size * n
+        pos = self.pos
+        if self.end - pos < nbytes:
+            fail("truncated", pos, f"{nbytes} bytes needed, {self.end - pos} left in the chunk", path)
+        self.pos = pos + nbytes
+        return list(struct.unpack_from(f">{n}{_INT_FORMATS[size, signed]}", self.buf, pos))
+
+    def text(self, n: int, path: str) -> str:
+        pos = self.pos
+        if self.end - pos < n:
+            fail("too-large", pos, f"text of {n} bytes, {self.end - pos} left in the chunk", path)
+        self.pos = pos + n
+        return self.buf[pos : pos + n].decode("latin-1")
+
+
+# ---------------------------------------------------------------- float codecs
+
+
+class FloatCodec:
+    """Reads and writes one float variant; chosen per kind by PREF (R6)."""
+
+    __slots__ = ("_bits", "_fmt", "cls", "size", "variant")
+
+    def __init__(self, variant: str, cls: type[FloatValue], size: int | None, fmt: str) -> None:
+        self.variant = variant
+        self.cls = cls
+        self.size = size
+        self._fmt = fmt
+        # IEEE classes keep `bits`, the integer variants `n`.
+        self._bits = cls in (IeeeSingle, IeeeDouble, IeeeExtended)
+
+    def read(self, r: Reader, path: str) -> FloatValue:
+        return self.read_n(r, 1, path)[0]
+
+    def read_n(self, r: Reader, n: int, path: str) -> list[FloatValue]:
+        cls = self.cls
+        if self._fmt:
+            size = self.size or 0
+            pos = r.pos
+            if r.end - pos < size * n:
+                fail("truncated", pos, f"{size * n} bytes needed, {r.end - pos} left in the chunk", path)
+            r.pos = pos + size * n
+            return [cls(v) for v in struct.unpack_from(f">{n}{self._fmt}", r.buf, pos)]
+        if cls is IeeeExtended:
+            out_x: list[FloatValue] = []
+            for _ in range(n):
+                pos = r.pos
+                r.need(12, path)
+                r.pos = pos + 12
+                out_x.append(IeeeExtended(int.from_bytes(r.buf[pos : pos + 12], "big")))
+            return out_x
+        out_c: list[FloatValue] = []
+        for _ in range(n):
+            length = r.read_int(2, False, path)
+            out_c.append(CharString(r.text(length, path)))
+        return out_c
+
+    def from_json(self, token: object) -> FloatValue:
+        return float_from_json(token, self.cls.encoding)
+
+    def write_n(self, out: bytearray, values: Sequence[FloatValue], field: str) -> None:
+        cls = self.cls
+        for v in values:
+            if type(v) is not cls:
+                raise ModelProblem(f"a {type(v).__name__} where PREF says {self.variant}", field)
+        if self._fmt:
+            raw = [v.bits for v in values] if self._bits else [v.n for v in values]  # type: ignore[union-attr]
+            try:
+                out += struct.pack(f">{len(raw)}{self._fmt}", *raw)
+            except struct.error:
+                raise ModelProblem(f"a {self.variant} value out of range", field) from None
+            return
+        if cls is IeeeExtended:
+            for v in values:
+                bits = v.bits  # type: ignore[union-attr]
+                if not 0 <= bits < 1 << 96:
+                    raise ModelProblem("an IEEEEXTENDED value needs 96 bits", field)
+                out += bits.to_bytes(12, "big")
+            return
+        for v in values:
+            data = latin1(v.text, field)  # type: ignore[union-attr]
+            if len(data) > 0xFFFF:
+                raise ModelProblem("a CHARSTRING longer than 65535 bytes", field)
+            out += _U16.pack(len(data))
+            out += data
+
+
+_FLOAT_FORMS: dict[str, tuple[type[FloatValue], int | None, str]] = {
+    "ieee-single": (IeeeSingle, 4, "I"),
+    "ieee-double": (IeeeDouble, 8, "Q"),
+    "m68k-extended": (IeeeExtended, 12, ""),
+    "charstring": (CharString, None, ""),
+    "uint8": (UInt8, 1, "B"),
+    "uint16": (UInt16, 2, "H"),
+    "uint32": (UInt32, 4, "I"),
+}
+
+
+def float_codec(variant: str, encoding: str) -> FloatCodec:
+    cls, size, fmt = _FLOAT_FORMS[encoding]
+    return FloatCodec(variant, cls, size, fmt)
+
+
+def float_class(encoding: str) -> type[FloatValue]:
+    return _FLOAT_FORMS[encoding][0]
+
+
+# ---------------------------------------------------------------- writing
+
+
+def latin1(text: str, field: str = "") -> bytes:
+    try:
+        return text.encode("latin-1")
+    except (UnicodeEncodeError, AttributeError):
+        raise ModelProblem("text must be a string of ISO-8859-1 characters (R9)", field) from None
+
+
+def put_int(out: bytearray, value: int, size: int, signed: bool, field: str) -> None:
+    if type(value) is not int:
+        raise ModelProblem(f"an integer is needed, not {type(value).__name__}", field)
+    try:
+        out += value.to_bytes(size, "big", signed=signed)
+    except OverflowError:
+        kind = "signed" if signed else "unsigned"
+        raise ModelProblem(f"{value} does not fit in {size * 8} bits {kind}", field) from None
+
+
+def put_ints(out: bytearray, values: Sequence[int], size: int, signed: bool, field: str) -> None:
+    try:
+        out += struct.pack(f">{len(values)}{_INT_FORMATS[size, signed]}", *values)
+    except (struct.error, TypeError):
+        for v in values:
+            put_int(out, v, size, signed, field)
+        raise ModelProblem("not a list of integers", field) from None
+
+
+def need_len(values: Sequence[object], n: int, field: str) -> None:
+    """R18: an array must hold exactly the elements its context sizes."""
+    if type(values) is str or not isinstance(values, (list, tuple)):
+        raise ModelProblem(f"a list is needed, not {type(values).__name__}", field)
+    if len(values) != n:
+        raise ModelProblem(f"holds {len(values)} elements where its size rule gives {n} (R18)", field)
+
+
+def line_count(text: str, field: str) -> int:
+    """Lines of a PREF or MACR text (R12): every line ends in a newline."""
+    if type(text) is not str:
+        raise ModelProblem("text must be a string", field)
+    if text and not text.endswith("\n"):
+        raise ModelProblem("text must end in a newline (R12)", field)
+    return text.count("\n")
+
+
+def check_lines(text: str, declared: int, offset: int, path: str) -> None:
+    """R12 on decode: the text ends in a newline and has ``declared`` lines."""
+    if text and not text.endswith("\n"):
+        fail("count-mismatch", offset, "the text does not end in a newline (R12)", path)
+    lines = text.count("\n")
+    if lines != declared:
+        fail("count-mismatch", offset, f"{declared} lines declared, the text has {lines} (R12)", path)
+
+
+# ---------------------------------------------------------------- PREF lines
+
+_BLANKS = " \t"  # R31
+
+
+def pref_settings(text: str) -> dict[str, tuple[str, int]]:
+    """NAME -> (value, index of its line) of PREF lines (R12): split at the
+    first '=', names and values upper-cased with blanks trimmed (R31), the
+    last repeat winning, lines without '=' setting nothing.
+
+    >>> pref_settings("coorfloat = ieeedouble\\nX\\nTIMEBASE=25\\nTIMEBASE=50\\n")
+    {'COORFLOAT': ('IEEEDOUBLE', 0), 'TIMEBASE': ('50', 37)}
+    """
+    out: dict[str, tuple[str, int]] = {}
+    start = 0
+    for line in text.split("\n"):
+        name, eq, value = line.partition("=")
+        if eq:
+            out[name.strip(_BLANKS).upper()] = (value.strip(_BLANKS).upper(), start)
+        start += len(line) + 1
+    return out
+
+
+# ---------------------------------------------------------------- OB3D-JSON lexis
+
+_JSON_ESCAPES = {0x22: '\\"', 0x5C: "\\\\", 0x0A: "\\n"}
+_JSON_TABLE = {c: _JSON_ESCAPES.get(c, f"\\u{c:04x}") for c in (*range(0x20), 0x22, 0x5C, *range(0x7F, 0x100))}
+
+
+def json_string(text: str) -> str:
+    """A canonical OB3D-JSON string: ASCII only; '"', '\\\\' and newline
+    escaped by their short forms, other control bytes and 0x7F..0xFF as
+    lower-case \\u00xx.
+
+    >>> json_string('a"b\\n\\xe9')
+    '"a\\\\"b\\\\n\\\\u00e9"'
+    """
+    return '"' + text.translate(_JSON_TABLE) + '"'
+
+
+def json_float(v: FloatValue) -> str:
+    """A float value's canonical OB3D-JSON token (see docs/ob3d-json.md)."""
+    t = type(v)
+    if t is IeeeSingle:
+        return f'"{v.bits:08x}"'  # type: ignore[union-attr]
+    if t is IeeeDouble:
+        return f'"{v.bits:016x}"'  # type: ignore[union-attr]
+    if t is IeeeExtended:
+        return f'"{v.bits:024x}"'  # type: ignore[union-attr]
+    if t is CharString:
+        return json_string(v.text)  # type: ignore[union-attr]
+    return str(v.n)  # type: ignore[union-attr]
+
+
+_HEX_DIGITS = {"ieee-single": 8, "ieee-double": 16, "m68k-extended": 24}
+_HEX = re.compile(r"[0-9a-f]+\Z")
+_UINT_MAX = {"uint8": 0xFF, "uint16": 0xFFFF, "uint32": 0xFFFFFFFF}
+
+
+def float_from_json(token: object, encoding: str) -> FloatValue:
+    """Parse the OB3D-JSON token of a float of a known variant."""
+    if encoding in _HEX_DIGITS:
+        digits = _HEX_DIGITS[encoding]
+        if not isinstance(token, str) or len(token) != digits or not _HEX.match(token):
+            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}, got {token!r}")
+        return _FLOAT_FORMS[encoding][0](int(token, 16))  # type: ignore[arg-type]
+    if encoding == "charstring":
+        if not isinstance(token, str):
+            raise ModelProblem(f"expected a string for a CHARSTRING, got {token!r}")
+        return CharString(token)
+    if type(token) is not int or not 0 <= token <= _UINT_MAX[encoding]:
+        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]} for {encoding}, got {token!r}")
+    return _FLOAT_FORMS[encoding][0](token)  # type: ignore[arg-type]
+
+
+def json_int(token: object, lo: int, hi: int) -> int:
+    if type(token) is not int or not lo <= token <= hi:
+        raise ModelProblem(f"expected an integer {lo}..{hi}, got {token!r}")
+    return token
+
+
+def json_ints(token: object, lo: int, hi: int) -> list[int]:
+    if not isinstance(token, list):
+        raise ModelProblem(f"expected a list of integers, got {token!r}")
+    return [json_int(v, lo, hi) for v in token]
+
+
+def json_text(token: object) -> str:
+    if not isinstance(token, str):
+        raise ModelProblem(f"expected a string, got {token!r}")
+    latin1(token)
+    return token
+
+
+def json_list(token: object) -> list[object]:
+    if not isinstance(token, list):
+        raise ModelProblem(f"expected a list, got {token!r}")
+    return token
+
+
+def json_object(token: object, keys: Sequence[str]) -> dict[str, object]:
+    """An object holding exactly ``keys`` (order is not checked on input)."""
+    if not isinstance(token, dict):
+        raise ModelProblem(f"expected an object, got {token!r}")
+    if set(token) != set(keys):
+        missing = [k for k in keys if k not in token]
+        extra = [k for k in token if k not in keys]
+        raise ModelProblem(f"object keys differ: missing {missing}, unexpected {extra}")
+    return token

@@ -1,0 +1,244 @@
+"""The ``ob3d`` command."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from .loader import SchemaError, load_schema
+from .model import Field, Schema, Tag
+from .paths import DEFAULT_SCHEMA, GENERATED_DIR, REPO_ROOT
+
+
+def display_name(path: Path) -> str:
+    """The schema's name in messages and headers: repo-relative, never absolute."""
+    resolved = path.resolve()
+    try:
+        return resolved.relative_to(REPO_ROOT).as_posix()
+    except ValueError:
+        return path.name
+
+
+def _load(path: Path) -> Schema:
+    return load_schema(path, display_name(path))
+
+
+# ---------------------------------------------------------------- schema check
+
+
+def cmd_schema_check(args: argparse.Namespace) -> int:
+    path = Path(args.file)
+    try:
+        schema = _load(path)
+    except SchemaError as exc:
+        for issue in exc.issues:
+            print(issue, file=sys.stderr)
+        print(f"{display_name(path)}: {len(exc.issues)} problem(s)", file=sys.stderr)
+        return 1
+    print(
+        f"{display_name(path)}: schema {schema.info.name} version {schema.info.version} is valid: "
+        f"{len(schema.chunks)} chunks, {len(schema.tags)} tags, {len(schema.enums)} enums and flag sets, "
+        f"{len(schema.errata)} errata"
+    )
+    return 0
+
+
+# ---------------------------------------------------------------- tags
+
+
+def size_rule(f: Field) -> str:
+    """How many elements a field holds, in words."""
+    if f.count is None:
+        return "1"
+    c = f.count
+    if c.kind == "fixed":
+        return str(c.value)
+    if c.kind == "length":
+        return c.field if c.factor == 1 else f"{c.field} * {c.factor}"
+    return c.source
+
+
+def field_info(f: Field) -> dict[str, Any]:
+    info: dict[str, Any] = {"name": f.name, "type": f.type.name, "count": size_rule(f)}
+    if f.length_of:
+        info["length_of"] = f.length_of
+    if f.text:
+        info["text"] = True
+    if f.enum or f.flags:
+        info["enum" if f.enum else "flags"] = f.enum or f.flags
+    if f.ref:
+        info["ref"] = f.ref.chunk + (f".{f.ref.key}" if f.ref.key else "")
+    return info
+
+
+def tag_info(schema: Schema, t: Tag) -> dict[str, Any]:
+    context = sorted({s for f in t.fields if f.count and f.count.kind == "context" for s in f.count.state})
+    return {
+        "name": t.name,
+        "value": f"0x{t.value:08X}",
+        "base": t.base,
+        "offset": t.offset,
+        "chunks": list(t.chunks),
+        "fields": [field_info(f) for f in t.fields],
+        "size_rule": "context: " + ", ".join(f"ctx.{s}" for s in context)
+        if context
+        else ("variable" if any(f.count and f.count.kind == "length" for f in t.fields) else "fixed"),
+        "min_size": t.min_size,
+        "doc": t.doc,
+        "errata": list(t.errata),
+    }
+
+
+def _find_tag(schema: Schema, key: str) -> Tag | None:
+    try:
+        return schema.tag(int(key, 0))
+    except ValueError:
+        pass
+    except KeyError:
+        return None
+    for t in schema.tags:
+        if t.name.lower() == key.lower():
+            return t
+    return None
+
+
+def cmd_tags(args: argparse.Namespace) -> int:
+    schema = _load(Path(args.schema))
+    tags = list(schema.tags)
+    if args.key:
+        found = _find_tag(schema, args.key)
+        if found is None:
+            print(f"no tag {args.key!r} in {display_name(Path(args.schema))}", file=sys.stderr)
+            return 1
+        tags = [found]
+    if args.json:
+        out: Any = [tag_info(schema, t) for t in tags]
+        print(json.dumps(out[0] if args.key else out, indent=2))
+        return 0
+    for t in tags:
+        info = tag_info(schema, t)
+        layout = (
+            "; ".join(
+                f"{f['type']} {f['name']}" + (f"[{f['count']}]" if f["count"] != "1" else "") for f in info["fields"]
+            )
+            or "(no data)"
+        )
+        chunks = ",".join(t.chunks) or "-"
+        print(f"{info['value']}  {t.name:<24} {t.base}+{t.offset:<3} {chunks:<15} {layout}  [{info['size_rule']}]")
+    return 0
+
+
+# ---------------------------------------------------------------- generate
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from . import generate
+
+    schema_path = Path(args.schema)
+    try:
+        schema = _load(schema_path)
+    except SchemaError as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    targets = [e for e in generate.emitters() if not args.target or e.name in args.target]
+    files = generate.render(schema, targets)
+    out = Path(args.out)
+    if args.check:
+        drift = generate.check(files, out)
+        for d in drift:
+            print(d, file=sys.stderr)
+        if drift:
+            print(f"generated/ is out of date: {len(drift)} file(s); run `ob3d generate`", file=sys.stderr)
+            return 1
+        print(f"generated/ is up to date: {len(files)} files from {display_name(schema_path)}")
+        return 0
+    changed = generate.write(files, out)
+    for rel in changed:
+        print(f"wrote {rel}")
+    print(f"{len(changed)} of {len(files)} files changed")
+    return 0
+
+
+# ---------------------------------------------------------------- codecs
+
+
+def cmd_decode(args: argparse.Namespace) -> int:
+    from .codecs import codec
+
+    data = Path(args.file).read_bytes()
+    ok, text = codec(args.codec).decode(data, lenient=args.lenient)
+    if not ok:
+        print(text, file=sys.stderr)
+        return 1
+    sys.stdout.write(text)
+    return 0
+
+
+def cmd_encode(args: argparse.Namespace) -> int:
+    from .codecs import codec
+
+    text = Path(args.file).read_text(encoding="utf-8")
+    ok, data, message = codec(args.codec).encode(text)
+    if not ok:
+        print(message, file=sys.stderr)
+        return 1
+    if args.output == "-":
+        sys.stdout.buffer.write(data)
+    else:
+        Path(args.output).write_bytes(data)
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="ob3d", description="The ob3d toolkit for FORM OB3D revision 1.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    schema = sub.add_parser("schema", help="work with schema files")
+    ssub = schema.add_subparsers(dest="schema_command", required=True)
+    chk = ssub.add_parser("check", help="validate a schema; exit 1 with located errors")
+    chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA))
+    chk.set_defaults(func=cmd_schema_check)
+
+    tags = sub.add_parser("tags", help="list tags, or look one up by name or value")
+    tags.add_argument("key", nargs="?", help="a tag name (ATTR_Diffuse) or value (0x00080001)")
+    tags.add_argument("--json", action="store_true")
+    tags.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    tags.set_defaults(func=cmd_tags)
+
+    gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
+    gen.add_argument("--check", action="store_true", help="exit 1 listing stale or missing files; write nothing")
+    gen.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    gen.add_argument("--out", default=str(GENERATED_DIR))
+    gen.add_argument("--target", action="append", help="only this target (repeatable)")
+    gen.set_defaults(func=cmd_generate)
+
+    dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
+    dec.add_argument("file")
+    dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
+    dec.add_argument("--codec", default="python", choices=["python"])
+    dec.set_defaults(func=cmd_decode)
+
+    enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
+    enc.add_argument("file")
+    enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
+    enc.add_argument("--codec", default="python", choices=["python"])
+    enc.set_defaults(func=cmd_encode)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except BrokenPipeError:
+        # `ob3d tags | head`: the reader went away; that is not our failure.
+        sys.stderr.close()
+        return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,33 @@
+"""What every emitter shares: the jinja environment and the file header."""
+
+from __future__ import annotations
+
+import jinja2
+
+from .. import __version__
+from ..model import Schema
+from ..naming import wrap
+from ..paths import TEMPLATES_DIR
+
+
+def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES_DIR / target)),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=autoescape,
+    )
+    env.filters["wrap"] = wrap
+    env.filters["hex8"] = lambda v: f"0x{v:08X}"
+    return env
+
+
+def header_text(schema: Schema) -> str:
+    """The one-line provenance every generated file carries: no timestamps,
+    no absolute paths, so output depends on the schema alone."""
+    return (
+        f"Generated from {schema.source_name}, schema version {schema.info.version}, "
+        f"by ob3d generate v{__version__}; do not edit."
+    )

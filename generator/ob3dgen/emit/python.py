@@ -1,0 +1,313 @@
+"""The Python target: generated/python/ob3d, a pure-Python OB3D codec."""
+
+from __future__ import annotations
+
+import re
+
+from ..expr import render as render_expr
+from ..model import Field, FloatKind, IntType, Schema, TagsType
+from ..naming import PythonNaming, wrap
+from ..paths import RUNTIME_DIR
+from .common import environment, header_text
+
+MODULES = {
+    "package_init.py.j2": "ob3d/__init__.py",
+    "schema.py.j2": "ob3d/schema.py",
+    "errors.py.j2": "ob3d/errors.py",
+    "model.py.j2": "ob3d/model.py",
+    "codec.py.j2": "ob3d/codec.py",
+    "jsonform.py.j2": "ob3d/jsonform.py",
+}
+
+
+class PythonEmitter:
+    name = "python"
+
+    def emit(self, schema: Schema) -> dict[str, str]:
+        env = environment("python")
+        env.filters["pydoc"] = pydoc
+        code = PyCode(schema)
+        context = {"schema": schema, "n": code.naming, "py": code, "header": header_text(schema)}
+        files = {out: env.get_template(tmpl).render(context) for tmpl, out in MODULES.items()}
+        runtime = (RUNTIME_DIR / "python" / "_runtime.py").read_text(encoding="utf-8")
+        files["ob3d/_runtime.py"] = (
+            f"# {header_text(schema)}\n# Copied from generator/ob3dgen/runtime/python/_runtime.py.\n" + runtime
+        )
+        files["ob3d/py.typed"] = ""
+        return files
+
+
+def pydoc(text: str, width: int = 80, indent: str = "") -> str:
+    """Doc text made safe inside a triple-quoted docstring, wrapped.
+
+    >>> pydoc('he said "hi"')
+    'he said "hi\\\\"'
+    >>> pydoc("a\\\\b")
+    'a\\\\\\\\b'
+    """
+    lines = wrap(text.replace("\\", "\\\\").replace('"""', '\\"""'), width)
+    body = ("\n" + indent).join(lines)
+    return body[:-1] + '\\"' if body.endswith('"') else body
+
+
+class PyCode:
+    """Python spellings of the model: types, and the statements that decode,
+    encode and convert each field.  Used by the templates as helpers."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.naming = PythonNaming()
+
+    # -- names ------------------------------------------------------------
+    def var(self, f: Field) -> str:
+        return "v_" + self.naming.field(f.name)
+
+    def attr(self, f: Field) -> str:
+        return self.naming.field(f.name)
+
+    def kind(self, f: Field) -> str:
+        assert isinstance(f.type, FloatKind)
+        return "s." + self.naming.float_attr(f.type.name)
+
+    # -- types ------------------------------------------------------------
+    def type_note(self, f: Field) -> str:
+        """The field's wire type as the schema writes it: ``COORFLOAT[ctx.cols]``."""
+        base = f.type.name
+        return f"{base}[{f.count.source}]" if f.count is not None else base
+
+    def annotation(self, f: Field) -> str:
+        if f.is_tags:
+            return "list[Tag]"
+        if f.text:
+            return "str"
+        base = "FloatValue" if f.is_float else "int"
+        return f"list[{base}]" if f.is_array else base
+
+    # -- counts -----------------------------------------------------------
+    def count_lines(self, f: Field, on_missing: str) -> tuple[list[str], str]:
+        """Statements binding the element count of an array field, and the
+        expression naming it.  ``on_missing`` is 'decode' or 'encode'."""
+        c = f.count
+        assert c is not None
+        if c.kind == "fixed":
+            return [], str(c.value)
+        if c.kind == "length":
+            if on_missing == "decode":
+                src = "v_" + self.naming.field(c.field)
+                return [], src if c.factor == 1 else f"{src} * {c.factor}"
+            return [], f"len(t.{self.attr(f)})"
+        lines: list[str] = []
+        for name in c.state:
+            var = self.schema.state_var(name)
+            local = "c_" + self.naming.state(name)
+            lines.append(f"{local} = st.{self.naming.state(name)}")
+            if var.missing is not None:
+                msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
+                lines.append(f"if {local} is None:")
+                if on_missing == "decode":
+                    lines.extend(
+                        [
+                            "    fail(",
+                            f"        {var.missing!r},",
+                            "        r.pos,",
+                            f"        {msg!r},",
+                            f"        {f.path!r},",
+                            "    )",
+                        ]
+                    )
+                else:
+                    lines.append(f"    raise ModelProblem({msg!r}, {f.name!r})")
+        assert c.expr is not None
+        return lines, render_expr(c.expr, ctx_prefix="c_", field_prefix="v_")
+
+    # -- decoding ---------------------------------------------------------
+    def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        """Statements reading field ``f`` into its local variable."""
+        v, p = self.var(f), repr(f.path)
+        out: list[str] = []
+        if f.lines_of is not None:
+            out.append(f"o_{self.naming.field(f.name)} = r.pos")
+        if f.is_tags:
+            out.append(f"{v} = _d_tags(r, s, st, i, {p})")
+        elif f.count is None:
+            if isinstance(f.type, IntType):
+                out.append(self._read_int(v, f.type, p))
+            else:
+                out.append(f"{v} = {self.kind(f)}.read(r, {p})")
+        else:
+            lines, n = self.count_lines(f, "decode")
+            out.extend(lines)
+            counted = f.count.kind != "fixed"
+            if f.text:
+                out.append(f"{v} = r.text({n}, {p})")
+            elif isinstance(f.type, IntType):
+                if counted:
+                    out.append(f"r.check_count({n}, {f.type.size}, {p}, {f.name!r})")
+                out.append(f"{v} = r.ints({f.type.size}, {f.type.signed}, {n}, {p})")
+            else:
+                if counted:
+                    out.append(f"r.check_count({n}, {f.elem_min_size}, {p}, {f.name!r})")
+                out.append(f"{v} = {self.kind(f)}.read_n(r, {n}, {p})")
+        for g in fields:
+            if g.lines_of == f.name:
+                og = self.naming.field(g.name)
+                out.append(f"check_lines({v}, {self.var(g)}, o_{og}, {g.path!r})")
+        for name in f.sets_state:
+            out.append(f"st.{self.naming.state(name)} = {v}")
+        return out
+
+    @staticmethod
+    def _read_int(v: str, t: IntType, p: str) -> str:
+        if t.size == 4 and not t.signed:
+            return f"{v} = r.u32({p})"
+        return f"{v} = r.read_int({t.size}, {t.signed}, {p})"
+
+    # -- encoding ---------------------------------------------------------
+    def encode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        """Statements writing field ``f`` of model object ``t`` to ``out``."""
+        name = repr(f.name)
+        out: list[str] = []
+        if f.is_tags:
+            return [f"_e_tags(out, t.{self.attr(f)}, s, st)"]
+        if f.length_of is not None:
+            arr = next(g for g in fields if g.name == f.length_of)
+            assert isinstance(f.type, IntType)
+            v = self.var(f)
+            if f.length_factor == 1:
+                out.append(f"{v} = len(t.{self.attr(arr)})")
+            else:
+                out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {f.length_factor})")
+                out.append("if rem:")
+                out.append(f"    raise ModelProblem('length must be a multiple of {f.length_factor}', {arr.name!r})")
+            out.append(f"put_int(out, {v}, {f.type.size}, {f.type.signed}, {name})")
+            value = v
+        elif f.lines_of is not None:
+            assert isinstance(f.type, IntType)
+            text = next(g for g in fields if g.name == f.lines_of)
+            out.append(
+                f"put_int(out, line_count(t.{self.attr(text)}, {text.name!r}), {f.type.size}, {f.type.signed}, {name})"
+            )
+            value = ""
+        elif f.count is None:
+            if isinstance(f.type, IntType):
+                out.append(f"put_int(out, t.{self.attr(f)}, {f.type.size}, {f.type.signed}, {name})")
+            else:
+                out.append(f"{self.kind(f)}.write_n(out, (t.{self.attr(f)},), {name})")
+            value = f"t.{self.attr(f)}"
+        else:
+            if f.count.kind != "length":
+                lines, n = self.count_lines(f, "encode")
+                out.extend(lines)
+                out.append(f"need_len(t.{self.attr(f)}, {n}, {name})")
+            if f.text:
+                out.append(f"out += latin1(t.{self.attr(f)}, {name})")
+            elif isinstance(f.type, IntType):
+                out.append(f"put_ints(out, t.{self.attr(f)}, {f.type.size}, {f.type.signed}, {name})")
+            else:
+                out.append(f"{self.kind(f)}.write_n(out, t.{self.attr(f)}, {name})")
+            value = ""
+        for sname in f.sets_state:
+            out.append(f"st.{self.naming.state(sname)} = {value}")
+        return out
+
+    # -- OB3D-JSON --------------------------------------------------------
+    def json_out(self, f: Field, obj: str) -> str:
+        """Expression giving the canonical JSON text of a model field."""
+        a = f"{obj}.{self.attr(f)}"
+        if f.is_tags:
+            return f"_j_tags({a})"
+        if f.text:
+            return f"json_string({a})"
+        if f.is_float:
+            return f'"[" + ",".join([json_float(x) for x in {a}]) + "]"' if f.is_array else f"json_float({a})"
+        return f'"[" + ",".join(map(str, {a})) + "]"' if f.is_array else f"str({a})"
+
+    def json_in(self, f: Field, obj: str) -> str:
+        """Expression parsing a model field from the JSON object ``obj``."""
+        tok = f"{obj}[{f.name!r}]"
+        if f.is_tags:
+            return f"_jin_tags({tok}, s)"
+        if f.text:
+            return f"json_text({tok})"
+        if isinstance(f.type, IntType):
+            lo, hi = f.type.min_value, f.type.max_value
+            return f"json_ints({tok}, {lo}, {hi})" if f.is_array else f"json_int({tok}, {lo}, {hi})"
+        k = self.kind(f)
+        if f.is_array:
+            return f"[{k}.from_json(x) for x in json_list({tok})]"
+        return f"{k}.from_json({tok})"
+
+    # -- lint-clean spellings ----------------------------------------------
+    @staticmethod
+    def isort_order(names: list[str]) -> list[str]:
+        """Names in the order ruff's isort and RUF022 expect: CONSTANTS,
+        then Classes, then functions."""
+
+        def key(name: str) -> tuple[int, list[str | int]]:
+            bare = name.lstrip("_")
+            rank = 0 if bare.isupper() else 1 if bare[:1].isupper() else 2
+            natural: list[str | int] = [int(p) if p.isdigit() else p.lower() for p in re.split(r"([0-9]+)", name)]
+            return rank, natural
+
+        return sorted(names, key=key)
+
+    def model_names(self) -> list[str]:
+        """Every tag, record and chunk class of model.py."""
+        names = [self.naming.tag_class(t.name) for t in self.schema.tags]
+        for c in self.schema.chunks:
+            names.append(self.naming.chunk_class(c.name))
+            if c.layout == "counted":
+                names.append(self.naming.record_class(c.name))
+        return names
+
+    def error_classes(self) -> list[str]:
+        return self.isort_order([self.naming.error_class(e.name) for e in self.schema.errors])
+
+    def settings_slots(self) -> list[str]:
+        return sorted([self.naming.float_attr(k.name) for k in self.schema.float_kinds] + ["values"])
+
+    def state_slots(self) -> list[str]:
+        return sorted(self.naming.state(v.name) for v in self.schema.state)
+
+    @staticmethod
+    def needs_state(fields: tuple[Field, ...]) -> bool:
+        """Whether a field list reads or writes record state (R18, R26)."""
+        return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
+
+    @staticmethod
+    def needs_index(fields: tuple[Field, ...]) -> bool:
+        """Whether decoding names the record index (the tags loop's messages do)."""
+        return any(f.is_tags for f in fields)
+
+    # -- tables -----------------------------------------------------------
+    @staticmethod
+    def bytes_literal(value: int) -> str:
+        return repr(value.to_bytes(4, "big"))
+
+    @staticmethod
+    def id_literal(chunk_id: str) -> str:
+        return repr(chunk_id.encode("latin-1"))
+
+    def tags_count_type(self) -> IntType:
+        """All tags fields share one count type; the tags loop is generated once."""
+        types = {f.type.count_type for c in self.schema.chunks for f in c.record if isinstance(f.type, TagsType)}
+        assert len(types) == 1, "tags fields with different count types"
+        return types.pop()
+
+    def pref_text_offset(self) -> int:
+        """Where the PREF text starts in its chunk: the fields before it are fixed-size."""
+        chunk = self.schema.chunk(self.schema.pref.chunk)
+        offset = 0
+        for f in chunk.record:
+            if f.name == self.schema.pref.field:
+                return offset
+            assert isinstance(f.type, IntType) and f.count is None, "PREF fields before the text must be fixed"
+            offset += f.type.size
+        raise AssertionError("PREF text field missing")
+
+    def state_default(self, name: str) -> str:
+        d = self.schema.state_var(name).default
+        return "None" if d is None else str(d)
+
+    def state_annotation(self, name: str) -> str:
+        return "int | None" if self.schema.state_var(name).default is None else "int"

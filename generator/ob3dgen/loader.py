@@ -1,0 +1,616 @@
+"""Schema loader: YAML -> meta-schema check -> named semantic passes -> model.
+
+Like Kaitai Struct's compiler, the loader runs ordered passes, each with a
+name that appears in its messages, and reports every problem it finds as
+``file:line:column: /yaml/path: message [pass]``.  A pass only runs when the
+passes it depends on found nothing, so messages never cascade.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, cast
+
+import jsonschema
+
+from . import expr as E
+from .model import (
+    Chunk,
+    Container,
+    Count,
+    Encoding,
+    Enum,
+    EnumValue,
+    Erratum,
+    ErrorCategory,
+    Field,
+    FieldType,
+    FloatKind,
+    FloatVariant,
+    IntType,
+    Pref,
+    PrefVariable,
+    Ref,
+    Revision,
+    Rule,
+    Schema,
+    SchemaInfo,
+    StateVar,
+    Tag,
+    TagBase,
+    TagsType,
+    ValueRange,
+)
+from .paths import SCHEMA_DIR
+from .yamlsrc import Document, Location, Path_, YamlError, json_pointer
+from .yamlsrc import load as load_yaml
+
+# Error categories every codec must be able to report (R25).
+REQUIRED_ERRORS = (
+    "truncated",
+    "bad-size",
+    "bad-form",
+    "bad-pref",
+    "unknown-tag",
+    "count-mismatch",
+    "leftover-bytes",
+    "too-large",
+    "bad-model",
+)
+
+# Offsets from a tag base stay below the spacing of the closest bases
+# (PRIM_SurfTagBase and PRIM_PrimTagBase are 0x1000 apart).
+MAX_TAG_OFFSET = 0x0FFF
+
+_ENCODING_SIZES: dict[str, int] = {
+    "ieee-single": 4,
+    "ieee-double": 8,
+    "m68k-extended": 12,
+    "uint8": 1,
+    "uint16": 2,
+    "uint32": 4,
+}
+
+
+@dataclass(frozen=True)
+class Issue:
+    location: Location
+    path: str
+    pass_name: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.location}: {self.path}: {self.message} [{self.pass_name}]"
+
+
+class SchemaError(Exception):
+    def __init__(self, issues: list[Issue]) -> None:
+        super().__init__("\n".join(str(i) for i in issues))
+        self.issues = issues
+
+
+def meta_schema() -> dict[str, Any]:
+    """The JSON Schema of schema files, shipped beside ob3d.yaml."""
+    text = (SCHEMA_DIR / "ob3d.meta.json").read_text(encoding="utf-8")
+    return cast(dict[str, Any], json.loads(text))
+
+
+def load_schema(path: Path, display_name: str | None = None) -> Schema:
+    """Load and validate a schema file; raise SchemaError with every issue."""
+    try:
+        doc = load_yaml(path, display_name)
+    except YamlError as exc:
+        raise SchemaError([Issue(exc.location, "/", "yaml", exc.message)]) from exc
+    return _Builder(doc).build()
+
+
+class _Builder:
+    def __init__(self, doc: Document) -> None:
+        self.doc = doc
+        self.raw: dict[str, Any] = doc.data if isinstance(doc.data, dict) else {}
+        self.issues: list[Issue] = []
+        self.pass_name = ""
+        self.types: dict[str, IntType] = {}
+        self.variants: dict[str, FloatVariant] = {}
+        self.kinds: dict[str, FloatKind] = {}
+        self.state: dict[str, StateVar] = {}
+        self.enums: dict[str, Enum] = {}
+        self.bases: dict[str, TagBase] = {}
+        self.tags: dict[str, Tag] = {}
+        self.chunks: dict[str, Chunk] = {}
+
+    # -- reporting ---------------------------------------------------------
+    def issue(self, path: Path_, message: str) -> None:
+        self.issues.append(Issue(self.doc.where(path), json_pointer(path), self.pass_name, message))
+
+    def run(self, name: str, step: Callable[[], None]) -> bool:
+        self.pass_name = name
+        before = len(self.issues)
+        step()
+        return len(self.issues) == before
+
+    def build(self) -> Schema:
+        passes: list[tuple[str, Callable[[], None]]] = [
+            ("meta-schema", self.pass_meta),
+            ("errata-refs", self.pass_errata_refs),
+            ("errors", self.pass_errors),
+            ("types", self.pass_types),
+            ("enums", self.pass_enums),
+            ("tag-values", self.pass_tag_values),
+            ("state", self.pass_state_decl),
+            ("fields", self.pass_fields),
+            ("chunk-tags", self.pass_chunk_tags),
+            ("state-setters", self.pass_state_setters),
+        ]
+        for name, step in passes:
+            if not self.run(name, step):
+                raise SchemaError(self.issues)
+        return self.assemble()
+
+    # -- passes ------------------------------------------------------------
+    def pass_meta(self) -> None:
+        if not isinstance(self.doc.data, dict):
+            self.issue((), "a schema is a YAML mapping")
+            return
+        validator = jsonschema.Draft202012Validator(meta_schema())
+        errors = sorted(validator.iter_errors(self.doc.data), key=lambda e: [str(p) for p in e.absolute_path])
+        for err in errors:
+            self.issue(tuple(err.absolute_path), err.message)
+
+    def pass_errata_refs(self) -> None:
+        known = set(self.raw["errata"])
+
+        def walk(node: Any, path: Path_) -> None:
+            if isinstance(node, dict):
+                for key, value in node.items():
+                    if key == "errata" and isinstance(value, list) and path != ():
+                        for i, rid in enumerate(value):
+                            if rid not in known:
+                                self.issue((*path, key, i), f"erratum {rid} is not defined under /errata")
+                    else:
+                        walk(value, (*path, key))
+            elif isinstance(node, list):
+                for i, item in enumerate(node):
+                    walk(item, (*path, i))
+
+        walk(self.raw, ())
+
+    def pass_errors(self) -> None:
+        for name in REQUIRED_ERRORS:
+            if name not in self.raw["errors"]:
+                self.issue(("errors",), f"error category {name!r} is required (R25)")
+        for name, chunk in self.raw["chunks"].items():
+            err = chunk.get("max_occurs_error")
+            if err is not None and err not in self.raw["errors"]:
+                self.issue(("chunks", name, "max_occurs_error"), f"error category {err!r} is not defined")
+        for name, var in self.raw["state"].items():
+            err = var.get("missing")
+            if err is not None and err not in self.raw["errors"]:
+                self.issue(("state", name, "missing"), f"error category {err!r} is not defined")
+
+    def pass_types(self) -> None:
+        for name, t in self.raw["types"].items():
+            self.types[name] = IntType(name, t["size"], t["signed"], t["doc"], tuple(t.get("errata", ())))
+        for name, v in self.raw["float_variants"].items():
+            path: Path_ = ("float_variants", name)
+            encoding = cast(Encoding, v["encoding"])
+            if encoding == "charstring":
+                lt = v.get("length_type")
+                if lt not in self.types:
+                    self.issue(
+                        (*path, "length_type"), f"a charstring needs a length_type naming an integer type, not {lt!r}"
+                    )
+                    continue
+                size, min_size = None, self.types[lt].size
+            else:
+                size = v.get("size")
+                if size != _ENCODING_SIZES[encoding]:
+                    self.issue((*path, "size"), f"encoding {encoding} is {_ENCODING_SIZES[encoding]} bytes, not {size}")
+                    continue
+                min_size = size
+            self.variants[name] = FloatVariant(name, encoding, size, min_size, v["doc"], tuple(v.get("errata", ())))
+        pref_vars = self.raw["pref"]["variables"]
+        for name, k in self.raw["float_kinds"].items():
+            path = ("float_kinds", name)
+            variants = []
+            for i, vname in enumerate(k["variants"]):
+                if vname not in self.variants:
+                    self.issue((*path, "variants", i), f"float variant {vname!r} is not defined")
+                else:
+                    variants.append(self.variants[vname])
+            if k["default"] not in k["variants"]:
+                self.issue((*path, "default"), f"default {k['default']!r} is not one of the kind's variants")
+            divisor = k.get("divisor")
+            if divisor is not None and pref_vars.get(divisor, {}).get("value_type") != "number":
+                self.issue((*path, "divisor"), f"divisor {divisor!r} must be a numeric PREF variable")
+            if pref_vars.get(k["pref"], {}).get("float_kind") != name:
+                self.issue((*path, "pref"), f"PREF variable {k['pref']!r} must exist with float_kind: {name}")
+            if len(variants) == len(k["variants"]) and k["default"] in self.variants:
+                self.kinds[name] = FloatKind(
+                    name,
+                    k["pref"],
+                    tuple(variants),
+                    self.variants[k["default"]],
+                    divisor,
+                    k["doc"],
+                    tuple(k.get("errata", ())),
+                )
+        for name, pv in pref_vars.items():
+            fk = pv.get("float_kind")
+            if fk is not None and fk not in self.raw["float_kinds"]:
+                self.issue(("pref", "variables", name, "float_kind"), f"float kind {fk!r} is not defined")
+            if pv.get("values") and pv.get("default") is not None and pv["default"] not in pv["values"]:
+                self.issue(("pref", "variables", name, "default"), "default is not one of the values")
+        pchunk = self.raw["pref"]["chunk"]
+        if pchunk not in self.raw["chunks"]:
+            self.issue(("pref", "chunk"), f"chunk {pchunk!r} is not defined")
+        elif not any(
+            f["name"] == self.raw["pref"]["field"] and f.get("text") for f in self.raw["chunks"][pchunk]["record"]
+        ):
+            self.issue(("pref", "field"), f"{pchunk} has no text field {self.raw['pref']['field']!r}")
+
+    def pass_enums(self) -> None:
+        for name, e in self.raw["enums"].items():
+            path: Path_ = ("enums", name)
+            t = self.types.get(e["type"])
+            if t is None:
+                self.issue((*path, "type"), f"integer type {e['type']!r} is not defined")
+                continue
+            seen_names: set[str] = set()
+            seen_values: set[int] = set()
+            values = []
+            for i, v in enumerate(e["values"]):
+                if v["name"] in seen_names:
+                    self.issue((*path, "values", i, "name"), f"{v['name']} is listed twice")
+                if v["value"] in seen_values:
+                    self.issue((*path, "values", i, "value"), f"value {v['value']:#x} is listed twice")
+                if v["value"] > t.max_value:
+                    self.issue((*path, "values", i, "value"), f"value {v['value']:#x} does not fit in {t.name}")
+                if e["kind"] == "flags" and v["value"] & (v["value"] - 1):
+                    self.issue((*path, "values", i, "value"), f"flag {v['name']} must be a single bit")
+                seen_names.add(v["name"])
+                seen_values.add(v["value"])
+                values.append(EnumValue(v["name"], v["value"], v["doc"]))
+            reserved = []
+            for i, r in enumerate(e.get("reserved", [])):
+                if r["from"] > r["to"]:
+                    self.issue((*path, "reserved", i), "a range's from is above its to")
+                clash = [v.name for v in values if r["from"] <= v.value <= r["to"]]
+                if clash:
+                    self.issue((*path, "reserved", i), f"reserved range holds defined values {clash}")
+                reserved.append(ValueRange(r["from"], r["to"], r.get("doc", ""), r.get("name")))
+            self.enums[name] = Enum(
+                name,
+                e["kind"],
+                t,
+                tuple(values),
+                tuple(reserved),
+                bool(e.get("open", False)),
+                e["doc"],
+                tuple(e.get("errata", ())),
+            )
+
+    def pass_tag_values(self) -> None:
+        for name, b in self.raw["tag_bases"].items():
+            self.bases[name] = TagBase(name, b["value"], b["doc"])
+        ranges = self.raw["reserved_tag_ranges"]
+        seen: dict[int, str] = {}
+        for name, t in self.raw["tags"].items():
+            path: Path_ = ("tags", name)
+            base = self.bases.get(t["base"])
+            if base is None:
+                self.issue((*path, "base"), f"tag base {t['base']!r} is not defined under /tag_bases")
+                continue
+            if t["offset"] > MAX_TAG_OFFSET:
+                self.issue((*path, "offset"), f"offset {t['offset']} is beyond {MAX_TAG_OFFSET:#x}")
+            expected = base.value + t["offset"]
+            if t["value"] != expected:
+                self.issue(
+                    (*path, "value"), f"value {t['value']:#010x} is not {t['base']} + {t['offset']} = {expected:#010x}"
+                )
+            if t["value"] in seen:
+                self.issue((*path, "value"), f"value {t['value']:#010x} is already {seen[t['value']]}'s")
+            seen[t["value"]] = name
+            for r in ranges:
+                if r["from"] <= t["value"] <= r["to"]:
+                    self.issue((*path, "value"), f"value {t['value']:#010x} lies in the reserved range {r['name']}")
+
+    def pass_state_decl(self) -> None:
+        for name, s in self.raw["state"].items():
+            sb = s["set_by"]
+            self.state[name] = StateVar(
+                name,
+                sb.get("tag"),
+                sb.get("chunk"),
+                sb["field"],
+                s.get("default"),
+                s.get("missing"),
+                s["doc"],
+                tuple(s.get("errata", ())),
+            )
+
+    def pass_fields(self) -> None:
+        for name, t in self.raw["tags"].items():
+            path: Path_ = ("tags", name)
+            fields = self.fields(t["fields"], (*path, "fields"), allow_tags=False)
+            base = self.bases[t["base"]]
+            self.tags[name] = Tag(
+                name,
+                t["value"],
+                base.name,
+                t["offset"],
+                fields,
+                t["doc"],
+                json_pointer(path),
+                tuple(t.get("errata", ())),
+                t.get("requires_before"),
+            )
+        for name, c in self.raw["chunks"].items():
+            path = ("chunks", name)
+            fields = self.fields(c["record"], (*path, "record"), allow_tags=True)
+            count_type = None
+            if c["layout"] == "counted":
+                count_type = self.types.get(c["count"]["type"])
+                if count_type is None or count_type.signed:
+                    self.issue(
+                        (*path, "count", "type"),
+                        f"record count type {c['count']['type']!r} must be an unsigned integer type",
+                    )
+            tags_fields = [f for f in fields if f.is_tags]
+            if len(tags_fields) > 1:
+                self.issue((*path, "record"), "a record holds at most one tags field")
+            if tags_fields and fields[-1] is not tags_fields[0]:
+                self.issue((*path, "record"), "the tags field must be the record's last field")
+            if "tags" in c and not tags_fields:
+                self.issue((*path, "tags"), "a chunk without a tags field lists no tags")
+            rules = tuple(Rule(r["id"], r["doc"], tuple(r.get("errata", ()))) for r in c.get("rules", []))
+            self.chunks[name] = Chunk(
+                name,
+                c["layout"],
+                c.get("count", {}).get("name"),
+                count_type,
+                fields,
+                tuple(c.get("tags", ())),
+                c["doc"],
+                json_pointer(path),
+                c.get("source"),
+                c.get("presence"),
+                tuple(c.get("requires", ())),
+                c.get("max_occurs"),
+                c.get("max_occurs_error"),
+                c.get("position"),
+                rules,
+                tuple(c.get("errata", ())),
+            )
+
+    def fields(self, raw: list[dict[str, Any]], path: Path_, allow_tags: bool) -> tuple[Field, ...]:
+        """Check one field list and build its fields (structural lengths resolved)."""
+        by_name: dict[str, int] = {}
+        lengths: dict[str, tuple[str, int]] = {}  # length field -> (array, factor)
+        lines: dict[str, str] = {}
+        for i, f in enumerate(raw):
+            fpath = (*path, i)
+            if f["name"] in by_name:
+                self.issue((*fpath, "name"), f"field {f['name']!r} is defined twice")
+            by_name[f["name"]] = i
+            if "count" in f and isinstance(f["count"], str):
+                try:
+                    parsed = E.parse(f["count"])
+                except E.ExprError as exc:
+                    self.issue((*fpath, "count"), str(exc))
+                    continue
+                fnames, cnames = E.names(parsed)
+                for cname in cnames:
+                    if cname not in self.state:
+                        self.issue((*fpath, "count"), f"state variable ctx.{cname} is not declared under /state")
+                if fnames:
+                    lin = E.linear_field(parsed)
+                    if lin is None or cnames:
+                        self.issue((*fpath, "count"), "a count may use a field only as FIELD or FIELD * N")
+                        continue
+                    target, factor = lin
+                    j = by_name.get(target)
+                    if j is None or j >= i:
+                        self.issue((*fpath, "count"), f"{target!r} is not a field defined before {f['name']!r}")
+                        continue
+                    tf = raw[j]
+                    if tf["type"] not in self.types or "count" in tf or self.types[tf["type"]].signed:
+                        self.issue(
+                            (*fpath, "count"), f"{target!r} must be an unsigned integer scalar to count {f['name']!r}"
+                        )
+                        continue
+                    if target in lengths:
+                        self.issue((*fpath, "count"), f"{target!r} already counts {lengths[target][0]!r}")
+                    lengths[target] = (f["name"], factor)
+            lo = f.get("lines_of")
+            if lo is not None:
+                lines[f["name"]] = lo
+        built = []
+        for i, f in enumerate(raw):
+            fpath = (*path, i)
+            ftype = self.field_type(f, fpath, allow_tags)
+            if ftype is None:
+                continue
+            count = self.count(f, fpath)
+            if f.get("text") and not (f["type"] == "UBYTE" and count is not None):
+                self.issue((*fpath, "text"), "text is only for UBYTE arrays")
+            lo = f.get("lines_of")
+            if lo is not None:
+                j = by_name.get(lo)
+                if j is None or j <= i or not raw[j].get("text"):
+                    self.issue((*fpath, "lines_of"), f"{lo!r} is not a text field after {f['name']!r}")
+                if f["name"] in lengths:
+                    self.issue((*fpath, "lines_of"), "a line count cannot also be a length")
+            for key in ("enum", "flags"):
+                if key in f:
+                    en = self.enums.get(f[key])
+                    if en is None:
+                        self.issue((*fpath, key), f"enum {f[key]!r} is not defined")
+                    elif (en.kind == "flags") != (key == "flags"):
+                        self.issue((*fpath, key), f"{f[key]!r} is {en.kind}, not {key}")
+                    elif en.type.name != f["type"]:
+                        self.issue((*fpath, key), f"{f[key]!r} is {en.type.name}, the field {f['type']}")
+            ref = None
+            if "ref" in f:
+                ref = self.ref(f["ref"], (*fpath, "ref"))
+            length_of, factor = lengths.get(f["name"], (None, 1))
+            built.append(
+                Field(
+                    name=f["name"],
+                    type=ftype,
+                    path=json_pointer(fpath),
+                    count=count,
+                    text=bool(f.get("text")),
+                    length_of=length_of,
+                    length_factor=factor,
+                    lines_of=lo,
+                    enum=f.get("enum"),
+                    flags=f.get("flags"),
+                    ref=ref,
+                    shape=tuple(f.get("shape", ())),
+                    doc=f.get("doc", ""),
+                    errata=tuple(f.get("errata", ())),
+                )
+            )
+        return tuple(built)
+
+    def field_type(self, f: dict[str, Any], path: Path_, allow_tags: bool) -> FieldType | None:
+        tname = f["type"]
+        if tname == "tags":
+            if not allow_tags:
+                self.issue((*path, "type"), "tags fields stand only in chunk records")
+                return None
+            ct = self.types.get(f.get("count_type", ""))
+            if ct is None or ct.signed:
+                self.issue((*path, "count_type"), "a tags field needs an unsigned count_type")
+                return None
+            return TagsType(ct)
+        if "count_type" in f:
+            self.issue((*path, "count_type"), "count_type is only for tags fields")
+        if tname in self.types:
+            return self.types[tname]
+        if tname in self.kinds:
+            return self.kinds[tname]
+        self.issue((*path, "type"), f"type {tname!r} is neither an integer type, a float kind nor 'tags'")
+        return None
+
+    def count(self, f: dict[str, Any], path: Path_) -> Count | None:
+        raw = f.get("count")
+        if raw is None:
+            return None
+        if isinstance(raw, int):
+            return Count("fixed", str(raw), value=raw)
+        parsed = E.parse(raw)
+        lin = E.linear_field(parsed)
+        if lin is not None:
+            return Count("length", raw, field=lin[0], factor=lin[1], expr=parsed)
+        _, cnames = E.names(parsed)
+        if not cnames:
+            return Count("fixed", raw, value=E.evaluate(parsed, {}))
+        return Count("context", raw, expr=parsed, state=tuple(dict.fromkeys(cnames)))
+
+    def ref(self, text: str, path: Path_) -> Ref | None:
+        chunk, _, key = text.partition(".")
+        if chunk != "self" and chunk not in self.raw["chunks"]:
+            self.issue(path, f"reference target {chunk!r} is not a chunk")
+            return None
+        if key and not any(rf["name"] == key for rf in self.raw["chunks"][chunk]["record"]):
+            self.issue(path, f"{chunk} records have no field {key!r}")
+            return None
+        return Ref(chunk, key or None)
+
+    def pass_chunk_tags(self) -> None:
+        allowed: dict[str, list[str]] = {}
+        for name, c in self.raw["chunks"].items():
+            for i, tname in enumerate(c.get("tags", [])):
+                if tname not in self.tags:
+                    self.issue(("chunks", name, "tags", i), f"tag {tname!r} is not defined under /tags")
+                allowed.setdefault(tname, []).append(name)
+            for i, req in enumerate(c.get("requires", [])):
+                if req not in self.raw["chunks"]:
+                    self.issue(("chunks", name, "requires", i), f"chunk {req!r} is not defined")
+        for name, t in self.raw["tags"].items():
+            rb = t.get("requires_before")
+            if rb is not None and rb not in self.tags:
+                self.issue(("tags", name, "requires_before"), f"tag {rb!r} is not defined")
+        for name, tag in list(self.tags.items()):
+            self.tags[name] = replace(tag, chunks=tuple(allowed.get(name, ())))
+
+    def pass_state_setters(self) -> None:
+        for name, s in self.state.items():
+            path: Path_ = ("state", name, "set_by")
+            owner: tuple[Field, ...] | None
+            if s.set_by_tag is not None:
+                owner = self.tags[s.set_by_tag].fields if s.set_by_tag in self.tags else None
+                what = f"tag {s.set_by_tag}"
+            else:
+                assert s.set_by_chunk is not None
+                owner = self.chunks[s.set_by_chunk].record if s.set_by_chunk in self.chunks else None
+                what = f"chunk {s.set_by_chunk}"
+            if owner is None:
+                self.issue(path, f"{what} is not defined")
+                continue
+            target = next((f for f in owner if f.name == s.set_by_field), None)
+            if target is None or not isinstance(target.type, IntType) or target.is_array:
+                self.issue((*path, "field"), f"{what} has no integer scalar field {s.set_by_field!r}")
+                continue
+            self.mark_setter(owner, target, name, s)
+
+    def mark_setter(self, owner: tuple[Field, ...], target: Field, var: str, s: StateVar) -> None:
+        updated = replace(target, sets_state=(*target.sets_state, var))
+        new_fields = tuple(updated if f is target else f for f in owner)
+        if s.set_by_tag is not None:
+            t = self.tags[s.set_by_tag]
+            self.tags[t.name] = replace(t, fields=new_fields)
+        else:
+            c = self.chunks[cast(str, s.set_by_chunk)]
+            self.chunks[c.name] = replace(c, record=new_fields)
+
+    # -- assembly ----------------------------------------------------------
+    def assemble(self) -> Schema:
+        r = self.raw
+        info = r["schema"]
+        history = tuple(
+            Revision(h["version"], h["date"], h["summary"], tuple(h.get("errata", ()))) for h in info["history"]
+        )
+        c = r["container"]
+        pref = r["pref"]
+        pvars = tuple(
+            PrefVariable(
+                n,
+                tuple(v.get("values", ())),
+                v.get("value_type"),
+                v.get("float_kind"),
+                v.get("default"),
+                v["doc"],
+                tuple(v.get("errata", ())),
+            )
+            for n, v in pref["variables"].items()
+        )
+        return Schema(
+            info=SchemaInfo(
+                info["name"], info["title"], info["revision"], info["errata_level"], info["version"], history
+            ),
+            container=Container(c["form_id"], c["form_type"], c["doc"], c.get("source"), tuple(c.get("errata", ()))),
+            types=tuple(self.types.values()),
+            float_variants=tuple(self.variants.values()),
+            float_kinds=tuple(self.kinds.values()),
+            pref=Pref(pref["chunk"], pref["field"], pref["doc"], pvars, tuple(pref.get("errata", ()))),
+            errors=tuple(ErrorCategory(n, e["phase"], e["doc"]) for n, e in r["errors"].items()),
+            state=tuple(self.state.values()),
+            errata=tuple(
+                Erratum(k, v["title"], v["impact"], v["source"], v["reading"], v.get("why"))
+                for k, v in r["errata"].items()
+            ),
+            enums=tuple(self.enums.values()),
+            tag_bases=tuple(self.bases.values()),
+            reserved_ranges=tuple(
+                ValueRange(x["from"], x["to"], x["doc"], x["name"]) for x in r["reserved_tag_ranges"]
+            ),
+            chunks=tuple(self.chunks.values()),
+            tags=tuple(sorted(self.tags.values(), key=lambda t: t.value)),
+            source_name=self.doc.file,
+        )

@@ -1,0 +1,1738 @@
+# FORM OB3D revision 1: the machine-readable schema.
+#
+# This file is the single source of truth of the ob3d toolkit: the codecs,
+# the conformance strategies and the HTML reference are generated from it.
+# It describes ../shared/spec/ob3d-rev1.txt as read through RESOLUTIONS.md
+# (R1..R26) and our own errata R27.. for the gaps those leave.
+#
+# How to read it:
+#   * `types` are the IFF integer types, all big-endian (R1, R5).
+#   * `float_kinds` are the four float kinds; each is sized by a PREF
+#     variable naming one of its `variants` (R6).
+#   * `chunks` give each chunk's record layout field by field.  A chunk
+#     of layout `counted` starts with its record count; `single` is one
+#     record with no count.  A field of type `tags` is `ULONG numtags`
+#     followed by that many tags.
+#   * `tags` give every tag's 32-bit value (base + offset, R15) and its
+#     data fields in file order.  The tag's bytes are the ULONG value
+#     followed by the fields, with no padding (R2).
+#   * `count` says how many elements an array field holds: a number, an
+#     earlier integer field of the same tag or record (that field is then
+#     written from the array's length, R13), or an expression over
+#     record state (`ctx.cols`, R18).  See `expressions` below.
+schema:
+  name: OB3D
+  title: FORM OB3D IFF 3-D Object Format
+  revision: 1
+  errata_level: 31
+  version: "1.31"
+  source: ob3d-rev1.txt
+  resolutions: RESOLUTIONS.md
+  history:
+    - version: "1.31"
+      date: "2026-12-12"
+      summary: >-
+        First machine-readable schema: revision 1 of the source text with
+        R1..R26 of RESOLUTIONS.md and the toolkit's own errata R27..R31.
+      errata: [R1, R2, R3, R4, R4a, R5, R6, R7, R8, R9, R10, R11, R12, R13,
+               R14, R15, R16, R17, R18, R19, R20, R21, R22, R23, R24, R25,
+               R26, R27, R28, R29, R30, R31]
+
+expressions:
+  doc: >-
+    Counts are written in a small language: integer literals, names, `+`
+    and `*`, and parentheses.  A bare name is an earlier integer field of
+    the same tag or record; it may be used alone or multiplied by a
+    literal, and it is then a structural length written from the array
+    (R13).  `ctx.NAME` is a record state variable declared under `state`.
+
+container:
+  form_id: FORM
+  form_type: OB3D
+  byte_order: big
+  header: "ID[4] ULONG ckSize"
+  pad_to: 2
+  id_length: 4
+  doc: >-
+    An OB3D file is an IFF-85 FORM: the four bytes `FORM`, a ULONG ckSize,
+    the form type `OB3D`, then chunks.  Each chunk is a four-character ID,
+    a ULONG ckSize and ckSize data bytes, followed by one pad byte when
+    ckSize is odd.  ckSize never counts the pad byte.
+  source: "struct FORMstruct { ULONG ID; ULONG Size; } OB3D"
+  errata: [R1, R2, R3, R4, R4a, R24, R25, R27]
+
+types:
+  UBYTE: {size: 1, signed: false, doc: "8-bit unsigned integer."}
+  UWORD: {size: 2, signed: false, doc: "16-bit unsigned integer, big-endian."}
+  WORD:  {size: 2, signed: true,  doc: "16-bit two's-complement integer, big-endian."}
+  ULONG: {size: 4, signed: false, doc: "32-bit unsigned integer, big-endian."}
+  LONG:  {size: 4, signed: true,  doc: "32-bit two's-complement integer, big-endian."}
+  BOOL:
+    size: 2
+    signed: true
+    doc: >-
+      Amiga `exec/types.h` BOOL, a 16-bit short: 0 is false, any other
+      value is true and is kept as written.
+    errata: [R5]
+
+float_variants:
+  IEEESINGLE:
+    encoding: ieee-single
+    size: 4
+    doc: "IEEE 754 binary32, big-endian (32 bit)."
+  IEEEDOUBLE:
+    encoding: ieee-double
+    size: 8
+    doc: "IEEE 754 binary64, big-endian (64 bit)."
+  IEEEEXTENDED:
+    encoding: m68k-extended
+    size: 12
+    doc: >-
+      Motorola 68881/68882 extended precision (96 bit): sign bit, 15-bit
+      exponent biased by 16383, 16 spare bits written as zero, 64-bit
+      mantissa with an explicit integer bit.  "This is supported by the
+      MC6888x FPUs. Manx's m.lib supports this format as a long double."
+    errata: [R7]
+  CHARSTRING:
+    encoding: charstring
+    length_type: UWORD
+    doc: >-
+      "length (UWORD) + length characters (not null terminated)": the
+      number written in ASCII decimal, C strtod style.
+    errata: [R8]
+  UBYTE:
+    encoding: uint8
+    size: 1
+    doc: "An 8-bit unsigned integer n meaning n / divisor."
+    errata: [R12]
+  UWORDINT:
+    encoding: uint16
+    size: 2
+    doc: "A 16-bit unsigned integer n meaning n / divisor."
+  ULONGINT:
+    encoding: uint32
+    size: 4
+    doc: "A 32-bit unsigned integer n meaning n / divisor."
+
+float_kinds:
+  COORFLOAT:
+    pref: COORFLOAT
+    variants: [IEEESINGLE, IEEEDOUBLE, IEEEEXTENDED, CHARSTRING]
+    default: IEEESINGLE
+    doc: "Coordinates: positions, sizes, vectors and weights."
+    errata: [R6]
+  TIMEFLOAT:
+    pref: TIMEFLOAT
+    variants: [IEEESINGLE, CHARSTRING, ULONGINT]
+    default: IEEESINGLE
+    divisor: TIMEBASE
+    doc: "Times, in TIMEUNITS; integer variants are divided by TIMEBASE."
+    errata: [R6]
+  ATTFLOAT:
+    pref: ATTFLOAT
+    variants: [IEEESINGLE, CHARSTRING, UBYTE, UWORDINT, ULONGINT]
+    default: IEEESINGLE
+    divisor: ATTBASE
+    doc: "Attribute values such as colour components; integer variants are divided by ATTBASE."
+    errata: [R6, R12]
+  FLOAT:
+    pref: FLOAT
+    variants: [IEEESINGLE, CHARSTRING]
+    default: IEEESINGLE
+    doc: "Every other real number: angles, distances, knots, factors."
+    errata: [R5, R6]
+
+pref:
+  chunk: PREF
+  field: Prefs
+  doc: >-
+    Each line takes the form `variable=value(s)` (more than one value is
+    separated by spaces).  "This type of preferences layout was selected
+    for generality and easy expansion. This will also allow for program
+    preferences to be stored in IFF form."
+  errata: [R4, R12]
+  variables:
+    TIMEUNITS:
+      values: [FRAMES, SECONDS]
+      default: FRAMES
+      doc: "FRAMES or SECONDS depending on application."
+      errata: [R6]
+    FRAMERATE:
+      value_type: number
+      default: "60"
+      doc: "Frames per second."
+      errata: [R6]
+    TIMEFLOAT:
+      float_kind: TIMEFLOAT
+      doc: "The variant of every TIMEFLOAT in the FORM."
+    TIMEBASE:
+      value_type: number
+      default: "1"
+      doc: >-
+        Number to divide TIMEFLOAT by to get value in TIMEUNITS (primarily
+        for specifying how to convert ULONGINTs to a floating point
+        quantity if desired).
+      errata: [R6]
+    STARTFRAME:
+      value_type: number
+      default: "1"
+      doc: "1 (or whatever)."
+      errata: [R6]
+    ATTFLOAT:
+      float_kind: ATTFLOAT
+      doc: "The variant of every ATTFLOAT in the FORM."
+      errata: [R12]
+    ATTBASE:
+      value_type: number
+      default: "1"
+      doc: >-
+        Number to divide ATTFLOAT by (primarily for specifying how to
+        convert non-floating point quantities to a floating point quantity
+        if desired).  The source says "to get value in TIMEUNITS", a
+        copying slip: ATTFLOATs are not times.
+      errata: [R6]
+    FLOAT:
+      float_kind: FLOAT
+      doc: "The variant of every FLOAT in the FORM."
+    COORFLOAT:
+      float_kind: COORFLOAT
+      doc: "The variant of every COORFLOAT in the FORM."
+    ANGLEUNITS:
+      values: [DEGREES, RADIANS]
+      default: DEGREES
+      doc: "Unit of every angle."
+      errata: [R6]
+    DISTANCEUNITS:
+      values: [MILLIMETRES, CENTIMETRES, METRES, KILOMETRES, INCHES, FEET, YARDS, MILES]
+      doc: "Unit of every distance; unset by default."
+      errata: [R6]
+
+errors:
+  truncated:
+    phase: decode
+    doc: >-
+      The input ends inside a header or a fixed-size field: fewer than 12
+      bytes, fewer bytes than the FORM ckSize claims, or a fixed-size field
+      running past its chunk's end.
+  bad-size:
+    phase: decode
+    doc: >-
+      A FORM ckSize below 4, bytes after the FORM, a chunk ckSize running
+      past the FORM's end, an odd chunk's pad byte missing at the FORM's
+      end, or 1 to 7 stray bytes that cannot hold a chunk header.
+  bad-form:
+    phase: decode
+    doc: "The input does not start with FORM, or its form type is not OB3D."
+  bad-pref:
+    phase: decode
+    doc: "A second PREF chunk, or a float-kind value outside that kind's list (R4, R6)."
+  unknown-tag:
+    phase: decode
+    doc: "A tag value the schema does not define (R17)."
+  count-mismatch:
+    phase: decode
+    doc: >-
+      preflines or maclines differ from the text's lines, or the text does
+      not end in a newline (R12); or a context size that cannot be known
+      (PRIM_NURBWeights with no PRIM_Points before it, SPLN_NURBWeights
+      outside SPLN).
+  leftover-bytes:
+    phase: decode
+    doc: "Bytes remain after a chunk's last record (R13)."
+  too-large:
+    phase: decode
+    doc: >-
+      A count or length read from the file needs more bytes than remain in
+      its chunk; checked before anything is allocated.
+  bad-model:
+    phase: encode
+    doc: >-
+      A model the encoder cannot write faithfully: an array whose length
+      disagrees with its context size, a value out of its type's range, a
+      float value of a variant other than the PREF's, a second PREF.
+
+# Record state (R18, R26): variables set by a field as a record is read,
+# starting afresh in every record, read by later count expressions.
+state:
+  cols:
+    set_by: {tag: ATTR_ColourSize, field: cols}
+    default: 3
+    doc: "Number of colour components: the last ATTR_ColourSize before, else 3."
+    errata: [R18, R26]
+  size:
+    set_by: {tag: TXTR_Space, field: size}
+    default: 3
+    doc: "Size of texture space: the last TXTR_Space before, else 3."
+    errata: [R18, R26]
+  prim_numpts:
+    set_by: {tag: PRIM_Points, field: numpts}
+    missing: count-mismatch
+    doc: "numpts of the last PRIM_Points before, else the size cannot be known."
+    errata: [R18, R26]
+  spln_numpts:
+    set_by: {chunk: SPLN, field: numpts}
+    missing: count-mismatch
+    doc: "numpts of the enclosing SPLN record; outside SPLN the size cannot be known."
+    errata: [R18]
+
+# Errata: our normative reading of every ambiguity and typo.  R1..R26 are
+# RESOLUTIONS.md; R27.. are this schema's own, for gaps R1..R26 leave.
+# `impact: wire` decides bytes; `meaning` decides interpretation only.
+# Items that a resolution amends list its id under their own `errata`.
+errata:
+  R1:
+    title: IFF-85 framing
+    impact: wire
+    source: "Each struct ends in `UBYTE pad; /* to make chunk even length, if necessary */`."
+    reading: >-
+      Big-endian. A chunk is `ID[4] ULONG ckSize data[ckSize]`, then one pad
+      byte when ckSize is odd; ckSize never counts the pad byte, which is
+      the IFF pad, not a field. Writers write it as 0; readers ignore its
+      value. The file is `FORM ckSize "OB3D" chunks...`.
+  R2:
+    title: No alignment inside chunks
+    impact: wire
+    source: "The structs show no alignment rule."
+    reading: "Fields follow each other with no padding; a CHARSTRING or name may leave later fields at odd offsets."
+  R3:
+    title: Unknown chunks are kept
+    impact: wire
+    source: "The source does not say what a reader does with chunks it does not know."
+    reading: >-
+      Unknown chunks inside FORM OB3D are kept verbatim (ID and bytes) and
+      written back unchanged, as IFF-85 requires readers to skip them.
+      Nested FORM/LIST/CAT inside OB3D are unknown chunks.
+  R4:
+    title: One PREF, governing the whole FORM
+    impact: wire
+    source: "PREF (optional)"
+    reading: >-
+      At most one PREF chunk (a second is an error). Its settings govern
+      every chunk of the FORM wherever it stands, so a reader finds it
+      before decoding the others; writers put it first.
+  R4a:
+    title: Repeated chunk IDs
+    impact: wire
+    source: "The source does not say whether a chunk ID may repeat."
+    reading: >-
+      Repeated chunk IDs are kept as separate chunks in file order; for
+      indexing (R22) their records count as one array in file order.
+      Validators report the repetition.
+  R5:
+    title: Integer types, BOOL and lower-case float
+    impact: wire
+    source: "TXTR_Wave: `BOOL displacement;` TXTR_Wood: `float ringscale;`"
+    reading: >-
+      UBYTE u8, UWORD u16, WORD i16, ULONG u32, LONG i32. BOOL is 16 bits
+      as in Amiga exec/types.h; 0 is false, any other value true and kept
+      as written. Lower-case `float` is FLOAT.
+  R6:
+    title: Float kinds and variants
+    impact: wire
+    source: "PREF variables TIMEFLOAT, ATTFLOAT, FLOAT, COORFLOAT with 'suggested values'."
+    reading: >-
+      Four kinds, each chosen by a PREF variable, default IEEESINGLE.
+      COORFLOAT: IEEESINGLE, IEEEDOUBLE, IEEEEXTENDED, CHARSTRING.
+      TIMEFLOAT: IEEESINGLE, CHARSTRING, ULONGINT (n / TIMEBASE).
+      ATTFLOAT: IEEESINGLE, CHARSTRING, UBYTE, UWORDINT, ULONGINT
+      (n / ATTBASE). FLOAT: IEEESINGLE, CHARSTRING. A value outside its
+      kind's list is an error. TIMEBASE and ATTBASE default to 1; the
+      other defaults are TIMEUNITS=FRAMES, FRAMERATE=60, STARTFRAME=1,
+      ANGLEUNITS=DEGREES, DISTANCEUNITS unset.
+  R7:
+    title: IEEEEXTENDED is the 68881 96-bit format
+    impact: wire
+    source: "IEEEEXTENDED (96 bit) This is supported by the MC6888x FPUs."
+    reading: >-
+      Sign bit, 15-bit exponent (bias 16383), 16 bits zero on write, 64-bit
+      mantissa with an explicit integer bit. Codecs keep all 96 bits and
+      offer the nearest IEEE double as a convenience.
+  R8:
+    title: CHARSTRING
+    impact: wire
+    source: "CHARSTRING ( length (UWORD) + length characters ) (not null terminated)"
+    reading: >-
+      `UWORD length; UBYTE text[length]`, no terminator, no padding, the
+      number in ASCII decimal, strtod style. Codecs keep the text exactly;
+      text that is not a number is a validation finding, not a decode
+      error.
+  R9:
+    title: Text encoding
+    impact: wire
+    source: "'lines of ASCII text'; names are `UBYTE name[namelen]`."
+    reading: "Names, PREF lines and macros are bytes decoded as ISO-8859-1, so every byte round-trips."
+  R10:
+    title: PRIM records
+    impact: wire
+    source: "struct PRIMstruct { ... ULONG NumPRIMs; ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [NumPRIMs]; ... }"
+    reading: "PRIM is laid out like HIER: `ULONG NumPRIMs` then NumPRIMs records of `ULONG numtags; tags[numtags]`."
+  R11:
+    title: BACK is one record
+    impact: wire
+    source: "struct BACKstruct { ULONG ID; ULONG Size; ULONG numtags; struct {...} [numtags] }"
+    reading: "BACK is one record, `ULONG numtags; tags[numtags]`, with no record count; padded like every chunk."
+  R12:
+    title: PREF and MACR text
+    impact: wire
+    source: "`UWORD preflines; ULONG prefsize; UBYTE Prefs[prefsize];` 'lines of ASCII text terminated by newlines'; ATTFLOAT value 'UBYTE ( 8 bit)'."
+    reading: >-
+      prefsize (macsize) bytes of lines, each ending in `\n`; preflines
+      (maclines) must equal the number of lines. A PREF line is
+      NAME=VALUE, split at its first `=`, matched case-insensitively with
+      surrounding blanks ignored, and kept exactly. The last of a repeated
+      name wins; a line without `=` sets nothing; unknown names are kept.
+      Writers write upper-case names and values with no blanks around `=`.
+      The 8-bit ATTFLOAT keyword is `UBYTE`.
+  R13:
+    title: Counts are structural
+    impact: wire
+    source: "Counts and lengths stand in the structs beside the arrays they size."
+    reading: >-
+      Record counts, numtags, name lengths and array counts are written
+      from the data and are not stored separately in the decoded model.
+      Bytes left over after a chunk's last record are an error.
+  R14:
+    title: TRGB matrix order
+    impact: wire
+    source: "FLOAT ToRGB[NumColours][3]; example [t00 t01 ... t0n][c0] = [R]"
+    reading: "Stored as `FLOAT ToRGB[NumColours][3]`: for each colour component c, the three factors it adds to R, G and B."
+  R15:
+    title: Tag values are base + printed offset
+    impact: wire
+    source: "ATTR_Fog 31, ATTR_DepthCue 32, ... '7-14 reserved', '18-19 reserved', '24-30 reserved', '35-50 reserved'."
+    reading: >-
+      Tag values are base + offset as printed; OB3D_Name is 0x00000000.
+      The 'reserved' comments are left-overs of an older numbering and
+      decide nothing: ATTR_Fog is 0x0008301F, ATTR_DepthCue 0x00083020,
+      ATTR_EnvironIllumin 0x00083021, ATTR_EnvIndexRefract 0x00083022.
+  R16:
+    title: PRIM_SurfBasis is offset 0
+    impact: wire
+    source: "PRIM_SurfBasis 5"
+    reading: "PRIM_SurfBasis is tag 0x00031000; 5 collides with PRIM_TextureSpace and 0 is the one free offset of that base."
+  R17:
+    title: Unknown tags
+    impact: wire
+    source: "Tags are `ULONG tagtype; UBYTE data[tagsize];` with tagsize stored nowhere."
+    reading: >-
+      A tag a reader does not know leaves the rest of its record
+      unreadable: strict decoding reports it with its value and offset; a
+      lenient mode keeps the whole chunk verbatim. Program-specific tags
+      (0x000A0000 and up) are known only through a schema extension.
+  R18:
+    title: Sizes that depend on context
+    impact: wire
+    source: "`ATTFLOAT diffuse[cols]`, `COORFLOAT cen[size]`, `COORFLOAT weights[numpts]`, `COORFLOAT weights [numupts*numvpts]`."
+    reading: >-
+      cols is the last ATTR_ColourSize before the tag in its record, else
+      3; size the last TXTR_Space, else 3; SPLN_NURBWeights has the
+      enclosing SPLN record's numpts; PRIM_NURBWeights the numpts of the
+      last PRIM_Points before it, an error without one. Encoders reject a
+      model whose arrays disagree with these sizes.
+  R19:
+    title: Tag lists per chunk
+    impact: meaning
+    source: "Each chunk lists 'the tags applicable'; TXTR_Default is in the tag table only."
+    reading: >-
+      The lists are the chunk descriptions' lists plus TXTR_Default in
+      TXTR. A known tag in a chunk whose list lacks it decodes and is a
+      validation finding.
+  R20:
+    title: Description typos
+    impact: meaning
+    source: "OB3D_RelSurf 'index to clone entity'; OBSV_FieldofView 'FLOAT separation; separation (for stereo)'; PRIM_RiParaboloid and PRIM_RiTorus 'cylinder primitive'."
+    reading: >-
+      OB3D_RelSurf indexes the related surface (PRIM record).
+      OBSV_FieldofView holds one FLOAT, the field of view in ANGLEUNITS.
+      PRIM_RiParaboloid and PRIM_RiTorus are a paraboloid and a torus.
+  R21:
+    title: Keyframes
+    impact: meaning
+    source: "OB3D_TimeStamp 'timestamp for tags that follow'."
+    reading: >-
+      Tags apply at the time of the last OB3D_TimeStamp before them
+      (before any: the static value); OB3D_Interpolation and OB3D_Cycle
+      apply from where they stand. Codecs keep the tag list in file order.
+  R22:
+    title: Indices are 0-based
+    impact: meaning
+    source: "'index to parent entity', 'index to texture', ..."
+    reading: >-
+      Indices are 0-based into the record array of the chunk they name:
+      EDGE/SPLN points and PRIM_Points into VERT; OB3D_Parent into HIER;
+      OB3D_Texture and BACK_* into TXTR; TXTR_Default and texture att
+      indices into ATTR; OBSV_*Hierarchy and PRIM_Prism into HIER;
+      SPLN_TrimSurf and OB3D_RelSurf into PRIM. Out of range is a
+      validation finding.
+  R23:
+    title: Presence rules
+    impact: meaning
+    source: "'(optional; if VERT chunk is missing, it is not included)', 'requires TXTR_BitMap tag to precede it', 'numpts=4+n*basisstep'."
+    reading: >-
+      Validation findings, not decode errors: EDGE and SPLN need VERT;
+      ATTR is needed when TXTR is present; cubic splines have numpts =
+      4 + n*step of their basis; TXTR_BumpMap needs a TXTR_BitMap before
+      it in its record.
+  R24:
+    title: Canonical bytes
+    impact: wire
+    source: "The source says nothing about re-writing a file."
+    reading: >-
+      Encoders write pad bytes as 0 and every count and size from the
+      data, so a strictly decodable file with zero pad bytes re-encodes
+      byte for byte; tag order, chunk order, CHARSTRING text and the spare
+      IEEEEXTENDED bits are kept as read.
+  R25:
+    title: Error categories
+    impact: wire
+    source: "The source defines no errors."
+    reading: >-
+      A strict decoder reports the first problem it meets as `<category>
+      at offset <n>: <description>` with a category of `errors`; encoders
+      report `bad-model` with the path of the offending value.
+  R26:
+    title: Context tags anywhere
+    impact: wire
+    source: "ATTR_ColourSize, TXTR_Space and PRIM_Points are listed for one chunk each."
+    reading: >-
+      ATTR_ColourSize, TXTR_Space and PRIM_Points set cols, size and the
+      PRIM_NURBWeights count in the record they stand in, whatever its
+      chunk; the state starts afresh in every record.
+  R27:
+    title: The order in which a decoder meets problems
+    impact: wire
+    source: "R25 says the first problem met reading front to back wins, and R4 that PREF is found before the other chunks are decoded."
+    reading: >-
+      A decoder checks, in this order: (1) the FORM header: fewer than 12
+      bytes is truncated at 0, an ID other than FORM bad-form at 0, a
+      ckSize below 4 bad-size at 4, a form type other than OB3D bad-form
+      at 8, fewer bytes than the ckSize claims truncated at 4, and bytes
+      after the FORM bad-size at 8+ckSize (the FORM's own pad included);
+      (2) the walk over every chunk header to the FORM's end (bad-size
+      for stray bytes, a ckSize past the end or a missing pad; bad-pref
+      for a second PREF); (3) the PREF chunk's content; (4) every other
+      chunk's content in file order, each front to back.  Errors inside
+      a chunk are reported at the offset of the field that could not be
+      read.
+    why: >-
+      R4 forces a header walk before content decoding, so framing
+      problems anywhere are met before content problems; fixing the order
+      lets every codec report the same first error.
+  R28:
+    title: The too-large bound
+    impact: wire
+    source: "R25: 'a count or length ... needs more bytes than remain in its chunk'."
+    reading: >-
+      A count n of elements is too-large when n times the element's
+      minimum encoded size exceeds the bytes that remain in the chunk.
+      The minimum size is fixed by the schema and independent of PREF: a
+      float kind counts as its smallest variant (2 bytes for any kind
+      that allows CHARSTRING), a tag as its 4-byte value, a record as the
+      sum of its fields' minimums.  A count that passes the bound but
+      still runs out of bytes fails later as truncated or too-large where
+      the bytes end.
+    why: "It bounds allocation by a small multiple of the input before anything is allocated, and every codec computes it alike."
+  R29:
+    title: OB3D_Clone indexes its own chunk
+    impact: meaning
+    source: "OB3D_Clone 2 ULONG clone; index to clone entity"
+    reading: "OB3D_Clone is a 0-based index into the records of the chunk it stands in (a VERT's clone is a VERT, a HIER's a HIER)."
+    why: "R22 names no target for it; an entity can only be a clone of an entity of its own kind."
+  R30:
+    title: Basis references are basis numbers
+    impact: meaning
+    source: "SPLN_Basis 'index to basis matrix for cubic spline'; PRIM_SurfBasis 'basis index for u and v direction'."
+    reading: >-
+      SPLN_Basis and PRIM_SurfBasis name the basisnum of an SBAS record
+      (0 Bezier, 1 B-spline, 2 Catmull-Rom reserved), not the record's
+      position in SBAS.
+    why: "SBAS records carry their own basisnum, and basis numbers 0..2 are reserved so that files can use them without an SBAS chunk."
+  R31:
+    title: Blanks in PREF lines
+    impact: meaning
+    source: "R12: 'surrounding blanks ignored'."
+    reading: "A blank is an ASCII space (0x20) or tab (0x09); nothing else, not even a carriage return, is trimmed."
+    why: "Amiga text files end lines with LF alone, so a CR is data, and an exact rule keeps all readers alike."
+
+# Enumerations (one value each) and flag sets (bits OR-ed together).
+# `open: true` means other values are allowed and have no fixed meaning.
+enums:
+  OB3D_Interpolation:
+    kind: flags
+    type: ULONG
+    doc: "Possible status flags of OB3D_Interpolation: interpolate parameters to next key-frame."
+    values:
+      - {name: PVSPLINE, value: 0x00000008, doc: "spline parameters to next key-frame using positions and velocities"}
+      - {name: PSPLINE, value: 0x00000004, doc: "spline parameters to next key-frame using positions only"}
+      - {name: LINEAR, value: 0x00000002, doc: "linearly interpolate parameters to next key-frame"}
+      - {name: "OFF", value: 0x00000001, doc: "turn off"}
+    reserved:
+      - {from: 0x00000010, to: 0x00000800, doc: "reserved for interpolation flags not yet contemplated"}
+  HIER_Type:
+    kind: enum
+    type: ULONG
+    doc: "Type of hierarchy. Currently, the following types are supported."
+    values:
+      - {name: HT_EMPTY, value: 0, doc: "empty"}
+      - {name: HT_PATH, value: 1, doc: "path"}
+      - {name: HT_OBJECT, value: 2, doc: "object defined using vertices"}
+      - {name: HT_CSGOBJECT, value: 4, doc: "object defined using PRIMitives"}
+      - {name: HT_LAMP, value: 5, doc: "lamp and possibly objects (for compatibility with existing software)"}
+      - {name: HT_CUSTOM, value: 6, doc: "custom object (type name supplied with tag)"}
+      - {name: HT_SYSOBJECTS, value: 10, doc: "objects for internal use only"}
+  HIER_HierStatus:
+    kind: flags
+    type: ULONG
+    doc: "Status of hierarchy."
+    values:
+      - {name: HEEDGES, value: 0x00008000, doc: "draw object during operation"}
+      - {name: HEEXTENT, value: 0x00004000, doc: "draw extent during operation"}
+      - {name: HNEDGES, value: 0x00002000, doc: "draw object when refreshing"}
+      - {name: HNEXTENT, value: 0x00001000, doc: "draw extent when refreshing"}
+      - {name: HUNION, value: 0x00000040, doc: "object Boolean OR"}
+      - {name: HINTERSECT, value: 0x00000020, doc: "object Boolean AND"}
+      - {name: HSUB, value: 0x00000010, doc: "object subtract"}
+      - {name: HOFF, value: 0x00000008, doc: "object/hierarchy is off in editor"}
+      - {name: HTPEDIT, value: 0x00000004, doc: "object surface trim curve points are editable"}
+      - {name: HEDIT, value: 0x00000002, doc: "object surface control points are editable"}
+      - {name: HSELECT, value: 0x00000001, doc: "object is selected"}
+    reserved:
+      - {from: 0x00010000, to: 0x00800000, doc: "reserved for future use"}
+      - {from: 0x00000080, to: 0x00000800, doc: "reserved for future use"}
+  HIER_LampType:
+    kind: enum
+    type: UWORD
+    doc: "Lamp type/behaviour."
+    values:
+      - {name: DIRECTIONAL, value: 0, doc: "directional light source"}
+      - {name: POINT, value: 1, doc: "point source (inverse square law)"}
+      - {name: CONICAL, value: 2, doc: "conical light source"}
+      - {name: CYLINDRICAL, value: 3, doc: "cylindrical light source"}
+      - {name: AREA, value: 4, doc: "area light source"}
+  DISP_ViewStatus:
+    kind: flags
+    type: ULONG
+    doc: "Status of display."
+    values:
+      - {name: VOLUMERENDER, value: 0x00000800, doc: "volume rendering"}
+      - {name: RADIOSITY, value: 0x00000400, doc: "radiosity"}
+      - {name: RAYTRACE, value: 0x00000200, doc: "raytracing"}
+      - {name: PHONGSHADE, value: 0x00000100, doc: "Phong shading"}
+      - {name: GORAUDSHADE, value: 0x00000080, doc: "Goraud shading"}
+      - {name: SOLIDMODEL, value: 0x00000040, doc: "solid shading"}
+      - {name: HIDDENLINE, value: 0x00000020, doc: "hidden line removal"}
+      - {name: WIREFRAME, value: 0x00000010, doc: "wireframe"}
+      - {name: ZBUFFER, value: 0x00000008, doc: "z-buffer"}
+      - {name: SCANLINE, value: 0x00000004, doc: "scanline"}
+      - {name: XSPECS, value: 0x00000002, doc: "stereo with XSPECS (interlaced)"}
+      - {name: PERSPECT, value: 0x00000001, doc: "perspective on"}
+  TXTR_RenderType:
+    kind: flags
+    type: ULONG
+    doc: "Tags following TXTR_RenderType define textures for the specified type of rendering. The following are valid rendertypes."
+    values:
+      - {name: TXTR_SOLIDSHADING, value: 0x00000001, doc: "solid shading"}
+      - {name: TXTR_GORAUDSHADING, value: 0x00000002, doc: "Goraud shading"}
+      - {name: TXTR_PHONGSHADING, value: 0x00000004, doc: "Phong shading"}
+      - {name: TXTR_ZBUFFER, value: 0x00000008, doc: "z-buffer"}
+      - {name: TXTR_RAYTRACING, value: 0x00000010, doc: "ray tracing"}
+      - {name: TXTR_RADIOSITY, value: 0x00000020, doc: "radiosity"}
+      - {name: TXTR_VOLUMESHADING, value: 0x00000040, doc: "volume shading"}
+  PRIM_PolySmoothing:
+    kind: enum
+    type: UWORD
+    doc: "The type of normal smoothing to use when rendering polygons."
+    values:
+      - {name: NONE, value: 0, doc: "no smoothing"}
+      - {name: PHONG, value: 1, doc: "Phong normal smoothing"}
+  PRIM_RevolutionAxis:
+    kind: enum
+    type: UWORD
+    doc: "The axis a PRIM_SurfaceRevolution contour is spun around."
+    values:
+      - {name: X, value: 0, doc: "X axis"}
+      - {name: Y, value: 1, doc: "Y axis"}
+      - {name: Z, value: 2, doc: "Z axis"}
+  SBAS_BasisNumber:
+    kind: enum
+    type: UWORD
+    open: true
+    doc: >-
+      "I believe three basis numbers should be reserved for these common
+      splines ... Any other type can be defined at will, allowing for
+      custom splines."
+    errata: [R30]
+    values:
+      - {name: BEZIER, value: 0, doc: "Bezier spline"}
+      - {name: BSPLINE, value: 1, doc: "Uniform non-rational B-spline"}
+      - {name: CATMULL_ROM, value: 2, doc: "Catmull-Rom spline"}
+
+# Tag bases.  A tag's value is its base plus its offset (R15).
+tag_bases:
+  OB3D_TagBase:          {value: 0x00000000, doc: "Tags for any tag-based chunk."}
+  VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags."}
+  SPLN_TagBase:          {value: 0x00020000, doc: "Spline tags."}
+  PRIM_PolyTagBase:      {value: 0x00030000, doc: "Polygon primitive tags."}
+  PRIM_SurfTagBase:      {value: 0x00031000, doc: "Bicubic and NURB surface tags."}
+  PRIM_PrimTagBase:      {value: 0x00032000, doc: "Solid primitive tags."}
+  HIER_TagBase:          {value: 0x00040000, doc: "Hierarchy tags."}
+  OBSV_TagBase:          {value: 0x00050000, doc: "Observer (view) tags."}
+  DISP_TagBase:          {value: 0x00060000, doc: "Display tags."}
+  BACK_TagBase:          {value: 0x00070000, doc: "Background tags."}
+  ATTR_LightTagBase:     {value: 0x00080000, doc: "Light characteristics."}
+  ATTR_HighlightTagBase: {value: 0x00081000, doc: "Highlight parameters."}
+  ATTR_LampTagBase:      {value: 0x00082000, doc: "Lamp attributes."}
+  ATTR_EnviroTagBase:    {value: 0x00083000, doc: "Environmental attributes."}
+  TXTR_TagBase:          {value: 0x00090000, doc: "Texture tags."}
+  TXTR_AttribTagBase:    {value: 0x00091000, doc: "Attribute textures."}
+  TXTR_NormalTagBase:    {value: 0x00092000, doc: "Normal-mapping textures."}
+
+# Ranges no tag of this schema may use; extension schemas claim them.
+reserved_tag_ranges:
+  - name: SURF-X_TagBase
+    from: 0x000A0000
+    to: 0x000AFFFF
+    doc: "reserved for SurF-X program-specific tags"
+    errata: [R17]
+  - name: xxxxxx_TagBase
+    from: 0x000B0000
+    to: 0xFFFFFFFF
+    doc: >-
+      (0x000B0000)-(0xFFFF0000): reserved for other program-specific tags
+      or tags for new chunks added to this spec in the future. These
+      sections can include private tags designed for internal use such as
+      cutting and pasting.
+    errata: [R17]
+
+# Chunks, in the order the source lists them.
+chunks:
+  PREF:
+    doc: >-
+      Preferences for the reader code as well as any program preferences.
+      "The character array Prefs consists of lines of ASCII text
+      terminated by newlines (\n). The NumLines field tells you how many
+      lines in case you want to read it in a line at a time."
+    source: "struct PREFstruct { ULONG Id; ULONG Size; UWORD preflines; ULONG prefsize; UBYTE Prefs[prefsize]; UBYTE pad; }"
+    presence: "optional"
+    max_occurs: 1
+    max_occurs_error: bad-pref
+    position: first
+    errata: [R1, R4, R9, R12, R13, R31]
+    layout: single
+    record:
+      - {name: preflines, type: UWORD, lines_of: Prefs, doc: "number of lines in Prefs", errata: [R12]}
+      - {name: prefsize, type: ULONG, doc: "number of bytes in Prefs"}
+      - {name: Prefs, type: UBYTE, count: prefsize, text: true, doc: "lines of text, each `variable=value(s)` ending in a newline", errata: [R9, R12]}
+  MACR:
+    doc: >-
+      Stores ASCII macros such as AREXX macros or scripts. "The character
+      array Macro consists of lines of ASCII text terminated by newlines
+      (\n). The field maclines tells you how many lines of text are in the
+      macro in case you want to read it one line at a time."
+    source: "struct MACRstruct { ULONG Id; ULONG Size; ULONG NumMacros; struct { UWORD namelen; UBYTE name[namelen]; ULONG macsize; UWORD maclines; UBYTE Macro[macsize]; } [NumMacros] UBYTE pad; }"
+    presence: "optional"
+    errata: [R9, R12, R13]
+    layout: counted
+    count: {name: NumMacros, type: ULONG}
+    record:
+      - {name: namelen, type: UWORD, doc: "length of name"}
+      - {name: name, type: UBYTE, count: namelen, text: true, doc: "name of macro", errata: [R9]}
+      - {name: macsize, type: ULONG, doc: "number of bytes in Macro"}
+      - {name: maclines, type: UWORD, lines_of: Macro, doc: "number of lines in Macro", errata: [R12]}
+      - {name: Macro, type: UBYTE, count: macsize, text: true, doc: "lines of text ending in newlines", errata: [R9, R12]}
+  SBAS:
+    doc: >-
+      Defines the basis matrix to convert the control points of the spline
+      to coefficients for the cubic equation that describes the spline.
+      "This chunk is only required if bicubic surfaces or splines are
+      stored in the file. The step parameter dictates how to apply the
+      basis matrix to splines which use more than 4 control points but
+      are still cubic in nature."
+    source: "struct SBASstruct { ULONG ID; ULONG Size; ULONG NumSBASes; struct { UWORD basisnum; UWORD step; COORFLOAT Basis[4][4]; } [NumSBASes]; UBYTE pad; }"
+    presence: "optional; required if bicubic surfaces or splines are stored"
+    layout: counted
+    count: {name: NumSBASes, type: ULONG}
+    record:
+      - {name: basisnum, type: UWORD, enum: SBAS_BasisNumber, doc: "basis number"}
+      - {name: step, type: UWORD, doc: "point step"}
+      - {name: Basis, type: COORFLOAT, count: 16, shape: [4, 4], doc: "basis matrix"}
+  TRGB:
+    doc: >-
+      "This chunk is optional if all colour data is specified using the
+      RGB colour model. For any other colour model, this chunk should be
+      present in order to specify the number of components used for
+      colours as well as the transformation matrix used to multiply the
+      colours in the file to RGB."
+    source: "struct TRGBstruct { ULONG ID; ULONG Size; ULONG NumTRGBs; struct { UWORD NumColours; FLOAT ToRGB[NumColours][3]; } [NumTRGBs]; UBYTE pad; }"
+    presence: "optional"
+    errata: [R14]
+    layout: counted
+    count: {name: NumTRGBs, type: ULONG}
+    record:
+      - {name: NumColours, type: UWORD, doc: "number of components in colour model"}
+      - {name: ToRGB, type: FLOAT, count: "NumColours * 3", shape: [NumColours, 3], doc: "transformation matrix: for each colour component, its factors for R, G and B", errata: [R14]}
+  VERT:
+    doc: >-
+      "The VERT chunk stores all vertex information. This structure is now
+      tag-based to allow for future expansion and flexibility."
+    source: "struct VERTstruct { ULONG Id; ULONG Size; ULONG NumVERTs; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumVERTs]; UBYTE pad; }"
+    presence: "optional only when HIER chunk is present else not included"
+    layout: counted
+    count: {name: NumVERTs, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [OB3D_Parent, OB3D_Clone, OB3D_RelSurf, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation, OB3D_Script,
+           VERT_Position, VERT_Velocity]
+  EDGE:
+    doc: >-
+      "The EDGE chunk stores all edges for programs that use a wireframe
+      representation in their editors or renderers. Programs that do not
+      require edges do not need to store this chunk in their files."
+    source: "struct EDGEstruct { ULONG ID; ULONG Size; ULONG NumEDGEs; struct { ULONG points[2]; ULONG numtags; struct {...} [numtags] } [NumEDGEs] UBYTE pad; }"
+    presence: "optional; if VERT chunk is missing, it is not included"
+    requires: [VERT]
+    errata: [R23]
+    layout: counted
+    count: {name: NumEDGEs, type: ULONG}
+    record:
+      - {name: points, type: ULONG, count: 2, ref: VERT, doc: "index to two points of edge", errata: [R22]}
+      - {name: tags, type: tags, count_type: ULONG, doc: "hook for future tags"}
+    tags: []
+  SPLN:
+    doc: >-
+      "The SPLN chunk is used to store any spline information. By using
+      various tags, any cubic spline or NURB (non-uniform rational
+      B-spline) can be stored."
+    source: "struct SPLNstruct { ULONG ID; ULONG Size; ULONG NumSPLNs; struct { ULONG numpts; ULONG points[numpts]; ULONG numtags; struct {...} [numtags] } [NumSPLNs] UBYTE pad; }"
+    presence: "optional; if VERT chunk is missing, it is not included"
+    requires: [VERT]
+    rules:
+      - {id: cubic-numpts, doc: "For cubic splines only: numpts = 4 + n*basisstep, where n is any integer from 0 and basisstep the step of the basis matrix used.", errata: [R23]}
+    errata: [R23]
+    layout: counted
+    count: {name: NumSPLNs, type: ULONG}
+    record:
+      - {name: numpts, type: ULONG, doc: "number of points"}
+      - {name: points, type: ULONG, count: numpts, ref: VERT, doc: "control pts indices", errata: [R22]}
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [SPLN_Basis, SPLN_NURB_Order, SPLN_TrimSurf, SPLN_NURBKnots, SPLN_NURBWeights]
+  PRIM:
+    doc: >-
+      "This chunk will be used to specify primitive objects. It is
+      tag-based, allowing for expansion as different primitives are
+      supported in the future." It can store any primitive including
+      bicubic surfaces, NURB surfaces or polygons.
+    source: "struct PRIMstruct { ULONG ID; ULONG Size; ULONG NumPRIMs; ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [NumPRIMs]; UBYTE pad; }"
+    presence: "optional unless HIER and VERT chunk are missing"
+    errata: [R10]
+    layout: counted
+    count: {name: NumPRIMs, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG, errata: [R10]}
+    tags: [OB3D_Parent, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation, OB3D_Script,
+           PRIM_Points, PRIM_PolySmoothing, PRIM_SurfBasis, PRIM_NURBOrder, PRIM_Contours, PRIM_NURBKnots,
+           PRIM_NURBWeights, PRIM_TextureSpace, PRIM_RectangularSolid, PRIM_Ellipsoid, PRIM_Prism,
+           PRIM_SurfaceRevolution, PRIM_SemiInfiniteSpace, PRIM_RiSphere, PRIM_RiCone, PRIM_RiDisk,
+           PRIM_RiCylinder, PRIM_Hyperboloid, PRIM_RiParaboloid, PRIM_RiTorus]
+  HIER:
+    doc: "The Hierarchy chunk is used to describe the relationships between objects, paths and lamps."
+    source: "struct HIERstruct { ULONG ID; ULONG Size; ULONG NumHiers; struct { ULONG numtags; struct {...} [numtags] } [NumHiers]; UBYTE pad; }"
+    presence: "optional; excluded if file is missing both VERT and LAMP chunks"
+    layout: counted
+    count: {name: NumHiers, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [OB3D_Name, OB3D_Parent, OB3D_Clone, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation, OB3D_Texture, OB3D_Script,
+           HIER_Type, HIER_CustomTypeName, HIER_HierStatus, HIER_BoundingBox, HIER_LampType, HIER_Size, HIER_Shear,
+           HIER_LocalOrigin, HIER_Velocity, HIER_Axes, HIER_YPRAngles, HIER_XYZAngles, HIER_Translate,
+           HIER_RelYPRAngles, HIER_RelXYZAngles]
+  ATTR:
+    doc: "The ATTR chunk stores all information about attributes."
+    source: "struct ATTRstruct { ULONG ID; ULONG size; ULONG NumATTRs; struct { ULONG numtags; struct {...} [numtags] } [NumATTRs] UBYTE pad; }"
+    presence: "optional if TXTR is not present"
+    layout: counted
+    count: {name: NumATTRs, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [OB3D_Name, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation,
+           ATTR_ColourSize, ATTR_Diffuse, ATTR_Reflect, ATTR_Transmit, ATTR_Ambient, ATTR_Illumin, ATTR_Opacity,
+           ATTR_IndexRefract, ATTR_SpecHighLight, ATTR_PhongHighLight, ATTR_HighlightColour, ATTR_LightIntensity,
+           ATTR_LightDirection, ATTR_ConeLight, ATTR_AreaLight, ATTR_Fog, ATTR_DepthCue, ATTR_EnvironIllumin,
+           ATTR_EnvIndexRefract]
+  TXTR:
+    doc: "The TXTR chunk stores all information about textures."
+    source: "struct TXTRstruct { ULONG ID; ULONG Size; ULONG NumTXTRs; struct { UWORD namelen; UBYTE name[namelen]; ULONG numtags; struct {...} [numtags] } [NumTXTRs]; UBYTE pad; }"
+    presence: "optional"
+    requires: [ATTR]
+    errata: [R19, R23]
+    layout: counted
+    count: {name: NumTXTRs, type: ULONG}
+    record:
+      - {name: namelen, type: UWORD}
+      - {name: name, type: UBYTE, count: namelen, text: true, doc: "name of texture", errata: [R9]}
+      - {name: tags, type: tags, count_type: ULONG, doc: "number of tags for texture"}
+    tags: [OB3D_Name, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation, OB3D_Texture, OB3D_Script,
+           TXTR_Default, TXTR_RenderType, TXTR_Space, TXTR_BoundingBox, TXTR_Center, TXTR_BitMap, TXTR_Checker,
+           TXTR_Gradient, TXTR_Brick, TXTR_Wood, TXTR_Wave, TXTR_BumpMap]
+  BACK:
+    doc: >-
+      "The BACK chunk is used to store all information required to
+      describe the background of a rendered scene. As needs expand, tags
+      can be added to accomodate additional information."
+    source: "struct BACKstruct { ULONG ID; ULONG Size; ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] }"
+    presence: "optional"
+    errata: [R11]
+    layout: single
+    record:
+      - {name: tags, type: tags, count_type: ULONG, errata: [R11]}
+    tags: [BACK_GroundTexture, BACK_SkyTexture, BACK_EnviroTexture]
+  OBSV:
+    doc: "The OBSV chunk stores all parameters necessary to describe the view."
+    source: "struct OBSVstruct { ULONG ID; ULONG Size; ULONG NumOBSVs; struct { ULONG numtags; struct {...} [numtags] } [NumOBSVs] }"
+    presence: "optional"
+    errata: [R1]
+    layout: counted
+    count: {name: NumOBSVs, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation,
+           OBSV_ObserverHierarchy, OBSV_TargetHierarchy, OBSV_Observer, OBSV_Target, OBSV_Distance,
+           OBSV_Orientation, OBSV_Tilt, OBSV_FieldofView, OBSV_RecordingMedium, OBSV_FocalLength,
+           OBSV_Aperture, OBSV_StopNumber, OBSV_ShutterSpeed, OBSV_Separation]
+  DISP:
+    doc: "The DISP chunk is to be used to save the various displays programs use."
+    source: "struct DISPstruct { ULONG ID; ULONG Size; ULONG NumDisps; struct { ULONG numtags; struct {...} [numtags] } [NumDisps] }"
+    presence: "optional"
+    errata: [R1]
+    layout: counted
+    count: {name: NumDisps, type: ULONG}
+    record:
+      - {name: tags, type: tags, count_type: ULONG}
+    tags: [OBSV_Observer, OBSV_Target, OBSV_Distance, OBSV_Orientation, OBSV_Tilt, OBSV_FieldofView,
+           OBSV_RecordingMedium, OBSV_FocalLength, OBSV_Aperture, OBSV_StopNumber, OBSV_ShutterSpeed,
+           OBSV_Separation, DISP_WindowParms, DISP_ViewStatus, DISP_FrameRate]
+
+# Tags, grouped by base.  `value` is base + offset, written out so that a
+# reader finds the bytes here; the loader checks the sum.
+tags:
+  # ---- OB3D_TagBase+ (0x00000000) -------------------------------------
+  OB3D_Name:
+    base: OB3D_TagBase
+    offset: 0
+    value: 0x00000000
+    doc: "name of entity (not null terminated)"
+    errata: [R15]
+    fields:
+      - {name: namelen, type: UWORD}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+  OB3D_Parent:
+    base: OB3D_TagBase
+    offset: 1
+    value: 0x00000001
+    doc: "index to parent entity"
+    fields:
+      - {name: parent, type: ULONG, ref: HIER, errata: [R22]}
+  OB3D_Clone:
+    base: OB3D_TagBase
+    offset: 2
+    value: 0x00000002
+    doc: "index to clone entity"
+    fields:
+      - {name: clone, type: ULONG, ref: self, errata: [R29]}
+  OB3D_RelSurf:
+    base: OB3D_TagBase
+    offset: 3
+    value: 0x00000003
+    doc: "index to the related surface (the source prints 'index to clone entity')"
+    errata: [R20]
+    fields:
+      - {name: relsurf, type: ULONG, ref: PRIM, errata: [R22]}
+  OB3D_TimeStamp:
+    base: OB3D_TagBase
+    offset: 4
+    value: 0x00000004
+    doc: "timestamp for tags that follow"
+    errata: [R21]
+    fields:
+      - {name: timestamp, type: TIMEFLOAT}
+  OB3D_Cycle:
+    base: OB3D_TagBase
+    offset: 5
+    value: 0x00000005
+    doc: "start and length of cycle"
+    errata: [R21]
+    fields:
+      - {name: start, type: TIMEFLOAT}
+      - {name: length, type: TIMEFLOAT}
+  OB3D_Interpolation:
+    base: OB3D_TagBase
+    offset: 6
+    value: 0x00000006
+    doc: "interpolate parameters to next key-frame"
+    errata: [R21]
+    fields:
+      - {name: status, type: ULONG, flags: OB3D_Interpolation}
+  OB3D_Texture:
+    base: OB3D_TagBase
+    offset: 7
+    value: 0x00000007
+    doc: "index to entity's texture"
+    fields:
+      - {name: texture, type: ULONG, ref: TXTR, errata: [R22]}
+  OB3D_Script:
+    base: OB3D_TagBase
+    offset: 8
+    value: 0x00000008
+    doc: "name of script"
+    fields:
+      - {name: namelen, type: UWORD}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+  # ---- VERT_TagBase+ (0x00010000) -------------------------------------
+  VERT_Position:
+    base: VERT_TagBase
+    offset: 0
+    value: 0x00010000
+    doc: "position of vertex at the indicated key-frame"
+    fields:
+      - {name: position, type: COORFLOAT, count: 3}
+  VERT_Velocity:
+    base: VERT_TagBase
+    offset: 1
+    value: 0x00010001
+    doc: "velocity of vertex at the indicated key-frame"
+    fields:
+      - {name: velocity, type: COORFLOAT, count: 3}
+  # ---- SPLN_TagBase+ (0x00020000) -------------------------------------
+  SPLN_Basis:
+    base: SPLN_TagBase
+    offset: 0
+    value: 0x00020000
+    doc: "index to basis matrix for cubic spline"
+    fields:
+      - {name: basisnum, type: UWORD, enum: SBAS_BasisNumber, ref: SBAS.basisnum, errata: [R30]}
+  SPLN_NURB_Order:
+    base: SPLN_TagBase
+    offset: 1
+    value: 0x00020001
+    doc: "order of NURB"
+    fields:
+      - {name: order, type: UWORD}
+  SPLN_TrimSurf:
+    base: SPLN_TagBase
+    offset: 2
+    value: 0x00020002
+    doc: "index to surface that this spline trims"
+    fields:
+      - {name: trimsurf, type: ULONG, ref: PRIM, errata: [R22]}
+  SPLN_NURBKnots:
+    base: SPLN_TagBase
+    offset: 3
+    value: 0x00020003
+    doc: "array of knot values for NURB"
+    fields:
+      - {name: num, type: UWORD}
+      - {name: knots, type: FLOAT, count: num}
+  SPLN_NURBWeights:
+    base: SPLN_TagBase
+    offset: 4
+    value: 0x00020004
+    doc: "array of weights for control points"
+    errata: [R18]
+    fields:
+      - {name: weights, type: COORFLOAT, count: ctx.spln_numpts}
+  # ---- PRIM_PolyTagBase+ (0x00030000) ---------------------------------
+  PRIM_Points:
+    base: PRIM_PolyTagBase
+    offset: 0
+    value: 0x00030000
+    doc: >-
+      array of control point indices (for NURB and bicubic surfaces,
+      numpts = upts*vpts where there are vpts rows of upts indices)
+    errata: [R26]
+    fields:
+      - {name: numpts, type: ULONG}
+      - {name: points, type: ULONG, count: numpts, ref: VERT, errata: [R22]}
+  PRIM_PolySmoothing:
+    base: PRIM_PolyTagBase
+    offset: 1
+    value: 0x00030001
+    doc: "The smoothing variable describes the type of normal smoothing to use when rendering polygons."
+    fields:
+      - {name: smoothing, type: UWORD, enum: PRIM_PolySmoothing}
+  # ---- PRIM_SurfTagBase+ (0x00031000) ---------------------------------
+  PRIM_SurfBasis:
+    base: PRIM_SurfTagBase
+    offset: 0
+    value: 0x00031000
+    doc: "basis index for u and v direction"
+    errata: [R16]
+    fields:
+      - {name: ubasis, type: UWORD, enum: SBAS_BasisNumber, ref: SBAS.basisnum, errata: [R30]}
+      - {name: vbasis, type: UWORD, enum: SBAS_BasisNumber, ref: SBAS.basisnum, errata: [R30]}
+  PRIM_NURBOrder:
+    base: PRIM_SurfTagBase
+    offset: 1
+    value: 0x00031001
+    doc: "order of NURB for both u and v directions"
+    fields:
+      - {name: uorder, type: UWORD}
+      - {name: vorder, type: UWORD}
+  PRIM_Contours:
+    base: PRIM_SurfTagBase
+    offset: 2
+    value: 0x00031002
+    doc: "contours for both u and v direction"
+    fields:
+      - {name: ucon, type: UWORD}
+      - {name: vcon, type: UWORD}
+  PRIM_NURBKnots:
+    base: PRIM_SurfTagBase
+    offset: 3
+    value: 0x00031003
+    doc: "NURB knots for both u and v direction"
+    fields:
+      - {name: unum, type: UWORD}
+      - {name: vnum, type: UWORD}
+      - {name: uknots, type: FLOAT, count: unum}
+      - {name: vknots, type: FLOAT, count: vnum}
+  PRIM_NURBWeights:
+    base: PRIM_SurfTagBase
+    offset: 4
+    value: 0x00031004
+    doc: "array of weights for control points (the source sizes it numupts*numvpts)"
+    errata: [R18, R26]
+    fields:
+      - {name: weights, type: COORFLOAT, count: ctx.prim_numpts}
+  PRIM_TextureSpace:
+    base: PRIM_SurfTagBase
+    offset: 5
+    value: 0x00031005
+    doc: "Mapping limits in texture space"
+    fields:
+      - {name: umin, type: FLOAT}
+      - {name: vmin, type: FLOAT}
+      - {name: umax, type: FLOAT}
+      - {name: vmax, type: FLOAT}
+  # ---- PRIM_PrimTagBase+ (0x00032000) ---------------------------------
+  PRIM_RectangularSolid:
+    base: PRIM_PrimTagBase
+    offset: 0
+    value: 0x00032000
+    doc: "rectangular solid; orientation/size/position determined by parent hierarchy"
+    fields: []
+  PRIM_Ellipsoid:
+    base: PRIM_PrimTagBase
+    offset: 1
+    value: 0x00032001
+    doc: "ellipsoid; orientation/size/position determined by parent hierarchy"
+    fields: []
+  PRIM_Prism:
+    base: PRIM_PrimTagBase
+    offset: 2
+    value: 0x00032002
+    doc: >-
+      extrusion of any contour by a specified length: index to hierarchy
+      containing the contour and parent hierarchy determines the size
+    fields:
+      - {name: hierindex, type: ULONG, ref: HIER, errata: [R22]}
+  PRIM_SurfaceRevolution:
+    base: PRIM_PrimTagBase
+    offset: 3
+    value: 0x00032003
+    doc: "a contour spun around a specific axis"
+    fields:
+      - {name: axis, type: UWORD, enum: PRIM_RevolutionAxis, doc: "0 - X, 1 - Y, 2 - Z"}
+      - {name: anglerev, type: FLOAT}
+  PRIM_SemiInfiniteSpace:
+    base: PRIM_PrimTagBase
+    offset: 4
+    value: 0x00032004
+    doc: "a plane whose normal (right hand rule) defines the direction in which the space extends"
+    fields:
+      - {name: vec1, type: COORFLOAT, count: 3}
+      - {name: vec2, type: COORFLOAT, count: 3}
+  PRIM_RiSphere:
+    base: PRIM_PrimTagBase
+    offset: 5
+    value: 0x00032005
+    doc: "sphere primitive ala RenderMan"
+    fields:
+      - {name: radius, type: COORFLOAT}
+      - {name: zmin, type: COORFLOAT}
+      - {name: zmax, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  PRIM_RiCone:
+    base: PRIM_PrimTagBase
+    offset: 6
+    value: 0x00032006
+    doc: "cone primitive ala RenderMan"
+    fields:
+      - {name: radius, type: COORFLOAT}
+      - {name: height, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  PRIM_RiDisk:
+    base: PRIM_PrimTagBase
+    offset: 7
+    value: 0x00032007
+    doc: "disk primitive ala RenderMan"
+    fields:
+      - {name: radius, type: COORFLOAT}
+      - {name: height, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  PRIM_RiCylinder:
+    base: PRIM_PrimTagBase
+    offset: 8
+    value: 0x00032008
+    doc: "cylinder primitive ala RenderMan"
+    fields:
+      - {name: radius, type: COORFLOAT}
+      - {name: zmin, type: COORFLOAT}
+      - {name: zmax, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  PRIM_Hyperboloid:
+    base: PRIM_PrimTagBase
+    offset: 9
+    value: 0x00032009
+    doc: "hyperboloid primitive ala RenderMan"
+    fields:
+      - {name: point1, type: COORFLOAT, count: 3}
+      - {name: point2, type: COORFLOAT, count: 3}
+      - {name: thetamax, type: FLOAT}
+  PRIM_RiParaboloid:
+    base: PRIM_PrimTagBase
+    offset: 10
+    value: 0x0003200A
+    doc: "paraboloid primitive ala RenderMan (the source prints 'cylinder primitive')"
+    errata: [R20]
+    fields:
+      - {name: radiusmax, type: COORFLOAT}
+      - {name: zmin, type: COORFLOAT}
+      - {name: zmax, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  PRIM_RiTorus:
+    base: PRIM_PrimTagBase
+    offset: 11
+    value: 0x0003200B
+    doc: "torus primitive ala RenderMan (the source prints 'cylinder primitive')"
+    errata: [R20]
+    fields:
+      - {name: majorrad, type: COORFLOAT}
+      - {name: minorrad, type: COORFLOAT}
+      - {name: phimin, type: COORFLOAT}
+      - {name: phimax, type: COORFLOAT}
+      - {name: thetamax, type: FLOAT}
+  # ---- HIER_TagBase+ (0x00040000) -------------------------------------
+  HIER_Type:
+    base: HIER_TagBase
+    offset: 0
+    value: 0x00040000
+    doc: "type of hierarchy"
+    fields:
+      - {name: type, type: ULONG, enum: HIER_Type}
+  HIER_CustomTypeName:
+    base: HIER_TagBase
+    offset: 1
+    value: 0x00040001
+    doc: "name of custom hierarchy type (not null terminated)"
+    fields:
+      - {name: namelen, type: UWORD}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+  HIER_HierStatus:
+    base: HIER_TagBase
+    offset: 2
+    value: 0x00040002
+    doc: "status of hierarchy"
+    fields:
+      - {name: status, type: ULONG, flags: HIER_HierStatus}
+  HIER_BoundingBox:
+    base: HIER_TagBase
+    offset: 3
+    value: 0x00040003
+    doc: "bounding box of hierarchy"
+    fields:
+      - {name: low, type: FLOAT, count: 3}
+      - {name: high, type: FLOAT, count: 3}
+  HIER_LampType:
+    base: HIER_TagBase
+    offset: 4
+    value: 0x00040004
+    doc: "lamp type/behaviour"
+    fields:
+      - {name: lamptype, type: UWORD, enum: HIER_LampType}
+  HIER_Size:
+    base: HIER_TagBase
+    offset: 5
+    value: 0x00040005
+    doc: "size of axes"
+    fields:
+      - {name: size, type: COORFLOAT, count: 3}
+  HIER_Shear:
+    base: HIER_TagBase
+    offset: 6
+    value: 0x00040006
+    doc: >-
+      size of shear components: 0 - X-axis Y-component, 1 - X-axis
+      Z-component, 2 - Y-axis X-component, 3 - Y-axis Z-component, 4 -
+      Z-axis X-component, 5 - Z-axis Y-component
+    fields:
+      - {name: shear, type: COORFLOAT, count: 6}
+  HIER_LocalOrigin:
+    base: HIER_TagBase
+    offset: 7
+    value: 0x00040007
+    doc: "position wrt. parent's space"
+    fields:
+      - {name: locorig, type: COORFLOAT, count: 3}
+  HIER_Velocity:
+    base: HIER_TagBase
+    offset: 8
+    value: 0x00040008
+    doc: "velocity wrt. parent's space"
+    fields:
+      - {name: velocity, type: COORFLOAT, count: 3}
+  HIER_Axes:
+    base: HIER_TagBase
+    offset: 9
+    value: 0x00040009
+    doc: "normalized axes: row 0 - X axis, row 1 - Y axis, row 2 - Z axis"
+    fields:
+      - {name: axes, type: COORFLOAT, count: 9, shape: [3, 3]}
+  HIER_YPRAngles:
+    base: HIER_TagBase
+    offset: 10
+    value: 0x0004000A
+    doc: "angles for yaw, pitch and roll"
+    fields:
+      - {name: yprang, type: FLOAT, count: 3}
+  HIER_XYZAngles:
+    base: HIER_TagBase
+    offset: 11
+    value: 0x0004000B
+    doc: "angles for X, Y and Z-axis rotations in this order"
+    fields:
+      - {name: xyzang, type: FLOAT, count: 3}
+  HIER_Translate:
+    base: HIER_TagBase
+    offset: 12
+    value: 0x0004000C
+    doc: "translate last local origin using this vector"
+    fields:
+      - {name: trans, type: COORFLOAT, count: 3}
+  HIER_RelYPRAngles:
+    base: HIER_TagBase
+    offset: 13
+    value: 0x0004000D
+    doc: "relative angles for yaw, pitch and roll from last key-frame"
+    fields:
+      - {name: yprang, type: FLOAT, count: 3}
+  HIER_RelXYZAngles:
+    base: HIER_TagBase
+    offset: 14
+    value: 0x0004000E
+    doc: "relative angles for X, Y and Z-axis rotations in this order from last key-frame"
+    fields:
+      - {name: xyzang, type: FLOAT, count: 3}
+  # ---- OBSV_TagBase+ (0x00050000) -------------------------------------
+  OBSV_ObserverHierarchy:
+    base: OBSV_TagBase
+    offset: 0
+    value: 0x00050000
+    doc: "index to observer hierarchy"
+    fields:
+      - {name: index, type: ULONG, ref: HIER, errata: [R22]}
+  OBSV_TargetHierarchy:
+    base: OBSV_TagBase
+    offset: 1
+    value: 0x00050001
+    doc: "index to target hierarchy"
+    fields:
+      - {name: index, type: ULONG, ref: HIER, errata: [R22]}
+  OBSV_Observer:
+    base: OBSV_TagBase
+    offset: 2
+    value: 0x00050002
+    doc: "location of observer/camera"
+    fields:
+      - {name: Observer, type: COORFLOAT, count: 3}
+  OBSV_Target:
+    base: OBSV_TagBase
+    offset: 3
+    value: 0x00050003
+    doc: "location of target"
+    fields:
+      - {name: Target, type: COORFLOAT, count: 3}
+  OBSV_Distance:
+    base: OBSV_TagBase
+    offset: 4
+    value: 0x00050004
+    doc: "distance to focal plane"
+    fields:
+      - {name: Distance, type: COORFLOAT, count: 3}
+  OBSV_Orientation:
+    base: OBSV_TagBase
+    offset: 5
+    value: 0x00050005
+    doc: "angles for yaw, pitch and roll of camera"
+    fields:
+      - {name: yprang, type: FLOAT, count: 3}
+  OBSV_Tilt:
+    base: OBSV_TagBase
+    offset: 6
+    value: 0x00050006
+    doc: "tilt angle of camera"
+    fields:
+      - {name: tilt, type: FLOAT}
+  OBSV_FieldofView:
+    base: OBSV_TagBase
+    offset: 7
+    value: 0x00050007
+    doc: "field of view, in ANGLEUNITS (the source repeats OBSV_Separation's 'FLOAT separation; separation (for stereo)')"
+    errata: [R20]
+    fields:
+      - {name: fieldofview, type: FLOAT, errata: [R20]}
+  OBSV_RecordingMedium:
+    base: OBSV_TagBase
+    offset: 8
+    value: 0x00050008
+    doc: "width/height of recording medium ie. 35mm film, CCD, etc."
+    fields:
+      - {name: recwidth, type: FLOAT}
+      - {name: recheight, type: FLOAT}
+  OBSV_FocalLength:
+    base: OBSV_TagBase
+    offset: 9
+    value: 0x00050009
+    doc: "focal length of lens : mm"
+    fields:
+      - {name: FocalLength, type: FLOAT}
+  OBSV_Aperture:
+    base: OBSV_TagBase
+    offset: 10
+    value: 0x0005000A
+    doc: "size of aperture in mm"
+    fields:
+      - {name: aperture, type: FLOAT}
+  OBSV_StopNumber:
+    base: OBSV_TagBase
+    offset: 11
+    value: 0x0005000B
+    doc: "stop number"
+    fields:
+      - {name: stopnum, type: FLOAT}
+  OBSV_ShutterSpeed:
+    base: OBSV_TagBase
+    offset: 12
+    value: 0x0005000C
+    doc: "shutter speed"
+    fields:
+      - {name: shutspeed, type: FLOAT}
+  OBSV_Separation:
+    base: OBSV_TagBase
+    offset: 13
+    value: 0x0005000D
+    doc: "view separation (for stereoscopic views)"
+    fields:
+      - {name: separation, type: FLOAT}
+  # ---- DISP_TagBase+ (0x00060000) -------------------------------------
+  DISP_WindowParms:
+    base: DISP_TagBase
+    offset: 0
+    value: 0x00060000
+    doc: "parameters of windows in virtual screen coordinates"
+    fields:
+      - {name: left, type: WORD}
+      - {name: top, type: WORD}
+      - {name: width, type: WORD}
+      - {name: height, type: WORD}
+  DISP_ViewStatus:
+    base: DISP_TagBase
+    offset: 1
+    value: 0x00060001
+    doc: "status of display"
+    fields:
+      - {name: viewstatus, type: ULONG, flags: DISP_ViewStatus}
+  DISP_FrameRate:
+    base: DISP_TagBase
+    offset: 2
+    value: 0x00060002
+    doc: "framerate in display"
+    fields:
+      - {name: framerate, type: FLOAT}
+  # ---- BACK_TagBase+ (0x00070000) -------------------------------------
+  BACK_GroundTexture:
+    base: BACK_TagBase
+    offset: 0
+    value: 0x00070000
+    doc: "index to ground texture"
+    fields:
+      - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
+  BACK_SkyTexture:
+    base: BACK_TagBase
+    offset: 1
+    value: 0x00070001
+    doc: "index to sky texture"
+    fields:
+      - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
+  BACK_EnviroTexture:
+    base: BACK_TagBase
+    offset: 2
+    value: 0x00070002
+    doc: "index to environment texture"
+    fields:
+      - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
+  # ---- ATTR_LightTagBase+ (0x00080000): light characteristics ---------
+  ATTR_ColourSize:
+    base: ATTR_LightTagBase
+    offset: 0
+    value: 0x00080000
+    doc: "number of colour components for attribute"
+    errata: [R18, R26]
+    fields:
+      - {name: cols, type: UWORD}
+  ATTR_Diffuse:
+    base: ATTR_LightTagBase
+    offset: 1
+    value: 0x00080001
+    doc: "diffuse colour components"
+    fields:
+      - {name: diffuse, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_Reflect:
+    base: ATTR_LightTagBase
+    offset: 2
+    value: 0x00080002
+    doc: "reflected colour components"
+    fields:
+      - {name: reflect, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_Transmit:
+    base: ATTR_LightTagBase
+    offset: 3
+    value: 0x00080003
+    doc: "transmitted colour components"
+    fields:
+      - {name: transmit, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_Ambient:
+    base: ATTR_LightTagBase
+    offset: 4
+    value: 0x00080004
+    doc: "ambient colour components"
+    fields:
+      - {name: ambient, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_Illumin:
+    base: ATTR_LightTagBase
+    offset: 5
+    value: 0x00080005
+    doc: "illuminated colour components"
+    fields:
+      - {name: illumin, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_Opacity:
+    base: ATTR_LightTagBase
+    offset: 6
+    value: 0x00080006
+    doc: "opacity (the source repeats 'illuminated colour components')"
+    fields:
+      - {name: opacity, type: ATTFLOAT}
+  ATTR_IndexRefract:
+    base: ATTR_LightTagBase
+    offset: 7
+    value: 0x00080007
+    doc: "indices of refraction for each colour components"
+    fields:
+      - {name: indexref, type: FLOAT, count: ctx.cols, errata: [R18]}
+  # ---- ATTR_HighlightTagBase+ (0x00081000): highlight parameters ------
+  ATTR_SpecHighLight:
+    base: ATTR_HighlightTagBase
+    offset: 0
+    value: 0x00081000
+    doc: "parameters for specular highlights"
+    fields:
+      - {name: specularpercent, type: ATTFLOAT}
+      - {name: roughness, type: ATTFLOAT}
+  ATTR_PhongHighLight:
+    base: ATTR_HighlightTagBase
+    offset: 1
+    value: 0x00081001
+    doc: "parameters for Phong highlights"
+    fields:
+      - {name: phongpercent, type: ATTFLOAT}
+      - {name: phongsize, type: ATTFLOAT}
+  ATTR_HighlightColour:
+    base: ATTR_HighlightTagBase
+    offset: 2
+    value: 0x00081002
+    doc: "highlight colour components"
+    fields:
+      - {name: highlight, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  # ---- ATTR_LampTagBase+ (0x00082000): lamp attributes ----------------
+  ATTR_LightIntensity:
+    base: ATTR_LampTagBase
+    offset: 0
+    value: 0x00082000
+    doc: "intensity of light source"
+    fields:
+      - {name: intensity, type: ATTFLOAT}
+  ATTR_LightDirection:
+    base: ATTR_LampTagBase
+    offset: 1
+    value: 0x00082001
+    doc: "direction of light source"
+    fields:
+      - {name: dir, type: COORFLOAT, count: 3}
+  ATTR_ConeLight:
+    base: ATTR_LampTagBase
+    offset: 2
+    value: 0x00082002
+    doc: "parameters for conic light source"
+    fields:
+      - {name: coneangle, type: FLOAT}
+      - {name: conedeltaangle, type: FLOAT}
+      - {name: beamdistrib, type: FLOAT}
+  ATTR_AreaLight:
+    base: ATTR_LampTagBase
+    offset: 3
+    value: 0x00082003
+    doc: "sample grid size for area light source"
+    fields:
+      - {name: width, type: UWORD}
+      - {name: height, type: UWORD}
+  # ---- ATTR_EnviroTagBase+ (0x00083000): environmental attributes -----
+  ATTR_Fog:
+    base: ATTR_EnviroTagBase
+    offset: 31
+    value: 0x0008301F
+    doc: "fog parameters: fog colours and distance to start fog"
+    errata: [R15]
+    fields:
+      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: mindist, type: FLOAT}
+  ATTR_DepthCue:
+    base: ATTR_EnviroTagBase
+    offset: 32
+    value: 0x00083020
+    doc: "depth cue parameters: min. and max. distance over which depth cueing will occur"
+    errata: [R15]
+    fields:
+      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: mindist, type: FLOAT}
+      - {name: maxdist, type: FLOAT}
+  ATTR_EnvironIllumin:
+    base: ATTR_EnviroTagBase
+    offset: 33
+    value: 0x00083021
+    doc: "ambient illumination color components"
+    errata: [R15]
+    fields:
+      - {name: illum, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+  ATTR_EnvIndexRefract:
+    base: ATTR_EnviroTagBase
+    offset: 34
+    value: 0x00083022
+    doc: "index of refraction of the environment"
+    errata: [R15]
+    fields:
+      - {name: index, type: FLOAT}
+  # ---- TXTR_TagBase+ (0x00090000) -------------------------------------
+  TXTR_Default:
+    base: TXTR_TagBase
+    offset: 0
+    value: 0x00090000
+    doc: >-
+      index to default attribute: serves as a base attribute to provide
+      defaults to values not modified by additional texture tags
+    errata: [R19]
+    fields:
+      - {name: attindex, type: ULONG, ref: ATTR, errata: [R22]}
+  TXTR_RenderType:
+    base: TXTR_TagBase
+    offset: 1
+    value: 0x00090001
+    doc: "tags following this one will define textures for the specified type of rendering"
+    fields:
+      - {name: rendertype, type: ULONG, flags: TXTR_RenderType}
+  TXTR_Space:
+    base: TXTR_TagBase
+    offset: 2
+    value: 0x00090002
+    doc: "the size of texture space"
+    errata: [R18, R26]
+    fields:
+      - {name: size, type: UWORD}
+  TXTR_BoundingBox:
+    base: TXTR_TagBase
+    offset: 3
+    value: 0x00090003
+    doc: "bounding box of n-dimensional texture space"
+    fields:
+      - {name: low, type: COORFLOAT, count: ctx.size, errata: [R18]}
+      - {name: high, type: COORFLOAT, count: ctx.size, errata: [R18]}
+  TXTR_Center:
+    base: TXTR_TagBase
+    offset: 4
+    value: 0x00090004
+    doc: "limits of n-dimensional texture space"
+    fields:
+      - {name: cen, type: COORFLOAT, count: ctx.size, errata: [R18]}
+  TXTR_BitMap:
+    base: TXTR_TagBase
+    offset: 5
+    value: 0x00090005
+    doc: "bitmap texture"
+    fields:
+      - {name: namelen, type: UWORD}
+      - {name: name, type: UBYTE, count: namelen, text: true, doc: "(not null terminated)", errata: [R9]}
+      - {name: channel, type: UWORD}
+  # ---- TXTR_AttribTagBase+ (0x00091000) -------------------------------
+  TXTR_Checker:
+    base: TXTR_AttribTagBase
+    offset: 0
+    value: 0x00091000
+    doc: "checker texture"
+    fields:
+      - {name: scale, type: COORFLOAT, count: ctx.size, errata: [R18]}
+      - {name: att, type: ULONG, count: 2, ref: ATTR, errata: [R22]}
+  TXTR_Gradient:
+    base: TXTR_AttribTagBase
+    offset: 1
+    value: 0x00091001
+    doc: "gradient texture"
+    fields:
+      - {name: att, type: ULONG, count: "ctx.size * 2", ref: ATTR, errata: [R18, R22]}
+  TXTR_Brick:
+    base: TXTR_AttribTagBase
+    offset: 2
+    value: 0x00091002
+    doc: "brick texture"
+    fields:
+      - {name: mortscale, type: COORFLOAT, doc: "thickness of mortar"}
+      - {name: scale, type: COORFLOAT, count: ctx.size, doc: "size of brick", errata: [R18]}
+      - {name: attindex, type: ULONG, count: 2, ref: ATTR, errata: [R22]}
+  TXTR_Wood:
+    base: TXTR_AttribTagBase
+    offset: 3
+    value: 0x00091003
+    doc: "wood texture: indices to attributes for light-coloured wood, dark-coloured wood and base attributes"
+    fields:
+      - {name: ringscale, type: FLOAT, doc: "the source types it lower-case `float`", errata: [R5]}
+      - {name: lightcolour, type: ULONG, ref: ATTR, errata: [R22]}
+      - {name: darkcolour, type: ULONG, ref: ATTR, errata: [R22]}
+  # ---- TXTR_NormalTagBase+ (0x00092000) -------------------------------
+  TXTR_Wave:
+    base: TXTR_NormalTagBase
+    offset: 0
+    value: 0x00092000
+    doc: "wave normal mapping"
+    fields:
+      - {name: displacement, type: BOOL, errata: [R5]}
+      - {name: phase, type: FLOAT}
+      - {name: amplitude, type: FLOAT}
+      - {name: wavelength, type: FLOAT}
+      - {name: damping, type: FLOAT}
+  TXTR_BumpMap:
+    base: TXTR_NormalTagBase
+    offset: 1
+    value: 0x00092001
+    doc: "bump map texture (requires TXTR_BitMap tag to precede it)"
+    requires_before: TXTR_BitMap
+    errata: [R23]
+    fields:
+      - {name: minheight, type: FLOAT}
+      - {name: maxheight, type: FLOAT}
