@@ -81,7 +81,9 @@ def parse(text: str) -> Expr:
     parser = _Parser(text, tokens)
     result = parser.expr()
     if parser.index != len(tokens):
-        raise ExprError(text, tokens[parser.index][2], "unexpected token")
+        kind, value, column = tokens[parser.index]
+        what = f"operator {value!r} is not allowed" if kind == "op" else f"unexpected {value!r}"
+        raise ExprError(text, column, what)
     return result
 
 

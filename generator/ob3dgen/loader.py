@@ -391,6 +391,7 @@ class _Builder:
         by_name: dict[str, int] = {}
         lengths: dict[str, tuple[str, int]] = {}  # length field -> (array, factor)
         lines: dict[str, str] = {}
+        broken: set[int] = set()  # fields whose count did not parse
         for i, f in enumerate(raw):
             fpath = (*path, i)
             if f["name"] in by_name:
@@ -401,6 +402,7 @@ class _Builder:
                     parsed = E.parse(f["count"])
                 except E.ExprError as exc:
                     self.issue((*fpath, "count"), str(exc))
+                    broken.add(i)
                     continue
                 fnames, cnames = E.names(parsed)
                 for cname in cnames:
@@ -432,7 +434,7 @@ class _Builder:
         for i, f in enumerate(raw):
             fpath = (*path, i)
             ftype = self.field_type(f, fpath, allow_tags)
-            if ftype is None:
+            if ftype is None or i in broken:
                 continue
             count = self.count(f, fpath)
             if f.get("text") and not (f["type"] == "UBYTE" and count is not None):

@@ -224,18 +224,17 @@ class PyCode:
 
     def json_in(self, f: Field, obj: str) -> str:
         """Expression parsing a model field from the JSON object ``obj``."""
-        tok = f"{obj}[{f.name!r}]"
+        tok, name = f"{obj}[{f.name!r}]", repr(f.name)
         if f.is_tags:
             return f"_jin_tags({tok}, s)"
         if f.text:
-            return f"json_text({tok})"
+            return f"json_text({tok}, {name})"
         if isinstance(f.type, IntType):
             lo, hi = f.type.min_value, f.type.max_value
-            return f"json_ints({tok}, {lo}, {hi})" if f.is_array else f"json_int({tok}, {lo}, {hi})"
-        k = self.kind(f)
-        if f.is_array:
-            return f"[{k}.from_json(x) for x in json_list({tok})]"
-        return f"{k}.from_json({tok})"
+            helper = "json_ints" if f.is_array else "json_int"
+            return f"{helper}({tok}, {lo}, {hi}, {name})"
+        method = "from_json_list" if f.is_array else "from_json"
+        return f"{self.kind(f)}.{method}({tok}, {name})"
 
     # -- lint-clean spellings ----------------------------------------------
     @staticmethod

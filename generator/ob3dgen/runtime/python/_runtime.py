@@ -402,8 +402,11 @@ class FloatCodec:
             out_c.append(CharString(r.text(length, path)))
         return out_c
 
-    def from_json(self, token: object) -> FloatValue:
-        return float_from_json(token, self.cls.encoding)
+    def from_json(self, token: object, field: str) -> FloatValue:
+        return float_from_json(token, self.cls.encoding, field)
+
+    def from_json_list(self, token: object, field: str) -> list[FloatValue]:
+        return [float_from_json(t, self.cls.encoding, field) for t in json_list(token, field)]
 
     def write_n(self, out: bytearray, values: Sequence[FloatValue], field: str) -> None:
         cls = self.cls
@@ -566,44 +569,42 @@ _HEX = re.compile(r"[0-9a-f]+\Z")
 _UINT_MAX = {"uint8": 0xFF, "uint16": 0xFFFF, "uint32": 0xFFFFFFFF}
 
 
-def float_from_json(token: object, encoding: str) -> FloatValue:
+def float_from_json(token: object, encoding: str, field: str = "") -> FloatValue:
     """Parse the OB3D-JSON token of a float of a known variant."""
     if encoding in _HEX_DIGITS:
         digits = _HEX_DIGITS[encoding]
         if not isinstance(token, str) or len(token) != digits or not _HEX.match(token):
-            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}, got {token!r}")
+            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}, got {token!r}", field)
         return _FLOAT_FORMS[encoding][0](int(token, 16))  # type: ignore[arg-type]
     if encoding == "charstring":
         if not isinstance(token, str):
-            raise ModelProblem(f"expected a string for a CHARSTRING, got {token!r}")
+            raise ModelProblem(f"expected a string for a CHARSTRING, got {token!r}", field)
         return CharString(token)
     if type(token) is not int or not 0 <= token <= _UINT_MAX[encoding]:
-        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]} for {encoding}, got {token!r}")
+        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]} for {encoding}, got {token!r}", field)
     return _FLOAT_FORMS[encoding][0](token)  # type: ignore[arg-type]
 
 
-def json_int(token: object, lo: int, hi: int) -> int:
+def json_int(token: object, lo: int, hi: int, field: str = "") -> int:
     if type(token) is not int or not lo <= token <= hi:
-        raise ModelProblem(f"expected an integer {lo}..{hi}, got {token!r}")
+        raise ModelProblem(f"expected an integer {lo}..{hi}, got {token!r}", field)
     return token
 
 
-def json_ints(token: object, lo: int, hi: int) -> list[int]:
-    if not isinstance(token, list):
-        raise ModelProblem(f"expected a list of integers, got {token!r}")
-    return [json_int(v, lo, hi) for v in token]
+def json_ints(token: object, lo: int, hi: int, field: str = "") -> list[int]:
+    return [json_int(v, lo, hi, field) for v in json_list(token, field)]
 
 
-def json_text(token: object) -> str:
+def json_text(token: object, field: str = "") -> str:
     if not isinstance(token, str):
-        raise ModelProblem(f"expected a string, got {token!r}")
-    latin1(token)
+        raise ModelProblem(f"expected a string, got {token!r}", field)
+    latin1(token, field)
     return token
 
 
-def json_list(token: object) -> list[object]:
+def json_list(token: object, field: str = "") -> list[object]:
     if not isinstance(token, list):
-        raise ModelProblem(f"expected a list, got {token!r}")
+        raise ModelProblem(f"expected a list, got {token!r}", field)
     return token
 
 

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Set up a fresh machine and run the main job: install the toolkit and its
+# pinned dependencies, regenerate every target from the schema, build what
+# the targets need, and decode a sample file as a smoke test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+python3 -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+
+ob3d schema check
+ob3d generate
+
+# A smoke test of the main job: a file built from the docs' example.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+python3 - "$tmp/example.ob3d" <<'PY'
+import struct, sys
+def chunk(cid, body):
+    return cid + struct.pack(">I", len(body)) + body + (b"\0" if len(body) % 2 else b"")
+text = b"COORFLOAT=IEEEDOUBLE\n"
+pref = chunk(b"PREF", struct.pack(">HI", 1, len(text)) + text)
+vert = chunk(b"VERT", struct.pack(">III3d", 1, 1, 0x00010000, 1.0, -0.0, 2.5))
+body = b"OB3D" + pref + vert
+open(sys.argv[1], "wb").write(b"FORM" + struct.pack(">I", len(body)) + body)
+PY
+ob3d decode "$tmp/example.ob3d" > "$tmp/example.json"
+ob3d encode "$tmp/example.json" -o "$tmp/again.ob3d"
+cmp "$tmp/example.ob3d" "$tmp/again.ob3d"
+echo "setup done: schema valid, generated/ regenerated, decode/encode round trip ok"

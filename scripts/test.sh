@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Run every test: schema check, staleness of generated/, linters and type
+# checks over hand-written and generated code, then the test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+ob3d schema check
+ob3d generate --check
+ruff check generator generated/python conformance tests
+mypy generator/ob3dgen generated/python/ob3d conformance
+python3 -m pytest

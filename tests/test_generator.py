@@ -1,0 +1,121 @@
+"""The generator: deterministic output, the staleness check, and schema edits
+that reach the generated codec with no other change."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+from ob3dbytes import counted, f32, form, record, tag, u16
+from ob3dgen import generate
+from ob3dgen.model import Schema
+
+
+def run(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(list(args), capture_output=True, text=True, cwd=cwd)
+
+
+def test_output_is_deterministic_and_carries_a_clean_header(schema: Schema) -> None:
+    first = generate.render(schema, generate.emitters())
+    second = generate.render(schema, generate.emitters())
+    assert first == second
+    for rel, text in first.items():
+        if rel.suffix == ".py":
+            assert text.startswith("# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v"), rel
+        assert str(REPO) not in text, rel
+
+
+def test_generate_check_passes_on_the_committed_tree() -> None:
+    result = run("ob3d", "generate", "--check")
+    assert result.returncode == 0, result.stderr
+
+
+def test_generate_check_lists_stale_missing_and_unexpected_files(tmp_path: Path) -> None:
+    out = tmp_path / "generated"
+    shutil.copytree(REPO / "generated", out, ignore=shutil.ignore_patterns("__pycache__"))
+    assert run("ob3d", "generate", "--check", "--out", str(out)).returncode == 0
+    (out / "python" / "ob3d" / "model.py").write_text("# edited by hand\n")
+    (out / "python" / "ob3d" / "schema.py").unlink()
+    (out / "python" / "ob3d" / "stray.py").write_text("")
+    result = run("ob3d", "generate", "--check", "--out", str(out))
+    assert result.returncode == 1
+    assert "stale: python/ob3d/model.py" in result.stderr
+    assert "missing: python/ob3d/schema.py" in result.stderr
+    assert "unexpected: python/ob3d/stray.py" in result.stderr
+    # regenerating repairs all three, and writes only what changed
+    fixed = run("ob3d", "generate", "--out", str(out))
+    assert "3 of" in fixed.stdout
+    assert run("ob3d", "generate", "--check", "--out", str(out)).returncode == 0
+
+
+NEW_TAG = textwrap.dedent("""\
+      VERT_Colour:
+        base: VERT_TagBase
+        offset: 2
+        value: 0x00010002
+        doc: "a test-only tag: vertex colour components and a weight"
+        fields:
+          - {name: rgb, type: ATTFLOAT, count: ctx.cols}
+          - {name: weight, type: UWORD}
+    """)
+
+
+def _schema_with_new_tag(tmp_path: Path) -> Path:
+    text = (REPO / "schema" / "ob3d.yaml").read_text()
+    anchor = "  # ---- SPLN_TagBase+ (0x00020000)"
+    assert anchor in text
+    text = text.replace(anchor, textwrap.indent(NEW_TAG, "  ") + anchor, 1)
+    text = text.replace(
+        "           VERT_Position, VERT_Velocity]", "           VERT_Position, VERT_Velocity, VERT_Colour]"
+    )
+    path = tmp_path / "ob3d.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_a_tag_added_to_the_schema_reaches_the_python_codec(tmp_path: Path) -> None:
+    schema = _schema_with_new_tag(tmp_path)
+    out = tmp_path / "gen"
+    result = run("ob3d", "generate", "--schema", str(schema), "--out", str(out), "--target", "python")
+    assert result.returncode == 0, result.stderr
+    data = form(counted(b"VERT", record(tag(0x00080000, u16(2)), tag(0x00010002, f32(0.5, 1.0) + u16(7)))))
+    probe = textwrap.dedent(f"""\
+        import json, ob3d
+        data = {data!r}
+        doc = ob3d.decode(data)
+        assert ob3d.encode(doc) == data
+        assert ob3d.encode(ob3d.from_json(ob3d.to_json(doc))) == data
+        print(json.dumps(json.loads(ob3d.to_json(doc))["chunks"][0]["records"][0]["tags"][1]))
+        """)
+    env = {**os.environ, "PYTHONPATH": str(out / "python")}
+    ran = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stdout.strip() == '{"tag": "VERT_Colour", "rgb": ["3f000000", "3f800000"], "weight": 7}'
+    # and the committed codec, which lacks the tag, rejects the file (R17)
+    import ob3d
+
+    with pytest.raises(ob3d.UnknownTagError):
+        ob3d.decode(data)
+
+
+def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Schema) -> None:
+    text = (
+        (REPO / "schema" / "ob3d.yaml")
+        .read_text()
+        .replace('doc: "diffuse colour components"', 'doc: "diffuse colour components, edited"')
+    )
+    path = tmp_path / "ob3d.yaml"
+    path.write_text(text)
+    from ob3dgen.loader import load_schema
+
+    edited = generate.render(load_schema(path, "schema/ob3d.yaml"), generate.emitters())
+    base = generate.render(schema, generate.emitters())
+    changed = sorted(str(k) for k in base if base[k] != edited[k])
+    # the tag's docstrings in the model and in TagId, nothing else
+    assert changed == ["python/ob3d/model.py", "python/ob3d/schema.py"]

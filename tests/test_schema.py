@@ -1,0 +1,182 @@
+"""The schema against tables typed in from the spec, and the loader's checks."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+import spec_tables
+from conftest import REPO, SHARED
+from ob3dgen.loader import SchemaError, load_schema
+from ob3dgen.model import Schema
+
+INVALID = sorted((REPO / "schema" / "invalid").glob("*.yaml"))
+
+
+def test_all_102_tags_have_the_values_the_spec_prints(schema: Schema) -> None:
+    assert len(spec_tables.TAGS) == 102
+    assert {t.name: t.value for t in schema.tags} == spec_tables.TAGS
+
+
+def test_the_14_chunk_ids(schema: Schema) -> None:
+    assert [c.name for c in schema.chunks] == spec_tables.CHUNKS
+
+
+def test_every_enum_and_flag_value(schema: Schema) -> None:
+    got = {e.name: {v.name: v.value for v in e.values} for e in schema.enums}
+    assert got == spec_tables.ENUMS
+    for name, ranges in spec_tables.RESERVED.items():
+        assert [(r.start, r.end) for r in schema.enum(name).reserved] == ranges
+
+
+@pytest.mark.parametrize("tag", sorted(spec_tables.LAYOUTS))
+def test_tag_layouts_with_every_kind_of_size_rule(schema: Schema, tag: str) -> None:
+    got = []
+    for f in schema.tag(tag).fields:
+        count = "1" if f.count is None else f.count.source
+        got.append((f.type.name, count))
+    assert got == spec_tables.LAYOUTS[tag]
+
+
+def test_float_kinds_follow_r6(schema: Schema) -> None:
+    kinds = {k.name: [v.name for v in k.variants] for k in schema.float_kinds}
+    assert kinds == {
+        "COORFLOAT": ["IEEESINGLE", "IEEEDOUBLE", "IEEEEXTENDED", "CHARSTRING"],
+        "TIMEFLOAT": ["IEEESINGLE", "CHARSTRING", "ULONGINT"],
+        "ATTFLOAT": ["IEEESINGLE", "CHARSTRING", "UBYTE", "UWORDINT", "ULONGINT"],
+        "FLOAT": ["IEEESINGLE", "CHARSTRING"],
+    }
+    assert all(k.default.name == "IEEESINGLE" for k in schema.float_kinds)
+    assert {k.name: k.divisor for k in schema.float_kinds} == {
+        "COORFLOAT": None,
+        "TIMEFLOAT": "TIMEBASE",
+        "ATTFLOAT": "ATTBASE",
+        "FLOAT": None,
+    }
+    sizes = {v.name: v.size for v in schema.float_variants}
+    assert sizes == {
+        "IEEESINGLE": 4,
+        "IEEEDOUBLE": 8,
+        "IEEEEXTENDED": 12,
+        "CHARSTRING": None,
+        "UBYTE": 1,
+        "UWORDINT": 2,
+        "ULONGINT": 4,
+    }
+
+
+def test_pref_defaults_follow_r6(schema: Schema) -> None:
+    defaults = {v.name: v.default for v in schema.pref.variables if v.float_kind is None}
+    assert defaults == {
+        "TIMEUNITS": "FRAMES",
+        "FRAMERATE": "60",
+        "TIMEBASE": "1",
+        "STARTFRAME": "1",
+        "ATTBASE": "1",
+        "ANGLEUNITS": "DEGREES",
+        "DISTANCEUNITS": None,
+    }
+
+
+def test_context_rules_of_r18(schema: Schema) -> None:
+    cols = [t.name for t in schema.tags if any(f.count and "cols" in f.count.state for f in t.fields)]
+    assert sorted(cols) == sorted(
+        [
+            "ATTR_Diffuse",
+            "ATTR_Reflect",
+            "ATTR_Transmit",
+            "ATTR_Ambient",
+            "ATTR_Illumin",
+            "ATTR_IndexRefract",
+            "ATTR_HighlightColour",
+            "ATTR_Fog",
+            "ATTR_DepthCue",
+            "ATTR_EnvironIllumin",
+        ]
+    )
+    size = [t.name for t in schema.tags if any(f.count and "size" in f.count.state for f in t.fields)]
+    assert sorted(size) == sorted(["TXTR_BoundingBox", "TXTR_Center", "TXTR_Checker", "TXTR_Gradient", "TXTR_Brick"])
+    assert schema.state_var("cols").default == 3 and schema.state_var("size").default == 3
+    assert schema.state_var("prim_numpts").missing == "count-mismatch"
+
+
+def test_r13_lengths_are_derived_not_stored(schema: Schema) -> None:
+    name = schema.tag("OB3D_Name")
+    assert [f.name for f in name.model_fields] == ["name"]
+    assert name.fields[0].length_of == "name"
+    pref = schema.chunk("PREF")
+    assert [f.name for f in pref.model_fields] == ["Prefs"]
+    assert pref.record[0].lines_of == "Prefs"
+    trgb = schema.chunk("TRGB")
+    assert trgb.record[0].length_of == "ToRGB" and trgb.record[0].length_factor == 3
+
+
+def test_every_tag_has_a_doc_and_every_wire_resolution_is_attached(schema: Schema) -> None:
+    assert all(t.doc.strip() for t in schema.tags)
+    text = (REPO / "schema" / "ob3d.yaml").read_text()
+    # every item's errata list, anywhere in the file (chunks, fields, kinds...)
+    attached = set(re.findall(r"R\d+a?", " ".join(re.findall(r"errata: \[([^\]]*)\]", text))))
+    resolutions = (SHARED / "spec" / "RESOLUTIONS.md").read_text()
+    wire = re.findall(r"\*\*(R\d+a?) \(wire\)", resolutions)
+    assert sorted(wire) == sorted(spec_tables.WIRE_RESOLUTIONS)
+    assert set(wire) <= attached
+    every = re.findall(r"\*\*(R\d+a?) \(", resolutions)
+    assert set(every) <= {e.id for e in schema.errata}
+
+
+def test_the_schema_version_names_revision_and_errata_level(schema: Schema) -> None:
+    assert schema.info.revision == 1
+    assert schema.info.version == f"{schema.info.revision}.{schema.info.errata_level}"
+    assert schema.info.history[-1].version == schema.info.version
+    assert len(schema.errata) == schema.info.errata_level + 1  # R1..R31 and R4a
+
+
+def test_error_categories_of_r25(schema: Schema) -> None:
+    assert {e.name: e.phase for e in schema.errors} == {
+        "truncated": "decode",
+        "bad-size": "decode",
+        "bad-form": "decode",
+        "bad-pref": "decode",
+        "unknown-tag": "decode",
+        "count-mismatch": "decode",
+        "leftover-bytes": "decode",
+        "too-large": "decode",
+        "bad-model": "encode",
+    }
+
+
+def test_the_minimal_schema_is_valid() -> None:
+    load_schema(REPO / "tests" / "data" / "minimal_schema.yaml", "minimal")
+
+
+@pytest.mark.parametrize("path", INVALID, ids=[p.stem for p in INVALID])
+def test_each_invalid_schema_fails_with_its_documented_error(path: Path) -> None:
+    expect = re.search(r"^# expect: (.*)$", path.read_text(), re.M)
+    assert expect, f"{path.name} has no '# expect:' line"
+    with pytest.raises(SchemaError) as err:
+        load_schema(path, f"schema/invalid/{path.name}")
+    assert str(err.value.issues[0]) == expect.group(1)
+
+
+def test_schema_check_cli_exit_codes() -> None:
+    ok = subprocess.run(["ob3d", "schema", "check"], capture_output=True, text=True)
+    assert ok.returncode == 0 and "102 tags" in ok.stdout
+    bad = subprocess.run(["ob3d", "schema", "check", str(INVALID[0])], capture_output=True, text=True)
+    assert bad.returncode == 1
+    assert re.match(r"schema/invalid/[\w-]+\.yaml:\d+:\d+: /", bad.stderr)
+
+
+def test_tags_cli_lists_and_looks_up() -> None:
+    listing = json.loads(subprocess.run(["ob3d", "tags", "--json"], capture_output=True, text=True, check=True).stdout)
+    assert len(listing) == 102
+    by_value = json.loads(
+        subprocess.run(["ob3d", "tags", "0x00083020", "--json"], capture_output=True, text=True, check=True).stdout
+    )
+    assert by_value["name"] == "ATTR_DepthCue" and by_value["size_rule"] == "context: ctx.cols"
+    by_name = subprocess.run(["ob3d", "tags", "ATTR_Diffuse"], capture_output=True, text=True, check=True).stdout
+    assert by_name.startswith("0x00080001  ATTR_Diffuse")
+    missing = subprocess.run(["ob3d", "tags", "0x12345678"], capture_output=True, text=True)
+    assert missing.returncode == 1
