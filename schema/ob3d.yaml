@@ -528,7 +528,8 @@ errata:
       The minimum size is fixed by the schema and independent of PREF: a
       float kind counts as its smallest variant (2 bytes for any kind
       that allows CHARSTRING), a tag as its 4-byte value, a record as the
-      sum of its fields' minimums.  A count that passes the bound but
+      sum of its fields' minimums.  The error's offset is where the counted
+      elements (or the text) would start.  A count that passes the bound but
       still runs out of bytes fails later as truncated or too-large where
       the bytes end.
     why: "It bounds allocation by a small multiple of the input before anything is allocated, and every codec computes it alike."

@@ -5,10 +5,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# C toolchain extras: clang (strict build check, libFuzzer) and valgrind.
+if ! command -v clang >/dev/null || ! command -v valgrind >/dev/null || ! command -v cmake >/dev/null; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build > /dev/null
+fi
 python3 -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 
 ob3d schema check
 ob3d generate
+bash scripts/build_c.sh
 
 # A smoke test of the main job: a file built from the docs' example.
 tmp=$(mktemp -d)
@@ -26,4 +32,5 @@ PY
 ob3d decode "$tmp/example.ob3d" > "$tmp/example.json"
 ob3d encode "$tmp/example.json" -o "$tmp/again.ob3d"
 cmp "$tmp/example.ob3d" "$tmp/again.ob3d"
-echo "setup done: schema valid, generated/ regenerated, decode/encode round trip ok"
+ob3d decode --codec c "$tmp/example.ob3d" | cmp - "$tmp/example.json"
+echo "setup done: schema valid, generated/ regenerated, C built, decode/encode round trip ok"

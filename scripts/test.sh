@@ -8,4 +8,5 @@ ob3d schema check
 ob3d generate --check
 ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generated/python/ob3d conformance
+ctest --test-dir build/c --output-on-failure
 python3 -m pytest

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from .codecs import NAMES as CODEC_NAMES
 from .loader import SchemaError, load_schema
 from .model import Field, Schema, Tag
 from .paths import DEFAULT_SCHEMA, GENERATED_DIR, REPO_ROOT
@@ -219,13 +220,13 @@ def parser() -> argparse.ArgumentParser:
     dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
     dec.add_argument("file")
     dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
-    dec.add_argument("--codec", default="python", choices=["python"])
+    dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     dec.set_defaults(func=cmd_decode)
 
     enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
     enc.add_argument("file")
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
-    enc.add_argument("--codec", default="python", choices=["python"])
+    enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     enc.set_defaults(func=cmd_encode)
     return p
 

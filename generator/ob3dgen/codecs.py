@@ -6,7 +6,12 @@ line of its error, so the CLI and the conformance runner treat them alike.
 
 from __future__ import annotations
 
+import subprocess
+import tempfile
+from pathlib import Path
 from typing import Protocol
+
+from .paths import REPO_ROOT
 
 
 class Codec(Protocol):
@@ -43,7 +48,43 @@ class PythonCodec:
             return False, b"", str(exc)
 
 
+class BinaryCodec:
+    """A codec behind a command-line program with the ``decode FILE`` /
+    ``encode FILE.json -o -`` interface (the C and Rust CLIs)."""
+
+    def __init__(self, name: str, program: Path) -> None:
+        self.name = name
+        self.program = program
+
+    def _run(self, args: list[str], data: bytes, suffix: str) -> subprocess.CompletedProcess[bytes]:
+        if not self.program.exists():
+            raise FileNotFoundError(f"{self.program} is not built; run scripts/setup.sh")
+        with tempfile.NamedTemporaryFile(suffix=suffix) as f:
+            f.write(data)
+            f.flush()
+            return subprocess.run([str(self.program), *args[:1], f.name, *args[1:]], capture_output=True, check=False)
+
+    def decode(self, data: bytes, lenient: bool = False) -> tuple[bool, str]:
+        done = self._run(["decode", *(["--lenient"] if lenient else [])], data, ".ob3d")
+        if done.returncode == 0:
+            return True, done.stdout.decode("ascii")
+        return False, done.stderr.decode("utf-8", "replace").strip()
+
+    def encode(self, text: str) -> tuple[bool, bytes, str]:
+        done = self._run(["encode", "-o", "-"], text.encode("utf-8"), ".json")
+        if done.returncode == 0:
+            return True, done.stdout, ""
+        return False, b"", done.stderr.decode("utf-8", "replace").strip()
+
+
+BUILD_DIR = REPO_ROOT / "build"
+PROGRAMS = {"c": BUILD_DIR / "c" / "ob3d-c"}
+NAMES = ("python", *PROGRAMS)
+
+
 def codec(name: str) -> Codec:
     if name == "python":
         return PythonCodec()
+    if name in PROGRAMS:
+        return BinaryCodec(name, PROGRAMS[name])
     raise ValueError(f"no codec {name!r}")

@@ -34,9 +34,10 @@ class Drift:
 
 
 def emitters() -> list[Emitter]:
+    from .emit.c import CEmitter
     from .emit.python import PythonEmitter
 
-    return [PythonEmitter()]
+    return [PythonEmitter(), CEmitter()]
 
 
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:

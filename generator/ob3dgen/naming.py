@@ -104,7 +104,9 @@ class PythonNaming:
         return name.upper()
 
     def error_class(self, category: str) -> str:
-        """>>> PythonNaming().error_class("bad-size")
+        """Example.
+
+        >>> PythonNaming().error_class("bad-size")
         'BadSizeError'
         """
         return camel(category.replace("-", "_")) + "Error"
@@ -117,3 +119,85 @@ class PythonNaming:
 
     def float_attr(self, kind: str) -> str:
         return snake(kind)
+
+
+# C and C++ keywords (C99 plus C++ so the headers compile as C++ too).
+_C_KEYWORDS = frozenset(
+    """
+auto break case char const continue default do double else enum extern float for goto if inline int long
+register restrict return short signed sizeof static struct switch typedef union unsigned void volatile while
+_Bool _Complex _Imaginary bool class delete new this template typename namespace operator private protected
+public virtual friend try catch throw using explicit mutable export true false
+""".split()
+)
+
+
+class CNaming:
+    """Identifiers of the generated C library: everything prefixed ``ob3d_``."""
+
+    prefix = "ob3d"
+
+    def tag_struct(self, tag: str) -> str:
+        """Example.
+
+        >>> CNaming().tag_struct("PRIM_NURBWeights")
+        'ob3d_prim_nurb_weights'
+        """
+        return f"{self.prefix}_{snake(tag)}"
+
+    def tag_member(self, tag: str) -> str:
+        return snake(tag)
+
+    def tag_const(self, tag: str) -> str:
+        """Example.
+
+        >>> CNaming().tag_const("VERT_Position")
+        'OB3D_TAG_VERT_POSITION'
+        """
+        return f"OB3D_TAG_{upper_snake(tag)}"
+
+    def chunk_struct(self, chunk: str) -> str:
+        return f"{self.prefix}_{chunk.lower()}_chunk"
+
+    def record_struct(self, chunk: str) -> str:
+        return f"{self.prefix}_{chunk.lower()}_record"
+
+    def chunk_const(self, chunk: str) -> str:
+        return f"OB3D_CHUNK_{chunk.upper()}"
+
+    def chunk_member(self, chunk: str) -> str:
+        return self.escape(chunk.lower())
+
+    def field(self, name: str) -> str:
+        """Example.
+
+        >>> CNaming().field("ToRGB")
+        'to_rgb'
+        >>> CNaming().field("default")
+        'default_'
+        """
+        return self.escape(snake(name))
+
+    def enum_const(self, enum: str, member: str) -> str:
+        """Example.
+
+        >>> CNaming().enum_const("HIER_Type", "HT_EMPTY")
+        'OB3D_HIER_TYPE_HT_EMPTY'
+        """
+        return f"OB3D_{upper_snake(enum)}_{member.upper()}"
+
+    def error_const(self, category: str) -> str:
+        return f"OB3D_ERR_{category.upper().replace('-', '_')}"
+
+    def float_member(self, kind: str) -> str:
+        return self.escape(kind.lower())
+
+    def state(self, name: str) -> str:
+        return snake(name)
+
+    def func(self, prefix: str, name: str) -> str:
+        return f"{prefix}_{snake(name)}"
+
+    @staticmethod
+    def escape(ident: str) -> str:
+        return ident + "_" if ident in _C_KEYWORDS else ident

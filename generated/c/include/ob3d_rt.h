@@ -1,0 +1,217 @@
+/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+ * Copied from generator/ob3dgen/runtime/c/ob3d_rt.h. */
+/* Target-generic runtime of the generated C OB3D codec.
+ *
+ * Hand-written and format-agnostic: the arena every document lives in, a
+ * growable output buffer, the bounded big-endian reader, the float variant
+ * encodings, the error record and its text, and OB3D-JSON lexis (string
+ * escapes and a small JSON reader for the encode path).  Everything that
+ * names a chunk or a tag is generated from the schema.  Only the C
+ * standard library is used.
+ */
+#ifndef OB3D_RT_H
+#define OB3D_RT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "ob3d_errors.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------ arena */
+
+/* All memory of a document comes from one arena and is freed in one call. */
+typedef struct ob3d_arena ob3d_arena;
+
+ob3d_arena *ob3d_arena_new(void);
+/* size bytes aligned to 8, or NULL when out of memory. */
+void *ob3d_arena_alloc(ob3d_arena *arena, size_t size);
+/* n * size bytes with the product checked for overflow. */
+void *ob3d_arena_array(ob3d_arena *arena, size_t n, size_t size);
+void ob3d_arena_free(ob3d_arena *arena);
+size_t ob3d_arena_used(const ob3d_arena *arena);
+
+/* ------------------------------------------------------------ errors */
+
+typedef struct ob3d_error {
+    ob3d_error_category category; /* OB3D_ERR_NONE when there is none */
+    int has_offset;               /* decode errors: offset is valid */
+    uint64_t offset;              /* byte offset in the input */
+    char where[160];              /* encode errors: the model or JSON path */
+    char path[96];                /* the schema path of what was being read */
+    char message[200];
+} ob3d_error;
+
+/* Record an error; returns -1 so callers can `return ob3d_fail(...)`. */
+int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, const char *path, const char *fmt,
+              ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+/* A model error: where is filled in by the callers (see ob3d_err_within). */
+int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* Prefix the model path with an enclosing step such as "/records/3". */
+void ob3d_err_within(ob3d_error *err, const char *fmt, unsigned long index);
+void ob3d_err_within_str(ob3d_error *err, const char *segment);
+/* "category at offset N: message (path)", as every codec writes it. */
+size_t ob3d_error_format(const ob3d_error *err, char *out, size_t size);
+
+/* ------------------------------------------------------------ floats */
+
+typedef enum ob3d_encoding {
+    OB3D_ENC_IEEE_SINGLE = 1,
+    OB3D_ENC_IEEE_DOUBLE = 2,
+    OB3D_ENC_M68K_EXTENDED = 3,
+    OB3D_ENC_CHARSTRING = 4,
+    OB3D_ENC_UINT8 = 5,
+    OB3D_ENC_UINT16 = 6,
+    OB3D_ENC_UINT32 = 7
+} ob3d_encoding;
+
+/* A float value of any variant, keeping every bit.
+ *   IEEE single, double, integer variants: v.bits holds the value's bits.
+ *   68881 extended: v.bits is the 64-bit mantissa, aux bits 95..64
+ *   (sign, 15-bit exponent, 16 spare bits).
+ *   CHARSTRING: v.text and aux its length (ISO-8859-1 bytes). */
+typedef struct ob3d_float {
+    union {
+        uint64_t bits;
+        const uint8_t *text;
+    } v;
+    uint32_t aux;
+    uint8_t encoding; /* ob3d_encoding */
+} ob3d_float;
+
+/* The nearest double (extended), the number (IEEE), n (integer variants),
+ * or strtod of a decimal CHARSTRING; NaN for text that is not a number. */
+double ob3d_float_value(const ob3d_float *value);
+ob3d_float ob3d_float_single(uint32_t bits);
+ob3d_float ob3d_float_double(uint64_t bits);
+ob3d_float ob3d_float_extended(uint32_t high, uint64_t mantissa);
+/* Bytes needed to encode the value, or 0 when it is invalid. */
+size_t ob3d_float_size(const ob3d_float *value);
+
+/* ------------------------------------------------------------ text */
+
+/* ISO-8859-1 bytes (R9): one byte per character, not NUL-terminated. */
+typedef struct ob3d_text {
+    uint32_t len;
+    const uint8_t *bytes;
+} ob3d_text;
+
+/* ------------------------------------------------------------ reading */
+
+/* A bounded cursor: end is the current chunk's end; every read checks it. */
+typedef struct ob3d_reader {
+    const uint8_t *buf;
+    size_t pos;
+    size_t end;
+    ob3d_arena *arena;
+    ob3d_error *err;
+} ob3d_reader;
+
+int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path);
+int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path);
+int ob3d_rd_i16(ob3d_reader *r, int16_t *out, const char *path);
+int ob3d_rd_u32(ob3d_reader *r, uint32_t *out, const char *path);
+int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path);
+/* R28: n elements of at least elem_min bytes must fit in what remains. */
+int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what);
+/* Arrays allocated in the arena; the caller has bounded n. */
+int ob3d_rd_u8s(ob3d_reader *r, uint32_t n, uint8_t **out, const char *path);
+int ob3d_rd_u16s(ob3d_reader *r, uint32_t n, uint16_t **out, const char *path);
+int ob3d_rd_i16s(ob3d_reader *r, uint32_t n, int16_t **out, const char *path);
+int ob3d_rd_u32s(ob3d_reader *r, uint32_t n, uint32_t **out, const char *path);
+int ob3d_rd_i32s(ob3d_reader *r, uint32_t n, int32_t **out, const char *path);
+/* n bytes of text copied into the arena; too-large when they run past the chunk. */
+int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path);
+/* R12: the text ends in a newline and has `declared` lines. */
+int ob3d_check_lines(ob3d_reader *r, const ob3d_text *text, uint32_t declared, size_t offset, const char *path);
+int ob3d_rd_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path);
+int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float **out, const char *path);
+
+/* ------------------------------------------------------------ writing */
+
+typedef struct ob3d_buf {
+    uint8_t *data;
+    size_t len;
+    size_t cap;
+    int failed; /* out of memory: further writes are dropped */
+} ob3d_buf;
+
+void ob3d_buf_put(ob3d_buf *b, const void *data, size_t n);
+void ob3d_buf_u8(ob3d_buf *b, uint8_t v);
+void ob3d_buf_u16(ob3d_buf *b, uint16_t v);
+void ob3d_buf_u32(ob3d_buf *b, uint32_t v);
+void ob3d_buf_str(ob3d_buf *b, const char *s);
+void ob3d_buf_reserve(ob3d_buf *b, size_t extra);
+void ob3d_buf_patch_u32(ob3d_buf *b, size_t at, uint32_t v);
+void ob3d_buf_free(ob3d_buf *b);
+
+/* Write n float values of encoding enc; bad-model when one is of another. */
+int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uint32_t n, ob3d_error *err,
+                   const char *field);
+/* R12 on encode: the text's line count, or -1 (bad-model) when it does not end in a newline. */
+int64_t ob3d_line_count(const ob3d_text *text);
+
+/* ------------------------------------------------------------ OB3D-JSON */
+
+void ob3d_json_string(ob3d_buf *b, const uint8_t *bytes, size_t len);
+void ob3d_json_float(ob3d_buf *b, const ob3d_float *value);
+void ob3d_json_uint(ob3d_buf *b, uint64_t v);
+void ob3d_json_int(ob3d_buf *b, int64_t v);
+void ob3d_json_hex(ob3d_buf *b, const uint8_t *bytes, size_t len);
+
+typedef enum ob3d_json_type {
+    OB3D_JSON_NULL = 0,
+    OB3D_JSON_BOOL = 1,
+    OB3D_JSON_INT = 2,
+    OB3D_JSON_STRING = 3,
+    OB3D_JSON_ARRAY = 4,
+    OB3D_JSON_OBJECT = 5
+} ob3d_json_type;
+
+/* A parsed JSON value.  Strings hold ISO-8859-1 bytes (code points above
+ * U+00FF are rejected); numbers are integers only, as OB3D-JSON has no
+ * others.  Objects hold n key/value pairs in items[2i], items[2i+1]. */
+typedef struct ob3d_json {
+    uint8_t type;
+    uint32_t n;
+    union {
+        int64_t i;
+        const uint8_t *s;
+        struct ob3d_json *items;
+    } v;
+} ob3d_json;
+
+int ob3d_json_parse(const uint8_t *text, size_t len, ob3d_arena *arena, ob3d_json **out, ob3d_error *err);
+const ob3d_json *ob3d_json_get(const ob3d_json *obj, const char *key);
+/* The object holds exactly these keys (in any order). */
+int ob3d_json_expect_keys(const ob3d_json *obj, const char *const *keys, size_t n, ob3d_error *err);
+int ob3d_json_to_int(const ob3d_json *v, int64_t lo, int64_t hi, int64_t *out, ob3d_error *err, const char *field);
+int ob3d_json_to_text(const ob3d_json *v, ob3d_text *out, ob3d_error *err, const char *field);
+int ob3d_json_to_float(const ob3d_json *v, ob3d_encoding enc, ob3d_float *out, ob3d_error *err, const char *field);
+int ob3d_json_to_floats(const ob3d_json *v, ob3d_encoding enc, ob3d_arena *arena, uint32_t *n, ob3d_float **out,
+                        ob3d_error *err, const char *field);
+/* An array of n (or any number when fixed is 0) items. */
+int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const char *field);
+
+/* ------------------------------------------------------------ PREF lines (R12, R31) */
+
+/* The value and line offset of the last line setting `name`, matched
+ * case-insensitively with blanks trimmed; 0 when none does. The value is
+ * upper-cased into out (NUL-terminated, truncated to size). */
+int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t size, size_t *line_offset);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,4427 @@
+/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit. */
+/* Decode and encode FORM OB3D files.
+ *
+ * The decoder follows R27: the FORM header, then a walk over every chunk
+ * header, then the PREF chunk (whose settings size every float, R4), then each
+ * chunk's content in file order.  Every count is checked against the bytes
+ * left in its chunk before anything is allocated (R28), every read is
+ * bounded by its chunk, and nothing recurses on input.
+ */
+#include "ob3d.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *ob3d_error_category_name(ob3d_error_category category) {
+    switch (category) {
+    case OB3D_ERR_NONE:
+        return "none";
+    case OB3D_ERR_TRUNCATED:
+        return "truncated";
+    case OB3D_ERR_BAD_SIZE:
+        return "bad-size";
+    case OB3D_ERR_BAD_FORM:
+        return "bad-form";
+    case OB3D_ERR_BAD_PREF:
+        return "bad-pref";
+    case OB3D_ERR_UNKNOWN_TAG:
+        return "unknown-tag";
+    case OB3D_ERR_COUNT_MISMATCH:
+        return "count-mismatch";
+    case OB3D_ERR_LEFTOVER_BYTES:
+        return "leftover-bytes";
+    case OB3D_ERR_TOO_LARGE:
+        return "too-large";
+    case OB3D_ERR_BAD_MODEL:
+        return "bad-model";
+    }
+    return "unknown";
+}
+
+/* Record state (R18, R26): set by context tags, read by size rules. */
+typedef struct rec_state {
+    uint32_t cols;
+    uint32_t size;
+    uint32_t prim_numpts;
+    int has_prim_numpts;
+    uint32_t spln_numpts;
+    int has_spln_numpts;
+} rec_state;
+
+static void state_init(rec_state *st) {
+    st->cols = 3u;
+    st->size = 3u;
+    st->prim_numpts = 0u;
+    st->has_prim_numpts = 0;
+    st->spln_numpts = 0u;
+    st->has_spln_numpts = 0;
+}
+
+static int oom(ob3d_reader *r, const char *path) {
+    return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "out of memory");
+}
+
+/* ------------------------------------------------------------ settings (R4, R6) */
+
+typedef struct variant_entry {
+    const char *name;
+    ob3d_encoding encoding;
+} variant_entry;
+
+static const variant_entry variants_coorfloat[] = {
+    {"IEEESINGLE", OB3D_ENC_IEEE_SINGLE},
+    {"IEEEDOUBLE", OB3D_ENC_IEEE_DOUBLE},
+    {"IEEEEXTENDED", OB3D_ENC_M68K_EXTENDED},
+    {"CHARSTRING", OB3D_ENC_CHARSTRING},
+};
+
+static const variant_entry variants_timefloat[] = {
+    {"IEEESINGLE", OB3D_ENC_IEEE_SINGLE},
+    {"CHARSTRING", OB3D_ENC_CHARSTRING},
+    {"ULONGINT", OB3D_ENC_UINT32},
+};
+
+static const variant_entry variants_attfloat[] = {
+    {"IEEESINGLE", OB3D_ENC_IEEE_SINGLE},
+    {"CHARSTRING", OB3D_ENC_CHARSTRING},
+    {"UBYTE", OB3D_ENC_UINT8},
+    {"UWORDINT", OB3D_ENC_UINT16},
+    {"ULONGINT", OB3D_ENC_UINT32},
+};
+
+static const variant_entry variants_float_[] = {
+    {"IEEESINGLE", OB3D_ENC_IEEE_SINGLE},
+    {"CHARSTRING", OB3D_ENC_CHARSTRING},
+};
+
+static int pick_variant(const ob3d_text *text, const char *var, const variant_entry *table, size_t n,
+                        const char *allowed, ob3d_encoding *out, size_t *bad_line, char *msg, size_t msg_size) {
+    char value[40];
+    size_t line = 0, i;
+    if (!ob3d_pref_lookup(text, var, value, sizeof value, &line)) return 0; /* the default stays */
+    for (i = 0; i < n; i++) {
+        if (strcmp(value, table[i].name) == 0) {
+            *out = table[i].encoding;
+            return 0;
+        }
+    }
+    snprintf(msg, msg_size, "%s=%s is not one of %s (R6)", var, value[0] == '\x01' ? "(a long value)" : value,
+             allowed);
+    *bad_line = line;
+    return -1;
+}
+
+static void default_settings(ob3d_settings *s) {
+    s->coorfloat = OB3D_ENC_IEEE_SINGLE;
+    s->timefloat = OB3D_ENC_IEEE_SINGLE;
+    s->attfloat = OB3D_ENC_IEEE_SINGLE;
+    s->float_ = OB3D_ENC_IEEE_SINGLE;
+}
+
+/* The settings of a PREF text; -1 with the offending line's offset and a message. */
+static int settings_from_text(const ob3d_text *text, ob3d_settings *s, size_t *bad_line, char *msg, size_t msg_size) {
+    default_settings(s);
+    if (pick_variant(text, "COORFLOAT", variants_coorfloat, 4u,
+                     "IEEESINGLE, IEEEDOUBLE, IEEEEXTENDED, CHARSTRING", &s->coorfloat,
+                     bad_line, msg, msg_size) != 0)
+        return -1;
+    if (pick_variant(text, "TIMEFLOAT", variants_timefloat, 3u,
+                     "IEEESINGLE, CHARSTRING, ULONGINT", &s->timefloat,
+                     bad_line, msg, msg_size) != 0)
+        return -1;
+    if (pick_variant(text, "ATTFLOAT", variants_attfloat, 5u,
+                     "IEEESINGLE, CHARSTRING, UBYTE, UWORDINT, ULONGINT", &s->attfloat,
+                     bad_line, msg, msg_size) != 0)
+        return -1;
+    if (pick_variant(text, "FLOAT", variants_float_, 2u,
+                     "IEEESINGLE, CHARSTRING", &s->float_,
+                     bad_line, msg, msg_size) != 0)
+        return -1;
+    return 0;
+}
+
+/* ------------------------------------------------------------ tag decoders */
+
+static int d_ob3d_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_name *v = (struct ob3d_ob3d_name *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Name");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_name = v;
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Name/fields/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Name/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_parent(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_parent *v = (struct ob3d_ob3d_parent *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Parent");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_parent = v;
+    if (ob3d_rd_u32(r, &v->parent, "/tags/OB3D_Parent/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_clone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_clone *v = (struct ob3d_ob3d_clone *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Clone");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_clone = v;
+    if (ob3d_rd_u32(r, &v->clone, "/tags/OB3D_Clone/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_rel_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_rel_surf *v = (struct ob3d_ob3d_rel_surf *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_RelSurf");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_rel_surf = v;
+    if (ob3d_rd_u32(r, &v->relsurf, "/tags/OB3D_RelSurf/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_time_stamp(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_time_stamp *v = (struct ob3d_ob3d_time_stamp *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_TimeStamp");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_time_stamp = v;
+    if (ob3d_rd_floats(r, s->timefloat, 1, &v->timestamp, "/tags/OB3D_TimeStamp/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_cycle(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_cycle *v = (struct ob3d_ob3d_cycle *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Cycle");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_cycle = v;
+    if (ob3d_rd_floats(r, s->timefloat, 1, &v->start, "/tags/OB3D_Cycle/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->timefloat, 1, &v->length, "/tags/OB3D_Cycle/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_interpolation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_interpolation *v = (struct ob3d_ob3d_interpolation *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Interpolation");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_interpolation = v;
+    if (ob3d_rd_u32(r, &v->status, "/tags/OB3D_Interpolation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_texture *v = (struct ob3d_ob3d_texture *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Texture");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_texture = v;
+    if (ob3d_rd_u32(r, &v->texture, "/tags/OB3D_Texture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_ob3d_script(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_ob3d_script *v = (struct ob3d_ob3d_script *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OB3D_Script");
+    memset(v, 0, sizeof *v);
+    t->u.ob3d_script = v;
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Script/fields/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Script/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_vert_position(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_vert_position *v = (struct ob3d_vert_position *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/VERT_Position");
+    memset(v, 0, sizeof *v);
+    t->u.vert_position = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->position, "/tags/VERT_Position/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_vert_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_vert_velocity *v = (struct ob3d_vert_velocity *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/VERT_Velocity");
+    memset(v, 0, sizeof *v);
+    t->u.vert_velocity = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->velocity, "/tags/VERT_Velocity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_spln_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_spln_basis *v = (struct ob3d_spln_basis *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/SPLN_Basis");
+    memset(v, 0, sizeof *v);
+    t->u.spln_basis = v;
+    if (ob3d_rd_u16(r, &v->basisnum, "/tags/SPLN_Basis/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_spln_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_spln_nurb_order *v = (struct ob3d_spln_nurb_order *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/SPLN_NURB_Order");
+    memset(v, 0, sizeof *v);
+    t->u.spln_nurb_order = v;
+    if (ob3d_rd_u16(r, &v->order, "/tags/SPLN_NURB_Order/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_spln_trim_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_spln_trim_surf *v = (struct ob3d_spln_trim_surf *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/SPLN_TrimSurf");
+    memset(v, 0, sizeof *v);
+    t->u.spln_trim_surf = v;
+    if (ob3d_rd_u32(r, &v->trimsurf, "/tags/SPLN_TrimSurf/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_spln_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_spln_nurb_knots *v = (struct ob3d_spln_nurb_knots *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_num = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/SPLN_NURBKnots");
+    memset(v, 0, sizeof *v);
+    t->u.spln_nurb_knots = v;
+    if (ob3d_rd_u16(r, &l_num, "/tags/SPLN_NURBKnots/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_num, 2u, "/tags/SPLN_NURBKnots/fields/1", "knots") != 0) return -1;
+    v->knots_count = (uint32_t)((uint64_t)l_num);
+    if (ob3d_rd_float_array(r, s->float_, v->knots_count, &v->knots, "/tags/SPLN_NURBKnots/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_spln_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_spln_nurb_weights *v = (struct ob3d_spln_nurb_weights *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/SPLN_NURBWeights");
+    memset(v, 0, sizeof *v);
+    t->u.spln_nurb_weights = v;
+    if (!st->has_spln_numpts) {
+        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights: spln_numpts is unknown here (R18)");
+    }
+    if (ob3d_rd_check_count(r, (uint64_t)st->spln_numpts, 2u, "/tags/SPLN_NURBWeights/fields/0", "weights") != 0) return -1;
+    v->weights_count = (uint32_t)((uint64_t)st->spln_numpts);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->weights_count, &v->weights, "/tags/SPLN_NURBWeights/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_points(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_points *v = (struct ob3d_prim_points *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint32_t l_numpts = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_Points");
+    memset(v, 0, sizeof *v);
+    t->u.prim_points = v;
+    if (ob3d_rd_u32(r, &l_numpts, "/tags/PRIM_Points/fields/0") != 0) return -1;
+    st->prim_numpts = (uint32_t)l_numpts;
+    st->has_prim_numpts = 1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/tags/PRIM_Points/fields/1", "points") != 0) return -1;
+    v->points_count = (uint32_t)((uint64_t)l_numpts);
+    if (ob3d_rd_u32s(r, v->points_count, &v->points, "/tags/PRIM_Points/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_poly_smoothing(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_poly_smoothing *v = (struct ob3d_prim_poly_smoothing *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_PolySmoothing");
+    memset(v, 0, sizeof *v);
+    t->u.prim_poly_smoothing = v;
+    if (ob3d_rd_u16(r, &v->smoothing, "/tags/PRIM_PolySmoothing/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_surf_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_surf_basis *v = (struct ob3d_prim_surf_basis *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_SurfBasis");
+    memset(v, 0, sizeof *v);
+    t->u.prim_surf_basis = v;
+    if (ob3d_rd_u16(r, &v->ubasis, "/tags/PRIM_SurfBasis/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vbasis, "/tags/PRIM_SurfBasis/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_nurb_order *v = (struct ob3d_prim_nurb_order *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_NURBOrder");
+    memset(v, 0, sizeof *v);
+    t->u.prim_nurb_order = v;
+    if (ob3d_rd_u16(r, &v->uorder, "/tags/PRIM_NURBOrder/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vorder, "/tags/PRIM_NURBOrder/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_contours(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_contours *v = (struct ob3d_prim_contours *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_Contours");
+    memset(v, 0, sizeof *v);
+    t->u.prim_contours = v;
+    if (ob3d_rd_u16(r, &v->ucon, "/tags/PRIM_Contours/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vcon, "/tags/PRIM_Contours/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_nurb_knots *v = (struct ob3d_prim_nurb_knots *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_unum = 0;
+    uint16_t l_vnum = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_NURBKnots");
+    memset(v, 0, sizeof *v);
+    t->u.prim_nurb_knots = v;
+    if (ob3d_rd_u16(r, &l_unum, "/tags/PRIM_NURBKnots/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &l_vnum, "/tags/PRIM_NURBKnots/fields/1") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_unum, 2u, "/tags/PRIM_NURBKnots/fields/2", "uknots") != 0) return -1;
+    v->uknots_count = (uint32_t)((uint64_t)l_unum);
+    if (ob3d_rd_float_array(r, s->float_, v->uknots_count, &v->uknots, "/tags/PRIM_NURBKnots/fields/2") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_vnum, 2u, "/tags/PRIM_NURBKnots/fields/3", "vknots") != 0) return -1;
+    v->vknots_count = (uint32_t)((uint64_t)l_vnum);
+    if (ob3d_rd_float_array(r, s->float_, v->vknots_count, &v->vknots, "/tags/PRIM_NURBKnots/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_nurb_weights *v = (struct ob3d_prim_nurb_weights *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_NURBWeights");
+    memset(v, 0, sizeof *v);
+    t->u.prim_nurb_weights = v;
+    if (!st->has_prim_numpts) {
+        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights: prim_numpts is unknown here (R18)");
+    }
+    if (ob3d_rd_check_count(r, (uint64_t)st->prim_numpts, 2u, "/tags/PRIM_NURBWeights/fields/0", "weights") != 0) return -1;
+    v->weights_count = (uint32_t)((uint64_t)st->prim_numpts);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->weights_count, &v->weights, "/tags/PRIM_NURBWeights/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_texture_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_texture_space *v = (struct ob3d_prim_texture_space *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_TextureSpace");
+    memset(v, 0, sizeof *v);
+    t->u.prim_texture_space = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->umin, "/tags/PRIM_TextureSpace/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->vmin, "/tags/PRIM_TextureSpace/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->umax, "/tags/PRIM_TextureSpace/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->vmax, "/tags/PRIM_TextureSpace/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_rectangular_solid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    (void)r;
+    (void)s;
+    (void)st;
+    t->u.any = NULL;
+    return 0;
+}
+
+static int d_prim_ellipsoid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    (void)r;
+    (void)s;
+    (void)st;
+    t->u.any = NULL;
+    return 0;
+}
+
+static int d_prim_prism(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_prism *v = (struct ob3d_prim_prism *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_Prism");
+    memset(v, 0, sizeof *v);
+    t->u.prim_prism = v;
+    if (ob3d_rd_u32(r, &v->hierindex, "/tags/PRIM_Prism/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_surface_revolution(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_surface_revolution *v = (struct ob3d_prim_surface_revolution *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_SurfaceRevolution");
+    memset(v, 0, sizeof *v);
+    t->u.prim_surface_revolution = v;
+    if (ob3d_rd_u16(r, &v->axis, "/tags/PRIM_SurfaceRevolution/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->anglerev, "/tags/PRIM_SurfaceRevolution/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_semi_infinite_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_semi_infinite_space *v = (struct ob3d_prim_semi_infinite_space *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_SemiInfiniteSpace");
+    memset(v, 0, sizeof *v);
+    t->u.prim_semi_infinite_space = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->vec_1, "/tags/PRIM_SemiInfiniteSpace/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->vec_2, "/tags/PRIM_SemiInfiniteSpace/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_sphere(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_sphere *v = (struct ob3d_prim_ri_sphere *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiSphere");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_sphere = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiSphere/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiSphere/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiSphere/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiSphere/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_cone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_cone *v = (struct ob3d_prim_ri_cone *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiCone");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_cone = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCone/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiCone/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCone/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_disk(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_disk *v = (struct ob3d_prim_ri_disk *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiDisk");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_disk = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiDisk/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiDisk/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiDisk/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_cylinder(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_cylinder *v = (struct ob3d_prim_ri_cylinder *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiCylinder");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_cylinder = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCylinder/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiCylinder/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiCylinder/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCylinder/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_hyperboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_hyperboloid *v = (struct ob3d_prim_hyperboloid *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_Hyperboloid");
+    memset(v, 0, sizeof *v);
+    t->u.prim_hyperboloid = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->point_1, "/tags/PRIM_Hyperboloid/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->point_2, "/tags/PRIM_Hyperboloid/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_Hyperboloid/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_paraboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_paraboloid *v = (struct ob3d_prim_ri_paraboloid *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiParaboloid");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_paraboloid = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->radiusmax, "/tags/PRIM_RiParaboloid/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiParaboloid/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiParaboloid/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiParaboloid/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_prim_ri_torus(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_prim_ri_torus *v = (struct ob3d_prim_ri_torus *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/PRIM_RiTorus");
+    memset(v, 0, sizeof *v);
+    t->u.prim_ri_torus = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->majorrad, "/tags/PRIM_RiTorus/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->minorrad, "/tags/PRIM_RiTorus/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->phimin, "/tags/PRIM_RiTorus/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->phimax, "/tags/PRIM_RiTorus/fields/3") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiTorus/fields/4") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_type *v = (struct ob3d_hier_type *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Type");
+    memset(v, 0, sizeof *v);
+    t->u.hier_type = v;
+    if (ob3d_rd_u32(r, &v->type, "/tags/HIER_Type/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_custom_type_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_custom_type_name *v = (struct ob3d_hier_custom_type_name *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_CustomTypeName");
+    memset(v, 0, sizeof *v);
+    t->u.hier_custom_type_name = v;
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/HIER_CustomTypeName/fields/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/HIER_CustomTypeName/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_hier_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_hier_status *v = (struct ob3d_hier_hier_status *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_HierStatus");
+    memset(v, 0, sizeof *v);
+    t->u.hier_hier_status = v;
+    if (ob3d_rd_u32(r, &v->status, "/tags/HIER_HierStatus/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_bounding_box *v = (struct ob3d_hier_bounding_box *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_BoundingBox");
+    memset(v, 0, sizeof *v);
+    t->u.hier_bounding_box = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->low, "/tags/HIER_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->high, "/tags/HIER_BoundingBox/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_lamp_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_lamp_type *v = (struct ob3d_hier_lamp_type *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_LampType");
+    memset(v, 0, sizeof *v);
+    t->u.hier_lamp_type = v;
+    if (ob3d_rd_u16(r, &v->lamptype, "/tags/HIER_LampType/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_size *v = (struct ob3d_hier_size *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Size");
+    memset(v, 0, sizeof *v);
+    t->u.hier_size = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->size, "/tags/HIER_Size/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_shear(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_shear *v = (struct ob3d_hier_shear *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Shear");
+    memset(v, 0, sizeof *v);
+    t->u.hier_shear = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 6u, v->shear, "/tags/HIER_Shear/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_local_origin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_local_origin *v = (struct ob3d_hier_local_origin *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_LocalOrigin");
+    memset(v, 0, sizeof *v);
+    t->u.hier_local_origin = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->locorig, "/tags/HIER_LocalOrigin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_velocity *v = (struct ob3d_hier_velocity *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Velocity");
+    memset(v, 0, sizeof *v);
+    t->u.hier_velocity = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->velocity, "/tags/HIER_Velocity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_axes(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_axes *v = (struct ob3d_hier_axes *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Axes");
+    memset(v, 0, sizeof *v);
+    t->u.hier_axes = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 9u, v->axes, "/tags/HIER_Axes/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_ypr_angles *v = (struct ob3d_hier_ypr_angles *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_YPRAngles");
+    memset(v, 0, sizeof *v);
+    t->u.hier_ypr_angles = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_YPRAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_xyz_angles *v = (struct ob3d_hier_xyz_angles *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_XYZAngles");
+    memset(v, 0, sizeof *v);
+    t->u.hier_xyz_angles = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_XYZAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_translate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_translate *v = (struct ob3d_hier_translate *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_Translate");
+    memset(v, 0, sizeof *v);
+    t->u.hier_translate = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->trans, "/tags/HIER_Translate/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_rel_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_rel_ypr_angles *v = (struct ob3d_hier_rel_ypr_angles *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_RelYPRAngles");
+    memset(v, 0, sizeof *v);
+    t->u.hier_rel_ypr_angles = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_RelYPRAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_hier_rel_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_hier_rel_xyz_angles *v = (struct ob3d_hier_rel_xyz_angles *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/HIER_RelXYZAngles");
+    memset(v, 0, sizeof *v);
+    t->u.hier_rel_xyz_angles = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_RelXYZAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_observer_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_observer_hierarchy *v = (struct ob3d_obsv_observer_hierarchy *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_ObserverHierarchy");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_observer_hierarchy = v;
+    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_ObserverHierarchy/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_target_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_target_hierarchy *v = (struct ob3d_obsv_target_hierarchy *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_TargetHierarchy");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_target_hierarchy = v;
+    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_TargetHierarchy/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_observer(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_observer *v = (struct ob3d_obsv_observer *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Observer");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_observer = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->observer, "/tags/OBSV_Observer/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_target(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_target *v = (struct ob3d_obsv_target *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Target");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_target = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->target, "/tags/OBSV_Target/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_distance(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_distance *v = (struct ob3d_obsv_distance *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Distance");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_distance = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->distance, "/tags/OBSV_Distance/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_orientation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_orientation *v = (struct ob3d_obsv_orientation *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Orientation");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_orientation = v;
+    if (ob3d_rd_floats(r, s->float_, 3u, v->yprang, "/tags/OBSV_Orientation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_tilt *v = (struct ob3d_obsv_tilt *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Tilt");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_tilt = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->tilt, "/tags/OBSV_Tilt/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_fieldof_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_fieldof_view *v = (struct ob3d_obsv_fieldof_view *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_FieldofView");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_fieldof_view = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->fieldofview, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_recording_medium(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_recording_medium *v = (struct ob3d_obsv_recording_medium *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_RecordingMedium");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_recording_medium = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->recwidth, "/tags/OBSV_RecordingMedium/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->recheight, "/tags/OBSV_RecordingMedium/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_focal_length(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_focal_length *v = (struct ob3d_obsv_focal_length *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_FocalLength");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_focal_length = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->focal_length, "/tags/OBSV_FocalLength/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_aperture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_aperture *v = (struct ob3d_obsv_aperture *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Aperture");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_aperture = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->aperture, "/tags/OBSV_Aperture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_stop_number(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_stop_number *v = (struct ob3d_obsv_stop_number *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_StopNumber");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_stop_number = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->stopnum, "/tags/OBSV_StopNumber/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_shutter_speed(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_shutter_speed *v = (struct ob3d_obsv_shutter_speed *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_ShutterSpeed");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_shutter_speed = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->shutspeed, "/tags/OBSV_ShutterSpeed/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_obsv_separation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_separation *v = (struct ob3d_obsv_separation *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/OBSV_Separation");
+    memset(v, 0, sizeof *v);
+    t->u.obsv_separation = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->separation, "/tags/OBSV_Separation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_disp_window_parms(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_disp_window_parms *v = (struct ob3d_disp_window_parms *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/DISP_WindowParms");
+    memset(v, 0, sizeof *v);
+    t->u.disp_window_parms = v;
+    if (ob3d_rd_i16(r, &v->left, "/tags/DISP_WindowParms/fields/0") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->top, "/tags/DISP_WindowParms/fields/1") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->width, "/tags/DISP_WindowParms/fields/2") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->height, "/tags/DISP_WindowParms/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int d_disp_view_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_disp_view_status *v = (struct ob3d_disp_view_status *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/DISP_ViewStatus");
+    memset(v, 0, sizeof *v);
+    t->u.disp_view_status = v;
+    if (ob3d_rd_u32(r, &v->viewstatus, "/tags/DISP_ViewStatus/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_disp_frame_rate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_disp_frame_rate *v = (struct ob3d_disp_frame_rate *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/DISP_FrameRate");
+    memset(v, 0, sizeof *v);
+    t->u.disp_frame_rate = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->framerate, "/tags/DISP_FrameRate/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_back_ground_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_back_ground_texture *v = (struct ob3d_back_ground_texture *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/BACK_GroundTexture");
+    memset(v, 0, sizeof *v);
+    t->u.back_ground_texture = v;
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_GroundTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_back_sky_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_back_sky_texture *v = (struct ob3d_back_sky_texture *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/BACK_SkyTexture");
+    memset(v, 0, sizeof *v);
+    t->u.back_sky_texture = v;
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_SkyTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_back_enviro_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_back_enviro_texture *v = (struct ob3d_back_enviro_texture *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/BACK_EnviroTexture");
+    memset(v, 0, sizeof *v);
+    t->u.back_enviro_texture = v;
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_EnviroTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_colour_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_colour_size *v = (struct ob3d_attr_colour_size *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_ColourSize");
+    memset(v, 0, sizeof *v);
+    t->u.attr_colour_size = v;
+    if (ob3d_rd_u16(r, &v->cols, "/tags/ATTR_ColourSize/fields/0") != 0) return -1;
+    st->cols = (uint32_t)v->cols;
+    return 0;
+}
+
+static int d_attr_diffuse(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_diffuse *v = (struct ob3d_attr_diffuse *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Diffuse");
+    memset(v, 0, sizeof *v);
+    t->u.attr_diffuse = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Diffuse/fields/0", "diffuse") != 0) return -1;
+    v->diffuse_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->diffuse_count, &v->diffuse, "/tags/ATTR_Diffuse/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_reflect(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_reflect *v = (struct ob3d_attr_reflect *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Reflect");
+    memset(v, 0, sizeof *v);
+    t->u.attr_reflect = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Reflect/fields/0", "reflect") != 0) return -1;
+    v->reflect_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->reflect_count, &v->reflect, "/tags/ATTR_Reflect/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_transmit(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_transmit *v = (struct ob3d_attr_transmit *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Transmit");
+    memset(v, 0, sizeof *v);
+    t->u.attr_transmit = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Transmit/fields/0", "transmit") != 0) return -1;
+    v->transmit_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->transmit_count, &v->transmit, "/tags/ATTR_Transmit/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_ambient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_ambient *v = (struct ob3d_attr_ambient *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Ambient");
+    memset(v, 0, sizeof *v);
+    t->u.attr_ambient = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Ambient/fields/0", "ambient") != 0) return -1;
+    v->ambient_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->ambient_count, &v->ambient, "/tags/ATTR_Ambient/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_illumin *v = (struct ob3d_attr_illumin *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Illumin");
+    memset(v, 0, sizeof *v);
+    t->u.attr_illumin = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Illumin/fields/0", "illumin") != 0) return -1;
+    v->illumin_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->illumin_count, &v->illumin, "/tags/ATTR_Illumin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_opacity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_opacity *v = (struct ob3d_attr_opacity *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Opacity");
+    memset(v, 0, sizeof *v);
+    t->u.attr_opacity = v;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->opacity, "/tags/ATTR_Opacity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_index_refract *v = (struct ob3d_attr_index_refract *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_IndexRefract");
+    memset(v, 0, sizeof *v);
+    t->u.attr_index_refract = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 2u, "/tags/ATTR_IndexRefract/fields/0", "indexref") != 0) return -1;
+    v->indexref_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->float_, v->indexref_count, &v->indexref, "/tags/ATTR_IndexRefract/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_spec_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_spec_high_light *v = (struct ob3d_attr_spec_high_light *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_SpecHighLight");
+    memset(v, 0, sizeof *v);
+    t->u.attr_spec_high_light = v;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->specularpercent, "/tags/ATTR_SpecHighLight/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->roughness, "/tags/ATTR_SpecHighLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_phong_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_phong_high_light *v = (struct ob3d_attr_phong_high_light *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_PhongHighLight");
+    memset(v, 0, sizeof *v);
+    t->u.attr_phong_high_light = v;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->phongpercent, "/tags/ATTR_PhongHighLight/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->phongsize, "/tags/ATTR_PhongHighLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_highlight_colour(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_highlight_colour *v = (struct ob3d_attr_highlight_colour *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_HighlightColour");
+    memset(v, 0, sizeof *v);
+    t->u.attr_highlight_colour = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_HighlightColour/fields/0", "highlight") != 0) return -1;
+    v->highlight_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->highlight_count, &v->highlight, "/tags/ATTR_HighlightColour/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_light_intensity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_light_intensity *v = (struct ob3d_attr_light_intensity *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_LightIntensity");
+    memset(v, 0, sizeof *v);
+    t->u.attr_light_intensity = v;
+    if (ob3d_rd_floats(r, s->attfloat, 1, &v->intensity, "/tags/ATTR_LightIntensity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_light_direction(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_light_direction *v = (struct ob3d_attr_light_direction *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_LightDirection");
+    memset(v, 0, sizeof *v);
+    t->u.attr_light_direction = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 3u, v->dir, "/tags/ATTR_LightDirection/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_cone_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_cone_light *v = (struct ob3d_attr_cone_light *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_ConeLight");
+    memset(v, 0, sizeof *v);
+    t->u.attr_cone_light = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->coneangle, "/tags/ATTR_ConeLight/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->conedeltaangle, "/tags/ATTR_ConeLight/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->beamdistrib, "/tags/ATTR_ConeLight/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_area_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_area_light *v = (struct ob3d_attr_area_light *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_AreaLight");
+    memset(v, 0, sizeof *v);
+    t->u.attr_area_light = v;
+    if (ob3d_rd_u16(r, &v->width, "/tags/ATTR_AreaLight/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->height, "/tags/ATTR_AreaLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_fog(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_fog *v = (struct ob3d_attr_fog *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_Fog");
+    memset(v, 0, sizeof *v);
+    t->u.attr_fog = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Fog/fields/0", "col") != 0) return -1;
+    v->col_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->col_count, &v->col, "/tags/ATTR_Fog/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_Fog/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_depth_cue(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_depth_cue *v = (struct ob3d_attr_depth_cue *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_DepthCue");
+    memset(v, 0, sizeof *v);
+    t->u.attr_depth_cue = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_DepthCue/fields/0", "col") != 0) return -1;
+    v->col_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->col_count, &v->col, "/tags/ATTR_DepthCue/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_DepthCue/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->maxdist, "/tags/ATTR_DepthCue/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_environ_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_environ_illumin *v = (struct ob3d_attr_environ_illumin *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_EnvironIllumin");
+    memset(v, 0, sizeof *v);
+    t->u.attr_environ_illumin = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_EnvironIllumin/fields/0", "illum") != 0) return -1;
+    v->illum_count = (uint32_t)((uint64_t)st->cols);
+    if (ob3d_rd_float_array(r, s->attfloat, v->illum_count, &v->illum, "/tags/ATTR_EnvironIllumin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_attr_env_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_attr_env_index_refract *v = (struct ob3d_attr_env_index_refract *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/ATTR_EnvIndexRefract");
+    memset(v, 0, sizeof *v);
+    t->u.attr_env_index_refract = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->index, "/tags/ATTR_EnvIndexRefract/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_default(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_default *v = (struct ob3d_txtr_default *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Default");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_default = v;
+    if (ob3d_rd_u32(r, &v->attindex, "/tags/TXTR_Default/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_render_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_render_type *v = (struct ob3d_txtr_render_type *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_RenderType");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_render_type = v;
+    if (ob3d_rd_u32(r, &v->rendertype, "/tags/TXTR_RenderType/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_space *v = (struct ob3d_txtr_space *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Space");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_space = v;
+    if (ob3d_rd_u16(r, &v->size, "/tags/TXTR_Space/fields/0") != 0) return -1;
+    st->size = (uint32_t)v->size;
+    return 0;
+}
+
+static int d_txtr_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_bounding_box *v = (struct ob3d_txtr_bounding_box *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_BoundingBox");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_bounding_box = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/0", "low") != 0) return -1;
+    v->low_count = (uint32_t)((uint64_t)st->size);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->low_count, &v->low, "/tags/TXTR_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/1", "high") != 0) return -1;
+    v->high_count = (uint32_t)((uint64_t)st->size);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->high_count, &v->high, "/tags/TXTR_BoundingBox/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_center(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_center *v = (struct ob3d_txtr_center *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Center");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_center = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Center/fields/0", "cen") != 0) return -1;
+    v->cen_count = (uint32_t)((uint64_t)st->size);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->cen_count, &v->cen, "/tags/TXTR_Center/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_bit_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_bit_map *v = (struct ob3d_txtr_bit_map *)ob3d_arena_alloc(r->arena, sizeof *v);
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_BitMap");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_bit_map = v;
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/TXTR_BitMap/fields/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/TXTR_BitMap/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->channel, "/tags/TXTR_BitMap/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_checker(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_checker *v = (struct ob3d_txtr_checker *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Checker");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_checker = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Checker/fields/0", "scale") != 0) return -1;
+    v->scale_count = (uint32_t)((uint64_t)st->size);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->scale_count, &v->scale, "/tags/TXTR_Checker/fields/0") != 0) return -1;
+    {
+        uint32_t *tmp;
+        if (ob3d_rd_u32s(r, 2u, &tmp, "/tags/TXTR_Checker/fields/1") != 0) return -1;
+        memcpy(v->att, tmp, sizeof v->att);
+    }
+    return 0;
+}
+
+static int d_txtr_gradient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_gradient *v = (struct ob3d_txtr_gradient *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Gradient");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_gradient = v;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size * 2, 4u, "/tags/TXTR_Gradient/fields/0", "att") != 0) return -1;
+    v->att_count = (uint32_t)((uint64_t)st->size * 2);
+    if (ob3d_rd_u32s(r, v->att_count, &v->att, "/tags/TXTR_Gradient/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_brick(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_brick *v = (struct ob3d_txtr_brick *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Brick");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_brick = v;
+    if (ob3d_rd_floats(r, s->coorfloat, 1, &v->mortscale, "/tags/TXTR_Brick/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Brick/fields/1", "scale") != 0) return -1;
+    v->scale_count = (uint32_t)((uint64_t)st->size);
+    if (ob3d_rd_float_array(r, s->coorfloat, v->scale_count, &v->scale, "/tags/TXTR_Brick/fields/1") != 0) return -1;
+    {
+        uint32_t *tmp;
+        if (ob3d_rd_u32s(r, 2u, &tmp, "/tags/TXTR_Brick/fields/2") != 0) return -1;
+        memcpy(v->attindex, tmp, sizeof v->attindex);
+    }
+    return 0;
+}
+
+static int d_txtr_wood(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_wood *v = (struct ob3d_txtr_wood *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Wood");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_wood = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->ringscale, "/tags/TXTR_Wood/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &v->lightcolour, "/tags/TXTR_Wood/fields/1") != 0) return -1;
+    if (ob3d_rd_u32(r, &v->darkcolour, "/tags/TXTR_Wood/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_wave(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_wave *v = (struct ob3d_txtr_wave *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_Wave");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_wave = v;
+    if (ob3d_rd_i16(r, &v->displacement, "/tags/TXTR_Wave/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->phase, "/tags/TXTR_Wave/fields/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->amplitude, "/tags/TXTR_Wave/fields/2") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->wavelength, "/tags/TXTR_Wave/fields/3") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->damping, "/tags/TXTR_Wave/fields/4") != 0) return -1;
+    return 0;
+}
+
+static int d_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_txtr_bump_map *v = (struct ob3d_txtr_bump_map *)ob3d_arena_alloc(r->arena, sizeof *v);
+    (void)s;
+    (void)st;
+    if (v == NULL) return oom(r, "/tags/TXTR_BumpMap");
+    memset(v, 0, sizeof *v);
+    t->u.txtr_bump_map = v;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->minheight, "/tags/TXTR_BumpMap/fields/0") != 0) return -1;
+    if (ob3d_rd_floats(r, s->float_, 1, &v->maxheight, "/tags/TXTR_BumpMap/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t i, ob3d_tags *out,
+                  const char *path) {
+    uint32_t n = 0, k;
+    if (ob3d_rd_u32(r, &n, path) != 0) return -1;
+    if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
+    out->count = n;
+    out->items = (ob3d_tag *)ob3d_arena_array(r->arena, n ? n : 1u, sizeof(ob3d_tag));
+    if (out->items == NULL) return oom(r, path);
+    for (k = 0; k < n; k++) {
+        size_t pos = r->pos;
+        uint32_t value = 0;
+        int rc;
+        ob3d_tag *t = &out->items[k];
+        if (ob3d_rd_u32(r, &value, path) != 0) return -1;
+        t->id = value;
+        switch (value) {
+        case OB3D_TAG_OB3D_NAME:
+            rc = d_ob3d_name(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_PARENT:
+            rc = d_ob3d_parent(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_CLONE:
+            rc = d_ob3d_clone(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_REL_SURF:
+            rc = d_ob3d_rel_surf(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_TIME_STAMP:
+            rc = d_ob3d_time_stamp(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_CYCLE:
+            rc = d_ob3d_cycle(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_INTERPOLATION:
+            rc = d_ob3d_interpolation(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_TEXTURE:
+            rc = d_ob3d_texture(r, s, st, t);
+            break;
+        case OB3D_TAG_OB3D_SCRIPT:
+            rc = d_ob3d_script(r, s, st, t);
+            break;
+        case OB3D_TAG_VERT_POSITION:
+            rc = d_vert_position(r, s, st, t);
+            break;
+        case OB3D_TAG_VERT_VELOCITY:
+            rc = d_vert_velocity(r, s, st, t);
+            break;
+        case OB3D_TAG_SPLN_BASIS:
+            rc = d_spln_basis(r, s, st, t);
+            break;
+        case OB3D_TAG_SPLN_NURB_ORDER:
+            rc = d_spln_nurb_order(r, s, st, t);
+            break;
+        case OB3D_TAG_SPLN_TRIM_SURF:
+            rc = d_spln_trim_surf(r, s, st, t);
+            break;
+        case OB3D_TAG_SPLN_NURB_KNOTS:
+            rc = d_spln_nurb_knots(r, s, st, t);
+            break;
+        case OB3D_TAG_SPLN_NURB_WEIGHTS:
+            rc = d_spln_nurb_weights(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_POINTS:
+            rc = d_prim_points(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_POLY_SMOOTHING:
+            rc = d_prim_poly_smoothing(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_SURF_BASIS:
+            rc = d_prim_surf_basis(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_NURB_ORDER:
+            rc = d_prim_nurb_order(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_CONTOURS:
+            rc = d_prim_contours(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_NURB_KNOTS:
+            rc = d_prim_nurb_knots(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_NURB_WEIGHTS:
+            rc = d_prim_nurb_weights(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_TEXTURE_SPACE:
+            rc = d_prim_texture_space(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RECTANGULAR_SOLID:
+            rc = d_prim_rectangular_solid(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_ELLIPSOID:
+            rc = d_prim_ellipsoid(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_PRISM:
+            rc = d_prim_prism(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
+            rc = d_prim_surface_revolution(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
+            rc = d_prim_semi_infinite_space(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_SPHERE:
+            rc = d_prim_ri_sphere(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_CONE:
+            rc = d_prim_ri_cone(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_DISK:
+            rc = d_prim_ri_disk(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_CYLINDER:
+            rc = d_prim_ri_cylinder(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_HYPERBOLOID:
+            rc = d_prim_hyperboloid(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_PARABOLOID:
+            rc = d_prim_ri_paraboloid(r, s, st, t);
+            break;
+        case OB3D_TAG_PRIM_RI_TORUS:
+            rc = d_prim_ri_torus(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_TYPE:
+            rc = d_hier_type(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
+            rc = d_hier_custom_type_name(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_HIER_STATUS:
+            rc = d_hier_hier_status(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_BOUNDING_BOX:
+            rc = d_hier_bounding_box(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_LAMP_TYPE:
+            rc = d_hier_lamp_type(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_SIZE:
+            rc = d_hier_size(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_SHEAR:
+            rc = d_hier_shear(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_LOCAL_ORIGIN:
+            rc = d_hier_local_origin(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_VELOCITY:
+            rc = d_hier_velocity(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_AXES:
+            rc = d_hier_axes(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_YPR_ANGLES:
+            rc = d_hier_ypr_angles(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_XYZ_ANGLES:
+            rc = d_hier_xyz_angles(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_TRANSLATE:
+            rc = d_hier_translate(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_REL_YPR_ANGLES:
+            rc = d_hier_rel_ypr_angles(r, s, st, t);
+            break;
+        case OB3D_TAG_HIER_REL_XYZ_ANGLES:
+            rc = d_hier_rel_xyz_angles(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
+            rc = d_obsv_observer_hierarchy(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_TARGET_HIERARCHY:
+            rc = d_obsv_target_hierarchy(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER:
+            rc = d_obsv_observer(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_TARGET:
+            rc = d_obsv_target(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_DISTANCE:
+            rc = d_obsv_distance(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_ORIENTATION:
+            rc = d_obsv_orientation(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_TILT:
+            rc = d_obsv_tilt(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_FIELDOF_VIEW:
+            rc = d_obsv_fieldof_view(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_RECORDING_MEDIUM:
+            rc = d_obsv_recording_medium(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_FOCAL_LENGTH:
+            rc = d_obsv_focal_length(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_APERTURE:
+            rc = d_obsv_aperture(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_STOP_NUMBER:
+            rc = d_obsv_stop_number(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_SHUTTER_SPEED:
+            rc = d_obsv_shutter_speed(r, s, st, t);
+            break;
+        case OB3D_TAG_OBSV_SEPARATION:
+            rc = d_obsv_separation(r, s, st, t);
+            break;
+        case OB3D_TAG_DISP_WINDOW_PARMS:
+            rc = d_disp_window_parms(r, s, st, t);
+            break;
+        case OB3D_TAG_DISP_VIEW_STATUS:
+            rc = d_disp_view_status(r, s, st, t);
+            break;
+        case OB3D_TAG_DISP_FRAME_RATE:
+            rc = d_disp_frame_rate(r, s, st, t);
+            break;
+        case OB3D_TAG_BACK_GROUND_TEXTURE:
+            rc = d_back_ground_texture(r, s, st, t);
+            break;
+        case OB3D_TAG_BACK_SKY_TEXTURE:
+            rc = d_back_sky_texture(r, s, st, t);
+            break;
+        case OB3D_TAG_BACK_ENVIRO_TEXTURE:
+            rc = d_back_enviro_texture(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_COLOUR_SIZE:
+            rc = d_attr_colour_size(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_DIFFUSE:
+            rc = d_attr_diffuse(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_REFLECT:
+            rc = d_attr_reflect(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_TRANSMIT:
+            rc = d_attr_transmit(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_AMBIENT:
+            rc = d_attr_ambient(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_ILLUMIN:
+            rc = d_attr_illumin(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_OPACITY:
+            rc = d_attr_opacity(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_INDEX_REFRACT:
+            rc = d_attr_index_refract(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
+            rc = d_attr_spec_high_light(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
+            rc = d_attr_phong_high_light(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
+            rc = d_attr_highlight_colour(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_INTENSITY:
+            rc = d_attr_light_intensity(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_DIRECTION:
+            rc = d_attr_light_direction(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_CONE_LIGHT:
+            rc = d_attr_cone_light(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_AREA_LIGHT:
+            rc = d_attr_area_light(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_FOG:
+            rc = d_attr_fog(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_DEPTH_CUE:
+            rc = d_attr_depth_cue(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
+            rc = d_attr_environ_illumin(r, s, st, t);
+            break;
+        case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
+            rc = d_attr_env_index_refract(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_DEFAULT:
+            rc = d_txtr_default(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_RENDER_TYPE:
+            rc = d_txtr_render_type(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_SPACE:
+            rc = d_txtr_space(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_BOUNDING_BOX:
+            rc = d_txtr_bounding_box(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_CENTER:
+            rc = d_txtr_center(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_BIT_MAP:
+            rc = d_txtr_bit_map(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_CHECKER:
+            rc = d_txtr_checker(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_GRADIENT:
+            rc = d_txtr_gradient(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_BRICK:
+            rc = d_txtr_brick(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_WOOD:
+            rc = d_txtr_wood(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_WAVE:
+            rc = d_txtr_wave(r, s, st, t);
+            break;
+        case OB3D_TAG_TXTR_BUMP_MAP:
+            rc = d_txtr_bump_map(r, s, st, t);
+            break;
+        default:
+            return ob3d_fail(r->err, OB3D_ERR_UNKNOWN_TAG, pos, path,
+                             "tag 0x%08lx in record %lu is not defined by the schema (R17)", (unsigned long)value,
+                             (unsigned long)i);
+        }
+        if (rc != 0) return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------ chunk decoders */
+
+static int end_check(ob3d_reader *r, const char *path) {
+    if (r->pos != r->end) {
+        return ob3d_fail(r->err, OB3D_ERR_LEFTOVER_BYTES, r->pos, path,
+                         "%lu bytes after the chunk's last record (R13)", (unsigned long)(r->end - r->pos));
+    }
+    return 0;
+}
+
+static int dc_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_pref_chunk *c = (ob3d_pref_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/PREF");
+    memset(c, 0, sizeof *c);
+    out->u.pref = c;
+    {
+        uint16_t l_preflines = 0;
+        size_t o_preflines = 0;
+        uint32_t l_prefsize = 0;
+        o_preflines = r->pos;
+        if (ob3d_rd_u16(r, &l_preflines, "/chunks/PREF/record/0") != 0) return -1;
+        if (ob3d_rd_u32(r, &l_prefsize, "/chunks/PREF/record/1") != 0) return -1;
+        if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_prefsize), &c->prefs, "/chunks/PREF/record/2") != 0) return -1;
+        if (ob3d_check_lines(r, &c->prefs, l_preflines, o_preflines, "/chunks/PREF/record/0") != 0) return -1;
+    }
+    return end_check(r, "/chunks/PREF");
+}
+
+static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_macr_chunk *c = (ob3d_macr_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/MACR");
+    memset(c, 0, sizeof *c);
+    out->u.macr = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/MACR/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_macr_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_macr_record));
+        if (c->records == NULL) return oom(r, "/chunks/MACR");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_macr_record));
+        for (i = 0; i < count; i++) {
+            ob3d_macr_record *rec = &c->records[i];
+            uint16_t l_namelen = 0;
+            uint32_t l_macsize = 0;
+            uint16_t l_maclines = 0;
+            size_t o_maclines = 0;
+            if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
+            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
+            if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
+            o_maclines = r->pos;
+            if (ob3d_rd_u16(r, &l_maclines, "/chunks/MACR/record/3") != 0) return -1;
+            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_macsize), &rec->macro, "/chunks/MACR/record/4") != 0) return -1;
+            if (ob3d_check_lines(r, &rec->macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/MACR");
+}
+
+static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_sbas_chunk *c = (ob3d_sbas_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/SBAS");
+    memset(c, 0, sizeof *c);
+    out->u.sbas = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/SBAS/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_sbas_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_sbas_record));
+        if (c->records == NULL) return oom(r, "/chunks/SBAS");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_sbas_record));
+        for (i = 0; i < count; i++) {
+            ob3d_sbas_record *rec = &c->records[i];
+            if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
+            if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
+            if (ob3d_rd_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/SBAS");
+}
+
+static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_trgb_chunk *c = (ob3d_trgb_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/TRGB");
+    memset(c, 0, sizeof *c);
+    out->u.trgb = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/TRGB/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_trgb_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_trgb_record));
+        if (c->records == NULL) return oom(r, "/chunks/TRGB");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_trgb_record));
+        for (i = 0; i < count; i++) {
+            ob3d_trgb_record *rec = &c->records[i];
+            uint16_t l_num_colours = 0;
+            if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
+            if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
+            rec->to_rgb_count = (uint32_t)((uint64_t)l_num_colours * 3u);
+            if (ob3d_rd_float_array(r, s->float_, rec->to_rgb_count, &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/TRGB");
+}
+
+static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_vert_chunk *c = (ob3d_vert_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/VERT");
+    memset(c, 0, sizeof *c);
+    out->u.vert = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/VERT/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_vert_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_vert_record));
+        if (c->records == NULL) return oom(r, "/chunks/VERT");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_vert_record));
+        for (i = 0; i < count; i++) {
+            ob3d_vert_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/VERT");
+}
+
+static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_edge_chunk *c = (ob3d_edge_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/EDGE");
+    memset(c, 0, sizeof *c);
+    out->u.edge = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/EDGE/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_edge_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_edge_record));
+        if (c->records == NULL) return oom(r, "/chunks/EDGE");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_edge_record));
+        for (i = 0; i < count; i++) {
+            ob3d_edge_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            {
+                uint32_t *tmp;
+                if (ob3d_rd_u32s(r, 2u, &tmp, "/chunks/EDGE/record/0") != 0) return -1;
+                memcpy(rec->points, tmp, sizeof rec->points);
+            }
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/EDGE");
+}
+
+static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_spln_chunk *c = (ob3d_spln_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/SPLN");
+    memset(c, 0, sizeof *c);
+    out->u.spln = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/SPLN/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_spln_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_spln_record));
+        if (c->records == NULL) return oom(r, "/chunks/SPLN");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_spln_record));
+        for (i = 0; i < count; i++) {
+            ob3d_spln_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            uint32_t l_numpts = 0;
+            state_init(st);
+            if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
+            st->spln_numpts = (uint32_t)l_numpts;
+            st->has_spln_numpts = 1;
+            if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
+            rec->points_count = (uint32_t)((uint64_t)l_numpts);
+            if (ob3d_rd_u32s(r, rec->points_count, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/SPLN");
+}
+
+static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_prim_chunk *c = (ob3d_prim_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/PRIM");
+    memset(c, 0, sizeof *c);
+    out->u.prim = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/PRIM/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_prim_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_prim_record));
+        if (c->records == NULL) return oom(r, "/chunks/PRIM");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_prim_record));
+        for (i = 0; i < count; i++) {
+            ob3d_prim_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/PRIM");
+}
+
+static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_hier_chunk *c = (ob3d_hier_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/HIER");
+    memset(c, 0, sizeof *c);
+    out->u.hier = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/HIER/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_hier_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_hier_record));
+        if (c->records == NULL) return oom(r, "/chunks/HIER");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_hier_record));
+        for (i = 0; i < count; i++) {
+            ob3d_hier_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/HIER");
+}
+
+static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_attr_chunk *c = (ob3d_attr_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/ATTR");
+    memset(c, 0, sizeof *c);
+    out->u.attr = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/ATTR/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_attr_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_attr_record));
+        if (c->records == NULL) return oom(r, "/chunks/ATTR");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_attr_record));
+        for (i = 0; i < count; i++) {
+            ob3d_attr_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/ATTR");
+}
+
+static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_txtr_chunk *c = (ob3d_txtr_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/TXTR");
+    memset(c, 0, sizeof *c);
+    out->u.txtr = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/TXTR/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_txtr_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_txtr_record));
+        if (c->records == NULL) return oom(r, "/chunks/TXTR");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_txtr_record));
+        for (i = 0; i < count; i++) {
+            ob3d_txtr_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            uint16_t l_namelen = 0;
+            state_init(st);
+            if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
+            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/TXTR");
+}
+
+static int dc_back(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_back_chunk *c = (ob3d_back_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/BACK");
+    memset(c, 0, sizeof *c);
+    out->u.back = c;
+    {
+        rec_state state;
+        rec_state *st = &state;
+        const uint32_t i = 0;
+        state_init(st);
+        if (d_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0") != 0) return -1;
+    }
+    return end_check(r, "/chunks/BACK");
+}
+
+static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_obsv_chunk *c = (ob3d_obsv_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/OBSV");
+    memset(c, 0, sizeof *c);
+    out->u.obsv = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/OBSV/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_obsv_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_obsv_record));
+        if (c->records == NULL) return oom(r, "/chunks/OBSV");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_obsv_record));
+        for (i = 0; i < count; i++) {
+            ob3d_obsv_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/OBSV");
+}
+
+static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
+    ob3d_disp_chunk *c = (ob3d_disp_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
+    (void)s;
+    if (c == NULL) return oom(r, "/chunks/DISP");
+    memset(c, 0, sizeof *c);
+    out->u.disp = c;
+    {
+        uint32_t count = 0, i;
+        if (ob3d_rd_u32(r, &count, "/chunks/DISP/count") != 0) return -1;
+        if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0)
+            return -1;
+        c->count = count;
+        c->records = (ob3d_disp_record *)ob3d_arena_array(r->arena, count ? count : 1u,
+                                                                         sizeof(ob3d_disp_record));
+        if (c->records == NULL) return oom(r, "/chunks/DISP");
+        memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_disp_record));
+        for (i = 0; i < count; i++) {
+            ob3d_disp_record *rec = &c->records[i];
+            rec_state state;
+            rec_state *st = &state;
+            state_init(st);
+            if (d_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0") != 0) return -1;
+        }
+    }
+    return end_check(r, "/chunks/DISP");
+}
+
+typedef int (*chunk_decoder)(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out);
+
+static const struct {
+    char id[5];
+    ob3d_chunk_kind kind;
+    chunk_decoder decode;
+} chunk_table[] = {
+    {"PREF", OB3D_CHUNK_PREF, dc_pref},
+    {"MACR", OB3D_CHUNK_MACR, dc_macr},
+    {"SBAS", OB3D_CHUNK_SBAS, dc_sbas},
+    {"TRGB", OB3D_CHUNK_TRGB, dc_trgb},
+    {"VERT", OB3D_CHUNK_VERT, dc_vert},
+    {"EDGE", OB3D_CHUNK_EDGE, dc_edge},
+    {"SPLN", OB3D_CHUNK_SPLN, dc_spln},
+    {"PRIM", OB3D_CHUNK_PRIM, dc_prim},
+    {"HIER", OB3D_CHUNK_HIER, dc_hier},
+    {"ATTR", OB3D_CHUNK_ATTR, dc_attr},
+    {"TXTR", OB3D_CHUNK_TXTR, dc_txtr},
+    {"BACK", OB3D_CHUNK_BACK, dc_back},
+    {"OBSV", OB3D_CHUNK_OBSV, dc_obsv},
+    {"DISP", OB3D_CHUNK_DISP, dc_disp},
+};
+
+/* ------------------------------------------------------------ files */
+
+static uint32_t be32(const uint8_t *p) {
+    return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
+}
+
+/* An ID for messages: its text when printable, else its hex. */
+static void describe(const uint8_t *id, char out[16]) {
+    int printable = 1, k;
+    for (k = 0; k < 4; k++) printable &= id[k] >= 0x20 && id[k] <= 0x7E;
+    if (printable) {
+        memcpy(out, id, 4);
+        out[4] = '\0';
+    } else {
+        snprintf(out, 16, "0x%02x%02x%02x%02x", id[0], id[1], id[2], id[3]);
+    }
+}
+
+typedef struct chunk_head {
+    size_t pos;
+    size_t body;
+    uint32_t size;
+} chunk_head;
+
+ob3d_doc *ob3d_doc_new(void) {
+    ob3d_doc *doc = (ob3d_doc *)calloc(1, sizeof(ob3d_doc));
+    if (doc == NULL) return NULL;
+    doc->arena = ob3d_arena_new();
+    if (doc->arena == NULL) {
+        free(doc);
+        return NULL;
+    }
+    return doc;
+}
+
+void ob3d_doc_free(ob3d_doc *doc) {
+    if (doc == NULL) return;
+    ob3d_arena_free(doc->arena);
+    free(doc);
+}
+
+static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
+    size_t len = strlen(text);
+    char *copy = (char *)ob3d_arena_alloc(doc->arena, len + 1);
+    if (copy == NULL || doc->warning_count >= capacity) return -1;
+    memcpy(copy, text, len + 1);
+    doc->warnings[doc->warning_count++] = copy;
+    return 0;
+}
+
+static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
+    uint32_t form_size, n = 0, k;
+    size_t end, pos, cap;
+    long pref_index = -1;
+    chunk_head *heads = NULL;
+    ob3d_settings settings;
+    char a[16], b[16];
+    int rc = -1;
+    ob3d_reader r;
+
+    if (len < 12) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "%lu bytes cannot hold a FORM header",
+                                   (unsigned long)len);
+    if (memcmp(buf, "FORM", 4) != 0) {
+        describe(buf, a);
+        if (memcmp(buf, "LIST", 4) == 0 || memcmp(buf, "CAT ", 4) == 0 || memcmp(buf, "FOR4", 4) == 0) {
+            describe(buf + 8, b);
+            return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s %s", a, b);
+        }
+        return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s", a);
+    }
+    form_size = be32(buf + 4);
+    if (form_size < 4) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, 4, "/container",
+                                        "FORM ckSize %lu cannot hold a form type", (unsigned long)form_size);
+    if (memcmp(buf + 8, "OB3D", 4) != 0) {
+        describe(buf + 8, a);
+        return ob3d_fail(err, OB3D_ERR_BAD_FORM, 8, "/container", "not an OB3D file: FORM %s", a);
+    }
+    end = 8u + (size_t)form_size;
+    if (len < end) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 4, "/container",
+                                    "FORM ckSize %lu claims %lu bytes more than the input holds",
+                                    (unsigned long)form_size, (unsigned long)(end - len));
+    if (len > end) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, end, "/container", "%lu bytes after the FORM",
+                                    (unsigned long)(len - end));
+
+    /* the walk over every chunk header (R4, R27); at most one chunk per 8 bytes */
+    cap = (end - 12u) / 8u + 1u;
+    heads = (chunk_head *)malloc(cap * sizeof(chunk_head));
+    if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    pos = 12;
+    while (pos < end) {
+        uint32_t size;
+        size_t body, next;
+        if (end - pos < 8) {
+            ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos, "/container", "%lu stray bytes cannot hold a chunk header",
+                      (unsigned long)(end - pos));
+            goto done;
+        }
+        size = be32(buf + pos + 4);
+        body = pos + 8;
+        describe(buf + pos, a);
+        if ((size_t)size > end - body) {
+            ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos + 4, "/container", "chunk %s ckSize %lu runs past the FORM's end", a,
+                      (unsigned long)size);
+            goto done;
+        }
+        next = body + size;
+        if (size & 1u) {
+            if (next >= end) {
+                ob3d_fail(err, OB3D_ERR_BAD_SIZE, next, "/container",
+                          "chunk %s: its pad byte is missing at the FORM's end", a);
+                goto done;
+            }
+            next++;
+        }
+        if (memcmp(buf + pos, "PREF", 4) == 0) {
+            if (pref_index >= 0) {
+                ob3d_fail(err, OB3D_ERR_BAD_PREF, pos, "/chunks/PREF", "a second PREF chunk (R4)");
+                goto done;
+            }
+            pref_index = (long)n;
+        }
+        heads[n].pos = pos;
+        heads[n].body = body;
+        heads[n].size = size;
+        n++;
+        pos = next;
+    }
+
+    doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(ob3d_chunk));
+    doc->warnings = (const char **)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(char *));
+    if (doc->chunks == NULL || doc->warnings == NULL) {
+        ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+        goto done;
+    }
+    memset(doc->chunks, 0, (n ? n : 1u) * sizeof(ob3d_chunk));
+    doc->count = n;
+    default_settings(&settings);
+    r.buf = buf;
+    r.arena = doc->arena;
+    r.err = err;
+    if (pref_index >= 0) {
+        chunk_head *h = &heads[pref_index];
+        ob3d_chunk *ch = &doc->chunks[pref_index];
+        size_t bad_line = 0;
+        char msg[160];
+        r.pos = h->body;
+        r.end = h->body + h->size;
+        ch->kind = OB3D_CHUNK_PREF;
+        memcpy(ch->id, "PREF", 4);
+        if (dc_pref(&r, &settings, ch) != 0) goto done;
+        if (settings_from_text(&ch->u.pref->prefs, &settings, &bad_line, msg, sizeof msg) != 0) {
+            ob3d_fail(err, OB3D_ERR_BAD_PREF, h->body + 6u + bad_line, "/pref", "%s", msg);
+            goto done;
+        }
+    }
+    for (k = 0; k < n; k++) {
+        chunk_head *h = &heads[k];
+        ob3d_chunk *ch = &doc->chunks[k];
+        size_t t;
+        if ((long)k == pref_index) continue;
+        memcpy(ch->id, buf + h->pos, 4);
+        for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
+            if (memcmp(chunk_table[t].id, buf + h->pos, 4) == 0) break;
+        }
+        if (t < sizeof chunk_table / sizeof chunk_table[0]) {
+            r.pos = h->body;
+            r.end = h->body + h->size;
+            ch->kind = chunk_table[t].kind;
+            if (chunk_table[t].decode(&r, &settings, ch) == 0) continue;
+            if (!(options != NULL && options->lenient)) goto done;
+            {
+                char line[512], note[600];
+                ob3d_error_format(err, line, sizeof line);
+                describe(buf + h->pos, a);
+                snprintf(note, sizeof note, "chunk %lu (%s) kept verbatim: %s", (unsigned long)k, a, line);
+                memset(err, 0, sizeof *err);
+                if (add_warning(doc, n, note) != 0) {
+                    ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+                    goto done;
+                }
+            }
+        }
+        {
+            uint8_t *copy = (uint8_t *)ob3d_arena_alloc(doc->arena, h->size ? h->size : 1u);
+            if (copy == NULL) {
+                ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+                goto done;
+            }
+            if (h->size) memcpy(copy, buf + h->body, h->size);
+            ch->kind = OB3D_CHUNK_RAW;
+            ch->u.raw.len = h->size;
+            ch->u.raw.data = copy;
+        }
+    }
+    rc = 0;
+done:
+    free(heads);
+    return rc;
+}
+
+int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob3d_doc **out, ob3d_error *err) {
+    ob3d_doc *doc;
+    memset(err, 0, sizeof *err);
+    *out = NULL;
+    doc = ob3d_doc_new();
+    if (doc == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    if (decode_body(data, len, options, doc, err) != 0) {
+        ob3d_doc_free(doc);
+        return -1;
+    }
+    *out = doc;
+    return 0;
+}
+
+/* ------------------------------------------------------------ tag encoders */
+
+static int e_ob3d_name(ob3d_buf *b, const struct ob3d_ob3d_name *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, v->name.bytes, v->name.len);
+    return 0;
+}
+
+static int e_ob3d_parent(ob3d_buf *b, const struct ob3d_ob3d_parent *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->parent);
+    return 0;
+}
+
+static int e_ob3d_clone(ob3d_buf *b, const struct ob3d_ob3d_clone *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->clone);
+    return 0;
+}
+
+static int e_ob3d_rel_surf(ob3d_buf *b, const struct ob3d_ob3d_rel_surf *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->relsurf);
+    return 0;
+}
+
+static int e_ob3d_time_stamp(ob3d_buf *b, const struct ob3d_ob3d_time_stamp *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->timefloat, &v->timestamp, 1, err, "timestamp") != 0) return -1;
+    return 0;
+}
+
+static int e_ob3d_cycle(ob3d_buf *b, const struct ob3d_ob3d_cycle *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->timefloat, &v->start, 1, err, "start") != 0) return -1;
+    if (ob3d_wr_floats(b, s->timefloat, &v->length, 1, err, "length") != 0) return -1;
+    return 0;
+}
+
+static int e_ob3d_interpolation(ob3d_buf *b, const struct ob3d_ob3d_interpolation *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->status);
+    return 0;
+}
+
+static int e_ob3d_texture(ob3d_buf *b, const struct ob3d_ob3d_texture *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->texture);
+    return 0;
+}
+
+static int e_ob3d_script(ob3d_buf *b, const struct ob3d_ob3d_script *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, v->name.bytes, v->name.len);
+    return 0;
+}
+
+static int e_vert_position(ob3d_buf *b, const struct ob3d_vert_position *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->position, 3u, err, "position") != 0) return -1;
+    return 0;
+}
+
+static int e_vert_velocity(ob3d_buf *b, const struct ob3d_vert_velocity *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->velocity, 3u, err, "velocity") != 0) return -1;
+    return 0;
+}
+
+static int e_spln_basis(ob3d_buf *b, const struct ob3d_spln_basis *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->basisnum);
+    return 0;
+}
+
+static int e_spln_nurb_order(ob3d_buf *b, const struct ob3d_spln_nurb_order *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->order);
+    return 0;
+}
+
+static int e_spln_trim_surf(ob3d_buf *b, const struct ob3d_spln_trim_surf *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->trimsurf);
+    return 0;
+}
+
+static int e_spln_nurb_knots(ob3d_buf *b, const struct ob3d_spln_nurb_knots *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->knots_count;
+        if (n > 65535u) return ob3d_fail_model(err, "knots", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    if (ob3d_wr_floats(b, s->float_, v->knots, v->knots_count, err, "knots") != 0) return -1;
+    return 0;
+}
+
+static int e_spln_nurb_weights(ob3d_buf *b, const struct ob3d_spln_nurb_weights *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (!st->has_spln_numpts) return ob3d_fail_model(err, "weights", "SPLN_NURBWeights: spln_numpts is unknown here (R18)");
+    if ((uint64_t)v->weights_count != (uint64_t)st->spln_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->spln_numpts));
+    if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_points(ob3d_buf *b, const struct ob3d_prim_points *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->points_count;
+        if (n > 4294967295u) return ob3d_fail_model(err, "points", "too long for its ULONG length");
+        ob3d_buf_u32(b, (uint32_t)n);
+        st->prim_numpts = (uint32_t)n;
+        st->has_prim_numpts = 1;
+    }
+    {
+        uint32_t k;
+        for (k = 0; k < v->points_count; k++) ob3d_buf_u32(b, (uint32_t)v->points[k]);
+    }
+    return 0;
+}
+
+static int e_prim_poly_smoothing(ob3d_buf *b, const struct ob3d_prim_poly_smoothing *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->smoothing);
+    return 0;
+}
+
+static int e_prim_surf_basis(ob3d_buf *b, const struct ob3d_prim_surf_basis *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->ubasis);
+    ob3d_buf_u16(b, (uint16_t)v->vbasis);
+    return 0;
+}
+
+static int e_prim_nurb_order(ob3d_buf *b, const struct ob3d_prim_nurb_order *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->uorder);
+    ob3d_buf_u16(b, (uint16_t)v->vorder);
+    return 0;
+}
+
+static int e_prim_contours(ob3d_buf *b, const struct ob3d_prim_contours *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->ucon);
+    ob3d_buf_u16(b, (uint16_t)v->vcon);
+    return 0;
+}
+
+static int e_prim_nurb_knots(ob3d_buf *b, const struct ob3d_prim_nurb_knots *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->uknots_count;
+        if (n > 65535u) return ob3d_fail_model(err, "uknots", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    {
+        uint64_t n = (uint64_t)v->vknots_count;
+        if (n > 65535u) return ob3d_fail_model(err, "vknots", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    if (ob3d_wr_floats(b, s->float_, v->uknots, v->uknots_count, err, "uknots") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, v->vknots, v->vknots_count, err, "vknots") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_nurb_weights(ob3d_buf *b, const struct ob3d_prim_nurb_weights *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (!st->has_prim_numpts) return ob3d_fail_model(err, "weights", "PRIM_NURBWeights: prim_numpts is unknown here (R18)");
+    if ((uint64_t)v->weights_count != (uint64_t)st->prim_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->prim_numpts));
+    if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_texture_space(ob3d_buf *b, const struct ob3d_prim_texture_space *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->umin, 1, err, "umin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->vmin, 1, err, "vmin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->umax, 1, err, "umax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->vmax, 1, err, "vmax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_prism(ob3d_buf *b, const struct ob3d_prim_prism *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->hierindex);
+    return 0;
+}
+
+static int e_prim_surface_revolution(ob3d_buf *b, const struct ob3d_prim_surface_revolution *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->axis);
+    if (ob3d_wr_floats(b, s->float_, &v->anglerev, 1, err, "anglerev") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_semi_infinite_space(ob3d_buf *b, const struct ob3d_prim_semi_infinite_space *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->vec_1, 3u, err, "vec1") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, v->vec_2, 3u, err, "vec2") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_sphere(ob3d_buf *b, const struct ob3d_prim_ri_sphere *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->radius, 1, err, "radius") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmin, 1, err, "zmin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmax, 1, err, "zmax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_cone(ob3d_buf *b, const struct ob3d_prim_ri_cone *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->radius, 1, err, "radius") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->height, 1, err, "height") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_disk(ob3d_buf *b, const struct ob3d_prim_ri_disk *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->radius, 1, err, "radius") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->height, 1, err, "height") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_cylinder(ob3d_buf *b, const struct ob3d_prim_ri_cylinder *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->radius, 1, err, "radius") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmin, 1, err, "zmin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmax, 1, err, "zmax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_hyperboloid(ob3d_buf *b, const struct ob3d_prim_hyperboloid *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->point_1, 3u, err, "point1") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, v->point_2, 3u, err, "point2") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_paraboloid(ob3d_buf *b, const struct ob3d_prim_ri_paraboloid *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->radiusmax, 1, err, "radiusmax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmin, 1, err, "zmin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->zmax, 1, err, "zmax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_prim_ri_torus(ob3d_buf *b, const struct ob3d_prim_ri_torus *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->majorrad, 1, err, "majorrad") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->minorrad, 1, err, "minorrad") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->phimin, 1, err, "phimin") != 0) return -1;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->phimax, 1, err, "phimax") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->thetamax, 1, err, "thetamax") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_type(ob3d_buf *b, const struct ob3d_hier_type *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->type);
+    return 0;
+}
+
+static int e_hier_custom_type_name(ob3d_buf *b, const struct ob3d_hier_custom_type_name *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, v->name.bytes, v->name.len);
+    return 0;
+}
+
+static int e_hier_hier_status(ob3d_buf *b, const struct ob3d_hier_hier_status *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->status);
+    return 0;
+}
+
+static int e_hier_bounding_box(ob3d_buf *b, const struct ob3d_hier_bounding_box *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->low, 3u, err, "low") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, v->high, 3u, err, "high") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_lamp_type(ob3d_buf *b, const struct ob3d_hier_lamp_type *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->lamptype);
+    return 0;
+}
+
+static int e_hier_size(ob3d_buf *b, const struct ob3d_hier_size *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->size, 3u, err, "size") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_shear(ob3d_buf *b, const struct ob3d_hier_shear *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->shear, 6u, err, "shear") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_local_origin(ob3d_buf *b, const struct ob3d_hier_local_origin *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->locorig, 3u, err, "locorig") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_velocity(ob3d_buf *b, const struct ob3d_hier_velocity *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->velocity, 3u, err, "velocity") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_axes(ob3d_buf *b, const struct ob3d_hier_axes *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->axes, 9u, err, "axes") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_ypr_angles(ob3d_buf *b, const struct ob3d_hier_ypr_angles *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->yprang, 3u, err, "yprang") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_xyz_angles(ob3d_buf *b, const struct ob3d_hier_xyz_angles *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->xyzang, 3u, err, "xyzang") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_translate(ob3d_buf *b, const struct ob3d_hier_translate *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->trans, 3u, err, "trans") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_rel_ypr_angles(ob3d_buf *b, const struct ob3d_hier_rel_ypr_angles *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->yprang, 3u, err, "yprang") != 0) return -1;
+    return 0;
+}
+
+static int e_hier_rel_xyz_angles(ob3d_buf *b, const struct ob3d_hier_rel_xyz_angles *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->xyzang, 3u, err, "xyzang") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_observer_hierarchy(ob3d_buf *b, const struct ob3d_obsv_observer_hierarchy *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->index);
+    return 0;
+}
+
+static int e_obsv_target_hierarchy(ob3d_buf *b, const struct ob3d_obsv_target_hierarchy *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->index);
+    return 0;
+}
+
+static int e_obsv_observer(ob3d_buf *b, const struct ob3d_obsv_observer *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->observer, 3u, err, "Observer") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_target(ob3d_buf *b, const struct ob3d_obsv_target *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->target, 3u, err, "Target") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_distance(ob3d_buf *b, const struct ob3d_obsv_distance *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->distance, 3u, err, "Distance") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_orientation(ob3d_buf *b, const struct ob3d_obsv_orientation *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, v->yprang, 3u, err, "yprang") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_tilt(ob3d_buf *b, const struct ob3d_obsv_tilt *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->tilt, 1, err, "tilt") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_fieldof_view(ob3d_buf *b, const struct ob3d_obsv_fieldof_view *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->fieldofview, 1, err, "fieldofview") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_recording_medium(ob3d_buf *b, const struct ob3d_obsv_recording_medium *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->recwidth, 1, err, "recwidth") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->recheight, 1, err, "recheight") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_focal_length(ob3d_buf *b, const struct ob3d_obsv_focal_length *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->focal_length, 1, err, "FocalLength") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_aperture(ob3d_buf *b, const struct ob3d_obsv_aperture *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->aperture, 1, err, "aperture") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_stop_number(ob3d_buf *b, const struct ob3d_obsv_stop_number *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->stopnum, 1, err, "stopnum") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_shutter_speed(ob3d_buf *b, const struct ob3d_obsv_shutter_speed *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->shutspeed, 1, err, "shutspeed") != 0) return -1;
+    return 0;
+}
+
+static int e_obsv_separation(ob3d_buf *b, const struct ob3d_obsv_separation *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->separation, 1, err, "separation") != 0) return -1;
+    return 0;
+}
+
+static int e_disp_window_parms(ob3d_buf *b, const struct ob3d_disp_window_parms *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->left);
+    ob3d_buf_u16(b, (uint16_t)v->top);
+    ob3d_buf_u16(b, (uint16_t)v->width);
+    ob3d_buf_u16(b, (uint16_t)v->height);
+    return 0;
+}
+
+static int e_disp_view_status(ob3d_buf *b, const struct ob3d_disp_view_status *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->viewstatus);
+    return 0;
+}
+
+static int e_disp_frame_rate(ob3d_buf *b, const struct ob3d_disp_frame_rate *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->framerate, 1, err, "framerate") != 0) return -1;
+    return 0;
+}
+
+static int e_back_ground_texture(ob3d_buf *b, const struct ob3d_back_ground_texture *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->texindex);
+    return 0;
+}
+
+static int e_back_sky_texture(ob3d_buf *b, const struct ob3d_back_sky_texture *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->texindex);
+    return 0;
+}
+
+static int e_back_enviro_texture(ob3d_buf *b, const struct ob3d_back_enviro_texture *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->texindex);
+    return 0;
+}
+
+static int e_attr_colour_size(ob3d_buf *b, const struct ob3d_attr_colour_size *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->cols);
+    st->cols = (uint32_t)v->cols;
+    return 0;
+}
+
+static int e_attr_diffuse(ob3d_buf *b, const struct ob3d_attr_diffuse *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->diffuse_count != (uint64_t)st->cols) return ob3d_fail_model(err, "diffuse", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->diffuse_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->diffuse, v->diffuse_count, err, "diffuse") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_reflect(ob3d_buf *b, const struct ob3d_attr_reflect *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->reflect_count != (uint64_t)st->cols) return ob3d_fail_model(err, "reflect", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->reflect_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->reflect, v->reflect_count, err, "reflect") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_transmit(ob3d_buf *b, const struct ob3d_attr_transmit *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->transmit_count != (uint64_t)st->cols) return ob3d_fail_model(err, "transmit", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->transmit_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->transmit, v->transmit_count, err, "transmit") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_ambient(ob3d_buf *b, const struct ob3d_attr_ambient *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->ambient_count != (uint64_t)st->cols) return ob3d_fail_model(err, "ambient", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->ambient_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->ambient, v->ambient_count, err, "ambient") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_illumin(ob3d_buf *b, const struct ob3d_attr_illumin *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->illumin_count != (uint64_t)st->cols) return ob3d_fail_model(err, "illumin", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->illumin_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->illumin, v->illumin_count, err, "illumin") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_opacity(ob3d_buf *b, const struct ob3d_attr_opacity *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->attfloat, &v->opacity, 1, err, "opacity") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_index_refract(ob3d_buf *b, const struct ob3d_attr_index_refract *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->indexref_count != (uint64_t)st->cols) return ob3d_fail_model(err, "indexref", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->indexref_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->float_, v->indexref, v->indexref_count, err, "indexref") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_spec_high_light(ob3d_buf *b, const struct ob3d_attr_spec_high_light *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->attfloat, &v->specularpercent, 1, err, "specularpercent") != 0) return -1;
+    if (ob3d_wr_floats(b, s->attfloat, &v->roughness, 1, err, "roughness") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_phong_high_light(ob3d_buf *b, const struct ob3d_attr_phong_high_light *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->attfloat, &v->phongpercent, 1, err, "phongpercent") != 0) return -1;
+    if (ob3d_wr_floats(b, s->attfloat, &v->phongsize, 1, err, "phongsize") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_highlight_colour(ob3d_buf *b, const struct ob3d_attr_highlight_colour *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->highlight_count != (uint64_t)st->cols) return ob3d_fail_model(err, "highlight", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->highlight_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->highlight, v->highlight_count, err, "highlight") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_light_intensity(ob3d_buf *b, const struct ob3d_attr_light_intensity *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->attfloat, &v->intensity, 1, err, "intensity") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_light_direction(ob3d_buf *b, const struct ob3d_attr_light_direction *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, v->dir, 3u, err, "dir") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_cone_light(ob3d_buf *b, const struct ob3d_attr_cone_light *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->coneangle, 1, err, "coneangle") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->conedeltaangle, 1, err, "conedeltaangle") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->beamdistrib, 1, err, "beamdistrib") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_area_light(ob3d_buf *b, const struct ob3d_attr_area_light *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->width);
+    ob3d_buf_u16(b, (uint16_t)v->height);
+    return 0;
+}
+
+static int e_attr_fog(ob3d_buf *b, const struct ob3d_attr_fog *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_fail_model(err, "col", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->col_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->col, v->col_count, err, "col") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->mindist, 1, err, "mindist") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_depth_cue(ob3d_buf *b, const struct ob3d_attr_depth_cue *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_fail_model(err, "col", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->col_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->col, v->col_count, err, "col") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->mindist, 1, err, "mindist") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->maxdist, 1, err, "maxdist") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_environ_illumin(ob3d_buf *b, const struct ob3d_attr_environ_illumin *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->illum_count != (uint64_t)st->cols) return ob3d_fail_model(err, "illum", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->illum_count, (unsigned long)((uint64_t)st->cols));
+    if (ob3d_wr_floats(b, s->attfloat, v->illum, v->illum_count, err, "illum") != 0) return -1;
+    return 0;
+}
+
+static int e_attr_env_index_refract(ob3d_buf *b, const struct ob3d_attr_env_index_refract *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->index, 1, err, "index") != 0) return -1;
+    return 0;
+}
+
+static int e_txtr_default(ob3d_buf *b, const struct ob3d_txtr_default *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->attindex);
+    return 0;
+}
+
+static int e_txtr_render_type(ob3d_buf *b, const struct ob3d_txtr_render_type *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u32(b, (uint32_t)v->rendertype);
+    return 0;
+}
+
+static int e_txtr_space(ob3d_buf *b, const struct ob3d_txtr_space *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->size);
+    st->size = (uint32_t)v->size;
+    return 0;
+}
+
+static int e_txtr_bounding_box(ob3d_buf *b, const struct ob3d_txtr_bounding_box *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->low_count != (uint64_t)st->size) return ob3d_fail_model(err, "low", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->low_count, (unsigned long)((uint64_t)st->size));
+    if (ob3d_wr_floats(b, s->coorfloat, v->low, v->low_count, err, "low") != 0) return -1;
+    if ((uint64_t)v->high_count != (uint64_t)st->size) return ob3d_fail_model(err, "high", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->high_count, (unsigned long)((uint64_t)st->size));
+    if (ob3d_wr_floats(b, s->coorfloat, v->high, v->high_count, err, "high") != 0) return -1;
+    return 0;
+}
+
+static int e_txtr_center(ob3d_buf *b, const struct ob3d_txtr_center *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->cen_count != (uint64_t)st->size) return ob3d_fail_model(err, "cen", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->cen_count, (unsigned long)((uint64_t)st->size));
+    if (ob3d_wr_floats(b, s->coorfloat, v->cen, v->cen_count, err, "cen") != 0) return -1;
+    return 0;
+}
+
+static int e_txtr_bit_map(ob3d_buf *b, const struct ob3d_txtr_bit_map *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)v->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, v->name.bytes, v->name.len);
+    ob3d_buf_u16(b, (uint16_t)v->channel);
+    return 0;
+}
+
+static int e_txtr_checker(ob3d_buf *b, const struct ob3d_txtr_checker *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_fail_model(err, "scale", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->scale_count, (unsigned long)((uint64_t)st->size));
+    if (ob3d_wr_floats(b, s->coorfloat, v->scale, v->scale_count, err, "scale") != 0) return -1;
+    {
+        uint32_t k;
+        for (k = 0; k < 2u; k++) ob3d_buf_u32(b, (uint32_t)v->att[k]);
+    }
+    return 0;
+}
+
+static int e_txtr_gradient(ob3d_buf *b, const struct ob3d_txtr_gradient *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if ((uint64_t)v->att_count != (uint64_t)st->size * 2) return ob3d_fail_model(err, "att", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->att_count, (unsigned long)((uint64_t)st->size * 2));
+    {
+        uint32_t k;
+        for (k = 0; k < v->att_count; k++) ob3d_buf_u32(b, (uint32_t)v->att[k]);
+    }
+    return 0;
+}
+
+static int e_txtr_brick(ob3d_buf *b, const struct ob3d_txtr_brick *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->coorfloat, &v->mortscale, 1, err, "mortscale") != 0) return -1;
+    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_fail_model(err, "scale", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->scale_count, (unsigned long)((uint64_t)st->size));
+    if (ob3d_wr_floats(b, s->coorfloat, v->scale, v->scale_count, err, "scale") != 0) return -1;
+    {
+        uint32_t k;
+        for (k = 0; k < 2u; k++) ob3d_buf_u32(b, (uint32_t)v->attindex[k]);
+    }
+    return 0;
+}
+
+static int e_txtr_wood(ob3d_buf *b, const struct ob3d_txtr_wood *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->ringscale, 1, err, "ringscale") != 0) return -1;
+    ob3d_buf_u32(b, (uint32_t)v->lightcolour);
+    ob3d_buf_u32(b, (uint32_t)v->darkcolour);
+    return 0;
+}
+
+static int e_txtr_wave(ob3d_buf *b, const struct ob3d_txtr_wave *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)v->displacement);
+    if (ob3d_wr_floats(b, s->float_, &v->phase, 1, err, "phase") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->amplitude, 1, err, "amplitude") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->wavelength, 1, err, "wavelength") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->damping, 1, err, "damping") != 0) return -1;
+    return 0;
+}
+
+static int e_txtr_bump_map(ob3d_buf *b, const struct ob3d_txtr_bump_map *v, const ob3d_settings *s,
+                  rec_state *st, ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (ob3d_wr_floats(b, s->float_, &v->minheight, 1, err, "minheight") != 0) return -1;
+    if (ob3d_wr_floats(b, s->float_, &v->maxheight, 1, err, "maxheight") != 0) return -1;
+    return 0;
+}
+
+static int e_tags(ob3d_buf *b, const ob3d_tags *tags, const ob3d_settings *s, rec_state *st, ob3d_error *err) {
+    uint32_t k;
+    if (tags->count != 0 && tags->items == NULL) return ob3d_fail_model(err, "tags", "tags missing");
+    ob3d_buf_u32(b, tags->count);
+    for (k = 0; k < tags->count; k++) {
+        const ob3d_tag *t = &tags->items[k];
+        int rc = 0;
+        ob3d_buf_u32(b, t->id);
+        switch (t->id) {
+        case OB3D_TAG_OB3D_NAME:
+            rc = t->u.ob3d_name == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Name without its data")
+                     : e_ob3d_name(b, t->u.ob3d_name, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_PARENT:
+            rc = t->u.ob3d_parent == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Parent without its data")
+                     : e_ob3d_parent(b, t->u.ob3d_parent, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_CLONE:
+            rc = t->u.ob3d_clone == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Clone without its data")
+                     : e_ob3d_clone(b, t->u.ob3d_clone, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_REL_SURF:
+            rc = t->u.ob3d_rel_surf == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_RelSurf without its data")
+                     : e_ob3d_rel_surf(b, t->u.ob3d_rel_surf, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_TIME_STAMP:
+            rc = t->u.ob3d_time_stamp == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_TimeStamp without its data")
+                     : e_ob3d_time_stamp(b, t->u.ob3d_time_stamp, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_CYCLE:
+            rc = t->u.ob3d_cycle == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Cycle without its data")
+                     : e_ob3d_cycle(b, t->u.ob3d_cycle, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_INTERPOLATION:
+            rc = t->u.ob3d_interpolation == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Interpolation without its data")
+                     : e_ob3d_interpolation(b, t->u.ob3d_interpolation, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_TEXTURE:
+            rc = t->u.ob3d_texture == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Texture without its data")
+                     : e_ob3d_texture(b, t->u.ob3d_texture, s, st, err);
+            break;
+        case OB3D_TAG_OB3D_SCRIPT:
+            rc = t->u.ob3d_script == NULL
+                     ? ob3d_fail_model(err, NULL, "OB3D_Script without its data")
+                     : e_ob3d_script(b, t->u.ob3d_script, s, st, err);
+            break;
+        case OB3D_TAG_VERT_POSITION:
+            rc = t->u.vert_position == NULL
+                     ? ob3d_fail_model(err, NULL, "VERT_Position without its data")
+                     : e_vert_position(b, t->u.vert_position, s, st, err);
+            break;
+        case OB3D_TAG_VERT_VELOCITY:
+            rc = t->u.vert_velocity == NULL
+                     ? ob3d_fail_model(err, NULL, "VERT_Velocity without its data")
+                     : e_vert_velocity(b, t->u.vert_velocity, s, st, err);
+            break;
+        case OB3D_TAG_SPLN_BASIS:
+            rc = t->u.spln_basis == NULL
+                     ? ob3d_fail_model(err, NULL, "SPLN_Basis without its data")
+                     : e_spln_basis(b, t->u.spln_basis, s, st, err);
+            break;
+        case OB3D_TAG_SPLN_NURB_ORDER:
+            rc = t->u.spln_nurb_order == NULL
+                     ? ob3d_fail_model(err, NULL, "SPLN_NURB_Order without its data")
+                     : e_spln_nurb_order(b, t->u.spln_nurb_order, s, st, err);
+            break;
+        case OB3D_TAG_SPLN_TRIM_SURF:
+            rc = t->u.spln_trim_surf == NULL
+                     ? ob3d_fail_model(err, NULL, "SPLN_TrimSurf without its data")
+                     : e_spln_trim_surf(b, t->u.spln_trim_surf, s, st, err);
+            break;
+        case OB3D_TAG_SPLN_NURB_KNOTS:
+            rc = t->u.spln_nurb_knots == NULL
+                     ? ob3d_fail_model(err, NULL, "SPLN_NURBKnots without its data")
+                     : e_spln_nurb_knots(b, t->u.spln_nurb_knots, s, st, err);
+            break;
+        case OB3D_TAG_SPLN_NURB_WEIGHTS:
+            rc = t->u.spln_nurb_weights == NULL
+                     ? ob3d_fail_model(err, NULL, "SPLN_NURBWeights without its data")
+                     : e_spln_nurb_weights(b, t->u.spln_nurb_weights, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_POINTS:
+            rc = t->u.prim_points == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_Points without its data")
+                     : e_prim_points(b, t->u.prim_points, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_POLY_SMOOTHING:
+            rc = t->u.prim_poly_smoothing == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_PolySmoothing without its data")
+                     : e_prim_poly_smoothing(b, t->u.prim_poly_smoothing, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_SURF_BASIS:
+            rc = t->u.prim_surf_basis == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_SurfBasis without its data")
+                     : e_prim_surf_basis(b, t->u.prim_surf_basis, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_NURB_ORDER:
+            rc = t->u.prim_nurb_order == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_NURBOrder without its data")
+                     : e_prim_nurb_order(b, t->u.prim_nurb_order, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_CONTOURS:
+            rc = t->u.prim_contours == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_Contours without its data")
+                     : e_prim_contours(b, t->u.prim_contours, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_NURB_KNOTS:
+            rc = t->u.prim_nurb_knots == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_NURBKnots without its data")
+                     : e_prim_nurb_knots(b, t->u.prim_nurb_knots, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_NURB_WEIGHTS:
+            rc = t->u.prim_nurb_weights == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_NURBWeights without its data")
+                     : e_prim_nurb_weights(b, t->u.prim_nurb_weights, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_TEXTURE_SPACE:
+            rc = t->u.prim_texture_space == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_TextureSpace without its data")
+                     : e_prim_texture_space(b, t->u.prim_texture_space, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RECTANGULAR_SOLID:
+            break;
+        case OB3D_TAG_PRIM_ELLIPSOID:
+            break;
+        case OB3D_TAG_PRIM_PRISM:
+            rc = t->u.prim_prism == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_Prism without its data")
+                     : e_prim_prism(b, t->u.prim_prism, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
+            rc = t->u.prim_surface_revolution == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_SurfaceRevolution without its data")
+                     : e_prim_surface_revolution(b, t->u.prim_surface_revolution, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
+            rc = t->u.prim_semi_infinite_space == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_SemiInfiniteSpace without its data")
+                     : e_prim_semi_infinite_space(b, t->u.prim_semi_infinite_space, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_SPHERE:
+            rc = t->u.prim_ri_sphere == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiSphere without its data")
+                     : e_prim_ri_sphere(b, t->u.prim_ri_sphere, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_CONE:
+            rc = t->u.prim_ri_cone == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiCone without its data")
+                     : e_prim_ri_cone(b, t->u.prim_ri_cone, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_DISK:
+            rc = t->u.prim_ri_disk == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiDisk without its data")
+                     : e_prim_ri_disk(b, t->u.prim_ri_disk, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_CYLINDER:
+            rc = t->u.prim_ri_cylinder == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiCylinder without its data")
+                     : e_prim_ri_cylinder(b, t->u.prim_ri_cylinder, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_HYPERBOLOID:
+            rc = t->u.prim_hyperboloid == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_Hyperboloid without its data")
+                     : e_prim_hyperboloid(b, t->u.prim_hyperboloid, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_PARABOLOID:
+            rc = t->u.prim_ri_paraboloid == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiParaboloid without its data")
+                     : e_prim_ri_paraboloid(b, t->u.prim_ri_paraboloid, s, st, err);
+            break;
+        case OB3D_TAG_PRIM_RI_TORUS:
+            rc = t->u.prim_ri_torus == NULL
+                     ? ob3d_fail_model(err, NULL, "PRIM_RiTorus without its data")
+                     : e_prim_ri_torus(b, t->u.prim_ri_torus, s, st, err);
+            break;
+        case OB3D_TAG_HIER_TYPE:
+            rc = t->u.hier_type == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Type without its data")
+                     : e_hier_type(b, t->u.hier_type, s, st, err);
+            break;
+        case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
+            rc = t->u.hier_custom_type_name == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_CustomTypeName without its data")
+                     : e_hier_custom_type_name(b, t->u.hier_custom_type_name, s, st, err);
+            break;
+        case OB3D_TAG_HIER_HIER_STATUS:
+            rc = t->u.hier_hier_status == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_HierStatus without its data")
+                     : e_hier_hier_status(b, t->u.hier_hier_status, s, st, err);
+            break;
+        case OB3D_TAG_HIER_BOUNDING_BOX:
+            rc = t->u.hier_bounding_box == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_BoundingBox without its data")
+                     : e_hier_bounding_box(b, t->u.hier_bounding_box, s, st, err);
+            break;
+        case OB3D_TAG_HIER_LAMP_TYPE:
+            rc = t->u.hier_lamp_type == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_LampType without its data")
+                     : e_hier_lamp_type(b, t->u.hier_lamp_type, s, st, err);
+            break;
+        case OB3D_TAG_HIER_SIZE:
+            rc = t->u.hier_size == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Size without its data")
+                     : e_hier_size(b, t->u.hier_size, s, st, err);
+            break;
+        case OB3D_TAG_HIER_SHEAR:
+            rc = t->u.hier_shear == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Shear without its data")
+                     : e_hier_shear(b, t->u.hier_shear, s, st, err);
+            break;
+        case OB3D_TAG_HIER_LOCAL_ORIGIN:
+            rc = t->u.hier_local_origin == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_LocalOrigin without its data")
+                     : e_hier_local_origin(b, t->u.hier_local_origin, s, st, err);
+            break;
+        case OB3D_TAG_HIER_VELOCITY:
+            rc = t->u.hier_velocity == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Velocity without its data")
+                     : e_hier_velocity(b, t->u.hier_velocity, s, st, err);
+            break;
+        case OB3D_TAG_HIER_AXES:
+            rc = t->u.hier_axes == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Axes without its data")
+                     : e_hier_axes(b, t->u.hier_axes, s, st, err);
+            break;
+        case OB3D_TAG_HIER_YPR_ANGLES:
+            rc = t->u.hier_ypr_angles == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_YPRAngles without its data")
+                     : e_hier_ypr_angles(b, t->u.hier_ypr_angles, s, st, err);
+            break;
+        case OB3D_TAG_HIER_XYZ_ANGLES:
+            rc = t->u.hier_xyz_angles == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_XYZAngles without its data")
+                     : e_hier_xyz_angles(b, t->u.hier_xyz_angles, s, st, err);
+            break;
+        case OB3D_TAG_HIER_TRANSLATE:
+            rc = t->u.hier_translate == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_Translate without its data")
+                     : e_hier_translate(b, t->u.hier_translate, s, st, err);
+            break;
+        case OB3D_TAG_HIER_REL_YPR_ANGLES:
+            rc = t->u.hier_rel_ypr_angles == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_RelYPRAngles without its data")
+                     : e_hier_rel_ypr_angles(b, t->u.hier_rel_ypr_angles, s, st, err);
+            break;
+        case OB3D_TAG_HIER_REL_XYZ_ANGLES:
+            rc = t->u.hier_rel_xyz_angles == NULL
+                     ? ob3d_fail_model(err, NULL, "HIER_RelXYZAngles without its data")
+                     : e_hier_rel_xyz_angles(b, t->u.hier_rel_xyz_angles, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
+            rc = t->u.obsv_observer_hierarchy == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_ObserverHierarchy without its data")
+                     : e_obsv_observer_hierarchy(b, t->u.obsv_observer_hierarchy, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_TARGET_HIERARCHY:
+            rc = t->u.obsv_target_hierarchy == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_TargetHierarchy without its data")
+                     : e_obsv_target_hierarchy(b, t->u.obsv_target_hierarchy, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER:
+            rc = t->u.obsv_observer == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Observer without its data")
+                     : e_obsv_observer(b, t->u.obsv_observer, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_TARGET:
+            rc = t->u.obsv_target == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Target without its data")
+                     : e_obsv_target(b, t->u.obsv_target, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_DISTANCE:
+            rc = t->u.obsv_distance == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Distance without its data")
+                     : e_obsv_distance(b, t->u.obsv_distance, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_ORIENTATION:
+            rc = t->u.obsv_orientation == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Orientation without its data")
+                     : e_obsv_orientation(b, t->u.obsv_orientation, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_TILT:
+            rc = t->u.obsv_tilt == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Tilt without its data")
+                     : e_obsv_tilt(b, t->u.obsv_tilt, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_FIELDOF_VIEW:
+            rc = t->u.obsv_fieldof_view == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_FieldofView without its data")
+                     : e_obsv_fieldof_view(b, t->u.obsv_fieldof_view, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_RECORDING_MEDIUM:
+            rc = t->u.obsv_recording_medium == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_RecordingMedium without its data")
+                     : e_obsv_recording_medium(b, t->u.obsv_recording_medium, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_FOCAL_LENGTH:
+            rc = t->u.obsv_focal_length == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_FocalLength without its data")
+                     : e_obsv_focal_length(b, t->u.obsv_focal_length, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_APERTURE:
+            rc = t->u.obsv_aperture == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Aperture without its data")
+                     : e_obsv_aperture(b, t->u.obsv_aperture, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_STOP_NUMBER:
+            rc = t->u.obsv_stop_number == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_StopNumber without its data")
+                     : e_obsv_stop_number(b, t->u.obsv_stop_number, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_SHUTTER_SPEED:
+            rc = t->u.obsv_shutter_speed == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_ShutterSpeed without its data")
+                     : e_obsv_shutter_speed(b, t->u.obsv_shutter_speed, s, st, err);
+            break;
+        case OB3D_TAG_OBSV_SEPARATION:
+            rc = t->u.obsv_separation == NULL
+                     ? ob3d_fail_model(err, NULL, "OBSV_Separation without its data")
+                     : e_obsv_separation(b, t->u.obsv_separation, s, st, err);
+            break;
+        case OB3D_TAG_DISP_WINDOW_PARMS:
+            rc = t->u.disp_window_parms == NULL
+                     ? ob3d_fail_model(err, NULL, "DISP_WindowParms without its data")
+                     : e_disp_window_parms(b, t->u.disp_window_parms, s, st, err);
+            break;
+        case OB3D_TAG_DISP_VIEW_STATUS:
+            rc = t->u.disp_view_status == NULL
+                     ? ob3d_fail_model(err, NULL, "DISP_ViewStatus without its data")
+                     : e_disp_view_status(b, t->u.disp_view_status, s, st, err);
+            break;
+        case OB3D_TAG_DISP_FRAME_RATE:
+            rc = t->u.disp_frame_rate == NULL
+                     ? ob3d_fail_model(err, NULL, "DISP_FrameRate without its data")
+                     : e_disp_frame_rate(b, t->u.disp_frame_rate, s, st, err);
+            break;
+        case OB3D_TAG_BACK_GROUND_TEXTURE:
+            rc = t->u.back_ground_texture == NULL
+                     ? ob3d_fail_model(err, NULL, "BACK_GroundTexture without its data")
+                     : e_back_ground_texture(b, t->u.back_ground_texture, s, st, err);
+            break;
+        case OB3D_TAG_BACK_SKY_TEXTURE:
+            rc = t->u.back_sky_texture == NULL
+                     ? ob3d_fail_model(err, NULL, "BACK_SkyTexture without its data")
+                     : e_back_sky_texture(b, t->u.back_sky_texture, s, st, err);
+            break;
+        case OB3D_TAG_BACK_ENVIRO_TEXTURE:
+            rc = t->u.back_enviro_texture == NULL
+                     ? ob3d_fail_model(err, NULL, "BACK_EnviroTexture without its data")
+                     : e_back_enviro_texture(b, t->u.back_enviro_texture, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_COLOUR_SIZE:
+            rc = t->u.attr_colour_size == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_ColourSize without its data")
+                     : e_attr_colour_size(b, t->u.attr_colour_size, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_DIFFUSE:
+            rc = t->u.attr_diffuse == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Diffuse without its data")
+                     : e_attr_diffuse(b, t->u.attr_diffuse, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_REFLECT:
+            rc = t->u.attr_reflect == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Reflect without its data")
+                     : e_attr_reflect(b, t->u.attr_reflect, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_TRANSMIT:
+            rc = t->u.attr_transmit == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Transmit without its data")
+                     : e_attr_transmit(b, t->u.attr_transmit, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_AMBIENT:
+            rc = t->u.attr_ambient == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Ambient without its data")
+                     : e_attr_ambient(b, t->u.attr_ambient, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_ILLUMIN:
+            rc = t->u.attr_illumin == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Illumin without its data")
+                     : e_attr_illumin(b, t->u.attr_illumin, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_OPACITY:
+            rc = t->u.attr_opacity == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Opacity without its data")
+                     : e_attr_opacity(b, t->u.attr_opacity, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_INDEX_REFRACT:
+            rc = t->u.attr_index_refract == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_IndexRefract without its data")
+                     : e_attr_index_refract(b, t->u.attr_index_refract, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
+            rc = t->u.attr_spec_high_light == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_SpecHighLight without its data")
+                     : e_attr_spec_high_light(b, t->u.attr_spec_high_light, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
+            rc = t->u.attr_phong_high_light == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_PhongHighLight without its data")
+                     : e_attr_phong_high_light(b, t->u.attr_phong_high_light, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
+            rc = t->u.attr_highlight_colour == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_HighlightColour without its data")
+                     : e_attr_highlight_colour(b, t->u.attr_highlight_colour, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_INTENSITY:
+            rc = t->u.attr_light_intensity == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_LightIntensity without its data")
+                     : e_attr_light_intensity(b, t->u.attr_light_intensity, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_DIRECTION:
+            rc = t->u.attr_light_direction == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_LightDirection without its data")
+                     : e_attr_light_direction(b, t->u.attr_light_direction, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_CONE_LIGHT:
+            rc = t->u.attr_cone_light == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_ConeLight without its data")
+                     : e_attr_cone_light(b, t->u.attr_cone_light, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_AREA_LIGHT:
+            rc = t->u.attr_area_light == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_AreaLight without its data")
+                     : e_attr_area_light(b, t->u.attr_area_light, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_FOG:
+            rc = t->u.attr_fog == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_Fog without its data")
+                     : e_attr_fog(b, t->u.attr_fog, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_DEPTH_CUE:
+            rc = t->u.attr_depth_cue == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_DepthCue without its data")
+                     : e_attr_depth_cue(b, t->u.attr_depth_cue, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
+            rc = t->u.attr_environ_illumin == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_EnvironIllumin without its data")
+                     : e_attr_environ_illumin(b, t->u.attr_environ_illumin, s, st, err);
+            break;
+        case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
+            rc = t->u.attr_env_index_refract == NULL
+                     ? ob3d_fail_model(err, NULL, "ATTR_EnvIndexRefract without its data")
+                     : e_attr_env_index_refract(b, t->u.attr_env_index_refract, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_DEFAULT:
+            rc = t->u.txtr_default == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Default without its data")
+                     : e_txtr_default(b, t->u.txtr_default, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_RENDER_TYPE:
+            rc = t->u.txtr_render_type == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_RenderType without its data")
+                     : e_txtr_render_type(b, t->u.txtr_render_type, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_SPACE:
+            rc = t->u.txtr_space == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Space without its data")
+                     : e_txtr_space(b, t->u.txtr_space, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_BOUNDING_BOX:
+            rc = t->u.txtr_bounding_box == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_BoundingBox without its data")
+                     : e_txtr_bounding_box(b, t->u.txtr_bounding_box, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_CENTER:
+            rc = t->u.txtr_center == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Center without its data")
+                     : e_txtr_center(b, t->u.txtr_center, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_BIT_MAP:
+            rc = t->u.txtr_bit_map == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_BitMap without its data")
+                     : e_txtr_bit_map(b, t->u.txtr_bit_map, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_CHECKER:
+            rc = t->u.txtr_checker == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Checker without its data")
+                     : e_txtr_checker(b, t->u.txtr_checker, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_GRADIENT:
+            rc = t->u.txtr_gradient == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Gradient without its data")
+                     : e_txtr_gradient(b, t->u.txtr_gradient, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_BRICK:
+            rc = t->u.txtr_brick == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Brick without its data")
+                     : e_txtr_brick(b, t->u.txtr_brick, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_WOOD:
+            rc = t->u.txtr_wood == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Wood without its data")
+                     : e_txtr_wood(b, t->u.txtr_wood, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_WAVE:
+            rc = t->u.txtr_wave == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_Wave without its data")
+                     : e_txtr_wave(b, t->u.txtr_wave, s, st, err);
+            break;
+        case OB3D_TAG_TXTR_BUMP_MAP:
+            rc = t->u.txtr_bump_map == NULL
+                     ? ob3d_fail_model(err, NULL, "TXTR_BumpMap without its data")
+                     : e_txtr_bump_map(b, t->u.txtr_bump_map, s, st, err);
+            break;
+        default:
+            rc = ob3d_fail_model(err, NULL, "tag 0x%08lx is not a tag of the schema", (unsigned long)t->id);
+        }
+        if (rc != 0) {
+            ob3d_err_within(err, "/tags/%lu", (unsigned long)k);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------ chunk encoders */
+
+static int ec_pref(ob3d_buf *b, const ob3d_pref_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    {
+        int64_t lines = ob3d_line_count(&c->prefs);
+        if (lines < 0) return ob3d_fail_model(err, "Prefs", "text must end in a newline (R12)");
+        if (lines > 65535) return ob3d_fail_model(err, "Prefs", "too many lines");
+        ob3d_buf_u16(b, (uint16_t)lines);
+    }
+    {
+        uint64_t n = (uint64_t)c->prefs.len;
+        if (n > 4294967295u) return ob3d_fail_model(err, "Prefs", "too long for its ULONG length");
+        ob3d_buf_u32(b, (uint32_t)n);
+    }
+    ob3d_buf_put(b, c->prefs.bytes, c->prefs.len);
+    (void)err;
+    return 0;
+}
+
+static int er_macr(ob3d_buf *b, const ob3d_macr_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)rec->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, rec->name.bytes, rec->name.len);
+    {
+        uint64_t n = (uint64_t)rec->macro.len;
+        if (n > 4294967295u) return ob3d_fail_model(err, "Macro", "too long for its ULONG length");
+        ob3d_buf_u32(b, (uint32_t)n);
+    }
+    {
+        int64_t lines = ob3d_line_count(&rec->macro);
+        if (lines < 0) return ob3d_fail_model(err, "Macro", "text must end in a newline (R12)");
+        if (lines > 65535) return ob3d_fail_model(err, "Macro", "too many lines");
+        ob3d_buf_u16(b, (uint16_t)lines);
+    }
+    ob3d_buf_put(b, rec->macro.bytes, rec->macro.len);
+    return 0;
+}
+
+static int ec_macr(ob3d_buf *b, const ob3d_macr_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_macr_record *rec = &c->records[i];
+        if (er_macr(b, rec, s, NULL, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_sbas(ob3d_buf *b, const ob3d_sbas_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    ob3d_buf_u16(b, (uint16_t)rec->basisnum);
+    ob3d_buf_u16(b, (uint16_t)rec->step);
+    if (ob3d_wr_floats(b, s->coorfloat, rec->basis, 16u, err, "Basis") != 0) return -1;
+    return 0;
+}
+
+static int ec_sbas(ob3d_buf *b, const ob3d_sbas_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_sbas_record *rec = &c->records[i];
+        if (er_sbas(b, rec, s, NULL, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_trgb(ob3d_buf *b, const ob3d_trgb_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)rec->to_rgb_count;
+        if (n % 3u != 0) return ob3d_fail_model(err, "ToRGB", "length must be a multiple of 3");
+        n /= 3u;
+        if (n > 65535u) return ob3d_fail_model(err, "ToRGB", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    if (ob3d_wr_floats(b, s->float_, rec->to_rgb, rec->to_rgb_count, err, "ToRGB") != 0) return -1;
+    return 0;
+}
+
+static int ec_trgb(ob3d_buf *b, const ob3d_trgb_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_trgb_record *rec = &c->records[i];
+        if (er_trgb(b, rec, s, NULL, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_vert(ob3d_buf *b, const ob3d_vert_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_vert(ob3d_buf *b, const ob3d_vert_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_vert_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_vert(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_edge(ob3d_buf *b, const ob3d_edge_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint32_t k;
+        for (k = 0; k < 2u; k++) ob3d_buf_u32(b, (uint32_t)rec->points[k]);
+    }
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_edge(ob3d_buf *b, const ob3d_edge_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_edge_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_edge(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_spln(ob3d_buf *b, const ob3d_spln_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)rec->points_count;
+        if (n > 4294967295u) return ob3d_fail_model(err, "points", "too long for its ULONG length");
+        ob3d_buf_u32(b, (uint32_t)n);
+        st->spln_numpts = (uint32_t)n;
+        st->has_spln_numpts = 1;
+    }
+    {
+        uint32_t k;
+        for (k = 0; k < rec->points_count; k++) ob3d_buf_u32(b, (uint32_t)rec->points[k]);
+    }
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_spln(ob3d_buf *b, const ob3d_spln_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_spln_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_spln(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_prim(ob3d_buf *b, const ob3d_prim_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_prim(ob3d_buf *b, const ob3d_prim_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_prim_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_prim(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_hier(ob3d_buf *b, const ob3d_hier_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_hier(ob3d_buf *b, const ob3d_hier_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_hier_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_hier(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_attr(ob3d_buf *b, const ob3d_attr_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_attr(ob3d_buf *b, const ob3d_attr_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_attr_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_attr(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_txtr(ob3d_buf *b, const ob3d_txtr_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    {
+        uint64_t n = (uint64_t)rec->name.len;
+        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        ob3d_buf_u16(b, (uint16_t)n);
+    }
+    ob3d_buf_put(b, rec->name.bytes, rec->name.len);
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_txtr(ob3d_buf *b, const ob3d_txtr_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_txtr_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_txtr(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int ec_back(ob3d_buf *b, const ob3d_back_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    rec_state state;
+    rec_state *st = &state;
+    state_init(st);
+    if (e_tags(b, &c->tags, s, st, err) != 0) return -1;
+    (void)err;
+    return 0;
+}
+
+static int er_obsv(ob3d_buf *b, const ob3d_obsv_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_obsv(ob3d_buf *b, const ob3d_obsv_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_obsv_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_obsv(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int er_disp(ob3d_buf *b, const ob3d_disp_record *rec, const ob3d_settings *s, rec_state *st,
+                   ob3d_error *err) {
+    (void)s;
+    (void)st;
+    (void)err;
+    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    return 0;
+}
+
+static int ec_disp(ob3d_buf *b, const ob3d_disp_chunk *c, const ob3d_settings *s, ob3d_error *err) {
+    (void)s;
+    uint32_t i;
+    if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
+    ob3d_buf_u32(b, c->count);
+    for (i = 0; i < c->count; i++) {
+        const ob3d_disp_record *rec = &c->records[i];
+        rec_state state;
+        rec_state *st = &state;
+        state_init(st);
+        if (er_disp(b, rec, s, st, err) != 0) {
+            ob3d_err_within(err, "/records/%lu", (unsigned long)i);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static int encode_chunk(ob3d_buf *b, const ob3d_chunk *ch, const ob3d_settings *s, ob3d_error *err) {
+    switch (ch->kind) {
+    case OB3D_CHUNK_RAW:
+        if (ch->u.raw.len != 0 && ch->u.raw.data == NULL) return ob3d_fail_model(err, "raw", "raw data missing");
+        ob3d_buf_put(b, ch->u.raw.data, ch->u.raw.len);
+        return 0;
+    case OB3D_CHUNK_PREF:
+        if (ch->u.pref == NULL) return ob3d_fail_model(err, NULL, "PREF chunk without its data");
+        if (memcmp(ch->id, "PREF", 4) != 0) return ob3d_fail_model(err, "id", "a PREF chunk must have the ID PREF");
+        return ec_pref(b, ch->u.pref, s, err);
+    case OB3D_CHUNK_MACR:
+        if (ch->u.macr == NULL) return ob3d_fail_model(err, NULL, "MACR chunk without its data");
+        if (memcmp(ch->id, "MACR", 4) != 0) return ob3d_fail_model(err, "id", "a MACR chunk must have the ID MACR");
+        return ec_macr(b, ch->u.macr, s, err);
+    case OB3D_CHUNK_SBAS:
+        if (ch->u.sbas == NULL) return ob3d_fail_model(err, NULL, "SBAS chunk without its data");
+        if (memcmp(ch->id, "SBAS", 4) != 0) return ob3d_fail_model(err, "id", "a SBAS chunk must have the ID SBAS");
+        return ec_sbas(b, ch->u.sbas, s, err);
+    case OB3D_CHUNK_TRGB:
+        if (ch->u.trgb == NULL) return ob3d_fail_model(err, NULL, "TRGB chunk without its data");
+        if (memcmp(ch->id, "TRGB", 4) != 0) return ob3d_fail_model(err, "id", "a TRGB chunk must have the ID TRGB");
+        return ec_trgb(b, ch->u.trgb, s, err);
+    case OB3D_CHUNK_VERT:
+        if (ch->u.vert == NULL) return ob3d_fail_model(err, NULL, "VERT chunk without its data");
+        if (memcmp(ch->id, "VERT", 4) != 0) return ob3d_fail_model(err, "id", "a VERT chunk must have the ID VERT");
+        return ec_vert(b, ch->u.vert, s, err);
+    case OB3D_CHUNK_EDGE:
+        if (ch->u.edge == NULL) return ob3d_fail_model(err, NULL, "EDGE chunk without its data");
+        if (memcmp(ch->id, "EDGE", 4) != 0) return ob3d_fail_model(err, "id", "a EDGE chunk must have the ID EDGE");
+        return ec_edge(b, ch->u.edge, s, err);
+    case OB3D_CHUNK_SPLN:
+        if (ch->u.spln == NULL) return ob3d_fail_model(err, NULL, "SPLN chunk without its data");
+        if (memcmp(ch->id, "SPLN", 4) != 0) return ob3d_fail_model(err, "id", "a SPLN chunk must have the ID SPLN");
+        return ec_spln(b, ch->u.spln, s, err);
+    case OB3D_CHUNK_PRIM:
+        if (ch->u.prim == NULL) return ob3d_fail_model(err, NULL, "PRIM chunk without its data");
+        if (memcmp(ch->id, "PRIM", 4) != 0) return ob3d_fail_model(err, "id", "a PRIM chunk must have the ID PRIM");
+        return ec_prim(b, ch->u.prim, s, err);
+    case OB3D_CHUNK_HIER:
+        if (ch->u.hier == NULL) return ob3d_fail_model(err, NULL, "HIER chunk without its data");
+        if (memcmp(ch->id, "HIER", 4) != 0) return ob3d_fail_model(err, "id", "a HIER chunk must have the ID HIER");
+        return ec_hier(b, ch->u.hier, s, err);
+    case OB3D_CHUNK_ATTR:
+        if (ch->u.attr == NULL) return ob3d_fail_model(err, NULL, "ATTR chunk without its data");
+        if (memcmp(ch->id, "ATTR", 4) != 0) return ob3d_fail_model(err, "id", "a ATTR chunk must have the ID ATTR");
+        return ec_attr(b, ch->u.attr, s, err);
+    case OB3D_CHUNK_TXTR:
+        if (ch->u.txtr == NULL) return ob3d_fail_model(err, NULL, "TXTR chunk without its data");
+        if (memcmp(ch->id, "TXTR", 4) != 0) return ob3d_fail_model(err, "id", "a TXTR chunk must have the ID TXTR");
+        return ec_txtr(b, ch->u.txtr, s, err);
+    case OB3D_CHUNK_BACK:
+        if (ch->u.back == NULL) return ob3d_fail_model(err, NULL, "BACK chunk without its data");
+        if (memcmp(ch->id, "BACK", 4) != 0) return ob3d_fail_model(err, "id", "a BACK chunk must have the ID BACK");
+        return ec_back(b, ch->u.back, s, err);
+    case OB3D_CHUNK_OBSV:
+        if (ch->u.obsv == NULL) return ob3d_fail_model(err, NULL, "OBSV chunk without its data");
+        if (memcmp(ch->id, "OBSV", 4) != 0) return ob3d_fail_model(err, "id", "a OBSV chunk must have the ID OBSV");
+        return ec_obsv(b, ch->u.obsv, s, err);
+    case OB3D_CHUNK_DISP:
+        if (ch->u.disp == NULL) return ob3d_fail_model(err, NULL, "DISP chunk without its data");
+        if (memcmp(ch->id, "DISP", 4) != 0) return ob3d_fail_model(err, "id", "a DISP chunk must have the ID DISP");
+        return ec_disp(b, ch->u.disp, s, err);
+    }
+    return ob3d_fail_model(err, NULL, "an unknown chunk kind");
+}
+
+int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err) {
+    uint32_t k;
+    long seen = -1;
+    default_settings(out);
+    for (k = 0; k < doc->count; k++) {
+        const ob3d_chunk *ch = &doc->chunks[k];
+        size_t bad_line = 0;
+        char msg[160];
+        if (ch->kind != OB3D_CHUNK_PREF) continue;
+        if (seen >= 0) {
+            ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
+            return -1;
+        }
+        seen = (long)k;
+        if (ch->u.pref == NULL) continue;
+        if (settings_from_text(&ch->u.pref->prefs, out, &bad_line, msg, sizeof msg) != 0) {
+            ob3d_fail_model(err, "Prefs", "%s", msg);
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
+    ob3d_settings settings;
+    size_t start = b->len;
+    uint32_t k;
+    memset(err, 0, sizeof *err);
+    if (ob3d_settings_of(doc, &settings, err) != 0) return -1;
+    ob3d_buf_put(b, "FORM\0\0\0\0OB3D", 12);
+    for (k = 0; k < doc->count; k++) {
+        const ob3d_chunk *ch = &doc->chunks[k];
+        size_t at = b->len, size;
+        ob3d_buf_put(b, ch->id, 4);
+        ob3d_buf_u32(b, 0);
+        if (encode_chunk(b, ch, &settings, err) != 0) {
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
+            b->len = start;
+            return -1;
+        }
+        size = b->len - at - 8;
+        if (size > 0xFFFFFFFFu) {
+            b->len = start;
+            ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
+            return -1;
+        }
+        ob3d_buf_patch_u32(b, at + 4, (uint32_t)size);
+        if (size & 1u) ob3d_buf_u8(b, 0);
+    }
+    if (b->len - start - 8 > 0xFFFFFFFFu) {
+        b->len = start;
+        return ob3d_fail_model(err, "chunks", "a FORM larger than 4 GiB cannot be framed");
+    }
+    ob3d_buf_patch_u32(b, start + 4, (uint32_t)(b->len - start - 8));
+    if (b->failed) return ob3d_fail_model(err, NULL, "out of memory");
+    return 0;
+}

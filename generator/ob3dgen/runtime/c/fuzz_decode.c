@@ -1,0 +1,73 @@
+/* libFuzzer target: decode arbitrary bytes; when decoding succeeds, encode
+ * must succeed and decoding the result must give the same OB3D-JSON.
+ *
+ *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
+ *   ./fuzz_decode -max_total_time=600 corpus/
+ *
+ * Built with -DOB3D_FUZZ_MAIN it is a plain program that replays files
+ * given on the command line, for the seed corpus without a fuzzer. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ob3d.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    ob3d_doc *doc = NULL, *again = NULL;
+    ob3d_error err;
+    ob3d_buf bytes = {NULL, 0, 0, 0}, json1 = {NULL, 0, 0, 0}, json2 = {NULL, 0, 0, 0};
+    ob3d_options lenient;
+    lenient.lenient = 1;
+    if (ob3d_decode(data, size, NULL, &doc, &err) == 0) {
+        if (ob3d_encode(doc, &bytes, &err) != 0) abort();
+        if (ob3d_decode(bytes.data, bytes.len, NULL, &again, &err) != 0) abort();
+        ob3d_to_json(doc, &json1);
+        ob3d_to_json(again, &json2);
+        if (json1.len != json2.len || memcmp(json1.data, json2.data, json1.len) != 0) abort();
+        /* the canonical JSON parses back to the same bytes */
+        ob3d_doc_free(again);
+        again = NULL;
+        if (ob3d_from_json(json1.data, json1.len, &again, &err) != 0) abort();
+        ob3d_buf_free(&json2);
+        if (ob3d_encode(again, &json2, &err) != 0) abort();
+        if (json2.len != bytes.len || memcmp(json2.data, bytes.data, bytes.len) != 0) abort();
+    } else if (err.category == OB3D_ERR_NONE) {
+        abort();
+    }
+    ob3d_doc_free(doc);
+    ob3d_doc_free(again);
+    doc = again = NULL;
+    /* lenient decoding must never fail where strict succeeds, nor crash */
+    if (ob3d_decode(data, size, &lenient, &doc, &err) == 0) {
+        ob3d_buf_free(&bytes);
+        if (ob3d_encode(doc, &bytes, &err) != 0) abort();
+    }
+    ob3d_doc_free(doc);
+    ob3d_buf_free(&bytes);
+    ob3d_buf_free(&json1);
+    ob3d_buf_free(&json2);
+    return 0;
+}
+
+#ifdef OB3D_FUZZ_MAIN
+int main(int argc, char **argv) {
+    int i;
+    for (i = 1; i < argc; i++) {
+        FILE *f = fopen(argv[i], "rb");
+        uint8_t *buf;
+        long n;
+        if (f == NULL) continue;
+        fseek(f, 0, SEEK_END);
+        n = ftell(f);
+        fseek(f, 0, SEEK_SET);
+        buf = (uint8_t *)malloc(n > 0 ? (size_t)n : 1u);
+        if (buf != NULL && fread(buf, 1, (size_t)n, f) == (size_t)n) LLVMFuzzerTestOneInput(buf, (size_t)n);
+        free(buf);
+        fclose(f);
+    }
+    printf("replayed %d files\n", argc - 1);
+    return 0;
+}
+#endif

@@ -1,0 +1,91 @@
+/* ob3d-c: the C codec's command line.
+ *
+ *   ob3d-c decode FILE [--lenient]   OB3D-JSON on stdout
+ *   ob3d-c encode FILE.json -o OUT   the file's bytes (OUT may be -)
+ *
+ * Errors go to stderr as "category at offset N: message (path)", exit 1. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ob3d.h"
+
+static int read_file(const char *path, uint8_t **data, size_t *len) {
+    FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    uint8_t *buf = NULL;
+    size_t cap = 0, n = 0;
+    if (f == NULL) return -1;
+    for (;;) {
+        size_t got;
+        if (n == cap) {
+            uint8_t *grown;
+            cap = cap ? cap * 2 : 65536;
+            grown = (uint8_t *)realloc(buf, cap);
+            if (grown == NULL) {
+                free(buf);
+                if (f != stdin) fclose(f);
+                return -1;
+            }
+            buf = grown;
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0) break;
+    }
+    if (f != stdin) fclose(f);
+    *data = buf;
+    *len = n;
+    return 0;
+}
+
+static int report(const ob3d_error *err) {
+    char line[600];
+    ob3d_error_format(err, line, sizeof line);
+    fprintf(stderr, "%s\n", line);
+    return 1;
+}
+
+static int usage(void) {
+    fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n");
+    return 2;
+}
+
+int main(int argc, char **argv) {
+    uint8_t *data = NULL;
+    size_t len = 0;
+    ob3d_doc *doc = NULL;
+    ob3d_error err;
+    ob3d_buf out = {NULL, 0, 0, 0};
+    int rc;
+    if (argc < 3) return usage();
+    if (read_file(argv[2], &data, &len) != 0) {
+        fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);
+        return 2;
+    }
+    if (strcmp(argv[1], "decode") == 0) {
+        ob3d_options options;
+        options.lenient = argc > 3 && strcmp(argv[3], "--lenient") == 0;
+        rc = ob3d_decode(data, len, &options, &doc, &err);
+        if (rc == 0) rc = ob3d_to_json(doc, &out);
+        if (rc == 0) fwrite(out.data, 1, out.len, stdout);
+    } else if (strcmp(argv[1], "encode") == 0 && argc == 5 && strcmp(argv[3], "-o") == 0) {
+        rc = ob3d_from_json(data, len, &doc, &err);
+        if (rc == 0) rc = ob3d_encode(doc, &out, &err);
+        if (rc == 0) {
+            FILE *f = strcmp(argv[4], "-") == 0 ? stdout : fopen(argv[4], "wb");
+            if (f == NULL || fwrite(out.data, 1, out.len, f) != out.len) {
+                fprintf(stderr, "ob3d-c: cannot write %s\n", argv[4]);
+                rc = 2;
+            }
+            if (f != NULL && f != stdout) fclose(f);
+        }
+    } else {
+        free(data);
+        return usage();
+    }
+    if (rc == -1) rc = report(&err);
+    ob3d_buf_free(&out);
+    ob3d_doc_free(doc);
+    free(data);
+    return rc;
+}

@@ -1,0 +1,1128 @@
+/* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
+#include "ob3d_rt.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ------------------------------------------------------------ arena */
+
+typedef struct ob3d_block {
+    struct ob3d_block *next;
+    size_t size;
+    size_t used;
+    /* data follows, 8-aligned */
+} ob3d_block;
+
+struct ob3d_arena {
+    ob3d_block *head;
+    size_t total;
+};
+
+#define OB3D_BLOCK_HEADER ((sizeof(ob3d_block) + 7u) & ~(size_t)7u)
+#define OB3D_BLOCK_MIN ((size_t)64 * 1024)
+
+ob3d_arena *ob3d_arena_new(void) {
+    ob3d_arena *a = (ob3d_arena *)calloc(1, sizeof(ob3d_arena));
+    return a;
+}
+
+void *ob3d_arena_alloc(ob3d_arena *a, size_t size) {
+    size_t need = (size + 7u) & ~(size_t)7u;
+    ob3d_block *b;
+    if (need < size) return NULL;
+    if (need == 0) need = 8;
+    b = a->head;
+    if (b == NULL || b->size - b->used < need) {
+        size_t cap = need > OB3D_BLOCK_MIN ? need : OB3D_BLOCK_MIN;
+        if (cap > SIZE_MAX - OB3D_BLOCK_HEADER) return NULL;
+        b = (ob3d_block *)malloc(OB3D_BLOCK_HEADER + cap);
+        if (b == NULL) return NULL;
+        b->size = cap;
+        b->used = 0;
+        b->next = a->head;
+        a->head = b;
+    }
+    {
+        void *p = (uint8_t *)b + OB3D_BLOCK_HEADER + b->used;
+        b->used += need;
+        a->total += need;
+        return p;
+    }
+}
+
+void *ob3d_arena_array(ob3d_arena *a, size_t n, size_t size) {
+    if (size != 0 && n > SIZE_MAX / size) return NULL;
+    return ob3d_arena_alloc(a, n * size);
+}
+
+void ob3d_arena_free(ob3d_arena *a) {
+    ob3d_block *b;
+    if (a == NULL) return;
+    b = a->head;
+    while (b != NULL) {
+        ob3d_block *next = b->next;
+        free(b);
+        b = next;
+    }
+    free(a);
+}
+
+size_t ob3d_arena_used(const ob3d_arena *a) { return a->total; }
+
+/* ------------------------------------------------------------ errors */
+
+int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, const char *path, const char *fmt,
+              ...) {
+    va_list ap;
+    err->category = category;
+    err->has_offset = 1;
+    err->offset = offset;
+    err->where[0] = '\0';
+    snprintf(err->path, sizeof err->path, "%s", path ? path : "");
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...) {
+    va_list ap;
+    err->category = OB3D_ERR_BAD_MODEL;
+    err->has_offset = 0;
+    err->offset = 0;
+    err->path[0] = '\0';
+    if (field != NULL && field[0] != '\0') {
+        snprintf(err->where, sizeof err->where, "/%s", field);
+    } else {
+        err->where[0] = '\0';
+    }
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+void ob3d_err_within_str(ob3d_error *err, const char *segment) {
+    char tmp[sizeof err->where];
+    int n = snprintf(tmp, sizeof tmp, "%s%s", segment, err->where);
+    if (n < 0) return;
+    memcpy(err->where, tmp, sizeof tmp);
+}
+
+void ob3d_err_within(ob3d_error *err, const char *fmt, unsigned long index) {
+    char seg[48];
+    int n = snprintf(seg, sizeof seg, fmt, index);
+    if (n < 0) return;
+    ob3d_err_within_str(err, seg);
+}
+
+size_t ob3d_error_format(const ob3d_error *err, char *out, size_t size) {
+    int n;
+    const char *name = ob3d_error_category_name(err->category);
+    if (err->has_offset) {
+        n = snprintf(out, size, "%s at offset %llu: %s", name, (unsigned long long)err->offset, err->message);
+    } else {
+        n = snprintf(out, size, "%s at %s: %s", name, err->where[0] ? err->where : "/", err->message);
+    }
+    if (n >= 0 && err->path[0] != '\0' && (size_t)n < size) {
+        int m = snprintf(out + n, size - (size_t)n, " (%s)", err->path);
+        if (m > 0) n += m;
+    }
+    return n < 0 ? 0 : (size_t)n;
+}
+
+/* ------------------------------------------------------------ floats */
+
+static double bits_to_double(uint64_t bits) {
+    double d;
+    memcpy(&d, &bits, sizeof d);
+    return d;
+}
+
+static float bits_to_single(uint32_t bits) {
+    float f;
+    memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+static int msb64(uint64_t v) {
+    int n = 0;
+    while (v >>= 1) n++;
+    return n;
+}
+
+/* The nearest double of a 68881 extended value (R7), rounding half to even:
+ * value = mantissa * 2^(exponent - 16383 - 63) for every finite exponent. */
+static double extended_to_double(uint32_t high, uint64_t mantissa) {
+    int negative = (int)(high >> 31);
+    int exponent = (int)((high >> 16) & 0x7FFFu);
+    uint64_t out;
+    int e;
+    if (exponent == 0x7FFF) {
+        if ((mantissa & 0x7FFFFFFFFFFFFFFFull) == 0) return negative ? -HUGE_VAL : HUGE_VAL;
+        return NAN;
+    }
+    if (mantissa == 0) return negative ? -0.0 : 0.0;
+    {
+        int shift = 63 - msb64(mantissa);
+        mantissa <<= shift;
+        /* value = mantissa * 2^(e - 63), mantissa's top bit set */
+        e = exponent - 16383 - shift;
+    }
+    if (e > 1023) {
+        out = 0x7FF0000000000000ull;
+    } else if (e >= -1022) {
+        uint64_t q = mantissa >> 11;
+        uint64_t rem = mantissa & 0x7FFu;
+        if (rem > 0x400u || (rem == 0x400u && (q & 1u))) q++;
+        if (q == (1ull << 53)) {
+            q >>= 1;
+            e++;
+        }
+        if (e > 1023) {
+            out = 0x7FF0000000000000ull;
+        } else {
+            out = ((uint64_t)(e + 1023) << 52) | (q & 0xFFFFFFFFFFFFFull);
+        }
+    } else {
+        /* subnormal: k * 2^-1074 with k = mantissa * 2^(e - 63 + 1074) */
+        int s = -1011 - e;
+        uint64_t k, rem, half;
+        if (s > 64) {
+            out = 0;
+        } else {
+            if (s == 64) {
+                k = 0;
+                rem = mantissa;
+                half = 1ull << 63;
+            } else {
+                k = mantissa >> s;
+                rem = mantissa & ((1ull << s) - 1u);
+                half = 1ull << (s - 1);
+            }
+            if (rem > half || (rem == half && (k & 1u))) k++;
+            out = k;
+        }
+    }
+    if (negative) out |= 0x8000000000000000ull;
+    return bits_to_double(out);
+}
+
+/* R8: [+-]?(digits[.digits*]|.digits)([eE][+-]?digits)? and nothing else. */
+static int is_decimal(const uint8_t *s, uint32_t n) {
+    uint32_t i = 0;
+    int digits = 0;
+    if (i < n && (s[i] == '+' || s[i] == '-')) i++;
+    while (i < n && s[i] >= '0' && s[i] <= '9') {
+        i++;
+        digits++;
+    }
+    if (i < n && s[i] == '.') {
+        i++;
+        while (i < n && s[i] >= '0' && s[i] <= '9') {
+            i++;
+            digits++;
+        }
+    }
+    if (digits == 0) return 0;
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        int exp_digits = 0;
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-')) i++;
+        while (i < n && s[i] >= '0' && s[i] <= '9') {
+            i++;
+            exp_digits++;
+        }
+        if (exp_digits == 0) return 0;
+    }
+    return i == n;
+}
+
+double ob3d_float_value(const ob3d_float *f) {
+    switch ((ob3d_encoding)f->encoding) {
+    case OB3D_ENC_IEEE_SINGLE:
+        return (double)bits_to_single((uint32_t)f->v.bits);
+    case OB3D_ENC_IEEE_DOUBLE:
+        return bits_to_double(f->v.bits);
+    case OB3D_ENC_M68K_EXTENDED:
+        return extended_to_double(f->aux, f->v.bits);
+    case OB3D_ENC_CHARSTRING: {
+        char tmp[64];
+        if (f->aux >= sizeof tmp || !is_decimal(f->v.text, f->aux)) return NAN;
+        memcpy(tmp, f->v.text, f->aux);
+        tmp[f->aux] = '\0';
+        return strtod(tmp, NULL);
+    }
+    case OB3D_ENC_UINT8:
+    case OB3D_ENC_UINT16:
+    case OB3D_ENC_UINT32:
+        return (double)f->v.bits;
+    }
+    return NAN;
+}
+
+ob3d_float ob3d_float_single(uint32_t bits) {
+    ob3d_float f;
+    f.v.bits = bits;
+    f.aux = 0;
+    f.encoding = OB3D_ENC_IEEE_SINGLE;
+    return f;
+}
+
+ob3d_float ob3d_float_double(uint64_t bits) {
+    ob3d_float f;
+    f.v.bits = bits;
+    f.aux = 0;
+    f.encoding = OB3D_ENC_IEEE_DOUBLE;
+    return f;
+}
+
+ob3d_float ob3d_float_extended(uint32_t high, uint64_t mantissa) {
+    ob3d_float f;
+    f.v.bits = mantissa;
+    f.aux = high;
+    f.encoding = OB3D_ENC_M68K_EXTENDED;
+    return f;
+}
+
+size_t ob3d_float_size(const ob3d_float *f) {
+    switch ((ob3d_encoding)f->encoding) {
+    case OB3D_ENC_IEEE_SINGLE:
+    case OB3D_ENC_UINT32:
+        return 4;
+    case OB3D_ENC_IEEE_DOUBLE:
+        return 8;
+    case OB3D_ENC_M68K_EXTENDED:
+        return 12;
+    case OB3D_ENC_CHARSTRING:
+        return 2u + (size_t)f->aux;
+    case OB3D_ENC_UINT8:
+        return 1;
+    case OB3D_ENC_UINT16:
+        return 2;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------ reading */
+
+static uint16_t be16(const uint8_t *p) { return (uint16_t)(((unsigned)p[0] << 8) | p[1]); }
+static uint32_t be32(const uint8_t *p) {
+    return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
+}
+static uint64_t be64(const uint8_t *p) { return ((uint64_t)be32(p) << 32) | be32(p + 4); }
+
+static int short_read(ob3d_reader *r, size_t n, const char *path) {
+    return ob3d_fail(r->err, OB3D_ERR_TRUNCATED, r->pos, path, "%lu bytes needed, %lu left in the chunk",
+                     (unsigned long)n, (unsigned long)(r->end - r->pos));
+}
+
+#define OB3D_NEED(r, n, path)                                                                                \
+    do {                                                                                                     \
+        if ((r)->end - (r)->pos < (size_t)(n)) return short_read((r), (size_t)(n), (path));                  \
+    } while (0)
+
+int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path) {
+    OB3D_NEED(r, 1, path);
+    *out = r->buf[r->pos];
+    r->pos += 1;
+    return 0;
+}
+
+int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path) {
+    OB3D_NEED(r, 2, path);
+    *out = be16(r->buf + r->pos);
+    r->pos += 2;
+    return 0;
+}
+
+int ob3d_rd_i16(ob3d_reader *r, int16_t *out, const char *path) {
+    uint16_t u = 0;
+    if (ob3d_rd_u16(r, &u, path) != 0) return -1;
+    *out = (int16_t)(u ^ 0x8000u) ^ (int16_t)INT16_MIN;
+    return 0;
+}
+
+int ob3d_rd_u32(ob3d_reader *r, uint32_t *out, const char *path) {
+    OB3D_NEED(r, 4, path);
+    *out = be32(r->buf + r->pos);
+    r->pos += 4;
+    return 0;
+}
+
+int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path) {
+    uint32_t u = 0;
+    if (ob3d_rd_u32(r, &u, path) != 0) return -1;
+    *out = (int32_t)(u ^ 0x80000000u) ^ (int32_t)INT32_MIN;
+    return 0;
+}
+
+int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
+    uint64_t left = (uint64_t)(r->end - r->pos);
+    if (elem_min != 0 && n > left / elem_min) {
+        return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left",
+                         what, (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
+    }
+    return 0;
+}
+
+static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *path) {
+    void *p = ob3d_arena_array(r->arena, n == 0 ? 1 : n, size);
+    if (p == NULL) ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "out of memory for %lu elements",
+                             (unsigned long)n);
+    return p;
+}
+
+#define OB3D_READ_INTS(name, type, size, conv)                                                               \
+    int name(ob3d_reader *r, uint32_t n, type **out, const char *path) {                                     \
+        type *p;                                                                                             \
+        uint32_t i;                                                                                          \
+        const uint8_t *src;                                                                                  \
+        if ((uint64_t)n * (size) > (uint64_t)(r->end - r->pos)) return short_read(r, (size_t)n * (size), path); \
+        p = (type *)alloc_array(r, n, sizeof(type), path);                                                   \
+        if (p == NULL) return -1;                                                                            \
+        src = r->buf + r->pos;                                                                               \
+        for (i = 0; i < n; i++) p[i] = conv(src + (size_t)i * (size));                                       \
+        r->pos += (size_t)n * (size);                                                                        \
+        *out = p;                                                                                            \
+        return 0;                                                                                            \
+    }
+
+static uint8_t get_u8(const uint8_t *p) { return p[0]; }
+static int16_t get_i16(const uint8_t *p) { return (int16_t)(be16(p) ^ 0x8000u) ^ (int16_t)INT16_MIN; }
+static int32_t get_i32(const uint8_t *p) { return (int32_t)(be32(p) ^ 0x80000000u) ^ (int32_t)INT32_MIN; }
+
+OB3D_READ_INTS(ob3d_rd_u8s, uint8_t, 1u, get_u8)
+OB3D_READ_INTS(ob3d_rd_u16s, uint16_t, 2u, be16)
+OB3D_READ_INTS(ob3d_rd_i16s, int16_t, 2u, get_i16)
+OB3D_READ_INTS(ob3d_rd_u32s, uint32_t, 4u, be32)
+OB3D_READ_INTS(ob3d_rd_i32s, int32_t, 4u, get_i32)
+
+int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
+    uint8_t *p;
+    if ((uint64_t)n > (uint64_t)(r->end - r->pos)) {
+        return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "text of %lu bytes, %lu left in the chunk",
+                         (unsigned long)n, (unsigned long)(r->end - r->pos));
+    }
+    p = (uint8_t *)alloc_array(r, n, 1, path);
+    if (p == NULL) return -1;
+    if (n) memcpy(p, r->buf + r->pos, n);
+    r->pos += n;
+    out->len = n;
+    out->bytes = p;
+    return 0;
+}
+
+int ob3d_check_lines(ob3d_reader *r, const ob3d_text *text, uint32_t declared, size_t offset, const char *path) {
+    uint32_t lines = 0, i;
+    if (text->len > 0 && text->bytes[text->len - 1] != '\n') {
+        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, offset, path, "the text does not end in a newline (R12)");
+    }
+    for (i = 0; i < text->len; i++) lines += text->bytes[i] == '\n';
+    if (lines != declared) {
+        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, offset, path, "%lu lines declared, the text has %lu (R12)",
+                         (unsigned long)declared, (unsigned long)lines);
+    }
+    return 0;
+}
+
+int ob3d_rd_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path) {
+    uint32_t i;
+    size_t size = 0;
+    switch (enc) {
+    case OB3D_ENC_IEEE_SINGLE:
+    case OB3D_ENC_UINT32:
+        size = 4;
+        break;
+    case OB3D_ENC_IEEE_DOUBLE:
+        size = 8;
+        break;
+    case OB3D_ENC_M68K_EXTENDED:
+        size = 12;
+        break;
+    case OB3D_ENC_UINT8:
+        size = 1;
+        break;
+    case OB3D_ENC_UINT16:
+        size = 2;
+        break;
+    case OB3D_ENC_CHARSTRING:
+        size = 0;
+        break;
+    }
+    if (size != 0) {
+        const uint8_t *p;
+        if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return short_read(r, (size_t)n * size, path);
+        p = r->buf + r->pos;
+        for (i = 0; i < n; i++, p += size) {
+            out[i].encoding = (uint8_t)enc;
+            out[i].aux = 0;
+            switch (enc) {
+            case OB3D_ENC_IEEE_SINGLE:
+            case OB3D_ENC_UINT32:
+                out[i].v.bits = be32(p);
+                break;
+            case OB3D_ENC_IEEE_DOUBLE:
+                out[i].v.bits = be64(p);
+                break;
+            case OB3D_ENC_M68K_EXTENDED:
+                out[i].aux = be32(p);
+                out[i].v.bits = be64(p + 4);
+                break;
+            case OB3D_ENC_UINT8:
+                out[i].v.bits = p[0];
+                break;
+            case OB3D_ENC_UINT16:
+                out[i].v.bits = be16(p);
+                break;
+            case OB3D_ENC_CHARSTRING:
+                break;
+            }
+        }
+        r->pos += (size_t)n * size;
+        return 0;
+    }
+    for (i = 0; i < n; i++) {
+        uint16_t len = 0;
+        ob3d_text t;
+        if (ob3d_rd_u16(r, &len, path) != 0) return -1;
+        if (ob3d_rd_text(r, len, &t, path) != 0) return -1;
+        out[i].encoding = OB3D_ENC_CHARSTRING;
+        out[i].aux = t.len;
+        out[i].v.text = t.bytes;
+    }
+    return 0;
+}
+
+int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float **out, const char *path) {
+    ob3d_float *p = (ob3d_float *)alloc_array(r, n, sizeof(ob3d_float), path);
+    if (p == NULL) return -1;
+    *out = p;
+    return ob3d_rd_floats(r, enc, n, p, path);
+}
+
+/* ------------------------------------------------------------ writing */
+
+void ob3d_buf_reserve(ob3d_buf *b, size_t extra) {
+    size_t cap;
+    uint8_t *p;
+    if (b->failed || b->cap - b->len >= extra) return;
+    if (extra > SIZE_MAX - b->len) {
+        b->failed = 1;
+        return;
+    }
+    cap = b->cap ? b->cap : 256;
+    while (cap - b->len < extra) {
+        if (cap > SIZE_MAX / 2) {
+            cap = b->len + extra;
+            break;
+        }
+        cap *= 2;
+    }
+    p = (uint8_t *)realloc(b->data, cap);
+    if (p == NULL) {
+        b->failed = 1;
+        return;
+    }
+    b->data = p;
+    b->cap = cap;
+}
+
+void ob3d_buf_put(ob3d_buf *b, const void *data, size_t n) {
+    ob3d_buf_reserve(b, n);
+    if (b->failed || n == 0) return;
+    memcpy(b->data + b->len, data, n);
+    b->len += n;
+}
+
+void ob3d_buf_u8(ob3d_buf *b, uint8_t v) { ob3d_buf_put(b, &v, 1); }
+
+void ob3d_buf_u16(ob3d_buf *b, uint16_t v) {
+    uint8_t p[2];
+    p[0] = (uint8_t)(v >> 8);
+    p[1] = (uint8_t)v;
+    ob3d_buf_put(b, p, 2);
+}
+
+void ob3d_buf_u32(ob3d_buf *b, uint32_t v) {
+    uint8_t p[4];
+    p[0] = (uint8_t)(v >> 24);
+    p[1] = (uint8_t)(v >> 16);
+    p[2] = (uint8_t)(v >> 8);
+    p[3] = (uint8_t)v;
+    ob3d_buf_put(b, p, 4);
+}
+
+void ob3d_buf_str(ob3d_buf *b, const char *s) { ob3d_buf_put(b, s, strlen(s)); }
+
+void ob3d_buf_patch_u32(ob3d_buf *b, size_t at, uint32_t v) {
+    if (b->failed || at + 4 > b->len) return;
+    b->data[at] = (uint8_t)(v >> 24);
+    b->data[at + 1] = (uint8_t)(v >> 16);
+    b->data[at + 2] = (uint8_t)(v >> 8);
+    b->data[at + 3] = (uint8_t)v;
+}
+
+void ob3d_buf_free(ob3d_buf *b) {
+    free(b->data);
+    b->data = NULL;
+    b->len = b->cap = 0;
+}
+
+static const char *encoding_name(ob3d_encoding e) {
+    switch (e) {
+    case OB3D_ENC_IEEE_SINGLE:
+        return "ieee-single";
+    case OB3D_ENC_IEEE_DOUBLE:
+        return "ieee-double";
+    case OB3D_ENC_M68K_EXTENDED:
+        return "m68k-extended";
+    case OB3D_ENC_CHARSTRING:
+        return "charstring";
+    case OB3D_ENC_UINT8:
+        return "uint8";
+    case OB3D_ENC_UINT16:
+        return "uint16";
+    case OB3D_ENC_UINT32:
+        return "uint32";
+    }
+    return "unknown";
+}
+
+int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uint32_t n, ob3d_error *err,
+                   const char *field) {
+    uint32_t i;
+    for (i = 0; i < n; i++) {
+        const ob3d_float *f = &values[i];
+        if (f->encoding != (uint8_t)enc) {
+            return ob3d_fail_model(err, field, "a %s value where PREF says %s",
+                                   encoding_name((ob3d_encoding)f->encoding), encoding_name(enc));
+        }
+        switch (enc) {
+        case OB3D_ENC_IEEE_SINGLE:
+            if (f->v.bits > 0xFFFFFFFFull) return ob3d_fail_model(err, field, "an IEEESINGLE needs 32 bits");
+            ob3d_buf_u32(b, (uint32_t)f->v.bits);
+            break;
+        case OB3D_ENC_IEEE_DOUBLE:
+            ob3d_buf_u32(b, (uint32_t)(f->v.bits >> 32));
+            ob3d_buf_u32(b, (uint32_t)f->v.bits);
+            break;
+        case OB3D_ENC_M68K_EXTENDED:
+            ob3d_buf_u32(b, f->aux);
+            ob3d_buf_u32(b, (uint32_t)(f->v.bits >> 32));
+            ob3d_buf_u32(b, (uint32_t)f->v.bits);
+            break;
+        case OB3D_ENC_CHARSTRING:
+            if (f->aux > 0xFFFFu) return ob3d_fail_model(err, field, "a CHARSTRING longer than 65535 bytes");
+            ob3d_buf_u16(b, (uint16_t)f->aux);
+            ob3d_buf_put(b, f->v.text, f->aux);
+            break;
+        case OB3D_ENC_UINT8:
+            if (f->v.bits > 0xFFu) return ob3d_fail_model(err, field, "a UBYTE value out of range");
+            ob3d_buf_u8(b, (uint8_t)f->v.bits);
+            break;
+        case OB3D_ENC_UINT16:
+            if (f->v.bits > 0xFFFFu) return ob3d_fail_model(err, field, "a UWORDINT value out of range");
+            ob3d_buf_u16(b, (uint16_t)f->v.bits);
+            break;
+        case OB3D_ENC_UINT32:
+            if (f->v.bits > 0xFFFFFFFFull) return ob3d_fail_model(err, field, "a ULONGINT value out of range");
+            ob3d_buf_u32(b, (uint32_t)f->v.bits);
+            break;
+        }
+    }
+    return 0;
+}
+
+int64_t ob3d_line_count(const ob3d_text *text) {
+    int64_t lines = 0;
+    uint32_t i;
+    if (text->len > 0 && text->bytes[text->len - 1] != '\n') return -1;
+    for (i = 0; i < text->len; i++) lines += text->bytes[i] == '\n';
+    return lines;
+}
+
+/* ------------------------------------------------------------ OB3D-JSON writing */
+
+static const char HEX[] = "0123456789abcdef";
+
+void ob3d_json_string(ob3d_buf *b, const uint8_t *s, size_t len) {
+    size_t i;
+    ob3d_buf_reserve(b, len + 2);
+    ob3d_buf_u8(b, '"');
+    for (i = 0; i < len; i++) {
+        uint8_t c = s[i];
+        if (c == '"') {
+            ob3d_buf_put(b, "\\\"", 2);
+        } else if (c == '\\') {
+            ob3d_buf_put(b, "\\\\", 2);
+        } else if (c == '\n') {
+            ob3d_buf_put(b, "\\n", 2);
+        } else if (c < 0x20 || c >= 0x7F) {
+            char esc[6];
+            esc[0] = '\\';
+            esc[1] = 'u';
+            esc[2] = '0';
+            esc[3] = '0';
+            esc[4] = HEX[c >> 4];
+            esc[5] = HEX[c & 15];
+            ob3d_buf_put(b, esc, 6);
+        } else {
+            ob3d_buf_u8(b, c);
+        }
+    }
+    ob3d_buf_u8(b, '"');
+}
+
+static void put_hex(ob3d_buf *b, uint64_t v, int digits) {
+    char tmp[16];
+    int i;
+    for (i = digits - 1; i >= 0; i--) {
+        tmp[i] = HEX[v & 15u];
+        v >>= 4;
+    }
+    ob3d_buf_put(b, tmp, (size_t)digits);
+}
+
+void ob3d_json_uint(ob3d_buf *b, uint64_t v) {
+    char tmp[24];
+    int i = 23;
+    tmp[i] = '\0';
+    do {
+        tmp[--i] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v != 0);
+    ob3d_buf_put(b, tmp + i, (size_t)(23 - i));
+}
+
+void ob3d_json_int(ob3d_buf *b, int64_t v) {
+    if (v < 0) {
+        ob3d_buf_u8(b, '-');
+        ob3d_json_uint(b, (uint64_t)(-(v + 1)) + 1u);
+    } else {
+        ob3d_json_uint(b, (uint64_t)v);
+    }
+}
+
+void ob3d_json_float(ob3d_buf *b, const ob3d_float *f) {
+    switch ((ob3d_encoding)f->encoding) {
+    case OB3D_ENC_IEEE_SINGLE:
+        ob3d_buf_u8(b, '"');
+        put_hex(b, f->v.bits, 8);
+        ob3d_buf_u8(b, '"');
+        return;
+    case OB3D_ENC_IEEE_DOUBLE:
+        ob3d_buf_u8(b, '"');
+        put_hex(b, f->v.bits, 16);
+        ob3d_buf_u8(b, '"');
+        return;
+    case OB3D_ENC_M68K_EXTENDED:
+        ob3d_buf_u8(b, '"');
+        put_hex(b, f->aux, 8);
+        put_hex(b, f->v.bits, 16);
+        ob3d_buf_u8(b, '"');
+        return;
+    case OB3D_ENC_CHARSTRING:
+        ob3d_json_string(b, f->v.text, f->aux);
+        return;
+    case OB3D_ENC_UINT8:
+    case OB3D_ENC_UINT16:
+    case OB3D_ENC_UINT32:
+        ob3d_json_uint(b, f->v.bits);
+        return;
+    }
+}
+
+void ob3d_json_hex(ob3d_buf *b, const uint8_t *bytes, size_t len) {
+    size_t i;
+    ob3d_buf_reserve(b, 2 * len + 2);
+    ob3d_buf_u8(b, '"');
+    for (i = 0; i < len; i++) {
+        char pair[2];
+        pair[0] = HEX[bytes[i] >> 4];
+        pair[1] = HEX[bytes[i] & 15];
+        ob3d_buf_put(b, pair, 2);
+    }
+    ob3d_buf_u8(b, '"');
+}
+
+/* ------------------------------------------------------------ JSON reading */
+
+#define OB3D_JSON_MAX_DEPTH 64
+
+typedef struct json_parser {
+    const uint8_t *s;
+    size_t len;
+    size_t pos;
+    ob3d_arena *arena;
+    ob3d_error *err;
+} json_parser;
+
+static int json_fail(json_parser *p, const char *what) {
+    ob3d_fail_model(p->err, NULL, "not JSON: %s at character %lu", what, (unsigned long)p->pos);
+    return -1;
+}
+
+static void json_ws(json_parser *p) {
+    while (p->pos < p->len && (p->s[p->pos] == ' ' || p->s[p->pos] == '\t' || p->s[p->pos] == '\n' ||
+                               p->s[p->pos] == '\r'))
+        p->pos++;
+}
+
+static int hexval(uint8_t c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+/* A string's ISO-8859-1 bytes: escapes and UTF-8 decoded, code points above U+00FF refused. */
+static int json_string_value(json_parser *p, ob3d_json *out) {
+    size_t start = ++p->pos, cap = 0, n = 0;
+    uint8_t *buf;
+    /* the decoded text is never longer than the source */
+    while (p->pos < p->len && p->s[p->pos] != '"') {
+        if (p->s[p->pos] == '\\') p->pos++;
+        p->pos++;
+    }
+    if (p->pos >= p->len) return json_fail(p, "an unterminated string");
+    cap = p->pos - start;
+    buf = (uint8_t *)ob3d_arena_alloc(p->arena, cap + 1);
+    if (buf == NULL) return json_fail(p, "out of memory");
+    p->pos = start;
+    while (p->s[p->pos] != '"') {
+        uint8_t c = p->s[p->pos];
+        uint32_t cp;
+        if (c == '\\') {
+            uint8_t e = p->s[p->pos + 1];
+            p->pos += 2;
+            switch (e) {
+            case '"': cp = '"'; break;
+            case '\\': cp = '\\'; break;
+            case '/': cp = '/'; break;
+            case 'b': cp = 8; break;
+            case 'f': cp = 12; break;
+            case 'n': cp = 10; break;
+            case 'r': cp = 13; break;
+            case 't': cp = 9; break;
+            case 'u': {
+                int k, h;
+                cp = 0;
+                if (p->pos + 4 > p->len) return json_fail(p, "a short \\u escape");
+                for (k = 0; k < 4; k++) {
+                    h = hexval(p->s[p->pos + (size_t)k]);
+                    if (h < 0) return json_fail(p, "a bad \\u escape");
+                    cp = cp * 16u + (uint32_t)h;
+                }
+                p->pos += 4;
+                break;
+            }
+            default:
+                return json_fail(p, "a bad escape");
+            }
+        } else if (c < 0x20) {
+            return json_fail(p, "a control character in a string");
+        } else if (c < 0x80) {
+            cp = c;
+            p->pos++;
+        } else if ((c & 0xE0) == 0xC0 && p->pos + 1 < p->len && (p->s[p->pos + 1] & 0xC0) == 0x80) {
+            cp = ((uint32_t)(c & 0x1F) << 6) | (uint32_t)(p->s[p->pos + 1] & 0x3F);
+            if (cp < 0x80) return json_fail(p, "an overlong UTF-8 sequence");
+            p->pos += 2;
+        } else {
+            return json_fail(p, "a character outside ISO-8859-1 (R9)");
+        }
+        if (cp > 0xFF) return json_fail(p, "a character outside ISO-8859-1 (R9)");
+        buf[n++] = (uint8_t)cp;
+    }
+    p->pos++;
+    buf[n] = '\0';
+    out->type = OB3D_JSON_STRING;
+    out->n = (uint32_t)n;
+    out->v.s = buf;
+    return 0;
+}
+
+static int json_value(json_parser *p, ob3d_json *out, int depth);
+
+static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
+    ob3d_json *items = NULL, *grown;
+    size_t n = 0, cap = 0;
+    uint8_t close = object ? '}' : ']';
+    p->pos++;
+    json_ws(p);
+    if (p->pos < p->len && p->s[p->pos] == close) {
+        p->pos++;
+    } else {
+        for (;;) {
+            size_t want = object ? 2 : 1;
+            if (n + want > cap) {
+                cap = cap ? cap * 2 : 8;
+                grown = (ob3d_json *)realloc(items, cap * sizeof(ob3d_json));
+                if (grown == NULL) {
+                    free(items);
+                    return json_fail(p, "out of memory");
+                }
+                items = grown;
+            }
+            json_ws(p);
+            if (object) {
+                if (p->pos >= p->len || p->s[p->pos] != '"' || json_string_value(p, &items[n]) != 0) {
+                    free(items);
+                    return p->err->category ? -1 : json_fail(p, "an object key that is not a string");
+                }
+                json_ws(p);
+                if (p->pos >= p->len || p->s[p->pos] != ':') {
+                    free(items);
+                    return json_fail(p, "a missing ':'");
+                }
+                p->pos++;
+                n++;
+            }
+            if (json_value(p, &items[n], depth + 1) != 0) {
+                free(items);
+                return -1;
+            }
+            n++;
+            json_ws(p);
+            if (p->pos < p->len && p->s[p->pos] == ',') {
+                p->pos++;
+                continue;
+            }
+            if (p->pos < p->len && p->s[p->pos] == close) {
+                p->pos++;
+                break;
+            }
+            free(items);
+            return json_fail(p, object ? "a missing ',' or '}'" : "a missing ',' or ']'");
+        }
+    }
+    out->type = (uint8_t)(object ? OB3D_JSON_OBJECT : OB3D_JSON_ARRAY);
+    out->n = (uint32_t)(object ? n / 2 : n);
+    out->v.items = (ob3d_json *)ob3d_arena_array(p->arena, n ? n : 1, sizeof(ob3d_json));
+    if (out->v.items == NULL) {
+        free(items);
+        return json_fail(p, "out of memory");
+    }
+    if (n) memcpy(out->v.items, items, n * sizeof(ob3d_json));
+    free(items);
+    return 0;
+}
+
+static int json_value(json_parser *p, ob3d_json *out, int depth) {
+    uint8_t c;
+    if (depth > OB3D_JSON_MAX_DEPTH) return json_fail(p, "nesting too deep");
+    json_ws(p);
+    if (p->pos >= p->len) return json_fail(p, "an unexpected end");
+    c = p->s[p->pos];
+    if (c == '{') return json_items(p, out, depth, 1);
+    if (c == '[') return json_items(p, out, depth, 0);
+    if (c == '"') return json_string_value(p, out);
+    if (c == '-' || (c >= '0' && c <= '9')) {
+        int negative = c == '-';
+        uint64_t v = 0;
+        size_t digits = 0;
+        if (negative) p->pos++;
+        while (p->pos < p->len && p->s[p->pos] >= '0' && p->s[p->pos] <= '9') {
+            uint64_t d = (uint64_t)(p->s[p->pos] - '0');
+            if (v > (UINT64_C(9223372036854775807) - d) / 10u) return json_fail(p, "an integer out of range");
+            v = v * 10u + d;
+            p->pos++;
+            digits++;
+        }
+        if (digits == 0) return json_fail(p, "a bad number");
+        if (p->pos < p->len && (p->s[p->pos] == '.' || p->s[p->pos] == 'e' || p->s[p->pos] == 'E')) {
+            return json_fail(p, "a non-integer number, which OB3D-JSON never holds");
+        }
+        out->type = OB3D_JSON_INT;
+        out->n = 0;
+        out->v.i = negative ? -(int64_t)v : (int64_t)v;
+        return 0;
+    }
+    if (p->len - p->pos >= 4 && memcmp(p->s + p->pos, "true", 4) == 0) {
+        p->pos += 4;
+        out->type = OB3D_JSON_BOOL;
+        out->v.i = 1;
+        return 0;
+    }
+    if (p->len - p->pos >= 5 && memcmp(p->s + p->pos, "false", 5) == 0) {
+        p->pos += 5;
+        out->type = OB3D_JSON_BOOL;
+        out->v.i = 0;
+        return 0;
+    }
+    if (p->len - p->pos >= 4 && memcmp(p->s + p->pos, "null", 4) == 0) {
+        p->pos += 4;
+        out->type = OB3D_JSON_NULL;
+        return 0;
+    }
+    return json_fail(p, "an unexpected character");
+}
+
+int ob3d_json_parse(const uint8_t *text, size_t len, ob3d_arena *arena, ob3d_json **out, ob3d_error *err) {
+    json_parser p;
+    ob3d_json *root = (ob3d_json *)ob3d_arena_alloc(arena, sizeof(ob3d_json));
+    if (root == NULL) return ob3d_fail_model(err, NULL, "out of memory");
+    p.s = text;
+    p.len = len;
+    p.pos = 0;
+    p.arena = arena;
+    p.err = err;
+    if (json_value(&p, root, 0) != 0) return -1;
+    json_ws(&p);
+    if (p.pos != len) return json_fail(&p, "text after the value");
+    *out = root;
+    return 0;
+}
+
+const ob3d_json *ob3d_json_get(const ob3d_json *obj, const char *key) {
+    uint32_t i;
+    size_t klen = strlen(key);
+    if (obj == NULL || obj->type != OB3D_JSON_OBJECT) return NULL;
+    for (i = 0; i < obj->n; i++) {
+        const ob3d_json *k = &obj->v.items[2 * (size_t)i];
+        if (k->n == klen && memcmp(k->v.s, key, klen) == 0) return &obj->v.items[2 * (size_t)i + 1];
+    }
+    return NULL;
+}
+
+int ob3d_json_expect_keys(const ob3d_json *obj, const char *const *keys, size_t n, ob3d_error *err) {
+    size_t i;
+    if (obj == NULL || obj->type != OB3D_JSON_OBJECT) return ob3d_fail_model(err, NULL, "expected an object");
+    for (i = 0; i < n; i++) {
+        if (ob3d_json_get(obj, keys[i]) == NULL) return ob3d_fail_model(err, NULL, "missing key \"%s\"", keys[i]);
+    }
+    if (obj->n != n) return ob3d_fail_model(err, NULL, "unexpected keys in the object");
+    return 0;
+}
+
+int ob3d_json_to_int(const ob3d_json *v, int64_t lo, int64_t hi, int64_t *out, ob3d_error *err, const char *field) {
+    if (v == NULL || v->type != OB3D_JSON_INT || v->v.i < lo || v->v.i > hi) {
+        return ob3d_fail_model(err, field, "expected an integer %lld..%lld", (long long)lo, (long long)hi);
+    }
+    *out = v->v.i;
+    return 0;
+}
+
+int ob3d_json_to_text(const ob3d_json *v, ob3d_text *out, ob3d_error *err, const char *field) {
+    if (v == NULL || v->type != OB3D_JSON_STRING) return ob3d_fail_model(err, field, "expected a string");
+    out->len = v->n;
+    out->bytes = v->v.s;
+    return 0;
+}
+
+int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const char *field) {
+    if (v == NULL || v->type != OB3D_JSON_ARRAY) return ob3d_fail_model(err, field, "expected a list");
+    if (fixed != 0 && v->n != fixed) {
+        return ob3d_fail_model(err, field, "holds %lu elements where its size rule gives %lu (R18)",
+                               (unsigned long)v->n, (unsigned long)fixed);
+    }
+    return 0;
+}
+
+static int hex_token(const ob3d_json *v, size_t digits, uint64_t *hi, uint64_t *lo) {
+    size_t i;
+    if (v->type != OB3D_JSON_STRING || v->n != digits) return -1;
+    *hi = *lo = 0;
+    for (i = 0; i < digits; i++) {
+        uint8_t c = v->v.s[i];
+        int h = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : -1;
+        if (h < 0) return -1;
+        *hi = (*hi << 4) | (*lo >> 60);
+        *lo = (*lo << 4) | (uint64_t)h;
+    }
+    return 0;
+}
+
+int ob3d_json_to_float(const ob3d_json *v, ob3d_encoding enc, ob3d_float *out, ob3d_error *err, const char *field) {
+    uint64_t hi, lo;
+    if (v == NULL) return ob3d_fail_model(err, field, "a missing float");
+    out->encoding = (uint8_t)enc;
+    out->aux = 0;
+    switch (enc) {
+    case OB3D_ENC_IEEE_SINGLE:
+    case OB3D_ENC_IEEE_DOUBLE:
+    case OB3D_ENC_M68K_EXTENDED: {
+        size_t digits = enc == OB3D_ENC_IEEE_SINGLE ? 8 : enc == OB3D_ENC_IEEE_DOUBLE ? 16 : 24;
+        if (hex_token(v, digits, &hi, &lo) != 0) {
+            return ob3d_fail_model(err, field, "expected %lu lower-case hex digits for %s", (unsigned long)digits,
+                                   encoding_name(enc));
+        }
+        out->v.bits = lo;
+        out->aux = (uint32_t)hi;
+        return 0;
+    }
+    case OB3D_ENC_CHARSTRING:
+        if (v->type != OB3D_JSON_STRING) return ob3d_fail_model(err, field, "expected a string for a CHARSTRING");
+        out->v.text = v->v.s;
+        out->aux = v->n;
+        return 0;
+    case OB3D_ENC_UINT8:
+    case OB3D_ENC_UINT16:
+    case OB3D_ENC_UINT32: {
+        int64_t max = enc == OB3D_ENC_UINT8 ? 0xFF : enc == OB3D_ENC_UINT16 ? 0xFFFF : 0xFFFFFFFF;
+        int64_t n = 0;
+        if (ob3d_json_to_int(v, 0, max, &n, err, field) != 0) return -1;
+        out->v.bits = (uint64_t)n;
+        return 0;
+    }
+    }
+    return ob3d_fail_model(err, field, "an unknown float encoding");
+}
+
+int ob3d_json_to_floats(const ob3d_json *v, ob3d_encoding enc, ob3d_arena *arena, uint32_t *n, ob3d_float **out,
+                        ob3d_error *err, const char *field) {
+    uint32_t i;
+    if (ob3d_json_to_list(v, 0, err, field) != 0) return -1;
+    *out = (ob3d_float *)ob3d_arena_array(arena, v->n ? v->n : 1, sizeof(ob3d_float));
+    if (*out == NULL) return ob3d_fail_model(err, field, "out of memory");
+    for (i = 0; i < v->n; i++) {
+        if (ob3d_json_to_float(&v->v.items[i], enc, &(*out)[i], err, field) != 0) return -1;
+    }
+    *n = v->n;
+    return 0;
+}
+
+/* ------------------------------------------------------------ PREF lines */
+
+static int is_blank(uint8_t c) { return c == ' ' || c == '\t'; }
+
+static uint8_t upper(uint8_t c) { return (uint8_t)((c >= 'a' && c <= 'z') ? c - 32 : c); }
+
+int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t size, size_t *line_offset) {
+    size_t start = 0, nlen = strlen(name);
+    int found = 0;
+    while (start <= text->len) {
+        size_t end = start, eq, a, b, i;
+        while (end < text->len && text->bytes[end] != '\n') end++;
+        for (eq = start; eq < end && text->bytes[eq] != '='; eq++) {
+        }
+        if (eq < end) {
+            a = start;
+            b = eq;
+            while (a < b && is_blank(text->bytes[a])) a++;
+            while (b > a && is_blank(text->bytes[b - 1])) b--;
+            if (b - a == nlen) {
+                for (i = 0; i < nlen && upper(text->bytes[a + i]) == (uint8_t)name[i]; i++) {
+                }
+                if (i == nlen) {
+                    size_t va = eq + 1, vb = end, k = 0;
+                    while (va < vb && is_blank(text->bytes[va])) va++;
+                    while (vb > va && is_blank(text->bytes[vb - 1])) vb--;
+                    for (; va < vb && k + 1 < size; va++) out[k++] = (char)upper(text->bytes[va]);
+                    if (va < vb) k = size - 1; /* too long: never a valid variant name */
+                    out[k] = '\0';
+                    if (va < vb && size > 1) out[0] = '\x01';
+                    *line_offset = start;
+                    found = 1;
+                }
+            }
+        }
+        if (end >= text->len) break;
+        start = end + 1;
+    }
+    return found;
+}

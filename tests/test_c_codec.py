@@ -1,0 +1,223 @@
+"""The generated C codec: identical to the Python codec on every test file,
+clean under sanitizers and valgrind, strict compilers, and a short fuzz run."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import cases
+import ob3d
+import pytest
+from conftest import REPO
+from ob3dgen.codecs import BinaryCodec
+
+C_DIR = REPO / "generated" / "c"
+CLI = REPO / "build" / "c" / "ob3d-c"
+ASAN_CLI = REPO / "build" / "c-asan" / "ob3d-c"
+STRICT = ["-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow", "-Werror"]
+SOURCES = ["src/ob3d_rt.c", "src/ob3d_codec.c", "src/ob3d_json.c"]
+
+pytestmark = pytest.mark.skipif(not CLI.exists(), reason="build/c is not built: run scripts/setup.sh")
+
+VALID = sorted(cases.VALID)
+INVALID = sorted(cases.INVALID)
+
+
+def python_line(data: bytes) -> str:
+    try:
+        ob3d.decode(data)
+    except ob3d.Ob3dError as exc:
+        return str(exc)
+    return "ok"
+
+
+@pytest.mark.parametrize("name", VALID)
+def test_c_json_is_byte_identical_and_encodes_back(name: str) -> None:
+    data, expected, _ = cases.VALID[name]
+    c = BinaryCodec("c", CLI)
+    ok, text = c.decode(data)
+    assert ok, text
+    assert text == ob3d.to_json(ob3d.decode(data))
+    assert json.loads(text) == expected
+    ok, again, message = c.encode(text)
+    assert ok, message
+    assert again == data
+
+
+@pytest.mark.parametrize("name", INVALID)
+def test_c_rejects_with_the_same_category_offset_and_message(name: str) -> None:
+    data, category, _ = cases.INVALID[name]
+    ok, line = BinaryCodec("c", CLI).decode(data)
+    assert not ok
+    assert line.split(" ")[0] == category
+    assert line == python_line(data)
+
+
+def test_c_lenient_mode_keeps_the_chunk_like_python() -> None:
+    data = cases.INVALID["unknown-tag"][0]
+    ok, text = BinaryCodec("c", CLI).decode(data, lenient=True)
+    assert ok
+    with pytest.warns(UserWarning):
+        assert text == ob3d.to_json(ob3d.decode(data, strict=False))
+
+
+def test_c_encoder_rejects_a_context_mismatch_with_the_json_path() -> None:
+    text = ob3d.to_json(ob3d.decode(cases.VALID["attr"][0])).replace('"cols":4', '"cols":5', 1)
+    ok, _, message = BinaryCodec("c", CLI).encode(text)
+    assert not ok
+    assert message.startswith(
+        "bad-model at /chunks/0/records/0/tags/3/reflect: holds 4 elements where its size rule gives 5 (R18)"
+    )
+
+
+def test_c_tests_pass_under_ctest() -> None:
+    done = subprocess.run(
+        ["ctest", "--test-dir", str(REPO / "build" / "c"), "--output-on-failure"], capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+@pytest.mark.skipif(not ASAN_CLI.exists(), reason="build/c-asan is not built")
+def test_every_test_file_is_clean_under_asan_and_ubsan(tmp_path: Path) -> None:
+    files = [(n, cases.VALID[n][0]) for n in VALID] + [(n, cases.INVALID[n][0]) for n in INVALID]
+    for name, data in files:
+        path = tmp_path / f"{name}.ob3d"
+        path.write_bytes(data)
+        for args in (["decode", str(path)], ["decode", str(path), "--lenient"]):
+            done = subprocess.run([str(ASAN_CLI), *args], capture_output=True, text=True)
+            assert done.returncode in (0, 1), (name, done.stderr)
+            assert "Sanitizer" not in done.stderr and "runtime error" not in done.stderr, (name, done.stderr)
+            if done.returncode == 0 and "--lenient" not in args:
+                (tmp_path / "x.json").write_text(done.stdout)
+                enc = subprocess.run(
+                    [str(ASAN_CLI), "encode", str(tmp_path / "x.json"), "-o", str(tmp_path / "x")],
+                    capture_output=True,
+                    text=True,
+                )
+                assert enc.returncode == 0 and "Sanitizer" not in enc.stderr, (name, enc.stderr)
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+def test_valgrind_reports_no_errors_or_leaks(tmp_path: Path) -> None:
+    picks = ["txtr", "coorfloat-ieeeextended", "attfloat-charstring", "spln", "unknown-chunks"]
+    bad = ["unknown-tag", "cols-bomb", "fixed-field-truncated", "missing-pad"]
+    runs: list[list[str]] = []
+    for name in picks:
+        path = tmp_path / f"{name}.ob3d"
+        path.write_bytes(cases.VALID[name][0])
+        (tmp_path / f"{name}.json").write_text(ob3d.to_json(ob3d.decode(cases.VALID[name][0])))
+        runs += [["decode", str(path)], ["encode", str(tmp_path / f"{name}.json"), "-o", str(tmp_path / "o")]]
+    for name in bad:
+        path = tmp_path / f"{name}.ob3d"
+        path.write_bytes(cases.INVALID[name][0])
+        runs += [["decode", str(path)], ["decode", str(path), "--lenient"]]
+    for args in runs:
+        done = subprocess.run(
+            [
+                "valgrind",
+                "--quiet",
+                "--error-exitcode=99",
+                "--leak-check=full",
+                "--errors-for-leak-kinds=all",
+                str(CLI),
+                *args,
+            ],
+            capture_output=True,
+            text=True,
+        )
+        assert done.returncode in (0, 1), (args, done.stderr)
+
+
+@pytest.mark.parametrize("compiler", ["gcc", "clang"])
+def test_generated_c_compiles_with_no_warnings(compiler: str, tmp_path: Path) -> None:
+    if shutil.which(compiler) is None:
+        pytest.skip(f"{compiler} is not installed")
+    for src in [*SOURCES, "cli/ob3d_c.c", "tests/test_ob3d.c", "fuzz/fuzz_decode.c"]:
+        for opt in ("-O0", "-O2"):
+            done = subprocess.run(
+                [compiler, "-std=c99", opt, *STRICT, "-Iinclude", "-c", src, "-o", str(tmp_path / "x.o")],
+                cwd=C_DIR,
+                capture_output=True,
+                text=True,
+            )
+            assert done.returncode == 0, (src, done.stderr)
+
+
+def test_generated_c_compiles_as_cpp(tmp_path: Path) -> None:
+    for src in [*SOURCES, "cli/ob3d_c.c"]:
+        done = subprocess.run(
+            ["g++", "-x", "c++", "-std=c++11", *STRICT, "-Iinclude", "-c", src, "-o", str(tmp_path / "x.o")],
+            cwd=C_DIR,
+            capture_output=True,
+            text=True,
+        )
+        assert done.returncode == 0, (src, done.stderr)
+
+
+def _peak_kib(*args: str) -> tuple[str, int, str]:
+    """Exit code, peak RSS and stderr of one C CLI run, in a fresh process (the
+    child's peak includes the forking Python's image, so compare runs)."""
+    probe = (
+        "import resource, subprocess, sys\n"
+        "done = subprocess.run(sys.argv[1:], capture_output=True, text=True)\n"
+        "print(done.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, done.stderr)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", probe, str(CLI), *args], capture_output=True, text=True, check=True
+    ).stdout
+    rc, peak, line = out.split(" ", 2)
+    return rc, int(peak), line
+
+
+def test_the_count_bomb_is_rejected_in_constant_memory(tmp_path: Path) -> None:
+    bomb = tmp_path / "bomb.ob3d"
+    bomb.write_bytes(cases.INVALID["count-bomb"][0])
+    small = tmp_path / "small.ob3d"
+    small.write_bytes(cases.VALID["empty-form"][0])
+    rc, peak, line = _peak_kib("decode", str(bomb))
+    assert rc == "1" and line.startswith("too-large at offset 24:")
+    _, baseline, _ = _peak_kib("decode", str(small))
+    assert peak < baseline + 1024
+
+
+@pytest.mark.skipif(shutil.which("clang") is None, reason="clang is not installed")
+def test_a_short_libfuzzer_run_finds_nothing(tmp_path: Path) -> None:
+    target = tmp_path / "fuzz_decode"
+    build = subprocess.run(
+        [
+            "clang",
+            "-g",
+            "-O1",
+            "-fsanitize=fuzzer,address,undefined",
+            "-fno-sanitize-recover=all",
+            "-Iinclude",
+            "fuzz/fuzz_decode.c",
+            *SOURCES,
+            "-lm",
+            "-o",
+            str(target),
+        ],
+        cwd=C_DIR,
+        capture_output=True,
+        text=True,
+    )
+    if build.returncode != 0 and "libclang_rt.fuzzer" in build.stderr:
+        pytest.skip("libFuzzer runtime is not installed")
+    assert build.returncode == 0, build.stderr
+    corpus = tmp_path / "corpus"
+    corpus.mkdir()
+    for name, (data, _, _) in cases.VALID.items():
+        (corpus / name).write_bytes(data)
+    for name, (data, _, _) in cases.INVALID.items():
+        (corpus / name).write_bytes(data)
+    done = subprocess.run(
+        [str(target), "-max_total_time=20", "-timeout=5", "-rss_limit_mb=512", str(corpus)],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
