@@ -552,7 +552,12 @@ errata:
     title: Blanks in PREF lines
     impact: meaning
     source: "R12: 'surrounding blanks ignored'."
-    reading: "A blank is an ASCII space (0x20) or tab (0x09); nothing else, not even a carriage return, is trimmed."
+    reading: >-
+      A blank is an ASCII space (0x20) or tab (0x09); nothing else, not even
+      a carriage return, is trimmed.  Case-insensitive means ASCII letters
+      only: a byte above 0x7F is compared and kept as it is.  A message that
+      quotes a PREF value shows it upper-cased, with each byte outside
+      0x20..0x7E as \xNN, cut after 32 bytes with "...".
     why: "Amiga text files end lines with LF alone, so a CR is data, and an exact rule keeps all readers alike."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).

@@ -15,6 +15,11 @@ python3 -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 ob3d schema check
 ob3d generate
 bash scripts/build_c.sh
+bash scripts/build_rust.sh
+# cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
+if ! command -v cargo-fuzz >/dev/null; then
+  cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"
+fi
 
 # A smoke test of the main job: a file built from the docs' example.
 tmp=$(mktemp -d)
@@ -33,4 +38,5 @@ ob3d decode "$tmp/example.ob3d" > "$tmp/example.json"
 ob3d encode "$tmp/example.json" -o "$tmp/again.ob3d"
 cmp "$tmp/example.ob3d" "$tmp/again.ob3d"
 ob3d decode --codec c "$tmp/example.ob3d" | cmp - "$tmp/example.json"
-echo "setup done: schema valid, generated/ regenerated, C built, decode/encode round trip ok"
+ob3d decode --codec rust "$tmp/example.ob3d" | cmp - "$tmp/example.json"
+echo "setup done: schema valid, generated/ regenerated, C and Rust built, decode/encode round trip ok"

@@ -1,9 +1,9 @@
-"""The generated C codec: identical to the Python codec on every test file,
-clean under sanitizers and valgrind, strict compilers, and a short fuzz run."""
+"""The generated C codec: ctest, sanitizers, valgrind, strict compilers, constant
+memory on a count bomb, and a short fuzz run (agreement with the other codecs
+is in test_cross_codec.py)."""
 
 from __future__ import annotations
 
-import json
 import shutil
 import subprocess
 import sys
@@ -13,7 +13,6 @@ import cases
 import ob3d
 import pytest
 from conftest import REPO
-from ob3dgen.codecs import BinaryCodec
 
 C_DIR = REPO / "generated" / "c"
 CLI = REPO / "build" / "c" / "ob3d-c"
@@ -25,53 +24,6 @@ pytestmark = pytest.mark.skipif(not CLI.exists(), reason="build/c is not built: 
 
 VALID = sorted(cases.VALID)
 INVALID = sorted(cases.INVALID)
-
-
-def python_line(data: bytes) -> str:
-    try:
-        ob3d.decode(data)
-    except ob3d.Ob3dError as exc:
-        return str(exc)
-    return "ok"
-
-
-@pytest.mark.parametrize("name", VALID)
-def test_c_json_is_byte_identical_and_encodes_back(name: str) -> None:
-    data, expected, _ = cases.VALID[name]
-    c = BinaryCodec("c", CLI)
-    ok, text = c.decode(data)
-    assert ok, text
-    assert text == ob3d.to_json(ob3d.decode(data))
-    assert json.loads(text) == expected
-    ok, again, message = c.encode(text)
-    assert ok, message
-    assert again == data
-
-
-@pytest.mark.parametrize("name", INVALID)
-def test_c_rejects_with_the_same_category_offset_and_message(name: str) -> None:
-    data, category, _ = cases.INVALID[name]
-    ok, line = BinaryCodec("c", CLI).decode(data)
-    assert not ok
-    assert line.split(" ")[0] == category
-    assert line == python_line(data)
-
-
-def test_c_lenient_mode_keeps_the_chunk_like_python() -> None:
-    data = cases.INVALID["unknown-tag"][0]
-    ok, text = BinaryCodec("c", CLI).decode(data, lenient=True)
-    assert ok
-    with pytest.warns(UserWarning):
-        assert text == ob3d.to_json(ob3d.decode(data, strict=False))
-
-
-def test_c_encoder_rejects_a_context_mismatch_with_the_json_path() -> None:
-    text = ob3d.to_json(ob3d.decode(cases.VALID["attr"][0])).replace('"cols":4', '"cols":5', 1)
-    ok, _, message = BinaryCodec("c", CLI).encode(text)
-    assert not ok
-    assert message.startswith(
-        "bad-model at /chunks/0/records/0/tags/3/reflect: holds 4 elements where its size rule gives 5 (R18)"
-    )
 
 
 def test_c_tests_pass_under_ctest() -> None:

@@ -117,5 +117,7 @@ def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Sche
     edited = generate.render(load_schema(path, "schema/ob3d.yaml"), generate.emitters())
     base = generate.render(schema, generate.emitters())
     changed = sorted(str(k) for k in base if base[k] != edited[k])
-    # the tag's comments in the C header, its docstrings in the model and in TagId; nothing else
-    assert changed == ["c/include/ob3d.h", "python/ob3d/model.py", "python/ob3d/schema.py"]
+    # the tag's comments in the C header, its docstrings in the Python model and TagId, its doc
+    # comments on the Rust constant and type; no code changes
+    assert changed == ["c/include/ob3d.h", "python/ob3d/model.py", "python/ob3d/schema.py", "rust/src/consts.rs",
+                       "rust/src/model.rs"]

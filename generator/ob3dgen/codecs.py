@@ -78,7 +78,7 @@ class BinaryCodec:
 
 
 BUILD_DIR = REPO_ROOT / "build"
-PROGRAMS = {"c": BUILD_DIR / "c" / "ob3d-c"}
+PROGRAMS = {"c": BUILD_DIR / "c" / "ob3d-c", "rust": BUILD_DIR / "rust" / "release" / "ob3d-rs"}
 NAMES = ("python", *PROGRAMS)
 
 

@@ -36,8 +36,9 @@ class Drift:
 def emitters() -> list[Emitter]:
     from .emit.c import CEmitter
     from .emit.python import PythonEmitter
+    from .emit.rust import RustEmitter
 
-    return [PythonEmitter(), CEmitter()]
+    return [PythonEmitter(), CEmitter(), RustEmitter()]
 
 
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:
@@ -92,5 +93,7 @@ def _existing(out: Path, files: dict[Path, str]) -> list[Path]:
 
 
 def _ignored(rel: Path) -> bool:
-    """Build products that live beside generated sources but are not ours."""
-    return any(part in {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache"} for part in rel.parts)
+    """Build products that live beside generated sources but are not ours:
+    caches, build folders, and the lock files cargo writes on every build."""
+    build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage"}
+    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock"

@@ -97,17 +97,20 @@ static const variant_entry variants_float_[] = {
 
 static int pick_variant(const ob3d_text *text, const char *var, const variant_entry *table, size_t n,
                         const char *allowed, ob3d_encoding *out, size_t *bad_line, char *msg, size_t msg_size) {
-    char value[40];
-    size_t line = 0, i;
-    if (!ob3d_pref_lookup(text, var, value, sizeof value, &line)) return 0; /* the default stays */
+    const uint8_t *value = NULL;
+    size_t len = 0, line = 0, i;
+    char shown[136]; /* 32 bytes as \xNN, "..." and NUL */
+    int written;
+    if (!ob3d_pref_lookup(text, var, &value, &len, &line)) return 0; /* the default stays */
     for (i = 0; i < n; i++) {
-        if (strcmp(value, table[i].name) == 0) {
+        if (ob3d_pref_is(value, len, table[i].name)) {
             *out = table[i].encoding;
             return 0;
         }
     }
-    snprintf(msg, msg_size, "%s=%s is not one of %s (R6)", var, value[0] == '\x01' ? "(a long value)" : value,
-             allowed);
+    ob3d_pref_show(value, len, shown, sizeof shown);
+    written = snprintf(msg, msg_size, "%s=%s is not one of %s (R6)", var, shown, allowed);
+    if (written < 0 && msg_size > 0) msg[0] = '\0';
     *bad_line = line;
     return -1;
 }
@@ -2281,7 +2284,7 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
         chunk_head *h = &heads[pref_index];
         ob3d_chunk *ch = &doc->chunks[pref_index];
         size_t bad_line = 0;
-        char msg[160];
+        char msg[256];
         r.pos = h->body;
         r.end = h->body + h->size;
         ch->kind = OB3D_CHUNK_PREF;
@@ -4372,7 +4375,7 @@ int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err) {
     for (k = 0; k < doc->count; k++) {
         const ob3d_chunk *ch = &doc->chunks[k];
         size_t bad_line = 0;
-        char msg[160];
+        char msg[256];
         if (ch->kind != OB3D_CHUNK_PREF) continue;
         if (seen >= 0) {
             ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");

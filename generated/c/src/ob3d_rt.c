@@ -1094,7 +1094,8 @@ static int is_blank(uint8_t c) { return c == ' ' || c == '\t'; }
 
 static uint8_t upper(uint8_t c) { return (uint8_t)((c >= 'a' && c <= 'z') ? c - 32 : c); }
 
-int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t size, size_t *line_offset) {
+int ob3d_pref_lookup(const ob3d_text *text, const char *name, const uint8_t **value, size_t *value_len,
+                     size_t *line_offset) {
     size_t start = 0, nlen = strlen(name);
     int found = 0;
     while (start <= text->len) {
@@ -1111,13 +1112,11 @@ int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t 
                 for (i = 0; i < nlen && upper(text->bytes[a + i]) == (uint8_t)name[i]; i++) {
                 }
                 if (i == nlen) {
-                    size_t va = eq + 1, vb = end, k = 0;
+                    size_t va = eq + 1, vb = end;
                     while (va < vb && is_blank(text->bytes[va])) va++;
                     while (vb > va && is_blank(text->bytes[vb - 1])) vb--;
-                    for (; va < vb && k + 1 < size; va++) out[k++] = (char)upper(text->bytes[va]);
-                    if (va < vb) k = size - 1; /* too long: never a valid variant name */
-                    out[k] = '\0';
-                    if (va < vb && size > 1) out[0] = '\x01';
+                    *value = text->bytes + va;
+                    *value_len = vb - va;
                     *line_offset = start;
                     found = 1;
                 }
@@ -1127,4 +1126,34 @@ int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t 
         start = end + 1;
     }
     return found;
+}
+
+int ob3d_pref_is(const uint8_t *value, size_t len, const char *keyword) {
+    size_t i;
+    if (strlen(keyword) != len) return 0;
+    for (i = 0; i < len; i++) {
+        if (upper(value[i]) != (uint8_t)keyword[i]) return 0;
+    }
+    return 1;
+}
+
+void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size) {
+    size_t i, k = 0, shown = len > 32 ? 32 : len;
+    if (size == 0) return;
+    for (i = 0; i < shown && k + 5 < size; i++) {
+        uint8_t c = upper(value[i]);
+        if (c >= 0x20 && c <= 0x7E) {
+            out[k++] = (char)c;
+        } else {
+            out[k++] = '\\';
+            out[k++] = 'x';
+            out[k++] = HEX[c >> 4];
+            out[k++] = HEX[c & 15];
+        }
+    }
+    if (len > 32 && k + 4 < size) {
+        memcpy(out + k, "...", 3);
+        k += 3;
+    }
+    out[k] = '\0';
 }

@@ -29,6 +29,7 @@ from ._runtime import (
     pref_settings,
     put_int,
     put_ints,
+    shown_value,
 )
 from .model import (
     AttrAmbient,
@@ -205,7 +206,8 @@ def _kind_codec(kind: str, values: dict[str, tuple[str, int]], text_offset: int)
     var, allowed, default, _ = FLOAT_KINDS[kind]
     variant, line = values.get(var, (default, 0))
     if variant not in allowed:
-        raise PrefValueError(f"{var}={variant} is not one of {', '.join(allowed)} (R6)", text_offset + line)
+        message = f"{var}={shown_value(variant)} is not one of {', '.join(allowed)} (R6)"
+        raise PrefValueError(message, text_offset + line)
     return float_codec(variant, VARIANT_ENCODINGS[variant])
 
 

@@ -204,10 +204,15 @@ int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const
 
 /* ------------------------------------------------------------ PREF lines (R12, R31) */
 
-/* The value and line offset of the last line setting `name`, matched
- * case-insensitively with blanks trimmed; 0 when none does. The value is
- * upper-cased into out (NUL-terminated, truncated to size). */
-int ob3d_pref_lookup(const ob3d_text *text, const char *name, char *out, size_t size, size_t *line_offset);
+/* The value (blanks trimmed, as written) and line offset of the last line
+ * setting `name`, matched ASCII-case-insensitively (R12, R31); 0 when none does. */
+int ob3d_pref_lookup(const ob3d_text *text, const char *name, const uint8_t **value, size_t *value_len,
+                     size_t *line_offset);
+/* Whether a PREF value equals an upper-case keyword, ASCII case folded (R31). */
+int ob3d_pref_is(const uint8_t *value, size_t len, const char *keyword);
+/* A PREF value as messages quote it (R31): upper-cased, bytes outside
+ * 0x20..0x7E as \xNN, cut after 32 bytes with "...". */
+void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size);
 
 #ifdef __cplusplus
 }

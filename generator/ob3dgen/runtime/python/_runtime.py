@@ -513,6 +513,7 @@ def check_lines(text: str, declared: int, offset: int, path: str) -> None:
 # ---------------------------------------------------------------- PREF lines
 
 _BLANKS = " \t"  # R31
+_ASCII_UPPER = str.maketrans("abcdefghijklmnopqrstuvwxyz", "ABCDEFGHIJKLMNOPQRSTUVWXYZ")  # R31: ASCII letters only
 
 
 def pref_settings(text: str) -> dict[str, tuple[str, int]]:
@@ -528,9 +529,20 @@ def pref_settings(text: str) -> dict[str, tuple[str, int]]:
     for line in text.split("\n"):
         name, eq, value = line.partition("=")
         if eq:
-            out[name.strip(_BLANKS).upper()] = (value.strip(_BLANKS).upper(), start)
+            out[name.strip(_BLANKS).translate(_ASCII_UPPER)] = (value.strip(_BLANKS).translate(_ASCII_UPPER), start)
         start += len(line) + 1
     return out
+
+
+def shown_value(value: str) -> str:
+    """A PREF value as messages quote it (R31): bytes outside 0x20..0x7E as
+    \\xNN, cut after 32 bytes.
+
+    >>> shown_value("IEEES\\xe9NGLE")
+    'IEEES\\\\xe9NGLE'
+    """
+    shown = "".join(c if " " <= c <= "~" else f"\\x{ord(c):02x}" for c in value[:32])
+    return shown + ("..." if len(value) > 32 else "")
 
 
 # ---------------------------------------------------------------- OB3D-JSON lexis

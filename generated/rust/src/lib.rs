@@ -1,0 +1,34 @@
+// Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+//! FORM OB3D IFF 3-D Object Format (revision 1): the generated Rust codec.
+//!
+//! [`decode`] reads a FORM OB3D file into a [`Document`]; [`encode`] writes it
+//! back byte for byte (R24); [`to_json`] and [`from_json`] convert to and from
+//! the canonical OB3D-JSON text.  Counts and lengths are not stored (R13):
+//! the encoder writes them from the data.  Float fields hold [`Float`] values
+//! of the variant the document's PREF chunk selects for their kind (R4, R6).
+//!
+//! The crate has no dependencies and no `unsafe` code; no input makes it panic.
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+mod codec;
+pub mod consts;
+mod errors;
+mod json;
+mod model;
+mod runtime;
+
+pub use codec::{decode, encode, settings_of, write_to, Options, Settings};
+pub use errors::Category;
+pub use json::{from_json, to_json};
+pub use model::*;
+pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1};
+
+/// The schema this crate was generated from.
+pub const SCHEMA_NAME: &str = "OB3D";
+/// The schema version: spec revision and errata level.
+pub const SCHEMA_VERSION: &str = "1.31";
+/// The revision of the source specification.
+pub const SPEC_REVISION: u32 = 1;
+/// How many errata the schema applies.
+pub const ERRATA_LEVEL: u32 = 31;

@@ -1,0 +1,928 @@
+//! Target-generic runtime of the generated Rust OB3D codec.
+//!
+//! Hand-written and format-agnostic: the error type, float variants that
+//! keep every bit, ISO-8859-1 text, the bounded big-endian reader, writers,
+//! PREF line lookup (R12, R31) and OB3D-JSON lexis with a small JSON reader.
+//! Everything that names a chunk or a tag is generated from the schema.
+//! Every read of input goes through `get`, so no input can panic it.
+
+use crate::errors::Category;
+use std::fmt;
+
+// ------------------------------------------------------------------ errors
+
+/// A decode or encode error: its schema category, where it was met, and why.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Error {
+    /// The error category of the schema (R25).
+    pub category: Category,
+    /// Decode errors: the byte offset in the input.
+    pub offset: Option<u64>,
+    /// Encode errors: the model or OB3D-JSON path (`/chunks/0/records/3/tags/1/diffuse`).
+    pub location: String,
+    /// The schema path of what was being read.
+    pub path: String,
+    /// What went wrong.
+    pub message: String,
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.offset {
+            Some(offset) => write!(f, "{} at offset {}: {}", self.category, offset, self.message)?,
+            None => {
+                let at = if self.location.is_empty() { "/" } else { &self.location };
+                write!(f, "{} at {}: {}", self.category, at, self.message)?
+            }
+        }
+        if !self.path.is_empty() {
+            write!(f, " ({})", self.path)?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Error {}
+
+pub(crate) fn fail<T>(category: Category, offset: usize, path: &str, message: String) -> Result<T, Error> {
+    Err(Error { category, offset: Some(offset as u64), location: String::new(), path: path.to_string(), message })
+}
+
+/// A model problem met while encoding or reading OB3D-JSON; callers prefix
+/// its location with the steps that enclose it.
+#[derive(Debug)]
+pub(crate) struct Problem {
+    pub message: String,
+    pub location: String,
+}
+
+impl Problem {
+    pub(crate) fn new(field: &str, message: String) -> Self {
+        let location = if field.is_empty() { String::new() } else { format!("/{field}") };
+        Problem { message, location }
+    }
+
+    pub(crate) fn within(mut self, segment: &str) -> Self {
+        self.location.insert_str(0, segment);
+        self
+    }
+
+    pub(crate) fn into_error(self) -> Error {
+        Error { category: Category::BadModel, offset: None, location: self.location, path: String::new(), message: self.message }
+    }
+}
+
+// ------------------------------------------------------------------ text
+
+/// ISO-8859-1 bytes (R9): one byte per character, kept exactly.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Default)]
+pub struct Latin1(pub Vec<u8>);
+
+impl Latin1 {
+    /// The text of a string of ISO-8859-1 characters, or None when one is above U+00FF.
+    pub fn from_text(text: &str) -> Option<Latin1> {
+        text.chars().map(|c| u8::try_from(u32::from(c)).ok()).collect::<Option<Vec<u8>>>().map(Latin1)
+    }
+
+    /// The bytes as written in the file.
+    pub fn as_bytes(&self) -> &[u8] {
+        &self.0
+    }
+}
+
+impl fmt::Display for Latin1 {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for &b in &self.0 {
+            write!(f, "{}", char::from(b))?;
+        }
+        Ok(())
+    }
+}
+
+// ------------------------------------------------------------------ floats
+
+/// The encodings of the float variants (R6, R7, R8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Encoding {
+    /// IEEE 754 binary32 (IEEESINGLE).
+    IeeeSingle,
+    /// IEEE 754 binary64 (IEEEDOUBLE).
+    IeeeDouble,
+    /// Motorola 68881 96-bit extended (IEEEEXTENDED).
+    M68kExtended,
+    /// `UWORD length; UBYTE text[length]` (CHARSTRING).
+    CharString,
+    /// An 8-bit integer (UBYTE).
+    UInt8,
+    /// A 16-bit integer (UWORDINT).
+    UInt16,
+    /// A 32-bit integer (ULONGINT).
+    UInt32,
+}
+
+/// A float value of any variant, keeping every bit: NaN payloads, -0.0, the
+/// spare bits of an extended, a CHARSTRING's exact text.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Float {
+    /// IEEE 754 binary32, as its bits.
+    IeeeSingle(u32),
+    /// IEEE 754 binary64, as its bits.
+    IeeeDouble(u64),
+    /// 68881 96-bit extended, all 96 bits.
+    IeeeExtended {
+        /// Bits 95..64: sign, 15-bit exponent, 16 spare bits.
+        high: u32,
+        /// The 64-bit mantissa with its explicit integer bit.
+        mantissa: u64,
+    },
+    /// A number written as text.
+    CharString(Latin1),
+    /// An 8-bit integer n meaning n / divisor.
+    UInt8(u8),
+    /// A 16-bit integer n meaning n / divisor.
+    UInt16(u16),
+    /// A 32-bit integer n meaning n / divisor.
+    UInt32(u32),
+}
+
+impl Default for Float {
+    /// +0.0 as IEEESINGLE, the default variant of every kind (R6).
+    fn default() -> Self {
+        Float::IeeeSingle(0)
+    }
+}
+
+impl Float {
+    /// The encoding of this value's variant.
+    pub fn encoding(&self) -> Encoding {
+        match self {
+            Float::IeeeSingle(_) => Encoding::IeeeSingle,
+            Float::IeeeDouble(_) => Encoding::IeeeDouble,
+            Float::IeeeExtended { .. } => Encoding::M68kExtended,
+            Float::CharString(_) => Encoding::CharString,
+            Float::UInt8(_) => Encoding::UInt8,
+            Float::UInt16(_) => Encoding::UInt16,
+            Float::UInt32(_) => Encoding::UInt32,
+        }
+    }
+
+    /// The number: exact for IEEE values, the nearest double of an extended,
+    /// n itself for integer variants (see `divided`), NaN for text that is not a number.
+    pub fn value(&self) -> f64 {
+        match self {
+            Float::IeeeSingle(bits) => f64::from(f32::from_bits(*bits)),
+            Float::IeeeDouble(bits) => f64::from_bits(*bits),
+            Float::IeeeExtended { high, mantissa } => extended_to_f64(*high, *mantissa),
+            Float::CharString(text) => {
+                let s = text.to_string();
+                if is_decimal(text.as_bytes()) { s.parse().unwrap_or(f64::NAN) } else { f64::NAN }
+            }
+            Float::UInt8(n) => f64::from(*n),
+            Float::UInt16(n) => f64::from(*n),
+            Float::UInt32(n) => f64::from(*n),
+        }
+    }
+
+    /// n / divisor for the integer variants (TIMEBASE, ATTBASE); the value otherwise.
+    pub fn divided(&self, divisor: f64) -> f64 {
+        match self {
+            Float::UInt8(_) | Float::UInt16(_) | Float::UInt32(_) => self.value() / divisor,
+            _ => self.value(),
+        }
+    }
+}
+
+/// The nearest double of a 68881 extended value (R7), rounding half to even:
+/// value = mantissa * 2^(exponent - 16383 - 63) for every finite exponent.
+pub fn extended_to_f64(high: u32, mantissa: u64) -> f64 {
+    let negative = high >> 31 != 0;
+    let exponent = ((high >> 16) & 0x7FFF) as i32;
+    let sign = if negative { 1u64 << 63 } else { 0 };
+    if exponent == 0x7FFF {
+        if mantissa & 0x7FFF_FFFF_FFFF_FFFF == 0 {
+            return if negative { f64::NEG_INFINITY } else { f64::INFINITY };
+        }
+        return f64::NAN;
+    }
+    if mantissa == 0 {
+        return f64::from_bits(sign);
+    }
+    let shift = mantissa.leading_zeros() as i32;
+    let m = mantissa << shift;
+    let mut e = exponent - 16383 - shift;
+    let bits = if e > 1023 {
+        0x7FF0_0000_0000_0000
+    } else if e >= -1022 {
+        let mut q = m >> 11;
+        let rem = m & 0x7FF;
+        if rem > 0x400 || (rem == 0x400 && q & 1 == 1) {
+            q += 1;
+        }
+        if q == 1 << 53 {
+            q >>= 1;
+            e += 1;
+        }
+        if e > 1023 { 0x7FF0_0000_0000_0000 } else { ((e + 1023) as u64) << 52 | (q & 0x000F_FFFF_FFFF_FFFF) }
+    } else {
+        let s = -1011 - e;
+        if s > 64 {
+            0
+        } else {
+            let (mut k, rem, half) = if s == 64 { (0, m, 1u64 << 63) } else { (m >> s, m & ((1u64 << s) - 1), 1u64 << (s - 1)) };
+            if rem > half || (rem == half && k & 1 == 1) {
+                k += 1;
+            }
+            k
+        }
+    };
+    f64::from_bits(sign | bits)
+}
+
+/// R8: `[+-]?(digits[.digits*]|.digits)([eE][+-]?digits)?` and nothing else.
+fn is_decimal(s: &[u8]) -> bool {
+    let mut i = 0;
+    let at = |i: usize| s.get(i).copied().unwrap_or(0);
+    if at(i) == b'+' || at(i) == b'-' {
+        i += 1;
+    }
+    let mut digits = 0;
+    while at(i).is_ascii_digit() {
+        i += 1;
+        digits += 1;
+    }
+    if at(i) == b'.' {
+        i += 1;
+        while at(i).is_ascii_digit() {
+            i += 1;
+            digits += 1;
+        }
+    }
+    if digits == 0 {
+        return false;
+    }
+    if at(i) == b'e' || at(i) == b'E' {
+        i += 1;
+        if at(i) == b'+' || at(i) == b'-' {
+            i += 1;
+        }
+        let mut exp = 0;
+        while at(i).is_ascii_digit() {
+            i += 1;
+            exp += 1;
+        }
+        if exp == 0 {
+            return false;
+        }
+    }
+    i == s.len()
+}
+
+// ------------------------------------------------------------------ reading
+
+/// A bounded cursor: `end` is the current chunk's end, and every read checks it.
+pub(crate) struct Reader<'a> {
+    buf: &'a [u8],
+    pub pos: usize,
+    pub end: usize,
+}
+
+impl<'a> Reader<'a> {
+    pub(crate) fn new(buf: &'a [u8], pos: usize, end: usize) -> Self {
+        Reader { buf, pos, end }
+    }
+
+    fn take(&mut self, n: usize, path: &str) -> Result<&'a [u8], Error> {
+        let left = self.end.saturating_sub(self.pos);
+        if left < n {
+            return fail(Category::Truncated, self.pos, path, format!("{n} bytes needed, {left} left in the chunk"));
+        }
+        match self.buf.get(self.pos..self.pos + n) {
+            Some(bytes) => {
+                self.pos += n;
+                Ok(bytes)
+            }
+            None => fail(Category::Truncated, self.pos, path, format!("{n} bytes needed past the input")),
+        }
+    }
+
+    pub(crate) fn u8(&mut self, path: &str) -> Result<u8, Error> {
+        let b = self.take(1, path)?;
+        Ok(b.first().copied().unwrap_or(0))
+    }
+
+    pub(crate) fn u16(&mut self, path: &str) -> Result<u16, Error> {
+        let b = self.take(2, path)?;
+        let mut a = [0u8; 2];
+        a.copy_from_slice(b);
+        Ok(u16::from_be_bytes(a))
+    }
+
+    pub(crate) fn i16(&mut self, path: &str) -> Result<i16, Error> {
+        Ok(self.u16(path)? as i16)
+    }
+
+    pub(crate) fn u32(&mut self, path: &str) -> Result<u32, Error> {
+        let b = self.take(4, path)?;
+        let mut a = [0u8; 4];
+        a.copy_from_slice(b);
+        Ok(u32::from_be_bytes(a))
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn i32(&mut self, path: &str) -> Result<i32, Error> {
+        Ok(self.u32(path)? as i32)
+    }
+
+    /// R28: n elements of at least `elem_min` bytes must fit in what remains.
+    pub(crate) fn check_count(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
+        let left = self.end.saturating_sub(self.pos) as u64;
+        if elem_min != 0 && n > left / elem_min {
+            let need = n.saturating_mul(elem_min);
+            return fail(Category::TooLarge, self.pos, path, format!("{what} {n} needs at least {need} bytes, {left} left"));
+        }
+        Ok(())
+    }
+
+    fn ints<T, const N: usize>(&mut self, n: u32, path: &str, conv: fn([u8; N]) -> T) -> Result<Vec<T>, Error> {
+        let bytes = self.take(n as usize * N, path)?;
+        Ok(bytes
+            .chunks_exact(N)
+            .map(|c| {
+                let mut a = [0u8; N];
+                a.copy_from_slice(c);
+                conv(a)
+            })
+            .collect())
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn u8s(&mut self, n: u32, path: &str) -> Result<Vec<u8>, Error> {
+        self.ints::<u8, 1>(n, path, |a| a[0])
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn u16s(&mut self, n: u32, path: &str) -> Result<Vec<u16>, Error> {
+        self.ints(n, path, u16::from_be_bytes)
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn i16s(&mut self, n: u32, path: &str) -> Result<Vec<i16>, Error> {
+        self.ints(n, path, i16::from_be_bytes)
+    }
+
+    pub(crate) fn u32s(&mut self, n: u32, path: &str) -> Result<Vec<u32>, Error> {
+        self.ints(n, path, u32::from_be_bytes)
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn i32s(&mut self, n: u32, path: &str) -> Result<Vec<i32>, Error> {
+        self.ints(n, path, i32::from_be_bytes)
+    }
+
+    /// n bytes of text; too-large when they run past the chunk.
+    pub(crate) fn text(&mut self, n: u64, path: &str) -> Result<Latin1, Error> {
+        let left = self.end.saturating_sub(self.pos) as u64;
+        if n > left {
+            return fail(Category::TooLarge, self.pos, path, format!("text of {n} bytes, {left} left in the chunk"));
+        }
+        Ok(Latin1(self.take(n as usize, path)?.to_vec()))
+    }
+
+    /// R12: the text ends in a newline and has `declared` lines.
+    pub(crate) fn check_lines(&self, text: &Latin1, declared: u64, offset: usize, path: &str) -> Result<(), Error> {
+        let bytes = text.as_bytes();
+        if bytes.last().is_some_and(|&b| b != b'\n') {
+            return fail(Category::CountMismatch, offset, path, "the text does not end in a newline (R12)".into());
+        }
+        let lines = bytes.iter().filter(|&&b| b == b'\n').count() as u64;
+        if lines != declared {
+            return fail(Category::CountMismatch, offset, path, format!("{declared} lines declared, the text has {lines} (R12)"));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn float(&mut self, enc: Encoding, path: &str) -> Result<Float, Error> {
+        Ok(match enc {
+            Encoding::IeeeSingle => Float::IeeeSingle(self.u32(path)?),
+            Encoding::IeeeDouble => {
+                let b = self.take(8, path)?;
+                let mut a = [0u8; 8];
+                a.copy_from_slice(b);
+                Float::IeeeDouble(u64::from_be_bytes(a))
+            }
+            Encoding::M68kExtended => {
+                let b = self.take(12, path)?;
+                let mut hi = [0u8; 4];
+                let mut lo = [0u8; 8];
+                hi.copy_from_slice(b.get(..4).unwrap_or(&[0; 4]));
+                lo.copy_from_slice(b.get(4..).unwrap_or(&[0; 8]));
+                Float::IeeeExtended { high: u32::from_be_bytes(hi), mantissa: u64::from_be_bytes(lo) }
+            }
+            Encoding::CharString => {
+                let n = self.u16(path)?;
+                Float::CharString(self.text(u64::from(n), path)?)
+            }
+            Encoding::UInt8 => Float::UInt8(self.u8(path)?),
+            Encoding::UInt16 => Float::UInt16(self.u16(path)?),
+            Encoding::UInt32 => Float::UInt32(self.u32(path)?),
+        })
+    }
+
+    /// n floats; fixed-size variants are checked as one block, as in every codec.
+    pub(crate) fn floats(&mut self, enc: Encoding, n: u32, path: &str) -> Result<Vec<Float>, Error> {
+        if let Some(size) = fixed_size(enc) {
+            let left = self.end.saturating_sub(self.pos);
+            if left < size * n as usize {
+                let need = size * n as usize;
+                return fail(Category::Truncated, self.pos, path, format!("{need} bytes needed, {left} left in the chunk"));
+            }
+        }
+        let mut out = Vec::with_capacity(n as usize);
+        for _ in 0..n {
+            out.push(self.float(enc, path)?);
+        }
+        Ok(out)
+    }
+
+    pub(crate) fn float_array<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[Float; N], Error> {
+        let v = self.floats(enc, N as u32, path)?;
+        v.try_into().map_err(|_| Error {
+            category: Category::Truncated,
+            offset: Some(self.pos as u64),
+            location: String::new(),
+            path: path.to_string(),
+            message: "short array".into(),
+        })
+    }
+
+    pub(crate) fn int_array<T: Copy + Default, const N: usize>(&mut self, v: Vec<T>) -> [T; N] {
+        let mut a = [T::default(); N];
+        for (slot, x) in a.iter_mut().zip(v) {
+            *slot = x;
+        }
+        a
+    }
+}
+
+fn fixed_size(enc: Encoding) -> Option<usize> {
+    match enc {
+        Encoding::IeeeSingle | Encoding::UInt32 => Some(4),
+        Encoding::IeeeDouble => Some(8),
+        Encoding::M68kExtended => Some(12),
+        Encoding::UInt8 => Some(1),
+        Encoding::UInt16 => Some(2),
+        Encoding::CharString => None,
+    }
+}
+
+// ------------------------------------------------------------------ writing
+
+fn encoding_name(enc: Encoding) -> &'static str {
+    match enc {
+        Encoding::IeeeSingle => "ieee-single",
+        Encoding::IeeeDouble => "ieee-double",
+        Encoding::M68kExtended => "m68k-extended",
+        Encoding::CharString => "charstring",
+        Encoding::UInt8 => "uint8",
+        Encoding::UInt16 => "uint16",
+        Encoding::UInt32 => "uint32",
+    }
+}
+
+/// Write float values of encoding `enc`; a problem when one is of another variant.
+pub(crate) fn write_floats(out: &mut Vec<u8>, enc: Encoding, values: &[Float], field: &str) -> Result<(), Problem> {
+    for v in values {
+        if v.encoding() != enc {
+            return Err(Problem::new(field, format!("a {} value where PREF says {}", encoding_name(v.encoding()), encoding_name(enc))));
+        }
+        match v {
+            Float::IeeeSingle(b) | Float::UInt32(b) => out.extend_from_slice(&b.to_be_bytes()),
+            Float::IeeeDouble(b) => out.extend_from_slice(&b.to_be_bytes()),
+            Float::IeeeExtended { high, mantissa } => {
+                out.extend_from_slice(&high.to_be_bytes());
+                out.extend_from_slice(&mantissa.to_be_bytes());
+            }
+            Float::CharString(text) => {
+                let n = u16::try_from(text.0.len()).map_err(|_| Problem::new(field, "a CHARSTRING longer than 65535 bytes".into()))?;
+                out.extend_from_slice(&n.to_be_bytes());
+                out.extend_from_slice(&text.0);
+            }
+            Float::UInt8(n) => out.push(*n),
+            Float::UInt16(n) => out.extend_from_slice(&n.to_be_bytes()),
+        }
+    }
+    Ok(())
+}
+
+/// R12 on encode: the text's line count; a problem when it does not end in a newline.
+pub(crate) fn line_count(text: &Latin1, field: &str) -> Result<u64, Problem> {
+    if text.0.last().is_some_and(|&b| b != b'\n') {
+        return Err(Problem::new(field, "text must end in a newline (R12)".into()));
+    }
+    Ok(text.0.iter().filter(|&&b| b == b'\n').count() as u64)
+}
+
+// ------------------------------------------------------------------ OB3D-JSON writing
+
+const HEX: &[u8; 16] = b"0123456789abcdef";
+
+/// A canonical OB3D-JSON string of ISO-8859-1 bytes (docs/ob3d-json.md).
+pub(crate) fn json_string(out: &mut String, bytes: &[u8]) {
+    out.reserve(bytes.len() + 2);
+    out.push('"');
+    for &c in bytes {
+        match c {
+            b'"' => out.push_str("\\\""),
+            b'\\' => out.push_str("\\\\"),
+            b'\n' => out.push_str("\\n"),
+            0x20..=0x7E => out.push(char::from(c)),
+            _ => {
+                out.push_str("\\u00");
+                out.push(char::from(HEX[usize::from(c >> 4)]));
+                out.push(char::from(HEX[usize::from(c & 15)]));
+            }
+        }
+    }
+    out.push('"');
+}
+
+/// A float value's canonical OB3D-JSON token.
+pub(crate) fn json_float(out: &mut String, v: &Float) {
+    use std::fmt::Write;
+    let _ = match v {
+        Float::IeeeSingle(b) => write!(out, "\"{b:08x}\""),
+        Float::IeeeDouble(b) => write!(out, "\"{b:016x}\""),
+        Float::IeeeExtended { high, mantissa } => write!(out, "\"{high:08x}{mantissa:016x}\""),
+        Float::CharString(text) => {
+            json_string(out, text.as_bytes());
+            Ok(())
+        }
+        Float::UInt8(n) => write!(out, "{n}"),
+        Float::UInt16(n) => write!(out, "{n}"),
+        Float::UInt32(n) => write!(out, "{n}"),
+    };
+}
+
+pub(crate) fn json_floats_out(out: &mut String, values: &[Float]) {
+    out.push('[');
+    for (k, v) in values.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        json_float(out, v);
+    }
+    out.push(']');
+}
+
+pub(crate) fn json_num<T: fmt::Display>(out: &mut String, v: T) {
+    use std::fmt::Write;
+    let _ = write!(out, "{v}");
+}
+
+pub(crate) fn json_ints_out<T: fmt::Display + Copy>(out: &mut String, values: &[T]) {
+    out.push('[');
+    for (k, v) in values.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        json_num(out, *v);
+    }
+    out.push(']');
+}
+
+pub(crate) fn json_hex(out: &mut String, bytes: &[u8]) {
+    out.reserve(bytes.len() * 2 + 2);
+    out.push('"');
+    for &b in bytes {
+        out.push(char::from(HEX[usize::from(b >> 4)]));
+        out.push(char::from(HEX[usize::from(b & 15)]));
+    }
+    out.push('"');
+}
+
+// ------------------------------------------------------------------ JSON reading
+
+/// A parsed JSON value: strings as ISO-8859-1 bytes (code points above U+00FF
+/// are refused), integers only (OB3D-JSON holds no other numbers).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Json {
+    Null,
+    Bool(bool),
+    Int(i64),
+    Str(Vec<u8>),
+    Array(Vec<Json>),
+    Object(Vec<(Vec<u8>, Json)>),
+}
+
+const MAX_DEPTH: usize = 64;
+
+struct JsonParser<'a> {
+    s: &'a [u8],
+    pos: usize,
+}
+
+impl JsonParser<'_> {
+    fn fail<T>(&self, what: &str) -> Result<T, Problem> {
+        Err(Problem::new("", format!("not JSON: {what} at character {}", self.pos)))
+    }
+
+    fn peek(&self) -> u8 {
+        self.s.get(self.pos).copied().unwrap_or(0)
+    }
+
+    fn ws(&mut self) {
+        while matches!(self.peek(), b' ' | b'\t' | b'\n' | b'\r') {
+            self.pos += 1;
+        }
+    }
+
+    fn string(&mut self) -> Result<Vec<u8>, Problem> {
+        self.pos += 1;
+        let mut out = Vec::new();
+        loop {
+            let c = match self.s.get(self.pos) {
+                Some(&c) => c,
+                None => return self.fail("an unterminated string"),
+            };
+            let cp: u32 = match c {
+                b'"' => {
+                    self.pos += 1;
+                    return Ok(out);
+                }
+                b'\\' => {
+                    let e = self.s.get(self.pos + 1).copied().unwrap_or(0);
+                    self.pos += 2;
+                    match e {
+                        b'"' => 0x22,
+                        b'\\' => 0x5C,
+                        b'/' => 0x2F,
+                        b'b' => 8,
+                        b'f' => 12,
+                        b'n' => 10,
+                        b'r' => 13,
+                        b't' => 9,
+                        b'u' => {
+                            let hex = match self.s.get(self.pos..self.pos + 4) {
+                                Some(h) => h,
+                                None => return self.fail("a short \\u escape"),
+                            };
+                            let text = std::str::from_utf8(hex).unwrap_or("x");
+                            let v = match u32::from_str_radix(text, 16) {
+                                Ok(v) if text.bytes().all(|b| b.is_ascii_hexdigit()) => v,
+                                _ => return self.fail("a bad \\u escape"),
+                            };
+                            self.pos += 4;
+                            v
+                        }
+                        _ => return self.fail("a bad escape"),
+                    }
+                }
+                0..=0x1F => return self.fail("a control character in a string"),
+                0x20..=0x7F => {
+                    self.pos += 1;
+                    u32::from(c)
+                }
+                0xC2..=0xDF => {
+                    let next = self.s.get(self.pos + 1).copied().unwrap_or(0);
+                    if next & 0xC0 != 0x80 {
+                        return self.fail("bad UTF-8");
+                    }
+                    self.pos += 2;
+                    (u32::from(c & 0x1F) << 6) | u32::from(next & 0x3F)
+                }
+                _ => return self.fail("a character outside ISO-8859-1 (R9)"),
+            };
+            match u8::try_from(cp) {
+                Ok(b) => out.push(b),
+                Err(_) => return self.fail("a character outside ISO-8859-1 (R9)"),
+            }
+        }
+    }
+
+    fn value(&mut self, depth: usize) -> Result<Json, Problem> {
+        if depth > MAX_DEPTH {
+            return self.fail("nesting too deep");
+        }
+        self.ws();
+        match self.peek() {
+            b'{' | b'[' => {
+                let object = self.peek() == b'{';
+                let close = if object { b'}' } else { b']' };
+                self.pos += 1;
+                let mut items = Vec::new();
+                let mut pairs = Vec::new();
+                self.ws();
+                if self.peek() == close {
+                    self.pos += 1;
+                } else {
+                    loop {
+                        self.ws();
+                        if object {
+                            if self.peek() != b'"' {
+                                return self.fail("an object key that is not a string");
+                            }
+                            let key = self.string()?;
+                            self.ws();
+                            if self.peek() != b':' {
+                                return self.fail("a missing ':'");
+                            }
+                            self.pos += 1;
+                            let v = self.value(depth + 1)?;
+                            pairs.push((key, v));
+                        } else {
+                            items.push(self.value(depth + 1)?);
+                        }
+                        self.ws();
+                        match self.peek() {
+                            b',' => self.pos += 1,
+                            c if c == close => {
+                                self.pos += 1;
+                                break;
+                            }
+                            _ => return self.fail("a missing ',' or closing bracket"),
+                        }
+                    }
+                }
+                Ok(if object { Json::Object(pairs) } else { Json::Array(items) })
+            }
+            b'"' => Ok(Json::Str(self.string()?)),
+            b'-' | b'0'..=b'9' => {
+                let negative = self.peek() == b'-';
+                if negative {
+                    self.pos += 1;
+                }
+                let mut v: i64 = 0;
+                let mut digits = 0;
+                while self.peek().is_ascii_digit() {
+                    v = match v.checked_mul(10).and_then(|v| v.checked_add(i64::from(self.peek() - b'0'))) {
+                        Some(v) => v,
+                        None => return self.fail("an integer out of range"),
+                    };
+                    self.pos += 1;
+                    digits += 1;
+                }
+                if digits == 0 {
+                    return self.fail("a bad number");
+                }
+                if matches!(self.peek(), b'.' | b'e' | b'E') {
+                    return self.fail("a non-integer number, which OB3D-JSON never holds");
+                }
+                Ok(Json::Int(if negative { -v } else { v }))
+            }
+            _ => {
+                for (word, value) in [("true", Json::Bool(true)), ("false", Json::Bool(false)), ("null", Json::Null)] {
+                    if self.s.get(self.pos..self.pos + word.len()) == Some(word.as_bytes()) {
+                        self.pos += word.len();
+                        return Ok(value);
+                    }
+                }
+                self.fail("an unexpected character")
+            }
+        }
+    }
+}
+
+pub(crate) fn json_parse(text: &[u8]) -> Result<Json, Problem> {
+    let mut p = JsonParser { s: text, pos: 0 };
+    let v = p.value(0)?;
+    p.ws();
+    if p.pos != text.len() {
+        return p.fail("text after the value");
+    }
+    Ok(v)
+}
+
+pub(crate) fn json_get<'j>(obj: &'j Json, key: &str) -> Option<&'j Json> {
+    match obj {
+        Json::Object(pairs) => pairs.iter().find(|(k, _)| k.as_slice() == key.as_bytes()).map(|(_, v)| v),
+        _ => None,
+    }
+}
+
+/// The value of `key`, which `json_expect_keys` has shown to be there.
+pub(crate) fn json_field<'j>(obj: &'j Json, key: &str) -> Result<&'j Json, Problem> {
+    json_get(obj, key).ok_or_else(|| Problem::new("", format!("missing key \"{key}\"")))
+}
+
+/// The object holds exactly these keys, in any order.
+pub(crate) fn json_expect_keys(obj: &Json, keys: &[&str]) -> Result<(), Problem> {
+    let pairs = match obj {
+        Json::Object(pairs) => pairs,
+        _ => return Err(Problem::new("", "expected an object".into())),
+    };
+    for key in keys {
+        if json_get(obj, key).is_none() {
+            return Err(Problem::new("", format!("missing key \"{key}\"")));
+        }
+    }
+    if pairs.len() != keys.len() {
+        return Err(Problem::new("", "unexpected keys in the object".into()));
+    }
+    Ok(())
+}
+
+pub(crate) fn json_int(v: &Json, lo: i64, hi: i64, field: &str) -> Result<i64, Problem> {
+    match v {
+        Json::Int(n) if (lo..=hi).contains(n) => Ok(*n),
+        _ => Err(Problem::new(field, format!("expected an integer {lo}..{hi}"))),
+    }
+}
+
+pub(crate) fn json_text(v: &Json, field: &str) -> Result<Latin1, Problem> {
+    match v {
+        Json::Str(s) => Ok(Latin1(s.clone())),
+        _ => Err(Problem::new(field, "expected a string".into())),
+    }
+}
+
+pub(crate) fn json_list<'j>(v: &'j Json, fixed: Option<usize>, field: &str) -> Result<&'j [Json], Problem> {
+    match v {
+        Json::Array(items) => match fixed {
+            Some(n) if items.len() != n => Err(Problem::new(
+                field,
+                format!("holds {} elements where its size rule gives {n} (R18)", items.len()),
+            )),
+            _ => Ok(items),
+        },
+        _ => Err(Problem::new(field, "expected a list".into())),
+    }
+}
+
+fn hex_token(v: &Json, digits: usize) -> Option<u128> {
+    match v {
+        Json::Str(s) if s.len() == digits && s.iter().all(|&c| c.is_ascii_digit() || (b'a'..=b'f').contains(&c)) => {
+            u128::from_str_radix(std::str::from_utf8(s).ok()?, 16).ok()
+        }
+        _ => None,
+    }
+}
+
+pub(crate) fn json_float_in(v: &Json, enc: Encoding, field: &str) -> Result<Float, Problem> {
+    let hex_problem = |digits: usize| Problem::new(field, format!("expected {digits} lower-case hex digits for {}", encoding_name(enc)));
+    Ok(match enc {
+        Encoding::IeeeSingle => Float::IeeeSingle(hex_token(v, 8).ok_or_else(|| hex_problem(8))? as u32),
+        Encoding::IeeeDouble => Float::IeeeDouble(hex_token(v, 16).ok_or_else(|| hex_problem(16))? as u64),
+        Encoding::M68kExtended => {
+            let bits = hex_token(v, 24).ok_or_else(|| hex_problem(24))?;
+            Float::IeeeExtended { high: (bits >> 64) as u32, mantissa: bits as u64 }
+        }
+        Encoding::CharString => match v {
+            Json::Str(s) => Float::CharString(Latin1(s.clone())),
+            _ => return Err(Problem::new(field, "expected a string for a CHARSTRING".into())),
+        },
+        Encoding::UInt8 => Float::UInt8(json_int(v, 0, 0xFF, field)? as u8),
+        Encoding::UInt16 => Float::UInt16(json_int(v, 0, 0xFFFF, field)? as u16),
+        Encoding::UInt32 => Float::UInt32(json_int(v, 0, 0xFFFF_FFFF, field)? as u32),
+    })
+}
+
+pub(crate) fn json_floats(v: &Json, enc: Encoding, fixed: Option<usize>, field: &str) -> Result<Vec<Float>, Problem> {
+    json_list(v, fixed, field)?.iter().map(|x| json_float_in(x, enc, field)).collect()
+}
+
+// ------------------------------------------------------------------ PREF lines (R12, R31)
+
+fn trim_blanks(s: &[u8]) -> &[u8] {
+    let start = s.iter().position(|&b| b != b' ' && b != b'\t').unwrap_or(s.len());
+    let end = s.iter().rposition(|&b| b != b' ' && b != b'\t').map_or(start, |p| p + 1);
+    s.get(start..end).unwrap_or(&[])
+}
+
+/// The value (ASCII upper-cased, blanks trimmed) and line offset of the last
+/// line setting `name`, matched ASCII-case-insensitively (R12, R31); None when no line does.
+pub(crate) fn pref_lookup(text: &Latin1, name: &str) -> Option<(Vec<u8>, usize)> {
+    let mut found = None;
+    let mut start = 0;
+    for line in text.0.split(|&b| b == b'\n') {
+        if let Some(eq) = line.iter().position(|&b| b == b'=') {
+            let (key, value) = (line.get(..eq).unwrap_or(&[]), line.get(eq + 1..).unwrap_or(&[]));
+            if trim_blanks(key).eq_ignore_ascii_case(name.as_bytes()) {
+                found = Some((trim_blanks(value).to_ascii_uppercase(), start));
+            }
+        }
+        start += line.len() + 1;
+    }
+    found
+}
+
+/// A PREF value as messages quote it (R31): bytes outside 0x20..0x7E as
+/// `\xNN`, cut after 32 bytes with "...".
+pub(crate) fn show_value(value: &[u8]) -> String {
+    let mut out = String::new();
+    for &c in value.iter().take(32) {
+        if (0x20..=0x7E).contains(&c) {
+            out.push(char::from(c));
+        } else {
+            out.push_str(&format!("\\x{c:02x}"));
+        }
+    }
+    if value.len() > 32 {
+        out.push_str("...");
+    }
+    out
+}
