@@ -9,4 +9,6 @@ ob3d generate --check
 ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generated/python/ob3d conformance
 ctest --test-dir build/c --output-on-failure
+python3 -m ob3d_conformance.corpus --check
+ob3d conformance --codec all
 python3 -m pytest

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # conftest itself
 
 from ob3dgen.loader import load_schema  # noqa: E402
 from ob3dgen.model import Schema  # noqa: E402

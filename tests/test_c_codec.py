@@ -9,10 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-import cases
 import ob3d
 import pytest
 from conftest import REPO
+from ob3d_conformance import handmade as cases
 
 C_DIR = REPO / "generated" / "c"
 CLI = REPO / "build" / "c" / "ob3d-c"

@@ -6,9 +6,9 @@ from __future__ import annotations
 import json
 import random
 
-import cases
 import ob3d
 import pytest
+from ob3d_conformance import handmade as cases
 from ob3dgen.codecs import PROGRAMS, BinaryCodec
 
 BUILT = [name for name, path in PROGRAMS.items() if path.exists()]
@@ -67,13 +67,18 @@ def test_encoder_rejects_a_context_mismatch_with_the_json_path(codec: BinaryCode
     text = ob3d.to_json(ob3d.decode(cases.VALID["attr"][0])).replace('"cols":4', '"cols":5', 1)
     ok, _, message = codec.encode(text)
     assert not ok
-    assert message.startswith("bad-model at /chunks/0/records/0/tags/3/reflect: holds 4 elements where its size rule "
-                              "gives 5 (R18)")
+    assert message.startswith(
+        "bad-model at /chunks/0/records/0/tags/3/reflect: holds 4 elements where its size rule gives 5 (R18)"
+    )
 
 
 def test_json_input_errors_are_bad_model(codec: BinaryCodec) -> None:
-    for text in ("not json", '{"format":"OB3D-JSON/1"}', '{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ"}]}',
-                 '{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":[{"tags":[{"tag":"NOPE"}]}]}]}'):
+    for text in (
+        "not json",
+        '{"format":"OB3D-JSON/1"}',
+        '{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ"}]}',
+        '{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":[{"tags":[{"tag":"NOPE"}]}]}]}',
+    ):
         ok, _, message = codec.encode(text)
         assert not ok and message.startswith("bad-model at "), (text, message)
 
@@ -85,7 +90,7 @@ def test_mutated_files_get_the_same_outcome_as_python(codec: BinaryCodec) -> Non
     for _ in range(150):
         data = bytearray(rng.choice(corpus))
         if rng.random() < 0.3:
-            data = data[:rng.randrange(len(data))]
+            data = data[: rng.randrange(len(data))]
         else:
             for _ in range(rng.randint(1, 3)):
                 data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 from conftest import REPO
-from ob3dbytes import counted, f32, form, record, tag, u16
+from ob3d_conformance.filebytes import counted, f32, form, record, tag, u16
 from ob3dgen import generate
 from ob3dgen.model import Schema
 

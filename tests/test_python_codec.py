@@ -10,7 +10,6 @@ import tracemalloc
 import warnings
 from pathlib import Path
 
-import cases
 import ob3d
 import pytest
 from conftest import SHARED
@@ -24,9 +23,10 @@ from ob3d.model import (
     VertPosition,
     VertRecord,
 )
+from ob3d_conformance import handmade as cases
+from ob3d_conformance.filebytes import counted, f32, form, record, tag, u16, u32
 from ob3d_conformance.oracle import Oracle, OracleError
-from ob3dbytes import counted, f32, form, record, tag, u16, u32
-from spec_tables import TAGS as T
+from ob3d_conformance.spec_tables import TAGS as T
 
 VALID = sorted(cases.VALID)
 INVALID = sorted(cases.INVALID)

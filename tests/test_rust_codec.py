@@ -11,9 +11,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-import cases
 import pytest
 from conftest import REPO
+from ob3d_conformance import handmade as cases
 
 CRATE = REPO / "generated" / "rust"
 CLI = REPO / "build" / "rust" / "release" / "ob3d-rs"

@@ -8,8 +8,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
-import spec_tables
 from conftest import REPO, SHARED
+from ob3d_conformance import spec_tables
 from ob3dgen.loader import SchemaError, load_schema
 from ob3dgen.model import Schema
 

@@ -194,6 +194,18 @@ def cmd_encode(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_conformance(args: argparse.Namespace) -> int:
+    from ob3d_conformance.runner import run_cli
+
+    if not (args.reader or args.writer or args.testee or args.codec):
+        print("name what to test: --reader, --writer, --testee or --codec", file=sys.stderr)
+        return 2
+    examples = args.examples or (10000 if args.deep else 300)
+    failure_list = Path(args.failure_list) if args.failure_list else None
+    junit = Path(args.junit) if args.junit else None
+    return int(run_cli(args.reader, args.writer, args.testee, args.codec, failure_list, junit, examples))
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ob3d", description="The ob3d toolkit for FORM OB3D revision 1.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -228,6 +240,16 @@ def parser() -> argparse.ArgumentParser:
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
     enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     enc.set_defaults(func=cmd_encode)
+    conf = sub.add_parser("conformance", help="run the conformance corpus and properties against an implementation")
+    conf.add_argument("--reader", metavar="CMD", help='a reader command, e.g. "my-reader {file}"')
+    conf.add_argument("--writer", metavar="CMD", help='a writer command, e.g. "my-writer {json} {out}"')
+    conf.add_argument("--testee", metavar="CMD", help="a program speaking the testee protocol on stdin/stdout")
+    conf.add_argument("--codec", choices=[*CODEC_NAMES, "all"], help="our own codecs")
+    conf.add_argument("--failure-list", metavar="FILE", help="tests expected to fail, one name a line")
+    conf.add_argument("--junit", metavar="FILE", help="write a JUnit XML report")
+    conf.add_argument("--deep", action="store_true", help="10,000 examples per property instead of 300")
+    conf.add_argument("--examples", type=int, help="examples per property")
+    conf.set_defaults(func=cmd_conformance)
     return p
 
 

@@ -2,6 +2,8 @@
  *
  *   ob3d-c decode FILE [--lenient]   OB3D-JSON on stdout
  *   ob3d-c encode FILE.json -o OUT   the file's bytes (OUT may be -)
+ *   ob3d-c serve                     the conformance testee protocol on stdin/stdout
+ *                                    (docs/conformance.md)
  *
  * Errors go to stderr as "category at offset N: message (path)", exit 1. */
 #include <stdio.h>
@@ -45,6 +47,72 @@ static int report(const ob3d_error *err) {
     return 1;
 }
 
+/* ------------------------------------------------------------ testee protocol */
+
+#define OB3D_MAX_FRAME ((uint32_t)1 << 30)
+
+static int read_exact(uint8_t *p, size_t n) { return fread(p, 1, n, stdin) == n ? 0 : -1; }
+
+static void write_frame(char status, const uint8_t *payload, size_t n) {
+    uint8_t head[5];
+    uint32_t len = (uint32_t)(n + 1);
+    head[0] = (uint8_t)len;
+    head[1] = (uint8_t)(len >> 8);
+    head[2] = (uint8_t)(len >> 16);
+    head[3] = (uint8_t)(len >> 24);
+    head[4] = (uint8_t)status;
+    fwrite(head, 1, 5, stdout);
+    if (n) fwrite(payload, 1, n, stdout);
+    fflush(stdout);
+}
+
+static void answer_error(const ob3d_error *err) {
+    char line[600];
+    size_t n = ob3d_error_format(err, line, sizeof line);
+    write_frame('F', (const uint8_t *)line, n);
+}
+
+/* Frames of a little-endian u32 length, then an op byte and its payload:
+ * 'D' decode, 'L' decode leniently, 'E' encode OB3D-JSON.  Answers are an
+ * 'O' (ok), 'F' (the error line) or 'S' (skipped) byte and a payload. */
+static int serve(void) {
+    for (;;) {
+        uint8_t head[4], *frame;
+        uint32_t len;
+        ob3d_doc *doc = NULL;
+        ob3d_error err;
+        ob3d_buf out = {NULL, 0, 0, 0};
+        if (read_exact(head, 4) != 0) return 0; /* end of input: done */
+        len = (uint32_t)head[0] | (uint32_t)head[1] << 8 | (uint32_t)head[2] << 16 | (uint32_t)head[3] << 24;
+        if (len == 0 || len > OB3D_MAX_FRAME) return 3;
+        frame = (uint8_t *)malloc(len);
+        if (frame == NULL || read_exact(frame, len) != 0) {
+            free(frame);
+            return 3;
+        }
+        if (frame[0] == 'D' || frame[0] == 'L') {
+            ob3d_options options;
+            options.lenient = frame[0] == 'L';
+            if (ob3d_decode(frame + 1, len - 1, &options, &doc, &err) == 0 && ob3d_to_json(doc, &out) == 0) {
+                write_frame('O', out.data, out.len);
+            } else {
+                answer_error(&err);
+            }
+        } else if (frame[0] == 'E') {
+            if (ob3d_from_json(frame + 1, len - 1, &doc, &err) == 0 && ob3d_encode(doc, &out, &err) == 0) {
+                write_frame('O', out.data, out.len);
+            } else {
+                answer_error(&err);
+            }
+        } else {
+            write_frame('S', (const uint8_t *)"unknown op", 10);
+        }
+        ob3d_buf_free(&out);
+        ob3d_doc_free(doc);
+        free(frame);
+    }
+}
+
 static int usage(void) {
     fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n");
     return 2;
@@ -57,6 +125,7 @@ int main(int argc, char **argv) {
     ob3d_error err;
     ob3d_buf out = {NULL, 0, 0, 0};
     int rc;
+    if (argc == 2 && strcmp(argv[1], "serve") == 0) return serve();
     if (argc < 3) return usage();
     if (read_file(argv[2], &data, &len) != 0) {
         fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);

@@ -3,6 +3,7 @@
 //! ```text
 //! ob3d-rs decode FILE [--lenient]   OB3D-JSON on stdout
 //! ob3d-rs encode FILE.json -o OUT   the file's bytes (OUT may be -)
+//! ob3d-rs serve                     the conformance testee protocol (docs/conformance.md)
 //! ```
 //!
 //! Errors go to stderr as `category at offset N: message (path)`, exit 1.
@@ -20,6 +21,56 @@ fn read(path: &str) -> std::io::Result<Vec<u8>> {
     Ok(data)
 }
 
+const MAX_FRAME: u32 = 1 << 30;
+
+fn write_frame(out: &mut impl Write, status: u8, payload: &[u8]) -> std::io::Result<()> {
+    let len = u32::try_from(payload.len() + 1).unwrap_or(u32::MAX);
+    out.write_all(&len.to_le_bytes())?;
+    out.write_all(&[status])?;
+    out.write_all(payload)?;
+    out.flush()
+}
+
+/// Frames of a little-endian u32 length, then an op byte and its payload:
+/// `D` decode, `L` decode leniently, `E` encode OB3D-JSON.  Answers are an
+/// `O` (ok), `F` (the error line) or `S` (skipped) byte and a payload.
+fn serve() -> ExitCode {
+    let mut input = std::io::stdin().lock();
+    let mut output = std::io::stdout().lock();
+    loop {
+        let mut head = [0u8; 4];
+        if input.read_exact(&mut head).is_err() {
+            return ExitCode::SUCCESS;
+        }
+        let len = u32::from_le_bytes(head);
+        if len == 0 || len > MAX_FRAME {
+            return ExitCode::from(3);
+        }
+        let mut frame = vec![0u8; len as usize];
+        if input.read_exact(&mut frame).is_err() {
+            return ExitCode::from(3);
+        }
+        let (op, payload) = frame.split_first().map_or((0, &[][..]), |(op, rest)| (*op, rest));
+        let answer = match op {
+            b'D' | b'L' => ob3d::decode(payload, ob3d::Options { lenient: op == b'L' }).map(|d| ob3d::to_json(&d).into_bytes()),
+            b'E' => ob3d::from_json(payload).and_then(|d| ob3d::encode(&d)),
+            _ => {
+                if write_frame(&mut output, b'S', b"unknown op").is_err() {
+                    return ExitCode::from(3);
+                }
+                continue;
+            }
+        };
+        let written = match answer {
+            Ok(bytes) => write_frame(&mut output, b'O', &bytes),
+            Err(e) => write_frame(&mut output, b'F', e.to_string().as_bytes()),
+        };
+        if written.is_err() {
+            return ExitCode::from(3);
+        }
+    }
+}
+
 fn usage() -> ExitCode {
     eprintln!("usage: ob3d-rs decode FILE [--lenient]\n       ob3d-rs encode FILE.json -o OUT");
     ExitCode::from(2)
@@ -27,6 +78,9 @@ fn usage() -> ExitCode {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
+    if args.len() == 2 && args[1] == "serve" {
+        return serve();
+    }
     let (Some(command), Some(path)) = (args.get(1), args.get(2)) else {
         return usage();
     };

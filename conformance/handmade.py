@@ -1,4 +1,4 @@
-"""Hand-built test files: bytes from the spec's structs (ob3dbytes) and the
+"""Hand-built test files: bytes from the spec's structs (filebytes) and the
 OB3D-JSON data each must decode to, written out here, not computed by a codec.
 
 VALID maps a name to (file, expected plain OB3D-JSON, what it exercises).
@@ -11,10 +11,10 @@ from __future__ import annotations
 import struct
 from typing import Any
 
-from ob3dbytes import chunk, counted, f32, f64, form, i16, pref, record, tag, text, u8, u16, u32
+from .filebytes import chunk, counted, f32, f64, form, i16, pref, record, tag, text, u8, u16, u32
 
 # Tag values, typed from the spec's table (see spec_tables.py).
-from spec_tables import TAGS as T
+from .spec_tables import TAGS as T
 
 
 def b32(x: float) -> str:
@@ -935,3 +935,183 @@ invalid(
     "count-mismatch",
     "SPLN_NURBWeights outside SPLN (R18)",
 )
+
+# ------------------------------------------------------------------ a realistic scene
+# A cube object with a lamp and a camera: vertices, polygons, an attribute with
+# RGB colours, a wood texture, a background, keyframes in seconds, and the view.
+_cube = [(-1, -1, -1), (1, -1, -1), (1, 1, -1), (-1, 1, -1), (-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1)]
+_faces = [(0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (2, 3, 7, 6), (1, 2, 6, 5), (0, 3, 7, 4)]
+valid(
+    "scene",
+    form(
+        pref(
+            "COORFLOAT=IEEEDOUBLE",
+            "TIMEUNITS=SECONDS",
+            "TIMEFLOAT=IEEESINGLE",
+            "FRAMERATE=25",
+            "ANGLEUNITS=DEGREES",
+            "DISTANCEUNITS=METRES",
+        ),
+        counted(
+            b"HIER",
+            record(
+                tag(T["OB3D_Name"], text("cube")),
+                tag(T["HIER_Type"], u32(2)),
+                tag(T["OB3D_Texture"], u32(0)),
+                tag(T["OB3D_TimeStamp"], f32(0)),
+                tag(T["HIER_LocalOrigin"], f64(0, 0, 0)),
+                tag(T["OB3D_Interpolation"], u32(0x2)),
+                tag(T["OB3D_TimeStamp"], f32(2)),
+                tag(T["HIER_LocalOrigin"], f64(0, 2, 0)),
+                tag(T["HIER_YPRAngles"], f32(90, 0, 0)),
+            ),
+            record(
+                tag(T["OB3D_Name"], text("key light")),
+                tag(T["HIER_Type"], u32(5)),
+                tag(T["HIER_LampType"], u16(1)),
+                tag(T["HIER_LocalOrigin"], f64(4, 4, -4)),
+            ),
+            record(
+                tag(T["OB3D_Name"], text("camera")),
+                tag(T["HIER_Type"], u32(0)),
+                tag(T["HIER_LocalOrigin"], f64(0, 1, -8)),
+            ),
+        ),
+        counted(b"VERT", *[record(tag(T["OB3D_Parent"], u32(0)), tag(T["VERT_Position"], f64(*v))) for v in _cube]),
+        counted(
+            b"PRIM",
+            *[
+                record(
+                    tag(T["OB3D_Parent"], u32(0)),
+                    tag(T["PRIM_Points"], u32(4, *f)),
+                    tag(T["PRIM_PolySmoothing"], u16(0)),
+                )
+                for f in _faces
+            ],
+        ),
+        counted(
+            b"ATTR",
+            record(
+                tag(T["OB3D_Name"], text("oak")),
+                tag(T["ATTR_Diffuse"], f32(0.6, 0.4, 0.2)),
+                tag(T["ATTR_SpecHighLight"], f32(0.2, 0.5)),
+            ),
+            record(tag(T["OB3D_Name"], text("lamp")), tag(T["ATTR_LightIntensity"], f32(1.5))),
+        ),
+        counted(
+            b"TXTR",
+            text("oak grain") + record(tag(T["TXTR_Default"], u32(0)), tag(T["TXTR_Wood"], f32(0.1) + u32(0, 0))),
+        ),
+        chunk(b"BACK", record(tag(T["BACK_SkyTexture"], u32(0)))),
+        counted(
+            b"OBSV",
+            record(
+                tag(T["OBSV_ObserverHierarchy"], u32(2)),
+                tag(T["OBSV_TargetHierarchy"], u32(0)),
+                tag(T["OBSV_FocalLength"], f32(50)),
+                tag(T["OBSV_FieldofView"], f32(40)),
+            ),
+        ),
+    ),
+    doc(
+        P(
+            "COORFLOAT=IEEEDOUBLE\nTIMEUNITS=SECONDS\nTIMEFLOAT=IEEESINGLE\nFRAMERATE=25\nANGLEUNITS=DEGREES\n"
+            "DISTANCEUNITS=METRES\n"
+        ),
+        recs(
+            "HIER",
+            tags(
+                tg("OB3D_Name", name="cube"),
+                tg("HIER_Type", type=2),
+                tg("OB3D_Texture", texture=0),
+                tg("OB3D_TimeStamp", timestamp=b32(0)),
+                tg("HIER_LocalOrigin", locorig=[b64(0)] * 3),
+                tg("OB3D_Interpolation", status=2),
+                tg("OB3D_TimeStamp", timestamp=b32(2)),
+                tg("HIER_LocalOrigin", locorig=[b64(0), b64(2), b64(0)]),
+                tg("HIER_YPRAngles", yprang=[b32(90), b32(0), b32(0)]),
+            ),
+            tags(
+                tg("OB3D_Name", name="key light"),
+                tg("HIER_Type", type=5),
+                tg("HIER_LampType", lamptype=1),
+                tg("HIER_LocalOrigin", locorig=[b64(4), b64(4), b64(-4)]),
+            ),
+            tags(
+                tg("OB3D_Name", name="camera"),
+                tg("HIER_Type", type=0),
+                tg("HIER_LocalOrigin", locorig=[b64(0), b64(1), b64(-8)]),
+            ),
+        ),
+        recs(
+            "VERT",
+            *[tags(tg("OB3D_Parent", parent=0), tg("VERT_Position", position=[b64(c) for c in v])) for v in _cube],
+        ),
+        recs(
+            "PRIM",
+            *[
+                tags(
+                    tg("OB3D_Parent", parent=0),
+                    tg("PRIM_Points", points=list(f)),
+                    tg("PRIM_PolySmoothing", smoothing=0),
+                )
+                for f in _faces
+            ],
+        ),
+        recs(
+            "ATTR",
+            tags(
+                tg("OB3D_Name", name="oak"),
+                tg("ATTR_Diffuse", diffuse=[b32(0.6), b32(0.4), b32(0.2)]),
+                tg("ATTR_SpecHighLight", specularpercent=b32(0.2), roughness=b32(0.5)),
+            ),
+            tags(tg("OB3D_Name", name="lamp"), tg("ATTR_LightIntensity", intensity=b32(1.5))),
+        ),
+        recs(
+            "TXTR",
+            {
+                "name": "oak grain",
+                "tags": [
+                    tg("TXTR_Default", attindex=0),
+                    tg("TXTR_Wood", ringscale=b32(0.1), lightcolour=0, darkcolour=0),
+                ],
+            },
+        ),
+        {"id": "BACK", "tags": [tg("BACK_SkyTexture", texindex=0)]},
+        recs(
+            "OBSV",
+            tags(
+                tg("OBSV_ObserverHierarchy", index=2),
+                tg("OBSV_TargetHierarchy", index=0),
+                tg("OBSV_FocalLength", FocalLength=b32(50)),
+                tg("OBSV_FieldofView", fieldofview=b32(40)),
+            ),
+        ),
+    ),
+    "a realistic scene: an object hierarchy with a lamp and a camera, vertices, polygons, attributes, a texture, "
+    "a background, keyframes in seconds and a view",
+)
+
+# ------------------------------------------------------------------ invalid OB3D-JSON for writers (bad-model)
+_vert = '{"format":"OB3D-JSON/1","chunks":[\n{"id":"VERT","records":[\n{"tags":[%s]}\n]}\n]}\n'
+INVALID_JSON: dict[str, tuple[str, str]] = {
+    "json-context-mismatch": (
+        '{"format":"OB3D-JSON/1","chunks":[\n{"id":"ATTR","records":[\n'
+        '{"tags":[{"tag":"ATTR_ColourSize","cols":2},{"tag":"ATTR_Diffuse","diffuse":["00000000"]}]}'
+        "\n]}\n]}\n",
+        "ATTR_Diffuse holds 1 value where ATTR_ColourSize says 2 (R18)",
+    ),
+    "json-wrong-float-token": (
+        _vert % '{"tag":"VERT_Position","position":["3ff0000000000000","0","0"]}',
+        "a double's token where PREF leaves COORFLOAT at IEEESINGLE (R6)",
+    ),
+    "json-unknown-tag": (_vert % '{"tag":"VERT_Colour","rgb":[]}', "a tag the schema does not define"),
+    "json-second-pref": (
+        '{"format":"OB3D-JSON/1","chunks":[\n{"id":"PREF","Prefs":""},\n{"id":"PREF","Prefs":""}\n]}\n',
+        "two PREF chunks (R4)",
+    ),
+    "json-pref-without-newline": (
+        '{"format":"OB3D-JSON/1","chunks":[\n{"id":"PREF","Prefs":"A=1"}\n]}\n',
+        "PREF text must end in a newline (R12)",
+    ),
+}

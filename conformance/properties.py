@@ -1,0 +1,240 @@
+"""The differential properties, run over any set of codecs that speak the
+testee protocol (in this process or as long-lived programs).
+
+1. roundtrip: for each codec, decoding its encoding of a document gives the
+   document back (as canonical OB3D-JSON);
+2. same-bytes: every codec encodes the document to identical bytes;
+3. same-json: every codec decodes those bytes to identical OB3D-JSON text;
+4. mutations: truncations, bit flips and edited sizes and counts of valid
+   files give every codec the same outcome (the same JSON or the same error
+   line; a codec marked `validity_only`, the oracle, only the same verdict),
+   and never a crash or a hang.
+"""
+
+from __future__ import annotations
+
+import json
+import struct
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+from ob3dgen.model import Schema
+
+from .protocol import Answer
+from .strategies import Documents
+from .testee import canonical
+
+
+class Requester(Protocol):
+    requests: int
+    restarts: int
+
+    def request(self, op: str, payload: bytes) -> Answer: ...
+
+
+@dataclass
+class Codecs:
+    """The codecs under test; the first is the reference for messages."""
+
+    members: dict[str, Requester]
+    validity_only: set[str] = field(default_factory=set)
+
+    def all(self) -> list[tuple[str, Requester]]:
+        return list(self.members.items())
+
+    def exact(self) -> list[tuple[str, Requester]]:
+        return [(n, c) for n, c in self.members.items() if n not in self.validity_only]
+
+
+class PropertyFailure(AssertionError):
+    pass
+
+
+def _require(condition: bool, message: str) -> None:
+    if not condition:
+        raise PropertyFailure(message)
+
+
+def _healthy(name: str, a: Answer) -> None:
+    _require(a.status in ("ok", "failure"), f"{name} {a.status}: {a.text[:300]}")
+
+
+def roundtrip(codecs: Codecs, doc: dict[str, Any]) -> None:
+    text = json.dumps(doc).encode("utf-8")
+    want = canonical(doc)
+    for name, codec in codecs.all():
+        enc = codec.request("encode", text)
+        _healthy(name, enc)
+        _require(enc.status == "ok", f"{name} cannot encode a valid document: {enc.text}")
+        dec = codec.request("decode", enc.payload)
+        _healthy(name, dec)
+        _require(dec.status == "ok", f"{name} cannot decode its own encoding: {dec.text}")
+        if name in codecs.validity_only:
+            _require(json.loads(dec.payload) == json.loads(want), f"{name} decodes {want!r} as {dec.text!r}")
+        else:
+            _require(dec.text == want, f"{name} round trip changed the document:\n want {want!r}\n got  {dec.text!r}")
+
+
+def same_bytes(codecs: Codecs, doc: dict[str, Any]) -> bytes:
+    text = json.dumps(doc).encode("utf-8")
+    results = {}
+    for name, codec in codecs.all():
+        enc = codec.request("encode", text)
+        _healthy(name, enc)
+        results[name] = enc.payload if enc.status == "ok" else b"<" + enc.payload + b">"
+    first = next(iter(results.values()))
+    _require(
+        all(v == first for v in results.values()),
+        "codecs encode differently:\n" + "\n".join(f" {n}: {v.hex()[:200]}" for n, v in results.items()),
+    )
+    return first
+
+
+def same_outcome(codecs: Codecs, data: bytes) -> None:
+    answers = {name: codec.request("decode", data) for name, codec in codecs.all()}
+    for name, a in answers.items():
+        _healthy(name, a)
+    exact = [(n, answers[n]) for n, _ in codecs.exact()]
+    ref_name, ref = exact[0]
+    for name, a in exact[1:]:
+        _require(
+            (a.status, a.payload) == (ref.status, ref.payload),
+            f"{ref_name} and {name} differ on {data.hex()[:200]}:\n {ref_name}: {ref.text[:300]}\n"
+            f" {name}: {a.text[:300]}",
+        )
+    for name in codecs.validity_only:
+        _require(
+            answers[name].status == ref.status,
+            f"{name} says {answers[name].status}, {ref_name} says {ref.status}: {ref.text[:200]}",
+        )
+
+
+def mutations(data: bytes) -> st.SearchStrategy[bytes]:
+    """Truncations, bit flips, and edited sizes and counts of a valid file."""
+    offsets = _size_offsets(data)
+    cut = st.integers(0, max(0, len(data) - 1)).map(lambda n: data[:n])
+    boundary = st.sampled_from(offsets or [4]).flatmap(
+        lambda o: st.integers(-2, 6).map(lambda d: data[: max(0, min(len(data), o + d))])
+    )
+
+    def flip(args: tuple[int, int]) -> bytes:
+        b = bytearray(data)
+        if b:
+            b[args[0] % len(b)] ^= 1 << args[1]
+        return bytes(b)
+
+    def edit(args: tuple[int, int]) -> bytes:
+        at, value = args
+        b = bytearray(data)
+        if at + 4 <= len(b):
+            b[at : at + 4] = struct.pack(">I", value)
+        return bytes(b)
+
+    flips = st.tuples(st.integers(0, 2**16), st.integers(0, 7)).map(flip)
+
+    def old(at: int) -> int:
+        return int(struct.unpack(">I", data[at : at + 4])[0]) if at + 4 <= len(data) else 0
+
+    values = st.sampled_from(offsets or [4]).flatmap(
+        lambda at: st.tuples(
+            st.just(at),
+            st.one_of(
+                st.sampled_from([0, 1, 0xFFFFFFFF, 0x7FFFFFFF]),
+                st.integers(-3, 3).map(lambda d: (old(at) + d) % 2**32),
+                st.integers(0, 2**32 - 1),
+            ),
+        )
+    )
+    return st.one_of(cut, boundary, flips, values.map(edit))
+
+
+def _size_offsets(data: bytes) -> list[int]:
+    """Offsets of the FORM size, every chunk size and every chunk's first ULONG (a record count)."""
+    out = [4]
+    pos = 12
+    while pos + 8 <= len(data):
+        size = struct.unpack(">I", data[pos + 4 : pos + 8])[0]
+        out += [pos + 4, pos + 8]
+        pos += 8 + size + (size & 1)
+    return [o for o in out if o + 4 <= len(data)]
+
+
+@dataclass
+class Report:
+    name: str
+    examples: int
+    seconds: float
+    failure: str | None = None
+
+    @property
+    def per_second(self) -> float:
+        return self.examples / self.seconds if self.seconds else 0.0
+
+
+def run(
+    schema: Schema, codecs: Codecs, examples: int, *, stop_at_first: bool = False, shrink: bool = True
+) -> list[Report]:
+    """Run the four properties with hypothesis; return one report each (or up
+    to the first failure with `stop_at_first`).  Runs are derandomized, so a
+    CI failure reproduces; `shrink=False` skips hypothesis' shrinking."""
+    docs = Documents(schema).documents()
+    phases = tuple(Phase) if shrink else (Phase.explicit, Phase.reuse, Phase.generate)
+    base = settings(
+        max_examples=examples,
+        deadline=None,
+        suppress_health_check=list(HealthCheck),
+        derandomize=True,
+        database=None,
+        phases=phases,
+    )
+    reports: list[Report] = []
+
+    def one(name: str, body: Callable[..., None], strategy: st.SearchStrategy[Any]) -> None:
+        if stop_at_first and any(r.failure for r in reports):
+            return
+        count = [0]
+
+        @base
+        @given(strategy)
+        def prop(value: Any) -> None:
+            count[0] += 1
+            body(value)
+
+        start = time.monotonic()
+        failure = None
+        try:
+            prop()
+        except PropertyFailure as exc:
+            failure = str(exc)
+        except Exception as exc:  # a codec bug surfacing as an exception is a failure too
+            failure = f"{type(exc).__name__}: {exc}"
+        reports.append(Report(name, count[0], time.monotonic() - start, failure))
+
+    one("roundtrip", lambda d: roundtrip(codecs, d), docs)
+
+    def bytes_agree(d: dict[str, Any]) -> None:
+        same_bytes(codecs, d)
+
+    one("same-bytes", bytes_agree, docs)
+
+    def json_of_bytes(d: dict[str, Any]) -> None:
+        data = same_bytes(codecs, d)
+        same_outcome(codecs, data)
+
+    one("same-json", json_of_bytes, docs)
+
+    ref = codecs.exact()[0][1]
+
+    @st.composite
+    def mutated(draw: st.DrawFn) -> bytes:
+        d = draw(docs)
+        enc = ref.request("encode", json.dumps(d).encode("utf-8"))
+        data = enc.payload if enc.status == "ok" else b""
+        return draw(mutations(data))
+
+    one("mutations", lambda data: same_outcome(codecs, data), mutated())
+    return reports

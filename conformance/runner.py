@@ -1,0 +1,369 @@
+"""`ob3d conformance`: run the pinned corpus (and, over the testee protocol,
+the differential properties) against any reader, writer or testee.
+
+Test names are stable: ``Required.Decode.<entry>``, ``Required.Reject.<entry>``,
+``Recommended.Category.<entry>``, ``Recommended.Canonical.<entry>``,
+``Required.Encode.<entry>``, ``Required.RejectModel.<entry>``,
+``Required.Property.<property>``.  Required tests decide conformance;
+Recommended ones are reported the same way.  A failure list names tests that
+are expected to fail, one a line; a listed test that passes, or a listed
+name that matches no test, is itself a failure, so lists only shrink.
+"""
+
+from __future__ import annotations
+
+import json
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import escape, quoteattr
+
+from .corpus import Entry, load
+from .properties import Codecs, Requester
+from .protocol import Answer, Testee
+
+TIMEOUT = 20.0
+
+
+@dataclass
+class Result:
+    name: str
+    outcome: str  # passed, failed, skipped
+    detail: str = ""
+    seconds: float = 0.0
+
+
+# ------------------------------------------------------------------ ways to reach an implementation
+
+
+def reader_command(template: str) -> Callable[[str, bytes], Answer]:
+    """A reader CLI: `CMD {file}` prints OB3D-JSON, or exits non-zero with its error on stderr."""
+
+    def handle(op: str, payload: bytes) -> Answer:
+        if op != "decode":
+            return Answer("skipped", b"a reader only decodes")
+        with tempfile.NamedTemporaryFile(suffix=".ob3d") as f:
+            f.write(payload)
+            f.flush()
+            return _run(template.replace("{file}", shlex.quote(f.name)), None)
+
+    return handle
+
+
+def writer_command(template: str) -> Callable[[str, bytes], Answer]:
+    """A writer CLI: `CMD {json} {out}` writes the file's bytes to {out}."""
+
+    def handle(op: str, payload: bytes) -> Answer:
+        if op != "encode":
+            return Answer("skipped", b"a writer only encodes")
+        with tempfile.TemporaryDirectory() as tmp:
+            src, out = Path(tmp) / "in.json", Path(tmp) / "out.ob3d"
+            src.write_bytes(payload)
+            answer = _run(
+                template.replace("{json}", shlex.quote(str(src))).replace("{out}", shlex.quote(str(out))), None
+            )
+            if answer.status != "ok":
+                return answer
+            return Answer("ok", out.read_bytes()) if out.exists() else Answer("failure", b"no output file")
+
+    return handle
+
+
+def _run(command: str, stdin: bytes | None) -> Answer:
+    try:
+        done = subprocess.run(command, shell=True, input=stdin, capture_output=True, timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        return Answer("timeout", b"no answer in time")
+    if done.returncode == 0:
+        return Answer("ok", done.stdout)
+    if done.returncode < 0:
+        return Answer("crashed", f"killed by signal {-done.returncode}".encode())
+    return Answer("failure", done.stderr.strip() or b"(no message)")
+
+
+class Adapter:
+    """A Callable as a Requester."""
+
+    def __init__(self, handle: Callable[[str, bytes], Answer]) -> None:
+        self.handle = handle
+        self.requests = 0
+        self.restarts = 0
+
+    def request(self, op: str, payload: bytes) -> Answer:
+        self.requests += 1
+        return self.handle(op, payload)
+
+
+# ------------------------------------------------------------------ the tests
+
+
+def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: bool) -> Iterable[Result]:
+    for e in entries:
+        if e.kind == "valid":
+            expected_text = e.json_path.read_text()
+            if decode:
+                start = time.monotonic()
+                a = codec.request("decode", e.input_path.read_bytes())
+                spent = time.monotonic() - start
+                if a.status != "ok":
+                    yield Result(f"Required.Decode.{e.name}", "failed", f"{a.status}: {a.text[:500]}", spent)
+                    yield Result(f"Recommended.Canonical.{e.name}", "skipped", "not decoded")
+                else:
+                    try:
+                        same = json.loads(a.payload) == json.loads(expected_text)
+                    except ValueError as exc:
+                        same = False
+                        a = Answer("ok", f"not JSON: {exc}".encode())
+                    yield Result(
+                        f"Required.Decode.{e.name}",
+                        "passed" if same else "failed",
+                        "" if same else _diff(expected_text, a.text),
+                        spent,
+                    )
+                    canon = a.text == expected_text
+                    yield Result(
+                        f"Recommended.Canonical.{e.name}",
+                        "passed" if canon else "failed",
+                        "" if canon else "valid OB3D-JSON, but not the canonical text (docs/ob3d-json.md)",
+                    )
+            if encode:
+                start = time.monotonic()
+                a = codec.request("encode", expected_text.encode("ascii"))
+                ok = a.status == "ok" and a.payload == e.input_path.read_bytes()
+                detail = (
+                    ""
+                    if ok
+                    else (
+                        f"{a.status}: {a.text[:300]}"
+                        if a.status != "ok"
+                        else f"bytes differ: {a.payload.hex()[:120]}..."
+                    )
+                )
+                yield Result(
+                    f"Required.Encode.{e.name}", "passed" if ok else "failed", detail, time.monotonic() - start
+                )
+        elif e.kind == "invalid" and decode:
+            a = codec.request("decode", e.input_path.read_bytes())
+            rejected = a.status == "failure"
+            yield Result(
+                f"Required.Reject.{e.name}",
+                "passed" if rejected else "failed",
+                "" if rejected else f"{a.status}: expected {e.category} ({e.what})",
+            )
+            named = rejected and e.category is not None and e.category in a.text.split(":")[0]
+            yield Result(
+                f"Recommended.Category.{e.name}",
+                "passed" if named else "failed",
+                "" if named else f"expected {e.category}, got: {a.text[:200]}",
+            )
+        elif e.kind == "invalid-json" and encode:
+            a = codec.request("encode", e.input_path.read_bytes())
+            rejected = a.status == "failure"
+            yield Result(
+                f"Required.RejectModel.{e.name}",
+                "passed" if rejected else "failed",
+                "" if rejected else f"{a.status}: expected bad-model ({e.what})",
+            )
+            named = rejected and "bad-model" in a.text.split(":")[0]
+            yield Result(
+                f"Recommended.Category.{e.name}",
+                "passed" if named else "failed",
+                "" if named else f"expected bad-model, got: {a.text[:200]}",
+            )
+
+
+def property_tests(codecs: Codecs, examples: int) -> Iterable[Result]:
+    from ob3dgen.loader import load_schema
+    from ob3dgen.paths import DEFAULT_SCHEMA
+
+    from .properties import run
+
+    for r in run(load_schema(DEFAULT_SCHEMA, "schema/ob3d.yaml"), codecs, examples):
+        detail = r.failure or f"{r.examples} examples, {r.per_second:.0f} a second"
+        yield Result(f"Required.Property.{r.name}", "failed" if r.failure else "passed", detail, r.seconds)
+
+
+def _diff(want: str, got: str) -> str:
+    for i, (a, b) in enumerate(zip(want, got, strict=False)):
+        if a != b:
+            lo, hi = max(0, i - 40), i + 40
+            return f"differs at character {i}: expected {want[lo:hi]!r}, got {got[lo:hi]!r}"
+    return f"lengths differ: expected {len(want)} characters, got {len(got)}"
+
+
+# ------------------------------------------------------------------ reporting
+
+
+class Progress:
+    def __init__(self, total: int, stream: object = sys.stderr) -> None:
+        self.total = total
+        self.done = 0
+        self.failed = 0
+        isatty = getattr(stream, "isatty", None)
+        self.tty = bool(isatty and isatty())
+
+    def step(self, result: Result) -> None:
+        self.done += 1
+        self.failed += result.outcome == "failed"
+        if self.tty:
+            width = 30
+            filled = width * self.done // max(1, self.total)
+            sys.stderr.write(
+                f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.failed} failed "
+            )
+            sys.stderr.flush()
+
+    def end(self) -> None:
+        if self.tty:
+            sys.stderr.write("\n")
+
+
+def read_failure_list(path: Path | None) -> set[str]:
+    if path is None:
+        return set()
+    names = set()
+    for line in path.read_text().splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            names.add(line)
+    return names
+
+
+def judge(results: list[Result], expected_failures: set[str]) -> tuple[list[str], list[Result]]:
+    """Apply the failure list: the unexpected outcomes, and the final results."""
+    problems: list[str] = []
+    names = {r.name for r in results}
+    final: list[Result] = []
+    for r in results:
+        if r.name in expected_failures:
+            if r.outcome == "passed":
+                problems.append(f"{r.name}: passes now; remove it from the failure list")
+                final.append(Result(r.name, "failed", "unexpectedly passed", r.seconds))
+            else:
+                final.append(Result(r.name, "skipped", f"expected failure: {r.detail}", r.seconds))
+        else:
+            if r.outcome == "failed":
+                problems.append(f"{r.name}: {r.detail}")
+            final.append(r)
+    for name in sorted(expected_failures - names):
+        problems.append(f"{name}: listed in the failure list but no such test ran")
+    return problems, final
+
+
+def write_junit(path: Path, suite: str, results: list[Result]) -> None:
+    failures = sum(r.outcome == "failed" for r in results)
+    skipped = sum(r.outcome == "skipped" for r in results)
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<testsuite name={quoteattr(suite)} tests="{len(results)}" failures="{failures}" skipped="{skipped}">',
+    ]
+    for r in results:
+        cls, _, name = r.name.rpartition(".")
+        head = f'  <testcase classname={quoteattr(cls)} name={quoteattr(name)} time="{r.seconds:.3f}"'
+        if r.outcome == "failed":
+            lines.append(f"{head}><failure message={quoteattr(r.detail[:200])}>{escape(r.detail)}</failure></testcase>")
+        elif r.outcome == "skipped":
+            lines.append(f"{head}><skipped message={quoteattr(r.detail[:200])}/></testcase>")
+        else:
+            lines.append(f"{head}/>")
+    lines.append("</testsuite>")
+    path.write_text("\n".join(lines) + "\n")
+
+
+@dataclass
+class Target:
+    """One implementation under test, and which kinds of test apply to it."""
+
+    label: str
+    codec: Requester
+    decode: bool
+    encode: bool
+
+
+def run_targets(
+    targets: list[Target],
+    property_codecs: Codecs | None,
+    examples: int,
+    failure_list: Path | None,
+    junit: Path | None,
+    quiet: bool = False,
+) -> int:
+    entries = load()
+    results: list[Result] = []
+    several = len(targets) > 1
+    total = sum(len(entries) * 2 for _ in targets) + (4 if property_codecs else 0)
+    progress = Progress(total)
+    for t in targets:
+        for r in corpus_tests(t.codec, entries, t.decode, t.encode):
+            if several:
+                r.name = f"{t.label}/{r.name}"
+            results.append(r)
+            progress.step(r)
+    if property_codecs is not None:
+        for r in property_tests(property_codecs, examples):
+            results.append(r)
+            progress.step(r)
+    progress.end()
+    problems, final = judge(results, read_failure_list(failure_list))
+    if junit is not None:
+        write_junit(junit, "ob3d-conformance", final)
+    for p in problems:
+        print(f"FAILED {p}")
+    if not quiet:
+        for r in final:
+            if r.name.endswith(tuple(f"Property.{p}" for p in ("roundtrip", "same-bytes", "same-json", "mutations"))):
+                print(f"{r.name}: {r.detail}")
+    restarts = sum(t.codec.restarts for t in targets)
+    if restarts:
+        print(f"testee restarts: {restarts}")
+    passed = sum(r.outcome == "passed" for r in final)
+    failed = sum(r.outcome == "failed" for r in final) + sum("no such test" in p for p in problems)
+    skipped = sum(r.outcome == "skipped" for r in final)
+    print(f"{passed} passed, {failed} failed, {skipped} skipped")
+    return 0 if not problems else 1
+
+
+def run_cli(
+    reader: str | None,
+    writer: str | None,
+    testee: str | None,
+    codec: str | None,
+    failure_list: Path | None,
+    junit: Path | None,
+    examples: int,
+) -> int:
+    from .suite import ALL, close, our_codecs
+
+    targets: list[Target] = []
+    property_codecs: Codecs | None = None
+    opened: list[Codecs] = []
+    if reader:
+        targets.append(Target("reader", Adapter(reader_command(reader)), decode=True, encode=False))
+    if writer:
+        targets.append(Target("writer", Adapter(writer_command(writer)), decode=False, encode=True))
+    if testee:
+        t = Testee(shlex.split(testee), timeout=TIMEOUT)
+        targets.append(Target("testee", t, decode=True, encode=True))
+        ours = our_codecs(("python",))
+        opened.append(ours)
+        property_codecs = Codecs({"python": ours.members["python"], "testee": t})
+    if codec:
+        names = tuple(n for n in ALL if n != "oracle") if codec == "all" else (codec,)
+        ours = our_codecs(names)
+        opened.append(ours)
+        for name, c in ours.all():
+            targets.append(Target(name, c, decode=True, encode=True))
+        if codec == "all":
+            everything = our_codecs(ALL)
+            opened.append(everything)
+            property_codecs = everything
+    try:
+        return run_targets(targets, property_codecs, examples, failure_list, junit)
+    finally:
+        for group in opened:
+            close(group)

@@ -1,0 +1,165 @@
+"""The conformance suite itself: the pinned corpus and its coverage, the
+runner and its failure lists, the testee protocol, and proof that the
+differential properties catch a broken codec."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+from ob3d_conformance import corpus
+from ob3d_conformance.oracle import Oracle
+from ob3d_conformance.properties import Codecs, run
+from ob3d_conformance.protocol import Testee
+from ob3d_conformance.suite import our_codecs
+from ob3dgen.model import Schema
+
+ENTRIES = corpus.load()
+TOY = REPO / "conformance" / "examples"
+
+
+def test_the_committed_corpus_is_what_the_builder_makes() -> None:
+    done = subprocess.run([sys.executable, "-m", "ob3d_conformance.corpus", "--check"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+
+
+def _valid_docs() -> list[dict[str, object]]:
+    return [json.loads(e.json_path.read_text()) for e in ENTRIES if e.kind == "valid"]
+
+
+def test_the_corpus_covers_every_tag_chunk_variant_and_category(schema: Schema) -> None:
+    tags, chunks, prefs = set(), set(), []
+    for doc in _valid_docs():
+        for c in doc["chunks"]:  # type: ignore[attr-defined]
+            chunks.add(c["id"])
+            if c["id"] == "PREF":
+                prefs.append(c["Prefs"])
+            for r in c.get("records", [c]):
+                tags.update(t["tag"] for t in r.get("tags", []))
+    assert {t.name for t in schema.tags} <= tags
+    assert {c.name for c in schema.chunks} <= chunks
+    assert any("raw" in c for d in _valid_docs() for c in d["chunks"])  # type: ignore[attr-defined]
+    for kind in schema.float_kinds:
+        for variant in kind.variants:
+            if variant.name == kind.default.name:
+                continue
+            assert any(f"{kind.pref}={variant.name}\n" in p for p in prefs), (kind.name, variant.name)
+    categories = {e.category for e in ENTRIES if e.kind != "valid"}
+    assert categories == {c.name for c in schema.errors}
+    names = {e.name for e in ENTRIES}
+    assert {"scene", "odd-offsets", "unknown-chunks", "context-tags-in-other-chunks", "trgb", "spln"} <= names
+
+
+@pytest.mark.parametrize("entry", [e for e in ENTRIES if e.kind == "valid"], ids=lambda e: e.name)
+def test_the_oracle_agrees_with_every_valid_corpus_file(schema: Schema, entry: corpus.Entry) -> None:
+    oracle = Oracle(schema)
+    expected = json.loads(entry.json_path.read_text())
+    assert oracle.decode(entry.input_path.read_bytes()) == expected
+    assert oracle.encode(expected) == entry.input_path.read_bytes()
+
+
+def conformance(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(["ob3d", "conformance", *args], capture_output=True, text=True, cwd=REPO)
+
+
+def test_all_our_codecs_pass_and_the_counts_are_printed() -> None:
+    if not all(p.exists() for p in (REPO / "build" / "c" / "ob3d-c", REPO / "build" / "rust" / "release" / "ob3d-rs")):
+        pytest.skip("the C and Rust codecs are not built")
+    done = conformance("--codec", "all")
+    assert done.returncode == 0, done.stdout[-3000:]
+    last = done.stdout.strip().splitlines()[-1]
+    passed, failed, skipped = (int(w) for w in last.replace(",", "").split()[::2])
+    assert failed == 0 and skipped == 0 and passed > 1400
+    for prop in ("roundtrip", "same-bytes", "same-json", "mutations"):
+        assert f"Required.Property.{prop}: 300 examples" in done.stdout
+
+
+def test_the_toy_reader_passes_with_its_failure_list(tmp_path: Path) -> None:
+    reader = f"{sys.executable} {TOY / 'toy_reader.py'} {{file}}"
+    done = conformance(
+        "--reader", reader, "--failure-list", str(TOY / "toy_reader.failures"), "--junit", str(tmp_path / "junit.xml")
+    )
+    assert done.returncode == 0, done.stdout[-2000:]
+    assert "Required.Decode.coorfloat-ieeesingle" not in (TOY / "toy_reader.failures").read_text()
+    junit = (tmp_path / "junit.xml").read_text()
+    assert 'classname="Required.Decode" name="coorfloat-ieeesingle"' in junit
+    # without the list its gaps show up as failures, with stable names
+    bare = conformance("--reader", reader)
+    assert bare.returncode == 1
+    assert "FAILED Required.Decode.scene:" in bare.stdout
+    assert "FAILED Required.Decode.coorfloat-ieeesingle" not in bare.stdout
+
+
+def test_a_failure_list_can_only_shrink(tmp_path: Path) -> None:
+    reader = f"{sys.executable} {TOY / 'toy_reader.py'} {{file}}"
+    listed = (TOY / "toy_reader.failures").read_text()
+    stale = tmp_path / "stale.failures"
+    stale.write_text(listed + "Required.Decode.coorfloat-ieeesingle\nRequired.Decode.no-such-entry\n")
+    done = conformance("--reader", reader, "--failure-list", str(stale))
+    assert done.returncode == 1
+    assert "Required.Decode.coorfloat-ieeesingle: passes now; remove it from the failure list" in done.stdout
+    assert "Required.Decode.no-such-entry: listed in the failure list but no such test ran" in done.stdout
+
+
+CRASHER = textwrap.dedent("""\
+    import struct, sys, os
+    inp, out = sys.stdin.buffer, sys.stdout.buffer
+    while True:
+        head = inp.read(4)
+        if len(head) < 4:
+            sys.exit(0)
+        body = inp.read(struct.unpack("<I", head)[0])
+        if body[1:5] != b"FORM":
+            os._exit(9)          # crash on anything that is not a FORM
+        reply = b"F" + b"bad-form at offset 0: no"
+        out.write(struct.pack("<I", len(reply)) + reply)
+        out.flush()
+    """)
+
+
+def test_a_crashing_testee_is_restarted_and_the_case_fails(tmp_path: Path) -> None:
+    script = tmp_path / "crasher.py"
+    script.write_text(CRASHER)
+    t = Testee([sys.executable, str(script)], timeout=5)
+    assert t.request("decode", b"FORMxxxx").status == "failure"
+    assert t.request("decode", b"LIST").status == "crashed"
+    assert t.request("decode", b"FORMyyyy").status == "failure"  # restarted
+    assert t.restarts == 1
+    t.close()
+
+
+@pytest.mark.parametrize(
+    "patch",
+    [
+        # a size rule: cols defaults to 2 instead of 3 (R18)
+        ("codec.py", "self.cols: int = 3", "self.cols: int = 2"),
+        # a float variant: UWORDINT read and written as one byte
+        ("schema.py", '"UWORDINT": "uint16"', '"UWORDINT": "uint8"'),
+    ],
+    ids=["size-rule", "float-variant"],
+)
+def test_the_properties_catch_a_broken_codec(schema: Schema, tmp_path: Path, patch: tuple[str, str, str]) -> None:
+    broken = tmp_path / "ob3d"
+    shutil.copytree(REPO / "generated" / "python" / "ob3d", broken, ignore=shutil.ignore_patterns("__pycache__"))
+    module, old, new = patch
+    text = (broken / module).read_text()
+    assert old in text
+    (broken / module).write_text(text.replace(old, new))
+    env = {**os.environ, "PYTHONPATH": f"{tmp_path}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
+    testee = Testee([sys.executable, "-m", "ob3d_conformance.testee"], env=env)
+    reference = our_codecs(("python",)).members["python"]
+    try:
+        reports = run(
+            schema, Codecs({"python": reference, "broken": testee}), examples=300, stop_at_first=True, shrink=False
+        )
+    finally:
+        testee.close()
+    failed = [r.name for r in reports if r.failure]
+    assert failed, "no property noticed the broken codec"
