@@ -5,10 +5,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# C toolchain extras: clang (strict build check, libFuzzer) and valgrind.
-if ! command -v clang >/dev/null || ! command -v valgrind >/dev/null || ! command -v cmake >/dev/null; then
+# From Debian: clang (strict build check, libFuzzer), valgrind, cmake, and
+# Chromium with its driver for the HTML reference's browser test.
+need=()
+for tool in clang valgrind cmake ninja chromium chromedriver; do command -v "$tool" >/dev/null || need+=("$tool"); done
+if [ ${#need[@]} -gt 0 ]; then
   apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build > /dev/null
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build \
+    chromium chromium-driver > /dev/null
 fi
 python3 -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 
@@ -16,6 +20,7 @@ ob3d schema check
 ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
+ob3d docs --out build/docs
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then
   cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"

@@ -206,6 +206,26 @@ def cmd_conformance(args: argparse.Namespace) -> int:
     return int(run_cli(args.reader, args.writer, args.testee, args.codec, failure_list, junit, examples))
 
 
+EXAMPLE = "pref-doubles"  # the corpus file shown decoded in the reference
+
+
+def cmd_docs(args: argparse.Namespace) -> int:
+    from .site.build import build
+
+    schema = _load(Path(args.schema))
+    corpus = REPO_ROOT / "conformance" / "corpus" / "valid"
+    example = None
+    if (corpus / f"{EXAMPLE}.ob3d").exists():
+        manifest = json.loads((corpus.parent / "MANIFEST.json").read_text())
+        what = next((e["what"] for e in manifest["entries"] if e["name"] == EXAMPLE), "")
+        example = (EXAMPLE, (corpus / f"{EXAMPLE}.json").read_text(), what)
+        example_bytes = (corpus / f"{EXAMPLE}.ob3d").read_bytes()
+    changed = build(schema, Path(args.out), (example[0], example_bytes, example[2]) if example else None,
+                    example[1] if example else None)
+    print(f"{len(changed)} files written to {args.out}; open {Path(args.out) / 'index.html'}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ob3d", description="The ob3d toolkit for FORM OB3D revision 1.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -240,6 +260,11 @@ def parser() -> argparse.ArgumentParser:
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
     enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     enc.set_defaults(func=cmd_encode)
+    docs = sub.add_parser("docs", help="build the HTML spec reference")
+    docs.add_argument("--out", default=str(REPO_ROOT / "build" / "docs"))
+    docs.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    docs.set_defaults(func=cmd_docs)
+
     conf = sub.add_parser("conformance", help="run the conformance corpus and properties against an implementation")
     conf.add_argument("--reader", metavar="CMD", help='a reader command, e.g. "my-reader {file}"')
     conf.add_argument("--writer", metavar="CMD", help='a writer command, e.g. "my-writer {json} {out}"')

@@ -1,0 +1,244 @@
+"""`ob3d docs`: the HTML spec reference, built from the schema model.
+
+A static site that works offline and from file:// (no CDN, no framework):
+an overview, the container and types, float kinds with worked byte
+examples, PREF, one page per chunk (with a byte-layout diagram) and per tag,
+the enums, the errata, a numeric index of tag values, a search box, and
+OB3D-JSON with a decoded example.  Same schema, same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import struct
+from pathlib import Path
+from typing import Any
+
+import jinja2
+
+from .. import __version__
+from ..model import Field, FloatKind, IntType, Schema, TagsType
+from ..paths import TEMPLATES_DIR
+from .spans import Walker
+
+
+def _hexbytes(b: bytes) -> str:
+    return " ".join(f"{x:02X}" for x in b)
+
+
+def extended_bytes(x: float) -> bytes:
+    """The 68881 encoding of a finite non-zero double (for the worked examples)."""
+    mantissa, exponent = math.frexp(abs(x))  # x = m * 2**e, 0.5 <= m < 1
+    sign = 0x8000 if x < 0 else 0
+    m64 = int(mantissa * (1 << 64))
+    return struct.pack(">HHQ", sign | (exponent - 1 + 16383), 0, m64)
+
+
+def worked_examples(schema: Schema) -> list[dict[str, str]]:
+    """1.0 in every variant, the integer ones with ATTBASE=255."""
+    out = []
+    for v in schema.float_variants:
+        enc = v.encoding
+        if enc == "ieee-single":
+            data, note = struct.pack(">f", 1.0), "IEEE 754 binary32: sign 0, exponent 127, fraction 0"
+        elif enc == "ieee-double":
+            data, note = struct.pack(">d", 1.0), "IEEE 754 binary64: sign 0, exponent 1023, fraction 0"
+        elif enc == "m68k-extended":
+            data, note = extended_bytes(1.0), "exponent 0x3FFF (16383), 16 spare bits 0, mantissa 0x8000000000000000"
+        elif enc == "charstring":
+            data, note = struct.pack(">H", 3) + b"1.0", 'length 3, then the text "1.0"'
+        else:
+            size = {"uint8": 1, "uint16": 2, "uint32": 4}[enc]
+            data, note = (255).to_bytes(size, "big"), "255, divided by ATTBASE=255"
+        out.append({"variant": v.name, "bytes": _hexbytes(data), "note": note})
+    return out
+
+
+class Site:
+    def __init__(
+        self, schema: Schema, example: tuple[str, bytes, str] | None = None, example_json: str | None = None
+    ) -> None:
+        self.schema = schema
+        self.example = example
+        self.example_json = example_json
+        self.env = jinja2.Environment(
+            loader=jinja2.FileSystemLoader(str(TEMPLATES_DIR / "html")),
+            undefined=jinja2.StrictUndefined,
+            autoescape=True,
+            keep_trailing_newline=True,
+            trim_blocks=True,
+            lstrip_blocks=True,
+        )
+        self.env.globals.update(site=self, schema=schema, version=__version__)
+
+    # -- helpers used by the templates -------------------------------------
+    def tag_page(self, name: str) -> str:
+        return f"tag-{name}.html"
+
+    def chunk_page(self, name: str) -> str:
+        return f"chunk-{name}.html"
+
+    def hex(self, v: int) -> str:
+        return f"0x{v:08X}"
+
+    def count_text(self, f: Field) -> str:
+        if f.count is None:
+            return "1"
+        c = f.count
+        if c.kind == "fixed":
+            return str(c.value)
+        if c.kind == "length":
+            return f"{c.field}" + (f" × {c.factor}" if c.factor != 1 else "") + " (written from the data, R13)"
+        return c.source
+
+    def size_text(self, f: Field) -> list[str]:
+        """The field's bytes under each float variant (one line for non-floats)."""
+        t = f.type
+        n = self.count_text(f)
+        if isinstance(t, TagsType):
+            return [f"{t.count_type.size} bytes (numtags), then the tags"]
+        if isinstance(t, IntType):
+            return [f"{t.size} bytes" if f.count is None else f"{n} × {t.size} bytes"]
+        assert isinstance(t, FloatKind)
+        out = []
+        for v in t.variants:
+            each = (f"{v.size} byte" + ("s" if v.size != 1 else "")) if v.size else "2 + length bytes"
+            out.append(f"{v.name}: {each}" + ("" if f.count is None else f" each, × {n}"))
+        return out
+
+    def type_link(self, f: Field) -> str:
+        t = f.type
+        if isinstance(t, FloatKind):
+            return f"floats.html#{t.name}"
+        if isinstance(t, TagsType):
+            return "container.html#tags"
+        return f"container.html#{t.name}"
+
+    def errata_for(self, rid: str) -> list[tuple[str, str]]:
+        """(label, href) of every item that lists an erratum."""
+        s = self.schema
+        out: list[tuple[str, str]] = []
+        if rid in s.container.errata:
+            out.append(("the container", "container.html#container"))
+        for k in s.float_kinds:
+            if rid in k.errata:
+                out.append((k.name, f"floats.html#{k.name}"))
+        for v in s.float_variants:
+            if rid in v.errata:
+                out.append((f"variant {v.name}", "floats.html#variants"))
+        for pv in s.pref.variables:
+            if rid in pv.errata:
+                out.append((f"PREF {pv.name}", f"pref.html#{pv.name}"))
+        for c in s.chunks:
+            if rid in c.errata or any(rid in f.errata for f in c.record):
+                out.append((f"chunk {c.name}", self.chunk_page(c.name)))
+        for t in s.tags:
+            if rid in t.errata or any(rid in f.errata for f in t.fields):
+                out.append((t.name, self.tag_page(t.name)))
+        for e in s.enums:
+            if rid in e.errata:
+                out.append((e.name, f"enums.html#{e.name}"))
+        for sv in s.state:
+            if rid in sv.errata:
+                out.append((f"state {sv.name}", "container.html#state"))
+        return out
+
+    def layout_svg(self, fields: tuple[Field, ...]) -> dict[str, Any]:
+        """Boxes of a record's byte layout: width by minimum size, variable parts dashed."""
+        boxes = []
+        x = 0
+        for f in fields:
+            fixed = f.count is None or f.count.kind == "fixed"
+            size = max(f.min_size, 2)
+            if isinstance(f.type, FloatKind) or not fixed:
+                label_size = f"{f.min_size}+ bytes" if not fixed or isinstance(f.type, FloatKind) else ""
+            else:
+                label_size = f"{f.min_size} bytes"
+            width = max(90, min(220, size * 14))
+            boxes.append(
+                {
+                    "x": x,
+                    "w": width,
+                    "name": f.name,
+                    "type": f.type.name,
+                    "size": label_size,
+                    "dashed": not fixed or isinstance(f.type, FloatKind) or f.is_tags,
+                }
+            )
+            x += width + 6
+        return {"boxes": boxes, "width": max(x, 100)}
+
+    def enum_of(self, f: Field) -> str | None:
+        return f.enum or f.flags
+
+    def search_index(self) -> str:
+        items = []
+        for t in self.schema.tags:
+            items.append({"n": t.name, "v": self.hex(t.value), "d": t.doc, "u": self.tag_page(t.name), "k": "tag"})
+        for c in self.schema.chunks:
+            items.append({"n": c.name, "v": "", "d": c.doc, "u": self.chunk_page(c.name), "k": "chunk"})
+        for r in self.schema.errata:
+            items.append({"n": r.id, "v": "", "d": r.title, "u": f"errata.html#{r.id}", "k": "erratum"})
+        for en in self.schema.enums:
+            items.append({"n": en.name, "v": "", "d": en.doc, "u": f"enums.html#{en.name}", "k": "enum"})
+        return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
+
+    def example_rows(self) -> list[dict[str, Any]]:
+        if self.example is None:
+            return []
+        _, data, _ = self.example
+        rows = []
+        for i, s in enumerate(Walker(self.schema, data).walk()):
+            rows.append(
+                {
+                    "id": f"b{i}",
+                    "start": s.start,
+                    "end": s.end,
+                    "hex": _hexbytes(data[s.start : s.end]),
+                    "label": s.label,
+                    "href": s.href,
+                    "depth": s.depth,
+                }
+            )
+        return rows
+
+    # -- pages -----------------------------------------------------------
+    def pages(self) -> dict[str, str]:
+        s = self.schema
+        out: dict[str, str] = {}
+
+        def page(name: str, template: str, **ctx: Any) -> None:
+            out[name] = self.env.get_template(template).render(page=name, **ctx)
+
+        page("index.html", "index.html.j2")
+        page("container.html", "container.html.j2")
+        page("floats.html", "floats.html.j2", examples=worked_examples(s))
+        page("pref.html", "pref.html.j2")
+        page("enums.html", "enums.html.j2")
+        page("errata.html", "errata.html.j2")
+        page("values.html", "values.html.j2")
+        shown = (self.example[0], self.example_json or "", self.example[2]) if self.example else None
+        page("json.html", "json.html.j2", example=shown, rows=self.example_rows())
+        for c in s.chunks:
+            page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, svg=self.layout_svg(c.record))
+        for t in s.tags:
+            page(self.tag_page(t.name), "tag.html.j2", tag=t, svg=self.layout_svg(t.fields))
+        out["search.js"] = self.search_index() + (TEMPLATES_DIR / "html" / "search.js").read_text()
+        out["style.css"] = (TEMPLATES_DIR / "html" / "style.css").read_text()
+        return out
+
+
+def build(
+    schema: Schema, out: Path, example: tuple[str, bytes, str] | None = None, example_json: str | None = None
+) -> list[str]:
+    """Write the site; return the files that changed."""
+    changed = []
+    out.mkdir(parents=True, exist_ok=True)
+    for name, text in sorted(Site(schema, example, example_json).pages().items()):
+        dest = out / name
+        if dest.exists() and dest.read_text(encoding="utf-8") == text:
+            continue
+        dest.write_text(text, encoding="utf-8")
+        changed.append(name)
+    return changed

@@ -1,0 +1,194 @@
+"""The HTML reference: complete, linked, deterministic, and working in a real browser."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlparse
+
+import pytest
+from conftest import REPO
+from ob3dgen.loader import load_schema
+from ob3dgen.model import Schema
+from ob3dgen.site.build import Site, build
+
+ARTIFACTS = REPO / "build" / "artifacts"
+
+
+class Links(HTMLParser):
+    def __init__(self) -> None:
+        super().__init__()
+        self.hrefs: list[str] = []
+        self.ids: set[str] = set()
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        a = dict(attrs)
+        if a.get("id"):
+            self.ids.add(a["id"] or "")
+        if tag == "a" and a.get("href"):
+            self.hrefs.append(a["href"] or "")
+
+
+def parse(path: Path) -> Links:
+    p = Links()
+    p.feed(path.read_text())
+    return p
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
+    out = tmp_path_factory.mktemp("site")
+    corpus = REPO / "conformance" / "corpus" / "valid"
+    example = ("pref-doubles", (corpus / "pref-doubles.ob3d").read_bytes(), "PREF selects IEEEDOUBLE")
+    build(schema, out, example, (corpus / "pref-doubles.json").read_text())
+    return out
+
+
+def test_every_tag_chunk_and_erratum_has_its_place(site: Path, schema: Schema) -> None:
+    tag_pages = sorted(p.name for p in site.glob("tag-*.html"))
+    assert len(tag_pages) == 102 == len(schema.tags)
+    assert len(list(site.glob("chunk-*.html"))) == 14
+    errata_ids = parse(site / "errata.html").ids
+    assert {e.id for e in schema.errata} <= errata_ids
+
+
+def test_every_page_and_anchor_is_reachable_from_the_index_and_every_link_resolves(site: Path, schema: Schema) -> None:
+    seen_pages, linked_anchors = {"index.html"}, set()
+    queue = ["index.html"]
+    while queue:
+        page = queue.pop()
+        for href in parse(site / page).hrefs:
+            url = urlparse(href)
+            assert not url.scheme and not url.netloc, f"{page} links outside the site: {href}"
+            target = unquote(url.path) or page
+            assert (site / target).exists(), f"{page}: {href} leads nowhere"
+            if url.fragment:
+                assert url.fragment in parse(site / target).ids, f"{page}: #{url.fragment} is not in {target}"
+                linked_anchors.add(f"{target}#{url.fragment}")
+            if target not in seen_pages:
+                seen_pages.add(target)
+                queue.append(target)
+    assert {f"tag-{t.name}.html" for t in schema.tags} <= seen_pages
+    assert {f"chunk-{c.name}.html" for c in schema.chunks} <= seen_pages
+    assert {f"errata.html#{e.id}" for e in schema.errata} <= linked_anchors
+
+
+def test_the_numeric_index_finds_a_tag_by_value(site: Path) -> None:
+    values = (site / "values.html").read_text()
+    assert re.search(
+        r'<tr id="0x00083020"><td><code>0x00083020</code></td><th scope="row">'
+        r'<a href="tag-ATTR_DepthCue.html">ATTR_DepthCue</a>',
+        values,
+    )
+
+
+def test_worked_examples_give_the_bytes_of_1_0(site: Path) -> None:
+    floats = (site / "floats.html").read_text()
+    for variant, hexbytes in [
+        ("IEEESINGLE", "3F 80 00 00"),
+        ("IEEEDOUBLE", "3F F0 00 00 00 00 00 00"),
+        ("IEEEEXTENDED", "3F FF 00 00 80 00 00 00 00 00 00 00"),
+        ("CHARSTRING", "00 03 31 2E 30"),
+        ("UBYTE", "FF"),
+    ]:
+        assert re.search(
+            rf'id="variant-{variant}"><th scope="row">{variant}</th><td>[^<]*</td><td><code>{hexbytes}</code>', floats
+        ), variant
+
+
+def test_the_decoded_example_links_bytes_to_fields(site: Path) -> None:
+    page = (site / "json.html").read_text()
+    assert '<code>00 01 00 00</code></td><td><a href="tag-VERT_Position.html">tag VERT_Position' in page
+    assert (
+        "<code>3F F0 00 00 00 00 00 00 80 00 00 00 00 00 00 00 40 04 00 00 00 00 00 00</code></td><td>"
+        '<a href="tag-VERT_Position.html#fields">position (COORFLOAT)' in page
+    )
+
+
+def test_the_site_is_deterministic(tmp_path: Path, schema: Schema) -> None:
+    assert Site(schema).pages() == Site(schema).pages()
+
+
+def test_a_doc_edit_changes_exactly_the_pages_that_show_it(tmp_path: Path, schema: Schema) -> None:
+    old = "depth cue parameters: min. and max. distance over which depth cueing will occur"
+    text = (REPO / "schema" / "ob3d.yaml").read_text()
+    assert old in text
+    edited_path = tmp_path / "ob3d.yaml"
+    edited_path.write_text(text.replace(old, "depth cue parameters, edited"))
+    before = Site(schema).pages()
+    after = Site(load_schema(edited_path, "schema/ob3d.yaml")).pages()
+    changed = sorted(name for name in before if before[name] != after[name])
+    showing = sorted(name for name, body in before.items() if old in body or old[:60] in body)
+    assert changed == showing
+    assert "tag-ATTR_DepthCue.html" in changed and "search.js" in changed
+
+
+def _browser():  # type: ignore[no-untyped-def]
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = shutil.which("chromium") or "/usr/bin/chromium"
+    for flag in (
+        "--headless=new",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+    ):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service(shutil.which("chromedriver") or "/usr/bin/chromedriver"), options=options)
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+    reason="Chromium and chromedriver are not installed",
+)
+def test_in_a_real_browser(site: Path) -> None:
+    from selenium.webdriver.common.by import By
+
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    driver = _browser()
+    try:
+        for page in (
+            "index.html",
+            "tag-ATTR_Diffuse.html",
+            "chunk-TXTR.html",
+            "json.html",
+            "errata.html",
+            "floats.html",
+        ):
+            driver.get((site / page).as_uri())
+            errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+            assert errors == [], (page, errors)
+            # every link the browser sees resolves to a file (and anchor) of the site
+            for href in driver.execute_script("return [...document.querySelectorAll('a[href]')].map(a => a.href)"):
+                url = urlparse(href)
+                assert url.scheme == "file", href
+                target = Path(unquote(url.path))
+                assert target.exists(), href
+                if url.fragment:
+                    assert url.fragment in parse(target).ids, href
+        driver.get((site / "index.html").as_uri())
+        box = driver.find_element(By.ID, "q")
+        for query in ("0x00080001", "Diffuse"):
+            box.clear()
+            box.send_keys(query)
+            results = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#results a")]
+            assert results and results[0].startswith("ATTR_Diffuse"), (query, results)
+        driver.get((site / "tag-ATTR_Diffuse.html").as_uri())
+        for label, (w, h) in {"desktop": (1280, 900), "phone": (390, 844)}.items():
+            driver.set_window_size(w, h)
+            shot = ARTIFACTS / f"tag-ATTR_Diffuse-{label}.png"
+            driver.save_screenshot(str(shot))
+            assert shot.stat().st_size > 10_000
+        # the phone layout does not scroll sideways
+        assert driver.execute_script("return document.documentElement.scrollWidth") <= 400
+    finally:
+        driver.quit()
