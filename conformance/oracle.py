@@ -289,7 +289,8 @@ class TagList(cs.Construct):  # type: ignore[misc]
             st = self.oracle.record_struct(tag.fields, self.floats, self.state)
             parsed = st._parsereport(stream, context, path)
             self._after(tag, parsed)
-            tags.append({"tag": tag.name, **self.oracle._plain_fields(tag.fields, parsed)})
+            head = {"tag": tag.name, **({"extension": tag.extension} if tag.extension else {})}
+            tags.append({**head, **self.oracle._plain_fields(tag.fields, parsed)})
         return tags
 
     def _build(self, obj: Any, stream: Any, context: Any, path: str) -> Any:
@@ -299,7 +300,7 @@ class TagList(cs.Construct):  # type: ignore[misc]
             tag = self.oracle.tag_by_name[item["tag"]]
             cs.Int32ub._build(tag.value, stream, context, path)
             st = self.oracle.record_struct(tag.fields, self.floats, self.state)
-            values = {k: v for k, v in item.items() if k != "tag"}
+            values = {k: v for k, v in item.items() if k not in ("tag", "extension")}
             for f in tag.fields:
                 if f.length_of is not None:
                     values[f.name] = len(values[f.length_of]) // f.length_factor

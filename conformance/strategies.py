@@ -178,7 +178,8 @@ class Documents:
             tag: Tag = draw(st.sampled_from(self.tags))
             values = self.fields(draw, tag.fields, enc, state)
             if values is not None:  # a tag whose size cannot be known here is left out
-                tags.append({"tag": tag.name, **values})
+                head = {"tag": tag.name, **({"extension": tag.extension} if tag.extension else {})}
+                tags.append({**head, **values})
         return tags
 
     def record(self, draw: st.DrawFn, chunk: Chunk, enc: dict[str, str]) -> Plain:

@@ -14,6 +14,8 @@ import sys
 import warnings
 from collections.abc import Callable
 
+from ob3dgen.model import Schema
+
 from .protocol import Answer
 
 
@@ -34,14 +36,14 @@ def python_handler() -> Callable[[str, bytes], Answer]:
     return handle
 
 
-def oracle_handler() -> Callable[[str, bytes], Answer]:
+def oracle_handler(schema: Schema | None = None) -> Callable[[str, bytes], Answer]:
     """The oracle knows valid from invalid, but not error categories."""
     from ob3dgen.loader import load_schema
     from ob3dgen.paths import DEFAULT_SCHEMA
 
     from .oracle import Oracle, OracleError
 
-    oracle = Oracle(load_schema(DEFAULT_SCHEMA, "schema/ob3d.yaml"))
+    oracle = Oracle(schema or load_schema(DEFAULT_SCHEMA, "schema/ob3d.yaml"))
 
     def handle(op: str, payload: bytes) -> Answer:
         try:

@@ -24,8 +24,9 @@ def display_name(path: Path) -> str:
         return path.name
 
 
-def _load(path: Path) -> Schema:
-    return load_schema(path, display_name(path))
+def _load(path: Path, extensions: list[str] | None = None) -> Schema:
+    exts = [Path(e) for e in extensions or []]
+    return load_schema(path, display_name(path), exts, [display_name(e) for e in exts])
 
 
 # ---------------------------------------------------------------- schema check
@@ -34,7 +35,7 @@ def _load(path: Path) -> Schema:
 def cmd_schema_check(args: argparse.Namespace) -> int:
     path = Path(args.file)
     try:
-        schema = _load(path)
+        schema = _load(path, args.extension)
     except SchemaError as exc:
         for issue in exc.issues:
             print(issue, file=sys.stderr)
@@ -46,6 +47,30 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
         f"{len(schema.errata)} errata"
     )
     return 0
+
+
+# ---------------------------------------------------------------- schema diff
+
+
+def cmd_schema_diff(args: argparse.Namespace) -> int:
+    from .diff import BREAKING, diff
+
+    try:
+        old, new = _load(Path(args.old)), _load(Path(args.new))
+    except SchemaError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    changes = diff(old, new)
+    breaking = sum(c.klass == BREAKING for c in changes)
+    if args.json:
+        print(json.dumps({"breaking": breaking, "changes": [c.as_json() for c in changes]}, indent=1))
+    else:
+        for c in changes:
+            print(c)
+        counts = {k: sum(c.klass == k for c in changes) for k in ("breaking", "meaning", "compatible")}
+        print(f"{len(changes)} changes: {counts['breaking']} breaking, {counts['meaning']} meaning only, "
+              f"{counts['compatible']} compatible")
+    return 1 if breaking else 0
 
 
 # ---------------------------------------------------------------- tags
@@ -108,7 +133,7 @@ def _find_tag(schema: Schema, key: str) -> Tag | None:
 
 
 def cmd_tags(args: argparse.Namespace) -> int:
-    schema = _load(Path(args.schema))
+    schema = _load(Path(args.schema), args.extension)
     tags = list(schema.tags)
     if args.key:
         found = _find_tag(schema, args.key)
@@ -140,8 +165,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from . import generate
 
     schema_path = Path(args.schema)
+    if args.extension and Path(args.out).resolve() == GENERATED_DIR.resolve():
+        print("generated/ holds the base schema's codecs; give --out DIR for base + extensions", file=sys.stderr)
+        return 2
     try:
-        schema = _load(schema_path)
+        schema = _load(schema_path, args.extension)
     except SchemaError as exc:
         print(exc, file=sys.stderr)
         return 1
@@ -161,6 +189,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
     for rel in changed:
         print(f"wrote {rel}")
     print(f"{len(changed)} of {len(files)} files changed")
+    if args.extension:
+        from .site.build import build
+
+        written = build(schema, out / "docs")
+        print(f"reference for {schema.source_name}: {len(written)} files in {out / 'docs'}")
     return 0
 
 
@@ -212,7 +245,7 @@ EXAMPLE = "pref-doubles"  # the corpus file shown decoded in the reference
 def cmd_docs(args: argparse.Namespace) -> int:
     from .site.build import build
 
-    schema = _load(Path(args.schema))
+    schema = _load(Path(args.schema), args.extension)
     corpus = REPO_ROOT / "conformance" / "corpus" / "valid"
     example = None
     if (corpus / f"{EXAMPLE}.ob3d").exists():
@@ -234,12 +267,20 @@ def parser() -> argparse.ArgumentParser:
     ssub = schema.add_subparsers(dest="schema_command", required=True)
     chk = ssub.add_parser("check", help="validate a schema; exit 1 with located errors")
     chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA))
+    chk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     chk.set_defaults(func=cmd_schema_check)
+
+    sdiff = ssub.add_parser("diff", help="classify every difference between two schemas; exit 1 if any breaks")
+    sdiff.add_argument("old")
+    sdiff.add_argument("new")
+    sdiff.add_argument("--json", action="store_true")
+    sdiff.set_defaults(func=cmd_schema_diff)
 
     tags = sub.add_parser("tags", help="list tags, or look one up by name or value")
     tags.add_argument("key", nargs="?", help="a tag name (ATTR_Diffuse) or value (0x00080001)")
     tags.add_argument("--json", action="store_true")
     tags.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    tags.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     tags.set_defaults(func=cmd_tags)
 
     gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
@@ -247,6 +288,8 @@ def parser() -> argparse.ArgumentParser:
     gen.add_argument("--schema", default=str(DEFAULT_SCHEMA))
     gen.add_argument("--out", default=str(GENERATED_DIR))
     gen.add_argument("--target", action="append", help="only this target (repeatable)")
+    gen.add_argument("--extension", action="append", metavar="FILE",
+                     help="an extension schema (repeatable); needs --out; also writes the reference to OUT/docs")
     gen.set_defaults(func=cmd_generate)
 
     dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
@@ -263,6 +306,7 @@ def parser() -> argparse.ArgumentParser:
     docs = sub.add_parser("docs", help="build the HTML spec reference")
     docs.add_argument("--out", default=str(REPO_ROOT / "build" / "docs"))
     docs.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     docs.set_defaults(func=cmd_docs)
 
     conf = sub.add_parser("conformance", help="run the conformance corpus and properties against an implementation")

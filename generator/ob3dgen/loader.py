@@ -9,7 +9,7 @@ passes it depends on found nothing, so messages never cascade.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, cast
@@ -26,6 +26,7 @@ from .model import (
     EnumValue,
     Erratum,
     ErrorCategory,
+    Extension,
     Field,
     FieldType,
     FloatKind,
@@ -98,18 +99,75 @@ def meta_schema() -> dict[str, Any]:
     return cast(dict[str, Any], json.loads(text))
 
 
-def load_schema(path: Path, display_name: str | None = None) -> Schema:
-    """Load and validate a schema file; raise SchemaError with every issue."""
+def extension_meta_schema() -> dict[str, Any]:
+    """The shape of an extension schema: tags, tag bases and chunks in exactly
+    the language of the main schema (taken from its meta-schema), plus the
+    extension's name and the tag range it claims."""
+    base = meta_schema()
+    props = base["properties"]
+    return {
+        "$schema": base["$schema"],
+        "type": "object",
+        "additionalProperties": False,
+        "required": ["extension", "tags"],
+        "properties": {
+            "extension": {
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["name", "title", "version", "doc", "range"],
+                "properties": {
+                    "name": {"type": "string", "pattern": "^[A-Z][A-Z0-9-]*$"},
+                    "title": {"type": "string"},
+                    "version": {"type": "string"},
+                    "doc": {"type": "string"},
+                    "range": {"$ref": "#/$defs/range"},
+                },
+            },
+            "tag_bases": props["tag_bases"],
+            "tags": props["tags"],
+            "chunks": props["chunks"],
+            "allow": {
+                "type": "object",
+                "propertyNames": {"$ref": "#/$defs/chunkId"},
+                "additionalProperties": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+            },
+        },
+        "$defs": base["$defs"],
+    }
+
+
+def load_schema(
+    path: Path,
+    display_name: str | None = None,
+    extensions: Sequence[Path] = (),
+    extension_names: Sequence[str] | None = None,
+) -> Schema:
+    """Load and validate a schema file and any extension schemas; raise
+    SchemaError with every issue, located in the file it stands in."""
     try:
         doc = load_yaml(path, display_name)
+        names = list(extension_names) if extension_names else [p.name for p in extensions]
+        ext_docs = [load_yaml(p, name) for p, name in zip(extensions, names, strict=True)]
     except YamlError as exc:
         raise SchemaError([Issue(exc.location, "/", "yaml", exc.message)]) from exc
-    return _Builder(doc).build()
+    return _Builder(doc, ext_docs).build()
+
+
+@dataclass(frozen=True)
+class _ExtensionInfo:
+    name: str
+    start: int
+    end: int
+    file: str
+    doc: Document
 
 
 class _Builder:
-    def __init__(self, doc: Document) -> None:
+    def __init__(self, doc: Document, extensions: Sequence[Document] = ()) -> None:
         self.doc = doc
+        self.ext_docs = list(extensions)
+        self.ext_infos: list[_ExtensionInfo] = []
+        self.ext_of_tag: dict[str, _ExtensionInfo] = {}
         self.raw: dict[str, Any] = doc.data if isinstance(doc.data, dict) else {}
         self.issues: list[Issue] = []
         self.pass_name = ""
@@ -135,6 +193,7 @@ class _Builder:
     def build(self) -> Schema:
         passes: list[tuple[str, Callable[[], None]]] = [
             ("meta-schema", self.pass_meta),
+            ("extensions", self.pass_extensions),
             ("errata-refs", self.pass_errata_refs),
             ("errors", self.pass_errors),
             ("types", self.pass_types),
@@ -159,6 +218,67 @@ class _Builder:
         errors = sorted(validator.iter_errors(self.doc.data), key=lambda e: [str(p) for p in e.absolute_path])
         for err in errors:
             self.issue(tuple(err.absolute_path), err.message)
+        ext_validator = jsonschema.Draft202012Validator(extension_meta_schema())
+        for ext in self.ext_docs:
+            for err in sorted(ext_validator.iter_errors(ext.data), key=lambda e: [str(p) for p in e.absolute_path]):
+                path = tuple(err.absolute_path)
+                self.issues.append(Issue(ext.where(path), json_pointer(path), self.pass_name, err.message))
+
+    def pass_extensions(self) -> None:
+        """Merge extension schemas: their tags must lie in a reserved range of
+        the base schema, inside the range the extension claims, and no two
+        extensions may claim overlapping ranges or one name (R17)."""
+        reserved = self.raw["reserved_tag_ranges"]
+        for ext in self.ext_docs:
+            data: dict[str, Any] = ext.data
+            meta = data["extension"]
+            start, end = meta["range"]["from"], meta["range"]["to"]
+
+            def here(path: Path_, message: str, ext: Document = ext) -> None:
+                self.issues.append(Issue(ext.where(path), json_pointer(path), self.pass_name, message))
+
+            if not any(r["from"] <= start and end <= r["to"] for r in reserved):
+                here(
+                    ("extension", "range"),
+                    f"range {start:#010x}..{end:#010x} is not inside a reserved range of the base schema (R17)",
+                )
+            for other in self.ext_infos:
+                if other.name == meta["name"]:
+                    here(("extension", "name"), f"extension {meta['name']} is loaded twice")
+                if start <= other.end and other.start <= end:
+                    here(
+                        ("extension", "range"),
+                        f"range {start:#010x}..{end:#010x} overlaps extension {other.name} ({other.file})",
+                    )
+            info = _ExtensionInfo(meta["name"], start, end, ext.file, ext)
+            self.ext_infos.append(info)
+            for section in ("tag_bases", "tags", "chunks"):
+                for name, item in data.get(section, {}).items():
+                    if name in self.raw[section]:
+                        here(
+                            (section, name),
+                            f"{section[:-1].replace('_', ' ')} {name} is already defined by the "
+                            "base schema or another extension",
+                        )
+                        continue
+                    self.raw[section][name] = item
+                    self._adopt_locations(ext, (section, name))
+                    if section == "tags":
+                        self.ext_of_tag[name] = info
+            for chunk, names in data.get("allow", {}).items():
+                if chunk not in self.raw["chunks"]:
+                    here(("allow", chunk), f"chunk {chunk} is not defined")
+                    continue
+                listed = self.raw["chunks"][chunk].get("tags", [])
+                self.raw["chunks"][chunk]["tags"] = [*listed, *names]
+                for i, _ in enumerate(names):  # a bad name is reported at its line in the extension
+                    self.doc.locations[("chunks", chunk, "tags", len(listed) + i)] = ext.where(("allow", chunk, i))
+
+    def _adopt_locations(self, ext: Document, prefix: Path_) -> None:
+        """Errors about a merged item name its line in the extension's file."""
+        for path, loc in ext.locations.items():
+            if path[: len(prefix)] == prefix:
+                self.doc.locations[path] = loc
 
     def pass_errata_refs(self) -> None:
         known = set(self.raw["errata"])
@@ -314,6 +434,15 @@ class _Builder:
             if t["value"] in seen:
                 self.issue((*path, "value"), f"value {t['value']:#010x} is already {seen[t['value']]}'s")
             seen[t["value"]] = name
+            ext = self.ext_of_tag.get(name)
+            if ext is not None:
+                if not ext.start <= t["value"] <= ext.end:
+                    self.issue(
+                        (*path, "value"),
+                        f"value {t['value']:#010x} lies outside extension {ext.name}'s "
+                        f"range {ext.start:#010x}..{ext.end:#010x}",
+                    )
+                continue
             for r in ranges:
                 if r["from"] <= t["value"] <= r["to"]:
                     self.issue((*path, "value"), f"value {t['value']:#010x} lies in the reserved range {r['name']}")
@@ -337,16 +466,18 @@ class _Builder:
             path: Path_ = ("tags", name)
             fields = self.fields(t["fields"], (*path, "fields"), allow_tags=False)
             base = self.bases[t["base"]]
+            ext = self.ext_of_tag.get(name)
             self.tags[name] = Tag(
-                name,
-                t["value"],
-                base.name,
-                t["offset"],
-                fields,
-                t["doc"],
-                json_pointer(path),
-                tuple(t.get("errata", ())),
-                t.get("requires_before"),
+                name=name,
+                value=t["value"],
+                base=base.name,
+                offset=t["offset"],
+                fields=fields,
+                doc=t["doc"],
+                path=json_pointer(path),
+                errata=tuple(t.get("errata", ())),
+                requires_before=t.get("requires_before"),
+                extension=ext.name if ext else None,
             )
         for name, c in self.raw["chunks"].items():
             path = ("chunks", name)
@@ -614,5 +745,17 @@ class _Builder:
             ),
             chunks=tuple(self.chunks.values()),
             tags=tuple(sorted(self.tags.values(), key=lambda t: t.value)),
-            source_name=self.doc.file,
+            source_name=" + ".join([self.doc.file, *(e.file for e in self.ext_infos)]),
+            extensions=tuple(
+                Extension(
+                    e.name,
+                    e.doc.data["extension"]["title"],
+                    e.doc.data["extension"]["version"],
+                    e.doc.data["extension"]["doc"],
+                    e.start,
+                    e.end,
+                    e.file,
+                )
+                for e in self.ext_infos
+            ),
         )

@@ -337,6 +337,19 @@ class TagBase:
 
 
 @dataclass(frozen=True)
+class Extension:
+    """A program-specific extension schema: the tag range it owns (R17)."""
+
+    name: str
+    title: str
+    version: str
+    doc: str
+    start: int
+    end: int
+    source_name: str
+
+
+@dataclass(frozen=True)
 class Schema:
     info: SchemaInfo
     container: Container
@@ -353,6 +366,7 @@ class Schema:
     chunks: tuple[Chunk, ...]
     tags: tuple[Tag, ...]
     source_name: str
+    extensions: tuple[Extension, ...] = ()
 
     def chunk(self, name: str) -> Chunk:
         for c in self.chunks:

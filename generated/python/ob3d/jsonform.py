@@ -1115,42 +1115,42 @@ def to_json(doc: Document) -> str:
 
 
 def _jin_ob3d_name(o: dict[str, object], s: Settings) -> Ob3dName:
-    json_object(o, ("tag", "name", ))
+    json_object(o, ("tag", "name"))
     return Ob3dName(
         json_text(o['name'], 'name'),
     )
 
 
 def _jin_ob3d_parent(o: dict[str, object], s: Settings) -> Ob3dParent:
-    json_object(o, ("tag", "parent", ))
+    json_object(o, ("tag", "parent"))
     return Ob3dParent(
         json_int(o['parent'], 0, 4294967295, 'parent'),
     )
 
 
 def _jin_ob3d_clone(o: dict[str, object], s: Settings) -> Ob3dClone:
-    json_object(o, ("tag", "clone", ))
+    json_object(o, ("tag", "clone"))
     return Ob3dClone(
         json_int(o['clone'], 0, 4294967295, 'clone'),
     )
 
 
 def _jin_ob3d_rel_surf(o: dict[str, object], s: Settings) -> Ob3dRelSurf:
-    json_object(o, ("tag", "relsurf", ))
+    json_object(o, ("tag", "relsurf"))
     return Ob3dRelSurf(
         json_int(o['relsurf'], 0, 4294967295, 'relsurf'),
     )
 
 
 def _jin_ob3d_time_stamp(o: dict[str, object], s: Settings) -> Ob3dTimeStamp:
-    json_object(o, ("tag", "timestamp", ))
+    json_object(o, ("tag", "timestamp"))
     return Ob3dTimeStamp(
         s.timefloat.from_json(o['timestamp'], 'timestamp'),
     )
 
 
 def _jin_ob3d_cycle(o: dict[str, object], s: Settings) -> Ob3dCycle:
-    json_object(o, ("tag", "start", "length", ))
+    json_object(o, ("tag", "start", "length"))
     return Ob3dCycle(
         s.timefloat.from_json(o['start'], 'start'),
         s.timefloat.from_json(o['length'], 'length'),
@@ -1158,91 +1158,91 @@ def _jin_ob3d_cycle(o: dict[str, object], s: Settings) -> Ob3dCycle:
 
 
 def _jin_ob3d_interpolation(o: dict[str, object], s: Settings) -> Ob3dInterpolation:
-    json_object(o, ("tag", "status", ))
+    json_object(o, ("tag", "status"))
     return Ob3dInterpolation(
         json_int(o['status'], 0, 4294967295, 'status'),
     )
 
 
 def _jin_ob3d_texture(o: dict[str, object], s: Settings) -> Ob3dTexture:
-    json_object(o, ("tag", "texture", ))
+    json_object(o, ("tag", "texture"))
     return Ob3dTexture(
         json_int(o['texture'], 0, 4294967295, 'texture'),
     )
 
 
 def _jin_ob3d_script(o: dict[str, object], s: Settings) -> Ob3dScript:
-    json_object(o, ("tag", "name", ))
+    json_object(o, ("tag", "name"))
     return Ob3dScript(
         json_text(o['name'], 'name'),
     )
 
 
 def _jin_vert_position(o: dict[str, object], s: Settings) -> VertPosition:
-    json_object(o, ("tag", "position", ))
+    json_object(o, ("tag", "position"))
     return VertPosition(
         s.coorfloat.from_json_list(o['position'], 'position'),
     )
 
 
 def _jin_vert_velocity(o: dict[str, object], s: Settings) -> VertVelocity:
-    json_object(o, ("tag", "velocity", ))
+    json_object(o, ("tag", "velocity"))
     return VertVelocity(
         s.coorfloat.from_json_list(o['velocity'], 'velocity'),
     )
 
 
 def _jin_spln_basis(o: dict[str, object], s: Settings) -> SplnBasis:
-    json_object(o, ("tag", "basisnum", ))
+    json_object(o, ("tag", "basisnum"))
     return SplnBasis(
         json_int(o['basisnum'], 0, 65535, 'basisnum'),
     )
 
 
 def _jin_spln_nurb_order(o: dict[str, object], s: Settings) -> SplnNurbOrder:
-    json_object(o, ("tag", "order", ))
+    json_object(o, ("tag", "order"))
     return SplnNurbOrder(
         json_int(o['order'], 0, 65535, 'order'),
     )
 
 
 def _jin_spln_trim_surf(o: dict[str, object], s: Settings) -> SplnTrimSurf:
-    json_object(o, ("tag", "trimsurf", ))
+    json_object(o, ("tag", "trimsurf"))
     return SplnTrimSurf(
         json_int(o['trimsurf'], 0, 4294967295, 'trimsurf'),
     )
 
 
 def _jin_spln_nurb_knots(o: dict[str, object], s: Settings) -> SplnNurbKnots:
-    json_object(o, ("tag", "knots", ))
+    json_object(o, ("tag", "knots"))
     return SplnNurbKnots(
         s.float.from_json_list(o['knots'], 'knots'),
     )
 
 
 def _jin_spln_nurb_weights(o: dict[str, object], s: Settings) -> SplnNurbWeights:
-    json_object(o, ("tag", "weights", ))
+    json_object(o, ("tag", "weights"))
     return SplnNurbWeights(
         s.coorfloat.from_json_list(o['weights'], 'weights'),
     )
 
 
 def _jin_prim_points(o: dict[str, object], s: Settings) -> PrimPoints:
-    json_object(o, ("tag", "points", ))
+    json_object(o, ("tag", "points"))
     return PrimPoints(
         json_ints(o['points'], 0, 4294967295, 'points'),
     )
 
 
 def _jin_prim_poly_smoothing(o: dict[str, object], s: Settings) -> PrimPolySmoothing:
-    json_object(o, ("tag", "smoothing", ))
+    json_object(o, ("tag", "smoothing"))
     return PrimPolySmoothing(
         json_int(o['smoothing'], 0, 65535, 'smoothing'),
     )
 
 
 def _jin_prim_surf_basis(o: dict[str, object], s: Settings) -> PrimSurfBasis:
-    json_object(o, ("tag", "ubasis", "vbasis", ))
+    json_object(o, ("tag", "ubasis", "vbasis"))
     return PrimSurfBasis(
         json_int(o['ubasis'], 0, 65535, 'ubasis'),
         json_int(o['vbasis'], 0, 65535, 'vbasis'),
@@ -1250,7 +1250,7 @@ def _jin_prim_surf_basis(o: dict[str, object], s: Settings) -> PrimSurfBasis:
 
 
 def _jin_prim_nurb_order(o: dict[str, object], s: Settings) -> PrimNurbOrder:
-    json_object(o, ("tag", "uorder", "vorder", ))
+    json_object(o, ("tag", "uorder", "vorder"))
     return PrimNurbOrder(
         json_int(o['uorder'], 0, 65535, 'uorder'),
         json_int(o['vorder'], 0, 65535, 'vorder'),
@@ -1258,7 +1258,7 @@ def _jin_prim_nurb_order(o: dict[str, object], s: Settings) -> PrimNurbOrder:
 
 
 def _jin_prim_contours(o: dict[str, object], s: Settings) -> PrimContours:
-    json_object(o, ("tag", "ucon", "vcon", ))
+    json_object(o, ("tag", "ucon", "vcon"))
     return PrimContours(
         json_int(o['ucon'], 0, 65535, 'ucon'),
         json_int(o['vcon'], 0, 65535, 'vcon'),
@@ -1266,7 +1266,7 @@ def _jin_prim_contours(o: dict[str, object], s: Settings) -> PrimContours:
 
 
 def _jin_prim_nurb_knots(o: dict[str, object], s: Settings) -> PrimNurbKnots:
-    json_object(o, ("tag", "uknots", "vknots", ))
+    json_object(o, ("tag", "uknots", "vknots"))
     return PrimNurbKnots(
         s.float.from_json_list(o['uknots'], 'uknots'),
         s.float.from_json_list(o['vknots'], 'vknots'),
@@ -1274,14 +1274,14 @@ def _jin_prim_nurb_knots(o: dict[str, object], s: Settings) -> PrimNurbKnots:
 
 
 def _jin_prim_nurb_weights(o: dict[str, object], s: Settings) -> PrimNurbWeights:
-    json_object(o, ("tag", "weights", ))
+    json_object(o, ("tag", "weights"))
     return PrimNurbWeights(
         s.coorfloat.from_json_list(o['weights'], 'weights'),
     )
 
 
 def _jin_prim_texture_space(o: dict[str, object], s: Settings) -> PrimTextureSpace:
-    json_object(o, ("tag", "umin", "vmin", "umax", "vmax", ))
+    json_object(o, ("tag", "umin", "vmin", "umax", "vmax"))
     return PrimTextureSpace(
         s.float.from_json(o['umin'], 'umin'),
         s.float.from_json(o['vmin'], 'vmin'),
@@ -1301,14 +1301,14 @@ def _jin_prim_ellipsoid(o: dict[str, object], s: Settings) -> PrimEllipsoid:
 
 
 def _jin_prim_prism(o: dict[str, object], s: Settings) -> PrimPrism:
-    json_object(o, ("tag", "hierindex", ))
+    json_object(o, ("tag", "hierindex"))
     return PrimPrism(
         json_int(o['hierindex'], 0, 4294967295, 'hierindex'),
     )
 
 
 def _jin_prim_surface_revolution(o: dict[str, object], s: Settings) -> PrimSurfaceRevolution:
-    json_object(o, ("tag", "axis", "anglerev", ))
+    json_object(o, ("tag", "axis", "anglerev"))
     return PrimSurfaceRevolution(
         json_int(o['axis'], 0, 65535, 'axis'),
         s.float.from_json(o['anglerev'], 'anglerev'),
@@ -1316,7 +1316,7 @@ def _jin_prim_surface_revolution(o: dict[str, object], s: Settings) -> PrimSurfa
 
 
 def _jin_prim_semi_infinite_space(o: dict[str, object], s: Settings) -> PrimSemiInfiniteSpace:
-    json_object(o, ("tag", "vec1", "vec2", ))
+    json_object(o, ("tag", "vec1", "vec2"))
     return PrimSemiInfiniteSpace(
         s.coorfloat.from_json_list(o['vec1'], 'vec1'),
         s.coorfloat.from_json_list(o['vec2'], 'vec2'),
@@ -1324,7 +1324,7 @@ def _jin_prim_semi_infinite_space(o: dict[str, object], s: Settings) -> PrimSemi
 
 
 def _jin_prim_ri_sphere(o: dict[str, object], s: Settings) -> PrimRiSphere:
-    json_object(o, ("tag", "radius", "zmin", "zmax", "thetamax", ))
+    json_object(o, ("tag", "radius", "zmin", "zmax", "thetamax"))
     return PrimRiSphere(
         s.coorfloat.from_json(o['radius'], 'radius'),
         s.coorfloat.from_json(o['zmin'], 'zmin'),
@@ -1334,7 +1334,7 @@ def _jin_prim_ri_sphere(o: dict[str, object], s: Settings) -> PrimRiSphere:
 
 
 def _jin_prim_ri_cone(o: dict[str, object], s: Settings) -> PrimRiCone:
-    json_object(o, ("tag", "radius", "height", "thetamax", ))
+    json_object(o, ("tag", "radius", "height", "thetamax"))
     return PrimRiCone(
         s.coorfloat.from_json(o['radius'], 'radius'),
         s.coorfloat.from_json(o['height'], 'height'),
@@ -1343,7 +1343,7 @@ def _jin_prim_ri_cone(o: dict[str, object], s: Settings) -> PrimRiCone:
 
 
 def _jin_prim_ri_disk(o: dict[str, object], s: Settings) -> PrimRiDisk:
-    json_object(o, ("tag", "radius", "height", "thetamax", ))
+    json_object(o, ("tag", "radius", "height", "thetamax"))
     return PrimRiDisk(
         s.coorfloat.from_json(o['radius'], 'radius'),
         s.coorfloat.from_json(o['height'], 'height'),
@@ -1352,7 +1352,7 @@ def _jin_prim_ri_disk(o: dict[str, object], s: Settings) -> PrimRiDisk:
 
 
 def _jin_prim_ri_cylinder(o: dict[str, object], s: Settings) -> PrimRiCylinder:
-    json_object(o, ("tag", "radius", "zmin", "zmax", "thetamax", ))
+    json_object(o, ("tag", "radius", "zmin", "zmax", "thetamax"))
     return PrimRiCylinder(
         s.coorfloat.from_json(o['radius'], 'radius'),
         s.coorfloat.from_json(o['zmin'], 'zmin'),
@@ -1362,7 +1362,7 @@ def _jin_prim_ri_cylinder(o: dict[str, object], s: Settings) -> PrimRiCylinder:
 
 
 def _jin_prim_hyperboloid(o: dict[str, object], s: Settings) -> PrimHyperboloid:
-    json_object(o, ("tag", "point1", "point2", "thetamax", ))
+    json_object(o, ("tag", "point1", "point2", "thetamax"))
     return PrimHyperboloid(
         s.coorfloat.from_json_list(o['point1'], 'point1'),
         s.coorfloat.from_json_list(o['point2'], 'point2'),
@@ -1371,7 +1371,7 @@ def _jin_prim_hyperboloid(o: dict[str, object], s: Settings) -> PrimHyperboloid:
 
 
 def _jin_prim_ri_paraboloid(o: dict[str, object], s: Settings) -> PrimRiParaboloid:
-    json_object(o, ("tag", "radiusmax", "zmin", "zmax", "thetamax", ))
+    json_object(o, ("tag", "radiusmax", "zmin", "zmax", "thetamax"))
     return PrimRiParaboloid(
         s.coorfloat.from_json(o['radiusmax'], 'radiusmax'),
         s.coorfloat.from_json(o['zmin'], 'zmin'),
@@ -1381,7 +1381,7 @@ def _jin_prim_ri_paraboloid(o: dict[str, object], s: Settings) -> PrimRiParabolo
 
 
 def _jin_prim_ri_torus(o: dict[str, object], s: Settings) -> PrimRiTorus:
-    json_object(o, ("tag", "majorrad", "minorrad", "phimin", "phimax", "thetamax", ))
+    json_object(o, ("tag", "majorrad", "minorrad", "phimin", "phimax", "thetamax"))
     return PrimRiTorus(
         s.coorfloat.from_json(o['majorrad'], 'majorrad'),
         s.coorfloat.from_json(o['minorrad'], 'minorrad'),
@@ -1392,28 +1392,28 @@ def _jin_prim_ri_torus(o: dict[str, object], s: Settings) -> PrimRiTorus:
 
 
 def _jin_hier_type(o: dict[str, object], s: Settings) -> HierType:
-    json_object(o, ("tag", "type", ))
+    json_object(o, ("tag", "type"))
     return HierType(
         json_int(o['type'], 0, 4294967295, 'type'),
     )
 
 
 def _jin_hier_custom_type_name(o: dict[str, object], s: Settings) -> HierCustomTypeName:
-    json_object(o, ("tag", "name", ))
+    json_object(o, ("tag", "name"))
     return HierCustomTypeName(
         json_text(o['name'], 'name'),
     )
 
 
 def _jin_hier_hier_status(o: dict[str, object], s: Settings) -> HierHierStatus:
-    json_object(o, ("tag", "status", ))
+    json_object(o, ("tag", "status"))
     return HierHierStatus(
         json_int(o['status'], 0, 4294967295, 'status'),
     )
 
 
 def _jin_hier_bounding_box(o: dict[str, object], s: Settings) -> HierBoundingBox:
-    json_object(o, ("tag", "low", "high", ))
+    json_object(o, ("tag", "low", "high"))
     return HierBoundingBox(
         s.float.from_json_list(o['low'], 'low'),
         s.float.from_json_list(o['high'], 'high'),
@@ -1421,140 +1421,140 @@ def _jin_hier_bounding_box(o: dict[str, object], s: Settings) -> HierBoundingBox
 
 
 def _jin_hier_lamp_type(o: dict[str, object], s: Settings) -> HierLampType:
-    json_object(o, ("tag", "lamptype", ))
+    json_object(o, ("tag", "lamptype"))
     return HierLampType(
         json_int(o['lamptype'], 0, 65535, 'lamptype'),
     )
 
 
 def _jin_hier_size(o: dict[str, object], s: Settings) -> HierSize:
-    json_object(o, ("tag", "size", ))
+    json_object(o, ("tag", "size"))
     return HierSize(
         s.coorfloat.from_json_list(o['size'], 'size'),
     )
 
 
 def _jin_hier_shear(o: dict[str, object], s: Settings) -> HierShear:
-    json_object(o, ("tag", "shear", ))
+    json_object(o, ("tag", "shear"))
     return HierShear(
         s.coorfloat.from_json_list(o['shear'], 'shear'),
     )
 
 
 def _jin_hier_local_origin(o: dict[str, object], s: Settings) -> HierLocalOrigin:
-    json_object(o, ("tag", "locorig", ))
+    json_object(o, ("tag", "locorig"))
     return HierLocalOrigin(
         s.coorfloat.from_json_list(o['locorig'], 'locorig'),
     )
 
 
 def _jin_hier_velocity(o: dict[str, object], s: Settings) -> HierVelocity:
-    json_object(o, ("tag", "velocity", ))
+    json_object(o, ("tag", "velocity"))
     return HierVelocity(
         s.coorfloat.from_json_list(o['velocity'], 'velocity'),
     )
 
 
 def _jin_hier_axes(o: dict[str, object], s: Settings) -> HierAxes:
-    json_object(o, ("tag", "axes", ))
+    json_object(o, ("tag", "axes"))
     return HierAxes(
         s.coorfloat.from_json_list(o['axes'], 'axes'),
     )
 
 
 def _jin_hier_ypr_angles(o: dict[str, object], s: Settings) -> HierYprAngles:
-    json_object(o, ("tag", "yprang", ))
+    json_object(o, ("tag", "yprang"))
     return HierYprAngles(
         s.float.from_json_list(o['yprang'], 'yprang'),
     )
 
 
 def _jin_hier_xyz_angles(o: dict[str, object], s: Settings) -> HierXyzAngles:
-    json_object(o, ("tag", "xyzang", ))
+    json_object(o, ("tag", "xyzang"))
     return HierXyzAngles(
         s.float.from_json_list(o['xyzang'], 'xyzang'),
     )
 
 
 def _jin_hier_translate(o: dict[str, object], s: Settings) -> HierTranslate:
-    json_object(o, ("tag", "trans", ))
+    json_object(o, ("tag", "trans"))
     return HierTranslate(
         s.coorfloat.from_json_list(o['trans'], 'trans'),
     )
 
 
 def _jin_hier_rel_ypr_angles(o: dict[str, object], s: Settings) -> HierRelYprAngles:
-    json_object(o, ("tag", "yprang", ))
+    json_object(o, ("tag", "yprang"))
     return HierRelYprAngles(
         s.float.from_json_list(o['yprang'], 'yprang'),
     )
 
 
 def _jin_hier_rel_xyz_angles(o: dict[str, object], s: Settings) -> HierRelXyzAngles:
-    json_object(o, ("tag", "xyzang", ))
+    json_object(o, ("tag", "xyzang"))
     return HierRelXyzAngles(
         s.float.from_json_list(o['xyzang'], 'xyzang'),
     )
 
 
 def _jin_obsv_observer_hierarchy(o: dict[str, object], s: Settings) -> ObsvObserverHierarchy:
-    json_object(o, ("tag", "index", ))
+    json_object(o, ("tag", "index"))
     return ObsvObserverHierarchy(
         json_int(o['index'], 0, 4294967295, 'index'),
     )
 
 
 def _jin_obsv_target_hierarchy(o: dict[str, object], s: Settings) -> ObsvTargetHierarchy:
-    json_object(o, ("tag", "index", ))
+    json_object(o, ("tag", "index"))
     return ObsvTargetHierarchy(
         json_int(o['index'], 0, 4294967295, 'index'),
     )
 
 
 def _jin_obsv_observer(o: dict[str, object], s: Settings) -> ObsvObserver:
-    json_object(o, ("tag", "Observer", ))
+    json_object(o, ("tag", "Observer"))
     return ObsvObserver(
         s.coorfloat.from_json_list(o['Observer'], 'Observer'),
     )
 
 
 def _jin_obsv_target(o: dict[str, object], s: Settings) -> ObsvTarget:
-    json_object(o, ("tag", "Target", ))
+    json_object(o, ("tag", "Target"))
     return ObsvTarget(
         s.coorfloat.from_json_list(o['Target'], 'Target'),
     )
 
 
 def _jin_obsv_distance(o: dict[str, object], s: Settings) -> ObsvDistance:
-    json_object(o, ("tag", "Distance", ))
+    json_object(o, ("tag", "Distance"))
     return ObsvDistance(
         s.coorfloat.from_json_list(o['Distance'], 'Distance'),
     )
 
 
 def _jin_obsv_orientation(o: dict[str, object], s: Settings) -> ObsvOrientation:
-    json_object(o, ("tag", "yprang", ))
+    json_object(o, ("tag", "yprang"))
     return ObsvOrientation(
         s.float.from_json_list(o['yprang'], 'yprang'),
     )
 
 
 def _jin_obsv_tilt(o: dict[str, object], s: Settings) -> ObsvTilt:
-    json_object(o, ("tag", "tilt", ))
+    json_object(o, ("tag", "tilt"))
     return ObsvTilt(
         s.float.from_json(o['tilt'], 'tilt'),
     )
 
 
 def _jin_obsv_fieldof_view(o: dict[str, object], s: Settings) -> ObsvFieldofView:
-    json_object(o, ("tag", "fieldofview", ))
+    json_object(o, ("tag", "fieldofview"))
     return ObsvFieldofView(
         s.float.from_json(o['fieldofview'], 'fieldofview'),
     )
 
 
 def _jin_obsv_recording_medium(o: dict[str, object], s: Settings) -> ObsvRecordingMedium:
-    json_object(o, ("tag", "recwidth", "recheight", ))
+    json_object(o, ("tag", "recwidth", "recheight"))
     return ObsvRecordingMedium(
         s.float.from_json(o['recwidth'], 'recwidth'),
         s.float.from_json(o['recheight'], 'recheight'),
@@ -1562,42 +1562,42 @@ def _jin_obsv_recording_medium(o: dict[str, object], s: Settings) -> ObsvRecordi
 
 
 def _jin_obsv_focal_length(o: dict[str, object], s: Settings) -> ObsvFocalLength:
-    json_object(o, ("tag", "FocalLength", ))
+    json_object(o, ("tag", "FocalLength"))
     return ObsvFocalLength(
         s.float.from_json(o['FocalLength'], 'FocalLength'),
     )
 
 
 def _jin_obsv_aperture(o: dict[str, object], s: Settings) -> ObsvAperture:
-    json_object(o, ("tag", "aperture", ))
+    json_object(o, ("tag", "aperture"))
     return ObsvAperture(
         s.float.from_json(o['aperture'], 'aperture'),
     )
 
 
 def _jin_obsv_stop_number(o: dict[str, object], s: Settings) -> ObsvStopNumber:
-    json_object(o, ("tag", "stopnum", ))
+    json_object(o, ("tag", "stopnum"))
     return ObsvStopNumber(
         s.float.from_json(o['stopnum'], 'stopnum'),
     )
 
 
 def _jin_obsv_shutter_speed(o: dict[str, object], s: Settings) -> ObsvShutterSpeed:
-    json_object(o, ("tag", "shutspeed", ))
+    json_object(o, ("tag", "shutspeed"))
     return ObsvShutterSpeed(
         s.float.from_json(o['shutspeed'], 'shutspeed'),
     )
 
 
 def _jin_obsv_separation(o: dict[str, object], s: Settings) -> ObsvSeparation:
-    json_object(o, ("tag", "separation", ))
+    json_object(o, ("tag", "separation"))
     return ObsvSeparation(
         s.float.from_json(o['separation'], 'separation'),
     )
 
 
 def _jin_disp_window_parms(o: dict[str, object], s: Settings) -> DispWindowParms:
-    json_object(o, ("tag", "left", "top", "width", "height", ))
+    json_object(o, ("tag", "left", "top", "width", "height"))
     return DispWindowParms(
         json_int(o['left'], -32768, 32767, 'left'),
         json_int(o['top'], -32768, 32767, 'top'),
@@ -1607,98 +1607,98 @@ def _jin_disp_window_parms(o: dict[str, object], s: Settings) -> DispWindowParms
 
 
 def _jin_disp_view_status(o: dict[str, object], s: Settings) -> DispViewStatus:
-    json_object(o, ("tag", "viewstatus", ))
+    json_object(o, ("tag", "viewstatus"))
     return DispViewStatus(
         json_int(o['viewstatus'], 0, 4294967295, 'viewstatus'),
     )
 
 
 def _jin_disp_frame_rate(o: dict[str, object], s: Settings) -> DispFrameRate:
-    json_object(o, ("tag", "framerate", ))
+    json_object(o, ("tag", "framerate"))
     return DispFrameRate(
         s.float.from_json(o['framerate'], 'framerate'),
     )
 
 
 def _jin_back_ground_texture(o: dict[str, object], s: Settings) -> BackGroundTexture:
-    json_object(o, ("tag", "texindex", ))
+    json_object(o, ("tag", "texindex"))
     return BackGroundTexture(
         json_int(o['texindex'], 0, 4294967295, 'texindex'),
     )
 
 
 def _jin_back_sky_texture(o: dict[str, object], s: Settings) -> BackSkyTexture:
-    json_object(o, ("tag", "texindex", ))
+    json_object(o, ("tag", "texindex"))
     return BackSkyTexture(
         json_int(o['texindex'], 0, 4294967295, 'texindex'),
     )
 
 
 def _jin_back_enviro_texture(o: dict[str, object], s: Settings) -> BackEnviroTexture:
-    json_object(o, ("tag", "texindex", ))
+    json_object(o, ("tag", "texindex"))
     return BackEnviroTexture(
         json_int(o['texindex'], 0, 4294967295, 'texindex'),
     )
 
 
 def _jin_attr_colour_size(o: dict[str, object], s: Settings) -> AttrColourSize:
-    json_object(o, ("tag", "cols", ))
+    json_object(o, ("tag", "cols"))
     return AttrColourSize(
         json_int(o['cols'], 0, 65535, 'cols'),
     )
 
 
 def _jin_attr_diffuse(o: dict[str, object], s: Settings) -> AttrDiffuse:
-    json_object(o, ("tag", "diffuse", ))
+    json_object(o, ("tag", "diffuse"))
     return AttrDiffuse(
         s.attfloat.from_json_list(o['diffuse'], 'diffuse'),
     )
 
 
 def _jin_attr_reflect(o: dict[str, object], s: Settings) -> AttrReflect:
-    json_object(o, ("tag", "reflect", ))
+    json_object(o, ("tag", "reflect"))
     return AttrReflect(
         s.attfloat.from_json_list(o['reflect'], 'reflect'),
     )
 
 
 def _jin_attr_transmit(o: dict[str, object], s: Settings) -> AttrTransmit:
-    json_object(o, ("tag", "transmit", ))
+    json_object(o, ("tag", "transmit"))
     return AttrTransmit(
         s.attfloat.from_json_list(o['transmit'], 'transmit'),
     )
 
 
 def _jin_attr_ambient(o: dict[str, object], s: Settings) -> AttrAmbient:
-    json_object(o, ("tag", "ambient", ))
+    json_object(o, ("tag", "ambient"))
     return AttrAmbient(
         s.attfloat.from_json_list(o['ambient'], 'ambient'),
     )
 
 
 def _jin_attr_illumin(o: dict[str, object], s: Settings) -> AttrIllumin:
-    json_object(o, ("tag", "illumin", ))
+    json_object(o, ("tag", "illumin"))
     return AttrIllumin(
         s.attfloat.from_json_list(o['illumin'], 'illumin'),
     )
 
 
 def _jin_attr_opacity(o: dict[str, object], s: Settings) -> AttrOpacity:
-    json_object(o, ("tag", "opacity", ))
+    json_object(o, ("tag", "opacity"))
     return AttrOpacity(
         s.attfloat.from_json(o['opacity'], 'opacity'),
     )
 
 
 def _jin_attr_index_refract(o: dict[str, object], s: Settings) -> AttrIndexRefract:
-    json_object(o, ("tag", "indexref", ))
+    json_object(o, ("tag", "indexref"))
     return AttrIndexRefract(
         s.float.from_json_list(o['indexref'], 'indexref'),
     )
 
 
 def _jin_attr_spec_high_light(o: dict[str, object], s: Settings) -> AttrSpecHighLight:
-    json_object(o, ("tag", "specularpercent", "roughness", ))
+    json_object(o, ("tag", "specularpercent", "roughness"))
     return AttrSpecHighLight(
         s.attfloat.from_json(o['specularpercent'], 'specularpercent'),
         s.attfloat.from_json(o['roughness'], 'roughness'),
@@ -1706,7 +1706,7 @@ def _jin_attr_spec_high_light(o: dict[str, object], s: Settings) -> AttrSpecHigh
 
 
 def _jin_attr_phong_high_light(o: dict[str, object], s: Settings) -> AttrPhongHighLight:
-    json_object(o, ("tag", "phongpercent", "phongsize", ))
+    json_object(o, ("tag", "phongpercent", "phongsize"))
     return AttrPhongHighLight(
         s.attfloat.from_json(o['phongpercent'], 'phongpercent'),
         s.attfloat.from_json(o['phongsize'], 'phongsize'),
@@ -1714,28 +1714,28 @@ def _jin_attr_phong_high_light(o: dict[str, object], s: Settings) -> AttrPhongHi
 
 
 def _jin_attr_highlight_colour(o: dict[str, object], s: Settings) -> AttrHighlightColour:
-    json_object(o, ("tag", "highlight", ))
+    json_object(o, ("tag", "highlight"))
     return AttrHighlightColour(
         s.attfloat.from_json_list(o['highlight'], 'highlight'),
     )
 
 
 def _jin_attr_light_intensity(o: dict[str, object], s: Settings) -> AttrLightIntensity:
-    json_object(o, ("tag", "intensity", ))
+    json_object(o, ("tag", "intensity"))
     return AttrLightIntensity(
         s.attfloat.from_json(o['intensity'], 'intensity'),
     )
 
 
 def _jin_attr_light_direction(o: dict[str, object], s: Settings) -> AttrLightDirection:
-    json_object(o, ("tag", "dir", ))
+    json_object(o, ("tag", "dir"))
     return AttrLightDirection(
         s.coorfloat.from_json_list(o['dir'], 'dir'),
     )
 
 
 def _jin_attr_cone_light(o: dict[str, object], s: Settings) -> AttrConeLight:
-    json_object(o, ("tag", "coneangle", "conedeltaangle", "beamdistrib", ))
+    json_object(o, ("tag", "coneangle", "conedeltaangle", "beamdistrib"))
     return AttrConeLight(
         s.float.from_json(o['coneangle'], 'coneangle'),
         s.float.from_json(o['conedeltaangle'], 'conedeltaangle'),
@@ -1744,7 +1744,7 @@ def _jin_attr_cone_light(o: dict[str, object], s: Settings) -> AttrConeLight:
 
 
 def _jin_attr_area_light(o: dict[str, object], s: Settings) -> AttrAreaLight:
-    json_object(o, ("tag", "width", "height", ))
+    json_object(o, ("tag", "width", "height"))
     return AttrAreaLight(
         json_int(o['width'], 0, 65535, 'width'),
         json_int(o['height'], 0, 65535, 'height'),
@@ -1752,7 +1752,7 @@ def _jin_attr_area_light(o: dict[str, object], s: Settings) -> AttrAreaLight:
 
 
 def _jin_attr_fog(o: dict[str, object], s: Settings) -> AttrFog:
-    json_object(o, ("tag", "col", "mindist", ))
+    json_object(o, ("tag", "col", "mindist"))
     return AttrFog(
         s.attfloat.from_json_list(o['col'], 'col'),
         s.float.from_json(o['mindist'], 'mindist'),
@@ -1760,7 +1760,7 @@ def _jin_attr_fog(o: dict[str, object], s: Settings) -> AttrFog:
 
 
 def _jin_attr_depth_cue(o: dict[str, object], s: Settings) -> AttrDepthCue:
-    json_object(o, ("tag", "col", "mindist", "maxdist", ))
+    json_object(o, ("tag", "col", "mindist", "maxdist"))
     return AttrDepthCue(
         s.attfloat.from_json_list(o['col'], 'col'),
         s.float.from_json(o['mindist'], 'mindist'),
@@ -1769,42 +1769,42 @@ def _jin_attr_depth_cue(o: dict[str, object], s: Settings) -> AttrDepthCue:
 
 
 def _jin_attr_environ_illumin(o: dict[str, object], s: Settings) -> AttrEnvironIllumin:
-    json_object(o, ("tag", "illum", ))
+    json_object(o, ("tag", "illum"))
     return AttrEnvironIllumin(
         s.attfloat.from_json_list(o['illum'], 'illum'),
     )
 
 
 def _jin_attr_env_index_refract(o: dict[str, object], s: Settings) -> AttrEnvIndexRefract:
-    json_object(o, ("tag", "index", ))
+    json_object(o, ("tag", "index"))
     return AttrEnvIndexRefract(
         s.float.from_json(o['index'], 'index'),
     )
 
 
 def _jin_txtr_default(o: dict[str, object], s: Settings) -> TxtrDefault:
-    json_object(o, ("tag", "attindex", ))
+    json_object(o, ("tag", "attindex"))
     return TxtrDefault(
         json_int(o['attindex'], 0, 4294967295, 'attindex'),
     )
 
 
 def _jin_txtr_render_type(o: dict[str, object], s: Settings) -> TxtrRenderType:
-    json_object(o, ("tag", "rendertype", ))
+    json_object(o, ("tag", "rendertype"))
     return TxtrRenderType(
         json_int(o['rendertype'], 0, 4294967295, 'rendertype'),
     )
 
 
 def _jin_txtr_space(o: dict[str, object], s: Settings) -> TxtrSpace:
-    json_object(o, ("tag", "size", ))
+    json_object(o, ("tag", "size"))
     return TxtrSpace(
         json_int(o['size'], 0, 65535, 'size'),
     )
 
 
 def _jin_txtr_bounding_box(o: dict[str, object], s: Settings) -> TxtrBoundingBox:
-    json_object(o, ("tag", "low", "high", ))
+    json_object(o, ("tag", "low", "high"))
     return TxtrBoundingBox(
         s.coorfloat.from_json_list(o['low'], 'low'),
         s.coorfloat.from_json_list(o['high'], 'high'),
@@ -1812,14 +1812,14 @@ def _jin_txtr_bounding_box(o: dict[str, object], s: Settings) -> TxtrBoundingBox
 
 
 def _jin_txtr_center(o: dict[str, object], s: Settings) -> TxtrCenter:
-    json_object(o, ("tag", "cen", ))
+    json_object(o, ("tag", "cen"))
     return TxtrCenter(
         s.coorfloat.from_json_list(o['cen'], 'cen'),
     )
 
 
 def _jin_txtr_bit_map(o: dict[str, object], s: Settings) -> TxtrBitMap:
-    json_object(o, ("tag", "name", "channel", ))
+    json_object(o, ("tag", "name", "channel"))
     return TxtrBitMap(
         json_text(o['name'], 'name'),
         json_int(o['channel'], 0, 65535, 'channel'),
@@ -1827,7 +1827,7 @@ def _jin_txtr_bit_map(o: dict[str, object], s: Settings) -> TxtrBitMap:
 
 
 def _jin_txtr_checker(o: dict[str, object], s: Settings) -> TxtrChecker:
-    json_object(o, ("tag", "scale", "att", ))
+    json_object(o, ("tag", "scale", "att"))
     return TxtrChecker(
         s.coorfloat.from_json_list(o['scale'], 'scale'),
         json_ints(o['att'], 0, 4294967295, 'att'),
@@ -1835,14 +1835,14 @@ def _jin_txtr_checker(o: dict[str, object], s: Settings) -> TxtrChecker:
 
 
 def _jin_txtr_gradient(o: dict[str, object], s: Settings) -> TxtrGradient:
-    json_object(o, ("tag", "att", ))
+    json_object(o, ("tag", "att"))
     return TxtrGradient(
         json_ints(o['att'], 0, 4294967295, 'att'),
     )
 
 
 def _jin_txtr_brick(o: dict[str, object], s: Settings) -> TxtrBrick:
-    json_object(o, ("tag", "mortscale", "scale", "attindex", ))
+    json_object(o, ("tag", "mortscale", "scale", "attindex"))
     return TxtrBrick(
         s.coorfloat.from_json(o['mortscale'], 'mortscale'),
         s.coorfloat.from_json_list(o['scale'], 'scale'),
@@ -1851,7 +1851,7 @@ def _jin_txtr_brick(o: dict[str, object], s: Settings) -> TxtrBrick:
 
 
 def _jin_txtr_wood(o: dict[str, object], s: Settings) -> TxtrWood:
-    json_object(o, ("tag", "ringscale", "lightcolour", "darkcolour", ))
+    json_object(o, ("tag", "ringscale", "lightcolour", "darkcolour"))
     return TxtrWood(
         s.float.from_json(o['ringscale'], 'ringscale'),
         json_int(o['lightcolour'], 0, 4294967295, 'lightcolour'),
@@ -1860,7 +1860,7 @@ def _jin_txtr_wood(o: dict[str, object], s: Settings) -> TxtrWood:
 
 
 def _jin_txtr_wave(o: dict[str, object], s: Settings) -> TxtrWave:
-    json_object(o, ("tag", "displacement", "phase", "amplitude", "wavelength", "damping", ))
+    json_object(o, ("tag", "displacement", "phase", "amplitude", "wavelength", "damping"))
     return TxtrWave(
         json_int(o['displacement'], -32768, 32767, 'displacement'),
         s.float.from_json(o['phase'], 'phase'),
@@ -1871,7 +1871,7 @@ def _jin_txtr_wave(o: dict[str, object], s: Settings) -> TxtrWave:
 
 
 def _jin_txtr_bump_map(o: dict[str, object], s: Settings) -> TxtrBumpMap:
-    json_object(o, ("tag", "minheight", "maxheight", ))
+    json_object(o, ("tag", "minheight", "maxheight"))
     return TxtrBumpMap(
         s.float.from_json(o['minheight'], 'minheight'),
         s.float.from_json(o['maxheight'], 'maxheight'),

@@ -45,6 +45,7 @@ class CEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment("c")
         env.filters["cdoc"] = cdoc
+        env.filters["cstr"] = cstr
         code = CCode(schema)
         header = header_text(schema)
         context = {"schema": schema, "n": code.naming, "c": code, "header": header}
@@ -57,6 +58,11 @@ class CEmitter:
                 text = f"# {header}\n# Copied from generator/ob3dgen/runtime/c/{src}.\n" + text
             files[out] = text
         return files
+
+
+def cstr(text: str) -> str:
+    """A C string literal of ASCII text."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:

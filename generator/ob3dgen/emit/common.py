@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import json
+
 import jinja2
 
 from .. import __version__
-from ..model import Schema
+from ..model import Schema, Tag
 from ..naming import wrap
 from ..paths import TEMPLATES_DIR
 
@@ -21,6 +23,8 @@ def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
     )
     env.filters["wrap"] = wrap
     env.filters["hex8"] = lambda v: f"0x{v:08X}"
+    env.globals["json_tag_head"] = json_tag_head
+    env.globals["json_tag_keys"] = json_tag_keys
     return env
 
 
@@ -31,3 +35,20 @@ def header_text(schema: Schema) -> str:
         f"Generated from {schema.source_name}, schema version {schema.info.version}, "
         f"by ob3d generate v{__version__}; do not edit."
     )
+
+
+def json_tag_head(tag: Tag) -> str:
+    """The opening of a tag's OB3D-JSON object: its name, and for a tag of an
+    extension schema the extension's name (docs/extensions.md).
+
+    Every target writes exactly this text, so it is defined once here.
+    """
+    head = '{"tag":' + json.dumps(tag.name)
+    if tag.extension:
+        head += ',"extension":' + json.dumps(tag.extension)
+    return head
+
+
+def json_tag_keys(tag: Tag) -> list[str]:
+    """The keys of a tag's OB3D-JSON object, in order."""
+    return ["tag", *(["extension"] if tag.extension else []), *(f.name for f in tag.model_fields)]

@@ -26,6 +26,8 @@ class PythonEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment("python")
         env.filters["pydoc"] = pydoc
+        env.filters["pyrepr"] = pystr
+        env.filters["pytuple"] = pytuple
         code = PyCode(schema)
         context = {"schema": schema, "n": code.naming, "py": code, "header": header_text(schema)}
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in MODULES.items()}
@@ -35,6 +37,22 @@ class PythonEmitter:
         )
         files["ob3d/py.typed"] = ""
         return files
+
+
+def pystr(text: str) -> str:
+    """A Python string literal, double-quoted when it can be (ruff's style).
+
+    >>> print(pystr('{"tag":"X"'))
+    '{"tag":"X"'
+    >>> print(pystr("abc"))
+    "abc"
+    """
+    return repr(text) if '"' in text else '"' + repr(text)[1:-1] + '"'
+
+
+def pytuple(items: list[str]) -> str:
+    """A tuple literal of strings: ``("tag",)``, ``("tag", "name")``."""
+    return "(" + ", ".join(f'"{k}"' for k in items) + ("," if len(items) == 1 else "") + ")"
 
 
 def pydoc(text: str, width: int = 80, indent: str = "") -> str:

@@ -40,6 +40,7 @@ class RustEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment("rust")
         env.filters["rdoc"] = rdoc
+        env.filters["rstr"] = rstr
         code = RustCode(schema)
         header = header_text(schema)
         context = {"schema": schema, "n": code.naming, "rs": code, "header": header}
@@ -68,6 +69,11 @@ def rustfmt(text: str, config: Path) -> str:
     if done.returncode != 0:
         raise RuntimeError(f"rustfmt failed on generated code: {done.stderr}")
     return done.stdout
+
+
+def rstr(text: str) -> str:
+    """A Rust string literal of ASCII text."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def rdoc(text: str, width: int = 90, prefix: str = "/// ") -> str:

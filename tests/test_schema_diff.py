@@ -1,0 +1,185 @@
+"""`ob3d schema diff`: every kind of change between two schemas, classified."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import textwrap
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+from ob3dgen.diff import diff
+from ob3dgen.loader import load_schema
+
+BASE = REPO / "schema" / "ob3d.yaml"
+TEXT = BASE.read_text()
+
+NEW_TAG = textwrap.indent(
+    textwrap.dedent("""\
+    VERT_Colour:
+      base: VERT_TagBase
+      offset: 2
+      value: 0x00010002
+      doc: "vertex colour"
+      fields:
+        - {name: rgb, type: ATTFLOAT, count: ctx.cols}
+    """),
+    "  ",
+)
+
+EDITS = {
+    "new tag at an unused value": (
+        [("  # ---- SPLN_TagBase+ (0x00020000)", NEW_TAG + "  # ---- SPLN_TagBase+ (0x00020000)")],
+        [("compatible", "/tags/VERT_Colour", "tag added at an unused value (0x00010002)")],
+    ),
+    "changed tag value": (
+        [("    offset: 31\n    value: 0x0008301F", "    offset: 30\n    value: 0x0008301E")],
+        [("breaking", "/tags/ATTR_Fog/value", "tag value changed")],
+    ),
+    "removed tag": (
+        [
+            (
+                "  OBSV_Separation:\n    base: OBSV_TagBase\n    offset: 13\n    value: 0x0005000D\n"
+                '    doc: "view separation (for stereoscopic views)"\n    fields:\n      - {name: separation, type: FLOAT}\n',
+                "",
+            ),
+            (
+                "           OBSV_Aperture, OBSV_StopNumber, OBSV_ShutterSpeed, OBSV_Separation]",
+                "           OBSV_Aperture, OBSV_StopNumber, OBSV_ShutterSpeed]",
+            ),
+            ("           OBSV_Separation, DISP_WindowParms,", "           DISP_WindowParms,"),
+        ],
+        [
+            ("breaking", "/tags/OBSV_Separation", "tag removed"),
+            ("meaning", "/chunks/DISP/tags", None),
+            ("meaning", "/chunks/OBSV/tags", None),
+        ],
+    ),
+    "field type": (
+        [("      - {name: size, type: COORFLOAT, count: 3}", "      - {name: size, type: FLOAT, count: 3}")],
+        [("breaking", "/tags/HIER_Size/fields", "layout changed (type, order, count rule or float kind)")],
+    ),
+    "field order": (
+        [
+            (
+                '      - {name: name, type: UBYTE, count: namelen, text: true, doc: "(not null terminated)", '
+                "errata: [R9]}\n      - {name: channel, type: UWORD}",
+                "      - {name: channel, type: UWORD}\n      - {name: name, type: UBYTE, count: namelen, text: true, "
+                'doc: "(not null terminated)", errata: [R9]}',
+            )
+        ],
+        [("breaking", "/tags/TXTR_BitMap/fields", "layout changed (type, order, count rule or float kind)")],
+    ),
+    "count rule": (
+        [
+            (
+                "      - {name: position, type: COORFLOAT, count: 3}",
+                "      - {name: position, type: COORFLOAT, count: 4}",
+            )
+        ],
+        [("breaking", "/tags/VERT_Position/fields", "layout changed (type, order, count rule or float kind)")],
+    ),
+    "field renamed": (
+        [("      - {name: tilt, type: FLOAT}", "      - {name: tiltangle, type: FLOAT}")],
+        [("meaning", "/tags/OBSV_Tilt/fields/0", "field renamed (OB3D-JSON key)")],
+    ),
+    "doc changed": (
+        [('doc: "tilt angle of camera"', 'doc: "tilt angle of the camera"')],
+        [("compatible", "/tags/OBSV_Tilt", "doc changed")],
+    ),
+    "new enum value": (
+        [
+            (
+                '      - {name: HT_SYSOBJECTS, value: 10, doc: "objects for internal use only"}',
+                '      - {name: HT_SYSOBJECTS, value: 10, doc: "objects for internal use only"}\n'
+                '      - {name: HT_GROUP, value: 11, doc: "a group"}',
+            )
+        ],
+        [("compatible", "/enums/HIER_Type/HT_GROUP", "enum value added")],
+    ),
+    "enum value changed": (
+        [("{name: HT_CUSTOM, value: 6,", "{name: HT_CUSTOM, value: 7,")],
+        [("meaning", "/enums/HIER_Type/HT_CUSTOM", "enum value changed")],
+    ),
+    "variant removed": (
+        [("    variants: [IEEESINGLE, CHARSTRING, ULONGINT]", "    variants: [IEEESINGLE, ULONGINT]")],
+        [("breaking", "/float_kinds/TIMEFLOAT/variants", "variant CHARSTRING no longer allowed")],
+    ),
+    "variant added": (
+        [
+            (
+                '    variants: [IEEESINGLE, CHARSTRING]\n    default: IEEESINGLE\n    doc: "Every other real number',
+                '    variants: [IEEESINGLE, CHARSTRING, IEEEDOUBLE]\n    default: IEEESINGLE\n    doc: "Every other real number',
+            )
+        ],
+        [("compatible", "/float_kinds/FLOAT/variants", "variant IEEEDOUBLE now allowed")],
+    ),
+    "context default": (
+        [
+            (
+                "    set_by: {tag: ATTR_ColourSize, field: cols}\n    default: 3",
+                "    set_by: {tag: ATTR_ColourSize, field: cols}\n    default: 4",
+            )
+        ],
+        [("breaking", "/state/cols", "what sets it, or its default, changed")],
+    ),
+    "chunk tag list": (
+        [
+            (
+                "    tags: [BACK_GroundTexture, BACK_SkyTexture, BACK_EnviroTexture]",
+                "    tags: [BACK_GroundTexture, BACK_SkyTexture]",
+            )
+        ],
+        [("meaning", "/chunks/BACK/tags", "tags its description lists changed (R19)")],
+    ),
+}
+
+
+def edited(tmp_path: Path, replacements: list[tuple[str, str]]) -> Path:
+    text = TEXT
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    path = tmp_path / "edited.yaml"
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("kind", sorted(EDITS))
+def test_each_kind_of_change_is_classified(tmp_path: Path, kind: str) -> None:
+    replacements, expected = EDITS[kind]
+    old = load_schema(BASE, "schema/ob3d.yaml")
+    new = load_schema(edited(tmp_path, replacements), "edited.yaml")
+    got = [(c.klass, c.path, c.what) for c in diff(old, new)]
+    want = [(k, p, w) for k, p, w in expected]
+    assert [(k, p) for k, p, _ in got] == [(k, p) for k, p, _ in want]
+    for (_, _, g), (_, _, w) in zip(got, want, strict=True):
+        if w is not None:
+            assert g == w
+
+
+def test_a_schema_against_itself_has_no_changes_and_exits_0() -> None:
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(BASE)], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == "0 changes: 0 breaking, 0 meaning only, 0 compatible"
+
+
+def test_the_cli_exits_1_on_a_breaking_change_and_speaks_json(tmp_path: Path) -> None:
+    path = edited(tmp_path, EDITS["changed tag value"][0])
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(path), "--json"], capture_output=True, text=True)
+    assert done.returncode == 1
+    report = json.loads(done.stdout)
+    assert report["breaking"] == 1
+    assert report["changes"] == [
+        {
+            "class": "breaking",
+            "path": "/tags/ATTR_Fog/value",
+            "what": "tag value changed",
+            "old": "0x0008301f",
+            "new": "0x0008301e",
+        }
+    ]
+    compatible = edited(tmp_path, EDITS["doc changed"][0])
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(compatible)], capture_output=True, text=True)
+    assert done.returncode == 0
+    assert done.stdout.splitlines()[0] == "compatible /tags/OBSV_Tilt: doc changed"
