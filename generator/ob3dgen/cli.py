@@ -259,6 +259,25 @@ def cmd_docs(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import harness
+
+    if args.file:
+        codec = args.codec[0] if args.codec else "python"
+        m = harness.measure(codec, Path(args.file), args.op, args.repeat)
+        result = {"codec": codec, "op": args.op, "median_s": m.median, "min_s": m.best, "bytes": m.bytes,
+                  "peak_rss_mib": m.peak_rss_mib}
+        print(json.dumps(result) if args.json else
+              f"{codec} {args.op} {m.bytes} bytes: median {m.median:.4f} s, min {m.best:.4f} s, "
+              f"{m.mb_per_s:.1f} MB/s, peak {m.peak_rss_mib:.1f} MiB")
+        return 0
+    codecs = args.codec or ["python", "c", "rust", "oracle"]
+    sizes = [int(s) for s in args.sizes.split(",")]
+    harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out))
+    print((Path(args.out) / "results.md").read_text())
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ob3d", description="The ob3d toolkit for FORM OB3D revision 1.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -308,6 +327,17 @@ def parser() -> argparse.ArgumentParser:
     docs.add_argument("--schema", default=str(DEFAULT_SCHEMA))
     docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     docs.set_defaults(func=cmd_docs)
+
+    bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
+    bench.add_argument("--codec", action="append", choices=["python", "c", "rust", "oracle", "floor"])
+    bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
+    bench.add_argument("--op", choices=["decode", "encode"], default="decode")
+    bench.add_argument("--repeat", type=int, default=5)
+    bench.add_argument("--json", action="store_true")
+    bench.add_argument("--sizes", default="10000,100000,1000000", help="mesh workload vertex counts")
+    bench.add_argument("--rich", type=int, default=20000, help="records per chunk of the rich workload")
+    bench.add_argument("--out", default=str(REPO_ROOT / "build" / "bench" / "report"))
+    bench.set_defaults(func=cmd_bench)
 
     conf = sub.add_parser("conformance", help="run the conformance corpus and properties against an implementation")
     conf.add_argument("--reader", metavar="CMD", help='a reader command, e.g. "my-reader {file}"')

@@ -364,7 +364,8 @@ int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path) {
 
 int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
     uint64_t left = (uint64_t)(r->end - r->pos);
-    if (elem_min != 0 && n > left / elem_min) {
+    /* n < 2^32 and elem_min is a few bytes, so the product cannot overflow */
+    if ((uint64_t)n * (uint64_t)elem_min > left) {
         return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left",
                          what, (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
     }
@@ -459,30 +460,46 @@ int ob3d_rd_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *ou
         const uint8_t *p;
         if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return short_read(r, (size_t)n * size, path);
         p = r->buf + r->pos;
-        for (i = 0; i < n; i++, p += size) {
-            out[i].encoding = (uint8_t)enc;
-            out[i].aux = 0;
-            switch (enc) {
-            case OB3D_ENC_IEEE_SINGLE:
-            case OB3D_ENC_UINT32:
+        /* one switch per array, not per element: this is the hot loop of mesh files */
+        switch (enc) {
+        case OB3D_ENC_IEEE_SINGLE:
+        case OB3D_ENC_UINT32:
+            for (i = 0; i < n; i++, p += 4) {
                 out[i].v.bits = be32(p);
-                break;
-            case OB3D_ENC_IEEE_DOUBLE:
+                out[i].aux = 0;
+                out[i].encoding = (uint8_t)enc;
+            }
+            break;
+        case OB3D_ENC_IEEE_DOUBLE:
+            for (i = 0; i < n; i++, p += 8) {
                 out[i].v.bits = be64(p);
-                break;
-            case OB3D_ENC_M68K_EXTENDED:
+                out[i].aux = 0;
+                out[i].encoding = (uint8_t)enc;
+            }
+            break;
+        case OB3D_ENC_M68K_EXTENDED:
+            for (i = 0; i < n; i++, p += 12) {
                 out[i].aux = be32(p);
                 out[i].v.bits = be64(p + 4);
-                break;
-            case OB3D_ENC_UINT8:
-                out[i].v.bits = p[0];
-                break;
-            case OB3D_ENC_UINT16:
-                out[i].v.bits = be16(p);
-                break;
-            case OB3D_ENC_CHARSTRING:
-                break;
+                out[i].encoding = (uint8_t)enc;
             }
+            break;
+        case OB3D_ENC_UINT8:
+            for (i = 0; i < n; i++, p += 1) {
+                out[i].v.bits = p[0];
+                out[i].aux = 0;
+                out[i].encoding = (uint8_t)enc;
+            }
+            break;
+        case OB3D_ENC_UINT16:
+            for (i = 0; i < n; i++, p += 2) {
+                out[i].v.bits = be16(p);
+                out[i].aux = 0;
+                out[i].encoding = (uint8_t)enc;
+            }
+            break;
+        case OB3D_ENC_CHARSTRING:
+            break;
         }
         r->pos += (size_t)n * size;
         return 0;

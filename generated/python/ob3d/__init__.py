@@ -17,7 +17,7 @@ from ._runtime import (
     UInt16,
     UInt32,
 )
-from .codec import Settings, decode, encode, settings_of
+from .codec import Settings, StreamChunk, StreamRecord, decode, encode, settings_of, stream
 from .errors import (
     BadFormError,
     BadModelError,
@@ -54,6 +54,8 @@ __all__ = [
     "Ob3dError",
     "RawChunk",
     "Settings",
+    "StreamChunk",
+    "StreamRecord",
     "Tag",
     "TagId",
     "TooLargeError",
@@ -66,5 +68,6 @@ __all__ = [
     "encode",
     "from_json",
     "settings_of",
+    "stream",
     "to_json",
 ]

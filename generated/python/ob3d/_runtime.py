@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import re
 import struct
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from fractions import Fraction
 from typing import ClassVar, NoReturn, TypeAlias
 
@@ -309,6 +309,8 @@ _I16 = struct.Struct(">h")
 _U32 = struct.Struct(">I")
 _I32 = struct.Struct(">i")
 _INT_FORMATS = {(1, False): "B", (2, False): "H", (2, True): "h", (4, False): "I", (4, True): "i"}
+# compiled array formats by (size, signed, count); counts are small and few in practice
+_INT_STRUCTS: dict[tuple[int, bool, int], Callable[[bytes, int], tuple[int, ...]]] = {}
 
 
 class Reader:
@@ -352,7 +354,11 @@ class Reader:
         if self.end - pos < nbytes:
             fail("truncated", pos, f"{nbytes} bytes needed, {self.end - pos} left in the chunk", path)
         self.pos = pos + nbytes
-        return list(struct.unpack_from(f">{n}{_INT_FORMATS[size, signed]}", self.buf, pos))
+        key = (size, signed, n)
+        unpack = _INT_STRUCTS.get(key)
+        if unpack is None:
+            unpack = _INT_STRUCTS[key] = struct.Struct(f">{n}{_INT_FORMATS[size, signed]}").unpack_from
+        return list(unpack(self.buf, pos))
 
     def text(self, n: int, path: str) -> str:
         pos = self.pos
@@ -368,7 +374,7 @@ class Reader:
 class FloatCodec:
     """Reads and writes one float variant; chosen per kind by PREF (R6)."""
 
-    __slots__ = ("_bits", "_fmt", "cls", "size", "variant")
+    __slots__ = ("_bits", "_fmt", "_structs", "cls", "size", "variant")
 
     def __init__(self, variant: str, cls: type[FloatValue], size: int | None, fmt: str) -> None:
         self.variant = variant
@@ -377,6 +383,8 @@ class FloatCodec:
         self._fmt = fmt
         # IEEE classes keep `bits`, the integer variants `n`.
         self._bits = cls in (IeeeSingle, IeeeDouble, IeeeExtended)
+        # compiled formats by element count: building one per read is the hot path's main cost
+        self._structs: dict[int, Callable[[bytes, int], tuple[int, ...]]] = {}
 
     def read(self, r: Reader, path: str) -> FloatValue:
         return self.read_n(r, 1, path)[0]
@@ -389,7 +397,10 @@ class FloatCodec:
             if r.end - pos < size * n:
                 fail("truncated", pos, f"{size * n} bytes needed, {r.end - pos} left in the chunk", path)
             r.pos = pos + size * n
-            return [cls(v) for v in struct.unpack_from(f">{n}{self._fmt}", r.buf, pos)]
+            unpack = self._structs.get(n)
+            if unpack is None:
+                unpack = self._structs[n] = struct.Struct(f">{n}{self._fmt}").unpack_from
+            return list(map(cls, unpack(r.buf, pos)))
         if cls is IeeeExtended:
             out_x: list[FloatValue] = []
             for _ in range(n):

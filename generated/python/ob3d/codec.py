@@ -9,10 +9,17 @@ bytes left in its chunk before anything is allocated (R28).
 
 from __future__ import annotations
 
+import contextlib
+import io
+import mmap
+import os
+import shutil
 import struct
+import tempfile
 import warnings
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Any, BinaryIO
 
 from ._runtime import (
     FloatCodec,
@@ -1778,20 +1785,22 @@ def _e_pref(out: bytearray, c: PrefChunk, s: Settings) -> None:
     out += latin1(t.prefs, 'Prefs')
 
 
+def _dr_macr(r: Reader, s: Settings, i: int) -> MacrRecord:
+    v_namelen = r.read_int(2, False, '/chunks/MACR/record/0')
+    v_name = r.text(v_namelen, '/chunks/MACR/record/1')
+    v_macsize = r.u32('/chunks/MACR/record/2')
+    o_maclines = r.pos
+    v_maclines = r.read_int(2, False, '/chunks/MACR/record/3')
+    v_macro = r.text(v_macsize, '/chunks/MACR/record/4')
+    check_lines(v_macro, v_maclines, o_maclines, '/chunks/MACR/record/3')
+    return MacrRecord(v_name, v_macro)
+
+
 def _d_macr(r: Reader, s: Settings) -> MacrChunk:
     count = r.read_int(4, False, "/chunks/MACR/count")
     r.check_count(count, 8, "/chunks/MACR", "NumMacros")
-    records: list[MacrRecord] = []
-    append = records.append
-    for _ in range(count):
-        v_namelen = r.read_int(2, False, '/chunks/MACR/record/0')
-        v_name = r.text(v_namelen, '/chunks/MACR/record/1')
-        v_macsize = r.u32('/chunks/MACR/record/2')
-        o_maclines = r.pos
-        v_maclines = r.read_int(2, False, '/chunks/MACR/record/3')
-        v_macro = r.text(v_macsize, '/chunks/MACR/record/4')
-        check_lines(v_macro, v_maclines, o_maclines, '/chunks/MACR/record/3')
-        append(MacrRecord(v_name, v_macro))
+    decode_record = _dr_macr
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/MACR")
     return MacrChunk(records)
 
@@ -1815,16 +1824,18 @@ def _e_macr(out: bytearray, c: MacrChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_sbas(r: Reader, s: Settings, i: int) -> SbasRecord:
+    v_basisnum = r.read_int(2, False, '/chunks/SBAS/record/0')
+    v_step = r.read_int(2, False, '/chunks/SBAS/record/1')
+    v_basis = s.coorfloat.read_n(r, 16, '/chunks/SBAS/record/2')
+    return SbasRecord(v_basisnum, v_step, v_basis)
+
+
 def _d_sbas(r: Reader, s: Settings) -> SbasChunk:
     count = r.read_int(4, False, "/chunks/SBAS/count")
     r.check_count(count, 36, "/chunks/SBAS", "NumSBASes")
-    records: list[SbasRecord] = []
-    append = records.append
-    for _ in range(count):
-        v_basisnum = r.read_int(2, False, '/chunks/SBAS/record/0')
-        v_step = r.read_int(2, False, '/chunks/SBAS/record/1')
-        v_basis = s.coorfloat.read_n(r, 16, '/chunks/SBAS/record/2')
-        append(SbasRecord(v_basisnum, v_step, v_basis))
+    decode_record = _dr_sbas
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/SBAS")
     return SbasChunk(records)
 
@@ -1845,16 +1856,18 @@ def _e_sbas(out: bytearray, c: SbasChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_trgb(r: Reader, s: Settings, i: int) -> TrgbRecord:
+    v_num_colours = r.read_int(2, False, '/chunks/TRGB/record/0')
+    r.check_count(v_num_colours * 3, 2, '/chunks/TRGB/record/1', 'ToRGB')
+    v_to_rgb = s.float.read_n(r, v_num_colours * 3, '/chunks/TRGB/record/1')
+    return TrgbRecord(v_to_rgb)
+
+
 def _d_trgb(r: Reader, s: Settings) -> TrgbChunk:
     count = r.read_int(4, False, "/chunks/TRGB/count")
     r.check_count(count, 2, "/chunks/TRGB", "NumTRGBs")
-    records: list[TrgbRecord] = []
-    append = records.append
-    for _ in range(count):
-        v_num_colours = r.read_int(2, False, '/chunks/TRGB/record/0')
-        r.check_count(v_num_colours * 3, 2, '/chunks/TRGB/record/1', 'ToRGB')
-        v_to_rgb = s.float.read_n(r, v_num_colours * 3, '/chunks/TRGB/record/1')
-        append(TrgbRecord(v_to_rgb))
+    decode_record = _dr_trgb
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/TRGB")
     return TrgbChunk(records)
 
@@ -1876,15 +1889,17 @@ def _e_trgb(out: bytearray, c: TrgbChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_vert(r: Reader, s: Settings, i: int) -> VertRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/VERT/record/0')
+    return VertRecord(v_tags)
+
+
 def _d_vert(r: Reader, s: Settings) -> VertChunk:
     count = r.read_int(4, False, "/chunks/VERT/count")
     r.check_count(count, 4, "/chunks/VERT", "NumVERTs")
-    records: list[VertRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/VERT/record/0')
-        append(VertRecord(v_tags))
+    decode_record = _dr_vert
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/VERT")
     return VertChunk(records)
 
@@ -1903,16 +1918,18 @@ def _e_vert(out: bytearray, c: VertChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_edge(r: Reader, s: Settings, i: int) -> EdgeRecord:
+    st = _State()
+    v_points = r.ints(4, False, 2, '/chunks/EDGE/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/EDGE/record/1')
+    return EdgeRecord(v_points, v_tags)
+
+
 def _d_edge(r: Reader, s: Settings) -> EdgeChunk:
     count = r.read_int(4, False, "/chunks/EDGE/count")
     r.check_count(count, 12, "/chunks/EDGE", "NumEDGEs")
-    records: list[EdgeRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_points = r.ints(4, False, 2, '/chunks/EDGE/record/0')
-        v_tags = _d_tags(r, s, st, i, '/chunks/EDGE/record/1')
-        append(EdgeRecord(v_points, v_tags))
+    decode_record = _dr_edge
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/EDGE")
     return EdgeChunk(records)
 
@@ -1933,19 +1950,21 @@ def _e_edge(out: bytearray, c: EdgeChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_spln(r: Reader, s: Settings, i: int) -> SplnRecord:
+    st = _State()
+    v_numpts = r.u32('/chunks/SPLN/record/0')
+    st.spln_numpts = v_numpts
+    r.check_count(v_numpts, 4, '/chunks/SPLN/record/1', 'points')
+    v_points = r.ints(4, False, v_numpts, '/chunks/SPLN/record/1')
+    v_tags = _d_tags(r, s, st, i, '/chunks/SPLN/record/2')
+    return SplnRecord(v_points, v_tags)
+
+
 def _d_spln(r: Reader, s: Settings) -> SplnChunk:
     count = r.read_int(4, False, "/chunks/SPLN/count")
     r.check_count(count, 8, "/chunks/SPLN", "NumSPLNs")
-    records: list[SplnRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_numpts = r.u32('/chunks/SPLN/record/0')
-        st.spln_numpts = v_numpts
-        r.check_count(v_numpts, 4, '/chunks/SPLN/record/1', 'points')
-        v_points = r.ints(4, False, v_numpts, '/chunks/SPLN/record/1')
-        v_tags = _d_tags(r, s, st, i, '/chunks/SPLN/record/2')
-        append(SplnRecord(v_points, v_tags))
+    decode_record = _dr_spln
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/SPLN")
     return SplnChunk(records)
 
@@ -1968,15 +1987,17 @@ def _e_spln(out: bytearray, c: SplnChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_prim(r: Reader, s: Settings, i: int) -> PrimRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/PRIM/record/0')
+    return PrimRecord(v_tags)
+
+
 def _d_prim(r: Reader, s: Settings) -> PrimChunk:
     count = r.read_int(4, False, "/chunks/PRIM/count")
     r.check_count(count, 4, "/chunks/PRIM", "NumPRIMs")
-    records: list[PrimRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/PRIM/record/0')
-        append(PrimRecord(v_tags))
+    decode_record = _dr_prim
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/PRIM")
     return PrimChunk(records)
 
@@ -1995,15 +2016,17 @@ def _e_prim(out: bytearray, c: PrimChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_hier(r: Reader, s: Settings, i: int) -> HierRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/HIER/record/0')
+    return HierRecord(v_tags)
+
+
 def _d_hier(r: Reader, s: Settings) -> HierChunk:
     count = r.read_int(4, False, "/chunks/HIER/count")
     r.check_count(count, 4, "/chunks/HIER", "NumHiers")
-    records: list[HierRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/HIER/record/0')
-        append(HierRecord(v_tags))
+    decode_record = _dr_hier
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/HIER")
     return HierChunk(records)
 
@@ -2022,15 +2045,17 @@ def _e_hier(out: bytearray, c: HierChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_attr(r: Reader, s: Settings, i: int) -> AttrRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/ATTR/record/0')
+    return AttrRecord(v_tags)
+
+
 def _d_attr(r: Reader, s: Settings) -> AttrChunk:
     count = r.read_int(4, False, "/chunks/ATTR/count")
     r.check_count(count, 4, "/chunks/ATTR", "NumATTRs")
-    records: list[AttrRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/ATTR/record/0')
-        append(AttrRecord(v_tags))
+    decode_record = _dr_attr
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/ATTR")
     return AttrChunk(records)
 
@@ -2049,17 +2074,19 @@ def _e_attr(out: bytearray, c: AttrChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_txtr(r: Reader, s: Settings, i: int) -> TxtrRecord:
+    st = _State()
+    v_namelen = r.read_int(2, False, '/chunks/TXTR/record/0')
+    v_name = r.text(v_namelen, '/chunks/TXTR/record/1')
+    v_tags = _d_tags(r, s, st, i, '/chunks/TXTR/record/2')
+    return TxtrRecord(v_name, v_tags)
+
+
 def _d_txtr(r: Reader, s: Settings) -> TxtrChunk:
     count = r.read_int(4, False, "/chunks/TXTR/count")
     r.check_count(count, 6, "/chunks/TXTR", "NumTXTRs")
-    records: list[TxtrRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_namelen = r.read_int(2, False, '/chunks/TXTR/record/0')
-        v_name = r.text(v_namelen, '/chunks/TXTR/record/1')
-        v_tags = _d_tags(r, s, st, i, '/chunks/TXTR/record/2')
-        append(TxtrRecord(v_name, v_tags))
+    decode_record = _dr_txtr
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/TXTR")
     return TxtrChunk(records)
 
@@ -2095,15 +2122,17 @@ def _e_back(out: bytearray, c: BackChunk, s: Settings) -> None:
     _e_tags(out, t.tags, s, st)
 
 
+def _dr_obsv(r: Reader, s: Settings, i: int) -> ObsvRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/OBSV/record/0')
+    return ObsvRecord(v_tags)
+
+
 def _d_obsv(r: Reader, s: Settings) -> ObsvChunk:
     count = r.read_int(4, False, "/chunks/OBSV/count")
     r.check_count(count, 4, "/chunks/OBSV", "NumOBSVs")
-    records: list[ObsvRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/OBSV/record/0')
-        append(ObsvRecord(v_tags))
+    decode_record = _dr_obsv
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/OBSV")
     return ObsvChunk(records)
 
@@ -2122,15 +2151,17 @@ def _e_obsv(out: bytearray, c: ObsvChunk, s: Settings) -> None:
             raise p.within(f"/records/{i}") from None
 
 
+def _dr_disp(r: Reader, s: Settings, i: int) -> DispRecord:
+    st = _State()
+    v_tags = _d_tags(r, s, st, i, '/chunks/DISP/record/0')
+    return DispRecord(v_tags)
+
+
 def _d_disp(r: Reader, s: Settings) -> DispChunk:
     count = r.read_int(4, False, "/chunks/DISP/count")
     r.check_count(count, 4, "/chunks/DISP", "NumDisps")
-    records: list[DispRecord] = []
-    append = records.append
-    for i in range(count):
-        st = _State()
-        v_tags = _d_tags(r, s, st, i, '/chunks/DISP/record/0')
-        append(DispRecord(v_tags))
+    decode_record = _dr_disp
+    records = [decode_record(r, s, i) for i in range(count)]
     _end(r, "/chunks/DISP")
     return DispChunk(records)
 
@@ -2166,6 +2197,22 @@ _CHUNK_DECODERS: dict[bytes, Callable[[Reader, Settings], Chunk]] = {
     b'DISP': _d_disp,
 }
 
+# counted chunks: (count size, minimum record size, record decoder), for streaming
+_RECORD_DECODERS: dict[bytes, tuple[int, int, Callable[[Reader, Settings, int], Any]]] = {
+    b'MACR': (4, 8, _dr_macr),
+    b'SBAS': (4, 36, _dr_sbas),
+    b'TRGB': (4, 2, _dr_trgb),
+    b'VERT': (4, 4, _dr_vert),
+    b'EDGE': (4, 12, _dr_edge),
+    b'SPLN': (4, 8, _dr_spln),
+    b'PRIM': (4, 4, _dr_prim),
+    b'HIER': (4, 4, _dr_hier),
+    b'ATTR': (4, 4, _dr_attr),
+    b'TXTR': (4, 6, _dr_txtr),
+    b'OBSV': (4, 4, _dr_obsv),
+    b'DISP': (4, 4, _dr_disp),
+}
+
 _CHUNK_ENCODERS: dict[type, tuple[bytes, Callable[[bytearray, Any, Settings], None]]] = {
     PrefChunk: (b'PREF', _e_pref),
     MacrChunk: (b'MACR', _e_macr),
@@ -2194,15 +2241,8 @@ def _describe(ident: bytes) -> str:
     return "0x" + ident.hex()
 
 
-def decode(data: bytes | bytearray | memoryview, strict: bool = True) -> Document:
-    """Decode a FORM OB3D file.
-
-    Strict decoding raises the first problem as an ``Ob3dError`` subclass.
-    With ``strict=False`` a chunk whose content cannot be read (an unknown
-    tag, R17, or any other content error) is kept verbatim as a RawChunk and
-    named in ``Document.warnings``; framing and PREF errors stay fatal.
-    """
-    buf = bytes(data)
+def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk | None]:
+    """R27 steps 1 to 3: the FORM header, every chunk header, and the PREF chunk."""
     size_in = len(buf)
     if size_in < 12:
         fail("truncated", 0, f"{size_in} bytes cannot hold a FORM header", "/container")
@@ -2259,6 +2299,19 @@ def decode(data: bytes | bytearray | memoryview, strict: bool = True) -> Documen
             fail("bad-pref", exc.offset, str(exc), "/pref")
         pref_chunk = decoded
 
+    return heads, pref_index, settings, pref_chunk
+
+
+def decode(data: bytes | bytearray | memoryview, strict: bool = True) -> Document:
+    """Decode a FORM OB3D file.
+
+    Strict decoding raises the first problem as an ``Ob3dError`` subclass.
+    With ``strict=False`` a chunk whose content cannot be read (an unknown
+    tag, R17, or any other content error) is kept verbatim as a RawChunk and
+    named in ``Document.warnings``; framing and PREF errors stay fatal.
+    """
+    buf = bytes(data)
+    heads, pref_index, settings, pref_chunk = _walk(buf)
     doc = Document()
     chunks = doc.chunks
     for index, (ident, body, size) in enumerate(heads):
@@ -2280,6 +2333,105 @@ def decode(data: bytes | bytearray | memoryview, strict: bool = True) -> Documen
             warnings.warn(note, stacklevel=2)
             chunks.append(RawChunk(ident.decode("latin-1"), buf[body:body + size]))
     return doc
+
+
+@dataclass(slots=True)
+class StreamChunk:
+    """A chunk met while streaming: its place, ID and size; ``value`` is the
+    whole chunk for chunks without records (PREF, BACK, unknown ones), and
+    None for chunks of records, whose ``records`` StreamRecords follow."""
+
+    index: int
+    id: str
+    offset: int
+    size: int
+    value: Chunk | None
+    records: int
+
+
+@dataclass(slots=True)
+class StreamRecord:
+    """One record of the chunk ``chunk_index``, decoded on its own."""
+
+    chunk_index: int
+    id: str
+    index: int
+    record: Any
+
+
+_RELEASE_EVERY = 16 << 20  # give back decoded pages every 16 MiB
+
+
+def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | StreamRecord]:
+    """Decode a file one record at a time, in memory independent of its size.
+
+    The file is memory-mapped (a stream that cannot be is first spooled to a
+    temporary file) and pages already decoded are given back as decoding
+    moves on.  Checks and errors are those of strict ``decode``, met in the
+    same order; records already yielded stay valid.
+    """
+    with _mapped(source) as buf:
+        heads, pref_index, settings, pref_chunk = _walk(buf)
+        released = 0
+        for index, (ident, body, size) in enumerate(heads):
+            name = ident.decode("latin-1")
+            entry = _RECORD_DECODERS.get(ident)
+            if entry is None or index == pref_index:
+                if index == pref_index:
+                    value = pref_chunk
+                else:
+                    dec = _CHUNK_DECODERS.get(ident)
+                    if dec is None:
+                        value = RawChunk(name, bytes(buf[body:body + size]))
+                    else:
+                        value = dec(Reader(buf, body, body + size), settings)
+                yield StreamChunk(index, name, body - 8, size, value, 0)
+                continue
+            count_size, min_size, decode_record = entry
+            r = Reader(buf, body, body + size)
+            path = f"/chunks/{name}"
+            count = r.read_int(count_size, False, path + "/count")
+            r.check_count(count, min_size, path, "count")
+            yield StreamChunk(index, name, body - 8, size, None, count)
+            for i in range(count):
+                yield StreamRecord(index, name, i, decode_record(r, settings, i))
+                if r.pos - released > _RELEASE_EVERY:
+                    released = _release(buf, released, r.pos)
+            _end(r, path)
+
+
+@contextlib.contextmanager
+def _mapped(source: str | os.PathLike[str] | BinaryIO) -> Iterator[Any]:
+    with contextlib.ExitStack() as stack:
+        if isinstance(source, (str, os.PathLike)):
+            f: BinaryIO = stack.enter_context(open(source, "rb"))
+        else:
+            f = source
+        try:
+            fd = f.fileno()
+            f.seek(0, os.SEEK_END)
+            seekable = True
+        except (OSError, AttributeError, io.UnsupportedOperation):
+            seekable = False
+        if not seekable:
+            spool = stack.enter_context(tempfile.TemporaryFile())
+            shutil.copyfileobj(f, spool, 1 << 20)
+            spool.flush()
+            f, fd = spool, spool.fileno()
+        if os.fstat(fd).st_size == 0:
+            yield b""
+            return
+        mapping = stack.enter_context(mmap.mmap(fd, 0, access=mmap.ACCESS_READ))
+        yield mapping
+
+
+def _release(buf: Any, start: int, upto: int) -> int:
+    """Give back the pages of ``buf`` before ``upto`` (the kernel reads them again if asked)."""
+    page = mmap.PAGESIZE
+    end = upto // page * page
+    if isinstance(buf, mmap.mmap) and end > start and hasattr(mmap, "MADV_DONTNEED"):
+        buf.madvise(mmap.MADV_DONTNEED, start, end - start)
+    return max(start, end)
 
 
 def encode(doc: Document) -> bytes:

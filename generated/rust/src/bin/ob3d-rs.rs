@@ -5,6 +5,7 @@
 //! ```text
 //! ob3d-rs decode FILE [--lenient]   OB3D-JSON on stdout
 //! ob3d-rs encode FILE.json -o OUT   the file's bytes (OUT may be -)
+//! ob3d-rs bench FILE decode|encode N  time N runs after a warm-up; JSON on stdout
 //! ob3d-rs serve                     the conformance testee protocol (docs/conformance.md)
 //! ```
 //!
@@ -75,6 +76,60 @@ fn serve() -> ExitCode {
     }
 }
 
+fn peak_rss_mib() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map_or(0.0, |kib| kib / 1024.0)
+}
+
+/// Time `repeat` runs of one operation after one warm-up run; encoding times
+/// `encode` of a document decoded beforehand (outside the timing).
+fn bench(data: &[u8], op: &str, repeat: usize) -> ExitCode {
+    let doc = if op == "encode" {
+        match ob3d::decode(data, ob3d::Options::default()) {
+            Ok(d) => Some(d),
+            Err(e) => {
+                eprintln!("{e}");
+                return ExitCode::from(1);
+            }
+        }
+    } else {
+        None
+    };
+    let mut times = Vec::with_capacity(repeat);
+    for r in 0..=repeat {
+        let start = std::time::Instant::now();
+        // The result is dropped after the clock stops, as C frees its document outside the timing.
+        let (ok, spent) = match &doc {
+            Some(d) => {
+                let bytes = ob3d::encode(d);
+                (bytes.is_ok(), start.elapsed().as_secs_f64())
+            }
+            None => {
+                let decoded = ob3d::decode(data, ob3d::Options::default());
+                (decoded.is_ok(), start.elapsed().as_secs_f64())
+            }
+        };
+        if !ok {
+            eprintln!("ob3d-rs: the benchmark input does not decode");
+            return ExitCode::from(1);
+        }
+        if r > 0 {
+            times.push(format!("{spent:.9}"));
+        }
+    }
+    println!(
+        "{{\"op\": \"{op}\", \"bytes\": {}, \"times\": [{}], \"peak_rss_mib\": {:.2}}}",
+        data.len(),
+        times.join(", "),
+        peak_rss_mib()
+    );
+    ExitCode::SUCCESS
+}
+
 fn usage() -> ExitCode {
     eprintln!("usage: ob3d-rs decode FILE [--lenient]\n       ob3d-rs encode FILE.json -o OUT");
     ExitCode::from(2)
@@ -96,6 +151,7 @@ fn main() -> ExitCode {
         }
     };
     match command.as_str() {
+        "bench" if args.len() == 5 => bench(&data, &args[3], args[4].parse().unwrap_or(5)),
         "decode" => {
             let lenient = args.get(3).map(String::as_str) == Some("--lenient");
             match ob3d::decode(&data, ob3d::Options { lenient }) {

@@ -15,6 +15,13 @@ if(OB3D_WERROR)
 endif()
 
 add_library(ob3d src/ob3d_rt.c src/ob3d_codec.c src/ob3d_json.c)
+# The generated decoders call the runtime's small readers across translation
+# units; link-time optimization lets the compiler inline them.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT OB3D_IPO OUTPUT OB3D_IPO_WHY)
+if(OB3D_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_property(TARGET ob3d PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
+endif()
 target_include_directories(ob3d PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include/ob3d>)

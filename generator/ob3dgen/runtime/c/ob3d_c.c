@@ -2,13 +2,18 @@
  *
  *   ob3d-c decode FILE [--lenient]   OB3D-JSON on stdout
  *   ob3d-c encode FILE.json -o OUT   the file's bytes (OUT may be -)
+ *   ob3d-c bench FILE decode|encode N  time N runs after a warm-up; JSON on stdout
  *   ob3d-c serve                     the conformance testee protocol on stdin/stdout
  *                                    (docs/conformance.md)
  *
  * Errors go to stderr as "category at offset N: message (path)", exit 1. */
+/* clock_gettime for the bench command; the library itself is plain C99. */
+#define _POSIX_C_SOURCE 199309L
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "ob3d.h"
 
@@ -113,6 +118,54 @@ static int serve(void) {
     }
 }
 
+/* ------------------------------------------------------------ bench */
+
+static double now(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static double peak_rss_mib(void) {
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    double kib = 0;
+    if (f == NULL) return 0;
+    while (fgets(line, sizeof line, f) != NULL) {
+        if (strncmp(line, "VmHWM:", 6) == 0) kib = atof(line + 6);
+    }
+    fclose(f);
+    return kib / 1024.0;
+}
+
+/* Time `repeat` runs of one operation after one warm-up run.  Encoding
+ * times ob3d_encode of a document decoded beforehand (outside the timing). */
+static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
+    ob3d_error err;
+    ob3d_doc *doc = NULL;
+    int r, encode = strcmp(op, "encode") == 0;
+    if (encode && ob3d_decode(data, len, NULL, &doc, &err) != 0) return report(&err);
+    printf("{\"op\": \"%s\", \"bytes\": %lu, \"times\": [", op, (unsigned long)len);
+    for (r = 0; r <= repeat; r++) {
+        double t0 = now(), t1;
+        if (encode) {
+            ob3d_buf out = {NULL, 0, 0, 0};
+            if (ob3d_encode(doc, &out, &err) != 0) return report(&err);
+            t1 = now();
+            ob3d_buf_free(&out);
+        } else {
+            ob3d_doc *d = NULL;
+            if (ob3d_decode(data, len, NULL, &d, &err) != 0) return report(&err);
+            t1 = now();
+            ob3d_doc_free(d);
+        }
+        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+    }
+    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
+    ob3d_doc_free(doc);
+    return 0;
+}
+
 static int usage(void) {
     fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n");
     return 2;
@@ -130,6 +183,11 @@ int main(int argc, char **argv) {
     if (read_file(argv[2], &data, &len) != 0) {
         fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);
         return 2;
+    }
+    if (strcmp(argv[1], "bench") == 0 && argc == 5) {
+        rc = bench(data, len, argv[3], atoi(argv[4]));
+        free(data);
+        return rc;
     }
     if (strcmp(argv[1], "decode") == 0) {
         ob3d_options options;

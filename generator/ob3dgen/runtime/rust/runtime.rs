@@ -337,7 +337,8 @@ impl<'a> Reader<'a> {
     /// R28: n elements of at least `elem_min` bytes must fit in what remains.
     pub(crate) fn check_count(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
         let left = self.end.saturating_sub(self.pos) as u64;
-        if elem_min != 0 && n > left / elem_min {
+        // n < 2^32 and elem_min is a few bytes: the product cannot overflow.
+        if n.saturating_mul(elem_min) > left {
             let need = n.saturating_mul(elem_min);
             return fail(Category::TooLarge, self.pos, path, format!("{what} {n} needs at least {need} bytes, {left} left"));
         }
@@ -450,14 +451,19 @@ impl<'a> Reader<'a> {
     }
 
     pub(crate) fn float_array<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[Float; N], Error> {
-        let v = self.floats(enc, N as u32, path)?;
-        v.try_into().map_err(|_| Error {
-            category: Category::Truncated,
-            offset: Some(self.pos as u64),
-            location: String::new(),
-            path: path.to_string(),
-            message: "short array".into(),
-        })
+        if let Some(size) = fixed_size(enc) {
+            let left = self.end.saturating_sub(self.pos);
+            if left < size * N {
+                let need = size * N;
+                return fail(Category::Truncated, self.pos, path, format!("{need} bytes needed, {left} left in the chunk"));
+            }
+        }
+        // No temporary Vec: fixed arrays are the hot path of mesh files.
+        let mut out: [Float; N] = std::array::from_fn(|_| Float::default());
+        for slot in out.iter_mut() {
+            *slot = self.float(enc, path)?;
+        }
+        Ok(out)
     }
 
     pub(crate) fn int_array<T: Copy + Default, const N: usize>(&mut self, v: Vec<T>) -> [T; N] {

@@ -1,0 +1,169 @@
+"""`ob3d bench`: every codec on the same workloads, side by side in one run.
+
+Each measurement runs in a process of its own (so its peak memory, VmHWM,
+is that operation's alone) and is timed there by its language's own means:
+the C and Rust CLIs' `bench` commands, Python's perf_counter, and the
+hand-written C floor.  Figures are medians of REPEAT runs after a warm-up,
+quoted as ratios to the floor's decode time measured in the same run.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..codecs import PROGRAMS
+from ..paths import PACKAGE_DIR, REPO_ROOT
+from . import workloads
+
+BENCH_DIR = REPO_ROOT / "build" / "bench"
+ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
+
+
+@dataclass
+class Measure:
+    codec: str
+    workload: str
+    op: str
+    bytes: int
+    times: list[float]
+    peak_rss_mib: float
+
+    @property
+    def median(self) -> float:
+        return statistics.median(self.times)
+
+    @property
+    def best(self) -> float:
+        return min(self.times)
+
+    @property
+    def mb_per_s(self) -> float:
+        return self.bytes / 1e6 / self.median
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "codec": self.codec,
+            "workload": self.workload,
+            "op": self.op,
+            "bytes": self.bytes,
+            "median_s": self.median,
+            "min_s": self.best,
+            "times": self.times,
+            "peak_rss_mib": self.peak_rss_mib,
+        }
+
+
+def floor_program() -> Path:
+    exe = BENCH_DIR / "floor"
+    src = PACKAGE_DIR / "bench" / "floor.c"
+    if not exe.exists() or exe.stat().st_mtime < src.stat().st_mtime:
+        BENCH_DIR.mkdir(parents=True, exist_ok=True)
+        subprocess.run(["cc", "-O2", "-o", str(exe), str(src)], check=True)
+    return exe
+
+
+def command(codec: str, path: Path, op: str, repeat: int) -> list[str]:
+    if codec == "floor":
+        return [str(floor_program()), str(path), str(repeat)]
+    if codec in ("python", "oracle"):
+        return [sys.executable, "-m", "ob3dgen.bench.pyrun", codec, str(path), op, str(repeat)]
+    program = PROGRAMS[codec]
+    if not program.exists():
+        raise FileNotFoundError(f"{program} is not built; run scripts/setup.sh")
+    return [str(program), "bench", str(path), op, str(repeat)]
+
+
+def measure(codec: str, path: Path, op: str, repeat: int, workload: str = "") -> Measure:
+    done = subprocess.run(command(codec, path, op, repeat), capture_output=True, text=True, check=True)
+    result = json.loads(done.stdout)
+    return Measure(
+        codec,
+        workload or path.name,
+        op,
+        path.stat().st_size,
+        [float(t) for t in result["times"]],
+        float(result["peak_rss_mib"]),
+    )
+
+
+def workload_files(sizes: list[int], rich_size: int) -> list[tuple[str, Path]]:
+    files = [(f"mesh-{n}", workloads.write(BENCH_DIR, f"mesh-{n}.ob3d", workloads.mesh(n))) for n in sizes]
+    files.append((f"rich-{rich_size}", workloads.write(BENCH_DIR, f"rich-{rich_size}.ob3d", workloads.rich(rich_size))))
+    return files
+
+
+def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: Path) -> list[Measure]:
+    results: list[Measure] = []
+    for name, path in workload_files(sizes, rich_size):
+        n = int(name.split("-")[1])
+        if name.startswith("mesh"):
+            results.append(measure("floor", path, "decode", repeat, name))
+        for codec in codecs:
+            if codec == "oracle" and n > ORACLE_LIMIT:
+                continue
+            for op in ("decode", "encode"):
+                reps = 1 if codec == "oracle" else repeat
+                results.append(measure(codec, path, op, reps, name))
+                print(f"  {name:14} {codec:7} {op:7} {results[-1].median:9.4f} s", file=sys.stderr)
+    report(results, out)
+    return results
+
+
+def report(results: list[Measure], out: Path) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    floors = {m.workload: m.median for m in results if m.codec == "floor"}
+    lines = [
+        f"Measured {time.strftime('%Y-%m-%d')} on {platform.machine()}, {platform.processor() or 'cpu'}; "
+        f"medians of {len(results[0].times) if results else 0} runs after a warm-up.",
+        "",
+        "| workload | codec | op | median s | min s | MB/s | peak MiB | x floor decode |",
+        "|---|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for m in results:
+        ratio = f"{m.median / floors[m.workload]:.1f}" if m.workload in floors else "-"
+        lines.append(
+            f"| {m.workload} | {m.codec} | {m.op} | {m.median:.4f} | {m.best:.4f} | {m.mb_per_s:.1f} | "
+            f"{m.peak_rss_mib:.1f} | {ratio} |"
+        )
+    (out / "results.md").write_text("\n".join(lines) + "\n")
+    (out / "results.json").write_text(json.dumps([m.as_json() for m in results], indent=1) + "\n")
+    chart(results, out / "throughput.png")
+
+
+def chart(results: list[Measure], path: Path) -> None:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib is not installed: no chart (pip install '.[bench]')", file=sys.stderr)
+        return
+    decodes = [m for m in results if m.op == "decode" and m.workload.startswith("mesh")]
+    workloads_ = sorted({m.workload for m in decodes}, key=lambda w: int(w.split("-")[1]))
+    codecs = sorted({m.codec for m in decodes})
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    width = 0.8 / max(1, len(codecs))
+    for i, codec in enumerate(codecs):
+        xs, ys = [], []
+        for j, w in enumerate(workloads_):
+            for m in decodes:
+                if m.codec == codec and m.workload == w:
+                    xs.append(j + i * width)
+                    ys.append(m.mb_per_s)
+        ax.bar(xs, ys, width, label=codec)
+    ax.set_xticks([j + 0.4 - width / 2 for j in range(len(workloads_))], workloads_)
+    ax.set_yscale("log")
+    ax.set_ylabel("decode MB/s (log)")
+    ax.set_title("OB3D decode throughput, mesh workload")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)

@@ -1,0 +1,64 @@
+"""Time the Python codec or the construct oracle in this process.
+
+    python -m ob3dgen.bench.pyrun python|oracle FILE decode|encode REPEAT
+
+prints one JSON object: the op, the bytes, every run's time (after one
+warm-up run) and the process's peak resident memory.  The garbage collector
+is collected before and disabled during each timed run, so its pauses are
+not charged to one run at random.
+"""
+
+from __future__ import annotations
+
+import gc
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+
+def peak_rss_mib() -> float:
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
+    return 0.0
+
+
+def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes]]:
+    if codec == "python":
+        import ob3d
+
+        return ob3d.decode, ob3d.encode
+    from ob3d_conformance.oracle import Oracle
+
+    from ..loader import load_schema
+    from ..paths import DEFAULT_SCHEMA
+
+    oracle = Oracle(load_schema(DEFAULT_SCHEMA))
+    return oracle.decode, oracle.encode
+
+
+def main() -> int:
+    codec, file, op, repeat = sys.argv[1], Path(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+    data = file.read_bytes()
+    decode, encode = codec_ops(codec)
+    doc = decode(data) if op == "encode" else None
+    times = []
+    for run in range(repeat + 1):
+        gc.collect()
+        gc.disable()
+        start = time.perf_counter()
+        result = encode(doc) if op == "encode" else decode(data)
+        spent = time.perf_counter() - start
+        gc.enable()
+        del result
+        if run > 0:
+            times.append(spent)
+    print(json.dumps({"op": op, "bytes": len(data), "times": times, "peak_rss_mib": round(peak_rss_mib(), 2)}))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
