@@ -173,3 +173,40 @@ def test_a_short_libfuzzer_run_finds_nothing(tmp_path: Path) -> None:
         cwd=tmp_path,
     )
     assert done.returncode == 0, done.stderr[-3000:]
+
+
+@pytest.mark.skipif(not (REPO / "build" / "c-asan" / "test_ob3d").exists(), reason="build/c-asan is not built")
+def test_the_c_unit_tests_pass_under_sanitizers_and_valgrind() -> None:
+    done = subprocess.run([str(REPO / "build" / "c-asan" / "test_ob3d")], capture_output=True, text=True)
+    assert done.returncode == 0 and "Sanitizer" not in done.stderr, done.stdout + done.stderr
+    if shutil.which("valgrind"):
+        done = subprocess.run(["valgrind", "--quiet", "--error-exitcode=99", "--leak-check=full",
+                               "--errors-for-leak-kinds=all", str(REPO / "build" / "c" / "test_ob3d")],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+
+
+def test_install_provides_pkg_config_and_a_cmake_package(tmp_path: Path) -> None:
+    prefix = tmp_path / "prefix"
+    done = subprocess.run(["cmake", "--install", str(REPO / "build" / "c"), "--prefix", str(prefix)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    pc = next(prefix.rglob("ob3d.pc")).read_text()
+    assert "Libs: -L${libdir} -lob3d" in pc and "Cflags: -I${includedir}" in pc
+    assert next(prefix.rglob("ob3dConfig.cmake"))
+    assert (prefix / "include" / "ob3d" / "ob3d.h").exists()
+    # a consumer finds it with find_package and links it
+    consumer = tmp_path / "consumer"
+    consumer.mkdir()
+    (consumer / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.16)\nproject(consumer C)\nfind_package(ob3d REQUIRED)\n"
+        "add_executable(use use.c)\ntarget_link_libraries(use PRIVATE ob3d::ob3d)\n")
+    (consumer / "use.c").write_text(
+        '#include "ob3d.h"\n#include <stdio.h>\nint main(void) { puts(OB3D_SCHEMA_VERSION); return 0; }\n')
+    build = consumer / "build"
+    ok = subprocess.run(["cmake", "-S", str(consumer), "-B", str(build), f"-DCMAKE_PREFIX_PATH={prefix}"],
+                        capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stdout + ok.stderr
+    ok = subprocess.run(["cmake", "--build", str(build)], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stdout + ok.stderr
+    assert subprocess.run([str(build / "use")], capture_output=True, text=True).stdout.strip() == "1.31"

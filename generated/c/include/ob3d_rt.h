@@ -23,12 +23,38 @@ extern "C" {
 
 /* ------------------------------------------------------------ arena */
 
-/* All memory of a document comes from one arena and is freed in one call. */
-typedef struct ob3d_arena ob3d_arena;
+/* All memory of a document comes from one arena and is freed in one call.
+ * The structs are visible only so that the bump allocation below can be
+ * inlined into the decoders; treat them as private. */
+typedef struct ob3d_block {
+    struct ob3d_block *next;
+    size_t size;
+    size_t used;
+} ob3d_block;
+
+typedef struct ob3d_arena {
+    ob3d_block *head;
+    size_t total;
+} ob3d_arena;
+
+#define OB3D_BLOCK_HEADER ((sizeof(ob3d_block) + 7u) & ~(size_t)7u)
 
 ob3d_arena *ob3d_arena_new(void);
+/* The slow path of ob3d_arena_alloc: a new block. */
+void *ob3d_arena_alloc_block(ob3d_arena *arena, size_t size);
+
 /* size bytes aligned to 8, or NULL when out of memory. */
-void *ob3d_arena_alloc(ob3d_arena *arena, size_t size);
+static inline void *ob3d_arena_alloc(ob3d_arena *arena, size_t size) {
+    size_t need = (size + 7u) & ~(size_t)7u;
+    ob3d_block *b = arena->head;
+    if (need >= size && need != 0 && b != NULL && b->size - b->used >= need) {
+        void *p = (uint8_t *)b + OB3D_BLOCK_HEADER + b->used;
+        b->used += need;
+        arena->total += need;
+        return p;
+    }
+    return ob3d_arena_alloc_block(arena, size);
+}
 /* n * size bytes with the product checked for overflow. */
 void *ob3d_arena_array(ob3d_arena *arena, size_t n, size_t size);
 void ob3d_arena_free(ob3d_arena *arena);
@@ -118,13 +144,57 @@ typedef struct ob3d_reader {
     ob3d_error *err;
 } ob3d_reader;
 
-int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path);
-int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path);
-int ob3d_rd_i16(ob3d_reader *r, int16_t *out, const char *path);
-int ob3d_rd_u32(ob3d_reader *r, uint32_t *out, const char *path);
-int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path);
-/* R28: n elements of at least elem_min bytes must fit in what remains. */
-int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what);
+/* The failure paths of the inline readers below. */
+int ob3d_rd_short(ob3d_reader *r, size_t n, const char *path);
+int ob3d_rd_too_many(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what);
+
+/* The small readers are inline: they are most of what a decoder does. */
+static inline int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path) {
+    if (r->end - r->pos < 1) return ob3d_rd_short(r, 1, path);
+    *out = r->buf[r->pos];
+    r->pos += 1;
+    return 0;
+}
+
+static inline int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path) {
+    const uint8_t *p;
+    if (r->end - r->pos < 2) return ob3d_rd_short(r, 2, path);
+    p = r->buf + r->pos;
+    *out = (uint16_t)(((unsigned)p[0] << 8) | p[1]);
+    r->pos += 2;
+    return 0;
+}
+
+static inline int ob3d_rd_i16(ob3d_reader *r, int16_t *out, const char *path) {
+    uint16_t u = 0;
+    if (ob3d_rd_u16(r, &u, path) != 0) return -1;
+    *out = (int16_t)(u ^ 0x8000u) ^ (int16_t)INT16_MIN;
+    return 0;
+}
+
+static inline int ob3d_rd_u32(ob3d_reader *r, uint32_t *out, const char *path) {
+    const uint8_t *p;
+    if (r->end - r->pos < 4) return ob3d_rd_short(r, 4, path);
+    p = r->buf + r->pos;
+    *out = ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
+    r->pos += 4;
+    return 0;
+}
+
+static inline int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path) {
+    uint32_t u = 0;
+    if (ob3d_rd_u32(r, &u, path) != 0) return -1;
+    *out = (int32_t)(u ^ 0x80000000u) ^ (int32_t)INT32_MIN;
+    return 0;
+}
+
+/* R28: n elements of at least elem_min bytes must fit in what remains.
+ * n < 2^32 and elem_min is a few bytes, so the product cannot overflow. */
+static inline int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path,
+                                      const char *what) {
+    if (n * (uint64_t)elem_min > (uint64_t)(r->end - r->pos)) return ob3d_rd_too_many(r, n, elem_min, path, what);
+    return 0;
+}
 /* Arrays allocated in the arena; the caller has bounded n. */
 int ob3d_rd_u8s(ob3d_reader *r, uint32_t n, uint8_t **out, const char *path);
 int ob3d_rd_u16s(ob3d_reader *r, uint32_t n, uint16_t **out, const char *path);

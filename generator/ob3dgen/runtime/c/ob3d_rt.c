@@ -9,19 +9,6 @@
 
 /* ------------------------------------------------------------ arena */
 
-typedef struct ob3d_block {
-    struct ob3d_block *next;
-    size_t size;
-    size_t used;
-    /* data follows, 8-aligned */
-} ob3d_block;
-
-struct ob3d_arena {
-    ob3d_block *head;
-    size_t total;
-};
-
-#define OB3D_BLOCK_HEADER ((sizeof(ob3d_block) + 7u) & ~(size_t)7u)
 #define OB3D_BLOCK_MIN ((size_t)64 * 1024)
 
 ob3d_arena *ob3d_arena_new(void) {
@@ -29,7 +16,7 @@ ob3d_arena *ob3d_arena_new(void) {
     return a;
 }
 
-void *ob3d_arena_alloc(ob3d_arena *a, size_t size) {
+void *ob3d_arena_alloc_block(ob3d_arena *a, size_t size) {
     size_t need = (size + 7u) & ~(size_t)7u;
     ob3d_block *b;
     if (need < size) return NULL;
@@ -315,59 +302,15 @@ static uint32_t be32(const uint8_t *p) {
 }
 static uint64_t be64(const uint8_t *p) { return ((uint64_t)be32(p) << 32) | be32(p + 4); }
 
-static int short_read(ob3d_reader *r, size_t n, const char *path) {
+int ob3d_rd_short(ob3d_reader *r, size_t n, const char *path) {
     return ob3d_fail(r->err, OB3D_ERR_TRUNCATED, r->pos, path, "%lu bytes needed, %lu left in the chunk",
                      (unsigned long)n, (unsigned long)(r->end - r->pos));
 }
 
-#define OB3D_NEED(r, n, path)                                                                                \
-    do {                                                                                                     \
-        if ((r)->end - (r)->pos < (size_t)(n)) return short_read((r), (size_t)(n), (path));                  \
-    } while (0)
-
-int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path) {
-    OB3D_NEED(r, 1, path);
-    *out = r->buf[r->pos];
-    r->pos += 1;
-    return 0;
-}
-
-int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path) {
-    OB3D_NEED(r, 2, path);
-    *out = be16(r->buf + r->pos);
-    r->pos += 2;
-    return 0;
-}
-
-int ob3d_rd_i16(ob3d_reader *r, int16_t *out, const char *path) {
-    uint16_t u = 0;
-    if (ob3d_rd_u16(r, &u, path) != 0) return -1;
-    *out = (int16_t)(u ^ 0x8000u) ^ (int16_t)INT16_MIN;
-    return 0;
-}
-
-int ob3d_rd_u32(ob3d_reader *r, uint32_t *out, const char *path) {
-    OB3D_NEED(r, 4, path);
-    *out = be32(r->buf + r->pos);
-    r->pos += 4;
-    return 0;
-}
-
-int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path) {
-    uint32_t u = 0;
-    if (ob3d_rd_u32(r, &u, path) != 0) return -1;
-    *out = (int32_t)(u ^ 0x80000000u) ^ (int32_t)INT32_MIN;
-    return 0;
-}
-
-int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
+int ob3d_rd_too_many(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
     uint64_t left = (uint64_t)(r->end - r->pos);
-    /* n < 2^32 and elem_min is a few bytes, so the product cannot overflow */
-    if ((uint64_t)n * (uint64_t)elem_min > left) {
-        return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left",
-                         what, (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
-    }
-    return 0;
+    return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left", what,
+                     (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
 }
 
 static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *path) {
@@ -382,7 +325,7 @@ static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *pa
         type *p;                                                                                             \
         uint32_t i;                                                                                          \
         const uint8_t *src;                                                                                  \
-        if ((uint64_t)n * (size) > (uint64_t)(r->end - r->pos)) return short_read(r, (size_t)n * (size), path); \
+        if ((uint64_t)n * (size) > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * (size), path); \
         p = (type *)alloc_array(r, n, sizeof(type), path);                                                   \
         if (p == NULL) return -1;                                                                            \
         src = r->buf + r->pos;                                                                               \
@@ -456,7 +399,7 @@ int ob3d_rd_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *ou
     }
     if (size != 0) {
         const uint8_t *p;
-        if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return short_read(r, (size_t)n * size, path);
+        if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
         p = r->buf + r->pos;
         /* one switch per array, not per element: this is the hot loop of mesh files */
         switch (enc) {
