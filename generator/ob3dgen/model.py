@@ -368,6 +368,18 @@ class Schema:
     source_name: str
     extensions: tuple[Extension, ...] = ()
 
+    @property
+    def pref_text_offset(self) -> int:
+        """Where the PREF text starts in its chunk's body: the fields before it
+        are fixed-size, so decoders can name the offending line's offset."""
+        offset = 0
+        for f in self.chunk(self.pref.chunk).record:
+            if f.name == self.pref.field:
+                return offset
+            assert isinstance(f.type, IntType) and f.count is None, "PREF fields before the text must be fixed"
+            offset += f.type.size
+        raise AssertionError("PREF text field missing")
+
     def chunk(self, name: str) -> Chunk:
         for c in self.chunks:
             if c.name == name:

@@ -384,10 +384,6 @@ class CCode:
         return lines
 
     # -- tables -----------------------------------------------------------
-    def keys(self, fields: tuple[Field, ...], first: str | None = None) -> str:
-        """The JSON keys of an object holding these fields, as C string literals."""
-        names = ([first] if first else []) + [f.name for f in fields if not f.derived]
-        return ", ".join(f'"{k}"' for k in names)
 
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)
@@ -400,15 +396,6 @@ class CCode:
         assert len(sizes) == 1
         return sizes.pop()
 
-    def pref_text_offset(self) -> int:
-        chunk = self.schema.chunk(self.schema.pref.chunk)
-        offset = 0
-        for f in chunk.record:
-            if f.name == self.schema.pref.field:
-                return offset
-            assert isinstance(f.type, IntType) and f.count is None
-            offset += f.type.size
-        raise AssertionError("PREF text field missing")
 
     def encoding_const(self, encoding: str) -> str:
         return {

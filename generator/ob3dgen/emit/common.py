@@ -7,7 +7,7 @@ import json
 import jinja2
 
 from .. import __version__
-from ..model import Schema, Tag
+from ..model import Field, Schema, Tag
 from ..naming import wrap
 from ..paths import TEMPLATES_DIR
 
@@ -25,6 +25,7 @@ def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
     env.filters["hex8"] = lambda v: f"0x{v:08X}"
     env.globals["json_tag_head"] = json_tag_head
     env.globals["json_tag_keys"] = json_tag_keys
+    env.globals["json_keys"] = json_keys
     return env
 
 
@@ -47,6 +48,13 @@ def json_tag_head(tag: Tag) -> str:
     if tag.extension:
         head += ',"extension":' + json.dumps(tag.extension)
     return head
+
+
+def json_keys(fields: tuple[Field, ...], first: str | None = None) -> str:
+    """The OB3D-JSON keys of an object holding these fields, as comma-separated
+    string literals (the same spelling in C and Rust)."""
+    names = ([first] if first else []) + [f.name for f in fields if not f.derived]
+    return ", ".join(f'"{k}"' for k in names)
 
 
 def json_tag_keys(tag: Tag) -> list[str]:

@@ -311,16 +311,6 @@ class PyCode:
         assert len(types) == 1, "tags fields with different count types"
         return types.pop()
 
-    def pref_text_offset(self) -> int:
-        """Where the PREF text starts in its chunk: the fields before it are fixed-size."""
-        chunk = self.schema.chunk(self.schema.pref.chunk)
-        offset = 0
-        for f in chunk.record:
-            if f.name == self.schema.pref.field:
-                return offset
-            assert isinstance(f.type, IntType) and f.count is None, "PREF fields before the text must be fixed"
-            offset += f.type.size
-        raise AssertionError("PREF text field missing")
 
     def state_default(self, name: str) -> str:
         d = self.schema.state_var(name).default

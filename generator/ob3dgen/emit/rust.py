@@ -346,23 +346,11 @@ class RustCode:
             ]
         return lines
 
-    def keys(self, fields: tuple[Field, ...], first: str | None = None) -> str:
-        names = ([first] if first else []) + [f.name for f in fields if not f.derived]
-        return ", ".join(f'"{k}"' for k in names)
 
     def init(self, fields: tuple[Field, ...]) -> str:
         """A struct literal's fields from the locals."""
         return ", ".join(f"{self.naming.field(f.name)}: {self.local(f)}" for f in fields if not f.derived)
 
-    def pref_text_offset(self) -> int:
-        chunk = self.schema.chunk(self.schema.pref.chunk)
-        offset = 0
-        for f in chunk.record:
-            if f.name == self.schema.pref.field:
-                return offset
-            assert isinstance(f.type, IntType) and f.count is None
-            offset += f.type.size
-        raise AssertionError("PREF text field missing")
 
     @staticmethod
     def encoding(enc: str) -> str:
