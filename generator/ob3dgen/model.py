@@ -213,7 +213,7 @@ class Ref:
 class Field:
     name: str
     type: FieldType
-    path: str  # schema path, e.g. /tags/VERT_Position/fields/0
+    path: str  # schema path, e.g. /tags/<tag>/fields/0
     count: Count | None = None
     text: bool = False
     # Derived fields are not in the decoded model (R13): a length written

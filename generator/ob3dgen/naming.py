@@ -38,12 +38,12 @@ def words(name: str) -> list[str]:
 
 
 def camel(name: str) -> str:
-    """``VERT_Position`` -> ``VertPosition``; ``SPLN_NURB_Order`` -> ``SplnNurbOrder``.
+    """``ABCD_Position`` -> ``AbcdPosition``; ``ABCD_NURB_Order`` -> ``AbcdNurbOrder``.
 
     >>> camel("PRIM_NURBWeights")
     'PrimNurbWeights'
-    >>> camel("ATTR_ColourSize")
-    'AttrColourSize'
+    >>> camel("ABCD_ColourSize")
+    'AbcdColourSize'
     """
     return "".join(w[:1].upper() + w[1:].lower() for w in words(name))
 
@@ -60,7 +60,7 @@ def snake(name: str) -> str:
 
 
 def upper_snake(name: str) -> str:
-    """``VERT_Position`` -> ``VERT_POSITION``.
+    """``ABCD_Position`` -> ``ABCD_POSITION``.
 
     >>> upper_snake("PRIM_NURBWeights")
     'PRIM_NURB_WEIGHTS'
@@ -151,8 +151,8 @@ class CNaming:
     def tag_const(self, tag: str) -> str:
         """Example.
 
-        >>> CNaming().tag_const("VERT_Position")
-        'OB3D_TAG_VERT_POSITION'
+        >>> CNaming().tag_const("ABCD_Position")
+        'OB3D_TAG_ABCD_POSITION'
         """
         return f"OB3D_TAG_{upper_snake(tag)}"
 
@@ -181,8 +181,8 @@ class CNaming:
     def enum_const(self, enum: str, member: str) -> str:
         """Example.
 
-        >>> CNaming().enum_const("HIER_Type", "HT_EMPTY")
-        'OB3D_HIER_TYPE_HT_EMPTY'
+        >>> CNaming().enum_const("ABCD_Kind", "K_EMPTY")
+        'OB3D_ABCD_KIND_K_EMPTY'
         """
         return f"OB3D_{upper_snake(enum)}_{member.upper()}"
 

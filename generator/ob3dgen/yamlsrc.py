@@ -2,8 +2,8 @@
 
 Schema errors must name file:line:column, so the loader walks PyYAML's node
 tree itself instead of using ``safe_load``; it also refuses duplicate mapping
-keys, which ``safe_load`` silently collapses (a second ``VERT_Position``
-would otherwise replace the first without a word).
+keys, which ``safe_load`` silently collapses (a tag defined twice would
+otherwise replace the first without a word).
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ class Document:
 
 
 def json_pointer(path: Path_) -> str:
-    """``('tags', 'VERT_Position', 'fields', 0)`` -> ``/tags/VERT_Position/fields/0``."""
+    """``('tags', 'ABCD_Position', 'fields', 0)`` -> ``/tags/ABCD_Position/fields/0``."""
     return "/" + "/".join(str(p) for p in path) if path else "/"
 
 

@@ -1,6 +1,6 @@
 /* The floor: a minimal hand-written decoder of the mesh workload only.
- * It walks the chunks, checks every bound, and byte-swaps VERT_Position
- * coordinates and PRIM_Points indices into flat arrays: roughly the least
+ * It walks the chunks, checks every bound, and byte-swaps the vertices'
+ * coordinates and the triangles' point indices into flat arrays: the least
  * work any OB3D decoder can do on this file.  Not a general decoder.
  *
  *   floor FILE REPEAT   prints {"times": [...], "peak_rss_mib": N} */

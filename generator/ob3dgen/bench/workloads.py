@@ -1,10 +1,11 @@
 """Benchmark workloads, generated deterministically (same size, same bytes).
 
-mesh N: PREF, one HIER object, N VERT records each holding one
-VERT_Position, and 2N PRIM triangles each holding one PRIM_Points: the
-common case of a polygon model.  rich N: keyframed HIER records, ATTR with
-ATTR_ColourSize, TXTR textures, IEEEDOUBLE coordinates and CHARSTRING times,
-so that the other paths are measured too.
+mesh N: PREF, one HIER object, N VERT records each holding one position
+tag, and 2N PRIM triangles each holding one point-list tag: the common case
+of a polygon model.  rich N: keyframed HIER records, ATTR records with a
+colour-size tag, TXTR textures, IEEEDOUBLE coordinates and CHARSTRING times,
+so that the other paths are measured too.  Tag values are written as the
+numbers the spec prints, as a test file would.
 
 The bytes are written here with struct from the spec's structs, not by a
 codec under test.
@@ -40,7 +41,7 @@ def mesh(n: int) -> bytes:
     """N vertices on a grid, 2 triangles per vertex (indices wrap around)."""
     side = max(1, int(n**0.5))
     vert = bytearray(struct.pack(">I", n))
-    one_position = struct.Struct(">II3f")  # numtags 1, VERT_Position, x y z
+    one_position = struct.Struct(">II3f")  # numtags 1, the position tag, x y z
     for i in range(n):
         vert += one_position.pack(1, 0x00010000, float(i % side), float(i // side), 0.0)
     prim = bytearray(struct.pack(">I", 2 * n))

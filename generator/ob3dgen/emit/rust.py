@@ -24,7 +24,7 @@ GENERATED = {
 COPIED = {
     "runtime.rs": "src/runtime.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",
-    "basic.rs": "tests/basic.rs",
+    "tests/basic.rs": "tests/basic.rs",
     "Cargo.toml": "Cargo.toml",
     "fuzz_Cargo.toml": "fuzz/Cargo.toml",
     "fuzz_decode.rs": "fuzz/fuzz_targets/decode.rs",
