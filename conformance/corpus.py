@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ob3dgen.expr import evaluate
 from ob3dgen.loader import load_schema
 from ob3dgen.model import Field, FloatKind, IntType, Schema, Tag, TagsType
 from ob3dgen.paths import DEFAULT_SCHEMA
@@ -103,10 +104,8 @@ def _values(fields: tuple[Field, ...], state: dict[str, int | None]) -> dict[str
 
 
 def _context(f: Field, state: dict[str, int | None]) -> int:
-    from .strategies import _eval
-
     assert f.count is not None and f.count.expr is not None
-    n = _eval(f.count.expr, state)
+    n = evaluate(f.count.expr, state)
     assert n is not None, f"{f.path}: no state for its size"
     return n
 

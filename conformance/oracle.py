@@ -19,7 +19,7 @@ from collections.abc import Callable
 from typing import Any
 
 import construct as cs
-from ob3dgen.expr import BinOp, CtxRef, Expr, FieldRef, Num
+from ob3dgen.expr import Expr, evaluate
 from ob3dgen.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
 
 Plain = dict[str, Any]
@@ -58,18 +58,10 @@ def _float_construct(encoding: str) -> cs.Construct:
 
 
 def _eval(expr: Expr, state: dict[str, int | None], fields: Any) -> int:
-    if isinstance(expr, Num):
-        return expr.value
-    if isinstance(expr, CtxRef):
-        value = state.get(expr.name)
-        if value is None:
-            raise OracleError(f"state {expr.name} unknown here")
-        return value
-    if isinstance(expr, FieldRef):
-        return int(fields[expr.name])
-    assert isinstance(expr, BinOp)
-    left, right = _eval(expr.left, state, fields), _eval(expr.right, state, fields)
-    return left + right if expr.op == "+" else left * right
+    n = evaluate(expr, state, fields)
+    if n is None:
+        raise OracleError("a size that cannot be known here (R18)")
+    return n
 
 
 def pref_values(text: str) -> dict[str, str]:

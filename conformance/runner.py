@@ -25,7 +25,7 @@ from xml.sax.saxutils import escape, quoteattr
 
 from .corpus import Entry, load
 from .properties import Codecs, Requester
-from .protocol import Answer, Testee
+from .protocol import Answer, InProcess, Testee
 
 TIMEOUT = 20.0
 
@@ -84,19 +84,6 @@ def _run(command: str, stdin: bytes | None) -> Answer:
     if done.returncode < 0:
         return Answer("crashed", f"killed by signal {-done.returncode}".encode())
     return Answer("failure", done.stderr.strip() or b"(no message)")
-
-
-class Adapter:
-    """A Callable as a Requester."""
-
-    def __init__(self, handle: Callable[[str, bytes], Answer]) -> None:
-        self.handle = handle
-        self.requests = 0
-        self.restarts = 0
-
-    def request(self, op: str, payload: bytes) -> Answer:
-        self.requests += 1
-        return self.handle(op, payload)
 
 
 # ------------------------------------------------------------------ the tests
@@ -343,9 +330,9 @@ def run_cli(
     property_codecs: Codecs | None = None
     opened: list[Codecs] = []
     if reader:
-        targets.append(Target("reader", Adapter(reader_command(reader)), decode=True, encode=False))
+        targets.append(Target("reader", InProcess(reader_command(reader)), decode=True, encode=False))
     if writer:
-        targets.append(Target("writer", Adapter(writer_command(writer)), decode=False, encode=True))
+        targets.append(Target("writer", InProcess(writer_command(writer)), decode=False, encode=True))
     if testee:
         t = Testee(shlex.split(testee), timeout=TIMEOUT)
         targets.append(Target("testee", t, decode=True, encode=True))

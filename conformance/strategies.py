@@ -14,7 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 from hypothesis import strategies as st
-from ob3dgen.expr import BinOp, CtxRef, Expr, FieldRef, Num
+from ob3dgen.expr import evaluate
 from ob3dgen.model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType
 
 Plain = dict[str, Any]
@@ -109,7 +109,7 @@ class Documents:
         if c.kind == "length":
             return None  # free: the length field is written from the list
         assert c.expr is not None
-        return _eval(c.expr, state)
+        return evaluate(c.expr, state)
 
     def _value(self, draw: st.DrawFn, f: Field, n: int | None, enc: dict[str, str], setter: bool) -> Any:
         if f.text:
@@ -228,16 +228,3 @@ class Documents:
 
         return build()
 
-
-def _eval(expr: Expr, state: dict[str, int | None]) -> int | None:
-    if isinstance(expr, Num):
-        return expr.value
-    if isinstance(expr, CtxRef):
-        return state.get(expr.name)
-    if isinstance(expr, FieldRef):
-        raise ValueError("context counts never name fields")
-    assert isinstance(expr, BinOp)
-    left, right = _eval(expr.left, state), _eval(expr.right, state)
-    if left is None or right is None:
-        return None
-    return left + right if expr.op == "+" else left * right

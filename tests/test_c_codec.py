@@ -6,12 +6,11 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import ob3d
 import pytest
-from conftest import REPO
+from conftest import REPO, peak_kib
 from ob3d_conformance import handmade as cases
 
 C_DIR = REPO / "generated" / "c"
@@ -110,29 +109,14 @@ def test_generated_c_compiles_as_cpp(tmp_path: Path) -> None:
         assert done.returncode == 0, (src, done.stderr)
 
 
-def _peak_kib(*args: str) -> tuple[str, int, str]:
-    """Exit code, peak RSS and stderr of one C CLI run, in a fresh process (the
-    child's peak includes the forking Python's image, so compare runs)."""
-    probe = (
-        "import resource, subprocess, sys\n"
-        "done = subprocess.run(sys.argv[1:], capture_output=True, text=True)\n"
-        "print(done.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, done.stderr)\n"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", probe, str(CLI), *args], capture_output=True, text=True, check=True
-    ).stdout
-    rc, peak, line = out.split(" ", 2)
-    return rc, int(peak), line
-
-
 def test_the_count_bomb_is_rejected_in_constant_memory(tmp_path: Path) -> None:
     bomb = tmp_path / "bomb.ob3d"
     bomb.write_bytes(cases.INVALID["count-bomb"][0])
     small = tmp_path / "small.ob3d"
     small.write_bytes(cases.VALID["empty-form"][0])
-    rc, peak, line = _peak_kib("decode", str(bomb))
+    rc, peak, line = peak_kib(CLI, "decode", str(bomb))
     assert rc == "1" and line.startswith("too-large at offset 24:")
-    _, baseline, _ = _peak_kib("decode", str(small))
+    _, baseline, _ = peak_kib(CLI, "decode", str(small))
     assert peak < baseline + 1024
 
 

@@ -14,8 +14,9 @@ schema: the loader's passes resolve the names.
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import TypeAlias
+from typing import Any, TypeAlias
 
 
 @dataclass(frozen=True)
@@ -170,16 +171,29 @@ def linear_field(expr: Expr) -> tuple[str, int] | None:
     return None
 
 
-def evaluate(expr: Expr, ctx: dict[str, int]) -> int:
-    """Evaluate an expression with no field references (used by tools and tests)."""
+def evaluate(expr: Expr, ctx: Mapping[str, int | None], fields: Mapping[str, Any] | None = None) -> int | None:
+    """Evaluate a count: ``ctx`` holds record state, ``fields`` the fields read
+    so far.  None when a state variable it reads is unset (its size cannot be
+    known here, R18).
+
+    >>> evaluate(parse("ctx.size * 2"), {"size": 3})
+    6
+    >>> evaluate(parse("ctx.numpts"), {"numpts": None}) is None
+    True
+    >>> evaluate(parse("n * 3"), {}, {"n": 2})
+    6
+    """
     if isinstance(expr, Num):
         return expr.value
     if isinstance(expr, CtxRef):
-        return ctx[expr.name]
+        return ctx.get(expr.name)
     if isinstance(expr, FieldRef):
-        raise KeyError(expr.name)
-    left = evaluate(expr.left, ctx)
-    right = evaluate(expr.right, ctx)
+        if fields is None:
+            raise KeyError(expr.name)
+        return int(fields[expr.name])
+    left, right = evaluate(expr.left, ctx, fields), evaluate(expr.right, ctx, fields)
+    if left is None or right is None:
+        return None
     return left + right if expr.op == "+" else left * right
 
 

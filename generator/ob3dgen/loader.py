@@ -642,7 +642,9 @@ class _Builder:
             return Count("length", raw, field=lin[0], factor=lin[1], expr=parsed)
         _, cnames = E.names(parsed)
         if not cnames:
-            return Count("fixed", raw, value=E.evaluate(parsed, {}))
+            value = E.evaluate(parsed, {})
+            assert value is not None  # no state read, so always known
+            return Count("fixed", raw, value=value)
         return Count("context", raw, expr=parsed, state=tuple(dict.fromkeys(cnames)))
 
     def ref(self, text: str, path: Path_) -> Ref | None:

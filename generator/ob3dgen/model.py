@@ -267,6 +267,12 @@ class Field:
         return 0
 
 
+def uses_record_state(fields: tuple[Field, ...]) -> bool:
+    """Whether decoding or encoding these fields reads or writes record state
+    (R18, R26): a tags list, a field that sets state, or a context count."""
+    return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
+
+
 @dataclass(frozen=True)
 class Tag:
     name: str

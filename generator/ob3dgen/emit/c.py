@@ -4,10 +4,10 @@ tests, fuzz target and CMake build."""
 from __future__ import annotations
 
 from ..expr import render as render_expr
-from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType
+from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
 from ..naming import CNaming, wrap
 from ..paths import RUNTIME_DIR
-from .common import environment, header_text
+from .common import environment, header_text, quoted
 
 GENERATED = {
     "ob3d_errors.h.j2": "include/ob3d_errors.h",
@@ -45,7 +45,7 @@ class CEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment("c")
         env.filters["cdoc"] = cdoc
-        env.filters["cstr"] = cstr
+        env.filters["cstr"] = quoted
         code = CCode(schema)
         header = header_text(schema)
         context = {"schema": schema, "n": code.naming, "c": code, "header": header}
@@ -58,11 +58,6 @@ class CEmitter:
                 text = f"# {header}\n# Copied from generator/ob3dgen/runtime/c/{src}.\n" + text
             files[out] = text
         return files
-
-
-def cstr(text: str) -> str:
-    """A C string literal of ASCII text."""
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:
@@ -388,14 +383,12 @@ class CCode:
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)
 
-    def needs_state(self, fields: tuple[Field, ...]) -> bool:
-        return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
+    needs_state = staticmethod(uses_record_state)
 
     def tags_count_size(self) -> int:
         sizes = {f.type.count_type.size for c in self.schema.chunks for f in c.record if isinstance(f.type, TagsType)}
         assert len(sizes) == 1
         return sizes.pop()
-
 
     def encoding_const(self, encoding: str) -> str:
         return {

@@ -38,6 +38,11 @@ def header_text(schema: Schema) -> str:
     )
 
 
+def quoted(text: str) -> str:
+    """A double-quoted string literal of ASCII text, as C and Rust both spell it."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
 def json_tag_head(tag: Tag) -> str:
     """The opening of a tag's OB3D-JSON object: its name, and for a tag of an
     extension schema the extension's name (docs/extensions.md).

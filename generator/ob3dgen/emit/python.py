@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, TagsType
+from ..model import Field, FloatKind, IntType, Schema, TagsType, uses_record_state
 from ..naming import PythonNaming, wrap
 from ..paths import RUNTIME_DIR
 from .common import environment, header_text
@@ -286,10 +286,7 @@ class PyCode:
     def state_slots(self) -> list[str]:
         return sorted(self.naming.state(v.name) for v in self.schema.state)
 
-    @staticmethod
-    def needs_state(fields: tuple[Field, ...]) -> bool:
-        """Whether a field list reads or writes record state (R18, R26)."""
-        return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
+    needs_state = staticmethod(uses_record_state)
 
     @staticmethod
     def needs_index(fields: tuple[Field, ...]) -> bool:
@@ -310,7 +307,6 @@ class PyCode:
         types = {f.type.count_type for c in self.schema.chunks for f in c.record if isinstance(f.type, TagsType)}
         assert len(types) == 1, "tags fields with different count types"
         return types.pop()
-
 
     def state_default(self, name: str) -> str:
         d = self.schema.state_var(name).default

@@ -7,10 +7,10 @@ import subprocess
 from pathlib import Path
 
 from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, Tag, TagsType
+from ..model import Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
 from ..naming import RustNaming, wrap
 from ..paths import RUNTIME_DIR
-from .common import environment, header_text
+from .common import environment, header_text, quoted
 
 GENERATED = {
     "lib.rs.j2": "src/lib.rs",
@@ -40,7 +40,7 @@ class RustEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment("rust")
         env.filters["rdoc"] = rdoc
-        env.filters["rstr"] = rstr
+        env.filters["rstr"] = quoted
         code = RustCode(schema)
         header = header_text(schema)
         context = {"schema": schema, "n": code.naming, "rs": code, "header": header}
@@ -69,11 +69,6 @@ def rustfmt(text: str, config: Path) -> str:
     if done.returncode != 0:
         raise RuntimeError(f"rustfmt failed on generated code: {done.stderr}")
     return done.stdout
-
-
-def rstr(text: str) -> str:
-    """A Rust string literal of ASCII text."""
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 def rdoc(text: str, width: int = 90, prefix: str = "/// ") -> str:
@@ -125,8 +120,7 @@ class RustCode:
     def uses_settings(self, fields: tuple[Field, ...]) -> bool:
         return any(f.is_float or f.is_tags for f in fields)
 
-    def uses_state(self, fields: tuple[Field, ...]) -> bool:
-        return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
+    uses_state = staticmethod(uses_record_state)
 
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)
@@ -346,11 +340,9 @@ class RustCode:
             ]
         return lines
 
-
     def init(self, fields: tuple[Field, ...]) -> str:
         """A struct literal's fields from the locals."""
         return ", ".join(f"{self.naming.field(f.name)}: {self.local(f)}" for f in fields if not f.derived)
-
 
     @staticmethod
     def encoding(enc: str) -> str:

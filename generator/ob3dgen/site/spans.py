@@ -7,7 +7,7 @@ from __future__ import annotations
 import struct
 from dataclasses import dataclass
 
-from ..expr import BinOp, CtxRef, Expr, FieldRef, Num
+from ..expr import evaluate
 from ..model import Field, FloatKind, IntType, Schema, TagsType
 
 
@@ -27,20 +27,6 @@ def _pref_variants(schema: Schema, text: str) -> dict[str, str]:
             name, value = line.split("=", 1)
             values[name.strip(" \t").upper()] = value.strip(" \t").upper()
     return {k.name: values.get(k.pref, k.default.name) for k in schema.float_kinds}
-
-
-def _eval(expr: Expr, state: dict[str, int | None], local: dict[str, int]) -> int:
-    if isinstance(expr, Num):
-        return expr.value
-    if isinstance(expr, CtxRef):
-        v = state.get(expr.name)
-        assert v is not None
-        return v
-    if isinstance(expr, FieldRef):
-        return local[expr.name]
-    assert isinstance(expr, BinOp)
-    a, b = _eval(expr.left, state, local), _eval(expr.right, state, local)
-    return a + b if expr.op == "+" else a * b
 
 
 class Walker:
@@ -117,17 +103,15 @@ class Walker:
                     pos = self.fields(tag.fields, pos + 4, state, thref + "#fields", depth + 2)
                 prefix = ""
                 continue
-            n = (
-                1
-                if f.count is None
-                else (
-                    f.count.value
-                    if f.count.kind == "fixed"
-                    else _eval(f.count.expr, state, local)
-                    if f.count.expr
-                    else 0
-                )
-            )
+            if f.count is None:
+                n = 1
+            elif f.count.kind == "fixed":
+                n = f.count.value
+            else:
+                assert f.count.expr is not None
+                known = evaluate(f.count.expr, state, local)
+                assert known is not None, f"{f.path}: the example file must be valid"
+                n = known
             if f.text:
                 pos += n
             elif isinstance(f.type, IntType):
