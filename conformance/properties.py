@@ -98,6 +98,14 @@ def same_outcome(codecs: Codecs, data: bytes) -> None:
     answers = {name: codec.request("decode", data) for name, codec in codecs.all()}
     for name, a in answers.items():
         _healthy(name, a)
+    for name, codec in codecs.exact():
+        # streaming decode must meet the same first problem, or none
+        s = codec.request("stream", data)
+        _require(
+            s.status == "skipped" or (s.status, s.payload) == (answers[name].status, answers[name].payload),
+            f"{name}'s streaming decode differs on {data.hex()[:200]}:\n stream: {s.text[:300]}\n"
+            f" decode: {answers[name].text[:300]}",
+        )
     exact = [(n, answers[n]) for n, _ in codecs.exact()]
     ref_name, ref = exact[0]
     for name, a in exact[1:]:

@@ -89,6 +89,17 @@ def _run(command: str, stdin: bytes | None) -> Answer:
 # ------------------------------------------------------------------ the tests
 
 
+def stream_result(codec: Requester, e: Entry, whole: Answer) -> Result:
+    """Streaming decode (op S) must answer exactly what whole-document decode did."""
+    name = f"Recommended.Stream.{e.name}"
+    a = codec.request("stream", e.input_path.read_bytes())
+    if a.status == "skipped":
+        return Result(name, "skipped", "no streaming decode")
+    same = (a.status, a.payload) == (whole.status, whole.payload)
+    detail = "" if same else f"stream: {a.status}: {a.text[:200]}; decode: {whole.status}: {whole.text[:200]}"
+    return Result(name, "passed" if same else "failed", detail)
+
+
 def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: bool) -> Iterable[Result]:
     for e in entries:
         if e.kind == "valid":
@@ -118,6 +129,7 @@ def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: b
                         "passed" if canon else "failed",
                         "" if canon else "valid OB3D-JSON, but not the canonical text (docs/ob3d-json.md)",
                     )
+                yield stream_result(codec, e, a)
             if encode:
                 start = time.monotonic()
                 a = codec.request("encode", expected_text.encode("ascii"))
@@ -148,6 +160,7 @@ def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: b
                 "passed" if named else "failed",
                 "" if named else f"expected {e.category}, got: {a.text[:200]}",
             )
+            yield stream_result(codec, e, a)
         elif e.kind == "invalid-json" and encode:
             a = codec.request("encode", e.input_path.read_bytes())
             rejected = a.status == "failure"

@@ -8,6 +8,7 @@ logic for use in this process."""
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import struct
 import sys
@@ -16,7 +17,7 @@ from collections.abc import Callable
 
 from ob3dgen.model import Schema
 
-from .protocol import Answer
+from .protocol import OPS, Answer
 
 
 def python_handler() -> Callable[[str, bytes], Answer]:
@@ -26,6 +27,9 @@ def python_handler() -> Callable[[str, bytes], Answer]:
         try:
             if op == "encode":
                 return Answer("ok", ob3d.encode(ob3d.from_json(payload)))
+            if op == "stream":
+                text = "".join(ob3d.stream_to_json(ob3d.stream(io.BytesIO(payload))))
+                return Answer("ok", text.encode("ascii"))
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 doc = ob3d.decode(payload, strict=op != "lenient")
@@ -49,8 +53,8 @@ def oracle_handler(schema: Schema | None = None) -> Callable[[str, bytes], Answe
         try:
             if op == "encode":
                 return Answer("ok", oracle.encode(json.loads(payload)))
-            if op == "lenient":
-                return Answer("skipped", b"the oracle has no lenient mode")
+            if op in ("lenient", "stream"):
+                return Answer("skipped", f"the oracle has no {op} mode".encode())
             return Answer("ok", canonical(oracle.decode(payload)).encode("ascii"))
         except (OracleError, KeyError, ValueError, TypeError) as exc:
             return Answer("failure", f"invalid: {exc}".encode())
@@ -106,7 +110,7 @@ def canonical(doc: dict[str, object]) -> str:
 
 
 def serve(handle: Callable[[str, bytes], Answer]) -> int:
-    ops = {b"D": "decode", b"L": "lenient", b"E": "encode"}
+    ops = {code: op for op, code in OPS.items()}
     codes = {"ok": b"O", "failure": b"F", "skipped": b"S"}
     inp, out = sys.stdin.buffer, sys.stdout.buffer
     while True:

@@ -4,7 +4,10 @@
  *
  *   ob3d-c decode FILE [--lenient]   OB3D-JSON on stdout
  *   ob3d-c encode FILE.json -o OUT   the file's bytes (OUT may be -)
- *   ob3d-c bench FILE decode|encode N  time N runs after a warm-up; JSON on stdout
+ *   ob3d-c stream FILE               OB3D-JSON on stdout, decoded one record at a time
+ *   ob3d-c restream IN OUT           stream IN through the streaming encoder into OUT
+ *                                    (OUT may be -: sizes are then declared, not patched)
+ *   ob3d-c bench FILE decode|encode|stream N  time N runs after a warm-up; JSON on stdout
  *   ob3d-c serve                     the conformance testee protocol on stdin/stdout
  *                                    (docs/conformance.md)
  *
@@ -47,6 +50,8 @@ static int read_file(const char *path, uint8_t **data, size_t *len) {
     return 0;
 }
 
+static int stream_to_json(ob3d_stream *st, ob3d_buf *out, FILE *to, ob3d_error *err);
+
 static int report(const ob3d_error *err) {
     char line[600];
     ob3d_error_format(err, line, sizeof line);
@@ -80,7 +85,8 @@ static void answer_error(const ob3d_error *err) {
 }
 
 /* Frames of a little-endian u32 length, then an op byte and its payload:
- * 'D' decode, 'L' decode leniently, 'E' encode OB3D-JSON.  Answers are an
+ * 'D' decode, 'L' decode leniently, 'S' decode one record at a time,
+ * 'E' encode OB3D-JSON.  Answers are an
  * 'O' (ok), 'F' (the error line) or 'S' (skipped) byte and a payload. */
 static int serve(void) {
     for (;;) {
@@ -105,6 +111,16 @@ static int serve(void) {
             } else {
                 answer_error(&err);
             }
+        } else if (frame[0] == 'S') {
+            ob3d_source src;
+            ob3d_stream *st = NULL;
+            if (ob3d_source_memory(frame + 1, len - 1, &src, &err) == 0 && ob3d_stream_open(&src, &st, &err) == 0 &&
+                stream_to_json(st, &out, NULL, &err) == 0) {
+                write_frame('O', out.data, out.len);
+            } else {
+                answer_error(&err);
+            }
+            ob3d_stream_close(st);
         } else if (frame[0] == 'E') {
             if (ob3d_from_json(frame + 1, len - 1, &doc, &err) == 0 && ob3d_encode(doc, &out, &err) == 0) {
                 write_frame('O', out.data, out.len);
@@ -118,6 +134,123 @@ static int serve(void) {
         ob3d_doc_free(doc);
         free(frame);
     }
+}
+
+/* ------------------------------------------------------------ streaming */
+
+static int open_stream(const char *path, FILE **f, ob3d_stream **st, ob3d_error *err) {
+    ob3d_source src;
+    *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    if (*f == NULL) {
+        fprintf(stderr, "ob3d-c: cannot read %s\n", path);
+        return 2;
+    }
+    if (ob3d_source_file(*f, &src, err) != 0 || ob3d_stream_open(&src, st, err) != 0) {
+        if (*f != stdin) fclose(*f);
+        return -1;
+    }
+    return 0;
+}
+
+/* The same OB3D-JSON text as decode, assembled from the stream's items;
+ * with a FILE, the text goes out as it grows so that memory stays bounded. */
+static int stream_to_json(ob3d_stream *st, ob3d_buf *out, FILE *to, ob3d_error *err) {
+    ob3d_item item;
+    int rc, open_records = 0;
+    uint32_t chunks = 0, records = 0;
+    ob3d_buf_str(out, "{\"format\":\"" OB3D_JSON_FORMAT "\",\"chunks\":[");
+    while ((rc = ob3d_stream_next(st, &item, err)) == 1) {
+        if (item.kind == OB3D_ITEM_CHUNK) {
+            if (open_records) ob3d_buf_str(out, records ? "\n]}" : "]}");
+            ob3d_buf_str(out, chunks++ ? ",\n" : "\n");
+            open_records = item.chunk == NULL;
+            records = 0;
+            if (item.chunk != NULL) {
+                ob3d_chunk_to_json(item.chunk, out);
+            } else {
+                ob3d_buf_str(out, "{\"id\":");
+                ob3d_json_string(out, (const uint8_t *)item.id, 4);
+                ob3d_buf_str(out, ",\"records\":[");
+            }
+        } else {
+            ob3d_buf_str(out, records++ ? ",\n" : "\n");
+            ob3d_record_to_json(item.chunk_kind, item.record.any, out);
+        }
+        if (to != NULL && out->len > 65536) {
+            fwrite(out->data, 1, out->len, to);
+            out->len = 0;
+        }
+    }
+    if (rc != 0) return rc;
+    if (open_records) ob3d_buf_str(out, records ? "\n]}" : "]}");
+    ob3d_buf_str(out, chunks ? "\n]}\n" : "]}\n");
+    if (to != NULL) fwrite(out->data, 1, out->len, to);
+    return 0;
+}
+
+static int stream_json(const char *path) {
+    FILE *f;
+    ob3d_stream *st = NULL;
+    ob3d_error err;
+    ob3d_buf out = {NULL, 0, 0, 0};
+    int rc = open_stream(path, &f, &st, &err);
+    if (rc != 0) return rc == -1 ? report(&err) : rc;
+    rc = stream_to_json(st, &out, stdout, &err);
+    ob3d_buf_free(&out);
+    ob3d_stream_close(st);
+    if (f != stdin) fclose(f);
+    return rc == -1 ? report(&err) : 0;
+}
+
+/* Decode IN one record at a time and write each item again as it comes. */
+static int restream(const char *in, const char *to) {
+    FILE *f, *o;
+    ob3d_stream *st = NULL;
+    ob3d_writer *w = NULL;
+    ob3d_error err;
+    ob3d_item item;
+    ob3d_sink sink;
+    int rc = open_stream(in, &f, &st, &err), open_records = 0;
+    if (rc != 0) return rc == -1 ? report(&err) : rc;
+    o = strcmp(to, "-") == 0 ? stdout : fopen(to, "wb");
+    if (o == NULL) {
+        fprintf(stderr, "ob3d-c: cannot write %s\n", to);
+        ob3d_stream_close(st);
+        if (f != stdin) fclose(f);
+        return 2;
+    }
+    ob3d_sink_file(o, &sink);
+    /* a seekable sink gets its sizes patched; any other the sizes the input declares */
+    rc = ob3d_writer_open(&sink, sink.write_at ? OB3D_UNKNOWN : ob3d_stream_form_size(st),
+                          ob3d_stream_settings(st), &w, &err);
+    while (rc == 0 && (rc = ob3d_stream_next(st, &item, &err)) == 1) {
+        if (item.kind == OB3D_ITEM_CHUNK) {
+            rc = open_records ? ob3d_writer_end(w, &err) : 0;
+            open_records = item.chunk == NULL;
+            if (rc == 0 && item.chunk != NULL) rc = ob3d_writer_chunk(w, item.chunk, &err);
+            if (rc == 0 && item.chunk == NULL) {
+                rc = ob3d_writer_begin(w, item.chunk_kind, sink.write_at ? OB3D_UNKNOWN : item.records,
+                                       sink.write_at ? OB3D_UNKNOWN : item.size, &err);
+            }
+        } else {
+            rc = ob3d_writer_record(w, item.record.any, &err);
+        }
+    }
+    if (rc == 0 && open_records) rc = ob3d_writer_end(w, &err);
+    if (w != NULL) {
+        ob3d_error close_err;
+        if (ob3d_writer_close(w, &close_err) != 0 && rc == 0) {
+            err = close_err;
+            rc = -1;
+        }
+    }
+    ob3d_stream_close(st);
+    if (f != stdin) fclose(f);
+    if (o != stdout && fclose(o) != 0 && rc == 0) {
+        fprintf(stderr, "ob3d-c: cannot write %s\n", to);
+        return 2;
+    }
+    return rc == -1 ? report(&err) : 0;
 }
 
 /* ------------------------------------------------------------ bench */
@@ -142,6 +275,35 @@ static double peak_rss_mib(void) {
 
 /* Time `repeat` runs of one operation after one warm-up run.  Encoding
  * times ob3d_encode of a document decoded beforehand (outside the timing). */
+/* One streaming decode that visits every item; the file is read through the
+ * stream, never whole, so peak memory is the stream's own. */
+static int stream_all(const char *path, ob3d_error *err) {
+    FILE *f;
+    ob3d_stream *st = NULL;
+    ob3d_item item;
+    int rc = open_stream(path, &f, &st, err);
+    if (rc != 0) return rc;
+    while ((rc = ob3d_stream_next(st, &item, err)) == 1) {
+    }
+    ob3d_stream_close(st);
+    if (f != stdin) fclose(f);
+    return rc;
+}
+
+static int bench_stream(const char *path, int repeat) {
+    ob3d_error err;
+    int r;
+    printf("{\"op\": \"stream\", \"times\": [");
+    for (r = 0; r <= repeat; r++) {
+        double t0 = now(), t1;
+        if (stream_all(path, &err) != 0) return report(&err);
+        t1 = now();
+        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+    }
+    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
+    return 0;
+}
+
 static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     ob3d_error err;
     ob3d_doc *doc = NULL;
@@ -169,7 +331,9 @@ static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
 }
 
 static int usage(void) {
-    fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n");
+    fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n"
+                    "       ob3d-c stream FILE\n       ob3d-c restream IN OUT\n"
+                    "       ob3d-c bench FILE decode|encode|stream N\n");
     return 2;
 }
 
@@ -182,6 +346,10 @@ int main(int argc, char **argv) {
     int rc;
     if (argc == 2 && strcmp(argv[1], "serve") == 0) return serve();
     if (argc < 3) return usage();
+    if (strcmp(argv[1], "stream") == 0 && argc == 3) return stream_json(argv[2]);
+    if (strcmp(argv[1], "restream") == 0 && argc == 4) return restream(argv[2], argv[3]);
+    if (strcmp(argv[1], "bench") == 0 && argc == 5 && strcmp(argv[3], "stream") == 0)
+        return bench_stream(argv[2], atoi(argv[4]));
     if (read_file(argv[2], &data, &len) != 0) {
         fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);
         return 2;

@@ -24,6 +24,8 @@ extern "C" {
 #define OB3D_SCHEMA_VERSION "1.31"
 #define OB3D_SPEC_REVISION 1
 #define OB3D_ERRATA_LEVEL 31
+/* The "format" value of OB3D-JSON texts (docs/ob3d-json.md). */
+#define OB3D_JSON_FORMAT "OB3D-JSON/1"
 
 /* ------------------------------------------------------------ tag values (R15) */
 /* OB3D_Name: name of entity (not null terminated) */
@@ -1257,6 +1259,96 @@ int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err);
 int ob3d_to_json(const ob3d_doc *doc, ob3d_buf *out);
 /* Parse OB3D-JSON; bad-model errors name the JSON path. */
 int ob3d_from_json(const uint8_t *text, size_t len, ob3d_doc **out, ob3d_error *err);
+/* One chunk, or one record of a chunk of records, as its line of OB3D-JSON. */
+int ob3d_chunk_to_json(const ob3d_chunk *chunk, ob3d_buf *out);
+int ob3d_record_to_json(ob3d_chunk_kind kind, const void *record, ob3d_buf *out);
+
+/* ------------------------------------------------------------ streaming decode */
+
+/* What a stream gives, one at a time, in file order: each chunk, and after
+ * a chunk of records each of its records.  Checks and errors are those of
+ * strict ob3d_decode, met in the same order (R27); memory stays that of the
+ * largest record or chunk without records, whatever the file's size. */
+typedef enum ob3d_item_kind {
+    OB3D_ITEM_CHUNK = 1,
+    OB3D_ITEM_RECORD = 2
+} ob3d_item_kind;
+
+typedef struct ob3d_item {
+    ob3d_item_kind kind;
+    uint32_t chunk_index;       /* the chunk's place in the file */
+    char id[4];                 /* the chunk's ID */
+    ob3d_chunk_kind chunk_kind; /* OB3D_CHUNK_RAW for chunks the schema does not define */
+    uint64_t offset;            /* chunk: its header's offset; record: its first byte's */
+    uint32_t size;              /* chunk: its ckSize */
+    uint32_t records;           /* chunk: the records that follow it (chunks of records) */
+    const ob3d_chunk *chunk;    /* chunk: the whole chunk for chunks without records, else NULL */
+    uint32_t index;             /* record: its index in its chunk */
+    union {
+        const void *any;
+        const ob3d_macr_record *macr;
+        const ob3d_sbas_record *sbas;
+        const ob3d_trgb_record *trgb;
+        const ob3d_vert_record *vert;
+        const ob3d_edge_record *edge;
+        const ob3d_spln_record *spln;
+        const ob3d_prim_record *prim;
+        const ob3d_hier_record *hier;
+        const ob3d_attr_record *attr;
+        const ob3d_txtr_record *txtr;
+        const ob3d_obsv_record *obsv;
+        const ob3d_disp_record *disp;
+    } record; /* record: the record, by chunk kind */
+} ob3d_item;
+
+typedef struct ob3d_stream ob3d_stream;
+
+/* Open a stream over src, which it owns from then on (closed with it, also
+ * on failure).  Reads the FORM header, walks every chunk header and decodes
+ * PREF before returning (R27). */
+int ob3d_stream_open(const ob3d_source *src, ob3d_stream **out, ob3d_error *err);
+/* 1 and the next item, valid until the next call; 0 at the end; -1 and *err
+ * (then again on every later call) for the file's first problem. */
+int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err);
+/* The settings of the file's PREF chunk, defaults without one. */
+const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st);
+/* The FORM's ckSize. */
+uint64_t ob3d_stream_form_size(const ob3d_stream *st);
+void ob3d_stream_close(ob3d_stream *st);
+
+/* ------------------------------------------------------------ streaming encode */
+
+/* A size or count left for the writer to patch in (the sink must seek). */
+#define OB3D_UNKNOWN UINT64_MAX
+
+typedef struct ob3d_writer ob3d_writer;
+
+/* Start a FORM on sink.  form_size is its ckSize, or OB3D_UNKNOWN to patch
+ * it at the end; a sink that cannot seek needs every size declared.
+ * settings size the floats (R4): NULL takes them from a PREF chunk written
+ * first (defaults without one); a PREF written after other chunks must
+ * agree with them. */
+int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_settings *settings, ob3d_writer **out,
+                     ob3d_error *err);
+/* A whole chunk of any kind. */
+int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err);
+/* Open a chunk of records of kind: count and size (its ckSize), or OB3D_UNKNOWN to patch them. */
+int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err);
+/* One record of the open chunk: a pointer to that kind's record struct. */
+int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err);
+/* Close the chunk of records: declared sizes and counts are checked, unknown ones patched. */
+int ob3d_writer_end(ob3d_writer *w, ob3d_error *err);
+/* Finish the FORM, give the last bytes to the sink and free the writer. */
+int ob3d_writer_close(ob3d_writer *w, ob3d_error *err);
+
+/* For sinks that cannot seek, the sizes beforehand: the settings of a PREF
+ * chunk (NULL: defaults), a record's encoded size and a chunk's ckSize.  A
+ * chunk of records' ckSize is 4 plus its records' sizes; the FORM's is 4
+ * plus, for each chunk, 8 and its ckSize rounded up to even. */
+int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err);
+int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob3d_settings *s, uint64_t *size,
+                     ob3d_error *err);
+int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err);
 
 #ifdef __cplusplus
 }

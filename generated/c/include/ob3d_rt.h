@@ -14,6 +14,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "ob3d_errors.h"
 
@@ -58,6 +59,8 @@ static inline void *ob3d_arena_alloc(ob3d_arena *arena, size_t size) {
 /* n * size bytes with the product checked for overflow. */
 void *ob3d_arena_array(ob3d_arena *arena, size_t n, size_t size);
 void ob3d_arena_free(ob3d_arena *arena);
+/* Forget everything allocated, keeping the newest block for reuse. */
+void ob3d_arena_reset(ob3d_arena *arena);
 size_t ob3d_arena_used(const ob3d_arena *arena);
 
 /* ------------------------------------------------------------ errors */
@@ -135,13 +138,19 @@ typedef struct ob3d_text {
 
 /* ------------------------------------------------------------ reading */
 
-/* A bounded cursor: end is the current chunk's end; every read checks it. */
+/* A bounded cursor.  limit is the current chunk's end: counts are checked
+ * against it (R28).  end is where the bytes in memory stop, and every read
+ * checks it: the chunk's end when the whole file is in memory, or the end
+ * of a streaming window, where running short sets `starved` (the caller
+ * loads more and decodes the record again) instead of failing. */
 typedef struct ob3d_reader {
     const uint8_t *buf;
     size_t pos;
     size_t end;
+    size_t limit;
     ob3d_arena *arena;
     ob3d_error *err;
+    int starved;
 } ob3d_reader;
 
 /* The failure paths of the inline readers below. */
@@ -192,7 +201,7 @@ static inline int ob3d_rd_i32(ob3d_reader *r, int32_t *out, const char *path) {
  * n < 2^32 and elem_min is a few bytes, so the product cannot overflow. */
 static inline int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path,
                                       const char *what) {
-    if (n * (uint64_t)elem_min > (uint64_t)(r->end - r->pos)) return ob3d_rd_too_many(r, n, elem_min, path, what);
+    if (n * (uint64_t)elem_min > (uint64_t)(r->limit - r->pos)) return ob3d_rd_too_many(r, n, elem_min, path, what);
     return 0;
 }
 /* Arrays allocated in the arena; the caller has bounded n. */
@@ -231,6 +240,51 @@ int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uin
                    const char *field);
 /* R12 on encode: the text's line count, or -1 (bad-model) when it does not end in a newline. */
 int64_t ob3d_line_count(const ob3d_text *text);
+
+/* ------------------------------------------------------------ streaming I/O */
+
+/* Where a streaming decoder reads from: any random-access byte source. */
+typedef struct ob3d_source {
+    void *ctx;
+    /* Copy n bytes from offset into buf; returns how many it could (fewer only past the end or on failure). */
+    size_t (*read_at)(void *ctx, uint64_t offset, uint8_t *buf, size_t n);
+    uint64_t size;
+    void (*close)(void *ctx); /* may be NULL */
+} ob3d_source;
+
+/* A source over bytes in memory, which must outlive it. */
+int ob3d_source_memory(const uint8_t *data, size_t len, ob3d_source *out, ob3d_error *err);
+/* A source over an open file, which stays the caller's.  A stream that
+ * cannot seek (a pipe) is first copied to a tmpfile(). */
+int ob3d_source_file(FILE *f, ob3d_source *out, ob3d_error *err);
+void ob3d_source_close(ob3d_source *src);
+
+/* The bytes [base, base + len) of a source, in a buffer that grows only as
+ * far as the largest record needs. */
+typedef struct ob3d_window {
+    const ob3d_source *src;
+    uint8_t *buf;
+    size_t cap;
+    size_t len;
+    uint64_t base;
+} ob3d_window;
+
+/* Make the window start at `at` and hold n bytes; -1 (err set) when out of memory or the source is short. */
+int ob3d_window_load(ob3d_window *w, uint64_t at, size_t n, ob3d_error *err);
+void ob3d_window_free(ob3d_window *w);
+
+/* Where a streaming encoder writes: append, and (when it can) patch bytes already written. */
+typedef struct ob3d_sink {
+    void *ctx;
+    uint64_t origin; /* where the writer's first byte goes, as write_at counts */
+    int (*write)(void *ctx, const uint8_t *data, size_t n);                   /* 0 when all written */
+    int (*write_at)(void *ctx, uint64_t offset, const uint8_t *data, size_t n); /* NULL: cannot seek */
+} ob3d_sink;
+
+/* A sink appending to an open file; seekable when the file is. */
+void ob3d_sink_file(FILE *f, ob3d_sink *out);
+/* A sink appending to a growable buffer (always seekable). */
+void ob3d_sink_buf(ob3d_buf *b, ob3d_sink *out);
 
 /* ------------------------------------------------------------ OB3D-JSON */
 

@@ -1755,6 +1755,24 @@ static int dc_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     return end_check(r, "/chunks/PREF");
 }
 
+/* One MACR record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_macr_record *rec, uint32_t i) {
+    uint16_t l_namelen = 0;
+    uint32_t l_macsize = 0;
+    uint16_t l_maclines = 0;
+    size_t o_maclines = 0;
+    (void)s;
+    (void)i;
+    if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
+    if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
+    o_maclines = r->pos;
+    if (ob3d_rd_u16(r, &l_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_macsize), &rec->macro, "/chunks/MACR/record/4") != 0) return -1;
+    if (ob3d_check_lines(r, &rec->macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    return 0;
+}
+
 static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     ob3d_macr_chunk *c = (ob3d_macr_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
     (void)s;
@@ -1772,21 +1790,20 @@ static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/MACR");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_macr_record));
         for (i = 0; i < count; i++) {
-            ob3d_macr_record *rec = &c->records[i];
-            uint16_t l_namelen = 0;
-            uint32_t l_macsize = 0;
-            uint16_t l_maclines = 0;
-            size_t o_maclines = 0;
-            if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
-            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
-            if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
-            o_maclines = r->pos;
-            if (ob3d_rd_u16(r, &l_maclines, "/chunks/MACR/record/3") != 0) return -1;
-            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_macsize), &rec->macro, "/chunks/MACR/record/4") != 0) return -1;
-            if (ob3d_check_lines(r, &rec->macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+            if (dr_macr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/MACR");
+}
+
+/* One SBAS record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_sbas_record *rec, uint32_t i) {
+    (void)s;
+    (void)i;
+    if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
+    if (ob3d_rd_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
+    return 0;
 }
 
 static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1806,13 +1823,22 @@ static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/SBAS");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_sbas_record));
         for (i = 0; i < count; i++) {
-            ob3d_sbas_record *rec = &c->records[i];
-            if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
-            if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
-            if (ob3d_rd_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
+            if (dr_sbas(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/SBAS");
+}
+
+/* One TRGB record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_trgb_record *rec, uint32_t i) {
+    uint16_t l_num_colours = 0;
+    (void)s;
+    (void)i;
+    if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
+    rec->to_rgb_count = (uint32_t)((uint64_t)l_num_colours * 3u);
+    if (ob3d_rd_float_array(r, s->float_, rec->to_rgb_count, &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+    return 0;
 }
 
 static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1832,15 +1858,21 @@ static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/TRGB");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_trgb_record));
         for (i = 0; i < count; i++) {
-            ob3d_trgb_record *rec = &c->records[i];
-            uint16_t l_num_colours = 0;
-            if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
-            if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
-            rec->to_rgb_count = (uint32_t)((uint64_t)l_num_colours * 3u);
-            if (ob3d_rd_float_array(r, s->float_, rec->to_rgb_count, &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+            if (dr_trgb(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/TRGB");
+}
+
+/* One VERT record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0") != 0) return -1;
+    return 0;
 }
 
 static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1860,14 +1892,26 @@ static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/VERT");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_vert_record));
         for (i = 0; i < count; i++) {
-            ob3d_vert_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0") != 0) return -1;
+            if (dr_vert(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/VERT");
+}
+
+/* One EDGE record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    {
+        uint32_t *tmp;
+        if (ob3d_rd_u32s(r, 2u, &tmp, "/chunks/EDGE/record/0") != 0) return -1;
+        memcpy(rec->points, tmp, sizeof rec->points);
+    }
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1") != 0) return -1;
+    return 0;
 }
 
 static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1887,19 +1931,28 @@ static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/EDGE");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_edge_record));
         for (i = 0; i < count; i++) {
-            ob3d_edge_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            {
-                uint32_t *tmp;
-                if (ob3d_rd_u32s(r, 2u, &tmp, "/chunks/EDGE/record/0") != 0) return -1;
-                memcpy(rec->points, tmp, sizeof rec->points);
-            }
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1") != 0) return -1;
+            if (dr_edge(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/EDGE");
+}
+
+/* One SPLN record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t l_numpts = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
+    st->spln_numpts = (uint32_t)l_numpts;
+    st->has_spln_numpts = 1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
+    rec->points_count = (uint32_t)((uint64_t)l_numpts);
+    if (ob3d_rd_u32s(r, rec->points_count, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2") != 0) return -1;
+    return 0;
 }
 
 static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1919,21 +1972,21 @@ static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/SPLN");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_spln_record));
         for (i = 0; i < count; i++) {
-            ob3d_spln_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            uint32_t l_numpts = 0;
-            state_init(st);
-            if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
-            st->spln_numpts = (uint32_t)l_numpts;
-            st->has_spln_numpts = 1;
-            if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
-            rec->points_count = (uint32_t)((uint64_t)l_numpts);
-            if (ob3d_rd_u32s(r, rec->points_count, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2") != 0) return -1;
+            if (dr_spln(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/SPLN");
+}
+
+/* One PRIM record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0") != 0) return -1;
+    return 0;
 }
 
 static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1953,14 +2006,21 @@ static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/PRIM");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_prim_record));
         for (i = 0; i < count; i++) {
-            ob3d_prim_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0") != 0) return -1;
+            if (dr_prim(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/PRIM");
+}
+
+/* One HIER record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0") != 0) return -1;
+    return 0;
 }
 
 static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -1980,14 +2040,21 @@ static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/HIER");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_hier_record));
         for (i = 0; i < count; i++) {
-            ob3d_hier_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0") != 0) return -1;
+            if (dr_hier(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/HIER");
+}
+
+/* One ATTR record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0") != 0) return -1;
+    return 0;
 }
 
 static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -2007,14 +2074,24 @@ static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/ATTR");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_attr_record));
         for (i = 0; i < count; i++) {
-            ob3d_attr_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0") != 0) return -1;
+            if (dr_attr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/ATTR");
+}
+
+/* One TXTR record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
+    if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2") != 0) return -1;
+    return 0;
 }
 
 static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -2034,14 +2111,7 @@ static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/TXTR");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_txtr_record));
         for (i = 0; i < count; i++) {
-            ob3d_txtr_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            uint16_t l_namelen = 0;
-            state_init(st);
-            if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
-            if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2") != 0) return -1;
+            if (dr_txtr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/TXTR");
@@ -2063,6 +2133,17 @@ static int dc_back(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     return end_check(r, "/chunks/BACK");
 }
 
+/* One OBSV record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0") != 0) return -1;
+    return 0;
+}
+
 static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     ob3d_obsv_chunk *c = (ob3d_obsv_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
     (void)s;
@@ -2080,14 +2161,21 @@ static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/OBSV");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_obsv_record));
         for (i = 0; i < count; i++) {
-            ob3d_obsv_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0") != 0) return -1;
+            if (dr_obsv(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/OBSV");
+}
+
+/* One DISP record, i of its chunk, into rec (zeroed by the caller). */
+static int dr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0") != 0) return -1;
+    return 0;
 }
 
 static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -2107,11 +2195,7 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (c->records == NULL) return oom(r, "/chunks/DISP");
         memset(c->records, 0, (count ? count : 1u) * sizeof(ob3d_disp_record));
         for (i = 0; i < count; i++) {
-            ob3d_disp_record *rec = &c->records[i];
-            rec_state state;
-            rec_state *st = &state;
-            state_init(st);
-            if (d_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0") != 0) return -1;
+            if (dr_disp(r, s, &c->records[i], i) != 0) return -1;
         }
     }
     return end_check(r, "/chunks/DISP");
@@ -2190,79 +2274,115 @@ static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
     return 0;
 }
 
-static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
-    uint32_t form_size, n = 0, k;
-    size_t end, pos, cap;
-    long pref_index = -1;
-    chunk_head *heads = NULL;
-    ob3d_settings settings;
+/* R27's first step: the FORM header of an input of len bytes (head holds
+ * its first min(len, 12) bytes); the FORM's end, or -1. */
+static int check_form(const uint8_t *head, uint64_t len, uint64_t *end, ob3d_error *err) {
+    uint32_t form_size;
     char a[16], b[16];
-    int rc = -1;
-    ob3d_reader r;
-
     if (len < 12) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "%lu bytes cannot hold a FORM header",
                                    (unsigned long)len);
-    if (memcmp(buf, "FORM", 4) != 0) {
-        describe(buf, a);
-        if (memcmp(buf, "LIST", 4) == 0 || memcmp(buf, "CAT ", 4) == 0 || memcmp(buf, "FOR4", 4) == 0) {
-            describe(buf + 8, b);
+    if (memcmp(head, "FORM", 4) != 0) {
+        describe(head, a);
+        if (memcmp(head, "LIST", 4) == 0 || memcmp(head, "CAT ", 4) == 0 || memcmp(head, "FOR4", 4) == 0) {
+            describe(head + 8, b);
             return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s %s", a, b);
         }
         return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s", a);
     }
-    form_size = be32(buf + 4);
+    form_size = be32(head + 4);
     if (form_size < 4) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, 4, "/container",
                                         "FORM ckSize %lu cannot hold a form type", (unsigned long)form_size);
-    if (memcmp(buf + 8, "OB3D", 4) != 0) {
-        describe(buf + 8, a);
+    if (memcmp(head + 8, "OB3D", 4) != 0) {
+        describe(head + 8, a);
         return ob3d_fail(err, OB3D_ERR_BAD_FORM, 8, "/container", "not an OB3D file: FORM %s", a);
     }
-    end = 8u + (size_t)form_size;
-    if (len < end) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 4, "/container",
-                                    "FORM ckSize %lu claims %lu bytes more than the input holds",
-                                    (unsigned long)form_size, (unsigned long)(end - len));
-    if (len > end) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, end, "/container", "%lu bytes after the FORM",
-                                    (unsigned long)(len - end));
+    *end = 8u + (uint64_t)form_size;
+    if (len < *end) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 4, "/container",
+                                     "FORM ckSize %lu claims %lu bytes more than the input holds",
+                                     (unsigned long)form_size, (unsigned long)(*end - len));
+    if (len > *end) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, *end, "/container", "%lu bytes after the FORM",
+                                     (unsigned long)(len - *end));
+    return 0;
+}
+
+/* One step of the walk over chunk headers (R4, R27): the header at pos
+ * (head holds min(8, end - pos) bytes of it); its size and where the next
+ * header starts, or -1. */
+static int check_head(const uint8_t *head, uint64_t pos, uint64_t end, uint32_t *size, uint64_t *next,
+                      ob3d_error *err) {
+    uint64_t body;
+    char a[16];
+    if (end - pos < 8) {
+        return ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos, "/container", "%lu stray bytes cannot hold a chunk header",
+                         (unsigned long)(end - pos));
+    }
+    *size = be32(head + 4);
+    body = pos + 8;
+    describe(head, a);
+    if ((uint64_t)*size > end - body) {
+        return ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos + 4, "/container", "chunk %s ckSize %lu runs past the FORM's end",
+                         a, (unsigned long)*size);
+    }
+    *next = body + *size;
+    if (*size & 1u) {
+        if (*next >= end) {
+            return ob3d_fail(err, OB3D_ERR_BAD_SIZE, *next, "/container",
+                             "chunk %s: its pad byte is missing at the FORM's end", a);
+        }
+        (*next)++;
+    }
+    return 0;
+}
+
+static int is_pref(const uint8_t *id) { return memcmp(id, "PREF", 4) == 0; }
+
+static int second_pref(uint64_t pos, ob3d_error *err) {
+    return ob3d_fail(err, OB3D_ERR_BAD_PREF, pos, "/chunks/PREF", "a second PREF chunk (R4)");
+}
+
+/* Decode the PREF chunk at r (bounded to it) into ch and its settings into s. */
+static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_settings *s) {
+    size_t bad_line = 0;
+    char msg[256];
+    ch->kind = OB3D_CHUNK_PREF;
+    memcpy(ch->id, "PREF", 4);
+    if (dc_pref(r, s, ch) != 0) return -1;
+    if (settings_from_text(&ch->u.pref->prefs, s, &bad_line, msg, sizeof msg) != 0)
+        return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
+    return 0;
+}
+
+static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
+    uint32_t n = 0, k;
+    uint64_t end, pos;
+    size_t cap;
+    long pref_index = -1;
+    chunk_head *heads = NULL;
+    ob3d_settings settings;
+    char a[16];
+    int rc = -1;
+    ob3d_reader r;
+
+    if (check_form(buf, len, &end, err) != 0) return -1;
 
     /* the walk over every chunk header (R4, R27); at most one chunk per 8 bytes */
-    cap = (end - 12u) / 8u + 1u;
+    cap = (size_t)(end - 12u) / 8u + 1u;
     heads = (chunk_head *)malloc(cap * sizeof(chunk_head));
     if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
     pos = 12;
     while (pos < end) {
-        uint32_t size;
-        size_t body, next;
-        if (end - pos < 8) {
-            ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos, "/container", "%lu stray bytes cannot hold a chunk header",
-                      (unsigned long)(end - pos));
-            goto done;
-        }
-        size = be32(buf + pos + 4);
-        body = pos + 8;
-        describe(buf + pos, a);
-        if ((size_t)size > end - body) {
-            ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos + 4, "/container", "chunk %s ckSize %lu runs past the FORM's end", a,
-                      (unsigned long)size);
-            goto done;
-        }
-        next = body + size;
-        if (size & 1u) {
-            if (next >= end) {
-                ob3d_fail(err, OB3D_ERR_BAD_SIZE, next, "/container",
-                          "chunk %s: its pad byte is missing at the FORM's end", a);
-                goto done;
-            }
-            next++;
-        }
-        if (memcmp(buf + pos, "PREF", 4) == 0) {
+        uint32_t size = 0;
+        uint64_t next = 0;
+        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) goto done;
+        if (is_pref(buf + pos)) {
             if (pref_index >= 0) {
-                ob3d_fail(err, OB3D_ERR_BAD_PREF, pos, "/chunks/PREF", "a second PREF chunk (R4)");
+                second_pref(pos, err);
                 goto done;
             }
             pref_index = (long)n;
         }
-        heads[n].pos = pos;
-        heads[n].body = body;
+        heads[n].pos = (size_t)pos;
+        heads[n].body = (size_t)pos + 8u;
         heads[n].size = size;
         n++;
         pos = next;
@@ -2280,20 +2400,12 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
     r.buf = buf;
     r.arena = doc->arena;
     r.err = err;
+    r.starved = 0;
     if (pref_index >= 0) {
         chunk_head *h = &heads[pref_index];
-        ob3d_chunk *ch = &doc->chunks[pref_index];
-        size_t bad_line = 0;
-        char msg[256];
         r.pos = h->body;
-        r.end = h->body + h->size;
-        ch->kind = OB3D_CHUNK_PREF;
-        memcpy(ch->id, "PREF", 4);
-        if (dc_pref(&r, &settings, ch) != 0) goto done;
-        if (settings_from_text(&ch->u.pref->prefs, &settings, &bad_line, msg, sizeof msg) != 0) {
-            ob3d_fail(err, OB3D_ERR_BAD_PREF, h->body + 6u + bad_line, "/pref", "%s", msg);
-            goto done;
-        }
+        r.end = r.limit = h->body + h->size;
+        if (decode_pref(&r, h->body, &doc->chunks[pref_index], &settings) != 0) goto done;
     }
     for (k = 0; k < n; k++) {
         chunk_head *h = &heads[k];
@@ -2306,7 +2418,7 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
         }
         if (t < sizeof chunk_table / sizeof chunk_table[0]) {
             r.pos = h->body;
-            r.end = h->body + h->size;
+            r.end = r.limit = h->body + h->size;
             ch->kind = chunk_table[t].kind;
             if (chunk_table[t].decode(&r, &settings, ch) == 0) continue;
             if (!(options != NULL && options->lenient)) goto done;
@@ -2352,6 +2464,345 @@ int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob
     }
     *out = doc;
     return 0;
+}
+
+/* ------------------------------------------------------------ streaming decode */
+
+/* The counted chunks' record decoders, by chunk kind: one switch a record. */
+static int decode_record(ob3d_chunk_kind kind, ob3d_reader *r, const ob3d_settings *s, void *rec, uint32_t i) {
+    switch (kind) {
+    case OB3D_CHUNK_MACR:
+        return dr_macr(r, s, (ob3d_macr_record *)rec, i);
+    case OB3D_CHUNK_SBAS:
+        return dr_sbas(r, s, (ob3d_sbas_record *)rec, i);
+    case OB3D_CHUNK_TRGB:
+        return dr_trgb(r, s, (ob3d_trgb_record *)rec, i);
+    case OB3D_CHUNK_VERT:
+        return dr_vert(r, s, (ob3d_vert_record *)rec, i);
+    case OB3D_CHUNK_EDGE:
+        return dr_edge(r, s, (ob3d_edge_record *)rec, i);
+    case OB3D_CHUNK_SPLN:
+        return dr_spln(r, s, (ob3d_spln_record *)rec, i);
+    case OB3D_CHUNK_PRIM:
+        return dr_prim(r, s, (ob3d_prim_record *)rec, i);
+    case OB3D_CHUNK_HIER:
+        return dr_hier(r, s, (ob3d_hier_record *)rec, i);
+    case OB3D_CHUNK_ATTR:
+        return dr_attr(r, s, (ob3d_attr_record *)rec, i);
+    case OB3D_CHUNK_TXTR:
+        return dr_txtr(r, s, (ob3d_txtr_record *)rec, i);
+    case OB3D_CHUNK_OBSV:
+        return dr_obsv(r, s, (ob3d_obsv_record *)rec, i);
+    case OB3D_CHUNK_DISP:
+        return dr_disp(r, s, (ob3d_disp_record *)rec, i);
+    default:
+        break;
+    }
+    return -1;
+}
+
+typedef struct counted_info {
+    ob3d_chunk_kind kind;
+    size_t record_size;
+    size_t min_size;
+    const char *path;
+    const char *count_path;
+    const char *count_name;
+} counted_info;
+
+static const counted_info counted_table[] = {
+    {OB3D_CHUNK_MACR, sizeof(ob3d_macr_record), 8u, "/chunks/MACR", "/chunks/MACR/count", "NumMacros"},
+    {OB3D_CHUNK_SBAS, sizeof(ob3d_sbas_record), 36u, "/chunks/SBAS", "/chunks/SBAS/count", "NumSBASes"},
+    {OB3D_CHUNK_TRGB, sizeof(ob3d_trgb_record), 2u, "/chunks/TRGB", "/chunks/TRGB/count", "NumTRGBs"},
+    {OB3D_CHUNK_VERT, sizeof(ob3d_vert_record), 4u, "/chunks/VERT", "/chunks/VERT/count", "NumVERTs"},
+    {OB3D_CHUNK_EDGE, sizeof(ob3d_edge_record), 12u, "/chunks/EDGE", "/chunks/EDGE/count", "NumEDGEs"},
+    {OB3D_CHUNK_SPLN, sizeof(ob3d_spln_record), 8u, "/chunks/SPLN", "/chunks/SPLN/count", "NumSPLNs"},
+    {OB3D_CHUNK_PRIM, sizeof(ob3d_prim_record), 4u, "/chunks/PRIM", "/chunks/PRIM/count", "NumPRIMs"},
+    {OB3D_CHUNK_HIER, sizeof(ob3d_hier_record), 4u, "/chunks/HIER", "/chunks/HIER/count", "NumHiers"},
+    {OB3D_CHUNK_ATTR, sizeof(ob3d_attr_record), 4u, "/chunks/ATTR", "/chunks/ATTR/count", "NumATTRs"},
+    {OB3D_CHUNK_TXTR, sizeof(ob3d_txtr_record), 6u, "/chunks/TXTR", "/chunks/TXTR/count", "NumTXTRs"},
+    {OB3D_CHUNK_OBSV, sizeof(ob3d_obsv_record), 4u, "/chunks/OBSV", "/chunks/OBSV/count", "NumOBSVs"},
+    {OB3D_CHUNK_DISP, sizeof(ob3d_disp_record), 4u, "/chunks/DISP", "/chunks/DISP/count", "NumDisps"},
+};
+
+static const counted_info *counted_of(ob3d_chunk_kind kind) {
+    size_t t;
+    for (t = 0; t < sizeof counted_table / sizeof counted_table[0]; t++) {
+        if (counted_table[t].kind == kind) return &counted_table[t];
+    }
+    return NULL;
+}
+
+static ob3d_chunk_kind kind_of(const uint8_t *id) {
+    size_t t;
+    for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
+        if (memcmp(chunk_table[t].id, id, 4) == 0) return chunk_table[t].kind;
+    }
+    return OB3D_CHUNK_RAW;
+}
+
+/* Room for one record of any counted chunk. */
+typedef union any_record {
+    ob3d_macr_record macr;
+    ob3d_sbas_record sbas;
+    ob3d_trgb_record trgb;
+    ob3d_vert_record vert;
+    ob3d_edge_record edge;
+    ob3d_spln_record spln;
+    ob3d_prim_record prim;
+    ob3d_hier_record hier;
+    ob3d_attr_record attr;
+    ob3d_txtr_record txtr;
+    ob3d_obsv_record obsv;
+    ob3d_disp_record disp;
+} any_record;
+
+/* How far ahead of a record the window is refilled: most records are far
+ * smaller, and a larger one makes the window grow (ob3d_reader.starved). */
+#define OB3D_STREAM_AHEAD ((size_t)16 * 1024)
+#define OB3D_STREAM_WINDOW ((size_t)256 * 1024)
+
+struct ob3d_stream {
+    ob3d_source src;
+    ob3d_window win;
+    ob3d_arena *keep;    /* the PREF chunk: it lives as long as the stream */
+    ob3d_arena *scratch; /* the current item */
+    ob3d_settings settings;
+    ob3d_chunk pref;
+    long pref_index;
+    uint64_t end;         /* the FORM's end */
+    uint64_t next_head;   /* the next chunk header */
+    uint32_t chunk_index; /* of the next chunk */
+    int failed;
+    ob3d_error failure;
+    /* the counted chunk being streamed */
+    const counted_info *counted;
+    uint32_t count, next_record, current;
+    uint64_t rec_pos, body_end;
+    ob3d_chunk chunk;
+    any_record record;
+};
+
+/* A reader over the window, positioned at file offset at, bounded by limit. */
+static void window_reader(ob3d_stream *st, uint64_t at, uint64_t limit, ob3d_reader *r, ob3d_error *err) {
+    r->buf = st->win.buf;
+    r->pos = (size_t)(at - st->win.base);
+    r->end = st->win.len;
+    r->limit = (size_t)(limit - st->win.base);
+    r->arena = st->scratch;
+    r->err = err;
+    r->starved = 0;
+}
+
+/* Errors inside the window count from its start: make them file offsets. */
+static int window_fail(ob3d_stream *st, ob3d_error *err) {
+    if (err->has_offset) err->offset += st->win.base;
+    st->failed = 1;
+    st->failure = *err;
+    return -1;
+}
+
+static int stream_fail(ob3d_stream *st, ob3d_error *err) {
+    st->failed = 1;
+    st->failure = *err;
+    return -1;
+}
+
+void ob3d_stream_close(ob3d_stream *st) {
+    if (st == NULL) return;
+    ob3d_source_close(&st->src);
+    ob3d_window_free(&st->win);
+    ob3d_arena_free(st->keep);
+    ob3d_arena_free(st->scratch);
+    free(st);
+}
+
+int ob3d_stream_open(const ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
+    ob3d_stream *st;
+    uint8_t head[12];
+    uint64_t pos, pref_pos = 0;
+    uint32_t pref_size = 0;
+    ob3d_reader r;
+    size_t got;
+    memset(err, 0, sizeof *err);
+    *out = NULL;
+    st = (ob3d_stream *)calloc(1, sizeof *st);
+    if (st == NULL) {
+        ob3d_source_close((ob3d_source *)src);
+        return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    }
+    st->src = *src; /* the stream owns the source from here on */
+    st->win.src = &st->src;
+    st->keep = ob3d_arena_new();
+    st->scratch = ob3d_arena_new();
+    st->pref_index = -1;
+    if (st->keep == NULL || st->scratch == NULL) {
+        ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+        goto fail;
+    }
+    default_settings(&st->settings);
+    got = st->src.read_at(st->src.ctx, 0, head, 12);
+    if (got < 12 && got != st->src.size) {
+        ob3d_fail(err, OB3D_ERR_TRUNCATED, got, "/container", "the source ended or failed while reading");
+        goto fail;
+    }
+    if (check_form(head, st->src.size, &st->end, err) != 0) goto fail;
+    /* the walk (R27) reads every header before any content; it keeps only
+     * where PREF is, so its memory does not grow with the file */
+    for (pos = 12; pos < st->end;) {
+        uint64_t next = 0;
+        uint32_t size = 0;
+        size_t want = st->end - pos < 8 ? (size_t)(st->end - pos) : 8u;
+        if (st->src.read_at(st->src.ctx, pos, head, want) != want) {
+            ob3d_fail(err, OB3D_ERR_TRUNCATED, pos, "/container", "the source ended or failed while reading");
+            goto fail;
+        }
+        if (check_head(head, pos, st->end, &size, &next, err) != 0) goto fail;
+        if (is_pref(head)) {
+            if (st->pref_index >= 0) {
+                second_pref(pos, err);
+                goto fail;
+            }
+            st->pref_index = (long)st->chunk_index;
+            pref_pos = pos;
+            pref_size = size;
+        }
+        st->chunk_index++;
+        pos = next;
+    }
+    st->chunk_index = 0;
+    st->next_head = 12;
+    if (st->pref_index >= 0) {
+        if (ob3d_window_load(&st->win, pref_pos + 8, pref_size, err) != 0) goto fail;
+        window_reader(st, pref_pos + 8, pref_pos + 8 + pref_size, &r, err);
+        r.arena = st->keep;
+        if (decode_pref(&r, 0, &st->pref, &st->settings) != 0) {
+            if (err->has_offset) err->offset += st->win.base;
+            goto fail;
+        }
+    }
+    *out = st;
+    return 0;
+fail:
+    ob3d_stream_close(st);
+    return -1;
+}
+
+const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st) { return &st->settings; }
+
+uint64_t ob3d_stream_form_size(const ob3d_stream *st) { return st->end - 8u; }
+
+/* The next record of the counted chunk being streamed. */
+static int next_record(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
+    const counted_info *info = st->counted;
+    uint64_t left = st->body_end - st->rec_pos;
+    size_t want = left < OB3D_STREAM_WINDOW ? (size_t)left : OB3D_STREAM_WINDOW;
+    size_t ahead = want < OB3D_STREAM_AHEAD ? want : OB3D_STREAM_AHEAD;
+    ob3d_reader r;
+    if (st->rec_pos < st->win.base || st->rec_pos - st->win.base > st->win.len ||
+        st->win.len - (size_t)(st->rec_pos - st->win.base) < ahead) {
+        if (ob3d_window_load(&st->win, st->rec_pos, want, err) != 0) return stream_fail(st, err);
+    }
+    for (;;) {
+        ob3d_arena_reset(st->scratch);
+        memset(&st->record, 0, info->record_size);
+        window_reader(st, st->rec_pos, st->body_end, &r, err);
+        if (decode_record(info->kind, &r, &st->settings, &st->record, st->next_record) == 0) break;
+        if (!r.starved) return window_fail(st, err);
+        /* the record runs past the window: hold more of it and decode it again */
+        {
+            size_t held = st->win.len - (size_t)(st->rec_pos - st->win.base);
+            size_t more = held > SIZE_MAX / 2 ? SIZE_MAX : held * 2;
+            if (more < OB3D_STREAM_WINDOW) more = OB3D_STREAM_WINDOW;
+            if (more > left) more = (size_t)left;
+            if (ob3d_window_load(&st->win, st->rec_pos, more, err) != 0) return stream_fail(st, err);
+        }
+    }
+    memset(item, 0, sizeof *item);
+    item->kind = OB3D_ITEM_RECORD;
+    item->chunk_index = st->current;
+    memcpy(item->id, st->chunk.id, 4);
+    item->chunk_kind = info->kind;
+    item->offset = st->rec_pos;
+    item->index = st->next_record;
+    item->record.any = &st->record;
+    st->rec_pos = st->win.base + r.pos;
+    st->next_record++;
+    return 1;
+}
+
+int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
+    uint8_t head[8];
+    uint64_t body;
+    uint32_t size;
+    ob3d_reader r;
+    memset(err, 0, sizeof *err);
+    if (st->failed) {
+        *err = st->failure;
+        return -1;
+    }
+    if (st->counted != NULL) {
+        if (st->next_record < st->count) return next_record(st, item, err);
+        if (st->rec_pos != st->body_end) {
+            ob3d_fail(err, OB3D_ERR_LEFTOVER_BYTES, st->rec_pos, st->counted->path,
+                      "%lu bytes after the chunk's last record (R13)", (unsigned long)(st->body_end - st->rec_pos));
+            return stream_fail(st, err);
+        }
+        st->counted = NULL;
+    }
+    if (st->next_head >= st->end) return 0;
+    /* the walk has checked every header already */
+    if (st->src.read_at(st->src.ctx, st->next_head, head, 8) != 8) {
+        ob3d_fail(err, OB3D_ERR_TRUNCATED, st->next_head, "/container", "the source ended or failed while reading");
+        return stream_fail(st, err);
+    }
+    size = be32(head + 4);
+    body = st->next_head + 8;
+    memset(item, 0, sizeof *item);
+    item->kind = OB3D_ITEM_CHUNK;
+    item->chunk_index = st->current = st->chunk_index++;
+    memcpy(item->id, head, 4);
+    item->offset = st->next_head;
+    item->size = size;
+    st->next_head = body + size + (size & 1u);
+    ob3d_arena_reset(st->scratch);
+    memset(&st->chunk, 0, sizeof st->chunk);
+    memcpy(st->chunk.id, head, 4);
+    st->chunk.kind = kind_of(head);
+    item->chunk_kind = st->chunk.kind;
+    if ((long)item->chunk_index == st->pref_index) {
+        item->chunk = &st->pref;
+        return 1;
+    }
+    st->counted = counted_of(st->chunk.kind);
+    if (st->counted != NULL) {
+        size_t want = size < OB3D_STREAM_WINDOW ? size : OB3D_STREAM_WINDOW;
+        if (ob3d_window_load(&st->win, body, want, err) != 0) return stream_fail(st, err);
+        window_reader(st, body, body + size, &r, err);
+        if (ob3d_rd_u32(&r, &st->count, st->counted->count_path) != 0 ||
+            ob3d_rd_check_count(&r, st->count, st->counted->min_size, st->counted->path, st->counted->count_name) != 0)
+            return window_fail(st, err);
+        st->next_record = 0;
+        st->rec_pos = body + 4;
+        st->body_end = body + size;
+        item->records = st->count;
+        return 1;
+    }
+    /* a chunk without records comes whole */
+    if (ob3d_window_load(&st->win, body, size, err) != 0) return stream_fail(st, err);
+    if (st->chunk.kind == OB3D_CHUNK_RAW) {
+        st->chunk.u.raw.len = size;
+        st->chunk.u.raw.data = st->win.buf;
+    } else {
+        size_t t;
+        window_reader(st, body, body + size, &r, err);
+        for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
+            if (chunk_table[t].kind == st->chunk.kind) break;
+        }
+        if (chunk_table[t].decode(&r, &st->settings, &st->chunk) != 0) return window_fail(st, err);
+    }
+    item->chunk = &st->chunk;
+    return 1;
 }
 
 /* ------------------------------------------------------------ tag encoders */
@@ -4427,4 +4878,339 @@ int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
     ob3d_buf_patch_u32(b, start + 4, (uint32_t)(b->len - start - 8));
     if (b->failed) return ob3d_fail_model(err, NULL, "out of memory");
     return 0;
+}
+
+/* ------------------------------------------------------------ streaming encode */
+
+static int encode_record(ob3d_chunk_kind kind, ob3d_buf *b, const void *rec, const ob3d_settings *s,
+                         ob3d_error *err) {
+    switch (kind) {
+    case OB3D_CHUNK_MACR: {
+        return er_macr(b, (const ob3d_macr_record *)rec, s, NULL, err);
+    }
+    case OB3D_CHUNK_SBAS: {
+        return er_sbas(b, (const ob3d_sbas_record *)rec, s, NULL, err);
+    }
+    case OB3D_CHUNK_TRGB: {
+        return er_trgb(b, (const ob3d_trgb_record *)rec, s, NULL, err);
+    }
+    case OB3D_CHUNK_VERT: {
+        rec_state state;
+        state_init(&state);
+        return er_vert(b, (const ob3d_vert_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_EDGE: {
+        rec_state state;
+        state_init(&state);
+        return er_edge(b, (const ob3d_edge_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_SPLN: {
+        rec_state state;
+        state_init(&state);
+        return er_spln(b, (const ob3d_spln_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_PRIM: {
+        rec_state state;
+        state_init(&state);
+        return er_prim(b, (const ob3d_prim_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_HIER: {
+        rec_state state;
+        state_init(&state);
+        return er_hier(b, (const ob3d_hier_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_ATTR: {
+        rec_state state;
+        state_init(&state);
+        return er_attr(b, (const ob3d_attr_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_TXTR: {
+        rec_state state;
+        state_init(&state);
+        return er_txtr(b, (const ob3d_txtr_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_OBSV: {
+        rec_state state;
+        state_init(&state);
+        return er_obsv(b, (const ob3d_obsv_record *)rec, s, &state, err);
+    }
+    case OB3D_CHUNK_DISP: {
+        rec_state state;
+        state_init(&state);
+        return er_disp(b, (const ob3d_disp_record *)rec, s, &state, err);
+    }
+    default:
+        break;
+    }
+    return ob3d_fail_model(err, NULL, "not a chunk of records");
+}
+
+int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err) {
+    size_t bad_line = 0;
+    char msg[256];
+    if (pref == NULL) {
+        default_settings(out);
+        return 0;
+    }
+    if (settings_from_text(&pref->prefs, out, &bad_line, msg, sizeof msg) != 0)
+        return ob3d_fail_model(err, "Prefs", "%s", msg);
+    return 0;
+}
+
+int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob3d_settings *s, uint64_t *size,
+                     ob3d_error *err) {
+    ob3d_buf b = {NULL, 0, 0, 0};
+    int rc = encode_record(kind, &b, record, s, err);
+    if (rc == 0 && b.failed) rc = ob3d_fail_model(err, NULL, "out of memory");
+    *size = b.len;
+    ob3d_buf_free(&b);
+    return rc;
+}
+
+int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err) {
+    ob3d_buf b = {NULL, 0, 0, 0};
+    int rc = encode_chunk(&b, chunk, s, err);
+    if (rc == 0 && b.failed) rc = ob3d_fail_model(err, NULL, "out of memory");
+    *size = b.len;
+    ob3d_buf_free(&b);
+    return rc;
+}
+
+/* Bytes gathered before they go to the sink. */
+#define OB3D_WRITER_FLUSH ((size_t)64 * 1024)
+
+struct ob3d_writer {
+    ob3d_sink sink;
+    ob3d_buf buf;      /* written, not yet given to the sink */
+    uint64_t flushed;  /* given to the sink */
+    uint64_t form_declared;
+    ob3d_settings settings;
+    uint32_t chunks;
+    int failed;
+    int seen_pref;
+    /* the chunk of records being written */
+    const counted_info *counted;
+    uint64_t chunk_at, size_declared, count_declared;
+    uint32_t records;
+};
+
+static uint64_t writer_pos(const ob3d_writer *w) { return w->flushed + w->buf.len; }
+
+static int writer_fail(ob3d_writer *w, ob3d_error *err) {
+    (void)err;
+    w->failed = 1;
+    return -1;
+}
+
+static int writer_flush(ob3d_writer *w, size_t threshold, ob3d_error *err) {
+    if (w->buf.failed) {
+        ob3d_fail_model(err, NULL, "out of memory");
+        return writer_fail(w, err);
+    }
+    if (w->buf.len < threshold || w->buf.len == 0) return 0;
+    if (w->sink.write(w->sink.ctx, w->buf.data, w->buf.len) != 0) {
+        ob3d_fail_model(err, NULL, "the sink failed while writing");
+        return writer_fail(w, err);
+    }
+    w->flushed += w->buf.len;
+    w->buf.len = 0;
+    return 0;
+}
+
+/* Put a size or count at a place already written, in the buffer or through the sink. */
+static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err) {
+    uint8_t p[4];
+    if (at >= w->flushed) {
+        ob3d_buf_patch_u32(&w->buf, (size_t)(at - w->flushed), v);
+        return 0;
+    }
+    p[0] = (uint8_t)(v >> 24);
+    p[1] = (uint8_t)(v >> 16);
+    p[2] = (uint8_t)(v >> 8);
+    p[3] = (uint8_t)v;
+    if (w->sink.write_at == NULL || w->sink.write_at(w->sink.ctx, w->sink.origin + at, p, 4) != 0) {
+        ob3d_fail_model(err, NULL, "the sink failed while patching a size");
+        return writer_fail(w, err);
+    }
+    return 0;
+}
+
+static int writer_usable(ob3d_writer *w, int in_records, ob3d_error *err) {
+    memset(err, 0, sizeof *err);
+    if (w->failed) return ob3d_fail_model(err, NULL, "the writer has failed before");
+    if (in_records && w->counted == NULL) return ob3d_fail_model(err, NULL, "no chunk of records is open");
+    if (!in_records && w->counted != NULL) {
+        ob3d_fail_model(err, NULL, "the chunk of records is still open");
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return -1;
+    }
+    return 0;
+}
+
+int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_settings *settings, ob3d_writer **out,
+                     ob3d_error *err) {
+    ob3d_writer *w;
+    memset(err, 0, sizeof *err);
+    *out = NULL;
+    if (form_size == OB3D_UNKNOWN && sink->write_at == NULL)
+        return ob3d_fail_model(err, NULL, "a sink that cannot seek needs the FORM size beforehand");
+    if (form_size != OB3D_UNKNOWN && (form_size < 4 || form_size > 0xFFFFFFFFu))
+        return ob3d_fail_model(err, NULL, "a FORM size must be 4 .. 2^32-1");
+    w = (ob3d_writer *)calloc(1, sizeof *w);
+    if (w == NULL) return ob3d_fail_model(err, NULL, "out of memory");
+    w->sink = *sink;
+    w->form_declared = form_size;
+    if (settings != NULL) {
+        w->settings = *settings;
+    } else {
+        default_settings(&w->settings);
+    }
+    ob3d_buf_put(&w->buf, "FORM", 4);
+    ob3d_buf_u32(&w->buf, form_size == OB3D_UNKNOWN ? 0u : (uint32_t)form_size);
+    ob3d_buf_put(&w->buf, "OB3D", 4);
+    *out = w;
+    return 0;
+}
+
+int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) {
+    size_t at;
+    uint64_t size;
+    if (writer_usable(w, 0, err) != 0) return -1;
+    if (chunk->kind == OB3D_CHUNK_PREF) {
+        /* its settings size the floats of every chunk, also of those before it (R4) */
+        ob3d_settings mine;
+        if (w->seen_pref) {
+            ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");
+        } else if (chunk->u.pref != NULL &&
+                   ob3d_settings_from_pref(chunk->u.pref, &mine, err) == 0) {
+            if (w->chunks != 0 && memcmp(&mine, &w->settings, sizeof mine) != 0) {
+                ob3d_fail_model(err, NULL, "PREF's settings differ from those the chunks before it were written with "
+                                           "(R4): give them to ob3d_writer_open");
+            } else {
+                w->settings = mine;
+            }
+        }
+        w->seen_pref = 1;
+        if (err->category != OB3D_ERR_NONE) {
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+            return -1;
+        }
+    }
+    at = w->buf.len;
+    ob3d_buf_put(&w->buf, chunk->id, 4);
+    ob3d_buf_u32(&w->buf, 0);
+    if (encode_chunk(&w->buf, chunk, &w->settings, err) != 0) {
+        w->buf.len = at;
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return -1;
+    }
+    size = w->buf.len - at - 8;
+    if (size > 0xFFFFFFFFu) {
+        w->buf.len = at;
+        ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return -1;
+    }
+    ob3d_buf_patch_u32(&w->buf, at + 4, (uint32_t)size);
+    if (size & 1u) ob3d_buf_u8(&w->buf, 0);
+    w->chunks++;
+    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+}
+
+int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err) {
+    size_t t;
+    if (writer_usable(w, 0, err) != 0) return -1;
+    w->counted = counted_of(kind);
+    if (w->counted == NULL) {
+        ob3d_fail_model(err, NULL, "not a chunk of records");
+    } else if ((count == OB3D_UNKNOWN || size == OB3D_UNKNOWN) && w->sink.write_at == NULL) {
+        ob3d_fail_model(err, NULL, "a sink that cannot seek needs the chunk's size and count beforehand");
+    } else if ((count != OB3D_UNKNOWN && count > 0xFFFFFFFFu) || (size != OB3D_UNKNOWN && size > 0xFFFFFFFFu)) {
+        ob3d_fail_model(err, NULL, "a declared count or size beyond 2^32-1");
+    }
+    if (err->category != OB3D_ERR_NONE) {
+        w->counted = NULL;
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return -1;
+    }
+    for (t = 0; chunk_table[t].kind != kind; t++) {
+    }
+    w->chunk_at = writer_pos(w);
+    w->size_declared = size;
+    w->count_declared = count;
+    w->records = 0;
+    ob3d_buf_put(&w->buf, chunk_table[t].id, 4);
+    ob3d_buf_u32(&w->buf, size == OB3D_UNKNOWN ? 0u : (uint32_t)size);
+    ob3d_buf_u32(&w->buf, count == OB3D_UNKNOWN ? 0u : (uint32_t)count);
+    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+}
+
+int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err) {
+    size_t at;
+    if (writer_usable(w, 1, err) != 0) return -1;
+    if (w->count_declared != OB3D_UNKNOWN && w->records >= w->count_declared) {
+        ob3d_fail_model(err, NULL, "more records than the %lu declared", (unsigned long)w->count_declared);
+    } else if (w->records == 0xFFFFFFFFu) {
+        ob3d_fail_model(err, NULL, "a chunk holds at most 2^32-1 records");
+    } else {
+        at = w->buf.len;
+        if (encode_record(w->counted->kind, &w->buf, record, &w->settings, err) != 0) {
+            w->buf.len = at;
+            ob3d_err_within(err, "/records/%lu", (unsigned long)w->records);
+        }
+    }
+    if (err->category != OB3D_ERR_NONE) {
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return -1;
+    }
+    w->records++;
+    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+}
+
+int ob3d_writer_end(ob3d_writer *w, ob3d_error *err) {
+    uint64_t size;
+    if (writer_usable(w, 1, err) != 0) return -1;
+    size = writer_pos(w) - w->chunk_at - 8;
+    if (size > 0xFFFFFFFFu) {
+        ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+    } else if (w->size_declared != OB3D_UNKNOWN && size != w->size_declared) {
+        ob3d_fail_model(err, NULL, "%lu bytes written, %lu declared", (unsigned long)size,
+                        (unsigned long)w->size_declared);
+    } else if (w->count_declared != OB3D_UNKNOWN && w->records != w->count_declared) {
+        ob3d_fail_model(err, NULL, "%lu records written, %lu declared", (unsigned long)w->records,
+                        (unsigned long)w->count_declared);
+    }
+    if (err->category != OB3D_ERR_NONE) {
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        return writer_fail(w, err);
+    }
+    if (w->size_declared == OB3D_UNKNOWN && writer_patch(w, w->chunk_at + 4, (uint32_t)size, err) != 0) return -1;
+    if (w->count_declared == OB3D_UNKNOWN && writer_patch(w, w->chunk_at + 8, w->records, err) != 0) return -1;
+    if (size & 1u) ob3d_buf_u8(&w->buf, 0);
+    w->counted = NULL;
+    w->chunks++;
+    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+}
+
+int ob3d_writer_close(ob3d_writer *w, ob3d_error *err) {
+    int rc = -1;
+    uint64_t size;
+    if (w == NULL) return 0;
+    if (writer_usable(w, 0, err) != 0) goto done;
+    size = writer_pos(w) - 8;
+    if (size > 0xFFFFFFFFu) {
+        ob3d_fail_model(err, "chunks", "a FORM larger than 4 GiB cannot be framed");
+        goto done;
+    }
+    if (w->form_declared != OB3D_UNKNOWN && size != w->form_declared) {
+        ob3d_fail_model(err, "chunks", "%lu FORM bytes written, %lu declared", (unsigned long)size,
+                        (unsigned long)w->form_declared);
+        goto done;
+    }
+    if (w->form_declared == OB3D_UNKNOWN && writer_patch(w, 4, (uint32_t)size, err) != 0) goto done;
+    rc = writer_flush(w, 0, err);
+done:
+    ob3d_buf_free(&w->buf);
+    free(w);
+    return rc;
 }

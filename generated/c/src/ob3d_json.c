@@ -6,7 +6,6 @@
 
 #include <string.h>
 
-#define OB3D_JSON_FORMAT "OB3D-JSON/1"
 
 /* ------------------------------------------------------------ writing */
 
@@ -1631,176 +1630,216 @@ static void jc_pref(ob3d_buf *b, const ob3d_pref_chunk *c) {
     ob3d_buf_u8(b, '}');
 }
 
+static void jr_macr(ob3d_buf *b, const ob3d_macr_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"name\":");
+    ob3d_json_string(b, rec->name.bytes, rec->name.len);
+    ob3d_buf_str(b, ",\"Macro\":");
+    ob3d_json_string(b, rec->macro.bytes, rec->macro.len);
+    ob3d_buf_u8(b, '}');
+}
+
 static void jc_macr(ob3d_buf *b, const ob3d_macr_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"MACR\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_macr_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"name\":");
-        ob3d_json_string(b, rec->name.bytes, rec->name.len);
-        ob3d_buf_str(b, ",\"Macro\":");
-        ob3d_json_string(b, rec->macro.bytes, rec->macro.len);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_macr(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_sbas(ob3d_buf *b, const ob3d_sbas_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"basisnum\":");
+    ob3d_json_uint(b, (uint64_t)rec->basisnum);
+    ob3d_buf_str(b, ",\"step\":");
+    ob3d_json_uint(b, (uint64_t)rec->step);
+    ob3d_buf_str(b, ",\"Basis\":");
+    {
+        uint32_t k;
+        ob3d_buf_u8(b, '[');
+        for (k = 0; k < 16u; k++) {
+            if (k) ob3d_buf_u8(b, ',');
+            ob3d_json_float(b, &rec->basis[k]);
+        }
+        ob3d_buf_u8(b, ']');
+    }
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_sbas(ob3d_buf *b, const ob3d_sbas_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"SBAS\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_sbas_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"basisnum\":");
-        ob3d_json_uint(b, (uint64_t)rec->basisnum);
-        ob3d_buf_str(b, ",\"step\":");
-        ob3d_json_uint(b, (uint64_t)rec->step);
-        ob3d_buf_str(b, ",\"Basis\":");
-        {
-            uint32_t k;
-            ob3d_buf_u8(b, '[');
-            for (k = 0; k < 16u; k++) {
-                if (k) ob3d_buf_u8(b, ',');
-                ob3d_json_float(b, &rec->basis[k]);
-            }
-            ob3d_buf_u8(b, ']');
-        }
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_sbas(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_trgb(ob3d_buf *b, const ob3d_trgb_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"ToRGB\":");
+    {
+        uint32_t k;
+        ob3d_buf_u8(b, '[');
+        for (k = 0; k < rec->to_rgb_count; k++) {
+            if (k) ob3d_buf_u8(b, ',');
+            ob3d_json_float(b, &rec->to_rgb[k]);
+        }
+        ob3d_buf_u8(b, ']');
+    }
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_trgb(ob3d_buf *b, const ob3d_trgb_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"TRGB\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_trgb_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"ToRGB\":");
-        {
-            uint32_t k;
-            ob3d_buf_u8(b, '[');
-            for (k = 0; k < rec->to_rgb_count; k++) {
-                if (k) ob3d_buf_u8(b, ',');
-                ob3d_json_float(b, &rec->to_rgb[k]);
-            }
-            ob3d_buf_u8(b, ']');
-        }
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_trgb(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_vert(ob3d_buf *b, const ob3d_vert_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_vert(ob3d_buf *b, const ob3d_vert_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"VERT\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_vert_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_vert(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_edge(ob3d_buf *b, const ob3d_edge_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"points\":");
+    {
+        uint32_t k;
+        ob3d_buf_u8(b, '[');
+        for (k = 0; k < 2u; k++) {
+            if (k) ob3d_buf_u8(b, ',');
+            ob3d_json_uint(b, (uint64_t)rec->points[k]);
+        }
+        ob3d_buf_u8(b, ']');
+    }
+    ob3d_buf_str(b, ",\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_edge(ob3d_buf *b, const ob3d_edge_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"EDGE\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_edge_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"points\":");
-        {
-            uint32_t k;
-            ob3d_buf_u8(b, '[');
-            for (k = 0; k < 2u; k++) {
-                if (k) ob3d_buf_u8(b, ',');
-                ob3d_json_uint(b, (uint64_t)rec->points[k]);
-            }
-            ob3d_buf_u8(b, ']');
-        }
-        ob3d_buf_str(b, ",\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_edge(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_spln(ob3d_buf *b, const ob3d_spln_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"points\":");
+    {
+        uint32_t k;
+        ob3d_buf_u8(b, '[');
+        for (k = 0; k < rec->points_count; k++) {
+            if (k) ob3d_buf_u8(b, ',');
+            ob3d_json_uint(b, (uint64_t)rec->points[k]);
+        }
+        ob3d_buf_u8(b, ']');
+    }
+    ob3d_buf_str(b, ",\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_spln(ob3d_buf *b, const ob3d_spln_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"SPLN\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_spln_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"points\":");
-        {
-            uint32_t k;
-            ob3d_buf_u8(b, '[');
-            for (k = 0; k < rec->points_count; k++) {
-                if (k) ob3d_buf_u8(b, ',');
-                ob3d_json_uint(b, (uint64_t)rec->points[k]);
-            }
-            ob3d_buf_u8(b, ']');
-        }
-        ob3d_buf_str(b, ",\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_spln(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_prim(ob3d_buf *b, const ob3d_prim_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_prim(ob3d_buf *b, const ob3d_prim_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"PRIM\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_prim_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_prim(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_hier(ob3d_buf *b, const ob3d_hier_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_hier(ob3d_buf *b, const ob3d_hier_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"HIER\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_hier_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_hier(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_attr(ob3d_buf *b, const ob3d_attr_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_attr(ob3d_buf *b, const ob3d_attr_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"ATTR\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_attr_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_attr(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_txtr(ob3d_buf *b, const ob3d_txtr_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"name\":");
+    ob3d_json_string(b, rec->name.bytes, rec->name.len);
+    ob3d_buf_str(b, ",\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_txtr(ob3d_buf *b, const ob3d_txtr_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"TXTR\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_txtr_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"name\":");
-        ob3d_json_string(b, rec->name.bytes, rec->name.len);
-        ob3d_buf_str(b, ",\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_txtr(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
 }
@@ -1812,89 +1851,145 @@ static void jc_back(ob3d_buf *b, const ob3d_back_chunk *c) {
     ob3d_buf_u8(b, '}');
 }
 
+static void jr_obsv(ob3d_buf *b, const ob3d_obsv_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
+}
+
 static void jc_obsv(ob3d_buf *b, const ob3d_obsv_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"OBSV\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_obsv_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_obsv(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+static void jr_disp(ob3d_buf *b, const ob3d_disp_record *rec) {
+    ob3d_buf_u8(b, '{');
+    ob3d_buf_str(b, "\"tags\":");
+    j_tags(b, &rec->tags);
+    ob3d_buf_u8(b, '}');
 }
 
 static void jc_disp(ob3d_buf *b, const ob3d_disp_chunk *c) {
     uint32_t i;
     ob3d_buf_str(b, "{\"id\":\"DISP\",\"records\":[");
     for (i = 0; i < c->count; i++) {
-        const ob3d_disp_record *rec = &c->records[i];
-        ob3d_buf_str(b, i ? ",\n{" : "\n{");
-        ob3d_buf_str(b, "\"tags\":");
-        j_tags(b, &rec->tags);
-        ob3d_buf_u8(b, '}');
+        ob3d_buf_str(b, i ? ",\n" : "\n");
+        jr_disp(b, &c->records[i]);
     }
     ob3d_buf_str(b, c->count ? "\n]}" : "]}");
+}
+
+int ob3d_chunk_to_json(const ob3d_chunk *ch, ob3d_buf *b) {
+    switch (ch->kind) {
+    case OB3D_CHUNK_RAW:
+        ob3d_buf_str(b, "{\"id\":");
+        ob3d_json_string(b, (const uint8_t *)ch->id, 4);
+        ob3d_buf_str(b, ",\"raw\":");
+        ob3d_json_hex(b, ch->u.raw.data, ch->u.raw.len);
+        ob3d_buf_u8(b, '}');
+        break;
+    case OB3D_CHUNK_PREF:
+        jc_pref(b, ch->u.pref);
+        break;
+    case OB3D_CHUNK_MACR:
+        jc_macr(b, ch->u.macr);
+        break;
+    case OB3D_CHUNK_SBAS:
+        jc_sbas(b, ch->u.sbas);
+        break;
+    case OB3D_CHUNK_TRGB:
+        jc_trgb(b, ch->u.trgb);
+        break;
+    case OB3D_CHUNK_VERT:
+        jc_vert(b, ch->u.vert);
+        break;
+    case OB3D_CHUNK_EDGE:
+        jc_edge(b, ch->u.edge);
+        break;
+    case OB3D_CHUNK_SPLN:
+        jc_spln(b, ch->u.spln);
+        break;
+    case OB3D_CHUNK_PRIM:
+        jc_prim(b, ch->u.prim);
+        break;
+    case OB3D_CHUNK_HIER:
+        jc_hier(b, ch->u.hier);
+        break;
+    case OB3D_CHUNK_ATTR:
+        jc_attr(b, ch->u.attr);
+        break;
+    case OB3D_CHUNK_TXTR:
+        jc_txtr(b, ch->u.txtr);
+        break;
+    case OB3D_CHUNK_BACK:
+        jc_back(b, ch->u.back);
+        break;
+    case OB3D_CHUNK_OBSV:
+        jc_obsv(b, ch->u.obsv);
+        break;
+    case OB3D_CHUNK_DISP:
+        jc_disp(b, ch->u.disp);
+        break;
+    }
+    return b->failed ? -1 : 0;
+}
+
+int ob3d_record_to_json(ob3d_chunk_kind kind, const void *record, ob3d_buf *b) {
+    switch (kind) {
+    case OB3D_CHUNK_MACR:
+        jr_macr(b, (const ob3d_macr_record *)record);
+        break;
+    case OB3D_CHUNK_SBAS:
+        jr_sbas(b, (const ob3d_sbas_record *)record);
+        break;
+    case OB3D_CHUNK_TRGB:
+        jr_trgb(b, (const ob3d_trgb_record *)record);
+        break;
+    case OB3D_CHUNK_VERT:
+        jr_vert(b, (const ob3d_vert_record *)record);
+        break;
+    case OB3D_CHUNK_EDGE:
+        jr_edge(b, (const ob3d_edge_record *)record);
+        break;
+    case OB3D_CHUNK_SPLN:
+        jr_spln(b, (const ob3d_spln_record *)record);
+        break;
+    case OB3D_CHUNK_PRIM:
+        jr_prim(b, (const ob3d_prim_record *)record);
+        break;
+    case OB3D_CHUNK_HIER:
+        jr_hier(b, (const ob3d_hier_record *)record);
+        break;
+    case OB3D_CHUNK_ATTR:
+        jr_attr(b, (const ob3d_attr_record *)record);
+        break;
+    case OB3D_CHUNK_TXTR:
+        jr_txtr(b, (const ob3d_txtr_record *)record);
+        break;
+    case OB3D_CHUNK_OBSV:
+        jr_obsv(b, (const ob3d_obsv_record *)record);
+        break;
+    case OB3D_CHUNK_DISP:
+        jr_disp(b, (const ob3d_disp_record *)record);
+        break;
+    default:
+        return -1;
+    }
+    return b->failed ? -1 : 0;
 }
 
 int ob3d_to_json(const ob3d_doc *doc, ob3d_buf *b) {
     uint32_t k;
     ob3d_buf_str(b, "{\"format\":\"" OB3D_JSON_FORMAT "\",\"chunks\":[");
     for (k = 0; k < doc->count; k++) {
-        const ob3d_chunk *ch = &doc->chunks[k];
         ob3d_buf_str(b, k ? ",\n" : "\n");
-        switch (ch->kind) {
-        case OB3D_CHUNK_RAW:
-            ob3d_buf_str(b, "{\"id\":");
-            ob3d_json_string(b, (const uint8_t *)ch->id, 4);
-            ob3d_buf_str(b, ",\"raw\":");
-            ob3d_json_hex(b, ch->u.raw.data, ch->u.raw.len);
-            ob3d_buf_u8(b, '}');
-            break;
-        case OB3D_CHUNK_PREF:
-            jc_pref(b, ch->u.pref);
-            break;
-        case OB3D_CHUNK_MACR:
-            jc_macr(b, ch->u.macr);
-            break;
-        case OB3D_CHUNK_SBAS:
-            jc_sbas(b, ch->u.sbas);
-            break;
-        case OB3D_CHUNK_TRGB:
-            jc_trgb(b, ch->u.trgb);
-            break;
-        case OB3D_CHUNK_VERT:
-            jc_vert(b, ch->u.vert);
-            break;
-        case OB3D_CHUNK_EDGE:
-            jc_edge(b, ch->u.edge);
-            break;
-        case OB3D_CHUNK_SPLN:
-            jc_spln(b, ch->u.spln);
-            break;
-        case OB3D_CHUNK_PRIM:
-            jc_prim(b, ch->u.prim);
-            break;
-        case OB3D_CHUNK_HIER:
-            jc_hier(b, ch->u.hier);
-            break;
-        case OB3D_CHUNK_ATTR:
-            jc_attr(b, ch->u.attr);
-            break;
-        case OB3D_CHUNK_TXTR:
-            jc_txtr(b, ch->u.txtr);
-            break;
-        case OB3D_CHUNK_BACK:
-            jc_back(b, ch->u.back);
-            break;
-        case OB3D_CHUNK_OBSV:
-            jc_obsv(b, ch->u.obsv);
-            break;
-        case OB3D_CHUNK_DISP:
-            jc_disp(b, ch->u.disp);
-            break;
-        }
+        ob3d_chunk_to_json(&doc->chunks[k], b);
     }
     ob3d_buf_str(b, doc->count ? "\n]}\n" : "]}\n");
     return b->failed ? -1 : 0;

@@ -61,6 +61,20 @@ void ob3d_arena_free(ob3d_arena *a) {
 
 size_t ob3d_arena_used(const ob3d_arena *a) { return a->total; }
 
+void ob3d_arena_reset(ob3d_arena *a) {
+    ob3d_block *b;
+    if (a->head == NULL) return;
+    b = a->head->next;
+    while (b != NULL) {
+        ob3d_block *next = b->next;
+        free(b);
+        b = next;
+    }
+    a->head->next = NULL;
+    a->head->used = 0;
+    a->total = 0;
+}
+
 /* ------------------------------------------------------------ errors */
 
 int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, const char *path, const char *fmt,
@@ -305,12 +319,16 @@ static uint32_t be32(const uint8_t *p) {
 static uint64_t be64(const uint8_t *p) { return ((uint64_t)be32(p) << 32) | be32(p + 4); }
 
 int ob3d_rd_short(ob3d_reader *r, size_t n, const char *path) {
+    if (r->end < r->limit) {
+        r->starved = 1; /* the chunk goes on past the window: not an error yet */
+        return -1;
+    }
     return ob3d_fail(r->err, OB3D_ERR_TRUNCATED, r->pos, path, "%lu bytes needed, %lu left in the chunk",
                      (unsigned long)n, (unsigned long)(r->end - r->pos));
 }
 
 int ob3d_rd_too_many(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
-    uint64_t left = (uint64_t)(r->end - r->pos);
+    uint64_t left = (uint64_t)(r->limit - r->pos);
     return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left", what,
                      (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
 }
@@ -349,10 +367,11 @@ OB3D_READ_INTS(ob3d_rd_i32s, int32_t, 4u, get_i32)
 
 int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
     uint8_t *p;
-    if ((uint64_t)n > (uint64_t)(r->end - r->pos)) {
+    if ((uint64_t)n > (uint64_t)(r->limit - r->pos)) {
         return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "text of %lu bytes, %lu left in the chunk",
-                         (unsigned long)n, (unsigned long)(r->end - r->pos));
+                         (unsigned long)n, (unsigned long)(r->limit - r->pos));
     }
+    if ((uint64_t)n > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, n, path);
     p = (uint8_t *)alloc_array(r, n, 1, path);
     if (p == NULL) return -1;
     if (n) memcpy(p, r->buf + r->pos, n);
@@ -464,6 +483,174 @@ int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floa
     if (p == NULL) return -1;
     *out = p;
     return ob3d_rd_floats(r, enc, n, p, path);
+}
+
+/* ------------------------------------------------------------ streaming I/O */
+
+typedef struct memory_source {
+    const uint8_t *data;
+    size_t len;
+} memory_source;
+
+static size_t memory_read_at(void *ctx, uint64_t offset, uint8_t *buf, size_t n) {
+    const memory_source *m = (const memory_source *)ctx;
+    if (offset >= m->len) return 0;
+    if (n > m->len - (size_t)offset) n = m->len - (size_t)offset;
+    memcpy(buf, m->data + offset, n);
+    return n;
+}
+
+int ob3d_source_memory(const uint8_t *data, size_t len, ob3d_source *out, ob3d_error *err) {
+    memory_source *m = (memory_source *)malloc(sizeof *m);
+    if (m == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    m->data = data;
+    m->len = len;
+    out->ctx = m;
+    out->read_at = memory_read_at;
+    out->size = len;
+    out->close = free;
+    return 0;
+}
+
+typedef struct file_source {
+    FILE *f;
+    int owned; /* the spool of a stream that could not seek */
+} file_source;
+
+static size_t file_read_at(void *ctx, uint64_t offset, uint8_t *buf, size_t n) {
+    file_source *fs = (file_source *)ctx;
+    /* fseek takes a long: sources beyond LONG_MAX bytes are out of reach of standard C */
+    if (offset > (uint64_t)0x7FFFFFFF && sizeof(long) < 8) return 0;
+    if (fseek(fs->f, (long)offset, SEEK_SET) != 0) return 0;
+    return fread(buf, 1, n, fs->f);
+}
+
+static void file_close(void *ctx) {
+    file_source *fs = (file_source *)ctx;
+    if (fs->owned) fclose(fs->f);
+    free(fs);
+}
+
+int ob3d_source_file(FILE *f, ob3d_source *out, ob3d_error *err) {
+    file_source *fs = (file_source *)malloc(sizeof *fs);
+    long size;
+    if (fs == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    fs->f = f;
+    fs->owned = 0;
+    if (fseek(f, 0, SEEK_END) != 0 || (size = ftell(f)) < 0) {
+        /* a pipe: spool it, so that the chunk walk (R27) can come back */
+        uint8_t chunk[65536];
+        size_t got;
+        FILE *spool = tmpfile();
+        if (spool == NULL) {
+            free(fs);
+            return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+        }
+        while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+            if (fwrite(chunk, 1, got, spool) != got) {
+                fclose(spool);
+                free(fs);
+                return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+            }
+        }
+        fs->f = spool;
+        fs->owned = 1;
+        if (fseek(spool, 0, SEEK_END) != 0 || (size = ftell(spool)) < 0) {
+            file_close(fs);
+            return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+        }
+    }
+    out->ctx = fs;
+    out->read_at = file_read_at;
+    out->size = (uint64_t)size;
+    out->close = file_close;
+    return 0;
+}
+
+void ob3d_source_close(ob3d_source *src) {
+    if (src->close != NULL && src->ctx != NULL) src->close(src->ctx);
+    src->ctx = NULL;
+}
+
+int ob3d_window_load(ob3d_window *w, uint64_t at, size_t n, ob3d_error *err) {
+    size_t keep = 0;
+    if (at >= w->base && at - w->base <= w->len && w->len - (size_t)(at - w->base) >= n && w->buf != NULL) {
+        if (at != w->base) { /* already held: just move the start */
+            keep = w->len - (size_t)(at - w->base);
+            memmove(w->buf, w->buf + (at - w->base), keep);
+            w->base = at;
+            w->len = keep;
+        }
+        return 0;
+    }
+    if (n > w->cap || w->buf == NULL) {
+        size_t cap = w->cap ? w->cap : 65536;
+        uint8_t *grown;
+        while (cap < n) cap = cap > SIZE_MAX / 2 ? n : cap * 2;
+        grown = (uint8_t *)realloc(w->buf, cap);
+        if (grown == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, at, "/container", "out of memory");
+        w->buf = grown;
+        w->cap = cap;
+    }
+    if (at >= w->base && at - w->base < w->len) { /* keep the overlap, read the rest */
+        keep = w->len - (size_t)(at - w->base);
+        memmove(w->buf, w->buf + (at - w->base), keep);
+    }
+    if (w->src->read_at(w->src->ctx, at + keep, w->buf + keep, n - keep) != n - keep) {
+        w->len = 0;
+        return ob3d_fail(err, OB3D_ERR_TRUNCATED, at + keep, "/container", "the source ended or failed while reading");
+    }
+    w->base = at;
+    w->len = n;
+    return 0;
+}
+
+void ob3d_window_free(ob3d_window *w) {
+    free(w->buf);
+    w->buf = NULL;
+    w->cap = w->len = 0;
+}
+
+static int file_write(void *ctx, const uint8_t *data, size_t n) {
+    return fwrite(data, 1, n, (FILE *)ctx) == n ? 0 : -1;
+}
+
+static int file_write_at(void *ctx, uint64_t offset, const uint8_t *data, size_t n) {
+    FILE *f = (FILE *)ctx;
+    long back = ftell(f);
+    if (back < 0 || (offset > (uint64_t)0x7FFFFFFF && sizeof(long) < 8)) return -1;
+    if (fseek(f, (long)offset, SEEK_SET) != 0) return -1;
+    if (fwrite(data, 1, n, f) != n) return -1;
+    return fseek(f, back, SEEK_SET);
+}
+
+void ob3d_sink_file(FILE *f, ob3d_sink *out) {
+    long at = ftell(f);
+    out->ctx = f;
+    out->origin = at >= 0 ? (uint64_t)at : 0;
+    out->write = file_write;
+    /* a pipe or terminal cannot seek: its sizes must be declared beforehand */
+    out->write_at = at >= 0 && fseek(f, at, SEEK_SET) == 0 ? file_write_at : NULL;
+}
+
+static int buf_write(void *ctx, const uint8_t *data, size_t n) {
+    ob3d_buf *b = (ob3d_buf *)ctx;
+    ob3d_buf_put(b, data, n);
+    return b->failed ? -1 : 0;
+}
+
+static int buf_write_at(void *ctx, uint64_t offset, const uint8_t *data, size_t n) {
+    ob3d_buf *b = (ob3d_buf *)ctx;
+    if (offset > b->len || b->len - (size_t)offset < n) return -1;
+    memcpy(b->data + offset, data, n);
+    return 0;
+}
+
+void ob3d_sink_buf(ob3d_buf *b, ob3d_sink *out) {
+    out->ctx = b;
+    out->origin = b->len;
+    out->write = buf_write;
+    out->write_at = buf_write_at;
 }
 
 /* ------------------------------------------------------------ writing */

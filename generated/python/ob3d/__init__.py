@@ -17,7 +17,18 @@ from ._runtime import (
     UInt16,
     UInt32,
 )
-from .codec import Settings, StreamChunk, StreamRecord, decode, encode, settings_of, stream
+from .codec import (
+    Settings,
+    StreamChunk,
+    StreamRecord,
+    Writer,
+    chunk_size,
+    decode,
+    encode,
+    record_size,
+    settings_of,
+    stream,
+)
 from .errors import (
     BadFormError,
     BadModelError,
@@ -29,7 +40,7 @@ from .errors import (
     TruncatedError,
     UnknownTagError,
 )
-from .jsonform import from_json, to_json
+from .jsonform import chunk_to_json, from_json, record_to_json, stream_to_json, to_json
 from .model import Chunk, Document, RawChunk, Tag
 from .schema import ERRATA_LEVEL, SCHEMA_NAME, SCHEMA_VERSION, SPEC_REVISION, TagId
 
@@ -64,10 +75,16 @@ __all__ = [
     "UInt16",
     "UInt32",
     "UnknownTagError",
+    "Writer",
+    "chunk_size",
+    "chunk_to_json",
     "decode",
     "encode",
     "from_json",
+    "record_size",
+    "record_to_json",
     "settings_of",
     "stream",
+    "stream_to_json",
     "to_json",
 ]

@@ -19,7 +19,7 @@ import tempfile
 import warnings
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Any, BinaryIO
+from typing import Any, BinaryIO, NoReturn
 
 from ._runtime import (
     FloatCodec,
@@ -1805,21 +1805,26 @@ def _d_macr(r: Reader, s: Settings) -> MacrChunk:
     return MacrChunk(records)
 
 
+def _er_macr(out: bytearray, t: MacrRecord, s: Settings) -> None:
+    if type(t) is not MacrRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a MacrRecord belongs")
+    v_namelen = len(t.name)
+    put_int(out, v_namelen, 2, False, 'namelen')
+    out += latin1(t.name, 'name')
+    v_macsize = len(t.macro)
+    put_int(out, v_macsize, 4, False, 'macsize')
+    put_int(out, line_count(t.macro, 'Macro'), 2, False, 'maclines')
+    out += latin1(t.macro, 'Macro')
+
+
 def _e_macr(out: bytearray, c: MacrChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_macr
     for i, t in enumerate(c.records):
         try:
-            if type(t) is not MacrRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a MacrRecord belongs")
-            v_namelen = len(t.name)
-            put_int(out, v_namelen, 2, False, 'namelen')
-            out += latin1(t.name, 'name')
-            v_macsize = len(t.macro)
-            put_int(out, v_macsize, 4, False, 'macsize')
-            put_int(out, line_count(t.macro, 'Macro'), 2, False, 'maclines')
-            out += latin1(t.macro, 'Macro')
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -1840,18 +1845,23 @@ def _d_sbas(r: Reader, s: Settings) -> SbasChunk:
     return SbasChunk(records)
 
 
+def _er_sbas(out: bytearray, t: SbasRecord, s: Settings) -> None:
+    if type(t) is not SbasRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a SbasRecord belongs")
+    put_int(out, t.basisnum, 2, False, 'basisnum')
+    put_int(out, t.step, 2, False, 'step')
+    need_len(t.basis, 16, 'Basis')
+    s.coorfloat.write_n(out, t.basis, 'Basis')
+
+
 def _e_sbas(out: bytearray, c: SbasChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_sbas
     for i, t in enumerate(c.records):
         try:
-            if type(t) is not SbasRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a SbasRecord belongs")
-            put_int(out, t.basisnum, 2, False, 'basisnum')
-            put_int(out, t.step, 2, False, 'step')
-            need_len(t.basis, 16, 'Basis')
-            s.coorfloat.write_n(out, t.basis, 'Basis')
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -1872,19 +1882,24 @@ def _d_trgb(r: Reader, s: Settings) -> TrgbChunk:
     return TrgbChunk(records)
 
 
+def _er_trgb(out: bytearray, t: TrgbRecord, s: Settings) -> None:
+    if type(t) is not TrgbRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a TrgbRecord belongs")
+    v_num_colours, rem = divmod(len(t.to_rgb), 3)
+    if rem:
+        raise ModelProblem('length must be a multiple of 3', 'ToRGB')
+    put_int(out, v_num_colours, 2, False, 'NumColours')
+    s.float.write_n(out, t.to_rgb, 'ToRGB')
+
+
 def _e_trgb(out: bytearray, c: TrgbChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_trgb
     for i, t in enumerate(c.records):
         try:
-            if type(t) is not TrgbRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a TrgbRecord belongs")
-            v_num_colours, rem = divmod(len(t.to_rgb), 3)
-            if rem:
-                raise ModelProblem('length must be a multiple of 3', 'ToRGB')
-            put_int(out, v_num_colours, 2, False, 'NumColours')
-            s.float.write_n(out, t.to_rgb, 'ToRGB')
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -1904,16 +1919,21 @@ def _d_vert(r: Reader, s: Settings) -> VertChunk:
     return VertChunk(records)
 
 
+def _er_vert(out: bytearray, t: VertRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not VertRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a VertRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_vert(out: bytearray, c: VertChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_vert
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not VertRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a VertRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -1934,18 +1954,23 @@ def _d_edge(r: Reader, s: Settings) -> EdgeChunk:
     return EdgeChunk(records)
 
 
+def _er_edge(out: bytearray, t: EdgeRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not EdgeRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a EdgeRecord belongs")
+    need_len(t.points, 2, 'points')
+    put_ints(out, t.points, 4, False, 'points')
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_edge(out: bytearray, c: EdgeChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_edge
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not EdgeRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a EdgeRecord belongs")
-            need_len(t.points, 2, 'points')
-            put_ints(out, t.points, 4, False, 'points')
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -1969,20 +1994,25 @@ def _d_spln(r: Reader, s: Settings) -> SplnChunk:
     return SplnChunk(records)
 
 
+def _er_spln(out: bytearray, t: SplnRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not SplnRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a SplnRecord belongs")
+    v_numpts = len(t.points)
+    put_int(out, v_numpts, 4, False, 'numpts')
+    st.spln_numpts = v_numpts
+    put_ints(out, t.points, 4, False, 'points')
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_spln(out: bytearray, c: SplnChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_spln
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not SplnRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a SplnRecord belongs")
-            v_numpts = len(t.points)
-            put_int(out, v_numpts, 4, False, 'numpts')
-            st.spln_numpts = v_numpts
-            put_ints(out, t.points, 4, False, 'points')
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2002,16 +2032,21 @@ def _d_prim(r: Reader, s: Settings) -> PrimChunk:
     return PrimChunk(records)
 
 
+def _er_prim(out: bytearray, t: PrimRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not PrimRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a PrimRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_prim(out: bytearray, c: PrimChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_prim
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not PrimRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a PrimRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2031,16 +2066,21 @@ def _d_hier(r: Reader, s: Settings) -> HierChunk:
     return HierChunk(records)
 
 
+def _er_hier(out: bytearray, t: HierRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not HierRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a HierRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_hier(out: bytearray, c: HierChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_hier
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not HierRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a HierRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2060,16 +2100,21 @@ def _d_attr(r: Reader, s: Settings) -> AttrChunk:
     return AttrChunk(records)
 
 
+def _er_attr(out: bytearray, t: AttrRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not AttrRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a AttrRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_attr(out: bytearray, c: AttrChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_attr
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not AttrRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a AttrRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2091,19 +2136,24 @@ def _d_txtr(r: Reader, s: Settings) -> TxtrChunk:
     return TxtrChunk(records)
 
 
+def _er_txtr(out: bytearray, t: TxtrRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not TxtrRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a TxtrRecord belongs")
+    v_namelen = len(t.name)
+    put_int(out, v_namelen, 2, False, 'namelen')
+    out += latin1(t.name, 'name')
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_txtr(out: bytearray, c: TxtrChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_txtr
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not TxtrRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a TxtrRecord belongs")
-            v_namelen = len(t.name)
-            put_int(out, v_namelen, 2, False, 'namelen')
-            out += latin1(t.name, 'name')
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2137,16 +2187,21 @@ def _d_obsv(r: Reader, s: Settings) -> ObsvChunk:
     return ObsvChunk(records)
 
 
+def _er_obsv(out: bytearray, t: ObsvRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not ObsvRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a ObsvRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_obsv(out: bytearray, c: ObsvChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_obsv
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not ObsvRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a ObsvRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2166,16 +2221,21 @@ def _d_disp(r: Reader, s: Settings) -> DispChunk:
     return DispChunk(records)
 
 
+def _er_disp(out: bytearray, t: DispRecord, s: Settings) -> None:
+    st = _State()
+    if type(t) is not DispRecord:
+        raise ModelProblem(f"a {type(t).__name__} where a DispRecord belongs")
+    _e_tags(out, t.tags, s, st)
+
+
 def _e_disp(out: bytearray, c: DispChunk, s: Settings) -> None:
     if not isinstance(c.records, list):
         raise ModelProblem("records must be a list", "records")
     put_int(out, len(c.records), 4, False, "records")
+    encode_record = _er_disp
     for i, t in enumerate(c.records):
-        st = _State()
         try:
-            if type(t) is not DispRecord:
-                raise ModelProblem(f"a {type(t).__name__} where a DispRecord belongs")
-            _e_tags(out, t.tags, s, st)
+            encode_record(out, t, s)
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
 
@@ -2197,20 +2257,20 @@ _CHUNK_DECODERS: dict[bytes, Callable[[Reader, Settings], Chunk]] = {
     b'DISP': _d_disp,
 }
 
-# counted chunks: (count size, minimum record size, record decoder), for streaming
-_RECORD_DECODERS: dict[bytes, tuple[int, int, Callable[[Reader, Settings, int], Any]]] = {
-    b'MACR': (4, 8, _dr_macr),
-    b'SBAS': (4, 36, _dr_sbas),
-    b'TRGB': (4, 2, _dr_trgb),
-    b'VERT': (4, 4, _dr_vert),
-    b'EDGE': (4, 12, _dr_edge),
-    b'SPLN': (4, 8, _dr_spln),
-    b'PRIM': (4, 4, _dr_prim),
-    b'HIER': (4, 4, _dr_hier),
-    b'ATTR': (4, 4, _dr_attr),
-    b'TXTR': (4, 6, _dr_txtr),
-    b'OBSV': (4, 4, _dr_obsv),
-    b'DISP': (4, 4, _dr_disp),
+# counted chunks: (count size, minimum record size, count name, record decoder), for streaming
+_RECORD_DECODERS: dict[bytes, tuple[int, int, str, Callable[[Reader, Settings, int], Any]]] = {
+    b'MACR': (4, 8, "NumMacros", _dr_macr),
+    b'SBAS': (4, 36, "NumSBASes", _dr_sbas),
+    b'TRGB': (4, 2, "NumTRGBs", _dr_trgb),
+    b'VERT': (4, 4, "NumVERTs", _dr_vert),
+    b'EDGE': (4, 12, "NumEDGEs", _dr_edge),
+    b'SPLN': (4, 8, "NumSPLNs", _dr_spln),
+    b'PRIM': (4, 4, "NumPRIMs", _dr_prim),
+    b'HIER': (4, 4, "NumHiers", _dr_hier),
+    b'ATTR': (4, 4, "NumATTRs", _dr_attr),
+    b'TXTR': (4, 6, "NumTXTRs", _dr_txtr),
+    b'OBSV': (4, 4, "NumOBSVs", _dr_obsv),
+    b'DISP': (4, 4, "NumDisps", _dr_disp),
 }
 
 _CHUNK_ENCODERS: dict[type, tuple[bytes, Callable[[bytearray, Any, Settings], None]]] = {
@@ -2228,6 +2288,22 @@ _CHUNK_ENCODERS: dict[type, tuple[bytes, Callable[[bytearray, Any, Settings], No
     BackChunk: (b'BACK', _e_back),
     ObsvChunk: (b'OBSV', _e_obsv),
     DispChunk: (b'DISP', _e_disp),
+}
+
+# counted chunks by ID: (count size, record encoder), for the streaming writer
+_RECORD_ENCODERS: dict[str, tuple[int, Callable[[bytearray, Any, Settings], None]]] = {
+    "MACR": (4, _er_macr),
+    "SBAS": (4, _er_sbas),
+    "TRGB": (4, _er_trgb),
+    "VERT": (4, _er_vert),
+    "EDGE": (4, _er_edge),
+    "SPLN": (4, _er_spln),
+    "PRIM": (4, _er_prim),
+    "HIER": (4, _er_hier),
+    "ATTR": (4, _er_attr),
+    "TXTR": (4, _er_txtr),
+    "OBSV": (4, _er_obsv),
+    "DISP": (4, _er_disp),
 }
 
 
@@ -2387,11 +2463,11 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
                         value = dec(Reader(buf, body, body + size), settings)
                 yield StreamChunk(index, name, body - 8, size, value, 0)
                 continue
-            count_size, min_size, decode_record = entry
+            count_size, min_size, count_name, decode_record = entry
             r = Reader(buf, body, body + size)
             path = f"/chunks/{name}"
             count = r.read_int(count_size, False, path + "/count")
-            r.check_count(count, min_size, path, "count")
+            r.check_count(count, min_size, path, count_name)
             yield StreamChunk(index, name, body - 8, size, None, count)
             for i in range(count):
                 yield StreamRecord(index, name, i, decode_record(r, settings, i))
@@ -2434,6 +2510,47 @@ def _release(buf: Any, start: int, upto: int) -> int:
     return max(start, end)
 
 
+def _pref_of(chunk: PrefChunk, index: int) -> Settings:
+    text = chunk.prefs
+    try:
+        return Settings(pref_settings(text if type(text) is str else ""))
+    except PrefValueError as exc:
+        fail_model(f"/chunks/{index}/Prefs", str(exc))
+
+
+def _put_chunk(out: bytearray, chunk: Chunk, settings: Settings, index: int) -> None:
+    """Append one framed chunk (header, body, pad) to out."""
+    start = len(out)
+    if type(chunk) is RawChunk:
+        try:
+            ident = latin1(chunk.id, "id")
+            if len(ident) != 4:
+                raise ModelProblem("a chunk ID is four characters", "id")
+            if not isinstance(chunk.data, (bytes, bytearray)):
+                raise ModelProblem("raw data must be bytes", "raw")
+        except ModelProblem as p:
+            fail_model(f"/chunks/{index}{p.path}", p.message)
+        out += ident + b"\0\0\0\0"
+        out += chunk.data
+    else:
+        entry = _CHUNK_ENCODERS.get(type(chunk))
+        if entry is None:
+            fail_model(f"/chunks/{index}", f"{type(chunk).__name__} is not a chunk")
+        out += entry[0] + b"\0\0\0\0"
+        try:
+            entry[1](out, chunk, settings)
+        except ModelProblem as p:
+            del out[start:]
+            fail_model(f"/chunks/{index}{p.path}", p.message)
+    size = len(out) - start - 8
+    if size > 0xFFFFFFFF:
+        del out[start:]
+        fail_model(f"/chunks/{index}", "a chunk larger than 4 GiB cannot be framed")
+    _U32.pack_into(out, start + 4, size)
+    if size & 1:
+        out.append(0)
+
+
 def encode(doc: Document) -> bytes:
     """Encode a document; counts, sizes and pads come from the data (R13, R24).
 
@@ -2449,41 +2566,210 @@ def encode(doc: Document) -> bytes:
             if seen_pref >= 0:
                 fail_model(f"/chunks/{index}", "a second PREF chunk (R4)")
             seen_pref = index
-            text = chunk.prefs
-            try:
-                settings = Settings(pref_settings(text if type(text) is str else ""))
-            except PrefValueError as exc:
-                fail_model(f"/chunks/{index}/Prefs", str(exc))
+            settings = _pref_of(chunk, index)
     out = bytearray(_FORM + b"\0\0\0\0" + _FORM_TYPE)
     for index, chunk in enumerate(doc.chunks):
-        start = len(out)
-        if type(chunk) is RawChunk:
-            try:
-                ident = latin1(chunk.id, "id")
-                if len(ident) != 4:
-                    raise ModelProblem("a chunk ID is four characters", "id")
-                if not isinstance(chunk.data, (bytes, bytearray)):
-                    raise ModelProblem("raw data must be bytes", "raw")
-            except ModelProblem as p:
-                fail_model(f"/chunks/{index}{p.path}", p.message)
-            out += ident + b"\0\0\0\0"
-            out += chunk.data
-        else:
-            entry = _CHUNK_ENCODERS.get(type(chunk))
-            if entry is None:
-                fail_model(f"/chunks/{index}", f"{type(chunk).__name__} is not a chunk")
-            out += entry[0] + b"\0\0\0\0"
-            try:
-                entry[1](out, chunk, settings)
-            except ModelProblem as p:
-                fail_model(f"/chunks/{index}{p.path}", p.message)
-        size = len(out) - start - 8
-        if size > 0xFFFFFFFF:
-            fail_model(f"/chunks/{index}", "a chunk larger than 4 GiB cannot be framed")
-        _U32.pack_into(out, start + 4, size)
-        if size & 1:
-            out.append(0)
+        _put_chunk(out, chunk, settings, index)
     if len(out) - 8 > 0xFFFFFFFF:
         fail_model("/chunks", "a FORM larger than 4 GiB cannot be framed")
     _U32.pack_into(out, 4, len(out) - 8)
     return bytes(out)
+
+
+# ---------------------------------------------------------------- streaming encode
+
+
+def record_size(chunk_id: str, record: Any, settings: Settings = DEFAULT_SETTINGS) -> int:
+    """The bytes one record of chunk ``chunk_id`` takes, for declaring sizes
+    to a Writer whose destination cannot seek."""
+    entry = _RECORD_ENCODERS.get(chunk_id)
+    if entry is None:
+        fail_model("/", f"{chunk_id!r} is not a chunk of records")
+    out = bytearray()
+    try:
+        entry[1](out, record, settings)
+    except ModelProblem as p:
+        fail_model(p.path or "/", p.message)
+    return len(out)
+
+
+def chunk_size(chunk: Chunk, settings: Settings = DEFAULT_SETTINGS) -> int:
+    """A whole chunk's ckSize.  A chunk of records' ckSize is 4 plus its
+    records' sizes; the FORM's is 4 plus, for each chunk, 8 and its ckSize
+    rounded up to even."""
+    out = bytearray()
+    _put_chunk(out, chunk, settings, 0)
+    return int(_U32.unpack_from(out, 4)[0])
+
+
+_FLUSH_AT = 1 << 16
+
+
+class Writer:
+    """Write a FORM OB3D file chunk by chunk and record by record, in memory
+    independent of its size.
+
+    Sizes and counts left as None are patched when the destination can seek;
+    one that cannot needs them all declared (``record_size`` and
+    ``chunk_size`` compute them), and each is checked against what was
+    written.  ``settings`` size the floats (R4); without them they come from
+    a PREF chunk written first, and a PREF written later must agree with
+    those the chunks before it were written with.
+
+        with open("out.ob3d", "wb") as f, Writer(f) as w:
+            w.chunk(pref)
+            w.begin("VERT")
+            for record in records:
+                w.record(record)
+            w.end()
+    """
+
+    def __init__(self, dest: BinaryIO, form_size: int | None = None, settings: Settings | None = None) -> None:
+        try:
+            self._origin: int | None = dest.tell() if dest.seekable() else None
+        except (OSError, AttributeError, io.UnsupportedOperation):
+            self._origin = None
+        if form_size is None and self._origin is None:
+            fail_model("/", "a destination that cannot seek needs the FORM size beforehand")
+        if form_size is not None and not 4 <= form_size <= 0xFFFFFFFF:
+            fail_model("/", "a FORM size must be 4 .. 2^32-1")
+        self._dest = dest
+        self._form_size = form_size
+        self._settings = settings if settings is not None else DEFAULT_SETTINGS
+        self._buf = bytearray(_FORM + _U32.pack(form_size or 0) + _FORM_TYPE)
+        self._flushed = 0
+        self._chunks = 0
+        self._seen_pref = False
+        self._failed = False
+        self._closed = False
+        # the chunk of records being written
+        self._open: tuple[Callable[[bytearray, Any, Settings], None], int, int | None, int | None] | None = None
+        self._records = 0
+
+    def __enter__(self) -> Writer:
+        return self
+
+    def __exit__(self, kind: object, value: object, tb: object) -> None:
+        if kind is None:
+            self.close()
+
+    @property
+    def settings(self) -> Settings:
+        return self._settings
+
+    def _usable(self, in_records: bool) -> None:
+        if self._failed or self._closed:
+            fail_model("/", "the writer has failed or is closed")
+        if in_records and self._open is None:
+            fail_model("/", "no chunk of records is open")
+        if not in_records and self._open is not None:
+            fail_model(f"/chunks/{self._chunks}", "the chunk of records is still open")
+
+    def _fail(self, path: str, message: str) -> NoReturn:
+        self._failed = True
+        fail_model(path, message)
+
+    def _flush(self, threshold: int = _FLUSH_AT) -> None:
+        if len(self._buf) >= threshold and self._buf:
+            self._dest.write(self._buf)
+            self._flushed += len(self._buf)
+            self._buf = bytearray()
+
+    def _patch(self, at: int, value: int) -> None:
+        if at >= self._flushed:
+            _U32.pack_into(self._buf, at - self._flushed, value)
+            return
+        assert self._origin is not None
+        back = self._dest.tell()
+        self._dest.seek(self._origin + at)
+        self._dest.write(_U32.pack(value))
+        self._dest.seek(back)
+
+    def chunk(self, chunk: Chunk) -> None:
+        """A whole chunk of any kind."""
+        self._usable(False)
+        index = self._chunks
+        if type(chunk) is PrefChunk:
+            if self._seen_pref:
+                fail_model(f"/chunks/{index}", "a second PREF chunk (R4)")
+            mine = _pref_of(chunk, index)
+            if index and mine != self._settings:
+                fail_model(f"/chunks/{index}", "PREF's settings differ from those the chunks before it were "
+                           "written with (R4): give them to Writer")
+            self._settings = mine
+            self._seen_pref = True
+        _put_chunk(self._buf, chunk, self._settings, index)
+        self._chunks += 1
+        self._flush()
+
+    def begin(self, chunk_id: str, count: int | None = None, size: int | None = None) -> None:
+        """Open a chunk of records: its count and ckSize, or None to patch them."""
+        self._usable(False)
+        path = f"/chunks/{self._chunks}"
+        entry = _RECORD_ENCODERS.get(chunk_id)
+        if entry is None:
+            fail_model(path, f"{chunk_id!r} is not a chunk of records")
+        if (count is None or size is None) and self._origin is None:
+            fail_model(path, "a destination that cannot seek needs the chunk's size and count beforehand")
+        if (count is not None and not 0 <= count <= 0xFFFFFFFF) or (size is not None and not 0 <= size <= 0xFFFFFFFF):
+            fail_model(path, "a declared count or size beyond 2^32-1")
+        self._open = (entry[1], self._flushed + len(self._buf), count, size)
+        self._records = 0
+        self._buf += chunk_id.encode("latin-1") + _U32.pack(size or 0) + _U32.pack(count or 0)
+        self._flush()
+
+    def record(self, record: Any) -> None:
+        """One record of the open chunk."""
+        self._usable(True)
+        assert self._open is not None
+        encode_record, _, count, _ = self._open
+        path = f"/chunks/{self._chunks}"
+        if count is not None and self._records >= count:
+            fail_model(path, f"more records than the {count} declared")
+        start = len(self._buf)
+        try:
+            encode_record(self._buf, record, self._settings)
+        except ModelProblem as p:
+            del self._buf[start:]
+            fail_model(f"{path}/records/{self._records}{p.path}", p.message)
+        self._records += 1
+        if len(self._buf) >= _FLUSH_AT:
+            self._flush()
+
+    def end(self) -> None:
+        """Close the chunk of records: declared values are checked, unknown ones patched."""
+        self._usable(True)
+        assert self._open is not None
+        _, at, count, declared = self._open
+        path = f"/chunks/{self._chunks}"
+        size = self._flushed + len(self._buf) - at - 8
+        if size > 0xFFFFFFFF:
+            self._fail(path, "a chunk larger than 4 GiB cannot be framed")
+        if declared is not None and size != declared:
+            self._fail(path, f"{size} bytes written, {declared} declared")
+        if count is not None and self._records != count:
+            self._fail(path, f"{self._records} records written, {count} declared")
+        if declared is None:
+            self._patch(at + 4, size)
+        if count is None:
+            self._patch(at + 8, self._records)
+        if size & 1:
+            self._buf.append(0)
+        self._open = None
+        self._chunks += 1
+        self._flush()
+
+    def close(self) -> None:
+        """Finish the FORM and write the last bytes; the destination stays open."""
+        if self._closed:
+            return
+        self._usable(False)
+        size = self._flushed + len(self._buf) - 8
+        if size > 0xFFFFFFFF:
+            self._fail("/chunks", "a FORM larger than 4 GiB cannot be framed")
+        if self._form_size is not None and size != self._form_size:
+            self._fail("/chunks", f"{size} FORM bytes written, {self._form_size} declared")
+        if self._form_size is None:
+            self._patch(4, size)
+        self._flush(0)
+        self._closed = True

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from ._runtime import (
@@ -25,7 +25,7 @@ from ._runtime import (
     json_text,
     pref_settings,
 )
-from .codec import DEFAULT_SETTINGS, PrefValueError, Settings
+from .codec import DEFAULT_SETTINGS, PrefValueError, Settings, StreamChunk, StreamRecord
 from .model import (
     AttrAmbient,
     AttrAreaLight,
@@ -948,110 +948,110 @@ def _j_pref(c: PrefChunk) -> str:
             + "}")
 
 
+def _jr_macr(t: MacrRecord) -> str:
+    return ("{"
+            + '"name":' + json_string(t.name)
+            + ',"Macro":' + json_string(t.macro)
+            + "}")
+
+
 def _j_macr(c: MacrChunk) -> str:
-    records = [
-        "{"
-        + '"name":' + json_string(t.name)
-        + ',"Macro":' + json_string(t.macro)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"MACR","records":' + _j_records(records) + "}"
+    return '{"id":"MACR","records":' + _j_records([_jr_macr(t) for t in c.records]) + "}"
+
+
+def _jr_sbas(t: SbasRecord) -> str:
+    return ("{"
+            + '"basisnum":' + str(t.basisnum)
+            + ',"step":' + str(t.step)
+            + ',"Basis":' + "[" + ",".join([json_float(x) for x in t.basis]) + "]"
+            + "}")
 
 
 def _j_sbas(c: SbasChunk) -> str:
-    records = [
-        "{"
-        + '"basisnum":' + str(t.basisnum)
-        + ',"step":' + str(t.step)
-        + ',"Basis":' + "[" + ",".join([json_float(x) for x in t.basis]) + "]"
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"SBAS","records":' + _j_records(records) + "}"
+    return '{"id":"SBAS","records":' + _j_records([_jr_sbas(t) for t in c.records]) + "}"
+
+
+def _jr_trgb(t: TrgbRecord) -> str:
+    return ("{"
+            + '"ToRGB":' + "[" + ",".join([json_float(x) for x in t.to_rgb]) + "]"
+            + "}")
 
 
 def _j_trgb(c: TrgbChunk) -> str:
-    records = [
-        "{"
-        + '"ToRGB":' + "[" + ",".join([json_float(x) for x in t.to_rgb]) + "]"
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"TRGB","records":' + _j_records(records) + "}"
+    return '{"id":"TRGB","records":' + _j_records([_jr_trgb(t) for t in c.records]) + "}"
+
+
+def _jr_vert(t: VertRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_vert(c: VertChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"VERT","records":' + _j_records(records) + "}"
+    return '{"id":"VERT","records":' + _j_records([_jr_vert(t) for t in c.records]) + "}"
+
+
+def _jr_edge(t: EdgeRecord) -> str:
+    return ("{"
+            + '"points":' + "[" + ",".join(map(str, t.points)) + "]"
+            + ',"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_edge(c: EdgeChunk) -> str:
-    records = [
-        "{"
-        + '"points":' + "[" + ",".join(map(str, t.points)) + "]"
-        + ',"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"EDGE","records":' + _j_records(records) + "}"
+    return '{"id":"EDGE","records":' + _j_records([_jr_edge(t) for t in c.records]) + "}"
+
+
+def _jr_spln(t: SplnRecord) -> str:
+    return ("{"
+            + '"points":' + "[" + ",".join(map(str, t.points)) + "]"
+            + ',"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_spln(c: SplnChunk) -> str:
-    records = [
-        "{"
-        + '"points":' + "[" + ",".join(map(str, t.points)) + "]"
-        + ',"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"SPLN","records":' + _j_records(records) + "}"
+    return '{"id":"SPLN","records":' + _j_records([_jr_spln(t) for t in c.records]) + "}"
+
+
+def _jr_prim(t: PrimRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_prim(c: PrimChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"PRIM","records":' + _j_records(records) + "}"
+    return '{"id":"PRIM","records":' + _j_records([_jr_prim(t) for t in c.records]) + "}"
+
+
+def _jr_hier(t: HierRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_hier(c: HierChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"HIER","records":' + _j_records(records) + "}"
+    return '{"id":"HIER","records":' + _j_records([_jr_hier(t) for t in c.records]) + "}"
+
+
+def _jr_attr(t: AttrRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_attr(c: AttrChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"ATTR","records":' + _j_records(records) + "}"
+    return '{"id":"ATTR","records":' + _j_records([_jr_attr(t) for t in c.records]) + "}"
+
+
+def _jr_txtr(t: TxtrRecord) -> str:
+    return ("{"
+            + '"name":' + json_string(t.name)
+            + ',"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_txtr(c: TxtrChunk) -> str:
-    records = [
-        "{"
-        + '"name":' + json_string(t.name)
-        + ',"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"TXTR","records":' + _j_records(records) + "}"
+    return '{"id":"TXTR","records":' + _j_records([_jr_txtr(t) for t in c.records]) + "}"
 
 
 def _j_back(c: BackChunk) -> str:
@@ -1060,24 +1060,24 @@ def _j_back(c: BackChunk) -> str:
             + "}")
 
 
+def _jr_obsv(t: ObsvRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
+
+
 def _j_obsv(c: ObsvChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"OBSV","records":' + _j_records(records) + "}"
+    return '{"id":"OBSV","records":' + _j_records([_jr_obsv(t) for t in c.records]) + "}"
+
+
+def _jr_disp(t: DispRecord) -> str:
+    return ("{"
+            + '"tags":' + _j_tags(t.tags)
+            + "}")
 
 
 def _j_disp(c: DispChunk) -> str:
-    records = [
-        "{"
-        + '"tags":' + _j_tags(t.tags)
-        + "}"
-        for t in c.records
-    ]
-    return '{"id":"DISP","records":' + _j_records(records) + "}"
+    return '{"id":"DISP","records":' + _j_records([_jr_disp(t) for t in c.records]) + "}"
 
 
 _CHUNK_JSON: dict[type, Callable[[Any], str]] = {
@@ -1097,16 +1097,65 @@ _CHUNK_JSON: dict[type, Callable[[Any], str]] = {
     DispChunk: _j_disp,
 }
 
+_RECORD_JSON: dict[type, Callable[[Any], str]] = {
+    MacrRecord: _jr_macr,
+    SbasRecord: _jr_sbas,
+    TrgbRecord: _jr_trgb,
+    VertRecord: _jr_vert,
+    EdgeRecord: _jr_edge,
+    SplnRecord: _jr_spln,
+    PrimRecord: _jr_prim,
+    HierRecord: _jr_hier,
+    AttrRecord: _jr_attr,
+    TxtrRecord: _jr_txtr,
+    ObsvRecord: _jr_obsv,
+    DispRecord: _jr_disp,
+}
 
-def _j_chunk(c: Chunk) -> str:
+
+def chunk_to_json(c: Chunk) -> str:
+    """One chunk's line of OB3D-JSON."""
     if type(c) is RawChunk:
         return '{"id":' + json_string(c.id) + ',"raw":"' + c.data.hex() + '"}'
     return _CHUNK_JSON[type(c)](c)
 
 
+def record_to_json(record: Any) -> str:
+    """One record's line of OB3D-JSON."""
+    return _RECORD_JSON[type(record)](record)
+
+
+def stream_to_json(items: Iterable[StreamChunk | StreamRecord]) -> Iterator[str]:
+    """The text ``to_json`` writes for the whole document, in pieces, from
+    the items of ``stream``: memory stays that of one record."""
+    yield '{"format":"' + FORMAT + '","chunks":['
+    chunks = records = 0
+    open_records = False
+    for item in items:
+        if type(item) is StreamChunk:
+            if open_records:
+                yield "\n]}" if records else "]}"
+            yield ",\n" if chunks else "\n"
+            chunks += 1
+            records = 0
+            open_records = item.value is None
+            if item.value is None:
+                yield '{"id":' + json_string(item.id) + ',"records":['
+            else:
+                yield chunk_to_json(item.value)
+        else:
+            assert type(item) is StreamRecord
+            yield ",\n" if records else "\n"
+            records += 1
+            yield record_to_json(item.record)
+    if open_records:
+        yield "\n]}" if records else "]}"
+    yield "\n]}\n" if chunks else "]}\n"
+
+
 def to_json(doc: Document) -> str:
     """The canonical OB3D-JSON text of a document, ending in a newline."""
-    chunks = [_j_chunk(c) for c in doc.chunks]
+    chunks = [chunk_to_json(c) for c in doc.chunks]
     body = "\n" + ",\n".join(chunks) + "\n" if chunks else ""
     return '{"format":"' + FORMAT + '","chunks":[' + body + "]}\n"
 
