@@ -49,7 +49,7 @@ def test_rustdoc_has_no_warnings() -> None:
 def test_cargo_test_passes() -> None:
     done = cargo("test", "--quiet")
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "5 passed" in done.stdout
+    assert "7 passed" in done.stdout  # tests/basic.rs: decoding, errors, streaming and the writer
 
 
 def test_the_library_has_no_dependencies_and_no_unsafe() -> None:

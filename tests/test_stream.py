@@ -1,17 +1,24 @@
-"""Streaming decode (Python): the same records as whole-document decode on the
-whole corpus, the same errors, any stream, and memory independent of size."""
+"""Streaming decode and encode in every codec: the same records and text as
+whole-document decode on the whole corpus, the same errors, any stream,
+records larger than the window, memory independent of size, and writers that
+reproduce every valid file with sizes patched or declared."""
 
 from __future__ import annotations
 
+import io
+import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import ob3d
 import pytest
 from conftest import REPO
 from ob3d_conformance import corpus
+from ob3d_conformance.suite import close, our_codecs
 from ob3dgen.bench import workloads
+from ob3dgen.codecs import PROGRAMS
 
 ENTRIES = corpus.load()
 
@@ -69,3 +76,191 @@ def test_streaming_a_68_mb_mesh_stays_within_64_mib() -> None:
     events, peak_kib = (int(x) for x in out.split())
     assert events == 3_000_005  # PREF, HIER, VERT and PRIM chunks, 1M vertices and 2M triangles
     assert peak_kib < 64 * 1024
+
+
+# ---------------------------------------------------------------- every codec's streaming CLI
+
+CLI_CODECS = ("c", "rust")
+
+
+def _cli(codec: str, *args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess[bytes]:
+    return subprocess.run([str(PROGRAMS[codec]), *args], input=stdin, capture_output=True)
+
+
+@pytest.mark.parametrize("codec", CLI_CODECS)
+def test_the_stream_command_writes_the_decode_text_on_the_whole_corpus(codec: str) -> None:
+    for e in ENTRIES:
+        if e.kind not in ("valid", "invalid"):
+            continue
+        whole = _cli(codec, "decode", str(e.input_path))
+        from_file = _cli(codec, "stream", str(e.input_path))
+        from_pipe = _cli(codec, "stream", "-", stdin=e.input_path.read_bytes())  # spooled: a pipe cannot seek
+        for streamed in (from_file, from_pipe):
+            assert (streamed.returncode, streamed.stdout, streamed.stderr) == (
+                whole.returncode, whole.stdout, whole.stderr), e.name
+        if e.kind == "valid":
+            assert whole.stdout == e.json_path.read_bytes(), e.name
+
+
+@pytest.mark.parametrize("codec", CLI_CODECS)
+def test_restreaming_reproduces_every_valid_file_patched_or_declared(codec: str, tmp_path: Path) -> None:
+    out = tmp_path / "out.ob3d"
+    for e in ENTRIES:
+        if e.kind != "valid":
+            continue
+        patched = _cli(codec, "restream", str(e.input_path), str(out))
+        assert patched.returncode == 0, (e.name, patched.stderr)
+        assert out.read_bytes() == e.input_path.read_bytes(), e.name
+        # standard output into a pipe cannot seek: the writer is given the sizes the input declares
+        declared = subprocess.run(f"{PROGRAMS[codec]} restream {e.input_path} - | cat", shell=True,
+                                  capture_output=True)
+        assert declared.stdout == e.input_path.read_bytes(), (e.name, declared.stderr)
+
+
+# ---------------------------------------------------------------- records larger than the window
+
+
+def _large_records() -> bytes:
+    """Records and chunks far larger than a streaming window (256 KiB), among small ones."""
+    from ob3d import model as m
+
+    points = m.PrimChunk([m.PrimRecord([m.PrimPoints([1, 2, 3])]),
+                          m.PrimRecord([m.PrimPoints(list(range(300_000)))]),
+                          m.PrimRecord([m.PrimPoints([4, 5, 6])])])
+    macro = m.MacrChunk([m.MacrRecord("small", "x\n"), m.MacrRecord("large", ("x" * 9 + "\n") * 60_000)])
+    doc = ob3d.Document([m.PrefChunk("COORFLOAT=IEEESINGLE\n"), points, ob3d.RawChunk("XTRA", bytes(700_001)),
+                         macro])
+    return ob3d.encode(doc)
+
+
+def _breakages(data: bytes) -> list[bytes]:
+    """Cuts and bad counts inside the large records, with the sizes fixed so the framing still holds."""
+    import struct
+
+    out = []
+    prim_at = data.index(b"PRIM")
+    big_count_at = prim_at + 8 + 4 + 24 + 8  # count, the first record (24 bytes), numtags and the tag ID
+    for value in (300_001, 400_000, 0xFFFFFFFF, 299_999):
+        broken = bytearray(data)
+        struct.pack_into(">I", broken, big_count_at, value)
+        out.append(bytes(broken))
+    macr_at = data.index(b"MACR")
+    for cut in (1, 1000, 200_000, 500_000):
+        # shorten the MACR chunk (the last one) from its end, and its FORM and chunk sizes with it
+        broken = bytearray(data[: len(data) - cut])
+        struct.pack_into(">I", broken, 4, len(broken) - 8)
+        struct.pack_into(">I", broken, macr_at + 4, len(broken) - macr_at - 8)
+        out.append(bytes(broken))
+    return out
+
+
+def test_large_records_stream_as_they_decode_in_every_codec() -> None:
+    data = _large_records()
+    assert len(data) > 2_500_000
+    codecs = our_codecs(("python", "c", "rust"))
+    try:
+        for case in [data, *_breakages(data)]:
+            answers = {}
+            for name, codec in codecs.all():
+                whole = codec.request("decode", case)
+                streamed = codec.request("stream", case)
+                assert (streamed.status, streamed.payload) == (whole.status, whole.payload), (name, streamed.text[:200])
+                answers[name] = (whole.status, whole.payload)
+            assert len(set(answers.values())) == 1, {n: a[1][:120] for n, a in answers.items()}
+        assert codecs.members["c"].request("decode", data).status == "ok"
+    finally:
+        close(codecs)
+
+
+# ---------------------------------------------------------------- memory
+
+
+@pytest.mark.parametrize("codec", CLI_CODECS)
+def test_streaming_the_68_mb_mesh_stays_within_64_mib_in_c_and_rust(codec: str) -> None:
+    path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+    done = _cli(codec, "bench", str(path), "stream", "1")
+    assert done.returncode == 0, done.stderr
+    peak = json.loads(done.stdout)["peak_rss_mib"]
+    whole = json.loads(_cli(codec, "bench", str(path), "decode", "1").stdout)["peak_rss_mib"]
+    assert peak < 64 and whole > 4 * peak  # the whole document needs far more: the bound is the stream's
+
+
+# ---------------------------------------------------------------- the Python writer
+
+
+class _Pipe(io.RawIOBase):
+    """A destination that cannot seek."""
+
+    def __init__(self) -> None:
+        self.data = bytearray()
+
+    def writable(self) -> bool:
+        return True
+
+    def write(self, b: Any) -> int:
+        self.data += b
+        return len(b)
+
+
+@pytest.mark.parametrize("entry", [e for e in ENTRIES if e.kind == "valid"], ids=lambda e: e.name)
+def test_the_python_writer_reproduces_every_valid_file(entry: corpus.Entry) -> None:
+    seekable = io.BytesIO()
+    ob3d.copy(entry.input_path, seekable)  # sizes patched
+    assert seekable.getvalue() == entry.input_path.read_bytes()
+    pipe = _Pipe()
+    ob3d.copy(entry.input_path, pipe)  # sizes declared from the source's
+    assert bytes(pipe.data) == entry.input_path.read_bytes()
+
+
+def test_the_python_writer_computes_declares_and_checks_sizes() -> None:
+    from ob3d import model as m
+
+    rec = m.VertRecord([m.VertPosition([ob3d.IeeeSingle(0x3F800000)] * 3)])
+    pref = m.PrefChunk("COORFLOAT=IEEEDOUBLE\n")
+    settings = ob3d.settings_of(ob3d.Document([pref]))
+    assert ob3d.record_size("VERT", rec) == 4 + 4 + 12
+    with pytest.raises(ob3d.BadModelError):
+        ob3d.record_size("VERT", rec, settings)  # single floats where PREF says double
+    assert ob3d.chunk_size(pref) == 2 + 4 + len("COORFLOAT=IEEEDOUBLE\n")
+    # a pipe: the FORM size is needed at once, the chunk's count and size at begin
+    with pytest.raises(ob3d.BadModelError):
+        ob3d.Writer(_Pipe())
+    w = ob3d.Writer(_Pipe(), 36)
+    with pytest.raises(ob3d.BadModelError):
+        w.begin("VERT")
+    w.begin("VERT", 1, 28)
+    w.record(rec)
+    with pytest.raises(ob3d.BadModelError, match="more records than the 1 declared"):
+        w.record(rec)
+    with pytest.raises(ob3d.BadModelError, match="24 bytes written, 28 declared"):
+        w.end()
+    # PREF after other chunks must agree with the settings they were written with
+    w = ob3d.Writer(io.BytesIO())
+    w.begin("VERT")
+    w.record(rec)
+    w.end()
+    with pytest.raises(ob3d.BadModelError, match="PREF's settings differ"):
+        w.chunk(pref)
+    w = ob3d.Writer(io.BytesIO())
+    with pytest.raises(ob3d.BadModelError, match="not a chunk of records"):
+        w.begin("PREF")
+    with pytest.raises(ob3d.BadModelError, match="PrimRecord belongs"):
+        w.begin("PRIM")
+        w.record(rec)
+
+
+def test_the_bench_measures_streaming_and_restreaming_end_to_end(tmp_path: Path) -> None:
+    done = subprocess.run(
+        ["ob3d", "bench", "--sizes", "1000", "--rich", "10", "--stream-sizes", "3000", "--repeat", "1",
+         "--codec", "c", "--codec", "rust", "--codec", "python", "--out", str(tmp_path)],
+        capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    results = json.loads((tmp_path / "results.json").read_text())
+    rows = {(r["workload"], r["codec"], r["op"]) for r in results}
+    for codec in ("c", "rust", "python"):
+        assert {("mesh-3000", codec, "stream"), ("mesh-3000", codec, "restream")} <= rows
+        assert {("mesh-1000", codec, "decode"), ("mesh-1000", codec, "encode")} <= rows
+    assert ("mesh-1000", "floor", "decode") in rows
+    assert all(r["bytes"] > 0 and len(r["times"]) == 1 and r["peak_rss_mib"] > 0 for r in results)
+    assert "| mesh-3000 | rust | restream |" in (tmp_path / "results.md").read_text()
+    assert not list((REPO / "build" / "bench").glob("*.copy"))  # restream copies are checked and removed

@@ -273,7 +273,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return 0
     codecs = args.codec or ["python", "c", "rust", "oracle"]
     sizes = [int(s) for s in args.sizes.split(",")]
-    harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out))
+    stream_sizes = [int(s) for s in args.stream_sizes.split(",") if s]
+    harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out), stream_sizes)
     print((Path(args.out) / "results.md").read_text())
     return 0
 
@@ -331,11 +332,13 @@ def parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
     bench.add_argument("--codec", action="append", choices=["python", "c", "rust", "oracle", "floor"])
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
-    bench.add_argument("--op", choices=["decode", "encode"], default="decode")
+    bench.add_argument("--op", choices=["decode", "encode", "stream", "restream"], default="decode")
     bench.add_argument("--repeat", type=int, default=5)
     bench.add_argument("--json", action="store_true")
     bench.add_argument("--sizes", default="10000,100000,1000000", help="mesh workload vertex counts")
     bench.add_argument("--rich", type=int, default=20000, help="records per chunk of the rich workload")
+    bench.add_argument("--stream-sizes", default="1000000,10000000",
+                       help="mesh vertex counts for streaming decode and restreaming ('' for none)")
     bench.add_argument("--out", default=str(REPO_ROOT / "build" / "bench" / "report"))
     bench.set_defaults(func=cmd_bench)
 

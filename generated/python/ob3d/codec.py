@@ -194,6 +194,10 @@ class Settings:
         self.attfloat: FloatCodec = _kind_codec("ATTFLOAT", values, text_offset)
         self.float: FloatCodec = _kind_codec("FLOAT", values, text_offset)
 
+    def encodings(self) -> tuple[str, ...]:
+        """The variant of each float kind: what decides the bytes (R4)."""
+        return (self.coorfloat.variant, self.timefloat.variant, self.attfloat.variant, self.float.variant, )
+
     def divisor(self, kind: str) -> float:
         """TIMEBASE or ATTBASE for the integer variants of ``kind``; 1 if unset or not a number."""
         var = FLOAT_KINDS[kind][3]
@@ -2423,6 +2427,8 @@ class StreamChunk:
     size: int
     value: Chunk | None
     records: int
+    settings: Settings  # the file's, from its PREF chunk (R4): what a Writer copying it needs
+    form_size: int  # the FORM's ckSize, which a Writer to a destination that cannot seek needs
 
 
 @dataclass(slots=True)
@@ -2448,6 +2454,7 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
     """
     with _mapped(source) as buf:
         heads, pref_index, settings, pref_chunk = _walk(buf)
+        form_size = len(buf) - 8  # the walk has checked that the FORM fills the input
         released = 0
         for index, (ident, body, size) in enumerate(heads):
             name = ident.decode("latin-1")
@@ -2461,14 +2468,14 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
                         value = RawChunk(name, bytes(buf[body:body + size]))
                     else:
                         value = dec(Reader(buf, body, body + size), settings)
-                yield StreamChunk(index, name, body - 8, size, value, 0)
+                yield StreamChunk(index, name, body - 8, size, value, 0, settings, form_size)
                 continue
             count_size, min_size, count_name, decode_record = entry
             r = Reader(buf, body, body + size)
             path = f"/chunks/{name}"
             count = r.read_int(count_size, False, path + "/count")
             r.check_count(count, min_size, path, count_name)
-            yield StreamChunk(index, name, body - 8, size, None, count)
+            yield StreamChunk(index, name, body - 8, size, None, count, settings, form_size)
             for i in range(count):
                 yield StreamRecord(index, name, i, decode_record(r, settings, i))
                 if r.pos - released > _RELEASE_EVERY:
@@ -2625,10 +2632,7 @@ class Writer:
     """
 
     def __init__(self, dest: BinaryIO, form_size: int | None = None, settings: Settings | None = None) -> None:
-        try:
-            self._origin: int | None = dest.tell() if dest.seekable() else None
-        except (OSError, AttributeError, io.UnsupportedOperation):
-            self._origin = None
+        self._origin: int | None = dest.tell() if _seekable(dest) else None
         if form_size is None and self._origin is None:
             fail_model("/", "a destination that cannot seek needs the FORM size beforehand")
         if form_size is not None and not 4 <= form_size <= 0xFFFFFFFF:
@@ -2693,7 +2697,7 @@ class Writer:
             if self._seen_pref:
                 fail_model(f"/chunks/{index}", "a second PREF chunk (R4)")
             mine = _pref_of(chunk, index)
-            if index and mine != self._settings:
+            if index and mine.encodings() != self._settings.encodings():
                 fail_model(f"/chunks/{index}", "PREF's settings differ from those the chunks before it were "
                            "written with (R4): give them to Writer")
             self._settings = mine
@@ -2773,3 +2777,42 @@ class Writer:
             self._patch(4, size)
         self._flush(0)
         self._closed = True
+
+
+def copy(source: str | os.PathLike[str] | BinaryIO, dest: BinaryIO) -> None:
+    """Stream ``source`` through a Writer into ``dest``, one record at a time:
+    a strictly valid file comes out byte for byte (R24), in memory independent
+    of its size.  Sizes are patched when ``dest`` can seek, and declared from
+    the source's otherwise."""
+    writer: Writer | None = None
+    open_records = False
+    declared = not _seekable(dest)
+    for item in stream(source):
+        if type(item) is StreamChunk:
+            if writer is None:
+                writer = Writer(dest, item.form_size if declared else None, item.settings)
+            if open_records:
+                writer.end()
+            open_records = item.value is None
+            if item.value is not None:
+                writer.chunk(item.value)
+            elif declared:
+                writer.begin(item.id, item.records, item.size)
+            else:
+                writer.begin(item.id)
+        else:
+            assert writer is not None and type(item) is StreamRecord
+            writer.record(item.record)
+    if writer is None:  # a FORM without chunks
+        writer = Writer(dest, 4 if declared else None)
+    if open_records:
+        writer.end()
+    writer.close()
+
+
+def _seekable(dest: BinaryIO) -> bool:
+    try:
+        dest.tell()
+        return dest.seekable()
+    except (OSError, AttributeError, io.UnsupportedOperation):
+        return False

@@ -130,6 +130,18 @@ pub fn settings_of(doc: &Document) -> Result<Settings, Error> {
     Ok(settings)
 }
 
+/// For the PREF chunk, its settings (or the problem with them, at its field); None for any other chunk.
+pub(crate) fn pref_settings(chunk: &Chunk) -> Option<Result<Settings, Problem>> {
+    match chunk {
+        Chunk::Pref(c) => Some(Settings::from_text(&c.prefs).map_err(|(msg, _)| Problem::new("Prefs", msg))),
+        _ => None,
+    }
+}
+
+/// The FORM's ID and form type.
+pub(crate) const FORM_ID: [u8; 4] = *b"FORM";
+pub(crate) const FORM_TYPE: [u8; 4] = *b"OB3D";
+
 /// Record state (R18, R26): set by context tags, read by size rules.
 struct State {
     cols: u32,
@@ -990,51 +1002,73 @@ fn dc_pref(r: &mut Reader<'_>, _s: &Settings) -> Result<Chunk, Error> {
     Ok(Chunk::Pref(PrefChunk { prefs: f_prefs }))
 }
 
-fn dc_macr(r: &mut Reader<'_>, _s: &Settings) -> Result<Chunk, Error> {
+/// One MACR record, `i` of its chunk.
+fn dr_macr(r: &mut Reader<'_>, _s: &Settings, _i: u32) -> Result<MacrRecord, Error> {
+    let f_namelen = r.u16("/chunks/MACR/record/0")?;
+    let f_name = r.text(u64::from(f_namelen), "/chunks/MACR/record/1")?;
+    let f_macsize = r.u32("/chunks/MACR/record/2")?;
+    let o_maclines = r.pos;
+    let f_maclines = r.u16("/chunks/MACR/record/3")?;
+    let f_macro_ = r.text(u64::from(f_macsize), "/chunks/MACR/record/4")?;
+    r.check_lines(&f_macro_, u64::from(f_maclines), o_maclines, "/chunks/MACR/record/3")?;
+    Ok(MacrRecord { name: f_name, macro_: f_macro_ })
+}
+
+fn dc_macr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     let count = r.u32("/chunks/MACR/count")?;
     r.check_count(u64::from(count), 8, "/chunks/MACR", "NumMacros")?;
     let mut records = Vec::with_capacity(count as usize);
-    for _ in 0..count {
-        let f_namelen = r.u16("/chunks/MACR/record/0")?;
-        let f_name = r.text(u64::from(f_namelen), "/chunks/MACR/record/1")?;
-        let f_macsize = r.u32("/chunks/MACR/record/2")?;
-        let o_maclines = r.pos;
-        let f_maclines = r.u16("/chunks/MACR/record/3")?;
-        let f_macro_ = r.text(u64::from(f_macsize), "/chunks/MACR/record/4")?;
-        r.check_lines(&f_macro_, u64::from(f_maclines), o_maclines, "/chunks/MACR/record/3")?;
-        records.push(MacrRecord { name: f_name, macro_: f_macro_ });
+    for i in 0..count {
+        records.push(dr_macr(r, s, i)?);
     }
     end_check(r, "/chunks/MACR")?;
     Ok(Chunk::Macr(MacrChunk { records }))
+}
+
+/// One SBAS record, `i` of its chunk.
+fn dr_sbas(r: &mut Reader<'_>, s: &Settings, _i: u32) -> Result<SbasRecord, Error> {
+    let f_basisnum = r.u16("/chunks/SBAS/record/0")?;
+    let f_step = r.u16("/chunks/SBAS/record/1")?;
+    let f_basis = r.float_array::<16>(s.coorfloat, "/chunks/SBAS/record/2")?;
+    Ok(SbasRecord { basisnum: f_basisnum, step: f_step, basis: f_basis })
 }
 
 fn dc_sbas(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     let count = r.u32("/chunks/SBAS/count")?;
     r.check_count(u64::from(count), 36, "/chunks/SBAS", "NumSBASes")?;
     let mut records = Vec::with_capacity(count as usize);
-    for _ in 0..count {
-        let f_basisnum = r.u16("/chunks/SBAS/record/0")?;
-        let f_step = r.u16("/chunks/SBAS/record/1")?;
-        let f_basis = r.float_array::<16>(s.coorfloat, "/chunks/SBAS/record/2")?;
-        records.push(SbasRecord { basisnum: f_basisnum, step: f_step, basis: f_basis });
+    for i in 0..count {
+        records.push(dr_sbas(r, s, i)?);
     }
     end_check(r, "/chunks/SBAS")?;
     Ok(Chunk::Sbas(SbasChunk { records }))
+}
+
+/// One TRGB record, `i` of its chunk.
+fn dr_trgb(r: &mut Reader<'_>, s: &Settings, _i: u32) -> Result<TrgbRecord, Error> {
+    let f_num_colours = r.u16("/chunks/TRGB/record/0")?;
+    let n_f_to_rgb = u64::from(f_num_colours) * 3;
+    r.check_count(n_f_to_rgb, 2, "/chunks/TRGB/record/1", "ToRGB")?;
+    let f_to_rgb = r.floats(s.float, n_f_to_rgb as u32, "/chunks/TRGB/record/1")?;
+    Ok(TrgbRecord { to_rgb: f_to_rgb })
 }
 
 fn dc_trgb(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     let count = r.u32("/chunks/TRGB/count")?;
     r.check_count(u64::from(count), 2, "/chunks/TRGB", "NumTRGBs")?;
     let mut records = Vec::with_capacity(count as usize);
-    for _ in 0..count {
-        let f_num_colours = r.u16("/chunks/TRGB/record/0")?;
-        let n_f_to_rgb = u64::from(f_num_colours) * 3;
-        r.check_count(n_f_to_rgb, 2, "/chunks/TRGB/record/1", "ToRGB")?;
-        let f_to_rgb = r.floats(s.float, n_f_to_rgb as u32, "/chunks/TRGB/record/1")?;
-        records.push(TrgbRecord { to_rgb: f_to_rgb });
+    for i in 0..count {
+        records.push(dr_trgb(r, s, i)?);
     }
     end_check(r, "/chunks/TRGB")?;
     Ok(Chunk::Trgb(TrgbChunk { records }))
+}
+
+/// One VERT record, `i` of its chunk.
+fn dr_vert(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<VertRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/VERT/record/0")?;
+    Ok(VertRecord { tags: f_tags })
 }
 
 fn dc_vert(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1042,12 +1076,21 @@ fn dc_vert(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 4, "/chunks/VERT", "NumVERTs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/VERT/record/0")?;
-        records.push(VertRecord { tags: f_tags });
+        records.push(dr_vert(r, s, i)?);
     }
     end_check(r, "/chunks/VERT")?;
     Ok(Chunk::Vert(VertChunk { records }))
+}
+
+/// One EDGE record, `i` of its chunk.
+fn dr_edge(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<EdgeRecord, Error> {
+    let st = &mut State::new();
+    let f_points: [u32; 2] = {
+        let list = r.u32s(2, "/chunks/EDGE/record/0")?;
+        r.int_array(list)
+    };
+    let f_tags = d_tags(r, s, st, i, "/chunks/EDGE/record/1")?;
+    Ok(EdgeRecord { points: f_points, tags: f_tags })
 }
 
 fn dc_edge(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1055,16 +1098,22 @@ fn dc_edge(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 12, "/chunks/EDGE", "NumEDGEs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_points: [u32; 2] = {
-            let list = r.u32s(2, "/chunks/EDGE/record/0")?;
-            r.int_array(list)
-        };
-        let f_tags = d_tags(r, s, st, i, "/chunks/EDGE/record/1")?;
-        records.push(EdgeRecord { points: f_points, tags: f_tags });
+        records.push(dr_edge(r, s, i)?);
     }
     end_check(r, "/chunks/EDGE")?;
     Ok(Chunk::Edge(EdgeChunk { records }))
+}
+
+/// One SPLN record, `i` of its chunk.
+fn dr_spln(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<SplnRecord, Error> {
+    let st = &mut State::new();
+    let f_numpts = r.u32("/chunks/SPLN/record/0")?;
+    st.spln_numpts = Some(f_numpts);
+    let n_f_points = u64::from(f_numpts);
+    r.check_count(n_f_points, 4, "/chunks/SPLN/record/1", "points")?;
+    let f_points = r.u32s(n_f_points as u32, "/chunks/SPLN/record/1")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/SPLN/record/2")?;
+    Ok(SplnRecord { points: f_points, tags: f_tags })
 }
 
 fn dc_spln(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1072,17 +1121,17 @@ fn dc_spln(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 8, "/chunks/SPLN", "NumSPLNs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_numpts = r.u32("/chunks/SPLN/record/0")?;
-        st.spln_numpts = Some(f_numpts);
-        let n_f_points = u64::from(f_numpts);
-        r.check_count(n_f_points, 4, "/chunks/SPLN/record/1", "points")?;
-        let f_points = r.u32s(n_f_points as u32, "/chunks/SPLN/record/1")?;
-        let f_tags = d_tags(r, s, st, i, "/chunks/SPLN/record/2")?;
-        records.push(SplnRecord { points: f_points, tags: f_tags });
+        records.push(dr_spln(r, s, i)?);
     }
     end_check(r, "/chunks/SPLN")?;
     Ok(Chunk::Spln(SplnChunk { records }))
+}
+
+/// One PRIM record, `i` of its chunk.
+fn dr_prim(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<PrimRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/PRIM/record/0")?;
+    Ok(PrimRecord { tags: f_tags })
 }
 
 fn dc_prim(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1090,12 +1139,17 @@ fn dc_prim(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 4, "/chunks/PRIM", "NumPRIMs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/PRIM/record/0")?;
-        records.push(PrimRecord { tags: f_tags });
+        records.push(dr_prim(r, s, i)?);
     }
     end_check(r, "/chunks/PRIM")?;
     Ok(Chunk::Prim(PrimChunk { records }))
+}
+
+/// One HIER record, `i` of its chunk.
+fn dr_hier(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<HierRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/HIER/record/0")?;
+    Ok(HierRecord { tags: f_tags })
 }
 
 fn dc_hier(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1103,12 +1157,17 @@ fn dc_hier(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 4, "/chunks/HIER", "NumHiers")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/HIER/record/0")?;
-        records.push(HierRecord { tags: f_tags });
+        records.push(dr_hier(r, s, i)?);
     }
     end_check(r, "/chunks/HIER")?;
     Ok(Chunk::Hier(HierChunk { records }))
+}
+
+/// One ATTR record, `i` of its chunk.
+fn dr_attr(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<AttrRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/ATTR/record/0")?;
+    Ok(AttrRecord { tags: f_tags })
 }
 
 fn dc_attr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1116,12 +1175,19 @@ fn dc_attr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 4, "/chunks/ATTR", "NumATTRs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/ATTR/record/0")?;
-        records.push(AttrRecord { tags: f_tags });
+        records.push(dr_attr(r, s, i)?);
     }
     end_check(r, "/chunks/ATTR")?;
     Ok(Chunk::Attr(AttrChunk { records }))
+}
+
+/// One TXTR record, `i` of its chunk.
+fn dr_txtr(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<TxtrRecord, Error> {
+    let st = &mut State::new();
+    let f_namelen = r.u16("/chunks/TXTR/record/0")?;
+    let f_name = r.text(u64::from(f_namelen), "/chunks/TXTR/record/1")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/TXTR/record/2")?;
+    Ok(TxtrRecord { name: f_name, tags: f_tags })
 }
 
 fn dc_txtr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1129,11 +1195,7 @@ fn dc_txtr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 6, "/chunks/TXTR", "NumTXTRs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_namelen = r.u16("/chunks/TXTR/record/0")?;
-        let f_name = r.text(u64::from(f_namelen), "/chunks/TXTR/record/1")?;
-        let f_tags = d_tags(r, s, st, i, "/chunks/TXTR/record/2")?;
-        records.push(TxtrRecord { name: f_name, tags: f_tags });
+        records.push(dr_txtr(r, s, i)?);
     }
     end_check(r, "/chunks/TXTR")?;
     Ok(Chunk::Txtr(TxtrChunk { records }))
@@ -1147,17 +1209,29 @@ fn dc_back(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     Ok(Chunk::Back(BackChunk { tags: f_tags }))
 }
 
+/// One OBSV record, `i` of its chunk.
+fn dr_obsv(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<ObsvRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/OBSV/record/0")?;
+    Ok(ObsvRecord { tags: f_tags })
+}
+
 fn dc_obsv(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     let count = r.u32("/chunks/OBSV/count")?;
     r.check_count(u64::from(count), 4, "/chunks/OBSV", "NumOBSVs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/OBSV/record/0")?;
-        records.push(ObsvRecord { tags: f_tags });
+        records.push(dr_obsv(r, s, i)?);
     }
     end_check(r, "/chunks/OBSV")?;
     Ok(Chunk::Obsv(ObsvChunk { records }))
+}
+
+/// One DISP record, `i` of its chunk.
+fn dr_disp(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<DispRecord, Error> {
+    let st = &mut State::new();
+    let f_tags = d_tags(r, s, st, i, "/chunks/DISP/record/0")?;
+    Ok(DispRecord { tags: f_tags })
 }
 
 fn dc_disp(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
@@ -1165,17 +1239,15 @@ fn dc_disp(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     r.check_count(u64::from(count), 4, "/chunks/DISP", "NumDisps")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
-        let st = &mut State::new();
-        let f_tags = d_tags(r, s, st, i, "/chunks/DISP/record/0")?;
-        records.push(DispRecord { tags: f_tags });
+        records.push(dr_disp(r, s, i)?);
     }
     end_check(r, "/chunks/DISP")?;
     Ok(Chunk::Disp(DispChunk { records }))
 }
 
-type ChunkDecoder = fn(&mut Reader<'_>, &Settings) -> Result<Chunk, Error>;
+pub(crate) type ChunkDecoder = fn(&mut Reader<'_>, &Settings) -> Result<Chunk, Error>;
 
-fn chunk_decoder(id: &[u8]) -> Option<ChunkDecoder> {
+pub(crate) fn chunk_decoder(id: &[u8]) -> Option<ChunkDecoder> {
     match id {
         b"PREF" => Some(dc_pref),
         b"MACR" => Some(dc_macr),
@@ -1195,9 +1267,109 @@ fn chunk_decoder(id: &[u8]) -> Option<ChunkDecoder> {
     }
 }
 
+/// A counted chunk as streaming needs it: minimum record size (R28), schema
+/// paths, and its record decoder.
+pub(crate) struct CountedInfo {
+    pub min_size: u64,
+    pub path: &'static str,
+    pub count_path: &'static str,
+    pub count_name: &'static str,
+    pub decode: fn(&mut Reader<'_>, &Settings, u32) -> Result<Record, Error>,
+}
+
+pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
+    match id {
+        b"MACR" => Some(CountedInfo {
+            min_size: 8,
+            path: "/chunks/MACR",
+            count_path: "/chunks/MACR/count",
+            count_name: "NumMacros",
+            decode: |r, s, i| dr_macr(r, s, i).map(Record::Macr),
+        }),
+        b"SBAS" => Some(CountedInfo {
+            min_size: 36,
+            path: "/chunks/SBAS",
+            count_path: "/chunks/SBAS/count",
+            count_name: "NumSBASes",
+            decode: |r, s, i| dr_sbas(r, s, i).map(Record::Sbas),
+        }),
+        b"TRGB" => Some(CountedInfo {
+            min_size: 2,
+            path: "/chunks/TRGB",
+            count_path: "/chunks/TRGB/count",
+            count_name: "NumTRGBs",
+            decode: |r, s, i| dr_trgb(r, s, i).map(Record::Trgb),
+        }),
+        b"VERT" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/VERT",
+            count_path: "/chunks/VERT/count",
+            count_name: "NumVERTs",
+            decode: |r, s, i| dr_vert(r, s, i).map(Record::Vert),
+        }),
+        b"EDGE" => Some(CountedInfo {
+            min_size: 12,
+            path: "/chunks/EDGE",
+            count_path: "/chunks/EDGE/count",
+            count_name: "NumEDGEs",
+            decode: |r, s, i| dr_edge(r, s, i).map(Record::Edge),
+        }),
+        b"SPLN" => Some(CountedInfo {
+            min_size: 8,
+            path: "/chunks/SPLN",
+            count_path: "/chunks/SPLN/count",
+            count_name: "NumSPLNs",
+            decode: |r, s, i| dr_spln(r, s, i).map(Record::Spln),
+        }),
+        b"PRIM" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/PRIM",
+            count_path: "/chunks/PRIM/count",
+            count_name: "NumPRIMs",
+            decode: |r, s, i| dr_prim(r, s, i).map(Record::Prim),
+        }),
+        b"HIER" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/HIER",
+            count_path: "/chunks/HIER/count",
+            count_name: "NumHiers",
+            decode: |r, s, i| dr_hier(r, s, i).map(Record::Hier),
+        }),
+        b"ATTR" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/ATTR",
+            count_path: "/chunks/ATTR/count",
+            count_name: "NumATTRs",
+            decode: |r, s, i| dr_attr(r, s, i).map(Record::Attr),
+        }),
+        b"TXTR" => Some(CountedInfo {
+            min_size: 6,
+            path: "/chunks/TXTR",
+            count_path: "/chunks/TXTR/count",
+            count_name: "NumTXTRs",
+            decode: |r, s, i| dr_txtr(r, s, i).map(Record::Txtr),
+        }),
+        b"OBSV" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/OBSV",
+            count_path: "/chunks/OBSV/count",
+            count_name: "NumOBSVs",
+            decode: |r, s, i| dr_obsv(r, s, i).map(Record::Obsv),
+        }),
+        b"DISP" => Some(CountedInfo {
+            min_size: 4,
+            path: "/chunks/DISP",
+            count_path: "/chunks/DISP/count",
+            count_name: "NumDisps",
+            decode: |r, s, i| dr_disp(r, s, i).map(Record::Disp),
+        }),
+        _ => None,
+    }
+}
+
 // ------------------------------------------------------------------ files
 
-fn be32(buf: &[u8], at: usize) -> u32 {
+pub(crate) fn be32(buf: &[u8], at: usize) -> u32 {
     let mut a = [0u8; 4];
     if let Some(b) = buf.get(at..at + 4) {
         a.copy_from_slice(b);
@@ -1218,7 +1390,7 @@ fn describe(id: &[u8]) -> String {
     }
 }
 
-fn id4(buf: &[u8], at: usize) -> [u8; 4] {
+pub(crate) fn id4(buf: &[u8], at: usize) -> [u8; 4] {
     let mut a = [0u8; 4];
     if let Some(b) = buf.get(at..at + 4) {
         a.copy_from_slice(b);
@@ -1226,33 +1398,28 @@ fn id4(buf: &[u8], at: usize) -> [u8; 4] {
     a
 }
 
-/// Decode a FORM OB3D file.
-///
-/// Strict decoding returns the first problem met (R27).  With
-/// `Options { lenient: true }` a chunk whose content cannot be read is kept
-/// verbatim as a [`RawChunk`] and named in [`Document::warnings`]; framing and
-/// PREF errors stay fatal.
-pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
-    let len = buf.len();
+/// R27's first step: the FORM header of an input of `len` bytes (`head`
+/// holds its first bytes); the FORM's end.
+pub(crate) fn check_form(head: &[u8], len: u64) -> Result<u64, Error> {
     if len < 12 {
         return fail(Category::Truncated, 0, "/container", format!("{len} bytes cannot hold a FORM header"));
     }
-    let head = id4(buf, 0);
-    if &head != b"FORM" {
-        let mut kind = describe(&head);
-        if [b"LIST", b"CAT ", b"FOR4"].contains(&&head) {
-            kind = format!("{kind} {}", describe(&id4(buf, 8)));
+    let id = id4(head, 0);
+    if &id != b"FORM" {
+        let mut kind = describe(&id);
+        if [b"LIST", b"CAT ", b"FOR4"].contains(&&id) {
+            kind = format!("{kind} {}", describe(&id4(head, 8)));
         }
         return fail(Category::BadForm, 0, "/container", format!("not an OB3D file: it starts with {kind}"));
     }
-    let form_size = be32(buf, 4);
+    let form_size = be32(head, 4);
     if form_size < 4 {
         return fail(Category::BadSize, 4, "/container", format!("FORM ckSize {form_size} cannot hold a form type"));
     }
-    if &id4(buf, 8) != b"OB3D" {
-        return fail(Category::BadForm, 8, "/container", format!("not an OB3D file: FORM {}", describe(&id4(buf, 8))));
+    if &id4(head, 8) != b"OB3D" {
+        return fail(Category::BadForm, 8, "/container", format!("not an OB3D file: FORM {}", describe(&id4(head, 8))));
     }
-    let end = 8 + form_size as usize;
+    let end = 8 + u64::from(form_size);
     if len < end {
         return fail(
             Category::Truncated,
@@ -1262,63 +1429,97 @@ pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
         );
     }
     if len > end {
-        return fail(Category::BadSize, end, "/container", format!("{} bytes after the FORM", len - end));
+        return fail(Category::BadSize, end as usize, "/container", format!("{} bytes after the FORM", len - end));
     }
+    Ok(end)
+}
 
+/// One step of the walk over chunk headers (R4, R27): the header at `pos`
+/// (`head` holds up to 8 of its bytes); its size and where the next starts.
+pub(crate) fn check_head(head: &[u8], pos: u64, end: u64) -> Result<(u32, u64), Error> {
+    if end - pos < 8 {
+        return fail(
+            Category::BadSize,
+            pos as usize,
+            "/container",
+            format!("{} stray bytes cannot hold a chunk header", end - pos),
+        );
+    }
+    let id = id4(head, 0);
+    let size = be32(head, 4);
+    let body = pos + 8;
+    if u64::from(size) > end - body {
+        return fail(
+            Category::BadSize,
+            pos as usize + 4,
+            "/container",
+            format!("chunk {} ckSize {size} runs past the FORM's end", describe(&id)),
+        );
+    }
+    let mut next = body + u64::from(size);
+    if size & 1 == 1 {
+        if next >= end {
+            return fail(
+                Category::BadSize,
+                next as usize,
+                "/container",
+                format!("chunk {}: its pad byte is missing at the FORM's end", describe(&id)),
+            );
+        }
+        next += 1;
+    }
+    Ok((size, next))
+}
+
+pub(crate) fn is_pref(head: &[u8]) -> bool {
+    head.get(..4) == Some(b"PREF".as_slice())
+}
+
+pub(crate) fn second_pref<T>(pos: usize) -> Result<T, Error> {
+    fail(Category::BadPref, pos, "/chunks/PREF", "a second PREF chunk (R4)".into())
+}
+
+/// Decode the PREF chunk at `r` (bounded to it), whose body starts at `body` as errors count, and its settings.
+pub(crate) fn decode_pref(r: &mut Reader<'_>, body: usize) -> Result<(Chunk, Settings), Error> {
+    let decoded = dc_pref(r, &Settings::default())?;
+    let mut settings = Settings::default();
+    if let Chunk::Pref(c) = &decoded {
+        settings = Settings::from_text(&c.prefs)
+            .or_else(|(msg, line)| fail(Category::BadPref, body + 6 + line, "/pref", msg))?;
+    }
+    Ok((decoded, settings))
+}
+
+/// Decode a FORM OB3D file.
+///
+/// Strict decoding returns the first problem met (R27).  With
+/// `Options { lenient: true }` a chunk whose content cannot be read is kept
+/// verbatim as a [`RawChunk`] and named in [`Document::warnings`]; framing and
+/// PREF errors stay fatal.
+pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
+    let end = check_form(buf, buf.len() as u64)? as usize;
     let mut heads: Vec<(usize, usize, usize)> = Vec::new();
     let mut pref_index: Option<usize> = None;
     let mut pos = 12;
     while pos < end {
-        if end - pos < 8 {
-            return fail(
-                Category::BadSize,
-                pos,
-                "/container",
-                format!("{} stray bytes cannot hold a chunk header", end - pos),
-            );
-        }
-        let id = id4(buf, pos);
-        let size = be32(buf, pos + 4) as usize;
-        let body = pos + 8;
-        if size > end - body {
-            return fail(
-                Category::BadSize,
-                pos + 4,
-                "/container",
-                format!("chunk {} ckSize {size} runs past the FORM's end", describe(&id)),
-            );
-        }
-        let mut next = body + size;
-        if size & 1 == 1 {
-            if next >= end {
-                return fail(
-                    Category::BadSize,
-                    next,
-                    "/container",
-                    format!("chunk {}: its pad byte is missing at the FORM's end", describe(&id)),
-                );
-            }
-            next += 1;
-        }
-        if &id == b"PREF" {
+        let head = buf.get(pos..end.min(pos + 8)).unwrap_or(&[]);
+        let (size, next) = check_head(head, pos as u64, end as u64)?;
+        if is_pref(head) {
             if pref_index.is_some() {
-                return fail(Category::BadPref, pos, "/chunks/PREF", "a second PREF chunk (R4)".into());
+                return second_pref(pos);
             }
             pref_index = Some(heads.len());
         }
-        heads.push((pos, body, size));
-        pos = next;
+        heads.push((pos, pos + 8, size as usize));
+        pos = next as usize;
     }
 
     let mut settings = Settings::default();
     let mut pref_chunk = None;
     if let Some(k) = pref_index {
         let (_, body, size) = heads.get(k).copied().unwrap_or_default();
-        let decoded = dc_pref(&mut Reader::new(buf, body, body + size), &settings)?;
-        if let Chunk::Pref(c) = &decoded {
-            settings = Settings::from_text(&c.prefs)
-                .or_else(|(msg, line)| fail(Category::BadPref, body + 6 + line, "/pref", msg))?;
-        }
+        let (decoded, found) = decode_pref(&mut Reader::new(buf, body, body + size), body)?;
+        settings = found;
         pref_chunk = Some(decoded);
     }
 
@@ -2512,7 +2713,7 @@ fn ec_disp(out: &mut Vec<u8>, c: &DispChunk, s: &Settings) -> Result<(), Problem
     Ok(())
 }
 
-fn encode_chunk(out: &mut Vec<u8>, chunk: &Chunk, s: &Settings) -> Result<[u8; 4], Problem> {
+pub(crate) fn encode_chunk(out: &mut Vec<u8>, chunk: &Chunk, s: &Settings) -> Result<[u8; 4], Problem> {
     Ok(match chunk {
         Chunk::Pref(c) => {
             ec_pref(out, c, s)?;
@@ -2575,6 +2776,24 @@ fn encode_chunk(out: &mut Vec<u8>, chunk: &Chunk, s: &Settings) -> Result<[u8; 4
             raw.id
         }
     })
+}
+
+/// One record, encoded on its own (the streaming writer's step).
+pub(crate) fn encode_record(out: &mut Vec<u8>, record: &Record, s: &Settings) -> Result<(), Problem> {
+    match record {
+        Record::Macr(rec) => er_macr(out, rec, s, &mut State::new()),
+        Record::Sbas(rec) => er_sbas(out, rec, s, &mut State::new()),
+        Record::Trgb(rec) => er_trgb(out, rec, s, &mut State::new()),
+        Record::Vert(rec) => er_vert(out, rec, s, &mut State::new()),
+        Record::Edge(rec) => er_edge(out, rec, s, &mut State::new()),
+        Record::Spln(rec) => er_spln(out, rec, s, &mut State::new()),
+        Record::Prim(rec) => er_prim(out, rec, s, &mut State::new()),
+        Record::Hier(rec) => er_hier(out, rec, s, &mut State::new()),
+        Record::Attr(rec) => er_attr(out, rec, s, &mut State::new()),
+        Record::Txtr(rec) => er_txtr(out, rec, s, &mut State::new()),
+        Record::Obsv(rec) => er_obsv(out, rec, s, &mut State::new()),
+        Record::Disp(rec) => er_disp(out, rec, s, &mut State::new()),
+    }
 }
 
 /// Encode a document; counts, sizes and pads come from the data (R13, R24).

@@ -11,7 +11,8 @@ use crate::runtime::{
     Problem,
 };
 
-const FORMAT: &str = "OB3D-JSON/1";
+/// The "format" value of OB3D-JSON texts (docs/ob3d-json.md).
+pub const FORMAT: &str = "OB3D-JSON/1";
 
 // ------------------------------------------------------------------ writing
 
@@ -944,124 +945,174 @@ fn jc_pref(o: &mut String, c: &PrefChunk) {
     o.push('}');
 }
 
+fn jr_macr(o: &mut String, rec: &MacrRecord) {
+    o.push('{');
+    o.push_str("\"name\":");
+    json_string(o, rec.name.as_bytes());
+    o.push_str(",\"Macro\":");
+    json_string(o, rec.macro_.as_bytes());
+    o.push('}');
+}
+
 fn jc_macr(o: &mut String, c: &MacrChunk) {
     o.push_str("{\"id\":\"MACR\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"name\":");
-        json_string(o, rec.name.as_bytes());
-        o.push_str(",\"Macro\":");
-        json_string(o, rec.macro_.as_bytes());
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_macr(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_sbas(o: &mut String, rec: &SbasRecord) {
+    o.push('{');
+    o.push_str("\"basisnum\":");
+    json_num(o, rec.basisnum);
+    o.push_str(",\"step\":");
+    json_num(o, rec.step);
+    o.push_str(",\"Basis\":");
+    json_floats_out(o, &rec.basis);
+    o.push('}');
 }
 
 fn jc_sbas(o: &mut String, c: &SbasChunk) {
     o.push_str("{\"id\":\"SBAS\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"basisnum\":");
-        json_num(o, rec.basisnum);
-        o.push_str(",\"step\":");
-        json_num(o, rec.step);
-        o.push_str(",\"Basis\":");
-        json_floats_out(o, &rec.basis);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_sbas(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_trgb(o: &mut String, rec: &TrgbRecord) {
+    o.push('{');
+    o.push_str("\"ToRGB\":");
+    json_floats_out(o, &rec.to_rgb);
+    o.push('}');
 }
 
 fn jc_trgb(o: &mut String, c: &TrgbChunk) {
     o.push_str("{\"id\":\"TRGB\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"ToRGB\":");
-        json_floats_out(o, &rec.to_rgb);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_trgb(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_vert(o: &mut String, rec: &VertRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_vert(o: &mut String, c: &VertChunk) {
     o.push_str("{\"id\":\"VERT\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_vert(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_edge(o: &mut String, rec: &EdgeRecord) {
+    o.push('{');
+    o.push_str("\"points\":");
+    json_ints_out(o, &rec.points);
+    o.push_str(",\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_edge(o: &mut String, c: &EdgeChunk) {
     o.push_str("{\"id\":\"EDGE\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"points\":");
-        json_ints_out(o, &rec.points);
-        o.push_str(",\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_edge(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_spln(o: &mut String, rec: &SplnRecord) {
+    o.push('{');
+    o.push_str("\"points\":");
+    json_ints_out(o, &rec.points);
+    o.push_str(",\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_spln(o: &mut String, c: &SplnChunk) {
     o.push_str("{\"id\":\"SPLN\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"points\":");
-        json_ints_out(o, &rec.points);
-        o.push_str(",\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_spln(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_prim(o: &mut String, rec: &PrimRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_prim(o: &mut String, c: &PrimChunk) {
     o.push_str("{\"id\":\"PRIM\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_prim(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_hier(o: &mut String, rec: &HierRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_hier(o: &mut String, c: &HierChunk) {
     o.push_str("{\"id\":\"HIER\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_hier(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_attr(o: &mut String, rec: &AttrRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_attr(o: &mut String, c: &AttrChunk) {
     o.push_str("{\"id\":\"ATTR\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_attr(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_txtr(o: &mut String, rec: &TxtrRecord) {
+    o.push('{');
+    o.push_str("\"name\":");
+    json_string(o, rec.name.as_bytes());
+    o.push_str(",\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_txtr(o: &mut String, c: &TxtrChunk) {
     o.push_str("{\"id\":\"TXTR\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"name\":");
-        json_string(o, rec.name.as_bytes());
-        o.push_str(",\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_txtr(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
 }
@@ -1073,26 +1124,81 @@ fn jc_back(o: &mut String, c: &BackChunk) {
     o.push('}');
 }
 
+fn jr_obsv(o: &mut String, rec: &ObsvRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
+}
+
 fn jc_obsv(o: &mut String, c: &ObsvChunk) {
     o.push_str("{\"id\":\"OBSV\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_obsv(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+fn jr_disp(o: &mut String, rec: &DispRecord) {
+    o.push('{');
+    o.push_str("\"tags\":");
+    j_tags(o, &rec.tags);
+    o.push('}');
 }
 
 fn jc_disp(o: &mut String, c: &DispChunk) {
     o.push_str("{\"id\":\"DISP\",\"records\":[");
     for (k, rec) in c.records.iter().enumerate() {
-        o.push_str(if k > 0 { ",\n{" } else { "\n{" });
-        o.push_str("\"tags\":");
-        j_tags(o, &rec.tags);
-        o.push('}');
+        o.push_str(if k > 0 { ",\n" } else { "\n" });
+        jr_disp(o, rec);
     }
     o.push_str(if c.records.is_empty() { "]}" } else { "\n]}" });
+}
+
+/// Append one chunk's line of OB3D-JSON.
+pub fn chunk_json(o: &mut String, chunk: &Chunk) {
+    match chunk {
+        Chunk::Pref(c) => jc_pref(o, c),
+        Chunk::Macr(c) => jc_macr(o, c),
+        Chunk::Sbas(c) => jc_sbas(o, c),
+        Chunk::Trgb(c) => jc_trgb(o, c),
+        Chunk::Vert(c) => jc_vert(o, c),
+        Chunk::Edge(c) => jc_edge(o, c),
+        Chunk::Spln(c) => jc_spln(o, c),
+        Chunk::Prim(c) => jc_prim(o, c),
+        Chunk::Hier(c) => jc_hier(o, c),
+        Chunk::Attr(c) => jc_attr(o, c),
+        Chunk::Txtr(c) => jc_txtr(o, c),
+        Chunk::Back(c) => jc_back(o, c),
+        Chunk::Obsv(c) => jc_obsv(o, c),
+        Chunk::Disp(c) => jc_disp(o, c),
+        Chunk::Raw(raw) => {
+            o.push_str("{\"id\":");
+            json_string(o, &raw.id);
+            o.push_str(",\"raw\":");
+            json_hex(o, &raw.data);
+            o.push('}');
+        }
+    }
+}
+
+/// Append one record's line of OB3D-JSON.
+pub fn record_json(o: &mut String, record: &Record) {
+    match record {
+        Record::Macr(rec) => jr_macr(o, rec),
+        Record::Sbas(rec) => jr_sbas(o, rec),
+        Record::Trgb(rec) => jr_trgb(o, rec),
+        Record::Vert(rec) => jr_vert(o, rec),
+        Record::Edge(rec) => jr_edge(o, rec),
+        Record::Spln(rec) => jr_spln(o, rec),
+        Record::Prim(rec) => jr_prim(o, rec),
+        Record::Hier(rec) => jr_hier(o, rec),
+        Record::Attr(rec) => jr_attr(o, rec),
+        Record::Txtr(rec) => jr_txtr(o, rec),
+        Record::Obsv(rec) => jr_obsv(o, rec),
+        Record::Disp(rec) => jr_disp(o, rec),
+    }
 }
 
 /// The canonical OB3D-JSON text of a document, ending in a newline.
@@ -1103,29 +1209,7 @@ pub fn to_json(doc: &Document) -> String {
     o.push_str("\",\"chunks\":[");
     for (k, chunk) in doc.chunks.iter().enumerate() {
         o.push_str(if k > 0 { ",\n" } else { "\n" });
-        match chunk {
-            Chunk::Pref(c) => jc_pref(&mut o, c),
-            Chunk::Macr(c) => jc_macr(&mut o, c),
-            Chunk::Sbas(c) => jc_sbas(&mut o, c),
-            Chunk::Trgb(c) => jc_trgb(&mut o, c),
-            Chunk::Vert(c) => jc_vert(&mut o, c),
-            Chunk::Edge(c) => jc_edge(&mut o, c),
-            Chunk::Spln(c) => jc_spln(&mut o, c),
-            Chunk::Prim(c) => jc_prim(&mut o, c),
-            Chunk::Hier(c) => jc_hier(&mut o, c),
-            Chunk::Attr(c) => jc_attr(&mut o, c),
-            Chunk::Txtr(c) => jc_txtr(&mut o, c),
-            Chunk::Back(c) => jc_back(&mut o, c),
-            Chunk::Obsv(c) => jc_obsv(&mut o, c),
-            Chunk::Disp(c) => jc_disp(&mut o, c),
-            Chunk::Raw(raw) => {
-                o.push_str("{\"id\":");
-                json_string(&mut o, &raw.id);
-                o.push_str(",\"raw\":");
-                json_hex(&mut o, &raw.data);
-                o.push('}');
-            }
-        }
+        chunk_json(&mut o, chunk);
     }
     o.push_str(if doc.chunks.is_empty() { "]}\n" } else { "\n]}\n" });
     o

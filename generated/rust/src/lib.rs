@@ -3,7 +3,9 @@
 //!
 //! [`decode`] reads a FORM OB3D file into a [`Document`]; [`encode`] writes it
 //! back byte for byte (R24); [`to_json`] and [`from_json`] convert to and from
-//! the canonical OB3D-JSON text.  Counts and lengths are not stored (R13):
+//! the canonical OB3D-JSON text.  [`Stream`] decodes one record at a time and
+//! [`Writer`] encodes one record at a time, in memory independent of the
+//! file's size.  Counts and lengths are not stored (R13):
 //! the encoder writes them from the data.  Float fields hold [`Float`] values
 //! of the variant the document's PREF chunk selects for their kind (R4, R6).
 //!
@@ -17,12 +19,14 @@ mod errors;
 mod json;
 mod model;
 mod runtime;
+mod stream;
 
 pub use codec::{decode, encode, settings_of, write_to, Options, Settings};
 pub use errors::Category;
-pub use json::{from_json, to_json};
+pub use json::{chunk_json, from_json, record_json, to_json, FORMAT};
 pub use model::*;
-pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1};
+pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1, Spool};
+pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
 
 /// The schema this crate was generated from.
 pub const SCHEMA_NAME: &str = "OB3D";

@@ -1538,6 +1538,58 @@ pub enum Chunk {
     Raw(RawChunk),
 }
 
+/// One record of a chunk of records, as streaming gives and takes them.
+// Unboxed on purpose: a record is moved once per streamed item, and a Box
+// would cost an allocation per record on the streaming hot path.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Record {
+    /// A record of a MACR chunk.
+    Macr(MacrRecord),
+    /// A record of a SBAS chunk.
+    Sbas(SbasRecord),
+    /// A record of a TRGB chunk.
+    Trgb(TrgbRecord),
+    /// A record of a VERT chunk.
+    Vert(VertRecord),
+    /// A record of a EDGE chunk.
+    Edge(EdgeRecord),
+    /// A record of a SPLN chunk.
+    Spln(SplnRecord),
+    /// A record of a PRIM chunk.
+    Prim(PrimRecord),
+    /// A record of a HIER chunk.
+    Hier(HierRecord),
+    /// A record of a ATTR chunk.
+    Attr(AttrRecord),
+    /// A record of a TXTR chunk.
+    Txtr(TxtrRecord),
+    /// A record of a OBSV chunk.
+    Obsv(ObsvRecord),
+    /// A record of a DISP chunk.
+    Disp(DispRecord),
+}
+
+impl Record {
+    /// The ID of the chunk this record belongs in.
+    pub fn chunk_id(&self) -> [u8; 4] {
+        match self {
+            Record::Macr(_) => *b"MACR",
+            Record::Sbas(_) => *b"SBAS",
+            Record::Trgb(_) => *b"TRGB",
+            Record::Vert(_) => *b"VERT",
+            Record::Edge(_) => *b"EDGE",
+            Record::Spln(_) => *b"SPLN",
+            Record::Prim(_) => *b"PRIM",
+            Record::Hier(_) => *b"HIER",
+            Record::Attr(_) => *b"ATTR",
+            Record::Txtr(_) => *b"TXTR",
+            Record::Obsv(_) => *b"OBSV",
+            Record::Disp(_) => *b"DISP",
+        }
+    }
+}
+
 /// A whole FORM OB3D: its chunks in file order.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Document {

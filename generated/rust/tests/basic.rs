@@ -2,7 +2,11 @@
 // Copied from generator/ob3dgen/runtime/rust/tests/basic.rs.
 //! Tests of the Rust codec on hand-built files; the cross-codec tests live in Python.
 
-use ob3d::{decode, encode, from_json, to_json, Category, Chunk, Float, Options, Tag};
+use ob3d::{
+    decode, encode, from_json, record_size, to_json, Category, Chunk, Float, Item, Options, Record, Settings, Stream,
+    Tag, Writer,
+};
+use std::io::Cursor;
 
 /// FORM(36) OB3D VERT(24): one record, VERT_Position 1.0 2.0 3.0 as IEEESINGLE.
 const VERT_FILE: [u8; 44] = [
@@ -53,4 +57,76 @@ fn extended_values_convert_to_the_nearest_double() {
     assert!(ob3d::extended_to_f64(0x7FFF_0000, 0).is_infinite());
     assert!(ob3d::extended_to_f64(0x7FFF_0000, 0xC000_0000_0000_0001).is_nan());
     assert_eq!(ob3d::extended_to_f64((16383 - 1074) << 16, 0x8000_0000_0000_0000), 5e-324);
+}
+
+/// A PRIM chunk of three point-list records, the middle one of `big` points:
+/// far larger than the stream's first window, so the window must grow.
+fn prim_file(big: u32) -> Vec<u8> {
+    let mut body = 3u32.to_be_bytes().to_vec();
+    for i in 0..3u32 {
+        let pts = if i == 1 { big } else { 3 };
+        for v in [1, 0x0003_0000, pts] {
+            body.extend_from_slice(&u32::to_be_bytes(v));
+        }
+        for k in 0..pts {
+            body.extend_from_slice(&(k * 7 + i).to_be_bytes());
+        }
+    }
+    let mut f = b"FORM".to_vec();
+    f.extend_from_slice(&(body.len() as u32 + 12).to_be_bytes());
+    f.extend_from_slice(b"OB3DPRIM");
+    f.extend_from_slice(&(body.len() as u32).to_be_bytes());
+    f.extend_from_slice(&body);
+    f
+}
+
+#[test]
+fn the_stream_grows_its_window_for_a_large_record() {
+    let f = prim_file(300_000);
+    let items: Vec<Item> = Stream::new(Cursor::new(&f)).expect("opens").collect::<Result<_, _>>().expect("valid");
+    assert!(matches!(items[0], Item::Chunk { records: 3, chunk: None, .. }));
+    let Item::Record { index: 1, offset: 48, record: Record::Prim(rec), .. } = &items[2] else {
+        panic!("not the large record")
+    };
+    let Some(Tag::PrimPoints(p)) = rec.tags.first() else { panic!("not PRIM_Points") };
+    assert_eq!(p.points.len(), 300_000);
+    assert_eq!(p.points[299_999], 299_999 * 7 + 1);
+    assert_eq!(items.len(), 4);
+    // Cut inside the large record: the same error as whole decode.
+    let mut cut = f[..f.len() - 1000].to_vec();
+    let form = (cut.len() - 8) as u32;
+    let chunk = (cut.len() - 20) as u32;
+    cut[4..8].copy_from_slice(&form.to_be_bytes());
+    cut[16..20].copy_from_slice(&chunk.to_be_bytes());
+    let whole = decode(&cut, Options::default()).expect_err("cut");
+    let streamed = Stream::new(Cursor::new(&cut)).expect("opens").find_map(Result::err).expect("an error");
+    assert_eq!(streamed, whole);
+}
+
+#[test]
+fn the_writer_declares_or_patches_sizes() {
+    let doc = decode(&VERT_FILE, Options::default()).expect("valid");
+    let Some(Chunk::Vert(vert)) = doc.chunks.first() else { panic!("not a VERT chunk") };
+    let rec = Record::Vert(vert.records[0].clone());
+    // A sink that cannot seek (a Vec is only Write): every size declared, from the size helpers.
+    let size = record_size(&rec, &Settings::default()).expect("sized") as u32;
+    assert_eq!(size, 20);
+    let mut w = Writer::declared(Vec::new(), 4 + 8 + 4 + size, None).expect("opens");
+    assert!(w.begin(*b"VERT", None, Some(24)).is_err());
+    w.begin(*b"VERT", Some(1), Some(4 + size)).expect("begins");
+    w.record(&rec).expect("writes");
+    assert_eq!(w.record(&rec).expect_err("more than declared").category, Category::BadModel);
+    w.end().expect("ends");
+    assert_eq!(w.finish().expect("finishes"), VERT_FILE.to_vec());
+    // A declared size the records do not fill.
+    let mut w = Writer::declared(Vec::new(), 36, None).expect("opens");
+    w.begin(*b"VERT", Some(1), Some(28)).expect("begins");
+    w.record(&rec).expect("writes");
+    assert!(w.end().expect_err("short").message.contains("24 bytes written, 28 declared"));
+    // A seekable sink: sizes and counts patched.
+    let mut w = Writer::new(Cursor::new(Vec::new()), None).expect("opens");
+    w.begin(*b"VERT", None, None).expect("begins");
+    w.record(&rec).expect("writes");
+    w.end().expect("ends");
+    assert_eq!(w.finish().expect("finishes").into_inner(), VERT_FILE.to_vec());
 }

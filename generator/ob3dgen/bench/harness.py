@@ -9,6 +9,7 @@ quoted as ratios to the floor's decode time measured in the same run.
 
 from __future__ import annotations
 
+import filecmp
 import json
 import platform
 import statistics
@@ -25,6 +26,8 @@ from . import workloads
 
 BENCH_DIR = REPO_ROOT / "build" / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
+STREAM_CODECS = ("c", "rust", "python")
+PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up
 
 
 @dataclass
@@ -94,13 +97,42 @@ def measure(codec: str, path: Path, op: str, repeat: int, workload: str = "") ->
     )
 
 
+def measure_restream(codec: str, path: Path, repeat: int, workload: str = "") -> Measure:
+    """Streaming decode into the streaming encoder, FILE to FILE.copy, which must reproduce it."""
+    out = Path(f"{path}.copy")
+    try:
+        m = measure(codec, path, "restream", repeat, workload)
+        if not filecmp.cmp(path, out, shallow=False):
+            raise RuntimeError(f"{codec} restream of {path} did not reproduce it")
+    finally:
+        out.unlink(missing_ok=True)
+    return m
+
+
 def workload_files(sizes: list[int], rich_size: int) -> list[tuple[str, Path]]:
     files = [(f"mesh-{n}", workloads.write(BENCH_DIR, f"mesh-{n}.ob3d", workloads.mesh(n))) for n in sizes]
     files.append((f"rich-{rich_size}", workloads.write(BENCH_DIR, f"rich-{rich_size}.ob3d", workloads.rich(rich_size))))
     return files
 
 
-def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: Path) -> list[Measure]:
+def run_streaming(codecs: list[str], sizes: list[int], repeat: int) -> list[Measure]:
+    """Streaming decode, and decode into the streaming encoder, on mesh files
+    written piece by piece (the 10M-vertex one is 680 MB)."""
+    results: list[Measure] = []
+    for n in sizes:
+        path = workloads.write_mesh(BENCH_DIR, n)
+        name = f"mesh-{n}"
+        for codec in [c for c in codecs if c in STREAM_CODECS]:
+            reps = 1 if codec == "python" and n > PYTHON_STREAM_REPEAT_LIMIT else repeat
+            results.append(measure(codec, path, "stream", reps, name))
+            results.append(measure_restream(codec, path, reps, name))
+            for m in results[-2:]:
+                print(f"  {name:14} {codec:7} {m.op:8} {m.median:9.4f} s {m.peak_rss_mib:7.1f} MiB", file=sys.stderr)
+    return results
+
+
+def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: Path,
+        stream_sizes: list[int] | None = None) -> list[Measure]:
     results: list[Measure] = []
     for name, path in workload_files(sizes, rich_size):
         n = int(name.split("-")[1])
@@ -113,6 +145,7 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
                 reps = 1 if codec == "oracle" else repeat
                 results.append(measure(codec, path, op, reps, name))
                 print(f"  {name:14} {codec:7} {op:7} {results[-1].median:9.4f} s", file=sys.stderr)
+    results += run_streaming(codecs, stream_sizes or [], repeat)
     report(results, out)
     return results
 
@@ -120,9 +153,10 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
 def report(results: list[Measure], out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     floors = {m.workload: m.median for m in results if m.codec == "floor"}
+    runs = sorted({len(m.times) for m in results})
     lines = [
         f"Measured {time.strftime('%Y-%m-%d')} on {platform.machine()}, {platform.processor() or 'cpu'}; "
-        f"medians of {len(results[0].times) if results else 0} runs after a warm-up.",
+        f"medians of {' or '.join(map(str, runs))} runs after a warm-up.",
         "",
         "| workload | codec | op | median s | min s | MB/s | peak MiB | x floor decode |",
         "|---|---|---|---:|---:|---:|---:|---:|",

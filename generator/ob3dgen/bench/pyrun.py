@@ -1,9 +1,12 @@
 """Time the Python codec or the construct oracle in this process.
 
-    python -m ob3dgen.bench.pyrun python|oracle FILE decode|encode REPEAT
+    python -m ob3dgen.bench.pyrun python|oracle FILE decode|encode|stream|restream REPEAT
 
 prints one JSON object: the op, the bytes, every run's time (after one
-warm-up run) and the process's peak resident memory.  The garbage collector
+warm-up run) and the process's peak resident memory.  ``stream`` visits
+every item of ``ob3d.stream(FILE)`` and ``restream`` copies it through a
+Writer to FILE.copy, neither reading the file whole, so the peak is the
+stream's own.  The garbage collector
 is collected before and disabled during each timed run, so its pauses are
 not charged to one run at random.
 """
@@ -42,6 +45,8 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
 
 def main() -> int:
     codec, file, op, repeat = sys.argv[1], Path(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+    if op in ("stream", "restream"):
+        return stream(file, op, repeat)
     data = file.read_bytes()
     decode, encode = codec_ops(codec)
     doc = decode(data) if op == "encode" else None
@@ -57,6 +62,27 @@ def main() -> int:
         if run > 0:
             times.append(spent)
     print(json.dumps({"op": op, "bytes": len(data), "times": times, "peak_rss_mib": round(peak_rss_mib(), 2)}))
+    return 0
+
+
+def stream(file: Path, op: str, repeat: int) -> int:
+    """Streaming decode, or streaming decode into a Writer on FILE.copy (restream)."""
+    import ob3d
+
+    times = []
+    for run in range(repeat + 1):
+        start = time.perf_counter()
+        if op == "stream":
+            for _ in ob3d.stream(file):
+                pass
+        else:
+            with open(f"{file}.copy", "wb") as out:
+                ob3d.copy(file, out)
+        spent = time.perf_counter() - start
+        if run > 0:
+            times.append(spent)
+    print(json.dumps({"op": op, "bytes": file.stat().st_size, "times": times,
+                      "peak_rss_mib": round(peak_rss_mib(), 2)}))
     return 0
 
 

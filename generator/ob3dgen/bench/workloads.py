@@ -14,6 +14,7 @@ codec under test.
 from __future__ import annotations
 
 import struct
+from collections.abc import Iterator
 from pathlib import Path
 
 
@@ -37,22 +38,53 @@ def _hier_object() -> bytes:
     return _chunk(b"HIER", struct.pack(">I", 1) + rec)
 
 
+_ONE_POSITION = struct.Struct(">II3f")  # numtags 1, the position tag, x y z
+_TRIANGLE = struct.Struct(">IIIIII")  # numtags 1, the point-list tag, 3 points
+_BLOCK = 1 << 16  # records per piece
+
+
+def mesh_pieces(n: int) -> Iterator[bytes]:
+    """The mesh file of ``mesh(n)`` in pieces, so that files too large to
+    hold (the 10M-vertex streaming workload) can be written as they are made."""
+    side = max(1, int(n**0.5))
+    pref, hier = _pref("COORFLOAT=IEEESINGLE"), _hier_object()
+    vert_body = 4 + n * _ONE_POSITION.size
+    prim_body = 4 + 2 * n * _TRIANGLE.size
+    form_body = 4 + len(pref) + len(hier) + 8 + vert_body + vert_body % 2 + 8 + prim_body + prim_body % 2
+    yield b"FORM" + struct.pack(">I", form_body) + b"OB3D" + pref + hier
+    yield b"VERT" + struct.pack(">II", vert_body, n)
+    for start in range(0, n, _BLOCK):
+        piece = bytearray()
+        for i in range(start, min(n, start + _BLOCK)):
+            piece += _ONE_POSITION.pack(1, 0x00010000, float(i % side), float(i // side), 0.0)
+        yield bytes(piece)
+    yield b"PRIM" + struct.pack(">II", prim_body, 2 * n)
+    for start in range(0, n, _BLOCK):
+        piece = bytearray()
+        for i in range(start, min(n, start + _BLOCK)):
+            a, b, c, d = i, (i + 1) % n, (i + side) % n, (i + side + 1) % n
+            piece += _TRIANGLE.pack(1, 0x00030000, 3, a, b, c)
+            piece += _TRIANGLE.pack(1, 0x00030000, 3, b, d, c)
+        yield bytes(piece)
+
+
 def mesh(n: int) -> bytes:
     """N vertices on a grid, 2 triangles per vertex (indices wrap around)."""
-    side = max(1, int(n**0.5))
-    vert = bytearray(struct.pack(">I", n))
-    one_position = struct.Struct(">II3f")  # numtags 1, the position tag, x y z
-    for i in range(n):
-        vert += one_position.pack(1, 0x00010000, float(i % side), float(i // side), 0.0)
-    prim = bytearray(struct.pack(">I", 2 * n))
-    tri = struct.Struct(">IIIIII")
-    for i in range(n):
-        a, b, c, d = i, (i + 1) % n, (i + side) % n, (i + side + 1) % n
-        prim += tri.pack(1, 0x00030000, 3, a, b, c)
-        prim += tri.pack(1, 0x00030000, 3, b, d, c)
-    return _form(
-        _pref("COORFLOAT=IEEESINGLE"), _hier_object(), _chunk(b"VERT", bytes(vert)), _chunk(b"PRIM", bytes(prim))
-    )
+    return b"".join(mesh_pieces(n))
+
+
+def write_mesh(directory: Path, n: int) -> Path:
+    """``mesh(n)`` written to a file piece by piece (kept when already there)."""
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / f"mesh-{n}.ob3d"
+    expected = 8 + int.from_bytes(next(mesh_pieces(n))[4:8], "big")  # the FORM header says
+    if path.exists() and path.stat().st_size == expected:
+        return path
+    with open(path.with_suffix(".tmp"), "wb") as f:
+        for piece in mesh_pieces(n):
+            f.write(piece)
+    path.with_suffix(".tmp").replace(path)
+    return path
 
 
 def rich(n: int) -> bytes:

@@ -23,6 +23,7 @@ GENERATED = {
 
 COPIED = {
     "runtime.rs": "src/runtime.rs",
+    "stream.rs": "src/stream.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",
     "tests/basic.rs": "tests/basic.rs",
     "Cargo.toml": "Cargo.toml",

@@ -5,7 +5,9 @@
  *   ob3d-c stream FILE               OB3D-JSON on stdout, decoded one record at a time
  *   ob3d-c restream IN OUT           stream IN through the streaming encoder into OUT
  *                                    (OUT may be -: sizes are then declared, not patched)
- *   ob3d-c bench FILE decode|encode|stream N  time N runs after a warm-up; JSON on stdout
+ *   ob3d-c bench FILE decode|encode|stream|restream N
+ *                                    time N runs after a warm-up; JSON on stdout
+ *                                    (restream writes FILE.copy)
  *   ob3d-c serve                     the conformance testee protocol on stdin/stdout
  *                                    (docs/conformance.md)
  *
@@ -49,6 +51,7 @@ static int read_file(const char *path, uint8_t **data, size_t *len) {
 }
 
 static int stream_to_json(ob3d_stream *st, ob3d_buf *out, FILE *to, ob3d_error *err);
+static int usage(void);
 
 static int report(const ob3d_error *err) {
     char line[600];
@@ -288,13 +291,22 @@ static int stream_all(const char *path, ob3d_error *err) {
     return rc;
 }
 
-static int bench_stream(const char *path, int repeat) {
+/* Streaming decode (op stream), or streaming decode into the streaming
+ * encoder writing FILE.copy (op restream), neither holding the file whole. */
+static int bench_stream(const char *path, const char *op, int repeat) {
     ob3d_error err;
-    int r;
-    printf("{\"op\": \"stream\", \"times\": [");
+    int r, rc;
+    char copy[4096];
+    if (strlen(path) + 6 > sizeof copy) return usage();
+    snprintf(copy, sizeof copy, "%s.copy", path);
+    printf("{\"op\": \"%s\", \"times\": [", op);
     for (r = 0; r <= repeat; r++) {
         double t0 = now(), t1;
-        if (stream_all(path, &err) != 0) return report(&err);
+        if (strcmp(op, "stream") == 0) {
+            if (stream_all(path, &err) != 0) return report(&err);
+        } else if ((rc = restream(path, copy)) != 0) {
+            return rc;
+        }
         t1 = now();
         if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
     }
@@ -331,7 +343,7 @@ static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
 static int usage(void) {
     fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n"
                     "       ob3d-c stream FILE\n       ob3d-c restream IN OUT\n"
-                    "       ob3d-c bench FILE decode|encode|stream N\n");
+                    "       ob3d-c bench FILE decode|encode|stream|restream N\n");
     return 2;
 }
 
@@ -346,8 +358,8 @@ int main(int argc, char **argv) {
     if (argc < 3) return usage();
     if (strcmp(argv[1], "stream") == 0 && argc == 3) return stream_json(argv[2]);
     if (strcmp(argv[1], "restream") == 0 && argc == 4) return restream(argv[2], argv[3]);
-    if (strcmp(argv[1], "bench") == 0 && argc == 5 && strcmp(argv[3], "stream") == 0)
-        return bench_stream(argv[2], atoi(argv[4]));
+    if (strcmp(argv[1], "bench") == 0 && argc == 5 && (strcmp(argv[3], "stream") == 0 || strcmp(argv[3], "restream") == 0))
+        return bench_stream(argv[2], argv[3], atoi(argv[4]));
     if (read_file(argv[2], &data, &len) != 0) {
         fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);
         return 2;

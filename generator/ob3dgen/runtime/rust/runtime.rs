@@ -8,6 +8,10 @@
 
 use crate::errors::Category;
 use std::fmt;
+use std::fs::{File, OpenOptions};
+use std::io::{self, Read, Seek, SeekFrom};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 // ------------------------------------------------------------------ errors
 
@@ -279,22 +283,42 @@ fn is_decimal(s: &[u8]) -> bool {
 
 // ------------------------------------------------------------------ reading
 
-/// A bounded cursor: `end` is the current chunk's end, and every read checks it.
+/// A bounded cursor.  `limit` is the current chunk's end: counts are checked
+/// against it (R28).  `end` is where the bytes in memory stop, and every read
+/// checks it: the chunk's end when the whole file is in memory, or the end of
+/// a streaming window, where running short sets `starved` (the caller loads
+/// more and decodes the record again) instead of being the file's error.
 pub(crate) struct Reader<'a> {
     buf: &'a [u8],
     pub pos: usize,
     pub end: usize,
+    pub limit: usize,
+    pub starved: bool,
 }
 
 impl<'a> Reader<'a> {
     pub(crate) fn new(buf: &'a [u8], pos: usize, end: usize) -> Self {
-        Reader { buf, pos, end }
+        Reader { buf, pos, end, limit: end, starved: false }
+    }
+
+    /// A reader over a streaming window: bytes to `end`, the chunk to `limit`.
+    pub(crate) fn window(buf: &'a [u8], pos: usize, end: usize, limit: usize) -> Self {
+        Reader { buf, pos, end, limit, starved: false }
+    }
+
+    /// n bytes are needed and fewer are in memory: the window's end, or the file's error.
+    fn short<T>(&mut self, n: usize, path: &str) -> Result<T, Error> {
+        if self.end < self.limit {
+            self.starved = true;
+        }
+        let left = self.end.saturating_sub(self.pos);
+        fail(Category::Truncated, self.pos, path, format!("{n} bytes needed, {left} left in the chunk"))
     }
 
     fn take(&mut self, n: usize, path: &str) -> Result<&'a [u8], Error> {
         let left = self.end.saturating_sub(self.pos);
         if left < n {
-            return fail(Category::Truncated, self.pos, path, format!("{n} bytes needed, {left} left in the chunk"));
+            return self.short(n, path);
         }
         match self.buf.get(self.pos..self.pos + n) {
             Some(bytes) => {
@@ -336,7 +360,7 @@ impl<'a> Reader<'a> {
 
     /// R28: n elements of at least `elem_min` bytes must fit in what remains.
     pub(crate) fn check_count(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
-        let left = self.end.saturating_sub(self.pos) as u64;
+        let left = self.limit.saturating_sub(self.pos) as u64;
         // n < 2^32 and elem_min is a few bytes: the product cannot overflow.
         if n.saturating_mul(elem_min) > left {
             let need = n.saturating_mul(elem_min);
@@ -387,7 +411,7 @@ impl<'a> Reader<'a> {
 
     /// n bytes of text; too-large when they run past the chunk.
     pub(crate) fn text(&mut self, n: u64, path: &str) -> Result<Latin1, Error> {
-        let left = self.end.saturating_sub(self.pos) as u64;
+        let left = self.limit.saturating_sub(self.pos) as u64;
         if n > left {
             return fail(Category::TooLarge, self.pos, path, format!("text of {n} bytes, {left} left in the chunk"));
         }
@@ -437,10 +461,8 @@ impl<'a> Reader<'a> {
     /// n floats; fixed-size variants are checked as one block, as in every codec.
     pub(crate) fn floats(&mut self, enc: Encoding, n: u32, path: &str) -> Result<Vec<Float>, Error> {
         if let Some(size) = fixed_size(enc) {
-            let left = self.end.saturating_sub(self.pos);
-            if left < size * n as usize {
-                let need = size * n as usize;
-                return fail(Category::Truncated, self.pos, path, format!("{need} bytes needed, {left} left in the chunk"));
+            if self.end.saturating_sub(self.pos) < size * n as usize {
+                return self.short(size * n as usize, path);
             }
         }
         let mut out = Vec::with_capacity(n as usize);
@@ -452,10 +474,8 @@ impl<'a> Reader<'a> {
 
     pub(crate) fn float_array<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[Float; N], Error> {
         if let Some(size) = fixed_size(enc) {
-            let left = self.end.saturating_sub(self.pos);
-            if left < size * N {
-                let need = size * N;
-                return fail(Category::Truncated, self.pos, path, format!("{need} bytes needed, {left} left in the chunk"));
+            if self.end.saturating_sub(self.pos) < size * N {
+                return self.short(size * N, path);
             }
         }
         // No temporary Vec: fixed arrays are the hot path of mesh files.
@@ -931,4 +951,101 @@ pub(crate) fn show_value(value: &[u8]) -> String {
         out.push_str("...");
     }
     out
+}
+
+// ------------------------------------------------------------------ streaming I/O
+
+/// The bytes `[base, base + buf.len())` of a source, in a buffer that grows
+/// only as far as the largest record or chunk without records needs.
+pub(crate) struct Window {
+    pub buf: Vec<u8>,
+    pub base: u64,
+}
+
+impl Window {
+    pub(crate) fn new() -> Self {
+        Window { buf: Vec::new(), base: 0 }
+    }
+
+    /// How many bytes from file offset `at` are held.
+    pub(crate) fn held(&self, at: u64) -> usize {
+        if at < self.base || at - self.base > self.buf.len() as u64 {
+            return 0;
+        }
+        self.buf.len() - (at - self.base) as usize
+    }
+
+    /// Make the window start at `at` and hold (at least) n bytes of `src`.
+    pub(crate) fn load<R: Read + Seek>(&mut self, src: &mut R, at: u64, n: usize) -> Result<(), Error> {
+        let keep = self.held(at);
+        if keep > 0 {
+            let from = self.buf.len() - keep;
+            self.buf.copy_within(from.., 0);
+            self.buf.truncate(keep);
+        } else {
+            self.buf.clear();
+        }
+        self.base = at;
+        if keep >= n {
+            return Ok(());
+        }
+        self.buf.resize(n, 0);
+        let start = at + keep as u64;
+        let read = match self.buf.get_mut(keep..) {
+            Some(dst) => src.seek(SeekFrom::Start(start)).and_then(|_| src.read_exact(dst)),
+            None => Ok(()),
+        };
+        read.or_else(|_| {
+            self.buf.truncate(keep);
+            fail(Category::Truncated, start as usize, "/container", "the source ended or failed while reading".into())
+        })
+    }
+}
+
+static SPOOLS: AtomicUsize = AtomicUsize::new(0);
+
+/// A temporary copy of a stream that cannot seek (a pipe), so that the
+/// chunk walk (R27) can come back; the file is removed when it is dropped.
+pub struct Spool {
+    file: File,
+    path: PathBuf,
+}
+
+impl Spool {
+    /// Copy all of `input` into a new file in the temporary directory.
+    pub fn new<I: Read>(input: &mut I) -> io::Result<Spool> {
+        let mut attempt = 0;
+        loop {
+            let n = SPOOLS.fetch_add(1, Ordering::Relaxed);
+            let path = std::env::temp_dir().join(format!("ob3d-spool-{}-{n}", std::process::id()));
+            match OpenOptions::new().read(true).write(true).create_new(true).open(&path) {
+                Ok(mut file) => {
+                    let mut spool_guard = Spool { file: file.try_clone()?, path };
+                    io::copy(input, &mut file)?;
+                    spool_guard.file.seek(SeekFrom::Start(0))?;
+                    return Ok(spool_guard);
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempt < 100 => attempt += 1,
+                Err(e) => return Err(e),
+            }
+        }
+    }
+}
+
+impl Read for Spool {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        self.file.read(buf)
+    }
+}
+
+impl Seek for Spool {
+    fn seek(&mut self, pos: SeekFrom) -> io::Result<u64> {
+        self.file.seek(pos)
+    }
+}
+
+impl Drop for Spool {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.path);
+    }
 }
