@@ -130,6 +130,9 @@ def test_a_short_libfuzzer_run_finds_nothing(tmp_path: Path) -> None:
             "-O1",
             "-fsanitize=fuzzer,address,undefined",
             "-fno-sanitize-recover=all",
+            # a tiny streaming window, so that nearly every record meets its end and the window grows
+            "-DOB3D_STREAM_WINDOW=16",
+            "-DOB3D_STREAM_AHEAD=4",
             "-Iinclude",
             "fuzz/fuzz_decode.c",
             *SOURCES,

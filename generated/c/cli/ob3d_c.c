@@ -52,7 +52,6 @@ static int read_file(const char *path, uint8_t **data, size_t *len) {
     return 0;
 }
 
-static int stream_to_json(ob3d_stream *st, ob3d_buf *out, FILE *to, ob3d_error *err);
 static int usage(void);
 
 static int report(const ob3d_error *err) {
@@ -117,8 +116,10 @@ static int serve(void) {
         } else if (frame[0] == 'S') {
             ob3d_source src;
             ob3d_stream *st = NULL;
+            ob3d_sink sink;
+            ob3d_sink_buf(&out, &sink);
             if (ob3d_source_memory(frame + 1, len - 1, &src, &err) == 0 && ob3d_stream_open(&src, &st, &err) == 0 &&
-                stream_to_json(st, &out, NULL, &err) == 0) {
+                ob3d_stream_to_json(st, &sink, &err) == 0) {
                 write_frame('O', out.data, out.len);
             } else {
                 answer_error(&err);
@@ -155,51 +156,16 @@ static int open_stream(const char *path, FILE **f, ob3d_stream **st, ob3d_error 
     return 0;
 }
 
-/* The same OB3D-JSON text as decode, assembled from the stream's items;
- * with a FILE, the text goes out as it grows so that memory stays bounded. */
-static int stream_to_json(ob3d_stream *st, ob3d_buf *out, FILE *to, ob3d_error *err) {
-    ob3d_item item;
-    int rc, open_records = 0;
-    uint32_t chunks = 0, records = 0;
-    ob3d_buf_str(out, "{\"format\":\"" OB3D_JSON_FORMAT "\",\"chunks\":[");
-    while ((rc = ob3d_stream_next(st, &item, err)) == 1) {
-        if (item.kind == OB3D_ITEM_CHUNK) {
-            if (open_records) ob3d_buf_str(out, records ? "\n]}" : "]}");
-            ob3d_buf_str(out, chunks++ ? ",\n" : "\n");
-            open_records = item.chunk == NULL;
-            records = 0;
-            if (item.chunk != NULL) {
-                ob3d_chunk_to_json(item.chunk, out);
-            } else {
-                ob3d_buf_str(out, "{\"id\":");
-                ob3d_json_string(out, (const uint8_t *)item.id, 4);
-                ob3d_buf_str(out, ",\"records\":[");
-            }
-        } else {
-            ob3d_buf_str(out, records++ ? ",\n" : "\n");
-            ob3d_record_to_json(item.chunk_kind, item.record.any, out);
-        }
-        if (to != NULL && out->len > 65536) {
-            fwrite(out->data, 1, out->len, to);
-            out->len = 0;
-        }
-    }
-    if (rc != 0) return rc;
-    if (open_records) ob3d_buf_str(out, records ? "\n]}" : "]}");
-    ob3d_buf_str(out, chunks ? "\n]}\n" : "]}\n");
-    if (to != NULL) fwrite(out->data, 1, out->len, to);
-    return 0;
-}
-
+/* The same OB3D-JSON text as decode, from the stream's items as they come. */
 static int stream_json(const char *path) {
     FILE *f;
     ob3d_stream *st = NULL;
     ob3d_error err;
-    ob3d_buf out = {NULL, 0, 0, 0};
+    ob3d_sink out;
     int rc = open_stream(path, &f, &st, &err);
     if (rc != 0) return rc == -1 ? report(&err) : rc;
-    rc = stream_to_json(st, &out, stdout, &err);
-    ob3d_buf_free(&out);
+    ob3d_sink_file(stdout, &out);
+    rc = ob3d_stream_to_json(st, &out, &err);
     ob3d_stream_close(st);
     if (f != stdin) fclose(f);
     return rc == -1 ? report(&err) : 0;

@@ -2,6 +2,8 @@
  * Copied from generator/ob3dgen/runtime/c/fuzz_decode.c. */
 /* libFuzzer target: decode arbitrary bytes; when decoding succeeds, encode
  * must succeed and decoding the result must give the same OB3D-JSON.
+ * Streaming decode must give the same OB3D-JSON text, or meet the same
+ * first error.
  *
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
  *   ./fuzz_decode -max_total_time=600 corpus/
@@ -16,6 +18,26 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
+/* Streaming decode answers as whole decode did: json (or NULL and *whole). */
+static void check_stream(const uint8_t *data, size_t size, const ob3d_buf *json, const ob3d_error *whole) {
+    ob3d_source src;
+    ob3d_stream *st = NULL;
+    ob3d_sink sink;
+    ob3d_error err;
+    ob3d_buf text = {NULL, 0, 0, 0};
+    int rc;
+    ob3d_sink_buf(&text, &sink);
+    if (ob3d_source_memory(data, size, &src, &err) != 0) abort();
+    rc = ob3d_stream_open(&src, &st, &err);
+    if (rc == 0) rc = ob3d_stream_to_json(st, &sink, &err);
+    ob3d_stream_close(st);
+    if (json != NULL && (rc != 0 || text.len != json->len || memcmp(text.data, json->data, text.len) != 0)) abort();
+    if (json == NULL && (rc == 0 || err.category != whole->category || err.offset != whole->offset ||
+                         strcmp(err.message, whole->message) != 0))
+        abort();
+    ob3d_buf_free(&text);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     ob3d_doc *doc = NULL, *again = NULL;
     ob3d_error err;
@@ -27,6 +49,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (ob3d_decode(bytes.data, bytes.len, NULL, &again, &err) != 0) abort();
         ob3d_to_json(doc, &json1);
         ob3d_to_json(again, &json2);
+        check_stream(data, size, &json1, &err);
         if (json1.len != json2.len || memcmp(json1.data, json2.data, json1.len) != 0) abort();
         /* the canonical JSON parses back to the same bytes */
         ob3d_doc_free(again);
@@ -37,6 +60,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         if (json2.len != bytes.len || memcmp(json2.data, bytes.data, bytes.len) != 0) abort();
     } else if (err.category == OB3D_ERR_NONE) {
         abort();
+    } else {
+        check_stream(data, size, NULL, &err);
     }
     ob3d_doc_free(doc);
     ob3d_doc_free(again);

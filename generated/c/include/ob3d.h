@@ -1314,6 +1314,9 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err);
 const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st);
 /* The FORM's ckSize. */
 uint64_t ob3d_stream_form_size(const ob3d_stream *st);
+/* The whole stream as OB3D-JSON, the same text as ob3d_to_json of the
+ * decoded document, written to sink in pieces as it is made. */
+int ob3d_stream_to_json(ob3d_stream *st, const ob3d_sink *sink, ob3d_error *err);
 void ob3d_stream_close(ob3d_stream *st);
 
 /* ------------------------------------------------------------ streaming encode */

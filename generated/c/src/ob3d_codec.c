@@ -2557,10 +2557,16 @@ typedef union any_record {
     ob3d_disp_record disp;
 } any_record;
 
-/* How far ahead of a record the window is refilled: most records are far
- * smaller, and a larger one makes the window grow (ob3d_reader.starved). */
+/* How far ahead of a record the window is refilled, and its first size:
+ * most records are far smaller, and a larger one makes the window grow
+ * (ob3d_reader.starved).  The fuzz build makes both tiny, so that nearly
+ * every record meets the window's end. */
+#ifndef OB3D_STREAM_AHEAD
 #define OB3D_STREAM_AHEAD ((size_t)16 * 1024)
+#endif
+#ifndef OB3D_STREAM_WINDOW
 #define OB3D_STREAM_WINDOW ((size_t)256 * 1024)
+#endif
 
 struct ob3d_stream {
     ob3d_source src;

@@ -1995,6 +1995,46 @@ int ob3d_to_json(const ob3d_doc *doc, ob3d_buf *b) {
     return b->failed ? -1 : 0;
 }
 
+int ob3d_stream_to_json(ob3d_stream *st, const ob3d_sink *sink, ob3d_error *err) {
+    ob3d_item item;
+    ob3d_buf out = {NULL, 0, 0, 0};
+    int rc, open_records = 0;
+    uint32_t chunks = 0, records = 0;
+    ob3d_buf_str(&out, "{\"format\":\"" OB3D_JSON_FORMAT "\",\"chunks\":[");
+    while ((rc = ob3d_stream_next(st, &item, err)) == 1) {
+        if (item.kind == OB3D_ITEM_CHUNK) {
+            if (open_records) ob3d_buf_str(&out, records ? "\n]}" : "]}");
+            ob3d_buf_str(&out, chunks++ ? ",\n" : "\n");
+            open_records = item.chunk == NULL;
+            records = 0;
+            if (item.chunk != NULL) {
+                ob3d_chunk_to_json(item.chunk, &out);
+            } else {
+                ob3d_buf_str(&out, "{\"id\":");
+                ob3d_json_string(&out, (const uint8_t *)item.id, 4);
+                ob3d_buf_str(&out, ",\"records\":[");
+            }
+        } else {
+            ob3d_buf_str(&out, records++ ? ",\n" : "\n");
+            ob3d_record_to_json(item.chunk_kind, item.record.any, &out);
+        }
+        /* the text goes out as it grows, so that memory stays bounded */
+        if (out.len > 65536) {
+            if (out.failed || sink->write(sink->ctx, out.data, out.len) != 0) break;
+            out.len = 0;
+        }
+    }
+    if (rc == 0) {
+        if (open_records) ob3d_buf_str(&out, records ? "\n]}" : "]}");
+        ob3d_buf_str(&out, chunks ? "\n]}\n" : "]}\n");
+    }
+    if (rc != -1 && (out.failed || sink->write(sink->ctx, out.data, out.len) != 0)) {
+        rc = ob3d_fail_model(err, NULL, "the text could not be written");
+    }
+    ob3d_buf_free(&out);
+    return rc == 0 ? 0 : -1;
+}
+
 /* ------------------------------------------------------------ reading */
 
 static void *zalloc(ob3d_arena *a, size_t size) {

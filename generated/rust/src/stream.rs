@@ -81,6 +81,7 @@ pub struct Stream<R> {
     chunk_index: u32,
     open: Option<Open>,
     done: bool,
+    window: usize,
 }
 
 fn io_fail<T>(at: u64) -> Result<T, Error> {
@@ -107,7 +108,15 @@ impl Stream<Spool> {
 
 impl<R: Read + Seek> Stream<R> {
     /// Open a stream: reads the FORM header, walks every chunk header and decodes PREF (R27).
-    pub fn new(mut src: R) -> Result<Stream<R>, Error> {
+    pub fn new(src: R) -> Result<Stream<R>, Error> {
+        Stream::with_window(src, WINDOW)
+    }
+
+    /// The same with a first window of `window` bytes instead of 256 KiB (at
+    /// least 16): smaller for tight memory, tiny to make every record meet
+    /// the window's end (the fuzz target does).
+    pub fn with_window(mut src: R, window: usize) -> Result<Stream<R>, Error> {
+        let window = window.max(16);
         let len = src.seek(SeekFrom::End(0)).or_else(|_| io_fail(0))?;
         let mut head = [0u8; 12];
         let got = (len as usize).min(12);
@@ -145,7 +154,7 @@ impl<R: Read + Seek> Stream<R> {
             settings = found;
             pref = Some((k, chunk));
         }
-        Ok(Stream { src, win, settings, pref, end, next_head: 12, chunk_index: 0, open: None, done: false })
+        Ok(Stream { src, win, settings, pref, end, next_head: 12, chunk_index: 0, open: None, done: false, window })
     }
 
     /// The settings of the file's PREF chunk, defaults without one.
@@ -163,8 +172,8 @@ impl<R: Read + Seek> Stream<R> {
             return io_fail(self.next_head);
         };
         let left = (open.end - open.pos) as usize;
-        let want = left.min(WINDOW);
-        if self.win.held(open.pos) < want.min(AHEAD) {
+        let want = left.min(self.window);
+        if self.win.held(open.pos) < want.min(AHEAD.min(self.window / 4)) {
             self.win.load(&mut self.src, open.pos, want)?;
         }
         loop {
@@ -183,7 +192,7 @@ impl<R: Read + Seek> Stream<R> {
                 Err(_) => {
                     // The record runs past the window: hold more of it and decode it again.
                     let held = self.win.held(open.pos);
-                    let more = held.saturating_mul(2).max(WINDOW).min(left);
+                    let more = held.saturating_mul(2).max(self.window).min(left);
                     self.win.load(&mut self.src, open.pos, more)?;
                 }
             }
@@ -221,7 +230,7 @@ impl<R: Read + Seek> Stream<R> {
             }
         }
         if let Some(info) = counted_info(&id) {
-            let want = (size as usize).min(WINDOW);
+            let want = (size as usize).min(self.window);
             self.win.load(&mut self.src, body, want)?;
             let end = body + u64::from(size);
             let mut r = Reader::window(&self.win.buf, 0, self.win.buf.len(), size as usize);

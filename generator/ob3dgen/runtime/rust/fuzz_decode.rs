@@ -1,12 +1,29 @@
 //! cargo-fuzz target: decode arbitrary bytes; when decoding succeeds, encode
 //! must succeed, decode back to the same document, and the canonical JSON
 //! must parse back to the same bytes.  Lenient decoding must not panic either.
+//! Streaming decode must give the same OB3D-JSON text, or the same first error.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 
+/// The stream's OB3D-JSON text, or its first error; with a tiny window,
+/// nearly every record meets the window's end.
+fn streamed(data: &[u8], window: usize) -> Result<String, ob3d::Error> {
+    let mut json = ob3d::JsonAssembler::new();
+    let mut text = String::new();
+    for item in ob3d::Stream::with_window(std::io::Cursor::new(data), window)? {
+        json.item(&mut text, &item?);
+    }
+    json.finish(&mut text);
+    Ok(text)
+}
+
 fuzz_target!(|data: &[u8]| {
-    if let Ok(doc) = ob3d::decode(data, ob3d::Options::default()) {
+    let whole = ob3d::decode(data, ob3d::Options::default());
+    let expected = whole.as_ref().map(ob3d::to_json).map_err(Clone::clone);
+    assert_eq!(streamed(data, 16), expected);
+    assert_eq!(streamed(data, 1 << 18), expected);
+    if let Ok(doc) = whole {
         let bytes = ob3d::encode(&doc).expect("a decoded document encodes");
         let again = ob3d::decode(&bytes, ob3d::Options::default()).expect("its encoding decodes");
         assert_eq!(doc, again);
