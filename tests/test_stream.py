@@ -264,3 +264,20 @@ def test_the_bench_measures_streaming_and_restreaming_end_to_end(tmp_path: Path)
     assert all(r["bytes"] > 0 and len(r["times"]) == 1 and r["peak_rss_mib"] > 0 for r in results)
     assert "| mesh-3000 | rust | restream |" in (tmp_path / "results.md").read_text()
     assert not list((REPO / "build" / "bench").glob("*.copy"))  # restream copies are checked and removed
+
+
+@pytest.mark.parametrize("codec", ("python", "c", "rust"))
+def test_the_ob3d_cli_streams_and_copies_with_every_codec(codec: str, tmp_path: Path) -> None:
+    valid = next(e for e in ENTRIES if e.name == "pref-after-vert")  # PREF last: settings come from the walk
+    done = subprocess.run(["ob3d", "decode", "--stream", "--codec", codec, str(valid.input_path)], capture_output=True)
+    assert done.returncode == 0 and done.stdout == valid.json_path.read_bytes(), done.stderr
+    out = tmp_path / "copy.ob3d"
+    done = subprocess.run(["ob3d", "copy", "--codec", codec, str(valid.input_path), str(out)], capture_output=True)
+    assert done.returncode == 0 and out.read_bytes() == valid.input_path.read_bytes(), done.stderr
+    piped = subprocess.run(f"ob3d copy --codec {codec} {valid.input_path} - | cat", shell=True, capture_output=True)
+    assert piped.stdout == valid.input_path.read_bytes(), piped.stderr
+    bomb = next(e for e in ENTRIES if e.name == "count-bomb")
+    done = subprocess.run(["ob3d", "decode", "--stream", "--codec", codec, str(bomb.input_path)], capture_output=True,
+                          text=True)
+    assert done.returncode == 1 and done.stdout == ""
+    assert done.stderr.startswith("too-large at offset 24: NumVERTs 4294967295 needs at least 17179869180 bytes")

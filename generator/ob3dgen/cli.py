@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -201,14 +202,56 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_decode(args: argparse.Namespace) -> int:
-    from .codecs import codec
+    from .codecs import PROGRAMS, codec
 
+    if args.stream:
+        # one record at a time, the text written as it is made: an error ends it early, exit 1
+        if args.lenient:
+            print("ob3d decode: --stream decodes strictly", file=sys.stderr)
+            return 2
+        if args.codec != "python":
+            return subprocess.call([str(PROGRAMS[args.codec]), "stream", args.file])
+        import ob3d
+
+        pending: list[str] = []
+        size = 0
+        try:
+            for piece in ob3d.stream_to_json(ob3d.stream(args.file)):
+                pending.append(piece)
+                size += len(piece)
+                if size > 1 << 16:  # out in 64 KiB pieces, as the C and Rust CLIs write it
+                    sys.stdout.write("".join(pending))
+                    pending, size = [], 0
+        except ob3d.Ob3dError as exc:
+            print(exc, file=sys.stderr)
+            return 1
+        sys.stdout.write("".join(pending))
+        return 0
     data = Path(args.file).read_bytes()
     ok, text = codec(args.codec).decode(data, lenient=args.lenient)
     if not ok:
         print(text, file=sys.stderr)
         return 1
     sys.stdout.write(text)
+    return 0
+
+
+def cmd_copy(args: argparse.Namespace) -> int:
+    from .codecs import PROGRAMS
+
+    if args.codec != "python":
+        return subprocess.call([str(PROGRAMS[args.codec]), "restream", args.input, args.output])
+    import ob3d
+
+    try:
+        if args.output == "-":
+            ob3d.copy(args.input, sys.stdout.buffer)
+        else:
+            with open(args.output, "wb") as out:
+                ob3d.copy(args.input, out)
+    except ob3d.Ob3dError as exc:
+        print(exc, file=sys.stderr)
+        return 1
     return 0
 
 
@@ -316,7 +359,15 @@ def parser() -> argparse.ArgumentParser:
     dec.add_argument("file")
     dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
     dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
+    dec.add_argument("--stream", action="store_true",
+                     help="decode one record at a time, in memory independent of the file's size")
     dec.set_defaults(func=cmd_decode)
+
+    cp = sub.add_parser("copy", help="stream a file through the streaming encoder (byte for byte when valid)")
+    cp.add_argument("input")
+    cp.add_argument("output", help="a file, or - (a pipe: sizes are declared, not patched)")
+    cp.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
+    cp.set_defaults(func=cmd_copy)
 
     enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
     enc.add_argument("file")
