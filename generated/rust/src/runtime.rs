@@ -50,6 +50,7 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+#[cold]
 pub(crate) fn fail<T>(category: Category, offset: usize, path: &str, message: String) -> Result<T, Error> {
     Err(Error { category, offset: Some(offset as u64), location: String::new(), path: path.to_string(), message })
 }
@@ -324,6 +325,8 @@ impl<'a> Reader<'a> {
     }
 
     /// n bytes are needed and fewer are in memory: the window's end, or the file's error.
+    #[cold]
+    #[inline(never)]
     fn short<T>(&mut self, n: usize, path: &str) -> Result<T, Error> {
         if self.end < self.limit {
             self.starved = true;
@@ -332,6 +335,7 @@ impl<'a> Reader<'a> {
         fail(Category::Truncated, self.pos, path, format!("{n} bytes needed, {left} left in the chunk"))
     }
 
+    #[inline]
     fn take(&mut self, n: usize, path: &str) -> Result<&'a [u8], Error> {
         let left = self.end.saturating_sub(self.pos);
         if left < n {
@@ -346,11 +350,13 @@ impl<'a> Reader<'a> {
         }
     }
 
+    #[inline]
     pub(crate) fn u8(&mut self, path: &str) -> Result<u8, Error> {
         let b = self.take(1, path)?;
         Ok(b.first().copied().unwrap_or(0))
     }
 
+    #[inline]
     pub(crate) fn u16(&mut self, path: &str) -> Result<u16, Error> {
         let b = self.take(2, path)?;
         let mut a = [0u8; 2];
@@ -358,10 +364,12 @@ impl<'a> Reader<'a> {
         Ok(u16::from_be_bytes(a))
     }
 
+    #[inline]
     pub(crate) fn i16(&mut self, path: &str) -> Result<i16, Error> {
         Ok(self.u16(path)? as i16)
     }
 
+    #[inline]
     pub(crate) fn u32(&mut self, path: &str) -> Result<u32, Error> {
         let b = self.take(4, path)?;
         let mut a = [0u8; 4];
@@ -371,26 +379,31 @@ impl<'a> Reader<'a> {
 
     // Generic: present for schemas whose fields use this type.
     #[allow(dead_code)]
+    #[inline]
     pub(crate) fn i32(&mut self, path: &str) -> Result<i32, Error> {
         Ok(self.u32(path)? as i32)
     }
 
     /// R28: n elements of at least `elem_min` bytes must fit in what remains.
+    #[inline]
     pub(crate) fn check_count(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
         let left = self.limit.saturating_sub(self.pos) as u64;
         // n < 2^32 and elem_min is a few bytes: the product cannot overflow.
         if n.saturating_mul(elem_min) > left {
-            let need = n.saturating_mul(elem_min);
-            return fail(
-                Category::TooLarge,
-                self.pos,
-                path,
-                format!("{what} {n} needs at least {need} bytes, {left} left"),
-            );
+            return self.too_many(n, elem_min, path, what);
         }
         Ok(())
     }
 
+    #[cold]
+    #[inline(never)]
+    fn too_many(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
+        let left = self.limit.saturating_sub(self.pos) as u64;
+        let need = n.saturating_mul(elem_min);
+        fail(Category::TooLarge, self.pos, path, format!("{what} {n} needs at least {need} bytes, {left} left"))
+    }
+
+    #[inline]
     fn ints<T, const N: usize>(&mut self, n: u32, path: &str, conv: fn([u8; N]) -> T) -> Result<Vec<T>, Error> {
         let bytes = self.take(n as usize * N, path)?;
         Ok(bytes
@@ -421,6 +434,7 @@ impl<'a> Reader<'a> {
         self.ints(n, path, i16::from_be_bytes)
     }
 
+    #[inline]
     pub(crate) fn u32s(&mut self, n: u32, path: &str) -> Result<Vec<u32>, Error> {
         self.ints(n, path, u32::from_be_bytes)
     }
@@ -458,6 +472,7 @@ impl<'a> Reader<'a> {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn float(&mut self, enc: Encoding, path: &str) -> Result<Float, Error> {
         Ok(match enc {
             Encoding::IeeeSingle => Float::IeeeSingle(self.u32(path)?),
@@ -499,6 +514,7 @@ impl<'a> Reader<'a> {
         Ok(out)
     }
 
+    #[inline]
     pub(crate) fn float_array<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[Float; N], Error> {
         if let Some(size) = fixed_size(enc) {
             if self.end.saturating_sub(self.pos) < size * N {
