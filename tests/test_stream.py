@@ -263,6 +263,7 @@ def test_the_bench_measures_streaming_and_restreaming_end_to_end(tmp_path: Path)
     assert ("mesh-1000", "floor", "decode") in rows
     assert all(r["bytes"] > 0 and len(r["times"]) == 1 and r["peak_rss_mib"] > 0 for r in results)
     assert "| mesh-3000 | rust | restream |" in (tmp_path / "results.md").read_text()
+    assert (tmp_path / "throughput.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # the setup installs matplotlib
     assert not list((REPO / "build" / "bench").glob("*.copy"))  # restream copies are checked and removed
 
 
