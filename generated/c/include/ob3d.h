@@ -1306,7 +1306,7 @@ typedef struct ob3d_stream ob3d_stream;
 /* Open a stream over src, which it owns from then on (closed with it, also
  * on failure).  Reads the FORM header, walks every chunk header and decodes
  * PREF before returning (R27). */
-int ob3d_stream_open(const ob3d_source *src, ob3d_stream **out, ob3d_error *err);
+int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err);
 /* 1 and the next item, valid until the next call; 0 at the end; -1 and *err
  * (then again on every later call) for the file's first problem. */
 int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err);

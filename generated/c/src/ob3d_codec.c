@@ -2623,7 +2623,7 @@ void ob3d_stream_close(ob3d_stream *st) {
     free(st);
 }
 
-int ob3d_stream_open(const ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
+int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
     ob3d_stream *st;
     uint8_t head[12];
     uint64_t pos, pref_pos = 0;
@@ -2634,10 +2634,11 @@ int ob3d_stream_open(const ob3d_source *src, ob3d_stream **out, ob3d_error *err)
     *out = NULL;
     st = (ob3d_stream *)calloc(1, sizeof *st);
     if (st == NULL) {
-        ob3d_source_close((ob3d_source *)src);
+        ob3d_source_close(src);
         return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
     }
-    st->src = *src; /* the stream owns the source from here on */
+    st->src = *src; /* the stream owns the source from here on: the caller's copy is emptied */
+    src->ctx = NULL;
     st->win.src = &st->src;
     st->keep = ob3d_arena_new();
     st->scratch = ob3d_arena_new();
