@@ -185,6 +185,26 @@ def test_streaming_the_68_mb_mesh_stays_within_64_mib_in_c_and_rust(codec: str) 
     assert peak < 64 and whole > 4 * peak  # the whole document needs far more: the bound is the stream's
 
 
+def test_streaming_the_680_mb_mesh_stays_within_64_mib_in_every_codec() -> None:
+    """The 10M-vertex file, written piece by piece; the peak must not grow with the file."""
+    path = workloads.write_mesh(REPO / "build" / "bench", 10_000_000)
+    assert path.stat().st_size == 680_000_106
+    peaks = {}
+    for codec in CLI_CODECS:
+        done = _cli(codec, "bench", str(path), "stream", "0")
+        assert done.returncode == 0, done.stderr
+        peaks[codec] = json.loads(done.stdout)["peak_rss_mib"]
+    probe = ("import ob3d, sys\n"
+             "n = sum(1 for _ in ob3d.stream(sys.argv[1]))\n"
+             "peak = [int(l.split()[1]) for l in open('/proc/self/status') if l.startswith('VmHWM:')][0]\n"
+             "print(n, peak)\n")
+    out = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True, text=True, check=True).stdout
+    events, peak_kib = (int(x) for x in out.split())
+    assert events == 30_000_005  # PREF, HIER, VERT and PRIM chunks, 10M vertices and 20M triangles
+    peaks["python"] = peak_kib / 1024
+    assert all(peak < 64 for peak in peaks.values()), peaks
+
+
 # ---------------------------------------------------------------- the Python writer
 
 
