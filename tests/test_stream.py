@@ -66,14 +66,20 @@ def test_streaming_reads_a_pipe_too(tmp_path: Path) -> None:
     assert int(done.stdout) == expected
 
 
-def test_streaming_a_68_mb_mesh_stays_within_64_mib() -> None:
-    path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+def _python_stream_count_and_peak_kib(path: Path) -> tuple[int, int]:
+    """Items of ob3d.stream(path), and the peak memory of a fresh process that streamed them."""
     probe = ("import ob3d, sys\n"
              "n = sum(1 for _ in ob3d.stream(sys.argv[1]))\n"
              "peak = [int(l.split()[1]) for l in open('/proc/self/status') if l.startswith('VmHWM:')][0]\n"
              "print(n, peak)\n")
     out = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True, text=True, check=True).stdout
     events, peak_kib = (int(x) for x in out.split())
+    return events, peak_kib
+
+
+def test_streaming_a_68_mb_mesh_stays_within_64_mib() -> None:
+    path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+    events, peak_kib = _python_stream_count_and_peak_kib(path)
     assert events == 3_000_005  # PREF, HIER, VERT and PRIM chunks, 1M vertices and 2M triangles
     assert peak_kib < 64 * 1024
 
@@ -194,12 +200,7 @@ def test_streaming_the_680_mb_mesh_stays_within_64_mib_in_every_codec() -> None:
         done = _cli(codec, "bench", str(path), "stream", "0")
         assert done.returncode == 0, done.stderr
         peaks[codec] = json.loads(done.stdout)["peak_rss_mib"]
-    probe = ("import ob3d, sys\n"
-             "n = sum(1 for _ in ob3d.stream(sys.argv[1]))\n"
-             "peak = [int(l.split()[1]) for l in open('/proc/self/status') if l.startswith('VmHWM:')][0]\n"
-             "print(n, peak)\n")
-    out = subprocess.run([sys.executable, "-c", probe, str(path)], capture_output=True, text=True, check=True).stdout
-    events, peak_kib = (int(x) for x in out.split())
+    events, peak_kib = _python_stream_count_and_peak_kib(path)
     assert events == 30_000_005  # PREF, HIER, VERT and PRIM chunks, 10M vertices and 20M triangles
     peaks["python"] = peak_kib / 1024
     assert all(peak < 64 for peak in peaks.values()), peaks

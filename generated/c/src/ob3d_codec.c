@@ -2203,11 +2203,13 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
 
 typedef int (*chunk_decoder)(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out);
 
-static const struct {
+typedef struct chunk_entry {
     char id[5];
     ob3d_chunk_kind kind;
     chunk_decoder decode;
-} chunk_table[] = {
+} chunk_entry;
+
+static const chunk_entry chunk_table[] = {
     {"PREF", OB3D_CHUNK_PREF, dc_pref},
     {"MACR", OB3D_CHUNK_MACR, dc_macr},
     {"SBAS", OB3D_CHUNK_SBAS, dc_sbas},
@@ -2223,6 +2225,24 @@ static const struct {
     {"OBSV", OB3D_CHUNK_OBSV, dc_obsv},
     {"DISP", OB3D_CHUNK_DISP, dc_disp},
 };
+
+/* The schema's chunk with this ID, or NULL (a chunk kept raw, R3). */
+static const chunk_entry *entry_by_id(const uint8_t *id) {
+    size_t t;
+    for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
+        if (memcmp(chunk_table[t].id, id, 4) == 0) return &chunk_table[t];
+    }
+    return NULL;
+}
+
+/* The schema's chunk of this kind, or NULL for OB3D_CHUNK_RAW. */
+static const chunk_entry *entry_by_kind(ob3d_chunk_kind kind) {
+    size_t t;
+    for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
+        if (chunk_table[t].kind == kind) return &chunk_table[t];
+    }
+    return NULL;
+}
 
 /* ------------------------------------------------------------ files */
 
@@ -2410,17 +2430,15 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
     for (k = 0; k < n; k++) {
         chunk_head *h = &heads[k];
         ob3d_chunk *ch = &doc->chunks[k];
-        size_t t;
+        const chunk_entry *e;
         if ((long)k == pref_index) continue;
         memcpy(ch->id, buf + h->pos, 4);
-        for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
-            if (memcmp(chunk_table[t].id, buf + h->pos, 4) == 0) break;
-        }
-        if (t < sizeof chunk_table / sizeof chunk_table[0]) {
+        e = entry_by_id(buf + h->pos);
+        if (e != NULL) {
             r.pos = h->body;
             r.end = r.limit = h->body + h->size;
-            ch->kind = chunk_table[t].kind;
-            if (chunk_table[t].decode(&r, &settings, ch) == 0) continue;
+            ch->kind = e->kind;
+            if (e->decode(&r, &settings, ch) == 0) continue;
             if (!(options != NULL && options->lenient)) goto done;
             {
                 char line[512], note[600];
@@ -2531,14 +2549,6 @@ static const counted_info *counted_of(ob3d_chunk_kind kind) {
         if (counted_table[t].kind == kind) return &counted_table[t];
     }
     return NULL;
-}
-
-static ob3d_chunk_kind kind_of(const uint8_t *id) {
-    size_t t;
-    for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
-        if (memcmp(chunk_table[t].id, id, 4) == 0) return chunk_table[t].kind;
-    }
-    return OB3D_CHUNK_RAW;
 }
 
 /* Room for one record of any counted chunk. */
@@ -2743,6 +2753,7 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     uint64_t body;
     uint32_t size;
     ob3d_reader r;
+    const chunk_entry *entry;
     memset(err, 0, sizeof *err);
     if (st->failed) {
         *err = st->failure;
@@ -2775,7 +2786,8 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     ob3d_arena_reset(st->scratch);
     memset(&st->chunk, 0, sizeof st->chunk);
     memcpy(st->chunk.id, head, 4);
-    st->chunk.kind = kind_of(head);
+    entry = entry_by_id(head);
+    st->chunk.kind = entry != NULL ? entry->kind : OB3D_CHUNK_RAW;
     item->chunk_kind = st->chunk.kind;
     if ((long)item->chunk_index == st->pref_index) {
         item->chunk = &st->pref;
@@ -2797,16 +2809,12 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     }
     /* a chunk without records comes whole */
     if (ob3d_window_load(&st->win, body, size, err) != 0) return stream_fail(st, err);
-    if (st->chunk.kind == OB3D_CHUNK_RAW) {
+    if (entry == NULL) {
         st->chunk.u.raw.len = size;
         st->chunk.u.raw.data = st->win.buf;
     } else {
-        size_t t;
         window_reader(st, body, body + size, &r, err);
-        for (t = 0; t < sizeof chunk_table / sizeof chunk_table[0]; t++) {
-            if (chunk_table[t].kind == st->chunk.kind) break;
-        }
-        if (chunk_table[t].decode(&r, &st->settings, &st->chunk) != 0) return window_fail(st, err);
+        if (entry->decode(&r, &st->settings, &st->chunk) != 0) return window_fail(st, err);
     }
     item->chunk = &st->chunk;
     return 1;
@@ -5125,7 +5133,6 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
 }
 
 int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err) {
-    size_t t;
     if (writer_usable(w, 0, err) != 0) return -1;
     w->counted = counted_of(kind);
     if (w->counted == NULL) {
@@ -5140,13 +5147,11 @@ int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint
         ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
         return -1;
     }
-    for (t = 0; chunk_table[t].kind != kind; t++) {
-    }
     w->chunk_at = writer_pos(w);
     w->size_declared = size;
     w->count_declared = count;
     w->records = 0;
-    ob3d_buf_put(&w->buf, chunk_table[t].id, 4);
+    ob3d_buf_put(&w->buf, entry_by_kind(kind)->id, 4); /* counted_of found it: a chunk of the schema */
     ob3d_buf_u32(&w->buf, size == OB3D_UNKNOWN ? 0u : (uint32_t)size);
     ob3d_buf_u32(&w->buf, count == OB3D_UNKNOWN ? 0u : (uint32_t)count);
     return writer_flush(w, OB3D_WRITER_FLUSH, err);
