@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 31
-  version: "1.31"
+  errata_level: 32
+  version: "1.32"
   source: ob3d-rev1.txt
   resolutions: RESOLUTIONS.md
   history:
@@ -37,6 +37,12 @@ schema:
       errata: [R1, R2, R3, R4, R4a, R5, R6, R7, R8, R9, R10, R11, R12, R13,
                R14, R15, R16, R17, R18, R19, R20, R21, R22, R23, R24, R25,
                R26, R27, R28, R29, R30, R31]
+    - version: "1.32"
+      date: "2026-12-17"
+      summary: >-
+        R32: a file the system cannot read or write is an io-error, never a
+        format category; the io-error category joins the error table.
+      errata: [R32]
 
 expressions:
   doc: >-
@@ -59,7 +65,7 @@ container:
     a ULONG ckSize and ckSize data bytes, followed by one pad byte when
     ckSize is odd.  ckSize never counts the pad byte.
   source: "struct FORMstruct { ULONG ID; ULONG Size; } OB3D"
-  errata: [R1, R2, R3, R4, R4a, R24, R25, R27]
+  errata: [R1, R2, R3, R4, R4a, R24, R25, R27, R32]
 
 types:
   UBYTE: {size: 1, signed: false, doc: "8-bit unsigned integer."}
@@ -250,6 +256,12 @@ errors:
       A model the encoder cannot write faithfully: an array whose length
       disagrees with its context size, a value out of its type's range, a
       float value of a variant other than the PREF's, a second PREF.
+  io-error:
+    phase: io
+    doc: >-
+      The operating system could not read the input or write the output
+      (a missing file, a directory, a failing disk); the message ends with
+      the system's own words. Says nothing about the file's format.
 
 # Record state (R18, R26): variables set by a field as a record is read,
 # starting afresh in every record, read by later count expressions.
@@ -559,6 +571,17 @@ errata:
       quotes a PREF value shows it upper-cased, with each byte outside
       0x20..0x7E as \xNN, cut after 32 bytes with "...".
     why: "Amiga text files end lines with LF alone, so a CR is data, and an exact rule keeps all readers alike."
+  R32:
+    title: Input that cannot be read is not a format error
+    impact: meaning
+    source: "R25 lists the categories of a decoder's errors; the source says nothing of files that cannot be read."
+    reading: >-
+      A file or stream that the operating system will not read or write (a
+      missing file, a directory, a failing disk, a source that ends while
+      being read) is reported as `io-error` with the system's own words,
+      never as a format category; command-line tools exit 2 for it, 1 for
+      a file or document that is not valid, 0 when done.
+    why: "A directory read as an empty file was reported as truncated at offset 0, blaming a file that was never read."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.

@@ -14,8 +14,8 @@ if [ ${#need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build \
     chromium chromium-driver > /dev/null
 fi
-# dev: the test tools; bench: matplotlib, for ob3d bench's chart
-python3 -m pip install --quiet --disable-pip-version-check -e '.[dev,bench]'
+# dev: the test tools; bench: matplotlib, for ob3d bench's chart; fuzz: atheris, for ob3d fuzz
+python3 -m pip install --quiet --disable-pip-version-check -e '.[dev,bench,fuzz]'
 
 ob3d schema check
 ob3d generate

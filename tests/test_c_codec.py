@@ -196,4 +196,4 @@ def test_install_provides_pkg_config_and_a_cmake_package(tmp_path: Path) -> None
     assert ok.returncode == 0, ok.stdout + ok.stderr
     ok = subprocess.run(["cmake", "--build", str(build)], capture_output=True, text=True)
     assert ok.returncode == 0, ok.stdout + ok.stderr
-    assert subprocess.run([str(build / "use")], capture_output=True, text=True).stdout.strip() == "1.31"
+    assert subprocess.run([str(build / "use")], capture_output=True, text=True).stdout.strip() == ob3d.SCHEMA_VERSION

@@ -52,7 +52,7 @@ def test_the_corpus_covers_every_tag_chunk_variant_and_category(schema: Schema) 
                 continue
             assert any(f"{kind.pref}={variant.name}\n" in p for p in prefs), (kind.name, variant.name)
     categories = {e.category for e in ENTRIES if e.kind != "valid"}
-    assert categories == {c.name for c in schema.errors}
+    assert categories == {c.name for c in schema.errors if c.phase != "io"}  # io-error is no property of a file (R32)
     names = {e.name for e in ENTRIES}
     assert {"scene", "odd-offsets", "unknown-chunks", "context-tags-in-other-chunks", "trgb", "spln"} <= names
 

@@ -27,7 +27,8 @@ def test_output_is_deterministic_and_carries_a_clean_header(schema: Schema) -> N
     assert first == second
     for rel, text in first.items():
         if rel.suffix == ".py":
-            assert text.startswith("# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v"), rel
+            head = f"# Generated from schema/ob3d.yaml, schema version {schema.info.version}, by ob3d generate v"
+            assert text.startswith(head), rel
         assert str(REPO) not in text, rel
 
 

@@ -131,7 +131,7 @@ def test_the_schema_version_names_revision_and_errata_level(schema: Schema) -> N
     assert schema.info.revision == 1
     assert schema.info.version == f"{schema.info.revision}.{schema.info.errata_level}"
     assert schema.info.history[-1].version == schema.info.version
-    assert len(schema.errata) == schema.info.errata_level + 1  # R1..R31 and R4a
+    assert len(schema.errata) == schema.info.errata_level + 1  # R1..R{errata_level} and R4a
 
 
 def test_error_categories_of_r25(schema: Schema) -> None:
@@ -145,6 +145,7 @@ def test_error_categories_of_r25(schema: Schema) -> None:
         "leftover-bytes": "decode",
         "too-large": "decode",
         "bad-model": "encode",
+        "io-error": "io",  # R32: not a format error, but every codec reports it alike
     }
 
 

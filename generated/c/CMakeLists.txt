@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 # Copied from generator/ob3dgen/runtime/c/CMakeLists.txt.
 cmake_minimum_required(VERSION 3.16)
 project(ob3d VERSION 0.1.0 LANGUAGES C)

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, output, read_input
 from .codecs import NAMES as CODEC_NAMES
 from .loader import SchemaError, load_schema
 from .model import Field, Schema, Tag
@@ -208,7 +209,7 @@ def cmd_decode(args: argparse.Namespace) -> int:
         # one record at a time, the text written as it is made: an error ends it early, exit 1
         if args.lenient:
             print("ob3d decode: --stream decodes strictly", file=sys.stderr)
-            return 2
+            return EXIT_USAGE
         if args.codec != "python":
             return subprocess.call([str(PROGRAMS[args.codec]), "stream", args.file])
         import ob3d
@@ -216,7 +217,8 @@ def cmd_decode(args: argparse.Namespace) -> int:
         pending: list[str] = []
         size = 0
         try:
-            for piece in ob3d.stream_to_json(ob3d.stream(args.file)):
+            source = sys.stdin.buffer if args.file == "-" else args.file
+            for piece in ob3d.stream_to_json(ob3d.stream(source)):
                 pending.append(piece)
                 size += len(piece)
                 if size > 1 << 16:  # out in 64 KiB pieces, as the C and Rust CLIs write it
@@ -224,16 +226,18 @@ def cmd_decode(args: argparse.Namespace) -> int:
                     pending, size = [], 0
         except ob3d.Ob3dError as exc:
             print(exc, file=sys.stderr)
-            return 1
+            return EXIT_INVALID
+        except OSError as exc:
+            raise CliIoError(args.file, "read", exc) from None
         sys.stdout.write("".join(pending))
-        return 0
-    data = Path(args.file).read_bytes()
+        return EXIT_OK
+    data = read_input(args.file)
     ok, text = codec(args.codec).decode(data, lenient=args.lenient)
     if not ok:
         print(text, file=sys.stderr)
-        return 1
+        return EXIT_INVALID
     sys.stdout.write(text)
-    return 0
+    return EXIT_OK
 
 
 def cmd_copy(args: argparse.Namespace) -> int:
@@ -244,30 +248,28 @@ def cmd_copy(args: argparse.Namespace) -> int:
     import ob3d
 
     try:
-        if args.output == "-":
-            ob3d.copy(args.input, sys.stdout.buffer)
-        else:
-            with open(args.output, "wb") as out:
-                ob3d.copy(args.input, out)
+        source = sys.stdin.buffer if args.input == "-" else args.input
+        with output(args.output) as out:
+            ob3d.copy(source, out)
     except ob3d.Ob3dError as exc:
         print(exc, file=sys.stderr)
-        return 1
-    return 0
+        return EXIT_INVALID
+    except OSError as exc:
+        raise CliIoError(args.input, "read", exc) from None
+    return EXIT_OK
 
 
 def cmd_encode(args: argparse.Namespace) -> int:
     from .codecs import codec
 
-    text = Path(args.file).read_text(encoding="utf-8")
+    text = read_input(args.file)
     ok, data, message = codec(args.codec).encode(text)
     if not ok:
         print(message, file=sys.stderr)
-        return 1
-    if args.output == "-":
-        sys.stdout.buffer.write(data)
-    else:
-        Path(args.output).write_bytes(data)
-    return 0
+        return EXIT_INVALID
+    with output(args.output) as out:
+        out.write(data)
+    return EXIT_OK
 
 
 def cmd_conformance(args: argparse.Namespace) -> int:
@@ -280,6 +282,19 @@ def cmd_conformance(args: argparse.Namespace) -> int:
     failure_list = Path(args.failure_list) if args.failure_list else None
     junit = Path(args.junit) if args.junit else None
     return int(run_cli(args.reader, args.writer, args.testee, args.codec, failure_list, junit, examples))
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from ob3d_conformance import sweeps
+
+    argv = ["--codec", args.codec, "--sample", str(args.sample), "--show", str(args.show)]
+    return int(sweeps.main(argv + (["--kinds", args.kinds] if args.kinds else [])))
+
+
+def cmd_fuzz(args: argparse.Namespace) -> int:
+    from ob3d_conformance import fuzz
+
+    return int(fuzz.run(args.codec, args.seconds, args.runs, Path(args.work)))
 
 
 EXAMPLE = "pref-doubles"  # the corpus file shown decoded in the reference
@@ -356,7 +371,7 @@ def parser() -> argparse.ArgumentParser:
     gen.set_defaults(func=cmd_generate)
 
     dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
-    dec.add_argument("file")
+    dec.add_argument("file", help="the OB3D file, or - for standard input")
     dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
     dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     dec.add_argument("--stream", action="store_true",
@@ -364,13 +379,13 @@ def parser() -> argparse.ArgumentParser:
     dec.set_defaults(func=cmd_decode)
 
     cp = sub.add_parser("copy", help="stream a file through the streaming encoder (byte for byte when valid)")
-    cp.add_argument("input")
+    cp.add_argument("input", help="the OB3D file, or - for standard input")
     cp.add_argument("output", help="a file, or - (a pipe: sizes are declared, not patched)")
     cp.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     cp.set_defaults(func=cmd_copy)
 
     enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
-    enc.add_argument("file")
+    enc.add_argument("file", help="the OB3D-JSON text, or - for standard input")
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
     enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
     enc.set_defaults(func=cmd_encode)
@@ -403,6 +418,20 @@ def parser() -> argparse.ArgumentParser:
     conf.add_argument("--deep", action="store_true", help="10,000 examples per property instead of 300")
     conf.add_argument("--examples", type=int, help="examples per property")
     conf.set_defaults(func=cmd_conformance)
+
+    sw = sub.add_parser("sweep", help="systematic differential sweeps over every codec (docs/fuzzing.md)")
+    sw.add_argument("--codec", default="all", help="comma-separated codecs, or all (default)")
+    sw.add_argument("--sample", type=int, default=1, help="keep every Nth input of each kind (default: every one)")
+    sw.add_argument("--kinds", help="comma-separated: truncate, overwrite, edge, json (default: all)")
+    sw.add_argument("--show", type=int, default=10, help="disagreements to print (default 10)")
+    sw.set_defaults(func=cmd_sweep)
+
+    fz = sub.add_parser("fuzz", help="coverage-guided differential fuzzing across codecs (docs/fuzzing.md)")
+    fz.add_argument("--codec", default="all", help="comma-separated codecs compared with python, or all (default)")
+    fz.add_argument("--seconds", type=int, default=300, help="how long to run (default 300)")
+    fz.add_argument("--runs", type=int, default=0, help="stop after this many inputs (default: no limit)")
+    fz.add_argument("--work", default=str(REPO_ROOT / "build" / "fuzz"), help="corpus and findings directory")
+    fz.set_defaults(func=cmd_fuzz)
     return p
 
 
@@ -410,6 +439,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return int(args.func(args))
+    except CliIoError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_USAGE
     except BrokenPipeError:
         # `ob3d tags | head`: the reader went away; that is not our failure.
         sys.stderr.close()

@@ -21,8 +21,8 @@ class Codec(Protocol):
         """(True, OB3D-JSON) or (False, error line)."""
         ...
 
-    def encode(self, text: str) -> tuple[bool, bytes, str]:
-        """(True, file bytes, "") or (False, b"", error line)."""
+    def encode(self, text: str | bytes) -> tuple[bool, bytes, str]:
+        """(True, file bytes, "") or (False, b"", error line); a str is read as its UTF-8 bytes."""
         ...
 
 
@@ -39,7 +39,7 @@ class PythonCodec:
         except ob3d.Ob3dError as exc:
             return False, str(exc)
 
-    def encode(self, text: str) -> tuple[bool, bytes, str]:
+    def encode(self, text: str | bytes) -> tuple[bool, bytes, str]:
         import ob3d
 
         try:
@@ -70,8 +70,9 @@ class BinaryCodec:
             return True, done.stdout.decode("ascii")
         return False, done.stderr.decode("utf-8", "replace").strip()
 
-    def encode(self, text: str) -> tuple[bool, bytes, str]:
-        done = self._run(["encode", "-o", "-"], text.encode("utf-8"), ".json")
+    def encode(self, text: str | bytes) -> tuple[bool, bytes, str]:
+        data = text.encode("utf-8", "surrogatepass") if isinstance(text, str) else text
+        done = self._run(["encode", "-o", "-"], data, ".json")
         if done.returncode == 0:
             return True, done.stdout, ""
         return False, b"", done.stderr.decode("utf-8", "replace").strip()

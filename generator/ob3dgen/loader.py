@@ -60,6 +60,7 @@ REQUIRED_ERRORS = (
     "leftover-bytes",
     "too-large",
     "bad-model",
+    "io-error",
 )
 
 # Offsets from a tag base stay below the spacing of the closest bases

@@ -128,7 +128,7 @@ class Pref:
 @dataclass(frozen=True)
 class ErrorCategory:
     name: str
-    phase: Literal["decode", "encode"]
+    phase: Literal["decode", "encode", "io"]
     doc: str
 
 

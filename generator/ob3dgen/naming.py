@@ -108,8 +108,11 @@ class PythonNaming:
 
         >>> PythonNaming().error_class("bad-size")
         'BadSizeError'
+        >>> PythonNaming().error_class("io-error")
+        'IoError'
         """
-        return camel(category.replace("-", "_")) + "Error"
+        name = camel(category.replace("-", "_"))
+        return name if name.endswith("Error") else name + "Error"
 
     def func(self, prefix: str, name: str) -> str:
         return f"_{prefix}_{snake(name)}"

@@ -1,5 +1,5 @@
 # Broken on purpose: an operator the expression language does not have
-# expect: schema/invalid/bad-count-operator.yaml:82:41: /tags/X_Colour/fields/1/count: operator '/' is not allowed at character 10 of 'ctx.cols / 2' [fields]
+# expect: schema/invalid/bad-count-operator.yaml:83:41: /tags/X_Colour/fields/1/count: operator '/' is not allowed at character 10 of 'ctx.cols / 2' [fields]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

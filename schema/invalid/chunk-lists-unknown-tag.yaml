@@ -1,5 +1,5 @@
 # Broken on purpose: a chunk allowing a tag that does not exist
-# expect: schema/invalid/chunk-lists-unknown-tag.yaml:65:20: /chunks/XCHK/tags/1: tag 'X_Color' is not defined under /tags [chunk-tags]
+# expect: schema/invalid/chunk-lists-unknown-tag.yaml:66:20: /chunks/XCHK/tags/1: tag 'X_Color' is not defined under /tags [chunk-tags]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

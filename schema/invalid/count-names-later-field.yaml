@@ -1,5 +1,5 @@
 # Broken on purpose: a count expression naming a field defined after it
-# expect: schema/invalid/count-names-later-field.yaml:74:42: /tags/X_Size/fields/0/count: 'n' is not a field defined before 'vals' [fields]
+# expect: schema/invalid/count-names-later-field.yaml:75:42: /tags/X_Size/fields/0/count: 'n' is not a field defined before 'vals' [fields]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: a tag defined twice (plain YAML loaders keep the last silently)
-# expect: schema/invalid/duplicate-tag-name.yaml:75:3: /: duplicate key 'X_Size' in /tags [yaml]
+# expect: schema/invalid/duplicate-tag-name.yaml:76:3: /: duplicate key 'X_Size' in /tags [yaml]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -32,6 +32,7 @@ errors:
   count-mismatch: {phase: decode, doc: "c"}
   leftover-bytes: {phase: decode, doc: "l"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

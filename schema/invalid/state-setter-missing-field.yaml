@@ -1,5 +1,5 @@
 # Broken on purpose: a state variable set by a field the tag lacks
-# expect: schema/invalid/state-setter-missing-field.yaml:37:39: /state/cols/set_by/field: tag X_Size has no integer scalar field 'count' [state-setters]
+# expect: schema/invalid/state-setter-missing-field.yaml:38:39: /state/cols/set_by/field: tag X_Size has no integer scalar field 'count' [state-setters]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: count}, default: 3, doc: "colour count"}
 errata:

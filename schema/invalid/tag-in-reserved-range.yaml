@@ -1,5 +1,5 @@
 # Broken on purpose: a tag inside a reserved program-specific range
-# expect: schema/invalid/tag-in-reserved-range.yaml:70:12: /tags/X_Size/value: value 0x000a0000 lies in the reserved range PRIVATE [tag-values]
+# expect: schema/invalid/tag-in-reserved-range.yaml:71:12: /tags/X_Size/value: value 0x000a0000 lies in the reserved range PRIVATE [tag-values]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: two tags with one value
-# expect: schema/invalid/tag-value-collision.yaml:78:12: /tags/X_Colour/value: value 0x00010000 is already X_Size's [tag-values]
+# expect: schema/invalid/tag-value-collision.yaml:79:12: /tags/X_Colour/value: value 0x00010000 is already X_Size's [tag-values]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: a value that is not base + offset
-# expect: schema/invalid/tag-value-mismatch.yaml:78:12: /tags/X_Colour/value: value 0x00010002 is not X_TagBase + 1 = 0x00010001 [tag-values]
+# expect: schema/invalid/tag-value-mismatch.yaml:79:12: /tags/X_Colour/value: value 0x00010002 is not X_TagBase + 1 = 0x00010001 [tag-values]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: a tag with no doc (every tag carries the spec's text)
-# expect: schema/invalid/tag-without-doc.yaml:76:5: /tags/X_Colour: 'doc' is a required property [meta-schema]
+# expect: schema/invalid/tag-without-doc.yaml:77:5: /tags/X_Colour: 'doc' is a required property [meta-schema]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

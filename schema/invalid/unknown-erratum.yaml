@@ -1,5 +1,5 @@
 # Broken on purpose: an errata reference with no entry
-# expect: schema/invalid/unknown-erratum.yaml:72:18: /tags/X_Size/errata/1: erratum R99 is not defined under /errata [errata-refs]
+# expect: schema/invalid/unknown-erratum.yaml:73:18: /tags/X_Size/errata/1: erratum R99 is not defined under /errata [errata-refs]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: a field type that is not defined
-# expect: schema/invalid/unknown-field-type.yaml:82:27: /tags/X_Colour/fields/1/type: type 'COORFLOAT' is neither an integer type, a float kind nor 'tags' [fields]
+# expect: schema/invalid/unknown-field-type.yaml:83:27: /tags/X_Colour/fields/1/type: type 'COORFLOAT' is neither an integer type, a float kind nor 'tags' [fields]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

@@ -1,5 +1,5 @@
 # Broken on purpose: a count reading an undeclared state variable
-# expect: schema/invalid/unknown-state-variable.yaml:82:41: /tags/X_Colour/fields/1/count: state variable ctx.colours is not declared under /state [fields]
+# expect: schema/invalid/unknown-state-variable.yaml:83:41: /tags/X_Colour/fields/1/count: state variable ctx.colours is not declared under /state [fields]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

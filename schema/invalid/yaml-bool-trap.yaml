@@ -1,5 +1,5 @@
 # Broken on purpose: an unquoted enum name OFF that YAML 1.1 reads as false
-# expect: schema/invalid/yaml-bool-trap.yaml:46:16: /enums/X_Mode/values/0/name: False is not of type 'string' [meta-schema]
+# expect: schema/invalid/yaml-bool-trap.yaml:47:16: /enums/X_Mode/values/0/name: False is not of type 'string' [meta-schema]
 schema:
   name: MINI
   title: A minimal schema
@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

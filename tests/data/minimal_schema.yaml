@@ -33,6 +33,7 @@ errors:
   leftover-bytes: {phase: decode, doc: "l"}
   too-large: {phase: decode, doc: "L"}
   bad-model: {phase: encode, doc: "m"}
+  io-error: {phase: io, doc: "i"}
 state:
   cols: {set_by: {tag: X_Size, field: cols}, default: 3, doc: "colour count"}
 errata:

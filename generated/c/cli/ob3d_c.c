@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/ob3d_c.c. */
 /* ob3d-c: the C codec's command line.
  *
@@ -13,19 +13,102 @@
  *   ob3d-c serve                     the conformance testee protocol on stdin/stdout
  *                                    (docs/conformance.md)
  *
- * Errors go to stderr as "category at offset N: message (path)", exit 1. */
-/* clock_gettime for the bench command; the library itself is plain C99. */
-#define _POSIX_C_SOURCE 199309L
+ * FILE, IN and OUT may be - for standard input or output.  Errors go to
+ * stderr as one line: "category at offset N: message (path)" and exit 1 for
+ * a file or document that is not valid; "io-error at PATH: cannot read: ..."
+ * with the system's words and exit 2 for a file that cannot be read or
+ * written; a usage message and exit 2 for bad arguments (docs/cli.md).  An
+ * output file appears only when the command succeeds. */
+/* POSIX for clock_gettime, mkstemp, fstat; the library itself is plain C99. */
+#define _POSIX_C_SOURCE 200809L
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "ob3d.h"
 
-static int read_file(const char *path, uint8_t **data, size_t *len) {
+#define EXIT_INVALID 1
+#define EXIT_USAGE 2
+
+/* One line for a file the system would not let us read or write; exit 2. */
+static int io_error(const char *path, const char *verb, int code) {
+    fprintf(stderr, "io-error at %s: cannot %s: %s\n", path, verb, strerror(code));
+    return EXIT_USAGE;
+}
+
+/* The file, or standard input for "-"; NULL with errno set.  A directory is
+ * refused here, since reading one gives no bytes rather than an error everywhere. */
+static FILE *open_input(const char *path) {
+    struct stat st;
     FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+    if (f != NULL && fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        if (f != stdin) fclose(f);
+        errno = EISDIR;
+        return NULL;
+    }
+    return f;
+}
+
+/* An output that appears only if the command succeeds: a temporary file
+ * beside the target, renamed over it by finish_output, removed by drop_output. */
+typedef struct output {
+    const char *path;
+    FILE *f;
+    char tmp[4096];
+} output;
+
+static int open_output(output *o, const char *path) {
+    int fd;
+    o->path = path;
+    o->tmp[0] = '\0';
+    if (strcmp(path, "-") == 0) {
+        o->f = stdout;
+        return 0;
+    }
+    if (strlen(path) + 16 > sizeof o->tmp) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    snprintf(o->tmp, sizeof o->tmp, "%s.part.XXXXXX", path);
+    fd = mkstemp(o->tmp);
+    if (fd < 0) return -1;
+    o->f = fdopen(fd, "wb");
+    if (o->f == NULL) {
+        int code = errno;
+        close(fd);
+        remove(o->tmp);
+        errno = code;
+        return -1;
+    }
+    return 0;
+}
+
+static void drop_output(output *o) {
+    if (o->f != stdout) {
+        fclose(o->f);
+        remove(o->tmp);
+    }
+}
+
+/* 0, or the io_error exit status after the output is dropped. */
+static int finish_output(output *o) {
+    int code;
+    if (o->f == stdout) return fflush(stdout) == 0 ? 0 : io_error(o->path, "write", errno);
+    if (fclose(o->f) != 0 || rename(o->tmp, o->path) != 0) {
+        code = errno;
+        remove(o->tmp);
+        return io_error(o->path, "write", code);
+    }
+    return 0;
+}
+
+static int read_file(const char *path, uint8_t **data, size_t *len) {
+    FILE *f = open_input(path);
     uint8_t *buf = NULL;
     size_t cap = 0, n = 0;
     if (f == NULL) return -1;
@@ -46,6 +129,13 @@ static int read_file(const char *path, uint8_t **data, size_t *len) {
         n += got;
         if (got == 0) break;
     }
+    if (ferror(f)) {
+        int code = errno ? errno : EIO;
+        free(buf);
+        if (f != stdin) fclose(f);
+        errno = code;
+        return -1;
+    }
     if (f != stdin) fclose(f);
     *data = buf;
     *len = n;
@@ -55,10 +145,10 @@ static int read_file(const char *path, uint8_t **data, size_t *len) {
 static int usage(void);
 
 static int report(const ob3d_error *err) {
-    char line[600];
+    char line[1024];
     ob3d_error_format(err, line, sizeof line);
     fprintf(stderr, "%s\n", line);
-    return 1;
+    return EXIT_INVALID;
 }
 
 /* ------------------------------------------------------------ testee protocol */
@@ -81,7 +171,7 @@ static void write_frame(char status, const uint8_t *payload, size_t n) {
 }
 
 static void answer_error(const ob3d_error *err) {
-    char line[600];
+    char line[1024];
     size_t n = ob3d_error_format(err, line, sizeof line);
     write_frame('F', (const uint8_t *)line, n);
 }
@@ -144,11 +234,8 @@ static int serve(void) {
 
 static int open_stream(const char *path, FILE **f, ob3d_stream **st, ob3d_error *err) {
     ob3d_source src;
-    *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
-    if (*f == NULL) {
-        fprintf(stderr, "ob3d-c: cannot read %s\n", path);
-        return 2;
-    }
+    *f = open_input(path);
+    if (*f == NULL) return io_error(path, "read", errno);
     if (ob3d_source_file(*f, &src, err) != 0 || ob3d_stream_open(&src, st, err) != 0) {
         if (*f != stdin) fclose(*f);
         return -1;
@@ -173,7 +260,8 @@ static int stream_json(const char *path) {
 
 /* Decode IN one record at a time and write each item again as it comes. */
 static int restream(const char *in, const char *to) {
-    FILE *f, *o;
+    FILE *f;
+    output o;
     ob3d_stream *st = NULL;
     ob3d_writer *w = NULL;
     ob3d_error err;
@@ -181,14 +269,13 @@ static int restream(const char *in, const char *to) {
     ob3d_sink sink;
     int rc = open_stream(in, &f, &st, &err), open_records = 0;
     if (rc != 0) return rc == -1 ? report(&err) : rc;
-    o = strcmp(to, "-") == 0 ? stdout : fopen(to, "wb");
-    if (o == NULL) {
-        fprintf(stderr, "ob3d-c: cannot write %s\n", to);
+    if (open_output(&o, to) != 0) {
+        int code = errno;
         ob3d_stream_close(st);
         if (f != stdin) fclose(f);
-        return 2;
+        return io_error(to, "write", code);
     }
-    ob3d_sink_file(o, &sink);
+    ob3d_sink_file(o.f, &sink);
     /* a seekable sink gets its sizes patched; any other the sizes the input declares */
     rc = ob3d_writer_open(&sink, sink.write_at ? OB3D_UNKNOWN : ob3d_stream_form_size(st),
                           ob3d_stream_settings(st), &w, &err);
@@ -215,11 +302,11 @@ static int restream(const char *in, const char *to) {
     }
     ob3d_stream_close(st);
     if (f != stdin) fclose(f);
-    if (o != stdout && fclose(o) != 0 && rc == 0) {
-        fprintf(stderr, "ob3d-c: cannot write %s\n", to);
-        return 2;
+    if (rc == -1) {
+        drop_output(&o);
+        return report(&err);
     }
-    return rc == -1 ? report(&err) : 0;
+    return finish_output(&o);
 }
 
 /* ------------------------------------------------------------ bench */
@@ -328,10 +415,7 @@ int main(int argc, char **argv) {
     if (strcmp(argv[1], "restream") == 0 && argc == 4) return restream(argv[2], argv[3]);
     if (strcmp(argv[1], "bench") == 0 && argc == 5 && (strcmp(argv[3], "stream") == 0 || strcmp(argv[3], "restream") == 0))
         return bench_stream(argv[2], argv[3], atoi(argv[4]));
-    if (read_file(argv[2], &data, &len) != 0) {
-        fprintf(stderr, "ob3d-c: cannot read %s\n", argv[2]);
-        return 2;
-    }
+    if (read_file(argv[2], &data, &len) != 0) return io_error(argv[2], "read", errno);
     if (strcmp(argv[1], "bench") == 0 && argc == 5) {
         rc = bench(data, len, argv[3], atoi(argv[4]));
         free(data);
@@ -347,12 +431,16 @@ int main(int argc, char **argv) {
         rc = ob3d_from_json(data, len, &doc, &err);
         if (rc == 0) rc = ob3d_encode(doc, &out, &err);
         if (rc == 0) {
-            FILE *f = strcmp(argv[4], "-") == 0 ? stdout : fopen(argv[4], "wb");
-            if (f == NULL || fwrite(out.data, 1, out.len, f) != out.len) {
-                fprintf(stderr, "ob3d-c: cannot write %s\n", argv[4]);
-                rc = 2;
+            output o;
+            if (open_output(&o, argv[4]) != 0) {
+                rc = io_error(argv[4], "write", errno);
+            } else if (fwrite(out.data, 1, out.len, o.f) != out.len) {
+                int code = errno;
+                drop_output(&o);
+                rc = io_error(argv[4], "write", code);
+            } else {
+                rc = finish_output(&o);
             }
-            if (f != NULL && f != stdout) fclose(f);
         }
     } else {
         free(data);

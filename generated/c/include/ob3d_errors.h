@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit. */
 /* The error categories of the schema (R25), shared by every output. */
 #ifndef OB3D_ERRORS_H
 #define OB3D_ERRORS_H
@@ -34,7 +34,11 @@ typedef enum ob3d_error_category {
     /* A model the encoder cannot write faithfully: an array whose length disagrees with its
     context size, a value out of its type's range, a float value of a variant other than the
     PREF's, a second PREF. */
-    OB3D_ERR_BAD_MODEL = 9
+    OB3D_ERR_BAD_MODEL = 9,
+    /* The operating system could not read the input or write the output (a missing file, a
+    directory, a failing disk); the message ends with the system's own words. Says nothing
+    about the file's format. */
+    OB3D_ERR_IO_ERROR = 10
 } ob3d_error_category;
 
 /* The category's schema name ("truncated", ...), or "none". */

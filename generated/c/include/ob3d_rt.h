@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/ob3d_rt.h. */
 /* Target-generic runtime of the generated C OB3D codec.
  *
@@ -69,9 +69,9 @@ typedef struct ob3d_error {
     ob3d_error_category category; /* OB3D_ERR_NONE when there is none */
     int has_offset;               /* decode errors: offset is valid */
     uint64_t offset;              /* byte offset in the input */
-    char where[160];              /* encode errors: the model or JSON path */
-    char path[96];                /* the schema path of what was being read */
-    char message[200];
+    char where[256];              /* encode errors: the model or JSON path */
+    char path[128];               /* the schema path of what was being read */
+    char message[512];            /* quoted input is cut to 32 bytes, so lines fit */
 } ob3d_error;
 
 /* Record an error; returns -1 so callers can `return ob3d_fail(...)`. */
@@ -82,6 +82,8 @@ int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, co
 #endif
     ;
 /* A model error: where is filled in by the callers (see ob3d_err_within). */
+/* An io-error: a source or sink the system would not read or write. */
+int ob3d_fail_io(ob3d_error *err, const char *message);
 int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
@@ -338,6 +340,7 @@ int ob3d_pref_lookup(const ob3d_text *text, const char *name, const uint8_t **va
 int ob3d_pref_is(const uint8_t *value, size_t len, const char *keyword);
 /* A PREF value as messages quote it (R31): upper-cased, bytes outside
  * 0x20..0x7E as \xNN, cut after 32 bytes with "...". */
+void ob3d_show(const uint8_t *value, size_t len, char *out, size_t size);
 void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size);
 
 #ifdef __cplusplus

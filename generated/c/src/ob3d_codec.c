@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit. */
 /* Decode and encode FORM OB3D files.
  *
  * The decoder follows R27: the FORM header, then a walk over every chunk
@@ -35,6 +35,8 @@ const char *ob3d_error_category_name(ob3d_error_category category) {
         return "too-large";
     case OB3D_ERR_BAD_MODEL:
         return "bad-model";
+    case OB3D_ERR_IO_ERROR:
+        return "io-error";
     }
     return "unknown";
 }
@@ -2363,7 +2365,7 @@ static int second_pref(uint64_t pos, ob3d_error *err) {
 /* Decode the PREF chunk at r (bounded to it) into ch and its settings into s. */
 static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_settings *s) {
     size_t bad_line = 0;
-    char msg[256];
+    char msg[512];
     ch->kind = OB3D_CHUNK_PREF;
     memcpy(ch->id, "PREF", 4);
     if (dc_pref(r, s, ch) != 0) return -1;
@@ -2441,7 +2443,7 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
             if (e->decode(&r, &settings, ch) == 0) continue;
             if (!(options != NULL && options->lenient)) goto done;
             {
-                char line[512], note[600];
+                char line[1024], note[1200];
                 ob3d_error_format(err, line, sizeof line);
                 describe(buf + h->pos, a);
                 snprintf(note, sizeof note, "chunk %lu (%s) kept verbatim: %s", (unsigned long)k, a, line);
@@ -2660,7 +2662,7 @@ int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
     default_settings(&st->settings);
     got = st->src.read_at(st->src.ctx, 0, head, 12);
     if (got < 12 && got != st->src.size) {
-        ob3d_fail(err, OB3D_ERR_TRUNCATED, got, "/container", "the source ended or failed while reading");
+        ob3d_fail(err, OB3D_ERR_IO_ERROR, got, "/container", "the source ended or failed while reading");
         goto fail;
     }
     if (check_form(head, st->src.size, &st->end, err) != 0) goto fail;
@@ -2671,7 +2673,7 @@ int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
         uint32_t size = 0;
         size_t want = st->end - pos < 8 ? (size_t)(st->end - pos) : 8u;
         if (st->src.read_at(st->src.ctx, pos, head, want) != want) {
-            ob3d_fail(err, OB3D_ERR_TRUNCATED, pos, "/container", "the source ended or failed while reading");
+            ob3d_fail(err, OB3D_ERR_IO_ERROR, pos, "/container", "the source ended or failed while reading");
             goto fail;
         }
         if (check_head(head, pos, st->end, &size, &next, err) != 0) goto fail;
@@ -2771,7 +2773,7 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     if (st->next_head >= st->end) return 0;
     /* the walk has checked every header already */
     if (st->src.read_at(st->src.ctx, st->next_head, head, 8) != 8) {
-        ob3d_fail(err, OB3D_ERR_TRUNCATED, st->next_head, "/container", "the source ended or failed while reading");
+        ob3d_fail(err, OB3D_ERR_IO_ERROR, st->next_head, "/container", "the source ended or failed while reading");
         return stream_fail(st, err);
     }
     size = be32(head + 4);
@@ -4841,7 +4843,7 @@ int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err) {
     for (k = 0; k < doc->count; k++) {
         const ob3d_chunk *ch = &doc->chunks[k];
         size_t bad_line = 0;
-        char msg[256];
+        char msg[512];
         if (ch->kind != OB3D_CHUNK_PREF) continue;
         if (seen >= 0) {
             ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");
@@ -4962,7 +4964,7 @@ static int encode_record(ob3d_chunk_kind kind, ob3d_buf *b, const void *rec, con
 
 int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err) {
     size_t bad_line = 0;
-    char msg[256];
+    char msg[512];
     if (pref == NULL) {
         default_settings(out);
         return 0;
@@ -5024,7 +5026,7 @@ static int writer_flush(ob3d_writer *w, size_t threshold, ob3d_error *err) {
     }
     if (w->buf.len < threshold || w->buf.len == 0) return 0;
     if (w->sink.write(w->sink.ctx, w->buf.data, w->buf.len) != 0) {
-        ob3d_fail_model(err, NULL, "the sink failed while writing");
+        ob3d_fail_io(err, "the sink failed while writing");
         return writer_fail(w, err);
     }
     w->flushed += w->buf.len;
@@ -5044,7 +5046,7 @@ static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err
     p[2] = (uint8_t)(v >> 8);
     p[3] = (uint8_t)v;
     if (w->sink.write_at == NULL || w->sink.write_at(w->sink.ctx, w->sink.origin + at, p, 4) != 0) {
-        ob3d_fail_model(err, NULL, "the sink failed while patching a size");
+        ob3d_fail_io(err, "the sink failed while patching a size");
         return writer_fail(w, err);
     }
     return 0;

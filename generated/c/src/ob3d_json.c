@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit. */
 /* OB3D-JSON (docs/ob3d-json.md): the canonical text of a document, and
  * parsing it back.  The writer's output is byte-identical to every other
  * codec's; the reader accepts any JSON with the same content. */
@@ -2029,7 +2029,7 @@ int ob3d_stream_to_json(ob3d_stream *st, const ob3d_sink *sink, ob3d_error *err)
         ob3d_buf_str(&out, chunks ? "\n]}\n" : "]}\n");
     }
     if (rc != -1 && (out.failed || sink->write(sink->ctx, out.data, out.len) != 0)) {
-        rc = ob3d_fail_model(err, NULL, "the text could not be written");
+        rc = ob3d_fail_io(err, "the text could not be written");
     }
     ob3d_buf_free(&out);
     return rc == 0 ? 0 : -1;
@@ -3909,8 +3909,9 @@ static int jin_tags(const ob3d_json *list, const ob3d_settings *s, ob3d_arena *a
                 if (strlen(tag_table[t].name) == name->n && memcmp(tag_table[t].name, name->v.s, name->n) == 0) break;
             }
             if (t == sizeof tag_table / sizeof tag_table[0]) {
-                ob3d_fail_model(err, NULL, "tag '%.*s' is not defined by the schema", (int)name->n,
-                                (const char *)name->v.s);
+                char shown[136];
+                ob3d_show(name->v.s, name->n, shown, sizeof shown);
+                ob3d_fail_model(err, NULL, "tag '%s' is not defined by the schema", shown);
             } else {
                 out->items[k].id = tag_table[t].id;
                 rc = tag_table[t].parse(item, s, a, &out->items[k], err);
@@ -4476,8 +4477,12 @@ static int jin_chunk(const ob3d_json *item, const ob3d_settings *s, ob3d_arena *
             return chunk_table[t].parse(item, s, a, out, err);
         }
     }
-    return ob3d_fail_model(err, NULL, "chunk '%.*s' is not defined by the schema; unknown chunks carry \"raw\"",
-                           (int)id->n, (const char *)id->v.s);
+    {
+        char shown[136];
+        ob3d_show(id->v.s, id->n, shown, sizeof shown);
+        return ob3d_fail_model(err, NULL, "chunk '%s' is not defined by the schema; unknown chunks carry \"raw\"",
+                               shown);
+    }
 }
 
 /* PREF governs the floats of the whole FORM wherever it stands (R4). */

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/ob3d_rt.c. */
 /* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
 #include "ob3d_rt.h"
@@ -88,6 +88,12 @@ int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, co
     va_start(ap, fmt);
     vsnprintf(err->message, sizeof err->message, fmt, ap);
     va_end(ap);
+    return -1;
+}
+
+int ob3d_fail_io(ob3d_error *err, const char *message) {
+    ob3d_fail_model(err, NULL, "%s", message);
+    err->category = OB3D_ERR_IO_ERROR;
     return -1;
 }
 
@@ -544,20 +550,20 @@ int ob3d_source_file(FILE *f, ob3d_source *out, ob3d_error *err) {
         FILE *spool = tmpfile();
         if (spool == NULL) {
             free(fs);
-            return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+            return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
         }
         while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
             if (fwrite(chunk, 1, got, spool) != got) {
                 fclose(spool);
                 free(fs);
-                return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+                return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
             }
         }
         fs->f = spool;
         fs->owned = 1;
         if (fseek(spool, 0, SEEK_END) != 0 || (size = ftell(spool)) < 0) {
             file_close(fs);
-            return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "cannot spool a stream that cannot seek");
+            return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
         }
     }
     out->ctx = fs;
@@ -598,7 +604,7 @@ int ob3d_window_load(ob3d_window *w, uint64_t at, size_t n, ob3d_error *err) {
     }
     if (w->src->read_at(w->src->ctx, at + keep, w->buf + keep, n - keep) != n - keep) {
         w->len = 0;
-        return ob3d_fail(err, OB3D_ERR_TRUNCATED, at + keep, "/container", "the source ended or failed while reading");
+        return ob3d_fail(err, OB3D_ERR_IO_ERROR, at + keep, "/container", "the source ended or failed while reading");
     }
     w->base = at;
     w->len = n;
@@ -910,9 +916,18 @@ typedef struct json_parser {
     ob3d_error *err;
 } json_parser;
 
-static int json_fail(json_parser *p, const char *what) {
-    ob3d_fail_model(p->err, NULL, "not JSON: %s at character %lu", what, (unsigned long)p->pos);
+/* One reader behaviour for every codec (docs/ob3d-json.md, "Reading"): the
+ * first problem met left to right, at a byte offset, in the same words. */
+static int json_fail_at(json_parser *p, const char *what, size_t at) {
+    ob3d_fail_model(p->err, NULL, "not JSON: %s at byte %lu", what, (unsigned long)at);
     return -1;
+}
+
+static int json_fail(json_parser *p, const char *what) { return json_fail_at(p, what, p->pos); }
+
+/* Where a token is due: the end of the text is "an unexpected end", anything else `what`. */
+static int json_fail_due(json_parser *p, const char *what) {
+    return json_fail(p, p->pos >= p->len ? "an unexpected end" : what);
 }
 
 static void json_ws(json_parser *p) {
@@ -930,25 +945,22 @@ static int hexval(uint8_t c) {
 
 /* A string's ISO-8859-1 bytes: escapes and UTF-8 decoded, code points above U+00FF refused. */
 static int json_string_value(json_parser *p, ob3d_json *out) {
-    size_t start = ++p->pos, cap = 0, n = 0;
+    size_t start = ++p->pos, end = start, n = 0;
     uint8_t *buf;
-    /* the decoded text is never longer than the source */
-    while (p->pos < p->len && p->s[p->pos] != '"') {
-        if (p->s[p->pos] == '\\') p->pos++;
-        p->pos++;
-    }
-    if (p->pos >= p->len) return json_fail(p, "an unterminated string");
-    cap = p->pos - start;
-    buf = (uint8_t *)ob3d_arena_alloc(p->arena, cap + 1);
+    /* the decoded text is never longer than its source up to the closing quote */
+    while (end < p->len && p->s[end] != '"') end += p->s[end] == '\\' ? 2u : 1u;
+    buf = (uint8_t *)ob3d_arena_alloc(p->arena, (end < p->len ? end : p->len) - start + 1);
     if (buf == NULL) return json_fail(p, "out of memory");
-    p->pos = start;
-    while (p->s[p->pos] != '"') {
-        uint8_t c = p->s[p->pos];
+    for (;;) {
+        uint8_t c;
         uint32_t cp;
+        if (p->pos >= p->len) return json_fail(p, "an unterminated string");
+        c = p->s[p->pos];
+        if (c == '"') break;
         if (c == '\\') {
-            uint8_t e = p->s[p->pos + 1];
-            p->pos += 2;
-            switch (e) {
+            size_t at = p->pos;
+            if (at + 1 >= p->len) return json_fail_at(p, "an unterminated string", p->len);
+            switch (p->s[at + 1]) {
             case '"': cp = '"'; break;
             case '\\': cp = '\\'; break;
             case '/': cp = '/'; break;
@@ -958,33 +970,36 @@ static int json_string_value(json_parser *p, ob3d_json *out) {
             case 'r': cp = 13; break;
             case 't': cp = 9; break;
             case 'u': {
-                int k, h;
+                size_t k;
                 cp = 0;
-                if (p->pos + 4 > p->len) return json_fail(p, "a short \\u escape");
-                for (k = 0; k < 4; k++) {
-                    h = hexval(p->s[p->pos + (size_t)k]);
-                    if (h < 0) return json_fail(p, "a bad \\u escape");
+                for (k = 0; k < 4 && at + 2 + k < p->len; k++) {
+                    int h = hexval(p->s[at + 2 + k]);
+                    if (h < 0) return json_fail_at(p, "a bad \\u escape", at);
                     cp = cp * 16u + (uint32_t)h;
                 }
+                if (k < 4) return json_fail_at(p, "an unterminated string", p->len);
+                if (cp > 0xFF) return json_fail_at(p, "a character outside ISO-8859-1 (R9)", at);
                 p->pos += 4;
                 break;
             }
             default:
-                return json_fail(p, "a bad escape");
+                return json_fail_at(p, "a bad escape", at);
             }
+            p->pos += 2;
         } else if (c < 0x20) {
             return json_fail(p, "a control character in a string");
         } else if (c < 0x80) {
             cp = c;
             p->pos++;
-        } else if ((c & 0xE0) == 0xC0 && p->pos + 1 < p->len && (p->s[p->pos + 1] & 0xC0) == 0x80) {
+        } else if (c == 0xC2 || c == 0xC3) {
+            if (p->pos + 1 >= p->len || (p->s[p->pos + 1] & 0xC0) != 0x80) return json_fail(p, "bad UTF-8");
             cp = ((uint32_t)(c & 0x1F) << 6) | (uint32_t)(p->s[p->pos + 1] & 0x3F);
-            if (cp < 0x80) return json_fail(p, "an overlong UTF-8 sequence");
             p->pos += 2;
-        } else {
+        } else if (c >= 0xC4 && c <= 0xF4) {
             return json_fail(p, "a character outside ISO-8859-1 (R9)");
+        } else {
+            return json_fail(p, "bad UTF-8");
         }
-        if (cp > 0xFF) return json_fail(p, "a character outside ISO-8859-1 (R9)");
         buf[n++] = (uint8_t)cp;
     }
     p->pos++;
@@ -995,11 +1010,50 @@ static int json_string_value(json_parser *p, ob3d_json *out) {
     return 0;
 }
 
+/* Keys of one object, for finding a repeated one in O(n log n). */
+typedef struct json_key_ref {
+    const ob3d_json *key;
+    size_t index;
+} json_key_ref;
+
+static int key_order(const void *a, const void *b) {
+    const json_key_ref *x = (const json_key_ref *)a, *y = (const json_key_ref *)b;
+    size_t n = x->key->n < y->key->n ? x->key->n : y->key->n;
+    int c = n ? memcmp(x->key->v.s, y->key->v.s, n) : 0;
+    if (c != 0) return c;
+    if (x->key->n != y->key->n) return x->key->n < y->key->n ? -1 : 1;
+    return x->index < y->index ? -1 : x->index > y->index ? 1 : 0;
+}
+
+/* The position of the earliest key that repeats an earlier one, or (size_t)-1. */
+static int first_repeated_key(const ob3d_json *items, const size_t *key_pos, size_t pairs, size_t *at) {
+    json_key_ref *refs;
+    size_t i, best = (size_t)-1;
+    *at = (size_t)-1;
+    if (pairs < 2) return 0;
+    refs = (json_key_ref *)malloc(pairs * sizeof *refs);
+    if (refs == NULL) return -1;
+    for (i = 0; i < pairs; i++) {
+        refs[i].key = &items[2 * i];
+        refs[i].index = i;
+    }
+    qsort(refs, pairs, sizeof *refs, key_order);
+    for (i = 1; i < pairs; i++) {
+        const ob3d_json *a = refs[i - 1].key, *b = refs[i].key;
+        if (a->n == b->n && (a->n == 0 || memcmp(a->v.s, b->v.s, a->n) == 0) && refs[i].index < best)
+            best = refs[i].index;
+    }
+    free(refs);
+    if (best != (size_t)-1) *at = key_pos[best];
+    return 0;
+}
+
 static int json_value(json_parser *p, ob3d_json *out, int depth);
 
 static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
     ob3d_json *items = NULL, *grown;
-    size_t n = 0, cap = 0;
+    size_t *key_pos = NULL, *grown_pos;
+    size_t n = 0, cap = 0, dup;
     uint8_t close = object ? '}' : ']';
     p->pos++;
     json_ws(p);
@@ -1011,30 +1065,28 @@ static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
             if (n + want > cap) {
                 cap = cap ? cap * 2 : 8;
                 grown = (ob3d_json *)realloc(items, cap * sizeof(ob3d_json));
-                if (grown == NULL) {
-                    free(items);
-                    return json_fail(p, "out of memory");
-                }
-                items = grown;
+                if (grown != NULL) items = grown;
+                grown_pos = object ? (size_t *)realloc(key_pos, cap / 2 * sizeof(size_t)) : key_pos;
+                if (grown_pos != NULL) key_pos = grown_pos;
+                if (grown == NULL || (object && grown_pos == NULL)) goto nomem;
             }
             json_ws(p);
             if (object) {
-                if (p->pos >= p->len || p->s[p->pos] != '"' || json_string_value(p, &items[n]) != 0) {
-                    free(items);
-                    return p->err->category ? -1 : json_fail(p, "an object key that is not a string");
+                if (p->pos >= p->len || p->s[p->pos] != '"') {
+                    json_fail_due(p, "an object key that is not a string");
+                    goto fail;
                 }
+                key_pos[n / 2] = p->pos;
+                if (json_string_value(p, &items[n]) != 0) goto fail;
                 json_ws(p);
                 if (p->pos >= p->len || p->s[p->pos] != ':') {
-                    free(items);
-                    return json_fail(p, "a missing ':'");
+                    json_fail_due(p, "a missing ':'");
+                    goto fail;
                 }
                 p->pos++;
                 n++;
             }
-            if (json_value(p, &items[n], depth + 1) != 0) {
-                free(items);
-                return -1;
-            }
+            if (json_value(p, &items[n], depth) != 0) goto fail;
             n++;
             json_ws(p);
             if (p->pos < p->len && p->s[p->pos] == ',') {
@@ -1045,52 +1097,68 @@ static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
                 p->pos++;
                 break;
             }
-            free(items);
-            return json_fail(p, object ? "a missing ',' or '}'" : "a missing ',' or ']'");
+            json_fail_due(p, object ? "a missing ',' or '}'" : "a missing ',' or ']'");
+            goto fail;
+        }
+    }
+    if (object) {
+        if (first_repeated_key(items, key_pos, n / 2, &dup) != 0) goto nomem;
+        if (dup != (size_t)-1) {
+            json_fail_at(p, "a duplicate key", dup);
+            goto fail;
         }
     }
     out->type = (uint8_t)(object ? OB3D_JSON_OBJECT : OB3D_JSON_ARRAY);
     out->n = (uint32_t)(object ? n / 2 : n);
     out->v.items = (ob3d_json *)ob3d_arena_array(p->arena, n ? n : 1, sizeof(ob3d_json));
-    if (out->v.items == NULL) {
-        free(items);
-        return json_fail(p, "out of memory");
-    }
+    if (out->v.items == NULL) goto nomem;
     if (n) memcpy(out->v.items, items, n * sizeof(ob3d_json));
     free(items);
+    free(key_pos);
+    return 0;
+nomem:
+    json_fail(p, "out of memory");
+fail:
+    free(items);
+    free(key_pos);
+    return -1;
+}
+
+static int json_number(json_parser *p, ob3d_json *out) {
+    size_t start = p->pos, first;
+    uint64_t v = 0;
+    int too_big = 0;
+    if (p->s[p->pos] == '-') p->pos++;
+    first = p->pos;
+    while (p->pos < p->len && p->s[p->pos] >= '0' && p->s[p->pos] <= '9') {
+        uint64_t d = (uint64_t)(p->s[p->pos] - '0');
+        if (v > (UINT64_C(9223372036854775807) - d) / 10u) too_big = 1;
+        else v = v * 10u + d;
+        p->pos++;
+    }
+    if (p->pos == first) return json_fail_at(p, "a bad number", start);
+    if (p->s[first] == '0' && p->pos - first > 1) return json_fail_at(p, "a number with a leading zero", start);
+    if (p->pos < p->len && (p->s[p->pos] == '.' || p->s[p->pos] == 'e' || p->s[p->pos] == 'E')) {
+        return json_fail_at(p, "a non-integer number, which OB3D-JSON never holds", start);
+    }
+    if (too_big) return json_fail_at(p, "an integer out of range", start);
+    out->type = OB3D_JSON_INT;
+    out->n = 0;
+    out->v.i = first > start ? -(int64_t)v : (int64_t)v;
     return 0;
 }
 
 static int json_value(json_parser *p, ob3d_json *out, int depth) {
     uint8_t c;
-    if (depth > OB3D_JSON_MAX_DEPTH) return json_fail(p, "nesting too deep");
     json_ws(p);
     if (p->pos >= p->len) return json_fail(p, "an unexpected end");
     c = p->s[p->pos];
-    if (c == '{') return json_items(p, out, depth, 1);
-    if (c == '[') return json_items(p, out, depth, 0);
-    if (c == '"') return json_string_value(p, out);
-    if (c == '-' || (c >= '0' && c <= '9')) {
-        int negative = c == '-';
-        uint64_t v = 0;
-        size_t digits = 0;
-        if (negative) p->pos++;
-        while (p->pos < p->len && p->s[p->pos] >= '0' && p->s[p->pos] <= '9') {
-            uint64_t d = (uint64_t)(p->s[p->pos] - '0');
-            if (v > (UINT64_C(9223372036854775807) - d) / 10u) return json_fail(p, "an integer out of range");
-            v = v * 10u + d;
-            p->pos++;
-            digits++;
-        }
-        if (digits == 0) return json_fail(p, "a bad number");
-        if (p->pos < p->len && (p->s[p->pos] == '.' || p->s[p->pos] == 'e' || p->s[p->pos] == 'E')) {
-            return json_fail(p, "a non-integer number, which OB3D-JSON never holds");
-        }
-        out->type = OB3D_JSON_INT;
-        out->n = 0;
-        out->v.i = negative ? -(int64_t)v : (int64_t)v;
-        return 0;
+    if (c == '{' || c == '[') {
+        if (depth >= OB3D_JSON_MAX_DEPTH) return json_fail(p, "nesting too deep");
+        return json_items(p, out, depth + 1, c == '{');
     }
+    if (c == '"') return json_string_value(p, out);
+    if (c == '-' || (c >= '0' && c <= '9')) return json_number(p, out);
     if (p->len - p->pos >= 4 && memcmp(p->s + p->pos, "true", 4) == 0) {
         p->pos += 4;
         out->type = OB3D_JSON_BOOL;
@@ -1284,11 +1352,13 @@ int ob3d_pref_is(const uint8_t *value, size_t len, const char *keyword) {
     return 1;
 }
 
-void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size) {
+/* Input quoted in a message, the same in every codec: bytes outside 0x20..0x7E
+ * as \xNN, cut after 32 bytes, so that a line never outgrows its buffer. */
+static void show(const uint8_t *value, size_t len, char *out, size_t size, int to_upper) {
     size_t i, k = 0, shown = len > 32 ? 32 : len;
     if (size == 0) return;
     for (i = 0; i < shown && k + 5 < size; i++) {
-        uint8_t c = upper(value[i]);
+        uint8_t c = to_upper ? upper(value[i]) : value[i];
         if (c >= 0x20 && c <= 0x7E) {
             out[k++] = (char)c;
         } else {
@@ -1304,3 +1374,7 @@ void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size) {
     }
     out[k] = '\0';
 }
+
+void ob3d_show(const uint8_t *value, size_t len, char *out, size_t size) { show(value, len, out, size, 0); }
+
+void ob3d_pref_show(const uint8_t *value, size_t len, char *out, size_t size) { show(value, len, out, size, 1); }

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 """FORM OB3D IFF 3-D Object Format (revision 1): the generated Python codec.
 
 ``decode(data)`` reads an OB3D file into a ``Document``; ``encode(doc)``
@@ -36,6 +36,7 @@ from .errors import (
     BadPrefError,
     BadSizeError,
     CountMismatchError,
+    IoError,
     LeftoverBytesError,
     TooLargeError,
     TruncatedError,
@@ -62,6 +63,7 @@ __all__ = [
     "IeeeDouble",
     "IeeeExtended",
     "IeeeSingle",
+    "IoError",
     "LeftoverBytesError",
     "Ob3dError",
     "RawChunk",

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 """Decode and encode FORM OB3D files.
 
 The decoder follows R27: the FORM header, then a walk over every chunk
@@ -257,6 +257,8 @@ def _d_ob3d_name(r: Reader, s: Settings, st: _State) -> Ob3dName:
 def _e_ob3d_name(out: bytearray, t: Ob3dName, s: Settings, st: _State) -> None:
     out += b'\x00\x00\x00\x00'
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -342,6 +344,8 @@ def _d_ob3d_script(r: Reader, s: Settings, st: _State) -> Ob3dScript:
 def _e_ob3d_script(out: bytearray, t: Ob3dScript, s: Settings, st: _State) -> None:
     out += b'\x00\x00\x00\x08'
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -408,6 +412,8 @@ def _d_spln_nurb_knots(r: Reader, s: Settings, st: _State) -> SplnNurbKnots:
 def _e_spln_nurb_knots(out: bytearray, t: SplnNurbKnots, s: Settings, st: _State) -> None:
     out += b'\x00\x02\x00\x03'
     v_num = len(t.knots)
+    if v_num > 65535:
+        raise ModelProblem('too long for its UWORD length', 'knots')
     put_int(out, v_num, 2, False, 'num')
     s.float.write_n(out, t.knots, 'knots')
 
@@ -446,6 +452,8 @@ def _d_prim_points(r: Reader, s: Settings, st: _State) -> PrimPoints:
 def _e_prim_points(out: bytearray, t: PrimPoints, s: Settings, st: _State) -> None:
     out += b'\x00\x03\x00\x00'
     v_numpts = len(t.points)
+    if v_numpts > 4294967295:
+        raise ModelProblem('too long for its ULONG length', 'points')
     put_int(out, v_numpts, 4, False, 'numpts')
     st.prim_numpts = v_numpts
     put_ints(out, t.points, 4, False, 'points')
@@ -510,8 +518,12 @@ def _d_prim_nurb_knots(r: Reader, s: Settings, st: _State) -> PrimNurbKnots:
 def _e_prim_nurb_knots(out: bytearray, t: PrimNurbKnots, s: Settings, st: _State) -> None:
     out += b'\x00\x03\x10\x03'
     v_unum = len(t.uknots)
+    if v_unum > 65535:
+        raise ModelProblem('too long for its UWORD length', 'uknots')
     put_int(out, v_unum, 2, False, 'unum')
     v_vnum = len(t.vknots)
+    if v_vnum > 65535:
+        raise ModelProblem('too long for its UWORD length', 'vknots')
     put_int(out, v_vnum, 2, False, 'vnum')
     s.float.write_n(out, t.uknots, 'uknots')
     s.float.write_n(out, t.vknots, 'vknots')
@@ -737,6 +749,8 @@ def _d_hier_custom_type_name(r: Reader, s: Settings, st: _State) -> HierCustomTy
 def _e_hier_custom_type_name(out: bytearray, t: HierCustomTypeName, s: Settings, st: _State) -> None:
     out += b'\x00\x04\x00\x01'
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -1422,6 +1436,8 @@ def _d_txtr_bit_map(r: Reader, s: Settings, st: _State) -> TxtrBitMap:
 def _e_txtr_bit_map(out: bytearray, t: TxtrBitMap, s: Settings, st: _State) -> None:
     out += b'\x00\t\x00\x05'
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     put_int(out, t.channel, 2, False, 'channel')
@@ -1785,6 +1801,8 @@ def _e_pref(out: bytearray, c: PrefChunk, s: Settings) -> None:
     t = c
     put_int(out, line_count(t.prefs, 'Prefs'), 2, False, 'preflines')
     v_prefsize = len(t.prefs)
+    if v_prefsize > 4294967295:
+        raise ModelProblem('too long for its ULONG length', 'Prefs')
     put_int(out, v_prefsize, 4, False, 'prefsize')
     out += latin1(t.prefs, 'Prefs')
 
@@ -1813,9 +1831,13 @@ def _er_macr(out: bytearray, t: MacrRecord, s: Settings) -> None:
     if type(t) is not MacrRecord:
         raise ModelProblem(f"a {type(t).__name__} where a MacrRecord belongs")
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     v_macsize = len(t.macro)
+    if v_macsize > 4294967295:
+        raise ModelProblem('too long for its ULONG length', 'Macro')
     put_int(out, v_macsize, 4, False, 'macsize')
     put_int(out, line_count(t.macro, 'Macro'), 2, False, 'maclines')
     out += latin1(t.macro, 'Macro')
@@ -1892,6 +1914,8 @@ def _er_trgb(out: bytearray, t: TrgbRecord, s: Settings) -> None:
     v_num_colours, rem = divmod(len(t.to_rgb), 3)
     if rem:
         raise ModelProblem('length must be a multiple of 3', 'ToRGB')
+    if v_num_colours > 65535:
+        raise ModelProblem('too long for its UWORD length', 'ToRGB')
     put_int(out, v_num_colours, 2, False, 'NumColours')
     s.float.write_n(out, t.to_rgb, 'ToRGB')
 
@@ -2003,6 +2027,8 @@ def _er_spln(out: bytearray, t: SplnRecord, s: Settings) -> None:
     if type(t) is not SplnRecord:
         raise ModelProblem(f"a {type(t).__name__} where a SplnRecord belongs")
     v_numpts = len(t.points)
+    if v_numpts > 4294967295:
+        raise ModelProblem('too long for its ULONG length', 'points')
     put_int(out, v_numpts, 4, False, 'numpts')
     st.spln_numpts = v_numpts
     put_ints(out, t.points, 4, False, 'points')
@@ -2145,6 +2171,8 @@ def _er_txtr(out: bytearray, t: TxtrRecord, s: Settings) -> None:
     if type(t) is not TxtrRecord:
         raise ModelProblem(f"a {type(t).__name__} where a TxtrRecord belongs")
     v_namelen = len(t.name)
+    if v_namelen > 65535:
+        raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     _e_tags(out, t.tags, s, st)
@@ -2321,8 +2349,8 @@ def _describe(ident: bytes) -> str:
     return "0x" + ident.hex()
 
 
-def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk | None]:
-    """R27 steps 1 to 3: the FORM header, every chunk header, and the PREF chunk."""
+def _form_end(buf: Any) -> int:
+    """R27 step 1: the FORM header; the offset where the FORM ends."""
     size_in = len(buf)
     if size_in < 12:
         fail("truncated", 0, f"{size_in} bytes cannot hold a FORM header", "/container")
@@ -2331,7 +2359,7 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
         if buf[0:4] in (b"LIST", b"CAT ", b"FOR4"):
             kind += " " + _describe(buf[8:12])
         fail("bad-form", 0, f"not an OB3D file: it starts with {kind}", "/container")
-    form_size = _U32.unpack_from(buf, 4)[0]
+    form_size: int = _U32.unpack_from(buf, 4)[0]
     if form_size < 4:
         fail("bad-size", 4, f"FORM ckSize {form_size} cannot hold a form type", "/container")
     if buf[8:12] != _FORM_TYPE:
@@ -2342,14 +2370,16 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
         fail("truncated", 4, f"FORM ckSize {form_size} claims {missing} bytes more than the input holds", "/container")
     if size_in > end:
         fail("bad-size", end, f"{size_in - end} bytes after the FORM", "/container")
+    return end
 
-    heads: list[tuple[bytes, int, int]] = []
-    pref_index = -1
+
+def _headers(buf: Any, end: int) -> Iterator[tuple[bytes, int, int]]:
+    """R27 step 2, one chunk header at a time: (ID, body offset, ckSize)."""
     pos = 12
     while pos < end:
         if end - pos < 8:
             fail("bad-size", pos, f"{end - pos} stray bytes cannot hold a chunk header", "/container")
-        ident = buf[pos:pos + 4]
+        ident = bytes(buf[pos:pos + 4])
         size = _U32.unpack_from(buf, pos + 4)[0]
         body = pos + 8
         if size > end - body:
@@ -2361,24 +2391,50 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
                 message = f"chunk {_describe(ident)}: its pad byte is missing at the FORM's end"
                 fail("bad-size", nxt, message, "/container")
             nxt += 1
-        if ident == _PREF:
-            if pref_index >= 0:
-                fail("bad-pref", pos, "a second PREF chunk (R4)", "/chunks/PREF")
-            pref_index = len(heads)
-        heads.append((ident, body, size))
+        yield ident, body, size
         pos = nxt
 
-    settings = DEFAULT_SETTINGS
-    pref_chunk: Chunk | None = None
-    if pref_index >= 0:
-        _, body, size = heads[pref_index]
-        decoded = _d_pref(Reader(buf, body, body + size), settings)
-        try:
-            settings = Settings(pref_settings(decoded.prefs), body + 6)
-        except PrefValueError as exc:
-            fail("bad-pref", exc.offset, str(exc), "/pref")
-        pref_chunk = decoded
 
+def _find_pref(buf: Any, end: int) -> tuple[int, int, int]:
+    """R27 steps 2 and 3 without keeping the headers (so streaming memory does
+    not grow with the number of chunks): (index, body, size) of the one PREF
+    chunk, or index -1."""
+    found = (-1, 0, 0)
+    released = 0
+    for index, (ident, body, size) in enumerate(_headers(buf, end)):
+        if ident == _PREF:
+            if found[0] >= 0:
+                fail("bad-pref", body - 8, "a second PREF chunk (R4)", "/chunks/PREF")
+            found = (index, body, size)
+        if body - released > _RELEASE_EVERY:
+            released = _release(buf, released, body)
+    return found
+
+
+def _read_pref(buf: Any, body: int, size: int) -> tuple[Settings, Chunk]:
+    """R27 step 3: the PREF chunk and the float settings it makes (R4, R6)."""
+    decoded = _d_pref(Reader(buf, body, body + size), DEFAULT_SETTINGS)
+    try:
+        settings = Settings(pref_settings(decoded.prefs), body + 6)
+    except PrefValueError as exc:
+        fail("bad-pref", exc.offset, str(exc), "/pref")
+    return settings, decoded
+
+
+def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk | None]:
+    """R27 steps 1 to 3: the FORM header, every chunk header, and the PREF chunk."""
+    heads: list[tuple[bytes, int, int]] = []
+    pref_index = -1
+    for head in _headers(buf, _form_end(buf)):
+        if head[0] == _PREF:
+            if pref_index >= 0:
+                fail("bad-pref", head[1] - 8, "a second PREF chunk (R4)", "/chunks/PREF")
+            pref_index = len(heads)
+        heads.append(head)
+    if pref_index < 0:
+        return heads, pref_index, DEFAULT_SETTINGS, None
+    _, body, size = heads[pref_index]
+    settings, pref_chunk = _read_pref(buf, body, size)
     return heads, pref_index, settings, pref_chunk
 
 
@@ -2453,10 +2509,12 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
     same order; records already yielded stay valid.
     """
     with _mapped(source) as buf:
-        heads, pref_index, settings, pref_chunk = _walk(buf)
-        form_size = len(buf) - 8  # the walk has checked that the FORM fills the input
+        end = _form_end(buf)
+        pref_index, pref_body, pref_size = _find_pref(buf, end)
+        settings, pref_chunk = _read_pref(buf, pref_body, pref_size) if pref_index >= 0 else (DEFAULT_SETTINGS, None)
+        form_size = end - 8
         released = 0
-        for index, (ident, body, size) in enumerate(heads):
+        for index, (ident, body, size) in enumerate(_headers(buf, end)):
             name = ident.decode("latin-1")
             entry = _RECORD_DECODERS.get(ident)
             if entry is None or index == pref_index:

@@ -1,11 +1,11 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 """The error categories of the schema (R25), one exception class each.
 
 Every codec reports the same categories; ``str(err)`` is
 ``category at offset N: message (schema path)``.
 """
 
-from ._runtime import DecodeError, EncodeError, register_error
+from ._runtime import DecodeError, EncodeError, Ob3dError, register_error
 
 
 @register_error
@@ -78,3 +78,12 @@ class BadModelError(EncodeError):
     variant other than the PREF's, a second PREF."""
 
     category = "bad-model"
+
+
+@register_error
+class IoError(Ob3dError):
+    """io-error: The operating system could not read the input or write the output (a missing
+    file, a directory, a failing disk); the message ends with the system's own
+    words. Says nothing about the file's format."""
+
+    category = "io-error"

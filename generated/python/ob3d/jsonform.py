@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 """OB3D-JSON: the canonical, lossless JSON text of a document (docs/ob3d-json.md).
 
 ``to_json`` writes the canonical text: compact JSON, one chunk per line and
@@ -8,22 +8,28 @@ their variant.  ``from_json`` accepts any JSON with the same content.
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from ._runtime import (
+    JsonSyntaxError,
     ModelProblem,
+    Ob3dError,
     fail_model,
+    json_as_bytes,
     json_float,
     json_int,
     json_ints,
     json_list,
+    json_loads,
     json_object,
+    json_parse,
     json_string,
     json_text,
+    json_too_deep,
     pref_settings,
+    shown_value,
 )
 from .codec import DEFAULT_SETTINGS, PrefValueError, Settings, StreamChunk, StreamRecord
 from .model import (
@@ -1230,14 +1236,14 @@ def _jin_ob3d_script(o: dict[str, object], s: Settings) -> Ob3dScript:
 def _jin_vert_position(o: dict[str, object], s: Settings) -> VertPosition:
     json_object(o, ("tag", "position"))
     return VertPosition(
-        s.coorfloat.from_json_list(o['position'], 'position'),
+        s.coorfloat.from_json_list(o['position'], 'position', 3),
     )
 
 
 def _jin_vert_velocity(o: dict[str, object], s: Settings) -> VertVelocity:
     json_object(o, ("tag", "velocity"))
     return VertVelocity(
-        s.coorfloat.from_json_list(o['velocity'], 'velocity'),
+        s.coorfloat.from_json_list(o['velocity'], 'velocity', 3),
     )
 
 
@@ -1367,8 +1373,8 @@ def _jin_prim_surface_revolution(o: dict[str, object], s: Settings) -> PrimSurfa
 def _jin_prim_semi_infinite_space(o: dict[str, object], s: Settings) -> PrimSemiInfiniteSpace:
     json_object(o, ("tag", "vec1", "vec2"))
     return PrimSemiInfiniteSpace(
-        s.coorfloat.from_json_list(o['vec1'], 'vec1'),
-        s.coorfloat.from_json_list(o['vec2'], 'vec2'),
+        s.coorfloat.from_json_list(o['vec1'], 'vec1', 3),
+        s.coorfloat.from_json_list(o['vec2'], 'vec2', 3),
     )
 
 
@@ -1413,8 +1419,8 @@ def _jin_prim_ri_cylinder(o: dict[str, object], s: Settings) -> PrimRiCylinder:
 def _jin_prim_hyperboloid(o: dict[str, object], s: Settings) -> PrimHyperboloid:
     json_object(o, ("tag", "point1", "point2", "thetamax"))
     return PrimHyperboloid(
-        s.coorfloat.from_json_list(o['point1'], 'point1'),
-        s.coorfloat.from_json_list(o['point2'], 'point2'),
+        s.coorfloat.from_json_list(o['point1'], 'point1', 3),
+        s.coorfloat.from_json_list(o['point2'], 'point2', 3),
         s.float.from_json(o['thetamax'], 'thetamax'),
     )
 
@@ -1464,8 +1470,8 @@ def _jin_hier_hier_status(o: dict[str, object], s: Settings) -> HierHierStatus:
 def _jin_hier_bounding_box(o: dict[str, object], s: Settings) -> HierBoundingBox:
     json_object(o, ("tag", "low", "high"))
     return HierBoundingBox(
-        s.float.from_json_list(o['low'], 'low'),
-        s.float.from_json_list(o['high'], 'high'),
+        s.float.from_json_list(o['low'], 'low', 3),
+        s.float.from_json_list(o['high'], 'high', 3),
     )
 
 
@@ -1479,70 +1485,70 @@ def _jin_hier_lamp_type(o: dict[str, object], s: Settings) -> HierLampType:
 def _jin_hier_size(o: dict[str, object], s: Settings) -> HierSize:
     json_object(o, ("tag", "size"))
     return HierSize(
-        s.coorfloat.from_json_list(o['size'], 'size'),
+        s.coorfloat.from_json_list(o['size'], 'size', 3),
     )
 
 
 def _jin_hier_shear(o: dict[str, object], s: Settings) -> HierShear:
     json_object(o, ("tag", "shear"))
     return HierShear(
-        s.coorfloat.from_json_list(o['shear'], 'shear'),
+        s.coorfloat.from_json_list(o['shear'], 'shear', 6),
     )
 
 
 def _jin_hier_local_origin(o: dict[str, object], s: Settings) -> HierLocalOrigin:
     json_object(o, ("tag", "locorig"))
     return HierLocalOrigin(
-        s.coorfloat.from_json_list(o['locorig'], 'locorig'),
+        s.coorfloat.from_json_list(o['locorig'], 'locorig', 3),
     )
 
 
 def _jin_hier_velocity(o: dict[str, object], s: Settings) -> HierVelocity:
     json_object(o, ("tag", "velocity"))
     return HierVelocity(
-        s.coorfloat.from_json_list(o['velocity'], 'velocity'),
+        s.coorfloat.from_json_list(o['velocity'], 'velocity', 3),
     )
 
 
 def _jin_hier_axes(o: dict[str, object], s: Settings) -> HierAxes:
     json_object(o, ("tag", "axes"))
     return HierAxes(
-        s.coorfloat.from_json_list(o['axes'], 'axes'),
+        s.coorfloat.from_json_list(o['axes'], 'axes', 9),
     )
 
 
 def _jin_hier_ypr_angles(o: dict[str, object], s: Settings) -> HierYprAngles:
     json_object(o, ("tag", "yprang"))
     return HierYprAngles(
-        s.float.from_json_list(o['yprang'], 'yprang'),
+        s.float.from_json_list(o['yprang'], 'yprang', 3),
     )
 
 
 def _jin_hier_xyz_angles(o: dict[str, object], s: Settings) -> HierXyzAngles:
     json_object(o, ("tag", "xyzang"))
     return HierXyzAngles(
-        s.float.from_json_list(o['xyzang'], 'xyzang'),
+        s.float.from_json_list(o['xyzang'], 'xyzang', 3),
     )
 
 
 def _jin_hier_translate(o: dict[str, object], s: Settings) -> HierTranslate:
     json_object(o, ("tag", "trans"))
     return HierTranslate(
-        s.coorfloat.from_json_list(o['trans'], 'trans'),
+        s.coorfloat.from_json_list(o['trans'], 'trans', 3),
     )
 
 
 def _jin_hier_rel_ypr_angles(o: dict[str, object], s: Settings) -> HierRelYprAngles:
     json_object(o, ("tag", "yprang"))
     return HierRelYprAngles(
-        s.float.from_json_list(o['yprang'], 'yprang'),
+        s.float.from_json_list(o['yprang'], 'yprang', 3),
     )
 
 
 def _jin_hier_rel_xyz_angles(o: dict[str, object], s: Settings) -> HierRelXyzAngles:
     json_object(o, ("tag", "xyzang"))
     return HierRelXyzAngles(
-        s.float.from_json_list(o['xyzang'], 'xyzang'),
+        s.float.from_json_list(o['xyzang'], 'xyzang', 3),
     )
 
 
@@ -1563,28 +1569,28 @@ def _jin_obsv_target_hierarchy(o: dict[str, object], s: Settings) -> ObsvTargetH
 def _jin_obsv_observer(o: dict[str, object], s: Settings) -> ObsvObserver:
     json_object(o, ("tag", "Observer"))
     return ObsvObserver(
-        s.coorfloat.from_json_list(o['Observer'], 'Observer'),
+        s.coorfloat.from_json_list(o['Observer'], 'Observer', 3),
     )
 
 
 def _jin_obsv_target(o: dict[str, object], s: Settings) -> ObsvTarget:
     json_object(o, ("tag", "Target"))
     return ObsvTarget(
-        s.coorfloat.from_json_list(o['Target'], 'Target'),
+        s.coorfloat.from_json_list(o['Target'], 'Target', 3),
     )
 
 
 def _jin_obsv_distance(o: dict[str, object], s: Settings) -> ObsvDistance:
     json_object(o, ("tag", "Distance"))
     return ObsvDistance(
-        s.coorfloat.from_json_list(o['Distance'], 'Distance'),
+        s.coorfloat.from_json_list(o['Distance'], 'Distance', 3),
     )
 
 
 def _jin_obsv_orientation(o: dict[str, object], s: Settings) -> ObsvOrientation:
     json_object(o, ("tag", "yprang"))
     return ObsvOrientation(
-        s.float.from_json_list(o['yprang'], 'yprang'),
+        s.float.from_json_list(o['yprang'], 'yprang', 3),
     )
 
 
@@ -1779,7 +1785,7 @@ def _jin_attr_light_intensity(o: dict[str, object], s: Settings) -> AttrLightInt
 def _jin_attr_light_direction(o: dict[str, object], s: Settings) -> AttrLightDirection:
     json_object(o, ("tag", "dir"))
     return AttrLightDirection(
-        s.coorfloat.from_json_list(o['dir'], 'dir'),
+        s.coorfloat.from_json_list(o['dir'], 'dir', 3),
     )
 
 
@@ -1879,7 +1885,7 @@ def _jin_txtr_checker(o: dict[str, object], s: Settings) -> TxtrChecker:
     json_object(o, ("tag", "scale", "att"))
     return TxtrChecker(
         s.coorfloat.from_json_list(o['scale'], 'scale'),
-        json_ints(o['att'], 0, 4294967295, 'att'),
+        json_ints(o['att'], 0, 4294967295, 'att', 2),
     )
 
 
@@ -1895,7 +1901,7 @@ def _jin_txtr_brick(o: dict[str, object], s: Settings) -> TxtrBrick:
     return TxtrBrick(
         s.coorfloat.from_json(o['mortscale'], 'mortscale'),
         s.coorfloat.from_json_list(o['scale'], 'scale'),
-        json_ints(o['attindex'], 0, 4294967295, 'attindex'),
+        json_ints(o['attindex'], 0, 4294967295, 'attindex', 2),
     )
 
 
@@ -2035,13 +2041,13 @@ _TAG_FROM_JSON: dict[str, Callable[[dict[str, object], Settings], Tag]] = {
 
 def _jin_tags(token: object, s: Settings) -> list[Tag]:
     tags: list[Tag] = []
-    for j, item in enumerate(json_list(token)):
+    for j, item in enumerate(json_list(token, "tags")):
         try:
             if not isinstance(item, dict) or not isinstance(item.get("tag"), str):
                 raise ModelProblem("a tag is an object with a \"tag\" name")
             parse = _TAG_FROM_JSON.get(item["tag"])
             if parse is None:
-                raise ModelProblem(f"tag {item['tag']!r} is not defined by the schema")
+                raise ModelProblem(f"tag '{shown_value(item['tag'])}' is not defined by the schema")
             tags.append(parse(item, s))
         except ModelProblem as p:
             raise p.within(f"/tags/{j}") from None
@@ -2058,7 +2064,7 @@ def _jin_pref(o: dict[str, object], s: Settings) -> PrefChunk:
 def _jin_macr(o: dict[str, object], s: Settings) -> MacrChunk:
     json_object(o, ("id", "records"))
     records: list[MacrRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("name", "Macro", ))
             records.append(MacrRecord(
@@ -2073,13 +2079,13 @@ def _jin_macr(o: dict[str, object], s: Settings) -> MacrChunk:
 def _jin_sbas(o: dict[str, object], s: Settings) -> SbasChunk:
     json_object(o, ("id", "records"))
     records: list[SbasRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("basisnum", "step", "Basis", ))
             records.append(SbasRecord(
                 json_int(t['basisnum'], 0, 65535, 'basisnum'),
                 json_int(t['step'], 0, 65535, 'step'),
-                s.coorfloat.from_json_list(t['Basis'], 'Basis'),
+                s.coorfloat.from_json_list(t['Basis'], 'Basis', 16),
             ))
         except ModelProblem as p:
             raise p.within(f"/records/{i}") from None
@@ -2089,7 +2095,7 @@ def _jin_sbas(o: dict[str, object], s: Settings) -> SbasChunk:
 def _jin_trgb(o: dict[str, object], s: Settings) -> TrgbChunk:
     json_object(o, ("id", "records"))
     records: list[TrgbRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("ToRGB", ))
             records.append(TrgbRecord(
@@ -2103,7 +2109,7 @@ def _jin_trgb(o: dict[str, object], s: Settings) -> TrgbChunk:
 def _jin_vert(o: dict[str, object], s: Settings) -> VertChunk:
     json_object(o, ("id", "records"))
     records: list[VertRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(VertRecord(
@@ -2117,11 +2123,11 @@ def _jin_vert(o: dict[str, object], s: Settings) -> VertChunk:
 def _jin_edge(o: dict[str, object], s: Settings) -> EdgeChunk:
     json_object(o, ("id", "records"))
     records: list[EdgeRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("points", "tags", ))
             records.append(EdgeRecord(
-                json_ints(t['points'], 0, 4294967295, 'points'),
+                json_ints(t['points'], 0, 4294967295, 'points', 2),
                 _jin_tags(t['tags'], s),
             ))
         except ModelProblem as p:
@@ -2132,7 +2138,7 @@ def _jin_edge(o: dict[str, object], s: Settings) -> EdgeChunk:
 def _jin_spln(o: dict[str, object], s: Settings) -> SplnChunk:
     json_object(o, ("id", "records"))
     records: list[SplnRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("points", "tags", ))
             records.append(SplnRecord(
@@ -2147,7 +2153,7 @@ def _jin_spln(o: dict[str, object], s: Settings) -> SplnChunk:
 def _jin_prim(o: dict[str, object], s: Settings) -> PrimChunk:
     json_object(o, ("id", "records"))
     records: list[PrimRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(PrimRecord(
@@ -2161,7 +2167,7 @@ def _jin_prim(o: dict[str, object], s: Settings) -> PrimChunk:
 def _jin_hier(o: dict[str, object], s: Settings) -> HierChunk:
     json_object(o, ("id", "records"))
     records: list[HierRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(HierRecord(
@@ -2175,7 +2181,7 @@ def _jin_hier(o: dict[str, object], s: Settings) -> HierChunk:
 def _jin_attr(o: dict[str, object], s: Settings) -> AttrChunk:
     json_object(o, ("id", "records"))
     records: list[AttrRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(AttrRecord(
@@ -2189,7 +2195,7 @@ def _jin_attr(o: dict[str, object], s: Settings) -> AttrChunk:
 def _jin_txtr(o: dict[str, object], s: Settings) -> TxtrChunk:
     json_object(o, ("id", "records"))
     records: list[TxtrRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("name", "tags", ))
             records.append(TxtrRecord(
@@ -2211,7 +2217,7 @@ def _jin_back(o: dict[str, object], s: Settings) -> BackChunk:
 def _jin_obsv(o: dict[str, object], s: Settings) -> ObsvChunk:
     json_object(o, ("id", "records"))
     records: list[ObsvRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(ObsvRecord(
@@ -2225,7 +2231,7 @@ def _jin_obsv(o: dict[str, object], s: Settings) -> ObsvChunk:
 def _jin_disp(o: dict[str, object], s: Settings) -> DispChunk:
     json_object(o, ("id", "records"))
     records: list[DispRecord] = []
-    for i, item in enumerate(json_list(o["records"])):
+    for i, item in enumerate(json_list(o["records"], "records")):
         try:
             t = json_object(item, ("tags", ))
             records.append(DispRecord(
@@ -2267,7 +2273,8 @@ def _jin_chunk(item: object, s: Settings) -> Chunk:
         return RawChunk(json_text(o["id"]), bytes.fromhex(raw))
     parse = _CHUNK_FROM_JSON.get(item["id"])
     if parse is None:
-        raise ModelProblem(f"chunk {item['id']!r} is not defined by the schema; unknown chunks carry \"raw\"")
+        shown = shown_value(item["id"])
+        raise ModelProblem(f"chunk '{shown}' is not defined by the schema; unknown chunks carry \"raw\"")
     return parse(item, s)
 
 
@@ -2284,16 +2291,34 @@ def _settings_of_json(chunks: list[object]) -> Settings:
 
 
 def from_json(text: str | bytes) -> Document:
-    """Parse OB3D-JSON into a document; BadModelError names the JSON path of a problem."""
+    """Parse OB3D-JSON into a document; BadModelError names the JSON path of a problem.
+
+    The text is read as every codec reads it (docs/ob3d-json.md, "Reading"):
+    a str as its UTF-8 bytes, no byte order mark, duplicate keys refused."""
+    data = json_as_bytes(text)
     try:
-        top = json.loads(text)
-    except (ValueError, UnicodeDecodeError) as exc:
-        fail_model("/", f"not JSON: {exc}")
+        top = json_loads(data)
+    except JsonSyntaxError as exc:
+        fail_model("/", str(exc))
+    try:
+        return _document_of_json(top)
+    except Ob3dError:
+        # the fast reader does not count depth; text nested too deep is reported as such first
+        if json_too_deep(data):
+            try:
+                json_parse(data)
+            except JsonSyntaxError as exc:
+                fail_model("/", str(exc))
+        raise
+
+
+def _document_of_json(top: object) -> Document:
     try:
         json_object(top, ("format", "chunks"))
+        assert isinstance(top, dict)
         if top["format"] != FORMAT:
             raise ModelProblem(f"format must be {FORMAT!r}", "format")
-        items = json_list(top["chunks"])
+        items = json_list(top["chunks"], "chunks")
     except ModelProblem as p:
         fail_model(p.path or "/", p.message)
     s = _settings_of_json(items)

@@ -1,12 +1,12 @@
-# Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 """Constants of the schema: version, tag values, enums and flags, float kinds."""
 
 from enum import IntEnum, IntFlag
 
 SCHEMA_NAME = "OB3D"
-SCHEMA_VERSION = "1.31"
+SCHEMA_VERSION = "1.32"
 SPEC_REVISION = 1
-ERRATA_LEVEL = 31
+ERRATA_LEVEL = 32
 FORM_ID = b"FORM"
 FORM_TYPE = b"OB3D"
 
@@ -425,4 +425,5 @@ ERROR_CATEGORIES: tuple[str, ...] = (
     "leftover-bytes",
     "too-large",
     "bad-model",
+    "io-error",
 )

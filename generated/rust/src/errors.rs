@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 //! The error categories of the schema (R25), shared by every codec.
 
 use std::fmt;
@@ -33,6 +33,10 @@ pub enum Category {
     /// its context size, a value out of its type's range, a float value of a variant
     /// other than the PREF's, a second PREF.
     BadModel,
+    /// The operating system could not read the input or write the output (a missing file,
+    /// a directory, a failing disk); the message ends with the system's own words. Says
+    /// nothing about the file's format.
+    IoError,
 }
 
 impl Category {
@@ -48,6 +52,7 @@ impl Category {
             Category::LeftoverBytes => "leftover-bytes",
             Category::TooLarge => "too-large",
             Category::BadModel => "bad-model",
+            Category::IoError => "io-error",
         }
     }
 }

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 //! OB3D-JSON (docs/ob3d-json.md): the canonical text of a document, and
 //! parsing it back.  The writer's output is byte-identical to every other
 //! codec's; the reader accepts any JSON with the same content.
@@ -7,8 +7,8 @@ use crate::codec::Settings;
 use crate::model::*;
 use crate::runtime::{
     json_expect_keys, json_field, json_float, json_float_in, json_floats, json_floats_out, json_get, json_hex,
-    json_int, json_ints_out, json_list, json_num, json_parse, json_string, json_text, Error, Float, Json, Latin1,
-    Problem,
+    json_int, json_ints_out, json_list, json_num, json_parse, json_string, json_text, show_value, Error, Float, Json,
+    Latin1, Problem,
 };
 
 /// The "format" value of OB3D-JSON texts (docs/ob3d-json.md).
@@ -2091,7 +2091,7 @@ fn jin_tags(list: &Json, s: &Settings) -> Result<Vec<Tag>, Problem> {
         let parsed = match json_get(item, "tag") {
             Some(Json::Str(name)) => match tag_parser(name) {
                 Some(parse) => parse(item, s),
-                None => Err(Problem::new("", format!("tag '{}' is not defined by the schema", Latin1(name.clone())))),
+                None => Err(Problem::new("", format!("tag '{}' is not defined by the schema", show_value(name)))),
             },
             _ => Err(Problem::new("", "a tag is an object with a \"tag\" name".into())),
         };
@@ -2355,7 +2355,7 @@ fn jin_chunk(item: &Json, s: &Settings) -> Result<Chunk, Problem> {
         b"DISP" => jinc_disp(item, s),
         _ => Err(Problem::new(
             "",
-            format!("chunk '{}' is not defined by the schema; unknown chunks carry \"raw\"", Latin1(id.clone())),
+            format!("chunk '{}' is not defined by the schema; unknown chunks carry \"raw\"", show_value(id)),
         )),
     }
 }

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.31, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
 //! FORM OB3D IFF 3-D Object Format (revision 1): the generated Rust codec.
 //!
 //! [`decode`] reads a FORM OB3D file into a [`Document`]; [`encode`] writes it
@@ -31,8 +31,8 @@ pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
 /// The schema this crate was generated from.
 pub const SCHEMA_NAME: &str = "OB3D";
 /// The schema version: spec revision and errata level.
-pub const SCHEMA_VERSION: &str = "1.31";
+pub const SCHEMA_VERSION: &str = "1.32";
 /// The revision of the source specification.
 pub const SPEC_REVISION: u32 = 1;
 /// How many errata the schema applies.
-pub const ERRATA_LEVEL: u32 = 31;
+pub const ERRATA_LEVEL: u32 = 32;

@@ -197,6 +197,9 @@ class PyCode:
                 out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {f.length_factor})")
                 out.append("if rem:")
                 out.append(f"    raise ModelProblem('length must be a multiple of {f.length_factor}', {arr.name!r})")
+            # the array is what the model holds, so it is what the message names (as in every codec)
+            out.append(f"if {v} > {f.type.max_value}:")
+            out.append(f"    raise ModelProblem('too long for its {f.type.name} length', {arr.name!r})")
             out.append(f"put_int(out, {v}, {f.type.size}, {f.type.signed}, {name})")
             value = v
         elif f.lines_of is not None:
@@ -247,12 +250,16 @@ class PyCode:
             return f"_jin_tags({tok}, s)"
         if f.text:
             return f"json_text({tok}, {name})"
+        # a fixed size is checked as the list is read, before its elements, as in every codec
+        fixed = f", {f.count.value}" if f.count is not None and f.count.kind == "fixed" else ""
         if isinstance(f.type, IntType):
             lo, hi = f.type.min_value, f.type.max_value
-            helper = "json_ints" if f.is_array else "json_int"
-            return f"{helper}({tok}, {lo}, {hi}, {name})"
-        method = "from_json_list" if f.is_array else "from_json"
-        return f"{self.kind(f)}.{method}({tok}, {name})"
+            if f.is_array:
+                return f"json_ints({tok}, {lo}, {hi}, {name}{fixed})"
+            return f"json_int({tok}, {lo}, {hi}, {name})"
+        if f.is_array:
+            return f"{self.kind(f)}.from_json_list({tok}, {name}{fixed})"
+        return f"{self.kind(f)}.from_json({tok}, {name})"
 
     # -- lint-clean spellings ----------------------------------------------
     @staticmethod

@@ -400,13 +400,13 @@ class FloatCodec:
                 unpack = self._structs[n] = struct.Struct(f">{n}{self._fmt}").unpack_from
             return list(map(cls, unpack(r.buf, pos)))
         if cls is IeeeExtended:
-            out_x: list[FloatValue] = []
-            for _ in range(n):
-                pos = r.pos
-                r.need(12, path)
-                r.pos = pos + 12
-                out_x.append(IeeeExtended(int.from_bytes(r.buf[pos : pos + 12], "big")))
-            return out_x
+            # the whole array is checked first, as in every codec (truncated-ieeeextended-array)
+            pos = r.pos
+            if r.end - pos < 12 * n:
+                fail("truncated", pos, f"{12 * n} bytes needed, {r.end - pos} left in the chunk", path)
+            r.pos = pos + 12 * n
+            buf = r.buf
+            return [IeeeExtended(int.from_bytes(buf[p : p + 12], "big")) for p in range(pos, pos + 12 * n, 12)]
         out_c: list[FloatValue] = []
         for _ in range(n):
             length = r.read_int(2, False, path)
@@ -416,8 +416,8 @@ class FloatCodec:
     def from_json(self, token: object, field: str) -> FloatValue:
         return float_from_json(token, self.cls.encoding, field)
 
-    def from_json_list(self, token: object, field: str) -> list[FloatValue]:
-        return [float_from_json(t, self.cls.encoding, field) for t in json_list(token, field)]
+    def from_json_list(self, token: object, field: str, fixed: int = 0) -> list[FloatValue]:
+        return [float_from_json(t, self.cls.encoding, field) for t in json_list(token, field, fixed)]
 
     def write_n(self, out: bytearray, values: Sequence[FloatValue], field: str) -> None:
         cls = self.cls
@@ -597,46 +597,321 @@ def float_from_json(token: object, encoding: str, field: str = "") -> FloatValue
     if encoding in _HEX_DIGITS:
         digits = _HEX_DIGITS[encoding]
         if not isinstance(token, str) or len(token) != digits or not _HEX.match(token):
-            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}, got {token!r}", field)
+            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}", field)
         return _FLOAT_FORMS[encoding][0](int(token, 16))  # type: ignore[arg-type]
     if encoding == "charstring":
         if not isinstance(token, str):
-            raise ModelProblem(f"expected a string for a CHARSTRING, got {token!r}", field)
+            raise ModelProblem("expected a string for a CHARSTRING", field)
         return CharString(token)
     if type(token) is not int or not 0 <= token <= _UINT_MAX[encoding]:
-        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]} for {encoding}, got {token!r}", field)
+        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]}", field)
     return _FLOAT_FORMS[encoding][0](token)  # type: ignore[arg-type]
 
 
 def json_int(token: object, lo: int, hi: int, field: str = "") -> int:
     if type(token) is not int or not lo <= token <= hi:
-        raise ModelProblem(f"expected an integer {lo}..{hi}, got {token!r}", field)
+        raise ModelProblem(f"expected an integer {lo}..{hi}", field)
     return token
 
 
-def json_ints(token: object, lo: int, hi: int, field: str = "") -> list[int]:
-    return [json_int(v, lo, hi, field) for v in json_list(token, field)]
+def json_ints(token: object, lo: int, hi: int, field: str = "", fixed: int = 0) -> list[int]:
+    return [json_int(v, lo, hi, field) for v in json_list(token, field, fixed)]
 
 
 def json_text(token: object, field: str = "") -> str:
     if not isinstance(token, str):
-        raise ModelProblem(f"expected a string, got {token!r}", field)
+        raise ModelProblem("expected a string", field)
     latin1(token, field)
     return token
 
 
-def json_list(token: object, field: str = "") -> list[object]:
+def json_list(token: object, field: str = "", fixed: int = 0) -> list[object]:
+    """A JSON list; with ``fixed``, one of exactly that many elements (R18)."""
     if not isinstance(token, list):
-        raise ModelProblem(f"expected a list, got {token!r}", field)
+        raise ModelProblem("expected a list", field)
+    if fixed and len(token) != fixed:
+        raise ModelProblem(f"holds {len(token)} elements where its size rule gives {fixed} (R18)", field)
     return token
 
 
 def json_object(token: object, keys: Sequence[str]) -> dict[str, object]:
-    """An object holding exactly ``keys`` (order is not checked on input)."""
+    """An object holding exactly ``keys`` (order is not checked on input):
+    the first key missing in schema order is named, then any other is refused."""
     if not isinstance(token, dict):
-        raise ModelProblem(f"expected an object, got {token!r}")
-    if set(token) != set(keys):
-        missing = [k for k in keys if k not in token]
-        extra = [k for k in token if k not in keys]
-        raise ModelProblem(f"object keys differ: missing {missing}, unexpected {extra}")
+        raise ModelProblem("expected an object")
+    for k in keys:
+        if k not in token:
+            raise ModelProblem(f'missing key "{k}"')
+    if len(token) != len(keys):
+        raise ModelProblem("unexpected keys in the object")
     return token
+
+
+# ---------------------------------------------------------------- OB3D-JSON reading
+#
+# One reader behaviour for every codec (docs/ob3d-json.md, "Reading"): RFC 8259
+# strictly, integers only, strings of ISO-8859-1 characters, at most
+# JSON_MAX_DEPTH open arrays and objects, duplicate keys refused.  The first
+# problem met left to right is reported, at a byte offset, with the same words
+# in every codec.  ``json_parse`` is that reader; ``json_loads`` takes the
+# standard library's fast path when it is sure to agree, and this one otherwise.
+
+JSON_MAX_DEPTH = 64
+_INT_MAX = (1 << 63) - 1
+
+
+class JsonSyntaxError(Exception):
+    """Text the OB3D-JSON reader refuses: ``what`` at byte ``pos``."""
+
+    def __init__(self, what: str, pos: int) -> None:
+        super().__init__(f"not JSON: {what} at byte {pos}")
+        self.what = what
+        self.pos = pos
+
+
+_JSON_WS = b" \t\n\r"
+_SIMPLE_ESCAPES = {0x22: 0x22, 0x5C: 0x5C, 0x2F: 0x2F, 0x62: 8, 0x66: 12, 0x6E: 10, 0x72: 13, 0x74: 9}
+_HEXDIGITS = frozenset(b"0123456789abcdefABCDEF")
+
+
+class _JsonReader:
+    __slots__ = ("pos", "s")
+
+    def __init__(self, s: bytes) -> None:
+        self.s = s
+        self.pos = 0
+
+    def fail(self, what: str, pos: int | None = None) -> NoReturn:
+        raise JsonSyntaxError(what, self.pos if pos is None else pos)
+
+    def ws(self) -> None:
+        s, pos, n = self.s, self.pos, len(self.s)
+        while pos < n and s[pos] in _JSON_WS:
+            pos += 1
+        self.pos = pos
+
+    def peek(self) -> int:
+        """The next byte, or -1 at the end (an unexpected end when something is due)."""
+        return self.s[self.pos] if self.pos < len(self.s) else -1
+
+    def value(self, depth: int) -> object:
+        self.ws()
+        c = self.peek()
+        if c == -1:
+            self.fail("an unexpected end")
+        if c in (0x7B, 0x5B):  # { [
+            if depth >= JSON_MAX_DEPTH:
+                self.fail("nesting too deep")
+            return self.container(c == 0x7B, depth + 1)
+        if c == 0x22:
+            return self.string()
+        if c == 0x2D or 0x30 <= c <= 0x39:
+            return self.number()
+        for word, v in ((b"true", True), (b"false", False), (b"null", None)):
+            if self.s.startswith(word, self.pos):
+                self.pos += len(word)
+                return v
+        self.fail("an unexpected character")
+
+    def container(self, is_object: bool, depth: int) -> object:
+        close = 0x7D if is_object else 0x5D
+        self.pos += 1
+        items: list[object] = []
+        keys: list[tuple[str, int]] = []
+        self.ws()
+        if self.peek() == close:
+            self.pos += 1
+        else:
+            while True:
+                if is_object:
+                    self.ws()
+                    c = self.peek()
+                    if c == -1:
+                        self.fail("an unexpected end")
+                    if c != 0x22:
+                        self.fail("an object key that is not a string")
+                    at = self.pos
+                    keys.append((self.string(), at))
+                    self.ws()
+                    c = self.peek()
+                    if c == -1:
+                        self.fail("an unexpected end")
+                    if c != 0x3A:
+                        self.fail("a missing ':'")
+                    self.pos += 1
+                items.append(self.value(depth))
+                self.ws()
+                c = self.peek()
+                if c == 0x2C:
+                    self.pos += 1
+                    continue
+                if c == close:
+                    self.pos += 1
+                    break
+                if c == -1:
+                    self.fail("an unexpected end")
+                self.fail("a missing ',' or '}'" if is_object else "a missing ',' or ']'")
+        if not is_object:
+            return items
+        seen: set[str] = set()
+        for key, at in keys:
+            if key in seen:
+                self.fail("a duplicate key", at)
+            seen.add(key)
+        return {k: v for (k, _), v in zip(keys, items, strict=True)}
+
+    def string(self) -> str:
+        s, n = self.s, len(self.s)
+        self.pos += 1
+        out: list[str] = []
+        while True:
+            pos = self.pos
+            if pos >= n:
+                self.fail("an unterminated string")
+            c = s[pos]
+            if c == 0x22:
+                self.pos = pos + 1
+                return "".join(out)
+            if c == 0x5C:
+                if pos + 1 >= n:
+                    self.fail("an unterminated string", n)
+                e = s[pos + 1]
+                if e == 0x75:  # u
+                    digits = s[pos + 2 : pos + 6]
+                    if any(d not in _HEXDIGITS for d in digits):
+                        self.fail("a bad \\u escape", pos)
+                    if len(digits) < 4:
+                        self.fail("an unterminated string", n)
+                    cp = int(digits, 16)
+                    if cp > 0xFF:
+                        self.fail("a character outside ISO-8859-1 (R9)", pos)
+                    self.pos = pos + 6
+                elif e in _SIMPLE_ESCAPES:
+                    cp = _SIMPLE_ESCAPES[e]
+                    self.pos = pos + 2
+                else:
+                    self.fail("a bad escape", pos)
+            elif c < 0x20:
+                self.fail("a control character in a string")
+            elif c < 0x80:
+                cp = c
+                self.pos = pos + 1
+            elif c in (0xC2, 0xC3):
+                nxt = s[pos + 1] if pos + 1 < n else 0
+                if nxt & 0xC0 != 0x80:
+                    self.fail("bad UTF-8")
+                cp = ((c & 0x1F) << 6) | (nxt & 0x3F)
+                self.pos = pos + 2
+            elif 0xC4 <= c <= 0xF4:
+                self.fail("a character outside ISO-8859-1 (R9)")
+            else:
+                self.fail("bad UTF-8")
+            out.append(chr(cp))
+
+    def number(self) -> int:
+        s, n, start = self.s, len(self.s), self.pos
+        pos = start + (s[start] == 0x2D)
+        first = pos
+        while pos < n and 0x30 <= s[pos] <= 0x39:
+            pos += 1
+        if pos == first:
+            self.fail("a bad number", start)
+        if s[first] == 0x30 and pos - first > 1:
+            self.fail("a number with a leading zero", start)
+        if pos < n and s[pos] in b".eE":
+            self.fail("a non-integer number, which OB3D-JSON never holds", start)
+        magnitude = int(s[first:pos])
+        if magnitude > _INT_MAX:
+            self.fail("an integer out of range", start)
+        self.pos = pos
+        return -magnitude if first > start else magnitude
+
+
+def json_parse(data: bytes) -> object:
+    """Parse OB3D-JSON text exactly as every codec does; JsonSyntaxError if not.
+
+    >>> json_parse(b' {"a": [1, -0, "\\\\u00e9"]} ')
+    {'a': [1, 0, 'é']}
+    >>> try:
+    ...     json_parse(b'{"a":1,"a":2}')
+    ... except JsonSyntaxError as exc:
+    ...     print(exc)
+    not JSON: a duplicate key at byte 7
+    """
+    r = _JsonReader(data)
+    v = r.value(0)
+    r.ws()
+    if r.pos != len(data):
+        r.fail("text after the value")
+    return v
+
+
+def _pairs_unique(pairs: list[tuple[str, object]]) -> dict[str, object]:
+    d = dict(pairs)
+    if len(d) != len(pairs):
+        raise ValueError("a duplicate key")
+    return d
+
+
+def _strict_int(text: str) -> int:
+    v = int(text)
+    if abs(v) > _INT_MAX:
+        raise ValueError("an integer out of range")
+    return v
+
+
+def _refuse(text: str) -> object:
+    raise ValueError(f"{text} is not an OB3D-JSON value")
+
+
+_FAST_DECODER = __import__("json").JSONDecoder(
+    object_pairs_hook=_pairs_unique, parse_int=_strict_int, parse_float=_refuse, parse_constant=_refuse
+)
+# text the fast path could read differently: beyond ISO-8859-1, or a \u escape above \u00ff
+_NOT_LATIN1 = re.compile(r"[^\x00-\xff]|\\u(?!00[0-9a-fA-F]{2})")
+
+
+_JSON_STRING = re.compile(rb'"(?:[^"\\]|\\.)*"')
+_NOT_BRACKET = bytes(b for b in range(256) if b not in b"[]{}")
+_DEPTH_STEP = bytes.maketrans(b"[{]}", b"\x01\x01\xff\xff")
+
+
+def json_too_deep(data: bytes) -> bool:
+    """Whether text that the standard library's reader accepted opens more
+    than JSON_MAX_DEPTH arrays and objects at once; at C speed but for the
+    final running sum, and only counted when there are enough brackets at all.
+
+    >>> json_too_deep(b'[' * 65 + b']' * 65), json_too_deep(b'["[[[", [[]]]' * 40)
+    (True, False)
+    """
+    if data.count(b"[") + data.count(b"{") <= JSON_MAX_DEPTH:
+        return False
+    brackets = _JSON_STRING.sub(b"", data).translate(None, _NOT_BRACKET).translate(_DEPTH_STEP)
+    depth = 0
+    for step in brackets:
+        depth += 1 if step == 1 else -1
+        if depth > JSON_MAX_DEPTH:
+            return True
+    return False
+
+
+def json_as_bytes(text: str | bytes) -> bytes:
+    """The bytes the reader sees: a str is read as its UTF-8 encoding."""
+    return text if isinstance(text, bytes) else text.encode("utf-8", "surrogatepass")
+
+
+def json_loads(data: bytes) -> object:
+    """``json_parse``'s result, by the standard library's C scanner when the
+    text is plain enough that both must agree (the common case), else by
+    ``json_parse`` itself.  Depth is not checked on the fast path: a caller
+    that finds a problem in the value asks ``json_parse`` for an earlier one."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        return json_parse(data)
+    if _NOT_LATIN1.search(text) is None:
+        try:
+            return _FAST_DECODER.decode(text)
+        except (ValueError, RecursionError):
+            pass
+    return json_parse(data)

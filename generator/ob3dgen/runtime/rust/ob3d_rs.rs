@@ -12,21 +12,90 @@
 //! ob3d-rs serve                     the conformance testee protocol (docs/conformance.md)
 //! ```
 //!
-//! Errors go to stderr as `category at offset N: message (path)`, exit 1.
+//! FILE, IN and OUT may be `-` for standard input or output.  Errors go to
+//! stderr as one line: `category at offset N: message (path)` and exit 1 for a
+//! file or document that is not valid; `io-error at PATH: cannot read: ...`
+//! with the system's words and exit 2 for a file that cannot be read or
+//! written; a usage message and exit 2 for bad arguments (docs/cli.md).  An
+//! output file appears only when the command succeeds.
 
-use std::io::{Read, Seek, Write};
+use std::fs::File;
+use std::io::{Read, Seek, SeekFrom, Write};
 use std::process::ExitCode;
 
 use ob3d::{Item, JsonAssembler, Stream, Writer};
 
-fn read(path: &str) -> std::io::Result<Vec<u8>> {
-    let mut data = Vec::new();
-    if path == "-" {
-        std::io::stdin().read_to_end(&mut data)?;
-    } else {
-        data = std::fs::read(path)?;
+const EXIT_INVALID: u8 = 1;
+const EXIT_USAGE: u8 = 2;
+
+/// A read or write the system refused, and the line that says so.
+struct IoFailure(String);
+
+impl IoFailure {
+    fn new(path: &str, verb: &str, e: &std::io::Error) -> IoFailure {
+        // the system's own words, as C's strerror gives them, without Rust's "(os error N)"
+        let text = e.to_string();
+        let words = text.rfind(" (os error ").map_or(text.as_str(), |i| &text[..i]);
+        IoFailure(format!("io-error at {path}: cannot {verb}: {words}"))
     }
+
+    fn report(&self) -> ExitCode {
+        eprintln!("{}", self.0);
+        ExitCode::from(EXIT_USAGE)
+    }
+}
+
+/// The file, opened; a directory opens but fails its first read, which gives the system's words.
+fn open_input(path: &str) -> Result<File, IoFailure> {
+    let fail = |e: std::io::Error| IoFailure::new(path, "read", &e);
+    let mut f = File::open(path).map_err(fail)?;
+    if f.metadata().map_err(fail)?.is_dir() {
+        f.read(&mut [0u8; 1]).map_err(fail)?;
+        f.seek(SeekFrom::Start(0)).map_err(fail)?;
+    }
+    Ok(f)
+}
+
+fn read(path: &str) -> Result<Vec<u8>, IoFailure> {
+    let mut data = Vec::new();
+    let done = if path == "-" { std::io::stdin().read_to_end(&mut data) } else { open_input(path)?.read_to_end(&mut data) };
+    done.map_err(|e| IoFailure::new(path, "read", &e))?;
     Ok(data)
+}
+
+/// An output that appears only if the command succeeds: a temporary file
+/// beside the target, renamed over it by `finish`, removed when dropped unfinished.
+struct Output {
+    path: String,
+    tmp: String,
+    file: Option<File>,
+}
+
+impl Output {
+    fn create(path: &str) -> Result<Output, IoFailure> {
+        let tmp = format!("{path}.part.{}", std::process::id());
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+            .map_err(|e| IoFailure::new(path, "write", &e))?;
+        Ok(Output { path: path.to_string(), tmp, file: Some(file) })
+    }
+
+    fn finish(mut self) -> Result<(), IoFailure> {
+        let fail = |e: std::io::Error| IoFailure::new(&self.path, "write", &e);
+        if let Some(f) = self.file.take() {
+            f.sync_all().map_err(fail)?;
+        }
+        std::fs::rename(&self.tmp, &self.path).map_err(fail)
+    }
+}
+
+impl Drop for Output {
+    fn drop(&mut self) {
+        // unfinished, or finishing failed: leave nothing behind
+        let _ = std::fs::remove_file(&self.tmp);
+    }
 }
 
 const MAX_FRAME: u32 = 1 << 30;
@@ -44,7 +113,7 @@ fn write_frame(out: &mut impl Write, status: u8, payload: &[u8]) -> std::io::Res
 fn stream_json<R: Read + Seek>(stream: Stream<R>, out: &mut impl Write) -> Result<(), ob3d::Error> {
     let mut json = JsonAssembler::new();
     let mut text = String::with_capacity(1 << 17);
-    let io_error = |e: std::io::Error| cannot("write the text", e);
+    let io_error = |e: std::io::Error| cannot_write(&e);
     for item in stream {
         json.item(&mut text, &item?);
         if text.len() > 1 << 16 {
@@ -86,35 +155,55 @@ fn stdin_stream() -> Result<Stream<ob3d::Spool>, ob3d::Error> {
     Stream::spooled(std::io::stdin().lock())
 }
 
-fn cannot(what: &str, e: std::io::Error) -> ob3d::Error {
+/// Standard output failing while the text of a stream goes out: an io-error line.
+fn cannot_write(e: &std::io::Error) -> ob3d::Error {
+    let IoFailure(line) = IoFailure::new("-", "write", e);
     ob3d::Error {
-        category: ob3d::Category::BadModel,
+        category: ob3d::Category::IoError,
         offset: None,
-        location: "/".into(),
+        location: "-".into(),
         path: String::new(),
-        message: format!("cannot {what}: {e}"),
+        message: line.split_once(": ").map_or(line.clone(), |(_, m)| m.to_string()),
     }
 }
 
-fn restream_command(input: &str, output: &str) -> Result<(), ob3d::Error> {
-    if input == "-" {
-        return write_out(stdin_stream()?, output);
+fn restream_command(input: &str, output: &str) -> ExitCode {
+    let done = if input == "-" {
+        stdin_stream().and_then(|st| write_out(st, output))
+    } else {
+        match open_input(input) {
+            Ok(f) => Stream::new(std::io::BufReader::new(f)).and_then(|st| write_out(st, output)),
+            Err(e) => return e.report(),
+        }
+    };
+    match done {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) => e.report(),
+        Err(e) => {
+            eprintln!("{e}");
+            ExitCode::from(EXIT_INVALID)
+        }
     }
-    let f = std::fs::File::open(input).map_err(|e| cannot("read the input", e))?;
-    write_out(Stream::new(std::io::BufReader::new(f))?, output)
 }
 
 /// A seekable output gets its sizes patched; standard output the sizes the input declares.
-fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<(), ob3d::Error> {
+fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), IoFailure>, ob3d::Error> {
     let settings = *st.settings();
     if output == "-" {
         let w = Writer::declared(std::io::stdout().lock(), st.form_size(), Some(settings))?;
-        restream(st, w, true)?.flush().map_err(|e| cannot("write the output", e))
-    } else {
-        let f = std::fs::File::create(output).map_err(|e| cannot("write the output", e))?;
-        let w = Writer::new(std::io::BufWriter::new(f), Some(settings))?;
-        restream(st, w, false)?.flush().map_err(|e| cannot("write the output", e))
+        return Ok(restream(st, w, true)?.flush().map_err(|e| IoFailure::new(output, "write", &e)));
     }
+    let mut out = match Output::create(output) {
+        Ok(o) => o,
+        Err(e) => return Ok(Err(e)),
+    };
+    let Some(f) = out.file.take() else { return Ok(Ok(())) };
+    let w = Writer::new(std::io::BufWriter::new(f), Some(settings))?;
+    let written = restream(st, w, false)?.into_inner().map_err(|e| IoFailure::new(output, "write", e.error()));
+    Ok(written.and_then(|f| {
+        out.file = Some(f);
+        out.finish()
+    }))
 }
 
 /// Frames of a little-endian u32 length, then an op byte and its payload:
@@ -224,19 +313,20 @@ fn bench_stream(path: &str, op: &str, repeat: usize) -> ExitCode {
     let mut times = Vec::with_capacity(repeat);
     for r in 0..=repeat {
         let start = std::time::Instant::now();
-        let done = if op == "stream" {
-            std::fs::File::open(path)
-                .map_err(|e| cannot("read the input", e))
-                .and_then(|f| Stream::new(std::io::BufReader::new(f)))
-                .and_then(|mut st| st.try_for_each(|item| item.map(|_| ())))
-        } else {
-            restream_command(path, &copy)
-        };
-        let spent = start.elapsed().as_secs_f64();
-        if let Err(e) = done {
-            eprintln!("{e}");
-            return ExitCode::from(1);
+        if op == "stream" {
+            let f = match open_input(path) {
+                Ok(f) => f,
+                Err(e) => return e.report(),
+            };
+            let done = Stream::new(std::io::BufReader::new(f)).and_then(|mut st| st.try_for_each(|item| item.map(|_| ())));
+            if let Err(e) = done {
+                eprintln!("{e}");
+                return ExitCode::from(EXIT_INVALID);
+            }
+        } else if restream_command(path, &copy) != ExitCode::SUCCESS {
+            return ExitCode::from(EXIT_INVALID);
         }
+        let spent = start.elapsed().as_secs_f64();
         if r > 0 {
             times.push(format!("{spent:.9}"));
         }
@@ -250,7 +340,7 @@ fn report(result: Result<(), ob3d::Error>) -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("{e}");
-            ExitCode::from(1)
+            ExitCode::from(EXIT_INVALID)
         }
     }
 }
@@ -260,7 +350,7 @@ fn usage() -> ExitCode {
         "usage: ob3d-rs decode FILE [--lenient]\n       ob3d-rs encode FILE.json -o OUT\n       ob3d-rs stream FILE\n       \
          ob3d-rs restream IN OUT\n       ob3d-rs bench FILE decode|encode|stream|restream N"
     );
-    ExitCode::from(2)
+    ExitCode::from(EXIT_USAGE)
 }
 
 fn main() -> ExitCode {
@@ -277,16 +367,13 @@ fn main() -> ExitCode {
             return report(if path == "-" {
                 stdin_stream().and_then(|st| stream_json(st, &mut out))
             } else {
-                match std::fs::File::open(path) {
+                match open_input(path) {
                     Ok(f) => Stream::new(std::io::BufReader::new(f)).and_then(|st| stream_json(st, &mut out)),
-                    Err(e) => {
-                        eprintln!("ob3d-rs: cannot read {path}: {e}");
-                        return ExitCode::from(2);
-                    }
+                    Err(e) => return e.report(),
                 }
             });
         }
-        ("restream", 4) => return report(restream_command(path, &args[3])),
+        ("restream", 4) => return restream_command(path, &args[3]),
         ("bench", 5) if args[3] == "stream" || args[3] == "restream" => {
             return bench_stream(path, &args[3], args[4].parse().unwrap_or(5));
         }
@@ -294,10 +381,7 @@ fn main() -> ExitCode {
     }
     let data = match read(path) {
         Ok(d) => d,
-        Err(e) => {
-            eprintln!("ob3d-rs: cannot read {path}: {e}");
-            return ExitCode::from(2);
-        }
+        Err(e) => return e.report(),
     };
     match command.as_str() {
         "bench" if args.len() == 5 => bench(&data, &args[3], args[4].parse().unwrap_or(5)),
@@ -306,14 +390,14 @@ fn main() -> ExitCode {
             match ob3d::decode(&data, ob3d::Options { lenient }) {
                 Ok(doc) => {
                     let text = ob3d::to_json(&doc);
-                    if std::io::stdout().write_all(text.as_bytes()).is_err() {
-                        return ExitCode::from(2);
+                    match std::io::stdout().write_all(text.as_bytes()) {
+                        Ok(()) => ExitCode::SUCCESS,
+                        Err(e) => IoFailure::new("-", "write", &e).report(),
                     }
-                    ExitCode::SUCCESS
                 }
                 Err(e) => {
                     eprintln!("{e}");
-                    ExitCode::from(1)
+                    ExitCode::from(EXIT_INVALID)
                 }
             }
         }
@@ -322,15 +406,22 @@ fn main() -> ExitCode {
                 Ok(b) => b,
                 Err(e) => {
                     eprintln!("{e}");
-                    return ExitCode::from(1);
+                    return ExitCode::from(EXIT_INVALID);
                 }
             };
-            let written = if args[4] == "-" { std::io::stdout().write_all(&bytes) } else { std::fs::write(&args[4], &bytes) };
-            if let Err(e) = written {
-                eprintln!("ob3d-rs: cannot write {}: {e}", args[4]);
-                return ExitCode::from(2);
+            let written = if args[4] == "-" {
+                std::io::stdout().write_all(&bytes).map_err(|e| IoFailure::new("-", "write", &e))
+            } else {
+                Output::create(&args[4]).and_then(|mut out| {
+                    let fail = |e: std::io::Error| IoFailure::new(&args[4], "write", &e);
+                    out.file.as_mut().map_or(Ok(()), |f| f.write_all(&bytes)).map_err(fail)?;
+                    out.finish()
+                })
+            };
+            match written {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => e.report(),
             }
-            ExitCode::SUCCESS
         }
         _ => usage(),
     }

@@ -673,17 +673,28 @@ struct JsonParser<'a> {
     pos: usize,
 }
 
+// One reader behaviour for every codec (docs/ob3d-json.md, "Reading"): the
+// first problem met left to right, at a byte offset, in the same words.
 impl JsonParser<'_> {
-    fn fail<T>(&self, what: &str) -> Result<T, Problem> {
-        Err(Problem::new("", format!("not JSON: {what} at character {}", self.pos)))
+    fn fail_at<T>(&self, what: &str, at: usize) -> Result<T, Problem> {
+        Err(Problem::new("", format!("not JSON: {what} at byte {at}")))
     }
 
-    fn peek(&self) -> u8 {
-        self.s.get(self.pos).copied().unwrap_or(0)
+    fn fail<T>(&self, what: &str) -> Result<T, Problem> {
+        self.fail_at(what, self.pos)
+    }
+
+    /// Where a token is due: the end of the text is "an unexpected end", anything else `what`.
+    fn fail_due<T>(&self, what: &str) -> Result<T, Problem> {
+        self.fail(if self.pos >= self.s.len() { "an unexpected end" } else { what })
+    }
+
+    fn peek(&self) -> Option<u8> {
+        self.s.get(self.pos).copied()
     }
 
     fn ws(&mut self) {
-        while matches!(self.peek(), b' ' | b'\t' | b'\n' | b'\r') {
+        while matches!(self.peek(), Some(b' ' | b'\t' | b'\n' | b'\r')) {
             self.pos += 1;
         }
     }
@@ -692,19 +703,16 @@ impl JsonParser<'_> {
         self.pos += 1;
         let mut out = Vec::new();
         loop {
-            let c = match self.s.get(self.pos) {
-                Some(&c) => c,
-                None => return self.fail("an unterminated string"),
-            };
+            let at = self.pos;
+            let Some(c) = self.peek() else { return self.fail("an unterminated string") };
             let cp: u32 = match c {
                 b'"' => {
                     self.pos += 1;
                     return Ok(out);
                 }
                 b'\\' => {
-                    let e = self.s.get(self.pos + 1).copied().unwrap_or(0);
-                    self.pos += 2;
-                    match e {
+                    let Some(&e) = self.s.get(at + 1) else { return self.fail_at("an unterminated string", self.s.len()) };
+                    let cp = match e {
                         b'"' => 0x22,
                         b'\\' => 0x5C,
                         b'/' => 0x2F,
@@ -714,114 +722,142 @@ impl JsonParser<'_> {
                         b'r' => 13,
                         b't' => 9,
                         b'u' => {
-                            let hex = match self.s.get(self.pos..self.pos + 4) {
-                                Some(h) => h,
-                                None => return self.fail("a short \\u escape"),
-                            };
-                            let text = std::str::from_utf8(hex).unwrap_or("x");
-                            let v = match u32::from_str_radix(text, 16) {
-                                Ok(v) if text.bytes().all(|b| b.is_ascii_hexdigit()) => v,
-                                _ => return self.fail("a bad \\u escape"),
-                            };
+                            let digits = self.s.get(at + 2..).unwrap_or(&[]);
+                            let digits = digits.get(..4).unwrap_or(digits);
+                            let mut v: u32 = 0;
+                            for &d in digits {
+                                let Some(h) = char::from(d).to_digit(16) else { return self.fail_at("a bad \\u escape", at) };
+                                v = v * 16 + h;
+                            }
+                            if digits.len() < 4 {
+                                return self.fail_at("an unterminated string", self.s.len());
+                            }
+                            if v > 0xFF {
+                                return self.fail_at("a character outside ISO-8859-1 (R9)", at);
+                            }
                             self.pos += 4;
                             v
                         }
-                        _ => return self.fail("a bad escape"),
-                    }
+                        _ => return self.fail_at("a bad escape", at),
+                    };
+                    self.pos += 2;
+                    cp
                 }
                 0..=0x1F => return self.fail("a control character in a string"),
                 0x20..=0x7F => {
                     self.pos += 1;
                     u32::from(c)
                 }
-                0xC2..=0xDF => {
-                    let next = self.s.get(self.pos + 1).copied().unwrap_or(0);
+                0xC2 | 0xC3 => {
+                    let next = self.s.get(at + 1).copied().unwrap_or(0);
                     if next & 0xC0 != 0x80 {
                         return self.fail("bad UTF-8");
                     }
                     self.pos += 2;
                     (u32::from(c & 0x1F) << 6) | u32::from(next & 0x3F)
                 }
-                _ => return self.fail("a character outside ISO-8859-1 (R9)"),
+                0xC4..=0xF4 => return self.fail("a character outside ISO-8859-1 (R9)"),
+                _ => return self.fail("bad UTF-8"),
             };
             match u8::try_from(cp) {
                 Ok(b) => out.push(b),
-                Err(_) => return self.fail("a character outside ISO-8859-1 (R9)"),
+                Err(_) => return self.fail_at("a character outside ISO-8859-1 (R9)", at),
             }
         }
     }
 
-    fn value(&mut self, depth: usize) -> Result<Json, Problem> {
-        if depth > MAX_DEPTH {
-            return self.fail("nesting too deep");
+    fn number(&mut self) -> Result<Json, Problem> {
+        let start = self.pos;
+        let negative = self.peek() == Some(b'-');
+        if negative {
+            self.pos += 1;
         }
+        let first = self.pos;
+        let mut v: Option<i64> = Some(0);
+        while let Some(d @ b'0'..=b'9') = self.peek() {
+            v = v.and_then(|v| v.checked_mul(10)).and_then(|v| v.checked_add(i64::from(d - b'0')));
+            self.pos += 1;
+        }
+        if self.pos == first {
+            return self.fail_at("a bad number", start);
+        }
+        if self.s.get(first) == Some(&b'0') && self.pos - first > 1 {
+            return self.fail_at("a number with a leading zero", start);
+        }
+        if matches!(self.peek(), Some(b'.' | b'e' | b'E')) {
+            return self.fail_at("a non-integer number, which OB3D-JSON never holds", start);
+        }
+        match v {
+            Some(v) => Ok(Json::Int(if negative { -v } else { v })),
+            None => self.fail_at("an integer out of range", start),
+        }
+    }
+
+    fn container(&mut self, object: bool, depth: usize) -> Result<Json, Problem> {
+        let close = if object { b'}' } else { b']' };
+        self.pos += 1;
+        let mut items = Vec::new();
+        let mut pairs = Vec::new();
+        let mut key_pos = Vec::new();
+        self.ws();
+        if self.peek() == Some(close) {
+            self.pos += 1;
+        } else {
+            loop {
+                self.ws();
+                if object {
+                    if self.peek() != Some(b'"') {
+                        return self.fail_due("an object key that is not a string");
+                    }
+                    key_pos.push(self.pos);
+                    let key = self.string()?;
+                    self.ws();
+                    if self.peek() != Some(b':') {
+                        return self.fail_due("a missing ':'");
+                    }
+                    self.pos += 1;
+                    let v = self.value(depth)?;
+                    pairs.push((key, v));
+                } else {
+                    items.push(self.value(depth)?);
+                }
+                self.ws();
+                match self.peek() {
+                    Some(b',') => self.pos += 1,
+                    Some(c) if c == close => {
+                        self.pos += 1;
+                        break;
+                    }
+                    _ => return self.fail_due(if object { "a missing ',' or '}'" } else { "a missing ',' or ']'" }),
+                }
+            }
+        }
+        if !object {
+            return Ok(Json::Array(items));
+        }
+        // the earliest key that repeats an earlier one, found in O(n log n)
+        let mut order: Vec<usize> = (0..pairs.len()).collect();
+        order.sort_by(|&a, &b| pairs[a].0.cmp(&pairs[b].0).then(a.cmp(&b)));
+        let repeated = order.windows(2).filter(|w| pairs[w[0]].0 == pairs[w[1]].0).map(|w| w[1]).min();
+        if let Some(i) = repeated {
+            return self.fail_at("a duplicate key", key_pos[i]);
+        }
+        Ok(Json::Object(pairs))
+    }
+
+    fn value(&mut self, depth: usize) -> Result<Json, Problem> {
         self.ws();
         match self.peek() {
-            b'{' | b'[' => {
-                let object = self.peek() == b'{';
-                let close = if object { b'}' } else { b']' };
-                self.pos += 1;
-                let mut items = Vec::new();
-                let mut pairs = Vec::new();
-                self.ws();
-                if self.peek() == close {
-                    self.pos += 1;
-                } else {
-                    loop {
-                        self.ws();
-                        if object {
-                            if self.peek() != b'"' {
-                                return self.fail("an object key that is not a string");
-                            }
-                            let key = self.string()?;
-                            self.ws();
-                            if self.peek() != b':' {
-                                return self.fail("a missing ':'");
-                            }
-                            self.pos += 1;
-                            let v = self.value(depth + 1)?;
-                            pairs.push((key, v));
-                        } else {
-                            items.push(self.value(depth + 1)?);
-                        }
-                        self.ws();
-                        match self.peek() {
-                            b',' => self.pos += 1,
-                            c if c == close => {
-                                self.pos += 1;
-                                break;
-                            }
-                            _ => return self.fail("a missing ',' or closing bracket"),
-                        }
-                    }
+            None => self.fail("an unexpected end"),
+            Some(c @ (b'{' | b'[')) => {
+                if depth >= MAX_DEPTH {
+                    return self.fail("nesting too deep");
                 }
-                Ok(if object { Json::Object(pairs) } else { Json::Array(items) })
+                self.container(c == b'{', depth + 1)
             }
-            b'"' => Ok(Json::Str(self.string()?)),
-            b'-' | b'0'..=b'9' => {
-                let negative = self.peek() == b'-';
-                if negative {
-                    self.pos += 1;
-                }
-                let mut v: i64 = 0;
-                let mut digits = 0;
-                while self.peek().is_ascii_digit() {
-                    v = match v.checked_mul(10).and_then(|v| v.checked_add(i64::from(self.peek() - b'0'))) {
-                        Some(v) => v,
-                        None => return self.fail("an integer out of range"),
-                    };
-                    self.pos += 1;
-                    digits += 1;
-                }
-                if digits == 0 {
-                    return self.fail("a bad number");
-                }
-                if matches!(self.peek(), b'.' | b'e' | b'E') {
-                    return self.fail("a non-integer number, which OB3D-JSON never holds");
-                }
-                Ok(Json::Int(if negative { -v } else { v }))
-            }
-            _ => {
+            Some(b'"') => Ok(Json::Str(self.string()?)),
+            Some(b'-' | b'0'..=b'9') => self.number(),
+            Some(_) => {
                 for (word, value) in [("true", Json::Bool(true)), ("false", Json::Bool(false)), ("null", Json::Null)] {
                     if self.s.get(self.pos..self.pos + word.len()) == Some(word.as_bytes()) {
                         self.pos += word.len();

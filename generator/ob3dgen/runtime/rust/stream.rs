@@ -83,7 +83,7 @@ pub struct Stream<R> {
 }
 
 fn io_fail<T>(at: u64) -> Result<T, Error> {
-    fail(Category::Truncated, at as usize, "/container", "the source ended or failed while reading".into())
+    fail(Category::IoError, at as usize, "/container", "the source ended or failed while reading".into())
 }
 
 /// Errors inside the window count from its start: make them file offsets.
@@ -99,7 +99,7 @@ impl Stream<Spool> {
     pub fn spooled<I: Read>(mut input: I) -> Result<Stream<Spool>, Error> {
         match Spool::new(&mut input) {
             Ok(spool) => Stream::new(spool),
-            Err(_) => fail(Category::Truncated, 0, "/container", "cannot spool a stream that cannot seek".into()),
+            Err(_) => fail(Category::IoError, 0, "/container", "cannot spool a stream that cannot seek".into()),
         }
     }
 }
@@ -341,6 +341,11 @@ fn model_error(location: &str, message: String) -> Error {
     Problem::new("", message).within(location).into_error()
 }
 
+/// A sink the system would not write to.
+fn io_error(message: String) -> Error {
+    Error { category: Category::IoError, ..model_error("/", message) }
+}
+
 /// The bytes one record takes, for declaring sizes to a [`Writer`] whose sink cannot seek.
 pub fn record_size(record: &Record, settings: &Settings) -> Result<u64, Error> {
     let mut out = Vec::new();
@@ -403,7 +408,7 @@ pub struct Writer<W: Write> {
 impl<W: Write + Seek> Writer<W> {
     /// A writer on a seekable sink: sizes and counts may be left to patch.
     pub fn new(mut sink: W, settings: Option<Settings>) -> Result<Writer<W>, Error> {
-        let origin = sink.stream_position().map_err(|_| model_error("/", "the sink cannot tell its position".into()))?;
+        let origin = sink.stream_position().map_err(|_| io_error("the sink cannot tell its position".into()))?;
         let mut w = Writer::make(sink, None, settings);
         w.patch = Some(patch_at::<W>);
         w.origin = origin;
@@ -456,7 +461,7 @@ impl<W: Write> Writer<W> {
         if self.buf.len() < threshold || self.buf.is_empty() {
             return Ok(());
         }
-        self.sink.write_all(&self.buf).map_err(|e| model_error("/", format!("the sink failed while writing: {e}")))?;
+        self.sink.write_all(&self.buf).map_err(|e| io_error(format!("the sink failed while writing: {e}")))?;
         self.flushed += self.buf.len() as u64;
         self.buf.clear();
         Ok(())
@@ -473,7 +478,7 @@ impl<W: Write> Writer<W> {
         }
         match self.patch {
             Some(patch) => patch(&mut self.sink, self.origin + at, &bytes)
-                .map_err(|e| model_error("/", format!("the sink failed while patching a size: {e}"))),
+                .map_err(|e| io_error(format!("the sink failed while patching a size: {e}"))),
             None => Err(model_error("/", "the sink cannot seek".into())),
         }
     }
@@ -604,7 +609,7 @@ impl<W: Write> Writer<W> {
             self.put_u32(4, size)?;
         }
         self.flush(0)?;
-        self.sink.flush().map_err(|e| model_error("/", format!("the sink failed while writing: {e}")))?;
+        self.sink.flush().map_err(|e| io_error(format!("the sink failed while writing: {e}")))?;
         Ok(self.sink)
     }
 }

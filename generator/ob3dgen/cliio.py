@@ -1,0 +1,101 @@
+"""Files as the command line meets them, alike in all three CLIs
+(docs/cli.md): ``-`` is standard input or output; a file that cannot be read
+or written is one ``io-error at PATH: cannot read: <the system's words>``
+line and exit 2; an output file appears only when the command succeeds.
+
+Exit codes: 0 done, 1 the input is not a valid file or document, 2 a usage
+or I/O error.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import BinaryIO
+
+EXIT_OK = 0
+EXIT_INVALID = 1
+EXIT_USAGE = 2
+
+
+class CliIoError(Exception):
+    """A read or write the operating system refused; ``str`` is the CLI's line."""
+
+    def __init__(self, path: str, verb: str, exc: OSError) -> None:
+        words = os.strerror(exc.errno) if exc.errno else str(exc)
+        super().__init__(f"io-error at {path}: cannot {verb}: {words}")
+
+
+def read_input(path: str) -> bytes:
+    """The bytes of a file, or of standard input for ``-``."""
+    try:
+        if path == "-":
+            return sys.stdin.buffer.read()
+        with open(path, "rb") as f:
+            return f.read()
+    except OSError as exc:
+        raise CliIoError(path, "read", exc) from None
+
+
+class _Output:
+    """A file being written, whose OS errors name it (a read error elsewhere
+    in the same command must not be reported as a write error)."""
+
+    def __init__(self, f: BinaryIO, path: str) -> None:
+        self._f = f
+        self._path = path
+
+    def _call(self, name: str, *args: int | bytes) -> int:
+        try:
+            return int(getattr(self._f, name)(*args) or 0)
+        except OSError as exc:
+            raise CliIoError(self._path, "write", exc) from None
+
+    def write(self, data: bytes) -> int:
+        return self._call("write", data)
+
+    # seek and tell are asked of a pipe to learn that it cannot seek: their errors stay OSError
+    def seek(self, offset: int, whence: int = 0) -> int:
+        return self._f.seek(offset, whence)
+
+    def tell(self) -> int:
+        return self._f.tell()
+
+    def seekable(self) -> bool:
+        return self._f.seekable()
+
+    def flush(self) -> None:
+        self._call("flush")
+
+
+@contextlib.contextmanager
+def output(path: str) -> Iterator[BinaryIO]:
+    """Standard output for ``-``; otherwise a temporary file beside ``path``
+    that replaces it only if the body finishes, so that a failed command
+    leaves no partial file (and an existing file untouched)."""
+    if path == "-":
+        out = _Output(sys.stdout.buffer, path)
+        yield out  # type: ignore[misc]
+        out.flush()
+        return
+    target = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
+    except OSError as exc:
+        raise CliIoError(path, "write", exc) from None
+    try:
+        with os.fdopen(fd, "wb") as f:
+            out = _Output(f, path)
+            yield out  # type: ignore[misc]
+            out.flush()
+        try:
+            os.replace(tmp, target)
+        except OSError as exc:
+            raise CliIoError(path, "write", exc) from None
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
