@@ -2267,6 +2267,8 @@ def _jin_chunk(item: object, s: Settings) -> Chunk:
         raise ModelProblem("a chunk is an object with a string \"id\"")
     if "raw" in item:
         o = json_object(item, ("id", "raw"))
+        if len(item["id"]) != 4:
+            raise ModelProblem("a chunk ID is four characters", "id")
         raw = o["raw"]
         if not isinstance(raw, str) or not _RAW_HEX.match(raw):
             raise ModelProblem("raw is an even number of lower-case hex digits", "raw")
