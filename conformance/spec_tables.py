@@ -221,6 +221,10 @@ LAYOUTS = {
     "PRIM_RectangularSolid": [],
 }
 
+# Every resolution of RESOLUTIONS.md, read off its "**Rn (impact)" marks, so
+# that a clone without ../shared still checks the schema against them.
+MEANING_RESOLUTIONS = ["R19", "R20", "R21", "R22", "R23"]
+
 # Wire-impact resolutions of RESOLUTIONS.md, read off its "(wire)" marks.
 WIRE_RESOLUTIONS = [
     "R1",

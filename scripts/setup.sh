@@ -14,8 +14,12 @@ if [ ${#need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build \
     chromium chromium-driver > /dev/null
 fi
+# The generated Python codec (its own distribution, ob3d) and the toolkit that
+# depends on it, both editable, at the exact versions of constraints.txt.
 # dev: the test tools; bench: matplotlib, for ob3d bench's chart; fuzz: atheris, for ob3d fuzz
-python3 -m pip install --quiet --disable-pip-version-check -e '.[dev,bench,fuzz]'
+pip=(python3 -m pip install --quiet --disable-pip-version-check -c constraints.txt)
+"${pip[@]}" -e generated/python
+"${pip[@]}" -e '.[dev,bench,fuzz]'
 
 ob3d schema check
 ob3d generate

@@ -15,6 +15,11 @@ from ob3dgen.loader import load_schema  # noqa: E402
 from ob3dgen.model import Schema  # noqa: E402
 
 SHARED = REPO.parent / "shared"
+# shared/ sits beside the project on our machines but is not part of it: a clone
+# on its own must pass, so tests of its files skip rather than fail.
+requires_shared = pytest.mark.skipif(
+    not SHARED.is_dir(), reason="../shared (spec, IFF samples, models) is not beside this clone"
+)
 
 
 @pytest.fixture(scope="session")

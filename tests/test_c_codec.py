@@ -90,7 +90,7 @@ def test_generated_c_compiles_with_no_warnings(compiler: str, tmp_path: Path) ->
     for src in [*SOURCES, "cli/ob3d_c.c", "tests/test_ob3d.c", "fuzz/fuzz_decode.c"]:
         for opt in ("-O0", "-O2"):
             done = subprocess.run(
-                [compiler, "-std=c99", opt, *STRICT, "-Iinclude", "-c", src, "-o", str(tmp_path / "x.o")],
+                [compiler, "-std=c99", opt, *STRICT, "-Iinclude", "-Isrc", "-c", src, "-o", str(tmp_path / "x.o")],
                 cwd=C_DIR,
                 capture_output=True,
                 text=True,
@@ -101,7 +101,7 @@ def test_generated_c_compiles_with_no_warnings(compiler: str, tmp_path: Path) ->
 def test_generated_c_compiles_as_cpp(tmp_path: Path) -> None:
     for src in [*SOURCES, "cli/ob3d_c.c"]:
         done = subprocess.run(
-            ["g++", "-x", "c++", "-std=c++11", *STRICT, "-Iinclude", "-c", src, "-o", str(tmp_path / "x.o")],
+            ["g++", "-x", "c++", "-std=c++11", *STRICT, "-Iinclude", "-Isrc", "-c", src, "-o", str(tmp_path / "x.o")],
             cwd=C_DIR,
             capture_output=True,
             text=True,
@@ -134,6 +134,7 @@ def test_a_short_libfuzzer_run_finds_nothing(tmp_path: Path) -> None:
             "-DOB3D_STREAM_WINDOW=16",
             "-DOB3D_STREAM_AHEAD=4",
             "-Iinclude",
+            "-Isrc",
             "fuzz/fuzz_decode.c",
             *SOURCES,
             "-lm",
@@ -179,7 +180,7 @@ def test_install_provides_pkg_config_and_a_cmake_package(tmp_path: Path) -> None
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     pc = next(prefix.rglob("ob3d.pc")).read_text()
-    assert "Libs: -L${libdir} -lob3d" in pc and "Cflags: -I${includedir}" in pc
+    assert "Libs: -L${libdir} -lob3d" in pc and "Libs.private: -lm" in pc and "Cflags: -I${includedir}" in pc
     assert next(prefix.rglob("ob3dConfig.cmake"))
     assert (prefix / "include" / "ob3d" / "ob3d.h").exists()
     # a consumer finds it with find_package and links it

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import ob3d
 import pytest
-from conftest import SHARED
+from conftest import SHARED, requires_shared
 from ob3d.model import (
     AttrChunk,
     AttrColourSize,
@@ -185,7 +185,7 @@ def test_bombs_in_every_count_stay_within_a_small_multiple_of_the_input() -> Non
 
 SAMPLES = sorted(
     p for p in (SHARED / "iff-samples").rglob("*") if p.is_file() and p.name not in ("MANIFEST.md", "COPYING")
-)
+)  # none without ../shared: the parametrized test then skips, saying its parameter set is empty
 
 
 @pytest.mark.parametrize("path", SAMPLES, ids=[p.name for p in SAMPLES])
@@ -203,6 +203,7 @@ def test_real_iff_files_are_rejected_clearly(path: Path) -> None:
         assert f"not an OB3D file: it starts with {data[:4].decode()} " in str(e)
 
 
+@requires_shared
 def test_lwo2_is_named_in_the_message() -> None:
     data = (SHARED / "iff-samples" / "lightwave" / "LWO2_boxuv.lwo").read_bytes()
     with pytest.raises(ob3d.BadFormError, match="not an OB3D file: FORM LWO2"):

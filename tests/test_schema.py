@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import REPO, SHARED
+from conftest import REPO, SHARED, requires_shared
 from ob3d_conformance import spec_tables
 from ob3dgen.loader import SchemaError, load_schema
 from ob3dgen.model import Schema
@@ -119,12 +119,17 @@ def test_every_tag_has_a_doc_and_every_wire_resolution_is_attached(schema: Schem
     text = (REPO / "schema" / "ob3d.yaml").read_text()
     # every item's errata list, anywhere in the file (chunks, fields, kinds...)
     attached = set(re.findall(r"R\d+a?", " ".join(re.findall(r"errata: \[([^\]]*)\]", text))))
-    resolutions = (SHARED / "spec" / "RESOLUTIONS.md").read_text()
-    wire = re.findall(r"\*\*(R\d+a?) \(wire\)", resolutions)
-    assert sorted(wire) == sorted(spec_tables.WIRE_RESOLUTIONS)
+    wire = spec_tables.WIRE_RESOLUTIONS
     assert set(wire) <= attached
-    every = re.findall(r"\*\*(R\d+a?) \(", resolutions)
+    every = wire + spec_tables.MEANING_RESOLUTIONS
     assert set(every) <= {e.id for e in schema.errata}
+
+
+@requires_shared
+def test_the_typed_resolution_lists_match_resolutions_md() -> None:
+    resolutions = (SHARED / "spec" / "RESOLUTIONS.md").read_text()
+    assert re.findall(r"\*\*(R\d+a?) \(wire\)", resolutions) == spec_tables.WIRE_RESOLUTIONS
+    assert re.findall(r"\*\*(R\d+a?) \(meaning\)", resolutions) == spec_tables.MEANING_RESOLUTIONS
 
 
 def test_the_schema_version_names_revision_and_errata_level(schema: Schema) -> None:

@@ -14,12 +14,14 @@ from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, output, read_i
 from .codecs import NAMES as CODEC_NAMES
 from .loader import SchemaError, load_schema
 from .model import Field, Schema, Tag
-from .paths import DEFAULT_SCHEMA, GENERATED_DIR, REPO_ROOT
+from .paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
 
 
 def display_name(path: Path) -> str:
     """The schema's name in messages and headers: repo-relative, never absolute."""
     resolved = path.resolve()
+    if resolved == DEFAULT_SCHEMA.resolve():
+        return "schema/ob3d.yaml"  # the same name, installed or in a checkout
     try:
         return resolved.relative_to(REPO_ROOT).as_posix()
     except ValueError:
@@ -167,6 +169,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from . import generate
 
     schema_path = Path(args.schema)
+    if args.out is None:
+        if not IN_CHECKOUT:
+            print("ob3d generate: give --out DIR (generated/ is the default only in a checkout)", file=sys.stderr)
+            return EXIT_USAGE
+        args.out = str(GENERATED_DIR)
     if args.extension and Path(args.out).resolve() == GENERATED_DIR.resolve():
         print("generated/ holds the base schema's codecs; give --out DIR for base + extensions", file=sys.stderr)
         return 2
@@ -304,7 +311,9 @@ def cmd_docs(args: argparse.Namespace) -> int:
     from .site.build import build
 
     schema = _load(Path(args.schema), args.extension)
-    corpus = REPO_ROOT / "conformance" / "corpus" / "valid"
+    from ob3d_conformance.corpus import CORPUS
+
+    corpus = CORPUS / "valid"
     example = None
     if (corpus / f"{EXAMPLE}.ob3d").exists():
         manifest = json.loads((corpus.parent / "MANIFEST.json").read_text())
@@ -337,34 +346,49 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def version_text() -> str:
+    """The toolkit's version, the schema's, and the codec's."""
+    import ob3d
+
+    from . import __version__
+
+    schema = f"{ob3d.SCHEMA_NAME} {ob3d.SCHEMA_VERSION}"
+    return f"ob3d {__version__} (ob3d-toolkit), schema {schema}, Python codec {ob3d.__version__}"
+
+
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="ob3d", description="The ob3d toolkit for FORM OB3D revision 1.")
+    p = argparse.ArgumentParser(
+        prog="ob3d",
+        description="The ob3d toolkit for FORM OB3D revision 1.",
+        epilog="Exit status: 0 done, 1 an invalid file or document, 2 a usage or I/O error (docs/cli.md).",
+    )
+    p.add_argument("--version", action="version", version=version_text())
     sub = p.add_subparsers(dest="command", required=True)
 
     schema = sub.add_parser("schema", help="work with schema files")
     ssub = schema.add_subparsers(dest="schema_command", required=True)
     chk = ssub.add_parser("check", help="validate a schema; exit 1 with located errors")
-    chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA))
+    chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     chk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     chk.set_defaults(func=cmd_schema_check)
 
     sdiff = ssub.add_parser("diff", help="classify every difference between two schemas; exit 1 if any breaks")
-    sdiff.add_argument("old")
-    sdiff.add_argument("new")
-    sdiff.add_argument("--json", action="store_true")
+    sdiff.add_argument("old", help="the earlier schema")
+    sdiff.add_argument("new", help="the later schema")
+    sdiff.add_argument("--json", action="store_true", help="the changes as JSON")
     sdiff.set_defaults(func=cmd_schema_diff)
 
     tags = sub.add_parser("tags", help="list tags, or look one up by name or value")
     tags.add_argument("key", nargs="?", help="a tag name (ATTR_Diffuse) or value (0x00080001)")
-    tags.add_argument("--json", action="store_true")
-    tags.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    tags.add_argument("--json", action="store_true", help="as JSON")
+    tags.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     tags.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     tags.set_defaults(func=cmd_tags)
 
     gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
     gen.add_argument("--check", action="store_true", help="exit 1 listing stale or missing files; write nothing")
-    gen.add_argument("--schema", default=str(DEFAULT_SCHEMA))
-    gen.add_argument("--out", default=str(GENERATED_DIR))
+    gen.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
+    gen.add_argument("--out", help="where to write (default: generated/ of the checkout)")
     gen.add_argument("--target", action="append", help="only this target (repeatable)")
     gen.add_argument("--extension", action="append", metavar="FILE",
                      help="an extension schema (repeatable); needs --out; also writes the reference to OUT/docs")
@@ -373,7 +397,7 @@ def parser() -> argparse.ArgumentParser:
     dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
     dec.add_argument("file", help="the OB3D file, or - for standard input")
     dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
-    dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
+    dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
     dec.add_argument("--stream", action="store_true",
                      help="decode one record at a time, in memory independent of the file's size")
     dec.set_defaults(func=cmd_decode)
@@ -381,31 +405,33 @@ def parser() -> argparse.ArgumentParser:
     cp = sub.add_parser("copy", help="stream a file through the streaming encoder (byte for byte when valid)")
     cp.add_argument("input", help="the OB3D file, or - for standard input")
     cp.add_argument("output", help="a file, or - (a pipe: sizes are declared, not patched)")
-    cp.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
+    cp.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
     cp.set_defaults(func=cmd_copy)
 
     enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
     enc.add_argument("file", help="the OB3D-JSON text, or - for standard input")
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
-    enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES))
+    enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
     enc.set_defaults(func=cmd_encode)
     docs = sub.add_parser("docs", help="build the HTML spec reference")
-    docs.add_argument("--out", default=str(REPO_ROOT / "build" / "docs"))
-    docs.add_argument("--schema", default=str(DEFAULT_SCHEMA))
+    docs.add_argument("--out", default=str(BUILD_DIR / "docs"), help="where to write the site (default build/docs)")
+    docs.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     docs.set_defaults(func=cmd_docs)
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
-    bench.add_argument("--codec", action="append", choices=["python", "c", "rust", "oracle", "floor"])
+    bench.add_argument("--codec", action="append", choices=["python", "c", "rust", "oracle", "floor"],
+                       help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
-    bench.add_argument("--op", choices=["decode", "encode", "stream", "restream"], default="decode")
-    bench.add_argument("--repeat", type=int, default=5)
-    bench.add_argument("--json", action="store_true")
+    bench.add_argument("--op", choices=["decode", "encode", "stream", "restream"], default="decode",
+                       help="with --file: what to time (default decode)")
+    bench.add_argument("--repeat", type=int, default=5, help="timed runs after a warm-up (default 5)")
+    bench.add_argument("--json", action="store_true", help="with --file: the figures as one JSON line")
     bench.add_argument("--sizes", default="10000,100000,1000000", help="mesh workload vertex counts")
     bench.add_argument("--rich", type=int, default=20000, help="records per chunk of the rich workload")
     bench.add_argument("--stream-sizes", default="1000000,10000000",
                        help="mesh vertex counts for streaming decode and restreaming ('' for none)")
-    bench.add_argument("--out", default=str(REPO_ROOT / "build" / "bench" / "report"))
+    bench.add_argument("--out", default=str(BUILD_DIR / "bench" / "report"), help="where the report goes")
     bench.set_defaults(func=cmd_bench)
 
     conf = sub.add_parser("conformance", help="run the conformance corpus and properties against an implementation")
@@ -430,7 +456,7 @@ def parser() -> argparse.ArgumentParser:
     fz.add_argument("--codec", default="all", help="comma-separated codecs compared with python, or all (default)")
     fz.add_argument("--seconds", type=int, default=300, help="how long to run (default 300)")
     fz.add_argument("--runs", type=int, default=0, help="stop after this many inputs (default: no limit)")
-    fz.add_argument("--work", default=str(REPO_ROOT / "build" / "fuzz"), help="corpus and findings directory")
+    fz.add_argument("--work", default=str(BUILD_DIR / "fuzz"), help="corpus and findings directory")
     fz.set_defaults(func=cmd_fuzz)
     return p
 

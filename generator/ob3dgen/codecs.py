@@ -11,7 +11,7 @@ import tempfile
 from pathlib import Path
 from typing import Protocol
 
-from .paths import REPO_ROOT
+from .paths import BUILD_DIR
 
 
 class Codec(Protocol):
@@ -78,7 +78,6 @@ class BinaryCodec:
         return False, b"", done.stderr.decode("utf-8", "replace").strip()
 
 
-BUILD_DIR = REPO_ROOT / "build"
 PROGRAMS = {"c": BUILD_DIR / "c" / "ob3d-c", "rust": BUILD_DIR / "rust" / "release" / "ob3d-rs"}
 NAMES = ("python", *PROGRAMS)
 

@@ -96,4 +96,6 @@ def _ignored(rel: Path) -> bool:
     """Build products that live beside generated sources but are not ours:
     caches, build folders, and the lock files cargo writes on every build."""
     build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage"}
-    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock"
+    # pip's setuptools leaves NAME.egg-info beside an installed project's sources
+    egg_info = any(part.endswith(".egg-info") for part in rel.parts)
+    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock" or egg_info

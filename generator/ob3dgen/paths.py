@@ -1,7 +1,12 @@
 """Where the toolkit's files live.
 
-The generator runs from a checkout (``pip install -e .``): the schema, the
-runtime sources it copies and the generated/ tree are all part of the repo.
+The schema, meta-schema, templates and runtime sources are package data of
+``ob3dgen`` (the schema under ``ob3dgen._schema``, which is ``schema/`` of a
+checkout), so an installed toolkit finds them beside its modules. A
+checkout (``pip install -e .``) reads them in place and also has
+``generated/`` and ``build/``, the defaults of ``ob3d generate`` and of the
+compiled codecs; an installed toolkit writes where ``--out`` says and works
+in ``./build``.
 """
 
 from __future__ import annotations
@@ -9,9 +14,15 @@ from __future__ import annotations
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-REPO_ROOT = PACKAGE_DIR.parent.parent
-SCHEMA_DIR = REPO_ROOT / "schema"
-DEFAULT_SCHEMA = SCHEMA_DIR / "ob3d.yaml"
-GENERATED_DIR = REPO_ROOT / "generated"
 TEMPLATES_DIR = PACKAGE_DIR / "templates"
 RUNTIME_DIR = PACKAGE_DIR / "runtime"
+
+# A checkout holds the package at generator/ob3dgen beside schema/ and generated/.
+_CHECKOUT = PACKAGE_DIR.parent.parent
+IN_CHECKOUT = PACKAGE_DIR.parent.name == "generator" and (_CHECKOUT / "schema" / "ob3d.yaml").is_file()
+# installed, schema/ is the package data folder ob3dgen/_schema (wheels install unpacked)
+SCHEMA_DIR = _CHECKOUT / "schema" if IN_CHECKOUT else PACKAGE_DIR / "_schema"
+DEFAULT_SCHEMA = SCHEMA_DIR / "ob3d.yaml"
+REPO_ROOT = _CHECKOUT if IN_CHECKOUT else Path.cwd()
+GENERATED_DIR = REPO_ROOT / "generated"
+BUILD_DIR = REPO_ROOT / "build"

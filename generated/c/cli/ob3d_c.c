@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/ob3d_c.c. */
 /* ob3d-c: the C codec's command line.
  *
@@ -395,11 +395,20 @@ static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     return 0;
 }
 
+static const char USAGE[] =
+    "usage: ob3d-c decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw\n"
+    "       ob3d-c encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT\n"
+    "       ob3d-c stream FILE                as decode, one record at a time, in bounded memory\n"
+    "       ob3d-c restream IN OUT            IN through the streaming decoder and encoder into OUT\n"
+    "       ob3d-c bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout\n"
+    "       ob3d-c serve                      the conformance testee protocol on stdin/stdout\n"
+    "       ob3d-c --help | --version\n"
+    "FILE, IN and OUT may be - for standard input or output.\n"
+    "Exit status: 0 done, 1 an invalid file or document, 2 a usage or I/O error.\n";
+
 static int usage(void) {
-    fprintf(stderr, "usage: ob3d-c decode FILE [--lenient]\n       ob3d-c encode FILE.json -o OUT\n"
-                    "       ob3d-c stream FILE\n       ob3d-c restream IN OUT\n"
-                    "       ob3d-c bench FILE decode|encode|stream|restream N\n");
-    return 2;
+    fputs(USAGE, stderr);
+    return EXIT_USAGE;
 }
 
 int main(int argc, char **argv) {
@@ -410,6 +419,14 @@ int main(int argc, char **argv) {
     ob3d_buf out = {NULL, 0, 0, 0};
     int rc;
     if (argc == 2 && strcmp(argv[1], "serve") == 0) return serve();
+    if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+        fputs(USAGE, stdout);
+        return 0;
+    }
+    if (argc == 2 && strcmp(argv[1], "--version") == 0) {
+        printf("ob3d-c %s (schema %s %s)\n", ob3d_version(), OB3D_SCHEMA_NAME, OB3D_SCHEMA_VERSION);
+        return 0;
+    }
     if (argc < 3) return usage();
     if (strcmp(argv[1], "stream") == 0 && argc == 3) return stream_json(argv[2]);
     if (strcmp(argv[1], "restream") == 0 && argc == 4) return restream(argv[2], argv[3]);

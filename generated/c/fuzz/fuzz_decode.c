@@ -1,11 +1,11 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/fuzz_decode.c. */
 /* libFuzzer target: decode arbitrary bytes; when decoding succeeds, encode
  * must succeed and decoding the result must give the same OB3D-JSON.
  * Streaming decode must give the same OB3D-JSON text, or meet the same
  * first error.
  *
- *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
+ *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude -Isrc fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
  *   ./fuzz_decode -max_total_time=600 corpus/
  *
  * Built with -DOB3D_FUZZ_MAIN it is a plain program that replays files
@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "ob3d.h"
+#include "ob3d_rt.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit. */
 /* FORM OB3D IFF 3-D Object Format (revision 1): the generated C codec.
  *
  * ob3d_decode() reads a file into an ob3d_doc whose memory all comes from one
@@ -14,7 +14,7 @@
 #include <stdint.h>
 
 #include "ob3d_errors.h"
-#include "ob3d_rt.h"
+#include "ob3d_types.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -24,6 +24,11 @@ extern "C" {
 #define OB3D_SCHEMA_VERSION "1.32"
 #define OB3D_SPEC_REVISION 1
 #define OB3D_ERRATA_LEVEL 32
+/* The library's version: the schema's and a release number (1.32.0). */
+#define OB3D_VERSION "1.32.0"
+#define OB3D_VERSION_MAJOR 1
+#define OB3D_VERSION_MINOR 32
+#define OB3D_VERSION_PATCH 0
 /* The "format" value of OB3D-JSON texts (docs/ob3d-json.md). */
 #define OB3D_JSON_FORMAT "OB3D-JSON/1"
 
@@ -1246,22 +1251,27 @@ typedef struct ob3d_options {
     int lenient; /* keep chunks whose content cannot be read as raw chunks (R17) */
 } ob3d_options;
 
+/* OB3D_VERSION of the library actually linked, which may differ from the header's. */
+OB3D_API const char *ob3d_version(void);
+
 /* Decode a FORM OB3D file.  0 and *out on success; -1 and *err otherwise. */
-int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob3d_doc **out, ob3d_error *err);
+OB3D_API int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob3d_doc **out, ob3d_error *err);
+/* The same for the file at path (read whole; an io-error when it cannot be). */
+OB3D_API int ob3d_decode_file(const char *path, const ob3d_options *options, ob3d_doc **out, ob3d_error *err);
 /* Encode a document into out (appended); -1 and a bad-model *err when it cannot be written faithfully. */
-int ob3d_encode(const ob3d_doc *doc, ob3d_buf *out, ob3d_error *err);
+OB3D_API int ob3d_encode(const ob3d_doc *doc, ob3d_buf *out, ob3d_error *err);
 /* An empty document, for building one by hand with its arena. */
-ob3d_doc *ob3d_doc_new(void);
-void ob3d_doc_free(ob3d_doc *doc);
+OB3D_API ob3d_doc *ob3d_doc_new(void);
+OB3D_API void ob3d_doc_free(ob3d_doc *doc);
 /* The settings of the document's PREF chunk (defaults without one). */
-int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err);
+OB3D_API int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err);
 /* The canonical OB3D-JSON text (docs/ob3d-json.md), appended to out. */
-int ob3d_to_json(const ob3d_doc *doc, ob3d_buf *out);
+OB3D_API int ob3d_to_json(const ob3d_doc *doc, ob3d_buf *out);
 /* Parse OB3D-JSON; bad-model errors name the JSON path. */
-int ob3d_from_json(const uint8_t *text, size_t len, ob3d_doc **out, ob3d_error *err);
+OB3D_API int ob3d_from_json(const uint8_t *text, size_t len, ob3d_doc **out, ob3d_error *err);
 /* One chunk, or one record of a chunk of records, as its line of OB3D-JSON. */
-int ob3d_chunk_to_json(const ob3d_chunk *chunk, ob3d_buf *out);
-int ob3d_record_to_json(ob3d_chunk_kind kind, const void *record, ob3d_buf *out);
+OB3D_API int ob3d_chunk_to_json(const ob3d_chunk *chunk, ob3d_buf *out);
+OB3D_API int ob3d_record_to_json(ob3d_chunk_kind kind, const void *record, ob3d_buf *out);
 
 /* ------------------------------------------------------------ streaming decode */
 
@@ -1306,18 +1316,18 @@ typedef struct ob3d_stream ob3d_stream;
 /* Open a stream over src, which it owns from then on (closed with it, also
  * on failure).  Reads the FORM header, walks every chunk header and decodes
  * PREF before returning (R27). */
-int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err);
+OB3D_API int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err);
 /* 1 and the next item, valid until the next call; 0 at the end; -1 and *err
  * (then again on every later call) for the file's first problem. */
-int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err);
+OB3D_API int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err);
 /* The settings of the file's PREF chunk, defaults without one. */
-const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st);
+OB3D_API const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st);
 /* The FORM's ckSize. */
-uint64_t ob3d_stream_form_size(const ob3d_stream *st);
+OB3D_API uint64_t ob3d_stream_form_size(const ob3d_stream *st);
 /* The whole stream as OB3D-JSON, the same text as ob3d_to_json of the
  * decoded document, written to sink in pieces as it is made. */
-int ob3d_stream_to_json(ob3d_stream *st, const ob3d_sink *sink, ob3d_error *err);
-void ob3d_stream_close(ob3d_stream *st);
+OB3D_API int ob3d_stream_to_json(ob3d_stream *st, const ob3d_sink *sink, ob3d_error *err);
+OB3D_API void ob3d_stream_close(ob3d_stream *st);
 
 /* ------------------------------------------------------------ streaming encode */
 
@@ -1331,27 +1341,27 @@ typedef struct ob3d_writer ob3d_writer;
  * settings size the floats (R4): NULL takes them from a PREF chunk written
  * first (defaults without one); a PREF written after other chunks must
  * agree with them. */
-int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_settings *settings, ob3d_writer **out,
+OB3D_API int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_settings *settings, ob3d_writer **out,
                      ob3d_error *err);
 /* A whole chunk of any kind. */
-int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err);
+OB3D_API int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err);
 /* Open a chunk of records of kind: count and size (its ckSize), or OB3D_UNKNOWN to patch them. */
-int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err);
+OB3D_API int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err);
 /* One record of the open chunk: a pointer to that kind's record struct. */
-int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err);
+OB3D_API int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err);
 /* Close the chunk of records: declared sizes and counts are checked, unknown ones patched. */
-int ob3d_writer_end(ob3d_writer *w, ob3d_error *err);
+OB3D_API int ob3d_writer_end(ob3d_writer *w, ob3d_error *err);
 /* Finish the FORM, give the last bytes to the sink and free the writer. */
-int ob3d_writer_close(ob3d_writer *w, ob3d_error *err);
+OB3D_API int ob3d_writer_close(ob3d_writer *w, ob3d_error *err);
 
 /* For sinks that cannot seek, the sizes beforehand: the settings of a PREF
  * chunk (NULL: defaults), a record's encoded size and a chunk's ckSize.  A
  * chunk of records' ckSize is 4 plus its records' sizes; the FORM's is 4
  * plus, for each chunk, 8 and its ckSize rounded up to even. */
-int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err);
-int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob3d_settings *s, uint64_t *size,
+OB3D_API int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err);
+OB3D_API int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob3d_settings *s, uint64_t *size,
                      ob3d_error *err);
-int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err);
+OB3D_API int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err);
 
 #ifdef __cplusplus
 }

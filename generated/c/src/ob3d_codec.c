@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit. */
 /* Decode and encode FORM OB3D files.
  *
  * The decoder follows R27: the FORM header, then a walk over every chunk
@@ -8,7 +8,9 @@
  * bounded by its chunk, and nothing recurses on input.
  */
 #include "ob3d.h"
+#include "ob3d_rt.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -2270,6 +2272,8 @@ typedef struct chunk_head {
     uint32_t size;
 } chunk_head;
 
+const char *ob3d_version(void) { return OB3D_VERSION; }
+
 ob3d_doc *ob3d_doc_new(void) {
     ob3d_doc *doc = (ob3d_doc *)calloc(1, sizeof(ob3d_doc));
     if (doc == NULL) return NULL;
@@ -2484,6 +2488,26 @@ int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob
     }
     *out = doc;
     return 0;
+}
+
+int ob3d_decode_file(const char *path, const ob3d_options *options, ob3d_doc **out, ob3d_error *err) {
+    FILE *f = fopen(path, "rb");
+    ob3d_buf data = {NULL, 0, 0, 0};
+    uint8_t chunk[65536];
+    size_t got;
+    int rc;
+    if (f == NULL) return ob3d_fail_io(err, strerror(errno));
+    while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) ob3d_buf_put(&data, chunk, got);
+    if (ferror(f) || data.failed) {
+        int code = errno;
+        fclose(f);
+        ob3d_buf_free(&data);
+        return ob3d_fail_io(err, data.failed ? "out of memory" : strerror(code ? code : EIO));
+    }
+    fclose(f);
+    rc = ob3d_decode(data.data, data.len, options, out, err);
+    ob3d_buf_free(&data);
+    return rc;
 }
 
 /* ------------------------------------------------------------ streaming decode */

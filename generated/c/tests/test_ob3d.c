@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/test_ob3d.c. */
 /* Unit tests of the C codec, run by ctest.  Expected bytes are written out
  * by hand from the spec's structs; the cross-codec tests live in Python. */
@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ob3d.h"
+#include "ob3d_rt.h" /* the tests reach into the runtime too */
 
 static int failures = 0, passes = 0;
 

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 """Constants of the schema: version, tag values, enums and flags, float kinds."""
 
 from enum import IntEnum, IntFlag

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 //! Decode and encode FORM OB3D files.
 //!
 //! The decoder follows R27: the FORM header, then a walk over every chunk
@@ -1496,6 +1496,19 @@ pub(crate) fn decode_pref(r: &mut Reader<'_>, body: usize) -> Result<(Chunk, Set
 /// `Options { lenient: true }` a chunk whose content cannot be read is kept
 /// verbatim as a [`RawChunk`] and named in [`Document::warnings`]; framing and
 /// PREF errors stay fatal.
+///
+/// ```
+/// // FORM OB3D, a VERT chunk of one record: numtags 1, VERT_Position 1.0 2.0 3.0 as IEEESINGLE
+/// let file = [
+///     &b"FORM\0\0\0\x24OB3DVERT\0\0\0\x18"[..],
+///     &[0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0x3f, 0x80, 0, 0, 0x40, 0, 0, 0, 0x40, 0x40, 0, 0],
+/// ]
+/// .concat();
+/// let doc = ob3d::decode(&file, ob3d::Options::default())?;
+/// assert_eq!(doc.chunks.len(), 1);
+/// assert_eq!(ob3d::encode(&doc)?, file); // byte for byte
+/// # Ok::<(), ob3d::Error>(())
+/// ```
 pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
     let end = check_form(buf, buf.len() as u64)? as usize;
     let mut heads: Vec<(usize, usize, usize)> = Vec::new();

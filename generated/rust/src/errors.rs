@@ -1,10 +1,11 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 //! The error categories of the schema (R25), shared by every codec.
 
 use std::fmt;
 
 /// An error category; [`Category::name`] is its schema name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Category {
     /// The input ends inside a header or a fixed-size field: fewer than 12 bytes, fewer
     /// bytes than the FORM ckSize claims, or a fixed-size field running past its chunk's

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 //! OB3D-JSON (docs/ob3d-json.md): the canonical text of a document, and
 //! parsing it back.  The writer's output is byte-identical to every other
 //! codec's; the reader accepts any JSON with the same content.
@@ -2392,6 +2392,15 @@ fn parse_document(text: &[u8]) -> Result<Document, Problem> {
 }
 
 /// Parse OB3D-JSON into a document; `bad-model` errors name the JSON path.
+///
+/// ```
+/// let text = br#"{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":[]}]}"#;
+/// let doc = ob3d::from_json(text)?;
+/// assert_eq!(ob3d::to_json(&doc), "{\"format\":\"OB3D-JSON/1\",\"chunks\":[\n{\"id\":\"VERT\",\"records\":[]}\n]}\n");
+/// let err = ob3d::from_json(br#"{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":null}]}"#).unwrap_err();
+/// assert_eq!(err.to_string(), "bad-model at /chunks/0/records: expected a list");
+/// # Ok::<(), ob3d::Error>(())
+/// ```
 pub fn from_json(text: &[u8]) -> Result<Document, Error> {
     parse_document(text).map_err(Problem::into_error)
 }

@@ -1,5 +1,5 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
-//! FORM OB3D IFF 3-D Object Format (revision 1): the generated Rust codec.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
+#![doc = include_str!("../README.md")]
 //!
 //! [`decode`] reads a FORM OB3D file into a [`Document`]; [`encode`] writes it
 //! back byte for byte (R24); [`to_json`] and [`from_json`] convert to and from
@@ -8,8 +8,6 @@
 //! file's size.  Counts and lengths are not stored (R13):
 //! the encoder writes them from the data.  Float fields hold [`Float`] values
 //! of the variant the document's PREF chunk selects for their kind (R4, R6).
-//!
-//! The crate has no dependencies and no `unsafe` code; no input makes it panic.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
@@ -28,6 +26,8 @@ pub use model::*;
 pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1, Spool};
 pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
 
+/// This crate's version: the schema's and a release number.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// The schema this crate was generated from.
 pub const SCHEMA_NAME: &str = "OB3D";
 /// The schema version: spec revision and errata level.

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 //! The OB3D document model: one type per tag, record and chunk.
 
 use crate::runtime::{Float, Latin1};
@@ -833,6 +833,7 @@ pub struct TxtrBumpMap {
 
 /// A tag: one variant per tag of the schema, in tag-value order.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Tag {
     /// OB3D_Name: name of entity (not null terminated)
     Ob3dName(Box<Ob3dName>),
@@ -1505,6 +1506,7 @@ pub struct RawChunk {
 
 /// A chunk of the FORM.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Chunk {
     /// A PREF chunk.
     Pref(PrefChunk),
@@ -1543,6 +1545,7 @@ pub enum Chunk {
 // would cost an allocation per record on the streaming hot path.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Record {
     /// A record of a MACR chunk.
     Macr(MacrRecord),

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/runtime/rust/stream.rs.
 //! Streaming decode and encode: one chunk or record at a time, in memory
 //! independent of the file's size.
@@ -84,8 +84,10 @@ pub struct Stream<R> {
     window: usize,
 }
 
-fn io_fail<T>(at: u64) -> Result<T, Error> {
+/// The source failed or ended early (R32); the system's error, when there is one, is its source.
+fn io_fail<T>(at: u64, e: std::io::Error) -> Result<T, Error> {
     fail(Category::IoError, at as usize, "/container", "the source ended or failed while reading".into())
+        .map_err(|err| Error { io: Some(std::sync::Arc::new(e)), ..err })
 }
 
 /// Errors inside the window count from its start: make them file offsets.
@@ -117,11 +119,11 @@ impl<R: Read + Seek> Stream<R> {
     /// the window's end (the fuzz target does).
     pub fn with_window(mut src: R, window: usize) -> Result<Stream<R>, Error> {
         let window = window.max(16);
-        let len = src.seek(SeekFrom::End(0)).or_else(|_| io_fail(0))?;
+        let len = src.seek(SeekFrom::End(0)).or_else(|e| io_fail(0, e))?;
         let mut head = [0u8; 12];
         let got = (len as usize).min(12);
         if let Some(dst) = head.get_mut(..got) {
-            src.seek(SeekFrom::Start(0)).and_then(|_| src.read_exact(dst)).or_else(|_| io_fail(0))?;
+            src.seek(SeekFrom::Start(0)).and_then(|_| src.read_exact(dst)).or_else(|e| io_fail(0, e))?;
         }
         let end = check_form(&head, len)?;
         // The walk keeps only where PREF is, so its memory does not grow with the file.
@@ -132,7 +134,7 @@ impl<R: Read + Seek> Stream<R> {
             let want = (end - pos).min(8) as usize;
             let mut head = [0u8; 8];
             if let Some(dst) = head.get_mut(..want) {
-                src.seek(SeekFrom::Start(pos)).and_then(|_| src.read_exact(dst)).or_else(|_| io_fail(pos))?;
+                src.seek(SeekFrom::Start(pos)).and_then(|_| src.read_exact(dst)).or_else(|e| io_fail(pos, e))?;
             }
             let (size, next) = check_head(head.get(..want).unwrap_or(&[]), pos, end)?;
             if is_pref(&head) {
@@ -169,7 +171,12 @@ impl<R: Read + Seek> Stream<R> {
 
     fn next_record(&mut self) -> Result<Item, Error> {
         let Some(open) = self.open.as_mut() else {
-            return io_fail(self.next_head);
+            return fail(
+                Category::IoError,
+                self.next_head as usize,
+                "/container",
+                "the source ended or failed while reading".into(),
+            );
         };
         let left = (open.end - open.pos) as usize;
         let want = left.min(self.window);
@@ -216,7 +223,7 @@ impl<R: Read + Seek> Stream<R> {
         // The walk has checked every header already.
         let at = self.next_head;
         let mut head = [0u8; 8];
-        self.src.seek(SeekFrom::Start(at)).and_then(|_| self.src.read_exact(&mut head)).or_else(|_| io_fail(at))?;
+        self.src.seek(SeekFrom::Start(at)).and_then(|_| self.src.read_exact(&mut head)).or_else(|e| io_fail(at, e))?;
         let id = id4(&head, 0);
         let size = be32(&head, 4);
         let body = at + 8;
@@ -347,8 +354,8 @@ fn model_error(location: &str, message: String) -> Error {
 }
 
 /// A sink the system would not write to.
-fn io_error(message: String) -> Error {
-    Error { category: Category::IoError, ..model_error("/", message) }
+fn io_error(message: String, e: std::io::Error) -> Error {
+    Error { category: Category::IoError, io: Some(std::sync::Arc::new(e)), ..model_error("/", message) }
 }
 
 /// The bytes one record takes, for declaring sizes to a [`Writer`] whose sink cannot seek.
@@ -413,7 +420,7 @@ pub struct Writer<W: Write> {
 impl<W: Write + Seek> Writer<W> {
     /// A writer on a seekable sink: sizes and counts may be left to patch.
     pub fn new(mut sink: W, settings: Option<Settings>) -> Result<Writer<W>, Error> {
-        let origin = sink.stream_position().map_err(|_| io_error("the sink cannot tell its position".into()))?;
+        let origin = sink.stream_position().map_err(|e| io_error("the sink cannot tell its position".into(), e))?;
         let mut w = Writer::make(sink, None, settings);
         w.patch = Some(patch_at::<W>);
         w.origin = origin;
@@ -466,7 +473,7 @@ impl<W: Write> Writer<W> {
         if self.buf.len() < threshold || self.buf.is_empty() {
             return Ok(());
         }
-        self.sink.write_all(&self.buf).map_err(|e| io_error(format!("the sink failed while writing: {e}")))?;
+        self.sink.write_all(&self.buf).map_err(|e| io_error(format!("the sink failed while writing: {e}"), e))?;
         self.flushed += self.buf.len() as u64;
         self.buf.clear();
         Ok(())
@@ -483,7 +490,7 @@ impl<W: Write> Writer<W> {
         }
         match self.patch {
             Some(patch) => patch(&mut self.sink, self.origin + at, &bytes)
-                .map_err(|e| io_error(format!("the sink failed while patching a size: {e}"))),
+                .map_err(|e| io_error(format!("the sink failed while patching a size: {e}"), e)),
             None => Err(model_error("/", "the sink cannot seek".into())),
         }
     }
@@ -620,7 +627,7 @@ impl<W: Write> Writer<W> {
             self.put_u32(4, size)?;
         }
         self.flush(0)?;
-        self.sink.flush().map_err(|e| io_error(format!("the sink failed while writing: {e}")))?;
+        self.sink.flush().map_err(|e| io_error(format!("the sink failed while writing: {e}"), e))?;
         Ok(self.sink)
     }
 }

@@ -21,10 +21,10 @@ from pathlib import Path
 from typing import Any
 
 from ..codecs import PROGRAMS
-from ..paths import PACKAGE_DIR, REPO_ROOT
+from ..paths import BUILD_DIR, PACKAGE_DIR
 from . import workloads
 
-BENCH_DIR = REPO_ROOT / "build" / "bench"
+BENCH_DIR = BUILD_DIR / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
 STREAM_CODECS = ("c", "rust", "python")
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up

@@ -3,6 +3,7 @@ tests, fuzz target and CMake build."""
 
 from __future__ import annotations
 
+from .. import codec_version
 from ..expr import render as render_expr
 from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
 from ..naming import CNaming, wrap
@@ -14,16 +15,17 @@ GENERATED = {
     "ob3d.h.j2": "include/ob3d.h",
     "ob3d_codec.c.j2": "src/ob3d_codec.c",
     "ob3d_json.c.j2": "src/ob3d_json.c",
+    "CMakeLists.txt.j2": "CMakeLists.txt",
 }
 
 # Hand-written, target-generic files copied as they are.
 COPIED = {
-    "ob3d_rt.h": "include/ob3d_rt.h",
+    "ob3d_types.h": "include/ob3d_types.h",
+    "ob3d_rt.h": "src/ob3d_rt.h",
     "ob3d_rt.c": "src/ob3d_rt.c",
     "ob3d_c.c": "cli/ob3d_c.c",
     "test_ob3d.c": "tests/test_ob3d.c",
     "fuzz_decode.c": "fuzz/fuzz_decode.c",
-    "CMakeLists.txt": "CMakeLists.txt",
     "ob3d.pc.in": "ob3d.pc.in",
     "ob3dConfig.cmake.in": "ob3dConfig.cmake.in",
 }
@@ -48,14 +50,18 @@ class CEmitter:
         env.filters["cstr"] = quoted
         code = CCode(schema)
         header = header_text(schema)
-        context = {"schema": schema, "n": code.naming, "c": code, "header": header}
+        context = {
+            "schema": schema,
+            "n": code.naming,
+            "c": code,
+            "header": header,
+            "version": codec_version(schema.info.version),
+        }
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
         for src, out in COPIED.items():
             text = (RUNTIME_DIR / "c" / src).read_text(encoding="utf-8")
             if src.endswith((".c", ".h")):
                 text = f"/* {header}\n * Copied from generator/ob3dgen/runtime/c/{src}. */\n" + text
-            elif src == "CMakeLists.txt":
-                text = f"# {header}\n# Copied from generator/ob3dgen/runtime/c/{src}.\n" + text
             files[out] = text
         return files
 

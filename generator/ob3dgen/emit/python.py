@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+from .. import codec_version
 from ..expr import render as render_expr
 from ..model import Field, FloatKind, IntType, Schema, TagsType, uses_record_state
 from ..naming import PythonNaming, wrap
@@ -29,13 +30,23 @@ class PythonEmitter:
         env.filters["pyrepr"] = pystr
         env.filters["pytuple"] = pytuple
         code = PyCode(schema)
-        context = {"schema": schema, "n": code.naming, "py": code, "header": header_text(schema)}
+        context = {
+            "schema": schema,
+            "n": code.naming,
+            "py": code,
+            "header": header_text(schema),
+            "version": codec_version(schema.info.version),
+        }
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in MODULES.items()}
         runtime = (RUNTIME_DIR / "python" / "_runtime.py").read_text(encoding="utf-8")
         files["ob3d/_runtime.py"] = (
             f"# {header_text(schema)}\n# Copied from generator/ob3dgen/runtime/python/_runtime.py.\n" + runtime
         )
         files["ob3d/py.typed"] = ""
+        # a distribution of its own: pip install generated/python (or the wheel built from it)
+        for tmpl, out in (("pyproject.toml.j2", "pyproject.toml"), ("README.md.j2", "README.md")):
+            files[out] = env.get_template(tmpl).render(context)
+        files["LICENSE"] = (RUNTIME_DIR / "LICENSE").read_text(encoding="utf-8")
         return files
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 from pathlib import Path
 
+from .. import codec_version
 from ..expr import render as render_expr
 from ..model import Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
 from ..naming import RustNaming, wrap
@@ -19,6 +20,8 @@ GENERATED = {
     "model.rs.j2": "src/model.rs",
     "codec.rs.j2": "src/codec.rs",
     "json.rs.j2": "src/json.rs",
+    "Cargo.toml.j2": "Cargo.toml",
+    "README.md.j2": "README.md",
 }
 
 COPIED = {
@@ -26,7 +29,9 @@ COPIED = {
     "stream.rs": "src/stream.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",
     "tests/basic.rs": "tests/basic.rs",
-    "Cargo.toml": "Cargo.toml",
+    "examples/decode.rs": "examples/decode.rs",
+    "examples/stream.rs": "examples/stream.rs",
+    "examples/build.rs": "examples/build.rs",
     "fuzz_Cargo.toml": "fuzz/Cargo.toml",
     "fuzz_decode.rs": "fuzz/fuzz_targets/decode.rs",
     "rustfmt.toml": "rustfmt.toml",
@@ -44,12 +49,19 @@ class RustEmitter:
         env.filters["rstr"] = quoted
         code = RustCode(schema)
         header = header_text(schema)
-        context = {"schema": schema, "n": code.naming, "rs": code, "header": header}
+        context = {
+            "schema": schema,
+            "n": code.naming,
+            "rs": code,
+            "header": header,
+            "version": codec_version(schema.info.version),
+        }
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
         for src, out in COPIED.items():
             text = (RUNTIME_DIR / "rust" / src).read_text(encoding="utf-8")
             mark = "#" if src.endswith(".toml") else "//"
             files[out] = f"{mark} {header}\n{mark} Copied from generator/ob3dgen/runtime/rust/{src}.\n" + text
+        files["LICENSE"] = (RUNTIME_DIR / "LICENSE").read_text(encoding="utf-8")
         # rustfmt is the language's own layout: the crate is formatted by it,
         # with the rustfmt.toml it ships, so `cargo fmt --check` holds.
         config = RUNTIME_DIR / "rust" / "rustfmt.toml"

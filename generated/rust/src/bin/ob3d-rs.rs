@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/runtime/rust/ob3d_rs.rs.
 //! ob3d-rs: the Rust codec's command line.
 //!
@@ -34,11 +34,8 @@ const EXIT_USAGE: u8 = 2;
 struct IoFailure(String);
 
 impl IoFailure {
-    fn new(path: &str, verb: &str, e: &std::io::Error) -> IoFailure {
-        // the system's own words, as C's strerror gives them, without Rust's "(os error N)"
-        let text = e.to_string();
-        let words = text.rfind(" (os error ").map_or(text.as_str(), |i| &text[..i]);
-        IoFailure(format!("io-error at {path}: cannot {verb}: {words}"))
+    fn new(path: &str, verb: &str, e: std::io::Error) -> IoFailure {
+        IoFailure(ob3d::Error::io(path, verb, e).to_string())
     }
 
     fn report(&self) -> ExitCode {
@@ -49,7 +46,7 @@ impl IoFailure {
 
 /// The file, opened; a directory opens but fails its first read, which gives the system's words.
 fn open_input(path: &str) -> Result<File, IoFailure> {
-    let fail = |e: std::io::Error| IoFailure::new(path, "read", &e);
+    let fail = |e: std::io::Error| IoFailure::new(path, "read", e);
     let mut f = File::open(path).map_err(fail)?;
     if f.metadata().map_err(fail)?.is_dir() {
         f.read(&mut [0u8; 1]).map_err(fail)?;
@@ -62,7 +59,7 @@ fn read(path: &str) -> Result<Vec<u8>, IoFailure> {
     let mut data = Vec::new();
     let done =
         if path == "-" { std::io::stdin().read_to_end(&mut data) } else { open_input(path)?.read_to_end(&mut data) };
-    done.map_err(|e| IoFailure::new(path, "read", &e))?;
+    done.map_err(|e| IoFailure::new(path, "read", e))?;
     Ok(data)
 }
 
@@ -81,12 +78,12 @@ impl Output {
             .write(true)
             .create_new(true)
             .open(&tmp)
-            .map_err(|e| IoFailure::new(path, "write", &e))?;
+            .map_err(|e| IoFailure::new(path, "write", e))?;
         Ok(Output { path: path.to_string(), tmp, file: Some(file) })
     }
 
     fn finish(mut self) -> Result<(), IoFailure> {
-        let fail = |e: std::io::Error| IoFailure::new(&self.path, "write", &e);
+        let fail = |e: std::io::Error| IoFailure::new(&self.path, "write", e);
         if let Some(f) = self.file.take() {
             f.sync_all().map_err(fail)?;
         }
@@ -116,7 +113,7 @@ fn write_frame(out: &mut impl Write, status: u8, payload: &[u8]) -> std::io::Res
 fn stream_json<R: Read + Seek>(stream: Stream<R>, out: &mut impl Write) -> Result<(), ob3d::Error> {
     let mut json = JsonAssembler::new();
     let mut text = String::with_capacity(1 << 17);
-    let io_error = |e: std::io::Error| cannot_write(&e);
+    let io_error = |e: std::io::Error| ob3d::Error::io("-", "write", e);
     for item in stream {
         json.item(&mut text, &item?);
         if text.len() > 1 << 16 {
@@ -158,18 +155,6 @@ fn stdin_stream() -> Result<Stream<ob3d::Spool>, ob3d::Error> {
     Stream::spooled(std::io::stdin().lock())
 }
 
-/// Standard output failing while the text of a stream goes out: an io-error line.
-fn cannot_write(e: &std::io::Error) -> ob3d::Error {
-    let IoFailure(line) = IoFailure::new("-", "write", e);
-    ob3d::Error {
-        category: ob3d::Category::IoError,
-        offset: None,
-        location: "-".into(),
-        path: String::new(),
-        message: line.split_once(": ").map_or(line.clone(), |(_, m)| m.to_string()),
-    }
-}
-
 fn restream_command(input: &str, output: &str) -> ExitCode {
     let done = if input == "-" {
         stdin_stream().and_then(|st| write_out(st, output))
@@ -194,7 +179,7 @@ fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), I
     let settings = *st.settings();
     if output == "-" {
         let w = Writer::declared(std::io::stdout().lock(), st.form_size(), Some(settings))?;
-        return Ok(restream(st, w, true)?.flush().map_err(|e| IoFailure::new(output, "write", &e)));
+        return Ok(restream(st, w, true)?.flush().map_err(|e| IoFailure::new(output, "write", e)));
     }
     let mut out = match Output::create(output) {
         Ok(o) => o,
@@ -202,7 +187,7 @@ fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), I
     };
     let Some(f) = out.file.take() else { return Ok(Ok(())) };
     let w = Writer::new(std::io::BufWriter::new(f), Some(settings))?;
-    let written = restream(st, w, false)?.into_inner().map_err(|e| IoFailure::new(output, "write", e.error()));
+    let written = restream(st, w, false)?.into_inner().map_err(|e| IoFailure::new(output, "write", e.into_error()));
     Ok(written.and_then(|f| {
         out.file = Some(f);
         out.finish()
@@ -351,11 +336,20 @@ fn report(result: Result<(), ob3d::Error>) -> ExitCode {
     }
 }
 
+const USAGE: &str = "\
+usage: ob3d-rs decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw
+       ob3d-rs encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT
+       ob3d-rs stream FILE                as decode, one record at a time, in bounded memory
+       ob3d-rs restream IN OUT            IN through the streaming decoder and encoder into OUT
+       ob3d-rs bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout
+       ob3d-rs serve                      the conformance testee protocol on stdin/stdout
+       ob3d-rs --help | --version
+FILE, IN and OUT may be - for standard input or output.
+Exit status: 0 done, 1 an invalid file or document, 2 a usage or I/O error.
+";
+
 fn usage() -> ExitCode {
-    eprintln!(
-        "usage: ob3d-rs decode FILE [--lenient]\n       ob3d-rs encode FILE.json -o OUT\n       ob3d-rs stream FILE\n       \
-         ob3d-rs restream IN OUT\n       ob3d-rs bench FILE decode|encode|stream|restream N"
-    );
+    eprint!("{USAGE}");
     ExitCode::from(EXIT_USAGE)
 }
 
@@ -363,6 +357,14 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
     if args.len() == 2 && args[1] == "serve" {
         return serve();
+    }
+    if args.len() == 2 && (args[1] == "--help" || args[1] == "-h") {
+        print!("{USAGE}");
+        return ExitCode::SUCCESS;
+    }
+    if args.len() == 2 && args[1] == "--version" {
+        println!("ob3d-rs {} (schema {} {})", ob3d::VERSION, ob3d::SCHEMA_NAME, ob3d::SCHEMA_VERSION);
+        return ExitCode::SUCCESS;
     }
     let (Some(command), Some(path)) = (args.get(1), args.get(2)) else {
         return usage();
@@ -398,7 +400,7 @@ fn main() -> ExitCode {
                     let text = ob3d::to_json(&doc);
                     match std::io::stdout().write_all(text.as_bytes()) {
                         Ok(()) => ExitCode::SUCCESS,
-                        Err(e) => IoFailure::new("-", "write", &e).report(),
+                        Err(e) => IoFailure::new("-", "write", e).report(),
                     }
                 }
                 Err(e) => {
@@ -416,10 +418,10 @@ fn main() -> ExitCode {
                 }
             };
             let written = if args[4] == "-" {
-                std::io::stdout().write_all(&bytes).map_err(|e| IoFailure::new("-", "write", &e))
+                std::io::stdout().write_all(&bytes).map_err(|e| IoFailure::new("-", "write", e))
             } else {
                 Output::create(&args[4]).and_then(|mut out| {
-                    let fail = |e: std::io::Error| IoFailure::new(&args[4], "write", &e);
+                    let fail = |e: std::io::Error| IoFailure::new(&args[4], "write", e);
                     out.file.as_mut().map_or(Ok(()), |f| f.write_all(&bytes)).map_err(fail)?;
                     out.finish()
                 })

@@ -3,7 +3,7 @@
  * Streaming decode must give the same OB3D-JSON text, or meet the same
  * first error.
  *
- *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
+ *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude -Isrc fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
  *   ./fuzz_decode -max_total_time=600 corpus/
  *
  * Built with -DOB3D_FUZZ_MAIN it is a plain program that replays files
@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "ob3d.h"
+#include "ob3d_rt.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

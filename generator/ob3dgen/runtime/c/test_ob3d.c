@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "ob3d.h"
+#include "ob3d_rt.h" /* the tests reach into the runtime too */
 
 static int failures = 0, passes = 0;
 

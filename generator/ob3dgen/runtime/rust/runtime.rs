@@ -11,12 +11,22 @@ use std::fmt;
 use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Seek, SeekFrom};
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 // ------------------------------------------------------------------ errors
 
 /// A decode or encode error: its schema category, where it was met, and why.
-#[derive(Debug, Clone, PartialEq, Eq)]
+///
+/// Its text is the one line every codec writes:
+///
+/// ```
+/// let err = ob3d::decode(b"FORM\0\0\0\x04ILBM", ob3d::Options::default()).unwrap_err();
+/// assert_eq!(err.category, ob3d::Category::BadForm);
+/// assert_eq!(err.to_string(), "bad-form at offset 8: not an OB3D file: FORM ILBM (/container)");
+/// ```
+#[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Error {
     /// The error category of the schema (R25).
     pub category: Category,
@@ -28,6 +38,36 @@ pub struct Error {
     pub path: String,
     /// What went wrong.
     pub message: String,
+    /// For an io-error, what the system said; [`std::error::Error::source`] gives it.
+    pub io: Option<Arc<io::Error>>,
+}
+
+impl PartialEq for Error {
+    /// Errors are equal when their lines are: an io-error's source is not compared.
+    fn eq(&self, other: &Error) -> bool {
+        (self.category, self.offset, &self.location, &self.path, &self.message)
+            == (other.category, other.offset, &other.location, &other.path, &other.message)
+    }
+}
+
+impl Eq for Error {}
+
+impl Error {
+    /// An io-error at `location` (a path, or `-`): `cannot {what}: ` and the
+    /// system's own words, as every codec's command line reports it (R32).
+    pub fn io(location: &str, what: &str, e: io::Error) -> Error {
+        let text = e.to_string();
+        // the words alone, as C's strerror gives them, without Rust's "(os error N)"
+        let words = text.rfind(" (os error ").map_or(text.as_str(), |i| &text[..i]).to_string();
+        Error {
+            category: Category::IoError,
+            offset: None,
+            location: location.to_string(),
+            path: String::new(),
+            message: format!("cannot {what}: {words}"),
+            io: Some(Arc::new(e)),
+        }
+    }
 }
 
 impl fmt::Display for Error {
@@ -46,11 +86,15 @@ impl fmt::Display for Error {
     }
 }
 
-impl std::error::Error for Error {}
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.io.as_deref().map(|e| e as &(dyn std::error::Error + 'static))
+    }
+}
 
 #[cold]
 pub(crate) fn fail<T>(category: Category, offset: usize, path: &str, message: String) -> Result<T, Error> {
-    Err(Error { category, offset: Some(offset as u64), location: String::new(), path: path.to_string(), message })
+    Err(Error { category, offset: Some(offset as u64), location: String::new(), path: path.to_string(), message, io: None })
 }
 
 /// A model problem met while encoding or reading OB3D-JSON; callers prefix
@@ -73,7 +117,14 @@ impl Problem {
     }
 
     pub(crate) fn into_error(self) -> Error {
-        Error { category: Category::BadModel, offset: None, location: self.location, path: String::new(), message: self.message }
+        Error {
+            category: Category::BadModel,
+            offset: None,
+            location: self.location,
+            path: String::new(),
+            message: self.message,
+            io: None,
+        }
     }
 }
 
@@ -108,6 +159,7 @@ impl fmt::Display for Latin1 {
 
 /// The encodings of the float variants (R6, R7, R8).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Encoding {
     /// IEEE 754 binary32 (IEEESINGLE).
     IeeeSingle,
@@ -128,6 +180,7 @@ pub enum Encoding {
 /// A float value of any variant, keeping every bit: NaN payloads, -0.0, the
 /// spare bits of an extended, a CHARSTRING's exact text.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Float {
     /// IEEE 754 binary32, as its bits.
     IeeeSingle(u32),
@@ -188,6 +241,59 @@ impl Float {
         }
     }
 
+    /// An IEEESINGLE holding `x`, every bit of it.
+    ///
+    /// ```
+    /// assert_eq!(ob3d::Float::from_f32(1.0), ob3d::Float::IeeeSingle(0x3f80_0000));
+    /// ```
+    pub fn from_f32(x: f32) -> Float {
+        Float::IeeeSingle(x.to_bits())
+    }
+
+    /// `x` in the variant `encoding`: rounded to the nearest for IEEESINGLE,
+    /// exact for IEEEDOUBLE and IEEEEXTENDED, the shortest text that reads
+    /// back as `x` for CHARSTRING; for the integer variants `x` is n itself,
+    /// and None unless it is a whole number in range (see [`Float::scaled`]).
+    ///
+    /// ```
+    /// use ob3d::{Encoding, Float};
+    /// // 1.0 as the 68881 writes it (R7): exponent 0x3FFF, explicit integer bit
+    /// let one = Float::from_f64(1.0, Encoding::M68kExtended).unwrap();
+    /// assert_eq!(one, Float::IeeeExtended { high: 0x3fff_0000, mantissa: 0x8000_0000_0000_0000 });
+    /// assert_eq!(Float::from_f64(0.1, Encoding::CharString).unwrap().value(), 0.1);
+    /// assert_eq!(Float::from_f64(256.0, Encoding::UInt8), None);
+    /// ```
+    pub fn from_f64(x: f64, encoding: Encoding) -> Option<Float> {
+        let whole = |max: f64| (x.fract() == 0.0 && (0.0..=max).contains(&x)).then_some(x);
+        Some(match encoding {
+            Encoding::IeeeSingle => Float::IeeeSingle((x as f32).to_bits()),
+            Encoding::IeeeDouble => Float::IeeeDouble(x.to_bits()),
+            Encoding::M68kExtended => {
+                let (high, mantissa) = f64_to_extended(x);
+                Float::IeeeExtended { high, mantissa }
+            }
+            Encoding::CharString => Float::CharString(Latin1(format!("{x:?}").into_bytes())),
+            Encoding::UInt8 => Float::UInt8(whole(255.0)? as u8),
+            Encoding::UInt16 => Float::UInt16(whole(65535.0)? as u16),
+            Encoding::UInt32 => Float::UInt32(whole(4_294_967_295.0)? as u32),
+        })
+    }
+
+    /// A value meaning `x` in an integer variant read as n / `divisor` (TIMEBASE,
+    /// ATTBASE): n is `x * divisor` rounded; None when it does not fit. Other
+    /// variants hold `x` as [`Float::from_f64`] does.
+    ///
+    /// ```
+    /// use ob3d::{Encoding, Float};
+    /// assert_eq!(Float::scaled(0.5, 255.0, Encoding::UInt8), Some(Float::UInt8(128)));
+    /// ```
+    pub fn scaled(x: f64, divisor: f64, encoding: Encoding) -> Option<Float> {
+        match encoding {
+            Encoding::UInt8 | Encoding::UInt16 | Encoding::UInt32 => Float::from_f64((x * divisor).round(), encoding),
+            _ => Float::from_f64(x, encoding),
+        }
+    }
+
     /// n / divisor for the integer variants (TIMEBASE, ATTBASE); the value otherwise.
     pub fn divided(&self, divisor: f64) -> f64 {
         match self {
@@ -195,6 +301,27 @@ impl Float {
             _ => self.value(),
         }
     }
+}
+
+/// The exact 68881 extended encoding of a double (R7), spare bits zero: (bits 95..64, mantissa).
+fn f64_to_extended(x: f64) -> (u32, u64) {
+    let bits = x.to_bits();
+    let sign = ((bits >> 63) as u32) << 31;
+    let exp = ((bits >> 52) & 0x7FF) as i32;
+    let frac = bits & ((1u64 << 52) - 1);
+    if exp == 0x7FF {
+        return (sign | 0x7FFF << 16, 1u64 << 63 | frac << 11);
+    }
+    let (frac, exp) = match exp {
+        0 if frac == 0 => return (sign, 0),
+        0 => {
+            // a denormal: normalise it, as the 68881's explicit integer bit lets it be
+            let shift = frac.leading_zeros() as i32 - 11;
+            (frac << shift, 1 - shift)
+        }
+        _ => (frac | 1u64 << 52, exp),
+    };
+    (sign | ((exp - 1023 + 16383) as u32) << 16, frac << 11)
 }
 
 /// The nearest double of a 68881 extended value (R7), rounding half to even:

@@ -123,3 +123,31 @@ fn the_writer_declares_or_patches_sizes() {
     w.end().expect("ends");
     assert_eq!(w.finish().expect("finishes").into_inner(), VERT_FILE.to_vec());
 }
+
+/// A sink that refuses every write, as a full disk would.
+struct FullDisk;
+
+impl std::io::Write for FullDisk {
+    fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+        Err(std::io::Error::new(std::io::ErrorKind::Other, "no space left"))
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+#[test]
+fn a_failing_sink_is_an_io_error_with_its_source() {
+    use std::error::Error as _;
+    let doc = decode(&VERT_FILE, Options::default()).expect("valid");
+    let mut w = Writer::declared(FullDisk, 36, None).expect("opens");
+    let Some(Chunk::Vert(vert)) = doc.chunks.first() else { panic!("not a VERT chunk") };
+    let failed = w
+        .begin(*b"VERT", Some(1), Some(24))
+        .and_then(|()| w.record(&Record::Vert(vert.records[0].clone())))
+        .and_then(|()| w.end())
+        .and_then(|()| w.finish().map(|_| ()));
+    let err = failed.expect_err("the sink refuses");
+    assert_eq!(err.category, Category::IoError);
+    assert_eq!(err.source().map(|s| s.to_string()), Some("no space left".to_string()));
+}

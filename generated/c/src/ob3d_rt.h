@@ -1,78 +1,23 @@
-/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.1.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/runtime/c/ob3d_rt.h. */
-/* Target-generic runtime of the generated C OB3D codec.
+/* Internals of the generated C OB3D codec's runtime: not installed, not
+ * exported from the shared library.
  *
- * Hand-written and format-agnostic: the arena every document lives in, a
- * growable output buffer, the bounded big-endian reader, the float variant
- * encodings, the error record and its text, and OB3D-JSON lexis (string
- * escapes and a small JSON reader for the encode path).  Everything that
- * names a chunk or a tag is generated from the schema.  Only the C
- * standard library is used.
+ * Hand-written and format-agnostic: the bounded big-endian reader, the
+ * buffer writers, error recording, the streaming window, OB3D-JSON lexis
+ * and the small JSON reader of the encode path, PREF line parsing.
+ * Everything that names a chunk or a tag is generated from the schema.
  */
 #ifndef OB3D_RT_H
 #define OB3D_RT_H
 
-#include <stddef.h>
-#include <stdint.h>
-#include <stdio.h>
-
-#include "ob3d_errors.h"
+#include "ob3d_types.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* ------------------------------------------------------------ arena */
-
-/* All memory of a document comes from one arena and is freed in one call.
- * The structs are visible only so that the bump allocation below can be
- * inlined into the decoders; treat them as private. */
-typedef struct ob3d_block {
-    struct ob3d_block *next;
-    size_t size;
-    size_t used;
-} ob3d_block;
-
-typedef struct ob3d_arena {
-    ob3d_block *head;
-    size_t total;
-} ob3d_arena;
-
-#define OB3D_BLOCK_HEADER ((sizeof(ob3d_block) + 7u) & ~(size_t)7u)
-
-ob3d_arena *ob3d_arena_new(void);
-/* The slow path of ob3d_arena_alloc: a new block. */
-void *ob3d_arena_alloc_block(ob3d_arena *arena, size_t size);
-
-/* size bytes aligned to 8, or NULL when out of memory. */
-static inline void *ob3d_arena_alloc(ob3d_arena *arena, size_t size) {
-    size_t need = (size + 7u) & ~(size_t)7u;
-    ob3d_block *b = arena->head;
-    if (need >= size && need != 0 && b != NULL && b->size - b->used >= need) {
-        void *p = (uint8_t *)b + OB3D_BLOCK_HEADER + b->used;
-        b->used += need;
-        arena->total += need;
-        return p;
-    }
-    return ob3d_arena_alloc_block(arena, size);
-}
-/* n * size bytes with the product checked for overflow. */
-void *ob3d_arena_array(ob3d_arena *arena, size_t n, size_t size);
-void ob3d_arena_free(ob3d_arena *arena);
-/* Forget everything allocated, keeping the newest block for reuse. */
-void ob3d_arena_reset(ob3d_arena *arena);
-size_t ob3d_arena_used(const ob3d_arena *arena);
-
 /* ------------------------------------------------------------ errors */
-
-typedef struct ob3d_error {
-    ob3d_error_category category; /* OB3D_ERR_NONE when there is none */
-    int has_offset;               /* decode errors: offset is valid */
-    uint64_t offset;              /* byte offset in the input */
-    char where[256];              /* encode errors: the model or JSON path */
-    char path[128];               /* the schema path of what was being read */
-    char message[512];            /* quoted input is cut to 32 bytes, so lines fit */
-} ob3d_error;
 
 /* Record an error; returns -1 so callers can `return ob3d_fail(...)`. */
 int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, const char *path, const char *fmt,
@@ -81,6 +26,7 @@ int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, co
     __attribute__((format(printf, 5, 6)))
 #endif
     ;
+/* A model error: where is filled in by the callers (see ob3d_err_within). */
 /* A model error: where is filled in by the callers (see ob3d_err_within). */
 /* An io-error: a source or sink the system would not read or write. */
 int ob3d_fail_io(ob3d_error *err, const char *message);
@@ -92,52 +38,6 @@ int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...)
 /* Prefix the model path with an enclosing step such as "/records/3". */
 void ob3d_err_within(ob3d_error *err, const char *fmt, unsigned long index);
 void ob3d_err_within_str(ob3d_error *err, const char *segment);
-/* "category at offset N: message (path)", as every codec writes it. */
-size_t ob3d_error_format(const ob3d_error *err, char *out, size_t size);
-
-/* ------------------------------------------------------------ floats */
-
-typedef enum ob3d_encoding {
-    OB3D_ENC_IEEE_SINGLE = 1,
-    OB3D_ENC_IEEE_DOUBLE = 2,
-    OB3D_ENC_M68K_EXTENDED = 3,
-    OB3D_ENC_CHARSTRING = 4,
-    OB3D_ENC_UINT8 = 5,
-    OB3D_ENC_UINT16 = 6,
-    OB3D_ENC_UINT32 = 7
-} ob3d_encoding;
-
-/* A float value of any variant, keeping every bit.
- *   IEEE single, double, integer variants: v.bits holds the value's bits.
- *   68881 extended: v.bits is the 64-bit mantissa, aux bits 95..64
- *   (sign, 15-bit exponent, 16 spare bits).
- *   CHARSTRING: v.text and aux its length (ISO-8859-1 bytes). */
-typedef struct ob3d_float {
-    union {
-        uint64_t bits;
-        const uint8_t *text;
-    } v;
-    uint32_t aux;
-    uint8_t encoding; /* ob3d_encoding */
-} ob3d_float;
-
-/* The nearest double (extended), the number (IEEE), n (integer variants),
- * or strtod of a decimal CHARSTRING; NaN for text that is not a number. */
-double ob3d_float_value(const ob3d_float *value);
-ob3d_float ob3d_float_single(uint32_t bits);
-ob3d_float ob3d_float_double(uint64_t bits);
-ob3d_float ob3d_float_extended(uint32_t high, uint64_t mantissa);
-/* Bytes needed to encode the value, or 0 when it is invalid. */
-size_t ob3d_float_size(const ob3d_float *value);
-
-/* ------------------------------------------------------------ text */
-
-/* ISO-8859-1 bytes (R9): one byte per character, not NUL-terminated. */
-typedef struct ob3d_text {
-    uint32_t len;
-    const uint8_t *bytes;
-} ob3d_text;
-
 /* ------------------------------------------------------------ reading */
 
 /* A bounded cursor.  limit is the current chunk's end: counts are checked
@@ -221,13 +121,6 @@ int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floa
 
 /* ------------------------------------------------------------ writing */
 
-typedef struct ob3d_buf {
-    uint8_t *data;
-    size_t len;
-    size_t cap;
-    int failed; /* out of memory: further writes are dropped */
-} ob3d_buf;
-
 void ob3d_buf_put(ob3d_buf *b, const void *data, size_t n);
 void ob3d_buf_u8(ob3d_buf *b, uint8_t v);
 void ob3d_buf_u16(ob3d_buf *b, uint16_t v);
@@ -235,7 +128,6 @@ void ob3d_buf_u32(ob3d_buf *b, uint32_t v);
 void ob3d_buf_str(ob3d_buf *b, const char *s);
 void ob3d_buf_reserve(ob3d_buf *b, size_t extra);
 void ob3d_buf_patch_u32(ob3d_buf *b, size_t at, uint32_t v);
-void ob3d_buf_free(ob3d_buf *b);
 
 /* Write n float values of encoding enc; bad-model when one is of another. */
 int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uint32_t n, ob3d_error *err,
@@ -243,23 +135,7 @@ int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uin
 /* R12 on encode: the text's line count, or -1 (bad-model) when it does not end in a newline. */
 int64_t ob3d_line_count(const ob3d_text *text);
 
-/* ------------------------------------------------------------ streaming I/O */
-
-/* Where a streaming decoder reads from: any random-access byte source. */
-typedef struct ob3d_source {
-    void *ctx;
-    /* Copy n bytes from offset into buf; returns how many it could (fewer only past the end or on failure). */
-    size_t (*read_at)(void *ctx, uint64_t offset, uint8_t *buf, size_t n);
-    uint64_t size;
-    void (*close)(void *ctx); /* may be NULL */
-} ob3d_source;
-
-/* A source over bytes in memory, which must outlive it. */
-int ob3d_source_memory(const uint8_t *data, size_t len, ob3d_source *out, ob3d_error *err);
-/* A source over an open file, which stays the caller's.  A stream that
- * cannot seek (a pipe) is first copied to a tmpfile(). */
-int ob3d_source_file(FILE *f, ob3d_source *out, ob3d_error *err);
-void ob3d_source_close(ob3d_source *src);
+/* ------------------------------------------------------------ streaming window */
 
 /* The bytes [base, base + len) of a source, in a buffer that grows only as
  * far as the largest record needs. */
@@ -274,19 +150,6 @@ typedef struct ob3d_window {
 /* Make the window start at `at` and hold n bytes; -1 (err set) when out of memory or the source is short. */
 int ob3d_window_load(ob3d_window *w, uint64_t at, size_t n, ob3d_error *err);
 void ob3d_window_free(ob3d_window *w);
-
-/* Where a streaming encoder writes: append, and (when it can) patch bytes already written. */
-typedef struct ob3d_sink {
-    void *ctx;
-    uint64_t origin; /* where the writer's first byte goes, as write_at counts */
-    int (*write)(void *ctx, const uint8_t *data, size_t n);                   /* 0 when all written */
-    int (*write_at)(void *ctx, uint64_t offset, const uint8_t *data, size_t n); /* NULL: cannot seek */
-} ob3d_sink;
-
-/* A sink appending to an open file; seekable when the file is. */
-void ob3d_sink_file(FILE *f, ob3d_sink *out);
-/* A sink appending to a growable buffer (always seekable). */
-void ob3d_sink_buf(ob3d_buf *b, ob3d_sink *out);
 
 /* ------------------------------------------------------------ OB3D-JSON */
 

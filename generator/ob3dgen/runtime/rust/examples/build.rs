@@ -1,0 +1,26 @@
+//! Build a document in code and write it: a PREF chunk choosing double
+//! precision for coordinates, and one vertex.
+//!
+//! ```text
+//! cargo run --example build -- out.ob3d
+//! ```
+
+use ob3d::{Chunk, Document, Encoding, Float, Latin1, PrefChunk, Tag, VertChunk, VertPosition, VertRecord};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let path = std::env::args().nth(1).ok_or("usage: build OUT.ob3d")?;
+    let coord = |x: f64| Float::from_f64(x, Encoding::IeeeDouble).expect("every double is an IEEEDOUBLE");
+    let position = VertPosition { position: [coord(1.0), coord(-0.5), coord(2.25)] };
+    let vertex = VertRecord { tags: vec![Tag::VertPosition(Box::new(position))] };
+    let doc = Document {
+        chunks: vec![
+            Chunk::Pref(PrefChunk { prefs: Latin1(b"COORFLOAT=IEEEDOUBLE\n".to_vec()) }),
+            Chunk::Vert(VertChunk { records: vec![vertex] }),
+        ],
+        ..Document::default()
+    };
+    let bytes = ob3d::encode(&doc)?;
+    std::fs::write(&path, &bytes)?;
+    println!("{} bytes written to {path}", bytes.len());
+    Ok(())
+}
