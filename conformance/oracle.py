@@ -57,6 +57,12 @@ def _float_construct(encoding: str) -> cs.Construct:
     return {"uint8": cs.Int8ub, "uint16": cs.Int16ub, "uint32": cs.Int32ub}[encoding]
 
 
+def _count(chunk: Chunk) -> cs.Construct:
+    """A counted chunk's record count, as wide as its count_type."""
+    assert chunk.count_type is not None
+    return _INTS[chunk.count_type.size, False]
+
+
 def _eval(expr: Expr, state: dict[str, int | None], fields: Any) -> int:
     n = evaluate(expr, state, fields)
     if n is None:
@@ -102,7 +108,7 @@ class Oracle:
         self, f: Field, fields: tuple[Field, ...], floats: dict[str, cs.Construct], state: dict[str, int | None]
     ) -> cs.Construct:
         if isinstance(f.type, TagsType):
-            return TagList(self, floats, state)
+            return TagList(self, floats, state, _INTS[f.type.count_type.size, False])
         if f.length_of is not None:
             arr, k = f.length_of, f.length_factor
             return cs.Rebuild(_INTS[f.type.size, False], lambda ctx: len(ctx[arr]) // k)  # type: ignore[union-attr]
@@ -129,9 +135,9 @@ class Oracle:
     # -- decoding ----------------------------------------------------------
     def decode(self, data: bytes) -> Plain:
         form = cs.Struct(
-            "id" / cs.Const(b"FORM"),
+            "id" / cs.Const(self.schema.container.form_id.encode("latin-1")),
             "size" / cs.Int32ub,
-            "type" / cs.Const(b"OB3D"),
+            "type" / cs.Const(self.schema.container.form_type.encode("latin-1")),
             "body" / cs.Bytes(this_size_minus_4),
             cs.Terminated,
         )
@@ -171,7 +177,7 @@ class Oracle:
         state: dict[str, int | None] = {}
         rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state), state)
         whole = (
-            cs.Struct("records" / cs.PrefixedArray(cs.Int32ub, rec), cs.Terminated)
+            cs.Struct("records" / cs.PrefixedArray(_count(spec), rec), cs.Terminated)
             if spec.layout == "counted"
             else cs.Struct("record" / rec, cs.Terminated)
         )
@@ -196,7 +202,7 @@ class Oracle:
     def encode(self, doc: Plain) -> bytes:
         pref = [c for c in doc["chunks"] if c["id"] == self.schema.pref.chunk and "raw" not in c]
         floats = self.settings(pref[0][self.schema.pref.field] if pref else None)
-        body = b"OB3D"
+        body = self.schema.container.form_type.encode("latin-1")
         known = {c.name: c for c in self.schema.chunks}
         for c in doc["chunks"]:
             if "raw" in c:
@@ -206,11 +212,11 @@ class Oracle:
                 state: dict[str, int | None] = {}
                 rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state), state)
                 if spec.layout == "counted":
-                    data = cs.PrefixedArray(cs.Int32ub, rec).build(c["records"])
+                    data = cs.PrefixedArray(_count(spec), rec).build(c["records"])
                 else:
                     data = rec.build({k: v for k, v in c.items() if k != "id"})
             body += c["id"].encode("latin-1") + struct.pack(">I", len(data)) + data + b"\0" * (len(data) % 2)
-        return b"FORM" + struct.pack(">I", len(body)) + body
+        return self.schema.container.form_id.encode("latin-1") + struct.pack(">I", len(body)) + body
 
 
 def this_size_minus_4(ctx: Any) -> int:
@@ -253,11 +259,14 @@ class RecordWithState(cs.Subconstruct):  # type: ignore[misc]
 class TagList(cs.Construct):  # type: ignore[misc]
     """``ULONG numtags`` then tags; each tag's layout depends on the state so far."""
 
-    def __init__(self, oracle: Oracle, floats: dict[str, cs.Construct], state: dict[str, int | None]) -> None:
+    def __init__(
+        self, oracle: Oracle, floats: dict[str, cs.Construct], state: dict[str, int | None], count: cs.Construct
+    ) -> None:
         super().__init__()
         self.oracle = oracle
         self.floats = floats
         self.state = state
+        self.count = count  # the tag count, as wide as the schema's count_type says
 
     def _record_state(self, context: Any) -> None:
         for var in self.oracle.schema.state:
@@ -271,7 +280,7 @@ class TagList(cs.Construct):  # type: ignore[misc]
 
     def _parse(self, stream: Any, context: Any, path: str) -> Any:
         self._record_state(context)
-        n = cs.Int32ub._parsereport(stream, context, path)
+        n = self.count._parsereport(stream, context, path)
         tags = []
         for _ in range(n):
             value = cs.Int32ub._parsereport(stream, context, path)
@@ -287,7 +296,7 @@ class TagList(cs.Construct):  # type: ignore[misc]
 
     def _build(self, obj: Any, stream: Any, context: Any, path: str) -> Any:
         self._record_state(context)
-        cs.Int32ub._build(len(obj), stream, context, path)
+        self.count._build(len(obj), stream, context, path)
         for item in obj:
             tag = self.oracle.tag_by_name[item["tag"]]
             cs.Int32ub._build(tag.value, stream, context, path)

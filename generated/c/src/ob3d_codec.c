@@ -1398,10 +1398,36 @@ static int d_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st
     return 0;
 }
 
+/* A tag list: its count, count_size bytes wide as the schema gives this field, then the tags. */
+/* A count of 1, 2 or 4 bytes (the schema's count_type), read into a uint32_t. */
+static int rd_count(ob3d_reader *r, unsigned size, uint32_t *out, const char *path) {
+    uint8_t u8 = 0;
+    uint16_t u16 = 0;
+    int rc;
+    if (size == 4u) return ob3d_rd_u32(r, out, path);
+    rc = size == 2u ? ob3d_rd_u16(r, &u16, path) : ob3d_rd_u8(r, &u8, path);
+    *out = size == 2u ? u16 : u8;
+    return rc;
+}
+
+/* The largest count a count field of size bytes holds. */
+static uint32_t count_max(unsigned size) { return size >= 4u ? 0xFFFFFFFFu : (uint32_t)((1u << (8u * size)) - 1u); }
+
+/* A count written size bytes wide; bad-model at field when it does not fit. */
+static int wr_count(ob3d_buf *b, uint64_t n, unsigned size, const char *field, ob3d_error *err) {
+    if (size < 8u && n >> (8u * size) != 0) {
+        return ob3d_fail_model(err, field, "%llu does not fit in %u bits unsigned", (unsigned long long)n, 8u * size);
+    }
+    if (size == 4u) ob3d_buf_u32(b, (uint32_t)n);
+    else if (size == 2u) ob3d_buf_u16(b, (uint16_t)n);
+    else ob3d_buf_u8(b, (uint8_t)n);
+    return 0;
+}
+
 static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t i, ob3d_tags *out,
-                  const char *path) {
+                  const char *path, unsigned count_size) {
     uint32_t n = 0, k;
-    if (ob3d_rd_u32(r, &n, path) != 0) return -1;
+    if (rd_count(r, count_size, &n, path) != 0) return -1;
     if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
     out->count = n;
     out->items = (ob3d_tag *)ob3d_arena_array(r->arena, n ? n : 1u, sizeof(ob3d_tag));
@@ -1785,7 +1811,7 @@ static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.macr = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/MACR/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0)
             return -1;
         c->count = count;
@@ -1818,7 +1844,7 @@ static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.sbas = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/SBAS/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0)
             return -1;
         c->count = count;
@@ -1853,7 +1879,7 @@ static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.trgb = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/TRGB/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0)
             return -1;
         c->count = count;
@@ -1875,7 +1901,7 @@ static int dr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -1887,7 +1913,7 @@ static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.vert = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/VERT/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0)
             return -1;
         c->count = count;
@@ -1914,7 +1940,7 @@ static int dr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record *rec
         if (ob3d_rd_u32s(r, 2u, &tmp, "/chunks/EDGE/record/0") != 0) return -1;
         memcpy(rec->points, tmp, sizeof rec->points);
     }
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1", 4u) != 0) return -1;
     return 0;
 }
 
@@ -1926,7 +1952,7 @@ static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.edge = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/EDGE/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0)
             return -1;
         c->count = count;
@@ -1955,7 +1981,7 @@ static int dr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record *rec
     if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
     rec->points_count = (uint32_t)((uint64_t)l_numpts);
     if (ob3d_rd_u32s(r, rec->points_count, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2", 4u) != 0) return -1;
     return 0;
 }
 
@@ -1967,7 +1993,7 @@ static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.spln = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/SPLN/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0)
             return -1;
         c->count = count;
@@ -1989,7 +2015,7 @@ static int dr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2001,7 +2027,7 @@ static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.prim = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/PRIM/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0)
             return -1;
         c->count = count;
@@ -2023,7 +2049,7 @@ static int dr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2035,7 +2061,7 @@ static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.hier = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/HIER/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0)
             return -1;
         c->count = count;
@@ -2057,7 +2083,7 @@ static int dr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2069,7 +2095,7 @@ static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.attr = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/ATTR/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0)
             return -1;
         c->count = count;
@@ -2094,7 +2120,7 @@ static int dr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record *rec
     state_init(st);
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
     if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2106,7 +2132,7 @@ static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.txtr = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/TXTR/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0)
             return -1;
         c->count = count;
@@ -2132,7 +2158,7 @@ static int dc_back(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         rec_state *st = &state;
         const uint32_t i = 0;
         state_init(st);
-        if (d_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0") != 0) return -1;
+        if (d_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0", 4u) != 0) return -1;
     }
     return end_check(r, "/chunks/BACK");
 }
@@ -2144,7 +2170,7 @@ static int dr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2156,7 +2182,7 @@ static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.obsv = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/OBSV/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0)
             return -1;
         c->count = count;
@@ -2178,7 +2204,7 @@ static int dr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record *rec
     (void)s;
     (void)i;
     state_init(st);
-    if (d_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0") != 0) return -1;
+    if (d_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -2190,7 +2216,7 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.disp = c;
     {
         uint32_t count = 0, i;
-        if (ob3d_rd_u32(r, &count, "/chunks/DISP/count") != 0) return -1;
+        if (rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0)
             return -1;
         c->count = count;
@@ -2547,6 +2573,7 @@ static int decode_record(ob3d_chunk_kind kind, ob3d_reader *r, const ob3d_settin
 
 typedef struct counted_info {
     ob3d_chunk_kind kind;
+    unsigned count_size; /* bytes of its record count, the schema's count_type */
     size_t record_size;
     size_t min_size;
     const char *path;
@@ -2555,18 +2582,18 @@ typedef struct counted_info {
 } counted_info;
 
 static const counted_info counted_table[] = {
-    {OB3D_CHUNK_MACR, sizeof(ob3d_macr_record), 8u, "/chunks/MACR", "/chunks/MACR/count", "NumMacros"},
-    {OB3D_CHUNK_SBAS, sizeof(ob3d_sbas_record), 36u, "/chunks/SBAS", "/chunks/SBAS/count", "NumSBASes"},
-    {OB3D_CHUNK_TRGB, sizeof(ob3d_trgb_record), 2u, "/chunks/TRGB", "/chunks/TRGB/count", "NumTRGBs"},
-    {OB3D_CHUNK_VERT, sizeof(ob3d_vert_record), 4u, "/chunks/VERT", "/chunks/VERT/count", "NumVERTs"},
-    {OB3D_CHUNK_EDGE, sizeof(ob3d_edge_record), 12u, "/chunks/EDGE", "/chunks/EDGE/count", "NumEDGEs"},
-    {OB3D_CHUNK_SPLN, sizeof(ob3d_spln_record), 8u, "/chunks/SPLN", "/chunks/SPLN/count", "NumSPLNs"},
-    {OB3D_CHUNK_PRIM, sizeof(ob3d_prim_record), 4u, "/chunks/PRIM", "/chunks/PRIM/count", "NumPRIMs"},
-    {OB3D_CHUNK_HIER, sizeof(ob3d_hier_record), 4u, "/chunks/HIER", "/chunks/HIER/count", "NumHiers"},
-    {OB3D_CHUNK_ATTR, sizeof(ob3d_attr_record), 4u, "/chunks/ATTR", "/chunks/ATTR/count", "NumATTRs"},
-    {OB3D_CHUNK_TXTR, sizeof(ob3d_txtr_record), 6u, "/chunks/TXTR", "/chunks/TXTR/count", "NumTXTRs"},
-    {OB3D_CHUNK_OBSV, sizeof(ob3d_obsv_record), 4u, "/chunks/OBSV", "/chunks/OBSV/count", "NumOBSVs"},
-    {OB3D_CHUNK_DISP, sizeof(ob3d_disp_record), 4u, "/chunks/DISP", "/chunks/DISP/count", "NumDisps"},
+    {OB3D_CHUNK_MACR, 4u, sizeof(ob3d_macr_record), 8u, "/chunks/MACR", "/chunks/MACR/count", "NumMacros"},
+    {OB3D_CHUNK_SBAS, 4u, sizeof(ob3d_sbas_record), 36u, "/chunks/SBAS", "/chunks/SBAS/count", "NumSBASes"},
+    {OB3D_CHUNK_TRGB, 4u, sizeof(ob3d_trgb_record), 2u, "/chunks/TRGB", "/chunks/TRGB/count", "NumTRGBs"},
+    {OB3D_CHUNK_VERT, 4u, sizeof(ob3d_vert_record), 4u, "/chunks/VERT", "/chunks/VERT/count", "NumVERTs"},
+    {OB3D_CHUNK_EDGE, 4u, sizeof(ob3d_edge_record), 12u, "/chunks/EDGE", "/chunks/EDGE/count", "NumEDGEs"},
+    {OB3D_CHUNK_SPLN, 4u, sizeof(ob3d_spln_record), 8u, "/chunks/SPLN", "/chunks/SPLN/count", "NumSPLNs"},
+    {OB3D_CHUNK_PRIM, 4u, sizeof(ob3d_prim_record), 4u, "/chunks/PRIM", "/chunks/PRIM/count", "NumPRIMs"},
+    {OB3D_CHUNK_HIER, 4u, sizeof(ob3d_hier_record), 4u, "/chunks/HIER", "/chunks/HIER/count", "NumHiers"},
+    {OB3D_CHUNK_ATTR, 4u, sizeof(ob3d_attr_record), 4u, "/chunks/ATTR", "/chunks/ATTR/count", "NumATTRs"},
+    {OB3D_CHUNK_TXTR, 4u, sizeof(ob3d_txtr_record), 6u, "/chunks/TXTR", "/chunks/TXTR/count", "NumTXTRs"},
+    {OB3D_CHUNK_OBSV, 4u, sizeof(ob3d_obsv_record), 4u, "/chunks/OBSV", "/chunks/OBSV/count", "NumOBSVs"},
+    {OB3D_CHUNK_DISP, 4u, sizeof(ob3d_disp_record), 4u, "/chunks/DISP", "/chunks/DISP/count", "NumDisps"},
 };
 
 static const counted_info *counted_of(ob3d_chunk_kind kind) {
@@ -2824,11 +2851,11 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
         size_t want = size < OB3D_STREAM_WINDOW ? size : OB3D_STREAM_WINDOW;
         if (ob3d_window_load(&st->win, body, want, err) != 0) return stream_fail(st, err);
         window_reader(st, body, body + size, &r, err);
-        if (ob3d_rd_u32(&r, &st->count, st->counted->count_path) != 0 ||
+        if (rd_count(&r, st->counted->count_size, &st->count, st->counted->count_path) != 0 ||
             ob3d_rd_check_count(&r, st->count, st->counted->min_size, st->counted->path, st->counted->count_name) != 0)
             return window_fail(st, err);
         st->next_record = 0;
-        st->rec_pos = body + 4;
+        st->rec_pos = body + st->counted->count_size;
         st->body_end = body + size;
         item->records = st->count;
         return 1;
@@ -3878,10 +3905,11 @@ static int e_txtr_bump_map(ob3d_buf *b, const struct ob3d_txtr_bump_map *v, cons
     return 0;
 }
 
-static int e_tags(ob3d_buf *b, const ob3d_tags *tags, const ob3d_settings *s, rec_state *st, ob3d_error *err) {
+static int e_tags(ob3d_buf *b, const ob3d_tags *tags, const ob3d_settings *s, rec_state *st, unsigned count_size,
+                  ob3d_error *err) {
     uint32_t k;
     if (tags->count != 0 && tags->items == NULL) return ob3d_fail_model(err, "tags", "tags missing");
-    ob3d_buf_u32(b, tags->count);
+    if (wr_count(b, tags->count, count_size, "tags", err) != 0) return -1;
     for (k = 0; k < tags->count; k++) {
         const ob3d_tag *t = &tags->items[k];
         int rc = 0;
@@ -4452,7 +4480,7 @@ static int ec_macr(ob3d_buf *b, const ob3d_macr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_macr_record *rec = &c->records[i];
         if (er_macr(b, rec, s, NULL, err) != 0) {
@@ -4478,7 +4506,7 @@ static int ec_sbas(ob3d_buf *b, const ob3d_sbas_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_sbas_record *rec = &c->records[i];
         if (er_sbas(b, rec, s, NULL, err) != 0) {
@@ -4509,7 +4537,7 @@ static int ec_trgb(ob3d_buf *b, const ob3d_trgb_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_trgb_record *rec = &c->records[i];
         if (er_trgb(b, rec, s, NULL, err) != 0) {
@@ -4525,7 +4553,7 @@ static int er_vert(ob3d_buf *b, const ob3d_vert_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4533,7 +4561,7 @@ static int ec_vert(ob3d_buf *b, const ob3d_vert_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_vert_record *rec = &c->records[i];
         rec_state state;
@@ -4556,7 +4584,7 @@ static int er_edge(ob3d_buf *b, const ob3d_edge_record *rec, const ob3d_settings
         uint32_t k;
         for (k = 0; k < 2u; k++) ob3d_buf_u32(b, (uint32_t)rec->points[k]);
     }
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4564,7 +4592,7 @@ static int ec_edge(ob3d_buf *b, const ob3d_edge_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_edge_record *rec = &c->records[i];
         rec_state state;
@@ -4594,7 +4622,7 @@ static int er_spln(ob3d_buf *b, const ob3d_spln_record *rec, const ob3d_settings
         uint32_t k;
         for (k = 0; k < rec->points_count; k++) ob3d_buf_u32(b, (uint32_t)rec->points[k]);
     }
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4602,7 +4630,7 @@ static int ec_spln(ob3d_buf *b, const ob3d_spln_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_spln_record *rec = &c->records[i];
         rec_state state;
@@ -4621,7 +4649,7 @@ static int er_prim(ob3d_buf *b, const ob3d_prim_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4629,7 +4657,7 @@ static int ec_prim(ob3d_buf *b, const ob3d_prim_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_prim_record *rec = &c->records[i];
         rec_state state;
@@ -4648,7 +4676,7 @@ static int er_hier(ob3d_buf *b, const ob3d_hier_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4656,7 +4684,7 @@ static int ec_hier(ob3d_buf *b, const ob3d_hier_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_hier_record *rec = &c->records[i];
         rec_state state;
@@ -4675,7 +4703,7 @@ static int er_attr(ob3d_buf *b, const ob3d_attr_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4683,7 +4711,7 @@ static int ec_attr(ob3d_buf *b, const ob3d_attr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_attr_record *rec = &c->records[i];
         rec_state state;
@@ -4708,7 +4736,7 @@ static int er_txtr(ob3d_buf *b, const ob3d_txtr_record *rec, const ob3d_settings
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, rec->name.bytes, rec->name.len);
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4716,7 +4744,7 @@ static int ec_txtr(ob3d_buf *b, const ob3d_txtr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_txtr_record *rec = &c->records[i];
         rec_state state;
@@ -4735,7 +4763,7 @@ static int ec_back(ob3d_buf *b, const ob3d_back_chunk *c, const ob3d_settings *s
     rec_state state;
     rec_state *st = &state;
     state_init(st);
-    if (e_tags(b, &c->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &c->tags, s, st, 4u, err) != 0) return -1;
     (void)err;
     return 0;
 }
@@ -4745,7 +4773,7 @@ static int er_obsv(ob3d_buf *b, const ob3d_obsv_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4753,7 +4781,7 @@ static int ec_obsv(ob3d_buf *b, const ob3d_obsv_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_obsv_record *rec = &c->records[i];
         rec_state state;
@@ -4772,7 +4800,7 @@ static int er_disp(ob3d_buf *b, const ob3d_disp_record *rec, const ob3d_settings
     (void)s;
     (void)st;
     (void)err;
-    if (e_tags(b, &rec->tags, s, st, err) != 0) return -1;
+    if (e_tags(b, &rec->tags, s, st, 4u, err) != 0) return -1;
     return 0;
 }
 
@@ -4780,7 +4808,7 @@ static int ec_disp(ob3d_buf *b, const ob3d_disp_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    ob3d_buf_u32(b, c->count);
+    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_disp_record *rec = &c->records[i];
         rec_state state;
@@ -5059,21 +5087,24 @@ static int writer_flush(ob3d_writer *w, size_t threshold, ob3d_error *err) {
 }
 
 /* Put a size or count at a place already written, in the buffer or through the sink. */
-static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err) {
+/* Patch the n-byte (1, 2 or 4) big-endian value at `at`, in the buffer or in the sink. */
+static int writer_patch_n(ob3d_writer *w, uint64_t at, uint32_t v, unsigned n, ob3d_error *err) {
     uint8_t p[4];
+    unsigned k;
+    for (k = 0; k < n; k++) p[k] = (uint8_t)(v >> (8u * (n - 1u - k)));
     if (at >= w->flushed) {
-        ob3d_buf_patch_u32(&w->buf, (size_t)(at - w->flushed), v);
+        memcpy(w->buf.data + (size_t)(at - w->flushed), p, n);
         return 0;
     }
-    p[0] = (uint8_t)(v >> 24);
-    p[1] = (uint8_t)(v >> 16);
-    p[2] = (uint8_t)(v >> 8);
-    p[3] = (uint8_t)v;
-    if (w->sink.write_at == NULL || w->sink.write_at(w->sink.ctx, w->sink.origin + at, p, 4) != 0) {
+    if (w->sink.write_at == NULL || w->sink.write_at(w->sink.ctx, w->sink.origin + at, p, n) != 0) {
         ob3d_fail_io(err, "the sink failed while patching a size");
         return writer_fail(w, err);
     }
     return 0;
+}
+
+static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err) {
+    return writer_patch_n(w, at, v, 4u, err);
 }
 
 static int writer_usable(ob3d_writer *w, int in_records, ob3d_error *err) {
@@ -5165,8 +5196,11 @@ int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint
         ob3d_fail_model(err, NULL, "not a chunk of records");
     } else if ((count == OB3D_UNKNOWN || size == OB3D_UNKNOWN) && w->sink.write_at == NULL) {
         ob3d_fail_model(err, NULL, "a sink that cannot seek needs the chunk's size and count beforehand");
-    } else if ((count != OB3D_UNKNOWN && count > 0xFFFFFFFFu) || (size != OB3D_UNKNOWN && size > 0xFFFFFFFFu)) {
-        ob3d_fail_model(err, NULL, "a declared count or size beyond 2^32-1");
+    } else if (size != OB3D_UNKNOWN && size > 0xFFFFFFFFu) {
+        ob3d_fail_model(err, NULL, "a declared size beyond 2^32-1");
+    } else if (count != OB3D_UNKNOWN && count > count_max(w->counted->count_size)) {
+        ob3d_fail_model(err, NULL, "a declared count beyond %lu, what the count field holds",
+                        (unsigned long)count_max(w->counted->count_size));
     }
     if (err->category != OB3D_ERR_NONE) {
         w->counted = NULL;
@@ -5179,7 +5213,7 @@ int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint
     w->records = 0;
     ob3d_buf_put(&w->buf, entry_by_kind(kind)->id, 4); /* counted_of found it: a chunk of the schema */
     ob3d_buf_u32(&w->buf, size == OB3D_UNKNOWN ? 0u : (uint32_t)size);
-    ob3d_buf_u32(&w->buf, count == OB3D_UNKNOWN ? 0u : (uint32_t)count);
+    wr_count(&w->buf, count == OB3D_UNKNOWN ? 0u : count, w->counted->count_size, "records", err); /* fits: checked */
     return writer_flush(w, OB3D_WRITER_FLUSH, err);
 }
 
@@ -5188,8 +5222,8 @@ int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err) {
     if (writer_usable(w, 1, err) != 0) return -1;
     if (w->count_declared != OB3D_UNKNOWN && w->records >= w->count_declared) {
         ob3d_fail_model(err, NULL, "more records than the %lu declared", (unsigned long)w->count_declared);
-    } else if (w->records == 0xFFFFFFFFu) {
-        ob3d_fail_model(err, NULL, "a chunk holds at most 2^32-1 records");
+    } else if (w->records == count_max(w->counted->count_size)) {
+        ob3d_fail_model(err, NULL, "a chunk holds at most %lu records", (unsigned long)count_max(w->counted->count_size));
     } else {
         at = w->buf.len;
         if (encode_record(w->counted->kind, &w->buf, record, &w->settings, err) != 0) {
@@ -5223,7 +5257,9 @@ int ob3d_writer_end(ob3d_writer *w, ob3d_error *err) {
         return writer_fail(w, err);
     }
     if (w->size_declared == OB3D_UNKNOWN && writer_patch(w, w->chunk_at + 4, (uint32_t)size, err) != 0) return -1;
-    if (w->count_declared == OB3D_UNKNOWN && writer_patch(w, w->chunk_at + 8, w->records, err) != 0) return -1;
+    if (w->count_declared == OB3D_UNKNOWN &&
+        writer_patch_n(w, w->chunk_at + 8, w->records, w->counted->count_size, err) != 0)
+        return -1;
     if (size & 1u) ob3d_buf_u8(&w->buf, 0);
     w->counted = NULL;
     w->chunks++;

@@ -1748,8 +1748,9 @@ _TAG_ENCODERS: dict[type, Callable[[bytearray, Any, Settings, _State], None]] = 
 }
 
 
-def _d_tags(r: Reader, s: Settings, st: _State, i: int, path: str) -> list[Tag]:
-    n = r.read_int(4, False, path)
+def _d_tags(r: Reader, s: Settings, st: _State, i: int, path: str, count_size: int) -> list[Tag]:
+    """A tag list: its count (of the width the schema gives this field), then the tags."""
+    n = r.read_int(count_size, False, path)
     r.check_count(n, 4, path, "numtags")
     tags: list[Tag] = []
     append = tags.append
@@ -1765,10 +1766,10 @@ def _d_tags(r: Reader, s: Settings, st: _State, i: int, path: str) -> list[Tag]:
     return tags
 
 
-def _e_tags(out: bytearray, tags: list[Tag], s: Settings, st: _State) -> None:
+def _e_tags(out: bytearray, tags: list[Tag], s: Settings, st: _State, count_size: int) -> None:
     if not isinstance(tags, list):
         raise ModelProblem("tags must be a list", "tags")
-    put_int(out, len(tags), 4, False, "tags")
+    put_int(out, len(tags), count_size, False, "tags")
     for j, t in enumerate(tags):
         try:
             enc = _TAG_ENCODERS.get(type(t))
@@ -1934,7 +1935,7 @@ def _e_trgb(out: bytearray, c: TrgbChunk, s: Settings) -> None:
 
 def _dr_vert(r: Reader, s: Settings, i: int) -> VertRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/VERT/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/VERT/record/0', 4)
     return VertRecord(v_tags)
 
 
@@ -1951,7 +1952,7 @@ def _er_vert(out: bytearray, t: VertRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not VertRecord:
         raise ModelProblem(f"a {type(t).__name__} where a VertRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_vert(out: bytearray, c: VertChunk, s: Settings) -> None:
@@ -1969,7 +1970,7 @@ def _e_vert(out: bytearray, c: VertChunk, s: Settings) -> None:
 def _dr_edge(r: Reader, s: Settings, i: int) -> EdgeRecord:
     st = _State()
     v_points = r.ints(4, False, 2, '/chunks/EDGE/record/0')
-    v_tags = _d_tags(r, s, st, i, '/chunks/EDGE/record/1')
+    v_tags = _d_tags(r, s, st, i, '/chunks/EDGE/record/1', 4)
     return EdgeRecord(v_points, v_tags)
 
 
@@ -1988,7 +1989,7 @@ def _er_edge(out: bytearray, t: EdgeRecord, s: Settings) -> None:
         raise ModelProblem(f"a {type(t).__name__} where a EdgeRecord belongs")
     need_len(t.points, 2, 'points')
     put_ints(out, t.points, 4, False, 'points')
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_edge(out: bytearray, c: EdgeChunk, s: Settings) -> None:
@@ -2009,7 +2010,7 @@ def _dr_spln(r: Reader, s: Settings, i: int) -> SplnRecord:
     st.spln_numpts = v_numpts
     r.check_count(v_numpts, 4, '/chunks/SPLN/record/1', 'points')
     v_points = r.ints(4, False, v_numpts, '/chunks/SPLN/record/1')
-    v_tags = _d_tags(r, s, st, i, '/chunks/SPLN/record/2')
+    v_tags = _d_tags(r, s, st, i, '/chunks/SPLN/record/2', 4)
     return SplnRecord(v_points, v_tags)
 
 
@@ -2032,7 +2033,7 @@ def _er_spln(out: bytearray, t: SplnRecord, s: Settings) -> None:
     put_int(out, v_numpts, 4, False, 'numpts')
     st.spln_numpts = v_numpts
     put_ints(out, t.points, 4, False, 'points')
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_spln(out: bytearray, c: SplnChunk, s: Settings) -> None:
@@ -2049,7 +2050,7 @@ def _e_spln(out: bytearray, c: SplnChunk, s: Settings) -> None:
 
 def _dr_prim(r: Reader, s: Settings, i: int) -> PrimRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/PRIM/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/PRIM/record/0', 4)
     return PrimRecord(v_tags)
 
 
@@ -2066,7 +2067,7 @@ def _er_prim(out: bytearray, t: PrimRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not PrimRecord:
         raise ModelProblem(f"a {type(t).__name__} where a PrimRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_prim(out: bytearray, c: PrimChunk, s: Settings) -> None:
@@ -2083,7 +2084,7 @@ def _e_prim(out: bytearray, c: PrimChunk, s: Settings) -> None:
 
 def _dr_hier(r: Reader, s: Settings, i: int) -> HierRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/HIER/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/HIER/record/0', 4)
     return HierRecord(v_tags)
 
 
@@ -2100,7 +2101,7 @@ def _er_hier(out: bytearray, t: HierRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not HierRecord:
         raise ModelProblem(f"a {type(t).__name__} where a HierRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_hier(out: bytearray, c: HierChunk, s: Settings) -> None:
@@ -2117,7 +2118,7 @@ def _e_hier(out: bytearray, c: HierChunk, s: Settings) -> None:
 
 def _dr_attr(r: Reader, s: Settings, i: int) -> AttrRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/ATTR/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/ATTR/record/0', 4)
     return AttrRecord(v_tags)
 
 
@@ -2134,7 +2135,7 @@ def _er_attr(out: bytearray, t: AttrRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not AttrRecord:
         raise ModelProblem(f"a {type(t).__name__} where a AttrRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_attr(out: bytearray, c: AttrChunk, s: Settings) -> None:
@@ -2153,7 +2154,7 @@ def _dr_txtr(r: Reader, s: Settings, i: int) -> TxtrRecord:
     st = _State()
     v_namelen = r.read_int(2, False, '/chunks/TXTR/record/0')
     v_name = r.text(v_namelen, '/chunks/TXTR/record/1')
-    v_tags = _d_tags(r, s, st, i, '/chunks/TXTR/record/2')
+    v_tags = _d_tags(r, s, st, i, '/chunks/TXTR/record/2', 4)
     return TxtrRecord(v_name, v_tags)
 
 
@@ -2175,7 +2176,7 @@ def _er_txtr(out: bytearray, t: TxtrRecord, s: Settings) -> None:
         raise ModelProblem('too long for its UWORD length', 'name')
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_txtr(out: bytearray, c: TxtrChunk, s: Settings) -> None:
@@ -2193,7 +2194,7 @@ def _e_txtr(out: bytearray, c: TxtrChunk, s: Settings) -> None:
 def _d_back(r: Reader, s: Settings) -> BackChunk:
     st = _State()
     i = 0
-    v_tags = _d_tags(r, s, st, i, '/chunks/BACK/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/BACK/record/0', 4)
     _end(r, "/chunks/BACK")
     return BackChunk(v_tags)
 
@@ -2201,12 +2202,12 @@ def _d_back(r: Reader, s: Settings) -> BackChunk:
 def _e_back(out: bytearray, c: BackChunk, s: Settings) -> None:
     st = _State()
     t = c
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _dr_obsv(r: Reader, s: Settings, i: int) -> ObsvRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/OBSV/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/OBSV/record/0', 4)
     return ObsvRecord(v_tags)
 
 
@@ -2223,7 +2224,7 @@ def _er_obsv(out: bytearray, t: ObsvRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not ObsvRecord:
         raise ModelProblem(f"a {type(t).__name__} where a ObsvRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_obsv(out: bytearray, c: ObsvChunk, s: Settings) -> None:
@@ -2240,7 +2241,7 @@ def _e_obsv(out: bytearray, c: ObsvChunk, s: Settings) -> None:
 
 def _dr_disp(r: Reader, s: Settings, i: int) -> DispRecord:
     st = _State()
-    v_tags = _d_tags(r, s, st, i, '/chunks/DISP/record/0')
+    v_tags = _d_tags(r, s, st, i, '/chunks/DISP/record/0', 4)
     return DispRecord(v_tags)
 
 
@@ -2257,7 +2258,7 @@ def _er_disp(out: bytearray, t: DispRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not DispRecord:
         raise ModelProblem(f"a {type(t).__name__} where a DispRecord belongs")
-    _e_tags(out, t.tags, s, st)
+    _e_tags(out, t.tags, s, st, 4)
 
 
 def _e_disp(out: bytearray, c: DispChunk, s: Settings) -> None:
@@ -2707,6 +2708,7 @@ class Writer:
         # the chunk of records being written
         self._open: tuple[Callable[[bytearray, Any, Settings], None], int, int | None, int | None] | None = None
         self._records = 0
+        self._count_width = 4
 
     def __enter__(self) -> Writer:
         return self
@@ -2737,14 +2739,16 @@ class Writer:
             self._flushed += len(self._buf)
             self._buf = bytearray()
 
-    def _patch(self, at: int, value: int) -> None:
+    def _patch(self, at: int, value: int, width: int = 4) -> None:
+        """Patch a big-endian value already written: a size, or a count of its schema width."""
+        data = value.to_bytes(width, "big")
         if at >= self._flushed:
-            _U32.pack_into(self._buf, at - self._flushed, value)
+            self._buf[at - self._flushed : at - self._flushed + width] = data
             return
         assert self._origin is not None
         back = self._dest.tell()
         self._dest.seek(self._origin + at)
-        self._dest.write(_U32.pack(value))
+        self._dest.write(data)
         self._dest.seek(back)
 
     def chunk(self, chunk: Chunk) -> None:
@@ -2773,11 +2777,16 @@ class Writer:
             fail_model(path, f"{chunk_id!r} is not a chunk of records")
         if (count is None or size is None) and self._origin is None:
             fail_model(path, "a destination that cannot seek needs the chunk's size and count beforehand")
-        if (count is not None and not 0 <= count <= 0xFFFFFFFF) or (size is not None and not 0 <= size <= 0xFFFFFFFF):
-            fail_model(path, "a declared count or size beyond 2^32-1")
+        width = entry[0]
+        count_max = (1 << (8 * width)) - 1
+        if size is not None and not 0 <= size <= 0xFFFFFFFF:
+            fail_model(path, "a declared size beyond 2^32-1")
+        if count is not None and not 0 <= count <= count_max:
+            fail_model(path, f"a declared count beyond {count_max}, what the count field holds")
         self._open = (entry[1], self._flushed + len(self._buf), count, size)
+        self._count_width = width
         self._records = 0
-        self._buf += chunk_id.encode("latin-1") + _U32.pack(size or 0) + _U32.pack(count or 0)
+        self._buf += chunk_id.encode("latin-1") + _U32.pack(size or 0) + (count or 0).to_bytes(width, "big")
         self._flush()
 
     def record(self, record: Any) -> None:
@@ -2788,6 +2797,9 @@ class Writer:
         path = f"/chunks/{self._chunks}"
         if count is not None and self._records >= count:
             fail_model(path, f"more records than the {count} declared")
+        count_max = (1 << (8 * self._count_width)) - 1
+        if self._records == count_max:
+            fail_model(path, f"a chunk holds at most {count_max} records")
         start = len(self._buf)
         try:
             encode_record(self._buf, record, self._settings)
@@ -2814,7 +2826,7 @@ class Writer:
         if declared is None:
             self._patch(at + 4, size)
         if count is None:
-            self._patch(at + 8, self._records)
+            self._patch(at + 8, self._records, self._count_width)
         if size & 1:
             self._buf.append(0)
         self._open = None

@@ -9,7 +9,7 @@
 use crate::errors::Category;
 use crate::model::*;
 use crate::runtime::{
-    fail, line_count, pref_lookup, show_value, write_floats, Encoding, Error, Latin1, Problem, Reader,
+    fail, line_count, pref_lookup, put_count, show_value, write_floats, Encoding, Error, Latin1, Problem, Reader,
 };
 
 /// Decoding options.
@@ -854,8 +854,16 @@ fn d_txtr_bump_map(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<
     Ok(Tag::TxtrBumpMap(Box::new(TxtrBumpMap { minheight: f_minheight, maxheight: f_maxheight })))
 }
 
-fn d_tags(r: &mut Reader<'_>, s: &Settings, st: &mut State, i: u32, path: &str) -> Result<Vec<Tag>, Error> {
-    let n = r.u32(path)?;
+/// A tag list: its count, `count_size` bytes wide as the schema gives this field, then the tags.
+fn d_tags(
+    r: &mut Reader<'_>,
+    s: &Settings,
+    st: &mut State,
+    i: u32,
+    path: &str,
+    count_size: usize,
+) -> Result<Vec<Tag>, Error> {
+    let n = r.count(count_size, path)?;
     r.check_count(u64::from(n), 4, path, "numtags")?;
     let mut tags = Vec::with_capacity(n as usize);
     for _ in 0..n {
@@ -1015,7 +1023,7 @@ fn dr_macr(r: &mut Reader<'_>, _s: &Settings, _i: u32) -> Result<MacrRecord, Err
 }
 
 fn dc_macr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/MACR/count")?;
+    let count = r.count(4, "/chunks/MACR/count")?;
     r.check_count(u64::from(count), 8, "/chunks/MACR", "NumMacros")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1034,7 +1042,7 @@ fn dr_sbas(r: &mut Reader<'_>, s: &Settings, _i: u32) -> Result<SbasRecord, Erro
 }
 
 fn dc_sbas(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/SBAS/count")?;
+    let count = r.count(4, "/chunks/SBAS/count")?;
     r.check_count(u64::from(count), 36, "/chunks/SBAS", "NumSBASes")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1054,7 +1062,7 @@ fn dr_trgb(r: &mut Reader<'_>, s: &Settings, _i: u32) -> Result<TrgbRecord, Erro
 }
 
 fn dc_trgb(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/TRGB/count")?;
+    let count = r.count(4, "/chunks/TRGB/count")?;
     r.check_count(u64::from(count), 2, "/chunks/TRGB", "NumTRGBs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1067,12 +1075,12 @@ fn dc_trgb(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One VERT record, `i` of its chunk.
 fn dr_vert(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<VertRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/VERT/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/VERT/record/0", 4)?;
     Ok(VertRecord { tags: f_tags })
 }
 
 fn dc_vert(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/VERT/count")?;
+    let count = r.count(4, "/chunks/VERT/count")?;
     r.check_count(u64::from(count), 4, "/chunks/VERT", "NumVERTs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1089,12 +1097,12 @@ fn dr_edge(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<EdgeRecord, Error
         let list = r.u32s(2, "/chunks/EDGE/record/0")?;
         r.int_array(list)
     };
-    let f_tags = d_tags(r, s, st, i, "/chunks/EDGE/record/1")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/EDGE/record/1", 4)?;
     Ok(EdgeRecord { points: f_points, tags: f_tags })
 }
 
 fn dc_edge(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/EDGE/count")?;
+    let count = r.count(4, "/chunks/EDGE/count")?;
     r.check_count(u64::from(count), 12, "/chunks/EDGE", "NumEDGEs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1112,12 +1120,12 @@ fn dr_spln(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<SplnRecord, Error
     let n_f_points = u64::from(f_numpts);
     r.check_count(n_f_points, 4, "/chunks/SPLN/record/1", "points")?;
     let f_points = r.u32s(n_f_points as u32, "/chunks/SPLN/record/1")?;
-    let f_tags = d_tags(r, s, st, i, "/chunks/SPLN/record/2")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/SPLN/record/2", 4)?;
     Ok(SplnRecord { points: f_points, tags: f_tags })
 }
 
 fn dc_spln(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/SPLN/count")?;
+    let count = r.count(4, "/chunks/SPLN/count")?;
     r.check_count(u64::from(count), 8, "/chunks/SPLN", "NumSPLNs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1130,12 +1138,12 @@ fn dc_spln(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One PRIM record, `i` of its chunk.
 fn dr_prim(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<PrimRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/PRIM/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/PRIM/record/0", 4)?;
     Ok(PrimRecord { tags: f_tags })
 }
 
 fn dc_prim(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/PRIM/count")?;
+    let count = r.count(4, "/chunks/PRIM/count")?;
     r.check_count(u64::from(count), 4, "/chunks/PRIM", "NumPRIMs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1148,12 +1156,12 @@ fn dc_prim(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One HIER record, `i` of its chunk.
 fn dr_hier(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<HierRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/HIER/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/HIER/record/0", 4)?;
     Ok(HierRecord { tags: f_tags })
 }
 
 fn dc_hier(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/HIER/count")?;
+    let count = r.count(4, "/chunks/HIER/count")?;
     r.check_count(u64::from(count), 4, "/chunks/HIER", "NumHiers")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1166,12 +1174,12 @@ fn dc_hier(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One ATTR record, `i` of its chunk.
 fn dr_attr(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<AttrRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/ATTR/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/ATTR/record/0", 4)?;
     Ok(AttrRecord { tags: f_tags })
 }
 
 fn dc_attr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/ATTR/count")?;
+    let count = r.count(4, "/chunks/ATTR/count")?;
     r.check_count(u64::from(count), 4, "/chunks/ATTR", "NumATTRs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1186,12 +1194,12 @@ fn dr_txtr(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<TxtrRecord, Error
     let st = &mut State::new();
     let f_namelen = r.u16("/chunks/TXTR/record/0")?;
     let f_name = r.text(u64::from(f_namelen), "/chunks/TXTR/record/1")?;
-    let f_tags = d_tags(r, s, st, i, "/chunks/TXTR/record/2")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/TXTR/record/2", 4)?;
     Ok(TxtrRecord { name: f_name, tags: f_tags })
 }
 
 fn dc_txtr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/TXTR/count")?;
+    let count = r.count(4, "/chunks/TXTR/count")?;
     r.check_count(u64::from(count), 6, "/chunks/TXTR", "NumTXTRs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1204,7 +1212,7 @@ fn dc_txtr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 fn dc_back(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     let st = &mut State::new();
     let i = 0;
-    let f_tags = d_tags(r, s, st, i, "/chunks/BACK/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/BACK/record/0", 4)?;
     end_check(r, "/chunks/BACK")?;
     Ok(Chunk::Back(BackChunk { tags: f_tags }))
 }
@@ -1212,12 +1220,12 @@ fn dc_back(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One OBSV record, `i` of its chunk.
 fn dr_obsv(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<ObsvRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/OBSV/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/OBSV/record/0", 4)?;
     Ok(ObsvRecord { tags: f_tags })
 }
 
 fn dc_obsv(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/OBSV/count")?;
+    let count = r.count(4, "/chunks/OBSV/count")?;
     r.check_count(u64::from(count), 4, "/chunks/OBSV", "NumOBSVs")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1230,12 +1238,12 @@ fn dc_obsv(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 /// One DISP record, `i` of its chunk.
 fn dr_disp(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<DispRecord, Error> {
     let st = &mut State::new();
-    let f_tags = d_tags(r, s, st, i, "/chunks/DISP/record/0")?;
+    let f_tags = d_tags(r, s, st, i, "/chunks/DISP/record/0", 4)?;
     Ok(DispRecord { tags: f_tags })
 }
 
 fn dc_disp(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
-    let count = r.u32("/chunks/DISP/count")?;
+    let count = r.count(4, "/chunks/DISP/count")?;
     r.check_count(u64::from(count), 4, "/chunks/DISP", "NumDisps")?;
     let mut records = Vec::with_capacity(count as usize);
     for i in 0..count {
@@ -1270,6 +1278,7 @@ pub(crate) fn chunk_decoder(id: &[u8]) -> Option<ChunkDecoder> {
 /// A counted chunk as streaming needs it: minimum record size (R28), schema
 /// paths, and its record decoder.
 pub(crate) struct CountedInfo {
+    pub count_size: usize,
     pub min_size: u64,
     pub path: &'static str,
     pub count_path: &'static str,
@@ -1280,6 +1289,7 @@ pub(crate) struct CountedInfo {
 pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
     match id {
         b"MACR" => Some(CountedInfo {
+            count_size: 4,
             min_size: 8,
             path: "/chunks/MACR",
             count_path: "/chunks/MACR/count",
@@ -1287,6 +1297,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_macr(r, s, i).map(Record::Macr),
         }),
         b"SBAS" => Some(CountedInfo {
+            count_size: 4,
             min_size: 36,
             path: "/chunks/SBAS",
             count_path: "/chunks/SBAS/count",
@@ -1294,6 +1305,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_sbas(r, s, i).map(Record::Sbas),
         }),
         b"TRGB" => Some(CountedInfo {
+            count_size: 4,
             min_size: 2,
             path: "/chunks/TRGB",
             count_path: "/chunks/TRGB/count",
@@ -1301,6 +1313,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_trgb(r, s, i).map(Record::Trgb),
         }),
         b"VERT" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/VERT",
             count_path: "/chunks/VERT/count",
@@ -1308,6 +1321,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_vert(r, s, i).map(Record::Vert),
         }),
         b"EDGE" => Some(CountedInfo {
+            count_size: 4,
             min_size: 12,
             path: "/chunks/EDGE",
             count_path: "/chunks/EDGE/count",
@@ -1315,6 +1329,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_edge(r, s, i).map(Record::Edge),
         }),
         b"SPLN" => Some(CountedInfo {
+            count_size: 4,
             min_size: 8,
             path: "/chunks/SPLN",
             count_path: "/chunks/SPLN/count",
@@ -1322,6 +1337,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_spln(r, s, i).map(Record::Spln),
         }),
         b"PRIM" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/PRIM",
             count_path: "/chunks/PRIM/count",
@@ -1329,6 +1345,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_prim(r, s, i).map(Record::Prim),
         }),
         b"HIER" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/HIER",
             count_path: "/chunks/HIER/count",
@@ -1336,6 +1353,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_hier(r, s, i).map(Record::Hier),
         }),
         b"ATTR" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/ATTR",
             count_path: "/chunks/ATTR/count",
@@ -1343,6 +1361,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_attr(r, s, i).map(Record::Attr),
         }),
         b"TXTR" => Some(CountedInfo {
+            count_size: 4,
             min_size: 6,
             path: "/chunks/TXTR",
             count_path: "/chunks/TXTR/count",
@@ -1350,6 +1369,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_txtr(r, s, i).map(Record::Txtr),
         }),
         b"OBSV" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/OBSV",
             count_path: "/chunks/OBSV/count",
@@ -1357,6 +1377,7 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
             decode: |r, s, i| dr_obsv(r, s, i).map(Record::Obsv),
         }),
         b"DISP" => Some(CountedInfo {
+            count_size: 4,
             min_size: 4,
             path: "/chunks/DISP",
             count_path: "/chunks/DISP/count",
@@ -2386,9 +2407,8 @@ fn e_txtr_bump_map(out: &mut Vec<u8>, t: &TxtrBumpMap, s: &Settings, _st: &mut S
     Ok(())
 }
 
-fn e_tags(out: &mut Vec<u8>, tags: &[Tag], s: &Settings, st: &mut State) -> Result<(), Problem> {
-    let n = u32::try_from(tags.len()).map_err(|_| Problem::new("tags", "too many tags".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+fn e_tags(out: &mut Vec<u8>, tags: &[Tag], s: &Settings, st: &mut State, count_size: usize) -> Result<(), Problem> {
+    put_count(out, tags.len(), count_size, "tags")?;
     for (k, tag) in tags.iter().enumerate() {
         out.extend_from_slice(&tag.id().to_be_bytes());
         let done = match tag {
@@ -2532,8 +2552,7 @@ fn er_macr(out: &mut Vec<u8>, rec: &MacrRecord, _s: &Settings, _st: &mut State) 
 }
 
 fn ec_macr(out: &mut Vec<u8>, c: &MacrChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_macr(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2548,8 +2567,7 @@ fn er_sbas(out: &mut Vec<u8>, rec: &SbasRecord, s: &Settings, _st: &mut State) -
 }
 
 fn ec_sbas(out: &mut Vec<u8>, c: &SbasChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_sbas(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2570,8 +2588,7 @@ fn er_trgb(out: &mut Vec<u8>, rec: &TrgbRecord, s: &Settings, _st: &mut State) -
 }
 
 fn ec_trgb(out: &mut Vec<u8>, c: &TrgbChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_trgb(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2579,13 +2596,12 @@ fn ec_trgb(out: &mut Vec<u8>, c: &TrgbChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_vert(out: &mut Vec<u8>, rec: &VertRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_vert(out: &mut Vec<u8>, c: &VertChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_vert(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2596,13 +2612,12 @@ fn er_edge(out: &mut Vec<u8>, rec: &EdgeRecord, s: &Settings, st: &mut State) ->
     for v in &rec.points {
         out.extend_from_slice(&v.to_be_bytes());
     }
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_edge(out: &mut Vec<u8>, c: &EdgeChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_edge(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2618,13 +2633,12 @@ fn er_spln(out: &mut Vec<u8>, rec: &SplnRecord, s: &Settings, st: &mut State) ->
     for v in &rec.points {
         out.extend_from_slice(&v.to_be_bytes());
     }
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_spln(out: &mut Vec<u8>, c: &SplnChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_spln(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2632,13 +2646,12 @@ fn ec_spln(out: &mut Vec<u8>, c: &SplnChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_prim(out: &mut Vec<u8>, rec: &PrimRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_prim(out: &mut Vec<u8>, c: &PrimChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_prim(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2646,13 +2659,12 @@ fn ec_prim(out: &mut Vec<u8>, c: &PrimChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_hier(out: &mut Vec<u8>, rec: &HierRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_hier(out: &mut Vec<u8>, c: &HierChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_hier(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2660,13 +2672,12 @@ fn ec_hier(out: &mut Vec<u8>, c: &HierChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_attr(out: &mut Vec<u8>, rec: &AttrRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_attr(out: &mut Vec<u8>, c: &AttrChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_attr(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2679,13 +2690,12 @@ fn er_txtr(out: &mut Vec<u8>, rec: &TxtrRecord, s: &Settings, st: &mut State) ->
         u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&rec.name.0);
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_txtr(out: &mut Vec<u8>, c: &TxtrChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_txtr(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2694,18 +2704,17 @@ fn ec_txtr(out: &mut Vec<u8>, c: &TxtrChunk, s: &Settings) -> Result<(), Problem
 
 fn ec_back(out: &mut Vec<u8>, c: &BackChunk, s: &Settings) -> Result<(), Problem> {
     let st = &mut State::new();
-    e_tags(out, &c.tags, s, st)?;
+    e_tags(out, &c.tags, s, st, 4)?;
     Ok(())
 }
 
 fn er_obsv(out: &mut Vec<u8>, rec: &ObsvRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_obsv(out: &mut Vec<u8>, c: &ObsvChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_obsv(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }
@@ -2713,13 +2722,12 @@ fn ec_obsv(out: &mut Vec<u8>, c: &ObsvChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_disp(out: &mut Vec<u8>, rec: &DispRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
-    e_tags(out, &rec.tags, s, st)?;
+    e_tags(out, &rec.tags, s, st, 4)?;
     Ok(())
 }
 
 fn ec_disp(out: &mut Vec<u8>, c: &DispChunk, s: &Settings) -> Result<(), Problem> {
-    let n = u32::try_from(c.records.len()).map_err(|_| Problem::new("records", "too many records".into()))?;
-    out.extend_from_slice(&n.to_be_bytes());
+    put_count(out, c.records.len(), 4, "records")?;
     for (k, rec) in c.records.iter().enumerate() {
         er_disp(out, rec, s, &mut State::new()).map_err(|p| p.within(&format!("/records/{k}")))?;
     }

@@ -16,6 +16,9 @@ pub mod consts;
 mod errors;
 mod json;
 mod model;
+// The runtime is the same for every schema; a schema without, say, ULONG
+// arrays leaves some of its readers unused.
+#[allow(dead_code)]
 mod runtime;
 mod stream;
 

@@ -498,6 +498,15 @@ impl<'a> Reader<'a> {
     }
 
     #[inline]
+    /// A count of 1, 2 or 4 bytes, the schema's `count_type`.
+    pub(crate) fn count(&mut self, size: usize, path: &str) -> Result<u32, Error> {
+        match size {
+            1 => self.u8(path).map(u32::from),
+            2 => self.u16(path).map(u32::from),
+            _ => self.u32(path),
+        }
+    }
+
     pub(crate) fn u32(&mut self, path: &str) -> Result<u32, Error> {
         let b = self.take(4, path)?;
         let mut a = [0u8; 4];
@@ -804,6 +813,17 @@ pub(crate) fn json_hex(out: &mut String, bytes: &[u8]) {
         out.push(char::from(HEX[usize::from(b & 15)]));
     }
     out.push('"');
+}
+
+/// A count written `size` bytes wide (1, 2 or 4); a problem at `field` when it does not fit.
+pub(crate) fn put_count(out: &mut Vec<u8>, n: usize, size: usize, field: &str) -> Result<(), Problem> {
+    let bits = 8 * size;
+    if (n as u64) >> bits != 0 {
+        return Err(Problem::new(field, format!("{n} does not fit in {bits} bits unsigned")));
+    }
+    let bytes = (n as u32).to_be_bytes();
+    out.extend_from_slice(bytes.get(4 - size..).unwrap_or(&bytes));
+    Ok(())
 }
 
 // ------------------------------------------------------------------ JSON reading

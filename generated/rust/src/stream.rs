@@ -242,10 +242,11 @@ impl<R: Read + Seek> Stream<R> {
             let end = body + u64::from(size);
             let mut r = Reader::window(&self.win.buf, 0, self.win.buf.len(), size as usize);
             let count = r
-                .u32(info.count_path)
+                .count(info.count_size, info.count_path)
                 .and_then(|n| r.check_count(u64::from(n), info.min_size, info.path, info.count_name).map(|()| n))
                 .map_err(|e| rebase(e, body))?;
-            self.open = Some(Open { info, count, next: 0, pos: body + 4, end });
+            let pos = body + info.count_size as u64;
+            self.open = Some(Open { info, count, next: 0, pos, end });
             return Ok(Some(item(count, None)));
         }
         // A chunk without records comes whole.
@@ -390,6 +391,16 @@ struct OpenChunk {
     count: Option<u32>,
     size: Option<u32>,
     records: u32,
+    count_size: usize,
+}
+
+/// The largest count a count field of `size` bytes holds.
+fn count_max(size: usize) -> u32 {
+    if size >= 4 {
+        u32::MAX
+    } else {
+        (1u32 << (8 * size)) - 1
+    }
 }
 
 /// Bytes gathered before they go to the sink.
@@ -480,16 +491,20 @@ impl<W: Write> Writer<W> {
     }
 
     fn put_u32(&mut self, at: u64, v: u32) -> Result<(), Error> {
-        let bytes = v.to_be_bytes();
+        self.put_be(at, &v.to_be_bytes())
+    }
+
+    /// Patch bytes already written (a size, or a count of its schema width).
+    fn put_be(&mut self, at: u64, bytes: &[u8]) -> Result<(), Error> {
         if at >= self.flushed {
             let from = (at - self.flushed) as usize;
-            if let Some(dst) = self.buf.get_mut(from..from + 4) {
-                dst.copy_from_slice(&bytes);
+            if let Some(dst) = self.buf.get_mut(from..from + bytes.len()) {
+                dst.copy_from_slice(bytes);
             }
             return Ok(());
         }
         match self.patch {
-            Some(patch) => patch(&mut self.sink, self.origin + at, &bytes)
+            Some(patch) => patch(&mut self.sink, self.origin + at, bytes)
                 .map_err(|e| io_error(format!("the sink failed while patching a size: {e}"), e)),
             None => Err(model_error("/", "the sink cannot seek".into())),
         }
@@ -546,19 +561,25 @@ impl<W: Write> Writer<W> {
     pub fn begin(&mut self, id: [u8; 4], count: Option<u32>, size: Option<u32>) -> Result<(), Error> {
         self.closed_chunk()?;
         let here = self.here();
-        if counted_info(&id).is_none() {
+        let Some(info) = counted_info(&id) else {
             return Err(model_error(&here, format!("{} is not a chunk of records", String::from_utf8_lossy(&id))));
-        }
+        };
         if (count.is_none() || size.is_none()) && self.patch.is_none() {
             return Err(model_error(
                 &here,
                 "a sink that cannot seek needs the chunk's size and count beforehand".into(),
             ));
         }
-        self.open = Some(OpenChunk { id, at: self.pos(), count, size, records: 0 });
+        let max = count_max(info.count_size);
+        if count.is_some_and(|n| n > max) {
+            return Err(model_error(&here, format!("a declared count beyond {max}, what the count field holds")));
+        }
+        self.open = Some(OpenChunk { id, at: self.pos(), count, size, records: 0, count_size: info.count_size });
         self.buf.extend_from_slice(&id);
         self.buf.extend_from_slice(&size.unwrap_or(0).to_be_bytes());
-        self.buf.extend_from_slice(&count.unwrap_or(0).to_be_bytes());
+        let zero = [0u8; 4];
+        let bytes = count.map_or(zero, u32::to_be_bytes);
+        self.buf.extend_from_slice(bytes.get(4 - info.count_size..).unwrap_or(&bytes));
         self.flush(FLUSH_AT)
     }
 
@@ -571,11 +592,12 @@ impl<W: Write> Writer<W> {
         if record.chunk_id() != open.id {
             return Err(model_error(&format!("{here}/records/{}", open.records), "a record of another chunk".into()));
         }
-        if open.count.is_some_and(|n| open.records >= n) || open.records == u32::MAX {
-            return Err(model_error(
-                &here,
-                format!("more records than the {} declared", open.count.unwrap_or(u32::MAX)),
-            ));
+        if let Some(n) = open.count.filter(|&n| open.records >= n) {
+            return Err(model_error(&here, format!("more records than the {n} declared")));
+        }
+        let max = count_max(open.count_size);
+        if open.records == max {
+            return Err(model_error(&here, format!("a chunk holds at most {max} records")));
         }
         let start = self.buf.len();
         if let Err(p) = encode_record(&mut self.buf, record, &self.settings) {
@@ -605,7 +627,8 @@ impl<W: Write> Writer<W> {
             self.put_u32(open.at + 4, size)?;
         }
         if open.count.is_none() {
-            self.put_u32(open.at + 8, open.records)?;
+            let bytes = open.records.to_be_bytes();
+            self.put_be(open.at + 8, bytes.get(4 - open.count_size..).unwrap_or(&bytes))?;
         }
         if size & 1 == 1 {
             self.buf.push(0);

@@ -146,7 +146,7 @@ class CCode:
         if f.lines_of is not None:
             out.append(f"o_{name} = r->pos;")
         if isinstance(f.type, TagsType):
-            out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {p}) != 0) return -1;")
+            out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {p}, {f.type.count_type.size}u) != 0) return -1;")
         elif f.derived:
             assert isinstance(f.type, IntType)
             rd = _READERS[f.type.size, f.type.signed]
@@ -215,7 +215,7 @@ class CCode:
         key = f'"{f.name}"'
         out: list[str] = []
         if isinstance(f.type, TagsType):
-            return [f"if (e_tags(b, &{obj}->{name}, s, st, err) != 0) return -1;"]
+            return [f"if (e_tags(b, &{obj}->{name}, s, st, {f.type.count_type.size}u, err) != 0) return -1;"]
         if f.length_of is not None:
             assert isinstance(f.type, IntType)
             arr = next(g for g in fields if g.name == f.length_of)
@@ -390,11 +390,6 @@ class CCode:
         return bool(t.model_fields)
 
     needs_state = staticmethod(uses_record_state)
-
-    def tags_count_size(self) -> int:
-        sizes = {f.type.count_type.size for c in self.schema.chunks for f in c.record if isinstance(f.type, TagsType)}
-        assert len(sizes) == 1
-        return sizes.pop()
 
     def encoding_const(self, encoding: str) -> str:
         return {

@@ -156,8 +156,8 @@ class PyCode:
         out: list[str] = []
         if f.lines_of is not None:
             out.append(f"o_{self.naming.field(f.name)} = r.pos")
-        if f.is_tags:
-            out.append(f"{v} = _d_tags(r, s, st, i, {p})")
+        if isinstance(f.type, TagsType):
+            out.append(f"{v} = _d_tags(r, s, st, i, {p}, {f.type.count_type.size})")
         elif f.count is None:
             if isinstance(f.type, IntType):
                 out.append(self._read_int(v, f.type, p))
@@ -196,8 +196,8 @@ class PyCode:
         """Statements writing field ``f`` of model object ``t`` to ``out``."""
         name = repr(f.name)
         out: list[str] = []
-        if f.is_tags:
-            return [f"_e_tags(out, t.{self.attr(f)}, s, st)"]
+        if isinstance(f.type, TagsType):
+            return [f"_e_tags(out, t.{self.attr(f)}, s, st, {f.type.count_type.size})"]
         if f.length_of is not None:
             arr = next(g for g in fields if g.name == f.length_of)
             assert isinstance(f.type, IntType)
@@ -319,12 +319,6 @@ class PyCode:
     @staticmethod
     def id_literal(chunk_id: str) -> str:
         return repr(chunk_id.encode("latin-1"))
-
-    def tags_count_type(self) -> IntType:
-        """All tags fields share one count type; the tags loop is generated once."""
-        types = {f.type.count_type for c in self.schema.chunks for f in c.record if isinstance(f.type, TagsType)}
-        assert len(types) == 1, "tags fields with different count types"
-        return types.pop()
 
     def state_default(self, name: str) -> str:
         d = self.schema.state_var(name).default

@@ -175,7 +175,7 @@ class RustCode:
         if f.lines_of is not None:
             out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
         if isinstance(f.type, TagsType):
-            out.append(f"let {v} = d_tags(r, s, st, i, {p})?;")
+            out.append(f"let {v} = d_tags(r, s, st, i, {p}, {f.type.count_type.size})?;")
         elif f.count is None:
             if isinstance(f.type, IntType):
                 out.append(f"let {v} = r.{self.rtype(f.type)}({p})?;")
@@ -231,7 +231,7 @@ class RustCode:
         key = f'"{f.name}"'
         out: list[str] = []
         if isinstance(f.type, TagsType):
-            return [f"e_tags(out, &{obj}.{name}, s, st)?;"]
+            return [f"e_tags(out, &{obj}.{name}, s, st, {f.type.count_type.size})?;"]
         if f.length_of is not None:
             assert isinstance(f.type, IntType)
             arr = next(g for g in fields if g.name == f.length_of)
