@@ -48,8 +48,8 @@ def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
 
 def test_every_tag_chunk_and_erratum_has_its_place(site: Path, schema: Schema) -> None:
     tag_pages = sorted(p.name for p in site.glob("tag-*.html"))
-    assert len(tag_pages) == 102 == len(schema.tags)
-    assert len(list(site.glob("chunk-*.html"))) == 14
+    assert len(tag_pages) == len(schema.tags)
+    assert len(list(site.glob("chunk-*.html"))) == len(schema.chunks)
     errata_ids = parse(site / "errata.html").ids
     assert {e.id for e in schema.errata} <= errata_ids
 

@@ -16,12 +16,12 @@ from ob3dgen.model import Schema
 INVALID = sorted((REPO / "schema" / "invalid").glob("*.yaml"))
 
 
-def test_all_102_tags_have_the_values_the_spec_prints(schema: Schema) -> None:
-    assert len(spec_tables.TAGS) == 102
+def test_every_tag_has_the_value_the_spec_prints(schema: Schema) -> None:
+    # spec_tables.TAGS is typed from the source text, so a revision updates it beside the schema
     assert {t.name: t.value for t in schema.tags} == spec_tables.TAGS
 
 
-def test_the_14_chunk_ids(schema: Schema) -> None:
+def test_the_chunk_ids_are_the_specs(schema: Schema) -> None:
     assert [c.name for c in schema.chunks] == spec_tables.CHUNKS
 
 
@@ -169,7 +169,7 @@ def test_each_invalid_schema_fails_with_its_documented_error(path: Path) -> None
 
 def test_schema_check_cli_exit_codes() -> None:
     ok = subprocess.run(["ob3d", "schema", "check"], capture_output=True, text=True)
-    assert ok.returncode == 0 and "102 tags" in ok.stdout
+    assert ok.returncode == 0 and f"{len(spec_tables.TAGS)} tags" in ok.stdout
     bad = subprocess.run(["ob3d", "schema", "check", str(INVALID[0])], capture_output=True, text=True)
     assert bad.returncode == 1
     assert re.match(r"schema/invalid/[\w-]+\.yaml:\d+:\d+: /", bad.stderr)
@@ -177,7 +177,7 @@ def test_schema_check_cli_exit_codes() -> None:
 
 def test_tags_cli_lists_and_looks_up() -> None:
     listing = json.loads(subprocess.run(["ob3d", "tags", "--json"], capture_output=True, text=True, check=True).stdout)
-    assert len(listing) == 102
+    assert len(listing) == len(spec_tables.TAGS)
     by_value = json.loads(
         subprocess.run(["ob3d", "tags", "0x00083020", "--json"], capture_output=True, text=True, check=True).stdout
     )
@@ -186,3 +186,25 @@ def test_tags_cli_lists_and_looks_up() -> None:
     assert by_name.startswith("0x00080001  ATTR_Diffuse")
     missing = subprocess.run(["ob3d", "tags", "0x12345678"], capture_output=True, text=True)
     assert missing.returncode == 1
+
+
+def test_independent_mistakes_are_all_reported_in_one_run_with_the_near_name(tmp_path: Path) -> None:
+    """Three mistakes took three rounds; each now comes with a "did you mean"."""
+    text = (REPO / "tests" / "data" / "minimal_schema.yaml").read_text()
+    for old, new in (
+        ("{name: cols, type: UWORD}", "{name: cols, type: UWROD}"),
+        ("tags: [X_Size, X_Colour]", "tags: [X_Size, X_Color]"),
+        ("count: ctx.cols}", "count: ctx.colz}"),
+    ):
+        assert old in text
+        text = text.replace(old, new)
+    broken = tmp_path / "three.yaml"
+    broken.write_text(text)
+    with pytest.raises(SchemaError) as err:
+        load_schema(broken, "three.yaml")
+    messages = [i.message for i in err.value.issues]
+    assert messages == [
+        "type 'UWROD' is neither an integer type, a float kind nor 'tags' (did you mean 'UWORD'?)",
+        "state variable ctx.colz is not declared under /state (did you mean 'ctx.cols'?)",
+        "tag 'X_Color' is not defined under /tags (did you mean 'X_Colour'?)",
+    ]

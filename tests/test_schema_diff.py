@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import textwrap
 from pathlib import Path
@@ -183,3 +184,27 @@ def test_the_cli_exits_1_on_a_breaking_change_and_speaks_json(tmp_path: Path) ->
     done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(compatible)], capture_output=True, text=True)
     assert done.returncode == 0
     assert done.stdout.splitlines()[0] == "compatible /tags/OBSV_Tilt: doc changed"
+
+
+def test_a_breaking_change_needs_a_new_version(tmp_path: Path) -> None:
+    path = edited(tmp_path, EDITS["changed tag value"][0])
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(path)], capture_output=True, text=True)
+    assert done.returncode == 1 and "need a new schema version" in done.stderr
+    text = path.read_text()
+    old = re.search(r'^  version: "([0-9.]+)"', text, re.M)
+    assert old
+    bumped = tmp_path / "bumped.yaml"
+    bumped.write_text(text.replace(f'  version: "{old.group(1)}"', '  version: "9.99"', 1))
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(bumped)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "breaking   /tags/ATTR_Fog/value: tag value changed" in done.stdout
+
+
+def test_a_narrower_tag_count_is_breaking(tmp_path: Path) -> None:
+    text = BASE.read_text()
+    old = "      - {name: tags, type: tags, count_type: ULONG}"
+    assert old in text
+    path = tmp_path / "narrow.yaml"
+    path.write_text(text.replace(old, old.replace("ULONG", "UWORD"), 1))
+    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(path)], capture_output=True, text=True)
+    assert done.stdout.startswith("breaking ") and "layout changed" in done.stdout, done.stdout

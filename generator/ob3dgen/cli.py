@@ -74,7 +74,10 @@ def cmd_schema_diff(args: argparse.Namespace) -> int:
         counts = {k: sum(c.klass == k for c in changes) for k in ("breaking", "meaning", "compatible")}
         print(f"{len(changes)} changes: {counts['breaking']} breaking, {counts['meaning']} meaning only, "
               f"{counts['compatible']} compatible")
-    return 1 if breaking else 0
+    if breaking and old.info.version == new.info.version:
+        print(f"{breaking} breaking change(s) need a new schema version: both are {new.info.version}", file=sys.stderr)
+        return 1
+    return 0
 
 
 # ---------------------------------------------------------------- tags
@@ -279,8 +282,28 @@ def cmd_encode(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_build(args: argparse.Namespace) -> int:
+    from .build import build
+
+    try:
+        made = build(Path(args.dir), strict=not args.no_werror)
+    except RuntimeError as exc:
+        print(f"ob3d build: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    for name, program in made.items():
+        print(f"{name}: {program}")
+    return EXIT_OK
+
+
 def cmd_conformance(args: argparse.Namespace) -> int:
     from ob3d_conformance.runner import run_cli
+
+    if args.generated:
+        from ob3d_conformance.generated import NAMES, run_generated
+
+        names = NAMES if args.codec in (None, "all") else (args.codec,)
+        schema = _load(Path(args.schema))
+        return int(run_generated(Path(args.generated), schema, names, args.examples or (10000 if args.deep else 300)))
 
     if not (args.reader or args.writer or args.testee or args.codec):
         print("name what to test: --reader, --writer, --testee or --codec", file=sys.stderr)
@@ -372,7 +395,7 @@ def parser() -> argparse.ArgumentParser:
     chk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     chk.set_defaults(func=cmd_schema_check)
 
-    sdiff = ssub.add_parser("diff", help="classify every difference between two schemas; exit 1 if any breaks")
+    sdiff = ssub.add_parser("diff", help="classify the differences of two schemas; exit 1 if one breaks unversioned")
     sdiff.add_argument("old", help="the earlier schema")
     sdiff.add_argument("new", help="the later schema")
     sdiff.add_argument("--json", action="store_true", help="the changes as JSON")
@@ -439,11 +462,19 @@ def parser() -> argparse.ArgumentParser:
     conf.add_argument("--writer", metavar="CMD", help='a writer command, e.g. "my-writer {json} {out}"')
     conf.add_argument("--testee", metavar="CMD", help="a program speaking the testee protocol on stdin/stdout")
     conf.add_argument("--codec", choices=[*CODEC_NAMES, "all"], help="our own codecs")
+    conf.add_argument("--generated", metavar="DIR",
+                      help="the codecs of a tree ob3d generate --out wrote (and ob3d build built), for --schema")
+    conf.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="with --generated: the schema DIR was made from")
     conf.add_argument("--failure-list", metavar="FILE", help="tests expected to fail, one name a line")
     conf.add_argument("--junit", metavar="FILE", help="write a JUnit XML report")
     conf.add_argument("--deep", action="store_true", help="10,000 examples per property instead of 300")
     conf.add_argument("--examples", type=int, help="examples per property")
     conf.set_defaults(func=cmd_conformance)
+
+    bd = sub.add_parser("build", help="build the C and Rust codecs of a tree ob3d generate --out wrote")
+    bd.add_argument("dir", help="the tree (its c/ and rust/ folders); programs go to DIR/build")
+    bd.add_argument("--no-werror", action="store_true", help="do not treat C warnings as errors")
+    bd.set_defaults(func=cmd_build)
 
     sw = sub.add_parser("sweep", help="systematic differential sweeps over every codec (docs/fuzzing.md)")
     sw.add_argument("--codec", default="all", help="comma-separated codecs, or all (default)")

@@ -49,7 +49,8 @@ def _by_name(items: tuple[T, ...], key: Callable[[T], str]) -> dict[str, T]:
 def _wire(f: Field) -> tuple[Any, ...]:
     """Everything about a field that decides bytes (its name does not)."""
     count = None if f.count is None else (f.count.kind, f.count.value, f.count.factor, str(f.count.expr))
-    return (f.type.name, count, f.text, f.length_factor, f.lines_of is not None, f.length_of is not None)
+    width = getattr(getattr(f.type, "count_type", None), "name", None)  # a tag list's count type
+    return (f.type.name, width, count, f.text, f.length_factor, f.lines_of is not None, f.length_of is not None)
 
 
 def _fields(path: str, old: tuple[Field, ...], new: tuple[Field, ...], out: list[Change]) -> None:

@@ -8,8 +8,9 @@ passes it depends on found nothing, so messages never cascade.
 
 from __future__ import annotations
 
+import difflib
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, cast
@@ -48,6 +49,22 @@ from .model import (
 from .paths import SCHEMA_DIR
 from .yamlsrc import Document, Location, Path_, YamlError, json_pointer
 from .yamlsrc import load as load_yaml
+
+
+def near(name: object, known: Iterable[object], prefix: str = "") -> str:
+    """A "did you mean" for a name that is not defined, when a known one is
+    close (case aside), or nothing.
+
+    >>> near("UWROD", ["UBYTE", "UWORD", "ULONG"])
+    " (did you mean 'UWORD'?)"
+    >>> near("numvert", ["NumVERTs", "tags"]), near("zzz", ["UWORD"])
+    (" (did you mean 'NumVERTs'?)", '')
+    """
+    names = [str(k) for k in known]
+    folded = {n.lower(): n for n in names}
+    hit = difflib.get_close_matches(str(name).lower(), list(folded), n=1, cutoff=0.7)
+    return f" (did you mean '{prefix}{folded[hit[0]]}'?)" if hit else ""
+
 
 # Error categories every codec must be able to report (R25).
 REQUIRED_ERRORS = (
@@ -205,9 +222,14 @@ class _Builder:
             ("chunk-tags", self.pass_chunk_tags),
             ("state-setters", self.pass_state_setters),
         ]
+        # The passes after these check independent things, so one run reports
+        # every mistake they find; these two give the shape the others read.
+        structural = {"meta-schema", "extensions"}
         for name, step in passes:
-            if not self.run(name, step):
+            if not self.run(name, step) and name in structural:
                 raise SchemaError(self.issues)
+        if self.issues:
+            raise SchemaError(self.issues)
         return self.assemble()
 
     # -- passes ------------------------------------------------------------
@@ -290,7 +312,8 @@ class _Builder:
                     if key == "errata" and isinstance(value, list) and path != ():
                         for i, rid in enumerate(value):
                             if rid not in known:
-                                self.issue((*path, key, i), f"erratum {rid} is not defined under /errata")
+                                hint = near(rid, known)
+                                self.issue((*path, key, i), f"erratum {rid} is not defined under /errata{hint}")
                     else:
                         walk(value, (*path, key))
             elif isinstance(node, list):
@@ -339,7 +362,8 @@ class _Builder:
             variants = []
             for i, vname in enumerate(k["variants"]):
                 if vname not in self.variants:
-                    self.issue((*path, "variants", i), f"float variant {vname!r} is not defined")
+                    hint = near(vname, self.variants)
+                    self.issue((*path, "variants", i), f"float variant {vname!r} is not defined{hint}")
                 else:
                     variants.append(self.variants[vname])
             if k["default"] not in k["variants"]:
@@ -362,7 +386,10 @@ class _Builder:
         for name, pv in pref_vars.items():
             fk = pv.get("float_kind")
             if fk is not None and fk not in self.raw["float_kinds"]:
-                self.issue(("pref", "variables", name, "float_kind"), f"float kind {fk!r} is not defined")
+                self.issue(
+                    ("pref", "variables", name, "float_kind"),
+                    f"float kind {fk!r} is not defined{near(fk, self.raw['float_kinds'])}",
+                )
             if pv.get("values") and pv.get("default") is not None and pv["default"] not in pv["values"]:
                 self.issue(("pref", "variables", name, "default"), "default is not one of the values")
         pchunk = self.raw["pref"]["chunk"]
@@ -378,7 +405,8 @@ class _Builder:
             path: Path_ = ("enums", name)
             t = self.types.get(e["type"])
             if t is None:
-                self.issue((*path, "type"), f"integer type {e['type']!r} is not defined")
+                hint = near(e["type"], self.types)
+                self.issue((*path, "type"), f"integer type {e['type']!r} is not defined{hint}")
                 continue
             seen_names: set[str] = set()
             seen_values: set[int] = set()
@@ -423,7 +451,8 @@ class _Builder:
             path: Path_ = ("tags", name)
             base = self.bases.get(t["base"])
             if base is None:
-                self.issue((*path, "base"), f"tag base {t['base']!r} is not defined under /tag_bases")
+                hint = near(t["base"], self.bases)
+                self.issue((*path, "base"), f"tag base {t['base']!r} is not defined under /tag_bases{hint}")
                 continue
             if t["offset"] > MAX_TAG_OFFSET:
                 self.issue((*path, "offset"), f"offset {t['offset']} is beyond {MAX_TAG_OFFSET:#x}")
@@ -539,7 +568,10 @@ class _Builder:
                 fnames, cnames = E.names(parsed)
                 for cname in cnames:
                     if cname not in self.state:
-                        self.issue((*fpath, "count"), f"state variable ctx.{cname} is not declared under /state")
+                        self.issue(
+                            (*fpath, "count"),
+                            f"state variable ctx.{cname} is not declared under /state{near(cname, self.state, 'ctx.')}",
+                        )
                 if fnames:
                     lin = E.linear_field(parsed)
                     if lin is None or cnames:
@@ -548,7 +580,11 @@ class _Builder:
                     target, factor = lin
                     j = by_name.get(target)
                     if j is None or j >= i:
-                        self.issue((*fpath, "count"), f"{target!r} is not a field defined before {f['name']!r}")
+                        earlier = [str(g["name"]) for g in raw[:i]]
+                        self.issue(
+                            (*fpath, "count"),
+                            f"{target!r} is not a field defined before {f['name']!r}{near(target, earlier)}",
+                        )
                         continue
                     tf = raw[j]
                     if tf["type"] not in self.types or "count" in tf or self.types[tf["type"]].signed:
@@ -582,7 +618,7 @@ class _Builder:
                 if key in f:
                     en = self.enums.get(f[key])
                     if en is None:
-                        self.issue((*fpath, key), f"enum {f[key]!r} is not defined")
+                        self.issue((*fpath, key), f"enum {f[key]!r} is not defined{near(f[key], self.enums)}")
                     elif (en.kind == "flags") != (key == "flags"):
                         self.issue((*fpath, key), f"{f[key]!r} is {en.kind}, not {key}")
                     elif en.type.name != f["type"]:
@@ -628,7 +664,10 @@ class _Builder:
             return self.types[tname]
         if tname in self.kinds:
             return self.kinds[tname]
-        self.issue((*path, "type"), f"type {tname!r} is neither an integer type, a float kind nor 'tags'")
+        known = [*self.types, *self.kinds, "tags"]
+        self.issue(
+            (*path, "type"), f"type {tname!r} is neither an integer type, a float kind nor 'tags'{near(tname, known)}"
+        )
         return None
 
     def count(self, f: dict[str, Any], path: Path_) -> Count | None:
@@ -662,16 +701,17 @@ class _Builder:
         allowed: dict[str, list[str]] = {}
         for name, c in self.raw["chunks"].items():
             for i, tname in enumerate(c.get("tags", [])):
-                if tname not in self.tags:
-                    self.issue(("chunks", name, "tags", i), f"tag {tname!r} is not defined under /tags")
+                if tname not in self.raw["tags"]:
+                    hint = near(tname, self.raw["tags"])
+                    self.issue(("chunks", name, "tags", i), f"tag {tname!r} is not defined under /tags{hint}")
                 allowed.setdefault(tname, []).append(name)
             for i, req in enumerate(c.get("requires", [])):
                 if req not in self.raw["chunks"]:
                     self.issue(("chunks", name, "requires", i), f"chunk {req!r} is not defined")
         for name, t in self.raw["tags"].items():
             rb = t.get("requires_before")
-            if rb is not None and rb not in self.tags:
-                self.issue(("tags", name, "requires_before"), f"tag {rb!r} is not defined")
+            if rb is not None and rb not in self.raw["tags"]:
+                self.issue(("tags", name, "requires_before"), f"tag {rb!r} is not defined{near(rb, self.raw['tags'])}")
         for name, tag in list(self.tags.items()):
             self.tags[name] = replace(tag, chunks=tuple(allowed.get(name, ())))
 
@@ -679,6 +719,10 @@ class _Builder:
         for name, s in self.state.items():
             path: Path_ = ("state", name, "set_by")
             owner: tuple[Field, ...] | None
+            if s.set_by_tag in self.raw["tags"] and s.set_by_tag not in self.tags:
+                continue  # the tag itself did not build: its own pass said why
+            if s.set_by_chunk in self.raw["chunks"] and s.set_by_chunk not in self.chunks:
+                continue
             if s.set_by_tag is not None:
                 owner = self.tags[s.set_by_tag].fields if s.set_by_tag in self.tags else None
                 what = f"tag {s.set_by_tag}"
@@ -690,6 +734,11 @@ class _Builder:
                 self.issue(path, f"{what} is not defined")
                 continue
             target = next((f for f in owner if f.name == s.set_by_field), None)
+            raw_owner = self.raw["tags"][s.set_by_tag] if s.set_by_tag else self.raw["chunks"][s.set_by_chunk]
+            raw_fields = raw_owner.get("fields", raw_owner.get("record", []))
+            raw_type = next((f.get("type") for f in raw_fields if f["name"] == s.set_by_field), None)
+            if raw_type is not None and raw_type not in self.types and raw_type not in self.kinds:
+                continue  # its type did not resolve: the fields pass said so
             if target is None or not isinstance(target.type, IntType) or target.is_array:
                 self.issue((*path, "field"), f"{what} has no integer scalar field {s.set_by_field!r}")
                 continue

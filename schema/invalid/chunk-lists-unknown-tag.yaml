@@ -1,5 +1,5 @@
 # Broken on purpose: a chunk allowing a tag that does not exist
-# expect: schema/invalid/chunk-lists-unknown-tag.yaml:66:20: /chunks/XCHK/tags/1: tag 'X_Color' is not defined under /tags [chunk-tags]
+# expect: schema/invalid/chunk-lists-unknown-tag.yaml:66:20: /chunks/XCHK/tags/1: tag 'X_Color' is not defined under /tags (did you mean 'X_Colour'?) [chunk-tags]
 schema:
   name: MINI
   title: A minimal schema

@@ -1,5 +1,5 @@
 # Broken on purpose: a field type that is not defined
-# expect: schema/invalid/unknown-field-type.yaml:83:27: /tags/X_Colour/fields/1/type: type 'COORFLOAT' is neither an integer type, a float kind nor 'tags' [fields]
+# expect: schema/invalid/unknown-field-type.yaml:83:27: /tags/X_Colour/fields/1/type: type 'COORFLOAT' is neither an integer type, a float kind nor 'tags' (did you mean 'FLOAT'?) [fields]
 schema:
   name: MINI
   title: A minimal schema

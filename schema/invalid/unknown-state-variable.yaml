@@ -1,5 +1,5 @@
 # Broken on purpose: a count reading an undeclared state variable
-# expect: schema/invalid/unknown-state-variable.yaml:83:41: /tags/X_Colour/fields/1/count: state variable ctx.colours is not declared under /state [fields]
+# expect: schema/invalid/unknown-state-variable.yaml:83:41: /tags/X_Colour/fields/1/count: state variable ctx.colours is not declared under /state (did you mean 'ctx.cols'?) [fields]
 schema:
   name: MINI
   title: A minimal schema
