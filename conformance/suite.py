@@ -22,7 +22,7 @@ def our_codecs(names: tuple[str, ...] = ALL) -> Codecs:
         else:
             program = PROGRAMS[name]
             if not program.exists():
-                raise FileNotFoundError(f"{program} is not built; run scripts/setup.sh")
+                raise FileNotFoundError(f"{program} is not built (scripts/setup.sh builds it in a checkout)")
             members[name] = Testee([str(program), "serve"])
     return Codecs(members, validity_only={"oracle"} & set(names))
 

@@ -143,6 +143,9 @@ def test_the_toolkit_works_installed_with_its_source_deleted(wheels: dict[str, P
     assert re.search(r"^\d+ passed, 0 failed", out, re.M), out[-500:]
     refused = subprocess.run([ob3d_cli, "generate"], cwd=work, capture_output=True, text=True, check=False)
     assert refused.returncode == 2 and "--out" in refused.stderr
+    # the C codec is not built here: one line saying so, not a traceback
+    unbuilt = subprocess.run([ob3d_cli, "conformance", "--codec", "c"], cwd=work, capture_output=True, text=True)
+    assert unbuilt.returncode == 2 and "is not built" in unbuilt.stderr and "Traceback" not in unbuilt.stderr
 
 
 def ob3d_toolkit_version() -> str:

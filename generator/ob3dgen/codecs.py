@@ -58,7 +58,7 @@ class BinaryCodec:
 
     def _run(self, args: list[str], data: bytes, suffix: str) -> subprocess.CompletedProcess[bytes]:
         if not self.program.exists():
-            raise FileNotFoundError(f"{self.program} is not built; run scripts/setup.sh")
+            raise FileNotFoundError(f"{self.program} is not built (scripts/setup.sh builds it in a checkout)")
         with tempfile.NamedTemporaryFile(suffix=suffix) as f:
             f.write(data)
             f.flush()
