@@ -501,7 +501,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except FileNotFoundError as exc:
         # a codec program not built, a schema or template not there: one line, not a traceback
-        print(f"ob3d: {exc.strerror + ': ' + str(exc.filename) if exc.filename else exc}", file=sys.stderr)
+        print(f"ob3d: {f'{exc.strerror}: {exc.filename}' if exc.filename else exc}", file=sys.stderr)
         return EXIT_USAGE
     except BrokenPipeError:
         # `ob3d tags | head`: the reader went away; that is not our failure.
