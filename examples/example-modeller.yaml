@@ -18,6 +18,16 @@ extension:
 tag_bases:
   EXMOD_TagBase: {value: 0x000C0000, doc: "Example Modeller's private tags."}
 
+# An extension's own enums and flag sets, named in its fields as the base's are.
+enums:
+  EXMOD_MarkerFlags:
+    kind: flags
+    type: UWORD
+    doc: "how the editor shows a marker"
+    values:
+      - {name: EXMOD_SHOWN, value: 0x0001, doc: "drawn in the viewport"}
+      - {name: EXMOD_LOCKED, value: 0x0002, doc: "cannot be moved"}
+
 tags:
   # A fixed layout.
   EXMOD_Marker:
@@ -27,7 +37,7 @@ tags:
     doc: "an editor marker: its id and display flags"
     fields:
       - {name: id, type: ULONG}
-      - {name: flags, type: UWORD}
+      - {name: flags, type: UWORD, flags: EXMOD_MarkerFlags}
   # A counted array: its length field is written from the data (R13).
   EXMOD_Samples:
     base: EXMOD_TagBase

@@ -45,6 +45,11 @@ def test_the_example_extension_joins_the_base_schema() -> None:
     assert all(t.extension == "EXAMPLE-MODELLER" for t in ext_tags.values())
     assert "EXMOD_Marker" in s.chunk("VERT").tags and "EXMD" in [c.name for c in s.chunks]
     assert s.source_name == "schema/ob3d.yaml + examples/example-modeller.yaml"
+    # an extension may bring its own enums and flag sets
+    marker = next(e for e in s.enums if e.name == "EXMOD_MarkerFlags")
+    assert marker.kind == "flags"
+    assert [(v.name, v.value) for v in marker.values] == [("EXMOD_SHOWN", 1), ("EXMOD_LOCKED", 2)]
+    assert ext_tags["EXMOD_Marker"].fields[1].flags == "EXMOD_MarkerFlags"
 
 
 @pytest.mark.parametrize(

@@ -142,6 +142,7 @@ def extension_meta_schema() -> dict[str, Any]:
                 },
             },
             "tag_bases": props["tag_bases"],
+            "enums": props["enums"],
             "tags": props["tags"],
             "chunks": props["chunks"],
             "allow": {
@@ -275,7 +276,7 @@ class _Builder:
                     )
             info = _ExtensionInfo(meta["name"], start, end, ext.file, ext)
             self.ext_infos.append(info)
-            for section in ("tag_bases", "tags", "chunks"):
+            for section in ("tag_bases", "enums", "tags", "chunks"):
                 for name, item in data.get(section, {}).items():
                     if name in self.raw[section]:
                         here(
