@@ -355,3 +355,40 @@ def test_an_output_that_cannot_be_written_is_an_io_error(tmp_path: Path) -> None
             continue  # encode reads JSON; the copy commands cover writing
         done = subprocess.run(argv, capture_output=True, text=True, check=False)
         assert (done.returncode, done.stderr.strip()) == (2, want), argv
+
+
+# ---------------------------------------------------------------- the documented reader
+
+# One text for each row of docs/ob3d-json.md "Reading", with where its byte
+# offset points by the rule the row states.
+READER_CASES = {
+    "an unexpected end": (b'{"a":', 5),
+    "an unexpected character": (b"[1,]", 3),
+    "text after the value": (b"{} x", 3),
+    "an object key that is not a string": (b"{1:2}", 1),
+    "a missing ':'": (b'{"a" 1}', 5),
+    "a missing ',' or '}'": (b'{"a":1 "b":2}', 7),
+    "a missing ',' or ']'": (b"[1 2]", 3),
+    "a duplicate key": (b'{"a":1,"a":2}', 7),
+    "nesting too deep": (b"[" * 65, 64),
+    "an unterminated string": (b'"abc', 4),
+    "a bad escape": (b'"a\\qb"', 2),
+    "a bad \\u escape": (b'"a\\u00g0"', 2),
+    "a character outside ISO-8859-1 (R9)": (b'"\\u0100"', 1),
+    "bad UTF-8": (b'"\xff"', 1),
+    "a control character in a string": (b'"a\x01"', 2),
+    "a bad number": (b"[-]", 1),
+    "a number with a leading zero": (b"[007]", 1),
+    "a non-integer number, which OB3D-JSON never holds": (b"[1.5]", 1),
+    "an integer out of range": (b"[9223372036854775808]", 1),
+}
+
+
+def test_every_row_of_the_documented_reader_is_what_every_codec_says(codecs: Codecs) -> None:
+    doc = (Path(__file__).resolve().parent.parent / "docs" / "ob3d-json.md").read_text()
+    reading = doc.split("## Reading", 1)[1].split("After the text is read", 1)[0]  # the reader's own table
+    rows = [r.split("|")[1].strip() for r in reading.splitlines() if r.startswith("| `")]
+    documented = [r.strip("`").replace("\\\\", "\\") for part in rows for r in part.split(" / ")]
+    assert sorted(documented) == sorted(READER_CASES), "docs/ob3d-json.md and this table list other messages"
+    for what, (text, at) in READER_CASES.items():
+        assert encode_answer(codecs, text) == f"bad-model at /: not JSON: {what} at byte {at}", what
