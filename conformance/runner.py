@@ -13,6 +13,7 @@ name that matches no test, is itself a failure, so lists only shrink.
 from __future__ import annotations
 
 import json
+import re
 import shlex
 import subprocess
 import sys
@@ -100,7 +101,23 @@ def stream_result(codec: Requester, e: Entry, whole: Answer) -> Result:
     return Result(name, "passed" if same else "failed", detail)
 
 
-def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: bool) -> Iterable[Result]:
+# `category at offset N: message` (a file) or `category at /path: message` (a document),
+# with an optional ` (schema path)` after it: docs/ob3d-json.md, "Errors".
+_ERROR_LINE = re.compile(r"^([a-z]+(?:-[a-z]+)*) at (?:offset \d+|/\S*): .+")
+
+
+def well_formed(line: str, categories: set[str]) -> bool:
+    """Whether a failure's text is one error line of a known category."""
+    m = _ERROR_LINE.match(line.strip())
+    return m is not None and "\n" not in line.strip() and m.group(1) in categories
+
+
+def corpus_tests(
+    codec: Requester, entries: list[Entry], decode: bool, encode: bool, stream: bool = True
+) -> Iterable[Result]:
+    """The corpus against one implementation; `stream` is False for a plain
+    reader command, which has no streaming mode to test."""
+    categories = {e.category for e in entries if e.category} | {"io-error"}
     for e in entries:
         if e.kind == "valid":
             expected_text = e.json_path.read_text()
@@ -123,13 +140,16 @@ def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: b
                         "" if same else _diff(expected_text, a.text),
                         spent,
                     )
-                    canon = a.text == expected_text
-                    yield Result(
-                        f"Recommended.Canonical.{e.name}",
-                        "passed" if canon else "failed",
-                        "" if canon else "valid OB3D-JSON, but not the canonical text (docs/ob3d-json.md)",
-                    )
-                yield stream_result(codec, e, a)
+                    if not same:
+                        # the text is judged only once its content is right
+                        yield Result(f"Recommended.Canonical.{e.name}", "skipped", "Required.Decode failed")
+                    else:
+                        canon = a.text == expected_text
+                        detail = "" if canon else "not the canonical text (docs/ob3d-json.md): "
+                        detail += "" if canon else _diff(expected_text, a.text)
+                        yield Result(f"Recommended.Canonical.{e.name}", "passed" if canon else "failed", detail)
+                if stream:
+                    yield stream_result(codec, e, a)
             if encode:
                 start = time.monotonic()
                 a = codec.request("encode", expected_text.encode("ascii"))
@@ -148,19 +168,22 @@ def corpus_tests(codec: Requester, entries: list[Entry], decode: bool, encode: b
                 )
         elif e.kind == "invalid" and decode:
             a = codec.request("decode", e.input_path.read_bytes())
-            rejected = a.status == "failure"
-            yield Result(
-                f"Required.Reject.{e.name}",
-                "passed" if rejected else "failed",
-                "" if rejected else f"{a.status}: expected {e.category} ({e.what})",
+            # a rejection is an error line, not any failure: a reader that cannot run fails every file
+            rejected = a.status == "failure" and well_formed(a.text, categories)
+            why = (
+                f"{a.status}: expected {e.category} ({e.what})"
+                if a.status != "failure"
+                else f"not an error line `category at offset N: message`: {a.text.strip()[:200]!r}"
             )
+            yield Result(f"Required.Reject.{e.name}", "passed" if rejected else "failed", "" if rejected else why)
             named = rejected and e.category is not None and e.category in a.text.split(":")[0]
             yield Result(
                 f"Recommended.Category.{e.name}",
                 "passed" if named else "failed",
                 "" if named else f"expected {e.category}, got: {a.text[:200]}",
             )
-            yield stream_result(codec, e, a)
+            if stream:
+                yield stream_result(codec, e, a)
         elif e.kind == "invalid-json" and encode:
             a = codec.request("encode", e.input_path.read_bytes())
             rejected = a.status == "failure"
@@ -189,11 +212,14 @@ def property_tests(codecs: Codecs, examples: int) -> Iterable[Result]:
 
 
 def _diff(want: str, got: str) -> str:
-    for i, (a, b) in enumerate(zip(want, got, strict=False)):
-        if a != b:
-            lo, hi = max(0, i - 40), i + 40
-            return f"differs at character {i}: expected {want[lo:hi]!r}, got {got[lo:hi]!r}"
-    return f"lengths differ: expected {len(want)} characters, got {len(got)}"
+    """Where two texts first differ: character, line and column, and both sides there."""
+    i = next((k for k, (a, b) in enumerate(zip(want, got, strict=False)) if a != b), min(len(want), len(got)))
+    if i == len(want) == len(got):
+        return "identical"
+    line = want.count("\n", 0, i) + 1
+    col = i - (want.rfind("\n", 0, i) + 1) + 1
+    lo, hi = max(0, i - 40), i + 40
+    return f"first differs at character {i} (line {line}, column {col}): expected {want[lo:hi]!r}, got {got[lo:hi]!r}"
 
 
 # ------------------------------------------------------------------ reporting
@@ -299,7 +325,7 @@ def run_targets(
     total = sum(len(entries) * 2 for _ in targets) + (4 if property_codecs else 0)
     progress = Progress(total)
     for t in targets:
-        for r in corpus_tests(t.codec, entries, t.decode, t.encode):
+        for r in corpus_tests(t.codec, entries, t.decode, t.encode, stream=t.label != "reader"):
             if several:
                 r.name = f"{t.label}/{r.name}"
             results.append(r)

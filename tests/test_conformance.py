@@ -163,3 +163,54 @@ def test_the_properties_catch_a_broken_codec(schema: Schema, tmp_path: Path, pat
         testee.close()
     failed = [r.name for r in reports if r.failure]
     assert failed, "no property noticed the broken codec"
+
+
+# ---------------------------------------------------------------- the suite's verdicts (issue 17)
+
+
+def _results(handle: object, stream: bool = True) -> dict[str, object]:
+    from ob3d_conformance.corpus import load
+    from ob3d_conformance.protocol import InProcess
+    from ob3d_conformance.runner import corpus_tests
+
+    return {r.name: r for r in corpus_tests(InProcess(handle), load(), True, False, stream=stream)}  # type: ignore[arg-type]
+
+
+def test_a_reader_that_cannot_run_rejects_nothing() -> None:
+    """A missing reader command 'rejected' all 32 invalid files; a rejection is an error line."""
+    from ob3d_conformance.protocol import Answer
+
+    results = _results(lambda op, data: Answer("failure", b"/bin/sh: 1: my-reader: not found"))
+    rejects = [r for n, r in results.items() if n.startswith("Required.Reject.")]  # type: ignore[union-attr]
+    assert rejects and all(r.outcome == "failed" for r in rejects)  # type: ignore[attr-defined]
+    assert "not an error line" in rejects[0].detail  # type: ignore[attr-defined]
+
+
+def test_canonical_names_the_first_difference_and_waits_for_decode() -> None:
+    import json as _json
+
+    from ob3d_conformance.corpus import load
+    from ob3d_conformance.protocol import Answer
+
+    texts = {e.input_path.read_bytes(): e.json_path.read_text() for e in load() if e.kind == "valid"}
+
+    def spaced(op: str, data: bytes) -> Answer:  # right content, not the canonical layout
+        return Answer("ok", _json.dumps(_json.loads(texts[data])).encode()) if data in texts else Answer("skipped", b"")
+
+    results = _results(spaced)
+    canon = results["Recommended.Canonical.attr"]
+    at = len('{"format":')  # json.dumps puts a space after the first colon; the canonical text does not
+    where = f"first differs at character {at} (line 1, column {at + 1})"
+    assert canon.outcome == "failed" and where in canon.detail  # type: ignore[attr-defined]
+    assert results["Required.Decode.attr"].outcome == "passed"  # type: ignore[attr-defined]
+
+    wrong = _results(lambda op, data: Answer("ok", b'{"format":"OB3D-JSON/1","chunks":[]}\n'))
+    assert wrong["Required.Decode.attr"].outcome == "failed"  # type: ignore[attr-defined]
+    assert wrong["Recommended.Canonical.attr"].outcome == "skipped"  # type: ignore[attr-defined]
+
+
+def test_reader_mode_lists_no_streaming_tests() -> None:
+    from ob3d_conformance.protocol import Answer
+
+    names = _results(lambda op, data: Answer("failure", b"truncated at offset 0: x"), stream=False)
+    assert names and not [n for n in names if ".Stream." in n]
