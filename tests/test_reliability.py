@@ -10,6 +10,7 @@ from __future__ import annotations
 import errno
 import json
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -392,3 +393,12 @@ def test_every_row_of_the_documented_reader_is_what_every_codec_says(codecs: Cod
     assert sorted(documented) == sorted(READER_CASES), "docs/ob3d-json.md and this table list other messages"
     for what, (text, at) in READER_CASES.items():
         assert encode_answer(codecs, text) == f"bad-model at /: not JSON: {what} at byte {at}", what
+
+
+def test_the_protocol_example_of_the_conformance_guide_is_what_every_codec_says(codecs: Codecs) -> None:
+    guide = (Path(__file__).resolve().parent.parent / "docs" / "conformance.md").read_text()
+    line = re.search(r"A 2-byte input\s+answers `F` with `([^`]+)`", guide)
+    assert line, "the example moved"
+    assert file_answer(codecs, b"FO") == line.group(1)
+    empty = same_everywhere(codecs, "decode", b"FORM\0\0\0\x04OB3D")
+    assert empty.text == '{"format":"OB3D-JSON/1","chunks":[]}\n' and len(empty.payload) + 1 == 0x26
