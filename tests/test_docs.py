@@ -192,3 +192,14 @@ def test_in_a_real_browser(site: Path) -> None:
         assert driver.execute_script("return document.documentElement.scrollWidth") <= 400
     finally:
         driver.quit()
+
+
+def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
+    """docs/ob3d-json.md lists every chunk's and tag's keys; they are made from
+    the schema, so a revision that forgets `ob3d docs --json-keys` fails here."""
+    from ob3dgen.jsonkeys import BEGIN, END, tables
+
+    text = (REPO / "docs" / "ob3d-json.md").read_text()
+    assert BEGIN + text.split(BEGIN, 1)[1].split(END, 1)[0] + END == tables(schema)
+    for t in schema.tags:
+        assert f"| {t.name} |" in text

@@ -334,6 +334,12 @@ def cmd_docs(args: argparse.Namespace) -> int:
     from .site.build import build
 
     schema = _load(Path(args.schema), args.extension)
+    if args.json_keys:
+        from .jsonkeys import rewrite
+
+        rewritten = rewrite(Path(args.json_keys), schema)
+        print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
+        return EXIT_OK
     from ob3d_conformance.corpus import CORPUS
 
     corpus = CORPUS / "valid"
@@ -440,6 +446,7 @@ def parser() -> argparse.ArgumentParser:
     docs.add_argument("--out", default=str(BUILD_DIR / "docs"), help="where to write the site (default build/docs)")
     docs.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
+    docs.add_argument("--json-keys", metavar="MD", help="instead: rewrite the key tables of this Markdown file")
     docs.set_defaults(func=cmd_docs)
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
