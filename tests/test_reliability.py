@@ -402,3 +402,15 @@ def test_the_protocol_example_of_the_conformance_guide_is_what_every_codec_says(
     assert file_answer(codecs, b"FO") == line.group(1)
     empty = same_everywhere(codecs, "decode", b"FORM\0\0\0\x04OB3D")
     assert empty.text == '{"format":"OB3D-JSON/1","chunks":[]}\n' and len(empty.payload) + 1 == 0x26
+
+
+def test_upper_case_hex_is_refused_by_every_codec(codecs: Codecs) -> None:
+    text = (
+        '{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":[{"tags":'
+        '[{"tag":"VERT_Position","position":["3F800000","3f800000","3f800000"]}]}]}]}'
+    )
+    assert encode_answer(codecs, text.encode()) == (
+        "bad-model at /chunks/0/records/0/tags/0/position: expected 8 lower-case hex digits for ieee-single"
+    )
+    raw = b'{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ","raw":"AB"}]}'
+    assert encode_answer(codecs, raw) == "bad-model at /chunks/0/raw: raw is an even number of lower-case hex digits"
