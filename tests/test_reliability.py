@@ -414,3 +414,27 @@ def test_upper_case_hex_is_refused_by_every_codec(codecs: Codecs) -> None:
     )
     raw = b'{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ","raw":"AB"}]}'
     assert encode_answer(codecs, raw) == "bad-model at /chunks/0/raw: raw is an even number of lower-case hex digits"
+
+
+# ---------------------------------------------------------------- pathological memory
+
+
+def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path) -> None:
+    """docs/performance.md: at most about 75x the file in Python, 10x in C and
+    13x in Rust, reached by files of empty 2-byte records; held here with a
+    margin on a 1M-record file, so that a regression in the per-record cost shows."""
+    n = 1_000_000
+    path = tmp_path / "empty-records.ob3d"
+    path.write_bytes(form(chunk(b"TRGB", struct.pack(">I", n) + b"\0\0" * n)))  # TRGB: UWORD NumColours each
+    mib = path.stat().st_size / (1 << 20)
+    baseline = peak_mib([sys.executable, "-c", "import ob3d"])
+    decode = "import ob3d, sys\nob3d.decode(open(sys.argv[1], 'rb').read())\n"
+    python = peak_mib([sys.executable, "-c", decode, str(path)]) - baseline
+    assert python < 90 * mib, (python, mib)
+    bounds = {"c": 12, "rust": 16}
+    for name in BUILT:
+        if name in bounds:
+            argv = [str(PROGRAMS[name]), "bench", str(path), "decode", "1"]
+            out = subprocess.run(argv, capture_output=True, text=True, check=False)
+            assert out.returncode == 0, out.stderr
+            assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib + 8, (name, out.stdout, mib)
