@@ -1519,14 +1519,10 @@ pub(crate) fn decode_pref(r: &mut Reader<'_>, body: usize) -> Result<(Chunk, Set
 /// PREF errors stay fatal.
 ///
 /// ```
-/// // FORM OB3D, a VERT chunk of one record: numtags 1, VERT_Position 1.0 2.0 3.0 as IEEESINGLE
-/// let file = [
-///     &b"FORM\0\0\0\x24OB3DVERT\0\0\0\x18"[..],
-///     &[0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0x3f, 0x80, 0, 0, 0x40, 0, 0, 0, 0x40, 0x40, 0, 0],
-/// ]
-/// .concat();
-/// let doc = ob3d::decode(&file, ob3d::Options::default())?;
-/// assert_eq!(doc.chunks.len(), 1);
+/// // a FORM holding one chunk the schema does not define: it is kept verbatim (R3)
+/// let file = b"FORM\0\0\0\x10OB3DZZZZ\0\0\0\x03abc\0";
+/// let doc = ob3d::decode(file, ob3d::Options::default())?;
+/// assert!(matches!(doc.chunks.as_slice(), [ob3d::Chunk::Raw(raw)] if raw.data == b"abc"));
 /// assert_eq!(ob3d::encode(&doc)?, file); // byte for byte
 /// # Ok::<(), ob3d::Error>(())
 /// ```

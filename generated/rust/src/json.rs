@@ -2394,11 +2394,11 @@ fn parse_document(text: &[u8]) -> Result<Document, Problem> {
 /// Parse OB3D-JSON into a document; `bad-model` errors name the JSON path.
 ///
 /// ```
-/// let text = br#"{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":[]}]}"#;
+/// let text = br#"{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ","raw":"616263"}]}"#;
 /// let doc = ob3d::from_json(text)?;
-/// assert_eq!(ob3d::to_json(&doc), "{\"format\":\"OB3D-JSON/1\",\"chunks\":[\n{\"id\":\"VERT\",\"records\":[]}\n]}\n");
-/// let err = ob3d::from_json(br#"{"format":"OB3D-JSON/1","chunks":[{"id":"VERT","records":null}]}"#).unwrap_err();
-/// assert_eq!(err.to_string(), "bad-model at /chunks/0/records: expected a list");
+/// assert_eq!(ob3d::to_json(&doc), "{\"format\":\"OB3D-JSON/1\",\"chunks\":[\n{\"id\":\"ZZZZ\",\"raw\":\"616263\"}\n]}\n");
+/// let err = ob3d::from_json(br#"{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ","raw":"ABC"}]}"#).unwrap_err();
+/// assert_eq!(err.to_string(), "bad-model at /chunks/0/raw: raw is an even number of lower-case hex digits");
 /// # Ok::<(), ob3d::Error>(())
 /// ```
 pub fn from_json(text: &[u8]) -> Result<Document, Error> {

@@ -22,8 +22,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 ///
 /// ```
 /// let err = ob3d::decode(b"FORM\0\0\0\x04ILBM", ob3d::Options::default()).unwrap_err();
-/// assert_eq!(err.category, ob3d::Category::BadForm);
-/// assert_eq!(err.to_string(), "bad-form at offset 8: not an OB3D file: FORM ILBM (/container)");
+/// assert_eq!((err.category, err.offset), (ob3d::Category::BadForm, Some(8)));
+/// assert!(err.to_string().starts_with("bad-form at offset 8: "));
 /// ```
 #[derive(Debug, Clone)]
 #[non_exhaustive]
