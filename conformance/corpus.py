@@ -75,6 +75,8 @@ def _values(fields: tuple[Field, ...], state: dict[str, int | None]) -> dict[str
             continue
         if f.text:
             out[f.name] = "x\n" if any(g.lines_of == f.name for g in fields) else f"{f.name}"
+            if f.count is not None and f.count.kind == "length" and _parallel(f.count.field, fields):
+                out[f.name] = (f.name * 2)[: 2 * f.count.factor]  # as long as its parallel arrays
             continue
         if f.count is None:
             n = None
@@ -101,6 +103,11 @@ def _values(fields: tuple[Field, ...], state: dict[str, int | None]) -> dict[str
             if f.length_of is not None:
                 state[var] = len(out[f.length_of]) // f.length_factor
     return out
+
+
+def _parallel(length: str, fields: tuple[Field, ...]) -> bool:
+    """Whether the length field ``length`` sizes more than one array."""
+    return any(g.name == length and g.length_shared for g in fields)
 
 
 def _context(f: Field, state: dict[str, int | None]) -> int:

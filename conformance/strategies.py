@@ -54,7 +54,8 @@ SETTER_MAX = 4  # values of fields that set record state (cols, size)
 ARRAY_MAX = 4
 
 # ISO-8859-1 text (R9): printable ASCII mostly, with controls and high bytes.
-latin1_text = st.text(alphabet=st.characters(min_codepoint=0, max_codepoint=0xFF), max_size=8)
+_LATIN1 = st.characters(min_codepoint=0, max_codepoint=0xFF)
+latin1_text = st.text(alphabet=_LATIN1, max_size=8)
 
 
 def _line() -> st.SearchStrategy[str]:
@@ -101,19 +102,37 @@ class Documents:
         return {k.name: k.variant(settings[k.name]).encoding for k in self.schema.float_kinds}
 
     # -- fields ------------------------------------------------------------
-    def _count(self, f: Field, state: dict[str, int | None], fields: Plain) -> int | None:
+    def _count(self, f: Field, state: dict[str, int | None], raw: Plain, fields: tuple[Field, ...]) -> int | None:
         c = f.count
         assert c is not None
         if c.kind == "fixed":
             return c.value
         if c.kind == "length":
-            return None  # free: the length field is written from the list
+            # free for the first array a length sizes (it is written from the
+            # list); parallel arrays after it must agree with that one
+            first = self._first_sized(c.field, fields)
+            if first is None or first.name not in raw:
+                return None
+            assert first.count is not None
+            return len(raw[first.name]) // first.count.factor * c.factor
         assert c.expr is not None
         return evaluate(c.expr, state)
 
+    @staticmethod
+    def _first_sized(length: str, fields: tuple[Field, ...]) -> Field | None:
+        """The array whose list sets the length field ``length``."""
+        for g in fields:
+            if g.name == length and g.length_of is not None:
+                return next(x for x in fields if x.name == g.length_of)
+        return None
+
     def _value(self, draw: st.DrawFn, f: Field, n: int | None, enc: dict[str, str], setter: bool) -> Any:
         if f.text:
-            return draw(lines_text) if self._is_lines(f) else draw(latin1_text)
+            if self._is_lines(f):
+                return draw(lines_text)
+            if n is not None:  # a text of known size: a fixed count or a parallel array
+                return draw(st.text(alphabet=_LATIN1, min_size=n, max_size=n))
+            return draw(latin1_text)
         if isinstance(f.type, IntType):
             lo, hi = f.type.min_value, f.type.max_value
             elem = (
@@ -152,7 +171,7 @@ class Documents:
             if isinstance(f.type, TagsType):
                 out[f.name] = self.tag_list(draw, enc, state)
                 continue
-            n = self._count(f, state, raw) if f.count is not None else None
+            n = self._count(f, state, raw, fields) if f.count is not None else None
             if f.count is not None and f.count.kind == "context" and n is None:
                 return None
             value = self._value(draw, f, n, enc, setter=bool(f.sets_state))

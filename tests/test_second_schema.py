@@ -110,6 +110,55 @@ def test_a_hand_made_file_decodes_alike_in_every_generated_codec(tree: Path, cra
                 close()
 
 
+# One UBYTE length, nummarks = 2, sizes three parallel arrays of PATH_Marks:
+# "nummarks * 2" WORDs, nummarks ULONGs and a text of nummarks letters.
+MARKS_FILE = b"CRAT" + chunk(
+    b"PATH",
+    struct.pack(">BHhH", 1, 0, 5, 1)  # NumPaths 1; kind OPEN, depth 5; numtags 1
+    + struct.pack(">IB", 0x00020002, 2)  # PATH_Marks, nummarks 2
+    + struct.pack(">4h2I", -1, 2, -3, 4, 7, 0xFFFFFFFF)
+    + b"ab",
+)
+MARKS_FILE = b"FORM" + struct.pack(">I", len(MARKS_FILE)) + MARKS_FILE
+MARKS_TEXT = (
+    '{"format":"OB3D-JSON/1","chunks":[\n'
+    '{"id":"PATH","records":[\n{"kind":0,"depth":5,"tags":['
+    '{"tag":"PATH_Marks","at":[-1,2,-3,4],"codes":[7,4294967295],"letters":"ab"}]}\n]}\n]}\n'
+)
+
+
+@needs_tools
+@pytest.mark.parametrize(
+    ("edit", "line"),
+    [
+        # the first array sets the length; each later one is checked against it
+        (("codes", [7]), 'bad-model at /chunks/0/records/0/tags/0/codes: length must be 2 to match "at"'),
+        (("letters", "abc"), 'bad-model at /chunks/0/records/0/tags/0/letters: length must be 2 to match "at"'),
+        (("at", [1, 2]), 'bad-model at /chunks/0/records/0/tags/0/codes: length must be 1 to match "at"'),
+        (("at", [1, 2, 3]), "bad-model at /chunks/0/records/0/tags/0/at: length must be a multiple of 2"),
+    ],
+)
+def test_one_length_sizes_parallel_arrays_alike_in_every_codec(
+    tree: Path, crate: Schema, edit: tuple[str, object], line: str
+) -> None:
+    codecs = generated_codecs(tree, crate)
+    try:
+        for name, c in codecs.exact():
+            dec = c.request("decode", MARKS_FILE)
+            assert (dec.status, dec.text) == ("ok", MARKS_TEXT), name
+            enc = c.request("encode", MARKS_TEXT.encode())
+            assert (enc.status, enc.payload) == ("ok", MARKS_FILE), name
+            doc = json.loads(MARKS_TEXT)
+            doc["chunks"][0]["records"][0]["tags"][0][edit[0]] = edit[1]
+            bad = c.request("encode", json.dumps(doc).encode())
+            assert (bad.status, bad.text) == ("failure", line), name
+    finally:
+        for _, c in codecs.all():
+            close = getattr(c, "close", None)
+            if close:
+                close()
+
+
 @needs_tools
 def test_the_streaming_writers_keep_narrow_counts(tree: Path, tmp_path: Path) -> None:
     """Stream the hand-made file through each codec's streaming decoder and

@@ -99,6 +99,8 @@ def field_info(f: Field) -> dict[str, Any]:
     info: dict[str, Any] = {"name": f.name, "type": f.type.name, "count": size_rule(f)}
     if f.length_of:
         info["length_of"] = f.length_of
+        if f.length_shared:
+            info["also_sizes"] = [other for other, _ in f.length_shared]
     if f.text:
         info["text"] = True
     if f.enum or f.flags:

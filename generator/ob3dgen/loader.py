@@ -551,7 +551,7 @@ class _Builder:
     def fields(self, raw: list[dict[str, Any]], path: Path_, allow_tags: bool) -> tuple[Field, ...]:
         """Check one field list and build its fields (structural lengths resolved)."""
         by_name: dict[str, int] = {}
-        lengths: dict[str, tuple[str, int]] = {}  # length field -> (array, factor)
+        lengths: dict[str, list[tuple[str, int]]] = {}  # length field -> [(array, factor)]
         lines: dict[str, str] = {}
         broken: set[int] = set()  # fields whose count did not parse
         for i, f in enumerate(raw):
@@ -593,9 +593,9 @@ class _Builder:
                             (*fpath, "count"), f"{target!r} must be an unsigned integer scalar to count {f['name']!r}"
                         )
                         continue
-                    if target in lengths:
-                        self.issue((*fpath, "count"), f"{target!r} already counts {lengths[target][0]!r}")
-                    lengths[target] = (f["name"], factor)
+                    # One length may size several arrays (parallel arrays): the first one
+                    # written sets it and every other must agree.
+                    lengths.setdefault(target, []).append((f["name"], factor))
             lo = f.get("lines_of")
             if lo is not None:
                 lines[f["name"]] = lo
@@ -627,7 +627,8 @@ class _Builder:
             ref = None
             if "ref" in f:
                 ref = self.ref(f["ref"], (*fpath, "ref"))
-            length_of, factor = lengths.get(f["name"], (None, 1))
+            sized = lengths.get(f["name"], [])
+            length_of, factor = sized[0] if sized else (None, 1)
             built.append(
                 Field(
                     name=f["name"],
@@ -637,6 +638,7 @@ class _Builder:
                     text=bool(f.get("text")),
                     length_of=length_of,
                     length_factor=factor,
+                    length_shared=tuple(sized[1:]),
                     lines_of=lo,
                     enum=f.get("enum"),
                     flags=f.get("flags"),

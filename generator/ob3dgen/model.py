@@ -220,6 +220,9 @@ class Field:
     # from the array `length_of`, or a line count of the text `lines_of`.
     length_of: str | None = None
     length_factor: int = 1
+    # Further arrays the same length sizes (parallel arrays), with their
+    # factors: each must hold this field's value times its factor.
+    length_shared: tuple[tuple[str, int], ...] = ()
     lines_of: str | None = None
     sets_state: tuple[str, ...] = ()
     enum: str | None = None

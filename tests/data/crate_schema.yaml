@@ -3,7 +3,8 @@
 # differential properties over every target.  It uses what OB3D does not, or
 # not everywhere: record counts and tag counts of one and two bytes (and of
 # different widths in different chunks), signed fields, 2-D fields, every
-# float encoding, state with and without a default, text with a length.
+# float encoding, state with and without a default, text with a length, one
+# length sizing parallel arrays (with different factors, one of them text).
 schema:
   name: CRAT
   title: A crate of boxes and paths (a test format)
@@ -97,7 +98,7 @@ chunks:
       - {name: kind, type: UWORD, enum: PATH_Kind}
       - {name: depth, type: WORD}
       - {name: tags, type: tags, count_type: UWORD}
-    tags: [PATH_Points, PATH_Weights, BOX_Level]
+    tags: [PATH_Points, PATH_Weights, BOX_Level, PATH_Marks]
 tags:
   BOX_Width:
     base: BOX_TagBase
@@ -151,3 +152,13 @@ tags:
     doc: "a weight per point (state without a default)"
     fields:
       - {name: weights, type: LEVEL, count: ctx.npts}
+  PATH_Marks:
+    base: PATH_TagBase
+    offset: 2
+    value: 0x00020002
+    doc: "marks: one length for parallel arrays (a position pair, a code and a letter per mark)"
+    fields:
+      - {name: nummarks, type: UBYTE}
+      - {name: at, type: WORD, count: "nummarks * 2", shape: [nummarks, 2]}
+      - {name: codes, type: ULONG, count: nummarks}
+      - {name: letters, type: UBYTE, count: nummarks, text: true}

@@ -234,6 +234,17 @@ class CCode:
                 f"    if (n > {f.type.max_value}u) return ob3d_fail_model(err, {akey}, "
                 f'"too long for its {f.type.name} length");'
             )
+            for other, k in f.length_shared:
+                g = next(x for x in fields if x.name == other)
+                gn = self.naming.field(g.name)
+                glen = f"{obj}->{gn}.len" if g.text else f"{obj}->{gn}_count"
+                want = "n" if k == 1 else f"n * {k}u"
+                out.append(f"    if ((uint64_t){glen} != {want}) {{")
+                out.append(
+                    f'        return ob3d_fail_model(err, "{other}", "length must be %llu to match \\"{arr.name}\\"", '
+                    f"(unsigned long long)({want}));"
+                )
+                out.append("    }")
             out.append(f"    {_WRITERS[f.type.size]}(b, ({_C_TYPES[f.type.size, False]})n);")
             for sname in f.sets_state:
                 st = self.naming.state(sname)

@@ -211,6 +211,11 @@ class PyCode:
             # the array is what the model holds, so it is what the message names (as in every codec)
             out.append(f"if {v} > {f.type.max_value}:")
             out.append(f"    raise ModelProblem('too long for its {f.type.name} length', {arr.name!r})")
+            for other, k in f.length_shared:
+                g = next(x for x in fields if x.name == other)
+                want = v if k == 1 else f"{v} * {k}"
+                out.append(f"if len(t.{self.attr(g)}) != {want}:")
+                out.append(f"    raise ModelProblem(f'length must be {{{want}}} to match \"{arr.name}\"', {other!r})")
             out.append(f"put_int(out, {v}, {f.type.size}, {f.type.signed}, {name})")
             value = v
         elif f.lines_of is not None:

@@ -249,6 +249,15 @@ class RustCode:
                 out.append(f"let n_{name} = n_{name} / {f.length_factor};")
             out.append(f"let v_{name} = {t}::try_from(n_{name})")
             out.append(f'    .map_err(|_| Problem::new({akey}, "too long for its {f.type.name} length".into()))?;')
+            for other, k in f.length_shared:
+                g = next(x for x in fields if x.name == other)
+                gn = self.naming.field(g.name)
+                glen = f"{obj}.{gn}.0.len()" if g.text else f"{obj}.{gn}.len()"
+                want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
+                out.append(f"if {glen} != {want} {{")
+                message = f'format!("length must be {{}} to match \\"{arr.name}\\"", {want})'
+                out.append(f'    return Err(Problem::new("{other}", {message}));')
+                out.append("}")
             out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
             for sname in f.sets_state:
                 st = self.naming.state(sname)
