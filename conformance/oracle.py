@@ -31,6 +31,7 @@ class OracleError(Exception):
 
 _INTS = {
     (1, False): cs.Int8ub,
+    (1, True): cs.Int8sb,
     (2, False): cs.Int16ub,
     (2, True): cs.Int16sb,
     (4, False): cs.Int32ub,
@@ -105,10 +106,14 @@ class Oracle:
         return _INTS[f.type.size, f.type.signed]
 
     def _field(
-        self, f: Field, fields: tuple[Field, ...], floats: dict[str, cs.Construct], state: dict[str, int | None]
+        self,
+        f: Field,
+        floats: dict[str, cs.Construct],
+        state: dict[str, int | None],
+        chunk: str | None,
     ) -> cs.Construct:
         if isinstance(f.type, TagsType):
-            return TagList(self, floats, state, _INTS[f.type.count_type.size, False])
+            return TagList(self, floats, state, _INTS[f.type.count_type.size, False], chunk)
         if f.length_of is not None:
             arr, k = f.length_of, f.length_factor
             return cs.Rebuild(_INTS[f.type.size, False], lambda ctx: len(ctx[arr]) // k)  # type: ignore[union-attr]
@@ -120,7 +125,9 @@ class Oracle:
             return elem
         c = f.count
         expr = c.expr
-        count: Any = c.value if c.kind == "fixed" else (lambda ctx: _eval(expr, state, ctx))  # type: ignore[arg-type]
+        count: Any = (
+            c.value if c.kind == "fixed" else (lambda ctx: _eval(expr, self.record_state(chunk, state, ctx), ctx))  # type: ignore[arg-type]
+        )
         if f.text:
             return cs.ExprAdapter(
                 cs.Bytes(count), lambda obj, ctx: bytes(obj).decode("latin-1"), lambda obj, ctx: obj.encode("latin-1")
@@ -128,9 +135,26 @@ class Oracle:
         return cs.Array(count, elem)
 
     def record_struct(
-        self, fields: tuple[Field, ...], floats: dict[str, cs.Construct], state: dict[str, int | None]
+        self,
+        fields: tuple[Field, ...],
+        floats: dict[str, cs.Construct],
+        state: dict[str, int | None],
+        chunk: str | None = None,
     ) -> cs.Construct:
-        return cs.Struct(*[f.name / self._field(f, fields, floats, state) for f in fields])
+        """The fields of a tag, or with ``chunk`` of that chunk's records."""
+        return cs.Struct(*[f.name / self._field(f, floats, state, chunk) for f in fields])
+
+    def record_state(self, chunk: str | None, state: dict[str, int | None], ctx: Any) -> dict[str, int | None]:
+        """The state as a record of ``chunk`` has it at ``ctx``: the variables
+        its own fields set so far, over what the tags before set (R18)."""
+        if chunk is None:
+            return state
+        mine = {
+            v.name: int(ctx[v.set_by_field])
+            for v in self.schema.state
+            if v.set_by_chunk == chunk and v.set_by_field in ctx
+        }
+        return {**state, **mine} if mine else state
 
     # -- decoding ----------------------------------------------------------
     def decode(self, data: bytes) -> Plain:
@@ -155,10 +179,10 @@ class Oracle:
             raise OracleError(f"chunks: {exc}") from None
         if used != len(top.body):
             raise OracleError("stray bytes or a chunk past the FORM's end")
-        prefs = [h for h in heads if h.id == b"PREF"]
+        pref_chunk = self.schema.chunk(self.schema.pref.chunk)
+        prefs = [h for h in heads if h.id == pref_chunk.name.encode("latin-1")]
         if len(prefs) > 1:
             raise OracleError("two PREF chunks")
-        pref_chunk = self.schema.chunk(self.schema.pref.chunk)
         text = None
         if prefs:
             text = self._chunk(pref_chunk, prefs[0].data, {})[self.schema.pref.field]
@@ -175,7 +199,7 @@ class Oracle:
 
     def _chunk(self, spec: Chunk, data: bytes, floats: dict[str, cs.Construct]) -> Plain:
         state: dict[str, int | None] = {}
-        rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state), state)
+        rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state, spec.name), state)
         whole = (
             cs.Struct("records" / cs.PrefixedArray(_count(spec), rec), cs.Terminated)
             if spec.layout == "counted"
@@ -210,7 +234,7 @@ class Oracle:
             else:
                 spec = known[c["id"]]
                 state: dict[str, int | None] = {}
-                rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state), state)
+                rec = RecordWithState(self, spec, self.record_struct(spec.record, floats, state, spec.name), state)
                 if spec.layout == "counted":
                     data = cs.PrefixedArray(_count(spec), rec).build(c["records"])
                 else:
@@ -260,18 +284,22 @@ class TagList(cs.Construct):  # type: ignore[misc]
     """``ULONG numtags`` then tags; each tag's layout depends on the state so far."""
 
     def __init__(
-        self, oracle: Oracle, floats: dict[str, cs.Construct], state: dict[str, int | None], count: cs.Construct
+        self,
+        oracle: Oracle,
+        floats: dict[str, cs.Construct],
+        state: dict[str, int | None],
+        count: cs.Construct,
+        chunk: str | None,
     ) -> None:
         super().__init__()
         self.oracle = oracle
         self.floats = floats
         self.state = state
         self.count = count  # the tag count, as wide as the schema's count_type says
+        self.chunk = chunk
 
     def _record_state(self, context: Any) -> None:
-        for var in self.oracle.schema.state:
-            if var.set_by_chunk is not None and var.set_by_field in context:
-                self.state[var.name] = int(context[var.set_by_field])
+        self.state.update(self.oracle.record_state(self.chunk, self.state, context))
 
     def _after(self, tag: Any, values: Any) -> None:
         for var in self.oracle.schema.state:

@@ -183,6 +183,17 @@ class Report:
         return self.examples / self.seconds if self.seconds else 0.0
 
 
+def _describe(exc: BaseException) -> str:
+    """A failure in words: hypothesis groups distinct failures, and each
+    one's own message is what tells a codec author what went wrong."""
+    if isinstance(exc, BaseExceptionGroup):
+        parts = [_describe(e) for e in exc.exceptions]
+        return f"{len(parts)} distinct failures:\n" + "\n".join(f"({i}) {p}" for i, p in enumerate(parts, 1))
+    if isinstance(exc, PropertyFailure):
+        return str(exc)
+    return f"{type(exc).__name__}: {exc}"
+
+
 def run(
     schema: Schema, codecs: Codecs, examples: int, *, stop_at_first: bool = False, shrink: bool = True
 ) -> list[Report]:
@@ -216,10 +227,8 @@ def run(
         failure = None
         try:
             prop()
-        except PropertyFailure as exc:
-            failure = str(exc)
         except Exception as exc:  # a codec bug surfacing as an exception is a failure too
-            failure = f"{type(exc).__name__}: {exc}"
+            failure = _describe(exc)
         reports.append(Report(name, count[0], time.monotonic() - start, failure))
 
     one("roundtrip", lambda d: roundtrip(codecs, d), docs)

@@ -200,8 +200,15 @@ def evaluate(expr: Expr, ctx: Mapping[str, int | None], fields: Mapping[str, Any
 def render(expr: Expr, ctx_prefix: str = "ctx.", field_prefix: str = "") -> str:
     """Source text of an expression with chosen prefixes for names.
 
+    Parentheses stand only where precedence needs them (a sum inside a
+    product), so no target's linter sees redundant ones.
+
     >>> render(parse("ctx.size * 2"), ctx_prefix="st_")
     'st_size * 2'
+    >>> render(parse("ctx.a + 1"))
+    'ctx.a + 1'
+    >>> render(parse("(ctx.a + 1) * 2 + ctx.b * (3 + ctx.c)"))
+    '(ctx.a + 1) * 2 + ctx.b * (3 + ctx.c)'
     """
     if isinstance(expr, Num):
         return str(expr.value)
@@ -209,5 +216,9 @@ def render(expr: Expr, ctx_prefix: str = "ctx.", field_prefix: str = "") -> str:
         return f"{ctx_prefix}{expr.name}"
     if isinstance(expr, FieldRef):
         return f"{field_prefix}{expr.name}"
-    inner = f"{render(expr.left, ctx_prefix, field_prefix)} {expr.op} {render(expr.right, ctx_prefix, field_prefix)}"
-    return inner if expr.op == "*" else f"({inner})"
+
+    def side(e: Expr) -> str:
+        text = render(e, ctx_prefix, field_prefix)
+        return f"({text})" if expr.op == "*" and isinstance(e, BinOp) and e.op == "+" else text
+
+    return f"{side(expr.left)} {expr.op} {side(expr.right)}"

@@ -349,6 +349,15 @@ class _Builder:
                         (*path, "length_type"), f"a charstring needs a length_type naming an integer type, not {lt!r}"
                     )
                     continue
+                if (self.types[lt].size, self.types[lt].signed) != (2, False):
+                    # Every runtime reads the length as two bytes (the encoding is
+                    # a runtime routine, not generated), so another width would be
+                    # a fact the codecs ignore: refuse it until they honour it.
+                    self.issue(
+                        (*path, "length_type"),
+                        f"a charstring's length is a 2-byte unsigned integer; {lt} is "
+                        f"{self.types[lt].size} bytes{' signed' if self.types[lt].signed else ''}",
+                    )  # and go on with the variant, so its users report nothing more
                 size, min_size = None, self.types[lt].size
             else:
                 size = v.get("size")

@@ -68,6 +68,27 @@ def upper_snake(name: str) -> str:
     return "_".join(w.upper() for w in words(name))
 
 
+def chunk_word(chunk: str) -> str:
+    """A chunk ID as a name the word functions can take: IFF IDs may hold
+    spaces and punctuation and may start with a digit, identifiers may not.
+
+    >>> chunk_word("VERT")
+    'VERT'
+    >>> chunk_word("CAT ")
+    'CAT'
+    >>> chunk_word("A-B ")
+    'A_B'
+    >>> chunk_word("8SVX")
+    'ID_8SVX'
+    >>> chunk_word("!!!!")
+    'ID_21212121'
+    """
+    word = re.sub(r"[^A-Za-z0-9]+", "_", chunk).strip("_")
+    if not word:
+        return "ID_" + chunk.encode("latin-1").hex().upper()
+    return "ID_" + word if word[0].isdigit() else word
+
+
 def wrap(text: str, width: int, prefix: str = "") -> list[str]:
     """Doc text as lines of at most ``width`` characters after ``prefix``."""
     flat = " ".join(text.split())
@@ -81,10 +102,10 @@ class PythonNaming:
         return camel(tag)
 
     def chunk_class(self, chunk: str) -> str:
-        return camel(chunk) + "Chunk"
+        return camel(chunk_word(chunk)) + "Chunk"
 
     def record_class(self, chunk: str) -> str:
-        return camel(chunk) + "Record"
+        return camel(chunk_word(chunk)) + "Record"
 
     def field(self, name: str) -> str:
         """A field identifier, keyword-escaped.
@@ -160,16 +181,21 @@ class CNaming:
         return f"OB3D_TAG_{upper_snake(tag)}"
 
     def chunk_struct(self, chunk: str) -> str:
-        return f"{self.prefix}_{chunk.lower()}_chunk"
+        return f"{self.prefix}_{snake(chunk_word(chunk))}_chunk"
 
     def record_struct(self, chunk: str) -> str:
-        return f"{self.prefix}_{chunk.lower()}_record"
+        return f"{self.prefix}_{snake(chunk_word(chunk))}_record"
 
     def chunk_const(self, chunk: str) -> str:
-        return f"OB3D_CHUNK_{chunk.upper()}"
+        """Example.
+
+        >>> CNaming().chunk_const("A-B ")
+        'OB3D_CHUNK_A_B'
+        """
+        return f"OB3D_CHUNK_{upper_snake(chunk_word(chunk))}"
 
     def chunk_member(self, chunk: str) -> str:
-        return self.escape(chunk.lower())
+        return self.escape(snake(chunk_word(chunk)))
 
     def field(self, name: str) -> str:
         """Example.
@@ -227,13 +253,18 @@ class RustNaming:
         return camel(tag)
 
     def chunk_type(self, chunk: str) -> str:
-        return camel(chunk) + "Chunk"
+        return camel(chunk_word(chunk)) + "Chunk"
 
     def record_type(self, chunk: str) -> str:
-        return camel(chunk) + "Record"
+        return camel(chunk_word(chunk)) + "Record"
 
     def chunk_variant(self, chunk: str) -> str:
-        return camel(chunk)
+        """Example.
+
+        >>> RustNaming().chunk_variant("8SVX")
+        'Id8svx'
+        """
+        return camel(chunk_word(chunk))
 
     def field(self, name: str) -> str:
         """Example.

@@ -67,6 +67,13 @@ static inline int ob3d_rd_u8(ob3d_reader *r, uint8_t *out, const char *path) {
     return 0;
 }
 
+static inline int ob3d_rd_i8(ob3d_reader *r, int8_t *out, const char *path) {
+    uint8_t u = 0;
+    if (ob3d_rd_u8(r, &u, path) != 0) return -1;
+    *out = (int8_t)(u ^ 0x80u) ^ (int8_t)INT8_MIN;
+    return 0;
+}
+
 static inline int ob3d_rd_u16(ob3d_reader *r, uint16_t *out, const char *path) {
     const uint8_t *p;
     if (r->end - r->pos < 2) return ob3d_rd_short(r, 2, path);
@@ -108,6 +115,7 @@ static inline int ob3d_rd_check_count(ob3d_reader *r, uint64_t n, size_t elem_mi
 }
 /* Arrays allocated in the arena; the caller has bounded n. */
 int ob3d_rd_u8s(ob3d_reader *r, uint32_t n, uint8_t **out, const char *path);
+int ob3d_rd_i8s(ob3d_reader *r, uint32_t n, int8_t **out, const char *path);
 int ob3d_rd_u16s(ob3d_reader *r, uint32_t n, uint16_t **out, const char *path);
 int ob3d_rd_i16s(ob3d_reader *r, uint32_t n, int16_t **out, const char *path);
 int ob3d_rd_u32s(ob3d_reader *r, uint32_t n, uint32_t **out, const char *path);

@@ -308,7 +308,7 @@ _U16 = struct.Struct(">H")
 _I16 = struct.Struct(">h")
 _U32 = struct.Struct(">I")
 _I32 = struct.Struct(">i")
-_INT_FORMATS = {(1, False): "B", (2, False): "H", (2, True): "h", (4, False): "I", (4, True): "i"}
+_INT_FORMATS = {(1, False): "B", (1, True): "b", (2, False): "H", (2, True): "h", (4, False): "I", (4, True): "i"}
 # compiled array formats by (size, signed, count); counts are small and few in practice
 _INT_STRUCTS: dict[tuple[int, bool, int], Callable[[bytes, int], tuple[int, ...]]] = {}
 
@@ -503,6 +503,15 @@ def need_len(values: Sequence[object], n: int, field: str) -> None:
         raise ModelProblem(f"a list is needed, not {type(values).__name__}", field)
     if len(values) != n:
         raise ModelProblem(f"holds {len(values)} elements where its size rule gives {n} (R18)", field)
+
+
+def need_text_len(text: str, n: int, field: str) -> None:
+    """A text of a fixed or context size must hold exactly that many
+    characters, as an array its elements (R18)."""
+    if type(text) is not str:
+        raise ModelProblem("text must be a string", field)
+    if len(text) != n:
+        raise ModelProblem(f"holds {len(text)} elements where its size rule gives {n} (R18)", field)
 
 
 def line_count(text: str, field: str) -> int:

@@ -32,12 +32,13 @@ COPIED = {
 
 _C_TYPES = {
     (1, False): "uint8_t",
+    (1, True): "int8_t",
     (2, False): "uint16_t",
     (2, True): "int16_t",
     (4, False): "uint32_t",
     (4, True): "int32_t",
 }
-_READERS = {(1, False): "u8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"}
+_READERS = {(1, False): "u8", (1, True): "i8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"}
 _WRITERS = {1: "ob3d_buf_u8", 2: "ob3d_buf_u16", 4: "ob3d_buf_u32"}
 
 
@@ -275,13 +276,19 @@ class CCode:
         else:
             fixed = f.count.kind == "fixed"
             n = f"{f.count.value}u" if fixed else f"{obj}->{name}_count"
+            # a text knows its own length; a fixed array's length is its type
+            have = f"{obj}->{name}.len" if f.text else f"{obj}->{name}_count"
+            expr = ""
             if f.count.kind == "context":
                 lines, expr = self._count(f, "encode", obj)
                 out.extend(lines)
+            elif f.text and fixed:
+                expr = f"{f.count.value}u"
+            if expr:
                 out.append(
-                    f"if ((uint64_t){obj}->{name}_count != {expr}) return ob3d_fail_model(err, {key}, "
+                    f"if ((uint64_t){have} != {expr}) return ob3d_fail_model(err, {key}, "
                     f'"holds %lu elements where its size rule gives %lu (R18)", '
-                    f"(unsigned long){obj}->{name}_count, (unsigned long)({expr}));"
+                    f"(unsigned long){have}, (unsigned long)({expr}));"
                 )
             if f.text:
                 out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")

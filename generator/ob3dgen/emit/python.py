@@ -21,6 +21,29 @@ MODULES = {
 }
 
 
+_IMPORT_LIST = re.compile(r"from \._runtime import \(\n((?:    \w+,\n)+)\)\n")
+
+
+def prune_imports(text: str) -> str:
+    r"""Drop the runtime names a module never uses: the templates import
+    what any schema may need, and ruff would refuse the rest.
+
+    >>> print(prune_imports("from ._runtime import (\n    a,\n    b,\n)\nx = a\n"), end="")
+    from ._runtime import (
+        a,
+    )
+    x = a
+    """
+
+    def keep(m: re.Match[str]) -> str:
+        rest = text[: m.start()] + text[m.end() :]
+        names = [x.strip().rstrip(",") for x in m.group(1).splitlines()]
+        used = [x for x in names if re.search(rf"\b{re.escape(x)}\b", rest)]
+        return "from ._runtime import (\n" + "".join(f"    {x},\n" for x in used) + ")\n" if used else ""
+
+    return _IMPORT_LIST.sub(keep, text)
+
+
 class PythonEmitter:
     name = "python"
 
@@ -37,7 +60,7 @@ class PythonEmitter:
             "header": header_text(schema),
             "version": codec_version(schema.info.version),
         }
-        files = {out: env.get_template(tmpl).render(context) for tmpl, out in MODULES.items()}
+        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
         runtime = (RUNTIME_DIR / "python" / "_runtime.py").read_text(encoding="utf-8")
         files["ob3d/_runtime.py"] = (
             f"# {header_text(schema)}\n# Copied from generator/ob3dgen/runtime/python/_runtime.py.\n" + runtime
@@ -235,7 +258,8 @@ class PyCode:
             if f.count.kind != "length":
                 lines, n = self.count_lines(f, "encode")
                 out.extend(lines)
-                out.append(f"need_len(t.{self.attr(f)}, {n}, {name})")
+                need = "need_text_len" if f.text else "need_len"
+                out.append(f"{need}(t.{self.attr(f)}, {n}, {name})")
             if f.text:
                 out.append(f"out += latin1(t.{self.attr(f)}, {name})")
             elif isinstance(f.type, IntType):

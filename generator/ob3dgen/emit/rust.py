@@ -3,6 +3,7 @@ its CLI, tests and a cargo-fuzz target."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 from pathlib import Path
 
@@ -37,7 +38,14 @@ COPIED = {
     "rustfmt.toml": "rustfmt.toml",
 }
 
-_RUST_TYPES = {(1, False): "u8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"}
+_RUST_TYPES = {
+    (1, False): "u8",
+    (1, True): "i8",
+    (2, False): "u16",
+    (2, True): "i16",
+    (4, False): "u32",
+    (4, True): "i32",
+}
 
 
 class RustEmitter:
@@ -56,7 +64,7 @@ class RustEmitter:
             "header": header,
             "version": codec_version(schema.info.version),
         }
-        files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
+        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in GENERATED.items()}
         for src, out in COPIED.items():
             text = (RUNTIME_DIR / "rust" / src).read_text(encoding="utf-8")
             mark = "#" if src.endswith(".toml") else "//"
@@ -69,6 +77,27 @@ class RustEmitter:
             if out.endswith(".rs"):
                 files[out] = rustfmt(text, config)
         return files
+
+
+_USE_LIST = re.compile(r"use crate::(\w+)::\{([^}]*)\};")
+
+
+def prune_imports(text: str) -> str:
+    r"""Drop the names of a ``use crate::m::{...}`` list that the file never
+    uses: a schema without, say, fixed-size float arrays needs no ``Float``
+    in its JSON module, and clippy -D warnings would refuse the import.
+
+    >>> prune_imports("use crate::runtime::{a, b, Cc};\nfn f() { a(); Cc::x(); }")
+    'use crate::runtime::{a, Cc};\nfn f() { a(); Cc::x(); }'
+    """
+
+    def keep(m: re.Match[str]) -> str:
+        rest = text[: m.start()] + text[m.end() :]
+        names = [x.strip() for x in m.group(2).split(",") if x.strip()]
+        used = [x for x in names if re.search(rf"\b{re.escape(x)}\b", rest)]
+        return f"use crate::{m.group(1)}::{{{', '.join(used)}}};" if used else ""
+
+    return _USE_LIST.sub(keep, text)
 
 
 def rustfmt(text: str, config: Path) -> str:
@@ -281,13 +310,18 @@ class RustCode:
             else:
                 out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{obj}.{name}), {key})?;")
         else:
+            have = f"{obj}.{name}.0.len()" if f.text else f"{obj}.{name}.len()"
+            expr = ""
             if f.count.kind == "context":
                 lines, expr = self._context(f, "encode")
                 out.extend(lines)
-                out.append(f"if {obj}.{name}.len() as u64 != {expr} {{")
+            elif f.text and f.count.kind == "fixed":
+                expr = f"{f.count.value}u64"  # a fixed array's length is its type; a text's is not
+            if expr:
+                out.append(f"if {have} as u64 != {expr} {{")
                 out.append(
                     f'    return Err(Problem::new({key}, format!("holds {{}} elements where its size rule '
-                    f'gives {{}} (R18)", {obj}.{name}.len(), {expr})));'
+                    f'gives {{}} (R18)", {have}, {expr})));'
                 )
                 out.append("}")
             if f.text:

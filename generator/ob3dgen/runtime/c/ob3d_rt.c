@@ -360,10 +360,12 @@ static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *pa
     }
 
 static uint8_t get_u8(const uint8_t *p) { return p[0]; }
+static int8_t get_i8(const uint8_t *p) { return (int8_t)(p[0] ^ 0x80u) ^ (int8_t)INT8_MIN; }
 static int16_t get_i16(const uint8_t *p) { return (int16_t)(be16(p) ^ 0x8000u) ^ (int16_t)INT16_MIN; }
 static int32_t get_i32(const uint8_t *p) { return (int32_t)(be32(p) ^ 0x80000000u) ^ (int32_t)INT32_MIN; }
 
 OB3D_READ_INTS(ob3d_rd_u8s, uint8_t, 1u, get_u8)
+OB3D_READ_INTS(ob3d_rd_i8s, int8_t, 1u, get_i8)
 OB3D_READ_INTS(ob3d_rd_u16s, uint16_t, 2u, be16)
 OB3D_READ_INTS(ob3d_rd_i16s, int16_t, 2u, get_i16)
 OB3D_READ_INTS(ob3d_rd_u32s, uint32_t, 4u, be32)

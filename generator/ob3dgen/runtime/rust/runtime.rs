@@ -474,6 +474,13 @@ impl<'a> Reader<'a> {
         Ok(u16::from_be_bytes(a))
     }
 
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    #[inline]
+    pub(crate) fn i8(&mut self, path: &str) -> Result<i8, Error> {
+        Ok(self.u8(path)? as i8)
+    }
+
     #[inline]
     pub(crate) fn i16(&mut self, path: &str) -> Result<i16, Error> {
         Ok(self.u16(path)? as i16)
@@ -545,6 +552,12 @@ impl<'a> Reader<'a> {
     #[allow(dead_code)]
     pub(crate) fn u16s(&mut self, n: u32, path: &str) -> Result<Vec<u16>, Error> {
         self.ints(n, path, u16::from_be_bytes)
+    }
+
+    // Generic: present for schemas whose fields use this type.
+    #[allow(dead_code)]
+    pub(crate) fn i8s(&mut self, n: u32, path: &str) -> Result<Vec<i8>, Error> {
+        self.ints(n, path, i8::from_be_bytes)
     }
 
     // Generic: present for schemas whose fields use this type.
