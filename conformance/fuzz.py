@@ -25,6 +25,8 @@ import sys
 import time
 from pathlib import Path
 
+from ob3dgen.targets import codec_list
+
 from .corpus import CORPUS
 
 MAX_LEN = 1 << 16
@@ -90,7 +92,8 @@ def run(codec: str, seconds: int, runs: int, work: Path) -> int:
     except ImportError:
         print("ob3d fuzz needs atheris: pip install 'ob3d-toolkit[fuzz]'", file=sys.stderr)
         return 2
-    names = ("python", "c", "rust") if codec == "all" else ("python", *[n for n in codec.split(",") if n != "python"])
+    # the in-process codec runs the harness, so it is always one of the compared
+    names = ("python", *[n for n in codec_list(codec) if n != "python"])
     corpus = _seed(work)
     argv = [
         sys.executable, "-m", "ob3d_conformance.fuzz", ",".join(names), str(corpus),

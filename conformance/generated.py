@@ -13,6 +13,7 @@ import os
 import sys
 from pathlib import Path
 
+from ob3dgen import targets
 from ob3dgen.build import programs
 from ob3dgen.model import Schema
 
@@ -20,7 +21,7 @@ from .properties import Codecs, Requester, run
 from .protocol import InProcess, Testee
 from .testee import oracle_handler
 
-NAMES = ("python", "c", "rust")
+NAMES = targets.NAMES
 
 
 def generated_codecs(tree: Path, schema: Schema, names: tuple[str, ...] = NAMES) -> Codecs:

@@ -3,13 +3,13 @@ C and Rust codecs as long-lived programs speaking the protocol."""
 
 from __future__ import annotations
 
-from ob3dgen.codecs import PROGRAMS
+from ob3dgen.codecs import NAMES, PROGRAMS
 
 from .properties import Codecs, Requester
 from .protocol import InProcess, Testee
 from .testee import oracle_handler, python_handler
 
-ALL = ("python", "c", "rust", "oracle")
+ALL = (*NAMES, "oracle")
 
 
 def our_codecs(names: tuple[str, ...] = ALL) -> Codecs:

@@ -41,6 +41,8 @@ import time
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
+from ob3dgen.targets import NAMES, codec_list
+
 from .corpus import Entry, load
 from .properties import Codecs, Requester
 from .protocol import Answer
@@ -278,12 +280,12 @@ def main(argv: list[str] | None = None) -> int:
     from .suite import close, our_codecs
 
     ap = argparse.ArgumentParser(prog="python -m ob3d_conformance.sweeps", description=__doc__.split("\n")[0])
-    ap.add_argument("--codec", default="all", help="comma-separated codecs, or all (python, c, rust)")
+    ap.add_argument("--codec", default="all", help=f"comma-separated codecs, or all ({', '.join(NAMES)})")
     ap.add_argument("--sample", type=int, default=1, help="keep every Nth input of each kind (default: all)")
     ap.add_argument("--kinds", default=",".join(KINDS), help=f"comma-separated, of {', '.join(KINDS)}")
     ap.add_argument("--show", type=int, default=10, help="disagreements to print (default 10)")
     args = ap.parse_args(argv)
-    names = ("python", "c", "rust") if args.codec == "all" else tuple(args.codec.split(","))
+    names = codec_list(args.codec)
     kinds = tuple(k for k in args.kinds.split(",") if k)
     unknown = [k for k in kinds if k not in KINDS]
     if unknown or args.sample < 1:

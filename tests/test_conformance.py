@@ -19,6 +19,7 @@ from ob3d_conformance.oracle import Oracle
 from ob3d_conformance.properties import Codecs, run
 from ob3d_conformance.protocol import Testee
 from ob3d_conformance.suite import our_codecs
+from ob3dgen.codecs import PROGRAMS
 from ob3dgen.model import Schema
 
 ENTRIES = corpus.load()
@@ -70,8 +71,8 @@ def conformance(*args: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_all_our_codecs_pass_and_the_counts_are_printed() -> None:
-    if not all(p.exists() for p in (REPO / "build" / "c" / "ob3d-c", REPO / "build" / "rust" / "release" / "ob3d-rs")):
-        pytest.skip("the C and Rust codecs are not built")
+    if not all(p.exists() for p in PROGRAMS.values()):
+        pytest.skip("the built codecs are not built")
     done = conformance("--codec", "all")
     assert done.returncode == 0, done.stdout[-3000:]
     last = done.stdout.strip().splitlines()[-1]

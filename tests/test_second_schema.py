@@ -21,7 +21,7 @@ import pytest
 from conftest import REPO
 from ob3d_conformance.generated import generated_codecs, run_generated
 from ob3d_conformance.properties import run
-from ob3dgen.build import build
+from ob3dgen.build import build, programs
 from ob3dgen.loader import load_schema
 from ob3dgen.model import Schema
 
@@ -165,8 +165,7 @@ def test_the_streaming_writers_keep_narrow_counts(tree: Path, tmp_path: Path) ->
     encoder, to a file (counts patched at their width) and to a pipe (declared)."""
     src = tmp_path / "in.crat"
     src.write_bytes(FILE)
-    progs = {"c": tree / "build" / "c" / "ob3d-c", "rust": tree / "build" / "rust" / "release" / "ob3d-rs"}
-    for name, program in progs.items():
+    for name, program in programs(tree).items():
         out = tmp_path / f"{name}.crat"
         subprocess.run([str(program), "restream", str(src), str(out)], check=True)
         assert out.read_bytes() == FILE, name

@@ -19,6 +19,7 @@ from ob3d_conformance import corpus
 from ob3d_conformance.suite import close, our_codecs
 from ob3dgen.bench import workloads
 from ob3dgen.codecs import PROGRAMS
+from ob3dgen.targets import BUILT, NAMES
 
 ENTRIES = corpus.load()
 
@@ -86,7 +87,7 @@ def test_streaming_a_68_mb_mesh_stays_within_64_mib() -> None:
 
 # ---------------------------------------------------------------- every codec's streaming CLI
 
-CLI_CODECS = ("c", "rust")
+CLI_CODECS = BUILT
 
 
 def _cli(codec: str, *args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess[bytes]:
@@ -163,7 +164,7 @@ def _breakages(data: bytes) -> list[bytes]:
 def test_large_records_stream_as_they_decode_in_every_codec() -> None:
     data = _large_records()
     assert len(data) > 2_500_000
-    codecs = our_codecs(("python", "c", "rust"))
+    codecs = our_codecs(NAMES)
     try:
         for case in [data, *_breakages(data)]:
             answers = {}
@@ -273,12 +274,12 @@ def test_the_python_writer_computes_declares_and_checks_sizes() -> None:
 def test_the_bench_measures_streaming_and_restreaming_end_to_end(tmp_path: Path) -> None:
     done = subprocess.run(
         ["ob3d", "bench", "--sizes", "1000", "--rich", "10", "--stream-sizes", "3000", "--repeat", "1",
-         "--codec", "c", "--codec", "rust", "--codec", "python", "--out", str(tmp_path)],
+         *[a for n in NAMES for a in ("--codec", n)], "--out", str(tmp_path)],
         capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     results = json.loads((tmp_path / "results.json").read_text())
     rows = {(r["workload"], r["codec"], r["op"]) for r in results}
-    for codec in ("c", "rust", "python"):
+    for codec in NAMES:
         assert {("mesh-3000", codec, "stream"), ("mesh-3000", codec, "restream")} <= rows
         assert {("mesh-1000", codec, "decode"), ("mesh-1000", codec, "encode")} <= rows
     assert ("mesh-1000", "floor", "decode") in rows
@@ -288,7 +289,7 @@ def test_the_bench_measures_streaming_and_restreaming_end_to_end(tmp_path: Path)
     assert not list((REPO / "build" / "bench").glob("*.copy"))  # restream copies are checked and removed
 
 
-@pytest.mark.parametrize("codec", ("python", "c", "rust"))
+@pytest.mark.parametrize("codec", NAMES)
 def test_the_ob3d_cli_streams_and_copies_with_every_codec(codec: str, tmp_path: Path) -> None:
     valid = next(e for e in ENTRIES if e.name == "pref-after-vert")  # PREF last: settings come from the walk
     done = subprocess.run(["ob3d", "decode", "--stream", "--codec", codec, str(valid.input_path)], capture_output=True)

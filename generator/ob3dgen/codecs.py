@@ -11,6 +11,7 @@ import tempfile
 from pathlib import Path
 from typing import Protocol
 
+from . import targets
 from .paths import BUILD_DIR
 
 
@@ -78,8 +79,8 @@ class BinaryCodec:
         return False, b"", done.stderr.decode("utf-8", "replace").strip()
 
 
-PROGRAMS = {"c": BUILD_DIR / "c" / "ob3d-c", "rust": BUILD_DIR / "rust" / "release" / "ob3d-rs"}
-NAMES = ("python", *PROGRAMS)
+PROGRAMS = targets.programs(BUILD_DIR)
+NAMES = targets.NAMES
 
 
 def codec(name: str) -> Codec:

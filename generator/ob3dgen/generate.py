@@ -34,11 +34,10 @@ class Drift:
 
 
 def emitters() -> list[Emitter]:
-    from .emit.c import CEmitter
-    from .emit.python import PythonEmitter
-    from .emit.rust import RustEmitter
+    """Every registered target's emitter, in registry order."""
+    from .targets import TARGETS
 
-    return [PythonEmitter(), CEmitter(), RustEmitter()]
+    return [t.make_emitter() for t in TARGETS]
 
 
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:

@@ -22,11 +22,12 @@ from typing import Any
 
 from ..codecs import PROGRAMS
 from ..paths import BUILD_DIR, PACKAGE_DIR
+from ..targets import TARGETS
 from . import workloads
 
 BENCH_DIR = BUILD_DIR / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
-STREAM_CODECS = ("c", "rust", "python")
+STREAM_CODECS = tuple(t.name for t in TARGETS if "stream" in t.serves)
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up
 
 

@@ -1,0 +1,112 @@
+"""The target registry: one record per generated codec, read by everything
+that needs the list (generate, build, the CLI, conformance, fuzzing,
+sweeps, the benchmark and the tests).  Adding a target means a record here,
+its emitter with templates and runtime, and nothing else; docs/architecture.md
+lists the files.
+
+A target's record says what it is, never how it is spelled: the emitter is
+named by import path (so that listing the targets imports no emitter), the
+build is a function of the tree, and ``serves`` is the command-line
+contract its program answers (docs/cli.md, docs/conformance.md).
+"""
+
+from __future__ import annotations
+
+import importlib
+import shutil
+import subprocess
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .generate import Emitter
+
+# The commands of the CLI contract (docs/cli.md): a program serving one of
+# these answers it as every other target does, byte for byte.
+CONTRACT = ("decode", "encode", "stream", "restream", "serve", "bench")
+
+
+@dataclass(frozen=True)
+class Target:
+    name: str  # the directory under generated/ and the --codec value
+    language: str
+    emitter: str  # "module:Class" of its emitter
+    program: str | None  # its CLI, relative to a tree's build directory; None: runs in-process
+    builder: Callable[[Path, Path, bool], None] | None  # (source dir, build dir, strict); None: nothing to build
+    serves: tuple[str, ...]
+
+    def make_emitter(self) -> Emitter:
+        module, _, cls = self.emitter.partition(":")
+        made: Emitter = getattr(importlib.import_module(module), cls)()
+        return made
+
+    def program_in(self, build_dir: Path) -> Path | None:
+        """Where ``ob3d build`` puts this target's program under ``build_dir``."""
+        return build_dir / self.program if self.program else None
+
+
+def _run(argv: list[str]) -> None:
+    done = subprocess.run(argv, capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(argv[:3])} failed:\n{done.stdout[-3000:]}{done.stderr[-3000:]}")
+
+
+def _need(tool: str) -> None:
+    if shutil.which(tool) is None:
+        raise RuntimeError(f"{tool} is not installed")
+
+
+def build_c(src: Path, out: Path, strict: bool) -> None:
+    """The library and its CLI; the unit tests are the checkout's (ctest)."""
+    _need("cmake")
+    flags = ["-DCMAKE_BUILD_TYPE=Release", "-DOB3D_BUILD_TESTS=OFF", f"-DOB3D_WERROR={'ON' if strict else 'OFF'}"]
+    _run(["cmake", "-S", str(src), "-B", str(out), *flags])
+    _run(["cmake", "--build", str(out)])
+
+
+def build_rust(src: Path, out: Path, strict: bool) -> None:
+    """The crate and its CLI (release)."""
+    _need("cargo")
+    manifest = str(src / "Cargo.toml")
+    _run(["cargo", "build", "--quiet", "--release", "--manifest-path", manifest,
+          "--target-dir", str(out), "--bin", "ob3d-rs"])  # fmt: skip
+
+
+TARGETS: tuple[Target, ...] = (
+    Target("python", "Python", "ob3dgen.emit.python:PythonEmitter", None, None, ("decode", "encode", "stream")),
+    Target("c", "C99", "ob3dgen.emit.c:CEmitter", "c/ob3d-c", build_c, CONTRACT),
+    Target("rust", "Rust", "ob3dgen.emit.rust:RustEmitter", "rust/release/ob3d-rs", build_rust, CONTRACT),
+)
+
+NAMES: tuple[str, ...] = tuple(t.name for t in TARGETS)
+BUILT: tuple[str, ...] = tuple(t.name for t in TARGETS if t.program)
+
+
+def target(name: str) -> Target:
+    for t in TARGETS:
+        if t.name == name:
+            return t
+    raise KeyError(f"no target {name!r}: the targets are {', '.join(NAMES)}")
+
+
+def programs(build_dir: Path) -> dict[str, Path]:
+    """The command-line programs of the built targets under ``build_dir``."""
+    return {t.name: build_dir / t.program for t in TARGETS if t.program}
+
+
+def codec_list(spec: str) -> tuple[str, ...]:
+    """A ``--codec`` value as target names: ``all``, or names joined by commas.
+
+    >>> codec_list("all")
+    ('python', 'c', 'rust')
+    >>> codec_list("rust,c")
+    ('rust', 'c')
+    """
+    if spec == "all":
+        return NAMES
+    names = tuple(n for n in spec.split(",") if n)
+    for n in names:
+        target(n)
+    return names

@@ -1,0 +1,65 @@
+"""The target registry (generator/ob3dgen/targets.py) is the one list of
+targets: generate, build, the CLI's --codec choices and the conformance
+tools read it, and no other source file spells the list out."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+
+from conftest import REPO
+from ob3dgen import targets
+from ob3dgen.build import programs
+from ob3dgen.generate import emitters
+
+
+def test_generate_emits_every_registered_target_in_order() -> None:
+    assert [e.name for e in emitters()] == list(targets.NAMES)
+    # and every target's generated tree is where the registry says
+    for name in targets.NAMES:
+        assert (REPO / "generated" / name).is_dir(), name
+
+
+def test_the_programs_of_a_tree_are_the_registry_s() -> None:
+    tree = REPO / "some-tree"
+    made = programs(tree)
+    assert set(made) == set(targets.BUILT)
+    for name, path in made.items():
+        assert path.is_relative_to(tree / "build" / name), (name, path)
+
+
+def test_the_cli_offers_exactly_the_registered_codecs() -> None:
+    usage = subprocess.run(
+        [sys.executable, "-m", "ob3dgen.cli", "decode", "--help"], capture_output=True, text=True, check=True
+    ).stdout
+    offered = re.search(r"--codec \{([^}]*)\}", usage)
+    assert offered is not None, usage
+    assert tuple(offered.group(1).split(",")) == targets.NAMES
+
+
+def test_no_other_source_file_spells_the_target_list() -> None:
+    """Two or more target names side by side as string literals, or a
+    program path of a built target, anywhere but the registry."""
+    names = "|".join(re.escape(n) for n in targets.NAMES)
+    listed = re.compile(rf'"(?:{names})",\s*"(?:{names})"')
+    program_paths = [t.program for t in targets.TARGETS if t.program]
+    offenders = []
+    for folder in ("generator/ob3dgen", "conformance", "tests", "scripts"):
+        for path in (REPO / folder).rglob("*"):
+            if path.suffix not in (".py", ".sh") or path.name in ("targets.py", "test_targets.py"):
+                continue
+            text = path.read_text(encoding="utf-8")
+            if listed.search(text) or any(p in text for p in program_paths if p):
+                offenders.append(str(path.relative_to(REPO)))
+    assert offenders == []
+
+
+def test_a_codec_list_names_only_registered_targets() -> None:
+    assert targets.codec_list("all") == targets.NAMES
+    try:
+        targets.codec_list("python,cobol")
+    except KeyError as exc:
+        assert "cobol" in str(exc) and all(n in str(exc) for n in targets.NAMES)
+    else:
+        raise AssertionError("an unknown target was accepted")
