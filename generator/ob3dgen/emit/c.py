@@ -5,9 +5,22 @@ from __future__ import annotations
 
 from .. import codec_version
 from ..expr import render as render_expr
-from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
+from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import CNaming, wrap
 from ..paths import RUNTIME_DIR
+from ..plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    FromState,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+)
 from .common import environment, header_text, quoted
 
 GENERATED = {
@@ -87,16 +100,20 @@ class CCode:
     def member_decls(self, f: Field) -> list[str]:
         """The struct members that hold a model field."""
         name = self.naming.field(f.name)
-        if isinstance(f.type, TagsType):
-            return [f"ob3d_tags {name};"]
-        if f.text:
-            return [f"ob3d_text {name};"]
-        elem = "ob3d_float" if isinstance(f.type, FloatKind) else self.ctype(f.type)
-        if f.count is None:
-            return [f"{elem} {name};"]
-        if f.count.kind == "fixed":
-            return [f"{elem} {name}[{f.count.value}];"]
-        return [f"uint32_t {name}_count;", f"{elem} *{name};"]
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"ob3d_tags {name};"]
+            case TextPlan():
+                return [f"ob3d_text {name};"]
+            case ScalarPlan(elem=elem):
+                return [f"{self.elem_type(elem)} {name};"]
+            case ArrayPlan(elem=elem, size=Fixed(n=n)):
+                return [f"{self.elem_type(elem)} {name}[{n}];"]
+            case ArrayPlan(elem=elem):
+                return [f"uint32_t {name}_count;", f"{self.elem_type(elem)} *{name};"]
+
+    def elem_type(self, elem: IntType | FloatKind) -> str:
+        return "ob3d_float" if isinstance(elem, FloatKind) else self.ctype(elem)
 
     def note(self, f: Field) -> str:
         base = f.type.name
@@ -108,88 +125,85 @@ class CCode:
         return "s->" + self.naming.float_member(f.type.name)
 
     # -- counts -----------------------------------------------------------
-    def _count(self, f: Field, mode: str, obj: str) -> tuple[list[str], str]:
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str, obj: str) -> tuple[list[str], str]:
         """Statements binding an array's element count, and the C expression."""
-        c = f.count
-        assert c is not None
-        if c.kind == "fixed":
-            return [], f"{c.value}u"
-        if c.kind == "length":
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], f"{size.n}u"
+        if isinstance(size, FromLength):
             if mode == "decode":
-                src = f"l_{self.naming.field(c.field)}"
-                return [], f"(uint64_t){src}" + (f" * {c.factor}u" if c.factor != 1 else "")
+                src = f"l_{self.naming.field(size.field)}"
+                return [], f"(uint64_t){src}" + (f" * {size.factor}u" if size.factor != 1 else "")
             return [], f"{obj}->{self.naming.field(f.name)}_count"
         lines: list[str] = []
-        for name in c.state:
-            var = self.schema.state_var(name)
-            if var.missing is not None:
-                st = self.naming.state(name)
-                msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
-                if mode == "decode":
-                    lines.append(f"if (!st->has_{st}) {{")
-                    lines.append(
-                        f"    return ob3d_fail(r->err, {self.naming.error_const(var.missing)}, r->pos, "
-                        f'"{f.path}", "{msg}");'
-                    )
-                else:
-                    lines.append(f'if (!st->has_{st}) return ob3d_fail_model(err, "{f.name}", "{msg}");')
-                lines.append("}" if mode == "decode" else "")
-        assert c.expr is not None
-        expr = render_expr(c.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
-        return [ln for ln in lines if ln], expr
+        for var in size.may_be_unknown:
+            assert var.missing is not None
+            st = self.naming.state(var.name)
+            msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
+            if mode == "decode":
+                lines.append(f"if (!st->has_{st}) {{")
+                lines.append(
+                    f"    return ob3d_fail(r->err, {self.naming.error_const(var.missing)}, r->pos, "
+                    f'"{f.path}", "{msg}");'
+                )
+                lines.append("}")
+            else:
+                lines.append(f'if (!st->has_{st}) return ob3d_fail_model(err, "{f.name}", "{msg}");')
+        return lines, render_expr(size.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
         """Statements reading field ``f`` into ``obj`` (or a local for derived fields)."""
-        p = f'"{f.path}"'
+        path = f'"{f.path}"'
         name = self.naming.field(f.name)
         out: list[str] = []
-        if f.lines_of is not None:
-            out.append(f"o_{name} = r->pos;")
-        if isinstance(f.type, TagsType):
-            out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {p}, {f.type.count_type.size}u) != 0) return -1;")
-        elif f.derived:
-            assert isinstance(f.type, IntType)
-            rd = _READERS[f.type.size, f.type.signed]
-            out.append(f"if (ob3d_rd_{rd}(r, &l_{name}, {p}) != 0) return -1;")
-        elif f.count is None:
-            if isinstance(f.type, IntType):
-                rd = _READERS[f.type.size, f.type.signed]
-                out.append(f"if (ob3d_rd_{rd}(r, &{obj}->{name}, {p}) != 0) return -1;")
-            else:
-                out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, 1, &{obj}->{name}, {p}) != 0) return -1;")
-        else:
-            lines, n = self._count(f, "decode", obj)
-            out.extend(lines)
-            fixed = f.count.kind == "fixed"
-            if f.text:
-                out.append(f"if (ob3d_rd_text(r, (uint32_t)({n}), &{obj}->{name}, {p}) != 0) return -1;")
-            elif isinstance(f.type, IntType):
-                rd = _READERS[f.type.size, f.type.signed]
-                if fixed:
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {path}, {size}u) != 0) return -1;")
+            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
+                if isinstance(p, LineCountPlan):
+                    out.append(f"o_{name} = r->pos;")
+                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &l_{name}, {path}) != 0) return -1;")
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &{obj}->{name}, {path}) != 0) return -1;")
+            case ScalarPlan():
+                out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, 1, &{obj}->{name}, {path}) != 0) return -1;")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                out.append(f"if (ob3d_rd_text(r, (uint32_t)({n}), &{obj}->{name}, {path}) != 0) return -1;")
+                if p.line_count is not None:
+                    g = p.line_count
+                    gn = self.naming.field(g.name)
+                    out.append(f'if (ob3d_check_lines(r, &{obj}->{name}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                rd = _READERS[t.size, t.signed]
+                if p.fixed:
                     out.append("{")
-                    out.append(f"    {self.ctype(f.type)} *tmp;")
-                    out.append(f"    if (ob3d_rd_{rd}s(r, {n}, &tmp, {p}) != 0) return -1;")
+                    out.append(f"    {self.ctype(t)} *tmp;")
+                    out.append(f"    if (ob3d_rd_{rd}s(r, {n}, &tmp, {path}) != 0) return -1;")
                     out.append(f"    memcpy({obj}->{name}, tmp, sizeof {obj}->{name});")
                     out.append("}")
                 else:
-                    out.append(f'if (ob3d_rd_check_count(r, {n}, {f.type.size}u, {p}, "{f.name}") != 0) return -1;')
+                    out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
                     out.append(f"{obj}->{name}_count = (uint32_t)({n});")
-                    out.append(f"if (ob3d_rd_{rd}s(r, {obj}->{name}_count, &{obj}->{name}, {p}) != 0) return -1;")
-            else:
-                if fixed:
-                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, {n}, {obj}->{name}, {p}) != 0) return -1;")
+                    out.append(f"if (ob3d_rd_{rd}s(r, {obj}->{name}_count, &{obj}->{name}, {path}) != 0) return -1;")
+            case ArrayPlan() as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                if p.fixed:
+                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, {n}, {obj}->{name}, {path}) != 0) return -1;")
                 else:
-                    out.append(f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {p}, "{f.name}") != 0) return -1;')
+                    out.append(
+                        f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
+                    )
                     out.append(f"{obj}->{name}_count = (uint32_t)({n});")
                     out.append(
                         f"if (ob3d_rd_float_array(r, {self.kind(f)}, {obj}->{name}_count, &{obj}->{name}, "
-                        f"{p}) != 0) return -1;"
+                        f"{path}) != 0) return -1;"
                     )
-        for g in fields:
-            if g.lines_of == f.name:
-                gn = self.naming.field(g.name)
-                out.append(f'if (ob3d_check_lines(r, &{obj}->{name}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
         for sname in f.sets_state:
             st = self.naming.state(sname)
             value = f"l_{name}" if f.derived else f"{obj}->{name}"
@@ -202,12 +216,18 @@ class CCode:
         """Declarations of the derived fields' locals (lengths, line counts)."""
         out = []
         for f in fields:
-            if f.derived:
-                assert isinstance(f.type, IntType)
-                out.append(f"{self.ctype(f.type)} l_{self.naming.field(f.name)} = 0;")
-            if f.lines_of is not None:
-                out.append(f"size_t o_{self.naming.field(f.name)} = 0;")
+            match field_plan(self.schema, f, fields):
+                case LengthPlan(type=t):
+                    out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
+                case LineCountPlan(type=t):
+                    out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
+                    out.append(f"size_t o_{self.naming.field(f.name)} = 0;")
         return out
+
+    def _count_of(self, arr: Field, obj: str) -> str:
+        """The element count an encoder has of a model array (a text knows its length)."""
+        an = self.naming.field(arr.name)
+        return f"{obj}->{an}.len" if arr.text else f"{obj}->{an}_count"
 
     # -- encoding ---------------------------------------------------------
     def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
@@ -215,93 +235,90 @@ class CCode:
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         out: list[str] = []
-        if isinstance(f.type, TagsType):
-            return [f"if (e_tags(b, &{obj}->{name}, s, st, {f.type.count_type.size}u, err) != 0) return -1;"]
-        if f.length_of is not None:
-            assert isinstance(f.type, IntType)
-            arr = next(g for g in fields if g.name == f.length_of)
-            an = self.naming.field(arr.name)
-            count = f"{obj}->{an}.len" if arr.text else f"{obj}->{an}_count"
-            akey = f'"{arr.name}"'
-            out.append("{")
-            out.append(f"    uint64_t n = (uint64_t){count};")
-            if f.length_factor != 1:
-                out.append(
-                    f"    if (n % {f.length_factor}u != 0) return ob3d_fail_model(err, {akey}, "
-                    f'"length must be a multiple of {f.length_factor}");'
-                )
-                out.append(f"    n /= {f.length_factor}u;")
-            out.append(
-                f"    if (n > {f.type.max_value}u) return ob3d_fail_model(err, {akey}, "
-                f'"too long for its {f.type.name} length");'
-            )
-            for other, k in f.length_shared:
-                g = next(x for x in fields if x.name == other)
-                gn = self.naming.field(g.name)
-                glen = f"{obj}->{gn}.len" if g.text else f"{obj}->{gn}_count"
-                want = "n" if k == 1 else f"n * {k}u"
-                out.append(f"    if ((uint64_t){glen} != {want}) {{")
-                out.append(
-                    f'        return ob3d_fail_model(err, "{other}", "length must be %llu to match \\"{arr.name}\\"", '
-                    f"(unsigned long long)({want}));"
-                )
-                out.append("    }")
-            out.append(f"    {_WRITERS[f.type.size]}(b, ({_C_TYPES[f.type.size, False]})n);")
-            for sname in f.sets_state:
-                st = self.naming.state(sname)
-                out.append(f"    st->{st} = (uint32_t)n;")
-                if self.schema.state_var(sname).missing is not None:
-                    out.append(f"    st->has_{st} = 1;")
-            out.append("}")
-            return out
-        if f.lines_of is not None:
-            assert isinstance(f.type, IntType)
-            tn = self.naming.field(f.lines_of)
-            out.append("{")
-            out.append(f"    int64_t lines = ob3d_line_count(&{obj}->{tn});")
-            out.append(
-                f'    if (lines < 0) return ob3d_fail_model(err, "{f.lines_of}", "text must end in a newline (R12)");'
-            )
-            out.append(
-                f'    if (lines > {f.type.max_value}) return ob3d_fail_model(err, "{f.lines_of}", "too many lines");'
-            )
-            out.append(f"    {_WRITERS[f.type.size]}(b, ({_C_TYPES[f.type.size, False]})lines);")
-            out.append("}")
-            return out
-        if f.count is None:
-            if isinstance(f.type, IntType):
-                out.append(f"{_WRITERS[f.type.size]}(b, ({_C_TYPES[f.type.size, False]}){obj}->{name});")
-            else:
-                out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, &{obj}->{name}, 1, err, {key}) != 0) return -1;")
-        else:
-            fixed = f.count.kind == "fixed"
-            n = f"{f.count.value}u" if fixed else f"{obj}->{name}_count"
-            # a text knows its own length; a fixed array's length is its type
-            have = f"{obj}->{name}.len" if f.text else f"{obj}->{name}_count"
-            expr = ""
-            if f.count.kind == "context":
-                lines, expr = self._count(f, "encode", obj)
-                out.extend(lines)
-            elif f.text and fixed:
-                expr = f"{f.count.value}u"
-            if expr:
-                out.append(
-                    f"if ((uint64_t){have} != {expr}) return ob3d_fail_model(err, {key}, "
-                    f'"holds %lu elements where its size rule gives %lu (R18)", '
-                    f"(unsigned long){have}, (unsigned long)({expr}));"
-                )
-            if f.text:
-                out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")
-            elif isinstance(f.type, IntType):
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"if (e_tags(b, &{obj}->{name}, s, st, {size}u, err) != 0) return -1;"]
+            case LengthPlan(type=t) as p:
+                arr = p.first
+                akey = f'"{arr.name}"'
                 out.append("{")
-                out.append("    uint32_t k;")
+                out.append(f"    uint64_t n = (uint64_t){self._count_of(arr, obj)};")
+                if p.factor != 1:
+                    out.append(
+                        f"    if (n % {p.factor}u != 0) return ob3d_fail_model(err, {akey}, "
+                        f'"length must be a multiple of {p.factor}");'
+                    )
+                    out.append(f"    n /= {p.factor}u;")
                 out.append(
-                    f"    for (k = 0; k < {n}; k++) "
-                    f"{_WRITERS[f.type.size]}(b, ({_C_TYPES[f.type.size, False]}){obj}->{name}[k]);"
+                    f"    if (n > {t.max_value}u) return ob3d_fail_model(err, {akey}, "
+                    f'"too long for its {t.name} length");'
                 )
+                for g, k in p.others:
+                    want = "n" if k == 1 else f"n * {k}u"
+                    out.append(f"    if ((uint64_t){self._count_of(g, obj)} != {want}) {{")
+                    out.append(
+                        f'        return ob3d_fail_model(err, "{g.name}", '
+                        f'"length must be %llu to match \\"{arr.name}\\"", (unsigned long long)({want}));'
+                    )
+                    out.append("    }")
+                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})n);")
+                for sname in f.sets_state:
+                    st = self.naming.state(sname)
+                    out.append(f"    st->{st} = (uint32_t)n;")
+                    if self.schema.state_var(sname).missing is not None:
+                        out.append(f"    st->has_{st} = 1;")
                 out.append("}")
-            else:
-                out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, {obj}->{name}, {n}, err, {key}) != 0) return -1;")
+                return out
+            case LineCountPlan(type=t, text=text):
+                tn = self.naming.field(text.name)
+                out.append("{")
+                out.append(f"    int64_t lines = ob3d_line_count(&{obj}->{tn});")
+                out.append(
+                    f'    if (lines < 0) return ob3d_fail_model(err, "{text.name}", '
+                    '"text must end in a newline (R12)");'
+                )
+                out.append(
+                    f'    if (lines > {t.max_value}) return ob3d_fail_model(err, "{text.name}", "too many lines");'
+                )
+                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})lines);")
+                out.append("}")
+                return out
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name});")
+            case ScalarPlan():
+                out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, &{obj}->{name}, 1, err, {key}) != 0) return -1;")
+            case TextPlan() | ArrayPlan() as p:
+                is_text = isinstance(p, TextPlan)
+                n = f"{p.size.n}u" if isinstance(p.size, Fixed) else f"{obj}->{name}_count"
+                # a text knows its own length; a fixed array's length is its type
+                have = self._count_of(f, obj)
+                expr = ""
+                if isinstance(p.size, FromState):
+                    lines, expr = self.size_lines(p, "encode", obj)
+                    out.extend(lines)
+                elif is_text and isinstance(p.size, Fixed):
+                    expr = f"{p.size.n}u"
+                if expr:
+                    out.append(
+                        f"if ((uint64_t){have} != {expr}) return ob3d_fail_model(err, {key}, "
+                        f'"holds %lu elements where its size rule gives %lu (R18)", '
+                        f"(unsigned long){have}, (unsigned long)({expr}));"
+                    )
+                if isinstance(p, TextPlan):
+                    out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")
+                elif isinstance(p.elem, IntType):
+                    t = p.elem
+                    out.append("{")
+                    out.append("    uint32_t k;")
+                    out.append(
+                        f"    for (k = 0; k < {n}; k++) "
+                        f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name}[k]);"
+                    )
+                    out.append("}")
+                else:
+                    out.append(
+                        f"if (ob3d_wr_floats(b, {self.kind(f)}, {obj}->{name}, {n}, err, {key}) != 0) return -1;"
+                    )
         for sname in f.sets_state:
             st = self.naming.state(sname)
             out.append(f"st->{st} = (uint32_t){obj}->{name};")
@@ -313,18 +330,20 @@ class CCode:
     def json_out(self, f: Field, obj: str) -> list[str]:
         """Statements appending the JSON value of a model field to ``b``."""
         name = self.naming.field(f.name)
-        if isinstance(f.type, TagsType):
+        plan = model_plan(self.schema, f, (f,))
+        if isinstance(plan, TagListPlan):
             return [f"j_tags(b, &{obj}->{name});"]
-        if f.text:
+        if isinstance(plan, TextPlan):
             return [f"ob3d_json_string(b, {obj}->{name}.bytes, {obj}->{name}.len);"]
+        elem = plan.elem
         scalar = (
             "ob3d_json_float(b, &{v});"
-            if isinstance(f.type, FloatKind)
-            else ("ob3d_json_int(b, (int64_t){v});" if f.type.signed else "ob3d_json_uint(b, (uint64_t){v});")
+            if isinstance(elem, FloatKind)
+            else ("ob3d_json_int(b, (int64_t){v});" if elem.signed else "ob3d_json_uint(b, (uint64_t){v});")
         )
-        if f.count is None:
+        if isinstance(plan, ScalarPlan):
             return [scalar.format(v=f"{obj}->{name}")]
-        n = f"{f.count.value}u" if f.count.kind == "fixed" else f"{obj}->{name}_count"
+        n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
         return [
             "{",
             "    uint32_t k;",
@@ -343,64 +362,68 @@ class CCode:
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         get = f"ob3d_json_get({src}, {key})"
-        if isinstance(f.type, TagsType):
-            return [f"if (jin_tags({get}, s, a, &{obj}->{name}, err) != 0) return -1;"]
-        if f.text:
-            return [f"if (ob3d_json_to_text({get}, &{obj}->{name}, err, {key}) != 0) return -1;"]
-        if isinstance(f.type, FloatKind):
-            if f.count is None:
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"if (jin_tags({get}, s, a, &{obj}->{name}, err) != 0) return -1;"]
+            case TextPlan():
+                return [f"if (ob3d_json_to_text({get}, &{obj}->{name}, err, {key}) != 0) return -1;"]
+            case ScalarPlan(elem=FloatKind()):
                 return [f"if (ob3d_json_to_float({get}, {self.kind(f)}, &{obj}->{name}, err, {key}) != 0) return -1;"]
-            if f.count.kind != "fixed":
+            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
+                return [
+                    "{",
+                    f"    const ob3d_json *arr = {get};",
+                    "    uint32_t k;",
+                    f"    if (ob3d_json_to_list(arr, {n}u, err, {key}) != 0) return -1;",
+                    f"    for (k = 0; k < {n}u; k++) {{",
+                    f"        if (ob3d_json_to_float(&arr->v.items[k], {self.kind(f)}, &{obj}->{name}[k], err, {key}) "
+                    "!= 0) return -1;",
+                    "    }",
+                    "}",
+                ]
+            case ArrayPlan(elem=FloatKind()):
                 return [
                     f"if (ob3d_json_to_floats({get}, {self.kind(f)}, a, &{obj}->{name}_count, &{obj}->{name}, "
                     f"err, {key}) != 0) return -1;"
                 ]
-            n = f.count.value
-            return [
-                "{",
-                f"    const ob3d_json *arr = {get};",
-                "    uint32_t k;",
-                f"    if (ob3d_json_to_list(arr, {n}u, err, {key}) != 0) return -1;",
-                f"    for (k = 0; k < {n}u; k++) {{",
-                f"        if (ob3d_json_to_float(&arr->v.items[k], {self.kind(f)}, &{obj}->{name}[k], err, {key}) "
-                "!= 0) return -1;",
-                "    }",
-                "}",
-            ]
-        assert isinstance(f.type, IntType)
-        t = self.ctype(f.type)
-        lo, hi = f.type.min_value, f.type.max_value
-        bounds = f"INT64_C({lo}), INT64_C({hi})"
-        if f.count is None:
-            return [
-                "{",
-                "    int64_t iv;",
-                f"    if (ob3d_json_to_int({get}, {bounds}, &iv, err, {key}) != 0) return -1;",
-                f"    {obj}->{name} = ({t})iv;",
-                "}",
-            ]
-        fixed = f.count.kind == "fixed"
-        lines = [
-            "{",
-            f"    const ob3d_json *arr = {get};",
-            "    uint32_t k;",
-            "    int64_t iv;",
-            f"    if (ob3d_json_to_list(arr, {f.count.value if fixed else 0}u, err, {key}) != 0) return -1;",
-        ]
-        if not fixed:
-            lines += [
-                f"    {obj}->{name}_count = arr->n;",
-                f"    {obj}->{name} = ({t} *)ob3d_arena_array(a, arr->n ? arr->n : 1u, sizeof({t}));",
-                f'    if ({obj}->{name} == NULL) return ob3d_fail_model(err, {key}, "out of memory");',
-            ]
-        lines += [
-            "    for (k = 0; k < arr->n; k++) {",
-            f"        if (ob3d_json_to_int(&arr->v.items[k], {bounds}, &iv, err, {key}) != 0) return -1;",
-            f"        {obj}->{name}[k] = ({t})iv;",
-            "    }",
-            "}",
-        ]
-        return lines
+            case ScalarPlan(elem=IntType() as t):
+                return [
+                    "{",
+                    "    int64_t iv;",
+                    f"    if (ob3d_json_to_int({get}, {self._bounds(t)}, &iv, err, {key}) != 0) return -1;",
+                    f"    {obj}->{name} = ({self.ctype(t)})iv;",
+                    "}",
+                ]
+            case ArrayPlan(elem=IntType() as t) as p:
+                ct = self.ctype(t)
+                lines = [
+                    "{",
+                    f"    const ob3d_json *arr = {get};",
+                    "    uint32_t k;",
+                    "    int64_t iv;",
+                    f"    if (ob3d_json_to_list(arr, {p.size.n if isinstance(p.size, Fixed) else 0}u, err, {key}) "
+                    "!= 0) return -1;",
+                ]
+                if not p.fixed:
+                    lines += [
+                        f"    {obj}->{name}_count = arr->n;",
+                        f"    {obj}->{name} = ({ct} *)ob3d_arena_array(a, arr->n ? arr->n : 1u, sizeof({ct}));",
+                        f'    if ({obj}->{name} == NULL) return ob3d_fail_model(err, {key}, "out of memory");',
+                    ]
+                return [
+                    *lines,
+                    "    for (k = 0; k < arr->n; k++) {",
+                    f"        if (ob3d_json_to_int(&arr->v.items[k], {self._bounds(t)}, &iv, err, {key}) != 0) "
+                    "return -1;",
+                    f"        {obj}->{name}[k] = ({ct})iv;",
+                    "    }",
+                    "}",
+                ]
+        raise AssertionError(f"{f.path}: no JSON reader for its plan")
+
+    @staticmethod
+    def _bounds(t: IntType) -> str:
+        return f"INT64_C({t.min_value}), INT64_C({t.max_value})"
 
     # -- tables -----------------------------------------------------------
 

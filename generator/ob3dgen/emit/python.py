@@ -6,9 +6,21 @@ import re
 
 from .. import codec_version
 from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, TagsType, uses_record_state
+from ..model import Field, FloatKind, IntType, Schema, uses_record_state
 from ..naming import PythonNaming, wrap
 from ..paths import RUNTIME_DIR
+from ..plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+)
 from .common import environment, header_text
 
 MODULES = {
@@ -136,27 +148,25 @@ class PyCode:
         return f"list[{base}]" if f.is_array else base
 
     # -- counts -----------------------------------------------------------
-    def count_lines(self, f: Field, on_missing: str) -> tuple[list[str], str]:
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str) -> tuple[list[str], str]:
         """Statements binding the element count of an array field, and the
-        expression naming it.  ``on_missing`` is 'decode' or 'encode'."""
-        c = f.count
-        assert c is not None
-        if c.kind == "fixed":
-            return [], str(c.value)
-        if c.kind == "length":
-            if on_missing == "decode":
-                src = "v_" + self.naming.field(c.field)
-                return [], src if c.factor == 1 else f"{src} * {c.factor}"
+        expression naming it.  ``mode`` is 'decode' or 'encode'."""
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], str(size.n)
+        if isinstance(size, FromLength):
+            if mode == "decode":
+                src = "v_" + self.naming.field(size.field)
+                return [], src if size.factor == 1 else f"{src} * {size.factor}"
             return [], f"len(t.{self.attr(f)})"
         lines: list[str] = []
-        for name in c.state:
-            var = self.schema.state_var(name)
-            local = "c_" + self.naming.state(name)
-            lines.append(f"{local} = st.{self.naming.state(name)}")
+        for var in size.state:
+            local = "c_" + self.naming.state(var.name)
+            lines.append(f"{local} = st.{self.naming.state(var.name)}")
             if var.missing is not None:
                 msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
                 lines.append(f"if {local} is None:")
-                if on_missing == "decode":
+                if mode == "decode":
                     lines.extend(
                         [
                             "    fail(",
@@ -169,41 +179,41 @@ class PyCode:
                     )
                 else:
                     lines.append(f"    raise ModelProblem({msg!r}, {f.name!r})")
-        assert c.expr is not None
-        return lines, render_expr(c.expr, ctx_prefix="c_", field_prefix="v_")
+        return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="v_")
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
         """Statements reading field ``f`` into its local variable."""
-        v, p = self.var(f), repr(f.path)
+        v, path = self.var(f), repr(f.path)
         out: list[str] = []
-        if f.lines_of is not None:
-            out.append(f"o_{self.naming.field(f.name)} = r.pos")
-        if isinstance(f.type, TagsType):
-            out.append(f"{v} = _d_tags(r, s, st, i, {p}, {f.type.count_type.size})")
-        elif f.count is None:
-            if isinstance(f.type, IntType):
-                out.append(self._read_int(v, f.type, p))
-            else:
-                out.append(f"{v} = {self.kind(f)}.read(r, {p})")
-        else:
-            lines, n = self.count_lines(f, "decode")
-            out.extend(lines)
-            counted = f.count.kind != "fixed"
-            if f.text:
-                out.append(f"{v} = r.text({n}, {p})")
-            elif isinstance(f.type, IntType):
-                if counted:
-                    out.append(f"r.check_count({n}, {f.type.size}, {p}, {f.name!r})")
-                out.append(f"{v} = r.ints({f.type.size}, {f.type.signed}, {n}, {p})")
-            else:
-                if counted:
-                    out.append(f"r.check_count({n}, {f.elem_min_size}, {p}, {f.name!r})")
-                out.append(f"{v} = {self.kind(f)}.read_n(r, {n}, {p})")
-        for g in fields:
-            if g.lines_of == f.name:
-                og = self.naming.field(g.name)
-                out.append(f"check_lines({v}, {self.var(g)}, o_{og}, {g.path!r})")
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"{v} = _d_tags(r, s, st, i, {path}, {size})")
+            case LineCountPlan(type=t):
+                out.append(f"o_{self.naming.field(f.name)} = r.pos")
+                out.append(self._read_int(v, t, path))
+            case LengthPlan(type=t) | ScalarPlan(elem=IntType() as t):
+                out.append(self._read_int(v, t, path))
+            case ScalarPlan():
+                out.append(f"{v} = {self.kind(f)}.read(r, {path})")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"{v} = r.text({n}, {path})")
+                if p.line_count is not None:
+                    g = p.line_count
+                    out.append(f"check_lines({v}, {self.var(g)}, o_{self.naming.field(g.name)}, {g.path!r})")
+            case ArrayPlan(elem=elem) as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                if isinstance(elem, IntType):
+                    if not p.fixed:
+                        out.append(f"r.check_count({n}, {elem.size}, {path}, {f.name!r})")
+                    out.append(f"{v} = r.ints({elem.size}, {elem.signed}, {n}, {path})")
+                else:
+                    if not p.fixed:
+                        out.append(f"r.check_count({n}, {f.elem_min_size}, {path}, {f.name!r})")
+                    out.append(f"{v} = {self.kind(f)}.read_n(r, {n}, {path})")
         for name in f.sets_state:
             out.append(f"st.{self.naming.state(name)} = {v}")
         return out
@@ -219,54 +229,49 @@ class PyCode:
         """Statements writing field ``f`` of model object ``t`` to ``out``."""
         name = repr(f.name)
         out: list[str] = []
-        if isinstance(f.type, TagsType):
-            return [f"_e_tags(out, t.{self.attr(f)}, s, st, {f.type.count_type.size})"]
-        if f.length_of is not None:
-            arr = next(g for g in fields if g.name == f.length_of)
-            assert isinstance(f.type, IntType)
-            v = self.var(f)
-            if f.length_factor == 1:
-                out.append(f"{v} = len(t.{self.attr(arr)})")
-            else:
-                out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {f.length_factor})")
-                out.append("if rem:")
-                out.append(f"    raise ModelProblem('length must be a multiple of {f.length_factor}', {arr.name!r})")
-            # the array is what the model holds, so it is what the message names (as in every codec)
-            out.append(f"if {v} > {f.type.max_value}:")
-            out.append(f"    raise ModelProblem('too long for its {f.type.name} length', {arr.name!r})")
-            for other, k in f.length_shared:
-                g = next(x for x in fields if x.name == other)
-                want = v if k == 1 else f"{v} * {k}"
-                out.append(f"if len(t.{self.attr(g)}) != {want}:")
-                out.append(f"    raise ModelProblem(f'length must be {{{want}}} to match \"{arr.name}\"', {other!r})")
-            out.append(f"put_int(out, {v}, {f.type.size}, {f.type.signed}, {name})")
-            value = v
-        elif f.lines_of is not None:
-            assert isinstance(f.type, IntType)
-            text = next(g for g in fields if g.name == f.lines_of)
-            out.append(
-                f"put_int(out, line_count(t.{self.attr(text)}, {text.name!r}), {f.type.size}, {f.type.signed}, {name})"
-            )
-            value = ""
-        elif f.count is None:
-            if isinstance(f.type, IntType):
-                out.append(f"put_int(out, t.{self.attr(f)}, {f.type.size}, {f.type.signed}, {name})")
-            else:
+        value = ""
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"_e_tags(out, t.{self.attr(f)}, s, st, {size})"]
+            case LengthPlan(type=t) as p:
+                arr, v = p.first, self.var(f)
+                if p.factor == 1:
+                    out.append(f"{v} = len(t.{self.attr(arr)})")
+                else:
+                    out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {p.factor})")
+                    out.append("if rem:")
+                    out.append(f"    raise ModelProblem('length must be a multiple of {p.factor}', {arr.name!r})")
+                # the array is what the model holds, so it is what the message names (as in every codec)
+                out.append(f"if {v} > {t.max_value}:")
+                out.append(f"    raise ModelProblem('too long for its {t.name} length', {arr.name!r})")
+                for g, k in p.others:
+                    want = v if k == 1 else f"{v} * {k}"
+                    out.append(f"if len(t.{self.attr(g)}) != {want}:")
+                    message = f"f'length must be {{{want}}} to match \"{arr.name}\"'"
+                    out.append(f"    raise ModelProblem({message}, {g.name!r})")
+                out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
+                value = v
+            case LineCountPlan(type=t, text=text):
+                count = f"line_count(t.{self.attr(text)}, {text.name!r})"
+                out.append(f"put_int(out, {count}, {t.size}, {t.signed}, {name})")
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"put_int(out, t.{self.attr(f)}, {t.size}, {t.signed}, {name})")
+                value = f"t.{self.attr(f)}"
+            case ScalarPlan():
                 out.append(f"{self.kind(f)}.write_n(out, (t.{self.attr(f)},), {name})")
-            value = f"t.{self.attr(f)}"
-        else:
-            if f.count.kind != "length":
-                lines, n = self.count_lines(f, "encode")
-                out.extend(lines)
-                need = "need_text_len" if f.text else "need_len"
-                out.append(f"{need}(t.{self.attr(f)}, {n}, {name})")
-            if f.text:
-                out.append(f"out += latin1(t.{self.attr(f)}, {name})")
-            elif isinstance(f.type, IntType):
-                out.append(f"put_ints(out, t.{self.attr(f)}, {f.type.size}, {f.type.signed}, {name})")
-            else:
-                out.append(f"{self.kind(f)}.write_n(out, t.{self.attr(f)}, {name})")
-            value = ""
+                value = f"t.{self.attr(f)}"
+            case TextPlan() | ArrayPlan() as p:
+                if not isinstance(p.size, FromLength):
+                    lines, n = self.size_lines(p, "encode")
+                    out.extend(lines)
+                    need = "need_text_len" if isinstance(p, TextPlan) else "need_len"
+                    out.append(f"{need}(t.{self.attr(f)}, {n}, {name})")
+                if isinstance(p, TextPlan):
+                    out.append(f"out += latin1(t.{self.attr(f)}, {name})")
+                elif isinstance(p.elem, IntType):
+                    out.append(f"put_ints(out, t.{self.attr(f)}, {p.elem.size}, {p.elem.signed}, {name})")
+                else:
+                    out.append(f"{self.kind(f)}.write_n(out, t.{self.attr(f)}, {name})")
         for sname in f.sets_state:
             out.append(f"st.{self.naming.state(sname)} = {value}")
         return out
@@ -275,31 +280,38 @@ class PyCode:
     def json_out(self, f: Field, obj: str) -> str:
         """Expression giving the canonical JSON text of a model field."""
         a = f"{obj}.{self.attr(f)}"
-        if f.is_tags:
-            return f"_j_tags({a})"
-        if f.text:
-            return f"json_string({a})"
-        if f.is_float:
-            return f'"[" + ",".join([json_float(x) for x in {a}]) + "]"' if f.is_array else f"json_float({a})"
-        return f'"[" + ",".join(map(str, {a})) + "]"' if f.is_array else f"str({a})"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"_j_tags({a})"
+            case TextPlan():
+                return f"json_string({a})"
+            case ScalarPlan(elem=FloatKind()):
+                return f"json_float({a})"
+            case ArrayPlan(elem=FloatKind()):
+                return f'"[" + ",".join([json_float(x) for x in {a}]) + "]"'
+            case ArrayPlan():
+                return f'"[" + ",".join(map(str, {a})) + "]"'
+            case ScalarPlan():
+                return f"str({a})"
 
     def json_in(self, f: Field, obj: str) -> str:
         """Expression parsing a model field from the JSON object ``obj``."""
         tok, name = f"{obj}[{f.name!r}]", repr(f.name)
-        if f.is_tags:
-            return f"_jin_tags({tok}, s)"
-        if f.text:
-            return f"json_text({tok}, {name})"
-        # a fixed size is checked as the list is read, before its elements, as in every codec
-        fixed = f", {f.count.value}" if f.count is not None and f.count.kind == "fixed" else ""
-        if isinstance(f.type, IntType):
-            lo, hi = f.type.min_value, f.type.max_value
-            if f.is_array:
-                return f"json_ints({tok}, {lo}, {hi}, {name}{fixed})"
-            return f"json_int({tok}, {lo}, {hi}, {name})"
-        if f.is_array:
-            return f"{self.kind(f)}.from_json_list({tok}, {name}{fixed})"
-        return f"{self.kind(f)}.from_json({tok}, {name})"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"_jin_tags({tok}, s)"
+            case TextPlan():
+                return f"json_text({tok}, {name})"
+            case ScalarPlan(elem=IntType() as t):
+                return f"json_int({tok}, {t.min_value}, {t.max_value}, {name})"
+            case ScalarPlan():
+                return f"{self.kind(f)}.from_json({tok}, {name})"
+            case ArrayPlan(elem=elem) as p:
+                # a fixed size is checked as the list is read, before its elements, as in every codec
+                fixed = f", {p.size.n}" if isinstance(p.size, Fixed) else ""
+                if isinstance(elem, IntType):
+                    return f"json_ints({tok}, {elem.min_value}, {elem.max_value}, {name}{fixed})"
+                return f"{self.kind(f)}.from_json_list({tok}, {name}{fixed})"
 
     # -- lint-clean spellings ----------------------------------------------
     @staticmethod
