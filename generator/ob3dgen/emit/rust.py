@@ -9,9 +9,22 @@ from pathlib import Path
 
 from .. import codec_version
 from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, Tag, TagsType, uses_record_state
+from ..model import Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import RustNaming, wrap
 from ..paths import RUNTIME_DIR
+from ..plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    FromState,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+)
 from .common import environment, header_text, quoted
 
 GENERATED = {
@@ -137,16 +150,20 @@ class RustCode:
         return f"{expr} as u32" if t.signed else f"u32::from({expr})"
 
     def field_type(self, f: Field) -> str:
-        if isinstance(f.type, TagsType):
-            return "Vec<Tag>"
-        if f.text:
-            return "Latin1"
-        elem = "Float" if isinstance(f.type, FloatKind) else self.rtype(f.type)
-        if f.count is None:
-            return elem
-        if f.count.kind == "fixed":
-            return f"[{elem}; {f.count.value}]"
-        return f"Vec<{elem}>"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return "Vec<Tag>"
+            case TextPlan():
+                return "Latin1"
+            case ScalarPlan(elem=elem):
+                return self.elem_type(elem)
+            case ArrayPlan(elem=elem, size=Fixed(n=n)):
+                return f"[{self.elem_type(elem)}; {n}]"
+            case ArrayPlan(elem=elem):
+                return f"Vec<{self.elem_type(elem)}>"
+
+    def elem_type(self, elem: IntType | FloatKind) -> str:
+        return "Float" if isinstance(elem, FloatKind) else self.rtype(elem)
 
     def note(self, f: Field) -> str:
         kind = f"{f.type.name}[{f.count.source}]" if f.count is not None else f.type.name
@@ -168,13 +185,17 @@ class RustCode:
         return bool(t.model_fields)
 
     # -- counts -----------------------------------------------------------
-    def _context(self, f: Field, mode: str) -> tuple[list[str], str]:
-        c = f.count
-        assert c is not None and c.expr is not None
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str) -> tuple[list[str], str]:
+        """Statements binding an array's element count (a u64), and the expression."""
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], str(size.n)
+        if isinstance(size, FromLength):
+            src = "f_" + self.naming.field(size.field)
+            return [], f"u64::from({src})" + (f" * {size.factor}" if size.factor != 1 else "")
         lines: list[str] = []
-        for name in c.state:
-            var = self.schema.state_var(name)
-            st = self.naming.state(name)
+        for var in size.state:
+            st = self.naming.state(var.name)
             if var.missing is None:
                 lines.append(f"let c_{st} = u64::from(st.{st});")
                 continue
@@ -194,207 +215,193 @@ class RustCode:
                     f'    None => return Err(Problem::new("{f.name}", "{msg}".into())),',
                     "};",
                 ]
-        return lines, render_expr(c.expr, ctx_prefix="c_", field_prefix="f_")
+        return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="f_")
+
+    def _set_state(self, f: Field, value: str, t: IntType) -> list[str]:
+        """Statements recording ``value`` (of type ``t``) in the state variables ``f`` sets."""
+        out = []
+        for sname in f.sets_state:
+            st = self.naming.state(sname)
+            wrapped = self.as_u32(value, t)
+            if self.schema.state_var(sname).missing is not None:
+                out.append(f"st.{st} = Some({wrapped});")
+            else:
+                out.append(f"st.{st} = {wrapped};")
+        return out
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
-        p = f'"{f.path}"'
+        path = f'"{f.path}"'
         v = self.local(f)
         out: list[str] = []
-        if f.lines_of is not None:
-            out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
-        if isinstance(f.type, TagsType):
-            out.append(f"let {v} = d_tags(r, s, st, i, {p}, {f.type.count_type.size})?;")
-        elif f.count is None:
-            if isinstance(f.type, IntType):
-                out.append(f"let {v} = r.{self.rtype(f.type)}({p})?;")
-            else:
-                out.append(f"let {v} = r.float({self.kind(f)}, {p})?;")
-        else:
-            c = f.count
-            if c.kind == "fixed":
-                n = str(c.value)
-            elif c.kind == "length":
-                src = "f_" + self.naming.field(c.field)
-                n = f"u64::from({src})" + (f" * {c.factor}" if c.factor != 1 else "")
-            else:
-                lines, n = self._context(f, "decode")
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"let {v} = d_tags(r, s, st, i, {path}, {size})?;")
+            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
+                if isinstance(p, LineCountPlan):
+                    out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
+                out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
+                out += self._set_state(f, v, t)
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
+                out += self._set_state(f, v, t)
+            case ScalarPlan():
+                out.append(f"let {v} = r.float({self.kind(f)}, {path})?;")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode")
                 out.extend(lines)
-            if f.text:
-                out.append(f"let {v} = r.text({n}, {p})?;")
-            elif isinstance(f.type, IntType):
-                t = self.rtype(f.type)
-                if c.kind == "fixed":
-                    out.append(f"let {v}: [{t}; {c.value}] = {{")
-                    out.append(f"    let list = r.{t}s({c.value}, {p})?;")
-                    out.append("    r.int_array(list)")
-                    out.append("};")
-                else:
-                    out.append(f"let n_{v} = {n};")
-                    out.append(f'r.check_count(n_{v}, {f.type.size}, {p}, "{f.name}")?;')
-                    out.append(f"let {v} = r.{t}s(n_{v} as u32, {p})?;")
-            else:
-                if c.kind == "fixed":
-                    out.append(f"let {v} = r.float_array::<{c.value}>({self.kind(f)}, {p})?;")
-                else:
-                    out.append(f"let n_{v} = {n};")
-                    out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {p}, "{f.name}")?;')
-                    out.append(f"let {v} = r.floats({self.kind(f)}, n_{v} as u32, {p})?;")
-        for g in fields:
-            if g.lines_of == f.name:
-                gn = self.naming.field(g.name)
-                out.append(f'r.check_lines(&{v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            assert isinstance(f.type, IntType)
-            value = self.as_u32(v, f.type)
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st.{st} = Some({value});")
-            else:
-                out.append(f"st.{st} = {value};")
+                out.append(f"let {v} = r.text({n}, {path})?;")
+                if p.line_count is not None:
+                    g = p.line_count
+                    gn = self.naming.field(g.name)
+                    out.append(f'r.check_lines(&{v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
+            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
+                rt = self.rtype(t)
+                out.append(f"let {v}: [{rt}; {n}] = {{")
+                out.append(f"    let list = r.{rt}s({n}, {path})?;")
+                out.append("    r.int_array(list)")
+                out.append("};")
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.{self.rtype(t)}s(n_{v} as u32, {path})?;")
+            case ArrayPlan(size=Fixed(n=n)):
+                out.append(f"let {v} = r.float_array::<{n}>({self.kind(f)}, {path})?;")
+            case ArrayPlan() as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.floats({self.kind(f)}, n_{v} as u32, {path})?;")
         return out
+
+    def _len_of(self, arr: Field, obj: str) -> str:
+        """The element count an encoder has of a model array (a text's is its bytes')."""
+        an = self.naming.field(arr.name)
+        return f"{obj}.{an}.0.len()" if arr.text else f"{obj}.{an}.len()"
 
     # -- encoding ---------------------------------------------------------
     def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         out: list[str] = []
-        if isinstance(f.type, TagsType):
-            return [f"e_tags(out, &{obj}.{name}, s, st, {f.type.count_type.size})?;"]
-        if f.length_of is not None:
-            assert isinstance(f.type, IntType)
-            arr = next(g for g in fields if g.name == f.length_of)
-            an = self.naming.field(arr.name)
-            count = f"{obj}.{an}.0.len()" if arr.text else f"{obj}.{an}.len()"
-            akey = f'"{arr.name}"'
-            t = self.rtype(f.type)
-            out.append(f"let n_{name} = {count};")
-            if f.length_factor != 1:
-                out.append(f"if n_{name} % {f.length_factor} != 0 {{")
-                out.append(
-                    f'    return Err(Problem::new({akey}, "length must be a multiple of {f.length_factor}".into()));'
-                )
-                out.append("}")
-                out.append(f"let n_{name} = n_{name} / {f.length_factor};")
-            out.append(f"let v_{name} = {t}::try_from(n_{name})")
-            out.append(f'    .map_err(|_| Problem::new({akey}, "too long for its {f.type.name} length".into()))?;')
-            for other, k in f.length_shared:
-                g = next(x for x in fields if x.name == other)
-                gn = self.naming.field(g.name)
-                glen = f"{obj}.{gn}.0.len()" if g.text else f"{obj}.{gn}.len()"
-                want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
-                out.append(f"if {glen} != {want} {{")
-                message = f'format!("length must be {{}} to match \\"{arr.name}\\"", {want})'
-                out.append(f'    return Err(Problem::new("{other}", {message}));')
-                out.append("}")
-            out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
-            for sname in f.sets_state:
-                st = self.naming.state(sname)
-                wrapv = self.as_u32(f"v_{name}", f.type)
-                if self.schema.state_var(sname).missing is not None:
-                    out.append(f"st.{st} = Some({wrapv});")
-                else:
-                    out.append(f"st.{st} = {wrapv};")
-            return out
-        if f.lines_of is not None:
-            assert isinstance(f.type, IntType)
-            tn = self.naming.field(f.lines_of)
-            t = self.rtype(f.type)
-            out.append(f'let lines = {t}::try_from(line_count(&{obj}.{tn}, "{f.lines_of}")?)')
-            out.append(f'    .map_err(|_| Problem::new("{f.lines_of}", "too many lines".into()))?;')
-            out.append("out.extend_from_slice(&lines.to_be_bytes());")
-            return out
-        if f.count is None:
-            if isinstance(f.type, IntType):
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"e_tags(out, &{obj}.{name}, s, st, {size})?;"]
+            case LengthPlan(type=t) as p:
+                arr = p.first
+                akey = f'"{arr.name}"'
+                out.append(f"let n_{name} = {self._len_of(arr, obj)};")
+                if p.factor != 1:
+                    out.append(f"if n_{name} % {p.factor} != 0 {{")
+                    out.append(
+                        f'    return Err(Problem::new({akey}, "length must be a multiple of {p.factor}".into()));'
+                    )
+                    out.append("}")
+                    out.append(f"let n_{name} = n_{name} / {p.factor};")
+                out.append(f"let v_{name} = {self.rtype(t)}::try_from(n_{name})")
+                out.append(f'    .map_err(|_| Problem::new({akey}, "too long for its {t.name} length".into()))?;')
+                for g, k in p.others:
+                    want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
+                    out.append(f"if {self._len_of(g, obj)} != {want} {{")
+                    message = f'format!("length must be {{}} to match \\"{arr.name}\\"", {want})'
+                    out.append(f'    return Err(Problem::new("{g.name}", {message}));')
+                    out.append("}")
+                out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
+                return out + self._set_state(f, f"v_{name}", t)
+            case LineCountPlan(type=t, text=text):
+                tn = self.naming.field(text.name)
+                out.append(f'let lines = {self.rtype(t)}::try_from(line_count(&{obj}.{tn}, "{text.name}")?)')
+                out.append(f'    .map_err(|_| Problem::new("{text.name}", "too many lines".into()))?;')
+                out.append("out.extend_from_slice(&lines.to_be_bytes());")
+                return out
+            case ScalarPlan(elem=IntType() as t):
                 out.append(f"out.extend_from_slice(&{obj}.{name}.to_be_bytes());")
-            else:
+                out += self._set_state(f, f"{obj}.{name}", t)
+            case ScalarPlan():
                 out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{obj}.{name}), {key})?;")
-        else:
-            have = f"{obj}.{name}.0.len()" if f.text else f"{obj}.{name}.len()"
-            expr = ""
-            if f.count.kind == "context":
-                lines, expr = self._context(f, "encode")
-                out.extend(lines)
-            elif f.text and f.count.kind == "fixed":
-                expr = f"{f.count.value}u64"  # a fixed array's length is its type; a text's is not
-            if expr:
-                out.append(f"if {have} as u64 != {expr} {{")
-                out.append(
-                    f'    return Err(Problem::new({key}, format!("holds {{}} elements where its size rule '
-                    f'gives {{}} (R18)", {have}, {expr})));'
-                )
-                out.append("}")
-            if f.text:
-                out.append(f"out.extend_from_slice(&{obj}.{name}.0);")
-            elif isinstance(f.type, IntType):
-                out.append(f"for v in &{obj}.{name} {{")
-                out.append("    out.extend_from_slice(&v.to_be_bytes());")
-                out.append("}")
-            else:
-                out.append(f"write_floats(out, {self.kind(f)}, &{obj}.{name}, {key})?;")
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            assert isinstance(f.type, IntType)
-            value = self.as_u32(f"{obj}.{name}", f.type)
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st.{st} = Some({value});")
-            else:
-                out.append(f"st.{st} = {value};")
+            case TextPlan() | ArrayPlan() as p:
+                have = self._len_of(f, obj)
+                expr = ""
+                if isinstance(p.size, FromState):
+                    lines, expr = self.size_lines(p, "encode")
+                    out.extend(lines)
+                elif isinstance(p, TextPlan) and isinstance(p.size, Fixed):
+                    expr = f"{p.size.n}u64"  # a fixed array's length is its type; a text's is not
+                if expr:
+                    out.append(f"if {have} as u64 != {expr} {{")
+                    out.append(
+                        f'    return Err(Problem::new({key}, format!("holds {{}} elements where its size rule '
+                        f'gives {{}} (R18)", {have}, {expr})));'
+                    )
+                    out.append("}")
+                if isinstance(p, TextPlan):
+                    out.append(f"out.extend_from_slice(&{obj}.{name}.0);")
+                elif isinstance(p.elem, IntType):
+                    out.append(f"for v in &{obj}.{name} {{")
+                    out.append("    out.extend_from_slice(&v.to_be_bytes());")
+                    out.append("}")
+                else:
+                    out.append(f"write_floats(out, {self.kind(f)}, &{obj}.{name}, {key})?;")
         return out
 
     # -- OB3D-JSON --------------------------------------------------------
     def json_out(self, f: Field, obj: str) -> str:
-        name = self.naming.field(f.name)
-        a = f"{obj}.{name}"
-        if isinstance(f.type, TagsType):
-            return f"j_tags(o, &{a});"
-        if f.text:
-            return f"json_string(o, {a}.as_bytes());"
-        if isinstance(f.type, FloatKind):
-            return f"json_floats_out(o, &{a});" if f.is_array else f"json_float(o, &{a});"
-        return f"json_ints_out(o, &{a});" if f.is_array else f"json_num(o, {a});"
+        a = f"{obj}.{self.naming.field(f.name)}"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"j_tags(o, &{a});"
+            case TextPlan():
+                return f"json_string(o, {a}.as_bytes());"
+            case ArrayPlan(elem=FloatKind()):
+                return f"json_floats_out(o, &{a});"
+            case ScalarPlan(elem=FloatKind()):
+                return f"json_float(o, &{a});"
+            case ArrayPlan():
+                return f"json_ints_out(o, &{a});"
+            case ScalarPlan():
+                return f"json_num(o, {a});"
 
     def json_in(self, f: Field, src: str) -> list[str]:
         """Statements binding local ``f_<name>`` from the JSON object ``src``."""
         v = self.local(f)
         key = f'"{f.name}"'
         get = f"json_field({src}, {key})?"
-        if isinstance(f.type, TagsType):
-            return [f"let {v} = jin_tags({get}, s)?;"]
-        if f.text:
-            return [f"let {v} = json_text({get}, {key})?;"]
-        fixed = f.count is not None and f.count.kind == "fixed"
-        if isinstance(f.type, FloatKind):
-            if f.count is None:
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"let {v} = jin_tags({get}, s)?;"]
+            case TextPlan():
+                return [f"let {v} = json_text({get}, {key})?;"]
+            case ScalarPlan(elem=FloatKind()):
                 return [f"let {v} = json_float_in({get}, {self.kind(f)}, {key})?;"]
-            if fixed:
-                assert f.count is not None
+            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
                 return [
-                    f"let {v}: [Float; {f.count.value}] = json_floats({get}, {self.kind(f)}, Some({f.count.value}), "
-                    f"{key})?",
+                    f"let {v}: [Float; {n}] = json_floats({get}, {self.kind(f)}, Some({n}), {key})?",
                     "    .try_into()",
                     f'    .map_err(|_| Problem::new({key}, "wrong length".into()))?;',
                 ]
-            return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
-        assert isinstance(f.type, IntType)
-        t = self.rtype(f.type)
-        lo, hi = f.type.min_value, f.type.max_value
-        if f.count is None:
-            return [f"let {v} = json_int({get}, {lo}, {hi}, {key})? as {t};"]
-        size = f"Some({f.count.value})" if fixed else "None"
-        lines = [
-            f"let {v}: Vec<{t}> = json_list({get}, {size}, {key})?",
-            "    .iter()",
-            f"    .map(|x| json_int(x, {lo}, {hi}, {key}).map(|n| n as {t}))",
-            "    .collect::<Result<_, _>>()?;",
-        ]
-        if fixed:
-            assert f.count is not None
-            lines += [
-                f"let {v}: [{t}; {f.count.value}] =",
-                f'    {v}.try_into().map_err(|_| Problem::new({key}, "wrong length".into()))?;',
-            ]
-        return lines
+            case ArrayPlan(elem=FloatKind()):
+                return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
+            case ScalarPlan(elem=IntType() as t):
+                return [f"let {v} = json_int({get}, {t.min_value}, {t.max_value}, {key})? as {self.rtype(t)};"]
+            case ArrayPlan(elem=IntType() as t) as p:
+                rt, lo, hi = self.rtype(t), t.min_value, t.max_value
+                fixed = p.size.n if isinstance(p.size, Fixed) else None
+                lines = [
+                    f"let {v}: Vec<{rt}> = json_list({get}, {f'Some({fixed})' if fixed else 'None'}, {key})?",
+                    "    .iter()",
+                    f"    .map(|x| json_int(x, {lo}, {hi}, {key}).map(|n| n as {rt}))",
+                    "    .collect::<Result<_, _>>()?;",
+                ]
+                if fixed:
+                    lines += [
+                        f"let {v}: [{rt}; {fixed}] =",
+                        f'    {v}.try_into().map_err(|_| Problem::new({key}, "wrong length".into()))?;',
+                    ]
+                return lines
+        raise AssertionError(f"{f.path}: no JSON reader for its plan")
 
     def init(self, fields: tuple[Field, ...]) -> str:
         """A struct literal's fields from the locals."""
