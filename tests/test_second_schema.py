@@ -217,7 +217,7 @@ def test_a_codec_generated_wrong_is_caught(
     name = rel.split("/")[0]
     codecs = generated_codecs(broken, crate, ("python", name))
     try:
-        reports = run(crate, codecs, 150, stop_at_first=True, shrink=False)
+        reports = run(crate, codecs, 400, stop_at_first=True, shrink=False)
     finally:
         for _, c in codecs.all():
             close = getattr(c, "close", None)

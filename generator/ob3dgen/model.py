@@ -170,6 +170,15 @@ class Enum:
     doc: str
     errata: tuple[str, ...] = ()
 
+    @property
+    def distinct(self) -> tuple[EnumValue, ...]:
+        """The values with the first name of each: one case per value where a
+        target switches on them (two names may share a value)."""
+        seen: dict[int, EnumValue] = {}
+        for v in self.values:
+            seen.setdefault(v.value, v)
+        return tuple(seen.values())
+
 
 @dataclass(frozen=True)
 class TagsType:

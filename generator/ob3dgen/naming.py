@@ -68,6 +68,35 @@ def upper_snake(name: str) -> str:
     return "_".join(w.upper() for w in words(name))
 
 
+def value_type_words(name: str) -> list[str]:
+    """The words of an enum or flag set's name, once each: schema names
+    repeat a word where the tag's prefix meets its own name.
+
+    >>> value_type_words("HIER_HierStatus")
+    ['HIER', 'Status']
+    >>> value_type_words("OB3D_Interpolation")
+    ['OB3D', 'Interpolation']
+    """
+    out: list[str] = []
+    for w in words(name):
+        if not out or out[-1].lower() != w.lower():
+            out.append(w)
+    return out
+
+
+def value_type(name: str, kind: str) -> str:
+    """The type name of an enum (``...Enum``) or flag set (``...Flags``): the
+    suffix keeps it apart from the tag it is named after (HIER_Type the tag
+    holds a HIER_Type value).
+
+    >>> value_type("HIER_Type", "enum")
+    'HierTypeEnum'
+    >>> value_type("HIER_HierStatus", "flags")
+    'HierStatusFlags'
+    """
+    return "".join(w[:1].upper() + w[1:].lower() for w in value_type_words(name)) + kind.title()
+
+
 def chunk_word(chunk: str) -> str:
     """A chunk ID as a name the word functions can take: IFF IDs may hold
     spaces and punctuation and may start with a digit, identifiers may not.
@@ -118,8 +147,8 @@ class PythonNaming:
         ident = snake(name)
         return ident + "_" if keyword.iskeyword(ident) else ident
 
-    def enum_class(self, name: str) -> str:
-        return camel(name)
+    def enum_class(self, name: str, kind: str) -> str:
+        return value_type(name, kind)
 
     def enum_member(self, name: str) -> str:
         return name.upper()
@@ -212,8 +241,28 @@ class CNaming:
 
         >>> CNaming().enum_const("ABCD_Kind", "K_EMPTY")
         'OB3D_ABCD_KIND_K_EMPTY'
+        >>> CNaming().enum_const("OB3D_Interpolation", "LINEAR")
+        'OB3D_INTERPOLATION_LINEAR'
+        >>> CNaming().enum_const("HIER_HierStatus", "HEEDGES")
+        'OB3D_HIER_STATUS_HEEDGES'
         """
-        return f"OB3D_{upper_snake(enum)}_{member.upper()}"
+        parts = [w.upper() for w in value_type_words(enum)]
+        if parts[0] == self.prefix.upper() and len(parts) > 1:
+            parts = parts[1:]  # the library prefix stands once
+        return f"OB3D_{'_'.join(parts)}_{member.upper()}"
+
+    def enum_type(self, enum: str, kind: str) -> str:
+        """Example.
+
+        >>> CNaming().enum_type("HIER_Type", "enum")
+        'ob3d_hier_type_enum'
+        >>> CNaming().enum_type("OB3D_Interpolation", "flags")
+        'ob3d_interpolation_flags'
+        """
+        parts = [w.lower() for w in value_type_words(enum)]
+        if parts[0] == self.prefix and len(parts) > 1:
+            parts = parts[1:]
+        return f"{self.prefix}_{'_'.join(parts)}_{kind}"
 
     def error_const(self, category: str) -> str:
         return f"OB3D_ERR_{category.upper().replace('-', '_')}"
@@ -278,8 +327,13 @@ class RustNaming:
     def tag_const(self, tag: str) -> str:
         return upper_snake(tag)
 
-    def enum_module(self, enum: str) -> str:
-        return snake(enum)
+    def enum_type(self, enum: str, kind: str) -> str:
+        """Example.
+
+        >>> RustNaming().enum_type("DISP_ViewStatus", "flags")
+        'DispViewStatusFlags'
+        """
+        return value_type(enum, kind)
 
     def enum_const(self, member: str) -> str:
         return member.upper()

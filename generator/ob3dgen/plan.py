@@ -10,7 +10,8 @@ decides it once, as a tagged union, and emitters ``match`` on it:
 - ``LengthPlan``: a derived length, written from the arrays it sizes
   (``sized``: the first sets it, each later one must agree).
 - ``LineCountPlan``: a derived line count of the text ``text``.
-- ``ScalarPlan``: one integer or float.
+- ``ScalarPlan``: one integer or float; an integer may be typed by an
+  enum or a flag set (``values``), which the typed models use.
 - ``ArrayPlan``: integers or floats, sized by a ``Size``.
 - ``TextPlan``: Latin-1 text, sized by a ``Size``; ``line_count`` names
   the field counting its lines, if any.
@@ -26,7 +27,7 @@ from dataclasses import dataclass
 from typing import TypeAlias
 
 from .expr import Expr
-from .model import Field, FloatKind, IntType, Schema, StateVar, TagsType
+from .model import Enum, Field, FloatKind, IntType, Schema, StateVar, TagsType
 
 
 @dataclass(frozen=True)
@@ -90,6 +91,7 @@ class LineCountPlan:
 class ScalarPlan:
     field: Field
     elem: IntType | FloatKind
+    values: Enum | None = None  # the enum or flag set an integer is typed by
 
 
 @dataclass(frozen=True)
@@ -139,7 +141,8 @@ def field_plan(schema: Schema, f: Field, fields: tuple[Field, ...]) -> FieldPlan
         assert isinstance(t, IntType)
         return LineCountPlan(f, t, by_name[f.lines_of])
     if f.count is None:
-        return ScalarPlan(f, t)
+        named = f.enum or f.flags
+        return ScalarPlan(f, t, schema.enum(named) if named else None)
     if f.text:
         counter = next((g for g in fields if g.lines_of == f.name), None)
         return TextPlan(f, _size(schema, f), counter)

@@ -248,12 +248,16 @@ extern "C" {
 /* ------------------------------------------------------------ enums and flags */
 
 /* OB3D_Interpolation (flags): Possible status flags of OB3D_Interpolation: interpolate parameters to next key-frame. */
-#define OB3D_OB3D_INTERPOLATION_PVSPLINE 0x00000008u /* spline parameters to next key-frame using positions and velocities */
-#define OB3D_OB3D_INTERPOLATION_PSPLINE 0x00000004u /* spline parameters to next key-frame using positions only */
-#define OB3D_OB3D_INTERPOLATION_LINEAR 0x00000002u /* linearly interpolate parameters to next key-frame */
-#define OB3D_OB3D_INTERPOLATION_OFF 0x00000001u /* turn off */
+typedef uint32_t ob3d_interpolation_flags;
+#define OB3D_INTERPOLATION_PVSPLINE 0x00000008u /* spline parameters to next key-frame using positions and velocities */
+#define OB3D_INTERPOLATION_PSPLINE 0x00000004u /* spline parameters to next key-frame using positions only */
+#define OB3D_INTERPOLATION_LINEAR 0x00000002u /* linearly interpolate parameters to next key-frame */
+#define OB3D_INTERPOLATION_OFF 0x00000001u /* turn off */
+/* The schema's name for a value (one flag, or none); NULL for a value it does not name. */
+OB3D_API const char *ob3d_interpolation_flags_name(uint32_t value);
 
 /* HIER_Type (enum): Type of hierarchy. Currently, the following types are supported. */
+typedef uint32_t ob3d_hier_type_enum;
 #define OB3D_HIER_TYPE_HT_EMPTY 0u /* empty */
 #define OB3D_HIER_TYPE_HT_PATH 1u /* path */
 #define OB3D_HIER_TYPE_HT_OBJECT 2u /* object defined using vertices */
@@ -261,28 +265,37 @@ extern "C" {
 #define OB3D_HIER_TYPE_HT_LAMP 5u /* lamp and possibly objects (for compatibility with existing software) */
 #define OB3D_HIER_TYPE_HT_CUSTOM 6u /* custom object (type name supplied with tag) */
 #define OB3D_HIER_TYPE_HT_SYSOBJECTS 10u /* objects for internal use only */
+/* The schema's name for a value; NULL for a value it does not name. */
+OB3D_API const char *ob3d_hier_type_enum_name(uint32_t value);
 
 /* HIER_HierStatus (flags): Status of hierarchy. */
-#define OB3D_HIER_HIER_STATUS_HEEDGES 0x00008000u /* draw object during operation */
-#define OB3D_HIER_HIER_STATUS_HEEXTENT 0x00004000u /* draw extent during operation */
-#define OB3D_HIER_HIER_STATUS_HNEDGES 0x00002000u /* draw object when refreshing */
-#define OB3D_HIER_HIER_STATUS_HNEXTENT 0x00001000u /* draw extent when refreshing */
-#define OB3D_HIER_HIER_STATUS_HUNION 0x00000040u /* object Boolean OR */
-#define OB3D_HIER_HIER_STATUS_HINTERSECT 0x00000020u /* object Boolean AND */
-#define OB3D_HIER_HIER_STATUS_HSUB 0x00000010u /* object subtract */
-#define OB3D_HIER_HIER_STATUS_HOFF 0x00000008u /* object/hierarchy is off in editor */
-#define OB3D_HIER_HIER_STATUS_HTPEDIT 0x00000004u /* object surface trim curve points are editable */
-#define OB3D_HIER_HIER_STATUS_HEDIT 0x00000002u /* object surface control points are editable */
-#define OB3D_HIER_HIER_STATUS_HSELECT 0x00000001u /* object is selected */
+typedef uint32_t ob3d_hier_status_flags;
+#define OB3D_HIER_STATUS_HEEDGES 0x00008000u /* draw object during operation */
+#define OB3D_HIER_STATUS_HEEXTENT 0x00004000u /* draw extent during operation */
+#define OB3D_HIER_STATUS_HNEDGES 0x00002000u /* draw object when refreshing */
+#define OB3D_HIER_STATUS_HNEXTENT 0x00001000u /* draw extent when refreshing */
+#define OB3D_HIER_STATUS_HUNION 0x00000040u /* object Boolean OR */
+#define OB3D_HIER_STATUS_HINTERSECT 0x00000020u /* object Boolean AND */
+#define OB3D_HIER_STATUS_HSUB 0x00000010u /* object subtract */
+#define OB3D_HIER_STATUS_HOFF 0x00000008u /* object/hierarchy is off in editor */
+#define OB3D_HIER_STATUS_HTPEDIT 0x00000004u /* object surface trim curve points are editable */
+#define OB3D_HIER_STATUS_HEDIT 0x00000002u /* object surface control points are editable */
+#define OB3D_HIER_STATUS_HSELECT 0x00000001u /* object is selected */
+/* The schema's name for a value (one flag, or none); NULL for a value it does not name. */
+OB3D_API const char *ob3d_hier_status_flags_name(uint32_t value);
 
 /* HIER_LampType (enum): Lamp type/behaviour. */
+typedef uint16_t ob3d_hier_lamp_type_enum;
 #define OB3D_HIER_LAMP_TYPE_DIRECTIONAL 0u /* directional light source */
 #define OB3D_HIER_LAMP_TYPE_POINT 1u /* point source (inverse square law) */
 #define OB3D_HIER_LAMP_TYPE_CONICAL 2u /* conical light source */
 #define OB3D_HIER_LAMP_TYPE_CYLINDRICAL 3u /* cylindrical light source */
 #define OB3D_HIER_LAMP_TYPE_AREA 4u /* area light source */
+/* The schema's name for a value; NULL for a value it does not name. */
+OB3D_API const char *ob3d_hier_lamp_type_enum_name(uint32_t value);
 
 /* DISP_ViewStatus (flags): Status of display. */
+typedef uint32_t ob3d_disp_view_status_flags;
 #define OB3D_DISP_VIEW_STATUS_VOLUMERENDER 0x00000800u /* volume rendering */
 #define OB3D_DISP_VIEW_STATUS_RADIOSITY 0x00000400u /* radiosity */
 #define OB3D_DISP_VIEW_STATUS_RAYTRACE 0x00000200u /* raytracing */
@@ -295,9 +308,12 @@ extern "C" {
 #define OB3D_DISP_VIEW_STATUS_SCANLINE 0x00000004u /* scanline */
 #define OB3D_DISP_VIEW_STATUS_XSPECS 0x00000002u /* stereo with XSPECS (interlaced) */
 #define OB3D_DISP_VIEW_STATUS_PERSPECT 0x00000001u /* perspective on */
+/* The schema's name for a value (one flag, or none); NULL for a value it does not name. */
+OB3D_API const char *ob3d_disp_view_status_flags_name(uint32_t value);
 
 /* TXTR_RenderType (flags): Tags following TXTR_RenderType define textures for the specified type of rendering. The
    following are valid rendertypes. */
+typedef uint32_t ob3d_txtr_render_type_flags;
 #define OB3D_TXTR_RENDER_TYPE_TXTR_SOLIDSHADING 0x00000001u /* solid shading */
 #define OB3D_TXTR_RENDER_TYPE_TXTR_GORAUDSHADING 0x00000002u /* Goraud shading */
 #define OB3D_TXTR_RENDER_TYPE_TXTR_PHONGSHADING 0x00000004u /* Phong shading */
@@ -305,21 +321,32 @@ extern "C" {
 #define OB3D_TXTR_RENDER_TYPE_TXTR_RAYTRACING 0x00000010u /* ray tracing */
 #define OB3D_TXTR_RENDER_TYPE_TXTR_RADIOSITY 0x00000020u /* radiosity */
 #define OB3D_TXTR_RENDER_TYPE_TXTR_VOLUMESHADING 0x00000040u /* volume shading */
+/* The schema's name for a value (one flag, or none); NULL for a value it does not name. */
+OB3D_API const char *ob3d_txtr_render_type_flags_name(uint32_t value);
 
 /* PRIM_PolySmoothing (enum): The type of normal smoothing to use when rendering polygons. */
+typedef uint16_t ob3d_prim_poly_smoothing_enum;
 #define OB3D_PRIM_POLY_SMOOTHING_NONE 0u /* no smoothing */
 #define OB3D_PRIM_POLY_SMOOTHING_PHONG 1u /* Phong normal smoothing */
+/* The schema's name for a value; NULL for a value it does not name. */
+OB3D_API const char *ob3d_prim_poly_smoothing_enum_name(uint32_t value);
 
 /* PRIM_RevolutionAxis (enum): The axis a PRIM_SurfaceRevolution contour is spun around. */
+typedef uint16_t ob3d_prim_revolution_axis_enum;
 #define OB3D_PRIM_REVOLUTION_AXIS_X 0u /* X axis */
 #define OB3D_PRIM_REVOLUTION_AXIS_Y 1u /* Y axis */
 #define OB3D_PRIM_REVOLUTION_AXIS_Z 2u /* Z axis */
+/* The schema's name for a value; NULL for a value it does not name. */
+OB3D_API const char *ob3d_prim_revolution_axis_enum_name(uint32_t value);
 
 /* SBAS_BasisNumber (enum): "I believe three basis numbers should be reserved for these common splines ... Any other
    type can be defined at will, allowing for custom splines." */
+typedef uint16_t ob3d_sbas_basis_number_enum;
 #define OB3D_SBAS_BASIS_NUMBER_BEZIER 0u /* Bezier spline */
 #define OB3D_SBAS_BASIS_NUMBER_BSPLINE 1u /* Uniform non-rational B-spline */
 #define OB3D_SBAS_BASIS_NUMBER_CATMULL_ROM 2u /* Catmull-Rom spline */
+/* The schema's name for a value; NULL for a value it does not name. */
+OB3D_API const char *ob3d_sbas_basis_number_enum_name(uint32_t value);
 
 /* ------------------------------------------------------------ settings (R4, R6) */
 
@@ -367,7 +394,7 @@ struct ob3d_ob3d_cycle {
 
 /* OB3D_Interpolation (0x00000006): interpolate parameters to next key-frame Errata: R21. */
 struct ob3d_ob3d_interpolation {
-    uint32_t status; /* ULONG */
+    ob3d_interpolation_flags status; /* ULONG */
 };
 
 /* OB3D_Texture (0x00000007): index to entity's texture */
@@ -392,7 +419,7 @@ struct ob3d_vert_velocity {
 
 /* SPLN_Basis (0x00020000): index to basis matrix for cubic spline */
 struct ob3d_spln_basis {
-    uint16_t basisnum; /* UWORD */
+    ob3d_sbas_basis_number_enum basisnum; /* UWORD */
 };
 
 /* SPLN_NURB_Order (0x00020001): order of NURB */
@@ -427,13 +454,13 @@ struct ob3d_prim_points {
 /* PRIM_PolySmoothing (0x00030001): The smoothing variable describes the type of normal smoothing to use when
  * rendering polygons. */
 struct ob3d_prim_poly_smoothing {
-    uint16_t smoothing; /* UWORD */
+    ob3d_prim_poly_smoothing_enum smoothing; /* UWORD */
 };
 
 /* PRIM_SurfBasis (0x00031000): basis index for u and v direction Errata: R16. */
 struct ob3d_prim_surf_basis {
-    uint16_t ubasis; /* UWORD */
-    uint16_t vbasis; /* UWORD */
+    ob3d_sbas_basis_number_enum ubasis; /* UWORD */
+    ob3d_sbas_basis_number_enum vbasis; /* UWORD */
 };
 
 /* PRIM_NURBOrder (0x00031001): order of NURB for both u and v directions */
@@ -478,7 +505,7 @@ struct ob3d_prim_prism {
 
 /* PRIM_SurfaceRevolution (0x00032003): a contour spun around a specific axis */
 struct ob3d_prim_surface_revolution {
-    uint16_t axis; /* UWORD: 0 - X, 1 - Y, 2 - Z */
+    ob3d_prim_revolution_axis_enum axis; /* UWORD: 0 - X, 1 - Y, 2 - Z */
     ob3d_float anglerev; /* FLOAT */
 };
 
@@ -545,7 +572,7 @@ struct ob3d_prim_ri_torus {
 
 /* HIER_Type (0x00040000): type of hierarchy */
 struct ob3d_hier_type {
-    uint32_t type; /* ULONG */
+    ob3d_hier_type_enum type; /* ULONG */
 };
 
 /* HIER_CustomTypeName (0x00040001): name of custom hierarchy type (not null terminated) */
@@ -555,7 +582,7 @@ struct ob3d_hier_custom_type_name {
 
 /* HIER_HierStatus (0x00040002): status of hierarchy */
 struct ob3d_hier_hier_status {
-    uint32_t status; /* ULONG */
+    ob3d_hier_status_flags status; /* ULONG */
 };
 
 /* HIER_BoundingBox (0x00040003): bounding box of hierarchy */
@@ -566,7 +593,7 @@ struct ob3d_hier_bounding_box {
 
 /* HIER_LampType (0x00040004): lamp type/behaviour */
 struct ob3d_hier_lamp_type {
-    uint16_t lamptype; /* UWORD */
+    ob3d_hier_lamp_type_enum lamptype; /* UWORD */
 };
 
 /* HIER_Size (0x00040005): size of axes */
@@ -703,7 +730,7 @@ struct ob3d_disp_window_parms {
 
 /* DISP_ViewStatus (0x00060001): status of display */
 struct ob3d_disp_view_status {
-    uint32_t viewstatus; /* ULONG */
+    ob3d_disp_view_status_flags viewstatus; /* ULONG */
 };
 
 /* DISP_FrameRate (0x00060002): framerate in display */
@@ -847,7 +874,7 @@ struct ob3d_txtr_default {
 
 /* TXTR_RenderType (0x00090001): tags following this one will define textures for the specified type of rendering */
 struct ob3d_txtr_render_type {
-    uint32_t rendertype; /* ULONG */
+    ob3d_txtr_render_type_flags rendertype; /* ULONG */
 };
 
 /* TXTR_Space (0x00090002): the size of texture space Errata: R18, R26. */
@@ -1080,7 +1107,7 @@ typedef struct ob3d_macr_chunk {
  * parameter dictates how to apply the basis matrix to splines which use more than
  * 4 control points but are still cubic in nature." */
 typedef struct ob3d_sbas_record {
-    uint16_t basisnum; /* UWORD: basis number */
+    ob3d_sbas_basis_number_enum basisnum; /* UWORD: basis number */
     uint16_t step; /* UWORD: point step */
     ob3d_float basis[16]; /* COORFLOAT[16]: basis matrix */
 } ob3d_sbas_record;

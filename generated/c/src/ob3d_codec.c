@@ -43,6 +43,177 @@ const char *ob3d_error_category_name(ob3d_error_category category) {
     return "unknown";
 }
 
+const char *ob3d_interpolation_flags_name(uint32_t value) {
+    switch (value) {
+    case OB3D_INTERPOLATION_PVSPLINE:
+        return "PVSPLINE";
+    case OB3D_INTERPOLATION_PSPLINE:
+        return "PSPLINE";
+    case OB3D_INTERPOLATION_LINEAR:
+        return "LINEAR";
+    case OB3D_INTERPOLATION_OFF:
+        return "OFF";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_hier_type_enum_name(uint32_t value) {
+    switch (value) {
+    case OB3D_HIER_TYPE_HT_EMPTY:
+        return "HT_EMPTY";
+    case OB3D_HIER_TYPE_HT_PATH:
+        return "HT_PATH";
+    case OB3D_HIER_TYPE_HT_OBJECT:
+        return "HT_OBJECT";
+    case OB3D_HIER_TYPE_HT_CSGOBJECT:
+        return "HT_CSGOBJECT";
+    case OB3D_HIER_TYPE_HT_LAMP:
+        return "HT_LAMP";
+    case OB3D_HIER_TYPE_HT_CUSTOM:
+        return "HT_CUSTOM";
+    case OB3D_HIER_TYPE_HT_SYSOBJECTS:
+        return "HT_SYSOBJECTS";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_hier_status_flags_name(uint32_t value) {
+    switch (value) {
+    case OB3D_HIER_STATUS_HEEDGES:
+        return "HEEDGES";
+    case OB3D_HIER_STATUS_HEEXTENT:
+        return "HEEXTENT";
+    case OB3D_HIER_STATUS_HNEDGES:
+        return "HNEDGES";
+    case OB3D_HIER_STATUS_HNEXTENT:
+        return "HNEXTENT";
+    case OB3D_HIER_STATUS_HUNION:
+        return "HUNION";
+    case OB3D_HIER_STATUS_HINTERSECT:
+        return "HINTERSECT";
+    case OB3D_HIER_STATUS_HSUB:
+        return "HSUB";
+    case OB3D_HIER_STATUS_HOFF:
+        return "HOFF";
+    case OB3D_HIER_STATUS_HTPEDIT:
+        return "HTPEDIT";
+    case OB3D_HIER_STATUS_HEDIT:
+        return "HEDIT";
+    case OB3D_HIER_STATUS_HSELECT:
+        return "HSELECT";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_hier_lamp_type_enum_name(uint32_t value) {
+    switch (value) {
+    case OB3D_HIER_LAMP_TYPE_DIRECTIONAL:
+        return "DIRECTIONAL";
+    case OB3D_HIER_LAMP_TYPE_POINT:
+        return "POINT";
+    case OB3D_HIER_LAMP_TYPE_CONICAL:
+        return "CONICAL";
+    case OB3D_HIER_LAMP_TYPE_CYLINDRICAL:
+        return "CYLINDRICAL";
+    case OB3D_HIER_LAMP_TYPE_AREA:
+        return "AREA";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_disp_view_status_flags_name(uint32_t value) {
+    switch (value) {
+    case OB3D_DISP_VIEW_STATUS_VOLUMERENDER:
+        return "VOLUMERENDER";
+    case OB3D_DISP_VIEW_STATUS_RADIOSITY:
+        return "RADIOSITY";
+    case OB3D_DISP_VIEW_STATUS_RAYTRACE:
+        return "RAYTRACE";
+    case OB3D_DISP_VIEW_STATUS_PHONGSHADE:
+        return "PHONGSHADE";
+    case OB3D_DISP_VIEW_STATUS_GORAUDSHADE:
+        return "GORAUDSHADE";
+    case OB3D_DISP_VIEW_STATUS_SOLIDMODEL:
+        return "SOLIDMODEL";
+    case OB3D_DISP_VIEW_STATUS_HIDDENLINE:
+        return "HIDDENLINE";
+    case OB3D_DISP_VIEW_STATUS_WIREFRAME:
+        return "WIREFRAME";
+    case OB3D_DISP_VIEW_STATUS_ZBUFFER:
+        return "ZBUFFER";
+    case OB3D_DISP_VIEW_STATUS_SCANLINE:
+        return "SCANLINE";
+    case OB3D_DISP_VIEW_STATUS_XSPECS:
+        return "XSPECS";
+    case OB3D_DISP_VIEW_STATUS_PERSPECT:
+        return "PERSPECT";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_txtr_render_type_flags_name(uint32_t value) {
+    switch (value) {
+    case OB3D_TXTR_RENDER_TYPE_TXTR_SOLIDSHADING:
+        return "TXTR_SOLIDSHADING";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_GORAUDSHADING:
+        return "TXTR_GORAUDSHADING";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_PHONGSHADING:
+        return "TXTR_PHONGSHADING";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_ZBUFFER:
+        return "TXTR_ZBUFFER";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_RAYTRACING:
+        return "TXTR_RAYTRACING";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_RADIOSITY:
+        return "TXTR_RADIOSITY";
+    case OB3D_TXTR_RENDER_TYPE_TXTR_VOLUMESHADING:
+        return "TXTR_VOLUMESHADING";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_prim_poly_smoothing_enum_name(uint32_t value) {
+    switch (value) {
+    case OB3D_PRIM_POLY_SMOOTHING_NONE:
+        return "NONE";
+    case OB3D_PRIM_POLY_SMOOTHING_PHONG:
+        return "PHONG";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_prim_revolution_axis_enum_name(uint32_t value) {
+    switch (value) {
+    case OB3D_PRIM_REVOLUTION_AXIS_X:
+        return "X";
+    case OB3D_PRIM_REVOLUTION_AXIS_Y:
+        return "Y";
+    case OB3D_PRIM_REVOLUTION_AXIS_Z:
+        return "Z";
+    default:
+        return NULL;
+    }
+}
+
+const char *ob3d_sbas_basis_number_enum_name(uint32_t value) {
+    switch (value) {
+    case OB3D_SBAS_BASIS_NUMBER_BEZIER:
+        return "BEZIER";
+    case OB3D_SBAS_BASIS_NUMBER_BSPLINE:
+        return "BSPLINE";
+    case OB3D_SBAS_BASIS_NUMBER_CATMULL_ROM:
+        return "CATMULL_ROM";
+    default:
+        return NULL;
+    }
+}
+
 /* Record state (R18, R26): set by context tags, read by size rules. */
 typedef struct rec_state {
     uint32_t cols;
@@ -2406,7 +2577,7 @@ static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_setti
 
 static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
     uint32_t n = 0, k;
-    uint64_t end, pos;
+    uint64_t end = 0, pos;
     size_t cap;
     long pref_index = -1;
     chunk_head *heads = NULL;

@@ -172,7 +172,19 @@ from .model import (
     VertRecord,
     VertVelocity,
 )
-from .schema import FLOAT_KINDS, VARIANT_ENCODINGS
+from .schema import (
+    FLOAT_KINDS,
+    VARIANT_ENCODINGS,
+    DispViewStatusFlags,
+    HierLampTypeEnum,
+    HierStatusFlags,
+    HierTypeEnum,
+    Ob3dInterpolationFlags,
+    PrimPolySmoothingEnum,
+    PrimRevolutionAxisEnum,
+    SbasBasisNumberEnum,
+    TxtrRenderTypeFlags,
+)
 
 _U32 = struct.Struct(">I")
 _FORM = b'FORM'
@@ -317,6 +329,7 @@ def _e_ob3d_cycle(out: bytearray, t: Ob3dCycle, s: Settings, st: _State) -> None
 
 def _d_ob3d_interpolation(r: Reader, s: Settings, st: _State) -> Ob3dInterpolation:
     v_status = r.u32('/tags/OB3D_Interpolation/fields/0')
+    v_status = Ob3dInterpolationFlags(v_status)
     return Ob3dInterpolation(v_status)
 
 
@@ -374,6 +387,7 @@ def _e_vert_velocity(out: bytearray, t: VertVelocity, s: Settings, st: _State) -
 
 def _d_spln_basis(r: Reader, s: Settings, st: _State) -> SplnBasis:
     v_basisnum = r.read_int(2, False, '/tags/SPLN_Basis/fields/0')
+    v_basisnum = SbasBasisNumberEnum(v_basisnum)
     return SplnBasis(v_basisnum)
 
 
@@ -461,6 +475,7 @@ def _e_prim_points(out: bytearray, t: PrimPoints, s: Settings, st: _State) -> No
 
 def _d_prim_poly_smoothing(r: Reader, s: Settings, st: _State) -> PrimPolySmoothing:
     v_smoothing = r.read_int(2, False, '/tags/PRIM_PolySmoothing/fields/0')
+    v_smoothing = PrimPolySmoothingEnum(v_smoothing)
     return PrimPolySmoothing(v_smoothing)
 
 
@@ -471,7 +486,9 @@ def _e_prim_poly_smoothing(out: bytearray, t: PrimPolySmoothing, s: Settings, st
 
 def _d_prim_surf_basis(r: Reader, s: Settings, st: _State) -> PrimSurfBasis:
     v_ubasis = r.read_int(2, False, '/tags/PRIM_SurfBasis/fields/0')
+    v_ubasis = SbasBasisNumberEnum(v_ubasis)
     v_vbasis = r.read_int(2, False, '/tags/PRIM_SurfBasis/fields/1')
+    v_vbasis = SbasBasisNumberEnum(v_vbasis)
     return PrimSurfBasis(v_ubasis, v_vbasis)
 
 
@@ -596,6 +613,7 @@ def _e_prim_prism(out: bytearray, t: PrimPrism, s: Settings, st: _State) -> None
 
 def _d_prim_surface_revolution(r: Reader, s: Settings, st: _State) -> PrimSurfaceRevolution:
     v_axis = r.read_int(2, False, '/tags/PRIM_SurfaceRevolution/fields/0')
+    v_axis = PrimRevolutionAxisEnum(v_axis)
     v_anglerev = s.float.read(r, '/tags/PRIM_SurfaceRevolution/fields/1')
     return PrimSurfaceRevolution(v_axis, v_anglerev)
 
@@ -732,6 +750,7 @@ def _e_prim_ri_torus(out: bytearray, t: PrimRiTorus, s: Settings, st: _State) ->
 
 def _d_hier_type(r: Reader, s: Settings, st: _State) -> HierType:
     v_type = r.u32('/tags/HIER_Type/fields/0')
+    v_type = HierTypeEnum(v_type)
     return HierType(v_type)
 
 
@@ -757,6 +776,7 @@ def _e_hier_custom_type_name(out: bytearray, t: HierCustomTypeName, s: Settings,
 
 def _d_hier_hier_status(r: Reader, s: Settings, st: _State) -> HierHierStatus:
     v_status = r.u32('/tags/HIER_HierStatus/fields/0')
+    v_status = HierStatusFlags(v_status)
     return HierHierStatus(v_status)
 
 
@@ -781,6 +801,7 @@ def _e_hier_bounding_box(out: bytearray, t: HierBoundingBox, s: Settings, st: _S
 
 def _d_hier_lamp_type(r: Reader, s: Settings, st: _State) -> HierLampType:
     v_lamptype = r.read_int(2, False, '/tags/HIER_LampType/fields/0')
+    v_lamptype = HierLampTypeEnum(v_lamptype)
     return HierLampType(v_lamptype)
 
 
@@ -1063,6 +1084,7 @@ def _e_disp_window_parms(out: bytearray, t: DispWindowParms, s: Settings, st: _S
 
 def _d_disp_view_status(r: Reader, s: Settings, st: _State) -> DispViewStatus:
     v_viewstatus = r.u32('/tags/DISP_ViewStatus/fields/0')
+    v_viewstatus = DispViewStatusFlags(v_viewstatus)
     return DispViewStatus(v_viewstatus)
 
 
@@ -1372,6 +1394,7 @@ def _e_txtr_default(out: bytearray, t: TxtrDefault, s: Settings, st: _State) -> 
 
 def _d_txtr_render_type(r: Reader, s: Settings, st: _State) -> TxtrRenderType:
     v_rendertype = r.u32('/tags/TXTR_RenderType/fields/0')
+    v_rendertype = TxtrRenderTypeFlags(v_rendertype)
     return TxtrRenderType(v_rendertype)
 
 
@@ -1858,6 +1881,7 @@ def _e_macr(out: bytearray, c: MacrChunk, s: Settings) -> None:
 
 def _dr_sbas(r: Reader, s: Settings, i: int) -> SbasRecord:
     v_basisnum = r.read_int(2, False, '/chunks/SBAS/record/0')
+    v_basisnum = SbasBasisNumberEnum(v_basisnum)
     v_step = r.read_int(2, False, '/chunks/SBAS/record/1')
     v_basis = s.coorfloat.read_n(r, 16, '/chunks/SBAS/record/2')
     return SbasRecord(v_basisnum, v_step, v_basis)

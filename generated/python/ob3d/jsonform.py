@@ -166,6 +166,17 @@ from .model import (
     VertRecord,
     VertVelocity,
 )
+from .schema import (
+    DispViewStatusFlags,
+    HierLampTypeEnum,
+    HierStatusFlags,
+    HierTypeEnum,
+    Ob3dInterpolationFlags,
+    PrimPolySmoothingEnum,
+    PrimRevolutionAxisEnum,
+    SbasBasisNumberEnum,
+    TxtrRenderTypeFlags,
+)
 
 FORMAT = "OB3D-JSON/1"
 
@@ -1215,7 +1226,7 @@ def _jin_ob3d_cycle(o: dict[str, object], s: Settings) -> Ob3dCycle:
 def _jin_ob3d_interpolation(o: dict[str, object], s: Settings) -> Ob3dInterpolation:
     json_object(o, ("tag", "status"))
     return Ob3dInterpolation(
-        json_int(o['status'], 0, 4294967295, 'status'),
+        Ob3dInterpolationFlags(json_int(o['status'], 0, 4294967295, 'status')),
     )
 
 
@@ -1250,7 +1261,7 @@ def _jin_vert_velocity(o: dict[str, object], s: Settings) -> VertVelocity:
 def _jin_spln_basis(o: dict[str, object], s: Settings) -> SplnBasis:
     json_object(o, ("tag", "basisnum"))
     return SplnBasis(
-        json_int(o['basisnum'], 0, 65535, 'basisnum'),
+        SbasBasisNumberEnum(json_int(o['basisnum'], 0, 65535, 'basisnum')),
     )
 
 
@@ -1292,15 +1303,15 @@ def _jin_prim_points(o: dict[str, object], s: Settings) -> PrimPoints:
 def _jin_prim_poly_smoothing(o: dict[str, object], s: Settings) -> PrimPolySmoothing:
     json_object(o, ("tag", "smoothing"))
     return PrimPolySmoothing(
-        json_int(o['smoothing'], 0, 65535, 'smoothing'),
+        PrimPolySmoothingEnum(json_int(o['smoothing'], 0, 65535, 'smoothing')),
     )
 
 
 def _jin_prim_surf_basis(o: dict[str, object], s: Settings) -> PrimSurfBasis:
     json_object(o, ("tag", "ubasis", "vbasis"))
     return PrimSurfBasis(
-        json_int(o['ubasis'], 0, 65535, 'ubasis'),
-        json_int(o['vbasis'], 0, 65535, 'vbasis'),
+        SbasBasisNumberEnum(json_int(o['ubasis'], 0, 65535, 'ubasis')),
+        SbasBasisNumberEnum(json_int(o['vbasis'], 0, 65535, 'vbasis')),
     )
 
 
@@ -1365,7 +1376,7 @@ def _jin_prim_prism(o: dict[str, object], s: Settings) -> PrimPrism:
 def _jin_prim_surface_revolution(o: dict[str, object], s: Settings) -> PrimSurfaceRevolution:
     json_object(o, ("tag", "axis", "anglerev"))
     return PrimSurfaceRevolution(
-        json_int(o['axis'], 0, 65535, 'axis'),
+        PrimRevolutionAxisEnum(json_int(o['axis'], 0, 65535, 'axis')),
         s.float.from_json(o['anglerev'], 'anglerev'),
     )
 
@@ -1449,7 +1460,7 @@ def _jin_prim_ri_torus(o: dict[str, object], s: Settings) -> PrimRiTorus:
 def _jin_hier_type(o: dict[str, object], s: Settings) -> HierType:
     json_object(o, ("tag", "type"))
     return HierType(
-        json_int(o['type'], 0, 4294967295, 'type'),
+        HierTypeEnum(json_int(o['type'], 0, 4294967295, 'type')),
     )
 
 
@@ -1463,7 +1474,7 @@ def _jin_hier_custom_type_name(o: dict[str, object], s: Settings) -> HierCustomT
 def _jin_hier_hier_status(o: dict[str, object], s: Settings) -> HierHierStatus:
     json_object(o, ("tag", "status"))
     return HierHierStatus(
-        json_int(o['status'], 0, 4294967295, 'status'),
+        HierStatusFlags(json_int(o['status'], 0, 4294967295, 'status')),
     )
 
 
@@ -1478,7 +1489,7 @@ def _jin_hier_bounding_box(o: dict[str, object], s: Settings) -> HierBoundingBox
 def _jin_hier_lamp_type(o: dict[str, object], s: Settings) -> HierLampType:
     json_object(o, ("tag", "lamptype"))
     return HierLampType(
-        json_int(o['lamptype'], 0, 65535, 'lamptype'),
+        HierLampTypeEnum(json_int(o['lamptype'], 0, 65535, 'lamptype')),
     )
 
 
@@ -1664,7 +1675,7 @@ def _jin_disp_window_parms(o: dict[str, object], s: Settings) -> DispWindowParms
 def _jin_disp_view_status(o: dict[str, object], s: Settings) -> DispViewStatus:
     json_object(o, ("tag", "viewstatus"))
     return DispViewStatus(
-        json_int(o['viewstatus'], 0, 4294967295, 'viewstatus'),
+        DispViewStatusFlags(json_int(o['viewstatus'], 0, 4294967295, 'viewstatus')),
     )
 
 
@@ -1847,7 +1858,7 @@ def _jin_txtr_default(o: dict[str, object], s: Settings) -> TxtrDefault:
 def _jin_txtr_render_type(o: dict[str, object], s: Settings) -> TxtrRenderType:
     json_object(o, ("tag", "rendertype"))
     return TxtrRenderType(
-        json_int(o['rendertype'], 0, 4294967295, 'rendertype'),
+        TxtrRenderTypeFlags(json_int(o['rendertype'], 0, 4294967295, 'rendertype')),
     )
 
 
@@ -2083,7 +2094,7 @@ def _jin_sbas(o: dict[str, object], s: Settings) -> SbasChunk:
         try:
             t = json_object(item, ("basisnum", "step", "Basis", ))
             records.append(SbasRecord(
-                json_int(t['basisnum'], 0, 65535, 'basisnum'),
+                SbasBasisNumberEnum(json_int(t['basisnum'], 0, 65535, 'basisnum')),
                 json_int(t['step'], 0, 65535, 'step'),
                 s.coorfloat.from_json_list(t['Basis'], 'Basis', 16),
             ))

@@ -13,6 +13,17 @@ from dataclasses import dataclass, field
 from typing import ClassVar, TypeAlias
 
 from ._runtime import FloatValue
+from .schema import (
+    DispViewStatusFlags,
+    HierLampTypeEnum,
+    HierStatusFlags,
+    HierTypeEnum,
+    Ob3dInterpolationFlags,
+    PrimPolySmoothingEnum,
+    PrimRevolutionAxisEnum,
+    SbasBasisNumberEnum,
+    TxtrRenderTypeFlags,
+)
 
 __all__ = ["Chunk", "Document", "RawChunk", "Tag"]
 
@@ -112,7 +123,7 @@ class Ob3dInterpolation:
 
     TAG: ClassVar[int] = 0x00000006
     NAME: ClassVar[str] = "OB3D_Interpolation"
-    status: int
+    status: Ob3dInterpolationFlags
     """ULONG"""
 
 
@@ -177,7 +188,7 @@ class SplnBasis:
 
     TAG: ClassVar[int] = 0x00020000
     NAME: ClassVar[str] = "SPLN_Basis"
-    basisnum: int
+    basisnum: SbasBasisNumberEnum
     """UWORD"""
 
 
@@ -260,7 +271,7 @@ class PrimPolySmoothing:
 
     TAG: ClassVar[int] = 0x00030001
     NAME: ClassVar[str] = "PRIM_PolySmoothing"
-    smoothing: int
+    smoothing: PrimPolySmoothingEnum
     """UWORD"""
 
 
@@ -274,9 +285,9 @@ class PrimSurfBasis:
 
     TAG: ClassVar[int] = 0x00031000
     NAME: ClassVar[str] = "PRIM_SurfBasis"
-    ubasis: int
+    ubasis: SbasBasisNumberEnum
     """UWORD"""
-    vbasis: int
+    vbasis: SbasBasisNumberEnum
     """UWORD"""
 
 
@@ -407,7 +418,7 @@ class PrimSurfaceRevolution:
 
     TAG: ClassVar[int] = 0x00032003
     NAME: ClassVar[str] = "PRIM_SurfaceRevolution"
-    axis: int
+    axis: PrimRevolutionAxisEnum
     """UWORD: 0 - X, 1 - Y, 2 - Z"""
     anglerev: FloatValue
     """FLOAT"""
@@ -571,7 +582,7 @@ class HierType:
 
     TAG: ClassVar[int] = 0x00040000
     NAME: ClassVar[str] = "HIER_Type"
-    type: int
+    type: HierTypeEnum
     """ULONG"""
 
 
@@ -597,7 +608,7 @@ class HierHierStatus:
 
     TAG: ClassVar[int] = 0x00040002
     NAME: ClassVar[str] = "HIER_HierStatus"
-    status: int
+    status: HierStatusFlags
     """ULONG"""
 
 
@@ -625,7 +636,7 @@ class HierLampType:
 
     TAG: ClassVar[int] = 0x00040004
     NAME: ClassVar[str] = "HIER_LampType"
-    lamptype: int
+    lamptype: HierLampTypeEnum
     """UWORD"""
 
 
@@ -978,7 +989,7 @@ class DispViewStatus:
 
     TAG: ClassVar[int] = 0x00060001
     NAME: ClassVar[str] = "DISP_ViewStatus"
-    viewstatus: int
+    viewstatus: DispViewStatusFlags
     """ULONG"""
 
 
@@ -1329,7 +1340,7 @@ class TxtrRenderType:
 
     TAG: ClassVar[int] = 0x00090001
     NAME: ClassVar[str] = "TXTR_RenderType"
-    rendertype: int
+    rendertype: TxtrRenderTypeFlags
     """ULONG"""
 
 
@@ -1639,7 +1650,7 @@ class MacrChunk:
 class SbasRecord:
     """One record of a SBAS chunk."""
 
-    basisnum: int
+    basisnum: SbasBasisNumberEnum
     """UWORD: basis number"""
     step: int
     """UWORD: point step"""

@@ -3,6 +3,8 @@
 
 from enum import IntEnum, IntFlag
 
+from ._runtime import OpenEnum
+
 SCHEMA_NAME = "OB3D"
 SCHEMA_VERSION = "1.32"
 SPEC_REVISION = 1
@@ -225,7 +227,7 @@ class TagId(IntEnum):
     """bump map texture (requires TXTR_BitMap tag to precede it)"""
 
 
-class Ob3dInterpolation(IntFlag):
+class Ob3dInterpolationFlags(IntFlag):
     """Possible status flags of OB3D_Interpolation: interpolate parameters to next key-frame."""
 
     PVSPLINE = 0x00000008
@@ -238,7 +240,7 @@ class Ob3dInterpolation(IntFlag):
     """turn off"""
 
 
-class HierType(IntEnum):
+class HierTypeEnum(OpenEnum):
     """Type of hierarchy. Currently, the following types are supported."""
 
     HT_EMPTY = 0
@@ -257,7 +259,7 @@ class HierType(IntEnum):
     """objects for internal use only"""
 
 
-class HierHierStatus(IntFlag):
+class HierStatusFlags(IntFlag):
     """Status of hierarchy."""
 
     HEEDGES = 0x00008000
@@ -284,7 +286,7 @@ class HierHierStatus(IntFlag):
     """object is selected"""
 
 
-class HierLampType(IntEnum):
+class HierLampTypeEnum(OpenEnum):
     """Lamp type/behaviour."""
 
     DIRECTIONAL = 0
@@ -299,7 +301,7 @@ class HierLampType(IntEnum):
     """area light source"""
 
 
-class DispViewStatus(IntFlag):
+class DispViewStatusFlags(IntFlag):
     """Status of display."""
 
     VOLUMERENDER = 0x00000800
@@ -328,7 +330,7 @@ class DispViewStatus(IntFlag):
     """perspective on"""
 
 
-class TxtrRenderType(IntFlag):
+class TxtrRenderTypeFlags(IntFlag):
     """Tags following TXTR_RenderType define textures for the specified type of rendering. The following
     are valid rendertypes."""
 
@@ -348,7 +350,7 @@ class TxtrRenderType(IntFlag):
     """volume shading"""
 
 
-class PrimPolySmoothing(IntEnum):
+class PrimPolySmoothingEnum(OpenEnum):
     """The type of normal smoothing to use when rendering polygons."""
 
     NONE = 0
@@ -357,7 +359,7 @@ class PrimPolySmoothing(IntEnum):
     """Phong normal smoothing"""
 
 
-class PrimRevolutionAxis(IntEnum):
+class PrimRevolutionAxisEnum(OpenEnum):
     """The axis a PRIM_SurfaceRevolution contour is spun around."""
 
     X = 0
@@ -368,7 +370,7 @@ class PrimRevolutionAxis(IntEnum):
     """Z axis"""
 
 
-class SbasBasisNumber(IntEnum):
+class SbasBasisNumberEnum(OpenEnum):
     """"I believe three basis numbers should be reserved for these common splines ... Any other type can be
     defined at will, allowing for custom splines.\""""
 

@@ -191,7 +191,7 @@ fn d_ob3d_cycle(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag
 }
 
 fn d_ob3d_interpolation(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_status = r.u32("/tags/OB3D_Interpolation/fields/0")?;
+    let f_status = Ob3dInterpolationFlags(r.u32("/tags/OB3D_Interpolation/fields/0")?);
     Ok(Tag::Ob3dInterpolation(Box::new(Ob3dInterpolation { status: f_status })))
 }
 
@@ -217,7 +217,7 @@ fn d_vert_velocity(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<
 }
 
 fn d_spln_basis(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_basisnum = r.u16("/tags/SPLN_Basis/fields/0")?;
+    let f_basisnum = SbasBasisNumberEnum(r.u16("/tags/SPLN_Basis/fields/0")?);
     Ok(Tag::SplnBasis(Box::new(SplnBasis { basisnum: f_basisnum })))
 }
 
@@ -267,13 +267,13 @@ fn d_prim_points(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Ta
 }
 
 fn d_prim_poly_smoothing(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_smoothing = r.u16("/tags/PRIM_PolySmoothing/fields/0")?;
+    let f_smoothing = PrimPolySmoothingEnum(r.u16("/tags/PRIM_PolySmoothing/fields/0")?);
     Ok(Tag::PrimPolySmoothing(Box::new(PrimPolySmoothing { smoothing: f_smoothing })))
 }
 
 fn d_prim_surf_basis(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_ubasis = r.u16("/tags/PRIM_SurfBasis/fields/0")?;
-    let f_vbasis = r.u16("/tags/PRIM_SurfBasis/fields/1")?;
+    let f_ubasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/0")?);
+    let f_vbasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/1")?);
     Ok(Tag::PrimSurfBasis(Box::new(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis })))
 }
 
@@ -343,7 +343,7 @@ fn d_prim_prism(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Ta
 }
 
 fn d_prim_surface_revolution(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_axis = r.u16("/tags/PRIM_SurfaceRevolution/fields/0")?;
+    let f_axis = PrimRevolutionAxisEnum(r.u16("/tags/PRIM_SurfaceRevolution/fields/0")?);
     let f_anglerev = r.float(s.float, "/tags/PRIM_SurfaceRevolution/fields/1")?;
     Ok(Tag::PrimSurfaceRevolution(Box::new(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev })))
 }
@@ -425,7 +425,7 @@ fn d_prim_ri_torus(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<
 }
 
 fn d_hier_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_type_ = r.u32("/tags/HIER_Type/fields/0")?;
+    let f_type_ = HierTypeEnum(r.u32("/tags/HIER_Type/fields/0")?);
     Ok(Tag::HierType(Box::new(HierType { type_: f_type_ })))
 }
 
@@ -436,7 +436,7 @@ fn d_hier_custom_type_name(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -
 }
 
 fn d_hier_hier_status(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_status = r.u32("/tags/HIER_HierStatus/fields/0")?;
+    let f_status = HierStatusFlags(r.u32("/tags/HIER_HierStatus/fields/0")?);
     Ok(Tag::HierHierStatus(Box::new(HierHierStatus { status: f_status })))
 }
 
@@ -447,7 +447,7 @@ fn d_hier_bounding_box(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Res
 }
 
 fn d_hier_lamp_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_lamptype = r.u16("/tags/HIER_LampType/fields/0")?;
+    let f_lamptype = HierLampTypeEnum(r.u16("/tags/HIER_LampType/fields/0")?);
     Ok(Tag::HierLampType(Box::new(HierLampType { lamptype: f_lamptype })))
 }
 
@@ -581,7 +581,7 @@ fn d_disp_window_parms(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Re
 }
 
 fn d_disp_view_status(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_viewstatus = r.u32("/tags/DISP_ViewStatus/fields/0")?;
+    let f_viewstatus = DispViewStatusFlags(r.u32("/tags/DISP_ViewStatus/fields/0")?);
     Ok(Tag::DispViewStatus(Box::new(DispViewStatus { viewstatus: f_viewstatus })))
 }
 
@@ -752,7 +752,7 @@ fn d_txtr_default(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<
 }
 
 fn d_txtr_render_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
-    let f_rendertype = r.u32("/tags/TXTR_RenderType/fields/0")?;
+    let f_rendertype = TxtrRenderTypeFlags(r.u32("/tags/TXTR_RenderType/fields/0")?);
     Ok(Tag::TxtrRenderType(Box::new(TxtrRenderType { rendertype: f_rendertype })))
 }
 
@@ -1035,7 +1035,7 @@ fn dc_macr(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
 
 /// One SBAS record, `i` of its chunk.
 fn dr_sbas(r: &mut Reader<'_>, s: &Settings, _i: u32) -> Result<SbasRecord, Error> {
-    let f_basisnum = r.u16("/chunks/SBAS/record/0")?;
+    let f_basisnum = SbasBasisNumberEnum(r.u16("/chunks/SBAS/record/0")?);
     let f_step = r.u16("/chunks/SBAS/record/1")?;
     let f_basis = r.float_array::<16>(s.coorfloat, "/chunks/SBAS/record/2")?;
     Ok(SbasRecord { basisnum: f_basisnum, step: f_step, basis: f_basis })
@@ -1623,7 +1623,7 @@ fn e_ob3d_interpolation(
     _s: &Settings,
     _st: &mut State,
 ) -> Result<(), Problem> {
-    out.extend_from_slice(&t.status.to_be_bytes());
+    out.extend_from_slice(&t.status.0.to_be_bytes());
     Ok(())
 }
 
@@ -1652,7 +1652,7 @@ fn e_vert_velocity(out: &mut Vec<u8>, t: &VertVelocity, s: &Settings, _st: &mut 
 }
 
 fn e_spln_basis(out: &mut Vec<u8>, t: &SplnBasis, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.basisnum.to_be_bytes());
+    out.extend_from_slice(&t.basisnum.0.to_be_bytes());
     Ok(())
 }
 
@@ -1707,13 +1707,13 @@ fn e_prim_poly_smoothing(
     _s: &Settings,
     _st: &mut State,
 ) -> Result<(), Problem> {
-    out.extend_from_slice(&t.smoothing.to_be_bytes());
+    out.extend_from_slice(&t.smoothing.0.to_be_bytes());
     Ok(())
 }
 
 fn e_prim_surf_basis(out: &mut Vec<u8>, t: &PrimSurfBasis, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.ubasis.to_be_bytes());
-    out.extend_from_slice(&t.vbasis.to_be_bytes());
+    out.extend_from_slice(&t.ubasis.0.to_be_bytes());
+    out.extend_from_slice(&t.vbasis.0.to_be_bytes());
     Ok(())
 }
 
@@ -1775,7 +1775,7 @@ fn e_prim_surface_revolution(
     s: &Settings,
     _st: &mut State,
 ) -> Result<(), Problem> {
-    out.extend_from_slice(&t.axis.to_be_bytes());
+    out.extend_from_slice(&t.axis.0.to_be_bytes());
     write_floats(out, s.float, std::slice::from_ref(&t.anglerev), "anglerev")?;
     Ok(())
 }
@@ -1846,7 +1846,7 @@ fn e_prim_ri_torus(out: &mut Vec<u8>, t: &PrimRiTorus, s: &Settings, _st: &mut S
 }
 
 fn e_hier_type(out: &mut Vec<u8>, t: &HierType, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.type_.to_be_bytes());
+    out.extend_from_slice(&t.type_.0.to_be_bytes());
     Ok(())
 }
 
@@ -1865,7 +1865,7 @@ fn e_hier_custom_type_name(
 }
 
 fn e_hier_hier_status(out: &mut Vec<u8>, t: &HierHierStatus, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.status.to_be_bytes());
+    out.extend_from_slice(&t.status.0.to_be_bytes());
     Ok(())
 }
 
@@ -1876,7 +1876,7 @@ fn e_hier_bounding_box(out: &mut Vec<u8>, t: &HierBoundingBox, s: &Settings, _st
 }
 
 fn e_hier_lamp_type(out: &mut Vec<u8>, t: &HierLampType, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.lamptype.to_be_bytes());
+    out.extend_from_slice(&t.lamptype.0.to_be_bytes());
     Ok(())
 }
 
@@ -2035,7 +2035,7 @@ fn e_disp_window_parms(out: &mut Vec<u8>, t: &DispWindowParms, _s: &Settings, _s
 }
 
 fn e_disp_view_status(out: &mut Vec<u8>, t: &DispViewStatus, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.viewstatus.to_be_bytes());
+    out.extend_from_slice(&t.viewstatus.0.to_be_bytes());
     Ok(())
 }
 
@@ -2284,7 +2284,7 @@ fn e_txtr_default(out: &mut Vec<u8>, t: &TxtrDefault, _s: &Settings, _st: &mut S
 }
 
 fn e_txtr_render_type(out: &mut Vec<u8>, t: &TxtrRenderType, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&t.rendertype.to_be_bytes());
+    out.extend_from_slice(&t.rendertype.0.to_be_bytes());
     Ok(())
 }
 
@@ -2556,7 +2556,7 @@ fn ec_macr(out: &mut Vec<u8>, c: &MacrChunk, s: &Settings) -> Result<(), Problem
 }
 
 fn er_sbas(out: &mut Vec<u8>, rec: &SbasRecord, s: &Settings, _st: &mut State) -> Result<(), Problem> {
-    out.extend_from_slice(&rec.basisnum.to_be_bytes());
+    out.extend_from_slice(&rec.basisnum.0.to_be_bytes());
     out.extend_from_slice(&rec.step.to_be_bytes());
     write_floats(out, s.coorfloat, &rec.basis, "Basis")?;
     Ok(())

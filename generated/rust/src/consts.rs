@@ -229,149 +229,453 @@ pub mod tag {
 
 /// OB3D_Interpolation (flags): Possible status flags of OB3D_Interpolation: interpolate
 /// parameters to next key-frame.
-pub mod ob3d_interpolation {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Ob3dInterpolationFlags(pub u32);
+
+impl Ob3dInterpolationFlags {
     /// spline parameters to next key-frame using positions and velocities
-    pub const PVSPLINE: u32 = 0x0008;
+    pub const PVSPLINE: Ob3dInterpolationFlags = Ob3dInterpolationFlags(0x0008);
     /// spline parameters to next key-frame using positions only
-    pub const PSPLINE: u32 = 0x0004;
+    pub const PSPLINE: Ob3dInterpolationFlags = Ob3dInterpolationFlags(0x0004);
     /// linearly interpolate parameters to next key-frame
-    pub const LINEAR: u32 = 0x0002;
+    pub const LINEAR: Ob3dInterpolationFlags = Ob3dInterpolationFlags(0x0002);
     /// turn off
-    pub const OFF: u32 = 0x0001;
+    pub const OFF: Ob3dInterpolationFlags = Ob3dInterpolationFlags(0x0001);
+
+    /// The schema's name for this value (one flag or none); `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0x0008 => Some("PVSPLINE"),
+            0x0004 => Some("PSPLINE"),
+            0x0002 => Some("LINEAR"),
+            0x0001 => Some("OFF"),
+            _ => None,
+        }
+    }
+
+    /// Whether every bit of `flag` is set.
+    pub fn contains(self, flag: Ob3dInterpolationFlags) -> bool {
+        self.0 & flag.0 == flag.0
+    }
+}
+
+impl core::ops::BitOr for Ob3dInterpolationFlags {
+    type Output = Ob3dInterpolationFlags;
+
+    fn bitor(self, other: Ob3dInterpolationFlags) -> Ob3dInterpolationFlags {
+        Ob3dInterpolationFlags(self.0 | other.0)
+    }
+}
+
+impl core::fmt::Debug for Ob3dInterpolationFlags {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "Ob3dInterpolationFlags::{}", name),
+            None => write!(f, "Ob3dInterpolationFlags({:#x})", self.0),
+        }
+    }
 }
 
 /// HIER_Type (enum): Type of hierarchy. Currently, the following types are supported.
-pub mod hier_type {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct HierTypeEnum(pub u32);
+
+impl HierTypeEnum {
     /// empty
-    pub const HT_EMPTY: u32 = 0;
+    pub const HT_EMPTY: HierTypeEnum = HierTypeEnum(0);
     /// path
-    pub const HT_PATH: u32 = 1;
+    pub const HT_PATH: HierTypeEnum = HierTypeEnum(1);
     /// object defined using vertices
-    pub const HT_OBJECT: u32 = 2;
+    pub const HT_OBJECT: HierTypeEnum = HierTypeEnum(2);
     /// object defined using PRIMitives
-    pub const HT_CSGOBJECT: u32 = 4;
+    pub const HT_CSGOBJECT: HierTypeEnum = HierTypeEnum(4);
     /// lamp and possibly objects (for compatibility with existing software)
-    pub const HT_LAMP: u32 = 5;
+    pub const HT_LAMP: HierTypeEnum = HierTypeEnum(5);
     /// custom object (type name supplied with tag)
-    pub const HT_CUSTOM: u32 = 6;
+    pub const HT_CUSTOM: HierTypeEnum = HierTypeEnum(6);
     /// objects for internal use only
-    pub const HT_SYSOBJECTS: u32 = 10;
+    pub const HT_SYSOBJECTS: HierTypeEnum = HierTypeEnum(10);
+
+    /// The schema's name for this value; `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0 => Some("HT_EMPTY"),
+            1 => Some("HT_PATH"),
+            2 => Some("HT_OBJECT"),
+            4 => Some("HT_CSGOBJECT"),
+            5 => Some("HT_LAMP"),
+            6 => Some("HT_CUSTOM"),
+            10 => Some("HT_SYSOBJECTS"),
+            _ => None,
+        }
+    }
+}
+
+impl core::fmt::Debug for HierTypeEnum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "HierTypeEnum::{}", name),
+            None => write!(f, "HierTypeEnum({:#x})", self.0),
+        }
+    }
 }
 
 /// HIER_HierStatus (flags): Status of hierarchy.
-pub mod hier_hier_status {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct HierStatusFlags(pub u32);
+
+impl HierStatusFlags {
     /// draw object during operation
-    pub const HEEDGES: u32 = 0x8000;
+    pub const HEEDGES: HierStatusFlags = HierStatusFlags(0x8000);
     /// draw extent during operation
-    pub const HEEXTENT: u32 = 0x4000;
+    pub const HEEXTENT: HierStatusFlags = HierStatusFlags(0x4000);
     /// draw object when refreshing
-    pub const HNEDGES: u32 = 0x2000;
+    pub const HNEDGES: HierStatusFlags = HierStatusFlags(0x2000);
     /// draw extent when refreshing
-    pub const HNEXTENT: u32 = 0x1000;
+    pub const HNEXTENT: HierStatusFlags = HierStatusFlags(0x1000);
     /// object Boolean OR
-    pub const HUNION: u32 = 0x0040;
+    pub const HUNION: HierStatusFlags = HierStatusFlags(0x0040);
     /// object Boolean AND
-    pub const HINTERSECT: u32 = 0x0020;
+    pub const HINTERSECT: HierStatusFlags = HierStatusFlags(0x0020);
     /// object subtract
-    pub const HSUB: u32 = 0x0010;
+    pub const HSUB: HierStatusFlags = HierStatusFlags(0x0010);
     /// object/hierarchy is off in editor
-    pub const HOFF: u32 = 0x0008;
+    pub const HOFF: HierStatusFlags = HierStatusFlags(0x0008);
     /// object surface trim curve points are editable
-    pub const HTPEDIT: u32 = 0x0004;
+    pub const HTPEDIT: HierStatusFlags = HierStatusFlags(0x0004);
     /// object surface control points are editable
-    pub const HEDIT: u32 = 0x0002;
+    pub const HEDIT: HierStatusFlags = HierStatusFlags(0x0002);
     /// object is selected
-    pub const HSELECT: u32 = 0x0001;
+    pub const HSELECT: HierStatusFlags = HierStatusFlags(0x0001);
+
+    /// The schema's name for this value (one flag or none); `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0x8000 => Some("HEEDGES"),
+            0x4000 => Some("HEEXTENT"),
+            0x2000 => Some("HNEDGES"),
+            0x1000 => Some("HNEXTENT"),
+            0x0040 => Some("HUNION"),
+            0x0020 => Some("HINTERSECT"),
+            0x0010 => Some("HSUB"),
+            0x0008 => Some("HOFF"),
+            0x0004 => Some("HTPEDIT"),
+            0x0002 => Some("HEDIT"),
+            0x0001 => Some("HSELECT"),
+            _ => None,
+        }
+    }
+
+    /// Whether every bit of `flag` is set.
+    pub fn contains(self, flag: HierStatusFlags) -> bool {
+        self.0 & flag.0 == flag.0
+    }
+}
+
+impl core::ops::BitOr for HierStatusFlags {
+    type Output = HierStatusFlags;
+
+    fn bitor(self, other: HierStatusFlags) -> HierStatusFlags {
+        HierStatusFlags(self.0 | other.0)
+    }
+}
+
+impl core::fmt::Debug for HierStatusFlags {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "HierStatusFlags::{}", name),
+            None => write!(f, "HierStatusFlags({:#x})", self.0),
+        }
+    }
 }
 
 /// HIER_LampType (enum): Lamp type/behaviour.
-pub mod hier_lamp_type {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct HierLampTypeEnum(pub u16);
+
+impl HierLampTypeEnum {
     /// directional light source
-    pub const DIRECTIONAL: u16 = 0;
+    pub const DIRECTIONAL: HierLampTypeEnum = HierLampTypeEnum(0);
     /// point source (inverse square law)
-    pub const POINT: u16 = 1;
+    pub const POINT: HierLampTypeEnum = HierLampTypeEnum(1);
     /// conical light source
-    pub const CONICAL: u16 = 2;
+    pub const CONICAL: HierLampTypeEnum = HierLampTypeEnum(2);
     /// cylindrical light source
-    pub const CYLINDRICAL: u16 = 3;
+    pub const CYLINDRICAL: HierLampTypeEnum = HierLampTypeEnum(3);
     /// area light source
-    pub const AREA: u16 = 4;
+    pub const AREA: HierLampTypeEnum = HierLampTypeEnum(4);
+
+    /// The schema's name for this value; `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0 => Some("DIRECTIONAL"),
+            1 => Some("POINT"),
+            2 => Some("CONICAL"),
+            3 => Some("CYLINDRICAL"),
+            4 => Some("AREA"),
+            _ => None,
+        }
+    }
+}
+
+impl core::fmt::Debug for HierLampTypeEnum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "HierLampTypeEnum::{}", name),
+            None => write!(f, "HierLampTypeEnum({:#x})", self.0),
+        }
+    }
 }
 
 /// DISP_ViewStatus (flags): Status of display.
-pub mod disp_view_status {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct DispViewStatusFlags(pub u32);
+
+impl DispViewStatusFlags {
     /// volume rendering
-    pub const VOLUMERENDER: u32 = 0x0800;
+    pub const VOLUMERENDER: DispViewStatusFlags = DispViewStatusFlags(0x0800);
     /// radiosity
-    pub const RADIOSITY: u32 = 0x0400;
+    pub const RADIOSITY: DispViewStatusFlags = DispViewStatusFlags(0x0400);
     /// raytracing
-    pub const RAYTRACE: u32 = 0x0200;
+    pub const RAYTRACE: DispViewStatusFlags = DispViewStatusFlags(0x0200);
     /// Phong shading
-    pub const PHONGSHADE: u32 = 0x0100;
+    pub const PHONGSHADE: DispViewStatusFlags = DispViewStatusFlags(0x0100);
     /// Goraud shading
-    pub const GORAUDSHADE: u32 = 0x0080;
+    pub const GORAUDSHADE: DispViewStatusFlags = DispViewStatusFlags(0x0080);
     /// solid shading
-    pub const SOLIDMODEL: u32 = 0x0040;
+    pub const SOLIDMODEL: DispViewStatusFlags = DispViewStatusFlags(0x0040);
     /// hidden line removal
-    pub const HIDDENLINE: u32 = 0x0020;
+    pub const HIDDENLINE: DispViewStatusFlags = DispViewStatusFlags(0x0020);
     /// wireframe
-    pub const WIREFRAME: u32 = 0x0010;
+    pub const WIREFRAME: DispViewStatusFlags = DispViewStatusFlags(0x0010);
     /// z-buffer
-    pub const ZBUFFER: u32 = 0x0008;
+    pub const ZBUFFER: DispViewStatusFlags = DispViewStatusFlags(0x0008);
     /// scanline
-    pub const SCANLINE: u32 = 0x0004;
+    pub const SCANLINE: DispViewStatusFlags = DispViewStatusFlags(0x0004);
     /// stereo with XSPECS (interlaced)
-    pub const XSPECS: u32 = 0x0002;
+    pub const XSPECS: DispViewStatusFlags = DispViewStatusFlags(0x0002);
     /// perspective on
-    pub const PERSPECT: u32 = 0x0001;
+    pub const PERSPECT: DispViewStatusFlags = DispViewStatusFlags(0x0001);
+
+    /// The schema's name for this value (one flag or none); `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0x0800 => Some("VOLUMERENDER"),
+            0x0400 => Some("RADIOSITY"),
+            0x0200 => Some("RAYTRACE"),
+            0x0100 => Some("PHONGSHADE"),
+            0x0080 => Some("GORAUDSHADE"),
+            0x0040 => Some("SOLIDMODEL"),
+            0x0020 => Some("HIDDENLINE"),
+            0x0010 => Some("WIREFRAME"),
+            0x0008 => Some("ZBUFFER"),
+            0x0004 => Some("SCANLINE"),
+            0x0002 => Some("XSPECS"),
+            0x0001 => Some("PERSPECT"),
+            _ => None,
+        }
+    }
+
+    /// Whether every bit of `flag` is set.
+    pub fn contains(self, flag: DispViewStatusFlags) -> bool {
+        self.0 & flag.0 == flag.0
+    }
+}
+
+impl core::ops::BitOr for DispViewStatusFlags {
+    type Output = DispViewStatusFlags;
+
+    fn bitor(self, other: DispViewStatusFlags) -> DispViewStatusFlags {
+        DispViewStatusFlags(self.0 | other.0)
+    }
+}
+
+impl core::fmt::Debug for DispViewStatusFlags {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "DispViewStatusFlags::{}", name),
+            None => write!(f, "DispViewStatusFlags({:#x})", self.0),
+        }
+    }
 }
 
 /// TXTR_RenderType (flags): Tags following TXTR_RenderType define textures for the
 /// specified type of rendering. The following are valid rendertypes.
-pub mod txtr_render_type {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct TxtrRenderTypeFlags(pub u32);
+
+impl TxtrRenderTypeFlags {
     /// solid shading
-    pub const TXTR_SOLIDSHADING: u32 = 0x0001;
+    pub const TXTR_SOLIDSHADING: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0001);
     /// Goraud shading
-    pub const TXTR_GORAUDSHADING: u32 = 0x0002;
+    pub const TXTR_GORAUDSHADING: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0002);
     /// Phong shading
-    pub const TXTR_PHONGSHADING: u32 = 0x0004;
+    pub const TXTR_PHONGSHADING: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0004);
     /// z-buffer
-    pub const TXTR_ZBUFFER: u32 = 0x0008;
+    pub const TXTR_ZBUFFER: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0008);
     /// ray tracing
-    pub const TXTR_RAYTRACING: u32 = 0x0010;
+    pub const TXTR_RAYTRACING: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0010);
     /// radiosity
-    pub const TXTR_RADIOSITY: u32 = 0x0020;
+    pub const TXTR_RADIOSITY: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0020);
     /// volume shading
-    pub const TXTR_VOLUMESHADING: u32 = 0x0040;
+    pub const TXTR_VOLUMESHADING: TxtrRenderTypeFlags = TxtrRenderTypeFlags(0x0040);
+
+    /// The schema's name for this value (one flag or none); `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0x0001 => Some("TXTR_SOLIDSHADING"),
+            0x0002 => Some("TXTR_GORAUDSHADING"),
+            0x0004 => Some("TXTR_PHONGSHADING"),
+            0x0008 => Some("TXTR_ZBUFFER"),
+            0x0010 => Some("TXTR_RAYTRACING"),
+            0x0020 => Some("TXTR_RADIOSITY"),
+            0x0040 => Some("TXTR_VOLUMESHADING"),
+            _ => None,
+        }
+    }
+
+    /// Whether every bit of `flag` is set.
+    pub fn contains(self, flag: TxtrRenderTypeFlags) -> bool {
+        self.0 & flag.0 == flag.0
+    }
+}
+
+impl core::ops::BitOr for TxtrRenderTypeFlags {
+    type Output = TxtrRenderTypeFlags;
+
+    fn bitor(self, other: TxtrRenderTypeFlags) -> TxtrRenderTypeFlags {
+        TxtrRenderTypeFlags(self.0 | other.0)
+    }
+}
+
+impl core::fmt::Debug for TxtrRenderTypeFlags {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "TxtrRenderTypeFlags::{}", name),
+            None => write!(f, "TxtrRenderTypeFlags({:#x})", self.0),
+        }
+    }
 }
 
 /// PRIM_PolySmoothing (enum): The type of normal smoothing to use when rendering
 /// polygons.
-pub mod prim_poly_smoothing {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct PrimPolySmoothingEnum(pub u16);
+
+impl PrimPolySmoothingEnum {
     /// no smoothing
-    pub const NONE: u16 = 0;
+    pub const NONE: PrimPolySmoothingEnum = PrimPolySmoothingEnum(0);
     /// Phong normal smoothing
-    pub const PHONG: u16 = 1;
+    pub const PHONG: PrimPolySmoothingEnum = PrimPolySmoothingEnum(1);
+
+    /// The schema's name for this value; `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0 => Some("NONE"),
+            1 => Some("PHONG"),
+            _ => None,
+        }
+    }
+}
+
+impl core::fmt::Debug for PrimPolySmoothingEnum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "PrimPolySmoothingEnum::{}", name),
+            None => write!(f, "PrimPolySmoothingEnum({:#x})", self.0),
+        }
+    }
 }
 
 /// PRIM_RevolutionAxis (enum): The axis a PRIM_SurfaceRevolution contour is spun around.
-pub mod prim_revolution_axis {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct PrimRevolutionAxisEnum(pub u16);
+
+impl PrimRevolutionAxisEnum {
     /// X axis
-    pub const X: u16 = 0;
+    pub const X: PrimRevolutionAxisEnum = PrimRevolutionAxisEnum(0);
     /// Y axis
-    pub const Y: u16 = 1;
+    pub const Y: PrimRevolutionAxisEnum = PrimRevolutionAxisEnum(1);
     /// Z axis
-    pub const Z: u16 = 2;
+    pub const Z: PrimRevolutionAxisEnum = PrimRevolutionAxisEnum(2);
+
+    /// The schema's name for this value; `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0 => Some("X"),
+            1 => Some("Y"),
+            2 => Some("Z"),
+            _ => None,
+        }
+    }
+}
+
+impl core::fmt::Debug for PrimRevolutionAxisEnum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "PrimRevolutionAxisEnum::{}", name),
+            None => write!(f, "PrimRevolutionAxisEnum({:#x})", self.0),
+        }
+    }
 }
 
 /// SBAS_BasisNumber (enum): "I believe three basis numbers should be reserved for these
 /// common splines ... Any other type can be defined at will, allowing for custom
 /// splines."
-pub mod sbas_basis_number {
+///
+/// A value the schema does not name is kept as it is (a file may hold one), and `name()`
+/// is then `None`.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct SbasBasisNumberEnum(pub u16);
+
+impl SbasBasisNumberEnum {
     /// Bezier spline
-    pub const BEZIER: u16 = 0;
+    pub const BEZIER: SbasBasisNumberEnum = SbasBasisNumberEnum(0);
     /// Uniform non-rational B-spline
-    pub const BSPLINE: u16 = 1;
+    pub const BSPLINE: SbasBasisNumberEnum = SbasBasisNumberEnum(1);
     /// Catmull-Rom spline
-    pub const CATMULL_ROM: u16 = 2;
+    pub const CATMULL_ROM: SbasBasisNumberEnum = SbasBasisNumberEnum(2);
+
+    /// The schema's name for this value; `None` for a value it does not name.
+    pub fn name(self) -> Option<&'static str> {
+        match self.0 {
+            0 => Some("BEZIER"),
+            1 => Some("BSPLINE"),
+            2 => Some("CATMULL_ROM"),
+            _ => None,
+        }
+    }
+}
+
+impl core::fmt::Debug for SbasBasisNumberEnum {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.name() {
+            Some(name) => write!(f, "SbasBasisNumberEnum::{}", name),
+            None => write!(f, "SbasBasisNumberEnum({:#x})", self.0),
+        }
+    }
 }

@@ -63,7 +63,7 @@ fn j_ob3d_cycle(o: &mut String, t: &Ob3dCycle) {
 fn j_ob3d_interpolation(o: &mut String, t: &Ob3dInterpolation) {
     o.push_str("{\"tag\":\"OB3D_Interpolation\"");
     o.push_str(",\"status\":");
-    json_num(o, t.status);
+    json_num(o, t.status.0);
     o.push('}');
 }
 
@@ -98,7 +98,7 @@ fn j_vert_velocity(o: &mut String, t: &VertVelocity) {
 fn j_spln_basis(o: &mut String, t: &SplnBasis) {
     o.push_str("{\"tag\":\"SPLN_Basis\"");
     o.push_str(",\"basisnum\":");
-    json_num(o, t.basisnum);
+    json_num(o, t.basisnum.0);
     o.push('}');
 }
 
@@ -140,16 +140,16 @@ fn j_prim_points(o: &mut String, t: &PrimPoints) {
 fn j_prim_poly_smoothing(o: &mut String, t: &PrimPolySmoothing) {
     o.push_str("{\"tag\":\"PRIM_PolySmoothing\"");
     o.push_str(",\"smoothing\":");
-    json_num(o, t.smoothing);
+    json_num(o, t.smoothing.0);
     o.push('}');
 }
 
 fn j_prim_surf_basis(o: &mut String, t: &PrimSurfBasis) {
     o.push_str("{\"tag\":\"PRIM_SurfBasis\"");
     o.push_str(",\"ubasis\":");
-    json_num(o, t.ubasis);
+    json_num(o, t.ubasis.0);
     o.push_str(",\"vbasis\":");
-    json_num(o, t.vbasis);
+    json_num(o, t.vbasis.0);
     o.push('}');
 }
 
@@ -210,7 +210,7 @@ fn j_prim_prism(o: &mut String, t: &PrimPrism) {
 fn j_prim_surface_revolution(o: &mut String, t: &PrimSurfaceRevolution) {
     o.push_str("{\"tag\":\"PRIM_SurfaceRevolution\"");
     o.push_str(",\"axis\":");
-    json_num(o, t.axis);
+    json_num(o, t.axis.0);
     o.push_str(",\"anglerev\":");
     json_float(o, &t.anglerev);
     o.push('}');
@@ -315,7 +315,7 @@ fn j_prim_ri_torus(o: &mut String, t: &PrimRiTorus) {
 fn j_hier_type(o: &mut String, t: &HierType) {
     o.push_str("{\"tag\":\"HIER_Type\"");
     o.push_str(",\"type\":");
-    json_num(o, t.type_);
+    json_num(o, t.type_.0);
     o.push('}');
 }
 
@@ -329,7 +329,7 @@ fn j_hier_custom_type_name(o: &mut String, t: &HierCustomTypeName) {
 fn j_hier_hier_status(o: &mut String, t: &HierHierStatus) {
     o.push_str("{\"tag\":\"HIER_HierStatus\"");
     o.push_str(",\"status\":");
-    json_num(o, t.status);
+    json_num(o, t.status.0);
     o.push('}');
 }
 
@@ -345,7 +345,7 @@ fn j_hier_bounding_box(o: &mut String, t: &HierBoundingBox) {
 fn j_hier_lamp_type(o: &mut String, t: &HierLampType) {
     o.push_str("{\"tag\":\"HIER_LampType\"");
     o.push_str(",\"lamptype\":");
-    json_num(o, t.lamptype);
+    json_num(o, t.lamptype.0);
     o.push('}');
 }
 
@@ -535,7 +535,7 @@ fn j_disp_window_parms(o: &mut String, t: &DispWindowParms) {
 fn j_disp_view_status(o: &mut String, t: &DispViewStatus) {
     o.push_str("{\"tag\":\"DISP_ViewStatus\"");
     o.push_str(",\"viewstatus\":");
-    json_num(o, t.viewstatus);
+    json_num(o, t.viewstatus.0);
     o.push('}');
 }
 
@@ -726,7 +726,7 @@ fn j_txtr_default(o: &mut String, t: &TxtrDefault) {
 fn j_txtr_render_type(o: &mut String, t: &TxtrRenderType) {
     o.push_str("{\"tag\":\"TXTR_RenderType\"");
     o.push_str(",\"rendertype\":");
-    json_num(o, t.rendertype);
+    json_num(o, t.rendertype.0);
     o.push('}');
 }
 
@@ -966,7 +966,7 @@ fn jc_macr(o: &mut String, c: &MacrChunk) {
 fn jr_sbas(o: &mut String, rec: &SbasRecord) {
     o.push('{');
     o.push_str("\"basisnum\":");
-    json_num(o, rec.basisnum);
+    json_num(o, rec.basisnum.0);
     o.push_str(",\"step\":");
     json_num(o, rec.step);
     o.push_str(",\"Basis\":");
@@ -1256,7 +1256,7 @@ fn jin_ob3d_cycle(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_ob3d_interpolation(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "status"])?;
-    let f_status = json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32;
+    let f_status = Ob3dInterpolationFlags(json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32);
     Ok(Tag::Ob3dInterpolation(Box::new(Ob3dInterpolation { status: f_status })))
 }
 
@@ -1290,7 +1290,7 @@ fn jin_vert_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_spln_basis(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "basisnum"])?;
-    let f_basisnum = json_int(json_field(o, "basisnum")?, 0, 65535, "basisnum")? as u16;
+    let f_basisnum = SbasBasisNumberEnum(json_int(json_field(o, "basisnum")?, 0, 65535, "basisnum")? as u16);
     Ok(Tag::SplnBasis(Box::new(SplnBasis { basisnum: f_basisnum })))
 }
 
@@ -1329,14 +1329,14 @@ fn jin_prim_points(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_prim_poly_smoothing(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "smoothing"])?;
-    let f_smoothing = json_int(json_field(o, "smoothing")?, 0, 65535, "smoothing")? as u16;
+    let f_smoothing = PrimPolySmoothingEnum(json_int(json_field(o, "smoothing")?, 0, 65535, "smoothing")? as u16);
     Ok(Tag::PrimPolySmoothing(Box::new(PrimPolySmoothing { smoothing: f_smoothing })))
 }
 
 fn jin_prim_surf_basis(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "ubasis", "vbasis"])?;
-    let f_ubasis = json_int(json_field(o, "ubasis")?, 0, 65535, "ubasis")? as u16;
-    let f_vbasis = json_int(json_field(o, "vbasis")?, 0, 65535, "vbasis")? as u16;
+    let f_ubasis = SbasBasisNumberEnum(json_int(json_field(o, "ubasis")?, 0, 65535, "ubasis")? as u16);
+    let f_vbasis = SbasBasisNumberEnum(json_int(json_field(o, "vbasis")?, 0, 65535, "vbasis")? as u16);
     Ok(Tag::PrimSurfBasis(Box::new(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis })))
 }
 
@@ -1394,7 +1394,7 @@ fn jin_prim_prism(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_prim_surface_revolution(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "axis", "anglerev"])?;
-    let f_axis = json_int(json_field(o, "axis")?, 0, 65535, "axis")? as u16;
+    let f_axis = PrimRevolutionAxisEnum(json_int(json_field(o, "axis")?, 0, 65535, "axis")? as u16);
     let f_anglerev = json_float_in(json_field(o, "anglerev")?, s.float, "anglerev")?;
     Ok(Tag::PrimSurfaceRevolution(Box::new(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev })))
 }
@@ -1493,7 +1493,7 @@ fn jin_prim_ri_torus(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_hier_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "type"])?;
-    let f_type_ = json_int(json_field(o, "type")?, 0, 4294967295, "type")? as u32;
+    let f_type_ = HierTypeEnum(json_int(json_field(o, "type")?, 0, 4294967295, "type")? as u32);
     Ok(Tag::HierType(Box::new(HierType { type_: f_type_ })))
 }
 
@@ -1505,7 +1505,7 @@ fn jin_hier_custom_type_name(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_hier_hier_status(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "status"])?;
-    let f_status = json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32;
+    let f_status = HierStatusFlags(json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32);
     Ok(Tag::HierHierStatus(Box::new(HierHierStatus { status: f_status })))
 }
 
@@ -1522,7 +1522,7 @@ fn jin_hier_bounding_box(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_hier_lamp_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "lamptype"])?;
-    let f_lamptype = json_int(json_field(o, "lamptype")?, 0, 65535, "lamptype")? as u16;
+    let f_lamptype = HierLampTypeEnum(json_int(json_field(o, "lamptype")?, 0, 65535, "lamptype")? as u16);
     Ok(Tag::HierLampType(Box::new(HierLampType { lamptype: f_lamptype })))
 }
 
@@ -1710,7 +1710,7 @@ fn jin_disp_window_parms(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_disp_view_status(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "viewstatus"])?;
-    let f_viewstatus = json_int(json_field(o, "viewstatus")?, 0, 4294967295, "viewstatus")? as u32;
+    let f_viewstatus = DispViewStatusFlags(json_int(json_field(o, "viewstatus")?, 0, 4294967295, "viewstatus")? as u32);
     Ok(Tag::DispViewStatus(Box::new(DispViewStatus { viewstatus: f_viewstatus })))
 }
 
@@ -1877,7 +1877,7 @@ fn jin_txtr_default(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 
 fn jin_txtr_render_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "rendertype"])?;
-    let f_rendertype = json_int(json_field(o, "rendertype")?, 0, 4294967295, "rendertype")? as u32;
+    let f_rendertype = TxtrRenderTypeFlags(json_int(json_field(o, "rendertype")?, 0, 4294967295, "rendertype")? as u32);
     Ok(Tag::TxtrRenderType(Box::new(TxtrRenderType { rendertype: f_rendertype })))
 }
 
@@ -2125,7 +2125,7 @@ fn jinc_macr(o: &Json, s: &Settings) -> Result<Chunk, Problem> {
 
 fn jinr_sbas(r: &Json, s: &Settings) -> Result<SbasRecord, Problem> {
     json_expect_keys(r, &["basisnum", "step", "Basis"])?;
-    let f_basisnum = json_int(json_field(r, "basisnum")?, 0, 65535, "basisnum")? as u16;
+    let f_basisnum = SbasBasisNumberEnum(json_int(json_field(r, "basisnum")?, 0, 65535, "basisnum")? as u16);
     let f_step = json_int(json_field(r, "step")?, 0, 65535, "step")? as u16;
     let f_basis: [Float; 16] = json_floats(json_field(r, "Basis")?, s.coorfloat, Some(16), "Basis")?
         .try_into()

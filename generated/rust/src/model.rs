@@ -1,6 +1,10 @@
 // Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
 //! The OB3D document model: one type per tag, record and chunk.
 
+pub use crate::consts::{
+    DispViewStatusFlags, HierLampTypeEnum, HierStatusFlags, HierTypeEnum, Ob3dInterpolationFlags,
+    PrimPolySmoothingEnum, PrimRevolutionAxisEnum, SbasBasisNumberEnum, TxtrRenderTypeFlags,
+};
 use crate::runtime::{Float, Latin1};
 
 /// OB3D_Name (0x00000000): name of entity (not null terminated)
@@ -52,7 +56,7 @@ pub struct Ob3dCycle {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ob3dInterpolation {
     /// ULONG
-    pub status: u32,
+    pub status: Ob3dInterpolationFlags,
 }
 
 /// OB3D_Texture (0x00000007): index to entity's texture
@@ -87,7 +91,7 @@ pub struct VertVelocity {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SplnBasis {
     /// UWORD
-    pub basisnum: u16,
+    pub basisnum: SbasBasisNumberEnum,
 }
 
 /// SPLN_NURB_Order (0x00020001): order of NURB
@@ -131,16 +135,16 @@ pub struct PrimPoints {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimPolySmoothing {
     /// UWORD
-    pub smoothing: u16,
+    pub smoothing: PrimPolySmoothingEnum,
 }
 
 /// PRIM_SurfBasis (0x00031000): basis index for u and v direction
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimSurfBasis {
     /// UWORD
-    pub ubasis: u16,
+    pub ubasis: SbasBasisNumberEnum,
     /// UWORD
-    pub vbasis: u16,
+    pub vbasis: SbasBasisNumberEnum,
 }
 
 /// PRIM_NURBOrder (0x00031001): order of NURB for both u and v directions
@@ -203,7 +207,7 @@ pub struct PrimPrism {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimSurfaceRevolution {
     /// UWORD: 0 - X, 1 - Y, 2 - Z
-    pub axis: u16,
+    pub axis: PrimRevolutionAxisEnum,
     /// FLOAT
     pub anglerev: Float,
 }
@@ -311,7 +315,7 @@ pub struct PrimRiTorus {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierType {
     /// ULONG
-    pub type_: u32,
+    pub type_: HierTypeEnum,
 }
 
 /// HIER_CustomTypeName (0x00040001): name of custom hierarchy type (not null terminated)
@@ -325,7 +329,7 @@ pub struct HierCustomTypeName {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierHierStatus {
     /// ULONG
-    pub status: u32,
+    pub status: HierStatusFlags,
 }
 
 /// HIER_BoundingBox (0x00040003): bounding box of hierarchy
@@ -341,7 +345,7 @@ pub struct HierBoundingBox {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierLampType {
     /// UWORD
-    pub lamptype: u16,
+    pub lamptype: HierLampTypeEnum,
 }
 
 /// HIER_Size (0x00040005): size of axes
@@ -538,7 +542,7 @@ pub struct DispWindowParms {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct DispViewStatus {
     /// ULONG
-    pub viewstatus: u32,
+    pub viewstatus: DispViewStatusFlags,
 }
 
 /// DISP_FrameRate (0x00060002): framerate in display
@@ -733,7 +737,7 @@ pub struct TxtrDefault {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrRenderType {
     /// ULONG
-    pub rendertype: u32,
+    pub rendertype: TxtrRenderTypeFlags,
 }
 
 /// TXTR_Space (0x00090002): the size of texture space
@@ -1310,7 +1314,7 @@ pub struct MacrChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct SbasRecord {
     /// UWORD: basis number
-    pub basisnum: u16,
+    pub basisnum: SbasBasisNumberEnum,
     /// UWORD: point step
     pub step: u16,
     /// COORFLOAT\[16\]: basis matrix

@@ -158,3 +158,25 @@ fn a_failing_sink_is_an_io_error_with_its_source() {
     assert_eq!(err.category, Category::IoError);
     assert_eq!(err.source().map(|s| s.to_string()), Some("no space left".to_string()));
 }
+
+#[test]
+fn enums_and_flags_are_typed_values() {
+    use ob3d::{DispViewStatusFlags, HierTypeEnum};
+    // FORM(28) OB3D HIER(16): one record, HIER_Type 2 (HT_OBJECT in the source's table).
+    let file = [
+        b'F', b'O', b'R', b'M', 0, 0, 0, 28, b'O', b'B', b'3', b'D', b'H', b'I', b'E', b'R', 0, 0, 0, 16, 0, 0, 0, 1,
+        0, 0, 0, 1, 0, 4, 0, 0, 0, 0, 0, 2,
+    ];
+    let doc = decode(&file, Options::default()).expect("valid");
+    let Some(Chunk::Hier(hier)) = doc.chunks.first() else { panic!("not a HIER chunk") };
+    let Some(Tag::HierType(t)) = hier.records[0].tags.first() else { panic!("not HIER_Type") };
+    assert_eq!(t.type_, HierTypeEnum::HT_OBJECT);
+    assert_eq!(t.type_.name(), Some("HT_OBJECT"));
+    // 3 has no name in the table, and is kept as it is.
+    assert_eq!(HierTypeEnum(3).name(), None);
+    assert_eq!(format!("{:?} {:?}", HierTypeEnum(3), HierTypeEnum::HT_PATH), "HierTypeEnum(0x3) HierTypeEnum::HT_PATH");
+    let status = DispViewStatusFlags::RAYTRACE | DispViewStatusFlags::PERSPECT;
+    assert_eq!(status.0, 0x201);
+    assert!(status.contains(DispViewStatusFlags::PERSPECT) && !status.contains(DispViewStatusFlags::RADIOSITY));
+    assert_eq!(encode(&doc).expect("encodes"), file.to_vec());
+}

@@ -105,6 +105,8 @@ class CCode:
                 return [f"ob3d_tags {name};"]
             case TextPlan():
                 return [f"ob3d_text {name};"]
+            case ScalarPlan(values=values) if values is not None:
+                return [f"{self.naming.enum_type(values.name, values.kind)} {name};"]
             case ScalarPlan(elem=elem):
                 return [f"{self.elem_type(elem)} {name};"]
             case ArrayPlan(elem=elem, size=Fixed(n=n)):

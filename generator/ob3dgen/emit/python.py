@@ -33,7 +33,7 @@ MODULES = {
 }
 
 
-_IMPORT_LIST = re.compile(r"from \._runtime import \(\n((?:    \w+,\n)+)\)\n")
+_IMPORT_LIST = re.compile(r"from (\.\w+) import \(\n((?:    \w+,\n)+)\)\n")
 
 
 def prune_imports(text: str) -> str:
@@ -49,9 +49,9 @@ def prune_imports(text: str) -> str:
 
     def keep(m: re.Match[str]) -> str:
         rest = text[: m.start()] + text[m.end() :]
-        names = [x.strip().rstrip(",") for x in m.group(1).splitlines()]
+        names = [x.strip().rstrip(",") for x in m.group(2).splitlines()]
         used = [x for x in names if re.search(rf"\b{re.escape(x)}\b", rest)]
-        return "from ._runtime import (\n" + "".join(f"    {x},\n" for x in used) + ")\n" if used else ""
+        return f"from {m.group(1)} import (\n" + "".join(f"    {x},\n" for x in used) + ")\n" if used else ""
 
     return _IMPORT_LIST.sub(keep, text)
 
@@ -139,7 +139,23 @@ class PyCode:
         base = f.type.name
         return f"{base}[{f.count.source}]" if f.count is not None else base
 
+    def value_type(self, f: Field) -> str | None:
+        """The enum or flags class typing a scalar integer field, if any."""
+        if f.derived:
+            return None
+        plan = model_plan(self.schema, f, (f,))
+        if isinstance(plan, ScalarPlan) and plan.values is not None:
+            return self.naming.enum_class(plan.values.name, plan.values.kind)
+        return None
+
+    def value_types(self) -> list[str]:
+        """Every enum and flags class some model field is typed by, in import order."""
+        fields = [f for c in self.schema.chunks for f in c.record] + [f for t in self.schema.tags for f in t.fields]
+        return self.isort_order(sorted({v for f in fields if (v := self.value_type(f))}))
+
     def annotation(self, f: Field) -> str:
+        if (typed := self.value_type(f)) is not None:
+            return typed
         if f.is_tags:
             return "list[Tag]"
         if f.text:
@@ -192,8 +208,12 @@ class PyCode:
             case LineCountPlan(type=t):
                 out.append(f"o_{self.naming.field(f.name)} = r.pos")
                 out.append(self._read_int(v, t, path))
-            case LengthPlan(type=t) | ScalarPlan(elem=IntType() as t):
+            case LengthPlan(type=t):
                 out.append(self._read_int(v, t, path))
+            case ScalarPlan(elem=IntType() as t, values=values):
+                out.append(self._read_int(v, t, path))
+                if values is not None:  # typed after the read: the value may be one the type does not name
+                    out.append(f"{v} = {self.naming.enum_class(values.name, values.kind)}({v})")
             case ScalarPlan():
                 out.append(f"{v} = {self.kind(f)}.read(r, {path})")
             case TextPlan() as p:
@@ -302,8 +322,9 @@ class PyCode:
                 return f"_jin_tags({tok}, s)"
             case TextPlan():
                 return f"json_text({tok}, {name})"
-            case ScalarPlan(elem=IntType() as t):
-                return f"json_int({tok}, {t.min_value}, {t.max_value}, {name})"
+            case ScalarPlan(elem=IntType() as t, values=values):
+                read = f"json_int({tok}, {t.min_value}, {t.max_value}, {name})"
+                return f"{self.naming.enum_class(values.name, values.kind)}({read})" if values else read
             case ScalarPlan():
                 return f"{self.kind(f)}.from_json({tok}, {name})"
             case ArrayPlan(elem=elem) as p:

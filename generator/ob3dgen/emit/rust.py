@@ -155,12 +155,20 @@ class RustCode:
                 return "Vec<Tag>"
             case TextPlan():
                 return "Latin1"
+            case ScalarPlan(values=values) if values is not None:
+                return self.naming.enum_type(values.name, values.kind)
             case ScalarPlan(elem=elem):
                 return self.elem_type(elem)
             case ArrayPlan(elem=elem, size=Fixed(n=n)):
                 return f"[{self.elem_type(elem)}; {n}]"
             case ArrayPlan(elem=elem):
                 return f"Vec<{self.elem_type(elem)}>"
+
+    def value_types(self) -> list[str]:
+        """The newtypes of every enum and flag set a model field is typed by."""
+        fields = [f for c in self.schema.chunks for f in c.record] + [f for t in self.schema.tags for f in t.fields]
+        named = {f.enum or f.flags for f in fields if not f.derived and f.count is None and (f.enum or f.flags)}
+        return sorted(self.naming.enum_type(e.name, e.kind) for e in self.schema.enums if e.name in named)
 
     def elem_type(self, elem: IntType | FloatKind) -> str:
         return "Float" if isinstance(elem, FloatKind) else self.rtype(elem)
@@ -242,9 +250,12 @@ class RustCode:
                     out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
                 out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
                 out += self._set_state(f, v, t)
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
-                out += self._set_state(f, v, t)
+            case ScalarPlan(elem=IntType() as t, values=values):
+                read = f"r.{self.rtype(t)}({path})?"
+                if values is not None:
+                    read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
+                out.append(f"let {v} = {read};")
+                out += self._set_state(f, f"{v}.0" if values is not None else v, t)
             case ScalarPlan():
                 out.append(f"let {v} = r.float({self.kind(f)}, {path})?;")
             case TextPlan() as p:
@@ -317,9 +328,10 @@ class RustCode:
                 out.append(f'    .map_err(|_| Problem::new("{text.name}", "too many lines".into()))?;')
                 out.append("out.extend_from_slice(&lines.to_be_bytes());")
                 return out
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"out.extend_from_slice(&{obj}.{name}.to_be_bytes());")
-                out += self._set_state(f, f"{obj}.{name}", t)
+            case ScalarPlan(elem=IntType() as t, values=values):
+                raw = f"{obj}.{name}.0" if values is not None else f"{obj}.{name}"
+                out.append(f"out.extend_from_slice(&{raw}.to_be_bytes());")
+                out += self._set_state(f, raw, t)
             case ScalarPlan():
                 out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{obj}.{name}), {key})?;")
             case TextPlan() | ArrayPlan() as p:
@@ -361,8 +373,8 @@ class RustCode:
                 return f"json_float(o, &{a});"
             case ArrayPlan():
                 return f"json_ints_out(o, &{a});"
-            case ScalarPlan():
-                return f"json_num(o, {a});"
+            case ScalarPlan(values=values):
+                return f"json_num(o, {a}.0);" if values is not None else f"json_num(o, {a});"
 
     def json_in(self, f: Field, src: str) -> list[str]:
         """Statements binding local ``f_<name>`` from the JSON object ``src``."""
@@ -384,8 +396,11 @@ class RustCode:
                 ]
             case ArrayPlan(elem=FloatKind()):
                 return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
-            case ScalarPlan(elem=IntType() as t):
-                return [f"let {v} = json_int({get}, {t.min_value}, {t.max_value}, {key})? as {self.rtype(t)};"]
+            case ScalarPlan(elem=IntType() as t, values=values):
+                read = f"json_int({get}, {t.min_value}, {t.max_value}, {key})? as {self.rtype(t)}"
+                if values is not None:
+                    read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
+                return [f"let {v} = {read};"]
             case ArrayPlan(elem=IntType() as t) as p:
                 rt, lo, hi = self.rtype(t), t.min_value, t.max_value
                 fixed = p.size.n if isinstance(p.size, Fixed) else None

@@ -12,8 +12,32 @@ import math
 import re
 import struct
 from collections.abc import Callable, Sequence
+from enum import IntEnum
 from fractions import Fraction
 from typing import ClassVar, NoReturn, TypeAlias
+
+# ---------------------------------------------------------------- typed values
+
+
+class OpenEnum(IntEnum):
+    """The base of the generated enums: a file may hold a value its enum does
+    not name (a later revision's, or a validation finding), and decoding
+    keeps it as a member without a name, so the file still round-trips.
+
+    >>> class Axis(OpenEnum):
+    ...     X = 0
+    >>> Axis(0) is Axis.X, Axis(7) == 7, Axis(7).name
+    (True, True, None)
+    """
+
+    @classmethod
+    def _missing_(cls, value: object) -> OpenEnum | None:
+        if type(value) is not int:
+            return None
+        member = int.__new__(cls, value)
+        member._name_ = None  # type: ignore[assignment]
+        member._value_ = value
+        return member
 
 # ---------------------------------------------------------------- errors
 
@@ -477,7 +501,8 @@ def latin1(text: str, field: str = "") -> bytes:
 
 
 def put_int(out: bytearray, value: int, size: int, signed: bool, field: str) -> None:
-    if type(value) is not int:
+    # an enum or flags member is an int; a bool is not, though Python says so
+    if type(value) is not int and (not isinstance(value, int) or type(value) is bool):
         raise ModelProblem(f"an integer is needed, not {type(value).__name__}", field)
     try:
         out += value.to_bytes(size, "big", signed=signed)
