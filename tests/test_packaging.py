@@ -19,6 +19,7 @@ from pathlib import Path
 import ob3d
 import pytest
 from conftest import REPO
+from ob3d.model import VertChunk
 from ob3d_conformance.corpus import CORPUS
 from ob3dgen.codecs import PROGRAMS
 
@@ -303,7 +304,8 @@ def test_the_doctests_and_examples_run(tmp_path: Path) -> None:
     assert re.search(r"test result: ok\. ([1-9]\d*) passed", done.stdout), done.stdout
     sample = CORPUS / "valid" / "coorfloat-ieeedouble.ob3d"
     out = cargo("run", "--release", "--quiet", "--example", "decode", "--", str(sample)).stdout
-    assert out.strip().endswith(f"vertices in {sample}") and "vertex 0:" in out
+    verts = [c for c in ob3d.decode(sample.read_bytes()).chunks if isinstance(c, VertChunk)]
+    assert f"VERT: {len(verts[0].records)} records" in out and "record 0: VERT_Position position [" in out, out
     built = tmp_path / "built.ob3d"
     cargo("run", "--release", "--quiet", "--example", "build", "--", str(built))
     text = ob3d.to_json(ob3d.decode(built.read_bytes()))

@@ -48,7 +48,7 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     made = ob3d("generate", "--schema", str(SCHEMA), "--out", str(out))
     assert made.returncode == 0, made.stderr
     if shutil.which("cmake") and shutil.which("cargo"):
-        built = ob3d("build", str(out))
+        built = ob3d("build", str(out), "--test")  # and the unit tests and examples generated into it
         assert built.returncode == 0, built.stderr
     yield out
 

@@ -48,7 +48,9 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
         done = ob3d(*args)
         assert done.returncode == 0, done.stderr[-3000:]
     if shutil.which("cmake") and shutil.which("cargo"):
-        built = ob3d("build", str(out))  # clippy-clean Rust: no unused import, no redundant parentheses
+        # clippy-clean Rust (no unused import, no redundant parentheses), with the unit tests
+        # and examples generated into the tree for this schema, built and run
+        built = ob3d("build", str(out), "--test")
         assert built.returncode == 0, built.stderr[-3000:]
     yield out
 

@@ -15,15 +15,15 @@ def programs(tree: Path) -> dict[str, Path]:
     return targets.programs(tree / "build")
 
 
-def build(tree: Path, strict: bool = True) -> dict[str, Path]:
-    """Build the targets of ``tree`` that need building; the programs made,
-    by target name.  Raises RuntimeError with the tool's own output when a
-    build fails."""
+def build(tree: Path, strict: bool = True, tests: bool = False) -> dict[str, Path]:
+    """Build the targets of ``tree`` that need building (and with ``tests``
+    build and run their own unit tests); the programs made, by target name.
+    Raises RuntimeError with the tool's own output when a build or a test fails."""
     made: dict[str, Path] = {}
     for t in targets.TARGETS:
         program = t.program_in(tree / "build")
         if t.builder is None or program is None or not (tree / t.name).is_dir():
             continue
-        t.builder(tree / t.name, tree / "build" / t.name, strict)
+        t.builder(tree / t.name, tree / "build" / t.name, strict, tests)
         made[t.name] = program
     return made

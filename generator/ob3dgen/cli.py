@@ -288,7 +288,7 @@ def cmd_build(args: argparse.Namespace) -> int:
     from .build import build
 
     try:
-        made = build(Path(args.dir), strict=not args.no_werror)
+        made = build(Path(args.dir), strict=not args.no_werror, tests=args.test)
     except RuntimeError as exc:
         print(f"ob3d build: {exc}", file=sys.stderr)
         return EXIT_INVALID
@@ -480,9 +480,10 @@ def parser() -> argparse.ArgumentParser:
     conf.add_argument("--examples", type=int, help="examples per property")
     conf.set_defaults(func=cmd_conformance)
 
-    bd = sub.add_parser("build", help="build the C and Rust codecs of a tree ob3d generate --out wrote")
-    bd.add_argument("dir", help="the tree (its c/ and rust/ folders); programs go to DIR/build")
+    bd = sub.add_parser("build", help="build the codecs of a tree ob3d generate --out wrote (the targets that need it)")
+    bd.add_argument("dir", help="the tree (one folder per target); programs go to DIR/build/<target>")
     bd.add_argument("--no-werror", action="store_true", help="do not treat C warnings as errors")
+    bd.add_argument("--test", action="store_true", help="also build and run the tree's own unit tests and examples")
     bd.set_defaults(func=cmd_build)
 
     sw = sub.add_parser("sweep", help="systematic differential sweeps over every codec (docs/fuzzing.md)")

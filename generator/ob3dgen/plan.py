@@ -149,6 +149,14 @@ def field_plan(schema: Schema, f: Field, fields: tuple[Field, ...]) -> FieldPlan
     return ArrayPlan(f, t, _size(schema, f))
 
 
+def typed_value_sets(schema: Schema) -> list[Enum]:
+    """The enums and flag sets that type some scalar field of the model, in
+    schema order: the ones every target turns into a type of its own."""
+    fields = [f for c in schema.chunks for f in c.record] + [f for t in schema.tags for f in t.fields]
+    named = {f.enum or f.flags for f in fields if not f.derived and f.count is None and (f.enum or f.flags)}
+    return [e for e in schema.enums if e.name in named]
+
+
 def model_plan(schema: Schema, f: Field, fields: tuple[Field, ...]) -> ModelPlan:
     """The plan of a field the model holds (not a derived length or line count)."""
     p = field_plan(schema, f, fields)

@@ -13,6 +13,7 @@ contract its program answers (docs/cli.md, docs/conformance.md).
 from __future__ import annotations
 
 import importlib
+import os
 import shutil
 import subprocess
 from collections.abc import Callable
@@ -34,7 +35,9 @@ class Target:
     language: str
     emitter: str  # "module:Class" of its emitter
     program: str | None  # its CLI, relative to a tree's build directory; None: runs in-process
-    builder: Callable[[Path, Path, bool], None] | None  # (source dir, build dir, strict); None: nothing to build
+    # (source dir, build dir, strict, tests): build, and with tests build and run the
+    # tree's own unit tests and examples; None: nothing to build
+    builder: Callable[[Path, Path, bool, bool], None] | None
     serves: tuple[str, ...]
 
     def make_emitter(self) -> Emitter:
@@ -47,8 +50,8 @@ class Target:
         return build_dir / self.program if self.program else None
 
 
-def _run(argv: list[str]) -> None:
-    done = subprocess.run(argv, capture_output=True, text=True, check=False)
+def _run(argv: list[str], env: dict[str, str] | None = None) -> None:
+    done = subprocess.run(argv, capture_output=True, text=True, check=False, env=env)
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(argv[:3])} failed:\n{done.stdout[-3000:]}{done.stderr[-3000:]}")
 
@@ -58,20 +61,27 @@ def _need(tool: str) -> None:
         raise RuntimeError(f"{tool} is not installed")
 
 
-def build_c(src: Path, out: Path, strict: bool) -> None:
-    """The library and its CLI; the unit tests are the checkout's (ctest)."""
+def build_c(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
+    """The library and its CLI; with ``tests``, the tree's unit tests, run by ctest."""
     _need("cmake")
-    flags = ["-DCMAKE_BUILD_TYPE=Release", "-DOB3D_BUILD_TESTS=OFF", f"-DOB3D_WERROR={'ON' if strict else 'OFF'}"]
+    flags = ["-DCMAKE_BUILD_TYPE=Release", f"-DOB3D_BUILD_TESTS={'ON' if tests else 'OFF'}",
+             f"-DOB3D_WERROR={'ON' if strict else 'OFF'}"]  # fmt: skip
     _run(["cmake", "-S", str(src), "-B", str(out), *flags])
     _run(["cmake", "--build", str(out)])
+    if tests:
+        _run(["ctest", "--test-dir", str(out), "--output-on-failure"])
 
 
-def build_rust(src: Path, out: Path, strict: bool) -> None:
-    """The crate and its CLI (release)."""
+def build_rust(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
+    """The crate and its CLI (release); with ``tests``, its tests, examples and
+    doctests too.  ``strict`` denies warnings, as -Werror does for C."""
     _need("cargo")
-    manifest = str(src / "Cargo.toml")
-    _run(["cargo", "build", "--quiet", "--release", "--manifest-path", manifest,
-          "--target-dir", str(out), "--bin", "ob3d-rs"])  # fmt: skip
+    where = ["--manifest-path", str(src / "Cargo.toml"), "--target-dir", str(out)]
+    env = {**os.environ, "RUSTFLAGS": "-D warnings"} if strict else None
+    _run(["cargo", "build", "--quiet", "--release", *where, "--bin", "ob3d-rs"], env)
+    if tests:
+        _run(["cargo", "test", "--quiet", "--release", *where, "--all-targets"], env)
+        _run(["cargo", "test", "--quiet", "--release", *where, "--doc"], env)
 
 
 TARGETS: tuple[Target, ...] = (

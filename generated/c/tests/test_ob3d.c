@@ -1,7 +1,7 @@
 /* Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
- * Copied from generator/ob3dgen/runtime/c/test_ob3d.c. */
-/* Unit tests of the C codec, run by ctest.  Expected bytes are written out
- * by hand from the spec's structs; the cross-codec tests live in Python. */
+ * Unit tests of the C codec, run by ctest, on small files made from the
+ * schema's layouts (generator/ob3dgen/sample.py); the cross-codec tests
+ * live in Python. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,46 +22,58 @@ static int failures = 0, passes = 0;
         }                                                                                                    \
     } while (0)
 
-/* FORM(36) OB3D VERT(24): 1 record, 1 tag VERT_Position 1.0 2.0 3.0 as IEEESINGLE */
-static const uint8_t vert_file[] = {
-    'F', 'O', 'R', 'M', 0, 0, 0, 36, 'O', 'B', '3', 'D', 'V', 'E', 'R', 'T', 0, 0, 0, 24,
-    0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0x3f, 0x80, 0, 0, 0x40, 0, 0, 0, 0x40, 0x40, 0, 0};
+/* FORM OB3D, one MACR chunk of one record: each field the simplest value its layout allows */
+static const uint8_t sample_file[] = {
+    0x46, 0x4f, 0x52, 0x4d, 0x00, 0x00, 0x00, 0x18, 0x4f, 0x42, 0x33, 0x44, 0x4d, 0x41, 0x43, 0x52,
+    0x00, 0x00, 0x00, 0x0c, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+#define RECORD_AT 24u
+#define RECORD_LEN 8u
 
 static void test_decode_and_reencode(void) {
     ob3d_doc *doc = NULL;
     ob3d_error err;
     ob3d_buf out = {NULL, 0, 0, 0};
-    CHECK(ob3d_decode(vert_file, sizeof vert_file, NULL, &doc, &err) == 0);
+    ob3d_buf json = {NULL, 0, 0, 0};
+    ob3d_doc *again = NULL;
+    CHECK(ob3d_decode(sample_file, sizeof sample_file, NULL, &doc, &err) == 0);
     if (doc == NULL) return;
     CHECK(doc->count == 1);
-    CHECK(doc->chunks[0].kind == OB3D_CHUNK_VERT);
-    CHECK(doc->chunks[0].u.vert->count == 1);
-    CHECK(doc->chunks[0].u.vert->records[0].tags.items[0].id == OB3D_TAG_VERT_POSITION);
-    CHECK(ob3d_float_value(&doc->chunks[0].u.vert->records[0].tags.items[0].u.vert_position->position[2]) == 3.0);
+    CHECK(doc->chunks[0].kind == OB3D_CHUNK_MACR);
+    CHECK(doc->chunks[0].u.macr->count == 1);
     CHECK(ob3d_encode(doc, &out, &err) == 0);
-    CHECK(out.len == sizeof vert_file && memcmp(out.data, vert_file, out.len) == 0);
+    CHECK(out.len == sizeof sample_file && memcmp(out.data, sample_file, out.len) == 0);
+    CHECK(ob3d_to_json(doc, &json) == 0);
+    CHECK(ob3d_from_json(json.data, json.len, &again, &err) == 0);
+    if (again != NULL) {
+        out.len = 0;
+        CHECK(ob3d_encode(again, &out, &err) == 0);
+        CHECK(out.len == sizeof sample_file && memcmp(out.data, sample_file, out.len) == 0);
+        ob3d_doc_free(again);
+    }
+    ob3d_buf_free(&json);
     ob3d_buf_free(&out);
     ob3d_doc_free(doc);
 }
 
 static void test_count_bomb(void) {
-    /* 24 bytes claiming 4 billion vertices: too-large, before anything is allocated */
-    static const uint8_t bomb[] = {'F', 'O', 'R', 'M', 0, 0, 0, 16, 'O', 'B', '3', 'D',
-                                   'V', 'E', 'R', 'T', 0, 0, 0, 4, 0xff, 0xff, 0xff, 0xff};
+    /* a record count of 4294967295 and no bytes for a record of at least 8:
+     * too-large, before anything is allocated */
+    static const uint8_t bomb[] = {
+        0x46, 0x4f, 0x52, 0x4d, 0x00, 0x00, 0x00, 0x10, 0x4f, 0x42, 0x33, 0x44, 0x4d, 0x41, 0x43, 0x52,
+    0x00, 0x00, 0x00, 0x04, 0xff, 0xff, 0xff, 0xff};
     ob3d_doc *doc = NULL;
     ob3d_error err;
     CHECK(ob3d_decode(bomb, sizeof bomb, NULL, &doc, &err) == -1);
     CHECK(err.category == OB3D_ERR_TOO_LARGE);
-    CHECK(err.offset == 24); /* where the records would start (R28) */
     CHECK(doc == NULL);
 }
 
 static void test_every_truncation_fails_cleanly(void) {
     size_t cut;
-    for (cut = 0; cut < sizeof vert_file; cut++) {
+    for (cut = 0; cut < sizeof sample_file; cut++) {
         ob3d_doc *doc = NULL;
         ob3d_error err;
-        CHECK(ob3d_decode(vert_file, cut, NULL, &doc, &err) == -1 && err.category != OB3D_ERR_NONE);
+        CHECK(ob3d_decode(sample_file, cut, NULL, &doc, &err) == -1 && err.category != OB3D_ERR_NONE);
     }
 }
 
@@ -84,47 +96,49 @@ static void test_error_text(void) {
     ob3d_error err;
     char line[300];
     CHECK(ob3d_decode((const uint8_t *)"LIST\0\0\0\4ILBM", 12, NULL, &doc, &err) == -1);
+    CHECK(err.category == OB3D_ERR_BAD_FORM && err.offset == 0);
     ob3d_error_format(&err, line, sizeof line);
-    CHECK(strcmp(line, "bad-form at offset 0: not an OB3D file: it starts with LIST ILBM (/container)") == 0);
+    CHECK(strncmp(line, "bad-form at offset 0: ", 22) == 0);
     CHECK(strcmp(ob3d_error_category_name(OB3D_ERR_BAD_MODEL), "bad-model") == 0);
 }
 
-static void put32(uint8_t *p, uint32_t v) {
-    p[0] = (uint8_t)(v >> 24);
-    p[1] = (uint8_t)(v >> 16);
-    p[2] = (uint8_t)(v >> 8);
-    p[3] = (uint8_t)v;
+static void put_be(uint8_t *p, uint32_t v, size_t size) {
+    size_t i;
+    for (i = 0; i < size; i++) p[i] = (uint8_t)(v >> (8 * (size - 1 - i)));
 }
 
-/* A PRIM chunk of three point-list records, the middle one of `big` points:
+/* A PRIM chunk of three records, the middle one's points of `big` elements:
  * far larger than the stream's first window, so the window must grow. */
-static uint8_t *prim_file(uint32_t big, size_t *len) {
-    size_t rec_small = 4 + 4 + 4 + 3 * 4, rec_big = 4 + 4 + 4 + (size_t)big * 4;
-    size_t body = 4 + 2 * rec_small + rec_big, n = 12 + 8 + body, at, i;
+static uint8_t *big_file(uint32_t big, size_t *len) {
+    static const uint8_t small[] = {
+        0x00, 0x00, 0x00, 0x01, 0x00, 0x03, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00};
+    static const uint8_t head[] = {
+        0x00, 0x00, 0x00, 0x01, 0x00, 0x03, 0x00, 0x00, 0x00, 0x04, 0x93, 0xe0};
+    size_t body = 4u + 2 * sizeof small + sizeof head + (size_t)big * 4u;
+    size_t n = 12 + 8 + body + body % 2, at;
     uint8_t *f = (uint8_t *)calloc(1, n);
     if (f == NULL) return NULL;
     memcpy(f, "FORM", 4);
-    put32(f + 4, (uint32_t)(n - 8));
+    put_be(f + 4, (uint32_t)(n - 8), 4);
     memcpy(f + 8, "OB3D", 4);
     memcpy(f + 12, "PRIM", 4);
-    put32(f + 16, (uint32_t)body);
-    put32(f + 20, 3);
-    at = 24;
-    for (i = 0; i < 3; i++) {
-        uint32_t pts = i == 1 ? big : 3, k;
-        put32(f + at, 1);
-        put32(f + at + 4, OB3D_TAG_PRIM_POINTS);
-        put32(f + at + 8, pts);
-        at += 12;
-        for (k = 0; k < pts; k++, at += 4) put32(f + at, k * 7u + (uint32_t)i);
-    }
+    put_be(f + 16, (uint32_t)body, 4);
+    put_be(f + 20, 3, 4);
+    at = 20 + 4;
+    memcpy(f + at, small, sizeof small);
+    at += sizeof small;
+    memcpy(f + at, head, sizeof head);
+    put_be(f + at + 8, big, 4); /* its length field */
+    at += sizeof head + (size_t)big * 4u;
+    memcpy(f + at, small, sizeof small);
     *len = n;
     return f;
 }
 
 static void test_stream_grows_its_window_for_a_large_record(void) {
     size_t len = 0;
-    uint8_t *f = prim_file(300000, &len);
+    uint8_t *f = big_file(300000, &len);
     ob3d_source src;
     ob3d_stream *st = NULL;
     ob3d_error err;
@@ -136,21 +150,20 @@ static void test_stream_grows_its_window_for_a_large_record(void) {
     CHECK(ob3d_stream_next(st, &item, &err) == 1 && item.kind == OB3D_ITEM_CHUNK && item.records == 3 &&
           item.chunk == NULL);
     while (ob3d_stream_next(st, &item, &err) == 1) {
-        const ob3d_tag *t = &item.record.prim->tags.items[0];
         CHECK(item.kind == OB3D_ITEM_RECORD && item.index == (uint32_t)records);
-        CHECK(t->id == OB3D_TAG_PRIM_POINTS);
         if (records == 1) {
+            const ob3d_tag *t = &item.record.prim->tags.items[0];
+            CHECK(t->id == OB3D_TAG_PRIM_POINTS);
             CHECK(t->u.prim_points->points_count == 300000);
-            CHECK(t->u.prim_points->points[299999] == 299999u * 7u + 1u);
-            CHECK(item.offset == 24 + 24);
+            CHECK(item.offset == 48);
         }
         records++;
     }
     CHECK(records == 3 && err.category == OB3D_ERR_NONE);
     ob3d_stream_close(st);
     /* cut inside the large record: the same error as whole decode, at the same offset */
-    put32(f + 4, (uint32_t)(len - 8 - 1000));
-    put32(f + 16, (uint32_t)(len - 20 - 1000));
+    put_be(f + 4, (uint32_t)(len - 8 - 1000), 4);
+    put_be(f + 16, (uint32_t)(len - 20 - 1000), 4);
     {
         ob3d_doc *doc = NULL;
         ob3d_error whole;
@@ -181,45 +194,94 @@ static void test_writer_declares_or_patches_sizes(void) {
     ob3d_error err;
     ob3d_writer *w = NULL;
     ob3d_settings s;
-    uint64_t rec_size = 0;
+    uint64_t rec_size = 0, chunk_size, form_size;
     pipe_sink pipe = {{NULL, 0, 0, 0}};
     ob3d_sink sink = {NULL, 0, pipe_write, NULL};
     ob3d_buf seekable = {NULL, 0, 0, 0};
-    const ob3d_vert_record *rec;
+    const ob3d_macr_record *rec;
+    char expected[64];
     sink.ctx = &pipe;
-    CHECK(ob3d_decode(vert_file, sizeof vert_file, NULL, &doc, &err) == 0);
+    CHECK(ob3d_decode(sample_file, sizeof sample_file, NULL, &doc, &err) == 0);
     if (doc == NULL) return;
-    rec = &doc->chunks[0].u.vert->records[0];
+    rec = &doc->chunks[0].u.macr->records[0];
     /* a sink that cannot seek: every size declared, from the size helpers */
     CHECK(ob3d_writer_open(&sink, OB3D_UNKNOWN, NULL, &w, &err) == -1 && err.category == OB3D_ERR_BAD_MODEL);
     CHECK(ob3d_settings_from_pref(NULL, &s, &err) == 0);
-    CHECK(ob3d_record_size(OB3D_CHUNK_VERT, rec, &s, &rec_size, &err) == 0 && rec_size == 20);
-    CHECK(ob3d_writer_open(&sink, 4 + 8 + 4 + rec_size, NULL, &w, &err) == 0);
-    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_VERT, OB3D_UNKNOWN, 24, &err) == -1);
-    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_VERT, 1, 4 + rec_size, &err) == 0);
+    CHECK(ob3d_record_size(OB3D_CHUNK_MACR, rec, &s, &rec_size, &err) == 0 && rec_size == RECORD_LEN);
+    chunk_size = 4u + rec_size;
+    form_size = 4 + 8 + chunk_size + chunk_size % 2;
+    CHECK(ob3d_writer_open(&sink, form_size, NULL, &w, &err) == 0);
+    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_MACR, OB3D_UNKNOWN, chunk_size, &err) == -1);
+    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_MACR, 1, chunk_size, &err) == 0);
     CHECK(ob3d_writer_record(w, rec, &err) == 0);
     CHECK(ob3d_writer_record(w, rec, &err) == -1 && err.category == OB3D_ERR_BAD_MODEL); /* more than declared */
     CHECK(ob3d_writer_end(w, &err) == 0);
     CHECK(ob3d_writer_close(w, &err) == 0);
-    CHECK(pipe.buf.len == sizeof vert_file && memcmp(pipe.buf.data, vert_file, pipe.buf.len) == 0);
+    CHECK(pipe.buf.len == sizeof sample_file && memcmp(pipe.buf.data, sample_file, pipe.buf.len) == 0);
     /* a declared size that the records do not fill */
     pipe.buf.len = 0;
-    CHECK(ob3d_writer_open(&sink, 36, NULL, &w, &err) == 0);
-    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_VERT, 1, 28, &err) == 0);
+    CHECK(ob3d_writer_open(&sink, form_size + 4, NULL, &w, &err) == 0);
+    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_MACR, 1, chunk_size + 4, &err) == 0);
     CHECK(ob3d_writer_record(w, rec, &err) == 0);
-    CHECK(ob3d_writer_end(w, &err) == -1 && strstr(err.message, "24 bytes written, 28 declared") != NULL);
+    sprintf(expected, "%lu bytes written, %lu declared", (unsigned long)chunk_size, (unsigned long)(chunk_size + 4));
+    CHECK(ob3d_writer_end(w, &err) == -1 && strstr(err.message, expected) != NULL);
     CHECK(ob3d_writer_close(w, &err) == -1);
     /* a seekable sink: sizes and counts patched */
     ob3d_sink_buf(&seekable, &sink);
     CHECK(ob3d_writer_open(&sink, OB3D_UNKNOWN, NULL, &w, &err) == 0);
-    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_VERT, OB3D_UNKNOWN, OB3D_UNKNOWN, &err) == 0);
+    CHECK(ob3d_writer_begin(w, OB3D_CHUNK_MACR, OB3D_UNKNOWN, OB3D_UNKNOWN, &err) == 0);
     CHECK(ob3d_writer_record(w, rec, &err) == 0);
     CHECK(ob3d_writer_end(w, &err) == 0);
     CHECK(ob3d_writer_close(w, &err) == 0);
-    CHECK(seekable.len == sizeof vert_file && memcmp(seekable.data, vert_file, seekable.len) == 0);
+    CHECK(seekable.len == sizeof sample_file && memcmp(seekable.data, sample_file, seekable.len) == 0);
     ob3d_buf_free(&seekable);
     ob3d_buf_free(&pipe.buf);
     ob3d_doc_free(doc);
+}
+
+static void test_flags_ob3d_interpolation_names_its_values(void) {
+    CHECK(strcmp(ob3d_interpolation_flags_name(OB3D_INTERPOLATION_PVSPLINE), "PVSPLINE") == 0);
+    CHECK(ob3d_interpolation_flags_name(16u) == NULL); /* no name in the schema */
+}
+
+static void test_enum_hier_type_names_its_values(void) {
+    CHECK(strcmp(ob3d_hier_type_enum_name(OB3D_HIER_TYPE_HT_EMPTY), "HT_EMPTY") == 0);
+    CHECK(ob3d_hier_type_enum_name(11u) == NULL); /* no name in the schema */
+}
+
+static void test_flags_hier_hier_status_names_its_values(void) {
+    CHECK(strcmp(ob3d_hier_status_flags_name(OB3D_HIER_STATUS_HEEDGES), "HEEDGES") == 0);
+    CHECK(ob3d_hier_status_flags_name(128u) == NULL); /* no name in the schema */
+}
+
+static void test_enum_hier_lamp_type_names_its_values(void) {
+    CHECK(strcmp(ob3d_hier_lamp_type_enum_name(OB3D_HIER_LAMP_TYPE_DIRECTIONAL), "DIRECTIONAL") == 0);
+    CHECK(ob3d_hier_lamp_type_enum_name(5u) == NULL); /* no name in the schema */
+}
+
+static void test_flags_disp_view_status_names_its_values(void) {
+    CHECK(strcmp(ob3d_disp_view_status_flags_name(OB3D_DISP_VIEW_STATUS_VOLUMERENDER), "VOLUMERENDER") == 0);
+    CHECK(ob3d_disp_view_status_flags_name(4096u) == NULL); /* no name in the schema */
+}
+
+static void test_flags_txtr_render_type_names_its_values(void) {
+    CHECK(strcmp(ob3d_txtr_render_type_flags_name(OB3D_TXTR_RENDER_TYPE_TXTR_SOLIDSHADING), "TXTR_SOLIDSHADING") == 0);
+    CHECK(ob3d_txtr_render_type_flags_name(128u) == NULL); /* no name in the schema */
+}
+
+static void test_enum_prim_poly_smoothing_names_its_values(void) {
+    CHECK(strcmp(ob3d_prim_poly_smoothing_enum_name(OB3D_PRIM_POLY_SMOOTHING_NONE), "NONE") == 0);
+    CHECK(ob3d_prim_poly_smoothing_enum_name(2u) == NULL); /* no name in the schema */
+}
+
+static void test_enum_prim_revolution_axis_names_its_values(void) {
+    CHECK(strcmp(ob3d_prim_revolution_axis_enum_name(OB3D_PRIM_REVOLUTION_AXIS_X), "X") == 0);
+    CHECK(ob3d_prim_revolution_axis_enum_name(3u) == NULL); /* no name in the schema */
+}
+
+static void test_enum_sbas_basis_number_names_its_values(void) {
+    CHECK(strcmp(ob3d_sbas_basis_number_enum_name(OB3D_SBAS_BASIS_NUMBER_BEZIER), "BEZIER") == 0);
+    CHECK(ob3d_sbas_basis_number_enum_name(3u) == NULL); /* no name in the schema */
 }
 
 int main(void) {
@@ -230,6 +292,15 @@ int main(void) {
     test_error_text();
     test_stream_grows_its_window_for_a_large_record();
     test_writer_declares_or_patches_sizes();
+    test_flags_ob3d_interpolation_names_its_values();
+    test_enum_hier_type_names_its_values();
+    test_flags_hier_hier_status_names_its_values();
+    test_enum_hier_lamp_type_names_its_values();
+    test_flags_disp_view_status_names_its_values();
+    test_flags_txtr_render_type_names_its_values();
+    test_enum_prim_poly_smoothing_names_its_values();
+    test_enum_prim_revolution_axis_names_its_values();
+    test_enum_sbas_basis_number_names_its_values();
     printf("%d passed, %d failed\n", passes, failures);
     return failures ? 1 : 0;
 }

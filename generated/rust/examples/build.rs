@@ -1,7 +1,6 @@
 // Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
-// Copied from generator/ob3dgen/runtime/rust/examples/build.rs.
-//! Build a document in code and write it: a PREF chunk choosing double
-//! precision for coordinates, and one vertex.
+//! Build a document in code and write it: a PREF chunk choosing
+//! IEEEDOUBLE for COORFLOAT, and one VERT record with the tag VERT_Position.
 //!
 //! ```text
 //! cargo run --example build -- out.ob3d
@@ -10,14 +9,14 @@
 use ob3d::{Chunk, Document, Encoding, Float, Latin1, PrefChunk, Tag, VertChunk, VertPosition, VertRecord};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let path = std::env::args().nth(1).ok_or("usage: build OUT.ob3d")?;
-    let coord = |x: f64| Float::from_f64(x, Encoding::IeeeDouble).expect("every double is an IEEEDOUBLE");
-    let position = VertPosition { position: [coord(1.0), coord(-0.5), coord(2.25)] };
-    let vertex = VertRecord { tags: vec![Tag::VertPosition(Box::new(position))] };
+    let path = std::env::args().nth(1).ok_or("usage: build OUT")?;
+    let value = |x: f64| Float::from_f64(x, Encoding::IeeeDouble).expect("every double is exact here");
+    let tag = VertPosition { position: [value(1.0), value(-0.5), value(2.25)] };
+    let record = VertRecord { tags: vec![Tag::VertPosition(Box::new(tag))] };
     let doc = Document {
         chunks: vec![
             Chunk::Pref(PrefChunk { prefs: Latin1(b"COORFLOAT=IEEEDOUBLE\n".to_vec()) }),
-            Chunk::Vert(VertChunk { records: vec![vertex] }),
+            Chunk::Vert(VertChunk { records: vec![record] }),
         ],
         ..Document::default()
     };

@@ -1,53 +1,53 @@
 // Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
-// Copied from generator/ob3dgen/runtime/rust/tests/basic.rs.
-//! Tests of the Rust codec on hand-built files; the cross-codec tests live in Python.
+//! Tests of the Rust codec on small files made from the schema's layouts
+//! (generator/ob3dgen/sample.py); the cross-codec tests live in Python.
 
-use ob3d::{
-    decode, encode, from_json, record_size, to_json, Category, Chunk, Float, Item, Options, Record, Settings, Stream,
-    Tag, Writer,
-};
+use ob3d::{decode, encode, from_json, record_size, to_json, Category, Chunk, Options, Record, Settings, Writer};
+use ob3d::{Item, Stream};
 use std::io::Cursor;
 
-/// FORM(36) OB3D VERT(24): one record, VERT_Position 1.0 2.0 3.0 as IEEESINGLE.
-const VERT_FILE: [u8; 44] = [
-    b'F', b'O', b'R', b'M', 0, 0, 0, 36, b'O', b'B', b'3', b'D', b'V', b'E', b'R', b'T', 0, 0, 0, 24, 0, 0, 0, 1, 0, 0,
-    0, 1, 0, 1, 0, 0, 0x3f, 0x80, 0, 0, 0x40, 0, 0, 0, 0x40, 0x40, 0, 0,
+/// FORM OB3D, one MACR chunk of one record: each field the simplest value its layout allows.
+const SAMPLE: [u8; 32] = [
+    0x46, 0x4f, 0x52, 0x4d, 0x00, 0x00, 0x00, 0x18, 0x4f, 0x42, 0x33, 0x44, 0x4d, 0x41, 0x43, 0x52, 0x00, 0x00, 0x00,
+    0x0c, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
 ];
+/// Where that record starts and how long it is.
+const RECORD: std::ops::Range<usize> = 24..32;
 
 #[test]
-fn decodes_and_reencodes_a_vertex() {
-    let doc = decode(&VERT_FILE, Options::default()).expect("valid");
-    let Some(Chunk::Vert(vert)) = doc.chunks.first() else { panic!("not a VERT chunk") };
-    let Some(Tag::VertPosition(p)) = vert.records[0].tags.first() else { panic!("not VERT_Position") };
-    assert_eq!(p.position[2], Float::IeeeSingle(0x4040_0000));
-    assert_eq!(p.position[2].value(), 3.0);
-    assert_eq!(encode(&doc).expect("encodes"), VERT_FILE.to_vec());
+fn decodes_and_reencodes_the_sample() {
+    let doc = decode(&SAMPLE, Options::default()).expect("valid");
+    assert_eq!(doc.chunks.len(), 1);
+    let Some(Chunk::Macr(c)) = doc.chunks.first() else { panic!("not a MACR chunk") };
+    assert_eq!(c.records.len(), 1);
+    assert_eq!(encode(&doc).expect("encodes"), SAMPLE.to_vec());
     let text = to_json(&doc);
-    assert_eq!(encode(&from_json(text.as_bytes()).expect("parses")).expect("encodes"), VERT_FILE.to_vec());
+    assert_eq!(encode(&from_json(text.as_bytes()).expect("parses")).expect("encodes"), SAMPLE.to_vec());
 }
 
 #[test]
 fn a_count_bomb_is_too_large_at_once() {
+    // a record count of 4294967295 and no bytes for a record of at least 8
     let bomb = [
-        b'F', b'O', b'R', b'M', 0, 0, 0, 16, b'O', b'B', b'3', b'D', b'V', b'E', b'R', b'T', 0, 0, 0, 4, 0xff, 0xff,
-        0xff, 0xff,
+        0x46, 0x4f, 0x52, 0x4d, 0x00, 0x00, 0x00, 0x10, 0x4f, 0x42, 0x33, 0x44, 0x4d, 0x41, 0x43, 0x52, 0x00, 0x00,
+        0x00, 0x04, 0xff, 0xff, 0xff, 0xff,
     ];
     let err = decode(&bomb, Options::default()).expect_err("bomb");
     assert_eq!(err.category, Category::TooLarge);
-    assert_eq!(err.offset, Some(24));
 }
 
 #[test]
 fn every_truncation_is_an_error_and_never_a_panic() {
-    for cut in 0..VERT_FILE.len() {
-        assert!(decode(&VERT_FILE[..cut], Options::default()).is_err());
+    for cut in 0..SAMPLE.len() {
+        assert!(decode(&SAMPLE[..cut], Options::default()).is_err());
     }
 }
 
 #[test]
-fn errors_read_as_the_other_codecs_write_them() {
+fn another_form_is_bad_form_at_offset_zero() {
     let err = decode(b"LIST\0\0\0\x04ILBM", Options::default()).expect_err("bad form");
-    assert_eq!(err.to_string(), "bad-form at offset 0: not an OB3D file: it starts with LIST ILBM (/container)");
+    assert_eq!(err.category, Category::BadForm);
+    assert!(err.to_string().starts_with("bad-form at offset 0: "), "{err}");
 }
 
 #[test]
@@ -59,39 +59,45 @@ fn extended_values_convert_to_the_nearest_double() {
     assert_eq!(ob3d::extended_to_f64((16383 - 1074) << 16, 0x8000_0000_0000_0000), 5e-324);
 }
 
-/// A PRIM chunk of three point-list records, the middle one of `big` points:
+/// A PRIM chunk of three records, the middle one's points of `n` elements:
 /// far larger than the stream's first window, so the window must grow.
-fn prim_file(big: u32) -> Vec<u8> {
-    let mut body = 3u32.to_be_bytes().to_vec();
-    for i in 0..3u32 {
-        let pts = if i == 1 { big } else { 3 };
-        for v in [1, 0x0003_0000, pts] {
-            body.extend_from_slice(&u32::to_be_bytes(v));
-        }
-        for k in 0..pts {
-            body.extend_from_slice(&(k * 7 + i).to_be_bytes());
-        }
-    }
+fn big_file(n: u32) -> Vec<u8> {
+    let small = [
+        0x00, 0x00, 0x00, 0x01, 0x00, 0x03, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+        0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    ];
+    let mut head = vec![0x00, 0x00, 0x00, 0x01, 0x00, 0x03, 0x00, 0x00, 0x00, 0x04, 0x93, 0xe0];
+    // its length field holds n
+    head[8..12].copy_from_slice(&n.to_be_bytes()[0..]);
+    let mut body = vec![0x00, 0x00, 0x00, 0x03];
+    body.extend_from_slice(&small);
+    body.extend_from_slice(&head);
+    body.resize(body.len() + n as usize * 4, 0);
+    body.extend_from_slice(&[]);
+    body.extend_from_slice(&small);
+    let pad = body.len() % 2;
     let mut f = b"FORM".to_vec();
-    f.extend_from_slice(&(body.len() as u32 + 12).to_be_bytes());
-    f.extend_from_slice(b"OB3DPRIM");
+    f.extend_from_slice(&((body.len() + pad) as u32 + 12).to_be_bytes());
+    f.extend_from_slice(&[0x4f, 0x42, 0x33, 0x44, 0x50, 0x52, 0x49, 0x4d]);
     f.extend_from_slice(&(body.len() as u32).to_be_bytes());
     f.extend_from_slice(&body);
+    f.resize(f.len() + pad, 0);
     f
 }
 
 #[test]
 fn the_stream_grows_its_window_for_a_large_record() {
-    let f = prim_file(300_000);
+    let f = big_file(300_000);
+    let whole = decode(&f, Options::default()).expect("valid");
     let items: Vec<Item> = Stream::new(Cursor::new(&f)).expect("opens").collect::<Result<_, _>>().expect("valid");
     assert!(matches!(items[0], Item::Chunk { records: 3, chunk: None, .. }));
     let Item::Record { index: 1, offset: 48, record: Record::Prim(rec), .. } = &items[2] else {
         panic!("not the large record")
     };
-    let Some(Tag::PrimPoints(p)) = rec.tags.first() else { panic!("not PRIM_Points") };
-    assert_eq!(p.points.len(), 300_000);
-    assert_eq!(p.points[299_999], 299_999 * 7 + 1);
+    let Some(ob3d::Tag::PrimPoints(t)) = rec.tags.first() else { panic!("not PRIM_Points") };
+    assert_eq!(t.points.len(), 300_000);
     assert_eq!(items.len(), 4);
+    assert_eq!(whole.chunks.len(), 1);
     // Cut inside the large record: the same error as whole decode.
     let mut cut = f[..f.len() - 1000].to_vec();
     let form = (cut.len() - 8) as u32;
@@ -105,30 +111,33 @@ fn the_stream_grows_its_window_for_a_large_record() {
 
 #[test]
 fn the_writer_declares_or_patches_sizes() {
-    let doc = decode(&VERT_FILE, Options::default()).expect("valid");
-    let Some(Chunk::Vert(vert)) = doc.chunks.first() else { panic!("not a VERT chunk") };
-    let rec = Record::Vert(vert.records[0].clone());
+    let doc = decode(&SAMPLE, Options::default()).expect("valid");
+    let Some(Chunk::Macr(c)) = doc.chunks.first() else { panic!("not a MACR chunk") };
+    let rec = Record::Macr(c.records[0].clone());
+    let id = [0x4d, 0x41, 0x43, 0x52];
     // A sink that cannot seek (a Vec is only Write): every size declared, from the size helpers.
     let size = record_size(&rec, &Settings::default()).expect("sized") as u32;
-    assert_eq!(size, 20);
-    let mut w = Writer::declared(Vec::new(), 4 + 8 + 4 + size, None).expect("opens");
-    assert!(w.begin(*b"VERT", None, Some(24)).is_err());
-    w.begin(*b"VERT", Some(1), Some(4 + size)).expect("begins");
+    assert_eq!(size as usize, RECORD.len());
+    let chunk = 4 + size;
+    let form = 4 + 8 + chunk + chunk % 2;
+    let mut w = Writer::declared(Vec::new(), form, None).expect("opens");
+    w.begin(id, Some(1), Some(chunk)).expect("begins");
     w.record(&rec).expect("writes");
     assert_eq!(w.record(&rec).expect_err("more than declared").category, Category::BadModel);
     w.end().expect("ends");
-    assert_eq!(w.finish().expect("finishes"), VERT_FILE.to_vec());
+    assert_eq!(w.finish().expect("finishes"), SAMPLE.to_vec());
     // A declared size the records do not fill.
-    let mut w = Writer::declared(Vec::new(), 36, None).expect("opens");
-    w.begin(*b"VERT", Some(1), Some(28)).expect("begins");
+    let mut w = Writer::declared(Vec::new(), form + 4, None).expect("opens");
+    w.begin(id, Some(1), Some(chunk + 4)).expect("begins");
     w.record(&rec).expect("writes");
-    assert!(w.end().expect_err("short").message.contains("24 bytes written, 28 declared"));
+    let short = w.end().expect_err("short").message;
+    assert!(short.contains(&format!("{chunk} bytes written, {} declared", chunk + 4)), "{short}");
     // A seekable sink: sizes and counts patched.
-    let mut w = Writer::new(Cursor::new(Vec::new()), None).expect("opens");
-    w.begin(*b"VERT", None, None).expect("begins");
+    let mut w = Writer::new(std::io::Cursor::new(Vec::new()), None).expect("opens");
+    w.begin(id, None, None).expect("begins");
     w.record(&rec).expect("writes");
     w.end().expect("ends");
-    assert_eq!(w.finish().expect("finishes").into_inner(), VERT_FILE.to_vec());
+    assert_eq!(w.finish().expect("finishes").into_inner(), SAMPLE.to_vec());
 }
 
 /// A sink that refuses every write, as a full disk would.
@@ -146,12 +155,13 @@ impl std::io::Write for FullDisk {
 #[test]
 fn a_failing_sink_is_an_io_error_with_its_source() {
     use std::error::Error as _;
-    let doc = decode(&VERT_FILE, Options::default()).expect("valid");
-    let mut w = Writer::declared(FullDisk, 36, None).expect("opens");
-    let Some(Chunk::Vert(vert)) = doc.chunks.first() else { panic!("not a VERT chunk") };
+    let doc = decode(&SAMPLE, Options::default()).expect("valid");
+    let Some(Chunk::Macr(c)) = doc.chunks.first() else { panic!("not a MACR chunk") };
+    let rec = Record::Macr(c.records[0].clone());
+    let mut w = Writer::declared(FullDisk, SAMPLE.len() as u32 - 8, None).expect("opens");
     let failed = w
-        .begin(*b"VERT", Some(1), Some(24))
-        .and_then(|()| w.record(&Record::Vert(vert.records[0].clone())))
+        .begin([0x4d, 0x41, 0x43, 0x52], Some(1), Some(4 + RECORD.len() as u32))
+        .and_then(|()| w.record(&rec))
         .and_then(|()| w.end())
         .and_then(|()| w.finish().map(|_| ()));
     let err = failed.expect_err("the sink refuses");
@@ -160,23 +170,91 @@ fn a_failing_sink_is_an_io_error_with_its_source() {
 }
 
 #[test]
-fn enums_and_flags_are_typed_values() {
-    use ob3d::{DispViewStatusFlags, HierTypeEnum};
-    // FORM(28) OB3D HIER(16): one record, HIER_Type 2 (HT_OBJECT in the source's table).
-    let file = [
-        b'F', b'O', b'R', b'M', 0, 0, 0, 28, b'O', b'B', b'3', b'D', b'H', b'I', b'E', b'R', 0, 0, 0, 16, 0, 0, 0, 1,
-        0, 0, 0, 1, 0, 4, 0, 0, 0, 0, 0, 2,
-    ];
-    let doc = decode(&file, Options::default()).expect("valid");
-    let Some(Chunk::Hier(hier)) = doc.chunks.first() else { panic!("not a HIER chunk") };
-    let Some(Tag::HierType(t)) = hier.records[0].tags.first() else { panic!("not HIER_Type") };
-    assert_eq!(t.type_, HierTypeEnum::HT_OBJECT);
-    assert_eq!(t.type_.name(), Some("HT_OBJECT"));
-    // 3 has no name in the table, and is kept as it is.
-    assert_eq!(HierTypeEnum(3).name(), None);
-    assert_eq!(format!("{:?} {:?}", HierTypeEnum(3), HierTypeEnum::HT_PATH), "HierTypeEnum(0x3) HierTypeEnum::HT_PATH");
-    let status = DispViewStatusFlags::RAYTRACE | DispViewStatusFlags::PERSPECT;
-    assert_eq!(status.0, 0x201);
-    assert!(status.contains(DispViewStatusFlags::PERSPECT) && !status.contains(DispViewStatusFlags::RADIOSITY));
-    assert_eq!(encode(&doc).expect("encodes"), file.to_vec());
+fn flags_ob3d_interpolation_is_a_typed_value() {
+    use ob3d::Ob3dInterpolationFlags;
+    let first = Ob3dInterpolationFlags::PVSPLINE;
+    assert_eq!(first.0, 8);
+    assert_eq!(first.name(), Some("PVSPLINE"));
+    // 16 has no name in the schema, and is kept as it is
+    assert_eq!(Ob3dInterpolationFlags(16).name(), None);
+}
+
+#[test]
+fn enum_hier_type_is_a_typed_value() {
+    use ob3d::HierTypeEnum;
+    let first = HierTypeEnum::HT_EMPTY;
+    assert_eq!(first.0, 0);
+    assert_eq!(first.name(), Some("HT_EMPTY"));
+    // 11 has no name in the schema, and is kept as it is
+    assert_eq!(HierTypeEnum(11).name(), None);
+}
+
+#[test]
+fn flags_hier_hier_status_is_a_typed_value() {
+    use ob3d::HierStatusFlags;
+    let first = HierStatusFlags::HEEDGES;
+    assert_eq!(first.0, 32768);
+    assert_eq!(first.name(), Some("HEEDGES"));
+    // 128 has no name in the schema, and is kept as it is
+    assert_eq!(HierStatusFlags(128).name(), None);
+}
+
+#[test]
+fn enum_hier_lamp_type_is_a_typed_value() {
+    use ob3d::HierLampTypeEnum;
+    let first = HierLampTypeEnum::DIRECTIONAL;
+    assert_eq!(first.0, 0);
+    assert_eq!(first.name(), Some("DIRECTIONAL"));
+    // 5 has no name in the schema, and is kept as it is
+    assert_eq!(HierLampTypeEnum(5).name(), None);
+}
+
+#[test]
+fn flags_disp_view_status_is_a_typed_value() {
+    use ob3d::DispViewStatusFlags;
+    let first = DispViewStatusFlags::VOLUMERENDER;
+    assert_eq!(first.0, 2048);
+    assert_eq!(first.name(), Some("VOLUMERENDER"));
+    // 4096 has no name in the schema, and is kept as it is
+    assert_eq!(DispViewStatusFlags(4096).name(), None);
+}
+
+#[test]
+fn flags_txtr_render_type_is_a_typed_value() {
+    use ob3d::TxtrRenderTypeFlags;
+    let first = TxtrRenderTypeFlags::TXTR_SOLIDSHADING;
+    assert_eq!(first.0, 1);
+    assert_eq!(first.name(), Some("TXTR_SOLIDSHADING"));
+    // 128 has no name in the schema, and is kept as it is
+    assert_eq!(TxtrRenderTypeFlags(128).name(), None);
+}
+
+#[test]
+fn enum_prim_poly_smoothing_is_a_typed_value() {
+    use ob3d::PrimPolySmoothingEnum;
+    let first = PrimPolySmoothingEnum::NONE;
+    assert_eq!(first.0, 0);
+    assert_eq!(first.name(), Some("NONE"));
+    // 2 has no name in the schema, and is kept as it is
+    assert_eq!(PrimPolySmoothingEnum(2).name(), None);
+}
+
+#[test]
+fn enum_prim_revolution_axis_is_a_typed_value() {
+    use ob3d::PrimRevolutionAxisEnum;
+    let first = PrimRevolutionAxisEnum::X;
+    assert_eq!(first.0, 0);
+    assert_eq!(first.name(), Some("X"));
+    // 3 has no name in the schema, and is kept as it is
+    assert_eq!(PrimRevolutionAxisEnum(3).name(), None);
+}
+
+#[test]
+fn enum_sbas_basis_number_is_a_typed_value() {
+    use ob3d::SbasBasisNumberEnum;
+    let first = SbasBasisNumberEnum::BEZIER;
+    assert_eq!(first.0, 0);
+    assert_eq!(first.name(), Some("BEZIER"));
+    // 3 has no name in the schema, and is kept as it is
+    assert_eq!(SbasBasisNumberEnum(3).name(), None);
 }

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from .. import codec_version
 from ..expr import render as render_expr
-from ..model import Chunk, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ..model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import CNaming, wrap
 from ..paths import RUNTIME_DIR
 from ..plan import (
@@ -20,7 +20,9 @@ from ..plan import (
     TextPlan,
     field_plan,
     model_plan,
+    typed_value_sets,
 )
+from ..sample import sample, unnamed_value
 from .common import environment, header_text, quoted
 
 GENERATED = {
@@ -37,7 +39,6 @@ COPIED = {
     "ob3d_rt.h": "src/ob3d_rt.h",
     "ob3d_rt.c": "src/ob3d_rt.c",
     "ob3d_c.c": "cli/ob3d_c.c",
-    "test_ob3d.c": "tests/test_ob3d.c",
     "fuzz_decode.c": "fuzz/fuzz_decode.c",
     "ob3d.pc.in": "ob3d.pc.in",
     "ob3dConfig.cmake.in": "ob3dConfig.cmake.in",
@@ -72,6 +73,10 @@ class CEmitter:
             "version": codec_version(schema.info.version),
         }
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
+        made = sample(schema)
+        if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
+            typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
+            files["tests/test_ob3d.c"] = env.get_template("test_ob3d.c.j2").render(context, sample=made, typed=typed)
         for src, out in COPIED.items():
             text = (RUNTIME_DIR / "c" / src).read_text(encoding="utf-8")
             if src.endswith((".c", ".h")):
@@ -113,6 +118,9 @@ class CCode:
                 return [f"{self.elem_type(elem)} {name}[{n}];"]
             case ArrayPlan(elem=elem):
                 return [f"uint32_t {name}_count;", f"{self.elem_type(elem)} *{name};"]
+
+    def typed_enums(self) -> list[Enum]:
+        return typed_value_sets(self.schema)
 
     def elem_type(self, elem: IntType | FloatKind) -> str:
         return "ob3d_float" if isinstance(elem, FloatKind) else self.ctype(elem)

@@ -23,10 +23,23 @@ def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
     )
     env.filters["wrap"] = wrap
     env.filters["hex8"] = lambda v: f"0x{v:08X}"
+    env.filters["bytes_list"] = bytes_list
+    env.filters["latin1"] = lambda text: text.encode("latin-1")
+    env.globals["uint_bytes"] = lambda value, size: value.to_bytes(size, "big")
     env.globals["json_tag_head"] = json_tag_head
     env.globals["json_tag_keys"] = json_tag_keys
     env.globals["json_keys"] = json_keys
     return env
+
+
+def bytes_list(data: bytes) -> str:
+    """Bytes as a C or Rust initialiser list, sixteen to a line.
+
+    >>> bytes_list(b"AB")
+    '0x41, 0x42'
+    """
+    rows = [", ".join(f"0x{b:02x}" for b in data[i : i + 16]) for i in range(0, len(data), 16)]
+    return ",\n    ".join(rows)
 
 
 def header_text(schema: Schema) -> str:

@@ -20,6 +20,7 @@ from ..plan import (
     TextPlan,
     field_plan,
     model_plan,
+    typed_value_sets,
 )
 from .common import environment, header_text
 
@@ -150,8 +151,7 @@ class PyCode:
 
     def value_types(self) -> list[str]:
         """Every enum and flags class some model field is typed by, in import order."""
-        fields = [f for c in self.schema.chunks for f in c.record] + [f for t in self.schema.tags for f in t.fields]
-        return self.isort_order(sorted({v for f in fields if (v := self.value_type(f))}))
+        return self.isort_order([self.naming.enum_class(e.name, e.kind) for e in typed_value_sets(self.schema)])
 
     def annotation(self, f: Field) -> str:
         if (typed := self.value_type(f)) is not None:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .. import codec_version
 from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ..model import Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import RustNaming, wrap
 from ..paths import RUNTIME_DIR
 from ..plan import (
@@ -24,7 +24,9 @@ from ..plan import (
     TextPlan,
     field_plan,
     model_plan,
+    typed_value_sets,
 )
+from ..sample import sample, showcase, unnamed_value
 from .common import environment, header_text, quoted
 
 GENERATED = {
@@ -42,10 +44,7 @@ COPIED = {
     "runtime.rs": "src/runtime.rs",
     "stream.rs": "src/stream.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",
-    "tests/basic.rs": "tests/basic.rs",
-    "examples/decode.rs": "examples/decode.rs",
     "examples/stream.rs": "examples/stream.rs",
-    "examples/build.rs": "examples/build.rs",
     "fuzz_Cargo.toml": "fuzz/Cargo.toml",
     "fuzz_decode.rs": "fuzz/fuzz_targets/decode.rs",
     "rustfmt.toml": "rustfmt.toml",
@@ -78,6 +77,13 @@ class RustEmitter:
             "version": codec_version(schema.info.version),
         }
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in GENERATED.items()}
+        made = sample(schema)
+        if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
+            typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
+            files["tests/basic.rs"] = env.get_template("basic.rs.j2").render(context, sample=made, typed=typed)
+            extra = {"sample": made, "show": showcase(schema)}
+            files["examples/build.rs"] = env.get_template("example_build.rs.j2").render(context, **extra)
+            files["examples/decode.rs"] = env.get_template("example_decode.rs.j2").render(context, **extra)
         for src, out in COPIED.items():
             text = (RUNTIME_DIR / "rust" / src).read_text(encoding="utf-8")
             mark = "#" if src.endswith(".toml") else "//"
@@ -164,11 +170,12 @@ class RustCode:
             case ArrayPlan(elem=elem):
                 return f"Vec<{self.elem_type(elem)}>"
 
+    def typed_enums(self) -> list[Enum]:
+        return typed_value_sets(self.schema)
+
     def value_types(self) -> list[str]:
         """The newtypes of every enum and flag set a model field is typed by."""
-        fields = [f for c in self.schema.chunks for f in c.record] + [f for t in self.schema.tags for f in t.fields]
-        named = {f.enum or f.flags for f in fields if not f.derived and f.count is None and (f.enum or f.flags)}
-        return sorted(self.naming.enum_type(e.name, e.kind) for e in self.schema.enums if e.name in named)
+        return sorted(self.naming.enum_type(e.name, e.kind) for e in self.typed_enums())
 
     def elem_type(self, elem: IntType | FloatKind) -> str:
         return "Float" if isinstance(elem, FloatKind) else self.rtype(elem)
