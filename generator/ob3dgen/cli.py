@@ -336,6 +336,16 @@ def cmd_docs(args: argparse.Namespace) -> int:
     from .site.build import build
 
     schema = _load(Path(args.schema), args.extension)
+    if args.messages:
+        from .catalog import markdown
+
+        target = Path(args.messages)
+        text = markdown(schema)
+        same = target.exists() and target.read_text(encoding="utf-8") == text
+        if not same:
+            target.write_text(text, encoding="utf-8")
+        print(f"{args.messages}: message catalog {'already up to date' if same else 'written'}")
+        return EXIT_OK
     if args.json_keys:
         from .jsonkeys import rewrite
 
@@ -379,12 +389,26 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def version_text() -> str:
     """The toolkit's version, the schema's, and the codec's."""
-    import ob3d
-
     from . import __version__
 
+    try:
+        import ob3d
+    except Exception as exc:  # a broken generated package must not stop the generator that mends it
+        return f"ob3d {__version__} (ob3d-toolkit), Python codec not importable: {exc}"
     schema = f"{ob3d.SCHEMA_NAME} {ob3d.SCHEMA_VERSION}"
     return f"ob3d {__version__} (ob3d-toolkit), schema {schema}, Python codec {ob3d.__version__}"
+
+
+class _VersionAction(argparse.Action):
+    """--version, worked out only when asked: the generated codec is imported
+    then, not on every run (``ob3d generate`` must run while it is stale)."""
+
+    def __init__(self, option_strings: list[str], dest: str = argparse.SUPPRESS, help: str | None = None) -> None:
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+
+    def __call__(self, parser: argparse.ArgumentParser, *_: object) -> None:
+        print(version_text())
+        parser.exit()
 
 
 def parser() -> argparse.ArgumentParser:
@@ -393,7 +417,7 @@ def parser() -> argparse.ArgumentParser:
         description="The ob3d toolkit for FORM OB3D revision 1.",
         epilog="Exit status: 0 done, 1 an invalid file or document, 2 a usage or I/O error (docs/cli.md).",
     )
-    p.add_argument("--version", action="version", version=version_text())
+    p.add_argument("--version", action=_VersionAction, help="show the toolkit's, the schema's and the codec's versions")
     sub = p.add_subparsers(dest="command", required=True)
 
     schema = sub.add_parser("schema", help="work with schema files")
@@ -449,6 +473,7 @@ def parser() -> argparse.ArgumentParser:
     docs.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     docs.add_argument("--json-keys", metavar="MD", help="instead: rewrite the key tables of this Markdown file")
+    docs.add_argument("--messages", metavar="MD", help="instead: write the message catalog to this Markdown file")
     docs.set_defaults(func=cmd_docs)
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")

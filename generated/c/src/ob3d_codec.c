@@ -9,6 +9,7 @@
  */
 #include "ob3d.h"
 #include "ob3d_rt.h"
+#include "ob3d_messages.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -503,7 +504,7 @@ static int d_spln_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state
     memset(v, 0, sizeof *v);
     t->u.spln_nurb_weights = v;
     if (!st->has_spln_numpts) {
-        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights: spln_numpts is unknown here (R18)");
+        return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights", "spln_numpts");
     }
     if (ob3d_rd_check_count(r, (uint64_t)st->spln_numpts, 2u, "/tags/SPLN_NURBWeights/fields/0", "weights") != 0) return -1;
     v->weights_count = (uint32_t)((uint64_t)st->spln_numpts);
@@ -603,7 +604,7 @@ static int d_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state
     memset(v, 0, sizeof *v);
     t->u.prim_nurb_weights = v;
     if (!st->has_prim_numpts) {
-        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights: prim_numpts is unknown here (R18)");
+        return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights", "prim_numpts");
     }
     if (ob3d_rd_check_count(r, (uint64_t)st->prim_numpts, 2u, "/tags/PRIM_NURBWeights/fields/0", "weights") != 0) return -1;
     v->weights_count = (uint32_t)((uint64_t)st->prim_numpts);
@@ -1918,9 +1919,7 @@ static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
             rc = d_txtr_bump_map(r, s, st, t);
             break;
         default:
-            return ob3d_fail(r->err, OB3D_ERR_UNKNOWN_TAG, pos, path,
-                             "tag 0x%08lx in record %lu is not defined by the schema (R17)", (unsigned long)value,
-                             (unsigned long)i);
+            return ob3d_m_tag_unknown(r->err, pos, path, value, i);
         }
         if (rc != 0) return -1;
     }
@@ -1931,8 +1930,7 @@ static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
 
 static int end_check(ob3d_reader *r, const char *path) {
     if (r->pos != r->end) {
-        return ob3d_fail(r->err, OB3D_ERR_LEFTOVER_BYTES, r->pos, path,
-                         "%lu bytes after the chunk's last record (R13)", (unsigned long)(r->end - r->pos));
+        return ob3d_m_records_leftover(r->err, r->pos, path, (uint64_t)(r->end - r->pos));
     }
     return 0;
 }
@@ -2501,30 +2499,26 @@ static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
  * its first min(len, 12) bytes); the FORM's end, or -1. */
 static int check_form(const uint8_t *head, uint64_t len, uint64_t *end, ob3d_error *err) {
     uint32_t form_size;
-    char a[16], b[16];
-    if (len < 12) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 0, "/container", "%lu bytes cannot hold a FORM header",
-                                   (unsigned long)len);
+    char a[16], b[16], start[40];
+    if (len < 12) return ob3d_m_form_short(err, 0, "/container", len);
     if (memcmp(head, "FORM", 4) != 0) {
         describe(head, a);
         if (memcmp(head, "LIST", 4) == 0 || memcmp(head, "CAT ", 4) == 0 || memcmp(head, "FOR4", 4) == 0) {
             describe(head + 8, b);
-            return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s %s", a, b);
+            snprintf(start, sizeof start, "%s %s", a, b);
+            return ob3d_m_form_not_iff(err, 0, "/container", start);
         }
-        return ob3d_fail(err, OB3D_ERR_BAD_FORM, 0, "/container", "not an OB3D file: it starts with %s", a);
+        return ob3d_m_form_not_iff(err, 0, "/container", a);
     }
     form_size = be32(head + 4);
-    if (form_size < 4) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, 4, "/container",
-                                        "FORM ckSize %lu cannot hold a form type", (unsigned long)form_size);
+    if (form_size < 4) return ob3d_m_form_size_small(err, 4, "/container", form_size);
     if (memcmp(head + 8, "OB3D", 4) != 0) {
         describe(head + 8, a);
-        return ob3d_fail(err, OB3D_ERR_BAD_FORM, 8, "/container", "not an OB3D file: FORM %s", a);
+        return ob3d_m_form_other_type(err, 8, "/container", a);
     }
     *end = 8u + (uint64_t)form_size;
-    if (len < *end) return ob3d_fail(err, OB3D_ERR_TRUNCATED, 4, "/container",
-                                     "FORM ckSize %lu claims %lu bytes more than the input holds",
-                                     (unsigned long)form_size, (unsigned long)(*end - len));
-    if (len > *end) return ob3d_fail(err, OB3D_ERR_BAD_SIZE, *end, "/container", "%lu bytes after the FORM",
-                                     (unsigned long)(len - *end));
+    if (len < *end) return ob3d_m_form_size_past(err, 4, "/container", form_size, *end - len);
+    if (len > *end) return ob3d_m_form_trailing(err, *end, "/container", len - *end);
     return 0;
 }
 
@@ -2536,21 +2530,18 @@ static int check_head(const uint8_t *head, uint64_t pos, uint64_t end, uint32_t 
     uint64_t body;
     char a[16];
     if (end - pos < 8) {
-        return ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos, "/container", "%lu stray bytes cannot hold a chunk header",
-                         (unsigned long)(end - pos));
+        return ob3d_m_chunk_stray(err, pos, "/container", end - pos);
     }
     *size = be32(head + 4);
     body = pos + 8;
     describe(head, a);
     if ((uint64_t)*size > end - body) {
-        return ob3d_fail(err, OB3D_ERR_BAD_SIZE, pos + 4, "/container", "chunk %s ckSize %lu runs past the FORM's end",
-                         a, (unsigned long)*size);
+        return ob3d_m_chunk_size_past(err, pos + 4, "/container", a, *size);
     }
     *next = body + *size;
     if (*size & 1u) {
         if (*next >= end) {
-            return ob3d_fail(err, OB3D_ERR_BAD_SIZE, *next, "/container",
-                             "chunk %s: its pad byte is missing at the FORM's end", a);
+            return ob3d_m_chunk_pad_missing(err, *next, "/container", a);
         }
         (*next)++;
     }
@@ -2560,7 +2551,7 @@ static int check_head(const uint8_t *head, uint64_t pos, uint64_t end, uint32_t 
 static int is_pref(const uint8_t *id) { return memcmp(id, "PREF", 4) == 0; }
 
 static int second_pref(uint64_t pos, ob3d_error *err) {
-    return ob3d_fail(err, OB3D_ERR_BAD_PREF, pos, "/chunks/PREF", "a second PREF chunk (R4)");
+    return ob3d_m_pref_second(err, pos, "/chunks/PREF");
 }
 
 /* Decode the PREF chunk at r (bounded to it) into ch and its settings into s. */
@@ -2986,8 +2977,7 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     if (st->counted != NULL) {
         if (st->next_record < st->count) return next_record(st, item, err);
         if (st->rec_pos != st->body_end) {
-            ob3d_fail(err, OB3D_ERR_LEFTOVER_BYTES, st->rec_pos, st->counted->path,
-                      "%lu bytes after the chunk's last record (R13)", (unsigned long)(st->body_end - st->rec_pos));
+            ob3d_m_records_leftover(err, st->rec_pos, st->counted->path, st->body_end - st->rec_pos);
             return stream_fail(st, err);
         }
         st->counted = NULL;
@@ -3202,7 +3192,7 @@ static int e_spln_nurb_weights(ob3d_buf *b, const struct ob3d_spln_nurb_weights 
     (void)s;
     (void)st;
     (void)err;
-    if (!st->has_spln_numpts) return ob3d_fail_model(err, "weights", "SPLN_NURBWeights: spln_numpts is unknown here (R18)");
+    if (!st->has_spln_numpts) return ob3d_fail_model(err, "weights", OB3D_T_STATE_UNKNOWN, "SPLN_NURBWeights", "spln_numpts");
     if ((uint64_t)v->weights_count != (uint64_t)st->spln_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->spln_numpts));
     if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
     return 0;
@@ -3291,7 +3281,7 @@ static int e_prim_nurb_weights(ob3d_buf *b, const struct ob3d_prim_nurb_weights 
     (void)s;
     (void)st;
     (void)err;
-    if (!st->has_prim_numpts) return ob3d_fail_model(err, "weights", "PRIM_NURBWeights: prim_numpts is unknown here (R18)");
+    if (!st->has_prim_numpts) return ob3d_fail_model(err, "weights", OB3D_T_STATE_UNKNOWN, "PRIM_NURBWeights", "prim_numpts");
     if ((uint64_t)v->weights_count != (uint64_t)st->prim_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->prim_numpts));
     if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
     return 0;
@@ -5069,7 +5059,7 @@ int ob3d_settings_of(const ob3d_doc *doc, ob3d_settings *out, ob3d_error *err) {
         char msg[512];
         if (ch->kind != OB3D_CHUNK_PREF) continue;
         if (seen >= 0) {
-            ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");
+            ob3d_fail_model(err, NULL, "%s", OB3D_T_PREF_SECOND);
             ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
             return -1;
         }
@@ -5323,7 +5313,7 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
         /* its settings size the floats of every chunk, also of those before it (R4) */
         ob3d_settings mine;
         if (w->seen_pref) {
-            ob3d_fail_model(err, NULL, "a second PREF chunk (R4)");
+            ob3d_fail_model(err, NULL, "%s", OB3D_T_PREF_SECOND);
         } else if (chunk->u.pref != NULL &&
                    ob3d_settings_from_pref(chunk->u.pref, &mine, err) == 0) {
             if (w->chunks != 0 && memcmp(&mine, &w->settings, sizeof mine) != 0) {

@@ -2,6 +2,7 @@
  * Copied from generator/ob3dgen/runtime/c/ob3d_rt.c. */
 /* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
 #include "ob3d_rt.h"
+#include "ob3d_messages.h" /* generated: the catalog's decode messages */
 
 #include <math.h>
 #include <stdarg.h>
@@ -329,14 +330,12 @@ int ob3d_rd_short(ob3d_reader *r, size_t n, const char *path) {
         r->starved = 1; /* the chunk goes on past the window: not an error yet */
         return -1;
     }
-    return ob3d_fail(r->err, OB3D_ERR_TRUNCATED, r->pos, path, "%lu bytes needed, %lu left in the chunk",
-                     (unsigned long)n, (unsigned long)(r->end - r->pos));
+    return ob3d_m_short(r->err, r->pos, path, n, (uint64_t)(r->end - r->pos));
 }
 
 int ob3d_rd_too_many(ob3d_reader *r, uint64_t n, size_t elem_min, const char *path, const char *what) {
     uint64_t left = (uint64_t)(r->limit - r->pos);
-    return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "%s %llu needs at least %llu bytes, %llu left", what,
-                     (unsigned long long)n, (unsigned long long)(n * elem_min), (unsigned long long)left);
+    return ob3d_m_count_too_large(r->err, r->pos, path, what, n, n * elem_min, left);
 }
 
 static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *path) {
@@ -376,8 +375,7 @@ OB3D_READ_INTS(ob3d_rd_i32s, int32_t, 4u, get_i32)
 int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
     uint8_t *p;
     if ((uint64_t)n > (uint64_t)(r->limit - r->pos)) {
-        return ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "text of %lu bytes, %lu left in the chunk",
-                         (unsigned long)n, (unsigned long)(r->limit - r->pos));
+        return ob3d_m_text_too_large(r->err, r->pos, path, n, (uint64_t)(r->limit - r->pos));
     }
     if ((uint64_t)n > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, n, path);
     p = (uint8_t *)alloc_array(r, n, 1, path);
@@ -392,12 +390,11 @@ int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
 int ob3d_check_lines(ob3d_reader *r, const ob3d_text *text, uint32_t declared, size_t offset, const char *path) {
     uint32_t lines = 0, i;
     if (text->len > 0 && text->bytes[text->len - 1] != '\n') {
-        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, offset, path, "the text does not end in a newline (R12)");
+        return ob3d_m_lines_no_newline(r->err, offset, path);
     }
     for (i = 0; i < text->len; i++) lines += text->bytes[i] == '\n';
     if (lines != declared) {
-        return ob3d_fail(r->err, OB3D_ERR_COUNT_MISMATCH, offset, path, "%lu lines declared, the text has %lu (R12)",
-                         (unsigned long)declared, (unsigned long)lines);
+        return ob3d_m_lines_count(r->err, offset, path, declared, lines);
     }
     return 0;
 }

@@ -18,6 +18,8 @@ from enum import IntEnum
 from fractions import Fraction
 from typing import ClassVar, NoReturn, TypeAlias
 
+from . import _messages as M
+
 # ---------------------------------------------------------------- typed values
 
 
@@ -84,6 +86,11 @@ def error_class(category: str) -> type[Ob3dError]:
 
 def fail(category: str, offset: int | None, message: str, path: str = "") -> NoReturn:
     raise _CATEGORIES[category](offset, message, path)
+
+
+def fail_with(message: tuple[str, str], offset: int | None, path: str = "") -> NoReturn:
+    """Fail with a message of the catalog (``_messages``): its category and text."""
+    raise _CATEGORIES[message[0]](offset, message[1], path)
 
 
 def fail_model(where: str, message: str, path: str = "") -> NoReturn:
@@ -350,19 +357,19 @@ class Reader:
 
     def need(self, n: int, path: str) -> None:
         if self.end - self.pos < n:
-            fail("truncated", self.pos, f"{n} bytes needed, {self.end - self.pos} left in the chunk", path)
+            fail_with(M.short(n, self.end - self.pos), self.pos, path)
 
     def read_int(self, size: int, signed: bool, path: str) -> int:
         pos = self.pos
         if self.end - pos < size:
-            fail("truncated", pos, f"{size} bytes needed, {self.end - pos} left in the chunk", path)
+            fail_with(M.short(size, self.end - pos), pos, path)
         self.pos = pos + size
         return int.from_bytes(self.buf[pos : pos + size], "big", signed=signed)
 
     def u32(self, path: str) -> int:
         pos = self.pos
         if self.end - pos < 4:
-            fail("truncated", pos, f"4 bytes needed, {self.end - pos} left in the chunk", path)
+            fail_with(M.short(4, self.end - pos), pos, path)
         self.pos = pos + 4
         return int(_U32.unpack_from(self.buf, pos)[0])
 
@@ -370,13 +377,13 @@ class Reader:
         """R28: n elements of at least elem_min bytes must fit in what remains."""
         left = self.end - self.pos
         if n * elem_min > left:
-            fail("too-large", self.pos, f"{what} {n} needs at least {n * elem_min} bytes, {left} left", path)
+            fail_with(M.count_too_large(what, n, n * elem_min, left), self.pos, path)
 
     def ints(self, size: int, signed: bool, n: int, path: str) -> list[int]:
         nbytes = size * n
         pos = self.pos
         if self.end - pos < nbytes:
-            fail("truncated", pos, f"{nbytes} bytes needed, {self.end - pos} left in the chunk", path)
+            fail_with(M.short(nbytes, self.end - pos), pos, path)
         self.pos = pos + nbytes
         key = (size, signed, n)
         unpack = _INT_STRUCTS.get(key)
@@ -387,7 +394,7 @@ class Reader:
     def text(self, n: int, path: str) -> str:
         pos = self.pos
         if self.end - pos < n:
-            fail("too-large", pos, f"text of {n} bytes, {self.end - pos} left in the chunk", path)
+            fail_with(M.text_too_large(n, self.end - pos), pos, path)
         self.pos = pos + n
         return self.buf[pos : pos + n].decode("latin-1")
 
@@ -419,7 +426,7 @@ class FloatCodec:
             size = self.size or 0
             pos = r.pos
             if r.end - pos < size * n:
-                fail("truncated", pos, f"{size * n} bytes needed, {r.end - pos} left in the chunk", path)
+                fail_with(M.short(size * n, r.end - pos), pos, path)
             r.pos = pos + size * n
             unpack = self._structs.get(n)
             if unpack is None:
@@ -429,7 +436,7 @@ class FloatCodec:
             # the whole array is checked first, as in every codec (truncated-ieeeextended-array)
             pos = r.pos
             if r.end - pos < 12 * n:
-                fail("truncated", pos, f"{12 * n} bytes needed, {r.end - pos} left in the chunk", path)
+                fail_with(M.short(12 * n, r.end - pos), pos, path)
             r.pos = pos + 12 * n
             buf = r.buf
             return [IeeeExtended(int.from_bytes(buf[p : p + 12], "big")) for p in range(pos, pos + 12 * n, 12)]
@@ -551,10 +558,10 @@ def line_count(text: str, field: str) -> int:
 def check_lines(text: str, declared: int, offset: int, path: str) -> None:
     """R12 on decode: the text ends in a newline and has ``declared`` lines."""
     if text and not text.endswith("\n"):
-        fail("count-mismatch", offset, "the text does not end in a newline (R12)", path)
+        fail_with(M.lines_no_newline(), offset, path)
     lines = text.count("\n")
     if lines != declared:
-        fail("count-mismatch", offset, f"{declared} lines declared, the text has {lines} (R12)", path)
+        fail_with(M.lines_count(declared, lines), offset, path)
 
 
 # ---------------------------------------------------------------- PREF lines

@@ -21,6 +21,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, BinaryIO, NoReturn
 
+from . import _messages as M
 from ._runtime import (
     FloatCodec,
     ModelProblem,
@@ -29,6 +30,7 @@ from ._runtime import (
     check_lines,
     fail,
     fail_model,
+    fail_with,
     float_codec,
     latin1,
     line_count,
@@ -435,11 +437,10 @@ def _e_spln_nurb_knots(out: bytearray, t: SplnNurbKnots, s: Settings, st: _State
 def _d_spln_nurb_weights(r: Reader, s: Settings, st: _State) -> SplnNurbWeights:
     c_spln_numpts = st.spln_numpts
     if c_spln_numpts is None:
-        fail(
-            'count-mismatch',
+        fail_with(
+            M.state_unknown("count-mismatch", "SPLN_NURBWeights", "spln_numpts"),
             r.pos,
-            'SPLN_NURBWeights: spln_numpts is unknown here (R18)',
-            '/tags/SPLN_NURBWeights/fields/0',
+            "/tags/SPLN_NURBWeights/fields/0",
         )
     r.check_count(c_spln_numpts, 2, '/tags/SPLN_NURBWeights/fields/0', 'weights')
     v_weights = s.coorfloat.read_n(r, c_spln_numpts, '/tags/SPLN_NURBWeights/fields/0')
@@ -450,7 +451,7 @@ def _e_spln_nurb_weights(out: bytearray, t: SplnNurbWeights, s: Settings, st: _S
     out += b'\x00\x02\x00\x04'
     c_spln_numpts = st.spln_numpts
     if c_spln_numpts is None:
-        raise ModelProblem('SPLN_NURBWeights: spln_numpts is unknown here (R18)', 'weights')
+        raise ModelProblem(M.state_unknown("bad-model", "SPLN_NURBWeights", "spln_numpts")[1], "weights")
     need_len(t.weights, c_spln_numpts, 'weights')
     s.coorfloat.write_n(out, t.weights, 'weights')
 
@@ -549,11 +550,10 @@ def _e_prim_nurb_knots(out: bytearray, t: PrimNurbKnots, s: Settings, st: _State
 def _d_prim_nurb_weights(r: Reader, s: Settings, st: _State) -> PrimNurbWeights:
     c_prim_numpts = st.prim_numpts
     if c_prim_numpts is None:
-        fail(
-            'count-mismatch',
+        fail_with(
+            M.state_unknown("count-mismatch", "PRIM_NURBWeights", "prim_numpts"),
             r.pos,
-            'PRIM_NURBWeights: prim_numpts is unknown here (R18)',
-            '/tags/PRIM_NURBWeights/fields/0',
+            "/tags/PRIM_NURBWeights/fields/0",
         )
     r.check_count(c_prim_numpts, 2, '/tags/PRIM_NURBWeights/fields/0', 'weights')
     v_weights = s.coorfloat.read_n(r, c_prim_numpts, '/tags/PRIM_NURBWeights/fields/0')
@@ -564,7 +564,7 @@ def _e_prim_nurb_weights(out: bytearray, t: PrimNurbWeights, s: Settings, st: _S
     out += b'\x00\x03\x10\x04'
     c_prim_numpts = st.prim_numpts
     if c_prim_numpts is None:
-        raise ModelProblem('PRIM_NURBWeights: prim_numpts is unknown here (R18)', 'weights')
+        raise ModelProblem(M.state_unknown("bad-model", "PRIM_NURBWeights", "prim_numpts")[1], "weights")
     need_len(t.weights, c_prim_numpts, 'weights')
     s.coorfloat.write_n(out, t.weights, 'weights')
 
@@ -1783,8 +1783,7 @@ def _d_tags(r: Reader, s: Settings, st: _State, i: int, path: str, count_size: i
         value = r.u32(path)
         dec = decoders.get(value)
         if dec is None:
-            message = f"tag 0x{value:08x} in record {i} is not defined by the schema (R17)"
-            fail("unknown-tag", pos, message, path)
+            fail_with(M.tag_unknown(value, i), pos, path)
         append(dec(r, s, st))
     return tags
 
@@ -1808,7 +1807,7 @@ def _e_tags(out: bytearray, tags: list[Tag], s: Settings, st: _State, count_size
 
 def _end(r: Reader, path: str) -> None:
     if r.pos != r.end:
-        fail("leftover-bytes", r.pos, f"{r.end - r.pos} bytes after the chunk's last record (R13)", path)
+        fail_with(M.records_leftover(r.end - r.pos), r.pos, path)
 
 
 def _d_pref(r: Reader, s: Settings) -> PrefChunk:
@@ -2378,23 +2377,22 @@ def _form_end(buf: Any) -> int:
     """R27 step 1: the FORM header; the offset where the FORM ends."""
     size_in = len(buf)
     if size_in < 12:
-        fail("truncated", 0, f"{size_in} bytes cannot hold a FORM header", "/container")
+        fail_with(M.form_short(size_in), 0, "/container")
     if buf[0:4] != _FORM:
         kind = _describe(buf[0:4])
         if buf[0:4] in (b"LIST", b"CAT ", b"FOR4"):
             kind += " " + _describe(buf[8:12])
-        fail("bad-form", 0, f"not an OB3D file: it starts with {kind}", "/container")
+        fail_with(M.form_not_iff(kind), 0, "/container")
     form_size: int = _U32.unpack_from(buf, 4)[0]
     if form_size < 4:
-        fail("bad-size", 4, f"FORM ckSize {form_size} cannot hold a form type", "/container")
+        fail_with(M.form_size_small(form_size), 4, "/container")
     if buf[8:12] != _FORM_TYPE:
-        fail("bad-form", 8, f"not an OB3D file: FORM {_describe(buf[8:12])}", "/container")
+        fail_with(M.form_other_type(_describe(buf[8:12])), 8, "/container")
     end = 8 + form_size
     if size_in < end:
-        missing = end - size_in
-        fail("truncated", 4, f"FORM ckSize {form_size} claims {missing} bytes more than the input holds", "/container")
+        fail_with(M.form_size_past(form_size, end - size_in), 4, "/container")
     if size_in > end:
-        fail("bad-size", end, f"{size_in - end} bytes after the FORM", "/container")
+        fail_with(M.form_trailing(size_in - end), end, "/container")
     return end
 
 
@@ -2403,18 +2401,16 @@ def _headers(buf: Any, end: int) -> Iterator[tuple[bytes, int, int]]:
     pos = 12
     while pos < end:
         if end - pos < 8:
-            fail("bad-size", pos, f"{end - pos} stray bytes cannot hold a chunk header", "/container")
+            fail_with(M.chunk_stray(end - pos), pos, "/container")
         ident = bytes(buf[pos:pos + 4])
         size = _U32.unpack_from(buf, pos + 4)[0]
         body = pos + 8
         if size > end - body:
-            message = f"chunk {_describe(ident)} ckSize {size} runs past the FORM's end"
-            fail("bad-size", pos + 4, message, "/container")
+            fail_with(M.chunk_size_past(_describe(ident), size), pos + 4, "/container")
         nxt = body + size
         if size & 1:
             if nxt >= end:
-                message = f"chunk {_describe(ident)}: its pad byte is missing at the FORM's end"
-                fail("bad-size", nxt, message, "/container")
+                fail_with(M.chunk_pad_missing(_describe(ident)), nxt, "/container")
             nxt += 1
         yield ident, body, size
         pos = nxt
@@ -2429,7 +2425,7 @@ def _find_pref(buf: Any, end: int) -> tuple[int, int, int]:
     for index, (ident, body, size) in enumerate(_headers(buf, end)):
         if ident == _PREF:
             if found[0] >= 0:
-                fail("bad-pref", body - 8, "a second PREF chunk (R4)", "/chunks/PREF")
+                fail_with(M.pref_second(), body - 8, "/chunks/PREF")
             found = (index, body, size)
         if body - released > _RELEASE_EVERY:
             released = _release(buf, released, body)
@@ -2453,7 +2449,7 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
     for head in _headers(buf, _form_end(buf)):
         if head[0] == _PREF:
             if pref_index >= 0:
-                fail("bad-pref", head[1] - 8, "a second PREF chunk (R4)", "/chunks/PREF")
+                fail_with(M.pref_second(), head[1] - 8, "/chunks/PREF")
             pref_index = len(heads)
         heads.append(head)
     if pref_index < 0:
@@ -2654,7 +2650,7 @@ def encode(doc: Document) -> bytes:
     for index, chunk in enumerate(doc.chunks):
         if type(chunk) is PrefChunk:
             if seen_pref >= 0:
-                fail_model(f"/chunks/{index}", "a second PREF chunk (R4)")
+                fail_model(f"/chunks/{index}", M.pref_second()[1])
             seen_pref = index
             settings = _pref_of(chunk, index)
     out = bytearray(_FORM + b"\0\0\0\0" + _FORM_TYPE)
@@ -2781,7 +2777,7 @@ class Writer:
         index = self._chunks
         if type(chunk) is PrefChunk:
             if self._seen_pref:
-                fail_model(f"/chunks/{index}", "a second PREF chunk (R4)")
+                fail_model(f"/chunks/{index}", M.pref_second()[1])
             mine = _pref_of(chunk, index)
             if index and mine.encodings() != self._settings.encodings():
                 fail_model(f"/chunks/{index}", "PREF's settings differ from those the chunks before it were "

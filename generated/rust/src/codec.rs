@@ -7,6 +7,7 @@
 //! bytes left in its chunk before anything is allocated (R28).
 
 use crate::errors::Category;
+use crate::messages;
 use crate::model::*;
 use crate::runtime::{
     fail, line_count, pref_lookup, put_count, show_value, write_floats, Encoding, Error, Latin1, Problem, Reader,
@@ -118,7 +119,7 @@ pub fn settings_of(doc: &Document) -> Result<Settings, Error> {
     for (k, chunk) in doc.chunks.iter().enumerate() {
         if let Chunk::Pref(c) = chunk {
             if seen {
-                return Err(Problem::new("", "a second PREF chunk (R4)".into())
+                return Err(Problem::new("", messages::pref_second_text())
                     .within(&format!("/chunks/{k}"))
                     .into_error());
             }
@@ -243,11 +244,12 @@ fn d_spln_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Resu
     let c_spln_numpts = match st.spln_numpts {
         Some(v) => u64::from(v),
         None => {
-            return fail(
+            return messages::state_unknown(
                 Category::CountMismatch,
                 r.pos,
                 "/tags/SPLN_NURBWeights/fields/0",
-                "SPLN_NURBWeights: spln_numpts is unknown here (R18)".into(),
+                "SPLN_NURBWeights",
+                "spln_numpts",
             )
         }
     };
@@ -305,11 +307,12 @@ fn d_prim_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Resu
     let c_prim_numpts = match st.prim_numpts {
         Some(v) => u64::from(v),
         None => {
-            return fail(
+            return messages::state_unknown(
                 Category::CountMismatch,
                 r.pos,
                 "/tags/PRIM_NURBWeights/fields/0",
-                "PRIM_NURBWeights: prim_numpts is unknown here (R18)".into(),
+                "PRIM_NURBWeights",
+                "prim_numpts",
             )
         }
     };
@@ -972,14 +975,7 @@ fn d_tags(
             0x0009_1003 => d_txtr_wood(r, s, st)?,
             0x0009_2000 => d_txtr_wave(r, s, st)?,
             0x0009_2001 => d_txtr_bump_map(r, s, st)?,
-            _ => {
-                return fail(
-                    Category::UnknownTag,
-                    pos,
-                    path,
-                    format!("tag 0x{value:08x} in record {i} is not defined by the schema (R17)"),
-                )
-            }
+            _ => return messages::tag_unknown(pos, path, value, u64::from(i)),
         };
         tags.push(tag);
     }
@@ -990,12 +986,7 @@ fn d_tags(
 
 fn end_check(r: &Reader<'_>, path: &str) -> Result<(), Error> {
     if r.pos != r.end {
-        return fail(
-            Category::LeftoverBytes,
-            r.pos,
-            path,
-            format!("{} bytes after the chunk's last record (R13)", r.end - r.pos),
-        );
+        return messages::records_leftover(r.pos, path, (r.end - r.pos) as u64);
     }
     Ok(())
 }
@@ -1423,7 +1414,7 @@ pub(crate) fn id4(buf: &[u8], at: usize) -> [u8; 4] {
 /// holds its first bytes); the FORM's end.
 pub(crate) fn check_form(head: &[u8], len: u64) -> Result<u64, Error> {
     if len < 12 {
-        return fail(Category::Truncated, 0, "/container", format!("{len} bytes cannot hold a FORM header"));
+        return messages::form_short(0, "/container", len);
     }
     let id = id4(head, 0);
     if &id != b"FORM" {
@@ -1431,26 +1422,21 @@ pub(crate) fn check_form(head: &[u8], len: u64) -> Result<u64, Error> {
         if [b"LIST", b"CAT ", b"FOR4"].contains(&&id) {
             kind = format!("{kind} {}", describe(&id4(head, 8)));
         }
-        return fail(Category::BadForm, 0, "/container", format!("not an OB3D file: it starts with {kind}"));
+        return messages::form_not_iff(0, "/container", &kind);
     }
     let form_size = be32(head, 4);
     if form_size < 4 {
-        return fail(Category::BadSize, 4, "/container", format!("FORM ckSize {form_size} cannot hold a form type"));
+        return messages::form_size_small(4, "/container", u64::from(form_size));
     }
     if &id4(head, 8) != b"OB3D" {
-        return fail(Category::BadForm, 8, "/container", format!("not an OB3D file: FORM {}", describe(&id4(head, 8))));
+        return messages::form_other_type(8, "/container", &describe(&id4(head, 8)));
     }
     let end = 8 + u64::from(form_size);
     if len < end {
-        return fail(
-            Category::Truncated,
-            4,
-            "/container",
-            format!("FORM ckSize {form_size} claims {} bytes more than the input holds", end - len),
-        );
+        return messages::form_size_past(4, "/container", u64::from(form_size), end - len);
     }
     if len > end {
-        return fail(Category::BadSize, end as usize, "/container", format!("{} bytes after the FORM", len - end));
+        return messages::form_trailing(end as usize, "/container", len - end);
     }
     Ok(end)
 }
@@ -1459,33 +1445,18 @@ pub(crate) fn check_form(head: &[u8], len: u64) -> Result<u64, Error> {
 /// (`head` holds up to 8 of its bytes); its size and where the next starts.
 pub(crate) fn check_head(head: &[u8], pos: u64, end: u64) -> Result<(u32, u64), Error> {
     if end - pos < 8 {
-        return fail(
-            Category::BadSize,
-            pos as usize,
-            "/container",
-            format!("{} stray bytes cannot hold a chunk header", end - pos),
-        );
+        return messages::chunk_stray(pos as usize, "/container", end - pos);
     }
     let id = id4(head, 0);
     let size = be32(head, 4);
     let body = pos + 8;
     if u64::from(size) > end - body {
-        return fail(
-            Category::BadSize,
-            pos as usize + 4,
-            "/container",
-            format!("chunk {} ckSize {size} runs past the FORM's end", describe(&id)),
-        );
+        return messages::chunk_size_past(pos as usize + 4, "/container", &describe(&id), u64::from(size));
     }
     let mut next = body + u64::from(size);
     if size & 1 == 1 {
         if next >= end {
-            return fail(
-                Category::BadSize,
-                next as usize,
-                "/container",
-                format!("chunk {}: its pad byte is missing at the FORM's end", describe(&id)),
-            );
+            return messages::chunk_pad_missing(next as usize, "/container", &describe(&id));
         }
         next += 1;
     }
@@ -1497,7 +1468,7 @@ pub(crate) fn is_pref(head: &[u8]) -> bool {
 }
 
 pub(crate) fn second_pref<T>(pos: usize) -> Result<T, Error> {
-    fail(Category::BadPref, pos, "/chunks/PREF", "a second PREF chunk (R4)".into())
+    messages::pref_second(pos, "/chunks/PREF")
 }
 
 /// Decode the PREF chunk at `r` (bounded to it), whose body starts at `body` as errors count, and its settings.
@@ -1677,7 +1648,7 @@ fn e_spln_nurb_knots(out: &mut Vec<u8>, t: &SplnNurbKnots, s: &Settings, _st: &m
 fn e_spln_nurb_weights(out: &mut Vec<u8>, t: &SplnNurbWeights, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_spln_numpts = match st.spln_numpts {
         Some(v) => u64::from(v),
-        None => return Err(Problem::new("weights", "SPLN_NURBWeights: spln_numpts is unknown here (R18)".into())),
+        None => return Err(Problem::new("weights", messages::state_unknown_text("SPLN_NURBWeights", "spln_numpts"))),
     };
     if t.weights.len() as u64 != c_spln_numpts {
         return Err(Problem::new(
@@ -1744,7 +1715,7 @@ fn e_prim_nurb_knots(out: &mut Vec<u8>, t: &PrimNurbKnots, s: &Settings, _st: &m
 fn e_prim_nurb_weights(out: &mut Vec<u8>, t: &PrimNurbWeights, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_prim_numpts = match st.prim_numpts {
         Some(v) => u64::from(v),
-        None => return Err(Problem::new("weights", "PRIM_NURBWeights: prim_numpts is unknown here (R18)".into())),
+        None => return Err(Problem::new("weights", messages::state_unknown_text("PRIM_NURBWeights", "prim_numpts"))),
     };
     if t.weights.len() as u64 != c_prim_numpts {
         return Err(Problem::new(

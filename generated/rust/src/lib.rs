@@ -15,6 +15,7 @@ mod codec;
 pub mod consts;
 mod errors;
 mod json;
+mod messages;
 mod model;
 // The runtime is the same for every schema; a schema without, say, ULONG
 // arrays leaves some of its readers unused.

@@ -9,6 +9,7 @@
 //! Every read of input goes through `get`, so no input can panic it.
 
 use crate::errors::Category;
+use crate::messages;
 use std::fmt;
 use std::fs::{File, OpenOptions};
 use std::io::{self, Read, Seek, SeekFrom};
@@ -460,7 +461,7 @@ impl<'a> Reader<'a> {
             self.starved = true;
         }
         let left = self.end.saturating_sub(self.pos);
-        fail(Category::Truncated, self.pos, path, format!("{n} bytes needed, {left} left in the chunk"))
+        messages::short(self.pos, path, n as u64, left as u64)
     }
 
     #[inline]
@@ -544,7 +545,7 @@ impl<'a> Reader<'a> {
     fn too_many(&self, n: u64, elem_min: u64, path: &str, what: &str) -> Result<(), Error> {
         let left = self.limit.saturating_sub(self.pos) as u64;
         let need = n.saturating_mul(elem_min);
-        fail(Category::TooLarge, self.pos, path, format!("{what} {n} needs at least {need} bytes, {left} left"))
+        messages::count_too_large(self.pos, path, what, n, need, left)
     }
 
     #[inline]
@@ -599,7 +600,7 @@ impl<'a> Reader<'a> {
     pub(crate) fn text(&mut self, n: u64, path: &str) -> Result<Latin1, Error> {
         let left = self.limit.saturating_sub(self.pos) as u64;
         if n > left {
-            return fail(Category::TooLarge, self.pos, path, format!("text of {n} bytes, {left} left in the chunk"));
+            return messages::text_too_large(self.pos, path, n, left);
         }
         Ok(Latin1(self.take(n as usize, path)?.to_vec()))
     }
@@ -608,16 +609,11 @@ impl<'a> Reader<'a> {
     pub(crate) fn check_lines(&self, text: &Latin1, declared: u64, offset: usize, path: &str) -> Result<(), Error> {
         let bytes = text.as_bytes();
         if bytes.last().is_some_and(|&b| b != b'\n') {
-            return fail(Category::CountMismatch, offset, path, "the text does not end in a newline (R12)".into());
+            return messages::lines_no_newline(offset, path);
         }
         let lines = bytes.iter().filter(|&&b| b == b'\n').count() as u64;
         if lines != declared {
-            return fail(
-                Category::CountMismatch,
-                offset,
-                path,
-                format!("{declared} lines declared, the text has {lines} (R12)"),
-            );
+            return messages::lines_count(offset, path, declared, lines);
         }
         Ok(())
     }

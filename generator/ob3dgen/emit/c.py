@@ -4,6 +4,7 @@ tests, fuzz target and CMake build."""
 from __future__ import annotations
 
 from .. import codec_version
+from ..catalog import c_header
 from ..expr import render as render_expr
 from ..model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import CNaming, wrap
@@ -73,6 +74,8 @@ class CEmitter:
             "version": codec_version(schema.info.version),
         }
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
+        consts = {e.name: code.naming.error_const(e.name) for e in schema.errors}
+        files["src/ob3d_messages.h"] = c_header(schema, header, consts)
         made = sample(schema)
         if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
             typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
@@ -149,16 +152,17 @@ class CCode:
         for var in size.may_be_unknown:
             assert var.missing is not None
             st = self.naming.state(var.name)
-            msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
+            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
             if mode == "decode":
                 lines.append(f"if (!st->has_{st}) {{")
                 lines.append(
-                    f"    return ob3d_fail(r->err, {self.naming.error_const(var.missing)}, r->pos, "
-                    f'"{f.path}", "{msg}");'
+                    f"    return ob3d_m_state_unknown(r->err, {self.naming.error_const(var.missing)}, r->pos, "
+                    f'"{f.path}", {where});'
                 )
                 lines.append("}")
             else:
-                lines.append(f'if (!st->has_{st}) return ob3d_fail_model(err, "{f.name}", "{msg}");')
+                fail = f'ob3d_fail_model(err, "{f.name}", OB3D_T_STATE_UNKNOWN, {where})'
+                lines.append(f"if (!st->has_{st}) return {fail};")
         return lines, render_expr(size.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
 
     # -- decoding ---------------------------------------------------------

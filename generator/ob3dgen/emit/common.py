@@ -7,6 +7,7 @@ import json
 import jinja2
 
 from .. import __version__
+from ..catalog import example
 from ..model import Field, Schema, Tag
 from ..naming import wrap
 from ..paths import TEMPLATES_DIR
@@ -27,6 +28,7 @@ def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
     env.filters["latin1"] = lambda text: text.encode("latin-1")
     env.globals["uint_bytes"] = lambda value, size: value.to_bytes(size, "big")
     env.globals["json_tag_head"] = json_tag_head
+    env.globals["message_example"] = example
     env.globals["json_tag_keys"] = json_tag_keys
     env.globals["json_keys"] = json_keys
     return env

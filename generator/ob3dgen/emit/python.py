@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 
 from .. import codec_version
+from ..catalog import python_module
 from ..expr import render as render_expr
 from ..model import Field, FloatKind, IntType, Schema, uses_record_state
 from ..naming import PythonNaming, wrap
@@ -78,6 +79,7 @@ class PythonEmitter:
         files["ob3d/_runtime.py"] = (
             f"# {header_text(schema)}\n# Copied from generator/ob3dgen/runtime/python/_runtime.py.\n" + runtime
         )
+        files["ob3d/_messages.py"] = python_module(schema, header_text(schema))
         files["ob3d/py.typed"] = ""
         # a distribution of its own: pip install generated/python (or the wheel built from it)
         for tmpl, out in (("pyproject.toml.j2", "pyproject.toml"), ("README.md.j2", "README.md")):
@@ -180,21 +182,15 @@ class PyCode:
             local = "c_" + self.naming.state(var.name)
             lines.append(f"{local} = st.{self.naming.state(var.name)}")
             if var.missing is not None:
-                msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
+                where = pystr(f.path.split("/")[2])
                 lines.append(f"if {local} is None:")
                 if mode == "decode":
-                    lines.extend(
-                        [
-                            "    fail(",
-                            f"        {var.missing!r},",
-                            "        r.pos,",
-                            f"        {msg!r},",
-                            f"        {f.path!r},",
-                            "    )",
-                        ]
-                    )
+                    message = f"M.state_unknown({pystr(var.missing)}, {where}, {pystr(var.name)})"
+                    lines += ["    fail_with(", f"        {message},", "        r.pos,"]
+                    lines += [f"        {pystr(f.path)},", "    )"]
                 else:
-                    lines.append(f"    raise ModelProblem({msg!r}, {f.name!r})")
+                    message = f'M.state_unknown("bad-model", {where}, {pystr(var.name)})[1]'
+                    lines.append(f"    raise ModelProblem({message}, {pystr(f.name)})")
         return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="v_")
 
     # -- decoding ---------------------------------------------------------

@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 from .. import codec_version
+from ..catalog import rust_module
 from ..expr import render as render_expr
 from ..model import Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ..naming import RustNaming, wrap
@@ -77,6 +78,8 @@ class RustEmitter:
             "version": codec_version(schema.info.version),
         }
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in GENERATED.items()}
+        variants = {e.name: code.naming.error_variant(e.name) for e in schema.errors}
+        files["src/messages.rs"] = rust_module(schema, header, variants)
         made = sample(schema)
         if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
             typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
@@ -214,20 +217,20 @@ class RustCode:
             if var.missing is None:
                 lines.append(f"let c_{st} = u64::from(st.{st});")
                 continue
-            msg = f"{f.path.split('/')[2]}: {var.name} is unknown here (R18)"
+            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
             cat = self.naming.error_variant(var.missing)
             if mode == "decode":
                 lines += [
                     f"let c_{st} = match st.{st} {{",
                     "    Some(v) => u64::from(v),",
-                    f'    None => return fail(Category::{cat}, r.pos, "{f.path}", "{msg}".into()),',
+                    f'    None => return messages::state_unknown(Category::{cat}, r.pos, "{f.path}", {where}),',
                     "};",
                 ]
             else:
                 lines += [
                     f"let c_{st} = match st.{st} {{",
                     "    Some(v) => u64::from(v),",
-                    f'    None => return Err(Problem::new("{f.name}", "{msg}".into())),',
+                    f'    None => return Err(Problem::new("{f.name}", messages::state_unknown_text({where}))),',
                     "};",
                 ]
         return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="f_")

@@ -10,6 +10,7 @@ use crate::codec::{
     pref_settings, second_pref, CountedInfo, Settings, FORM_ID, FORM_TYPE,
 };
 use crate::errors::Category;
+use crate::messages;
 use crate::json::{chunk_json, record_json, FORMAT};
 use crate::model::{Chunk, RawChunk, Record};
 use crate::runtime::{fail, Error, Problem, Reader, Spool, Window};
@@ -204,8 +205,7 @@ impl<R: Read + Seek> Stream<R> {
                 return self.next_record().map(Some);
             }
             if open.pos != open.end {
-                let msg = format!("{} bytes after the chunk's last record (R13)", open.end - open.pos);
-                return fail(Category::LeftoverBytes, open.pos as usize, open.info.path, msg);
+                return messages::records_leftover(open.pos as usize, open.info.path, open.end - open.pos);
             }
             self.open = None;
         }
@@ -513,7 +513,7 @@ impl<W: Write> Writer<W> {
         let here = self.here();
         if let Some(found) = pref_settings(chunk) {
             if self.seen_pref {
-                return Err(model_error(&here, "a second PREF chunk (R4)".into()));
+                return Err(model_error(&here, messages::pref_second_text()));
             }
             let mine = found.map_err(|p| p.within(&here).into_error())?;
             if self.chunks > 0 && mine != self.settings {

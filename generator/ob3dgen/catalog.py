@@ -1,0 +1,245 @@
+"""The message catalog (messages.yaml): every decode error message declared
+once, with named, typed parameters, and rendered into each target.
+
+A target's codec never spells a cataloged message; it calls the function
+rendered here for it (Python ``_messages.py``, C ``ob3d_messages.h``, Rust
+``messages.rs``), which also carries the message's category, so the error
+line of every codec is the same by construction.  docs/messages.md is
+rendered from the same catalog for the authors of third-party readers.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from functools import cache
+
+import yaml
+
+from .model import Schema
+from .paths import PACKAGE_DIR
+
+CATALOG = PACKAGE_DIR / "messages.yaml"
+_PARAM = re.compile(r"\{([A-Za-z_]+)\}")
+_TYPES = ("count", "hex8", "text")
+
+
+@dataclass(frozen=True)
+class Message:
+    id: str
+    category: str
+    text: str
+    params: tuple[tuple[str, str], ...]  # (name, type), in the order the text names them
+    doc: str
+
+    @property
+    def ident(self) -> str:
+        """The message's name as an identifier: ``form-short`` -> ``form_short``."""
+        return self.id.replace("-", "_")
+
+    def filled(self, schema: Schema) -> str:
+        """The text with the schema's constants in place."""
+        pref = schema.pref.chunk
+        return self.text.replace("{FORM_TYPE}", schema.container.form_type).replace("{PREF_CHUNK}", pref)
+
+
+@cache
+def messages() -> tuple[Message, ...]:
+    raw = yaml.safe_load(CATALOG.read_text(encoding="utf-8"))["messages"]
+    out = []
+    for mid, m in raw.items():
+        declared = dict(m.get("params") or {})
+        named = [p for p in _PARAM.findall(m["text"]) if p not in ("FORM_TYPE", "PREF_CHUNK")]
+        if sorted(named) != sorted(declared) or any(t not in _TYPES for t in declared.values()):
+            raise ValueError(f"messages.yaml: {mid}: the text names {named}, params declare {declared}")
+        out.append(Message(mid, m["category"], m["text"], tuple((p, declared[p]) for p in named), m.get("doc", "")))
+    return tuple(out)
+
+
+def message(mid: str) -> Message:
+    for m in messages():
+        if m.id == mid:
+            return m
+    raise KeyError(mid)
+
+
+def example(schema: Schema, mid: str, **values: object) -> str:
+    """A message with example values, as the docs show it."""
+    text = message(mid).filled(schema)
+    for name, value in values.items():
+        text = text.replace("{" + name + "}", str(value))
+    return text
+
+
+def _split(text: str) -> list[str | tuple[str]]:
+    """Literal runs and (parameter,) marks, in order."""
+    out: list[str | tuple[str]] = []
+    pos = 0
+    for m in _PARAM.finditer(text):
+        out.append(text[pos : m.start()])
+        out.append((m.group(1),))
+        pos = m.end()
+    out.append(text[pos:])
+    return [p for p in out if p != ""]
+
+
+# ---------------------------------------------------------------- Python
+
+
+def python_module(schema: Schema, header: str) -> str:
+    """ob3d/_messages.py: one function per message, giving (category, text)."""
+    lines = [
+        f"# {header}",
+        '"""The message catalog (generator/ob3dgen/messages.yaml): each function gives',
+        "a decode error's category and message, as every codec writes them.\"\"\"",
+        "",
+        "from __future__ import annotations",
+    ]
+    for m in messages():
+        args = ", ".join(f"{p}: {'str' if t == 'text' else 'int'}" for p, t in m.params)
+        varies = m.category == "varies"
+        if varies:
+            args = "category: str, " + args
+        body = ""
+        for part in _split(m.filled(schema)):
+            if isinstance(part, tuple):
+                kind = dict(m.params)[part[0]]
+                body += "{" + part[0] + (":08x" if kind == "hex8" else "") + "}"
+            else:
+                body += part.replace("{", "{{").replace("}", "}}").replace("\\", "\\\\").replace('"', '\\"')
+        literal = f'f"{body}"' if m.params else f'"{body}"'
+        lines += ["", "", f"def {m.ident}({args}) -> tuple[str, str]:"]
+        if m.doc:
+            lines.append(f'    """{m.doc}"""')
+        category = "category" if varies else f'"{m.category}"'
+        lines.append(f"    return {category}, {literal}")
+    return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------- C
+
+
+def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
+    """src/ob3d_messages.h: per message its format (``OB3D_T_<ID>``, for the
+    rare caller that reports it as another category) and an inline function
+    that fails with it."""
+    out = [
+        f"/* {header} */",
+        "/* The message catalog (generator/ob3dgen/messages.yaml): each function fails",
+        " * with a decode error's category and message, as every codec writes them. */",
+        "#ifndef OB3D_MESSAGES_H",
+        "#define OB3D_MESSAGES_H",
+        "",
+        '#include "ob3d_rt.h"',
+    ]
+    for m in messages():
+        ctypes = {"count": "uint64_t ", "hex8": "uint32_t ", "text": "const char *"}
+        args = "".join(f", {ctypes[t]}{p}" for p, t in m.params)
+        fmt, vals = "", []
+        for part in _split(m.filled(schema)):
+            if isinstance(part, tuple):
+                kind = dict(m.params)[part[0]]
+                fmt += {"count": "%llu", "hex8": "%08lx", "text": "%s"}[kind]
+                cast = {"count": "(unsigned long long)", "hex8": "(unsigned long)", "text": ""}[kind]
+                vals.append(f"{cast}{part[0]}")
+            else:
+                literal = part.replace("\\", "\\\\").replace('"', '\\"')
+                fmt += literal.replace("%", "%%") if m.params else literal
+        call = ", ".join([f'"{fmt}"', *vals]) if vals else f'"%s", "{fmt}"'
+        varies = m.category == "varies"
+        cat_arg = "ob3d_error_category category, " if varies else ""
+        cat_value = "category" if varies else error_const[m.category]
+        out += [
+            "",
+            f"/* {m.id}: {m.doc or m.text} */" if m.doc else f"/* {m.id} */",
+            f'#define OB3D_T_{m.ident.upper()} "{fmt}"',
+            f"static inline int ob3d_m_{m.ident}(ob3d_error *err, {cat_arg}uint64_t offset, const char *path{args}) {{",
+            f"    return ob3d_fail(err, {cat_value}, offset, path, {call});",
+            "}",
+        ]
+    out += ["", "#endif"]
+    return "\n".join(out) + "\n"
+
+
+# ---------------------------------------------------------------- Rust
+
+
+def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
+    """src/messages.rs: one function per message that fails with it."""
+    out = [
+        f"// {header}",
+        "//! The message catalog (generator/ob3dgen/messages.yaml): each function fails",
+        "//! with a decode error's category and message, as every codec writes them.",
+        "",
+        "// A schema may leave some unused (no state without a default, no text).",
+        "#![allow(dead_code)]",
+        "",
+        "use crate::errors::Category;",
+        "use crate::runtime::{fail, Error};",
+    ]
+    for m in messages():
+        rtypes = {"count": "u64", "hex8": "u32", "text": "&str"}
+        args = "".join(f", {p}: {rtypes[t]}" for p, t in m.params)
+        body = ""
+        for part in _split(m.filled(schema)):
+            if isinstance(part, tuple):
+                kind = dict(m.params)[part[0]]
+                body += "{" + part[0] + (":08x" if kind == "hex8" else "") + "}"
+            else:
+                body += part.replace("{", "{{").replace("}", "}}").replace("\\", "\\\\").replace('"', '\\"')
+        text = f'format!("{body}")' if m.params else f'"{body}".into()'
+        varies = m.category == "varies"
+        cat_arg = "category: Category, " if varies else ""
+        cat_value = "category" if varies else f"Category::{variant[m.category]}"
+        names = "".join(f", {p}" for p, _ in m.params)
+        out += [""]
+        out += [f"/// {m.id}: {m.doc}"] if m.doc else [f"/// {m.id}"]
+        out += [
+            "#[cold]",
+            f"pub(crate) fn {m.ident}<T>({cat_arg}pos: usize, path: &str{args}) -> Result<T, Error> {{",
+            f"    fail({cat_value}, pos, path, {m.ident}_text({names[2:]}))",
+            "}",
+            "",
+            f"/// The words of {m.id}, for a caller that reports them otherwise.",
+            f"pub(crate) fn {m.ident}_text({args[2:]}) -> String {{",
+            f"    {text}",
+            "}",
+        ]
+    return "\n".join(out) + "\n"
+
+
+def markdown(schema: Schema) -> str:
+    """docs/messages.md: the catalog for the authors of third-party readers."""
+    rows = [
+        "# Decode error messages",
+        "",
+        "<!-- Made by `ob3d docs --messages docs/messages.md` from",
+        "generator/ob3dgen/messages.yaml; tests/test_catalog.py fails when it is stale. -->",
+        "",
+        "Every codec of this toolkit reports a file it refuses as one line,",
+        "`category at offset N: message (/schema/path)` ([ob3d-json.md](ob3d-json.md),",
+        "[conformance.md](conformance.md)). The messages of the container, chunk and",
+        "record layer are declared once, in the catalog below, and rendered into each",
+        "target (Python `ob3d/_messages.py`, C `src/ob3d_messages.h`, Rust",
+        "`src/messages.rs`), so they are the same in every codec by construction. A",
+        "third-party reader that wants `--exact` agreement writes these words.",
+        "",
+        "A parameter is a *count* (decimal), *hex8* (eight lower-case hex digits) or",
+        "*text* (a chunk ID or value quoted by the show rule: printable ASCII as it is,",
+        "other bytes as `\\xNN`, cut to 32 bytes with `...`). The category *varies* is",
+        "the state variable's `missing` category in the schema.",
+        "",
+        f"Rendered for {schema.info.name} {schema.info.version}.",
+        "",
+        "| id | category | message | parameters |",
+        "|---|---|---|---|",
+    ]
+    for m in messages():
+        params = ", ".join(f"`{p}` ({t})" for p, t in m.params) or "none"
+        rows.append(f"| `{m.id}` | `{m.category}` | `{m.filled(schema)}` | {params} |")
+    rows += [
+        "",
+        "Messages of the JSON reader, of PREF values and of the model (`bad-model`)",
+        "are not in the catalog yet; docs/ob3d-json.md gives the JSON reader's.",
+    ]
+    return "\n".join(rows) + "\n"

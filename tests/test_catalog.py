@@ -1,0 +1,93 @@
+"""The message catalog (generator/ob3dgen/messages.yaml): each decode message
+is declared once and rendered into every target, which call it rather than
+spell it; docs/messages.md is made from it."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from conftest import REPO
+from ob3dgen import catalog, targets
+from ob3dgen.loader import load_schema
+
+GEN = REPO / "generator" / "ob3dgen"
+# Where a target's own code lives: its emitter, templates and runtime (the
+# rendered catalog modules are made from the catalog, so they are not here).
+SOURCES = [
+    path
+    for t in targets.TARGETS
+    for path in [GEN / "emit" / f"{t.name}.py", *(GEN / "templates" / t.name).glob("*"), *(GEN / "runtime" / t.name).rglob("*")]  # noqa: E501
+]
+CALLS = {"python": r"M\.{id}\(", "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)", "rust": r"messages::{id}(_text)?\("}
+GENERATED = {"python": ["ob3d/*.py"], "c": ["src/*.c"], "rust": ["src/*.rs"]}
+
+
+def literal_runs(text: str) -> list[str]:
+    """The words of a message between its parameters, long enough to be its own."""
+    return [run for run in re.split(r"\{[A-Za-z_]+\}", text) if len(run.strip()) >= 14]
+
+
+def test_no_target_spells_a_cataloged_message() -> None:
+    schema = load_schema(REPO / "schema" / "ob3d.yaml", "ob3d.yaml")
+    offenders = []
+    for path in SOURCES:
+        if not path.is_file():
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for m in catalog.messages():
+            for run in literal_runs(m.text) + literal_runs(m.filled(schema)):
+                if run in text:
+                    offenders.append(f"{path.relative_to(REPO)}: {m.id}: {run!r}")
+    assert offenders == []
+
+
+@pytest.mark.parametrize("target", list(CALLS))
+def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
+    """A target that wrote its own words for one of them would fail the test above
+    or, bypassing the message, this one."""
+    assert set(CALLS) == set(targets.NAMES)  # a new target says how it calls the catalog
+    tree = REPO / "generated" / target
+    code = "\n".join(
+        p.read_text(encoding="utf-8")
+        for pattern in GENERATED[target]
+        for p in tree.glob(pattern)
+        if p.stem not in ("_messages", "messages")
+    )
+    missing = [
+        m.id
+        for m in catalog.messages()
+        if not re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
+    ]
+    assert missing == []
+
+
+def test_the_catalog_renders_each_message_alike_in_every_target() -> None:
+    """The rendered words, worked out from the catalog text by hand rules:
+    Python and Rust keep {name} (hex8 as :08x), C writes printf conversions."""
+    schema = load_schema(REPO / "schema" / "ob3d.yaml", "ob3d.yaml")
+    py = catalog.python_module(schema, "h")
+    c = catalog.c_header(schema, "h", {e.name: f"E_{e.name}" for e in schema.errors})
+    rs = catalog.rust_module(schema, "h", {e.name: e.name for e in schema.errors})
+    assert 'return "unknown-tag", f"tag 0x{value:08x} in record {record} is not defined by the schema (R17)"' in py
+    assert '"tag 0x%08lx in record %llu is not defined by the schema (R17)", (unsigned long)value' in c
+    assert 'format!("tag 0x{value:08x} in record {record} is not defined by the schema (R17)")' in rs
+    assert 'return "bad-pref", "a second PREF chunk (R4)"' in py  # {PREF_CHUNK} filled in from the schema
+    assert 'ob3d_fail(err, E_bad-pref, offset, path, "%s", "a second PREF chunk (R4)")' in c
+
+
+def test_docs_messages_md_is_made_from_the_catalog() -> None:
+    schema = load_schema(REPO / "schema" / "ob3d.yaml", "ob3d.yaml")
+    assert (REPO / "docs" / "messages.md").read_text(encoding="utf-8") == catalog.markdown(schema)
+
+
+def test_a_message_whose_params_and_text_disagree_is_refused(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    bad = tmp_path / "messages.yaml"
+    bad.write_text('messages:\n  x:\n    category: truncated\n    text: "{a} and {b}"\n    params: {a: count}\n')
+    monkeypatch.setattr(catalog, "CATALOG", bad)
+    catalog.messages.cache_clear()
+    try:
+        with pytest.raises(ValueError, match="the text names"):
+            catalog.messages()
+    finally:
+        catalog.messages.cache_clear()
