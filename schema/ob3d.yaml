@@ -726,6 +726,7 @@ reserved_tag_ranges:
   - name: xxxxxx_TagBase
     from: 0x000B0000
     to: 0xFFFFFFFF
+    revisions: true
     doc: >-
       (0x000B0000)-(0xFFFF0000): reserved for other program-specific tags
       or tags for new chunks added to this spec in the future. These

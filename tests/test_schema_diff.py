@@ -134,6 +134,24 @@ EDITS = {
         ],
         [("meaning", "/chunks/BACK/tags", "tags its description lists changed (R19)")],
     ),
+    "reserved range moved": (
+        [("    from: 0x000A0000\n    to: 0x000AFFFF", "    from: 0x000A0000\n    to: 0x000A7FFF")],
+        [("meaning", "/reserved_tag_ranges/SURF-X_TagBase", "reserved range moved")],
+    ),
+    "reserved range closed to revisions": (
+        [("    to: 0xFFFFFFFF\n    revisions: true\n", "    to: 0xFFFFFFFF\n")],
+        [("meaning", "/reserved_tag_ranges/xxxxxx_TagBase/revisions", "whether revisions may use it")],
+    ),
+    "tag base doc": (
+        [('VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags."}',
+          'VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags, one record per vertex."}')],
+        [("compatible", "/tag_bases/VERT_TagBase", "doc changed")],
+    ),
+    "history entry": (
+        [("format category; the io-error category joins the error table.",
+          "format category; the io-error category joins the error table of R25.")],
+        [("compatible", "/schema/history/1.32", "history entry changed")],
+    ),
 }
 
 
@@ -208,3 +226,31 @@ def test_a_narrower_tag_count_is_breaking(tmp_path: Path) -> None:
     path.write_text(text.replace(old, old.replace("ULONG", "UWORD"), 1))
     done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(path)], capture_output=True, text=True)
     assert done.stdout.startswith("breaking ") and "layout changed" in done.stdout, done.stdout
+
+
+def test_a_revision_adds_a_chunk_whose_tags_start_at_0x000B0000(tmp_path: Path) -> None:
+    """The source keeps 0x000B0000 and up for "tags for new chunks added to this
+    spec in the future" as well as for programs; the range says so
+    (revisions: true), so such a revision is an ordinary edit."""
+    base = "  TXTR_TagBase:"
+    text = TEXT.replace(base, '  NEWC_TagBase:          {value: 0x000B0000, doc: "Tags of a new chunk."}\n' + base, 1)
+    chunk = (
+        "  NEWC:\n    doc: \"a chunk a revision adds\"\n    layout: counted\n"
+        "    count: {name: NumNEWCs, type: ULONG}\n    record:\n      - {name: tags, type: tags, count_type: ULONG}\n"
+        "    tags: [NEWC_Size]\n"
+    )
+    text = text.replace("\n# Chunks, in the order the source lists them.\nchunks:\n", "\n# Chunks, in the order the source lists them.\nchunks:\n" + chunk, 1)
+    tag = (
+        "  NEWC_Size:\n    base: NEWC_TagBase\n    offset: 0\n    value: 0x000B0000\n"
+        '    doc: "a size"\n    fields:\n      - {name: size, type: ULONG}\n'
+    )
+    text = text.replace("\ntags:\n", "\ntags:\n" + tag, 1)
+    path = tmp_path / "revised.yaml"
+    path.write_text(text)
+    new = load_schema(path, "revised.yaml")
+    assert new.tag("NEWC_Size").value == 0x000B0000
+    changes = {(c.klass, c.path) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), new)}
+    assert ("compatible", "/chunks/NEWC") in changes and ("compatible", "/tags/NEWC_Size") in changes
+    # the SurF-X range stays closed to the base schema
+    closed = TEXT.replace("    offset: 31\n    value: 0x0008301F", "    offset: 31\n    value: 0x0008301F", 1)
+    assert "revisions: true" not in closed.split("SURF-X_TagBase")[1].split("xxxxxx_TagBase")[0]

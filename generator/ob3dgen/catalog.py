@@ -83,6 +83,19 @@ def _split(text: str) -> list[str | tuple[str]]:
     return [p for p in out if p != ""]
 
 
+def _braced(m: Message, schema: Schema) -> str:
+    """The body of a Python f-string or a Rust format string for ``m``: both
+    spell a parameter ``{name}`` (``{name:08x}`` for hex8), double literal
+    braces, and escape backslashes and double quotes alike."""
+    body = ""
+    for part in _split(m.filled(schema)):
+        if isinstance(part, tuple):
+            body += "{" + part[0] + (":08x" if dict(m.params)[part[0]] == "hex8" else "") + "}"
+        else:
+            body += part.replace("{", "{{").replace("}", "}}").replace("\\", "\\\\").replace('"', '\\"')
+    return body
+
+
 # ---------------------------------------------------------------- Python
 
 
@@ -100,13 +113,7 @@ def python_module(schema: Schema, header: str) -> str:
         varies = m.category == "varies"
         if varies:
             args = "category: str, " + args
-        body = ""
-        for part in _split(m.filled(schema)):
-            if isinstance(part, tuple):
-                kind = dict(m.params)[part[0]]
-                body += "{" + part[0] + (":08x" if kind == "hex8" else "") + "}"
-            else:
-                body += part.replace("{", "{{").replace("}", "}}").replace("\\", "\\\\").replace('"', '\\"')
+        body = _braced(m, schema)
         literal = f'f"{body}"' if m.params else f'"{body}"'
         lines += ["", "", f"def {m.ident}({args}) -> tuple[str, str]:"]
         if m.doc:
@@ -180,13 +187,7 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
     for m in messages():
         rtypes = {"count": "u64", "hex8": "u32", "text": "&str"}
         args = "".join(f", {p}: {rtypes[t]}" for p, t in m.params)
-        body = ""
-        for part in _split(m.filled(schema)):
-            if isinstance(part, tuple):
-                kind = dict(m.params)[part[0]]
-                body += "{" + part[0] + (":08x" if kind == "hex8" else "") + "}"
-            else:
-                body += part.replace("{", "{{").replace("}", "}}").replace("\\", "\\\\").replace('"', '\\"')
+        body = _braced(m, schema)
         text = f'format!("{body}")' if m.params else f'"{body}".into()'
         varies = m.category == "varies"
         cat_arg = "category: Category, " if varies else ""

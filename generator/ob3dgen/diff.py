@@ -240,9 +240,59 @@ def _errata(old: Schema, new: Schema, out: list[Change]) -> None:
             out.append(Change(COMPATIBLE, f"/errata/{rid}", "erratum text changed"))
 
 
+def _reserved(old: Schema, new: Schema, out: list[Change]) -> None:
+    """Reserved tag ranges decide who may define which values (R17): moving
+    one changes what an extension or a revision may do, not any bytes."""
+    orr = _by_name(old.reserved_ranges, lambda r: r.name or f"{r.start:#010x}")
+    nrr = _by_name(new.reserved_ranges, lambda r: r.name or f"{r.start:#010x}")
+    for name in sorted(orr.keys() | nrr.keys()):
+        p = f"/reserved_tag_ranges/{name}"
+        a, b = orr.get(name), nrr.get(name)
+        if a is None:
+            out.append(Change(MEANING, p, "reserved range added"))
+        elif b is None:
+            out.append(Change(MEANING, p, "reserved range removed"))
+        else:
+            if (a.start, a.end) != (b.start, b.end):
+                shown = f"{a.start:#010x}..{a.end:#010x}", f"{b.start:#010x}..{b.end:#010x}"
+                out.append(Change(MEANING, p, "reserved range moved", *shown))
+            if a.revisions != b.revisions:
+                what = "whether revisions may use it"
+                out.append(Change(MEANING, f"{p}/revisions", what, str(a.revisions), str(b.revisions)))
+            if a.doc != b.doc:
+                out.append(Change(COMPATIBLE, p, "doc changed"))
+
+
+def _bases(old: Schema, new: Schema, out: list[Change]) -> None:
+    ob, nb = _by_name(old.tag_bases, lambda b: b.name), _by_name(new.tag_bases, lambda b: b.name)
+    for name in sorted(ob.keys() | nb.keys()):
+        p = f"/tag_bases/{name}"
+        a, b = ob.get(name), nb.get(name)
+        if a is None:
+            out.append(Change(COMPATIBLE, p, "tag base added"))
+        elif b is None:
+            out.append(Change(COMPATIBLE, p, "tag base removed"))  # its tags' removal is reported with them
+        elif a.value != b.value:
+            out.append(Change(COMPATIBLE, p, "tag base value changed", f"{a.value:#010x}", f"{b.value:#010x}"))
+        elif a.doc != b.doc:
+            out.append(Change(COMPATIBLE, p, "doc changed"))
+
+
+def _history(old: Schema, new: Schema, out: list[Change]) -> None:
+    oh = {h.version: h for h in old.info.history}
+    for h in new.info.history:
+        if h.version not in oh:
+            out.append(Change(COMPATIBLE, f"/schema/history/{h.version}", "history entry added"))
+        elif oh[h.version] != h:
+            out.append(Change(COMPATIBLE, f"/schema/history/{h.version}", "history entry changed"))
+    for v in sorted(oh.keys() - {h.version for h in new.info.history}):
+        out.append(Change(COMPATIBLE, f"/schema/history/{v}", "history entry removed"))
+
+
 def diff(old: Schema, new: Schema) -> list[Change]:
     """Every difference between two schemas, classified."""
     out: list[Change] = []
-    for section in (_header, _variants, _kinds, _state, _tags, _chunks, _enums, _errors, _errata):
+    for section in (_header, _history, _variants, _kinds, _state, _tags, _bases, _reserved, _chunks, _enums, _errors,
+                    _errata):  # fmt: skip
         section(old, new, out)
     return out

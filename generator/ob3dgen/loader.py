@@ -484,7 +484,7 @@ class _Builder:
                     )
                 continue
             for r in ranges:
-                if r["from"] <= t["value"] <= r["to"]:
+                if r["from"] <= t["value"] <= r["to"] and not r.get("revisions"):
                     self.issue((*path, "value"), f"value {t['value']:#010x} lies in the reserved range {r['name']}")
 
     def pass_state_decl(self) -> None:
@@ -805,7 +805,8 @@ class _Builder:
             enums=tuple(self.enums.values()),
             tag_bases=tuple(self.bases.values()),
             reserved_ranges=tuple(
-                ValueRange(x["from"], x["to"], x["doc"], x["name"]) for x in r["reserved_tag_ranges"]
+                ValueRange(x["from"], x["to"], x["doc"], x["name"], bool(x.get("revisions")))
+                for x in r["reserved_tag_ranges"]
             ),
             chunks=tuple(self.chunks.values()),
             tags=tuple(sorted(self.tags.values(), key=lambda t: t.value)),

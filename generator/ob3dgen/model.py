@@ -157,6 +157,10 @@ class ValueRange:
     end: int
     doc: str
     name: str | None = None
+    # tag ranges: whether a revision of the base schema may define tags here
+    # (the source keeps 0x000B0000 and up for "tags for new chunks added to
+    # this spec in the future" as well as for programs)
+    revisions: bool = False
 
 
 @dataclass(frozen=True)

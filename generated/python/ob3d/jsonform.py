@@ -222,7 +222,7 @@ def _j_ob3d_cycle(t: Ob3dCycle) -> str:
 
 def _j_ob3d_interpolation(t: Ob3dInterpolation) -> str:
     return ('{"tag":"OB3D_Interpolation"'
-            + ',"status":' + str(t.status)
+            + ',"status":' + str(int(t.status))
             + "}")
 
 
@@ -252,7 +252,7 @@ def _j_vert_velocity(t: VertVelocity) -> str:
 
 def _j_spln_basis(t: SplnBasis) -> str:
     return ('{"tag":"SPLN_Basis"'
-            + ',"basisnum":' + str(t.basisnum)
+            + ',"basisnum":' + str(int(t.basisnum))
             + "}")
 
 
@@ -288,14 +288,14 @@ def _j_prim_points(t: PrimPoints) -> str:
 
 def _j_prim_poly_smoothing(t: PrimPolySmoothing) -> str:
     return ('{"tag":"PRIM_PolySmoothing"'
-            + ',"smoothing":' + str(t.smoothing)
+            + ',"smoothing":' + str(int(t.smoothing))
             + "}")
 
 
 def _j_prim_surf_basis(t: PrimSurfBasis) -> str:
     return ('{"tag":"PRIM_SurfBasis"'
-            + ',"ubasis":' + str(t.ubasis)
-            + ',"vbasis":' + str(t.vbasis)
+            + ',"ubasis":' + str(int(t.ubasis))
+            + ',"vbasis":' + str(int(t.vbasis))
             + "}")
 
 
@@ -351,7 +351,7 @@ def _j_prim_prism(t: PrimPrism) -> str:
 
 def _j_prim_surface_revolution(t: PrimSurfaceRevolution) -> str:
     return ('{"tag":"PRIM_SurfaceRevolution"'
-            + ',"axis":' + str(t.axis)
+            + ',"axis":' + str(int(t.axis))
             + ',"anglerev":' + json_float(t.anglerev)
             + "}")
 
@@ -426,7 +426,7 @@ def _j_prim_ri_torus(t: PrimRiTorus) -> str:
 
 def _j_hier_type(t: HierType) -> str:
     return ('{"tag":"HIER_Type"'
-            + ',"type":' + str(t.type)
+            + ',"type":' + str(int(t.type))
             + "}")
 
 
@@ -438,7 +438,7 @@ def _j_hier_custom_type_name(t: HierCustomTypeName) -> str:
 
 def _j_hier_hier_status(t: HierHierStatus) -> str:
     return ('{"tag":"HIER_HierStatus"'
-            + ',"status":' + str(t.status)
+            + ',"status":' + str(int(t.status))
             + "}")
 
 
@@ -451,7 +451,7 @@ def _j_hier_bounding_box(t: HierBoundingBox) -> str:
 
 def _j_hier_lamp_type(t: HierLampType) -> str:
     return ('{"tag":"HIER_LampType"'
-            + ',"lamptype":' + str(t.lamptype)
+            + ',"lamptype":' + str(int(t.lamptype))
             + "}")
 
 
@@ -611,7 +611,7 @@ def _j_disp_window_parms(t: DispWindowParms) -> str:
 
 def _j_disp_view_status(t: DispViewStatus) -> str:
     return ('{"tag":"DISP_ViewStatus"'
-            + ',"viewstatus":' + str(t.viewstatus)
+            + ',"viewstatus":' + str(int(t.viewstatus))
             + "}")
 
 
@@ -769,7 +769,7 @@ def _j_txtr_default(t: TxtrDefault) -> str:
 
 def _j_txtr_render_type(t: TxtrRenderType) -> str:
     return ('{"tag":"TXTR_RenderType"'
-            + ',"rendertype":' + str(t.rendertype)
+            + ',"rendertype":' + str(int(t.rendertype))
             + "}")
 
 
@@ -978,7 +978,7 @@ def _j_macr(c: MacrChunk) -> str:
 
 def _jr_sbas(t: SbasRecord) -> str:
     return ("{"
-            + '"basisnum":' + str(t.basisnum)
+            + '"basisnum":' + str(int(t.basisnum))
             + ',"step":' + str(t.step)
             + ',"Basis":' + "[" + ",".join([json_float(x) for x in t.basis]) + "]"
             + "}")

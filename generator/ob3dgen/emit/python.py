@@ -307,8 +307,10 @@ class PyCode:
                 return f'"[" + ",".join([json_float(x) for x in {a}]) + "]"'
             case ArrayPlan():
                 return f'"[" + ",".join(map(str, {a})) + "]"'
-            case ScalarPlan():
-                return f"str({a})"
+            case ScalarPlan(values=values):
+                # an enum or flags member is written as its number: str() of one
+                # names it on Python 3.10, which the codec supports
+                return f"str(int({a}))" if values is not None else f"str({a})"
 
     def json_in(self, f: Field, obj: str) -> str:
         """Expression parsing a model field from the JSON object ``obj``."""
