@@ -8,8 +8,9 @@ The revision: a new ATTR tag, a new enum value, a new chunk whose tag base
 is 0x000B0000 (the range the source keeps for new chunks), a breaking width
 change (PRIM_NURBOrder's orders from UWORD to ULONG) and a doc fix, with
 the version bump and history entry; then `ob3d generate`, the corpus
-regenerated, and the independent spec tables given the new tag, chunk and
-enum value.  Nothing else is edited: if `scripts/test.sh` needs another
+regenerated, and the independent tables given the new tag, chunk and enum
+value (conformance/spec_tables.py) and the new width (the one hand-made
+corpus case of conformance/handmade.py that spells those bytes).  Nothing else is edited: if `scripts/test.sh` needs another
 edit, the drill fails and says which test did.  It takes as long as the
 whole test suite (about 15 minutes here), so it is a documented command,
 not part of CI.
@@ -106,6 +107,10 @@ def revise(clone: Path) -> str:
     replace_once(tables, "\nCHUNKS = [\n", added + "\nCHUNKS = [\n")
     replace_once(tables, '    "DISP",\n]', '    "DISP",\n    "GLOW",\n]')
     replace_once(tables, '        "HT_CUSTOM": 6,\n', '        "HT_CUSTOM": 6,\n        "HT_PROXY": 7,\n')
+    # the hand-made corpus cases are typed from the spec's structs too: the
+    # width change changes the one that spells PRIM_NURBOrder's bytes
+    handmade = clone / "conformance" / "handmade.py"
+    replace_once(handmade, 'tag(T["PRIM_NURBOrder"], u16(3, 4))', 'tag(T["PRIM_NURBOrder"], u32(3, 4))')
     return version
 
 

@@ -20,7 +20,6 @@ SOURCES = [
     for path in [GEN / "emit" / f"{t.name}.py", *(GEN / "templates" / t.name).glob("*"), *(GEN / "runtime" / t.name).rglob("*")]  # noqa: E501
 ]
 CALLS = {"python": r"M\.{id}\(", "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)", "rust": r"messages::{id}(_text)?\("}
-GENERATED = {"python": ["ob3d/*.py"], "c": ["src/*.c"], "rust": ["src/*.rs"]}
 
 
 def literal_runs(text: str) -> list[str]:
@@ -45,15 +44,13 @@ def test_no_target_spells_a_cataloged_message() -> None:
 @pytest.mark.parametrize("target", list(CALLS))
 def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
     """A target that wrote its own words for one of them would fail the test above
-    or, bypassing the message, this one."""
+    or, bypassing the message, this one.  The calls are looked for in the
+    target's emitter, templates and runtime, since a schema may need only some
+    (OB3D has no parallel arrays)."""
     assert set(CALLS) == set(targets.NAMES)  # a new target says how it calls the catalog
-    tree = REPO / "generated" / target
-    code = "\n".join(
-        p.read_text(encoding="utf-8")
-        for pattern in GENERATED[target]
-        for p in tree.glob(pattern)
-        if p.stem not in ("_messages", "messages")
-    )
+    files = [GEN / "emit" / f"{target}.py", *(GEN / "templates" / target).glob("*")]
+    files += list((GEN / "runtime" / target).rglob("*"))
+    code = "\n".join(p.read_text(encoding="utf-8", errors="replace") for p in files if p.is_file())
     missing = [
         m.id
         for m in catalog.messages()

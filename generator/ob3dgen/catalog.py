@@ -10,6 +10,7 @@ rendered from the same catalog for the authors of third-party readers.
 
 from __future__ import annotations
 
+import keyword
 import re
 from dataclasses import dataclass
 from functools import cache
@@ -17,11 +18,13 @@ from functools import cache
 import yaml
 
 from .model import Schema
+from .naming import _C_KEYWORDS, _RUST_KEYWORDS
 from .paths import PACKAGE_DIR
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
 _TYPES = ("count", "hex8", "text")
+_KEYWORDS = frozenset(keyword.kwlist) | _C_KEYWORDS | _RUST_KEYWORDS
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,9 @@ def messages() -> tuple[Message, ...]:
         named = [p for p in _PARAM.findall(m["text"]) if p not in ("FORM_TYPE", "PREF_CHUNK")]
         if sorted(named) != sorted(declared) or any(t not in _TYPES for t in declared.values()):
             raise ValueError(f"messages.yaml: {mid}: the text names {named}, params declare {declared}")
+        clash = sorted(set(named) & _KEYWORDS)
+        if clash:  # a parameter is an argument name in every target's rendering
+            raise ValueError(f"messages.yaml: {mid}: {clash} is a keyword of a target language")
         out.append(Message(mid, m["category"], m["text"], tuple((p, declared[p]) for p in named), m.get("doc", "")))
     return tuple(out)
 
@@ -156,12 +162,19 @@ def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
         varies = m.category == "varies"
         cat_arg = "ob3d_error_category category, " if varies else ""
         cat_value = "category" if varies else error_const[m.category]
+        if m.category == "bad-model":  # a document's problem: at a field, no offset
+            head = f"static inline int ob3d_m_{m.ident}(ob3d_error *err, const char *field{args}) {{"
+            body = f"    return ob3d_fail_model(err, field, {call});"
+        else:
+            where = f"{cat_arg}uint64_t offset, const char *path"
+            head = f"static inline int ob3d_m_{m.ident}(ob3d_error *err, {where}{args}) {{"
+            body = f"    return ob3d_fail(err, {cat_value}, offset, path, {call});"
         out += [
             "",
             f"/* {m.id}: {m.doc or m.text} */" if m.doc else f"/* {m.id} */",
             f'#define OB3D_T_{m.ident.upper()} "{fmt}"',
-            f"static inline int ob3d_m_{m.ident}(ob3d_error *err, {cat_arg}uint64_t offset, const char *path{args}) {{",
-            f"    return ob3d_fail(err, {cat_value}, offset, path, {call});",
+            head,
+            body,
             "}",
         ]
     out += ["", "#endif"]
@@ -182,7 +195,7 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
         "#![allow(dead_code)]",
         "",
         "use crate::errors::Category;",
-        "use crate::runtime::{fail, Error};",
+        "use crate::runtime::{fail, Error, Problem};",
     ]
     for m in messages():
         rtypes = {"count": "u64", "hex8": "u32", "text": "&str"}
@@ -195,11 +208,21 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
         names = "".join(f", {p}" for p, _ in m.params)
         out += [""]
         out += [f"/// {m.id}: {m.doc}"] if m.doc else [f"/// {m.id}"]
+        if m.category == "bad-model":  # a document's problem: at a field, no offset
+            out += [
+                "#[cold]",
+                f"pub(crate) fn {m.ident}(field: &str{args}) -> Problem {{",
+                f"    Problem::new(field, {m.ident}_text({names[2:]}))",
+                "}",
+            ]
+        else:
+            out += [
+                "#[cold]",
+                f"pub(crate) fn {m.ident}<T>({cat_arg}pos: usize, path: &str{args}) -> Result<T, Error> {{",
+                f"    fail({cat_value}, pos, path, {m.ident}_text({names[2:]}))",
+                "}",
+            ]
         out += [
-            "#[cold]",
-            f"pub(crate) fn {m.ident}<T>({cat_arg}pos: usize, path: &str{args}) -> Result<T, Error> {{",
-            f"    fail({cat_value}, pos, path, {m.ident}_text({names[2:]}))",
-            "}",
             "",
             f"/// The words of {m.id}, for a caller that reports them otherwise.",
             f"pub(crate) fn {m.ident}_text({args[2:]}) -> String {{",
@@ -220,7 +243,8 @@ def markdown(schema: Schema) -> str:
         "Every codec of this toolkit reports a file it refuses as one line,",
         "`category at offset N: message (/schema/path)` ([ob3d-json.md](ob3d-json.md),",
         "[conformance.md](conformance.md)). The messages of the container, chunk and",
-        "record layer are declared once, in the catalog below, and rendered into each",
+        "record layer, and the document messages the codecs' layouts share, are",
+        "declared once, in the catalog below, and rendered into each",
         "target (Python `ob3d/_messages.py`, C `src/ob3d_messages.h`, Rust",
         "`src/messages.rs`), so they are the same in every codec by construction. A",
         "third-party reader that wants `--exact` agreement writes these words.",
@@ -240,7 +264,9 @@ def markdown(schema: Schema) -> str:
         rows.append(f"| `{m.id}` | `{m.category}` | `{m.filled(schema)}` | {params} |")
     rows += [
         "",
-        "Messages of the JSON reader, of PREF values and of the model (`bad-model`)",
-        "are not in the catalog yet; docs/ob3d-json.md gives the JSON reader's.",
+        "The `bad-model` messages above are a document's: the line is",
+        "`bad-model at /json/path: message`. The JSON reader's messages, PREF values'",
+        "and the remaining model messages are not in the catalog yet;",
+        "docs/ob3d-json.md gives the JSON reader's.",
     ]
     return "\n".join(rows) + "\n"

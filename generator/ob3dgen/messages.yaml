@@ -1,7 +1,9 @@
-# The message catalog: the words of every decode error line, declared once.
+# The message catalog: the words of every decode error line, and of the
+# document errors the generated code and the runtimes share, declared once.
 #
-# Each codec writes `category at offset N: message (/schema/path)`; the
-# cross-codec tests require the same line from every target.  The messages
+# Each codec writes `category at offset N: message (/schema/path)` for a file
+# and `bad-model at /json/path: message` for a document; the cross-codec
+# tests require the same line from every target.  The messages
 # below are rendered into each target (Python ob3d/_messages.py, C
 # src/ob3d_messages.h, Rust src/messages.rs) and into docs/messages.md, so
 # that no target retypes them and a third-party reader can match them.
@@ -95,3 +97,30 @@ messages:
     text: "{tag}: {variable} is unknown here (R18)"
     params: {tag: text, variable: text}
     doc: "A size read from record state that nothing in the record set (its category is the state variable's `missing`)."
+  # ------------------------------------------------------------ documents (bad-model, at a JSON path)
+  model-multiple:
+    category: bad-model
+    text: "length must be a multiple of {factor}"
+    params: {factor: count}
+    doc: "An array sized by `n * factor` whose length is not a multiple of the factor."
+  model-too-long:
+    category: bad-model
+    text: "too long for its {int_type} length"
+    params: {int_type: text}
+  model-parallel:
+    category: bad-model
+    text: "length must be {n} to match \"{first}\""
+    params: {n: count, first: text}
+    doc: "A later array of those one length sizes, whose length disagrees with the first's."
+  model-size-rule:
+    category: bad-model
+    text: "holds {have} elements where its size rule gives {want} (R18)"
+    params: {have: count, want: count}
+  model-no-newline:
+    category: bad-model
+    text: "text must end in a newline (R12)"
+    params: {}
+  model-too-many-lines:
+    category: bad-model
+    text: "too many lines"
+    params: {}

@@ -3043,7 +3043,7 @@ static int e_ob3d_name(ob3d_buf *b, const struct ob3d_ob3d_name *v, const ob3d_s
     (void)err;
     {
         uint64_t n = (uint64_t)v->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, v->name.bytes, v->name.len);
@@ -3121,7 +3121,7 @@ static int e_ob3d_script(ob3d_buf *b, const struct ob3d_ob3d_script *v, const ob
     (void)err;
     {
         uint64_t n = (uint64_t)v->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, v->name.bytes, v->name.len);
@@ -3180,7 +3180,7 @@ static int e_spln_nurb_knots(ob3d_buf *b, const struct ob3d_spln_nurb_knots *v, 
     (void)err;
     {
         uint64_t n = (uint64_t)v->knots_count;
-        if (n > 65535u) return ob3d_fail_model(err, "knots", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "knots", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     if (ob3d_wr_floats(b, s->float_, v->knots, v->knots_count, err, "knots") != 0) return -1;
@@ -3193,7 +3193,7 @@ static int e_spln_nurb_weights(ob3d_buf *b, const struct ob3d_spln_nurb_weights 
     (void)st;
     (void)err;
     if (!st->has_spln_numpts) return ob3d_fail_model(err, "weights", OB3D_T_STATE_UNKNOWN, "SPLN_NURBWeights", "spln_numpts");
-    if ((uint64_t)v->weights_count != (uint64_t)st->spln_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->spln_numpts));
+    if ((uint64_t)v->weights_count != (uint64_t)st->spln_numpts) return ob3d_m_model_size_rule(err, "weights", v->weights_count, (uint64_t)st->spln_numpts);
     if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
     return 0;
 }
@@ -3205,7 +3205,7 @@ static int e_prim_points(ob3d_buf *b, const struct ob3d_prim_points *v, const ob
     (void)err;
     {
         uint64_t n = (uint64_t)v->points_count;
-        if (n > 4294967295u) return ob3d_fail_model(err, "points", "too long for its ULONG length");
+        if (n > 4294967295u) return ob3d_m_model_too_long(err, "points", "ULONG");
         ob3d_buf_u32(b, (uint32_t)n);
         st->prim_numpts = (uint32_t)n;
         st->has_prim_numpts = 1;
@@ -3263,12 +3263,12 @@ static int e_prim_nurb_knots(ob3d_buf *b, const struct ob3d_prim_nurb_knots *v, 
     (void)err;
     {
         uint64_t n = (uint64_t)v->uknots_count;
-        if (n > 65535u) return ob3d_fail_model(err, "uknots", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "uknots", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     {
         uint64_t n = (uint64_t)v->vknots_count;
-        if (n > 65535u) return ob3d_fail_model(err, "vknots", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "vknots", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     if (ob3d_wr_floats(b, s->float_, v->uknots, v->uknots_count, err, "uknots") != 0) return -1;
@@ -3282,7 +3282,7 @@ static int e_prim_nurb_weights(ob3d_buf *b, const struct ob3d_prim_nurb_weights 
     (void)st;
     (void)err;
     if (!st->has_prim_numpts) return ob3d_fail_model(err, "weights", OB3D_T_STATE_UNKNOWN, "PRIM_NURBWeights", "prim_numpts");
-    if ((uint64_t)v->weights_count != (uint64_t)st->prim_numpts) return ob3d_fail_model(err, "weights", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->weights_count, (unsigned long)((uint64_t)st->prim_numpts));
+    if ((uint64_t)v->weights_count != (uint64_t)st->prim_numpts) return ob3d_m_model_size_rule(err, "weights", v->weights_count, (uint64_t)st->prim_numpts);
     if (ob3d_wr_floats(b, s->coorfloat, v->weights, v->weights_count, err, "weights") != 0) return -1;
     return 0;
 }
@@ -3426,7 +3426,7 @@ static int e_hier_custom_type_name(ob3d_buf *b, const struct ob3d_hier_custom_ty
     (void)err;
     {
         uint64_t n = (uint64_t)v->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, v->name.bytes, v->name.len);
@@ -3750,7 +3750,7 @@ static int e_attr_diffuse(ob3d_buf *b, const struct ob3d_attr_diffuse *v, const 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->diffuse_count != (uint64_t)st->cols) return ob3d_fail_model(err, "diffuse", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->diffuse_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->diffuse_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "diffuse", v->diffuse_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->diffuse, v->diffuse_count, err, "diffuse") != 0) return -1;
     return 0;
 }
@@ -3760,7 +3760,7 @@ static int e_attr_reflect(ob3d_buf *b, const struct ob3d_attr_reflect *v, const 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->reflect_count != (uint64_t)st->cols) return ob3d_fail_model(err, "reflect", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->reflect_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->reflect_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "reflect", v->reflect_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->reflect, v->reflect_count, err, "reflect") != 0) return -1;
     return 0;
 }
@@ -3770,7 +3770,7 @@ static int e_attr_transmit(ob3d_buf *b, const struct ob3d_attr_transmit *v, cons
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->transmit_count != (uint64_t)st->cols) return ob3d_fail_model(err, "transmit", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->transmit_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->transmit_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "transmit", v->transmit_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->transmit, v->transmit_count, err, "transmit") != 0) return -1;
     return 0;
 }
@@ -3780,7 +3780,7 @@ static int e_attr_ambient(ob3d_buf *b, const struct ob3d_attr_ambient *v, const 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->ambient_count != (uint64_t)st->cols) return ob3d_fail_model(err, "ambient", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->ambient_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->ambient_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "ambient", v->ambient_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->ambient, v->ambient_count, err, "ambient") != 0) return -1;
     return 0;
 }
@@ -3790,7 +3790,7 @@ static int e_attr_illumin(ob3d_buf *b, const struct ob3d_attr_illumin *v, const 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->illumin_count != (uint64_t)st->cols) return ob3d_fail_model(err, "illumin", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->illumin_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->illumin_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "illumin", v->illumin_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->illumin, v->illumin_count, err, "illumin") != 0) return -1;
     return 0;
 }
@@ -3809,7 +3809,7 @@ static int e_attr_index_refract(ob3d_buf *b, const struct ob3d_attr_index_refrac
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->indexref_count != (uint64_t)st->cols) return ob3d_fail_model(err, "indexref", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->indexref_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->indexref_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "indexref", v->indexref_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->float_, v->indexref, v->indexref_count, err, "indexref") != 0) return -1;
     return 0;
 }
@@ -3839,7 +3839,7 @@ static int e_attr_highlight_colour(ob3d_buf *b, const struct ob3d_attr_highlight
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->highlight_count != (uint64_t)st->cols) return ob3d_fail_model(err, "highlight", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->highlight_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->highlight_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "highlight", v->highlight_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->highlight, v->highlight_count, err, "highlight") != 0) return -1;
     return 0;
 }
@@ -3888,7 +3888,7 @@ static int e_attr_fog(ob3d_buf *b, const struct ob3d_attr_fog *v, const ob3d_set
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_fail_model(err, "col", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->col_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "col", v->col_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->col, v->col_count, err, "col") != 0) return -1;
     if (ob3d_wr_floats(b, s->float_, &v->mindist, 1, err, "mindist") != 0) return -1;
     return 0;
@@ -3899,7 +3899,7 @@ static int e_attr_depth_cue(ob3d_buf *b, const struct ob3d_attr_depth_cue *v, co
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_fail_model(err, "col", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->col_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->col_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "col", v->col_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->col, v->col_count, err, "col") != 0) return -1;
     if (ob3d_wr_floats(b, s->float_, &v->mindist, 1, err, "mindist") != 0) return -1;
     if (ob3d_wr_floats(b, s->float_, &v->maxdist, 1, err, "maxdist") != 0) return -1;
@@ -3911,7 +3911,7 @@ static int e_attr_environ_illumin(ob3d_buf *b, const struct ob3d_attr_environ_il
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->illum_count != (uint64_t)st->cols) return ob3d_fail_model(err, "illum", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->illum_count, (unsigned long)((uint64_t)st->cols));
+    if ((uint64_t)v->illum_count != (uint64_t)st->cols) return ob3d_m_model_size_rule(err, "illum", v->illum_count, (uint64_t)st->cols);
     if (ob3d_wr_floats(b, s->attfloat, v->illum, v->illum_count, err, "illum") != 0) return -1;
     return 0;
 }
@@ -3958,9 +3958,9 @@ static int e_txtr_bounding_box(ob3d_buf *b, const struct ob3d_txtr_bounding_box 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->low_count != (uint64_t)st->size) return ob3d_fail_model(err, "low", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->low_count, (unsigned long)((uint64_t)st->size));
+    if ((uint64_t)v->low_count != (uint64_t)st->size) return ob3d_m_model_size_rule(err, "low", v->low_count, (uint64_t)st->size);
     if (ob3d_wr_floats(b, s->coorfloat, v->low, v->low_count, err, "low") != 0) return -1;
-    if ((uint64_t)v->high_count != (uint64_t)st->size) return ob3d_fail_model(err, "high", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->high_count, (unsigned long)((uint64_t)st->size));
+    if ((uint64_t)v->high_count != (uint64_t)st->size) return ob3d_m_model_size_rule(err, "high", v->high_count, (uint64_t)st->size);
     if (ob3d_wr_floats(b, s->coorfloat, v->high, v->high_count, err, "high") != 0) return -1;
     return 0;
 }
@@ -3970,7 +3970,7 @@ static int e_txtr_center(ob3d_buf *b, const struct ob3d_txtr_center *v, const ob
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->cen_count != (uint64_t)st->size) return ob3d_fail_model(err, "cen", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->cen_count, (unsigned long)((uint64_t)st->size));
+    if ((uint64_t)v->cen_count != (uint64_t)st->size) return ob3d_m_model_size_rule(err, "cen", v->cen_count, (uint64_t)st->size);
     if (ob3d_wr_floats(b, s->coorfloat, v->cen, v->cen_count, err, "cen") != 0) return -1;
     return 0;
 }
@@ -3982,7 +3982,7 @@ static int e_txtr_bit_map(ob3d_buf *b, const struct ob3d_txtr_bit_map *v, const 
     (void)err;
     {
         uint64_t n = (uint64_t)v->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, v->name.bytes, v->name.len);
@@ -3995,7 +3995,7 @@ static int e_txtr_checker(ob3d_buf *b, const struct ob3d_txtr_checker *v, const 
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_fail_model(err, "scale", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->scale_count, (unsigned long)((uint64_t)st->size));
+    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_m_model_size_rule(err, "scale", v->scale_count, (uint64_t)st->size);
     if (ob3d_wr_floats(b, s->coorfloat, v->scale, v->scale_count, err, "scale") != 0) return -1;
     {
         uint32_t k;
@@ -4009,7 +4009,7 @@ static int e_txtr_gradient(ob3d_buf *b, const struct ob3d_txtr_gradient *v, cons
     (void)s;
     (void)st;
     (void)err;
-    if ((uint64_t)v->att_count != (uint64_t)st->size * 2) return ob3d_fail_model(err, "att", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->att_count, (unsigned long)((uint64_t)st->size * 2));
+    if ((uint64_t)v->att_count != (uint64_t)st->size * 2) return ob3d_m_model_size_rule(err, "att", v->att_count, (uint64_t)st->size * 2);
     {
         uint32_t k;
         for (k = 0; k < v->att_count; k++) ob3d_buf_u32(b, (uint32_t)v->att[k]);
@@ -4023,7 +4023,7 @@ static int e_txtr_brick(ob3d_buf *b, const struct ob3d_txtr_brick *v, const ob3d
     (void)st;
     (void)err;
     if (ob3d_wr_floats(b, s->coorfloat, &v->mortscale, 1, err, "mortscale") != 0) return -1;
-    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_fail_model(err, "scale", "holds %lu elements where its size rule gives %lu (R18)", (unsigned long)v->scale_count, (unsigned long)((uint64_t)st->size));
+    if ((uint64_t)v->scale_count != (uint64_t)st->size) return ob3d_m_model_size_rule(err, "scale", v->scale_count, (uint64_t)st->size);
     if (ob3d_wr_floats(b, s->coorfloat, v->scale, v->scale_count, err, "scale") != 0) return -1;
     {
         uint32_t k;
@@ -4597,13 +4597,13 @@ static int ec_pref(ob3d_buf *b, const ob3d_pref_chunk *c, const ob3d_settings *s
     (void)s;
     {
         int64_t lines = ob3d_line_count(&c->prefs);
-        if (lines < 0) return ob3d_fail_model(err, "Prefs", "text must end in a newline (R12)");
-        if (lines > 65535) return ob3d_fail_model(err, "Prefs", "too many lines");
+        if (lines < 0) return ob3d_m_model_no_newline(err, "Prefs");
+        if (lines > 65535) return ob3d_m_model_too_many_lines(err, "Prefs");
         ob3d_buf_u16(b, (uint16_t)lines);
     }
     {
         uint64_t n = (uint64_t)c->prefs.len;
-        if (n > 4294967295u) return ob3d_fail_model(err, "Prefs", "too long for its ULONG length");
+        if (n > 4294967295u) return ob3d_m_model_too_long(err, "Prefs", "ULONG");
         ob3d_buf_u32(b, (uint32_t)n);
     }
     ob3d_buf_put(b, c->prefs.bytes, c->prefs.len);
@@ -4618,19 +4618,19 @@ static int er_macr(ob3d_buf *b, const ob3d_macr_record *rec, const ob3d_settings
     (void)err;
     {
         uint64_t n = (uint64_t)rec->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, rec->name.bytes, rec->name.len);
     {
         uint64_t n = (uint64_t)rec->macro.len;
-        if (n > 4294967295u) return ob3d_fail_model(err, "Macro", "too long for its ULONG length");
+        if (n > 4294967295u) return ob3d_m_model_too_long(err, "Macro", "ULONG");
         ob3d_buf_u32(b, (uint32_t)n);
     }
     {
         int64_t lines = ob3d_line_count(&rec->macro);
-        if (lines < 0) return ob3d_fail_model(err, "Macro", "text must end in a newline (R12)");
-        if (lines > 65535) return ob3d_fail_model(err, "Macro", "too many lines");
+        if (lines < 0) return ob3d_m_model_no_newline(err, "Macro");
+        if (lines > 65535) return ob3d_m_model_too_many_lines(err, "Macro");
         ob3d_buf_u16(b, (uint16_t)lines);
     }
     ob3d_buf_put(b, rec->macro.bytes, rec->macro.len);
@@ -4685,9 +4685,9 @@ static int er_trgb(ob3d_buf *b, const ob3d_trgb_record *rec, const ob3d_settings
     (void)err;
     {
         uint64_t n = (uint64_t)rec->to_rgb_count;
-        if (n % 3u != 0) return ob3d_fail_model(err, "ToRGB", "length must be a multiple of 3");
+        if (n % 3u != 0) return ob3d_m_model_multiple(err, "ToRGB", 3u);
         n /= 3u;
-        if (n > 65535u) return ob3d_fail_model(err, "ToRGB", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "ToRGB", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     if (ob3d_wr_floats(b, s->float_, rec->to_rgb, rec->to_rgb_count, err, "ToRGB") != 0) return -1;
@@ -4774,7 +4774,7 @@ static int er_spln(ob3d_buf *b, const ob3d_spln_record *rec, const ob3d_settings
     (void)err;
     {
         uint64_t n = (uint64_t)rec->points_count;
-        if (n > 4294967295u) return ob3d_fail_model(err, "points", "too long for its ULONG length");
+        if (n > 4294967295u) return ob3d_m_model_too_long(err, "points", "ULONG");
         ob3d_buf_u32(b, (uint32_t)n);
         st->spln_numpts = (uint32_t)n;
         st->has_spln_numpts = 1;
@@ -4893,7 +4893,7 @@ static int er_txtr(ob3d_buf *b, const ob3d_txtr_record *rec, const ob3d_settings
     (void)err;
     {
         uint64_t n = (uint64_t)rec->name.len;
-        if (n > 65535u) return ob3d_fail_model(err, "name", "too long for its UWORD length");
+        if (n > 65535u) return ob3d_m_model_too_long(err, "name", "UWORD");
         ob3d_buf_u16(b, (uint16_t)n);
     }
     ob3d_buf_put(b, rec->name.bytes, rec->name.len);

@@ -114,4 +114,40 @@ static inline int ob3d_m_state_unknown(ob3d_error *err, ob3d_error_category cate
     return ob3d_fail(err, category, offset, path, "%s: %s is unknown here (R18)", tag, variable);
 }
 
+/* model-multiple: An array sized by `n * factor` whose length is not a multiple of the factor. */
+#define OB3D_T_MODEL_MULTIPLE "length must be a multiple of %llu"
+static inline int ob3d_m_model_multiple(ob3d_error *err, const char *field, uint64_t factor) {
+    return ob3d_fail_model(err, field, "length must be a multiple of %llu", (unsigned long long)factor);
+}
+
+/* model-too-long */
+#define OB3D_T_MODEL_TOO_LONG "too long for its %s length"
+static inline int ob3d_m_model_too_long(ob3d_error *err, const char *field, const char *int_type) {
+    return ob3d_fail_model(err, field, "too long for its %s length", int_type);
+}
+
+/* model-parallel: A later array of those one length sizes, whose length disagrees with the first's. */
+#define OB3D_T_MODEL_PARALLEL "length must be %llu to match \"%s\""
+static inline int ob3d_m_model_parallel(ob3d_error *err, const char *field, uint64_t n, const char *first) {
+    return ob3d_fail_model(err, field, "length must be %llu to match \"%s\"", (unsigned long long)n, first);
+}
+
+/* model-size-rule */
+#define OB3D_T_MODEL_SIZE_RULE "holds %llu elements where its size rule gives %llu (R18)"
+static inline int ob3d_m_model_size_rule(ob3d_error *err, const char *field, uint64_t have, uint64_t want) {
+    return ob3d_fail_model(err, field, "holds %llu elements where its size rule gives %llu (R18)", (unsigned long long)have, (unsigned long long)want);
+}
+
+/* model-no-newline */
+#define OB3D_T_MODEL_NO_NEWLINE "text must end in a newline (R12)"
+static inline int ob3d_m_model_no_newline(ob3d_error *err, const char *field) {
+    return ob3d_fail_model(err, field, "%s", "text must end in a newline (R12)");
+}
+
+/* model-too-many-lines */
+#define OB3D_T_MODEL_TOO_MANY_LINES "too many lines"
+static inline int ob3d_m_model_too_many_lines(ob3d_error *err, const char *field) {
+    return ob3d_fail_model(err, field, "%s", "too many lines");
+}
+
 #endif

@@ -80,3 +80,29 @@ def lines_count(declared: int, lines: int) -> tuple[str, str]:
 def state_unknown(category: str, tag: str, variable: str) -> tuple[str, str]:
     """A size read from record state that nothing in the record set (its category is the state variable's `missing`)."""
     return category, f"{tag}: {variable} is unknown here (R18)"
+
+
+def model_multiple(factor: int) -> tuple[str, str]:
+    """An array sized by `n * factor` whose length is not a multiple of the factor."""
+    return "bad-model", f"length must be a multiple of {factor}"
+
+
+def model_too_long(int_type: str) -> tuple[str, str]:
+    return "bad-model", f"too long for its {int_type} length"
+
+
+def model_parallel(n: int, first: str) -> tuple[str, str]:
+    """A later array of those one length sizes, whose length disagrees with the first's."""
+    return "bad-model", f"length must be {n} to match \"{first}\""
+
+
+def model_size_rule(have: int, want: int) -> tuple[str, str]:
+    return "bad-model", f"holds {have} elements where its size rule gives {want} (R18)"
+
+
+def model_no_newline() -> tuple[str, str]:
+    return "bad-model", "text must end in a newline (R12)"
+
+
+def model_too_many_lines() -> tuple[str, str]:
+    return "bad-model", "too many lines"

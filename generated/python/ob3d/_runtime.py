@@ -534,7 +534,7 @@ def need_len(values: Sequence[object], n: int, field: str) -> None:
     if type(values) is str or not isinstance(values, (list, tuple)):
         raise ModelProblem(f"a list is needed, not {type(values).__name__}", field)
     if len(values) != n:
-        raise ModelProblem(f"holds {len(values)} elements where its size rule gives {n} (R18)", field)
+        raise ModelProblem(M.model_size_rule(len(values), n)[1], field)
 
 
 def need_text_len(text: str, n: int, field: str) -> None:
@@ -543,7 +543,7 @@ def need_text_len(text: str, n: int, field: str) -> None:
     if type(text) is not str:
         raise ModelProblem("text must be a string", field)
     if len(text) != n:
-        raise ModelProblem(f"holds {len(text)} elements where its size rule gives {n} (R18)", field)
+        raise ModelProblem(M.model_size_rule(len(text), n)[1], field)
 
 
 def line_count(text: str, field: str) -> int:
@@ -551,7 +551,7 @@ def line_count(text: str, field: str) -> int:
     if type(text) is not str:
         raise ModelProblem("text must be a string", field)
     if text and not text.endswith("\n"):
-        raise ModelProblem("text must end in a newline (R12)", field)
+        raise ModelProblem(M.model_no_newline()[1], field)
     return text.count("\n")
 
 
@@ -673,7 +673,7 @@ def json_list(token: object, field: str = "", fixed: int = 0) -> list[object]:
     if not isinstance(token, list):
         raise ModelProblem("expected a list", field)
     if fixed and len(token) != fixed:
-        raise ModelProblem(f"holds {len(token)} elements where its size rule gives {fixed} (R18)", field)
+        raise ModelProblem(M.model_size_rule(len(token), fixed)[1], field)
     return token
 
 

@@ -272,7 +272,7 @@ def _e_ob3d_name(out: bytearray, t: Ob3dName, s: Settings, st: _State) -> None:
     out += b'\x00\x00\x00\x00'
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -360,7 +360,7 @@ def _e_ob3d_script(out: bytearray, t: Ob3dScript, s: Settings, st: _State) -> No
     out += b'\x00\x00\x00\x08'
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -429,7 +429,7 @@ def _e_spln_nurb_knots(out: bytearray, t: SplnNurbKnots, s: Settings, st: _State
     out += b'\x00\x02\x00\x03'
     v_num = len(t.knots)
     if v_num > 65535:
-        raise ModelProblem('too long for its UWORD length', 'knots')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "knots")
     put_int(out, v_num, 2, False, 'num')
     s.float.write_n(out, t.knots, 'knots')
 
@@ -468,7 +468,7 @@ def _e_prim_points(out: bytearray, t: PrimPoints, s: Settings, st: _State) -> No
     out += b'\x00\x03\x00\x00'
     v_numpts = len(t.points)
     if v_numpts > 4294967295:
-        raise ModelProblem('too long for its ULONG length', 'points')
+        raise ModelProblem(M.model_too_long("ULONG")[1], "points")
     put_int(out, v_numpts, 4, False, 'numpts')
     st.prim_numpts = v_numpts
     put_ints(out, t.points, 4, False, 'points')
@@ -537,11 +537,11 @@ def _e_prim_nurb_knots(out: bytearray, t: PrimNurbKnots, s: Settings, st: _State
     out += b'\x00\x03\x10\x03'
     v_unum = len(t.uknots)
     if v_unum > 65535:
-        raise ModelProblem('too long for its UWORD length', 'uknots')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "uknots")
     put_int(out, v_unum, 2, False, 'unum')
     v_vnum = len(t.vknots)
     if v_vnum > 65535:
-        raise ModelProblem('too long for its UWORD length', 'vknots')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "vknots")
     put_int(out, v_vnum, 2, False, 'vnum')
     s.float.write_n(out, t.uknots, 'uknots')
     s.float.write_n(out, t.vknots, 'vknots')
@@ -769,7 +769,7 @@ def _e_hier_custom_type_name(out: bytearray, t: HierCustomTypeName, s: Settings,
     out += b'\x00\x04\x00\x01'
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
 
@@ -1460,7 +1460,7 @@ def _e_txtr_bit_map(out: bytearray, t: TxtrBitMap, s: Settings, st: _State) -> N
     out += b'\x00\t\x00\x05'
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     put_int(out, t.channel, 2, False, 'channel')
@@ -1822,10 +1822,13 @@ def _d_pref(r: Reader, s: Settings) -> PrefChunk:
 
 def _e_pref(out: bytearray, c: PrefChunk, s: Settings) -> None:
     t = c
-    put_int(out, line_count(t.prefs, 'Prefs'), 2, False, 'preflines')
+    v_preflines = line_count(t.prefs, "Prefs")
+    if v_preflines > 65535:
+        raise ModelProblem(M.model_too_many_lines()[1], "Prefs")
+    put_int(out, v_preflines, 2, False, 'preflines')
     v_prefsize = len(t.prefs)
     if v_prefsize > 4294967295:
-        raise ModelProblem('too long for its ULONG length', 'Prefs')
+        raise ModelProblem(M.model_too_long("ULONG")[1], "Prefs")
     put_int(out, v_prefsize, 4, False, 'prefsize')
     out += latin1(t.prefs, 'Prefs')
 
@@ -1855,14 +1858,17 @@ def _er_macr(out: bytearray, t: MacrRecord, s: Settings) -> None:
         raise ModelProblem(f"a {type(t).__name__} where a MacrRecord belongs")
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     v_macsize = len(t.macro)
     if v_macsize > 4294967295:
-        raise ModelProblem('too long for its ULONG length', 'Macro')
+        raise ModelProblem(M.model_too_long("ULONG")[1], "Macro")
     put_int(out, v_macsize, 4, False, 'macsize')
-    put_int(out, line_count(t.macro, 'Macro'), 2, False, 'maclines')
+    v_maclines = line_count(t.macro, "Macro")
+    if v_maclines > 65535:
+        raise ModelProblem(M.model_too_many_lines()[1], "Macro")
+    put_int(out, v_maclines, 2, False, 'maclines')
     out += latin1(t.macro, 'Macro')
 
 
@@ -1937,9 +1943,9 @@ def _er_trgb(out: bytearray, t: TrgbRecord, s: Settings) -> None:
         raise ModelProblem(f"a {type(t).__name__} where a TrgbRecord belongs")
     v_num_colours, rem = divmod(len(t.to_rgb), 3)
     if rem:
-        raise ModelProblem('length must be a multiple of 3', 'ToRGB')
+        raise ModelProblem(M.model_multiple(3)[1], "ToRGB")
     if v_num_colours > 65535:
-        raise ModelProblem('too long for its UWORD length', 'ToRGB')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "ToRGB")
     put_int(out, v_num_colours, 2, False, 'NumColours')
     s.float.write_n(out, t.to_rgb, 'ToRGB')
 
@@ -2052,7 +2058,7 @@ def _er_spln(out: bytearray, t: SplnRecord, s: Settings) -> None:
         raise ModelProblem(f"a {type(t).__name__} where a SplnRecord belongs")
     v_numpts = len(t.points)
     if v_numpts > 4294967295:
-        raise ModelProblem('too long for its ULONG length', 'points')
+        raise ModelProblem(M.model_too_long("ULONG")[1], "points")
     put_int(out, v_numpts, 4, False, 'numpts')
     st.spln_numpts = v_numpts
     put_ints(out, t.points, 4, False, 'points')
@@ -2196,7 +2202,7 @@ def _er_txtr(out: bytearray, t: TxtrRecord, s: Settings) -> None:
         raise ModelProblem(f"a {type(t).__name__} where a TxtrRecord belongs")
     v_namelen = len(t.name)
     if v_namelen > 65535:
-        raise ModelProblem('too long for its UWORD length', 'name')
+        raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
     _e_tags(out, t.tags, s, st, 4)

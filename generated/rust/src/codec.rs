@@ -1555,8 +1555,7 @@ pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
 
 fn e_ob3d_name(out: &mut Vec<u8>, t: &Ob3dName, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_namelen = t.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&t.name.0);
     Ok(())
@@ -1605,8 +1604,7 @@ fn e_ob3d_texture(out: &mut Vec<u8>, t: &Ob3dTexture, _s: &Settings, _st: &mut S
 
 fn e_ob3d_script(out: &mut Vec<u8>, t: &Ob3dScript, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_namelen = t.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&t.name.0);
     Ok(())
@@ -1639,7 +1637,7 @@ fn e_spln_trim_surf(out: &mut Vec<u8>, t: &SplnTrimSurf, _s: &Settings, _st: &mu
 
 fn e_spln_nurb_knots(out: &mut Vec<u8>, t: &SplnNurbKnots, s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_num = t.knots.len();
-    let v_num = u16::try_from(n_num).map_err(|_| Problem::new("knots", "too long for its UWORD length".into()))?;
+    let v_num = u16::try_from(n_num).map_err(|_| messages::model_too_long("knots", "UWORD"))?;
     out.extend_from_slice(&v_num.to_be_bytes());
     write_floats(out, s.float, &t.knots, "knots")?;
     Ok(())
@@ -1651,10 +1649,7 @@ fn e_spln_nurb_weights(out: &mut Vec<u8>, t: &SplnNurbWeights, s: &Settings, st:
         None => return Err(Problem::new("weights", messages::state_unknown_text("SPLN_NURBWeights", "spln_numpts"))),
     };
     if t.weights.len() as u64 != c_spln_numpts {
-        return Err(Problem::new(
-            "weights",
-            format!("holds {} elements where its size rule gives {} (R18)", t.weights.len(), c_spln_numpts),
-        ));
+        return Err(messages::model_size_rule("weights", t.weights.len() as u64, c_spln_numpts));
     }
     write_floats(out, s.coorfloat, &t.weights, "weights")?;
     Ok(())
@@ -1662,8 +1657,7 @@ fn e_spln_nurb_weights(out: &mut Vec<u8>, t: &SplnNurbWeights, s: &Settings, st:
 
 fn e_prim_points(out: &mut Vec<u8>, t: &PrimPoints, _s: &Settings, st: &mut State) -> Result<(), Problem> {
     let n_numpts = t.points.len();
-    let v_numpts =
-        u32::try_from(n_numpts).map_err(|_| Problem::new("points", "too long for its ULONG length".into()))?;
+    let v_numpts = u32::try_from(n_numpts).map_err(|_| messages::model_too_long("points", "ULONG"))?;
     out.extend_from_slice(&v_numpts.to_be_bytes());
     st.prim_numpts = Some(v_numpts);
     for v in &t.points {
@@ -1702,10 +1696,10 @@ fn e_prim_contours(out: &mut Vec<u8>, t: &PrimContours, _s: &Settings, _st: &mut
 
 fn e_prim_nurb_knots(out: &mut Vec<u8>, t: &PrimNurbKnots, s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_unum = t.uknots.len();
-    let v_unum = u16::try_from(n_unum).map_err(|_| Problem::new("uknots", "too long for its UWORD length".into()))?;
+    let v_unum = u16::try_from(n_unum).map_err(|_| messages::model_too_long("uknots", "UWORD"))?;
     out.extend_from_slice(&v_unum.to_be_bytes());
     let n_vnum = t.vknots.len();
-    let v_vnum = u16::try_from(n_vnum).map_err(|_| Problem::new("vknots", "too long for its UWORD length".into()))?;
+    let v_vnum = u16::try_from(n_vnum).map_err(|_| messages::model_too_long("vknots", "UWORD"))?;
     out.extend_from_slice(&v_vnum.to_be_bytes());
     write_floats(out, s.float, &t.uknots, "uknots")?;
     write_floats(out, s.float, &t.vknots, "vknots")?;
@@ -1718,10 +1712,7 @@ fn e_prim_nurb_weights(out: &mut Vec<u8>, t: &PrimNurbWeights, s: &Settings, st:
         None => return Err(Problem::new("weights", messages::state_unknown_text("PRIM_NURBWeights", "prim_numpts"))),
     };
     if t.weights.len() as u64 != c_prim_numpts {
-        return Err(Problem::new(
-            "weights",
-            format!("holds {} elements where its size rule gives {} (R18)", t.weights.len(), c_prim_numpts),
-        ));
+        return Err(messages::model_size_rule("weights", t.weights.len() as u64, c_prim_numpts));
     }
     write_floats(out, s.coorfloat, &t.weights, "weights")?;
     Ok(())
@@ -1828,8 +1819,7 @@ fn e_hier_custom_type_name(
     _st: &mut State,
 ) -> Result<(), Problem> {
     let n_namelen = t.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&t.name.0);
     Ok(())
@@ -2049,10 +2039,7 @@ fn e_attr_colour_size(out: &mut Vec<u8>, t: &AttrColourSize, _s: &Settings, st: 
 fn e_attr_diffuse(out: &mut Vec<u8>, t: &AttrDiffuse, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.diffuse.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "diffuse",
-            format!("holds {} elements where its size rule gives {} (R18)", t.diffuse.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("diffuse", t.diffuse.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.diffuse, "diffuse")?;
     Ok(())
@@ -2061,10 +2048,7 @@ fn e_attr_diffuse(out: &mut Vec<u8>, t: &AttrDiffuse, s: &Settings, st: &mut Sta
 fn e_attr_reflect(out: &mut Vec<u8>, t: &AttrReflect, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.reflect.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "reflect",
-            format!("holds {} elements where its size rule gives {} (R18)", t.reflect.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("reflect", t.reflect.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.reflect, "reflect")?;
     Ok(())
@@ -2073,10 +2057,7 @@ fn e_attr_reflect(out: &mut Vec<u8>, t: &AttrReflect, s: &Settings, st: &mut Sta
 fn e_attr_transmit(out: &mut Vec<u8>, t: &AttrTransmit, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.transmit.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "transmit",
-            format!("holds {} elements where its size rule gives {} (R18)", t.transmit.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("transmit", t.transmit.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.transmit, "transmit")?;
     Ok(())
@@ -2085,10 +2066,7 @@ fn e_attr_transmit(out: &mut Vec<u8>, t: &AttrTransmit, s: &Settings, st: &mut S
 fn e_attr_ambient(out: &mut Vec<u8>, t: &AttrAmbient, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.ambient.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "ambient",
-            format!("holds {} elements where its size rule gives {} (R18)", t.ambient.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("ambient", t.ambient.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.ambient, "ambient")?;
     Ok(())
@@ -2097,10 +2075,7 @@ fn e_attr_ambient(out: &mut Vec<u8>, t: &AttrAmbient, s: &Settings, st: &mut Sta
 fn e_attr_illumin(out: &mut Vec<u8>, t: &AttrIllumin, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.illumin.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "illumin",
-            format!("holds {} elements where its size rule gives {} (R18)", t.illumin.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("illumin", t.illumin.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.illumin, "illumin")?;
     Ok(())
@@ -2114,10 +2089,7 @@ fn e_attr_opacity(out: &mut Vec<u8>, t: &AttrOpacity, s: &Settings, _st: &mut St
 fn e_attr_index_refract(out: &mut Vec<u8>, t: &AttrIndexRefract, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.indexref.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "indexref",
-            format!("holds {} elements where its size rule gives {} (R18)", t.indexref.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("indexref", t.indexref.len() as u64, c_cols));
     }
     write_floats(out, s.float, &t.indexref, "indexref")?;
     Ok(())
@@ -2153,10 +2125,7 @@ fn e_attr_highlight_colour(
 ) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.highlight.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "highlight",
-            format!("holds {} elements where its size rule gives {} (R18)", t.highlight.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("highlight", t.highlight.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.highlight, "highlight")?;
     Ok(())
@@ -2198,10 +2167,7 @@ fn e_attr_area_light(out: &mut Vec<u8>, t: &AttrAreaLight, _s: &Settings, _st: &
 fn e_attr_fog(out: &mut Vec<u8>, t: &AttrFog, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.col.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "col",
-            format!("holds {} elements where its size rule gives {} (R18)", t.col.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("col", t.col.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.col, "col")?;
     write_floats(out, s.float, std::slice::from_ref(&t.mindist), "mindist")?;
@@ -2211,10 +2177,7 @@ fn e_attr_fog(out: &mut Vec<u8>, t: &AttrFog, s: &Settings, st: &mut State) -> R
 fn e_attr_depth_cue(out: &mut Vec<u8>, t: &AttrDepthCue, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.col.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "col",
-            format!("holds {} elements where its size rule gives {} (R18)", t.col.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("col", t.col.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.col, "col")?;
     write_floats(out, s.float, std::slice::from_ref(&t.mindist), "mindist")?;
@@ -2230,10 +2193,7 @@ fn e_attr_environ_illumin(
 ) -> Result<(), Problem> {
     let c_cols = u64::from(st.cols);
     if t.illum.len() as u64 != c_cols {
-        return Err(Problem::new(
-            "illum",
-            format!("holds {} elements where its size rule gives {} (R18)", t.illum.len(), c_cols),
-        ));
+        return Err(messages::model_size_rule("illum", t.illum.len() as u64, c_cols));
     }
     write_floats(out, s.attfloat, &t.illum, "illum")?;
     Ok(())
@@ -2268,18 +2228,12 @@ fn e_txtr_space(out: &mut Vec<u8>, t: &TxtrSpace, _s: &Settings, st: &mut State)
 fn e_txtr_bounding_box(out: &mut Vec<u8>, t: &TxtrBoundingBox, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_size = u64::from(st.size);
     if t.low.len() as u64 != c_size {
-        return Err(Problem::new(
-            "low",
-            format!("holds {} elements where its size rule gives {} (R18)", t.low.len(), c_size),
-        ));
+        return Err(messages::model_size_rule("low", t.low.len() as u64, c_size));
     }
     write_floats(out, s.coorfloat, &t.low, "low")?;
     let c_size = u64::from(st.size);
     if t.high.len() as u64 != c_size {
-        return Err(Problem::new(
-            "high",
-            format!("holds {} elements where its size rule gives {} (R18)", t.high.len(), c_size),
-        ));
+        return Err(messages::model_size_rule("high", t.high.len() as u64, c_size));
     }
     write_floats(out, s.coorfloat, &t.high, "high")?;
     Ok(())
@@ -2288,10 +2242,7 @@ fn e_txtr_bounding_box(out: &mut Vec<u8>, t: &TxtrBoundingBox, s: &Settings, st:
 fn e_txtr_center(out: &mut Vec<u8>, t: &TxtrCenter, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_size = u64::from(st.size);
     if t.cen.len() as u64 != c_size {
-        return Err(Problem::new(
-            "cen",
-            format!("holds {} elements where its size rule gives {} (R18)", t.cen.len(), c_size),
-        ));
+        return Err(messages::model_size_rule("cen", t.cen.len() as u64, c_size));
     }
     write_floats(out, s.coorfloat, &t.cen, "cen")?;
     Ok(())
@@ -2299,8 +2250,7 @@ fn e_txtr_center(out: &mut Vec<u8>, t: &TxtrCenter, s: &Settings, st: &mut State
 
 fn e_txtr_bit_map(out: &mut Vec<u8>, t: &TxtrBitMap, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_namelen = t.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&t.name.0);
     out.extend_from_slice(&t.channel.to_be_bytes());
@@ -2310,10 +2260,7 @@ fn e_txtr_bit_map(out: &mut Vec<u8>, t: &TxtrBitMap, _s: &Settings, _st: &mut St
 fn e_txtr_checker(out: &mut Vec<u8>, t: &TxtrChecker, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_size = u64::from(st.size);
     if t.scale.len() as u64 != c_size {
-        return Err(Problem::new(
-            "scale",
-            format!("holds {} elements where its size rule gives {} (R18)", t.scale.len(), c_size),
-        ));
+        return Err(messages::model_size_rule("scale", t.scale.len() as u64, c_size));
     }
     write_floats(out, s.coorfloat, &t.scale, "scale")?;
     for v in &t.att {
@@ -2325,10 +2272,7 @@ fn e_txtr_checker(out: &mut Vec<u8>, t: &TxtrChecker, s: &Settings, st: &mut Sta
 fn e_txtr_gradient(out: &mut Vec<u8>, t: &TxtrGradient, _s: &Settings, st: &mut State) -> Result<(), Problem> {
     let c_size = u64::from(st.size);
     if t.att.len() as u64 != c_size * 2 {
-        return Err(Problem::new(
-            "att",
-            format!("holds {} elements where its size rule gives {} (R18)", t.att.len(), c_size * 2),
-        ));
+        return Err(messages::model_size_rule("att", t.att.len() as u64, c_size * 2));
     }
     for v in &t.att {
         out.extend_from_slice(&v.to_be_bytes());
@@ -2340,10 +2284,7 @@ fn e_txtr_brick(out: &mut Vec<u8>, t: &TxtrBrick, s: &Settings, st: &mut State) 
     write_floats(out, s.coorfloat, std::slice::from_ref(&t.mortscale), "mortscale")?;
     let c_size = u64::from(st.size);
     if t.scale.len() as u64 != c_size {
-        return Err(Problem::new(
-            "scale",
-            format!("holds {} elements where its size rule gives {} (R18)", t.scale.len(), c_size),
-        ));
+        return Err(messages::model_size_rule("scale", t.scale.len() as u64, c_size));
     }
     write_floats(out, s.coorfloat, &t.scale, "scale")?;
     for v in &t.attindex {
@@ -2490,12 +2431,10 @@ fn e_tags(out: &mut Vec<u8>, tags: &[Tag], s: &Settings, st: &mut State, count_s
 // ------------------------------------------------------------------ chunk encoders
 
 fn ec_pref(out: &mut Vec<u8>, c: &PrefChunk, _s: &Settings) -> Result<(), Problem> {
-    let lines =
-        u16::try_from(line_count(&c.prefs, "Prefs")?).map_err(|_| Problem::new("Prefs", "too many lines".into()))?;
+    let lines = u16::try_from(line_count(&c.prefs, "Prefs")?).map_err(|_| messages::model_too_many_lines("Prefs"))?;
     out.extend_from_slice(&lines.to_be_bytes());
     let n_prefsize = c.prefs.0.len();
-    let v_prefsize =
-        u32::try_from(n_prefsize).map_err(|_| Problem::new("Prefs", "too long for its ULONG length".into()))?;
+    let v_prefsize = u32::try_from(n_prefsize).map_err(|_| messages::model_too_long("Prefs", "ULONG"))?;
     out.extend_from_slice(&v_prefsize.to_be_bytes());
     out.extend_from_slice(&c.prefs.0);
     Ok(())
@@ -2503,16 +2442,14 @@ fn ec_pref(out: &mut Vec<u8>, c: &PrefChunk, _s: &Settings) -> Result<(), Proble
 
 fn er_macr(out: &mut Vec<u8>, rec: &MacrRecord, _s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_namelen = rec.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&rec.name.0);
     let n_macsize = rec.macro_.0.len();
-    let v_macsize =
-        u32::try_from(n_macsize).map_err(|_| Problem::new("Macro", "too long for its ULONG length".into()))?;
+    let v_macsize = u32::try_from(n_macsize).map_err(|_| messages::model_too_long("Macro", "ULONG"))?;
     out.extend_from_slice(&v_macsize.to_be_bytes());
     let lines =
-        u16::try_from(line_count(&rec.macro_, "Macro")?).map_err(|_| Problem::new("Macro", "too many lines".into()))?;
+        u16::try_from(line_count(&rec.macro_, "Macro")?).map_err(|_| messages::model_too_many_lines("Macro"))?;
     out.extend_from_slice(&lines.to_be_bytes());
     out.extend_from_slice(&rec.macro_.0);
     Ok(())
@@ -2544,11 +2481,10 @@ fn ec_sbas(out: &mut Vec<u8>, c: &SbasChunk, s: &Settings) -> Result<(), Problem
 fn er_trgb(out: &mut Vec<u8>, rec: &TrgbRecord, s: &Settings, _st: &mut State) -> Result<(), Problem> {
     let n_num_colours = rec.to_rgb.len();
     if n_num_colours % 3 != 0 {
-        return Err(Problem::new("ToRGB", "length must be a multiple of 3".into()));
+        return Err(messages::model_multiple("ToRGB", 3));
     }
     let n_num_colours = n_num_colours / 3;
-    let v_num_colours =
-        u16::try_from(n_num_colours).map_err(|_| Problem::new("ToRGB", "too long for its UWORD length".into()))?;
+    let v_num_colours = u16::try_from(n_num_colours).map_err(|_| messages::model_too_long("ToRGB", "UWORD"))?;
     out.extend_from_slice(&v_num_colours.to_be_bytes());
     write_floats(out, s.float, &rec.to_rgb, "ToRGB")?;
     Ok(())
@@ -2593,8 +2529,7 @@ fn ec_edge(out: &mut Vec<u8>, c: &EdgeChunk, s: &Settings) -> Result<(), Problem
 
 fn er_spln(out: &mut Vec<u8>, rec: &SplnRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let n_numpts = rec.points.len();
-    let v_numpts =
-        u32::try_from(n_numpts).map_err(|_| Problem::new("points", "too long for its ULONG length".into()))?;
+    let v_numpts = u32::try_from(n_numpts).map_err(|_| messages::model_too_long("points", "ULONG"))?;
     out.extend_from_slice(&v_numpts.to_be_bytes());
     st.spln_numpts = Some(v_numpts);
     for v in &rec.points {
@@ -2653,8 +2588,7 @@ fn ec_attr(out: &mut Vec<u8>, c: &AttrChunk, s: &Settings) -> Result<(), Problem
 
 fn er_txtr(out: &mut Vec<u8>, rec: &TxtrRecord, s: &Settings, st: &mut State) -> Result<(), Problem> {
     let n_namelen = rec.name.0.len();
-    let v_namelen =
-        u16::try_from(n_namelen).map_err(|_| Problem::new("name", "too long for its UWORD length".into()))?;
+    let v_namelen = u16::try_from(n_namelen).map_err(|_| messages::model_too_long("name", "UWORD"))?;
     out.extend_from_slice(&v_namelen.to_be_bytes());
     out.extend_from_slice(&rec.name.0);
     e_tags(out, &rec.tags, s, st, 4)?;

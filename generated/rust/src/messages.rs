@@ -6,7 +6,7 @@
 #![allow(dead_code)]
 
 use crate::errors::Category;
-use crate::runtime::{fail, Error};
+use crate::runtime::{fail, Error, Problem};
 
 /// form-short: The input is shorter than the 12 bytes of a FORM header.
 #[cold]
@@ -210,4 +210,70 @@ pub(crate) fn state_unknown<T>(
 /// The words of state-unknown, for a caller that reports them otherwise.
 pub(crate) fn state_unknown_text(tag: &str, variable: &str) -> String {
     format!("{tag}: {variable} is unknown here (R18)")
+}
+
+/// model-multiple: An array sized by `n * factor` whose length is not a multiple of the factor.
+#[cold]
+pub(crate) fn model_multiple(field: &str, factor: u64) -> Problem {
+    Problem::new(field, model_multiple_text(factor))
+}
+
+/// The words of model-multiple, for a caller that reports them otherwise.
+pub(crate) fn model_multiple_text(factor: u64) -> String {
+    format!("length must be a multiple of {factor}")
+}
+
+/// model-too-long
+#[cold]
+pub(crate) fn model_too_long(field: &str, int_type: &str) -> Problem {
+    Problem::new(field, model_too_long_text(int_type))
+}
+
+/// The words of model-too-long, for a caller that reports them otherwise.
+pub(crate) fn model_too_long_text(int_type: &str) -> String {
+    format!("too long for its {int_type} length")
+}
+
+/// model-parallel: A later array of those one length sizes, whose length disagrees with the first's.
+#[cold]
+pub(crate) fn model_parallel(field: &str, n: u64, first: &str) -> Problem {
+    Problem::new(field, model_parallel_text(n, first))
+}
+
+/// The words of model-parallel, for a caller that reports them otherwise.
+pub(crate) fn model_parallel_text(n: u64, first: &str) -> String {
+    format!("length must be {n} to match \"{first}\"")
+}
+
+/// model-size-rule
+#[cold]
+pub(crate) fn model_size_rule(field: &str, have: u64, want: u64) -> Problem {
+    Problem::new(field, model_size_rule_text(have, want))
+}
+
+/// The words of model-size-rule, for a caller that reports them otherwise.
+pub(crate) fn model_size_rule_text(have: u64, want: u64) -> String {
+    format!("holds {have} elements where its size rule gives {want} (R18)")
+}
+
+/// model-no-newline
+#[cold]
+pub(crate) fn model_no_newline(field: &str) -> Problem {
+    Problem::new(field, model_no_newline_text())
+}
+
+/// The words of model-no-newline, for a caller that reports them otherwise.
+pub(crate) fn model_no_newline_text() -> String {
+    "text must end in a newline (R12)".into()
+}
+
+/// model-too-many-lines
+#[cold]
+pub(crate) fn model_too_many_lines(field: &str) -> Problem {
+    Problem::new(field, model_too_many_lines_text())
+}
+
+/// The words of model-too-many-lines, for a caller that reports them otherwise.
+pub(crate) fn model_too_many_lines_text() -> String {
+    "too many lines".into()
 }

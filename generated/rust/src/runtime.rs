@@ -741,7 +741,7 @@ pub(crate) fn write_floats(out: &mut Vec<u8>, enc: Encoding, values: &[Float], f
 /// R12 on encode: the text's line count; a problem when it does not end in a newline.
 pub(crate) fn line_count(text: &Latin1, field: &str) -> Result<u64, Problem> {
     if text.0.last().is_some_and(|&b| b != b'\n') {
-        return Err(Problem::new(field, "text must end in a newline (R12)".into()));
+        return Err(messages::model_no_newline(field));
     }
     Ok(text.0.iter().filter(|&&b| b == b'\n').count() as u64)
 }
@@ -1113,9 +1113,7 @@ pub(crate) fn json_text(v: &Json, field: &str) -> Result<Latin1, Problem> {
 pub(crate) fn json_list<'j>(v: &'j Json, fixed: Option<usize>, field: &str) -> Result<&'j [Json], Problem> {
     match v {
         Json::Array(items) => match fixed {
-            Some(n) if items.len() != n => {
-                Err(Problem::new(field, format!("holds {} elements where its size rule gives {n} (R18)", items.len())))
-            }
+            Some(n) if items.len() != n => Err(messages::model_size_rule(field, items.len() as u64, n as u64)),
             _ => Ok(items),
         },
         _ => Err(Problem::new(field, "expected a list".into())),

@@ -258,22 +258,13 @@ class CCode:
                 out.append("{")
                 out.append(f"    uint64_t n = (uint64_t){self._count_of(arr, obj)};")
                 if p.factor != 1:
-                    out.append(
-                        f"    if (n % {p.factor}u != 0) return ob3d_fail_model(err, {akey}, "
-                        f'"length must be a multiple of {p.factor}");'
-                    )
+                    out.append(f"    if (n % {p.factor}u != 0) return ob3d_m_model_multiple(err, {akey}, {p.factor}u);")
                     out.append(f"    n /= {p.factor}u;")
-                out.append(
-                    f"    if (n > {t.max_value}u) return ob3d_fail_model(err, {akey}, "
-                    f'"too long for its {t.name} length");'
-                )
+                out.append(f'    if (n > {t.max_value}u) return ob3d_m_model_too_long(err, {akey}, "{t.name}");')
                 for g, k in p.others:
                     want = "n" if k == 1 else f"n * {k}u"
                     out.append(f"    if ((uint64_t){self._count_of(g, obj)} != {want}) {{")
-                    out.append(
-                        f'        return ob3d_fail_model(err, "{g.name}", '
-                        f'"length must be %llu to match \\"{arr.name}\\"", (unsigned long long)({want}));'
-                    )
+                    out.append(f'        return ob3d_m_model_parallel(err, "{g.name}", {want}, "{arr.name}");')
                     out.append("    }")
                 out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})n);")
                 for sname in f.sets_state:
@@ -287,13 +278,8 @@ class CCode:
                 tn = self.naming.field(text.name)
                 out.append("{")
                 out.append(f"    int64_t lines = ob3d_line_count(&{obj}->{tn});")
-                out.append(
-                    f'    if (lines < 0) return ob3d_fail_model(err, "{text.name}", '
-                    '"text must end in a newline (R12)");'
-                )
-                out.append(
-                    f'    if (lines > {t.max_value}) return ob3d_fail_model(err, "{text.name}", "too many lines");'
-                )
+                out.append(f'    if (lines < 0) return ob3d_m_model_no_newline(err, "{text.name}");')
+                out.append(f'    if (lines > {t.max_value}) return ob3d_m_model_too_many_lines(err, "{text.name}");')
                 out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})lines);")
                 out.append("}")
                 return out
@@ -314,9 +300,7 @@ class CCode:
                     expr = f"{p.size.n}u"
                 if expr:
                     out.append(
-                        f"if ((uint64_t){have} != {expr}) return ob3d_fail_model(err, {key}, "
-                        f'"holds %lu elements where its size rule gives %lu (R18)", '
-                        f"(unsigned long){have}, (unsigned long)({expr}));"
+                        f"if ((uint64_t){have} != {expr}) return ob3d_m_model_size_rule(err, {key}, {have}, {expr});"
                     )
                 if isinstance(p, TextPlan):
                     out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")

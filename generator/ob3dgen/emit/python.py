@@ -256,20 +256,23 @@ class PyCode:
                 else:
                     out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {p.factor})")
                     out.append("if rem:")
-                    out.append(f"    raise ModelProblem('length must be a multiple of {p.factor}', {arr.name!r})")
+                    out.append(f"    raise ModelProblem(M.model_multiple({p.factor})[1], {pystr(arr.name)})")
                 # the array is what the model holds, so it is what the message names (as in every codec)
                 out.append(f"if {v} > {t.max_value}:")
-                out.append(f"    raise ModelProblem('too long for its {t.name} length', {arr.name!r})")
+                out.append(f"    raise ModelProblem(M.model_too_long({pystr(t.name)})[1], {pystr(arr.name)})")
                 for g, k in p.others:
                     want = v if k == 1 else f"{v} * {k}"
                     out.append(f"if len(t.{self.attr(g)}) != {want}:")
-                    message = f"f'length must be {{{want}}} to match \"{arr.name}\"'"
-                    out.append(f"    raise ModelProblem({message}, {g.name!r})")
+                    message = f"M.model_parallel({want}, {pystr(arr.name)})[1]"
+                    out.append(f"    raise ModelProblem({message}, {pystr(g.name)})")
                 out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
                 value = v
             case LineCountPlan(type=t, text=text):
-                count = f"line_count(t.{self.attr(text)}, {text.name!r})"
-                out.append(f"put_int(out, {count}, {t.size}, {t.signed}, {name})")
+                v = self.var(f)
+                out.append(f"{v} = line_count(t.{self.attr(text)}, {pystr(text.name)})")
+                out.append(f"if {v} > {t.max_value}:")
+                out.append(f"    raise ModelProblem(M.model_too_many_lines()[1], {pystr(text.name)})")
+                out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
             case ScalarPlan(elem=IntType() as t):
                 out.append(f"put_int(out, t.{self.attr(f)}, {t.size}, {t.signed}, {name})")
                 value = f"t.{self.attr(f)}"

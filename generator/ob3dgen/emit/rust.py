@@ -317,25 +317,22 @@ class RustCode:
                 out.append(f"let n_{name} = {self._len_of(arr, obj)};")
                 if p.factor != 1:
                     out.append(f"if n_{name} % {p.factor} != 0 {{")
-                    out.append(
-                        f'    return Err(Problem::new({akey}, "length must be a multiple of {p.factor}".into()));'
-                    )
+                    out.append(f"    return Err(messages::model_multiple({akey}, {p.factor}));")
                     out.append("}")
                     out.append(f"let n_{name} = n_{name} / {p.factor};")
                 out.append(f"let v_{name} = {self.rtype(t)}::try_from(n_{name})")
-                out.append(f'    .map_err(|_| Problem::new({akey}, "too long for its {t.name} length".into()))?;')
+                out.append(f'    .map_err(|_| messages::model_too_long({akey}, "{t.name}"))?;')
                 for g, k in p.others:
                     want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
                     out.append(f"if {self._len_of(g, obj)} != {want} {{")
-                    message = f'format!("length must be {{}} to match \\"{arr.name}\\"", {want})'
-                    out.append(f'    return Err(Problem::new("{g.name}", {message}));')
+                    out.append(f'    return Err(messages::model_parallel("{g.name}", {want} as u64, "{arr.name}"));')
                     out.append("}")
                 out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
                 return out + self._set_state(f, f"v_{name}", t)
             case LineCountPlan(type=t, text=text):
                 tn = self.naming.field(text.name)
                 out.append(f'let lines = {self.rtype(t)}::try_from(line_count(&{obj}.{tn}, "{text.name}")?)')
-                out.append(f'    .map_err(|_| Problem::new("{text.name}", "too many lines".into()))?;')
+                out.append(f'    .map_err(|_| messages::model_too_many_lines("{text.name}"))?;')
                 out.append("out.extend_from_slice(&lines.to_be_bytes());")
                 return out
             case ScalarPlan(elem=IntType() as t, values=values):
@@ -354,10 +351,7 @@ class RustCode:
                     expr = f"{p.size.n}u64"  # a fixed array's length is its type; a text's is not
                 if expr:
                     out.append(f"if {have} as u64 != {expr} {{")
-                    out.append(
-                        f'    return Err(Problem::new({key}, format!("holds {{}} elements where its size rule '
-                        f'gives {{}} (R18)", {have}, {expr})));'
-                    )
+                    out.append(f"    return Err(messages::model_size_rule({key}, {have} as u64, {expr}));")
                     out.append("}")
                 if isinstance(p, TextPlan):
                     out.append(f"out.extend_from_slice(&{obj}.{name}.0);")

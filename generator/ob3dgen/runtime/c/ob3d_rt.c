@@ -1231,8 +1231,7 @@ int ob3d_json_to_text(const ob3d_json *v, ob3d_text *out, ob3d_error *err, const
 int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const char *field) {
     if (v == NULL || v->type != OB3D_JSON_ARRAY) return ob3d_fail_model(err, field, "expected a list");
     if (fixed != 0 && v->n != fixed) {
-        return ob3d_fail_model(err, field, "holds %lu elements where its size rule gives %lu (R18)",
-                               (unsigned long)v->n, (unsigned long)fixed);
+        return ob3d_m_model_size_rule(err, field, v->n, fixed);
     }
     return 0;
 }
