@@ -438,3 +438,10 @@ def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path)
             out = subprocess.run(argv, capture_output=True, text=True, check=False)
             assert out.returncode == 0, out.stderr
             assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib + 8, (name, out.stdout, mib)
+
+
+def test_a_text_of_more_lines_than_its_count_holds_is_too_many_lines_alike(codecs: Codecs) -> None:
+    """Python wrote an integer overflow at the line count, which OB3D-JSON does
+    not hold; C and Rust said "too many lines" at the text (messages.yaml)."""
+    doc = {"format": "OB3D-JSON/1", "chunks": [{"id": "PREF", "Prefs": "A=1\n" * 65536}]}  # preflines is a UWORD
+    assert encode_answer(codecs, json.dumps(doc).encode()) == "bad-model at /chunks/0/Prefs: too many lines"
