@@ -504,6 +504,7 @@ class _Builder:
     def pass_fields(self) -> None:
         for name, t in self.raw["tags"].items():
             path: Path_ = ("tags", name)
+            self.json_keys_free(t["fields"], (*path, "fields"), ("tag", "extension"), "a tag object")
             fields = self.fields(t["fields"], (*path, "fields"), allow_tags=False)
             base = self.bases[t["base"]]
             ext = self.ext_of_tag.get(name)
@@ -521,6 +522,8 @@ class _Builder:
             )
         for name, c in self.raw["chunks"].items():
             path = ("chunks", name)
+            if c["layout"] == "single":  # its fields stand in the chunk object itself
+                self.json_keys_free(c["record"], (*path, "record"), ("id", "raw"), "a chunk object")
             fields = self.fields(c["record"], (*path, "record"), allow_tags=True)
             count_type = None
             if c["layout"] == "counted":
@@ -556,6 +559,13 @@ class _Builder:
                 rules,
                 tuple(c.get("errata", ())),
             )
+
+    def json_keys_free(self, raw: list[dict[str, Any]], path: Path_, taken: tuple[str, ...], where: str) -> None:
+        """A model field is a key of its OB3D-JSON object, beside the keys the
+        format itself puts there (docs/ob3d-json.md): they must not meet."""
+        for i, f in enumerate(raw):
+            if isinstance(f.get("name"), str) and f["name"] in taken:
+                self.issue((*path, i, "name"), f"{f['name']!r} is a key OB3D-JSON already uses in {where}")
 
     def fields(self, raw: list[dict[str, Any]], path: Path_, allow_tags: bool) -> tuple[Field, ...]:
         """Check one field list and build its fields (structural lengths resolved)."""
