@@ -143,9 +143,12 @@ class PythonNaming:
         'type'
         >>> PythonNaming().field("from")
         'from_'
+        >>> PythonNaming().field("self")
+        'self_'
         """
         ident = snake(name)
-        return ident + "_" if keyword.iskeyword(ident) else ident
+        # a keyword, or the name every generated method's first parameter has
+        return ident + "_" if keyword.iskeyword(ident) or ident == "self" else ident
 
     def enum_class(self, name: str, kind: str) -> str:
         return value_type(name, kind)
