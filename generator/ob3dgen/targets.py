@@ -74,10 +74,11 @@ def build_c(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
 
 def build_rust(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
     """The crate and its CLI (release); with ``tests``, its tests, examples and
-    doctests too.  ``strict`` denies warnings, as -Werror does for C."""
+    doctests too, and then ``strict`` denies warnings as -Werror does for C
+    (a plain build of a new schema's crate should not fail on a lint)."""
     _need("cargo")
     where = ["--manifest-path", str(src / "Cargo.toml"), "--target-dir", str(out)]
-    env = {**os.environ, "RUSTFLAGS": "-D warnings"} if strict else None
+    env = {**os.environ, "RUSTFLAGS": "-D warnings"} if strict and tests else None
     _run(["cargo", "build", "--quiet", "--release", *where, "--bin", "ob3d-rs"], env)
     if tests:
         _run(["cargo", "test", "--quiet", "--release", *where, "--all-targets"], env)
