@@ -507,8 +507,9 @@ def parser() -> argparse.ArgumentParser:
 
     bd = sub.add_parser("build", help="build the codecs of a tree ob3d generate --out wrote (the targets that need it)")
     bd.add_argument("dir", help="the tree (one folder per target); programs go to DIR/build/<target>")
-    bd.add_argument("--no-werror", action="store_true", help="do not treat C warnings as errors")
-    bd.add_argument("--test", action="store_true", help="also build and run the tree's own unit tests and examples")
+    bd.add_argument("--test", action="store_true",
+                    help="also build and run the tree's own unit tests and examples, warnings as errors")
+    bd.add_argument("--no-werror", action="store_true", help="with --test: do not treat warnings as errors")
     bd.set_defaults(func=cmd_build)
 
     sw = sub.add_parser("sweep", help="systematic differential sweeps over every codec (docs/fuzzing.md)")

@@ -62,10 +62,12 @@ def _need(tool: str) -> None:
 
 
 def build_c(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
-    """The library and its CLI; with ``tests``, the tree's unit tests, run by ctest."""
+    """The library and its CLI; with ``tests``, the tree's unit tests, run by
+    ctest, and then ``strict`` makes warnings errors (a plain build of a new
+    schema's library should not fail on a warning)."""
     _need("cmake")
     flags = ["-DCMAKE_BUILD_TYPE=Release", f"-DOB3D_BUILD_TESTS={'ON' if tests else 'OFF'}",
-             f"-DOB3D_WERROR={'ON' if strict else 'OFF'}"]  # fmt: skip
+             f"-DOB3D_WERROR={'ON' if strict and tests else 'OFF'}"]  # fmt: skip
     _run(["cmake", "-S", str(src), "-B", str(out), *flags])
     _run(["cmake", "--build", str(out)])
     if tests:
