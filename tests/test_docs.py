@@ -196,7 +196,7 @@ def test_in_a_real_browser(site: Path) -> None:
 
 def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
     """docs/ob3d-json.md lists every chunk's and tag's keys; they are made from
-    the schema, so a revision that forgets `ob3d docs --json-keys` fails here."""
+    the schema, so a revision that forgets `ob3d generate` (which rewrites them) fails here."""
     from ob3dgen.jsonkeys import BEGIN, END, tables
 
     text = (REPO / "docs" / "ob3d-json.md").read_text()

@@ -254,7 +254,7 @@ def markdown(schema: Schema) -> str:
         "other bytes as `\\xNN`, cut to 32 bytes with `...`). The category *varies* is",
         "the state variable's `missing` category in the schema.",
         "",
-        f"Rendered for {schema.info.name} {schema.info.version}.",
+        f"The texts below are {schema.info.name}'s, with its form type and PREF chunk filled in.",
         "",
         "| id | category | message | parameters |",
         "|---|---|---|---|",

@@ -170,6 +170,21 @@ def cmd_tags(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- generate
 
 
+def _checkout_docs(schema: Schema) -> dict[Path, str]:
+    """The checkout's docs that hold text made from the schema: the key tables
+    of docs/ob3d-json.md and docs/messages.md, by path, as they should read."""
+    from .catalog import markdown
+    from .jsonkeys import rewritten
+
+    docs = REPO_ROOT / "docs"
+    out: dict[Path, str] = {}
+    if (docs / "ob3d-json.md").is_file():
+        out[docs / "ob3d-json.md"] = rewritten(docs / "ob3d-json.md", schema)
+    if (docs / "messages.md").is_file():
+        out[docs / "messages.md"] = markdown(schema)
+    return out
+
+
 def cmd_generate(args: argparse.Namespace) -> int:
     from . import generate
 
@@ -190,19 +205,28 @@ def cmd_generate(args: argparse.Namespace) -> int:
     targets = [e for e in generate.emitters() if not args.target or e.name in args.target]
     files = generate.render(schema, targets)
     out = Path(args.out)
+    docs = _checkout_docs(schema) if out.resolve() == GENERATED_DIR.resolve() and not args.target else {}
     if args.check:
         drift = generate.check(files, out)
         for d in drift:
             print(d, file=sys.stderr)
-        if drift:
-            print(f"generated/ is out of date: {len(drift)} file(s); run `ob3d generate`", file=sys.stderr)
+        stale_docs = [p for p, text in docs.items() if p.read_text(encoding="utf-8") != text]
+        for p in stale_docs:
+            print(f"stale: {p.relative_to(REPO_ROOT)}", file=sys.stderr)
+        if drift or stale_docs:
+            print(f"generated/ is out of date: {len(drift) + len(stale_docs)} file(s); run `ob3d generate`",
+                  file=sys.stderr)  # fmt: skip
             return 1
         print(f"generated/ is up to date: {len(files)} files from {display_name(schema_path)}")
         return 0
     changed = generate.write(files, out)
+    for p, text in docs.items():  # the docs' tables made from the schema, in step with the code
+        if p.read_text(encoding="utf-8") != text:
+            p.write_text(text, encoding="utf-8")
+            changed.append(p.relative_to(REPO_ROOT))
     for rel in changed:
         print(f"wrote {rel}")
-    print(f"{len(changed)} of {len(files)} files changed")
+    print(f"{len(changed)} of {len(files) + len(docs)} files changed")
     if args.extension:
         from .site.build import build
 

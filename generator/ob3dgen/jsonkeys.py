@@ -57,6 +57,14 @@ def tables(schema: Schema) -> str:
     return "\n".join(out)
 
 
+def rewritten(doc: Path, schema: Schema) -> str:
+    """The text of ``doc`` with the schema's tables between its markers."""
+    text = doc.read_text(encoding="utf-8")
+    head, _, rest = text.partition(BEGIN)
+    _, _, tail = rest.partition(END)
+    return head + tables(schema) + tail
+
+
 def rewrite(doc: Path, schema: Schema) -> bool:
     """Put the schema's tables between the markers of ``doc``; whether it changed."""
     text = doc.read_text(encoding="utf-8")
