@@ -10,8 +10,10 @@ change (PRIM_NURBOrder's orders from UWORD to ULONG) and a doc fix, with
 the version bump and history entry; then `ob3d generate`, the corpus
 regenerated, and the independent tables given the new tag, chunk and enum
 value (conformance/spec_tables.py) and the new width (the one hand-made
-corpus case of conformance/handmade.py that spells those bytes).  Nothing else is edited: if `scripts/test.sh` needs another
-edit, the drill fails and says which test did.  It takes as long as the
+corpus case of conformance/handmade.py that spells those bytes), with a
+hand-made case for the new tags, and the example reader's list of gaps.
+Nothing else is edited: if `scripts/test.sh` needs another edit, the drill
+fails and says which test did.  It takes as long as the
 whole test suite (about 15 minutes here), so it is a documented command,
 not part of CI.
 """
@@ -43,15 +45,25 @@ def revise(clone: Path) -> str:
     old_version = re.search(r'^  version: "([0-9.]+)"', text, re.M)
     assert old_version is not None
     major, minor = old_version.group(1).split(".")
-    version = f"{major}.{int(minor) + 1}"
-    # version bump and history (oldest first)
+    level = int(minor) + 1
+    version = f"{major}.{level}"  # the version is revision.errata_level
+    # version bump, errata level, the erratum that brings the additions, history (oldest first)
     replace_once(schema, f'  version: "{old_version.group(1)}"', f'  version: "{version}"')
+    replace_once(schema, f"  errata_level: {minor}\n", f"  errata_level: {level}\n")
+    replace_once(
+        schema,
+        "\n# Enumerations (one value each)",
+        f"  R{level}:\n    title: The drill's additions\n    impact: wire\n"
+        '    source: "none: a rehearsal of a revision (scripts/revision_drill.py)"\n'
+        "    reading: >-\n      ATTR_Glow, HT_PROXY, the GLOW chunk at 0x000B0000, ULONG NURB orders.\n"
+        "\n# Enumerations (one value each)",
+    )
     replace_once(
         schema,
         "\nexpressions:\n",
         f'    - version: "{version}"\n      date: "2026-12-31"\n      summary: >-\n'
         "        Drill: ATTR_Glow, HT_PROXY, the GLOW chunk at 0x000B0000, ULONG NURB orders.\n"
-        "      errata: []\n\nexpressions:\n",
+        f"      errata: [R{level}]\n\nexpressions:\n",
     )
     # a new enum value
     replace_once(
@@ -69,11 +81,11 @@ def revise(clone: Path) -> str:
     )
     replace_once(
         schema,
-        "\n# Chunks, in the order the source lists them.\nchunks:\n",
-        "\n# Chunks, in the order the source lists them.\nchunks:\n"
+        "\n# Tags, grouped by base.",
         '  GLOW:\n    doc: "Glows: a drill chunk."\n    layout: counted\n'
         "    count: {name: NumGLOWs, type: ULONG}\n    record:\n"
-        "      - {name: tags, type: tags, count_type: ULONG}\n    tags: [GLOW_Radius]\n",
+        "      - {name: tags, type: tags, count_type: ULONG}\n    tags: [GLOW_Radius]\n"
+        "\n# Tags, grouped by base.",
     )
     # a new ATTR tag, and the new chunk's tag
     attr_tags = re.search(r"^  ATTR:\n(?:    .*\n)*?    tags: \[([^\]]*)\]", schema.read_text(encoding="utf-8"), re.M)
@@ -110,7 +122,22 @@ def revise(clone: Path) -> str:
     # the hand-made corpus cases are typed from the spec's structs too: the
     # width change changes the one that spells PRIM_NURBOrder's bytes
     handmade = clone / "conformance" / "handmade.py"
-    replace_once(handmade, 'tag(T["PRIM_NURBOrder"], u16(3, 4))', 'tag(T["PRIM_NURBOrder"], u32(3, 4))')
+    nurb = 'tag(T["PRIM_NURBOrder"], {}(3, 4))'
+    replace_once(handmade, nurb.format("u16"), nurb.format("u32"))
+    # and every tag has a hand-made case, typed from its struct: the new ones too
+    with handmade.open("a", encoding="utf-8") as f:
+        f.write(
+            '\nvalid(\n    "drill-glow",\n    form(\n'
+            '        counted(b"GLOW", record(tag(T["GLOW_Radius"], f32(1.0)))),\n'
+            '        counted(b"ATTR", record(tag(T["ATTR_Glow"], f32(0.5)))),\n    ),\n'
+            '    doc(\n        recs("GLOW", tags(tg("GLOW_Radius", radius=b32(1.0)))),\n'
+            '        recs("ATTR", tags(tg("ATTR_Glow", glow=b32(0.5)))),\n    ),\n'
+            '    "the drill\'s new chunk and tags",\n)\n'
+        )
+    # the example third-party reader's list of its gaps gains the new entries it cannot read,
+    # as any third party's would
+    with (clone / "conformance" / "examples" / "toy_reader.failures").open("a", encoding="utf-8") as f:
+        f.write("Required.Decode.drill-glow\nRequired.Decode.tag-attr-glow\nRequired.Decode.tag-glow-radius\n")
     return version
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO
 from ob3dgen.diff import diff
-from ob3dgen.loader import load_schema
+from ob3dgen.loader import SchemaError, load_schema
 
 BASE = REPO / "schema" / "ob3d.yaml"
 TEXT = BASE.read_text()
@@ -100,7 +100,7 @@ EDITS = {
         [("compatible", "/enums/HIER_Type/HT_GROUP", "enum value added")],
     ),
     "enum value changed": (
-        [("{name: HT_CUSTOM, value: 6,", "{name: HT_CUSTOM, value: 7,")],
+        [("{name: HT_CUSTOM, value: 6,", "{name: HT_CUSTOM, value: 99,")],  # 99: far from any revision's next value
         [("meaning", "/enums/HIER_Type/HT_CUSTOM", "enum value changed")],
     ),
     "variant removed": (
@@ -137,10 +137,6 @@ EDITS = {
     "reserved range moved": (
         [("    from: 0x000A0000\n    to: 0x000AFFFF", "    from: 0x000A0000\n    to: 0x000A7FFF")],
         [("meaning", "/reserved_tag_ranges/SURF-X_TagBase", "reserved range moved")],
-    ),
-    "reserved range closed to revisions": (
-        [("    to: 0xFFFFFFFF\n    revisions: true\n", "    to: 0xFFFFFFFF\n")],
-        [("meaning", "/reserved_tag_ranges/xxxxxx_TagBase/revisions", "whether revisions may use it")],
     ),
     "tag base doc": (
         [('VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags."}',
@@ -228,12 +224,25 @@ def test_a_narrower_tag_count_is_breaking(tmp_path: Path) -> None:
     assert done.stdout.startswith("breaking ") and "layout changed" in done.stdout, done.stdout
 
 
+def test_closing_a_reserved_range_to_revisions_is_a_meaning_change(tmp_path: Path) -> None:
+    """Unless a revision already put tags there: then the loader says so."""
+    old = load_schema(BASE, "schema/ob3d.yaml")
+    closed = edited(tmp_path, [("    to: 0xFFFFFFFF\n    revisions: true\n", "    to: 0xFFFFFFFF\n")])
+    if any(t.value >= 0x000B0000 and t.extension is None for t in old.tags):
+        with pytest.raises(SchemaError, match="lies in the reserved range xxxxxx_TagBase"):
+            load_schema(closed, "edited.yaml")
+        return
+    got = [(c.klass, c.path, c.what) for c in diff(old, load_schema(closed, "edited.yaml"))]
+    assert got == [("meaning", "/reserved_tag_ranges/xxxxxx_TagBase/revisions", "whether revisions may use it")]
+
+
 def test_a_revision_adds_a_chunk_whose_tags_start_at_0x000B0000(tmp_path: Path) -> None:
     """The source keeps 0x000B0000 and up for "tags for new chunks added to this
     spec in the future" as well as for programs; the range says so
-    (revisions: true), so such a revision is an ordinary edit."""
+    (revisions: true), so such a revision is an ordinary edit (at 0x000F0000
+    here, above any value a real revision would take first)."""
     base = "  TXTR_TagBase:"
-    text = TEXT.replace(base, '  NEWC_TagBase:          {value: 0x000B0000, doc: "Tags of a new chunk."}\n' + base, 1)
+    text = TEXT.replace(base, '  NEWC_TagBase:          {value: 0x000F0000, doc: "Tags of a new chunk."}\n' + base, 1)
     chunk = (
         "  NEWC:\n    doc: \"a chunk a revision adds\"\n    layout: counted\n"
         "    count: {name: NumNEWCs, type: ULONG}\n    record:\n      - {name: tags, type: tags, count_type: ULONG}\n"
@@ -241,14 +250,14 @@ def test_a_revision_adds_a_chunk_whose_tags_start_at_0x000B0000(tmp_path: Path) 
     )
     text = text.replace("\n# Chunks, in the order the source lists them.\nchunks:\n", "\n# Chunks, in the order the source lists them.\nchunks:\n" + chunk, 1)
     tag = (
-        "  NEWC_Size:\n    base: NEWC_TagBase\n    offset: 0\n    value: 0x000B0000\n"
+        "  NEWC_Size:\n    base: NEWC_TagBase\n    offset: 0\n    value: 0x000F0000\n"
         '    doc: "a size"\n    fields:\n      - {name: size, type: ULONG}\n'
     )
     text = text.replace("\ntags:\n", "\ntags:\n" + tag, 1)
     path = tmp_path / "revised.yaml"
     path.write_text(text)
     new = load_schema(path, "revised.yaml")
-    assert new.tag("NEWC_Size").value == 0x000B0000
+    assert new.tag("NEWC_Size").value == 0x000F0000
     changes = {(c.klass, c.path) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), new)}
     assert ("compatible", "/chunks/NEWC") in changes and ("compatible", "/tags/NEWC_Size") in changes
     # the SurF-X range stays closed to the base schema
