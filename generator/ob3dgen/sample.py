@@ -56,27 +56,26 @@ def _fields(schema: Schema, fields: tuple[Field, ...], state: dict[str, int | No
     out = b""
     lengths: dict[str, int] = {}
     for f in fields:
-        for p in (field_plan(schema, f, fields),):
-            if isinstance(p, TagListPlan):
-                out += _uint(0, p.count_size)
-            elif isinstance(p, LengthPlan):
+        match field_plan(schema, f, fields):
+            case TagListPlan(count_size=size):
+                out += _uint(0, size)
+            case LengthPlan(type=t) as p:
                 count = n // p.factor if p.first.name == big else 0
                 if p.first.name == big and at is not None:
                     at.append(len(out))  # where the length of the big array stands
                 lengths[f.name] = count
-                out += _uint(count, p.type.size)
+                out += _uint(count, t.size)
                 for var in f.sets_state:
                     state[var] = count
-            elif isinstance(p, LineCountPlan):
-                out += _uint(0, p.type.size)
-            elif isinstance(p, ScalarPlan):
-                if isinstance(p.elem, IntType):
-                    out += _uint(1, p.elem.size)
-                    for var in f.sets_state:
-                        state[var] = 1
-                else:
-                    out += _float_zero(p.elem)
-            else:
+            case LineCountPlan(type=t):
+                out += _uint(0, t.size)
+            case ScalarPlan(elem=IntType() as t):
+                out += _uint(1, t.size)
+                for var in f.sets_state:
+                    state[var] = 1
+            case ScalarPlan(elem=FloatKind() as kind):
+                out += _float_zero(kind)
+            case ArrayPlan() | TextPlan() as p:
                 count = _count(p, state, lengths)
                 if f.name == big and at is not None:
                     at.append(len(out))
