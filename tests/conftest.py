@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -20,6 +21,29 @@ SHARED = REPO.parent / "shared"
 requires_shared = pytest.mark.skipif(
     not SHARED.is_dir(), reason="../shared (spec, IFF samples, models) is not beside this clone"
 )
+
+
+# the C and Rust codecs of a generated tree need their build tools
+needs_build_tools = pytest.mark.skipif(
+    shutil.which("cmake") is None or shutil.which("cargo") is None, reason="cmake and cargo build the C and Rust codecs"
+)
+
+
+def ob3d_cli(*args: str) -> subprocess.CompletedProcess[str]:
+    """``ob3d ARGS`` of this checkout, its output captured."""
+    return subprocess.run([sys.executable, "-m", "ob3dgen.cli", *args], capture_output=True, text=True, check=False)
+
+
+def generated_tree(schema_path: Path, out: Path) -> Path:
+    """A schema taken through check, generate and (where the tools are) build
+    with the tree's own unit tests and examples, warnings as errors."""
+    runs = [("schema", "check", str(schema_path)), ("generate", "--schema", str(schema_path), "--out", str(out))]
+    if shutil.which("cmake") and shutil.which("cargo"):
+        runs.append(("build", str(out), "--test"))
+    for args in runs:
+        done = ob3d_cli(*args)
+        assert done.returncode == 0, (args, done.stderr[-3000:])
+    return out
 
 
 @pytest.fixture(scope="session")

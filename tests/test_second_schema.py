@@ -18,7 +18,8 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from conftest import REPO
+from conftest import REPO, generated_tree, needs_build_tools, ob3d_cli
+from ob3d_conformance.filebytes import chunk
 from ob3d_conformance.generated import generated_codecs, run_generated
 from ob3d_conformance.properties import run
 from ob3dgen.build import build, programs
@@ -26,13 +27,8 @@ from ob3dgen.loader import load_schema
 from ob3dgen.model import Schema
 
 SCHEMA = REPO / "tests" / "data" / "crate_schema.yaml"
-needs_tools = pytest.mark.skipif(
-    shutil.which("cmake") is None or shutil.which("cargo") is None, reason="cmake and cargo build the C and Rust codecs"
-)
-
-
-def ob3d(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "ob3dgen.cli", *args], capture_output=True, text=True, check=False)
+needs_tools = needs_build_tools
+ob3d = ob3d_cli
 
 
 @pytest.fixture(scope="module")
@@ -42,19 +38,7 @@ def crate() -> Schema:
 
 @pytest.fixture(scope="module")
 def tree(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
-    out = tmp_path_factory.mktemp("crate")
-    checked = ob3d("schema", "check", str(SCHEMA))
-    assert checked.returncode == 0, checked.stderr
-    made = ob3d("generate", "--schema", str(SCHEMA), "--out", str(out))
-    assert made.returncode == 0, made.stderr
-    if shutil.which("cmake") and shutil.which("cargo"):
-        built = ob3d("build", str(out), "--test")  # and the unit tests and examples generated into it
-        assert built.returncode == 0, built.stderr
-    yield out
-
-
-def chunk(cid: bytes, body: bytes) -> bytes:
-    return cid + struct.pack(">I", len(body)) + body + (b"\0" if len(body) % 2 else b"")
+    yield generated_tree(SCHEMA, tmp_path_factory.mktemp("crate"))
 
 
 # A CRAT file typed from the schema's layouts: PREF (COORD as IEEEEXTENDED,

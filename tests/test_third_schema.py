@@ -9,28 +9,21 @@ worked out from docs/ob3d-json.md, not taken from a codec."""
 from __future__ import annotations
 
 import json
-import shutil
 import struct
-import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from conftest import REPO
+from conftest import REPO, generated_tree, needs_build_tools, ob3d_cli
+from ob3d_conformance.filebytes import chunk
 from ob3d_conformance.generated import generated_codecs
 from ob3d_conformance.properties import Codecs
 from ob3dgen.loader import load_schema
 from ob3dgen.model import Schema
 
 SCHEMA = REPO / "tests" / "data" / "kit_schema.yaml"
-needs_tools = pytest.mark.skipif(
-    shutil.which("cmake") is None or shutil.which("cargo") is None, reason="cmake and cargo build the C and Rust codecs"
-)
-
-
-def ob3d(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "ob3dgen.cli", *args], capture_output=True, text=True, check=False)
+needs_tools = needs_build_tools
+ob3d = ob3d_cli
 
 
 @pytest.fixture(scope="module")
@@ -43,16 +36,9 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """Generation itself is the first regression test: before the fixes the
     C emitter had no int8_t, the Rust crate did not parse (a variant named
     8svx) and the C header named a type ob3d_pref_chunk that this schema lacks."""
-    out = tmp_path_factory.mktemp("kit")
-    for args in (("schema", "check", str(SCHEMA)), ("generate", "--schema", str(SCHEMA), "--out", str(out))):
-        done = ob3d(*args)
-        assert done.returncode == 0, done.stderr[-3000:]
-    if shutil.which("cmake") and shutil.which("cargo"):
-        # clippy-clean Rust (no unused import, no redundant parentheses), with the unit tests
-        # and examples generated into the tree for this schema, built and run
-        built = ob3d("build", str(out), "--test")
-        assert built.returncode == 0, built.stderr[-3000:]
-    yield out
+    # built with warnings as errors (no unused import, no redundant parentheses), and
+    # the unit tests and examples generated into the tree for this schema run
+    yield generated_tree(SCHEMA, tmp_path_factory.mktemp("kit"))
 
 
 @pytest.fixture(scope="module")
@@ -63,10 +49,6 @@ def codecs(tree: Path, kit: Schema) -> Iterator[Codecs]:
         close = getattr(c, "close", None)
         if close:
             close()
-
-
-def chunk(cid: bytes, body: bytes) -> bytes:
-    return cid + struct.pack(">I", len(body)) + body + (b"\0" if len(body) % 2 else b"")
 
 
 def charstring(text: bytes) -> bytes:

@@ -10,7 +10,6 @@ rendered from the same catalog for the authors of third-party readers.
 
 from __future__ import annotations
 
-import keyword
 import re
 from dataclasses import dataclass
 from functools import cache
@@ -18,13 +17,13 @@ from functools import cache
 import yaml
 
 from .model import Schema
-from .naming import _C_KEYWORDS, _RUST_KEYWORDS
+from .naming import ALL_KEYWORDS
 from .paths import PACKAGE_DIR
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
 _TYPES = ("count", "hex8", "text")
-_KEYWORDS = frozenset(keyword.kwlist) | _C_KEYWORDS | _RUST_KEYWORDS
+
 
 
 @dataclass(frozen=True)
@@ -55,7 +54,7 @@ def messages() -> tuple[Message, ...]:
         named = [p for p in _PARAM.findall(m["text"]) if p not in ("FORM_TYPE", "PREF_CHUNK")]
         if sorted(named) != sorted(declared) or any(t not in _TYPES for t in declared.values()):
             raise ValueError(f"messages.yaml: {mid}: the text names {named}, params declare {declared}")
-        clash = sorted(set(named) & _KEYWORDS)
+        clash = sorted(set(named) & ALL_KEYWORDS)
         if clash:  # a parameter is an argument name in every target's rendering
             raise ValueError(f"messages.yaml: {mid}: {clash} is a keyword of a target language")
         out.append(Message(mid, m["category"], m["text"], tuple((p, declared[p]) for p in named), m.get("doc", "")))

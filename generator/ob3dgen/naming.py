@@ -210,7 +210,7 @@ class CNaming:
         >>> CNaming().tag_const("ABCD_Position")
         'OB3D_TAG_ABCD_POSITION'
         """
-        return f"OB3D_TAG_{upper_snake(tag)}"
+        return f"{self.prefix.upper()}_TAG_{upper_snake(tag)}"
 
     def chunk_struct(self, chunk: str) -> str:
         return f"{self.prefix}_{snake(chunk_word(chunk))}_chunk"
@@ -224,7 +224,7 @@ class CNaming:
         >>> CNaming().chunk_const("A-B ")
         'OB3D_CHUNK_A_B'
         """
-        return f"OB3D_CHUNK_{upper_snake(chunk_word(chunk))}"
+        return f"{self.prefix.upper()}_CHUNK_{upper_snake(chunk_word(chunk))}"
 
     def chunk_member(self, chunk: str) -> str:
         return self.escape(snake(chunk_word(chunk)))
@@ -252,7 +252,7 @@ class CNaming:
         parts = [w.upper() for w in value_type_words(enum)]
         if parts[0] == self.prefix.upper() and len(parts) > 1:
             parts = parts[1:]  # the library prefix stands once
-        return f"OB3D_{'_'.join(parts)}_{member.upper()}"
+        return f"{self.prefix.upper()}_{'_'.join(parts)}_{member.upper()}"
 
     def enum_type(self, enum: str, kind: str) -> str:
         """Example.
@@ -268,7 +268,7 @@ class CNaming:
         return f"{self.prefix}_{'_'.join(parts)}_{kind}"
 
     def error_const(self, category: str) -> str:
-        return f"OB3D_ERR_{category.upper().replace('-', '_')}"
+        return f"{self.prefix.upper()}_ERR_{category.upper().replace('-', '_')}"
 
     def float_member(self, kind: str) -> str:
         return self.escape(kind.lower())
@@ -291,6 +291,11 @@ mut pub ref return self static struct super trait true type unsafe use where whi
 macro override priv typeof unsized virtual yield try
 """.split()
 )
+
+
+# Every target language's keywords: a name the generator makes up for all of
+# them at once (a catalog message's parameters) must avoid each.
+ALL_KEYWORDS = frozenset(keyword.kwlist) | _C_KEYWORDS | _RUST_KEYWORDS
 
 
 class RustNaming:

@@ -1,9 +1,9 @@
 """Small files of any schema, for the unit tests generated into each tree.
 
 The unit tests that ship inside a generated C or Rust tree used to be
-OB3D's own, copied, and naming VERT_Position they did not compile for
-another schema.  Now their inputs are made here from the model, by the
-layouts alone: a file of one record of the first counted chunk whose
+copied, written against one schema's tags, and did not compile for
+another.  Now their inputs are made here from the model, by the layouts
+alone: a file of one record of the first counted chunk whose
 record can be written without knowing state, a count bomb for it, and,
 where the schema has an integer array sized by a length field, a record
 holding a large one (so that the streaming decoder must grow its window).
