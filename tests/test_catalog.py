@@ -19,6 +19,8 @@ SOURCES = [
     for t in targets.TARGETS
     for path in [GEN / "emit" / f"{t.name}.py", *(GEN / "templates" / t.name).glob("*"), *(GEN / "runtime" / t.name).rglob("*")]  # noqa: E501
 ]
+# The generated unit tests pin the words the codec gives, as tests may.
+TEST_TEMPLATES = {"test_ob3d.c.j2", "basic.rs.j2"}
 CALLS = {"python": r"M\.{id}\(", "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)", "rust": r"messages::{id}(_text)?\("}
 
 
@@ -33,11 +35,19 @@ def test_no_target_spells_a_cataloged_message() -> None:
     for path in SOURCES:
         if not path.is_file():
             continue
-        text = path.read_text(encoding="utf-8", errors="replace")
+        if path.name in TEST_TEMPLATES:
+            continue
+        # doc comments show an error line as a user sees it
+        lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+        text = "\n".join(line for line in lines if not line.lstrip().startswith(("///", "//!")))
         for m in catalog.messages():
             for run in literal_runs(m.text) + literal_runs(m.filled(schema)):
                 if run in text:
                     offenders.append(f"{path.relative_to(REPO)}: {m.id}: {run!r}")
+        for p in catalog.phrases():  # short ones too: a phrase is always a whole literal
+            literal = '"' + p.text.replace("\\", "\\\\") + '"'
+            if literal in text:
+                offenders.append(f"{path.relative_to(REPO)}: phrase {p.id}: {literal}")
     assert offenders == []
 
 
@@ -54,9 +64,31 @@ def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
     missing = [
         m.id
         for m in catalog.messages()
-        if not re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
+        if catalog.meets(m, target) and not re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
     ]
     assert missing == []
+    prefix = {"python": "M.P_", "c": "OB3D_P_", "rust": "messages::P_"}[target]
+    assert [p.id for p in catalog.phrases() if prefix + p.ident.upper() not in code] == []
+
+
+def test_a_message_met_by_some_targets_names_targets_that_exist() -> None:
+    for m in catalog.messages():
+        assert set(m.targets) <= set(targets.NAMES), m.id
+
+
+@pytest.mark.parametrize("target", list(CALLS))
+def test_a_message_a_target_does_not_meet_is_not_called_there(target: str) -> None:
+    """``targets:`` says who meets a message; a target that calls one it is
+    said not to meet means the catalog's list is wrong."""
+    files = [GEN / "emit" / f"{target}.py", *(GEN / "templates" / target).glob("*")]
+    files += list((GEN / "runtime" / target).rglob("*"))
+    code = "\n".join(p.read_text(encoding="utf-8", errors="replace") for p in files if p.is_file())
+    wrong = [
+        m.id
+        for m in catalog.messages()
+        if not catalog.meets(m, target) and re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
+    ]
+    assert wrong == []
 
 
 def test_the_catalog_renders_each_message_alike_in_every_target() -> None:
@@ -88,3 +120,4 @@ def test_a_message_whose_params_and_text_disagree_is_refused(tmp_path, monkeypat
             catalog.messages()
     finally:
         catalog.messages.cache_clear()
+        catalog.phrases.cache_clear()

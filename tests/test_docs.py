@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import html
 import re
 import shutil
 from html.parser import HTMLParser
@@ -163,6 +164,7 @@ def test_in_a_real_browser(site: Path) -> None:
             "json.html",
             "errata.html",
             "floats.html",
+            "messages.html",
         ):
             driver.get((site / page).as_uri())
             errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
@@ -182,6 +184,10 @@ def test_in_a_real_browser(site: Path) -> None:
             box.send_keys(query)
             results = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#results a")]
             assert results and results[0].startswith("ATTR_Diffuse"), (query, results)
+        box.clear()
+        box.send_keys("stray bytes cannot hold")  # the words of an error line find its message
+        results = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#results a")]
+        assert results and results[0] == "chunk-stray", results
         driver.get((site / "tag-ATTR_Diffuse.html").as_uri())
         for label, (w, h) in {"desktop": (1280, 900), "phone": (390, 844)}.items():
             driver.set_window_size(w, h)
@@ -192,6 +198,24 @@ def test_in_a_real_browser(site: Path) -> None:
         assert driver.execute_script("return document.documentElement.scrollWidth") <= 400
     finally:
         driver.quit()
+
+
+def test_the_reference_publishes_the_message_catalog(site: Path, schema: Schema) -> None:
+    """Third-party readers match these words: every message of the catalog is
+    on messages.html with the schema's constants filled in, under its category."""
+    from ob3dgen import catalog
+
+    page = parse(site / "messages.html")
+    text = html.unescape((site / "messages.html").read_text())
+    for m in catalog.messages():
+        assert f"message-{m.id}" in page.ids, m.id
+        assert f"<code>{m.filled(schema)}</code>" in text, m.id
+    for p in catalog.phrases():
+        assert f"phrase-{p.id}" in page.ids and f"<code>{p.text}</code>" in text, p.id
+    for e in schema.errors:
+        assert f"category-{e.name}" in page.ids
+    assert "a second PREF chunk (R4)" in text  # {PREF_CHUNK} filled from the schema, not the catalog's text
+    assert 'href="messages.html"' in (site / "index.html").read_text()
 
 
 def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:

@@ -263,3 +263,64 @@ def test_a_revision_adds_a_chunk_whose_tags_start_at_0x000B0000(tmp_path: Path) 
     # the SurF-X range stays closed to the base schema
     closed = TEXT.replace("    offset: 31\n    value: 0x0008301F", "    offset: 31\n    value: 0x0008301F", 1)
     assert "revisions: true" not in closed.split("SURF-X_TagBase")[1].split("xxxxxx_TagBase")[0]
+
+
+def test_dropping_text_is_a_meaning_change_since_the_bytes_are_the_same(tmp_path: Path) -> None:
+    """`text:` is only for UBYTE arrays: with or without it the file's bytes are
+    the same, and only OB3D-JSON's form (a string or a list of numbers) changes."""
+    line = '      - {name: name, type: UBYTE, count: namelen, text: true, doc: "name of texture", errata: [R9]}'
+    path = edited(tmp_path, [(line, line.replace(" text: true,", ""))])
+    changes = diff(load_schema(BASE, "schema/ob3d.yaml"), load_schema(path, "edited.yaml"))
+    assert [(c.klass, c.what, c.old, c.new) for c in changes] == [
+        ("meaning", "OB3D-JSON shows the bytes otherwise (text)", "a string", "a list of numbers")
+    ]
+    assert changes[0].path.startswith("/chunks/") or changes[0].path.startswith("/tags/")
+
+
+EXTENSION = REPO / "examples" / "example-modeller.yaml"
+
+
+def _ext_edit(tmp_path: Path, name: str, replacements: list[tuple[str, str]]) -> Path:
+    text = EXTENSION.read_text()
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_two_extension_files_are_compared_against_the_base_schema(tmp_path: Path) -> None:
+    """Two versions of one extension: the diff is of the base with each merged
+    in, and the version a breaking change needs is the extension's own."""
+    moved = _ext_edit(tmp_path, "moved.yaml", [("    offset: 2\n    value: 0x000C0002", "    offset: 9\n    value: 0x000C0009")])
+    cmd = ["ob3d", "schema", "diff", str(EXTENSION), str(moved)]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "breaking   /tags/EXMOD_Tint/value: tag value changed" in done.stdout
+    assert "need a new extension EXAMPLE-MODELLER version: both are 1.0" in done.stderr
+    bumped = _ext_edit(tmp_path, "bumped.yaml", [("    offset: 2\n    value: 0x000C0002", "    offset: 9\n    value: 0x000C0009"),
+                                                 ('  version: "1.0"', '  version: "2.0"')])  # fmt: skip
+    done = subprocess.run(["ob3d", "schema", "diff", str(EXTENSION), str(bumped)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "compatible /extensions/EXAMPLE-MODELLER/version: version: 1.0 -> 2.0" in done.stdout
+    same = subprocess.run(["ob3d", "schema", "diff", str(EXTENSION), str(EXTENSION)], capture_output=True, text=True)
+    assert same.returncode == 0 and same.stdout.strip() == "0 changes: 0 breaking, 0 meaning only, 0 compatible"
+
+
+def test_an_extension_against_the_bare_base_is_an_added_extension(tmp_path: Path) -> None:
+    old = load_schema(BASE, "schema/ob3d.yaml")
+    new = load_schema(BASE, "schema/ob3d.yaml", [EXTENSION], ["example-modeller.yaml"])
+    changes = diff(old, new)
+    assert ("compatible", "/extensions/EXAMPLE-MODELLER", "extension added") in [(c.klass, c.path, c.what) for c in changes]
+    assert "breaking" not in {c.klass for c in changes}  # its tags join chunk lists: meaning
+    back = [(c.klass, c.path) for c in diff(new, old)]
+    assert ("breaking", "/extensions/EXAMPLE-MODELLER") in back
+
+
+def test_an_extension_that_narrows_its_claimed_range_breaks(tmp_path: Path) -> None:
+    narrowed = _ext_edit(tmp_path, "narrow.yaml", [("range: {from: 0x000C0000, to: 0x000C0FFF}", "range: {from: 0x000C0000, to: 0x000C00FF}")])
+    old = load_schema(BASE, "schema/ob3d.yaml", [EXTENSION], ["x.yaml"])
+    new = load_schema(BASE, "schema/ob3d.yaml", [narrowed], ["x.yaml"])
+    got = [(c.klass, c.path, c.old, c.new) for c in diff(old, new)]
+    assert got == [("breaking", "/extensions/EXAMPLE-MODELLER/range", "0x000c0000..0x000c0fff", "0x000c0000..0x000c00ff")]

@@ -11,8 +11,10 @@ rendered from the same catalog for the authors of third-party readers.
 from __future__ import annotations
 
 import re
+import textwrap
 from dataclasses import dataclass
 from functools import cache
+from pathlib import Path
 
 import yaml
 
@@ -22,8 +24,12 @@ from .paths import PACKAGE_DIR
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
-_TYPES = ("count", "hex8", "text")
-
+_TYPES = ("count", "int", "hex8", "text")
+_C_TYPES = {"count": "uint64_t ", "int": "int64_t ", "hex8": "uint32_t ", "text": "const char *"}
+_C_FORMATS = {"count": "%llu", "int": "%lld", "hex8": "%08lx", "text": "%s"}
+_C_CASTS = {"count": "(unsigned long long)", "int": "(long long)", "hex8": "(unsigned long)", "text": ""}
+_RUST_TYPES = {"count": "u64", "int": "i64", "hex8": "u32", "text": "&str"}
+_PY_TYPES = {"count": "int", "int": "int", "hex8": "int", "text": "str"}
 
 
 @dataclass(frozen=True)
@@ -33,6 +39,7 @@ class Message:
     text: str
     params: tuple[tuple[str, str], ...]  # (name, type), in the order the text names them
     doc: str
+    targets: tuple[str, ...] = ()  # the targets that meet it; () for all
 
     @property
     def ident(self) -> str:
@@ -45,9 +52,44 @@ class Message:
         return self.text.replace("{FORM_TYPE}", schema.container.form_type).replace("{PREF_CHUNK}", pref)
 
 
+@dataclass(frozen=True)
+class Phrase:
+    """A fixed piece of a message, passed as its parameter (json-syntax's
+    ``what``) where the caller picks one of several."""
+
+    id: str
+    text: str
+
+    @property
+    def ident(self) -> str:
+        return self.id.replace("-", "_")
+
+
+@cache
+def _load(path: Path) -> dict[str, dict]:  # type: ignore[type-arg]
+    loaded: dict[str, dict] = yaml.safe_load(path.read_text(encoding="utf-8"))  # type: ignore[type-arg]
+    return loaded
+
+
+def _catalog() -> dict[str, dict]:  # type: ignore[type-arg]
+    return _load(CATALOG)
+
+
+@cache
+def phrases() -> tuple[Phrase, ...]:
+    return tuple(Phrase(pid, text) for pid, text in (_catalog().get("phrases") or {}).items())
+
+
+def phrase(pid: str) -> Phrase:
+    for p in phrases():
+        if p.id == pid:
+            return p
+    raise KeyError(pid)
+
+
 @cache
 def messages() -> tuple[Message, ...]:
-    raw = yaml.safe_load(CATALOG.read_text(encoding="utf-8"))["messages"]
+    raw = _catalog()["messages"]
     out = []
     for mid, m in raw.items():
         declared = dict(m.get("params") or {})
@@ -57,8 +99,14 @@ def messages() -> tuple[Message, ...]:
         clash = sorted(set(named) & ALL_KEYWORDS)
         if clash:  # a parameter is an argument name in every target's rendering
             raise ValueError(f"messages.yaml: {mid}: {clash} is a keyword of a target language")
-        out.append(Message(mid, m["category"], m["text"], tuple((p, declared[p]) for p in named), m.get("doc", "")))
+        params = tuple((p, declared[p]) for p in named)
+        out.append(Message(mid, m["category"], m["text"], params, m.get("doc", ""), tuple(m.get("targets") or ())))
     return tuple(out)
+
+
+def meets(m: Message, target: str) -> bool:
+    """Whether ``target`` meets message ``m`` (and so calls it)."""
+    return not m.targets or target in m.targets
 
 
 def message(mid: str) -> Message:
@@ -114,7 +162,7 @@ def python_module(schema: Schema, header: str) -> str:
         "from __future__ import annotations",
     ]
     for m in messages():
-        args = ", ".join(f"{p}: {'str' if t == 'text' else 'int'}" for p, t in m.params)
+        args = ", ".join(f"{p}: {_PY_TYPES[t]}" for p, t in m.params)
         varies = m.category == "varies"
         if varies:
             args = "category: str, " + args
@@ -122,10 +170,22 @@ def python_module(schema: Schema, header: str) -> str:
         literal = f'f"{body}"' if m.params else f'"{body}"'
         lines += ["", "", f"def {m.ident}({args}) -> tuple[str, str]:"]
         if m.doc:
-            lines.append(f'    """{m.doc}"""')
+            doc = textwrap.wrap(m.doc, 112)
+            lines += [f'    """{doc[0]}'] + [f"    {d}" for d in doc[1:]]
+            lines[-1] += '"""'
         category = "category" if varies else f'"{m.category}"'
-        lines.append(f"    return {category}, {literal}")
+        line = f"    return {category}, {literal}"
+        if len(line) > 120:
+            line = f"    return (\n        {category},\n        {literal},\n    )"
+        lines.append(line)
+    lines += ["", ""]
+    lines += [f"P_{p.ident.upper()} = {_quoted(p.text)}" for p in phrases()]
     return "\n".join(lines) + "\n"
+
+
+def _quoted(text: str) -> str:
+    """A string literal, alike in Python, C and Rust for the catalog's texts."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
 # ---------------------------------------------------------------- C
@@ -145,15 +205,13 @@ def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
         '#include "ob3d_rt.h"',
     ]
     for m in messages():
-        ctypes = {"count": "uint64_t ", "hex8": "uint32_t ", "text": "const char *"}
-        args = "".join(f", {ctypes[t]}{p}" for p, t in m.params)
+        args = "".join(f", {_C_TYPES[t]}{p}" for p, t in m.params)
         fmt, vals = "", []
         for part in _split(m.filled(schema)):
             if isinstance(part, tuple):
                 kind = dict(m.params)[part[0]]
-                fmt += {"count": "%llu", "hex8": "%08lx", "text": "%s"}[kind]
-                cast = {"count": "(unsigned long long)", "hex8": "(unsigned long)", "text": ""}[kind]
-                vals.append(f"{cast}{part[0]}")
+                fmt += _C_FORMATS[kind]
+                vals.append(f"{_C_CASTS[kind]}{part[0]}")
             else:
                 literal = part.replace("\\", "\\\\").replace('"', '\\"')
                 fmt += literal.replace("%", "%%") if m.params else literal
@@ -176,6 +234,8 @@ def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
             body,
             "}",
         ]
+    out += ["", "/* The phrases json-syntax's `what` is one of. */"]
+    out += [f"#define OB3D_P_{p.ident.upper()} {_quoted(p.text)}" for p in phrases()]
     out += ["", "#endif"]
     return "\n".join(out) + "\n"
 
@@ -197,8 +257,7 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
         "use crate::runtime::{fail, Error, Problem};",
     ]
     for m in messages():
-        rtypes = {"count": "u64", "hex8": "u32", "text": "&str"}
-        args = "".join(f", {p}: {rtypes[t]}" for p, t in m.params)
+        args = "".join(f", {p}: {_RUST_TYPES[t]}" for p, t in m.params)
         body = _braced(m, schema)
         text = f'format!("{body}")' if m.params else f'"{body}".into()'
         varies = m.category == "varies"
@@ -228,6 +287,8 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
             f"    {text}",
             "}",
         ]
+    out += ["", "/// The phrases json-syntax's `what` is one of."]
+    out += [f"pub(crate) const P_{p.ident.upper()}: &str = {_quoted(p.text)};" for p in phrases()]
     return "\n".join(out) + "\n"
 
 
@@ -241,15 +302,16 @@ def markdown(schema: Schema) -> str:
         "",
         "Every codec of this toolkit reports a file it refuses as one line,",
         "`category at offset N: message (/schema/path)` ([ob3d-json.md](ob3d-json.md),",
-        "[conformance.md](conformance.md)). The messages of the container, chunk and",
-        "record layer, and the document messages the codecs' layouts share, are",
+        "[conformance.md](conformance.md)), and a document it refuses as",
+        "`bad-model at /json/path: message`. Every message more than one target",
+        "writes (decoding, reading OB3D-JSON, checking a model, writing a stream) is",
         "declared once, in the catalog below, and rendered into each",
         "target (Python `ob3d/_messages.py`, C `src/ob3d_messages.h`, Rust",
         "`src/messages.rs`), so they are the same in every codec by construction. A",
         "third-party reader that wants `--exact` agreement writes these words.",
         "",
-        "A parameter is a *count* (decimal), *hex8* (eight lower-case hex digits) or",
-        "*text* (a chunk ID or value quoted by the show rule: printable ASCII as it is,",
+        "A parameter is a *count* (decimal), *int* (signed decimal), *hex8* (eight lower-case hex digits) or",
+        "*text* (a name, phrase, or chunk ID or value quoted by the show rule: printable ASCII as it is,",
         "other bytes as `\\xNN`, cut to 32 bytes with `...`). The category *varies* is",
         "the state variable's `missing` category in the schema.",
         "",
@@ -260,12 +322,23 @@ def markdown(schema: Schema) -> str:
     ]
     for m in messages():
         params = ", ".join(f"`{p}` ({t})" for p, t in m.params) or "none"
-        rows.append(f"| `{m.id}` | `{m.category}` | `{m.filled(schema)}` | {params} |")
+        text = m.filled(schema).replace("|", "\\|")
+        only = f" Met by {', '.join(m.targets)} only." if m.targets else ""
+        rows.append(f"| `{m.id}` | `{m.category}` | `{text}` | {params}.{only} {m.doc} |".replace(" . ", " ").rstrip())
     rows += [
         "",
         "The `bad-model` messages above are a document's: the line is",
-        "`bad-model at /json/path: message`. The JSON reader's messages, PREF values'",
-        "and the remaining model messages are not in the catalog yet;",
-        "docs/ob3d-json.md gives the JSON reader's.",
+        "`bad-model at /json/path: message`. A document that is not JSON as OB3D-JSON",
+        "reads it is `bad-model at /: not JSON: <what> at byte N` (json-syntax), where",
+        "`what` is one of these phrases (docs/ob3d-json.md says where each points):",
+        "",
+        "| phrase | text |",
+        "|---|---|",
+    ]
+    rows += [f"| `{p.id}` | `{p.text.replace('|', chr(92) + '|')}` |" for p in phrases()]
+    rows += [
+        "",
+        "A message only one target can meet (a C null pointer, a Python object of",
+        "another class, out of memory) is that target's own and not listed here.",
     ]
     return "\n".join(rows) + "\n"

@@ -59,8 +59,11 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
 def cmd_schema_diff(args: argparse.Namespace) -> int:
     from .diff import BREAKING, diff
 
+    base = Path(args.base) if args.base else DEFAULT_SCHEMA
+    sides = [Path(args.old), Path(args.new)]
+    is_ext = [_is_extension(p) for p in sides]
     try:
-        old, new = _load(Path(args.old)), _load(Path(args.new))
+        old, new = (_load(base, [str(p)]) if e else _load(p) for p, e in zip(sides, is_ext, strict=True))
     except SchemaError as exc:
         print(exc, file=sys.stderr)
         return 2
@@ -74,10 +77,26 @@ def cmd_schema_diff(args: argparse.Namespace) -> int:
         counts = {k: sum(c.klass == k for c in changes) for k in ("breaking", "meaning", "compatible")}
         print(f"{len(changes)} changes: {counts['breaking']} breaking, {counts['meaning']} meaning only, "
               f"{counts['compatible']} compatible")
-    if breaking and old.info.version == new.info.version:
-        print(f"{breaking} breaking change(s) need a new schema version: both are {new.info.version}", file=sys.stderr)
+    if all(is_ext):  # two versions of one extension: its own version is the one to bump
+        versions = [s.extensions[-1].version for s in (old, new)]
+        what = f"extension {new.extensions[-1].name}"
+    else:
+        versions, what = [old.info.version, new.info.version], "schema"
+    if breaking and versions[0] == versions[1]:
+        print(f"{breaking} breaking change(s) need a new {what} version: both are {versions[1]}", file=sys.stderr)
         return 1
     return 0
+
+
+def _is_extension(path: Path) -> bool:
+    """Whether a schema file is an extension schema (it starts from `extension:`)."""
+    import yaml
+
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError):
+        return False  # the loader reports it
+    return isinstance(doc, dict) and "extension" in doc
 
 
 # ---------------------------------------------------------------- tags
@@ -455,6 +474,8 @@ def parser() -> argparse.ArgumentParser:
     sdiff.add_argument("old", help="the earlier schema")
     sdiff.add_argument("new", help="the later schema")
     sdiff.add_argument("--json", action="store_true", help="the changes as JSON")
+    sdiff.add_argument("--base", metavar="SCHEMA",
+                       help="for extension files: the base schema they extend (default: the bundled schema)")
     sdiff.set_defaults(func=cmd_schema_diff)
 
     tags = sub.add_parser("tags", help="list tags, or look one up by name or value")

@@ -50,7 +50,9 @@ def _wire(f: Field) -> tuple[Any, ...]:
     """Everything about a field that decides bytes (its name does not)."""
     count = None if f.count is None else (f.count.kind, f.count.value, f.count.factor, str(f.count.expr))
     width = getattr(getattr(f.type, "count_type", None), "name", None)  # a tag list's count type
-    return (f.type.name, width, count, f.text, f.length_factor, f.lines_of is not None, f.length_of is not None)
+    # `text:` is not here: it is only for UBYTE arrays, whose bytes are the same
+    # either way; it decides how OB3D-JSON shows them (see _fields)
+    return (f.type.name, width, count, f.length_factor, f.lines_of is not None, f.length_of is not None)
 
 
 def _fields(path: str, old: tuple[Field, ...], new: tuple[Field, ...], out: list[Change]) -> None:
@@ -65,6 +67,9 @@ def _fields(path: str, old: tuple[Field, ...], new: tuple[Field, ...], out: list
         fp = f"{path}/{i}"
         if a.name != b.name:
             out.append(Change(MEANING, fp, "field renamed (OB3D-JSON key)", a.name, b.name))
+        if a.text != b.text:
+            shown = {True: "a string", False: "a list of numbers"}
+            out.append(Change(MEANING, fp, "OB3D-JSON shows the bytes otherwise (text)", shown[a.text], shown[b.text]))
         if (a.enum, a.flags) != (b.enum, b.flags):
             out.append(Change(MEANING, fp, "enum or flags changed", str(a.enum or a.flags), str(b.enum or b.flags)))
         if a.ref != b.ref:
@@ -289,10 +294,31 @@ def _history(old: Schema, new: Schema, out: list[Change]) -> None:
         out.append(Change(COMPATIBLE, f"/schema/history/{v}", "history entry removed"))
 
 
+def _extensions(old: Schema, new: Schema, out: list[Change]) -> None:
+    """The extensions merged into either side (R17): their tags and chunks are
+    compared with the base schema's; here what each claims."""
+    oe, ne = _by_name(old.extensions, lambda e: e.name), _by_name(new.extensions, lambda e: e.name)
+    for name in sorted(oe.keys() - ne.keys()):
+        out.append(Change(BREAKING, f"/extensions/{name}", "extension removed: its tags become unknown (R17)"))
+    for name in sorted(ne.keys() - oe.keys()):
+        out.append(Change(COMPATIBLE, f"/extensions/{name}", "extension added"))
+    for name in sorted(oe.keys() & ne.keys()):
+        a, b = oe[name], ne[name]
+        path = f"/extensions/{name}"
+        if a.version != b.version:
+            out.append(Change(COMPATIBLE, f"{path}/version", "version", a.version, b.version))
+        if (a.start, a.end) != (b.start, b.end):
+            klass = COMPATIBLE if b.start <= a.start and a.end <= b.end else BREAKING
+            was, now = f"{a.start:#010x}..{a.end:#010x}", f"{b.start:#010x}..{b.end:#010x}"
+            out.append(Change(klass, f"{path}/range", "claimed tag range changed", was, now))
+        if (a.title, a.doc) != (b.title, b.doc):
+            out.append(Change(COMPATIBLE, path, "title or doc changed"))
+
+
 def diff(old: Schema, new: Schema) -> list[Change]:
     """Every difference between two schemas, classified."""
     out: list[Change] = []
-    for section in (_header, _history, _variants, _kinds, _state, _tags, _bases, _reserved, _chunks, _enums, _errors,
-                    _errata):  # fmt: skip
+    for section in (_header, _history, _extensions, _variants, _kinds, _state, _tags, _bases, _reserved, _chunks,
+                    _enums, _errors, _errata):  # fmt: skip
         section(old, new, out)
     return out

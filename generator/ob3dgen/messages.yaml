@@ -124,3 +124,208 @@ messages:
     category: bad-model
     text: "too many lines"
     params: {}
+
+  model-int-range:
+    category: bad-model
+    text: "{value} does not fit in {bits} bits {kind}"
+    params: {value: int, bits: count, kind: text}
+    doc: "An integer too wide for its field; `kind` is signed or unsigned."
+  model-float-variant:
+    category: bad-model
+    text: "a {found} value where PREF says {variant}"
+    params: {found: text, variant: text}
+    doc: "A float value of one encoding where the PREF settings choose another (R6); both are encoding names (ieee-single, charstring, ...)."
+  model-float-range:
+    category: bad-model
+    text: "a {encoding} value out of range"
+    params: {encoding: text}
+    doc: "A float value's bits, or a whole-number variant's value, too wide for its encoding."
+    targets: [python, c]
+  model-charstring-long:
+    category: bad-model
+    text: "a CHARSTRING longer than 65535 bytes"
+    params: {}
+  pref-variant:
+    category: bad-pref
+    text: "{setting}={value} is not one of {allowed} (R6)"
+    params: {setting: text, value: text, allowed: text}
+    doc: "A PREF line that names no variant of its kind; `value` is quoted by the show rule, `allowed` lists the variants, comma-separated. A document's PREF chunk gets the same words as a bad-model line."
+  # ------------------------------------------------------------ reading OB3D-JSON (bad-model)
+  json-syntax:
+    category: bad-model
+    text: "not JSON: {what} at byte {at}"
+    params: {what: text, at: count}
+    doc: "The text is not JSON as OB3D-JSON reads it; `what` is one of the phrases below, `at` the byte offset docs/ob3d-json.md gives for it."
+  json-expected-object:
+    category: bad-model
+    text: "expected an object"
+    params: {}
+  json-missing-key:
+    category: bad-model
+    text: "missing key \"{key}\""
+    params: {key: text}
+    doc: "The first key missing from an object, in schema order."
+  json-unexpected-keys:
+    category: bad-model
+    text: "unexpected keys in the object"
+    params: {}
+  json-expected-int:
+    category: bad-model
+    text: "expected an integer {lo}..{hi}"
+    params: {lo: int, hi: int}
+  json-expected-string:
+    category: bad-model
+    text: "expected a string"
+    params: {}
+  json-expected-list:
+    category: bad-model
+    text: "expected a list"
+    params: {}
+  json-expected-hex:
+    category: bad-model
+    text: "expected {digits} lower-case hex digits for {encoding}"
+    params: {digits: count, encoding: text}
+  json-expected-charstring:
+    category: bad-model
+    text: "expected a string for a CHARSTRING"
+    params: {}
+  json-tag-object:
+    category: bad-model
+    text: "a tag is an object with a \"tag\" name"
+    params: {}
+  json-tag-undefined:
+    category: bad-model
+    text: "tag '{name}' is not defined by the schema"
+    params: {name: text}
+  json-tag-extension:
+    category: bad-model
+    text: "{name} comes from extension {extension}"
+    params: {name: text, extension: text}
+    doc: "A tag of an extension whose \"extension\" key is missing or names another."
+  json-chunk-object:
+    category: bad-model
+    text: "a chunk is an object with a string \"id\""
+    params: {}
+  json-chunk-id:
+    category: bad-model
+    text: "a chunk ID is four characters"
+    params: {}
+  json-raw-hex:
+    category: bad-model
+    text: "raw is an even number of lower-case hex digits"
+    params: {}
+  json-chunk-undefined:
+    category: bad-model
+    text: "chunk '{id}' is not defined by the schema; unknown chunks carry \"raw\""
+    params: {id: text}
+  json-format:
+    category: bad-model
+    text: "format must be '{format}'"
+    params: {format: text}
+  # ------------------------------------------------------------ writing (bad-model), streaming (io-error)
+  chunk-too-big:
+    category: bad-model
+    text: "a chunk larger than 4 GiB cannot be framed"
+    params: {}
+  form-too-big:
+    category: bad-model
+    text: "a FORM larger than 4 GiB cannot be framed"
+    params: {}
+  not-records:
+    category: bad-model
+    text: "not a chunk of records"
+    params: {}
+    doc: "A record-by-record write of a chunk kind that holds no records."
+  writer-form-size:
+    category: bad-model
+    text: "a FORM size must be 4 .. 2^32-1"
+    params: {}
+  writer-unseekable-form:
+    category: bad-model
+    text: "a sink that cannot seek needs the FORM size beforehand"
+    params: {}
+    targets: [python, c]
+  writer-unseekable-chunk:
+    category: bad-model
+    text: "a sink that cannot seek needs the chunk's size and count beforehand"
+    params: {}
+  writer-size-beyond:
+    category: bad-model
+    text: "a declared size beyond 2^32-1"
+    params: {}
+    targets: [python, c]
+  writer-count-beyond:
+    category: bad-model
+    text: "a declared count beyond {max}, what the count field holds"
+    params: {max: count}
+  writer-failed:
+    category: bad-model
+    text: "the writer has failed or is closed"
+    params: {}
+    targets: [python, c]
+    doc: "A call on a writer after one of its calls failed (what it wrote is not a whole FORM), or after it was closed."
+  writer-no-chunk:
+    category: bad-model
+    text: "no chunk of records is open"
+    params: {}
+  writer-chunk-open:
+    category: bad-model
+    text: "the chunk of records is still open"
+    params: {}
+  writer-more-records:
+    category: bad-model
+    text: "more records than the {declared} declared"
+    params: {declared: count}
+  writer-records-max:
+    category: bad-model
+    text: "a chunk holds at most {max} records"
+    params: {max: count}
+  writer-bytes-written:
+    category: bad-model
+    text: "{written} bytes written, {declared} declared"
+    params: {written: count, declared: count}
+  writer-records-written:
+    category: bad-model
+    text: "{written} records written, {declared} declared"
+    params: {written: count, declared: count}
+  writer-form-written:
+    category: bad-model
+    text: "{written} FORM bytes written, {declared} declared"
+    params: {written: count, declared: count}
+  writer-pref-differs:
+    category: bad-model
+    text: "PREF's settings differ from those the chunks before it were written with (R4): give them to {opener}"
+    params: {opener: text}
+    doc: "A PREF chunk written after chunks whose floats were written with other settings; `opener` names the target's writer constructor."
+  source-failed:
+    category: io-error
+    text: "the source ended or failed while reading"
+    params: {}
+    targets: [c, rust]
+  spool-unseekable:
+    category: io-error
+    text: "cannot spool a stream that cannot seek"
+    params: {}
+    targets: [c, rust]
+
+# The `what` of json-syntax: the first problem met, left to right.
+phrases:
+  unexpected-end: "an unexpected end"
+  nesting-too-deep: "nesting too deep"
+  unexpected-character: "an unexpected character"
+  key-not-string: "an object key that is not a string"
+  missing-colon: "a missing ':'"
+  missing-comma-object: "a missing ',' or '}'"
+  missing-comma-array: "a missing ',' or ']'"
+  duplicate-key: "a duplicate key"
+  unterminated-string: "an unterminated string"
+  bad-u-escape: "a bad \\u escape"
+  outside-latin1: "a character outside ISO-8859-1 (R9)"
+  bad-escape: "a bad escape"
+  control-character: "a control character in a string"
+  bad-utf8: "bad UTF-8"
+  bad-number: "a bad number"
+  leading-zero: "a number with a leading zero"
+  non-integer: "a non-integer number, which OB3D-JSON never holds"
+  integer-range: "an integer out of range"
+  text-after: "text after the value"

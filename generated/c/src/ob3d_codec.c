@@ -285,7 +285,7 @@ static int pick_variant(const ob3d_text *text, const char *var, const variant_en
         }
     }
     ob3d_pref_show(value, len, shown, sizeof shown);
-    written = snprintf(msg, msg_size, "%s=%s is not one of %s (R6)", var, shown, allowed);
+    written = snprintf(msg, msg_size, OB3D_T_PREF_VARIANT, var, shown, allowed);
     if (written < 0 && msg_size > 0) msg[0] = '\0';
     *bad_line = line;
     return -1;
@@ -1588,7 +1588,7 @@ static uint32_t count_max(unsigned size) { return size >= 4u ? 0xFFFFFFFFu : (ui
 /* A count written size bytes wide; bad-model at field when it does not fit. */
 static int wr_count(ob3d_buf *b, uint64_t n, unsigned size, const char *field, ob3d_error *err) {
     if (size < 8u && n >> (8u * size) != 0) {
-        return ob3d_fail_model(err, field, "%llu does not fit in %u bits unsigned", (unsigned long long)n, 8u * size);
+        return ob3d_m_model_int_range(err, field, (int64_t)n, 8u * size, "unsigned");
     }
     if (size == 4u) ob3d_buf_u32(b, (uint32_t)n);
     else if (size == 2u) ob3d_buf_u16(b, (uint16_t)n);
@@ -2875,7 +2875,7 @@ int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
     default_settings(&st->settings);
     got = st->src.read_at(st->src.ctx, 0, head, 12);
     if (got < 12 && got != st->src.size) {
-        ob3d_fail(err, OB3D_ERR_IO_ERROR, got, "/container", "the source ended or failed while reading");
+        ob3d_m_source_failed(err, got, "/container");
         goto fail;
     }
     if (check_form(head, st->src.size, &st->end, err) != 0) goto fail;
@@ -2886,7 +2886,7 @@ int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
         uint32_t size = 0;
         size_t want = st->end - pos < 8 ? (size_t)(st->end - pos) : 8u;
         if (st->src.read_at(st->src.ctx, pos, head, want) != want) {
-            ob3d_fail(err, OB3D_ERR_IO_ERROR, pos, "/container", "the source ended or failed while reading");
+            ob3d_m_source_failed(err, pos, "/container");
             goto fail;
         }
         if (check_head(head, pos, st->end, &size, &next, err) != 0) goto fail;
@@ -2985,7 +2985,7 @@ int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
     if (st->next_head >= st->end) return 0;
     /* the walk has checked every header already */
     if (st->src.read_at(st->src.ctx, st->next_head, head, 8) != 8) {
-        ob3d_fail(err, OB3D_ERR_IO_ERROR, st->next_head, "/container", "the source ended or failed while reading");
+        ob3d_m_source_failed(err, st->next_head, "/container");
         return stream_fail(st, err);
     }
     size = be32(head + 4);
@@ -5094,7 +5094,7 @@ int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
         size = b->len - at - 8;
         if (size > 0xFFFFFFFFu) {
             b->len = start;
-            ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+            ob3d_m_chunk_too_big(err, NULL);
             ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
             return -1;
         }
@@ -5103,7 +5103,7 @@ int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
     }
     if (b->len - start - 8 > 0xFFFFFFFFu) {
         b->len = start;
-        return ob3d_fail_model(err, "chunks", "a FORM larger than 4 GiB cannot be framed");
+        return ob3d_m_form_too_big(err, "chunks");
     }
     ob3d_buf_patch_u32(b, start + 4, (uint32_t)(b->len - start - 8));
     if (b->failed) return ob3d_fail_model(err, NULL, "out of memory");
@@ -5172,7 +5172,7 @@ static int encode_record(ob3d_chunk_kind kind, ob3d_buf *b, const void *rec, con
     default:
         break;
     }
-    return ob3d_fail_model(err, NULL, "not a chunk of records");
+    return ob3d_m_not_records(err, NULL);
 }
 
 int ob3d_settings_from_pref(const ob3d_pref_chunk *pref, ob3d_settings *out, ob3d_error *err) {
@@ -5270,10 +5270,10 @@ static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err
 
 static int writer_usable(ob3d_writer *w, int in_records, ob3d_error *err) {
     memset(err, 0, sizeof *err);
-    if (w->failed) return ob3d_fail_model(err, NULL, "the writer has failed before");
-    if (in_records && w->counted == NULL) return ob3d_fail_model(err, NULL, "no chunk of records is open");
+    if (w->failed) return ob3d_m_writer_failed(err, NULL);
+    if (in_records && w->counted == NULL) return ob3d_m_writer_no_chunk(err, NULL);
     if (!in_records && w->counted != NULL) {
-        ob3d_fail_model(err, NULL, "the chunk of records is still open");
+        ob3d_m_writer_chunk_open(err, NULL);
         ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
         return -1;
     }
@@ -5286,9 +5286,9 @@ int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_setti
     memset(err, 0, sizeof *err);
     *out = NULL;
     if (form_size == OB3D_UNKNOWN && sink->write_at == NULL)
-        return ob3d_fail_model(err, NULL, "a sink that cannot seek needs the FORM size beforehand");
+        return ob3d_m_writer_unseekable_form(err, NULL);
     if (form_size != OB3D_UNKNOWN && (form_size < 4 || form_size > 0xFFFFFFFFu))
-        return ob3d_fail_model(err, NULL, "a FORM size must be 4 .. 2^32-1");
+        return ob3d_m_writer_form_size(err, NULL);
     w = (ob3d_writer *)calloc(1, sizeof *w);
     if (w == NULL) return ob3d_fail_model(err, NULL, "out of memory");
     w->sink = *sink;
@@ -5317,8 +5317,7 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
         } else if (chunk->u.pref != NULL &&
                    ob3d_settings_from_pref(chunk->u.pref, &mine, err) == 0) {
             if (w->chunks != 0 && memcmp(&mine, &w->settings, sizeof mine) != 0) {
-                ob3d_fail_model(err, NULL, "PREF's settings differ from those the chunks before it were written with "
-                                           "(R4): give them to ob3d_writer_open");
+                ob3d_m_writer_pref_differs(err, NULL, "ob3d_writer_open");
             } else {
                 w->settings = mine;
             }
@@ -5340,7 +5339,7 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
     size = w->buf.len - at - 8;
     if (size > 0xFFFFFFFFu) {
         w->buf.len = at;
-        ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+        ob3d_m_chunk_too_big(err, NULL);
         ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
         return -1;
     }
@@ -5354,14 +5353,13 @@ int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint
     if (writer_usable(w, 0, err) != 0) return -1;
     w->counted = counted_of(kind);
     if (w->counted == NULL) {
-        ob3d_fail_model(err, NULL, "not a chunk of records");
+        ob3d_m_not_records(err, NULL);
     } else if ((count == OB3D_UNKNOWN || size == OB3D_UNKNOWN) && w->sink.write_at == NULL) {
-        ob3d_fail_model(err, NULL, "a sink that cannot seek needs the chunk's size and count beforehand");
+        ob3d_m_writer_unseekable_chunk(err, NULL);
     } else if (size != OB3D_UNKNOWN && size > 0xFFFFFFFFu) {
-        ob3d_fail_model(err, NULL, "a declared size beyond 2^32-1");
+        ob3d_m_writer_size_beyond(err, NULL);
     } else if (count != OB3D_UNKNOWN && count > count_max(w->counted->count_size)) {
-        ob3d_fail_model(err, NULL, "a declared count beyond %lu, what the count field holds",
-                        (unsigned long)count_max(w->counted->count_size));
+        ob3d_m_writer_count_beyond(err, NULL, count_max(w->counted->count_size));
     }
     if (err->category != OB3D_ERR_NONE) {
         w->counted = NULL;
@@ -5382,9 +5380,9 @@ int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err) {
     size_t at;
     if (writer_usable(w, 1, err) != 0) return -1;
     if (w->count_declared != OB3D_UNKNOWN && w->records >= w->count_declared) {
-        ob3d_fail_model(err, NULL, "more records than the %lu declared", (unsigned long)w->count_declared);
+        ob3d_m_writer_more_records(err, NULL, w->count_declared);
     } else if (w->records == count_max(w->counted->count_size)) {
-        ob3d_fail_model(err, NULL, "a chunk holds at most %lu records", (unsigned long)count_max(w->counted->count_size));
+        ob3d_m_writer_records_max(err, NULL, count_max(w->counted->count_size));
     } else {
         at = w->buf.len;
         if (encode_record(w->counted->kind, &w->buf, record, &w->settings, err) != 0) {
@@ -5405,13 +5403,11 @@ int ob3d_writer_end(ob3d_writer *w, ob3d_error *err) {
     if (writer_usable(w, 1, err) != 0) return -1;
     size = writer_pos(w) - w->chunk_at - 8;
     if (size > 0xFFFFFFFFu) {
-        ob3d_fail_model(err, NULL, "a chunk larger than 4 GiB cannot be framed");
+        ob3d_m_chunk_too_big(err, NULL);
     } else if (w->size_declared != OB3D_UNKNOWN && size != w->size_declared) {
-        ob3d_fail_model(err, NULL, "%lu bytes written, %lu declared", (unsigned long)size,
-                        (unsigned long)w->size_declared);
+        ob3d_m_writer_bytes_written(err, NULL, size, w->size_declared);
     } else if (w->count_declared != OB3D_UNKNOWN && w->records != w->count_declared) {
-        ob3d_fail_model(err, NULL, "%lu records written, %lu declared", (unsigned long)w->records,
-                        (unsigned long)w->count_declared);
+        ob3d_m_writer_records_written(err, NULL, w->records, w->count_declared);
     }
     if (err->category != OB3D_ERR_NONE) {
         ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
@@ -5434,12 +5430,11 @@ int ob3d_writer_close(ob3d_writer *w, ob3d_error *err) {
     if (writer_usable(w, 0, err) != 0) goto done;
     size = writer_pos(w) - 8;
     if (size > 0xFFFFFFFFu) {
-        ob3d_fail_model(err, "chunks", "a FORM larger than 4 GiB cannot be framed");
+        ob3d_m_form_too_big(err, "chunks");
         goto done;
     }
     if (w->form_declared != OB3D_UNKNOWN && size != w->form_declared) {
-        ob3d_fail_model(err, "chunks", "%lu FORM bytes written, %lu declared", (unsigned long)size,
-                        (unsigned long)w->form_declared);
+        ob3d_m_writer_form_written(err, "chunks", size, w->form_declared);
         goto done;
     }
     if (w->form_declared == OB3D_UNKNOWN && writer_patch(w, 4, (uint32_t)size, err) != 0) goto done;

@@ -4,6 +4,7 @@
  * codec's; the reader accepts any JSON with the same content. */
 #include "ob3d.h"
 #include "ob3d_rt.h"
+#include "ob3d_messages.h"
 
 #include <string.h>
 
@@ -3904,7 +3905,7 @@ static int jin_tags(const ob3d_json *list, const ob3d_settings *s, ob3d_arena *a
         size_t t;
         int rc = -1;
         if (name == NULL || name->type != OB3D_JSON_STRING) {
-            ob3d_fail_model(err, NULL, "a tag is an object with a \"tag\" name");
+            ob3d_m_json_tag_object(err, NULL);
         } else {
             for (t = 0; t < sizeof tag_table / sizeof tag_table[0]; t++) {
                 if (strlen(tag_table[t].name) == name->n && memcmp(tag_table[t].name, name->v.s, name->n) == 0) break;
@@ -3912,7 +3913,7 @@ static int jin_tags(const ob3d_json *list, const ob3d_settings *s, ob3d_arena *a
             if (t == sizeof tag_table / sizeof tag_table[0]) {
                 char shown[136];
                 ob3d_show(name->v.s, name->n, shown, sizeof shown);
-                ob3d_fail_model(err, NULL, "tag '%s' is not defined by the schema", shown);
+                ob3d_m_json_tag_undefined(err, NULL, shown);
             } else {
                 out->items[k].id = tag_table[t].id;
                 rc = tag_table[t].parse(item, s, a, &out->items[k], err);
@@ -4447,22 +4448,22 @@ static int jin_chunk(const ob3d_json *item, const ob3d_settings *s, ob3d_arena *
     const ob3d_json *raw = ob3d_json_get(item, "raw");
     size_t t;
     if (id == NULL || id->type != OB3D_JSON_STRING) {
-        return ob3d_fail_model(err, NULL, "a chunk is an object with a string \"id\"");
+        return ob3d_m_json_chunk_object(err, NULL);
     }
     if (raw != NULL) {
         static const char *const keys[] = {"id", "raw"};
         uint8_t *data;
         uint32_t k;
         if (ob3d_json_expect_keys(item, keys, 2, err) != 0) return -1;
-        if (id->n != 4) return ob3d_fail_model(err, "id", "a chunk ID is four characters");
+        if (id->n != 4) return ob3d_m_json_chunk_id(err, "id");
         if (raw->type != OB3D_JSON_STRING || raw->n % 2 != 0) {
-            return ob3d_fail_model(err, "raw", "raw is an even number of lower-case hex digits");
+            return ob3d_m_json_raw_hex(err, "raw");
         }
         data = (uint8_t *)ob3d_arena_alloc(a, raw->n / 2 + 1);
         if (data == NULL) return ob3d_fail_model(err, "raw", "out of memory");
         for (k = 0; k < raw->n / 2; k++) {
             int hi = hexdigit(raw->v.s[2 * k]), lo = hexdigit(raw->v.s[2 * k + 1]);
-            if (hi < 0 || lo < 0) return ob3d_fail_model(err, "raw", "raw is an even number of lower-case hex digits");
+            if (hi < 0 || lo < 0) return ob3d_m_json_raw_hex(err, "raw");
             data[k] = (uint8_t)(hi * 16 + lo);
         }
         out->kind = OB3D_CHUNK_RAW;
@@ -4481,8 +4482,7 @@ static int jin_chunk(const ob3d_json *item, const ob3d_settings *s, ob3d_arena *
     {
         char shown[136];
         ob3d_show(id->v.s, id->n, shown, sizeof shown);
-        return ob3d_fail_model(err, NULL, "chunk '%s' is not defined by the schema; unknown chunks carry \"raw\"",
-                               shown);
+        return ob3d_m_json_chunk_undefined(err, NULL, shown);
     }
 }
 
@@ -4539,7 +4539,7 @@ int ob3d_from_json(const uint8_t *text, size_t len, ob3d_doc **out, ob3d_error *
     format = ob3d_json_get(root, "format");
     if (format->type != OB3D_JSON_STRING || format->n != strlen(OB3D_JSON_FORMAT) ||
         memcmp(format->v.s, OB3D_JSON_FORMAT, format->n) != 0) {
-        ob3d_fail_model(err, "format", "format must be '" OB3D_JSON_FORMAT "'");
+        ob3d_m_json_format(err, "format", OB3D_JSON_FORMAT);
         goto fail;
     }
     chunks = ob3d_json_get(root, "chunks");

@@ -549,20 +549,20 @@ int ob3d_source_file(FILE *f, ob3d_source *out, ob3d_error *err) {
         FILE *spool = tmpfile();
         if (spool == NULL) {
             free(fs);
-            return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
+            return ob3d_m_spool_unseekable(err, 0, "/container");
         }
         while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
             if (fwrite(chunk, 1, got, spool) != got) {
                 fclose(spool);
                 free(fs);
-                return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
+                return ob3d_m_spool_unseekable(err, 0, "/container");
             }
         }
         fs->f = spool;
         fs->owned = 1;
         if (fseek(spool, 0, SEEK_END) != 0 || (size = ftell(spool)) < 0) {
             file_close(fs);
-            return ob3d_fail(err, OB3D_ERR_IO_ERROR, 0, "/container", "cannot spool a stream that cannot seek");
+            return ob3d_m_spool_unseekable(err, 0, "/container");
         }
     }
     out->ctx = fs;
@@ -603,7 +603,7 @@ int ob3d_window_load(ob3d_window *w, uint64_t at, size_t n, ob3d_error *err) {
     }
     if (w->src->read_at(w->src->ctx, at + keep, w->buf + keep, n - keep) != n - keep) {
         w->len = 0;
-        return ob3d_fail(err, OB3D_ERR_IO_ERROR, at + keep, "/container", "the source ended or failed while reading");
+        return ob3d_m_source_failed(err, at + keep, "/container");
     }
     w->base = at;
     w->len = n;
@@ -752,12 +752,11 @@ int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uin
     for (i = 0; i < n; i++) {
         const ob3d_float *f = &values[i];
         if (f->encoding != (uint8_t)enc) {
-            return ob3d_fail_model(err, field, "a %s value where PREF says %s",
-                                   encoding_name((ob3d_encoding)f->encoding), encoding_name(enc));
+            return ob3d_m_model_float_variant(err, field, encoding_name((ob3d_encoding)f->encoding), encoding_name(enc));
         }
         switch (enc) {
         case OB3D_ENC_IEEE_SINGLE:
-            if (f->v.bits > 0xFFFFFFFFull) return ob3d_fail_model(err, field, "an IEEESINGLE needs 32 bits");
+            if (f->v.bits > 0xFFFFFFFFull) return ob3d_m_model_float_range(err, field, encoding_name(enc));
             ob3d_buf_u32(b, (uint32_t)f->v.bits);
             break;
         case OB3D_ENC_IEEE_DOUBLE:
@@ -770,20 +769,20 @@ int ob3d_wr_floats(ob3d_buf *b, ob3d_encoding enc, const ob3d_float *values, uin
             ob3d_buf_u32(b, (uint32_t)f->v.bits);
             break;
         case OB3D_ENC_CHARSTRING:
-            if (f->aux > 0xFFFFu) return ob3d_fail_model(err, field, "a CHARSTRING longer than 65535 bytes");
+            if (f->aux > 0xFFFFu) return ob3d_m_model_charstring_long(err, field);
             ob3d_buf_u16(b, (uint16_t)f->aux);
             ob3d_buf_put(b, f->v.text, f->aux);
             break;
         case OB3D_ENC_UINT8:
-            if (f->v.bits > 0xFFu) return ob3d_fail_model(err, field, "a UBYTE value out of range");
+            if (f->v.bits > 0xFFu) return ob3d_m_model_float_range(err, field, encoding_name(enc));
             ob3d_buf_u8(b, (uint8_t)f->v.bits);
             break;
         case OB3D_ENC_UINT16:
-            if (f->v.bits > 0xFFFFu) return ob3d_fail_model(err, field, "a UWORDINT value out of range");
+            if (f->v.bits > 0xFFFFu) return ob3d_m_model_float_range(err, field, encoding_name(enc));
             ob3d_buf_u16(b, (uint16_t)f->v.bits);
             break;
         case OB3D_ENC_UINT32:
-            if (f->v.bits > 0xFFFFFFFFull) return ob3d_fail_model(err, field, "a ULONGINT value out of range");
+            if (f->v.bits > 0xFFFFFFFFull) return ob3d_m_model_float_range(err, field, encoding_name(enc));
             ob3d_buf_u32(b, (uint32_t)f->v.bits);
             break;
         }
@@ -918,15 +917,15 @@ typedef struct json_parser {
 /* One reader behaviour for every codec (docs/ob3d-json.md, "Reading"): the
  * first problem met left to right, at a byte offset, in the same words. */
 static int json_fail_at(json_parser *p, const char *what, size_t at) {
-    ob3d_fail_model(p->err, NULL, "not JSON: %s at byte %lu", what, (unsigned long)at);
+    ob3d_m_json_syntax(p->err, NULL, what, at);
     return -1;
 }
 
 static int json_fail(json_parser *p, const char *what) { return json_fail_at(p, what, p->pos); }
 
-/* Where a token is due: the end of the text is "an unexpected end", anything else `what`. */
+/* Where a token is due: the end of the text is OB3D_P_UNEXPECTED_END, anything else `what`. */
 static int json_fail_due(json_parser *p, const char *what) {
-    return json_fail(p, p->pos >= p->len ? "an unexpected end" : what);
+    return json_fail(p, p->pos >= p->len ? OB3D_P_UNEXPECTED_END : what);
 }
 
 static void json_ws(json_parser *p) {
@@ -953,12 +952,12 @@ static int json_string_value(json_parser *p, ob3d_json *out) {
     for (;;) {
         uint8_t c;
         uint32_t cp;
-        if (p->pos >= p->len) return json_fail(p, "an unterminated string");
+        if (p->pos >= p->len) return json_fail(p, OB3D_P_UNTERMINATED_STRING);
         c = p->s[p->pos];
         if (c == '"') break;
         if (c == '\\') {
             size_t at = p->pos;
-            if (at + 1 >= p->len) return json_fail_at(p, "an unterminated string", p->len);
+            if (at + 1 >= p->len) return json_fail_at(p, OB3D_P_UNTERMINATED_STRING, p->len);
             switch (p->s[at + 1]) {
             case '"': cp = '"'; break;
             case '\\': cp = '\\'; break;
@@ -973,31 +972,31 @@ static int json_string_value(json_parser *p, ob3d_json *out) {
                 cp = 0;
                 for (k = 0; k < 4 && at + 2 + k < p->len; k++) {
                     int h = hexval(p->s[at + 2 + k]);
-                    if (h < 0) return json_fail_at(p, "a bad \\u escape", at);
+                    if (h < 0) return json_fail_at(p, OB3D_P_BAD_U_ESCAPE, at);
                     cp = cp * 16u + (uint32_t)h;
                 }
-                if (k < 4) return json_fail_at(p, "an unterminated string", p->len);
-                if (cp > 0xFF) return json_fail_at(p, "a character outside ISO-8859-1 (R9)", at);
+                if (k < 4) return json_fail_at(p, OB3D_P_UNTERMINATED_STRING, p->len);
+                if (cp > 0xFF) return json_fail_at(p, OB3D_P_OUTSIDE_LATIN1, at);
                 p->pos += 4;
                 break;
             }
             default:
-                return json_fail_at(p, "a bad escape", at);
+                return json_fail_at(p, OB3D_P_BAD_ESCAPE, at);
             }
             p->pos += 2;
         } else if (c < 0x20) {
-            return json_fail(p, "a control character in a string");
+            return json_fail(p, OB3D_P_CONTROL_CHARACTER);
         } else if (c < 0x80) {
             cp = c;
             p->pos++;
         } else if (c == 0xC2 || c == 0xC3) {
-            if (p->pos + 1 >= p->len || (p->s[p->pos + 1] & 0xC0) != 0x80) return json_fail(p, "bad UTF-8");
+            if (p->pos + 1 >= p->len || (p->s[p->pos + 1] & 0xC0) != 0x80) return json_fail(p, OB3D_P_BAD_UTF8);
             cp = ((uint32_t)(c & 0x1F) << 6) | (uint32_t)(p->s[p->pos + 1] & 0x3F);
             p->pos += 2;
         } else if (c >= 0xC4 && c <= 0xF4) {
-            return json_fail(p, "a character outside ISO-8859-1 (R9)");
+            return json_fail(p, OB3D_P_OUTSIDE_LATIN1);
         } else {
-            return json_fail(p, "bad UTF-8");
+            return json_fail(p, OB3D_P_BAD_UTF8);
         }
         buf[n++] = (uint8_t)cp;
     }
@@ -1072,14 +1071,14 @@ static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
             json_ws(p);
             if (object) {
                 if (p->pos >= p->len || p->s[p->pos] != '"') {
-                    json_fail_due(p, "an object key that is not a string");
+                    json_fail_due(p, OB3D_P_KEY_NOT_STRING);
                     goto fail;
                 }
                 key_pos[n / 2] = p->pos;
                 if (json_string_value(p, &items[n]) != 0) goto fail;
                 json_ws(p);
                 if (p->pos >= p->len || p->s[p->pos] != ':') {
-                    json_fail_due(p, "a missing ':'");
+                    json_fail_due(p, OB3D_P_MISSING_COLON);
                     goto fail;
                 }
                 p->pos++;
@@ -1096,14 +1095,14 @@ static int json_items(json_parser *p, ob3d_json *out, int depth, int object) {
                 p->pos++;
                 break;
             }
-            json_fail_due(p, object ? "a missing ',' or '}'" : "a missing ',' or ']'");
+            json_fail_due(p, object ? OB3D_P_MISSING_COMMA_OBJECT : OB3D_P_MISSING_COMMA_ARRAY);
             goto fail;
         }
     }
     if (object) {
         if (first_repeated_key(items, key_pos, n / 2, &dup) != 0) goto nomem;
         if (dup != (size_t)-1) {
-            json_fail_at(p, "a duplicate key", dup);
+            json_fail_at(p, OB3D_P_DUPLICATE_KEY, dup);
             goto fail;
         }
     }
@@ -1135,12 +1134,12 @@ static int json_number(json_parser *p, ob3d_json *out) {
         else v = v * 10u + d;
         p->pos++;
     }
-    if (p->pos == first) return json_fail_at(p, "a bad number", start);
-    if (p->s[first] == '0' && p->pos - first > 1) return json_fail_at(p, "a number with a leading zero", start);
+    if (p->pos == first) return json_fail_at(p, OB3D_P_BAD_NUMBER, start);
+    if (p->s[first] == '0' && p->pos - first > 1) return json_fail_at(p, OB3D_P_LEADING_ZERO, start);
     if (p->pos < p->len && (p->s[p->pos] == '.' || p->s[p->pos] == 'e' || p->s[p->pos] == 'E')) {
-        return json_fail_at(p, "a non-integer number, which OB3D-JSON never holds", start);
+        return json_fail_at(p, OB3D_P_NON_INTEGER, start);
     }
-    if (too_big) return json_fail_at(p, "an integer out of range", start);
+    if (too_big) return json_fail_at(p, OB3D_P_INTEGER_RANGE, start);
     out->type = OB3D_JSON_INT;
     out->n = 0;
     out->v.i = first > start ? -(int64_t)v : (int64_t)v;
@@ -1150,10 +1149,10 @@ static int json_number(json_parser *p, ob3d_json *out) {
 static int json_value(json_parser *p, ob3d_json *out, int depth) {
     uint8_t c;
     json_ws(p);
-    if (p->pos >= p->len) return json_fail(p, "an unexpected end");
+    if (p->pos >= p->len) return json_fail(p, OB3D_P_UNEXPECTED_END);
     c = p->s[p->pos];
     if (c == '{' || c == '[') {
-        if (depth >= OB3D_JSON_MAX_DEPTH) return json_fail(p, "nesting too deep");
+        if (depth >= OB3D_JSON_MAX_DEPTH) return json_fail(p, OB3D_P_NESTING_TOO_DEEP);
         return json_items(p, out, depth + 1, c == '{');
     }
     if (c == '"') return json_string_value(p, out);
@@ -1175,7 +1174,7 @@ static int json_value(json_parser *p, ob3d_json *out, int depth) {
         out->type = OB3D_JSON_NULL;
         return 0;
     }
-    return json_fail(p, "an unexpected character");
+    return json_fail(p, OB3D_P_UNEXPECTED_CHARACTER);
 }
 
 int ob3d_json_parse(const uint8_t *text, size_t len, ob3d_arena *arena, ob3d_json **out, ob3d_error *err) {
@@ -1189,7 +1188,7 @@ int ob3d_json_parse(const uint8_t *text, size_t len, ob3d_arena *arena, ob3d_jso
     p.err = err;
     if (json_value(&p, root, 0) != 0) return -1;
     json_ws(&p);
-    if (p.pos != len) return json_fail(&p, "text after the value");
+    if (p.pos != len) return json_fail(&p, OB3D_P_TEXT_AFTER);
     *out = root;
     return 0;
 }
@@ -1207,31 +1206,31 @@ const ob3d_json *ob3d_json_get(const ob3d_json *obj, const char *key) {
 
 int ob3d_json_expect_keys(const ob3d_json *obj, const char *const *keys, size_t n, ob3d_error *err) {
     size_t i;
-    if (obj == NULL || obj->type != OB3D_JSON_OBJECT) return ob3d_fail_model(err, NULL, "expected an object");
+    if (obj == NULL || obj->type != OB3D_JSON_OBJECT) return ob3d_m_json_expected_object(err, NULL);
     for (i = 0; i < n; i++) {
-        if (ob3d_json_get(obj, keys[i]) == NULL) return ob3d_fail_model(err, NULL, "missing key \"%s\"", keys[i]);
+        if (ob3d_json_get(obj, keys[i]) == NULL) return ob3d_m_json_missing_key(err, NULL, keys[i]);
     }
-    if (obj->n != n) return ob3d_fail_model(err, NULL, "unexpected keys in the object");
+    if (obj->n != n) return ob3d_m_json_unexpected_keys(err, NULL);
     return 0;
 }
 
 int ob3d_json_to_int(const ob3d_json *v, int64_t lo, int64_t hi, int64_t *out, ob3d_error *err, const char *field) {
     if (v == NULL || v->type != OB3D_JSON_INT || v->v.i < lo || v->v.i > hi) {
-        return ob3d_fail_model(err, field, "expected an integer %lld..%lld", (long long)lo, (long long)hi);
+        return ob3d_m_json_expected_int(err, field, lo, hi);
     }
     *out = v->v.i;
     return 0;
 }
 
 int ob3d_json_to_text(const ob3d_json *v, ob3d_text *out, ob3d_error *err, const char *field) {
-    if (v == NULL || v->type != OB3D_JSON_STRING) return ob3d_fail_model(err, field, "expected a string");
+    if (v == NULL || v->type != OB3D_JSON_STRING) return ob3d_m_json_expected_string(err, field);
     out->len = v->n;
     out->bytes = v->v.s;
     return 0;
 }
 
 int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const char *field) {
-    if (v == NULL || v->type != OB3D_JSON_ARRAY) return ob3d_fail_model(err, field, "expected a list");
+    if (v == NULL || v->type != OB3D_JSON_ARRAY) return ob3d_m_json_expected_list(err, field);
     if (fixed != 0 && v->n != fixed) {
         return ob3d_m_model_size_rule(err, field, v->n, fixed);
     }
@@ -1263,15 +1262,14 @@ int ob3d_json_to_float(const ob3d_json *v, ob3d_encoding enc, ob3d_float *out, o
     case OB3D_ENC_M68K_EXTENDED: {
         size_t digits = enc == OB3D_ENC_IEEE_SINGLE ? 8 : enc == OB3D_ENC_IEEE_DOUBLE ? 16 : 24;
         if (hex_token(v, digits, &hi, &lo) != 0) {
-            return ob3d_fail_model(err, field, "expected %lu lower-case hex digits for %s", (unsigned long)digits,
-                                   encoding_name(enc));
+            return ob3d_m_json_expected_hex(err, field, digits, encoding_name(enc));
         }
         out->v.bits = lo;
         out->aux = (uint32_t)hi;
         return 0;
     }
     case OB3D_ENC_CHARSTRING:
-        if (v->type != OB3D_JSON_STRING) return ob3d_fail_model(err, field, "expected a string for a CHARSTRING");
+        if (v->type != OB3D_JSON_STRING) return ob3d_m_json_expected_charstring(err, field);
         out->v.text = v->v.s;
         out->aux = v->n;
         return 0;

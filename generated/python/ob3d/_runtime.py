@@ -456,25 +456,26 @@ class FloatCodec:
         cls = self.cls
         for v in values:
             if type(v) is not cls:
-                raise ModelProblem(f"a {type(v).__name__} where PREF says {self.variant}", field)
+                found = getattr(type(v), "encoding", type(v).__name__)
+                raise ModelProblem(M.model_float_variant(found, self.cls.encoding)[1], field)
         if self._fmt:
             raw = [v.bits for v in values] if self._bits else [v.n for v in values]  # type: ignore[union-attr]
             try:
                 out += struct.pack(f">{len(raw)}{self._fmt}", *raw)
             except struct.error:
-                raise ModelProblem(f"a {self.variant} value out of range", field) from None
+                raise ModelProblem(M.model_float_range(self.cls.encoding)[1], field) from None
             return
         if cls is IeeeExtended:
             for v in values:
                 bits = v.bits  # type: ignore[union-attr]
                 if not 0 <= bits < 1 << 96:
-                    raise ModelProblem("an IEEEEXTENDED value needs 96 bits", field)
+                    raise ModelProblem(M.model_float_range(cls.encoding)[1], field)
                 out += bits.to_bytes(12, "big")
             return
         for v in values:
             data = latin1(v.text, field)  # type: ignore[union-attr]
             if len(data) > 0xFFFF:
-                raise ModelProblem("a CHARSTRING longer than 65535 bytes", field)
+                raise ModelProblem(M.model_charstring_long()[1], field)
             out += _U16.pack(len(data))
             out += data
 
@@ -517,7 +518,7 @@ def put_int(out: bytearray, value: int, size: int, signed: bool, field: str) -> 
         out += value.to_bytes(size, "big", signed=signed)
     except OverflowError:
         kind = "signed" if signed else "unsigned"
-        raise ModelProblem(f"{value} does not fit in {size * 8} bits {kind}", field) from None
+        raise ModelProblem(M.model_int_range(value, size * 8, kind)[1], field) from None
 
 
 def put_ints(out: bytearray, values: Sequence[int], size: int, signed: bool, field: str) -> None:
@@ -640,20 +641,20 @@ def float_from_json(token: object, encoding: str, field: str = "") -> FloatValue
     if encoding in _HEX_DIGITS:
         digits = _HEX_DIGITS[encoding]
         if not isinstance(token, str) or len(token) != digits or not _HEX.match(token):
-            raise ModelProblem(f"expected {digits} lower-case hex digits for {encoding}", field)
+            raise ModelProblem(M.json_expected_hex(digits, encoding)[1], field)
         return _FLOAT_FORMS[encoding][0](int(token, 16))  # type: ignore[arg-type]
     if encoding == "charstring":
         if not isinstance(token, str):
-            raise ModelProblem("expected a string for a CHARSTRING", field)
+            raise ModelProblem(M.json_expected_charstring()[1], field)
         return CharString(token)
     if type(token) is not int or not 0 <= token <= _UINT_MAX[encoding]:
-        raise ModelProblem(f"expected an integer 0..{_UINT_MAX[encoding]}", field)
+        raise ModelProblem(M.json_expected_int(0, _UINT_MAX[encoding])[1], field)
     return _FLOAT_FORMS[encoding][0](token)  # type: ignore[arg-type]
 
 
 def json_int(token: object, lo: int, hi: int, field: str = "") -> int:
     if type(token) is not int or not lo <= token <= hi:
-        raise ModelProblem(f"expected an integer {lo}..{hi}", field)
+        raise ModelProblem(M.json_expected_int(lo, hi)[1], field)
     return token
 
 
@@ -663,7 +664,7 @@ def json_ints(token: object, lo: int, hi: int, field: str = "", fixed: int = 0) 
 
 def json_text(token: object, field: str = "") -> str:
     if not isinstance(token, str):
-        raise ModelProblem("expected a string", field)
+        raise ModelProblem(M.json_expected_string()[1], field)
     latin1(token, field)
     return token
 
@@ -671,7 +672,7 @@ def json_text(token: object, field: str = "") -> str:
 def json_list(token: object, field: str = "", fixed: int = 0) -> list[object]:
     """A JSON list; with ``fixed``, one of exactly that many elements (R18)."""
     if not isinstance(token, list):
-        raise ModelProblem("expected a list", field)
+        raise ModelProblem(M.json_expected_list()[1], field)
     if fixed and len(token) != fixed:
         raise ModelProblem(M.model_size_rule(len(token), fixed)[1], field)
     return token
@@ -681,12 +682,12 @@ def json_object(token: object, keys: Sequence[str]) -> dict[str, object]:
     """An object holding exactly ``keys`` (order is not checked on input):
     the first key missing in schema order is named, then any other is refused."""
     if not isinstance(token, dict):
-        raise ModelProblem("expected an object")
+        raise ModelProblem(M.json_expected_object()[1])
     for k in keys:
         if k not in token:
-            raise ModelProblem(f'missing key "{k}"')
+            raise ModelProblem(M.json_missing_key(k)[1])
     if len(token) != len(keys):
-        raise ModelProblem("unexpected keys in the object")
+        raise ModelProblem(M.json_unexpected_keys()[1])
     return token
 
 
@@ -707,7 +708,7 @@ class JsonSyntaxError(Exception):
     """Text the OB3D-JSON reader refuses: ``what`` at byte ``pos``."""
 
     def __init__(self, what: str, pos: int) -> None:
-        super().__init__(f"not JSON: {what} at byte {pos}")
+        super().__init__(M.json_syntax(what, pos)[1])
         self.what = what
         self.pos = pos
 
@@ -741,10 +742,10 @@ class _JsonReader:
         self.ws()
         c = self.peek()
         if c == -1:
-            self.fail("an unexpected end")
+            self.fail(M.P_UNEXPECTED_END)
         if c in (0x7B, 0x5B):  # { [
             if depth >= JSON_MAX_DEPTH:
-                self.fail("nesting too deep")
+                self.fail(M.P_NESTING_TOO_DEEP)
             return self.container(c == 0x7B, depth + 1)
         if c == 0x22:
             return self.string()
@@ -754,7 +755,7 @@ class _JsonReader:
             if self.s.startswith(word, self.pos):
                 self.pos += len(word)
                 return v
-        self.fail("an unexpected character")
+        self.fail(M.P_UNEXPECTED_CHARACTER)
 
     def container(self, is_object: bool, depth: int) -> object:
         close = 0x7D if is_object else 0x5D
@@ -770,17 +771,17 @@ class _JsonReader:
                     self.ws()
                     c = self.peek()
                     if c == -1:
-                        self.fail("an unexpected end")
+                        self.fail(M.P_UNEXPECTED_END)
                     if c != 0x22:
-                        self.fail("an object key that is not a string")
+                        self.fail(M.P_KEY_NOT_STRING)
                     at = self.pos
                     keys.append((self.string(), at))
                     self.ws()
                     c = self.peek()
                     if c == -1:
-                        self.fail("an unexpected end")
+                        self.fail(M.P_UNEXPECTED_END)
                     if c != 0x3A:
-                        self.fail("a missing ':'")
+                        self.fail(M.P_MISSING_COLON)
                     self.pos += 1
                 items.append(self.value(depth))
                 self.ws()
@@ -792,14 +793,14 @@ class _JsonReader:
                     self.pos += 1
                     break
                 if c == -1:
-                    self.fail("an unexpected end")
-                self.fail("a missing ',' or '}'" if is_object else "a missing ',' or ']'")
+                    self.fail(M.P_UNEXPECTED_END)
+                self.fail(M.P_MISSING_COMMA_OBJECT if is_object else M.P_MISSING_COMMA_ARRAY)
         if not is_object:
             return items
         seen: set[str] = set()
         for key, at in keys:
             if key in seen:
-                self.fail("a duplicate key", at)
+                self.fail(M.P_DUPLICATE_KEY, at)
             seen.add(key)
         return {k: v for (k, _), v in zip(keys, items, strict=True)}
 
@@ -810,45 +811,45 @@ class _JsonReader:
         while True:
             pos = self.pos
             if pos >= n:
-                self.fail("an unterminated string")
+                self.fail(M.P_UNTERMINATED_STRING)
             c = s[pos]
             if c == 0x22:
                 self.pos = pos + 1
                 return "".join(out)
             if c == 0x5C:
                 if pos + 1 >= n:
-                    self.fail("an unterminated string", n)
+                    self.fail(M.P_UNTERMINATED_STRING, n)
                 e = s[pos + 1]
                 if e == 0x75:  # u
                     digits = s[pos + 2 : pos + 6]
                     if any(d not in _HEXDIGITS for d in digits):
-                        self.fail("a bad \\u escape", pos)
+                        self.fail(M.P_BAD_U_ESCAPE, pos)
                     if len(digits) < 4:
-                        self.fail("an unterminated string", n)
+                        self.fail(M.P_UNTERMINATED_STRING, n)
                     cp = int(digits, 16)
                     if cp > 0xFF:
-                        self.fail("a character outside ISO-8859-1 (R9)", pos)
+                        self.fail(M.P_OUTSIDE_LATIN1, pos)
                     self.pos = pos + 6
                 elif e in _SIMPLE_ESCAPES:
                     cp = _SIMPLE_ESCAPES[e]
                     self.pos = pos + 2
                 else:
-                    self.fail("a bad escape", pos)
+                    self.fail(M.P_BAD_ESCAPE, pos)
             elif c < 0x20:
-                self.fail("a control character in a string")
+                self.fail(M.P_CONTROL_CHARACTER)
             elif c < 0x80:
                 cp = c
                 self.pos = pos + 1
             elif c in (0xC2, 0xC3):
                 nxt = s[pos + 1] if pos + 1 < n else 0
                 if nxt & 0xC0 != 0x80:
-                    self.fail("bad UTF-8")
+                    self.fail(M.P_BAD_UTF8)
                 cp = ((c & 0x1F) << 6) | (nxt & 0x3F)
                 self.pos = pos + 2
             elif 0xC4 <= c <= 0xF4:
-                self.fail("a character outside ISO-8859-1 (R9)")
+                self.fail(M.P_OUTSIDE_LATIN1)
             else:
-                self.fail("bad UTF-8")
+                self.fail(M.P_BAD_UTF8)
             out.append(chr(cp))
 
     def number(self) -> int:
@@ -858,14 +859,14 @@ class _JsonReader:
         while pos < n and 0x30 <= s[pos] <= 0x39:
             pos += 1
         if pos == first:
-            self.fail("a bad number", start)
+            self.fail(M.P_BAD_NUMBER, start)
         if s[first] == 0x30 and pos - first > 1:
-            self.fail("a number with a leading zero", start)
+            self.fail(M.P_LEADING_ZERO, start)
         if pos < n and s[pos] in b".eE":
-            self.fail("a non-integer number, which OB3D-JSON never holds", start)
+            self.fail(M.P_NON_INTEGER, start)
         magnitude = int(s[first:pos])
         if magnitude > _INT_MAX:
-            self.fail("an integer out of range", start)
+            self.fail(M.P_INTEGER_RANGE, start)
         self.pos = pos
         return -magnitude if first > start else magnitude
 
@@ -885,21 +886,21 @@ def json_parse(data: bytes) -> object:
     v = r.value(0)
     r.ws()
     if r.pos != len(data):
-        r.fail("text after the value")
+        r.fail(M.P_TEXT_AFTER)
     return v
 
 
 def _pairs_unique(pairs: list[tuple[str, object]]) -> dict[str, object]:
     d = dict(pairs)
     if len(d) != len(pairs):
-        raise ValueError("a duplicate key")
+        raise ValueError(M.P_DUPLICATE_KEY)
     return d
 
 
 def _strict_int(text: str) -> int:
     v = int(text)
     if abs(v) > _INT_MAX:
-        raise ValueError("an integer out of range")
+        raise ValueError(M.P_INTEGER_RANGE)
     return v
 
 

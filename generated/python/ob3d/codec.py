@@ -231,8 +231,7 @@ def _kind_codec(kind: str, values: dict[str, tuple[str, int]], text_offset: int)
     var, allowed, default, _ = FLOAT_KINDS[kind]
     variant, line = values.get(var, (default, 0))
     if variant not in allowed:
-        message = f"{var}={shown_value(variant)} is not one of {', '.join(allowed)} (R6)"
-        raise PrefValueError(message, text_offset + line)
+        raise PrefValueError(M.pref_variant(var, shown_value(variant), ", ".join(allowed))[1], text_offset + line)
     return float_codec(variant, VARIANT_ENCODINGS[variant])
 
 
@@ -2617,7 +2616,7 @@ def _put_chunk(out: bytearray, chunk: Chunk, settings: Settings, index: int) -> 
         try:
             ident = latin1(chunk.id, "id")
             if len(ident) != 4:
-                raise ModelProblem("a chunk ID is four characters", "id")
+                raise ModelProblem(M.json_chunk_id()[1], "id")
             if not isinstance(chunk.data, (bytes, bytearray)):
                 raise ModelProblem("raw data must be bytes", "raw")
         except ModelProblem as p:
@@ -2637,7 +2636,7 @@ def _put_chunk(out: bytearray, chunk: Chunk, settings: Settings, index: int) -> 
     size = len(out) - start - 8
     if size > 0xFFFFFFFF:
         del out[start:]
-        fail_model(f"/chunks/{index}", "a chunk larger than 4 GiB cannot be framed")
+        fail_model(f"/chunks/{index}", M.chunk_too_big()[1])
     _U32.pack_into(out, start + 4, size)
     if size & 1:
         out.append(0)
@@ -2663,7 +2662,7 @@ def encode(doc: Document) -> bytes:
     for index, chunk in enumerate(doc.chunks):
         _put_chunk(out, chunk, settings, index)
     if len(out) - 8 > 0xFFFFFFFF:
-        fail_model("/chunks", "a FORM larger than 4 GiB cannot be framed")
+        fail_model("/chunks", M.form_too_big()[1])
     _U32.pack_into(out, 4, len(out) - 8)
     return bytes(out)
 
@@ -2676,7 +2675,7 @@ def record_size(chunk_id: str, record: Any, settings: Settings = DEFAULT_SETTING
     to a Writer whose destination cannot seek."""
     entry = _RECORD_ENCODERS.get(chunk_id)
     if entry is None:
-        fail_model("/", f"{chunk_id!r} is not a chunk of records")
+        fail_model("/", M.not_records()[1])
     out = bytearray()
     try:
         entry[1](out, record, settings)
@@ -2719,9 +2718,9 @@ class Writer:
     def __init__(self, dest: BinaryIO, form_size: int | None = None, settings: Settings | None = None) -> None:
         self._origin: int | None = dest.tell() if _seekable(dest) else None
         if form_size is None and self._origin is None:
-            fail_model("/", "a destination that cannot seek needs the FORM size beforehand")
+            fail_model("/", M.writer_unseekable_form()[1])
         if form_size is not None and not 4 <= form_size <= 0xFFFFFFFF:
-            fail_model("/", "a FORM size must be 4 .. 2^32-1")
+            fail_model("/", M.writer_form_size()[1])
         self._dest = dest
         self._form_size = form_size
         self._settings = settings if settings is not None else DEFAULT_SETTINGS
@@ -2749,11 +2748,11 @@ class Writer:
 
     def _usable(self, in_records: bool) -> None:
         if self._failed or self._closed:
-            fail_model("/", "the writer has failed or is closed")
+            fail_model("/", M.writer_failed()[1])
         if in_records and self._open is None:
-            fail_model("/", "no chunk of records is open")
+            fail_model("/", M.writer_no_chunk()[1])
         if not in_records and self._open is not None:
-            fail_model(f"/chunks/{self._chunks}", "the chunk of records is still open")
+            fail_model(f"/chunks/{self._chunks}", M.writer_chunk_open()[1])
 
     def _fail(self, path: str, message: str) -> NoReturn:
         self._failed = True
@@ -2786,8 +2785,7 @@ class Writer:
                 fail_model(f"/chunks/{index}", M.pref_second()[1])
             mine = _pref_of(chunk, index)
             if index and mine.encodings() != self._settings.encodings():
-                fail_model(f"/chunks/{index}", "PREF's settings differ from those the chunks before it were "
-                           "written with (R4): give them to Writer")
+                fail_model(f"/chunks/{index}", M.writer_pref_differs("Writer")[1])
             self._settings = mine
             self._seen_pref = True
         _put_chunk(self._buf, chunk, self._settings, index)
@@ -2800,15 +2798,15 @@ class Writer:
         path = f"/chunks/{self._chunks}"
         entry = _RECORD_ENCODERS.get(chunk_id)
         if entry is None:
-            fail_model(path, f"{chunk_id!r} is not a chunk of records")
+            fail_model(path, M.not_records()[1])
         if (count is None or size is None) and self._origin is None:
-            fail_model(path, "a destination that cannot seek needs the chunk's size and count beforehand")
+            fail_model(path, M.writer_unseekable_chunk()[1])
         width = entry[0]
         count_max = (1 << (8 * width)) - 1
         if size is not None and not 0 <= size <= 0xFFFFFFFF:
-            fail_model(path, "a declared size beyond 2^32-1")
+            fail_model(path, M.writer_size_beyond()[1])
         if count is not None and not 0 <= count <= count_max:
-            fail_model(path, f"a declared count beyond {count_max}, what the count field holds")
+            fail_model(path, M.writer_count_beyond(count_max)[1])
         self._open = (entry[1], self._flushed + len(self._buf), count, size)
         self._count_width = width
         self._records = 0
@@ -2822,10 +2820,10 @@ class Writer:
         encode_record, _, count, _ = self._open
         path = f"/chunks/{self._chunks}"
         if count is not None and self._records >= count:
-            fail_model(path, f"more records than the {count} declared")
+            fail_model(path, M.writer_more_records(count)[1])
         count_max = (1 << (8 * self._count_width)) - 1
         if self._records == count_max:
-            fail_model(path, f"a chunk holds at most {count_max} records")
+            fail_model(path, M.writer_records_max(count_max)[1])
         start = len(self._buf)
         try:
             encode_record(self._buf, record, self._settings)
@@ -2844,11 +2842,11 @@ class Writer:
         path = f"/chunks/{self._chunks}"
         size = self._flushed + len(self._buf) - at - 8
         if size > 0xFFFFFFFF:
-            self._fail(path, "a chunk larger than 4 GiB cannot be framed")
+            self._fail(path, M.chunk_too_big()[1])
         if declared is not None and size != declared:
-            self._fail(path, f"{size} bytes written, {declared} declared")
+            self._fail(path, M.writer_bytes_written(size, declared)[1])
         if count is not None and self._records != count:
-            self._fail(path, f"{self._records} records written, {count} declared")
+            self._fail(path, M.writer_records_written(self._records, count)[1])
         if declared is None:
             self._patch(at + 4, size)
         if count is None:
@@ -2866,9 +2864,9 @@ class Writer:
         self._usable(False)
         size = self._flushed + len(self._buf) - 8
         if size > 0xFFFFFFFF:
-            self._fail("/chunks", "a FORM larger than 4 GiB cannot be framed")
+            self._fail("/chunks", M.form_too_big()[1])
         if self._form_size is not None and size != self._form_size:
-            self._fail("/chunks", f"{size} FORM bytes written, {self._form_size} declared")
+            self._fail("/chunks", M.writer_form_written(size, self._form_size)[1])
         if self._form_size is None:
             self._patch(4, size)
         self._flush(0)

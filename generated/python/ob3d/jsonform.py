@@ -12,6 +12,7 @@ import re
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
+from . import _messages as M
 from ._runtime import (
     JsonSyntaxError,
     ModelProblem,
@@ -2055,10 +2056,10 @@ def _jin_tags(token: object, s: Settings) -> list[Tag]:
     for j, item in enumerate(json_list(token, "tags")):
         try:
             if not isinstance(item, dict) or not isinstance(item.get("tag"), str):
-                raise ModelProblem("a tag is an object with a \"tag\" name")
+                raise ModelProblem(M.json_tag_object()[1])
             parse = _TAG_FROM_JSON.get(item["tag"])
             if parse is None:
-                raise ModelProblem(f"tag '{shown_value(item['tag'])}' is not defined by the schema")
+                raise ModelProblem(M.json_tag_undefined(shown_value(item["tag"]))[1])
             tags.append(parse(item, s))
         except ModelProblem as p:
             raise p.within(f"/tags/{j}") from None
@@ -2275,19 +2276,19 @@ _RAW_HEX = re.compile(r"(?:[0-9a-f]{2})*\Z")
 
 def _jin_chunk(item: object, s: Settings) -> Chunk:
     if not isinstance(item, dict) or not isinstance(item.get("id"), str):
-        raise ModelProblem("a chunk is an object with a string \"id\"")
+        raise ModelProblem(M.json_chunk_object()[1])
     if "raw" in item:
         o = json_object(item, ("id", "raw"))
         if len(item["id"]) != 4:
-            raise ModelProblem("a chunk ID is four characters", "id")
+            raise ModelProblem(M.json_chunk_id()[1], "id")
         raw = o["raw"]
         if not isinstance(raw, str) or not _RAW_HEX.match(raw):
-            raise ModelProblem("raw is an even number of lower-case hex digits", "raw")
+            raise ModelProblem(M.json_raw_hex()[1], "raw")
         return RawChunk(json_text(o["id"]), bytes.fromhex(raw))
     parse = _CHUNK_FROM_JSON.get(item["id"])
     if parse is None:
         shown = shown_value(item["id"])
-        raise ModelProblem(f"chunk '{shown}' is not defined by the schema; unknown chunks carry \"raw\"")
+        raise ModelProblem(M.json_chunk_undefined(shown)[1])
     return parse(item, s)
 
 
@@ -2330,7 +2331,7 @@ def _document_of_json(top: object) -> Document:
         json_object(top, ("format", "chunks"))
         assert isinstance(top, dict)
         if top["format"] != FORMAT:
-            raise ModelProblem(f"format must be {FORMAT!r}", "format")
+            raise ModelProblem(M.json_format(FORMAT)[1], "format")
         items = json_list(top["chunks"], "chunks")
     except ModelProblem as p:
         fail_model(p.path or "/", p.message)

@@ -55,7 +55,7 @@ fn pick_variant(
     if let Some((value, line)) = pref_lookup(text, var) {
         match table.iter().find(|(name, _)| name.as_bytes() == value.as_slice()) {
             Some((_, enc)) => *out = *enc,
-            None => return Err((format!("{var}={} is not one of {allowed} (R6)", show_value(&value)), line)),
+            None => return Err((messages::pref_variant_text(var, &show_value(&value), allowed), line)),
         }
     }
     Ok(())
@@ -2731,11 +2731,8 @@ pub fn encode(doc: &Document) -> Result<Vec<u8>, Error> {
         out.extend_from_slice(&[0u8; 8]);
         let id =
             encode_chunk(&mut out, chunk, &settings).map_err(|p| p.within(&format!("/chunks/{k}")).into_error())?;
-        let size = u32::try_from(out.len() - start - 8).map_err(|_| {
-            Problem::new("", "a chunk larger than 4 GiB cannot be framed".into())
-                .within(&format!("/chunks/{k}"))
-                .into_error()
-        })?;
+        let size = u32::try_from(out.len() - start - 8)
+            .map_err(|_| messages::chunk_too_big("").within(&format!("/chunks/{k}")).into_error())?;
         if let Some(head) = out.get_mut(start..start + 8) {
             head[..4].copy_from_slice(&id);
             head[4..].copy_from_slice(&size.to_be_bytes());
@@ -2744,8 +2741,7 @@ pub fn encode(doc: &Document) -> Result<Vec<u8>, Error> {
             out.push(0);
         }
     }
-    let total = u32::try_from(out.len() - 8)
-        .map_err(|_| Problem::new("chunks", "a FORM larger than 4 GiB cannot be framed".into()).into_error())?;
+    let total = u32::try_from(out.len() - 8).map_err(|_| messages::form_too_big("chunks").into_error())?;
     if let Some(head) = out.get_mut(4..8) {
         head.copy_from_slice(&total.to_be_bytes());
     }

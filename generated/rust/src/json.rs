@@ -4,6 +4,7 @@
 //! codec's; the reader accepts any JSON with the same content.
 
 use crate::codec::Settings;
+use crate::messages;
 use crate::model::*;
 use crate::runtime::{
     json_expect_keys, json_field, json_float, json_float_in, json_floats, json_floats_out, json_get, json_hex,
@@ -1276,7 +1277,7 @@ fn jin_vert_position(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "position"])?;
     let f_position: [Float; 3] = json_floats(json_field(o, "position")?, s.coorfloat, Some(3), "position")?
         .try_into()
-        .map_err(|_| Problem::new("position", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("position", v.len() as u64, 3))?;
     Ok(Tag::VertPosition(Box::new(VertPosition { position: f_position })))
 }
 
@@ -1284,7 +1285,7 @@ fn jin_vert_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "velocity"])?;
     let f_velocity: [Float; 3] = json_floats(json_field(o, "velocity")?, s.coorfloat, Some(3), "velocity")?
         .try_into()
-        .map_err(|_| Problem::new("velocity", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("velocity", v.len() as u64, 3))?;
     Ok(Tag::VertVelocity(Box::new(VertVelocity { velocity: f_velocity })))
 }
 
@@ -1403,10 +1404,10 @@ fn jin_prim_semi_infinite_space(o: &Json, s: &Settings) -> Result<Tag, Problem> 
     json_expect_keys(o, &["tag", "vec1", "vec2"])?;
     let f_vec_1: [Float; 3] = json_floats(json_field(o, "vec1")?, s.coorfloat, Some(3), "vec1")?
         .try_into()
-        .map_err(|_| Problem::new("vec1", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("vec1", v.len() as u64, 3))?;
     let f_vec_2: [Float; 3] = json_floats(json_field(o, "vec2")?, s.coorfloat, Some(3), "vec2")?
         .try_into()
-        .map_err(|_| Problem::new("vec2", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("vec2", v.len() as u64, 3))?;
     Ok(Tag::PrimSemiInfiniteSpace(Box::new(PrimSemiInfiniteSpace { vec_1: f_vec_1, vec_2: f_vec_2 })))
 }
 
@@ -1453,10 +1454,10 @@ fn jin_prim_hyperboloid(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "point1", "point2", "thetamax"])?;
     let f_point_1: [Float; 3] = json_floats(json_field(o, "point1")?, s.coorfloat, Some(3), "point1")?
         .try_into()
-        .map_err(|_| Problem::new("point1", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("point1", v.len() as u64, 3))?;
     let f_point_2: [Float; 3] = json_floats(json_field(o, "point2")?, s.coorfloat, Some(3), "point2")?
         .try_into()
-        .map_err(|_| Problem::new("point2", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("point2", v.len() as u64, 3))?;
     let f_thetamax = json_float_in(json_field(o, "thetamax")?, s.float, "thetamax")?;
     Ok(Tag::PrimHyperboloid(Box::new(PrimHyperboloid { point_1: f_point_1, point_2: f_point_2, thetamax: f_thetamax })))
 }
@@ -1513,10 +1514,10 @@ fn jin_hier_bounding_box(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "low", "high"])?;
     let f_low: [Float; 3] = json_floats(json_field(o, "low")?, s.float, Some(3), "low")?
         .try_into()
-        .map_err(|_| Problem::new("low", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("low", v.len() as u64, 3))?;
     let f_high: [Float; 3] = json_floats(json_field(o, "high")?, s.float, Some(3), "high")?
         .try_into()
-        .map_err(|_| Problem::new("high", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("high", v.len() as u64, 3))?;
     Ok(Tag::HierBoundingBox(Box::new(HierBoundingBox { low: f_low, high: f_high })))
 }
 
@@ -1530,7 +1531,7 @@ fn jin_hier_size(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "size"])?;
     let f_size: [Float; 3] = json_floats(json_field(o, "size")?, s.coorfloat, Some(3), "size")?
         .try_into()
-        .map_err(|_| Problem::new("size", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("size", v.len() as u64, 3))?;
     Ok(Tag::HierSize(Box::new(HierSize { size: f_size })))
 }
 
@@ -1538,7 +1539,7 @@ fn jin_hier_shear(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "shear"])?;
     let f_shear: [Float; 6] = json_floats(json_field(o, "shear")?, s.coorfloat, Some(6), "shear")?
         .try_into()
-        .map_err(|_| Problem::new("shear", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("shear", v.len() as u64, 6))?;
     Ok(Tag::HierShear(Box::new(HierShear { shear: f_shear })))
 }
 
@@ -1546,7 +1547,7 @@ fn jin_hier_local_origin(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "locorig"])?;
     let f_locorig: [Float; 3] = json_floats(json_field(o, "locorig")?, s.coorfloat, Some(3), "locorig")?
         .try_into()
-        .map_err(|_| Problem::new("locorig", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("locorig", v.len() as u64, 3))?;
     Ok(Tag::HierLocalOrigin(Box::new(HierLocalOrigin { locorig: f_locorig })))
 }
 
@@ -1554,7 +1555,7 @@ fn jin_hier_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "velocity"])?;
     let f_velocity: [Float; 3] = json_floats(json_field(o, "velocity")?, s.coorfloat, Some(3), "velocity")?
         .try_into()
-        .map_err(|_| Problem::new("velocity", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("velocity", v.len() as u64, 3))?;
     Ok(Tag::HierVelocity(Box::new(HierVelocity { velocity: f_velocity })))
 }
 
@@ -1562,7 +1563,7 @@ fn jin_hier_axes(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "axes"])?;
     let f_axes: [Float; 9] = json_floats(json_field(o, "axes")?, s.coorfloat, Some(9), "axes")?
         .try_into()
-        .map_err(|_| Problem::new("axes", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("axes", v.len() as u64, 9))?;
     Ok(Tag::HierAxes(Box::new(HierAxes { axes: f_axes })))
 }
 
@@ -1570,7 +1571,7 @@ fn jin_hier_ypr_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "yprang"])?;
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
-        .map_err(|_| Problem::new("yprang", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
     Ok(Tag::HierYprAngles(Box::new(HierYprAngles { yprang: f_yprang })))
 }
 
@@ -1578,7 +1579,7 @@ fn jin_hier_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "xyzang"])?;
     let f_xyzang: [Float; 3] = json_floats(json_field(o, "xyzang")?, s.float, Some(3), "xyzang")?
         .try_into()
-        .map_err(|_| Problem::new("xyzang", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("xyzang", v.len() as u64, 3))?;
     Ok(Tag::HierXyzAngles(Box::new(HierXyzAngles { xyzang: f_xyzang })))
 }
 
@@ -1586,7 +1587,7 @@ fn jin_hier_translate(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "trans"])?;
     let f_trans: [Float; 3] = json_floats(json_field(o, "trans")?, s.coorfloat, Some(3), "trans")?
         .try_into()
-        .map_err(|_| Problem::new("trans", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("trans", v.len() as u64, 3))?;
     Ok(Tag::HierTranslate(Box::new(HierTranslate { trans: f_trans })))
 }
 
@@ -1594,7 +1595,7 @@ fn jin_hier_rel_ypr_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "yprang"])?;
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
-        .map_err(|_| Problem::new("yprang", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
     Ok(Tag::HierRelYprAngles(Box::new(HierRelYprAngles { yprang: f_yprang })))
 }
 
@@ -1602,7 +1603,7 @@ fn jin_hier_rel_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "xyzang"])?;
     let f_xyzang: [Float; 3] = json_floats(json_field(o, "xyzang")?, s.float, Some(3), "xyzang")?
         .try_into()
-        .map_err(|_| Problem::new("xyzang", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("xyzang", v.len() as u64, 3))?;
     Ok(Tag::HierRelXyzAngles(Box::new(HierRelXyzAngles { xyzang: f_xyzang })))
 }
 
@@ -1622,7 +1623,7 @@ fn jin_obsv_observer(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "Observer"])?;
     let f_observer: [Float; 3] = json_floats(json_field(o, "Observer")?, s.coorfloat, Some(3), "Observer")?
         .try_into()
-        .map_err(|_| Problem::new("Observer", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("Observer", v.len() as u64, 3))?;
     Ok(Tag::ObsvObserver(Box::new(ObsvObserver { observer: f_observer })))
 }
 
@@ -1630,7 +1631,7 @@ fn jin_obsv_target(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "Target"])?;
     let f_target: [Float; 3] = json_floats(json_field(o, "Target")?, s.coorfloat, Some(3), "Target")?
         .try_into()
-        .map_err(|_| Problem::new("Target", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("Target", v.len() as u64, 3))?;
     Ok(Tag::ObsvTarget(Box::new(ObsvTarget { target: f_target })))
 }
 
@@ -1638,7 +1639,7 @@ fn jin_obsv_distance(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "Distance"])?;
     let f_distance: [Float; 3] = json_floats(json_field(o, "Distance")?, s.coorfloat, Some(3), "Distance")?
         .try_into()
-        .map_err(|_| Problem::new("Distance", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("Distance", v.len() as u64, 3))?;
     Ok(Tag::ObsvDistance(Box::new(ObsvDistance { distance: f_distance })))
 }
 
@@ -1646,7 +1647,7 @@ fn jin_obsv_orientation(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "yprang"])?;
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
-        .map_err(|_| Problem::new("yprang", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
     Ok(Tag::ObsvOrientation(Box::new(ObsvOrientation { yprang: f_yprang })))
 }
 
@@ -1819,7 +1820,7 @@ fn jin_attr_light_direction(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "dir"])?;
     let f_dir: [Float; 3] = json_floats(json_field(o, "dir")?, s.coorfloat, Some(3), "dir")?
         .try_into()
-        .map_err(|_| Problem::new("dir", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("dir", v.len() as u64, 3))?;
     Ok(Tag::AttrLightDirection(Box::new(AttrLightDirection { dir: f_dir })))
 }
 
@@ -1914,7 +1915,8 @@ fn jin_txtr_checker(o: &Json, s: &Settings) -> Result<Tag, Problem> {
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "att").map(|n| n as u32))
         .collect::<Result<_, _>>()?;
-    let f_att: [u32; 2] = f_att.try_into().map_err(|_| Problem::new("att", "wrong length".into()))?;
+    let f_att: [u32; 2] =
+        f_att.try_into().map_err(|v: Vec<u32>| messages::model_size_rule("att", v.len() as u64, 2))?;
     Ok(Tag::TxtrChecker(Box::new(TxtrChecker { scale: f_scale, att: f_att })))
 }
 
@@ -1935,7 +1937,8 @@ fn jin_txtr_brick(o: &Json, s: &Settings) -> Result<Tag, Problem> {
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "attindex").map(|n| n as u32))
         .collect::<Result<_, _>>()?;
-    let f_attindex: [u32; 2] = f_attindex.try_into().map_err(|_| Problem::new("attindex", "wrong length".into()))?;
+    let f_attindex: [u32; 2] =
+        f_attindex.try_into().map_err(|v: Vec<u32>| messages::model_size_rule("attindex", v.len() as u64, 2))?;
     Ok(Tag::TxtrBrick(Box::new(TxtrBrick { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex })))
 }
 
@@ -2091,9 +2094,9 @@ fn jin_tags(list: &Json, s: &Settings) -> Result<Vec<Tag>, Problem> {
         let parsed = match json_get(item, "tag") {
             Some(Json::Str(name)) => match tag_parser(name) {
                 Some(parse) => parse(item, s),
-                None => Err(Problem::new("", format!("tag '{}' is not defined by the schema", show_value(name)))),
+                None => Err(messages::json_tag_undefined("", &show_value(name))),
             },
-            _ => Err(Problem::new("", "a tag is an object with a \"tag\" name".into())),
+            _ => Err(messages::json_tag_object("")),
         };
         tags.push(parsed.map_err(|p| p.within(&format!("/tags/{k}")))?);
     }
@@ -2129,7 +2132,7 @@ fn jinr_sbas(r: &Json, s: &Settings) -> Result<SbasRecord, Problem> {
     let f_step = json_int(json_field(r, "step")?, 0, 65535, "step")? as u16;
     let f_basis: [Float; 16] = json_floats(json_field(r, "Basis")?, s.coorfloat, Some(16), "Basis")?
         .try_into()
-        .map_err(|_| Problem::new("Basis", "wrong length".into()))?;
+        .map_err(|v: Vec<Float>| messages::model_size_rule("Basis", v.len() as u64, 16))?;
     Ok(SbasRecord { basisnum: f_basisnum, step: f_step, basis: f_basis })
 }
 
@@ -2181,7 +2184,8 @@ fn jinr_edge(r: &Json, s: &Settings) -> Result<EdgeRecord, Problem> {
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "points").map(|n| n as u32))
         .collect::<Result<_, _>>()?;
-    let f_points: [u32; 2] = f_points.try_into().map_err(|_| Problem::new("points", "wrong length".into()))?;
+    let f_points: [u32; 2] =
+        f_points.try_into().map_err(|v: Vec<u32>| messages::model_size_rule("points", v.len() as u64, 2))?;
     let f_tags = jin_tags(json_field(r, "tags")?, s)?;
     Ok(EdgeRecord { points: f_points, tags: f_tags })
 }
@@ -2322,17 +2326,16 @@ fn jinc_disp(o: &Json, s: &Settings) -> Result<Chunk, Problem> {
 fn jin_chunk(item: &Json, s: &Settings) -> Result<Chunk, Problem> {
     let id = match json_get(item, "id") {
         Some(Json::Str(id)) => id,
-        _ => return Err(Problem::new("", "a chunk is an object with a string \"id\"".into())),
+        _ => return Err(messages::json_chunk_object("")),
     };
     if let Some(raw) = json_get(item, "raw") {
         json_expect_keys(item, &["id", "raw"])?;
-        let id: [u8; 4] =
-            id.as_slice().try_into().map_err(|_| Problem::new("id", "a chunk ID is four characters".into()))?;
+        let id: [u8; 4] = id.as_slice().try_into().map_err(|_| messages::json_chunk_id("id"))?;
         let hex = match raw {
             Json::Str(h) if h.len() % 2 == 0 && h.iter().all(|&c| c.is_ascii_digit() || (b'a'..=b'f').contains(&c)) => {
                 h
             }
-            _ => return Err(Problem::new("raw", "raw is an even number of lower-case hex digits".into())),
+            _ => return Err(messages::json_raw_hex("raw")),
         };
         let digit = |c: u8| if c.is_ascii_digit() { c - b'0' } else { c - b'a' + 10 };
         let data = hex.chunks_exact(2).map(|p| digit(p[0]) * 16 + digit(p[1])).collect();
@@ -2353,10 +2356,7 @@ fn jin_chunk(item: &Json, s: &Settings) -> Result<Chunk, Problem> {
         b"BACK" => jinc_back(item, s),
         b"OBSV" => jinc_obsv(item, s),
         b"DISP" => jinc_disp(item, s),
-        _ => Err(Problem::new(
-            "",
-            format!("chunk '{}' is not defined by the schema; unknown chunks carry \"raw\"", show_value(id)),
-        )),
+        _ => Err(messages::json_chunk_undefined("", &show_value(id))),
     }
 }
 
@@ -2380,7 +2380,7 @@ fn parse_document(text: &[u8]) -> Result<Document, Problem> {
     let top = json_parse(text)?;
     json_expect_keys(&top, &["format", "chunks"])?;
     if json_field(&top, "format")? != &Json::Str(FORMAT.as_bytes().to_vec()) {
-        return Err(Problem::new("format", format!("format must be '{FORMAT}'")));
+        return Err(messages::json_format("format", FORMAT));
     }
     let items = json_list(json_field(&top, "chunks")?, None, "chunks")?;
     let s = json_settings(items)?;

@@ -713,10 +713,7 @@ fn encoding_name(enc: Encoding) -> &'static str {
 pub(crate) fn write_floats(out: &mut Vec<u8>, enc: Encoding, values: &[Float], field: &str) -> Result<(), Problem> {
     for v in values {
         if v.encoding() != enc {
-            return Err(Problem::new(
-                field,
-                format!("a {} value where PREF says {}", encoding_name(v.encoding()), encoding_name(enc)),
-            ));
+            return Err(messages::model_float_variant(field, encoding_name(v.encoding()), encoding_name(enc)));
         }
         match v {
             Float::IeeeSingle(b) | Float::UInt32(b) => out.extend_from_slice(&b.to_be_bytes()),
@@ -726,8 +723,7 @@ pub(crate) fn write_floats(out: &mut Vec<u8>, enc: Encoding, values: &[Float], f
                 out.extend_from_slice(&mantissa.to_be_bytes());
             }
             Float::CharString(text) => {
-                let n = u16::try_from(text.0.len())
-                    .map_err(|_| Problem::new(field, "a CHARSTRING longer than 65535 bytes".into()))?;
+                let n = u16::try_from(text.0.len()).map_err(|_| messages::model_charstring_long(field))?;
                 out.extend_from_slice(&n.to_be_bytes());
                 out.extend_from_slice(&text.0);
             }
@@ -828,7 +824,7 @@ pub(crate) fn json_hex(out: &mut String, bytes: &[u8]) {
 pub(crate) fn put_count(out: &mut Vec<u8>, n: usize, size: usize, field: &str) -> Result<(), Problem> {
     let bits = 8 * size;
     if (n as u64) >> bits != 0 {
-        return Err(Problem::new(field, format!("{n} does not fit in {bits} bits unsigned")));
+        return Err(messages::model_int_range(field, n as i64, bits as u64, "unsigned"));
     }
     let bytes = (n as u32).to_be_bytes();
     out.extend_from_slice(bytes.get(4 - size..).unwrap_or(&bytes));
@@ -860,16 +856,16 @@ struct JsonParser<'a> {
 // first problem met left to right, at a byte offset, in the same words.
 impl JsonParser<'_> {
     fn fail_at<T>(&self, what: &str, at: usize) -> Result<T, Problem> {
-        Err(Problem::new("", format!("not JSON: {what} at byte {at}")))
+        Err(messages::json_syntax("", what, at as u64))
     }
 
     fn fail<T>(&self, what: &str) -> Result<T, Problem> {
         self.fail_at(what, self.pos)
     }
 
-    /// Where a token is due: the end of the text is "an unexpected end", anything else `what`.
+    /// Where a token is due: the end of the text is messages::P_UNEXPECTED_END, anything else `what`.
     fn fail_due<T>(&self, what: &str) -> Result<T, Problem> {
-        self.fail(if self.pos >= self.s.len() { "an unexpected end" } else { what })
+        self.fail(if self.pos >= self.s.len() { messages::P_UNEXPECTED_END } else { what })
     }
 
     fn peek(&self) -> Option<u8> {
@@ -887,7 +883,7 @@ impl JsonParser<'_> {
         let mut out = Vec::new();
         loop {
             let at = self.pos;
-            let Some(c) = self.peek() else { return self.fail("an unterminated string") };
+            let Some(c) = self.peek() else { return self.fail(messages::P_UNTERMINATED_STRING) };
             let cp: u32 = match c {
                 b'"' => {
                     self.pos += 1;
@@ -895,7 +891,7 @@ impl JsonParser<'_> {
                 }
                 b'\\' => {
                     let Some(&e) = self.s.get(at + 1) else {
-                        return self.fail_at("an unterminated string", self.s.len());
+                        return self.fail_at(messages::P_UNTERMINATED_STRING, self.s.len());
                     };
                     let cp = match e {
                         b'"' => 0x22,
@@ -912,25 +908,25 @@ impl JsonParser<'_> {
                             let mut v: u32 = 0;
                             for &d in digits {
                                 let Some(h) = char::from(d).to_digit(16) else {
-                                    return self.fail_at("a bad \\u escape", at);
+                                    return self.fail_at(messages::P_BAD_U_ESCAPE, at);
                                 };
                                 v = v * 16 + h;
                             }
                             if digits.len() < 4 {
-                                return self.fail_at("an unterminated string", self.s.len());
+                                return self.fail_at(messages::P_UNTERMINATED_STRING, self.s.len());
                             }
                             if v > 0xFF {
-                                return self.fail_at("a character outside ISO-8859-1 (R9)", at);
+                                return self.fail_at(messages::P_OUTSIDE_LATIN1, at);
                             }
                             self.pos += 4;
                             v
                         }
-                        _ => return self.fail_at("a bad escape", at),
+                        _ => return self.fail_at(messages::P_BAD_ESCAPE, at),
                     };
                     self.pos += 2;
                     cp
                 }
-                0..=0x1F => return self.fail("a control character in a string"),
+                0..=0x1F => return self.fail(messages::P_CONTROL_CHARACTER),
                 0x20..=0x7F => {
                     self.pos += 1;
                     u32::from(c)
@@ -938,17 +934,17 @@ impl JsonParser<'_> {
                 0xC2 | 0xC3 => {
                     let next = self.s.get(at + 1).copied().unwrap_or(0);
                     if next & 0xC0 != 0x80 {
-                        return self.fail("bad UTF-8");
+                        return self.fail(messages::P_BAD_UTF8);
                     }
                     self.pos += 2;
                     (u32::from(c & 0x1F) << 6) | u32::from(next & 0x3F)
                 }
-                0xC4..=0xF4 => return self.fail("a character outside ISO-8859-1 (R9)"),
-                _ => return self.fail("bad UTF-8"),
+                0xC4..=0xF4 => return self.fail(messages::P_OUTSIDE_LATIN1),
+                _ => return self.fail(messages::P_BAD_UTF8),
             };
             match u8::try_from(cp) {
                 Ok(b) => out.push(b),
-                Err(_) => return self.fail_at("a character outside ISO-8859-1 (R9)", at),
+                Err(_) => return self.fail_at(messages::P_OUTSIDE_LATIN1, at),
             }
         }
     }
@@ -966,17 +962,17 @@ impl JsonParser<'_> {
             self.pos += 1;
         }
         if self.pos == first {
-            return self.fail_at("a bad number", start);
+            return self.fail_at(messages::P_BAD_NUMBER, start);
         }
         if self.s.get(first) == Some(&b'0') && self.pos - first > 1 {
-            return self.fail_at("a number with a leading zero", start);
+            return self.fail_at(messages::P_LEADING_ZERO, start);
         }
         if matches!(self.peek(), Some(b'.' | b'e' | b'E')) {
-            return self.fail_at("a non-integer number, which OB3D-JSON never holds", start);
+            return self.fail_at(messages::P_NON_INTEGER, start);
         }
         match v {
             Some(v) => Ok(Json::Int(if negative { -v } else { v })),
-            None => self.fail_at("an integer out of range", start),
+            None => self.fail_at(messages::P_INTEGER_RANGE, start),
         }
     }
 
@@ -994,13 +990,13 @@ impl JsonParser<'_> {
                 self.ws();
                 if object {
                     if self.peek() != Some(b'"') {
-                        return self.fail_due("an object key that is not a string");
+                        return self.fail_due(messages::P_KEY_NOT_STRING);
                     }
                     key_pos.push(self.pos);
                     let key = self.string()?;
                     self.ws();
                     if self.peek() != Some(b':') {
-                        return self.fail_due("a missing ':'");
+                        return self.fail_due(messages::P_MISSING_COLON);
                     }
                     self.pos += 1;
                     let v = self.value(depth)?;
@@ -1015,7 +1011,13 @@ impl JsonParser<'_> {
                         self.pos += 1;
                         break;
                     }
-                    _ => return self.fail_due(if object { "a missing ',' or '}'" } else { "a missing ',' or ']'" }),
+                    _ => {
+                        return self.fail_due(if object {
+                            messages::P_MISSING_COMMA_OBJECT
+                        } else {
+                            messages::P_MISSING_COMMA_ARRAY
+                        })
+                    }
                 }
             }
         }
@@ -1027,7 +1029,7 @@ impl JsonParser<'_> {
         order.sort_by(|&a, &b| pairs[a].0.cmp(&pairs[b].0).then(a.cmp(&b)));
         let repeated = order.windows(2).filter(|w| pairs[w[0]].0 == pairs[w[1]].0).map(|w| w[1]).min();
         if let Some(i) = repeated {
-            return self.fail_at("a duplicate key", key_pos[i]);
+            return self.fail_at(messages::P_DUPLICATE_KEY, key_pos[i]);
         }
         Ok(Json::Object(pairs))
     }
@@ -1035,10 +1037,10 @@ impl JsonParser<'_> {
     fn value(&mut self, depth: usize) -> Result<Json, Problem> {
         self.ws();
         match self.peek() {
-            None => self.fail("an unexpected end"),
+            None => self.fail(messages::P_UNEXPECTED_END),
             Some(c @ (b'{' | b'[')) => {
                 if depth >= MAX_DEPTH {
-                    return self.fail("nesting too deep");
+                    return self.fail(messages::P_NESTING_TOO_DEEP);
                 }
                 self.container(c == b'{', depth + 1)
             }
@@ -1051,7 +1053,7 @@ impl JsonParser<'_> {
                         return Ok(value);
                     }
                 }
-                self.fail("an unexpected character")
+                self.fail(messages::P_UNEXPECTED_CHARACTER)
             }
         }
     }
@@ -1062,7 +1064,7 @@ pub(crate) fn json_parse(text: &[u8]) -> Result<Json, Problem> {
     let v = p.value(0)?;
     p.ws();
     if p.pos != text.len() {
-        return p.fail("text after the value");
+        return p.fail(messages::P_TEXT_AFTER);
     }
     Ok(v)
 }
@@ -1076,22 +1078,22 @@ pub(crate) fn json_get<'j>(obj: &'j Json, key: &str) -> Option<&'j Json> {
 
 /// The value of `key`, which `json_expect_keys` has shown to be there.
 pub(crate) fn json_field<'j>(obj: &'j Json, key: &str) -> Result<&'j Json, Problem> {
-    json_get(obj, key).ok_or_else(|| Problem::new("", format!("missing key \"{key}\"")))
+    json_get(obj, key).ok_or_else(|| messages::json_missing_key("", key))
 }
 
 /// The object holds exactly these keys, in any order.
 pub(crate) fn json_expect_keys(obj: &Json, keys: &[&str]) -> Result<(), Problem> {
     let pairs = match obj {
         Json::Object(pairs) => pairs,
-        _ => return Err(Problem::new("", "expected an object".into())),
+        _ => return Err(messages::json_expected_object("")),
     };
     for key in keys {
         if json_get(obj, key).is_none() {
-            return Err(Problem::new("", format!("missing key \"{key}\"")));
+            return Err(messages::json_missing_key("", key));
         }
     }
     if pairs.len() != keys.len() {
-        return Err(Problem::new("", "unexpected keys in the object".into()));
+        return Err(messages::json_unexpected_keys(""));
     }
     Ok(())
 }
@@ -1099,14 +1101,14 @@ pub(crate) fn json_expect_keys(obj: &Json, keys: &[&str]) -> Result<(), Problem>
 pub(crate) fn json_int(v: &Json, lo: i64, hi: i64, field: &str) -> Result<i64, Problem> {
     match v {
         Json::Int(n) if (lo..=hi).contains(n) => Ok(*n),
-        _ => Err(Problem::new(field, format!("expected an integer {lo}..{hi}"))),
+        _ => Err(messages::json_expected_int(field, lo, hi)),
     }
 }
 
 pub(crate) fn json_text(v: &Json, field: &str) -> Result<Latin1, Problem> {
     match v {
         Json::Str(s) => Ok(Latin1(s.clone())),
-        _ => Err(Problem::new(field, "expected a string".into())),
+        _ => Err(messages::json_expected_string(field)),
     }
 }
 
@@ -1116,7 +1118,7 @@ pub(crate) fn json_list<'j>(v: &'j Json, fixed: Option<usize>, field: &str) -> R
             Some(n) if items.len() != n => Err(messages::model_size_rule(field, items.len() as u64, n as u64)),
             _ => Ok(items),
         },
-        _ => Err(Problem::new(field, "expected a list".into())),
+        _ => Err(messages::json_expected_list(field)),
     }
 }
 
@@ -1130,9 +1132,7 @@ fn hex_token(v: &Json, digits: usize) -> Option<u128> {
 }
 
 pub(crate) fn json_float_in(v: &Json, enc: Encoding, field: &str) -> Result<Float, Problem> {
-    let hex_problem = |digits: usize| {
-        Problem::new(field, format!("expected {digits} lower-case hex digits for {}", encoding_name(enc)))
-    };
+    let hex_problem = |digits: u64| messages::json_expected_hex(field, digits, encoding_name(enc));
     Ok(match enc {
         Encoding::IeeeSingle => Float::IeeeSingle(hex_token(v, 8).ok_or_else(|| hex_problem(8))? as u32),
         Encoding::IeeeDouble => Float::IeeeDouble(hex_token(v, 16).ok_or_else(|| hex_problem(16))? as u64),
@@ -1142,7 +1142,7 @@ pub(crate) fn json_float_in(v: &Json, enc: Encoding, field: &str) -> Result<Floa
         }
         Encoding::CharString => match v {
             Json::Str(s) => Float::CharString(Latin1(s.clone())),
-            _ => return Err(Problem::new(field, "expected a string for a CHARSTRING".into())),
+            _ => return Err(messages::json_expected_charstring(field)),
         },
         Encoding::UInt8 => Float::UInt8(json_int(v, 0, 0xFF, field)? as u8),
         Encoding::UInt16 => Float::UInt16(json_int(v, 0, 0xFFFF, field)? as u16),
@@ -1240,7 +1240,7 @@ impl Window {
         };
         read.or_else(|_| {
             self.buf.truncate(keep);
-            fail(Category::Truncated, start as usize, "/container", "the source ended or failed while reading".into())
+            messages::source_failed(start as usize, "/container")
         })
     }
 }

@@ -396,7 +396,7 @@ class RustCode:
                 return [
                     f"let {v}: [Float; {n}] = json_floats({get}, {self.kind(f)}, Some({n}), {key})?",
                     "    .try_into()",
-                    f'    .map_err(|_| Problem::new({key}, "wrong length".into()))?;',
+                    f"    .map_err(|v: Vec<Float>| messages::model_size_rule({key}, v.len() as u64, {n}))?;",
                 ]
             case ArrayPlan(elem=FloatKind()):
                 return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
@@ -417,7 +417,9 @@ class RustCode:
                 if fixed:
                     lines += [
                         f"let {v}: [{rt}; {fixed}] =",
-                        f'    {v}.try_into().map_err(|_| Problem::new({key}, "wrong length".into()))?;',
+                        f"    {v}.try_into().map_err(|v: Vec<{rt}>| {{",
+                        f"        messages::model_size_rule({key}, v.len() as u64, {fixed})",
+                        "    })?;",
                     ]
                 return lines
         raise AssertionError(f"{f.path}: no JSON reader for its plan")

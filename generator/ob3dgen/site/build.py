@@ -17,7 +17,7 @@ from typing import Any
 
 import jinja2
 
-from .. import __version__
+from .. import __version__, catalog
 from ..model import Field, FloatKind, IntType, Schema, TagsType
 from ..paths import TEMPLATES_DIR
 from .spans import Walker
@@ -182,6 +182,9 @@ class Site:
             items.append({"n": r.id, "v": "", "d": r.title, "u": f"errata.html#{r.id}", "k": "erratum"})
         for en in self.schema.enums:
             items.append({"n": en.name, "v": "", "d": en.doc, "u": f"enums.html#{en.name}", "k": "enum"})
+        for m in catalog.messages():  # found by their words, as a user meets them
+            text = m.filled(self.schema)
+            items.append({"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
 
     def example_rows(self) -> list[dict[str, Any]]:
@@ -218,6 +221,8 @@ class Site:
         page("enums.html", "enums.html.j2")
         page("errata.html", "errata.html.j2")
         page("values.html", "values.html.j2")
+        filled = [(m, m.filled(s)) for m in catalog.messages()]
+        page("messages.html", "messages.html.j2", messages=filled, phrases=catalog.phrases())
         shown = (self.example[0], self.example_json or "", self.example[2]) if self.example else None
         page("json.html", "json.html.j2", example=shown, rows=self.example_rows())
         for c in s.chunks:

@@ -13,7 +13,7 @@ use crate::errors::Category;
 use crate::messages;
 use crate::json::{chunk_json, record_json, FORMAT};
 use crate::model::{Chunk, RawChunk, Record};
-use crate::runtime::{fail, Error, Problem, Reader, Spool, Window};
+use crate::runtime::{Error, Problem, Reader, Spool, Window};
 use std::io::{self, Read, Seek, SeekFrom, Write};
 
 /// How far ahead of a record the window is refilled, and its first size.
@@ -85,7 +85,7 @@ pub struct Stream<R> {
 
 /// The source failed or ended early (R32); the system's error, when there is one, is its source.
 fn io_fail<T>(at: u64, e: std::io::Error) -> Result<T, Error> {
-    fail(Category::IoError, at as usize, "/container", "the source ended or failed while reading".into())
+    messages::source_failed(at as usize, "/container")
         .map_err(|err| Error { io: Some(std::sync::Arc::new(e)), ..err })
 }
 
@@ -102,7 +102,7 @@ impl Stream<Spool> {
     pub fn spooled<I: Read>(mut input: I) -> Result<Stream<Spool>, Error> {
         match Spool::new(&mut input) {
             Ok(spool) => Stream::new(spool),
-            Err(_) => fail(Category::IoError, 0, "/container", "cannot spool a stream that cannot seek".into()),
+            Err(_) => messages::spool_unseekable(0, "/container"),
         }
     }
 }
@@ -170,7 +170,7 @@ impl<R: Read + Seek> Stream<R> {
 
     fn next_record(&mut self) -> Result<Item, Error> {
         let Some(open) = self.open.as_mut() else {
-            return fail(Category::IoError, self.next_head as usize, "/container", "the source ended or failed while reading".into());
+            return messages::source_failed(self.next_head as usize, "/container");
         };
         let left = (open.end - open.pos) as usize;
         let want = left.min(self.window);
@@ -433,7 +433,7 @@ impl<W: Write> Writer<W> {
     /// A writer on any sink, with the FORM's ckSize declared beforehand.
     pub fn declared(sink: W, form_size: u32, settings: Option<Settings>) -> Result<Writer<W>, Error> {
         if form_size < 4 {
-            return Err(model_error("/", "a FORM size must be 4 .. 2^32-1".into()));
+            return Err(model_error("/", messages::writer_form_size_text()));
         }
         Ok(Writer::make(sink, Some(form_size), settings))
     }
@@ -502,7 +502,7 @@ impl<W: Write> Writer<W> {
 
     fn closed_chunk(&self) -> Result<(), Error> {
         if self.open.is_some() {
-            return Err(model_error(&self.here(), "the chunk of records is still open".into()));
+            return Err(model_error(&self.here(), messages::writer_chunk_open_text()));
         }
         Ok(())
     }
@@ -517,8 +517,8 @@ impl<W: Write> Writer<W> {
             }
             let mine = found.map_err(|p| p.within(&here).into_error())?;
             if self.chunks > 0 && mine != self.settings {
-                let msg = "PREF's settings differ from those the chunks before it were written with (R4): give them to the Writer";
-                return Err(model_error(&here, msg.into()));
+                let msg = messages::writer_pref_differs_text("Writer");
+                return Err(model_error(&here, msg));
             }
             self.settings = mine;
             self.seen_pref = true;
@@ -534,7 +534,7 @@ impl<W: Write> Writer<W> {
         };
         let Ok(size) = u32::try_from(self.buf.len() - start - 8) else {
             self.buf.truncate(start);
-            return Err(model_error(&here, "a chunk larger than 4 GiB cannot be framed".into()));
+            return Err(model_error(&here, messages::chunk_too_big_text()));
         };
         if let Some(head) = self.buf.get_mut(start..start + 8) {
             head[..4].copy_from_slice(&id);
@@ -552,14 +552,14 @@ impl<W: Write> Writer<W> {
         self.closed_chunk()?;
         let here = self.here();
         let Some(info) = counted_info(&id) else {
-            return Err(model_error(&here, format!("{} is not a chunk of records", String::from_utf8_lossy(&id))));
+            return Err(model_error(&here, messages::not_records_text()));
         };
         if (count.is_none() || size.is_none()) && self.patch.is_none() {
-            return Err(model_error(&here, "a sink that cannot seek needs the chunk's size and count beforehand".into()));
+            return Err(model_error(&here, messages::writer_unseekable_chunk_text()));
         }
         let max = count_max(info.count_size);
         if count.is_some_and(|n| n > max) {
-            return Err(model_error(&here, format!("a declared count beyond {max}, what the count field holds")));
+            return Err(model_error(&here, messages::writer_count_beyond_text(u64::from(max))));
         }
         self.open = Some(OpenChunk { id, at: self.pos(), count, size, records: 0, count_size: info.count_size });
         self.buf.extend_from_slice(&id);
@@ -574,17 +574,17 @@ impl<W: Write> Writer<W> {
     pub fn record(&mut self, record: &Record) -> Result<(), Error> {
         let here = self.here();
         let Some(open) = self.open.as_mut() else {
-            return Err(model_error(&here, "no chunk of records is open".into()));
+            return Err(model_error(&here, messages::writer_no_chunk_text()));
         };
         if record.chunk_id() != open.id {
             return Err(model_error(&format!("{here}/records/{}", open.records), "a record of another chunk".into()));
         }
         if let Some(n) = open.count.filter(|&n| open.records >= n) {
-            return Err(model_error(&here, format!("more records than the {n} declared")));
+            return Err(model_error(&here, messages::writer_more_records_text(u64::from(n))));
         }
         let max = count_max(open.count_size);
         if open.records == max {
-            return Err(model_error(&here, format!("a chunk holds at most {max} records")));
+            return Err(model_error(&here, messages::writer_records_max_text(u64::from(max))));
         }
         let start = self.buf.len();
         if let Err(p) = encode_record(&mut self.buf, record, &self.settings) {
@@ -599,16 +599,16 @@ impl<W: Write> Writer<W> {
     pub fn end(&mut self) -> Result<(), Error> {
         let here = self.here();
         let Some(open) = self.open.take() else {
-            return Err(model_error(&here, "no chunk of records is open".into()));
+            return Err(model_error(&here, messages::writer_no_chunk_text()));
         };
         let Ok(size) = u32::try_from(self.pos() - open.at - 8) else {
-            return Err(model_error(&here, "a chunk larger than 4 GiB cannot be framed".into()));
+            return Err(model_error(&here, messages::chunk_too_big_text()));
         };
         if let Some(declared) = open.size.filter(|&d| d != size) {
-            return Err(model_error(&here, format!("{size} bytes written, {declared} declared")));
+            return Err(model_error(&here, messages::writer_bytes_written_text(u64::from(size), u64::from(declared))));
         }
         if let Some(declared) = open.count.filter(|&d| d != open.records) {
-            return Err(model_error(&here, format!("{} records written, {declared} declared", open.records)));
+            return Err(model_error(&here, messages::writer_records_written_text(u64::from(open.records), u64::from(declared))));
         }
         if open.size.is_none() {
             self.put_u32(open.at + 4, size)?;
@@ -628,10 +628,10 @@ impl<W: Write> Writer<W> {
     pub fn finish(mut self) -> Result<W, Error> {
         self.closed_chunk()?;
         let Ok(size) = u32::try_from(self.pos() - 8) else {
-            return Err(model_error("/chunks", "a FORM larger than 4 GiB cannot be framed".into()));
+            return Err(model_error("/chunks", messages::form_too_big_text()));
         };
         if let Some(declared) = self.form_size.filter(|&d| d != size) {
-            return Err(model_error("/chunks", format!("{size} FORM bytes written, {declared} declared")));
+            return Err(model_error("/chunks", messages::writer_form_written_text(u64::from(size), u64::from(declared))));
         }
         if self.form_size.is_none() {
             self.put_u32(4, size)?;
