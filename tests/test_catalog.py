@@ -10,15 +10,14 @@ import pytest
 from conftest import REPO
 from ob3dgen import catalog, targets
 from ob3dgen.loader import load_schema
+from ob3dgen.targets.c.messages import c_header
+from ob3dgen.targets.python.messages import python_module
+from ob3dgen.targets.rust.messages import rust_module
 
 GEN = REPO / "generator" / "ob3dgen"
-# Where a target's own code lives: its emitter, templates and runtime (the
-# rendered catalog modules are made from the catalog, so they are not here).
-SOURCES = [
-    path
-    for t in targets.TARGETS
-    for path in [GEN / "emit" / f"{t.name}.py", *(GEN / "templates" / t.name).glob("*"), *(GEN / "runtime" / t.name).rglob("*")]  # noqa: E501
-]
+# Where a target's own code lives: its folder, targets/<name>/ (but for
+# messages.py, which renders the catalog, so spells it by design).
+SOURCES = [p for t in targets.TARGETS for p in (GEN / "targets" / t.name).rglob("*") if p.name != "messages.py"]
 # The generated unit tests pin the words the codec gives, as tests may.
 TEST_TEMPLATES = {"test_ob3d.c.j2", "basic.rs.j2"}
 CALLS = {"python": r"M\.{id}\(", "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)", "rust": r"messages::{id}(_text)?\("}
@@ -55,11 +54,10 @@ def test_no_target_spells_a_cataloged_message() -> None:
 def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
     """A target that wrote its own words for one of them would fail the test above
     or, bypassing the message, this one.  The calls are looked for in the
-    target's emitter, templates and runtime, since a schema may need only some
+    target's folder (emitter, templates and runtime), since a schema may need only some
     (OB3D has no parallel arrays)."""
     assert set(CALLS) == set(targets.NAMES)  # a new target says how it calls the catalog
-    files = [GEN / "emit" / f"{target}.py", *(GEN / "templates" / target).glob("*")]
-    files += list((GEN / "runtime" / target).rglob("*"))
+    files = [p for p in (GEN / "targets" / target).rglob("*") if p.name != "messages.py"]
     code = "\n".join(p.read_text(encoding="utf-8", errors="replace") for p in files if p.is_file())
     missing = [
         m.id
@@ -80,8 +78,7 @@ def test_a_message_met_by_some_targets_names_targets_that_exist() -> None:
 def test_a_message_a_target_does_not_meet_is_not_called_there(target: str) -> None:
     """``targets:`` says who meets a message; a target that calls one it is
     said not to meet means the catalog's list is wrong."""
-    files = [GEN / "emit" / f"{target}.py", *(GEN / "templates" / target).glob("*")]
-    files += list((GEN / "runtime" / target).rglob("*"))
+    files = [p for p in (GEN / "targets" / target).rglob("*") if p.name != "messages.py"]
     code = "\n".join(p.read_text(encoding="utf-8", errors="replace") for p in files if p.is_file())
     wrong = [
         m.id
@@ -95,14 +92,21 @@ def test_the_catalog_renders_each_message_alike_in_every_target() -> None:
     """The rendered words, worked out from the catalog text by hand rules:
     Python and Rust keep {name} (hex8 as :08x), C writes printf conversions."""
     schema = load_schema(REPO / "schema" / "ob3d.yaml", "ob3d.yaml")
-    py = catalog.python_module(schema, "h")
-    c = catalog.c_header(schema, "h", {e.name: f"E_{e.name}" for e in schema.errors})
-    rs = catalog.rust_module(schema, "h", {e.name: e.name for e in schema.errors})
+    py = python_module(schema, "h")
+    c = c_header(schema, "h", {e.name: f"E_{e.name}" for e in schema.errors})
+    rs = rust_module(schema, "h", {e.name: e.name for e in schema.errors})
     assert 'return "unknown-tag", f"tag 0x{value:08x} in record {record} is not defined by the schema (R17)"' in py
     assert '"tag 0x%08lx in record %llu is not defined by the schema (R17)", (unsigned long)value' in c
     assert 'format!("tag 0x{value:08x} in record {record} is not defined by the schema (R17)")' in rs
     assert 'return "bad-pref", "a second PREF chunk (R4)"' in py  # {PREF_CHUNK} filled in from the schema
     assert 'ob3d_fail(err, E_bad-pref, offset, path, "%s", "a second PREF chunk (R4)")' in c
+    # an int parameter is signed in every target; a phrase is a constant
+    assert 'f"expected an integer {lo}..{hi}"' in py and "lo: int, hi: int" in py
+    assert '"expected an integer %lld..%lld", (long long)lo, (long long)hi' in c
+    assert "lo: i64, hi: i64" in rs
+    assert 'P_BAD_U_ESCAPE = "a bad \\\\u escape"' in py
+    assert '#define OB3D_P_BAD_U_ESCAPE "a bad \\\\u escape"' in c
+    assert 'pub(crate) const P_BAD_U_ESCAPE: &str = "a bad \\\\u escape";' in rs
 
 
 def test_docs_messages_md_is_made_from_the_catalog() -> None:

@@ -1,4 +1,4 @@
-"""The target registry (generator/ob3dgen/targets.py) is the one list of
+"""The target registry (generator/ob3dgen/targets/registry.py) is the one list of
 targets: generate, build, the CLI's --codec choices and the conformance
 tools read it, and no other source file spells the list out."""
 
@@ -47,8 +47,10 @@ def test_no_other_source_file_spells_the_target_list() -> None:
     offenders = []
     for folder in ("generator/ob3dgen", "conformance", "tests", "scripts"):
         for path in (REPO / folder).rglob("*"):
-            if path.suffix not in (".py", ".sh") or path.name in ("targets.py", "test_targets.py"):
+            if path.suffix not in (".py", ".sh") or path.name in ("registry.py", "test_targets.py"):
                 continue
+            if path.name == "__init__.py" and path.parent.parent == REPO / "generator" / "ob3dgen" / "targets":
+                continue  # a target's own record names its program
             text = path.read_text(encoding="utf-8")
             if listed.search(text) or any(p in text for p in program_paths if p):
                 offenders.append(str(path.relative_to(REPO)))
@@ -63,3 +65,31 @@ def test_a_codec_list_names_only_registered_targets() -> None:
         assert "cobol" in str(exc) and all(n in str(exc) for n in targets.NAMES)
     else:
         raise AssertionError("an unknown target was accepted")
+
+
+TARGETS_DIR = REPO / "generator" / "ob3dgen" / "targets"
+
+
+def test_a_target_is_one_folder_holding_all_it_knows() -> None:
+    """Each registered target's folder holds its record, emitter, naming
+    policy, catalog rendering, templates and runtime; every folder there is a
+    registered target (a half-added one fails here)."""
+    folders = sorted(p.name for p in TARGETS_DIR.iterdir() if p.is_dir() and (p / "__init__.py").is_file())
+    assert folders == sorted(targets.NAMES)
+    for name in targets.NAMES:
+        here = TARGETS_DIR / name
+        for part in ("__init__.py", "emitter.py", "naming.py", "messages.py"):
+            assert (here / part).is_file(), (name, part)
+        assert any((here / "templates").iterdir()) and any((here / "runtime").iterdir()), name
+        assert targets.target(name).make_emitter().name == name
+
+
+def test_the_package_ships_every_target_folder() -> None:
+    """pyproject.toml lists packages by hand; a target missing there would be
+    left out of the installed toolkit."""
+    import tomllib
+
+    config = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"]
+    for name in targets.NAMES:
+        assert f"ob3dgen.targets.{name}" in config["packages"], name
+        assert config["package-data"][f"ob3dgen.targets.{name}"] == ["templates/**/*", "runtime/**/*"], name

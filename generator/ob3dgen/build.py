@@ -1,6 +1,6 @@
 """``ob3d build DIR``: build what needs building in a tree that ``ob3d
 generate --out DIR`` wrote, for any schema: each registered target with a
-builder (targets.py), its program under DIR/build/<target>/.
+builder (targets/registry.py), its program under DIR/build/<target>/.
 """
 
 from __future__ import annotations

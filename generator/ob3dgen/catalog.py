@@ -11,7 +11,6 @@ rendered from the same catalog for the authors of third-party readers.
 from __future__ import annotations
 
 import re
-import textwrap
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -19,17 +18,12 @@ from pathlib import Path
 import yaml
 
 from .model import Schema
-from .naming import ALL_KEYWORDS
 from .paths import PACKAGE_DIR
+from .targets import ALL_KEYWORDS
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
 _TYPES = ("count", "int", "hex8", "text")
-_C_TYPES = {"count": "uint64_t ", "int": "int64_t ", "hex8": "uint32_t ", "text": "const char *"}
-_C_FORMATS = {"count": "%llu", "int": "%lld", "hex8": "%08lx", "text": "%s"}
-_C_CASTS = {"count": "(unsigned long long)", "int": "(long long)", "hex8": "(unsigned long)", "text": ""}
-_RUST_TYPES = {"count": "u64", "int": "i64", "hex8": "u32", "text": "&str"}
-_PY_TYPES = {"count": "int", "int": "int", "hex8": "int", "text": "str"}
 
 
 @dataclass(frozen=True)
@@ -124,7 +118,7 @@ def example(schema: Schema, mid: str, **values: object) -> str:
     return text
 
 
-def _split(text: str) -> list[str | tuple[str]]:
+def split(text: str) -> list[str | tuple[str]]:
     """Literal runs and (parameter,) marks, in order."""
     out: list[str | tuple[str]] = []
     pos = 0
@@ -136,12 +130,12 @@ def _split(text: str) -> list[str | tuple[str]]:
     return [p for p in out if p != ""]
 
 
-def _braced(m: Message, schema: Schema) -> str:
+def braced(m: Message, schema: Schema) -> str:
     """The body of a Python f-string or a Rust format string for ``m``: both
     spell a parameter ``{name}`` (``{name:08x}`` for hex8), double literal
     braces, and escape backslashes and double quotes alike."""
     body = ""
-    for part in _split(m.filled(schema)):
+    for part in split(m.filled(schema)):
         if isinstance(part, tuple):
             body += "{" + part[0] + (":08x" if dict(m.params)[part[0]] == "hex8" else "") + "}"
         else:
@@ -149,147 +143,9 @@ def _braced(m: Message, schema: Schema) -> str:
     return body
 
 
-# ---------------------------------------------------------------- Python
-
-
-def python_module(schema: Schema, header: str) -> str:
-    """ob3d/_messages.py: one function per message, giving (category, text)."""
-    lines = [
-        f"# {header}",
-        '"""The message catalog (generator/ob3dgen/messages.yaml): each function gives',
-        "a decode error's category and message, as every codec writes them.\"\"\"",
-        "",
-        "from __future__ import annotations",
-    ]
-    for m in messages():
-        args = ", ".join(f"{p}: {_PY_TYPES[t]}" for p, t in m.params)
-        varies = m.category == "varies"
-        if varies:
-            args = "category: str, " + args
-        body = _braced(m, schema)
-        literal = f'f"{body}"' if m.params else f'"{body}"'
-        lines += ["", "", f"def {m.ident}({args}) -> tuple[str, str]:"]
-        if m.doc:
-            doc = textwrap.wrap(m.doc, 112)
-            lines += [f'    """{doc[0]}'] + [f"    {d}" for d in doc[1:]]
-            lines[-1] += '"""'
-        category = "category" if varies else f'"{m.category}"'
-        line = f"    return {category}, {literal}"
-        if len(line) > 120:
-            line = f"    return (\n        {category},\n        {literal},\n    )"
-        lines.append(line)
-    lines += ["", ""]
-    lines += [f"P_{p.ident.upper()} = {_quoted(p.text)}" for p in phrases()]
-    return "\n".join(lines) + "\n"
-
-
-def _quoted(text: str) -> str:
+def quoted(text: str) -> str:
     """A string literal, alike in Python, C and Rust for the catalog's texts."""
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-# ---------------------------------------------------------------- C
-
-
-def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
-    """src/ob3d_messages.h: per message its format (``OB3D_T_<ID>``, for the
-    rare caller that reports it as another category) and an inline function
-    that fails with it."""
-    out = [
-        f"/* {header} */",
-        "/* The message catalog (generator/ob3dgen/messages.yaml): each function fails",
-        " * with a decode error's category and message, as every codec writes them. */",
-        "#ifndef OB3D_MESSAGES_H",
-        "#define OB3D_MESSAGES_H",
-        "",
-        '#include "ob3d_rt.h"',
-    ]
-    for m in messages():
-        args = "".join(f", {_C_TYPES[t]}{p}" for p, t in m.params)
-        fmt, vals = "", []
-        for part in _split(m.filled(schema)):
-            if isinstance(part, tuple):
-                kind = dict(m.params)[part[0]]
-                fmt += _C_FORMATS[kind]
-                vals.append(f"{_C_CASTS[kind]}{part[0]}")
-            else:
-                literal = part.replace("\\", "\\\\").replace('"', '\\"')
-                fmt += literal.replace("%", "%%") if m.params else literal
-        call = ", ".join([f'"{fmt}"', *vals]) if vals else f'"%s", "{fmt}"'
-        varies = m.category == "varies"
-        cat_arg = "ob3d_error_category category, " if varies else ""
-        cat_value = "category" if varies else error_const[m.category]
-        if m.category == "bad-model":  # a document's problem: at a field, no offset
-            head = f"static inline int ob3d_m_{m.ident}(ob3d_error *err, const char *field{args}) {{"
-            body = f"    return ob3d_fail_model(err, field, {call});"
-        else:
-            where = f"{cat_arg}uint64_t offset, const char *path"
-            head = f"static inline int ob3d_m_{m.ident}(ob3d_error *err, {where}{args}) {{"
-            body = f"    return ob3d_fail(err, {cat_value}, offset, path, {call});"
-        out += [
-            "",
-            f"/* {m.id}: {m.doc or m.text} */" if m.doc else f"/* {m.id} */",
-            f'#define OB3D_T_{m.ident.upper()} "{fmt}"',
-            head,
-            body,
-            "}",
-        ]
-    out += ["", "/* The phrases json-syntax's `what` is one of. */"]
-    out += [f"#define OB3D_P_{p.ident.upper()} {_quoted(p.text)}" for p in phrases()]
-    out += ["", "#endif"]
-    return "\n".join(out) + "\n"
-
-
-# ---------------------------------------------------------------- Rust
-
-
-def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
-    """src/messages.rs: one function per message that fails with it."""
-    out = [
-        f"// {header}",
-        "//! The message catalog (generator/ob3dgen/messages.yaml): each function fails",
-        "//! with a decode error's category and message, as every codec writes them.",
-        "",
-        "// A schema may leave some unused (no state without a default, no text).",
-        "#![allow(dead_code)]",
-        "",
-        "use crate::errors::Category;",
-        "use crate::runtime::{fail, Error, Problem};",
-    ]
-    for m in messages():
-        args = "".join(f", {p}: {_RUST_TYPES[t]}" for p, t in m.params)
-        body = _braced(m, schema)
-        text = f'format!("{body}")' if m.params else f'"{body}".into()'
-        varies = m.category == "varies"
-        cat_arg = "category: Category, " if varies else ""
-        cat_value = "category" if varies else f"Category::{variant[m.category]}"
-        names = "".join(f", {p}" for p, _ in m.params)
-        out += [""]
-        out += [f"/// {m.id}: {m.doc}"] if m.doc else [f"/// {m.id}"]
-        if m.category == "bad-model":  # a document's problem: at a field, no offset
-            out += [
-                "#[cold]",
-                f"pub(crate) fn {m.ident}(field: &str{args}) -> Problem {{",
-                f"    Problem::new(field, {m.ident}_text({names[2:]}))",
-                "}",
-            ]
-        else:
-            out += [
-                "#[cold]",
-                f"pub(crate) fn {m.ident}<T>({cat_arg}pos: usize, path: &str{args}) -> Result<T, Error> {{",
-                f"    fail({cat_value}, pos, path, {m.ident}_text({names[2:]}))",
-                "}",
-            ]
-        out += [
-            "",
-            f"/// The words of {m.id}, for a caller that reports them otherwise.",
-            f"pub(crate) fn {m.ident}_text({args[2:]}) -> String {{",
-            f"    {text}",
-            "}",
-        ]
-    out += ["", "/// The phrases json-syntax's `what` is one of."]
-    out += [f"pub(crate) const P_{p.ident.upper()}: &str = {_quoted(p.text)};" for p in phrases()]
-    return "\n".join(out) + "\n"
 
 
 def markdown(schema: Schema) -> str:

@@ -1,6 +1,6 @@
 """Where the toolkit's files live.
 
-The schema, meta-schema, templates and runtime sources are package data of
+The schema, meta-schema, and each target's templates and runtime sources are package data of
 ``ob3dgen`` (the schema under ``ob3dgen._schema``, which is ``schema/`` of a
 checkout), so an installed toolkit finds them beside its modules. A
 checkout (``pip install -e .``) reads them in place and also has
@@ -14,8 +14,6 @@ from __future__ import annotations
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
-TEMPLATES_DIR = PACKAGE_DIR / "templates"
-RUNTIME_DIR = PACKAGE_DIR / "runtime"
 
 # A checkout holds the package at generator/ob3dgen beside schema/ and generated/.
 _CHECKOUT = PACKAGE_DIR.parent.parent

@@ -1,5 +1,5 @@
 # Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
-# Copied from generator/ob3dgen/runtime/python/_runtime.py.
+# Copied from generator/ob3dgen/targets/python/runtime/_runtime.py.
 """Target-generic runtime of the generated Python OB3D codec.
 
 Hand-written and format-agnostic: big-endian readers, the float variant

@@ -19,8 +19,9 @@ import jinja2
 
 from .. import __version__, catalog
 from ..model import Field, FloatKind, IntType, Schema, TagsType
-from ..paths import TEMPLATES_DIR
 from .spans import Walker
+
+TEMPLATES = Path(__file__).resolve().parent / "templates"
 
 
 def _hexbytes(b: bytes) -> str:
@@ -63,7 +64,7 @@ class Site:
         self.example = example
         self.example_json = example_json
         self.env = jinja2.Environment(
-            loader=jinja2.FileSystemLoader(str(TEMPLATES_DIR / "html")),
+            loader=jinja2.FileSystemLoader(str(TEMPLATES)),
             undefined=jinja2.StrictUndefined,
             autoescape=True,
             keep_trailing_newline=True,
@@ -229,8 +230,8 @@ class Site:
             page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, svg=self.layout_svg(c.record))
         for t in s.tags:
             page(self.tag_page(t.name), "tag.html.j2", tag=t, svg=self.layout_svg(t.fields))
-        out["search.js"] = self.search_index() + (TEMPLATES_DIR / "html" / "search.js").read_text()
-        out["style.css"] = (TEMPLATES_DIR / "html" / "style.css").read_text()
+        out["search.js"] = self.search_index() + (TEMPLATES / "search.js").read_text()
+        out["style.css"] = (TEMPLATES / "style.css").read_text()
         return out
 
 

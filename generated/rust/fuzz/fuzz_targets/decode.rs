@@ -1,5 +1,5 @@
 // Generated from schema/ob3d.yaml, schema version 1.32, by ob3d generate v0.2.0; do not edit.
-// Copied from generator/ob3dgen/runtime/rust/fuzz_decode.rs.
+// Copied from generator/ob3dgen/targets/rust/runtime/fuzz_decode.rs.
 //! cargo-fuzz target: decode arbitrary bytes; when decoding succeeds, encode
 //! must succeed, decode back to the same document, and the canonical JSON
 //! must parse back to the same bytes.  Lenient decoding must not panic either.

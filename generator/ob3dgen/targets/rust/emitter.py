@@ -7,13 +7,11 @@ import re
 import subprocess
 from pathlib import Path
 
-from .. import codec_version
-from ..catalog import rust_module
-from ..expr import render as render_expr
-from ..model import Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
-from ..naming import RustNaming, wrap
-from ..paths import RUNTIME_DIR
-from ..plan import (
+from ... import codec_version
+from ...expr import render as render_expr
+from ...model import Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ...naming import wrap
+from ...plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -27,8 +25,14 @@ from ..plan import (
     model_plan,
     typed_value_sets,
 )
-from ..sample import sample, showcase, unnamed_value
-from .common import environment, header_text, quoted
+from ...sample import sample, showcase, unnamed_value
+from ..common import environment, header_text, quoted
+from .messages import rust_module
+from .naming import RustNaming
+
+HERE = Path(__file__).resolve().parent
+RUNTIME = HERE / "runtime"  # copied into every tree as it is
+LICENSE = HERE.parent / "LICENSE"
 
 GENERATED = {
     "lib.rs.j2": "src/lib.rs",
@@ -65,7 +69,7 @@ class RustEmitter:
     name = "rust"
 
     def emit(self, schema: Schema) -> dict[str, str]:
-        env = environment("rust")
+        env = environment(HERE / "templates")
         env.filters["rdoc"] = rdoc
         env.filters["rstr"] = quoted
         code = RustCode(schema)
@@ -88,13 +92,13 @@ class RustEmitter:
             files["examples/build.rs"] = env.get_template("example_build.rs.j2").render(context, **extra)
             files["examples/decode.rs"] = env.get_template("example_decode.rs.j2").render(context, **extra)
         for src, out in COPIED.items():
-            text = (RUNTIME_DIR / "rust" / src).read_text(encoding="utf-8")
+            text = (RUNTIME / src).read_text(encoding="utf-8")
             mark = "#" if src.endswith(".toml") else "//"
-            files[out] = f"{mark} {header}\n{mark} Copied from generator/ob3dgen/runtime/rust/{src}.\n" + text
-        files["LICENSE"] = (RUNTIME_DIR / "LICENSE").read_text(encoding="utf-8")
+            files[out] = f"{mark} {header}\n{mark} Copied from generator/ob3dgen/targets/rust/runtime/{src}.\n" + text
+        files["LICENSE"] = (LICENSE).read_text(encoding="utf-8")
         # rustfmt is the language's own layout: the crate is formatted by it,
         # with the rustfmt.toml it ships, so `cargo fmt --check` holds.
-        config = RUNTIME_DIR / "rust" / "rustfmt.toml"
+        config = RUNTIME / "rustfmt.toml"
         for out, text in files.items():
             if out.endswith(".rs"):
                 files[out] = rustfmt(text, config)
@@ -446,3 +450,6 @@ class RustCode:
     def state_default(self, name: str) -> str:
         var = self.schema.state_var(name)
         return "None" if var.missing else str(var.default or 0)
+
+
+EMITTER = RustEmitter

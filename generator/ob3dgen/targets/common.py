@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import jinja2
 
@@ -10,12 +11,11 @@ from .. import __version__
 from ..catalog import example
 from ..model import Field, Schema, Tag
 from ..naming import wrap
-from ..paths import TEMPLATES_DIR
 
 
-def environment(target: str, autoescape: bool = False) -> jinja2.Environment:
+def environment(templates: Path, autoescape: bool = False) -> jinja2.Environment:
     env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(TEMPLATES_DIR / target)),
+        loader=jinja2.FileSystemLoader(str(templates)),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
         trim_blocks=True,

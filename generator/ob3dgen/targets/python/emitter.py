@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
-from .. import codec_version
-from ..catalog import python_module
-from ..expr import render as render_expr
-from ..model import Field, FloatKind, IntType, Schema, uses_record_state
-from ..naming import PythonNaming, wrap
-from ..paths import RUNTIME_DIR
-from ..plan import (
+from ... import codec_version
+from ...expr import render as render_expr
+from ...model import Field, FloatKind, IntType, Schema, uses_record_state
+from ...naming import wrap
+from ...plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -23,7 +22,13 @@ from ..plan import (
     model_plan,
     typed_value_sets,
 )
-from .common import environment, header_text
+from ..common import environment, header_text
+from .messages import python_module
+from .naming import PythonNaming
+
+HERE = Path(__file__).resolve().parent
+RUNTIME = HERE / "runtime"  # copied into every tree as it is
+LICENSE = HERE.parent / "LICENSE"
 
 MODULES = {
     "package_init.py.j2": "ob3d/__init__.py",
@@ -62,7 +67,7 @@ class PythonEmitter:
     name = "python"
 
     def emit(self, schema: Schema) -> dict[str, str]:
-        env = environment("python")
+        env = environment(HERE / "templates")
         env.filters["pydoc"] = pydoc
         env.filters["pyrepr"] = pystr
         env.filters["pytuple"] = pytuple
@@ -75,16 +80,16 @@ class PythonEmitter:
             "version": codec_version(schema.info.version),
         }
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
-        runtime = (RUNTIME_DIR / "python" / "_runtime.py").read_text(encoding="utf-8")
+        runtime = (RUNTIME / "_runtime.py").read_text(encoding="utf-8")
         files["ob3d/_runtime.py"] = (
-            f"# {header_text(schema)}\n# Copied from generator/ob3dgen/runtime/python/_runtime.py.\n" + runtime
+            f"# {header_text(schema)}\n# Copied from generator/ob3dgen/targets/python/runtime/_runtime.py.\n" + runtime
         )
         files["ob3d/_messages.py"] = python_module(schema, header_text(schema))
         files["ob3d/py.typed"] = ""
         # a distribution of its own: pip install generated/python (or the wheel built from it)
         for tmpl, out in (("pyproject.toml.j2", "pyproject.toml"), ("README.md.j2", "README.md")):
             files[out] = env.get_template(tmpl).render(context)
-        files["LICENSE"] = (RUNTIME_DIR / "LICENSE").read_text(encoding="utf-8")
+        files["LICENSE"] = (LICENSE).read_text(encoding="utf-8")
         return files
 
 
@@ -389,3 +394,6 @@ class PyCode:
 
     def state_annotation(self, name: str) -> str:
         return "int | None" if self.schema.state_var(name).default is None else "int"
+
+
+EMITTER = PythonEmitter

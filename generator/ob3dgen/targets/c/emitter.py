@@ -3,13 +3,13 @@ tests, fuzz target and CMake build."""
 
 from __future__ import annotations
 
-from .. import codec_version
-from ..catalog import c_header
-from ..expr import render as render_expr
-from ..model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
-from ..naming import CNaming, wrap
-from ..paths import RUNTIME_DIR
-from ..plan import (
+from pathlib import Path
+
+from ... import codec_version
+from ...expr import render as render_expr
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ...naming import wrap
+from ...plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -23,8 +23,14 @@ from ..plan import (
     model_plan,
     typed_value_sets,
 )
-from ..sample import sample, unnamed_value
-from .common import environment, header_text, quoted
+from ...sample import sample, unnamed_value
+from ..common import environment, header_text, quoted
+from .messages import c_header
+from .naming import CNaming
+
+HERE = Path(__file__).resolve().parent
+RUNTIME = HERE / "runtime"  # copied into every tree as it is
+LICENSE = HERE.parent / "LICENSE"
 
 GENERATED = {
     "ob3d_errors.h.j2": "include/ob3d_errors.h",
@@ -61,7 +67,7 @@ class CEmitter:
     name = "c"
 
     def emit(self, schema: Schema) -> dict[str, str]:
-        env = environment("c")
+        env = environment(HERE / "templates")
         env.filters["cdoc"] = cdoc
         env.filters["cstr"] = quoted
         code = CCode(schema)
@@ -81,9 +87,9 @@ class CEmitter:
             typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
             files["tests/test_ob3d.c"] = env.get_template("test_ob3d.c.j2").render(context, sample=made, typed=typed)
         for src, out in COPIED.items():
-            text = (RUNTIME_DIR / "c" / src).read_text(encoding="utf-8")
+            text = (RUNTIME / src).read_text(encoding="utf-8")
             if src.endswith((".c", ".h")):
-                text = f"/* {header}\n * Copied from generator/ob3dgen/runtime/c/{src}. */\n" + text
+                text = f"/* {header}\n * Copied from generator/ob3dgen/targets/c/runtime/{src}. */\n" + text
             files[out] = text
         return files
 
@@ -443,3 +449,6 @@ class CCode:
 
     def counted(self) -> list[Chunk]:
         return [c for c in self.schema.chunks if c.layout == "counted"]
+
+
+EMITTER = CEmitter

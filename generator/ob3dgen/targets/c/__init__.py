@@ -1,0 +1,15 @@
+"""The C target: a C99 library (also valid C++) and its CLI, ``ob3d-c``."""
+
+from __future__ import annotations
+
+from ..target import CONTRACT, Target
+from . import build, naming
+
+TARGET = Target(
+    name="c",
+    language="C99",
+    keywords=naming.KEYWORDS,
+    program="c/ob3d-c",
+    builder=build.build_c,
+    serves=CONTRACT,
+)

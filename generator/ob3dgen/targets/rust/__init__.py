@@ -1,0 +1,15 @@
+"""The Rust target: the ``ob3d`` crate and its CLI, ``ob3d-rs``."""
+
+from __future__ import annotations
+
+from ..target import CONTRACT, Target
+from . import build, naming
+
+TARGET = Target(
+    name="rust",
+    language="Rust",
+    keywords=naming.KEYWORDS,
+    program="rust/release/ob3d-rs",
+    builder=build.build_rust,
+    serves=CONTRACT,
+)

@@ -1,0 +1,40 @@
+"""What the registry holds of a target: one record, made in the target's own
+folder (``targets/<name>/__init__.py``)."""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..generate import Emitter
+
+# The commands of the CLI contract (docs/cli.md): a program serving one of
+# these answers it as every other target does, byte for byte.
+CONTRACT = ("decode", "encode", "stream", "restream", "serve", "bench")
+
+
+@dataclass(frozen=True)
+class Target:
+    name: str  # its folder here (targets/<name>/), under generated/, and the --codec value
+    language: str
+    keywords: frozenset[str]  # its language's reserved words (its naming policy escapes them)
+    program: str | None  # its CLI, relative to a tree's build directory; None: runs in-process
+    # (source dir, build dir, strict, tests): build, and with tests build and run the
+    # tree's own unit tests and examples; None: nothing to build
+    builder: Callable[[Path, Path, bool, bool], None] | None
+    serves: tuple[str, ...]
+
+    def make_emitter(self) -> Emitter:
+        """Its emitter: the one class of ``targets/<name>/emitter.py`` named ``EMITTER``
+        there (imported only when generating, so listing targets stays cheap)."""
+        module = importlib.import_module(f"{__package__}.{self.name}.emitter")
+        made: Emitter = module.EMITTER()
+        return made
+
+    def program_in(self, build_dir: Path) -> Path | None:
+        """Where ``ob3d build`` puts this target's program under ``build_dir``."""
+        return build_dir / self.program if self.program else None
