@@ -295,6 +295,38 @@ def cmd_decode(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_iff(args: argparse.Namespace) -> int:
+    from . import iff
+
+    data = read_input(args.file)
+    walked = iff.walk(data, _load(Path(args.schema), args.extension))
+    if args.json:
+        root = walked.root.as_json() if walked.root else None
+        print(json.dumps({"root": root, "defect": str(walked.defect) if walked.defect else None}, indent=1))
+    elif walked.root is not None:
+        sys.stdout.write("".join(line + "\n" for line in iff.lines(walked.root)))
+    if walked.defect is not None:
+        print(walked.defect, file=sys.stderr)
+        return EXIT_INVALID
+    return EXIT_OK
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    import ob3d
+
+    from .show import show
+
+    data = read_input(args.file)
+    colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty())
+    try:
+        text = "".join(line + "\n" for line in show(_load(DEFAULT_SCHEMA), data, args.offsets, colour))
+    except ob3d.Ob3dError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    sys.stdout.write(text)
+    return EXIT_OK
+
+
 def cmd_copy(args: argparse.Namespace) -> int:
     from .codecs import PROGRAMS
 
@@ -484,6 +516,21 @@ def parser() -> argparse.ArgumentParser:
     tags.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     tags.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     tags.set_defaults(func=cmd_tags)
+
+    walk = sub.add_parser("iff", help="the IFF-85 structure of any IFF file, and its first defect (docs/iff.md)")
+    walk.add_argument("file", help="an IFF file (FORM, LIST or CAT), or - for standard input")
+    walk.add_argument("--json", action="store_true", help="the tree as JSON, with the defect")
+    walk.add_argument("--schema", default=str(DEFAULT_SCHEMA),
+                      help="names the chunks of its form with their meaning (default: the toolkit's own)")
+    walk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
+    walk.set_defaults(func=cmd_iff)
+
+    sh = sub.add_parser("show", help="a file as people read it: decimals, enum and flag names (docs/show.md)")
+    sh.add_argument("file", help="an OB3D file, or - for standard input")
+    sh.add_argument("--offsets", action="store_true", help="the byte offset of every chunk, record and tag")
+    sh.add_argument("--color", choices=("auto", "always", "never"), default="auto",
+                    help="colour names (auto: only on a terminal)")
+    sh.set_defaults(func=cmd_show)
 
     gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
     gen.add_argument("--check", action="store_true", help="exit 1 listing stale or missing files; write nothing")

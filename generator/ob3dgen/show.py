@@ -1,0 +1,285 @@
+"""`ob3d show FILE`: a file as a person reads it.
+
+OB3D-JSON is exact and canonical, so it shows a float as its bits and an
+enum as its number. This view is for people: chunks, records and tags in
+file order, each value as the shortest decimal that reads back to the same
+value in its variant (NaN, infinities and -0 spelled out; an extended or
+CHARSTRING value with its exact value too), enum members and flags by name,
+and with ``--offsets`` the byte offset of every chunk, record and tag. It is
+made from the schema and the decoded document: the names shown are the
+schema's (those of OB3D-JSON), the types its fields'.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import decimal
+import enum
+import math
+import struct
+from collections.abc import Iterator
+from fractions import Fraction
+from typing import Any
+
+import ob3d
+
+from .model import Field, Schema, TagsType
+
+_EXT_BIAS = 16383
+
+
+def single(bits: int) -> str:
+    """The shortest decimal that reads back to the same binary32 value.
+
+    >>> single(0x3DCCCCCD), single(0x3F800000), single(0x80000000), single(0x7F800000)
+    ('0.1', '1.0', '-0.0', 'inf')
+    """
+    x = struct.unpack(">f", bits.to_bytes(4, "big"))[0]
+    special = _special(x, bits, 23)
+    if special:
+        return special
+    packed = struct.pack(">f", x)
+    for digits in range(1, 10):
+        text = f"{x:.{digits}g}"
+        if struct.pack(">f", float(text)) == packed:
+            return repr(float(text))
+    return repr(x)
+
+
+def double(bits: int) -> str:
+    """Python's repr is already the shortest round-trip decimal of a double.
+
+    >>> double(0x3FB999999999999A), double(0x7FF8000000000001)
+    ('0.1', 'nan (payload 0x1)')
+    """
+    x = struct.unpack(">d", bits.to_bytes(8, "big"))[0]
+    return _special(x, bits, 52) or repr(x)
+
+
+def _special(x: float, bits: int, fraction_bits: int) -> str | None:
+    if math.isnan(x):
+        sign = "-" if bits >> (fraction_bits + (8 if fraction_bits == 23 else 11)) else ""
+        payload = bits & ((1 << (fraction_bits - 1)) - 1)
+        quiet = "" if bits >> (fraction_bits - 1) & 1 else " signalling"
+        return f"{sign}nan{quiet}" + (f" (payload {payload:#x})" if payload else "")
+    if math.isinf(x):
+        return "-inf" if x < 0 else "inf"
+    return None
+
+
+def extended(bits: int) -> str:
+    """A 96-bit 68881 extended value: the nearest double, and its exact
+    value when the double is not it (R7).
+
+    >>> extended(0x3FFF0000_80000000_00000000)
+    '1.0'
+    >>> extended(0x3FFF0000_80000000_00000001)
+    '1.0 (exactly 1.0000000000000000001084202172485504434...)'
+    """
+    sign = -1 if bits >> 95 else 1
+    exponent = (bits >> 80) & 0x7FFF
+    mantissa = bits & ((1 << 64) - 1)
+    spare = (bits >> 64) & 0xFFFF
+    note = f" (spare bits {spare:#06x})" if spare else ""
+    if exponent == 0x7FFF:
+        if mantissa & ((1 << 63) - 1) == 0:
+            return ("-inf" if sign < 0 else "inf") + note
+        return "nan" + note
+    if mantissa == 0:
+        return ("-0.0" if sign < 0 else "0.0") + note
+    exact = sign * Fraction(mantissa) * Fraction(2) ** (exponent - _EXT_BIAS - 63)
+    try:
+        near = float(exact)
+    except OverflowError:
+        near = math.inf * sign
+    shown = repr(near)
+    if Fraction(near) != exact if math.isfinite(near) else True:
+        shown += f" (exactly {_decimal(exact)})"
+    return shown + note
+
+
+def _decimal(x: Fraction, digits: int = 40) -> str:
+    """An exact binary fraction in decimal, cut after ``digits`` significant
+    digits (with "..." when cut).
+
+    >>> _decimal(Fraction(1, 8)), _decimal(Fraction(1, 3), 5)
+    ('0.125', '0.33333...')
+    """
+    with decimal.localcontext() as ctx:
+        ctx.prec = digits
+        ctx.clear_flags()
+        value = decimal.Decimal(x.numerator) / decimal.Decimal(x.denominator)
+        cut = ctx.flags[decimal.Inexact]
+    text = f"{value:f}" if -7 <= value.adjusted() < digits else f"{value:e}"
+    return text + ("..." if cut else "")
+
+
+def float_text(v: Any) -> str:
+    if isinstance(v, ob3d.IeeeSingle):
+        return single(v.bits)
+    if isinstance(v, ob3d.IeeeDouble):
+        return double(v.bits)
+    if isinstance(v, ob3d.IeeeExtended):
+        return extended(v.bits)
+    if isinstance(v, ob3d.CharString):
+        number = v.value
+        return _quoted(v.text) + (f" = {number!r}" if number is not None else " (not a number)")
+    return str(v.n)  # a whole-number variant: UBYTE, UWORDINT, ULONGINT
+
+
+def _quoted(text: str) -> str:
+    inner = "".join(c if " " <= c <= "~" and c not in '"\\' else ("\\" + c if c in '"\\' else f"\\x{ord(c):02x}")
+                    for c in text)  # fmt: skip
+    return f'"{inner}"'
+
+
+def value_text(v: Any) -> str:
+    """One value as people read it: a flag set by its names, an enum member
+    by its name and number, a float by its shortest decimal."""
+    if isinstance(v, enum.IntFlag):
+        names = [m.name for m in type(v) if m.value and m.value & v.value == m.value and m.name]
+        rest = v.value & ~sum(m.value for m in type(v) if m.name and m.value & v.value == m.value)
+        parts = names + ([f"{rest:#x}"] if rest else [])
+        return "|".join(parts) if parts else "0"
+    if isinstance(v, enum.IntEnum):
+        return f"{v.name} ({v.value})" if v.name else f"{v.value} (not a {type(v).__name__} value)"
+    if isinstance(v, bool):
+        return str(v)
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, str):
+        return _quoted(v)
+    if isinstance(v, (bytes, bytearray)):
+        return v.hex(" ")
+    if isinstance(v, list):
+        return "[" + ", ".join(value_text(x) for x in v) + "]"
+    return float_text(v)
+
+
+class Paint:
+    """ANSI colour for a terminal; plain text otherwise."""
+
+    def __init__(self, on: bool) -> None:
+        self.on = on
+
+    def __call__(self, text: str, code: str) -> str:
+        return f"\x1b[{code}m{text}\x1b[0m" if self.on else text
+
+    def chunk(self, text: str) -> str:
+        return self(text, "1;34")
+
+    def tag(self, text: str) -> str:
+        return self(text, "36")
+
+    def dim(self, text: str) -> str:
+        return self(text, "2")
+
+
+class Shower:
+    def __init__(self, schema: Schema, doc: ob3d.Document, data: bytes, offsets: bool, paint: Paint) -> None:
+        self.schema = schema
+        self.doc = doc
+        self.data = data
+        self.offsets = offsets
+        self.paint = paint
+        self.settings = ob3d.settings_of(doc)
+        self.tags = {t.name: t for t in schema.tags}
+        self.chunks = {c.name: c for c in schema.chunks}
+
+    def at(self, offset: int | None) -> str:
+        return self.paint.dim(f"  @{offset}") if self.offsets and offset is not None else ""
+
+    def fields(self, obj: Any, schema_fields: tuple[Field, ...]) -> list[tuple[str, Any]]:
+        """(schema name, value) of a model object, in schema order."""
+        values = [getattr(obj, f.name) for f in dataclasses.fields(obj)]
+        named = [f for f in schema_fields if not f.derived]
+        assert len(named) == len(values), (type(obj).__name__, len(named), len(values))
+        return [(f.name, v) for f, v in zip(named, values, strict=True)]
+
+    def lines(self) -> Iterator[str]:
+        s = self.schema
+        n = len(self.doc.chunks)
+        yield f"FORM {s.container.form_type}, {len(self.data) - 8} bytes, {n} chunk{'' if n == 1 else 's'}"
+        pos = 12
+        for index, chunk in enumerate(self.doc.chunks):
+            size = int.from_bytes(self.data[pos + 4 : pos + 8], "big")
+            yield from self.chunk(index, chunk, pos, size)
+            pos += 8 + size + (size & 1)
+
+    def chunk(self, index: int, chunk: Any, pos: int, size: int) -> Iterator[str]:
+        paint = self.paint
+        if isinstance(chunk, ob3d.RawChunk):
+            yield f"{paint.chunk(chunk.id)} (not read: kept as {len(chunk.data)} raw bytes){self.at(pos)}"
+            return
+        c = self.chunks[type(chunk).ID]
+        if c.layout == "single":
+            yield f"{paint.chunk(c.name)}{self.at(pos)}"
+            yield from self.record(c.name, chunk, c.record, pos + 8, "  ")
+            return
+        records = chunk.records
+        yield f"{paint.chunk(c.name)} ({len(records)} record{'' if len(records) == 1 else 's'}){self.at(pos)}"
+        assert c.count_type is not None
+        rpos = pos + 8 + c.count_type.size
+        for i, record in enumerate(records):
+            yield f"  record {i}{self.at(rpos)}"
+            yield from self.record(c.name, record, c.record, rpos)
+            if self.offsets:
+                rpos += ob3d.record_size(c.name, record, self.settings)
+
+    def record(
+        self, chunk_id: str, record: Any, fields: tuple[Field, ...], rpos: int, indent: str = "    "
+    ) -> Iterator[str]:
+        attrs = [f.name for f in dataclasses.fields(record)]
+        named = [f for f in fields if not f.derived]
+        for attr, (name, v) in zip(attrs, self.fields(record, fields), strict=True):
+            field = next(f for f in named if f.name == name)
+            if not isinstance(field.type, TagsType):
+                yield from self.field(indent, name, v)
+                continue
+            # a tag's offset is the record's size with only the tags before it, when the
+            # tag list is the record's last field (as in every OB3D record); else none is shown
+            last = field is named[-1]
+            for k, tag in enumerate(v):
+                at = rpos + self._size_with(chunk_id, record, attr, k) if self.offsets and last else None
+                yield from self.tag(tag, at, indent)
+
+    def _size_with(self, chunk_id: str, record: Any, attr: str, k: int) -> int:
+        """The bytes of ``record`` (or of a single chunk's body) with only the
+        first ``k`` of its tags."""
+        cut = dataclasses.replace(record, **{attr: getattr(record, attr)[:k]})
+        if self.chunks[chunk_id].layout == "single":
+            return ob3d.chunk_size(cut, self.settings)
+        return ob3d.record_size(chunk_id, cut, self.settings)
+
+    def tag(self, tag: Any, tpos: int | None, indent: str) -> Iterator[str]:
+        paint = self.paint
+        t = self.tags.get(getattr(tag, "NAME", ""))
+        if t is None:  # an unknown tag kept in lenient mode
+            yield f"{indent}{paint.tag(repr(tag))}{self.at(tpos)}"
+            return
+        pairs = self.fields(tag, t.fields)
+        head = f"{indent}{paint.tag(t.name)}"
+        if not pairs:
+            yield head + self.at(tpos)
+        elif len(pairs) == 1:
+            yield f"{head}: {value_text(pairs[0][1])}{self.at(tpos)}"
+        elif all(not isinstance(v, list) for _, v in pairs):
+            yield f"{head}: " + ", ".join(f"{n}={value_text(v)}" for n, v in pairs) + self.at(tpos)
+        else:
+            yield head + self.at(tpos)
+            for name, v in pairs:
+                yield from self.field(indent + "  ", name, v)
+
+    def field(self, indent: str, name: str, v: Any) -> Iterator[str]:
+        if isinstance(v, str) and "\n" in v:
+            yield f"{indent}{name}:"
+            for line in v.split("\n")[: -1 if v.endswith("\n") else None]:
+                yield f"{indent}  {_quoted(line)}"
+            return
+        yield f"{indent}{name}: {value_text(v)}"
+
+
+def show(schema: Schema, data: bytes, offsets: bool = False, colour: bool = False) -> Iterator[str]:
+    """The lines of ``ob3d show``; raises ob3d.Ob3dError for a file the codec refuses."""
+    doc = ob3d.decode(data)
+    return Shower(schema, doc, data, offsets, Paint(colour)).lines()
