@@ -983,6 +983,7 @@ tags:
     value: 0x00000004
     doc: "timestamp for tags that follow"
     errata: [R21]
+    keyframe_time: true
     fields:
       - {name: timestamp, type: TIMEFLOAT}
   OB3D_Cycle:

@@ -327,6 +327,26 @@ def cmd_show(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_validate(args: argparse.Namespace) -> int:
+    import ob3d
+
+    from .validate import ERROR, validate
+
+    data = read_input(args.file)
+    try:
+        findings = validate(_load(DEFAULT_SCHEMA), data)
+    except ob3d.Ob3dError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    errors = sum(f.severity == ERROR for f in findings)
+    if args.json:
+        print(json.dumps({"errors": errors, "findings": [f.as_json() for f in findings]}, indent=1))
+    else:
+        sys.stdout.write("".join(f"{f}\n" for f in findings))
+        print(f"{errors} error(s), {len(findings) - errors} warning(s)", file=sys.stderr)
+    return EXIT_INVALID if errors else EXIT_OK
+
+
 def cmd_copy(args: argparse.Namespace) -> int:
     from .codecs import PROGRAMS
 
@@ -531,6 +551,11 @@ def parser() -> argparse.ArgumentParser:
     sh.add_argument("--color", choices=("auto", "always", "never"), default="auto",
                     help="colour names (auto: only on a terminal)")
     sh.set_defaults(func=cmd_show)
+
+    val = sub.add_parser("validate", help="the meaning-level rules (R19, R21, R22, R23) a decodable file breaks")
+    val.add_argument("file", help="an OB3D file, or - for standard input")
+    val.add_argument("--json", action="store_true", help="the findings as JSON")
+    val.set_defaults(func=cmd_validate)
 
     gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
     gen.add_argument("--check", action="store_true", help="exit 1 listing stale or missing files; write nothing")

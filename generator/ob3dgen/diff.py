@@ -180,6 +180,12 @@ def _tags(old: Schema, new: Schema, out: list[Change]) -> None:
             out.append(Change(COMPATIBLE, p, "doc changed"))
         if a.extension != b.extension:
             out.append(Change(MEANING, p, "extension changed", str(a.extension), str(b.extension)))
+        if a.requires_before != b.requires_before:
+            what = "the tag it needs before it changed (R23)"
+            out.append(Change(MEANING, p, what, str(a.requires_before), str(b.requires_before)))
+        if a.keyframe_time != b.keyframe_time:
+            what = "whether it sets the keyframe time (R21)"
+            out.append(Change(MEANING, p, what, str(a.keyframe_time), str(b.keyframe_time)))
 
 
 def _chunks(old: Schema, new: Schema, out: list[Change]) -> None:

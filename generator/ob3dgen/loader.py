@@ -518,6 +518,7 @@ class _Builder:
                 path=json_pointer(path),
                 errata=tuple(t.get("errata", ())),
                 requires_before=t.get("requires_before"),
+                keyframe_time=bool(t.get("keyframe_time")),
                 extension=ext.name if ext else None,
             )
         for name, c in self.raw["chunks"].items():
@@ -734,6 +735,12 @@ class _Builder:
             rb = t.get("requires_before")
             if rb is not None and rb not in self.raw["tags"]:
                 self.issue(("tags", name, "requires_before"), f"tag {rb!r} is not defined{near(rb, self.raw['tags'])}")
+            if t.get("keyframe_time"):
+                fs = t["fields"]
+                kinds = self.raw.get("float_kinds", {})
+                scalar_float = len(fs) == 1 and fs[0]["type"] in kinds and "count" not in fs[0]
+                if not scalar_float:
+                    self.issue(("tags", name, "keyframe_time"), "a keyframe time is a tag of one float field (R21)")
         for name, tag in list(self.tags.items()):
             self.tags[name] = replace(tag, chunks=tuple(allowed.get(name, ())))
 

@@ -300,6 +300,8 @@ class Tag:
     path: str
     errata: tuple[str, ...] = ()
     requires_before: str | None = None
+    # its one float field is the time of the tags after it in its record (R21)
+    keyframe_time: bool = False
     chunks: tuple[str, ...] = ()  # chunks whose lists allow it (R19)
     extension: str | None = None
 

@@ -24,6 +24,7 @@ from typing import Any
 import ob3d
 
 from .model import Field, Schema, TagsType
+from .places import Places, places
 
 _EXT_BIAS = 16383
 
@@ -182,7 +183,7 @@ class Shower:
         self.data = data
         self.offsets = offsets
         self.paint = paint
-        self.settings = ob3d.settings_of(doc)
+        self.places = places(schema, doc, data) if offsets else Places()
         self.tags = {t.name: t for t in schema.tags}
         self.chunks = {c.name: c for c in schema.chunks}
 
@@ -200,56 +201,37 @@ class Shower:
         s = self.schema
         n = len(self.doc.chunks)
         yield f"FORM {s.container.form_type}, {len(self.data) - 8} bytes, {n} chunk{'' if n == 1 else 's'}"
-        pos = 12
         for index, chunk in enumerate(self.doc.chunks):
-            size = int.from_bytes(self.data[pos + 4 : pos + 8], "big")
-            yield from self.chunk(index, chunk, pos, size)
-            pos += 8 + size + (size & 1)
+            yield from self.chunk(index, chunk)
 
-    def chunk(self, index: int, chunk: Any, pos: int, size: int) -> Iterator[str]:
-        paint = self.paint
+    def chunk(self, ci: int, chunk: Any) -> Iterator[str]:
+        paint, at = self.paint, self.places.at
         if isinstance(chunk, ob3d.RawChunk):
-            yield f"{paint.chunk(chunk.id)} (not read: kept as {len(chunk.data)} raw bytes){self.at(pos)}"
+            yield f"{paint.chunk(chunk.id)} (not read: kept as {len(chunk.data)} raw bytes){self.at(at.get((ci,)))}"
             return
         c = self.chunks[type(chunk).ID]
         if c.layout == "single":
-            yield f"{paint.chunk(c.name)}{self.at(pos)}"
-            yield from self.record(c.name, chunk, c.record, pos + 8, "  ")
+            yield f"{paint.chunk(c.name)}{self.at(at.get((ci,)))}"
+            yield from self.record(chunk, c.record, (ci, -1), "  ")
             return
         records = chunk.records
-        yield f"{paint.chunk(c.name)} ({len(records)} record{'' if len(records) == 1 else 's'}){self.at(pos)}"
-        assert c.count_type is not None
-        rpos = pos + 8 + c.count_type.size
-        for i, record in enumerate(records):
-            yield f"  record {i}{self.at(rpos)}"
-            yield from self.record(c.name, record, c.record, rpos)
-            if self.offsets:
-                rpos += ob3d.record_size(c.name, record, self.settings)
+        n = len(records)
+        yield f"{paint.chunk(c.name)} ({n} record{'' if n == 1 else 's'}){self.at(at.get((ci,)))}"
+        for ri, record in enumerate(records):
+            yield f"  record {ri}{self.at(at.get((ci, ri)))}"
+            yield from self.record(record, c.record, (ci, ri))
 
     def record(
-        self, chunk_id: str, record: Any, fields: tuple[Field, ...], rpos: int, indent: str = "    "
+        self, record: Any, fields: tuple[Field, ...], key: tuple[int, int], indent: str = "    "
     ) -> Iterator[str]:
-        attrs = [f.name for f in dataclasses.fields(record)]
         named = [f for f in fields if not f.derived]
-        for attr, (name, v) in zip(attrs, self.fields(record, fields), strict=True):
+        for name, v in self.fields(record, fields):
             field = next(f for f in named if f.name == name)
             if not isinstance(field.type, TagsType):
                 yield from self.field(indent, name, v)
                 continue
-            # a tag's offset is the record's size with only the tags before it, when the
-            # tag list is the record's last field (as in every OB3D record); else none is shown
-            last = field is named[-1]
-            for k, tag in enumerate(v):
-                at = rpos + self._size_with(chunk_id, record, attr, k) if self.offsets and last else None
-                yield from self.tag(tag, at, indent)
-
-    def _size_with(self, chunk_id: str, record: Any, attr: str, k: int) -> int:
-        """The bytes of ``record`` (or of a single chunk's body) with only the
-        first ``k`` of its tags."""
-        cut = dataclasses.replace(record, **{attr: getattr(record, attr)[:k]})
-        if self.chunks[chunk_id].layout == "single":
-            return ob3d.chunk_size(cut, self.settings)
-        return ob3d.record_size(chunk_id, cut, self.settings)
+            for ti, tag in enumerate(v):
+                yield from self.tag(tag, self.places.at.get((*key, ti)), indent)
 
     def tag(self, tag: Any, tpos: int | None, indent: str) -> Iterator[str]:
         paint = self.paint

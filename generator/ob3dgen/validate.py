@@ -1,0 +1,235 @@
+"""`ob3d validate FILE`: the meaning-level rules a file can break and still
+decode.
+
+A codec decodes a file whose PRIM_Points name vertex 999 of 8, or whose
+OB3D_Parent chain loops; those are not framing errors, so the codecs keep
+them (and round-trip them). This module reports them, from the schema's
+own data and never from tag names: every field with a ``ref`` (R22), each
+chunk's ``requires`` and each tag's ``requires_before`` (R23), each
+chunk's tag list (R19), the tag marked ``keyframe_time`` (R21), and the
+repetition of a chunk (R4a).
+
+Each finding has a severity, the rule (an erratum id and a short name), the
+byte offset of the tag, record or chunk it concerns, its OB3D-JSON path and
+one line of text; they come in file order.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
+
+import ob3d
+
+from .model import Chunk, Field, Schema, Tag, TagsType
+from .places import places
+
+ERROR, WARNING = "error", "warning"
+
+
+@dataclass(frozen=True)
+class Finding:
+    severity: str
+    rule: str  # "R22 index", ...
+    offset: int
+    path: str  # OB3D-JSON pointer: /chunks/3/records/0/tags/1/parent
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.severity} {self.rule} at offset {self.offset}: {self.path}: {self.message}"
+
+    def as_json(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+@dataclass(frozen=True)
+class _Value:
+    """One index value met in the file, and where."""
+
+    ref_chunk: str  # the chunk it points into
+    key: str | None  # a field of those records it must equal, or None: a record index
+    value: int
+    offset: int
+    path: str
+    what: str  # "OB3D_Parent parent", "EDGE points[1]"
+    home: tuple[str, int] | None  # (chunk, record index in that chunk's array) the value stands in
+    reserved: frozenset[int]  # values its enum names, which need no record (R30)
+    scalar: bool  # one value, not an array element: a link a chain of records can follow
+
+
+def _model_pairs(obj: Any, fields: tuple[Field, ...]) -> list[tuple[Field, Any]]:
+    named = [f for f in fields if not f.derived]
+    values = [getattr(obj, f.name) for f in dataclasses.fields(obj)]
+    return list(zip(named, values, strict=True))
+
+
+class Validator:
+    def __init__(self, schema: Schema, doc: ob3d.Document, data: bytes) -> None:
+        self.schema = schema
+        self.doc = doc
+        self.places = places(schema, doc, data)
+        self.chunks = {c.name: c for c in schema.chunks}
+        self.tags = {t.name: t for t in schema.tags}
+        self.enums = {e.name: e for e in schema.enums}
+        self.findings: list[Finding] = []
+        self.values: list[_Value] = []
+        # every chunk ID's records as one array in file order (R4a), and each record's place in it
+        self.records: dict[str, list[Any]] = {}
+        self.index_of: dict[tuple[int, int], int] = {}
+        chunk: Any  # the schema decides its attributes, so they are looked up by name
+        for ci, chunk in enumerate(doc.chunks):
+            c = self.chunks.get(getattr(chunk, "ID", ""))
+            if c is not None and c.layout == "counted":
+                array = self.records.setdefault(c.name, [])
+                for ri, record in enumerate(chunk.records):
+                    self.index_of[(ci, ri)] = len(array)
+                    array.append(record)
+
+    def add(self, severity: str, rule: str, offset: int | None, path: str, message: str) -> None:
+        self.findings.append(Finding(severity, rule, offset or 0, path, message))
+
+    def run(self) -> list[Finding]:
+        self._chunk_rules()
+        chunk: Any
+        for ci, chunk in enumerate(self.doc.chunks):
+            c = self.chunks.get(getattr(chunk, "ID", ""))
+            if c is None:
+                continue  # a chunk the schema does not define, kept raw
+            if c.layout == "single":
+                self._record(c, ci, -1, chunk, f"/chunks/{ci}", None)
+            else:
+                for ri, record in enumerate(chunk.records):
+                    home = (c.name, self.index_of[(ci, ri)])
+                    self._record(c, ci, ri, record, f"/chunks/{ci}/records/{ri}", home)
+        self._indices()
+        self._cycles()
+        return sorted(self.findings, key=lambda f: f.offset)
+
+    # ------------------------------------------------------------ chunks
+    def _chunk_rules(self) -> None:
+        present = [getattr(ch, "ID", None) for ch in self.doc.chunks]
+        seen: set[str] = set()
+        for ci, name in enumerate(present):
+            c = self.chunks.get(name or "")
+            if c is None:
+                continue
+            at = self.places.of(ci)
+            for need in c.requires:
+                if need not in present:
+                    article = "an" if need[0] in "AEIOU" else "a"
+                    message = f"{c.name} needs {article} {need} chunk in the file"
+                    self.add(ERROR, "R23 presence", at, f"/chunks/{ci}", message)
+            if c.name in seen and c.layout == "counted":
+                message = f"a second {c.name} chunk: its records continue the first's for indexing"
+                self.add(WARNING, "R4a repeated", at, f"/chunks/{ci}", message)
+            seen.add(c.name)
+
+    # ------------------------------------------------------------ records and tags
+    def _record(self, c: Chunk, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
+        at = self.places.of(ci, ri) if ri >= 0 else self.places.of(ci)
+        time: float | None = None
+        for f, v in _model_pairs(obj, c.record):
+            if not isinstance(f.type, TagsType):
+                self._field_values(c.name, f, v, at, f"{path}/{f.name}", f"{c.name} {f.name}", home)
+                continue
+            names_before: set[str] = set()
+            for ti, tag in enumerate(v):
+                t = self.tags.get(getattr(tag, "NAME", ""))
+                if t is None:
+                    continue
+                tpath = f"{path}/{f.name}/{ti}"
+                tat = self.places.of(ci, ri, ti)
+                if c.name not in t.chunks:
+                    self.add(WARNING, "R19 tag list", tat, tpath, f"{t.name} is not in {c.name}'s tag list")
+                if t.requires_before and t.requires_before not in names_before:
+                    message = f"{t.name} needs {t.requires_before} before it in its record"
+                    self.add(ERROR, "R23 order", tat, tpath, message)
+                names_before.add(t.name)
+                for tf, tv in _model_pairs(tag, t.fields):
+                    self._field_values(c.name, tf, tv, tat, f"{tpath}/{tf.name}", f"{t.name} {tf.name}", home)
+                if t.keyframe_time:
+                    time = self._time(t, tag, time, tat, tpath)
+
+    def _time(self, t: Tag, tag: Any, before: float | None, at: int | None, path: str) -> float | None:
+        v = _model_pairs(tag, t.fields)[0][1]
+        now: float | None = v.value  # a whole-number variant's too: one TIMEBASE divides every time alike
+        if now is None or (isinstance(now, float) and math.isnan(now)):
+            self.add(ERROR, "R21 keyframes", at, path, f"{t.name} is not a number")
+            return before
+        if before is not None and now < before:
+            message = f"{t.name} {now!r} comes after {before!r}: time goes backwards"
+            self.add(ERROR, "R21 keyframes", at, path, message)
+        return now
+
+    def _field_values(
+        self, chunk: str, f: Field, v: Any, at: int | None, path: str, what: str, home: tuple[str, int] | None
+    ) -> None:
+        if f.ref is None:
+            return
+        target = chunk if f.ref.chunk == "self" else f.ref.chunk
+        reserved = frozenset(e.value for e in self.enums[f.enum].values) if f.enum in self.enums else frozenset()
+        values = v if isinstance(v, list) else [v]
+        for k, x in enumerate(values):
+            shown = f"{what}[{k}]" if isinstance(v, list) else what
+            where = f"{path}/{k}" if isinstance(v, list) else path
+            scalar = not isinstance(v, list)
+            self.values.append(_Value(target, f.ref.key, int(x), at or 0, where, shown, home, reserved, scalar))
+
+    # ------------------------------------------------------------ R22
+    def _indices(self) -> None:
+        for val in self.values:
+            records = self.records.get(val.ref_chunk, [])
+            if val.key is None:
+                if not 0 <= val.value < len(records):
+                    have = f"{val.ref_chunk} has {len(records)} record{'' if len(records) == 1 else 's'}"
+                    if val.ref_chunk not in self.records:
+                        have = f"the file has no {val.ref_chunk} chunk"
+                    self.add(ERROR, "R22 index", val.offset, val.path, f"{val.what} is {val.value}, but {have}")
+                continue
+            keys = {self._key(r, val.ref_chunk, val.key) for r in records}
+            if val.value not in keys and val.value not in val.reserved:
+                message = f"{val.what} is {val.value}, but no {val.ref_chunk} record has {val.key} {val.value}"
+                self.add(ERROR, "R22 index", val.offset, val.path, message)
+
+    def _key(self, record: Any, chunk: str, key: str) -> int | None:
+        for f, v in _model_pairs(record, self.chunks[chunk].record):
+            if f.name == key:
+                return int(v)
+        return None
+
+    def _cycles(self) -> None:
+        """A chain of references from records of a chunk back into the same chunk
+        (OB3D_Parent in HIER, OB3D_Clone) must end: a loop has no root."""
+        edges: dict[tuple[str, str], dict[int, tuple[int, _Value]]] = {}
+        for val in self.values:
+            if val.home is None or val.key is not None or not val.scalar or val.home[0] != val.ref_chunk:
+                continue
+            name = val.what
+            edges.setdefault((val.ref_chunk, name), {}).setdefault(val.home[1], (val.value, val))
+        for (chunk, what), step in edges.items():
+            reported: set[int] = set()
+            for start in sorted(step):
+                path, node = [], start
+                while node in step and node not in path:
+                    path.append(node)
+                    node = step[node][0]
+                if node in path and node not in reported:
+                    loop = path[path.index(node) :]
+                    reported.update(loop)
+                    first = step[loop[0]][1]
+                    chain = " -> ".join(str(n) for n in [*loop, loop[0]])
+                    message = f"{what} makes a loop of {chunk} records: {chain}"
+                    self.add(ERROR, "R22 cycle", first.offset, first.path, message)
+
+
+def validate(schema: Schema, data: bytes) -> list[Finding]:
+    """The findings of a file the codec decodes; raises ob3d.Ob3dError if it does not."""
+    return Validator(schema, ob3d.decode(data), data).run()
+
+
+def lines(findings: list[Finding]) -> Iterator[str]:
+    for f in findings:
+        yield str(f)
