@@ -44,6 +44,11 @@ schema:
         format category; the io-error category joins the error table.
       errata: [R32]
 
+naming:
+  # OBSV_FieldofView's capitals do not say where its words end; identifiers
+  # spell it obsv_field_of_view, ObsvFieldOfView, OB3D_OBSV_FIELD_OF_VIEW.
+  words: {FieldofView: "Field of View"}
+
 expressions:
   doc: >-
     Counts are written in a small language: integer literals, names, `+`

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Protocol
 
 from .model import Schema
+from .naming import splitting
 
 
 class Emitter(Protocol):
@@ -42,9 +43,10 @@ def emitters() -> list[Emitter]:
 
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:
     files: dict[Path, str] = {}
-    for target in targets:
-        for rel, text in target.emit(schema).items():
-            files[Path(target.name) / rel] = text
+    with splitting(dict(schema.words)):
+        for target in targets:
+            for rel, text in target.emit(schema).items():
+                files[Path(target.name) / rel] = text
     return files
 
 

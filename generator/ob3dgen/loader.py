@@ -222,6 +222,7 @@ class _Builder:
             ("fields", self.pass_fields),
             ("chunk-tags", self.pass_chunk_tags),
             ("state-setters", self.pass_state_setters),
+            ("naming", self.pass_naming),
         ]
         # The passes after these check independent things, so one run reports
         # every mistake they find; these two give the shape the others read.
@@ -744,6 +745,12 @@ class _Builder:
         for name, tag in list(self.tags.items()):
             self.tags[name] = replace(tag, chunks=tuple(allowed.get(name, ())))
 
+    def pass_naming(self) -> None:
+        """A word split only splits: its words put together are the name part."""
+        for part, split in self.raw.get("naming", {}).get("words", {}).items():
+            if "".join(split.split()) != part:
+                self.issue(("naming", "words", part), f"{split!r} does not spell {part!r}: a split keeps every letter")
+
     def pass_state_setters(self) -> None:
         for name, s in self.state.items():
             path: Path_ = ("state", name, "set_by")
@@ -828,6 +835,7 @@ class _Builder:
             chunks=tuple(self.chunks.values()),
             tags=tuple(sorted(self.tags.values(), key=lambda t: t.value)),
             source_name=" + ".join([self.doc.file, *(e.file for e in self.ext_infos)]),
+            words=tuple((part, tuple(split.split())) for part, split in r.get("naming", {}).get("words", {}).items()),
             extensions=tuple(
                 Extension(
                     e.name,

@@ -391,6 +391,8 @@ class Schema:
     tags: tuple[Tag, ...]
     source_name: str
     extensions: tuple[Extension, ...] = ()
+    # name part -> its words, where capitals do not split it (`naming: words:`)
+    words: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     @property
     def pref_text_offset(self) -> int:

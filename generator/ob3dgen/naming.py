@@ -9,8 +9,34 @@ from __future__ import annotations
 
 import re
 import textwrap
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
+from types import MappingProxyType
 
 _WORD = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|[0-9]+")
+
+
+# The schema's own word splits (its `naming: words:` section), for the name
+# parts whose capitals do not say where a word ends: FieldofView.
+_SPLITS: ContextVar[Mapping[str, tuple[str, ...]]] = ContextVar("splits", default=MappingProxyType({}))
+
+
+@contextmanager
+def splitting(splits: Mapping[str, tuple[str, ...]]) -> Iterator[None]:
+    """Within the block, ``words`` splits these name parts as given.
+
+    >>> with splitting({"FieldofView": ("Field", "of", "View")}):
+    ...     snake("OBSV_FieldofView"), camel("OBSV_FieldofView")
+    ('obsv_field_of_view', 'ObsvFieldOfView')
+    >>> snake("OBSV_FieldofView")
+    'obsv_fieldof_view'
+    """
+    token = _SPLITS.set(splits)
+    try:
+        yield
+    finally:
+        _SPLITS.reset(token)
 
 
 def words(name: str) -> list[str]:
@@ -26,8 +52,12 @@ def words(name: str) -> list[str]:
     ['To', 'RGB']
     """
     out: list[str] = []
+    splits = _SPLITS.get()
     for part in name.split("_"):
         if not part:
+            continue
+        if part in splits:
+            out.extend(splits[part])
             continue
         # A run like OB3D stays whole: letters and digits glued together.
         if re.fullmatch(r"[A-Z0-9]+", part):

@@ -155,7 +155,7 @@ extern "C" {
 #define OB3D_TAG_OBSV_TILT 0x00050006u
 /* OBSV_FieldofView: field of view, in ANGLEUNITS (the source repeats OBSV_Separation's 'FLOAT separation;
    separation (for stereo)') */
-#define OB3D_TAG_OBSV_FIELDOF_VIEW 0x00050007u
+#define OB3D_TAG_OBSV_FIELD_OF_VIEW 0x00050007u
 /* OBSV_RecordingMedium: width/height of recording medium ie. 35mm film, CCD, etc. */
 #define OB3D_TAG_OBSV_RECORDING_MEDIUM 0x00050008u
 /* OBSV_FocalLength: focal length of lens : mm */
@@ -685,7 +685,7 @@ struct ob3d_obsv_tilt {
 
 /* OBSV_FieldofView (0x00050007): field of view, in ANGLEUNITS (the source repeats OBSV_Separation's 'FLOAT
  * separation; separation (for stereo)') Errata: R20. */
-struct ob3d_obsv_fieldof_view {
+struct ob3d_obsv_field_of_view {
     ob3d_float fieldofview; /* FLOAT */
 };
 
@@ -1007,7 +1007,7 @@ typedef struct ob3d_tag {
         struct ob3d_obsv_distance *obsv_distance;
         struct ob3d_obsv_orientation *obsv_orientation;
         struct ob3d_obsv_tilt *obsv_tilt;
-        struct ob3d_obsv_fieldof_view *obsv_fieldof_view;
+        struct ob3d_obsv_field_of_view *obsv_field_of_view;
         struct ob3d_obsv_recording_medium *obsv_recording_medium;
         struct ob3d_obsv_focal_length *obsv_focal_length;
         struct ob3d_obsv_aperture *obsv_aperture;

@@ -1018,13 +1018,13 @@ static int d_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob
     return 0;
 }
 
-static int d_obsv_fieldof_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
-    struct ob3d_obsv_fieldof_view *v = (struct ob3d_obsv_fieldof_view *)ob3d_arena_alloc(r->arena, sizeof *v);
+static int d_obsv_field_of_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, ob3d_tag *t) {
+    struct ob3d_obsv_field_of_view *v = (struct ob3d_obsv_field_of_view *)ob3d_arena_alloc(r->arena, sizeof *v);
     (void)s;
     (void)st;
     if (v == NULL) return oom(r, "/tags/OBSV_FieldofView");
     memset(v, 0, sizeof *v);
-    t->u.obsv_fieldof_view = v;
+    t->u.obsv_field_of_view = v;
     if (ob3d_rd_floats(r, s->float_, 1, &v->fieldofview, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
     return 0;
 }
@@ -1786,8 +1786,8 @@ static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
         case OB3D_TAG_OBSV_TILT:
             rc = d_obsv_tilt(r, s, st, t);
             break;
-        case OB3D_TAG_OBSV_FIELDOF_VIEW:
-            rc = d_obsv_fieldof_view(r, s, st, t);
+        case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+            rc = d_obsv_field_of_view(r, s, st, t);
             break;
         case OB3D_TAG_OBSV_RECORDING_MEDIUM:
             rc = d_obsv_recording_medium(r, s, st, t);
@@ -3614,7 +3614,7 @@ static int e_obsv_tilt(ob3d_buf *b, const struct ob3d_obsv_tilt *v, const ob3d_s
     return 0;
 }
 
-static int e_obsv_fieldof_view(ob3d_buf *b, const struct ob3d_obsv_fieldof_view *v, const ob3d_settings *s,
+static int e_obsv_field_of_view(ob3d_buf *b, const struct ob3d_obsv_field_of_view *v, const ob3d_settings *s,
                   rec_state *st, ob3d_error *err) {
     (void)s;
     (void)st;
@@ -4360,10 +4360,10 @@ static int e_tags(ob3d_buf *b, const ob3d_tags *tags, const ob3d_settings *s, re
                      ? ob3d_fail_model(err, NULL, "OBSV_Tilt without its data")
                      : e_obsv_tilt(b, t->u.obsv_tilt, s, st, err);
             break;
-        case OB3D_TAG_OBSV_FIELDOF_VIEW:
-            rc = t->u.obsv_fieldof_view == NULL
+        case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+            rc = t->u.obsv_field_of_view == NULL
                      ? ob3d_fail_model(err, NULL, "OBSV_FieldofView without its data")
-                     : e_obsv_fieldof_view(b, t->u.obsv_fieldof_view, s, st, err);
+                     : e_obsv_field_of_view(b, t->u.obsv_field_of_view, s, st, err);
             break;
         case OB3D_TAG_OBSV_RECORDING_MEDIUM:
             rc = t->u.obsv_recording_medium == NULL

@@ -753,8 +753,8 @@ static void j_obsv_tilt(ob3d_buf *b, const ob3d_tag *t) {
     ob3d_buf_u8(b, '}');
 }
 
-static void j_obsv_fieldof_view(ob3d_buf *b, const ob3d_tag *t) {
-    const struct ob3d_obsv_fieldof_view *v = t->u.obsv_fieldof_view;
+static void j_obsv_field_of_view(ob3d_buf *b, const ob3d_tag *t) {
+    const struct ob3d_obsv_field_of_view *v = t->u.obsv_field_of_view;
     ob3d_buf_str(b, "{\"tag\":\"OBSV_FieldofView\"");
     ob3d_buf_str(b, ",\"fieldofview\":");
     ob3d_json_float(b, &v->fieldofview);
@@ -1486,8 +1486,8 @@ static void j_tags(ob3d_buf *b, const ob3d_tags *tags) {
         case OB3D_TAG_OBSV_TILT:
             j_obsv_tilt(b, t);
             break;
-        case OB3D_TAG_OBSV_FIELDOF_VIEW:
-            j_obsv_fieldof_view(b, t);
+        case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+            j_obsv_field_of_view(b, t);
             break;
         case OB3D_TAG_OBSV_RECORDING_MEDIUM:
             j_obsv_recording_medium(b, t);
@@ -3077,15 +3077,15 @@ static int jin_obsv_tilt(const ob3d_json *o, const ob3d_settings *s, ob3d_arena 
     return 0;
 }
 
-static int jin_obsv_fieldof_view(const ob3d_json *o, const ob3d_settings *s, ob3d_arena *a, ob3d_tag *t,
+static int jin_obsv_field_of_view(const ob3d_json *o, const ob3d_settings *s, ob3d_arena *a, ob3d_tag *t,
                     ob3d_error *err) {
     static const char *const keys[] = { "tag", "fieldofview" };
-    struct ob3d_obsv_fieldof_view *v;
+    struct ob3d_obsv_field_of_view *v;
     (void)s;
     if (ob3d_json_expect_keys(o, keys, sizeof keys / sizeof keys[0], err) != 0) return -1;
-    v = (struct ob3d_obsv_fieldof_view *)zalloc(a, sizeof *v);
+    v = (struct ob3d_obsv_field_of_view *)zalloc(a, sizeof *v);
     if (v == NULL) return ob3d_fail_model(err, NULL, "out of memory");
-    t->u.obsv_fieldof_view = v;
+    t->u.obsv_field_of_view = v;
     if (ob3d_json_to_float(ob3d_json_get(o, "fieldofview"), s->float_, &v->fieldofview, err, "fieldofview") != 0) return -1;
     return 0;
 }
@@ -3847,7 +3847,7 @@ static const struct {
     {"OBSV_Distance", OB3D_TAG_OBSV_DISTANCE, jin_obsv_distance},
     {"OBSV_Orientation", OB3D_TAG_OBSV_ORIENTATION, jin_obsv_orientation},
     {"OBSV_Tilt", OB3D_TAG_OBSV_TILT, jin_obsv_tilt},
-    {"OBSV_FieldofView", OB3D_TAG_OBSV_FIELDOF_VIEW, jin_obsv_fieldof_view},
+    {"OBSV_FieldofView", OB3D_TAG_OBSV_FIELD_OF_VIEW, jin_obsv_field_of_view},
     {"OBSV_RecordingMedium", OB3D_TAG_OBSV_RECORDING_MEDIUM, jin_obsv_recording_medium},
     {"OBSV_FocalLength", OB3D_TAG_OBSV_FOCAL_LENGTH, jin_obsv_focal_length},
     {"OBSV_Aperture", OB3D_TAG_OBSV_APERTURE, jin_obsv_aperture},

@@ -106,7 +106,7 @@ from .model import (
     ObsvAperture,
     ObsvChunk,
     ObsvDistance,
-    ObsvFieldofView,
+    ObsvFieldOfView,
     ObsvFocalLength,
     ObsvObserver,
     ObsvObserverHierarchy,
@@ -993,12 +993,12 @@ def _e_obsv_tilt(out: bytearray, t: ObsvTilt, s: Settings, st: _State) -> None:
     s.float.write_n(out, (t.tilt,), 'tilt')
 
 
-def _d_obsv_fieldof_view(r: Reader, s: Settings, st: _State) -> ObsvFieldofView:
+def _d_obsv_field_of_view(r: Reader, s: Settings, st: _State) -> ObsvFieldOfView:
     v_fieldofview = s.float.read(r, '/tags/OBSV_FieldofView/fields/0')
-    return ObsvFieldofView(v_fieldofview)
+    return ObsvFieldOfView(v_fieldofview)
 
 
-def _e_obsv_fieldof_view(out: bytearray, t: ObsvFieldofView, s: Settings, st: _State) -> None:
+def _e_obsv_field_of_view(out: bytearray, t: ObsvFieldOfView, s: Settings, st: _State) -> None:
     out += b'\x00\x05\x00\x07'
     s.float.write_n(out, (t.fieldofview,), 'fieldofview')
 
@@ -1618,7 +1618,7 @@ _TAG_DECODERS: dict[int, Callable[[Reader, Settings, _State], Tag]] = {
     0x00050004: _d_obsv_distance,
     0x00050005: _d_obsv_orientation,
     0x00050006: _d_obsv_tilt,
-    0x00050007: _d_obsv_fieldof_view,
+    0x00050007: _d_obsv_field_of_view,
     0x00050008: _d_obsv_recording_medium,
     0x00050009: _d_obsv_focal_length,
     0x0005000A: _d_obsv_aperture,
@@ -1723,7 +1723,7 @@ _TAG_ENCODERS: dict[type, Callable[[bytearray, Any, Settings, _State], None]] = 
     ObsvDistance: _e_obsv_distance,
     ObsvOrientation: _e_obsv_orientation,
     ObsvTilt: _e_obsv_tilt,
-    ObsvFieldofView: _e_obsv_fieldof_view,
+    ObsvFieldOfView: _e_obsv_field_of_view,
     ObsvRecordingMedium: _e_obsv_recording_medium,
     ObsvFocalLength: _e_obsv_focal_length,
     ObsvAperture: _e_obsv_aperture,

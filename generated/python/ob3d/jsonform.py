@@ -99,7 +99,7 @@ from .model import (
     ObsvAperture,
     ObsvChunk,
     ObsvDistance,
-    ObsvFieldofView,
+    ObsvFieldOfView,
     ObsvFocalLength,
     ObsvObserver,
     ObsvObserverHierarchy,
@@ -558,7 +558,7 @@ def _j_obsv_tilt(t: ObsvTilt) -> str:
             + "}")
 
 
-def _j_obsv_fieldof_view(t: ObsvFieldofView) -> str:
+def _j_obsv_field_of_view(t: ObsvFieldOfView) -> str:
     return ('{"tag":"OBSV_FieldofView"'
             + ',"fieldofview":' + json_float(t.fieldofview)
             + "}")
@@ -905,7 +905,7 @@ _TAG_JSON: dict[type, Callable[[Any], str]] = {
     ObsvDistance: _j_obsv_distance,
     ObsvOrientation: _j_obsv_orientation,
     ObsvTilt: _j_obsv_tilt,
-    ObsvFieldofView: _j_obsv_fieldof_view,
+    ObsvFieldOfView: _j_obsv_field_of_view,
     ObsvRecordingMedium: _j_obsv_recording_medium,
     ObsvFocalLength: _j_obsv_focal_length,
     ObsvAperture: _j_obsv_aperture,
@@ -1613,9 +1613,9 @@ def _jin_obsv_tilt(o: dict[str, object], s: Settings) -> ObsvTilt:
     )
 
 
-def _jin_obsv_fieldof_view(o: dict[str, object], s: Settings) -> ObsvFieldofView:
+def _jin_obsv_field_of_view(o: dict[str, object], s: Settings) -> ObsvFieldOfView:
     json_object(o, ("tag", "fieldofview"))
-    return ObsvFieldofView(
+    return ObsvFieldOfView(
         s.float.from_json(o['fieldofview'], 'fieldofview'),
     )
 
@@ -2004,7 +2004,7 @@ _TAG_FROM_JSON: dict[str, Callable[[dict[str, object], Settings], Tag]] = {
     "OBSV_Distance": _jin_obsv_distance,
     "OBSV_Orientation": _jin_obsv_orientation,
     "OBSV_Tilt": _jin_obsv_tilt,
-    "OBSV_FieldofView": _jin_obsv_fieldof_view,
+    "OBSV_FieldofView": _jin_obsv_field_of_view,
     "OBSV_RecordingMedium": _jin_obsv_recording_medium,
     "OBSV_FocalLength": _jin_obsv_focal_length,
     "OBSV_Aperture": _jin_obsv_aperture,

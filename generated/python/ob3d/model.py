@@ -866,7 +866,7 @@ class ObsvTilt:
 
 
 @dataclass(slots=True)
-class ObsvFieldofView:
+class ObsvFieldOfView:
     """OBSV_FieldofView (0x00050007): field of view, in ANGLEUNITS (the source repeats
     OBSV_Separation's 'FLOAT separation; separation (for
     stereo)')
@@ -1560,7 +1560,7 @@ Tag: TypeAlias = (
     | ObsvDistance
     | ObsvOrientation
     | ObsvTilt
-    | ObsvFieldofView
+    | ObsvFieldOfView
     | ObsvRecordingMedium
     | ObsvFocalLength
     | ObsvAperture

@@ -539,9 +539,9 @@ fn d_obsv_tilt(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag,
     Ok(Tag::ObsvTilt(Box::new(ObsvTilt { tilt: f_tilt })))
 }
 
-fn d_obsv_fieldof_view(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
+fn d_obsv_field_of_view(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_fieldofview = r.float(s.float, "/tags/OBSV_FieldofView/fields/0")?;
-    Ok(Tag::ObsvFieldofView(Box::new(ObsvFieldofView { fieldofview: f_fieldofview })))
+    Ok(Tag::ObsvFieldOfView(Box::new(ObsvFieldOfView { fieldofview: f_fieldofview })))
 }
 
 fn d_obsv_recording_medium(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -931,7 +931,7 @@ fn d_tags(
             0x0005_0004 => d_obsv_distance(r, s, st)?,
             0x0005_0005 => d_obsv_orientation(r, s, st)?,
             0x0005_0006 => d_obsv_tilt(r, s, st)?,
-            0x0005_0007 => d_obsv_fieldof_view(r, s, st)?,
+            0x0005_0007 => d_obsv_field_of_view(r, s, st)?,
             0x0005_0008 => d_obsv_recording_medium(r, s, st)?,
             0x0005_0009 => d_obsv_focal_length(r, s, st)?,
             0x0005_000A => d_obsv_aperture(r, s, st)?,
@@ -1946,7 +1946,7 @@ fn e_obsv_tilt(out: &mut Vec<u8>, t: &ObsvTilt, s: &Settings, _st: &mut State) -
     Ok(())
 }
 
-fn e_obsv_fieldof_view(out: &mut Vec<u8>, t: &ObsvFieldofView, s: &Settings, _st: &mut State) -> Result<(), Problem> {
+fn e_obsv_field_of_view(out: &mut Vec<u8>, t: &ObsvFieldOfView, s: &Settings, _st: &mut State) -> Result<(), Problem> {
     write_floats(out, s.float, std::slice::from_ref(&t.fieldofview), "fieldofview")?;
     Ok(())
 }
@@ -2378,7 +2378,7 @@ fn e_tags(out: &mut Vec<u8>, tags: &[Tag], s: &Settings, st: &mut State, count_s
             Tag::ObsvDistance(t) => e_obsv_distance(out, t, s, st),
             Tag::ObsvOrientation(t) => e_obsv_orientation(out, t, s, st),
             Tag::ObsvTilt(t) => e_obsv_tilt(out, t, s, st),
-            Tag::ObsvFieldofView(t) => e_obsv_fieldof_view(out, t, s, st),
+            Tag::ObsvFieldOfView(t) => e_obsv_field_of_view(out, t, s, st),
             Tag::ObsvRecordingMedium(t) => e_obsv_recording_medium(out, t, s, st),
             Tag::ObsvFocalLength(t) => e_obsv_focal_length(out, t, s, st),
             Tag::ObsvAperture(t) => e_obsv_aperture(out, t, s, st),

@@ -134,7 +134,7 @@ pub mod tag {
     pub const OBSV_TILT: u32 = 0x0005_0006;
     /// OBSV_FieldofView: field of view, in ANGLEUNITS (the source repeats
     /// OBSV_Separation's 'FLOAT separation; separation (for stereo)')
-    pub const OBSV_FIELDOF_VIEW: u32 = 0x0005_0007;
+    pub const OBSV_FIELD_OF_VIEW: u32 = 0x0005_0007;
     /// OBSV_RecordingMedium: width/height of recording medium ie. 35mm film, CCD, etc.
     pub const OBSV_RECORDING_MEDIUM: u32 = 0x0005_0008;
     /// OBSV_FocalLength: focal length of lens : mm

@@ -469,7 +469,7 @@ fn j_obsv_tilt(o: &mut String, t: &ObsvTilt) {
     o.push('}');
 }
 
-fn j_obsv_fieldof_view(o: &mut String, t: &ObsvFieldofView) {
+fn j_obsv_field_of_view(o: &mut String, t: &ObsvFieldOfView) {
     o.push_str("{\"tag\":\"OBSV_FieldofView\"");
     o.push_str(",\"fieldofview\":");
     json_float(o, &t.fieldofview);
@@ -890,7 +890,7 @@ fn j_tags(o: &mut String, tags: &[Tag]) {
             Tag::ObsvDistance(t) => j_obsv_distance(o, t),
             Tag::ObsvOrientation(t) => j_obsv_orientation(o, t),
             Tag::ObsvTilt(t) => j_obsv_tilt(o, t),
-            Tag::ObsvFieldofView(t) => j_obsv_fieldof_view(o, t),
+            Tag::ObsvFieldOfView(t) => j_obsv_field_of_view(o, t),
             Tag::ObsvRecordingMedium(t) => j_obsv_recording_medium(o, t),
             Tag::ObsvFocalLength(t) => j_obsv_focal_length(o, t),
             Tag::ObsvAperture(t) => j_obsv_aperture(o, t),
@@ -1657,10 +1657,10 @@ fn jin_obsv_tilt(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     Ok(Tag::ObsvTilt(Box::new(ObsvTilt { tilt: f_tilt })))
 }
 
-fn jin_obsv_fieldof_view(o: &Json, s: &Settings) -> Result<Tag, Problem> {
+fn jin_obsv_field_of_view(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "fieldofview"])?;
     let f_fieldofview = json_float_in(json_field(o, "fieldofview")?, s.float, "fieldofview")?;
-    Ok(Tag::ObsvFieldofView(Box::new(ObsvFieldofView { fieldofview: f_fieldofview })))
+    Ok(Tag::ObsvFieldOfView(Box::new(ObsvFieldOfView { fieldofview: f_fieldofview })))
 }
 
 fn jin_obsv_recording_medium(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -2039,7 +2039,7 @@ fn tag_parser(name: &[u8]) -> Option<TagParser> {
         b"OBSV_Distance" => Some(jin_obsv_distance),
         b"OBSV_Orientation" => Some(jin_obsv_orientation),
         b"OBSV_Tilt" => Some(jin_obsv_tilt),
-        b"OBSV_FieldofView" => Some(jin_obsv_fieldof_view),
+        b"OBSV_FieldofView" => Some(jin_obsv_field_of_view),
         b"OBSV_RecordingMedium" => Some(jin_obsv_recording_medium),
         b"OBSV_FocalLength" => Some(jin_obsv_focal_length),
         b"OBSV_Aperture" => Some(jin_obsv_aperture),

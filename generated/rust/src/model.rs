@@ -475,7 +475,7 @@ pub struct ObsvTilt {
 /// OBSV_FieldofView (0x00050007): field of view, in ANGLEUNITS (the source repeats
 /// OBSV_Separation's 'FLOAT separation; separation (for stereo)')
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ObsvFieldofView {
+pub struct ObsvFieldOfView {
     /// FLOAT
     pub fieldofview: Float,
 }
@@ -970,7 +970,7 @@ pub enum Tag {
     ObsvTilt(Box<ObsvTilt>),
     /// OBSV_FieldofView: field of view, in ANGLEUNITS (the source repeats
     /// OBSV_Separation's 'FLOAT separation; separation (for stereo)')
-    ObsvFieldofView(Box<ObsvFieldofView>),
+    ObsvFieldOfView(Box<ObsvFieldOfView>),
     /// OBSV_RecordingMedium: width/height of recording medium ie. 35mm film, CCD, etc.
     ObsvRecordingMedium(Box<ObsvRecordingMedium>),
     /// OBSV_FocalLength: focal length of lens : mm
@@ -1125,7 +1125,7 @@ impl Tag {
             Tag::ObsvDistance(_) => crate::consts::tag::OBSV_DISTANCE,
             Tag::ObsvOrientation(_) => crate::consts::tag::OBSV_ORIENTATION,
             Tag::ObsvTilt(_) => crate::consts::tag::OBSV_TILT,
-            Tag::ObsvFieldofView(_) => crate::consts::tag::OBSV_FIELDOF_VIEW,
+            Tag::ObsvFieldOfView(_) => crate::consts::tag::OBSV_FIELD_OF_VIEW,
             Tag::ObsvRecordingMedium(_) => crate::consts::tag::OBSV_RECORDING_MEDIUM,
             Tag::ObsvFocalLength(_) => crate::consts::tag::OBSV_FOCAL_LENGTH,
             Tag::ObsvAperture(_) => crate::consts::tag::OBSV_APERTURE,
@@ -1233,7 +1233,7 @@ impl Tag {
             Tag::ObsvDistance(_) => "OBSV_Distance",
             Tag::ObsvOrientation(_) => "OBSV_Orientation",
             Tag::ObsvTilt(_) => "OBSV_Tilt",
-            Tag::ObsvFieldofView(_) => "OBSV_FieldofView",
+            Tag::ObsvFieldOfView(_) => "OBSV_FieldofView",
             Tag::ObsvRecordingMedium(_) => "OBSV_RecordingMedium",
             Tag::ObsvFocalLength(_) => "OBSV_FocalLength",
             Tag::ObsvAperture(_) => "OBSV_Aperture",
