@@ -44,6 +44,16 @@ schema:
         format category; the io-error category joins the error table.
       errata: [R32]
 
+roles:
+  # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
+  # write. Meaning only; docs/convert.md says what each format maps to them.
+  vertex-position: {chunk: VERT, tag: VERT_Position, field: position, doc: "a vertex's position"}
+  polygon-points: {chunk: PRIM, tag: PRIM_Points, field: points, doc: "a polygon's vertices, in order"}
+  polygon-node: {chunk: PRIM, tag: OB3D_Parent, field: parent, doc: "the hierarchy node a polygon belongs to"}
+  node-name: {chunk: HIER, tag: OB3D_Name, field: name, doc: "a hierarchy node's name (an OBJ object or group)"}
+  node-parent: {chunk: HIER, tag: OB3D_Parent, field: parent, doc: "a hierarchy node's parent node"}
+  node-kind: {chunk: HIER, tag: HIER_Type, field: type, value: HT_OBJECT, doc: "a node that holds geometry"}
+
 naming:
   # OBSV_FieldofView's capitals do not say where its words end; identifiers
   # spell it obsv_field_of_view, ObsvFieldOfView, OB3D_OBSV_FIELD_OF_VIEW.

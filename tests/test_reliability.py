@@ -346,6 +346,24 @@ def test_a_failed_command_leaves_no_output_file(tmp_path: Path) -> None:
         assert out.read_bytes() == b"keep me", argv
 
 
+def test_output_files_get_the_mode_a_plain_write_gives_them(tmp_path: Path) -> None:
+    """Outputs were written to a private temporary file and renamed, so they
+    came out 0600; now a new file gets 0666 less the umask and a replaced
+    file keeps its mode, as with a shell redirection."""
+    src = tmp_path / "in.ob3d"
+    src.write_bytes(form(chunk(b"VERT", struct.pack(">III", 1, 1, VERT_POSITION) + b"\0" * 12)))
+    out = tmp_path / "out.ob3d"
+    umask = os.umask(0o022)
+    try:
+        subprocess.run(["ob3d", "copy", str(src), str(out)], check=True, capture_output=True)
+        assert out.stat().st_mode & 0o777 == 0o644
+        out.chmod(0o640)
+        subprocess.run(["ob3d", "copy", str(src), str(out)], check=True, capture_output=True)
+        assert out.stat().st_mode & 0o777 == 0o640
+    finally:
+        os.umask(umask)
+
+
 def test_an_output_that_cannot_be_written_is_an_io_error(tmp_path: Path) -> None:
     src = tmp_path / "ok.ob3d"
     src.write_bytes(form(pref(b"COORFLOAT=IEEEDOUBLE\n")))

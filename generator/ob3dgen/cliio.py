@@ -72,6 +72,15 @@ class _Output:
         self._call("flush")
 
 
+def _mode_for(target: Path) -> int:
+    try:
+        return target.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
 @contextlib.contextmanager
 def output(path: str) -> Iterator[BinaryIO]:
     """Standard output for ``-``; otherwise a temporary file beside ``path``
@@ -85,6 +94,9 @@ def output(path: str) -> Iterator[BinaryIO]:
     target = Path(path)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
+        # mkstemp makes the file private; the result gets the mode a plain open would
+        # give it (or keeps the mode of the file it replaces)
+        os.fchmod(fd, _mode_for(target))
     except OSError as exc:
         raise CliIoError(path, "write", exc) from None
     try:

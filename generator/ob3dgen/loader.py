@@ -37,6 +37,7 @@ from .model import (
     PrefVariable,
     Ref,
     Revision,
+    Role,
     Rule,
     Schema,
     SchemaInfo,
@@ -223,6 +224,7 @@ class _Builder:
             ("chunk-tags", self.pass_chunk_tags),
             ("state-setters", self.pass_state_setters),
             ("naming", self.pass_naming),
+            ("roles", self.pass_roles),
         ]
         # The passes after these check independent things, so one run reports
         # every mistake they find; these two give the shape the others read.
@@ -751,6 +753,37 @@ class _Builder:
             if "".join(split.split()) != part:
                 self.issue(("naming", "words", part), f"{split!r} does not spell {part!r}: a split keeps every letter")
 
+    def pass_roles(self) -> None:
+        """A role names a chunk, a tag its list allows, a field of that tag and,
+        for an enum field, one of its members."""
+        self.roles: list[Role] = []
+        for name, r in self.raw.get("roles", {}).items():
+            path = ("roles", name)
+            chunk, tag = self.raw["chunks"].get(r["chunk"]), self.raw["tags"].get(r["tag"])
+            if chunk is None:
+                hint = near(r["chunk"], self.raw["chunks"])
+                self.issue((*path, "chunk"), f"chunk {r['chunk']!r} is not defined{hint}")
+                continue
+            if tag is None:
+                self.issue((*path, "tag"), f"tag {r['tag']!r} is not defined{near(r['tag'], self.raw['tags'])}")
+                continue
+            if r["tag"] not in chunk.get("tags", []):
+                self.issue((*path, "tag"), f"{r['tag']} is not in {r['chunk']}'s tag list")
+            field = next((f for f in tag["fields"] if f["name"] == r["field"]), None)
+            if field is None:
+                names = {f["name"]: None for f in tag["fields"]}
+                self.issue((*path, "field"), f"{r['tag']} has no field {r['field']!r}{near(r['field'], names)}")
+                continue
+            value = None
+            if "value" in r:
+                enum = self.raw["enums"].get(field.get("enum", ""), {})
+                members = {v["name"]: v["value"] for v in enum.get("values", [])}
+                if r["value"] not in members:
+                    self.issue((*path, "value"), f"{r['value']!r} is not a member of {r['tag']}.{r['field']}'s enum")
+                    continue
+                value = members[r["value"]]
+            self.roles.append(Role(name, r["chunk"], r["tag"], r["field"], r["doc"], value))
+
     def pass_state_setters(self) -> None:
         for name, s in self.state.items():
             path: Path_ = ("state", name, "set_by")
@@ -836,6 +869,7 @@ class _Builder:
             tags=tuple(sorted(self.tags.values(), key=lambda t: t.value)),
             source_name=" + ".join([self.doc.file, *(e.file for e in self.ext_infos)]),
             words=tuple((part, tuple(split.split())) for part, split in r.get("naming", {}).get("words", {}).items()),
+            roles=tuple(self.roles),
             extensions=tuple(
                 Extension(
                     e.name,

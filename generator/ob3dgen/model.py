@@ -374,6 +374,20 @@ class Extension:
 
 
 @dataclass(frozen=True)
+class Role:
+    """One 3-D fact and where OB3D carries it, for the converters: the field
+    ``field`` of tag ``tag`` in records of ``chunk`` (and, for an enum field,
+    the member ``value`` that the role writes)."""
+
+    name: str
+    chunk: str
+    tag: str
+    field: str
+    doc: str
+    value: int | None = None
+
+
+@dataclass(frozen=True)
 class Schema:
     info: SchemaInfo
     container: Container
@@ -393,6 +407,13 @@ class Schema:
     extensions: tuple[Extension, ...] = ()
     # name part -> its words, where capitals do not split it (`naming: words:`)
     words: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    roles: tuple[Role, ...] = ()
+
+    def role(self, name: str) -> Role:
+        for r in self.roles:
+            if r.name == name:
+                return r
+        raise KeyError(f"the schema gives no role {name!r}")
 
     @property
     def pref_text_offset(self) -> int:

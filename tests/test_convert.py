@@ -1,0 +1,137 @@
+"""`ob3d convert` between OBJ and OB3D on real models (../shared/models): the
+round trip OBJ -> OB3D -> OBJ keeps every vertex position exactly (as the
+double its decimal reads as) and every face; the OB3D written decodes alike
+in every codec and validates.  Positions and faces are read from the OBJ
+files by this test's own small parser, not by the converter's."""
+
+from __future__ import annotations
+
+import struct
+import subprocess
+from pathlib import Path
+
+import ob3d
+import pytest
+from conftest import REPO
+from ob3dgen import obj
+from ob3dgen.loader import load_schema
+from ob3dgen.targets import BUILT, programs
+from ob3dgen.validate import ERROR, validate
+
+MODELS = REPO.parent / "shared" / "models"
+OBJS = ["cube/cube.obj", "spot/spot_quadrangulated.obj", "teapot/teapot.obj", "stanford-bunny/stanford-bunny.obj"]
+needs_models = pytest.mark.skipif(not MODELS.is_dir(), reason="../shared/models is not beside the checkout")
+SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
+
+
+def parse(text: str) -> tuple[list[tuple[float, ...]], list[list[int]]]:
+    """Positions and faces (0-based vertex indices) of an OBJ, by the book."""
+    positions: list[tuple[float, ...]] = []
+    faces: list[list[int]] = []
+    for line in text.splitlines():
+        parts = line.split("#")[0].split()
+        if parts[:1] == ["v"]:
+            positions.append(tuple(float(p) for p in parts[1:4]))
+        elif parts[:1] == ["f"]:
+            refs = [int(p.split("/")[0]) for p in parts[1:]]
+            faces.append([i - 1 if i > 0 else len(positions) + i for i in refs])
+    return positions, faces
+
+
+def convert(src: Path, dst: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(["ob3d", "convert", str(src), str(dst), *extra], capture_output=True, text=True)
+
+
+@needs_models
+@pytest.mark.parametrize("name", OBJS)
+def test_obj_to_ob3d_and_back_keeps_positions_and_faces(name: str, tmp_path: Path) -> None:
+    source = MODELS / name
+    positions, faces = parse(source.read_text())
+    assert positions and faces
+    mesh = obj.read_obj(source.read_text(), name)
+    data = ob3d.encode(ob3d.from_json(obj.mesh_to_json(SCHEMA, mesh)))
+    # the OB3D holds each position as the IEEEDOUBLE of the OBJ's decimal
+    back = obj.doc_to_mesh(SCHEMA, ob3d.decode(data))
+    assert back.positions == positions
+    assert [f for f, _ in back.faces] == faces  # polygons stay polygons: quads are not split
+    again = parse(obj.write_obj(back, "test"))
+    assert again == (positions, faces)
+    assert [f for f in validate(SCHEMA, data) if f.severity == ERROR] == []
+    if name == "stanford-bunny/stanford-bunny.obj":
+        return  # its 69,451 faces are slow through the Python codec's JSON; the others check the codecs
+    written = tmp_path / "model.ob3d"
+    written.write_bytes(data)
+    texts = {"python": subprocess.run(["ob3d", "decode", str(written)], capture_output=True, text=True).stdout}
+    for codec, program in programs(REPO / "build").items():
+        if program.exists():
+            texts[codec] = subprocess.run([str(program), "decode", str(written)], capture_output=True, text=True).stdout
+    assert len(set(texts.values())) == 1 and texts["python"].startswith('{"format"'), sorted(texts)
+    assert set(texts) >= {"python", *[c for c in BUILT if programs(REPO / "build")[c].exists()]}
+
+
+@needs_models
+def test_the_command_line_reports_what_it_drops(tmp_path: Path) -> None:
+    """cube.obj has 4 vt, 6 vn, a mtllib and a usemtl: OB3D has no place for them."""
+    out = tmp_path / "cube.ob3d"
+    done = convert(MODELS / "cube" / "cube.obj", out)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.splitlines() == [
+        "ob3d convert: dropped 1 material libraries",
+        "ob3d convert: dropped 1 material uses",
+        "ob3d convert: dropped 6 normals",
+        "ob3d convert: dropped 4 texture coordinates",
+    ]
+    back = tmp_path / "cube.obj"
+    assert convert(out, back).returncode == 0
+    assert parse(back.read_text()) == parse((MODELS / "cube" / "cube.obj").read_text())
+
+
+def test_single_precision_rounds_to_ieeesingle(tmp_path: Path) -> None:
+    src = tmp_path / "tri.obj"
+    src.write_text("v 0.1 0.2 0.3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    out = tmp_path / "tri.ob3d"
+    assert convert(src, out, "--float", "single").returncode == 0
+    mesh = obj.doc_to_mesh(SCHEMA, ob3d.decode(out.read_bytes()))
+    assert mesh.positions[0] == tuple(struct.unpack(">f", struct.pack(">f", x))[0] for x in (0.1, 0.2, 0.3))
+    assert mesh.positions[0] != (0.1, 0.2, 0.3)
+    assert b"PREF" not in out.read_bytes()  # IEEESINGLE is COORFLOAT's default: no PREF needed
+
+
+def test_objects_and_groups_become_a_hierarchy(tmp_path: Path) -> None:
+    src = tmp_path / "two.obj"
+    src.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\no car\ng wheel\nf 1 2 3\ng body\nf 2 4 3\nf -1 -2 -3\n")
+    out = tmp_path / "two.ob3d"
+    assert convert(src, out).returncode == 0
+    mesh = obj.doc_to_mesh(SCHEMA, ob3d.decode(out.read_bytes()))
+    assert [(n.name, n.parent) for n in mesh.nodes] == [("car", None), ("wheel", 0), ("body", 0)]
+    assert mesh.faces == [([0, 1, 2], 1), ([1, 3, 2], 2), ([3, 2, 1], 2)]
+    shown = subprocess.run(["ob3d", "show", str(out)], capture_output=True, text=True).stdout
+    assert 'OB3D_Name: "wheel"' in shown and "HIER_Type: HT_OBJECT (2)" in shown
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "words"),
+    [
+        ("v 0 0 0\nv 1 0 0\nf 1 2 9\n", 3, "vertex 9 of 2 defined so far"),
+        ("v 0 0 zero\n", 1, "not a number"),
+        ("v 0 0\n", 1, "a vertex has 2 numbers"),
+        ("v 0 0 0\nf 1 1\n", 2, "a face of 2 vertices"),
+        ("v 0 0 0\nf 1 0 1\n", 2, "vertex 0 of 1"),
+        ("v 0 0 nan\n", 1, "not finite"),
+    ],
+)
+def test_a_broken_obj_is_one_line_and_no_output(tmp_path: Path, text: str, line: int, words: str) -> None:
+    src = tmp_path / "bad.obj"
+    src.write_text(text)
+    out = tmp_path / "bad.ob3d"
+    done = convert(src, out)
+    assert done.returncode == 1 and not out.exists()
+    assert done.stderr.startswith(f"bad-obj at {src}:{line}: ") and words in done.stderr, done.stderr
+    assert len(done.stderr.splitlines()) == 1
+
+
+def test_an_unknown_format_is_a_usage_error(tmp_path: Path) -> None:
+    src = tmp_path / "a.xyz"
+    src.write_text("")
+    done = convert(src, tmp_path / "b.ob3d")
+    assert done.returncode == 2 and "give --from or --to" in done.stderr
