@@ -324,3 +324,13 @@ def test_an_extension_that_narrows_its_claimed_range_breaks(tmp_path: Path) -> N
     new = load_schema(BASE, "schema/ob3d.yaml", [narrowed], ["x.yaml"])
     got = [(c.klass, c.path, c.old, c.new) for c in diff(old, new)]
     assert got == [("breaking", "/extensions/EXAMPLE-MODELLER/range", "0x000c0000..0x000c0fff", "0x000c0000..0x000c00ff")]
+
+
+def test_roles_and_word_splits_are_seen(tmp_path: Path) -> None:
+    path = edited(tmp_path, [
+        ("  vertex-position: {chunk: VERT, tag: VERT_Position, field: position,",
+         "  vertex-position: {chunk: VERT, tag: VERT_Velocity, field: velocity,"),
+        ('  words: {FieldofView: "Field of View"}', "  words: {}"),
+    ])
+    got = [(c.klass, c.path) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), load_schema(path, "edited.yaml"))]
+    assert got == [("meaning", "/roles/vertex-position"), ("compatible", "/naming/words")]

@@ -321,10 +321,24 @@ def _extensions(old: Schema, new: Schema, out: list[Change]) -> None:
             out.append(Change(COMPATIBLE, path, "title or doc changed"))
 
 
+def _roles_and_naming(old: Schema, new: Schema, out: list[Change]) -> None:
+    """Roles decide what the converters read (meaning); word splits decide how the
+    generated APIs spell names, never a byte or an OB3D-JSON key (compatible)."""
+    orr, nr = _by_name(old.roles, lambda r: r.name), _by_name(new.roles, lambda r: r.name)
+    for name in sorted(orr.keys() | nr.keys()):
+        a, b = orr.get(name), nr.get(name)
+        if a != b:
+            shown = [None if r is None else f"{r.chunk} {r.tag}.{r.field}" for r in (a, b)]
+            out.append(Change(MEANING, f"/roles/{name}", "role changed", str(shown[0]), str(shown[1])))
+    if old.words != new.words:
+        what = "word splits changed: generated identifiers are spelled otherwise"
+        out.append(Change(COMPATIBLE, "/naming/words", what))
+
+
 def diff(old: Schema, new: Schema) -> list[Change]:
     """Every difference between two schemas, classified."""
     out: list[Change] = []
     for section in (_header, _history, _extensions, _variants, _kinds, _state, _tags, _bases, _reserved, _chunks,
-                    _enums, _errors, _errata):  # fmt: skip
+                    _enums, _errors, _errata, _roles_and_naming):  # fmt: skip
         section(old, new, out)
     return out
