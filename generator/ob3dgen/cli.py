@@ -386,6 +386,21 @@ def cmd_convert(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_info(args: argparse.Namespace) -> int:
+    import ob3d
+
+    from .info import info
+
+    data = read_input(args.file)
+    try:
+        text = "".join(line + "\n" for line in info(_load(DEFAULT_SCHEMA), data, args.file))
+    except ob3d.Ob3dError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    sys.stdout.write(text)
+    return EXIT_OK
+
+
 def cmd_copy(args: argparse.Namespace) -> int:
     from .codecs import PROGRAMS
 
@@ -590,6 +605,10 @@ def parser() -> argparse.ArgumentParser:
     sh.add_argument("--color", choices=("auto", "always", "never"), default="auto",
                     help="colour names (auto: only on a terminal)")
     sh.set_defaults(func=cmd_show)
+
+    inf = sub.add_parser("info", help="one screen about a file: chunks, settings, hierarchy, counts, bounds, validity")
+    inf.add_argument("file", help="an OB3D file, or - for standard input")
+    inf.set_defaults(func=cmd_info)
 
     val = sub.add_parser("validate", help="the meaning-level rules (R19, R21, R22, R23) a decodable file breaks")
     val.add_argument("file", help="an OB3D file, or - for standard input")
