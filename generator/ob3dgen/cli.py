@@ -401,6 +401,29 @@ def cmd_info(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_preview(args: argparse.Namespace) -> int:
+    import ob3d
+
+    from . import obj, preview
+
+    data = read_input(args.file)
+    try:
+        if Path(args.file).suffix.lower() == ".obj":
+            mesh = obj.read_obj(data.decode("utf-8", errors="replace"), args.file)
+        else:
+            mesh = obj.doc_to_mesh(_load(DEFAULT_SCHEMA), ob3d.decode(data))
+    except (obj.ObjError, ob3d.Ob3dError) as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    if not mesh.faces:
+        print(f"ob3d preview: {args.file} has no polygons to draw", file=sys.stderr)
+        return EXIT_INVALID
+    picture = preview.png(preview.render(mesh, args.size, args.size, args.view))
+    with output(args.output) as f:
+        f.write(picture)
+    return EXIT_OK
+
+
 def cmd_copy(args: argparse.Namespace) -> int:
     from .codecs import PROGRAMS
 
@@ -605,6 +628,14 @@ def parser() -> argparse.ArgumentParser:
     sh.add_argument("--color", choices=("auto", "always", "never"), default="auto",
                     help="colour names (auto: only on a terminal)")
     sh.set_defaults(func=cmd_show)
+
+    pv = sub.add_parser("preview", help="a flat-shaded PNG picture of a file's polygons")
+    pv.add_argument("file", help="an OB3D (or OBJ) file, or - for standard input")
+    pv.add_argument("-o", "--output", required=True, help="the PNG to write, or - for standard output")
+    pv.add_argument("--view", choices=("iso", "front", "back", "left", "right", "top", "bottom"), default="iso",
+                    help="where the model is seen from (default: iso, from the front right and above)")
+    pv.add_argument("--size", type=int, default=512, help="the picture's width and height in pixels")
+    pv.set_defaults(func=cmd_preview)
 
     inf = sub.add_parser("info", help="one screen about a file: chunks, settings, hierarchy, counts, bounds, validity")
     inf.add_argument("file", help="an OB3D file, or - for standard input")

@@ -1,0 +1,108 @@
+"""`ob3d preview FILE -o OUT.png`: a flat-shaded picture of a file's polygons.
+
+For people who would rather look than read. The polygons and vertices are
+read where the schema's roles put them (obj.py); each polygon is cut into a
+fan of triangles, lit by one light from the viewer's upper left and drawn
+with a depth buffer, in an orthographic view that fits the model to the
+picture. The PNG is written by hand (zlib and CRC from the standard
+library), so the toolkit needs no imaging package.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+import zlib
+from collections.abc import Sequence
+
+from .obj import Mesh
+
+Vec = tuple[float, float, float]
+
+# yaw (about the vertical axis) and pitch (about the horizontal), in degrees
+VIEWS = {"front": (0.0, 0.0), "back": (180.0, 0.0), "left": (90.0, 0.0), "right": (-90.0, 0.0),
+         "top": (0.0, 90.0), "bottom": (0.0, -90.0), "iso": (-35.0, 30.0)}  # fmt: skip
+BACKGROUND = (245, 245, 242)
+BASE = (70, 130, 200)  # the model's colour before shading
+
+
+def _rotate(p: Vec, yaw: float, pitch: float) -> Vec:
+    cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+    x, y, z = p
+    x, z = cy * x + sy * z, -sy * x + cy * z  # yaw about y
+    y, z = cp * y - sp * z, sp * y + cp * z  # pitch about x
+    return x, y, z
+
+
+def render(mesh: Mesh, width: int = 512, height: int = 512, view: str = "iso") -> list[bytearray]:
+    """Rows of RGB pixels."""
+    yaw, pitch = (math.radians(a) for a in VIEWS[view])
+    finite = [p for p in mesh.positions if all(math.isfinite(c) for c in p)]
+    rows = [bytearray(BACKGROUND * width) for _ in range(height)]
+    if not finite or not mesh.faces:
+        return rows
+    centre = tuple((min(p[i] for p in finite) + max(p[i] for p in finite)) / 2 for i in range(3))
+    moved = [_rotate((p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]), yaw, pitch) for p in mesh.positions]
+    extent = max((max(abs(c) for c in p[:2]) for p in moved if all(map(math.isfinite, p))), default=1.0) or 1.0
+    scale = 0.45 * min(width, height) / extent
+    screen = [(width / 2 + p[0] * scale, height / 2 - p[1] * scale, p[2]) for p in moved]
+    depth = [[-math.inf] * width for _ in range(height)]
+    light = _normalised((-0.4, 0.6, 0.7))
+    for points, _ in mesh.faces:
+        if len(points) < 3 or any(not 0 <= k < len(moved) for k in points):
+            continue
+        normal = _normalised(_cross(_sub(moved[points[1]], moved[points[0]]), _sub(moved[points[2]], moved[points[0]])))
+        shade = 0.25 + 0.75 * abs(sum(a * b for a, b in zip(normal, light, strict=True)))
+        colour = bytes(min(255, int(c * shade + 30 * shade)) for c in BASE)
+        for k in range(1, len(points) - 1):  # a fan from the first vertex
+            _triangle(rows, depth, [screen[points[0]], screen[points[k]], screen[points[k + 1]]], colour)
+    return rows
+
+
+def _sub(a: Vec, b: Vec) -> Vec:
+    return a[0] - b[0], a[1] - b[1], a[2] - b[2]
+
+
+def _cross(a: Vec, b: Vec) -> Vec:
+    return a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+
+
+def _normalised(v: Vec) -> Vec:
+    n = math.sqrt(sum(c * c for c in v))
+    return (v[0] / n, v[1] / n, v[2] / n) if n > 0 else (0.0, 0.0, 1.0)
+
+
+def _triangle(rows: list[bytearray], depth: list[list[float]], tri: Sequence[Vec], colour: bytes) -> None:
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = tri
+    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if not math.isfinite(area) or abs(area) < 1e-12:
+        return
+    height, width = len(rows), len(rows[0]) // 3
+    xmin, xmax = max(int(min(x0, x1, x2)), 0), min(int(max(x0, x1, x2)) + 1, width - 1)
+    ymin, ymax = max(int(min(y0, y1, y2)), 0), min(int(max(y0, y1, y2)) + 1, height - 1)
+    for y in range(ymin, ymax + 1):
+        py = y + 0.5
+        row, zrow = rows[y], depth[y]
+        for x in range(xmin, xmax + 1):
+            px = x + 0.5
+            w0 = ((x1 - px) * (y2 - py) - (x2 - px) * (y1 - py)) / area
+            w1 = ((x2 - px) * (y0 - py) - (x0 - px) * (y2 - py)) / area
+            w2 = 1.0 - w0 - w1
+            if w0 < 0 or w1 < 0 or w2 < 0:
+                continue
+            z = w0 * z0 + w1 * z1 + w2 * z2
+            if z > zrow[x]:  # nearer the viewer, who looks down -z
+                zrow[x] = z
+                row[3 * x : 3 * x + 3] = colour
+
+
+def png(rows: list[bytearray]) -> bytes:
+    """An 8-bit RGB PNG of the rows (each row filtered with type 0, None)."""
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    height, width = len(rows), len(rows[0]) // 3
+    raw = b"".join(b"\0" + bytes(r) for r in rows)
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
