@@ -26,6 +26,11 @@ ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
 ob3d docs --out build/docs
+# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py)
+if command -v npm >/dev/null && [ ! -d build/node/node_modules/gltf-validator ]; then
+  npm install --prefix build/node --no-save --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 \
+    || echo "gltf-validator not installed: the glTF validation tests will skip"
+fi
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then
   cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"

@@ -347,13 +347,13 @@ def cmd_validate(args: argparse.Namespace) -> int:
     return EXIT_INVALID if errors else EXIT_OK
 
 
-_FORMATS = {".obj": "obj", ".ob3d": "ob3d", ".iff": "ob3d", ".gltf": "gltf", ".glb": "gltf"}
+_FORMATS = {".obj": "obj", ".ob3d": "ob3d", ".iff": "ob3d", ".gltf": "gltf", ".glb": "glb"}
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
     import ob3d
 
-    from . import obj
+    from . import gltf, obj
 
     kinds = []
     for path, given in ((args.input, args.source), (args.output, args.to)):
@@ -361,24 +361,26 @@ def cmd_convert(args: argparse.Namespace) -> int:
         if kind is None:
             print(f"ob3d convert: cannot tell the format of {path}: give --from or --to", file=sys.stderr)
             return EXIT_USAGE
-        if kind == "gltf":
-            print("ob3d convert: glTF is not supported yet (docs/convert.md)", file=sys.stderr)
-            return EXIT_USAGE
         kinds.append(kind)
     schema = _load(DEFAULT_SCHEMA)
     data = read_input(args.input)
     try:
         if kinds[0] == "obj":
             mesh = obj.read_obj(data.decode("utf-8", errors="replace"), args.input)
+        elif kinds[0] in ("gltf", "glb"):
+            mesh = gltf.read_gltf(Path(args.input), data)
         else:
             mesh = obj.doc_to_mesh(schema, ob3d.decode(data))
-    except (obj.ObjError, ob3d.Ob3dError) as exc:
+    except (obj.ObjError, gltf.GltfError, ob3d.Ob3dError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
+    made_by = f"ob3d convert, from {Path(args.input).name}"
     if kinds[1] == "ob3d":
         written = ob3d.encode(ob3d.from_json(obj.mesh_to_json(schema, mesh, args.float)))
+    elif kinds[1] in ("gltf", "glb"):
+        written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)
     else:
-        written = obj.write_obj(mesh, f"converted by ob3d convert from {Path(args.input).name}").encode()
+        written = obj.write_obj(mesh, f"converted by {made_by}").encode()
     with output(args.output) as f:
         f.write(written)
     for line in obj.report(mesh):
@@ -646,12 +648,13 @@ def parser() -> argparse.ArgumentParser:
     val.add_argument("--json", action="store_true", help="the findings as JSON")
     val.set_defaults(func=cmd_validate)
 
-    conv = sub.add_parser("convert", help="OBJ to and from OB3D (docs/convert.md)")
-    conv.add_argument("input", help="the model to read (.obj, .ob3d), or - with --from")
-    conv.add_argument("output", help="the file to write (.obj, .ob3d), or - with --to")
-    conv.add_argument("--from", dest="source", choices=("obj", "ob3d"),
+    conv = sub.add_parser("convert", help="OBJ and glTF to and from OB3D (docs/convert.md)")
+    conv.add_argument("input", help="the model to read (.obj, .gltf, .glb, .ob3d), or - with --from")
+    conv.add_argument("output", help="the file to write (.obj, .gltf, .glb, .ob3d), or - with --to")
+    conv.add_argument("--from", dest="source", choices=("obj", "gltf", "glb", "ob3d"),
                       help="the input's format, if its name does not say")
-    conv.add_argument("--to", choices=("obj", "ob3d"), help="the output's format, if its name does not say")
+    conv.add_argument("--to", choices=("obj", "gltf", "glb", "ob3d"),
+                      help="the output's format, if its name does not say")
     conv.add_argument("--float", choices=("double", "single"), default="double",
                       help="coordinates in OB3D as IEEEDOUBLE (every OBJ decimal survives) or IEEESINGLE")
     conv.set_defaults(func=cmd_convert)

@@ -1,0 +1,200 @@
+"""glTF 2.0 through OB3D and back, on the Khronos sample models in
+../shared/models: the triangle count, the node hierarchy and the world-space
+triangles survive (within float32), every glTF written passes the Khronos
+glTF-Validator with no error, and every OB3D written decodes alike in every
+codec and validates.  The expected world-space triangles are computed here,
+with numpy, from the source glTF's own JSON and buffers."""
+
+from __future__ import annotations
+
+import base64
+import json
+import shutil
+import struct
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import ob3d
+import pytest
+from conftest import REPO
+from ob3dgen import gltf, obj
+from ob3dgen.loader import load_schema
+from ob3dgen.targets import programs
+from ob3dgen.validate import ERROR, validate
+
+MODELS = REPO.parent / "shared" / "models"
+GLTFS = ["Box/Box.gltf", "BoxAnimated/BoxAnimated.gltf", "SimpleMeshes/SimpleMeshes.gltf",
+         "BoxTextured/BoxTextured.gltf", "CesiumMilkTruck/CesiumMilkTruck.gltf"]  # fmt: skip
+needs_models = pytest.mark.skipif(not MODELS.is_dir(), reason="../shared/models is not beside the checkout")
+NODE_PREFIX = REPO / "build" / "node"
+HAVE_VALIDATOR = shutil.which("node") is not None and (NODE_PREFIX / "node_modules" / "gltf-validator").is_dir()
+SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
+
+
+def khronos(path: Path) -> dict:  # type: ignore[type-arg]
+    done = subprocess.run(["node", str(REPO / "tests" / "data" / "gltf_validate.cjs"), str(path), str(NODE_PREFIX)],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    report: dict = json.loads(done.stdout)  # type: ignore[type-arg]
+    return report
+
+
+def world_triangles(path: Path) -> tuple[list[tuple[str, int | None]], np.ndarray]:
+    """(node name, parent) in depth-first order, and every triangle's corners in
+    world space, computed from the glTF by this test."""
+    doc = json.loads(path.read_text())
+    blobs = []
+    for b in doc["buffers"]:
+        uri = b["uri"]
+        embedded = uri.startswith("data:")
+        blobs.append(base64.b64decode(uri.split(",", 1)[1]) if embedded else (path.parent / uri).read_bytes())
+
+    def read(index: int) -> np.ndarray:
+        a = doc["accessors"][index]
+        view = doc["bufferViews"][a["bufferView"]]
+        dtype = {5121: "<u1", 5123: "<u2", 5125: "<u4", 5126: "<f4"}[a["componentType"]]
+        width = {"SCALAR": 1, "VEC3": 3}[a["type"]]
+        item = np.dtype(dtype).itemsize * width
+        stride = view.get("byteStride", item)
+        start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+        raw = blobs[view["buffer"]]
+        rows = [np.frombuffer(raw, dtype, width, start + i * stride) for i in range(a["count"])]
+        return np.array(rows, dtype=np.float64)
+
+    def local(node: dict) -> np.ndarray:  # type: ignore[type-arg]
+        if "matrix" in node:
+            return np.array(node["matrix"], dtype=np.float64).reshape(4, 4).T
+        x, y, z, w = node.get("rotation", [0, 0, 0, 1])
+        r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])  # fmt: skip
+        m = np.eye(4)
+        m[:3, :3] = r @ np.diag(node.get("scale", [1, 1, 1]))
+        m[:3, 3] = node.get("translation", [0, 0, 0])
+        return m
+
+    names: list[tuple[str, int | None]] = []
+    tris: list[np.ndarray] = []
+
+    def visit(i: int, parent: int | None, world: np.ndarray) -> None:
+        node = doc["nodes"][i]
+        world = world @ local(node)
+        names.append((node.get("name") or f"node {i}", parent))
+        me = len(names) - 1
+        if "mesh" in node:
+            for prim in doc["meshes"][node["mesh"]]["primitives"]:
+                pos = read(prim["attributes"]["POSITION"])
+                pos = (world @ np.c_[pos, np.ones(len(pos))].T).T[:, :3]
+                idx = read(prim["indices"]).astype(int).ravel() if "indices" in prim else np.arange(len(pos))
+                tris.append(pos[idx].reshape(-1, 3, 3))
+        for c in node.get("children", []):
+            visit(c, me, world)
+
+    for root in doc["scenes"][doc.get("scene", 0)]["nodes"]:
+        visit(root, None, np.eye(4))
+    return names, np.concatenate(tris)
+
+
+def _sorted(tris: np.ndarray) -> np.ndarray:
+    """Triangles in a canonical order, so two lists of them compare as sets."""
+    rounded = np.round(tris.reshape(len(tris), 9), 4)
+    return tris.reshape(len(tris), 9)[np.lexsort(rounded.T[::-1])]
+
+
+@needs_models
+@pytest.mark.parametrize("name", GLTFS)
+def test_gltf_to_ob3d_and_back_keeps_triangles_hierarchy_and_world_geometry(name: str, tmp_path: Path) -> None:
+    source = MODELS / name
+    names, want = world_triangles(source)
+    mesh = gltf.read_gltf(source, source.read_bytes())
+    data = ob3d.encode(ob3d.from_json(obj.mesh_to_json(SCHEMA, mesh)))
+    assert [f for f in validate(SCHEMA, data) if f.severity == ERROR] == []
+    back = obj.doc_to_mesh(SCHEMA, ob3d.decode(data))
+    assert [(n.name, n.parent) for n in back.nodes] == names
+    for suffix in (".gltf", ".glb"):
+        out = tmp_path / f"model{suffix}"
+        out.write_bytes(gltf.write_gltf(back, suffix == ".glb", "test"))
+        again = gltf.read_gltf(out, out.read_bytes())
+        assert [(n.name, n.parent) for n in again.nodes] == names
+        got = np.array([[again.positions[p] for p in f] for f, _ in again.faces], dtype=np.float64)
+        assert len(got) == len(want)  # the triangle count, as drawn
+        scale = max(1.0, float(np.abs(want).max()))
+        assert np.allclose(_sorted(got), _sorted(want), atol=1e-5 * scale), name
+        if HAVE_VALIDATOR:
+            report = khronos(out)
+            assert report["errors"] == 0, report
+    written = tmp_path / "model.ob3d"
+    written.write_bytes(data)
+    texts = {"python": subprocess.run(["ob3d", "decode", str(written)], capture_output=True, text=True).stdout}
+    for codec, program in programs(REPO / "build").items():
+        if program.exists():
+            texts[codec] = subprocess.run([str(program), "decode", str(written)], capture_output=True, text=True).stdout
+    assert len(set(texts.values())) == 1
+
+
+@pytest.mark.skipif(not HAVE_VALIDATOR, reason="needs node and gltf-validator (scripts/setup.sh puts it in build/node)")
+def test_the_validator_is_really_run() -> None:
+    """The check above would pass vacuously with a validator that accepts anything."""
+    broken = REPO / "build" / "broken.gltf"
+    broken.parent.mkdir(exist_ok=True)
+    broken.write_text(json.dumps({"asset": {"version": "2.0"}, "scenes": [{"nodes": [5]}], "scene": 0, "nodes": []}))
+    assert khronos(broken)["errors"] >= 1
+    broken.unlink()
+
+
+@needs_models
+def test_the_command_line_reports_what_it_drops(tmp_path: Path) -> None:
+    out = tmp_path / "truck.ob3d"
+    done = subprocess.run(["ob3d", "convert", str(MODELS / "CesiumMilkTruck" / "CesiumMilkTruck.gltf"), str(out)],
+                          capture_output=True, text=True)  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    for line in ("dropped 1 animations", "dropped 4 materials", "dropped 2 textures", "dropped 5 NORMAL attributes"):
+        assert f"ob3d convert: {line}" in done.stderr.splitlines()
+
+
+def _gltf(tmp_path: Path, doc: dict, name: str = "bad.gltf") -> Path:  # type: ignore[type-arg]
+    path = tmp_path / name
+    path.write_text(json.dumps({"asset": {"version": "2.0"}, **doc}))
+    return path
+
+
+TRIANGLE = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+DATA = "data:application/octet-stream;base64," + base64.b64encode(TRIANGLE).decode()
+GOOD = {
+    "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"byteLength": 36, "uri": DATA}],
+}
+
+
+@pytest.mark.parametrize(
+    ("change", "pointer", "words"),
+    [
+        ({"buffers": [{"byteLength": 36, "uri": "missing.bin"}]}, "/buffers/0/uri", "cannot read missing.bin"),
+        ({"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC2"}]}, "/accessors/0/type",
+         "VEC2 where VEC3 belongs"),
+        ({"accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"}]}, "/accessors/0",
+         "4 elements run past the end"),
+        ({"nodes": [{"mesh": 3}]}, "/meshes/3", "no such mesh"),
+        ({"scenes": [{"nodes": [7]}]}, "/nodes/7", "no such node"),
+    ],
+)
+def test_a_broken_gltf_is_one_line_and_no_output(tmp_path: Path, change: dict, pointer: str, words: str) -> None:  # type: ignore[type-arg]
+    src = _gltf(tmp_path, {**GOOD, **change})
+    out = tmp_path / "out.ob3d"
+    done = subprocess.run(["ob3d", "convert", str(src), str(out)], capture_output=True, text=True)
+    assert done.returncode == 1 and not out.exists()
+    assert done.stderr.startswith(f"bad-gltf at {src}: {pointer}: ") and words in done.stderr, done.stderr
+    ok = _gltf(tmp_path, GOOD, "good.gltf")
+    assert subprocess.run(["ob3d", "convert", str(ok), str(out)], capture_output=True).returncode == 0
+
+
+def test_a_truncated_glb(tmp_path: Path) -> None:
+    whole = gltf.write_gltf(obj.Mesh(positions=[(0, 0, 0), (1, 0, 0), (0, 1, 0)], faces=[([0, 1, 2], None)]), True, "t")
+    cut = tmp_path / "cut.glb"
+    cut.write_bytes(whole[: len(whole) - 10])
+    done = subprocess.run(["ob3d", "convert", str(cut), str(tmp_path / "x.ob3d")], capture_output=True, text=True)
+    assert done.returncode == 1 and done.stderr.startswith(f"bad-gltf at {cut}: ") and "bytes" in done.stderr
