@@ -198,3 +198,40 @@ def test_a_truncated_glb(tmp_path: Path) -> None:
     cut.write_bytes(whole[: len(whole) - 10])
     done = subprocess.run(["ob3d", "convert", str(cut), str(tmp_path / "x.ob3d")], capture_output=True, text=True)
     assert done.returncode == 1 and done.stderr.startswith(f"bad-gltf at {cut}: ") and "bytes" in done.stderr
+
+
+@needs_models
+def test_values_of_the_wrong_shape_are_located_lines_never_a_traceback() -> None:
+    """Every value of BoxAnimated.gltf replaced, one at a time, by values of
+    other shapes: each read either succeeds or fails with a located
+    bad-gltf line (regression: a list where an object belongs, a string
+    rotation and a scene index past the scenes raised Python exceptions)."""
+    import copy
+    import random
+
+    source = MODELS / "BoxAnimated" / "BoxAnimated.gltf"
+    base = json.loads(source.read_text())
+    paths: list[list[object]] = []
+
+    def walk(value: object, path: list[object]) -> None:
+        paths.append(path)
+        if isinstance(value, dict):
+            for k, v in value.items():
+                walk(v, [*path, k])
+        elif isinstance(value, list):
+            for i, v in enumerate(value):
+                walk(v, [*path, i])
+
+    walk(base, [])
+    rng = random.Random(14)
+    for _ in range(400):
+        doc = copy.deepcopy(base)
+        path = rng.choice(paths[1:])
+        target = doc
+        for step in path[:-1]:
+            target = target[step]
+        target[path[-1]] = rng.choice([None, "x", -1, 10**12, [], {}, 1.5, True, [1, 2], 0, 3])
+        try:
+            gltf.read_gltf(source, json.dumps(doc).encode())
+        except gltf.GltfError as exc:
+            assert str(exc).startswith(f"bad-gltf at {source}: "), exc

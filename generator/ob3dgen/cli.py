@@ -378,7 +378,11 @@ def cmd_convert(args: argparse.Namespace) -> int:
     if kinds[1] == "ob3d":
         written = ob3d.encode(ob3d.from_json(obj.mesh_to_json(schema, mesh, args.float)))
     elif kinds[1] in ("gltf", "glb"):
-        written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)
+        try:
+            written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)
+        except ValueError as exc:  # what glTF cannot hold, such as a NaN coordinate
+            print(f"ob3d convert: {exc}", file=sys.stderr)
+            return EXIT_INVALID
     else:
         written = obj.write_obj(mesh, f"converted by {made_by}").encode()
     with output(args.output) as f:

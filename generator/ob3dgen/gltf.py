@@ -32,6 +32,66 @@ Matrix = list[float]  # 4x4, column-major as glTF writes it
 IDENTITY: Matrix = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
 
 
+_INDEX = {"type": "integer", "minimum": 0}
+_NUMBERS = {"type": "array", "items": {"type": "number"}}
+_OBJECTS = {"type": "array", "items": {"type": "object"}}
+# The parts of glTF 2.0 this reader reads, and their shapes: a file is checked
+# against it first, so that a value of the wrong shape is one located line.
+SHAPE: dict[str, Any] = {
+    "type": "object",
+    "required": ["asset"],
+    "properties": {
+        "asset": {"type": "object", "required": ["version"], "properties": {"version": {"type": "string"}}},
+        "scene": _INDEX,
+        "scenes": {"type": "array", "items": {"type": "object", "properties": {
+            "nodes": {"type": "array", "items": _INDEX}}}},
+        "nodes": {"type": "array", "items": {"type": "object", "properties": {
+            "name": {"type": "string"}, "mesh": _INDEX, "children": {"type": "array", "items": _INDEX},
+            "matrix": {**_NUMBERS, "minItems": 16, "maxItems": 16},
+            "translation": {**_NUMBERS, "minItems": 3, "maxItems": 3},
+            "rotation": {**_NUMBERS, "minItems": 4, "maxItems": 4},
+            "scale": {**_NUMBERS, "minItems": 3, "maxItems": 3}}}},
+        "meshes": {"type": "array", "items": {"type": "object", "required": ["primitives"], "properties": {
+            "primitives": {"type": "array", "items": {"type": "object", "required": ["attributes"], "properties": {
+                "attributes": {"type": "object", "additionalProperties": _INDEX},
+                "indices": _INDEX, "mode": {"type": "integer", "minimum": 0, "maximum": 6},
+                "targets": {"type": "array"}}}}}}},
+        "accessors": {"type": "array", "items": {"type": "object", "required": ["componentType", "count", "type"],
+            "properties": {"bufferView": _INDEX, "byteOffset": _INDEX, "componentType": {"type": "integer"},
+                           "count": {"type": "integer", "minimum": 1}, "type": {"enum": list(_SIZES)}}}},
+        "bufferViews": {"type": "array", "items": {"type": "object", "required": ["buffer", "byteLength"],
+            "properties": {"buffer": _INDEX, "byteOffset": _INDEX, "byteLength": {"type": "integer", "minimum": 1},
+                           "byteStride": {"type": "integer", "minimum": 4, "maximum": 252}}}},
+        "buffers": {"type": "array", "items": {"type": "object", "required": ["byteLength"],
+            "properties": {"uri": {"type": "string"}, "byteLength": {"type": "integer", "minimum": 1}}}},
+        **{k: _OBJECTS for k in ("materials", "textures", "cameras", "animations", "skins", "images", "samplers")},
+    },
+}  # fmt: skip
+
+
+def _shape_problem(doc: Any) -> tuple[str, str] | None:
+    """The first value of the wrong shape, as (JSON pointer, what was expected)."""
+    import jsonschema  # the schema loader's own dependency
+
+    errors = sorted(jsonschema.Draft202012Validator(SHAPE).iter_errors(doc), key=lambda e: list(map(str, e.path)))
+    if not errors:
+        return None
+    e = errors[0]
+    pointer = "".join(f"/{p}" for p in e.absolute_path)
+    value, kind = e.validator_value, str(e.validator)
+    if kind == "type":
+        return pointer, f"expected {'an' if str(value)[0] in 'aeiou' else 'a'} {value}"
+    if kind in ("minItems", "maxItems"):
+        return pointer, f"expected at {'least' if kind == 'minItems' else 'most'} {value} items"
+    if kind in ("minimum", "maximum"):
+        return pointer, f"expected at {'least' if kind == 'minimum' else 'most'} {value}"
+    if kind == "required":
+        return pointer, f"missing {e.message.split(chr(39))[1]!r}"
+    if kind == "enum":
+        return pointer, f"expected one of {', '.join(map(str, value))}"
+    return pointer, e.message
+
+
 class GltfError(Exception):
     """``bad-gltf at FILE: /json/pointer: message``."""
 
@@ -78,7 +138,10 @@ class _Reader:
                 self.doc = json.loads(data.decode("utf-8"))
             except (UnicodeDecodeError, json.JSONDecodeError) as exc:
                 raise GltfError(self.where, "", f"not JSON: {exc}") from None
-        if not isinstance(self.doc, dict) or str(self.doc.get("asset", {}).get("version", "")).split(".")[0] != "2":
+        problem = _shape_problem(self.doc)
+        if problem is not None:
+            raise GltfError(self.where, *problem)
+        if self.doc["asset"]["version"].split(".")[0] != "2":
             raise GltfError(self.where, "/asset/version", "not glTF 2.0")
         self.buffers: dict[int, bytes] = {}
 
@@ -152,7 +215,9 @@ class _Reader:
             raise self.fail(f"{pointer}/componentType", f"unknown component type {a.get('componentType')}")
         code, size = _COMPONENTS[a["componentType"]]
         width, count = _SIZES[a["type"]], a.get("count", 0)
-        if "bufferView" not in a:
+        if "bufferView" not in a:  # all zeros; bounded, since no byte of the file backs it
+            if count > 1 << 24:
+                raise self.fail(f"{pointer}/count", f"{count} elements without a buffer view")
             return [(0.0,) * width] * count
         views = self.doc.get("bufferViews", [])
         if not 0 <= a["bufferView"] < len(views):
@@ -177,7 +242,9 @@ def read_gltf(path: Path, data: bytes) -> Mesh:
             mesh.dropped[what] += len(doc[key])
     nodes = doc.get("nodes", [])
     scenes = doc.get("scenes", [])
-    roots = scenes[doc.get("scene", 0)].get("nodes", []) if scenes else [i for i in range(len(nodes))]
+    if scenes and not doc.get("scene", 0) < len(scenes):
+        raise r.fail("/scene", f"scene {doc['scene']} of {len(scenes)}")
+    roots = scenes[doc.get("scene", 0)].get("nodes", []) if scenes else list(range(len(nodes)))
     seen: set[int] = set()
 
     def visit(index: int, parent: int | None, world: Matrix) -> None:

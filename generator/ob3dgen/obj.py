@@ -215,7 +215,11 @@ def doc_to_mesh(schema: Schema, doc: ob3d.Document) -> Mesh:
             mesh.dropped["vertices without a position (written as 0 0 0)"] += 1
             mesh.positions.append((0.0, 0.0, 0.0))
             continue
-        x, y, z = (float(v.value) for v in value)
+        numbers = [v.value for v in value]
+        if any(n is None for n in numbers):  # a CHARSTRING that is not a number (R8)
+            mesh.dropped["positions that are not numbers (written as 0 0 0)"] += 1
+            numbers = [0.0, 0.0, 0.0]
+        x, y, z = (float(n) for n in numbers)
         mesh.positions.append((x, y, z))
     for record in records.get(points.chunk, []):
         tags = _values(schema, record, points.chunk)
@@ -225,6 +229,11 @@ def doc_to_mesh(schema: Schema, doc: ob3d.Document) -> Mesh:
             continue
         node = tags.get(roles["polygon-node"].tag, {}).get(roles["polygon-node"].field)
         mesh.faces.append((list(face), node if node is not None and 0 <= node < len(mesh.nodes) else None))
+    kept = [(f, n) for f, n in mesh.faces if len(f) >= 3 and all(0 <= p < len(mesh.positions) for p in f)]
+    if len(kept) < len(mesh.faces):  # `ob3d validate` names them (R22)
+        what = "polygons of fewer than 3 vertices or naming a vertex that is not there"
+        mesh.dropped[what] += len(mesh.faces) - len(kept)
+        mesh.faces = kept
     for chunk_id, recs in records.items():
         if chunk_id not in (position.chunk, points.chunk, roles["node-name"].chunk):
             mesh.dropped[f"{chunk_id} records"] += len(recs)
