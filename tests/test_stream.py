@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -192,6 +193,11 @@ def test_streaming_the_68_mb_mesh_stays_within_64_mib_in_c_and_rust(codec: str) 
     assert peak < 64 and whole > 4 * peak  # the whole document needs far more: the bound is the stream's
 
 
+@pytest.mark.skipif(
+    os.environ.get("OB3D_LONG_TESTS") != "1",
+    reason="three minutes on this machine: a documented command (docs/performance.md), not CI; "
+    "the 68 MB tests above hold the same bound in CI",
+)
 def test_streaming_the_680_mb_mesh_stays_within_64_mib_in_every_codec() -> None:
     """The 10M-vertex file, written piece by piece; the peak must not grow with the file."""
     path = workloads.write_mesh(REPO / "build" / "bench", 10_000_000)
