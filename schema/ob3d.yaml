@@ -1000,7 +1000,7 @@ tags:
     errata: [R21]
     keyframe_time: true
     fields:
-      - {name: timestamp, type: TIMEFLOAT}
+      - {name: timestamp, type: TIMEFLOAT, unit: TIMEUNITS}
   OB3D_Cycle:
     base: OB3D_TagBase
     offset: 5
@@ -1008,8 +1008,8 @@ tags:
     doc: "start and length of cycle"
     errata: [R21]
     fields:
-      - {name: start, type: TIMEFLOAT}
-      - {name: length, type: TIMEFLOAT}
+      - {name: start, type: TIMEFLOAT, unit: TIMEUNITS}
+      - {name: length, type: TIMEFLOAT, unit: TIMEUNITS}
   OB3D_Interpolation:
     base: OB3D_TagBase
     offset: 6
@@ -1040,7 +1040,7 @@ tags:
     value: 0x00010000
     doc: "position of vertex at the indicated key-frame"
     fields:
-      - {name: position, type: COORFLOAT, count: 3}
+      - {name: position, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
   VERT_Velocity:
     base: VERT_TagBase
     offset: 1
@@ -1188,7 +1188,7 @@ tags:
     doc: "a contour spun around a specific axis"
     fields:
       - {name: axis, type: UWORD, enum: PRIM_RevolutionAxis, doc: "0 - X, 1 - Y, 2 - Z"}
-      - {name: anglerev, type: FLOAT}
+      - {name: anglerev, type: FLOAT, unit: ANGLEUNITS}
   PRIM_SemiInfiniteSpace:
     base: PRIM_PrimTagBase
     offset: 4
@@ -1203,38 +1203,38 @@ tags:
     value: 0x00032005
     doc: "sphere primitive ala RenderMan"
     fields:
-      - {name: radius, type: COORFLOAT}
-      - {name: zmin, type: COORFLOAT}
-      - {name: zmax, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmin, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmax, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiCone:
     base: PRIM_PrimTagBase
     offset: 6
     value: 0x00032006
     doc: "cone primitive ala RenderMan"
     fields:
-      - {name: radius, type: COORFLOAT}
-      - {name: height, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: height, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiDisk:
     base: PRIM_PrimTagBase
     offset: 7
     value: 0x00032007
     doc: "disk primitive ala RenderMan"
     fields:
-      - {name: radius, type: COORFLOAT}
-      - {name: height, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: height, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiCylinder:
     base: PRIM_PrimTagBase
     offset: 8
     value: 0x00032008
     doc: "cylinder primitive ala RenderMan"
     fields:
-      - {name: radius, type: COORFLOAT}
-      - {name: zmin, type: COORFLOAT}
-      - {name: zmax, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmin, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmax, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_Hyperboloid:
     base: PRIM_PrimTagBase
     offset: 9
@@ -1243,7 +1243,7 @@ tags:
     fields:
       - {name: point1, type: COORFLOAT, count: 3}
       - {name: point2, type: COORFLOAT, count: 3}
-      - {name: thetamax, type: FLOAT}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiParaboloid:
     base: PRIM_PrimTagBase
     offset: 10
@@ -1251,10 +1251,10 @@ tags:
     doc: "paraboloid primitive ala RenderMan (the source prints 'cylinder primitive')"
     errata: [R20]
     fields:
-      - {name: radiusmax, type: COORFLOAT}
-      - {name: zmin, type: COORFLOAT}
-      - {name: zmax, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: radiusmax, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmin, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: zmax, type: COORFLOAT, unit: DISTANCEUNITS}
+      - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiTorus:
     base: PRIM_PrimTagBase
     offset: 11
@@ -1328,7 +1328,7 @@ tags:
     value: 0x00040007
     doc: "position wrt. parent's space"
     fields:
-      - {name: locorig, type: COORFLOAT, count: 3}
+      - {name: locorig, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
   HIER_Velocity:
     base: HIER_TagBase
     offset: 8
@@ -1349,35 +1349,35 @@ tags:
     value: 0x0004000A
     doc: "angles for yaw, pitch and roll"
     fields:
-      - {name: yprang, type: FLOAT, count: 3}
+      - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
   HIER_XYZAngles:
     base: HIER_TagBase
     offset: 11
     value: 0x0004000B
     doc: "angles for X, Y and Z-axis rotations in this order"
     fields:
-      - {name: xyzang, type: FLOAT, count: 3}
+      - {name: xyzang, type: FLOAT, unit: ANGLEUNITS, count: 3}
   HIER_Translate:
     base: HIER_TagBase
     offset: 12
     value: 0x0004000C
     doc: "translate last local origin using this vector"
     fields:
-      - {name: trans, type: COORFLOAT, count: 3}
+      - {name: trans, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
   HIER_RelYPRAngles:
     base: HIER_TagBase
     offset: 13
     value: 0x0004000D
     doc: "relative angles for yaw, pitch and roll from last key-frame"
     fields:
-      - {name: yprang, type: FLOAT, count: 3}
+      - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
   HIER_RelXYZAngles:
     base: HIER_TagBase
     offset: 14
     value: 0x0004000E
     doc: "relative angles for X, Y and Z-axis rotations in this order from last key-frame"
     fields:
-      - {name: xyzang, type: FLOAT, count: 3}
+      - {name: xyzang, type: FLOAT, unit: ANGLEUNITS, count: 3}
   # ---- OBSV_TagBase+ (0x00050000) -------------------------------------
   OBSV_ObserverHierarchy:
     base: OBSV_TagBase
@@ -1413,21 +1413,21 @@ tags:
     value: 0x00050004
     doc: "distance to focal plane"
     fields:
-      - {name: Distance, type: COORFLOAT, count: 3}
+      - {name: Distance, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
   OBSV_Orientation:
     base: OBSV_TagBase
     offset: 5
     value: 0x00050005
     doc: "angles for yaw, pitch and roll of camera"
     fields:
-      - {name: yprang, type: FLOAT, count: 3}
+      - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
   OBSV_Tilt:
     base: OBSV_TagBase
     offset: 6
     value: 0x00050006
     doc: "tilt angle of camera"
     fields:
-      - {name: tilt, type: FLOAT}
+      - {name: tilt, type: FLOAT, unit: ANGLEUNITS}
   OBSV_FieldofView:
     base: OBSV_TagBase
     offset: 7
@@ -1435,7 +1435,7 @@ tags:
     doc: "field of view, in ANGLEUNITS (the source repeats OBSV_Separation's 'FLOAT separation; separation (for stereo)')"
     errata: [R20]
     fields:
-      - {name: fieldofview, type: FLOAT, errata: [R20]}
+      - {name: fieldofview, type: FLOAT, unit: ANGLEUNITS, errata: [R20]}
   OBSV_RecordingMedium:
     base: OBSV_TagBase
     offset: 8
@@ -1629,8 +1629,8 @@ tags:
     value: 0x00082002
     doc: "parameters for conic light source"
     fields:
-      - {name: coneangle, type: FLOAT}
-      - {name: conedeltaangle, type: FLOAT}
+      - {name: coneangle, type: FLOAT, unit: ANGLEUNITS}
+      - {name: conedeltaangle, type: FLOAT, unit: ANGLEUNITS}
       - {name: beamdistrib, type: FLOAT}
   ATTR_AreaLight:
     base: ATTR_LampTagBase
@@ -1649,7 +1649,7 @@ tags:
     errata: [R15]
     fields:
       - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
-      - {name: mindist, type: FLOAT}
+      - {name: mindist, type: FLOAT, unit: DISTANCEUNITS}
   ATTR_DepthCue:
     base: ATTR_EnviroTagBase
     offset: 32
@@ -1658,8 +1658,8 @@ tags:
     errata: [R15]
     fields:
       - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
-      - {name: mindist, type: FLOAT}
-      - {name: maxdist, type: FLOAT}
+      - {name: mindist, type: FLOAT, unit: DISTANCEUNITS}
+      - {name: maxdist, type: FLOAT, unit: DISTANCEUNITS}
   ATTR_EnvironIllumin:
     base: ATTR_EnviroTagBase
     offset: 33

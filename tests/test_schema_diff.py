@@ -75,14 +75,14 @@ EDITS = {
     "count rule": (
         [
             (
-                "      - {name: position, type: COORFLOAT, count: 3}",
-                "      - {name: position, type: COORFLOAT, count: 4}",
+                "      - {name: position, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}",
+                "      - {name: position, type: COORFLOAT, unit: DISTANCEUNITS, count: 4}",
             )
         ],
         [("breaking", "/tags/VERT_Position/fields", "layout changed (type, order, count rule or float kind)")],
     ),
     "field renamed": (
-        [("      - {name: tilt, type: FLOAT}", "      - {name: tiltangle, type: FLOAT}")],
+        [("      - {name: tilt, type: FLOAT, unit: ANGLEUNITS}", "      - {name: tiltangle, type: FLOAT, unit: ANGLEUNITS}")],
         [("meaning", "/tags/OBSV_Tilt/fields/0", "field renamed (OB3D-JSON key)")],
     ),
     "doc changed": (
@@ -334,3 +334,9 @@ def test_roles_and_word_splits_are_seen(tmp_path: Path) -> None:
     ])
     got = [(c.klass, c.path) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), load_schema(path, "edited.yaml"))]
     assert got == [("meaning", "/roles/vertex-position"), ("compatible", "/naming/words")]
+
+
+def test_a_unit_change_is_meaning_only(tmp_path: Path) -> None:
+    path = edited(tmp_path, [("{name: tilt, type: FLOAT, unit: ANGLEUNITS}", "{name: tilt, type: FLOAT}")])
+    got = [(c.klass, c.path, c.what) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), load_schema(path, "e.yaml"))]
+    assert got == [("meaning", "/tags/OBSV_Tilt/fields/0", "unit changed")]

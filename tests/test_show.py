@@ -154,3 +154,22 @@ def test_text_is_shown_line_by_line() -> None:
     path = REPO / "conformance" / "corpus" / "valid" / "macr.ob3d"
     out = show(path).stdout
     assert '    Macro:\n      "say hi"\n      "wave\\xe9"\n' in out
+
+
+def test_units_come_from_the_pref_chunk_or_the_variables_defaults(tmp_path: Path) -> None:
+    """scene.ob3d says ANGLEUNITS=DEGREES, TIMEUNITS=SECONDS, DISTANCEUNITS=METRES;
+    a file without PREF gets TIMEUNITS' default, FRAMES, and no distance unit
+    (DISTANCEUNITS has no default)."""
+    out = shown(REPO / "conformance" / "corpus" / "valid" / "scene.ob3d")
+    assert "HIER_YPRAngles: [90.0, 0.0, 0.0] degrees" in out
+    assert "OB3D_TimeStamp: 2.0 seconds" in out and "HIER_LocalOrigin: [0.0, 2.0, 0.0] metres" in out
+    bare = tmp_path / "bare.ob3d"
+    doc = {"format": "OB3D-JSON/1", "chunks": [{"id": "HIER", "records": [{"tags": [
+        {"tag": "OB3D_TimeStamp", "timestamp": "40000000"},
+        {"tag": "HIER_LocalOrigin", "locorig": ["3f800000", "00000000", "00000000"]},
+        {"tag": "HIER_XYZAngles", "xyzang": ["3f800000", "00000000", "00000000"]}]}]}]}  # fmt: skip
+    bare.write_bytes(ob3d.encode(ob3d.from_json(json.dumps(doc))))
+    text = shown(bare)
+    assert "OB3D_TimeStamp: 2.0 frames" in text
+    assert "HIER_LocalOrigin: [1.0, 0.0, 0.0]\n" in text
+    assert "HIER_XYZAngles: [1.0, 0.0, 0.0] degrees" in text

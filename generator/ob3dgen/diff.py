@@ -74,6 +74,8 @@ def _fields(path: str, old: tuple[Field, ...], new: tuple[Field, ...], out: list
             out.append(Change(MEANING, fp, "enum or flags changed", str(a.enum or a.flags), str(b.enum or b.flags)))
         if a.ref != b.ref:
             out.append(Change(MEANING, fp, "reference target changed", str(a.ref), str(b.ref)))
+        if a.unit != b.unit:
+            out.append(Change(MEANING, fp, "unit changed", str(a.unit), str(b.unit)))
         if a.doc != b.doc:
             out.append(Change(COMPATIBLE, fp, "doc changed"))
 

@@ -224,6 +224,7 @@ class _Builder:
             ("chunk-tags", self.pass_chunk_tags),
             ("state-setters", self.pass_state_setters),
             ("naming", self.pass_naming),
+            ("units", self.pass_units),
             ("roles", self.pass_roles),
         ]
         # The passes after these check independent things, so one run reports
@@ -667,6 +668,7 @@ class _Builder:
                     flags=f.get("flags"),
                     ref=ref,
                     shape=tuple(f.get("shape", ())),
+                    unit=f.get("unit"),
                     doc=f.get("doc", ""),
                     errata=tuple(f.get("errata", ())),
                 )
@@ -746,6 +748,18 @@ class _Builder:
                     self.issue(("tags", name, "keyframe_time"), "a keyframe time is a tag of one float field (R21)")
         for name, tag in list(self.tags.items()):
             self.tags[name] = replace(tag, chunks=tuple(allowed.get(name, ())))
+
+    def pass_units(self) -> None:
+        """A field's unit is a PREF variable that names units (it has values)."""
+        variables = self.raw["pref"].get("variables", {})
+        for where, item in (("tags", self.raw["tags"]), ("chunks", self.raw["chunks"])):
+            for name, body in item.items():
+                for i, f in enumerate(body.get("fields", body.get("record", []))):
+                    unit = f.get("unit")
+                    if unit is not None and not variables.get(unit, {}).get("values"):
+                        key = "fields" if where == "tags" else "record"
+                        hint = near(unit, {k: v for k, v in variables.items() if v.get("values")})
+                        self.issue((where, name, key, i, "unit"), f"{unit!r} is not a PREF variable of units{hint}")
 
     def pass_naming(self) -> None:
         """A word split only splits: its words put together are the name part."""

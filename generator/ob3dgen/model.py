@@ -242,6 +242,7 @@ class Field:
     flags: str | None = None
     ref: Ref | None = None
     shape: tuple[int | str, ...] = ()
+    unit: str | None = None  # the PREF variable naming its unit (ANGLEUNITS): meaning only
     doc: str = ""
     errata: tuple[str, ...] = ()
 

@@ -184,6 +184,7 @@ class Shower:
         self.offsets = offsets
         self.paint = paint
         self.places = places(schema, doc, data) if offsets else Places()
+        self.settings = ob3d.settings_of(doc)
         self.tags = {t.name: t for t in schema.tags}
         self.chunks = {c.name: c for c in schema.chunks}
 
@@ -239,26 +240,35 @@ class Shower:
         if t is None:  # an unknown tag kept in lenient mode
             yield f"{indent}{paint.tag(repr(tag))}{self.at(tpos)}"
             return
+        units = {f.name: self.unit(f) for f in t.fields}
         pairs = self.fields(tag, t.fields)
         head = f"{indent}{paint.tag(t.name)}"
         if not pairs:
             yield head + self.at(tpos)
         elif len(pairs) == 1:
-            yield f"{head}: {value_text(pairs[0][1])}{self.at(tpos)}"
+            yield f"{head}: {value_text(pairs[0][1])}{units[pairs[0][0]]}{self.at(tpos)}"
         elif all(not isinstance(v, list) for _, v in pairs):
-            yield f"{head}: " + ", ".join(f"{n}={value_text(v)}" for n, v in pairs) + self.at(tpos)
+            yield f"{head}: " + ", ".join(f"{n}={value_text(v)}{units[n]}" for n, v in pairs) + self.at(tpos)
         else:
             yield head + self.at(tpos)
             for name, v in pairs:
-                yield from self.field(indent + "  ", name, v)
+                yield from self.field(indent + "  ", name, v, units[name])
 
-    def field(self, indent: str, name: str, v: Any) -> Iterator[str]:
+    def unit(self, f: Field) -> str:
+        """" degrees": the unit its PREF variable gives (as written, else its default), or ""."""
+        if f.unit is None:
+            return ""
+        var = next(v for v in self.schema.pref.variables if v.name == f.unit)
+        value = self.settings.values.get(var.name, var.default)
+        return f" {value.lower()}" if value else ""
+
+    def field(self, indent: str, name: str, v: Any, unit: str = "") -> Iterator[str]:
         if isinstance(v, str) and "\n" in v:
             yield f"{indent}{name}:"
             for line in v.split("\n")[: -1 if v.endswith("\n") else None]:
                 yield f"{indent}  {_quoted(line)}"
             return
-        yield f"{indent}{name}: {value_text(v)}"
+        yield f"{indent}{name}: {value_text(v)}{unit}"
 
 
 def show(schema: Schema, data: bytes, offsets: bool = False, colour: bool = False) -> Iterator[str]:
