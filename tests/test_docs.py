@@ -200,6 +200,15 @@ def test_in_a_real_browser(site: Path) -> None:
         driver.quit()
 
 
+def test_a_field_with_a_unit_says_so_and_links_its_pref_variable(site: Path, schema: Schema) -> None:
+    with_units = [(t, f) for t in schema.tags for f in t.fields if f.unit]
+    assert len(with_units) > 20
+    for t, f in with_units:
+        page = (site / f"tag-{t.name}.html").read_text()
+        row = page.split(f'id="field-{f.name}"', 1)[1].split("</tr>", 1)[0]
+        assert f'In <a href="pref.html#{f.unit}"><code>{f.unit}</code></a>.' in row, (t.name, f.name)
+
+
 def test_the_reference_publishes_the_message_catalog(site: Path, schema: Schema) -> None:
     """Third-party readers match these words: every message of the catalog is
     on messages.html with the schema's constants filled in, under its category."""
