@@ -6,15 +6,19 @@ import argparse
 import json
 import subprocess
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
+from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, output, read_input
 from .codecs import NAMES as CODEC_NAMES
 from .loader import SchemaError, load_schema
 from .model import Field, Schema, Tag
 from .paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
+
+if TYPE_CHECKING:
+    from .obj import Mesh
 
 
 def display_name(path: Path) -> str:
@@ -26,6 +30,12 @@ def display_name(path: Path) -> str:
         return resolved.relative_to(REPO_ROOT).as_posix()
     except ValueError:
         return path.name
+
+
+@cache
+def _bundled() -> Schema:
+    """The toolkit's own schema, loaded once per command (the tools on files read it)."""
+    return _load(DEFAULT_SCHEMA)
 
 
 def _load(path: Path, extensions: list[str] | None = None) -> Schema:
@@ -311,20 +321,25 @@ def cmd_iff(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def cmd_show(args: argparse.Namespace) -> int:
+def _print_lines(path: str, lines: Callable[[bytes], Iterable[str]]) -> int:
+    """Print what ``lines`` makes of a file, or the codec's one error line (exit 1)."""
     import ob3d
 
-    from .show import show
-
-    data = read_input(args.file)
-    colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty())
+    data = read_input(path)
     try:
-        text = "".join(line + "\n" for line in show(_load(DEFAULT_SCHEMA), data, args.offsets, colour))
+        text = "".join(line + "\n" for line in lines(data))
     except ob3d.Ob3dError as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     sys.stdout.write(text)
     return EXIT_OK
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    from .show import show
+
+    colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty())
+    return _print_lines(args.file, lambda data: show(_bundled(), data, args.offsets, colour))
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
@@ -334,7 +349,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
     data = read_input(args.file)
     try:
-        findings = validate(_load(DEFAULT_SCHEMA), data)
+        findings = validate(_bundled(), data)
     except ob3d.Ob3dError as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
@@ -362,21 +377,15 @@ def cmd_convert(args: argparse.Namespace) -> int:
             print(f"ob3d convert: cannot tell the format of {path}: give --from or --to", file=sys.stderr)
             return EXIT_USAGE
         kinds.append(kind)
-    schema = _load(DEFAULT_SCHEMA)
     data = read_input(args.input)
     try:
-        if kinds[0] == "obj":
-            mesh = obj.read_obj(data.decode("utf-8", errors="replace"), args.input)
-        elif kinds[0] in ("gltf", "glb"):
-            mesh = gltf.read_gltf(Path(args.input), data)
-        else:
-            mesh = obj.doc_to_mesh(schema, ob3d.decode(data))
+        mesh = _read_mesh(kinds[0], args.input, data)
     except (obj.ObjError, gltf.GltfError, ob3d.Ob3dError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     made_by = f"ob3d convert, from {Path(args.input).name}"
     if kinds[1] == "ob3d":
-        written = ob3d.encode(ob3d.from_json(obj.mesh_to_json(schema, mesh, args.float)))
+        written = ob3d.encode(ob3d.from_json(obj.mesh_to_json(_bundled(), mesh, args.float)))
     elif kinds[1] in ("gltf", "glb"):
         try:
             written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)
@@ -393,18 +402,22 @@ def cmd_convert(args: argparse.Namespace) -> int:
 
 
 def cmd_info(args: argparse.Namespace) -> int:
-    import ob3d
-
     from .info import info
 
-    data = read_input(args.file)
-    try:
-        text = "".join(line + "\n" for line in info(_load(DEFAULT_SCHEMA), data, args.file))
-    except ob3d.Ob3dError as exc:
-        print(exc, file=sys.stderr)
-        return EXIT_INVALID
-    sys.stdout.write(text)
-    return EXIT_OK
+    return _print_lines(args.file, lambda data: info(_bundled(), data, args.file))
+
+
+def _read_mesh(kind: str, path: str, data: bytes) -> Mesh:
+    """The vertices, polygons and nodes of a model file; raises its format's error."""
+    import ob3d
+
+    from . import gltf, obj
+
+    if kind == "obj":
+        return obj.read_obj(data.decode("utf-8", errors="replace"), path)
+    if kind in ("gltf", "glb"):
+        return gltf.read_gltf(Path(path), data)
+    return obj.doc_to_mesh(_bundled(), ob3d.decode(data))
 
 
 def cmd_preview(args: argparse.Namespace) -> int:
@@ -413,11 +426,9 @@ def cmd_preview(args: argparse.Namespace) -> int:
     from . import obj, preview
 
     data = read_input(args.file)
+    kind = "obj" if Path(args.file).suffix.lower() == ".obj" else "ob3d"
     try:
-        if Path(args.file).suffix.lower() == ".obj":
-            mesh = obj.read_obj(data.decode("utf-8", errors="replace"), args.file)
-        else:
-            mesh = obj.doc_to_mesh(_load(DEFAULT_SCHEMA), ob3d.decode(data))
+        mesh = _read_mesh(kind, args.file, data)
     except (obj.ObjError, ob3d.Ob3dError) as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID

@@ -29,7 +29,7 @@ from typing import Any
 import ob3d
 
 from .model import FloatKind, Role, Schema, TagsType
-from .targets.python.naming import PythonNaming
+from .values import pairs
 
 
 class ObjError(Exception):
@@ -180,14 +180,13 @@ def mesh_to_json(schema: Schema, mesh: Mesh, precision: str = "double") -> str:
 
 def _values(schema: Schema, record: Any, chunk: str) -> dict[str, dict[str, Any]]:
     """A record's tags by name, each as its schema fields' values (the first of each tag)."""
-    naming = PythonNaming()
     out: dict[str, dict[str, Any]] = {}
-    tags_attr = naming.field(next(f.name for f in schema.chunk(chunk).record if isinstance(f.type, TagsType)))
-    for tag in getattr(record, tags_attr):
+    tags = next(v for f, v in pairs(record, schema.chunk(chunk).record) if isinstance(f.type, TagsType))
+    for tag in tags:
         name = getattr(tag, "NAME", None)
         if name is None or name in out:
             continue
-        out[name] = {f.name: getattr(tag, naming.field(f.name)) for f in schema.tag(name).model_fields}
+        out[name] = {f.name: v for f, v in pairs(tag, schema.tag(name).fields)}
     return out
 
 

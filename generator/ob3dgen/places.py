@@ -18,6 +18,7 @@ from typing import Any
 import ob3d
 
 from .model import Chunk, Schema, TagsType
+from .values import attribute
 
 Key = tuple[int, ...]  # (chunk,), (chunk, record) or (chunk, record, tag); a single chunk's tags: (chunk, -1, tag)
 
@@ -39,7 +40,7 @@ def _tags_attr(chunk: Chunk, obj: Any) -> str | None:
     named = [f for f in chunk.record if not f.derived]
     if not named or not isinstance(named[-1].type, TagsType):
         return None
-    return dataclasses.fields(obj)[len(named) - 1].name
+    return attribute(obj, chunk.record, named[-1].name)
 
 
 def places(schema: Schema, doc: ob3d.Document, data: bytes) -> Places:

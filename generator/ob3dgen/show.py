@@ -12,7 +12,6 @@ schema's (those of OB3D-JSON), the types its fields'.
 
 from __future__ import annotations
 
-import dataclasses
 import decimal
 import enum
 import math
@@ -25,6 +24,7 @@ import ob3d
 
 from .model import Field, Schema, TagsType
 from .places import Places, places
+from .values import pairs
 
 _EXT_BIAS = 16383
 
@@ -193,10 +193,7 @@ class Shower:
 
     def fields(self, obj: Any, schema_fields: tuple[Field, ...]) -> list[tuple[str, Any]]:
         """(schema name, value) of a model object, in schema order."""
-        values = [getattr(obj, f.name) for f in dataclasses.fields(obj)]
-        named = [f for f in schema_fields if not f.derived]
-        assert len(named) == len(values), (type(obj).__name__, len(named), len(values))
-        return [(f.name, v) for f, v in zip(named, values, strict=True)]
+        return [(f.name, v) for f, v in pairs(obj, schema_fields)]
 
     def lines(self) -> Iterator[str]:
         s = self.schema

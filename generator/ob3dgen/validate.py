@@ -1,8 +1,8 @@
 """`ob3d validate FILE`: the meaning-level rules a file can break and still
 decode.
 
-A codec decodes a file whose PRIM_Points name vertex 999 of 8, or whose
-OB3D_Parent chain loops; those are not framing errors, so the codecs keep
+A codec decodes a file whose polygon names vertex 999 of 8, or whose chain
+of parent links loops; those are not framing errors, so the codecs keep
 them (and round-trip them). This module reports them, from the schema's
 own data and never from tag names: every field with a ``ref`` (R22), each
 chunk's ``requires`` and each tag's ``requires_before`` (R23), each
@@ -25,7 +25,8 @@ from typing import Any
 import ob3d
 
 from .model import Chunk, Field, Schema, Tag, TagsType
-from .places import places
+from .places import Key, Places, places
+from .values import pairs
 
 ERROR, WARNING = "error", "warning"
 
@@ -52,25 +53,20 @@ class _Value:
     ref_chunk: str  # the chunk it points into
     key: str | None  # a field of those records it must equal, or None: a record index
     value: int
-    offset: int
+    at: Key  # the chunk, record or tag it stands in, for its offset
     path: str
-    what: str  # "OB3D_Parent parent", "EDGE points[1]"
+    what: str  # the tag (or chunk) and field it stands in, with its index in an array
     home: tuple[str, int] | None  # (chunk, record index in that chunk's array) the value stands in
     reserved: frozenset[int]  # values its enum names, which need no record (R30)
     scalar: bool  # one value, not an array element: a link a chain of records can follow
-
-
-def _model_pairs(obj: Any, fields: tuple[Field, ...]) -> list[tuple[Field, Any]]:
-    named = [f for f in fields if not f.derived]
-    values = [getattr(obj, f.name) for f in dataclasses.fields(obj)]
-    return list(zip(named, values, strict=True))
 
 
 class Validator:
     def __init__(self, schema: Schema, doc: ob3d.Document, data: bytes) -> None:
         self.schema = schema
         self.doc = doc
-        self.places = places(schema, doc, data)
+        self.data = data
+        self._places: Places | None = None  # found only when a finding needs an offset
         self.chunks = {c.name: c for c in schema.chunks}
         self.tags = {t.name: t for t in schema.tags}
         self.enums = {e.name: e for e in schema.enums}
@@ -88,8 +84,10 @@ class Validator:
                     self.index_of[(ci, ri)] = len(array)
                     array.append(record)
 
-    def add(self, severity: str, rule: str, offset: int | None, path: str, message: str) -> None:
-        self.findings.append(Finding(severity, rule, offset or 0, path, message))
+    def add(self, severity: str, rule: str, at: Key, path: str, message: str) -> None:
+        if self._places is None:
+            self._places = places(self.schema, self.doc, self.data)
+        self.findings.append(Finding(severity, rule, self._places.of(*at) or 0, path, message))
 
     def run(self) -> list[Finding]:
         self._chunk_rules()
@@ -116,7 +114,7 @@ class Validator:
             c = self.chunks.get(name or "")
             if c is None:
                 continue
-            at = self.places.of(ci)
+            at = (ci,)
             for need in c.requires:
                 if need not in present:
                     article = "an" if need[0] in "AEIOU" else "a"
@@ -129,9 +127,9 @@ class Validator:
 
     # ------------------------------------------------------------ records and tags
     def _record(self, c: Chunk, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
-        at = self.places.of(ci, ri) if ri >= 0 else self.places.of(ci)
+        at = (ci, ri) if ri >= 0 else (ci,)
         time: float | None = None
-        for f, v in _model_pairs(obj, c.record):
+        for f, v in pairs(obj, c.record):
             if not isinstance(f.type, TagsType):
                 self._field_values(c.name, f, v, at, f"{path}/{f.name}", f"{c.name} {f.name}", home)
                 continue
@@ -141,20 +139,20 @@ class Validator:
                 if t is None:
                     continue
                 tpath = f"{path}/{f.name}/{ti}"
-                tat = self.places.of(ci, ri, ti)
+                tat = (ci, ri, ti)
                 if c.name not in t.chunks:
                     self.add(WARNING, "R19 tag list", tat, tpath, f"{t.name} is not in {c.name}'s tag list")
                 if t.requires_before and t.requires_before not in names_before:
                     message = f"{t.name} needs {t.requires_before} before it in its record"
                     self.add(ERROR, "R23 order", tat, tpath, message)
                 names_before.add(t.name)
-                for tf, tv in _model_pairs(tag, t.fields):
+                for tf, tv in pairs(tag, t.fields):
                     self._field_values(c.name, tf, tv, tat, f"{tpath}/{tf.name}", f"{t.name} {tf.name}", home)
                 if t.keyframe_time:
                     time = self._time(t, tag, time, tat, tpath)
 
-    def _time(self, t: Tag, tag: Any, before: float | None, at: int | None, path: str) -> float | None:
-        v = _model_pairs(tag, t.fields)[0][1]
+    def _time(self, t: Tag, tag: Any, before: float | None, at: Key, path: str) -> float | None:
+        v = pairs(tag, t.fields)[0][1]
         now: float | None = v.value  # a whole-number variant's too: one TIMEBASE divides every time alike
         if now is None or (isinstance(now, float) and math.isnan(now)):
             self.add(ERROR, "R21 keyframes", at, path, f"{t.name} is not a number")
@@ -165,7 +163,7 @@ class Validator:
         return now
 
     def _field_values(
-        self, chunk: str, f: Field, v: Any, at: int | None, path: str, what: str, home: tuple[str, int] | None
+        self, chunk: str, f: Field, v: Any, at: Key, path: str, what: str, home: tuple[str, int] | None
     ) -> None:
         if f.ref is None:
             return
@@ -176,10 +174,11 @@ class Validator:
             shown = f"{what}[{k}]" if isinstance(v, list) else what
             where = f"{path}/{k}" if isinstance(v, list) else path
             scalar = not isinstance(v, list)
-            self.values.append(_Value(target, f.ref.key, int(x), at or 0, where, shown, home, reserved, scalar))
+            self.values.append(_Value(target, f.ref.key, int(x), at, where, shown, home, reserved, scalar))
 
     # ------------------------------------------------------------ R22
     def _indices(self) -> None:
+        keyed: dict[tuple[str, str], set[int | None]] = {}  # the key values of a chunk's records, found once
         for val in self.values:
             records = self.records.get(val.ref_chunk, [])
             if val.key is None:
@@ -187,22 +186,24 @@ class Validator:
                     have = f"{val.ref_chunk} has {len(records)} record{'' if len(records) == 1 else 's'}"
                     if val.ref_chunk not in self.records:
                         have = f"the file has no {val.ref_chunk} chunk"
-                    self.add(ERROR, "R22 index", val.offset, val.path, f"{val.what} is {val.value}, but {have}")
+                    self.add(ERROR, "R22 index", val.at, val.path, f"{val.what} is {val.value}, but {have}")
                 continue
-            keys = {self._key(r, val.ref_chunk, val.key) for r in records}
+            keys = keyed.get((val.ref_chunk, val.key))
+            if keys is None:
+                keys = keyed[(val.ref_chunk, val.key)] = {self._key(r, val.ref_chunk, val.key) for r in records}
             if val.value not in keys and val.value not in val.reserved:
                 message = f"{val.what} is {val.value}, but no {val.ref_chunk} record has {val.key} {val.value}"
-                self.add(ERROR, "R22 index", val.offset, val.path, message)
+                self.add(ERROR, "R22 index", val.at, val.path, message)
 
     def _key(self, record: Any, chunk: str, key: str) -> int | None:
-        for f, v in _model_pairs(record, self.chunks[chunk].record):
+        for f, v in pairs(record, self.chunks[chunk].record):
             if f.name == key:
                 return int(v)
         return None
 
     def _cycles(self) -> None:
-        """A chain of references from records of a chunk back into the same chunk
-        (OB3D_Parent in HIER, OB3D_Clone) must end: a loop has no root."""
+        """A chain of one-value references from records of a chunk back into the
+        same chunk (a parent link, a clone link) must end: a loop has no root."""
         edges: dict[tuple[str, str], dict[int, tuple[int, _Value]]] = {}
         for val in self.values:
             if val.home is None or val.key is not None or not val.scalar or val.home[0] != val.ref_chunk:
@@ -222,7 +223,7 @@ class Validator:
                     first = step[loop[0]][1]
                     chain = " -> ".join(str(n) for n in [*loop, loop[0]])
                     message = f"{what} makes a loop of {chunk} records: {chain}"
-                    self.add(ERROR, "R22 cycle", first.offset, first.path, message)
+                    self.add(ERROR, "R22 cycle", first.at, first.path, message)
 
 
 def validate(schema: Schema, data: bytes) -> list[Finding]:
