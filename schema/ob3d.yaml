@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 32
-  version: "1.32"
+  errata_level: 36
+  version: "1.36"
   source: ob3d-rev1.txt
   resolutions: RESOLUTIONS.md
   history:
@@ -43,6 +43,15 @@ schema:
         R32: a file the system cannot read or write is an io-error, never a
         format category; the io-error category joins the error table.
       errata: [R32]
+    - version: "1.36"
+      date: "2026-12-20"
+      summary: >-
+        R33..R36, meaning only (no byte changes): how a hierarchy node places
+        what stands in it, which attribute a polygon uses and material parts,
+        clones as instances, keyframed placements and cameras; the roles the
+        converters carry materials, placements, clones, keyframes and cameras
+        through.
+      errata: [R33, R34, R35, R36]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -53,6 +62,36 @@ roles:
   node-name: {chunk: HIER, tag: OB3D_Name, field: name, doc: "a hierarchy node's name (an OBJ object or group)"}
   node-parent: {chunk: HIER, tag: OB3D_Parent, field: parent, doc: "a hierarchy node's parent node"}
   node-kind: {chunk: HIER, tag: HIER_Type, field: type, value: HT_OBJECT, doc: "a node that holds geometry"}
+  # A node's placement in its parent's space (R33), and what stands in it.
+  vertex-node: {chunk: VERT, tag: OB3D_Parent, field: parent, doc: "the hierarchy node whose space a vertex stands in (R33)"}
+  node-origin: {chunk: HIER, tag: HIER_LocalOrigin, field: locorig, doc: "where a node's origin is in its parent's space (R33)"}
+  node-axes: {chunk: HIER, tag: HIER_Axes, field: axes, doc: "a node's X, Y and Z axes in its parent's space, one per row (R33)"}
+  node-size: {chunk: HIER, tag: HIER_Size, field: size, doc: "the length of each of a node's axes (R33)"}
+  node-clone: {chunk: HIER, tag: OB3D_Clone, field: clone, doc: "the node whose own polygons a node draws in its own space (R35)"}
+  node-texture: {chunk: HIER, tag: OB3D_Texture, field: texture, doc: "the texture, and through it the attribute, of a node's polygons (R34)"}
+  node-keyframe: {chunk: HIER, tag: OB3D_TimeStamp, field: timestamp, unit: SECONDS, doc: "the time of a node's keyframe: the placement tags after it (R21, R36)"}
+  node-interpolation: {chunk: HIER, tag: OB3D_Interpolation, field: status, value: LINEAR, doc: "how a node's keyframes are interpolated (R36)"}
+  # Materials (R34): a texture names its attribute; an attribute is a material.
+  texture-name: {chunk: TXTR, field: name, doc: "a texture's name (an OBJ or glTF material's): a field of the record itself"}
+  texture-attribute: {chunk: TXTR, tag: TXTR_Default, field: attindex, doc: "the attribute a texture starts from: the material's colours"}
+  texture-image: {chunk: TXTR, tag: TXTR_BitMap, field: name, doc: "the image file of a texture (an OBJ map_Kd, a glTF base colour texture)"}
+  attribute-name: {chunk: ATTR, tag: OB3D_Name, field: name, doc: "a material's name"}
+  attribute-diffuse: {chunk: ATTR, tag: ATTR_Diffuse, field: diffuse, doc: "diffuse colour (OBJ Kd, glTF base colour)"}
+  attribute-ambient: {chunk: ATTR, tag: ATTR_Ambient, field: ambient, doc: "ambient colour (OBJ Ka)"}
+  attribute-specular: {chunk: ATTR, tag: ATTR_HighlightColour, field: highlight, doc: "specular highlight colour (OBJ Ks)"}
+  attribute-transmit: {chunk: ATTR, tag: ATTR_Transmit, field: transmit, doc: "transmitted colour (OBJ Tf)"}
+  attribute-emission: {chunk: ATTR, tag: ATTR_Illumin, field: illumin, doc: "emitted colour (OBJ Ke, glTF emissive)"}
+  attribute-opacity: {chunk: ATTR, tag: ATTR_Opacity, field: opacity, doc: "opacity (OBJ d or 1 - Tr, glTF base colour alpha)"}
+  attribute-refraction: {chunk: ATTR, tag: ATTR_IndexRefract, field: indexref, doc: "index of refraction (OBJ Ni), the same for every colour component"}
+  attribute-phong-percent: {chunk: ATTR, tag: ATTR_PhongHighLight, field: phongpercent, doc: "the Phong highlight's strength (1 from OBJ: its colour is Ks)"}
+  attribute-phong-size: {chunk: ATTR, tag: ATTR_PhongHighLight, field: phongsize, doc: "the Phong highlight's exponent (OBJ Ns)"}
+  attribute-metallic: {chunk: ATTR, tag: ATTR_SpecHighLight, field: specularpercent, doc: "glTF metallic factor"}
+  attribute-roughness: {chunk: ATTR, tag: ATTR_SpecHighLight, field: roughness, doc: "glTF roughness factor"}
+  # Cameras (R36)
+  camera-node: {chunk: OBSV, tag: OBSV_ObserverHierarchy, field: index, doc: "the node a camera stands at, looking along its -Z axis (R36)"}
+  camera-fov: {chunk: OBSV, tag: OBSV_FieldofView, field: fieldofview, unit: RADIANS, doc: "a camera's vertical field of view (glTF yfov)"}
+  camera-medium-width: {chunk: OBSV, tag: OBSV_RecordingMedium, field: recwidth, doc: "the width of a camera's picture, over its height: its aspect ratio"}
+  camera-medium-height: {chunk: OBSV, tag: OBSV_RecordingMedium, field: recheight, doc: "the height of a camera's picture (1 for a glTF aspect ratio)"}
 
 naming:
   # OBSV_FieldofView's capitals do not say where its words end; identifiers
@@ -597,6 +636,59 @@ errata:
       never as a format category; command-line tools exit 2 for it, 1 for
       a file or document that is not valid, 0 when done.
     why: "A directory read as an empty file was reported as truncated at offset 0, blaming a file that was never read."
+  R33:
+    title: How a hierarchy node places what stands in it
+    impact: meaning
+    source: "HIER_LocalOrigin 'position wrt. parent's space'; HIER_Axes 'normalized axes, row 0 - X axis row 1 - Y axis row 2 - Z axis'; HIER_Size 'size of axes'."
+    reading: >-
+      A point p in a node's space is, in its parent's space (the world's
+      for a node without OB3D_Parent), locorig + size[0]*p[0]*axes[0] +
+      size[1]*p[1]*axes[1] + size[2]*p[2]*axes[2].  Without HIER_LocalOrigin
+      the origin is 0, without HIER_Axes the axes are the unit X, Y and Z
+      rows, without HIER_Size every size is 1.  A VERT record with
+      OB3D_Parent stands in that node's space, one without in the world's.
+      The angle tags, HIER_Shear and HIER_Translate are kept by the codecs;
+      the converters and the preview do not apply them and say so.
+    why: "The source gives the three parts of a placement but not how they combine; this is the one reading in which every part means what its line says, and it carries any affine placement (glTF's too) without loss."
+  R34:
+    title: Which attribute a polygon uses
+    impact: meaning
+    source: "OB3D_Texture 'index to entity's texture' (HIER, TXTR); TXTR_Default 'index to default attribute'; PRIM's tag list has no link to either."
+    reading: >-
+      A polygon uses the attribute named by the TXTR_Default of the texture
+      its hierarchy node names with OB3D_Texture, or, for a node without
+      one, the nearest node up its OB3D_Parent chain that has one.  A
+      material part is a HIER record with OB3D_Parent and OB3D_Texture and
+      no OB3D_Name and no placement tags: its polygons are its parent's in
+      another material (an OBJ `usemtl` inside a group, a glTF mesh's
+      second primitive), and converters write them as such, not as a node.
+      The converters name the texture and the attribute after the material
+      and write 0 for a TXTR_BitMap channel, which the source does not
+      explain.
+    why: "The source links an entity to its texture and a texture to its attribute, and gives polygons no link of their own; the chain from the polygon's node is the only route it offers."
+  R35:
+    title: A cloned hierarchy node is an instance
+    impact: meaning
+    source: "OB3D_Clone 'index to clone entity' (R29: into the chunk it stands in)."
+    reading: >-
+      A HIER record with OB3D_Clone c draws node c's own polygons (those
+      whose OB3D_Parent is c or one of c's material parts, R34), their
+      vertices placed by the clone's own placement instead of c's.  c's
+      children are not part of it.
+    why: "A glTF mesh used by several nodes is stored once and drawn by each; this is the reading of 'clone entity' that keeps it stored once."
+  R36:
+    title: Keyframed placements and cameras
+    impact: meaning
+    source: "R21; OBSV_ObserverHierarchy 'index to observer hierarchy'; OBSV_FieldofView (R20)."
+    reading: >-
+      In a HIER record, HIER_LocalOrigin, HIER_Axes and HIER_Size after an
+      OB3D_TimeStamp give the node's placement at that time (R21); a part
+      a keyframe leaves out keeps its value from the keyframe before, or
+      the static one.  An OBSV record with OBSV_ObserverHierarchy n is a
+      camera standing at node n's origin, looking along the node's -Z
+      axis with +Y up (glTF's convention: the source names none), and
+      OBSV_FieldofView is its vertical field of view.
+    why: "The source keyframes any tag and says nothing of which way an observer hierarchy looks; glTF's convention is the one a converter meets."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.

@@ -13,7 +13,7 @@ from pathlib import Path
 import ob3d
 import pytest
 from conftest import REPO
-from ob3dgen import obj
+from ob3dgen import obj, sceneio
 from ob3dgen.loader import load_schema
 from ob3dgen.targets import BUILT, programs
 from ob3dgen.validate import ERROR, validate
@@ -49,12 +49,12 @@ def test_obj_to_ob3d_and_back_keeps_positions_and_faces(name: str, tmp_path: Pat
     positions, faces = parse(source.read_text())
     assert positions and faces
     mesh = obj.read_obj(source.read_text(), name)
-    data = ob3d.encode(ob3d.from_json(obj.mesh_to_json(SCHEMA, mesh)))
+    data = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(SCHEMA, mesh)))
     # the OB3D holds each position as the IEEEDOUBLE of the OBJ's decimal
-    back = obj.doc_to_mesh(SCHEMA, ob3d.decode(data))
+    back = sceneio.doc_to_scene(SCHEMA, ob3d.decode(data))
     assert back.positions == positions
     assert [f for f, _ in back.faces] == faces  # polygons stay polygons: quads are not split
-    again = parse(obj.write_obj(back, "test"))
+    again = parse(obj.write_obj(back, "test")[0])
     assert again == (positions, faces)
     assert [f for f in validate(SCHEMA, data) if f.severity == ERROR] == []
     if name == "stanford-bunny/stanford-bunny.obj":
@@ -71,13 +71,11 @@ def test_obj_to_ob3d_and_back_keeps_positions_and_faces(name: str, tmp_path: Pat
 
 @needs_models
 def test_the_command_line_reports_what_it_drops(tmp_path: Path) -> None:
-    """cube.obj has 4 vt, 6 vn, a mtllib and a usemtl: OB3D has no place for them."""
+    """cube.obj has 4 vt and 6 vn: OB3D has no place for them (its material it carries)."""
     out = tmp_path / "cube.ob3d"
     done = convert(MODELS / "cube" / "cube.obj", out)
     assert done.returncode == 0, done.stderr
     assert done.stderr.splitlines() == [
-        "ob3d convert: dropped 1 material libraries",
-        "ob3d convert: dropped 1 material uses",
         "ob3d convert: dropped 6 normals",
         "ob3d convert: dropped 4 texture coordinates",
     ]
@@ -86,12 +84,74 @@ def test_the_command_line_reports_what_it_drops(tmp_path: Path) -> None:
     assert parse(back.read_text()) == parse((MODELS / "cube" / "cube.obj").read_text())
 
 
+def mtl_statements(text: str) -> dict[str, dict[str, list[str]]]:
+    """Each material's statements of a .mtl, by the book: {material: {word: args}}."""
+    out: dict[str, dict[str, list[str]]] = {}
+    current: dict[str, list[str]] = {}
+    for line in text.splitlines():
+        word, *args = line.split("#")[0].split() or [""]
+        if word == "newmtl":
+            current = out.setdefault(" ".join(args), {})
+        elif word:
+            current[word] = args
+    return out
+
+
+@needs_models
+@pytest.mark.parametrize("name", ["cube/cube.obj", "teapot/teapot.obj"])
+def test_materials_go_to_attributes_and_textures_and_come_back(name: str, tmp_path: Path) -> None:
+    """The .mtl of cube and teapot (Kd 1 1 1, Ka 1 1 1, Ks 0.2 0.2 0.2, Ke 0 0 0, Ni 1.5, Ns 10,
+    map_Kd default.png) lands in ATTR and TXTR records, linked from the hierarchy node that
+    uses it (R34), and comes back as the same .mtl values and usemtl lines."""
+    out = tmp_path / "model.ob3d"
+    assert convert(MODELS / name, out).returncode == 0
+    shown = subprocess.run(["ob3d", "show", str(out)], capture_output=True, text=True).stdout
+    for line in ('OB3D_Name: "default"', "ATTR_Diffuse: [1.0, 1.0, 1.0]", "ATTR_Ambient: [1.0, 1.0, 1.0]",
+                 "ATTR_HighlightColour: [0.2, 0.2, 0.2]", "ATTR_IndexRefract: [1.5, 1.5, 1.5]",
+                 "ATTR_PhongHighLight: phongpercent=1.0, phongsize=10.0", "ATTR_Opacity: 1.0",
+                 'name: "default"', "TXTR_Default: 0", 'TXTR_BitMap: name="default.png", channel=0',
+                 "OB3D_Texture: 0"):  # fmt: skip
+        assert line in shown, line
+    assert [f for f in validate(SCHEMA, out.read_bytes()) if f.severity == ERROR] == []
+    back = tmp_path / "back.obj"
+    assert convert(out, back).returncode == 0
+    text = back.read_text()
+    assert "mtllib back.mtl" in text.splitlines()
+    original = mtl_statements((MODELS / name).with_name("default.mtl").read_text())["default"]
+    again = mtl_statements((tmp_path / "back.mtl").read_text())["default"]
+    for word in ("Kd", "Ka", "Ks", "Ke", "Ni", "Ns", "map_Kd"):
+        assert [float(x) if word != "map_Kd" else x for x in again[word]] == [
+            float(x) if word != "map_Kd" else x for x in original[word]
+        ], word
+    groups = [line for line in (MODELS / name).read_text().splitlines() if line.startswith("usemtl")]
+    assert [line for line in text.splitlines() if line.startswith("usemtl")] == groups
+
+
+def test_a_second_material_in_a_group_is_a_material_part(tmp_path: Path) -> None:
+    """usemtl inside a group that already has faces starts a part of it (R34): an
+    unnamed HIER child with its own OB3D_Texture; back in OBJ it is a usemtl line again."""
+    (tmp_path / "two.mtl").write_text("newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\nd 0.5\n")
+    src = tmp_path / "two.obj"
+    src.write_text("mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng box\nusemtl red\nf 1 2 3\nusemtl blue\nf 3 2 1\n")
+    out = tmp_path / "two.ob3d"
+    assert convert(src, out).returncode == 0
+    scene = sceneio.doc_to_scene(SCHEMA, ob3d.decode(out.read_bytes()))
+    assert [(n.name, n.parent, n.material) for n in scene.nodes] == [("box", None, 0), (None, 0, 1)]
+    assert [m.name for m in scene.materials] == ["red", "blue"]
+    assert scene.materials[1].diffuse == (0.0, 0.0, 1.0) and scene.materials[1].opacity == 0.5
+    assert scene.faces == [([0, 1, 2], 0), ([2, 1, 0], 1)]
+    back = tmp_path / "back.obj"
+    assert convert(out, back).returncode == 0
+    lines = [line for line in back.read_text().splitlines() if not line.startswith(("#", "v "))]
+    assert lines == ["mtllib back.mtl", "o box", "usemtl red", "f 1 2 3", "usemtl blue", "f 3 2 1"]
+
+
 def test_single_precision_rounds_to_ieeesingle(tmp_path: Path) -> None:
     src = tmp_path / "tri.obj"
     src.write_text("v 0.1 0.2 0.3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     out = tmp_path / "tri.ob3d"
     assert convert(src, out, "--float", "single").returncode == 0
-    mesh = obj.doc_to_mesh(SCHEMA, ob3d.decode(out.read_bytes()))
+    mesh = sceneio.doc_to_scene(SCHEMA, ob3d.decode(out.read_bytes()))
     assert mesh.positions[0] == tuple(struct.unpack(">f", struct.pack(">f", x))[0] for x in (0.1, 0.2, 0.3))
     assert mesh.positions[0] != (0.1, 0.2, 0.3)
     assert b"PREF" not in out.read_bytes()  # IEEESINGLE is COORFLOAT's default: no PREF needed
@@ -102,7 +162,7 @@ def test_objects_and_groups_become_a_hierarchy(tmp_path: Path) -> None:
     src.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\no car\ng wheel\nf 1 2 3\ng body\nf 2 4 3\nf -1 -2 -3\n")
     out = tmp_path / "two.ob3d"
     assert convert(src, out).returncode == 0
-    mesh = obj.doc_to_mesh(SCHEMA, ob3d.decode(out.read_bytes()))
+    mesh = sceneio.doc_to_scene(SCHEMA, ob3d.decode(out.read_bytes()))
     assert [(n.name, n.parent) for n in mesh.nodes] == [("car", None), ("wheel", 0), ("body", 0)]
     assert mesh.faces == [([0, 1, 2], 1), ([1, 3, 2], 2), ([3, 2, 1], 2)]
     shown = subprocess.run(["ob3d", "show", str(out)], capture_output=True, text=True).stdout

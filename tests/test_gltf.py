@@ -18,8 +18,9 @@ import numpy as np
 import ob3d
 import pytest
 from conftest import REPO
-from ob3dgen import gltf, obj
+from ob3dgen import gltf, sceneio
 from ob3dgen.loader import load_schema
+from ob3dgen.scene import Scene
 from ob3dgen.targets import programs
 from ob3dgen.validate import ERROR, validate
 
@@ -39,9 +40,9 @@ def khronos(path: Path) -> dict:  # type: ignore[type-arg]
     return report
 
 
-def world_triangles(path: Path) -> tuple[list[tuple[str, int | None]], np.ndarray]:
-    """(node name, parent) in depth-first order, and every triangle's corners in
-    world space, computed from the glTF by this test."""
+def world_triangles(path: Path) -> tuple[list[tuple[str, int | None]], np.ndarray, list[np.ndarray]]:
+    """(node name, parent) in depth-first order, every triangle's corners in
+    world space, and each node's local matrix, computed from the glTF by this test."""
     doc = json.loads(path.read_text())
     blobs = []
     for b in doc["buffers"]:
@@ -75,11 +76,13 @@ def world_triangles(path: Path) -> tuple[list[tuple[str, int | None]], np.ndarra
 
     names: list[tuple[str, int | None]] = []
     tris: list[np.ndarray] = []
+    locals_: list[np.ndarray] = []
 
     def visit(i: int, parent: int | None, world: np.ndarray) -> None:
         node = doc["nodes"][i]
         world = world @ local(node)
         names.append((node.get("name") or f"node {i}", parent))
+        locals_.append(local(node))
         me = len(names) - 1
         if "mesh" in node:
             for prim in doc["meshes"][node["mesh"]]["primitives"]:
@@ -92,7 +95,14 @@ def world_triangles(path: Path) -> tuple[list[tuple[str, int | None]], np.ndarra
 
     for root in doc["scenes"][doc.get("scene", 0)]["nodes"]:
         visit(root, None, np.eye(4))
-    return names, np.concatenate(tris)
+    return names, np.concatenate(tris), locals_
+
+
+def hierarchy(scene: Scene) -> list[tuple[str, int | None]]:
+    """(name, parent) of a scene's nodes, material parts (R34) left out."""
+    kept = [i for i, n in enumerate(scene.nodes) if not n.is_part]
+    where = {i: k for k, i in enumerate(kept)}
+    return [(scene.nodes[i].name or "", where.get(scene.nodes[i].parent)) for i in kept]  # type: ignore[arg-type]
 
 
 def _sorted(tris: np.ndarray) -> np.ndarray:
@@ -105,18 +115,23 @@ def _sorted(tris: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("name", GLTFS)
 def test_gltf_to_ob3d_and_back_keeps_triangles_hierarchy_and_world_geometry(name: str, tmp_path: Path) -> None:
     source = MODELS / name
-    names, want = world_triangles(source)
+    names, want, matrices = world_triangles(source)
     mesh = gltf.read_gltf(source, source.read_bytes())
-    data = ob3d.encode(ob3d.from_json(obj.mesh_to_json(SCHEMA, mesh)))
+    data = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(SCHEMA, mesh)))
     assert [f for f in validate(SCHEMA, data) if f.severity == ERROR] == []
-    back = obj.doc_to_mesh(SCHEMA, ob3d.decode(data))
-    assert [(n.name, n.parent) for n in back.nodes] == names
+    back = sceneio.doc_to_scene(SCHEMA, ob3d.decode(data))
+    assert hierarchy(back) == names
+    # each node's placement is in the OB3D (R33), the vertices in its own space
+    placed = [np.array(n.placement.matrix()).reshape(4, 4).T for n in back.nodes if not n.is_part]
+    assert all(np.allclose(a, b, atol=1e-6) for a, b in zip(placed, matrices, strict=True)), name
+    drawn = np.array([pts for pts, _ in back.world_faces()], dtype=np.float64)
+    assert np.allclose(_sorted(drawn), _sorted(want), atol=1e-5 * max(1.0, float(np.abs(want).max())))
     for suffix in (".gltf", ".glb"):
         out = tmp_path / f"model{suffix}"
         out.write_bytes(gltf.write_gltf(back, suffix == ".glb", "test"))
         again = gltf.read_gltf(out, out.read_bytes())
-        assert [(n.name, n.parent) for n in again.nodes] == names
-        got = np.array([[again.positions[p] for p in f] for f, _ in again.faces], dtype=np.float64)
+        assert hierarchy(again) == names
+        got = np.array([pts for pts, _ in again.world_faces()], dtype=np.float64)
         assert len(got) == len(want)  # the triangle count, as drawn
         scale = max(1.0, float(np.abs(want).max()))
         assert np.allclose(_sorted(got), _sorted(want), atol=1e-5 * scale), name
@@ -148,8 +163,134 @@ def test_the_command_line_reports_what_it_drops(tmp_path: Path) -> None:
     done = subprocess.run(["ob3d", "convert", str(MODELS / "CesiumMilkTruck" / "CesiumMilkTruck.gltf"), str(out)],
                           capture_output=True, text=True)  # fmt: skip
     assert done.returncode == 0, done.stderr
-    for line in ("dropped 1 animations", "dropped 4 materials", "dropped 2 textures", "dropped 5 NORMAL attributes"):
-        assert f"ob3d convert: {line}" in done.stderr.splitlines()
+    # the wheels' mesh is stored once (R35), so its NORMAL is met once: 4 of the 5 uses
+    assert done.stderr.splitlines() == [
+        "ob3d convert: dropped 4 NORMAL attributes",
+        "ob3d convert: dropped 4 TEXCOORD_0 attributes",
+        "ob3d convert: dropped 2 embedded images (their name is kept)",
+    ]
+
+
+def _accessor_count(doc: dict, index: int) -> int:  # type: ignore[type-arg]
+    return int(doc["accessors"][index]["count"])
+
+
+@needs_models
+def test_a_mesh_used_twice_is_stored_once_and_the_second_node_is_a_clone(tmp_path: Path) -> None:
+    """CesiumMilkTruck's two wheel nodes share mesh 0: OB3D holds its vertices once and
+    the second node's OB3D_Clone names the first (R35); back in glTF both use one mesh."""
+    source = MODELS / "CesiumMilkTruck" / "CesiumMilkTruck.gltf"
+    doc = json.loads(source.read_text())
+    distinct = {n["mesh"] for n in doc["nodes"] if "mesh" in n}
+    want_vertices = sum(_accessor_count(doc, p["attributes"]["POSITION"]) for m in distinct
+                        for p in doc["meshes"][m]["primitives"])  # fmt: skip
+    data = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(SCHEMA, gltf.read_gltf(source, source.read_bytes()))))
+    back = sceneio.doc_to_scene(SCHEMA, ob3d.decode(data))
+    assert len(back.positions) == want_vertices
+    names = [n.name for n in back.nodes]
+    assert back.nodes[names.index("Wheels.001")].clone == names.index("Wheels")
+    assert not any(node == names.index("Wheels.001") for _, node in back.faces)
+    written = json.loads(gltf.write_gltf(back, False, "test"))
+    by_name = {n["name"]: n for n in written["nodes"]}
+    assert by_name["Wheels"]["mesh"] == by_name["Wheels.001"]["mesh"]
+    assert len(written["meshes"]) == len(distinct)
+
+
+@needs_models
+def test_gltf_materials_become_attributes_and_primitives_in_another_material_parts(tmp_path: Path) -> None:
+    """The truck's four materials go to ATTR (name, base colour as ATTR_Diffuse, alpha as
+    ATTR_Opacity, metallic/roughness as ATTR_SpecHighLight) and TXTR; its body's second and
+    third primitives are material parts (R34); back in glTF each primitive has its material."""
+    source = MODELS / "CesiumMilkTruck" / "CesiumMilkTruck.gltf"
+    doc = json.loads(source.read_text())
+    data = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(SCHEMA, gltf.read_gltf(source, source.read_bytes()))))
+    back = sceneio.doc_to_scene(SCHEMA, ob3d.decode(data))
+    f32 = lambda x: struct.unpack(">f", struct.pack(">f", x))[0]  # noqa: E731
+    assert [m.name for m in back.materials] == [m["name"] for m in doc["materials"]]
+    for got, m in zip(back.materials, doc["materials"], strict=True):
+        rgba = m["pbrMetallicRoughness"].get("baseColorFactor", [1, 1, 1, 1])
+        assert got.diffuse == tuple(f32(c) for c in rgba[:3]) and got.opacity == f32(rgba[3])
+        assert got.metallic == f32(m["pbrMetallicRoughness"].get("metallicFactor", 1.0))
+    parts = [n for n in back.nodes if n.is_part]
+    body = [n.name for n in back.nodes].index("Cesium_Milk_Truck")
+    assert [(n.parent, n.material) for n in parts] == [(body, 2), (body, 3)]
+    assert back.nodes[body].material == 1
+    written = json.loads(gltf.write_gltf(back, False, "test"))
+    truck = next(n for n in written["nodes"] if n["name"] == "Cesium_Milk_Truck")
+    original = doc["meshes"][doc["nodes"][4]["mesh"]]["primitives"]
+    assert [p["material"] for p in written["meshes"][truck["mesh"]]["primitives"]] == [p["material"] for p in original]
+    assert [m["name"] for m in written["materials"]] == [m["name"] for m in doc["materials"]]
+
+
+def _channels(path: Path) -> dict[tuple[str, str], tuple[np.ndarray, np.ndarray]]:
+    """(node name, path) -> (times, values) of a glTF's first animation, read by this test."""
+    doc = json.loads(path.read_text())
+    (buffer,) = doc["buffers"]
+    raw = base64.b64decode(buffer["uri"].split(",", 1)[1]) if buffer["uri"].startswith("data:") else (
+        path.parent / buffer["uri"]).read_bytes()  # fmt: skip
+
+    def read(index: int) -> np.ndarray:
+        a = doc["accessors"][index]
+        view = doc["bufferViews"][a["bufferView"]]
+        width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
+        start = view.get("byteOffset", 0) + a.get("byteOffset", 0)
+        return np.frombuffer(raw, "<f4", a["count"] * width, start).reshape(a["count"], width).astype(np.float64)
+
+    a = doc["animations"][0]
+    out = {}
+    for c in a["channels"]:
+        sampler = a["samplers"][c["sampler"]]
+        node = doc["nodes"][c["target"]["node"]]
+        out[(node.get("name") or f"node {c['target']['node']}", c["target"]["path"])] = (
+            read(sampler["input"]), read(sampler["output"]))
+    return out
+
+
+@needs_models
+def test_animation_becomes_keyframes_and_comes_back(tmp_path: Path) -> None:
+    """BoxAnimated's translation and rotation channels become OB3D_TimeStamp keyframes of
+    HIER_LocalOrigin and HIER_Axes in seconds (R36), and come back as channels whose values
+    at the original key times are the original values (a quaternion up to its sign)."""
+    source = MODELS / "BoxAnimated" / "BoxAnimated.gltf"
+    ob3d_file, out = tmp_path / "box.ob3d", tmp_path / "box.gltf"
+    assert subprocess.run(["ob3d", "convert", str(source), str(ob3d_file)], capture_output=True).returncode == 0
+    shown = subprocess.run(["ob3d", "show", str(ob3d_file)], capture_output=True, text=True).stdout
+    assert '"TIMEUNITS=SECONDS"' in shown and "OB3D_TimeStamp: 1.25 seconds" in shown
+    assert "OB3D_Interpolation: LINEAR" in shown
+    assert subprocess.run(["ob3d", "convert", str(ob3d_file), str(out)], capture_output=True).returncode == 0
+    want, got = _channels(source), _channels(out)
+    for (node, path), (times, values) in want.items():
+        again_times, again = got[(node, path)]
+        for t, v in zip(times, values, strict=True):
+            k = int(np.argmin(np.abs(again_times - t)))
+            assert abs(again_times[k] - t) < 1e-6, (node, path, t)
+            w = again[k]
+            assert np.allclose(w, v, atol=1e-6) or (path == "rotation" and np.allclose(w, -v, atol=1e-6)), (node, t)
+    if HAVE_VALIDATOR:
+        assert khronos(out)["errors"] == 0
+
+
+def test_a_camera_becomes_an_observer_and_comes_back(tmp_path: Path) -> None:
+    """A perspective camera is an OBSV record naming its node, its yfov in RADIANS
+    (R36) and its aspect ratio as the recording medium's width over height."""
+    camera = {"type": "perspective", "perspective": {"yfov": 0.7, "aspectRatio": 1.5, "znear": 0.1}}
+    doc = {"scene": 0, "scenes": [{"nodes": [0]}], "cameras": [camera],
+           "nodes": [{"name": "eye", "camera": 0, "translation": [0, 1, 5]}]}  # fmt: skip
+    src = _gltf(tmp_path, doc, "camera.gltf")
+    mid, out = tmp_path / "camera.ob3d", tmp_path / "camera.glb"
+    done = subprocess.run(["ob3d", "convert", str(src), str(mid)], capture_output=True, text=True)
+    assert done.returncode == 0 and "ob3d convert: dropped 1 camera clip planes" in done.stderr.splitlines()
+    shown = subprocess.run(["ob3d", "show", str(mid)], capture_output=True, text=True).stdout
+    for line in ('"ANGLEUNITS=RADIANS"', "OBSV_ObserverHierarchy: 0", "OBSV_FieldofView: 0.7 radians",
+                 "OBSV_RecordingMedium: recwidth=1.5, recheight=1.0", "HIER_LocalOrigin: [0.0, 1.0, 5.0]"):  # fmt: skip
+        assert line in shown, line
+    assert subprocess.run(["ob3d", "convert", str(mid), str(out)], capture_output=True).returncode == 0
+    back = gltf.read_gltf(out, out.read_bytes())
+    camera = back.nodes[0].camera
+    assert camera is not None and camera.yfov == struct.unpack(">f", struct.pack(">f", 0.7))[0]
+    assert camera.aspect == 1.5
+    if HAVE_VALIDATOR:
+        assert khronos(out)["errors"] == 0
 
 
 def _gltf(tmp_path: Path, doc: dict, name: str = "bad.gltf") -> Path:  # type: ignore[type-arg]
@@ -193,7 +334,7 @@ def test_a_broken_gltf_is_one_line_and_no_output(tmp_path: Path, change: dict, p
 
 
 def test_a_truncated_glb(tmp_path: Path) -> None:
-    whole = gltf.write_gltf(obj.Mesh(positions=[(0, 0, 0), (1, 0, 0), (0, 1, 0)], faces=[([0, 1, 2], None)]), True, "t")
+    whole = gltf.write_gltf(Scene(positions=[(0, 0, 0), (1, 0, 0), (0, 1, 0)], faces=[([0, 1, 2], None)]), True, "t")
     cut = tmp_path / "cut.glb"
     cut.write_bytes(whole[: len(whole) - 10])
     done = subprocess.run(["ob3d", "convert", str(cut), str(tmp_path / "x.ob3d")], capture_output=True, text=True)

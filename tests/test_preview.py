@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 from conftest import REPO
-from ob3dgen.obj import Mesh
 from ob3dgen.preview import BACKGROUND, png, render
+from ob3dgen.scene import Scene as Mesh
 
 MODELS = REPO.parent / "shared" / "models"
 
@@ -88,3 +88,24 @@ def test_a_file_without_polygons_writes_nothing(tmp_path: Path) -> None:
     out = tmp_path / "x.png"
     done = subprocess.run(["ob3d", "preview", str(path), "-o", str(out)], capture_output=True, text=True)
     assert done.returncode == 1 and not out.exists() and "no polygons" in done.stderr
+
+
+def test_the_hierarchy_places_what_is_drawn() -> None:
+    """Two triangles, one placed by its node (origin (3, 0, 0), axes a quarter turn about Z,
+    R33): the picture is the one of the same triangles with the placement worked out by hand."""
+    from ob3dgen.scene import Node, Placement
+
+    quarter = ((0.0, 1.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    placed = Mesh(nodes=[Node("n", None, Placement((3.0, 0.0, 0.0), quarter))])
+    for p in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
+        placed.add_vertex(p, 0)
+    for p in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
+        placed.add_vertex(p)
+    placed.faces = [([0, 1, 2], 0), ([3, 4, 5], None)]
+    by_hand = Mesh()
+    for p in ((3.0, 0.0, 0.0), (3.0, 1.0, 0.0), (2.0, 0.0, 0.0), (0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)):
+        by_hand.add_vertex(p)
+    by_hand.faces = [([0, 1, 2], None), ([3, 4, 5], None)]
+    unplaced = Mesh(positions=by_hand.positions[3:] * 2, faces=[([0, 1, 2], None), ([3, 4, 5], None)])
+    assert render(placed, 64, 64, "front") == render(by_hand, 64, 64, "front")
+    assert render(placed, 64, 64, "front") != render(unplaced, 64, 64, "front")

@@ -18,7 +18,7 @@ from .model import Field, Schema, Tag
 from .paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
 
 if TYPE_CHECKING:
-    from .obj import Mesh
+    from .scene import Scene
 
 
 def display_name(path: Path) -> str:
@@ -368,7 +368,7 @@ _FORMATS = {".obj": "obj", ".ob3d": "ob3d", ".iff": "ob3d", ".gltf": "gltf", ".g
 def cmd_convert(args: argparse.Namespace) -> int:
     import ob3d
 
-    from . import gltf, obj
+    from . import gltf, obj, scene, sceneio
 
     kinds = []
     for path, given in ((args.input, args.source), (args.output, args.to)):
@@ -384,8 +384,9 @@ def cmd_convert(args: argparse.Namespace) -> int:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     made_by = f"ob3d convert, from {Path(args.input).name}"
+    mtl: tuple[Path, str] | None = None
     if kinds[1] == "ob3d":
-        written = ob3d.encode(ob3d.from_json(obj.mesh_to_json(_bundled(), mesh, args.float)))
+        written = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(_bundled(), mesh, args.float)))
     elif kinds[1] in ("gltf", "glb"):
         try:
             written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)
@@ -393,10 +394,17 @@ def cmd_convert(args: argparse.Namespace) -> int:
             print(f"ob3d convert: {exc}", file=sys.stderr)
             return EXIT_INVALID
     else:
-        written = obj.write_obj(mesh, f"converted by {made_by}").encode()
+        library = Path(args.output).with_suffix(".mtl") if args.output != "-" else None
+        text, mtl_text = obj.write_obj(mesh, f"converted by {made_by}", library.name if library else None)
+        written = text.encode()
+        if library is not None and mtl_text is not None:
+            mtl = (library, mtl_text)
+    if mtl is not None:  # the material library first: an OBJ never names a library that is not there
+        with output(str(mtl[0])) as f:
+            f.write(mtl[1].encode())
     with output(args.output) as f:
         f.write(written)
-    for line in obj.report(mesh):
+    for line in scene.report(mesh):
         print(f"ob3d convert: {line}", file=sys.stderr)
     return EXIT_OK
 
@@ -407,17 +415,17 @@ def cmd_info(args: argparse.Namespace) -> int:
     return _print_lines(args.file, lambda data: info(_bundled(), data, args.file))
 
 
-def _read_mesh(kind: str, path: str, data: bytes) -> Mesh:
+def _read_mesh(kind: str, path: str, data: bytes) -> Scene:
     """The vertices, polygons and nodes of a model file; raises its format's error."""
     import ob3d
 
-    from . import gltf, obj
+    from . import gltf, obj, sceneio
 
     if kind == "obj":
         return obj.read_obj(data.decode("utf-8", errors="replace"), path)
     if kind in ("gltf", "glb"):
         return gltf.read_gltf(Path(path), data)
-    return obj.doc_to_mesh(_bundled(), ob3d.decode(data))
+    return sceneio.doc_to_scene(_bundled(), ob3d.decode(data))
 
 
 def cmd_preview(args: argparse.Namespace) -> int:

@@ -1,40 +1,54 @@
-"""glTF 2.0 (.gltf with embedded or external buffers, .glb) to and from the
-mesh that obj.py maps onto OB3D.
+"""glTF 2.0 (.gltf with embedded or external buffers, .glb) to and from a
+scene (scene.py).
 
-Reading: the default scene's nodes become the hierarchy (names, parents),
-each node's triangle primitives become polygons of that node with their
-vertices in world space (the node transforms applied, so the geometry is
-where glTF draws it; a mesh used by several nodes is drawn, and stored,
-once per node). Writing: one node per hierarchy node, each with a mesh of
-its polygons cut into triangle fans, one float32 position accessor and one
-index accessor per node, all in one buffer (embedded as a data URI in a
-.gltf, the BIN chunk of a .glb).
+Reading: the default scene's nodes become the hierarchy, each with its
+placement (translation, rotation and scale, or matrix, as origin, axes and
+sizes, R33); a node's triangle primitives become polygons of that node with
+their vertices in the node's own space; a mesh used by several nodes is
+stored once, the later nodes being clones of the first (R35); a primitive in
+another material than the node's first is a material part (R34); materials
+become attributes, perspective cameras observers, and the first animation's
+translation, rotation and scale keyframes (R36). Writing: the reverse, the
+polygons cut into triangle fans, all in one buffer (a data URI in a .gltf,
+the BIN chunk of a .glb).
 
-What OB3D cannot carry (materials, textures, normals, texture coordinates,
-cameras, animations, skins, morph targets, primitives that are not
-triangles) is dropped and counted, never silently.
+What a scene cannot carry (normals, texture coordinates, skins, morph
+targets, orthographic cameras, primitives that are not triangles, the
+tangents of cubic-spline keyframes...) is dropped and counted, never
+silently.
 """
 
 from __future__ import annotations
 
 import base64
+import itertools
 import json
 import math
 import struct
+from bisect import bisect_right
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from .obj import Mesh, Node
+from .scene import Camera, Key, Material, Node, Placement, Scene, Vec, apply, inverse, multiply
 
 _COMPONENTS = {5120: ("b", 1), 5121: ("B", 1), 5122: ("h", 2), 5123: ("H", 2), 5125: ("I", 4), 5126: ("f", 4)}
 _SIZES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
-Matrix = list[float]  # 4x4, column-major as glTF writes it
-IDENTITY: Matrix = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+_PATHS = ("translation", "rotation", "scale")
+_STATIC = {"translation": (0.0, 0.0, 0.0), "rotation": (0.0, 0.0, 0.0, 1.0), "scale": (1.0, 1.0, 1.0)}
 
 
 _INDEX = {"type": "integer", "minimum": 0}
-_NUMBERS = {"type": "array", "items": {"type": "number"}}
+_NUMBER = {"type": "number"}
+_NUMBERS = {"type": "array", "items": _NUMBER}
 _OBJECTS = {"type": "array", "items": {"type": "object"}}
+
+
+def _list(items: dict[str, Any], required: list[str] | None = None) -> dict[str, Any]:
+    item = {"type": "object", "properties": items, **({"required": required} if required else {})}
+    return {"type": "array", "items": item}
+
+
 # The parts of glTF 2.0 this reader reads, and their shapes: a file is checked
 # against it first, so that a value of the wrong shape is one located line.
 SHAPE: dict[str, Any] = {
@@ -43,28 +57,44 @@ SHAPE: dict[str, Any] = {
     "properties": {
         "asset": {"type": "object", "required": ["version"], "properties": {"version": {"type": "string"}}},
         "scene": _INDEX,
-        "scenes": {"type": "array", "items": {"type": "object", "properties": {
-            "nodes": {"type": "array", "items": _INDEX}}}},
-        "nodes": {"type": "array", "items": {"type": "object", "properties": {
-            "name": {"type": "string"}, "mesh": _INDEX, "children": {"type": "array", "items": _INDEX},
+        "scenes": _list({"nodes": {"type": "array", "items": _INDEX}}),
+        "nodes": _list({
+            "name": {"type": "string"}, "mesh": _INDEX, "camera": _INDEX,
+            "children": {"type": "array", "items": _INDEX},
             "matrix": {**_NUMBERS, "minItems": 16, "maxItems": 16},
             "translation": {**_NUMBERS, "minItems": 3, "maxItems": 3},
             "rotation": {**_NUMBERS, "minItems": 4, "maxItems": 4},
-            "scale": {**_NUMBERS, "minItems": 3, "maxItems": 3}}}},
-        "meshes": {"type": "array", "items": {"type": "object", "required": ["primitives"], "properties": {
-            "primitives": {"type": "array", "items": {"type": "object", "required": ["attributes"], "properties": {
+            "scale": {**_NUMBERS, "minItems": 3, "maxItems": 3}}),
+        "meshes": _list({"primitives": _list({
                 "attributes": {"type": "object", "additionalProperties": _INDEX},
-                "indices": _INDEX, "mode": {"type": "integer", "minimum": 0, "maximum": 6},
-                "targets": {"type": "array"}}}}}}},
-        "accessors": {"type": "array", "items": {"type": "object", "required": ["componentType", "count", "type"],
-            "properties": {"bufferView": _INDEX, "byteOffset": _INDEX, "componentType": {"type": "integer"},
-                           "count": {"type": "integer", "minimum": 1}, "type": {"enum": list(_SIZES)}}}},
-        "bufferViews": {"type": "array", "items": {"type": "object", "required": ["buffer", "byteLength"],
-            "properties": {"buffer": _INDEX, "byteOffset": _INDEX, "byteLength": {"type": "integer", "minimum": 1},
-                           "byteStride": {"type": "integer", "minimum": 4, "maximum": 252}}}},
-        "buffers": {"type": "array", "items": {"type": "object", "required": ["byteLength"],
-            "properties": {"uri": {"type": "string"}, "byteLength": {"type": "integer", "minimum": 1}}}},
-        **{k: _OBJECTS for k in ("materials", "textures", "cameras", "animations", "skins", "images", "samplers")},
+                "indices": _INDEX, "material": _INDEX, "mode": {"type": "integer", "minimum": 0, "maximum": 6},
+                "targets": {"type": "array"}}, ["attributes"])}, ["primitives"]),
+        "accessors": _list({"bufferView": _INDEX, "byteOffset": _INDEX, "componentType": {"type": "integer"},
+                            "count": {"type": "integer", "minimum": 1}, "type": {"enum": list(_SIZES)}},
+                           ["componentType", "count", "type"]),
+        "bufferViews": _list({"buffer": _INDEX, "byteOffset": _INDEX, "byteLength": {"type": "integer", "minimum": 1},
+                              "byteStride": {"type": "integer", "minimum": 4, "maximum": 252}},
+                             ["buffer", "byteLength"]),
+        "buffers": _list({"uri": {"type": "string"}, "byteLength": {"type": "integer", "minimum": 1}},
+                         ["byteLength"]),
+        "materials": _list({"name": {"type": "string"}, "emissiveFactor": {**_NUMBERS, "minItems": 3, "maxItems": 3},
+                            "pbrMetallicRoughness": {"type": "object", "properties": {
+                                "baseColorFactor": {**_NUMBERS, "minItems": 4, "maxItems": 4},
+                                "metallicFactor": _NUMBER, "roughnessFactor": _NUMBER,
+                                "baseColorTexture": {"type": "object", "required": ["index"],
+                                                     "properties": {"index": _INDEX}}}}}),
+        "textures": _list({"source": _INDEX}),
+        "images": _list({"uri": {"type": "string"}, "name": {"type": "string"}}),
+        "cameras": _list({"type": {"enum": ["perspective", "orthographic"]},
+                          "perspective": {"type": "object", "required": ["yfov"], "properties": {
+                              "yfov": _NUMBER, "aspectRatio": _NUMBER}}}, ["type"]),
+        "animations": _list({
+            "channels": _list({"sampler": _INDEX, "target": {"type": "object", "required": ["path"], "properties": {
+                "node": _INDEX, "path": {"enum": [*_PATHS, "weights"]}}}}, ["sampler", "target"]),
+            "samplers": _list({"input": _INDEX, "output": _INDEX,
+                               "interpolation": {"enum": ["LINEAR", "STEP", "CUBICSPLINE"]}}, ["input", "output"])},
+            ["channels", "samplers"]),
+        **{k: _OBJECTS for k in ("skins", "samplers")},
     },
 }  # fmt: skip
 
@@ -97,33 +127,6 @@ class GltfError(Exception):
 
     def __init__(self, where: str, pointer: str, message: str) -> None:
         super().__init__(f"bad-gltf at {where}: {pointer}: {message}")
-
-
-def _mul(a: Matrix, b: Matrix) -> Matrix:
-    return [sum(a[k * 4 + r] * b[c * 4 + k] for k in range(4)) for c in range(4) for r in range(4)]
-
-
-def _trs(node: dict[str, Any]) -> Matrix:
-    if "matrix" in node:
-        return [float(x) for x in node["matrix"]]
-    tx, ty, tz = node.get("translation", [0, 0, 0])
-    qx, qy, qz, qw = node.get("rotation", [0, 0, 0, 1])
-    sx, sy, sz = node.get("scale", [1, 1, 1])
-    r = [
-        1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy + qz * qw), 2 * (qx * qz - qy * qw),
-        2 * (qx * qy - qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz + qx * qw),
-        2 * (qx * qz + qy * qw), 2 * (qy * qz - qx * qw), 1 - 2 * (qx * qx + qy * qy),
-    ]  # fmt: skip
-    return [r[0] * sx, r[1] * sx, r[2] * sx, 0, r[3] * sy, r[4] * sy, r[5] * sy, 0,
-            r[6] * sz, r[7] * sz, r[8] * sz, 0, tx, ty, tz, 1]  # fmt: skip
-
-
-def _apply(m: Matrix, p: tuple[float, ...]) -> tuple[float, float, float]:
-    x, y, z = p[:3]
-    w = m[3] * x + m[7] * y + m[11] * z + m[15]
-    w = w or 1.0
-    return ((m[0] * x + m[4] * y + m[8] * z + m[12]) / w, (m[1] * x + m[5] * y + m[9] * z + m[13]) / w,
-            (m[2] * x + m[6] * y + m[10] * z + m[14]) / w)  # fmt: skip
 
 
 class _Reader:
@@ -233,60 +236,112 @@ class _Reader:
         return [struct.unpack_from(fmt, data, start + i * stride) for i in range(count)]
 
 
-def read_gltf(path: Path, data: bytes) -> Mesh:
+def _placement(node: dict[str, Any]) -> Placement:
+    if "matrix" in node:
+        return Placement.of_matrix(node["matrix"])
+    return Placement.of_trs(node.get("translation", _STATIC["translation"]), node.get("rotation", _STATIC["rotation"]),
+                            node.get("scale", _STATIC["scale"]))  # fmt: skip
+
+
+def read_gltf(path: Path, data: bytes) -> Scene:
     r = _Reader(path, data)
-    doc, mesh = r.doc, Mesh()
-    for key, what in (("materials", "materials"), ("textures", "textures"), ("cameras", "cameras"),
-                      ("animations", "animations"), ("skins", "skins")):  # fmt: skip
-        if doc.get(key):
-            mesh.dropped[what] += len(doc[key])
+    doc, scene = r.doc, Scene()
+    if doc.get("skins"):
+        scene.dropped["skins (the rest pose is kept)"] += len(doc["skins"])
+    scene.materials = [_material(r, scene, i, m) for i, m in enumerate(doc.get("materials", []))]
     nodes = doc.get("nodes", [])
     scenes = doc.get("scenes", [])
     if scenes and not doc.get("scene", 0) < len(scenes):
         raise r.fail("/scene", f"scene {doc['scene']} of {len(scenes)}")
     roots = scenes[doc.get("scene", 0)].get("nodes", []) if scenes else list(range(len(nodes)))
-    seen: set[int] = set()
+    at: dict[int, int] = {}  # glTF node -> scene node
+    first_user: dict[int, int] = {}  # glTF mesh -> the scene node that holds it
 
-    def visit(index: int, parent: int | None, world: Matrix) -> None:
+    def visit(index: int, parent: int | None) -> None:
         if not isinstance(index, int) or not 0 <= index < len(nodes):
             raise r.fail(f"/nodes/{index}", "no such node")
-        if index in seen:
+        if index in at:
             raise r.fail(f"/nodes/{index}", "a node reached twice: the node tree has a loop or a shared child")
-        seen.add(index)
         node = nodes[index]
-        world = _mul(world, _trs(node))
-        mesh.nodes.append(Node(node.get("name") or f"node {index}", parent))
-        me = len(mesh.nodes) - 1
+        scene.nodes.append(Node(node.get("name") or f"node {index}", parent, _placement(node)))
+        me = at[index] = len(scene.nodes) - 1
+        if "camera" in node:
+            scene.nodes[me].camera = _camera(r, scene, node["camera"])
         if "mesh" in node:
-            _primitives(r, mesh, node["mesh"], world, me)
+            if node["mesh"] in first_user:
+                scene.nodes[me].clone = first_user[node["mesh"]]  # one mesh, stored once (R35)
+            else:
+                first_user[node["mesh"]] = me
+                _primitives(r, scene, node["mesh"], me)
         for child in node.get("children", []):
-            visit(child, me, world)
+            visit(child, me)
 
     for root in roots:
-        visit(root, None, IDENTITY)
-    return mesh
+        visit(root, None)
+    _animations(r, scene, at)
+    return scene
 
 
-def _primitives(r: _Reader, mesh: Mesh, index: int, world: Matrix, node: int) -> None:
+def _material(r: _Reader, scene: Scene, index: int, m: dict[str, Any]) -> Material:
+    pbr = m.get("pbrMetallicRoughness", {})
+    rgba = pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0])
+    out = Material(m.get("name") or f"material {index}", diffuse=(rgba[0], rgba[1], rgba[2]), opacity=rgba[3])
+    if "emissiveFactor" in m:
+        e = m["emissiveFactor"]
+        out.emission = (e[0], e[1], e[2])
+    out.metallic, out.roughness = pbr.get("metallicFactor"), pbr.get("roughnessFactor")
+    if "baseColorTexture" in pbr:
+        textures, images = r.doc.get("textures", []), r.doc.get("images", [])
+        t = pbr["baseColorTexture"]["index"]
+        source = textures[t].get("source") if t < len(textures) else None
+        if source is None or source >= len(images):
+            raise r.fail(f"/materials/{index}/pbrMetallicRoughness/baseColorTexture", "no such texture or image")
+        image = images[source]
+        if "uri" in image and not image["uri"].startswith("data:"):
+            out.image = image["uri"]
+        else:
+            out.image = image.get("name") or f"image {source}"
+            scene.dropped["embedded images (their name is kept)"] += 1
+    for key in ("normalTexture", "occlusionTexture", "emissiveTexture"):
+        if key in m:
+            scene.dropped[f"material {key}s"] += 1
+    if "metallicRoughnessTexture" in pbr:
+        scene.dropped["material metallicRoughnessTextures"] += 1
+    return out
+
+
+def _camera(r: _Reader, scene: Scene, index: int) -> Camera | None:
+    cameras = r.doc.get("cameras", [])
+    if not 0 <= index < len(cameras):
+        raise r.fail(f"/cameras/{index}", "no such camera")
+    c = cameras[index]
+    if c["type"] != "perspective" or "perspective" not in c:
+        scene.dropped["orthographic cameras"] += 1
+        return None
+    p = c["perspective"]
+    if "znear" in p or "zfar" in p:
+        scene.dropped["camera clip planes"] += 1
+    return Camera(float(p["yfov"]), p.get("aspectRatio"))
+
+
+def _primitives(r: _Reader, scene: Scene, index: int, node: int) -> None:
     meshes = r.doc.get("meshes", [])
     if not isinstance(index, int) or not 0 <= index < len(meshes):
         raise r.fail(f"/meshes/{index}", "no such mesh")
     for k, prim in enumerate(meshes[index].get("primitives", [])):
         pointer = f"/meshes/{index}/primitives/{k}"
         if prim.get("mode", 4) != 4:
-            mesh.dropped["primitives that are not triangles"] += 1
+            scene.dropped["primitives that are not triangles"] += 1
             continue
         attributes = prim.get("attributes", {})
         if "POSITION" not in attributes:
             raise r.fail(f"{pointer}/attributes", "a primitive without POSITION")
         for name in attributes:
             if name != "POSITION":
-                mesh.dropped[f"{name} attributes"] += 1
+                scene.dropped[f"{name} attributes"] += 1
         if prim.get("targets"):
-            mesh.dropped["morph targets"] += len(prim["targets"])
+            scene.dropped["morph targets (the rest pose is kept)"] += len(prim["targets"])
         positions = r.accessor(attributes["POSITION"], ("VEC3",))
-        base = len(mesh.positions)
-        mesh.positions.extend(_apply(world, p) for p in positions)
         if "indices" in prim:
             indices = [int(i[0]) for i in r.accessor(prim["indices"], ("SCALAR",))]
         else:
@@ -296,70 +351,290 @@ def _primitives(r: _Reader, mesh: Mesh, index: int, world: Matrix, node: int) ->
         for i in indices:
             if not 0 <= i < len(positions):
                 raise r.fail(f"{pointer}/indices", f"vertex {i} of {len(positions)}")
+        owner = node
+        if "material" in prim:
+            m = prim["material"]
+            if not 0 <= m < len(scene.materials):
+                raise r.fail(f"{pointer}/material", "no such material")
+            if scene.nodes[node].material is None and not any(n == node for _, n in scene.faces):
+                scene.nodes[node].material = m
+            elif scene.material_of(node) != m:  # another material: a part of the node (R34)
+                scene.nodes.append(Node(None, node, material=m))
+                owner = len(scene.nodes) - 1
+        base = len(scene.positions)
+        for p in positions:
+            scene.add_vertex((float(p[0]), float(p[1]), float(p[2])), node)
         for t in range(0, len(indices), 3):
-            mesh.faces.append(([base + indices[t], base + indices[t + 1], base + indices[t + 2]], node))
+            scene.faces.append(([base + indices[t], base + indices[t + 1], base + indices[t + 2]], owner))
 
 
-def write_gltf(mesh: Mesh, binary: bool, generator: str) -> bytes:
-    """The mesh as glTF 2.0: a .glb if ``binary``, else a .gltf with an embedded buffer."""
-    blob = bytearray()
-    accessors: list[dict[str, Any]] = []
-    views: list[dict[str, Any]] = []
+def _sample(times: Sequence[float], values: Sequence[tuple[float, ...]], how: str, t: float) -> tuple[float, ...]:
+    """A channel's value at time t: held before the first key and after the last,
+    linear between (a rotation by normalised linear blend of the quaternions)."""
+    if how == "CUBICSPLINE":
+        values = values[1::3]  # (in-tangent, value, out-tangent) per key: the values
+    k = bisect_right(times, t) - 1
+    if k < 0:
+        return values[0]
+    if k >= len(times) - 1 or how == "STEP":
+        return values[min(k, len(values) - 1)]
+    a, b = values[k], values[k + 1]
+    span = times[k + 1] - times[k]
+    u = (t - times[k]) / span if span > 0 else 0.0
+    if len(a) == 4 and sum(x * y for x, y in zip(a, b, strict=True)) < 0:
+        b = tuple(-x for x in b)  # the shorter way round
+    out = tuple(x + (y - x) * u for x, y in zip(a, b, strict=True))
+    if len(out) == 4:
+        n = math.sqrt(sum(x * x for x in out)) or 1.0
+        out = tuple(x / n for x in out)
+    return out
 
-    def add(data: bytes, target: int) -> int:
-        while len(blob) % 4:
-            blob.append(0)
-        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data), "target": target})
-        blob.extend(data)
-        return len(views) - 1
 
-    by_node: dict[int | None, list[list[int]]] = {}
-    for points, node in mesh.faces:
-        by_node.setdefault(node, []).append(points)
-    gnodes: list[dict[str, Any]] = [{"name": n.name} for n in mesh.nodes]
-    meshes: list[dict[str, Any]] = []
-    if None in by_node:  # polygons of no node: a node of their own
+def _animations(r: _Reader, scene: Scene, at: dict[int, int]) -> None:
+    animations = r.doc.get("animations", [])
+    if len(animations) > 1:
+        scene.dropped["animations after the first (OB3D keyframes a node one way)"] += len(animations) - 1
+    if not animations:
+        return
+    a, pointer = animations[0], "/animations/0"
+    channels: dict[int, dict[str, tuple[list[float], list[tuple[float, ...]], str]]] = {}
+    for c, channel in enumerate(a["channels"]):
+        target, where = channel["target"], f"{pointer}/channels/{c}"
+        if target["path"] == "weights":
+            scene.dropped["morph target weight channels"] += 1
+            continue
+        if "node" not in target:
+            continue  # a channel an extension drives
+        if target["node"] not in at:
+            raise r.fail(f"{where}/target/node", "no such node in the scene")
+        if not 0 <= channel["sampler"] < len(a["samplers"]):
+            raise r.fail(f"{where}/sampler", "no such sampler")
+        sampler = a["samplers"][channel["sampler"]]
+        how = sampler.get("interpolation", "LINEAR")
+        times = [float(t[0]) for t in r.accessor(sampler["input"], ("SCALAR",))]
+        want = ("VEC4",) if target["path"] == "rotation" else ("VEC3",)
+        values = [tuple(float(x) for x in v) for v in r.accessor(sampler["output"], want)]
+        if len(values) != len(times) * (3 if how == "CUBICSPLINE" else 1):
+            raise r.fail(f"{where}/sampler", f"{len(times)} times and {len(values)} values")
+        if any(b < a for a, b in itertools.pairwise(times)) or not all(map(math.isfinite, times)):
+            raise r.fail(f"{where}/sampler", "key times that do not increase")
+        if how == "STEP":
+            scene.dropped["step keyframes (written as linear)"] += 1
+        elif how == "CUBICSPLINE":
+            scene.dropped["cubic-spline keyframe tangents (written as linear)"] += 1
+        channels.setdefault(at[target["node"]], {})[target["path"]] = (times, values, how)
+    nodes = r.doc.get("nodes", [])
+    by_scene = {v: k for k, v in at.items()}
+    for n, paths in channels.items():
+        static = nodes[by_scene[n]]
+        if "matrix" in static:
+            raise r.fail(f"/nodes/{by_scene[n]}", "an animated node with a matrix")
+        times = sorted({t for ts, _, _ in paths.values() for t in ts})
+        for t in times:
+            trs = [_sample(paths[p][0], paths[p][1], paths[p][2], t) if p in paths else tuple(static.get(p, _STATIC[p]))
+                   for p in _PATHS]  # fmt: skip
+            scene.nodes[n].keys.append(Key(t, Placement.of_trs(*trs)))
+
+
+def _f32(x: float) -> float:
+    return float(struct.unpack("<f", struct.pack("<f", x))[0])
+
+
+def _clamp01(x: float, scene: Scene) -> float:
+    if not 0.0 <= x <= 1.0:
+        scene.dropped["material values outside 0..1 (clamped)"] += 1
+    return min(1.0, max(0.0, x)) if math.isfinite(x) else 0.0
+
+
+def _gltf_material(m: Material, scene: Scene) -> dict[str, Any]:
+    out: dict[str, Any] = {"name": m.name}
+    pbr: dict[str, Any] = {}
+    rgb = m.diffuse or (1.0, 1.0, 1.0)
+    alpha = 1.0 if m.opacity is None else m.opacity
+    factor = [_clamp01(c, scene) for c in (*rgb, alpha)]
+    if factor != [1.0, 1.0, 1.0, 1.0]:
+        pbr["baseColorFactor"] = factor
+    if m.metallic is not None:
+        pbr["metallicFactor"] = _clamp01(m.metallic, scene)
+    if m.roughness is not None:
+        pbr["roughnessFactor"] = _clamp01(m.roughness, scene)
+    if pbr:
+        out["pbrMetallicRoughness"] = pbr
+    if m.emission is not None and any(m.emission):
+        out["emissiveFactor"] = [_clamp01(c, scene) for c in m.emission]
+    if alpha < 1.0:
+        out["alphaMode"] = "BLEND"
+    if m.image is not None:  # a glTF texture needs texture coordinates, which OB3D does not carry
+        scene.dropped["texture images (no texture coordinates to map them)"] += 1
+    return out
+
+
+class _Blob:
+    """The one buffer: its bytes, views and accessors."""
+
+    def __init__(self) -> None:
+        self.data = bytearray()
+        self.views: list[dict[str, Any]] = []
+        self.accessors: list[dict[str, Any]] = []
+
+    def add(self, data: bytes, target: int | None, **accessor: Any) -> int:
+        while len(self.data) % 4:
+            self.data.append(0)
+        view: dict[str, Any] = {"buffer": 0, "byteOffset": len(self.data), "byteLength": len(data)}
+        if target is not None:
+            view["target"] = target
+        self.views.append(view)
+        self.data.extend(data)
+        self.accessors.append({"bufferView": len(self.views) - 1, **accessor})
+        return len(self.accessors) - 1
+
+    def floats(self, rows: Sequence[Sequence[float]], kind: str, target: int | None, bounds: bool) -> int:
+        flat = [_f32(x) for row in rows for x in row]
+        if not all(math.isfinite(x) for x in flat):
+            raise ValueError("a value is not finite (or too large for float32): glTF cannot hold it")
+        extra: dict[str, Any] = {}
+        if bounds:
+            width = len(rows[0])
+            columns = [flat[i::width] for i in range(width)]
+            extra = {"min": [min(c) for c in columns], "max": [max(c) for c in columns]}
+        data = struct.pack(f"<{len(flat)}f", *flat)
+        return self.add(data, target, componentType=5126, count=len(rows), type=kind, **extra)
+
+
+def _trs(node: dict[str, Any], p: Placement) -> bool:
+    """Write a placement into a glTF node; False if it is not a TRS glTF could animate."""
+    if p.is_identity():
+        return True
+    trs = p.trs()
+    if trs is None:
+        node["matrix"] = p.matrix()
+        return False
+    t, q, s = trs
+    if t != (0.0, 0.0, 0.0):
+        node["translation"] = list(t)
+    if q != (0.0, 0.0, 0.0, 1.0):
+        node["rotation"] = list(q)
+    if s != (1.0, 1.0, 1.0):
+        node["scale"] = list(s)
+    return True
+
+
+def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
+    """The scene as glTF 2.0: a .glb if ``binary``, else a .gltf with an embedded buffer."""
+    blob = _Blob()
+    index: dict[int, int] = {}  # scene node -> glTF node (material parts are not nodes)
+    gnodes: list[dict[str, Any]] = []
+    for i, n in enumerate(scene.nodes):
+        if not n.is_part:
+            index[i] = len(gnodes)
+            gnodes.append({"name": n.name or f"node {i}"})
+    # each owner's polygons, by the node (itself or a part) they stand in
+    by_owner: dict[int | None, dict[int | None, list[list[int]]]] = {}
+    for points, node in scene.faces:
+        by_owner.setdefault(scene.owner(node), {}).setdefault(node, []).append(points)
+    if None in by_owner:  # polygons of no node: a node of their own
         gnodes.append({"name": "polygons"})
-    for node, faces in by_node.items():
-        used = sorted({p for f in faces for p in f})
+    meshes: list[dict[str, Any]] = []
+    mesh_of: dict[int | None, int] = {}
+    for owner, parts in by_owner.items():
+        # the vertices in the owner's space: a vertex of another space is carried over (R33)
+        to_owner = inverse(scene.world(owner))
+        if to_owner is None:
+            raise ValueError(f"node {owner} flattens its space: its polygons cannot be placed in it")
+        used = sorted({p for faces in parts.values() for f in faces for p in f})
         local = {p: i for i, p in enumerate(used)}
-        pts = [mesh.positions[p] for p in used]
-        if not all(math.isfinite(c) for p in pts for c in p):
-            raise ValueError("a vertex coordinate is not finite: glTF cannot hold it")
-        pos = add(b"".join(struct.pack("<3f", *p) for p in pts), 34962)
-        low = [min(struct.unpack("<f", struct.pack("<f", p[i]))[0] for p in pts) for i in range(3)]
-        high = [max(struct.unpack("<f", struct.pack("<f", p[i]))[0] for p in pts) for i in range(3)]
-        accessors.append({"bufferView": pos, "componentType": 5126, "count": len(pts), "type": "VEC3",
-                          "min": low, "max": high})  # fmt: skip
-        tris = [local[t] for f in faces for k in range(1, len(f) - 1) for t in (f[0], f[k], f[k + 1])]
-        idx = add(struct.pack(f"<{len(tris)}I", *tris), 34963)
-        accessors.append({"bufferView": idx, "componentType": 5125, "count": len(tris), "type": "SCALAR"})
-        meshes.append({"primitives": [{"attributes": {"POSITION": len(accessors) - 2}, "indices": len(accessors) - 1,
-                                       "mode": 4}]})  # fmt: skip
-        gnodes[node if node is not None else len(gnodes) - 1]["mesh"] = len(meshes) - 1
+        pts: list[Vec] = []
+        for p in used:
+            vnode = scene.node_of_vertex(p)
+            if vnode == owner:
+                pts.append(scene.positions[p])
+            else:
+                pts.append(apply(multiply(to_owner, scene.world(vnode)), scene.positions[p]))
+        position = blob.floats(pts, "VEC3", 34962, bounds=True)
+        primitives = []
+        for node, faces in parts.items():
+            tris = [local[t] for f in faces for k in range(1, len(f) - 1) for t in (f[0], f[k], f[k + 1])]
+            indices = blob.add(struct.pack(f"<{len(tris)}I", *tris), 34963, componentType=5125, count=len(tris),
+                               type="SCALAR")  # fmt: skip
+            prim: dict[str, Any] = {"attributes": {"POSITION": position}, "indices": indices, "mode": 4}
+            m = scene.material_of(node)
+            if m is not None:
+                prim["material"] = m
+            primitives.append(prim)
+        meshes.append({"primitives": primitives})
+        mesh_of[owner] = len(meshes) - 1
+        gnodes[index[owner] if owner is not None else len(gnodes) - 1]["mesh"] = len(meshes) - 1
+    cameras: list[dict[str, Any]] = []
+    animated: list[int] = []
     roots = []
-    for i, n in enumerate(mesh.nodes):
-        if n.parent is None or not 0 <= n.parent < len(mesh.nodes):
-            roots.append(i)
+    for i, n in enumerate(scene.nodes):
+        if n.is_part:
+            continue
+        g = gnodes[index[i]]
+        if not _trs(g, n.placement) and n.keys:
+            scene.dropped["keyframes of nodes whose axes are not a rotation"] += len(n.keys)
+        elif n.keys:
+            animated.append(i)
+        if n.clone is not None and n.clone in mesh_of and "mesh" not in g:
+            g["mesh"] = mesh_of[n.clone]  # the clone draws its source's mesh (R35)
+        if n.camera is not None:
+            perspective: dict[str, Any] = {"yfov": n.camera.yfov, "znear": 0.01}
+            if n.camera.aspect is not None and n.camera.aspect > 0:
+                perspective["aspectRatio"] = n.camera.aspect
+            cameras.append({"type": "perspective", "perspective": perspective})
+            g["camera"] = len(cameras) - 1
+        if n.parent is None or n.parent not in index:
+            roots.append(index[i])
         else:
-            gnodes[n.parent].setdefault("children", []).append(i)
-    if None in by_node:
+            gnodes[index[n.parent]].setdefault("children", []).append(index[i])
+    if None in by_owner:
         roots.append(len(gnodes) - 1)
-    while len(blob) % 4:
-        blob.append(0)
+    animation = _write_animation(scene, animated, index, blob)
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": generator}, "scene": 0,
                            "scenes": [{"nodes": roots}], "nodes": gnodes}  # fmt: skip
     if meshes:
-        doc.update(meshes=meshes, accessors=accessors, bufferViews=views)
-        buffer: dict[str, Any] = {"byteLength": len(blob)}
+        doc["meshes"] = meshes
+    if scene.materials:
+        doc["materials"] = [_gltf_material(m, scene) for m in scene.materials]
+    if cameras:
+        doc["cameras"] = cameras
+    if animation is not None:
+        doc["animations"] = [animation]
+    if blob.accessors:
+        while len(blob.data) % 4:
+            blob.data.append(0)
+        doc.update(accessors=blob.accessors, bufferViews=blob.views)
+        buffer: dict[str, Any] = {"byteLength": len(blob.data)}
         if not binary:
-            buffer["uri"] = "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()
+            buffer["uri"] = "data:application/octet-stream;base64," + base64.b64encode(bytes(blob.data)).decode()
         doc["buffers"] = [buffer]
     text = json.dumps(doc, separators=(",", ":")).encode()
     if not binary:
         return text + b"\n"
     text += b" " * (-len(text) % 4)
     chunks = struct.pack("<II", len(text), 0x4E4F534A) + text
-    if meshes:
-        chunks += struct.pack("<II", len(blob), 0x004E4942) + bytes(blob)
+    if blob.accessors:
+        chunks += struct.pack("<II", len(blob.data), 0x004E4942) + bytes(blob.data)
     return struct.pack("<III", 0x46546C67, 2, 12 + len(chunks)) + chunks
+
+
+def _write_animation(scene: Scene, animated: list[int], index: dict[int, int], blob: _Blob) -> dict[str, Any] | None:
+    """One animation of the nodes' keyframes: a translation, rotation and scale channel each, linear."""
+    channels: list[dict[str, Any]] = []
+    samplers: list[dict[str, Any]] = []
+    for i in animated:
+        keys = [(k.time, k.placement.trs()) for k in scene.nodes[i].keys]
+        good = [(t, trs) for t, trs in keys if trs is not None]
+        if len(good) < len(keys):
+            scene.dropped["keyframes whose axes are not a rotation"] += len(keys) - len(good)
+        if not good or any(b[0] <= a[0] for a, b in itertools.pairwise(good)):
+            if good:
+                scene.dropped["keyframed nodes whose times do not increase"] += 1
+            continue
+        times = blob.floats([(t,) for t, _ in good], "SCALAR", None, bounds=True)
+        for k, path in enumerate(_PATHS):
+            values = [trs[k] for _, trs in good]
+            output = blob.floats(values, "VEC4" if path == "rotation" else "VEC3", None, bounds=False)
+            samplers.append({"input": times, "output": output, "interpolation": "LINEAR"})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": index[i], "path": path}})
+    return {"channels": channels, "samplers": samplers} if channels else None

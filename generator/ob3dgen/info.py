@@ -15,7 +15,7 @@ from collections.abc import Iterator
 import ob3d
 
 from .model import Schema
-from .obj import doc_to_mesh
+from .sceneio import doc_to_scene
 from .validate import ERROR, Validator
 
 
@@ -62,16 +62,16 @@ def info(schema: Schema, data: bytes, name: str) -> Iterator[str]:
     chosen += [f"{name}={value}" for name, value in settings.values.items() if name not in kinds_pref]
     pref = next((c for c in doc.chunks if getattr(c, "ID", None) == schema.pref.chunk), None)
     yield "  settings: " + ", ".join(chosen) + ("" if pref is not None else " (no PREF chunk: the defaults)")
-    mesh = doc_to_mesh(schema, doc)
+    mesh = doc_to_scene(schema, doc)
     yield f"  vertices: {len(mesh.positions)}, polygons: {len(mesh.faces)}"
-    finite = [p for p in mesh.positions if all(math.isfinite(c) for c in p)]
+    finite = [p for p in mesh.world_positions() if all(math.isfinite(c) for c in p)]
     if finite:
         low = [min(p[i] for p in finite) for i in range(3)]
         high = [max(p[i] for p in finite) for i in range(3)]
         yield f"  bounding box: ({', '.join(f'{v:g}' for v in low)}) .. ({', '.join(f'{v:g}' for v in high)})"
     if mesh.nodes:
         yield f"  hierarchy: {len(mesh.nodes)} node{'' if len(mesh.nodes) == 1 else 's'}"
-        yield from _tree([(n.name, n.parent) for n in mesh.nodes])
+        yield from _tree([(n.name or "(material part)", n.parent) for n in mesh.nodes])
     findings = Validator(schema, doc, data).run()
     errors = sum(f.severity == ERROR for f in findings)
     status = "valid" if not findings else f"{errors} error(s), {len(findings) - errors} warning(s) (ob3d validate)"

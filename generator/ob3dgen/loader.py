@@ -773,30 +773,42 @@ class _Builder:
         self.roles: list[Role] = []
         for name, r in self.raw.get("roles", {}).items():
             path = ("roles", name)
-            chunk, tag = self.raw["chunks"].get(r["chunk"]), self.raw["tags"].get(r["tag"])
+            chunk = self.raw["chunks"].get(r["chunk"])
             if chunk is None:
                 hint = near(r["chunk"], self.raw["chunks"])
                 self.issue((*path, "chunk"), f"chunk {r['chunk']!r} is not defined{hint}")
                 continue
-            if tag is None:
-                self.issue((*path, "tag"), f"tag {r['tag']!r} is not defined{near(r['tag'], self.raw['tags'])}")
-                continue
-            if r["tag"] not in chunk.get("tags", []):
-                self.issue((*path, "tag"), f"{r['tag']} is not in {r['chunk']}'s tag list")
-            field = next((f for f in tag["fields"] if f["name"] == r["field"]), None)
+            if "tag" in r:
+                tag = self.raw["tags"].get(r["tag"])
+                if tag is None:
+                    self.issue((*path, "tag"), f"tag {r['tag']!r} is not defined{near(r['tag'], self.raw['tags'])}")
+                    continue
+                if r["tag"] not in chunk.get("tags", []):
+                    self.issue((*path, "tag"), f"{r['tag']} is not in {r['chunk']}'s tag list")
+                owner, fields = r["tag"], tag["fields"]
+            else:  # a field of the chunk's records themselves
+                owner, fields = f"{r['chunk']}'s record", chunk.get("record", [])
+            field = next((f for f in fields if f["name"] == r["field"] and f.get("type") != "tags"), None)
             if field is None:
-                names = {f["name"]: None for f in tag["fields"]}
-                self.issue((*path, "field"), f"{r['tag']} has no field {r['field']!r}{near(r['field'], names)}")
+                names = {f["name"]: None for f in fields}
+                self.issue((*path, "field"), f"{owner} has no field {r['field']!r}{near(r['field'], names)}")
                 continue
             value = None
             if "value" in r:
-                enum = self.raw["enums"].get(field.get("enum", ""), {})
+                enum = self.raw["enums"].get(field.get("enum") or field.get("flags") or "", {})
                 members = {v["name"]: v["value"] for v in enum.get("values", [])}
                 if r["value"] not in members:
-                    self.issue((*path, "value"), f"{r['value']!r} is not a member of {r['tag']}.{r['field']}'s enum")
+                    self.issue((*path, "value"), f"{r['value']!r} is not a member of {owner}.{r['field']}'s enum")
                     continue
                 value = members[r["value"]]
-            self.roles.append(Role(name, r["chunk"], r["tag"], r["field"], r["doc"], value))
+            unit = r.get("unit")
+            if unit is not None:
+                variable = self.raw["pref"]["variables"].get(field.get("unit", ""), {})
+                if unit not in variable.get("values", []):
+                    where = f"its unit {field['unit']}" if "unit" in field else "it has no unit"
+                    self.issue((*path, "unit"), f"{unit!r} is not a value {owner}.{r['field']} can take: {where}")
+                    continue
+            self.roles.append(Role(name, r["chunk"], r.get("tag"), r["field"], r["doc"], value, unit))
 
     def pass_state_setters(self) -> None:
         for name, s in self.state.items():

@@ -377,15 +377,17 @@ class Extension:
 @dataclass(frozen=True)
 class Role:
     """One 3-D fact and where OB3D carries it, for the converters: the field
-    ``field`` of tag ``tag`` in records of ``chunk`` (and, for an enum field,
-    the member ``value`` that the role writes)."""
+    ``field`` of tag ``tag`` in records of ``chunk`` (and, for an enum or
+    flags field, the member ``value`` that the role writes; for a field with a
+    unit, the ``unit`` its values are in)."""
 
     name: str
     chunk: str
-    tag: str
+    tag: str | None  # None: a field of the chunk's records themselves
     field: str
     doc: str
     value: int | None = None
+    unit: str | None = None  # a value of the field's PREF unit variable: the unit the role's values are in
 
 
 @dataclass(frozen=True)

@@ -1,35 +1,25 @@
-"""Wavefront OBJ to and from OB3D: vertices, polygons, objects and groups.
+"""Wavefront OBJ (with its .mtl materials) to and from a scene (scene.py).
 
-The 3-D facts go where the schema's ``roles`` say (vertex-position,
-polygon-points, polygon-node, node-name, node-parent, node-kind), so this
-module names no tag itself. An OBJ maps to OB3D as:
+- each ``v x y z`` is a vertex (in the world's space: OBJ has no other);
+- each ``o`` and ``g`` a node, a group's parent being the object it stands in;
+- each ``f`` a polygon of its vertices (polygons stay polygons) and its node;
+- each ``newmtl`` of a ``mtllib`` a material (Kd, Ka, Ks, Tf, Ke, d or Tr,
+  Ni, Ns, map_Kd); ``usemtl`` gives the current node its material, or, when
+  the node already has polygons in another, starts a material part of it
+  (R34).
 
-- each ``v x y z`` to a VERT record with its position (IEEEDOUBLE by
-  default, so every decimal an OBJ holds survives as the double it reads as;
-  ``single`` rounds to IEEESINGLE);
-- each ``o`` and ``g`` to a HIER record of kind object with its name, a
-  group's parent being the object it stands in;
-- each ``f`` to a PRIM record of its vertices (polygons stay polygons) and
-  the node it belongs to.
-
-What OB3D has no place for (texture coordinates, normals, materials,
-smoothing groups, lines and points) is dropped and counted, and the
-converter reports it; docs/convert.md lists it.
+What a scene has no place for (texture coordinates, normals, smoothing
+groups, lines and points, the other .mtl statements) is dropped and
+counted, and the converter reports it; docs/convert.md lists it.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import struct
-from collections import Counter
-from dataclasses import dataclass, field
-from typing import Any
+from pathlib import Path
 
-import ob3d
-
-from .model import FloatKind, Role, Schema, TagsType
-from .values import pairs
+from .scene import Material, Node, Scene, Vec
 
 
 class ObjError(Exception):
@@ -39,31 +29,63 @@ class ObjError(Exception):
         super().__init__(f"bad-obj at {where}:{line}: {message}")
 
 
-@dataclass
-class Node:
-    name: str
-    parent: int | None  # index into Mesh.nodes
-
-
-@dataclass
-class Mesh:
-    positions: list[tuple[float, float, float]] = field(default_factory=list)
-    faces: list[tuple[list[int], int | None]] = field(default_factory=list)  # 0-based vertices, node
-    nodes: list[Node] = field(default_factory=list)
-    dropped: Counter[str] = field(default_factory=Counter)
-
-
-# ---------------------------------------------------------------- OBJ text
-
 _DROPPED = {"vt": "texture coordinates", "vn": "normals", "vp": "parameter-space vertices",
-            "usemtl": "material uses", "mtllib": "material libraries", "s": "smoothing groups",
-            "l": "lines", "p": "points"}  # fmt: skip
+            "s": "smoothing groups", "l": "lines", "p": "points"}  # fmt: skip
+_COLOURS = {"Kd": "diffuse", "Ka": "ambient", "Ks": "specular", "Tf": "transmit", "Ke": "emission"}
+_NUMBERS = {"Ni": "refraction", "Ns": "shininess", "d": "opacity"}
 
 
-def read_obj(text: str, where: str) -> Mesh:
-    mesh = Mesh()
+def _numbers(args: list[str]) -> list[float]:
+    """The leading numbers of a statement (a .mtl line may run on: `Tr 0  illum 2`)."""
+    out = []
+    for a in args:
+        try:
+            out.append(float(a))
+        except ValueError:
+            break
+    return out
+
+
+def read_mtl(text: str, scene: Scene) -> dict[str, int]:
+    """The materials of a .mtl file, added to the scene; their indices by name."""
+    names: dict[str, int] = {}
+    m: Material | None = None
+    for raw in text.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        word, *args = line.split()
+        if word == "newmtl":
+            m = Material(" ".join(args) or "material")
+            names[m.name] = len(scene.materials)
+            scene.materials.append(m)
+            continue
+        numbers = _numbers(args)
+        if m is None:
+            scene.dropped["material statements before newmtl"] += 1
+        elif word in _COLOURS and numbers:
+            rgb = numbers[:3] if len(numbers) >= 3 else numbers[:1] * 3  # one number is a grey
+            setattr(m, _COLOURS[word], (rgb[0], rgb[1], rgb[2]))
+        elif word in _NUMBERS and numbers:
+            setattr(m, _NUMBERS[word], numbers[0])
+        elif word == "Tr" and numbers:
+            m.opacity = 1.0 - numbers[0]
+        elif word == "map_Kd" and args:
+            m.image = args[-1]  # options come first: the file name is last
+        else:
+            scene.dropped[f"material '{word}' statements"] += 1
+    return names
+
+
+def read_obj(text: str, where: str, folder: Path | None = None) -> Scene:
+    """An OBJ's scene; its ``mtllib`` files are read from ``folder`` (the OBJ's own, by default)."""
+    folder = Path(where).parent if folder is None else folder
+    scene = Scene()
+    materials: dict[str, int] = {}
     obj: int | None = None  # the current `o` node
     node: int | None = None  # the node faces go to
+    group: int | None = None  # the `o` or `g` node that is, a material part's owner
+    has_faces: set[int] = set()
     for number, raw in enumerate(text.splitlines(), 1):
         line = raw.split("#", 1)[0].strip()
         if not line:
@@ -79,8 +101,8 @@ def read_obj(text: str, where: str) -> Mesh:
             if not all(map(math.isfinite, (x, y, z))):
                 raise ObjError(where, number, "a vertex coordinate is not finite")
             if len(args) in (6, 7):
-                mesh.dropped["vertex colours"] += 1
-            mesh.positions.append((x, y, z))
+                scene.dropped["vertex colours"] += 1
+            scene.add_vertex((x, y, z))
         elif word == "f":
             if len(args) < 3:
                 raise ObjError(where, number, f"a face of {len(args)} vertices")
@@ -91,39 +113,103 @@ def read_obj(text: str, where: str) -> Mesh:
                     i = int(head)
                 except ValueError:
                     raise ObjError(where, number, f"bad vertex reference {ref!r}") from None
-                k = i - 1 if i > 0 else len(mesh.positions) + i  # negative: counted back from the last
-                if i == 0 or not 0 <= k < len(mesh.positions):
-                    raise ObjError(where, number, f"vertex {i} of {len(mesh.positions)} defined so far")
+                k = i - 1 if i > 0 else len(scene.positions) + i  # negative: counted back from the last
+                if i == 0 or not 0 <= k < len(scene.positions):
+                    raise ObjError(where, number, f"vertex {i} of {len(scene.positions)} defined so far")
                 points.append(k)
-            mesh.faces.append((points, node))
+            scene.faces.append((points, node))
+            if node is not None:
+                has_faces.add(node)
         elif word == "o":
-            mesh.nodes.append(Node(" ".join(args) or "object", None))
-            obj = node = len(mesh.nodes) - 1
+            scene.nodes.append(Node(" ".join(args) or "object", None))
+            obj = node = group = len(scene.nodes) - 1
         elif word == "g":
-            mesh.nodes.append(Node(" ".join(args) or "default", obj))
-            node = len(mesh.nodes) - 1
+            scene.nodes.append(Node(" ".join(args) or "default", obj))
+            node = group = len(scene.nodes) - 1
+        elif word == "mtllib":
+            for name in args:
+                try:
+                    mtl = (folder / name).read_text(encoding="utf-8", errors="replace")
+                except OSError:
+                    scene.dropped[f"material libraries that cannot be read ({name})"] += 1
+                    continue
+                materials.update(read_mtl(mtl, scene))
+        elif word == "usemtl":
+            name = " ".join(args)
+            if name not in materials:  # a material no library defines: kept by its name
+                materials[name] = len(scene.materials)
+                scene.materials.append(Material(name))
+            m = materials[name]
+            if group is None:  # a material needs a node to hang on (R34): OBJ's own default group
+                scene.nodes.append(Node("default", None))
+                obj = node = group = len(scene.nodes) - 1
+            if node is not None and scene.owner(node) == group and scene.material_of(node) == m:
+                pass  # the material in use already
+            elif group not in has_faces:
+                scene.nodes[group].material = m
+                node = group
+            elif scene.material_of(group) == m:
+                node = group
+            else:
+                scene.nodes.append(Node(None, group, material=m))
+                node = len(scene.nodes) - 1
         elif word in _DROPPED:
-            mesh.dropped[_DROPPED[word]] += 1
+            scene.dropped[_DROPPED[word]] += 1
         else:
-            mesh.dropped[f"'{word}' statements"] += 1
-    return mesh
+            scene.dropped[f"'{word}' statements"] += 1
+    return scene
 
 
-def write_obj(mesh: Mesh, header: str) -> str:
+def write_obj(scene: Scene, header: str, mtllib: str | None = None) -> tuple[str, str | None]:
+    """The OBJ text of a scene, in world space (clones drawn as copies, R35), and
+    its .mtl text when it has materials and ``mtllib`` names the file."""
     out = [f"# {header}"]
-    out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in mesh.positions]
-    current: int | None = None
-    for points, node in mesh.faces:
-        if node is not None and node != current:
-            n = mesh.nodes[node]
+    if scene.materials and mtllib is not None:
+        out.append(f"mtllib {mtllib}")
+    world = scene.world_positions()
+    out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in world]
+    faces = [(points, node) for points, node in scene.faces]
+    for clone, pts in scene.clone_faces():  # a clone's copy gets vertices of its own
+        faces.append((list(range(len(world), len(world) + len(pts))), clone))
+        world += pts
+        out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in pts]
+    group: int | None = None
+    material: int | None = None
+    named: set[int | None] = set()
+    for points, node in faces:
+        owner = scene.owner(node)
+        named.add(owner)
+        if owner is not None and owner != group:
+            n = scene.nodes[owner]
             out.append(f"{'g' if n.parent is not None else 'o'} {n.name}")
-            current = node
+            group, material = owner, None
+        m = scene.material_of(node)
+        if m is not None and m != material and mtllib is not None:
+            out.append(f"usemtl {scene.materials[m].name}")
+            material = m
         out.append("f " + " ".join(str(p + 1) for p in points))
     # nodes no face names (an object whose faces all sit in its groups, an empty group)
-    named = {node for _, node in mesh.faces}
-    for i, n in enumerate(mesh.nodes):
-        if i not in named:
+    for i, n in enumerate(scene.nodes):
+        if i not in named and not n.is_part:
             out.append(f"# {'g' if n.parent is not None else 'o'} {n.name} (no faces)")
+    mtl = write_mtl(scene.materials, header) if scene.materials and mtllib is not None else None
+    return "\n".join(out) + "\n", mtl
+
+
+def write_mtl(materials: list[Material], header: str) -> str:
+    out = [f"# {header}"]
+    for m in materials:
+        out.append(f"newmtl {m.name}")
+        for word, attr in _COLOURS.items():
+            rgb: Vec | None = getattr(m, attr)
+            if rgb is not None:
+                out.append(f"{word} {' '.join(_num32(c) for c in rgb)}")
+        for word, attr in _NUMBERS.items():
+            v: float | None = getattr(m, attr)
+            if v is not None:
+                out.append(f"{word} {_num32(v)}")
+        if m.image is not None:
+            out.append(f"map_Kd {m.image}")
     return "\n".join(out) + "\n"
 
 
@@ -133,113 +219,12 @@ def _num(x: float) -> str:
     return text[:-2] if text.endswith(".0") else text
 
 
-# ---------------------------------------------------------------- OB3D
-
-
-def _kind(schema: Schema, role: Role) -> FloatKind:
-    f = next(f for f in schema.tag(role.tag).fields if f.name == role.field)
-    assert isinstance(f.type, FloatKind), role
-    return f.type
-
-
-def mesh_to_json(schema: Schema, mesh: Mesh, precision: str = "double") -> str:
-    """The mesh as an OB3D-JSON document."""
-    position, points = schema.role("vertex-position"), schema.role("polygon-points")
-    kind = _kind(schema, position)
-    encoding = {"double": "ieee-double", "single": "ieee-single"}[precision]
-    variant = next(v for v in kind.variants if v.encoding == encoding)
-    chunks: list[dict[str, Any]] = []
-    if variant != kind.default:
-        chunks.append({"id": schema.pref.chunk, schema.pref.field: f"{kind.pref}={variant.name}\n"})
-    if mesh.nodes:
-        name, parent, kind_role = schema.role("node-name"), schema.role("node-parent"), schema.role("node-kind")
-        records = []
-        for n in mesh.nodes:
-            tags: list[dict[str, Any]] = [{"tag": name.tag, name.field: n.name}]
-            tags.append({"tag": kind_role.tag, kind_role.field: kind_role.value})
-            if n.parent is not None:
-                tags.append({"tag": parent.tag, parent.field: n.parent})
-            records.append({"tags": tags})
-        chunks.append({"id": name.chunk, "records": records})
-    fmt = ">d" if precision == "double" else ">f"  # the variant's bits, as OB3D-JSON spells them
-    vertices = [
-        {"tags": [{"tag": position.tag, position.field: [struct.pack(fmt, c).hex() for c in p]}]}
-        for p in mesh.positions
-    ]
-    chunks.append({"id": position.chunk, "records": vertices})
-    node_role = schema.role("polygon-node")
-    faces = []
-    for face, node in mesh.faces:
-        tags = [{"tag": points.tag, points.field: face}]
-        if node is not None:
-            tags.append({"tag": node_role.tag, node_role.field: node})
-        faces.append({"tags": tags})
-    chunks.append({"id": points.chunk, "records": faces})
-    return json.dumps({"format": "OB3D-JSON/1", "chunks": chunks})
-
-
-def _values(schema: Schema, record: Any, chunk: str) -> dict[str, dict[str, Any]]:
-    """A record's tags by name, each as its schema fields' values (the first of each tag)."""
-    out: dict[str, dict[str, Any]] = {}
-    tags = next(v for f, v in pairs(record, schema.chunk(chunk).record) if isinstance(f.type, TagsType))
-    for tag in tags:
-        name = getattr(tag, "NAME", None)
-        if name is None or name in out:
-            continue
-        out[name] = {f.name: v for f, v in pairs(tag, schema.tag(name).fields)}
-    return out
-
-
-def doc_to_mesh(schema: Schema, doc: ob3d.Document) -> Mesh:
-    """The vertices, polygons and nodes of a decoded document (its other content is counted as dropped)."""
-    roles = {r.name: r for r in schema.roles}
-    position, points = roles["vertex-position"], roles["polygon-points"]
-    mesh = Mesh()
-    records: dict[str, list[Any]] = {}
-    for chunk in doc.chunks:
-        chunk_id = getattr(chunk, "ID", getattr(chunk, "id", "?"))
-        if hasattr(chunk, "records"):
-            records.setdefault(chunk_id, []).extend(chunk.records)
-        elif chunk_id != schema.pref.chunk:  # PREF only says how the floats were written
-            mesh.dropped[f"{chunk_id} chunks"] += 1
-    for record in records.get(roles["node-name"].chunk, []):
-        tags = _values(schema, record, roles["node-name"].chunk)
-        name = tags.get(roles["node-name"].tag, {}).get(roles["node-name"].field, "node")
-        parent = tags.get(roles["node-parent"].tag, {}).get(roles["node-parent"].field)
-        mesh.nodes.append(Node(name, parent))
-    for record in records.get(position.chunk, []):
-        tags = _values(schema, record, position.chunk)
-        value = tags.get(position.tag, {}).get(position.field)
-        if value is None:
-            mesh.dropped["vertices without a position (written as 0 0 0)"] += 1
-            mesh.positions.append((0.0, 0.0, 0.0))
-            continue
-        numbers = [v.value for v in value]
-        if any(n is None for n in numbers):  # a CHARSTRING that is not a number (R8)
-            mesh.dropped["positions that are not numbers (written as 0 0 0)"] += 1
-            numbers = [0.0, 0.0, 0.0]
-        x, y, z = (float(n) for n in numbers)
-        mesh.positions.append((x, y, z))
-    for record in records.get(points.chunk, []):
-        tags = _values(schema, record, points.chunk)
-        face = tags.get(points.tag, {}).get(points.field)
-        if face is None:
-            mesh.dropped["primitives that are not polygons"] += 1
-            continue
-        node = tags.get(roles["polygon-node"].tag, {}).get(roles["polygon-node"].field)
-        mesh.faces.append((list(face), node if node is not None and 0 <= node < len(mesh.nodes) else None))
-    kept = [(f, n) for f, n in mesh.faces if len(f) >= 3 and all(0 <= p < len(mesh.positions) for p in f)]
-    if len(kept) < len(mesh.faces):  # `ob3d validate` names them (R22)
-        what = "polygons of fewer than 3 vertices or naming a vertex that is not there"
-        mesh.dropped[what] += len(mesh.faces) - len(kept)
-        mesh.faces = kept
-    for chunk_id, recs in records.items():
-        if chunk_id not in (position.chunk, points.chunk, roles["node-name"].chunk):
-            mesh.dropped[f"{chunk_id} records"] += len(recs)
-    return mesh
-
-
-def report(mesh: Mesh) -> list[str]:
-    """What a conversion could not carry, one line each."""
-    return [f"dropped {n} {what}" for what, n in sorted(mesh.dropped.items())]
-
+def _num32(x: float) -> str:
+    """The shortest decimal that reads back to the same IEEESINGLE, for values
+    stored as one (colours), so that an .mtl's `0.2` comes back as `0.2`."""
+    bits = struct.pack(">f", x)
+    for digits in range(1, 18):
+        near = float(f"{x:.{digits}g}")
+        if struct.pack(">f", near) == bits:
+            return _num(near)
+    return _num(x)

@@ -15,7 +15,7 @@ import struct
 import zlib
 from collections.abc import Sequence
 
-from .obj import Mesh
+from .scene import Scene
 
 Vec = tuple[float, float, float]
 
@@ -34,21 +34,26 @@ def _rotate(p: Vec, yaw: float, pitch: float) -> Vec:
     return x, y, z
 
 
-def render(mesh: Mesh, width: int = 512, height: int = 512, view: str = "iso") -> list[bytearray]:
-    """Rows of RGB pixels."""
+def render(scene: Scene, width: int = 512, height: int = 512, view: str = "iso") -> list[bytearray]:
+    """Rows of RGB pixels: every polygon drawn where the hierarchy places it (R33, clones R35)."""
     yaw, pitch = (math.radians(a) for a in VIEWS[view])
-    finite = [p for p in mesh.positions if all(math.isfinite(c) for c in p)]
+    positions: list[Vec] = []
+    faces: list[list[int]] = []
+    for corners, _ in scene.world_faces():
+        faces.append(list(range(len(positions), len(positions) + len(corners))))
+        positions += corners
+    finite = [p for p in positions if all(math.isfinite(c) for c in p)]
     rows = [bytearray(BACKGROUND * width) for _ in range(height)]
-    if not finite or not mesh.faces:
+    if not finite or not faces:
         return rows
     centre = tuple((min(p[i] for p in finite) + max(p[i] for p in finite)) / 2 for i in range(3))
-    moved = [_rotate((p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]), yaw, pitch) for p in mesh.positions]
+    moved = [_rotate((p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]), yaw, pitch) for p in positions]
     extent = max((max(abs(c) for c in p[:2]) for p in moved if all(map(math.isfinite, p))), default=1.0) or 1.0
     scale = 0.45 * min(width, height) / extent
     screen = [(width / 2 + p[0] * scale, height / 2 - p[1] * scale, p[2]) for p in moved]
     depth = [[-math.inf] * width for _ in range(height)]
     light = _normalised((-0.4, 0.6, 0.7))
-    for points, _ in mesh.faces:
+    for points in faces:
         if len(points) < 3 or any(not 0 <= k < len(moved) for k in points):
             continue
         normal = _normalised(_cross(_sub(moved[points[1]], moved[points[0]]), _sub(moved[points[2]], moved[points[0]])))
