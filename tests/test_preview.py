@@ -109,3 +109,15 @@ def test_the_hierarchy_places_what_is_drawn() -> None:
     unplaced = Mesh(positions=by_hand.positions[3:] * 2, faces=[([0, 1, 2], None), ([3, 4, 5], None)])
     assert render(placed, 64, 64, "front") == render(by_hand, 64, 64, "front")
     assert render(placed, 64, 64, "front") != render(unplaced, 64, 64, "front")
+
+
+def test_a_polygon_is_drawn_in_its_materials_diffuse_colour() -> None:
+    """A red attribute (diffuse 1 0 0) on the polygon's node (R34): the middle pixel is red."""
+    from ob3dgen.scene import Material, Node
+
+    scene = Mesh(nodes=[Node("n", None, material=0)], materials=[Material("red", diffuse=(1.0, 0.0, 0.0))])
+    for p in ((-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)):
+        scene.add_vertex(p)
+    scene.faces = [([0, 1, 2, 3], 0)]
+    r, g, b = render(scene, 32, 32, "front")[16][48:51]
+    assert r > 150 and g < 60 and b < 60, (r, g, b)

@@ -169,7 +169,7 @@ def write_obj(scene: Scene, header: str, mtllib: str | None = None) -> tuple[str
     world = scene.world_positions()
     out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in world]
     faces = [(points, node) for points, node in scene.faces]
-    for clone, pts in scene.clone_faces():  # a clone's copy gets vertices of its own
+    for clone, pts, _ in scene.clone_faces():  # a clone's copy gets vertices of its own
         faces.append((list(range(len(world), len(world) + len(pts))), clone))
         world += pts
         out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in pts]

@@ -23,7 +23,7 @@ Vec = tuple[float, float, float]
 VIEWS = {"front": (0.0, 0.0), "back": (180.0, 0.0), "left": (90.0, 0.0), "right": (-90.0, 0.0),
          "top": (0.0, 90.0), "bottom": (0.0, -90.0), "iso": (-35.0, 30.0)}  # fmt: skip
 BACKGROUND = (245, 245, 242)
-BASE = (70, 130, 200)  # the model's colour before shading
+BASE = (70.0, 130.0, 200.0)  # the colour of a polygon without a material, before shading
 
 
 def _rotate(p: Vec, yaw: float, pitch: float) -> Vec:
@@ -39,9 +39,11 @@ def render(scene: Scene, width: int = 512, height: int = 512, view: str = "iso")
     yaw, pitch = (math.radians(a) for a in VIEWS[view])
     positions: list[Vec] = []
     faces: list[list[int]] = []
-    for corners, _ in scene.world_faces():
+    colours: list[tuple[float, float, float]] = []
+    for corners, material in scene.drawn():
         faces.append(list(range(len(positions), len(positions) + len(corners))))
         positions += corners
+        colours.append(_colour(scene, material))
     finite = [p for p in positions if all(math.isfinite(c) for c in p)]
     rows = [bytearray(BACKGROUND * width) for _ in range(height)]
     if not finite or not faces:
@@ -53,12 +55,12 @@ def render(scene: Scene, width: int = 512, height: int = 512, view: str = "iso")
     screen = [(width / 2 + p[0] * scale, height / 2 - p[1] * scale, p[2]) for p in moved]
     depth = [[-math.inf] * width for _ in range(height)]
     light = _normalised((-0.4, 0.6, 0.7))
-    for points in faces:
+    for points, base in zip(faces, colours, strict=True):
         if len(points) < 3 or any(not 0 <= k < len(moved) for k in points):
             continue
         normal = _normalised(_cross(_sub(moved[points[1]], moved[points[0]]), _sub(moved[points[2]], moved[points[0]])))
         shade = 0.25 + 0.75 * abs(sum(a * b for a, b in zip(normal, light, strict=True)))
-        colour = bytes(min(255, int(c * shade + 30 * shade)) for c in BASE)
+        colour = bytes(min(255, int(c * shade + 30 * shade)) for c in base)
         for k in range(1, len(points) - 1):  # a fan from the first vertex
             _triangle(rows, depth, [screen[points[0]], screen[points[k]], screen[points[k + 1]]], colour)
     return rows
@@ -75,6 +77,15 @@ def _cross(a: Vec, b: Vec) -> Vec:
 def _normalised(v: Vec) -> Vec:
     n = math.sqrt(sum(c * c for c in v))
     return (v[0] / n, v[1] / n, v[2] / n) if n > 0 else (0.0, 0.0, 1.0)
+
+
+def _colour(scene: Scene, material: int | None) -> tuple[float, float, float]:
+    """A material's diffuse colour (R34) on the 0..255 scale, or the default."""
+    diffuse = scene.materials[material].diffuse if material is not None else None
+    if diffuse is None or not all(math.isfinite(c) for c in diffuse):
+        return BASE
+    r, g, b = (max(0.0, min(1.0, c)) * 225.0 for c in diffuse)  # room for the highlight's +30
+    return (r, g, b)
 
 
 def _triangle(rows: list[bytearray], depth: list[list[float]], tri: Sequence[Vec], colour: bytes) -> None:

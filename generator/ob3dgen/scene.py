@@ -245,8 +245,8 @@ class Scene:
             out.append(p if m == IDENTITY else apply(m, p))
         return out
 
-    def clone_faces(self) -> Iterator[tuple[int, list[Vec]]]:
-        """For each clone (R35), each polygon it draws, in world space: (clone node, points)."""
+    def clone_faces(self) -> Iterator[tuple[int, list[Vec], int | None]]:
+        """For each clone (R35), each polygon it draws, in world space: (clone node, points, source polygon's node)."""
         for i, n in enumerate(self.nodes):
             if n.clone is None or not 0 <= n.clone < len(self.nodes) or n.clone == i:
                 continue
@@ -258,15 +258,23 @@ class Scene:
             world = self.world_positions()
             for points, node in self.faces:
                 if self.owner(node) == n.clone:
-                    yield i, [apply(move, world[v]) for v in points]
+                    yield i, [apply(move, world[v]) for v in points], node
 
     def world_faces(self) -> Iterator[tuple[list[Vec], int | None]]:
         """Every polygon drawn, clones included, as world-space points and its node."""
         world = self.world_positions()
         for points, node in self.faces:
             yield [world[v] for v in points], node
-        for clone, pts in self.clone_faces():
+        for clone, pts, _ in self.clone_faces():
             yield pts, clone
+
+    def drawn(self) -> Iterator[tuple[list[Vec], int | None]]:
+        """Every polygon drawn, as world-space points and the material it is drawn in (R34)."""
+        world = self.world_positions()
+        for points, node in self.faces:
+            yield [world[v] for v in points], self.material_of(node)
+        for clone, pts, node in self.clone_faces():
+            yield pts, self.material_of(clone) if self.nodes[clone].material is not None else self.material_of(node)
 
 
 def report(scene: Scene) -> list[str]:
