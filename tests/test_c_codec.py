@@ -17,7 +17,7 @@ C_DIR = REPO / "generated" / "c"
 CLI = REPO / "build" / "c" / "ob3d-c"
 ASAN_CLI = REPO / "build" / "c-asan" / "ob3d-c"
 STRICT = ["-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow", "-Werror"]
-SOURCES = ["src/ob3d_rt.c", "src/ob3d_codec.c", "src/ob3d_json.c"]
+SOURCES = ["src/ob3d_rt.c", "src/ob3d_codec.c", "src/ob3d_json.c", "src/ob3d_check.c", "src/ob3d_validate.c"]
 
 pytestmark = pytest.mark.skipif(not CLI.exists(), reason="build/c is not built: run scripts/setup.sh")
 

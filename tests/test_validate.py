@@ -15,9 +15,32 @@ import pytest
 from conftest import REPO
 from ob3d_conformance import spec_tables
 from ob3dgen.loader import load_schema
-from ob3dgen.validate import ERROR, WARNING, validate
+from ob3dgen.targets import programs
+from ob3dgen.validate import ERROR, WARNING, Finding
+from ob3dgen.validate import validate as reference
 
 SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
+PROGRAMS = {codec: p for codec, p in programs(REPO / "build").items() if p.exists() and codec == "c"}
+
+
+def validate(schema: object, data: bytes, tmp: Path | None = None) -> list[Finding]:
+    """The reference's findings (ob3dgen/validate.py, which reads the schema), after
+    checking that every codec's validate() reports the same lines: the Python
+    codec's ob3d.validate, and `validate` of each built codec's program."""
+    findings = reference(SCHEMA, data)
+    lines = [str(f) for f in findings]
+    assert [str(f) for f in ob3d.validate(ob3d.decode(data))] == lines
+    if PROGRAMS:
+        import tempfile
+
+        with tempfile.NamedTemporaryFile(suffix=".ob3d") as f:
+            f.write(data)
+            f.flush()
+            for codec, program in PROGRAMS.items():
+                done = subprocess.run([str(program), "validate", f.name], capture_output=True, text=True)
+                assert done.stdout.splitlines() == lines, codec
+                assert done.returncode == (1 if any(x.severity == ERROR for x in findings) else 0), codec
+    return findings
 ONE = "3f800000"  # IEEESINGLE 1.0
 TWO = "40000000"
 
@@ -130,7 +153,8 @@ def test_keyframe_times_that_go_backwards() -> None:
     data = encoded({"id": "HIER", "records": [{"tags": stamps}]})
     findings = validate(SCHEMA, data)
     assert [(f.rule, f.path) for f in findings] == [("R21 keyframes", "/chunks/0/records/0/tags/1")]
-    assert "1.0 comes after 2.0" in findings[0].message and at_tag(data, findings[0].offset, "OB3D_TimeStamp")
+    assert "earlier than the OB3D_TimeStamp before it" in findings[0].message
+    assert at_tag(data, findings[0].offset, "OB3D_TimeStamp")
     assert found(encoded({"id": "HIER", "records": [{"tags": stamps[::-1]}]})) == []
 
 

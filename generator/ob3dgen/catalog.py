@@ -98,6 +98,39 @@ def messages() -> tuple[Message, ...]:
     return tuple(out)
 
 
+@dataclass(frozen=True)
+class FindingText:
+    """The words of one kind of validation finding (messages.yaml ``findings``)."""
+
+    id: str
+    severity: str
+    rule: str
+    text: str
+
+    @property
+    def ident(self) -> str:
+        return self.id.replace("-", "_")
+
+    def filled(self, **names: str) -> str:
+        """The text with the names the schema fixes in place; the others stay ``{name}``."""
+        text = self.text
+        for name, value in names.items():
+            text = text.replace("{" + name + "}", value)
+        return text
+
+
+@cache
+def findings() -> dict[str, FindingText]:
+    raw = _catalog()["findings"]
+    return {fid: FindingText(fid, f["severity"], f["rule"], f["text"]) for fid, f in raw.items()}
+
+
+@cache
+def finding_forms() -> dict[str, str]:
+    forms: dict[str, str] = _catalog()["finding_forms"]
+    return forms
+
+
 def meets(m: Message, target: str) -> bool:
     """Whether ``target`` meets message ``m`` (and so calls it)."""
     return not m.targets or target in m.targets

@@ -329,3 +329,28 @@ phrases:
   non-integer: "a non-integer number, which OB3D-JSON never holds"
   integer-range: "an integer out of range"
   text-after: "text after the value"
+
+# The findings of `ob3d validate` and of every codec's validate(): the
+# meaning-level rules a file can break and still decode (docs/validate.md).
+# Each has a severity, a rule (an erratum id and a short name) and a text.
+# A {name} is filled in where the code is generated when the schema fixes it
+# (a chunk, a tag, a field), else where the finding is made: {value}, {count},
+# {k}, {chain}, and the {tag} and {chunk} of a tag list.
+findings:
+  presence: {severity: error, rule: R23 presence, text: "{chunk} needs {article} {need} chunk in the file"}
+  repeated: {severity: warning, rule: R4a repeated, text: "a second {chunk} chunk: its records continue the first's for indexing"}
+  tag-list: {severity: warning, rule: R19 tag list, text: "{tag} is not in {chunk}'s tag list"}
+  order: {severity: error, rule: R23 order, text: "{tag} needs {before} before it in its record"}
+  time-not-number: {severity: error, rule: R21 keyframes, text: "{tag} is not a number"}
+  time-backwards: {severity: error, rule: R21 keyframes, text: "{tag} is earlier than the {tag} before it: time goes backwards"}
+  index-absent: {severity: error, rule: R22 index, text: "{what} is {value}, but the file has no {chunk} chunk"}
+  index-one: {severity: error, rule: R22 index, text: "{what} is {value}, but {chunk} has 1 record"}
+  index-many: {severity: error, rule: R22 index, text: "{what} is {value}, but {chunk} has {count} records"}
+  keyed: {severity: error, rule: R22 index, text: "{what} is {value}, but no {chunk} record has {key} {value}"}
+  cycle: {severity: error, rule: R22 cycle, text: "{what} makes a loop of {chunk} records: {chain}"}
+
+# How a finding names an array element, joins a loop's records, and is printed.
+finding_forms:
+  element: "{what}[{k}]"
+  chain-step: " -> "
+  line: "{severity} {rule} at offset {offset}: {path}: {message}"

@@ -18,12 +18,15 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
 import ob3d
 
+from .catalog import finding_forms, findings
+from .checks import article
 from .model import Chunk, Field, Schema, Tag, TagsType
 from .places import Key, Places, places
 from .values import pairs
@@ -40,7 +43,7 @@ class Finding:
     message: str
 
     def __str__(self) -> str:
-        return f"{self.severity} {self.rule} at offset {self.offset}: {self.path}: {self.message}"
+        return fill(finding_forms()["line"], **{k: str(v) for k, v in dataclasses.asdict(self).items()})
 
     def as_json(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -84,10 +87,13 @@ class Validator:
                     self.index_of[(ci, ri)] = len(array)
                     array.append(record)
 
-    def add(self, severity: str, rule: str, at: Key, path: str, message: str) -> None:
+    def add(self, kind: str, at: Key, path: str, **names: object) -> None:
+        """A finding of the catalog's ``kind``, its text filled with ``names``."""
         if self._places is None:
             self._places = places(self.schema, self.doc, self.data)
-        self.findings.append(Finding(severity, rule, self._places.of(*at) or 0, path, message))
+        words = findings()[kind]
+        message = fill(words.text, **{k: str(v) for k, v in names.items()})
+        self.findings.append(Finding(words.severity, words.rule, self._places.of(*at) or 0, path, message))
 
     def run(self) -> list[Finding]:
         self._chunk_rules()
@@ -117,12 +123,9 @@ class Validator:
             at = (ci,)
             for need in c.requires:
                 if need not in present:
-                    article = "an" if need[0] in "AEIOU" else "a"
-                    message = f"{c.name} needs {article} {need} chunk in the file"
-                    self.add(ERROR, "R23 presence", at, f"/chunks/{ci}", message)
+                    self.add("presence", at, f"/chunks/{ci}", chunk=c.name, article=article(need), need=need)
             if c.name in seen and c.layout == "counted":
-                message = f"a second {c.name} chunk: its records continue the first's for indexing"
-                self.add(WARNING, "R4a repeated", at, f"/chunks/{ci}", message)
+                self.add("repeated", at, f"/chunks/{ci}", chunk=c.name)
             seen.add(c.name)
 
     # ------------------------------------------------------------ records and tags
@@ -141,10 +144,9 @@ class Validator:
                 tpath = f"{path}/{f.name}/{ti}"
                 tat = (ci, ri, ti)
                 if c.name not in t.chunks:
-                    self.add(WARNING, "R19 tag list", tat, tpath, f"{t.name} is not in {c.name}'s tag list")
+                    self.add("tag-list", tat, tpath, tag=t.name, chunk=c.name)
                 if t.requires_before and t.requires_before not in names_before:
-                    message = f"{t.name} needs {t.requires_before} before it in its record"
-                    self.add(ERROR, "R23 order", tat, tpath, message)
+                    self.add("order", tat, tpath, tag=t.name, before=t.requires_before)
                 names_before.add(t.name)
                 for tf, tv in pairs(tag, t.fields):
                     self._field_values(c.name, tf, tv, tat, f"{tpath}/{tf.name}", f"{t.name} {tf.name}", home)
@@ -155,11 +157,10 @@ class Validator:
         v = pairs(tag, t.fields)[0][1]
         now: float | None = v.value  # a whole-number variant's too: one TIMEBASE divides every time alike
         if now is None or (isinstance(now, float) and math.isnan(now)):
-            self.add(ERROR, "R21 keyframes", at, path, f"{t.name} is not a number")
+            self.add("time-not-number", at, path, tag=t.name)
             return before
         if before is not None and now < before:
-            message = f"{t.name} {now!r} comes after {before!r}: time goes backwards"
-            self.add(ERROR, "R21 keyframes", at, path, message)
+            self.add("time-backwards", at, path, tag=t.name)
         return now
 
     def _field_values(
@@ -171,7 +172,7 @@ class Validator:
         reserved = frozenset(e.value for e in self.enums[f.enum].values) if f.enum in self.enums else frozenset()
         values = v if isinstance(v, list) else [v]
         for k, x in enumerate(values):
-            shown = f"{what}[{k}]" if isinstance(v, list) else what
+            shown = fill(finding_forms()["element"], what=what, k=str(k)) if isinstance(v, list) else what
             where = f"{path}/{k}" if isinstance(v, list) else path
             scalar = not isinstance(v, list)
             self.values.append(_Value(target, f.ref.key, int(x), at, where, shown, home, reserved, scalar))
@@ -183,17 +184,17 @@ class Validator:
             records = self.records.get(val.ref_chunk, [])
             if val.key is None:
                 if not 0 <= val.value < len(records):
-                    have = f"{val.ref_chunk} has {len(records)} record{'' if len(records) == 1 else 's'}"
+                    n = len(records)
+                    kind = "index-one" if n == 1 else "index-many"
                     if val.ref_chunk not in self.records:
-                        have = f"the file has no {val.ref_chunk} chunk"
-                    self.add(ERROR, "R22 index", val.at, val.path, f"{val.what} is {val.value}, but {have}")
+                        kind = "index-absent"
+                    self.add(kind, val.at, val.path, what=val.what, value=val.value, chunk=val.ref_chunk, count=n)
                 continue
             keys = keyed.get((val.ref_chunk, val.key))
             if keys is None:
                 keys = keyed[(val.ref_chunk, val.key)] = {self._key(r, val.ref_chunk, val.key) for r in records}
             if val.value not in keys and val.value not in val.reserved:
-                message = f"{val.what} is {val.value}, but no {val.ref_chunk} record has {val.key} {val.value}"
-                self.add(ERROR, "R22 index", val.at, val.path, message)
+                self.add("keyed", val.at, val.path, what=val.what, value=val.value, chunk=val.ref_chunk, key=val.key)
 
     def _key(self, record: Any, chunk: str, key: str) -> int | None:
         for f, v in pairs(record, self.chunks[chunk].record):
@@ -221,9 +222,13 @@ class Validator:
                     loop = path[path.index(node) :]
                     reported.update(loop)
                     first = step[loop[0]][1]
-                    chain = " -> ".join(str(n) for n in [*loop, loop[0]])
-                    message = f"{what} makes a loop of {chunk} records: {chain}"
-                    self.add(ERROR, "R22 cycle", first.at, first.path, message)
+                    chain = finding_forms()["chain-step"].join(str(n) for n in [*loop, loop[0]])
+                    self.add("cycle", first.at, first.path, what=what, chunk=chunk, chain=chain)
+
+
+def fill(text: str, **names: str) -> str:
+    """A catalog text with each ``{name}`` given replaced (one pass, so a value holding braces stays)."""
+    return re.sub(r"\{([a-z]+)\}", lambda m: names.get(m.group(1), m.group(0)), text)
 
 
 def validate(schema: Schema, data: bytes) -> list[Finding]:

@@ -1390,6 +1390,30 @@ OB3D_API int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob
                      ob3d_error *err);
 OB3D_API int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err);
 
+/* ------------------------------------------------------------ validation */
+
+/* One meaning-level finding (docs/validate.md): a rule a file breaks and
+ * still decodes, such as an index past its chunk's records (R22). */
+typedef struct ob3d_finding {
+    const char *severity; /* "error" or "warning" */
+    const char *rule;     /* an erratum id and a short name: "R22 index" */
+    uint64_t offset;      /* of the tag, record or chunk it concerns */
+    char *path;           /* its OB3D-JSON pointer: "/chunks/3/records/0/tags/1/parent" */
+    char *message;
+} ob3d_finding;
+
+typedef struct ob3d_findings {
+    size_t count;
+    ob3d_finding *items; /* sorted by offset */
+} ob3d_findings;
+
+/* The findings of a decoded document, as every codec reports them; 0, or
+ * nonzero with err set (out of memory). Free them with ob3d_findings_free. */
+OB3D_API int ob3d_validate(const ob3d_doc *doc, ob3d_findings *out, ob3d_error *err);
+OB3D_API void ob3d_findings_free(ob3d_findings *findings);
+/* A finding's line: "error R22 index at offset 120: /chunks/2/...: message". */
+OB3D_API int ob3d_finding_line(const ob3d_finding *finding, ob3d_buf *out);
+
 #ifdef __cplusplus
 }
 #endif

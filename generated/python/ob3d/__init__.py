@@ -17,6 +17,7 @@ from ._runtime import (
     UInt16,
     UInt32,
 )
+from ._validate import Finding
 from .codec import (
     Settings,
     StreamChunk,
@@ -45,6 +46,7 @@ from .errors import (
 from .jsonform import chunk_to_json, from_json, record_to_json, stream_to_json, to_json
 from .model import Chunk, Document, RawChunk, Tag
 from .schema import ERRATA_LEVEL, SCHEMA_NAME, SCHEMA_VERSION, SPEC_REVISION, TagId
+from .validation import validate
 
 __version__ = "1.36.0"
 
@@ -61,6 +63,7 @@ __all__ = [
     "Chunk",
     "CountMismatchError",
     "Document",
+    "Finding",
     "FloatValue",
     "IeeeDouble",
     "IeeeExtended",
@@ -93,4 +96,5 @@ __all__ = [
     "stream",
     "stream_to_json",
     "to_json",
+    "validate",
 ]

@@ -8,7 +8,8 @@ from pathlib import Path
 import jinja2
 
 from .. import __version__
-from ..catalog import example
+from ..catalog import example, finding_forms, findings
+from ..checks import plan
 from ..model import Field, Schema, Tag
 from ..naming import wrap
 
@@ -80,3 +81,11 @@ def json_keys(fields: tuple[Field, ...], first: str | None = None) -> str:
 def json_tag_keys(tag: Tag) -> list[str]:
     """The keys of a tag's OB3D-JSON object, in order."""
     return ["tag", *(["extension"] if tag.extension else []), *(f.name for f in tag.model_fields)]
+
+
+def validation_context(schema: Schema) -> dict[str, object]:
+    """What every target's validator template needs: the validation plan, the
+    catalog's finding texts and forms, and the chunks whose tag list is their
+    record's last field (whose tags have offsets of their own)."""
+    last = [c.name for c in schema.chunks if c.record and [f for f in c.record if not f.derived][-1].is_tags]
+    return {"checks": plan(schema), "findings": findings(), "forms": finding_forms(), "tags_last": last}

@@ -3,6 +3,7 @@ tests, fuzz target and CMake build."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from ... import codec_version
@@ -24,7 +25,8 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, unnamed_value
-from ..common import environment, header_text, quoted
+from ...checks import Site
+from ..common import environment, header_text, quoted, validation_context
 from .messages import c_header
 from .naming import CNaming
 
@@ -37,6 +39,7 @@ GENERATED = {
     "ob3d.h.j2": "include/ob3d.h",
     "ob3d_codec.c.j2": "src/ob3d_codec.c",
     "ob3d_json.c.j2": "src/ob3d_json.c",
+    "ob3d_validate.c.j2": "src/ob3d_validate.c",
     "CMakeLists.txt.j2": "CMakeLists.txt",
 }
 
@@ -45,6 +48,8 @@ COPIED = {
     "ob3d_types.h": "include/ob3d_types.h",
     "ob3d_rt.h": "src/ob3d_rt.h",
     "ob3d_rt.c": "src/ob3d_rt.c",
+    "ob3d_check.h": "src/ob3d_check.h",
+    "ob3d_check.c": "src/ob3d_check.c",
     "ob3d_c.c": "cli/ob3d_c.c",
     "fuzz_decode.c": "fuzz/fuzz_decode.c",
     "ob3d.pc.in": "ob3d.pc.in",
@@ -78,7 +83,9 @@ class CEmitter:
             "c": code,
             "header": header,
             "version": codec_version(schema.info.version),
+            **validation_context(schema),
         }
+        check_kinds()
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
         consts = {e.name: code.naming.error_const(e.name) for e in schema.errors}
         files["src/ob3d_messages.h"] = c_header(schema, header, consts)
@@ -92,6 +99,17 @@ class CEmitter:
                 text = f"/* {header}\n * Copied from generator/ob3dgen/targets/c/runtime/{src}. */\n" + text
             files[out] = text
         return files
+
+
+def check_kinds() -> None:
+    """The runtime's finding kinds (ob3d_check.h) are the catalog's, in its order."""
+    from ...catalog import findings
+
+    text = (RUNTIME / "ob3d_check.h").read_text(encoding="utf-8")
+    named = re.findall(r"^    OB3D_V_([A-Z_]+),?$", text, re.MULTILINE)
+    want = [f.id.upper().replace("-", "_") for f in findings().values()] + ["KINDS"]
+    if named != want:
+        raise ValueError(f"ob3d_check.h's finding kinds {named} are not the catalog's {want}")
 
 
 def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:
@@ -446,6 +464,60 @@ class CCode:
             "uint16": "OB3D_ENC_UINT16",
             "uint32": "OB3D_ENC_UINT32",
         }[encoding]
+
+    # -- validation (ob3d_validate.c) -----------------------------------------
+    def chunk_column(self, what: str) -> list[int]:
+        """A per-chunk column of the validator's tables, in schema order."""
+        last = validation_context(self.schema)["tags_last"]
+        assert isinstance(last, list)
+        out = []
+        for ch in self.schema.chunks:
+            if what == "counted":
+                out.append(int(ch.layout == "counted"))
+            elif what == "count_size":
+                out.append(ch.count_type.size if ch.count_type is not None else 0)
+            else:
+                out.append(int(ch.name in last))
+        return out
+
+    def chunk_indices(self, names: tuple[str, ...]) -> list[int]:
+        order = [c.name for c in self.schema.chunks]
+        return [order.index(n) for n in names]
+
+    def chunk_mask(self, chunks: tuple[str, ...]) -> str:
+        """A uint64 with a bit per chunk index whose tag list holds a tag."""
+        order = [c.name for c in self.schema.chunks]
+        if len(order) > 64:
+            raise ValueError("the validator's tag lists hold at most 64 chunks")
+        mask = sum(1 << order.index(n) for n in chunks)
+        return f"UINT64_C(0x{mask:x})"
+
+    def _tags_field(self, ch: Chunk) -> Field | None:
+        return next((f for f in ch.record if f.is_tags), None)
+
+    def tags_field(self, ch: Chunk) -> str | None:
+        """The OB3D-JSON name of a chunk's tag list, if it has one."""
+        f = self._tags_field(ch)
+        return f.name if f is not None else None
+
+    def tags_member(self, ch: Chunk) -> str | None:
+        f = self._tags_field(ch)
+        return self.naming.field(f.name) if f is not None else None
+
+    def site_values(self, s: Site, obj: str, ti: str) -> list[str]:
+        """Statements reporting a site's values in ``obj`` to the runtime."""
+        name = self.naming.field(s.field.name)
+        if not s.array:
+            return [f"ob3d_v_value(v, {s.index}, {ti}, -1, (uint64_t){obj}->{name});"]
+        plan = model_plan(self.schema, s.field, (s.field,))
+        assert isinstance(plan, ArrayPlan), s
+        n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
+        return [
+            "{",
+            "    uint32_t k;",
+            f"    for (k = 0; k < {n}; k++) ob3d_v_value(v, {s.index}, {ti}, (int64_t)k, (uint64_t){obj}->{name}[k]);",
+            "}",
+        ]
 
     def counted(self) -> list[Chunk]:
         return [c for c in self.schema.chunks if c.layout == "counted"]

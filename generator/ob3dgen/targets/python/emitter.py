@@ -22,7 +22,7 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
-from ..common import environment, header_text
+from ..common import environment, header_text, validation_context
 from .messages import python_module
 from .naming import PythonNaming
 
@@ -37,6 +37,7 @@ MODULES = {
     "model.py.j2": "ob3d/model.py",
     "codec.py.j2": "ob3d/codec.py",
     "jsonform.py.j2": "ob3d/jsonform.py",
+    "validation.py.j2": "ob3d/validation.py",
 }
 
 
@@ -79,11 +80,13 @@ class PythonEmitter:
             "header": header_text(schema),
             "version": codec_version(schema.info.version),
         }
+        context.update(validation_context(schema))
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
-        runtime = (RUNTIME / "_runtime.py").read_text(encoding="utf-8")
-        files["ob3d/_runtime.py"] = (
-            f"# {header_text(schema)}\n# Copied from generator/ob3dgen/targets/python/runtime/_runtime.py.\n" + runtime
-        )
+        for name in ("_runtime.py", "_validate.py"):
+            runtime = (RUNTIME / name).read_text(encoding="utf-8")
+            files[f"ob3d/{name}"] = (
+                f"# {header_text(schema)}\n# Copied from generator/ob3dgen/targets/python/runtime/{name}.\n" + runtime
+            )
         files["ob3d/_messages.py"] = python_module(schema, header_text(schema))
         files["ob3d/py.typed"] = ""
         # a distribution of its own: pip install generated/python (or the wheel built from it)

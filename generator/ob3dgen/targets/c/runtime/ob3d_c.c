@@ -393,9 +393,30 @@ static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     return 0;
 }
 
+/* Each finding's line on stdout; 1 when one is an error, 0 when none is, -1 with err set. */
+static int validate_lines(const ob3d_doc *doc, ob3d_error *err) {
+    ob3d_findings findings;
+    ob3d_buf line = {NULL, 0, 0, 0};
+    size_t k;
+    int errors = 0;
+    if (ob3d_validate(doc, &findings, err) != 0) return -1;
+    for (k = 0; k < findings.count; k++) {
+        line.len = 0;
+        if (ob3d_finding_line(&findings.items[k], &line) == 0) {
+            fwrite(line.data, 1, line.len, stdout);
+            fputc('\n', stdout);
+        }
+        errors += strcmp(findings.items[k].severity, "error") == 0;
+    }
+    ob3d_buf_free(&line);
+    ob3d_findings_free(&findings);
+    return errors ? EXIT_INVALID : 0;
+}
+
 static const char USAGE[] =
     "usage: ob3d-c decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw\n"
     "       ob3d-c encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT\n"
+    "       ob3d-c validate FILE              the file's meaning-level findings, a line each (exit 1 on an error)\n"
     "       ob3d-c stream FILE                as decode, one record at a time, in bounded memory\n"
     "       ob3d-c restream IN OUT            IN through the streaming decoder and encoder into OUT\n"
     "       ob3d-c bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout\n"
@@ -442,6 +463,9 @@ int main(int argc, char **argv) {
         rc = ob3d_decode(data, len, &options, &doc, &err);
         if (rc == 0) rc = ob3d_to_json(doc, &out);
         if (rc == 0) fwrite(out.data, 1, out.len, stdout);
+    } else if (strcmp(argv[1], "validate") == 0 && argc == 3) {
+        rc = ob3d_decode(data, len, NULL, &doc, &err);
+        if (rc == 0) rc = validate_lines(doc, &err);
     } else if (strcmp(argv[1], "encode") == 0 && argc == 5 && strcmp(argv[3], "-o") == 0) {
         rc = ob3d_from_json(data, len, &doc, &err);
         if (rc == 0) rc = ob3d_encode(doc, &out, &err);
