@@ -7,6 +7,7 @@ import re
 from pathlib import Path
 
 from ... import codec_version
+from ...checks import Site
 from ...expr import render as render_expr
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ...naming import wrap
@@ -25,7 +26,6 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, unnamed_value
-from ...checks import Site
 from ..common import environment, header_text, quoted, validation_context
 from .messages import c_header
 from .naming import CNaming
