@@ -20,7 +20,7 @@ from ob3dgen.validate import ERROR, WARNING, Finding
 from ob3dgen.validate import validate as reference
 
 SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
-PROGRAMS = {codec: p for codec, p in programs(REPO / "build").items() if p.exists() and codec == "c"}
+PROGRAMS = {codec: p for codec, p in programs(REPO / "build").items() if p.exists()}
 
 
 def validate(schema: object, data: bytes, tmp: Path | None = None) -> list[Finding]:

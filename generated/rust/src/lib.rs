@@ -11,6 +11,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+mod check;
 mod codec;
 pub mod consts;
 mod errors;
@@ -22,13 +23,16 @@ mod model;
 #[allow(dead_code)]
 mod runtime;
 mod stream;
+mod validate;
 
+pub use check::Finding;
 pub use codec::{decode, encode, settings_of, write_to, Options, Settings};
 pub use errors::Category;
 pub use json::{chunk_json, from_json, record_json, to_json, FORMAT};
 pub use model::*;
 pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1, Spool};
 pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
+pub use validate::validate;
 
 /// This crate's version: the schema's and a release number.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

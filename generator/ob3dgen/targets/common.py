@@ -10,7 +10,7 @@ import jinja2
 from .. import __version__
 from ..catalog import example, finding_forms, findings
 from ..checks import plan
-from ..model import Field, Schema, Tag
+from ..model import Chunk, Field, Schema, Tag
 from ..naming import wrap
 
 
@@ -83,9 +83,53 @@ def json_tag_keys(tag: Tag) -> list[str]:
     return ["tag", *(["extension"] if tag.extension else []), *(f.name for f in tag.model_fields)]
 
 
+class ValidationTables:
+    """The per-chunk columns of every target's validator tables, in schema order."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.order = [c.name for c in schema.chunks]
+        self.last = [c.name for c in schema.chunks if c.record and [f for f in c.record if not f.derived][-1].is_tags]
+
+    def column(self, what: str) -> list[int]:
+        """counted (0/1), count_size (bytes of the record count) or tags_last (0/1) per chunk."""
+        out = []
+        for ch in self.schema.chunks:
+            if what == "counted":
+                out.append(int(ch.layout == "counted"))
+            elif what == "count_size":
+                out.append(ch.count_type.size if ch.count_type is not None else 0)
+            else:
+                out.append(int(ch.name in self.last))
+        return out
+
+    def indices(self, names: tuple[str, ...]) -> list[int]:
+        return [self.order.index(n) for n in names]
+
+    def mask(self, chunks: tuple[str, ...]) -> int:
+        """A bit per chunk index whose tag list holds a tag (R19)."""
+        if len(self.order) > 64:
+            raise ValueError("the validators' tag lists hold at most 64 chunks")
+        return sum(1 << self.order.index(n) for n in chunks)
+
+    @staticmethod
+    def tags_of(ch: Chunk) -> Field | None:
+        """A chunk's tag list field, if it has one."""
+        return next((f for f in ch.record if f.is_tags), None)
+
+
 def validation_context(schema: Schema) -> dict[str, object]:
     """What every target's validator template needs: the validation plan, the
-    catalog's finding texts and forms, and the chunks whose tag list is their
-    record's last field (whose tags have offsets of their own)."""
-    last = [c.name for c in schema.chunks if c.record and [f for f in c.record if not f.derived][-1].is_tags]
-    return {"checks": plan(schema), "findings": findings(), "forms": finding_forms(), "tags_last": last}
+    catalog's finding texts and forms, the per-chunk columns, and the chunks
+    whose tag list is their record's last field (whose tags have offsets of
+    their own)."""
+    vt = ValidationTables(schema)
+    return {"checks": plan(schema), "findings": findings(), "forms": finding_forms(), "tags_last": vt.last, "vt": vt}
+
+
+def check_finding_kinds(named: list[str], where: str) -> None:
+    """A runtime's finding kinds (upper-case, in order) are the catalog's: the
+    runtime indexes the texts the generator writes by them."""
+    want = [f.id.upper().replace("-", "_") for f in findings().values()]
+    if named != want:
+        raise ValueError(f"{where}'s finding kinds {named} are not the catalog's {want}")

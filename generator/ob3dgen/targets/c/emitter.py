@@ -26,7 +26,7 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, unnamed_value
-from ..common import environment, header_text, quoted, validation_context
+from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
 from .messages import c_header
 from .naming import CNaming
 
@@ -103,13 +103,9 @@ class CEmitter:
 
 def check_kinds() -> None:
     """The runtime's finding kinds (ob3d_check.h) are the catalog's, in its order."""
-    from ...catalog import findings
-
     text = (RUNTIME / "ob3d_check.h").read_text(encoding="utf-8")
     named = re.findall(r"^    OB3D_V_([A-Z_]+),?$", text, re.MULTILINE)
-    want = [f.id.upper().replace("-", "_") for f in findings().values()] + ["KINDS"]
-    if named != want:
-        raise ValueError(f"ob3d_check.h's finding kinds {named} are not the catalog's {want}")
+    check_finding_kinds([k for k in named if k != "KINDS"], "ob3d_check.h")
 
 
 def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:
@@ -466,42 +462,8 @@ class CCode:
         }[encoding]
 
     # -- validation (ob3d_validate.c) -----------------------------------------
-    def chunk_column(self, what: str) -> list[int]:
-        """A per-chunk column of the validator's tables, in schema order."""
-        last = validation_context(self.schema)["tags_last"]
-        assert isinstance(last, list)
-        out = []
-        for ch in self.schema.chunks:
-            if what == "counted":
-                out.append(int(ch.layout == "counted"))
-            elif what == "count_size":
-                out.append(ch.count_type.size if ch.count_type is not None else 0)
-            else:
-                out.append(int(ch.name in last))
-        return out
-
-    def chunk_indices(self, names: tuple[str, ...]) -> list[int]:
-        order = [c.name for c in self.schema.chunks]
-        return [order.index(n) for n in names]
-
-    def chunk_mask(self, chunks: tuple[str, ...]) -> str:
-        """A uint64 with a bit per chunk index whose tag list holds a tag."""
-        order = [c.name for c in self.schema.chunks]
-        if len(order) > 64:
-            raise ValueError("the validator's tag lists hold at most 64 chunks")
-        mask = sum(1 << order.index(n) for n in chunks)
-        return f"UINT64_C(0x{mask:x})"
-
-    def _tags_field(self, ch: Chunk) -> Field | None:
-        return next((f for f in ch.record if f.is_tags), None)
-
-    def tags_field(self, ch: Chunk) -> str | None:
-        """The OB3D-JSON name of a chunk's tag list, if it has one."""
-        f = self._tags_field(ch)
-        return f.name if f is not None else None
-
     def tags_member(self, ch: Chunk) -> str | None:
-        f = self._tags_field(ch)
+        f = ValidationTables.tags_of(ch)
         return self.naming.field(f.name) if f is not None else None
 
     def site_values(self, s: Site, obj: str, ti: str) -> list[str]:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from ... import codec_version
 from ...expr import render as render_expr
-from ...model import Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ...naming import wrap
 from ...plan import (
     ArrayPlan,
@@ -26,7 +26,8 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, showcase, unnamed_value
-from ..common import environment, header_text, quoted
+from ...checks import Site
+from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
 from .messages import rust_module
 from .naming import RustNaming
 
@@ -41,12 +42,14 @@ GENERATED = {
     "model.rs.j2": "src/model.rs",
     "codec.rs.j2": "src/codec.rs",
     "json.rs.j2": "src/json.rs",
+    "validate.rs.j2": "src/validate.rs",
     "Cargo.toml.j2": "Cargo.toml",
     "README.md.j2": "README.md",
 }
 
 COPIED = {
     "runtime.rs": "src/runtime.rs",
+    "check.rs": "src/check.rs",
     "stream.rs": "src/stream.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",
     "examples/stream.rs": "examples/stream.rs",
@@ -65,6 +68,13 @@ _RUST_TYPES = {
 }
 
 
+def check_kinds() -> None:
+    """The runtime's finding kinds (check.rs) are the catalog's, in its order."""
+    text = (RUNTIME / "check.rs").read_text(encoding="utf-8")
+    named = re.findall(r"^pub\(crate\) const ([A-Z_]+): usize = \d+;$", text, re.MULTILINE)
+    check_finding_kinds(named, "check.rs")
+
+
 class RustEmitter:
     name = "rust"
 
@@ -80,7 +90,9 @@ class RustEmitter:
             "rs": code,
             "header": header,
             "version": codec_version(schema.info.version),
+            **validation_context(schema),
         }
+        check_kinds()
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in GENERATED.items()}
         variants = {e.name: code.naming.error_variant(e.name) for e in schema.errors}
         files["src/messages.rs"] = rust_module(schema, header, variants)
@@ -137,6 +149,11 @@ def rustfmt(text: str, config: Path) -> str:
     if done.returncode != 0:
         raise RuntimeError(f"rustfmt failed on generated code: {done.stderr}")
     return done.stdout
+
+
+def plan_values(plan: object) -> bool:
+    """Whether a scalar's (or an array's elements') values are a typed enum or flag set."""
+    return getattr(plan, "values", None) is not None
 
 
 def rdoc(text: str, width: int = 90, prefix: str = "/// ") -> str:
@@ -202,6 +219,27 @@ class RustCode:
         return any(f.is_float or f.is_tags for f in fields)
 
     uses_state = staticmethod(uses_record_state)
+
+    # -- validation (validate.rs) ---------------------------------------------
+    def tags_member(self, ch: Chunk) -> str | None:
+        f = ValidationTables.tags_of(ch)
+        return self.naming.field(f.name) if f is not None else None
+
+    def site_values(self, s: Site, obj: str, ti: str) -> str:
+        """A statement reporting a site's values in ``obj`` to the checker."""
+        a = f"{obj}.{self.naming.field(s.field.name)}"
+        plan = model_plan(self.schema, s.field, (s.field,))
+        value = "u64::from({v}.0)" if isinstance(plan, ScalarPlan | ArrayPlan) and plan_values(plan) else "u64::from({v})"
+        if not s.array:
+            return f"v.value({s.index}, {ti}, None, {value.format(v=a)});"
+        item = value.format(v="*x")
+        return f"for (k, x) in {a}.iter().enumerate() {{ v.value({s.index}, {ti}, Some(k), {item}); }}"
+
+    def key_value(self, obj: str, chunk: str, key: str) -> str:
+        f = next(f for f in self.schema.chunk(chunk).record if f.name == key)
+        a = f"{obj}.{self.naming.field(f.name)}"
+        plan = model_plan(self.schema, f, (f,))
+        return f"u64::from({a}.0)" if plan_values(plan) else f"u64::from({a})"
 
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)

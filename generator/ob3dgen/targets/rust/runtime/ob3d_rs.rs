@@ -333,6 +333,7 @@ fn report(result: Result<(), ob3d::Error>) -> ExitCode {
 const USAGE: &str = "\
 usage: ob3d-rs decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw
        ob3d-rs encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT
+       ob3d-rs validate FILE              the file's meaning-level findings, a line each (exit 1 on an error)
        ob3d-rs stream FILE                as decode, one record at a time, in bounded memory
        ob3d-rs restream IN OUT            IN through the streaming decoder and encoder into OUT
        ob3d-rs bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout
@@ -403,6 +404,25 @@ fn main() -> ExitCode {
                 }
             }
         }
+        "validate" if args.len() == 3 => match ob3d::decode(&data, ob3d::Options::default()) {
+            Ok(doc) => {
+                let findings = ob3d::validate(&doc);
+                let text: String = findings.iter().map(|f| format!("{f}\n")).collect();
+                if let Err(e) = std::io::stdout().write_all(text.as_bytes()) {
+                    return IoFailure::new("-", "write", e).report();
+                }
+                let errors = findings.iter().any(|f| f.severity == "error");
+                if errors {
+                    ExitCode::from(EXIT_INVALID)
+                } else {
+                    ExitCode::SUCCESS
+                }
+            }
+            Err(e) => {
+                eprintln!("{e}");
+                ExitCode::from(EXIT_INVALID)
+            }
+        },
         "encode" if args.len() == 5 && args[3] == "-o" => {
             let bytes = match ob3d::from_json(&data).and_then(|doc| ob3d::encode(&doc)) {
                 Ok(b) => b,
