@@ -121,6 +121,24 @@ def same_outcome(codecs: Codecs, data: bytes) -> None:
         )
 
 
+def same_findings(codecs: Codecs, data: bytes) -> None:
+    """Every codec that validates reports the same findings, in the same order
+    (docs/validate.md); one that does not answers skipped."""
+    answers = [(n, c.request("validate", data)) for n, c in codecs.exact()]
+    for name, a in answers:
+        _require(a.status in ("ok", "failure", "skipped"), f"{name} {a.status}: {a.text[:300]}")
+    done = [(n, a) for n, a in answers if a.status != "skipped"]
+    if not done:
+        return
+    ref_name, ref = done[0]
+    for name, a in done[1:]:
+        _require(
+            (a.status, a.payload) == (ref.status, ref.payload),
+            f"{ref_name} and {name} validate {data.hex()[:200]} differently:\n {ref_name}: {ref.text[:600]}\n"
+            f" {name}: {a.text[:600]}",
+        )
+
+
 def mutations(data: bytes) -> st.SearchStrategy[bytes]:
     """Truncations, bit flips, and edited sizes and counts of a valid file."""
     offsets = _size_offsets(data)
@@ -197,7 +215,7 @@ def _describe(exc: BaseException) -> str:
 def run(
     schema: Schema, codecs: Codecs, examples: int, *, stop_at_first: bool = False, shrink: bool = True
 ) -> list[Report]:
-    """Run the four properties with hypothesis; return one report each (or up
+    """Run the five properties with hypothesis; return one report each (or up
     to the first failure with `stop_at_first`).  Runs are derandomized, so a
     CI failure reproduces; `shrink=False` skips hypothesis' shrinking."""
     docs = Documents(schema).documents()
@@ -243,6 +261,11 @@ def run(
         same_outcome(codecs, data)
 
     one("same-json", json_of_bytes, docs)
+
+    def findings_of_bytes(d: dict[str, Any]) -> None:
+        same_findings(codecs, same_bytes(codecs, d))
+
+    one("same-findings", findings_of_bytes, docs)
 
     ref = codecs.exact()[0][1]
 

@@ -6,7 +6,9 @@ A frame is a little-endian u32 length N, then N bytes.  A request's first
 byte is the op: ``D`` decode strictly, ``L`` decode leniently, ``S`` decode
 one record at a time with the codec's streaming API (all three with the
 file's bytes after it; ``S`` answers exactly as ``D`` must), ``E`` encode
-(the OB3D-JSON text after it).  A
+(the OB3D-JSON text after it), ``V`` validate (the file's bytes after it:
+the answer is the meaning-level findings, each line ending in a newline,
+docs/validate.md).  A
 response's first byte is the status: ``O`` ok (OB3D-JSON for a decode, the
 file's bytes for an encode), ``F`` failure (the error line,
 ``category at offset N: message``), ``S`` skipped (an op it does not do).
@@ -23,7 +25,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "encode": b"E"}
+OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "encode": b"E", "validate": b"V"}
 
 
 @dataclass(frozen=True)

@@ -342,7 +342,7 @@ def run_targets(
         print(f"FAILED {p}")
     if not quiet:
         for r in final:
-            if r.name.endswith(tuple(f"Property.{p}" for p in ("roundtrip", "same-bytes", "same-json", "mutations"))):
+            if ".Property." in r.name:
                 print(f"{r.name}: {r.detail}")
     restarts = sum(t.codec.restarts for t in targets)
     if restarts:

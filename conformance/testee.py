@@ -30,6 +30,9 @@ def python_handler() -> Callable[[str, bytes], Answer]:
             if op == "stream":
                 text = "".join(ob3d.stream_to_json(ob3d.stream(io.BytesIO(payload))))
                 return Answer("ok", text.encode("ascii"))
+            if op == "validate":
+                lines = "".join(f"{f}\n" for f in ob3d.validate(ob3d.decode(payload)))
+                return Answer("ok", lines.encode("utf-8"))
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 doc = ob3d.decode(payload, strict=op != "lenient")
@@ -53,7 +56,7 @@ def oracle_handler(schema: Schema | None = None) -> Callable[[str, bytes], Answe
         try:
             if op == "encode":
                 return Answer("ok", oracle.encode(json.loads(payload)))
-            if op in ("lenient", "stream"):
+            if op in ("lenient", "stream", "validate"):
                 return Answer("skipped", f"the oracle has no {op} mode".encode())
             return Answer("ok", canonical(oracle.decode(payload)).encode("ascii"))
         except (OracleError, KeyError, ValueError, TypeError) as exc:

@@ -1413,6 +1413,8 @@ OB3D_API int ob3d_validate(const ob3d_doc *doc, ob3d_findings *out, ob3d_error *
 OB3D_API void ob3d_findings_free(ob3d_findings *findings);
 /* A finding's line: "error R22 index at offset 120: /chunks/2/...: message". */
 OB3D_API int ob3d_finding_line(const ob3d_finding *finding, ob3d_buf *out);
+/* Every finding's line, each ending in a newline, appended to out. */
+OB3D_API int ob3d_findings_text(const ob3d_findings *findings, ob3d_buf *out);
 
 #ifdef __cplusplus
 }

@@ -1110,3 +1110,10 @@ int ob3d_validate(const ob3d_doc *doc, ob3d_findings *out, ob3d_error *err) {
 int ob3d_finding_line(const ob3d_finding *f, ob3d_buf *out) {
     return ob3d_v_line("{severity} {rule} at offset {offset}: {path}: {message}", f, out);
 }
+
+int ob3d_findings_text(const ob3d_findings *findings, ob3d_buf *out) {
+    size_t k;
+    for (k = 0; k < findings->count; k++)
+        if (ob3d_v_line("{severity} {rule} at offset {offset}: {path}: {message}", &findings->items[k], out) != 0 || ob3d_v_newline(out) != 0) return -1;
+    return 0;
+}

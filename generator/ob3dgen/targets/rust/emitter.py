@@ -8,6 +8,7 @@ import subprocess
 from pathlib import Path
 
 from ... import codec_version
+from ...checks import Site
 from ...expr import render as render_expr
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ...naming import wrap
@@ -26,7 +27,6 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, showcase, unnamed_value
-from ...checks import Site
 from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
 from .messages import rust_module
 from .naming import RustNaming
@@ -229,7 +229,7 @@ class RustCode:
         """A statement reporting a site's values in ``obj`` to the checker."""
         a = f"{obj}.{self.naming.field(s.field.name)}"
         plan = model_plan(self.schema, s.field, (s.field,))
-        value = "u64::from({v}.0)" if isinstance(plan, ScalarPlan | ArrayPlan) and plan_values(plan) else "u64::from({v})"
+        value = "u64::from({v}.0)" if plan_values(plan) else "u64::from({v})"
         if not s.array:
             return f"v.value({s.index}, {ti}, None, {value.format(v=a)});"
         item = value.format(v="*x")

@@ -213,6 +213,16 @@ static int serve(void) {
                 answer_error(&err);
             }
             ob3d_stream_close(st);
+        } else if (frame[0] == 'V') {
+            ob3d_findings findings;
+            if (ob3d_decode(frame + 1, len - 1, NULL, &doc, &err) == 0 && ob3d_validate(doc, &findings, &err) == 0) {
+                int written = ob3d_findings_text(&findings, &out);
+                ob3d_findings_free(&findings);
+                if (written == 0) write_frame('O', out.data, out.len);
+                else write_frame('S', (const uint8_t *)"out of memory", 13);
+            } else {
+                answer_error(&err);
+            }
         } else if (frame[0] == 'E') {
             if (ob3d_from_json(frame + 1, len - 1, &doc, &err) == 0 && ob3d_encode(doc, &out, &err) == 0) {
                 write_frame('O', out.data, out.len);
@@ -396,19 +406,13 @@ static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
 /* Each finding's line on stdout; 1 when one is an error, 0 when none is, -1 with err set. */
 static int validate_lines(const ob3d_doc *doc, ob3d_error *err) {
     ob3d_findings findings;
-    ob3d_buf line = {NULL, 0, 0, 0};
+    ob3d_buf text = {NULL, 0, 0, 0};
     size_t k;
     int errors = 0;
     if (ob3d_validate(doc, &findings, err) != 0) return -1;
-    for (k = 0; k < findings.count; k++) {
-        line.len = 0;
-        if (ob3d_finding_line(&findings.items[k], &line) == 0) {
-            fwrite(line.data, 1, line.len, stdout);
-            fputc('\n', stdout);
-        }
-        errors += strcmp(findings.items[k].severity, "error") == 0;
-    }
-    ob3d_buf_free(&line);
+    if (ob3d_findings_text(&findings, &text) == 0) fwrite(text.data, 1, text.len, stdout);
+    for (k = 0; k < findings.count; k++) errors += strcmp(findings.items[k].severity, "error") == 0;
+    ob3d_buf_free(&text);
     ob3d_findings_free(&findings);
     return errors ? EXIT_INVALID : 0;
 }

@@ -585,3 +585,8 @@ int ob3d_v_line(const char *form, const ob3d_finding *f, ob3d_buf *out) {
     free(line);
     return failed || out->failed ? -1 : 0;
 }
+
+int ob3d_v_newline(ob3d_buf *out) {
+    ob3d_buf_u8(out, '\n');
+    return out->failed ? -1 : 0;
+}

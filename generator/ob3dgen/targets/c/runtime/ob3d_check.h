@@ -74,5 +74,6 @@ void ob3d_v_time(ob3d_vstate *v, uint32_t ti, int tag, double value);
 int ob3d_v_close(ob3d_vstate *v, ob3d_findings *out, ob3d_error *err);
 /* A finding's line, in the catalog's line form `form`. */
 int ob3d_v_line(const char *form, const ob3d_finding *f, ob3d_buf *out);
+int ob3d_v_newline(ob3d_buf *out);
 
 #endif

@@ -219,6 +219,8 @@ fn serve() -> ExitCode {
                 Stream::new(std::io::Cursor::new(payload)).and_then(|st| stream_json(st, &mut text)).map(|()| text)
             }
             b'E' => ob3d::from_json(payload).and_then(|d| ob3d::encode(&d)),
+            b'V' => ob3d::decode(payload, ob3d::Options::default())
+                .map(|d| ob3d::validate(&d).iter().map(|f| format!("{f}\n")).collect::<String>().into_bytes()),
             _ => {
                 if write_frame(&mut output, b'S', b"unknown op").is_err() {
                     return ExitCode::from(3);
