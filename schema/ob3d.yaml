@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 36
-  version: "1.36"
+  errata_level: 37
+  version: "1.37"
   source: ob3d-rev1.txt
   resolutions: RESOLUTIONS.md
   history:
@@ -52,6 +52,12 @@ schema:
         converters carry materials, placements, clones, keyframes and cameras
         through.
       errata: [R33, R34, R35, R36]
+    - version: "1.37"
+      date: "2026-12-20"
+      summary: >-
+        R37, meaning only: the steps of the reserved spline bases, so that
+        the cubic-spline point count rule (R23) is data every validator checks.
+      errata: [R37]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -689,6 +695,19 @@ errata:
       axis with +Y up (glTF's convention: the source names none), and
       OBSV_FieldofView is its vertical field of view.
     why: "The source keyframes any tag and says nothing of which way an observer hierarchy looks; glTF's convention is the one a converter meets."
+  R37:
+    title: The steps of the reserved bases
+    impact: meaning
+    source: "SBAS 'The step parameter dictates how to apply the basis matrix to splines which use more than 4 control points'; SPLN 'numpts = 4 + n*basisstep'; basis numbers 0..2 are reserved for Bezier, B-spline and Catmull-Rom (R30)."
+    reading: >-
+      A cubic spline is a SPLN record with an SPLN_Basis tag (the first, if
+      it has several). Its basis step is the step of the SBAS record whose
+      basisnum it names, or, for a reserved basis no SBAS record defines,
+      3 for Bezier (consecutive segments share an end point) and 1 for the
+      uniform B-spline and Catmull-Rom (each further point adds a segment).
+      A step of 0 allows exactly 4 points. A record that does not hold
+      4 + n*step points is a validation finding.
+    why: "R23 states the rule, but the reserved bases have no SBAS record to give their step; these are the steps those splines are built with."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.
@@ -944,7 +963,12 @@ chunks:
     presence: "optional; if VERT chunk is missing, it is not included"
     requires: [VERT]
     rules:
-      - {id: cubic-numpts, doc: "For cubic splines only: numpts = 4 + n*basisstep, where n is any integer from 0 and basisstep the step of the basis matrix used.", errata: [R23]}
+      - id: cubic-numpts
+        doc: "For cubic splines only: numpts = 4 + n*basisstep, where n is any integer from 0 and basisstep the step of the basis matrix used."
+        errata: [R23, R37]
+        # A cubic spline is a record with an SPLN_Basis tag; its step is its
+        # SBAS record's, or the reserved basis's (R37).
+        points: {count: points, basis: {tag: SPLN_Basis, field: basisnum}, step: step, minimum: 4, steps: {0: 3, 1: 1, 2: 1}}
     errata: [R23]
     layout: counted
     count: {name: NumSPLNs, type: ULONG}

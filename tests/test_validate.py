@@ -193,3 +193,39 @@ def test_every_finding_points_into_the_file(path: Path) -> None:
     data = path.read_bytes()
     for f in validate(SCHEMA, data):
         assert 12 <= f.offset < len(data), f
+
+
+def spln(*splines: tuple[int, int | None]) -> dict:  # type: ignore[type-arg]
+    """SPLN records of (point count, basis number or None); every point is vertex 0."""
+    records = []
+    for n, basis in splines:
+        tags = [] if basis is None else [{"tag": "SPLN_Basis", "basisnum": basis}]
+        records.append({"points": [0] * n, "tags": tags})
+    return {"id": "SPLN", "records": records}
+
+
+def sbas(*bases: tuple[int, int]) -> dict:  # type: ignore[type-arg]
+    return {"id": "SBAS", "records": [{"basisnum": b, "step": s, "Basis": [ONE] * 16} for b, s in bases]}
+
+
+@pytest.mark.parametrize(
+    ("splines", "bases", "bad"),
+    [
+        # R37: Bezier (0) steps by 3, so 4, 7, 10 points; B-spline (1) and Catmull-Rom (2) by 1
+        ([(4, 0), (7, 0), (10, 0), (5, 1), (6, 2)], [], []),
+        ([(6, 0), (3, 1)], [], [0, 1]),
+        # an SBAS record gives its own step, and overrides a reserved number's (R23)
+        ([(6, 5), (5, 5), (5, 0)], [(5, 2), (0, 1)], [1]),
+        # step 0: exactly 4; no basis tag: not a cubic spline; an undefined basis: only its R22 finding
+        ([(4, 6), (5, 6), (9, None), (5, 9)], [(6, 0)], [1]),
+    ],
+)
+def test_cubic_spline_point_counts(splines: list, bases: list, bad: list) -> None:  # type: ignore[type-arg]
+    chunks = [vert(1), spln(*splines)] + ([sbas(*bases)] if bases else [])
+    data = encoded(*chunks)
+    findings = [f for f in validate(SCHEMA, data) if f.rule == "R23 spline points"]
+    assert [f.path for f in findings] == [f"/chunks/1/records/{r}/points" for r in bad]
+    for f in findings:
+        assert f.severity == ERROR and f.message.startswith("SPLN points has ")
+    if bad == [0, 1] and not bases:
+        assert findings[0].message == "SPLN points has 6, but a cubic spline on basis 0 has 4 + n*3"

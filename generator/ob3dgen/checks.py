@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .model import Chunk, Field, Schema, Tag, TagsType
+from .model import Chunk, Field, PointRule, Schema, Tag, TagsType
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,17 @@ class Site:
 
 
 @dataclass(frozen=True)
+class Points:
+    """A chunk's point-count rule (R23, R37), with the chunk and key its basis names."""
+
+    index: int
+    chunk: str
+    rule: PointRule
+    target: str  # the chunk whose records give the step
+    key: str  # their field the basis value names
+
+
+@dataclass(frozen=True)
 class Plan:
     sites: tuple[Site, ...]
     record_sites: dict[str, tuple[Site, ...]]  # chunk -> its record fields' sites, in field order
@@ -44,6 +55,7 @@ class Plan:
     requires: dict[str, tuple[str, ...]]  # chunk -> chunks it needs in the file (R23)
     requires_before: dict[str, str]  # tag -> the tag it needs before it in its record (R23)
     keyframe: frozenset[str]  # tags whose first field is a keyframe time (R21)
+    points: tuple[Points, ...] = ()  # point-count rules, one per chunk at most
 
     def allowed(self, schema: Schema, tag: Tag) -> tuple[str, ...]:
         """The chunks whose tag list holds ``tag`` (R19)."""
@@ -81,7 +93,15 @@ def plan(schema: Schema) -> Plan:
     for s in sites:
         if s.key is not None and s.target is not None and s.key not in keys.setdefault(s.target, []):
             keys[s.target].append(s.key)
+    points: list[Points] = []
+    for c in schema.chunks:
+        for r in c.rules:
+            if r.points is not None:
+                f = next(f for f in schema.tag(r.points.basis_tag).fields if f.name == r.points.basis_field)
+                assert f.ref is not None and f.ref.key is not None
+                points.append(Points(len(points), c.name, r.points, f.ref.chunk, f.ref.key))
     return Plan(
+        points=tuple(points),
         sites=tuple(sites),
         record_sites=record_sites,
         tag_sites=tag_sites,

@@ -33,6 +33,7 @@ from .model import (
     FloatKind,
     FloatVariant,
     IntType,
+    PointRule,
     Pref,
     PrefVariable,
     Ref,
@@ -545,7 +546,10 @@ class _Builder:
                 self.issue((*path, "record"), "the tags field must be the record's last field")
             if "tags" in c and not tags_fields:
                 self.issue((*path, "tags"), "a chunk without a tags field lists no tags")
-            rules = tuple(Rule(r["id"], r["doc"], tuple(r.get("errata", ()))) for r in c.get("rules", []))
+            rules = tuple(
+                Rule(r["id"], r["doc"], tuple(r.get("errata", ())), self.point_rule((*path, "rules", k), c, r))
+                for k, r in enumerate(c.get("rules", []))
+            )
             self.chunks[name] = Chunk(
                 name,
                 c["layout"],
@@ -724,6 +728,39 @@ class _Builder:
             self.issue(path, f"{chunk} records have no field {key!r}")
             return None
         return Ref(chunk, key or None)
+
+    def point_rule(self, path: tuple[str | int, ...], chunk: dict, rule: dict) -> PointRule | None:  # type: ignore[type-arg]
+        """A rule's ``points``: the counted array is the chunk's, the basis tag is in
+        its list with a keyed ref, the step a field of the records it names."""
+        raw = rule.get("points")
+        if raw is None:
+            return None
+        where = (*path, "points")
+        array = next((f for f in chunk.get("record", []) if f["name"] == raw["count"]), None)
+        if array is None or "count" not in array:
+            self.issue((*where, "count"), f"{raw['count']!r} is not an array field of the chunk's records")
+            return None
+        basis = raw["basis"]
+        tag = self.raw["tags"].get(basis["tag"])
+        if tag is None or basis["tag"] not in chunk.get("tags", []):
+            self.issue((*where, "basis", "tag"), f"{basis['tag']!r} is not a tag of the chunk's list")
+            return None
+        field = next((f for f in tag["fields"] if f["name"] == basis["field"]), None)
+        ref = str(field.get("ref", "")) if field is not None else ""
+        if "." not in ref:
+            self.issue((*where, "basis", "field"), f"{basis['tag']}.{basis['field']} is not a keyed ref (chunk.field)")
+            return None
+        target = self.raw["chunks"].get(ref.split(".")[0], {})
+        if not any(f["name"] == raw["step"] for f in target.get("record", [])):
+            self.issue((*where, "step"), f"{ref.split('.')[0]} records have no field {raw['step']!r}")
+            return None
+        members = {v["value"] for v in self.raw["enums"].get(field.get("enum", ""), {}).get("values", [])}
+        steps = tuple(sorted((int(k), int(v)) for k, v in (raw.get("steps") or {}).items()))
+        for value, _ in steps:
+            if value not in members:
+                what = f"{basis['tag']}.{basis['field']}"
+                self.issue((*where, "steps", value), f"{value} is not a value {what}'s enum names")
+        return PointRule(raw["count"], basis["tag"], basis["field"], raw["step"], raw["minimum"], steps)
 
     def pass_chunk_tags(self) -> None:
         allowed: dict[str, list[str]] = {}

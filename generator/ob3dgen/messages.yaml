@@ -343,6 +343,7 @@ findings:
   order: {severity: error, rule: R23 order, text: "{tag} needs {before} before it in its record"}
   time-not-number: {severity: error, rule: R21 keyframes, text: "{tag} is not a number"}
   time-backwards: {severity: error, rule: R21 keyframes, text: "{tag} is earlier than the {tag} before it: time goes backwards"}
+  spline-points: {severity: error, rule: R23 spline points, text: "{what} has {count}, but a cubic spline on basis {basis} has {minimum} + n*{step}"}
   index-absent: {severity: error, rule: R22 index, text: "{what} is {value}, but the file has no {chunk} chunk"}
   index-one: {severity: error, rule: R22 index, text: "{what} is {value}, but {chunk} has 1 record"}
   index-many: {severity: error, rule: R22 index, text: "{what} is {value}, but {chunk} has {count} records"}

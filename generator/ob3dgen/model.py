@@ -316,10 +316,25 @@ class Tag:
 
 
 @dataclass(frozen=True)
+class PointRule:
+    """A record's ``count`` array holds ``minimum + n*step`` elements (R23):
+    ``step`` is the field of the record the ``basis_tag``'s ``basis_field``
+    names (a keyed ref), or ``steps`` gives it for a reserved value (R37)."""
+
+    count: str
+    basis_tag: str
+    basis_field: str
+    step: str
+    minimum: int
+    steps: tuple[tuple[int, int], ...] = ()
+
+
+@dataclass(frozen=True)
 class Rule:
     id: str
     doc: str
     errata: tuple[str, ...] = ()
+    points: PointRule | None = None
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,7 @@ import ob3d
 
 from .catalog import finding_forms, findings
 from .checks import article
-from .model import Chunk, Field, Schema, Tag, TagsType
+from .model import Chunk, Field, PointRule, Schema, Tag, TagsType
 from .places import Key, Places, places
 from .values import pairs
 
@@ -132,7 +132,8 @@ class Validator:
     def _record(self, c: Chunk, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
         at = (ci, ri) if ri >= 0 else (ci,)
         time: float | None = None
-        for f, v in pairs(obj, c.record):
+        values = pairs(obj, c.record)
+        for f, v in values:
             if not isinstance(f.type, TagsType):
                 self._field_values(c.name, f, v, at, f"{path}/{f.name}", f"{c.name} {f.name}", home)
                 continue
@@ -152,6 +153,35 @@ class Validator:
                     self._field_values(c.name, tf, tv, tat, f"{tpath}/{tf.name}", f"{t.name} {tf.name}", home)
                 if t.keyframe_time:
                     time = self._time(t, tag, time, tat, tpath)
+        for rule in c.rules:
+            if rule.points is not None:
+                self._points(c, rule.points, dict((f.name, v) for f, v in values), at, path)
+
+    def _points(self, c: Chunk, rule: PointRule, values: dict[str, Any], at: Key, path: str) -> None:
+        """R23: a cubic spline's points are minimum + n*step, its basis's step (R37)."""
+        tags = next((v for f, v in values.items() if f == next(x.name for x in c.record if x.is_tags)), [])
+        basis = next((t for t in tags if getattr(t, "NAME", None) == rule.basis_tag), None)
+        if basis is None:
+            return  # not a cubic spline
+        number = int(dict((f.name, v) for f, v in pairs(basis, self.tags[rule.basis_tag].fields))[rule.basis_field])
+        ref = next(f for f in self.tags[rule.basis_tag].fields if f.name == rule.basis_field).ref
+        assert ref is not None and ref.key is not None
+        step = None
+        for record in self.records.get(ref.chunk, []):
+            fields = {f.name: v for f, v in pairs(record, self.chunks[ref.chunk].record)}
+            if int(fields[ref.key]) == number:
+                step = int(fields[rule.step])
+                break
+        if step is None:
+            step = dict(rule.steps).get(number)
+        if step is None:
+            return  # a basis no record defines: the R22 finding says so
+        n = len(values[rule.count])
+        if n >= rule.minimum and (n == rule.minimum if step == 0 else (n - rule.minimum) % step == 0):
+            return
+        what = f"{c.name} {rule.count}"
+        self.add("spline-points", at, f"{path}/{rule.count}", what=what, count=n, basis=number, minimum=rule.minimum,
+                 step=step)  # fmt: skip
 
     def _time(self, t: Tag, tag: Any, before: float | None, at: Key, path: str) -> float | None:
         v = pairs(tag, t.fields)[0][1]

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.36, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_check.c. */
 /* The validation runtime (ob3d_check.h): chunk rules, each record's tags in
  * file order, the indices and the loops, as the Python and Rust codecs do
@@ -49,6 +49,7 @@ struct ob3d_vstate {
     uint8_t *present;   /* per schema chunk: a chunk of it is in the file */
     uint64_t *base;     /* per document chunk: the R4a index of its first record */
     keyset *keys;       /* per key field: the values the target's records hold */
+    keyset *steps;      /* per point rule: (number, step, order met) triples of the basis records */
     finding *found;
     size_t found_count, found_cap, seq;
     link *links;
@@ -132,10 +133,11 @@ ob3d_vstate *ob3d_v_open(const ob3d_vtables *t, const ob3d_vsizes *sizes, const 
     v->present = (uint8_t *)calloc(t->chunk_count + 1, 1);
     v->base = (uint64_t *)calloc((size_t)doc->count + 1, sizeof *v->base);
     v->keys = (keyset *)calloc(t->key_count + 1, sizeof *v->keys);
+    v->steps = (keyset *)calloc(t->point_count + 1, sizeof *v->steps);
     v->chunk_at = NULL;
     v->record_at = (uint64_t **)calloc((size_t)doc->count + 1, sizeof *v->record_at);
     v->seen = (uint32_t *)calloc(t->tag_count + 1, sizeof *v->seen);
-    if (!v->total || !v->present || !v->base || !v->keys || !v->record_at || !v->seen) v->failed = 1;
+    if (!v->total || !v->present || !v->base || !v->keys || !v->steps || !v->record_at || !v->seen) v->failed = 1;
     if (ob3d_settings_of(doc, &v->settings, &err) != 0) v->failed = 1; /* a decoded document has good PREF */
     for (ci = 0; !v->failed && ci < doc->count; ci++) {
         int c = kinds[ci];
@@ -156,6 +158,22 @@ void ob3d_v_key(ob3d_vstate *v, int key, uint64_t value) {
     keyset *k = &v->keys[key];
     k->items = (uint64_t *)grow(k->items, &k->cap, k->count + 1, sizeof *k->items, &v->failed);
     if (k->count < k->cap) k->items[k->count++] = value;
+}
+
+void ob3d_v_step(ob3d_vstate *v, int rule, uint64_t number, uint64_t step) {
+    keyset *k = &v->steps[rule];
+    k->items = (uint64_t *)grow(k->items, &k->cap, k->count + 3, sizeof *k->items, &v->failed);
+    if (k->count + 3 > k->cap) return;
+    k->items[k->count] = number;
+    k->items[k->count + 1] = step;
+    k->items[k->count + 2] = (uint64_t)(k->count / 3); /* the order met: the first of a number wins */
+    k->count += 3;
+}
+
+static int cmp_triple(const void *a, const void *b) {
+    const uint64_t *x = (const uint64_t *)a, *y = (const uint64_t *)b;
+    if (x[0] != y[0]) return x[0] < y[0] ? -1 : 1;
+    return x[2] < y[2] ? -1 : x[2] > y[2];
 }
 
 static int cmp_u64(const void *a, const void *b) {
@@ -269,6 +287,8 @@ void ob3d_v_chunk_rules(ob3d_vstate *v) {
     }
     for (k = 0; k < t->key_count; k++)
         if (v->keys[k].count) qsort(v->keys[k].items, v->keys[k].count, sizeof *v->keys[k].items, cmp_u64);
+    for (k = 0; k < t->point_count; k++) /* by number, then order met: the first of a number comes first */
+        if (v->steps[k].count) qsort(v->steps[k].items, v->steps[k].count / 3, 3 * sizeof *v->steps[k].items, cmp_triple);
     for (ci = 0; ci < v->doc->count; ci++) {
         int c = v->kinds[ci];
         const int *need;
@@ -340,6 +360,51 @@ void ob3d_v_time(ob3d_vstate *v, uint32_t ti, int tag, double value) {
     if (v->has_time && value < v->time) add(v, PHASE_WALK, OB3D_V_TIME_BACKWARDS, v->ci, v->ri, ti, path, names, values, 1);
     v->has_time = 1;
     v->time = value;
+}
+
+/* The step of basis `number` for point rule `rule`: its first basis record's, else the reserved one's (R37). */
+static int step_of_basis(const ob3d_vstate *v, int rule, uint64_t number, uint64_t *step) {
+    const keyset *k = &v->steps[rule];
+    const ob3d_vpoints *p = &v->t->points[rule];
+    size_t lo = 0, hi = k->count / 3, r;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (k->items[3 * mid] < number) lo = mid + 1;
+        else hi = mid;
+    }
+    if (lo < k->count / 3 && k->items[3 * lo] == number) {
+        *step = k->items[3 * lo + 1];
+        return 1;
+    }
+    for (r = 0; r < p->step_count; r++) {
+        if (p->steps[2 * r] == number) {
+            *step = p->steps[2 * r + 1];
+            return 1;
+        }
+    }
+    return 0;
+}
+
+void ob3d_v_points(ob3d_vstate *v, int rule, uint64_t count, int has_basis, uint64_t basis) {
+    const ob3d_vpoints *p = &v->t->points[rule];
+    uint64_t step;
+    char path[96], head[64], n[24], b[24], m[24], st[24];
+    const char *names[] = {"what", "count", "basis", "minimum", "step"};
+    const char *values[5];
+    if (!has_basis || !step_of_basis(v, rule, basis, &step)) return; /* not a cubic spline, or a basis nothing defines */
+    if (count >= p->minimum && (step == 0 ? count == p->minimum : (count - p->minimum) % step == 0)) return;
+    record_path(v, head, sizeof head, v->ci, v->ri);
+    snprintf(path, sizeof path, "%s/%s", head, p->field);
+    snprintf(n, sizeof n, "%llu", (unsigned long long)count);
+    snprintf(b, sizeof b, "%llu", (unsigned long long)basis);
+    snprintf(m, sizeof m, "%llu", (unsigned long long)p->minimum);
+    snprintf(st, sizeof st, "%llu", (unsigned long long)step);
+    values[0] = p->what;
+    values[1] = n;
+    values[2] = b;
+    values[3] = m;
+    values[4] = st;
+    add(v, PHASE_WALK, OB3D_V_SPLINE_POINTS, v->ci, v->ri, -1, path, names, values, 5);
 }
 
 static size_t group_of(ob3d_vstate *v, int target, int site) {
@@ -543,6 +608,9 @@ int ob3d_v_close(ob3d_vstate *v, ob3d_findings *out, ob3d_error *err) {
     }
     if (v->keys)
         for (k = 0; k < v->t->key_count; k++) free(v->keys[k].items);
+    if (v->steps)
+        for (k = 0; k < v->t->point_count; k++) free(v->steps[k].items);
+    free(v->steps);
     if (v->record_at)
         for (k = 0; k < v->doc->count; k++) free(v->record_at[k]);
     free(v->record_at);

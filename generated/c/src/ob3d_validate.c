@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.36, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit. */
 /* ob3d_validate(): the meaning-level findings of a decoded document
  * (docs/validate.md). The tables are OB3D's rules, written from the
  * schema (generator/ob3dgen/checks.py); the walker below reports every
@@ -25,6 +25,8 @@ static const char *const texts[] = {
     "{tag} is not a number",
     "error", "R21 keyframes",
     "{tag} is earlier than the {tag} before it: time goes backwards",
+    "error", "R23 spline points",
+    "{what} has {count}, but a cubic spline on basis {basis} has {minimum} + n*{step}",
     "error", "R22 index",
     "{what} is {value}, but the file has no {chunk} chunk",
     "error", "R22 index",
@@ -438,9 +440,15 @@ static const int requires_before[] = {
     95,
 };
 
+static const uint64_t reserved_steps_0[] = {0, 3, 1, 1, 2, 1};
+static const ob3d_vpoints points[] = {
+    {"SPLN points", "points", 4, reserved_steps_0, 3},
+};
+
 static const ob3d_vtables tables = {
     texts, "{what}[{k}]", " -> ", sites, chunk_names, 14, counted, count_size,
-    tags_last, tags_field, requires, tag_names, allowed, requires_before, 102, 1};
+    tags_last, tags_field, requires, tag_names, allowed, requires_before, 102, 1,
+    points, 1};
 
 /* ------------------------------------------------------------ the document's shape */
 
@@ -1001,6 +1009,19 @@ static void walk(ob3d_vstate *v, const ob3d_doc *doc) {
                     for (k = 0; k < x->points_count; k++) ob3d_v_value(v, 1, -1, (int64_t)k, (uint64_t)x->points[k]);
                 }
                 walk_tags(v, &x->tags);
+                {
+                    uint32_t k;
+                    int found = 0;
+                    uint64_t basis = 0;
+                    for (k = 0; k < x->tags.count && !found; k++) {
+                        const ob3d_tag *t = &x->tags.items[k];
+                        if (t->id == OB3D_TAG_SPLN_BASIS) {
+                            found = 1;
+                            basis = (uint64_t)t->u.spln_basis->basisnum;
+                        }
+                    }
+                    ob3d_v_points(v, 0, (uint64_t)x->points_count, found, basis);
+                }
             }
             break;
         }
@@ -1079,7 +1100,9 @@ static void gather_keys(ob3d_vstate *v, const ob3d_doc *doc) {
         switch (ch->kind) {
         case OB3D_CHUNK_SBAS:
             for (ri = 0; ri < ch->u.sbas->count; ri++) {
-                ob3d_v_key(v, 0, (uint64_t)ch->u.sbas->records[ri].basisnum);
+                const ob3d_sbas_record *r = &ch->u.sbas->records[ri];
+                ob3d_v_key(v, 0, (uint64_t)r->basisnum);
+                ob3d_v_step(v, 0, (uint64_t)r->basisnum, (uint64_t)r->step);
             }
             break;
         default:

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.36, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_validate.py.
 """validate(doc): the meaning-level findings of a decoded document, by the
 algorithm every codec shares (docs/validate.md), over the tables the
@@ -53,6 +53,21 @@ class Finding:
 
 
 @dataclass(frozen=True)
+class Points:
+    """A chunk's point-count rule (R23): its ``count`` array holds minimum + n*step."""
+
+    what: str  # "chunk field"
+    count: tuple[str, str]  # (attribute, JSON name) of the counted array
+    basis_tag: str
+    basis: str  # the attribute of the basis tag's field
+    target: str  # the chunk whose records give the step
+    key: str  # (attributes of) their basis number
+    step: str  # and step
+    minimum: int
+    steps: Mapping[int, int]  # reserved bases' steps (R37)
+
+
+@dataclass(frozen=True)
 class Tables:
     """What validation.py generates from the schema."""
 
@@ -69,6 +84,7 @@ class Tables:
     keyframe: Mapping[str, str]  # tag -> the attribute of its time
     allowed: Mapping[str, frozenset[str]]  # tag -> the chunks that list it
     tags_last: frozenset[str]  # chunks whose tag list is their record's last field
+    points: Mapping[str, Points]  # chunk -> its point-count rule
 
 
 @dataclass
@@ -136,6 +152,13 @@ class Validator:
     def run(self) -> list[Finding]:
         t = self.t
         present = [getattr(ch, "ID", None) for ch in self.doc.chunks]
+        self.steps: dict[str, dict[int, int]] = {}  # a basis number's step, by the chunk defining it
+        for p in t.points.values():
+            steps = self.steps.setdefault(p.target, {})
+            for chunk in self.doc.chunks:
+                if getattr(chunk, "ID", None) == p.target:
+                    for record in chunk.records:
+                        steps.setdefault(int(getattr(record, p.key)), int(getattr(record, p.step)))
         seen: set[str] = set()
         for ci, name in enumerate(present):
             if name is None:
@@ -195,6 +218,23 @@ class Validator:
                 if time is not None and now < time:
                     self.add("time-backwards", tat, tpath, tag=name)
                 time = now
+        if chunk in t.points:
+            self.points(t.points[chunk], obj, getattr(obj, attr), at, path)
+
+    def points(self, p: Points, obj: Any, tags: list[Any], at: tuple[int, ...], path: str) -> None:
+        """R23: a cubic spline (a record with a basis tag) holds minimum + n*step points."""
+        basis = next((tag for tag in tags if getattr(tag, "NAME", None) == p.basis_tag), None)
+        if basis is None:
+            return
+        number = int(getattr(basis, p.basis))
+        step = self.steps.get(p.target, {}).get(number, p.steps.get(number))
+        if step is None:
+            return  # a basis nothing defines: its index finding says so
+        n = len(getattr(obj, p.count[0]))
+        if n >= p.minimum and (n == p.minimum if step == 0 else (n - p.minimum) % step == 0):
+            return
+        self.add("spline-points", at, f"{path}/{p.count[1]}", what=p.what, count=n, basis=number, minimum=p.minimum,
+                 step=step)  # fmt: skip
 
     def collect(self, chunk: str, index: int, v: Any, at: tuple[int, ...], path: str,
                 home: tuple[str, int] | None) -> None:  # fmt: skip

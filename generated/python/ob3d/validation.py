@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.36, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
 """validate(doc): the meaning-level findings of a decoded document (docs/validate.md).
 
 The tables below are OB3D's rules, written from the schema
@@ -7,7 +7,7 @@ same algorithm as the C and Rust codecs', so all three report the same
 findings in the same order.
 """
 
-from ._validate import Finding, Site, Tables, Validator
+from ._validate import Finding, Points, Site, Tables, Validator
 from .codec import chunk_size, record_size, settings_of
 from .model import Document
 
@@ -42,6 +42,11 @@ TABLES = Tables(
             "error",
             "R21 keyframes",
             "{tag} is earlier than the {tag} before it: time goes backwards",
+        ),
+        "spline-points": (
+            "error",
+            "R23 spline points",
+            "{what} has {count}, but a cubic spline on basis {basis} has {minimum} + n*{step}",
         ),
         "index-absent": (
             "error",
@@ -269,6 +274,19 @@ TABLES = Tables(
         "TXTR_BumpMap": frozenset(("TXTR",)),
     },
     tags_last=frozenset(("VERT", "EDGE", "SPLN", "PRIM", "HIER", "ATTR", "TXTR", "BACK", "OBSV", "DISP")),
+    points={
+        "SPLN": Points(
+            "SPLN points",
+            ("points", "points"),
+            "SPLN_Basis",
+            "basisnum",
+            "SBAS",
+            "basisnum",
+            "step",
+            4,
+            {0: 3, 1: 1, 2: 1},
+        ),
+    },
 )
 
 

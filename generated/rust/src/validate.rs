@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.36, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
 //! `validate()`: the meaning-level findings of a decoded document
 //! (docs/validate.md). The tables are OB3D's rules, written from the
 //! schema (generator/ob3dgen/checks.py); the walker below reports every
@@ -6,7 +6,7 @@
 //! same algorithm as the Python and C codecs', so all three report the same
 //! findings in the same order.
 
-use crate::check::{Checker, Finding, Shape, Site, Tables};
+use crate::check::{Checker, Finding, Points, Shape, Site, Tables};
 use crate::codec::{settings_of, Settings};
 use crate::model::*;
 use crate::stream::{chunk_size, record_size};
@@ -19,6 +19,11 @@ static TABLES: Tables = Tables {
         ["error", "R23 order", "{tag} needs {before} before it in its record"],
         ["error", "R21 keyframes", "{tag} is not a number"],
         ["error", "R21 keyframes", "{tag} is earlier than the {tag} before it: time goes backwards"],
+        [
+            "error",
+            "R23 spline points",
+            "{what} has {count}, but a cubic spline on basis {basis} has {minimum} + n*{step}",
+        ],
         ["error", "R22 index", "{what} is {value}, but the file has no {chunk} chunk"],
         ["error", "R22 index", "{what} is {value}, but {chunk} has 1 record"],
         ["error", "R22 index", "{what} is {value}, but {chunk} has {count} records"],
@@ -392,6 +397,7 @@ static TABLES: Tables = Tables {
         Some(95),
     ],
     key_count: 1,
+    points: &[Points { what: "SPLN points", field: "points", minimum: 4, steps: &[(0, 3), (1, 1), (2, 1)] }],
 };
 
 struct Doc<'a> {
@@ -761,6 +767,14 @@ fn walk(v: &mut Checker, doc: &Document) {
                         v.value(1, None, Some(k), u64::from(*x));
                     }
                     walk_tags(v, &x.tags);
+                    v.points(
+                        0,
+                        x.points.len() as u64,
+                        x.tags.iter().find_map(|t| match t {
+                            Tag::SplnBasis(b) => Some(u64::from(b.basisnum.0)),
+                            _ => None,
+                        }),
+                    );
                 }
             }
             Chunk::Prim(c) => {
@@ -814,6 +828,7 @@ fn gather_keys(v: &mut Checker, doc: &Document) {
         if let Chunk::Sbas(c) = chunk {
             for record in &c.records {
                 v.key(0, u64::from(record.basisnum.0));
+                v.step(0, u64::from(record.basisnum.0), u64::from(record.step));
             }
         }
     }

@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 from ... import codec_version
-from ...checks import Site
+from ...checks import Points, Site
 from ...expr import render as render_expr
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ...naming import wrap
@@ -465,6 +465,29 @@ class CCode:
     def tags_member(self, ch: Chunk) -> str | None:
         f = ValidationTables.tags_of(ch)
         return self.naming.field(f.name) if f is not None else None
+
+    def points_call(self, p: Points, obj: str) -> list[str]:
+        """Statements reporting a record's point count and basis to its point rule."""
+        count = f"{obj}->{self.naming.field(p.rule.count)}_count"
+        tf = ValidationTables.tags_of(self.schema.chunk(p.chunk))
+        assert tf is not None
+        tags = f"{obj}->{self.naming.field(tf.name)}"
+        basis = f"t->u.{self.naming.tag_member(p.rule.basis_tag)}->{self.naming.field(p.rule.basis_field)}"
+        return [
+            "{",
+            "    uint32_t k;",
+            "    int found = 0;",
+            "    uint64_t basis = 0;",
+            f"    for (k = 0; k < {tags}.count && !found; k++) {{",
+            f"        const ob3d_tag *t = &{tags}.items[k];",
+            f"        if (t->id == {self.naming.tag_const(p.rule.basis_tag)}) {{",
+            "            found = 1;",
+            f"            basis = (uint64_t){basis};",
+            "        }",
+            "    }",
+            f"    ob3d_v_points(v, {p.index}, (uint64_t){count}, found, basis);",
+            "}",
+        ]
 
     def site_values(self, s: Site, obj: str, ti: str) -> list[str]:
         """Statements reporting a site's values in ``obj`` to the runtime."""

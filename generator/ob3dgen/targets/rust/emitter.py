@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 from ... import codec_version
-from ...checks import Site
+from ...checks import Points, Site
 from ...expr import render as render_expr
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
 from ...naming import wrap
@@ -234,6 +234,18 @@ class RustCode:
             return f"v.value({s.index}, {ti}, None, {value.format(v=a)});"
         item = value.format(v="*x")
         return f"for (k, x) in {a}.iter().enumerate() {{ v.value({s.index}, {ti}, Some(k), {item}); }}"
+
+    def points_call(self, p: Points, obj: str) -> str:
+        """A statement reporting a record's point count and basis to its point rule."""
+        tf = ValidationTables.tags_of(self.schema.chunk(p.chunk))
+        assert tf is not None
+        tag = self.naming.tag_type(p.rule.basis_tag)
+        field = self.naming.field(p.rule.basis_field)
+        basis_f = next(f for f in self.schema.tag(p.rule.basis_tag).fields if f.name == p.rule.basis_field)
+        value = "u64::from(b.{f}.0)" if plan_values(model_plan(self.schema, basis_f, (basis_f,))) else "u64::from(b.{f})"
+        find = (f"{obj}.{self.naming.field(tf.name)}.iter().find_map(|t| match t {{ "
+                f"Tag::{tag}(b) => Some({value.format(f=field)}), _ => None }})")  # fmt: skip
+        return f"v.points({p.index}, {obj}.{self.naming.field(p.rule.count)}.len() as u64, {find});"
 
     def key_value(self, obj: str, chunk: str, key: str) -> str:
         f = next(f for f in self.schema.chunk(chunk).record if f.name == key)

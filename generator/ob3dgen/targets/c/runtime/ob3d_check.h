@@ -14,6 +14,7 @@ enum {
     OB3D_V_ORDER,
     OB3D_V_TIME_NOT_NUMBER,
     OB3D_V_TIME_BACKWARDS,
+    OB3D_V_SPLINE_POINTS,
     OB3D_V_INDEX_ABSENT,
     OB3D_V_INDEX_ONE,
     OB3D_V_INDEX_MANY,
@@ -33,6 +34,15 @@ typedef struct ob3d_vsite {
     int array;
 } ob3d_vsite;
 
+/* A chunk's point-count rule (R23): its counted array holds minimum + n*step. */
+typedef struct ob3d_vpoints {
+    const char *what;  /* "chunk field" */
+    const char *field; /* the counted array's OB3D-JSON name */
+    uint64_t minimum;
+    const uint64_t *steps; /* the reserved bases' (number, step) pairs (R37), ascending */
+    size_t step_count;
+} ob3d_vpoints;
+
 typedef struct ob3d_vtables {
     const char *const *texts; /* OB3D_V_KINDS x (severity, rule, text) */
     const char *element, *chain_step;
@@ -49,6 +59,8 @@ typedef struct ob3d_vtables {
     const int *requires_before;           /* per tag: the tag index it needs before it, or -1 */
     size_t tag_count;
     size_t key_count; /* key fields (chunk, field) some site names */
+    const ob3d_vpoints *points;
+    size_t point_count;
 } ob3d_vtables;
 
 /* What the walker tells the runtime of a document's shape, for counts and offsets. */
@@ -64,6 +76,8 @@ typedef struct ob3d_vstate ob3d_vstate;
 ob3d_vstate *ob3d_v_open(const ob3d_vtables *t, const ob3d_vsizes *sizes, const ob3d_doc *doc, const int *kinds);
 /* a key field's value in a record of chunk `chunk` (before the walk) */
 void ob3d_v_key(ob3d_vstate *v, int key, uint64_t value);
+/* a basis record's number and step, for point rule `rule` (before the walk; the first of a number counts) */
+void ob3d_v_step(ob3d_vstate *v, int rule, uint64_t number, uint64_t step);
 void ob3d_v_chunk_rules(ob3d_vstate *v);
 /* a record (ri >= 0) or a single chunk (ri < 0) begins */
 void ob3d_v_record(ob3d_vstate *v, uint32_t ci, int64_t ri);
@@ -71,6 +85,8 @@ void ob3d_v_tag(ob3d_vstate *v, uint32_t ti, int tag);
 /* a value of site `site` in the current record (ti < 0) or tag; k < 0 for a scalar */
 void ob3d_v_value(ob3d_vstate *v, int site, int64_t ti, int64_t k, uint64_t value);
 void ob3d_v_time(ob3d_vstate *v, uint32_t ti, int tag, double value);
+/* the end of a record of a chunk with point rule `rule`: its array's count, and its basis tag's number if it has one */
+void ob3d_v_points(ob3d_vstate *v, int rule, uint64_t count, int has_basis, uint64_t basis);
 int ob3d_v_close(ob3d_vstate *v, ob3d_findings *out, ob3d_error *err);
 /* A finding's line, in the catalog's line form `form`. */
 int ob3d_v_line(const char *form, const ob3d_finding *f, ob3d_buf *out);

@@ -18,11 +18,12 @@ pub(crate) const TAG_LIST: usize = 2;
 pub(crate) const ORDER: usize = 3;
 pub(crate) const TIME_NOT_NUMBER: usize = 4;
 pub(crate) const TIME_BACKWARDS: usize = 5;
-pub(crate) const INDEX_ABSENT: usize = 6;
-pub(crate) const INDEX_ONE: usize = 7;
-pub(crate) const INDEX_MANY: usize = 8;
-pub(crate) const KEYED: usize = 9;
-pub(crate) const CYCLE: usize = 10;
+pub(crate) const SPLINE_POINTS: usize = 6;
+pub(crate) const INDEX_ABSENT: usize = 7;
+pub(crate) const INDEX_ONE: usize = 8;
+pub(crate) const INDEX_MANY: usize = 9;
+pub(crate) const KEYED: usize = 10;
+pub(crate) const CYCLE: usize = 11;
 
 /// One meaning-level finding (docs/validate.md): a rule a file breaks and
 /// still decodes, such as an index past its chunk's records (R22).
@@ -66,6 +67,15 @@ pub(crate) struct Site {
     pub reserved: &'static [u64],
 }
 
+/// A chunk's point-count rule (R23): its counted array holds minimum + n*step.
+pub(crate) struct Points {
+    pub what: &'static str,
+    pub field: &'static str,
+    pub minimum: u64,
+    /// The reserved bases' (number, step) pairs (R37).
+    pub steps: &'static [(u64, u64)],
+}
+
 pub(crate) struct Tables {
     pub texts: &'static [[&'static str; 3]],
     pub element: &'static str,
@@ -82,6 +92,7 @@ pub(crate) struct Tables {
     pub allowed: &'static [u64],
     pub requires_before: &'static [Option<usize>],
     pub key_count: usize,
+    pub points: &'static [Points],
 }
 
 /// What the walker tells the runtime of a document's shape, for counts and offsets.
@@ -141,6 +152,7 @@ pub(crate) struct Checker<'a> {
     present: Vec<bool>,
     base: Vec<u64>,
     keys: Vec<Vec<u64>>,
+    steps: Vec<HashMap<u64, u64>>,
     found: Vec<Made>,
     seq: usize,
     links: Vec<Link>,
@@ -176,6 +188,7 @@ impl<'a> Checker<'a> {
             present,
             base,
             keys: vec![Vec::new(); t.key_count],
+            steps: vec![HashMap::new(); t.points.len()],
             found: Vec::new(),
             seq: 0,
             links: Vec::new(),
@@ -193,6 +206,27 @@ impl<'a> Checker<'a> {
     /// A key field's value in a record of its chunk, before the walk.
     pub fn key(&mut self, key: usize, value: u64) {
         self.keys[key].push(value);
+    }
+
+    /// A basis record's number and step for point rule `rule`, before the walk (the first of a number counts).
+    pub fn step(&mut self, rule: usize, number: u64, step: u64) {
+        self.steps[rule].entry(number).or_insert(step);
+    }
+
+    /// The end of a record of a chunk with point rule `rule`: its array's count, and its basis tag's number.
+    pub fn points(&mut self, rule: usize, count: u64, basis: Option<u64>) {
+        let p = &self.t.points[rule];
+        let Some(basis) = basis else { return }; // not a cubic spline
+        let reserved = p.steps.iter().find(|(n, _)| *n == basis).map(|(_, s)| *s);
+        let Some(step) = self.steps[rule].get(&basis).copied().or(reserved) else { return };
+        if count >= p.minimum && if step == 0 { count == p.minimum } else { (count - p.minimum) % step == 0 } {
+            return;
+        }
+        let path = format!("{}/{}", self.record_path(self.ci, self.ri), p.field);
+        let (n, b, m, st) = (count.to_string(), basis.to_string(), p.minimum.to_string(), step.to_string());
+        let names = [("what", p.what), ("count", n.as_str()), ("basis", b.as_str()), ("minimum", m.as_str()), ("step", st.as_str())];
+        let (ci, ri) = (self.ci, self.ri);
+        self.add(2, SPLINE_POINTS, ci, ri, None, path, &names);
     }
 
     fn place(&mut self, ci: usize, ri: Option<usize>, ti: Option<usize>) -> u64 {
