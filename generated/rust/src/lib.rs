@@ -11,6 +11,9 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+// The validation runtime is the same for every schema; one without keyframes
+// or point rules leaves some of it unused.
+#[allow(dead_code)]
 mod check;
 mod codec;
 pub mod consts;

@@ -644,78 +644,56 @@ fn walk_tags(v: &mut Checker, tags: &[Tag]) {
     for (ti, tag) in tags.iter().enumerate() {
         let index = tag_index(tag);
         v.tag(ti, index);
-        match tag {
-            Tag::Ob3dParent(x) => {
-                v.value(2, Some(ti), None, u64::from(x.parent));
+        if let Tag::Ob3dParent(x) = tag {
+            v.value(2, Some(ti), None, u64::from(x.parent));
+        } else if let Tag::Ob3dClone(x) = tag {
+            v.value(3, Some(ti), None, u64::from(x.clone));
+        } else if let Tag::Ob3dRelSurf(x) = tag {
+            v.value(4, Some(ti), None, u64::from(x.relsurf));
+        } else if let Tag::Ob3dTimeStamp(x) = tag {
+            v.time(ti, index, x.timestamp.value());
+        } else if let Tag::Ob3dTexture(x) = tag {
+            v.value(5, Some(ti), None, u64::from(x.texture));
+        } else if let Tag::SplnBasis(x) = tag {
+            v.value(6, Some(ti), None, u64::from(x.basisnum.0));
+        } else if let Tag::SplnTrimSurf(x) = tag {
+            v.value(7, Some(ti), None, u64::from(x.trimsurf));
+        } else if let Tag::PrimPoints(x) = tag {
+            for (k, x) in x.points.iter().enumerate() {
+                v.value(8, Some(ti), Some(k), u64::from(*x));
             }
-            Tag::Ob3dClone(x) => {
-                v.value(3, Some(ti), None, u64::from(x.clone));
+        } else if let Tag::PrimSurfBasis(x) = tag {
+            v.value(9, Some(ti), None, u64::from(x.ubasis.0));
+            v.value(10, Some(ti), None, u64::from(x.vbasis.0));
+        } else if let Tag::PrimPrism(x) = tag {
+            v.value(11, Some(ti), None, u64::from(x.hierindex));
+        } else if let Tag::ObsvObserverHierarchy(x) = tag {
+            v.value(12, Some(ti), None, u64::from(x.index));
+        } else if let Tag::ObsvTargetHierarchy(x) = tag {
+            v.value(13, Some(ti), None, u64::from(x.index));
+        } else if let Tag::BackGroundTexture(x) = tag {
+            v.value(14, Some(ti), None, u64::from(x.texindex));
+        } else if let Tag::BackSkyTexture(x) = tag {
+            v.value(15, Some(ti), None, u64::from(x.texindex));
+        } else if let Tag::BackEnviroTexture(x) = tag {
+            v.value(16, Some(ti), None, u64::from(x.texindex));
+        } else if let Tag::TxtrDefault(x) = tag {
+            v.value(17, Some(ti), None, u64::from(x.attindex));
+        } else if let Tag::TxtrChecker(x) = tag {
+            for (k, x) in x.att.iter().enumerate() {
+                v.value(18, Some(ti), Some(k), u64::from(*x));
             }
-            Tag::Ob3dRelSurf(x) => {
-                v.value(4, Some(ti), None, u64::from(x.relsurf));
+        } else if let Tag::TxtrGradient(x) = tag {
+            for (k, x) in x.att.iter().enumerate() {
+                v.value(19, Some(ti), Some(k), u64::from(*x));
             }
-            Tag::Ob3dTimeStamp(x) => {
-                v.time(ti, index, x.timestamp.value());
+        } else if let Tag::TxtrBrick(x) = tag {
+            for (k, x) in x.attindex.iter().enumerate() {
+                v.value(20, Some(ti), Some(k), u64::from(*x));
             }
-            Tag::Ob3dTexture(x) => {
-                v.value(5, Some(ti), None, u64::from(x.texture));
-            }
-            Tag::SplnBasis(x) => {
-                v.value(6, Some(ti), None, u64::from(x.basisnum.0));
-            }
-            Tag::SplnTrimSurf(x) => {
-                v.value(7, Some(ti), None, u64::from(x.trimsurf));
-            }
-            Tag::PrimPoints(x) => {
-                for (k, x) in x.points.iter().enumerate() {
-                    v.value(8, Some(ti), Some(k), u64::from(*x));
-                }
-            }
-            Tag::PrimSurfBasis(x) => {
-                v.value(9, Some(ti), None, u64::from(x.ubasis.0));
-                v.value(10, Some(ti), None, u64::from(x.vbasis.0));
-            }
-            Tag::PrimPrism(x) => {
-                v.value(11, Some(ti), None, u64::from(x.hierindex));
-            }
-            Tag::ObsvObserverHierarchy(x) => {
-                v.value(12, Some(ti), None, u64::from(x.index));
-            }
-            Tag::ObsvTargetHierarchy(x) => {
-                v.value(13, Some(ti), None, u64::from(x.index));
-            }
-            Tag::BackGroundTexture(x) => {
-                v.value(14, Some(ti), None, u64::from(x.texindex));
-            }
-            Tag::BackSkyTexture(x) => {
-                v.value(15, Some(ti), None, u64::from(x.texindex));
-            }
-            Tag::BackEnviroTexture(x) => {
-                v.value(16, Some(ti), None, u64::from(x.texindex));
-            }
-            Tag::TxtrDefault(x) => {
-                v.value(17, Some(ti), None, u64::from(x.attindex));
-            }
-            Tag::TxtrChecker(x) => {
-                for (k, x) in x.att.iter().enumerate() {
-                    v.value(18, Some(ti), Some(k), u64::from(*x));
-                }
-            }
-            Tag::TxtrGradient(x) => {
-                for (k, x) in x.att.iter().enumerate() {
-                    v.value(19, Some(ti), Some(k), u64::from(*x));
-                }
-            }
-            Tag::TxtrBrick(x) => {
-                for (k, x) in x.attindex.iter().enumerate() {
-                    v.value(20, Some(ti), Some(k), u64::from(*x));
-                }
-            }
-            Tag::TxtrWood(x) => {
-                v.value(21, Some(ti), None, u64::from(x.lightcolour));
-                v.value(22, Some(ti), None, u64::from(x.darkcolour));
-            }
-            _ => {}
+        } else if let Tag::TxtrWood(x) = tag {
+            v.value(21, Some(ti), None, u64::from(x.lightcolour));
+            v.value(22, Some(ti), None, u64::from(x.darkcolour));
         }
     }
 }

@@ -242,7 +242,8 @@ class RustCode:
         tag = self.naming.tag_type(p.rule.basis_tag)
         field = self.naming.field(p.rule.basis_field)
         basis_f = next(f for f in self.schema.tag(p.rule.basis_tag).fields if f.name == p.rule.basis_field)
-        value = "u64::from(b.{f}.0)" if plan_values(model_plan(self.schema, basis_f, (basis_f,))) else "u64::from(b.{f})"
+        typed = plan_values(model_plan(self.schema, basis_f, (basis_f,)))
+        value = "u64::from(b.{f}.0)" if typed else "u64::from(b.{f})"
         find = (f"{obj}.{self.naming.field(tf.name)}.iter().find_map(|t| match t {{ "
                 f"Tag::{tag}(b) => Some({value.format(f=field)}), _ => None }})")  # fmt: skip
         return f"v.points({p.index}, {obj}.{self.naming.field(p.rule.count)}.len() as u64, {find});"
