@@ -747,7 +747,7 @@ class _Builder:
             return None
         field = next((f for f in tag["fields"] if f["name"] == basis["field"]), None)
         ref = str(field.get("ref", "")) if field is not None else ""
-        if "." not in ref:
+        if field is None or "." not in ref:
             self.issue((*where, "basis", "field"), f"{basis['tag']}.{basis['field']} is not a keyed ref (chunk.field)")
             return None
         target = self.raw["chunks"].get(ref.split(".")[0], {})

@@ -159,7 +159,7 @@ class Validator:
 
     def _points(self, c: Chunk, rule: PointRule, values: dict[str, Any], at: Key, path: str) -> None:
         """R23: a cubic spline's points are minimum + n*step, its basis's step (R37)."""
-        tags = next((v for f, v in values.items() if f == next(x.name for x in c.record if x.is_tags)), [])
+        tags: list[Any] = values[next(x.name for x in c.record if x.is_tags)]
         basis = next((t for t in tags if getattr(t, "NAME", None) == rule.basis_tag), None)
         if basis is None:
             return  # not a cubic spline
