@@ -229,3 +229,23 @@ def test_cubic_spline_point_counts(splines: list, bases: list, bad: list) -> Non
         assert f.severity == ERROR and f.message.startswith("SPLN points has ")
     if bad == [0, 1] and not bases:
         assert findings[0].message == "SPLN points has 6, but a cubic spline on basis 0 has 4 + n*3"
+
+
+@pytest.mark.parametrize("codec", ["reference", "python", "c", "rust"])
+def test_the_command_line_gives_every_codecs_findings_and_what_they_concern(codec: str, tmp_path: Path) -> None:
+    """`ob3d validate --codec X --json`: the same findings from every validator, each
+    with the chunk ID, record index and tag name its path names."""
+    if codec in ("c", "rust") and codec not in PROGRAMS:
+        pytest.skip(f"the {codec} codec is not built")
+    data = encoded(hier(None, 2, 1), vert(3), prim([0, 1, 8]))
+    path = tmp_path / "model.ob3d"
+    path.write_bytes(data)
+    done = subprocess.run(["ob3d", "validate", "--json", "--codec", codec, str(path)], capture_output=True, text=True)
+    assert done.returncode == 1, done.stderr
+    report = json.loads(done.stdout)
+    assert report["errors"] == 2
+    assert [(f["rule"], f["chunk"], f["record"], f["tag"]) for f in report["findings"]] == [
+        ("R22 cycle", "HIER", 1, "OB3D_Parent"),
+        ("R22 index", "PRIM", 0, "PRIM_Points"),
+    ]
+    assert [f["offset"] for f in report["findings"]] == [f.offset for f in reference(SCHEMA, data)]

@@ -229,5 +229,20 @@ def markdown(schema: Schema) -> str:
         "",
         "A message only one target can meet (a C null pointer, a Python object of",
         "another class, out of memory) is that target's own and not listed here.",
+        "",
+        "## Validation findings",
+        "",
+        "`validate()` in every codec, and `ob3d validate`, report the meaning-level",
+        "rules a file breaks and still decodes ([validate.md](validate.md)), one line each:",
+        f"`{finding_forms()['line']}`. Their texts:",
+        "",
+        "| id | severity | rule | message |",
+        "|---|---|---|---|",
+    ]
+    rows += [f"| `{f.id}` | {f.severity} | {f.rule} | `{f.text}` |" for f in findings().values()]
+    rows += [
+        "",
+        f"An array element is named `{finding_forms()['element']}`; a loop's records are joined by "
+        f"`{finding_forms()['chain-step']}`.",
     ]
     return "\n".join(rows) + "\n"

@@ -345,21 +345,42 @@ def cmd_show(args: argparse.Namespace) -> int:
 def cmd_validate(args: argparse.Namespace) -> int:
     import ob3d
 
-    from .validate import ERROR, validate
+    from .validate import ERROR, concerns, findings_of_lines, validate
 
     data = read_input(args.file)
     try:
-        findings = validate(_bundled(), data)
+        doc = ob3d.decode(data)
+        if args.codec == "reference":
+            found = [f.as_json() for f in validate(_bundled(), data)]
+        elif args.codec == "python":
+            found = [{k: getattr(f, k) for k in ("severity", "rule", "offset", "path", "message")}
+                     for f in ob3d.validate(doc)]  # fmt: skip
+        else:
+            from .codecs import PROGRAMS
+
+            done = subprocess.run([str(PROGRAMS[args.codec]), "validate", "-"], input=data, capture_output=True)
+            if done.returncode not in (EXIT_OK, EXIT_INVALID):
+                sys.stderr.write(done.stderr.decode("utf-8", "replace"))
+                return done.returncode
+            found = findings_of_lines(done.stdout.decode("utf-8"))
     except ob3d.Ob3dError as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
-    errors = sum(f.severity == ERROR for f in findings)
+    errors = sum(f["severity"] == ERROR for f in found)
     if args.json:
-        print(json.dumps({"errors": errors, "findings": [f.as_json() for f in findings]}, indent=1))
+        shown = [{**f, **concerns(doc, str(f["path"]))} for f in found]
+        print(json.dumps({"errors": errors, "findings": shown}, indent=1))
     else:
-        sys.stdout.write("".join(f"{f}\n" for f in findings))
-        print(f"{errors} error(s), {len(findings) - errors} warning(s)", file=sys.stderr)
+        sys.stdout.write("".join(line_of(f) + "\n" for f in found))
+        print(f"{errors} error(s), {len(found) - errors} warning(s)", file=sys.stderr)
     return EXIT_INVALID if errors else EXIT_OK
+
+
+def line_of(finding: dict[str, object]) -> str:
+    from .catalog import finding_forms
+    from .validate import fill
+
+    return fill(finding_forms()["line"], **{k: str(v) for k, v in finding.items()})
 
 
 _FORMATS = {".obj": "obj", ".ob3d": "ob3d", ".iff": "ob3d", ".gltf": "gltf", ".glb": "glb"}
@@ -669,6 +690,8 @@ def parser() -> argparse.ArgumentParser:
     val = sub.add_parser("validate", help="the meaning-level rules (R19, R21, R22, R23) a decodable file breaks")
     val.add_argument("file", help="an OB3D file, or - for standard input")
     val.add_argument("--json", action="store_true", help="the findings as JSON")
+    whose = "whose validator: the toolkit's reference (default, which reads the schema), or a codec's"
+    val.add_argument("--codec", choices=("reference", *CODEC_NAMES), default="reference", help=whose)
     val.set_defaults(func=cmd_validate)
 
     conv = sub.add_parser("convert", help="OBJ and glTF to and from OB3D (docs/convert.md)")

@@ -269,3 +269,37 @@ def validate(schema: Schema, data: bytes) -> list[Finding]:
 def lines(findings: list[Finding]) -> Iterator[str]:
     for f in findings:
         yield str(f)
+
+
+def findings_of_lines(text: str) -> list[dict[str, object]]:
+    """Findings read back from their lines (a codec program's ``validate`` output)."""
+    form = re.escape(finding_forms()["line"])
+    for name in ("severity", "rule", "offset", "path", "message"):
+        group = {"offset": r"\d+", "message": ".*", "path": r"\S+"}.get(name, ".+?")
+        form = form.replace(re.escape("{" + name + "}"), f"(?P<{name}>{group})")
+    out: list[dict[str, object]] = []
+    for line in text.splitlines():
+        m = re.fullmatch(form, line)
+        if m is None:
+            raise ValueError(f"not a finding line: {line!r}")
+        found: dict[str, object] = dict(m.groupdict())
+        found["offset"] = int(m["offset"])
+        out.append(found)
+    return out
+
+
+def concerns(doc: ob3d.Document, path: str) -> dict[str, object]:
+    """The chunk ID, record index and tag name a finding's path names (None where it names none)."""
+    parts = path.split("/")
+    chunk: Any = doc.chunks[int(parts[2])]
+    out: dict[str, object] = {"chunk": getattr(chunk, "ID", None), "record": None, "tag": None}
+    rest = parts[3:]
+    if rest[:1] == ["records"]:
+        out["record"] = int(rest[1])
+        chunk = chunk.records[int(rest[1])]
+        rest = rest[2:]
+    if len(rest) >= 2 and rest[1].isdigit():
+        tags = getattr(chunk, rest[0], None)
+        if isinstance(tags, list) and int(rest[1]) < len(tags):
+            out["tag"] = getattr(tags[int(rest[1])], "NAME", None)
+    return out
