@@ -376,3 +376,28 @@ def test_values_of_the_wrong_shape_are_located_lines_never_a_traceback() -> None
             gltf.read_gltf(source, json.dumps(doc).encode())
         except gltf.GltfError as exc:
             assert str(exc).startswith(f"bad-gltf at {source}: "), exc
+
+
+@needs_models
+def test_a_gltf_scene_goes_to_obj_in_world_space_with_its_clones_drawn(tmp_path: Path) -> None:
+    """CesiumMilkTruck -> OB3D -> OBJ: the OBJ's faces are the triangles glTF draws
+    (3,624, the cloned wheel included: R35), where it draws them (R33), as this test
+    computes them from the glTF itself."""
+    source = MODELS / "CesiumMilkTruck" / "CesiumMilkTruck.gltf"
+    _, want, _ = world_triangles(source)
+    mid, out = tmp_path / "truck.ob3d", tmp_path / "truck.obj"
+    for a, b in ((source, mid), (mid, out)):
+        done = subprocess.run(["ob3d", "convert", str(a), str(b)], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+    positions: list[list[float]] = []
+    faces: list[list[int]] = []
+    for line in out.read_text().splitlines():
+        word, *args = line.split() or [""]
+        if word == "v":
+            positions.append([float(x) for x in args])
+        elif word == "f":
+            faces.append([int(x) - 1 for x in args])
+    got = np.array([[positions[i] for i in f] for f in faces])
+    assert len(got) == len(want) == 3624
+    assert np.allclose(_sorted(got), _sorted(want), atol=1e-5 * max(1.0, float(np.abs(want).max())))
+    assert (tmp_path / "truck.mtl").read_text().count("newmtl ") == 4
