@@ -401,3 +401,14 @@ def test_a_gltf_scene_goes_to_obj_in_world_space_with_its_clones_drawn(tmp_path:
     assert len(got) == len(want) == 3624
     assert np.allclose(_sorted(got), _sorted(want), atol=1e-5 * max(1.0, float(np.abs(want).max())))
     assert (tmp_path / "truck.mtl").read_text().count("newmtl ") == 4
+
+
+def test_names_outside_latin1_are_kept_as_question_marks_and_reported(tmp_path: Path) -> None:
+    """OB3D text is ISO-8859-1 (R9): a glTF node named "車 wheel" is written "? wheel",
+    and the converter says so (regression: it was a traceback from the encoder)."""
+    src = _gltf(tmp_path, {"scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"name": "車 wheel"}]}, "named.gltf")
+    out = tmp_path / "named.ob3d"
+    done = subprocess.run(["ob3d", "convert", str(src), str(out)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.splitlines() == ["ob3d convert: dropped 1 characters outside ISO-8859-1 in names (written as ?)"]
+    assert sceneio.doc_to_scene(SCHEMA, ob3d.decode(out.read_bytes())).nodes[0].name == "? wheel"

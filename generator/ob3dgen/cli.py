@@ -407,7 +407,11 @@ def cmd_convert(args: argparse.Namespace) -> int:
     made_by = f"ob3d convert, from {Path(args.input).name}"
     mtl: tuple[Path, str] | None = None
     if kinds[1] == "ob3d":
-        written = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(_bundled(), mesh, args.float)))
+        try:
+            written = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(_bundled(), mesh, args.float)))
+        except ob3d.Ob3dError as exc:  # what OB3D cannot hold, such as a name of 70,000 bytes
+            print(f"ob3d convert: {exc}", file=sys.stderr)
+            return EXIT_INVALID
     elif kinds[1] in ("gltf", "glb"):
         try:
             written = gltf.write_gltf(mesh, kinds[1] == "glb", made_by)

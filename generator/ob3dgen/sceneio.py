@@ -15,7 +15,7 @@ import itertools
 import json
 import math
 import struct
-from collections import defaultdict
+from collections import Counter, defaultdict
 from typing import Any
 
 import ob3d
@@ -48,6 +48,7 @@ class Writer:
         encoding = {"double": "ieee-double", "single": "ieee-single"}[precision]
         self.coordinate_variant = next(v for v in position.type.variants if v.encoding == encoding)
         self.pref: dict[str, str] = {}  # the PREF lines the document needs
+        self.dropped: Counter[str] = Counter()
         if self.coordinate_variant != position.type.default:
             self.pref[position.type.pref] = self.coordinate_variant.name
 
@@ -66,6 +67,13 @@ class Writer:
 
     def value(self, f: Field, v: Any) -> Any:
         """A value as OB3D-JSON spells it for field ``f``."""
+        if isinstance(v, str):  # OB3D text is ISO-8859-1 (R9): what it cannot hold becomes "?"
+            kept = v.encode("latin-1", errors="replace").decode("latin-1")
+            if kept != v:
+                self.dropped["characters outside ISO-8859-1 in names (written as ?)"] += sum(
+                    1 for a, b in zip(v, kept, strict=True) if a != b
+                )
+            return kept
         if isinstance(f.type, FloatKind):
             variant = self.coordinate_variant if f.type == self.coordinates else f.type.default
             fmt = _PACK[variant.encoding]
@@ -206,8 +214,12 @@ def role_field(schema: Schema, role: Role) -> Field:
 
 
 def scene_to_json(schema: Schema, scene: Scene, precision: str = "double") -> str:
-    """The scene as an OB3D-JSON document (coordinates as IEEEDOUBLE, or ``single``)."""
-    return json.dumps(Writer(schema, precision).document(scene))
+    """The scene as an OB3D-JSON document (coordinates as IEEEDOUBLE, or ``single``);
+    what it had to change is added to the scene's dropped counts."""
+    writer = Writer(schema, precision)
+    text = json.dumps(writer.document(scene))
+    scene.dropped.update(writer.dropped)
+    return text
 
 
 # ---------------------------------------------------------------- reading
