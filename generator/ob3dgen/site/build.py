@@ -186,6 +186,8 @@ class Site:
         for m in catalog.messages():  # found by their words, as a user meets them
             text = m.filled(self.schema)
             items.append({"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"})
+        for f in catalog.findings().values():
+            items.append({"n": f.id, "v": f.rule, "d": f.text, "u": f"messages.html#finding-{f.id}", "k": "finding"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
 
     def example_rows(self) -> list[dict[str, Any]]:
@@ -223,7 +225,8 @@ class Site:
         page("errata.html", "errata.html.j2")
         page("values.html", "values.html.j2")
         filled = [(m, m.filled(s)) for m in catalog.messages()]
-        page("messages.html", "messages.html.j2", messages=filled, phrases=catalog.phrases())
+        page("messages.html", "messages.html.j2", messages=filled, phrases=catalog.phrases(),
+             findings=list(catalog.findings().values()), forms=catalog.finding_forms())  # fmt: skip
         shown = (self.example[0], self.example_json or "", self.example[2]) if self.example else None
         page("json.html", "json.html.j2", example=shown, rows=self.example_rows())
         for c in s.chunks:
