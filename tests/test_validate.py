@@ -15,7 +15,7 @@ import pytest
 from conftest import REPO
 from ob3d_conformance import spec_tables
 from ob3dgen.loader import load_schema
-from ob3dgen.targets import programs
+from ob3dgen.targets import BUILT, NAMES, programs
 from ob3dgen.validate import ERROR, WARNING, Finding
 from ob3dgen.validate import validate as reference
 
@@ -231,11 +231,11 @@ def test_cubic_spline_point_counts(splines: list, bases: list, bad: list) -> Non
         assert findings[0].message == "SPLN points has 6, but a cubic spline on basis 0 has 4 + n*3"
 
 
-@pytest.mark.parametrize("codec", ["reference", "python", "c", "rust"])
+@pytest.mark.parametrize("codec", ["reference", *NAMES])
 def test_the_command_line_gives_every_codecs_findings_and_what_they_concern(codec: str, tmp_path: Path) -> None:
     """`ob3d validate --codec X --json`: the same findings from every validator, each
     with the chunk ID, record index and tag name its path names."""
-    if codec in ("c", "rust") and codec not in PROGRAMS:
+    if codec in BUILT and codec not in PROGRAMS:
         pytest.skip(f"the {codec} codec is not built")
     data = encoded(hier(None, 2, 1), vert(3), prim([0, 1, 8]))
     path = tmp_path / "model.ob3d"
