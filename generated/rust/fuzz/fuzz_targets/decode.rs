@@ -2,7 +2,8 @@
 // Copied from generator/ob3dgen/targets/rust/runtime/fuzz_decode.rs.
 //! cargo-fuzz target: decode arbitrary bytes; when decoding succeeds, encode
 //! must succeed, decode back to the same document, and the canonical JSON
-//! must parse back to the same bytes.  Lenient decoding must not panic either.
+//! must parse back to the same bytes, and the validator must take it.  Lenient
+//! decoding must not panic either.
 //! Streaming decode must give the same OB3D-JSON text, or the same first error.
 #![no_main]
 
@@ -31,6 +32,9 @@ fuzz_target!(|data: &[u8]| {
         assert_eq!(doc, again);
         let parsed = ob3d::from_json(ob3d::to_json(&doc).as_bytes()).expect("its JSON parses");
         assert_eq!(ob3d::encode(&parsed).expect("and encodes"), bytes);
+        for finding in ob3d::validate(&doc) {
+            assert!(!finding.to_string().contains('\n'), "a finding is one line");
+        }
     }
     if let Ok(doc) = ob3d::decode(data, ob3d::Options { lenient: true }) {
         let _ = ob3d::encode(&doc);

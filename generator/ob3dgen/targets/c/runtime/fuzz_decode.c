@@ -1,5 +1,6 @@
 /* libFuzzer target: decode arbitrary bytes; when decoding succeeds, encode
- * must succeed and decoding the result must give the same OB3D-JSON.
+ * must succeed and decoding the result must give the same OB3D-JSON, and the
+ * validator must take the document.
  * Streaming decode must give the same OB3D-JSON text, or meet the same
  * first error.
  *
@@ -57,6 +58,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         ob3d_buf_free(&json2);
         if (ob3d_encode(again, &json2, &err) != 0) abort();
         if (json2.len != bytes.len || memcmp(json2.data, bytes.data, bytes.len) != 0) abort();
+        /* the validator takes any decoded document, and every finding has its line */
+        {
+            ob3d_findings findings;
+            ob3d_buf lines = {NULL, 0, 0, 0};
+            if (ob3d_validate(doc, &findings, &err) != 0) abort();
+            if (ob3d_findings_text(&findings, &lines) != 0) abort();
+            ob3d_buf_free(&lines);
+            ob3d_findings_free(&findings);
+        }
     } else if (err.category == OB3D_ERR_NONE) {
         abort();
     } else {
