@@ -1081,6 +1081,7 @@ tags:
     base: OB3D_TagBase
     offset: 0
     value: 0x00000000
+    source: "OB3D_Name 0 UWORD namelen; UBYTE name[namelen]; name of entity (not null terminated)"
     doc: "name of entity (not null terminated)"
     errata: [R15]
     fields:
@@ -1090,6 +1091,7 @@ tags:
     base: OB3D_TagBase
     offset: 1
     value: 0x00000001
+    source: "OB3D_Parent 1 ULONG parent; index to parent entity"
     doc: "index to parent entity"
     fields:
       - {name: parent, type: ULONG, ref: HIER, errata: [R22]}
@@ -1097,6 +1099,7 @@ tags:
     base: OB3D_TagBase
     offset: 2
     value: 0x00000002
+    source: "OB3D_Clone 2 ULONG clone; index to clone entity"
     doc: "index to clone entity"
     fields:
       - {name: clone, type: ULONG, ref: self, errata: [R29]}
@@ -1104,6 +1107,7 @@ tags:
     base: OB3D_TagBase
     offset: 3
     value: 0x00000003
+    source: "OB3D_RelSurf 3 ULONG relsurf; index to clone entity"
     doc: "index to the related surface (the source prints 'index to clone entity')"
     errata: [R20]
     fields:
@@ -1112,6 +1116,7 @@ tags:
     base: OB3D_TagBase
     offset: 4
     value: 0x00000004
+    source: "OB3D_TimeStamp 4 TIMEFLOAT timestamp; timestamp for tags that follow"
     doc: "timestamp for tags that follow"
     errata: [R21]
     keyframe_time: true
@@ -1121,6 +1126,7 @@ tags:
     base: OB3D_TagBase
     offset: 5
     value: 0x00000005
+    source: "OB3D_Cycle 5 TIMEFLOAT start, TIMEFLOAT length; start ad length of cycle"
     doc: "start and length of cycle"
     errata: [R21]
     fields:
@@ -1130,6 +1136,7 @@ tags:
     base: OB3D_TagBase
     offset: 6
     value: 0x00000006
+    source: "OB3D_Interpolation 6 ULONG status; interpolate parameters to next key-frame"
     doc: "interpolate parameters to next key-frame"
     errata: [R21]
     fields:
@@ -1138,6 +1145,7 @@ tags:
     base: OB3D_TagBase
     offset: 7
     value: 0x00000007
+    source: "OB3D_Texture 7 ULONG texture; index to entity's texture"
     doc: "index to entity's texture"
     fields:
       - {name: texture, type: ULONG, ref: TXTR, errata: [R22]}
@@ -1145,6 +1153,7 @@ tags:
     base: OB3D_TagBase
     offset: 8
     value: 0x00000008
+    source: "OB3D_Script 8 UWORD namelen; UBYTE name[namelen]; name of script"
     doc: "name of script"
     fields:
       - {name: namelen, type: UWORD}
@@ -1154,6 +1163,7 @@ tags:
     base: VERT_TagBase
     offset: 0
     value: 0x00010000
+    source: "VERT_Position 0 COORFLOAT position[3]; position of vertex at the indicated key-frame"
     doc: "position of vertex at the indicated key-frame"
     fields:
       - {name: position, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
@@ -1161,6 +1171,7 @@ tags:
     base: VERT_TagBase
     offset: 1
     value: 0x00010001
+    source: "VERT_Velocity 1 COORFLOAT velocity[3]; velocity of vertex at the indicated key-frame"
     doc: "velocity of vertex at the indicated key-frame"
     fields:
       - {name: velocity, type: COORFLOAT, count: 3}
@@ -1169,6 +1180,7 @@ tags:
     base: SPLN_TagBase
     offset: 0
     value: 0x00020000
+    source: "SPLN_Basis 0 UWORD basisnum; index to basis matrix for cubic spline"
     doc: "index to basis matrix for cubic spline"
     fields:
       - {name: basisnum, type: UWORD, enum: SBAS_BasisNumber, ref: SBAS.basisnum, errata: [R30]}
@@ -1176,6 +1188,7 @@ tags:
     base: SPLN_TagBase
     offset: 1
     value: 0x00020001
+    source: "SPLN_NURB_Order 1 UWORD order; order of NURB"
     doc: "order of NURB"
     fields:
       - {name: order, type: UWORD}
@@ -1183,6 +1196,7 @@ tags:
     base: SPLN_TagBase
     offset: 2
     value: 0x00020002
+    source: "SPLN_TrimSurf 2 ULONG trimsurf; index to surface that this spline trims"
     doc: "index to surface that this spline trims"
     fields:
       - {name: trimsurf, type: ULONG, ref: PRIM, errata: [R22]}
@@ -1190,6 +1204,7 @@ tags:
     base: SPLN_TagBase
     offset: 3
     value: 0x00020003
+    source: "SPLN_NURBKnots 3 UWORD num; FLOAT knots[num]; array of knot values for NURB"
     doc: "array of knot values for NURB"
     fields:
       - {name: num, type: UWORD}
@@ -1198,6 +1213,7 @@ tags:
     base: SPLN_TagBase
     offset: 4
     value: 0x00020004
+    source: "SPLN_NURBWeights 4 COORFLOAT weights[numpts]; array of weights for control points"
     doc: "array of weights for control points"
     errata: [R18]
     fields:
@@ -1207,6 +1223,7 @@ tags:
     base: PRIM_PolyTagBase
     offset: 0
     value: 0x00030000
+    source: "PRIM_Points 0 ULONG numpts; ULONG points[numpts]; array of control point indices (for NURB and bicubic surfaces, numpts = upts*vpts where there are vpts rows of upts indices)"
     doc: >-
       array of control point indices (for NURB and bicubic surfaces,
       numpts = upts*vpts where there are vpts rows of upts indices)
@@ -1218,6 +1235,7 @@ tags:
     base: PRIM_PolyTagBase
     offset: 1
     value: 0x00030001
+    source: "PRIM_PolySmoothing 1 UWORD smoothing; The smoothing variable describes the type of normal smoothing to use when rendering polygons. The following values are valid:"
     doc: "The smoothing variable describes the type of normal smoothing to use when rendering polygons."
     fields:
       - {name: smoothing, type: UWORD, enum: PRIM_PolySmoothing}
@@ -1226,6 +1244,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 0
     value: 0x00031000
+    source: "PRIM_SurfBasis 5 UWORD ubasis, vbasis; basis index for u and v direction"
     doc: "basis index for u and v direction"
     errata: [R16]
     fields:
@@ -1235,6 +1254,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 1
     value: 0x00031001
+    source: "PRIM_NURBOrder 1 UWORD uorder, vorder; order of NURB for both u and v directions"
     doc: "order of NURB for both u and v directions"
     fields:
       - {name: uorder, type: UWORD}
@@ -1243,6 +1263,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 2
     value: 0x00031002
+    source: "PRIM_Contours 2 UWORD ucon, vcon; contours for both u and v direction"
     doc: "contours for both u and v direction"
     fields:
       - {name: ucon, type: UWORD}
@@ -1251,6 +1272,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 3
     value: 0x00031003
+    source: "PRIM_NURBKnots 3 UWORD unum, vnum; FLOAT uknots[unum]; FLOAT vknots[vnum]; NURB knots for both u and v direction"
     doc: "NURB knots for both u and v direction"
     fields:
       - {name: unum, type: UWORD}
@@ -1261,6 +1283,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 4
     value: 0x00031004
+    source: "PRIM_NURBWeights 4 COORFLOAT weights [numupts*numvpts]; array of weights for control points"
     doc: "array of weights for control points (the source sizes it numupts*numvpts)"
     errata: [R18, R26]
     fields:
@@ -1269,6 +1292,7 @@ tags:
     base: PRIM_SurfTagBase
     offset: 5
     value: 0x00031005
+    source: "PRIM_TextureSpace 5 FLOAT umin, vmin, umax, vmax; Mapping limits in texture space"
     doc: "Mapping limits in texture space"
     fields:
       - {name: umin, type: FLOAT}
@@ -1280,18 +1304,21 @@ tags:
     base: PRIM_PrimTagBase
     offset: 0
     value: 0x00032000
+    source: "PRIM_RectangularSolid 0 orientation/size/position determined by parent hierarchy"
     doc: "rectangular solid; orientation/size/position determined by parent hierarchy"
     fields: []
   PRIM_Ellipsoid:
     base: PRIM_PrimTagBase
     offset: 1
     value: 0x00032001
+    source: "PRIM_Ellipsoid 1 orientation/size/position determined by parent hierarchy"
     doc: "ellipsoid; orientation/size/position determined by parent hierarchy"
     fields: []
   PRIM_Prism:
     base: PRIM_PrimTagBase
     offset: 2
     value: 0x00032002
+    source: "PRIM_Prism 2 ULONG hierindex; extrusion of any contour by a specified length index to hierarchy containing the contour and parent hierarchy determines the size"
     doc: >-
       extrusion of any contour by a specified length: index to hierarchy
       containing the contour and parent hierarchy determines the size
@@ -1301,6 +1328,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 3
     value: 0x00032003
+    source: "PRIM_SurfaceRevolution 3 UWORD axis; 0 - X, 1 - Y, 2 - Z FLOAT anglerev; a contour spun around a specific axis"
     doc: "a contour spun around a specific axis"
     fields:
       - {name: axis, type: UWORD, enum: PRIM_RevolutionAxis, doc: "0 - X, 1 - Y, 2 - Z"}
@@ -1309,6 +1337,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 4
     value: 0x00032004
+    source: "PRIM_SemiInfiniteSpace 4 COORFLOAT vec1[3], vec2[3]; a plane whose normal (right hand rule) defines the direction in which the space extends"
     doc: "a plane whose normal (right hand rule) defines the direction in which the space extends"
     fields:
       - {name: vec1, type: COORFLOAT, count: 3}
@@ -1317,6 +1346,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 5
     value: 0x00032005
+    source: "PRIM_RiSphere 5 COORFLOAT radius; COORFLOAT zmin, zmax; FLOAT thetamax; sphere primitive ala RenderMan"
     doc: "sphere primitive ala RenderMan"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1327,6 +1357,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 6
     value: 0x00032006
+    source: "PRIM_RiCone 6 COORFLOAT radius; COORFLOAT height; FLOAT thetamax; cone primitive ala RenderMan"
     doc: "cone primitive ala RenderMan"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1336,6 +1367,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 7
     value: 0x00032007
+    source: "PRIM_RiDisk 7 COORFLOAT radius; COORFLOAT height; FLOAT thetamax; disk primitive ala RenderMan"
     doc: "disk primitive ala RenderMan"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1345,6 +1377,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 8
     value: 0x00032008
+    source: "PRIM_RiCylinder 8 COORFLOAT radius; COORFLOAT zmin, zmax; FLOAT thetamax; cylinder primitive ala RenderMan"
     doc: "cylinder primitive ala RenderMan"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1355,6 +1388,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 9
     value: 0x00032009
+    source: "PRIM_Hyperboloid 9 COORFLOAT point1[3], point2[3]; FLOAT thetamax; hyperboloid primitive ala RenderMan"
     doc: "hyperboloid primitive ala RenderMan"
     fields:
       - {name: point1, type: COORFLOAT, count: 3}
@@ -1364,6 +1398,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 10
     value: 0x0003200A
+    source: "PRIM_RiParaboloid 10 COORFLOAT radiusmax; COORFLOAT zmin, zmax; FLOAT thetamax; cylinder primitive ala RenderMan"
     doc: "paraboloid primitive ala RenderMan (the source prints 'cylinder primitive')"
     errata: [R20]
     fields:
@@ -1375,6 +1410,7 @@ tags:
     base: PRIM_PrimTagBase
     offset: 11
     value: 0x0003200B
+    source: "PRIM_RiTorus 11 COORFLOAT majorrad, minorrad; COORFLOAT phimin, phimax; FLOAT thetamax; cylinder primitive ala RenderMan"
     doc: "torus primitive ala RenderMan (the source prints 'cylinder primitive')"
     errata: [R20]
     fields:
@@ -1388,6 +1424,7 @@ tags:
     base: HIER_TagBase
     offset: 0
     value: 0x00040000
+    source: "HIER_Type 0 ULONG type; type of hierarchy"
     doc: "type of hierarchy"
     fields:
       - {name: type, type: ULONG, enum: HIER_Type}
@@ -1395,6 +1432,7 @@ tags:
     base: HIER_TagBase
     offset: 1
     value: 0x00040001
+    source: "HIER_CustomTypeName 1 UWORD namelen; UBYTE name[namelen]; name of custom hierarchy type (not null terminated)"
     doc: "name of custom hierarchy type (not null terminated)"
     fields:
       - {name: namelen, type: UWORD}
@@ -1403,6 +1441,7 @@ tags:
     base: HIER_TagBase
     offset: 2
     value: 0x00040002
+    source: "HIER_HierStatus 2 ULONG status; status of hierarchy"
     doc: "status of hierarchy"
     fields:
       - {name: status, type: ULONG, flags: HIER_HierStatus}
@@ -1410,6 +1449,7 @@ tags:
     base: HIER_TagBase
     offset: 3
     value: 0x00040003
+    source: "HIER_BoundingBox 3 FLOAT low[3], high[3]; bounding box of hierarchy"
     doc: "bounding box of hierarchy"
     fields:
       - {name: low, type: FLOAT, count: 3}
@@ -1418,6 +1458,7 @@ tags:
     base: HIER_TagBase
     offset: 4
     value: 0x00040004
+    source: "HIER_LampType 4 UWORD lamptype; lamp type/behaviour"
     doc: "lamp type/behaviour"
     fields:
       - {name: lamptype, type: UWORD, enum: HIER_LampType}
@@ -1425,6 +1466,7 @@ tags:
     base: HIER_TagBase
     offset: 5
     value: 0x00040005
+    source: "HIER_Size 5 COORFLOAT size[3]; size of axes"
     doc: "size of axes"
     fields:
       - {name: size, type: COORFLOAT, count: 3}
@@ -1432,6 +1474,7 @@ tags:
     base: HIER_TagBase
     offset: 6
     value: 0x00040006
+    source: "HIER_Shear 6 COORFLOAT shear[6]; size of shear components"
     doc: >-
       size of shear components: 0 - X-axis Y-component, 1 - X-axis
       Z-component, 2 - Y-axis X-component, 3 - Y-axis Z-component, 4 -
@@ -1442,6 +1485,7 @@ tags:
     base: HIER_TagBase
     offset: 7
     value: 0x00040007
+    source: "HIER_LocalOrigin 7 COORFLOAT locorig[3]; position wrt. parent's space"
     doc: "position wrt. parent's space"
     fields:
       - {name: locorig, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
@@ -1449,6 +1493,7 @@ tags:
     base: HIER_TagBase
     offset: 8
     value: 0x00040008
+    source: "HIER_Velocity 8 COORFLOAT velocity[3]; velocity wrt. parent's space"
     doc: "velocity wrt. parent's space"
     fields:
       - {name: velocity, type: COORFLOAT, count: 3}
@@ -1456,6 +1501,7 @@ tags:
     base: HIER_TagBase
     offset: 9
     value: 0x00040009
+    source: "HIER_Axes 9 COORFLOAT axes[3][3]; normalized axes row 0 - X axis row 1 - Y axis row 2 - Z axis"
     doc: "normalized axes: row 0 - X axis, row 1 - Y axis, row 2 - Z axis"
     fields:
       - {name: axes, type: COORFLOAT, count: 9, shape: [3, 3]}
@@ -1463,6 +1509,7 @@ tags:
     base: HIER_TagBase
     offset: 10
     value: 0x0004000A
+    source: "HIER_YPRAngles 10 FLOAT yprang[3]; angles for yaw, pitch and roll"
     doc: "angles for yaw, pitch and roll"
     fields:
       - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
@@ -1470,6 +1517,7 @@ tags:
     base: HIER_TagBase
     offset: 11
     value: 0x0004000B
+    source: "HIER_XYZAngles 11 FLOAT xyzang[3]; angles for X, Y and Z-axis rotations in this order"
     doc: "angles for X, Y and Z-axis rotations in this order"
     fields:
       - {name: xyzang, type: FLOAT, unit: ANGLEUNITS, count: 3}
@@ -1477,6 +1525,7 @@ tags:
     base: HIER_TagBase
     offset: 12
     value: 0x0004000C
+    source: "HIER_Translate 12 COORFLOAT trans[3]; translate last local origin using this vector"
     doc: "translate last local origin using this vector"
     fields:
       - {name: trans, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
@@ -1484,6 +1533,7 @@ tags:
     base: HIER_TagBase
     offset: 13
     value: 0x0004000D
+    source: "HIER_RelYPRAngles 13 FLOAT yprang[3]; relative angles for yaw, pitch and roll from last key-frame"
     doc: "relative angles for yaw, pitch and roll from last key-frame"
     fields:
       - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
@@ -1491,6 +1541,7 @@ tags:
     base: HIER_TagBase
     offset: 14
     value: 0x0004000E
+    source: "HIER_RelXYZAngles 14 FLOAT xyzang[3]; relative angles for X, Y and Z-axis rotations in this order from last key-frame"
     doc: "relative angles for X, Y and Z-axis rotations in this order from last key-frame"
     fields:
       - {name: xyzang, type: FLOAT, unit: ANGLEUNITS, count: 3}
@@ -1499,6 +1550,7 @@ tags:
     base: OBSV_TagBase
     offset: 0
     value: 0x00050000
+    source: "OBSV_ObserverHierarchy 0 ULONG index; index to observer hierarchy"
     doc: "index to observer hierarchy"
     fields:
       - {name: index, type: ULONG, ref: HIER, errata: [R22]}
@@ -1506,6 +1558,7 @@ tags:
     base: OBSV_TagBase
     offset: 1
     value: 0x00050001
+    source: "OBSV_TargetHierarchy 1 ULONG index; index to target hierarchy"
     doc: "index to target hierarchy"
     fields:
       - {name: index, type: ULONG, ref: HIER, errata: [R22]}
@@ -1513,6 +1566,7 @@ tags:
     base: OBSV_TagBase
     offset: 2
     value: 0x00050002
+    source: "OBSV_Observer 2 COORFLOAT Observer[3]; location of observer/camera"
     doc: "location of observer/camera"
     fields:
       - {name: Observer, type: COORFLOAT, count: 3}
@@ -1520,6 +1574,7 @@ tags:
     base: OBSV_TagBase
     offset: 3
     value: 0x00050003
+    source: "OBSV_Target 3 COORFLOAT Target[3]; location of target"
     doc: "location of target"
     fields:
       - {name: Target, type: COORFLOAT, count: 3}
@@ -1527,6 +1582,7 @@ tags:
     base: OBSV_TagBase
     offset: 4
     value: 0x00050004
+    source: "OBSV_Distance 4 COORFLOAT Distance[3]; distance to focal plane"
     doc: "distance to focal plane"
     fields:
       - {name: Distance, type: COORFLOAT, unit: DISTANCEUNITS, count: 3}
@@ -1534,6 +1590,7 @@ tags:
     base: OBSV_TagBase
     offset: 5
     value: 0x00050005
+    source: "OBSV_Orientation 5 FLOAT yprang[3]; angles for yaw, pitch and roll of camera"
     doc: "angles for yaw, pitch and roll of camera"
     fields:
       - {name: yprang, type: FLOAT, unit: ANGLEUNITS, count: 3}
@@ -1541,6 +1598,7 @@ tags:
     base: OBSV_TagBase
     offset: 6
     value: 0x00050006
+    source: "OBSV_Tilt 6 FLOAT tilt; tilt angle of camera"
     doc: "tilt angle of camera"
     fields:
       - {name: tilt, type: FLOAT, unit: ANGLEUNITS}
@@ -1548,6 +1606,7 @@ tags:
     base: OBSV_TagBase
     offset: 7
     value: 0x00050007
+    source: "OBSV_FieldofView 7 FLOAT separation; separation (for stereo)"
     doc: "field of view, in ANGLEUNITS (the source repeats OBSV_Separation's 'FLOAT separation; separation (for stereo)')"
     errata: [R20]
     fields:
@@ -1556,6 +1615,7 @@ tags:
     base: OBSV_TagBase
     offset: 8
     value: 0x00050008
+    source: "OBSV_RecordingMedium 8 FLOAT recwidth, recheight; width/height of recording medium ie. 35mm film, CCD, etc."
     doc: "width/height of recording medium ie. 35mm film, CCD, etc."
     fields:
       - {name: recwidth, type: FLOAT}
@@ -1564,6 +1624,7 @@ tags:
     base: OBSV_TagBase
     offset: 9
     value: 0x00050009
+    source: "OBSV_FocalLength 9 FLOAT FocalLength; focal length of lens : mm"
     doc: "focal length of lens : mm"
     fields:
       - {name: FocalLength, type: FLOAT}
@@ -1571,6 +1632,7 @@ tags:
     base: OBSV_TagBase
     offset: 10
     value: 0x0005000A
+    source: "OBSV_Aperture 10 FLOAT aperture; size of aperture in mm"
     doc: "size of aperture in mm"
     fields:
       - {name: aperture, type: FLOAT}
@@ -1578,6 +1640,7 @@ tags:
     base: OBSV_TagBase
     offset: 11
     value: 0x0005000B
+    source: "OBSV_StopNumber 11 FLOAT stopnum; stop number"
     doc: "stop number"
     fields:
       - {name: stopnum, type: FLOAT}
@@ -1585,6 +1648,7 @@ tags:
     base: OBSV_TagBase
     offset: 12
     value: 0x0005000C
+    source: "OBSV_ShutterSpeed 12 FLOAT shutspeed; shutter speed"
     doc: "shutter speed"
     fields:
       - {name: shutspeed, type: FLOAT}
@@ -1592,6 +1656,7 @@ tags:
     base: OBSV_TagBase
     offset: 13
     value: 0x0005000D
+    source: "OBSV_Separation 13 FLOAT separation; view separation (for stereoscopic views)"
     doc: "view separation (for stereoscopic views)"
     fields:
       - {name: separation, type: FLOAT}
@@ -1600,6 +1665,7 @@ tags:
     base: DISP_TagBase
     offset: 0
     value: 0x00060000
+    source: "DISP_WindowParms 0 WORD left, top, width, height; parameters of windows in virtual screen coordinates"
     doc: "parameters of windows in virtual screen coordinates"
     fields:
       - {name: left, type: WORD}
@@ -1610,6 +1676,7 @@ tags:
     base: DISP_TagBase
     offset: 1
     value: 0x00060001
+    source: "DISP_ViewStatus 1 ULONG viewstatus; status of display"
     doc: "status of display"
     fields:
       - {name: viewstatus, type: ULONG, flags: DISP_ViewStatus}
@@ -1617,6 +1684,7 @@ tags:
     base: DISP_TagBase
     offset: 2
     value: 0x00060002
+    source: "DISP_FrameRate 2 FLOAT framerate; framerate in display"
     doc: "framerate in display"
     fields:
       - {name: framerate, type: FLOAT}
@@ -1625,6 +1693,7 @@ tags:
     base: BACK_TagBase
     offset: 0
     value: 0x00070000
+    source: "BACK_GroundTexture 0 ULONG texindex; index to ground texture"
     doc: "index to ground texture"
     fields:
       - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
@@ -1632,6 +1701,7 @@ tags:
     base: BACK_TagBase
     offset: 1
     value: 0x00070001
+    source: "BACK_SkyTexture 1 ULONG texindex; index to sky texture"
     doc: "index to sky texture"
     fields:
       - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
@@ -1639,6 +1709,7 @@ tags:
     base: BACK_TagBase
     offset: 2
     value: 0x00070002
+    source: "BACK_EnviroTexture 2 ULONG texindex; index to environment texture ->Light Characteristics<-"
     doc: "index to environment texture"
     fields:
       - {name: texindex, type: ULONG, ref: TXTR, errata: [R22]}
@@ -1647,6 +1718,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 0
     value: 0x00080000
+    source: "ATTR_ColourSize 0 UWORD cols; number of colour components for attribute"
     doc: "number of colour components for attribute"
     errata: [R18, R26]
     fields:
@@ -1655,6 +1727,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 1
     value: 0x00080001
+    source: "ATTR_Diffuse 1 ATTFLOAT diffuse[cols]; diffuse colour components"
     doc: "diffuse colour components"
     fields:
       - {name: diffuse, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1662,6 +1735,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 2
     value: 0x00080002
+    source: "ATTR_Reflect 2 ATTFLOAT reflect[cols]; reflected colour components"
     doc: "reflected colour components"
     fields:
       - {name: reflect, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1669,6 +1743,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 3
     value: 0x00080003
+    source: "ATTR_Transmit 3 ATTFLOAT transmit[cols]; transmitted colour components"
     doc: "transmitted colour components"
     fields:
       - {name: transmit, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1676,6 +1751,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 4
     value: 0x00080004
+    source: "ATTR_Ambient 4 ATTFLOAT ambient [cols]; ambient colour components"
     doc: "ambient colour components"
     fields:
       - {name: ambient, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1683,6 +1759,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 5
     value: 0x00080005
+    source: "ATTR_Illumin 5 ATTFLOAT illumin [cols]; illuminated colour components"
     doc: "illuminated colour components"
     fields:
       - {name: illumin, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1690,6 +1767,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 6
     value: 0x00080006
+    source: "ATTR_Opacity 6 ATTFLOAT opacity; illuminated colour components"
     doc: "opacity (the source repeats 'illuminated colour components')"
     fields:
       - {name: opacity, type: ATTFLOAT}
@@ -1697,6 +1775,7 @@ tags:
     base: ATTR_LightTagBase
     offset: 7
     value: 0x00080007
+    source: "ATTR_IndexRefract 7 FLOAT indexref[cols]; indices or refraction for each colour components 7-14 reserved for future light characteristics ->Highlight Parameters<-"
     doc: "indices of refraction for each colour components"
     fields:
       - {name: indexref, type: FLOAT, count: ctx.cols, errata: [R18]}
@@ -1705,6 +1784,7 @@ tags:
     base: ATTR_HighlightTagBase
     offset: 0
     value: 0x00081000
+    source: "ATTR_SpecHighLight 0 ATTFLOAT specularpercent, roughness; parameters for specular highlights"
     doc: "parameters for specular highlights"
     fields:
       - {name: specularpercent, type: ATTFLOAT}
@@ -1713,6 +1793,7 @@ tags:
     base: ATTR_HighlightTagBase
     offset: 1
     value: 0x00081001
+    source: "ATTR_PhongHighLight 1 ATTFLOAT phongpercent, phongsize; parameters for Phong highlights"
     doc: "parameters for Phong highlights"
     fields:
       - {name: phongpercent, type: ATTFLOAT}
@@ -1721,6 +1802,7 @@ tags:
     base: ATTR_HighlightTagBase
     offset: 2
     value: 0x00081002
+    source: "ATTR_HighlightColour 2 ATTFLOAT highlight[cols]; highlight colour components 18-19 reserved for future highlight types ->Lamp Attributes<-"
     doc: "highlight colour components"
     fields:
       - {name: highlight, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
@@ -1729,6 +1811,7 @@ tags:
     base: ATTR_LampTagBase
     offset: 0
     value: 0x00082000
+    source: "ATTR_LightIntensity 0 ATTFLOAT intensity; intensity of light source"
     doc: "intensity of light source"
     fields:
       - {name: intensity, type: ATTFLOAT}
@@ -1736,6 +1819,7 @@ tags:
     base: ATTR_LampTagBase
     offset: 1
     value: 0x00082001
+    source: "ATTR_LightDirection 1 COORFLOAT dir[3]; direction of light source"
     doc: "direction of light source"
     fields:
       - {name: dir, type: COORFLOAT, count: 3}
@@ -1743,6 +1827,7 @@ tags:
     base: ATTR_LampTagBase
     offset: 2
     value: 0x00082002
+    source: "ATTR_ConeLight 2 FLOAT coneangle, conedeltaangle, beamdistrib; parameters for conic light source"
     doc: "parameters for conic light source"
     fields:
       - {name: coneangle, type: FLOAT, unit: ANGLEUNITS}
@@ -1752,6 +1837,7 @@ tags:
     base: ATTR_LampTagBase
     offset: 3
     value: 0x00082003
+    source: "ATTR_AreaLight 3 UWORD width, height; sample grid size for area light source 24-30 reserved for future lamp characteristics ->Environmental Attributes<-"
     doc: "sample grid size for area light source"
     fields:
       - {name: width, type: UWORD}
@@ -1761,6 +1847,7 @@ tags:
     base: ATTR_EnviroTagBase
     offset: 31
     value: 0x0008301F
+    source: "ATTR_Fog 31 ATTFLOAT col[cols]; fog parameters FLOAT mindist; distance to start fog and fog colours"
     doc: "fog parameters: fog colours and distance to start fog"
     errata: [R15]
     fields:
@@ -1770,6 +1857,7 @@ tags:
     base: ATTR_EnviroTagBase
     offset: 32
     value: 0x00083020
+    source: "ATTR_DepthCue 32 ATTFLOAT col[cols]; depth cue parameters FLOAT mindist; FLOAT maxdist; min. and max. distance over which depth cueing will occur"
     doc: "depth cue parameters: min. and max. distance over which depth cueing will occur"
     errata: [R15]
     fields:
@@ -1780,6 +1868,7 @@ tags:
     base: ATTR_EnviroTagBase
     offset: 33
     value: 0x00083021
+    source: "ATTR_EnvironIllumin 33 ATTFLOAT illum[cols]; ambient illumination color components"
     doc: "ambient illumination color components"
     errata: [R15]
     fields:
@@ -1788,6 +1877,7 @@ tags:
     base: ATTR_EnviroTagBase
     offset: 34
     value: 0x00083022
+    source: "ATTR_EnvIndexRefract 34 FLOAT index; index of refraction of the environment 35-50 reserved for future environment attributes"
     doc: "index of refraction of the environment"
     errata: [R15]
     fields:
@@ -1797,6 +1887,7 @@ tags:
     base: TXTR_TagBase
     offset: 0
     value: 0x00090000
+    source: "TXTR_Default 0 ULONG attindex; index to default attribute serve as a base attribute to provide defaults to values not modified by additional texture tags"
     doc: >-
       index to default attribute: serves as a base attribute to provide
       defaults to values not modified by additional texture tags
@@ -1807,6 +1898,7 @@ tags:
     base: TXTR_TagBase
     offset: 1
     value: 0x00090001
+    source: "TXTR_RenderType 1 ULONG rendertype; tags following this one will define textures for the specified type of rendering"
     doc: "tags following this one will define textures for the specified type of rendering"
     fields:
       - {name: rendertype, type: ULONG, flags: TXTR_RenderType}
@@ -1814,6 +1906,7 @@ tags:
     base: TXTR_TagBase
     offset: 2
     value: 0x00090002
+    source: "TXTR_Space 2 UWORD size; the size of texture space"
     doc: "the size of texture space"
     errata: [R18, R26]
     fields:
@@ -1822,6 +1915,7 @@ tags:
     base: TXTR_TagBase
     offset: 3
     value: 0x00090003
+    source: "TXTR_BoundingBox 3 COORFLOAT low[size], high[size]; bounding box of n-dimensional texture space"
     doc: "bounding box of n-dimensional texture space"
     fields:
       - {name: low, type: COORFLOAT, count: ctx.size, errata: [R18]}
@@ -1830,6 +1924,7 @@ tags:
     base: TXTR_TagBase
     offset: 4
     value: 0x00090004
+    source: "TXTR_Center 4 COORFLOAT cen[size]; limits of n-dimensional texture space"
     doc: "limits of n-dimensional texture space"
     fields:
       - {name: cen, type: COORFLOAT, count: ctx.size, errata: [R18]}
@@ -1837,6 +1932,7 @@ tags:
     base: TXTR_TagBase
     offset: 5
     value: 0x00090005
+    source: "TXTR_BitMap 5 UWORD namelen; UBYTE name[namelen]; (not null terminated) UWORD channel; bitmap texture"
     doc: "bitmap texture"
     fields:
       - {name: namelen, type: UWORD}
@@ -1847,6 +1943,7 @@ tags:
     base: TXTR_AttribTagBase
     offset: 0
     value: 0x00091000
+    source: "TXTR_Checker 0 COORFLOAT scale[size]; ULONG att[2]; checker texture"
     doc: "checker texture"
     fields:
       - {name: scale, type: COORFLOAT, count: ctx.size, errata: [R18]}
@@ -1855,6 +1952,7 @@ tags:
     base: TXTR_AttribTagBase
     offset: 1
     value: 0x00091001
+    source: "TXTR_Gradient 1 ULONG att[size*2]; gradient texture"
     doc: "gradient texture"
     fields:
       - {name: att, type: ULONG, count: "ctx.size * 2", ref: ATTR, errata: [R18, R22]}
@@ -1862,6 +1960,7 @@ tags:
     base: TXTR_AttribTagBase
     offset: 2
     value: 0x00091002
+    source: "TXTR_Brick 2 COORFLOAT mortscale; thickness of mortar COORFLOAT scale[size]; size of brick ULONG attindex[2]; brick texture"
     doc: "brick texture"
     fields:
       - {name: mortscale, type: COORFLOAT, doc: "thickness of mortar"}
@@ -1871,6 +1970,7 @@ tags:
     base: TXTR_AttribTagBase
     offset: 3
     value: 0x00091003
+    source: "TXTR_Wood 3 float ringscale; ULONG lightcolour, indices to attributes for light-coloured wood, darkcolour; dark-coloured wood and base attributes"
     doc: "wood texture: indices to attributes for light-coloured wood, dark-coloured wood and base attributes"
     fields:
       - {name: ringscale, type: FLOAT, doc: "the source types it lower-case `float`", errata: [R5]}
@@ -1881,6 +1981,7 @@ tags:
     base: TXTR_NormalTagBase
     offset: 0
     value: 0x00092000
+    source: "TXTR_Wave 0 BOOL displacement; FLOAT phase,amplitude, wavelength,damping; wave normal mapping"
     doc: "wave normal mapping"
     fields:
       - {name: displacement, type: BOOL, errata: [R5]}
@@ -1892,6 +1993,7 @@ tags:
     base: TXTR_NormalTagBase
     offset: 1
     value: 0x00092001
+    source: "TXTR_BumpMap 1 FLOAT minheight, maxheight; bump map texture (requires TXTR_BitMap tag to precede it)"
     doc: "bump map texture (requires TXTR_BitMap tag to precede it)"
     requires_before: TXTR_BitMap
     errata: [R23]

@@ -208,3 +208,20 @@ def test_independent_mistakes_are_all_reported_in_one_run_with_the_near_name(tmp
         "state variable ctx.colz is not declared under /state (did you mean 'ctx.cols'?)",
         "tag 'X_Color' is not defined under /tags (did you mean 'X_Colour'?)",
     ]
+
+
+def test_every_tag_carries_its_declaration_line_as_the_source_prints_it(schema: Schema) -> None:
+    """Each tag's `source` starts with its name and its offset from its base (R15;
+    the one the source misprints is amended by R16), and, where the source text is
+    beside the checkout, is a run of its words."""
+    for t in schema.tags:
+        assert t.source is not None and t.source.split()[0] == t.name, t.name
+        assert t.source.split()[1] == str(t.offset) or "R16" in t.errata, t.name
+    spec = SHARED / "spec" / "ob3d-rev1.txt"
+    if not spec.exists():
+        pytest.skip("../shared/spec is not beside the checkout")
+    words = " ".join(spec.read_text(encoding="utf-8").split())
+    for t in schema.tags:
+        assert t.source is not None and " ".join(t.source.split()) in words, t.name
+    # R16: PRIM_SurfBasis is printed at offset 5, and the page can show it
+    assert schema.tag("PRIM_SurfBasis").source.startswith("PRIM_SurfBasis 5 ")  # type: ignore[union-attr]

@@ -38,10 +38,16 @@ EDITS = {
         [("    offset: 31\n    value: 0x0008301F", "    offset: 30\n    value: 0x0008301E")],
         [("breaking", "/tags/ATTR_Fog/value", "tag value changed")],
     ),
+    "source text of a tag": (
+        [('    source: "ATTR_Opacity 6 ATTFLOAT opacity; illuminated colour components"',
+          '    source: "ATTR_Opacity 6 ATTFLOAT opacity; opacity"')],
+        [("compatible", "/tags/ATTR_Opacity/source", "source text changed")],
+    ),
     "removed tag": (
         [
             (
                 "  OBSV_Separation:\n    base: OBSV_TagBase\n    offset: 13\n    value: 0x0005000D\n"
+                '    source: "OBSV_Separation 13 FLOAT separation; view separation (for stereoscopic views)"\n'
                 '    doc: "view separation (for stereoscopic views)"\n    fields:\n      - {name: separation, type: FLOAT}\n',
                 "",
             ),

@@ -180,6 +180,8 @@ def _tags(old: Schema, new: Schema, out: list[Change]) -> None:
         _fields(f"{p}/fields", a.fields, b.fields, out)
         if a.doc != b.doc:
             out.append(Change(COMPATIBLE, p, "doc changed"))
+        if a.source != b.source:
+            out.append(Change(COMPATIBLE, f"{p}/source", "source text changed"))
         if a.extension != b.extension:
             out.append(Change(MEANING, p, "extension changed", str(a.extension), str(b.extension)))
         if a.requires_before != b.requires_before:

@@ -524,6 +524,7 @@ class _Builder:
                 errata=tuple(t.get("errata", ())),
                 requires_before=t.get("requires_before"),
                 keyframe_time=bool(t.get("keyframe_time")),
+                source=t.get("source"),
                 extension=ext.name if ext else None,
             )
         for name, c in self.raw["chunks"].items():

@@ -305,6 +305,7 @@ class Tag:
     keyframe_time: bool = False
     chunks: tuple[str, ...] = ()  # chunks whose lists allow it (R19)
     extension: str | None = None
+    source: str | None = None  # the source's declaration line, verbatim
 
     @property
     def model_fields(self) -> tuple[Field, ...]:

@@ -9,13 +9,16 @@ OB3D-JSON with a decoded example.  Same schema, same bytes.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
+import re
 import struct
 from pathlib import Path
 from typing import Any
 
 import jinja2
+import markupsafe
 
 from .. import __version__, catalog
 from ..model import Field, FloatKind, IntType, Schema, TagsType
@@ -56,6 +59,21 @@ def worked_examples(schema: Schema) -> list[dict[str, str]]:
     return out
 
 
+_CODE = re.compile(r"`([^`]+)`")
+_STRONG = re.compile(r"\*\*([^*]+)\*\*")
+
+
+def markdown_inline(text: str) -> markupsafe.Markup:
+    """The schema's prose as HTML: its Markdown code spans and bold, the rest escaped.
+
+    >>> print(markdown_inline("`ctx.cols` is **3** <by default>"))
+    <code>ctx.cols</code> is <strong>3</strong> &lt;by default&gt;
+    """
+    html = str(markupsafe.escape(text))
+    html = _CODE.sub(lambda m: f"<code>{m.group(1)}</code>", html)
+    return markupsafe.Markup(_STRONG.sub(lambda m: f"<strong>{m.group(1)}</strong>", html))
+
+
 class Site:
     def __init__(
         self, schema: Schema, example: tuple[str, bytes, str] | None = None, example_json: str | None = None
@@ -72,8 +90,18 @@ class Site:
             lstrip_blocks=True,
         )
         self.env.globals.update(site=self, schema=schema, version=__version__)
+        self.env.filters["md"] = markdown_inline
 
     # -- helpers used by the templates -------------------------------------
+    def amending(self, item: Any) -> list[str]:
+        """Every erratum that amends a tag or chunk: its own, its fields', its rules', in erratum order."""
+        ids = set(item.errata)
+        for f in getattr(item, "fields", ()) or getattr(item, "record", ()):
+            ids.update(f.errata)
+        for r in getattr(item, "rules", ()):
+            ids.update(r.errata)
+        return [e.id for e in self.schema.errata if e.id in ids]
+
     def tag_page(self, name: str) -> str:
         return f"tag-{name}.html"
 
@@ -235,7 +263,50 @@ class Site:
             page(self.tag_page(t.name), "tag.html.j2", tag=t, svg=self.layout_svg(t.fields))
         out["search.js"] = self.search_index() + (TEMPLATES / "search.js").read_text()
         out["style.css"] = (TEMPLATES / "style.css").read_text()
+        out["schema.json"] = schema_json(s)
+        out["all.html"] = one_page(s, out)
         return out
+
+
+def schema_json(schema: Schema) -> str:
+    """The schema as the generator reads it (after the loader's passes), as JSON."""
+
+    def plain(v: object) -> object:
+        if isinstance(v, frozenset | set):
+            return sorted(v, key=str)
+        return str(v)
+
+    return json.dumps(dataclasses.asdict(schema), indent=1, default=plain, ensure_ascii=False) + "\n"
+
+
+_MAIN = re.compile(r'<main id="main" tabindex="-1">\n(.*)</main>', re.DOTALL)
+_LINK = re.compile(r'(href|id)="([^"#]*)(#[^"]*)?"')
+
+
+def one_page(schema: Schema, pages: dict[str, str]) -> str:
+    """Every page's content on one page, for reading through and printing: each
+    page a section, its ids prefixed with the page's name so none collide."""
+    order = [n for n in pages if n.endswith(".html")]
+    body = []
+    for name in order:
+        m = _MAIN.search(pages[name])
+        if m is None:
+            continue
+        stem = name[: -len(".html")]
+
+        def fix(link: re.Match[str], stem: str = stem) -> str:
+            kind, target, anchor = link.group(1), link.group(2), link.group(3) or ""
+            if kind == "id":
+                return f'id="{stem}--{target}"'
+            if "://" in target or (target and (target not in pages or not target.endswith(".html"))):
+                return link.group(0)  # a file of its own (schema.json, style.css) or elsewhere
+            page = target[: -len(".html")] if target else stem
+            return f'href="#{page}--{anchor[1:]}"' if anchor else f'href="#{page}"'
+
+        body.append(f'<section id="{stem}" class="page">\n{_LINK.sub(fix, m.group(1))}</section>')
+    head = pages["index.html"].split('<main id="main" tabindex="-1">')[0]
+    head = re.sub(r"<title>.*?</title>", f"<title>All pages — {schema.info.name} reference</title>", head, count=1)
+    return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n</main>\n</body>\n</html>\n"
 
 
 def build(
