@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import html
+import json
 import re
 import shutil
 from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import unquote, urlparse
 
+import markupsafe
 import pytest
 from conftest import REPO
 from ob3dgen.loader import load_schema
@@ -194,10 +196,39 @@ def test_in_a_real_browser(site: Path) -> None:
             shot = ARTIFACTS / f"tag-ATTR_Diffuse-{label}.png"
             driver.save_screenshot(str(shot))
             assert shot.stat().st_size > 10_000
-        # the phone layout does not scroll sideways
-        assert driver.execute_script("return document.documentElement.scrollWidth") <= 400
+        # the phone layout does not scroll sideways, on any page (regression: json.html was
+        # 967 px wide, errata.html 482 px, at 390 px)
+        wide = []
+        for page in sorted(p.name for p in site.glob("*.html")):
+            driver.get((site / page).as_uri())
+            width = driver.execute_script("return document.documentElement.scrollWidth")
+            if width > driver.execute_script("return window.innerWidth"):
+                wide.append((page, width))
+        assert wide == []
+        # the skip link is the first thing the keyboard reaches, and it leads to the content
+        driver.get((site / "errata.html").as_uri())
+        first = driver.execute_script("return document.querySelector('a[href]')")
+        assert first.get_attribute("class") == "skip" and first.get_attribute("href").endswith("#main")
     finally:
         driver.quit()
+
+
+def test_the_prose_is_rendered_and_every_tag_page_shows_its_source_line(site: Path, schema: Schema) -> None:
+    """No raw Markdown backticks on any page (regression: 64 on errata.html and
+    others), no sentences run together ("(R13).Sets"), each tag page shows the
+    source's declaration line, and the single-page edition's links all resolve."""
+    for page in site.glob("*.html"):
+        text = re.sub(r"<pre.*?</pre>|<code>.*?</code>", "", page.read_text(encoding="utf-8"), flags=re.DOTALL)
+        assert "`" not in text, page.name
+        assert not re.search(r"\(R\d+\)\.[A-Z]", text), page.name
+    for t in schema.tags:
+        page = (site / f"tag-{t.name}.html").read_text(encoding="utf-8")
+        assert f'<pre class="source-line">{markupsafe.escape(t.source or "")}</pre>' in page, t.name
+    one = (site / "all.html").read_text(encoding="utf-8")
+    ids = set(re.findall(r'id="([^"]+)"', one))
+    assert [h for h in re.findall(r'href="#([^"]+)"', one) if h not in ids] == []
+    assert len(ids) == len(re.findall(r'id="([^"]+)"', one))  # no id twice
+    assert json.loads((site / "schema.json").read_text(encoding="utf-8"))["info"]["version"] == schema.info.version
 
 
 def test_a_field_with_a_unit_says_so_and_links_its_pref_variable(site: Path, schema: Schema) -> None:
