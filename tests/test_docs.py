@@ -155,6 +155,7 @@ def _browser():  # type: ignore[no-untyped-def]
 )
 def test_in_a_real_browser(site: Path) -> None:
     from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
 
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     driver = _browser()
@@ -190,6 +191,23 @@ def test_in_a_real_browser(site: Path) -> None:
         box.send_keys("stray bytes cannot hold")  # the words of an error line find its message
         results = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#results a")]
         assert results and results[0] == "chunk-stray", results
+        # enum members, PREF variables, float kinds and fields are found, words in any order
+        for query, first in (("HT_LAMP", "HT_LAMP 5"), ("PVSPLINE", "PVSPLINE 0x00000008"), ("TIMEBASE", "TIMEBASE"),
+                             ("COORFLOAT", "COORFLOAT"), ("cols", "cols"), ("colour diffuse", "ATTR_Diffuse"),
+                             ("diffuse colour", "ATTR_Diffuse")):  # fmt: skip
+            box.clear()
+            box.send_keys(query)
+            results = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#results a")]
+            assert results and results[0].startswith(first), (query, results)
+        snippets = [s.text for s in driver.find_elements(By.CSS_SELECTOR, "#results .snippet")]
+        assert snippets and "diffuse" in snippets[0].lower()
+        # Enter opens the first result; Down moves into the list
+        box.clear()
+        box.send_keys("HT_LAMP")
+        box.send_keys(Keys.ARROW_DOWN)
+        assert driver.switch_to.active_element.text.startswith("HT_LAMP")
+        box.send_keys(Keys.ENTER)
+        assert driver.current_url.endswith("enums.html#HIER_Type-HT_LAMP"), driver.current_url
         driver.get((site / "tag-ATTR_Diffuse.html").as_uri())
         for label, (w, h) in {"desktop": (1280, 900), "phone": (390, 844)}.items():
             driver.set_window_size(w, h)

@@ -203,14 +203,33 @@ class Site:
 
     def search_index(self) -> str:
         items = []
-        for t in self.schema.tags:
-            items.append({"n": t.name, "v": self.hex(t.value), "d": t.doc, "u": self.tag_page(t.name), "k": "tag"})
-        for c in self.schema.chunks:
+        s = self.schema
+        for t in s.tags:
+            doc = f"{t.doc} {t.source or ''}".strip()
+            items.append({"n": t.name, "v": self.hex(t.value), "d": doc, "u": self.tag_page(t.name), "k": "tag"})
+            for f in t.fields:
+                where = f"{self.tag_page(t.name)}#field-{f.name}"
+                items.append({"n": f.name, "v": "", "d": f"{t.name}: {f.doc or f.type.name}", "u": where, "k": "field"})
+        for c in s.chunks:
             items.append({"n": c.name, "v": "", "d": c.doc, "u": self.chunk_page(c.name), "k": "chunk"})
-        for r in self.schema.errata:
-            items.append({"n": r.id, "v": "", "d": r.title, "u": f"errata.html#{r.id}", "k": "erratum"})
-        for en in self.schema.enums:
+            for f in c.record:
+                where = f"{self.chunk_page(c.name)}#field-{f.name}"
+                items.append({"n": f.name, "v": "", "d": f"{c.name}: {f.doc or f.type.name}", "u": where, "k": "field"})
+        for r in s.errata:
+            items.append({"n": r.id, "v": "", "d": f"{r.title}. {r.reading}", "u": f"errata.html#{r.id}", "k": "erratum"})
+        for en in s.enums:
             items.append({"n": en.name, "v": "", "d": en.doc, "u": f"enums.html#{en.name}", "k": "enum"})
+            for v in en.values:
+                shown = f"0x{v.value:08X}" if en.kind == "flags" else str(v.value)
+                where = f"enums.html#{en.name}-{v.name}"
+                items.append({"n": v.name, "v": shown, "d": f"{en.name}: {v.doc}", "u": where, "k": "enum member"})
+        for k in s.float_kinds:
+            items.append({"n": k.name, "v": "", "d": k.doc, "u": f"floats.html#{k.name}", "k": "float kind"})
+        for fv in s.float_variants:
+            where = f"floats.html#variant-{fv.name}"
+            items.append({"n": fv.name, "v": "", "d": fv.doc, "u": where, "k": "float variant"})
+        for pv in s.pref.variables:
+            items.append({"n": pv.name, "v": "", "d": pv.doc, "u": f"pref.html#{pv.name}", "k": "PREF variable"})
         for m in catalog.messages():  # found by their words, as a user meets them
             text = m.filled(self.schema)
             items.append({"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"})
