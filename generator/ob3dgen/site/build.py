@@ -216,7 +216,8 @@ class Site:
                 where = f"{self.chunk_page(c.name)}#field-{f.name}"
                 items.append({"n": f.name, "v": "", "d": f"{c.name}: {f.doc or f.type.name}", "u": where, "k": "field"})
         for r in s.errata:
-            items.append({"n": r.id, "v": "", "d": f"{r.title}. {r.reading}", "u": f"errata.html#{r.id}", "k": "erratum"})
+            prose = f"{r.title}. {r.reading}"
+            items.append({"n": r.id, "v": "", "d": prose, "u": f"errata.html#{r.id}", "k": "erratum"})
         for en in s.enums:
             items.append({"n": en.name, "v": "", "d": en.doc, "u": f"enums.html#{en.name}", "k": "enum"})
             for v in en.values:
