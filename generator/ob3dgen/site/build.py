@@ -201,6 +201,18 @@ class Site:
     def enum_of(self, f: Field) -> str | None:
         return f.enum or f.flags
 
+    def users(self, enum: str | None = None, kind: str | None = None) -> list[tuple[str, str]]:
+        """(label, link) of every tag and chunk field typed by an enum or flag set, or of a float kind."""
+        out = []
+        owners = [(t.name, self.tag_page(t.name), t.fields) for t in self.schema.tags]
+        owners += [(c.name, self.chunk_page(c.name), c.record) for c in self.schema.chunks]
+        for name, page, fields in owners:
+            for f in fields:
+                typed = self.enum_of(f) == enum if enum else isinstance(f.type, FloatKind) and f.type.name == kind
+                if typed:
+                    out.append((f"{name}.{f.name}", f"{page}#field-{f.name}"))
+        return out
+
     def search_index(self) -> str:
         items = []
         s = self.schema
