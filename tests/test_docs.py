@@ -285,3 +285,28 @@ def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
     assert BEGIN + text.split(BEGIN, 1)[1].split(END, 1)[0] + END == tables(schema)
     for t in schema.tags:
         assert f"| {t.name} |" in text
+
+
+def _figures(page: str) -> list[list[tuple[str, int, str]]]:
+    """Each layout figure's boxes as (offset label, width, name)."""
+    out = []
+    for fig in re.findall(r'<figure class="layout">(.*?)</figure>', page, re.DOTALL):
+        boxes = re.findall(r'<text x="0" y="-4" class="offset">([^<]*)</text>\s*<rect width="(\d+)"[^>]*></rect>\s*'
+                           r'<text[^>]*class="name">([^<]*)</text>', fig)  # fmt: skip
+        out.append([(at, int(w), name) for at, w, name in boxes])
+    return out
+
+
+def test_byte_diagrams_are_to_scale_with_offsets_headers_and_a_variant_each(site: Path) -> None:
+    """HIER_Axes (COORFLOAT axes[3][3]): the tag value at 0 (4 bytes), the axes at 4:
+    36 bytes as IEEESINGLE, 72 as IEEEDOUBLE, 108 as IEEEEXTENDED (the spec's sizes,
+    R6/R7), each width 30 px a byte. VERT: ID, ckSize and the record count at 0, 4,
+    8, then the record's numtags at 12."""
+    px = Site.PX
+    axes = _figures((site / "tag-HIER_Axes.html").read_text(encoding="utf-8"))
+    assert [f[0] for f in axes] == [("0", 4 * px, "tag value")] * 4
+    assert [(f[1][0], f[1][1]) for f in axes[:3]] == [("4", 36 * px), ("4", 72 * px), ("4", 108 * px)]
+    vert = _figures((site / "chunk-VERT.html").read_text(encoding="utf-8"))[0]
+    assert [(at, w) for at, w, _ in vert[:4]] == [("0", 4 * px), ("4", 4 * px), ("8", 4 * px), ("12", 4 * px)]
+    assert [n for _, _, n in vert[:4]] == ["ID", "ckSize", "NumVERTs", "numtags"]
+    assert vert[-1][2] == "pad"

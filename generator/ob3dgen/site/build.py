@@ -21,7 +21,7 @@ import jinja2
 import markupsafe
 
 from .. import __version__, catalog
-from ..model import Field, FloatKind, IntType, Schema, TagsType
+from ..model import Chunk, Field, FloatKind, IntType, Schema, TagsType
 from .spans import Walker
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -173,30 +173,90 @@ class Site:
                 out.append((f"state {sv.name}", "container.html#state"))
         return out
 
-    def layout_svg(self, fields: tuple[Field, ...]) -> dict[str, Any]:
-        """Boxes of a record's byte layout: width by minimum size, variable parts dashed."""
-        boxes = []
-        x = 0
+    PX = 30  # pixels per byte: the diagrams are drawn to scale
+
+    def layout_variants(self, fields: tuple[Field, ...]) -> list[str]:
+        """The float variants a switch offers for a layout: every variant some float field may take."""
+        kinds = [f.type for f in fields if isinstance(f.type, FloatKind)]
+        seen: list[str] = []
+        for v in self.schema.float_variants:
+            if any(v in k.variants for k in kinds) and v.name not in seen:
+                seen.append(v.name)
+        default = kinds[0].default.name if kinds else None
+        return sorted(seen, key=lambda n: n != default)  # the default first
+
+    def layout_svg(
+        self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (), variant: str | None = None,
+        tail: tuple[tuple[str, str, int, str], ...] = (),
+    ) -> dict[str, Any]:  # fmt: skip
+        """A byte layout drawn to scale: ``head`` (the tag value, or a chunk's header
+        and count), the fields in file order with every float in ``variant`` where
+        its kind allows it (else its kind's default), then ``tail``; each box says
+        its offset while the offsets are fixed; variable parts are dashed. A
+        ``tail`` part is (name, type, bytes drawn, what its size is): it varies."""
+        parts: list[tuple[str, str, int, bool, str]] = []  # name, type, bytes drawn, variable, size text
+        for name, typ, size in head:
+            parts.append((name, typ, size, False, f"{size} B"))
         for f in fields:
-            fixed = f.count is None or f.count.kind == "fixed"
-            size = max(f.min_size, 2)
-            if isinstance(f.type, FloatKind) or not fixed:
-                label_size = f"{f.min_size}+ bytes" if not fixed or isinstance(f.type, FloatKind) else ""
+            if f.is_tags:
+                assert isinstance(f.type, TagsType)
+                n = f.type.count_type.size
+                parts.append(("numtags", f.type.count_type.name, n, False, f"{n} B"))
+                parts.append((f.name, "tag…", 4, True, "4 + data each"))
+                continue
+            if isinstance(f.type, FloatKind):
+                chosen = next((v for v in f.type.variants if v.name == variant), f.type.default)
+                elem, elem_var = chosen.size or chosen.min_size, chosen.size is None
+                typ = f"{f.type.name} {chosen.name}"
             else:
-                label_size = f"{f.min_size} bytes"
-            width = max(90, min(220, size * 14))
-            boxes.append(
-                {
-                    "x": x,
-                    "w": width,
-                    "name": f.name,
-                    "type": f.type.name,
-                    "size": label_size,
-                    "dashed": not fixed or isinstance(f.type, FloatKind) or f.is_tags,
-                }
-            )
-            x += width + 6
-        return {"boxes": boxes, "width": max(x, 100)}
+                assert isinstance(f.type, IntType)
+                elem, elem_var, typ = f.type.size, False, f.type.name
+            plus = "+" if elem_var else ""
+            if f.text:
+                parts.append((f.name, "text", 3, True, "length bytes"))
+            elif f.count is None:
+                parts.append((f.name, typ, elem, elem_var, f"{elem}{plus} B"))
+            elif f.count.kind == "fixed":
+                n = f.count.value or 0
+                parts.append((f"{f.name}[{n}]", typ, n * elem, elem_var, f"{n} × {elem}{plus} B"))
+            else:
+                parts.append((f"{f.name}[{self.count_text(f)}]", typ, elem, True, f"{elem}{plus} B each"))
+        for name, typ, drawn, size_text in tail:
+            parts.append((name, typ, drawn, True, size_text))
+        boxes, x, offset, known = [], 0, 0, True
+        for name, typ, size, variable, size_text in parts:
+            w = size * self.PX
+            label_w = min(w, 180)  # a long array's labels sit near its start, where a reader sees them
+            boxes.append({
+                "x": x, "w": w, "mid": label_w // 2, "name": self._fit(name, label_w), "full": name,
+                "type": self._fit(typ, label_w), "size": self._fit(size_text, label_w), "dashed": variable,
+                "at": str(offset) if known else "",
+            })  # fmt: skip
+            x += w
+            offset += size
+            known = known and not variable
+        return {"boxes": boxes, "width": max(x + 40, 100), "variant": variant}
+
+    @staticmethod
+    def _fit(text: str, width: int) -> str:
+        """A label cut to its box (about 6.4 px a character at 11-12 px), whole when it fits."""
+        room = max(1, int((width - 6) / 6.4))
+        return text if len(text) <= room else text[: max(1, room - 1)] + "…"
+
+    def layouts(self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (),
+                tail: tuple[tuple[str, str, int, str], ...] = ()) -> list[dict[str, Any]]:  # fmt: skip
+        """One to-scale layout per float variant a reader can switch to (one, without floats)."""
+        variants: list[str | None] = [*self.layout_variants(fields)] or [None]
+        return [self.layout_svg(fields, head, v, tail) for v in variants]
+
+    def tag_head(self) -> tuple[tuple[str, str, int], ...]:
+        return (("tag value", "ULONG", 4),)
+
+    def chunk_head(self, c: Chunk) -> tuple[tuple[str, str, int], ...]:
+        head: tuple[tuple[str, str, int], ...] = (("ID", "ID[4]", 4), ("ckSize", "ULONG", 4))
+        if c.layout == "counted" and c.count_type is not None:
+            head += ((c.count_name or "count", c.count_type.name, c.count_type.size),)
+        return head
 
     def enum_of(self, f: Field) -> str | None:
         return f.enum or f.flags
@@ -246,8 +306,8 @@ class Site:
         for m in catalog.messages():  # found by their words, as a user meets them
             text = m.filled(self.schema)
             items.append({"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"})
-        for f in catalog.findings().values():
-            items.append({"n": f.id, "v": f.rule, "d": f.text, "u": f"messages.html#finding-{f.id}", "k": "finding"})
+        for w in catalog.findings().values():
+            items.append({"n": w.id, "v": w.rule, "d": w.text, "u": f"messages.html#finding-{w.id}", "k": "finding"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
 
     def example_rows(self) -> list[dict[str, Any]]:
@@ -290,9 +350,11 @@ class Site:
         shown = (self.example[0], self.example_json or "", self.example[2]) if self.example else None
         page("json.html", "json.html.j2", example=shown, rows=self.example_rows())
         for c in s.chunks:
-            page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, svg=self.layout_svg(c.record))
+            more = (("more records…", "", 4, "each as this one"),) if c.layout == "counted" else ()
+            layouts = self.layouts(c.record, self.chunk_head(c), (*more, ("pad", "UBYTE", 1, "0 or 1 B")))
+            page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, layouts=layouts)
         for t in s.tags:
-            page(self.tag_page(t.name), "tag.html.j2", tag=t, svg=self.layout_svg(t.fields))
+            page(self.tag_page(t.name), "tag.html.j2", tag=t, layouts=self.layouts(t.fields, self.tag_head()))
         out["search.js"] = self.search_index() + (TEMPLATES / "search.js").read_text()
         out["style.css"] = (TEMPLATES / "style.css").read_text()
         out["schema.json"] = schema_json(s)
