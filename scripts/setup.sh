@@ -26,10 +26,12 @@ ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
 ob3d docs --out build/docs
-# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py)
-if command -v npm >/dev/null && [ ! -d build/node/node_modules/gltf-validator ]; then
-  npm install --prefix build/node --no-save --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 \
-    || echo "gltf-validator not installed: the glTF validation tests will skip"
+# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py), and
+# axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
+# (tests/test_docs.py); one install, since npm --no-save drops what the same prefix held before
+if command -v npm >/dev/null && { [ ! -d build/node/node_modules/gltf-validator ] || [ ! -d build/node/node_modules/axe-core ]; }; then
+  npm install --prefix build/node --no-save --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 \
+    || echo "gltf-validator or axe-core not installed: the glTF validation and accessibility tests will skip"
 fi
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then

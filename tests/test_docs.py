@@ -241,7 +241,7 @@ def test_the_prose_is_rendered_and_every_tag_page_shows_its_source_line(site: Pa
         assert not re.search(r"\(R\d+\)\.[A-Z]", text), page.name
     for t in schema.tags:
         page = (site / f"tag-{t.name}.html").read_text(encoding="utf-8")
-        assert f'<pre class="source-line">{markupsafe.escape(t.source or "")}</pre>' in page, t.name
+        assert f'<pre class="source-line" tabindex="0">{markupsafe.escape(t.source or "")}</pre>' in page, t.name
     one = (site / "all.html").read_text(encoding="utf-8")
     ids = set(re.findall(r'id="([^"]+)"', one))
     assert [h for h in re.findall(r'href="#([^"]+)"', one) if h not in ids] == []
@@ -290,7 +290,7 @@ def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
 def _figures(page: str) -> list[list[tuple[str, int, str]]]:
     """Each layout figure's boxes as (offset label, width, name)."""
     out = []
-    for fig in re.findall(r'<figure class="layout">(.*?)</figure>', page, re.DOTALL):
+    for fig in re.findall(r'<figure class="layout" tabindex="0">(.*?)</figure>', page, re.DOTALL):
         boxes = re.findall(r'<text x="0" y="-4" class="offset">([^<]*)</text>\s*<rect width="(\d+)"[^>]*></rect>\s*'
                            r'<text[^>]*class="name">([^<]*)</text>', fig)  # fmt: skip
         out.append([(at, int(w), name) for at, w, name in boxes])
@@ -310,3 +310,37 @@ def test_byte_diagrams_are_to_scale_with_offsets_headers_and_a_variant_each(site
     assert [(at, w) for at, w, _ in vert[:4]] == [("0", 4 * px), ("4", 4 * px), ("8", 4 * px), ("12", 4 * px)]
     assert [n for _, _, n in vert[:4]] == ["ID", "ckSize", "NumVERTs", "numtags"]
     assert vert[-1][2] == "pad"
+
+
+AXE = REPO / "build" / "node" / "node_modules" / "axe-core" / "axe.min.js"
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None or shutil.which("chromedriver") is None or not AXE.exists(),
+    reason="needs Chromium, chromedriver and axe-core (scripts/setup.sh puts it in build/node)",
+)
+def test_axe_finds_no_serious_or_critical_violation_on_any_page_kind(site: Path) -> None:
+    """axe-core on every kind of page, on a desktop and a phone screen (regressions: a
+    scrollable diagram or example no keyboard could reach; the single-page edition's
+    variant switches lost their labels when their ids were prefixed)."""
+    kinds = ["index.html", "tag-ATTR_Diffuse.html", "tag-HIER_Axes.html", "chunk-TXTR.html", "json.html",
+             "errata.html", "floats.html", "messages.html", "enums.html", "pref.html", "values.html",
+             "container.html", "all.html"]  # fmt: skip
+    script = AXE.read_text(encoding="utf-8")
+    driver = _browser()
+    driver.set_script_timeout(120)
+    found = []
+    try:
+        for width in (1280, 390):
+            driver.set_window_size(width, 900)
+            for page in kinds:
+                driver.get((site / page).as_uri())
+                driver.execute_script(script)
+                violations = driver.execute_async_script(
+                    "const done = arguments[0]; axe.run(document).then(r => done(r.violations.map("
+                    "v => [v.id, v.impact, v.nodes.slice(0, 3).map(n => n.target.join(' '))])));"
+                )
+                found += [(width, page, *v) for v in violations if v[1] in ("serious", "critical")]
+    finally:
+        driver.quit()
+    assert found == []

@@ -374,7 +374,7 @@ def schema_json(schema: Schema) -> str:
 
 
 _MAIN = re.compile(r'<main id="main" tabindex="-1">\n(.*)</main>', re.DOTALL)
-_LINK = re.compile(r'(href|id)="([^"#]*)(#[^"]*)?"')
+_LINK = re.compile(r'(href|id|for|aria-labelledby)="([^"#]*)(#[^"]*)?"')
 
 
 def one_page(schema: Schema, pages: dict[str, str]) -> str:
@@ -390,8 +390,8 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
 
         def fix(link: re.Match[str], stem: str = stem) -> str:
             kind, target, anchor = link.group(1), link.group(2), link.group(3) or ""
-            if kind == "id":
-                return f'id="{stem}--{target}"'
+            if kind in ("id", "for", "aria-labelledby"):  # an element's own name, and the names that point at one
+                return f'{kind}="{stem}--{target}"'
             if "://" in target or (target and (target not in pages or not target.endswith(".html"))):
                 return link.group(0)  # a file of its own (schema.json, style.css) or elsewhere
             page = target[: -len(".html")] if target else stem
