@@ -13,9 +13,10 @@ from urllib.parse import unquote, urlparse
 import markupsafe
 import pytest
 from conftest import REPO
+from ob3dgen.cli import EXAMPLES
 from ob3dgen.loader import load_schema
 from ob3dgen.model import Schema
-from ob3dgen.site.build import Site, build
+from ob3dgen.site.build import Site, build, corpus_examples
 
 ARTIFACTS = REPO / "build" / "artifacts"
 
@@ -43,9 +44,7 @@ def parse(path: Path) -> Links:
 @pytest.fixture(scope="module")
 def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
     out = tmp_path_factory.mktemp("site")
-    corpus = REPO / "conformance" / "corpus" / "valid"
-    example = ("pref-doubles", (corpus / "pref-doubles.ob3d").read_bytes(), "PREF selects IEEEDOUBLE")
-    build(schema, out, example, (corpus / "pref-doubles.json").read_text())
+    build(schema, out, corpus_examples(EXAMPLES))
     return out
 
 
@@ -101,13 +100,20 @@ def test_worked_examples_give_the_bytes_of_1_0(site: Path) -> None:
         ), variant
 
 
-def test_the_decoded_example_links_bytes_to_fields(site: Path) -> None:
+def test_the_decoded_examples_link_bytes_to_fields_and_show_each_floats_value(site: Path) -> None:
+    """pref-doubles holds the IEEEDOUBLEs 1.0, -0.0 and 2.5 (3FF0..., 8000..., 4004...);
+    attfloat-charstring its colours as text; each example has its section."""
     page = (site / "json.html").read_text()
     assert '<code>00 01 00 00</code></td><td><a href="tag-VERT_Position.html">tag VERT_Position' in page
-    assert (
-        "<code>3F F0 00 00 00 00 00 00 80 00 00 00 00 00 00 00 40 04 00 00 00 00 00 00</code></td><td>"
-        '<a href="tag-VERT_Position.html#fields">position (COORFLOAT)' in page
-    )
+    for k, (hexbytes, value) in enumerate([("3F F0 00 00 00 00 00 00", "1.0"), ("80 00 00 00 00 00 00 00", "-0.0"),
+                                           ("40 04 00 00 00 00 00 00", "2.5")]):  # fmt: skip
+        assert (
+            f'<code>{hexbytes}</code></td><td><a href="tag-VERT_Position.html#fields">'
+            f"position[{k}] (COORFLOAT IEEEDOUBLE) = {value}</a>"
+        ) in page, k
+    for name in EXAMPLES:
+        assert f'<section id="example-{name}">' in page, name
+    assert "(ATTFLOAT CHARSTRING) = &#34;" in page and "tag ATTR_ColourSize" in page
 
 
 def test_the_site_is_deterministic(tmp_path: Path, schema: Schema) -> None:

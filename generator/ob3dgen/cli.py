@@ -551,7 +551,9 @@ def cmd_fuzz(args: argparse.Namespace) -> int:
     return int(fuzz.run(args.codec, args.seconds, args.runs, Path(args.work)))
 
 
-EXAMPLE = "pref-doubles"  # the corpus file shown decoded in the reference
+# the corpus files shown decoded in the reference: PREF's variants, ATTR with ATTR_ColourSize,
+# CHARSTRING floats, the single BACK chunk and a HIER with keyframes
+EXAMPLES = ("pref-doubles", "attfloat-charstring", "attr", "back", "hier")
 
 
 def cmd_docs(args: argparse.Namespace) -> int:
@@ -574,17 +576,9 @@ def cmd_docs(args: argparse.Namespace) -> int:
         rewritten = rewrite(Path(args.json_keys), schema)
         print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
         return EXIT_OK
-    from ob3d_conformance.corpus import CORPUS
+    from .site.build import corpus_examples
 
-    corpus = CORPUS / "valid"
-    example = None
-    if (corpus / f"{EXAMPLE}.ob3d").exists():
-        manifest = json.loads((corpus.parent / "MANIFEST.json").read_text())
-        what = next((e["what"] for e in manifest["entries"] if e["name"] == EXAMPLE), "")
-        example = (EXAMPLE, (corpus / f"{EXAMPLE}.json").read_text(), what)
-        example_bytes = (corpus / f"{EXAMPLE}.ob3d").read_bytes()
-    changed = build(schema, Path(args.out), (example[0], example_bytes, example[2]) if example else None,
-                    example[1] if example else None)
+    changed = build(schema, Path(args.out), corpus_examples(EXAMPLES))
     print(f"{len(changed)} files written to {args.out}; open {Path(args.out) / 'index.html'}")
     return 0
 

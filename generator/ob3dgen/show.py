@@ -124,11 +124,11 @@ def float_text(v: Any) -> str:
         return extended(v.bits)
     if isinstance(v, ob3d.CharString):
         number = v.value
-        return _quoted(v.text) + (f" = {number!r}" if number is not None else " (not a number)")
+        return quoted(v.text) + (f" = {number!r}" if number is not None else " (not a number)")
     return str(v.n)  # a whole-number variant: UBYTE, UWORDINT, ULONGINT
 
 
-def _quoted(text: str) -> str:
+def quoted(text: str) -> str:
     inner = "".join(c if " " <= c <= "~" and c not in '"\\' else ("\\" + c if c in '"\\' else f"\\x{ord(c):02x}")
                     for c in text)  # fmt: skip
     return f'"{inner}"'
@@ -149,7 +149,7 @@ def value_text(v: Any) -> str:
     if isinstance(v, int):
         return str(v)
     if isinstance(v, str):
-        return _quoted(v)
+        return quoted(v)
     if isinstance(v, (bytes, bytearray)):
         return v.hex(" ")
     if isinstance(v, list):
@@ -263,7 +263,7 @@ class Shower:
         if isinstance(v, str) and "\n" in v:
             yield f"{indent}{name}:"
             for line in v.split("\n")[: -1 if v.endswith("\n") else None]:
-                yield f"{indent}  {_quoted(line)}"
+                yield f"{indent}  {quoted(line)}"
             return
         yield f"{indent}{name}: {value_text(v)}{unit}"
 

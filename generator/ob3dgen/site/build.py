@@ -74,13 +74,20 @@ def markdown_inline(text: str) -> markupsafe.Markup:
     return markupsafe.Markup(_STRONG.sub(lambda m: f"<strong>{m.group(1)}</strong>", html))
 
 
+@dataclasses.dataclass(frozen=True)
+class Example:
+    """A file the reference shows decoded: its bytes beside its fields, and its OB3D-JSON."""
+
+    name: str
+    data: bytes
+    what: str
+    json: str
+
+
 class Site:
-    def __init__(
-        self, schema: Schema, example: tuple[str, bytes, str] | None = None, example_json: str | None = None
-    ) -> None:
+    def __init__(self, schema: Schema, examples: tuple[Example, ...] = ()) -> None:
         self.schema = schema
-        self.example = example
-        self.example_json = example_json
+        self.examples = examples
         self.env = jinja2.Environment(
             loader=jinja2.FileSystemLoader(str(TEMPLATES)),
             undefined=jinja2.StrictUndefined,
@@ -310,15 +317,13 @@ class Site:
             items.append({"n": w.id, "v": w.rule, "d": w.text, "u": f"messages.html#finding-{w.id}", "k": "finding"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
 
-    def example_rows(self) -> list[dict[str, Any]]:
-        if self.example is None:
-            return []
-        _, data, _ = self.example
+    def example_rows(self, example: Example) -> list[dict[str, Any]]:
+        data = example.data
         rows = []
         for i, s in enumerate(Walker(self.schema, data).walk()):
             rows.append(
                 {
-                    "id": f"b{i}",
+                    "id": f"{example.name}-b{i}",
                     "start": s.start,
                     "end": s.end,
                     "hex": _hexbytes(data[s.start : s.end]),
@@ -347,8 +352,8 @@ class Site:
         filled = [(m, m.filled(s)) for m in catalog.messages()]
         page("messages.html", "messages.html.j2", messages=filled, phrases=catalog.phrases(),
              findings=list(catalog.findings().values()), forms=catalog.finding_forms())  # fmt: skip
-        shown = (self.example[0], self.example_json or "", self.example[2]) if self.example else None
-        page("json.html", "json.html.j2", example=shown, rows=self.example_rows())
+        shown = [(e, self.example_rows(e)) for e in self.examples]
+        page("json.html", "json.html.j2", examples=shown)
         for c in s.chunks:
             more = (("more records…", "", 4, "each as this one"),) if c.layout == "counted" else ()
             layouts = self.layouts(c.record, self.chunk_head(c), (*more, ("pad", "UBYTE", 1, "0 or 1 B")))
@@ -403,13 +408,25 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
     return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n</main>\n</body>\n</html>\n"
 
 
-def build(
-    schema: Schema, out: Path, example: tuple[str, bytes, str] | None = None, example_json: str | None = None
-) -> list[str]:
+def corpus_examples(names: tuple[str, ...]) -> tuple[Example, ...]:
+    """The conformance corpus's valid files of these names, as the reference shows them."""
+    from ob3d_conformance.corpus import CORPUS
+
+    manifest = json.loads((CORPUS / "MANIFEST.json").read_text(encoding="utf-8"))
+    what = {e["name"]: e.get("what", "") for e in manifest["entries"]}
+    valid = CORPUS / "valid"
+    return tuple(
+        Example(n, (valid / f"{n}.ob3d").read_bytes(), what.get(n, ""), (valid / f"{n}.json").read_text("utf-8"))
+        for n in names
+        if (valid / f"{n}.ob3d").exists()
+    )
+
+
+def build(schema: Schema, out: Path, examples: tuple[Example, ...] = ()) -> list[str]:
     """Write the site; return the files that changed."""
     changed = []
     out.mkdir(parents=True, exist_ok=True)
-    for name, text in sorted(Site(schema, example, example_json).pages().items()):
+    for name, text in sorted(Site(schema, examples).pages().items()):
         dest = out / name
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue

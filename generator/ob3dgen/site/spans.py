@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 from ..expr import evaluate
 from ..model import Field, FloatKind, IntType, Schema, TagsType
+from ..show import double, extended, quoted, single
 
 
 @dataclass(frozen=True)
@@ -27,6 +28,20 @@ def _pref_variants(schema: Schema, text: str) -> dict[str, str]:
             name, value = line.split("=", 1)
             values[name.strip(" \t").upper()] = value.strip(" \t").upper()
     return {k.name: values.get(k.pref, k.default.name) for k in schema.float_kinds}
+
+
+def _float_text(encoding: str, raw: bytes) -> str:
+    """A float's value as ``ob3d show`` writes it: the shortest decimal that reads back to it."""
+    bits = int.from_bytes(raw, "big")
+    if encoding == "ieee-single":
+        return single(bits)
+    if encoding == "ieee-double":
+        return double(bits)
+    if encoding == "m68k-extended":
+        return extended(bits)
+    if encoding == "charstring":
+        return quoted(raw[2:].decode("latin-1"))
+    return str(bits)  # a whole-number variant: n, divided by its divisor to give the value
 
 
 class Walker:
@@ -118,11 +133,17 @@ class Walker:
                 if f.count is None:
                     local[f.name] = int.from_bytes(self.data[pos : pos + f.type.size], "big")
                 pos += n * f.type.size
-            else:
+            else:  # each float its own range, with its value (and exact bits beside it)
                 assert isinstance(f.type, FloatKind)
                 variant = f.type.variant(self.variants[f.type.name])
-                for _ in range(n):
-                    pos += variant.size if variant.size else 2 + int.from_bytes(self.data[pos : pos + 2], "big")
+                for k in range(n):
+                    size = variant.size if variant.size else 2 + int.from_bytes(self.data[pos : pos + 2], "big")
+                    name = f"{f.name}[{k}]" if f.count is not None else f.name
+                    value = _float_text(variant.encoding, self.data[pos : pos + size])
+                    self.add(pos, pos + size, f"{prefix}{name} ({f.type.name} {variant.name}) = {value}", href, depth)
+                    prefix = ""
+                    pos += size
+                continue
             for var in f.sets_state:
                 state[var] = local.get(f.name)
             what = "length" if f.length_of else "line count" if f.lines_of else "text" if f.text else f.type.name
