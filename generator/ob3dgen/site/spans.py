@@ -139,8 +139,8 @@ class Walker:
                 for k in range(n):
                     size = variant.size if variant.size else 2 + int.from_bytes(self.data[pos : pos + 2], "big")
                     name = f"{f.name}[{k}]" if f.count is not None else f.name
-                    value = _float_text(variant.encoding, self.data[pos : pos + size])
-                    self.add(pos, pos + size, f"{prefix}{name} ({f.type.name} {variant.name}) = {value}", href, depth)
+                    shown = _float_text(variant.encoding, self.data[pos : pos + size])
+                    self.add(pos, pos + size, f"{prefix}{name} ({f.type.name} {variant.name}) = {shown}", href, depth)
                     prefix = ""
                     pos += size
                 continue
