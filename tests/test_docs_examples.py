@@ -7,10 +7,13 @@ from __future__ import annotations
 
 import re
 import shlex
+import struct
 import subprocess
+from pathlib import Path
 
 import pytest
 from conftest import REPO
+from ob3dgen.targets import BUILT
 
 FENCE = re.compile(r"^```[a-z]*\n(.*?)^```", re.M | re.S)
 
@@ -50,3 +53,44 @@ def test_the_tool_pages_have_examples_that_run_here() -> None:
 def test_a_documented_example_prints_what_the_page_says(page: str, command: str, expected: str) -> None:
     done = subprocess.run(["bash", "-c", command], cwd=REPO, capture_output=True, text=True)
     assert (done.stdout + done.stderr).rstrip("\n") == expected, f"{page}: {command}"
+
+
+def _chunk(cid: bytes, body: bytes) -> bytes:
+    return cid + struct.pack(">I", len(body)) + body + (b"\0" if len(body) % 2 else b"")
+
+
+def _form(*chunks: bytes) -> bytes:
+    body = b"OB3D" + b"".join(chunks)
+    return b"FORM" + struct.pack(">I", len(body)) + body
+
+
+def _pref(lines: int, text: bytes) -> bytes:
+    return _chunk(b"PREF", struct.pack(">HI", lines, len(text)) + text)
+
+
+# The files conformance.md's offset table describes, built here from their description.
+OFFSET_CASES = [
+    _form(_chunk(b"VERT", struct.pack(">III2f", 1, 1, 0x00010000, 1.0, 2.0))),
+    _form(_pref(3, b"TIMEUNITS=FRAMES\nCOORFLOAT=FOO\n")),
+    _form(_pref(2, b"TIMEUNITS=FRAMES\nCOORFLOAT=FOO\n")),
+    _form(_chunk(b"VERT", struct.pack(">III3f", 1, 1, 0x00010000, 1.0, 2.0, 3.0) + b"\0\0")),
+    _form(_chunk(b"VERT", struct.pack(">III", 1, 1, 0x00017777))),
+    _form(_chunk(b"ZZZZ", b"ab")) + b"\0",
+]
+
+
+def test_the_offset_table_of_conformance_md_is_what_every_codec_prints(tmp_path: Path) -> None:
+    """Each row's line is the real codecs' answer for the file the row describes."""
+    text = (REPO / "docs" / "conformance.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| [^|]+ \| `([a-z-]+ at offset \d+: [^`]+)` \|", text, re.MULTILINE)
+    assert len(rows) == len(OFFSET_CASES)
+    for k, (data, line) in enumerate(zip(OFFSET_CASES, rows, strict=True)):
+        path = tmp_path / f"case{k}.ob3d"
+        path.write_bytes(data)
+        for codec in ("python", *BUILT):
+            done = subprocess.run(["ob3d", "decode", "--codec", codec, str(path)], capture_output=True, text=True)
+            assert done.returncode == 1 and done.stderr.strip() == line, (codec, k, done.stderr)
+    # a repeated PREF name: the later value counts, even after a bad one
+    good = tmp_path / "repeated.ob3d"
+    good.write_bytes(_form(_pref(2, b"COORFLOAT=FOO\nCOORFLOAT=IEEEDOUBLE\n")))
+    assert subprocess.run(["ob3d", "decode", str(good)], capture_output=True).returncode == 0
