@@ -1029,7 +1029,7 @@ chunks:
     layout: counted
     count: {name: NumTXTRs, type: ULONG}
     record:
-      - {name: namelen, type: UWORD}
+      - {name: namelen, type: UWORD, doc: "number of bytes in name"}
       - {name: name, type: UBYTE, count: namelen, text: true, doc: "name of texture", errata: [R9]}
       - {name: tags, type: tags, count_type: ULONG, doc: "number of tags for texture"}
     tags: [OB3D_Name, OB3D_TimeStamp, OB3D_Cycle, OB3D_Interpolation, OB3D_Texture, OB3D_Script,
@@ -1085,8 +1085,8 @@ tags:
     doc: "name of entity (not null terminated)"
     errata: [R15]
     fields:
-      - {name: namelen, type: UWORD}
-      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+      - {name: namelen, type: UWORD, doc: "number of bytes in name"}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9], doc: "the entity's name"}
   OB3D_Parent:
     base: OB3D_TagBase
     offset: 1
@@ -1156,8 +1156,8 @@ tags:
     source: "OB3D_Script 8 UWORD namelen; UBYTE name[namelen]; name of script"
     doc: "name of script"
     fields:
-      - {name: namelen, type: UWORD}
-      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+      - {name: namelen, type: UWORD, doc: "number of bytes in name"}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9], doc: "the script's name"}
   # ---- VERT_TagBase+ (0x00010000) -------------------------------------
   VERT_Position:
     base: VERT_TagBase
@@ -1174,7 +1174,7 @@ tags:
     source: "VERT_Velocity 1 COORFLOAT velocity[3]; velocity of vertex at the indicated key-frame"
     doc: "velocity of vertex at the indicated key-frame"
     fields:
-      - {name: velocity, type: COORFLOAT, count: 3}
+      - {name: velocity, type: COORFLOAT, count: 3, doc: "the vertex's velocity (x, y, z) at the indicated key-frame"}
   # ---- SPLN_TagBase+ (0x00020000) -------------------------------------
   SPLN_Basis:
     base: SPLN_TagBase
@@ -1191,7 +1191,7 @@ tags:
     source: "SPLN_NURB_Order 1 UWORD order; order of NURB"
     doc: "order of NURB"
     fields:
-      - {name: order, type: UWORD}
+      - {name: order, type: UWORD, doc: "order of the NURB"}
   SPLN_TrimSurf:
     base: SPLN_TagBase
     offset: 2
@@ -1207,8 +1207,8 @@ tags:
     source: "SPLN_NURBKnots 3 UWORD num; FLOAT knots[num]; array of knot values for NURB"
     doc: "array of knot values for NURB"
     fields:
-      - {name: num, type: UWORD}
-      - {name: knots, type: FLOAT, count: num}
+      - {name: num, type: UWORD, doc: "number of knot values"}
+      - {name: knots, type: FLOAT, count: num, doc: "the NURB's knot values"}
   SPLN_NURBWeights:
     base: SPLN_TagBase
     offset: 4
@@ -1217,7 +1217,7 @@ tags:
     doc: "array of weights for control points"
     errata: [R18]
     fields:
-      - {name: weights, type: COORFLOAT, count: ctx.spln_numpts}
+      - {name: weights, type: COORFLOAT, count: ctx.spln_numpts, doc: "one weight per control point"}
   # ---- PRIM_PolyTagBase+ (0x00030000) ---------------------------------
   PRIM_Points:
     base: PRIM_PolyTagBase
@@ -1229,7 +1229,7 @@ tags:
       numpts = upts*vpts where there are vpts rows of upts indices)
     errata: [R26]
     fields:
-      - {name: numpts, type: ULONG}
+      - {name: numpts, type: ULONG, doc: "number of control point indices"}
       - {name: points, type: ULONG, count: numpts, ref: VERT, errata: [R22]}
   PRIM_PolySmoothing:
     base: PRIM_PolyTagBase
@@ -1257,8 +1257,8 @@ tags:
     source: "PRIM_NURBOrder 1 UWORD uorder, vorder; order of NURB for both u and v directions"
     doc: "order of NURB for both u and v directions"
     fields:
-      - {name: uorder, type: UWORD}
-      - {name: vorder, type: UWORD}
+      - {name: uorder, type: UWORD, doc: "order of the NURB in the u direction"}
+      - {name: vorder, type: UWORD, doc: "order of the NURB in the v direction"}
   PRIM_Contours:
     base: PRIM_SurfTagBase
     offset: 2
@@ -1266,8 +1266,8 @@ tags:
     source: "PRIM_Contours 2 UWORD ucon, vcon; contours for both u and v direction"
     doc: "contours for both u and v direction"
     fields:
-      - {name: ucon, type: UWORD}
-      - {name: vcon, type: UWORD}
+      - {name: ucon, type: UWORD, doc: "contours in the u direction"}
+      - {name: vcon, type: UWORD, doc: "contours in the v direction"}
   PRIM_NURBKnots:
     base: PRIM_SurfTagBase
     offset: 3
@@ -1275,10 +1275,10 @@ tags:
     source: "PRIM_NURBKnots 3 UWORD unum, vnum; FLOAT uknots[unum]; FLOAT vknots[vnum]; NURB knots for both u and v direction"
     doc: "NURB knots for both u and v direction"
     fields:
-      - {name: unum, type: UWORD}
-      - {name: vnum, type: UWORD}
-      - {name: uknots, type: FLOAT, count: unum}
-      - {name: vknots, type: FLOAT, count: vnum}
+      - {name: unum, type: UWORD, doc: "number of knots in the u direction"}
+      - {name: vnum, type: UWORD, doc: "number of knots in the v direction"}
+      - {name: uknots, type: FLOAT, count: unum, doc: "the knots in the u direction"}
+      - {name: vknots, type: FLOAT, count: vnum, doc: "the knots in the v direction"}
   PRIM_NURBWeights:
     base: PRIM_SurfTagBase
     offset: 4
@@ -1287,7 +1287,7 @@ tags:
     doc: "array of weights for control points (the source sizes it numupts*numvpts)"
     errata: [R18, R26]
     fields:
-      - {name: weights, type: COORFLOAT, count: ctx.prim_numpts}
+      - {name: weights, type: COORFLOAT, count: ctx.prim_numpts, doc: "one weight per control point, numupts*numvpts of them"}
   PRIM_TextureSpace:
     base: PRIM_SurfTagBase
     offset: 5
@@ -1295,10 +1295,10 @@ tags:
     source: "PRIM_TextureSpace 5 FLOAT umin, vmin, umax, vmax; Mapping limits in texture space"
     doc: "Mapping limits in texture space"
     fields:
-      - {name: umin, type: FLOAT}
-      - {name: vmin, type: FLOAT}
-      - {name: umax, type: FLOAT}
-      - {name: vmax, type: FLOAT}
+      - {name: umin, type: FLOAT, doc: "lowest u of the texture mapping"}
+      - {name: vmin, type: FLOAT, doc: "lowest v of the texture mapping"}
+      - {name: umax, type: FLOAT, doc: "highest u of the texture mapping"}
+      - {name: vmax, type: FLOAT, doc: "highest v of the texture mapping"}
   # ---- PRIM_PrimTagBase+ (0x00032000) ---------------------------------
   PRIM_RectangularSolid:
     base: PRIM_PrimTagBase
@@ -1340,8 +1340,8 @@ tags:
     source: "PRIM_SemiInfiniteSpace 4 COORFLOAT vec1[3], vec2[3]; a plane whose normal (right hand rule) defines the direction in which the space extends"
     doc: "a plane whose normal (right hand rule) defines the direction in which the space extends"
     fields:
-      - {name: vec1, type: COORFLOAT, count: 3}
-      - {name: vec2, type: COORFLOAT, count: 3}
+      - {name: vec1, type: COORFLOAT, count: 3, doc: "first vector spanning the plane (x, y, z); with vec2, its normal by the right-hand rule points where the space extends"}
+      - {name: vec2, type: COORFLOAT, count: 3, doc: "second vector spanning the plane (x, y, z)"}
   PRIM_RiSphere:
     base: PRIM_PrimTagBase
     offset: 5
@@ -1391,8 +1391,8 @@ tags:
     source: "PRIM_Hyperboloid 9 COORFLOAT point1[3], point2[3]; FLOAT thetamax; hyperboloid primitive ala RenderMan"
     doc: "hyperboloid primitive ala RenderMan"
     fields:
-      - {name: point1, type: COORFLOAT, count: 3}
-      - {name: point2, type: COORFLOAT, count: 3}
+      - {name: point1, type: COORFLOAT, count: 3, doc: "one end of the line swept into the hyperboloid (x, y, z)"}
+      - {name: point2, type: COORFLOAT, count: 3, doc: "the other end of that line (x, y, z)"}
       - {name: thetamax, type: FLOAT, unit: ANGLEUNITS}
   PRIM_RiParaboloid:
     base: PRIM_PrimTagBase
@@ -1414,11 +1414,11 @@ tags:
     doc: "torus primitive ala RenderMan (the source prints 'cylinder primitive')"
     errata: [R20]
     fields:
-      - {name: majorrad, type: COORFLOAT}
-      - {name: minorrad, type: COORFLOAT}
-      - {name: phimin, type: COORFLOAT}
-      - {name: phimax, type: COORFLOAT}
-      - {name: thetamax, type: FLOAT}
+      - {name: majorrad, type: COORFLOAT, doc: "radius of the torus's centre circle"}
+      - {name: minorrad, type: COORFLOAT, doc: "radius of its tube"}
+      - {name: phimin, type: COORFLOAT, doc: "where the tube's sweep starts"}
+      - {name: phimax, type: COORFLOAT, doc: "where the tube's sweep ends"}
+      - {name: thetamax, type: FLOAT, doc: "the sweep about the z axis"}
   # ---- HIER_TagBase+ (0x00040000) -------------------------------------
   HIER_Type:
     base: HIER_TagBase
@@ -1435,8 +1435,8 @@ tags:
     source: "HIER_CustomTypeName 1 UWORD namelen; UBYTE name[namelen]; name of custom hierarchy type (not null terminated)"
     doc: "name of custom hierarchy type (not null terminated)"
     fields:
-      - {name: namelen, type: UWORD}
-      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9]}
+      - {name: namelen, type: UWORD, doc: "number of bytes in name"}
+      - {name: name, type: UBYTE, count: namelen, text: true, errata: [R9], doc: "the custom hierarchy type's name"}
   HIER_HierStatus:
     base: HIER_TagBase
     offset: 2
@@ -1452,8 +1452,8 @@ tags:
     source: "HIER_BoundingBox 3 FLOAT low[3], high[3]; bounding box of hierarchy"
     doc: "bounding box of hierarchy"
     fields:
-      - {name: low, type: FLOAT, count: 3}
-      - {name: high, type: FLOAT, count: 3}
+      - {name: low, type: FLOAT, count: 3, doc: "lowest corner of the hierarchy's bounding box (x, y, z)"}
+      - {name: high, type: FLOAT, count: 3, doc: "highest corner (x, y, z)"}
   HIER_LampType:
     base: HIER_TagBase
     offset: 4
@@ -1469,7 +1469,7 @@ tags:
     source: "HIER_Size 5 COORFLOAT size[3]; size of axes"
     doc: "size of axes"
     fields:
-      - {name: size, type: COORFLOAT, count: 3}
+      - {name: size, type: COORFLOAT, count: 3, doc: "the length of each of the node's axes (X, Y, Z; R33)"}
   HIER_Shear:
     base: HIER_TagBase
     offset: 6
@@ -1480,7 +1480,7 @@ tags:
       Z-component, 2 - Y-axis X-component, 3 - Y-axis Z-component, 4 -
       Z-axis X-component, 5 - Z-axis Y-component
     fields:
-      - {name: shear, type: COORFLOAT, count: 6}
+      - {name: shear, type: COORFLOAT, count: 6, doc: "shear components: X-axis Y and Z, Y-axis X and Z, Z-axis X and Y"}
   HIER_LocalOrigin:
     base: HIER_TagBase
     offset: 7
@@ -1496,7 +1496,7 @@ tags:
     source: "HIER_Velocity 8 COORFLOAT velocity[3]; velocity wrt. parent's space"
     doc: "velocity wrt. parent's space"
     fields:
-      - {name: velocity, type: COORFLOAT, count: 3}
+      - {name: velocity, type: COORFLOAT, count: 3, doc: "the node's velocity in its parent's space (x, y, z)"}
   HIER_Axes:
     base: HIER_TagBase
     offset: 9
@@ -1504,7 +1504,7 @@ tags:
     source: "HIER_Axes 9 COORFLOAT axes[3][3]; normalized axes row 0 - X axis row 1 - Y axis row 2 - Z axis"
     doc: "normalized axes: row 0 - X axis, row 1 - Y axis, row 2 - Z axis"
     fields:
-      - {name: axes, type: COORFLOAT, count: 9, shape: [3, 3]}
+      - {name: axes, type: COORFLOAT, count: 9, shape: [3, 3], doc: "the node's normalized axes in its parent's space: row 0 X, row 1 Y, row 2 Z (R33)"}
   HIER_YPRAngles:
     base: HIER_TagBase
     offset: 10
@@ -1569,7 +1569,7 @@ tags:
     source: "OBSV_Observer 2 COORFLOAT Observer[3]; location of observer/camera"
     doc: "location of observer/camera"
     fields:
-      - {name: Observer, type: COORFLOAT, count: 3}
+      - {name: Observer, type: COORFLOAT, count: 3, doc: "where the observer (camera) is (x, y, z)"}
   OBSV_Target:
     base: OBSV_TagBase
     offset: 3
@@ -1577,7 +1577,7 @@ tags:
     source: "OBSV_Target 3 COORFLOAT Target[3]; location of target"
     doc: "location of target"
     fields:
-      - {name: Target, type: COORFLOAT, count: 3}
+      - {name: Target, type: COORFLOAT, count: 3, doc: "where it looks (x, y, z)"}
   OBSV_Distance:
     base: OBSV_TagBase
     offset: 4
@@ -1618,8 +1618,8 @@ tags:
     source: "OBSV_RecordingMedium 8 FLOAT recwidth, recheight; width/height of recording medium ie. 35mm film, CCD, etc."
     doc: "width/height of recording medium ie. 35mm film, CCD, etc."
     fields:
-      - {name: recwidth, type: FLOAT}
-      - {name: recheight, type: FLOAT}
+      - {name: recwidth, type: FLOAT, doc: "width of the recording medium (35 mm film, a CCD...)"}
+      - {name: recheight, type: FLOAT, doc: "height of the recording medium"}
   OBSV_FocalLength:
     base: OBSV_TagBase
     offset: 9
@@ -1627,7 +1627,7 @@ tags:
     source: "OBSV_FocalLength 9 FLOAT FocalLength; focal length of lens : mm"
     doc: "focal length of lens : mm"
     fields:
-      - {name: FocalLength, type: FLOAT}
+      - {name: FocalLength, type: FLOAT, doc: "focal length of the lens, in mm"}
   OBSV_Aperture:
     base: OBSV_TagBase
     offset: 10
@@ -1635,7 +1635,7 @@ tags:
     source: "OBSV_Aperture 10 FLOAT aperture; size of aperture in mm"
     doc: "size of aperture in mm"
     fields:
-      - {name: aperture, type: FLOAT}
+      - {name: aperture, type: FLOAT, doc: "size of the aperture, in mm"}
   OBSV_StopNumber:
     base: OBSV_TagBase
     offset: 11
@@ -1643,7 +1643,7 @@ tags:
     source: "OBSV_StopNumber 11 FLOAT stopnum; stop number"
     doc: "stop number"
     fields:
-      - {name: stopnum, type: FLOAT}
+      - {name: stopnum, type: FLOAT, doc: "the stop number (f-number)"}
   OBSV_ShutterSpeed:
     base: OBSV_TagBase
     offset: 12
@@ -1651,7 +1651,7 @@ tags:
     source: "OBSV_ShutterSpeed 12 FLOAT shutspeed; shutter speed"
     doc: "shutter speed"
     fields:
-      - {name: shutspeed, type: FLOAT}
+      - {name: shutspeed, type: FLOAT, doc: "the shutter speed"}
   OBSV_Separation:
     base: OBSV_TagBase
     offset: 13
@@ -1659,7 +1659,7 @@ tags:
     source: "OBSV_Separation 13 FLOAT separation; view separation (for stereoscopic views)"
     doc: "view separation (for stereoscopic views)"
     fields:
-      - {name: separation, type: FLOAT}
+      - {name: separation, type: FLOAT, doc: "view separation for stereoscopic views"}
   # ---- DISP_TagBase+ (0x00060000) -------------------------------------
   DISP_WindowParms:
     base: DISP_TagBase
@@ -1668,10 +1668,10 @@ tags:
     source: "DISP_WindowParms 0 WORD left, top, width, height; parameters of windows in virtual screen coordinates"
     doc: "parameters of windows in virtual screen coordinates"
     fields:
-      - {name: left, type: WORD}
-      - {name: top, type: WORD}
-      - {name: width, type: WORD}
-      - {name: height, type: WORD}
+      - {name: left, type: WORD, doc: "the window's left edge, in virtual screen coordinates"}
+      - {name: top, type: WORD, doc: "its top edge"}
+      - {name: width, type: WORD, doc: "its width"}
+      - {name: height, type: WORD, doc: "its height"}
   DISP_ViewStatus:
     base: DISP_TagBase
     offset: 1
@@ -1687,7 +1687,7 @@ tags:
     source: "DISP_FrameRate 2 FLOAT framerate; framerate in display"
     doc: "framerate in display"
     fields:
-      - {name: framerate, type: FLOAT}
+      - {name: framerate, type: FLOAT, doc: "frame rate of the display"}
   # ---- BACK_TagBase+ (0x00070000) -------------------------------------
   BACK_GroundTexture:
     base: BACK_TagBase
@@ -1722,7 +1722,7 @@ tags:
     doc: "number of colour components for attribute"
     errata: [R18, R26]
     fields:
-      - {name: cols, type: UWORD}
+      - {name: cols, type: UWORD, doc: "number of colour components of the colours after it in the record (ctx.cols, R18)"}
   ATTR_Diffuse:
     base: ATTR_LightTagBase
     offset: 1
@@ -1730,7 +1730,7 @@ tags:
     source: "ATTR_Diffuse 1 ATTFLOAT diffuse[cols]; diffuse colour components"
     doc: "diffuse colour components"
     fields:
-      - {name: diffuse, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: diffuse, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "diffuse colour, one value per colour component"}
   ATTR_Reflect:
     base: ATTR_LightTagBase
     offset: 2
@@ -1738,7 +1738,7 @@ tags:
     source: "ATTR_Reflect 2 ATTFLOAT reflect[cols]; reflected colour components"
     doc: "reflected colour components"
     fields:
-      - {name: reflect, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: reflect, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "reflected colour, one value per colour component"}
   ATTR_Transmit:
     base: ATTR_LightTagBase
     offset: 3
@@ -1746,7 +1746,7 @@ tags:
     source: "ATTR_Transmit 3 ATTFLOAT transmit[cols]; transmitted colour components"
     doc: "transmitted colour components"
     fields:
-      - {name: transmit, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: transmit, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "transmitted colour, one value per colour component"}
   ATTR_Ambient:
     base: ATTR_LightTagBase
     offset: 4
@@ -1754,7 +1754,7 @@ tags:
     source: "ATTR_Ambient 4 ATTFLOAT ambient [cols]; ambient colour components"
     doc: "ambient colour components"
     fields:
-      - {name: ambient, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: ambient, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "ambient colour, one value per colour component"}
   ATTR_Illumin:
     base: ATTR_LightTagBase
     offset: 5
@@ -1762,7 +1762,7 @@ tags:
     source: "ATTR_Illumin 5 ATTFLOAT illumin [cols]; illuminated colour components"
     doc: "illuminated colour components"
     fields:
-      - {name: illumin, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: illumin, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "illuminated (self-lit) colour, one value per colour component"}
   ATTR_Opacity:
     base: ATTR_LightTagBase
     offset: 6
@@ -1770,7 +1770,7 @@ tags:
     source: "ATTR_Opacity 6 ATTFLOAT opacity; illuminated colour components"
     doc: "opacity (the source repeats 'illuminated colour components')"
     fields:
-      - {name: opacity, type: ATTFLOAT}
+      - {name: opacity, type: ATTFLOAT, doc: "opacity (the source repeats 'illuminated colour components' here)"}
   ATTR_IndexRefract:
     base: ATTR_LightTagBase
     offset: 7
@@ -1778,7 +1778,7 @@ tags:
     source: "ATTR_IndexRefract 7 FLOAT indexref[cols]; indices or refraction for each colour components 7-14 reserved for future light characteristics ->Highlight Parameters<-"
     doc: "indices of refraction for each colour components"
     fields:
-      - {name: indexref, type: FLOAT, count: ctx.cols, errata: [R18]}
+      - {name: indexref, type: FLOAT, count: ctx.cols, errata: [R18], doc: "index of refraction, one per colour component"}
   # ---- ATTR_HighlightTagBase+ (0x00081000): highlight parameters ------
   ATTR_SpecHighLight:
     base: ATTR_HighlightTagBase
@@ -1787,8 +1787,8 @@ tags:
     source: "ATTR_SpecHighLight 0 ATTFLOAT specularpercent, roughness; parameters for specular highlights"
     doc: "parameters for specular highlights"
     fields:
-      - {name: specularpercent, type: ATTFLOAT}
-      - {name: roughness, type: ATTFLOAT}
+      - {name: specularpercent, type: ATTFLOAT, doc: "strength of the specular highlight"}
+      - {name: roughness, type: ATTFLOAT, doc: "roughness of the surface for the specular highlight"}
   ATTR_PhongHighLight:
     base: ATTR_HighlightTagBase
     offset: 1
@@ -1796,8 +1796,8 @@ tags:
     source: "ATTR_PhongHighLight 1 ATTFLOAT phongpercent, phongsize; parameters for Phong highlights"
     doc: "parameters for Phong highlights"
     fields:
-      - {name: phongpercent, type: ATTFLOAT}
-      - {name: phongsize, type: ATTFLOAT}
+      - {name: phongpercent, type: ATTFLOAT, doc: "strength of the Phong highlight"}
+      - {name: phongsize, type: ATTFLOAT, doc: "size (exponent) of the Phong highlight"}
   ATTR_HighlightColour:
     base: ATTR_HighlightTagBase
     offset: 2
@@ -1805,7 +1805,7 @@ tags:
     source: "ATTR_HighlightColour 2 ATTFLOAT highlight[cols]; highlight colour components 18-19 reserved for future highlight types ->Lamp Attributes<-"
     doc: "highlight colour components"
     fields:
-      - {name: highlight, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: highlight, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "highlight colour, one value per colour component"}
   # ---- ATTR_LampTagBase+ (0x00082000): lamp attributes ----------------
   ATTR_LightIntensity:
     base: ATTR_LampTagBase
@@ -1814,7 +1814,7 @@ tags:
     source: "ATTR_LightIntensity 0 ATTFLOAT intensity; intensity of light source"
     doc: "intensity of light source"
     fields:
-      - {name: intensity, type: ATTFLOAT}
+      - {name: intensity, type: ATTFLOAT, doc: "intensity of the light source"}
   ATTR_LightDirection:
     base: ATTR_LampTagBase
     offset: 1
@@ -1822,7 +1822,7 @@ tags:
     source: "ATTR_LightDirection 1 COORFLOAT dir[3]; direction of light source"
     doc: "direction of light source"
     fields:
-      - {name: dir, type: COORFLOAT, count: 3}
+      - {name: dir, type: COORFLOAT, count: 3, doc: "direction of the light source (x, y, z)"}
   ATTR_ConeLight:
     base: ATTR_LampTagBase
     offset: 2
@@ -1832,7 +1832,7 @@ tags:
     fields:
       - {name: coneangle, type: FLOAT, unit: ANGLEUNITS}
       - {name: conedeltaangle, type: FLOAT, unit: ANGLEUNITS}
-      - {name: beamdistrib, type: FLOAT}
+      - {name: beamdistrib, type: FLOAT, doc: "how the beam's intensity is distributed across the cone"}
   ATTR_AreaLight:
     base: ATTR_LampTagBase
     offset: 3
@@ -1840,8 +1840,8 @@ tags:
     source: "ATTR_AreaLight 3 UWORD width, height; sample grid size for area light source 24-30 reserved for future lamp characteristics ->Environmental Attributes<-"
     doc: "sample grid size for area light source"
     fields:
-      - {name: width, type: UWORD}
-      - {name: height, type: UWORD}
+      - {name: width, type: UWORD, doc: "samples across the area light's grid"}
+      - {name: height, type: UWORD, doc: "samples down the grid"}
   # ---- ATTR_EnviroTagBase+ (0x00083000): environmental attributes -----
   ATTR_Fog:
     base: ATTR_EnviroTagBase
@@ -1851,7 +1851,7 @@ tags:
     doc: "fog parameters: fog colours and distance to start fog"
     errata: [R15]
     fields:
-      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "fog colour, one value per colour component"}
       - {name: mindist, type: FLOAT, unit: DISTANCEUNITS}
   ATTR_DepthCue:
     base: ATTR_EnviroTagBase
@@ -1861,7 +1861,7 @@ tags:
     doc: "depth cue parameters: min. and max. distance over which depth cueing will occur"
     errata: [R15]
     fields:
-      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: col, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "depth-cue colour, one value per colour component"}
       - {name: mindist, type: FLOAT, unit: DISTANCEUNITS}
       - {name: maxdist, type: FLOAT, unit: DISTANCEUNITS}
   ATTR_EnvironIllumin:
@@ -1872,7 +1872,7 @@ tags:
     doc: "ambient illumination color components"
     errata: [R15]
     fields:
-      - {name: illum, type: ATTFLOAT, count: ctx.cols, errata: [R18]}
+      - {name: illum, type: ATTFLOAT, count: ctx.cols, errata: [R18], doc: "ambient illumination of the environment, one value per colour component"}
   ATTR_EnvIndexRefract:
     base: ATTR_EnviroTagBase
     offset: 34
@@ -1881,7 +1881,7 @@ tags:
     doc: "index of refraction of the environment"
     errata: [R15]
     fields:
-      - {name: index, type: FLOAT}
+      - {name: index, type: FLOAT, doc: "index of refraction of the environment"}
   # ---- TXTR_TagBase+ (0x00090000) -------------------------------------
   TXTR_Default:
     base: TXTR_TagBase
@@ -1910,7 +1910,7 @@ tags:
     doc: "the size of texture space"
     errata: [R18, R26]
     fields:
-      - {name: size, type: UWORD}
+      - {name: size, type: UWORD, doc: "dimensions of the texture space for the tags after it in the record (ctx.size, R18)"}
   TXTR_BoundingBox:
     base: TXTR_TagBase
     offset: 3
@@ -1918,8 +1918,8 @@ tags:
     source: "TXTR_BoundingBox 3 COORFLOAT low[size], high[size]; bounding box of n-dimensional texture space"
     doc: "bounding box of n-dimensional texture space"
     fields:
-      - {name: low, type: COORFLOAT, count: ctx.size, errata: [R18]}
-      - {name: high, type: COORFLOAT, count: ctx.size, errata: [R18]}
+      - {name: low, type: COORFLOAT, count: ctx.size, errata: [R18], doc: "lowest corner of the n-dimensional texture space"}
+      - {name: high, type: COORFLOAT, count: ctx.size, errata: [R18], doc: "highest corner"}
   TXTR_Center:
     base: TXTR_TagBase
     offset: 4
@@ -1927,7 +1927,7 @@ tags:
     source: "TXTR_Center 4 COORFLOAT cen[size]; limits of n-dimensional texture space"
     doc: "limits of n-dimensional texture space"
     fields:
-      - {name: cen, type: COORFLOAT, count: ctx.size, errata: [R18]}
+      - {name: cen, type: COORFLOAT, count: ctx.size, errata: [R18], doc: "limits (centre) of the n-dimensional texture space"}
   TXTR_BitMap:
     base: TXTR_TagBase
     offset: 5
@@ -1935,9 +1935,9 @@ tags:
     source: "TXTR_BitMap 5 UWORD namelen; UBYTE name[namelen]; (not null terminated) UWORD channel; bitmap texture"
     doc: "bitmap texture"
     fields:
-      - {name: namelen, type: UWORD}
+      - {name: namelen, type: UWORD, doc: "number of bytes in name"}
       - {name: name, type: UBYTE, count: namelen, text: true, doc: "(not null terminated)", errata: [R9]}
-      - {name: channel, type: UWORD}
+      - {name: channel, type: UWORD, doc: "the bitmap's channel (the source does not say more; converters write 0, R34)"}
   # ---- TXTR_AttribTagBase+ (0x00091000) -------------------------------
   TXTR_Checker:
     base: TXTR_AttribTagBase
@@ -1946,7 +1946,7 @@ tags:
     source: "TXTR_Checker 0 COORFLOAT scale[size]; ULONG att[2]; checker texture"
     doc: "checker texture"
     fields:
-      - {name: scale, type: COORFLOAT, count: ctx.size, errata: [R18]}
+      - {name: scale, type: COORFLOAT, count: ctx.size, errata: [R18], doc: "size of a square in each dimension of texture space"}
       - {name: att, type: ULONG, count: 2, ref: ATTR, errata: [R22]}
   TXTR_Gradient:
     base: TXTR_AttribTagBase
@@ -1984,11 +1984,11 @@ tags:
     source: "TXTR_Wave 0 BOOL displacement; FLOAT phase,amplitude, wavelength,damping; wave normal mapping"
     doc: "wave normal mapping"
     fields:
-      - {name: displacement, type: BOOL, errata: [R5]}
-      - {name: phase, type: FLOAT}
-      - {name: amplitude, type: FLOAT}
-      - {name: wavelength, type: FLOAT}
-      - {name: damping, type: FLOAT}
+      - {name: displacement, type: BOOL, errata: [R5], doc: "whether the wave displaces the surface, or only its normals (BOOL)"}
+      - {name: phase, type: FLOAT, doc: "phase of the wave"}
+      - {name: amplitude, type: FLOAT, doc: "amplitude of the wave"}
+      - {name: wavelength, type: FLOAT, doc: "wavelength of the wave"}
+      - {name: damping, type: FLOAT, doc: "damping of the wave"}
   TXTR_BumpMap:
     base: TXTR_NormalTagBase
     offset: 1
@@ -1998,5 +1998,5 @@ tags:
     requires_before: TXTR_BitMap
     errata: [R23]
     fields:
-      - {name: minheight, type: FLOAT}
-      - {name: maxheight, type: FLOAT}
+      - {name: minheight, type: FLOAT, doc: "height the bitmap's lowest value gives"}
+      - {name: maxheight, type: FLOAT, doc: "height its highest value gives"}

@@ -48,7 +48,8 @@ EDITS = {
             (
                 "  OBSV_Separation:\n    base: OBSV_TagBase\n    offset: 13\n    value: 0x0005000D\n"
                 '    source: "OBSV_Separation 13 FLOAT separation; view separation (for stereoscopic views)"\n'
-                '    doc: "view separation (for stereoscopic views)"\n    fields:\n      - {name: separation, type: FLOAT}\n',
+                '    doc: "view separation (for stereoscopic views)"\n    fields:\n'
+                '      - {name: separation, type: FLOAT, doc: "view separation for stereoscopic views"}\n',
                 "",
             ),
             (
@@ -64,15 +65,15 @@ EDITS = {
         ],
     ),
     "field type": (
-        [("      - {name: size, type: COORFLOAT, count: 3}", "      - {name: size, type: FLOAT, count: 3}")],
+        [("      - {name: size, type: COORFLOAT, count: 3, doc:", "      - {name: size, type: FLOAT, count: 3, doc:")],
         [("breaking", "/tags/HIER_Size/fields", "layout changed (type, order, count rule or float kind)")],
     ),
     "field order": (
         [
             (
                 '      - {name: name, type: UBYTE, count: namelen, text: true, doc: "(not null terminated)", '
-                "errata: [R9]}\n      - {name: channel, type: UWORD}",
-                "      - {name: channel, type: UWORD}\n      - {name: name, type: UBYTE, count: namelen, text: true, "
+                "errata: [R9]}\n      - {name: channel, type: UWORD, doc: \"the bitmap's channel (the source does not say more; converters write 0, R34)\"}",
+                "      - {name: channel, type: UWORD, doc: \"the bitmap's channel (the source does not say more; converters write 0, R34)\"}\n      - {name: name, type: UBYTE, count: namelen, text: true, "
                 'doc: "(not null terminated)", errata: [R9]}',
             )
         ],

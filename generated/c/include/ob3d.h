@@ -363,7 +363,7 @@ ATTBASE. */
 
 /* OB3D_Name (0x00000000): name of entity (not null terminated) Errata: R15. */
 struct ob3d_ob3d_name {
-    ob3d_text name; /* UBYTE[namelen] */
+    ob3d_text name; /* UBYTE[namelen]: the entity's name */
 };
 
 /* OB3D_Parent (0x00000001): index to parent entity */
@@ -404,7 +404,7 @@ struct ob3d_ob3d_texture {
 
 /* OB3D_Script (0x00000008): name of script */
 struct ob3d_ob3d_script {
-    ob3d_text name; /* UBYTE[namelen] */
+    ob3d_text name; /* UBYTE[namelen]: the script's name */
 };
 
 /* VERT_Position (0x00010000): position of vertex at the indicated key-frame */
@@ -414,7 +414,7 @@ struct ob3d_vert_position {
 
 /* VERT_Velocity (0x00010001): velocity of vertex at the indicated key-frame */
 struct ob3d_vert_velocity {
-    ob3d_float velocity[3]; /* COORFLOAT[3] */
+    ob3d_float velocity[3]; /* COORFLOAT[3]: the vertex's velocity (x, y, z) at the indicated key-frame */
 };
 
 /* SPLN_Basis (0x00020000): index to basis matrix for cubic spline */
@@ -424,7 +424,7 @@ struct ob3d_spln_basis {
 
 /* SPLN_NURB_Order (0x00020001): order of NURB */
 struct ob3d_spln_nurb_order {
-    uint16_t order; /* UWORD */
+    uint16_t order; /* UWORD: order of the NURB */
 };
 
 /* SPLN_TrimSurf (0x00020002): index to surface that this spline trims */
@@ -435,13 +435,13 @@ struct ob3d_spln_trim_surf {
 /* SPLN_NURBKnots (0x00020003): array of knot values for NURB */
 struct ob3d_spln_nurb_knots {
     uint32_t knots_count;
-    ob3d_float *knots; /* FLOAT[num] */
+    ob3d_float *knots; /* FLOAT[num]: the NURB's knot values */
 };
 
 /* SPLN_NURBWeights (0x00020004): array of weights for control points Errata: R18. */
 struct ob3d_spln_nurb_weights {
     uint32_t weights_count;
-    ob3d_float *weights; /* COORFLOAT[ctx.spln_numpts] */
+    ob3d_float *weights; /* COORFLOAT[ctx.spln_numpts]: one weight per control point */
 };
 
 /* PRIM_Points (0x00030000): array of control point indices (for NURB and bicubic surfaces, numpts =
@@ -465,36 +465,36 @@ struct ob3d_prim_surf_basis {
 
 /* PRIM_NURBOrder (0x00031001): order of NURB for both u and v directions */
 struct ob3d_prim_nurb_order {
-    uint16_t uorder; /* UWORD */
-    uint16_t vorder; /* UWORD */
+    uint16_t uorder; /* UWORD: order of the NURB in the u direction */
+    uint16_t vorder; /* UWORD: order of the NURB in the v direction */
 };
 
 /* PRIM_Contours (0x00031002): contours for both u and v direction */
 struct ob3d_prim_contours {
-    uint16_t ucon; /* UWORD */
-    uint16_t vcon; /* UWORD */
+    uint16_t ucon; /* UWORD: contours in the u direction */
+    uint16_t vcon; /* UWORD: contours in the v direction */
 };
 
 /* PRIM_NURBKnots (0x00031003): NURB knots for both u and v direction */
 struct ob3d_prim_nurb_knots {
     uint32_t uknots_count;
-    ob3d_float *uknots; /* FLOAT[unum] */
+    ob3d_float *uknots; /* FLOAT[unum]: the knots in the u direction */
     uint32_t vknots_count;
-    ob3d_float *vknots; /* FLOAT[vnum] */
+    ob3d_float *vknots; /* FLOAT[vnum]: the knots in the v direction */
 };
 
 /* PRIM_NURBWeights (0x00031004): array of weights for control points (the source sizes it numupts*numvpts) Errata: R18, R26. */
 struct ob3d_prim_nurb_weights {
     uint32_t weights_count;
-    ob3d_float *weights; /* COORFLOAT[ctx.prim_numpts] */
+    ob3d_float *weights; /* COORFLOAT[ctx.prim_numpts]: one weight per control point, numupts*numvpts of them */
 };
 
 /* PRIM_TextureSpace (0x00031005): Mapping limits in texture space */
 struct ob3d_prim_texture_space {
-    ob3d_float umin; /* FLOAT */
-    ob3d_float vmin; /* FLOAT */
-    ob3d_float umax; /* FLOAT */
-    ob3d_float vmax; /* FLOAT */
+    ob3d_float umin; /* FLOAT: lowest u of the texture mapping */
+    ob3d_float vmin; /* FLOAT: lowest v of the texture mapping */
+    ob3d_float umax; /* FLOAT: highest u of the texture mapping */
+    ob3d_float vmax; /* FLOAT: highest v of the texture mapping */
 };
 
 /* PRIM_Prism (0x00032002): extrusion of any contour by a specified length: index to hierarchy containing
@@ -512,8 +512,8 @@ struct ob3d_prim_surface_revolution {
 /* PRIM_SemiInfiniteSpace (0x00032004): a plane whose normal (right hand rule) defines the direction in which the space
  * extends */
 struct ob3d_prim_semi_infinite_space {
-    ob3d_float vec_1[3]; /* COORFLOAT[3] */
-    ob3d_float vec_2[3]; /* COORFLOAT[3] */
+    ob3d_float vec_1[3]; /* COORFLOAT[3]: first vector spanning the plane (x, y, z); with vec2, its normal by the right-hand rule points where the space extends */
+    ob3d_float vec_2[3]; /* COORFLOAT[3]: second vector spanning the plane (x, y, z) */
 };
 
 /* PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan */
@@ -548,8 +548,8 @@ struct ob3d_prim_ri_cylinder {
 
 /* PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan */
 struct ob3d_prim_hyperboloid {
-    ob3d_float point_1[3]; /* COORFLOAT[3] */
-    ob3d_float point_2[3]; /* COORFLOAT[3] */
+    ob3d_float point_1[3]; /* COORFLOAT[3]: one end of the line swept into the hyperboloid (x, y, z) */
+    ob3d_float point_2[3]; /* COORFLOAT[3]: the other end of that line (x, y, z) */
     ob3d_float thetamax; /* FLOAT */
 };
 
@@ -563,11 +563,11 @@ struct ob3d_prim_ri_paraboloid {
 
 /* PRIM_RiTorus (0x0003200B): torus primitive ala RenderMan (the source prints 'cylinder primitive') Errata: R20. */
 struct ob3d_prim_ri_torus {
-    ob3d_float majorrad; /* COORFLOAT */
-    ob3d_float minorrad; /* COORFLOAT */
-    ob3d_float phimin; /* COORFLOAT */
-    ob3d_float phimax; /* COORFLOAT */
-    ob3d_float thetamax; /* FLOAT */
+    ob3d_float majorrad; /* COORFLOAT: radius of the torus's centre circle */
+    ob3d_float minorrad; /* COORFLOAT: radius of its tube */
+    ob3d_float phimin; /* COORFLOAT: where the tube's sweep starts */
+    ob3d_float phimax; /* COORFLOAT: where the tube's sweep ends */
+    ob3d_float thetamax; /* FLOAT: the sweep about the z axis */
 };
 
 /* HIER_Type (0x00040000): type of hierarchy */
@@ -577,7 +577,7 @@ struct ob3d_hier_type {
 
 /* HIER_CustomTypeName (0x00040001): name of custom hierarchy type (not null terminated) */
 struct ob3d_hier_custom_type_name {
-    ob3d_text name; /* UBYTE[namelen] */
+    ob3d_text name; /* UBYTE[namelen]: the custom hierarchy type's name */
 };
 
 /* HIER_HierStatus (0x00040002): status of hierarchy */
@@ -587,8 +587,8 @@ struct ob3d_hier_hier_status {
 
 /* HIER_BoundingBox (0x00040003): bounding box of hierarchy */
 struct ob3d_hier_bounding_box {
-    ob3d_float low[3]; /* FLOAT[3] */
-    ob3d_float high[3]; /* FLOAT[3] */
+    ob3d_float low[3]; /* FLOAT[3]: lowest corner of the hierarchy's bounding box (x, y, z) */
+    ob3d_float high[3]; /* FLOAT[3]: highest corner (x, y, z) */
 };
 
 /* HIER_LampType (0x00040004): lamp type/behaviour */
@@ -598,14 +598,14 @@ struct ob3d_hier_lamp_type {
 
 /* HIER_Size (0x00040005): size of axes */
 struct ob3d_hier_size {
-    ob3d_float size[3]; /* COORFLOAT[3] */
+    ob3d_float size[3]; /* COORFLOAT[3]: the length of each of the node's axes (X, Y, Z; R33) */
 };
 
 /* HIER_Shear (0x00040006): size of shear components: 0 - X-axis Y-component, 1 - X-axis Z-component, 2 -
  * Y-axis X-component, 3 - Y-axis Z-component, 4 - Z-axis X-component, 5 - Z-axis
  * Y-component */
 struct ob3d_hier_shear {
-    ob3d_float shear[6]; /* COORFLOAT[6] */
+    ob3d_float shear[6]; /* COORFLOAT[6]: shear components: X-axis Y and Z, Y-axis X and Z, Z-axis X and Y */
 };
 
 /* HIER_LocalOrigin (0x00040007): position wrt. parent's space */
@@ -615,12 +615,12 @@ struct ob3d_hier_local_origin {
 
 /* HIER_Velocity (0x00040008): velocity wrt. parent's space */
 struct ob3d_hier_velocity {
-    ob3d_float velocity[3]; /* COORFLOAT[3] */
+    ob3d_float velocity[3]; /* COORFLOAT[3]: the node's velocity in its parent's space (x, y, z) */
 };
 
 /* HIER_Axes (0x00040009): normalized axes: row 0 - X axis, row 1 - Y axis, row 2 - Z axis */
 struct ob3d_hier_axes {
-    ob3d_float axes[9]; /* COORFLOAT[9] */
+    ob3d_float axes[9]; /* COORFLOAT[9]: the node's normalized axes in its parent's space: row 0 X, row 1 Y, row 2 Z (R33) */
 };
 
 /* HIER_YPRAngles (0x0004000A): angles for yaw, pitch and roll */
@@ -660,12 +660,12 @@ struct ob3d_obsv_target_hierarchy {
 
 /* OBSV_Observer (0x00050002): location of observer/camera */
 struct ob3d_obsv_observer {
-    ob3d_float observer[3]; /* COORFLOAT[3] */
+    ob3d_float observer[3]; /* COORFLOAT[3]: where the observer (camera) is (x, y, z) */
 };
 
 /* OBSV_Target (0x00050003): location of target */
 struct ob3d_obsv_target {
-    ob3d_float target[3]; /* COORFLOAT[3] */
+    ob3d_float target[3]; /* COORFLOAT[3]: where it looks (x, y, z) */
 };
 
 /* OBSV_Distance (0x00050004): distance to focal plane */
@@ -691,41 +691,41 @@ struct ob3d_obsv_field_of_view {
 
 /* OBSV_RecordingMedium (0x00050008): width/height of recording medium ie. 35mm film, CCD, etc. */
 struct ob3d_obsv_recording_medium {
-    ob3d_float recwidth; /* FLOAT */
-    ob3d_float recheight; /* FLOAT */
+    ob3d_float recwidth; /* FLOAT: width of the recording medium (35 mm film, a CCD...) */
+    ob3d_float recheight; /* FLOAT: height of the recording medium */
 };
 
 /* OBSV_FocalLength (0x00050009): focal length of lens : mm */
 struct ob3d_obsv_focal_length {
-    ob3d_float focal_length; /* FLOAT */
+    ob3d_float focal_length; /* FLOAT: focal length of the lens, in mm */
 };
 
 /* OBSV_Aperture (0x0005000A): size of aperture in mm */
 struct ob3d_obsv_aperture {
-    ob3d_float aperture; /* FLOAT */
+    ob3d_float aperture; /* FLOAT: size of the aperture, in mm */
 };
 
 /* OBSV_StopNumber (0x0005000B): stop number */
 struct ob3d_obsv_stop_number {
-    ob3d_float stopnum; /* FLOAT */
+    ob3d_float stopnum; /* FLOAT: the stop number (f-number) */
 };
 
 /* OBSV_ShutterSpeed (0x0005000C): shutter speed */
 struct ob3d_obsv_shutter_speed {
-    ob3d_float shutspeed; /* FLOAT */
+    ob3d_float shutspeed; /* FLOAT: the shutter speed */
 };
 
 /* OBSV_Separation (0x0005000D): view separation (for stereoscopic views) */
 struct ob3d_obsv_separation {
-    ob3d_float separation; /* FLOAT */
+    ob3d_float separation; /* FLOAT: view separation for stereoscopic views */
 };
 
 /* DISP_WindowParms (0x00060000): parameters of windows in virtual screen coordinates */
 struct ob3d_disp_window_parms {
-    int16_t left; /* WORD */
-    int16_t top; /* WORD */
-    int16_t width; /* WORD */
-    int16_t height; /* WORD */
+    int16_t left; /* WORD: the window's left edge, in virtual screen coordinates */
+    int16_t top; /* WORD: its top edge */
+    int16_t width; /* WORD: its width */
+    int16_t height; /* WORD: its height */
 };
 
 /* DISP_ViewStatus (0x00060001): status of display */
@@ -735,7 +735,7 @@ struct ob3d_disp_view_status {
 
 /* DISP_FrameRate (0x00060002): framerate in display */
 struct ob3d_disp_frame_rate {
-    ob3d_float framerate; /* FLOAT */
+    ob3d_float framerate; /* FLOAT: frame rate of the display */
 };
 
 /* BACK_GroundTexture (0x00070000): index to ground texture */
@@ -755,102 +755,102 @@ struct ob3d_back_enviro_texture {
 
 /* ATTR_ColourSize (0x00080000): number of colour components for attribute Errata: R18, R26. */
 struct ob3d_attr_colour_size {
-    uint16_t cols; /* UWORD */
+    uint16_t cols; /* UWORD: number of colour components of the colours after it in the record (ctx.cols, R18) */
 };
 
 /* ATTR_Diffuse (0x00080001): diffuse colour components */
 struct ob3d_attr_diffuse {
     uint32_t diffuse_count;
-    ob3d_float *diffuse; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *diffuse; /* ATTFLOAT[ctx.cols]: diffuse colour, one value per colour component */
 };
 
 /* ATTR_Reflect (0x00080002): reflected colour components */
 struct ob3d_attr_reflect {
     uint32_t reflect_count;
-    ob3d_float *reflect; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *reflect; /* ATTFLOAT[ctx.cols]: reflected colour, one value per colour component */
 };
 
 /* ATTR_Transmit (0x00080003): transmitted colour components */
 struct ob3d_attr_transmit {
     uint32_t transmit_count;
-    ob3d_float *transmit; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *transmit; /* ATTFLOAT[ctx.cols]: transmitted colour, one value per colour component */
 };
 
 /* ATTR_Ambient (0x00080004): ambient colour components */
 struct ob3d_attr_ambient {
     uint32_t ambient_count;
-    ob3d_float *ambient; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *ambient; /* ATTFLOAT[ctx.cols]: ambient colour, one value per colour component */
 };
 
 /* ATTR_Illumin (0x00080005): illuminated colour components */
 struct ob3d_attr_illumin {
     uint32_t illumin_count;
-    ob3d_float *illumin; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *illumin; /* ATTFLOAT[ctx.cols]: illuminated (self-lit) colour, one value per colour component */
 };
 
 /* ATTR_Opacity (0x00080006): opacity (the source repeats 'illuminated colour components') */
 struct ob3d_attr_opacity {
-    ob3d_float opacity; /* ATTFLOAT */
+    ob3d_float opacity; /* ATTFLOAT: opacity (the source repeats 'illuminated colour components' here) */
 };
 
 /* ATTR_IndexRefract (0x00080007): indices of refraction for each colour components */
 struct ob3d_attr_index_refract {
     uint32_t indexref_count;
-    ob3d_float *indexref; /* FLOAT[ctx.cols] */
+    ob3d_float *indexref; /* FLOAT[ctx.cols]: index of refraction, one per colour component */
 };
 
 /* ATTR_SpecHighLight (0x00081000): parameters for specular highlights */
 struct ob3d_attr_spec_high_light {
-    ob3d_float specularpercent; /* ATTFLOAT */
-    ob3d_float roughness; /* ATTFLOAT */
+    ob3d_float specularpercent; /* ATTFLOAT: strength of the specular highlight */
+    ob3d_float roughness; /* ATTFLOAT: roughness of the surface for the specular highlight */
 };
 
 /* ATTR_PhongHighLight (0x00081001): parameters for Phong highlights */
 struct ob3d_attr_phong_high_light {
-    ob3d_float phongpercent; /* ATTFLOAT */
-    ob3d_float phongsize; /* ATTFLOAT */
+    ob3d_float phongpercent; /* ATTFLOAT: strength of the Phong highlight */
+    ob3d_float phongsize; /* ATTFLOAT: size (exponent) of the Phong highlight */
 };
 
 /* ATTR_HighlightColour (0x00081002): highlight colour components */
 struct ob3d_attr_highlight_colour {
     uint32_t highlight_count;
-    ob3d_float *highlight; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *highlight; /* ATTFLOAT[ctx.cols]: highlight colour, one value per colour component */
 };
 
 /* ATTR_LightIntensity (0x00082000): intensity of light source */
 struct ob3d_attr_light_intensity {
-    ob3d_float intensity; /* ATTFLOAT */
+    ob3d_float intensity; /* ATTFLOAT: intensity of the light source */
 };
 
 /* ATTR_LightDirection (0x00082001): direction of light source */
 struct ob3d_attr_light_direction {
-    ob3d_float dir[3]; /* COORFLOAT[3] */
+    ob3d_float dir[3]; /* COORFLOAT[3]: direction of the light source (x, y, z) */
 };
 
 /* ATTR_ConeLight (0x00082002): parameters for conic light source */
 struct ob3d_attr_cone_light {
     ob3d_float coneangle; /* FLOAT */
     ob3d_float conedeltaangle; /* FLOAT */
-    ob3d_float beamdistrib; /* FLOAT */
+    ob3d_float beamdistrib; /* FLOAT: how the beam's intensity is distributed across the cone */
 };
 
 /* ATTR_AreaLight (0x00082003): sample grid size for area light source */
 struct ob3d_attr_area_light {
-    uint16_t width; /* UWORD */
-    uint16_t height; /* UWORD */
+    uint16_t width; /* UWORD: samples across the area light's grid */
+    uint16_t height; /* UWORD: samples down the grid */
 };
 
 /* ATTR_Fog (0x0008301F): fog parameters: fog colours and distance to start fog Errata: R15. */
 struct ob3d_attr_fog {
     uint32_t col_count;
-    ob3d_float *col; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *col; /* ATTFLOAT[ctx.cols]: fog colour, one value per colour component */
     ob3d_float mindist; /* FLOAT */
 };
 
 /* ATTR_DepthCue (0x00083020): depth cue parameters: min. and max. distance over which depth cueing will occur Errata: R15. */
 struct ob3d_attr_depth_cue {
     uint32_t col_count;
-    ob3d_float *col; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *col; /* ATTFLOAT[ctx.cols]: depth-cue colour, one value per colour component */
     ob3d_float mindist; /* FLOAT */
     ob3d_float maxdist; /* FLOAT */
 };
@@ -858,12 +858,12 @@ struct ob3d_attr_depth_cue {
 /* ATTR_EnvironIllumin (0x00083021): ambient illumination color components Errata: R15. */
 struct ob3d_attr_environ_illumin {
     uint32_t illum_count;
-    ob3d_float *illum; /* ATTFLOAT[ctx.cols] */
+    ob3d_float *illum; /* ATTFLOAT[ctx.cols]: ambient illumination of the environment, one value per colour component */
 };
 
 /* ATTR_EnvIndexRefract (0x00083022): index of refraction of the environment Errata: R15. */
 struct ob3d_attr_env_index_refract {
-    ob3d_float index; /* FLOAT */
+    ob3d_float index; /* FLOAT: index of refraction of the environment */
 };
 
 /* TXTR_Default (0x00090000): index to default attribute: serves as a base attribute to provide defaults to
@@ -879,33 +879,33 @@ struct ob3d_txtr_render_type {
 
 /* TXTR_Space (0x00090002): the size of texture space Errata: R18, R26. */
 struct ob3d_txtr_space {
-    uint16_t size; /* UWORD */
+    uint16_t size; /* UWORD: dimensions of the texture space for the tags after it in the record (ctx.size, R18) */
 };
 
 /* TXTR_BoundingBox (0x00090003): bounding box of n-dimensional texture space */
 struct ob3d_txtr_bounding_box {
     uint32_t low_count;
-    ob3d_float *low; /* COORFLOAT[ctx.size] */
+    ob3d_float *low; /* COORFLOAT[ctx.size]: lowest corner of the n-dimensional texture space */
     uint32_t high_count;
-    ob3d_float *high; /* COORFLOAT[ctx.size] */
+    ob3d_float *high; /* COORFLOAT[ctx.size]: highest corner */
 };
 
 /* TXTR_Center (0x00090004): limits of n-dimensional texture space */
 struct ob3d_txtr_center {
     uint32_t cen_count;
-    ob3d_float *cen; /* COORFLOAT[ctx.size] */
+    ob3d_float *cen; /* COORFLOAT[ctx.size]: limits (centre) of the n-dimensional texture space */
 };
 
 /* TXTR_BitMap (0x00090005): bitmap texture */
 struct ob3d_txtr_bit_map {
     ob3d_text name; /* UBYTE[namelen]: (not null terminated) */
-    uint16_t channel; /* UWORD */
+    uint16_t channel; /* UWORD: the bitmap's channel (the source does not say more; converters write 0, R34) */
 };
 
 /* TXTR_Checker (0x00091000): checker texture */
 struct ob3d_txtr_checker {
     uint32_t scale_count;
-    ob3d_float *scale; /* COORFLOAT[ctx.size] */
+    ob3d_float *scale; /* COORFLOAT[ctx.size]: size of a square in each dimension of texture space */
     uint32_t att[2]; /* ULONG[2] */
 };
 
@@ -933,17 +933,17 @@ struct ob3d_txtr_wood {
 
 /* TXTR_Wave (0x00092000): wave normal mapping */
 struct ob3d_txtr_wave {
-    int16_t displacement; /* BOOL */
-    ob3d_float phase; /* FLOAT */
-    ob3d_float amplitude; /* FLOAT */
-    ob3d_float wavelength; /* FLOAT */
-    ob3d_float damping; /* FLOAT */
+    int16_t displacement; /* BOOL: whether the wave displaces the surface, or only its normals (BOOL) */
+    ob3d_float phase; /* FLOAT: phase of the wave */
+    ob3d_float amplitude; /* FLOAT: amplitude of the wave */
+    ob3d_float wavelength; /* FLOAT: wavelength of the wave */
+    ob3d_float damping; /* FLOAT: damping of the wave */
 };
 
 /* TXTR_BumpMap (0x00092001): bump map texture (requires TXTR_BitMap tag to precede it) Errata: R23. */
 struct ob3d_txtr_bump_map {
-    ob3d_float minheight; /* FLOAT */
-    ob3d_float maxheight; /* FLOAT */
+    ob3d_float minheight; /* FLOAT: height the bitmap's lowest value gives */
+    ob3d_float maxheight; /* FLOAT: height its highest value gives */
 };
 
 /* A tag: its value (OB3D_TAG_*) and its data, NULL for tags without data. */

@@ -39,7 +39,7 @@ class Ob3dName:
     TAG: ClassVar[int] = 0x00000000
     NAME: ClassVar[str] = "OB3D_Name"
     name: str
-    """UBYTE[namelen]"""
+    """UBYTE[namelen]: the entity's name"""
 
 
 @dataclass(slots=True)
@@ -150,7 +150,7 @@ class Ob3dScript:
     TAG: ClassVar[int] = 0x00000008
     NAME: ClassVar[str] = "OB3D_Script"
     name: str
-    """UBYTE[namelen]"""
+    """UBYTE[namelen]: the script's name"""
 
 
 @dataclass(slots=True)
@@ -176,7 +176,7 @@ class VertVelocity:
     TAG: ClassVar[int] = 0x00010001
     NAME: ClassVar[str] = "VERT_Velocity"
     velocity: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: the vertex's velocity (x, y, z) at the indicated key-frame"""
 
 
 @dataclass(slots=True)
@@ -202,7 +202,7 @@ class SplnNurbOrder:
     TAG: ClassVar[int] = 0x00020001
     NAME: ClassVar[str] = "SPLN_NURB_Order"
     order: int
-    """UWORD"""
+    """UWORD: order of the NURB"""
 
 
 @dataclass(slots=True)
@@ -228,7 +228,7 @@ class SplnNurbKnots:
     TAG: ClassVar[int] = 0x00020003
     NAME: ClassVar[str] = "SPLN_NURBKnots"
     knots: list[FloatValue]
-    """FLOAT[num]"""
+    """FLOAT[num]: the NURB's knot values"""
 
 
 @dataclass(slots=True)
@@ -242,7 +242,7 @@ class SplnNurbWeights:
     TAG: ClassVar[int] = 0x00020004
     NAME: ClassVar[str] = "SPLN_NURBWeights"
     weights: list[FloatValue]
-    """COORFLOAT[ctx.spln_numpts]"""
+    """COORFLOAT[ctx.spln_numpts]: one weight per control point"""
 
 
 @dataclass(slots=True)
@@ -301,9 +301,9 @@ class PrimNurbOrder:
     TAG: ClassVar[int] = 0x00031001
     NAME: ClassVar[str] = "PRIM_NURBOrder"
     uorder: int
-    """UWORD"""
+    """UWORD: order of the NURB in the u direction"""
     vorder: int
-    """UWORD"""
+    """UWORD: order of the NURB in the v direction"""
 
 
 @dataclass(slots=True)
@@ -316,9 +316,9 @@ class PrimContours:
     TAG: ClassVar[int] = 0x00031002
     NAME: ClassVar[str] = "PRIM_Contours"
     ucon: int
-    """UWORD"""
+    """UWORD: contours in the u direction"""
     vcon: int
-    """UWORD"""
+    """UWORD: contours in the v direction"""
 
 
 @dataclass(slots=True)
@@ -331,9 +331,9 @@ class PrimNurbKnots:
     TAG: ClassVar[int] = 0x00031003
     NAME: ClassVar[str] = "PRIM_NURBKnots"
     uknots: list[FloatValue]
-    """FLOAT[unum]"""
+    """FLOAT[unum]: the knots in the u direction"""
     vknots: list[FloatValue]
-    """FLOAT[vnum]"""
+    """FLOAT[vnum]: the knots in the v direction"""
 
 
 @dataclass(slots=True)
@@ -348,7 +348,7 @@ class PrimNurbWeights:
     TAG: ClassVar[int] = 0x00031004
     NAME: ClassVar[str] = "PRIM_NURBWeights"
     weights: list[FloatValue]
-    """COORFLOAT[ctx.prim_numpts]"""
+    """COORFLOAT[ctx.prim_numpts]: one weight per control point, numupts*numvpts of them"""
 
 
 @dataclass(slots=True)
@@ -361,13 +361,13 @@ class PrimTextureSpace:
     TAG: ClassVar[int] = 0x00031005
     NAME: ClassVar[str] = "PRIM_TextureSpace"
     umin: FloatValue
-    """FLOAT"""
+    """FLOAT: lowest u of the texture mapping"""
     vmin: FloatValue
-    """FLOAT"""
+    """FLOAT: lowest v of the texture mapping"""
     umax: FloatValue
-    """FLOAT"""
+    """FLOAT: highest u of the texture mapping"""
     vmax: FloatValue
-    """FLOAT"""
+    """FLOAT: highest v of the texture mapping"""
 
 
 @dataclass(slots=True)
@@ -435,9 +435,10 @@ class PrimSemiInfiniteSpace:
     TAG: ClassVar[int] = 0x00032004
     NAME: ClassVar[str] = "PRIM_SemiInfiniteSpace"
     vec_1: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: first vector spanning the plane (x, y, z); with vec2, its normal by the right-
+    hand rule points where the space extends"""
     vec_2: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: second vector spanning the plane (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -522,9 +523,9 @@ class PrimHyperboloid:
     TAG: ClassVar[int] = 0x00032009
     NAME: ClassVar[str] = "PRIM_Hyperboloid"
     point_1: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: one end of the line swept into the hyperboloid (x, y, z)"""
     point_2: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: the other end of that line (x, y, z)"""
     thetamax: FloatValue
     """FLOAT"""
 
@@ -562,15 +563,15 @@ class PrimRiTorus:
     TAG: ClassVar[int] = 0x0003200B
     NAME: ClassVar[str] = "PRIM_RiTorus"
     majorrad: FloatValue
-    """COORFLOAT"""
+    """COORFLOAT: radius of the torus's centre circle"""
     minorrad: FloatValue
-    """COORFLOAT"""
+    """COORFLOAT: radius of its tube"""
     phimin: FloatValue
-    """COORFLOAT"""
+    """COORFLOAT: where the tube's sweep starts"""
     phimax: FloatValue
-    """COORFLOAT"""
+    """COORFLOAT: where the tube's sweep ends"""
     thetamax: FloatValue
-    """FLOAT"""
+    """FLOAT: the sweep about the z axis"""
 
 
 @dataclass(slots=True)
@@ -596,7 +597,7 @@ class HierCustomTypeName:
     TAG: ClassVar[int] = 0x00040001
     NAME: ClassVar[str] = "HIER_CustomTypeName"
     name: str
-    """UBYTE[namelen]"""
+    """UBYTE[namelen]: the custom hierarchy type's name"""
 
 
 @dataclass(slots=True)
@@ -622,9 +623,9 @@ class HierBoundingBox:
     TAG: ClassVar[int] = 0x00040003
     NAME: ClassVar[str] = "HIER_BoundingBox"
     low: list[FloatValue]
-    """FLOAT[3]"""
+    """FLOAT[3]: lowest corner of the hierarchy's bounding box (x, y, z)"""
     high: list[FloatValue]
-    """FLOAT[3]"""
+    """FLOAT[3]: highest corner (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -650,7 +651,7 @@ class HierSize:
     TAG: ClassVar[int] = 0x00040005
     NAME: ClassVar[str] = "HIER_Size"
     size: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: the length of each of the node's axes (X, Y, Z; R33)"""
 
 
 @dataclass(slots=True)
@@ -665,7 +666,7 @@ class HierShear:
     TAG: ClassVar[int] = 0x00040006
     NAME: ClassVar[str] = "HIER_Shear"
     shear: list[FloatValue]
-    """COORFLOAT[6]"""
+    """COORFLOAT[6]: shear components: X-axis Y and Z, Y-axis X and Z, Z-axis X and Y"""
 
 
 @dataclass(slots=True)
@@ -691,7 +692,7 @@ class HierVelocity:
     TAG: ClassVar[int] = 0x00040008
     NAME: ClassVar[str] = "HIER_Velocity"
     velocity: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: the node's velocity in its parent's space (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -705,7 +706,8 @@ class HierAxes:
     TAG: ClassVar[int] = 0x00040009
     NAME: ClassVar[str] = "HIER_Axes"
     axes: list[FloatValue]
-    """COORFLOAT[9]"""
+    """COORFLOAT[9]: the node's normalized axes in its parent's space: row 0 X, row 1 Y, row 2 Z
+    (R33)"""
 
 
 @dataclass(slots=True)
@@ -810,7 +812,7 @@ class ObsvObserver:
     TAG: ClassVar[int] = 0x00050002
     NAME: ClassVar[str] = "OBSV_Observer"
     observer: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: where the observer (camera) is (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -823,7 +825,7 @@ class ObsvTarget:
     TAG: ClassVar[int] = 0x00050003
     NAME: ClassVar[str] = "OBSV_Target"
     target: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: where it looks (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -891,9 +893,9 @@ class ObsvRecordingMedium:
     TAG: ClassVar[int] = 0x00050008
     NAME: ClassVar[str] = "OBSV_RecordingMedium"
     recwidth: FloatValue
-    """FLOAT"""
+    """FLOAT: width of the recording medium (35 mm film, a CCD...)"""
     recheight: FloatValue
-    """FLOAT"""
+    """FLOAT: height of the recording medium"""
 
 
 @dataclass(slots=True)
@@ -906,7 +908,7 @@ class ObsvFocalLength:
     TAG: ClassVar[int] = 0x00050009
     NAME: ClassVar[str] = "OBSV_FocalLength"
     focal_length: FloatValue
-    """FLOAT"""
+    """FLOAT: focal length of the lens, in mm"""
 
 
 @dataclass(slots=True)
@@ -919,7 +921,7 @@ class ObsvAperture:
     TAG: ClassVar[int] = 0x0005000A
     NAME: ClassVar[str] = "OBSV_Aperture"
     aperture: FloatValue
-    """FLOAT"""
+    """FLOAT: size of the aperture, in mm"""
 
 
 @dataclass(slots=True)
@@ -932,7 +934,7 @@ class ObsvStopNumber:
     TAG: ClassVar[int] = 0x0005000B
     NAME: ClassVar[str] = "OBSV_StopNumber"
     stopnum: FloatValue
-    """FLOAT"""
+    """FLOAT: the stop number (f-number)"""
 
 
 @dataclass(slots=True)
@@ -945,7 +947,7 @@ class ObsvShutterSpeed:
     TAG: ClassVar[int] = 0x0005000C
     NAME: ClassVar[str] = "OBSV_ShutterSpeed"
     shutspeed: FloatValue
-    """FLOAT"""
+    """FLOAT: the shutter speed"""
 
 
 @dataclass(slots=True)
@@ -958,7 +960,7 @@ class ObsvSeparation:
     TAG: ClassVar[int] = 0x0005000D
     NAME: ClassVar[str] = "OBSV_Separation"
     separation: FloatValue
-    """FLOAT"""
+    """FLOAT: view separation for stereoscopic views"""
 
 
 @dataclass(slots=True)
@@ -971,13 +973,13 @@ class DispWindowParms:
     TAG: ClassVar[int] = 0x00060000
     NAME: ClassVar[str] = "DISP_WindowParms"
     left: int
-    """WORD"""
+    """WORD: the window's left edge, in virtual screen coordinates"""
     top: int
-    """WORD"""
+    """WORD: its top edge"""
     width: int
-    """WORD"""
+    """WORD: its width"""
     height: int
-    """WORD"""
+    """WORD: its height"""
 
 
 @dataclass(slots=True)
@@ -1003,7 +1005,7 @@ class DispFrameRate:
     TAG: ClassVar[int] = 0x00060002
     NAME: ClassVar[str] = "DISP_FrameRate"
     framerate: FloatValue
-    """FLOAT"""
+    """FLOAT: frame rate of the display"""
 
 
 @dataclass(slots=True)
@@ -1056,7 +1058,8 @@ class AttrColourSize:
     TAG: ClassVar[int] = 0x00080000
     NAME: ClassVar[str] = "ATTR_ColourSize"
     cols: int
-    """UWORD"""
+    """UWORD: number of colour components of the colours after it in the record (ctx.cols,
+    R18)"""
 
 
 @dataclass(slots=True)
@@ -1069,7 +1072,7 @@ class AttrDiffuse:
     TAG: ClassVar[int] = 0x00080001
     NAME: ClassVar[str] = "ATTR_Diffuse"
     diffuse: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: diffuse colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1082,7 +1085,7 @@ class AttrReflect:
     TAG: ClassVar[int] = 0x00080002
     NAME: ClassVar[str] = "ATTR_Reflect"
     reflect: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: reflected colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1095,7 +1098,7 @@ class AttrTransmit:
     TAG: ClassVar[int] = 0x00080003
     NAME: ClassVar[str] = "ATTR_Transmit"
     transmit: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: transmitted colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1108,7 +1111,7 @@ class AttrAmbient:
     TAG: ClassVar[int] = 0x00080004
     NAME: ClassVar[str] = "ATTR_Ambient"
     ambient: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: ambient colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1121,7 +1124,7 @@ class AttrIllumin:
     TAG: ClassVar[int] = 0x00080005
     NAME: ClassVar[str] = "ATTR_Illumin"
     illumin: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: illuminated (self-lit) colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1134,7 +1137,7 @@ class AttrOpacity:
     TAG: ClassVar[int] = 0x00080006
     NAME: ClassVar[str] = "ATTR_Opacity"
     opacity: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: opacity (the source repeats 'illuminated colour components' here)"""
 
 
 @dataclass(slots=True)
@@ -1147,7 +1150,7 @@ class AttrIndexRefract:
     TAG: ClassVar[int] = 0x00080007
     NAME: ClassVar[str] = "ATTR_IndexRefract"
     indexref: list[FloatValue]
-    """FLOAT[ctx.cols]"""
+    """FLOAT[ctx.cols]: index of refraction, one per colour component"""
 
 
 @dataclass(slots=True)
@@ -1160,9 +1163,9 @@ class AttrSpecHighLight:
     TAG: ClassVar[int] = 0x00081000
     NAME: ClassVar[str] = "ATTR_SpecHighLight"
     specularpercent: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: strength of the specular highlight"""
     roughness: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: roughness of the surface for the specular highlight"""
 
 
 @dataclass(slots=True)
@@ -1175,9 +1178,9 @@ class AttrPhongHighLight:
     TAG: ClassVar[int] = 0x00081001
     NAME: ClassVar[str] = "ATTR_PhongHighLight"
     phongpercent: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: strength of the Phong highlight"""
     phongsize: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: size (exponent) of the Phong highlight"""
 
 
 @dataclass(slots=True)
@@ -1190,7 +1193,7 @@ class AttrHighlightColour:
     TAG: ClassVar[int] = 0x00081002
     NAME: ClassVar[str] = "ATTR_HighlightColour"
     highlight: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: highlight colour, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1203,7 +1206,7 @@ class AttrLightIntensity:
     TAG: ClassVar[int] = 0x00082000
     NAME: ClassVar[str] = "ATTR_LightIntensity"
     intensity: FloatValue
-    """ATTFLOAT"""
+    """ATTFLOAT: intensity of the light source"""
 
 
 @dataclass(slots=True)
@@ -1216,7 +1219,7 @@ class AttrLightDirection:
     TAG: ClassVar[int] = 0x00082001
     NAME: ClassVar[str] = "ATTR_LightDirection"
     dir: list[FloatValue]
-    """COORFLOAT[3]"""
+    """COORFLOAT[3]: direction of the light source (x, y, z)"""
 
 
 @dataclass(slots=True)
@@ -1233,7 +1236,7 @@ class AttrConeLight:
     conedeltaangle: FloatValue
     """FLOAT"""
     beamdistrib: FloatValue
-    """FLOAT"""
+    """FLOAT: how the beam's intensity is distributed across the cone"""
 
 
 @dataclass(slots=True)
@@ -1246,9 +1249,9 @@ class AttrAreaLight:
     TAG: ClassVar[int] = 0x00082003
     NAME: ClassVar[str] = "ATTR_AreaLight"
     width: int
-    """UWORD"""
+    """UWORD: samples across the area light's grid"""
     height: int
-    """UWORD"""
+    """UWORD: samples down the grid"""
 
 
 @dataclass(slots=True)
@@ -1262,7 +1265,7 @@ class AttrFog:
     TAG: ClassVar[int] = 0x0008301F
     NAME: ClassVar[str] = "ATTR_Fog"
     col: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: fog colour, one value per colour component"""
     mindist: FloatValue
     """FLOAT"""
 
@@ -1279,7 +1282,7 @@ class AttrDepthCue:
     TAG: ClassVar[int] = 0x00083020
     NAME: ClassVar[str] = "ATTR_DepthCue"
     col: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: depth-cue colour, one value per colour component"""
     mindist: FloatValue
     """FLOAT"""
     maxdist: FloatValue
@@ -1297,7 +1300,7 @@ class AttrEnvironIllumin:
     TAG: ClassVar[int] = 0x00083021
     NAME: ClassVar[str] = "ATTR_EnvironIllumin"
     illum: list[FloatValue]
-    """ATTFLOAT[ctx.cols]"""
+    """ATTFLOAT[ctx.cols]: ambient illumination of the environment, one value per colour component"""
 
 
 @dataclass(slots=True)
@@ -1311,7 +1314,7 @@ class AttrEnvIndexRefract:
     TAG: ClassVar[int] = 0x00083022
     NAME: ClassVar[str] = "ATTR_EnvIndexRefract"
     index: FloatValue
-    """FLOAT"""
+    """FLOAT: index of refraction of the environment"""
 
 
 @dataclass(slots=True)
@@ -1355,7 +1358,8 @@ class TxtrSpace:
     TAG: ClassVar[int] = 0x00090002
     NAME: ClassVar[str] = "TXTR_Space"
     size: int
-    """UWORD"""
+    """UWORD: dimensions of the texture space for the tags after it in the record (ctx.size,
+    R18)"""
 
 
 @dataclass(slots=True)
@@ -1368,9 +1372,9 @@ class TxtrBoundingBox:
     TAG: ClassVar[int] = 0x00090003
     NAME: ClassVar[str] = "TXTR_BoundingBox"
     low: list[FloatValue]
-    """COORFLOAT[ctx.size]"""
+    """COORFLOAT[ctx.size]: lowest corner of the n-dimensional texture space"""
     high: list[FloatValue]
-    """COORFLOAT[ctx.size]"""
+    """COORFLOAT[ctx.size]: highest corner"""
 
 
 @dataclass(slots=True)
@@ -1383,7 +1387,7 @@ class TxtrCenter:
     TAG: ClassVar[int] = 0x00090004
     NAME: ClassVar[str] = "TXTR_Center"
     cen: list[FloatValue]
-    """COORFLOAT[ctx.size]"""
+    """COORFLOAT[ctx.size]: limits (centre) of the n-dimensional texture space"""
 
 
 @dataclass(slots=True)
@@ -1398,7 +1402,7 @@ class TxtrBitMap:
     name: str
     """UBYTE[namelen]: (not null terminated)"""
     channel: int
-    """UWORD"""
+    """UWORD: the bitmap's channel (the source does not say more; converters write 0, R34)"""
 
 
 @dataclass(slots=True)
@@ -1411,7 +1415,7 @@ class TxtrChecker:
     TAG: ClassVar[int] = 0x00091000
     NAME: ClassVar[str] = "TXTR_Checker"
     scale: list[FloatValue]
-    """COORFLOAT[ctx.size]"""
+    """COORFLOAT[ctx.size]: size of a square in each dimension of texture space"""
     att: list[int]
     """ULONG[2]"""
 
@@ -1474,15 +1478,15 @@ class TxtrWave:
     TAG: ClassVar[int] = 0x00092000
     NAME: ClassVar[str] = "TXTR_Wave"
     displacement: int
-    """BOOL"""
+    """BOOL: whether the wave displaces the surface, or only its normals (BOOL)"""
     phase: FloatValue
-    """FLOAT"""
+    """FLOAT: phase of the wave"""
     amplitude: FloatValue
-    """FLOAT"""
+    """FLOAT: amplitude of the wave"""
     wavelength: FloatValue
-    """FLOAT"""
+    """FLOAT: wavelength of the wave"""
     damping: FloatValue
-    """FLOAT"""
+    """FLOAT: damping of the wave"""
 
 
 @dataclass(slots=True)
@@ -1496,9 +1500,9 @@ class TxtrBumpMap:
     TAG: ClassVar[int] = 0x00092001
     NAME: ClassVar[str] = "TXTR_BumpMap"
     minheight: FloatValue
-    """FLOAT"""
+    """FLOAT: height the bitmap's lowest value gives"""
     maxheight: FloatValue
-    """FLOAT"""
+    """FLOAT: height its highest value gives"""
 
 
 Tag: TypeAlias = (

@@ -10,7 +10,7 @@ use crate::runtime::{Float, Latin1};
 /// OB3D_Name (0x00000000): name of entity (not null terminated)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ob3dName {
-    /// UBYTE\[namelen\]
+    /// UBYTE\[namelen\]: the entity's name
     pub name: Latin1,
 }
 
@@ -69,7 +69,7 @@ pub struct Ob3dTexture {
 /// OB3D_Script (0x00000008): name of script
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ob3dScript {
-    /// UBYTE\[namelen\]
+    /// UBYTE\[namelen\]: the script's name
     pub name: Latin1,
 }
 
@@ -83,7 +83,7 @@ pub struct VertPosition {
 /// VERT_Velocity (0x00010001): velocity of vertex at the indicated key-frame
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct VertVelocity {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: the vertex's velocity (x, y, z) at the indicated key-frame
     pub velocity: [Float; 3],
 }
 
@@ -97,7 +97,7 @@ pub struct SplnBasis {
 /// SPLN_NURB_Order (0x00020001): order of NURB
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SplnNurbOrder {
-    /// UWORD
+    /// UWORD: order of the NURB
     pub order: u16,
 }
 
@@ -111,14 +111,14 @@ pub struct SplnTrimSurf {
 /// SPLN_NURBKnots (0x00020003): array of knot values for NURB
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SplnNurbKnots {
-    /// FLOAT\[num\]
+    /// FLOAT\[num\]: the NURB's knot values
     pub knots: Vec<Float>,
 }
 
 /// SPLN_NURBWeights (0x00020004): array of weights for control points
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SplnNurbWeights {
-    /// COORFLOAT\[ctx.spln_numpts\]
+    /// COORFLOAT\[ctx.spln_numpts\]: one weight per control point
     pub weights: Vec<Float>,
 }
 
@@ -150,27 +150,27 @@ pub struct PrimSurfBasis {
 /// PRIM_NURBOrder (0x00031001): order of NURB for both u and v directions
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimNurbOrder {
-    /// UWORD
+    /// UWORD: order of the NURB in the u direction
     pub uorder: u16,
-    /// UWORD
+    /// UWORD: order of the NURB in the v direction
     pub vorder: u16,
 }
 
 /// PRIM_Contours (0x00031002): contours for both u and v direction
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimContours {
-    /// UWORD
+    /// UWORD: contours in the u direction
     pub ucon: u16,
-    /// UWORD
+    /// UWORD: contours in the v direction
     pub vcon: u16,
 }
 
 /// PRIM_NURBKnots (0x00031003): NURB knots for both u and v direction
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimNurbKnots {
-    /// FLOAT\[unum\]
+    /// FLOAT\[unum\]: the knots in the u direction
     pub uknots: Vec<Float>,
-    /// FLOAT\[vnum\]
+    /// FLOAT\[vnum\]: the knots in the v direction
     pub vknots: Vec<Float>,
 }
 
@@ -178,20 +178,21 @@ pub struct PrimNurbKnots {
 /// it numupts*numvpts)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimNurbWeights {
-    /// COORFLOAT\[ctx.prim_numpts\]
+    /// COORFLOAT\[ctx.prim_numpts\]: one weight per control point, numupts*numvpts of
+    /// them
     pub weights: Vec<Float>,
 }
 
 /// PRIM_TextureSpace (0x00031005): Mapping limits in texture space
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimTextureSpace {
-    /// FLOAT
+    /// FLOAT: lowest u of the texture mapping
     pub umin: Float,
-    /// FLOAT
+    /// FLOAT: lowest v of the texture mapping
     pub vmin: Float,
-    /// FLOAT
+    /// FLOAT: highest u of the texture mapping
     pub umax: Float,
-    /// FLOAT
+    /// FLOAT: highest v of the texture mapping
     pub vmax: Float,
 }
 
@@ -216,9 +217,10 @@ pub struct PrimSurfaceRevolution {
 /// the direction in which the space extends
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimSemiInfiniteSpace {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: first vector spanning the plane (x, y, z); with vec2, its normal
+    /// by the right-hand rule points where the space extends
     pub vec_1: [Float; 3],
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: second vector spanning the plane (x, y, z)
     pub vec_2: [Float; 3],
 }
 
@@ -273,9 +275,9 @@ pub struct PrimRiCylinder {
 /// PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimHyperboloid {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: one end of the line swept into the hyperboloid (x, y, z)
     pub point_1: [Float; 3],
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: the other end of that line (x, y, z)
     pub point_2: [Float; 3],
     /// FLOAT
     pub thetamax: Float,
@@ -299,15 +301,15 @@ pub struct PrimRiParaboloid {
 /// primitive')
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiTorus {
-    /// COORFLOAT
+    /// COORFLOAT: radius of the torus's centre circle
     pub majorrad: Float,
-    /// COORFLOAT
+    /// COORFLOAT: radius of its tube
     pub minorrad: Float,
-    /// COORFLOAT
+    /// COORFLOAT: where the tube's sweep starts
     pub phimin: Float,
-    /// COORFLOAT
+    /// COORFLOAT: where the tube's sweep ends
     pub phimax: Float,
-    /// FLOAT
+    /// FLOAT: the sweep about the z axis
     pub thetamax: Float,
 }
 
@@ -321,7 +323,7 @@ pub struct HierType {
 /// HIER_CustomTypeName (0x00040001): name of custom hierarchy type (not null terminated)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierCustomTypeName {
-    /// UBYTE\[namelen\]
+    /// UBYTE\[namelen\]: the custom hierarchy type's name
     pub name: Latin1,
 }
 
@@ -335,9 +337,9 @@ pub struct HierHierStatus {
 /// HIER_BoundingBox (0x00040003): bounding box of hierarchy
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierBoundingBox {
-    /// FLOAT\[3\]
+    /// FLOAT\[3\]: lowest corner of the hierarchy's bounding box (x, y, z)
     pub low: [Float; 3],
-    /// FLOAT\[3\]
+    /// FLOAT\[3\]: highest corner (x, y, z)
     pub high: [Float; 3],
 }
 
@@ -351,7 +353,7 @@ pub struct HierLampType {
 /// HIER_Size (0x00040005): size of axes
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierSize {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: the length of each of the node's axes (X, Y, Z; R33)
     pub size: [Float; 3],
 }
 
@@ -360,7 +362,7 @@ pub struct HierSize {
 /// - Z-axis Y-component
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierShear {
-    /// COORFLOAT\[6\]
+    /// COORFLOAT\[6\]: shear components: X-axis Y and Z, Y-axis X and Z, Z-axis X and Y
     pub shear: [Float; 6],
 }
 
@@ -374,7 +376,7 @@ pub struct HierLocalOrigin {
 /// HIER_Velocity (0x00040008): velocity wrt. parent's space
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierVelocity {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: the node's velocity in its parent's space (x, y, z)
     pub velocity: [Float; 3],
 }
 
@@ -382,7 +384,8 @@ pub struct HierVelocity {
 /// axis
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HierAxes {
-    /// COORFLOAT\[9\]
+    /// COORFLOAT\[9\]: the node's normalized axes in its parent's space: row 0 X, row 1
+    /// Y, row 2 Z (R33)
     pub axes: [Float; 9],
 }
 
@@ -440,14 +443,14 @@ pub struct ObsvTargetHierarchy {
 /// OBSV_Observer (0x00050002): location of observer/camera
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvObserver {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: where the observer (camera) is (x, y, z)
     pub observer: [Float; 3],
 }
 
 /// OBSV_Target (0x00050003): location of target
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvTarget {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: where it looks (x, y, z)
     pub target: [Float; 3],
 }
 
@@ -484,57 +487,57 @@ pub struct ObsvFieldOfView {
 /// CCD, etc.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvRecordingMedium {
-    /// FLOAT
+    /// FLOAT: width of the recording medium (35 mm film, a CCD...)
     pub recwidth: Float,
-    /// FLOAT
+    /// FLOAT: height of the recording medium
     pub recheight: Float,
 }
 
 /// OBSV_FocalLength (0x00050009): focal length of lens : mm
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvFocalLength {
-    /// FLOAT
+    /// FLOAT: focal length of the lens, in mm
     pub focal_length: Float,
 }
 
 /// OBSV_Aperture (0x0005000A): size of aperture in mm
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvAperture {
-    /// FLOAT
+    /// FLOAT: size of the aperture, in mm
     pub aperture: Float,
 }
 
 /// OBSV_StopNumber (0x0005000B): stop number
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvStopNumber {
-    /// FLOAT
+    /// FLOAT: the stop number (f-number)
     pub stopnum: Float,
 }
 
 /// OBSV_ShutterSpeed (0x0005000C): shutter speed
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvShutterSpeed {
-    /// FLOAT
+    /// FLOAT: the shutter speed
     pub shutspeed: Float,
 }
 
 /// OBSV_Separation (0x0005000D): view separation (for stereoscopic views)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ObsvSeparation {
-    /// FLOAT
+    /// FLOAT: view separation for stereoscopic views
     pub separation: Float,
 }
 
 /// DISP_WindowParms (0x00060000): parameters of windows in virtual screen coordinates
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct DispWindowParms {
-    /// WORD
+    /// WORD: the window's left edge, in virtual screen coordinates
     pub left: i16,
-    /// WORD
+    /// WORD: its top edge
     pub top: i16,
-    /// WORD
+    /// WORD: its width
     pub width: i16,
-    /// WORD
+    /// WORD: its height
     pub height: i16,
 }
 
@@ -548,7 +551,7 @@ pub struct DispViewStatus {
 /// DISP_FrameRate (0x00060002): framerate in display
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct DispFrameRate {
-    /// FLOAT
+    /// FLOAT: frame rate of the display
     pub framerate: Float,
 }
 
@@ -576,42 +579,44 @@ pub struct BackEnviroTexture {
 /// ATTR_ColourSize (0x00080000): number of colour components for attribute
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrColourSize {
-    /// UWORD
+    /// UWORD: number of colour components of the colours after it in the record
+    /// (ctx.cols, R18)
     pub cols: u16,
 }
 
 /// ATTR_Diffuse (0x00080001): diffuse colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrDiffuse {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: diffuse colour, one value per colour component
     pub diffuse: Vec<Float>,
 }
 
 /// ATTR_Reflect (0x00080002): reflected colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrReflect {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: reflected colour, one value per colour component
     pub reflect: Vec<Float>,
 }
 
 /// ATTR_Transmit (0x00080003): transmitted colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrTransmit {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: transmitted colour, one value per colour component
     pub transmit: Vec<Float>,
 }
 
 /// ATTR_Ambient (0x00080004): ambient colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrAmbient {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: ambient colour, one value per colour component
     pub ambient: Vec<Float>,
 }
 
 /// ATTR_Illumin (0x00080005): illuminated colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrIllumin {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: illuminated (self-lit) colour, one value per colour
+    /// component
     pub illumin: Vec<Float>,
 }
 
@@ -619,53 +624,53 @@ pub struct AttrIllumin {
 /// components')
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrOpacity {
-    /// ATTFLOAT
+    /// ATTFLOAT: opacity (the source repeats 'illuminated colour components' here)
     pub opacity: Float,
 }
 
 /// ATTR_IndexRefract (0x00080007): indices of refraction for each colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrIndexRefract {
-    /// FLOAT\[ctx.cols\]
+    /// FLOAT\[ctx.cols\]: index of refraction, one per colour component
     pub indexref: Vec<Float>,
 }
 
 /// ATTR_SpecHighLight (0x00081000): parameters for specular highlights
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrSpecHighLight {
-    /// ATTFLOAT
+    /// ATTFLOAT: strength of the specular highlight
     pub specularpercent: Float,
-    /// ATTFLOAT
+    /// ATTFLOAT: roughness of the surface for the specular highlight
     pub roughness: Float,
 }
 
 /// ATTR_PhongHighLight (0x00081001): parameters for Phong highlights
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrPhongHighLight {
-    /// ATTFLOAT
+    /// ATTFLOAT: strength of the Phong highlight
     pub phongpercent: Float,
-    /// ATTFLOAT
+    /// ATTFLOAT: size (exponent) of the Phong highlight
     pub phongsize: Float,
 }
 
 /// ATTR_HighlightColour (0x00081002): highlight colour components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrHighlightColour {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: highlight colour, one value per colour component
     pub highlight: Vec<Float>,
 }
 
 /// ATTR_LightIntensity (0x00082000): intensity of light source
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrLightIntensity {
-    /// ATTFLOAT
+    /// ATTFLOAT: intensity of the light source
     pub intensity: Float,
 }
 
 /// ATTR_LightDirection (0x00082001): direction of light source
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrLightDirection {
-    /// COORFLOAT\[3\]
+    /// COORFLOAT\[3\]: direction of the light source (x, y, z)
     pub dir: [Float; 3],
 }
 
@@ -676,23 +681,23 @@ pub struct AttrConeLight {
     pub coneangle: Float,
     /// FLOAT
     pub conedeltaangle: Float,
-    /// FLOAT
+    /// FLOAT: how the beam's intensity is distributed across the cone
     pub beamdistrib: Float,
 }
 
 /// ATTR_AreaLight (0x00082003): sample grid size for area light source
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrAreaLight {
-    /// UWORD
+    /// UWORD: samples across the area light's grid
     pub width: u16,
-    /// UWORD
+    /// UWORD: samples down the grid
     pub height: u16,
 }
 
 /// ATTR_Fog (0x0008301F): fog parameters: fog colours and distance to start fog
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrFog {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: fog colour, one value per colour component
     pub col: Vec<Float>,
     /// FLOAT
     pub mindist: Float,
@@ -702,7 +707,7 @@ pub struct AttrFog {
 /// depth cueing will occur
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrDepthCue {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: depth-cue colour, one value per colour component
     pub col: Vec<Float>,
     /// FLOAT
     pub mindist: Float,
@@ -713,14 +718,15 @@ pub struct AttrDepthCue {
 /// ATTR_EnvironIllumin (0x00083021): ambient illumination color components
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrEnvironIllumin {
-    /// ATTFLOAT\[ctx.cols\]
+    /// ATTFLOAT\[ctx.cols\]: ambient illumination of the environment, one value per
+    /// colour component
     pub illum: Vec<Float>,
 }
 
 /// ATTR_EnvIndexRefract (0x00083022): index of refraction of the environment
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AttrEnvIndexRefract {
-    /// FLOAT
+    /// FLOAT: index of refraction of the environment
     pub index: Float,
 }
 
@@ -743,23 +749,24 @@ pub struct TxtrRenderType {
 /// TXTR_Space (0x00090002): the size of texture space
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrSpace {
-    /// UWORD
+    /// UWORD: dimensions of the texture space for the tags after it in the record
+    /// (ctx.size, R18)
     pub size: u16,
 }
 
 /// TXTR_BoundingBox (0x00090003): bounding box of n-dimensional texture space
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrBoundingBox {
-    /// COORFLOAT\[ctx.size\]
+    /// COORFLOAT\[ctx.size\]: lowest corner of the n-dimensional texture space
     pub low: Vec<Float>,
-    /// COORFLOAT\[ctx.size\]
+    /// COORFLOAT\[ctx.size\]: highest corner
     pub high: Vec<Float>,
 }
 
 /// TXTR_Center (0x00090004): limits of n-dimensional texture space
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrCenter {
-    /// COORFLOAT\[ctx.size\]
+    /// COORFLOAT\[ctx.size\]: limits (centre) of the n-dimensional texture space
     pub cen: Vec<Float>,
 }
 
@@ -768,14 +775,15 @@ pub struct TxtrCenter {
 pub struct TxtrBitMap {
     /// UBYTE\[namelen\]: (not null terminated)
     pub name: Latin1,
-    /// UWORD
+    /// UWORD: the bitmap's channel (the source does not say more; converters write 0,
+    /// R34)
     pub channel: u16,
 }
 
 /// TXTR_Checker (0x00091000): checker texture
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrChecker {
-    /// COORFLOAT\[ctx.size\]
+    /// COORFLOAT\[ctx.size\]: size of a square in each dimension of texture space
     pub scale: Vec<Float>,
     /// ULONG\[2\]
     pub att: [u32; 2],
@@ -814,24 +822,24 @@ pub struct TxtrWood {
 /// TXTR_Wave (0x00092000): wave normal mapping
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrWave {
-    /// BOOL
+    /// BOOL: whether the wave displaces the surface, or only its normals (BOOL)
     pub displacement: i16,
-    /// FLOAT
+    /// FLOAT: phase of the wave
     pub phase: Float,
-    /// FLOAT
+    /// FLOAT: amplitude of the wave
     pub amplitude: Float,
-    /// FLOAT
+    /// FLOAT: wavelength of the wave
     pub wavelength: Float,
-    /// FLOAT
+    /// FLOAT: damping of the wave
     pub damping: Float,
 }
 
 /// TXTR_BumpMap (0x00092001): bump map texture (requires TXTR_BitMap tag to precede it)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrBumpMap {
-    /// FLOAT
+    /// FLOAT: height the bitmap's lowest value gives
     pub minheight: Float,
-    /// FLOAT
+    /// FLOAT: height its highest value gives
     pub maxheight: Float,
 }
 
