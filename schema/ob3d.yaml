@@ -27,6 +27,7 @@ schema:
   errata_level: 37
   version: "1.37"
   source: ob3d-rev1.txt
+  attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
   history:
     - version: "1.31"
@@ -1347,7 +1348,7 @@ tags:
     offset: 5
     value: 0x00032005
     source: "PRIM_RiSphere 5 COORFLOAT radius; COORFLOAT zmin, zmax; FLOAT thetamax; sphere primitive ala RenderMan"
-    doc: "sphere primitive ala RenderMan"
+    doc: "sphere primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
       - {name: zmin, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1358,7 +1359,7 @@ tags:
     offset: 6
     value: 0x00032006
     source: "PRIM_RiCone 6 COORFLOAT radius; COORFLOAT height; FLOAT thetamax; cone primitive ala RenderMan"
-    doc: "cone primitive ala RenderMan"
+    doc: "cone primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
       - {name: height, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1368,7 +1369,7 @@ tags:
     offset: 7
     value: 0x00032007
     source: "PRIM_RiDisk 7 COORFLOAT radius; COORFLOAT height; FLOAT thetamax; disk primitive ala RenderMan"
-    doc: "disk primitive ala RenderMan"
+    doc: "disk primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
       - {name: height, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1378,7 +1379,7 @@ tags:
     offset: 8
     value: 0x00032008
     source: "PRIM_RiCylinder 8 COORFLOAT radius; COORFLOAT zmin, zmax; FLOAT thetamax; cylinder primitive ala RenderMan"
-    doc: "cylinder primitive ala RenderMan"
+    doc: "cylinder primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     fields:
       - {name: radius, type: COORFLOAT, unit: DISTANCEUNITS}
       - {name: zmin, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1389,7 +1390,7 @@ tags:
     offset: 9
     value: 0x00032009
     source: "PRIM_Hyperboloid 9 COORFLOAT point1[3], point2[3]; FLOAT thetamax; hyperboloid primitive ala RenderMan"
-    doc: "hyperboloid primitive ala RenderMan"
+    doc: "hyperboloid primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     fields:
       - {name: point1, type: COORFLOAT, count: 3, doc: "one end of the line swept into the hyperboloid (x, y, z)"}
       - {name: point2, type: COORFLOAT, count: 3, doc: "the other end of that line (x, y, z)"}
@@ -1399,7 +1400,7 @@ tags:
     offset: 10
     value: 0x0003200A
     source: "PRIM_RiParaboloid 10 COORFLOAT radiusmax; COORFLOAT zmin, zmax; FLOAT thetamax; cylinder primitive ala RenderMan"
-    doc: "paraboloid primitive ala RenderMan (the source prints 'cylinder primitive')"
+    doc: "paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     errata: [R20]
     fields:
       - {name: radiusmax, type: COORFLOAT, unit: DISTANCEUNITS}
@@ -1411,7 +1412,7 @@ tags:
     offset: 11
     value: 0x0003200B
     source: "PRIM_RiTorus 11 COORFLOAT majorrad, minorrad; COORFLOAT phimin, phimax; FLOAT thetamax; cylinder primitive ala RenderMan"
-    doc: "torus primitive ala RenderMan (the source prints 'cylinder primitive')"
+    doc: "torus primitive ala RenderMan (the source prints 'cylinder primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"
     errata: [R20]
     fields:
       - {name: majorrad, type: COORFLOAT, doc: "radius of the torus's centre circle"}

@@ -16,7 +16,7 @@ from conftest import REPO
 from ob3dgen.cli import EXAMPLES
 from ob3dgen.loader import load_schema
 from ob3dgen.model import Schema
-from ob3dgen.site.build import Site, build, corpus_examples
+from ob3dgen.site.build import Site, build, corpus_examples, source_text
 
 ARTIFACTS = REPO / "build" / "artifacts"
 
@@ -44,7 +44,7 @@ def parse(path: Path) -> Links:
 @pytest.fixture(scope="module")
 def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
     out = tmp_path_factory.mktemp("site")
-    build(schema, out, corpus_examples(EXAMPLES))
+    build(schema, out, corpus_examples(EXAMPLES), source_text(schema))
     return out
 
 
@@ -350,3 +350,20 @@ def test_axe_finds_no_serious_or_critical_violation_on_any_page_kind(site: Path)
     finally:
         driver.quit()
     assert found == []
+
+
+def test_the_source_text_page_links_each_declaration_to_its_tag_and_errata(site: Path, schema: Schema) -> None:
+    """The source text, line by line, where it is beside the checkout: PRIM_SurfBasis's
+    line (printed at offset 5) links its tag page and R16, which amends it; the
+    attribution is on the overview; the RenderMan pointer is on the PRIM_Ri* pages."""
+    index = (site / "index.html").read_text(encoding="utf-8")
+    assert "Copyright (c) Hyperion Entertainment and contributors." in index
+    assert "RenderMan Companion by Steve Upstill" in (site / "tag-PRIM_RiSphere.html").read_text(encoding="utf-8")
+    page = (site / "source.html").read_text(encoding="utf-8")
+    if source_text(schema) is None:
+        assert "was not beside the checkout" in page
+        return
+    line = re.search(r'<li id="L\d+"><code>PRIM_SurfBasis 5 [^<]*</code>(.*?)</li>', page)
+    assert line is not None
+    assert 'href="tag-PRIM_SurfBasis.html"' in line.group(1) and 'href="errata.html#R16"' in line.group(1)
+    assert page.count('<li id="L') == len(source_text(schema).splitlines())  # type: ignore[union-attr]

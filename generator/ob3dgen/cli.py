@@ -576,9 +576,9 @@ def cmd_docs(args: argparse.Namespace) -> int:
         rewritten = rewrite(Path(args.json_keys), schema)
         print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
         return EXIT_OK
-    from .site.build import corpus_examples
+    from .site.build import corpus_examples, source_text
 
-    changed = build(schema, Path(args.out), corpus_examples(EXAMPLES))
+    changed = build(schema, Path(args.out), corpus_examples(EXAMPLES), source_text(schema))
     print(f"{len(changed)} files written to {args.out}; open {Path(args.out) / 'index.html'}")
     return 0
 

@@ -910,7 +910,8 @@ class _Builder:
         )
         return Schema(
             info=SchemaInfo(
-                info["name"], info["title"], info["revision"], info["errata_level"], info["version"], history
+                info["name"], info["title"], info["revision"], info["errata_level"], info["version"], history,
+                info.get("source"), info.get("attribution"),
             ),
             container=Container(c["form_id"], c["form_type"], c["doc"], c.get("source"), tuple(c.get("errata", ()))),
             types=tuple(self.types.values()),

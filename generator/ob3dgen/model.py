@@ -39,6 +39,8 @@ class SchemaInfo:
     errata_level: int
     version: str
     history: tuple[Revision, ...]
+    source: str | None = None  # the source text's file name
+    attribution: str | None = None  # its copyright and author line
 
 
 @dataclass(frozen=True)

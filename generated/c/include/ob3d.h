@@ -94,19 +94,27 @@ extern "C" {
 #define OB3D_TAG_PRIM_SURFACE_REVOLUTION 0x00032003u
 /* PRIM_SemiInfiniteSpace: a plane whose normal (right hand rule) defines the direction in which the space extends */
 #define OB3D_TAG_PRIM_SEMI_INFINITE_SPACE 0x00032004u
-/* PRIM_RiSphere: sphere primitive ala RenderMan */
+/* PRIM_RiSphere: sphere primitive ala RenderMan (for details the source refers to pp. 62-63 of the
+   RenderMan Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_RI_SPHERE 0x00032005u
-/* PRIM_RiCone: cone primitive ala RenderMan */
+/* PRIM_RiCone: cone primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan
+   Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_RI_CONE 0x00032006u
-/* PRIM_RiDisk: disk primitive ala RenderMan */
+/* PRIM_RiDisk: disk primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan
+   Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_RI_DISK 0x00032007u
-/* PRIM_RiCylinder: cylinder primitive ala RenderMan */
+/* PRIM_RiCylinder: cylinder primitive ala RenderMan (for details the source refers to pp. 62-63 of the
+   RenderMan Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_RI_CYLINDER 0x00032008u
-/* PRIM_Hyperboloid: hyperboloid primitive ala RenderMan */
+/* PRIM_Hyperboloid: hyperboloid primitive ala RenderMan (for details the source refers to pp. 62-63 of the
+   RenderMan Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_HYPERBOLOID 0x00032009u
-/* PRIM_RiParaboloid: paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') */
+/* PRIM_RiParaboloid: paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') (for details
+   the source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison
+   Wesley) */
 #define OB3D_TAG_PRIM_RI_PARABOLOID 0x0003200Au
-/* PRIM_RiTorus: torus primitive ala RenderMan (the source prints 'cylinder primitive') */
+/* PRIM_RiTorus: torus primitive ala RenderMan (the source prints 'cylinder primitive') (for details the
+   source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley) */
 #define OB3D_TAG_PRIM_RI_TORUS 0x0003200Bu
 /* HIER_Type: type of hierarchy */
 #define OB3D_TAG_HIER_TYPE 0x00040000u
@@ -516,7 +524,8 @@ struct ob3d_prim_semi_infinite_space {
     ob3d_float vec_2[3]; /* COORFLOAT[3]: second vector spanning the plane (x, y, z) */
 };
 
-/* PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan */
+/* PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan (for details the source refers to pp. 62-63 of
+ * the RenderMan Companion by Steve Upstill, Addison Wesley) */
 struct ob3d_prim_ri_sphere {
     ob3d_float radius; /* COORFLOAT */
     ob3d_float zmin; /* COORFLOAT */
@@ -524,21 +533,24 @@ struct ob3d_prim_ri_sphere {
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_RiCone (0x00032006): cone primitive ala RenderMan */
+/* PRIM_RiCone (0x00032006): cone primitive ala RenderMan (for details the source refers to pp. 62-63 of the
+ * RenderMan Companion by Steve Upstill, Addison Wesley) */
 struct ob3d_prim_ri_cone {
     ob3d_float radius; /* COORFLOAT */
     ob3d_float height; /* COORFLOAT */
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_RiDisk (0x00032007): disk primitive ala RenderMan */
+/* PRIM_RiDisk (0x00032007): disk primitive ala RenderMan (for details the source refers to pp. 62-63 of the
+ * RenderMan Companion by Steve Upstill, Addison Wesley) */
 struct ob3d_prim_ri_disk {
     ob3d_float radius; /* COORFLOAT */
     ob3d_float height; /* COORFLOAT */
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan */
+/* PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan (for details the source refers to pp. 62-63 of
+ * the RenderMan Companion by Steve Upstill, Addison Wesley) */
 struct ob3d_prim_ri_cylinder {
     ob3d_float radius; /* COORFLOAT */
     ob3d_float zmin; /* COORFLOAT */
@@ -546,14 +558,17 @@ struct ob3d_prim_ri_cylinder {
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan */
+/* PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan (for details the source refers to pp. 62-63
+ * of the RenderMan Companion by Steve Upstill, Addison Wesley) */
 struct ob3d_prim_hyperboloid {
     ob3d_float point_1[3]; /* COORFLOAT[3]: one end of the line swept into the hyperboloid (x, y, z) */
     ob3d_float point_2[3]; /* COORFLOAT[3]: the other end of that line (x, y, z) */
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_RiParaboloid (0x0003200A): paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') Errata: R20. */
+/* PRIM_RiParaboloid (0x0003200A): paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') (for
+ * details the source refers to pp. 62-63 of the RenderMan Companion by Steve
+ * Upstill, Addison Wesley) Errata: R20. */
 struct ob3d_prim_ri_paraboloid {
     ob3d_float radiusmax; /* COORFLOAT */
     ob3d_float zmin; /* COORFLOAT */
@@ -561,7 +576,9 @@ struct ob3d_prim_ri_paraboloid {
     ob3d_float thetamax; /* FLOAT */
 };
 
-/* PRIM_RiTorus (0x0003200B): torus primitive ala RenderMan (the source prints 'cylinder primitive') Errata: R20. */
+/* PRIM_RiTorus (0x0003200B): torus primitive ala RenderMan (the source prints 'cylinder primitive') (for
+ * details the source refers to pp. 62-63 of the RenderMan Companion by Steve
+ * Upstill, Addison Wesley) Errata: R20. */
 struct ob3d_prim_ri_torus {
     ob3d_float majorrad; /* COORFLOAT: radius of the torus's centre circle */
     ob3d_float minorrad; /* COORFLOAT: radius of its tube */

@@ -443,7 +443,9 @@ class PrimSemiInfiniteSpace:
 
 @dataclass(slots=True)
 class PrimRiSphere:
-    """PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan
+    """PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan (for details the source
+    refers to pp. 62-63 of the RenderMan Companion by Steve
+    Upstill, Addison Wesley)
 
     Listed for: PRIM.
     """
@@ -462,7 +464,9 @@ class PrimRiSphere:
 
 @dataclass(slots=True)
 class PrimRiCone:
-    """PRIM_RiCone (0x00032006): cone primitive ala RenderMan
+    """PRIM_RiCone (0x00032006): cone primitive ala RenderMan (for details the source refers
+    to pp. 62-63 of the RenderMan Companion by Steve Upstill,
+    Addison Wesley)
 
     Listed for: PRIM.
     """
@@ -479,7 +483,9 @@ class PrimRiCone:
 
 @dataclass(slots=True)
 class PrimRiDisk:
-    """PRIM_RiDisk (0x00032007): disk primitive ala RenderMan
+    """PRIM_RiDisk (0x00032007): disk primitive ala RenderMan (for details the source refers
+    to pp. 62-63 of the RenderMan Companion by Steve Upstill,
+    Addison Wesley)
 
     Listed for: PRIM.
     """
@@ -496,7 +502,9 @@ class PrimRiDisk:
 
 @dataclass(slots=True)
 class PrimRiCylinder:
-    """PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan
+    """PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan (for details the source
+    refers to pp. 62-63 of the RenderMan Companion by Steve
+    Upstill, Addison Wesley)
 
     Listed for: PRIM.
     """
@@ -515,7 +523,9 @@ class PrimRiCylinder:
 
 @dataclass(slots=True)
 class PrimHyperboloid:
-    """PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan
+    """PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan (for details the source
+    refers to pp. 62-63 of the RenderMan Companion by Steve
+    Upstill, Addison Wesley)
 
     Listed for: PRIM.
     """
@@ -533,7 +543,9 @@ class PrimHyperboloid:
 @dataclass(slots=True)
 class PrimRiParaboloid:
     """PRIM_RiParaboloid (0x0003200A): paraboloid primitive ala RenderMan (the source prints
-    'cylinder primitive')
+    'cylinder primitive') (for details the source refers to pp.
+    62-63 of the RenderMan Companion by Steve Upstill, Addison
+    Wesley)
 
     Listed for: PRIM.
     Errata: R20.
@@ -554,7 +566,8 @@ class PrimRiParaboloid:
 @dataclass(slots=True)
 class PrimRiTorus:
     """PRIM_RiTorus (0x0003200B): torus primitive ala RenderMan (the source prints 'cylinder
-    primitive')
+    primitive') (for details the source refers to pp. 62-63 of
+    the RenderMan Companion by Steve Upstill, Addison Wesley)
 
     Listed for: PRIM.
     Errata: R20.

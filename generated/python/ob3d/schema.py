@@ -77,19 +77,26 @@ class TagId(IntEnum):
     PRIM_SemiInfiniteSpace = 0x00032004
     """a plane whose normal (right hand rule) defines the direction in which the space extends"""
     PRIM_RiSphere = 0x00032005
-    """sphere primitive ala RenderMan"""
+    """sphere primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan
+    Companion by Steve Upstill, Addison Wesley)"""
     PRIM_RiCone = 0x00032006
-    """cone primitive ala RenderMan"""
+    """cone primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion
+    by Steve Upstill, Addison Wesley)"""
     PRIM_RiDisk = 0x00032007
-    """disk primitive ala RenderMan"""
+    """disk primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan Companion
+    by Steve Upstill, Addison Wesley)"""
     PRIM_RiCylinder = 0x00032008
-    """cylinder primitive ala RenderMan"""
+    """cylinder primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan
+    Companion by Steve Upstill, Addison Wesley)"""
     PRIM_Hyperboloid = 0x00032009
-    """hyperboloid primitive ala RenderMan"""
+    """hyperboloid primitive ala RenderMan (for details the source refers to pp. 62-63 of the RenderMan
+    Companion by Steve Upstill, Addison Wesley)"""
     PRIM_RiParaboloid = 0x0003200A
-    """paraboloid primitive ala RenderMan (the source prints 'cylinder primitive')"""
+    """paraboloid primitive ala RenderMan (the source prints 'cylinder primitive') (for details the source
+    refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"""
     PRIM_RiTorus = 0x0003200B
-    """torus primitive ala RenderMan (the source prints 'cylinder primitive')"""
+    """torus primitive ala RenderMan (the source prints 'cylinder primitive') (for details the source
+    refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)"""
     HIER_Type = 0x00040000
     """type of hierarchy"""
     HIER_CustomTypeName = 0x00040001

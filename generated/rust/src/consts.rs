@@ -69,21 +69,28 @@ pub mod tag {
     /// PRIM_SemiInfiniteSpace: a plane whose normal (right hand rule) defines the
     /// direction in which the space extends
     pub const PRIM_SEMI_INFINITE_SPACE: u32 = 0x0003_2004;
-    /// PRIM_RiSphere: sphere primitive ala RenderMan
+    /// PRIM_RiSphere: sphere primitive ala RenderMan (for details the source refers to
+    /// pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_SPHERE: u32 = 0x0003_2005;
-    /// PRIM_RiCone: cone primitive ala RenderMan
+    /// PRIM_RiCone: cone primitive ala RenderMan (for details the source refers to pp.
+    /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_CONE: u32 = 0x0003_2006;
-    /// PRIM_RiDisk: disk primitive ala RenderMan
+    /// PRIM_RiDisk: disk primitive ala RenderMan (for details the source refers to pp.
+    /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_DISK: u32 = 0x0003_2007;
-    /// PRIM_RiCylinder: cylinder primitive ala RenderMan
+    /// PRIM_RiCylinder: cylinder primitive ala RenderMan (for details the source refers
+    /// to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_CYLINDER: u32 = 0x0003_2008;
-    /// PRIM_Hyperboloid: hyperboloid primitive ala RenderMan
+    /// PRIM_Hyperboloid: hyperboloid primitive ala RenderMan (for details the source
+    /// refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     pub const PRIM_HYPERBOLOID: u32 = 0x0003_2009;
     /// PRIM_RiParaboloid: paraboloid primitive ala RenderMan (the source prints 'cylinder
-    /// primitive')
+    /// primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion
+    /// by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_PARABOLOID: u32 = 0x0003_200A;
     /// PRIM_RiTorus: torus primitive ala RenderMan (the source prints 'cylinder
-    /// primitive')
+    /// primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion
+    /// by Steve Upstill, Addison Wesley)
     pub const PRIM_RI_TORUS: u32 = 0x0003_200B;
     /// HIER_Type: type of hierarchy
     pub const HIER_TYPE: u32 = 0x0004_0000;

@@ -224,7 +224,8 @@ pub struct PrimSemiInfiniteSpace {
     pub vec_2: [Float; 3],
 }
 
-/// PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan
+/// PRIM_RiSphere (0x00032005): sphere primitive ala RenderMan (for details the source
+/// refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiSphere {
     /// COORFLOAT
@@ -237,7 +238,8 @@ pub struct PrimRiSphere {
     pub thetamax: Float,
 }
 
-/// PRIM_RiCone (0x00032006): cone primitive ala RenderMan
+/// PRIM_RiCone (0x00032006): cone primitive ala RenderMan (for details the source refers
+/// to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiCone {
     /// COORFLOAT
@@ -248,7 +250,8 @@ pub struct PrimRiCone {
     pub thetamax: Float,
 }
 
-/// PRIM_RiDisk (0x00032007): disk primitive ala RenderMan
+/// PRIM_RiDisk (0x00032007): disk primitive ala RenderMan (for details the source refers
+/// to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiDisk {
     /// COORFLOAT
@@ -259,7 +262,8 @@ pub struct PrimRiDisk {
     pub thetamax: Float,
 }
 
-/// PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan
+/// PRIM_RiCylinder (0x00032008): cylinder primitive ala RenderMan (for details the source
+/// refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiCylinder {
     /// COORFLOAT
@@ -272,7 +276,9 @@ pub struct PrimRiCylinder {
     pub thetamax: Float,
 }
 
-/// PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan
+/// PRIM_Hyperboloid (0x00032009): hyperboloid primitive ala RenderMan (for details the
+/// source refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison
+/// Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimHyperboloid {
     /// COORFLOAT\[3\]: one end of the line swept into the hyperboloid (x, y, z)
@@ -284,7 +290,8 @@ pub struct PrimHyperboloid {
 }
 
 /// PRIM_RiParaboloid (0x0003200A): paraboloid primitive ala RenderMan (the source prints
-/// 'cylinder primitive')
+/// 'cylinder primitive') (for details the source refers to pp. 62-63 of the RenderMan
+/// Companion by Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiParaboloid {
     /// COORFLOAT
@@ -298,7 +305,8 @@ pub struct PrimRiParaboloid {
 }
 
 /// PRIM_RiTorus (0x0003200B): torus primitive ala RenderMan (the source prints 'cylinder
-/// primitive')
+/// primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion by
+/// Steve Upstill, Addison Wesley)
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimRiTorus {
     /// COORFLOAT: radius of the torus's centre circle
@@ -913,21 +921,28 @@ pub enum Tag {
     /// PRIM_SemiInfiniteSpace: a plane whose normal (right hand rule) defines the
     /// direction in which the space extends
     PrimSemiInfiniteSpace(Box<PrimSemiInfiniteSpace>),
-    /// PRIM_RiSphere: sphere primitive ala RenderMan
+    /// PRIM_RiSphere: sphere primitive ala RenderMan (for details the source refers to
+    /// pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimRiSphere(Box<PrimRiSphere>),
-    /// PRIM_RiCone: cone primitive ala RenderMan
+    /// PRIM_RiCone: cone primitive ala RenderMan (for details the source refers to pp.
+    /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimRiCone(Box<PrimRiCone>),
-    /// PRIM_RiDisk: disk primitive ala RenderMan
+    /// PRIM_RiDisk: disk primitive ala RenderMan (for details the source refers to pp.
+    /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimRiDisk(Box<PrimRiDisk>),
-    /// PRIM_RiCylinder: cylinder primitive ala RenderMan
+    /// PRIM_RiCylinder: cylinder primitive ala RenderMan (for details the source refers
+    /// to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimRiCylinder(Box<PrimRiCylinder>),
-    /// PRIM_Hyperboloid: hyperboloid primitive ala RenderMan
+    /// PRIM_Hyperboloid: hyperboloid primitive ala RenderMan (for details the source
+    /// refers to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimHyperboloid(Box<PrimHyperboloid>),
     /// PRIM_RiParaboloid: paraboloid primitive ala RenderMan (the source prints 'cylinder
-    /// primitive')
+    /// primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion
+    /// by Steve Upstill, Addison Wesley)
     PrimRiParaboloid(Box<PrimRiParaboloid>),
     /// PRIM_RiTorus: torus primitive ala RenderMan (the source prints 'cylinder
-    /// primitive')
+    /// primitive') (for details the source refers to pp. 62-63 of the RenderMan Companion
+    /// by Steve Upstill, Addison Wesley)
     PrimRiTorus(Box<PrimRiTorus>),
     /// HIER_Type: type of hierarchy
     HierType(Box<HierType>),

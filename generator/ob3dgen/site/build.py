@@ -85,9 +85,10 @@ class Example:
 
 
 class Site:
-    def __init__(self, schema: Schema, examples: tuple[Example, ...] = ()) -> None:
+    def __init__(self, schema: Schema, examples: tuple[Example, ...] = (), source_text: str | None = None) -> None:
         self.schema = schema
         self.examples = examples
+        self.source_text = source_text  # the source specification, when it is at hand
         self.env = jinja2.Environment(
             loader=jinja2.FileSystemLoader(str(TEMPLATES)),
             undefined=jinja2.StrictUndefined,
@@ -317,6 +318,31 @@ class Site:
             items.append({"n": w.id, "v": w.rule, "d": w.text, "u": f"messages.html#finding-{w.id}", "k": "finding"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
 
+    def source_lines(self) -> list[tuple[int, str, list[tuple[str, str]]]]:
+        """The source text's lines, each with the tag it declares and the errata that amend it."""
+        if self.source_text is None:
+            return []
+        tags = {t.name: t for t in self.schema.tags}
+        head = re.compile(r"^([A-Za-z0-9]+_[A-Za-z0-9_]+) \d+\b")
+        quotes = []  # (erratum, a quoted fragment of the source it amends)
+        for e in self.schema.errata:
+            for q in re.findall(r"'([^']{12,})'", e.source) + re.findall(r'"([^"]{12,})"', e.source):
+                quotes.append((e.id, " ".join(q.split())))
+        out = []
+        for n, line in enumerate(self.source_text.splitlines(), 1):
+            notes: list[tuple[str, str]] = []
+            m = head.match(line)
+            if m and m.group(1) in tags:
+                t = tags[m.group(1)]
+                notes.append((t.name, self.tag_page(t.name)))
+                notes += [(r, f"errata.html#{r}") for r in self.amending(t)]
+            flat = " ".join(line.split())
+            for rid, q in quotes:
+                if q in flat and (rid, f"errata.html#{rid}") not in notes:
+                    notes.append((rid, f"errata.html#{rid}"))
+            out.append((n, line, notes))
+        return out
+
     def example_rows(self, example: Example) -> list[dict[str, Any]]:
         data = example.data
         rows = []
@@ -352,6 +378,7 @@ class Site:
         filled = [(m, m.filled(s)) for m in catalog.messages()]
         page("messages.html", "messages.html.j2", messages=filled, phrases=catalog.phrases(),
              findings=list(catalog.findings().values()), forms=catalog.finding_forms())  # fmt: skip
+        page("source.html", "source.html.j2", lines=self.source_lines())
         shown = [(e, self.example_rows(e)) for e in self.examples]
         page("json.html", "json.html.j2", examples=shown)
         for c in s.chunks:
@@ -422,11 +449,21 @@ def corpus_examples(names: tuple[str, ...]) -> tuple[Example, ...]:
     )
 
 
-def build(schema: Schema, out: Path, examples: tuple[Example, ...] = ()) -> list[str]:
+def source_text(schema: Schema) -> str | None:
+    """The source specification the schema names, from ../shared/spec beside the checkout, if it is there."""
+    from ..paths import REPO_ROOT
+
+    if schema.info.source is None:
+        return None
+    path = REPO_ROOT.parent / "shared" / "spec" / schema.info.source
+    return path.read_text(encoding="utf-8") if path.is_file() else None
+
+
+def build(schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None) -> list[str]:
     """Write the site; return the files that changed."""
     changed = []
     out.mkdir(parents=True, exist_ok=True)
-    for name, text in sorted(Site(schema, examples).pages().items()):
+    for name, text in sorted(Site(schema, examples, source).pages().items()):
         dest = out / name
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue
