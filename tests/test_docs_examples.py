@@ -94,3 +94,30 @@ def test_the_offset_table_of_conformance_md_is_what_every_codec_prints(tmp_path:
     good = tmp_path / "repeated.ob3d"
     good.write_bytes(_form(_pref(2, b"COORFLOAT=FOO\nCOORFLOAT=IEEEDOUBLE\n")))
     assert subprocess.run(["ob3d", "decode", str(good)], capture_output=True).returncode == 0
+
+
+def test_the_example_of_ob3d_json_md_is_what_every_codec_writes_and_reads(tmp_path: Path) -> None:
+    """The page's example text, and the bytes its prose describes (built here from that
+    description): every codec encodes the one to the other and decodes the bytes to
+    exactly that text, the canonical one."""
+    page = (REPO / "docs" / "ob3d-json.md").read_text(encoding="utf-8")
+    example = page.split("## Example", 1)[1]
+    text = example.split("```\n", 2)[1]
+    prefs = b"COORFLOAT=IEEEDOUBLE\nATTFLOAT=UBYTE\n"
+    chunks = [
+        _chunk(b"PREF", struct.pack(">HI", 2, len(prefs)) + prefs),
+        _chunk(b"VERT", struct.pack(">III3d", 1, 1, 0x00010000, 1.0, -0.0, 2.5)),
+        _chunk(b"ATTR", struct.pack(">IIIHI4B", 1, 2, 0x00080000, 4, 0x00080001, 1, 2, 3, 255)),
+        _chunk(b"ZZZZ", b"abc"),
+    ]
+    data = _form(*chunks)
+    assert struct.unpack(">I", data[4:8])[0] == 140 and [len(c) for c in chunks] == [8 + 42, 8 + 36, 8 + 22, 8 + 4]
+    src, doc = tmp_path / "example.json", tmp_path / "example.ob3d"
+    src.write_text(text)
+    doc.write_bytes(data)
+    for codec in ("python", *BUILT):
+        out = tmp_path / f"{codec}.ob3d"
+        made = subprocess.run(["ob3d", "encode", "--codec", codec, str(src), "-o", str(out)], capture_output=True)
+        assert made.returncode == 0 and out.read_bytes() == data, (codec, made.stderr)
+        read = subprocess.run(["ob3d", "decode", "--codec", codec, str(doc)], capture_output=True, text=True)
+        assert read.stdout == text, codec
