@@ -869,7 +869,7 @@ chunks:
       "The character array Prefs consists of lines of ASCII text
       terminated by newlines (\n). The NumLines field tells you how many
       lines in case you want to read it in a line at a time."
-    source: "struct PREFstruct { ULONG Id; ULONG Size; UWORD preflines; ULONG prefsize; UBYTE Prefs[prefsize]; UBYTE pad; }"
+    source: "struct PREFstruct { ULONG Id; ULONG Size; UWORD preflines; ULONG prefsize; UBYTE Prefs[prefsize]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional"
     max_occurs: 1
     max_occurs_error: bad-pref
@@ -886,7 +886,7 @@ chunks:
       array Macro consists of lines of ASCII text terminated by newlines
       (\n). The field maclines tells you how many lines of text are in the
       macro in case you want to read it one line at a time."
-    source: "struct MACRstruct { ULONG Id; ULONG Size; ULONG NumMacros; struct { UWORD namelen; UBYTE name[namelen]; ULONG macsize; UWORD maclines; UBYTE Macro[macsize]; } [NumMacros] UBYTE pad; }"
+    source: "struct MACRstruct { ULONG Id; ULONG Size; ULONG NumMacros; struct { UWORD namelen; /* length of name */ UBYTE name[namelen]; /* name of macro */ ULONG macsize; UWORD maclines; UBYTE Macro[macsize]; } [NumMacros] UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional"
     errata: [R9, R12, R13]
     layout: counted
@@ -905,7 +905,7 @@ chunks:
       stored in the file. The step parameter dictates how to apply the
       basis matrix to splines which use more than 4 control points but
       are still cubic in nature."
-    source: "struct SBASstruct { ULONG ID; ULONG Size; ULONG NumSBASes; struct { UWORD basisnum; UWORD step; COORFLOAT Basis[4][4]; } [NumSBASes]; UBYTE pad; }"
+    source: "struct SBASstruct { ULONG ID; ULONG Size; ULONG NumSBASes; struct { UWORD basisnum; /* basis number */ UWORD step; /* point step */ COORFLOAT Basis[4][4]; /* basis matrix */ } [NumSBASes]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional; required if bicubic surfaces or splines are stored"
     layout: counted
     count: {name: NumSBASes, type: ULONG}
@@ -920,7 +920,7 @@ chunks:
       present in order to specify the number of components used for
       colours as well as the transformation matrix used to multiply the
       colours in the file to RGB."
-    source: "struct TRGBstruct { ULONG ID; ULONG Size; ULONG NumTRGBs; struct { UWORD NumColours; FLOAT ToRGB[NumColours][3]; } [NumTRGBs]; UBYTE pad; }"
+    source: "struct TRGBstruct { ULONG ID; ULONG Size; ULONG NumTRGBs; struct { UWORD NumColours; /* number of components in colour model */ FLOAT ToRGB[NumColours][3]; /* transformation matrix */ } [NumTRGBs]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional"
     errata: [R14]
     layout: counted
@@ -932,7 +932,7 @@ chunks:
     doc: >-
       "The VERT chunk stores all vertex information. This structure is now
       tag-based to allow for future expansion and flexibility."
-    source: "struct VERTstruct { ULONG Id; ULONG Size; ULONG NumVERTs; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumVERTs]; UBYTE pad; }"
+    source: "struct VERTstruct { ULONG Id; ULONG Size; ULONG NumVERTs; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumVERTs]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional only when HIER chunk is present else not included"
     layout: counted
     count: {name: NumVERTs, type: ULONG}
@@ -945,7 +945,7 @@ chunks:
       "The EDGE chunk stores all edges for programs that use a wireframe
       representation in their editors or renderers. Programs that do not
       require edges do not need to store this chunk in their files."
-    source: "struct EDGEstruct { ULONG ID; ULONG Size; ULONG NumEDGEs; struct { ULONG points[2]; ULONG numtags; struct {...} [numtags] } [NumEDGEs] UBYTE pad; }"
+    source: "struct EDGEstruct { ULONG ID; ULONG Size; ULONG NumEDGEs; struct { ULONG points[2]; /* index to two points of edge */ ULONG numtags; /* hook for future tags */ struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumEDGEs] UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional; if VERT chunk is missing, it is not included"
     requires: [VERT]
     errata: [R23]
@@ -960,7 +960,7 @@ chunks:
       "The SPLN chunk is used to store any spline information. By using
       various tags, any cubic spline or NURB (non-uniform rational
       B-spline) can be stored."
-    source: "struct SPLNstruct { ULONG ID; ULONG Size; ULONG NumSPLNs; struct { ULONG numpts; ULONG points[numpts]; ULONG numtags; struct {...} [numtags] } [NumSPLNs] UBYTE pad; }"
+    source: "struct SPLNstruct { ULONG ID; ULONG Size; ULONG NumSPLNs; struct { ULONG numpts; /* number of points */ ULONG points[numpts]; /* control pts indices */ ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumSPLNs] UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional; if VERT chunk is missing, it is not included"
     requires: [VERT]
     rules:
@@ -984,7 +984,7 @@ chunks:
       tag-based, allowing for expansion as different primitives are
       supported in the future." It can store any primitive including
       bicubic surfaces, NURB surfaces or polygons.
-    source: "struct PRIMstruct { ULONG ID; ULONG Size; ULONG NumPRIMs; ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [NumPRIMs]; UBYTE pad; }"
+    source: "struct PRIMstruct { ULONG ID; ULONG Size; ULONG NumPRIMs; ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [NumPRIMs]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional unless HIER and VERT chunk are missing"
     errata: [R10]
     layout: counted
@@ -998,7 +998,7 @@ chunks:
            PRIM_RiCylinder, PRIM_Hyperboloid, PRIM_RiParaboloid, PRIM_RiTorus]
   HIER:
     doc: "The Hierarchy chunk is used to describe the relationships between objects, paths and lamps."
-    source: "struct HIERstruct { ULONG ID; ULONG Size; ULONG NumHiers; struct { ULONG numtags; struct {...} [numtags] } [NumHiers]; UBYTE pad; }"
+    source: "struct HIERstruct { ULONG ID; ULONG Size; ULONG NumHiers; /* Number of Hierarchies in chunk */ struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumHiers]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional; excluded if file is missing both VERT and LAMP chunks"
     layout: counted
     count: {name: NumHiers, type: ULONG}
@@ -1010,7 +1010,7 @@ chunks:
            HIER_RelYPRAngles, HIER_RelXYZAngles]
   ATTR:
     doc: "The ATTR chunk stores all information about attributes."
-    source: "struct ATTRstruct { ULONG ID; ULONG size; ULONG NumATTRs; struct { ULONG numtags; struct {...} [numtags] } [NumATTRs] UBYTE pad; }"
+    source: "struct ATTRstruct { ULONG ID; ULONG size; ULONG NumATTRs; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize] } [numtags] } [NumATTRs] UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional if TXTR is not present"
     layout: counted
     count: {name: NumATTRs, type: ULONG}
@@ -1023,7 +1023,7 @@ chunks:
            ATTR_EnvIndexRefract]
   TXTR:
     doc: "The TXTR chunk stores all information about textures."
-    source: "struct TXTRstruct { ULONG ID; ULONG Size; ULONG NumTXTRs; struct { UWORD namelen; UBYTE name[namelen]; ULONG numtags; struct {...} [numtags] } [NumTXTRs]; UBYTE pad; }"
+    source: "struct TXTRstruct { ULONG ID; ULONG Size; ULONG NumTXTRs; struct { UWORD namelen; UBYTE name[namelen]; /* name of texture */ ULONG numtags; /* number of tags for texture */ struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumTXTRs]; UBYTE pad; /* to make chunk even length, if necessary */ }"
     presence: "optional"
     requires: [ATTR]
     errata: [R19, R23]
@@ -1050,7 +1050,7 @@ chunks:
     tags: [BACK_GroundTexture, BACK_SkyTexture, BACK_EnviroTexture]
   OBSV:
     doc: "The OBSV chunk stores all parameters necessary to describe the view."
-    source: "struct OBSVstruct { ULONG ID; ULONG Size; ULONG NumOBSVs; struct { ULONG numtags; struct {...} [numtags] } [NumOBSVs] }"
+    source: "struct OBSVstruct { ULONG ID; ULONG Size; ULONG NumOBSVs; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumOBSVs] }"
     presence: "optional"
     errata: [R1]
     layout: counted
@@ -1063,7 +1063,7 @@ chunks:
            OBSV_Aperture, OBSV_StopNumber, OBSV_ShutterSpeed, OBSV_Separation]
   DISP:
     doc: "The DISP chunk is to be used to save the various displays programs use."
-    source: "struct DISPstruct { ULONG ID; ULONG Size; ULONG NumDisps; struct { ULONG numtags; struct {...} [numtags] } [NumDisps] }"
+    source: "struct DISPstruct { ULONG ID; ULONG Size; ULONG NumDisps; struct { ULONG numtags; struct { ULONG tagtype; UBYTE data[tagsize]; } [numtags] } [NumDisps] }"
     presence: "optional"
     errata: [R1]
     layout: counted

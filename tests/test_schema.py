@@ -223,5 +223,9 @@ def test_every_tag_carries_its_declaration_line_as_the_source_prints_it(schema: 
     words = " ".join(spec.read_text(encoding="utf-8").split())
     for t in schema.tags:
         assert t.source is not None and " ".join(t.source.split()) in words, t.name
+    # and each chunk its structure, comments and all (regression: stripped, with {...} cuts)
+    for c in schema.chunks:
+        assert c.source is not None and c.source.startswith(f"struct {c.name}struct {{"), c.name
+        assert " ".join(c.source.split()) in words and "{...}" not in c.source, c.name
     # R16: PRIM_SurfBasis is printed at offset 5, and the page can show it
     assert schema.tag("PRIM_SurfBasis").source.startswith("PRIM_SurfBasis 5 ")  # type: ignore[union-attr]
