@@ -4,8 +4,12 @@ testee protocol (in this process or as long-lived programs).
 1. roundtrip: for each codec, decoding its encoding of a document gives the
    document back (as canonical OB3D-JSON);
 2. same-bytes: every codec encodes the document to identical bytes;
-3. same-json: every codec decodes those bytes to identical OB3D-JSON text;
-4. mutations: truncations, bit flips and edited sizes and counts of valid
+3. same-json: every codec decodes the reference's bytes for the document to
+   identical OB3D-JSON text (the reference's, so that a reader is tested
+   whatever its writer does);
+4. same-findings: every codec that validates reports the same findings for
+   those bytes;
+5. mutations: truncations, bit flips and edited sizes and counts of valid
    files give every codec the same outcome (the same JSON or the same error
    line; a codec marked `validity_only`, the oracle, only the same verdict),
    and never a crash or a hang.
@@ -85,13 +89,31 @@ def same_bytes(codecs: Codecs, doc: dict[str, Any]) -> bytes:
     for name, codec in codecs.all():
         enc = codec.request("encode", text)
         _healthy(name, enc)
-        results[name] = enc.payload if enc.status == "ok" else b"<" + enc.payload + b">"
+        results[name] = enc
     first = next(iter(results.values()))
     _require(
-        all(v == first for v in results.values()),
-        "codecs encode differently:\n" + "\n".join(f" {n}: {v.hex()[:200]}" for n, v in results.items()),
+        all((a.status, a.payload) == (first.status, first.payload) for a in results.values()),
+        "codecs encode differently:\n" + "\n".join(f" {n}: {_encoding(a)}" for n, a in results.items()),
     )
-    return first
+    return first.payload
+
+
+def _encoding(a: Answer) -> str:
+    return a.payload.hex()[:200] if a.status == "ok" else f"refused: {a.text[:300]}"
+
+
+def reference_bytes(codecs: Codecs, doc: dict[str, Any]) -> bytes:
+    """The reference's encoding of a document, so that the decoding properties
+    test a reader whatever its writer does (same-bytes tests the writer)."""
+    name, ref = codecs.exact()[0]
+    enc = ref.request("encode", json.dumps(doc).encode("utf-8"))
+    _healthy(name, enc)
+    _require(enc.status == "ok", f"{name} cannot encode a valid document: {enc.text}")
+    return enc.payload
+
+
+def _shown(data: bytes) -> str:
+    return f"the {len(data)} bytes {data.hex()[:200]}" if data else "the empty file"
 
 
 def same_outcome(codecs: Codecs, data: bytes) -> None:
@@ -103,7 +125,7 @@ def same_outcome(codecs: Codecs, data: bytes) -> None:
         s = codec.request("stream", data)
         _require(
             s.status == "skipped" or (s.status, s.payload) == (answers[name].status, answers[name].payload),
-            f"{name}'s streaming decode differs on {data.hex()[:200]}:\n stream: {s.text[:300]}\n"
+            f"{name}'s streaming decode differs on {_shown(data)}:\n stream: {s.text[:300]}\n"
             f" decode: {answers[name].text[:300]}",
         )
     exact = [(n, answers[n]) for n, _ in codecs.exact()]
@@ -111,7 +133,7 @@ def same_outcome(codecs: Codecs, data: bytes) -> None:
     for name, a in exact[1:]:
         _require(
             (a.status, a.payload) == (ref.status, ref.payload),
-            f"{ref_name} and {name} differ on {data.hex()[:200]}:\n {ref_name}: {ref.text[:300]}\n"
+            f"{ref_name} and {name} differ on {_shown(data)}:\n {ref_name}: {ref.text[:300]}\n"
             f" {name}: {a.text[:300]}",
         )
     for name in codecs.validity_only:
@@ -134,7 +156,7 @@ def same_findings(codecs: Codecs, data: bytes) -> None:
     for name, a in done[1:]:
         _require(
             (a.status, a.payload) == (ref.status, ref.payload),
-            f"{ref_name} and {name} validate {data.hex()[:200]} differently:\n {ref_name}: {ref.text[:600]}\n"
+            f"{ref_name} and {name} validate {_shown(data)} differently:\n {ref_name}: {ref.text[:600]}\n"
             f" {name}: {a.text[:600]}",
         )
 
@@ -257,13 +279,12 @@ def run(
     one("same-bytes", bytes_agree, docs)
 
     def json_of_bytes(d: dict[str, Any]) -> None:
-        data = same_bytes(codecs, d)
-        same_outcome(codecs, data)
+        same_outcome(codecs, reference_bytes(codecs, d))
 
     one("same-json", json_of_bytes, docs)
 
     def findings_of_bytes(d: dict[str, Any]) -> None:
-        same_findings(codecs, same_bytes(codecs, d))
+        same_findings(codecs, reference_bytes(codecs, d))
 
     one("same-findings", findings_of_bytes, docs)
 

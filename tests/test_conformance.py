@@ -98,6 +98,26 @@ def test_the_toy_reader_passes_with_its_failure_list(tmp_path: Path) -> None:
     assert "FAILED Required.Decode.coorfloat-ieeesingle" not in bare.stdout
 
 
+def test_the_toy_reader_as_a_testee_passes_with_its_failure_list() -> None:
+    # written from docs/conformance.md section 5 alone: the framed protocol, D/L/E answered, S and V skipped
+    testee = f"{sys.executable} {TOY / 'toy_reader.py'} --testee"
+    done = conformance("--testee", testee, "--failure-list", str(TOY / "toy_testee.failures"))
+    assert done.returncode == 0, done.stdout[-2000:]
+    # what it does read and write passes, properties included (same-findings: it skips V)
+    listed = (TOY / "toy_testee.failures").read_text()
+    for name in ("Required.Decode.coorfloat-ieeesingle", "Required.Encode.coorfloat-ieeesingle",
+                 "Required.Property.same-findings"):
+        assert name not in listed
+        assert f"FAILED {name}" not in done.stdout
+    assert "Required.Property.same-findings: 300 examples" in done.stdout
+    # a reader-only failure is reported on the reference's bytes, shown as bytes, not as the testee's refusal
+    bare = conformance("--testee", testee)
+    assert bare.returncode == 1
+    assert "FAILED Required.Property.same-json: python and testee differ on the " in bare.stdout
+    assert "FAILED Required.Property.same-bytes: codecs encode differently:\n python: 464f524d" in bare.stdout
+    assert " testee: refused: bad-model at /chunks/0: this toy writer writes only VERT and raw chunks" in bare.stdout
+
+
 def test_a_failure_list_can_only_shrink(tmp_path: Path) -> None:
     reader = f"{sys.executable} {TOY / 'toy_reader.py'} {{file}}"
     listed = (TOY / "toy_reader.failures").read_text()
