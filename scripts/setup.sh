@@ -16,22 +16,27 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 # The generated Python codec (its own distribution, ob3d) and the toolkit that
 # depends on it, both editable, at the exact versions of constraints.txt.
-# dev: the test tools; bench: matplotlib, for ob3d bench's chart; fuzz: atheris, for ob3d fuzz
+# dev: the test tools; bench: matplotlib, for ob3d bench's chart; fuzz: atheris, for ob3d fuzz;
+# kaitai: the runtime of the Kaitai Struct parser ob3d bench measures beside ours
 pip=(python3 -m pip install --quiet --disable-pip-version-check -c constraints.txt)
 "${pip[@]}" -e generated/python
-"${pip[@]}" -e '.[dev,bench,fuzz]'
+"${pip[@]}" -e '.[dev,bench,fuzz,kaitai]'
 
 ob3d schema check
 ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
 ob3d docs --out build/docs
-# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py), and
+# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
-# (tests/test_docs.py); one install, since npm --no-save drops what the same prefix held before
-if command -v npm >/dev/null && { [ ! -d build/node/node_modules/gltf-validator ] || [ ! -d build/node/node_modules/axe-core ]; }; then
-  npm install --prefix build/node --no-save --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 \
-    || echo "gltf-validator or axe-core not installed: the glTF validation and accessibility tests will skip"
+# (tests/test_docs.py); and kaitai-struct-compiler, which compiles generated/kaitai/ob3d.ksy for
+# tests/test_kaitai.py and ob3d bench. One install, since npm --no-save drops what the prefix held before
+node_packages=(gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 kaitai-struct-compiler@0.11.0)
+missing=0
+for p in "${node_packages[@]}"; do [ -d "build/node/node_modules/${p%@*}" ] || missing=1; done
+if command -v npm >/dev/null && [ $missing = 1 ]; then
+  npm install --prefix build/node --no-save --no-audit --no-fund --silent "${node_packages[@]}" \
+    || echo "npm packages not installed: the glTF validation, accessibility and Kaitai tests will skip"
 fi
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then

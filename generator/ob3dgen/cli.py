@@ -231,7 +231,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
     except SchemaError as exc:
         print(exc, file=sys.stderr)
         return 1
-    targets = [e for e in generate.emitters() if not args.target or e.name in args.target]
+    every = generate.emitters() + generate.exporters()
+    unknown = sorted(set(args.target or ()) - {e.name for e in every})
+    if unknown:
+        print(f"no target {', '.join(unknown)}: the targets are {', '.join(e.name for e in every)}", file=sys.stderr)
+        return 2
+    targets = [e for e in every if not args.target or e.name in args.target]
     files = generate.render(schema, targets)
     out = Path(args.out)
     docs = _checkout_docs(schema) if out.resolve() == GENERATED_DIR.resolve() and not args.target else {}

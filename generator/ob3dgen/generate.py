@@ -41,6 +41,14 @@ def emitters() -> list[Emitter]:
     return [t.make_emitter() for t in TARGETS]
 
 
+def exporters() -> list[Emitter]:
+    """The descriptions for other tools (exports/: Kaitai Struct), written beside
+    the codecs but not codecs themselves."""
+    from .exports import EXPORTS
+
+    return [e() for e in EXPORTS]
+
+
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:
     files: dict[Path, str] = {}
     with splitting(dict(schema.words)):

@@ -1,0 +1,95 @@
+"""Compiling ``ob3d.ksy`` with kaitai-struct-compiler (its JavaScript build,
+from npm, which ``scripts/setup.sh`` installs under ``build/node``) and loading
+the Python parser it makes.
+
+The parser's module is named ``kaitai_<id>`` (``kaitai_ob3d``) rather than
+the compiler's ``<id>``, which for OB3D is the toolkit's own codec.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+from types import ModuleType
+
+import yaml
+
+from ...paths import BUILD_DIR
+
+NODE_MODULES = BUILD_DIR / "node" / "node_modules"
+PARSER_DIR = BUILD_DIR / "kaitai"
+
+
+class CompilerMissing(RuntimeError):
+    pass
+
+
+def available() -> str | None:
+    """Why the compiler cannot run here, or None when it can."""
+    if shutil.which("node") is None:
+        return "node is not installed"
+    if not (NODE_MODULES / "kaitai-struct-compiler").is_dir():
+        return f"kaitai-struct-compiler is not installed under {NODE_MODULES} (bash scripts/setup.sh)"
+    return None
+
+
+def compile_ksy(ksy: Path, language: str, out: Path) -> dict[str, Path]:
+    """Compile ``ksy`` for ``language`` into ``out``; the files it wrote, by name."""
+    why = available()
+    if why:
+        raise CompilerMissing(why)
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        done = subprocess.run(
+            ["node", str(Path(__file__).with_name("compile.js")), str(NODE_MODULES), language, tmp],
+            input=json.dumps(yaml.safe_load(ksy.read_text(encoding="utf-8"))),
+            capture_output=True,
+            text=True,
+        )
+        if done.returncode != 0:
+            raise RuntimeError(f"kaitai-struct-compiler refused {ksy}: {done.stderr.strip()}")
+        made = {}
+        for f in sorted(Path(tmp).iterdir()):
+            made[f.name] = out / f.name
+            shutil.copyfile(f, made[f.name])
+    return made
+
+
+def python_parser(ksy: Path, out: Path = PARSER_DIR) -> Path:
+    """The Python parser of ``ksy`` as ``out/kaitai_<stem>.py``, compiled again
+    when the description is newer."""
+    target = out / f"kaitai_{ksy.stem}.py"
+    if target.exists() and target.stat().st_mtime >= ksy.stat().st_mtime:
+        return target
+    with tempfile.TemporaryDirectory() as tmp:
+        made = compile_ksy(ksy, "python", Path(tmp))
+        if len(made) != 1:
+            raise RuntimeError(f"expected one Python module from {ksy}, got {sorted(made)}")
+        out.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(next(iter(made.values())), target)
+    return target
+
+
+def load(path: Path) -> ModuleType:
+    """Import a compiled parser module from its file."""
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def root_class(module: ModuleType) -> type:
+    """The parser's top-level class (the ksy's meta id in CamelCase): the one
+    KaitaiStruct class at the module's top level, the others nesting in it."""
+    from kaitaistruct import KaitaiStruct
+
+    roots = [v for v in vars(module).values() if isinstance(v, type) and issubclass(v, KaitaiStruct)
+             and v.__module__ == module.__name__]  # fmt: skip
+    if len(roots) != 1:
+        raise RuntimeError(f"expected one top-level class in {module.__file__}, got {roots}")
+    return roots[0]
