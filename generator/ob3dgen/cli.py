@@ -593,6 +593,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     if args.file:
         codec = args.codec[0] if args.codec else "python"
+        if args.op != "decode" and codec in harness.DECODE_ONLY:
+            print(f"{codec} only decodes: --op decode", file=sys.stderr)
+            return 2
         m = harness.measure(codec, Path(args.file), args.op, args.repeat)
         result = {"codec": codec, "op": args.op, "median_s": m.median, "min_s": m.best, "bytes": m.bytes,
                   "peak_rss_mib": m.peak_rss_mib}
@@ -600,7 +603,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"{codec} {args.op} {m.bytes} bytes: median {m.median:.4f} s, min {m.best:.4f} s, "
               f"{m.mb_per_s:.1f} MB/s, peak {m.peak_rss_mib:.1f} MiB")
         return 0
-    codecs = args.codec or [*CODEC_NAMES, "oracle"]
+    codecs = args.codec or [*CODEC_NAMES, "oracle", *harness.peers()]
     sizes = [int(s) for s in args.sizes.split(",")]
     stream_sizes = [int(s) for s in args.stream_sizes.split(",") if s]
     harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out), stream_sizes)
@@ -745,7 +748,7 @@ def parser() -> argparse.ArgumentParser:
     docs.set_defaults(func=cmd_docs)
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
-    bench.add_argument("--codec", action="append", choices=[*CODEC_NAMES, "oracle", "floor"],
+    bench.add_argument("--codec", action="append", choices=[*CODEC_NAMES, "oracle", "kaitai", "floor"],
                        help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
     bench.add_argument("--op", choices=["decode", "encode", "stream", "restream"], default="decode",

@@ -27,6 +27,8 @@ from . import workloads
 
 BENCH_DIR = BUILD_DIR / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
+# The peers: parsers a user might pick instead of ours, which only decode.
+DECODE_ONLY = ("kaitai",)
 STREAM_CODECS = tuple(t.name for t in TARGETS if "stream" in t.serves)
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up
 
@@ -65,6 +67,23 @@ class Measure:
         }
 
 
+def peers() -> list[str]:
+    """The peers that can run here (the Kaitai parser needs node, its compiler
+    and its Python runtime: scripts/setup.sh installs them)."""
+    from ..exports.kaitai import compiler
+
+    why = compiler.available()
+    if why is None:
+        try:
+            import kaitaistruct  # noqa: F401
+        except ImportError:
+            why = "the kaitaistruct runtime is not installed (pip install '.[kaitai]')"
+    if why:
+        print(f"the Kaitai Struct peer is left out: {why}", file=sys.stderr)
+        return []
+    return ["kaitai"]
+
+
 def floor_program() -> Path:
     exe = BENCH_DIR / "floor"
     src = PACKAGE_DIR / "bench" / "floor.c"
@@ -77,7 +96,7 @@ def floor_program() -> Path:
 def command(codec: str, path: Path, op: str, repeat: int) -> list[str]:
     if codec == "floor":
         return [str(floor_program()), str(path), str(repeat)]
-    if codec in ("python", "oracle"):
+    if codec in ("python", "oracle", "kaitai"):
         return [sys.executable, "-m", "ob3dgen.bench.pyrun", codec, str(path), op, str(repeat)]
     program = PROGRAMS[codec]
     if not program.exists():
@@ -142,7 +161,7 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
         for codec in codecs:
             if codec == "oracle" and n > ORACLE_LIMIT:
                 continue
-            for op in ("decode", "encode"):
+            for op in ("decode",) if codec in DECODE_ONLY else ("decode", "encode"):
                 reps = 1 if codec == "oracle" else repeat
                 results.append(measure(codec, path, op, reps, name))
                 print(f"  {name:14} {codec:7} {op:7} {results[-1].median:9.4f} s", file=sys.stderr)
@@ -168,9 +187,23 @@ def report(results: list[Measure], out: Path) -> None:
             f"| {m.workload} | {m.codec} | {m.op} | {m.median:.4f} | {m.best:.4f} | {m.mb_per_s:.1f} | "
             f"{m.peak_rss_mib:.1f} | {ratio} |"
         )
+    lines += peer_lines(results)
     (out / "results.md").write_text("\n".join(lines) + "\n")
     (out / "results.json").write_text(json.dumps([m.as_json() for m in results], indent=1) + "\n")
     chart(results, out / "throughput.png")
+
+
+def peer_lines(results: list[Measure]) -> list[str]:
+    """How many times faster than the Kaitai Struct parser each codec decodes, per workload."""
+    peer = {m.workload: m.median for m in results if m.codec == "kaitai" and m.op == "decode"}
+    if not peer:
+        return []
+    lines = ["", "Decode, times faster than the Kaitai Struct generated Python parser in the same run:", ""]
+    lines += ["| workload | codec | x kaitai |", "|---|---|---:|"]
+    for m in results:
+        if m.op == "decode" and m.workload in peer and m.codec not in ("kaitai", "floor"):
+            lines.append(f"| {m.workload} | {m.codec} | {peer[m.workload] / m.median:.1f} |")
+    return lines
 
 
 def chart(results: list[Measure], path: Path) -> None:

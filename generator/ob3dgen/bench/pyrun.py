@@ -1,6 +1,8 @@
-"""Time the Python codec or the construct oracle in this process.
+"""Time the Python codec, the construct oracle or the Kaitai Struct parser in this process.
 
-    python -m ob3dgen.bench.pyrun python|oracle FILE decode|encode|stream|restream REPEAT
+    python -m ob3dgen.bench.pyrun python|oracle|kaitai FILE decode|encode|stream|restream REPEAT
+
+(the Kaitai parser, compiled from generated/kaitai/ob3d.ksy, only decodes).
 
 prints one JSON object: the op, the bytes, every run's time (after one
 warm-up run) and the process's peak resident memory.  ``stream`` visits
@@ -34,6 +36,8 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
         import ob3d
 
         return ob3d.decode, ob3d.encode
+    if codec == "kaitai":
+        return kaitai_decode(), _no_encoder
     from ob3d_conformance.oracle import Oracle
 
     from ..loader import load_schema
@@ -41,6 +45,22 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
 
     oracle = Oracle(load_schema(DEFAULT_SCHEMA))
     return oracle.decode, oracle.encode
+
+
+def kaitai_decode() -> Callable[[bytes], Any]:
+    """The Kaitai-generated parser's whole-file read (its seq is read eagerly,
+    every field of every record, as a Kaitai user's ``from_bytes`` does)."""
+    from ..exports.kaitai import compiler
+    from ..paths import GENERATED_DIR
+
+    ksy = next((GENERATED_DIR / "kaitai").glob("*.ksy"))
+    root = compiler.root_class(compiler.load(compiler.python_parser(ksy)))
+    decode: Callable[[bytes], Any] = root.from_bytes
+    return decode
+
+
+def _no_encoder(doc: Any) -> bytes:
+    raise SystemExit("the Kaitai Struct parser reads only")
 
 
 def main() -> int:
