@@ -15,6 +15,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 from types import ModuleType
+from typing import Any
 
 import yaml
 
@@ -83,7 +84,7 @@ def load(path: Path) -> ModuleType:
     return module
 
 
-def root_class(module: ModuleType) -> type:
+def root_class(module: ModuleType) -> Any:
     """The parser's top-level class (the ksy's meta id in CamelCase): the one
     KaitaiStruct class at the module's top level, the others nesting in it."""
     from kaitaistruct import KaitaiStruct
