@@ -596,6 +596,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if args.op != "decode" and codec in harness.DECODE_ONLY:
             print(f"{codec} only decodes: --op decode", file=sys.stderr)
             return 2
+        if args.op == "view" and codec not in harness.VIEW_CODECS:
+            print(f"{codec} has no view; the codecs with one: {', '.join(harness.VIEW_CODECS)}", file=sys.stderr)
+            return 2
         m = harness.measure(codec, Path(args.file), args.op, args.repeat)
         result = {"codec": codec, "op": args.op, "median_s": m.median, "min_s": m.best, "bytes": m.bytes,
                   "peak_rss_mib": m.peak_rss_mib}
@@ -751,7 +754,7 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--codec", action="append", choices=[*CODEC_NAMES, "oracle", "kaitai", "floor"],
                        help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
-    bench.add_argument("--op", choices=["decode", "encode", "stream", "restream"], default="decode",
+    bench.add_argument("--op", choices=["decode", "encode", "view", "stream", "restream"], default="decode",
                        help="with --file: what to time (default decode)")
     bench.add_argument("--repeat", type=int, default=5, help="timed runs after a warm-up (default 5)")
     bench.add_argument("--json", action="store_true", help="with --file: the figures as one JSON line")

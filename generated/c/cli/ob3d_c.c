@@ -379,10 +379,56 @@ static int bench_stream(const char *path, const char *op, int repeat) {
     return 0;
 }
 
+/* The view's figure: open (checking the whole file) and read every field
+ * through it (its digest); the digest goes to stderr so no run is elided. */
+static int bench_view(const uint8_t *data, size_t len, int repeat) {
+    ob3d_error err;
+    ob3d_view v;
+    uint64_t digest = 0;
+    int r;
+    printf("{\"op\": \"view\", \"bytes\": %lu, \"times\": [", (unsigned long)len);
+    for (r = 0; r <= repeat; r++) {
+        double t0 = now(), t1;
+        if (ob3d_view_open(data, len, &v, &err) != 0) return report(&err);
+        digest ^= ob3d_view_digest(&v);
+        t1 = now();
+        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+    }
+    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
+    fprintf(stderr, "digest %016llx\n", (unsigned long long)digest);
+    return 0;
+}
+
+/* `view FILE`: the view's check and digest against whole decode's: the
+ * same error line, or the same digest of every value (exit 3 when not). */
+static int view_check(const uint8_t *data, size_t len) {
+    ob3d_error err;
+    ob3d_view v;
+    ob3d_doc *doc = NULL;
+    uint64_t seen, decoded;
+    if (ob3d_view_open(data, len, &v, &err) != 0) return report(&err);
+    seen = ob3d_view_digest(&v);
+    if (ob3d_decode(data, len, NULL, &doc, &err) != 0) {
+        fprintf(stderr, "the view read a file that decode refuses\n");
+        report(&err);
+        return 3;
+    }
+    decoded = ob3d_doc_digest(doc);
+    ob3d_doc_free(doc);
+    if (seen != decoded) {
+        fprintf(stderr, "view digest %016llx, decode digest %016llx\n", (unsigned long long)seen,
+                (unsigned long long)decoded);
+        return 3;
+    }
+    printf("view ok: %lu chunks, digest %016llx\n", (unsigned long)v.chunk_count, (unsigned long long)seen);
+    return 0;
+}
+
 static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     ob3d_error err;
     ob3d_doc *doc = NULL;
     int r, encode = strcmp(op, "encode") == 0;
+    if (strcmp(op, "view") == 0) return bench_view(data, len, repeat);
     if (encode && ob3d_decode(data, len, NULL, &doc, &err) != 0) return report(&err);
     printf("{\"op\": \"%s\", \"bytes\": %lu, \"times\": [", op, (unsigned long)len);
     for (r = 0; r <= repeat; r++) {
@@ -423,9 +469,11 @@ static const char USAGE[] =
     "usage: ob3d-c decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw\n"
     "       ob3d-c encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT\n"
     "       ob3d-c validate FILE              the file's meaning-level findings, a line each (exit 1 on an error)\n"
+    "       ob3d-c view FILE                  check FILE through the zero-copy view: decode's error line, or its\n"
+    "                                         digest of every value, which must be decode's (exit 3 when not)\n"
     "       ob3d-c stream FILE                as decode, one record at a time, in bounded memory\n"
     "       ob3d-c restream IN OUT            IN through the streaming decoder and encoder into OUT\n"
-    "       ob3d-c bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout\n"
+    "       ob3d-c bench FILE decode|encode|view|stream|restream N   time N runs; JSON on stdout\n"
     "       ob3d-c serve                      the conformance testee protocol on stdin/stdout\n"
     "       ob3d-c --help | --version\n"
     "FILE, IN and OUT may be - for standard input or output.\n"
@@ -469,6 +517,8 @@ int main(int argc, char **argv) {
         rc = ob3d_decode(data, len, &options, &doc, &err);
         if (rc == 0) rc = ob3d_to_json(doc, &out);
         if (rc == 0) fwrite(out.data, 1, out.len, stdout);
+    } else if (strcmp(argv[1], "view") == 0 && argc == 3) {
+        rc = view_check(data, len);
     } else if (strcmp(argv[1], "validate") == 0 && argc == 3) {
         rc = ob3d_decode(data, len, NULL, &doc, &err);
         if (rc == 0) rc = validate_lines(doc, &err);

@@ -1407,6 +1407,833 @@ OB3D_API int ob3d_record_size(ob3d_chunk_kind kind, const void *record, const ob
                      ob3d_error *err);
 OB3D_API int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *size, ob3d_error *err);
 
+/* ------------------------------------------------------------ zero-copy view */
+
+/* A view reads a file where it lies, without copying or allocating:
+ * ob3d_view_open checks every byte as ob3d_decode does (the same first
+ * error: category, offset and message), and then chunks, records and tags
+ * are visited in file order and their fields read straight from the bytes.
+ * Arrays are ob3d_array_view / ob3d_floats_view (ob3d_types.h); texts and
+ * CHARSTRING floats point into the file, which must outlive the view. */
+typedef struct ob3d_view {
+    const uint8_t *buf;
+    size_t len;
+    ob3d_settings settings; /* from the PREF chunk (R4, R6) */
+    uint32_t chunk_count;
+} ob3d_view;
+
+/* The record state a tag's sizes depend on (R18), carried along a record's tags. */
+typedef struct ob3d_view_state {
+    uint32_t cols;
+    uint32_t size;
+    uint32_t prim_numpts;
+    int has_prim_numpts;
+    uint32_t spln_numpts;
+    int has_spln_numpts;
+} ob3d_view_state;
+
+typedef struct ob3d_chunk_view {
+    char id[4];
+    ob3d_chunk_kind kind; /* OB3D_CHUNK_RAW: a chunk the schema does not define (R3) */
+    const uint8_t *body;
+    uint32_t size;
+    uint32_t count; /* a chunk of records: how many */
+    size_t offset;  /* of its header in the file */
+} ob3d_chunk_view;
+
+/* Where the next record of a chunk is: start it at {NULL, 0}. */
+typedef struct ob3d_record_cursor {
+    const uint8_t *at;
+    uint32_t index;
+} ob3d_record_cursor;
+
+/* A record's tags not yet visited. */
+typedef struct ob3d_tags_view {
+    const uint8_t *at;
+    uint32_t count;
+    ob3d_view_state state;
+} ob3d_tags_view;
+
+
+struct ob3d_ob3d_name_view {
+    ob3d_text name;
+};
+
+struct ob3d_ob3d_parent_view {
+    uint32_t parent;
+};
+
+struct ob3d_ob3d_clone_view {
+    uint32_t clone;
+};
+
+struct ob3d_ob3d_rel_surf_view {
+    uint32_t relsurf;
+};
+
+struct ob3d_ob3d_time_stamp_view {
+    ob3d_float timestamp;
+};
+
+struct ob3d_ob3d_cycle_view {
+    ob3d_float start;
+    ob3d_float length;
+};
+
+struct ob3d_ob3d_interpolation_view {
+    ob3d_interpolation_flags status;
+};
+
+struct ob3d_ob3d_texture_view {
+    uint32_t texture;
+};
+
+struct ob3d_ob3d_script_view {
+    ob3d_text name;
+};
+
+struct ob3d_vert_position_view {
+    ob3d_float position[3];
+};
+
+struct ob3d_vert_velocity_view {
+    ob3d_float velocity[3];
+};
+
+struct ob3d_spln_basis_view {
+    ob3d_sbas_basis_number_enum basisnum;
+};
+
+struct ob3d_spln_nurb_order_view {
+    uint16_t order;
+};
+
+struct ob3d_spln_trim_surf_view {
+    uint32_t trimsurf;
+};
+
+struct ob3d_spln_nurb_knots_view {
+    ob3d_floats_view knots;
+};
+
+struct ob3d_spln_nurb_weights_view {
+    ob3d_floats_view weights;
+};
+
+struct ob3d_prim_points_view {
+    ob3d_array_view points;
+};
+
+struct ob3d_prim_poly_smoothing_view {
+    ob3d_prim_poly_smoothing_enum smoothing;
+};
+
+struct ob3d_prim_surf_basis_view {
+    ob3d_sbas_basis_number_enum ubasis;
+    ob3d_sbas_basis_number_enum vbasis;
+};
+
+struct ob3d_prim_nurb_order_view {
+    uint16_t uorder;
+    uint16_t vorder;
+};
+
+struct ob3d_prim_contours_view {
+    uint16_t ucon;
+    uint16_t vcon;
+};
+
+struct ob3d_prim_nurb_knots_view {
+    ob3d_floats_view uknots;
+    ob3d_floats_view vknots;
+};
+
+struct ob3d_prim_nurb_weights_view {
+    ob3d_floats_view weights;
+};
+
+struct ob3d_prim_texture_space_view {
+    ob3d_float umin;
+    ob3d_float vmin;
+    ob3d_float umax;
+    ob3d_float vmax;
+};
+
+struct ob3d_prim_prism_view {
+    uint32_t hierindex;
+};
+
+struct ob3d_prim_surface_revolution_view {
+    ob3d_prim_revolution_axis_enum axis;
+    ob3d_float anglerev;
+};
+
+struct ob3d_prim_semi_infinite_space_view {
+    ob3d_float vec_1[3];
+    ob3d_float vec_2[3];
+};
+
+struct ob3d_prim_ri_sphere_view {
+    ob3d_float radius;
+    ob3d_float zmin;
+    ob3d_float zmax;
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_ri_cone_view {
+    ob3d_float radius;
+    ob3d_float height;
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_ri_disk_view {
+    ob3d_float radius;
+    ob3d_float height;
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_ri_cylinder_view {
+    ob3d_float radius;
+    ob3d_float zmin;
+    ob3d_float zmax;
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_hyperboloid_view {
+    ob3d_float point_1[3];
+    ob3d_float point_2[3];
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_ri_paraboloid_view {
+    ob3d_float radiusmax;
+    ob3d_float zmin;
+    ob3d_float zmax;
+    ob3d_float thetamax;
+};
+
+struct ob3d_prim_ri_torus_view {
+    ob3d_float majorrad;
+    ob3d_float minorrad;
+    ob3d_float phimin;
+    ob3d_float phimax;
+    ob3d_float thetamax;
+};
+
+struct ob3d_hier_type_view {
+    ob3d_hier_type_enum type;
+};
+
+struct ob3d_hier_custom_type_name_view {
+    ob3d_text name;
+};
+
+struct ob3d_hier_hier_status_view {
+    ob3d_hier_status_flags status;
+};
+
+struct ob3d_hier_bounding_box_view {
+    ob3d_float low[3];
+    ob3d_float high[3];
+};
+
+struct ob3d_hier_lamp_type_view {
+    ob3d_hier_lamp_type_enum lamptype;
+};
+
+struct ob3d_hier_size_view {
+    ob3d_float size[3];
+};
+
+struct ob3d_hier_shear_view {
+    ob3d_float shear[6];
+};
+
+struct ob3d_hier_local_origin_view {
+    ob3d_float locorig[3];
+};
+
+struct ob3d_hier_velocity_view {
+    ob3d_float velocity[3];
+};
+
+struct ob3d_hier_axes_view {
+    ob3d_float axes[9];
+};
+
+struct ob3d_hier_ypr_angles_view {
+    ob3d_float yprang[3];
+};
+
+struct ob3d_hier_xyz_angles_view {
+    ob3d_float xyzang[3];
+};
+
+struct ob3d_hier_translate_view {
+    ob3d_float trans[3];
+};
+
+struct ob3d_hier_rel_ypr_angles_view {
+    ob3d_float yprang[3];
+};
+
+struct ob3d_hier_rel_xyz_angles_view {
+    ob3d_float xyzang[3];
+};
+
+struct ob3d_obsv_observer_hierarchy_view {
+    uint32_t index;
+};
+
+struct ob3d_obsv_target_hierarchy_view {
+    uint32_t index;
+};
+
+struct ob3d_obsv_observer_view {
+    ob3d_float observer[3];
+};
+
+struct ob3d_obsv_target_view {
+    ob3d_float target[3];
+};
+
+struct ob3d_obsv_distance_view {
+    ob3d_float distance[3];
+};
+
+struct ob3d_obsv_orientation_view {
+    ob3d_float yprang[3];
+};
+
+struct ob3d_obsv_tilt_view {
+    ob3d_float tilt;
+};
+
+struct ob3d_obsv_field_of_view_view {
+    ob3d_float fieldofview;
+};
+
+struct ob3d_obsv_recording_medium_view {
+    ob3d_float recwidth;
+    ob3d_float recheight;
+};
+
+struct ob3d_obsv_focal_length_view {
+    ob3d_float focal_length;
+};
+
+struct ob3d_obsv_aperture_view {
+    ob3d_float aperture;
+};
+
+struct ob3d_obsv_stop_number_view {
+    ob3d_float stopnum;
+};
+
+struct ob3d_obsv_shutter_speed_view {
+    ob3d_float shutspeed;
+};
+
+struct ob3d_obsv_separation_view {
+    ob3d_float separation;
+};
+
+struct ob3d_disp_window_parms_view {
+    int16_t left;
+    int16_t top;
+    int16_t width;
+    int16_t height;
+};
+
+struct ob3d_disp_view_status_view {
+    ob3d_disp_view_status_flags viewstatus;
+};
+
+struct ob3d_disp_frame_rate_view {
+    ob3d_float framerate;
+};
+
+struct ob3d_back_ground_texture_view {
+    uint32_t texindex;
+};
+
+struct ob3d_back_sky_texture_view {
+    uint32_t texindex;
+};
+
+struct ob3d_back_enviro_texture_view {
+    uint32_t texindex;
+};
+
+struct ob3d_attr_colour_size_view {
+    uint16_t cols;
+};
+
+struct ob3d_attr_diffuse_view {
+    ob3d_floats_view diffuse;
+};
+
+struct ob3d_attr_reflect_view {
+    ob3d_floats_view reflect;
+};
+
+struct ob3d_attr_transmit_view {
+    ob3d_floats_view transmit;
+};
+
+struct ob3d_attr_ambient_view {
+    ob3d_floats_view ambient;
+};
+
+struct ob3d_attr_illumin_view {
+    ob3d_floats_view illumin;
+};
+
+struct ob3d_attr_opacity_view {
+    ob3d_float opacity;
+};
+
+struct ob3d_attr_index_refract_view {
+    ob3d_floats_view indexref;
+};
+
+struct ob3d_attr_spec_high_light_view {
+    ob3d_float specularpercent;
+    ob3d_float roughness;
+};
+
+struct ob3d_attr_phong_high_light_view {
+    ob3d_float phongpercent;
+    ob3d_float phongsize;
+};
+
+struct ob3d_attr_highlight_colour_view {
+    ob3d_floats_view highlight;
+};
+
+struct ob3d_attr_light_intensity_view {
+    ob3d_float intensity;
+};
+
+struct ob3d_attr_light_direction_view {
+    ob3d_float dir[3];
+};
+
+struct ob3d_attr_cone_light_view {
+    ob3d_float coneangle;
+    ob3d_float conedeltaangle;
+    ob3d_float beamdistrib;
+};
+
+struct ob3d_attr_area_light_view {
+    uint16_t width;
+    uint16_t height;
+};
+
+struct ob3d_attr_fog_view {
+    ob3d_floats_view col;
+    ob3d_float mindist;
+};
+
+struct ob3d_attr_depth_cue_view {
+    ob3d_floats_view col;
+    ob3d_float mindist;
+    ob3d_float maxdist;
+};
+
+struct ob3d_attr_environ_illumin_view {
+    ob3d_floats_view illum;
+};
+
+struct ob3d_attr_env_index_refract_view {
+    ob3d_float index;
+};
+
+struct ob3d_txtr_default_view {
+    uint32_t attindex;
+};
+
+struct ob3d_txtr_render_type_view {
+    ob3d_txtr_render_type_flags rendertype;
+};
+
+struct ob3d_txtr_space_view {
+    uint16_t size;
+};
+
+struct ob3d_txtr_bounding_box_view {
+    ob3d_floats_view low;
+    ob3d_floats_view high;
+};
+
+struct ob3d_txtr_center_view {
+    ob3d_floats_view cen;
+};
+
+struct ob3d_txtr_bit_map_view {
+    ob3d_text name;
+    uint16_t channel;
+};
+
+struct ob3d_txtr_checker_view {
+    ob3d_floats_view scale;
+    uint32_t att[2];
+};
+
+struct ob3d_txtr_gradient_view {
+    ob3d_array_view att;
+};
+
+struct ob3d_txtr_brick_view {
+    ob3d_float mortscale;
+    ob3d_floats_view scale;
+    uint32_t attindex[2];
+};
+
+struct ob3d_txtr_wood_view {
+    ob3d_float ringscale;
+    uint32_t lightcolour;
+    uint32_t darkcolour;
+};
+
+struct ob3d_txtr_wave_view {
+    int16_t displacement;
+    ob3d_float phase;
+    ob3d_float amplitude;
+    ob3d_float wavelength;
+    ob3d_float damping;
+};
+
+struct ob3d_txtr_bump_map_view {
+    ob3d_float minheight;
+    ob3d_float maxheight;
+};
+
+/* A tag as ob3d_view_tag gives it: its value, and its fields in the union
+ * member of its tag (none for a tag without fields). */
+typedef struct ob3d_tag_view {
+    uint32_t id;
+    const uint8_t *body; /* its fields, after its value */
+    ob3d_view_state state; /* the record state before it */
+    union {
+        int none;
+        struct ob3d_ob3d_name_view ob3d_name;
+        struct ob3d_ob3d_parent_view ob3d_parent;
+        struct ob3d_ob3d_clone_view ob3d_clone;
+        struct ob3d_ob3d_rel_surf_view ob3d_rel_surf;
+        struct ob3d_ob3d_time_stamp_view ob3d_time_stamp;
+        struct ob3d_ob3d_cycle_view ob3d_cycle;
+        struct ob3d_ob3d_interpolation_view ob3d_interpolation;
+        struct ob3d_ob3d_texture_view ob3d_texture;
+        struct ob3d_ob3d_script_view ob3d_script;
+        struct ob3d_vert_position_view vert_position;
+        struct ob3d_vert_velocity_view vert_velocity;
+        struct ob3d_spln_basis_view spln_basis;
+        struct ob3d_spln_nurb_order_view spln_nurb_order;
+        struct ob3d_spln_trim_surf_view spln_trim_surf;
+        struct ob3d_spln_nurb_knots_view spln_nurb_knots;
+        struct ob3d_spln_nurb_weights_view spln_nurb_weights;
+        struct ob3d_prim_points_view prim_points;
+        struct ob3d_prim_poly_smoothing_view prim_poly_smoothing;
+        struct ob3d_prim_surf_basis_view prim_surf_basis;
+        struct ob3d_prim_nurb_order_view prim_nurb_order;
+        struct ob3d_prim_contours_view prim_contours;
+        struct ob3d_prim_nurb_knots_view prim_nurb_knots;
+        struct ob3d_prim_nurb_weights_view prim_nurb_weights;
+        struct ob3d_prim_texture_space_view prim_texture_space;
+        struct ob3d_prim_prism_view prim_prism;
+        struct ob3d_prim_surface_revolution_view prim_surface_revolution;
+        struct ob3d_prim_semi_infinite_space_view prim_semi_infinite_space;
+        struct ob3d_prim_ri_sphere_view prim_ri_sphere;
+        struct ob3d_prim_ri_cone_view prim_ri_cone;
+        struct ob3d_prim_ri_disk_view prim_ri_disk;
+        struct ob3d_prim_ri_cylinder_view prim_ri_cylinder;
+        struct ob3d_prim_hyperboloid_view prim_hyperboloid;
+        struct ob3d_prim_ri_paraboloid_view prim_ri_paraboloid;
+        struct ob3d_prim_ri_torus_view prim_ri_torus;
+        struct ob3d_hier_type_view hier_type;
+        struct ob3d_hier_custom_type_name_view hier_custom_type_name;
+        struct ob3d_hier_hier_status_view hier_hier_status;
+        struct ob3d_hier_bounding_box_view hier_bounding_box;
+        struct ob3d_hier_lamp_type_view hier_lamp_type;
+        struct ob3d_hier_size_view hier_size;
+        struct ob3d_hier_shear_view hier_shear;
+        struct ob3d_hier_local_origin_view hier_local_origin;
+        struct ob3d_hier_velocity_view hier_velocity;
+        struct ob3d_hier_axes_view hier_axes;
+        struct ob3d_hier_ypr_angles_view hier_ypr_angles;
+        struct ob3d_hier_xyz_angles_view hier_xyz_angles;
+        struct ob3d_hier_translate_view hier_translate;
+        struct ob3d_hier_rel_ypr_angles_view hier_rel_ypr_angles;
+        struct ob3d_hier_rel_xyz_angles_view hier_rel_xyz_angles;
+        struct ob3d_obsv_observer_hierarchy_view obsv_observer_hierarchy;
+        struct ob3d_obsv_target_hierarchy_view obsv_target_hierarchy;
+        struct ob3d_obsv_observer_view obsv_observer;
+        struct ob3d_obsv_target_view obsv_target;
+        struct ob3d_obsv_distance_view obsv_distance;
+        struct ob3d_obsv_orientation_view obsv_orientation;
+        struct ob3d_obsv_tilt_view obsv_tilt;
+        struct ob3d_obsv_field_of_view_view obsv_field_of_view;
+        struct ob3d_obsv_recording_medium_view obsv_recording_medium;
+        struct ob3d_obsv_focal_length_view obsv_focal_length;
+        struct ob3d_obsv_aperture_view obsv_aperture;
+        struct ob3d_obsv_stop_number_view obsv_stop_number;
+        struct ob3d_obsv_shutter_speed_view obsv_shutter_speed;
+        struct ob3d_obsv_separation_view obsv_separation;
+        struct ob3d_disp_window_parms_view disp_window_parms;
+        struct ob3d_disp_view_status_view disp_view_status;
+        struct ob3d_disp_frame_rate_view disp_frame_rate;
+        struct ob3d_back_ground_texture_view back_ground_texture;
+        struct ob3d_back_sky_texture_view back_sky_texture;
+        struct ob3d_back_enviro_texture_view back_enviro_texture;
+        struct ob3d_attr_colour_size_view attr_colour_size;
+        struct ob3d_attr_diffuse_view attr_diffuse;
+        struct ob3d_attr_reflect_view attr_reflect;
+        struct ob3d_attr_transmit_view attr_transmit;
+        struct ob3d_attr_ambient_view attr_ambient;
+        struct ob3d_attr_illumin_view attr_illumin;
+        struct ob3d_attr_opacity_view attr_opacity;
+        struct ob3d_attr_index_refract_view attr_index_refract;
+        struct ob3d_attr_spec_high_light_view attr_spec_high_light;
+        struct ob3d_attr_phong_high_light_view attr_phong_high_light;
+        struct ob3d_attr_highlight_colour_view attr_highlight_colour;
+        struct ob3d_attr_light_intensity_view attr_light_intensity;
+        struct ob3d_attr_light_direction_view attr_light_direction;
+        struct ob3d_attr_cone_light_view attr_cone_light;
+        struct ob3d_attr_area_light_view attr_area_light;
+        struct ob3d_attr_fog_view attr_fog;
+        struct ob3d_attr_depth_cue_view attr_depth_cue;
+        struct ob3d_attr_environ_illumin_view attr_environ_illumin;
+        struct ob3d_attr_env_index_refract_view attr_env_index_refract;
+        struct ob3d_txtr_default_view txtr_default;
+        struct ob3d_txtr_render_type_view txtr_render_type;
+        struct ob3d_txtr_space_view txtr_space;
+        struct ob3d_txtr_bounding_box_view txtr_bounding_box;
+        struct ob3d_txtr_center_view txtr_center;
+        struct ob3d_txtr_bit_map_view txtr_bit_map;
+        struct ob3d_txtr_checker_view txtr_checker;
+        struct ob3d_txtr_gradient_view txtr_gradient;
+        struct ob3d_txtr_brick_view txtr_brick;
+        struct ob3d_txtr_wood_view txtr_wood;
+        struct ob3d_txtr_wave_view txtr_wave;
+        struct ob3d_txtr_bump_map_view txtr_bump_map;
+    } u;
+} ob3d_tag_view;
+
+typedef struct ob3d_pref_chunk_view {
+    ob3d_text prefs;
+} ob3d_pref_chunk_view;
+
+typedef struct ob3d_macr_record_view {
+    ob3d_text name;
+    ob3d_text macro;
+} ob3d_macr_record_view;
+
+typedef struct ob3d_sbas_record_view {
+    ob3d_sbas_basis_number_enum basisnum;
+    uint16_t step;
+    ob3d_float basis[16];
+} ob3d_sbas_record_view;
+
+typedef struct ob3d_trgb_record_view {
+    ob3d_floats_view to_rgb;
+} ob3d_trgb_record_view;
+
+typedef struct ob3d_vert_record_view {
+    ob3d_tags_view tags;
+} ob3d_vert_record_view;
+
+typedef struct ob3d_edge_record_view {
+    uint32_t points[2];
+    ob3d_tags_view tags;
+} ob3d_edge_record_view;
+
+typedef struct ob3d_spln_record_view {
+    ob3d_array_view points;
+    ob3d_tags_view tags;
+} ob3d_spln_record_view;
+
+typedef struct ob3d_prim_record_view {
+    ob3d_tags_view tags;
+} ob3d_prim_record_view;
+
+typedef struct ob3d_hier_record_view {
+    ob3d_tags_view tags;
+} ob3d_hier_record_view;
+
+typedef struct ob3d_attr_record_view {
+    ob3d_tags_view tags;
+} ob3d_attr_record_view;
+
+typedef struct ob3d_txtr_record_view {
+    ob3d_text name;
+    ob3d_tags_view tags;
+} ob3d_txtr_record_view;
+
+typedef struct ob3d_back_chunk_view {
+    ob3d_tags_view tags;
+} ob3d_back_chunk_view;
+
+typedef struct ob3d_obsv_record_view {
+    ob3d_tags_view tags;
+} ob3d_obsv_record_view;
+
+typedef struct ob3d_disp_record_view {
+    ob3d_tags_view tags;
+} ob3d_disp_record_view;
+
+/* Check the whole file; 0 and *out ready, or -1 and err as ob3d_decode's. */
+OB3D_API int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *err);
+/* The chunk at *cursor (start it at 0), moving the cursor on: 1, or 0 after the last. */
+OB3D_API int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out);
+/* The fields of a PREF chunk: 0, or -1 when c is another chunk. */
+OB3D_API int ob3d_view_pref_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_pref_chunk_view *out);
+/* The next MACR record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_macr_record_view *out);
+/* The next SBAS record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_sbas_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_sbas_record_view *out);
+/* The next TRGB record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_trgb_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_trgb_record_view *out);
+/* The next VERT record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_vert_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_vert_record_view *out);
+/* The next EDGE record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_edge_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_edge_record_view *out);
+/* The next SPLN record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_spln_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_spln_record_view *out);
+/* The next PRIM record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_prim_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_prim_record_view *out);
+/* The next HIER record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_hier_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_hier_record_view *out);
+/* The next ATTR record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_attr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_attr_record_view *out);
+/* The next TXTR record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_txtr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_txtr_record_view *out);
+/* The fields of a BACK chunk: 0, or -1 when c is another chunk. */
+OB3D_API int ob3d_view_back_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_back_chunk_view *out);
+/* The next OBSV record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_obsv_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_obsv_record_view *out);
+/* The next DISP record of c: 1, or 0 after the last (or when c is another chunk). */
+OB3D_API int ob3d_view_disp_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_disp_record_view *out);
+/* The next tag of a record: 1, or 0 after the last. */
+OB3D_API int ob3d_view_tag(const ob3d_view *v, ob3d_tags_view *tags, ob3d_tag_view *out);
+/* A tag's fields: 0, or -1 when t is another tag. */
+OB3D_API int ob3d_view_ob3d_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_name_view *out);
+OB3D_API int ob3d_view_ob3d_parent(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_parent_view *out);
+OB3D_API int ob3d_view_ob3d_clone(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_clone_view *out);
+OB3D_API int ob3d_view_ob3d_rel_surf(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_rel_surf_view *out);
+OB3D_API int ob3d_view_ob3d_time_stamp(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_time_stamp_view *out);
+OB3D_API int ob3d_view_ob3d_cycle(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_cycle_view *out);
+OB3D_API int ob3d_view_ob3d_interpolation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_interpolation_view *out);
+OB3D_API int ob3d_view_ob3d_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_texture_view *out);
+OB3D_API int ob3d_view_ob3d_script(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_script_view *out);
+OB3D_API int ob3d_view_vert_position(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_vert_position_view *out);
+OB3D_API int ob3d_view_vert_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_vert_velocity_view *out);
+OB3D_API int ob3d_view_spln_basis(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_basis_view *out);
+OB3D_API int ob3d_view_spln_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_order_view *out);
+OB3D_API int ob3d_view_spln_trim_surf(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_trim_surf_view *out);
+OB3D_API int ob3d_view_spln_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_knots_view *out);
+OB3D_API int ob3d_view_spln_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_weights_view *out);
+OB3D_API int ob3d_view_prim_points(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_points_view *out);
+OB3D_API int ob3d_view_prim_poly_smoothing(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_poly_smoothing_view *out);
+OB3D_API int ob3d_view_prim_surf_basis(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_surf_basis_view *out);
+OB3D_API int ob3d_view_prim_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_order_view *out);
+OB3D_API int ob3d_view_prim_contours(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_contours_view *out);
+OB3D_API int ob3d_view_prim_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_knots_view *out);
+OB3D_API int ob3d_view_prim_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_weights_view *out);
+OB3D_API int ob3d_view_prim_texture_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_texture_space_view *out);
+OB3D_API int ob3d_view_prim_prism(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_prism_view *out);
+OB3D_API int ob3d_view_prim_surface_revolution(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_surface_revolution_view *out);
+OB3D_API int ob3d_view_prim_semi_infinite_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_semi_infinite_space_view *out);
+OB3D_API int ob3d_view_prim_ri_sphere(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_sphere_view *out);
+OB3D_API int ob3d_view_prim_ri_cone(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_cone_view *out);
+OB3D_API int ob3d_view_prim_ri_disk(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_disk_view *out);
+OB3D_API int ob3d_view_prim_ri_cylinder(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_cylinder_view *out);
+OB3D_API int ob3d_view_prim_hyperboloid(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_hyperboloid_view *out);
+OB3D_API int ob3d_view_prim_ri_paraboloid(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_paraboloid_view *out);
+OB3D_API int ob3d_view_prim_ri_torus(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_torus_view *out);
+OB3D_API int ob3d_view_hier_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_type_view *out);
+OB3D_API int ob3d_view_hier_custom_type_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_custom_type_name_view *out);
+OB3D_API int ob3d_view_hier_hier_status(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_hier_status_view *out);
+OB3D_API int ob3d_view_hier_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_bounding_box_view *out);
+OB3D_API int ob3d_view_hier_lamp_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_lamp_type_view *out);
+OB3D_API int ob3d_view_hier_size(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_size_view *out);
+OB3D_API int ob3d_view_hier_shear(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_shear_view *out);
+OB3D_API int ob3d_view_hier_local_origin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_local_origin_view *out);
+OB3D_API int ob3d_view_hier_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_velocity_view *out);
+OB3D_API int ob3d_view_hier_axes(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_axes_view *out);
+OB3D_API int ob3d_view_hier_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_ypr_angles_view *out);
+OB3D_API int ob3d_view_hier_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_xyz_angles_view *out);
+OB3D_API int ob3d_view_hier_translate(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_translate_view *out);
+OB3D_API int ob3d_view_hier_rel_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_rel_ypr_angles_view *out);
+OB3D_API int ob3d_view_hier_rel_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_rel_xyz_angles_view *out);
+OB3D_API int ob3d_view_obsv_observer_hierarchy(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_observer_hierarchy_view *out);
+OB3D_API int ob3d_view_obsv_target_hierarchy(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_target_hierarchy_view *out);
+OB3D_API int ob3d_view_obsv_observer(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_observer_view *out);
+OB3D_API int ob3d_view_obsv_target(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_target_view *out);
+OB3D_API int ob3d_view_obsv_distance(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_distance_view *out);
+OB3D_API int ob3d_view_obsv_orientation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_orientation_view *out);
+OB3D_API int ob3d_view_obsv_tilt(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_tilt_view *out);
+OB3D_API int ob3d_view_obsv_field_of_view(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_field_of_view_view *out);
+OB3D_API int ob3d_view_obsv_recording_medium(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_recording_medium_view *out);
+OB3D_API int ob3d_view_obsv_focal_length(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_focal_length_view *out);
+OB3D_API int ob3d_view_obsv_aperture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_aperture_view *out);
+OB3D_API int ob3d_view_obsv_stop_number(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_stop_number_view *out);
+OB3D_API int ob3d_view_obsv_shutter_speed(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_shutter_speed_view *out);
+OB3D_API int ob3d_view_obsv_separation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_separation_view *out);
+OB3D_API int ob3d_view_disp_window_parms(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_window_parms_view *out);
+OB3D_API int ob3d_view_disp_view_status(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_view_status_view *out);
+OB3D_API int ob3d_view_disp_frame_rate(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_frame_rate_view *out);
+OB3D_API int ob3d_view_back_ground_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_ground_texture_view *out);
+OB3D_API int ob3d_view_back_sky_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_sky_texture_view *out);
+OB3D_API int ob3d_view_back_enviro_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_enviro_texture_view *out);
+OB3D_API int ob3d_view_attr_colour_size(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_colour_size_view *out);
+OB3D_API int ob3d_view_attr_diffuse(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_diffuse_view *out);
+OB3D_API int ob3d_view_attr_reflect(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_reflect_view *out);
+OB3D_API int ob3d_view_attr_transmit(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_transmit_view *out);
+OB3D_API int ob3d_view_attr_ambient(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_ambient_view *out);
+OB3D_API int ob3d_view_attr_illumin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_illumin_view *out);
+OB3D_API int ob3d_view_attr_opacity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_opacity_view *out);
+OB3D_API int ob3d_view_attr_index_refract(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_index_refract_view *out);
+OB3D_API int ob3d_view_attr_spec_high_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_spec_high_light_view *out);
+OB3D_API int ob3d_view_attr_phong_high_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_phong_high_light_view *out);
+OB3D_API int ob3d_view_attr_highlight_colour(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_highlight_colour_view *out);
+OB3D_API int ob3d_view_attr_light_intensity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_light_intensity_view *out);
+OB3D_API int ob3d_view_attr_light_direction(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_light_direction_view *out);
+OB3D_API int ob3d_view_attr_cone_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_cone_light_view *out);
+OB3D_API int ob3d_view_attr_area_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_area_light_view *out);
+OB3D_API int ob3d_view_attr_fog(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_fog_view *out);
+OB3D_API int ob3d_view_attr_depth_cue(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_depth_cue_view *out);
+OB3D_API int ob3d_view_attr_environ_illumin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_environ_illumin_view *out);
+OB3D_API int ob3d_view_attr_env_index_refract(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_env_index_refract_view *out);
+OB3D_API int ob3d_view_txtr_default(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_default_view *out);
+OB3D_API int ob3d_view_txtr_render_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_render_type_view *out);
+OB3D_API int ob3d_view_txtr_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_space_view *out);
+OB3D_API int ob3d_view_txtr_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bounding_box_view *out);
+OB3D_API int ob3d_view_txtr_center(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_center_view *out);
+OB3D_API int ob3d_view_txtr_bit_map(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bit_map_view *out);
+OB3D_API int ob3d_view_txtr_checker(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_checker_view *out);
+OB3D_API int ob3d_view_txtr_gradient(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_gradient_view *out);
+OB3D_API int ob3d_view_txtr_brick(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_brick_view *out);
+OB3D_API int ob3d_view_txtr_wood(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_wood_view *out);
+OB3D_API int ob3d_view_txtr_wave(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_wave_view *out);
+OB3D_API int ob3d_view_txtr_bump_map(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bump_map_view *out);
+/* A digest of every value of a file, in order, read through a view or from
+ * a decoded document: the same file gives the same digest both ways. */
+OB3D_API uint64_t ob3d_view_digest(const ob3d_view *v);
+OB3D_API uint64_t ob3d_doc_digest(const ob3d_doc *doc);
+
 /* ------------------------------------------------------------ validation */
 
 /* One meaning-level finding (docs/validate.md): a rule a file breaks and

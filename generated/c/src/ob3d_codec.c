@@ -215,15 +215,9 @@ const char *ob3d_sbas_basis_number_enum_name(uint32_t value) {
     }
 }
 
-/* Record state (R18, R26): set by context tags, read by size rules. */
-typedef struct rec_state {
-    uint32_t cols;
-    uint32_t size;
-    uint32_t prim_numpts;
-    int has_prim_numpts;
-    uint32_t spln_numpts;
-    int has_spln_numpts;
-} rec_state;
+/* Record state (R18, R26): set by context tags, read by size rules (the
+ * view's public ob3d_view_state, ob3d.h). */
+typedef ob3d_view_state rec_state;
 
 static void state_init(rec_state *st) {
     st->cols = 3u;
@@ -5443,4 +5437,4879 @@ done:
     ob3d_buf_free(&w->buf);
     free(w);
     return rc;
+}
+
+/* ------------------------------------------------------------ the zero-copy view */
+
+/* The view reads with the decoder's checks (CCode.decode's plan through the
+ * ob3d_vw_* readers), in the decoder's order: ob3d_view_open meets a broken
+ * file's first problem where ob3d_decode does, and after it every read of a
+ * view is of bytes already checked, so the accessors cannot fail. */
+
+static int v_ob3d_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_name_view *v) {
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Name/fields/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Name/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_parent(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_parent_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->parent, "/tags/OB3D_Parent/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_clone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_clone_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->clone, "/tags/OB3D_Clone/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_rel_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_rel_surf_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->relsurf, "/tags/OB3D_RelSurf/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_time_stamp(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_time_stamp_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->timefloat, 1, &v->timestamp, "/tags/OB3D_TimeStamp/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_cycle(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_cycle_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->timefloat, 1, &v->start, "/tags/OB3D_Cycle/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->timefloat, 1, &v->length, "/tags/OB3D_Cycle/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_interpolation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_interpolation_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->status, "/tags/OB3D_Interpolation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_texture_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->texture, "/tags/OB3D_Texture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_ob3d_script(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_script_view *v) {
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Script/fields/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Script/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_vert_position(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_position_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->position, "/tags/VERT_Position/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_vert_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_velocity_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/VERT_Velocity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_spln_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_basis_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->basisnum, "/tags/SPLN_Basis/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_spln_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_order_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->order, "/tags/SPLN_NURB_Order/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_spln_trim_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_trim_surf_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->trimsurf, "/tags/SPLN_TrimSurf/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_spln_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_knots_view *v) {
+    uint16_t l_num = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_num, "/tags/SPLN_NURBKnots/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_num, 2u, "/tags/SPLN_NURBKnots/fields/1", "knots") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num), &v->knots, "/tags/SPLN_NURBKnots/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_spln_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_weights_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (!st->has_spln_numpts) {
+        return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights", "spln_numpts");
+    }
+    if (ob3d_rd_check_count(r, (uint64_t)st->spln_numpts, 2u, "/tags/SPLN_NURBWeights/fields/0", "weights") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->spln_numpts), &v->weights, "/tags/SPLN_NURBWeights/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_points(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_points_view *v) {
+    uint32_t l_numpts = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &l_numpts, "/tags/PRIM_Points/fields/0") != 0) return -1;
+    st->prim_numpts = (uint32_t)l_numpts;
+    st->has_prim_numpts = 1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/tags/PRIM_Points/fields/1", "points") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &v->points, "/tags/PRIM_Points/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_poly_smoothing(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_poly_smoothing_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->smoothing, "/tags/PRIM_PolySmoothing/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_surf_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surf_basis_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->ubasis, "/tags/PRIM_SurfBasis/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vbasis, "/tags/PRIM_SurfBasis/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_order_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->uorder, "/tags/PRIM_NURBOrder/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vorder, "/tags/PRIM_NURBOrder/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_contours(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_contours_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->ucon, "/tags/PRIM_Contours/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->vcon, "/tags/PRIM_Contours/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_knots_view *v) {
+    uint16_t l_unum = 0;
+    uint16_t l_vnum = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_unum, "/tags/PRIM_NURBKnots/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &l_vnum, "/tags/PRIM_NURBKnots/fields/1") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_unum, 2u, "/tags/PRIM_NURBKnots/fields/2", "uknots") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_unum), &v->uknots, "/tags/PRIM_NURBKnots/fields/2") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_vnum, 2u, "/tags/PRIM_NURBKnots/fields/3", "vknots") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_vnum), &v->vknots, "/tags/PRIM_NURBKnots/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_weights_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (!st->has_prim_numpts) {
+        return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights", "prim_numpts");
+    }
+    if (ob3d_rd_check_count(r, (uint64_t)st->prim_numpts, 2u, "/tags/PRIM_NURBWeights/fields/0", "weights") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->prim_numpts), &v->weights, "/tags/PRIM_NURBWeights/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_texture_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_texture_space_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->umin, "/tags/PRIM_TextureSpace/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->vmin, "/tags/PRIM_TextureSpace/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->umax, "/tags/PRIM_TextureSpace/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->vmax, "/tags/PRIM_TextureSpace/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_prism(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_prism_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->hierindex, "/tags/PRIM_Prism/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_surface_revolution(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surface_revolution_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->axis, "/tags/PRIM_SurfaceRevolution/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->anglerev, "/tags/PRIM_SurfaceRevolution/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_semi_infinite_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_semi_infinite_space_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_1, "/tags/PRIM_SemiInfiniteSpace/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_2, "/tags/PRIM_SemiInfiniteSpace/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_sphere(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_sphere_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiSphere/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiSphere/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiSphere/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiSphere/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_cone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cone_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCone/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiCone/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCone/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_disk(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_disk_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiDisk/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiDisk/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiDisk/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_cylinder(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cylinder_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCylinder/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiCylinder/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiCylinder/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCylinder/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_hyperboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_hyperboloid_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_1, "/tags/PRIM_Hyperboloid/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_2, "/tags/PRIM_Hyperboloid/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_Hyperboloid/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_paraboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_paraboloid_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radiusmax, "/tags/PRIM_RiParaboloid/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiParaboloid/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiParaboloid/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiParaboloid/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_prim_ri_torus(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_torus_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->majorrad, "/tags/PRIM_RiTorus/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->minorrad, "/tags/PRIM_RiTorus/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->phimin, "/tags/PRIM_RiTorus/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->phimax, "/tags/PRIM_RiTorus/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiTorus/fields/4") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_type_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->type, "/tags/HIER_Type/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_custom_type_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_custom_type_name_view *v) {
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/HIER_CustomTypeName/fields/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/HIER_CustomTypeName/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_hier_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_hier_status_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->status, "/tags/HIER_HierStatus/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_bounding_box_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->low, "/tags/HIER_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v->high, "/tags/HIER_BoundingBox/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_lamp_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_lamp_type_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->lamptype, "/tags/HIER_LampType/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_size_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->size, "/tags/HIER_Size/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_shear(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_shear_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 6u, v->shear, "/tags/HIER_Shear/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_local_origin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_local_origin_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->locorig, "/tags/HIER_LocalOrigin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_velocity_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/HIER_Velocity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_axes(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_axes_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 9u, v->axes, "/tags/HIER_Axes/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_ypr_angles_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_YPRAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_xyz_angles_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_XYZAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_translate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_translate_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->trans, "/tags/HIER_Translate/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_rel_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_ypr_angles_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_RelYPRAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_hier_rel_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_xyz_angles_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_RelXYZAngles/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_observer_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_hierarchy_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_ObserverHierarchy/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_target_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_hierarchy_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_TargetHierarchy/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_observer(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->observer, "/tags/OBSV_Observer/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_target(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->target, "/tags/OBSV_Target/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_distance(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_distance_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->distance, "/tags/OBSV_Distance/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_orientation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_orientation_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/OBSV_Orientation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_tilt_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->tilt, "/tags/OBSV_Tilt/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_field_of_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_field_of_view_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->fieldofview, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_recording_medium(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_recording_medium_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->recwidth, "/tags/OBSV_RecordingMedium/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->recheight, "/tags/OBSV_RecordingMedium/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_focal_length(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_focal_length_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->focal_length, "/tags/OBSV_FocalLength/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_aperture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_aperture_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->aperture, "/tags/OBSV_Aperture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_stop_number(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_stop_number_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->stopnum, "/tags/OBSV_StopNumber/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_shutter_speed(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_shutter_speed_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->shutspeed, "/tags/OBSV_ShutterSpeed/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_obsv_separation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_separation_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->separation, "/tags/OBSV_Separation/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_disp_window_parms(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_window_parms_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_i16(r, &v->left, "/tags/DISP_WindowParms/fields/0") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->top, "/tags/DISP_WindowParms/fields/1") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->width, "/tags/DISP_WindowParms/fields/2") != 0) return -1;
+    if (ob3d_rd_i16(r, &v->height, "/tags/DISP_WindowParms/fields/3") != 0) return -1;
+    return 0;
+}
+
+static int v_disp_view_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_view_status_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->viewstatus, "/tags/DISP_ViewStatus/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_disp_frame_rate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_frame_rate_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->framerate, "/tags/DISP_FrameRate/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_back_ground_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_ground_texture_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_GroundTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_back_sky_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_sky_texture_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_SkyTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_back_enviro_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_enviro_texture_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_EnviroTexture/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_colour_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_colour_size_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->cols, "/tags/ATTR_ColourSize/fields/0") != 0) return -1;
+    st->cols = (uint32_t)v->cols;
+    return 0;
+}
+
+static int v_attr_diffuse(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_diffuse_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Diffuse/fields/0", "diffuse") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->diffuse, "/tags/ATTR_Diffuse/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_reflect(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_reflect_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Reflect/fields/0", "reflect") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->reflect, "/tags/ATTR_Reflect/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_transmit(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_transmit_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Transmit/fields/0", "transmit") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->transmit, "/tags/ATTR_Transmit/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_ambient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_ambient_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Ambient/fields/0", "ambient") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->ambient, "/tags/ATTR_Ambient/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_illumin_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Illumin/fields/0", "illumin") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illumin, "/tags/ATTR_Illumin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_opacity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_opacity_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->opacity, "/tags/ATTR_Opacity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_index_refract_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 2u, "/tags/ATTR_IndexRefract/fields/0", "indexref") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)st->cols), &v->indexref, "/tags/ATTR_IndexRefract/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_spec_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_spec_high_light_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->specularpercent, "/tags/ATTR_SpecHighLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->roughness, "/tags/ATTR_SpecHighLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_phong_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_phong_high_light_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongpercent, "/tags/ATTR_PhongHighLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongsize, "/tags/ATTR_PhongHighLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_highlight_colour(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_highlight_colour_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_HighlightColour/fields/0", "highlight") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->highlight, "/tags/ATTR_HighlightColour/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_light_intensity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_intensity_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->attfloat, 1, &v->intensity, "/tags/ATTR_LightIntensity/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_light_direction(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_direction_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->dir, "/tags/ATTR_LightDirection/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_cone_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_cone_light_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->coneangle, "/tags/ATTR_ConeLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->conedeltaangle, "/tags/ATTR_ConeLight/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->beamdistrib, "/tags/ATTR_ConeLight/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_area_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_area_light_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->width, "/tags/ATTR_AreaLight/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->height, "/tags/ATTR_AreaLight/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_fog(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_fog_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Fog/fields/0", "col") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_Fog/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_Fog/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_depth_cue(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_depth_cue_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_DepthCue/fields/0", "col") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_DepthCue/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_DepthCue/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->maxdist, "/tags/ATTR_DepthCue/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_environ_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_environ_illumin_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_EnvironIllumin/fields/0", "illum") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illum, "/tags/ATTR_EnvironIllumin/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_attr_env_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_env_index_refract_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->index, "/tags/ATTR_EnvIndexRefract/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_default(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_default_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->attindex, "/tags/TXTR_Default/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_render_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_render_type_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u32(r, &v->rendertype, "/tags/TXTR_RenderType/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_space_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &v->size, "/tags/TXTR_Space/fields/0") != 0) return -1;
+    st->size = (uint32_t)v->size;
+    return 0;
+}
+
+static int v_txtr_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bounding_box_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/0", "low") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->low, "/tags/TXTR_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/1", "high") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->high, "/tags/TXTR_BoundingBox/fields/1") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_center(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_center_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Center/fields/0", "cen") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->cen, "/tags/TXTR_Center/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_bit_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bit_map_view *v) {
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_u16(r, &l_namelen, "/tags/TXTR_BitMap/fields/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/TXTR_BitMap/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &v->channel, "/tags/TXTR_BitMap/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_checker(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_checker_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Checker/fields/0", "scale") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Checker/fields/0") != 0) return -1;
+    {
+        ob3d_array_view a = {NULL, 0};
+        uint32_t k;
+        if (ob3d_vw_array(r, 2u, 4u, &a, "/tags/TXTR_Checker/fields/1") != 0) return -1;
+        for (k = 0; k < 2u; k++) v->att[k] = ob3d_array_u32(&a, k);
+    }
+    return 0;
+}
+
+static int v_txtr_gradient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_gradient_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_check_count(r, (uint64_t)st->size * 2, 4u, "/tags/TXTR_Gradient/fields/0", "att") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)st->size * 2), 4u, &v->att, "/tags/TXTR_Gradient/fields/0") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_brick(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_brick_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->mortscale, "/tags/TXTR_Brick/fields/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Brick/fields/1", "scale") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Brick/fields/1") != 0) return -1;
+    {
+        ob3d_array_view a = {NULL, 0};
+        uint32_t k;
+        if (ob3d_vw_array(r, 2u, 4u, &a, "/tags/TXTR_Brick/fields/2") != 0) return -1;
+        for (k = 0; k < 2u; k++) v->attindex[k] = ob3d_array_u32(&a, k);
+    }
+    return 0;
+}
+
+static int v_txtr_wood(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wood_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->ringscale, "/tags/TXTR_Wood/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &v->lightcolour, "/tags/TXTR_Wood/fields/1") != 0) return -1;
+    if (ob3d_rd_u32(r, &v->darkcolour, "/tags/TXTR_Wood/fields/2") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_wave(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wave_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_rd_i16(r, &v->displacement, "/tags/TXTR_Wave/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->phase, "/tags/TXTR_Wave/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->amplitude, "/tags/TXTR_Wave/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->wavelength, "/tags/TXTR_Wave/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->damping, "/tags/TXTR_Wave/fields/4") != 0) return -1;
+    return 0;
+}
+
+static int v_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bump_map_view *v) {
+    (void)s;
+    (void)st;
+    memset(v, 0, sizeof *v);
+    if (ob3d_vw_floats(r, s->float_, 1, &v->minheight, "/tags/TXTR_BumpMap/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, &v->maxheight, "/tags/TXTR_BumpMap/fields/1") != 0) return -1;
+    return 0;
+}
+
+/* A reader over the checked bytes of a view, from at. */
+static void view_reader(const ob3d_view *v, const uint8_t *at, ob3d_reader *r, ob3d_error *err) {
+    r->buf = v->buf;
+    r->pos = (size_t)(at - v->buf);
+    r->end = r->limit = v->len;
+    r->arena = NULL;
+    r->err = err;
+    r->starved = 0;
+}
+
+/* One tag's fields after its value, into its member of t->u: 0, -1 on an
+ * error, 1 for a value the schema does not define. */
+static int v_tag_body(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t id, ob3d_tag_view *t) {
+    switch (id) {
+    case OB3D_TAG_OB3D_NAME:
+        return v_ob3d_name(r, s, st, &t->u.ob3d_name);
+    case OB3D_TAG_OB3D_PARENT:
+        return v_ob3d_parent(r, s, st, &t->u.ob3d_parent);
+    case OB3D_TAG_OB3D_CLONE:
+        return v_ob3d_clone(r, s, st, &t->u.ob3d_clone);
+    case OB3D_TAG_OB3D_REL_SURF:
+        return v_ob3d_rel_surf(r, s, st, &t->u.ob3d_rel_surf);
+    case OB3D_TAG_OB3D_TIME_STAMP:
+        return v_ob3d_time_stamp(r, s, st, &t->u.ob3d_time_stamp);
+    case OB3D_TAG_OB3D_CYCLE:
+        return v_ob3d_cycle(r, s, st, &t->u.ob3d_cycle);
+    case OB3D_TAG_OB3D_INTERPOLATION:
+        return v_ob3d_interpolation(r, s, st, &t->u.ob3d_interpolation);
+    case OB3D_TAG_OB3D_TEXTURE:
+        return v_ob3d_texture(r, s, st, &t->u.ob3d_texture);
+    case OB3D_TAG_OB3D_SCRIPT:
+        return v_ob3d_script(r, s, st, &t->u.ob3d_script);
+    case OB3D_TAG_VERT_POSITION:
+        return v_vert_position(r, s, st, &t->u.vert_position);
+    case OB3D_TAG_VERT_VELOCITY:
+        return v_vert_velocity(r, s, st, &t->u.vert_velocity);
+    case OB3D_TAG_SPLN_BASIS:
+        return v_spln_basis(r, s, st, &t->u.spln_basis);
+    case OB3D_TAG_SPLN_NURB_ORDER:
+        return v_spln_nurb_order(r, s, st, &t->u.spln_nurb_order);
+    case OB3D_TAG_SPLN_TRIM_SURF:
+        return v_spln_trim_surf(r, s, st, &t->u.spln_trim_surf);
+    case OB3D_TAG_SPLN_NURB_KNOTS:
+        return v_spln_nurb_knots(r, s, st, &t->u.spln_nurb_knots);
+    case OB3D_TAG_SPLN_NURB_WEIGHTS:
+        return v_spln_nurb_weights(r, s, st, &t->u.spln_nurb_weights);
+    case OB3D_TAG_PRIM_POINTS:
+        return v_prim_points(r, s, st, &t->u.prim_points);
+    case OB3D_TAG_PRIM_POLY_SMOOTHING:
+        return v_prim_poly_smoothing(r, s, st, &t->u.prim_poly_smoothing);
+    case OB3D_TAG_PRIM_SURF_BASIS:
+        return v_prim_surf_basis(r, s, st, &t->u.prim_surf_basis);
+    case OB3D_TAG_PRIM_NURB_ORDER:
+        return v_prim_nurb_order(r, s, st, &t->u.prim_nurb_order);
+    case OB3D_TAG_PRIM_CONTOURS:
+        return v_prim_contours(r, s, st, &t->u.prim_contours);
+    case OB3D_TAG_PRIM_NURB_KNOTS:
+        return v_prim_nurb_knots(r, s, st, &t->u.prim_nurb_knots);
+    case OB3D_TAG_PRIM_NURB_WEIGHTS:
+        return v_prim_nurb_weights(r, s, st, &t->u.prim_nurb_weights);
+    case OB3D_TAG_PRIM_TEXTURE_SPACE:
+        return v_prim_texture_space(r, s, st, &t->u.prim_texture_space);
+    case OB3D_TAG_PRIM_RECTANGULAR_SOLID:
+        return 0;
+    case OB3D_TAG_PRIM_ELLIPSOID:
+        return 0;
+    case OB3D_TAG_PRIM_PRISM:
+        return v_prim_prism(r, s, st, &t->u.prim_prism);
+    case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
+        return v_prim_surface_revolution(r, s, st, &t->u.prim_surface_revolution);
+    case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
+        return v_prim_semi_infinite_space(r, s, st, &t->u.prim_semi_infinite_space);
+    case OB3D_TAG_PRIM_RI_SPHERE:
+        return v_prim_ri_sphere(r, s, st, &t->u.prim_ri_sphere);
+    case OB3D_TAG_PRIM_RI_CONE:
+        return v_prim_ri_cone(r, s, st, &t->u.prim_ri_cone);
+    case OB3D_TAG_PRIM_RI_DISK:
+        return v_prim_ri_disk(r, s, st, &t->u.prim_ri_disk);
+    case OB3D_TAG_PRIM_RI_CYLINDER:
+        return v_prim_ri_cylinder(r, s, st, &t->u.prim_ri_cylinder);
+    case OB3D_TAG_PRIM_HYPERBOLOID:
+        return v_prim_hyperboloid(r, s, st, &t->u.prim_hyperboloid);
+    case OB3D_TAG_PRIM_RI_PARABOLOID:
+        return v_prim_ri_paraboloid(r, s, st, &t->u.prim_ri_paraboloid);
+    case OB3D_TAG_PRIM_RI_TORUS:
+        return v_prim_ri_torus(r, s, st, &t->u.prim_ri_torus);
+    case OB3D_TAG_HIER_TYPE:
+        return v_hier_type(r, s, st, &t->u.hier_type);
+    case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
+        return v_hier_custom_type_name(r, s, st, &t->u.hier_custom_type_name);
+    case OB3D_TAG_HIER_HIER_STATUS:
+        return v_hier_hier_status(r, s, st, &t->u.hier_hier_status);
+    case OB3D_TAG_HIER_BOUNDING_BOX:
+        return v_hier_bounding_box(r, s, st, &t->u.hier_bounding_box);
+    case OB3D_TAG_HIER_LAMP_TYPE:
+        return v_hier_lamp_type(r, s, st, &t->u.hier_lamp_type);
+    case OB3D_TAG_HIER_SIZE:
+        return v_hier_size(r, s, st, &t->u.hier_size);
+    case OB3D_TAG_HIER_SHEAR:
+        return v_hier_shear(r, s, st, &t->u.hier_shear);
+    case OB3D_TAG_HIER_LOCAL_ORIGIN:
+        return v_hier_local_origin(r, s, st, &t->u.hier_local_origin);
+    case OB3D_TAG_HIER_VELOCITY:
+        return v_hier_velocity(r, s, st, &t->u.hier_velocity);
+    case OB3D_TAG_HIER_AXES:
+        return v_hier_axes(r, s, st, &t->u.hier_axes);
+    case OB3D_TAG_HIER_YPR_ANGLES:
+        return v_hier_ypr_angles(r, s, st, &t->u.hier_ypr_angles);
+    case OB3D_TAG_HIER_XYZ_ANGLES:
+        return v_hier_xyz_angles(r, s, st, &t->u.hier_xyz_angles);
+    case OB3D_TAG_HIER_TRANSLATE:
+        return v_hier_translate(r, s, st, &t->u.hier_translate);
+    case OB3D_TAG_HIER_REL_YPR_ANGLES:
+        return v_hier_rel_ypr_angles(r, s, st, &t->u.hier_rel_ypr_angles);
+    case OB3D_TAG_HIER_REL_XYZ_ANGLES:
+        return v_hier_rel_xyz_angles(r, s, st, &t->u.hier_rel_xyz_angles);
+    case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
+        return v_obsv_observer_hierarchy(r, s, st, &t->u.obsv_observer_hierarchy);
+    case OB3D_TAG_OBSV_TARGET_HIERARCHY:
+        return v_obsv_target_hierarchy(r, s, st, &t->u.obsv_target_hierarchy);
+    case OB3D_TAG_OBSV_OBSERVER:
+        return v_obsv_observer(r, s, st, &t->u.obsv_observer);
+    case OB3D_TAG_OBSV_TARGET:
+        return v_obsv_target(r, s, st, &t->u.obsv_target);
+    case OB3D_TAG_OBSV_DISTANCE:
+        return v_obsv_distance(r, s, st, &t->u.obsv_distance);
+    case OB3D_TAG_OBSV_ORIENTATION:
+        return v_obsv_orientation(r, s, st, &t->u.obsv_orientation);
+    case OB3D_TAG_OBSV_TILT:
+        return v_obsv_tilt(r, s, st, &t->u.obsv_tilt);
+    case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+        return v_obsv_field_of_view(r, s, st, &t->u.obsv_field_of_view);
+    case OB3D_TAG_OBSV_RECORDING_MEDIUM:
+        return v_obsv_recording_medium(r, s, st, &t->u.obsv_recording_medium);
+    case OB3D_TAG_OBSV_FOCAL_LENGTH:
+        return v_obsv_focal_length(r, s, st, &t->u.obsv_focal_length);
+    case OB3D_TAG_OBSV_APERTURE:
+        return v_obsv_aperture(r, s, st, &t->u.obsv_aperture);
+    case OB3D_TAG_OBSV_STOP_NUMBER:
+        return v_obsv_stop_number(r, s, st, &t->u.obsv_stop_number);
+    case OB3D_TAG_OBSV_SHUTTER_SPEED:
+        return v_obsv_shutter_speed(r, s, st, &t->u.obsv_shutter_speed);
+    case OB3D_TAG_OBSV_SEPARATION:
+        return v_obsv_separation(r, s, st, &t->u.obsv_separation);
+    case OB3D_TAG_DISP_WINDOW_PARMS:
+        return v_disp_window_parms(r, s, st, &t->u.disp_window_parms);
+    case OB3D_TAG_DISP_VIEW_STATUS:
+        return v_disp_view_status(r, s, st, &t->u.disp_view_status);
+    case OB3D_TAG_DISP_FRAME_RATE:
+        return v_disp_frame_rate(r, s, st, &t->u.disp_frame_rate);
+    case OB3D_TAG_BACK_GROUND_TEXTURE:
+        return v_back_ground_texture(r, s, st, &t->u.back_ground_texture);
+    case OB3D_TAG_BACK_SKY_TEXTURE:
+        return v_back_sky_texture(r, s, st, &t->u.back_sky_texture);
+    case OB3D_TAG_BACK_ENVIRO_TEXTURE:
+        return v_back_enviro_texture(r, s, st, &t->u.back_enviro_texture);
+    case OB3D_TAG_ATTR_COLOUR_SIZE:
+        return v_attr_colour_size(r, s, st, &t->u.attr_colour_size);
+    case OB3D_TAG_ATTR_DIFFUSE:
+        return v_attr_diffuse(r, s, st, &t->u.attr_diffuse);
+    case OB3D_TAG_ATTR_REFLECT:
+        return v_attr_reflect(r, s, st, &t->u.attr_reflect);
+    case OB3D_TAG_ATTR_TRANSMIT:
+        return v_attr_transmit(r, s, st, &t->u.attr_transmit);
+    case OB3D_TAG_ATTR_AMBIENT:
+        return v_attr_ambient(r, s, st, &t->u.attr_ambient);
+    case OB3D_TAG_ATTR_ILLUMIN:
+        return v_attr_illumin(r, s, st, &t->u.attr_illumin);
+    case OB3D_TAG_ATTR_OPACITY:
+        return v_attr_opacity(r, s, st, &t->u.attr_opacity);
+    case OB3D_TAG_ATTR_INDEX_REFRACT:
+        return v_attr_index_refract(r, s, st, &t->u.attr_index_refract);
+    case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
+        return v_attr_spec_high_light(r, s, st, &t->u.attr_spec_high_light);
+    case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
+        return v_attr_phong_high_light(r, s, st, &t->u.attr_phong_high_light);
+    case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
+        return v_attr_highlight_colour(r, s, st, &t->u.attr_highlight_colour);
+    case OB3D_TAG_ATTR_LIGHT_INTENSITY:
+        return v_attr_light_intensity(r, s, st, &t->u.attr_light_intensity);
+    case OB3D_TAG_ATTR_LIGHT_DIRECTION:
+        return v_attr_light_direction(r, s, st, &t->u.attr_light_direction);
+    case OB3D_TAG_ATTR_CONE_LIGHT:
+        return v_attr_cone_light(r, s, st, &t->u.attr_cone_light);
+    case OB3D_TAG_ATTR_AREA_LIGHT:
+        return v_attr_area_light(r, s, st, &t->u.attr_area_light);
+    case OB3D_TAG_ATTR_FOG:
+        return v_attr_fog(r, s, st, &t->u.attr_fog);
+    case OB3D_TAG_ATTR_DEPTH_CUE:
+        return v_attr_depth_cue(r, s, st, &t->u.attr_depth_cue);
+    case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
+        return v_attr_environ_illumin(r, s, st, &t->u.attr_environ_illumin);
+    case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
+        return v_attr_env_index_refract(r, s, st, &t->u.attr_env_index_refract);
+    case OB3D_TAG_TXTR_DEFAULT:
+        return v_txtr_default(r, s, st, &t->u.txtr_default);
+    case OB3D_TAG_TXTR_RENDER_TYPE:
+        return v_txtr_render_type(r, s, st, &t->u.txtr_render_type);
+    case OB3D_TAG_TXTR_SPACE:
+        return v_txtr_space(r, s, st, &t->u.txtr_space);
+    case OB3D_TAG_TXTR_BOUNDING_BOX:
+        return v_txtr_bounding_box(r, s, st, &t->u.txtr_bounding_box);
+    case OB3D_TAG_TXTR_CENTER:
+        return v_txtr_center(r, s, st, &t->u.txtr_center);
+    case OB3D_TAG_TXTR_BIT_MAP:
+        return v_txtr_bit_map(r, s, st, &t->u.txtr_bit_map);
+    case OB3D_TAG_TXTR_CHECKER:
+        return v_txtr_checker(r, s, st, &t->u.txtr_checker);
+    case OB3D_TAG_TXTR_GRADIENT:
+        return v_txtr_gradient(r, s, st, &t->u.txtr_gradient);
+    case OB3D_TAG_TXTR_BRICK:
+        return v_txtr_brick(r, s, st, &t->u.txtr_brick);
+    case OB3D_TAG_TXTR_WOOD:
+        return v_txtr_wood(r, s, st, &t->u.txtr_wood);
+    case OB3D_TAG_TXTR_WAVE:
+        return v_txtr_wave(r, s, st, &t->u.txtr_wave);
+    case OB3D_TAG_TXTR_BUMP_MAP:
+        return v_txtr_bump_map(r, s, st, &t->u.txtr_bump_map);
+    default:
+        (void)r;
+        (void)s;
+        (void)st;
+        (void)t;
+        return 1;
+    }
+}
+
+static int v_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t i, ob3d_tags_view *out,
+                  const char *path, unsigned count_size) {
+    uint32_t n = 0, k;
+    if (rd_count(r, count_size, &n, path) != 0) return -1;
+    if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
+    out->count = n;
+    out->at = r->buf + r->pos;
+    out->state = *st;
+    for (k = 0; k < n; k++) {
+        size_t pos = r->pos;
+        uint32_t value = 0;
+        int rc;
+        ob3d_tag_view t;
+        if (ob3d_rd_u32(r, &value, path) != 0) return -1;
+        rc = v_tag_body(r, s, st, value, &t);
+        if (rc > 0) return ob3d_m_tag_unknown(r->err, pos, path, value, i);
+        if (rc != 0) return -1;
+    }
+    return 0;
+}
+
+int ob3d_view_tag(const ob3d_view *v, ob3d_tags_view *tags, ob3d_tag_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (tags->count == 0) return 0;
+    out->id = be32(tags->at);
+    out->body = tags->at + 4;
+    out->state = tags->state;
+    view_reader(v, out->body, &r, &err);
+    (void)v_tag_body(&r, &v->settings, &tags->state, out->id, out);
+    tags->at = v->buf + r.pos;
+    tags->count--;
+    return 1;
+}
+
+int ob3d_view_ob3d_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_name_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_NAME) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_name(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_parent(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_parent_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_PARENT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_parent(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_clone(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_clone_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_CLONE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_clone(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_rel_surf(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_rel_surf_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_REL_SURF) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_rel_surf(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_time_stamp(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_time_stamp_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_TIME_STAMP) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_time_stamp(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_cycle(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_cycle_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_CYCLE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_cycle(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_interpolation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_interpolation_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_INTERPOLATION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_interpolation(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_texture_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_TEXTURE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_texture(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_ob3d_script(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_script_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OB3D_SCRIPT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_ob3d_script(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_vert_position(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_vert_position_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_VERT_POSITION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_vert_position(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_vert_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_vert_velocity_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_VERT_VELOCITY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_vert_velocity(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_spln_basis(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_basis_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_SPLN_BASIS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_spln_basis(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_spln_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_order_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_SPLN_NURB_ORDER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_spln_nurb_order(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_spln_trim_surf(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_trim_surf_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_SPLN_TRIM_SURF) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_spln_trim_surf(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_spln_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_knots_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_SPLN_NURB_KNOTS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_spln_nurb_knots(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_spln_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_spln_nurb_weights_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_SPLN_NURB_WEIGHTS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_spln_nurb_weights(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_points(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_points_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_POINTS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_points(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_poly_smoothing(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_poly_smoothing_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_POLY_SMOOTHING) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_poly_smoothing(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_surf_basis(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_surf_basis_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_SURF_BASIS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_surf_basis(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_order_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_NURB_ORDER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_nurb_order(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_contours(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_contours_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_CONTOURS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_contours(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_knots_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_NURB_KNOTS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_nurb_knots(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_nurb_weights_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_NURB_WEIGHTS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_nurb_weights(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_texture_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_texture_space_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_TEXTURE_SPACE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_texture_space(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_prism(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_prism_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_PRISM) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_prism(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_surface_revolution(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_surface_revolution_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_SURFACE_REVOLUTION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_surface_revolution(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_semi_infinite_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_semi_infinite_space_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_SEMI_INFINITE_SPACE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_semi_infinite_space(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_sphere(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_sphere_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_SPHERE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_sphere(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_cone(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_cone_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_CONE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_cone(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_disk(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_disk_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_DISK) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_disk(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_cylinder(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_cylinder_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_CYLINDER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_cylinder(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_hyperboloid(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_hyperboloid_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_HYPERBOLOID) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_hyperboloid(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_paraboloid(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_paraboloid_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_PARABOLOID) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_paraboloid(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_prim_ri_torus(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_prim_ri_torus_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_PRIM_RI_TORUS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_prim_ri_torus(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_type_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_TYPE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_type(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_custom_type_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_custom_type_name_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_CUSTOM_TYPE_NAME) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_custom_type_name(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_hier_status(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_hier_status_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_HIER_STATUS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_hier_status(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_bounding_box_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_BOUNDING_BOX) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_bounding_box(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_lamp_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_lamp_type_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_LAMP_TYPE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_lamp_type(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_size(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_size_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_SIZE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_size(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_shear(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_shear_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_SHEAR) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_shear(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_local_origin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_local_origin_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_LOCAL_ORIGIN) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_local_origin(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_velocity_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_VELOCITY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_velocity(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_axes(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_axes_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_AXES) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_axes(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_ypr_angles_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_YPR_ANGLES) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_ypr_angles(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_xyz_angles_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_XYZ_ANGLES) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_xyz_angles(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_translate(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_translate_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_TRANSLATE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_translate(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_rel_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_rel_ypr_angles_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_REL_YPR_ANGLES) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_rel_ypr_angles(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_hier_rel_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_hier_rel_xyz_angles_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_HIER_REL_XYZ_ANGLES) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_hier_rel_xyz_angles(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_observer_hierarchy(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_observer_hierarchy_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_OBSERVER_HIERARCHY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_observer_hierarchy(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_target_hierarchy(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_target_hierarchy_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_TARGET_HIERARCHY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_target_hierarchy(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_observer(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_observer_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_OBSERVER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_observer(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_target(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_target_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_TARGET) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_target(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_distance(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_distance_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_DISTANCE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_distance(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_orientation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_orientation_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_ORIENTATION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_orientation(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_tilt(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_tilt_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_TILT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_tilt(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_field_of_view(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_field_of_view_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_FIELD_OF_VIEW) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_field_of_view(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_recording_medium(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_recording_medium_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_RECORDING_MEDIUM) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_recording_medium(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_focal_length(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_focal_length_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_FOCAL_LENGTH) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_focal_length(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_aperture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_aperture_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_APERTURE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_aperture(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_stop_number(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_stop_number_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_STOP_NUMBER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_stop_number(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_shutter_speed(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_shutter_speed_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_SHUTTER_SPEED) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_shutter_speed(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_obsv_separation(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_obsv_separation_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_OBSV_SEPARATION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_obsv_separation(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_disp_window_parms(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_window_parms_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_DISP_WINDOW_PARMS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_disp_window_parms(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_disp_view_status(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_view_status_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_DISP_VIEW_STATUS) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_disp_view_status(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_disp_frame_rate(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_disp_frame_rate_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_DISP_FRAME_RATE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_disp_frame_rate(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_back_ground_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_ground_texture_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_BACK_GROUND_TEXTURE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_back_ground_texture(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_back_sky_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_sky_texture_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_BACK_SKY_TEXTURE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_back_sky_texture(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_back_enviro_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_back_enviro_texture_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_BACK_ENVIRO_TEXTURE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_back_enviro_texture(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_colour_size(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_colour_size_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_COLOUR_SIZE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_colour_size(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_diffuse(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_diffuse_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_DIFFUSE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_diffuse(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_reflect(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_reflect_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_REFLECT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_reflect(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_transmit(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_transmit_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_TRANSMIT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_transmit(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_ambient(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_ambient_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_AMBIENT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_ambient(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_illumin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_illumin_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_ILLUMIN) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_illumin(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_opacity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_opacity_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_OPACITY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_opacity(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_index_refract(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_index_refract_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_INDEX_REFRACT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_index_refract(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_spec_high_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_spec_high_light_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_SPEC_HIGH_LIGHT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_spec_high_light(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_phong_high_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_phong_high_light_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_PHONG_HIGH_LIGHT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_phong_high_light(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_highlight_colour(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_highlight_colour_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_HIGHLIGHT_COLOUR) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_highlight_colour(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_light_intensity(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_light_intensity_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_LIGHT_INTENSITY) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_light_intensity(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_light_direction(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_light_direction_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_LIGHT_DIRECTION) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_light_direction(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_cone_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_cone_light_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_CONE_LIGHT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_cone_light(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_area_light(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_area_light_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_AREA_LIGHT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_area_light(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_fog(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_fog_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_FOG) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_fog(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_depth_cue(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_depth_cue_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_DEPTH_CUE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_depth_cue(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_environ_illumin(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_environ_illumin_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_ENVIRON_ILLUMIN) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_environ_illumin(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_attr_env_index_refract(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_attr_env_index_refract_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_ATTR_ENV_INDEX_REFRACT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_attr_env_index_refract(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_default(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_default_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_DEFAULT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_default(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_render_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_render_type_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_RENDER_TYPE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_render_type(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_space_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_SPACE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_space(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bounding_box_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_BOUNDING_BOX) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_bounding_box(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_center(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_center_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_CENTER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_center(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_bit_map(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bit_map_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_BIT_MAP) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_bit_map(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_checker(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_checker_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_CHECKER) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_checker(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_gradient(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_gradient_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_GRADIENT) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_gradient(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_brick(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_brick_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_BRICK) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_brick(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_wood(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_wood_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_WOOD) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_wood(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_wave(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_wave_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_WAVE) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_wave(&r, &v->settings, &st, out);
+}
+
+int ob3d_view_txtr_bump_map(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_txtr_bump_map_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = t->state;
+    if (t->id != OB3D_TAG_TXTR_BUMP_MAP) return -1;
+    view_reader(v, t->body, &r, &err);
+    return v_txtr_bump_map(&r, &v->settings, &st, out);
+}
+
+static int vf_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_pref_chunk_view *c) {
+    uint16_t l_preflines = 0;
+    size_t o_preflines = 0;
+    uint32_t l_prefsize = 0;
+    (void)s;
+    memset(c, 0, sizeof *c);
+    o_preflines = r->pos;
+    if (ob3d_rd_u16(r, &l_preflines, "/chunks/PREF/record/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &l_prefsize, "/chunks/PREF/record/1") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_prefsize), &c->prefs, "/chunks/PREF/record/2") != 0) return -1;
+    if (ob3d_check_lines(r, &c->prefs, l_preflines, o_preflines, "/chunks/PREF/record/0") != 0) return -1;
+    return 0;
+}
+
+static int vc_pref(ob3d_reader *r, const ob3d_settings *s) {
+    ob3d_pref_chunk_view c;
+    if (vf_pref(r, s, &c) != 0) return -1;
+    return end_check(r, "/chunks/PREF");
+}
+
+int ob3d_view_pref_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_pref_chunk_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_PREF) return -1;
+    view_reader(v, c->body, &r, &err);
+    return vf_pref(&r, &v->settings, out);
+}
+
+static int vr_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_macr_record_view *rec, uint32_t i) {
+    uint16_t l_namelen = 0;
+    uint32_t l_macsize = 0;
+    uint16_t l_maclines = 0;
+    size_t o_maclines = 0;
+    (void)s;
+    (void)i;
+    memset(rec, 0, sizeof *rec);
+    if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
+    if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
+    o_maclines = r->pos;
+    if (ob3d_rd_u16(r, &l_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_macsize), &rec->macro, "/chunks/MACR/record/4") != 0) return -1;
+    if (ob3d_check_lines(r, &rec->macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    return 0;
+}
+
+static int vc_macr(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_macr_record_view rec;
+        if (vr_macr(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/MACR");
+}
+
+int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_macr_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_MACR || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_macr(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_sbas_record_view *rec, uint32_t i) {
+    (void)s;
+    (void)i;
+    memset(rec, 0, sizeof *rec);
+    if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
+    return 0;
+}
+
+static int vc_sbas(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_sbas_record_view rec;
+        if (vr_sbas(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/SBAS");
+}
+
+int ob3d_view_sbas_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_sbas_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_SBAS || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_sbas(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_trgb_record_view *rec, uint32_t i) {
+    uint16_t l_num_colours = 0;
+    (void)s;
+    (void)i;
+    memset(rec, 0, sizeof *rec);
+    if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num_colours * 3u), &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+    return 0;
+}
+
+static int vc_trgb(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_trgb_record_view rec;
+        if (vr_trgb(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/TRGB");
+}
+
+int ob3d_view_trgb_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_trgb_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_TRGB || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_trgb(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_vert(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_vert_record_view rec;
+        if (vr_vert(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/VERT");
+}
+
+int ob3d_view_vert_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_vert_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_VERT || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_vert(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    {
+        ob3d_array_view a = {NULL, 0};
+        uint32_t k;
+        if (ob3d_vw_array(r, 2u, 4u, &a, "/chunks/EDGE/record/0") != 0) return -1;
+        for (k = 0; k < 2u; k++) rec->points[k] = ob3d_array_u32(&a, k);
+    }
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_edge(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_edge_record_view rec;
+        if (vr_edge(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/EDGE");
+}
+
+int ob3d_view_edge_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_edge_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_EDGE || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_edge(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t l_numpts = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
+    st->spln_numpts = (uint32_t)l_numpts;
+    st->has_spln_numpts = 1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_spln(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_spln_record_view rec;
+        if (vr_spln(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/SPLN");
+}
+
+int ob3d_view_spln_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_spln_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_SPLN || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_spln(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_prim(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_prim_record_view rec;
+        if (vr_prim(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/PRIM");
+}
+
+int ob3d_view_prim_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_prim_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_PRIM || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_prim(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_hier(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_hier_record_view rec;
+        if (vr_hier(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/HIER");
+}
+
+int ob3d_view_hier_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_hier_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_HIER || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_hier(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_attr(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_attr_record_view rec;
+        if (vr_attr(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/ATTR");
+}
+
+int ob3d_view_attr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_attr_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_ATTR || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_attr(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint16_t l_namelen = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_txtr(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_txtr_record_view rec;
+        if (vr_txtr(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/TXTR");
+}
+
+int ob3d_view_txtr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_txtr_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_TXTR || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_txtr(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vf_back(ob3d_reader *r, const ob3d_settings *s, ob3d_back_chunk_view *c) {
+    rec_state state;
+    rec_state *st = &state;
+    const uint32_t i = 0;
+    (void)s;
+    state_init(st);
+    memset(c, 0, sizeof *c);
+    if (v_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_back(ob3d_reader *r, const ob3d_settings *s) {
+    ob3d_back_chunk_view c;
+    if (vf_back(r, s, &c) != 0) return -1;
+    return end_check(r, "/chunks/BACK");
+}
+
+int ob3d_view_back_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_back_chunk_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_BACK) return -1;
+    view_reader(v, c->body, &r, &err);
+    return vf_back(&r, &v->settings, out);
+}
+
+static int vr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_obsv(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_obsv_record_view rec;
+        if (vr_obsv(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/OBSV");
+}
+
+int ob3d_view_obsv_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_obsv_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_OBSV || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_obsv(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+static int vr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    (void)s;
+    (void)i;
+    state_init(st);
+    memset(rec, 0, sizeof *rec);
+    if (v_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0", 4u) != 0) return -1;
+    return 0;
+}
+
+static int vc_disp(ob3d_reader *r, const ob3d_settings *s) {
+    uint32_t count = 0, i;
+    if (rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
+    if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0) return -1;
+    for (i = 0; i < count; i++) {
+        ob3d_disp_record_view rec;
+        if (vr_disp(r, s, &rec, i) != 0) return -1;
+    }
+    return end_check(r, "/chunks/DISP");
+}
+
+int ob3d_view_disp_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
+    ob3d_disp_record_view *out) {
+    ob3d_reader r;
+    ob3d_error err;
+    if (c->kind != OB3D_CHUNK_DISP || cursor->index >= c->count) return 0;
+    view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
+    (void)vr_disp(&r, &v->settings, out, cursor->index);
+    cursor->at = v->buf + r.pos;
+    cursor->index++;
+    return 1;
+}
+
+typedef int (*chunk_checker)(ob3d_reader *r, const ob3d_settings *s);
+
+static chunk_checker checker_of(ob3d_chunk_kind kind) {
+    switch (kind) {
+    case OB3D_CHUNK_PREF:
+        return vc_pref;
+    case OB3D_CHUNK_MACR:
+        return vc_macr;
+    case OB3D_CHUNK_SBAS:
+        return vc_sbas;
+    case OB3D_CHUNK_TRGB:
+        return vc_trgb;
+    case OB3D_CHUNK_VERT:
+        return vc_vert;
+    case OB3D_CHUNK_EDGE:
+        return vc_edge;
+    case OB3D_CHUNK_SPLN:
+        return vc_spln;
+    case OB3D_CHUNK_PRIM:
+        return vc_prim;
+    case OB3D_CHUNK_HIER:
+        return vc_hier;
+    case OB3D_CHUNK_ATTR:
+        return vc_attr;
+    case OB3D_CHUNK_TXTR:
+        return vc_txtr;
+    case OB3D_CHUNK_BACK:
+        return vc_back;
+    case OB3D_CHUNK_OBSV:
+        return vc_obsv;
+    case OB3D_CHUNK_DISP:
+        return vc_disp;
+    case OB3D_CHUNK_RAW:
+        break;
+    }
+    return NULL;
+}
+
+/* The PREF chunk's fields (and the chunk's end) as decode_pref checks them, then its settings. */
+static int view_pref(ob3d_reader *r, uint64_t body, ob3d_settings *s) {
+    ob3d_pref_chunk_view pref;
+    size_t bad_line = 0;
+    char msg[512];
+    if (vf_pref(r, s, &pref) != 0 || end_check(r, "/chunks/PREF") != 0) return -1;
+    if (settings_from_text(&pref.prefs, s, &bad_line, msg, sizeof msg) != 0)
+        return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
+    return 0;
+}
+
+int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *err) {
+    uint64_t end = 0, pos, pref_pos = 0;
+    uint32_t n = 0;
+    int seen_pref = 0;
+    ob3d_reader r;
+    memset(err, 0, sizeof *err);
+    memset(out, 0, sizeof *out);
+    if (check_form(buf, len, &end, err) != 0) return -1;
+    /* the walk over every chunk header, as decode walks it first (R4, R27) */
+    for (pos = 12; pos < end; n++) {
+        uint32_t size = 0;
+        uint64_t next = 0;
+        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) return -1;
+        if (is_pref(buf + pos)) {
+            if (seen_pref) return second_pref(pos, err);
+            seen_pref = 1;
+            pref_pos = pos;
+        }
+        pos = next;
+    }
+    default_settings(&out->settings);
+    r.buf = buf;
+    r.arena = NULL;
+    r.err = err;
+    r.starved = 0;
+    if (seen_pref) {
+        r.pos = (size_t)pref_pos + 8u;
+        r.end = r.limit = r.pos + be32(buf + pref_pos + 4);
+        if (view_pref(&r, pref_pos + 8u, &out->settings) != 0) return -1;
+    }
+    for (pos = 12; pos < end;) {
+        uint32_t size = be32(buf + pos + 4);
+        const chunk_entry *e = entry_by_id(buf + pos);
+        if (e != NULL && !is_pref(buf + pos)) {
+            r.pos = (size_t)pos + 8u;
+            r.end = r.limit = r.pos + size;
+            if (checker_of(e->kind)(&r, &out->settings) != 0) return -1;
+        }
+        pos += 8u + size + (size & 1u);
+    }
+    out->buf = buf;
+    out->len = len;
+    out->chunk_count = n;
+    return 0;
+}
+
+int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out) {
+    size_t pos = *cursor ? *cursor : 12u;
+    const chunk_entry *e;
+    if (pos >= v->len) return 0;
+    memcpy(out->id, v->buf + pos, 4);
+    out->size = be32(v->buf + pos + 4);
+    out->body = v->buf + pos + 8;
+    out->offset = pos;
+    out->count = 0;
+    e = entry_by_id(v->buf + pos);
+    out->kind = e != NULL ? e->kind : OB3D_CHUNK_RAW;
+    switch (out->kind) {
+    case OB3D_CHUNK_MACR:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_SBAS:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_TRGB:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_VERT:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_EDGE:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_SPLN:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_PRIM:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_HIER:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_ATTR:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_TXTR:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_OBSV:
+        out->count = be32(out->body);
+        break;
+    case OB3D_CHUNK_DISP:
+        out->count = be32(out->body);
+        break;
+    default:
+        break;
+    }
+    *cursor = pos + 8u + out->size + (out->size & 1u);
+    return 1;
+}
+
+/* ------------------------------------------------------------ digests */
+
+/* FNV-1a over every value in file order (bytes of text, whole words of
+ * numbers): a view and a decoded document of the same file digest alike (the
+ * CLI's `view` and the tests compare them). */
+#define OB3D_DIGEST_START UINT64_C(14695981039346656037)
+
+static void dg_bytes(uint64_t *h, const uint8_t *p, size_t n) {
+    size_t k;
+    for (k = 0; k < n; k++) {
+        *h ^= p[k];
+        *h *= UINT64_C(1099511628211);
+    }
+}
+
+/* A whole value at a time (FNV-1a's step on a 64-bit word): the visit the view's benchmark times. */
+static void dg_int(uint64_t *h, int64_t x) {
+    *h ^= (uint64_t)x;
+    *h *= UINT64_C(1099511628211);
+}
+
+static void dg_text(uint64_t *h, const ob3d_text *t) {
+    dg_int(h, (int64_t)t->len);
+    dg_bytes(h, t->bytes, t->len);
+}
+
+static void dg_float(uint64_t *h, const ob3d_float *f) {
+    dg_int(h, (int64_t)f->encoding);
+    dg_int(h, (int64_t)f->aux);
+    if (f->encoding == OB3D_ENC_CHARSTRING) dg_bytes(h, f->v.text, f->aux);
+    else dg_int(h, (int64_t)f->v.bits);
+}
+
+static void dgd_ob3d_name(uint64_t *h, const struct ob3d_ob3d_name *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgv_ob3d_name(uint64_t *h, const struct ob3d_ob3d_name_view *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgd_ob3d_parent(uint64_t *h, const struct ob3d_ob3d_parent *o) {
+    dg_int(h, (int64_t)o->parent);
+}
+
+static void dgv_ob3d_parent(uint64_t *h, const struct ob3d_ob3d_parent_view *o) {
+    dg_int(h, (int64_t)o->parent);
+}
+
+static void dgd_ob3d_clone(uint64_t *h, const struct ob3d_ob3d_clone *o) {
+    dg_int(h, (int64_t)o->clone);
+}
+
+static void dgv_ob3d_clone(uint64_t *h, const struct ob3d_ob3d_clone_view *o) {
+    dg_int(h, (int64_t)o->clone);
+}
+
+static void dgd_ob3d_rel_surf(uint64_t *h, const struct ob3d_ob3d_rel_surf *o) {
+    dg_int(h, (int64_t)o->relsurf);
+}
+
+static void dgv_ob3d_rel_surf(uint64_t *h, const struct ob3d_ob3d_rel_surf_view *o) {
+    dg_int(h, (int64_t)o->relsurf);
+}
+
+static void dgd_ob3d_time_stamp(uint64_t *h, const struct ob3d_ob3d_time_stamp *o) {
+    dg_float(h, &o->timestamp);
+}
+
+static void dgv_ob3d_time_stamp(uint64_t *h, const struct ob3d_ob3d_time_stamp_view *o) {
+    dg_float(h, &o->timestamp);
+}
+
+static void dgd_ob3d_cycle(uint64_t *h, const struct ob3d_ob3d_cycle *o) {
+    dg_float(h, &o->start);
+    dg_float(h, &o->length);
+}
+
+static void dgv_ob3d_cycle(uint64_t *h, const struct ob3d_ob3d_cycle_view *o) {
+    dg_float(h, &o->start);
+    dg_float(h, &o->length);
+}
+
+static void dgd_ob3d_interpolation(uint64_t *h, const struct ob3d_ob3d_interpolation *o) {
+    dg_int(h, (int64_t)o->status);
+}
+
+static void dgv_ob3d_interpolation(uint64_t *h, const struct ob3d_ob3d_interpolation_view *o) {
+    dg_int(h, (int64_t)o->status);
+}
+
+static void dgd_ob3d_texture(uint64_t *h, const struct ob3d_ob3d_texture *o) {
+    dg_int(h, (int64_t)o->texture);
+}
+
+static void dgv_ob3d_texture(uint64_t *h, const struct ob3d_ob3d_texture_view *o) {
+    dg_int(h, (int64_t)o->texture);
+}
+
+static void dgd_ob3d_script(uint64_t *h, const struct ob3d_ob3d_script *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgv_ob3d_script(uint64_t *h, const struct ob3d_ob3d_script_view *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgd_vert_position(uint64_t *h, const struct ob3d_vert_position *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->position[k]);
+}
+
+static void dgv_vert_position(uint64_t *h, const struct ob3d_vert_position_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->position[k]);
+}
+
+static void dgd_vert_velocity(uint64_t *h, const struct ob3d_vert_velocity *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->velocity[k]);
+}
+
+static void dgv_vert_velocity(uint64_t *h, const struct ob3d_vert_velocity_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->velocity[k]);
+}
+
+static void dgd_spln_basis(uint64_t *h, const struct ob3d_spln_basis *o) {
+    dg_int(h, (int64_t)o->basisnum);
+}
+
+static void dgv_spln_basis(uint64_t *h, const struct ob3d_spln_basis_view *o) {
+    dg_int(h, (int64_t)o->basisnum);
+}
+
+static void dgd_spln_nurb_order(uint64_t *h, const struct ob3d_spln_nurb_order *o) {
+    dg_int(h, (int64_t)o->order);
+}
+
+static void dgv_spln_nurb_order(uint64_t *h, const struct ob3d_spln_nurb_order_view *o) {
+    dg_int(h, (int64_t)o->order);
+}
+
+static void dgd_spln_trim_surf(uint64_t *h, const struct ob3d_spln_trim_surf *o) {
+    dg_int(h, (int64_t)o->trimsurf);
+}
+
+static void dgv_spln_trim_surf(uint64_t *h, const struct ob3d_spln_trim_surf_view *o) {
+    dg_int(h, (int64_t)o->trimsurf);
+}
+
+static void dgd_spln_nurb_knots(uint64_t *h, const struct ob3d_spln_nurb_knots *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->knots_count);
+    for (k = 0; k < o->knots_count; k++) dg_float(h, &o->knots[k]);
+}
+
+static void dgv_spln_nurb_knots(uint64_t *h, const struct ob3d_spln_nurb_knots_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->knots.count);
+    {
+        const uint8_t *at = o->knots.at;
+        for (k = 0; k < o->knots.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->knots, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_spln_nurb_weights(uint64_t *h, const struct ob3d_spln_nurb_weights *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->weights_count);
+    for (k = 0; k < o->weights_count; k++) dg_float(h, &o->weights[k]);
+}
+
+static void dgv_spln_nurb_weights(uint64_t *h, const struct ob3d_spln_nurb_weights_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->weights.count);
+    {
+        const uint8_t *at = o->weights.at;
+        for (k = 0; k < o->weights.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->weights, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_prim_points(uint64_t *h, const struct ob3d_prim_points *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->points_count);
+    for (k = 0; k < o->points_count; k++) dg_int(h, (int64_t)o->points[k]);
+}
+
+static void dgv_prim_points(uint64_t *h, const struct ob3d_prim_points_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->points.count);
+    for (k = 0; k < o->points.count; k++) dg_int(h, (int64_t)ob3d_array_u32(&o->points, k));
+}
+
+static void dgd_prim_poly_smoothing(uint64_t *h, const struct ob3d_prim_poly_smoothing *o) {
+    dg_int(h, (int64_t)o->smoothing);
+}
+
+static void dgv_prim_poly_smoothing(uint64_t *h, const struct ob3d_prim_poly_smoothing_view *o) {
+    dg_int(h, (int64_t)o->smoothing);
+}
+
+static void dgd_prim_surf_basis(uint64_t *h, const struct ob3d_prim_surf_basis *o) {
+    dg_int(h, (int64_t)o->ubasis);
+    dg_int(h, (int64_t)o->vbasis);
+}
+
+static void dgv_prim_surf_basis(uint64_t *h, const struct ob3d_prim_surf_basis_view *o) {
+    dg_int(h, (int64_t)o->ubasis);
+    dg_int(h, (int64_t)o->vbasis);
+}
+
+static void dgd_prim_nurb_order(uint64_t *h, const struct ob3d_prim_nurb_order *o) {
+    dg_int(h, (int64_t)o->uorder);
+    dg_int(h, (int64_t)o->vorder);
+}
+
+static void dgv_prim_nurb_order(uint64_t *h, const struct ob3d_prim_nurb_order_view *o) {
+    dg_int(h, (int64_t)o->uorder);
+    dg_int(h, (int64_t)o->vorder);
+}
+
+static void dgd_prim_contours(uint64_t *h, const struct ob3d_prim_contours *o) {
+    dg_int(h, (int64_t)o->ucon);
+    dg_int(h, (int64_t)o->vcon);
+}
+
+static void dgv_prim_contours(uint64_t *h, const struct ob3d_prim_contours_view *o) {
+    dg_int(h, (int64_t)o->ucon);
+    dg_int(h, (int64_t)o->vcon);
+}
+
+static void dgd_prim_nurb_knots(uint64_t *h, const struct ob3d_prim_nurb_knots *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->uknots_count);
+    for (k = 0; k < o->uknots_count; k++) dg_float(h, &o->uknots[k]);
+    dg_int(h, (int64_t)o->vknots_count);
+    for (k = 0; k < o->vknots_count; k++) dg_float(h, &o->vknots[k]);
+}
+
+static void dgv_prim_nurb_knots(uint64_t *h, const struct ob3d_prim_nurb_knots_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->uknots.count);
+    {
+        const uint8_t *at = o->uknots.at;
+        for (k = 0; k < o->uknots.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->uknots, &at);
+            dg_float(h, &x);
+        }
+    }
+    dg_int(h, (int64_t)o->vknots.count);
+    {
+        const uint8_t *at = o->vknots.at;
+        for (k = 0; k < o->vknots.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->vknots, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_prim_nurb_weights(uint64_t *h, const struct ob3d_prim_nurb_weights *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->weights_count);
+    for (k = 0; k < o->weights_count; k++) dg_float(h, &o->weights[k]);
+}
+
+static void dgv_prim_nurb_weights(uint64_t *h, const struct ob3d_prim_nurb_weights_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->weights.count);
+    {
+        const uint8_t *at = o->weights.at;
+        for (k = 0; k < o->weights.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->weights, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_prim_texture_space(uint64_t *h, const struct ob3d_prim_texture_space *o) {
+    dg_float(h, &o->umin);
+    dg_float(h, &o->vmin);
+    dg_float(h, &o->umax);
+    dg_float(h, &o->vmax);
+}
+
+static void dgv_prim_texture_space(uint64_t *h, const struct ob3d_prim_texture_space_view *o) {
+    dg_float(h, &o->umin);
+    dg_float(h, &o->vmin);
+    dg_float(h, &o->umax);
+    dg_float(h, &o->vmax);
+}
+
+static void dgd_prim_prism(uint64_t *h, const struct ob3d_prim_prism *o) {
+    dg_int(h, (int64_t)o->hierindex);
+}
+
+static void dgv_prim_prism(uint64_t *h, const struct ob3d_prim_prism_view *o) {
+    dg_int(h, (int64_t)o->hierindex);
+}
+
+static void dgd_prim_surface_revolution(uint64_t *h, const struct ob3d_prim_surface_revolution *o) {
+    dg_int(h, (int64_t)o->axis);
+    dg_float(h, &o->anglerev);
+}
+
+static void dgv_prim_surface_revolution(uint64_t *h, const struct ob3d_prim_surface_revolution_view *o) {
+    dg_int(h, (int64_t)o->axis);
+    dg_float(h, &o->anglerev);
+}
+
+static void dgd_prim_semi_infinite_space(uint64_t *h, const struct ob3d_prim_semi_infinite_space *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->vec_1[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->vec_2[k]);
+}
+
+static void dgv_prim_semi_infinite_space(uint64_t *h, const struct ob3d_prim_semi_infinite_space_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->vec_1[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->vec_2[k]);
+}
+
+static void dgd_prim_ri_sphere(uint64_t *h, const struct ob3d_prim_ri_sphere *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_sphere(uint64_t *h, const struct ob3d_prim_ri_sphere_view *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_ri_cone(uint64_t *h, const struct ob3d_prim_ri_cone *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->height);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_cone(uint64_t *h, const struct ob3d_prim_ri_cone_view *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->height);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_ri_disk(uint64_t *h, const struct ob3d_prim_ri_disk *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->height);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_disk(uint64_t *h, const struct ob3d_prim_ri_disk_view *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->height);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_ri_cylinder(uint64_t *h, const struct ob3d_prim_ri_cylinder *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_cylinder(uint64_t *h, const struct ob3d_prim_ri_cylinder_view *o) {
+    dg_float(h, &o->radius);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_hyperboloid(uint64_t *h, const struct ob3d_prim_hyperboloid *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->point_1[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->point_2[k]);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_hyperboloid(uint64_t *h, const struct ob3d_prim_hyperboloid_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->point_1[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->point_2[k]);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_ri_paraboloid(uint64_t *h, const struct ob3d_prim_ri_paraboloid *o) {
+    dg_float(h, &o->radiusmax);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_paraboloid(uint64_t *h, const struct ob3d_prim_ri_paraboloid_view *o) {
+    dg_float(h, &o->radiusmax);
+    dg_float(h, &o->zmin);
+    dg_float(h, &o->zmax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_prim_ri_torus(uint64_t *h, const struct ob3d_prim_ri_torus *o) {
+    dg_float(h, &o->majorrad);
+    dg_float(h, &o->minorrad);
+    dg_float(h, &o->phimin);
+    dg_float(h, &o->phimax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgv_prim_ri_torus(uint64_t *h, const struct ob3d_prim_ri_torus_view *o) {
+    dg_float(h, &o->majorrad);
+    dg_float(h, &o->minorrad);
+    dg_float(h, &o->phimin);
+    dg_float(h, &o->phimax);
+    dg_float(h, &o->thetamax);
+}
+
+static void dgd_hier_type(uint64_t *h, const struct ob3d_hier_type *o) {
+    dg_int(h, (int64_t)o->type);
+}
+
+static void dgv_hier_type(uint64_t *h, const struct ob3d_hier_type_view *o) {
+    dg_int(h, (int64_t)o->type);
+}
+
+static void dgd_hier_custom_type_name(uint64_t *h, const struct ob3d_hier_custom_type_name *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgv_hier_custom_type_name(uint64_t *h, const struct ob3d_hier_custom_type_name_view *o) {
+    dg_text(h, &o->name);
+}
+
+static void dgd_hier_hier_status(uint64_t *h, const struct ob3d_hier_hier_status *o) {
+    dg_int(h, (int64_t)o->status);
+}
+
+static void dgv_hier_hier_status(uint64_t *h, const struct ob3d_hier_hier_status_view *o) {
+    dg_int(h, (int64_t)o->status);
+}
+
+static void dgd_hier_bounding_box(uint64_t *h, const struct ob3d_hier_bounding_box *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->low[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->high[k]);
+}
+
+static void dgv_hier_bounding_box(uint64_t *h, const struct ob3d_hier_bounding_box_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->low[k]);
+    for (k = 0; k < 3u; k++) dg_float(h, &o->high[k]);
+}
+
+static void dgd_hier_lamp_type(uint64_t *h, const struct ob3d_hier_lamp_type *o) {
+    dg_int(h, (int64_t)o->lamptype);
+}
+
+static void dgv_hier_lamp_type(uint64_t *h, const struct ob3d_hier_lamp_type_view *o) {
+    dg_int(h, (int64_t)o->lamptype);
+}
+
+static void dgd_hier_size(uint64_t *h, const struct ob3d_hier_size *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->size[k]);
+}
+
+static void dgv_hier_size(uint64_t *h, const struct ob3d_hier_size_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->size[k]);
+}
+
+static void dgd_hier_shear(uint64_t *h, const struct ob3d_hier_shear *o) {
+    uint32_t k;
+    for (k = 0; k < 6u; k++) dg_float(h, &o->shear[k]);
+}
+
+static void dgv_hier_shear(uint64_t *h, const struct ob3d_hier_shear_view *o) {
+    uint32_t k;
+    for (k = 0; k < 6u; k++) dg_float(h, &o->shear[k]);
+}
+
+static void dgd_hier_local_origin(uint64_t *h, const struct ob3d_hier_local_origin *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->locorig[k]);
+}
+
+static void dgv_hier_local_origin(uint64_t *h, const struct ob3d_hier_local_origin_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->locorig[k]);
+}
+
+static void dgd_hier_velocity(uint64_t *h, const struct ob3d_hier_velocity *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->velocity[k]);
+}
+
+static void dgv_hier_velocity(uint64_t *h, const struct ob3d_hier_velocity_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->velocity[k]);
+}
+
+static void dgd_hier_axes(uint64_t *h, const struct ob3d_hier_axes *o) {
+    uint32_t k;
+    for (k = 0; k < 9u; k++) dg_float(h, &o->axes[k]);
+}
+
+static void dgv_hier_axes(uint64_t *h, const struct ob3d_hier_axes_view *o) {
+    uint32_t k;
+    for (k = 0; k < 9u; k++) dg_float(h, &o->axes[k]);
+}
+
+static void dgd_hier_ypr_angles(uint64_t *h, const struct ob3d_hier_ypr_angles *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgv_hier_ypr_angles(uint64_t *h, const struct ob3d_hier_ypr_angles_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgd_hier_xyz_angles(uint64_t *h, const struct ob3d_hier_xyz_angles *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->xyzang[k]);
+}
+
+static void dgv_hier_xyz_angles(uint64_t *h, const struct ob3d_hier_xyz_angles_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->xyzang[k]);
+}
+
+static void dgd_hier_translate(uint64_t *h, const struct ob3d_hier_translate *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->trans[k]);
+}
+
+static void dgv_hier_translate(uint64_t *h, const struct ob3d_hier_translate_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->trans[k]);
+}
+
+static void dgd_hier_rel_ypr_angles(uint64_t *h, const struct ob3d_hier_rel_ypr_angles *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgv_hier_rel_ypr_angles(uint64_t *h, const struct ob3d_hier_rel_ypr_angles_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgd_hier_rel_xyz_angles(uint64_t *h, const struct ob3d_hier_rel_xyz_angles *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->xyzang[k]);
+}
+
+static void dgv_hier_rel_xyz_angles(uint64_t *h, const struct ob3d_hier_rel_xyz_angles_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->xyzang[k]);
+}
+
+static void dgd_obsv_observer_hierarchy(uint64_t *h, const struct ob3d_obsv_observer_hierarchy *o) {
+    dg_int(h, (int64_t)o->index);
+}
+
+static void dgv_obsv_observer_hierarchy(uint64_t *h, const struct ob3d_obsv_observer_hierarchy_view *o) {
+    dg_int(h, (int64_t)o->index);
+}
+
+static void dgd_obsv_target_hierarchy(uint64_t *h, const struct ob3d_obsv_target_hierarchy *o) {
+    dg_int(h, (int64_t)o->index);
+}
+
+static void dgv_obsv_target_hierarchy(uint64_t *h, const struct ob3d_obsv_target_hierarchy_view *o) {
+    dg_int(h, (int64_t)o->index);
+}
+
+static void dgd_obsv_observer(uint64_t *h, const struct ob3d_obsv_observer *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->observer[k]);
+}
+
+static void dgv_obsv_observer(uint64_t *h, const struct ob3d_obsv_observer_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->observer[k]);
+}
+
+static void dgd_obsv_target(uint64_t *h, const struct ob3d_obsv_target *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->target[k]);
+}
+
+static void dgv_obsv_target(uint64_t *h, const struct ob3d_obsv_target_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->target[k]);
+}
+
+static void dgd_obsv_distance(uint64_t *h, const struct ob3d_obsv_distance *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->distance[k]);
+}
+
+static void dgv_obsv_distance(uint64_t *h, const struct ob3d_obsv_distance_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->distance[k]);
+}
+
+static void dgd_obsv_orientation(uint64_t *h, const struct ob3d_obsv_orientation *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgv_obsv_orientation(uint64_t *h, const struct ob3d_obsv_orientation_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->yprang[k]);
+}
+
+static void dgd_obsv_tilt(uint64_t *h, const struct ob3d_obsv_tilt *o) {
+    dg_float(h, &o->tilt);
+}
+
+static void dgv_obsv_tilt(uint64_t *h, const struct ob3d_obsv_tilt_view *o) {
+    dg_float(h, &o->tilt);
+}
+
+static void dgd_obsv_field_of_view(uint64_t *h, const struct ob3d_obsv_field_of_view *o) {
+    dg_float(h, &o->fieldofview);
+}
+
+static void dgv_obsv_field_of_view(uint64_t *h, const struct ob3d_obsv_field_of_view_view *o) {
+    dg_float(h, &o->fieldofview);
+}
+
+static void dgd_obsv_recording_medium(uint64_t *h, const struct ob3d_obsv_recording_medium *o) {
+    dg_float(h, &o->recwidth);
+    dg_float(h, &o->recheight);
+}
+
+static void dgv_obsv_recording_medium(uint64_t *h, const struct ob3d_obsv_recording_medium_view *o) {
+    dg_float(h, &o->recwidth);
+    dg_float(h, &o->recheight);
+}
+
+static void dgd_obsv_focal_length(uint64_t *h, const struct ob3d_obsv_focal_length *o) {
+    dg_float(h, &o->focal_length);
+}
+
+static void dgv_obsv_focal_length(uint64_t *h, const struct ob3d_obsv_focal_length_view *o) {
+    dg_float(h, &o->focal_length);
+}
+
+static void dgd_obsv_aperture(uint64_t *h, const struct ob3d_obsv_aperture *o) {
+    dg_float(h, &o->aperture);
+}
+
+static void dgv_obsv_aperture(uint64_t *h, const struct ob3d_obsv_aperture_view *o) {
+    dg_float(h, &o->aperture);
+}
+
+static void dgd_obsv_stop_number(uint64_t *h, const struct ob3d_obsv_stop_number *o) {
+    dg_float(h, &o->stopnum);
+}
+
+static void dgv_obsv_stop_number(uint64_t *h, const struct ob3d_obsv_stop_number_view *o) {
+    dg_float(h, &o->stopnum);
+}
+
+static void dgd_obsv_shutter_speed(uint64_t *h, const struct ob3d_obsv_shutter_speed *o) {
+    dg_float(h, &o->shutspeed);
+}
+
+static void dgv_obsv_shutter_speed(uint64_t *h, const struct ob3d_obsv_shutter_speed_view *o) {
+    dg_float(h, &o->shutspeed);
+}
+
+static void dgd_obsv_separation(uint64_t *h, const struct ob3d_obsv_separation *o) {
+    dg_float(h, &o->separation);
+}
+
+static void dgv_obsv_separation(uint64_t *h, const struct ob3d_obsv_separation_view *o) {
+    dg_float(h, &o->separation);
+}
+
+static void dgd_disp_window_parms(uint64_t *h, const struct ob3d_disp_window_parms *o) {
+    dg_int(h, (int64_t)o->left);
+    dg_int(h, (int64_t)o->top);
+    dg_int(h, (int64_t)o->width);
+    dg_int(h, (int64_t)o->height);
+}
+
+static void dgv_disp_window_parms(uint64_t *h, const struct ob3d_disp_window_parms_view *o) {
+    dg_int(h, (int64_t)o->left);
+    dg_int(h, (int64_t)o->top);
+    dg_int(h, (int64_t)o->width);
+    dg_int(h, (int64_t)o->height);
+}
+
+static void dgd_disp_view_status(uint64_t *h, const struct ob3d_disp_view_status *o) {
+    dg_int(h, (int64_t)o->viewstatus);
+}
+
+static void dgv_disp_view_status(uint64_t *h, const struct ob3d_disp_view_status_view *o) {
+    dg_int(h, (int64_t)o->viewstatus);
+}
+
+static void dgd_disp_frame_rate(uint64_t *h, const struct ob3d_disp_frame_rate *o) {
+    dg_float(h, &o->framerate);
+}
+
+static void dgv_disp_frame_rate(uint64_t *h, const struct ob3d_disp_frame_rate_view *o) {
+    dg_float(h, &o->framerate);
+}
+
+static void dgd_back_ground_texture(uint64_t *h, const struct ob3d_back_ground_texture *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgv_back_ground_texture(uint64_t *h, const struct ob3d_back_ground_texture_view *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgd_back_sky_texture(uint64_t *h, const struct ob3d_back_sky_texture *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgv_back_sky_texture(uint64_t *h, const struct ob3d_back_sky_texture_view *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgd_back_enviro_texture(uint64_t *h, const struct ob3d_back_enviro_texture *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgv_back_enviro_texture(uint64_t *h, const struct ob3d_back_enviro_texture_view *o) {
+    dg_int(h, (int64_t)o->texindex);
+}
+
+static void dgd_attr_colour_size(uint64_t *h, const struct ob3d_attr_colour_size *o) {
+    dg_int(h, (int64_t)o->cols);
+}
+
+static void dgv_attr_colour_size(uint64_t *h, const struct ob3d_attr_colour_size_view *o) {
+    dg_int(h, (int64_t)o->cols);
+}
+
+static void dgd_attr_diffuse(uint64_t *h, const struct ob3d_attr_diffuse *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->diffuse_count);
+    for (k = 0; k < o->diffuse_count; k++) dg_float(h, &o->diffuse[k]);
+}
+
+static void dgv_attr_diffuse(uint64_t *h, const struct ob3d_attr_diffuse_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->diffuse.count);
+    {
+        const uint8_t *at = o->diffuse.at;
+        for (k = 0; k < o->diffuse.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->diffuse, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_reflect(uint64_t *h, const struct ob3d_attr_reflect *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->reflect_count);
+    for (k = 0; k < o->reflect_count; k++) dg_float(h, &o->reflect[k]);
+}
+
+static void dgv_attr_reflect(uint64_t *h, const struct ob3d_attr_reflect_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->reflect.count);
+    {
+        const uint8_t *at = o->reflect.at;
+        for (k = 0; k < o->reflect.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->reflect, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_transmit(uint64_t *h, const struct ob3d_attr_transmit *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->transmit_count);
+    for (k = 0; k < o->transmit_count; k++) dg_float(h, &o->transmit[k]);
+}
+
+static void dgv_attr_transmit(uint64_t *h, const struct ob3d_attr_transmit_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->transmit.count);
+    {
+        const uint8_t *at = o->transmit.at;
+        for (k = 0; k < o->transmit.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->transmit, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_ambient(uint64_t *h, const struct ob3d_attr_ambient *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->ambient_count);
+    for (k = 0; k < o->ambient_count; k++) dg_float(h, &o->ambient[k]);
+}
+
+static void dgv_attr_ambient(uint64_t *h, const struct ob3d_attr_ambient_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->ambient.count);
+    {
+        const uint8_t *at = o->ambient.at;
+        for (k = 0; k < o->ambient.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->ambient, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_illumin(uint64_t *h, const struct ob3d_attr_illumin *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->illumin_count);
+    for (k = 0; k < o->illumin_count; k++) dg_float(h, &o->illumin[k]);
+}
+
+static void dgv_attr_illumin(uint64_t *h, const struct ob3d_attr_illumin_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->illumin.count);
+    {
+        const uint8_t *at = o->illumin.at;
+        for (k = 0; k < o->illumin.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->illumin, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_opacity(uint64_t *h, const struct ob3d_attr_opacity *o) {
+    dg_float(h, &o->opacity);
+}
+
+static void dgv_attr_opacity(uint64_t *h, const struct ob3d_attr_opacity_view *o) {
+    dg_float(h, &o->opacity);
+}
+
+static void dgd_attr_index_refract(uint64_t *h, const struct ob3d_attr_index_refract *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->indexref_count);
+    for (k = 0; k < o->indexref_count; k++) dg_float(h, &o->indexref[k]);
+}
+
+static void dgv_attr_index_refract(uint64_t *h, const struct ob3d_attr_index_refract_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->indexref.count);
+    {
+        const uint8_t *at = o->indexref.at;
+        for (k = 0; k < o->indexref.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->indexref, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_spec_high_light(uint64_t *h, const struct ob3d_attr_spec_high_light *o) {
+    dg_float(h, &o->specularpercent);
+    dg_float(h, &o->roughness);
+}
+
+static void dgv_attr_spec_high_light(uint64_t *h, const struct ob3d_attr_spec_high_light_view *o) {
+    dg_float(h, &o->specularpercent);
+    dg_float(h, &o->roughness);
+}
+
+static void dgd_attr_phong_high_light(uint64_t *h, const struct ob3d_attr_phong_high_light *o) {
+    dg_float(h, &o->phongpercent);
+    dg_float(h, &o->phongsize);
+}
+
+static void dgv_attr_phong_high_light(uint64_t *h, const struct ob3d_attr_phong_high_light_view *o) {
+    dg_float(h, &o->phongpercent);
+    dg_float(h, &o->phongsize);
+}
+
+static void dgd_attr_highlight_colour(uint64_t *h, const struct ob3d_attr_highlight_colour *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->highlight_count);
+    for (k = 0; k < o->highlight_count; k++) dg_float(h, &o->highlight[k]);
+}
+
+static void dgv_attr_highlight_colour(uint64_t *h, const struct ob3d_attr_highlight_colour_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->highlight.count);
+    {
+        const uint8_t *at = o->highlight.at;
+        for (k = 0; k < o->highlight.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->highlight, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_light_intensity(uint64_t *h, const struct ob3d_attr_light_intensity *o) {
+    dg_float(h, &o->intensity);
+}
+
+static void dgv_attr_light_intensity(uint64_t *h, const struct ob3d_attr_light_intensity_view *o) {
+    dg_float(h, &o->intensity);
+}
+
+static void dgd_attr_light_direction(uint64_t *h, const struct ob3d_attr_light_direction *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->dir[k]);
+}
+
+static void dgv_attr_light_direction(uint64_t *h, const struct ob3d_attr_light_direction_view *o) {
+    uint32_t k;
+    for (k = 0; k < 3u; k++) dg_float(h, &o->dir[k]);
+}
+
+static void dgd_attr_cone_light(uint64_t *h, const struct ob3d_attr_cone_light *o) {
+    dg_float(h, &o->coneangle);
+    dg_float(h, &o->conedeltaangle);
+    dg_float(h, &o->beamdistrib);
+}
+
+static void dgv_attr_cone_light(uint64_t *h, const struct ob3d_attr_cone_light_view *o) {
+    dg_float(h, &o->coneangle);
+    dg_float(h, &o->conedeltaangle);
+    dg_float(h, &o->beamdistrib);
+}
+
+static void dgd_attr_area_light(uint64_t *h, const struct ob3d_attr_area_light *o) {
+    dg_int(h, (int64_t)o->width);
+    dg_int(h, (int64_t)o->height);
+}
+
+static void dgv_attr_area_light(uint64_t *h, const struct ob3d_attr_area_light_view *o) {
+    dg_int(h, (int64_t)o->width);
+    dg_int(h, (int64_t)o->height);
+}
+
+static void dgd_attr_fog(uint64_t *h, const struct ob3d_attr_fog *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->col_count);
+    for (k = 0; k < o->col_count; k++) dg_float(h, &o->col[k]);
+    dg_float(h, &o->mindist);
+}
+
+static void dgv_attr_fog(uint64_t *h, const struct ob3d_attr_fog_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->col.count);
+    {
+        const uint8_t *at = o->col.at;
+        for (k = 0; k < o->col.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->col, &at);
+            dg_float(h, &x);
+        }
+    }
+    dg_float(h, &o->mindist);
+}
+
+static void dgd_attr_depth_cue(uint64_t *h, const struct ob3d_attr_depth_cue *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->col_count);
+    for (k = 0; k < o->col_count; k++) dg_float(h, &o->col[k]);
+    dg_float(h, &o->mindist);
+    dg_float(h, &o->maxdist);
+}
+
+static void dgv_attr_depth_cue(uint64_t *h, const struct ob3d_attr_depth_cue_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->col.count);
+    {
+        const uint8_t *at = o->col.at;
+        for (k = 0; k < o->col.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->col, &at);
+            dg_float(h, &x);
+        }
+    }
+    dg_float(h, &o->mindist);
+    dg_float(h, &o->maxdist);
+}
+
+static void dgd_attr_environ_illumin(uint64_t *h, const struct ob3d_attr_environ_illumin *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->illum_count);
+    for (k = 0; k < o->illum_count; k++) dg_float(h, &o->illum[k]);
+}
+
+static void dgv_attr_environ_illumin(uint64_t *h, const struct ob3d_attr_environ_illumin_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->illum.count);
+    {
+        const uint8_t *at = o->illum.at;
+        for (k = 0; k < o->illum.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->illum, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_attr_env_index_refract(uint64_t *h, const struct ob3d_attr_env_index_refract *o) {
+    dg_float(h, &o->index);
+}
+
+static void dgv_attr_env_index_refract(uint64_t *h, const struct ob3d_attr_env_index_refract_view *o) {
+    dg_float(h, &o->index);
+}
+
+static void dgd_txtr_default(uint64_t *h, const struct ob3d_txtr_default *o) {
+    dg_int(h, (int64_t)o->attindex);
+}
+
+static void dgv_txtr_default(uint64_t *h, const struct ob3d_txtr_default_view *o) {
+    dg_int(h, (int64_t)o->attindex);
+}
+
+static void dgd_txtr_render_type(uint64_t *h, const struct ob3d_txtr_render_type *o) {
+    dg_int(h, (int64_t)o->rendertype);
+}
+
+static void dgv_txtr_render_type(uint64_t *h, const struct ob3d_txtr_render_type_view *o) {
+    dg_int(h, (int64_t)o->rendertype);
+}
+
+static void dgd_txtr_space(uint64_t *h, const struct ob3d_txtr_space *o) {
+    dg_int(h, (int64_t)o->size);
+}
+
+static void dgv_txtr_space(uint64_t *h, const struct ob3d_txtr_space_view *o) {
+    dg_int(h, (int64_t)o->size);
+}
+
+static void dgd_txtr_bounding_box(uint64_t *h, const struct ob3d_txtr_bounding_box *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->low_count);
+    for (k = 0; k < o->low_count; k++) dg_float(h, &o->low[k]);
+    dg_int(h, (int64_t)o->high_count);
+    for (k = 0; k < o->high_count; k++) dg_float(h, &o->high[k]);
+}
+
+static void dgv_txtr_bounding_box(uint64_t *h, const struct ob3d_txtr_bounding_box_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->low.count);
+    {
+        const uint8_t *at = o->low.at;
+        for (k = 0; k < o->low.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->low, &at);
+            dg_float(h, &x);
+        }
+    }
+    dg_int(h, (int64_t)o->high.count);
+    {
+        const uint8_t *at = o->high.at;
+        for (k = 0; k < o->high.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->high, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_txtr_center(uint64_t *h, const struct ob3d_txtr_center *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->cen_count);
+    for (k = 0; k < o->cen_count; k++) dg_float(h, &o->cen[k]);
+}
+
+static void dgv_txtr_center(uint64_t *h, const struct ob3d_txtr_center_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->cen.count);
+    {
+        const uint8_t *at = o->cen.at;
+        for (k = 0; k < o->cen.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->cen, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_txtr_bit_map(uint64_t *h, const struct ob3d_txtr_bit_map *o) {
+    dg_text(h, &o->name);
+    dg_int(h, (int64_t)o->channel);
+}
+
+static void dgv_txtr_bit_map(uint64_t *h, const struct ob3d_txtr_bit_map_view *o) {
+    dg_text(h, &o->name);
+    dg_int(h, (int64_t)o->channel);
+}
+
+static void dgd_txtr_checker(uint64_t *h, const struct ob3d_txtr_checker *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->scale_count);
+    for (k = 0; k < o->scale_count; k++) dg_float(h, &o->scale[k]);
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->att[k]);
+}
+
+static void dgv_txtr_checker(uint64_t *h, const struct ob3d_txtr_checker_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->scale.count);
+    {
+        const uint8_t *at = o->scale.at;
+        for (k = 0; k < o->scale.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->scale, &at);
+            dg_float(h, &x);
+        }
+    }
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->att[k]);
+}
+
+static void dgd_txtr_gradient(uint64_t *h, const struct ob3d_txtr_gradient *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->att_count);
+    for (k = 0; k < o->att_count; k++) dg_int(h, (int64_t)o->att[k]);
+}
+
+static void dgv_txtr_gradient(uint64_t *h, const struct ob3d_txtr_gradient_view *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->att.count);
+    for (k = 0; k < o->att.count; k++) dg_int(h, (int64_t)ob3d_array_u32(&o->att, k));
+}
+
+static void dgd_txtr_brick(uint64_t *h, const struct ob3d_txtr_brick *o) {
+    uint32_t k;
+    dg_float(h, &o->mortscale);
+    dg_int(h, (int64_t)o->scale_count);
+    for (k = 0; k < o->scale_count; k++) dg_float(h, &o->scale[k]);
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->attindex[k]);
+}
+
+static void dgv_txtr_brick(uint64_t *h, const struct ob3d_txtr_brick_view *o) {
+    uint32_t k;
+    dg_float(h, &o->mortscale);
+    dg_int(h, (int64_t)o->scale.count);
+    {
+        const uint8_t *at = o->scale.at;
+        for (k = 0; k < o->scale.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->scale, &at);
+            dg_float(h, &x);
+        }
+    }
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->attindex[k]);
+}
+
+static void dgd_txtr_wood(uint64_t *h, const struct ob3d_txtr_wood *o) {
+    dg_float(h, &o->ringscale);
+    dg_int(h, (int64_t)o->lightcolour);
+    dg_int(h, (int64_t)o->darkcolour);
+}
+
+static void dgv_txtr_wood(uint64_t *h, const struct ob3d_txtr_wood_view *o) {
+    dg_float(h, &o->ringscale);
+    dg_int(h, (int64_t)o->lightcolour);
+    dg_int(h, (int64_t)o->darkcolour);
+}
+
+static void dgd_txtr_wave(uint64_t *h, const struct ob3d_txtr_wave *o) {
+    dg_int(h, (int64_t)o->displacement);
+    dg_float(h, &o->phase);
+    dg_float(h, &o->amplitude);
+    dg_float(h, &o->wavelength);
+    dg_float(h, &o->damping);
+}
+
+static void dgv_txtr_wave(uint64_t *h, const struct ob3d_txtr_wave_view *o) {
+    dg_int(h, (int64_t)o->displacement);
+    dg_float(h, &o->phase);
+    dg_float(h, &o->amplitude);
+    dg_float(h, &o->wavelength);
+    dg_float(h, &o->damping);
+}
+
+static void dgd_txtr_bump_map(uint64_t *h, const struct ob3d_txtr_bump_map *o) {
+    dg_float(h, &o->minheight);
+    dg_float(h, &o->maxheight);
+}
+
+static void dgv_txtr_bump_map(uint64_t *h, const struct ob3d_txtr_bump_map_view *o) {
+    dg_float(h, &o->minheight);
+    dg_float(h, &o->maxheight);
+}
+
+static void dg_tags_doc(uint64_t *h, const ob3d_tags *tags) {
+    uint32_t k;
+    dg_int(h, (int64_t)tags->count);
+    for (k = 0; k < tags->count; k++) {
+        const ob3d_tag *t = &tags->items[k];
+        dg_int(h, (int64_t)t->id);
+        switch (t->id) {
+        case OB3D_TAG_OB3D_NAME:
+            dgd_ob3d_name(h, t->u.ob3d_name);
+            break;
+        case OB3D_TAG_OB3D_PARENT:
+            dgd_ob3d_parent(h, t->u.ob3d_parent);
+            break;
+        case OB3D_TAG_OB3D_CLONE:
+            dgd_ob3d_clone(h, t->u.ob3d_clone);
+            break;
+        case OB3D_TAG_OB3D_REL_SURF:
+            dgd_ob3d_rel_surf(h, t->u.ob3d_rel_surf);
+            break;
+        case OB3D_TAG_OB3D_TIME_STAMP:
+            dgd_ob3d_time_stamp(h, t->u.ob3d_time_stamp);
+            break;
+        case OB3D_TAG_OB3D_CYCLE:
+            dgd_ob3d_cycle(h, t->u.ob3d_cycle);
+            break;
+        case OB3D_TAG_OB3D_INTERPOLATION:
+            dgd_ob3d_interpolation(h, t->u.ob3d_interpolation);
+            break;
+        case OB3D_TAG_OB3D_TEXTURE:
+            dgd_ob3d_texture(h, t->u.ob3d_texture);
+            break;
+        case OB3D_TAG_OB3D_SCRIPT:
+            dgd_ob3d_script(h, t->u.ob3d_script);
+            break;
+        case OB3D_TAG_VERT_POSITION:
+            dgd_vert_position(h, t->u.vert_position);
+            break;
+        case OB3D_TAG_VERT_VELOCITY:
+            dgd_vert_velocity(h, t->u.vert_velocity);
+            break;
+        case OB3D_TAG_SPLN_BASIS:
+            dgd_spln_basis(h, t->u.spln_basis);
+            break;
+        case OB3D_TAG_SPLN_NURB_ORDER:
+            dgd_spln_nurb_order(h, t->u.spln_nurb_order);
+            break;
+        case OB3D_TAG_SPLN_TRIM_SURF:
+            dgd_spln_trim_surf(h, t->u.spln_trim_surf);
+            break;
+        case OB3D_TAG_SPLN_NURB_KNOTS:
+            dgd_spln_nurb_knots(h, t->u.spln_nurb_knots);
+            break;
+        case OB3D_TAG_SPLN_NURB_WEIGHTS:
+            dgd_spln_nurb_weights(h, t->u.spln_nurb_weights);
+            break;
+        case OB3D_TAG_PRIM_POINTS:
+            dgd_prim_points(h, t->u.prim_points);
+            break;
+        case OB3D_TAG_PRIM_POLY_SMOOTHING:
+            dgd_prim_poly_smoothing(h, t->u.prim_poly_smoothing);
+            break;
+        case OB3D_TAG_PRIM_SURF_BASIS:
+            dgd_prim_surf_basis(h, t->u.prim_surf_basis);
+            break;
+        case OB3D_TAG_PRIM_NURB_ORDER:
+            dgd_prim_nurb_order(h, t->u.prim_nurb_order);
+            break;
+        case OB3D_TAG_PRIM_CONTOURS:
+            dgd_prim_contours(h, t->u.prim_contours);
+            break;
+        case OB3D_TAG_PRIM_NURB_KNOTS:
+            dgd_prim_nurb_knots(h, t->u.prim_nurb_knots);
+            break;
+        case OB3D_TAG_PRIM_NURB_WEIGHTS:
+            dgd_prim_nurb_weights(h, t->u.prim_nurb_weights);
+            break;
+        case OB3D_TAG_PRIM_TEXTURE_SPACE:
+            dgd_prim_texture_space(h, t->u.prim_texture_space);
+            break;
+        case OB3D_TAG_PRIM_PRISM:
+            dgd_prim_prism(h, t->u.prim_prism);
+            break;
+        case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
+            dgd_prim_surface_revolution(h, t->u.prim_surface_revolution);
+            break;
+        case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
+            dgd_prim_semi_infinite_space(h, t->u.prim_semi_infinite_space);
+            break;
+        case OB3D_TAG_PRIM_RI_SPHERE:
+            dgd_prim_ri_sphere(h, t->u.prim_ri_sphere);
+            break;
+        case OB3D_TAG_PRIM_RI_CONE:
+            dgd_prim_ri_cone(h, t->u.prim_ri_cone);
+            break;
+        case OB3D_TAG_PRIM_RI_DISK:
+            dgd_prim_ri_disk(h, t->u.prim_ri_disk);
+            break;
+        case OB3D_TAG_PRIM_RI_CYLINDER:
+            dgd_prim_ri_cylinder(h, t->u.prim_ri_cylinder);
+            break;
+        case OB3D_TAG_PRIM_HYPERBOLOID:
+            dgd_prim_hyperboloid(h, t->u.prim_hyperboloid);
+            break;
+        case OB3D_TAG_PRIM_RI_PARABOLOID:
+            dgd_prim_ri_paraboloid(h, t->u.prim_ri_paraboloid);
+            break;
+        case OB3D_TAG_PRIM_RI_TORUS:
+            dgd_prim_ri_torus(h, t->u.prim_ri_torus);
+            break;
+        case OB3D_TAG_HIER_TYPE:
+            dgd_hier_type(h, t->u.hier_type);
+            break;
+        case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
+            dgd_hier_custom_type_name(h, t->u.hier_custom_type_name);
+            break;
+        case OB3D_TAG_HIER_HIER_STATUS:
+            dgd_hier_hier_status(h, t->u.hier_hier_status);
+            break;
+        case OB3D_TAG_HIER_BOUNDING_BOX:
+            dgd_hier_bounding_box(h, t->u.hier_bounding_box);
+            break;
+        case OB3D_TAG_HIER_LAMP_TYPE:
+            dgd_hier_lamp_type(h, t->u.hier_lamp_type);
+            break;
+        case OB3D_TAG_HIER_SIZE:
+            dgd_hier_size(h, t->u.hier_size);
+            break;
+        case OB3D_TAG_HIER_SHEAR:
+            dgd_hier_shear(h, t->u.hier_shear);
+            break;
+        case OB3D_TAG_HIER_LOCAL_ORIGIN:
+            dgd_hier_local_origin(h, t->u.hier_local_origin);
+            break;
+        case OB3D_TAG_HIER_VELOCITY:
+            dgd_hier_velocity(h, t->u.hier_velocity);
+            break;
+        case OB3D_TAG_HIER_AXES:
+            dgd_hier_axes(h, t->u.hier_axes);
+            break;
+        case OB3D_TAG_HIER_YPR_ANGLES:
+            dgd_hier_ypr_angles(h, t->u.hier_ypr_angles);
+            break;
+        case OB3D_TAG_HIER_XYZ_ANGLES:
+            dgd_hier_xyz_angles(h, t->u.hier_xyz_angles);
+            break;
+        case OB3D_TAG_HIER_TRANSLATE:
+            dgd_hier_translate(h, t->u.hier_translate);
+            break;
+        case OB3D_TAG_HIER_REL_YPR_ANGLES:
+            dgd_hier_rel_ypr_angles(h, t->u.hier_rel_ypr_angles);
+            break;
+        case OB3D_TAG_HIER_REL_XYZ_ANGLES:
+            dgd_hier_rel_xyz_angles(h, t->u.hier_rel_xyz_angles);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
+            dgd_obsv_observer_hierarchy(h, t->u.obsv_observer_hierarchy);
+            break;
+        case OB3D_TAG_OBSV_TARGET_HIERARCHY:
+            dgd_obsv_target_hierarchy(h, t->u.obsv_target_hierarchy);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER:
+            dgd_obsv_observer(h, t->u.obsv_observer);
+            break;
+        case OB3D_TAG_OBSV_TARGET:
+            dgd_obsv_target(h, t->u.obsv_target);
+            break;
+        case OB3D_TAG_OBSV_DISTANCE:
+            dgd_obsv_distance(h, t->u.obsv_distance);
+            break;
+        case OB3D_TAG_OBSV_ORIENTATION:
+            dgd_obsv_orientation(h, t->u.obsv_orientation);
+            break;
+        case OB3D_TAG_OBSV_TILT:
+            dgd_obsv_tilt(h, t->u.obsv_tilt);
+            break;
+        case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+            dgd_obsv_field_of_view(h, t->u.obsv_field_of_view);
+            break;
+        case OB3D_TAG_OBSV_RECORDING_MEDIUM:
+            dgd_obsv_recording_medium(h, t->u.obsv_recording_medium);
+            break;
+        case OB3D_TAG_OBSV_FOCAL_LENGTH:
+            dgd_obsv_focal_length(h, t->u.obsv_focal_length);
+            break;
+        case OB3D_TAG_OBSV_APERTURE:
+            dgd_obsv_aperture(h, t->u.obsv_aperture);
+            break;
+        case OB3D_TAG_OBSV_STOP_NUMBER:
+            dgd_obsv_stop_number(h, t->u.obsv_stop_number);
+            break;
+        case OB3D_TAG_OBSV_SHUTTER_SPEED:
+            dgd_obsv_shutter_speed(h, t->u.obsv_shutter_speed);
+            break;
+        case OB3D_TAG_OBSV_SEPARATION:
+            dgd_obsv_separation(h, t->u.obsv_separation);
+            break;
+        case OB3D_TAG_DISP_WINDOW_PARMS:
+            dgd_disp_window_parms(h, t->u.disp_window_parms);
+            break;
+        case OB3D_TAG_DISP_VIEW_STATUS:
+            dgd_disp_view_status(h, t->u.disp_view_status);
+            break;
+        case OB3D_TAG_DISP_FRAME_RATE:
+            dgd_disp_frame_rate(h, t->u.disp_frame_rate);
+            break;
+        case OB3D_TAG_BACK_GROUND_TEXTURE:
+            dgd_back_ground_texture(h, t->u.back_ground_texture);
+            break;
+        case OB3D_TAG_BACK_SKY_TEXTURE:
+            dgd_back_sky_texture(h, t->u.back_sky_texture);
+            break;
+        case OB3D_TAG_BACK_ENVIRO_TEXTURE:
+            dgd_back_enviro_texture(h, t->u.back_enviro_texture);
+            break;
+        case OB3D_TAG_ATTR_COLOUR_SIZE:
+            dgd_attr_colour_size(h, t->u.attr_colour_size);
+            break;
+        case OB3D_TAG_ATTR_DIFFUSE:
+            dgd_attr_diffuse(h, t->u.attr_diffuse);
+            break;
+        case OB3D_TAG_ATTR_REFLECT:
+            dgd_attr_reflect(h, t->u.attr_reflect);
+            break;
+        case OB3D_TAG_ATTR_TRANSMIT:
+            dgd_attr_transmit(h, t->u.attr_transmit);
+            break;
+        case OB3D_TAG_ATTR_AMBIENT:
+            dgd_attr_ambient(h, t->u.attr_ambient);
+            break;
+        case OB3D_TAG_ATTR_ILLUMIN:
+            dgd_attr_illumin(h, t->u.attr_illumin);
+            break;
+        case OB3D_TAG_ATTR_OPACITY:
+            dgd_attr_opacity(h, t->u.attr_opacity);
+            break;
+        case OB3D_TAG_ATTR_INDEX_REFRACT:
+            dgd_attr_index_refract(h, t->u.attr_index_refract);
+            break;
+        case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
+            dgd_attr_spec_high_light(h, t->u.attr_spec_high_light);
+            break;
+        case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
+            dgd_attr_phong_high_light(h, t->u.attr_phong_high_light);
+            break;
+        case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
+            dgd_attr_highlight_colour(h, t->u.attr_highlight_colour);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_INTENSITY:
+            dgd_attr_light_intensity(h, t->u.attr_light_intensity);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_DIRECTION:
+            dgd_attr_light_direction(h, t->u.attr_light_direction);
+            break;
+        case OB3D_TAG_ATTR_CONE_LIGHT:
+            dgd_attr_cone_light(h, t->u.attr_cone_light);
+            break;
+        case OB3D_TAG_ATTR_AREA_LIGHT:
+            dgd_attr_area_light(h, t->u.attr_area_light);
+            break;
+        case OB3D_TAG_ATTR_FOG:
+            dgd_attr_fog(h, t->u.attr_fog);
+            break;
+        case OB3D_TAG_ATTR_DEPTH_CUE:
+            dgd_attr_depth_cue(h, t->u.attr_depth_cue);
+            break;
+        case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
+            dgd_attr_environ_illumin(h, t->u.attr_environ_illumin);
+            break;
+        case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
+            dgd_attr_env_index_refract(h, t->u.attr_env_index_refract);
+            break;
+        case OB3D_TAG_TXTR_DEFAULT:
+            dgd_txtr_default(h, t->u.txtr_default);
+            break;
+        case OB3D_TAG_TXTR_RENDER_TYPE:
+            dgd_txtr_render_type(h, t->u.txtr_render_type);
+            break;
+        case OB3D_TAG_TXTR_SPACE:
+            dgd_txtr_space(h, t->u.txtr_space);
+            break;
+        case OB3D_TAG_TXTR_BOUNDING_BOX:
+            dgd_txtr_bounding_box(h, t->u.txtr_bounding_box);
+            break;
+        case OB3D_TAG_TXTR_CENTER:
+            dgd_txtr_center(h, t->u.txtr_center);
+            break;
+        case OB3D_TAG_TXTR_BIT_MAP:
+            dgd_txtr_bit_map(h, t->u.txtr_bit_map);
+            break;
+        case OB3D_TAG_TXTR_CHECKER:
+            dgd_txtr_checker(h, t->u.txtr_checker);
+            break;
+        case OB3D_TAG_TXTR_GRADIENT:
+            dgd_txtr_gradient(h, t->u.txtr_gradient);
+            break;
+        case OB3D_TAG_TXTR_BRICK:
+            dgd_txtr_brick(h, t->u.txtr_brick);
+            break;
+        case OB3D_TAG_TXTR_WOOD:
+            dgd_txtr_wood(h, t->u.txtr_wood);
+            break;
+        case OB3D_TAG_TXTR_WAVE:
+            dgd_txtr_wave(h, t->u.txtr_wave);
+            break;
+        case OB3D_TAG_TXTR_BUMP_MAP:
+            dgd_txtr_bump_map(h, t->u.txtr_bump_map);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+static void dg_tags_view(uint64_t *h, const ob3d_view *v, const ob3d_tags_view *list) {
+    ob3d_tags_view tags = *list;
+    ob3d_tag_view t;
+    dg_int(h, (int64_t)tags.count);
+    while (ob3d_view_tag(v, &tags, &t)) {
+        dg_int(h, (int64_t)t.id);
+        switch (t.id) {
+        case OB3D_TAG_OB3D_NAME:
+            dgv_ob3d_name(h, &t.u.ob3d_name);
+            break;
+        case OB3D_TAG_OB3D_PARENT:
+            dgv_ob3d_parent(h, &t.u.ob3d_parent);
+            break;
+        case OB3D_TAG_OB3D_CLONE:
+            dgv_ob3d_clone(h, &t.u.ob3d_clone);
+            break;
+        case OB3D_TAG_OB3D_REL_SURF:
+            dgv_ob3d_rel_surf(h, &t.u.ob3d_rel_surf);
+            break;
+        case OB3D_TAG_OB3D_TIME_STAMP:
+            dgv_ob3d_time_stamp(h, &t.u.ob3d_time_stamp);
+            break;
+        case OB3D_TAG_OB3D_CYCLE:
+            dgv_ob3d_cycle(h, &t.u.ob3d_cycle);
+            break;
+        case OB3D_TAG_OB3D_INTERPOLATION:
+            dgv_ob3d_interpolation(h, &t.u.ob3d_interpolation);
+            break;
+        case OB3D_TAG_OB3D_TEXTURE:
+            dgv_ob3d_texture(h, &t.u.ob3d_texture);
+            break;
+        case OB3D_TAG_OB3D_SCRIPT:
+            dgv_ob3d_script(h, &t.u.ob3d_script);
+            break;
+        case OB3D_TAG_VERT_POSITION:
+            dgv_vert_position(h, &t.u.vert_position);
+            break;
+        case OB3D_TAG_VERT_VELOCITY:
+            dgv_vert_velocity(h, &t.u.vert_velocity);
+            break;
+        case OB3D_TAG_SPLN_BASIS:
+            dgv_spln_basis(h, &t.u.spln_basis);
+            break;
+        case OB3D_TAG_SPLN_NURB_ORDER:
+            dgv_spln_nurb_order(h, &t.u.spln_nurb_order);
+            break;
+        case OB3D_TAG_SPLN_TRIM_SURF:
+            dgv_spln_trim_surf(h, &t.u.spln_trim_surf);
+            break;
+        case OB3D_TAG_SPLN_NURB_KNOTS:
+            dgv_spln_nurb_knots(h, &t.u.spln_nurb_knots);
+            break;
+        case OB3D_TAG_SPLN_NURB_WEIGHTS:
+            dgv_spln_nurb_weights(h, &t.u.spln_nurb_weights);
+            break;
+        case OB3D_TAG_PRIM_POINTS:
+            dgv_prim_points(h, &t.u.prim_points);
+            break;
+        case OB3D_TAG_PRIM_POLY_SMOOTHING:
+            dgv_prim_poly_smoothing(h, &t.u.prim_poly_smoothing);
+            break;
+        case OB3D_TAG_PRIM_SURF_BASIS:
+            dgv_prim_surf_basis(h, &t.u.prim_surf_basis);
+            break;
+        case OB3D_TAG_PRIM_NURB_ORDER:
+            dgv_prim_nurb_order(h, &t.u.prim_nurb_order);
+            break;
+        case OB3D_TAG_PRIM_CONTOURS:
+            dgv_prim_contours(h, &t.u.prim_contours);
+            break;
+        case OB3D_TAG_PRIM_NURB_KNOTS:
+            dgv_prim_nurb_knots(h, &t.u.prim_nurb_knots);
+            break;
+        case OB3D_TAG_PRIM_NURB_WEIGHTS:
+            dgv_prim_nurb_weights(h, &t.u.prim_nurb_weights);
+            break;
+        case OB3D_TAG_PRIM_TEXTURE_SPACE:
+            dgv_prim_texture_space(h, &t.u.prim_texture_space);
+            break;
+        case OB3D_TAG_PRIM_PRISM:
+            dgv_prim_prism(h, &t.u.prim_prism);
+            break;
+        case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
+            dgv_prim_surface_revolution(h, &t.u.prim_surface_revolution);
+            break;
+        case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
+            dgv_prim_semi_infinite_space(h, &t.u.prim_semi_infinite_space);
+            break;
+        case OB3D_TAG_PRIM_RI_SPHERE:
+            dgv_prim_ri_sphere(h, &t.u.prim_ri_sphere);
+            break;
+        case OB3D_TAG_PRIM_RI_CONE:
+            dgv_prim_ri_cone(h, &t.u.prim_ri_cone);
+            break;
+        case OB3D_TAG_PRIM_RI_DISK:
+            dgv_prim_ri_disk(h, &t.u.prim_ri_disk);
+            break;
+        case OB3D_TAG_PRIM_RI_CYLINDER:
+            dgv_prim_ri_cylinder(h, &t.u.prim_ri_cylinder);
+            break;
+        case OB3D_TAG_PRIM_HYPERBOLOID:
+            dgv_prim_hyperboloid(h, &t.u.prim_hyperboloid);
+            break;
+        case OB3D_TAG_PRIM_RI_PARABOLOID:
+            dgv_prim_ri_paraboloid(h, &t.u.prim_ri_paraboloid);
+            break;
+        case OB3D_TAG_PRIM_RI_TORUS:
+            dgv_prim_ri_torus(h, &t.u.prim_ri_torus);
+            break;
+        case OB3D_TAG_HIER_TYPE:
+            dgv_hier_type(h, &t.u.hier_type);
+            break;
+        case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
+            dgv_hier_custom_type_name(h, &t.u.hier_custom_type_name);
+            break;
+        case OB3D_TAG_HIER_HIER_STATUS:
+            dgv_hier_hier_status(h, &t.u.hier_hier_status);
+            break;
+        case OB3D_TAG_HIER_BOUNDING_BOX:
+            dgv_hier_bounding_box(h, &t.u.hier_bounding_box);
+            break;
+        case OB3D_TAG_HIER_LAMP_TYPE:
+            dgv_hier_lamp_type(h, &t.u.hier_lamp_type);
+            break;
+        case OB3D_TAG_HIER_SIZE:
+            dgv_hier_size(h, &t.u.hier_size);
+            break;
+        case OB3D_TAG_HIER_SHEAR:
+            dgv_hier_shear(h, &t.u.hier_shear);
+            break;
+        case OB3D_TAG_HIER_LOCAL_ORIGIN:
+            dgv_hier_local_origin(h, &t.u.hier_local_origin);
+            break;
+        case OB3D_TAG_HIER_VELOCITY:
+            dgv_hier_velocity(h, &t.u.hier_velocity);
+            break;
+        case OB3D_TAG_HIER_AXES:
+            dgv_hier_axes(h, &t.u.hier_axes);
+            break;
+        case OB3D_TAG_HIER_YPR_ANGLES:
+            dgv_hier_ypr_angles(h, &t.u.hier_ypr_angles);
+            break;
+        case OB3D_TAG_HIER_XYZ_ANGLES:
+            dgv_hier_xyz_angles(h, &t.u.hier_xyz_angles);
+            break;
+        case OB3D_TAG_HIER_TRANSLATE:
+            dgv_hier_translate(h, &t.u.hier_translate);
+            break;
+        case OB3D_TAG_HIER_REL_YPR_ANGLES:
+            dgv_hier_rel_ypr_angles(h, &t.u.hier_rel_ypr_angles);
+            break;
+        case OB3D_TAG_HIER_REL_XYZ_ANGLES:
+            dgv_hier_rel_xyz_angles(h, &t.u.hier_rel_xyz_angles);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
+            dgv_obsv_observer_hierarchy(h, &t.u.obsv_observer_hierarchy);
+            break;
+        case OB3D_TAG_OBSV_TARGET_HIERARCHY:
+            dgv_obsv_target_hierarchy(h, &t.u.obsv_target_hierarchy);
+            break;
+        case OB3D_TAG_OBSV_OBSERVER:
+            dgv_obsv_observer(h, &t.u.obsv_observer);
+            break;
+        case OB3D_TAG_OBSV_TARGET:
+            dgv_obsv_target(h, &t.u.obsv_target);
+            break;
+        case OB3D_TAG_OBSV_DISTANCE:
+            dgv_obsv_distance(h, &t.u.obsv_distance);
+            break;
+        case OB3D_TAG_OBSV_ORIENTATION:
+            dgv_obsv_orientation(h, &t.u.obsv_orientation);
+            break;
+        case OB3D_TAG_OBSV_TILT:
+            dgv_obsv_tilt(h, &t.u.obsv_tilt);
+            break;
+        case OB3D_TAG_OBSV_FIELD_OF_VIEW:
+            dgv_obsv_field_of_view(h, &t.u.obsv_field_of_view);
+            break;
+        case OB3D_TAG_OBSV_RECORDING_MEDIUM:
+            dgv_obsv_recording_medium(h, &t.u.obsv_recording_medium);
+            break;
+        case OB3D_TAG_OBSV_FOCAL_LENGTH:
+            dgv_obsv_focal_length(h, &t.u.obsv_focal_length);
+            break;
+        case OB3D_TAG_OBSV_APERTURE:
+            dgv_obsv_aperture(h, &t.u.obsv_aperture);
+            break;
+        case OB3D_TAG_OBSV_STOP_NUMBER:
+            dgv_obsv_stop_number(h, &t.u.obsv_stop_number);
+            break;
+        case OB3D_TAG_OBSV_SHUTTER_SPEED:
+            dgv_obsv_shutter_speed(h, &t.u.obsv_shutter_speed);
+            break;
+        case OB3D_TAG_OBSV_SEPARATION:
+            dgv_obsv_separation(h, &t.u.obsv_separation);
+            break;
+        case OB3D_TAG_DISP_WINDOW_PARMS:
+            dgv_disp_window_parms(h, &t.u.disp_window_parms);
+            break;
+        case OB3D_TAG_DISP_VIEW_STATUS:
+            dgv_disp_view_status(h, &t.u.disp_view_status);
+            break;
+        case OB3D_TAG_DISP_FRAME_RATE:
+            dgv_disp_frame_rate(h, &t.u.disp_frame_rate);
+            break;
+        case OB3D_TAG_BACK_GROUND_TEXTURE:
+            dgv_back_ground_texture(h, &t.u.back_ground_texture);
+            break;
+        case OB3D_TAG_BACK_SKY_TEXTURE:
+            dgv_back_sky_texture(h, &t.u.back_sky_texture);
+            break;
+        case OB3D_TAG_BACK_ENVIRO_TEXTURE:
+            dgv_back_enviro_texture(h, &t.u.back_enviro_texture);
+            break;
+        case OB3D_TAG_ATTR_COLOUR_SIZE:
+            dgv_attr_colour_size(h, &t.u.attr_colour_size);
+            break;
+        case OB3D_TAG_ATTR_DIFFUSE:
+            dgv_attr_diffuse(h, &t.u.attr_diffuse);
+            break;
+        case OB3D_TAG_ATTR_REFLECT:
+            dgv_attr_reflect(h, &t.u.attr_reflect);
+            break;
+        case OB3D_TAG_ATTR_TRANSMIT:
+            dgv_attr_transmit(h, &t.u.attr_transmit);
+            break;
+        case OB3D_TAG_ATTR_AMBIENT:
+            dgv_attr_ambient(h, &t.u.attr_ambient);
+            break;
+        case OB3D_TAG_ATTR_ILLUMIN:
+            dgv_attr_illumin(h, &t.u.attr_illumin);
+            break;
+        case OB3D_TAG_ATTR_OPACITY:
+            dgv_attr_opacity(h, &t.u.attr_opacity);
+            break;
+        case OB3D_TAG_ATTR_INDEX_REFRACT:
+            dgv_attr_index_refract(h, &t.u.attr_index_refract);
+            break;
+        case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
+            dgv_attr_spec_high_light(h, &t.u.attr_spec_high_light);
+            break;
+        case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
+            dgv_attr_phong_high_light(h, &t.u.attr_phong_high_light);
+            break;
+        case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
+            dgv_attr_highlight_colour(h, &t.u.attr_highlight_colour);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_INTENSITY:
+            dgv_attr_light_intensity(h, &t.u.attr_light_intensity);
+            break;
+        case OB3D_TAG_ATTR_LIGHT_DIRECTION:
+            dgv_attr_light_direction(h, &t.u.attr_light_direction);
+            break;
+        case OB3D_TAG_ATTR_CONE_LIGHT:
+            dgv_attr_cone_light(h, &t.u.attr_cone_light);
+            break;
+        case OB3D_TAG_ATTR_AREA_LIGHT:
+            dgv_attr_area_light(h, &t.u.attr_area_light);
+            break;
+        case OB3D_TAG_ATTR_FOG:
+            dgv_attr_fog(h, &t.u.attr_fog);
+            break;
+        case OB3D_TAG_ATTR_DEPTH_CUE:
+            dgv_attr_depth_cue(h, &t.u.attr_depth_cue);
+            break;
+        case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
+            dgv_attr_environ_illumin(h, &t.u.attr_environ_illumin);
+            break;
+        case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
+            dgv_attr_env_index_refract(h, &t.u.attr_env_index_refract);
+            break;
+        case OB3D_TAG_TXTR_DEFAULT:
+            dgv_txtr_default(h, &t.u.txtr_default);
+            break;
+        case OB3D_TAG_TXTR_RENDER_TYPE:
+            dgv_txtr_render_type(h, &t.u.txtr_render_type);
+            break;
+        case OB3D_TAG_TXTR_SPACE:
+            dgv_txtr_space(h, &t.u.txtr_space);
+            break;
+        case OB3D_TAG_TXTR_BOUNDING_BOX:
+            dgv_txtr_bounding_box(h, &t.u.txtr_bounding_box);
+            break;
+        case OB3D_TAG_TXTR_CENTER:
+            dgv_txtr_center(h, &t.u.txtr_center);
+            break;
+        case OB3D_TAG_TXTR_BIT_MAP:
+            dgv_txtr_bit_map(h, &t.u.txtr_bit_map);
+            break;
+        case OB3D_TAG_TXTR_CHECKER:
+            dgv_txtr_checker(h, &t.u.txtr_checker);
+            break;
+        case OB3D_TAG_TXTR_GRADIENT:
+            dgv_txtr_gradient(h, &t.u.txtr_gradient);
+            break;
+        case OB3D_TAG_TXTR_BRICK:
+            dgv_txtr_brick(h, &t.u.txtr_brick);
+            break;
+        case OB3D_TAG_TXTR_WOOD:
+            dgv_txtr_wood(h, &t.u.txtr_wood);
+            break;
+        case OB3D_TAG_TXTR_WAVE:
+            dgv_txtr_wave(h, &t.u.txtr_wave);
+            break;
+        case OB3D_TAG_TXTR_BUMP_MAP:
+            dgv_txtr_bump_map(h, &t.u.txtr_bump_map);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+static void dgd_pref(uint64_t *h, const ob3d_pref_chunk *o) {
+    dg_text(h, &o->prefs);
+}
+
+static void dgv_pref(uint64_t *h, const ob3d_view *v, const ob3d_pref_chunk_view *o) {
+    (void)v;
+    dg_text(h, &o->prefs);
+}
+
+static void dgd_macr(uint64_t *h, const ob3d_macr_record *o) {
+    dg_text(h, &o->name);
+    dg_text(h, &o->macro);
+}
+
+static void dgv_macr(uint64_t *h, const ob3d_view *v, const ob3d_macr_record_view *o) {
+    (void)v;
+    dg_text(h, &o->name);
+    dg_text(h, &o->macro);
+}
+
+static void dgd_sbas(uint64_t *h, const ob3d_sbas_record *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->basisnum);
+    dg_int(h, (int64_t)o->step);
+    for (k = 0; k < 16u; k++) dg_float(h, &o->basis[k]);
+}
+
+static void dgv_sbas(uint64_t *h, const ob3d_view *v, const ob3d_sbas_record_view *o) {
+    uint32_t k;
+    (void)v;
+    dg_int(h, (int64_t)o->basisnum);
+    dg_int(h, (int64_t)o->step);
+    for (k = 0; k < 16u; k++) dg_float(h, &o->basis[k]);
+}
+
+static void dgd_trgb(uint64_t *h, const ob3d_trgb_record *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->to_rgb_count);
+    for (k = 0; k < o->to_rgb_count; k++) dg_float(h, &o->to_rgb[k]);
+}
+
+static void dgv_trgb(uint64_t *h, const ob3d_view *v, const ob3d_trgb_record_view *o) {
+    uint32_t k;
+    (void)v;
+    dg_int(h, (int64_t)o->to_rgb.count);
+    {
+        const uint8_t *at = o->to_rgb.at;
+        for (k = 0; k < o->to_rgb.count; k++) {
+            ob3d_float x = ob3d_floats_next(&o->to_rgb, &at);
+            dg_float(h, &x);
+        }
+    }
+}
+
+static void dgd_vert(uint64_t *h, const ob3d_vert_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_vert(uint64_t *h, const ob3d_view *v, const ob3d_vert_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_edge(uint64_t *h, const ob3d_edge_record *o) {
+    uint32_t k;
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->points[k]);
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_edge(uint64_t *h, const ob3d_view *v, const ob3d_edge_record_view *o) {
+    uint32_t k;
+    (void)v;
+    for (k = 0; k < 2u; k++) dg_int(h, (int64_t)o->points[k]);
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_spln(uint64_t *h, const ob3d_spln_record *o) {
+    uint32_t k;
+    dg_int(h, (int64_t)o->points_count);
+    for (k = 0; k < o->points_count; k++) dg_int(h, (int64_t)o->points[k]);
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_spln(uint64_t *h, const ob3d_view *v, const ob3d_spln_record_view *o) {
+    uint32_t k;
+    (void)v;
+    dg_int(h, (int64_t)o->points.count);
+    for (k = 0; k < o->points.count; k++) dg_int(h, (int64_t)ob3d_array_u32(&o->points, k));
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_prim(uint64_t *h, const ob3d_prim_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_prim(uint64_t *h, const ob3d_view *v, const ob3d_prim_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_hier(uint64_t *h, const ob3d_hier_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_hier(uint64_t *h, const ob3d_view *v, const ob3d_hier_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_attr(uint64_t *h, const ob3d_attr_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_attr(uint64_t *h, const ob3d_view *v, const ob3d_attr_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_txtr(uint64_t *h, const ob3d_txtr_record *o) {
+    dg_text(h, &o->name);
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_txtr(uint64_t *h, const ob3d_view *v, const ob3d_txtr_record_view *o) {
+    (void)v;
+    dg_text(h, &o->name);
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_back(uint64_t *h, const ob3d_back_chunk *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_back(uint64_t *h, const ob3d_view *v, const ob3d_back_chunk_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_obsv(uint64_t *h, const ob3d_obsv_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_obsv(uint64_t *h, const ob3d_view *v, const ob3d_obsv_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+static void dgd_disp(uint64_t *h, const ob3d_disp_record *o) {
+    dg_tags_doc(h, &o->tags);
+}
+
+static void dgv_disp(uint64_t *h, const ob3d_view *v, const ob3d_disp_record_view *o) {
+    (void)v;
+    dg_tags_view(h, v, &o->tags);
+}
+
+uint64_t ob3d_doc_digest(const ob3d_doc *doc) {
+    uint64_t h = OB3D_DIGEST_START;
+    uint32_t k, i;
+    for (k = 0; k < doc->count; k++) {
+        const ob3d_chunk *ch = &doc->chunks[k];
+        dg_bytes(&h, (const uint8_t *)ch->id, 4);
+        switch (ch->kind) {
+        case OB3D_CHUNK_PREF:
+            dgd_pref(&h, ch->u.pref);
+            break;
+        case OB3D_CHUNK_MACR:
+            dg_int(&h, (int64_t)ch->u.macr->count);
+            for (i = 0; i < ch->u.macr->count; i++)
+                dgd_macr(&h, &ch->u.macr->records[i]);
+            break;
+        case OB3D_CHUNK_SBAS:
+            dg_int(&h, (int64_t)ch->u.sbas->count);
+            for (i = 0; i < ch->u.sbas->count; i++)
+                dgd_sbas(&h, &ch->u.sbas->records[i]);
+            break;
+        case OB3D_CHUNK_TRGB:
+            dg_int(&h, (int64_t)ch->u.trgb->count);
+            for (i = 0; i < ch->u.trgb->count; i++)
+                dgd_trgb(&h, &ch->u.trgb->records[i]);
+            break;
+        case OB3D_CHUNK_VERT:
+            dg_int(&h, (int64_t)ch->u.vert->count);
+            for (i = 0; i < ch->u.vert->count; i++)
+                dgd_vert(&h, &ch->u.vert->records[i]);
+            break;
+        case OB3D_CHUNK_EDGE:
+            dg_int(&h, (int64_t)ch->u.edge->count);
+            for (i = 0; i < ch->u.edge->count; i++)
+                dgd_edge(&h, &ch->u.edge->records[i]);
+            break;
+        case OB3D_CHUNK_SPLN:
+            dg_int(&h, (int64_t)ch->u.spln->count);
+            for (i = 0; i < ch->u.spln->count; i++)
+                dgd_spln(&h, &ch->u.spln->records[i]);
+            break;
+        case OB3D_CHUNK_PRIM:
+            dg_int(&h, (int64_t)ch->u.prim->count);
+            for (i = 0; i < ch->u.prim->count; i++)
+                dgd_prim(&h, &ch->u.prim->records[i]);
+            break;
+        case OB3D_CHUNK_HIER:
+            dg_int(&h, (int64_t)ch->u.hier->count);
+            for (i = 0; i < ch->u.hier->count; i++)
+                dgd_hier(&h, &ch->u.hier->records[i]);
+            break;
+        case OB3D_CHUNK_ATTR:
+            dg_int(&h, (int64_t)ch->u.attr->count);
+            for (i = 0; i < ch->u.attr->count; i++)
+                dgd_attr(&h, &ch->u.attr->records[i]);
+            break;
+        case OB3D_CHUNK_TXTR:
+            dg_int(&h, (int64_t)ch->u.txtr->count);
+            for (i = 0; i < ch->u.txtr->count; i++)
+                dgd_txtr(&h, &ch->u.txtr->records[i]);
+            break;
+        case OB3D_CHUNK_BACK:
+            dgd_back(&h, ch->u.back);
+            break;
+        case OB3D_CHUNK_OBSV:
+            dg_int(&h, (int64_t)ch->u.obsv->count);
+            for (i = 0; i < ch->u.obsv->count; i++)
+                dgd_obsv(&h, &ch->u.obsv->records[i]);
+            break;
+        case OB3D_CHUNK_DISP:
+            dg_int(&h, (int64_t)ch->u.disp->count);
+            for (i = 0; i < ch->u.disp->count; i++)
+                dgd_disp(&h, &ch->u.disp->records[i]);
+            break;
+        case OB3D_CHUNK_RAW:
+            dg_int(&h, (int64_t)ch->u.raw.len);
+            dg_bytes(&h, ch->u.raw.data, ch->u.raw.len);
+            break;
+        }
+    }
+    (void)i;
+    return h;
+}
+
+uint64_t ob3d_view_digest(const ob3d_view *v) {
+    uint64_t h = OB3D_DIGEST_START;
+    size_t cursor = 0;
+    ob3d_chunk_view c;
+    while (ob3d_view_chunk(v, &cursor, &c)) {
+        dg_bytes(&h, (const uint8_t *)c.id, 4);
+        switch (c.kind) {
+        case OB3D_CHUNK_PREF: {
+            ob3d_pref_chunk_view one;
+            (void)ob3d_view_pref_chunk(v, &c, &one);
+            dgv_pref(&h, v, &one);
+            break;
+        }
+        case OB3D_CHUNK_MACR: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_macr_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_macr_record(v, &c, &rc, &rec)) dgv_macr(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_SBAS: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_sbas_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_sbas_record(v, &c, &rc, &rec)) dgv_sbas(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_TRGB: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_trgb_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_trgb_record(v, &c, &rc, &rec)) dgv_trgb(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_VERT: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_vert_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_vert_record(v, &c, &rc, &rec)) dgv_vert(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_EDGE: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_edge_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_edge_record(v, &c, &rc, &rec)) dgv_edge(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_SPLN: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_spln_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_spln_record(v, &c, &rc, &rec)) dgv_spln(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_PRIM: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_prim_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_prim_record(v, &c, &rc, &rec)) dgv_prim(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_HIER: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_hier_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_hier_record(v, &c, &rc, &rec)) dgv_hier(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_ATTR: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_attr_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_attr_record(v, &c, &rc, &rec)) dgv_attr(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_TXTR: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_txtr_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_txtr_record(v, &c, &rc, &rec)) dgv_txtr(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_BACK: {
+            ob3d_back_chunk_view one;
+            (void)ob3d_view_back_chunk(v, &c, &one);
+            dgv_back(&h, v, &one);
+            break;
+        }
+        case OB3D_CHUNK_OBSV: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_obsv_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_obsv_record(v, &c, &rc, &rec)) dgv_obsv(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_DISP: {
+            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_disp_record_view rec;
+            dg_int(&h, (int64_t)c.count);
+            while (ob3d_view_disp_record(v, &c, &rc, &rec)) dgv_disp(&h, v, &rec);
+            break;
+        }
+        case OB3D_CHUNK_RAW:
+            dg_int(&h, (int64_t)c.size);
+            dg_bytes(&h, c.body, c.size);
+            break;
+        }
+    }
+    return h;
 }

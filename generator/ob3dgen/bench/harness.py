@@ -30,6 +30,7 @@ ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait f
 # The peers: parsers a user might pick instead of ours, which only decode.
 DECODE_ONLY = ("kaitai",)
 STREAM_CODECS = tuple(t.name for t in TARGETS if "stream" in t.serves)
+VIEW_CODECS = tuple(t.name for t in TARGETS if "view" in t.serves)
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up
 
 
@@ -161,7 +162,9 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
         for codec in codecs:
             if codec == "oracle" and n > ORACLE_LIMIT:
                 continue
-            for op in ("decode",) if codec in DECODE_ONLY else ("decode", "encode"):
+            ops = ("decode",) if codec in DECODE_ONLY else ("decode", "view", "encode") if codec in VIEW_CODECS \
+                else ("decode", "encode")  # fmt: skip
+            for op in ops:
                 reps = 1 if codec == "oracle" else repeat
                 results.append(measure(codec, path, op, reps, name))
                 print(f"  {name:14} {codec:7} {op:7} {results[-1].median:9.4f} s", file=sys.stderr)

@@ -15,6 +15,9 @@ if TYPE_CHECKING:
 # The commands of the CLI contract (docs/cli.md): a program serving one of
 # these answers it as every other target does, byte for byte.
 CONTRACT = ("decode", "encode", "stream", "restream", "serve", "bench")
+# Commands only some programs have: `view` checks a file through the
+# zero-copy view against whole decode (docs/view.md), and is a bench op.
+OPTIONAL = ("view",)
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..target import CONTRACT, Target
+from ..target import CONTRACT, OPTIONAL, Target
 from . import build, naming
 
 TARGET = Target(
@@ -11,5 +11,5 @@ TARGET = Target(
     keywords=naming.KEYWORDS,
     program="c/ob3d-c",
     builder=build.build_c,
-    serves=CONTRACT,
+    serves=(*CONTRACT, *OPTIONAL),
 )

@@ -29,6 +29,7 @@ from ...sample import sample, unnamed_value
 from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
 from .messages import c_header
 from .naming import CNaming
+from .view import CView
 
 HERE = Path(__file__).resolve().parent
 RUNTIME = HERE / "runtime"  # copied into every tree as it is
@@ -81,6 +82,7 @@ class CEmitter:
             "schema": schema,
             "n": code.naming,
             "c": code,
+            "cv": CView(schema, code),
             "header": header,
             "version": codec_version(schema.info.version),
             **validation_context(schema),

@@ -125,6 +125,14 @@ int ob3d_check_lines(ob3d_reader *r, const ob3d_text *text, uint32_t declared, s
 int ob3d_rd_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path);
 int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float **out, const char *path);
 
+/* The view's readers: the same checks, in the same order, as the readers
+ * above, but nothing is copied or allocated; what they give points into
+ * r->buf. */
+int ob3d_vw_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path);
+int ob3d_vw_array(ob3d_reader *r, uint32_t n, size_t size, ob3d_array_view *out, const char *path);
+int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path);
+int ob3d_vw_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floats_view *out, const char *path);
+
 /* ------------------------------------------------------------ writing */
 
 void ob3d_buf_put(ob3d_buf *b, const void *data, size_t n);

@@ -126,6 +126,37 @@ typedef struct ob3d_text {
     const uint8_t *bytes;
 } ob3d_text;
 
+/* ------------------------------------------------------------ views */
+
+/* An array read straight from a file's bytes (the zero-copy view, ob3d.h):
+ * count big-endian elements from at.  The accessors read element i; the
+ * view has checked that all of them are there. */
+typedef struct ob3d_array_view {
+    const uint8_t *at;
+    uint32_t count;
+} ob3d_array_view;
+
+OB3D_API uint8_t ob3d_array_u8(const ob3d_array_view *a, uint32_t i);
+OB3D_API int8_t ob3d_array_i8(const ob3d_array_view *a, uint32_t i);
+OB3D_API uint16_t ob3d_array_u16(const ob3d_array_view *a, uint32_t i);
+OB3D_API int16_t ob3d_array_i16(const ob3d_array_view *a, uint32_t i);
+OB3D_API uint32_t ob3d_array_u32(const ob3d_array_view *a, uint32_t i);
+OB3D_API int32_t ob3d_array_i32(const ob3d_array_view *a, uint32_t i);
+
+/* Floats of one variant read straight from the bytes.  Element i of a
+ * fixed-size variant is at at + i * size; CHARSTRING elements differ in
+ * size, so ob3d_floats_get walks to element i (ob3d_floats_next visits
+ * them in order at no extra cost). */
+typedef struct ob3d_floats_view {
+    const uint8_t *at;
+    uint32_t count;
+    uint8_t encoding; /* ob3d_encoding */
+} ob3d_floats_view;
+
+OB3D_API ob3d_float ob3d_floats_get(const ob3d_floats_view *a, uint32_t i);
+/* The float at *cursor (start it at a->at), moving the cursor past it. */
+OB3D_API ob3d_float ob3d_floats_next(const ob3d_floats_view *a, const uint8_t **cursor);
+
 /* ------------------------------------------------------------ writing */
 
 typedef struct ob3d_buf {

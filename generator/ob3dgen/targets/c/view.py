@@ -1,0 +1,184 @@
+"""The C spellings of the zero-copy view (ob3d.h's view section, and its code
+at the end of ob3d_codec.c): the view structs, the readers that fill them
+straight from the file's bytes, and the digest that proves a view and a
+decoded document hold the same values.
+
+The readers are the decoder's field plan with the view's runtime readers
+(``ob3d_vw_*``): the same checks, in the same order, as ``CCode.decode``,
+so a view meets a broken file's first problem exactly where decode does.
+"""
+
+from __future__ import annotations
+
+from ...model import Field, IntType, Schema
+from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from .naming import CNaming
+
+_ACCESSORS = {
+    (1, False): "u8", (1, True): "i8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"
+}  # fmt: skip
+
+
+class CView:
+    def __init__(self, schema: Schema, code: object) -> None:
+        from .emitter import CCode
+
+        assert isinstance(code, CCode)
+        self.schema = schema
+        self.code = code
+        self.naming: CNaming = code.naming
+
+    # -- names -------------------------------------------------------------
+    def tag_view(self, tag: str) -> str:
+        return f"{self.naming.tag_struct(tag)}_view"
+
+    def record_view(self, chunk: str) -> str:
+        return f"{self.naming.record_struct(chunk)}_view"
+
+    def chunk_view(self, chunk: str) -> str:
+        return f"{self.naming.chunk_struct(chunk)}_view"
+
+    def opener(self, struct: str) -> str:
+        """The public function filling a view struct: ob3d_vert_position_view -> ob3d_view_vert_position."""
+        prefix = self.naming.prefix + "_"
+        return f"{prefix}view_{struct.removeprefix(prefix).removesuffix('_view')}"
+
+    # -- the structs ---------------------------------------------------------
+    def member_decls(self, f: Field) -> list[str]:
+        name = self.naming.field(f.name)
+        match field_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"ob3d_tags_view {name};"]
+            case TextPlan():
+                return [f"ob3d_text {name};"]
+            case ScalarPlan(values=values) if values is not None:
+                return [f"{self.naming.enum_type(values.name, values.kind)} {name};"]
+            case ScalarPlan(elem=elem):
+                return [f"{self.code.elem_type(elem)} {name};"]
+            case ArrayPlan(elem=elem, size=Fixed(n=n)):
+                return [f"{self.code.elem_type(elem)} {name}[{n}];"]
+            case ArrayPlan(elem=IntType()):
+                return [f"ob3d_array_view {name};"]
+            case ArrayPlan():
+                return [f"ob3d_floats_view {name};"]
+            case _:
+                raise AssertionError(f"{f.path}: derived fields have no member")
+
+    # -- reading ---------------------------------------------------------------
+    def read(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
+        """Statements reading field ``f`` into the view struct ``obj``: the
+        decoder's (``CCode.decode``) checks, nothing copied."""
+        path = f'"{f.path}"'
+        name = self.naming.field(f.name)
+        plan = field_plan(self.schema, f, fields)
+        out: list[str] = []
+        match plan:
+            case TagListPlan(count_size=size):
+                out.append(f"if (v_tags(r, s, st, i, &{obj}->{name}, {path}, {size}u) != 0) return -1;")
+            case LengthPlan() | LineCountPlan() | ScalarPlan(elem=IntType()):
+                # integers are read as decode reads them; the decoder's lines name `obj` the same way
+                out.extend(line for line in self.code.decode(f, fields, obj) if not line.startswith("st->"))
+            case ScalarPlan():
+                out.append(f"if (ob3d_vw_floats(r, {self.code.kind(f)}, 1, &{obj}->{name}, {path}) != 0) return -1;")
+            case TextPlan() as p:
+                lines, n = self.code.size_lines(p, "decode", obj)
+                out.extend(lines)
+                out.append(f"if (ob3d_vw_text(r, (uint32_t)({n}), &{obj}->{name}, {path}) != 0) return -1;")
+                if p.line_count is not None:
+                    g = self.naming.field(p.line_count.name)
+                    out.append(
+                        f'if (ob3d_check_lines(r, &{obj}->{name}, l_{g}, o_{g}, "{p.line_count.path}") != 0) return -1;'
+                    )
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.code.size_lines(p, "decode", obj)
+                out.extend(lines)
+                if p.fixed:
+                    get = _ACCESSORS[t.size, t.signed]
+                    out += [
+                        "{",
+                        "    ob3d_array_view a = {NULL, 0};",
+                        "    uint32_t k;",
+                        f"    if (ob3d_vw_array(r, {n}, {t.size}u, &a, {path}) != 0) return -1;",
+                        f"    for (k = 0; k < {n}; k++) {obj}->{name}[k] = ob3d_array_{get}(&a, k);",
+                        "}",
+                    ]
+                else:
+                    out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
+                    out.append(
+                        f"if (ob3d_vw_array(r, (uint32_t)({n}), {t.size}u, &{obj}->{name}, {path}) != 0) return -1;"
+                    )
+            case ArrayPlan() as p:
+                lines, n = self.code.size_lines(p, "decode", obj)
+                out.extend(lines)
+                if p.fixed:
+                    out.append(
+                        f"if (ob3d_vw_floats(r, {self.code.kind(f)}, {n}, {obj}->{name}, {path}) != 0) return -1;"
+                    )
+                else:
+                    out.append(
+                        f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
+                    )
+                    out.append(
+                        f"if (ob3d_vw_float_array(r, {self.code.kind(f)}, (uint32_t)({n}), &{obj}->{name}, "
+                        f"{path}) != 0) return -1;"
+                    )
+        for sname in f.sets_state:
+            st = self.naming.state(sname)
+            value = f"l_{name}" if f.derived else f"{obj}->{name}"
+            out.append(f"st->{st} = (uint32_t){value};")
+            if self.schema.state_var(sname).missing is not None:
+                out.append(f"st->has_{st} = 1;")
+        return out
+
+    # -- the digest ---------------------------------------------------------------
+    def digest(self, f: Field, obj: str, side: str) -> list[str]:
+        """Statements mixing field ``f`` of ``obj`` into the digest ``h``:
+        ``side`` is "doc" (a decoded document's struct) or "view"."""
+        name = self.naming.field(f.name)
+        value = f"{obj}->{name}"
+        match field_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"dg_tags_{side}(h, {'v, ' if side == 'view' else ''}&{value});"]
+            case TextPlan():
+                return [f"dg_text(h, &{value});"]
+            case ScalarPlan(elem=IntType()):
+                return [f"dg_int(h, (int64_t){value});"]
+            case ScalarPlan():
+                return [f"dg_float(h, &{value});"]
+            case ArrayPlan(elem=IntType(), size=Fixed(n=n)):
+                return [f"for (k = 0; k < {n}u; k++) dg_int(h, (int64_t){value}[k]);"]
+            case ArrayPlan(size=Fixed(n=n)):
+                return [f"for (k = 0; k < {n}u; k++) dg_float(h, &{value}[k]);"]
+            case ArrayPlan(elem=IntType() as t) if side == "view":
+                get = _ACCESSORS[t.size, t.signed]
+                return [
+                    f"dg_int(h, (int64_t){value}.count);",
+                    f"for (k = 0; k < {value}.count; k++) dg_int(h, (int64_t)ob3d_array_{get}(&{value}, k));",
+                ]
+            case ArrayPlan(elem=IntType()):
+                return [
+                    f"dg_int(h, (int64_t){value}_count);",
+                    f"for (k = 0; k < {value}_count; k++) dg_int(h, (int64_t){value}[k]);",
+                ]
+            case ArrayPlan() if side == "view":
+                return [
+                    f"dg_int(h, (int64_t){value}.count);",
+                    "{",
+                    f"    const uint8_t *at = {value}.at;",
+                    f"    for (k = 0; k < {value}.count; k++) {{",
+                    f"        ob3d_float x = ob3d_floats_next(&{value}, &at);",
+                    "        dg_float(h, &x);",
+                    "    }",
+                    "}",
+                ]
+            case ArrayPlan():
+                return [
+                    f"dg_int(h, (int64_t){value}_count);",
+                    f"for (k = 0; k < {value}_count; k++) dg_float(h, &{value}[k]);",
+                ]
+            case _:
+                return []
+
+    def loops(self, fields: tuple[Field, ...]) -> bool:
+        """Whether a digest of these fields needs the loop counter ``k``."""
+        return any(isinstance(field_plan(self.schema, f, (f,)), ArrayPlan) for f in fields if not f.derived)
