@@ -13,6 +13,9 @@ testee protocol (in this process or as long-lived programs).
    files give every codec the same outcome (the same JSON or the same error
    line; a codec marked `validity_only`, the oracle, only the same verdict),
    and never a crash or a hang.
+
+Wherever a codec decodes bytes here, its streaming decode (S) and its
+zero-copy view (Z) must answer as its whole decode did, when it has them.
 """
 
 from __future__ import annotations
@@ -121,13 +124,14 @@ def same_outcome(codecs: Codecs, data: bytes) -> None:
     for name, a in answers.items():
         _healthy(name, a)
     for name, codec in codecs.exact():
-        # streaming decode must meet the same first problem, or none
-        s = codec.request("stream", data)
-        _require(
-            s.status == "skipped" or (s.status, s.payload) == (answers[name].status, answers[name].payload),
-            f"{name}'s streaming decode differs on {_shown(data)}:\n stream: {s.text[:300]}\n"
-            f" decode: {answers[name].text[:300]}",
-        )
+        # streaming decode, and the zero-copy view, must meet the same first problem, or none
+        for op in ("stream", "view"):
+            s = codec.request(op, data)
+            _require(
+                s.status == "skipped" or (s.status, s.payload) == (answers[name].status, answers[name].payload),
+                f"{name}'s {op} differs from its decode on {_shown(data)}:\n {op}: {s.text[:300]}\n"
+                f" decode: {answers[name].text[:300]}",
+            )
     exact = [(n, answers[n]) for n, _ in codecs.exact()]
     ref_name, ref = exact[0]
     for name, a in exact[1:]:

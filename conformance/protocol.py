@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "encode": b"E", "validate": b"V"}
+OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "encode": b"E", "validate": b"V", "view": b"Z"}
 
 
 @dataclass(frozen=True)

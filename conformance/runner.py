@@ -90,14 +90,15 @@ def _run(command: str, stdin: bytes | None) -> Answer:
 # ------------------------------------------------------------------ the tests
 
 
-def stream_result(codec: Requester, e: Entry, whole: Answer) -> Result:
-    """Streaming decode (op S) must answer exactly what whole-document decode did."""
-    name = f"Recommended.Stream.{e.name}"
-    a = codec.request("stream", e.input_path.read_bytes())
+def stream_result(codec: Requester, e: Entry, whole: Answer, op: str = "stream") -> Result:
+    """Streaming decode (op S), or the zero-copy view (op Z), must answer
+    exactly what whole-document decode did."""
+    name = f"Recommended.{op.capitalize()}.{e.name}"
+    a = codec.request(op, e.input_path.read_bytes())
     if a.status == "skipped":
-        return Result(name, "skipped", "no streaming decode")
+        return Result(name, "skipped", "no streaming decode" if op == "stream" else "no zero-copy view")
     same = (a.status, a.payload) == (whole.status, whole.payload)
-    detail = "" if same else f"stream: {a.status}: {a.text[:200]}; decode: {whole.status}: {whole.text[:200]}"
+    detail = "" if same else f"{op}: {a.status}: {a.text[:200]}; decode: {whole.status}: {whole.text[:200]}"
     return Result(name, "passed" if same else "failed", detail)
 
 
@@ -116,8 +117,12 @@ def corpus_tests(
     codec: Requester, entries: list[Entry], decode: bool, encode: bool, stream: bool = True
 ) -> Iterable[Result]:
     """The corpus against one implementation; `stream` is False for a plain
-    reader command, which has no streaming mode to test."""
+    reader command, which has no streaming mode to test.  The view tests
+    (op Z) are listed only for a testee that has a view: one that skips the
+    first file has none (docs/conformance.md)."""
     categories = {e.category for e in entries if e.category} | {"io-error"}
+    files = [e for e in entries if e.kind != "invalid-json"]
+    view = stream and bool(files) and codec.request("view", files[0].input_path.read_bytes()).status != "skipped"
     for e in entries:
         if e.kind == "valid":
             expected_text = e.json_path.read_text()
@@ -150,6 +155,8 @@ def corpus_tests(
                         yield Result(f"Recommended.Canonical.{e.name}", "passed" if canon else "failed", detail)
                 if stream:
                     yield stream_result(codec, e, a)
+                if view:
+                    yield stream_result(codec, e, a, "view")
             if encode:
                 start = time.monotonic()
                 a = codec.request("encode", expected_text.encode("ascii"))
@@ -184,6 +191,8 @@ def corpus_tests(
             )
             if stream:
                 yield stream_result(codec, e, a)
+            if view:
+                yield stream_result(codec, e, a, "view")
         elif e.kind == "invalid-json" and encode:
             a = codec.request("encode", e.input_path.read_bytes())
             rejected = a.status == "failure"

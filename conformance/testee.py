@@ -33,6 +33,8 @@ def python_handler() -> Callable[[str, bytes], Answer]:
             if op == "validate":
                 lines = "".join(f"{f}\n" for f in ob3d.validate(ob3d.decode(payload)))
                 return Answer("ok", lines.encode("utf-8"))
+            if op == "view":
+                return Answer("skipped", b"the Python codec has no zero-copy view")
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 doc = ob3d.decode(payload, strict=op != "lenient")

@@ -178,7 +178,7 @@ static void answer_error(const ob3d_error *err) {
 
 /* Frames of a little-endian u32 length, then an op byte and its payload:
  * 'D' decode, 'L' decode leniently, 'S' decode one record at a time,
- * 'E' encode OB3D-JSON.  Answers are an
+ * 'V' validate, 'Z' through the zero-copy view, 'E' encode OB3D-JSON.  Answers are an
  * 'O' (ok), 'F' (the error line) or 'S' (skipped) byte and a payload. */
 static int serve(void) {
     for (;;) {
@@ -224,6 +224,21 @@ static int serve(void) {
                 else write_frame('S', (const uint8_t *)"out of memory", 13);
             } else {
                 answer_error(&err);
+            }
+        } else if (frame[0] == 'Z') {
+            /* the zero-copy view: decode's error line, or decode's text when the
+             * view read every value as decode did (their digests agree) */
+            ob3d_view v;
+            if (ob3d_view_open(frame + 1, len - 1, &v, &err) != 0) {
+                answer_error(&err);
+            } else if (ob3d_decode(frame + 1, len - 1, NULL, &doc, &err) != 0) {
+                write_frame('F', (const uint8_t *)"the view read a file decode refuses", 35);
+            } else if (ob3d_view_digest(&v) != ob3d_doc_digest(doc)) {
+                write_frame('F', (const uint8_t *)"the view's values differ from decode's", 38);
+            } else if (ob3d_to_json(doc, &out) == 0) {
+                write_frame('O', out.data, out.len);
+            } else {
+                write_frame('S', (const uint8_t *)"out of memory", 13);
             }
         } else if (frame[0] == 'E') {
             if (ob3d_from_json(frame + 1, len - 1, &doc, &err) == 0 && ob3d_encode(doc, &out, &err) == 0) {

@@ -5450,7 +5450,6 @@ static int v_ob3d_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
     uint16_t l_namelen = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Name/fields/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Name/fields/1") != 0) return -1;
     return 0;
@@ -5459,7 +5458,6 @@ static int v_ob3d_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_ob3d_parent(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_parent_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->parent, "/tags/OB3D_Parent/fields/0") != 0) return -1;
     return 0;
 }
@@ -5467,7 +5465,6 @@ static int v_ob3d_parent(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
 static int v_ob3d_clone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_clone_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->clone, "/tags/OB3D_Clone/fields/0") != 0) return -1;
     return 0;
 }
@@ -5475,7 +5472,6 @@ static int v_ob3d_clone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_ob3d_rel_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_rel_surf_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->relsurf, "/tags/OB3D_RelSurf/fields/0") != 0) return -1;
     return 0;
 }
@@ -5483,7 +5479,6 @@ static int v_ob3d_rel_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_ob3d_time_stamp(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_time_stamp_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->timefloat, 1, &v->timestamp, "/tags/OB3D_TimeStamp/fields/0") != 0) return -1;
     return 0;
 }
@@ -5491,7 +5486,6 @@ static int v_ob3d_time_stamp(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_ob3d_cycle(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_cycle_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->timefloat, 1, &v->start, "/tags/OB3D_Cycle/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->timefloat, 1, &v->length, "/tags/OB3D_Cycle/fields/1") != 0) return -1;
     return 0;
@@ -5500,7 +5494,6 @@ static int v_ob3d_cycle(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_ob3d_interpolation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_interpolation_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->status, "/tags/OB3D_Interpolation/fields/0") != 0) return -1;
     return 0;
 }
@@ -5508,7 +5501,6 @@ static int v_ob3d_interpolation(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_ob3d_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_texture_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->texture, "/tags/OB3D_Texture/fields/0") != 0) return -1;
     return 0;
 }
@@ -5517,7 +5509,6 @@ static int v_ob3d_script(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
     uint16_t l_namelen = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Script/fields/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Script/fields/1") != 0) return -1;
     return 0;
@@ -5526,7 +5517,6 @@ static int v_ob3d_script(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
 static int v_vert_position(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_position_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->position, "/tags/VERT_Position/fields/0") != 0) return -1;
     return 0;
 }
@@ -5534,7 +5524,6 @@ static int v_vert_position(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_vert_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_velocity_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/VERT_Velocity/fields/0") != 0) return -1;
     return 0;
 }
@@ -5542,7 +5531,6 @@ static int v_vert_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_spln_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_basis_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->basisnum, "/tags/SPLN_Basis/fields/0") != 0) return -1;
     return 0;
 }
@@ -5550,7 +5538,6 @@ static int v_spln_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_spln_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_order_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->order, "/tags/SPLN_NURB_Order/fields/0") != 0) return -1;
     return 0;
 }
@@ -5558,7 +5545,6 @@ static int v_spln_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_spln_trim_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_trim_surf_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->trimsurf, "/tags/SPLN_TrimSurf/fields/0") != 0) return -1;
     return 0;
 }
@@ -5567,7 +5553,6 @@ static int v_spln_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *
     uint16_t l_num = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_num, "/tags/SPLN_NURBKnots/fields/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_num, 2u, "/tags/SPLN_NURBKnots/fields/1", "knots") != 0) return -1;
     if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num), &v->knots, "/tags/SPLN_NURBKnots/fields/1") != 0) return -1;
@@ -5577,7 +5562,6 @@ static int v_spln_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_spln_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_weights_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (!st->has_spln_numpts) {
         return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights", "spln_numpts");
     }
@@ -5590,7 +5574,6 @@ static int v_prim_points(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
     uint32_t l_numpts = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &l_numpts, "/tags/PRIM_Points/fields/0") != 0) return -1;
     st->prim_numpts = (uint32_t)l_numpts;
     st->has_prim_numpts = 1;
@@ -5602,7 +5585,6 @@ static int v_prim_points(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
 static int v_prim_poly_smoothing(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_poly_smoothing_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->smoothing, "/tags/PRIM_PolySmoothing/fields/0") != 0) return -1;
     return 0;
 }
@@ -5610,7 +5592,6 @@ static int v_prim_poly_smoothing(ob3d_reader *r, const ob3d_settings *s, rec_sta
 static int v_prim_surf_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surf_basis_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->ubasis, "/tags/PRIM_SurfBasis/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &v->vbasis, "/tags/PRIM_SurfBasis/fields/1") != 0) return -1;
     return 0;
@@ -5619,7 +5600,6 @@ static int v_prim_surf_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_prim_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_order_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->uorder, "/tags/PRIM_NURBOrder/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &v->vorder, "/tags/PRIM_NURBOrder/fields/1") != 0) return -1;
     return 0;
@@ -5628,7 +5608,6 @@ static int v_prim_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_prim_contours(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_contours_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->ucon, "/tags/PRIM_Contours/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &v->vcon, "/tags/PRIM_Contours/fields/1") != 0) return -1;
     return 0;
@@ -5639,7 +5618,6 @@ static int v_prim_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *
     uint16_t l_vnum = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_unum, "/tags/PRIM_NURBKnots/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &l_vnum, "/tags/PRIM_NURBKnots/fields/1") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_unum, 2u, "/tags/PRIM_NURBKnots/fields/2", "uknots") != 0) return -1;
@@ -5652,7 +5630,6 @@ static int v_prim_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_weights_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (!st->has_prim_numpts) {
         return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights", "prim_numpts");
     }
@@ -5664,7 +5641,6 @@ static int v_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_prim_texture_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_texture_space_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->umin, "/tags/PRIM_TextureSpace/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->vmin, "/tags/PRIM_TextureSpace/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->umax, "/tags/PRIM_TextureSpace/fields/2") != 0) return -1;
@@ -5675,7 +5651,6 @@ static int v_prim_texture_space(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_prim_prism(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_prism_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->hierindex, "/tags/PRIM_Prism/fields/0") != 0) return -1;
     return 0;
 }
@@ -5683,7 +5658,6 @@ static int v_prim_prism(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_prim_surface_revolution(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surface_revolution_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->axis, "/tags/PRIM_SurfaceRevolution/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->anglerev, "/tags/PRIM_SurfaceRevolution/fields/1") != 0) return -1;
     return 0;
@@ -5692,7 +5666,6 @@ static int v_prim_surface_revolution(ob3d_reader *r, const ob3d_settings *s, rec
 static int v_prim_semi_infinite_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_semi_infinite_space_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_1, "/tags/PRIM_SemiInfiniteSpace/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_2, "/tags/PRIM_SemiInfiniteSpace/fields/1") != 0) return -1;
     return 0;
@@ -5701,7 +5674,6 @@ static int v_prim_semi_infinite_space(ob3d_reader *r, const ob3d_settings *s, re
 static int v_prim_ri_sphere(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_sphere_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiSphere/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiSphere/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiSphere/fields/2") != 0) return -1;
@@ -5712,7 +5684,6 @@ static int v_prim_ri_sphere(ob3d_reader *r, const ob3d_settings *s, rec_state *s
 static int v_prim_ri_cone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cone_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCone/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiCone/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCone/fields/2") != 0) return -1;
@@ -5722,7 +5693,6 @@ static int v_prim_ri_cone(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_prim_ri_disk(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_disk_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiDisk/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiDisk/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiDisk/fields/2") != 0) return -1;
@@ -5732,7 +5702,6 @@ static int v_prim_ri_disk(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_prim_ri_cylinder(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cylinder_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCylinder/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiCylinder/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiCylinder/fields/2") != 0) return -1;
@@ -5743,7 +5712,6 @@ static int v_prim_ri_cylinder(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_prim_hyperboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_hyperboloid_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_1, "/tags/PRIM_Hyperboloid/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_2, "/tags/PRIM_Hyperboloid/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_Hyperboloid/fields/2") != 0) return -1;
@@ -5753,7 +5721,6 @@ static int v_prim_hyperboloid(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_prim_ri_paraboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_paraboloid_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radiusmax, "/tags/PRIM_RiParaboloid/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiParaboloid/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiParaboloid/fields/2") != 0) return -1;
@@ -5764,7 +5731,6 @@ static int v_prim_ri_paraboloid(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_prim_ri_torus(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_torus_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->majorrad, "/tags/PRIM_RiTorus/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->minorrad, "/tags/PRIM_RiTorus/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->phimin, "/tags/PRIM_RiTorus/fields/2") != 0) return -1;
@@ -5776,7 +5742,6 @@ static int v_prim_ri_torus(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_hier_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_type_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->type, "/tags/HIER_Type/fields/0") != 0) return -1;
     return 0;
 }
@@ -5785,7 +5750,6 @@ static int v_hier_custom_type_name(ob3d_reader *r, const ob3d_settings *s, rec_s
     uint16_t l_namelen = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_namelen, "/tags/HIER_CustomTypeName/fields/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/HIER_CustomTypeName/fields/1") != 0) return -1;
     return 0;
@@ -5794,7 +5758,6 @@ static int v_hier_custom_type_name(ob3d_reader *r, const ob3d_settings *s, rec_s
 static int v_hier_hier_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_hier_status_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->status, "/tags/HIER_HierStatus/fields/0") != 0) return -1;
     return 0;
 }
@@ -5802,7 +5765,6 @@ static int v_hier_hier_status(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_hier_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_bounding_box_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->low, "/tags/HIER_BoundingBox/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 3u, v->high, "/tags/HIER_BoundingBox/fields/1") != 0) return -1;
     return 0;
@@ -5811,7 +5773,6 @@ static int v_hier_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_hier_lamp_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_lamp_type_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->lamptype, "/tags/HIER_LampType/fields/0") != 0) return -1;
     return 0;
 }
@@ -5819,7 +5780,6 @@ static int v_hier_lamp_type(ob3d_reader *r, const ob3d_settings *s, rec_state *s
 static int v_hier_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_size_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->size, "/tags/HIER_Size/fields/0") != 0) return -1;
     return 0;
 }
@@ -5827,7 +5787,6 @@ static int v_hier_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_hier_shear(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_shear_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 6u, v->shear, "/tags/HIER_Shear/fields/0") != 0) return -1;
     return 0;
 }
@@ -5835,7 +5794,6 @@ static int v_hier_shear(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_hier_local_origin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_local_origin_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->locorig, "/tags/HIER_LocalOrigin/fields/0") != 0) return -1;
     return 0;
 }
@@ -5843,7 +5801,6 @@ static int v_hier_local_origin(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_hier_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_velocity_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/HIER_Velocity/fields/0") != 0) return -1;
     return 0;
 }
@@ -5851,7 +5808,6 @@ static int v_hier_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_hier_axes(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_axes_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 9u, v->axes, "/tags/HIER_Axes/fields/0") != 0) return -1;
     return 0;
 }
@@ -5859,7 +5815,6 @@ static int v_hier_axes(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_hier_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_ypr_angles_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_YPRAngles/fields/0") != 0) return -1;
     return 0;
 }
@@ -5867,7 +5822,6 @@ static int v_hier_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_hier_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_xyz_angles_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_XYZAngles/fields/0") != 0) return -1;
     return 0;
 }
@@ -5875,7 +5829,6 @@ static int v_hier_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_hier_translate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_translate_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->trans, "/tags/HIER_Translate/fields/0") != 0) return -1;
     return 0;
 }
@@ -5883,7 +5836,6 @@ static int v_hier_translate(ob3d_reader *r, const ob3d_settings *s, rec_state *s
 static int v_hier_rel_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_ypr_angles_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_RelYPRAngles/fields/0") != 0) return -1;
     return 0;
 }
@@ -5891,7 +5843,6 @@ static int v_hier_rel_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_sta
 static int v_hier_rel_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_xyz_angles_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_RelXYZAngles/fields/0") != 0) return -1;
     return 0;
 }
@@ -5899,7 +5850,6 @@ static int v_hier_rel_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_sta
 static int v_obsv_observer_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_hierarchy_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_ObserverHierarchy/fields/0") != 0) return -1;
     return 0;
 }
@@ -5907,7 +5857,6 @@ static int v_obsv_observer_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec
 static int v_obsv_target_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_hierarchy_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_TargetHierarchy/fields/0") != 0) return -1;
     return 0;
 }
@@ -5915,7 +5864,6 @@ static int v_obsv_target_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_s
 static int v_obsv_observer(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->observer, "/tags/OBSV_Observer/fields/0") != 0) return -1;
     return 0;
 }
@@ -5923,7 +5871,6 @@ static int v_obsv_observer(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_obsv_target(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->target, "/tags/OBSV_Target/fields/0") != 0) return -1;
     return 0;
 }
@@ -5931,7 +5878,6 @@ static int v_obsv_target(ob3d_reader *r, const ob3d_settings *s, rec_state *st, 
 static int v_obsv_distance(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_distance_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->distance, "/tags/OBSV_Distance/fields/0") != 0) return -1;
     return 0;
 }
@@ -5939,7 +5885,6 @@ static int v_obsv_distance(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_obsv_orientation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_orientation_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/OBSV_Orientation/fields/0") != 0) return -1;
     return 0;
 }
@@ -5947,7 +5892,6 @@ static int v_obsv_orientation(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_tilt_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->tilt, "/tags/OBSV_Tilt/fields/0") != 0) return -1;
     return 0;
 }
@@ -5955,7 +5899,6 @@ static int v_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_obsv_field_of_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_field_of_view_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->fieldofview, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
     return 0;
 }
@@ -5963,7 +5906,6 @@ static int v_obsv_field_of_view(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_obsv_recording_medium(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_recording_medium_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->recwidth, "/tags/OBSV_RecordingMedium/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->recheight, "/tags/OBSV_RecordingMedium/fields/1") != 0) return -1;
     return 0;
@@ -5972,7 +5914,6 @@ static int v_obsv_recording_medium(ob3d_reader *r, const ob3d_settings *s, rec_s
 static int v_obsv_focal_length(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_focal_length_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->focal_length, "/tags/OBSV_FocalLength/fields/0") != 0) return -1;
     return 0;
 }
@@ -5980,7 +5921,6 @@ static int v_obsv_focal_length(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_obsv_aperture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_aperture_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->aperture, "/tags/OBSV_Aperture/fields/0") != 0) return -1;
     return 0;
 }
@@ -5988,7 +5928,6 @@ static int v_obsv_aperture(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_obsv_stop_number(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_stop_number_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->stopnum, "/tags/OBSV_StopNumber/fields/0") != 0) return -1;
     return 0;
 }
@@ -5996,7 +5935,6 @@ static int v_obsv_stop_number(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_obsv_shutter_speed(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_shutter_speed_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->shutspeed, "/tags/OBSV_ShutterSpeed/fields/0") != 0) return -1;
     return 0;
 }
@@ -6004,7 +5942,6 @@ static int v_obsv_shutter_speed(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_obsv_separation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_separation_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->separation, "/tags/OBSV_Separation/fields/0") != 0) return -1;
     return 0;
 }
@@ -6012,7 +5949,6 @@ static int v_obsv_separation(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_disp_window_parms(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_window_parms_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_i16(r, &v->left, "/tags/DISP_WindowParms/fields/0") != 0) return -1;
     if (ob3d_rd_i16(r, &v->top, "/tags/DISP_WindowParms/fields/1") != 0) return -1;
     if (ob3d_rd_i16(r, &v->width, "/tags/DISP_WindowParms/fields/2") != 0) return -1;
@@ -6023,7 +5959,6 @@ static int v_disp_window_parms(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_disp_view_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_view_status_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->viewstatus, "/tags/DISP_ViewStatus/fields/0") != 0) return -1;
     return 0;
 }
@@ -6031,7 +5966,6 @@ static int v_disp_view_status(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_disp_frame_rate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_frame_rate_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->framerate, "/tags/DISP_FrameRate/fields/0") != 0) return -1;
     return 0;
 }
@@ -6039,7 +5973,6 @@ static int v_disp_frame_rate(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_back_ground_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_ground_texture_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_GroundTexture/fields/0") != 0) return -1;
     return 0;
 }
@@ -6047,7 +5980,6 @@ static int v_back_ground_texture(ob3d_reader *r, const ob3d_settings *s, rec_sta
 static int v_back_sky_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_sky_texture_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_SkyTexture/fields/0") != 0) return -1;
     return 0;
 }
@@ -6055,7 +5987,6 @@ static int v_back_sky_texture(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_back_enviro_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_enviro_texture_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_EnviroTexture/fields/0") != 0) return -1;
     return 0;
 }
@@ -6063,7 +5994,6 @@ static int v_back_enviro_texture(ob3d_reader *r, const ob3d_settings *s, rec_sta
 static int v_attr_colour_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_colour_size_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->cols, "/tags/ATTR_ColourSize/fields/0") != 0) return -1;
     st->cols = (uint32_t)v->cols;
     return 0;
@@ -6072,7 +6002,6 @@ static int v_attr_colour_size(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_attr_diffuse(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_diffuse_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Diffuse/fields/0", "diffuse") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->diffuse, "/tags/ATTR_Diffuse/fields/0") != 0) return -1;
     return 0;
@@ -6081,7 +6010,6 @@ static int v_attr_diffuse(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_attr_reflect(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_reflect_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Reflect/fields/0", "reflect") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->reflect, "/tags/ATTR_Reflect/fields/0") != 0) return -1;
     return 0;
@@ -6090,7 +6018,6 @@ static int v_attr_reflect(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_attr_transmit(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_transmit_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Transmit/fields/0", "transmit") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->transmit, "/tags/ATTR_Transmit/fields/0") != 0) return -1;
     return 0;
@@ -6099,7 +6026,6 @@ static int v_attr_transmit(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_attr_ambient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_ambient_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Ambient/fields/0", "ambient") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->ambient, "/tags/ATTR_Ambient/fields/0") != 0) return -1;
     return 0;
@@ -6108,7 +6034,6 @@ static int v_attr_ambient(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_attr_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_illumin_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Illumin/fields/0", "illumin") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illumin, "/tags/ATTR_Illumin/fields/0") != 0) return -1;
     return 0;
@@ -6117,7 +6042,6 @@ static int v_attr_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_attr_opacity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_opacity_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->opacity, "/tags/ATTR_Opacity/fields/0") != 0) return -1;
     return 0;
 }
@@ -6125,7 +6049,6 @@ static int v_attr_opacity(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_attr_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_index_refract_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 2u, "/tags/ATTR_IndexRefract/fields/0", "indexref") != 0) return -1;
     if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)st->cols), &v->indexref, "/tags/ATTR_IndexRefract/fields/0") != 0) return -1;
     return 0;
@@ -6134,7 +6057,6 @@ static int v_attr_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_stat
 static int v_attr_spec_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_spec_high_light_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->specularpercent, "/tags/ATTR_SpecHighLight/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->roughness, "/tags/ATTR_SpecHighLight/fields/1") != 0) return -1;
     return 0;
@@ -6143,7 +6065,6 @@ static int v_attr_spec_high_light(ob3d_reader *r, const ob3d_settings *s, rec_st
 static int v_attr_phong_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_phong_high_light_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongpercent, "/tags/ATTR_PhongHighLight/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongsize, "/tags/ATTR_PhongHighLight/fields/1") != 0) return -1;
     return 0;
@@ -6152,7 +6073,6 @@ static int v_attr_phong_high_light(ob3d_reader *r, const ob3d_settings *s, rec_s
 static int v_attr_highlight_colour(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_highlight_colour_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_HighlightColour/fields/0", "highlight") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->highlight, "/tags/ATTR_HighlightColour/fields/0") != 0) return -1;
     return 0;
@@ -6161,7 +6081,6 @@ static int v_attr_highlight_colour(ob3d_reader *r, const ob3d_settings *s, rec_s
 static int v_attr_light_intensity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_intensity_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->attfloat, 1, &v->intensity, "/tags/ATTR_LightIntensity/fields/0") != 0) return -1;
     return 0;
 }
@@ -6169,7 +6088,6 @@ static int v_attr_light_intensity(ob3d_reader *r, const ob3d_settings *s, rec_st
 static int v_attr_light_direction(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_direction_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 3u, v->dir, "/tags/ATTR_LightDirection/fields/0") != 0) return -1;
     return 0;
 }
@@ -6177,7 +6095,6 @@ static int v_attr_light_direction(ob3d_reader *r, const ob3d_settings *s, rec_st
 static int v_attr_cone_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_cone_light_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->coneangle, "/tags/ATTR_ConeLight/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->conedeltaangle, "/tags/ATTR_ConeLight/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->beamdistrib, "/tags/ATTR_ConeLight/fields/2") != 0) return -1;
@@ -6187,7 +6104,6 @@ static int v_attr_cone_light(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_attr_area_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_area_light_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->width, "/tags/ATTR_AreaLight/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &v->height, "/tags/ATTR_AreaLight/fields/1") != 0) return -1;
     return 0;
@@ -6196,7 +6112,6 @@ static int v_attr_area_light(ob3d_reader *r, const ob3d_settings *s, rec_state *
 static int v_attr_fog(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_fog_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Fog/fields/0", "col") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_Fog/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_Fog/fields/1") != 0) return -1;
@@ -6206,7 +6121,6 @@ static int v_attr_fog(ob3d_reader *r, const ob3d_settings *s, rec_state *st, str
 static int v_attr_depth_cue(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_depth_cue_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_DepthCue/fields/0", "col") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_DepthCue/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_DepthCue/fields/1") != 0) return -1;
@@ -6217,7 +6131,6 @@ static int v_attr_depth_cue(ob3d_reader *r, const ob3d_settings *s, rec_state *s
 static int v_attr_environ_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_environ_illumin_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_EnvironIllumin/fields/0", "illum") != 0) return -1;
     if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illum, "/tags/ATTR_EnvironIllumin/fields/0") != 0) return -1;
     return 0;
@@ -6226,7 +6139,6 @@ static int v_attr_environ_illumin(ob3d_reader *r, const ob3d_settings *s, rec_st
 static int v_attr_env_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_env_index_refract_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->index, "/tags/ATTR_EnvIndexRefract/fields/0") != 0) return -1;
     return 0;
 }
@@ -6234,7 +6146,6 @@ static int v_attr_env_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_
 static int v_txtr_default(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_default_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->attindex, "/tags/TXTR_Default/fields/0") != 0) return -1;
     return 0;
 }
@@ -6242,7 +6153,6 @@ static int v_txtr_default(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_txtr_render_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_render_type_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u32(r, &v->rendertype, "/tags/TXTR_RenderType/fields/0") != 0) return -1;
     return 0;
 }
@@ -6250,7 +6160,6 @@ static int v_txtr_render_type(ob3d_reader *r, const ob3d_settings *s, rec_state 
 static int v_txtr_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_space_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &v->size, "/tags/TXTR_Space/fields/0") != 0) return -1;
     st->size = (uint32_t)v->size;
     return 0;
@@ -6259,7 +6168,6 @@ static int v_txtr_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_txtr_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bounding_box_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/0", "low") != 0) return -1;
     if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->low, "/tags/TXTR_BoundingBox/fields/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/1", "high") != 0) return -1;
@@ -6270,7 +6178,6 @@ static int v_txtr_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state
 static int v_txtr_center(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_center_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Center/fields/0", "cen") != 0) return -1;
     if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->cen, "/tags/TXTR_Center/fields/0") != 0) return -1;
     return 0;
@@ -6280,7 +6187,6 @@ static int v_txtr_bit_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
     uint16_t l_namelen = 0;
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_u16(r, &l_namelen, "/tags/TXTR_BitMap/fields/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/TXTR_BitMap/fields/1") != 0) return -1;
     if (ob3d_rd_u16(r, &v->channel, "/tags/TXTR_BitMap/fields/2") != 0) return -1;
@@ -6290,7 +6196,6 @@ static int v_txtr_bit_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_txtr_checker(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_checker_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Checker/fields/0", "scale") != 0) return -1;
     if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Checker/fields/0") != 0) return -1;
     {
@@ -6305,7 +6210,6 @@ static int v_txtr_checker(ob3d_reader *r, const ob3d_settings *s, rec_state *st,
 static int v_txtr_gradient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_gradient_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_check_count(r, (uint64_t)st->size * 2, 4u, "/tags/TXTR_Gradient/fields/0", "att") != 0) return -1;
     if (ob3d_vw_array(r, (uint32_t)((uint64_t)st->size * 2), 4u, &v->att, "/tags/TXTR_Gradient/fields/0") != 0) return -1;
     return 0;
@@ -6314,7 +6218,6 @@ static int v_txtr_gradient(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 static int v_txtr_brick(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_brick_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->coorfloat, 1, &v->mortscale, "/tags/TXTR_Brick/fields/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Brick/fields/1", "scale") != 0) return -1;
     if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Brick/fields/1") != 0) return -1;
@@ -6330,7 +6233,6 @@ static int v_txtr_brick(ob3d_reader *r, const ob3d_settings *s, rec_state *st, s
 static int v_txtr_wood(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wood_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->ringscale, "/tags/TXTR_Wood/fields/0") != 0) return -1;
     if (ob3d_rd_u32(r, &v->lightcolour, "/tags/TXTR_Wood/fields/1") != 0) return -1;
     if (ob3d_rd_u32(r, &v->darkcolour, "/tags/TXTR_Wood/fields/2") != 0) return -1;
@@ -6340,7 +6242,6 @@ static int v_txtr_wood(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_txtr_wave(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wave_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_rd_i16(r, &v->displacement, "/tags/TXTR_Wave/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->phase, "/tags/TXTR_Wave/fields/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->amplitude, "/tags/TXTR_Wave/fields/2") != 0) return -1;
@@ -6352,7 +6253,6 @@ static int v_txtr_wave(ob3d_reader *r, const ob3d_settings *s, rec_state *st, st
 static int v_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bump_map_view *v) {
     (void)s;
     (void)st;
-    memset(v, 0, sizeof *v);
     if (ob3d_vw_floats(r, s->float_, 1, &v->minheight, "/tags/TXTR_BumpMap/fields/0") != 0) return -1;
     if (ob3d_vw_floats(r, s->float_, 1, &v->maxheight, "/tags/TXTR_BumpMap/fields/1") != 0) return -1;
     return 0;
@@ -7525,7 +7425,6 @@ static int vf_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_pref_chunk_view 
     size_t o_preflines = 0;
     uint32_t l_prefsize = 0;
     (void)s;
-    memset(c, 0, sizeof *c);
     o_preflines = r->pos;
     if (ob3d_rd_u16(r, &l_preflines, "/chunks/PREF/record/0") != 0) return -1;
     if (ob3d_rd_u32(r, &l_prefsize, "/chunks/PREF/record/1") != 0) return -1;
@@ -7555,7 +7454,6 @@ static int vr_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_macr_record_view
     size_t o_maclines = 0;
     (void)s;
     (void)i;
-    memset(rec, 0, sizeof *rec);
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
     if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
@@ -7592,7 +7490,6 @@ int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
 static int vr_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_sbas_record_view *rec, uint32_t i) {
     (void)s;
     (void)i;
-    memset(rec, 0, sizeof *rec);
     if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
     if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
     if (ob3d_vw_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
@@ -7626,7 +7523,6 @@ static int vr_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_trgb_record_view
     uint16_t l_num_colours = 0;
     (void)s;
     (void)i;
-    memset(rec, 0, sizeof *rec);
     if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
     if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num_colours * 3u), &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
@@ -7662,7 +7558,6 @@ static int vr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7696,7 +7591,6 @@ static int vr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     {
         ob3d_array_view a = {NULL, 0};
         uint32_t k;
@@ -7737,7 +7631,6 @@ static int vr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
     st->spln_numpts = (uint32_t)l_numpts;
     st->has_spln_numpts = 1;
@@ -7776,7 +7669,6 @@ static int vr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7810,7 +7702,6 @@ static int vr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7844,7 +7735,6 @@ static int vr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7879,7 +7769,6 @@ static int vr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2", 4u) != 0) return -1;
@@ -7915,7 +7804,6 @@ static int vf_back(ob3d_reader *r, const ob3d_settings *s, ob3d_back_chunk_view 
     const uint32_t i = 0;
     (void)s;
     state_init(st);
-    memset(c, 0, sizeof *c);
     if (v_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7940,7 +7828,6 @@ static int vr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0", 4u) != 0) return -1;
     return 0;
 }
@@ -7974,7 +7861,6 @@ static int vr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view
     (void)s;
     (void)i;
     state_init(st);
-    memset(rec, 0, sizeof *rec);
     if (v_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0", 4u) != 0) return -1;
     return 0;
 }

@@ -490,26 +490,6 @@ int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floa
 
 /* ------------------------------------------------------------ views */
 
-/* The bytes of one element of a fixed-size encoding; 0 for CHARSTRING. */
-static size_t fixed_size(ob3d_encoding enc) {
-    switch (enc) {
-    case OB3D_ENC_IEEE_SINGLE:
-    case OB3D_ENC_UINT32:
-        return 4;
-    case OB3D_ENC_IEEE_DOUBLE:
-        return 8;
-    case OB3D_ENC_M68K_EXTENDED:
-        return 12;
-    case OB3D_ENC_UINT8:
-        return 1;
-    case OB3D_ENC_UINT16:
-        return 2;
-    case OB3D_ENC_CHARSTRING:
-        break;
-    }
-    return 0;
-}
-
 int ob3d_vw_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
     if ((uint64_t)n > (uint64_t)(r->limit - r->pos)) {
         return ob3d_m_text_too_large(r->err, r->pos, path, n, (uint64_t)(r->limit - r->pos));
@@ -518,14 +498,6 @@ int ob3d_vw_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
     out->len = n;
     out->bytes = r->buf + r->pos;
     r->pos += n;
-    return 0;
-}
-
-int ob3d_vw_array(ob3d_reader *r, uint32_t n, size_t size, ob3d_array_view *out, const char *path) {
-    if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
-    out->at = r->buf + r->pos;
-    out->count = n;
-    r->pos += (size_t)n * size;
     return 0;
 }
 
@@ -538,61 +510,18 @@ static ob3d_float charstring_at(const uint8_t *p) {
     return f;
 }
 
-/* The float of a fixed-size encoding at p. */
-static ob3d_float fixed_at(ob3d_encoding enc, const uint8_t *p) {
-    ob3d_float f;
-    f.encoding = (uint8_t)enc;
-    f.aux = 0;
-    switch (enc) {
-    case OB3D_ENC_IEEE_DOUBLE:
-        f.v.bits = be64(p);
-        break;
-    case OB3D_ENC_M68K_EXTENDED:
-        f.aux = be32(p);
-        f.v.bits = be64(p + 4);
-        break;
-    case OB3D_ENC_UINT8:
-        f.v.bits = p[0];
-        break;
-    case OB3D_ENC_UINT16:
-        f.v.bits = be16(p);
-        break;
-    case OB3D_ENC_IEEE_SINGLE:
-    case OB3D_ENC_UINT32:
-    case OB3D_ENC_CHARSTRING:
-        f.v.bits = be32(p);
-        break;
-    }
-    return f;
-}
-
-int ob3d_vw_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floats_view *out, const char *path) {
-    size_t size = fixed_size(enc);
+/* n CHARSTRINGs, each its length and its text, as ob3d_rd_floats checks
+ * them; into out when it is not NULL. */
+int ob3d_vw_charstrings(ob3d_reader *r, uint32_t n, ob3d_float *out, const char *path) {
     uint32_t i;
-    out->at = r->buf + r->pos;
-    out->count = n;
-    out->encoding = (uint8_t)enc;
-    if (size != 0) {
-        if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
-        r->pos += (size_t)n * size;
-        return 0;
-    }
     for (i = 0; i < n; i++) {
         uint16_t len = 0;
         ob3d_text t;
+        size_t at = r->pos;
         if (ob3d_rd_u16(r, &len, path) != 0) return -1;
         if (ob3d_vw_text(r, len, &t, path) != 0) return -1;
+        if (out != NULL) out[i] = charstring_at(r->buf + at);
     }
-    return 0;
-}
-
-int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path) {
-    ob3d_floats_view a = {NULL, 0, 0};
-    const uint8_t *p;
-    uint32_t i;
-    if (ob3d_vw_float_array(r, enc, n, &a, path) != 0) return -1;
-    p = a.at;
-    for (i = 0; i < n; i++) out[i] = ob3d_floats_next(&a, &p);
     return 0;
 }
 
@@ -603,14 +532,14 @@ ob3d_float ob3d_floats_next(const ob3d_floats_view *a, const uint8_t **cursor) {
         *cursor = p + 2 + be16(p);
         return charstring_at(p);
     }
-    *cursor = p + fixed_size(enc);
-    return fixed_at(enc, p);
+    *cursor = p + ob3d_enc_size(enc);
+    return ob3d_fixed_float(enc, p);
 }
 
 ob3d_float ob3d_floats_get(const ob3d_floats_view *a, uint32_t i) {
     ob3d_encoding enc = (ob3d_encoding)a->encoding;
     const uint8_t *p = a->at;
-    if (enc != OB3D_ENC_CHARSTRING) return fixed_at(enc, p + (size_t)i * fixed_size(enc));
+    if (enc != OB3D_ENC_CHARSTRING) return ob3d_fixed_float(enc, p + (size_t)i * ob3d_enc_size(enc));
     while (i-- > 0) p += 2 + be16(p);
     return charstring_at(p);
 }

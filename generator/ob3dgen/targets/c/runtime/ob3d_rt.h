@@ -127,11 +127,95 @@ int ob3d_rd_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floa
 
 /* The view's readers: the same checks, in the same order, as the readers
  * above, but nothing is copied or allocated; what they give points into
- * r->buf. */
+ * r->buf.  The fixed-size cases are inline: they are all a view does on a
+ * mesh; CHARSTRINGs, which must be walked, are not. */
 int ob3d_vw_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path);
-int ob3d_vw_array(ob3d_reader *r, uint32_t n, size_t size, ob3d_array_view *out, const char *path);
-int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path);
-int ob3d_vw_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floats_view *out, const char *path);
+int ob3d_vw_charstrings(ob3d_reader *r, uint32_t n, ob3d_float *out, const char *path);
+
+/* Bytes of one element of a fixed-size float encoding; 0 for CHARSTRING. */
+static inline size_t ob3d_enc_size(ob3d_encoding enc) {
+    switch (enc) {
+    case OB3D_ENC_IEEE_SINGLE:
+    case OB3D_ENC_UINT32:
+        return 4;
+    case OB3D_ENC_IEEE_DOUBLE:
+        return 8;
+    case OB3D_ENC_M68K_EXTENDED:
+        return 12;
+    case OB3D_ENC_UINT8:
+        return 1;
+    case OB3D_ENC_UINT16:
+        return 2;
+    case OB3D_ENC_CHARSTRING:
+        break;
+    }
+    return 0;
+}
+
+static inline uint32_t ob3d_get_be32(const uint8_t *p) {
+    return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
+}
+
+/* The float of a fixed-size encoding at p. */
+static inline ob3d_float ob3d_fixed_float(ob3d_encoding enc, const uint8_t *p) {
+    ob3d_float f;
+    f.encoding = (uint8_t)enc;
+    f.aux = 0;
+    switch (enc) {
+    case OB3D_ENC_IEEE_DOUBLE:
+        f.v.bits = ((uint64_t)ob3d_get_be32(p) << 32) | ob3d_get_be32(p + 4);
+        break;
+    case OB3D_ENC_M68K_EXTENDED:
+        f.aux = ob3d_get_be32(p);
+        f.v.bits = ((uint64_t)ob3d_get_be32(p + 4) << 32) | ob3d_get_be32(p + 8);
+        break;
+    case OB3D_ENC_UINT8:
+        f.v.bits = p[0];
+        break;
+    case OB3D_ENC_UINT16:
+        f.v.bits = (uint64_t)(((unsigned)p[0] << 8) | p[1]);
+        break;
+    case OB3D_ENC_IEEE_SINGLE:
+    case OB3D_ENC_UINT32:
+    case OB3D_ENC_CHARSTRING:
+        f.v.bits = ob3d_get_be32(p);
+        break;
+    }
+    return f;
+}
+
+static inline int ob3d_vw_array(ob3d_reader *r, uint32_t n, size_t size, ob3d_array_view *out, const char *path) {
+    if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
+    out->at = r->buf + r->pos;
+    out->count = n;
+    r->pos += (size_t)n * size;
+    return 0;
+}
+
+static inline int ob3d_vw_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_floats_view *out,
+                                      const char *path) {
+    size_t size = ob3d_enc_size(enc);
+    out->at = r->buf + r->pos;
+    out->count = n;
+    out->encoding = (uint8_t)enc;
+    if (size == 0) return ob3d_vw_charstrings(r, n, NULL, path);
+    if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
+    r->pos += (size_t)n * size;
+    return 0;
+}
+
+/* n floats read into out (a fixed-size array of a view struct). */
+static inline int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path) {
+    size_t size = ob3d_enc_size(enc);
+    uint32_t i;
+    const uint8_t *p;
+    if (size == 0) return ob3d_vw_charstrings(r, n, out, path);
+    if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
+    p = r->buf + r->pos;
+    for (i = 0; i < n; i++, p += size) out[i] = ob3d_fixed_float(enc, p);
+    r->pos += (size_t)n * size;
+    return 0;
+}
 
 /* ------------------------------------------------------------ writing */
 
