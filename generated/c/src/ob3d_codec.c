@@ -5446,815 +5446,1049 @@ done:
  * file's first problem where ob3d_decode does, and after it every read of a
  * view is of bytes already checked, so the accessors cannot fail. */
 
+/* OB3D_Name's fields, into v unless it is NULL. */
 static int v_ob3d_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_name_view *v) {
     uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Name/fields/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Name/fields/1") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/tags/OB3D_Name/fields/1") != 0) return -1;
+    if (v) v->name = x_name;
     return 0;
 }
 
+/* OB3D_Parent's fields, into v unless it is NULL. */
 static int v_ob3d_parent(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_parent_view *v) {
+    uint32_t x_parent = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->parent, "/tags/OB3D_Parent/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_parent, "/tags/OB3D_Parent/fields/0") != 0) return -1;
+    if (v) v->parent = x_parent;
     return 0;
 }
 
+/* OB3D_Clone's fields, into v unless it is NULL. */
 static int v_ob3d_clone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_clone_view *v) {
+    uint32_t x_clone = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->clone, "/tags/OB3D_Clone/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_clone, "/tags/OB3D_Clone/fields/0") != 0) return -1;
+    if (v) v->clone = x_clone;
     return 0;
 }
 
+/* OB3D_RelSurf's fields, into v unless it is NULL. */
 static int v_ob3d_rel_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_rel_surf_view *v) {
+    uint32_t x_relsurf = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->relsurf, "/tags/OB3D_RelSurf/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_relsurf, "/tags/OB3D_RelSurf/fields/0") != 0) return -1;
+    if (v) v->relsurf = x_relsurf;
     return 0;
 }
 
+/* OB3D_TimeStamp's fields, into v unless it is NULL. */
 static int v_ob3d_time_stamp(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_time_stamp_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->timefloat, 1, &v->timestamp, "/tags/OB3D_TimeStamp/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->timefloat, 1, v ? &v->timestamp : NULL, "/tags/OB3D_TimeStamp/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OB3D_Cycle's fields, into v unless it is NULL. */
 static int v_ob3d_cycle(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_cycle_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->timefloat, 1, &v->start, "/tags/OB3D_Cycle/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->timefloat, 1, &v->length, "/tags/OB3D_Cycle/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->timefloat, 1, v ? &v->start : NULL, "/tags/OB3D_Cycle/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->timefloat, 1, v ? &v->length : NULL, "/tags/OB3D_Cycle/fields/1") != 0) return -1;
     return 0;
 }
 
+/* OB3D_Interpolation's fields, into v unless it is NULL. */
 static int v_ob3d_interpolation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_interpolation_view *v) {
+    uint32_t x_status = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->status, "/tags/OB3D_Interpolation/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_status, "/tags/OB3D_Interpolation/fields/0") != 0) return -1;
+    if (v) v->status = (ob3d_interpolation_flags)x_status;
     return 0;
 }
 
+/* OB3D_Texture's fields, into v unless it is NULL. */
 static int v_ob3d_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_texture_view *v) {
+    uint32_t x_texture = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->texture, "/tags/OB3D_Texture/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_texture, "/tags/OB3D_Texture/fields/0") != 0) return -1;
+    if (v) v->texture = x_texture;
     return 0;
 }
 
+/* OB3D_Script's fields, into v unless it is NULL. */
 static int v_ob3d_script(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_ob3d_script_view *v) {
     uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_namelen, "/tags/OB3D_Script/fields/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/OB3D_Script/fields/1") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/tags/OB3D_Script/fields/1") != 0) return -1;
+    if (v) v->name = x_name;
     return 0;
 }
 
+/* VERT_Position's fields, into v unless it is NULL. */
 static int v_vert_position(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_position_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->position, "/tags/VERT_Position/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->position : NULL, "/tags/VERT_Position/fields/0") != 0) return -1;
     return 0;
 }
 
+/* VERT_Velocity's fields, into v unless it is NULL. */
 static int v_vert_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_vert_velocity_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/VERT_Velocity/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->velocity : NULL, "/tags/VERT_Velocity/fields/0") != 0) return -1;
     return 0;
 }
 
+/* SPLN_Basis's fields, into v unless it is NULL. */
 static int v_spln_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_basis_view *v) {
+    uint16_t x_basisnum = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->basisnum, "/tags/SPLN_Basis/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_basisnum, "/tags/SPLN_Basis/fields/0") != 0) return -1;
+    if (v) v->basisnum = (ob3d_sbas_basis_number_enum)x_basisnum;
     return 0;
 }
 
+/* SPLN_NURB_Order's fields, into v unless it is NULL. */
 static int v_spln_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_order_view *v) {
+    uint16_t x_order = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->order, "/tags/SPLN_NURB_Order/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_order, "/tags/SPLN_NURB_Order/fields/0") != 0) return -1;
+    if (v) v->order = x_order;
     return 0;
 }
 
+/* SPLN_TrimSurf's fields, into v unless it is NULL. */
 static int v_spln_trim_surf(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_trim_surf_view *v) {
+    uint32_t x_trimsurf = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->trimsurf, "/tags/SPLN_TrimSurf/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_trimsurf, "/tags/SPLN_TrimSurf/fields/0") != 0) return -1;
+    if (v) v->trimsurf = x_trimsurf;
     return 0;
 }
 
+/* SPLN_NURBKnots's fields, into v unless it is NULL. */
 static int v_spln_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_knots_view *v) {
     uint16_t l_num = 0;
+    ob3d_floats_view x_knots = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_num, "/tags/SPLN_NURBKnots/fields/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_num, 2u, "/tags/SPLN_NURBKnots/fields/1", "knots") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num), &v->knots, "/tags/SPLN_NURBKnots/fields/1") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num), &x_knots, "/tags/SPLN_NURBKnots/fields/1") != 0) return -1;
+    if (v) v->knots = x_knots;
     return 0;
 }
 
+/* SPLN_NURBWeights's fields, into v unless it is NULL. */
 static int v_spln_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_spln_nurb_weights_view *v) {
+    ob3d_floats_view x_weights = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (!st->has_spln_numpts) {
         return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/SPLN_NURBWeights/fields/0", "SPLN_NURBWeights", "spln_numpts");
     }
     if (ob3d_rd_check_count(r, (uint64_t)st->spln_numpts, 2u, "/tags/SPLN_NURBWeights/fields/0", "weights") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->spln_numpts), &v->weights, "/tags/SPLN_NURBWeights/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->spln_numpts), &x_weights, "/tags/SPLN_NURBWeights/fields/0") != 0) return -1;
+    if (v) v->weights = x_weights;
     return 0;
 }
 
+/* PRIM_Points's fields, into v unless it is NULL. */
 static int v_prim_points(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_points_view *v) {
     uint32_t l_numpts = 0;
+    ob3d_array_view x_points = {NULL, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_u32(r, &l_numpts, "/tags/PRIM_Points/fields/0") != 0) return -1;
     st->prim_numpts = (uint32_t)l_numpts;
     st->has_prim_numpts = 1;
     if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/tags/PRIM_Points/fields/1", "points") != 0) return -1;
-    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &v->points, "/tags/PRIM_Points/fields/1") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &x_points, "/tags/PRIM_Points/fields/1") != 0) return -1;
+    if (v) v->points = x_points;
     return 0;
 }
 
+/* PRIM_PolySmoothing's fields, into v unless it is NULL. */
 static int v_prim_poly_smoothing(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_poly_smoothing_view *v) {
+    uint16_t x_smoothing = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->smoothing, "/tags/PRIM_PolySmoothing/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_smoothing, "/tags/PRIM_PolySmoothing/fields/0") != 0) return -1;
+    if (v) v->smoothing = (ob3d_prim_poly_smoothing_enum)x_smoothing;
     return 0;
 }
 
+/* PRIM_SurfBasis's fields, into v unless it is NULL. */
 static int v_prim_surf_basis(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surf_basis_view *v) {
+    uint16_t x_ubasis = 0;
+    uint16_t x_vbasis = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->ubasis, "/tags/PRIM_SurfBasis/fields/0") != 0) return -1;
-    if (ob3d_rd_u16(r, &v->vbasis, "/tags/PRIM_SurfBasis/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_ubasis, "/tags/PRIM_SurfBasis/fields/0") != 0) return -1;
+    if (v) v->ubasis = (ob3d_sbas_basis_number_enum)x_ubasis;
+    if (ob3d_rd_u16(r, &x_vbasis, "/tags/PRIM_SurfBasis/fields/1") != 0) return -1;
+    if (v) v->vbasis = (ob3d_sbas_basis_number_enum)x_vbasis;
     return 0;
 }
 
+/* PRIM_NURBOrder's fields, into v unless it is NULL. */
 static int v_prim_nurb_order(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_order_view *v) {
+    uint16_t x_uorder = 0;
+    uint16_t x_vorder = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->uorder, "/tags/PRIM_NURBOrder/fields/0") != 0) return -1;
-    if (ob3d_rd_u16(r, &v->vorder, "/tags/PRIM_NURBOrder/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_uorder, "/tags/PRIM_NURBOrder/fields/0") != 0) return -1;
+    if (v) v->uorder = x_uorder;
+    if (ob3d_rd_u16(r, &x_vorder, "/tags/PRIM_NURBOrder/fields/1") != 0) return -1;
+    if (v) v->vorder = x_vorder;
     return 0;
 }
 
+/* PRIM_Contours's fields, into v unless it is NULL. */
 static int v_prim_contours(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_contours_view *v) {
+    uint16_t x_ucon = 0;
+    uint16_t x_vcon = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->ucon, "/tags/PRIM_Contours/fields/0") != 0) return -1;
-    if (ob3d_rd_u16(r, &v->vcon, "/tags/PRIM_Contours/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_ucon, "/tags/PRIM_Contours/fields/0") != 0) return -1;
+    if (v) v->ucon = x_ucon;
+    if (ob3d_rd_u16(r, &x_vcon, "/tags/PRIM_Contours/fields/1") != 0) return -1;
+    if (v) v->vcon = x_vcon;
     return 0;
 }
 
+/* PRIM_NURBKnots's fields, into v unless it is NULL. */
 static int v_prim_nurb_knots(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_knots_view *v) {
     uint16_t l_unum = 0;
     uint16_t l_vnum = 0;
+    ob3d_floats_view x_uknots = {NULL, 0, 0};
+    ob3d_floats_view x_vknots = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_unum, "/tags/PRIM_NURBKnots/fields/0") != 0) return -1;
     if (ob3d_rd_u16(r, &l_vnum, "/tags/PRIM_NURBKnots/fields/1") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_unum, 2u, "/tags/PRIM_NURBKnots/fields/2", "uknots") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_unum), &v->uknots, "/tags/PRIM_NURBKnots/fields/2") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_unum), &x_uknots, "/tags/PRIM_NURBKnots/fields/2") != 0) return -1;
+    if (v) v->uknots = x_uknots;
     if (ob3d_rd_check_count(r, (uint64_t)l_vnum, 2u, "/tags/PRIM_NURBKnots/fields/3", "vknots") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_vnum), &v->vknots, "/tags/PRIM_NURBKnots/fields/3") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_vnum), &x_vknots, "/tags/PRIM_NURBKnots/fields/3") != 0) return -1;
+    if (v) v->vknots = x_vknots;
     return 0;
 }
 
+/* PRIM_NURBWeights's fields, into v unless it is NULL. */
 static int v_prim_nurb_weights(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_nurb_weights_view *v) {
+    ob3d_floats_view x_weights = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (!st->has_prim_numpts) {
         return ob3d_m_state_unknown(r->err, OB3D_ERR_COUNT_MISMATCH, r->pos, "/tags/PRIM_NURBWeights/fields/0", "PRIM_NURBWeights", "prim_numpts");
     }
     if (ob3d_rd_check_count(r, (uint64_t)st->prim_numpts, 2u, "/tags/PRIM_NURBWeights/fields/0", "weights") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->prim_numpts), &v->weights, "/tags/PRIM_NURBWeights/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->prim_numpts), &x_weights, "/tags/PRIM_NURBWeights/fields/0") != 0) return -1;
+    if (v) v->weights = x_weights;
     return 0;
 }
 
+/* PRIM_TextureSpace's fields, into v unless it is NULL. */
 static int v_prim_texture_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_texture_space_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->umin, "/tags/PRIM_TextureSpace/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->vmin, "/tags/PRIM_TextureSpace/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->umax, "/tags/PRIM_TextureSpace/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->vmax, "/tags/PRIM_TextureSpace/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->umin : NULL, "/tags/PRIM_TextureSpace/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->vmin : NULL, "/tags/PRIM_TextureSpace/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->umax : NULL, "/tags/PRIM_TextureSpace/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->vmax : NULL, "/tags/PRIM_TextureSpace/fields/3") != 0) return -1;
     return 0;
 }
 
+/* PRIM_Prism's fields, into v unless it is NULL. */
 static int v_prim_prism(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_prism_view *v) {
+    uint32_t x_hierindex = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->hierindex, "/tags/PRIM_Prism/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_hierindex, "/tags/PRIM_Prism/fields/0") != 0) return -1;
+    if (v) v->hierindex = x_hierindex;
     return 0;
 }
 
+/* PRIM_SurfaceRevolution's fields, into v unless it is NULL. */
 static int v_prim_surface_revolution(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_surface_revolution_view *v) {
+    uint16_t x_axis = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->axis, "/tags/PRIM_SurfaceRevolution/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->anglerev, "/tags/PRIM_SurfaceRevolution/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_axis, "/tags/PRIM_SurfaceRevolution/fields/0") != 0) return -1;
+    if (v) v->axis = (ob3d_prim_revolution_axis_enum)x_axis;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->anglerev : NULL, "/tags/PRIM_SurfaceRevolution/fields/1") != 0) return -1;
     return 0;
 }
 
+/* PRIM_SemiInfiniteSpace's fields, into v unless it is NULL. */
 static int v_prim_semi_infinite_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_semi_infinite_space_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_1, "/tags/PRIM_SemiInfiniteSpace/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->vec_2, "/tags/PRIM_SemiInfiniteSpace/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->vec_1 : NULL, "/tags/PRIM_SemiInfiniteSpace/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->vec_2 : NULL, "/tags/PRIM_SemiInfiniteSpace/fields/1") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiSphere's fields, into v unless it is NULL. */
 static int v_prim_ri_sphere(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_sphere_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiSphere/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiSphere/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiSphere/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiSphere/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->radius : NULL, "/tags/PRIM_RiSphere/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmin : NULL, "/tags/PRIM_RiSphere/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmax : NULL, "/tags/PRIM_RiSphere/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiSphere/fields/3") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiCone's fields, into v unless it is NULL. */
 static int v_prim_ri_cone(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cone_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCone/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiCone/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCone/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->radius : NULL, "/tags/PRIM_RiCone/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->height : NULL, "/tags/PRIM_RiCone/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiCone/fields/2") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiDisk's fields, into v unless it is NULL. */
 static int v_prim_ri_disk(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_disk_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiDisk/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->height, "/tags/PRIM_RiDisk/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiDisk/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->radius : NULL, "/tags/PRIM_RiDisk/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->height : NULL, "/tags/PRIM_RiDisk/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiDisk/fields/2") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiCylinder's fields, into v unless it is NULL. */
 static int v_prim_ri_cylinder(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_cylinder_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radius, "/tags/PRIM_RiCylinder/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiCylinder/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiCylinder/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiCylinder/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->radius : NULL, "/tags/PRIM_RiCylinder/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmin : NULL, "/tags/PRIM_RiCylinder/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmax : NULL, "/tags/PRIM_RiCylinder/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiCylinder/fields/3") != 0) return -1;
     return 0;
 }
 
+/* PRIM_Hyperboloid's fields, into v unless it is NULL. */
 static int v_prim_hyperboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_hyperboloid_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_1, "/tags/PRIM_Hyperboloid/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->point_2, "/tags/PRIM_Hyperboloid/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_Hyperboloid/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->point_1 : NULL, "/tags/PRIM_Hyperboloid/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->point_2 : NULL, "/tags/PRIM_Hyperboloid/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_Hyperboloid/fields/2") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiParaboloid's fields, into v unless it is NULL. */
 static int v_prim_ri_paraboloid(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_paraboloid_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->radiusmax, "/tags/PRIM_RiParaboloid/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmin, "/tags/PRIM_RiParaboloid/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->zmax, "/tags/PRIM_RiParaboloid/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiParaboloid/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->radiusmax : NULL, "/tags/PRIM_RiParaboloid/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmin : NULL, "/tags/PRIM_RiParaboloid/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->zmax : NULL, "/tags/PRIM_RiParaboloid/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiParaboloid/fields/3") != 0) return -1;
     return 0;
 }
 
+/* PRIM_RiTorus's fields, into v unless it is NULL. */
 static int v_prim_ri_torus(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_prim_ri_torus_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->majorrad, "/tags/PRIM_RiTorus/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->minorrad, "/tags/PRIM_RiTorus/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->phimin, "/tags/PRIM_RiTorus/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->phimax, "/tags/PRIM_RiTorus/fields/3") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->thetamax, "/tags/PRIM_RiTorus/fields/4") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->majorrad : NULL, "/tags/PRIM_RiTorus/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->minorrad : NULL, "/tags/PRIM_RiTorus/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->phimin : NULL, "/tags/PRIM_RiTorus/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->phimax : NULL, "/tags/PRIM_RiTorus/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->thetamax : NULL, "/tags/PRIM_RiTorus/fields/4") != 0) return -1;
     return 0;
 }
 
+/* HIER_Type's fields, into v unless it is NULL. */
 static int v_hier_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_type_view *v) {
+    uint32_t x_type = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->type, "/tags/HIER_Type/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_type, "/tags/HIER_Type/fields/0") != 0) return -1;
+    if (v) v->type = (ob3d_hier_type_enum)x_type;
     return 0;
 }
 
+/* HIER_CustomTypeName's fields, into v unless it is NULL. */
 static int v_hier_custom_type_name(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_custom_type_name_view *v) {
     uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_namelen, "/tags/HIER_CustomTypeName/fields/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/HIER_CustomTypeName/fields/1") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/tags/HIER_CustomTypeName/fields/1") != 0) return -1;
+    if (v) v->name = x_name;
     return 0;
 }
 
+/* HIER_HierStatus's fields, into v unless it is NULL. */
 static int v_hier_hier_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_hier_status_view *v) {
+    uint32_t x_status = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->status, "/tags/HIER_HierStatus/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_status, "/tags/HIER_HierStatus/fields/0") != 0) return -1;
+    if (v) v->status = (ob3d_hier_status_flags)x_status;
     return 0;
 }
 
+/* HIER_BoundingBox's fields, into v unless it is NULL. */
 static int v_hier_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_bounding_box_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->low, "/tags/HIER_BoundingBox/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->high, "/tags/HIER_BoundingBox/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->low : NULL, "/tags/HIER_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->high : NULL, "/tags/HIER_BoundingBox/fields/1") != 0) return -1;
     return 0;
 }
 
+/* HIER_LampType's fields, into v unless it is NULL. */
 static int v_hier_lamp_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_lamp_type_view *v) {
+    uint16_t x_lamptype = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->lamptype, "/tags/HIER_LampType/fields/0") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_lamptype, "/tags/HIER_LampType/fields/0") != 0) return -1;
+    if (v) v->lamptype = (ob3d_hier_lamp_type_enum)x_lamptype;
     return 0;
 }
 
+/* HIER_Size's fields, into v unless it is NULL. */
 static int v_hier_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_size_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->size, "/tags/HIER_Size/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->size : NULL, "/tags/HIER_Size/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_Shear's fields, into v unless it is NULL. */
 static int v_hier_shear(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_shear_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 6u, v->shear, "/tags/HIER_Shear/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 6u, v ? v->shear : NULL, "/tags/HIER_Shear/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_LocalOrigin's fields, into v unless it is NULL. */
 static int v_hier_local_origin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_local_origin_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->locorig, "/tags/HIER_LocalOrigin/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->locorig : NULL, "/tags/HIER_LocalOrigin/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_Velocity's fields, into v unless it is NULL. */
 static int v_hier_velocity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_velocity_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->velocity, "/tags/HIER_Velocity/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->velocity : NULL, "/tags/HIER_Velocity/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_Axes's fields, into v unless it is NULL. */
 static int v_hier_axes(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_axes_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 9u, v->axes, "/tags/HIER_Axes/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 9u, v ? v->axes : NULL, "/tags/HIER_Axes/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_YPRAngles's fields, into v unless it is NULL. */
 static int v_hier_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_ypr_angles_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_YPRAngles/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->yprang : NULL, "/tags/HIER_YPRAngles/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_XYZAngles's fields, into v unless it is NULL. */
 static int v_hier_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_xyz_angles_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_XYZAngles/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->xyzang : NULL, "/tags/HIER_XYZAngles/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_Translate's fields, into v unless it is NULL. */
 static int v_hier_translate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_translate_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->trans, "/tags/HIER_Translate/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->trans : NULL, "/tags/HIER_Translate/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_RelYPRAngles's fields, into v unless it is NULL. */
 static int v_hier_rel_ypr_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_ypr_angles_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/HIER_RelYPRAngles/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->yprang : NULL, "/tags/HIER_RelYPRAngles/fields/0") != 0) return -1;
     return 0;
 }
 
+/* HIER_RelXYZAngles's fields, into v unless it is NULL. */
 static int v_hier_rel_xyz_angles(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_hier_rel_xyz_angles_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->xyzang, "/tags/HIER_RelXYZAngles/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->xyzang : NULL, "/tags/HIER_RelXYZAngles/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_ObserverHierarchy's fields, into v unless it is NULL. */
 static int v_obsv_observer_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_hierarchy_view *v) {
+    uint32_t x_index = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_ObserverHierarchy/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_index, "/tags/OBSV_ObserverHierarchy/fields/0") != 0) return -1;
+    if (v) v->index = x_index;
     return 0;
 }
 
+/* OBSV_TargetHierarchy's fields, into v unless it is NULL. */
 static int v_obsv_target_hierarchy(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_hierarchy_view *v) {
+    uint32_t x_index = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->index, "/tags/OBSV_TargetHierarchy/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_index, "/tags/OBSV_TargetHierarchy/fields/0") != 0) return -1;
+    if (v) v->index = x_index;
     return 0;
 }
 
+/* OBSV_Observer's fields, into v unless it is NULL. */
 static int v_obsv_observer(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_observer_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->observer, "/tags/OBSV_Observer/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->observer : NULL, "/tags/OBSV_Observer/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Target's fields, into v unless it is NULL. */
 static int v_obsv_target(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_target_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->target, "/tags/OBSV_Target/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->target : NULL, "/tags/OBSV_Target/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Distance's fields, into v unless it is NULL. */
 static int v_obsv_distance(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_distance_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->distance, "/tags/OBSV_Distance/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->distance : NULL, "/tags/OBSV_Distance/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Orientation's fields, into v unless it is NULL. */
 static int v_obsv_orientation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_orientation_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 3u, v->yprang, "/tags/OBSV_Orientation/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 3u, v ? v->yprang : NULL, "/tags/OBSV_Orientation/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Tilt's fields, into v unless it is NULL. */
 static int v_obsv_tilt(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_tilt_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->tilt, "/tags/OBSV_Tilt/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->tilt : NULL, "/tags/OBSV_Tilt/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_FieldofView's fields, into v unless it is NULL. */
 static int v_obsv_field_of_view(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_field_of_view_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->fieldofview, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->fieldofview : NULL, "/tags/OBSV_FieldofView/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_RecordingMedium's fields, into v unless it is NULL. */
 static int v_obsv_recording_medium(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_recording_medium_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->recwidth, "/tags/OBSV_RecordingMedium/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->recheight, "/tags/OBSV_RecordingMedium/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->recwidth : NULL, "/tags/OBSV_RecordingMedium/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->recheight : NULL, "/tags/OBSV_RecordingMedium/fields/1") != 0) return -1;
     return 0;
 }
 
+/* OBSV_FocalLength's fields, into v unless it is NULL. */
 static int v_obsv_focal_length(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_focal_length_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->focal_length, "/tags/OBSV_FocalLength/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->focal_length : NULL, "/tags/OBSV_FocalLength/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Aperture's fields, into v unless it is NULL. */
 static int v_obsv_aperture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_aperture_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->aperture, "/tags/OBSV_Aperture/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->aperture : NULL, "/tags/OBSV_Aperture/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_StopNumber's fields, into v unless it is NULL. */
 static int v_obsv_stop_number(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_stop_number_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->stopnum, "/tags/OBSV_StopNumber/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->stopnum : NULL, "/tags/OBSV_StopNumber/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_ShutterSpeed's fields, into v unless it is NULL. */
 static int v_obsv_shutter_speed(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_shutter_speed_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->shutspeed, "/tags/OBSV_ShutterSpeed/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->shutspeed : NULL, "/tags/OBSV_ShutterSpeed/fields/0") != 0) return -1;
     return 0;
 }
 
+/* OBSV_Separation's fields, into v unless it is NULL. */
 static int v_obsv_separation(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_obsv_separation_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->separation, "/tags/OBSV_Separation/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->separation : NULL, "/tags/OBSV_Separation/fields/0") != 0) return -1;
     return 0;
 }
 
+/* DISP_WindowParms's fields, into v unless it is NULL. */
 static int v_disp_window_parms(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_window_parms_view *v) {
+    int16_t x_left = 0;
+    int16_t x_top = 0;
+    int16_t x_width = 0;
+    int16_t x_height = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_i16(r, &v->left, "/tags/DISP_WindowParms/fields/0") != 0) return -1;
-    if (ob3d_rd_i16(r, &v->top, "/tags/DISP_WindowParms/fields/1") != 0) return -1;
-    if (ob3d_rd_i16(r, &v->width, "/tags/DISP_WindowParms/fields/2") != 0) return -1;
-    if (ob3d_rd_i16(r, &v->height, "/tags/DISP_WindowParms/fields/3") != 0) return -1;
+    if (ob3d_rd_i16(r, &x_left, "/tags/DISP_WindowParms/fields/0") != 0) return -1;
+    if (v) v->left = x_left;
+    if (ob3d_rd_i16(r, &x_top, "/tags/DISP_WindowParms/fields/1") != 0) return -1;
+    if (v) v->top = x_top;
+    if (ob3d_rd_i16(r, &x_width, "/tags/DISP_WindowParms/fields/2") != 0) return -1;
+    if (v) v->width = x_width;
+    if (ob3d_rd_i16(r, &x_height, "/tags/DISP_WindowParms/fields/3") != 0) return -1;
+    if (v) v->height = x_height;
     return 0;
 }
 
+/* DISP_ViewStatus's fields, into v unless it is NULL. */
 static int v_disp_view_status(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_view_status_view *v) {
+    uint32_t x_viewstatus = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->viewstatus, "/tags/DISP_ViewStatus/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_viewstatus, "/tags/DISP_ViewStatus/fields/0") != 0) return -1;
+    if (v) v->viewstatus = (ob3d_disp_view_status_flags)x_viewstatus;
     return 0;
 }
 
+/* DISP_FrameRate's fields, into v unless it is NULL. */
 static int v_disp_frame_rate(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_disp_frame_rate_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->framerate, "/tags/DISP_FrameRate/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->framerate : NULL, "/tags/DISP_FrameRate/fields/0") != 0) return -1;
     return 0;
 }
 
+/* BACK_GroundTexture's fields, into v unless it is NULL. */
 static int v_back_ground_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_ground_texture_view *v) {
+    uint32_t x_texindex = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_GroundTexture/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_texindex, "/tags/BACK_GroundTexture/fields/0") != 0) return -1;
+    if (v) v->texindex = x_texindex;
     return 0;
 }
 
+/* BACK_SkyTexture's fields, into v unless it is NULL. */
 static int v_back_sky_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_sky_texture_view *v) {
+    uint32_t x_texindex = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_SkyTexture/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_texindex, "/tags/BACK_SkyTexture/fields/0") != 0) return -1;
+    if (v) v->texindex = x_texindex;
     return 0;
 }
 
+/* BACK_EnviroTexture's fields, into v unless it is NULL. */
 static int v_back_enviro_texture(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_back_enviro_texture_view *v) {
+    uint32_t x_texindex = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->texindex, "/tags/BACK_EnviroTexture/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_texindex, "/tags/BACK_EnviroTexture/fields/0") != 0) return -1;
+    if (v) v->texindex = x_texindex;
     return 0;
 }
 
+/* ATTR_ColourSize's fields, into v unless it is NULL. */
 static int v_attr_colour_size(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_colour_size_view *v) {
+    uint16_t x_cols = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->cols, "/tags/ATTR_ColourSize/fields/0") != 0) return -1;
-    st->cols = (uint32_t)v->cols;
+    if (ob3d_rd_u16(r, &x_cols, "/tags/ATTR_ColourSize/fields/0") != 0) return -1;
+    if (v) v->cols = x_cols;
+    st->cols = (uint32_t)x_cols;
     return 0;
 }
 
+/* ATTR_Diffuse's fields, into v unless it is NULL. */
 static int v_attr_diffuse(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_diffuse_view *v) {
+    ob3d_floats_view x_diffuse = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Diffuse/fields/0", "diffuse") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->diffuse, "/tags/ATTR_Diffuse/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_diffuse, "/tags/ATTR_Diffuse/fields/0") != 0) return -1;
+    if (v) v->diffuse = x_diffuse;
     return 0;
 }
 
+/* ATTR_Reflect's fields, into v unless it is NULL. */
 static int v_attr_reflect(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_reflect_view *v) {
+    ob3d_floats_view x_reflect = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Reflect/fields/0", "reflect") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->reflect, "/tags/ATTR_Reflect/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_reflect, "/tags/ATTR_Reflect/fields/0") != 0) return -1;
+    if (v) v->reflect = x_reflect;
     return 0;
 }
 
+/* ATTR_Transmit's fields, into v unless it is NULL. */
 static int v_attr_transmit(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_transmit_view *v) {
+    ob3d_floats_view x_transmit = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Transmit/fields/0", "transmit") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->transmit, "/tags/ATTR_Transmit/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_transmit, "/tags/ATTR_Transmit/fields/0") != 0) return -1;
+    if (v) v->transmit = x_transmit;
     return 0;
 }
 
+/* ATTR_Ambient's fields, into v unless it is NULL. */
 static int v_attr_ambient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_ambient_view *v) {
+    ob3d_floats_view x_ambient = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Ambient/fields/0", "ambient") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->ambient, "/tags/ATTR_Ambient/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_ambient, "/tags/ATTR_Ambient/fields/0") != 0) return -1;
+    if (v) v->ambient = x_ambient;
     return 0;
 }
 
+/* ATTR_Illumin's fields, into v unless it is NULL. */
 static int v_attr_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_illumin_view *v) {
+    ob3d_floats_view x_illumin = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Illumin/fields/0", "illumin") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illumin, "/tags/ATTR_Illumin/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_illumin, "/tags/ATTR_Illumin/fields/0") != 0) return -1;
+    if (v) v->illumin = x_illumin;
     return 0;
 }
 
+/* ATTR_Opacity's fields, into v unless it is NULL. */
 static int v_attr_opacity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_opacity_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->opacity, "/tags/ATTR_Opacity/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->opacity : NULL, "/tags/ATTR_Opacity/fields/0") != 0) return -1;
     return 0;
 }
 
+/* ATTR_IndexRefract's fields, into v unless it is NULL. */
 static int v_attr_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_index_refract_view *v) {
+    ob3d_floats_view x_indexref = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 2u, "/tags/ATTR_IndexRefract/fields/0", "indexref") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)st->cols), &v->indexref, "/tags/ATTR_IndexRefract/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)st->cols), &x_indexref, "/tags/ATTR_IndexRefract/fields/0") != 0) return -1;
+    if (v) v->indexref = x_indexref;
     return 0;
 }
 
+/* ATTR_SpecHighLight's fields, into v unless it is NULL. */
 static int v_attr_spec_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_spec_high_light_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->specularpercent, "/tags/ATTR_SpecHighLight/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->roughness, "/tags/ATTR_SpecHighLight/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->specularpercent : NULL, "/tags/ATTR_SpecHighLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->roughness : NULL, "/tags/ATTR_SpecHighLight/fields/1") != 0) return -1;
     return 0;
 }
 
+/* ATTR_PhongHighLight's fields, into v unless it is NULL. */
 static int v_attr_phong_high_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_phong_high_light_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongpercent, "/tags/ATTR_PhongHighLight/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->phongsize, "/tags/ATTR_PhongHighLight/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->phongpercent : NULL, "/tags/ATTR_PhongHighLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->phongsize : NULL, "/tags/ATTR_PhongHighLight/fields/1") != 0) return -1;
     return 0;
 }
 
+/* ATTR_HighlightColour's fields, into v unless it is NULL. */
 static int v_attr_highlight_colour(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_highlight_colour_view *v) {
+    ob3d_floats_view x_highlight = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_HighlightColour/fields/0", "highlight") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->highlight, "/tags/ATTR_HighlightColour/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_highlight, "/tags/ATTR_HighlightColour/fields/0") != 0) return -1;
+    if (v) v->highlight = x_highlight;
     return 0;
 }
 
+/* ATTR_LightIntensity's fields, into v unless it is NULL. */
 static int v_attr_light_intensity(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_intensity_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->attfloat, 1, &v->intensity, "/tags/ATTR_LightIntensity/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->attfloat, 1, v ? &v->intensity : NULL, "/tags/ATTR_LightIntensity/fields/0") != 0) return -1;
     return 0;
 }
 
+/* ATTR_LightDirection's fields, into v unless it is NULL. */
 static int v_attr_light_direction(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_light_direction_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 3u, v->dir, "/tags/ATTR_LightDirection/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 3u, v ? v->dir : NULL, "/tags/ATTR_LightDirection/fields/0") != 0) return -1;
     return 0;
 }
 
+/* ATTR_ConeLight's fields, into v unless it is NULL. */
 static int v_attr_cone_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_cone_light_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->coneangle, "/tags/ATTR_ConeLight/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->conedeltaangle, "/tags/ATTR_ConeLight/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->beamdistrib, "/tags/ATTR_ConeLight/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->coneangle : NULL, "/tags/ATTR_ConeLight/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->conedeltaangle : NULL, "/tags/ATTR_ConeLight/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->beamdistrib : NULL, "/tags/ATTR_ConeLight/fields/2") != 0) return -1;
     return 0;
 }
 
+/* ATTR_AreaLight's fields, into v unless it is NULL. */
 static int v_attr_area_light(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_area_light_view *v) {
+    uint16_t x_width = 0;
+    uint16_t x_height = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->width, "/tags/ATTR_AreaLight/fields/0") != 0) return -1;
-    if (ob3d_rd_u16(r, &v->height, "/tags/ATTR_AreaLight/fields/1") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_width, "/tags/ATTR_AreaLight/fields/0") != 0) return -1;
+    if (v) v->width = x_width;
+    if (ob3d_rd_u16(r, &x_height, "/tags/ATTR_AreaLight/fields/1") != 0) return -1;
+    if (v) v->height = x_height;
     return 0;
 }
 
+/* ATTR_Fog's fields, into v unless it is NULL. */
 static int v_attr_fog(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_fog_view *v) {
+    ob3d_floats_view x_col = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_Fog/fields/0", "col") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_Fog/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_Fog/fields/1") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_col, "/tags/ATTR_Fog/fields/0") != 0) return -1;
+    if (v) v->col = x_col;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->mindist : NULL, "/tags/ATTR_Fog/fields/1") != 0) return -1;
     return 0;
 }
 
+/* ATTR_DepthCue's fields, into v unless it is NULL. */
 static int v_attr_depth_cue(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_depth_cue_view *v) {
+    ob3d_floats_view x_col = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_DepthCue/fields/0", "col") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->col, "/tags/ATTR_DepthCue/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->mindist, "/tags/ATTR_DepthCue/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->maxdist, "/tags/ATTR_DepthCue/fields/2") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_col, "/tags/ATTR_DepthCue/fields/0") != 0) return -1;
+    if (v) v->col = x_col;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->mindist : NULL, "/tags/ATTR_DepthCue/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->maxdist : NULL, "/tags/ATTR_DepthCue/fields/2") != 0) return -1;
     return 0;
 }
 
+/* ATTR_EnvironIllumin's fields, into v unless it is NULL. */
 static int v_attr_environ_illumin(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_environ_illumin_view *v) {
+    ob3d_floats_view x_illum = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->cols, 1u, "/tags/ATTR_EnvironIllumin/fields/0", "illum") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &v->illum, "/tags/ATTR_EnvironIllumin/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->attfloat, (uint32_t)((uint64_t)st->cols), &x_illum, "/tags/ATTR_EnvironIllumin/fields/0") != 0) return -1;
+    if (v) v->illum = x_illum;
     return 0;
 }
 
+/* ATTR_EnvIndexRefract's fields, into v unless it is NULL. */
 static int v_attr_env_index_refract(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_attr_env_index_refract_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->index, "/tags/ATTR_EnvIndexRefract/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->index : NULL, "/tags/ATTR_EnvIndexRefract/fields/0") != 0) return -1;
     return 0;
 }
 
+/* TXTR_Default's fields, into v unless it is NULL. */
 static int v_txtr_default(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_default_view *v) {
+    uint32_t x_attindex = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->attindex, "/tags/TXTR_Default/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_attindex, "/tags/TXTR_Default/fields/0") != 0) return -1;
+    if (v) v->attindex = x_attindex;
     return 0;
 }
 
+/* TXTR_RenderType's fields, into v unless it is NULL. */
 static int v_txtr_render_type(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_render_type_view *v) {
+    uint32_t x_rendertype = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u32(r, &v->rendertype, "/tags/TXTR_RenderType/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_rendertype, "/tags/TXTR_RenderType/fields/0") != 0) return -1;
+    if (v) v->rendertype = (ob3d_txtr_render_type_flags)x_rendertype;
     return 0;
 }
 
+/* TXTR_Space's fields, into v unless it is NULL. */
 static int v_txtr_space(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_space_view *v) {
+    uint16_t x_size = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_u16(r, &v->size, "/tags/TXTR_Space/fields/0") != 0) return -1;
-    st->size = (uint32_t)v->size;
+    if (ob3d_rd_u16(r, &x_size, "/tags/TXTR_Space/fields/0") != 0) return -1;
+    if (v) v->size = x_size;
+    st->size = (uint32_t)x_size;
     return 0;
 }
 
+/* TXTR_BoundingBox's fields, into v unless it is NULL. */
 static int v_txtr_bounding_box(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bounding_box_view *v) {
+    ob3d_floats_view x_low = {NULL, 0, 0};
+    ob3d_floats_view x_high = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/0", "low") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->low, "/tags/TXTR_BoundingBox/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &x_low, "/tags/TXTR_BoundingBox/fields/0") != 0) return -1;
+    if (v) v->low = x_low;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_BoundingBox/fields/1", "high") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->high, "/tags/TXTR_BoundingBox/fields/1") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &x_high, "/tags/TXTR_BoundingBox/fields/1") != 0) return -1;
+    if (v) v->high = x_high;
     return 0;
 }
 
+/* TXTR_Center's fields, into v unless it is NULL. */
 static int v_txtr_center(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_center_view *v) {
+    ob3d_floats_view x_cen = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Center/fields/0", "cen") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->cen, "/tags/TXTR_Center/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &x_cen, "/tags/TXTR_Center/fields/0") != 0) return -1;
+    if (v) v->cen = x_cen;
     return 0;
 }
 
+/* TXTR_BitMap's fields, into v unless it is NULL. */
 static int v_txtr_bit_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bit_map_view *v) {
     uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
+    uint16_t x_channel = 0;
     (void)s;
     (void)st;
     if (ob3d_rd_u16(r, &l_namelen, "/tags/TXTR_BitMap/fields/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &v->name, "/tags/TXTR_BitMap/fields/1") != 0) return -1;
-    if (ob3d_rd_u16(r, &v->channel, "/tags/TXTR_BitMap/fields/2") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/tags/TXTR_BitMap/fields/1") != 0) return -1;
+    if (v) v->name = x_name;
+    if (ob3d_rd_u16(r, &x_channel, "/tags/TXTR_BitMap/fields/2") != 0) return -1;
+    if (v) v->channel = x_channel;
     return 0;
 }
 
+/* TXTR_Checker's fields, into v unless it is NULL. */
 static int v_txtr_checker(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_checker_view *v) {
+    ob3d_floats_view x_scale = {NULL, 0, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Checker/fields/0", "scale") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Checker/fields/0") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &x_scale, "/tags/TXTR_Checker/fields/0") != 0) return -1;
+    if (v) v->scale = x_scale;
     {
         ob3d_array_view a = {NULL, 0};
         uint32_t k;
         if (ob3d_vw_array(r, 2u, 4u, &a, "/tags/TXTR_Checker/fields/1") != 0) return -1;
-        for (k = 0; k < 2u; k++) v->att[k] = ob3d_array_u32(&a, k);
+        if (v)
+            for (k = 0; k < 2u; k++) v->att[k] = ob3d_array_u32(&a, k);
     }
     return 0;
 }
 
+/* TXTR_Gradient's fields, into v unless it is NULL. */
 static int v_txtr_gradient(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_gradient_view *v) {
+    ob3d_array_view x_att = {NULL, 0};
     (void)s;
     (void)st;
     if (ob3d_rd_check_count(r, (uint64_t)st->size * 2, 4u, "/tags/TXTR_Gradient/fields/0", "att") != 0) return -1;
-    if (ob3d_vw_array(r, (uint32_t)((uint64_t)st->size * 2), 4u, &v->att, "/tags/TXTR_Gradient/fields/0") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)st->size * 2), 4u, &x_att, "/tags/TXTR_Gradient/fields/0") != 0) return -1;
+    if (v) v->att = x_att;
     return 0;
 }
 
+/* TXTR_Brick's fields, into v unless it is NULL. */
 static int v_txtr_brick(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_brick_view *v) {
+    ob3d_floats_view x_scale = {NULL, 0, 0};
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->coorfloat, 1, &v->mortscale, "/tags/TXTR_Brick/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->coorfloat, 1, v ? &v->mortscale : NULL, "/tags/TXTR_Brick/fields/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)st->size, 2u, "/tags/TXTR_Brick/fields/1", "scale") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &v->scale, "/tags/TXTR_Brick/fields/1") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->coorfloat, (uint32_t)((uint64_t)st->size), &x_scale, "/tags/TXTR_Brick/fields/1") != 0) return -1;
+    if (v) v->scale = x_scale;
     {
         ob3d_array_view a = {NULL, 0};
         uint32_t k;
         if (ob3d_vw_array(r, 2u, 4u, &a, "/tags/TXTR_Brick/fields/2") != 0) return -1;
-        for (k = 0; k < 2u; k++) v->attindex[k] = ob3d_array_u32(&a, k);
+        if (v)
+            for (k = 0; k < 2u; k++) v->attindex[k] = ob3d_array_u32(&a, k);
     }
     return 0;
 }
 
+/* TXTR_Wood's fields, into v unless it is NULL. */
 static int v_txtr_wood(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wood_view *v) {
+    uint32_t x_lightcolour = 0;
+    uint32_t x_darkcolour = 0;
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->ringscale, "/tags/TXTR_Wood/fields/0") != 0) return -1;
-    if (ob3d_rd_u32(r, &v->lightcolour, "/tags/TXTR_Wood/fields/1") != 0) return -1;
-    if (ob3d_rd_u32(r, &v->darkcolour, "/tags/TXTR_Wood/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->ringscale : NULL, "/tags/TXTR_Wood/fields/0") != 0) return -1;
+    if (ob3d_rd_u32(r, &x_lightcolour, "/tags/TXTR_Wood/fields/1") != 0) return -1;
+    if (v) v->lightcolour = x_lightcolour;
+    if (ob3d_rd_u32(r, &x_darkcolour, "/tags/TXTR_Wood/fields/2") != 0) return -1;
+    if (v) v->darkcolour = x_darkcolour;
     return 0;
 }
 
+/* TXTR_Wave's fields, into v unless it is NULL. */
 static int v_txtr_wave(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_wave_view *v) {
+    int16_t x_displacement = 0;
     (void)s;
     (void)st;
-    if (ob3d_rd_i16(r, &v->displacement, "/tags/TXTR_Wave/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->phase, "/tags/TXTR_Wave/fields/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->amplitude, "/tags/TXTR_Wave/fields/2") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->wavelength, "/tags/TXTR_Wave/fields/3") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->damping, "/tags/TXTR_Wave/fields/4") != 0) return -1;
+    if (ob3d_rd_i16(r, &x_displacement, "/tags/TXTR_Wave/fields/0") != 0) return -1;
+    if (v) v->displacement = x_displacement;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->phase : NULL, "/tags/TXTR_Wave/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->amplitude : NULL, "/tags/TXTR_Wave/fields/2") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->wavelength : NULL, "/tags/TXTR_Wave/fields/3") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->damping : NULL, "/tags/TXTR_Wave/fields/4") != 0) return -1;
     return 0;
 }
 
+/* TXTR_BumpMap's fields, into v unless it is NULL. */
 static int v_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st, struct ob3d_txtr_bump_map_view *v) {
     (void)s;
     (void)st;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->minheight, "/tags/TXTR_BumpMap/fields/0") != 0) return -1;
-    if (ob3d_vw_floats(r, s->float_, 1, &v->maxheight, "/tags/TXTR_BumpMap/fields/1") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->minheight : NULL, "/tags/TXTR_BumpMap/fields/0") != 0) return -1;
+    if (ob3d_vw_floats(r, s->float_, 1, v ? &v->maxheight : NULL, "/tags/TXTR_BumpMap/fields/1") != 0) return -1;
     return 0;
 }
 
@@ -6268,214 +6502,214 @@ static void view_reader(const ob3d_view *v, const uint8_t *at, ob3d_reader *r, o
     r->starved = 0;
 }
 
-/* One tag's fields after its value, into its member of t->u: 0, -1 on an
- * error, 1 for a value the schema does not define. */
+/* One tag's fields after its value, into its member of t->u unless t is
+ * NULL: 0, -1 on an error, 1 for a value the schema does not define. */
 static int v_tag_body(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t id, ob3d_tag_view *t) {
     switch (id) {
     case OB3D_TAG_OB3D_NAME:
-        return v_ob3d_name(r, s, st, &t->u.ob3d_name);
+        return v_ob3d_name(r, s, st, t ? &t->u.ob3d_name : NULL);
     case OB3D_TAG_OB3D_PARENT:
-        return v_ob3d_parent(r, s, st, &t->u.ob3d_parent);
+        return v_ob3d_parent(r, s, st, t ? &t->u.ob3d_parent : NULL);
     case OB3D_TAG_OB3D_CLONE:
-        return v_ob3d_clone(r, s, st, &t->u.ob3d_clone);
+        return v_ob3d_clone(r, s, st, t ? &t->u.ob3d_clone : NULL);
     case OB3D_TAG_OB3D_REL_SURF:
-        return v_ob3d_rel_surf(r, s, st, &t->u.ob3d_rel_surf);
+        return v_ob3d_rel_surf(r, s, st, t ? &t->u.ob3d_rel_surf : NULL);
     case OB3D_TAG_OB3D_TIME_STAMP:
-        return v_ob3d_time_stamp(r, s, st, &t->u.ob3d_time_stamp);
+        return v_ob3d_time_stamp(r, s, st, t ? &t->u.ob3d_time_stamp : NULL);
     case OB3D_TAG_OB3D_CYCLE:
-        return v_ob3d_cycle(r, s, st, &t->u.ob3d_cycle);
+        return v_ob3d_cycle(r, s, st, t ? &t->u.ob3d_cycle : NULL);
     case OB3D_TAG_OB3D_INTERPOLATION:
-        return v_ob3d_interpolation(r, s, st, &t->u.ob3d_interpolation);
+        return v_ob3d_interpolation(r, s, st, t ? &t->u.ob3d_interpolation : NULL);
     case OB3D_TAG_OB3D_TEXTURE:
-        return v_ob3d_texture(r, s, st, &t->u.ob3d_texture);
+        return v_ob3d_texture(r, s, st, t ? &t->u.ob3d_texture : NULL);
     case OB3D_TAG_OB3D_SCRIPT:
-        return v_ob3d_script(r, s, st, &t->u.ob3d_script);
+        return v_ob3d_script(r, s, st, t ? &t->u.ob3d_script : NULL);
     case OB3D_TAG_VERT_POSITION:
-        return v_vert_position(r, s, st, &t->u.vert_position);
+        return v_vert_position(r, s, st, t ? &t->u.vert_position : NULL);
     case OB3D_TAG_VERT_VELOCITY:
-        return v_vert_velocity(r, s, st, &t->u.vert_velocity);
+        return v_vert_velocity(r, s, st, t ? &t->u.vert_velocity : NULL);
     case OB3D_TAG_SPLN_BASIS:
-        return v_spln_basis(r, s, st, &t->u.spln_basis);
+        return v_spln_basis(r, s, st, t ? &t->u.spln_basis : NULL);
     case OB3D_TAG_SPLN_NURB_ORDER:
-        return v_spln_nurb_order(r, s, st, &t->u.spln_nurb_order);
+        return v_spln_nurb_order(r, s, st, t ? &t->u.spln_nurb_order : NULL);
     case OB3D_TAG_SPLN_TRIM_SURF:
-        return v_spln_trim_surf(r, s, st, &t->u.spln_trim_surf);
+        return v_spln_trim_surf(r, s, st, t ? &t->u.spln_trim_surf : NULL);
     case OB3D_TAG_SPLN_NURB_KNOTS:
-        return v_spln_nurb_knots(r, s, st, &t->u.spln_nurb_knots);
+        return v_spln_nurb_knots(r, s, st, t ? &t->u.spln_nurb_knots : NULL);
     case OB3D_TAG_SPLN_NURB_WEIGHTS:
-        return v_spln_nurb_weights(r, s, st, &t->u.spln_nurb_weights);
+        return v_spln_nurb_weights(r, s, st, t ? &t->u.spln_nurb_weights : NULL);
     case OB3D_TAG_PRIM_POINTS:
-        return v_prim_points(r, s, st, &t->u.prim_points);
+        return v_prim_points(r, s, st, t ? &t->u.prim_points : NULL);
     case OB3D_TAG_PRIM_POLY_SMOOTHING:
-        return v_prim_poly_smoothing(r, s, st, &t->u.prim_poly_smoothing);
+        return v_prim_poly_smoothing(r, s, st, t ? &t->u.prim_poly_smoothing : NULL);
     case OB3D_TAG_PRIM_SURF_BASIS:
-        return v_prim_surf_basis(r, s, st, &t->u.prim_surf_basis);
+        return v_prim_surf_basis(r, s, st, t ? &t->u.prim_surf_basis : NULL);
     case OB3D_TAG_PRIM_NURB_ORDER:
-        return v_prim_nurb_order(r, s, st, &t->u.prim_nurb_order);
+        return v_prim_nurb_order(r, s, st, t ? &t->u.prim_nurb_order : NULL);
     case OB3D_TAG_PRIM_CONTOURS:
-        return v_prim_contours(r, s, st, &t->u.prim_contours);
+        return v_prim_contours(r, s, st, t ? &t->u.prim_contours : NULL);
     case OB3D_TAG_PRIM_NURB_KNOTS:
-        return v_prim_nurb_knots(r, s, st, &t->u.prim_nurb_knots);
+        return v_prim_nurb_knots(r, s, st, t ? &t->u.prim_nurb_knots : NULL);
     case OB3D_TAG_PRIM_NURB_WEIGHTS:
-        return v_prim_nurb_weights(r, s, st, &t->u.prim_nurb_weights);
+        return v_prim_nurb_weights(r, s, st, t ? &t->u.prim_nurb_weights : NULL);
     case OB3D_TAG_PRIM_TEXTURE_SPACE:
-        return v_prim_texture_space(r, s, st, &t->u.prim_texture_space);
+        return v_prim_texture_space(r, s, st, t ? &t->u.prim_texture_space : NULL);
     case OB3D_TAG_PRIM_RECTANGULAR_SOLID:
         return 0;
     case OB3D_TAG_PRIM_ELLIPSOID:
         return 0;
     case OB3D_TAG_PRIM_PRISM:
-        return v_prim_prism(r, s, st, &t->u.prim_prism);
+        return v_prim_prism(r, s, st, t ? &t->u.prim_prism : NULL);
     case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
-        return v_prim_surface_revolution(r, s, st, &t->u.prim_surface_revolution);
+        return v_prim_surface_revolution(r, s, st, t ? &t->u.prim_surface_revolution : NULL);
     case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
-        return v_prim_semi_infinite_space(r, s, st, &t->u.prim_semi_infinite_space);
+        return v_prim_semi_infinite_space(r, s, st, t ? &t->u.prim_semi_infinite_space : NULL);
     case OB3D_TAG_PRIM_RI_SPHERE:
-        return v_prim_ri_sphere(r, s, st, &t->u.prim_ri_sphere);
+        return v_prim_ri_sphere(r, s, st, t ? &t->u.prim_ri_sphere : NULL);
     case OB3D_TAG_PRIM_RI_CONE:
-        return v_prim_ri_cone(r, s, st, &t->u.prim_ri_cone);
+        return v_prim_ri_cone(r, s, st, t ? &t->u.prim_ri_cone : NULL);
     case OB3D_TAG_PRIM_RI_DISK:
-        return v_prim_ri_disk(r, s, st, &t->u.prim_ri_disk);
+        return v_prim_ri_disk(r, s, st, t ? &t->u.prim_ri_disk : NULL);
     case OB3D_TAG_PRIM_RI_CYLINDER:
-        return v_prim_ri_cylinder(r, s, st, &t->u.prim_ri_cylinder);
+        return v_prim_ri_cylinder(r, s, st, t ? &t->u.prim_ri_cylinder : NULL);
     case OB3D_TAG_PRIM_HYPERBOLOID:
-        return v_prim_hyperboloid(r, s, st, &t->u.prim_hyperboloid);
+        return v_prim_hyperboloid(r, s, st, t ? &t->u.prim_hyperboloid : NULL);
     case OB3D_TAG_PRIM_RI_PARABOLOID:
-        return v_prim_ri_paraboloid(r, s, st, &t->u.prim_ri_paraboloid);
+        return v_prim_ri_paraboloid(r, s, st, t ? &t->u.prim_ri_paraboloid : NULL);
     case OB3D_TAG_PRIM_RI_TORUS:
-        return v_prim_ri_torus(r, s, st, &t->u.prim_ri_torus);
+        return v_prim_ri_torus(r, s, st, t ? &t->u.prim_ri_torus : NULL);
     case OB3D_TAG_HIER_TYPE:
-        return v_hier_type(r, s, st, &t->u.hier_type);
+        return v_hier_type(r, s, st, t ? &t->u.hier_type : NULL);
     case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
-        return v_hier_custom_type_name(r, s, st, &t->u.hier_custom_type_name);
+        return v_hier_custom_type_name(r, s, st, t ? &t->u.hier_custom_type_name : NULL);
     case OB3D_TAG_HIER_HIER_STATUS:
-        return v_hier_hier_status(r, s, st, &t->u.hier_hier_status);
+        return v_hier_hier_status(r, s, st, t ? &t->u.hier_hier_status : NULL);
     case OB3D_TAG_HIER_BOUNDING_BOX:
-        return v_hier_bounding_box(r, s, st, &t->u.hier_bounding_box);
+        return v_hier_bounding_box(r, s, st, t ? &t->u.hier_bounding_box : NULL);
     case OB3D_TAG_HIER_LAMP_TYPE:
-        return v_hier_lamp_type(r, s, st, &t->u.hier_lamp_type);
+        return v_hier_lamp_type(r, s, st, t ? &t->u.hier_lamp_type : NULL);
     case OB3D_TAG_HIER_SIZE:
-        return v_hier_size(r, s, st, &t->u.hier_size);
+        return v_hier_size(r, s, st, t ? &t->u.hier_size : NULL);
     case OB3D_TAG_HIER_SHEAR:
-        return v_hier_shear(r, s, st, &t->u.hier_shear);
+        return v_hier_shear(r, s, st, t ? &t->u.hier_shear : NULL);
     case OB3D_TAG_HIER_LOCAL_ORIGIN:
-        return v_hier_local_origin(r, s, st, &t->u.hier_local_origin);
+        return v_hier_local_origin(r, s, st, t ? &t->u.hier_local_origin : NULL);
     case OB3D_TAG_HIER_VELOCITY:
-        return v_hier_velocity(r, s, st, &t->u.hier_velocity);
+        return v_hier_velocity(r, s, st, t ? &t->u.hier_velocity : NULL);
     case OB3D_TAG_HIER_AXES:
-        return v_hier_axes(r, s, st, &t->u.hier_axes);
+        return v_hier_axes(r, s, st, t ? &t->u.hier_axes : NULL);
     case OB3D_TAG_HIER_YPR_ANGLES:
-        return v_hier_ypr_angles(r, s, st, &t->u.hier_ypr_angles);
+        return v_hier_ypr_angles(r, s, st, t ? &t->u.hier_ypr_angles : NULL);
     case OB3D_TAG_HIER_XYZ_ANGLES:
-        return v_hier_xyz_angles(r, s, st, &t->u.hier_xyz_angles);
+        return v_hier_xyz_angles(r, s, st, t ? &t->u.hier_xyz_angles : NULL);
     case OB3D_TAG_HIER_TRANSLATE:
-        return v_hier_translate(r, s, st, &t->u.hier_translate);
+        return v_hier_translate(r, s, st, t ? &t->u.hier_translate : NULL);
     case OB3D_TAG_HIER_REL_YPR_ANGLES:
-        return v_hier_rel_ypr_angles(r, s, st, &t->u.hier_rel_ypr_angles);
+        return v_hier_rel_ypr_angles(r, s, st, t ? &t->u.hier_rel_ypr_angles : NULL);
     case OB3D_TAG_HIER_REL_XYZ_ANGLES:
-        return v_hier_rel_xyz_angles(r, s, st, &t->u.hier_rel_xyz_angles);
+        return v_hier_rel_xyz_angles(r, s, st, t ? &t->u.hier_rel_xyz_angles : NULL);
     case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
-        return v_obsv_observer_hierarchy(r, s, st, &t->u.obsv_observer_hierarchy);
+        return v_obsv_observer_hierarchy(r, s, st, t ? &t->u.obsv_observer_hierarchy : NULL);
     case OB3D_TAG_OBSV_TARGET_HIERARCHY:
-        return v_obsv_target_hierarchy(r, s, st, &t->u.obsv_target_hierarchy);
+        return v_obsv_target_hierarchy(r, s, st, t ? &t->u.obsv_target_hierarchy : NULL);
     case OB3D_TAG_OBSV_OBSERVER:
-        return v_obsv_observer(r, s, st, &t->u.obsv_observer);
+        return v_obsv_observer(r, s, st, t ? &t->u.obsv_observer : NULL);
     case OB3D_TAG_OBSV_TARGET:
-        return v_obsv_target(r, s, st, &t->u.obsv_target);
+        return v_obsv_target(r, s, st, t ? &t->u.obsv_target : NULL);
     case OB3D_TAG_OBSV_DISTANCE:
-        return v_obsv_distance(r, s, st, &t->u.obsv_distance);
+        return v_obsv_distance(r, s, st, t ? &t->u.obsv_distance : NULL);
     case OB3D_TAG_OBSV_ORIENTATION:
-        return v_obsv_orientation(r, s, st, &t->u.obsv_orientation);
+        return v_obsv_orientation(r, s, st, t ? &t->u.obsv_orientation : NULL);
     case OB3D_TAG_OBSV_TILT:
-        return v_obsv_tilt(r, s, st, &t->u.obsv_tilt);
+        return v_obsv_tilt(r, s, st, t ? &t->u.obsv_tilt : NULL);
     case OB3D_TAG_OBSV_FIELD_OF_VIEW:
-        return v_obsv_field_of_view(r, s, st, &t->u.obsv_field_of_view);
+        return v_obsv_field_of_view(r, s, st, t ? &t->u.obsv_field_of_view : NULL);
     case OB3D_TAG_OBSV_RECORDING_MEDIUM:
-        return v_obsv_recording_medium(r, s, st, &t->u.obsv_recording_medium);
+        return v_obsv_recording_medium(r, s, st, t ? &t->u.obsv_recording_medium : NULL);
     case OB3D_TAG_OBSV_FOCAL_LENGTH:
-        return v_obsv_focal_length(r, s, st, &t->u.obsv_focal_length);
+        return v_obsv_focal_length(r, s, st, t ? &t->u.obsv_focal_length : NULL);
     case OB3D_TAG_OBSV_APERTURE:
-        return v_obsv_aperture(r, s, st, &t->u.obsv_aperture);
+        return v_obsv_aperture(r, s, st, t ? &t->u.obsv_aperture : NULL);
     case OB3D_TAG_OBSV_STOP_NUMBER:
-        return v_obsv_stop_number(r, s, st, &t->u.obsv_stop_number);
+        return v_obsv_stop_number(r, s, st, t ? &t->u.obsv_stop_number : NULL);
     case OB3D_TAG_OBSV_SHUTTER_SPEED:
-        return v_obsv_shutter_speed(r, s, st, &t->u.obsv_shutter_speed);
+        return v_obsv_shutter_speed(r, s, st, t ? &t->u.obsv_shutter_speed : NULL);
     case OB3D_TAG_OBSV_SEPARATION:
-        return v_obsv_separation(r, s, st, &t->u.obsv_separation);
+        return v_obsv_separation(r, s, st, t ? &t->u.obsv_separation : NULL);
     case OB3D_TAG_DISP_WINDOW_PARMS:
-        return v_disp_window_parms(r, s, st, &t->u.disp_window_parms);
+        return v_disp_window_parms(r, s, st, t ? &t->u.disp_window_parms : NULL);
     case OB3D_TAG_DISP_VIEW_STATUS:
-        return v_disp_view_status(r, s, st, &t->u.disp_view_status);
+        return v_disp_view_status(r, s, st, t ? &t->u.disp_view_status : NULL);
     case OB3D_TAG_DISP_FRAME_RATE:
-        return v_disp_frame_rate(r, s, st, &t->u.disp_frame_rate);
+        return v_disp_frame_rate(r, s, st, t ? &t->u.disp_frame_rate : NULL);
     case OB3D_TAG_BACK_GROUND_TEXTURE:
-        return v_back_ground_texture(r, s, st, &t->u.back_ground_texture);
+        return v_back_ground_texture(r, s, st, t ? &t->u.back_ground_texture : NULL);
     case OB3D_TAG_BACK_SKY_TEXTURE:
-        return v_back_sky_texture(r, s, st, &t->u.back_sky_texture);
+        return v_back_sky_texture(r, s, st, t ? &t->u.back_sky_texture : NULL);
     case OB3D_TAG_BACK_ENVIRO_TEXTURE:
-        return v_back_enviro_texture(r, s, st, &t->u.back_enviro_texture);
+        return v_back_enviro_texture(r, s, st, t ? &t->u.back_enviro_texture : NULL);
     case OB3D_TAG_ATTR_COLOUR_SIZE:
-        return v_attr_colour_size(r, s, st, &t->u.attr_colour_size);
+        return v_attr_colour_size(r, s, st, t ? &t->u.attr_colour_size : NULL);
     case OB3D_TAG_ATTR_DIFFUSE:
-        return v_attr_diffuse(r, s, st, &t->u.attr_diffuse);
+        return v_attr_diffuse(r, s, st, t ? &t->u.attr_diffuse : NULL);
     case OB3D_TAG_ATTR_REFLECT:
-        return v_attr_reflect(r, s, st, &t->u.attr_reflect);
+        return v_attr_reflect(r, s, st, t ? &t->u.attr_reflect : NULL);
     case OB3D_TAG_ATTR_TRANSMIT:
-        return v_attr_transmit(r, s, st, &t->u.attr_transmit);
+        return v_attr_transmit(r, s, st, t ? &t->u.attr_transmit : NULL);
     case OB3D_TAG_ATTR_AMBIENT:
-        return v_attr_ambient(r, s, st, &t->u.attr_ambient);
+        return v_attr_ambient(r, s, st, t ? &t->u.attr_ambient : NULL);
     case OB3D_TAG_ATTR_ILLUMIN:
-        return v_attr_illumin(r, s, st, &t->u.attr_illumin);
+        return v_attr_illumin(r, s, st, t ? &t->u.attr_illumin : NULL);
     case OB3D_TAG_ATTR_OPACITY:
-        return v_attr_opacity(r, s, st, &t->u.attr_opacity);
+        return v_attr_opacity(r, s, st, t ? &t->u.attr_opacity : NULL);
     case OB3D_TAG_ATTR_INDEX_REFRACT:
-        return v_attr_index_refract(r, s, st, &t->u.attr_index_refract);
+        return v_attr_index_refract(r, s, st, t ? &t->u.attr_index_refract : NULL);
     case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
-        return v_attr_spec_high_light(r, s, st, &t->u.attr_spec_high_light);
+        return v_attr_spec_high_light(r, s, st, t ? &t->u.attr_spec_high_light : NULL);
     case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
-        return v_attr_phong_high_light(r, s, st, &t->u.attr_phong_high_light);
+        return v_attr_phong_high_light(r, s, st, t ? &t->u.attr_phong_high_light : NULL);
     case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
-        return v_attr_highlight_colour(r, s, st, &t->u.attr_highlight_colour);
+        return v_attr_highlight_colour(r, s, st, t ? &t->u.attr_highlight_colour : NULL);
     case OB3D_TAG_ATTR_LIGHT_INTENSITY:
-        return v_attr_light_intensity(r, s, st, &t->u.attr_light_intensity);
+        return v_attr_light_intensity(r, s, st, t ? &t->u.attr_light_intensity : NULL);
     case OB3D_TAG_ATTR_LIGHT_DIRECTION:
-        return v_attr_light_direction(r, s, st, &t->u.attr_light_direction);
+        return v_attr_light_direction(r, s, st, t ? &t->u.attr_light_direction : NULL);
     case OB3D_TAG_ATTR_CONE_LIGHT:
-        return v_attr_cone_light(r, s, st, &t->u.attr_cone_light);
+        return v_attr_cone_light(r, s, st, t ? &t->u.attr_cone_light : NULL);
     case OB3D_TAG_ATTR_AREA_LIGHT:
-        return v_attr_area_light(r, s, st, &t->u.attr_area_light);
+        return v_attr_area_light(r, s, st, t ? &t->u.attr_area_light : NULL);
     case OB3D_TAG_ATTR_FOG:
-        return v_attr_fog(r, s, st, &t->u.attr_fog);
+        return v_attr_fog(r, s, st, t ? &t->u.attr_fog : NULL);
     case OB3D_TAG_ATTR_DEPTH_CUE:
-        return v_attr_depth_cue(r, s, st, &t->u.attr_depth_cue);
+        return v_attr_depth_cue(r, s, st, t ? &t->u.attr_depth_cue : NULL);
     case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
-        return v_attr_environ_illumin(r, s, st, &t->u.attr_environ_illumin);
+        return v_attr_environ_illumin(r, s, st, t ? &t->u.attr_environ_illumin : NULL);
     case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
-        return v_attr_env_index_refract(r, s, st, &t->u.attr_env_index_refract);
+        return v_attr_env_index_refract(r, s, st, t ? &t->u.attr_env_index_refract : NULL);
     case OB3D_TAG_TXTR_DEFAULT:
-        return v_txtr_default(r, s, st, &t->u.txtr_default);
+        return v_txtr_default(r, s, st, t ? &t->u.txtr_default : NULL);
     case OB3D_TAG_TXTR_RENDER_TYPE:
-        return v_txtr_render_type(r, s, st, &t->u.txtr_render_type);
+        return v_txtr_render_type(r, s, st, t ? &t->u.txtr_render_type : NULL);
     case OB3D_TAG_TXTR_SPACE:
-        return v_txtr_space(r, s, st, &t->u.txtr_space);
+        return v_txtr_space(r, s, st, t ? &t->u.txtr_space : NULL);
     case OB3D_TAG_TXTR_BOUNDING_BOX:
-        return v_txtr_bounding_box(r, s, st, &t->u.txtr_bounding_box);
+        return v_txtr_bounding_box(r, s, st, t ? &t->u.txtr_bounding_box : NULL);
     case OB3D_TAG_TXTR_CENTER:
-        return v_txtr_center(r, s, st, &t->u.txtr_center);
+        return v_txtr_center(r, s, st, t ? &t->u.txtr_center : NULL);
     case OB3D_TAG_TXTR_BIT_MAP:
-        return v_txtr_bit_map(r, s, st, &t->u.txtr_bit_map);
+        return v_txtr_bit_map(r, s, st, t ? &t->u.txtr_bit_map : NULL);
     case OB3D_TAG_TXTR_CHECKER:
-        return v_txtr_checker(r, s, st, &t->u.txtr_checker);
+        return v_txtr_checker(r, s, st, t ? &t->u.txtr_checker : NULL);
     case OB3D_TAG_TXTR_GRADIENT:
-        return v_txtr_gradient(r, s, st, &t->u.txtr_gradient);
+        return v_txtr_gradient(r, s, st, t ? &t->u.txtr_gradient : NULL);
     case OB3D_TAG_TXTR_BRICK:
-        return v_txtr_brick(r, s, st, &t->u.txtr_brick);
+        return v_txtr_brick(r, s, st, t ? &t->u.txtr_brick : NULL);
     case OB3D_TAG_TXTR_WOOD:
-        return v_txtr_wood(r, s, st, &t->u.txtr_wood);
+        return v_txtr_wood(r, s, st, t ? &t->u.txtr_wood : NULL);
     case OB3D_TAG_TXTR_WAVE:
-        return v_txtr_wave(r, s, st, &t->u.txtr_wave);
+        return v_txtr_wave(r, s, st, t ? &t->u.txtr_wave : NULL);
     case OB3D_TAG_TXTR_BUMP_MAP:
-        return v_txtr_bump_map(r, s, st, &t->u.txtr_bump_map);
+        return v_txtr_bump_map(r, s, st, t ? &t->u.txtr_bump_map : NULL);
     default:
         (void)r;
         (void)s;
@@ -6490,16 +6724,17 @@ static int v_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
     uint32_t n = 0, k;
     if (rd_count(r, count_size, &n, path) != 0) return -1;
     if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
-    out->count = n;
-    out->at = r->buf + r->pos;
-    out->state = *st;
+    if (out != NULL) {
+        out->count = n;
+        out->at = r->buf + r->pos;
+        out->state = *st;
+    }
     for (k = 0; k < n; k++) {
         size_t pos = r->pos;
         uint32_t value = 0;
         int rc;
-        ob3d_tag_view t;
         if (ob3d_rd_u32(r, &value, path) != 0) return -1;
-        rc = v_tag_body(r, s, st, value, &t);
+        rc = v_tag_body(r, s, st, value, NULL);
         if (rc > 0) return ob3d_m_tag_unknown(r->err, pos, path, value, i);
         if (rc != 0) return -1;
     }
@@ -7420,22 +7655,24 @@ int ob3d_view_txtr_bump_map(const ob3d_view *v, const ob3d_tag_view *t, struct o
     return v_txtr_bump_map(&r, &v->settings, &st, out);
 }
 
+/* A PREF chunk's fields, into c unless it is NULL. */
 static int vf_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_pref_chunk_view *c) {
     uint16_t l_preflines = 0;
     size_t o_preflines = 0;
     uint32_t l_prefsize = 0;
+    ob3d_text x_prefs = {0, NULL};
     (void)s;
     o_preflines = r->pos;
     if (ob3d_rd_u16(r, &l_preflines, "/chunks/PREF/record/0") != 0) return -1;
     if (ob3d_rd_u32(r, &l_prefsize, "/chunks/PREF/record/1") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_prefsize), &c->prefs, "/chunks/PREF/record/2") != 0) return -1;
-    if (ob3d_check_lines(r, &c->prefs, l_preflines, o_preflines, "/chunks/PREF/record/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_prefsize), &x_prefs, "/chunks/PREF/record/2") != 0) return -1;
+    if (ob3d_check_lines(r, &x_prefs, l_preflines, o_preflines, "/chunks/PREF/record/0") != 0) return -1;
+    if (c) c->prefs = x_prefs;
     return 0;
 }
 
 static int vc_pref(ob3d_reader *r, const ob3d_settings *s) {
-    ob3d_pref_chunk_view c;
-    if (vf_pref(r, s, &c) != 0) return -1;
+    if (vf_pref(r, s, NULL) != 0) return -1;
     return end_check(r, "/chunks/PREF");
 }
 
@@ -7447,20 +7684,25 @@ int ob3d_view_pref_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_pref
     return vf_pref(&r, &v->settings, out);
 }
 
+/* One MACR record, into rec unless it is NULL. */
 static int vr_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_macr_record_view *rec, uint32_t i) {
     uint16_t l_namelen = 0;
     uint32_t l_macsize = 0;
     uint16_t l_maclines = 0;
     size_t o_maclines = 0;
+    ob3d_text x_name = {0, NULL};
+    ob3d_text x_macro = {0, NULL};
     (void)s;
     (void)i;
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/MACR/record/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/MACR/record/1") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/chunks/MACR/record/1") != 0) return -1;
+    if (rec) rec->name = x_name;
     if (ob3d_rd_u32(r, &l_macsize, "/chunks/MACR/record/2") != 0) return -1;
     o_maclines = r->pos;
     if (ob3d_rd_u16(r, &l_maclines, "/chunks/MACR/record/3") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_macsize), &rec->macro, "/chunks/MACR/record/4") != 0) return -1;
-    if (ob3d_check_lines(r, &rec->macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_macsize), &x_macro, "/chunks/MACR/record/4") != 0) return -1;
+    if (ob3d_check_lines(r, &x_macro, l_maclines, o_maclines, "/chunks/MACR/record/3") != 0) return -1;
+    if (rec) rec->macro = x_macro;
     return 0;
 }
 
@@ -7469,8 +7711,7 @@ static int vc_macr(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_macr_record_view rec;
-        if (vr_macr(r, s, &rec, i) != 0) return -1;
+        if (vr_macr(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/MACR");
 }
@@ -7487,12 +7728,17 @@ int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One SBAS record, into rec unless it is NULL. */
 static int vr_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_sbas_record_view *rec, uint32_t i) {
+    uint16_t x_basisnum = 0;
+    uint16_t x_step = 0;
     (void)s;
     (void)i;
-    if (ob3d_rd_u16(r, &rec->basisnum, "/chunks/SBAS/record/0") != 0) return -1;
-    if (ob3d_rd_u16(r, &rec->step, "/chunks/SBAS/record/1") != 0) return -1;
-    if (ob3d_vw_floats(r, s->coorfloat, 16u, rec->basis, "/chunks/SBAS/record/2") != 0) return -1;
+    if (ob3d_rd_u16(r, &x_basisnum, "/chunks/SBAS/record/0") != 0) return -1;
+    if (rec) rec->basisnum = (ob3d_sbas_basis_number_enum)x_basisnum;
+    if (ob3d_rd_u16(r, &x_step, "/chunks/SBAS/record/1") != 0) return -1;
+    if (rec) rec->step = x_step;
+    if (ob3d_vw_floats(r, s->coorfloat, 16u, rec ? rec->basis : NULL, "/chunks/SBAS/record/2") != 0) return -1;
     return 0;
 }
 
@@ -7501,8 +7747,7 @@ static int vc_sbas(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_sbas_record_view rec;
-        if (vr_sbas(r, s, &rec, i) != 0) return -1;
+        if (vr_sbas(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/SBAS");
 }
@@ -7519,13 +7764,16 @@ int ob3d_view_sbas_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One TRGB record, into rec unless it is NULL. */
 static int vr_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_trgb_record_view *rec, uint32_t i) {
     uint16_t l_num_colours = 0;
+    ob3d_floats_view x_to_rgb = {NULL, 0, 0};
     (void)s;
     (void)i;
     if (ob3d_rd_u16(r, &l_num_colours, "/chunks/TRGB/record/0") != 0) return -1;
     if (ob3d_rd_check_count(r, (uint64_t)l_num_colours * 3u, 2u, "/chunks/TRGB/record/1", "ToRGB") != 0) return -1;
-    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num_colours * 3u), &rec->to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+    if (ob3d_vw_float_array(r, s->float_, (uint32_t)((uint64_t)l_num_colours * 3u), &x_to_rgb, "/chunks/TRGB/record/1") != 0) return -1;
+    if (rec) rec->to_rgb = x_to_rgb;
     return 0;
 }
 
@@ -7534,8 +7782,7 @@ static int vc_trgb(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_trgb_record_view rec;
-        if (vr_trgb(r, s, &rec, i) != 0) return -1;
+        if (vr_trgb(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/TRGB");
 }
@@ -7552,13 +7799,14 @@ int ob3d_view_trgb_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One VERT record, into rec unless it is NULL. */
 static int vr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/VERT/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/VERT/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7567,8 +7815,7 @@ static int vc_vert(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_vert_record_view rec;
-        if (vr_vert(r, s, &rec, i) != 0) return -1;
+        if (vr_vert(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/VERT");
 }
@@ -7585,6 +7832,7 @@ int ob3d_view_vert_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One EDGE record, into rec unless it is NULL. */
 static int vr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
@@ -7595,9 +7843,10 @@ static int vr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view
         ob3d_array_view a = {NULL, 0};
         uint32_t k;
         if (ob3d_vw_array(r, 2u, 4u, &a, "/chunks/EDGE/record/0") != 0) return -1;
-        for (k = 0; k < 2u; k++) rec->points[k] = ob3d_array_u32(&a, k);
+        if (rec)
+            for (k = 0; k < 2u; k++) rec->points[k] = ob3d_array_u32(&a, k);
     }
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/EDGE/record/1", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/EDGE/record/1", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7606,8 +7855,7 @@ static int vc_edge(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_edge_record_view rec;
-        if (vr_edge(r, s, &rec, i) != 0) return -1;
+        if (vr_edge(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/EDGE");
 }
@@ -7624,10 +7872,12 @@ int ob3d_view_edge_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One SPLN record, into rec unless it is NULL. */
 static int vr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     uint32_t l_numpts = 0;
+    ob3d_array_view x_points = {NULL, 0};
     (void)s;
     (void)i;
     state_init(st);
@@ -7635,8 +7885,9 @@ static int vr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view
     st->spln_numpts = (uint32_t)l_numpts;
     st->has_spln_numpts = 1;
     if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
-    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &rec->points, "/chunks/SPLN/record/1") != 0) return -1;
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/SPLN/record/2", 4u) != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &x_points, "/chunks/SPLN/record/1") != 0) return -1;
+    if (rec) rec->points = x_points;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/SPLN/record/2", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7645,8 +7896,7 @@ static int vc_spln(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_spln_record_view rec;
-        if (vr_spln(r, s, &rec, i) != 0) return -1;
+        if (vr_spln(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/SPLN");
 }
@@ -7663,13 +7913,14 @@ int ob3d_view_spln_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One PRIM record, into rec unless it is NULL. */
 static int vr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/PRIM/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/PRIM/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7678,8 +7929,7 @@ static int vc_prim(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_prim_record_view rec;
-        if (vr_prim(r, s, &rec, i) != 0) return -1;
+        if (vr_prim(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/PRIM");
 }
@@ -7696,13 +7946,14 @@ int ob3d_view_prim_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One HIER record, into rec unless it is NULL. */
 static int vr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/HIER/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/HIER/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7711,8 +7962,7 @@ static int vc_hier(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_hier_record_view rec;
-        if (vr_hier(r, s, &rec, i) != 0) return -1;
+        if (vr_hier(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/HIER");
 }
@@ -7729,13 +7979,14 @@ int ob3d_view_hier_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One ATTR record, into rec unless it is NULL. */
 static int vr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/ATTR/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/ATTR/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7744,8 +7995,7 @@ static int vc_attr(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_attr_record_view rec;
-        if (vr_attr(r, s, &rec, i) != 0) return -1;
+        if (vr_attr(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/ATTR");
 }
@@ -7762,16 +8012,19 @@ int ob3d_view_attr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One TXTR record, into rec unless it is NULL. */
 static int vr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
     (void)s;
     (void)i;
     state_init(st);
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
-    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &rec->name, "/chunks/TXTR/record/1") != 0) return -1;
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/TXTR/record/2", 4u) != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/chunks/TXTR/record/1") != 0) return -1;
+    if (rec) rec->name = x_name;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/TXTR/record/2", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7780,8 +8033,7 @@ static int vc_txtr(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_txtr_record_view rec;
-        if (vr_txtr(r, s, &rec, i) != 0) return -1;
+        if (vr_txtr(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/TXTR");
 }
@@ -7798,19 +8050,19 @@ int ob3d_view_txtr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* A BACK chunk's fields, into c unless it is NULL. */
 static int vf_back(ob3d_reader *r, const ob3d_settings *s, ob3d_back_chunk_view *c) {
     rec_state state;
     rec_state *st = &state;
     const uint32_t i = 0;
     (void)s;
     state_init(st);
-    if (v_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, c ? &c->tags : NULL, "/chunks/BACK/record/0", 4u) != 0) return -1;
     return 0;
 }
 
 static int vc_back(ob3d_reader *r, const ob3d_settings *s) {
-    ob3d_back_chunk_view c;
-    if (vf_back(r, s, &c) != 0) return -1;
+    if (vf_back(r, s, NULL) != 0) return -1;
     return end_check(r, "/chunks/BACK");
 }
 
@@ -7822,13 +8074,14 @@ int ob3d_view_back_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_back
     return vf_back(&r, &v->settings, out);
 }
 
+/* One OBSV record, into rec unless it is NULL. */
 static int vr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/OBSV/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/OBSV/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7837,8 +8090,7 @@ static int vc_obsv(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_obsv_record_view rec;
-        if (vr_obsv(r, s, &rec, i) != 0) return -1;
+        if (vr_obsv(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/OBSV");
 }
@@ -7855,13 +8107,14 @@ int ob3d_view_obsv_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     return 1;
 }
 
+/* One DISP record, into rec unless it is NULL. */
 static int vr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view *rec, uint32_t i) {
     rec_state state;
     rec_state *st = &state;
     (void)s;
     (void)i;
     state_init(st);
-    if (v_tags(r, s, st, i, &rec->tags, "/chunks/DISP/record/0", 4u) != 0) return -1;
+    if (v_tags(r, s, st, i, rec ? &rec->tags : NULL, "/chunks/DISP/record/0", 4u) != 0) return -1;
     return 0;
 }
 
@@ -7870,8 +8123,7 @@ static int vc_disp(ob3d_reader *r, const ob3d_settings *s) {
     if (rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0) return -1;
     for (i = 0; i < count; i++) {
-        ob3d_disp_record_view rec;
-        if (vr_disp(r, s, &rec, i) != 0) return -1;
+        if (vr_disp(r, s, NULL, i) != 0) return -1;
     }
     return end_check(r, "/chunks/DISP");
 }
@@ -8040,9 +8292,9 @@ int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out) {
 
 /* ------------------------------------------------------------ digests */
 
-/* FNV-1a over every value in file order (bytes of text, whole words of
- * numbers): a view and a decoded document of the same file digest alike (the
- * CLI's `view` and the tests compare them). */
+/* A digest of every value in file order (FNV-1a over the bytes of text, a
+ * rotate-and-xor of whole numbers): a view and a decoded document of the same
+ * file digest alike (the CLI's `view` and the tests compare them). */
 #define OB3D_DIGEST_START UINT64_C(14695981039346656037)
 
 static void dg_bytes(uint64_t *h, const uint8_t *p, size_t n) {
@@ -8053,11 +8305,9 @@ static void dg_bytes(uint64_t *h, const uint8_t *p, size_t n) {
     }
 }
 
-/* A whole value at a time (FNV-1a's step on a 64-bit word): the visit the view's benchmark times. */
-static void dg_int(uint64_t *h, int64_t x) {
-    *h ^= (uint64_t)x;
-    *h *= UINT64_C(1099511628211);
-}
+/* A whole value at a time, rotated in (order matters, and a rotation and an
+ * xor cost a cycle, where a multiply in the chain would be most of a visit). */
+static void dg_int(uint64_t *h, int64_t x) { *h = ((*h << 7) | (*h >> 57)) ^ (uint64_t)x; }
 
 static void dg_text(uint64_t *h, const ob3d_text *t) {
     dg_int(h, (int64_t)t->len);

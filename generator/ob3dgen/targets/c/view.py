@@ -65,30 +65,57 @@ class CView:
                 raise AssertionError(f"{f.path}: derived fields have no member")
 
     # -- reading ---------------------------------------------------------------
+    def locals(self, fields: tuple[Field, ...]) -> list[str]:
+        """Declarations of what a reader reads before it stores: the decoder's
+        derived locals, and a local for each field a size or the state needs
+        or the view struct receives whole."""
+        out = self.code.locals(fields)
+        for f in fields:
+            name = self.naming.field(f.name)
+            match field_plan(self.schema, f, fields):
+                case ScalarPlan(elem=IntType() as t):
+                    out.append(f"{self.code.ctype(t)} x_{name} = 0;")
+                case TextPlan():
+                    out.append(f"ob3d_text x_{name} = {{0, NULL}};")
+                case ArrayPlan(elem=IntType(), size=size) if not isinstance(size, Fixed):
+                    out.append(f"ob3d_array_view x_{name} = {{NULL, 0}};")
+                case ArrayPlan(size=size) if not isinstance(size, Fixed):
+                    out.append(f"ob3d_floats_view x_{name} = {{NULL, 0, 0}};")
+                case _:
+                    pass
+        return out
+
     def read(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
-        """Statements reading field ``f`` into the view struct ``obj``: the
-        decoder's (``CCode.decode``) checks, nothing copied."""
+        """Statements reading field ``f`` and, when ``obj`` is not NULL, storing
+        it in that view struct: the decoder's (``CCode.decode``) checks in its
+        order, nothing copied.  The checking pass gives NULL and stores nothing."""
         path = f'"{f.path}"'
         name = self.naming.field(f.name)
+        x = f"x_{name}"
         plan = field_plan(self.schema, f, fields)
         out: list[str] = []
         match plan:
             case TagListPlan(count_size=size):
-                out.append(f"if (v_tags(r, s, st, i, &{obj}->{name}, {path}, {size}u) != 0) return -1;")
-            case LengthPlan() | LineCountPlan() | ScalarPlan(elem=IntType()):
-                # integers are read as decode reads them; the decoder's lines name `obj` the same way
+                out.append(f"if (v_tags(r, s, st, i, {obj} ? &{obj}->{name} : NULL, {path}, {size}u) != 0) return -1;")
+            case LengthPlan() | LineCountPlan():
                 out.extend(line for line in self.code.decode(f, fields, obj) if not line.startswith("st->"))
+            case ScalarPlan(elem=IntType() as t, values=values):
+                out.append(f"if (ob3d_rd_{_ACCESSORS[t.size, t.signed]}(r, &{x}, {path}) != 0) return -1;")
+                typed = f"({self.naming.enum_type(values.name, values.kind)}){x}" if values is not None else x
+                out.append(f"if ({obj}) {obj}->{name} = {typed};")
             case ScalarPlan():
-                out.append(f"if (ob3d_vw_floats(r, {self.code.kind(f)}, 1, &{obj}->{name}, {path}) != 0) return -1;")
+                out.append(
+                    f"if (ob3d_vw_floats(r, {self.code.kind(f)}, 1, {obj} ? &{obj}->{name} : NULL, {path}) != 0) "
+                    "return -1;"
+                )
             case TextPlan() as p:
                 lines, n = self.code.size_lines(p, "decode", obj)
                 out.extend(lines)
-                out.append(f"if (ob3d_vw_text(r, (uint32_t)({n}), &{obj}->{name}, {path}) != 0) return -1;")
+                out.append(f"if (ob3d_vw_text(r, (uint32_t)({n}), &{x}, {path}) != 0) return -1;")
                 if p.line_count is not None:
                     g = self.naming.field(p.line_count.name)
-                    out.append(
-                        f'if (ob3d_check_lines(r, &{obj}->{name}, l_{g}, o_{g}, "{p.line_count.path}") != 0) return -1;'
-                    )
+                    out.append(f'if (ob3d_check_lines(r, &{x}, l_{g}, o_{g}, "{p.line_count.path}") != 0) return -1;')
+                out.append(f"if ({obj}) {obj}->{name} = {x};")
             case ArrayPlan(elem=IntType() as t) as p:
                 lines, n = self.code.size_lines(p, "decode", obj)
                 out.extend(lines)
@@ -99,32 +126,30 @@ class CView:
                         "    ob3d_array_view a = {NULL, 0};",
                         "    uint32_t k;",
                         f"    if (ob3d_vw_array(r, {n}, {t.size}u, &a, {path}) != 0) return -1;",
-                        f"    for (k = 0; k < {n}; k++) {obj}->{name}[k] = ob3d_array_{get}(&a, k);",
+                        f"    if ({obj})",
+                        f"        for (k = 0; k < {n}; k++) {obj}->{name}[k] = ob3d_array_{get}(&a, k);",
                         "}",
                     ]
                 else:
                     out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
-                    out.append(
-                        f"if (ob3d_vw_array(r, (uint32_t)({n}), {t.size}u, &{obj}->{name}, {path}) != 0) return -1;"
-                    )
+                    out.append(f"if (ob3d_vw_array(r, (uint32_t)({n}), {t.size}u, &{x}, {path}) != 0) return -1;")
+                    out.append(f"if ({obj}) {obj}->{name} = {x};")
             case ArrayPlan() as p:
                 lines, n = self.code.size_lines(p, "decode", obj)
                 out.extend(lines)
+                kind = self.code.kind(f)
                 if p.fixed:
-                    out.append(
-                        f"if (ob3d_vw_floats(r, {self.code.kind(f)}, {n}, {obj}->{name}, {path}) != 0) return -1;"
-                    )
+                    into = f"{obj} ? {obj}->{name} : NULL"
+                    out.append(f"if (ob3d_vw_floats(r, {kind}, {n}, {into}, {path}) != 0) return -1;")
                 else:
                     out.append(
                         f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
                     )
-                    out.append(
-                        f"if (ob3d_vw_float_array(r, {self.code.kind(f)}, (uint32_t)({n}), &{obj}->{name}, "
-                        f"{path}) != 0) return -1;"
-                    )
+                    out.append(f"if (ob3d_vw_float_array(r, {kind}, (uint32_t)({n}), &{x}, {path}) != 0) return -1;")
+                    out.append(f"if ({obj}) {obj}->{name} = {x};")
         for sname in f.sets_state:
             st = self.naming.state(sname)
-            value = f"l_{name}" if f.derived else f"{obj}->{name}"
+            value = f"l_{name}" if f.derived else x
             out.append(f"st->{st} = (uint32_t){value};")
             if self.schema.state_var(sname).missing is not None:
                 out.append(f"st->has_{st} = 1;")

@@ -204,7 +204,8 @@ static inline int ob3d_vw_float_array(ob3d_reader *r, ob3d_encoding enc, uint32_
     return 0;
 }
 
-/* n floats read into out (a fixed-size array of a view struct). */
+/* n floats read into out (a fixed-size array of a view struct), or only
+ * checked when out is NULL. */
 static inline int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, ob3d_float *out, const char *path) {
     size_t size = ob3d_enc_size(enc);
     uint32_t i;
@@ -212,7 +213,8 @@ static inline int ob3d_vw_floats(ob3d_reader *r, ob3d_encoding enc, uint32_t n, 
     if (size == 0) return ob3d_vw_charstrings(r, n, out, path);
     if ((uint64_t)n * size > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * size, path);
     p = r->buf + r->pos;
-    for (i = 0; i < n; i++, p += size) out[i] = ob3d_fixed_float(enc, p);
+    if (out != NULL)
+        for (i = 0; i < n; i++, p += size) out[i] = ob3d_fixed_float(enc, p);
     r->pos += (size_t)n * size;
     return 0;
 }
