@@ -1,7 +1,9 @@
-"""The C library's zero-copy view (docs/view.md): it refuses every file with
-decode's own error line, and reads every value of every file decode reads,
-as decode does (`ob3d-c view` compares the digests of the two); the example
-in the docs builds and prints the Python codec's values."""
+"""The zero-copy views of the C library and the Rust crate (docs/view.md):
+each refuses every file with its decode's own error line, and reads every
+value of every file decode reads, as decode does (`ob3d-c view` and
+`ob3d-rs view` compare the digests of the two); the C and Rust digests of a
+file are the same; the C example in the docs builds and prints the Python
+codec's values."""
 
 from __future__ import annotations
 
@@ -18,44 +20,60 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.properties import mutations
 from ob3d_conformance.strategies import Documents
+from ob3dgen.codecs import PROGRAMS
 from ob3dgen.model import Schema
+from ob3dgen.targets import TARGETS
 
-CLI = REPO / "build" / "c" / "ob3d-c"
-ASAN_CLI = REPO / "build" / "c-asan" / "ob3d-c"
-# under AddressSanitizer when it is built: a view must never read out of bounds
-VIEW_CLI = ASAN_CLI if ASAN_CLI.exists() else CLI
+# the codecs with a view, and their programs; C's under AddressSanitizer when
+# that build is there, so that a view never reads out of bounds unseen
+VIEWS = [t.name for t in TARGETS if "view" in t.serves]
+ASAN = {"c": REPO / "build" / "c-asan" / "ob3d-c"}
 CORPUS = REPO / "conformance" / "corpus"
+CLI = PROGRAMS["c"]
 
-pytestmark = pytest.mark.skipif(not CLI.exists(), reason="build/c is not built: run scripts/setup.sh")
+pytestmark = pytest.mark.skipif(
+    not all(PROGRAMS[n].exists() for n in VIEWS), reason="the codecs are not built: run scripts/setup.sh"
+)
 
 
 def run(program: Path, *args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run([str(program), *args], capture_output=True, text=True)
 
 
-def agree(path: Path) -> None:
-    """The view's answer for a file is decode's: its error line, or its values."""
-    view = run(VIEW_CLI, "view", str(path))
-    decode = run(CLI, "decode", str(path))
-    if decode.returncode == 0:
-        assert view.returncode == 0 and view.stdout.startswith("view ok:"), (path, view.stdout, view.stderr)
-    else:
-        assert (view.returncode, view.stderr) == (decode.returncode, decode.stderr), path
+def agree(path: Path) -> list[str]:
+    """Each view's answer for a file is its decode's: the error line, or the
+    values; the digests of all views (of a file decode reads)."""
+    digests = []
+    for name in VIEWS:
+        program = PROGRAMS[name]
+        viewer = ASAN[name] if ASAN.get(name, Path("/nonexistent")).exists() else program
+        view = run(viewer, "view", str(path))
+        decode = run(program, "decode", str(path))
+        if decode.returncode == 0:
+            assert view.returncode == 0 and view.stdout.startswith("view ok:"), (name, path, view.stdout, view.stderr)
+            digests.append(view.stdout.split("digest ")[1].strip())
+        else:
+            assert (view.returncode, view.stderr) == (decode.returncode, decode.stderr), (name, path)
+    return digests
 
 
-def test_every_valid_corpus_file_reads_through_the_view_as_decode_reads_it() -> None:
+def test_every_valid_corpus_file_reads_through_the_views_as_decode_reads_it() -> None:
+    assert len(VIEWS) >= 2
     files = sorted((CORPUS / "valid").glob("*.ob3d"))
     assert len(files) > 100
     for path in files:
-        agree(path)
+        digests = agree(path)
+        # C and Rust digest every value alike: each reads what the other reads
+        assert len(digests) == len(VIEWS) and len(set(digests)) == 1, (path, digests)
 
 
 def test_every_invalid_corpus_file_gets_decode_s_error_line() -> None:
     files = sorted((CORPUS / "invalid").glob("*.ob3d"))
     assert len(files) > 30
     for path in files:
-        done = run(VIEW_CLI, "view", str(path))
-        assert done.returncode == 1 and done.stderr.count("\n") == 1, path
+        for name in VIEWS:
+            done = run(PROGRAMS[name], "view", str(path))
+            assert done.returncode == 1 and done.stderr.count("\n") == 1, (name, path)
         agree(path)
 
 
@@ -70,7 +88,7 @@ def test_generated_documents_and_their_mutations(schema: Schema, tmp_path: Path,
     path = tmp_path / "x.ob3d"
     for variant in (encoded, data.draw(mutations(encoded))):
         path.write_bytes(variant)
-        agree(path)
+        assert len(set(agree(path))) <= 1
 
 
 def test_a_disagreement_would_show(tmp_path: Path) -> None:
@@ -115,3 +133,17 @@ def test_the_docs_example_prints_the_python_codec_s_values(tmp_path: Path) -> No
                         want.append(" ".join(["points", *(str(p) for p in tag["points"])]))
         got = subprocess.run([str(exe), str(path)], capture_output=True, text=True, check=True).stdout.splitlines()
         assert got == want and want, name
+
+
+def test_the_rust_view_example_prints_what_the_decode_example_prints() -> None:
+    crate, target = REPO / "generated" / "rust" / "Cargo.toml", REPO / "build" / "rust"
+    where = ["--manifest-path", str(crate), "--target-dir", str(target)]
+    subprocess.run(["cargo", "build", "--quiet", "--release", "--examples", *where], check=True)
+    examples = REPO / "build" / "rust" / "release" / "examples"
+    for name in ("scene", "coorfloat-ieeedouble", "prim-surfaces"):
+        path = str(CORPUS / "valid" / f"{name}.ob3d")
+        viewed = run(examples / "view", path)
+        decoded = run(examples / "decode", path)
+        assert viewed.returncode == decoded.returncode == 0, viewed.stderr + decoded.stderr
+        lines = [line for line in decoded.stdout.splitlines() if line.startswith("  record ")]
+        assert viewed.stdout.splitlines()[1:] == lines and (lines or name == "prim-surfaces"), name

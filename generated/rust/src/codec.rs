@@ -144,15 +144,16 @@ pub(crate) const FORM_ID: [u8; 4] = *b"FORM";
 pub(crate) const FORM_TYPE: [u8; 4] = *b"OB3D";
 
 /// Record state (R18, R26): set by context tags, read by size rules.
-struct State {
-    cols: u32,
-    size: u32,
-    prim_numpts: Option<u32>,
-    spln_numpts: Option<u32>,
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct State {
+    pub(crate) cols: u32,
+    pub(crate) size: u32,
+    pub(crate) prim_numpts: Option<u32>,
+    pub(crate) spln_numpts: Option<u32>,
 }
 
 impl State {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         State { cols: 3, size: 3, prim_numpts: None, spln_numpts: None }
     }
 }
@@ -984,7 +985,7 @@ fn d_tags(
 
 // ------------------------------------------------------------------ chunk decoders
 
-fn end_check(r: &Reader<'_>, path: &str) -> Result<(), Error> {
+pub(crate) fn end_check(r: &Reader<'_>, path: &str) -> Result<(), Error> {
     if r.pos != r.end {
         return messages::records_leftover(r.pos, path, (r.end - r.pos) as u64);
     }

@@ -27,15 +27,17 @@ mod model;
 mod runtime;
 mod stream;
 mod validate;
+mod view;
 
 pub use check::Finding;
 pub use codec::{decode, encode, settings_of, write_to, Options, Settings};
 pub use errors::Category;
 pub use json::{chunk_json, from_json, record_json, to_json, FORMAT};
 pub use model::*;
-pub use runtime::{extended_to_f64, Encoding, Error, Float, Latin1, Spool};
+pub use runtime::{extended_to_f64, BeInt, Encoding, Error, Float, FloatRef, Floats, FloatsIter, Ints, Latin1, Spool};
 pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
 pub use validate::validate;
+pub use view::*;
 
 /// This crate's version: the schema's and a release number.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

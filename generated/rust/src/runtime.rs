@@ -444,6 +444,11 @@ pub(crate) struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
+    /// The bytes it reads, whole.
+    pub(crate) fn bytes(&self) -> &'a [u8] {
+        self.buf
+    }
+
     pub(crate) fn new(buf: &'a [u8], pos: usize, end: usize) -> Self {
         Reader { buf, pos, end, limit: end, starved: false }
     }
@@ -475,8 +480,15 @@ impl<'a> Reader<'a> {
                 self.pos += n;
                 Ok(bytes)
             }
-            None => fail(Category::Truncated, self.pos, path, format!("{n} bytes needed past the input")),
+            None => self.past_input(n, path),
         }
+    }
+
+    /// `end` lies past the bytes held: a caller's bug, never a file's, so out of the hot path.
+    #[cold]
+    #[inline(never)]
+    fn past_input<T>(&self, n: usize, path: &str) -> Result<T, Error> {
+        fail(Category::Truncated, self.pos, path, format!("{n} bytes needed past the input"))
     }
 
     #[inline]
@@ -515,6 +527,7 @@ impl<'a> Reader<'a> {
         }
     }
 
+    #[inline]
     pub(crate) fn u32(&mut self, path: &str) -> Result<u32, Error> {
         let b = self.take(4, path)?;
         let mut a = [0u8; 4];
@@ -681,6 +694,264 @@ impl<'a> Reader<'a> {
             *slot = x;
         }
         a
+    }
+}
+
+// ------------------------------------------------------------------ views
+
+/// A float read where it lies in the file (the zero-copy [`crate::View`]):
+/// a [`Float`] whose CHARSTRING text is borrowed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum FloatRef<'a> {
+    /// IEEE 754 binary32, as its bits.
+    IeeeSingle(u32),
+    /// IEEE 754 binary64, as its bits.
+    IeeeDouble(u64),
+    /// 68881 96-bit extended, all 96 bits.
+    IeeeExtended {
+        /// Bits 95..64: sign, 15-bit exponent, 16 spare bits.
+        high: u32,
+        /// The 64-bit mantissa with its explicit integer bit.
+        mantissa: u64,
+    },
+    /// A number written as text, as the file holds it.
+    CharString(&'a [u8]),
+    /// An 8-bit integer n meaning n / divisor.
+    UInt8(u8),
+    /// A 16-bit integer n meaning n / divisor.
+    UInt16(u16),
+    /// A 32-bit integer n meaning n / divisor.
+    UInt32(u32),
+}
+
+impl FloatRef<'_> {
+    /// The same value as an owned [`Float`].
+    pub fn to_float(&self) -> Float {
+        match *self {
+            FloatRef::IeeeSingle(b) => Float::IeeeSingle(b),
+            FloatRef::IeeeDouble(b) => Float::IeeeDouble(b),
+            FloatRef::IeeeExtended { high, mantissa } => Float::IeeeExtended { high, mantissa },
+            FloatRef::CharString(t) => Float::CharString(Latin1(t.to_vec())),
+            FloatRef::UInt8(n) => Float::UInt8(n),
+            FloatRef::UInt16(n) => Float::UInt16(n),
+            FloatRef::UInt32(n) => Float::UInt32(n),
+        }
+    }
+
+    /// The nearest f64, as [`Float::value`] gives it.
+    pub fn value(&self) -> f64 {
+        self.to_float().value()
+    }
+}
+
+/// The big-endian integer types an [`Ints`] view holds.
+pub trait BeInt: Copy + 'static {
+    /// Bytes of one.
+    const SIZE: usize;
+    /// The value of its first `SIZE` bytes (the view has checked they are there).
+    fn from_be(bytes: &[u8]) -> Self;
+}
+
+macro_rules! be_int {
+    ($($t:ty),*) => {$(
+        impl BeInt for $t {
+            const SIZE: usize = std::mem::size_of::<$t>();
+            #[inline]
+            fn from_be(bytes: &[u8]) -> Self {
+                <$t>::from_be_bytes(be_at(bytes, 0))
+            }
+        }
+    )*};
+}
+be_int!(u8, i8, u16, i16, u32, i32);
+
+/// Integers read where they lie: `len()` big-endian values of type `T`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ints<'a, T> {
+    bytes: &'a [u8],
+    marker: std::marker::PhantomData<T>,
+}
+
+impl<'a, T: BeInt> Ints<'a, T> {
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.bytes.len() / T::SIZE
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.bytes.is_empty()
+    }
+
+    /// The `i`th, if there is one.
+    pub fn get(&self, i: usize) -> Option<T> {
+        self.bytes.get(i * T::SIZE..(i + 1) * T::SIZE).map(T::from_be)
+    }
+
+    /// Each, in order.
+    pub fn iter(&self) -> impl Iterator<Item = T> + 'a {
+        self.bytes.chunks_exact(T::SIZE).map(T::from_be)
+    }
+}
+
+/// Floats of one variant read where they lie.  Elements of a fixed-size
+/// variant are found by index; CHARSTRINGs differ in size, so `get` walks
+/// to its element and `iter` visits them in order at no extra cost.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Floats<'a> {
+    bytes: &'a [u8],
+    count: u32,
+    encoding: Encoding,
+}
+
+impl<'a> Floats<'a> {
+    /// How many.
+    pub fn len(&self) -> usize {
+        self.count as usize
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// Their variant's encoding.
+    pub fn encoding(&self) -> Encoding {
+        self.encoding
+    }
+
+    /// Each, in order.
+    pub fn iter(&self) -> FloatsIter<'a> {
+        FloatsIter { rest: self.bytes, left: self.count, encoding: self.encoding }
+    }
+
+    /// The `i`th, if there is one.
+    pub fn get(&self, i: usize) -> Option<FloatRef<'a>> {
+        match fixed_size(self.encoding) {
+            Some(size) => self.bytes.get(i * size..).map(|b| float_at(self.encoding, b).0),
+            None => self.iter().nth(i),
+        }
+    }
+}
+
+/// The floats of a [`Floats`] view, in order.
+#[derive(Debug, Clone)]
+pub struct FloatsIter<'a> {
+    rest: &'a [u8],
+    left: u32,
+    encoding: Encoding,
+}
+
+impl<'a> Iterator for FloatsIter<'a> {
+    type Item = FloatRef<'a>;
+
+    fn next(&mut self) -> Option<FloatRef<'a>> {
+        if self.left == 0 {
+            return None;
+        }
+        self.left -= 1;
+        let (value, size) = float_at(self.encoding, self.rest);
+        self.rest = self.rest.get(size..).unwrap_or(&[]);
+        Some(value)
+    }
+}
+
+fn be_at<const N: usize>(bytes: &[u8], at: usize) -> [u8; N] {
+    let mut a = [0u8; N];
+    if let Some(b) = bytes.get(at..at + N) {
+        a.copy_from_slice(b);
+    }
+    a
+}
+
+/// The float of encoding `enc` at the start of `bytes` (checked by the view), and its size.
+#[inline]
+fn float_at(enc: Encoding, bytes: &[u8]) -> (FloatRef<'_>, usize) {
+    match enc {
+        Encoding::IeeeSingle => (FloatRef::IeeeSingle(u32::from_be_bytes(be_at(bytes, 0))), 4),
+        Encoding::IeeeDouble => (FloatRef::IeeeDouble(u64::from_be_bytes(be_at(bytes, 0))), 8),
+        Encoding::M68kExtended => (
+            FloatRef::IeeeExtended {
+                high: u32::from_be_bytes(be_at(bytes, 0)),
+                mantissa: u64::from_be_bytes(be_at(bytes, 4)),
+            },
+            12,
+        ),
+        Encoding::CharString => {
+            let n = usize::from(u16::from_be_bytes(be_at(bytes, 0)));
+            (FloatRef::CharString(bytes.get(2..2 + n).unwrap_or(&[])), 2 + n)
+        }
+        Encoding::UInt8 => (FloatRef::UInt8(bytes.first().copied().unwrap_or(0)), 1),
+        Encoding::UInt16 => (FloatRef::UInt16(u16::from_be_bytes(be_at(bytes, 0))), 2),
+        Encoding::UInt32 => (FloatRef::UInt32(u32::from_be_bytes(be_at(bytes, 0))), 4),
+    }
+}
+
+/// The view's readers: the decoder's checks in its order, nothing copied.
+impl<'a> Reader<'a> {
+    pub(crate) fn text_ref(&mut self, n: u64, path: &str) -> Result<&'a [u8], Error> {
+        let left = self.limit.saturating_sub(self.pos) as u64;
+        if n > left {
+            return messages::text_too_large(self.pos, path, n, left);
+        }
+        self.take(n as usize, path)
+    }
+
+    pub(crate) fn ints_ref<T: BeInt>(&mut self, n: u32, path: &str) -> Result<Ints<'a, T>, Error> {
+        let bytes = self.take(n as usize * T::SIZE, path)?;
+        Ok(Ints { bytes, marker: std::marker::PhantomData })
+    }
+
+    pub(crate) fn int_array_ref<T: BeInt + Default, const N: usize>(&mut self, path: &str) -> Result<[T; N], Error> {
+        let ints = self.ints_ref::<T>(N as u32, path)?;
+        let mut a = [T::default(); N];
+        for (slot, x) in a.iter_mut().zip(ints.iter()) {
+            *slot = x;
+        }
+        Ok(a)
+    }
+
+    pub(crate) fn floats_ref(&mut self, enc: Encoding, n: u32, path: &str) -> Result<Floats<'a>, Error> {
+        let start = self.pos;
+        match fixed_size(enc) {
+            Some(size) => {
+                self.take(size * n as usize, path)?;
+            }
+            None => {
+                for _ in 0..n {
+                    let len = self.u16(path)?;
+                    self.text_ref(u64::from(len), path)?;
+                }
+            }
+        }
+        let bytes = self.buf.get(start..self.pos).unwrap_or(&[]);
+        Ok(Floats { bytes, count: n, encoding: enc })
+    }
+
+    pub(crate) fn float_ref(&mut self, enc: Encoding, path: &str) -> Result<FloatRef<'a>, Error> {
+        Ok(self.floats_ref(enc, 1, path)?.iter().next().unwrap_or(FloatRef::IeeeSingle(0)))
+    }
+
+    pub(crate) fn float_refs<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[FloatRef<'a>; N], Error> {
+        let floats = self.floats_ref(enc, N as u32, path)?;
+        let mut a = [FloatRef::IeeeSingle(0); N];
+        for (slot, x) in a.iter_mut().zip(floats.iter()) {
+            *slot = x;
+        }
+        Ok(a)
+    }
+
+    /// R12 on text the view borrows: as [`Reader::check_lines`].
+    pub(crate) fn check_lines_ref(&self, text: &[u8], declared: u64, offset: usize, path: &str) -> Result<(), Error> {
+        if text.last().is_some_and(|&b| b != b'\n') {
+            return messages::lines_no_newline(offset, path);
+        }
+        let lines = text.iter().filter(|&&b| b == b'\n').count() as u64;
+        if lines != declared {
+            return messages::lines_count(offset, path, declared, lines);
+        }
+        Ok(())
     }
 }
 

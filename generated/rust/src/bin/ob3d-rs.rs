@@ -195,8 +195,8 @@ fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), I
 }
 
 /// Frames of a little-endian u32 length, then an op byte and its payload:
-/// `D` decode, `L` decode leniently, `S` decode one record at a time, `E`
-/// encode OB3D-JSON.  Answers are an
+/// `D` decode, `L` decode leniently, `S` decode one record at a time, `V`
+/// validate, `Z` through the zero-copy view, `E` encode OB3D-JSON.  Answers are an
 /// `O` (ok), `F` (the error line) or `S` (skipped) byte and a payload.
 fn serve() -> ExitCode {
     let mut input = std::io::stdin().lock();
@@ -215,6 +215,24 @@ fn serve() -> ExitCode {
             return ExitCode::from(3);
         }
         let (op, payload) = frame.split_first().map_or((0, &[][..]), |(op, rest)| (*op, rest));
+        if op == b'Z' {
+            // the zero-copy view: decode's error line, or decode's text when the
+            // view read every value as decode did (their digests agree)
+            let (status, text) = match ob3d::view(payload) {
+                Err(e) => (b'F', e.to_string().into_bytes()),
+                Ok(v) => match ob3d::decode(payload, ob3d::Options::default()) {
+                    Err(_) => (b'F', b"the view read a file decode refuses".to_vec()),
+                    Ok(d) if ob3d::digest_of(&d) != v.digest() => {
+                        (b'F', b"the view's values differ from decode's".to_vec())
+                    }
+                    Ok(d) => (b'O', ob3d::to_json(&d).into_bytes()),
+                },
+            };
+            if write_frame(&mut output, status, &text).is_err() {
+                return ExitCode::from(3);
+            }
+            continue;
+        }
         let answer = match op {
             b'D' | b'L' => {
                 ob3d::decode(payload, ob3d::Options { lenient: op == b'L' }).map(|d| ob3d::to_json(&d).into_bytes())
@@ -274,6 +292,15 @@ fn bench(data: &[u8], op: &str, repeat: usize) -> ExitCode {
             Some(d) => {
                 let bytes = ob3d::encode(d);
                 (bytes.is_ok(), start.elapsed().as_secs_f64())
+            }
+            // the view's figure: its check of the whole file, and a visit of every field (its digest)
+            None if op == "view" => {
+                let digest = ob3d::view(data).map(|v| v.digest());
+                let spent = start.elapsed().as_secs_f64();
+                if let Ok(d) = digest {
+                    eprintln!("digest {d:016x}");
+                }
+                (digest.is_ok(), spent)
             }
             None => {
                 let decoded = ob3d::decode(data, ob3d::Options::default());
@@ -338,13 +365,42 @@ fn report(result: Result<(), ob3d::Error>) -> ExitCode {
     }
 }
 
+/// `view FILE`: the view's check and digest against whole decode's: the
+/// same error line, or the same digest of every value (exit 3 when not).
+fn view_check(data: &[u8]) -> ExitCode {
+    let v = match ob3d::view(data) {
+        Ok(v) => v,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(EXIT_INVALID);
+        }
+    };
+    let seen = v.digest();
+    match ob3d::decode(data, ob3d::Options::default()) {
+        Ok(doc) if ob3d::digest_of(&doc) == seen => {
+            println!("view ok: {} chunks, digest {seen:016x}", v.chunk_count());
+            ExitCode::SUCCESS
+        }
+        Ok(doc) => {
+            eprintln!("view digest {seen:016x}, decode digest {:016x}", ob3d::digest_of(&doc));
+            ExitCode::from(3)
+        }
+        Err(e) => {
+            eprintln!("the view read a file that decode refuses\n{e}");
+            ExitCode::from(3)
+        }
+    }
+}
+
 const USAGE: &str = "\
 usage: ob3d-rs decode FILE [--lenient]    OB3D-JSON of FILE on stdout; --lenient keeps unreadable chunks raw
        ob3d-rs encode FILE.json -o OUT    the file OB3D-JSON describes, written to OUT
        ob3d-rs validate FILE              the file's meaning-level findings, a line each (exit 1 on an error)
+       ob3d-rs view FILE                  check FILE through the zero-copy view: decode's error line, or its
+                                          digest of every value, which must be decode's (exit 3 when not)
        ob3d-rs stream FILE                as decode, one record at a time, in bounded memory
        ob3d-rs restream IN OUT            IN through the streaming decoder and encoder into OUT
-       ob3d-rs bench FILE decode|encode|stream|restream N   time N runs; JSON on stdout
+       ob3d-rs bench FILE decode|encode|view|stream|restream N   time N runs; JSON on stdout
        ob3d-rs serve                      the conformance testee protocol on stdin/stdout
        ob3d-rs --help | --version
 FILE, IN and OUT may be - for standard input or output.
@@ -412,6 +468,7 @@ fn main() -> ExitCode {
                 }
             }
         }
+        "view" if args.len() == 3 => view_check(&data),
         "validate" if args.len() == 3 => match ob3d::decode(&data, ob3d::Options::default()) {
             Ok(doc) => {
                 let findings = ob3d::validate(&doc);

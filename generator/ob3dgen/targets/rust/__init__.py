@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..target import CONTRACT, Target
+from ..target import CONTRACT, OPTIONAL, Target
 from . import build, naming
 
 TARGET = Target(
@@ -11,5 +11,5 @@ TARGET = Target(
     keywords=naming.KEYWORDS,
     program="rust/release/ob3d-rs",
     builder=build.build_rust,
-    serves=CONTRACT,
+    serves=(*CONTRACT, *OPTIONAL),
 )

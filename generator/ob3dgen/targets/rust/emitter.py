@@ -30,6 +30,7 @@ from ...sample import sample, showcase, unnamed_value
 from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
 from .messages import rust_module
 from .naming import RustNaming
+from .view import RustView
 
 HERE = Path(__file__).resolve().parent
 RUNTIME = HERE / "runtime"  # copied into every tree as it is
@@ -43,6 +44,7 @@ GENERATED = {
     "codec.rs.j2": "src/codec.rs",
     "json.rs.j2": "src/json.rs",
     "validate.rs.j2": "src/validate.rs",
+    "view.rs.j2": "src/view.rs",
     "Cargo.toml.j2": "Cargo.toml",
     "README.md.j2": "README.md",
 }
@@ -88,6 +90,7 @@ class RustEmitter:
             "schema": schema,
             "n": code.naming,
             "rs": code,
+            "rv": RustView(schema, code),
             "header": header,
             "version": codec_version(schema.info.version),
             **validation_context(schema),
@@ -103,6 +106,7 @@ class RustEmitter:
             extra = {"sample": made, "show": showcase(schema)}
             files["examples/build.rs"] = env.get_template("example_build.rs.j2").render(context, **extra)
             files["examples/decode.rs"] = env.get_template("example_decode.rs.j2").render(context, **extra)
+            files["examples/view.rs"] = env.get_template("example_view.rs.j2").render(context, **extra)
         for src, out in COPIED.items():
             text = (RUNTIME / src).read_text(encoding="utf-8")
             mark = "#" if src.endswith(".toml") else "//"

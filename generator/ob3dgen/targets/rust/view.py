@@ -1,0 +1,149 @@
+"""The Rust spellings of the zero-copy view (src/view.rs): the view types,
+their readers (the decoder's field plan through the runtime's `*_ref`
+readers: the same checks in the same order as `RustCode.decode`), and the
+digest, which is the C library's, value for value, so that `ob3d-c view`
+and `ob3d-rs view` print the same digest for a file."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ...model import Field, IntType, Schema
+from ...naming import snake
+from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+
+if TYPE_CHECKING:
+    from .emitter import RustCode
+
+
+class RustView:
+    def __init__(self, schema: Schema, code: RustCode) -> None:
+        self.schema = schema
+        self.code = code
+        self.naming = code.naming
+
+    # -- names ---------------------------------------------------------------
+    def tag_view(self, tag: str) -> str:
+        return f"{self.naming.tag_type(tag)}View"
+
+    def record_view(self, chunk: str) -> str:
+        return f"{self.naming.record_type(chunk)}View"
+
+    def chunk_view(self, chunk: str) -> str:
+        return f"{self.naming.chunk_type(chunk)}View"
+
+    @staticmethod
+    def method(chunk: str, what: str) -> str:
+        """ChunkView's accessor of a chunk's records or fields: `vert_records`, `pref_fields`."""
+        word = snake(chunk)
+        return f"{what}_{word}" if word[0].isdigit() else f"{word}_{what}"
+
+    def lifetime(self, fields: tuple[Field, ...]) -> bool:
+        """Whether a view struct of these fields borrows from the file."""
+        for f in fields:
+            if f.derived:
+                continue
+            match field_plan(self.schema, f, (f,)):
+                case ScalarPlan(elem=IntType()) | ArrayPlan(elem=IntType(), size=Fixed()):
+                    continue
+                case _:
+                    return True
+        return False
+
+    def generic(self, name: str, fields: tuple[Field, ...]) -> str:
+        return f"{name}<'a>" if self.lifetime(fields) else name
+
+    # -- types -----------------------------------------------------------------
+    def field_type(self, f: Field) -> str:
+        match field_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return "TagsView<'a>"
+            case TextPlan():
+                return "&'a [u8]"
+            case ScalarPlan(values=values) if values is not None:
+                return self.naming.enum_type(values.name, values.kind)
+            case ScalarPlan(elem=IntType() as t):
+                return self.code.rtype(t)
+            case ScalarPlan():
+                return "FloatRef<'a>"
+            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
+                return f"[{self.code.rtype(t)}; {n}]"
+            case ArrayPlan(size=Fixed(n=n)):
+                return f"[FloatRef<'a>; {n}]"
+            case ArrayPlan(elem=IntType() as t):
+                return f"Ints<'a, {self.code.rtype(t)}>"
+            case ArrayPlan():
+                return "Floats<'a>"
+            case _:
+                raise AssertionError(f"{f.path}: a derived field has no member")
+
+    # -- reading ---------------------------------------------------------------
+    def read(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        """Statements binding field ``f``'s local, as ``RustCode.decode`` does, borrowing."""
+        path = f'"{f.path}"'
+        v = self.code.local(f)
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"let {v} = v_tags(r, s, st, i, {path}, {size})?;")
+            case LengthPlan() | LineCountPlan() | ScalarPlan(elem=IntType()):
+                out.extend(self.code.decode(f, fields))
+            case ScalarPlan():
+                out.append(f"let {v} = r.float_ref({self.code.kind(f)}, {path})?;")
+            case TextPlan() as p:
+                lines, n = self.code.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let {v} = r.text_ref({n}, {path})?;")
+                if p.line_count is not None:
+                    g = p.line_count
+                    gn = self.naming.field(g.name)
+                    out.append(f'r.check_lines_ref({v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
+            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
+                out.append(f"let {v}: [{self.code.rtype(t)}; {n}] = r.int_array_ref({path})?;")
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.code.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.ints_ref::<{self.code.rtype(t)}>(n_{v} as u32, {path})?;")
+            case ArrayPlan(size=Fixed(n=n)):
+                out.append(f"let {v} = r.float_refs::<{n}>({self.code.kind(f)}, {path})?;")
+            case ArrayPlan() as p:
+                lines, n = self.code.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.floats_ref({self.code.kind(f)}, n_{v} as u32, {path})?;")
+        return out
+
+    # -- the digest ---------------------------------------------------------------
+    def digest(self, f: Field, obj: str, side: str) -> list[str]:
+        """Statements mixing field ``f`` of ``obj`` into ``h``, as the C library's digest does;
+        ``side`` is "doc" (the model's struct) or "view"."""
+        value = f"{obj}.{self.naming.field(f.name)}"
+        plan = field_plan(self.schema, f, (f,))
+        match plan:
+            case TagListPlan():
+                return [f"dg_tags_{side}(h, &{value});"]
+            case TextPlan():
+                text = f"{value}.as_bytes()" if side == "doc" else value
+                return [f"dg_text(h, {text});"]
+            case ScalarPlan(values=values) if values is not None:
+                return [f"dg_int(h, i64::from({value}.0));"]
+            case ScalarPlan(elem=IntType()):
+                return [f"dg_int(h, i64::from({value}));"]
+            case ScalarPlan():
+                return [f"dg_float_{side}(h, &{value});"]
+            case ArrayPlan(elem=IntType(), size=Fixed()):
+                return [f"for x in {value} {{", "    dg_int(h, i64::from(x));", "}"]
+            case ArrayPlan(size=Fixed()):
+                return [f"for x in &{value} {{", f"    dg_float_{side}(h, x);", "}"]
+            case ArrayPlan(elem=IntType()):
+                each = f"for x in {value}.iter() {{" if side == "view" else f"for &x in &{value} {{"
+                return [f"dg_int(h, {value}.len() as i64);", each, "    dg_int(h, i64::from(x));", "}"]
+            case ArrayPlan():
+                each = f"for x in {value}.iter() {{" if side == "view" else f"for x in &{value} {{"
+                mix = "    dg_float_view(h, &x);" if side == "view" else "    dg_float_doc(h, x);"
+                return [f"dg_int(h, {value}.len() as i64);", each, mix, "}"]
+            case _:
+                return []
