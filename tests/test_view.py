@@ -147,3 +147,17 @@ def test_the_rust_view_example_prints_what_the_decode_example_prints() -> None:
         assert viewed.returncode == decoded.returncode == 0, viewed.stderr + decoded.stderr
         lines = [line for line in decoded.stdout.splitlines() if line.startswith("  record ")]
         assert viewed.stdout.splitlines()[1:] == lines and (lines or name == "prim-surfaces"), name
+
+
+def test_bench_times_the_view_as_the_held_out_check_asks(tmp_path: Path) -> None:
+    # `ob3d bench --codec C --file F --op view --json`: the codec's name in any case, one JSON line
+    from conftest import ob3d_cli
+
+    path = CORPUS / "valid" / "scene.ob3d"
+    for codec in ("C", *VIEWS):
+        done = ob3d_cli("bench", "--codec", codec, "--file", str(path), "--op", "view", "--repeat", "2", "--json")
+        assert done.returncode == 0, done.stderr
+        result = json.loads(done.stdout)
+        assert result["codec"] == codec.lower() and result["op"] == "view" and result["bytes"] == path.stat().st_size
+    refused = ob3d_cli("bench", "--codec", "python", "--file", str(path), "--op", "view")
+    assert refused.returncode == 2 and "the codecs with one: " + ", ".join(VIEWS) in refused.stderr

@@ -700,7 +700,7 @@ def parser() -> argparse.ArgumentParser:
     val.add_argument("file", help="an OB3D file, or - for standard input")
     val.add_argument("--json", action="store_true", help="the findings as JSON")
     whose = "whose validator: the toolkit's reference (default, which reads the schema), or a codec's"
-    val.add_argument("--codec", choices=("reference", *CODEC_NAMES), default="reference", help=whose)
+    val.add_argument("--codec", type=str.lower, choices=("reference", *CODEC_NAMES), default="reference", help=whose)
     val.set_defaults(func=cmd_validate)
 
     conv = sub.add_parser("convert", help="OBJ and glTF to and from OB3D (docs/convert.md)")
@@ -726,7 +726,8 @@ def parser() -> argparse.ArgumentParser:
     dec = sub.add_parser("decode", help="decode an OB3D file to OB3D-JSON on stdout")
     dec.add_argument("file", help="the OB3D file, or - for standard input")
     dec.add_argument("--lenient", action="store_true", help="keep undecodable chunks verbatim (R17)")
-    dec.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
+    dec.add_argument("--codec", type=str.lower, default="python", choices=list(CODEC_NAMES),
+                     help="the codec (default python)")  # fmt: skip
     dec.add_argument("--stream", action="store_true",
                      help="decode one record at a time, in memory independent of the file's size")
     dec.set_defaults(func=cmd_decode)
@@ -734,13 +735,15 @@ def parser() -> argparse.ArgumentParser:
     cp = sub.add_parser("copy", help="stream a file through the streaming encoder (byte for byte when valid)")
     cp.add_argument("input", help="the OB3D file, or - for standard input")
     cp.add_argument("output", help="a file, or - (a pipe: sizes are declared, not patched)")
-    cp.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
+    cp.add_argument("--codec", type=str.lower, default="python", choices=list(CODEC_NAMES),
+                     help="the codec (default python)")  # fmt: skip
     cp.set_defaults(func=cmd_copy)
 
     enc = sub.add_parser("encode", help="encode OB3D-JSON to an OB3D file")
     enc.add_argument("file", help="the OB3D-JSON text, or - for standard input")
     enc.add_argument("-o", "--output", required=True, help="output file, or - for stdout")
-    enc.add_argument("--codec", default="python", choices=list(CODEC_NAMES), help="the codec (default python)")
+    enc.add_argument("--codec", type=str.lower, default="python", choices=list(CODEC_NAMES),
+                     help="the codec (default python)")  # fmt: skip
     enc.set_defaults(func=cmd_encode)
     docs = sub.add_parser("docs", help="build the HTML spec reference")
     docs.add_argument("--out", default=str(BUILD_DIR / "docs"), help="where to write the site (default build/docs)")
@@ -751,7 +754,8 @@ def parser() -> argparse.ArgumentParser:
     docs.set_defaults(func=cmd_docs)
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
-    bench.add_argument("--codec", action="append", choices=[*CODEC_NAMES, "oracle", "kaitai", "floor"],
+    bench.add_argument("--codec", action="append", type=str.lower,
+                       choices=[*CODEC_NAMES, "oracle", "kaitai", "floor"],
                        help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
     bench.add_argument("--op", choices=["decode", "encode", "view", "stream", "restream"], default="decode",
@@ -769,7 +773,7 @@ def parser() -> argparse.ArgumentParser:
     conf.add_argument("--reader", metavar="CMD", help='a reader command, e.g. "my-reader {file}"')
     conf.add_argument("--writer", metavar="CMD", help='a writer command, e.g. "my-writer {json} {out}"')
     conf.add_argument("--testee", metavar="CMD", help="a program speaking the testee protocol on stdin/stdout")
-    conf.add_argument("--codec", choices=[*CODEC_NAMES, "all"], help="our own codecs")
+    conf.add_argument("--codec", type=str.lower, choices=[*CODEC_NAMES, "all"], help="our own codecs")
     conf.add_argument("--generated", metavar="DIR",
                       help="the codecs of a tree ob3d generate --out wrote (and ob3d build built), for --schema")
     conf.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="with --generated: the schema DIR was made from")
