@@ -6507,209 +6507,409 @@ static void view_reader(const ob3d_view *v, const uint8_t *at, ob3d_reader *r, o
 static int v_tag_body(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t id, ob3d_tag_view *t) {
     switch (id) {
     case OB3D_TAG_OB3D_NAME:
-        return v_ob3d_name(r, s, st, t ? &t->u.ob3d_name : NULL);
+        if (t == NULL) return v_ob3d_name(r, s, st, NULL);
+        memset(&t->u.ob3d_name, 0, sizeof t->u.ob3d_name);
+        return v_ob3d_name(r, s, st, &t->u.ob3d_name);
     case OB3D_TAG_OB3D_PARENT:
-        return v_ob3d_parent(r, s, st, t ? &t->u.ob3d_parent : NULL);
+        if (t == NULL) return v_ob3d_parent(r, s, st, NULL);
+        memset(&t->u.ob3d_parent, 0, sizeof t->u.ob3d_parent);
+        return v_ob3d_parent(r, s, st, &t->u.ob3d_parent);
     case OB3D_TAG_OB3D_CLONE:
-        return v_ob3d_clone(r, s, st, t ? &t->u.ob3d_clone : NULL);
+        if (t == NULL) return v_ob3d_clone(r, s, st, NULL);
+        memset(&t->u.ob3d_clone, 0, sizeof t->u.ob3d_clone);
+        return v_ob3d_clone(r, s, st, &t->u.ob3d_clone);
     case OB3D_TAG_OB3D_REL_SURF:
-        return v_ob3d_rel_surf(r, s, st, t ? &t->u.ob3d_rel_surf : NULL);
+        if (t == NULL) return v_ob3d_rel_surf(r, s, st, NULL);
+        memset(&t->u.ob3d_rel_surf, 0, sizeof t->u.ob3d_rel_surf);
+        return v_ob3d_rel_surf(r, s, st, &t->u.ob3d_rel_surf);
     case OB3D_TAG_OB3D_TIME_STAMP:
-        return v_ob3d_time_stamp(r, s, st, t ? &t->u.ob3d_time_stamp : NULL);
+        if (t == NULL) return v_ob3d_time_stamp(r, s, st, NULL);
+        memset(&t->u.ob3d_time_stamp, 0, sizeof t->u.ob3d_time_stamp);
+        return v_ob3d_time_stamp(r, s, st, &t->u.ob3d_time_stamp);
     case OB3D_TAG_OB3D_CYCLE:
-        return v_ob3d_cycle(r, s, st, t ? &t->u.ob3d_cycle : NULL);
+        if (t == NULL) return v_ob3d_cycle(r, s, st, NULL);
+        memset(&t->u.ob3d_cycle, 0, sizeof t->u.ob3d_cycle);
+        return v_ob3d_cycle(r, s, st, &t->u.ob3d_cycle);
     case OB3D_TAG_OB3D_INTERPOLATION:
-        return v_ob3d_interpolation(r, s, st, t ? &t->u.ob3d_interpolation : NULL);
+        if (t == NULL) return v_ob3d_interpolation(r, s, st, NULL);
+        memset(&t->u.ob3d_interpolation, 0, sizeof t->u.ob3d_interpolation);
+        return v_ob3d_interpolation(r, s, st, &t->u.ob3d_interpolation);
     case OB3D_TAG_OB3D_TEXTURE:
-        return v_ob3d_texture(r, s, st, t ? &t->u.ob3d_texture : NULL);
+        if (t == NULL) return v_ob3d_texture(r, s, st, NULL);
+        memset(&t->u.ob3d_texture, 0, sizeof t->u.ob3d_texture);
+        return v_ob3d_texture(r, s, st, &t->u.ob3d_texture);
     case OB3D_TAG_OB3D_SCRIPT:
-        return v_ob3d_script(r, s, st, t ? &t->u.ob3d_script : NULL);
+        if (t == NULL) return v_ob3d_script(r, s, st, NULL);
+        memset(&t->u.ob3d_script, 0, sizeof t->u.ob3d_script);
+        return v_ob3d_script(r, s, st, &t->u.ob3d_script);
     case OB3D_TAG_VERT_POSITION:
-        return v_vert_position(r, s, st, t ? &t->u.vert_position : NULL);
+        if (t == NULL) return v_vert_position(r, s, st, NULL);
+        memset(&t->u.vert_position, 0, sizeof t->u.vert_position);
+        return v_vert_position(r, s, st, &t->u.vert_position);
     case OB3D_TAG_VERT_VELOCITY:
-        return v_vert_velocity(r, s, st, t ? &t->u.vert_velocity : NULL);
+        if (t == NULL) return v_vert_velocity(r, s, st, NULL);
+        memset(&t->u.vert_velocity, 0, sizeof t->u.vert_velocity);
+        return v_vert_velocity(r, s, st, &t->u.vert_velocity);
     case OB3D_TAG_SPLN_BASIS:
-        return v_spln_basis(r, s, st, t ? &t->u.spln_basis : NULL);
+        if (t == NULL) return v_spln_basis(r, s, st, NULL);
+        memset(&t->u.spln_basis, 0, sizeof t->u.spln_basis);
+        return v_spln_basis(r, s, st, &t->u.spln_basis);
     case OB3D_TAG_SPLN_NURB_ORDER:
-        return v_spln_nurb_order(r, s, st, t ? &t->u.spln_nurb_order : NULL);
+        if (t == NULL) return v_spln_nurb_order(r, s, st, NULL);
+        memset(&t->u.spln_nurb_order, 0, sizeof t->u.spln_nurb_order);
+        return v_spln_nurb_order(r, s, st, &t->u.spln_nurb_order);
     case OB3D_TAG_SPLN_TRIM_SURF:
-        return v_spln_trim_surf(r, s, st, t ? &t->u.spln_trim_surf : NULL);
+        if (t == NULL) return v_spln_trim_surf(r, s, st, NULL);
+        memset(&t->u.spln_trim_surf, 0, sizeof t->u.spln_trim_surf);
+        return v_spln_trim_surf(r, s, st, &t->u.spln_trim_surf);
     case OB3D_TAG_SPLN_NURB_KNOTS:
-        return v_spln_nurb_knots(r, s, st, t ? &t->u.spln_nurb_knots : NULL);
+        if (t == NULL) return v_spln_nurb_knots(r, s, st, NULL);
+        memset(&t->u.spln_nurb_knots, 0, sizeof t->u.spln_nurb_knots);
+        return v_spln_nurb_knots(r, s, st, &t->u.spln_nurb_knots);
     case OB3D_TAG_SPLN_NURB_WEIGHTS:
-        return v_spln_nurb_weights(r, s, st, t ? &t->u.spln_nurb_weights : NULL);
+        if (t == NULL) return v_spln_nurb_weights(r, s, st, NULL);
+        memset(&t->u.spln_nurb_weights, 0, sizeof t->u.spln_nurb_weights);
+        return v_spln_nurb_weights(r, s, st, &t->u.spln_nurb_weights);
     case OB3D_TAG_PRIM_POINTS:
-        return v_prim_points(r, s, st, t ? &t->u.prim_points : NULL);
+        if (t == NULL) return v_prim_points(r, s, st, NULL);
+        memset(&t->u.prim_points, 0, sizeof t->u.prim_points);
+        return v_prim_points(r, s, st, &t->u.prim_points);
     case OB3D_TAG_PRIM_POLY_SMOOTHING:
-        return v_prim_poly_smoothing(r, s, st, t ? &t->u.prim_poly_smoothing : NULL);
+        if (t == NULL) return v_prim_poly_smoothing(r, s, st, NULL);
+        memset(&t->u.prim_poly_smoothing, 0, sizeof t->u.prim_poly_smoothing);
+        return v_prim_poly_smoothing(r, s, st, &t->u.prim_poly_smoothing);
     case OB3D_TAG_PRIM_SURF_BASIS:
-        return v_prim_surf_basis(r, s, st, t ? &t->u.prim_surf_basis : NULL);
+        if (t == NULL) return v_prim_surf_basis(r, s, st, NULL);
+        memset(&t->u.prim_surf_basis, 0, sizeof t->u.prim_surf_basis);
+        return v_prim_surf_basis(r, s, st, &t->u.prim_surf_basis);
     case OB3D_TAG_PRIM_NURB_ORDER:
-        return v_prim_nurb_order(r, s, st, t ? &t->u.prim_nurb_order : NULL);
+        if (t == NULL) return v_prim_nurb_order(r, s, st, NULL);
+        memset(&t->u.prim_nurb_order, 0, sizeof t->u.prim_nurb_order);
+        return v_prim_nurb_order(r, s, st, &t->u.prim_nurb_order);
     case OB3D_TAG_PRIM_CONTOURS:
-        return v_prim_contours(r, s, st, t ? &t->u.prim_contours : NULL);
+        if (t == NULL) return v_prim_contours(r, s, st, NULL);
+        memset(&t->u.prim_contours, 0, sizeof t->u.prim_contours);
+        return v_prim_contours(r, s, st, &t->u.prim_contours);
     case OB3D_TAG_PRIM_NURB_KNOTS:
-        return v_prim_nurb_knots(r, s, st, t ? &t->u.prim_nurb_knots : NULL);
+        if (t == NULL) return v_prim_nurb_knots(r, s, st, NULL);
+        memset(&t->u.prim_nurb_knots, 0, sizeof t->u.prim_nurb_knots);
+        return v_prim_nurb_knots(r, s, st, &t->u.prim_nurb_knots);
     case OB3D_TAG_PRIM_NURB_WEIGHTS:
-        return v_prim_nurb_weights(r, s, st, t ? &t->u.prim_nurb_weights : NULL);
+        if (t == NULL) return v_prim_nurb_weights(r, s, st, NULL);
+        memset(&t->u.prim_nurb_weights, 0, sizeof t->u.prim_nurb_weights);
+        return v_prim_nurb_weights(r, s, st, &t->u.prim_nurb_weights);
     case OB3D_TAG_PRIM_TEXTURE_SPACE:
-        return v_prim_texture_space(r, s, st, t ? &t->u.prim_texture_space : NULL);
+        if (t == NULL) return v_prim_texture_space(r, s, st, NULL);
+        memset(&t->u.prim_texture_space, 0, sizeof t->u.prim_texture_space);
+        return v_prim_texture_space(r, s, st, &t->u.prim_texture_space);
     case OB3D_TAG_PRIM_RECTANGULAR_SOLID:
         return 0;
     case OB3D_TAG_PRIM_ELLIPSOID:
         return 0;
     case OB3D_TAG_PRIM_PRISM:
-        return v_prim_prism(r, s, st, t ? &t->u.prim_prism : NULL);
+        if (t == NULL) return v_prim_prism(r, s, st, NULL);
+        memset(&t->u.prim_prism, 0, sizeof t->u.prim_prism);
+        return v_prim_prism(r, s, st, &t->u.prim_prism);
     case OB3D_TAG_PRIM_SURFACE_REVOLUTION:
-        return v_prim_surface_revolution(r, s, st, t ? &t->u.prim_surface_revolution : NULL);
+        if (t == NULL) return v_prim_surface_revolution(r, s, st, NULL);
+        memset(&t->u.prim_surface_revolution, 0, sizeof t->u.prim_surface_revolution);
+        return v_prim_surface_revolution(r, s, st, &t->u.prim_surface_revolution);
     case OB3D_TAG_PRIM_SEMI_INFINITE_SPACE:
-        return v_prim_semi_infinite_space(r, s, st, t ? &t->u.prim_semi_infinite_space : NULL);
+        if (t == NULL) return v_prim_semi_infinite_space(r, s, st, NULL);
+        memset(&t->u.prim_semi_infinite_space, 0, sizeof t->u.prim_semi_infinite_space);
+        return v_prim_semi_infinite_space(r, s, st, &t->u.prim_semi_infinite_space);
     case OB3D_TAG_PRIM_RI_SPHERE:
-        return v_prim_ri_sphere(r, s, st, t ? &t->u.prim_ri_sphere : NULL);
+        if (t == NULL) return v_prim_ri_sphere(r, s, st, NULL);
+        memset(&t->u.prim_ri_sphere, 0, sizeof t->u.prim_ri_sphere);
+        return v_prim_ri_sphere(r, s, st, &t->u.prim_ri_sphere);
     case OB3D_TAG_PRIM_RI_CONE:
-        return v_prim_ri_cone(r, s, st, t ? &t->u.prim_ri_cone : NULL);
+        if (t == NULL) return v_prim_ri_cone(r, s, st, NULL);
+        memset(&t->u.prim_ri_cone, 0, sizeof t->u.prim_ri_cone);
+        return v_prim_ri_cone(r, s, st, &t->u.prim_ri_cone);
     case OB3D_TAG_PRIM_RI_DISK:
-        return v_prim_ri_disk(r, s, st, t ? &t->u.prim_ri_disk : NULL);
+        if (t == NULL) return v_prim_ri_disk(r, s, st, NULL);
+        memset(&t->u.prim_ri_disk, 0, sizeof t->u.prim_ri_disk);
+        return v_prim_ri_disk(r, s, st, &t->u.prim_ri_disk);
     case OB3D_TAG_PRIM_RI_CYLINDER:
-        return v_prim_ri_cylinder(r, s, st, t ? &t->u.prim_ri_cylinder : NULL);
+        if (t == NULL) return v_prim_ri_cylinder(r, s, st, NULL);
+        memset(&t->u.prim_ri_cylinder, 0, sizeof t->u.prim_ri_cylinder);
+        return v_prim_ri_cylinder(r, s, st, &t->u.prim_ri_cylinder);
     case OB3D_TAG_PRIM_HYPERBOLOID:
-        return v_prim_hyperboloid(r, s, st, t ? &t->u.prim_hyperboloid : NULL);
+        if (t == NULL) return v_prim_hyperboloid(r, s, st, NULL);
+        memset(&t->u.prim_hyperboloid, 0, sizeof t->u.prim_hyperboloid);
+        return v_prim_hyperboloid(r, s, st, &t->u.prim_hyperboloid);
     case OB3D_TAG_PRIM_RI_PARABOLOID:
-        return v_prim_ri_paraboloid(r, s, st, t ? &t->u.prim_ri_paraboloid : NULL);
+        if (t == NULL) return v_prim_ri_paraboloid(r, s, st, NULL);
+        memset(&t->u.prim_ri_paraboloid, 0, sizeof t->u.prim_ri_paraboloid);
+        return v_prim_ri_paraboloid(r, s, st, &t->u.prim_ri_paraboloid);
     case OB3D_TAG_PRIM_RI_TORUS:
-        return v_prim_ri_torus(r, s, st, t ? &t->u.prim_ri_torus : NULL);
+        if (t == NULL) return v_prim_ri_torus(r, s, st, NULL);
+        memset(&t->u.prim_ri_torus, 0, sizeof t->u.prim_ri_torus);
+        return v_prim_ri_torus(r, s, st, &t->u.prim_ri_torus);
     case OB3D_TAG_HIER_TYPE:
-        return v_hier_type(r, s, st, t ? &t->u.hier_type : NULL);
+        if (t == NULL) return v_hier_type(r, s, st, NULL);
+        memset(&t->u.hier_type, 0, sizeof t->u.hier_type);
+        return v_hier_type(r, s, st, &t->u.hier_type);
     case OB3D_TAG_HIER_CUSTOM_TYPE_NAME:
-        return v_hier_custom_type_name(r, s, st, t ? &t->u.hier_custom_type_name : NULL);
+        if (t == NULL) return v_hier_custom_type_name(r, s, st, NULL);
+        memset(&t->u.hier_custom_type_name, 0, sizeof t->u.hier_custom_type_name);
+        return v_hier_custom_type_name(r, s, st, &t->u.hier_custom_type_name);
     case OB3D_TAG_HIER_HIER_STATUS:
-        return v_hier_hier_status(r, s, st, t ? &t->u.hier_hier_status : NULL);
+        if (t == NULL) return v_hier_hier_status(r, s, st, NULL);
+        memset(&t->u.hier_hier_status, 0, sizeof t->u.hier_hier_status);
+        return v_hier_hier_status(r, s, st, &t->u.hier_hier_status);
     case OB3D_TAG_HIER_BOUNDING_BOX:
-        return v_hier_bounding_box(r, s, st, t ? &t->u.hier_bounding_box : NULL);
+        if (t == NULL) return v_hier_bounding_box(r, s, st, NULL);
+        memset(&t->u.hier_bounding_box, 0, sizeof t->u.hier_bounding_box);
+        return v_hier_bounding_box(r, s, st, &t->u.hier_bounding_box);
     case OB3D_TAG_HIER_LAMP_TYPE:
-        return v_hier_lamp_type(r, s, st, t ? &t->u.hier_lamp_type : NULL);
+        if (t == NULL) return v_hier_lamp_type(r, s, st, NULL);
+        memset(&t->u.hier_lamp_type, 0, sizeof t->u.hier_lamp_type);
+        return v_hier_lamp_type(r, s, st, &t->u.hier_lamp_type);
     case OB3D_TAG_HIER_SIZE:
-        return v_hier_size(r, s, st, t ? &t->u.hier_size : NULL);
+        if (t == NULL) return v_hier_size(r, s, st, NULL);
+        memset(&t->u.hier_size, 0, sizeof t->u.hier_size);
+        return v_hier_size(r, s, st, &t->u.hier_size);
     case OB3D_TAG_HIER_SHEAR:
-        return v_hier_shear(r, s, st, t ? &t->u.hier_shear : NULL);
+        if (t == NULL) return v_hier_shear(r, s, st, NULL);
+        memset(&t->u.hier_shear, 0, sizeof t->u.hier_shear);
+        return v_hier_shear(r, s, st, &t->u.hier_shear);
     case OB3D_TAG_HIER_LOCAL_ORIGIN:
-        return v_hier_local_origin(r, s, st, t ? &t->u.hier_local_origin : NULL);
+        if (t == NULL) return v_hier_local_origin(r, s, st, NULL);
+        memset(&t->u.hier_local_origin, 0, sizeof t->u.hier_local_origin);
+        return v_hier_local_origin(r, s, st, &t->u.hier_local_origin);
     case OB3D_TAG_HIER_VELOCITY:
-        return v_hier_velocity(r, s, st, t ? &t->u.hier_velocity : NULL);
+        if (t == NULL) return v_hier_velocity(r, s, st, NULL);
+        memset(&t->u.hier_velocity, 0, sizeof t->u.hier_velocity);
+        return v_hier_velocity(r, s, st, &t->u.hier_velocity);
     case OB3D_TAG_HIER_AXES:
-        return v_hier_axes(r, s, st, t ? &t->u.hier_axes : NULL);
+        if (t == NULL) return v_hier_axes(r, s, st, NULL);
+        memset(&t->u.hier_axes, 0, sizeof t->u.hier_axes);
+        return v_hier_axes(r, s, st, &t->u.hier_axes);
     case OB3D_TAG_HIER_YPR_ANGLES:
-        return v_hier_ypr_angles(r, s, st, t ? &t->u.hier_ypr_angles : NULL);
+        if (t == NULL) return v_hier_ypr_angles(r, s, st, NULL);
+        memset(&t->u.hier_ypr_angles, 0, sizeof t->u.hier_ypr_angles);
+        return v_hier_ypr_angles(r, s, st, &t->u.hier_ypr_angles);
     case OB3D_TAG_HIER_XYZ_ANGLES:
-        return v_hier_xyz_angles(r, s, st, t ? &t->u.hier_xyz_angles : NULL);
+        if (t == NULL) return v_hier_xyz_angles(r, s, st, NULL);
+        memset(&t->u.hier_xyz_angles, 0, sizeof t->u.hier_xyz_angles);
+        return v_hier_xyz_angles(r, s, st, &t->u.hier_xyz_angles);
     case OB3D_TAG_HIER_TRANSLATE:
-        return v_hier_translate(r, s, st, t ? &t->u.hier_translate : NULL);
+        if (t == NULL) return v_hier_translate(r, s, st, NULL);
+        memset(&t->u.hier_translate, 0, sizeof t->u.hier_translate);
+        return v_hier_translate(r, s, st, &t->u.hier_translate);
     case OB3D_TAG_HIER_REL_YPR_ANGLES:
-        return v_hier_rel_ypr_angles(r, s, st, t ? &t->u.hier_rel_ypr_angles : NULL);
+        if (t == NULL) return v_hier_rel_ypr_angles(r, s, st, NULL);
+        memset(&t->u.hier_rel_ypr_angles, 0, sizeof t->u.hier_rel_ypr_angles);
+        return v_hier_rel_ypr_angles(r, s, st, &t->u.hier_rel_ypr_angles);
     case OB3D_TAG_HIER_REL_XYZ_ANGLES:
-        return v_hier_rel_xyz_angles(r, s, st, t ? &t->u.hier_rel_xyz_angles : NULL);
+        if (t == NULL) return v_hier_rel_xyz_angles(r, s, st, NULL);
+        memset(&t->u.hier_rel_xyz_angles, 0, sizeof t->u.hier_rel_xyz_angles);
+        return v_hier_rel_xyz_angles(r, s, st, &t->u.hier_rel_xyz_angles);
     case OB3D_TAG_OBSV_OBSERVER_HIERARCHY:
-        return v_obsv_observer_hierarchy(r, s, st, t ? &t->u.obsv_observer_hierarchy : NULL);
+        if (t == NULL) return v_obsv_observer_hierarchy(r, s, st, NULL);
+        memset(&t->u.obsv_observer_hierarchy, 0, sizeof t->u.obsv_observer_hierarchy);
+        return v_obsv_observer_hierarchy(r, s, st, &t->u.obsv_observer_hierarchy);
     case OB3D_TAG_OBSV_TARGET_HIERARCHY:
-        return v_obsv_target_hierarchy(r, s, st, t ? &t->u.obsv_target_hierarchy : NULL);
+        if (t == NULL) return v_obsv_target_hierarchy(r, s, st, NULL);
+        memset(&t->u.obsv_target_hierarchy, 0, sizeof t->u.obsv_target_hierarchy);
+        return v_obsv_target_hierarchy(r, s, st, &t->u.obsv_target_hierarchy);
     case OB3D_TAG_OBSV_OBSERVER:
-        return v_obsv_observer(r, s, st, t ? &t->u.obsv_observer : NULL);
+        if (t == NULL) return v_obsv_observer(r, s, st, NULL);
+        memset(&t->u.obsv_observer, 0, sizeof t->u.obsv_observer);
+        return v_obsv_observer(r, s, st, &t->u.obsv_observer);
     case OB3D_TAG_OBSV_TARGET:
-        return v_obsv_target(r, s, st, t ? &t->u.obsv_target : NULL);
+        if (t == NULL) return v_obsv_target(r, s, st, NULL);
+        memset(&t->u.obsv_target, 0, sizeof t->u.obsv_target);
+        return v_obsv_target(r, s, st, &t->u.obsv_target);
     case OB3D_TAG_OBSV_DISTANCE:
-        return v_obsv_distance(r, s, st, t ? &t->u.obsv_distance : NULL);
+        if (t == NULL) return v_obsv_distance(r, s, st, NULL);
+        memset(&t->u.obsv_distance, 0, sizeof t->u.obsv_distance);
+        return v_obsv_distance(r, s, st, &t->u.obsv_distance);
     case OB3D_TAG_OBSV_ORIENTATION:
-        return v_obsv_orientation(r, s, st, t ? &t->u.obsv_orientation : NULL);
+        if (t == NULL) return v_obsv_orientation(r, s, st, NULL);
+        memset(&t->u.obsv_orientation, 0, sizeof t->u.obsv_orientation);
+        return v_obsv_orientation(r, s, st, &t->u.obsv_orientation);
     case OB3D_TAG_OBSV_TILT:
-        return v_obsv_tilt(r, s, st, t ? &t->u.obsv_tilt : NULL);
+        if (t == NULL) return v_obsv_tilt(r, s, st, NULL);
+        memset(&t->u.obsv_tilt, 0, sizeof t->u.obsv_tilt);
+        return v_obsv_tilt(r, s, st, &t->u.obsv_tilt);
     case OB3D_TAG_OBSV_FIELD_OF_VIEW:
-        return v_obsv_field_of_view(r, s, st, t ? &t->u.obsv_field_of_view : NULL);
+        if (t == NULL) return v_obsv_field_of_view(r, s, st, NULL);
+        memset(&t->u.obsv_field_of_view, 0, sizeof t->u.obsv_field_of_view);
+        return v_obsv_field_of_view(r, s, st, &t->u.obsv_field_of_view);
     case OB3D_TAG_OBSV_RECORDING_MEDIUM:
-        return v_obsv_recording_medium(r, s, st, t ? &t->u.obsv_recording_medium : NULL);
+        if (t == NULL) return v_obsv_recording_medium(r, s, st, NULL);
+        memset(&t->u.obsv_recording_medium, 0, sizeof t->u.obsv_recording_medium);
+        return v_obsv_recording_medium(r, s, st, &t->u.obsv_recording_medium);
     case OB3D_TAG_OBSV_FOCAL_LENGTH:
-        return v_obsv_focal_length(r, s, st, t ? &t->u.obsv_focal_length : NULL);
+        if (t == NULL) return v_obsv_focal_length(r, s, st, NULL);
+        memset(&t->u.obsv_focal_length, 0, sizeof t->u.obsv_focal_length);
+        return v_obsv_focal_length(r, s, st, &t->u.obsv_focal_length);
     case OB3D_TAG_OBSV_APERTURE:
-        return v_obsv_aperture(r, s, st, t ? &t->u.obsv_aperture : NULL);
+        if (t == NULL) return v_obsv_aperture(r, s, st, NULL);
+        memset(&t->u.obsv_aperture, 0, sizeof t->u.obsv_aperture);
+        return v_obsv_aperture(r, s, st, &t->u.obsv_aperture);
     case OB3D_TAG_OBSV_STOP_NUMBER:
-        return v_obsv_stop_number(r, s, st, t ? &t->u.obsv_stop_number : NULL);
+        if (t == NULL) return v_obsv_stop_number(r, s, st, NULL);
+        memset(&t->u.obsv_stop_number, 0, sizeof t->u.obsv_stop_number);
+        return v_obsv_stop_number(r, s, st, &t->u.obsv_stop_number);
     case OB3D_TAG_OBSV_SHUTTER_SPEED:
-        return v_obsv_shutter_speed(r, s, st, t ? &t->u.obsv_shutter_speed : NULL);
+        if (t == NULL) return v_obsv_shutter_speed(r, s, st, NULL);
+        memset(&t->u.obsv_shutter_speed, 0, sizeof t->u.obsv_shutter_speed);
+        return v_obsv_shutter_speed(r, s, st, &t->u.obsv_shutter_speed);
     case OB3D_TAG_OBSV_SEPARATION:
-        return v_obsv_separation(r, s, st, t ? &t->u.obsv_separation : NULL);
+        if (t == NULL) return v_obsv_separation(r, s, st, NULL);
+        memset(&t->u.obsv_separation, 0, sizeof t->u.obsv_separation);
+        return v_obsv_separation(r, s, st, &t->u.obsv_separation);
     case OB3D_TAG_DISP_WINDOW_PARMS:
-        return v_disp_window_parms(r, s, st, t ? &t->u.disp_window_parms : NULL);
+        if (t == NULL) return v_disp_window_parms(r, s, st, NULL);
+        memset(&t->u.disp_window_parms, 0, sizeof t->u.disp_window_parms);
+        return v_disp_window_parms(r, s, st, &t->u.disp_window_parms);
     case OB3D_TAG_DISP_VIEW_STATUS:
-        return v_disp_view_status(r, s, st, t ? &t->u.disp_view_status : NULL);
+        if (t == NULL) return v_disp_view_status(r, s, st, NULL);
+        memset(&t->u.disp_view_status, 0, sizeof t->u.disp_view_status);
+        return v_disp_view_status(r, s, st, &t->u.disp_view_status);
     case OB3D_TAG_DISP_FRAME_RATE:
-        return v_disp_frame_rate(r, s, st, t ? &t->u.disp_frame_rate : NULL);
+        if (t == NULL) return v_disp_frame_rate(r, s, st, NULL);
+        memset(&t->u.disp_frame_rate, 0, sizeof t->u.disp_frame_rate);
+        return v_disp_frame_rate(r, s, st, &t->u.disp_frame_rate);
     case OB3D_TAG_BACK_GROUND_TEXTURE:
-        return v_back_ground_texture(r, s, st, t ? &t->u.back_ground_texture : NULL);
+        if (t == NULL) return v_back_ground_texture(r, s, st, NULL);
+        memset(&t->u.back_ground_texture, 0, sizeof t->u.back_ground_texture);
+        return v_back_ground_texture(r, s, st, &t->u.back_ground_texture);
     case OB3D_TAG_BACK_SKY_TEXTURE:
-        return v_back_sky_texture(r, s, st, t ? &t->u.back_sky_texture : NULL);
+        if (t == NULL) return v_back_sky_texture(r, s, st, NULL);
+        memset(&t->u.back_sky_texture, 0, sizeof t->u.back_sky_texture);
+        return v_back_sky_texture(r, s, st, &t->u.back_sky_texture);
     case OB3D_TAG_BACK_ENVIRO_TEXTURE:
-        return v_back_enviro_texture(r, s, st, t ? &t->u.back_enviro_texture : NULL);
+        if (t == NULL) return v_back_enviro_texture(r, s, st, NULL);
+        memset(&t->u.back_enviro_texture, 0, sizeof t->u.back_enviro_texture);
+        return v_back_enviro_texture(r, s, st, &t->u.back_enviro_texture);
     case OB3D_TAG_ATTR_COLOUR_SIZE:
-        return v_attr_colour_size(r, s, st, t ? &t->u.attr_colour_size : NULL);
+        if (t == NULL) return v_attr_colour_size(r, s, st, NULL);
+        memset(&t->u.attr_colour_size, 0, sizeof t->u.attr_colour_size);
+        return v_attr_colour_size(r, s, st, &t->u.attr_colour_size);
     case OB3D_TAG_ATTR_DIFFUSE:
-        return v_attr_diffuse(r, s, st, t ? &t->u.attr_diffuse : NULL);
+        if (t == NULL) return v_attr_diffuse(r, s, st, NULL);
+        memset(&t->u.attr_diffuse, 0, sizeof t->u.attr_diffuse);
+        return v_attr_diffuse(r, s, st, &t->u.attr_diffuse);
     case OB3D_TAG_ATTR_REFLECT:
-        return v_attr_reflect(r, s, st, t ? &t->u.attr_reflect : NULL);
+        if (t == NULL) return v_attr_reflect(r, s, st, NULL);
+        memset(&t->u.attr_reflect, 0, sizeof t->u.attr_reflect);
+        return v_attr_reflect(r, s, st, &t->u.attr_reflect);
     case OB3D_TAG_ATTR_TRANSMIT:
-        return v_attr_transmit(r, s, st, t ? &t->u.attr_transmit : NULL);
+        if (t == NULL) return v_attr_transmit(r, s, st, NULL);
+        memset(&t->u.attr_transmit, 0, sizeof t->u.attr_transmit);
+        return v_attr_transmit(r, s, st, &t->u.attr_transmit);
     case OB3D_TAG_ATTR_AMBIENT:
-        return v_attr_ambient(r, s, st, t ? &t->u.attr_ambient : NULL);
+        if (t == NULL) return v_attr_ambient(r, s, st, NULL);
+        memset(&t->u.attr_ambient, 0, sizeof t->u.attr_ambient);
+        return v_attr_ambient(r, s, st, &t->u.attr_ambient);
     case OB3D_TAG_ATTR_ILLUMIN:
-        return v_attr_illumin(r, s, st, t ? &t->u.attr_illumin : NULL);
+        if (t == NULL) return v_attr_illumin(r, s, st, NULL);
+        memset(&t->u.attr_illumin, 0, sizeof t->u.attr_illumin);
+        return v_attr_illumin(r, s, st, &t->u.attr_illumin);
     case OB3D_TAG_ATTR_OPACITY:
-        return v_attr_opacity(r, s, st, t ? &t->u.attr_opacity : NULL);
+        if (t == NULL) return v_attr_opacity(r, s, st, NULL);
+        memset(&t->u.attr_opacity, 0, sizeof t->u.attr_opacity);
+        return v_attr_opacity(r, s, st, &t->u.attr_opacity);
     case OB3D_TAG_ATTR_INDEX_REFRACT:
-        return v_attr_index_refract(r, s, st, t ? &t->u.attr_index_refract : NULL);
+        if (t == NULL) return v_attr_index_refract(r, s, st, NULL);
+        memset(&t->u.attr_index_refract, 0, sizeof t->u.attr_index_refract);
+        return v_attr_index_refract(r, s, st, &t->u.attr_index_refract);
     case OB3D_TAG_ATTR_SPEC_HIGH_LIGHT:
-        return v_attr_spec_high_light(r, s, st, t ? &t->u.attr_spec_high_light : NULL);
+        if (t == NULL) return v_attr_spec_high_light(r, s, st, NULL);
+        memset(&t->u.attr_spec_high_light, 0, sizeof t->u.attr_spec_high_light);
+        return v_attr_spec_high_light(r, s, st, &t->u.attr_spec_high_light);
     case OB3D_TAG_ATTR_PHONG_HIGH_LIGHT:
-        return v_attr_phong_high_light(r, s, st, t ? &t->u.attr_phong_high_light : NULL);
+        if (t == NULL) return v_attr_phong_high_light(r, s, st, NULL);
+        memset(&t->u.attr_phong_high_light, 0, sizeof t->u.attr_phong_high_light);
+        return v_attr_phong_high_light(r, s, st, &t->u.attr_phong_high_light);
     case OB3D_TAG_ATTR_HIGHLIGHT_COLOUR:
-        return v_attr_highlight_colour(r, s, st, t ? &t->u.attr_highlight_colour : NULL);
+        if (t == NULL) return v_attr_highlight_colour(r, s, st, NULL);
+        memset(&t->u.attr_highlight_colour, 0, sizeof t->u.attr_highlight_colour);
+        return v_attr_highlight_colour(r, s, st, &t->u.attr_highlight_colour);
     case OB3D_TAG_ATTR_LIGHT_INTENSITY:
-        return v_attr_light_intensity(r, s, st, t ? &t->u.attr_light_intensity : NULL);
+        if (t == NULL) return v_attr_light_intensity(r, s, st, NULL);
+        memset(&t->u.attr_light_intensity, 0, sizeof t->u.attr_light_intensity);
+        return v_attr_light_intensity(r, s, st, &t->u.attr_light_intensity);
     case OB3D_TAG_ATTR_LIGHT_DIRECTION:
-        return v_attr_light_direction(r, s, st, t ? &t->u.attr_light_direction : NULL);
+        if (t == NULL) return v_attr_light_direction(r, s, st, NULL);
+        memset(&t->u.attr_light_direction, 0, sizeof t->u.attr_light_direction);
+        return v_attr_light_direction(r, s, st, &t->u.attr_light_direction);
     case OB3D_TAG_ATTR_CONE_LIGHT:
-        return v_attr_cone_light(r, s, st, t ? &t->u.attr_cone_light : NULL);
+        if (t == NULL) return v_attr_cone_light(r, s, st, NULL);
+        memset(&t->u.attr_cone_light, 0, sizeof t->u.attr_cone_light);
+        return v_attr_cone_light(r, s, st, &t->u.attr_cone_light);
     case OB3D_TAG_ATTR_AREA_LIGHT:
-        return v_attr_area_light(r, s, st, t ? &t->u.attr_area_light : NULL);
+        if (t == NULL) return v_attr_area_light(r, s, st, NULL);
+        memset(&t->u.attr_area_light, 0, sizeof t->u.attr_area_light);
+        return v_attr_area_light(r, s, st, &t->u.attr_area_light);
     case OB3D_TAG_ATTR_FOG:
-        return v_attr_fog(r, s, st, t ? &t->u.attr_fog : NULL);
+        if (t == NULL) return v_attr_fog(r, s, st, NULL);
+        memset(&t->u.attr_fog, 0, sizeof t->u.attr_fog);
+        return v_attr_fog(r, s, st, &t->u.attr_fog);
     case OB3D_TAG_ATTR_DEPTH_CUE:
-        return v_attr_depth_cue(r, s, st, t ? &t->u.attr_depth_cue : NULL);
+        if (t == NULL) return v_attr_depth_cue(r, s, st, NULL);
+        memset(&t->u.attr_depth_cue, 0, sizeof t->u.attr_depth_cue);
+        return v_attr_depth_cue(r, s, st, &t->u.attr_depth_cue);
     case OB3D_TAG_ATTR_ENVIRON_ILLUMIN:
-        return v_attr_environ_illumin(r, s, st, t ? &t->u.attr_environ_illumin : NULL);
+        if (t == NULL) return v_attr_environ_illumin(r, s, st, NULL);
+        memset(&t->u.attr_environ_illumin, 0, sizeof t->u.attr_environ_illumin);
+        return v_attr_environ_illumin(r, s, st, &t->u.attr_environ_illumin);
     case OB3D_TAG_ATTR_ENV_INDEX_REFRACT:
-        return v_attr_env_index_refract(r, s, st, t ? &t->u.attr_env_index_refract : NULL);
+        if (t == NULL) return v_attr_env_index_refract(r, s, st, NULL);
+        memset(&t->u.attr_env_index_refract, 0, sizeof t->u.attr_env_index_refract);
+        return v_attr_env_index_refract(r, s, st, &t->u.attr_env_index_refract);
     case OB3D_TAG_TXTR_DEFAULT:
-        return v_txtr_default(r, s, st, t ? &t->u.txtr_default : NULL);
+        if (t == NULL) return v_txtr_default(r, s, st, NULL);
+        memset(&t->u.txtr_default, 0, sizeof t->u.txtr_default);
+        return v_txtr_default(r, s, st, &t->u.txtr_default);
     case OB3D_TAG_TXTR_RENDER_TYPE:
-        return v_txtr_render_type(r, s, st, t ? &t->u.txtr_render_type : NULL);
+        if (t == NULL) return v_txtr_render_type(r, s, st, NULL);
+        memset(&t->u.txtr_render_type, 0, sizeof t->u.txtr_render_type);
+        return v_txtr_render_type(r, s, st, &t->u.txtr_render_type);
     case OB3D_TAG_TXTR_SPACE:
-        return v_txtr_space(r, s, st, t ? &t->u.txtr_space : NULL);
+        if (t == NULL) return v_txtr_space(r, s, st, NULL);
+        memset(&t->u.txtr_space, 0, sizeof t->u.txtr_space);
+        return v_txtr_space(r, s, st, &t->u.txtr_space);
     case OB3D_TAG_TXTR_BOUNDING_BOX:
-        return v_txtr_bounding_box(r, s, st, t ? &t->u.txtr_bounding_box : NULL);
+        if (t == NULL) return v_txtr_bounding_box(r, s, st, NULL);
+        memset(&t->u.txtr_bounding_box, 0, sizeof t->u.txtr_bounding_box);
+        return v_txtr_bounding_box(r, s, st, &t->u.txtr_bounding_box);
     case OB3D_TAG_TXTR_CENTER:
-        return v_txtr_center(r, s, st, t ? &t->u.txtr_center : NULL);
+        if (t == NULL) return v_txtr_center(r, s, st, NULL);
+        memset(&t->u.txtr_center, 0, sizeof t->u.txtr_center);
+        return v_txtr_center(r, s, st, &t->u.txtr_center);
     case OB3D_TAG_TXTR_BIT_MAP:
-        return v_txtr_bit_map(r, s, st, t ? &t->u.txtr_bit_map : NULL);
+        if (t == NULL) return v_txtr_bit_map(r, s, st, NULL);
+        memset(&t->u.txtr_bit_map, 0, sizeof t->u.txtr_bit_map);
+        return v_txtr_bit_map(r, s, st, &t->u.txtr_bit_map);
     case OB3D_TAG_TXTR_CHECKER:
-        return v_txtr_checker(r, s, st, t ? &t->u.txtr_checker : NULL);
+        if (t == NULL) return v_txtr_checker(r, s, st, NULL);
+        memset(&t->u.txtr_checker, 0, sizeof t->u.txtr_checker);
+        return v_txtr_checker(r, s, st, &t->u.txtr_checker);
     case OB3D_TAG_TXTR_GRADIENT:
-        return v_txtr_gradient(r, s, st, t ? &t->u.txtr_gradient : NULL);
+        if (t == NULL) return v_txtr_gradient(r, s, st, NULL);
+        memset(&t->u.txtr_gradient, 0, sizeof t->u.txtr_gradient);
+        return v_txtr_gradient(r, s, st, &t->u.txtr_gradient);
     case OB3D_TAG_TXTR_BRICK:
-        return v_txtr_brick(r, s, st, t ? &t->u.txtr_brick : NULL);
+        if (t == NULL) return v_txtr_brick(r, s, st, NULL);
+        memset(&t->u.txtr_brick, 0, sizeof t->u.txtr_brick);
+        return v_txtr_brick(r, s, st, &t->u.txtr_brick);
     case OB3D_TAG_TXTR_WOOD:
-        return v_txtr_wood(r, s, st, t ? &t->u.txtr_wood : NULL);
+        if (t == NULL) return v_txtr_wood(r, s, st, NULL);
+        memset(&t->u.txtr_wood, 0, sizeof t->u.txtr_wood);
+        return v_txtr_wood(r, s, st, &t->u.txtr_wood);
     case OB3D_TAG_TXTR_WAVE:
-        return v_txtr_wave(r, s, st, t ? &t->u.txtr_wave : NULL);
+        if (t == NULL) return v_txtr_wave(r, s, st, NULL);
+        memset(&t->u.txtr_wave, 0, sizeof t->u.txtr_wave);
+        return v_txtr_wave(r, s, st, &t->u.txtr_wave);
     case OB3D_TAG_TXTR_BUMP_MAP:
-        return v_txtr_bump_map(r, s, st, t ? &t->u.txtr_bump_map : NULL);
+        if (t == NULL) return v_txtr_bump_map(r, s, st, NULL);
+        memset(&t->u.txtr_bump_map, 0, sizeof t->u.txtr_bump_map);
+        return v_txtr_bump_map(r, s, st, &t->u.txtr_bump_map);
     default:
         (void)r;
         (void)s;
@@ -6760,6 +6960,7 @@ int ob3d_view_ob3d_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_NAME) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_name(&r, &v->settings, &st, out);
 }
@@ -6769,6 +6970,7 @@ int ob3d_view_ob3d_parent(const ob3d_view *v, const ob3d_tag_view *t, struct ob3
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_PARENT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_parent(&r, &v->settings, &st, out);
 }
@@ -6778,6 +6980,7 @@ int ob3d_view_ob3d_clone(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_CLONE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_clone(&r, &v->settings, &st, out);
 }
@@ -6787,6 +6990,7 @@ int ob3d_view_ob3d_rel_surf(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_REL_SURF) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_rel_surf(&r, &v->settings, &st, out);
 }
@@ -6796,6 +7000,7 @@ int ob3d_view_ob3d_time_stamp(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_TIME_STAMP) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_time_stamp(&r, &v->settings, &st, out);
 }
@@ -6805,6 +7010,7 @@ int ob3d_view_ob3d_cycle(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_CYCLE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_cycle(&r, &v->settings, &st, out);
 }
@@ -6814,6 +7020,7 @@ int ob3d_view_ob3d_interpolation(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_INTERPOLATION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_interpolation(&r, &v->settings, &st, out);
 }
@@ -6823,6 +7030,7 @@ int ob3d_view_ob3d_texture(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_TEXTURE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_texture(&r, &v->settings, &st, out);
 }
@@ -6832,6 +7040,7 @@ int ob3d_view_ob3d_script(const ob3d_view *v, const ob3d_tag_view *t, struct ob3
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OB3D_SCRIPT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_ob3d_script(&r, &v->settings, &st, out);
 }
@@ -6841,6 +7050,7 @@ int ob3d_view_vert_position(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_VERT_POSITION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_vert_position(&r, &v->settings, &st, out);
 }
@@ -6850,6 +7060,7 @@ int ob3d_view_vert_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_VERT_VELOCITY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_vert_velocity(&r, &v->settings, &st, out);
 }
@@ -6859,6 +7070,7 @@ int ob3d_view_spln_basis(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_SPLN_BASIS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_spln_basis(&r, &v->settings, &st, out);
 }
@@ -6868,6 +7080,7 @@ int ob3d_view_spln_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_SPLN_NURB_ORDER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_spln_nurb_order(&r, &v->settings, &st, out);
 }
@@ -6877,6 +7090,7 @@ int ob3d_view_spln_trim_surf(const ob3d_view *v, const ob3d_tag_view *t, struct 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_SPLN_TRIM_SURF) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_spln_trim_surf(&r, &v->settings, &st, out);
 }
@@ -6886,6 +7100,7 @@ int ob3d_view_spln_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_SPLN_NURB_KNOTS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_spln_nurb_knots(&r, &v->settings, &st, out);
 }
@@ -6895,6 +7110,7 @@ int ob3d_view_spln_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_SPLN_NURB_WEIGHTS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_spln_nurb_weights(&r, &v->settings, &st, out);
 }
@@ -6904,6 +7120,7 @@ int ob3d_view_prim_points(const ob3d_view *v, const ob3d_tag_view *t, struct ob3
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_POINTS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_points(&r, &v->settings, &st, out);
 }
@@ -6913,6 +7130,7 @@ int ob3d_view_prim_poly_smoothing(const ob3d_view *v, const ob3d_tag_view *t, st
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_POLY_SMOOTHING) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_poly_smoothing(&r, &v->settings, &st, out);
 }
@@ -6922,6 +7140,7 @@ int ob3d_view_prim_surf_basis(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_SURF_BASIS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_surf_basis(&r, &v->settings, &st, out);
 }
@@ -6931,6 +7150,7 @@ int ob3d_view_prim_nurb_order(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_NURB_ORDER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_nurb_order(&r, &v->settings, &st, out);
 }
@@ -6940,6 +7160,7 @@ int ob3d_view_prim_contours(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_CONTOURS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_contours(&r, &v->settings, &st, out);
 }
@@ -6949,6 +7170,7 @@ int ob3d_view_prim_nurb_knots(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_NURB_KNOTS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_nurb_knots(&r, &v->settings, &st, out);
 }
@@ -6958,6 +7180,7 @@ int ob3d_view_prim_nurb_weights(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_NURB_WEIGHTS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_nurb_weights(&r, &v->settings, &st, out);
 }
@@ -6967,6 +7190,7 @@ int ob3d_view_prim_texture_space(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_TEXTURE_SPACE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_texture_space(&r, &v->settings, &st, out);
 }
@@ -6976,6 +7200,7 @@ int ob3d_view_prim_prism(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_PRISM) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_prism(&r, &v->settings, &st, out);
 }
@@ -6985,6 +7210,7 @@ int ob3d_view_prim_surface_revolution(const ob3d_view *v, const ob3d_tag_view *t
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_SURFACE_REVOLUTION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_surface_revolution(&r, &v->settings, &st, out);
 }
@@ -6994,6 +7220,7 @@ int ob3d_view_prim_semi_infinite_space(const ob3d_view *v, const ob3d_tag_view *
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_SEMI_INFINITE_SPACE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_semi_infinite_space(&r, &v->settings, &st, out);
 }
@@ -7003,6 +7230,7 @@ int ob3d_view_prim_ri_sphere(const ob3d_view *v, const ob3d_tag_view *t, struct 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_SPHERE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_sphere(&r, &v->settings, &st, out);
 }
@@ -7012,6 +7240,7 @@ int ob3d_view_prim_ri_cone(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_CONE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_cone(&r, &v->settings, &st, out);
 }
@@ -7021,6 +7250,7 @@ int ob3d_view_prim_ri_disk(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_DISK) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_disk(&r, &v->settings, &st, out);
 }
@@ -7030,6 +7260,7 @@ int ob3d_view_prim_ri_cylinder(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_CYLINDER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_cylinder(&r, &v->settings, &st, out);
 }
@@ -7039,6 +7270,7 @@ int ob3d_view_prim_hyperboloid(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_HYPERBOLOID) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_hyperboloid(&r, &v->settings, &st, out);
 }
@@ -7048,6 +7280,7 @@ int ob3d_view_prim_ri_paraboloid(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_PARABOLOID) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_paraboloid(&r, &v->settings, &st, out);
 }
@@ -7057,6 +7290,7 @@ int ob3d_view_prim_ri_torus(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_PRIM_RI_TORUS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_prim_ri_torus(&r, &v->settings, &st, out);
 }
@@ -7066,6 +7300,7 @@ int ob3d_view_hier_type(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_TYPE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_type(&r, &v->settings, &st, out);
 }
@@ -7075,6 +7310,7 @@ int ob3d_view_hier_custom_type_name(const ob3d_view *v, const ob3d_tag_view *t, 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_CUSTOM_TYPE_NAME) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_custom_type_name(&r, &v->settings, &st, out);
 }
@@ -7084,6 +7320,7 @@ int ob3d_view_hier_hier_status(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_HIER_STATUS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_hier_status(&r, &v->settings, &st, out);
 }
@@ -7093,6 +7330,7 @@ int ob3d_view_hier_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_BOUNDING_BOX) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_bounding_box(&r, &v->settings, &st, out);
 }
@@ -7102,6 +7340,7 @@ int ob3d_view_hier_lamp_type(const ob3d_view *v, const ob3d_tag_view *t, struct 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_LAMP_TYPE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_lamp_type(&r, &v->settings, &st, out);
 }
@@ -7111,6 +7350,7 @@ int ob3d_view_hier_size(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_SIZE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_size(&r, &v->settings, &st, out);
 }
@@ -7120,6 +7360,7 @@ int ob3d_view_hier_shear(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_SHEAR) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_shear(&r, &v->settings, &st, out);
 }
@@ -7129,6 +7370,7 @@ int ob3d_view_hier_local_origin(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_LOCAL_ORIGIN) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_local_origin(&r, &v->settings, &st, out);
 }
@@ -7138,6 +7380,7 @@ int ob3d_view_hier_velocity(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_VELOCITY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_velocity(&r, &v->settings, &st, out);
 }
@@ -7147,6 +7390,7 @@ int ob3d_view_hier_axes(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_AXES) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_axes(&r, &v->settings, &st, out);
 }
@@ -7156,6 +7400,7 @@ int ob3d_view_hier_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_YPR_ANGLES) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_ypr_angles(&r, &v->settings, &st, out);
 }
@@ -7165,6 +7410,7 @@ int ob3d_view_hier_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_XYZ_ANGLES) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_xyz_angles(&r, &v->settings, &st, out);
 }
@@ -7174,6 +7420,7 @@ int ob3d_view_hier_translate(const ob3d_view *v, const ob3d_tag_view *t, struct 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_TRANSLATE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_translate(&r, &v->settings, &st, out);
 }
@@ -7183,6 +7430,7 @@ int ob3d_view_hier_rel_ypr_angles(const ob3d_view *v, const ob3d_tag_view *t, st
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_REL_YPR_ANGLES) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_rel_ypr_angles(&r, &v->settings, &st, out);
 }
@@ -7192,6 +7440,7 @@ int ob3d_view_hier_rel_xyz_angles(const ob3d_view *v, const ob3d_tag_view *t, st
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_HIER_REL_XYZ_ANGLES) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_hier_rel_xyz_angles(&r, &v->settings, &st, out);
 }
@@ -7201,6 +7450,7 @@ int ob3d_view_obsv_observer_hierarchy(const ob3d_view *v, const ob3d_tag_view *t
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_OBSERVER_HIERARCHY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_observer_hierarchy(&r, &v->settings, &st, out);
 }
@@ -7210,6 +7460,7 @@ int ob3d_view_obsv_target_hierarchy(const ob3d_view *v, const ob3d_tag_view *t, 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_TARGET_HIERARCHY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_target_hierarchy(&r, &v->settings, &st, out);
 }
@@ -7219,6 +7470,7 @@ int ob3d_view_obsv_observer(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_OBSERVER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_observer(&r, &v->settings, &st, out);
 }
@@ -7228,6 +7480,7 @@ int ob3d_view_obsv_target(const ob3d_view *v, const ob3d_tag_view *t, struct ob3
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_TARGET) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_target(&r, &v->settings, &st, out);
 }
@@ -7237,6 +7490,7 @@ int ob3d_view_obsv_distance(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_DISTANCE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_distance(&r, &v->settings, &st, out);
 }
@@ -7246,6 +7500,7 @@ int ob3d_view_obsv_orientation(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_ORIENTATION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_orientation(&r, &v->settings, &st, out);
 }
@@ -7255,6 +7510,7 @@ int ob3d_view_obsv_tilt(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_TILT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_tilt(&r, &v->settings, &st, out);
 }
@@ -7264,6 +7520,7 @@ int ob3d_view_obsv_field_of_view(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_FIELD_OF_VIEW) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_field_of_view(&r, &v->settings, &st, out);
 }
@@ -7273,6 +7530,7 @@ int ob3d_view_obsv_recording_medium(const ob3d_view *v, const ob3d_tag_view *t, 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_RECORDING_MEDIUM) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_recording_medium(&r, &v->settings, &st, out);
 }
@@ -7282,6 +7540,7 @@ int ob3d_view_obsv_focal_length(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_FOCAL_LENGTH) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_focal_length(&r, &v->settings, &st, out);
 }
@@ -7291,6 +7550,7 @@ int ob3d_view_obsv_aperture(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_APERTURE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_aperture(&r, &v->settings, &st, out);
 }
@@ -7300,6 +7560,7 @@ int ob3d_view_obsv_stop_number(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_STOP_NUMBER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_stop_number(&r, &v->settings, &st, out);
 }
@@ -7309,6 +7570,7 @@ int ob3d_view_obsv_shutter_speed(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_SHUTTER_SPEED) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_shutter_speed(&r, &v->settings, &st, out);
 }
@@ -7318,6 +7580,7 @@ int ob3d_view_obsv_separation(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_OBSV_SEPARATION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_obsv_separation(&r, &v->settings, &st, out);
 }
@@ -7327,6 +7590,7 @@ int ob3d_view_disp_window_parms(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_DISP_WINDOW_PARMS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_disp_window_parms(&r, &v->settings, &st, out);
 }
@@ -7336,6 +7600,7 @@ int ob3d_view_disp_view_status(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_DISP_VIEW_STATUS) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_disp_view_status(&r, &v->settings, &st, out);
 }
@@ -7345,6 +7610,7 @@ int ob3d_view_disp_frame_rate(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_DISP_FRAME_RATE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_disp_frame_rate(&r, &v->settings, &st, out);
 }
@@ -7354,6 +7620,7 @@ int ob3d_view_back_ground_texture(const ob3d_view *v, const ob3d_tag_view *t, st
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_BACK_GROUND_TEXTURE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_back_ground_texture(&r, &v->settings, &st, out);
 }
@@ -7363,6 +7630,7 @@ int ob3d_view_back_sky_texture(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_BACK_SKY_TEXTURE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_back_sky_texture(&r, &v->settings, &st, out);
 }
@@ -7372,6 +7640,7 @@ int ob3d_view_back_enviro_texture(const ob3d_view *v, const ob3d_tag_view *t, st
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_BACK_ENVIRO_TEXTURE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_back_enviro_texture(&r, &v->settings, &st, out);
 }
@@ -7381,6 +7650,7 @@ int ob3d_view_attr_colour_size(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_COLOUR_SIZE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_colour_size(&r, &v->settings, &st, out);
 }
@@ -7390,6 +7660,7 @@ int ob3d_view_attr_diffuse(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_DIFFUSE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_diffuse(&r, &v->settings, &st, out);
 }
@@ -7399,6 +7670,7 @@ int ob3d_view_attr_reflect(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_REFLECT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_reflect(&r, &v->settings, &st, out);
 }
@@ -7408,6 +7680,7 @@ int ob3d_view_attr_transmit(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_TRANSMIT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_transmit(&r, &v->settings, &st, out);
 }
@@ -7417,6 +7690,7 @@ int ob3d_view_attr_ambient(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_AMBIENT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_ambient(&r, &v->settings, &st, out);
 }
@@ -7426,6 +7700,7 @@ int ob3d_view_attr_illumin(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_ILLUMIN) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_illumin(&r, &v->settings, &st, out);
 }
@@ -7435,6 +7710,7 @@ int ob3d_view_attr_opacity(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_OPACITY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_opacity(&r, &v->settings, &st, out);
 }
@@ -7444,6 +7720,7 @@ int ob3d_view_attr_index_refract(const ob3d_view *v, const ob3d_tag_view *t, str
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_INDEX_REFRACT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_index_refract(&r, &v->settings, &st, out);
 }
@@ -7453,6 +7730,7 @@ int ob3d_view_attr_spec_high_light(const ob3d_view *v, const ob3d_tag_view *t, s
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_SPEC_HIGH_LIGHT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_spec_high_light(&r, &v->settings, &st, out);
 }
@@ -7462,6 +7740,7 @@ int ob3d_view_attr_phong_high_light(const ob3d_view *v, const ob3d_tag_view *t, 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_PHONG_HIGH_LIGHT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_phong_high_light(&r, &v->settings, &st, out);
 }
@@ -7471,6 +7750,7 @@ int ob3d_view_attr_highlight_colour(const ob3d_view *v, const ob3d_tag_view *t, 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_HIGHLIGHT_COLOUR) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_highlight_colour(&r, &v->settings, &st, out);
 }
@@ -7480,6 +7760,7 @@ int ob3d_view_attr_light_intensity(const ob3d_view *v, const ob3d_tag_view *t, s
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_LIGHT_INTENSITY) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_light_intensity(&r, &v->settings, &st, out);
 }
@@ -7489,6 +7770,7 @@ int ob3d_view_attr_light_direction(const ob3d_view *v, const ob3d_tag_view *t, s
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_LIGHT_DIRECTION) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_light_direction(&r, &v->settings, &st, out);
 }
@@ -7498,6 +7780,7 @@ int ob3d_view_attr_cone_light(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_CONE_LIGHT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_cone_light(&r, &v->settings, &st, out);
 }
@@ -7507,6 +7790,7 @@ int ob3d_view_attr_area_light(const ob3d_view *v, const ob3d_tag_view *t, struct
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_AREA_LIGHT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_area_light(&r, &v->settings, &st, out);
 }
@@ -7516,6 +7800,7 @@ int ob3d_view_attr_fog(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_a
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_FOG) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_fog(&r, &v->settings, &st, out);
 }
@@ -7525,6 +7810,7 @@ int ob3d_view_attr_depth_cue(const ob3d_view *v, const ob3d_tag_view *t, struct 
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_DEPTH_CUE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_depth_cue(&r, &v->settings, &st, out);
 }
@@ -7534,6 +7820,7 @@ int ob3d_view_attr_environ_illumin(const ob3d_view *v, const ob3d_tag_view *t, s
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_ENVIRON_ILLUMIN) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_environ_illumin(&r, &v->settings, &st, out);
 }
@@ -7543,6 +7830,7 @@ int ob3d_view_attr_env_index_refract(const ob3d_view *v, const ob3d_tag_view *t,
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_ATTR_ENV_INDEX_REFRACT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_attr_env_index_refract(&r, &v->settings, &st, out);
 }
@@ -7552,6 +7840,7 @@ int ob3d_view_txtr_default(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_DEFAULT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_default(&r, &v->settings, &st, out);
 }
@@ -7561,6 +7850,7 @@ int ob3d_view_txtr_render_type(const ob3d_view *v, const ob3d_tag_view *t, struc
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_RENDER_TYPE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_render_type(&r, &v->settings, &st, out);
 }
@@ -7570,6 +7860,7 @@ int ob3d_view_txtr_space(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_SPACE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_space(&r, &v->settings, &st, out);
 }
@@ -7579,6 +7870,7 @@ int ob3d_view_txtr_bounding_box(const ob3d_view *v, const ob3d_tag_view *t, stru
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_BOUNDING_BOX) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_bounding_box(&r, &v->settings, &st, out);
 }
@@ -7588,6 +7880,7 @@ int ob3d_view_txtr_center(const ob3d_view *v, const ob3d_tag_view *t, struct ob3
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_CENTER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_center(&r, &v->settings, &st, out);
 }
@@ -7597,6 +7890,7 @@ int ob3d_view_txtr_bit_map(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_BIT_MAP) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_bit_map(&r, &v->settings, &st, out);
 }
@@ -7606,6 +7900,7 @@ int ob3d_view_txtr_checker(const ob3d_view *v, const ob3d_tag_view *t, struct ob
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_CHECKER) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_checker(&r, &v->settings, &st, out);
 }
@@ -7615,6 +7910,7 @@ int ob3d_view_txtr_gradient(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_GRADIENT) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_gradient(&r, &v->settings, &st, out);
 }
@@ -7624,6 +7920,7 @@ int ob3d_view_txtr_brick(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_BRICK) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_brick(&r, &v->settings, &st, out);
 }
@@ -7633,6 +7930,7 @@ int ob3d_view_txtr_wood(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_WOOD) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_wood(&r, &v->settings, &st, out);
 }
@@ -7642,6 +7940,7 @@ int ob3d_view_txtr_wave(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_WAVE) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_wave(&r, &v->settings, &st, out);
 }
@@ -7651,6 +7950,7 @@ int ob3d_view_txtr_bump_map(const ob3d_view *v, const ob3d_tag_view *t, struct o
     ob3d_error err;
     rec_state st = t->state;
     if (t->id != OB3D_TAG_TXTR_BUMP_MAP) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, t->body, &r, &err);
     return v_txtr_bump_map(&r, &v->settings, &st, out);
 }
@@ -7680,6 +7980,7 @@ int ob3d_view_pref_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_pref
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_PREF) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, c->body, &r, &err);
     return vf_pref(&r, &v->settings, out);
 }
@@ -7721,6 +8022,7 @@ int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_MACR || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_macr(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7757,6 +8059,7 @@ int ob3d_view_sbas_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_SBAS || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_sbas(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7792,6 +8095,7 @@ int ob3d_view_trgb_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_TRGB || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_trgb(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7825,6 +8129,7 @@ int ob3d_view_vert_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_VERT || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_vert(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7865,6 +8170,7 @@ int ob3d_view_edge_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_EDGE || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_edge(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7906,6 +8212,7 @@ int ob3d_view_spln_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_SPLN || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_spln(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7939,6 +8246,7 @@ int ob3d_view_prim_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_PRIM || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_prim(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -7972,6 +8280,7 @@ int ob3d_view_hier_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_HIER || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_hier(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -8005,6 +8314,7 @@ int ob3d_view_attr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_ATTR || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_attr(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -8043,6 +8353,7 @@ int ob3d_view_txtr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_TXTR || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_txtr(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -8070,6 +8381,7 @@ int ob3d_view_back_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_back
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_BACK) return -1;
+    memset(out, 0, sizeof *out);
     view_reader(v, c->body, &r, &err);
     return vf_back(&r, &v->settings, out);
 }
@@ -8100,6 +8412,7 @@ int ob3d_view_obsv_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_OBSV || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_obsv(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -8133,6 +8446,7 @@ int ob3d_view_disp_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_rec
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_DISP || cursor->index >= c->count) return 0;
+    memset(out, 0, sizeof *out);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
     (void)vr_disp(&r, &v->settings, out, cursor->index);
     cursor->at = v->buf + r.pos;
@@ -8183,6 +8497,7 @@ static int view_pref(ob3d_reader *r, uint64_t body, ob3d_settings *s) {
     ob3d_pref_chunk_view pref;
     size_t bad_line = 0;
     char msg[512];
+    memset(&pref, 0, sizeof pref);
     if (vf_pref(r, s, &pref) != 0 || end_check(r, "/chunks/PREF") != 0) return -1;
     if (settings_from_text(&pref.prefs, s, &bad_line, msg, sizeof msg) != 0)
         return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
