@@ -4,7 +4,7 @@
  * must succeed and decoding the result must give the same OB3D-JSON, and the
  * validator must take the document.
  * Streaming decode must give the same OB3D-JSON text, or meet the same
- * first error.
+ * first error; so must the zero-copy view, or read every value decode read.
  *
  *   clang -g -O1 -fsanitize=fuzzer,address,undefined -Iinclude -Isrc fuzz/fuzz_decode.c src/ob3d_*.c -o fuzz_decode
  *   ./fuzz_decode -max_total_time=600 corpus/
@@ -40,6 +40,17 @@ static void check_stream(const uint8_t *data, size_t size, const ob3d_buf *json,
     ob3d_buf_free(&text);
 }
 
+/* The view meets decode's first error (whole), or reads what decode read (doc). */
+static void check_view(const uint8_t *data, size_t size, const ob3d_doc *doc, const ob3d_error *whole) {
+    ob3d_view v;
+    ob3d_error err;
+    int rc = ob3d_view_open(data, size, &v, &err);
+    if (doc != NULL && (rc != 0 || ob3d_view_digest(&v) != ob3d_doc_digest(doc))) abort();
+    if (doc == NULL && (rc == 0 || err.category != whole->category || err.offset != whole->offset ||
+                        strcmp(err.message, whole->message) != 0))
+        abort();
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     ob3d_doc *doc = NULL, *again = NULL;
     ob3d_error err;
@@ -52,6 +63,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         ob3d_to_json(doc, &json1);
         ob3d_to_json(again, &json2);
         check_stream(data, size, &json1, &err);
+        check_view(data, size, doc, &err);
         if (json1.len != json2.len || memcmp(json1.data, json2.data, json1.len) != 0) abort();
         /* the canonical JSON parses back to the same bytes */
         ob3d_doc_free(again);
@@ -73,6 +85,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         abort();
     } else {
         check_stream(data, size, NULL, &err);
+        check_view(data, size, NULL, &err);
     }
     ob3d_doc_free(doc);
     ob3d_doc_free(again);

@@ -4,7 +4,8 @@
 //! must succeed, decode back to the same document, and the canonical JSON
 //! must parse back to the same bytes, and the validator must take it.  Lenient
 //! decoding must not panic either.
-//! Streaming decode must give the same OB3D-JSON text, or the same first error.
+//! Streaming decode must give the same OB3D-JSON text, or the same first error,
+//! and the zero-copy view the same first error, or every value decode read.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -26,6 +27,11 @@ fuzz_target!(|data: &[u8]| {
     let expected = whole.as_ref().map(ob3d::to_json).map_err(Clone::clone);
     assert_eq!(streamed(data, 16), expected);
     assert_eq!(streamed(data, 1 << 18), expected);
+    match (ob3d::view(data), &whole) {
+        (Ok(v), Ok(doc)) => assert_eq!(v.digest(), ob3d::digest_of(doc)),
+        (Err(e), Err(first)) => assert_eq!(&e, first),
+        (v, d) => panic!("view and decode disagree: {:?} / {:?}", v.err(), d.as_ref().err()),
+    }
     if let Ok(doc) = whole {
         let bytes = ob3d::encode(&doc).expect("a decoded document encodes");
         let again = ob3d::decode(&bytes, ob3d::Options::default()).expect("its encoding decodes");
