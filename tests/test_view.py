@@ -161,3 +161,67 @@ def test_bench_times_the_view_as_the_held_out_check_asks(tmp_path: Path) -> None
         assert result["codec"] == codec.lower() and result["op"] == "view" and result["bytes"] == path.stat().st_size
     refused = ob3d_cli("bench", "--codec", "python", "--file", str(path), "--op", "view")
     assert refused.returncode == 2 and "the codecs with one: " + ", ".join(VIEWS) in refused.stderr
+
+
+RECORD_WALK = r"""
+#include "ob3d.h"
+#include <stdio.h>
+#include <stdlib.h>
+/* Every record of every PRIM chunk, visiting all of record k's tags when k % 3 == 0,
+ * only its first when k % 3 == 1, and none when k % 3 == 2: the cursor must find
+ * the next record whichever the caller did (by the tag iterator, or by skipping). */
+int main(int argc, char **argv) {
+    FILE *f = fopen(argv[1], "rb");
+    static uint8_t buf[1 << 20];
+    size_t len = fread(buf, 1, sizeof buf, f), at = 0;
+    ob3d_view v;
+    ob3d_error err;
+    ob3d_chunk_view c;
+    (void)argc;
+    fclose(f);
+    if (ob3d_view_open(buf, len, &v, &err) != 0) return 1;
+    while (ob3d_view_chunk(&v, &at, &c)) {
+        ob3d_record_cursor rc = ob3d_record_cursor_start();
+        ob3d_prim_record_view rec;
+        uint32_t k = 0;
+        while (ob3d_view_prim_record(&v, &c, &rc, &rec)) {
+            ob3d_tag_view t;
+            uint32_t seen = 0;
+            printf("record %lu: %lu tags", (unsigned long)k, (unsigned long)rec.tags.count);
+            while ((k % 3 == 0 || (k % 3 == 1 && seen < 1)) && ob3d_view_tag(&v, &rec.tags, &t)) {
+                printf(" %08lx", (unsigned long)t.id);
+                seen++;
+            }
+            printf("\n");
+            k++;
+        }
+    }
+    return 0;
+}
+"""
+
+
+def test_records_are_found_whether_or_not_their_tags_were_visited(tmp_path: Path) -> None:
+    source, exe = tmp_path / "walk.c", tmp_path / "walk"
+    source.write_text(RECORD_WALK)
+    include, lib = REPO / "generated" / "c" / "include", REPO / "build" / "c" / "libob3d.a"
+    subprocess.run(["cc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", str(include), str(source), str(lib),
+                    "-lm", "-o", str(exe)], check=True)  # fmt: skip
+    from ob3dgen.loader import load_schema
+
+    tags = {t.name: t.value for t in load_schema(REPO / "schema" / "ob3d.yaml").tags}
+    checked = 0
+    for name in ("scene", "prim-surfaces", "prim-solids"):
+        path = CORPUS / "valid" / f"{name}.ob3d"
+        want = []
+        for chunk in json.loads(ob3d.to_json(ob3d.decode(path.read_bytes())))["chunks"]:
+            if chunk["id"] != "PRIM":
+                continue
+            for k, record in enumerate(chunk["records"]):
+                ids = [tags[t["tag"]] for t in record["tags"]]
+                shown = ids if k % 3 == 0 else ids[:1] if k % 3 == 1 else []
+                want.append(f"record {k}: {len(ids)} tags" + "".join(f" {i:08x}" for i in shown))
+        got = run(exe, str(path)).stdout.splitlines()
+        assert got == want, name
+        checked += len(want)
+    assert checked >= 6

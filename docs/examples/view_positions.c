@@ -40,7 +40,7 @@ int main(int argc, char **argv) {
         return 1;
     }
     while (ob3d_view_chunk(&v, &at, &c)) {
-        ob3d_record_cursor rc = {NULL, 0};
+        ob3d_record_cursor rc = ob3d_record_cursor_start();
         ob3d_tag_view t;
         if (c.kind == OB3D_CHUNK_VERT) {
             ob3d_vert_record_view rec;

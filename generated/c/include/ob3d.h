@@ -1441,18 +1441,24 @@ typedef struct ob3d_chunk_view {
     size_t offset;  /* of its header in the file */
 } ob3d_chunk_view;
 
-/* Where the next record of a chunk is: start it at {NULL, 0}. */
-typedef struct ob3d_record_cursor {
-    const uint8_t *at;
-    uint32_t index;
-} ob3d_record_cursor;
-
-/* A record's tags not yet visited. */
+/* A record's tags not yet visited.  Visiting the last tag of a record tells
+ * its cursor where the next record starts, so a cursor need not walk the
+ * tags itself (it does when they were not all visited). */
 typedef struct ob3d_tags_view {
     const uint8_t *at;
     uint32_t count;
     ob3d_view_state state;
+    struct ob3d_record_cursor *cursor; /* the cursor that gave the record, or NULL */
+    uint32_t record;                   /* that cursor's index after the record */
 } ob3d_tags_view;
+
+/* Where the next record of a chunk is: start it with ob3d_record_cursor_start()
+ * (or zero all of it). */
+typedef struct ob3d_record_cursor {
+    const uint8_t *at; /* NULL: at the first record, or after `pending`'s tags */
+    uint32_t index;
+    ob3d_tags_view pending; /* the last record's tags, when they end it */
+} ob3d_record_cursor;
 
 
 struct ob3d_ob3d_name_view {
@@ -2082,6 +2088,8 @@ typedef struct ob3d_disp_record_view {
     ob3d_tags_view tags;
 } ob3d_disp_record_view;
 
+/* A cursor at a chunk's first record. */
+OB3D_API ob3d_record_cursor ob3d_record_cursor_start(void);
 /* Check the whole file; 0 and *out ready, or -1 and err as ob3d_decode's. */
 OB3D_API int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *err);
 /* The chunk at *cursor (start it at 0), moving the cursor on: 1, or 0 after the last. */

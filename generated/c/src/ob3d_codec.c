@@ -6928,6 +6928,8 @@ static int v_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
         out->count = n;
         out->at = r->buf + r->pos;
         out->state = *st;
+        out->cursor = NULL;
+        out->record = 0;
     }
     for (k = 0; k < n; k++) {
         size_t pos = r->pos;
@@ -6952,7 +6954,25 @@ int ob3d_view_tag(const ob3d_view *v, ob3d_tags_view *tags, ob3d_tag_view *out) 
     (void)v_tag_body(&r, &v->settings, &tags->state, out->id, out);
     tags->at = v->buf + r.pos;
     tags->count--;
+    /* the record's last tag: where its cursor's next record starts, unless that is known or gone by */
+    if (tags->count == 0 && tags->cursor != NULL && tags->cursor->at == NULL && tags->cursor->index == tags->record)
+        tags->cursor->at = tags->at;
     return 1;
+}
+
+/* The end of tags not all visited (a record's, when its tags end it): skipped over. */
+static const uint8_t *skip_tags(const ob3d_view *v, const ob3d_tags_view *tags) {
+    ob3d_reader r;
+    ob3d_error err;
+    rec_state st = tags->state;
+    uint32_t k;
+    view_reader(v, tags->at, &r, &err);
+    for (k = 0; k < tags->count; k++) {
+        uint32_t id = be32(r.buf + r.pos);
+        r.pos += 4;
+        (void)v_tag_body(&r, &v->settings, &st, id, NULL);
+    }
+    return r.buf + r.pos;
 }
 
 int ob3d_view_ob3d_name(const ob3d_view *v, const ob3d_tag_view *t, struct ob3d_ob3d_name_view *out) {
@@ -8017,6 +8037,7 @@ static int vc_macr(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/MACR");
 }
 
+
 int ob3d_view_macr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_macr_record_view *out) {
     ob3d_reader r;
@@ -8054,6 +8075,7 @@ static int vc_sbas(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/SBAS");
 }
 
+
 int ob3d_view_sbas_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_sbas_record_view *out) {
     ob3d_reader r;
@@ -8090,6 +8112,7 @@ static int vc_trgb(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/TRGB");
 }
 
+
 int ob3d_view_trgb_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_trgb_record_view *out) {
     ob3d_reader r;
@@ -8124,16 +8147,38 @@ static int vc_vert(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/VERT");
 }
 
+
+/* A VERT record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/VERT/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_vert_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_vert_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_VERT || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_vert(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_vert(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8165,16 +8210,45 @@ static int vc_edge(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/EDGE");
 }
 
+
+/* A EDGE record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    {
+        ob3d_array_view a = {NULL, 0};
+        uint32_t k;
+        if (ob3d_vw_array(r, 2u, 4u, &a, "/chunks/EDGE/record/0") != 0) return -1;
+        if (rec)
+            for (k = 0; k < 2u; k++) rec->points[k] = ob3d_array_u32(&a, k);
+    }
+    if (rd_count(r, 4u, &n, "/chunks/EDGE/record/1") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_edge_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_edge_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_EDGE || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_edge(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_edge(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8207,16 +8281,46 @@ static int vc_spln(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/SPLN");
 }
 
+
+/* A SPLN record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t l_numpts = 0;
+    ob3d_array_view x_points = {NULL, 0};
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (ob3d_rd_u32(r, &l_numpts, "/chunks/SPLN/record/0") != 0) return -1;
+    st->spln_numpts = (uint32_t)l_numpts;
+    st->has_spln_numpts = 1;
+    if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
+    if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &x_points, "/chunks/SPLN/record/1") != 0) return -1;
+    if (rec) rec->points = x_points;
+    if (rd_count(r, 4u, &n, "/chunks/SPLN/record/2") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_spln_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_spln_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_SPLN || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_spln(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_spln(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8241,16 +8345,38 @@ static int vc_prim(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/PRIM");
 }
 
+
+/* A PRIM record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/PRIM/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_prim_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_prim_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_PRIM || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_prim(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_prim(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8275,16 +8401,38 @@ static int vc_hier(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/HIER");
 }
 
+
+/* A HIER record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/HIER/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_hier_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_hier_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_HIER || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_hier(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_hier(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8309,16 +8457,38 @@ static int vc_attr(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/ATTR");
 }
 
+
+/* A ATTR record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/ATTR/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_attr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_attr_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_ATTR || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_attr(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_attr(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8348,16 +8518,43 @@ static int vc_txtr(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/TXTR");
 }
 
+
+/* A TXTR record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint16_t l_namelen = 0;
+    ob3d_text x_name = {0, NULL};
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
+    if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/chunks/TXTR/record/1") != 0) return -1;
+    if (rec) rec->name = x_name;
+    if (rd_count(r, 4u, &n, "/chunks/TXTR/record/2") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_txtr_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_txtr_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_TXTR || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_txtr(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_txtr(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8407,16 +8604,38 @@ static int vc_obsv(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/OBSV");
 }
 
+
+/* A OBSV record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/OBSV/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_obsv_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_obsv_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_OBSV || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_obsv(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_obsv(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8441,16 +8660,38 @@ static int vc_disp(ob3d_reader *r, const ob3d_settings *s) {
     return end_check(r, "/chunks/DISP");
 }
 
+
+/* A DISP record for a caller: its fields, and its tags found but not
+ * walked (the tag iterator, or the next call, learns where they end). */
+static int vo_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view *rec, uint32_t i) {
+    rec_state state;
+    rec_state *st = &state;
+    uint32_t n = 0;
+    (void)s;
+    (void)i;
+    state_init(st);
+    if (rd_count(r, 4u, &n, "/chunks/DISP/record/0") != 0) return -1;
+    rec->tags.count = n;
+    rec->tags.at = r->buf + r->pos;
+    rec->tags.state = *st;
+    return 0;
+}
+
 int ob3d_view_disp_record(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_record_cursor *cursor,
     ob3d_disp_record_view *out) {
     ob3d_reader r;
     ob3d_error err;
     if (c->kind != OB3D_CHUNK_DISP || cursor->index >= c->count) return 0;
     memset(out, 0, sizeof *out);
+    /* the last record's end: told by its tag iterator, else found by skipping its tags */
+    if (cursor->at == NULL && cursor->index > 0) cursor->at = skip_tags(v, &cursor->pending);
     view_reader(v, cursor->at != NULL ? cursor->at : c->body + 4, &r, &err);
-    (void)vr_disp(&r, &v->settings, out, cursor->index);
-    cursor->at = v->buf + r.pos;
+    (void)vo_disp(&r, &v->settings, out, cursor->index);
     cursor->index++;
+    cursor->at = NULL;
+    out->tags.cursor = cursor;
+    out->tags.record = cursor->index;
+    cursor->pending = out->tags;
     return 1;
 }
 
@@ -8548,6 +8789,12 @@ int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *e
     out->len = len;
     out->chunk_count = n;
     return 0;
+}
+
+ob3d_record_cursor ob3d_record_cursor_start(void) {
+    ob3d_record_cursor c;
+    memset(&c, 0, sizeof c);
+    return c;
 }
 
 int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out) {
@@ -10667,70 +10914,70 @@ uint64_t ob3d_view_digest(const ob3d_view *v) {
             break;
         }
         case OB3D_CHUNK_MACR: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_macr_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_macr_record(v, &c, &rc, &rec)) dgv_macr(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_SBAS: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_sbas_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_sbas_record(v, &c, &rc, &rec)) dgv_sbas(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_TRGB: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_trgb_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_trgb_record(v, &c, &rc, &rec)) dgv_trgb(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_VERT: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_vert_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_vert_record(v, &c, &rc, &rec)) dgv_vert(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_EDGE: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_edge_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_edge_record(v, &c, &rc, &rec)) dgv_edge(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_SPLN: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_spln_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_spln_record(v, &c, &rc, &rec)) dgv_spln(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_PRIM: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_prim_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_prim_record(v, &c, &rc, &rec)) dgv_prim(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_HIER: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_hier_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_hier_record(v, &c, &rc, &rec)) dgv_hier(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_ATTR: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_attr_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_attr_record(v, &c, &rc, &rec)) dgv_attr(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_TXTR: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_txtr_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_txtr_record(v, &c, &rc, &rec)) dgv_txtr(&h, v, &rec);
@@ -10743,14 +10990,14 @@ uint64_t ob3d_view_digest(const ob3d_view *v) {
             break;
         }
         case OB3D_CHUNK_OBSV: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_obsv_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_obsv_record(v, &c, &rc, &rec)) dgv_obsv(&h, v, &rec);
             break;
         }
         case OB3D_CHUNK_DISP: {
-            ob3d_record_cursor rc = {NULL, 0};
+            ob3d_record_cursor rc = ob3d_record_cursor_start();
             ob3d_disp_record_view rec;
             dg_int(&h, (int64_t)c.count);
             while (ob3d_view_disp_record(v, &c, &rc, &rec)) dgv_disp(&h, v, &rec);
