@@ -29,9 +29,10 @@ bash scripts/build_rust.sh
 ob3d docs --out build/docs
 # The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
-# (tests/test_docs.py); and kaitai-struct-compiler, which compiles generated/kaitai/ob3d.ksy for
-# tests/test_kaitai.py and ob3d bench. One install, since npm --no-save drops what the prefix held before
-node_packages=(gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 kaitai-struct-compiler@0.11.0)
+# (tests/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
+# which compile and run generated/kaitai/ob3d.ksy for tests/test_kaitai.py and ob3d bench. One install,
+# since npm --no-save drops what the prefix held before
+node_packages=(gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 kaitai-struct-compiler@0.11.0 kaitai-struct@0.11.0)
 missing=0
 for p in "${node_packages[@]}"; do [ -d "build/node/node_modules/${p%@*}" ] || missing=1; done
 if command -v npm >/dev/null && [ $missing = 1 ]; then

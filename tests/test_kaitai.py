@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import struct
+import subprocess
 from pathlib import Path
 from typing import Any
 
@@ -116,3 +117,18 @@ def test_the_other_schemas_descriptions_compile(tmp_path: Path, name: str) -> No
     (ksy,) = (out / "kaitai").glob("*.ksy")
     made = compiler.compile_ksy(ksy, "python", tmp_path / "py")
     assert list(made) == [f"{ksy.stem}.py"]
+
+
+@pytest.mark.skipif(compiler.js_available() is not None, reason=compiler.js_available() or "")
+def test_the_javascript_parser_reads_what_we_read_and_refuses_what_we_refuse(tmp_path: Path) -> None:
+    # the parser kaitai-struct-compiler makes for JavaScript, run by node: it must
+    # read every valid corpus file (but those of CANNOT) and refuse every invalid one
+    parser = compiler.js_parser(KSY, tmp_path)
+    valid = sorted(p for p in (CORPUS / "valid").glob("*.ob3d") if p.stem not in CANNOT)
+    invalid = sorted((CORPUS / "invalid").glob("*.ob3d"))
+    done = subprocess.run(compiler.js_command(parser, "parse", *map(str, valid + invalid)),
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    answers = done.stdout.splitlines()
+    assert len(answers) == len(valid) + len(invalid)
+    assert [p.stem for p, a in zip(valid, answers, strict=False) if a != "ok"] == []
+    assert [p.stem for p, a in zip(invalid, answers[len(valid) :], strict=True) if a == "ok"] == []

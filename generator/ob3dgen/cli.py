@@ -755,7 +755,7 @@ def parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
     bench.add_argument("--codec", action="append", type=str.lower,
-                       choices=[*CODEC_NAMES, "oracle", "kaitai", "floor"],
+                       choices=[*CODEC_NAMES, "oracle", "kaitai", "kaitai-js", "floor"],
                        help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
     bench.add_argument("--op", choices=["decode", "encode", "view", "stream", "restream"], default="decode",

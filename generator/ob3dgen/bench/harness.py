@@ -21,14 +21,14 @@ from pathlib import Path
 from typing import Any
 
 from ..codecs import PROGRAMS
-from ..paths import BUILD_DIR, PACKAGE_DIR
+from ..paths import BUILD_DIR, GENERATED_DIR, PACKAGE_DIR
 from ..targets import TARGETS
 from . import workloads
 
 BENCH_DIR = BUILD_DIR / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
 # The peers: parsers a user might pick instead of ours, which only decode.
-DECODE_ONLY = ("kaitai",)
+DECODE_ONLY = ("kaitai", "kaitai-js")
 STREAM_CODECS = tuple(t.name for t in TARGETS if "stream" in t.serves)
 VIEW_CODECS = tuple(t.name for t in TARGETS if "view" in t.serves)
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up
@@ -80,9 +80,12 @@ def peers() -> list[str]:
         except ImportError:
             why = "the kaitaistruct runtime is not installed (pip install '.[kaitai]')"
     if why:
-        print(f"the Kaitai Struct peer is left out: {why}", file=sys.stderr)
+        print(f"the Kaitai Struct peers are left out: {why}", file=sys.stderr)
         return []
-    return ["kaitai"]
+    js = compiler.js_available()
+    if js:
+        print(f"the Kaitai Struct JavaScript peer is left out: {js}", file=sys.stderr)
+    return ["kaitai"] if js else ["kaitai", "kaitai-js"]
 
 
 def floor_program() -> Path:
@@ -99,6 +102,11 @@ def command(codec: str, path: Path, op: str, repeat: int) -> list[str]:
         return [str(floor_program()), str(path), str(repeat)]
     if codec in ("python", "oracle", "kaitai"):
         return [sys.executable, "-m", "ob3dgen.bench.pyrun", codec, str(path), op, str(repeat)]
+    if codec == "kaitai-js":
+        from ..exports.kaitai import compiler
+
+        ksy = next((GENERATED_DIR / "kaitai").glob("*.ksy"))
+        return compiler.js_command(compiler.js_parser(ksy), "bench", str(path), str(repeat))
     program = PROGRAMS[codec]
     if not program.exists():
         raise FileNotFoundError(f"{program} is not built; run scripts/setup.sh")
@@ -197,7 +205,7 @@ def report(results: list[Measure], out: Path) -> None:
 
 
 def peer_lines(results: list[Measure]) -> list[str]:
-    """How many times faster than the Kaitai Struct parser each codec decodes, per workload."""
+    """How many times faster than the Kaitai Struct Python parser each codec decodes, per workload."""
     peer = {m.workload: m.median for m in results if m.codec == "kaitai" and m.op == "decode"}
     if not peer:
         return []

@@ -63,16 +63,37 @@ def compile_ksy(ksy: Path, language: str, out: Path) -> dict[str, Path]:
 def python_parser(ksy: Path, out: Path = PARSER_DIR) -> Path:
     """The Python parser of ``ksy`` as ``out/kaitai_<stem>.py``, compiled again
     when the description is newer."""
-    target = out / f"kaitai_{ksy.stem}.py"
+    return _parser(ksy, "python", out / f"kaitai_{ksy.stem}.py")
+
+
+def js_parser(ksy: Path, out: Path = PARSER_DIR) -> Path:
+    """The JavaScript parser of ``ksy`` as ``out/kaitai_<stem>.js``."""
+    return _parser(ksy, "javascript", out / f"kaitai_{ksy.stem}.js")
+
+
+def _parser(ksy: Path, language: str, target: Path) -> Path:
     if target.exists() and target.stat().st_mtime >= ksy.stat().st_mtime:
         return target
     with tempfile.TemporaryDirectory() as tmp:
-        made = compile_ksy(ksy, "python", Path(tmp))
+        made = compile_ksy(ksy, language, Path(tmp))
         if len(made) != 1:
-            raise RuntimeError(f"expected one Python module from {ksy}, got {sorted(made)}")
-        out.mkdir(parents=True, exist_ok=True)
+            raise RuntimeError(f"expected one {language} module from {ksy}, got {sorted(made)}")
+        target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(next(iter(made.values())), target)
     return target
+
+
+def js_available() -> str | None:
+    """Why the JavaScript parser cannot run here, or None when it can."""
+    why = available()
+    if why is None and not (NODE_MODULES / "kaitai-struct").is_dir():
+        why = f"the kaitai-struct runtime is not installed under {NODE_MODULES} (bash scripts/setup.sh)"
+    return why
+
+
+def js_command(parser: Path, *args: str) -> list[str]:
+    """``node run.cjs`` over the JavaScript parser: ``parse FILE...`` or ``bench FILE REPEAT``."""
+    return ["node", str(Path(__file__).with_name("run.cjs")), str(NODE_MODULES), str(parser), *args]
 
 
 def load(path: Path) -> ModuleType:
