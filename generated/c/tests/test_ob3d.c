@@ -283,8 +283,31 @@ static void test_enum_sbas_basis_number_names_its_values(void) {
     CHECK(ob3d_sbas_basis_number_enum_name(3u) == NULL); /* no name in the schema */
 }
 
+/* The zero-copy view reads the sample as decode does (the same digest of
+ * every value), and meets each truncation's error where decode does. */
+static void test_view_agrees_with_decode(void) {
+    ob3d_doc *doc = NULL;
+    ob3d_error err, verr;
+    ob3d_view v;
+    size_t cut, at = 0;
+    ob3d_chunk_view c;
+    CHECK(ob3d_view_open(sample_file, sizeof sample_file, &v, &verr) == 0);
+    CHECK(ob3d_decode(sample_file, sizeof sample_file, NULL, &doc, &err) == 0);
+    if (doc != NULL) CHECK(ob3d_view_digest(&v) == ob3d_doc_digest(doc));
+    ob3d_doc_free(doc);
+    CHECK(ob3d_view_chunk(&v, &at, &c) == 1 && c.kind == OB3D_CHUNK_MACR && c.count == 1);
+    CHECK(ob3d_view_chunk(&v, &at, &c) == 0);
+    for (cut = 0; cut < sizeof sample_file; cut++) {
+        doc = NULL;
+        CHECK(ob3d_view_open(sample_file, cut, &v, &verr) == -1);
+        CHECK(ob3d_decode(sample_file, cut, NULL, &doc, &err) == -1);
+        CHECK(verr.category == err.category && verr.offset == err.offset && strcmp(verr.message, err.message) == 0);
+    }
+}
+
 int main(void) {
     test_decode_and_reencode();
+    test_view_agrees_with_decode();
     test_count_bomb();
     test_every_truncation_fails_cleanly();
     test_extended_nearest_double();

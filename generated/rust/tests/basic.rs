@@ -37,6 +37,21 @@ fn a_count_bomb_is_too_large_at_once() {
 }
 
 #[test]
+fn the_view_reads_the_sample_as_decode_does() {
+    let doc = decode(&SAMPLE, Options::default()).expect("valid");
+    let view = ob3d::view(&SAMPLE).expect("valid");
+    assert_eq!(view.digest(), ob3d::digest_of(&doc));
+    let chunks: Vec<_> = view.chunks().collect();
+    assert_eq!(chunks.len(), 1);
+    assert_eq!((&chunks[0].id, chunks[0].count), (b"MACR", 1));
+    assert_eq!(chunks[0].macr_records().map(Iterator::count), Some(1));
+    // and meets each truncation's error where decode does
+    for cut in 0..SAMPLE.len() {
+        assert_eq!(ob3d::view(&SAMPLE[..cut]).err(), decode(&SAMPLE[..cut], Options::default()).err());
+    }
+}
+
+#[test]
 fn every_truncation_is_an_error_and_never_a_panic() {
     for cut in 0..SAMPLE.len() {
         assert!(decode(&SAMPLE[..cut], Options::default()).is_err());
