@@ -49,7 +49,8 @@ def test_rustdoc_has_no_warnings() -> None:
 def test_cargo_test_passes() -> None:
     done = cargo("test", "--quiet")
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "7 passed" in done.stdout  # tests/basic.rs: decoding, errors, streaming and the writer
+    # tests/basic.rs: decoding, errors, streaming, the writer, typed values and the view
+    assert "test result: ok. 18 passed;" in done.stdout
 
 
 def test_the_library_has_no_dependencies_and_no_unsafe() -> None:
