@@ -86,7 +86,7 @@ def roundtrip(codecs: Codecs, doc: dict[str, Any]) -> None:
             _require(dec.text == want, f"{name} round trip changed the document:\n want {want!r}\n got  {dec.text!r}")
 
 
-def same_bytes(codecs: Codecs, doc: dict[str, Any]) -> bytes:
+def same_bytes(codecs: Codecs, doc: dict[str, Any]) -> None:
     text = json.dumps(doc).encode("utf-8")
     results = {}
     for name, codec in codecs.all():
@@ -98,7 +98,6 @@ def same_bytes(codecs: Codecs, doc: dict[str, Any]) -> bytes:
         all((a.status, a.payload) == (first.status, first.payload) for a in results.values()),
         "codecs encode differently:\n" + "\n".join(f" {n}: {_encoding(a)}" for n, a in results.items()),
     )
-    return first.payload
 
 
 def _encoding(a: Answer) -> str:
@@ -277,10 +276,7 @@ def run(
 
     one("roundtrip", lambda d: roundtrip(codecs, d), docs)
 
-    def bytes_agree(d: dict[str, Any]) -> None:
-        same_bytes(codecs, d)
-
-    one("same-bytes", bytes_agree, docs)
+    one("same-bytes", lambda d: same_bytes(codecs, d), docs)
 
     def json_of_bytes(d: dict[str, Any]) -> None:
         same_outcome(codecs, reference_bytes(codecs, d))

@@ -16,21 +16,14 @@ from conftest import REPO
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.strategies import Documents
-from ob3dgen.exports.kaitai import UNSAID, compiler
+from ob3dgen.exports.kaitai import compiler, unsaid
 from ob3dgen.exports.kaitai.values import document, same_values
 from ob3dgen.model import Schema
 from ob3dgen.naming import splitting
 
-try:
-    import kaitaistruct
-except ImportError:  # pragma: no cover - the kaitai extra is not installed
-    kaitaistruct = None
-
 KSY = REPO / "generated" / "kaitai" / "ob3d.ksy"
 CORPUS = REPO / "conformance" / "corpus"
-why = compiler.available() or (
-    None if kaitaistruct else "the kaitaistruct runtime is not installed (pip install '.[kaitai]')"
-)
+why = compiler.python_available()
 pytestmark = pytest.mark.skipif(why is not None, reason=why or "")
 
 # Valid files the Kaitai parser cannot read as we do, each for a limit UNSAID states.
@@ -62,7 +55,7 @@ def test_every_valid_corpus_file_reads_to_our_values(schema: Schema, parser: Any
         data = (CORPUS / "valid" / f"{name}.ob3d").read_bytes()
         want = json.loads((CORPUS / "valid" / f"{name}.json").read_text())
         if name in CANNOT:
-            assert any(CANNOT[name] in u for u in UNSAID), name
+            assert any(CANNOT[name] in u for u in unsaid(schema)), name
             with pytest.raises(Exception):  # noqa: B017 - Kaitai's own exception classes
                 read(schema, parser, data)
             continue

@@ -15,7 +15,7 @@ doc: |
   - Errors: a Kaitai parser stops with its own exception (end of stream, a failed `valid`); it has none of the toolkit's error categories, offsets or messages (R25).
   - PREF: names and values are matched as written, in capitals without blanks (the toolkit also accepts any case and trims blanks, R31).
   - Float values: IEEEEXTENDED is read as its three raw parts, CHARSTRING as its text, and the integer variants as n (the value is n / TIMEBASE or n / ATTBASE); a NaN read through the Python runtime's f4 may lose its payload.
-  - Record state that cannot be known (a PRIM_NURBWeights with no PRIM_Points before it, an SPLN_NURBWeights outside SPLN) fails a `valid` check instead of the toolkit's count-mismatch.
+  - Record state that cannot be known (a SPLN_NURBWeights outside SPLN, a PRIM_NURBWeights with no PRIM_Points before it) fails a `valid` check instead of the toolkit's count-mismatch.
   - Meaning-level rules (R19, R22, R23: tag lists, index targets, presence and order) are validation, not parsing, and are left to `ob3d validate`.
 seq:
 - id: form_id

@@ -2548,21 +2548,54 @@ static int second_pref(uint64_t pos, ob3d_error *err) {
     return ob3d_m_pref_second(err, pos, "/chunks/PREF");
 }
 
-/* Decode the PREF chunk at r (bounded to it) into ch and its settings into s. */
-static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_settings *s) {
+/* The settings of a PREF text whose chunk body starts at body; bad-pref at the offending line. */
+static int pref_text_settings(ob3d_reader *r, uint64_t body, const ob3d_text *text, ob3d_settings *s) {
     size_t bad_line = 0;
     char msg[512];
+    if (settings_from_text(text, s, &bad_line, msg, sizeof msg) != 0)
+        return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
+    return 0;
+}
+
+/* Decode the PREF chunk at r (bounded to it) into ch and its settings into s. */
+static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_settings *s) {
     ch->kind = OB3D_CHUNK_PREF;
     memcpy(ch->id, "PREF", 4);
     if (dc_pref(r, s, ch) != 0) return -1;
-    if (settings_from_text(&ch->u.pref->prefs, s, &bad_line, msg, sizeof msg) != 0)
-        return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
+    return pref_text_settings(r, body, &ch->u.pref->prefs, s);
+}
+
+/* The walk over every chunk header of the FORM ending at end (R4, R27): each
+ * header into heads (when it is not NULL), their number, and the PREF chunk's
+ * index (-1: none) and header offset; a second PREF is an error. */
+static int walk_heads(const uint8_t *buf, uint64_t end, chunk_head *heads, uint32_t *count, long *pref_index,
+                      uint64_t *pref_pos, ob3d_error *err) {
+    uint64_t pos = 12;
+    *count = 0;
+    *pref_index = -1;
+    while (pos < end) {
+        uint32_t size = 0;
+        uint64_t next = 0;
+        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) return -1;
+        if (is_pref(buf + pos)) {
+            if (*pref_index >= 0) return second_pref(pos, err);
+            *pref_index = (long)*count;
+            *pref_pos = pos;
+        }
+        if (heads != NULL) {
+            heads[*count].pos = (size_t)pos;
+            heads[*count].body = (size_t)pos + 8u;
+            heads[*count].size = size;
+        }
+        (*count)++;
+        pos = next;
+    }
     return 0;
 }
 
 static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
     uint32_t n = 0, k;
-    uint64_t end = 0, pos;
+    uint64_t end = 0, pref_pos = 0;
     size_t cap;
     long pref_index = -1;
     chunk_head *heads = NULL;
@@ -2577,24 +2610,7 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
     cap = (size_t)(end - 12u) / 8u + 1u;
     heads = (chunk_head *)malloc(cap * sizeof(chunk_head));
     if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-    pos = 12;
-    while (pos < end) {
-        uint32_t size = 0;
-        uint64_t next = 0;
-        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) goto done;
-        if (is_pref(buf + pos)) {
-            if (pref_index >= 0) {
-                second_pref(pos, err);
-                goto done;
-            }
-            pref_index = (long)n;
-        }
-        heads[n].pos = (size_t)pos;
-        heads[n].body = (size_t)pos + 8u;
-        heads[n].size = size;
-        n++;
-        pos = next;
-    }
+    if (walk_heads(buf, end, heads, &n, &pref_index, &pref_pos, err) != 0) goto done;
 
     doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(ob3d_chunk));
     doc->warnings = (const char **)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(char *));
@@ -8736,41 +8752,27 @@ static chunk_checker checker_of(ob3d_chunk_kind kind) {
 /* The PREF chunk's fields (and the chunk's end) as decode_pref checks them, then its settings. */
 static int view_pref(ob3d_reader *r, uint64_t body, ob3d_settings *s) {
     ob3d_pref_chunk_view pref;
-    size_t bad_line = 0;
-    char msg[512];
     memset(&pref, 0, sizeof pref);
     if (vf_pref(r, s, &pref) != 0 || end_check(r, "/chunks/PREF") != 0) return -1;
-    if (settings_from_text(&pref.prefs, s, &bad_line, msg, sizeof msg) != 0)
-        return ob3d_fail(r->err, OB3D_ERR_BAD_PREF, body + 6u + bad_line, "/pref", "%s", msg);
-    return 0;
+    return pref_text_settings(r, body, &pref.prefs, s);
 }
 
 int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *err) {
     uint64_t end = 0, pos, pref_pos = 0;
     uint32_t n = 0;
-    int seen_pref = 0;
+    long pref_index = -1;
     ob3d_reader r;
     memset(err, 0, sizeof *err);
     memset(out, 0, sizeof *out);
     if (check_form(buf, len, &end, err) != 0) return -1;
-    /* the walk over every chunk header, as decode walks it first (R4, R27) */
-    for (pos = 12; pos < end; n++) {
-        uint32_t size = 0;
-        uint64_t next = 0;
-        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) return -1;
-        if (is_pref(buf + pos)) {
-            if (seen_pref) return second_pref(pos, err);
-            seen_pref = 1;
-            pref_pos = pos;
-        }
-        pos = next;
-    }
+    /* the headers first, as decode walks them (R4, R27), then PREF, then the rest in order */
+    if (walk_heads(buf, end, NULL, &n, &pref_index, &pref_pos, err) != 0) return -1;
     default_settings(&out->settings);
     r.buf = buf;
     r.arena = NULL;
     r.err = err;
     r.starved = 0;
-    if (seen_pref) {
+    if (pref_index >= 0) {
         r.pos = (size_t)pref_pos + 8u;
         r.end = r.limit = r.pos + be32(buf + pref_pos + 4);
         if (view_pref(&r, pref_pos + 8u, &out->settings) != 0) return -1;

@@ -1477,10 +1477,14 @@ pub(crate) fn decode_pref(r: &mut Reader<'_>, body: usize) -> Result<(Chunk, Set
     let decoded = dc_pref(r, &Settings::default())?;
     let mut settings = Settings::default();
     if let Chunk::Pref(c) = &decoded {
-        settings = Settings::from_text(&c.prefs)
-            .or_else(|(msg, line)| fail(Category::BadPref, body + 6 + line, "/pref", msg))?;
+        settings = pref_text_settings(&c.prefs, body)?;
     }
     Ok((decoded, settings))
+}
+
+/// The settings of a PREF text whose chunk body starts at `body`; bad-pref at the offending line.
+pub(crate) fn pref_text_settings(text: &Latin1, body: usize) -> Result<Settings, Error> {
+    Settings::from_text(text).or_else(|(msg, line)| fail(Category::BadPref, body + 6 + line, "/pref", msg))
 }
 
 /// Decode a FORM OB3D file.

@@ -4,7 +4,7 @@
 //! and then chunks, records and tags are visited in file order with their
 //! fields read from the file's bytes, allocating nothing.
 
-use crate::codec::{check_form, check_head, end_check, id4, is_pref, second_pref, Settings, State};
+use crate::codec::{check_form, check_head, end_check, id4, is_pref, pref_text_settings, second_pref, Settings, State};
 use crate::consts::{
     DispViewStatusFlags, HierLampTypeEnum, HierStatusFlags, HierTypeEnum, Ob3dInterpolationFlags,
     PrimPolySmoothingEnum, PrimRevolutionAxisEnum, SbasBasisNumberEnum, TxtrRenderTypeFlags,
@@ -12,7 +12,7 @@ use crate::consts::{
 use crate::errors::Category;
 use crate::messages;
 use crate::model::{Chunk, Document, Tag};
-use crate::runtime::{fail, Error, Float, FloatRef, Floats, Ints, Latin1, Reader};
+use crate::runtime::{Error, Float, FloatRef, Floats, Ints, Latin1, Reader};
 
 /// OB3D_Name's fields, read where they lie.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -1038,9 +1038,6 @@ pub enum TagView<'a> {
     TxtrWave(TxtrWaveView<'a>),
     /// TXTR_BumpMap.
     TxtrBumpMap(TxtrBumpMapView<'a>),
-    /// Never made: keeps the lifetime for schemas whose tags borrow nothing.
-    #[doc(hidden)]
-    Bytes(&'a [u8]),
 }
 
 impl TagView<'_> {
@@ -1149,7 +1146,6 @@ impl TagView<'_> {
             TagView::TxtrWood(_) => crate::consts::tag::TXTR_WOOD,
             TagView::TxtrWave(_) => crate::consts::tag::TXTR_WAVE,
             TagView::TxtrBumpMap(_) => crate::consts::tag::TXTR_BUMP_MAP,
-            TagView::Bytes(_) => 0,
         }
     }
 }
@@ -2486,9 +2482,7 @@ pub fn view(buf: &[u8]) -> Result<View<'_>, Error> {
         let r = &mut Reader::new(buf, body, body + size);
         let pref = vr_pref(r, &settings, 0)?;
         end_check(r, "/chunks/PREF")?;
-        let text = Latin1(pref.prefs.to_vec());
-        settings =
-            Settings::from_text(&text).or_else(|(msg, line)| fail(Category::BadPref, body + 6 + line, "/pref", msg))?;
+        settings = pref_text_settings(&Latin1(pref.prefs.to_vec()), body)?;
     }
     let mut pos = 12;
     while pos < end {

@@ -68,17 +68,19 @@ class Measure:
         }
 
 
+def ops_of(codec: str) -> tuple[str, ...]:
+    """What the workloads time of a codec: the peers only decode; a codec with a view is timed through it too."""
+    if codec in DECODE_ONLY:
+        return ("decode",)
+    return ("decode", "view", "encode") if codec in VIEW_CODECS else ("decode", "encode")
+
+
 def peers() -> list[str]:
     """The peers that can run here (the Kaitai parser needs node, its compiler
     and its Python runtime: scripts/setup.sh installs them)."""
     from ..exports.kaitai import compiler
 
-    why = compiler.available()
-    if why is None:
-        try:
-            import kaitaistruct  # noqa: F401
-        except ImportError:
-            why = "the kaitaistruct runtime is not installed (pip install '.[kaitai]')"
+    why = compiler.python_available()
     if why:
         print(f"the Kaitai Struct peers are left out: {why}", file=sys.stderr)
         return []
@@ -170,9 +172,7 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
         for codec in codecs:
             if codec == "oracle" and n > ORACLE_LIMIT:
                 continue
-            ops = ("decode",) if codec in DECODE_ONLY else ("decode", "view", "encode") if codec in VIEW_CODECS \
-                else ("decode", "encode")  # fmt: skip
-            for op in ops:
+            for op in ops_of(codec):
                 reps = 1 if codec == "oracle" else repeat
                 results.append(measure(codec, path, op, reps, name))
                 print(f"  {name:14} {codec:7} {op:7} {results[-1].median:9.4f} s", file=sys.stderr)

@@ -8,7 +8,7 @@ corpus, ``tests/test_kaitai.py``).
 The description is a plain structure dumped as YAML, built in the order a
 reader meets the bytes: the FORM, its chunks, each chunk's records, their
 tags, each tag's fields.  What Kaitai's expression language cannot say, the
-description does not pretend to: ``UNSAID`` lists it, and the ksy's own
+description does not pretend to: ``unsaid`` lists it, and the ksy's own
 ``doc`` repeats it for its readers.
 
 Three things need more than a field list, and each is built the one way
@@ -50,20 +50,50 @@ from ...plan import (
 )
 from ...targets.common import header_text
 
-# What the description cannot carry, in the words its readers get.
-UNSAID = (
-    "Errors: a Kaitai parser stops with its own exception (end of stream, a failed `valid`); "
-    "it has none of the toolkit's error categories, offsets or messages (R25).",
-    "PREF: names and values are matched as written, in capitals without blanks (the toolkit also "
-    "accepts any case and trims blanks, R31).",
-    "Float values: IEEEEXTENDED is read as its three raw parts, CHARSTRING as its text, and the "
-    "integer variants as n (the value is n / TIMEBASE or n / ATTBASE); a NaN read through the Python "
-    "runtime's f4 may lose its payload.",
-    "Record state that cannot be known (a PRIM_NURBWeights with no PRIM_Points before it, an "
-    "SPLN_NURBWeights outside SPLN) fails a `valid` check instead of the toolkit's count-mismatch.",
-    "Meaning-level rules (R19, R22, R23: tag lists, index targets, presence and order) are "
-    "validation, not parsing, and are left to `ob3d validate`.",
-)
+
+def unsaid(schema: Schema) -> tuple[str, ...]:
+    """What the description cannot carry, in the words its readers get,
+    naming the schema's own PREF chunk, float variants and state-sized tags."""
+    out = [
+        "Errors: a Kaitai parser stops with its own exception (end of stream, a failed `valid`); "
+        "it has none of the toolkit's error categories, offsets or messages (R25).",
+        f"{schema.pref.chunk}: names and values are matched as written, in capitals without blanks "
+        "(the toolkit also accepts any case and trims blanks, R31).",
+    ]
+
+    def named(encoding: str) -> str:
+        return " and ".join(v.name for v in schema.float_variants if v.encoding == encoding)
+
+    parts = []
+    if named("m68k-extended"):
+        parts.append(f"{named('m68k-extended')} is read as its three raw parts")
+    if named("charstring"):
+        parts.append(f"{named('charstring')} as its text")
+    if any(v.is_integer for v in schema.float_variants):
+        divisors = " or ".join(f"n / {k.divisor}" for k in schema.float_kinds if k.divisor)
+        parts.append("the integer variants as n" + (f" (the value is {divisors})" if divisors else ""))
+    if parts:
+        listed = parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + ", and " + parts[-1]
+        out.append(f"Float values: {listed}; a NaN read through the Python runtime's f4 may lose its payload.")
+    unknowable = []
+    for t in schema.tags:
+        for var in _state_used(schema, t):
+            if var.default is not None:
+                continue
+            if var.set_by_tag:
+                unknowable.append(f"a {t.name} with no {var.set_by_tag} before it")
+            else:
+                unknowable.append(f"a {t.name} outside {var.set_by_chunk}")
+    if unknowable:
+        categories = sorted({v.missing for v in schema.state if v.default is None and v.missing})
+        out.append(f"Record state that cannot be known ({', '.join(unknowable)}) fails a `valid` check "
+                   f"instead of the toolkit's {' or '.join(categories)}.")  # fmt: skip
+    out.append(
+        "Meaning-level rules (R19, R22, R23: tag lists, index targets, presence and order) are "
+        "validation, not parsing, and are left to `ob3d validate`."
+    )
+    return tuple(out)
+
 
 _VARIANT_TYPE = {
     "ieee-single": "f4",
@@ -109,7 +139,6 @@ class Description:
         self.types: dict[str, dict[str, Any]] = {}
         self.variant_code = {v.name: i + 1 for i, v in enumerate(schema.float_variants)}
         self.tag_state = [s for s in schema.state if s.set_by_tag]
-        self.chunk_state = [s for s in schema.state if s.set_by_chunk]
         self.lined_text = False
 
     # -- the whole ---------------------------------------------------------
@@ -129,12 +158,13 @@ class Description:
         }
         self.types["chunk"] = self.chunk_type()
         self.types["chunk_scan"] = {
-            "doc": "The chunk headers alone, read ahead for the PREF chunk, which governs the whole FORM (R4).",
+            "doc": f"The chunk headers alone, read ahead for the {s.pref.chunk} chunk, which governs the "
+            "whole FORM (R4).",
             "seq": [{"id": "chunks", "type": "chunk_header(_index)", "repeat": "eos"}],
             "instances": {
                 "pref_at": {
                     "value": "chunks.size == 0 ? -1 : chunks.last.pref_at",
-                    "doc": "the PREF chunk's index, or -1",
+                    "doc": f"the {s.pref.chunk} chunk's index, or -1",
                 },
                 "pref_count": {"value": "chunks.size == 0 ? 0 : chunks.last.pref_count"},
             },
@@ -208,7 +238,7 @@ class Description:
             "",
             "What this description cannot carry:",
         ]
-        lines += [f"- {u}" for u in UNSAID]
+        lines += [f"- {u}" for u in unsaid(s)]
         return "\n".join(lines) + "\n"
 
     def root_instances(self) -> dict[str, Any]:
@@ -403,7 +433,6 @@ class Description:
                 "value": f"idx == 0 ? {default} : _parent.{self.tags_field(ch)}[idx - 1].{s.name}_after.as<s8>",
                 "doc": s.doc + (" -1: not known." if s.default is None else ""),
             }
-        known = [t.value for t in self.schema.tags]
         return {
             "params": [{"id": "idx", "type": "s4"}],
             "seq": [
@@ -412,7 +441,7 @@ class Description:
                 {"id": "body", "type": {"switch-on": "tag", "cases": cases}},
             ],
             "instances": instances,
-        } if known else {}  # fmt: skip
+        }  # fmt: skip
 
     def tags_field(self, ch: Chunk) -> str:
         f = next(f for f in ch.record if f.is_tags)
@@ -454,7 +483,8 @@ class Description:
                 "value": f'name == "{k.pref}" ? ({choice}) : idx == 0 ? {default} : _parent.lines[idx - 1].{kid}.as<s4>'
             }
         self.types["pref_text"] = {
-            "doc": "PREF lines (R12), each `NAME=VALUE` and a newline; the last value of a name counts (R4).",
+            "doc": f"{self.schema.pref.chunk} lines (R12), each `NAME=VALUE` and a newline; the last value "
+            "of a name counts (R4).",
             "seq": [{"id": "lines", "type": "pref_line(_index)", "terminator": 10, "repeat": "eos"}],
             "instances": instances,
         }
@@ -528,10 +558,10 @@ def _readme(schema: Schema) -> str:
             "It reads every file the toolkit reads, to the same values (checked on the conformance",
             "corpus by the toolkit's tests). What it cannot carry:",
             "",
-            *[f"- {u}" for u in UNSAID],
+            *[f"- {u}" for u in unsaid(schema)],
             "",
         ]
     )
 
 
-__all__ = ["UNSAID", "Description", "KaitaiExport"]
+__all__ = ["Description", "KaitaiExport", "unsaid"]

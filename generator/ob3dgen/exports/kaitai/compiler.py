@@ -38,6 +38,17 @@ def available() -> str | None:
     return None
 
 
+def python_available() -> str | None:
+    """Why the Python parser cannot run here (no compiler, or no kaitaistruct runtime), or None."""
+    why = available()
+    if why is None:
+        try:
+            import kaitaistruct  # noqa: F401
+        except ImportError:
+            why = "the kaitaistruct runtime is not installed (pip install '.[kaitai]')"
+    return why
+
+
 def compile_ksy(ksy: Path, language: str, out: Path) -> dict[str, Path]:
     """Compile ``ksy`` for ``language`` into ``out``; the files it wrote, by name."""
     why = available()

@@ -98,7 +98,8 @@ class CView:
             case TagListPlan(count_size=size):
                 out.append(f"if (v_tags(r, s, st, i, {obj} ? &{obj}->{name} : NULL, {path}, {size}u) != 0) return -1;")
             case LengthPlan() | LineCountPlan():
-                out.extend(line for line in self.code.decode(f, fields, obj) if not line.startswith("st->"))
+                # lengths and line counts are locals, read (and set state) exactly as decode does
+                return self.code.decode(f, fields, obj)
             case ScalarPlan(elem=IntType() as t, values=values):
                 out.append(f"if (ob3d_rd_{_ACCESSORS[t.size, t.signed]}(r, &{x}, {path}) != 0) return -1;")
                 typed = f"({self.naming.enum_type(values.name, values.kind)}){x}" if values is not None else x

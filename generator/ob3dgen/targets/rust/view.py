@@ -50,6 +50,11 @@ class RustView:
                     return True
         return False
 
+    def tags_borrow(self) -> bool:
+        """Whether some tag's view borrows from the file (else `TagView` needs a
+        variant of its own to use its lifetime)."""
+        return any(self.lifetime(t.fields) for t in self.schema.tags if t.model_fields)
+
     def generic(self, name: str, fields: tuple[Field, ...]) -> str:
         return f"{name}<'a>" if self.lifetime(fields) else name
 
