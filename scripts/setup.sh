@@ -26,19 +26,25 @@ ob3d schema check
 ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
-ob3d docs --out build/docs
 # The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
 # (tests/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
-# which compile and run generated/kaitai/ob3d.ksy for tests/test_kaitai.py and ob3d bench. One install,
+# which compile and run generated/kaitai/ob3d.ksy for tests/test_kaitai.py and ob3d bench; and the
+# TypeScript compiler with Node's types and the Biome linter, which build and check the TypeScript
+# target (generated/ts). One install,
 # since npm --no-save drops what the prefix held before
-node_packages=(gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 kaitai-struct-compiler@0.11.0 kaitai-struct@0.11.0)
+node_packages=(gltf-validator@2.0.0-dev.3.10 axe-core@4.14.1 kaitai-struct-compiler@0.11.0 kaitai-struct@0.11.0
+  typescript@5.9.3 @types/node@20.19.43 @biomejs/biome@2.6.11)
 missing=0
 for p in "${node_packages[@]}"; do [ -d "build/node/node_modules/${p%@*}" ] || missing=1; done
 if command -v npm >/dev/null && [ $missing = 1 ]; then
   npm install --prefix build/node --no-save --no-audit --no-fund --silent "${node_packages[@]}" \
     || echo "npm packages not installed: the glTF validation, accessibility and Kaitai tests will skip"
 fi
+# the TypeScript target needs the compiler installed just above
+if [ -x build/node/node_modules/typescript/bin/tsc ]; then bash scripts/build_ts.sh; else echo "TypeScript not installed: the ts codec is not built"; fi
+# the HTML reference, whose inspector carries the TypeScript codec compiled for the browser
+ob3d docs --out build/docs
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then
   cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"
@@ -62,4 +68,5 @@ ob3d encode "$tmp/example.json" -o "$tmp/again.ob3d"
 cmp "$tmp/example.ob3d" "$tmp/again.ob3d"
 ob3d decode --codec c "$tmp/example.ob3d" | cmp - "$tmp/example.json"
 ob3d decode --codec rust "$tmp/example.ob3d" | cmp - "$tmp/example.json"
-echo "setup done: schema valid, generated/ regenerated, C and Rust built, decode/encode round trip ok"
+ob3d decode --codec ts "$tmp/example.ob3d" | cmp - "$tmp/example.json"
+echo "setup done: schema valid, generated/ regenerated, C, Rust and TypeScript built, decode/encode round trip ok"

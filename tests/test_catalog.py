@@ -13,6 +13,7 @@ from ob3dgen.loader import load_schema
 from ob3dgen.targets.c.messages import c_header
 from ob3dgen.targets.python.messages import python_module
 from ob3dgen.targets.rust.messages import rust_module
+from ob3dgen.targets.ts.naming import lower_camel
 
 GEN = REPO / "generator" / "ob3dgen"
 # Where a target's own code lives: its folder, targets/<name>/ (but for
@@ -20,7 +21,16 @@ GEN = REPO / "generator" / "ob3dgen"
 SOURCES = [p for t in targets.TARGETS for p in (GEN / "targets" / t.name).rglob("*") if p.name != "messages.py"]
 # The generated unit tests pin the words the codec gives, as tests may.
 TEST_TEMPLATES = {"test_ob3d.c.j2", "basic.rs.j2"}
-CALLS = {"python": r"M\.{id}\(", "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)", "rust": r"messages::{id}(_text)?\("}
+CALLS = {
+    "python": r"M\.{id}\(",
+    "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)",
+    "rust": r"messages::{id}(_text)?\(",
+    "ts": r"M\.{camel}\(",
+}
+
+
+def call_pattern(target: str, m: catalog.Message) -> str:
+    return CALLS[target].format(id=m.ident, ID=m.ident.upper(), camel=lower_camel(m.ident))
 
 
 def literal_runs(text: str) -> list[str]:
@@ -62,10 +72,10 @@ def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
     missing = [
         m.id
         for m in catalog.messages()
-        if catalog.meets(m, target) and not re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
+        if catalog.meets(m, target) and not re.search(call_pattern(target, m), code)
     ]
     assert missing == []
-    prefix = {"python": "M.P_", "c": "OB3D_P_", "rust": "messages::P_"}[target]
+    prefix = {"python": "M.P_", "c": "OB3D_P_", "rust": "messages::P_", "ts": "M.P_"}[target]
     assert [p.id for p in catalog.phrases() if prefix + p.ident.upper() not in code] == []
 
 
@@ -83,7 +93,7 @@ def test_a_message_a_target_does_not_meet_is_not_called_there(target: str) -> No
     wrong = [
         m.id
         for m in catalog.messages()
-        if not catalog.meets(m, target) and re.search(CALLS[target].format(id=m.ident, ID=m.ident.upper()), code)
+        if not catalog.meets(m, target) and re.search(call_pattern(target, m), code)
     ]
     assert wrong == []
 

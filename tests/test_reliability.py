@@ -213,9 +213,16 @@ def test_python_streaming_memory_does_not_grow_with_the_number_of_chunks(tmp_pat
     python = peak_mib([sys.executable, "-c", count, str(path)])
     baseline = peak_mib([sys.executable, "-c", "import ob3d"])
     assert python - baseline < 40, (python, baseline)  # the file is 16 MB; it was 342 MB over
+    # each program against itself on a quarter of the chunks: a runtime with a heap
+    # (Node's) starts at 45 MB and keeps garbage a while, so the bound is on growth;
+    # keeping the headers or the chunks would grow by hundreds of MB
+    quarter = tmp_path / "quarter.ob3d"
+    quarter.write_bytes(form(*([b"ZZZZ\0\0\0\0"] * (n // 4))))
     for name in BUILT:
         if name != "python":
-            assert peak_mib([str(PROGRAMS[name]), "stream", str(path)]) < 16, name
+            small = peak_mib([str(PROGRAMS[name]), "stream", str(quarter)])
+            large = peak_mib([str(PROGRAMS[name]), "stream", str(path)])
+            assert large - small < 24, (name, small, large)
 
 
 # ---------------------------------------------------------------- 8

@@ -140,7 +140,7 @@ messages:
     text: "a {encoding} value out of range"
     params: {encoding: text}
     doc: "A float value's bits, or a whole-number variant's value, too wide for its encoding."
-    targets: [python, c]
+    targets: [python, c, ts]
   model-charstring-long:
     category: bad-model
     text: "a CHARSTRING longer than 65535 bytes"
@@ -244,7 +244,7 @@ messages:
     category: bad-model
     text: "a sink that cannot seek needs the FORM size beforehand"
     params: {}
-    targets: [python, c]
+    targets: [python, c, ts]
   writer-unseekable-chunk:
     category: bad-model
     text: "a sink that cannot seek needs the chunk's size and count beforehand"
@@ -253,7 +253,7 @@ messages:
     category: bad-model
     text: "a declared size beyond 2^32-1"
     params: {}
-    targets: [python, c]
+    targets: [python, c, ts]
   writer-count-beyond:
     category: bad-model
     text: "a declared count beyond {max}, what the count field holds"
@@ -262,7 +262,7 @@ messages:
     category: bad-model
     text: "the writer has failed or is closed"
     params: {}
-    targets: [python, c]
+    targets: [python, c, ts]
     doc: "A call on a writer after one of its calls failed (what it wrote is not a whole FORM), or after it was closed."
   writer-no-chunk:
     category: bad-model
@@ -301,7 +301,7 @@ messages:
     category: io-error
     text: "the source ended or failed while reading"
     params: {}
-    targets: [c, rust]
+    targets: [c, rust, ts]
   spool-unseekable:
     category: io-error
     text: "cannot spool a stream that cannot seek"

@@ -16,13 +16,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from . import c, python, rust
+from . import c, python, rust, ts
 from .target import CONTRACT, Target
 
 __all__ = ["ALL_KEYWORDS", "BUILT", "CONTRACT", "NAMES", "TARGETS", "Target", "codec_list", "programs", "target"]
 
 # In the order they are generated, listed and compared.
-TARGETS: tuple[Target, ...] = (python.TARGET, c.TARGET, rust.TARGET)
+TARGETS: tuple[Target, ...] = (python.TARGET, c.TARGET, rust.TARGET, ts.TARGET)
 
 NAMES: tuple[str, ...] = tuple(t.name for t in TARGETS)
 # A name the generator makes up for every target at once (a catalog message's
@@ -47,7 +47,7 @@ def codec_list(spec: str) -> tuple[str, ...]:
     """A ``--codec`` value as target names: ``all``, or names joined by commas.
 
     >>> codec_list("all")
-    ('python', 'c', 'rust')
+    ('python', 'c', 'rust', 'ts')
     >>> codec_list("rust,c")
     ('rust', 'c')
     """

@@ -1,0 +1,391 @@
+"""The TypeScript target: generated/ts, an ES module package with no runtime dependencies."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+from ... import codec_version
+from ...expr import render as render_expr
+from ...model import Field, FloatKind, IntType, Schema, uses_record_state
+from ...plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+)
+from ...sample import sample
+from ..common import environment, header_text, validation_context
+from .messages import ts_module
+from .naming import CHUNK_KEYS, TAG_KEYS, TsNaming
+
+HERE = Path(__file__).resolve().parent
+RUNTIME = HERE / "runtime"  # copied into every tree as it is
+LICENSE = HERE.parent / "LICENSE"
+
+MODULES = {
+    "model.ts.j2": "src/model.ts",
+    "schema.ts.j2": "src/schema.ts",
+    "codec.ts.j2": "src/codec.ts",
+    "json.ts.j2": "src/json.ts",
+    "index.ts.j2": "src/index.ts",
+    "validation.ts.j2": "src/validation.ts",
+    "package.json.j2": "package.json",
+    "tsconfig.json.j2": "tsconfig.json",
+    "README.md.j2": "README.md",
+    "test.mjs.j2": "test/basic.test.mjs",
+}
+RUNTIME_FILES = {"runtime.ts": "src/runtime.ts", "validate.ts": "src/validate.ts", "cli.ts": "src/cli.ts"}
+
+_IMPORT_LIST = re.compile(r"import \{\n((?:  (?:type )?\w+,\n)+)\} from (\"[./\w]+\");\n")
+
+
+def prune_imports(text: str) -> str:
+    r"""Drop the names a module imports but never uses: the templates import
+    what any schema may need, and tsc's noUnusedLocals would refuse the rest.
+
+    >>> print(prune_imports('import {\n  a,\n  b,\n  type C,\n} from "./x.js";\nconst y: C = a;\n'), end="")
+    import {
+      a,
+      type C,
+    } from "./x.js";
+    const y: C = a;
+    """
+
+    def keep(m: re.Match[str]) -> str:
+        rest = text[: m.start()] + text[m.end() :]
+        names = [x.strip().rstrip(",") for x in m.group(1).splitlines()]
+        used = [x for x in names if re.search(rf"(?<![\w.]){re.escape(x.split()[-1])}\b", rest)]
+        return "import {\n" + "".join(f"  {x},\n" for x in used) + f"}} from {m.group(2)};\n" if used else ""
+
+    return _IMPORT_LIST.sub(keep, text)
+
+
+def tsstr(text: str) -> str:
+    """A TypeScript string literal (JSON's spelling is one).
+
+    >>> print(tsstr('{"tag":"X"'))
+    "{\\"tag\\":\\"X\\""
+    """
+    return json.dumps(text)
+
+
+def tsdoc(text: str) -> str:
+    """Doc text made safe inside a /** */ comment."""
+    return text.replace("*/", "*\\/")
+
+
+class TsEmitter:
+    name = "ts"
+
+    def emit(self, schema: Schema) -> dict[str, str]:
+        env = environment(HERE / "templates")
+        env.filters["tsstr"] = tsstr
+        env.filters["tsdoc"] = tsdoc
+        code = TsCode(schema)
+        context = {
+            "schema": schema,
+            "n": code.naming,
+            "ts": code,
+            "header": header_text(schema),
+            "version": codec_version(schema.info.version),
+            "sample": sample(schema),
+            "chunk_keys": CHUNK_KEYS,
+            "tag_keys": TAG_KEYS,
+        }
+        context.update(validation_context(schema))
+        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
+        for name, out in RUNTIME_FILES.items():
+            runtime = (RUNTIME / name).read_text(encoding="utf-8")
+            shebang = ""
+            if runtime.startswith("#!"):  # a program's #! line must stay the first
+                shebang, runtime = runtime.split("\n", 1)
+                shebang += "\n"
+            origin = f"// Copied from generator/ob3dgen/targets/ts/runtime/{name}.\n"
+            files[out] = f"{shebang}// {header_text(schema)}\n{origin}{runtime}"
+        files["src/messages.ts"] = ts_module(schema, header_text(schema))
+        # the linter's settings: its recommended rules, but for two of style that the
+        # generated code breaks on purpose (the `!` after a checked index read, and
+        # JSON text built by concatenation)
+        files["biome.json"] = (RUNTIME / "biome.json").read_text(encoding="utf-8")
+        files["LICENSE"] = LICENSE.read_text(encoding="utf-8")
+        return files
+
+
+class TsCode:
+    """TypeScript spellings of the model: types, and the statements that
+    decode, encode and convert each field.  Used by the templates."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.naming = TsNaming()
+
+    # -- names ------------------------------------------------------------
+    @staticmethod
+    def var(f: Field) -> str:
+        # the schema's own spelling, as the size expressions name it (expr.render)
+        return "v_" + f.name
+
+    def tag_attr(self, f: Field) -> str:
+        return self.naming.field(f.name, TAG_KEYS)
+
+    def attr(self, f: Field) -> str:
+        """A record's or chunk's property (a chunk's record-less fields share its object with `id`)."""
+        return self.naming.field(f.name, CHUNK_KEYS)
+
+    def kind(self, f: Field) -> str:
+        assert isinstance(f.type, FloatKind)
+        return "s." + self.naming.float_attr(f.type.name)
+
+    # -- types ------------------------------------------------------------
+    def type_note(self, f: Field) -> str:
+        base = f.type.name
+        return f"{base}[{f.count.source}]" if f.count is not None else base
+
+    def annotation(self, f: Field) -> str:
+        if f.is_tags:
+            return "Tag[]"
+        if f.text:
+            return "string"
+        plan = model_plan(self.schema, f, (f,))
+        if isinstance(plan, ScalarPlan) and plan.values is not None:
+            return self.naming.enum_type(plan.values.name, plan.values.kind)
+        base = "FloatValue" if f.is_float else "number"
+        return f"{base}[]" if f.is_array else base
+
+    # -- counts -----------------------------------------------------------
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str, obj: str = "t") -> tuple[list[str], str]:
+        """Statements binding the element count of an array field, and the
+        expression naming it.  ``mode`` is 'decode' or 'encode'."""
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], str(size.n)
+        if isinstance(size, FromLength):
+            if mode == "decode":
+                src = "v_" + size.field
+                return [], src if size.factor == 1 else f"{src} * {size.factor}"
+            return [], f"{obj}.{self.attr(f)}.length"
+        lines: list[str] = []
+        # a local per field: several fields of one function may read the same variable
+        prefix = f"c_{f.name}_"
+        for var in size.state:
+            local = prefix + var.name
+            if var.missing is None:
+                lines.append(f"const {local} = st.{self.naming.state(var.name)};")
+                continue
+            where = tsstr(f.path.split("/")[2])
+            lines.append(f"const {local} = st.{self.naming.state(var.name)};")
+            lines.append(f"if ({local} === null) {{")
+            if mode == "decode":
+                message = f"M.stateUnknown({tsstr(var.missing)}, {where}, {tsstr(var.name)})"
+                lines.append(f"  failWith({message}, r.pos, {tsstr(f.path)});")
+            else:
+                message = f'M.stateUnknown("bad-model", {where}, {tsstr(var.name)})[1]'
+                lines.append(f"  throw new ModelProblem({message}, {tsstr(f.name)});")
+            lines.append("}")
+        return lines, render_expr(size.expr, ctx_prefix=prefix, field_prefix="v_")
+
+    # -- decoding ---------------------------------------------------------
+    def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        """Statements reading field ``f`` into its local constant."""
+        v, path = self.var(f), tsstr(f.path)
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"const {v} = dTags(r, s, st, i, {path}, {size});")
+            case LineCountPlan(type=t):
+                out.append(f"const o_{f.name} = r.pos;")
+                out.append(f"const {v} = {self._read_int(t, path)};")
+            case LengthPlan(type=t) | ScalarPlan(elem=IntType() as t):
+                out.append(f"const {v} = {self._read_int(t, path)};")
+            case ScalarPlan():
+                out.append(f"const {v} = {self.kind(f)}.read(r, {path});")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"const {v} = r.text({n}, {path});")
+                if p.line_count is not None:
+                    g = p.line_count
+                    out.append(f"checkLines({v}, {self.var(g)}, o_{g.name}, {tsstr(g.path)});")
+            case ArrayPlan(elem=elem) as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                if isinstance(elem, IntType):
+                    if not p.fixed:
+                        out.append(f"r.checkCount({n}, {elem.size}, {path}, {tsstr(f.name)});")
+                    out.append(f"const {v} = r.ints({elem.size}, {self._bool(elem.signed)}, {n}, {path});")
+                else:
+                    if not p.fixed:
+                        out.append(f"r.checkCount({n}, {f.elem_min_size}, {path}, {tsstr(f.name)});")
+                    out.append(f"const {v} = {self.kind(f)}.readN(r, {n}, {path});")
+        for name in f.sets_state:
+            out.append(f"st.{self.naming.state(name)} = {v};")
+        return out
+
+    @staticmethod
+    def _bool(b: bool) -> str:
+        return "true" if b else "false"
+
+    def _read_int(self, t: IntType, p: str) -> str:
+        if t.size == 4 and not t.signed:
+            return f"r.u32({p})"
+        return f"r.readInt({t.size}, {self._bool(t.signed)}, {p})"
+
+    # -- encoding ---------------------------------------------------------
+    def encode(self, f: Field, fields: tuple[Field, ...], obj: str = "t", tag: bool = False) -> list[str]:
+        """Statements writing field ``f`` of model object ``obj`` to ``out``."""
+        name = tsstr(f.name)
+        def prop(g: Field) -> str:
+            return f"{obj}.{self.tag_attr(g) if tag else self.attr(g)}"
+
+        out: list[str] = []
+        value = ""
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"eTags(out, {prop(f)}, s, st, {size});"]
+            case LengthPlan(type=t) as p:
+                arr, v = p.first, self.var(f)
+                if p.factor == 1:
+                    out.append(f"const {v} = lengthOf({prop(arr)}, {tsstr(arr.name)});")
+                else:
+                    out.append(f"const {v} = lengthOf({prop(arr)}, {tsstr(arr.name)}) / {p.factor};")
+                    out.append(f"if (!Number.isInteger({v})) {{")
+                    out.append(f"  throw new ModelProblem(M.modelMultiple({p.factor})[1], {tsstr(arr.name)});")
+                    out.append("}")
+                # the array is what the model holds, so it is what the message names (as in every codec)
+                out.append(f"if ({v} > {t.max_value}) {{")
+                out.append(f"  throw new ModelProblem(M.modelTooLong({tsstr(t.name)})[1], {tsstr(arr.name)});")
+                out.append("}")
+                for g, k in p.others:
+                    want = v if k == 1 else f"{v} * {k}"
+                    out.append(f"if (lengthOf({prop(g)}, {tsstr(g.name)}) !== {want}) {{")
+                    message = f"M.modelParallel({want}, {tsstr(arr.name)})[1]"
+                    out.append(f"  throw new ModelProblem({message}, {tsstr(g.name)});")
+                    out.append("}")
+                out.append(f"putInt(out, {v}, {t.size}, {self._bool(t.signed)}, {name});")
+                value = v
+            case LineCountPlan(type=t, text=text):
+                v = self.var(f)
+                out.append(f"const {v} = lineCount({prop(text)}, {tsstr(text.name)});")
+                out.append(f"if ({v} > {t.max_value}) {{")
+                out.append(f"  throw new ModelProblem(M.modelTooManyLines()[1], {tsstr(text.name)});")
+                out.append("}")
+                out.append(f"putInt(out, {v}, {t.size}, {self._bool(t.signed)}, {name});")
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"putInt(out, {prop(f)}, {t.size}, {self._bool(t.signed)}, {name});")
+                value = prop(f)
+            case ScalarPlan():
+                out.append(f"{self.kind(f)}.writeN(out, [{prop(f)}], {name});")
+                value = prop(f)
+            case TextPlan() | ArrayPlan() as p:
+                if not isinstance(p.size, FromLength):
+                    lines, n = self.size_lines(p, "encode", obj)
+                    out.extend(lines)
+                    need = "needTextLen" if isinstance(p, TextPlan) else "needLen"
+                    out.append(f"{need}({prop(f)}, {n}, {name});")
+                if isinstance(p, TextPlan):
+                    out.append(f"out.bytes(latin1({prop(f)}, {name}));")
+                elif isinstance(p.elem, IntType):
+                    out.append(f"putInts(out, {prop(f)}, {p.elem.size}, {self._bool(p.elem.signed)}, {name});")
+                else:
+                    out.append(f"{self.kind(f)}.writeN(out, {prop(f)}, {name});")
+        for sname in f.sets_state:
+            out.append(f"st.{self.naming.state(sname)} = {value};")
+        return out
+
+    # -- OB3D-JSON --------------------------------------------------------
+    def json_out(self, f: Field, obj: str, tag: bool = False) -> str:
+        """Expression giving the canonical JSON text of a model field."""
+        a = f"{obj}.{self.tag_attr(f) if tag else self.attr(f)}"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"jTags({a})"
+            case TextPlan():
+                return f"jsonString({a})"
+            case ScalarPlan(elem=FloatKind()):
+                return f"jsonFloat({a})"
+            case ArrayPlan(elem=FloatKind()):
+                return f"jsonFloats({a})"
+            case ArrayPlan():
+                return f"jsonInts({a})"
+            case ScalarPlan():
+                return f"String({a})"
+
+    def json_in(self, f: Field, obj: str) -> str:
+        """Expression parsing a model field from the JSON object ``obj``."""
+        tok, name = f"{obj}.get({tsstr(f.name)})", tsstr(f.name)
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"jinTags({tok}, s)"
+            case TextPlan():
+                return f"jsonText({tok}, {name})"
+            case ScalarPlan(elem=IntType() as t):
+                return f"jsonInt({tok}, {t.min_value}, {t.max_value}, {name})"
+            case ScalarPlan():
+                return f"{self.kind(f)}.fromJson({tok}!, {name})"
+            case ArrayPlan(elem=elem) as p:
+                # a fixed size is checked as the list is read, before its elements, as in every codec
+                fixed = f", {p.size.n}" if isinstance(p.size, Fixed) else ""
+                if isinstance(elem, IntType):
+                    return f"jsonIntList({tok}, {elem.min_value}, {elem.max_value}, {name}{fixed})"
+                return f"{self.kind(f)}.fromJsonList({tok}!, {name}{fixed})"
+
+    # -- whole bodies, and the parameters they use ----------------------------
+    def decode_all(self, fields: tuple[Field, ...]) -> list[str]:
+        return [line for f in fields for line in self.decode(f, fields)]
+
+    def encode_all(self, fields: tuple[Field, ...], obj: str = "t", tag: bool = False) -> list[str]:
+        return [line for f in fields for line in self.encode(f, fields, obj, tag)]
+
+    @staticmethod
+    def param(name: str, body: list[str]) -> str:
+        """A parameter's name, or with a leading underscore where the body never
+        reads it (each function of a kind takes the same parameters).
+
+        >>> TsCode.param("s", ["const v = s.coorfloat.read(r, p);"]), TsCode.param("st", ["x;"])
+        ('s', '_st')
+        """
+        used = any(re.search(rf"(?<![\w.]){re.escape(name)}\b", line) for line in body)
+        return name if used else "_" + name
+
+    @staticmethod
+    def reads_settings(fields: tuple[Field, ...]) -> bool:
+        """Whether reading these fields from OB3D-JSON needs the settings (floats, tags)."""
+        return any(f.is_float or f.is_tags for f in fields)
+
+    # -- helpers for the templates ------------------------------------------
+    needs_state = staticmethod(uses_record_state)
+
+    @staticmethod
+    def needs_index(fields: tuple[Field, ...]) -> bool:
+        """Whether decoding names the record index (the tags loop's messages do)."""
+        return any(f.is_tags for f in fields)
+
+    @staticmethod
+    def id_value(chunk_id: str) -> int:
+        """A chunk ID as the 32-bit big-endian number the decoder looks it up by."""
+        return int.from_bytes(chunk_id.encode("latin-1"), "big")
+
+    @staticmethod
+    def id_bytes(chunk_id: str) -> str:
+        return "[" + ", ".join(str(b) for b in chunk_id.encode("latin-1")) + "]"
+
+    def state_default(self, name: str) -> str:
+        d = self.schema.state_var(name).default
+        return "null" if d is None else str(d)
+
+    def state_type(self, name: str) -> str:
+        return "number | null" if self.schema.state_var(name).default is None else "number"
+
+    def enum_types(self) -> list[str]:
+        return [self.naming.enum_type(e.name, e.kind) for e in self.schema.enums]
+
+
+EMITTER = TsEmitter
