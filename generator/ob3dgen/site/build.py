@@ -22,6 +22,7 @@ import markupsafe
 
 from .. import __version__, catalog
 from ..model import Chunk, Field, FloatKind, IntType, Schema, TagsType
+from .inspect import layout_script
 from .spans import Walker
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
@@ -387,6 +388,9 @@ class Site:
             page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, layouts=layouts)
         for t in s.tags:
             page(self.tag_page(t.name), "tag.html.j2", tag=t, layouts=self.layouts(t.fields, self.tag_head()))
+        page("inspect.html", "inspect.html.j2")
+        out["inspect.js"] = (TEMPLATES / "inspect.js").read_text()
+        out["inspect-layout.js"] = layout_script(s)
         out["search.js"] = self.search_index() + (TEMPLATES / "search.js").read_text()
         out["style.css"] = (TEMPLATES / "style.css").read_text()
         out["schema.json"] = schema_json(s)
@@ -412,7 +416,8 @@ _LINK = re.compile(r'(href|id|for|aria-labelledby)="([^"#]*)(#[^"]*)?"')
 def one_page(schema: Schema, pages: dict[str, str]) -> str:
     """Every page's content on one page, for reading through and printing: each
     page a section, its ids prefixed with the page's name so none collide."""
-    order = [n for n in pages if n.endswith(".html")]
+    # the inspector is an application, not reading: its scripts and controls stay on their page
+    order = [n for n in pages if n.endswith(".html") and n != "inspect.html"]
     body = []
     for name in order:
         m = _MAIN.search(pages[name])
@@ -459,11 +464,26 @@ def source_text(schema: Schema) -> str | None:
     return path.read_text(encoding="utf-8") if path.is_file() else None
 
 
+def codec_script(schema: Schema) -> str:
+    """The inspector's codec: the generated TypeScript codec of this schema as one
+    script, or, where TypeScript is not installed, a script saying so (the page reads it)."""
+    from ..targets.ts.build import browser_bundle
+    from ..targets.ts.emitter import TsEmitter
+
+    try:
+        return browser_bundle(TsEmitter().emit(schema))
+    except RuntimeError as exc:
+        first = str(exc).splitlines()[0]
+        return f"// The TypeScript codec could not be built here ({first}); run scripts/setup.sh.\n"
+
+
 def build(schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None) -> list[str]:
     """Write the site; return the files that changed."""
     changed = []
     out.mkdir(parents=True, exist_ok=True)
-    for name, text in sorted(Site(schema, examples, source).pages().items()):
+    pages = Site(schema, examples, source).pages()
+    pages["ob3d-codec.js"] = codec_script(schema)
+    for name, text in sorted(pages.items()):
         dest = out / name
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue

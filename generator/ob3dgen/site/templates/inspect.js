@@ -1,0 +1,592 @@
+// The inspector: open or drop a file, and it is decoded here, in the browser,
+// by the generated TypeScript codec (ob3d-codec.js, the global OB3D), offline.
+// It shows the chunk/record/tag tree, the bytes annotated field by field (each
+// range linked to its schema page), the OB3D-JSON with a download, and the
+// validation findings; for a broken file, the error with its byte marked.
+// Schema-independent: what it knows of the format is OB3D_LAYOUT
+// (inspect-layout.js, made from the schema like every page).
+(function () {
+  "use strict";
+  var L = window.OB3D_LAYOUT;
+  var ROW = 22; // px: one line of the hex view
+  var TALL = 1 << 24; // px: the tallest the hex view's scroll area is made
+  var SLICE_MS = 30; // decode in slices this long, so the page stays responsive
+  var PAGE = 50; // records shown at a time in the tree
+  var JSON_SHOWN = 1 << 18; // characters of OB3D-JSON shown (all of it is downloadable)
+  var VALIDATE_AT_ONCE = 4 << 20; // bytes: a larger file is validated when asked
+  var $ = function (id) { return document.getElementById(id); };
+  var run = 0; // which file is being shown; an older run stops when a newer starts
+
+  function el(tag, cls, text) {
+    var e = document.createElement(tag);
+    if (cls) e.className = cls;
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+  function link(href, text) {
+    var a = el("a", "", text);
+    a.href = href;
+    return a;
+  }
+  function hex2(b) { return (b < 16 ? "0" : "") + b.toString(16); }
+  function later(f) { setTimeout(f, 0); }
+
+  // ---------------------------------------------------------------- values
+
+  function shortest32(x) {
+    for (var p = 1; p <= 9; p++) {
+      var s = Number(x.toPrecision(p));
+      if (Math.fround(s) === x) return String(s);
+    }
+    return String(x);
+  }
+  function floatText(v) {
+    if (v instanceof OB3D.CharString) return JSON.stringify(v.text) + (v.value === null ? " (not a number)" : "");
+    if (v instanceof OB3D.IeeeSingle) return shortest32(v.value);
+    if (v instanceof OB3D.UInt8 || v instanceof OB3D.UInt16 || v instanceof OB3D.UInt32) return String(v.n);
+    return String(v.value);
+  }
+  function enumText(name, n) {
+    var e = L.enums[name];
+    if (!e) return String(n);
+    if (e.kind === "flags") {
+      var names = [];
+      Object.keys(e.values).forEach(function (k) { if (Number(k) !== 0 && (n & Number(k)) === Number(k)) names.push(e.values[k]); });
+      return "0x" + (n >>> 0).toString(16).padStart(8, "0") + (names.length ? " " + names.join(" | ") : "");
+    }
+    return e.values[String(n)] !== undefined ? e.values[String(n)] + " (" + n + ")" : n + " (no name)";
+  }
+  function valueText(f, v) {
+    if (Array.isArray(v)) {
+      var shown = v.slice(0, 12).map(function (x) { return f.kind === "float" ? floatText(x) : String(x); });
+      return "[" + shown.join(", ") + (v.length > 12 ? ", … " + v.length + " in all" : "") + "]";
+    }
+    if (f.kind === "text") return JSON.stringify(v);
+    if (f.kind === "float") return floatText(v);
+    return f.enum ? enumText(f.enum, v) : String(v);
+  }
+
+  // ---------------------------------------------------------------- the tree
+
+  function fieldItems(parent, fields, obj) {
+    fields.forEach(function (f) {
+      if (f.prop === null) return; // a length or count: the data says it
+      if (f.kind === "tags") {
+        var tags = obj[f.prop];
+        var li = el("li");
+        li.appendChild(el("span", "name", f.name + " (" + tags.length + ")"));
+        var ul = el("ul");
+        tags.forEach(function (t) { ul.appendChild(tagItem(t)); });
+        li.appendChild(ul);
+        parent.appendChild(li);
+        return;
+      }
+      var item = el("li");
+      item.appendChild(el("span", "name", f.name + " = "));
+      item.appendChild(el("span", "value", valueText(f, obj[f.prop])));
+      parent.appendChild(item);
+    });
+  }
+  var tagByName = {};
+  Object.keys(L.tags).forEach(function (v) { tagByName[L.tags[v].name] = L.tags[v]; });
+  function tagItem(t) {
+    var info = tagByName[t.tag];
+    var li = el("li", "tag");
+    li.appendChild(link(info.href, t.tag));
+    var ul = el("ul");
+    fieldItems(ul, info.fields, t);
+    if (ul.childNodes.length) li.appendChild(ul);
+    return li;
+  }
+  function recordsInto(box, c, info, from) {
+    var upto = Math.min(c.records.length, from + PAGE);
+    for (var i = from; i < upto; i++) {
+      var d = el("details", "record");
+      var s = el("summary", "", "record " + i);
+      d.appendChild(s);
+      (function (d, r) {
+        d.addEventListener("toggle", function () {
+          if (d.open && d.childNodes.length === 1) {
+            var ul = el("ul");
+            fieldItems(ul, info.fields, r);
+            d.appendChild(ul);
+          }
+        });
+      })(d, c.records[i]);
+      box.appendChild(d);
+    }
+    if (upto < c.records.length) {
+      var more = el("button", "more", "Show records " + upto + "–" + Math.min(c.records.length, upto + PAGE) + " of " + c.records.length);
+      more.type = "button";
+      more.addEventListener("click", function () {
+        more.remove();
+        recordsInto(box, c, info, upto);
+        var next = box.querySelectorAll("details.record")[upto];
+        if (next) next.querySelector("summary").focus();
+      });
+      box.appendChild(more);
+    }
+  }
+  function chunkNode(c, index) {
+    var d = el("details", "chunk");
+    var s = el("summary");
+    var info = "raw" in c ? null : L.chunks[c.id];
+    s.appendChild(el("span", "", index + ": "));
+    s.appendChild(info ? link(info.href, c.id) : el("span", "", JSON.stringify(c.id)));
+    var note = el("span", "note");
+    s.appendChild(note);
+    d.appendChild(s);
+    var body = el("div", "chunk-body");
+    d.appendChild(body);
+    function fill() {
+      note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + c.records.length + " records" : "";
+    }
+    fill();
+    d.addEventListener("toggle", function () {
+      if (!d.open || body.childNodes.length) return;
+      if (info === null) body.appendChild(el("p", "", "Unknown to the schema: its bytes are kept and written back as they are (R3)."));
+      else if (info.layout === "counted") recordsInto(body, c, info, 0);
+      else {
+        var ul = el("ul");
+        fieldItems(ul, info.fields, c);
+        body.appendChild(ul);
+      }
+    });
+    return { node: d, refresh: fill };
+  }
+
+  // ---------------------------------------------------------------- the byte walk
+
+  function u(buf, at, size) {
+    var v = 0;
+    for (var k = 0; k < size; k++) v = v * 256 + buf[at + k];
+    return v;
+  }
+  function evaluate(e, state, local) {
+    if (typeof e === "number") return e;
+    if (e[0] === "ctx") return state[e[1]];
+    if (e[0] === "field") return local[e[1]];
+    var a = evaluate(e[1], state, local), b = evaluate(e[2], state, local);
+    if (a === null || a === undefined || b === null || b === undefined) return null;
+    return e[0] === "+" ? a + b : a * b;
+  }
+  function prefVariants(buf, heads) {
+    var values = {};
+    heads.forEach(function (h) {
+      if (h.id !== L.pref.chunk) return;
+      var text = "";
+      for (var i = h.body + L.pref.textOffset; i < h.body + h.size; i++) text += String.fromCharCode(buf[i]);
+      text.split("\n").forEach(function (line) {
+        var eq = line.indexOf("=");
+        if (eq < 0) return;
+        var up = function (s) { return s.replace(/^[ \t]+|[ \t]+$/g, "").replace(/[a-z]+/g, function (w) { return w.toUpperCase(); }); };
+        values[up(line.slice(0, eq))] = up(line.slice(eq + 1));
+      });
+    });
+    var out = {};
+    Object.keys(L.kinds).forEach(function (k) {
+      var kind = L.kinds[k];
+      out[k] = kind.variants[values[kind.pref]] || kind.variants[kind.default];
+    });
+    return out;
+  }
+  function headsOf(buf) {
+    var heads = [];
+    var end = Math.min(buf.length, 8 + u(buf, 4, 4));
+    for (var pos = 12; pos + 8 <= end;) {
+      var size = u(buf, pos + 4, 4);
+      heads.push({ at: pos, id: String.fromCharCode(buf[pos], buf[pos + 1], buf[pos + 2], buf[pos + 3]), body: pos + 8, size: size });
+      pos += 8 + size + (size & 1);
+    }
+    return heads;
+  }
+
+  // Every byte range of a valid file, in order: [start, end, label, href].
+  // Items marked {mark: [chunk, record, pos]} are where a record starts (not ranges).
+  function* spans(buf, heads, variants, fromChunk, fromRecord, fromPos) {
+    if (fromChunk === 0 && fromRecord < 0) {
+      yield [0, 4, "FORM", "container.html#container"];
+      yield [4, 8, "ckSize " + u(buf, 4, 4), "container.html#container"];
+      yield [8, 12, "form type " + L.form.type, "container.html#container"];
+    }
+    for (var ci = fromChunk; ci < heads.length; ci++) {
+      var h = heads[ci], info = L.chunks[h.id];
+      var href = info ? info.href : "json.html#raw";
+      var resume = ci === fromChunk && fromRecord >= 0;
+      if (!resume) {
+        yield [h.at, h.at + 4, "chunk " + ci + " " + h.id, href];
+        yield [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container"];
+      }
+      if (!info) {
+        yield [h.body, h.body + h.size, "unknown chunk data, kept verbatim (R3)", "errata.html#R3"];
+      } else if (info.layout === "counted") {
+        var pos = h.body, count = u(buf, pos, info.countSize), first = 0;
+        if (resume) {
+          pos = fromPos;
+          first = fromRecord;
+        } else {
+          yield [pos, pos + info.countSize, info.countName + " " + count, href + "#record"];
+          pos += info.countSize;
+        }
+        for (var ri = first; ri < count; ri++) {
+          yield { mark: [ci, ri, pos] };
+          var out = [];
+          pos = fields(buf, variants, info.fields, pos, Object.assign({}, L.state), href + "#record", "record " + ri + ": ", out);
+          for (var k = 0; k < out.length; k++) yield out[k];
+        }
+      } else {
+        var single = [];
+        fields(buf, variants, info.fields, h.body, Object.assign({}, L.state), href + "#record", "", single);
+        for (var j = 0; j < single.length; j++) yield single[j];
+      }
+      if (h.size & 1) yield [h.body + h.size, h.body + h.size + 1, "pad byte (R1)", "errata.html#R1"];
+    }
+  }
+  function fields(buf, variants, list, pos, state, href, prefix, out) {
+    var local = {};
+    list.forEach(function (f) {
+      var start = pos;
+      if (f.kind === "tags") {
+        var n = u(buf, pos, f.size);
+        out.push([pos, pos + f.size, prefix + f.name + " count " + n, href]);
+        pos += f.size;
+        prefix = "";
+        for (var i = 0; i < n; i++) {
+          var value = u(buf, pos, 4), tag = L.tags[String(value)];
+          out.push([pos, pos + 4, "tag " + tag.name + " (0x" + value.toString(16).padStart(8, "0") + ")", tag.href]);
+          pos = fields(buf, variants, tag.fields, pos + 4, state, tag.href + "#fields", "", out);
+        }
+        return;
+      }
+      var n1 = f.count === undefined ? 1 : evaluate(f.count, state, local);
+      if (f.kind === "float") {
+        var v = variants[f.floatKind];
+        for (var k = 0; k < n1; k++) {
+          var size = v.size ? v.size : 2 + u(buf, pos, 2);
+          var name = f.count === undefined ? f.name : f.name + "[" + k + "]";
+          out.push([pos, pos + size, prefix + name + " (" + f.floatKind + " " + v.encoding + ")", href]);
+          prefix = "";
+          pos += size;
+        }
+        return;
+      }
+      if (f.kind === "text") pos += n1;
+      else {
+        if (f.count === undefined) local[f.name] = f.signed ? (u(buf, pos, f.size) << (32 - 8 * f.size)) >> (32 - 8 * f.size) : u(buf, pos, f.size);
+        pos += n1 * f.size;
+      }
+      (f.sets || []).forEach(function (s) { state[s] = local[f.name]; });
+      var shown = f.name in local ? " = " + (f.enum ? enumText(f.enum, local[f.name]) : local[f.name]) : "";
+      out.push([start, pos, prefix + f.name + " (" + f.what + ")" + shown, href]);
+      prefix = "";
+    });
+    return pos;
+  }
+
+  // ---------------------------------------------------------------- the hex view
+
+  // A virtual list: only the rows on screen exist in the page, so a file of
+  // millions of ranges scrolls as one of ten.
+  function HexView(box, count, row) {
+    var spacer = el("div", "hex-spacer");
+    box.innerHTML = "";
+    box.appendChild(spacer);
+    var self = { count: count, total: 0 };
+    // Browsers cap an element's height (Chromium near 2**25 px): beyond TALL the
+    // scroll position stands for a row in proportion, not row for row.
+    function factor() {
+      var want = self.count * ROW, have = Math.min(want, TALL), ch = box.clientHeight;
+      return want > have && have > ch ? (want - ch) / (have - ch) : 1;
+    }
+    function draw() {
+      spacer.style.height = Math.min(self.count * ROW, TALL) + "px";
+      var at = (box.scrollTop * factor()) / ROW; // the row at the top of the screen
+      var first = Math.max(0, Math.floor(at) - 5);
+      var last = Math.min(self.count, first + Math.ceil(box.clientHeight / ROW) + 10);
+      while (spacer.firstChild) spacer.removeChild(spacer.firstChild);
+      var rows = row(first, last);
+      rows.forEach(function (r, k) {
+        r.style.top = box.scrollTop + (first + k - at) * ROW + "px";
+        spacer.appendChild(r);
+      });
+    }
+    box.addEventListener("scroll", function () { window.requestAnimationFrame(draw); });
+    self.draw = draw;
+    self.scrollTo = function (i) {
+      box.scrollTop = Math.max(0, (i * ROW - box.clientHeight / 3) / factor());
+      draw();
+    };
+    return self;
+  }
+  function hexBytes(buf, start, end) {
+    var s = "";
+    for (var i = start; i < Math.min(end, start + 16); i++) s += (i > start ? " " : "") + hex2(buf[i]);
+    return s + (end - start > 16 ? " … " + (end - start) + " bytes" : "");
+  }
+  function spanRow(buf, s) {
+    var r = el("div", "hex-row");
+    r.appendChild(el("code", "off", String(s[0])));
+    r.appendChild(el("code", "bytes", hexBytes(buf, s[0], s[1])));
+    r.appendChild(link(s[3], s[2]));
+    return r;
+  }
+  // The ranges of a valid file, walked once to count them and to note where
+  // records start, so that any row is found again by walking from the nearest note.
+  function indexSpans(buf, heads, variants, token, done) {
+    var it = spans(buf, heads, variants, 0, -1, 0);
+    var notes = [[0, 0, -1, 0]], k = 0, lastNote = 0;
+    function step() {
+      if (token !== run) return;
+      var until = performance.now() + SLICE_MS;
+      for (;;) {
+        var n = it.next();
+        if (n.done) return done(k, notes, true);
+        var s = n.value;
+        if (s.mark) {
+          if (k - lastNote >= 256) {
+            notes.push([k, s.mark[0], s.mark[1], s.mark[2]]);
+            lastNote = k;
+          }
+          continue;
+        }
+        k++;
+        if ((k & 1023) === 0 && performance.now() > until) {
+          done(k, notes, false);
+          return later(step);
+        }
+      }
+    }
+    step();
+  }
+  function spansFrom(buf, heads, variants, notes, first, last) {
+    var lo = 0, hi = notes.length - 1;
+    while (lo < hi) {
+      var mid = (lo + hi + 1) >> 1;
+      if (notes[mid][0] <= first) lo = mid;
+      else hi = mid - 1;
+    }
+    var note = notes[lo], k = note[0], out = [];
+    var it = spans(buf, heads, variants, note[1], note[2], note[3]);
+    for (var n = it.next(); !n.done && k < last; n = it.next()) {
+      if (n.value.mark) continue;
+      if (k >= first) out.push(n.value);
+      k++;
+    }
+    return out;
+  }
+  function rawRows(buf, mark) {
+    return function (first, last) {
+      var rows = [];
+      for (var line = first; line < last; line++) {
+        var r = el("div", "hex-row"), at = line * 16;
+        r.appendChild(el("code", "off", String(at)));
+        var bytes = el("code", "bytes");
+        for (var i = at; i < Math.min(buf.length, at + 16); i++) {
+          var b = el(i === mark ? "mark" : "span", "", hex2(buf[i]));
+          if (i === mark) b.id = "error-byte";
+          bytes.appendChild(b);
+          bytes.appendChild(document.createTextNode(" "));
+        }
+        r.appendChild(bytes);
+        rows.push(r);
+      }
+      return rows;
+    };
+  }
+
+  // ---------------------------------------------------------------- OB3D-JSON
+
+  // The canonical text in pieces (a record a piece), made in slices; done(pieces).
+  function jsonPieces(doc, token, done) {
+    var pieces = ['{"format":"' + OB3D.FORMAT + '","chunks":['];
+    var ci = 0, ri = -1;
+    function step() {
+      if (token !== run) return;
+      var until = performance.now() + SLICE_MS;
+      for (var n = 0; ci < doc.chunks.length; n++) {
+        if ((n & 1023) === 1023 && performance.now() > until) return later(step);
+        var c = doc.chunks[ci];
+        var counted = !("raw" in c) && L.chunks[c.id].layout === "counted";
+        if (ri < 0) {
+          pieces.push(ci ? ",\n" : "\n");
+          if (!counted) {
+            pieces.push(OB3D.chunkToJson(c));
+            ci++;
+            continue;
+          }
+          pieces.push('{"id":' + JSON.stringify(c.id) + ',"records":[');
+          ri = 0;
+        }
+        if (ri < c.records.length) {
+          pieces.push((ri ? ",\n" : "\n") + OB3D.recordToJson(c.id, c.records[ri]));
+          ri++;
+          continue;
+        }
+        pieces.push(c.records.length ? "\n]}" : "]}");
+        ci++;
+        ri = -1;
+      }
+      pieces.push(doc.chunks.length ? "\n]}\n" : "]}\n");
+      done(pieces);
+    }
+    step();
+  }
+
+  function validateInto(doc) {
+    var list = $("findings");
+    list.innerHTML = "";
+    var findings = OB3D.validate(doc);
+    if (!findings.length) list.appendChild(el("li", "", "No findings: every index, presence and order rule holds."));
+    findings.forEach(function (f) {
+      var li = el("li", f.severity);
+      li.textContent = String(f);
+      list.appendChild(li);
+    });
+    return findings.length;
+  }
+
+  // ---------------------------------------------------------------- a file
+
+  function status(text) { $("status").textContent = text; }
+
+  function show(name, buf) {
+    var token = ++run;
+    var started = performance.now();
+    document.body.dataset.state = "decoding";
+    ["tree", "findings", "json"].forEach(function (id) { $(id).innerHTML = ""; });
+    $("error").hidden = true;
+    $("download").hidden = true;
+    $("inspection").hidden = false;
+    status("Decoding " + name + " (" + buf.length + " bytes)…");
+    var doc = { chunks: [] }, nodes = [], current = null, items = null;
+    var heads = [];
+    try {
+      items = OB3D.stream(buf);
+    } catch (e) {
+      return failed(e);
+    }
+    function failed(e) {
+      if (!(e instanceof OB3D.Ob3dError)) throw e;
+      document.body.dataset.state = "error";
+      $("error").hidden = false;
+      $("error-line").textContent = e.message;
+      status(name + " is not a valid file.");
+      var mark = e.offset === null ? -1 : e.offset;
+      var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark));
+      view.draw();
+      if (mark >= 0) view.scrollTo(Math.floor(mark / 16));
+      $("hex-note").textContent = "The bytes, sixteen to a line; the error's offset is marked.";
+    }
+    function step() {
+      if (token !== run) return;
+      var until = performance.now() + SLICE_MS;
+      try {
+        for (var k = 0; ; k++) {
+          var n = items.next();
+          if (n.done) return decoded();
+          var item = n.value;
+          if (item.kind === "chunk") {
+            var c = item.value !== null ? item.value : { id: item.id, records: [] };
+            doc.chunks.push(c);
+            current = c;
+            var made = chunkNode(c, item.index);
+            nodes.push(made);
+            $("tree").appendChild(made.node);
+            if (nodes.length === 1) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
+          } else {
+            current.records.push(item.record);
+          }
+          if ((k & 255) === 255 && performance.now() > until) break;
+        }
+      } catch (e) {
+        return failed(e);
+      }
+      nodes.forEach(function (m) { m.refresh(); });
+      status("Decoding " + name + "… " + doc.chunks.length + " chunks so far");
+      later(step);
+    }
+    function decoded() {
+      nodes.forEach(function (m) { m.refresh(); });
+      if (!nodes.length) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
+      document.body.dataset.decodeMs = String(Math.round(performance.now() - started));
+      status("Decoded " + name + ": " + doc.chunks.length + " chunks; writing its OB3D-JSON…");
+      jsonPieces(doc, token, function (pieces) { written(pieces); });
+    }
+    function written(pieces) {
+      var shown = "", total = 0;
+      pieces.forEach(function (p) {
+        total += p.length;
+        if (shown.length < JSON_SHOWN) shown += p;
+      });
+      $("json").textContent = shown.length < total ? shown.slice(0, JSON_SHOWN) + "\n…" : shown;
+      $("json-note").textContent = shown.length < total ? "The first " + JSON_SHOWN + " of " + total + " characters; the download holds all." : "";
+      var dl = $("download");
+      dl.hidden = false;
+      dl.onclick = function () {
+        var a = document.createElement("a");
+        a.href = URL.createObjectURL(new Blob(pieces, { type: "application/json" }));
+        a.download = name.replace(/\.[^.]*$/, "") + ".json";
+        document.body.appendChild(a);
+        a.click();
+        a.remove();
+      };
+      // validation is one pass over the whole document: a large one waits to be asked
+      var found = "";
+      if (buf.length <= VALIDATE_AT_ONCE) {
+        found = ", " + validateInto(doc) + " findings";
+      } else {
+        var ask = el("button", "", "Validate (" + Math.round(buf.length / 1e6) + " MB: the page waits a few seconds)");
+        ask.type = "button";
+        ask.id = "validate";
+        ask.addEventListener("click", function () { ask.remove(); validateInto(doc); });
+        var li = el("li");
+        li.appendChild(ask);
+        $("findings").appendChild(li);
+      }
+      heads = headsOf(buf);
+      var variants = prefVariants(buf, heads);
+      var view = null;
+      indexSpans(buf, heads, variants, token, function (count, notes, complete) {
+        if (view === null) view = HexView($("hex"), count, function (first, last) {
+          return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
+        });
+        view.count = count;
+        view.draw();
+        $("hex-note").textContent = count + " byte ranges" + (complete ? "" : " so far") + ", each linked to the schema's page for it.";
+        if (complete) {
+          document.body.dataset.state = "done";
+          status(name + ": " + doc.chunks.length + " chunks" + found + ".");
+        }
+      });
+    }
+    later(step);
+  }
+
+  function open(file) {
+    var reader = new FileReader();
+    reader.onload = function () { show(file.name, new Uint8Array(reader.result)); };
+    reader.onerror = function () { status("The browser could not read " + file.name + "."); };
+    reader.readAsArrayBuffer(file);
+  }
+
+  document.addEventListener("DOMContentLoaded", function () {
+    if (typeof OB3D === "undefined") {
+      status("The codec script (ob3d-codec.js) is missing: the reference was built without TypeScript.");
+      return;
+    }
+    $("file").addEventListener("change", function () { if (this.files.length) open(this.files[0]); });
+    var drop = $("drop");
+    ["dragenter", "dragover"].forEach(function (t) {
+      drop.addEventListener(t, function (e) { e.preventDefault(); drop.classList.add("over"); });
+    });
+    ["dragleave", "drop"].forEach(function (t) {
+      drop.addEventListener(t, function () { drop.classList.remove("over"); });
+    });
+    drop.addEventListener("drop", function (e) {
+      e.preventDefault();
+      if (e.dataTransfer.files.length) open(e.dataTransfer.files[0]);
+    });
+    window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
+    document.body.dataset.state = "ready";
+  });
+})();

@@ -1,0 +1,204 @@
+"""The reference's inspector (inspect.html) in a real browser: a reader's own
+file, decoded by the generated TypeScript codec from file://, shows the same
+OB3D-JSON as the Python codec, or the same error line with its byte marked;
+a 1M-vertex mesh keeps the page responsive; the keyboard alone gets through it."""
+
+from __future__ import annotations
+
+import base64
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+import ob3d
+import pytest
+from conftest import REPO
+from ob3d_conformance import corpus
+from ob3dgen.bench import workloads
+from ob3dgen.model import Schema
+from ob3dgen.site.build import build
+from test_docs import ARTIFACTS, _browser
+
+pytestmark = [
+    pytest.mark.skipif(shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+                       reason="Chromium and chromedriver are not installed"),
+    pytest.mark.skipif(not (REPO / "build" / "node" / "node_modules" / "typescript").is_dir(),
+                       reason="TypeScript is not installed (scripts/setup.sh puts it in build/node)"),
+]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
+    out = tmp_path_factory.mktemp("site")
+    build(schema, out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def driver(site: Path) -> Any:
+    d = _browser()
+    d.set_window_size(1280, 1000)
+    d.set_script_timeout(60)
+    try:
+        yield d
+    finally:
+        d.quit()
+
+
+def _open(driver: Any, site: Path) -> None:
+    driver.get((site / "inspect.html").as_uri())
+    assert driver.execute_script("return document.body.dataset.state") == "ready"
+
+
+def _wait(driver: Any, seconds: float = 30) -> str:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        state = driver.execute_script("return document.body.dataset.state")
+        if state in ("done", "error"):
+            return str(state)
+        time.sleep(0.05)
+    raise AssertionError("the inspector did not finish")
+
+
+def _show(driver: Any, name: str, data: bytes) -> str:
+    """Give the page a file's bytes (as the file input would) and wait for its answer."""
+    driver.execute_script(
+        "const b = atob(arguments[1]); const a = new Uint8Array(b.length);"
+        "for (let i = 0; i < b.length; i++) a[i] = b.charCodeAt(i);"
+        "window.ob3dInspect(arguments[0], a);",
+        name,
+        base64.b64encode(data).decode("ascii"),
+    )
+    return _wait(driver)
+
+
+def _severe(driver: Any) -> list[Any]:
+    return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: Path) -> None:
+    _open(driver, site)
+    checked = 0
+    for e in corpus.load():
+        if e.kind not in ("valid", "invalid"):
+            continue
+        data = e.input_path.read_bytes()
+        state = _show(driver, e.name, data)
+        try:
+            want = ob3d.to_json(ob3d.decode(data))
+        except ob3d.Ob3dError as exc:
+            assert state == "error", e.name
+            assert driver.execute_script("return document.getElementById('error-line').textContent") == str(exc)
+            if exc.offset is not None and exc.offset < len(data):
+                # the byte the error names is the one marked in the hex view
+                marked = driver.execute_script(
+                    "const m = document.getElementById('error-byte'); return m && m.textContent"
+                )
+                assert marked == f"{data[exc.offset]:02x}", e.name
+        else:
+            assert state == "done", e.name
+            shown = driver.execute_script("return document.getElementById('json').textContent")
+            assert shown == want, e.name
+            findings = driver.execute_script(
+                "return [...document.querySelectorAll('#findings li.error, #findings li.warning')]"
+                ".map(li => li.textContent)"
+            )
+            assert findings == [str(f) for f in ob3d.validate(ob3d.decode(data))], e.name
+        checked += 1
+    assert checked > 150
+    assert _severe(driver) == []
+
+
+def test_the_bytes_of_a_file_link_to_their_schema_pages(driver: Any, site: Path) -> None:
+    _open(driver, site)
+    valid = next(e for e in corpus.load() if e.kind == "valid" and e.name == "attr")
+    driver.find_element("id", "file").send_keys(str(valid.input_path))  # the real file input
+    assert _wait(driver) == "done"
+    # the view draws only the rows on screen: make the screen tall enough for all of them
+    driver.execute_script("const h = document.getElementById('hex'); h.style.height = '20000px';"
+                          " h.dispatchEvent(new Event('scroll'));")
+    time.sleep(0.2)
+    rows = driver.execute_script(
+        "return [...document.querySelectorAll('#hex .hex-row')].map(r => [r.children[0].textContent,"
+        " r.children[1].textContent, r.querySelector('a').getAttribute('href'), r.querySelector('a').textContent])"
+    )
+    assert rows[0] == ["0", "46 4f 52 4d", "container.html#container", "FORM"]
+    assert any(href == "tag-ATTR_Diffuse.html" and label.startswith("tag ATTR_Diffuse") for _, _, href, label in rows)
+    for _, _, href, _ in rows:
+        assert (site / href.split("#")[0]).is_file(), href
+    driver.set_window_size(1280, 2200)
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    shot = ARTIFACTS / "inspect-valid.png"
+    driver.save_screenshot(str(shot))
+    assert shot.stat().st_size > 10_000
+    broken = next(e for e in corpus.load() if e.kind == "invalid" and e.name == "chunk-past-form")
+    driver.find_element("id", "file").send_keys(str(broken.input_path))
+    assert _wait(driver) == "error"
+    driver.save_screenshot(str(ARTIFACTS / "inspect-error.png"))
+    driver.set_window_size(1280, 1000)
+    assert _severe(driver) == []
+
+
+def test_a_million_vertex_mesh_keeps_the_page_responsive(driver: Any, site: Path) -> None:
+    path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+    _open(driver, site)
+    started = time.monotonic()
+    driver.find_element("id", "file").send_keys(str(path))
+    # while it decodes, the page answers: no script waits long for the main thread
+    waits = []
+    while driver.execute_script("return document.body.dataset.state") not in ("done", "error"):
+        t0 = time.monotonic()
+        driver.execute_script("return document.getElementById('status').textContent")
+        waits.append(time.monotonic() - t0)
+        assert time.monotonic() - started < 240, "the mesh did not finish"
+        time.sleep(0.2)
+    assert driver.execute_script("return document.body.dataset.state") == "done"
+    tree_ms = int(driver.execute_script("return document.body.dataset.treeMs"))
+    decode_ms = int(driver.execute_script("return document.body.dataset.decodeMs"))
+    print(f"1M-vertex mesh: tree first painted after {tree_ms} ms, decoded in {decode_ms} ms; "
+          f"longest wait for the page {max(waits):.3f} s over {len(waits)} probes")  # fmt: skip
+    assert tree_ms < 2000
+    assert driver.find_element("id", "validate").text.startswith("Validate")  # a large file waits to be asked
+    assert len(waits) > 3 and max(waits) < 1.0
+    # the hex view holds only the rows on screen, and scrolls to the end of the file
+    rows = driver.execute_script("return document.querySelectorAll('#hex .hex-row').length")
+    assert 0 < rows < 100
+    driver.execute_script("const h = document.getElementById('hex'); h.scrollTop = h.scrollHeight;")
+    time.sleep(0.3)
+    last = driver.execute_script(
+        "const r = [...document.querySelectorAll('#hex .hex-row')].pop(); return [r.children[0].textContent,"
+        " r.children[1].textContent, r.querySelector('a').textContent]"
+    )
+    # the file ends with the last triangle's three ULONG point indices
+    tail = path.read_bytes()[-12:]
+    assert last[0] == str(path.stat().st_size - 12) and last[1] == tail.hex(" "), last
+    assert last[2] == "points (ULONG)", last
+    assert _severe(driver) == []
+
+
+def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
+    from selenium.webdriver.common.keys import Keys
+
+    _open(driver, site)
+    valid = next(e for e in corpus.load() if e.kind == "valid" and e.name == "attr")
+    _show(driver, valid.name, valid.input_path.read_bytes())
+    focus = lambda: driver.switch_to.active_element  # noqa: E731
+    driver.find_element("id", "file").send_keys(Keys.NULL)  # focus on the file input, as Tab gets there
+    driver.execute_script("document.getElementById('file').focus()")
+    for _ in range(40):  # Tab on: the first chunk of the tree
+        focus().send_keys(Keys.TAB)
+        if focus().tag_name == "summary":
+            break
+    assert focus().tag_name == "summary" and "PREF" in focus().text
+    for _ in range(5):
+        focus().send_keys(Keys.TAB)
+        if focus().tag_name == "summary" and "ATTR" in focus().text:
+            break
+    focus().send_keys(Keys.ENTER)  # open the chunk: its records appear
+    focus().send_keys(Keys.TAB)
+    assert focus().text == "record 0"
+    focus().send_keys(Keys.ENTER)  # open the record: its tags and values
+    shown = driver.execute_script("return document.querySelector('details.record[open]').textContent")
+    assert "ATTR_Diffuse" in shown
+    assert _severe(driver) == []
