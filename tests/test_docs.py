@@ -59,6 +59,13 @@ def test_every_tag_chunk_and_erratum_has_its_place(site: Path, schema: Schema) -
 def test_every_page_and_anchor_is_reachable_from_the_index_and_every_link_resolves(site: Path, schema: Schema) -> None:
     seen_pages, linked_anchors = {"index.html"}, set()
     queue = ["index.html"]
+    parsed: dict[Path, Links] = {}
+
+    def parse(path: Path) -> Links:  # each page once: all.html alone holds 1700 links into itself
+        if path not in parsed:
+            parsed[path] = parse_page(path)
+        return parsed[path]
+
     while queue:
         page = queue.pop()
         for href in parse(site / page).hrefs:
@@ -75,6 +82,9 @@ def test_every_page_and_anchor_is_reachable_from_the_index_and_every_link_resolv
     assert {f"tag-{t.name}.html" for t in schema.tags} <= seen_pages
     assert {f"chunk-{c.name}.html" for c in schema.chunks} <= seen_pages
     assert {f"errata.html#{e.id}" for e in schema.errata} <= linked_anchors
+
+
+parse_page = parse
 
 
 def test_the_numeric_index_finds_a_tag_by_value(site: Path) -> None:
@@ -331,7 +341,7 @@ def test_axe_finds_no_serious_or_critical_violation_on_any_page_kind(site: Path)
     variant switches lost their labels when their ids were prefixed)."""
     kinds = ["index.html", "tag-ATTR_Diffuse.html", "tag-HIER_Axes.html", "chunk-TXTR.html", "json.html",
              "errata.html", "floats.html", "messages.html", "enums.html", "pref.html", "values.html",
-             "container.html", "all.html"]  # fmt: skip
+             "container.html", "all.html", "inspect.html"]  # fmt: skip
     script = AXE.read_text(encoding="utf-8")
     driver = _browser()
     driver.set_script_timeout(120)

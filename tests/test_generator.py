@@ -119,6 +119,6 @@ def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Sche
     base = generate.render(schema, generate.emitters())
     changed = sorted(str(k) for k in base if base[k] != edited[k])
     # the tag's comments in the C header, its docstrings in the Python model and TagId, its doc
-    # comments on the Rust constant and type; no code changes
+    # comments on the Rust constant and type, and on the TypeScript interface and TagId; no code changes
     assert changed == ["c/include/ob3d.h", "python/ob3d/model.py", "python/ob3d/schema.py", "rust/src/consts.rs",
-                       "rust/src/model.rs"]
+                       "rust/src/model.rs", "ts/src/model.ts", "ts/src/schema.ts"]

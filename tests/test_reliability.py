@@ -470,3 +470,16 @@ def test_a_text_of_more_lines_than_its_count_holds_is_too_many_lines_alike(codec
     not hold; C and Rust said "too many lines" at the text (messages.yaml)."""
     doc = {"format": "OB3D-JSON/1", "chunks": [{"id": "PREF", "Prefs": "A=1\n" * 65536}]}  # preflines is a UWORD
     assert encode_answer(codecs, json.dumps(doc).encode()) == "bad-model at /chunks/0/Prefs: too many lines"
+
+
+def test_a_document_larger_than_an_encoders_first_buffer_encodes_alike(codecs: Codecs) -> None:
+    """The TypeScript encoder wrote a tag ID through a DataView taken before its
+    buffer grew: documents under its first 4 KiB encoded, and most larger ones,
+    but the bench's 1000-vertex mesh, whose buffer grows at a tag ID, failed."""
+    from ob3dgen.bench import workloads
+
+    for n in (1000, 3000):
+        data = workloads.mesh(n)
+        text = same_everywhere(codecs, "decode", data)
+        answer = same_everywhere(codecs, "encode", text.payload)
+        assert (answer.status, answer.payload) == ("ok", data), n

@@ -27,6 +27,15 @@ test("streaming gives the records whole decode gives", () => {
   assert.equal([...ob3d.streamToJson(items)].join(""), ob3d.toJson(ob3d.decode(SAMPLE)));
 });
 
+test("a document larger than the encoder's first buffer encodes back exactly", () => {
+  const doc = ob3d.decode(SAMPLE);
+  const many = Math.min(5000, 4294967295);
+  doc.chunks[0].records = new Array(many).fill(doc.chunks[0].records[0]);
+  const bytes = ob3d.encode(doc);
+  assert.ok(bytes.length >= many * 8);
+  assert.equal(ob3d.toJson(ob3d.decode(bytes)), ob3d.toJson(doc));
+});
+
 test("every truncation is one error with a category and an offset", () => {
   for (let n = 0; n < SAMPLE.length; n++) {
     const cut = SAMPLE.slice(0, n);

@@ -353,7 +353,16 @@ function serve(): number {
 
 // ------------------------------------------------------------ bench
 
+/** The peak resident memory of this program (VmHWM, as ob3d-c and ob3d-rs report it).
+ * Not getrusage's maxrss: Linux carries that across exec, so it would count the
+ * parent's memory at the fork. */
 function peakRssMib(): number {
+  try {
+    const line = fs.readFileSync("/proc/self/status", "latin1").match(/^VmHWM:\s*(\d+) kB/m);
+    if (line) return Number(line[1]) / 1024;
+  } catch {
+    // not Linux
+  }
   return process.resourceUsage().maxRSS / 1024;
 }
 

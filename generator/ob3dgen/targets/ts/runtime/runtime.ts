@@ -388,16 +388,26 @@ export class ByteSink {
     return at;
   }
 
+  // Each writer takes its room first: room() may grow the buffer, and with it
+  // `buf` and `dv`, which an expression naming them before the call would miss.
   bytes(data: Uint8Array): void {
-    this.buf.set(data, this.room(data.length));
+    const at = this.room(data.length);
+    this.buf.set(data, at);
   }
 
   u8(v: number): void {
-    this.buf[this.room(1)] = v;
+    const at = this.room(1);
+    this.buf[at] = v;
+  }
+
+  u16(v: number): void {
+    const at = this.room(2);
+    this.dv.setUint16(at, v);
   }
 
   u32(v: number): void {
-    this.dv.setUint32(this.room(4), v);
+    const at = this.room(4);
+    this.dv.setUint32(at, v);
   }
 
   /** Drop what was appended from `at` on (a failed chunk leaves nothing). */
@@ -430,7 +440,8 @@ export function putInt(out: ByteSink, value: unknown, size: number, signed: bool
   if (!intFits(value, size, signed)) {
     throw new ModelProblem(M.modelIntRange(value, size * 8, signed ? "signed" : "unsigned")[1], field);
   }
-  setInt(out, out.room(size), value, size);
+  const at = out.room(size);
+  setInt(out, at, value, size);
 }
 
 export function putInts(out: ByteSink, values: readonly unknown[], size: number, signed: boolean, field: string): void {
@@ -630,7 +641,7 @@ class CharStringCodec extends BaseCodec<CharString> {
   protected put(out: ByteSink, v: CharString, field: string): void {
     const data = latin1(v.text, field);
     if (data.length > 0xffff) throw new ModelProblem(M.modelCharstringLong()[1], field);
-    out.dv.setUint16(out.room(2), data.length);
+    out.u16(data.length);
     out.bytes(data);
   }
 }
@@ -658,7 +669,8 @@ class UIntCodec extends BaseCodec<UInt8 | UInt16 | UInt32> {
   }
   protected put(out: ByteSink, v: UInt8 | UInt16 | UInt32, field: string): void {
     if (!isInt(v.n) || !intFits(v.n, this.size, false)) throw new ModelProblem(M.modelFloatRange(this.encoding)[1], field);
-    setInt(out, out.room(this.size), v.n, this.size);
+    const at = out.room(this.size);
+    setInt(out, at, v.n, this.size);
   }
 }
 
