@@ -2689,6 +2689,41 @@ export function* stream(file: StreamInput): Generator<StreamChunk | StreamRecord
   }
 }
 
+/**
+ * Stream a file that arrives in pieces: a ReadableStream (a fetch body, a
+ * Blob's stream()) or any async iterable of Uint8Array.  Its items and errors
+ * are those of `stream` and strict `decode`: R27 checks the FORM's size against
+ * the whole input and walks every chunk header before the first chunk's
+ * content, so no item is known good before the last piece has arrived, and
+ * the pieces are gathered first.  For memory independent of the file's size,
+ * give `stream` a Source that can read at any offset instead.
+ */
+export async function* streamFrom(
+  input: ReadableStream<Uint8Array> | AsyncIterable<Uint8Array>,
+): AsyncGenerator<StreamChunk | StreamRecord> {
+  const pieces: Uint8Array[] = [];
+  let size = 0;
+  if ("getReader" in input) {
+    const reader = input.getReader();
+    for (let next = await reader.read(); !next.done; next = await reader.read()) {
+      pieces.push(next.value);
+      size += next.value.length;
+    }
+  } else {
+    for await (const piece of input) {
+      pieces.push(piece);
+      size += piece.length;
+    }
+  }
+  const whole = new Uint8Array(size);
+  let at = 0;
+  for (const piece of pieces) {
+    whole.set(piece, at);
+    at += piece.length;
+  }
+  yield* stream(whole);
+}
+
 // ---------------------------------------------------------------- encoding
 
 function prefOf(chunk: T.PrefChunk, index: number): Settings {

@@ -33,6 +33,7 @@ export {
   recordSize,
   settingsOf,
   stream,
+  streamFrom,
 } from "./codec.js";
 export type { AnyRecord, DecodeOptions, Sink, StreamChunk, StreamInput, StreamRecord } from "./codec.js";
 export { FORMAT, chunkToJson, fromJson, recordToJson, streamToJson, toJson } from "./json.js";

@@ -36,6 +36,34 @@ test("a document larger than the encoder's first buffer encodes back exactly", (
   assert.equal(ob3d.toJson(ob3d.decode(bytes)), ob3d.toJson(doc));
 });
 
+test("a ReadableStream of small pieces streams as the whole bytes do", async () => {
+  const pieces = [];
+  for (let at = 0; at < SAMPLE.length; at += 3) pieces.push(SAMPLE.slice(at, at + 3));
+  const readable = new ReadableStream({
+    pull(controller) {
+      const next = pieces.shift();
+      if (next === undefined) controller.close();
+      else controller.enqueue(next);
+    },
+  });
+  const items = [];
+  for await (const item of ob3d.streamFrom(readable)) items.push(item);
+  assert.equal([...ob3d.streamToJson(items)].join(""), ob3d.toJson(ob3d.decode(SAMPLE)));
+  const cut = SAMPLE.slice(0, SAMPLE.length - 1);
+  await assert.rejects(async () => {
+    for await (const item of ob3d.streamFrom([cut])) void item;
+  }, (err) => err instanceof ob3d.Ob3dError && err.message === captured(() => ob3d.decode(cut)));
+});
+
+function captured(f) {
+  try {
+    f();
+  } catch (err) {
+    return err.message;
+  }
+  return "";
+}
+
 test("every truncation is one error with a category and an offset", () => {
   for (let n = 0; n < SAMPLE.length; n++) {
     const cut = SAMPLE.slice(0, n);
