@@ -4,7 +4,9 @@ byte-identical OB3D-JSON, the exact bytes back, and the same error line."""
 from __future__ import annotations
 
 import json
+import os
 import random
+from concurrent.futures import ThreadPoolExecutor
 
 import ob3d
 import pytest
@@ -87,6 +89,7 @@ def test_mutated_files_get_the_same_outcome_as_python(codec: BinaryCodec) -> Non
     """Bit flips and truncations: the same JSON, or the same error line."""
     rng = random.Random(99)
     corpus = [cases.VALID[n][0] for n in VALID]
+    mutated = []
     for _ in range(150):
         data = bytearray(rng.choice(corpus))
         if rng.random() < 0.3:
@@ -94,9 +97,16 @@ def test_mutated_files_get_the_same_outcome_as_python(codec: BinaryCodec) -> Non
         else:
             for _ in range(rng.randint(1, 3)):
                 data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
-        ok, out = codec.decode(bytes(data))
+        mutated.append(bytes(data))
+
+    def check(data: bytes) -> None:
+        ok, out = codec.decode(data)
         try:
-            want = ob3d.to_json(ob3d.decode(bytes(data)))
+            want = ob3d.to_json(ob3d.decode(data))
             assert ok and out == want
         except ob3d.Ob3dError as exc:
             assert not ok and out == str(exc)
+
+    # a few processes at a time: each starts the codec's program
+    with ThreadPoolExecutor(max_workers=2 * (os.cpu_count() or 1)) as pool:
+        list(pool.map(check, mutated))

@@ -178,27 +178,31 @@ def test_a_million_vertex_mesh_keeps_the_page_responsive(driver: Any, site: Path
 
 
 def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
+    from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.keys import Keys
 
     _open(driver, site)
     valid = next(e for e in corpus.load() if e.kind == "valid" and e.name == "attr")
     _show(driver, valid.name, valid.input_path.read_bytes())
-    focus = lambda: driver.switch_to.active_element  # noqa: E731
-    driver.find_element("id", "file").send_keys(Keys.NULL)  # focus on the file input, as Tab gets there
-    driver.execute_script("document.getElementById('file').focus()")
+
+    def press(key: str) -> Any:
+        ActionChains(driver).send_keys(key).perform()  # a key press, to whatever has the focus
+        return driver.switch_to.active_element
+
+    driver.execute_script("document.getElementById('file').focus()")  # where a keyboard user opened the file
+    focus = driver.switch_to.active_element
     for _ in range(40):  # Tab on: the first chunk of the tree
-        focus().send_keys(Keys.TAB)
-        if focus().tag_name == "summary":
+        focus = press(Keys.TAB)
+        if focus.tag_name == "summary":
             break
-    assert focus().tag_name == "summary" and "PREF" in focus().text
-    for _ in range(5):
-        focus().send_keys(Keys.TAB)
-        if focus().tag_name == "summary" and "ATTR" in focus().text:
+    assert focus.tag_name == "summary" and "ATTR" in focus.text, focus.text
+    focus = press(Keys.ENTER)  # open the chunk: its records appear
+    for _ in range(3):  # past the chunk's own link
+        focus = press(Keys.TAB)
+        if focus.tag_name == "summary":
             break
-    focus().send_keys(Keys.ENTER)  # open the chunk: its records appear
-    focus().send_keys(Keys.TAB)
-    assert focus().text == "record 0"
-    focus().send_keys(Keys.ENTER)  # open the record: its tags and values
+    assert focus.text == "record 0"
+    press(Keys.ENTER)  # open the record: its tags and values
     shown = driver.execute_script("return document.querySelector('details.record[open]').textContent")
-    assert "ATTR_Diffuse" in shown
+    assert "ATTR_Diffuse" in shown and "red" in shown
     assert _severe(driver) == []

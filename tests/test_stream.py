@@ -10,6 +10,8 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -95,11 +97,16 @@ def _cli(codec: str, *args: str, stdin: bytes | None = None) -> subprocess.Compl
     return subprocess.run([str(PROGRAMS[codec]), *args], input=stdin, capture_output=True)
 
 
+def _each(check: Callable[[corpus.Entry], None], entries: list[corpus.Entry]) -> None:
+    """Run a check per entry, a few processes at a time (each starts a program; a
+    program on a runtime, as Node is, takes 0.2 s just to start)."""
+    with ThreadPoolExecutor(max_workers=2 * (os.cpu_count() or 1)) as pool:
+        list(pool.map(check, entries))
+
+
 @pytest.mark.parametrize("codec", CLI_CODECS)
 def test_the_stream_command_writes_the_decode_text_on_the_whole_corpus(codec: str) -> None:
-    for e in ENTRIES:
-        if e.kind not in ("valid", "invalid"):
-            continue
+    def check(e: corpus.Entry) -> None:
         whole = _cli(codec, "decode", str(e.input_path))
         from_file = _cli(codec, "stream", str(e.input_path))
         from_pipe = _cli(codec, "stream", "-", stdin=e.input_path.read_bytes())  # spooled: a pipe cannot seek
@@ -109,13 +116,13 @@ def test_the_stream_command_writes_the_decode_text_on_the_whole_corpus(codec: st
         if e.kind == "valid":
             assert whole.stdout == e.json_path.read_bytes(), e.name
 
+    _each(check, [e for e in ENTRIES if e.kind in ("valid", "invalid")])
+
 
 @pytest.mark.parametrize("codec", CLI_CODECS)
 def test_restreaming_reproduces_every_valid_file_patched_or_declared(codec: str, tmp_path: Path) -> None:
-    out = tmp_path / "out.ob3d"
-    for e in ENTRIES:
-        if e.kind != "valid":
-            continue
+    def check(e: corpus.Entry) -> None:
+        out = tmp_path / f"{e.name}.ob3d"
         patched = _cli(codec, "restream", str(e.input_path), str(out))
         assert patched.returncode == 0, (e.name, patched.stderr)
         assert out.read_bytes() == e.input_path.read_bytes(), e.name
@@ -123,6 +130,8 @@ def test_restreaming_reproduces_every_valid_file_patched_or_declared(codec: str,
         declared = subprocess.run(f"{PROGRAMS[codec]} restream {e.input_path} - | cat", shell=True,
                                   capture_output=True)
         assert declared.stdout == e.input_path.read_bytes(), (e.name, declared.stderr)
+
+    _each(check, [e for e in ENTRIES if e.kind == "valid"])
 
 
 # ---------------------------------------------------------------- records larger than the window
