@@ -188,20 +188,17 @@ class Output {
   }
 
   write(data: Uint8Array): void {
-    try {
-      let done = 0;
-      while (done < data.length) {
+    let done = 0;
+    while (done < data.length) {
+      try {
         done += fs.writeSync(this.fd, data, done, data.length - done, this.tmp === null ? null : this.position + done);
+      } catch (err) {
+        if ((err as { code?: string }).code === "EAGAIN") continue; // a pipe that is full: try again
+        this.drop();
+        throw ioFailure(this.where, "write", err);
       }
-      this.position += data.length;
-    } catch (err) {
-      if ((err as { code?: string }).code === "EAGAIN") {
-        this.write(data.subarray(0));
-        return;
-      }
-      this.drop();
-      throw ioFailure(this.where, "write", err);
     }
+    this.position += data.length;
   }
 
   writeAt(at: number, data: Uint8Array): void {

@@ -2445,16 +2445,13 @@ function encodeKnownChunk(out: ByteSink, chunk: T.Chunk, s: Settings): void {
 
 // ---------------------------------------------------------------- files
 
-function idValue(buf: Uint8Array, at: number): number {
+/** A big-endian ULONG: a ckSize, or a chunk ID as the number it is looked up by. */
+function u32At(buf: Uint8Array, at: number): number {
   return ((buf[at]! << 24) | (buf[at + 1]! << 16) | (buf[at + 2]! << 8) | buf[at + 3]!) >>> 0;
 }
 
 function sameId(buf: Uint8Array, at: number, id: readonly number[]): boolean {
   return buf[at] === id[0] && buf[at + 1] === id[1] && buf[at + 2] === id[2] && buf[at + 3] === id[3];
-}
-
-function u32At(buf: Uint8Array, at: number): number {
-  return idValue(buf, at);
 }
 
 /** Where the decoder reads a file from: its size and bytes at any offset. */
@@ -2511,12 +2508,12 @@ function* headers(input: Input, formEndAt: number): Generator<Head> {
       if (next >= formEndAt) failWith(M.chunkPadMissing(described), next, "/container");
       next += 1;
     }
-    yield { id: idValue(head, 0), name: String.fromCharCode(...head.subarray(0, 4)), described, body, size };
+    yield { id: u32At(head, 0), name: String.fromCharCode(...head.subarray(0, 4)), described, body, size };
     pos = next;
   }
 }
 
-const PREF_ID = idValue(Uint8Array.from(PREF), 0);
+const PREF_ID = u32At(Uint8Array.from(PREF), 0);
 
 /** R27 steps 2 and 3 without keeping the headers (so streaming memory does not
  * grow with the number of chunks): [index, body, size] of the one PREF chunk, or index -1. */

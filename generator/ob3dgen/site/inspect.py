@@ -57,7 +57,6 @@ def _field(schema: Schema, f: Field, reserved: frozenset[str]) -> dict[str, Any]
 def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chunk-{}.html") -> dict[str, Any]:
     return {
         "form": {"id": schema.container.form_id, "type": schema.container.form_type},
-        "pref": {"chunk": schema.pref.chunk, "textOffset": schema.pref_text_offset},
         "kinds": {
             k.name: {
                 "pref": k.pref,

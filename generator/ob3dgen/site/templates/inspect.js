@@ -170,35 +170,14 @@
     if (a === null || a === undefined || b === null || b === undefined) return null;
     return e[0] === "+" ? a + b : a * b;
   }
-  function prefVariants(buf, heads) {
-    var values = {};
-    heads.forEach(function (h) {
-      if (h.id !== L.pref.chunk) return;
-      var text = "";
-      for (var i = h.body + L.pref.textOffset; i < h.body + h.size; i++) text += String.fromCharCode(buf[i]);
-      text.split("\n").forEach(function (line) {
-        var eq = line.indexOf("=");
-        if (eq < 0) return;
-        var up = function (s) { return s.replace(/^[ \t]+|[ \t]+$/g, "").replace(/[a-z]+/g, function (w) { return w.toUpperCase(); }); };
-        values[up(line.slice(0, eq))] = up(line.slice(eq + 1));
-      });
-    });
+  // The variant of each float kind: the codec's own reading of the PREF chunk.
+  function prefVariants(settings) {
     var out = {};
     Object.keys(L.kinds).forEach(function (k) {
       var kind = L.kinds[k];
-      out[k] = kind.variants[values[kind.pref]] || kind.variants[kind.default];
+      out[k] = kind.variants[settings.values.get(kind.pref)] || kind.variants[kind.default];
     });
     return out;
-  }
-  function headsOf(buf) {
-    var heads = [];
-    var end = Math.min(buf.length, 8 + u(buf, 4, 4));
-    for (var pos = 12; pos + 8 <= end;) {
-      var size = u(buf, pos + 4, 4);
-      heads.push({ at: pos, id: String.fromCharCode(buf[pos], buf[pos + 1], buf[pos + 2], buf[pos + 3]), body: pos + 8, size: size });
-      pos += 8 + size + (size & 1);
-    }
-    return heads;
   }
 
   // Every byte range of a valid file, in order: [start, end, label, href].
@@ -459,7 +438,8 @@
     $("inspection").hidden = false;
     status("Decoding " + name + " (" + buf.length + " bytes)…");
     var doc = { chunks: [] }, nodes = [], current = null, items = null;
-    var heads = [];
+    var heads = []; // where each chunk stands, as the stream met it
+    var settings = OB3D.DEFAULT_SETTINGS;
     try {
       items = OB3D.stream(buf);
     } catch (e) {
@@ -488,6 +468,8 @@
           if (item.kind === "chunk") {
             var c = item.value !== null ? item.value : { id: item.id, records: [] };
             doc.chunks.push(c);
+            heads.push({ at: item.offset, id: item.id, body: item.offset + 8, size: item.size });
+            settings = item.settings;
             current = c;
             var made = chunkNode(c, item.index);
             nodes.push(made);
@@ -543,8 +525,7 @@
         li.appendChild(ask);
         $("findings").appendChild(li);
       }
-      heads = headsOf(buf);
-      var variants = prefVariants(buf, heads);
+      var variants = prefVariants(settings);
       var view = null;
       indexSpans(buf, heads, variants, token, function (count, notes, complete) {
         if (view === null) view = HexView($("hex"), count, function (first, last) {

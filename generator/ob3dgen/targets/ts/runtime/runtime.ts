@@ -305,10 +305,6 @@ export class Reader {
     return pos - this.base;
   }
 
-  need(n: number, path: string): void {
-    if (this.end - this.pos < n) failWith(M.short(n, this.end - this.pos), this.pos, path);
-  }
-
   readInt(size: number, signed: boolean, path: string): number {
     const i = this.take(size, path);
     if (size === 1) return signed ? this.dv.getInt8(i) : this.buf[i]!;
@@ -344,11 +340,6 @@ export class Reader {
     if (this.end - pos < n) failWith(M.textTooLarge(n, this.end - pos), pos, path);
     const i = this.take(n, path);
     return latin1Text(this.buf, i, i + n);
-  }
-
-  bytes(n: number, path: string): Uint8Array {
-    const i = this.take(n, path);
-    return this.buf.slice(i, i + n);
   }
 }
 
