@@ -11,4 +11,6 @@ mypy generator/ob3dgen generated/python/ob3d conformance
 ctest --test-dir build/c --output-on-failure
 python3 -m ob3d_conformance.corpus --check
 ob3d conformance --codec all
-python3 -m pytest
+# two workers, each taking whole modules (--dist loadfile), so a module's fixtures
+# (a generated tree built once, a browser) are made once
+python3 -m pytest -n 2 --dist loadfile

@@ -13,6 +13,7 @@ codec under test.
 
 from __future__ import annotations
 
+import os
 import struct
 from collections.abc import Iterator
 from pathlib import Path
@@ -80,10 +81,13 @@ def write_mesh(directory: Path, n: int) -> Path:
     expected = 8 + int.from_bytes(next(mesh_pieces(n))[4:8], "big")  # the FORM header says
     if path.exists() and path.stat().st_size == expected:
         return path
-    with open(path.with_suffix(".tmp"), "wb") as f:
+    # a name of this process's own, so that two test workers making the same
+    # file at once each rename a whole one into place
+    partial = path.with_suffix(f".{os.getpid()}.tmp")
+    with open(partial, "wb") as f:
         for piece in mesh_pieces(n):
             f.write(piece)
-    path.with_suffix(".tmp").replace(path)
+    partial.replace(path)
     return path
 
 
@@ -130,5 +134,7 @@ def write(directory: Path, name: str, data: bytes) -> Path:
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / name
     if not path.exists() or path.stat().st_size != len(data) or path.read_bytes() != data:
-        path.write_bytes(data)
+        partial = path.with_suffix(f".{os.getpid()}.tmp")
+        partial.write_bytes(data)
+        partial.replace(path)
     return path
