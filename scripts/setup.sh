@@ -26,6 +26,8 @@ ob3d schema check
 ob3d generate
 bash scripts/build_c.sh
 bash scripts/build_rust.sh
+# the Python codec's optional accelerator (ob3d._accel over the C codec), compiled in place
+python3 -m ob3dgen.targets.python.build generated/python generated/c --strict
 # The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
 # (tests/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,

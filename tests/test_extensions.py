@@ -23,6 +23,7 @@ from ob3d_conformance.protocol import InProcess, Testee
 from ob3d_conformance.testee import oracle_handler
 from ob3dgen.loader import SchemaError, load_schema
 from ob3dgen.model import Schema
+from ob3dgen.targets.python.build import build_accel, can_build
 
 EXAMPLE = REPO / "examples" / "example-modeller.yaml"
 BAD = REPO / "schema" / "invalid" / "extensions"
@@ -92,6 +93,8 @@ def built(tmp_path_factory: pytest.TempPathFactory) -> Path:
         text=True,
     )
     assert r.returncode == 0, r.stderr
+    if can_build() is None:  # the Python codec's accelerator, for the merged model
+        build_accel(out / "python", out / "c")
     return out
 
 
@@ -150,6 +153,10 @@ def test_extension_tags_round_trip_identically_everywhere(built: Path) -> None:
 
 def test_the_properties_hold_over_base_plus_extension(built: Path) -> None:
     schema = merged()
+    if can_build() is None:  # its Python codec runs with the accelerator built for the merged model
+        probe = [sys.executable, "-c", "import ob3d; print(ob3d.ACCELERATED)"]
+        env = {**os.environ, "PYTHONPATH": str(built / "python")}
+        assert subprocess.run(probe, capture_output=True, text=True, env=env).stdout.strip() == "True"
     codecs = codecs_of(built, schema)
     try:
         reports = run(schema, codecs, examples=150)

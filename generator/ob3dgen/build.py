@@ -22,8 +22,9 @@ def build(tree: Path, strict: bool = True, tests: bool = False) -> dict[str, Pat
     made: dict[str, Path] = {}
     for t in targets.TARGETS:
         program = t.program_in(tree / "build")
-        if t.builder is None or program is None or not (tree / t.name).is_dir():
+        if t.builder is None or not (tree / t.name).is_dir():
             continue
         t.builder(tree / t.name, tree / "build" / t.name, strict, tests)
-        made[t.name] = program
+        if program is not None:  # the Python target builds only its accelerator, in place
+            made[t.name] = program
     return made

@@ -606,7 +606,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
               f"{codec} {args.op} {m.bytes} bytes: median {m.median:.4f} s, min {m.best:.4f} s, "
               f"{m.mb_per_s:.1f} MB/s, peak {m.peak_rss_mib:.1f} MiB")
         return 0
-    codecs = args.codec or [*CODEC_NAMES, "oracle", *harness.peers()]
+    codecs = args.codec or [*CODEC_NAMES, "python-pure", "oracle", *harness.peers()]
     sizes = [int(s) for s in args.sizes.split(",")]
     stream_sizes = [int(s) for s in args.stream_sizes.split(",") if s]
     harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out), stream_sizes)
@@ -755,7 +755,7 @@ def parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser("bench", help="benchmark the codecs side by side (docs/performance.md)")
     bench.add_argument("--codec", action="append", type=str.lower,
-                       choices=[*CODEC_NAMES, "oracle", "kaitai", "kaitai-js", "floor"],
+                       choices=[*CODEC_NAMES, "python-pure", "oracle", "kaitai", "kaitai-js", "floor"],
                        help="a codec to measure (repeatable; default all but the floor)")
     bench.add_argument("--file", help="measure one codec on this file instead of the workloads")
     bench.add_argument("--op", choices=["decode", "encode", "view", "stream", "restream"], default="decode",

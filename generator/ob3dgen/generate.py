@@ -107,4 +107,6 @@ def _ignored(rel: Path) -> bool:
     build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage"}
     # pip's setuptools leaves NAME.egg-info beside an installed project's sources
     egg_info = any(part.endswith(".egg-info") for part in rel.parts)
-    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock" or egg_info
+    # a compiled extension (the Python package's accelerator) is built in place
+    extension = rel.suffix in (".so", ".pyd") or rel.name.endswith(".partial")
+    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock" or egg_info or extension

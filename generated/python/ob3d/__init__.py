@@ -19,6 +19,7 @@ from ._runtime import (
 )
 from ._validate import Finding
 from .codec import (
+    ACCELERATED,
     Settings,
     StreamChunk,
     StreamRecord,
@@ -51,6 +52,7 @@ from .validation import validate
 __version__ = "1.37.0"
 
 __all__ = [
+    "ACCELERATED",
     "ERRATA_LEVEL",
     "SCHEMA_NAME",
     "SCHEMA_VERSION",

@@ -10,6 +10,7 @@ bytes left in its chunk before anything is allocated (R28).
 from __future__ import annotations
 
 import contextlib
+import importlib
 import io
 import mmap
 import os
@@ -2464,14 +2465,46 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
     return heads, pref_index, settings, pref_chunk
 
 
-def decode(data: bytes | bytearray | memoryview, strict: bool = True) -> Document:
+def _accelerator() -> Any:
+    """``ob3d._accel``, the C codec under strict decoding (docs/performance.md),
+    when it was built for this package and OB3D_PURE_PYTHON is not set."""
+    if os.environ.get("OB3D_PURE_PYTHON"):
+        return None
+    try:
+        accel = importlib.import_module(f"{__package__}._accel")
+        # only the extension beside these modules (an editable install's finder could
+        # give another package's), built for this very model
+        if os.path.dirname(os.path.abspath(accel.__file__ or "")) != os.path.dirname(os.path.abspath(__file__)):
+            return None
+        accel.bind("d161ed073c2fcfa4a1f2755050d895f8")
+    except ImportError:
+        return None
+    return accel
+
+
+_ACCEL = _accelerator()
+ACCELERATED: bool = _ACCEL is not None
+"""Whether strict ``decode`` runs the compiled accelerator (same objects, same errors)."""
+
+
+def decode(data: bytes | bytearray | memoryview, strict: bool = True, *, pure: bool = False) -> Document:
     """Decode a FORM OB3D file.
 
     Strict decoding raises the first problem as an ``Ob3dError`` subclass.
     With ``strict=False`` a chunk whose content cannot be read (an unknown
     tag, R17, or any other content error) is kept verbatim as a RawChunk and
     named in ``Document.warnings``; framing and PREF errors stay fatal.
+
+    Where the accelerator is built (``ACCELERATED``), strict decoding lets
+    the C codec read the file and makes the same objects from its model;
+    a file it refuses is read here again, so the error raised is this
+    codec's.  ``pure=True`` (or OB3D_PURE_PYTHON=1) decodes in Python alone:
+    the reference the toolkit checks every codec against.
     """
+    if strict and not pure and _ACCEL is not None:
+        made: Document | None = _ACCEL.decode(data)
+        if made is not None:
+            return made
     buf = bytes(data)
     heads, pref_index, settings, pref_chunk = _walk(buf)
     doc = Document()

@@ -1,8 +1,10 @@
 """Time the Python codec, the construct oracle or the Kaitai Struct parser in this process.
 
-    python -m ob3dgen.bench.pyrun python|oracle|kaitai FILE decode|encode|stream|restream REPEAT
+    python -m ob3dgen.bench.pyrun python|python-pure|oracle|kaitai FILE decode|encode|stream|restream REPEAT
 
-(the Kaitai parser, compiled from generated/kaitai/ob3d.ksy, only decodes).
+(the Kaitai parser, compiled from generated/kaitai/ob3d.ksy, only decodes; python
+is ``ob3d.decode`` as a user gets it, accelerated where ob3d._accel is built, and
+python-pure its pure-Python decoder alone).
 
 prints one JSON object: the op, the bytes, every run's time (after one
 warm-up run) and the process's peak resident memory.  ``stream`` visits
@@ -32,9 +34,11 @@ def peak_rss_mib() -> float:
 
 
 def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes]]:
-    if codec == "python":
+    if codec in ("python", "python-pure"):
         import ob3d
 
+        if codec == "python-pure":
+            return lambda data: ob3d.decode(data, pure=True), ob3d.encode
         return ob3d.decode, ob3d.encode
     if codec == "kaitai":
         return kaitai_decode(), _no_encoder

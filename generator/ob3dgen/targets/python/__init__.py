@@ -2,14 +2,24 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ..target import Target
 from . import naming
+
+
+def _build(src: Path, out: Path, strict: bool, tests: bool) -> None:
+    # imported when building, so that ``python -m ob3dgen.targets.python.build`` runs it fresh
+    from .build import build_python
+
+    build_python(src, out, strict, tests)
+
 
 TARGET = Target(
     name="python",
     language="Python",
     keywords=naming.KEYWORDS,
     program=None,  # the toolkit's own CLI runs it
-    builder=None,  # nothing to build
+    builder=_build,  # only the optional accelerator, in place (build.py)
     serves=("decode", "encode", "stream"),
 )

@@ -23,6 +23,7 @@ from ...plan import (
     typed_value_sets,
 )
 from ..common import environment, header_text, validation_context
+from .accel import AccelCode
 from .messages import python_module
 from .naming import PythonNaming
 
@@ -93,6 +94,9 @@ class PythonEmitter:
         for tmpl, out in (("pyproject.toml.j2", "pyproject.toml"), ("README.md.j2", "README.md")):
             files[out] = env.get_template(tmpl).render(context)
         files["LICENSE"] = (LICENSE).read_text(encoding="utf-8")
+        # the optional accelerator, over the C target's codec (accel.py says why)
+        accel = AccelCode(schema)
+        files["ob3d/_accel.c"] = env.get_template("_accel.c.j2").render(context, n=accel.c, a=accel)
         return files
 
 
@@ -132,6 +136,10 @@ class PyCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.naming = PythonNaming()
+
+    def accel_fingerprint(self) -> str:
+        """The model's digest that ob3d._accel must have been built for."""
+        return AccelCode(self.schema).fingerprint()
 
     # -- names ------------------------------------------------------------
     def var(self, f: Field) -> str:

@@ -1,0 +1,155 @@
+"""The Python package's optional accelerator: ``ob3d/_accel.c``, a CPython
+extension over the generated C codec.
+
+``ob3d.decode`` is pure Python and stays the reference.  Building it a
+model of 24M objects (the 1M-vertex mesh) one interpreted statement at a
+time is what made it slow, so when the extension is built ``decode`` lets
+the C codec read and check the file and then makes the very same objects
+from the C model, each allocated straight into its class's slots.  A file
+the C codec refuses is decoded again by the pure-Python codec, which raises
+its own error: the two agree on every first error (the conformance
+properties hold C and Python to it), so the error a user sees is always the
+reference's, and the extension need not know the error classes at all.
+
+This module works out, per model field, the C expression that makes its
+Python value; ``templates/_accel.c.j2`` lays out the functions.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+
+from ...model import Chunk, Field, FloatKind, IntType, Schema, Tag
+from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
+from ..c.naming import CNaming
+from .naming import PythonNaming
+
+# the float value classes of _runtime.py, by encoding, with the one slot each keeps
+FLOAT_CLASSES = {
+    "ieee-single": ("IeeeSingle", "bits"),
+    "ieee-double": ("IeeeDouble", "bits"),
+    "m68k-extended": ("IeeeExtended", "bits"),
+    "charstring": ("CharString", "text"),
+    "uint8": ("UInt8", "n"),
+    "uint16": ("UInt16", "n"),
+    "uint32": ("UInt32", "n"),
+}
+
+
+@dataclass(frozen=True)
+class PyClass:
+    """A class of the Python model the extension allocates: where it lives,
+    its slots in the order the extension fills them, and its index in the
+    extension's class table."""
+
+    module: str  # "model" or "_runtime"
+    name: str
+    slots: tuple[str, ...]
+
+    @property
+    def const(self) -> str:
+        return f"K_{self.name.upper()}"
+
+
+class AccelCode:
+    """C expressions over the C model (``ob3d.h``) that make Python values."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.c = CNaming()
+        self.py = PythonNaming()
+
+    def fingerprint(self) -> str:
+        """What the package and its extension must agree on, digested: the
+        classes and slots the extension fills, and every tag, chunk and field
+        the C codec reads.  ``bind()`` refuses an extension whose digest is not
+        its package's, so that one built for another schema (or for the same
+        schema with an extension, which keeps its version) is never used."""
+        lines = [self.schema.info.version]
+        lines += [f"{k.module}.{k.name}({','.join(k.slots)})" for k in self.classes()]
+        for t in self.schema.tags:
+            lines.append(f"{t.name}={t.value:08x}")
+            lines += [f"  {f.name}:{f.type.name}[{f.count.source if f.count else ''}]" for f in t.fields]
+        for ch in self.schema.chunks:
+            lines.append(f"{ch.name}:{ch.layout}")
+            lines += [f"  {f.name}:{f.type.name}[{f.count.source if f.count else ''}]" for f in ch.record]
+        return hashlib.sha256("\n".join(lines).encode()).hexdigest()[:32]
+
+    # -- the class table ----------------------------------------------------
+    def slots(self, fields: tuple[Field, ...]) -> tuple[str, ...]:
+        return tuple(self.py.field(f.name) for f in fields)
+
+    def tag_class(self, t: Tag) -> PyClass:
+        return PyClass("model", self.py.tag_class(t.name), self.slots(t.model_fields))
+
+    def record_class(self, ch: Chunk) -> PyClass:
+        return PyClass("model", self.py.record_class(ch.name), self.slots(ch.model_fields))
+
+    def chunk_class(self, ch: Chunk) -> PyClass:
+        if ch.layout == "counted":
+            return PyClass("model", self.py.chunk_class(ch.name), ("records",))
+        return PyClass("model", self.py.chunk_class(ch.name), self.slots(ch.model_fields))
+
+    def classes(self) -> list[PyClass]:
+        """Every class the extension makes, in table order."""
+        made = [PyClass("_runtime", name, (slot,)) for name, slot in FLOAT_CLASSES.values()]
+        made += [PyClass("model", "RawChunk", ("id", "data")), PyClass("model", "Document", ("chunks", "warnings"))]
+        made += [self.tag_class(t) for t in self.schema.tags]
+        for ch in self.schema.chunks:
+            if ch.layout == "counted":
+                made.append(self.record_class(ch))
+            made.append(self.chunk_class(ch))
+        return made
+
+    def enums(self) -> list[str]:
+        """The enum and flag classes (of schema.py) typed scalars are made by calling."""
+        return [self.py.enum_class(e.name, e.kind) for e in typed_value_sets(self.schema)]
+
+    @staticmethod
+    def enum_const(name: str) -> str:
+        return f"E_{name.upper()}"
+
+    # -- values ---------------------------------------------------------------
+    def int_arrays(self) -> list[IntType]:
+        """The integer types some array of the model holds: the helpers emitted."""
+        seen: dict[tuple[int, bool], IntType] = {}
+        for fields in [t.model_fields for t in self.schema.tags] + [c.model_fields for c in self.schema.chunks]:
+            for f in fields:
+                p = model_plan(self.schema, f, (f,))
+                if isinstance(p, ArrayPlan) and isinstance(p.elem, IntType):
+                    seen.setdefault((p.elem.size, p.elem.signed), p.elem)
+        return [seen[k] for k in sorted(seen)]
+
+    @staticmethod
+    def int_helper(t: IntType) -> str:
+        return f"p_{'i' if t.signed else 'u'}{8 * t.size}s"
+
+    @staticmethod
+    def ctype(t: IntType) -> str:
+        return f"{'' if t.signed else 'u'}int{8 * t.size}_t"
+
+    @staticmethod
+    def int_value(t: IntType, v: str) -> str:
+        return f"PyLong_FromLong((long){v})" if t.signed else f"p_u32((uint32_t){v})"
+
+    def value(self, f: Field, obj: str) -> str:
+        """A new reference to the Python value of model field ``f`` of ``obj``."""
+        name = self.c.field(f.name)
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"p_tags(&{obj}->{name})"
+            case TextPlan():
+                return f"p_text(&{obj}->{name})"
+            case ScalarPlan(elem=FloatKind()):
+                return f"p_float(&{obj}->{name})"
+            case ScalarPlan(elem=IntType() as t, values=values) if values is not None:
+                enum = self.enum_const(self.py.enum_class(values.name, values.kind))
+                return f"p_enum({enum}, {self.int_value(t, f'{obj}->{name}')})"
+            case ScalarPlan(elem=IntType() as t):
+                return self.int_value(t, f"{obj}->{name}")
+            case ArrayPlan(elem=elem, size=size):
+                n = f"{size.n}u" if isinstance(size, Fixed) else f"{obj}->{name}_count"
+                helper = "p_floats" if isinstance(elem, FloatKind) else self.int_helper(elem)
+                return f"{helper}({obj}->{name}, {n})"
+        raise AssertionError(f"{f.path}: no Python value for its plan")

@@ -1,0 +1,103 @@
+"""Building the Python target's optional accelerator, ``ob3d._accel``.
+
+The package is pure Python and needs no build.  Its accelerator (accel.py)
+is a CPython extension over the C target's codec, compiled here in place,
+beside the modules (as ``setup.py build_ext --inplace`` would), so that an
+editable install or a tree on ``sys.path`` imports it.  Without a C
+compiler or Python's headers it is not built, and ``ob3d.decode`` stays
+pure Python.
+
+    python -m ob3dgen.targets.python.build PYTHON_DIR C_DIR [--strict]
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+import sysconfig
+from pathlib import Path
+
+from ..tools import run
+
+# the C target's strict flags, less -Wconversion's complaints about Python's own macros
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wconversion", "-Werror"]
+
+
+def accel_path(package: Path) -> Path:
+    """Where the built extension goes: ob3d/_accel<this interpreter's suffix>."""
+    return package / "ob3d" / ("_accel" + (sysconfig.get_config_var("EXT_SUFFIX") or ".so"))
+
+
+def can_build() -> str | None:
+    """Why the accelerator cannot be built here, or None when it can."""
+    include = sysconfig.get_paths()["include"]
+    if not (Path(include) / "Python.h").is_file():
+        return f"no Python.h under {include}"
+    if _compiler() is None:
+        return "no C compiler (cc, gcc or clang)"
+    return None
+
+
+def _compiler() -> str | None:
+    return next((c for c in (os.environ.get("CC", ""), "cc", "gcc", "clang") if c and shutil.which(c)), None)
+
+
+def build_accel(package: Path, c_tree: Path, strict: bool = True) -> Path:
+    """Compile ``package``/ob3d/_accel.c with the codec of ``c_tree`` (the C
+    target's folder of the same tree) into the extension; its path."""
+    why = can_build()
+    if why is not None:
+        raise RuntimeError(f"the accelerator cannot be built: {why}")
+    out = accel_path(package)
+    partial = out.with_name(out.name + ".partial")
+    sources = [package / "ob3d" / "_accel.c", *sorted((c_tree / "src").glob("*.c"))]
+    cmd = [
+        str(_compiler()),
+        "-O2",
+        "-shared",
+        "-fPIC",
+        "-fvisibility=hidden",  # only PyInit__accel is exported (PyMODINIT_FUNC says so)
+        *(STRICT if strict else ["-std=c99"]),
+        # Python's headers are not ours to hold to -Wconversion
+        "-isystem",
+        sysconfig.get_paths()["include"],
+        "-I",
+        str(c_tree / "include"),
+        "-I",
+        str(c_tree / "src"),
+        *map(str, sources),
+        "-lm",
+        "-o",
+        str(partial),
+    ]
+    run(cmd)
+    partial.replace(out)  # never a half-written extension where Python imports it
+    return out
+
+
+def build_python(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
+    """The Python target's builder (``ob3d build``): the accelerator, when the
+    tree has the C codec beside it and this machine can compile it."""
+    del out, tests  # built in place; the package's tests are the toolkit's
+    c_tree = src.parent / "c"
+    if (c_tree / "include" / "ob3d.h").is_file() and can_build() is None:
+        build_accel(src, c_tree, strict)
+
+
+def main(argv: list[str]) -> int:
+    strict = "--strict" in argv
+    args = [a for a in argv if a != "--strict"]
+    if len(args) != 2:
+        print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
+        return 2
+    why = can_build()
+    if why is not None:
+        print(f"ob3d._accel not built: {why}; ob3d.decode stays pure Python")
+        return 0
+    print(build_accel(Path(args[0]), Path(args[1]), strict))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,166 @@
+"""The Python codec's accelerator (ob3d._accel) makes the very objects the
+pure-Python codec makes, and raises the very errors, wherever it is built.
+
+"The same objects" is checked strictly: the same class at every node (an
+enum member is not an int, an IeeeSingle not an IeeeDouble), the same slot
+values, the same list lengths; ``==`` alone would let an IntEnum equal an
+int."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import ob3d
+import pytest
+from conftest import REPO, SHARED
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from ob3d_conformance.properties import mutations
+from ob3d_conformance.strategies import Documents
+from ob3dgen.bench import workloads
+from ob3dgen.model import Schema
+from ob3dgen.targets.python.build import accel_path, can_build
+
+CORPUS = REPO / "conformance" / "corpus"
+PACKAGE = REPO / "generated" / "python"
+
+built = pytest.mark.skipif(not ob3d.ACCELERATED, reason="ob3d._accel is not built (no C compiler or Python.h)")
+
+
+def same(a: Any, b: Any, where: str = "doc") -> None:
+    """``a`` and ``b`` are alike node for node: class, slots, items."""
+    assert type(a) is type(b), (where, type(a), type(b))
+    if isinstance(a, list):
+        assert len(a) == len(b), (where, len(a), len(b))
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            same(x, y, f"{where}[{i}]")
+        return
+    slots = [s for k in type(a).__mro__ for s in getattr(k, "__slots__", ())]
+    if not slots:
+        assert a == b, (where, a, b)
+        return
+    for s in slots:
+        same(getattr(a, s), getattr(b, s), f"{where}.{s}")
+
+
+def outcome(data: bytes, pure: bool) -> tuple[str, str] | ob3d.Document:
+    try:
+        return ob3d.decode(data, pure=pure)
+    except ob3d.Ob3dError as exc:
+        return type(exc).__name__, str(exc)
+
+
+def agree(data: bytes) -> None:
+    fast, slow = outcome(data, False), outcome(data, True)
+    if isinstance(slow, tuple):
+        assert fast == slow
+    else:
+        same(fast, slow)
+
+
+def test_the_accelerator_is_built_where_it_can_be() -> None:
+    # setup.sh builds it; a machine that can compile it and has not is a broken setup, not a skip
+    if can_build() is None:
+        build = "python3 -m ob3dgen.targets.python.build generated/python generated/c"
+        assert accel_path(PACKAGE).is_file(), f"not built: run {build}"
+        assert ob3d.ACCELERATED
+
+
+@built
+def test_every_corpus_file_decodes_to_the_same_objects_or_the_same_error() -> None:
+    files = sorted(CORPUS.glob("*/*.ob3d"))
+    assert len(files) > 100
+    for path in files:
+        agree(path.read_bytes())
+
+
+@built
+def test_the_objects_are_those_the_file_holds() -> None:
+    # pinned from the workload's own construction (bench/workloads.py), not from either decoder
+    doc = ob3d.decode(workloads.mesh(4))
+    vert = next(c for c in doc.chunks if c.ID == "VERT")
+    one = 0x3F800000  # 1.0f; the grid of mesh(4) is 2 by 2
+    assert [[f.bits for f in r.tags[0].position] for r in vert.records] == [
+        [0, 0, 0], [one, 0, 0], [0, one, 0], [one, one, 0]
+    ]  # fmt: skip
+    prim = next(c for c in doc.chunks if c.ID == "PRIM")
+    assert [r.tags[0].points for r in prim.records][:2] == [[0, 1, 2], [1, 3, 2]]
+    assert ob3d.encode(doc) == workloads.mesh(4)
+
+
+SLOW = [HealthCheck.function_scoped_fixture, HealthCheck.too_slow]
+
+
+@built
+@settings(max_examples=300, deadline=None, suppress_health_check=SLOW)
+@given(data=st.data())
+def test_generated_documents_and_their_mutations_decode_alike(schema: Schema, data: st.DataObject) -> None:
+    doc = data.draw(Documents(schema).documents())
+    encoded = ob3d.encode(ob3d.from_json(json.dumps(doc)))
+    agree(encoded)
+    agree(data.draw(mutations(encoded)))
+
+
+@built
+def test_a_bytearray_and_a_memoryview_decode_as_bytes_do() -> None:
+    data = workloads.mesh(9)
+    same(ob3d.decode(bytearray(data)), ob3d.decode(data, pure=True))
+    same(ob3d.decode(memoryview(data)), ob3d.decode(data, pure=True))
+    same(ob3d.decode(memoryview(data)[0:len(data)]), ob3d.decode(data, pure=True))
+
+
+@built
+def test_an_extension_built_for_another_schema_is_refused() -> None:
+    from ob3d import _accel  # type: ignore[attr-defined]
+
+    with pytest.raises(ImportError, match="built for another model"):
+        _accel.bind("0" * 32)
+
+
+@built
+def test_a_copy_of_the_package_without_its_extension_does_not_borrow_this_one(tmp_path: Path) -> None:
+    # regression: with the checkout's package installed editable, setuptools' finder
+    # answered `import ob3d._accel` for another tree's package (the extension schema's),
+    # whose EXMD chunk the borrowed C codec kept as raw bytes
+    shutil.copytree(PACKAGE / "ob3d", tmp_path / "ob3d", ignore=shutil.ignore_patterns("*.so", "__pycache__"))
+    probe = "import ob3d; print(ob3d.__file__.startswith(sys.argv[1]), ob3d.ACCELERATED)"
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}
+    done = subprocess.run([sys.executable, "-c", "import sys; " + probe, str(tmp_path)],
+                          capture_output=True, text=True, env=env, check=True)  # fmt: skip
+    assert done.stdout.split() == ["True", "False"]
+
+
+def test_OB3D_PURE_PYTHON_turns_it_off() -> None:
+    probe = "import ob3d; print(ob3d.ACCELERATED)"
+    env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True)
+    assert done.stdout.strip() == "False"
+
+
+@built
+def test_a_shared_model_decodes_alike() -> None:
+    # real files from other programs' models, converted by the toolkit's own OBJ reader
+    models = SHARED / "models"
+    if not models.is_dir():
+        pytest.skip("../shared is not beside this clone")
+    from ob3dgen.cli import main
+
+    checked = 0
+    for name, variant in (("teapot.obj", "double"), ("stanford-bunny.obj", "single")):
+        found = sorted(models.rglob(name))
+        if not found:
+            continue
+        out = Path(os.environ.get("TMPDIR", "/tmp")) / f"accel-{os.getpid()}-{name}.ob3d"
+        try:
+            assert main(["convert", "--float", variant, str(found[0]), str(out)]) == 0
+            checked += 1
+            agree(out.read_bytes())
+        finally:
+            out.unlink(missing_ok=True)
+    assert checked, "neither the teapot nor the bunny is in ../shared/models"
