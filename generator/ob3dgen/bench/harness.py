@@ -173,6 +173,8 @@ def run(codecs: list[str], sizes: list[int], rich_size: int, repeat: int, out: P
         for codec in codecs:
             if codec == "oracle" and n > ORACLE_LIMIT:
                 continue
+            if codec == "floor":
+                continue  # measured above, once, on the meshes: it decodes nothing else and encodes nothing
             for op in ops_of(codec):
                 reps = 1 if codec == "oracle" else repeat
                 results.append(measure(codec, path, op, reps, name))
