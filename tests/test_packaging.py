@@ -9,6 +9,7 @@ doctests and examples run; and the three CLIs' --version and --help."""
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -40,9 +41,9 @@ def fresh_venv(path: Path) -> Path:
     return path / "bin" / "python"
 
 
-def wheel(project: Path, out: Path) -> Path:
+def wheel(project: Path, out: Path, env: dict[str, str] | None = None) -> Path:
     """Build the project's wheel (PEP 517, in an isolated build environment)."""
-    run([sys.executable, "-m", "build", "--wheel", "--outdir", str(out), str(project)])
+    run([sys.executable, "-m", "build", "--wheel", "--outdir", str(out), str(project)], env=env)
     return next(out.glob("*.whl"))
 
 
@@ -60,6 +61,9 @@ def wheels(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
             (src / rel).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(REPO / rel, src / rel)
     built = {"ob3d": wheel(src / "generated" / "python", out / "codec"), "toolkit": wheel(src, out / "toolkit")}
+    if shutil.which("cc"):  # the codec with its accelerator compiled in (setup.py)
+        accel_env = {**os.environ, "OB3D_ACCEL": "1"}
+        built["ob3d-accel"] = wheel(src / "generated" / "python", out / "codec-accel", accel_env)
     run([sys.executable, "-m", "build", "--sdist", "--outdir", str(out / "sdist"), str(src / "generated" / "python")])
     built["sdist"] = next((out / "sdist").glob("*.tar.gz"))
     shutil.rmtree(src.parent)  # the source copy is gone before anything is installed
@@ -88,6 +92,34 @@ def test_the_codec_wheel_installs_alone_and_decodes_the_corpus_like_the_toolkit(
     assert got["version"] == VERSION
     want = {f.name: f.with_suffix(".json").read_text() for f in sorted((CORPUS / "valid").glob("*.ob3d"))}
     assert got["files"] == want and len(want) > 100
+
+
+def test_the_codec_wheel_built_with_its_accelerator_decodes_alike(wheels: dict[str, Path], tmp_path: Path) -> None:
+    if "ob3d-accel" not in wheels:
+        pytest.skip("no C compiler to build the accelerator with")
+    tag = f"cp{sys.version_info.major}{sys.version_info.minor}"
+    assert wheels["ob3d-accel"].name.startswith(f"ob3d-{VERSION}-{tag}-{tag}-"), wheels["ob3d-accel"].name
+    py = fresh_venv(tmp_path / "venv")
+    run([str(py), "-m", "pip", "install", "--no-index", str(wheels["ob3d-accel"])])
+    script = (
+        "import json, pathlib, sys, ob3d\n"
+        "assert ob3d.ACCELERATED\n"
+        "out = {}\n"
+        "for f in sorted(pathlib.Path(sys.argv[1]).glob('*.ob3d')):\n"
+        "    out[f.name] = ob3d.to_json(ob3d.decode(f.read_bytes()))\n"
+        "try:\n"
+        "    ob3d.decode(b'FORM')\n"
+        "except ob3d.Ob3dError as exc:\n"
+        "    out['error'] = str(exc)\n"
+        "print(json.dumps(out))\n"
+    )
+    got = json.loads(run([str(py), "-c", script, str(CORPUS / "valid")], cwd=tmp_path).stdout)
+    want = {f.name: f.with_suffix(".json").read_text() for f in sorted((CORPUS / "valid").glob("*.ob3d"))}
+    try:
+        ob3d.decode(b"FORM", pure=True)
+    except ob3d.Ob3dError as exc:
+        want["error"] = str(exc)
+    assert got == want and len(want) > 100
 
 
 def oldest_python() -> str | None:
