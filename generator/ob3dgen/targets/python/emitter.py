@@ -91,8 +91,10 @@ class PythonEmitter:
         files["ob3d/_messages.py"] = python_module(schema, header_text(schema))
         files["ob3d/py.typed"] = ""
         # a distribution of its own: pip install generated/python (or the wheel built from it)
-        for tmpl, out in (("pyproject.toml.j2", "pyproject.toml"), ("README.md.j2", "README.md"), ("setup.py.j2", "setup.py")):
-            files[out] = env.get_template(tmpl).render(context)
+        # (setup.py only builds the optional accelerator into a wheel when asked)
+        package_files = ("pyproject.toml", "README.md", "setup.py")
+        for out in package_files:
+            files[out] = env.get_template(f"{out}.j2").render(context)
         files["LICENSE"] = (LICENSE).read_text(encoding="utf-8")
         # the optional accelerator, over the C target's codec (accel.py says why)
         accel = AccelCode(schema)
