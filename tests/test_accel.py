@@ -136,11 +136,17 @@ def test_a_copy_of_the_package_without_its_extension_does_not_borrow_this_one(tm
     assert done.stdout.split() == ["True", "False"]
 
 
-def test_OB3D_PURE_PYTHON_turns_it_off() -> None:
+def test_OB3D_PURE_PYTHON_turns_it_off_and_the_version_line_says_which() -> None:
     probe = "import ob3d; print(ob3d.ACCELERATED)"
     env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True)
     assert done.stdout.strip() == "False"
+    version = [sys.executable, "-m", "ob3dgen.cli", "--version"]
+    pure = subprocess.run(version, capture_output=True, text=True, env=env, check=True).stdout.strip()
+    assert pure.endswith(f"Python codec {ob3d.__version__}")
+    if ob3d.ACCELERATED:
+        line = subprocess.run(version, capture_output=True, text=True, check=True).stdout.strip()
+        assert line == pure + " (accelerated)"
 
 
 @built

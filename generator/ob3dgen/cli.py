@@ -623,7 +623,8 @@ def version_text() -> str:
     except Exception as exc:  # a broken generated package must not stop the generator that mends it
         return f"ob3d {__version__} (ob3d-toolkit), Python codec not importable: {exc}"
     schema = f"{ob3d.SCHEMA_NAME} {ob3d.SCHEMA_VERSION}"
-    return f"ob3d {__version__} (ob3d-toolkit), schema {schema}, Python codec {ob3d.__version__}"
+    accelerated = " (accelerated)" if getattr(ob3d, "ACCELERATED", False) else ""
+    return f"ob3d {__version__} (ob3d-toolkit), schema {schema}, Python codec {ob3d.__version__}{accelerated}"
 
 
 class _VersionAction(argparse.Action):
