@@ -10,9 +10,8 @@ ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generated/python/ob3d conformance
 ctest --test-dir build/c --output-on-failure
 python3 -m ob3d_conformance.corpus --check
-ob3d conformance --codec all
-# the pure-Python codec, the reference, under its accelerator (ob3d._accel) where that is built
-OB3D_PURE_PYTHON=1 ob3d conformance --codec python
+# (`ob3d conformance --codec all` runs in pytest: tests/test_conformance.py, and on the
+# pure-Python reference under the accelerator in tests/test_accel.py)
 # two workers, each taking whole modules (--dist loadfile), so a module's fixtures
 # (a generated tree built once, a browser) are made once
 python3 -m pytest -n 2 --dist loadfile

@@ -136,6 +136,16 @@ def test_a_copy_of_the_package_without_its_extension_does_not_borrow_this_one(tm
     assert done.stdout.split() == ["True", "False"]
 
 
+def test_the_pure_python_reference_passes_the_conformance_suite_on_its_own() -> None:
+    # the accelerated codec is `--codec python` in test_conformance.py; this is the decoder under it
+    env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
+    argv = [sys.executable, "-m", "ob3dgen.cli", "conformance", "--codec", "python"]
+    done = subprocess.run(argv, capture_output=True, text=True, env=env, check=False)
+    assert done.returncode == 0, done.stdout[-3000:]
+    passed, failed, skipped = (int(w) for w in done.stdout.strip().splitlines()[-1].replace(",", "").split()[::2])
+    assert failed == 0 and skipped == 0 and passed > 600
+
+
 def test_OB3D_PURE_PYTHON_turns_it_off_and_the_version_line_says_which() -> None:
     probe = "import ob3d; print(ob3d.ACCELERATED)"
     env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
