@@ -25,7 +25,7 @@ from ob3d_conformance.properties import mutations
 from ob3d_conformance.strategies import Documents
 from ob3dgen.bench import workloads
 from ob3dgen.model import Schema
-from ob3dgen.targets.python.build import accel_path, can_build
+from ob3dgen.targets.python.build import accel_path, build_accel, can_build
 
 CORPUS = REPO / "conformance" / "corpus"
 PACKAGE = REPO / "generated" / "python"
@@ -144,6 +144,43 @@ def test_the_pure_python_reference_passes_the_conformance_suite_on_its_own() -> 
     assert done.returncode == 0, done.stdout[-3000:]
     passed, failed, skipped = (int(w) for w in done.stdout.strip().splitlines()[-1].replace(",", "").split()[::2])
     assert failed == 0 and skipped == 0 and passed > 600
+
+
+def other_pythons() -> list[str]:
+    """pyenv's interpreters of the other versions the package declares (3.10 to 3.13)."""
+    found = []
+    for minor in (10, 11, 12, 13):
+        if minor == sys.version_info.minor:
+            continue
+        found += [str(p) for p in sorted(Path.home().glob(f".pyenv/versions/3.{minor}*/bin/python3.{minor}"))][:1]
+    return found
+
+
+@pytest.mark.skipif(not other_pythons(), reason="no other Python 3.10-3.13 on this machine")
+@pytest.mark.parametrize("python", other_pythons() or ["none"])
+def test_the_accelerator_builds_and_agrees_on_every_python_the_package_declares(python: str, tmp_path: Path) -> None:
+    # regression: on 3.12 and 3.13 bind() read object's tp_dict, which is NULL there, and crashed
+    if can_build(python) is not None:
+        pytest.skip(f"cannot build for {python}: {can_build(python)}")
+    shutil.copytree(PACKAGE / "ob3d", tmp_path / "ob3d", ignore=shutil.ignore_patterns("*.so", "__pycache__"))
+    build_accel(tmp_path, REPO / "generated" / "c", strict=True, python=python)
+    script = (
+        "import pathlib, sys, ob3d\n"
+        "assert ob3d.ACCELERATED, 'not accelerated'\n"
+        "def out(data, pure):\n"
+        "    try:\n"
+        "        return ob3d.to_json(ob3d.decode(data, pure=pure))\n"
+        "    except ob3d.Ob3dError as exc:\n"
+        "        return type(exc).__name__ + ': ' + str(exc)\n"
+        "files = sorted(pathlib.Path(sys.argv[1]).glob('*/*.ob3d'))\n"
+        "for f in files:\n"
+        "    assert out(f.read_bytes(), False) == out(f.read_bytes(), True), f\n"
+        "print(len(files))\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}
+    done = subprocess.run([python, "-c", script, str(CORPUS)], capture_output=True, text=True, env=env, check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert int(done.stdout) > 100
 
 
 def test_OB3D_PURE_PYTHON_turns_it_off_and_the_version_line_says_which() -> None:

@@ -633,8 +633,11 @@ static Py_ssize_t slot_count(PyTypeObject *type) {
     if (type->tp_dictoffset != 0 || mro == NULL || !PyTuple_Check(mro)) return -1;
     for (i = 0; i < PyTuple_GET_SIZE(mro); i++) {
         PyTypeObject *base = (PyTypeObject *)PyTuple_GET_ITEM(mro, i);
-        PyObject *slots = PyDict_GetItemString(base->tp_dict, "__slots__");
+        PyObject *slots;
         if (base == &PyBaseObject_Type) continue;
+        /* a built-in base has no tp_dict from 3.12 on; the model has none but object */
+        if (!(base->tp_flags & Py_TPFLAGS_HEAPTYPE) || base->tp_dict == NULL) return -1;
+        slots = PyDict_GetItemString(base->tp_dict, "__slots__");
         if (slots == NULL || !PyTuple_Check(slots)) return -1;
         n += PyTuple_GET_SIZE(slots);
     }

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
 import sys
 import sysconfig
 from pathlib import Path
@@ -24,14 +25,23 @@ from ..tools import run
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wconversion", "-Werror"]
 
 
-def accel_path(package: Path) -> Path:
-    """Where the built extension goes: ob3d/_accel<this interpreter's suffix>."""
-    return package / "ob3d" / ("_accel" + (sysconfig.get_config_var("EXT_SUFFIX") or ".so"))
+def _interpreter(python: str | None) -> tuple[str, str]:
+    """The header folder and extension suffix of ``python`` (this interpreter by default)."""
+    if python is None:
+        return sysconfig.get_paths()["include"], sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    probe = "import sysconfig; print(sysconfig.get_paths()['include']); print(sysconfig.get_config_var('EXT_SUFFIX'))"
+    include, suffix = subprocess.run([python, "-c", probe], capture_output=True, text=True, check=True).stdout.split()
+    return include, suffix
 
 
-def can_build() -> str | None:
-    """Why the accelerator cannot be built here, or None when it can."""
-    include = sysconfig.get_paths()["include"]
+def accel_path(package: Path, python: str | None = None) -> Path:
+    """Where the built extension goes: ob3d/_accel<the interpreter's suffix>."""
+    return package / "ob3d" / ("_accel" + _interpreter(python)[1])
+
+
+def can_build(python: str | None = None) -> str | None:
+    """Why the accelerator cannot be built here (for ``python``), or None when it can."""
+    include = _interpreter(python)[0]
     if not (Path(include) / "Python.h").is_file():
         return f"no Python.h under {include}"
     if _compiler() is None:
@@ -43,13 +53,15 @@ def _compiler() -> str | None:
     return next((c for c in (os.environ.get("CC", ""), "cc", "gcc", "clang") if c and shutil.which(c)), None)
 
 
-def build_accel(package: Path, c_tree: Path, strict: bool = True) -> Path:
+def build_accel(package: Path, c_tree: Path, strict: bool = True, python: str | None = None) -> Path:
     """Compile ``package``/ob3d/_accel.c with the codec of ``c_tree`` (the C
-    target's folder of the same tree) into the extension; its path."""
-    why = can_build()
+    target's folder of the same tree) into the extension for ``python`` (this
+    interpreter by default); its path."""
+    why = can_build(python)
     if why is not None:
         raise RuntimeError(f"the accelerator cannot be built: {why}")
-    out = accel_path(package)
+    include = _interpreter(python)[0]
+    out = accel_path(package, python)
     partial = out.with_name(out.name + ".partial")
     sources = [package / "ob3d" / "_accel.c", *sorted((c_tree / "src").glob("*.c"))]
     cmd = [
@@ -61,7 +73,7 @@ def build_accel(package: Path, c_tree: Path, strict: bool = True) -> Path:
         *(STRICT if strict else ["-std=c99"]),
         # Python's headers are not ours to hold to -Wconversion
         "-isystem",
-        sysconfig.get_paths()["include"],
+        include,
         "-I",
         str(c_tree / "include"),
         "-I",
