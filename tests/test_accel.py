@@ -115,6 +115,91 @@ def test_a_bytearray_and_a_memoryview_decode_as_bytes_do() -> None:
     same(ob3d.decode(memoryview(data)[0:len(data)]), ob3d.decode(data, pure=True))
 
 
+def encoded(doc: ob3d.Document, pure: bool) -> bytes | tuple[str, str]:
+    try:
+        return ob3d.encode(doc, pure=pure)
+    except Exception as exc:  # what the pure encoder raises, whatever it is, is what both must
+        return type(exc).__name__, str(exc)
+
+
+@built
+def test_the_c_encoder_writes_the_corpus_as_the_pure_one_does() -> None:
+    from ob3d import _accel  # type: ignore[attr-defined]
+
+    taken = 0
+    files = sorted((CORPUS / "valid").glob("*.ob3d"))
+    for path in files:
+        data = path.read_bytes()
+        doc = ob3d.decode(data, pure=True)
+        fast = _accel.encode(doc)  # None: left to the pure encoder (a 96-bit extended float, say)
+        assert fast is None or fast == data, path
+        taken += fast is not None
+        assert ob3d.encode(doc) == data == ob3d.encode(doc, pure=True), path
+    assert taken > 0.8 * len(files)  # the fast path is the common one, not a fallback that never runs
+
+
+# values a user may leave in a model: wrong types, out of range, not Latin-1, a float of another variant
+BAD_VALUES: list[Any] = [
+    -1, 2**32, 2**63, 2**64, 1.5, "x", "\u0100", None, True, [], [1], (1, 2, 3), b"abcd",
+    ob3d.IeeeDouble(0), ob3d.IeeeSingle(2**32), ob3d.IeeeSingle(-1), ob3d.CharString("1\u0100"), ob3d.UInt8(256),
+]  # fmt: skip
+
+
+def places(node: Any) -> list[tuple[Any, str | int]]:
+    """Every (container, slot or index) of a model, the document's own chunk list included."""
+    found: list[tuple[Any, str | int]] = []
+    if isinstance(node, list):
+        for i, item in enumerate(node):
+            found.append((node, i))
+            found += places(item)
+        return found
+    for s in [s for k in type(node).__mro__ for s in getattr(k, "__slots__", ())]:
+        value = getattr(node, s, None)
+        if s != "warnings":
+            found.append((node, s))
+            found += places(value)
+    return found
+
+
+@built
+@settings(max_examples=300, deadline=None, suppress_health_check=SLOW)
+@given(data=st.data())
+def test_a_model_with_a_wrong_value_anywhere_encodes_or_fails_alike(schema: Schema, data: st.DataObject) -> None:
+    doc = ob3d.from_json(json.dumps(data.draw(Documents(schema).documents())))
+    assert encoded(doc, False) == encoded(doc, True)
+    spots = places(doc)
+    if not spots:
+        return
+    where, key = data.draw(st.sampled_from(spots))
+    bad = data.draw(st.sampled_from(BAD_VALUES))
+    if isinstance(key, int):
+        where[key] = bad
+    else:
+        setattr(where, key, bad)
+    assert encoded(doc, False) == encoded(doc, True)
+
+
+@built
+def test_every_wrong_value_in_every_kind_of_place_encodes_or_fails_alike() -> None:
+    # one place of each kind (a slot of each class, an item of each list) in the corpus, each wrong value
+    # in it: the C encoder must refuse whatever the pure one refuses (regression: it took a bool for 1)
+    kinds: dict[tuple[str, str], tuple[Path, int]] = {}
+    for path in sorted((CORPUS / "valid").glob("*.ob3d")):
+        for n, (where, key) in enumerate(places(ob3d.decode(path.read_bytes(), pure=True))):
+            kind = (type(where).__name__, key if isinstance(key, str) else "item")
+            kinds.setdefault(kind, (path, n))
+    assert len(kinds) > 150
+    for path, n in kinds.values():
+        for bad in BAD_VALUES:
+            doc = ob3d.decode(path.read_bytes(), pure=True)
+            where, key = places(doc)[n]
+            if isinstance(key, int):
+                where[key] = bad
+            else:
+                setattr(where, key, bad)
+            assert encoded(doc, False) == encoded(doc, True), (path.name, type(where).__name__, key, bad)
+
+
 @built
 def test_an_extension_built_for_another_schema_is_refused() -> None:
     from ob3d import _accel  # type: ignore[attr-defined]

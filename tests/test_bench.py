@@ -17,8 +17,9 @@ def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
         ("floor", "mesh-300", "decode"),
         ("python", "mesh-300", "decode"), ("python", "mesh-300", "encode"),
         ("python", "rich-5", "decode"), ("python", "rich-5", "encode"),
-        # the pure-Python decoder under the accelerated one: its encoder is the same code
-        ("python-pure", "mesh-300", "decode"), ("python-pure", "rich-5", "decode"),
+        # the pure-Python codec under the accelerated one
+        ("python-pure", "mesh-300", "decode"), ("python-pure", "mesh-300", "encode"),
+        ("python-pure", "rich-5", "decode"), ("python-pure", "rich-5", "encode"),
     ])  # fmt: skip
     table = (tmp_path / "results.md").read_text()
     assert "| mesh-300 | python-pure | decode |" in table

@@ -1,18 +1,28 @@
 /* Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit. */
-/* ob3d._accel: the optional accelerator of ob3d.decode (docs/performance.md).
+/* ob3d._accel: the optional accelerator of ob3d.decode and ob3d.encode
+ * (docs/performance.md).
  *
- * The generated C codec reads and checks the file; this module then makes
- * the Python model from the C model, the same classes with the same values
- * as the pure-Python codec makes, each object allocated by its type and its
- * slots filled in place (a dataclass __init__ per object is what it saves).
- * A file the C codec refuses gives None, and the pure-Python codec decodes
- * it again to raise its own error.  bind() checks every class against the
- * slots it was generated for, so a package and an extension of different
- * schemas never meet: bind() fails and the pure-Python codec does it all.
+ * Decoding: the generated C codec reads and checks the file; this module
+ * then makes the Python model from the C model, the same classes with the
+ * same values as the pure-Python codec makes, each object allocated by its
+ * type and its slots filled in place (a dataclass __init__ per object is what
+ * it saves).  A file the C codec refuses gives None, and the pure-Python codec
+ * decodes it again to raise its own error.
+ *
+ * Encoding: the Python model is read into a C model, refusing (None) any
+ * value of a type, size or range it does not take, and the C encoder writes
+ * it; a refusal or an encoder error leaves the document to the pure-Python
+ * encoder, which writes it or raises its own error.
+ *
+ * bind() checks every class against the slots it was generated for, so a
+ * package and an extension of different schemas never meet: bind() fails
+ * and the pure-Python codec does it all.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <structmember.h>
+
+#include <string.h>
 
 #include "ob3d.h"
 
@@ -2310,8 +2320,2455 @@ static PyObject *accel_decode(PyObject *self, PyObject *data) {
     return made;
 }
 
+/* ------------------------------------------------------------ encode
+ *
+ * The Python model read back into a C model for the C encoder.  Every
+ * reader answers 0 (done), 1 (refused: a value of a type, size or range it
+ * does not take) or -1 (a Python error, out of memory).  A refusal is not an
+ * error: the pure-Python encoder then encodes the document and raises its own
+ * error, so only documents both encoders write byte for byte come through
+ * here, and every error is the reference's. */
+
+/* Slot i of o, of class k (borrowed; NULL when unset). */
+static PyObject *slot(PyObject *o, int k, int i) {
+    return *(PyObject **)((char *)o + K[k].offset[i]);
+}
+
+static int s_int(PyObject *v, int64_t lo, int64_t hi, int64_t *out) {
+    int overflow = 0;
+    long long x;
+    /* an enum or flags member is an int; a bool is not, as the pure encoder says */
+    if (v == NULL || !PyLong_Check(v) || PyBool_Check(v)) return 1;
+    x = PyLong_AsLongLongAndOverflow(v, &overflow);
+    if (overflow || (x == -1 && PyErr_Occurred())) {
+        PyErr_Clear();
+        return 1;
+    }
+    if (x < lo || x > hi) return 1;
+    *out = (int64_t)x;
+    return 0;
+}
+
+static int s_bytes(const uint8_t *bytes, size_t len, ob3d_arena *a, const uint8_t **out) {
+    uint8_t *copy = (uint8_t *)ob3d_arena_alloc(a, len ? len : 1u);
+    if (copy == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    if (len) memcpy(copy, bytes, len);
+    *out = copy;
+    return 0;
+}
+
+/* A str of Latin-1 characters, as its bytes. */
+static int s_latin1(PyObject *v, ob3d_arena *a, const uint8_t **bytes, uint32_t *len) {
+    Py_ssize_t n;
+    if (v == NULL || !PyUnicode_Check(v) || PyUnicode_READY(v) != 0) return 1;
+    if (PyUnicode_KIND(v) != PyUnicode_1BYTE_KIND) return 1; /* a character above U+00FF */
+    n = PyUnicode_GET_LENGTH(v);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    *len = (uint32_t)n;
+    return s_bytes(PyUnicode_1BYTE_DATA(v), (size_t)n, a, bytes);
+}
+
+static int s_text(PyObject *v, ob3d_arena *a, ob3d_text *out) {
+    return s_latin1(v, a, &out->bytes, &out->len);
+}
+
+static int s_float(PyObject *v, ob3d_arena *a, ob3d_float *out) {
+    int64_t n;
+    unsigned long long bits;
+    PyObject *inner;
+    PyTypeObject *t;
+    if (v == NULL) return 1;
+    t = Py_TYPE(v);
+    if (t == K[K_IEEEDOUBLE].type) {
+        inner = slot(v, K_IEEEDOUBLE, 0);
+        if (inner == NULL || !PyLong_Check(inner)) return 1;
+        bits = PyLong_AsUnsignedLongLong(inner);
+        if (bits == (unsigned long long)-1 && PyErr_Occurred()) {
+            PyErr_Clear();
+            return 1;
+        }
+        *out = ob3d_float_double((uint64_t)bits);
+        return 0;
+    }
+    if (t == K[K_CHARSTRING].type) {
+        out->encoding = OB3D_ENC_CHARSTRING;
+        return s_latin1(slot(v, K_CHARSTRING, 0), a, &out->v.text, &out->aux);
+    }
+    /* the extended's 96 bits are left to the pure-Python encoder: rare, and
+     * not worth a second big-integer path here */
+    if (t == K[K_IEEESINGLE].type) {
+        if (s_int(slot(v, K_IEEESINGLE, 0), 0, INT64_C(0xFFFFFFFF), &n) != 0) return 1;
+        *out = ob3d_float_single((uint32_t)n);
+        return 0;
+    }
+    if (t == K[K_UINT8].type || t == K[K_UINT16].type || t == K[K_UINT32].type) {
+        int k = t == K[K_UINT8].type ? K_UINT8 : t == K[K_UINT16].type ? K_UINT16 : K_UINT32;
+        int64_t hi = k == K_UINT8 ? 0xFF : k == K_UINT16 ? 0xFFFF : INT64_C(0xFFFFFFFF);
+        if (s_int(slot(v, k, 0), 0, hi, &n) != 0) return 1;
+        out->v.bits = (uint64_t)n;
+        out->aux = 0;
+        out->encoding = (uint8_t)(k == K_UINT8 ? OB3D_ENC_UINT8 : k == K_UINT16 ? OB3D_ENC_UINT16 : OB3D_ENC_UINT32);
+        return 0;
+    }
+    return 1;
+}
+
+static int s_floats_fixed(PyObject *v, ob3d_arena *a, ob3d_float *out, uint32_t n) {
+    uint32_t i;
+    int rc;
+    if (v == NULL || !PyList_CheckExact(v) || PyList_GET_SIZE(v) != (Py_ssize_t)n) return 1;
+    for (i = 0; i < n; i++) {
+        if ((rc = s_float(PyList_GET_ITEM(v, (Py_ssize_t)i), a, &out[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int s_floats(PyObject *v, ob3d_arena *a, ob3d_float **out, uint32_t *count) {
+    Py_ssize_t n;
+    if (v == NULL || !PyList_CheckExact(v)) return 1;
+    n = PyList_GET_SIZE(v);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    *out = (ob3d_float *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof(ob3d_float));
+    if (*out == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    *count = (uint32_t)n;
+    return s_floats_fixed(v, a, *out, (uint32_t)n);
+}
+
+static int s_u32s_fixed(PyObject *v, uint32_t *out, uint32_t n) {
+    uint32_t i;
+    int64_t x;
+    if (v == NULL || !PyList_CheckExact(v) || PyList_GET_SIZE(v) != (Py_ssize_t)n) return 1;
+    for (i = 0; i < n; i++) {
+        if (s_int(PyList_GET_ITEM(v, (Py_ssize_t)i), INT64_C(0), INT64_C(4294967295), &x) != 0) return 1;
+        out[i] = (uint32_t)x;
+    }
+    return 0;
+}
+
+static int s_u32s(PyObject *v, ob3d_arena *a, uint32_t **out, uint32_t *count) {
+    Py_ssize_t n;
+    if (v == NULL || !PyList_CheckExact(v)) return 1;
+    n = PyList_GET_SIZE(v);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    *out = (uint32_t *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof(uint32_t));
+    if (*out == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    *count = (uint32_t)n;
+    return s_u32s_fixed(v, *out, (uint32_t)n);
+}
+
+static int s_tags(PyObject *v, ob3d_arena *a, ob3d_tags *out);
+
+static int s_ob3d_name(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_name *v;
+    int rc;
+    v = (struct ob3d_ob3d_name *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_name = v;
+    if ((rc = s_text(slot(o, K_OB3DNAME, 0), a, &v->name)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_NAME;
+    return 0;
+}
+
+static int s_ob3d_parent(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_parent *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_ob3d_parent *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_parent = v;
+    if ((rc = s_int(slot(o, K_OB3DPARENT, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->parent = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_PARENT;
+    return 0;
+}
+
+static int s_ob3d_clone(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_clone *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_ob3d_clone *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_clone = v;
+    if ((rc = s_int(slot(o, K_OB3DCLONE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->clone = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_CLONE;
+    return 0;
+}
+
+static int s_ob3d_rel_surf(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_rel_surf *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_ob3d_rel_surf *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_rel_surf = v;
+    if ((rc = s_int(slot(o, K_OB3DRELSURF, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->relsurf = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_REL_SURF;
+    return 0;
+}
+
+static int s_ob3d_time_stamp(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_time_stamp *v;
+    int rc;
+    v = (struct ob3d_ob3d_time_stamp *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_time_stamp = v;
+    if ((rc = s_float(slot(o, K_OB3DTIMESTAMP, 0), a, &v->timestamp)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_TIME_STAMP;
+    return 0;
+}
+
+static int s_ob3d_cycle(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_cycle *v;
+    int rc;
+    v = (struct ob3d_ob3d_cycle *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_cycle = v;
+    if ((rc = s_float(slot(o, K_OB3DCYCLE, 0), a, &v->start)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_OB3DCYCLE, 1), a, &v->length)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_CYCLE;
+    return 0;
+}
+
+static int s_ob3d_interpolation(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_interpolation *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_ob3d_interpolation *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_interpolation = v;
+    if ((rc = s_int(slot(o, K_OB3DINTERPOLATION, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->status = (ob3d_interpolation_flags)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_INTERPOLATION;
+    return 0;
+}
+
+static int s_ob3d_texture(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_texture *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_ob3d_texture *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_texture = v;
+    if ((rc = s_int(slot(o, K_OB3DTEXTURE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->texture = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_TEXTURE;
+    return 0;
+}
+
+static int s_ob3d_script(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_ob3d_script *v;
+    int rc;
+    v = (struct ob3d_ob3d_script *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.ob3d_script = v;
+    if ((rc = s_text(slot(o, K_OB3DSCRIPT, 0), a, &v->name)) != 0) return rc;
+    tag->id = OB3D_TAG_OB3D_SCRIPT;
+    return 0;
+}
+
+static int s_vert_position(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_vert_position *v;
+    int rc;
+    v = (struct ob3d_vert_position *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.vert_position = v;
+    if ((rc = s_floats_fixed(slot(o, K_VERTPOSITION, 0), a, v->position, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_VERT_POSITION;
+    return 0;
+}
+
+static int s_vert_velocity(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_vert_velocity *v;
+    int rc;
+    v = (struct ob3d_vert_velocity *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.vert_velocity = v;
+    if ((rc = s_floats_fixed(slot(o, K_VERTVELOCITY, 0), a, v->velocity, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_VERT_VELOCITY;
+    return 0;
+}
+
+static int s_spln_basis(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_spln_basis *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_spln_basis *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.spln_basis = v;
+    if ((rc = s_int(slot(o, K_SPLNBASIS, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->basisnum = (ob3d_sbas_basis_number_enum)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_SPLN_BASIS;
+    return 0;
+}
+
+static int s_spln_nurb_order(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_spln_nurb_order *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_spln_nurb_order *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.spln_nurb_order = v;
+    if ((rc = s_int(slot(o, K_SPLNNURBORDER, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->order = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_SPLN_NURB_ORDER;
+    return 0;
+}
+
+static int s_spln_trim_surf(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_spln_trim_surf *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_spln_trim_surf *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.spln_trim_surf = v;
+    if ((rc = s_int(slot(o, K_SPLNTRIMSURF, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->trimsurf = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_SPLN_TRIM_SURF;
+    return 0;
+}
+
+static int s_spln_nurb_knots(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_spln_nurb_knots *v;
+    int rc;
+    v = (struct ob3d_spln_nurb_knots *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.spln_nurb_knots = v;
+    if ((rc = s_floats(slot(o, K_SPLNNURBKNOTS, 0), a, &v->knots, &v->knots_count)) != 0) return rc;
+    tag->id = OB3D_TAG_SPLN_NURB_KNOTS;
+    return 0;
+}
+
+static int s_spln_nurb_weights(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_spln_nurb_weights *v;
+    int rc;
+    v = (struct ob3d_spln_nurb_weights *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.spln_nurb_weights = v;
+    if ((rc = s_floats(slot(o, K_SPLNNURBWEIGHTS, 0), a, &v->weights, &v->weights_count)) != 0) return rc;
+    tag->id = OB3D_TAG_SPLN_NURB_WEIGHTS;
+    return 0;
+}
+
+static int s_prim_points(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_points *v;
+    int rc;
+    v = (struct ob3d_prim_points *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_points = v;
+    if ((rc = s_u32s(slot(o, K_PRIMPOINTS, 0), a, &v->points, &v->points_count)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_POINTS;
+    return 0;
+}
+
+static int s_prim_poly_smoothing(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_poly_smoothing *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_poly_smoothing *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_poly_smoothing = v;
+    if ((rc = s_int(slot(o, K_PRIMPOLYSMOOTHING, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->smoothing = (ob3d_prim_poly_smoothing_enum)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_POLY_SMOOTHING;
+    return 0;
+}
+
+static int s_prim_surf_basis(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_surf_basis *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_surf_basis *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_surf_basis = v;
+    if ((rc = s_int(slot(o, K_PRIMSURFBASIS, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->ubasis = (ob3d_sbas_basis_number_enum)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_PRIMSURFBASIS, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->vbasis = (ob3d_sbas_basis_number_enum)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_SURF_BASIS;
+    return 0;
+}
+
+static int s_prim_nurb_order(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_nurb_order *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_nurb_order *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_nurb_order = v;
+    if ((rc = s_int(slot(o, K_PRIMNURBORDER, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->uorder = (uint16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_PRIMNURBORDER, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->vorder = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_NURB_ORDER;
+    return 0;
+}
+
+static int s_prim_contours(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_contours *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_contours *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_contours = v;
+    if ((rc = s_int(slot(o, K_PRIMCONTOURS, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->ucon = (uint16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_PRIMCONTOURS, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->vcon = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_CONTOURS;
+    return 0;
+}
+
+static int s_prim_nurb_knots(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_nurb_knots *v;
+    int rc;
+    v = (struct ob3d_prim_nurb_knots *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_nurb_knots = v;
+    if ((rc = s_floats(slot(o, K_PRIMNURBKNOTS, 0), a, &v->uknots, &v->uknots_count)) != 0) return rc;
+    if ((rc = s_floats(slot(o, K_PRIMNURBKNOTS, 1), a, &v->vknots, &v->vknots_count)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_NURB_KNOTS;
+    return 0;
+}
+
+static int s_prim_nurb_weights(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_nurb_weights *v;
+    int rc;
+    v = (struct ob3d_prim_nurb_weights *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_nurb_weights = v;
+    if ((rc = s_floats(slot(o, K_PRIMNURBWEIGHTS, 0), a, &v->weights, &v->weights_count)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_NURB_WEIGHTS;
+    return 0;
+}
+
+static int s_prim_texture_space(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_texture_space *v;
+    int rc;
+    v = (struct ob3d_prim_texture_space *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_texture_space = v;
+    if ((rc = s_float(slot(o, K_PRIMTEXTURESPACE, 0), a, &v->umin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMTEXTURESPACE, 1), a, &v->vmin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMTEXTURESPACE, 2), a, &v->umax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMTEXTURESPACE, 3), a, &v->vmax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_TEXTURE_SPACE;
+    return 0;
+}
+
+static int s_prim_rectangular_solid(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    (void)o;
+    (void)a;
+    tag->u.any = NULL;
+    tag->id = OB3D_TAG_PRIM_RECTANGULAR_SOLID;
+    return 0;
+}
+
+static int s_prim_ellipsoid(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    (void)o;
+    (void)a;
+    tag->u.any = NULL;
+    tag->id = OB3D_TAG_PRIM_ELLIPSOID;
+    return 0;
+}
+
+static int s_prim_prism(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_prism *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_prism *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_prism = v;
+    if ((rc = s_int(slot(o, K_PRIMPRISM, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->hierindex = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_PRISM;
+    return 0;
+}
+
+static int s_prim_surface_revolution(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_surface_revolution *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_prim_surface_revolution *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_surface_revolution = v;
+    if ((rc = s_int(slot(o, K_PRIMSURFACEREVOLUTION, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->axis = (ob3d_prim_revolution_axis_enum)iv, 0)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMSURFACEREVOLUTION, 1), a, &v->anglerev)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_SURFACE_REVOLUTION;
+    return 0;
+}
+
+static int s_prim_semi_infinite_space(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_semi_infinite_space *v;
+    int rc;
+    v = (struct ob3d_prim_semi_infinite_space *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_semi_infinite_space = v;
+    if ((rc = s_floats_fixed(slot(o, K_PRIMSEMIINFINITESPACE, 0), a, v->vec_1, 3u)) != 0) return rc;
+    if ((rc = s_floats_fixed(slot(o, K_PRIMSEMIINFINITESPACE, 1), a, v->vec_2, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_SEMI_INFINITE_SPACE;
+    return 0;
+}
+
+static int s_prim_ri_sphere(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_sphere *v;
+    int rc;
+    v = (struct ob3d_prim_ri_sphere *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_sphere = v;
+    if ((rc = s_float(slot(o, K_PRIMRISPHERE, 0), a, &v->radius)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRISPHERE, 1), a, &v->zmin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRISPHERE, 2), a, &v->zmax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRISPHERE, 3), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_SPHERE;
+    return 0;
+}
+
+static int s_prim_ri_cone(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_cone *v;
+    int rc;
+    v = (struct ob3d_prim_ri_cone *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_cone = v;
+    if ((rc = s_float(slot(o, K_PRIMRICONE, 0), a, &v->radius)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRICONE, 1), a, &v->height)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRICONE, 2), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_CONE;
+    return 0;
+}
+
+static int s_prim_ri_disk(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_disk *v;
+    int rc;
+    v = (struct ob3d_prim_ri_disk *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_disk = v;
+    if ((rc = s_float(slot(o, K_PRIMRIDISK, 0), a, &v->radius)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRIDISK, 1), a, &v->height)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRIDISK, 2), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_DISK;
+    return 0;
+}
+
+static int s_prim_ri_cylinder(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_cylinder *v;
+    int rc;
+    v = (struct ob3d_prim_ri_cylinder *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_cylinder = v;
+    if ((rc = s_float(slot(o, K_PRIMRICYLINDER, 0), a, &v->radius)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRICYLINDER, 1), a, &v->zmin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRICYLINDER, 2), a, &v->zmax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRICYLINDER, 3), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_CYLINDER;
+    return 0;
+}
+
+static int s_prim_hyperboloid(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_hyperboloid *v;
+    int rc;
+    v = (struct ob3d_prim_hyperboloid *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_hyperboloid = v;
+    if ((rc = s_floats_fixed(slot(o, K_PRIMHYPERBOLOID, 0), a, v->point_1, 3u)) != 0) return rc;
+    if ((rc = s_floats_fixed(slot(o, K_PRIMHYPERBOLOID, 1), a, v->point_2, 3u)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMHYPERBOLOID, 2), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_HYPERBOLOID;
+    return 0;
+}
+
+static int s_prim_ri_paraboloid(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_paraboloid *v;
+    int rc;
+    v = (struct ob3d_prim_ri_paraboloid *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_paraboloid = v;
+    if ((rc = s_float(slot(o, K_PRIMRIPARABOLOID, 0), a, &v->radiusmax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRIPARABOLOID, 1), a, &v->zmin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRIPARABOLOID, 2), a, &v->zmax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRIPARABOLOID, 3), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_PARABOLOID;
+    return 0;
+}
+
+static int s_prim_ri_torus(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_prim_ri_torus *v;
+    int rc;
+    v = (struct ob3d_prim_ri_torus *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.prim_ri_torus = v;
+    if ((rc = s_float(slot(o, K_PRIMRITORUS, 0), a, &v->majorrad)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRITORUS, 1), a, &v->minorrad)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRITORUS, 2), a, &v->phimin)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRITORUS, 3), a, &v->phimax)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_PRIMRITORUS, 4), a, &v->thetamax)) != 0) return rc;
+    tag->id = OB3D_TAG_PRIM_RI_TORUS;
+    return 0;
+}
+
+static int s_hier_type(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_type *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_hier_type *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_type = v;
+    if ((rc = s_int(slot(o, K_HIERTYPE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->type = (ob3d_hier_type_enum)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_TYPE;
+    return 0;
+}
+
+static int s_hier_custom_type_name(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_custom_type_name *v;
+    int rc;
+    v = (struct ob3d_hier_custom_type_name *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_custom_type_name = v;
+    if ((rc = s_text(slot(o, K_HIERCUSTOMTYPENAME, 0), a, &v->name)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_CUSTOM_TYPE_NAME;
+    return 0;
+}
+
+static int s_hier_hier_status(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_hier_status *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_hier_hier_status *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_hier_status = v;
+    if ((rc = s_int(slot(o, K_HIERHIERSTATUS, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->status = (ob3d_hier_status_flags)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_HIER_STATUS;
+    return 0;
+}
+
+static int s_hier_bounding_box(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_bounding_box *v;
+    int rc;
+    v = (struct ob3d_hier_bounding_box *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_bounding_box = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERBOUNDINGBOX, 0), a, v->low, 3u)) != 0) return rc;
+    if ((rc = s_floats_fixed(slot(o, K_HIERBOUNDINGBOX, 1), a, v->high, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_BOUNDING_BOX;
+    return 0;
+}
+
+static int s_hier_lamp_type(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_lamp_type *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_hier_lamp_type *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_lamp_type = v;
+    if ((rc = s_int(slot(o, K_HIERLAMPTYPE, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->lamptype = (ob3d_hier_lamp_type_enum)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_LAMP_TYPE;
+    return 0;
+}
+
+static int s_hier_size(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_size *v;
+    int rc;
+    v = (struct ob3d_hier_size *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_size = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERSIZE, 0), a, v->size, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_SIZE;
+    return 0;
+}
+
+static int s_hier_shear(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_shear *v;
+    int rc;
+    v = (struct ob3d_hier_shear *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_shear = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERSHEAR, 0), a, v->shear, 6u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_SHEAR;
+    return 0;
+}
+
+static int s_hier_local_origin(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_local_origin *v;
+    int rc;
+    v = (struct ob3d_hier_local_origin *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_local_origin = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERLOCALORIGIN, 0), a, v->locorig, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_LOCAL_ORIGIN;
+    return 0;
+}
+
+static int s_hier_velocity(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_velocity *v;
+    int rc;
+    v = (struct ob3d_hier_velocity *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_velocity = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERVELOCITY, 0), a, v->velocity, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_VELOCITY;
+    return 0;
+}
+
+static int s_hier_axes(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_axes *v;
+    int rc;
+    v = (struct ob3d_hier_axes *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_axes = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERAXES, 0), a, v->axes, 9u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_AXES;
+    return 0;
+}
+
+static int s_hier_ypr_angles(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_ypr_angles *v;
+    int rc;
+    v = (struct ob3d_hier_ypr_angles *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_ypr_angles = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERYPRANGLES, 0), a, v->yprang, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_YPR_ANGLES;
+    return 0;
+}
+
+static int s_hier_xyz_angles(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_xyz_angles *v;
+    int rc;
+    v = (struct ob3d_hier_xyz_angles *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_xyz_angles = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERXYZANGLES, 0), a, v->xyzang, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_XYZ_ANGLES;
+    return 0;
+}
+
+static int s_hier_translate(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_translate *v;
+    int rc;
+    v = (struct ob3d_hier_translate *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_translate = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERTRANSLATE, 0), a, v->trans, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_TRANSLATE;
+    return 0;
+}
+
+static int s_hier_rel_ypr_angles(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_rel_ypr_angles *v;
+    int rc;
+    v = (struct ob3d_hier_rel_ypr_angles *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_rel_ypr_angles = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERRELYPRANGLES, 0), a, v->yprang, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_REL_YPR_ANGLES;
+    return 0;
+}
+
+static int s_hier_rel_xyz_angles(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_hier_rel_xyz_angles *v;
+    int rc;
+    v = (struct ob3d_hier_rel_xyz_angles *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.hier_rel_xyz_angles = v;
+    if ((rc = s_floats_fixed(slot(o, K_HIERRELXYZANGLES, 0), a, v->xyzang, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_HIER_REL_XYZ_ANGLES;
+    return 0;
+}
+
+static int s_obsv_observer_hierarchy(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_observer_hierarchy *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_obsv_observer_hierarchy *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_observer_hierarchy = v;
+    if ((rc = s_int(slot(o, K_OBSVOBSERVERHIERARCHY, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->index = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_OBSERVER_HIERARCHY;
+    return 0;
+}
+
+static int s_obsv_target_hierarchy(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_target_hierarchy *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_obsv_target_hierarchy *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_target_hierarchy = v;
+    if ((rc = s_int(slot(o, K_OBSVTARGETHIERARCHY, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->index = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_TARGET_HIERARCHY;
+    return 0;
+}
+
+static int s_obsv_observer(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_observer *v;
+    int rc;
+    v = (struct ob3d_obsv_observer *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_observer = v;
+    if ((rc = s_floats_fixed(slot(o, K_OBSVOBSERVER, 0), a, v->observer, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_OBSERVER;
+    return 0;
+}
+
+static int s_obsv_target(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_target *v;
+    int rc;
+    v = (struct ob3d_obsv_target *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_target = v;
+    if ((rc = s_floats_fixed(slot(o, K_OBSVTARGET, 0), a, v->target, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_TARGET;
+    return 0;
+}
+
+static int s_obsv_distance(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_distance *v;
+    int rc;
+    v = (struct ob3d_obsv_distance *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_distance = v;
+    if ((rc = s_floats_fixed(slot(o, K_OBSVDISTANCE, 0), a, v->distance, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_DISTANCE;
+    return 0;
+}
+
+static int s_obsv_orientation(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_orientation *v;
+    int rc;
+    v = (struct ob3d_obsv_orientation *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_orientation = v;
+    if ((rc = s_floats_fixed(slot(o, K_OBSVORIENTATION, 0), a, v->yprang, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_ORIENTATION;
+    return 0;
+}
+
+static int s_obsv_tilt(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_tilt *v;
+    int rc;
+    v = (struct ob3d_obsv_tilt *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_tilt = v;
+    if ((rc = s_float(slot(o, K_OBSVTILT, 0), a, &v->tilt)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_TILT;
+    return 0;
+}
+
+static int s_obsv_field_of_view(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_field_of_view *v;
+    int rc;
+    v = (struct ob3d_obsv_field_of_view *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_field_of_view = v;
+    if ((rc = s_float(slot(o, K_OBSVFIELDOFVIEW, 0), a, &v->fieldofview)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_FIELD_OF_VIEW;
+    return 0;
+}
+
+static int s_obsv_recording_medium(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_recording_medium *v;
+    int rc;
+    v = (struct ob3d_obsv_recording_medium *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_recording_medium = v;
+    if ((rc = s_float(slot(o, K_OBSVRECORDINGMEDIUM, 0), a, &v->recwidth)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_OBSVRECORDINGMEDIUM, 1), a, &v->recheight)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_RECORDING_MEDIUM;
+    return 0;
+}
+
+static int s_obsv_focal_length(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_focal_length *v;
+    int rc;
+    v = (struct ob3d_obsv_focal_length *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_focal_length = v;
+    if ((rc = s_float(slot(o, K_OBSVFOCALLENGTH, 0), a, &v->focal_length)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_FOCAL_LENGTH;
+    return 0;
+}
+
+static int s_obsv_aperture(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_aperture *v;
+    int rc;
+    v = (struct ob3d_obsv_aperture *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_aperture = v;
+    if ((rc = s_float(slot(o, K_OBSVAPERTURE, 0), a, &v->aperture)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_APERTURE;
+    return 0;
+}
+
+static int s_obsv_stop_number(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_stop_number *v;
+    int rc;
+    v = (struct ob3d_obsv_stop_number *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_stop_number = v;
+    if ((rc = s_float(slot(o, K_OBSVSTOPNUMBER, 0), a, &v->stopnum)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_STOP_NUMBER;
+    return 0;
+}
+
+static int s_obsv_shutter_speed(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_shutter_speed *v;
+    int rc;
+    v = (struct ob3d_obsv_shutter_speed *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_shutter_speed = v;
+    if ((rc = s_float(slot(o, K_OBSVSHUTTERSPEED, 0), a, &v->shutspeed)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_SHUTTER_SPEED;
+    return 0;
+}
+
+static int s_obsv_separation(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_obsv_separation *v;
+    int rc;
+    v = (struct ob3d_obsv_separation *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.obsv_separation = v;
+    if ((rc = s_float(slot(o, K_OBSVSEPARATION, 0), a, &v->separation)) != 0) return rc;
+    tag->id = OB3D_TAG_OBSV_SEPARATION;
+    return 0;
+}
+
+static int s_disp_window_parms(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_disp_window_parms *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_disp_window_parms *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.disp_window_parms = v;
+    if ((rc = s_int(slot(o, K_DISPWINDOWPARMS, 0), INT64_C(-32768), INT64_C(32767), &iv) ? 1 : (v->left = (int16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_DISPWINDOWPARMS, 1), INT64_C(-32768), INT64_C(32767), &iv) ? 1 : (v->top = (int16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_DISPWINDOWPARMS, 2), INT64_C(-32768), INT64_C(32767), &iv) ? 1 : (v->width = (int16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_DISPWINDOWPARMS, 3), INT64_C(-32768), INT64_C(32767), &iv) ? 1 : (v->height = (int16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_DISP_WINDOW_PARMS;
+    return 0;
+}
+
+static int s_disp_view_status(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_disp_view_status *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_disp_view_status *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.disp_view_status = v;
+    if ((rc = s_int(slot(o, K_DISPVIEWSTATUS, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->viewstatus = (ob3d_disp_view_status_flags)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_DISP_VIEW_STATUS;
+    return 0;
+}
+
+static int s_disp_frame_rate(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_disp_frame_rate *v;
+    int rc;
+    v = (struct ob3d_disp_frame_rate *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.disp_frame_rate = v;
+    if ((rc = s_float(slot(o, K_DISPFRAMERATE, 0), a, &v->framerate)) != 0) return rc;
+    tag->id = OB3D_TAG_DISP_FRAME_RATE;
+    return 0;
+}
+
+static int s_back_ground_texture(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_back_ground_texture *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_back_ground_texture *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.back_ground_texture = v;
+    if ((rc = s_int(slot(o, K_BACKGROUNDTEXTURE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->texindex = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_BACK_GROUND_TEXTURE;
+    return 0;
+}
+
+static int s_back_sky_texture(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_back_sky_texture *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_back_sky_texture *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.back_sky_texture = v;
+    if ((rc = s_int(slot(o, K_BACKSKYTEXTURE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->texindex = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_BACK_SKY_TEXTURE;
+    return 0;
+}
+
+static int s_back_enviro_texture(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_back_enviro_texture *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_back_enviro_texture *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.back_enviro_texture = v;
+    if ((rc = s_int(slot(o, K_BACKENVIROTEXTURE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->texindex = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_BACK_ENVIRO_TEXTURE;
+    return 0;
+}
+
+static int s_attr_colour_size(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_colour_size *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_attr_colour_size *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_colour_size = v;
+    if ((rc = s_int(slot(o, K_ATTRCOLOURSIZE, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->cols = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_COLOUR_SIZE;
+    return 0;
+}
+
+static int s_attr_diffuse(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_diffuse *v;
+    int rc;
+    v = (struct ob3d_attr_diffuse *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_diffuse = v;
+    if ((rc = s_floats(slot(o, K_ATTRDIFFUSE, 0), a, &v->diffuse, &v->diffuse_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_DIFFUSE;
+    return 0;
+}
+
+static int s_attr_reflect(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_reflect *v;
+    int rc;
+    v = (struct ob3d_attr_reflect *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_reflect = v;
+    if ((rc = s_floats(slot(o, K_ATTRREFLECT, 0), a, &v->reflect, &v->reflect_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_REFLECT;
+    return 0;
+}
+
+static int s_attr_transmit(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_transmit *v;
+    int rc;
+    v = (struct ob3d_attr_transmit *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_transmit = v;
+    if ((rc = s_floats(slot(o, K_ATTRTRANSMIT, 0), a, &v->transmit, &v->transmit_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_TRANSMIT;
+    return 0;
+}
+
+static int s_attr_ambient(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_ambient *v;
+    int rc;
+    v = (struct ob3d_attr_ambient *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_ambient = v;
+    if ((rc = s_floats(slot(o, K_ATTRAMBIENT, 0), a, &v->ambient, &v->ambient_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_AMBIENT;
+    return 0;
+}
+
+static int s_attr_illumin(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_illumin *v;
+    int rc;
+    v = (struct ob3d_attr_illumin *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_illumin = v;
+    if ((rc = s_floats(slot(o, K_ATTRILLUMIN, 0), a, &v->illumin, &v->illumin_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_ILLUMIN;
+    return 0;
+}
+
+static int s_attr_opacity(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_opacity *v;
+    int rc;
+    v = (struct ob3d_attr_opacity *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_opacity = v;
+    if ((rc = s_float(slot(o, K_ATTROPACITY, 0), a, &v->opacity)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_OPACITY;
+    return 0;
+}
+
+static int s_attr_index_refract(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_index_refract *v;
+    int rc;
+    v = (struct ob3d_attr_index_refract *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_index_refract = v;
+    if ((rc = s_floats(slot(o, K_ATTRINDEXREFRACT, 0), a, &v->indexref, &v->indexref_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_INDEX_REFRACT;
+    return 0;
+}
+
+static int s_attr_spec_high_light(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_spec_high_light *v;
+    int rc;
+    v = (struct ob3d_attr_spec_high_light *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_spec_high_light = v;
+    if ((rc = s_float(slot(o, K_ATTRSPECHIGHLIGHT, 0), a, &v->specularpercent)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRSPECHIGHLIGHT, 1), a, &v->roughness)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_SPEC_HIGH_LIGHT;
+    return 0;
+}
+
+static int s_attr_phong_high_light(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_phong_high_light *v;
+    int rc;
+    v = (struct ob3d_attr_phong_high_light *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_phong_high_light = v;
+    if ((rc = s_float(slot(o, K_ATTRPHONGHIGHLIGHT, 0), a, &v->phongpercent)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRPHONGHIGHLIGHT, 1), a, &v->phongsize)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_PHONG_HIGH_LIGHT;
+    return 0;
+}
+
+static int s_attr_highlight_colour(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_highlight_colour *v;
+    int rc;
+    v = (struct ob3d_attr_highlight_colour *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_highlight_colour = v;
+    if ((rc = s_floats(slot(o, K_ATTRHIGHLIGHTCOLOUR, 0), a, &v->highlight, &v->highlight_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_HIGHLIGHT_COLOUR;
+    return 0;
+}
+
+static int s_attr_light_intensity(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_light_intensity *v;
+    int rc;
+    v = (struct ob3d_attr_light_intensity *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_light_intensity = v;
+    if ((rc = s_float(slot(o, K_ATTRLIGHTINTENSITY, 0), a, &v->intensity)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_LIGHT_INTENSITY;
+    return 0;
+}
+
+static int s_attr_light_direction(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_light_direction *v;
+    int rc;
+    v = (struct ob3d_attr_light_direction *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_light_direction = v;
+    if ((rc = s_floats_fixed(slot(o, K_ATTRLIGHTDIRECTION, 0), a, v->dir, 3u)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_LIGHT_DIRECTION;
+    return 0;
+}
+
+static int s_attr_cone_light(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_cone_light *v;
+    int rc;
+    v = (struct ob3d_attr_cone_light *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_cone_light = v;
+    if ((rc = s_float(slot(o, K_ATTRCONELIGHT, 0), a, &v->coneangle)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRCONELIGHT, 1), a, &v->conedeltaangle)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRCONELIGHT, 2), a, &v->beamdistrib)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_CONE_LIGHT;
+    return 0;
+}
+
+static int s_attr_area_light(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_area_light *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_attr_area_light *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_area_light = v;
+    if ((rc = s_int(slot(o, K_ATTRAREALIGHT, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->width = (uint16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_ATTRAREALIGHT, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->height = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_AREA_LIGHT;
+    return 0;
+}
+
+static int s_attr_fog(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_fog *v;
+    int rc;
+    v = (struct ob3d_attr_fog *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_fog = v;
+    if ((rc = s_floats(slot(o, K_ATTRFOG, 0), a, &v->col, &v->col_count)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRFOG, 1), a, &v->mindist)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_FOG;
+    return 0;
+}
+
+static int s_attr_depth_cue(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_depth_cue *v;
+    int rc;
+    v = (struct ob3d_attr_depth_cue *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_depth_cue = v;
+    if ((rc = s_floats(slot(o, K_ATTRDEPTHCUE, 0), a, &v->col, &v->col_count)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRDEPTHCUE, 1), a, &v->mindist)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_ATTRDEPTHCUE, 2), a, &v->maxdist)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_DEPTH_CUE;
+    return 0;
+}
+
+static int s_attr_environ_illumin(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_environ_illumin *v;
+    int rc;
+    v = (struct ob3d_attr_environ_illumin *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_environ_illumin = v;
+    if ((rc = s_floats(slot(o, K_ATTRENVIRONILLUMIN, 0), a, &v->illum, &v->illum_count)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_ENVIRON_ILLUMIN;
+    return 0;
+}
+
+static int s_attr_env_index_refract(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_attr_env_index_refract *v;
+    int rc;
+    v = (struct ob3d_attr_env_index_refract *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.attr_env_index_refract = v;
+    if ((rc = s_float(slot(o, K_ATTRENVINDEXREFRACT, 0), a, &v->index)) != 0) return rc;
+    tag->id = OB3D_TAG_ATTR_ENV_INDEX_REFRACT;
+    return 0;
+}
+
+static int s_txtr_default(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_default *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_default *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_default = v;
+    if ((rc = s_int(slot(o, K_TXTRDEFAULT, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->attindex = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_DEFAULT;
+    return 0;
+}
+
+static int s_txtr_render_type(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_render_type *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_render_type *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_render_type = v;
+    if ((rc = s_int(slot(o, K_TXTRRENDERTYPE, 0), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->rendertype = (ob3d_txtr_render_type_flags)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_RENDER_TYPE;
+    return 0;
+}
+
+static int s_txtr_space(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_space *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_space *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_space = v;
+    if ((rc = s_int(slot(o, K_TXTRSPACE, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->size = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_SPACE;
+    return 0;
+}
+
+static int s_txtr_bounding_box(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_bounding_box *v;
+    int rc;
+    v = (struct ob3d_txtr_bounding_box *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_bounding_box = v;
+    if ((rc = s_floats(slot(o, K_TXTRBOUNDINGBOX, 0), a, &v->low, &v->low_count)) != 0) return rc;
+    if ((rc = s_floats(slot(o, K_TXTRBOUNDINGBOX, 1), a, &v->high, &v->high_count)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_BOUNDING_BOX;
+    return 0;
+}
+
+static int s_txtr_center(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_center *v;
+    int rc;
+    v = (struct ob3d_txtr_center *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_center = v;
+    if ((rc = s_floats(slot(o, K_TXTRCENTER, 0), a, &v->cen, &v->cen_count)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_CENTER;
+    return 0;
+}
+
+static int s_txtr_bit_map(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_bit_map *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_bit_map *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_bit_map = v;
+    if ((rc = s_text(slot(o, K_TXTRBITMAP, 0), a, &v->name)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_TXTRBITMAP, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (v->channel = (uint16_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_BIT_MAP;
+    return 0;
+}
+
+static int s_txtr_checker(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_checker *v;
+    int rc;
+    v = (struct ob3d_txtr_checker *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_checker = v;
+    if ((rc = s_floats(slot(o, K_TXTRCHECKER, 0), a, &v->scale, &v->scale_count)) != 0) return rc;
+    if ((rc = s_u32s_fixed(slot(o, K_TXTRCHECKER, 1), v->att, 2u)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_CHECKER;
+    return 0;
+}
+
+static int s_txtr_gradient(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_gradient *v;
+    int rc;
+    v = (struct ob3d_txtr_gradient *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_gradient = v;
+    if ((rc = s_u32s(slot(o, K_TXTRGRADIENT, 0), a, &v->att, &v->att_count)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_GRADIENT;
+    return 0;
+}
+
+static int s_txtr_brick(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_brick *v;
+    int rc;
+    v = (struct ob3d_txtr_brick *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_brick = v;
+    if ((rc = s_float(slot(o, K_TXTRBRICK, 0), a, &v->mortscale)) != 0) return rc;
+    if ((rc = s_floats(slot(o, K_TXTRBRICK, 1), a, &v->scale, &v->scale_count)) != 0) return rc;
+    if ((rc = s_u32s_fixed(slot(o, K_TXTRBRICK, 2), v->attindex, 2u)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_BRICK;
+    return 0;
+}
+
+static int s_txtr_wood(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_wood *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_wood *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_wood = v;
+    if ((rc = s_float(slot(o, K_TXTRWOOD, 0), a, &v->ringscale)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_TXTRWOOD, 1), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->lightcolour = (uint32_t)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_TXTRWOOD, 2), INT64_C(0), INT64_C(4294967295), &iv) ? 1 : (v->darkcolour = (uint32_t)iv, 0)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_WOOD;
+    return 0;
+}
+
+static int s_txtr_wave(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_wave *v;
+    int rc;
+    int64_t iv;
+    v = (struct ob3d_txtr_wave *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_wave = v;
+    if ((rc = s_int(slot(o, K_TXTRWAVE, 0), INT64_C(-32768), INT64_C(32767), &iv) ? 1 : (v->displacement = (int16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_TXTRWAVE, 1), a, &v->phase)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_TXTRWAVE, 2), a, &v->amplitude)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_TXTRWAVE, 3), a, &v->wavelength)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_TXTRWAVE, 4), a, &v->damping)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_WAVE;
+    return 0;
+}
+
+static int s_txtr_bump_map(PyObject *o, ob3d_arena *a, ob3d_tag *tag) {
+    struct ob3d_txtr_bump_map *v;
+    int rc;
+    v = (struct ob3d_txtr_bump_map *)ob3d_arena_alloc(a, sizeof *v);
+    if (v == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(v, 0, sizeof *v);
+    tag->u.txtr_bump_map = v;
+    if ((rc = s_float(slot(o, K_TXTRBUMPMAP, 0), a, &v->minheight)) != 0) return rc;
+    if ((rc = s_float(slot(o, K_TXTRBUMPMAP, 1), a, &v->maxheight)) != 0) return rc;
+    tag->id = OB3D_TAG_TXTR_BUMP_MAP;
+    return 0;
+}
+
+static int s_tags(PyObject *v, ob3d_arena *a, ob3d_tags *out) {
+    Py_ssize_t n, i;
+    int rc;
+    if (v == NULL || !PyList_CheckExact(v)) return 1;
+    n = PyList_GET_SIZE(v);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    out->items = (ob3d_tag *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof(ob3d_tag));
+    if (out->items == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    out->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        PyObject *o = PyList_GET_ITEM(v, i);
+        PyTypeObject *t = Py_TYPE(o);
+        ob3d_tag *tag = &out->items[i];
+        if (t == K[K_OB3DNAME].type) rc = s_ob3d_name(o, a, tag);
+        else if (t == K[K_OB3DPARENT].type) rc = s_ob3d_parent(o, a, tag);
+        else if (t == K[K_OB3DCLONE].type) rc = s_ob3d_clone(o, a, tag);
+        else if (t == K[K_OB3DRELSURF].type) rc = s_ob3d_rel_surf(o, a, tag);
+        else if (t == K[K_OB3DTIMESTAMP].type) rc = s_ob3d_time_stamp(o, a, tag);
+        else if (t == K[K_OB3DCYCLE].type) rc = s_ob3d_cycle(o, a, tag);
+        else if (t == K[K_OB3DINTERPOLATION].type) rc = s_ob3d_interpolation(o, a, tag);
+        else if (t == K[K_OB3DTEXTURE].type) rc = s_ob3d_texture(o, a, tag);
+        else if (t == K[K_OB3DSCRIPT].type) rc = s_ob3d_script(o, a, tag);
+        else if (t == K[K_VERTPOSITION].type) rc = s_vert_position(o, a, tag);
+        else if (t == K[K_VERTVELOCITY].type) rc = s_vert_velocity(o, a, tag);
+        else if (t == K[K_SPLNBASIS].type) rc = s_spln_basis(o, a, tag);
+        else if (t == K[K_SPLNNURBORDER].type) rc = s_spln_nurb_order(o, a, tag);
+        else if (t == K[K_SPLNTRIMSURF].type) rc = s_spln_trim_surf(o, a, tag);
+        else if (t == K[K_SPLNNURBKNOTS].type) rc = s_spln_nurb_knots(o, a, tag);
+        else if (t == K[K_SPLNNURBWEIGHTS].type) rc = s_spln_nurb_weights(o, a, tag);
+        else if (t == K[K_PRIMPOINTS].type) rc = s_prim_points(o, a, tag);
+        else if (t == K[K_PRIMPOLYSMOOTHING].type) rc = s_prim_poly_smoothing(o, a, tag);
+        else if (t == K[K_PRIMSURFBASIS].type) rc = s_prim_surf_basis(o, a, tag);
+        else if (t == K[K_PRIMNURBORDER].type) rc = s_prim_nurb_order(o, a, tag);
+        else if (t == K[K_PRIMCONTOURS].type) rc = s_prim_contours(o, a, tag);
+        else if (t == K[K_PRIMNURBKNOTS].type) rc = s_prim_nurb_knots(o, a, tag);
+        else if (t == K[K_PRIMNURBWEIGHTS].type) rc = s_prim_nurb_weights(o, a, tag);
+        else if (t == K[K_PRIMTEXTURESPACE].type) rc = s_prim_texture_space(o, a, tag);
+        else if (t == K[K_PRIMRECTANGULARSOLID].type) rc = s_prim_rectangular_solid(o, a, tag);
+        else if (t == K[K_PRIMELLIPSOID].type) rc = s_prim_ellipsoid(o, a, tag);
+        else if (t == K[K_PRIMPRISM].type) rc = s_prim_prism(o, a, tag);
+        else if (t == K[K_PRIMSURFACEREVOLUTION].type) rc = s_prim_surface_revolution(o, a, tag);
+        else if (t == K[K_PRIMSEMIINFINITESPACE].type) rc = s_prim_semi_infinite_space(o, a, tag);
+        else if (t == K[K_PRIMRISPHERE].type) rc = s_prim_ri_sphere(o, a, tag);
+        else if (t == K[K_PRIMRICONE].type) rc = s_prim_ri_cone(o, a, tag);
+        else if (t == K[K_PRIMRIDISK].type) rc = s_prim_ri_disk(o, a, tag);
+        else if (t == K[K_PRIMRICYLINDER].type) rc = s_prim_ri_cylinder(o, a, tag);
+        else if (t == K[K_PRIMHYPERBOLOID].type) rc = s_prim_hyperboloid(o, a, tag);
+        else if (t == K[K_PRIMRIPARABOLOID].type) rc = s_prim_ri_paraboloid(o, a, tag);
+        else if (t == K[K_PRIMRITORUS].type) rc = s_prim_ri_torus(o, a, tag);
+        else if (t == K[K_HIERTYPE].type) rc = s_hier_type(o, a, tag);
+        else if (t == K[K_HIERCUSTOMTYPENAME].type) rc = s_hier_custom_type_name(o, a, tag);
+        else if (t == K[K_HIERHIERSTATUS].type) rc = s_hier_hier_status(o, a, tag);
+        else if (t == K[K_HIERBOUNDINGBOX].type) rc = s_hier_bounding_box(o, a, tag);
+        else if (t == K[K_HIERLAMPTYPE].type) rc = s_hier_lamp_type(o, a, tag);
+        else if (t == K[K_HIERSIZE].type) rc = s_hier_size(o, a, tag);
+        else if (t == K[K_HIERSHEAR].type) rc = s_hier_shear(o, a, tag);
+        else if (t == K[K_HIERLOCALORIGIN].type) rc = s_hier_local_origin(o, a, tag);
+        else if (t == K[K_HIERVELOCITY].type) rc = s_hier_velocity(o, a, tag);
+        else if (t == K[K_HIERAXES].type) rc = s_hier_axes(o, a, tag);
+        else if (t == K[K_HIERYPRANGLES].type) rc = s_hier_ypr_angles(o, a, tag);
+        else if (t == K[K_HIERXYZANGLES].type) rc = s_hier_xyz_angles(o, a, tag);
+        else if (t == K[K_HIERTRANSLATE].type) rc = s_hier_translate(o, a, tag);
+        else if (t == K[K_HIERRELYPRANGLES].type) rc = s_hier_rel_ypr_angles(o, a, tag);
+        else if (t == K[K_HIERRELXYZANGLES].type) rc = s_hier_rel_xyz_angles(o, a, tag);
+        else if (t == K[K_OBSVOBSERVERHIERARCHY].type) rc = s_obsv_observer_hierarchy(o, a, tag);
+        else if (t == K[K_OBSVTARGETHIERARCHY].type) rc = s_obsv_target_hierarchy(o, a, tag);
+        else if (t == K[K_OBSVOBSERVER].type) rc = s_obsv_observer(o, a, tag);
+        else if (t == K[K_OBSVTARGET].type) rc = s_obsv_target(o, a, tag);
+        else if (t == K[K_OBSVDISTANCE].type) rc = s_obsv_distance(o, a, tag);
+        else if (t == K[K_OBSVORIENTATION].type) rc = s_obsv_orientation(o, a, tag);
+        else if (t == K[K_OBSVTILT].type) rc = s_obsv_tilt(o, a, tag);
+        else if (t == K[K_OBSVFIELDOFVIEW].type) rc = s_obsv_field_of_view(o, a, tag);
+        else if (t == K[K_OBSVRECORDINGMEDIUM].type) rc = s_obsv_recording_medium(o, a, tag);
+        else if (t == K[K_OBSVFOCALLENGTH].type) rc = s_obsv_focal_length(o, a, tag);
+        else if (t == K[K_OBSVAPERTURE].type) rc = s_obsv_aperture(o, a, tag);
+        else if (t == K[K_OBSVSTOPNUMBER].type) rc = s_obsv_stop_number(o, a, tag);
+        else if (t == K[K_OBSVSHUTTERSPEED].type) rc = s_obsv_shutter_speed(o, a, tag);
+        else if (t == K[K_OBSVSEPARATION].type) rc = s_obsv_separation(o, a, tag);
+        else if (t == K[K_DISPWINDOWPARMS].type) rc = s_disp_window_parms(o, a, tag);
+        else if (t == K[K_DISPVIEWSTATUS].type) rc = s_disp_view_status(o, a, tag);
+        else if (t == K[K_DISPFRAMERATE].type) rc = s_disp_frame_rate(o, a, tag);
+        else if (t == K[K_BACKGROUNDTEXTURE].type) rc = s_back_ground_texture(o, a, tag);
+        else if (t == K[K_BACKSKYTEXTURE].type) rc = s_back_sky_texture(o, a, tag);
+        else if (t == K[K_BACKENVIROTEXTURE].type) rc = s_back_enviro_texture(o, a, tag);
+        else if (t == K[K_ATTRCOLOURSIZE].type) rc = s_attr_colour_size(o, a, tag);
+        else if (t == K[K_ATTRDIFFUSE].type) rc = s_attr_diffuse(o, a, tag);
+        else if (t == K[K_ATTRREFLECT].type) rc = s_attr_reflect(o, a, tag);
+        else if (t == K[K_ATTRTRANSMIT].type) rc = s_attr_transmit(o, a, tag);
+        else if (t == K[K_ATTRAMBIENT].type) rc = s_attr_ambient(o, a, tag);
+        else if (t == K[K_ATTRILLUMIN].type) rc = s_attr_illumin(o, a, tag);
+        else if (t == K[K_ATTROPACITY].type) rc = s_attr_opacity(o, a, tag);
+        else if (t == K[K_ATTRINDEXREFRACT].type) rc = s_attr_index_refract(o, a, tag);
+        else if (t == K[K_ATTRSPECHIGHLIGHT].type) rc = s_attr_spec_high_light(o, a, tag);
+        else if (t == K[K_ATTRPHONGHIGHLIGHT].type) rc = s_attr_phong_high_light(o, a, tag);
+        else if (t == K[K_ATTRHIGHLIGHTCOLOUR].type) rc = s_attr_highlight_colour(o, a, tag);
+        else if (t == K[K_ATTRLIGHTINTENSITY].type) rc = s_attr_light_intensity(o, a, tag);
+        else if (t == K[K_ATTRLIGHTDIRECTION].type) rc = s_attr_light_direction(o, a, tag);
+        else if (t == K[K_ATTRCONELIGHT].type) rc = s_attr_cone_light(o, a, tag);
+        else if (t == K[K_ATTRAREALIGHT].type) rc = s_attr_area_light(o, a, tag);
+        else if (t == K[K_ATTRFOG].type) rc = s_attr_fog(o, a, tag);
+        else if (t == K[K_ATTRDEPTHCUE].type) rc = s_attr_depth_cue(o, a, tag);
+        else if (t == K[K_ATTRENVIRONILLUMIN].type) rc = s_attr_environ_illumin(o, a, tag);
+        else if (t == K[K_ATTRENVINDEXREFRACT].type) rc = s_attr_env_index_refract(o, a, tag);
+        else if (t == K[K_TXTRDEFAULT].type) rc = s_txtr_default(o, a, tag);
+        else if (t == K[K_TXTRRENDERTYPE].type) rc = s_txtr_render_type(o, a, tag);
+        else if (t == K[K_TXTRSPACE].type) rc = s_txtr_space(o, a, tag);
+        else if (t == K[K_TXTRBOUNDINGBOX].type) rc = s_txtr_bounding_box(o, a, tag);
+        else if (t == K[K_TXTRCENTER].type) rc = s_txtr_center(o, a, tag);
+        else if (t == K[K_TXTRBITMAP].type) rc = s_txtr_bit_map(o, a, tag);
+        else if (t == K[K_TXTRCHECKER].type) rc = s_txtr_checker(o, a, tag);
+        else if (t == K[K_TXTRGRADIENT].type) rc = s_txtr_gradient(o, a, tag);
+        else if (t == K[K_TXTRBRICK].type) rc = s_txtr_brick(o, a, tag);
+        else if (t == K[K_TXTRWOOD].type) rc = s_txtr_wood(o, a, tag);
+        else if (t == K[K_TXTRWAVE].type) rc = s_txtr_wave(o, a, tag);
+        else if (t == K[K_TXTRBUMPMAP].type) rc = s_txtr_bump_map(o, a, tag);
+        else rc = 1;
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+static int sc_pref(PyObject *o, ob3d_arena *a, ob3d_pref_chunk *c) {
+    int rc;
+    if ((rc = s_text(slot(o, K_PREFCHUNK, 0), a, &c->prefs)) != 0) return rc;
+    return 0;
+}
+
+static int sr_macr(PyObject *o, ob3d_arena *a, ob3d_macr_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_MACRRECORD].type) return 1;
+    if ((rc = s_text(slot(o, K_MACRRECORD, 0), a, &rec->name)) != 0) return rc;
+    if ((rc = s_text(slot(o, K_MACRRECORD, 1), a, &rec->macro)) != 0) return rc;
+    return 0;
+}
+
+static int sc_macr(PyObject *o, ob3d_arena *a, ob3d_macr_chunk *c) {
+    PyObject *records = slot(o, K_MACRCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_macr_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_macr(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_sbas(PyObject *o, ob3d_arena *a, ob3d_sbas_record *rec) {
+    int rc;
+    int64_t iv;
+    if (Py_TYPE(o) != K[K_SBASRECORD].type) return 1;
+    if ((rc = s_int(slot(o, K_SBASRECORD, 0), INT64_C(0), INT64_C(65535), &iv) ? 1 : (rec->basisnum = (ob3d_sbas_basis_number_enum)iv, 0)) != 0) return rc;
+    if ((rc = s_int(slot(o, K_SBASRECORD, 1), INT64_C(0), INT64_C(65535), &iv) ? 1 : (rec->step = (uint16_t)iv, 0)) != 0) return rc;
+    if ((rc = s_floats_fixed(slot(o, K_SBASRECORD, 2), a, rec->basis, 16u)) != 0) return rc;
+    return 0;
+}
+
+static int sc_sbas(PyObject *o, ob3d_arena *a, ob3d_sbas_chunk *c) {
+    PyObject *records = slot(o, K_SBASCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_sbas_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_sbas(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_trgb(PyObject *o, ob3d_arena *a, ob3d_trgb_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_TRGBRECORD].type) return 1;
+    if ((rc = s_floats(slot(o, K_TRGBRECORD, 0), a, &rec->to_rgb, &rec->to_rgb_count)) != 0) return rc;
+    return 0;
+}
+
+static int sc_trgb(PyObject *o, ob3d_arena *a, ob3d_trgb_chunk *c) {
+    PyObject *records = slot(o, K_TRGBCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_trgb_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_trgb(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_vert(PyObject *o, ob3d_arena *a, ob3d_vert_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_VERTRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_VERTRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_vert(PyObject *o, ob3d_arena *a, ob3d_vert_chunk *c) {
+    PyObject *records = slot(o, K_VERTCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_vert_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_vert(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_edge(PyObject *o, ob3d_arena *a, ob3d_edge_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_EDGERECORD].type) return 1;
+    if ((rc = s_u32s_fixed(slot(o, K_EDGERECORD, 0), rec->points, 2u)) != 0) return rc;
+    if ((rc = s_tags(slot(o, K_EDGERECORD, 1), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_edge(PyObject *o, ob3d_arena *a, ob3d_edge_chunk *c) {
+    PyObject *records = slot(o, K_EDGECHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_edge_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_edge(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_spln(PyObject *o, ob3d_arena *a, ob3d_spln_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_SPLNRECORD].type) return 1;
+    if ((rc = s_u32s(slot(o, K_SPLNRECORD, 0), a, &rec->points, &rec->points_count)) != 0) return rc;
+    if ((rc = s_tags(slot(o, K_SPLNRECORD, 1), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_spln(PyObject *o, ob3d_arena *a, ob3d_spln_chunk *c) {
+    PyObject *records = slot(o, K_SPLNCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_spln_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_spln(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_prim(PyObject *o, ob3d_arena *a, ob3d_prim_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_PRIMRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_PRIMRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_prim(PyObject *o, ob3d_arena *a, ob3d_prim_chunk *c) {
+    PyObject *records = slot(o, K_PRIMCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_prim_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_prim(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_hier(PyObject *o, ob3d_arena *a, ob3d_hier_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_HIERRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_HIERRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_hier(PyObject *o, ob3d_arena *a, ob3d_hier_chunk *c) {
+    PyObject *records = slot(o, K_HIERCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_hier_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_hier(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_attr(PyObject *o, ob3d_arena *a, ob3d_attr_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_ATTRRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_ATTRRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_attr(PyObject *o, ob3d_arena *a, ob3d_attr_chunk *c) {
+    PyObject *records = slot(o, K_ATTRCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_attr_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_attr(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_txtr(PyObject *o, ob3d_arena *a, ob3d_txtr_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_TXTRRECORD].type) return 1;
+    if ((rc = s_text(slot(o, K_TXTRRECORD, 0), a, &rec->name)) != 0) return rc;
+    if ((rc = s_tags(slot(o, K_TXTRRECORD, 1), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_txtr(PyObject *o, ob3d_arena *a, ob3d_txtr_chunk *c) {
+    PyObject *records = slot(o, K_TXTRCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_txtr_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_txtr(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sc_back(PyObject *o, ob3d_arena *a, ob3d_back_chunk *c) {
+    int rc;
+    if ((rc = s_tags(slot(o, K_BACKCHUNK, 0), a, &c->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sr_obsv(PyObject *o, ob3d_arena *a, ob3d_obsv_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_OBSVRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_OBSVRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_obsv(PyObject *o, ob3d_arena *a, ob3d_obsv_chunk *c) {
+    PyObject *records = slot(o, K_OBSVCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_obsv_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_obsv(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int sr_disp(PyObject *o, ob3d_arena *a, ob3d_disp_record *rec) {
+    int rc;
+    if (Py_TYPE(o) != K[K_DISPRECORD].type) return 1;
+    if ((rc = s_tags(slot(o, K_DISPRECORD, 0), a, &rec->tags)) != 0) return rc;
+    return 0;
+}
+
+static int sc_disp(PyObject *o, ob3d_arena *a, ob3d_disp_chunk *c) {
+    PyObject *records = slot(o, K_DISPCHUNK, 0);
+    Py_ssize_t i, n;
+    int rc;
+    if (records == NULL || !PyList_CheckExact(records)) return 1;
+    n = PyList_GET_SIZE(records);
+    if ((uint64_t)n > 0xFFFFFFFFu) return 1;
+    c->records = (ob3d_disp_record *)ob3d_arena_array(a, n ? (size_t)n : 1u, sizeof *c->records);
+    if (c->records == NULL) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    memset(c->records, 0, (n ? (size_t)n : 1u) * sizeof *c->records);
+    c->count = (uint32_t)n;
+    for (i = 0; i < n; i++) {
+        if ((rc = sr_disp(PyList_GET_ITEM(records, i), a, &c->records[i])) != 0) return rc;
+    }
+    return 0;
+}
+
+static int s_chunk(PyObject *o, ob3d_arena *a, ob3d_chunk *ch) {
+    PyTypeObject *t = Py_TYPE(o);
+    int rc;
+    if (t == K[K_RAWCHUNK].type) {
+        const uint8_t *id;
+        uint32_t len;
+        char *bytes;
+        Py_ssize_t size;
+        PyObject *data = slot(o, K_RAWCHUNK, 1);
+        if ((rc = s_latin1(slot(o, K_RAWCHUNK, 0), a, &id, &len)) != 0) return rc;
+        if (len != 4 || data == NULL || !PyBytes_CheckExact(data)) return 1;
+        if (PyBytes_AsStringAndSize(data, &bytes, &size) != 0) return -1;
+        if ((uint64_t)size > 0xFFFFFFFFu) return 1;
+        ch->kind = OB3D_CHUNK_RAW;
+        memcpy(ch->id, id, 4);
+        ch->u.raw.len = (uint32_t)size;
+        return s_bytes((const uint8_t *)bytes, (size_t)size, a, &ch->u.raw.data);
+    }
+    if (t == K[K_PREFCHUNK].type) {
+        ob3d_pref_chunk *c = (ob3d_pref_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_PREF;
+        memcpy(ch->id, "PREF", 4);
+        ch->u.pref = c;
+        return sc_pref(o, a, c);
+    }
+    if (t == K[K_MACRCHUNK].type) {
+        ob3d_macr_chunk *c = (ob3d_macr_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_MACR;
+        memcpy(ch->id, "MACR", 4);
+        ch->u.macr = c;
+        return sc_macr(o, a, c);
+    }
+    if (t == K[K_SBASCHUNK].type) {
+        ob3d_sbas_chunk *c = (ob3d_sbas_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_SBAS;
+        memcpy(ch->id, "SBAS", 4);
+        ch->u.sbas = c;
+        return sc_sbas(o, a, c);
+    }
+    if (t == K[K_TRGBCHUNK].type) {
+        ob3d_trgb_chunk *c = (ob3d_trgb_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_TRGB;
+        memcpy(ch->id, "TRGB", 4);
+        ch->u.trgb = c;
+        return sc_trgb(o, a, c);
+    }
+    if (t == K[K_VERTCHUNK].type) {
+        ob3d_vert_chunk *c = (ob3d_vert_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_VERT;
+        memcpy(ch->id, "VERT", 4);
+        ch->u.vert = c;
+        return sc_vert(o, a, c);
+    }
+    if (t == K[K_EDGECHUNK].type) {
+        ob3d_edge_chunk *c = (ob3d_edge_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_EDGE;
+        memcpy(ch->id, "EDGE", 4);
+        ch->u.edge = c;
+        return sc_edge(o, a, c);
+    }
+    if (t == K[K_SPLNCHUNK].type) {
+        ob3d_spln_chunk *c = (ob3d_spln_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_SPLN;
+        memcpy(ch->id, "SPLN", 4);
+        ch->u.spln = c;
+        return sc_spln(o, a, c);
+    }
+    if (t == K[K_PRIMCHUNK].type) {
+        ob3d_prim_chunk *c = (ob3d_prim_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_PRIM;
+        memcpy(ch->id, "PRIM", 4);
+        ch->u.prim = c;
+        return sc_prim(o, a, c);
+    }
+    if (t == K[K_HIERCHUNK].type) {
+        ob3d_hier_chunk *c = (ob3d_hier_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_HIER;
+        memcpy(ch->id, "HIER", 4);
+        ch->u.hier = c;
+        return sc_hier(o, a, c);
+    }
+    if (t == K[K_ATTRCHUNK].type) {
+        ob3d_attr_chunk *c = (ob3d_attr_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_ATTR;
+        memcpy(ch->id, "ATTR", 4);
+        ch->u.attr = c;
+        return sc_attr(o, a, c);
+    }
+    if (t == K[K_TXTRCHUNK].type) {
+        ob3d_txtr_chunk *c = (ob3d_txtr_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_TXTR;
+        memcpy(ch->id, "TXTR", 4);
+        ch->u.txtr = c;
+        return sc_txtr(o, a, c);
+    }
+    if (t == K[K_BACKCHUNK].type) {
+        ob3d_back_chunk *c = (ob3d_back_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_BACK;
+        memcpy(ch->id, "BACK", 4);
+        ch->u.back = c;
+        return sc_back(o, a, c);
+    }
+    if (t == K[K_OBSVCHUNK].type) {
+        ob3d_obsv_chunk *c = (ob3d_obsv_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_OBSV;
+        memcpy(ch->id, "OBSV", 4);
+        ch->u.obsv = c;
+        return sc_obsv(o, a, c);
+    }
+    if (t == K[K_DISPCHUNK].type) {
+        ob3d_disp_chunk *c = (ob3d_disp_chunk *)ob3d_arena_alloc(a, sizeof *c);
+        if (c == NULL) {
+            PyErr_NoMemory();
+            return -1;
+        }
+        memset(c, 0, sizeof *c);
+        ch->kind = OB3D_CHUNK_DISP;
+        memcpy(ch->id, "DISP", 4);
+        ch->u.disp = c;
+        return sc_disp(o, a, c);
+    }
+    return 1;
+}
+
+static PyObject *accel_encode(PyObject *self, PyObject *document) {
+    ob3d_doc *doc;
+    ob3d_error err;
+    ob3d_buf out = {NULL, 0, 0, 0};
+    PyObject *chunks, *made = NULL;
+    Py_ssize_t i, n;
+    int rc = 0;
+    (void)self;
+    if (!bound) {
+        PyErr_SetString(PyExc_RuntimeError, "ob3d._accel.bind() was not called");
+        return NULL;
+    }
+    if (Py_TYPE(document) != K[K_DOCUMENT].type) Py_RETURN_NONE;
+    chunks = slot(document, K_DOCUMENT, 0);
+    if (chunks == NULL || !PyList_CheckExact(chunks)) Py_RETURN_NONE;
+    n = PyList_GET_SIZE(chunks);
+    if ((uint64_t)n > 0xFFFFFFFFu) Py_RETURN_NONE;
+    doc = ob3d_doc_new();
+    if (doc == NULL) return PyErr_NoMemory();
+    doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? (size_t)n : 1u, sizeof(ob3d_chunk));
+    if (doc->chunks == NULL) rc = -1;
+    for (i = 0; rc == 0 && i < n; i++) {
+        memset(&doc->chunks[i], 0, sizeof doc->chunks[i]);
+        rc = s_chunk(PyList_GET_ITEM(chunks, i), doc->arena, &doc->chunks[i]);
+        doc->count = (uint32_t)(i + 1);
+    }
+    if (rc == 0) {
+        Py_BEGIN_ALLOW_THREADS
+        rc = ob3d_encode(doc, &out, &err) == 0 && !out.failed ? 0 : 1;
+        Py_END_ALLOW_THREADS
+        if (rc == 0) made = PyBytes_FromStringAndSize((const char *)out.data, (Py_ssize_t)out.len);
+    } else if (rc == -1 && !PyErr_Occurred()) {
+        PyErr_NoMemory();
+    }
+    ob3d_buf_free(&out);
+    ob3d_doc_free(doc);
+    if (rc == 1) Py_RETURN_NONE; /* the pure-Python encoder writes it, or raises its own error */
+    return made;
+}
+
 static PyMethodDef METHODS[] = {
     {"bind", accel_bind, METH_O, "bind(fingerprint): check the package's model is this module's; find its classes and their slots."},
+    {"encode", accel_encode, METH_O,
+     "encode(document) -> bytes | None: the C encoder; None where the pure-Python encoder must decide."},
     {"decode", accel_decode, METH_O,
      "decode(data) -> Document | None: strict decoding by the C codec; None where it refuses the file."},
     {NULL, NULL, 0, NULL},

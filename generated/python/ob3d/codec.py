@@ -2466,7 +2466,7 @@ def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk 
 
 
 def _accelerator() -> Any:
-    """``ob3d._accel``, the C codec under strict decoding (docs/performance.md),
+    """``ob3d._accel``, the C codec under strict decoding and encoding (docs/performance.md),
     when it was built for this package and OB3D_PURE_PYTHON is not set."""
     if os.environ.get("OB3D_PURE_PYTHON"):
         return None
@@ -2484,7 +2484,8 @@ def _accelerator() -> Any:
 
 _ACCEL = _accelerator()
 ACCELERATED: bool = _ACCEL is not None
-"""Whether strict ``decode`` runs the compiled accelerator (same objects, same errors)."""
+"""Whether strict ``decode`` and ``encode`` run the compiled accelerator (same objects,
+bytes and errors)."""
 
 
 def decode(data: bytes | bytearray | memoryview, strict: bool = True, *, pure: bool = False) -> Document:
@@ -2675,12 +2676,20 @@ def _put_chunk(out: bytearray, chunk: Chunk, settings: Settings, index: int) -> 
         out.append(0)
 
 
-def encode(doc: Document) -> bytes:
+def encode(doc: Document, *, pure: bool = False) -> bytes:
     """Encode a document; counts, sizes and pads come from the data (R13, R24).
 
     A model that would not decode back to itself raises BadModelError with
     the path of the offending value (``/chunks/3/records/0/tags/1/diffuse``).
+
+    With the accelerator (``ACCELERATED``) the C encoder writes a document
+    it can read back from the model exactly; any other, and every error, is
+    left to the encoder here.  ``pure=True`` encodes in Python alone.
     """
+    if not pure and _ACCEL is not None:
+        made: bytes | None = _ACCEL.encode(doc)
+        if made is not None:
+            return made
     if type(doc) is not Document:
         fail_model("/", f"a Document is needed, not {type(doc).__name__}")
     settings = DEFAULT_SETTINGS

@@ -27,9 +27,8 @@ from . import workloads
 
 BENCH_DIR = BUILD_DIR / "bench"
 ORACLE_LIMIT = 100_000  # vertices: the interpreted oracle is too slow to wait for beyond
-# The peers: parsers a user might pick instead of ours, which only decode; and the
-# pure-Python decoder under the accelerated one (its encoder is the same code).
-DECODE_ONLY = ("kaitai", "kaitai-js", "python-pure")
+# The peers: parsers a user might pick instead of ours, which only decode.
+DECODE_ONLY = ("kaitai", "kaitai-js")
 STREAM_CODECS = tuple(t.name for t in TARGETS if "stream" in t.serves)
 VIEW_CODECS = tuple(t.name for t in TARGETS if "view" in t.serves)
 PYTHON_STREAM_REPEAT_LIMIT = 1_000_000  # vertices: beyond, Python streams once after its warm-up

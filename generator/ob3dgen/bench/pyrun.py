@@ -4,7 +4,7 @@
 
 (the Kaitai parser, compiled from generated/kaitai/ob3d.ksy, only decodes; python
 is ``ob3d.decode`` as a user gets it, accelerated where ob3d._accel is built, and
-python-pure its pure-Python decoder alone).
+python-pure its pure-Python decoder and encoder alone).
 
 prints one JSON object: the op, the bytes, every run's time (after one
 warm-up run) and the process's peak resident memory.  ``stream`` visits
@@ -38,7 +38,7 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
         import ob3d
 
         if codec == "python-pure":
-            return lambda data: ob3d.decode(data, pure=True), ob3d.encode
+            return lambda data: ob3d.decode(data, pure=True), lambda doc: ob3d.encode(doc, pure=True)
         return ob3d.decode, ob3d.encode
     if codec == "kaitai":
         return kaitai_decode(), _no_encoder

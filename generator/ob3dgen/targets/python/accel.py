@@ -11,8 +11,15 @@ its own error: the two agree on every first error (the conformance
 properties hold C and Python to it), so the error a user sees is always the
 reference's, and the extension need not know the error classes at all.
 
+``encode`` goes the other way: the model is read into a C model, and any
+value the C model cannot hold as the pure-Python encoder would write it (a
+bool for an integer, a tuple for a list, an integer out of range, a float
+of the wrong variant) makes the extension decline, so the pure-Python
+encoder writes that document or raises its error.
+
 This module works out, per model field, the C expression that makes its
-Python value; ``templates/_accel.c.j2`` lays out the functions.
+Python value and the call that reads it back; ``templates/_accel.c.j2``
+lays out the functions.
 """
 
 from __future__ import annotations
@@ -20,7 +27,7 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass
 
-from ...model import Chunk, Field, FloatKind, IntType, Schema, Tag
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag
 from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
 from ..c.naming import CNaming
 from .naming import PythonNaming
@@ -126,6 +133,10 @@ class AccelCode:
         return f"p_{'i' if t.signed else 'u'}{8 * t.size}s"
 
     @staticmethod
+    def int_reader(t: IntType) -> str:
+        return f"s_{'i' if t.signed else 'u'}{8 * t.size}s"
+
+    @staticmethod
     def ctype(t: IntType) -> str:
         return f"{'' if t.signed else 'u'}int{8 * t.size}_t"
 
@@ -153,3 +164,39 @@ class AccelCode:
                 helper = "p_floats" if isinstance(elem, FloatKind) else self.int_helper(elem)
                 return f"{helper}({obj}->{name}, {n})"
         raise AssertionError(f"{f.path}: no Python value for its plan")
+
+    # -- back: the Python model into the C model, for encode -------------------
+    def store(self, f: Field, k: PyClass, i: int, obj: str) -> str:
+        """The call reading slot ``i`` of Python object ``o`` (of class ``k``) into
+        model field ``f`` of C struct ``obj``: 0 done, 1 refused (the pure-Python
+        encoder then decides), -1 a Python error."""
+        name = self.c.field(f.name)
+        v = f"slot(o, {k.const}, {i})"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"s_tags({v}, a, &{obj}->{name})"
+            case TextPlan():
+                return f"s_text({v}, a, &{obj}->{name})"
+            case ScalarPlan(elem=FloatKind()):
+                return f"s_float({v}, a, &{obj}->{name})"
+            case ScalarPlan(elem=IntType() as t, values=values):
+                ctype = self.c_enum(values) if values is not None else self.ctype(t)
+                bounds = f"INT64_C({t.min_value}), INT64_C({t.max_value})"
+                return f"s_int({v}, {bounds}, &iv) ? 1 : ({obj}->{name} = ({ctype})iv, 0)"
+            case ArrayPlan(elem=elem, size=size):
+                if isinstance(size, Fixed):
+                    target = f"{obj}->{name}"
+                    if isinstance(elem, FloatKind):
+                        return f"s_floats_fixed({v}, a, {target}, {size.n}u)"
+                    return f"{self.int_reader(elem)}_fixed({v}, {target}, {size.n}u)"
+                helper = "s_floats" if isinstance(elem, FloatKind) else self.int_reader(elem)
+                return f"{helper}({v}, a, &{obj}->{name}, &{obj}->{name}_count)"
+        raise AssertionError(f"{f.path}: no C value for its plan")
+
+    def has_int_scalar(self, fields: tuple[Field, ...]) -> bool:
+        """Whether some field is one integer (its reader needs a local to read into)."""
+        plans = [model_plan(self.schema, f, (f,)) for f in fields]
+        return any(isinstance(p, ScalarPlan) and isinstance(p.elem, IntType) for p in plans)
+
+    def c_enum(self, values: Enum) -> str:
+        return self.c.enum_type(values.name, values.kind)

@@ -22,7 +22,7 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
-from ..common import environment, header_text, validation_context
+from ..common import environment, header_text, quoted, validation_context
 from .accel import AccelCode
 from .messages import python_module
 from .naming import PythonNaming
@@ -73,6 +73,7 @@ class PythonEmitter:
         env.filters["pydoc"] = pydoc
         env.filters["pyrepr"] = pystr
         env.filters["pytuple"] = pytuple
+        env.filters["cstr"] = quoted  # for the accelerator's C
         code = PyCode(schema)
         context = {
             "schema": schema,
