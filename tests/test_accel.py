@@ -113,6 +113,14 @@ def test_a_bytearray_and_a_memoryview_decode_as_bytes_do() -> None:
     same(ob3d.decode(bytearray(data)), ob3d.decode(data, pure=True))
     same(ob3d.decode(memoryview(data)), ob3d.decode(data, pure=True))
     same(ob3d.decode(memoryview(data)[0:len(data)]), ob3d.decode(data, pure=True))
+    # not one contiguous buffer: left to the pure decoder, which copies it (regression: BufferError)
+    strided = memoryview(bytes(b for x in data for b in (x, 0)))[::2]
+    same(ob3d.decode(strided), ob3d.decode(data, pure=True))
+    with pytest.raises(TypeError) as fast:
+        ob3d.decode("FORM")  # type: ignore[arg-type]
+    with pytest.raises(TypeError) as slow:
+        ob3d.decode("FORM", pure=True)  # type: ignore[arg-type]
+    assert str(fast.value) == str(slow.value)
 
 
 def encoded(doc: ob3d.Document, pure: bool) -> bytes | tuple[str, str]:

@@ -2304,7 +2304,12 @@ static PyObject *accel_decode(PyObject *self, PyObject *data) {
         PyErr_SetString(PyExc_RuntimeError, "ob3d._accel.bind() was not called");
         return NULL;
     }
-    if (PyObject_GetBuffer(data, &view, PyBUF_SIMPLE) != 0) return NULL;
+    if (PyObject_GetBuffer(data, &view, PyBUF_SIMPLE) != 0) {
+        /* not one contiguous buffer (a strided memoryview, a str): what bytes() makes
+         * of it, or its error, is the pure-Python decoder's to say */
+        PyErr_Clear();
+        Py_RETURN_NONE;
+    }
     Py_BEGIN_ALLOW_THREADS
     rc = ob3d_decode((const uint8_t *)view.buf, (size_t)view.len, &options, &doc, &err);
     Py_END_ALLOW_THREADS
