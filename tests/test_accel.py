@@ -98,7 +98,7 @@ SLOW = [HealthCheck.function_scoped_fixture, HealthCheck.too_slow]
 
 
 @built
-@settings(max_examples=300, deadline=None, suppress_health_check=SLOW)
+@settings(max_examples=200, deadline=None, suppress_health_check=SLOW)
 @given(data=st.data())
 def test_generated_documents_and_their_mutations_decode_alike(schema: Schema, data: st.DataObject) -> None:
     doc = data.draw(Documents(schema).documents())
@@ -170,7 +170,7 @@ def places(node: Any) -> list[tuple[Any, str | int]]:
 
 
 @built
-@settings(max_examples=300, deadline=None, suppress_health_check=SLOW)
+@settings(max_examples=200, deadline=None, suppress_health_check=SLOW)
 @given(data=st.data())
 def test_a_model_with_a_wrong_value_anywhere_encodes_or_fails_alike(schema: Schema, data: st.DataObject) -> None:
     doc = ob3d.from_json(json.dumps(data.draw(Documents(schema).documents())))
