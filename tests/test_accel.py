@@ -33,6 +33,11 @@ PACKAGE = REPO / "generated" / "python"
 built = pytest.mark.skipif(not ob3d.ACCELERATED, reason="ob3d._accel is not built (no C compiler or Python.h)")
 
 
+def slots_of(node: Any) -> list[str]:
+    """The slots of a model object, its bases' included (none for a value or a list)."""
+    return [s for k in type(node).__mro__ for s in getattr(k, "__slots__", ())]
+
+
 def same(a: Any, b: Any, where: str = "doc") -> None:
     """``a`` and ``b`` are alike node for node: class, slots, items."""
     assert type(a) is type(b), (where, type(a), type(b))
@@ -41,7 +46,7 @@ def same(a: Any, b: Any, where: str = "doc") -> None:
         for i, (x, y) in enumerate(zip(a, b, strict=True)):
             same(x, y, f"{where}[{i}]")
         return
-    slots = [s for k in type(a).__mro__ for s in getattr(k, "__slots__", ())]
+    slots = slots_of(a)
     if not slots:
         assert a == b, (where, a, b)
         return
@@ -161,7 +166,7 @@ def places(node: Any) -> list[tuple[Any, str | int]]:
             found.append((node, i))
             found += places(item)
         return found
-    for s in [s for k in type(node).__mro__ for s in getattr(k, "__slots__", ())]:
+    for s in slots_of(node):
         value = getattr(node, s, None)
         if s != "warnings":
             found.append((node, s))

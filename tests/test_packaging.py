@@ -16,6 +16,7 @@ import subprocess
 import sys
 import venv
 from pathlib import Path
+from typing import Any
 
 import ob3d
 import pytest
@@ -70,6 +71,29 @@ def wheels(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return built
 
 
+# What an installed codec makes of the valid corpus (each file round-tripped) and of a cut file.
+CORPUS_SCRIPT = (
+    "import json, pathlib, sys, ob3d\n"
+    "out = {}\n"
+    "for f in sorted(pathlib.Path(sys.argv[1]).glob('*.ob3d')):\n"
+    "    doc = ob3d.decode(f.read_bytes())\n"
+    "    assert ob3d.encode(doc) == f.read_bytes(), f\n"
+    "    out[f.name] = ob3d.to_json(doc)\n"
+    "try:\n"
+    "    ob3d.decode(b'FORM')\n"
+    "except ob3d.Ob3dError as exc:\n"
+    "    error = str(exc)\n"
+    "print(json.dumps({'version': ob3d.__version__, 'accelerated': ob3d.ACCELERATED, 'files': out,\n"
+    "                  'error': error}))\n"
+)
+
+
+def corpus_in(py: Path, cwd: Path) -> dict[str, Any]:
+    """CORPUS_SCRIPT's answer from the interpreter ``py`` of a virtual environment."""
+    answer: dict[str, Any] = json.loads(run([str(py), "-c", CORPUS_SCRIPT, str(CORPUS / "valid")], cwd=cwd).stdout)
+    return answer
+
+
 def test_the_codec_wheel_installs_alone_and_decodes_the_corpus_like_the_toolkit(
     wheels: dict[str, Path], tmp_path: Path
 ) -> None:
@@ -79,16 +103,7 @@ def test_the_codec_wheel_installs_alone_and_decodes_the_corpus_like_the_toolkit(
     run([str(py), "-m", "pip", "install", "--no-index", str(wheels["ob3d"])])  # no index: nothing else can come
     installed = json.loads(run([str(py), "-m", "pip", "list", "--format", "json"]).stdout)
     assert sorted(p["name"] for p in installed) in (["ob3d", "pip"], ["ob3d", "pip", "setuptools"])
-    script = (
-        "import json, pathlib, sys, ob3d\n"
-        "out = {}\n"
-        "for f in sorted(pathlib.Path(sys.argv[1]).glob('*.ob3d')):\n"
-        "    doc = ob3d.decode(f.read_bytes())\n"
-        "    assert ob3d.encode(doc) == f.read_bytes(), f\n"
-        "    out[f.name] = ob3d.to_json(doc)\n"
-        "print(json.dumps({'version': ob3d.__version__, 'files': out}))\n"
-    )
-    got = json.loads(run([str(py), "-c", script, str(CORPUS / "valid")], cwd=tmp_path).stdout)
+    got = corpus_in(py, tmp_path)
     assert got["version"] == VERSION
     want = {f.name: f.with_suffix(".json").read_text() for f in sorted((CORPUS / "valid").glob("*.ob3d"))}
     assert got["files"] == want and len(want) > 100
@@ -101,25 +116,14 @@ def test_the_codec_wheel_built_with_its_accelerator_decodes_alike(wheels: dict[s
     assert wheels["ob3d-accel"].name.startswith(f"ob3d-{VERSION}-{tag}-{tag}-"), wheels["ob3d-accel"].name
     py = fresh_venv(tmp_path / "venv")
     run([str(py), "-m", "pip", "install", "--no-index", str(wheels["ob3d-accel"])])
-    script = (
-        "import json, pathlib, sys, ob3d\n"
-        "assert ob3d.ACCELERATED\n"
-        "out = {}\n"
-        "for f in sorted(pathlib.Path(sys.argv[1]).glob('*.ob3d')):\n"
-        "    out[f.name] = ob3d.to_json(ob3d.decode(f.read_bytes()))\n"
-        "try:\n"
-        "    ob3d.decode(b'FORM')\n"
-        "except ob3d.Ob3dError as exc:\n"
-        "    out['error'] = str(exc)\n"
-        "print(json.dumps(out))\n"
-    )
-    got = json.loads(run([str(py), "-c", script, str(CORPUS / "valid")], cwd=tmp_path).stdout)
+    got = corpus_in(py, tmp_path)
+    assert got["accelerated"]
     want = {f.name: f.with_suffix(".json").read_text() for f in sorted((CORPUS / "valid").glob("*.ob3d"))}
     try:
         ob3d.decode(b"FORM", pure=True)
     except ob3d.Ob3dError as exc:
-        want["error"] = str(exc)
-    assert got == want and len(want) > 100
+        assert got["error"] == str(exc)
+    assert got["files"] == want and len(want) > 100
 
 
 def oldest_python() -> str | None:

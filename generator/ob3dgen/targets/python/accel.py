@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag
 from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
+from ..c.emitter import CCode
 from ..c.naming import CNaming
 from .naming import PythonNaming
 
@@ -136,9 +137,7 @@ class AccelCode:
     def int_reader(t: IntType) -> str:
         return f"s_{'i' if t.signed else 'u'}{8 * t.size}s"
 
-    @staticmethod
-    def ctype(t: IntType) -> str:
-        return f"{'' if t.signed else 'u'}int{8 * t.size}_t"
+    ctype = staticmethod(CCode.ctype)  # the C model's integer types, as the C target names them
 
     @staticmethod
     def int_value(t: IntType, v: str) -> str:

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from ..tools import run
 
-# the C target's strict flags, less -Wconversion's complaints about Python's own macros
+# the C target's strict flags (Python's own headers are included as system headers)
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wconversion", "-Werror"]
 
 
@@ -41,7 +41,10 @@ def accel_path(package: Path, python: str | None = None) -> Path:
 
 def can_build(python: str | None = None) -> str | None:
     """Why the accelerator cannot be built here (for ``python``), or None when it can."""
-    include = _interpreter(python)[0]
+    return _why_not(_interpreter(python)[0])
+
+
+def _why_not(include: str) -> str | None:
     if not (Path(include) / "Python.h").is_file():
         return f"no Python.h under {include}"
     if _compiler() is None:
@@ -57,11 +60,11 @@ def build_accel(package: Path, c_tree: Path, strict: bool = True, python: str | 
     """Compile ``package``/ob3d/_accel.c with the codec of ``c_tree`` (the C
     target's folder of the same tree) into the extension for ``python`` (this
     interpreter by default); its path."""
-    why = can_build(python)
+    include, suffix = _interpreter(python)  # asked once: another interpreter is a process to start
+    why = _why_not(include)
     if why is not None:
         raise RuntimeError(f"the accelerator cannot be built: {why}")
-    include = _interpreter(python)[0]
-    out = accel_path(package, python)
+    out = package / "ob3d" / f"_accel{suffix}"
     partial = out.with_name(out.name + ".partial")
     sources = [package / "ob3d" / "_accel.c", *sorted((c_tree / "src").glob("*.c"))]
     cmd = [
