@@ -18,6 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from conftest import REPO
 from ob3d_conformance.properties import Codecs
 from ob3d_conformance.protocol import Answer
 from ob3d_conformance.suite import close, our_codecs
@@ -446,8 +447,9 @@ def test_upper_case_hex_is_refused_by_every_codec(codecs: Codecs) -> None:
 
 def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path) -> None:
     """docs/performance.md: at most about 75x the file in Python, 10x in C and
-    13x in Rust, reached by files of empty 2-byte records; held here with a
-    margin on a 1M-record file, so that a regression in the per-record cost shows."""
+    15x in Rust, reached by files of empty 2-byte records (and in Rust of empty
+    4-byte records of tags, 56 bytes each); held here with a margin on 1M-record
+    files, so that a regression in the per-record cost shows."""
     n = 1_000_000
     path = tmp_path / "empty-records.ob3d"
     path.write_bytes(form(chunk(b"TRGB", struct.pack(">I", n) + b"\0\0" * n)))  # TRGB: UWORD NumColours each
@@ -456,13 +458,35 @@ def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path)
     decode = "import ob3d, sys\nob3d.decode(open(sys.argv[1], 'rb').read())\n"
     python = peak_mib([sys.executable, "-c", decode, str(path)]) - baseline
     assert python < 90 * mib, (python, mib)
-    bounds = {"c": 12, "rust": 16}
+    tagged = tmp_path / "empty-tag-lists.ob3d"
+    tagged.write_bytes(form(chunk(b"VERT", struct.pack(">I", n) + b"\0\0\0\0" * n)))  # VERT: ULONG numtags each
+    bounds = {"c": 12, "rust": 17}
+    for file in (path, tagged):
+        mib = file.stat().st_size / (1 << 20)
+        for name in BUILT:
+            if name in bounds:
+                argv = [str(PROGRAMS[name]), "bench", str(file), "decode", "1"]
+                out = subprocess.run(argv, capture_output=True, text=True, check=False)
+                assert out.returncode == 0, out.stderr
+                assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib + 8, (name, file.name, out.stdout)
+
+
+def test_whole_document_memory_of_the_mesh_stays_within_four_times_the_file() -> None:
+    """Issue 16: Rust's decode of the 68 MB bench mesh peaked at 426 MiB (6.6x),
+    one Vec per record and one Box per tag (8M allocations); its model now holds
+    a record's one tag and a triangle's points in place (3.5x). C's arena model
+    is at 4.1x (docs/performance.md), held at that so that it does not grow."""
+    from ob3dgen.bench import workloads
+
+    path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+    mib = path.stat().st_size / (1 << 20)
+    bounds = {"rust": 4.0, "c": 4.2}
     for name in BUILT:
         if name in bounds:
             argv = [str(PROGRAMS[name]), "bench", str(path), "decode", "1"]
             out = subprocess.run(argv, capture_output=True, text=True, check=False)
             assert out.returncode == 0, out.stderr
-            assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib + 8, (name, out.stdout, mib)
+            assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib, (name, out.stdout, mib)
 
 
 def test_a_text_of_more_lines_than_its_count_holds_is_too_many_lines_alike(codecs: Codecs) -> None:

@@ -49,8 +49,9 @@ def test_rustdoc_has_no_warnings() -> None:
 def test_cargo_test_passes() -> None:
     done = cargo("test", "--quiet")
     assert done.returncode == 0, done.stdout + done.stderr
-    # tests/basic.rs: decoding, errors, streaming, the writer, typed values and the view
-    assert "test result: ok. 18 passed;" in done.stdout
+    # tests/basic.rs: decoding, errors, streaming, the writer, typed values, the view and the
+    # model's small lists and sizes
+    assert "test result: ok. 21 passed;" in done.stdout
 
 
 def test_the_library_has_no_dependencies_and_no_unsafe() -> None:

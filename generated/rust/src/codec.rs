@@ -11,6 +11,7 @@ use crate::messages;
 use crate::model::*;
 use crate::runtime::{
     fail, line_count, pref_lookup, put_count, show_value, write_floats, Encoding, Error, Latin1, Problem, Reader,
+    SmallList,
 };
 
 /// Decoding options.
@@ -163,74 +164,74 @@ impl State {
 fn d_ob3d_name(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_namelen = r.u16("/tags/OB3D_Name/fields/0")?;
     let f_name = r.text(u64::from(f_namelen), "/tags/OB3D_Name/fields/1")?;
-    Ok(Tag::Ob3dName(Box::new(Ob3dName { name: f_name })))
+    Ok(Tag::Ob3dName(Ob3dName { name: f_name }))
 }
 
 fn d_ob3d_parent(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_parent = r.u32("/tags/OB3D_Parent/fields/0")?;
-    Ok(Tag::Ob3dParent(Box::new(Ob3dParent { parent: f_parent })))
+    Ok(Tag::Ob3dParent(Ob3dParent { parent: f_parent }))
 }
 
 fn d_ob3d_clone(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_clone = r.u32("/tags/OB3D_Clone/fields/0")?;
-    Ok(Tag::Ob3dClone(Box::new(Ob3dClone { clone: f_clone })))
+    Ok(Tag::Ob3dClone(Ob3dClone { clone: f_clone }))
 }
 
 fn d_ob3d_rel_surf(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_relsurf = r.u32("/tags/OB3D_RelSurf/fields/0")?;
-    Ok(Tag::Ob3dRelSurf(Box::new(Ob3dRelSurf { relsurf: f_relsurf })))
+    Ok(Tag::Ob3dRelSurf(Ob3dRelSurf { relsurf: f_relsurf }))
 }
 
 fn d_ob3d_time_stamp(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_timestamp = r.float(s.timefloat, "/tags/OB3D_TimeStamp/fields/0")?;
-    Ok(Tag::Ob3dTimeStamp(Box::new(Ob3dTimeStamp { timestamp: f_timestamp })))
+    Ok(Tag::Ob3dTimeStamp(Ob3dTimeStamp { timestamp: f_timestamp }))
 }
 
 fn d_ob3d_cycle(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_start = r.float(s.timefloat, "/tags/OB3D_Cycle/fields/0")?;
     let f_length = r.float(s.timefloat, "/tags/OB3D_Cycle/fields/1")?;
-    Ok(Tag::Ob3dCycle(Box::new(Ob3dCycle { start: f_start, length: f_length })))
+    Ok(Tag::Ob3dCycle(Ob3dCycle { start: f_start, length: f_length }))
 }
 
 fn d_ob3d_interpolation(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_status = Ob3dInterpolationFlags(r.u32("/tags/OB3D_Interpolation/fields/0")?);
-    Ok(Tag::Ob3dInterpolation(Box::new(Ob3dInterpolation { status: f_status })))
+    Ok(Tag::Ob3dInterpolation(Ob3dInterpolation { status: f_status }))
 }
 
 fn d_ob3d_texture(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_texture = r.u32("/tags/OB3D_Texture/fields/0")?;
-    Ok(Tag::Ob3dTexture(Box::new(Ob3dTexture { texture: f_texture })))
+    Ok(Tag::Ob3dTexture(Ob3dTexture { texture: f_texture }))
 }
 
 fn d_ob3d_script(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_namelen = r.u16("/tags/OB3D_Script/fields/0")?;
     let f_name = r.text(u64::from(f_namelen), "/tags/OB3D_Script/fields/1")?;
-    Ok(Tag::Ob3dScript(Box::new(Ob3dScript { name: f_name })))
+    Ok(Tag::Ob3dScript(Ob3dScript { name: f_name }))
 }
 
 fn d_vert_position(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_position = r.float_array::<3>(s.coorfloat, "/tags/VERT_Position/fields/0")?;
-    Ok(Tag::VertPosition(Box::new(VertPosition { position: f_position })))
+    Ok(Tag::VertPosition(VertPosition { position: f_position }))
 }
 
 fn d_vert_velocity(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_velocity = r.float_array::<3>(s.coorfloat, "/tags/VERT_Velocity/fields/0")?;
-    Ok(Tag::VertVelocity(Box::new(VertVelocity { velocity: f_velocity })))
+    Ok(Tag::VertVelocity(VertVelocity { velocity: f_velocity }))
 }
 
 fn d_spln_basis(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_basisnum = SbasBasisNumberEnum(r.u16("/tags/SPLN_Basis/fields/0")?);
-    Ok(Tag::SplnBasis(Box::new(SplnBasis { basisnum: f_basisnum })))
+    Ok(Tag::SplnBasis(SplnBasis { basisnum: f_basisnum }))
 }
 
 fn d_spln_nurb_order(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_order = r.u16("/tags/SPLN_NURB_Order/fields/0")?;
-    Ok(Tag::SplnNurbOrder(Box::new(SplnNurbOrder { order: f_order })))
+    Ok(Tag::SplnNurbOrder(SplnNurbOrder { order: f_order }))
 }
 
 fn d_spln_trim_surf(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_trimsurf = r.u32("/tags/SPLN_TrimSurf/fields/0")?;
-    Ok(Tag::SplnTrimSurf(Box::new(SplnTrimSurf { trimsurf: f_trimsurf })))
+    Ok(Tag::SplnTrimSurf(SplnTrimSurf { trimsurf: f_trimsurf }))
 }
 
 fn d_spln_nurb_knots(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -238,7 +239,7 @@ fn d_spln_nurb_knots(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Resul
     let n_f_knots = u64::from(f_num);
     r.check_count(n_f_knots, 2, "/tags/SPLN_NURBKnots/fields/1", "knots")?;
     let f_knots = r.floats(s.float, n_f_knots as u32, "/tags/SPLN_NURBKnots/fields/1")?;
-    Ok(Tag::SplnNurbKnots(Box::new(SplnNurbKnots { knots: f_knots })))
+    Ok(Tag::SplnNurbKnots(SplnNurbKnots { knots: f_knots }))
 }
 
 fn d_spln_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -257,7 +258,7 @@ fn d_spln_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Resu
     let n_f_weights = c_spln_numpts;
     r.check_count(n_f_weights, 2, "/tags/SPLN_NURBWeights/fields/0", "weights")?;
     let f_weights = r.floats(s.coorfloat, n_f_weights as u32, "/tags/SPLN_NURBWeights/fields/0")?;
-    Ok(Tag::SplnNurbWeights(Box::new(SplnNurbWeights { weights: f_weights })))
+    Ok(Tag::SplnNurbWeights(SplnNurbWeights { weights: f_weights }))
 }
 
 fn d_prim_points(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -265,31 +266,31 @@ fn d_prim_points(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Ta
     st.prim_numpts = Some(f_numpts);
     let n_f_points = u64::from(f_numpts);
     r.check_count(n_f_points, 4, "/tags/PRIM_Points/fields/1", "points")?;
-    let f_points = r.u32s(n_f_points as u32, "/tags/PRIM_Points/fields/1")?;
-    Ok(Tag::PrimPoints(Box::new(PrimPoints { points: f_points })))
+    let f_points = r.int_list::<u32, 11>(n_f_points as u32, "/tags/PRIM_Points/fields/1")?;
+    Ok(Tag::PrimPoints(PrimPoints { points: f_points }))
 }
 
 fn d_prim_poly_smoothing(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_smoothing = PrimPolySmoothingEnum(r.u16("/tags/PRIM_PolySmoothing/fields/0")?);
-    Ok(Tag::PrimPolySmoothing(Box::new(PrimPolySmoothing { smoothing: f_smoothing })))
+    Ok(Tag::PrimPolySmoothing(PrimPolySmoothing { smoothing: f_smoothing }))
 }
 
 fn d_prim_surf_basis(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_ubasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/0")?);
     let f_vbasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/1")?);
-    Ok(Tag::PrimSurfBasis(Box::new(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis })))
+    Ok(Tag::PrimSurfBasis(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis }))
 }
 
 fn d_prim_nurb_order(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_uorder = r.u16("/tags/PRIM_NURBOrder/fields/0")?;
     let f_vorder = r.u16("/tags/PRIM_NURBOrder/fields/1")?;
-    Ok(Tag::PrimNurbOrder(Box::new(PrimNurbOrder { uorder: f_uorder, vorder: f_vorder })))
+    Ok(Tag::PrimNurbOrder(PrimNurbOrder { uorder: f_uorder, vorder: f_vorder }))
 }
 
 fn d_prim_contours(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_ucon = r.u16("/tags/PRIM_Contours/fields/0")?;
     let f_vcon = r.u16("/tags/PRIM_Contours/fields/1")?;
-    Ok(Tag::PrimContours(Box::new(PrimContours { ucon: f_ucon, vcon: f_vcon })))
+    Ok(Tag::PrimContours(PrimContours { ucon: f_ucon, vcon: f_vcon }))
 }
 
 fn d_prim_nurb_knots(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -301,7 +302,7 @@ fn d_prim_nurb_knots(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Resul
     let n_f_vknots = u64::from(f_vnum);
     r.check_count(n_f_vknots, 2, "/tags/PRIM_NURBKnots/fields/3", "vknots")?;
     let f_vknots = r.floats(s.float, n_f_vknots as u32, "/tags/PRIM_NURBKnots/fields/3")?;
-    Ok(Tag::PrimNurbKnots(Box::new(PrimNurbKnots { uknots: f_uknots, vknots: f_vknots })))
+    Ok(Tag::PrimNurbKnots(PrimNurbKnots { uknots: f_uknots, vknots: f_vknots }))
 }
 
 fn d_prim_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -320,7 +321,7 @@ fn d_prim_nurb_weights(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Resu
     let n_f_weights = c_prim_numpts;
     r.check_count(n_f_weights, 2, "/tags/PRIM_NURBWeights/fields/0", "weights")?;
     let f_weights = r.floats(s.coorfloat, n_f_weights as u32, "/tags/PRIM_NURBWeights/fields/0")?;
-    Ok(Tag::PrimNurbWeights(Box::new(PrimNurbWeights { weights: f_weights })))
+    Ok(Tag::PrimNurbWeights(PrimNurbWeights { weights: f_weights }))
 }
 
 fn d_prim_texture_space(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -343,13 +344,13 @@ fn d_prim_ellipsoid(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Resul
 
 fn d_prim_prism(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_hierindex = r.u32("/tags/PRIM_Prism/fields/0")?;
-    Ok(Tag::PrimPrism(Box::new(PrimPrism { hierindex: f_hierindex })))
+    Ok(Tag::PrimPrism(PrimPrism { hierindex: f_hierindex }))
 }
 
 fn d_prim_surface_revolution(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_axis = PrimRevolutionAxisEnum(r.u16("/tags/PRIM_SurfaceRevolution/fields/0")?);
     let f_anglerev = r.float(s.float, "/tags/PRIM_SurfaceRevolution/fields/1")?;
-    Ok(Tag::PrimSurfaceRevolution(Box::new(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev })))
+    Ok(Tag::PrimSurfaceRevolution(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev }))
 }
 
 fn d_prim_semi_infinite_space(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -370,14 +371,14 @@ fn d_prim_ri_cone(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<T
     let f_radius = r.float(s.coorfloat, "/tags/PRIM_RiCone/fields/0")?;
     let f_height = r.float(s.coorfloat, "/tags/PRIM_RiCone/fields/1")?;
     let f_thetamax = r.float(s.float, "/tags/PRIM_RiCone/fields/2")?;
-    Ok(Tag::PrimRiCone(Box::new(PrimRiCone { radius: f_radius, height: f_height, thetamax: f_thetamax })))
+    Ok(Tag::PrimRiCone(PrimRiCone { radius: f_radius, height: f_height, thetamax: f_thetamax }))
 }
 
 fn d_prim_ri_disk(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_radius = r.float(s.coorfloat, "/tags/PRIM_RiDisk/fields/0")?;
     let f_height = r.float(s.coorfloat, "/tags/PRIM_RiDisk/fields/1")?;
     let f_thetamax = r.float(s.float, "/tags/PRIM_RiDisk/fields/2")?;
-    Ok(Tag::PrimRiDisk(Box::new(PrimRiDisk { radius: f_radius, height: f_height, thetamax: f_thetamax })))
+    Ok(Tag::PrimRiDisk(PrimRiDisk { radius: f_radius, height: f_height, thetamax: f_thetamax }))
 }
 
 fn d_prim_ri_cylinder(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -430,18 +431,18 @@ fn d_prim_ri_torus(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<
 
 fn d_hier_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_type_ = HierTypeEnum(r.u32("/tags/HIER_Type/fields/0")?);
-    Ok(Tag::HierType(Box::new(HierType { type_: f_type_ })))
+    Ok(Tag::HierType(HierType { type_: f_type_ }))
 }
 
 fn d_hier_custom_type_name(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_namelen = r.u16("/tags/HIER_CustomTypeName/fields/0")?;
     let f_name = r.text(u64::from(f_namelen), "/tags/HIER_CustomTypeName/fields/1")?;
-    Ok(Tag::HierCustomTypeName(Box::new(HierCustomTypeName { name: f_name })))
+    Ok(Tag::HierCustomTypeName(HierCustomTypeName { name: f_name }))
 }
 
 fn d_hier_hier_status(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_status = HierStatusFlags(r.u32("/tags/HIER_HierStatus/fields/0")?);
-    Ok(Tag::HierHierStatus(Box::new(HierHierStatus { status: f_status })))
+    Ok(Tag::HierHierStatus(HierHierStatus { status: f_status }))
 }
 
 fn d_hier_bounding_box(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -452,12 +453,12 @@ fn d_hier_bounding_box(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Res
 
 fn d_hier_lamp_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_lamptype = HierLampTypeEnum(r.u16("/tags/HIER_LampType/fields/0")?);
-    Ok(Tag::HierLampType(Box::new(HierLampType { lamptype: f_lamptype })))
+    Ok(Tag::HierLampType(HierLampType { lamptype: f_lamptype }))
 }
 
 fn d_hier_size(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_size = r.float_array::<3>(s.coorfloat, "/tags/HIER_Size/fields/0")?;
-    Ok(Tag::HierSize(Box::new(HierSize { size: f_size })))
+    Ok(Tag::HierSize(HierSize { size: f_size }))
 }
 
 fn d_hier_shear(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -467,12 +468,12 @@ fn d_hier_shear(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag
 
 fn d_hier_local_origin(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_locorig = r.float_array::<3>(s.coorfloat, "/tags/HIER_LocalOrigin/fields/0")?;
-    Ok(Tag::HierLocalOrigin(Box::new(HierLocalOrigin { locorig: f_locorig })))
+    Ok(Tag::HierLocalOrigin(HierLocalOrigin { locorig: f_locorig }))
 }
 
 fn d_hier_velocity(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_velocity = r.float_array::<3>(s.coorfloat, "/tags/HIER_Velocity/fields/0")?;
-    Ok(Tag::HierVelocity(Box::new(HierVelocity { velocity: f_velocity })))
+    Ok(Tag::HierVelocity(HierVelocity { velocity: f_velocity }))
 }
 
 fn d_hier_axes(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -482,98 +483,98 @@ fn d_hier_axes(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag,
 
 fn d_hier_ypr_angles(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_yprang = r.float_array::<3>(s.float, "/tags/HIER_YPRAngles/fields/0")?;
-    Ok(Tag::HierYprAngles(Box::new(HierYprAngles { yprang: f_yprang })))
+    Ok(Tag::HierYprAngles(HierYprAngles { yprang: f_yprang }))
 }
 
 fn d_hier_xyz_angles(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_xyzang = r.float_array::<3>(s.float, "/tags/HIER_XYZAngles/fields/0")?;
-    Ok(Tag::HierXyzAngles(Box::new(HierXyzAngles { xyzang: f_xyzang })))
+    Ok(Tag::HierXyzAngles(HierXyzAngles { xyzang: f_xyzang }))
 }
 
 fn d_hier_translate(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_trans = r.float_array::<3>(s.coorfloat, "/tags/HIER_Translate/fields/0")?;
-    Ok(Tag::HierTranslate(Box::new(HierTranslate { trans: f_trans })))
+    Ok(Tag::HierTranslate(HierTranslate { trans: f_trans }))
 }
 
 fn d_hier_rel_ypr_angles(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_yprang = r.float_array::<3>(s.float, "/tags/HIER_RelYPRAngles/fields/0")?;
-    Ok(Tag::HierRelYprAngles(Box::new(HierRelYprAngles { yprang: f_yprang })))
+    Ok(Tag::HierRelYprAngles(HierRelYprAngles { yprang: f_yprang }))
 }
 
 fn d_hier_rel_xyz_angles(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_xyzang = r.float_array::<3>(s.float, "/tags/HIER_RelXYZAngles/fields/0")?;
-    Ok(Tag::HierRelXyzAngles(Box::new(HierRelXyzAngles { xyzang: f_xyzang })))
+    Ok(Tag::HierRelXyzAngles(HierRelXyzAngles { xyzang: f_xyzang }))
 }
 
 fn d_obsv_observer_hierarchy(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_index = r.u32("/tags/OBSV_ObserverHierarchy/fields/0")?;
-    Ok(Tag::ObsvObserverHierarchy(Box::new(ObsvObserverHierarchy { index: f_index })))
+    Ok(Tag::ObsvObserverHierarchy(ObsvObserverHierarchy { index: f_index }))
 }
 
 fn d_obsv_target_hierarchy(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_index = r.u32("/tags/OBSV_TargetHierarchy/fields/0")?;
-    Ok(Tag::ObsvTargetHierarchy(Box::new(ObsvTargetHierarchy { index: f_index })))
+    Ok(Tag::ObsvTargetHierarchy(ObsvTargetHierarchy { index: f_index }))
 }
 
 fn d_obsv_observer(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_observer = r.float_array::<3>(s.coorfloat, "/tags/OBSV_Observer/fields/0")?;
-    Ok(Tag::ObsvObserver(Box::new(ObsvObserver { observer: f_observer })))
+    Ok(Tag::ObsvObserver(ObsvObserver { observer: f_observer }))
 }
 
 fn d_obsv_target(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_target = r.float_array::<3>(s.coorfloat, "/tags/OBSV_Target/fields/0")?;
-    Ok(Tag::ObsvTarget(Box::new(ObsvTarget { target: f_target })))
+    Ok(Tag::ObsvTarget(ObsvTarget { target: f_target }))
 }
 
 fn d_obsv_distance(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_distance = r.float_array::<3>(s.coorfloat, "/tags/OBSV_Distance/fields/0")?;
-    Ok(Tag::ObsvDistance(Box::new(ObsvDistance { distance: f_distance })))
+    Ok(Tag::ObsvDistance(ObsvDistance { distance: f_distance }))
 }
 
 fn d_obsv_orientation(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_yprang = r.float_array::<3>(s.float, "/tags/OBSV_Orientation/fields/0")?;
-    Ok(Tag::ObsvOrientation(Box::new(ObsvOrientation { yprang: f_yprang })))
+    Ok(Tag::ObsvOrientation(ObsvOrientation { yprang: f_yprang }))
 }
 
 fn d_obsv_tilt(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_tilt = r.float(s.float, "/tags/OBSV_Tilt/fields/0")?;
-    Ok(Tag::ObsvTilt(Box::new(ObsvTilt { tilt: f_tilt })))
+    Ok(Tag::ObsvTilt(ObsvTilt { tilt: f_tilt }))
 }
 
 fn d_obsv_field_of_view(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_fieldofview = r.float(s.float, "/tags/OBSV_FieldofView/fields/0")?;
-    Ok(Tag::ObsvFieldOfView(Box::new(ObsvFieldOfView { fieldofview: f_fieldofview })))
+    Ok(Tag::ObsvFieldOfView(ObsvFieldOfView { fieldofview: f_fieldofview }))
 }
 
 fn d_obsv_recording_medium(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_recwidth = r.float(s.float, "/tags/OBSV_RecordingMedium/fields/0")?;
     let f_recheight = r.float(s.float, "/tags/OBSV_RecordingMedium/fields/1")?;
-    Ok(Tag::ObsvRecordingMedium(Box::new(ObsvRecordingMedium { recwidth: f_recwidth, recheight: f_recheight })))
+    Ok(Tag::ObsvRecordingMedium(ObsvRecordingMedium { recwidth: f_recwidth, recheight: f_recheight }))
 }
 
 fn d_obsv_focal_length(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_focal_length = r.float(s.float, "/tags/OBSV_FocalLength/fields/0")?;
-    Ok(Tag::ObsvFocalLength(Box::new(ObsvFocalLength { focal_length: f_focal_length })))
+    Ok(Tag::ObsvFocalLength(ObsvFocalLength { focal_length: f_focal_length }))
 }
 
 fn d_obsv_aperture(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_aperture = r.float(s.float, "/tags/OBSV_Aperture/fields/0")?;
-    Ok(Tag::ObsvAperture(Box::new(ObsvAperture { aperture: f_aperture })))
+    Ok(Tag::ObsvAperture(ObsvAperture { aperture: f_aperture }))
 }
 
 fn d_obsv_stop_number(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_stopnum = r.float(s.float, "/tags/OBSV_StopNumber/fields/0")?;
-    Ok(Tag::ObsvStopNumber(Box::new(ObsvStopNumber { stopnum: f_stopnum })))
+    Ok(Tag::ObsvStopNumber(ObsvStopNumber { stopnum: f_stopnum }))
 }
 
 fn d_obsv_shutter_speed(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_shutspeed = r.float(s.float, "/tags/OBSV_ShutterSpeed/fields/0")?;
-    Ok(Tag::ObsvShutterSpeed(Box::new(ObsvShutterSpeed { shutspeed: f_shutspeed })))
+    Ok(Tag::ObsvShutterSpeed(ObsvShutterSpeed { shutspeed: f_shutspeed }))
 }
 
 fn d_obsv_separation(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_separation = r.float(s.float, "/tags/OBSV_Separation/fields/0")?;
-    Ok(Tag::ObsvSeparation(Box::new(ObsvSeparation { separation: f_separation })))
+    Ok(Tag::ObsvSeparation(ObsvSeparation { separation: f_separation }))
 }
 
 fn d_disp_window_parms(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -581,38 +582,38 @@ fn d_disp_window_parms(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Re
     let f_top = r.i16("/tags/DISP_WindowParms/fields/1")?;
     let f_width = r.i16("/tags/DISP_WindowParms/fields/2")?;
     let f_height = r.i16("/tags/DISP_WindowParms/fields/3")?;
-    Ok(Tag::DispWindowParms(Box::new(DispWindowParms { left: f_left, top: f_top, width: f_width, height: f_height })))
+    Ok(Tag::DispWindowParms(DispWindowParms { left: f_left, top: f_top, width: f_width, height: f_height }))
 }
 
 fn d_disp_view_status(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_viewstatus = DispViewStatusFlags(r.u32("/tags/DISP_ViewStatus/fields/0")?);
-    Ok(Tag::DispViewStatus(Box::new(DispViewStatus { viewstatus: f_viewstatus })))
+    Ok(Tag::DispViewStatus(DispViewStatus { viewstatus: f_viewstatus }))
 }
 
 fn d_disp_frame_rate(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_framerate = r.float(s.float, "/tags/DISP_FrameRate/fields/0")?;
-    Ok(Tag::DispFrameRate(Box::new(DispFrameRate { framerate: f_framerate })))
+    Ok(Tag::DispFrameRate(DispFrameRate { framerate: f_framerate }))
 }
 
 fn d_back_ground_texture(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_texindex = r.u32("/tags/BACK_GroundTexture/fields/0")?;
-    Ok(Tag::BackGroundTexture(Box::new(BackGroundTexture { texindex: f_texindex })))
+    Ok(Tag::BackGroundTexture(BackGroundTexture { texindex: f_texindex }))
 }
 
 fn d_back_sky_texture(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_texindex = r.u32("/tags/BACK_SkyTexture/fields/0")?;
-    Ok(Tag::BackSkyTexture(Box::new(BackSkyTexture { texindex: f_texindex })))
+    Ok(Tag::BackSkyTexture(BackSkyTexture { texindex: f_texindex }))
 }
 
 fn d_back_enviro_texture(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_texindex = r.u32("/tags/BACK_EnviroTexture/fields/0")?;
-    Ok(Tag::BackEnviroTexture(Box::new(BackEnviroTexture { texindex: f_texindex })))
+    Ok(Tag::BackEnviroTexture(BackEnviroTexture { texindex: f_texindex }))
 }
 
 fn d_attr_colour_size(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Tag, Error> {
     let f_cols = r.u16("/tags/ATTR_ColourSize/fields/0")?;
     st.cols = u32::from(f_cols);
-    Ok(Tag::AttrColourSize(Box::new(AttrColourSize { cols: f_cols })))
+    Ok(Tag::AttrColourSize(AttrColourSize { cols: f_cols }))
 }
 
 fn d_attr_diffuse(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -620,7 +621,7 @@ fn d_attr_diffuse(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Ta
     let n_f_diffuse = c_cols;
     r.check_count(n_f_diffuse, 1, "/tags/ATTR_Diffuse/fields/0", "diffuse")?;
     let f_diffuse = r.floats(s.attfloat, n_f_diffuse as u32, "/tags/ATTR_Diffuse/fields/0")?;
-    Ok(Tag::AttrDiffuse(Box::new(AttrDiffuse { diffuse: f_diffuse })))
+    Ok(Tag::AttrDiffuse(AttrDiffuse { diffuse: f_diffuse }))
 }
 
 fn d_attr_reflect(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -628,7 +629,7 @@ fn d_attr_reflect(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Ta
     let n_f_reflect = c_cols;
     r.check_count(n_f_reflect, 1, "/tags/ATTR_Reflect/fields/0", "reflect")?;
     let f_reflect = r.floats(s.attfloat, n_f_reflect as u32, "/tags/ATTR_Reflect/fields/0")?;
-    Ok(Tag::AttrReflect(Box::new(AttrReflect { reflect: f_reflect })))
+    Ok(Tag::AttrReflect(AttrReflect { reflect: f_reflect }))
 }
 
 fn d_attr_transmit(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -636,7 +637,7 @@ fn d_attr_transmit(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<T
     let n_f_transmit = c_cols;
     r.check_count(n_f_transmit, 1, "/tags/ATTR_Transmit/fields/0", "transmit")?;
     let f_transmit = r.floats(s.attfloat, n_f_transmit as u32, "/tags/ATTR_Transmit/fields/0")?;
-    Ok(Tag::AttrTransmit(Box::new(AttrTransmit { transmit: f_transmit })))
+    Ok(Tag::AttrTransmit(AttrTransmit { transmit: f_transmit }))
 }
 
 fn d_attr_ambient(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -644,7 +645,7 @@ fn d_attr_ambient(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Ta
     let n_f_ambient = c_cols;
     r.check_count(n_f_ambient, 1, "/tags/ATTR_Ambient/fields/0", "ambient")?;
     let f_ambient = r.floats(s.attfloat, n_f_ambient as u32, "/tags/ATTR_Ambient/fields/0")?;
-    Ok(Tag::AttrAmbient(Box::new(AttrAmbient { ambient: f_ambient })))
+    Ok(Tag::AttrAmbient(AttrAmbient { ambient: f_ambient }))
 }
 
 fn d_attr_illumin(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -652,12 +653,12 @@ fn d_attr_illumin(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Ta
     let n_f_illumin = c_cols;
     r.check_count(n_f_illumin, 1, "/tags/ATTR_Illumin/fields/0", "illumin")?;
     let f_illumin = r.floats(s.attfloat, n_f_illumin as u32, "/tags/ATTR_Illumin/fields/0")?;
-    Ok(Tag::AttrIllumin(Box::new(AttrIllumin { illumin: f_illumin })))
+    Ok(Tag::AttrIllumin(AttrIllumin { illumin: f_illumin }))
 }
 
 fn d_attr_opacity(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_opacity = r.float(s.attfloat, "/tags/ATTR_Opacity/fields/0")?;
-    Ok(Tag::AttrOpacity(Box::new(AttrOpacity { opacity: f_opacity })))
+    Ok(Tag::AttrOpacity(AttrOpacity { opacity: f_opacity }))
 }
 
 fn d_attr_index_refract(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -665,22 +666,19 @@ fn d_attr_index_refract(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Res
     let n_f_indexref = c_cols;
     r.check_count(n_f_indexref, 2, "/tags/ATTR_IndexRefract/fields/0", "indexref")?;
     let f_indexref = r.floats(s.float, n_f_indexref as u32, "/tags/ATTR_IndexRefract/fields/0")?;
-    Ok(Tag::AttrIndexRefract(Box::new(AttrIndexRefract { indexref: f_indexref })))
+    Ok(Tag::AttrIndexRefract(AttrIndexRefract { indexref: f_indexref }))
 }
 
 fn d_attr_spec_high_light(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_specularpercent = r.float(s.attfloat, "/tags/ATTR_SpecHighLight/fields/0")?;
     let f_roughness = r.float(s.attfloat, "/tags/ATTR_SpecHighLight/fields/1")?;
-    Ok(Tag::AttrSpecHighLight(Box::new(AttrSpecHighLight {
-        specularpercent: f_specularpercent,
-        roughness: f_roughness,
-    })))
+    Ok(Tag::AttrSpecHighLight(AttrSpecHighLight { specularpercent: f_specularpercent, roughness: f_roughness }))
 }
 
 fn d_attr_phong_high_light(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_phongpercent = r.float(s.attfloat, "/tags/ATTR_PhongHighLight/fields/0")?;
     let f_phongsize = r.float(s.attfloat, "/tags/ATTR_PhongHighLight/fields/1")?;
-    Ok(Tag::AttrPhongHighLight(Box::new(AttrPhongHighLight { phongpercent: f_phongpercent, phongsize: f_phongsize })))
+    Ok(Tag::AttrPhongHighLight(AttrPhongHighLight { phongpercent: f_phongpercent, phongsize: f_phongsize }))
 }
 
 fn d_attr_highlight_colour(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -688,34 +686,34 @@ fn d_attr_highlight_colour(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> 
     let n_f_highlight = c_cols;
     r.check_count(n_f_highlight, 1, "/tags/ATTR_HighlightColour/fields/0", "highlight")?;
     let f_highlight = r.floats(s.attfloat, n_f_highlight as u32, "/tags/ATTR_HighlightColour/fields/0")?;
-    Ok(Tag::AttrHighlightColour(Box::new(AttrHighlightColour { highlight: f_highlight })))
+    Ok(Tag::AttrHighlightColour(AttrHighlightColour { highlight: f_highlight }))
 }
 
 fn d_attr_light_intensity(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_intensity = r.float(s.attfloat, "/tags/ATTR_LightIntensity/fields/0")?;
-    Ok(Tag::AttrLightIntensity(Box::new(AttrLightIntensity { intensity: f_intensity })))
+    Ok(Tag::AttrLightIntensity(AttrLightIntensity { intensity: f_intensity }))
 }
 
 fn d_attr_light_direction(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_dir = r.float_array::<3>(s.coorfloat, "/tags/ATTR_LightDirection/fields/0")?;
-    Ok(Tag::AttrLightDirection(Box::new(AttrLightDirection { dir: f_dir })))
+    Ok(Tag::AttrLightDirection(AttrLightDirection { dir: f_dir }))
 }
 
 fn d_attr_cone_light(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_coneangle = r.float(s.float, "/tags/ATTR_ConeLight/fields/0")?;
     let f_conedeltaangle = r.float(s.float, "/tags/ATTR_ConeLight/fields/1")?;
     let f_beamdistrib = r.float(s.float, "/tags/ATTR_ConeLight/fields/2")?;
-    Ok(Tag::AttrConeLight(Box::new(AttrConeLight {
+    Ok(Tag::AttrConeLight(AttrConeLight {
         coneangle: f_coneangle,
         conedeltaangle: f_conedeltaangle,
         beamdistrib: f_beamdistrib,
-    })))
+    }))
 }
 
 fn d_attr_area_light(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_width = r.u16("/tags/ATTR_AreaLight/fields/0")?;
     let f_height = r.u16("/tags/ATTR_AreaLight/fields/1")?;
-    Ok(Tag::AttrAreaLight(Box::new(AttrAreaLight { width: f_width, height: f_height })))
+    Ok(Tag::AttrAreaLight(AttrAreaLight { width: f_width, height: f_height }))
 }
 
 fn d_attr_fog(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -724,7 +722,7 @@ fn d_attr_fog(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, E
     r.check_count(n_f_col, 1, "/tags/ATTR_Fog/fields/0", "col")?;
     let f_col = r.floats(s.attfloat, n_f_col as u32, "/tags/ATTR_Fog/fields/0")?;
     let f_mindist = r.float(s.float, "/tags/ATTR_Fog/fields/1")?;
-    Ok(Tag::AttrFog(Box::new(AttrFog { col: f_col, mindist: f_mindist })))
+    Ok(Tag::AttrFog(AttrFog { col: f_col, mindist: f_mindist }))
 }
 
 fn d_attr_depth_cue(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -742,28 +740,28 @@ fn d_attr_environ_illumin(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> R
     let n_f_illum = c_cols;
     r.check_count(n_f_illum, 1, "/tags/ATTR_EnvironIllumin/fields/0", "illum")?;
     let f_illum = r.floats(s.attfloat, n_f_illum as u32, "/tags/ATTR_EnvironIllumin/fields/0")?;
-    Ok(Tag::AttrEnvironIllumin(Box::new(AttrEnvironIllumin { illum: f_illum })))
+    Ok(Tag::AttrEnvironIllumin(AttrEnvironIllumin { illum: f_illum }))
 }
 
 fn d_attr_env_index_refract(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_index = r.float(s.float, "/tags/ATTR_EnvIndexRefract/fields/0")?;
-    Ok(Tag::AttrEnvIndexRefract(Box::new(AttrEnvIndexRefract { index: f_index })))
+    Ok(Tag::AttrEnvIndexRefract(AttrEnvIndexRefract { index: f_index }))
 }
 
 fn d_txtr_default(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_attindex = r.u32("/tags/TXTR_Default/fields/0")?;
-    Ok(Tag::TxtrDefault(Box::new(TxtrDefault { attindex: f_attindex })))
+    Ok(Tag::TxtrDefault(TxtrDefault { attindex: f_attindex }))
 }
 
 fn d_txtr_render_type(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_rendertype = TxtrRenderTypeFlags(r.u32("/tags/TXTR_RenderType/fields/0")?);
-    Ok(Tag::TxtrRenderType(Box::new(TxtrRenderType { rendertype: f_rendertype })))
+    Ok(Tag::TxtrRenderType(TxtrRenderType { rendertype: f_rendertype }))
 }
 
 fn d_txtr_space(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Tag, Error> {
     let f_size = r.u16("/tags/TXTR_Space/fields/0")?;
     st.size = u32::from(f_size);
-    Ok(Tag::TxtrSpace(Box::new(TxtrSpace { size: f_size })))
+    Ok(Tag::TxtrSpace(TxtrSpace { size: f_size }))
 }
 
 fn d_txtr_bounding_box(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -775,7 +773,7 @@ fn d_txtr_bounding_box(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Resu
     let n_f_high = c_size;
     r.check_count(n_f_high, 2, "/tags/TXTR_BoundingBox/fields/1", "high")?;
     let f_high = r.floats(s.coorfloat, n_f_high as u32, "/tags/TXTR_BoundingBox/fields/1")?;
-    Ok(Tag::TxtrBoundingBox(Box::new(TxtrBoundingBox { low: f_low, high: f_high })))
+    Ok(Tag::TxtrBoundingBox(TxtrBoundingBox { low: f_low, high: f_high }))
 }
 
 fn d_txtr_center(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -783,14 +781,14 @@ fn d_txtr_center(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag
     let n_f_cen = c_size;
     r.check_count(n_f_cen, 2, "/tags/TXTR_Center/fields/0", "cen")?;
     let f_cen = r.floats(s.coorfloat, n_f_cen as u32, "/tags/TXTR_Center/fields/0")?;
-    Ok(Tag::TxtrCenter(Box::new(TxtrCenter { cen: f_cen })))
+    Ok(Tag::TxtrCenter(TxtrCenter { cen: f_cen }))
 }
 
 fn d_txtr_bit_map(r: &mut Reader<'_>, _s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_namelen = r.u16("/tags/TXTR_BitMap/fields/0")?;
     let f_name = r.text(u64::from(f_namelen), "/tags/TXTR_BitMap/fields/1")?;
     let f_channel = r.u16("/tags/TXTR_BitMap/fields/2")?;
-    Ok(Tag::TxtrBitMap(Box::new(TxtrBitMap { name: f_name, channel: f_channel })))
+    Ok(Tag::TxtrBitMap(TxtrBitMap { name: f_name, channel: f_channel }))
 }
 
 fn d_txtr_checker(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -802,15 +800,15 @@ fn d_txtr_checker(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Ta
         let list = r.u32s(2, "/tags/TXTR_Checker/fields/1")?;
         r.int_array(list)
     };
-    Ok(Tag::TxtrChecker(Box::new(TxtrChecker { scale: f_scale, att: f_att })))
+    Ok(Tag::TxtrChecker(TxtrChecker { scale: f_scale, att: f_att }))
 }
 
 fn d_txtr_gradient(r: &mut Reader<'_>, _s: &Settings, st: &mut State) -> Result<Tag, Error> {
     let c_size = u64::from(st.size);
     let n_f_att = c_size * 2;
     r.check_count(n_f_att, 4, "/tags/TXTR_Gradient/fields/0", "att")?;
-    let f_att = r.u32s(n_f_att as u32, "/tags/TXTR_Gradient/fields/0")?;
-    Ok(Tag::TxtrGradient(Box::new(TxtrGradient { att: f_att })))
+    let f_att = r.int_list::<u32, 11>(n_f_att as u32, "/tags/TXTR_Gradient/fields/0")?;
+    Ok(Tag::TxtrGradient(TxtrGradient { att: f_att }))
 }
 
 fn d_txtr_brick(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag, Error> {
@@ -823,18 +821,14 @@ fn d_txtr_brick(r: &mut Reader<'_>, s: &Settings, st: &mut State) -> Result<Tag,
         let list = r.u32s(2, "/tags/TXTR_Brick/fields/2")?;
         r.int_array(list)
     };
-    Ok(Tag::TxtrBrick(Box::new(TxtrBrick { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex })))
+    Ok(Tag::TxtrBrick(TxtrBrick { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex }))
 }
 
 fn d_txtr_wood(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_ringscale = r.float(s.float, "/tags/TXTR_Wood/fields/0")?;
     let f_lightcolour = r.u32("/tags/TXTR_Wood/fields/1")?;
     let f_darkcolour = r.u32("/tags/TXTR_Wood/fields/2")?;
-    Ok(Tag::TxtrWood(Box::new(TxtrWood {
-        ringscale: f_ringscale,
-        lightcolour: f_lightcolour,
-        darkcolour: f_darkcolour,
-    })))
+    Ok(Tag::TxtrWood(TxtrWood { ringscale: f_ringscale, lightcolour: f_lightcolour, darkcolour: f_darkcolour }))
 }
 
 fn d_txtr_wave(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
@@ -855,7 +849,7 @@ fn d_txtr_wave(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag,
 fn d_txtr_bump_map(r: &mut Reader<'_>, s: &Settings, _st: &mut State) -> Result<Tag, Error> {
     let f_minheight = r.float(s.float, "/tags/TXTR_BumpMap/fields/0")?;
     let f_maxheight = r.float(s.float, "/tags/TXTR_BumpMap/fields/1")?;
-    Ok(Tag::TxtrBumpMap(Box::new(TxtrBumpMap { minheight: f_minheight, maxheight: f_maxheight })))
+    Ok(Tag::TxtrBumpMap(TxtrBumpMap { minheight: f_minheight, maxheight: f_maxheight }))
 }
 
 /// A tag list: its count, `count_size` bytes wide as the schema gives this field, then the tags.
@@ -866,10 +860,10 @@ fn d_tags(
     i: u32,
     path: &str,
     count_size: usize,
-) -> Result<Vec<Tag>, Error> {
+) -> Result<SmallList<Tag>, Error> {
     let n = r.count(count_size, path)?;
     r.check_count(u64::from(n), 4, path, "numtags")?;
-    let mut tags = Vec::with_capacity(n as usize);
+    let mut tags = SmallList::with_capacity(n as usize);
     for _ in 0..n {
         let pos = r.pos;
         let value = r.u32(path)?;
@@ -1111,7 +1105,7 @@ fn dr_spln(r: &mut Reader<'_>, s: &Settings, i: u32) -> Result<SplnRecord, Error
     st.spln_numpts = Some(f_numpts);
     let n_f_points = u64::from(f_numpts);
     r.check_count(n_f_points, 4, "/chunks/SPLN/record/1", "points")?;
-    let f_points = r.u32s(n_f_points as u32, "/chunks/SPLN/record/1")?;
+    let f_points = r.int_list::<u32, 11>(n_f_points as u32, "/chunks/SPLN/record/1")?;
     let f_tags = d_tags(r, s, st, i, "/chunks/SPLN/record/2", 4)?;
     Ok(SplnRecord { points: f_points, tags: f_tags })
 }

@@ -9,7 +9,7 @@ use crate::model::*;
 use crate::runtime::{
     json_expect_keys, json_field, json_float, json_float_in, json_floats, json_floats_out, json_get, json_hex,
     json_int, json_ints_out, json_list, json_num, json_parse, json_string, json_text, show_value, Error, Float, Json,
-    Latin1, Problem,
+    Latin1, Problem, SmallArray, SmallList,
 };
 
 /// The "format" value of OB3D-JSON texts (docs/ob3d-json.md).
@@ -1221,56 +1221,56 @@ pub fn to_json(doc: &Document) -> String {
 fn jin_ob3d_name(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "name"])?;
     let f_name = json_text(json_field(o, "name")?, "name")?;
-    Ok(Tag::Ob3dName(Box::new(Ob3dName { name: f_name })))
+    Ok(Tag::Ob3dName(Ob3dName { name: f_name }))
 }
 
 fn jin_ob3d_parent(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "parent"])?;
     let f_parent = json_int(json_field(o, "parent")?, 0, 4294967295, "parent")? as u32;
-    Ok(Tag::Ob3dParent(Box::new(Ob3dParent { parent: f_parent })))
+    Ok(Tag::Ob3dParent(Ob3dParent { parent: f_parent }))
 }
 
 fn jin_ob3d_clone(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "clone"])?;
     let f_clone = json_int(json_field(o, "clone")?, 0, 4294967295, "clone")? as u32;
-    Ok(Tag::Ob3dClone(Box::new(Ob3dClone { clone: f_clone })))
+    Ok(Tag::Ob3dClone(Ob3dClone { clone: f_clone }))
 }
 
 fn jin_ob3d_rel_surf(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "relsurf"])?;
     let f_relsurf = json_int(json_field(o, "relsurf")?, 0, 4294967295, "relsurf")? as u32;
-    Ok(Tag::Ob3dRelSurf(Box::new(Ob3dRelSurf { relsurf: f_relsurf })))
+    Ok(Tag::Ob3dRelSurf(Ob3dRelSurf { relsurf: f_relsurf }))
 }
 
 fn jin_ob3d_time_stamp(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "timestamp"])?;
     let f_timestamp = json_float_in(json_field(o, "timestamp")?, s.timefloat, "timestamp")?;
-    Ok(Tag::Ob3dTimeStamp(Box::new(Ob3dTimeStamp { timestamp: f_timestamp })))
+    Ok(Tag::Ob3dTimeStamp(Ob3dTimeStamp { timestamp: f_timestamp }))
 }
 
 fn jin_ob3d_cycle(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "start", "length"])?;
     let f_start = json_float_in(json_field(o, "start")?, s.timefloat, "start")?;
     let f_length = json_float_in(json_field(o, "length")?, s.timefloat, "length")?;
-    Ok(Tag::Ob3dCycle(Box::new(Ob3dCycle { start: f_start, length: f_length })))
+    Ok(Tag::Ob3dCycle(Ob3dCycle { start: f_start, length: f_length }))
 }
 
 fn jin_ob3d_interpolation(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "status"])?;
     let f_status = Ob3dInterpolationFlags(json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32);
-    Ok(Tag::Ob3dInterpolation(Box::new(Ob3dInterpolation { status: f_status })))
+    Ok(Tag::Ob3dInterpolation(Ob3dInterpolation { status: f_status }))
 }
 
 fn jin_ob3d_texture(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "texture"])?;
     let f_texture = json_int(json_field(o, "texture")?, 0, 4294967295, "texture")? as u32;
-    Ok(Tag::Ob3dTexture(Box::new(Ob3dTexture { texture: f_texture })))
+    Ok(Tag::Ob3dTexture(Ob3dTexture { texture: f_texture }))
 }
 
 fn jin_ob3d_script(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "name"])?;
     let f_name = json_text(json_field(o, "name")?, "name")?;
-    Ok(Tag::Ob3dScript(Box::new(Ob3dScript { name: f_name })))
+    Ok(Tag::Ob3dScript(Ob3dScript { name: f_name }))
 }
 
 fn jin_vert_position(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1278,7 +1278,7 @@ fn jin_vert_position(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_position: [Float; 3] = json_floats(json_field(o, "position")?, s.coorfloat, Some(3), "position")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("position", v.len() as u64, 3))?;
-    Ok(Tag::VertPosition(Box::new(VertPosition { position: f_position })))
+    Ok(Tag::VertPosition(VertPosition { position: f_position }))
 }
 
 fn jin_vert_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1286,86 +1286,86 @@ fn jin_vert_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_velocity: [Float; 3] = json_floats(json_field(o, "velocity")?, s.coorfloat, Some(3), "velocity")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("velocity", v.len() as u64, 3))?;
-    Ok(Tag::VertVelocity(Box::new(VertVelocity { velocity: f_velocity })))
+    Ok(Tag::VertVelocity(VertVelocity { velocity: f_velocity }))
 }
 
 fn jin_spln_basis(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "basisnum"])?;
     let f_basisnum = SbasBasisNumberEnum(json_int(json_field(o, "basisnum")?, 0, 65535, "basisnum")? as u16);
-    Ok(Tag::SplnBasis(Box::new(SplnBasis { basisnum: f_basisnum })))
+    Ok(Tag::SplnBasis(SplnBasis { basisnum: f_basisnum }))
 }
 
 fn jin_spln_nurb_order(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "order"])?;
     let f_order = json_int(json_field(o, "order")?, 0, 65535, "order")? as u16;
-    Ok(Tag::SplnNurbOrder(Box::new(SplnNurbOrder { order: f_order })))
+    Ok(Tag::SplnNurbOrder(SplnNurbOrder { order: f_order }))
 }
 
 fn jin_spln_trim_surf(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "trimsurf"])?;
     let f_trimsurf = json_int(json_field(o, "trimsurf")?, 0, 4294967295, "trimsurf")? as u32;
-    Ok(Tag::SplnTrimSurf(Box::new(SplnTrimSurf { trimsurf: f_trimsurf })))
+    Ok(Tag::SplnTrimSurf(SplnTrimSurf { trimsurf: f_trimsurf }))
 }
 
 fn jin_spln_nurb_knots(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "knots"])?;
     let f_knots = json_floats(json_field(o, "knots")?, s.float, None, "knots")?;
-    Ok(Tag::SplnNurbKnots(Box::new(SplnNurbKnots { knots: f_knots })))
+    Ok(Tag::SplnNurbKnots(SplnNurbKnots { knots: f_knots }))
 }
 
 fn jin_spln_nurb_weights(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "weights"])?;
     let f_weights = json_floats(json_field(o, "weights")?, s.coorfloat, None, "weights")?;
-    Ok(Tag::SplnNurbWeights(Box::new(SplnNurbWeights { weights: f_weights })))
+    Ok(Tag::SplnNurbWeights(SplnNurbWeights { weights: f_weights }))
 }
 
 fn jin_prim_points(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "points"])?;
-    let f_points: Vec<u32> = json_list(json_field(o, "points")?, None, "points")?
+    let f_points: SmallArray<u32, 11> = json_list(json_field(o, "points")?, None, "points")?
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "points").map(|n| n as u32))
         .collect::<Result<_, _>>()?;
-    Ok(Tag::PrimPoints(Box::new(PrimPoints { points: f_points })))
+    Ok(Tag::PrimPoints(PrimPoints { points: f_points }))
 }
 
 fn jin_prim_poly_smoothing(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "smoothing"])?;
     let f_smoothing = PrimPolySmoothingEnum(json_int(json_field(o, "smoothing")?, 0, 65535, "smoothing")? as u16);
-    Ok(Tag::PrimPolySmoothing(Box::new(PrimPolySmoothing { smoothing: f_smoothing })))
+    Ok(Tag::PrimPolySmoothing(PrimPolySmoothing { smoothing: f_smoothing }))
 }
 
 fn jin_prim_surf_basis(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "ubasis", "vbasis"])?;
     let f_ubasis = SbasBasisNumberEnum(json_int(json_field(o, "ubasis")?, 0, 65535, "ubasis")? as u16);
     let f_vbasis = SbasBasisNumberEnum(json_int(json_field(o, "vbasis")?, 0, 65535, "vbasis")? as u16);
-    Ok(Tag::PrimSurfBasis(Box::new(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis })))
+    Ok(Tag::PrimSurfBasis(PrimSurfBasis { ubasis: f_ubasis, vbasis: f_vbasis }))
 }
 
 fn jin_prim_nurb_order(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "uorder", "vorder"])?;
     let f_uorder = json_int(json_field(o, "uorder")?, 0, 65535, "uorder")? as u16;
     let f_vorder = json_int(json_field(o, "vorder")?, 0, 65535, "vorder")? as u16;
-    Ok(Tag::PrimNurbOrder(Box::new(PrimNurbOrder { uorder: f_uorder, vorder: f_vorder })))
+    Ok(Tag::PrimNurbOrder(PrimNurbOrder { uorder: f_uorder, vorder: f_vorder }))
 }
 
 fn jin_prim_contours(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "ucon", "vcon"])?;
     let f_ucon = json_int(json_field(o, "ucon")?, 0, 65535, "ucon")? as u16;
     let f_vcon = json_int(json_field(o, "vcon")?, 0, 65535, "vcon")? as u16;
-    Ok(Tag::PrimContours(Box::new(PrimContours { ucon: f_ucon, vcon: f_vcon })))
+    Ok(Tag::PrimContours(PrimContours { ucon: f_ucon, vcon: f_vcon }))
 }
 
 fn jin_prim_nurb_knots(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "uknots", "vknots"])?;
     let f_uknots = json_floats(json_field(o, "uknots")?, s.float, None, "uknots")?;
     let f_vknots = json_floats(json_field(o, "vknots")?, s.float, None, "vknots")?;
-    Ok(Tag::PrimNurbKnots(Box::new(PrimNurbKnots { uknots: f_uknots, vknots: f_vknots })))
+    Ok(Tag::PrimNurbKnots(PrimNurbKnots { uknots: f_uknots, vknots: f_vknots }))
 }
 
 fn jin_prim_nurb_weights(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "weights"])?;
     let f_weights = json_floats(json_field(o, "weights")?, s.coorfloat, None, "weights")?;
-    Ok(Tag::PrimNurbWeights(Box::new(PrimNurbWeights { weights: f_weights })))
+    Ok(Tag::PrimNurbWeights(PrimNurbWeights { weights: f_weights }))
 }
 
 fn jin_prim_texture_space(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1390,14 +1390,14 @@ fn jin_prim_ellipsoid(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
 fn jin_prim_prism(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "hierindex"])?;
     let f_hierindex = json_int(json_field(o, "hierindex")?, 0, 4294967295, "hierindex")? as u32;
-    Ok(Tag::PrimPrism(Box::new(PrimPrism { hierindex: f_hierindex })))
+    Ok(Tag::PrimPrism(PrimPrism { hierindex: f_hierindex }))
 }
 
 fn jin_prim_surface_revolution(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "axis", "anglerev"])?;
     let f_axis = PrimRevolutionAxisEnum(json_int(json_field(o, "axis")?, 0, 65535, "axis")? as u16);
     let f_anglerev = json_float_in(json_field(o, "anglerev")?, s.float, "anglerev")?;
-    Ok(Tag::PrimSurfaceRevolution(Box::new(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev })))
+    Ok(Tag::PrimSurfaceRevolution(PrimSurfaceRevolution { axis: f_axis, anglerev: f_anglerev }))
 }
 
 fn jin_prim_semi_infinite_space(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1425,7 +1425,7 @@ fn jin_prim_ri_cone(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_radius = json_float_in(json_field(o, "radius")?, s.coorfloat, "radius")?;
     let f_height = json_float_in(json_field(o, "height")?, s.coorfloat, "height")?;
     let f_thetamax = json_float_in(json_field(o, "thetamax")?, s.float, "thetamax")?;
-    Ok(Tag::PrimRiCone(Box::new(PrimRiCone { radius: f_radius, height: f_height, thetamax: f_thetamax })))
+    Ok(Tag::PrimRiCone(PrimRiCone { radius: f_radius, height: f_height, thetamax: f_thetamax }))
 }
 
 fn jin_prim_ri_disk(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1433,7 +1433,7 @@ fn jin_prim_ri_disk(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_radius = json_float_in(json_field(o, "radius")?, s.coorfloat, "radius")?;
     let f_height = json_float_in(json_field(o, "height")?, s.coorfloat, "height")?;
     let f_thetamax = json_float_in(json_field(o, "thetamax")?, s.float, "thetamax")?;
-    Ok(Tag::PrimRiDisk(Box::new(PrimRiDisk { radius: f_radius, height: f_height, thetamax: f_thetamax })))
+    Ok(Tag::PrimRiDisk(PrimRiDisk { radius: f_radius, height: f_height, thetamax: f_thetamax }))
 }
 
 fn jin_prim_ri_cylinder(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1495,19 +1495,19 @@ fn jin_prim_ri_torus(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 fn jin_hier_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "type"])?;
     let f_type_ = HierTypeEnum(json_int(json_field(o, "type")?, 0, 4294967295, "type")? as u32);
-    Ok(Tag::HierType(Box::new(HierType { type_: f_type_ })))
+    Ok(Tag::HierType(HierType { type_: f_type_ }))
 }
 
 fn jin_hier_custom_type_name(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "name"])?;
     let f_name = json_text(json_field(o, "name")?, "name")?;
-    Ok(Tag::HierCustomTypeName(Box::new(HierCustomTypeName { name: f_name })))
+    Ok(Tag::HierCustomTypeName(HierCustomTypeName { name: f_name }))
 }
 
 fn jin_hier_hier_status(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "status"])?;
     let f_status = HierStatusFlags(json_int(json_field(o, "status")?, 0, 4294967295, "status")? as u32);
-    Ok(Tag::HierHierStatus(Box::new(HierHierStatus { status: f_status })))
+    Ok(Tag::HierHierStatus(HierHierStatus { status: f_status }))
 }
 
 fn jin_hier_bounding_box(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1524,7 +1524,7 @@ fn jin_hier_bounding_box(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 fn jin_hier_lamp_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "lamptype"])?;
     let f_lamptype = HierLampTypeEnum(json_int(json_field(o, "lamptype")?, 0, 65535, "lamptype")? as u16);
-    Ok(Tag::HierLampType(Box::new(HierLampType { lamptype: f_lamptype })))
+    Ok(Tag::HierLampType(HierLampType { lamptype: f_lamptype }))
 }
 
 fn jin_hier_size(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1532,7 +1532,7 @@ fn jin_hier_size(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_size: [Float; 3] = json_floats(json_field(o, "size")?, s.coorfloat, Some(3), "size")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("size", v.len() as u64, 3))?;
-    Ok(Tag::HierSize(Box::new(HierSize { size: f_size })))
+    Ok(Tag::HierSize(HierSize { size: f_size }))
 }
 
 fn jin_hier_shear(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1548,7 +1548,7 @@ fn jin_hier_local_origin(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_locorig: [Float; 3] = json_floats(json_field(o, "locorig")?, s.coorfloat, Some(3), "locorig")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("locorig", v.len() as u64, 3))?;
-    Ok(Tag::HierLocalOrigin(Box::new(HierLocalOrigin { locorig: f_locorig })))
+    Ok(Tag::HierLocalOrigin(HierLocalOrigin { locorig: f_locorig }))
 }
 
 fn jin_hier_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1556,7 +1556,7 @@ fn jin_hier_velocity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_velocity: [Float; 3] = json_floats(json_field(o, "velocity")?, s.coorfloat, Some(3), "velocity")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("velocity", v.len() as u64, 3))?;
-    Ok(Tag::HierVelocity(Box::new(HierVelocity { velocity: f_velocity })))
+    Ok(Tag::HierVelocity(HierVelocity { velocity: f_velocity }))
 }
 
 fn jin_hier_axes(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1572,7 +1572,7 @@ fn jin_hier_ypr_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
-    Ok(Tag::HierYprAngles(Box::new(HierYprAngles { yprang: f_yprang })))
+    Ok(Tag::HierYprAngles(HierYprAngles { yprang: f_yprang }))
 }
 
 fn jin_hier_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1580,7 +1580,7 @@ fn jin_hier_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_xyzang: [Float; 3] = json_floats(json_field(o, "xyzang")?, s.float, Some(3), "xyzang")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("xyzang", v.len() as u64, 3))?;
-    Ok(Tag::HierXyzAngles(Box::new(HierXyzAngles { xyzang: f_xyzang })))
+    Ok(Tag::HierXyzAngles(HierXyzAngles { xyzang: f_xyzang }))
 }
 
 fn jin_hier_translate(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1588,7 +1588,7 @@ fn jin_hier_translate(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_trans: [Float; 3] = json_floats(json_field(o, "trans")?, s.coorfloat, Some(3), "trans")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("trans", v.len() as u64, 3))?;
-    Ok(Tag::HierTranslate(Box::new(HierTranslate { trans: f_trans })))
+    Ok(Tag::HierTranslate(HierTranslate { trans: f_trans }))
 }
 
 fn jin_hier_rel_ypr_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1596,7 +1596,7 @@ fn jin_hier_rel_ypr_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
-    Ok(Tag::HierRelYprAngles(Box::new(HierRelYprAngles { yprang: f_yprang })))
+    Ok(Tag::HierRelYprAngles(HierRelYprAngles { yprang: f_yprang }))
 }
 
 fn jin_hier_rel_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1604,19 +1604,19 @@ fn jin_hier_rel_xyz_angles(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_xyzang: [Float; 3] = json_floats(json_field(o, "xyzang")?, s.float, Some(3), "xyzang")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("xyzang", v.len() as u64, 3))?;
-    Ok(Tag::HierRelXyzAngles(Box::new(HierRelXyzAngles { xyzang: f_xyzang })))
+    Ok(Tag::HierRelXyzAngles(HierRelXyzAngles { xyzang: f_xyzang }))
 }
 
 fn jin_obsv_observer_hierarchy(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "index"])?;
     let f_index = json_int(json_field(o, "index")?, 0, 4294967295, "index")? as u32;
-    Ok(Tag::ObsvObserverHierarchy(Box::new(ObsvObserverHierarchy { index: f_index })))
+    Ok(Tag::ObsvObserverHierarchy(ObsvObserverHierarchy { index: f_index }))
 }
 
 fn jin_obsv_target_hierarchy(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "index"])?;
     let f_index = json_int(json_field(o, "index")?, 0, 4294967295, "index")? as u32;
-    Ok(Tag::ObsvTargetHierarchy(Box::new(ObsvTargetHierarchy { index: f_index })))
+    Ok(Tag::ObsvTargetHierarchy(ObsvTargetHierarchy { index: f_index }))
 }
 
 fn jin_obsv_observer(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1624,7 +1624,7 @@ fn jin_obsv_observer(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_observer: [Float; 3] = json_floats(json_field(o, "Observer")?, s.coorfloat, Some(3), "Observer")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("Observer", v.len() as u64, 3))?;
-    Ok(Tag::ObsvObserver(Box::new(ObsvObserver { observer: f_observer })))
+    Ok(Tag::ObsvObserver(ObsvObserver { observer: f_observer }))
 }
 
 fn jin_obsv_target(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1632,7 +1632,7 @@ fn jin_obsv_target(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_target: [Float; 3] = json_floats(json_field(o, "Target")?, s.coorfloat, Some(3), "Target")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("Target", v.len() as u64, 3))?;
-    Ok(Tag::ObsvTarget(Box::new(ObsvTarget { target: f_target })))
+    Ok(Tag::ObsvTarget(ObsvTarget { target: f_target }))
 }
 
 fn jin_obsv_distance(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1640,7 +1640,7 @@ fn jin_obsv_distance(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_distance: [Float; 3] = json_floats(json_field(o, "Distance")?, s.coorfloat, Some(3), "Distance")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("Distance", v.len() as u64, 3))?;
-    Ok(Tag::ObsvDistance(Box::new(ObsvDistance { distance: f_distance })))
+    Ok(Tag::ObsvDistance(ObsvDistance { distance: f_distance }))
 }
 
 fn jin_obsv_orientation(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1648,56 +1648,56 @@ fn jin_obsv_orientation(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_yprang: [Float; 3] = json_floats(json_field(o, "yprang")?, s.float, Some(3), "yprang")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("yprang", v.len() as u64, 3))?;
-    Ok(Tag::ObsvOrientation(Box::new(ObsvOrientation { yprang: f_yprang })))
+    Ok(Tag::ObsvOrientation(ObsvOrientation { yprang: f_yprang }))
 }
 
 fn jin_obsv_tilt(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "tilt"])?;
     let f_tilt = json_float_in(json_field(o, "tilt")?, s.float, "tilt")?;
-    Ok(Tag::ObsvTilt(Box::new(ObsvTilt { tilt: f_tilt })))
+    Ok(Tag::ObsvTilt(ObsvTilt { tilt: f_tilt }))
 }
 
 fn jin_obsv_field_of_view(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "fieldofview"])?;
     let f_fieldofview = json_float_in(json_field(o, "fieldofview")?, s.float, "fieldofview")?;
-    Ok(Tag::ObsvFieldOfView(Box::new(ObsvFieldOfView { fieldofview: f_fieldofview })))
+    Ok(Tag::ObsvFieldOfView(ObsvFieldOfView { fieldofview: f_fieldofview }))
 }
 
 fn jin_obsv_recording_medium(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "recwidth", "recheight"])?;
     let f_recwidth = json_float_in(json_field(o, "recwidth")?, s.float, "recwidth")?;
     let f_recheight = json_float_in(json_field(o, "recheight")?, s.float, "recheight")?;
-    Ok(Tag::ObsvRecordingMedium(Box::new(ObsvRecordingMedium { recwidth: f_recwidth, recheight: f_recheight })))
+    Ok(Tag::ObsvRecordingMedium(ObsvRecordingMedium { recwidth: f_recwidth, recheight: f_recheight }))
 }
 
 fn jin_obsv_focal_length(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "FocalLength"])?;
     let f_focal_length = json_float_in(json_field(o, "FocalLength")?, s.float, "FocalLength")?;
-    Ok(Tag::ObsvFocalLength(Box::new(ObsvFocalLength { focal_length: f_focal_length })))
+    Ok(Tag::ObsvFocalLength(ObsvFocalLength { focal_length: f_focal_length }))
 }
 
 fn jin_obsv_aperture(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "aperture"])?;
     let f_aperture = json_float_in(json_field(o, "aperture")?, s.float, "aperture")?;
-    Ok(Tag::ObsvAperture(Box::new(ObsvAperture { aperture: f_aperture })))
+    Ok(Tag::ObsvAperture(ObsvAperture { aperture: f_aperture }))
 }
 
 fn jin_obsv_stop_number(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "stopnum"])?;
     let f_stopnum = json_float_in(json_field(o, "stopnum")?, s.float, "stopnum")?;
-    Ok(Tag::ObsvStopNumber(Box::new(ObsvStopNumber { stopnum: f_stopnum })))
+    Ok(Tag::ObsvStopNumber(ObsvStopNumber { stopnum: f_stopnum }))
 }
 
 fn jin_obsv_shutter_speed(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "shutspeed"])?;
     let f_shutspeed = json_float_in(json_field(o, "shutspeed")?, s.float, "shutspeed")?;
-    Ok(Tag::ObsvShutterSpeed(Box::new(ObsvShutterSpeed { shutspeed: f_shutspeed })))
+    Ok(Tag::ObsvShutterSpeed(ObsvShutterSpeed { shutspeed: f_shutspeed }))
 }
 
 fn jin_obsv_separation(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "separation"])?;
     let f_separation = json_float_in(json_field(o, "separation")?, s.float, "separation")?;
-    Ok(Tag::ObsvSeparation(Box::new(ObsvSeparation { separation: f_separation })))
+    Ok(Tag::ObsvSeparation(ObsvSeparation { separation: f_separation }))
 }
 
 fn jin_disp_window_parms(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
@@ -1706,114 +1706,111 @@ fn jin_disp_window_parms(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     let f_top = json_int(json_field(o, "top")?, -32768, 32767, "top")? as i16;
     let f_width = json_int(json_field(o, "width")?, -32768, 32767, "width")? as i16;
     let f_height = json_int(json_field(o, "height")?, -32768, 32767, "height")? as i16;
-    Ok(Tag::DispWindowParms(Box::new(DispWindowParms { left: f_left, top: f_top, width: f_width, height: f_height })))
+    Ok(Tag::DispWindowParms(DispWindowParms { left: f_left, top: f_top, width: f_width, height: f_height }))
 }
 
 fn jin_disp_view_status(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "viewstatus"])?;
     let f_viewstatus = DispViewStatusFlags(json_int(json_field(o, "viewstatus")?, 0, 4294967295, "viewstatus")? as u32);
-    Ok(Tag::DispViewStatus(Box::new(DispViewStatus { viewstatus: f_viewstatus })))
+    Ok(Tag::DispViewStatus(DispViewStatus { viewstatus: f_viewstatus }))
 }
 
 fn jin_disp_frame_rate(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "framerate"])?;
     let f_framerate = json_float_in(json_field(o, "framerate")?, s.float, "framerate")?;
-    Ok(Tag::DispFrameRate(Box::new(DispFrameRate { framerate: f_framerate })))
+    Ok(Tag::DispFrameRate(DispFrameRate { framerate: f_framerate }))
 }
 
 fn jin_back_ground_texture(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "texindex"])?;
     let f_texindex = json_int(json_field(o, "texindex")?, 0, 4294967295, "texindex")? as u32;
-    Ok(Tag::BackGroundTexture(Box::new(BackGroundTexture { texindex: f_texindex })))
+    Ok(Tag::BackGroundTexture(BackGroundTexture { texindex: f_texindex }))
 }
 
 fn jin_back_sky_texture(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "texindex"])?;
     let f_texindex = json_int(json_field(o, "texindex")?, 0, 4294967295, "texindex")? as u32;
-    Ok(Tag::BackSkyTexture(Box::new(BackSkyTexture { texindex: f_texindex })))
+    Ok(Tag::BackSkyTexture(BackSkyTexture { texindex: f_texindex }))
 }
 
 fn jin_back_enviro_texture(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "texindex"])?;
     let f_texindex = json_int(json_field(o, "texindex")?, 0, 4294967295, "texindex")? as u32;
-    Ok(Tag::BackEnviroTexture(Box::new(BackEnviroTexture { texindex: f_texindex })))
+    Ok(Tag::BackEnviroTexture(BackEnviroTexture { texindex: f_texindex }))
 }
 
 fn jin_attr_colour_size(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "cols"])?;
     let f_cols = json_int(json_field(o, "cols")?, 0, 65535, "cols")? as u16;
-    Ok(Tag::AttrColourSize(Box::new(AttrColourSize { cols: f_cols })))
+    Ok(Tag::AttrColourSize(AttrColourSize { cols: f_cols }))
 }
 
 fn jin_attr_diffuse(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "diffuse"])?;
     let f_diffuse = json_floats(json_field(o, "diffuse")?, s.attfloat, None, "diffuse")?;
-    Ok(Tag::AttrDiffuse(Box::new(AttrDiffuse { diffuse: f_diffuse })))
+    Ok(Tag::AttrDiffuse(AttrDiffuse { diffuse: f_diffuse }))
 }
 
 fn jin_attr_reflect(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "reflect"])?;
     let f_reflect = json_floats(json_field(o, "reflect")?, s.attfloat, None, "reflect")?;
-    Ok(Tag::AttrReflect(Box::new(AttrReflect { reflect: f_reflect })))
+    Ok(Tag::AttrReflect(AttrReflect { reflect: f_reflect }))
 }
 
 fn jin_attr_transmit(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "transmit"])?;
     let f_transmit = json_floats(json_field(o, "transmit")?, s.attfloat, None, "transmit")?;
-    Ok(Tag::AttrTransmit(Box::new(AttrTransmit { transmit: f_transmit })))
+    Ok(Tag::AttrTransmit(AttrTransmit { transmit: f_transmit }))
 }
 
 fn jin_attr_ambient(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "ambient"])?;
     let f_ambient = json_floats(json_field(o, "ambient")?, s.attfloat, None, "ambient")?;
-    Ok(Tag::AttrAmbient(Box::new(AttrAmbient { ambient: f_ambient })))
+    Ok(Tag::AttrAmbient(AttrAmbient { ambient: f_ambient }))
 }
 
 fn jin_attr_illumin(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "illumin"])?;
     let f_illumin = json_floats(json_field(o, "illumin")?, s.attfloat, None, "illumin")?;
-    Ok(Tag::AttrIllumin(Box::new(AttrIllumin { illumin: f_illumin })))
+    Ok(Tag::AttrIllumin(AttrIllumin { illumin: f_illumin }))
 }
 
 fn jin_attr_opacity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "opacity"])?;
     let f_opacity = json_float_in(json_field(o, "opacity")?, s.attfloat, "opacity")?;
-    Ok(Tag::AttrOpacity(Box::new(AttrOpacity { opacity: f_opacity })))
+    Ok(Tag::AttrOpacity(AttrOpacity { opacity: f_opacity }))
 }
 
 fn jin_attr_index_refract(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "indexref"])?;
     let f_indexref = json_floats(json_field(o, "indexref")?, s.float, None, "indexref")?;
-    Ok(Tag::AttrIndexRefract(Box::new(AttrIndexRefract { indexref: f_indexref })))
+    Ok(Tag::AttrIndexRefract(AttrIndexRefract { indexref: f_indexref }))
 }
 
 fn jin_attr_spec_high_light(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "specularpercent", "roughness"])?;
     let f_specularpercent = json_float_in(json_field(o, "specularpercent")?, s.attfloat, "specularpercent")?;
     let f_roughness = json_float_in(json_field(o, "roughness")?, s.attfloat, "roughness")?;
-    Ok(Tag::AttrSpecHighLight(Box::new(AttrSpecHighLight {
-        specularpercent: f_specularpercent,
-        roughness: f_roughness,
-    })))
+    Ok(Tag::AttrSpecHighLight(AttrSpecHighLight { specularpercent: f_specularpercent, roughness: f_roughness }))
 }
 
 fn jin_attr_phong_high_light(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "phongpercent", "phongsize"])?;
     let f_phongpercent = json_float_in(json_field(o, "phongpercent")?, s.attfloat, "phongpercent")?;
     let f_phongsize = json_float_in(json_field(o, "phongsize")?, s.attfloat, "phongsize")?;
-    Ok(Tag::AttrPhongHighLight(Box::new(AttrPhongHighLight { phongpercent: f_phongpercent, phongsize: f_phongsize })))
+    Ok(Tag::AttrPhongHighLight(AttrPhongHighLight { phongpercent: f_phongpercent, phongsize: f_phongsize }))
 }
 
 fn jin_attr_highlight_colour(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "highlight"])?;
     let f_highlight = json_floats(json_field(o, "highlight")?, s.attfloat, None, "highlight")?;
-    Ok(Tag::AttrHighlightColour(Box::new(AttrHighlightColour { highlight: f_highlight })))
+    Ok(Tag::AttrHighlightColour(AttrHighlightColour { highlight: f_highlight }))
 }
 
 fn jin_attr_light_intensity(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "intensity"])?;
     let f_intensity = json_float_in(json_field(o, "intensity")?, s.attfloat, "intensity")?;
-    Ok(Tag::AttrLightIntensity(Box::new(AttrLightIntensity { intensity: f_intensity })))
+    Ok(Tag::AttrLightIntensity(AttrLightIntensity { intensity: f_intensity }))
 }
 
 fn jin_attr_light_direction(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1821,7 +1818,7 @@ fn jin_attr_light_direction(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_dir: [Float; 3] = json_floats(json_field(o, "dir")?, s.coorfloat, Some(3), "dir")?
         .try_into()
         .map_err(|v: Vec<Float>| messages::model_size_rule("dir", v.len() as u64, 3))?;
-    Ok(Tag::AttrLightDirection(Box::new(AttrLightDirection { dir: f_dir })))
+    Ok(Tag::AttrLightDirection(AttrLightDirection { dir: f_dir }))
 }
 
 fn jin_attr_cone_light(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1829,25 +1826,25 @@ fn jin_attr_cone_light(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_coneangle = json_float_in(json_field(o, "coneangle")?, s.float, "coneangle")?;
     let f_conedeltaangle = json_float_in(json_field(o, "conedeltaangle")?, s.float, "conedeltaangle")?;
     let f_beamdistrib = json_float_in(json_field(o, "beamdistrib")?, s.float, "beamdistrib")?;
-    Ok(Tag::AttrConeLight(Box::new(AttrConeLight {
+    Ok(Tag::AttrConeLight(AttrConeLight {
         coneangle: f_coneangle,
         conedeltaangle: f_conedeltaangle,
         beamdistrib: f_beamdistrib,
-    })))
+    }))
 }
 
 fn jin_attr_area_light(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "width", "height"])?;
     let f_width = json_int(json_field(o, "width")?, 0, 65535, "width")? as u16;
     let f_height = json_int(json_field(o, "height")?, 0, 65535, "height")? as u16;
-    Ok(Tag::AttrAreaLight(Box::new(AttrAreaLight { width: f_width, height: f_height })))
+    Ok(Tag::AttrAreaLight(AttrAreaLight { width: f_width, height: f_height }))
 }
 
 fn jin_attr_fog(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "col", "mindist"])?;
     let f_col = json_floats(json_field(o, "col")?, s.attfloat, None, "col")?;
     let f_mindist = json_float_in(json_field(o, "mindist")?, s.float, "mindist")?;
-    Ok(Tag::AttrFog(Box::new(AttrFog { col: f_col, mindist: f_mindist })))
+    Ok(Tag::AttrFog(AttrFog { col: f_col, mindist: f_mindist }))
 }
 
 fn jin_attr_depth_cue(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1861,51 +1858,51 @@ fn jin_attr_depth_cue(o: &Json, s: &Settings) -> Result<Tag, Problem> {
 fn jin_attr_environ_illumin(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "illum"])?;
     let f_illum = json_floats(json_field(o, "illum")?, s.attfloat, None, "illum")?;
-    Ok(Tag::AttrEnvironIllumin(Box::new(AttrEnvironIllumin { illum: f_illum })))
+    Ok(Tag::AttrEnvironIllumin(AttrEnvironIllumin { illum: f_illum }))
 }
 
 fn jin_attr_env_index_refract(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "index"])?;
     let f_index = json_float_in(json_field(o, "index")?, s.float, "index")?;
-    Ok(Tag::AttrEnvIndexRefract(Box::new(AttrEnvIndexRefract { index: f_index })))
+    Ok(Tag::AttrEnvIndexRefract(AttrEnvIndexRefract { index: f_index }))
 }
 
 fn jin_txtr_default(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "attindex"])?;
     let f_attindex = json_int(json_field(o, "attindex")?, 0, 4294967295, "attindex")? as u32;
-    Ok(Tag::TxtrDefault(Box::new(TxtrDefault { attindex: f_attindex })))
+    Ok(Tag::TxtrDefault(TxtrDefault { attindex: f_attindex }))
 }
 
 fn jin_txtr_render_type(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "rendertype"])?;
     let f_rendertype = TxtrRenderTypeFlags(json_int(json_field(o, "rendertype")?, 0, 4294967295, "rendertype")? as u32);
-    Ok(Tag::TxtrRenderType(Box::new(TxtrRenderType { rendertype: f_rendertype })))
+    Ok(Tag::TxtrRenderType(TxtrRenderType { rendertype: f_rendertype }))
 }
 
 fn jin_txtr_space(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "size"])?;
     let f_size = json_int(json_field(o, "size")?, 0, 65535, "size")? as u16;
-    Ok(Tag::TxtrSpace(Box::new(TxtrSpace { size: f_size })))
+    Ok(Tag::TxtrSpace(TxtrSpace { size: f_size }))
 }
 
 fn jin_txtr_bounding_box(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "low", "high"])?;
     let f_low = json_floats(json_field(o, "low")?, s.coorfloat, None, "low")?;
     let f_high = json_floats(json_field(o, "high")?, s.coorfloat, None, "high")?;
-    Ok(Tag::TxtrBoundingBox(Box::new(TxtrBoundingBox { low: f_low, high: f_high })))
+    Ok(Tag::TxtrBoundingBox(TxtrBoundingBox { low: f_low, high: f_high }))
 }
 
 fn jin_txtr_center(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "cen"])?;
     let f_cen = json_floats(json_field(o, "cen")?, s.coorfloat, None, "cen")?;
-    Ok(Tag::TxtrCenter(Box::new(TxtrCenter { cen: f_cen })))
+    Ok(Tag::TxtrCenter(TxtrCenter { cen: f_cen }))
 }
 
 fn jin_txtr_bit_map(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "name", "channel"])?;
     let f_name = json_text(json_field(o, "name")?, "name")?;
     let f_channel = json_int(json_field(o, "channel")?, 0, 65535, "channel")? as u16;
-    Ok(Tag::TxtrBitMap(Box::new(TxtrBitMap { name: f_name, channel: f_channel })))
+    Ok(Tag::TxtrBitMap(TxtrBitMap { name: f_name, channel: f_channel }))
 }
 
 fn jin_txtr_checker(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1917,16 +1914,16 @@ fn jin_txtr_checker(o: &Json, s: &Settings) -> Result<Tag, Problem> {
         .collect::<Result<_, _>>()?;
     let f_att: [u32; 2] =
         f_att.try_into().map_err(|v: Vec<u32>| messages::model_size_rule("att", v.len() as u64, 2))?;
-    Ok(Tag::TxtrChecker(Box::new(TxtrChecker { scale: f_scale, att: f_att })))
+    Ok(Tag::TxtrChecker(TxtrChecker { scale: f_scale, att: f_att }))
 }
 
 fn jin_txtr_gradient(o: &Json, _s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "att"])?;
-    let f_att: Vec<u32> = json_list(json_field(o, "att")?, None, "att")?
+    let f_att: SmallArray<u32, 11> = json_list(json_field(o, "att")?, None, "att")?
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "att").map(|n| n as u32))
         .collect::<Result<_, _>>()?;
-    Ok(Tag::TxtrGradient(Box::new(TxtrGradient { att: f_att })))
+    Ok(Tag::TxtrGradient(TxtrGradient { att: f_att }))
 }
 
 fn jin_txtr_brick(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1939,7 +1936,7 @@ fn jin_txtr_brick(o: &Json, s: &Settings) -> Result<Tag, Problem> {
         .collect::<Result<_, _>>()?;
     let f_attindex: [u32; 2] =
         f_attindex.try_into().map_err(|v: Vec<u32>| messages::model_size_rule("attindex", v.len() as u64, 2))?;
-    Ok(Tag::TxtrBrick(Box::new(TxtrBrick { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex })))
+    Ok(Tag::TxtrBrick(TxtrBrick { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex }))
 }
 
 fn jin_txtr_wood(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1947,11 +1944,7 @@ fn jin_txtr_wood(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     let f_ringscale = json_float_in(json_field(o, "ringscale")?, s.float, "ringscale")?;
     let f_lightcolour = json_int(json_field(o, "lightcolour")?, 0, 4294967295, "lightcolour")? as u32;
     let f_darkcolour = json_int(json_field(o, "darkcolour")?, 0, 4294967295, "darkcolour")? as u32;
-    Ok(Tag::TxtrWood(Box::new(TxtrWood {
-        ringscale: f_ringscale,
-        lightcolour: f_lightcolour,
-        darkcolour: f_darkcolour,
-    })))
+    Ok(Tag::TxtrWood(TxtrWood { ringscale: f_ringscale, lightcolour: f_lightcolour, darkcolour: f_darkcolour }))
 }
 
 fn jin_txtr_wave(o: &Json, s: &Settings) -> Result<Tag, Problem> {
@@ -1974,7 +1967,7 @@ fn jin_txtr_bump_map(o: &Json, s: &Settings) -> Result<Tag, Problem> {
     json_expect_keys(o, &["tag", "minheight", "maxheight"])?;
     let f_minheight = json_float_in(json_field(o, "minheight")?, s.float, "minheight")?;
     let f_maxheight = json_float_in(json_field(o, "maxheight")?, s.float, "maxheight")?;
-    Ok(Tag::TxtrBumpMap(Box::new(TxtrBumpMap { minheight: f_minheight, maxheight: f_maxheight })))
+    Ok(Tag::TxtrBumpMap(TxtrBumpMap { minheight: f_minheight, maxheight: f_maxheight }))
 }
 
 type TagParser = fn(&Json, &Settings) -> Result<Tag, Problem>;
@@ -2087,9 +2080,9 @@ fn tag_parser(name: &[u8]) -> Option<TagParser> {
     }
 }
 
-fn jin_tags(list: &Json, s: &Settings) -> Result<Vec<Tag>, Problem> {
+fn jin_tags(list: &Json, s: &Settings) -> Result<SmallList<Tag>, Problem> {
     let items = json_list(list, None, "tags")?;
-    let mut tags = Vec::with_capacity(items.len());
+    let mut tags = SmallList::with_capacity(items.len());
     for (k, item) in items.iter().enumerate() {
         let parsed = match json_get(item, "tag") {
             Some(Json::Str(name)) => match tag_parser(name) {
@@ -2202,7 +2195,7 @@ fn jinc_edge(o: &Json, s: &Settings) -> Result<Chunk, Problem> {
 
 fn jinr_spln(r: &Json, s: &Settings) -> Result<SplnRecord, Problem> {
     json_expect_keys(r, &["points", "tags"])?;
-    let f_points: Vec<u32> = json_list(json_field(r, "points")?, None, "points")?
+    let f_points: SmallArray<u32, 11> = json_list(json_field(r, "points")?, None, "points")?
         .iter()
         .map(|x| json_int(x, 0, 4294967295, "points").map(|n| n as u32))
         .collect::<Result<_, _>>()?;

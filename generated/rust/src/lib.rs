@@ -34,7 +34,10 @@ pub use codec::{decode, encode, settings_of, write_to, Options, Settings};
 pub use errors::Category;
 pub use json::{chunk_json, from_json, record_json, to_json, FORMAT};
 pub use model::*;
-pub use runtime::{extended_to_f64, BeInt, Encoding, Error, Float, FloatRef, Floats, FloatsIter, Ints, Latin1, Spool};
+pub use runtime::{
+    extended_to_f64, BeInt, Encoding, Error, Float, FloatRef, Floats, FloatsIter, Ints, Latin1, SmallArray, SmallList,
+    Spool,
+};
 pub use stream::{chunk_size, record_size, Item, JsonAssembler, Stream, Writer};
 pub use validate::validate;
 pub use view::*;

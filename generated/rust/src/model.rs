@@ -5,7 +5,7 @@ pub use crate::consts::{
     DispViewStatusFlags, HierLampTypeEnum, HierStatusFlags, HierTypeEnum, Ob3dInterpolationFlags,
     PrimPolySmoothingEnum, PrimRevolutionAxisEnum, SbasBasisNumberEnum, TxtrRenderTypeFlags,
 };
-use crate::runtime::{Float, Latin1};
+use crate::runtime::{Float, Latin1, SmallArray, SmallList};
 
 /// OB3D_Name (0x00000000): name of entity (not null terminated)
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -127,7 +127,7 @@ pub struct SplnNurbWeights {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PrimPoints {
     /// ULONG\[numpts\]
-    pub points: Vec<u32>,
+    pub points: SmallArray<u32, 11>,
 }
 
 /// PRIM_PolySmoothing (0x00030001): The smoothing variable describes the type of normal
@@ -801,7 +801,7 @@ pub struct TxtrChecker {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TxtrGradient {
     /// ULONG\[ctx.size * 2\]
-    pub att: Vec<u32>,
+    pub att: SmallArray<u32, 11>,
 }
 
 /// TXTR_Brick (0x00091002): brick texture
@@ -856,55 +856,55 @@ pub struct TxtrBumpMap {
 #[non_exhaustive]
 pub enum Tag {
     /// OB3D_Name: name of entity (not null terminated)
-    Ob3dName(Box<Ob3dName>),
+    Ob3dName(Ob3dName),
     /// OB3D_Parent: index to parent entity
-    Ob3dParent(Box<Ob3dParent>),
+    Ob3dParent(Ob3dParent),
     /// OB3D_Clone: index to clone entity
-    Ob3dClone(Box<Ob3dClone>),
+    Ob3dClone(Ob3dClone),
     /// OB3D_RelSurf: index to the related surface (the source prints 'index to clone
     /// entity')
-    Ob3dRelSurf(Box<Ob3dRelSurf>),
+    Ob3dRelSurf(Ob3dRelSurf),
     /// OB3D_TimeStamp: timestamp for tags that follow
-    Ob3dTimeStamp(Box<Ob3dTimeStamp>),
+    Ob3dTimeStamp(Ob3dTimeStamp),
     /// OB3D_Cycle: start and length of cycle
-    Ob3dCycle(Box<Ob3dCycle>),
+    Ob3dCycle(Ob3dCycle),
     /// OB3D_Interpolation: interpolate parameters to next key-frame
-    Ob3dInterpolation(Box<Ob3dInterpolation>),
+    Ob3dInterpolation(Ob3dInterpolation),
     /// OB3D_Texture: index to entity's texture
-    Ob3dTexture(Box<Ob3dTexture>),
+    Ob3dTexture(Ob3dTexture),
     /// OB3D_Script: name of script
-    Ob3dScript(Box<Ob3dScript>),
+    Ob3dScript(Ob3dScript),
     /// VERT_Position: position of vertex at the indicated key-frame
-    VertPosition(Box<VertPosition>),
+    VertPosition(VertPosition),
     /// VERT_Velocity: velocity of vertex at the indicated key-frame
-    VertVelocity(Box<VertVelocity>),
+    VertVelocity(VertVelocity),
     /// SPLN_Basis: index to basis matrix for cubic spline
-    SplnBasis(Box<SplnBasis>),
+    SplnBasis(SplnBasis),
     /// SPLN_NURB_Order: order of NURB
-    SplnNurbOrder(Box<SplnNurbOrder>),
+    SplnNurbOrder(SplnNurbOrder),
     /// SPLN_TrimSurf: index to surface that this spline trims
-    SplnTrimSurf(Box<SplnTrimSurf>),
+    SplnTrimSurf(SplnTrimSurf),
     /// SPLN_NURBKnots: array of knot values for NURB
-    SplnNurbKnots(Box<SplnNurbKnots>),
+    SplnNurbKnots(SplnNurbKnots),
     /// SPLN_NURBWeights: array of weights for control points
-    SplnNurbWeights(Box<SplnNurbWeights>),
+    SplnNurbWeights(SplnNurbWeights),
     /// PRIM_Points: array of control point indices (for NURB and bicubic surfaces, numpts
     /// = upts*vpts where there are vpts rows of upts indices)
-    PrimPoints(Box<PrimPoints>),
+    PrimPoints(PrimPoints),
     /// PRIM_PolySmoothing: The smoothing variable describes the type of normal smoothing
     /// to use when rendering polygons.
-    PrimPolySmoothing(Box<PrimPolySmoothing>),
+    PrimPolySmoothing(PrimPolySmoothing),
     /// PRIM_SurfBasis: basis index for u and v direction
-    PrimSurfBasis(Box<PrimSurfBasis>),
+    PrimSurfBasis(PrimSurfBasis),
     /// PRIM_NURBOrder: order of NURB for both u and v directions
-    PrimNurbOrder(Box<PrimNurbOrder>),
+    PrimNurbOrder(PrimNurbOrder),
     /// PRIM_Contours: contours for both u and v direction
-    PrimContours(Box<PrimContours>),
+    PrimContours(PrimContours),
     /// PRIM_NURBKnots: NURB knots for both u and v direction
-    PrimNurbKnots(Box<PrimNurbKnots>),
+    PrimNurbKnots(PrimNurbKnots),
     /// PRIM_NURBWeights: array of weights for control points (the source sizes it
     /// numupts*numvpts)
-    PrimNurbWeights(Box<PrimNurbWeights>),
+    PrimNurbWeights(PrimNurbWeights),
     /// PRIM_TextureSpace: Mapping limits in texture space
     PrimTextureSpace(Box<PrimTextureSpace>),
     /// PRIM_RectangularSolid: rectangular solid; orientation/size/position determined by
@@ -915,9 +915,9 @@ pub enum Tag {
     PrimEllipsoid,
     /// PRIM_Prism: extrusion of any contour by a specified length: index to hierarchy
     /// containing the contour and parent hierarchy determines the size
-    PrimPrism(Box<PrimPrism>),
+    PrimPrism(PrimPrism),
     /// PRIM_SurfaceRevolution: a contour spun around a specific axis
-    PrimSurfaceRevolution(Box<PrimSurfaceRevolution>),
+    PrimSurfaceRevolution(PrimSurfaceRevolution),
     /// PRIM_SemiInfiniteSpace: a plane whose normal (right hand rule) defines the
     /// direction in which the space extends
     PrimSemiInfiniteSpace(Box<PrimSemiInfiniteSpace>),
@@ -926,10 +926,10 @@ pub enum Tag {
     PrimRiSphere(Box<PrimRiSphere>),
     /// PRIM_RiCone: cone primitive ala RenderMan (for details the source refers to pp.
     /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
-    PrimRiCone(Box<PrimRiCone>),
+    PrimRiCone(PrimRiCone),
     /// PRIM_RiDisk: disk primitive ala RenderMan (for details the source refers to pp.
     /// 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
-    PrimRiDisk(Box<PrimRiDisk>),
+    PrimRiDisk(PrimRiDisk),
     /// PRIM_RiCylinder: cylinder primitive ala RenderMan (for details the source refers
     /// to pp. 62-63 of the RenderMan Companion by Steve Upstill, Addison Wesley)
     PrimRiCylinder(Box<PrimRiCylinder>),
@@ -945,145 +945,145 @@ pub enum Tag {
     /// by Steve Upstill, Addison Wesley)
     PrimRiTorus(Box<PrimRiTorus>),
     /// HIER_Type: type of hierarchy
-    HierType(Box<HierType>),
+    HierType(HierType),
     /// HIER_CustomTypeName: name of custom hierarchy type (not null terminated)
-    HierCustomTypeName(Box<HierCustomTypeName>),
+    HierCustomTypeName(HierCustomTypeName),
     /// HIER_HierStatus: status of hierarchy
-    HierHierStatus(Box<HierHierStatus>),
+    HierHierStatus(HierHierStatus),
     /// HIER_BoundingBox: bounding box of hierarchy
     HierBoundingBox(Box<HierBoundingBox>),
     /// HIER_LampType: lamp type/behaviour
-    HierLampType(Box<HierLampType>),
+    HierLampType(HierLampType),
     /// HIER_Size: size of axes
-    HierSize(Box<HierSize>),
+    HierSize(HierSize),
     /// HIER_Shear: size of shear components: 0 - X-axis Y-component, 1 - X-axis
     /// Z-component, 2 - Y-axis X-component, 3 - Y-axis Z-component, 4 - Z-axis
     /// X-component, 5 - Z-axis Y-component
     HierShear(Box<HierShear>),
     /// HIER_LocalOrigin: position wrt. parent's space
-    HierLocalOrigin(Box<HierLocalOrigin>),
+    HierLocalOrigin(HierLocalOrigin),
     /// HIER_Velocity: velocity wrt. parent's space
-    HierVelocity(Box<HierVelocity>),
+    HierVelocity(HierVelocity),
     /// HIER_Axes: normalized axes: row 0 - X axis, row 1 - Y axis, row 2 - Z axis
     HierAxes(Box<HierAxes>),
     /// HIER_YPRAngles: angles for yaw, pitch and roll
-    HierYprAngles(Box<HierYprAngles>),
+    HierYprAngles(HierYprAngles),
     /// HIER_XYZAngles: angles for X, Y and Z-axis rotations in this order
-    HierXyzAngles(Box<HierXyzAngles>),
+    HierXyzAngles(HierXyzAngles),
     /// HIER_Translate: translate last local origin using this vector
-    HierTranslate(Box<HierTranslate>),
+    HierTranslate(HierTranslate),
     /// HIER_RelYPRAngles: relative angles for yaw, pitch and roll from last key-frame
-    HierRelYprAngles(Box<HierRelYprAngles>),
+    HierRelYprAngles(HierRelYprAngles),
     /// HIER_RelXYZAngles: relative angles for X, Y and Z-axis rotations in this order
     /// from last key-frame
-    HierRelXyzAngles(Box<HierRelXyzAngles>),
+    HierRelXyzAngles(HierRelXyzAngles),
     /// OBSV_ObserverHierarchy: index to observer hierarchy
-    ObsvObserverHierarchy(Box<ObsvObserverHierarchy>),
+    ObsvObserverHierarchy(ObsvObserverHierarchy),
     /// OBSV_TargetHierarchy: index to target hierarchy
-    ObsvTargetHierarchy(Box<ObsvTargetHierarchy>),
+    ObsvTargetHierarchy(ObsvTargetHierarchy),
     /// OBSV_Observer: location of observer/camera
-    ObsvObserver(Box<ObsvObserver>),
+    ObsvObserver(ObsvObserver),
     /// OBSV_Target: location of target
-    ObsvTarget(Box<ObsvTarget>),
+    ObsvTarget(ObsvTarget),
     /// OBSV_Distance: distance to focal plane
-    ObsvDistance(Box<ObsvDistance>),
+    ObsvDistance(ObsvDistance),
     /// OBSV_Orientation: angles for yaw, pitch and roll of camera
-    ObsvOrientation(Box<ObsvOrientation>),
+    ObsvOrientation(ObsvOrientation),
     /// OBSV_Tilt: tilt angle of camera
-    ObsvTilt(Box<ObsvTilt>),
+    ObsvTilt(ObsvTilt),
     /// OBSV_FieldofView: field of view, in ANGLEUNITS (the source repeats
     /// OBSV_Separation's 'FLOAT separation; separation (for stereo)')
-    ObsvFieldOfView(Box<ObsvFieldOfView>),
+    ObsvFieldOfView(ObsvFieldOfView),
     /// OBSV_RecordingMedium: width/height of recording medium ie. 35mm film, CCD, etc.
-    ObsvRecordingMedium(Box<ObsvRecordingMedium>),
+    ObsvRecordingMedium(ObsvRecordingMedium),
     /// OBSV_FocalLength: focal length of lens : mm
-    ObsvFocalLength(Box<ObsvFocalLength>),
+    ObsvFocalLength(ObsvFocalLength),
     /// OBSV_Aperture: size of aperture in mm
-    ObsvAperture(Box<ObsvAperture>),
+    ObsvAperture(ObsvAperture),
     /// OBSV_StopNumber: stop number
-    ObsvStopNumber(Box<ObsvStopNumber>),
+    ObsvStopNumber(ObsvStopNumber),
     /// OBSV_ShutterSpeed: shutter speed
-    ObsvShutterSpeed(Box<ObsvShutterSpeed>),
+    ObsvShutterSpeed(ObsvShutterSpeed),
     /// OBSV_Separation: view separation (for stereoscopic views)
-    ObsvSeparation(Box<ObsvSeparation>),
+    ObsvSeparation(ObsvSeparation),
     /// DISP_WindowParms: parameters of windows in virtual screen coordinates
-    DispWindowParms(Box<DispWindowParms>),
+    DispWindowParms(DispWindowParms),
     /// DISP_ViewStatus: status of display
-    DispViewStatus(Box<DispViewStatus>),
+    DispViewStatus(DispViewStatus),
     /// DISP_FrameRate: framerate in display
-    DispFrameRate(Box<DispFrameRate>),
+    DispFrameRate(DispFrameRate),
     /// BACK_GroundTexture: index to ground texture
-    BackGroundTexture(Box<BackGroundTexture>),
+    BackGroundTexture(BackGroundTexture),
     /// BACK_SkyTexture: index to sky texture
-    BackSkyTexture(Box<BackSkyTexture>),
+    BackSkyTexture(BackSkyTexture),
     /// BACK_EnviroTexture: index to environment texture
-    BackEnviroTexture(Box<BackEnviroTexture>),
+    BackEnviroTexture(BackEnviroTexture),
     /// ATTR_ColourSize: number of colour components for attribute
-    AttrColourSize(Box<AttrColourSize>),
+    AttrColourSize(AttrColourSize),
     /// ATTR_Diffuse: diffuse colour components
-    AttrDiffuse(Box<AttrDiffuse>),
+    AttrDiffuse(AttrDiffuse),
     /// ATTR_Reflect: reflected colour components
-    AttrReflect(Box<AttrReflect>),
+    AttrReflect(AttrReflect),
     /// ATTR_Transmit: transmitted colour components
-    AttrTransmit(Box<AttrTransmit>),
+    AttrTransmit(AttrTransmit),
     /// ATTR_Ambient: ambient colour components
-    AttrAmbient(Box<AttrAmbient>),
+    AttrAmbient(AttrAmbient),
     /// ATTR_Illumin: illuminated colour components
-    AttrIllumin(Box<AttrIllumin>),
+    AttrIllumin(AttrIllumin),
     /// ATTR_Opacity: opacity (the source repeats 'illuminated colour components')
-    AttrOpacity(Box<AttrOpacity>),
+    AttrOpacity(AttrOpacity),
     /// ATTR_IndexRefract: indices of refraction for each colour components
-    AttrIndexRefract(Box<AttrIndexRefract>),
+    AttrIndexRefract(AttrIndexRefract),
     /// ATTR_SpecHighLight: parameters for specular highlights
-    AttrSpecHighLight(Box<AttrSpecHighLight>),
+    AttrSpecHighLight(AttrSpecHighLight),
     /// ATTR_PhongHighLight: parameters for Phong highlights
-    AttrPhongHighLight(Box<AttrPhongHighLight>),
+    AttrPhongHighLight(AttrPhongHighLight),
     /// ATTR_HighlightColour: highlight colour components
-    AttrHighlightColour(Box<AttrHighlightColour>),
+    AttrHighlightColour(AttrHighlightColour),
     /// ATTR_LightIntensity: intensity of light source
-    AttrLightIntensity(Box<AttrLightIntensity>),
+    AttrLightIntensity(AttrLightIntensity),
     /// ATTR_LightDirection: direction of light source
-    AttrLightDirection(Box<AttrLightDirection>),
+    AttrLightDirection(AttrLightDirection),
     /// ATTR_ConeLight: parameters for conic light source
-    AttrConeLight(Box<AttrConeLight>),
+    AttrConeLight(AttrConeLight),
     /// ATTR_AreaLight: sample grid size for area light source
-    AttrAreaLight(Box<AttrAreaLight>),
+    AttrAreaLight(AttrAreaLight),
     /// ATTR_Fog: fog parameters: fog colours and distance to start fog
-    AttrFog(Box<AttrFog>),
+    AttrFog(AttrFog),
     /// ATTR_DepthCue: depth cue parameters: min. and max. distance over which depth
     /// cueing will occur
     AttrDepthCue(Box<AttrDepthCue>),
     /// ATTR_EnvironIllumin: ambient illumination color components
-    AttrEnvironIllumin(Box<AttrEnvironIllumin>),
+    AttrEnvironIllumin(AttrEnvironIllumin),
     /// ATTR_EnvIndexRefract: index of refraction of the environment
-    AttrEnvIndexRefract(Box<AttrEnvIndexRefract>),
+    AttrEnvIndexRefract(AttrEnvIndexRefract),
     /// TXTR_Default: index to default attribute: serves as a base attribute to provide
     /// defaults to values not modified by additional texture tags
-    TxtrDefault(Box<TxtrDefault>),
+    TxtrDefault(TxtrDefault),
     /// TXTR_RenderType: tags following this one will define textures for the specified
     /// type of rendering
-    TxtrRenderType(Box<TxtrRenderType>),
+    TxtrRenderType(TxtrRenderType),
     /// TXTR_Space: the size of texture space
-    TxtrSpace(Box<TxtrSpace>),
+    TxtrSpace(TxtrSpace),
     /// TXTR_BoundingBox: bounding box of n-dimensional texture space
-    TxtrBoundingBox(Box<TxtrBoundingBox>),
+    TxtrBoundingBox(TxtrBoundingBox),
     /// TXTR_Center: limits of n-dimensional texture space
-    TxtrCenter(Box<TxtrCenter>),
+    TxtrCenter(TxtrCenter),
     /// TXTR_BitMap: bitmap texture
-    TxtrBitMap(Box<TxtrBitMap>),
+    TxtrBitMap(TxtrBitMap),
     /// TXTR_Checker: checker texture
-    TxtrChecker(Box<TxtrChecker>),
+    TxtrChecker(TxtrChecker),
     /// TXTR_Gradient: gradient texture
-    TxtrGradient(Box<TxtrGradient>),
+    TxtrGradient(TxtrGradient),
     /// TXTR_Brick: brick texture
-    TxtrBrick(Box<TxtrBrick>),
+    TxtrBrick(TxtrBrick),
     /// TXTR_Wood: wood texture: indices to attributes for light-coloured wood, dark-
     /// coloured wood and base attributes
-    TxtrWood(Box<TxtrWood>),
+    TxtrWood(TxtrWood),
     /// TXTR_Wave: wave normal mapping
     TxtrWave(Box<TxtrWave>),
     /// TXTR_BumpMap: bump map texture (requires TXTR_BitMap tag to precede it)
-    TxtrBumpMap(Box<TxtrBumpMap>),
+    TxtrBumpMap(TxtrBumpMap),
 }
 
 impl Tag {
@@ -1377,7 +1377,7 @@ pub struct TrgbChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct VertRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// VERT: "The VERT chunk stores all vertex information. This structure is now tag-based
@@ -1394,7 +1394,7 @@ pub struct EdgeRecord {
     /// ULONG\[2\]: index to two points of edge
     pub points: [u32; 2],
     /// tags: hook for future tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// EDGE: "The EDGE chunk stores all edges for programs that use a wireframe
@@ -1410,9 +1410,9 @@ pub struct EdgeChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct SplnRecord {
     /// ULONG\[numpts\]: control pts indices
-    pub points: Vec<u32>,
+    pub points: SmallArray<u32, 11>,
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// SPLN: "The SPLN chunk is used to store any spline information. By using various tags,
@@ -1427,7 +1427,7 @@ pub struct SplnChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct PrimRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// PRIM: "This chunk will be used to specify primitive objects. It is tag-based, allowing
@@ -1443,7 +1443,7 @@ pub struct PrimChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct HierRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// HIER: The Hierarchy chunk is used to describe the relationships between objects, paths
@@ -1458,7 +1458,7 @@ pub struct HierChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct AttrRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// ATTR: The ATTR chunk stores all information about attributes.
@@ -1474,7 +1474,7 @@ pub struct TxtrRecord {
     /// UBYTE\[namelen\]: name of texture
     pub name: Latin1,
     /// tags: number of tags for texture
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// TXTR: The TXTR chunk stores all information about textures.
@@ -1490,14 +1490,14 @@ pub struct TxtrChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct BackChunk {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// One record of a OBSV chunk.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct ObsvRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// OBSV: The OBSV chunk stores all parameters necessary to describe the view.
@@ -1511,7 +1511,7 @@ pub struct ObsvChunk {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct DispRecord {
     /// tags
-    pub tags: Vec<Tag>,
+    pub tags: SmallList<Tag>,
 }
 
 /// DISP: The DISP chunk is to be used to save the various displays programs use.

@@ -273,3 +273,70 @@ fn enum_sbas_basis_number_is_a_typed_value() {
     // 3 has no name in the schema, and is kept as it is
     assert_eq!(SbasBasisNumberEnum(3).name(), None);
 }
+
+/// The model's memory (RustCode.INLINE_BYTES in the generator): a tag of at
+/// most 48 bytes of data is held in the Tag itself, a float takes 16 bytes
+/// (its rare text variant is boxed), and a list of one tag is no larger than
+/// the tag. A whole-document decode makes one of these per element of a file.
+#[test]
+fn the_model_stays_small() {
+    use std::mem::size_of;
+    assert_eq!(size_of::<ob3d::Float>(), 16);
+    assert!(size_of::<ob3d::Tag>() <= 56, "Tag is {} bytes", size_of::<ob3d::Tag>());
+    assert!(size_of::<ob3d::SmallList<ob3d::Tag>>() <= size_of::<ob3d::Tag>().max(32));
+    assert_eq!(size_of::<ob3d::SmallArray<u32, 11>>(), 48);
+    assert_eq!(size_of::<ob3d::SmallArray<u16, 23>>(), 48);
+    assert_eq!(size_of::<ob3d::SmallArray<u8, 46>>(), 48);
+}
+
+#[test]
+fn a_small_list_is_a_list_however_it_holds_its_items() {
+    use ob3d::SmallList;
+    let mut list = SmallList::new();
+    assert!(list.is_empty());
+    list.push("a");
+    assert_eq!(list.as_slice(), ["a"]);
+    list.push("b");
+    list.insert(0, "z");
+    assert_eq!(list.as_slice(), ["z", "a", "b"]);
+    assert_eq!(list.remove(1), "a");
+    assert_eq!(list.pop(), Some("b"));
+    assert_eq!(list, SmallList::from(vec!["z"]));
+    list.extend(["c", "d", "e"]);
+    list.retain(|s| *s != "d");
+    assert_eq!(list.iter().copied().collect::<Vec<_>>(), ["z", "c", "e"]);
+    list.truncate(1);
+    assert_eq!(list, SmallList::from(["z"]));
+    list[0] = "y";
+    assert_eq!(list.clone().into_vec(), ["y"]);
+    assert_eq!(format!("{list:?}"), r#"["y"]"#);
+    list.clear();
+    assert_eq!(list, SmallList::default());
+    assert_eq!(SmallList::<u8>::with_capacity(4), SmallList::from(Vec::new()));
+    assert_eq!((0..5).collect::<SmallList<u8>>().len(), 5);
+}
+
+#[test]
+fn a_small_array_moves_to_the_heap_past_its_inline_items() {
+    use ob3d::SmallArray;
+    let mut a: SmallArray<u32, 11> = (0..11).collect();
+    let inline = a.clone();
+    a.push(11);
+    assert_eq!(a.len(), 12);
+    assert_eq!(a.as_slice(), (0..12).collect::<Vec<u32>>());
+    // the same items compare equal whether held in place or on the heap
+    let mut heap = a.clone();
+    heap[0] = 0;
+    assert_ne!(heap, inline);
+    let mut shorter: SmallArray<u32, 11> = SmallArray::new();
+    shorter.extend(heap.iter().copied().take(11));
+    assert_eq!(shorter, inline);
+    let spilled: SmallArray<u32, 11> = heap.into_vec().into_iter().take(11).collect::<Vec<u32>>().into();
+    assert_eq!(spilled, inline);
+    let long: SmallArray<u32, 11> = SmallArray::from((0..40).collect::<Vec<u32>>());
+    assert_eq!(long.iter().sum::<u32>(), 780);
+    assert_eq!(long.clone().into_vec().len(), 40);
+    a[0] = 99;
+    assert_eq!(a.first(), Some(&99));
+    assert_eq!(format!("{:?}", SmallArray::<u16, 23>::from([1, 2])), "[1, 2]");
+}

@@ -186,7 +186,7 @@ class RustCode:
     def field_type(self, f: Field) -> str:
         match model_plan(self.schema, f, (f,)):
             case TagListPlan():
-                return "Vec<Tag>"
+                return "SmallList<Tag>"
             case TextPlan():
                 return "Latin1"
             case ScalarPlan(values=values) if values is not None:
@@ -195,8 +195,75 @@ class RustCode:
                 return self.elem_type(elem)
             case ArrayPlan(elem=elem, size=Fixed(n=n)):
                 return f"[{self.elem_type(elem)}; {n}]"
+            case ArrayPlan(elem=IntType() as elem):
+                return f"SmallArray<{self.rtype(elem)}, {self.inline_items(elem)}>"
             case ArrayPlan(elem=elem):
                 return f"Vec<{self.elem_type(elem)}>"
+
+    # -- the model's memory --------------------------------------------------
+    # A whole-document decode makes one record and one tag per element of the
+    # file, so their sizes are its memory: a tag of at most INLINE_BYTES of data
+    # is held in the Tag itself (the largest, [Float; 3], sets Tag at 56
+    # bytes), a larger one behind a Box; a record of one tag holds it in place
+    # (SmallList), and an integer array holds up to INLINE_BYTES in place.
+    INLINE_BYTES = 48
+
+    @classmethod
+    def inline_items(cls, elem: IntType) -> int:
+        """How many integers a SmallArray holds in place within INLINE_BYTES
+        (after its two bytes of variant and length, aligned to the element).
+
+        >>> from ob3dgen.model import IntType
+        >>> RustCode.inline_items(IntType("ULONG", 4, False, "")), RustCode.inline_items(IntType("UBYTE", 1, False, ""))
+        (11, 46)
+        """
+        return (cls.INLINE_BYTES - max(2, elem.size)) // elem.size
+
+    def data_size(self, t: Tag) -> int:
+        """The bytes of a tag's data struct as rustc lays it out: fields sorted
+        by alignment need no padding but the struct's last."""
+        size, align = 0, 1
+        for f in t.model_fields:
+            match model_plan(self.schema, f, (f,)):
+                case TagListPlan():
+                    return 1 << 30  # a tag list in a tag would make Tag hold itself
+                case TextPlan():
+                    n, a = 24, 8  # Latin1: a Vec<u8>
+                case ScalarPlan(elem=FloatKind()):
+                    n, a = 16, 8
+                case ScalarPlan(elem=IntType() as e):
+                    n, a = e.size, e.size
+                case ArrayPlan(elem=FloatKind(), size=Fixed(n=k)):
+                    n, a = 16 * k, 8
+                case ArrayPlan(elem=IntType() as e, size=Fixed(n=k)):
+                    n, a = e.size * k, e.size
+                case ArrayPlan(elem=FloatKind()):
+                    n, a = 24, 8  # Vec<Float>
+                case ArrayPlan():
+                    n, a = self.INLINE_BYTES, 8  # SmallArray
+            size, align = size + n, max(align, a)
+        return -(-size // align) * align
+
+    def model_imports(self) -> list[str]:
+        """The runtime types the model's fields are spelt with."""
+        fields = [f for t in self.schema.tags for f in t.model_fields]
+        fields += [f for ch in self.schema.chunks for f in ch.model_fields]
+        spelt = " ".join(self.field_type(f) for f in fields)
+        return [name for name in ("Float", "Latin1", "SmallArray", "SmallList") if re.search(rf"\b{name}\b", spelt)]
+
+    def boxed(self, t: Tag) -> bool:
+        """Whether the Tag variant of ``t`` holds its data behind a Box."""
+        return self.data_size(t) > self.INLINE_BYTES
+
+    def tag_data(self, t: Tag) -> str:
+        """The type a Tag variant holds."""
+        name = self.naming.tag_type(t.name)
+        return f"Box<{name}>" if self.boxed(t) else name
+
+    def tag_new(self, t: Tag, value: str) -> str:
+        """``value`` (a tag's data struct) as a Tag."""
+        name = self.naming.tag_type(t.name)
+        return f"Tag::{name}(Box::new({value}))" if self.boxed(t) else f"Tag::{name}({value})"
 
     def typed_enums(self) -> list[Enum]:
         return typed_value_sets(self.schema)
@@ -346,7 +413,7 @@ class RustCode:
                 out.extend(lines)
                 out.append(f"let n_{v} = {n};")
                 out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
-                out.append(f"let {v} = r.{self.rtype(t)}s(n_{v} as u32, {path})?;")
+                out.append(f"let {v} = r.int_list::<{self.rtype(t)}, {self.inline_items(t)}>(n_{v} as u32, {path})?;")
             case ArrayPlan(size=Fixed(n=n)):
                 out.append(f"let {v} = r.float_array::<{n}>({self.kind(f)}, {path})?;")
             case ArrayPlan() as p:
@@ -467,8 +534,9 @@ class RustCode:
             case ArrayPlan(elem=IntType() as t) as p:
                 rt, lo, hi = self.rtype(t), t.min_value, t.max_value
                 fixed = p.size.n if isinstance(p.size, Fixed) else None
+                into = f"Vec<{rt}>" if fixed else f"SmallArray<{rt}, {self.inline_items(t)}>"
                 lines = [
-                    f"let {v}: Vec<{rt}> = json_list({get}, {f'Some({fixed})' if fixed else 'None'}, {key})?",
+                    f"let {v}: {into} = json_list({get}, {f'Some({fixed})' if fixed else 'None'}, {key})?",
                     "    .iter()",
                     f"    .map(|x| json_int(x, {lo}, {hi}, {key}).map(|n| n as {rt}))",
                     "    .collect::<Result<_, _>>()?;",

@@ -156,6 +156,399 @@ impl fmt::Display for Latin1 {
     }
 }
 
+// ------------------------------------------------------------------ small lists
+
+/// A list that holds its first item in place, as a tag list does: most
+/// records of a mesh have one tag, and a `Vec` would cost an allocation (and
+/// 32 bytes of heap) for each. It reads as a slice (`len`, `iter`, indexing,
+/// `first`) and is built like a `Vec`.
+///
+/// ```
+/// use ob3d::SmallList;
+/// let mut list: SmallList<u32> = SmallList::new();
+/// list.push(7);
+/// list.push(8);
+/// assert_eq!(list, SmallList::from(vec![7, 8]));
+/// assert_eq!((list.len(), list[1]), (2, 8));
+/// ```
+#[derive(Clone)]
+pub struct SmallList<T>(ListRepr<T>);
+
+#[derive(Clone)]
+enum ListRepr<T> {
+    One(T),
+    // Also the empty list, which allocates nothing.
+    Many(Vec<T>),
+}
+
+impl<T> SmallList<T> {
+    /// An empty list; it allocates nothing.
+    pub const fn new() -> Self {
+        SmallList(ListRepr::Many(Vec::new()))
+    }
+
+    /// An empty list with room for `n` items: a list of one allocates nothing.
+    #[inline]
+    pub fn with_capacity(n: usize) -> Self {
+        SmallList(ListRepr::Many(if n <= 1 { Vec::new() } else { Vec::with_capacity(n) }))
+    }
+
+    /// Add an item at the end.
+    // Always: left to itself rustc kept it out of line in the tag-list decoder,
+    // 5% of a mesh's decode.
+    #[inline(always)]
+    pub fn push(&mut self, item: T) {
+        match &mut self.0 {
+            ListRepr::Many(v) if v.capacity() == 0 => self.0 = ListRepr::One(item),
+            ListRepr::Many(v) => v.push(item),
+            ListRepr::One(_) => {
+                let mut v = self.take_vec();
+                v.push(item);
+                self.0 = ListRepr::Many(v);
+            }
+        }
+    }
+
+    /// Insert an item at `index`, as [`Vec::insert`] does.
+    pub fn insert(&mut self, index: usize, item: T) {
+        let mut v = self.take_vec();
+        v.insert(index, item);
+        *self = SmallList::from(v);
+    }
+
+    /// Remove and return the item at `index`, as [`Vec::remove`] does.
+    pub fn remove(&mut self, index: usize) -> T {
+        let mut v = self.take_vec();
+        let item = v.remove(index);
+        *self = SmallList::from(v);
+        item
+    }
+
+    /// Remove and return the last item.
+    pub fn pop(&mut self) -> Option<T> {
+        let mut v = self.take_vec();
+        let item = v.pop();
+        *self = SmallList::from(v);
+        item
+    }
+
+    /// Remove every item.
+    pub fn clear(&mut self) {
+        self.0 = ListRepr::Many(Vec::new());
+    }
+
+    /// Keep the first `len` items, as [`Vec::truncate`] does.
+    pub fn truncate(&mut self, len: usize) {
+        if len < self.len() {
+            let mut v = self.take_vec();
+            v.truncate(len);
+            *self = SmallList::from(v);
+        }
+    }
+
+    /// Keep the items `keep` is true of, in order, as [`Vec::retain`] does.
+    pub fn retain(&mut self, keep: impl FnMut(&T) -> bool) {
+        let mut v = self.take_vec();
+        v.retain(keep);
+        *self = SmallList::from(v);
+    }
+
+    /// The items as a slice.
+    #[inline]
+    pub fn as_slice(&self) -> &[T] {
+        match &self.0 {
+            ListRepr::One(item) => std::slice::from_ref(item),
+            ListRepr::Many(v) => v,
+        }
+    }
+
+    /// The items as a mutable slice.
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        match &mut self.0 {
+            ListRepr::One(item) => std::slice::from_mut(item),
+            ListRepr::Many(v) => v,
+        }
+    }
+
+    /// The items as a `Vec`.
+    pub fn into_vec(self) -> Vec<T> {
+        match self.0 {
+            ListRepr::One(item) => vec![item],
+            ListRepr::Many(v) => v,
+        }
+    }
+
+    fn take_vec(&mut self) -> Vec<T> {
+        std::mem::take(self).into_vec()
+    }
+}
+
+impl<T> Default for SmallList<T> {
+    fn default() -> Self {
+        SmallList::new()
+    }
+}
+
+impl<T> std::ops::Deref for SmallList<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        self.as_slice()
+    }
+}
+
+impl<T> std::ops::DerefMut for SmallList<T> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        self.as_mut_slice()
+    }
+}
+
+impl<T> From<Vec<T>> for SmallList<T> {
+    fn from(mut v: Vec<T>) -> Self {
+        match v.len() {
+            0 => SmallList::new(),
+            1 => SmallList(ListRepr::One(v.remove(0))),
+            _ => SmallList(ListRepr::Many(v)),
+        }
+    }
+}
+
+impl<T, const N: usize> From<[T; N]> for SmallList<T> {
+    fn from(items: [T; N]) -> Self {
+        SmallList::from(Vec::from(items))
+    }
+}
+
+impl<T> FromIterator<T> for SmallList<T> {
+    fn from_iter<I: IntoIterator<Item = T>>(iter: I) -> Self {
+        SmallList::from(iter.into_iter().collect::<Vec<T>>())
+    }
+}
+
+impl<T> Extend<T> for SmallList<T> {
+    fn extend<I: IntoIterator<Item = T>>(&mut self, iter: I) {
+        for item in iter {
+            self.push(item);
+        }
+    }
+}
+
+impl<T> IntoIterator for SmallList<T> {
+    type Item = T;
+    type IntoIter = std::vec::IntoIter<T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.into_vec().into_iter()
+    }
+}
+
+impl<'a, T> IntoIterator for &'a SmallList<T> {
+    type Item = &'a T;
+    type IntoIter = std::slice::Iter<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_slice().iter()
+    }
+}
+
+impl<'a, T> IntoIterator for &'a mut SmallList<T> {
+    type Item = &'a mut T;
+    type IntoIter = std::slice::IterMut<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_mut_slice().iter_mut()
+    }
+}
+
+// Equal when the items are: how a list holds them is not part of its value.
+impl<T: PartialEq> PartialEq for SmallList<T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl<T: Eq> Eq for SmallList<T> {}
+
+impl<T: std::hash::Hash> std::hash::Hash for SmallList<T> {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.as_slice().hash(state);
+    }
+}
+
+impl<T: fmt::Debug> fmt::Debug for SmallList<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list().entries(self.as_slice()).finish()
+    }
+}
+
+/// An array of up to `N` integers held in place, more on the heap: the point
+/// indices of a triangle or a quad cost no allocation. It reads as a slice and
+/// is built like a `Vec`; `N` is chosen so that it takes 48 bytes (as
+/// `[Float; 3]` does), so it can sit inside a tag without a `Box`.
+///
+/// ```
+/// use ob3d::SmallArray;
+/// let points: SmallArray<u32, 11> = SmallArray::from(vec![0, 1, 2]);
+/// assert_eq!((points.len(), points[2]), (3, 2));
+/// assert_eq!(points, (0..3).collect());
+/// assert_eq!(std::mem::size_of::<SmallArray<u32, 11>>(), 48);
+/// ```
+#[derive(Clone)]
+pub struct SmallArray<T: Copy + Default, const N: usize>(ArrayRepr<T, N>);
+
+#[derive(Clone)]
+enum ArrayRepr<T: Copy + Default, const N: usize> {
+    Inline { len: u8, items: [T; N] },
+    Heap(Vec<T>),
+}
+
+impl<T: Copy + Default, const N: usize> SmallArray<T, N> {
+    // The inline length is a u8.
+    const FITS: () = assert!(N <= 255, "SmallArray holds at most 255 items in place");
+
+    /// An empty array.
+    pub fn new() -> Self {
+        let () = Self::FITS;
+        SmallArray(ArrayRepr::Inline { len: 0, items: [T::default(); N] })
+    }
+
+    /// Add an item at the end; past `N` items they move to the heap.
+    pub fn push(&mut self, item: T) {
+        match &mut self.0 {
+            ArrayRepr::Inline { len, items } if usize::from(*len) < N => {
+                items[usize::from(*len)] = item;
+                *len += 1;
+            }
+            ArrayRepr::Inline { items, .. } => {
+                let mut v = Vec::with_capacity(N * 2);
+                v.extend_from_slice(items);
+                v.push(item);
+                self.0 = ArrayRepr::Heap(v);
+            }
+            ArrayRepr::Heap(v) => v.push(item),
+        }
+    }
+
+    /// The items as a slice.
+    #[inline]
+    pub fn as_slice(&self) -> &[T] {
+        match &self.0 {
+            ArrayRepr::Inline { len, items } => &items[..usize::from(*len)],
+            ArrayRepr::Heap(v) => v,
+        }
+    }
+
+    /// The items as a mutable slice.
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        match &mut self.0 {
+            ArrayRepr::Inline { len, items } => &mut items[..usize::from(*len)],
+            ArrayRepr::Heap(v) => v,
+        }
+    }
+
+    /// The items as a `Vec`.
+    pub fn into_vec(self) -> Vec<T> {
+        match self.0 {
+            ArrayRepr::Inline { .. } => self.as_slice().to_vec(),
+            ArrayRepr::Heap(v) => v,
+        }
+    }
+}
+
+impl<T: Copy + Default, const N: usize> Default for SmallArray<T, N> {
+    fn default() -> Self {
+        SmallArray::new()
+    }
+}
+
+impl<T: Copy + Default, const N: usize> std::ops::Deref for SmallArray<T, N> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        self.as_slice()
+    }
+}
+
+impl<T: Copy + Default, const N: usize> std::ops::DerefMut for SmallArray<T, N> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        self.as_mut_slice()
+    }
+}
+
+impl<T: Copy + Default, const N: usize> From<&[T]> for SmallArray<T, N> {
+    fn from(items: &[T]) -> Self {
+        let () = Self::FITS;
+        match u8::try_from(items.len()) {
+            Ok(len) if items.len() <= N => {
+                let mut a = [T::default(); N];
+                a[..items.len()].copy_from_slice(items);
+                SmallArray(ArrayRepr::Inline { len, items: a })
+            }
+            _ => SmallArray(ArrayRepr::Heap(items.to_vec())),
+        }
+    }
+}
+
+impl<T: Copy + Default, const N: usize> From<Vec<T>> for SmallArray<T, N> {
+    fn from(v: Vec<T>) -> Self {
+        if v.len() <= N { SmallArray::from(v.as_slice()) } else { SmallArray(ArrayRepr::Heap(v)) }
+    }
+}
+
+impl<T: Copy + Default, const N: usize, const K: usize> From<[T; K]> for SmallArray<T, N> {
+    fn from(items: [T; K]) -> Self {
+        SmallArray::from(&items[..])
+    }
+}
+
+impl<T: Copy + Default, const N: usize> FromIterator<T> for SmallArray<T, N> {
+    fn from_iter<I: IntoIterator<Item = T>>(iter: I) -> Self {
+        let mut a = SmallArray::new();
+        a.extend(iter);
+        a
+    }
+}
+
+impl<T: Copy + Default, const N: usize> Extend<T> for SmallArray<T, N> {
+    fn extend<I: IntoIterator<Item = T>>(&mut self, iter: I) {
+        for item in iter {
+            self.push(item);
+        }
+    }
+}
+
+impl<'a, T: Copy + Default, const N: usize> IntoIterator for &'a SmallArray<T, N> {
+    type Item = &'a T;
+    type IntoIter = std::slice::Iter<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_slice().iter()
+    }
+}
+
+impl<'a, T: Copy + Default, const N: usize> IntoIterator for &'a mut SmallArray<T, N> {
+    type Item = &'a mut T;
+    type IntoIter = std::slice::IterMut<'a, T>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.as_mut_slice().iter_mut()
+    }
+}
+
+// Equal when the items are: where an array holds them is not part of its value.
+impl<T: Copy + Default + PartialEq, const N: usize> PartialEq for SmallArray<T, N> {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_slice() == other.as_slice()
+    }
+}
+
+impl<T: Copy + Default + Eq, const N: usize> Eq for SmallArray<T, N> {}
+
+impl<T: Copy + Default + std::hash::Hash, const N: usize> std::hash::Hash for SmallArray<T, N> {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.as_slice().hash(state);
+    }
+}
+
+impl<T: Copy + Default + fmt::Debug, const N: usize> fmt::Debug for SmallArray<T, N> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list().entries(self.as_slice()).finish()
+    }
+}
+
 // ------------------------------------------------------------------ floats
 
 /// The encodings of the float variants (R6, R7, R8).
@@ -194,8 +587,9 @@ pub enum Float {
         /// The 64-bit mantissa with its explicit integer bit.
         mantissa: u64,
     },
-    /// A number written as text.
-    CharString(Latin1),
+    /// A number written as text. Boxed, which keeps every `Float` at 16
+    /// bytes: text floats are rare, and `[Float; 3]` is in every vertex.
+    CharString(Box<Latin1>),
     /// An 8-bit integer n meaning n / divisor.
     UInt8(u8),
     /// A 16-bit integer n meaning n / divisor.
@@ -273,7 +667,7 @@ impl Float {
                 let (high, mantissa) = f64_to_extended(x);
                 Float::IeeeExtended { high, mantissa }
             }
-            Encoding::CharString => Float::CharString(Latin1(format!("{x:?}").into_bytes())),
+            Encoding::CharString => Float::CharString(Box::new(Latin1(format!("{x:?}").into_bytes()))),
             Encoding::UInt8 => Float::UInt8(whole(255.0)? as u8),
             Encoding::UInt16 => Float::UInt16(whole(65535.0)? as u16),
             Encoding::UInt32 => Float::UInt32(whole(4_294_967_295.0)? as u32),
@@ -556,6 +950,24 @@ impl<'a> Reader<'a> {
             .collect())
     }
 
+    /// n integers of a variable-length array, up to `N` of them held in place.
+    #[inline]
+    pub(crate) fn int_list<T: BeInt + Default, const N: usize>(&mut self, n: u32, path: &str) -> Result<SmallArray<T, N>, Error> {
+        let bytes = self.take(n as usize * T::SIZE, path)?;
+        let items = bytes.chunks_exact(T::SIZE).map(T::from_be);
+        Ok(match u8::try_from(n) {
+            // filled in place, without a push (and its branch) per item: a mesh has millions
+            Ok(len) if n as usize <= N => {
+                let mut a = [T::default(); N];
+                for (slot, x) in a.iter_mut().zip(items) {
+                    *slot = x;
+                }
+                SmallArray(ArrayRepr::Inline { len, items: a })
+            }
+            _ => SmallArray(ArrayRepr::Heap(items.collect())),
+        })
+    }
+
     // Generic: present for schemas whose fields use this type.
     #[allow(dead_code)]
     pub(crate) fn u8s(&mut self, n: u32, path: &str) -> Result<Vec<u8>, Error> {
@@ -633,7 +1045,7 @@ impl<'a> Reader<'a> {
             }
             Encoding::CharString => {
                 let n = self.u16(path)?;
-                Float::CharString(self.text(u64::from(n), path)?)
+                Float::CharString(Box::new(self.text(u64::from(n), path)?))
             }
             Encoding::UInt8 => Float::UInt8(self.u8(path)?),
             Encoding::UInt16 => Float::UInt16(self.u16(path)?),
@@ -714,7 +1126,7 @@ impl FloatRef<'_> {
             FloatRef::IeeeSingle(b) => Float::IeeeSingle(b),
             FloatRef::IeeeDouble(b) => Float::IeeeDouble(b),
             FloatRef::IeeeExtended { high, mantissa } => Float::IeeeExtended { high, mantissa },
-            FloatRef::CharString(t) => Float::CharString(Latin1(t.to_vec())),
+            FloatRef::CharString(t) => Float::CharString(Box::new(Latin1(t.to_vec()))),
             FloatRef::UInt8(n) => Float::UInt8(n),
             FloatRef::UInt16(n) => Float::UInt16(n),
             FloatRef::UInt32(n) => Float::UInt32(n),
@@ -1384,7 +1796,7 @@ pub(crate) fn json_float_in(v: &Json, enc: Encoding, field: &str) -> Result<Floa
             Float::IeeeExtended { high: (bits >> 64) as u32, mantissa: bits as u64 }
         }
         Encoding::CharString => match v {
-            Json::Str(s) => Float::CharString(Latin1(s.clone())),
+            Json::Str(s) => Float::CharString(Box::new(Latin1(s.clone()))),
             _ => return Err(messages::json_expected_charstring(field)),
         },
         Encoding::UInt8 => Float::UInt8(json_int(v, 0, 0xFF, field)? as u8),
