@@ -13,5 +13,6 @@ python3 -m ob3d_conformance.corpus --check
 # (`ob3d conformance --codec all` runs in pytest: tests/test_conformance.py, and on the
 # pure-Python reference under the accelerator in tests/test_accel.py)
 # two workers, each taking whole modules (--dist loadfile), so a module's fixtures
-# (a generated tree built once, a browser) are made once
-python3 -m pytest -n 2 --dist loadfile
+# (a generated tree built once, a browser) are made once; the slowest are listed,
+# since CI must stay under about 20 minutes
+python3 -m pytest -n 2 --dist loadfile --durations=30
