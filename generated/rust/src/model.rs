@@ -851,7 +851,9 @@ pub struct TxtrBumpMap {
     pub maxheight: Float,
 }
 
-/// A tag: one variant per tag of the schema, in tag-value order.
+/// A tag: one variant per tag of the schema, in tag-value order. A tag's data
+/// is held in place when it is at most 48 bytes (three floats) and behind a
+/// `Box` when larger, so that a `Tag` stays at 56 bytes.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Tag {
