@@ -203,6 +203,14 @@ def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
             break
     assert focus.text == "record 0"
     press(Keys.ENTER)  # open the record: its tags and values
-    shown = driver.execute_script("return document.querySelector('details.record[open]').textContent")
+    # The page fills a record in when it opens; under load (CI's two workers) the
+    # first read came before that and saw only the summary, so wait for it.
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    def filled_in(d: Any) -> str | None:
+        text = str(d.execute_script("return document.querySelector('details.record[open]').textContent"))
+        return text if "ATTR_Diffuse" in text else None
+
+    shown = WebDriverWait(driver, 10).until(filled_in)
     assert "ATTR_Diffuse" in shown and "red" in shown
     assert _severe(driver) == []
