@@ -117,6 +117,10 @@ def test_a_short_cargo_fuzz_run_finds_nothing(tmp_path: Path) -> None:
             "fuzz",
             "run",
             "decode",
+            # unoptimized: its build takes 30 s against 60 (110 in CI beside another
+            # worker), and 20 s of it still run some 50,000 inputs; the long runs of
+            # docs/fuzzing.md use the optimized build
+            "--dev",
             "--target-dir",
             str(REPO / "build" / "rust-fuzz"),
             str(corpus),
