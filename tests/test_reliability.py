@@ -471,6 +471,35 @@ def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path)
                 assert json.loads(out.stdout)["peak_rss_mib"] < bounds[name] * mib + 8, (name, file.name, out.stdout)
 
 
+def test_tag_lists_and_point_lists_either_side_of_what_rust_holds_in_place_decode_and_encode_alike(
+    codecs: Codecs,
+) -> None:
+    """The Rust model holds a record's one tag and up to 11 point indices in
+    place and moves longer lists to the heap (SmallList, SmallArray): 0, 1 and
+    2 tags, and 0, 1, 11, 12 and 40 points, read and write as in every codec."""
+    def points(n: int) -> bytes:  # PRIM_Points: numpts, then the indices 0..n-1
+        return struct.pack(f">II{n}I", 0x00030000, n, *range(n))
+
+    smoothing = struct.pack(">IH", 0x00030001, 1)  # PRIM_PolySmoothing PHONG
+    records = [
+        struct.pack(">I", 0),
+        struct.pack(">I", 1) + points(0),
+        struct.pack(">I", 1) + points(1),
+        struct.pack(">I", 1) + points(11),
+        struct.pack(">I", 1) + points(12),
+        struct.pack(">I", 2) + points(40) + smoothing,
+        struct.pack(">I", 2) + smoothing + points(11),
+    ]
+    data = form(chunk(b"PRIM", struct.pack(">I", len(records)) + b"".join(records)))
+    decoded = same_everywhere(codecs, "decode", data)
+    assert decoded.status == "ok"
+    got = [[len(t.get("points", [])) for t in r["tags"]] for r in json.loads(decoded.text)["chunks"][0]["records"]]
+    assert got == [[], [0], [1], [11], [12], [40, 0], [0, 11]]
+    assert json.loads(decoded.text)["chunks"][0]["records"][5]["tags"][0]["points"] == list(range(40))
+    encoded = same_everywhere(codecs, "encode", decoded.text.encode())
+    assert encoded.status == "ok" and encoded.payload == data
+
+
 def test_whole_document_memory_of_the_mesh_stays_within_four_times_the_file() -> None:
     """Issue 16: Rust's decode of the 68 MB bench mesh peaked at 426 MiB (6.6x),
     one Vec per record and one Box per tag (8M allocations); its model now holds
