@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+import enum
 import json
 import math
 import random
@@ -321,3 +323,69 @@ def test_settings_divisors_come_from_pref() -> None:
     assert settings.attfloat.variant == "UBYTE"
     assert settings.divisor("ATTFLOAT") == 255.0
     assert settings.divisor("TIMEFLOAT") == 1.0
+
+
+# ---------------------------------------------------------------- models broken through the API
+
+
+def _model_slots(obj: object) -> list[str]:
+    names = [s for cls in type(obj).__mro__ for s in getattr(cls, "__slots__", ()) if not s.startswith("__")]
+    return names + list(getattr(obj, "__dict__", {}))
+
+
+def _places(obj: object, found: list[tuple[object, str]]) -> None:
+    """Every attribute of every model object under ``obj``; not of enum and flag
+    members, which are the process's own (a copy of a document shares them)."""
+    if isinstance(obj, list):
+        for item in obj:
+            _places(item, found)
+    elif type(obj).__module__.startswith("ob3d") and not isinstance(obj, enum.Enum):
+        for name in _model_slots(obj):
+            found.append((obj, name))
+            _places(getattr(obj, name), found)
+
+
+def test_a_model_broken_through_the_api_is_a_bad_model_error_never_a_type_error() -> None:
+    """Seen in stop 25: `doc.chunks = 5`, or an int where a point list or a text
+    belongs, raised TypeError (from iterating the chunks, or from len() of the
+    array a length field counts) instead of BadModelError, in about one in ten
+    random corruptions of the corpus."""
+    from ob3d_conformance import corpus
+
+    def line(doc: ob3d.Document, pure: bool) -> str:
+        with pytest.raises(ob3d.BadModelError) as err:
+            ob3d.encode(doc, pure=pure)
+        return str(err.value)
+
+    mesh = ob3d.decode(form(counted(b"PRIM", record(tag(T["PRIM_Points"], u32(3) + u32(0) + u32(1) + u32(2))))))
+    for pure in (True, False):
+        broken = copy.deepcopy(mesh)
+        broken.chunks = 5  # type: ignore[assignment]
+        assert line(broken, pure) == "bad-model at /chunks: chunks must be a list"
+        for wrong, kind in ((5, "int"), ("abc", "str"), (None, "NoneType")):
+            broken = copy.deepcopy(mesh)
+            broken.chunks[0].records[0].tags[0].points = wrong  # type: ignore[union-attr]
+            want = f"bad-model at /chunks/0/records/0/tags/0/points: a list is needed, not {kind}"
+            assert line(broken, pure) == want
+
+    rng = random.Random(25)
+    docs = [ob3d.decode(e.input_path.read_bytes()) for e in corpus.load() if e.kind == "valid"]
+    wrongs: list[object] = [5, "x", None, 1.5, [1], [None], b"ab", (1, 2), {"a": 1}, -1, 2**40, True, object()]
+    outcomes = {"encoded": 0, "bad-model": 0}
+    for _ in range(1500):
+        doc = copy.deepcopy(rng.choice(docs))
+        found: list[tuple[object, str]] = []
+        _places(doc, found)
+        if not found:
+            continue
+        obj, name = rng.choice(found)
+        try:
+            object.__setattr__(obj, name, rng.choice(wrongs))
+        except (AttributeError, TypeError):
+            continue  # a frozen value that refuses it
+        try:
+            ob3d.encode(doc, pure=rng.random() < 0.5)
+            outcomes["encoded"] += 1
+        except ob3d.BadModelError:
+            outcomes["bad-model"] += 1
+    assert outcomes["bad-model"] > 1000, outcomes

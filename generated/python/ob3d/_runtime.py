@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import re
 import struct
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Sequence, Sized
 from enum import IntEnum
 from fractions import Fraction
 from typing import ClassVar, NoReturn, TypeAlias
@@ -468,7 +468,7 @@ class FloatCodec:
         if cls is IeeeExtended:
             for v in values:
                 bits = v.bits  # type: ignore[union-attr]
-                if not 0 <= bits < 1 << 96:
+                if not isinstance(bits, int) or not 0 <= bits < 1 << 96:
                     raise ModelProblem(M.model_float_range(cls.encoding)[1], field)
                 out += bits.to_bytes(12, "big")
             return
@@ -528,6 +528,18 @@ def put_ints(out: bytearray, values: Sequence[int], size: int, signed: bool, fie
         for v in values:
             put_int(out, v, size, signed, field)
         raise ModelProblem("not a list of integers", field) from None
+
+
+def length(value: Sized, field: str, text: bool = False) -> int:
+    """What a count or length field writes: an array's elements (a list) or a
+    text's characters (a str). Anything else is the model's problem, reported
+    at the field as the writers would, not a TypeError from len()."""
+    if text:
+        if type(value) is not str:
+            raise ModelProblem("text must be a string of ISO-8859-1 characters (R9)", field)
+    elif type(value) is str or not isinstance(value, (list, tuple)):
+        raise ModelProblem(f"a list is needed, not {type(value).__name__}", field)
+    return len(value)
 
 
 def need_len(values: Sequence[object], n: int, field: str) -> None:

@@ -34,6 +34,7 @@ from ._runtime import (
     fail_with,
     float_codec,
     latin1,
+    length,
     line_count,
     need_len,
     pref_settings,
@@ -270,7 +271,7 @@ def _d_ob3d_name(r: Reader, s: Settings, st: _State) -> Ob3dName:
 
 def _e_ob3d_name(out: bytearray, t: Ob3dName, s: Settings, st: _State) -> None:
     out += b'\x00\x00\x00\x00'
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
@@ -358,7 +359,7 @@ def _d_ob3d_script(r: Reader, s: Settings, st: _State) -> Ob3dScript:
 
 def _e_ob3d_script(out: bytearray, t: Ob3dScript, s: Settings, st: _State) -> None:
     out += b'\x00\x00\x00\x08'
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
@@ -427,7 +428,7 @@ def _d_spln_nurb_knots(r: Reader, s: Settings, st: _State) -> SplnNurbKnots:
 
 def _e_spln_nurb_knots(out: bytearray, t: SplnNurbKnots, s: Settings, st: _State) -> None:
     out += b'\x00\x02\x00\x03'
-    v_num = len(t.knots)
+    v_num = length(t.knots, "knots")
     if v_num > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "knots")
     put_int(out, v_num, 2, False, 'num')
@@ -466,7 +467,7 @@ def _d_prim_points(r: Reader, s: Settings, st: _State) -> PrimPoints:
 
 def _e_prim_points(out: bytearray, t: PrimPoints, s: Settings, st: _State) -> None:
     out += b'\x00\x03\x00\x00'
-    v_numpts = len(t.points)
+    v_numpts = length(t.points, "points")
     if v_numpts > 4294967295:
         raise ModelProblem(M.model_too_long("ULONG")[1], "points")
     put_int(out, v_numpts, 4, False, 'numpts')
@@ -535,11 +536,11 @@ def _d_prim_nurb_knots(r: Reader, s: Settings, st: _State) -> PrimNurbKnots:
 
 def _e_prim_nurb_knots(out: bytearray, t: PrimNurbKnots, s: Settings, st: _State) -> None:
     out += b'\x00\x03\x10\x03'
-    v_unum = len(t.uknots)
+    v_unum = length(t.uknots, "uknots")
     if v_unum > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "uknots")
     put_int(out, v_unum, 2, False, 'unum')
-    v_vnum = len(t.vknots)
+    v_vnum = length(t.vknots, "vknots")
     if v_vnum > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "vknots")
     put_int(out, v_vnum, 2, False, 'vnum')
@@ -767,7 +768,7 @@ def _d_hier_custom_type_name(r: Reader, s: Settings, st: _State) -> HierCustomTy
 
 def _e_hier_custom_type_name(out: bytearray, t: HierCustomTypeName, s: Settings, st: _State) -> None:
     out += b'\x00\x04\x00\x01'
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
@@ -1458,7 +1459,7 @@ def _d_txtr_bit_map(r: Reader, s: Settings, st: _State) -> TxtrBitMap:
 
 def _e_txtr_bit_map(out: bytearray, t: TxtrBitMap, s: Settings, st: _State) -> None:
     out += b'\x00\t\x00\x05'
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
@@ -1826,7 +1827,7 @@ def _e_pref(out: bytearray, c: PrefChunk, s: Settings) -> None:
     if v_preflines > 65535:
         raise ModelProblem(M.model_too_many_lines()[1], "Prefs")
     put_int(out, v_preflines, 2, False, 'preflines')
-    v_prefsize = len(t.prefs)
+    v_prefsize = length(t.prefs, "Prefs", True)
     if v_prefsize > 4294967295:
         raise ModelProblem(M.model_too_long("ULONG")[1], "Prefs")
     put_int(out, v_prefsize, 4, False, 'prefsize')
@@ -1856,12 +1857,12 @@ def _d_macr(r: Reader, s: Settings) -> MacrChunk:
 def _er_macr(out: bytearray, t: MacrRecord, s: Settings) -> None:
     if type(t) is not MacrRecord:
         raise ModelProblem(f"a {type(t).__name__} where a MacrRecord belongs")
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
     out += latin1(t.name, 'name')
-    v_macsize = len(t.macro)
+    v_macsize = length(t.macro, "Macro", True)
     if v_macsize > 4294967295:
         raise ModelProblem(M.model_too_long("ULONG")[1], "Macro")
     put_int(out, v_macsize, 4, False, 'macsize')
@@ -1941,7 +1942,7 @@ def _d_trgb(r: Reader, s: Settings) -> TrgbChunk:
 def _er_trgb(out: bytearray, t: TrgbRecord, s: Settings) -> None:
     if type(t) is not TrgbRecord:
         raise ModelProblem(f"a {type(t).__name__} where a TrgbRecord belongs")
-    v_num_colours, rem = divmod(len(t.to_rgb), 3)
+    v_num_colours, rem = divmod(length(t.to_rgb, "ToRGB"), 3)
     if rem:
         raise ModelProblem(M.model_multiple(3)[1], "ToRGB")
     if v_num_colours > 65535:
@@ -2056,7 +2057,7 @@ def _er_spln(out: bytearray, t: SplnRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not SplnRecord:
         raise ModelProblem(f"a {type(t).__name__} where a SplnRecord belongs")
-    v_numpts = len(t.points)
+    v_numpts = length(t.points, "points")
     if v_numpts > 4294967295:
         raise ModelProblem(M.model_too_long("ULONG")[1], "points")
     put_int(out, v_numpts, 4, False, 'numpts')
@@ -2200,7 +2201,7 @@ def _er_txtr(out: bytearray, t: TxtrRecord, s: Settings) -> None:
     st = _State()
     if type(t) is not TxtrRecord:
         raise ModelProblem(f"a {type(t).__name__} where a TxtrRecord belongs")
-    v_namelen = len(t.name)
+    v_namelen = length(t.name, "name", True)
     if v_namelen > 65535:
         raise ModelProblem(M.model_too_long("UWORD")[1], "name")
     put_int(out, v_namelen, 2, False, 'namelen')
@@ -2692,6 +2693,8 @@ def encode(doc: Document, *, pure: bool = False) -> bytes:
             return made
     if type(doc) is not Document:
         fail_model("/", f"a Document is needed, not {type(doc).__name__}")
+    if not isinstance(doc.chunks, (list, tuple)):
+        fail_model("/chunks", "chunks must be a list")
     settings = DEFAULT_SETTINGS
     seen_pref = -1
     for index, chunk in enumerate(doc.chunks):

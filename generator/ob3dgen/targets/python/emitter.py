@@ -260,6 +260,11 @@ class PyCode:
         return f"{v} = r.read_int({t.size}, {t.signed}, {p})"
 
     # -- encoding ---------------------------------------------------------
+    def length_of(self, arr: Field) -> str:
+        """The count a length field writes of model array (or text) ``arr``,
+        checked to be a list (or a str) first."""
+        return f"length(t.{self.attr(arr)}, {pystr(arr.name)}{', True' if arr.text else ''})"
+
     def encode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
         """Statements writing field ``f`` of model object ``t`` to ``out``."""
         name = repr(f.name)
@@ -270,10 +275,11 @@ class PyCode:
                 return [f"_e_tags(out, t.{self.attr(f)}, s, st, {size})"]
             case LengthPlan(type=t) as p:
                 arr, v = p.first, self.var(f)
+                counted = self.length_of(arr)
                 if p.factor == 1:
-                    out.append(f"{v} = len(t.{self.attr(arr)})")
+                    out.append(f"{v} = {counted}")
                 else:
-                    out.append(f"{v}, rem = divmod(len(t.{self.attr(arr)}), {p.factor})")
+                    out.append(f"{v}, rem = divmod({counted}, {p.factor})")
                     out.append("if rem:")
                     out.append(f"    raise ModelProblem(M.model_multiple({p.factor})[1], {pystr(arr.name)})")
                 # the array is what the model holds, so it is what the message names (as in every codec)
@@ -281,7 +287,7 @@ class PyCode:
                 out.append(f"    raise ModelProblem(M.model_too_long({pystr(t.name)})[1], {pystr(arr.name)})")
                 for g, k in p.others:
                     want = v if k == 1 else f"{v} * {k}"
-                    out.append(f"if len(t.{self.attr(g)}) != {want}:")
+                    out.append(f"if {self.length_of(g)} != {want}:")
                     message = f"M.model_parallel({want}, {pystr(arr.name)})[1]"
                     out.append(f"    raise ModelProblem({message}, {pystr(g.name)})")
                 out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
