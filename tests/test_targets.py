@@ -5,9 +5,12 @@ tools read it, and no other source file spells the list out."""
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
+import pytest
 from conftest import REPO
 from ob3dgen import targets
 from ob3dgen.build import programs
@@ -93,3 +96,19 @@ def test_the_package_ships_every_target_folder() -> None:
     for name in targets.NAMES:
         assert f"ob3dgen.targets.{name}" in config["packages"], name
         assert config["package-data"][f"ob3dgen.targets.{name}"] == ["templates/**/*", "runtime/**/*"], name
+
+
+def test_the_python_builder_s_checks_catch_an_unused_import(tmp_path: Path) -> None:
+    """`ob3d build --test` ran no static check on a tree's Python, so a schema
+    without point rules generated validation.py with two unused imports and
+    nothing said so; now mypy --strict and ruff's F rules run on it."""
+    from ob3dgen.targets.python.build import check_python
+
+    package = tmp_path / "python"
+    skip = shutil.ignore_patterns("*.so", "__pycache__")
+    shutil.copytree(REPO / "generated" / "python" / "ob3d", package / "ob3d", ignore=skip)
+    check_python(package)  # the checked-in package is clean
+    module = package / "ob3d" / "validation.py"
+    module.write_text("import os\n" + module.read_text())
+    with pytest.raises(RuntimeError, match=r"ruff fails (.|\n)*F401"):
+        check_python(package)

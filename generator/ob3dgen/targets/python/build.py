@@ -12,6 +12,7 @@ pure Python.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -91,13 +92,31 @@ def build_accel(package: Path, c_tree: Path, strict: bool = True, python: str | 
     return out
 
 
+def check_python(src: Path) -> None:
+    """``ob3d build --test``: the package passes mypy --strict and pyflakes' checks
+    (ruff's F rules: unused imports, undefined names), as the checked-in one
+    does in CI; a schema without, say, point rules once left unused imports.
+    Left out where a tool is not installed (both are the dev extra's)."""
+    runs = (("mypy", "--strict", "--no-incremental", "ob3d"), ("ruff", "check", "--isolated", "--select", "F", "ob3d"))
+    for tool, *args in runs:
+        if importlib.util.find_spec(tool) is None:
+            continue
+        done = subprocess.run([sys.executable, "-m", tool, *args], cwd=src, capture_output=True, text=True, check=False)
+        if done.returncode != 0:
+            said = done.stdout[-3000:] + done.stderr[-1000:]
+            raise RuntimeError(f"{tool} fails on the generated Python in {src}:\n{said}")
+
+
 def build_python(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
     """The Python target's builder (``ob3d build``): the accelerator, when the
-    tree has the C codec beside it and this machine can compile it."""
-    del out, tests  # built in place; the package's tests are the toolkit's
+    tree has the C codec beside it and this machine can compile it; with
+    ``tests``, the package's static checks too."""
+    del out  # built in place; the package's tests are the toolkit's
     c_tree = src.parent / "c"
     if (c_tree / "include" / "ob3d.h").is_file() and can_build() is None:
         build_accel(src, c_tree, strict)
+    if tests:
+        check_python(src)
 
 
 def main(argv: list[str]) -> int:
