@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -65,3 +66,27 @@ def peak_kib(program: Path, *args: str) -> tuple[str, int, str]:
     ).stdout
     rc, peak, line = out.split(" ", 2)
     return rc, int(peak), line
+
+
+# ---------------------------------------------------------------- walking a decoded model
+
+
+def slots_of(node: Any) -> list[str]:
+    """The slots of a model object, its bases' included (none for a value or a list)."""
+    return [s for k in type(node).__mro__ for s in getattr(k, "__slots__", ())]
+
+
+def places(node: Any) -> list[tuple[Any, str | int]]:
+    """Every (container, slot or index) of a model, the document's own chunk list included."""
+    found: list[tuple[Any, str | int]] = []
+    if isinstance(node, list):
+        for i, item in enumerate(node):
+            found.append((node, i))
+            found += places(item)
+        return found
+    for s in slots_of(node):
+        value = getattr(node, s, None)
+        if s != "warnings":
+            found.append((node, s))
+            found += places(value)
+    return found

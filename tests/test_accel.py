@@ -18,7 +18,7 @@ from typing import Any
 
 import ob3d
 import pytest
-from conftest import REPO, SHARED
+from conftest import REPO, SHARED, places, slots_of
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.properties import mutations
@@ -31,11 +31,6 @@ CORPUS = REPO / "conformance" / "corpus"
 PACKAGE = REPO / "generated" / "python"
 
 built = pytest.mark.skipif(not ob3d.ACCELERATED, reason="ob3d._accel is not built (no C compiler or Python.h)")
-
-
-def slots_of(node: Any) -> list[str]:
-    """The slots of a model object, its bases' included (none for a value or a list)."""
-    return [s for k in type(node).__mro__ for s in getattr(k, "__slots__", ())]
 
 
 def same(a: Any, b: Any, where: str = "doc") -> None:
@@ -156,22 +151,6 @@ BAD_VALUES: list[Any] = [
     -1, 2**32, 2**63, 2**64, 1.5, "x", "\u0100", None, True, [], [1], (1, 2, 3), b"abcd",
     ob3d.IeeeDouble(0), ob3d.IeeeSingle(2**32), ob3d.IeeeSingle(-1), ob3d.CharString("1\u0100"), ob3d.UInt8(256),
 ]  # fmt: skip
-
-
-def places(node: Any) -> list[tuple[Any, str | int]]:
-    """Every (container, slot or index) of a model, the document's own chunk list included."""
-    found: list[tuple[Any, str | int]] = []
-    if isinstance(node, list):
-        for i, item in enumerate(node):
-            found.append((node, i))
-            found += places(item)
-        return found
-    for s in slots_of(node):
-        value = getattr(node, s, None)
-        if s != "warnings":
-            found.append((node, s))
-            found += places(value)
-    return found
 
 
 @built

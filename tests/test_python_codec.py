@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import copy
-import enum
 import json
 import math
 import random
@@ -14,7 +13,7 @@ from pathlib import Path
 
 import ob3d
 import pytest
-from conftest import SHARED, requires_shared
+from conftest import SHARED, places, requires_shared
 from ob3d.model import (
     AttrChunk,
     AttrColourSize,
@@ -328,23 +327,6 @@ def test_settings_divisors_come_from_pref() -> None:
 # ---------------------------------------------------------------- models broken through the API
 
 
-def _model_slots(obj: object) -> list[str]:
-    names = [s for cls in type(obj).__mro__ for s in getattr(cls, "__slots__", ()) if not s.startswith("__")]
-    return names + list(getattr(obj, "__dict__", {}))
-
-
-def _places(obj: object, found: list[tuple[object, str]]) -> None:
-    """Every attribute of every model object under ``obj``; not of enum and flag
-    members, which are the process's own (a copy of a document shares them)."""
-    if isinstance(obj, list):
-        for item in obj:
-            _places(item, found)
-    elif type(obj).__module__.startswith("ob3d") and not isinstance(obj, enum.Enum):
-        for name in _model_slots(obj):
-            found.append((obj, name))
-            _places(getattr(obj, name), found)
-
-
 def test_a_model_broken_through_the_api_is_a_bad_model_error_never_a_type_error() -> None:
     """Seen in stop 25: `doc.chunks = 5`, or an int where a point list or a text
     belongs, raised TypeError (from iterating the chunks, or from len() of the
@@ -374,15 +356,14 @@ def test_a_model_broken_through_the_api_is_a_bad_model_error_never_a_type_error(
     outcomes = {"encoded": 0, "bad-model": 0}
     for _ in range(1500):
         doc = copy.deepcopy(rng.choice(docs))
-        found: list[tuple[object, str]] = []
-        _places(doc, found)
+        found = places(doc)
         if not found:
             continue
-        obj, name = rng.choice(found)
-        try:
-            object.__setattr__(obj, name, rng.choice(wrongs))
-        except (AttributeError, TypeError):
-            continue  # a frozen value that refuses it
+        where, key = rng.choice(found)
+        if isinstance(key, int):
+            where[key] = rng.choice(wrongs)
+        else:
+            setattr(where, key, rng.choice(wrongs))
         try:
             ob3d.encode(doc, pure=rng.random() < 0.5)
             outcomes["encoded"] += 1

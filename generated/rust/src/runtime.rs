@@ -220,25 +220,17 @@ impl<T> SmallList<T> {
 
     /// Insert an item at `index`, as [`Vec::insert`] does.
     pub fn insert(&mut self, index: usize, item: T) {
-        let mut v = self.take_vec();
-        v.insert(index, item);
-        *self = SmallList::from(v);
+        self.edit(|v| v.insert(index, item));
     }
 
     /// Remove and return the item at `index`, as [`Vec::remove`] does.
     pub fn remove(&mut self, index: usize) -> T {
-        let mut v = self.take_vec();
-        let item = v.remove(index);
-        *self = SmallList::from(v);
-        item
+        self.edit(|v| v.remove(index))
     }
 
     /// Remove and return the last item.
     pub fn pop(&mut self) -> Option<T> {
-        let mut v = self.take_vec();
-        let item = v.pop();
-        *self = SmallList::from(v);
-        item
+        self.edit(Vec::pop)
     }
 
     /// Remove every item.
@@ -249,17 +241,13 @@ impl<T> SmallList<T> {
     /// Keep the first `len` items, as [`Vec::truncate`] does.
     pub fn truncate(&mut self, len: usize) {
         if len < self.len() {
-            let mut v = self.take_vec();
-            v.truncate(len);
-            *self = SmallList::from(v);
+            self.edit(|v| v.truncate(len));
         }
     }
 
     /// Keep the items `keep` is true of, in order, as [`Vec::retain`] does.
     pub fn retain(&mut self, keep: impl FnMut(&T) -> bool) {
-        let mut v = self.take_vec();
-        v.retain(keep);
-        *self = SmallList::from(v);
+        self.edit(|v| v.retain(keep));
     }
 
     /// The items as a slice.
@@ -289,6 +277,15 @@ impl<T> SmallList<T> {
 
     fn take_vec(&mut self) -> Vec<T> {
         std::mem::take(self).into_vec()
+    }
+
+    /// `change` made to the items as a `Vec`, then held as a list again (a
+    /// single item back in place): the rarer edits need no code of their own.
+    fn edit<R>(&mut self, change: impl FnOnce(&mut Vec<T>) -> R) -> R {
+        let mut v = self.take_vec();
+        let out = change(&mut v);
+        *self = SmallList::from(v);
+        out
     }
 }
 
@@ -417,6 +414,24 @@ impl<T: Copy + Default, const N: usize> SmallArray<T, N> {
         SmallArray(ArrayRepr::Inline { len: 0, items: [T::default(); N] })
     }
 
+    /// The `len` items that `items` yields: in place when they fit, filled
+    /// without a push (and its branch) per item, since the decoder makes one
+    /// of these for every polygon of a mesh.
+    #[inline]
+    pub(crate) fn from_exact(len: usize, items: impl Iterator<Item = T>) -> Self {
+        let () = Self::FITS;
+        match u8::try_from(len) {
+            Ok(held) if len <= N => {
+                let mut a = [T::default(); N];
+                for (slot, x) in a.iter_mut().zip(items) {
+                    *slot = x;
+                }
+                SmallArray(ArrayRepr::Inline { len: held, items: a })
+            }
+            _ => SmallArray(ArrayRepr::Heap(items.collect())),
+        }
+    }
+
     /// Add an item at the end; past `N` items they move to the heap.
     pub fn push(&mut self, item: T) {
         match &mut self.0 {
@@ -481,15 +496,7 @@ impl<T: Copy + Default, const N: usize> std::ops::DerefMut for SmallArray<T, N> 
 
 impl<T: Copy + Default, const N: usize> From<&[T]> for SmallArray<T, N> {
     fn from(items: &[T]) -> Self {
-        let () = Self::FITS;
-        match u8::try_from(items.len()) {
-            Ok(len) if items.len() <= N => {
-                let mut a = [T::default(); N];
-                a[..items.len()].copy_from_slice(items);
-                SmallArray(ArrayRepr::Inline { len, items: a })
-            }
-            _ => SmallArray(ArrayRepr::Heap(items.to_vec())),
-        }
+        SmallArray::from_exact(items.len(), items.iter().copied())
     }
 }
 
@@ -980,18 +987,7 @@ impl<'a> Reader<'a> {
         path: &str,
     ) -> Result<SmallArray<T, N>, Error> {
         let bytes = self.take(n as usize * T::SIZE, path)?;
-        let items = bytes.chunks_exact(T::SIZE).map(T::from_be);
-        Ok(match u8::try_from(n) {
-            // filled in place, without a push (and its branch) per item: a mesh has millions
-            Ok(len) if n as usize <= N => {
-                let mut a = [T::default(); N];
-                for (slot, x) in a.iter_mut().zip(items) {
-                    *slot = x;
-                }
-                SmallArray(ArrayRepr::Inline { len, items: a })
-            }
-            _ => SmallArray(ArrayRepr::Heap(items.collect())),
-        })
+        Ok(SmallArray::from_exact(n as usize, bytes.chunks_exact(T::SIZE).map(T::from_be)))
     }
 
     // Generic: present for schemas whose fields use this type.
