@@ -504,12 +504,13 @@ def test_whole_document_memory_of_the_mesh_stays_within_four_times_the_file() ->
     """Issue 16: Rust's decode of the 68 MB bench mesh peaked at 426 MiB (6.6x),
     one Vec per record and one Box per tag (8M allocations); its model now holds
     a record's one tag and a triangle's points in place (3.5x). C's arena model
-    is at 4.1x (docs/performance.md), held at that so that it does not grow."""
+    was at 4.1x, padding each triangle's 12 bytes of indices to 16; its small
+    integer arrays now come packed from a region of their own (3.97x)."""
     from ob3dgen.bench import workloads
 
     path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
     mib = path.stat().st_size / (1 << 20)
-    bounds = {"rust": 4.0, "c": 4.2}
+    bounds = {"rust": 4.0, "c": 4.0}
     for name in BUILT:
         if name in bounds:
             argv = [str(PROGRAMS[name]), "bench", str(path), "decode", "1"]

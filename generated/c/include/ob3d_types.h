@@ -42,7 +42,8 @@ typedef struct ob3d_block {
 } ob3d_block;
 
 typedef struct ob3d_arena {
-    ob3d_block *head;
+    ob3d_block *head;   /* structs, aligned to 8 */
+    ob3d_block *packed; /* arrays of 1-, 2- and 4-byte items, aligned to their item */
     size_t total;
 } ob3d_arena;
 
@@ -66,6 +67,27 @@ static inline void *ob3d_arena_alloc(ob3d_arena *arena, size_t size) {
 }
 /* n * size bytes with the product checked for overflow. */
 OB3D_API void *ob3d_arena_array(ob3d_arena *arena, size_t n, size_t size);
+
+/* The slow path of ob3d_arena_packed: a new packed block. */
+OB3D_API void *ob3d_arena_packed_block(ob3d_arena *arena, size_t size);
+
+/* n items of size bytes (1, 2 or 4) aligned to size, or NULL when out of
+ * memory. They come from a second bump region so that small arrays (a
+ * triangle's three indices) are not padded to 8 bytes between the structs. */
+static inline void *ob3d_arena_packed(ob3d_arena *arena, size_t n, size_t size) {
+    ob3d_block *b = arena->packed;
+    size_t need = n * size;
+    if (n > (SIZE_MAX >> 2)) return NULL; /* so that need, at most 4n, did not overflow */
+    if (b != NULL && need != 0) {
+        size_t at = (b->used + size - 1u) & ~(size - 1u);
+        if (at <= b->size && b->size - at >= need) {
+            b->used = at + need;
+            arena->total += need;
+            return (uint8_t *)b + OB3D_BLOCK_HEADER + at;
+        }
+    }
+    return ob3d_arena_packed_block(arena, need);
+}
 OB3D_API void ob3d_arena_free(ob3d_arena *arena);
 /* Forget everything allocated, keeping the newest block for reuse. */
 OB3D_API void ob3d_arena_reset(ob3d_arena *arena);

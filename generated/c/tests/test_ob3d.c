@@ -305,6 +305,42 @@ static void test_view_agrees_with_decode(void) {
     }
 }
 
+/* Small integer arrays come from the arena's packed region, each aligned to
+ * its item and without the 8-byte padding of the structs between them; a
+ * triangle's three indices take 12 bytes, not 16. */
+static void test_arena_packs_small_arrays(void) {
+    ob3d_arena *a = ob3d_arena_new();
+    uint8_t *one, *big;
+    uint16_t *half;
+    uint32_t *three, *more;
+    void *record;
+    size_t used;
+    int k;
+    CHECK(a != NULL);
+    if (a == NULL) return;
+    one = (uint8_t *)ob3d_arena_packed(a, 1, 1);
+    half = (uint16_t *)ob3d_arena_packed(a, 1, 2);
+    three = (uint32_t *)ob3d_arena_packed(a, 3, 4);
+    more = (uint32_t *)ob3d_arena_packed(a, 3, 4);
+    record = ob3d_arena_alloc(a, 12);
+    CHECK(one != NULL && half != NULL && three != NULL && more != NULL && record != NULL);
+    CHECK((uintptr_t)half % 2u == 0 && (uintptr_t)three % 4u == 0 && (uintptr_t)record % 8u == 0);
+    CHECK((uint8_t *)half == one + 2 && (uint8_t *)three == one + 4 && more == three + 3);
+    CHECK(ob3d_arena_used(a) == 1 + 2 + 12 + 12 + 16); /* the padding before half and three is not counted */
+    for (k = 0; k < 3; k++) three[k] = more[k] = 0xFFFFFFFFu; /* all written: sanitizers see any overlap */
+    big = (uint8_t *)ob3d_arena_packed(a, 200000, 1); /* past a block: a block of its own */
+    CHECK(big != NULL);
+    if (big != NULL) memset(big, 1, 200000);
+    CHECK(ob3d_arena_packed(a, SIZE_MAX / 2, 4) == NULL); /* n * size overflows: refused, not wrapped */
+    used = ob3d_arena_used(a);
+    CHECK(used == 1 + 2 + 12 + 12 + 16 + 200000);
+    ob3d_arena_reset(a);
+    CHECK(ob3d_arena_used(a) == 0);
+    three = (uint32_t *)ob3d_arena_packed(a, 3, 4);
+    CHECK(three != NULL && (uintptr_t)three % 4u == 0);
+    ob3d_arena_free(a);
+}
+
 int main(void) {
     test_decode_and_reencode();
     test_view_agrees_with_decode();
@@ -312,6 +348,7 @@ int main(void) {
     test_every_truncation_fails_cleanly();
     test_extended_nearest_double();
     test_error_text();
+    test_arena_packs_small_arrays();
     test_stream_grows_its_window_for_a_large_record();
     test_writer_declares_or_patches_sizes();
     test_flags_ob3d_interpolation_names_its_values();

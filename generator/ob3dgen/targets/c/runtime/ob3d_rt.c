@@ -41,36 +41,53 @@ void *ob3d_arena_alloc_block(ob3d_arena *a, size_t size) {
     }
 }
 
+void *ob3d_arena_packed_block(ob3d_arena *a, size_t size) {
+    size_t cap = size > OB3D_BLOCK_MIN ? size : OB3D_BLOCK_MIN;
+    ob3d_block *b;
+    if (cap > SIZE_MAX - OB3D_BLOCK_HEADER) return NULL;
+    b = (ob3d_block *)malloc(OB3D_BLOCK_HEADER + cap);
+    if (b == NULL) return NULL;
+    b->size = cap;
+    b->used = size;
+    b->next = a->packed;
+    a->packed = b;
+    a->total += size;
+    return (uint8_t *)b + OB3D_BLOCK_HEADER;
+}
+
 void *ob3d_arena_array(ob3d_arena *a, size_t n, size_t size) {
     if (size != 0 && n > SIZE_MAX / size) return NULL;
     return ob3d_arena_alloc(a, n * size);
 }
 
-void ob3d_arena_free(ob3d_arena *a) {
-    ob3d_block *b;
-    if (a == NULL) return;
-    b = a->head;
+static void free_blocks(ob3d_block *b) {
     while (b != NULL) {
         ob3d_block *next = b->next;
         free(b);
         b = next;
     }
+}
+
+void ob3d_arena_free(ob3d_arena *a) {
+    if (a == NULL) return;
+    free_blocks(a->head);
+    free_blocks(a->packed);
     free(a);
 }
 
 size_t ob3d_arena_used(const ob3d_arena *a) { return a->total; }
 
 void ob3d_arena_reset(ob3d_arena *a) {
-    ob3d_block *b;
-    if (a->head == NULL) return;
-    b = a->head->next;
-    while (b != NULL) {
-        ob3d_block *next = b->next;
-        free(b);
-        b = next;
+    ob3d_block *regions[2];
+    int k;
+    regions[0] = a->head;
+    regions[1] = a->packed;
+    for (k = 0; k < 2; k++) {
+        if (regions[k] == NULL) continue;
+        free_blocks(regions[k]->next);
+        regions[k]->next = NULL;
+        regions[k]->used = 0;
     }
-    a->head->next = NULL;
-    a->head->used = 0;
     a->total = 0;
 }
 
@@ -336,11 +353,21 @@ int ob3d_rd_too_many(ob3d_reader *r, uint64_t n, size_t elem_min, const char *pa
     return ob3d_m_count_too_large(r->err, r->pos, path, what, n, n * elem_min, left);
 }
 
+static void *out_of_memory(ob3d_reader *r, uint32_t n, const char *path) {
+    ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "out of memory for %lu elements", (unsigned long)n);
+    return NULL;
+}
+
+/* n structs (at least one) of size bytes. */
 static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *path) {
     void *p = ob3d_arena_array(r->arena, n == 0 ? 1 : n, size);
-    if (p == NULL) ob3d_fail(r->err, OB3D_ERR_TOO_LARGE, r->pos, path, "out of memory for %lu elements",
-                             (unsigned long)n);
-    return p;
+    return p != NULL ? p : out_of_memory(r, n, path);
+}
+
+/* n integers or bytes (at least one) of size 1, 2 or 4, packed without padding. */
+static void *alloc_packed(ob3d_reader *r, uint32_t n, size_t size, const char *path) {
+    void *p = ob3d_arena_packed(r->arena, n == 0 ? 1 : n, size);
+    return p != NULL ? p : out_of_memory(r, n, path);
 }
 
 #define OB3D_READ_INTS(name, type, size, conv)                                                               \
@@ -349,7 +376,7 @@ static void *alloc_array(ob3d_reader *r, uint32_t n, size_t size, const char *pa
         uint32_t i;                                                                                          \
         const uint8_t *src;                                                                                  \
         if ((uint64_t)n * (size) > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, (size_t)n * (size), path); \
-        p = (type *)alloc_array(r, n, sizeof(type), path);                                                   \
+        p = (type *)alloc_packed(r, n, sizeof(type), path);                                                  \
         if (p == NULL) return -1;                                                                            \
         src = r->buf + r->pos;                                                                               \
         for (i = 0; i < n; i++) p[i] = conv(src + (size_t)i * (size));                                       \
@@ -376,7 +403,7 @@ int ob3d_rd_text(ob3d_reader *r, uint32_t n, ob3d_text *out, const char *path) {
         return ob3d_m_text_too_large(r->err, r->pos, path, n, (uint64_t)(r->limit - r->pos));
     }
     if ((uint64_t)n > (uint64_t)(r->end - r->pos)) return ob3d_rd_short(r, n, path);
-    p = (uint8_t *)alloc_array(r, n, 1, path);
+    p = (uint8_t *)alloc_packed(r, n, 1, path);
     if (p == NULL) return -1;
     if (n) memcpy(p, r->buf + r->pos, n);
     r->pos += n;
