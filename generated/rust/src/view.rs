@@ -1150,38 +1150,45 @@ impl TagView<'_> {
     }
 }
 
+#[inline]
 fn v_ob3d_name<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dNameView<'a>, Error> {
     let f_namelen = r.u16("/tags/OB3D_Name/fields/0")?;
     let f_name = r.text_ref(u64::from(f_namelen), "/tags/OB3D_Name/fields/1")?;
     Ok(Ob3dNameView { name: f_name })
 }
 
+#[inline]
 fn v_ob3d_parent<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dParentView, Error> {
     let f_parent = r.u32("/tags/OB3D_Parent/fields/0")?;
     Ok(Ob3dParentView { parent: f_parent })
 }
 
+#[inline]
 fn v_ob3d_clone<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dCloneView, Error> {
     let f_clone = r.u32("/tags/OB3D_Clone/fields/0")?;
     Ok(Ob3dCloneView { clone: f_clone })
 }
 
+#[inline]
 fn v_ob3d_rel_surf<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dRelSurfView, Error> {
     let f_relsurf = r.u32("/tags/OB3D_RelSurf/fields/0")?;
     Ok(Ob3dRelSurfView { relsurf: f_relsurf })
 }
 
+#[inline]
 fn v_ob3d_time_stamp<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<Ob3dTimeStampView<'a>, Error> {
     let f_timestamp = r.float_ref(s.timefloat, "/tags/OB3D_TimeStamp/fields/0")?;
     Ok(Ob3dTimeStampView { timestamp: f_timestamp })
 }
 
+#[inline]
 fn v_ob3d_cycle<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<Ob3dCycleView<'a>, Error> {
     let f_start = r.float_ref(s.timefloat, "/tags/OB3D_Cycle/fields/0")?;
     let f_length = r.float_ref(s.timefloat, "/tags/OB3D_Cycle/fields/1")?;
     Ok(Ob3dCycleView { start: f_start, length: f_length })
 }
 
+#[inline]
 fn v_ob3d_interpolation<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1191,42 +1198,50 @@ fn v_ob3d_interpolation<'a>(
     Ok(Ob3dInterpolationView { status: f_status })
 }
 
+#[inline]
 fn v_ob3d_texture<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dTextureView, Error> {
     let f_texture = r.u32("/tags/OB3D_Texture/fields/0")?;
     Ok(Ob3dTextureView { texture: f_texture })
 }
 
+#[inline]
 fn v_ob3d_script<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<Ob3dScriptView<'a>, Error> {
     let f_namelen = r.u16("/tags/OB3D_Script/fields/0")?;
     let f_name = r.text_ref(u64::from(f_namelen), "/tags/OB3D_Script/fields/1")?;
     Ok(Ob3dScriptView { name: f_name })
 }
 
+#[inline]
 fn v_vert_position<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<VertPositionView<'a>, Error> {
     let f_position = r.float_refs::<3>(s.coorfloat, "/tags/VERT_Position/fields/0")?;
     Ok(VertPositionView { position: f_position })
 }
 
+#[inline]
 fn v_vert_velocity<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<VertVelocityView<'a>, Error> {
     let f_velocity = r.float_refs::<3>(s.coorfloat, "/tags/VERT_Velocity/fields/0")?;
     Ok(VertVelocityView { velocity: f_velocity })
 }
 
+#[inline]
 fn v_spln_basis<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<SplnBasisView, Error> {
     let f_basisnum = SbasBasisNumberEnum(r.u16("/tags/SPLN_Basis/fields/0")?);
     Ok(SplnBasisView { basisnum: f_basisnum })
 }
 
+#[inline]
 fn v_spln_nurb_order<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<SplnNurbOrderView, Error> {
     let f_order = r.u16("/tags/SPLN_NURB_Order/fields/0")?;
     Ok(SplnNurbOrderView { order: f_order })
 }
 
+#[inline]
 fn v_spln_trim_surf<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<SplnTrimSurfView, Error> {
     let f_trimsurf = r.u32("/tags/SPLN_TrimSurf/fields/0")?;
     Ok(SplnTrimSurfView { trimsurf: f_trimsurf })
 }
 
+#[inline]
 fn v_spln_nurb_knots<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<SplnNurbKnotsView<'a>, Error> {
     let f_num = r.u16("/tags/SPLN_NURBKnots/fields/0")?;
     let n_f_knots = u64::from(f_num);
@@ -1235,6 +1250,7 @@ fn v_spln_nurb_knots<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> R
     Ok(SplnNurbKnotsView { knots: f_knots })
 }
 
+#[inline]
 fn v_spln_nurb_weights<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<SplnNurbWeightsView<'a>, Error> {
     let c_spln_numpts = match st.spln_numpts {
         Some(v) => u64::from(v),
@@ -1254,6 +1270,7 @@ fn v_spln_nurb_weights<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> 
     Ok(SplnNurbWeightsView { weights: f_weights })
 }
 
+#[inline]
 fn v_prim_points<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Result<PrimPointsView<'a>, Error> {
     let f_numpts = r.u32("/tags/PRIM_Points/fields/0")?;
     st.prim_numpts = Some(f_numpts);
@@ -1263,6 +1280,7 @@ fn v_prim_points<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Resul
     Ok(PrimPointsView { points: f_points })
 }
 
+#[inline]
 fn v_prim_poly_smoothing<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1272,24 +1290,28 @@ fn v_prim_poly_smoothing<'a>(
     Ok(PrimPolySmoothingView { smoothing: f_smoothing })
 }
 
+#[inline]
 fn v_prim_surf_basis<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<PrimSurfBasisView, Error> {
     let f_ubasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/0")?);
     let f_vbasis = SbasBasisNumberEnum(r.u16("/tags/PRIM_SurfBasis/fields/1")?);
     Ok(PrimSurfBasisView { ubasis: f_ubasis, vbasis: f_vbasis })
 }
 
+#[inline]
 fn v_prim_nurb_order<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<PrimNurbOrderView, Error> {
     let f_uorder = r.u16("/tags/PRIM_NURBOrder/fields/0")?;
     let f_vorder = r.u16("/tags/PRIM_NURBOrder/fields/1")?;
     Ok(PrimNurbOrderView { uorder: f_uorder, vorder: f_vorder })
 }
 
+#[inline]
 fn v_prim_contours<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<PrimContoursView, Error> {
     let f_ucon = r.u16("/tags/PRIM_Contours/fields/0")?;
     let f_vcon = r.u16("/tags/PRIM_Contours/fields/1")?;
     Ok(PrimContoursView { ucon: f_ucon, vcon: f_vcon })
 }
 
+#[inline]
 fn v_prim_nurb_knots<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimNurbKnotsView<'a>, Error> {
     let f_unum = r.u16("/tags/PRIM_NURBKnots/fields/0")?;
     let f_vnum = r.u16("/tags/PRIM_NURBKnots/fields/1")?;
@@ -1302,6 +1324,7 @@ fn v_prim_nurb_knots<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> R
     Ok(PrimNurbKnotsView { uknots: f_uknots, vknots: f_vknots })
 }
 
+#[inline]
 fn v_prim_nurb_weights<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<PrimNurbWeightsView<'a>, Error> {
     let c_prim_numpts = match st.prim_numpts {
         Some(v) => u64::from(v),
@@ -1321,6 +1344,7 @@ fn v_prim_nurb_weights<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> 
     Ok(PrimNurbWeightsView { weights: f_weights })
 }
 
+#[inline]
 fn v_prim_texture_space<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1333,11 +1357,13 @@ fn v_prim_texture_space<'a>(
     Ok(PrimTextureSpaceView { umin: f_umin, vmin: f_vmin, umax: f_umax, vmax: f_vmax })
 }
 
+#[inline]
 fn v_prim_prism<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<PrimPrismView, Error> {
     let f_hierindex = r.u32("/tags/PRIM_Prism/fields/0")?;
     Ok(PrimPrismView { hierindex: f_hierindex })
 }
 
+#[inline]
 fn v_prim_surface_revolution<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1348,6 +1374,7 @@ fn v_prim_surface_revolution<'a>(
     Ok(PrimSurfaceRevolutionView { axis: f_axis, anglerev: f_anglerev })
 }
 
+#[inline]
 fn v_prim_semi_infinite_space<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1358,6 +1385,7 @@ fn v_prim_semi_infinite_space<'a>(
     Ok(PrimSemiInfiniteSpaceView { vec_1: f_vec_1, vec_2: f_vec_2 })
 }
 
+#[inline]
 fn v_prim_ri_sphere<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimRiSphereView<'a>, Error> {
     let f_radius = r.float_ref(s.coorfloat, "/tags/PRIM_RiSphere/fields/0")?;
     let f_zmin = r.float_ref(s.coorfloat, "/tags/PRIM_RiSphere/fields/1")?;
@@ -1366,6 +1394,7 @@ fn v_prim_ri_sphere<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Re
     Ok(PrimRiSphereView { radius: f_radius, zmin: f_zmin, zmax: f_zmax, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_ri_cone<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimRiConeView<'a>, Error> {
     let f_radius = r.float_ref(s.coorfloat, "/tags/PRIM_RiCone/fields/0")?;
     let f_height = r.float_ref(s.coorfloat, "/tags/PRIM_RiCone/fields/1")?;
@@ -1373,6 +1402,7 @@ fn v_prim_ri_cone<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Resu
     Ok(PrimRiConeView { radius: f_radius, height: f_height, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_ri_disk<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimRiDiskView<'a>, Error> {
     let f_radius = r.float_ref(s.coorfloat, "/tags/PRIM_RiDisk/fields/0")?;
     let f_height = r.float_ref(s.coorfloat, "/tags/PRIM_RiDisk/fields/1")?;
@@ -1380,6 +1410,7 @@ fn v_prim_ri_disk<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Resu
     Ok(PrimRiDiskView { radius: f_radius, height: f_height, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_ri_cylinder<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimRiCylinderView<'a>, Error> {
     let f_radius = r.float_ref(s.coorfloat, "/tags/PRIM_RiCylinder/fields/0")?;
     let f_zmin = r.float_ref(s.coorfloat, "/tags/PRIM_RiCylinder/fields/1")?;
@@ -1388,6 +1419,7 @@ fn v_prim_ri_cylinder<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> 
     Ok(PrimRiCylinderView { radius: f_radius, zmin: f_zmin, zmax: f_zmax, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_hyperboloid<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimHyperboloidView<'a>, Error> {
     let f_point_1 = r.float_refs::<3>(s.coorfloat, "/tags/PRIM_Hyperboloid/fields/0")?;
     let f_point_2 = r.float_refs::<3>(s.coorfloat, "/tags/PRIM_Hyperboloid/fields/1")?;
@@ -1395,6 +1427,7 @@ fn v_prim_hyperboloid<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> 
     Ok(PrimHyperboloidView { point_1: f_point_1, point_2: f_point_2, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_ri_paraboloid<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1407,6 +1440,7 @@ fn v_prim_ri_paraboloid<'a>(
     Ok(PrimRiParaboloidView { radiusmax: f_radiusmax, zmin: f_zmin, zmax: f_zmax, thetamax: f_thetamax })
 }
 
+#[inline]
 fn v_prim_ri_torus<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<PrimRiTorusView<'a>, Error> {
     let f_majorrad = r.float_ref(s.coorfloat, "/tags/PRIM_RiTorus/fields/0")?;
     let f_minorrad = r.float_ref(s.coorfloat, "/tags/PRIM_RiTorus/fields/1")?;
@@ -1422,11 +1456,13 @@ fn v_prim_ri_torus<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Res
     })
 }
 
+#[inline]
 fn v_hier_type<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<HierTypeView, Error> {
     let f_type_ = HierTypeEnum(r.u32("/tags/HIER_Type/fields/0")?);
     Ok(HierTypeView { type_: f_type_ })
 }
 
+#[inline]
 fn v_hier_custom_type_name<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1437,11 +1473,13 @@ fn v_hier_custom_type_name<'a>(
     Ok(HierCustomTypeNameView { name: f_name })
 }
 
+#[inline]
 fn v_hier_hier_status<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<HierHierStatusView, Error> {
     let f_status = HierStatusFlags(r.u32("/tags/HIER_HierStatus/fields/0")?);
     Ok(HierHierStatusView { status: f_status })
 }
 
+#[inline]
 fn v_hier_bounding_box<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1452,21 +1490,25 @@ fn v_hier_bounding_box<'a>(
     Ok(HierBoundingBoxView { low: f_low, high: f_high })
 }
 
+#[inline]
 fn v_hier_lamp_type<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<HierLampTypeView, Error> {
     let f_lamptype = HierLampTypeEnum(r.u16("/tags/HIER_LampType/fields/0")?);
     Ok(HierLampTypeView { lamptype: f_lamptype })
 }
 
+#[inline]
 fn v_hier_size<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierSizeView<'a>, Error> {
     let f_size = r.float_refs::<3>(s.coorfloat, "/tags/HIER_Size/fields/0")?;
     Ok(HierSizeView { size: f_size })
 }
 
+#[inline]
 fn v_hier_shear<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierShearView<'a>, Error> {
     let f_shear = r.float_refs::<6>(s.coorfloat, "/tags/HIER_Shear/fields/0")?;
     Ok(HierShearView { shear: f_shear })
 }
 
+#[inline]
 fn v_hier_local_origin<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1476,31 +1518,37 @@ fn v_hier_local_origin<'a>(
     Ok(HierLocalOriginView { locorig: f_locorig })
 }
 
+#[inline]
 fn v_hier_velocity<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierVelocityView<'a>, Error> {
     let f_velocity = r.float_refs::<3>(s.coorfloat, "/tags/HIER_Velocity/fields/0")?;
     Ok(HierVelocityView { velocity: f_velocity })
 }
 
+#[inline]
 fn v_hier_axes<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierAxesView<'a>, Error> {
     let f_axes = r.float_refs::<9>(s.coorfloat, "/tags/HIER_Axes/fields/0")?;
     Ok(HierAxesView { axes: f_axes })
 }
 
+#[inline]
 fn v_hier_ypr_angles<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierYprAnglesView<'a>, Error> {
     let f_yprang = r.float_refs::<3>(s.float, "/tags/HIER_YPRAngles/fields/0")?;
     Ok(HierYprAnglesView { yprang: f_yprang })
 }
 
+#[inline]
 fn v_hier_xyz_angles<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierXyzAnglesView<'a>, Error> {
     let f_xyzang = r.float_refs::<3>(s.float, "/tags/HIER_XYZAngles/fields/0")?;
     Ok(HierXyzAnglesView { xyzang: f_xyzang })
 }
 
+#[inline]
 fn v_hier_translate<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<HierTranslateView<'a>, Error> {
     let f_trans = r.float_refs::<3>(s.coorfloat, "/tags/HIER_Translate/fields/0")?;
     Ok(HierTranslateView { trans: f_trans })
 }
 
+#[inline]
 fn v_hier_rel_ypr_angles<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1510,6 +1558,7 @@ fn v_hier_rel_ypr_angles<'a>(
     Ok(HierRelYprAnglesView { yprang: f_yprang })
 }
 
+#[inline]
 fn v_hier_rel_xyz_angles<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1519,6 +1568,7 @@ fn v_hier_rel_xyz_angles<'a>(
     Ok(HierRelXyzAnglesView { xyzang: f_xyzang })
 }
 
+#[inline]
 fn v_obsv_observer_hierarchy<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1528,6 +1578,7 @@ fn v_obsv_observer_hierarchy<'a>(
     Ok(ObsvObserverHierarchyView { index: f_index })
 }
 
+#[inline]
 fn v_obsv_target_hierarchy<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1537,31 +1588,37 @@ fn v_obsv_target_hierarchy<'a>(
     Ok(ObsvTargetHierarchyView { index: f_index })
 }
 
+#[inline]
 fn v_obsv_observer<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvObserverView<'a>, Error> {
     let f_observer = r.float_refs::<3>(s.coorfloat, "/tags/OBSV_Observer/fields/0")?;
     Ok(ObsvObserverView { observer: f_observer })
 }
 
+#[inline]
 fn v_obsv_target<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvTargetView<'a>, Error> {
     let f_target = r.float_refs::<3>(s.coorfloat, "/tags/OBSV_Target/fields/0")?;
     Ok(ObsvTargetView { target: f_target })
 }
 
+#[inline]
 fn v_obsv_distance<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvDistanceView<'a>, Error> {
     let f_distance = r.float_refs::<3>(s.coorfloat, "/tags/OBSV_Distance/fields/0")?;
     Ok(ObsvDistanceView { distance: f_distance })
 }
 
+#[inline]
 fn v_obsv_orientation<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvOrientationView<'a>, Error> {
     let f_yprang = r.float_refs::<3>(s.float, "/tags/OBSV_Orientation/fields/0")?;
     Ok(ObsvOrientationView { yprang: f_yprang })
 }
 
+#[inline]
 fn v_obsv_tilt<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvTiltView<'a>, Error> {
     let f_tilt = r.float_ref(s.float, "/tags/OBSV_Tilt/fields/0")?;
     Ok(ObsvTiltView { tilt: f_tilt })
 }
 
+#[inline]
 fn v_obsv_field_of_view<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1571,6 +1628,7 @@ fn v_obsv_field_of_view<'a>(
     Ok(ObsvFieldOfViewView { fieldofview: f_fieldofview })
 }
 
+#[inline]
 fn v_obsv_recording_medium<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1581,6 +1639,7 @@ fn v_obsv_recording_medium<'a>(
     Ok(ObsvRecordingMediumView { recwidth: f_recwidth, recheight: f_recheight })
 }
 
+#[inline]
 fn v_obsv_focal_length<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1590,16 +1649,19 @@ fn v_obsv_focal_length<'a>(
     Ok(ObsvFocalLengthView { focal_length: f_focal_length })
 }
 
+#[inline]
 fn v_obsv_aperture<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvApertureView<'a>, Error> {
     let f_aperture = r.float_ref(s.float, "/tags/OBSV_Aperture/fields/0")?;
     Ok(ObsvApertureView { aperture: f_aperture })
 }
 
+#[inline]
 fn v_obsv_stop_number<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvStopNumberView<'a>, Error> {
     let f_stopnum = r.float_ref(s.float, "/tags/OBSV_StopNumber/fields/0")?;
     Ok(ObsvStopNumberView { stopnum: f_stopnum })
 }
 
+#[inline]
 fn v_obsv_shutter_speed<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1609,11 +1671,13 @@ fn v_obsv_shutter_speed<'a>(
     Ok(ObsvShutterSpeedView { shutspeed: f_shutspeed })
 }
 
+#[inline]
 fn v_obsv_separation<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<ObsvSeparationView<'a>, Error> {
     let f_separation = r.float_ref(s.float, "/tags/OBSV_Separation/fields/0")?;
     Ok(ObsvSeparationView { separation: f_separation })
 }
 
+#[inline]
 fn v_disp_window_parms<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<DispWindowParmsView, Error> {
     let f_left = r.i16("/tags/DISP_WindowParms/fields/0")?;
     let f_top = r.i16("/tags/DISP_WindowParms/fields/1")?;
@@ -1622,16 +1686,19 @@ fn v_disp_window_parms<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -
     Ok(DispWindowParmsView { left: f_left, top: f_top, width: f_width, height: f_height })
 }
 
+#[inline]
 fn v_disp_view_status<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<DispViewStatusView, Error> {
     let f_viewstatus = DispViewStatusFlags(r.u32("/tags/DISP_ViewStatus/fields/0")?);
     Ok(DispViewStatusView { viewstatus: f_viewstatus })
 }
 
+#[inline]
 fn v_disp_frame_rate<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<DispFrameRateView<'a>, Error> {
     let f_framerate = r.float_ref(s.float, "/tags/DISP_FrameRate/fields/0")?;
     Ok(DispFrameRateView { framerate: f_framerate })
 }
 
+#[inline]
 fn v_back_ground_texture<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1641,11 +1708,13 @@ fn v_back_ground_texture<'a>(
     Ok(BackGroundTextureView { texindex: f_texindex })
 }
 
+#[inline]
 fn v_back_sky_texture<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<BackSkyTextureView, Error> {
     let f_texindex = r.u32("/tags/BACK_SkyTexture/fields/0")?;
     Ok(BackSkyTextureView { texindex: f_texindex })
 }
 
+#[inline]
 fn v_back_enviro_texture<'a>(
     r: &mut Reader<'a>,
     _s: &Settings,
@@ -1655,12 +1724,14 @@ fn v_back_enviro_texture<'a>(
     Ok(BackEnviroTextureView { texindex: f_texindex })
 }
 
+#[inline]
 fn v_attr_colour_size<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Result<AttrColourSizeView, Error> {
     let f_cols = r.u16("/tags/ATTR_ColourSize/fields/0")?;
     st.cols = u32::from(f_cols);
     Ok(AttrColourSizeView { cols: f_cols })
 }
 
+#[inline]
 fn v_attr_diffuse<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrDiffuseView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_diffuse = c_cols;
@@ -1669,6 +1740,7 @@ fn v_attr_diffuse<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resul
     Ok(AttrDiffuseView { diffuse: f_diffuse })
 }
 
+#[inline]
 fn v_attr_reflect<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrReflectView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_reflect = c_cols;
@@ -1677,6 +1749,7 @@ fn v_attr_reflect<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resul
     Ok(AttrReflectView { reflect: f_reflect })
 }
 
+#[inline]
 fn v_attr_transmit<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrTransmitView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_transmit = c_cols;
@@ -1685,6 +1758,7 @@ fn v_attr_transmit<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resu
     Ok(AttrTransmitView { transmit: f_transmit })
 }
 
+#[inline]
 fn v_attr_ambient<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrAmbientView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_ambient = c_cols;
@@ -1693,6 +1767,7 @@ fn v_attr_ambient<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resul
     Ok(AttrAmbientView { ambient: f_ambient })
 }
 
+#[inline]
 fn v_attr_illumin<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrIlluminView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_illumin = c_cols;
@@ -1701,11 +1776,13 @@ fn v_attr_illumin<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resul
     Ok(AttrIlluminView { illumin: f_illumin })
 }
 
+#[inline]
 fn v_attr_opacity<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<AttrOpacityView<'a>, Error> {
     let f_opacity = r.float_ref(s.attfloat, "/tags/ATTR_Opacity/fields/0")?;
     Ok(AttrOpacityView { opacity: f_opacity })
 }
 
+#[inline]
 fn v_attr_index_refract<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1718,6 +1795,7 @@ fn v_attr_index_refract<'a>(
     Ok(AttrIndexRefractView { indexref: f_indexref })
 }
 
+#[inline]
 fn v_attr_spec_high_light<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1728,6 +1806,7 @@ fn v_attr_spec_high_light<'a>(
     Ok(AttrSpecHighLightView { specularpercent: f_specularpercent, roughness: f_roughness })
 }
 
+#[inline]
 fn v_attr_phong_high_light<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1738,6 +1817,7 @@ fn v_attr_phong_high_light<'a>(
     Ok(AttrPhongHighLightView { phongpercent: f_phongpercent, phongsize: f_phongsize })
 }
 
+#[inline]
 fn v_attr_highlight_colour<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1750,6 +1830,7 @@ fn v_attr_highlight_colour<'a>(
     Ok(AttrHighlightColourView { highlight: f_highlight })
 }
 
+#[inline]
 fn v_attr_light_intensity<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1759,6 +1840,7 @@ fn v_attr_light_intensity<'a>(
     Ok(AttrLightIntensityView { intensity: f_intensity })
 }
 
+#[inline]
 fn v_attr_light_direction<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1768,6 +1850,7 @@ fn v_attr_light_direction<'a>(
     Ok(AttrLightDirectionView { dir: f_dir })
 }
 
+#[inline]
 fn v_attr_cone_light<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<AttrConeLightView<'a>, Error> {
     let f_coneangle = r.float_ref(s.float, "/tags/ATTR_ConeLight/fields/0")?;
     let f_conedeltaangle = r.float_ref(s.float, "/tags/ATTR_ConeLight/fields/1")?;
@@ -1775,12 +1858,14 @@ fn v_attr_cone_light<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> R
     Ok(AttrConeLightView { coneangle: f_coneangle, conedeltaangle: f_conedeltaangle, beamdistrib: f_beamdistrib })
 }
 
+#[inline]
 fn v_attr_area_light<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<AttrAreaLightView, Error> {
     let f_width = r.u16("/tags/ATTR_AreaLight/fields/0")?;
     let f_height = r.u16("/tags/ATTR_AreaLight/fields/1")?;
     Ok(AttrAreaLightView { width: f_width, height: f_height })
 }
 
+#[inline]
 fn v_attr_fog<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrFogView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_col = c_cols;
@@ -1790,6 +1875,7 @@ fn v_attr_fog<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<At
     Ok(AttrFogView { col: f_col, mindist: f_mindist })
 }
 
+#[inline]
 fn v_attr_depth_cue<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<AttrDepthCueView<'a>, Error> {
     let c_cols = u64::from(st.cols);
     let n_f_col = c_cols;
@@ -1800,6 +1886,7 @@ fn v_attr_depth_cue<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Res
     Ok(AttrDepthCueView { col: f_col, mindist: f_mindist, maxdist: f_maxdist })
 }
 
+#[inline]
 fn v_attr_environ_illumin<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1812,6 +1899,7 @@ fn v_attr_environ_illumin<'a>(
     Ok(AttrEnvironIlluminView { illum: f_illum })
 }
 
+#[inline]
 fn v_attr_env_index_refract<'a>(
     r: &mut Reader<'a>,
     s: &Settings,
@@ -1821,22 +1909,26 @@ fn v_attr_env_index_refract<'a>(
     Ok(AttrEnvIndexRefractView { index: f_index })
 }
 
+#[inline]
 fn v_txtr_default<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<TxtrDefaultView, Error> {
     let f_attindex = r.u32("/tags/TXTR_Default/fields/0")?;
     Ok(TxtrDefaultView { attindex: f_attindex })
 }
 
+#[inline]
 fn v_txtr_render_type<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<TxtrRenderTypeView, Error> {
     let f_rendertype = TxtrRenderTypeFlags(r.u32("/tags/TXTR_RenderType/fields/0")?);
     Ok(TxtrRenderTypeView { rendertype: f_rendertype })
 }
 
+#[inline]
 fn v_txtr_space<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Result<TxtrSpaceView, Error> {
     let f_size = r.u16("/tags/TXTR_Space/fields/0")?;
     st.size = u32::from(f_size);
     Ok(TxtrSpaceView { size: f_size })
 }
 
+#[inline]
 fn v_txtr_bounding_box<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<TxtrBoundingBoxView<'a>, Error> {
     let c_size = u64::from(st.size);
     let n_f_low = c_size;
@@ -1849,6 +1941,7 @@ fn v_txtr_bounding_box<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> 
     Ok(TxtrBoundingBoxView { low: f_low, high: f_high })
 }
 
+#[inline]
 fn v_txtr_center<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<TxtrCenterView<'a>, Error> {
     let c_size = u64::from(st.size);
     let n_f_cen = c_size;
@@ -1857,6 +1950,7 @@ fn v_txtr_center<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result
     Ok(TxtrCenterView { cen: f_cen })
 }
 
+#[inline]
 fn v_txtr_bit_map<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Result<TxtrBitMapView<'a>, Error> {
     let f_namelen = r.u16("/tags/TXTR_BitMap/fields/0")?;
     let f_name = r.text_ref(u64::from(f_namelen), "/tags/TXTR_BitMap/fields/1")?;
@@ -1864,6 +1958,7 @@ fn v_txtr_bit_map<'a>(r: &mut Reader<'a>, _s: &Settings, _st: &mut State) -> Res
     Ok(TxtrBitMapView { name: f_name, channel: f_channel })
 }
 
+#[inline]
 fn v_txtr_checker<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<TxtrCheckerView<'a>, Error> {
     let c_size = u64::from(st.size);
     let n_f_scale = c_size;
@@ -1873,6 +1968,7 @@ fn v_txtr_checker<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Resul
     Ok(TxtrCheckerView { scale: f_scale, att: f_att })
 }
 
+#[inline]
 fn v_txtr_gradient<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Result<TxtrGradientView<'a>, Error> {
     let c_size = u64::from(st.size);
     let n_f_att = c_size * 2;
@@ -1881,6 +1977,7 @@ fn v_txtr_gradient<'a>(r: &mut Reader<'a>, _s: &Settings, st: &mut State) -> Res
     Ok(TxtrGradientView { att: f_att })
 }
 
+#[inline]
 fn v_txtr_brick<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<TxtrBrickView<'a>, Error> {
     let f_mortscale = r.float_ref(s.coorfloat, "/tags/TXTR_Brick/fields/0")?;
     let c_size = u64::from(st.size);
@@ -1891,6 +1988,7 @@ fn v_txtr_brick<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State) -> Result<
     Ok(TxtrBrickView { mortscale: f_mortscale, scale: f_scale, attindex: f_attindex })
 }
 
+#[inline]
 fn v_txtr_wood<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<TxtrWoodView<'a>, Error> {
     let f_ringscale = r.float_ref(s.float, "/tags/TXTR_Wood/fields/0")?;
     let f_lightcolour = r.u32("/tags/TXTR_Wood/fields/1")?;
@@ -1898,6 +1996,7 @@ fn v_txtr_wood<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<
     Ok(TxtrWoodView { ringscale: f_ringscale, lightcolour: f_lightcolour, darkcolour: f_darkcolour })
 }
 
+#[inline]
 fn v_txtr_wave<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<TxtrWaveView<'a>, Error> {
     let f_displacement = r.i16("/tags/TXTR_Wave/fields/0")?;
     let f_phase = r.float_ref(s.float, "/tags/TXTR_Wave/fields/1")?;
@@ -1913,6 +2012,7 @@ fn v_txtr_wave<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<
     })
 }
 
+#[inline]
 fn v_txtr_bump_map<'a>(r: &mut Reader<'a>, s: &Settings, _st: &mut State) -> Result<TxtrBumpMapView<'a>, Error> {
     let f_minheight = r.float_ref(s.float, "/tags/TXTR_BumpMap/fields/0")?;
     let f_maxheight = r.float_ref(s.float, "/tags/TXTR_BumpMap/fields/1")?;
@@ -2028,6 +2128,318 @@ fn v_tag_body<'a>(r: &mut Reader<'a>, s: &Settings, st: &mut State, value: u32) 
     }))
 }
 
+/// A tag's fields after its value checked and passed over, as [`v_tag_body`]
+/// reads them but building no view (the check of the file, and the walk to a
+/// record's end); false for a value the schema does not define.
+fn k_tag_body(r: &mut Reader<'_>, s: &Settings, st: &mut State, value: u32) -> Result<bool, Error> {
+    match value {
+        0x0000_0000 => {
+            v_ob3d_name(r, s, st)?;
+        }
+        0x0000_0001 => {
+            v_ob3d_parent(r, s, st)?;
+        }
+        0x0000_0002 => {
+            v_ob3d_clone(r, s, st)?;
+        }
+        0x0000_0003 => {
+            v_ob3d_rel_surf(r, s, st)?;
+        }
+        0x0000_0004 => {
+            v_ob3d_time_stamp(r, s, st)?;
+        }
+        0x0000_0005 => {
+            v_ob3d_cycle(r, s, st)?;
+        }
+        0x0000_0006 => {
+            v_ob3d_interpolation(r, s, st)?;
+        }
+        0x0000_0007 => {
+            v_ob3d_texture(r, s, st)?;
+        }
+        0x0000_0008 => {
+            v_ob3d_script(r, s, st)?;
+        }
+        0x0001_0000 => {
+            v_vert_position(r, s, st)?;
+        }
+        0x0001_0001 => {
+            v_vert_velocity(r, s, st)?;
+        }
+        0x0002_0000 => {
+            v_spln_basis(r, s, st)?;
+        }
+        0x0002_0001 => {
+            v_spln_nurb_order(r, s, st)?;
+        }
+        0x0002_0002 => {
+            v_spln_trim_surf(r, s, st)?;
+        }
+        0x0002_0003 => {
+            v_spln_nurb_knots(r, s, st)?;
+        }
+        0x0002_0004 => {
+            v_spln_nurb_weights(r, s, st)?;
+        }
+        0x0003_0000 => {
+            v_prim_points(r, s, st)?;
+        }
+        0x0003_0001 => {
+            v_prim_poly_smoothing(r, s, st)?;
+        }
+        0x0003_1000 => {
+            v_prim_surf_basis(r, s, st)?;
+        }
+        0x0003_1001 => {
+            v_prim_nurb_order(r, s, st)?;
+        }
+        0x0003_1002 => {
+            v_prim_contours(r, s, st)?;
+        }
+        0x0003_1003 => {
+            v_prim_nurb_knots(r, s, st)?;
+        }
+        0x0003_1004 => {
+            v_prim_nurb_weights(r, s, st)?;
+        }
+        0x0003_1005 => {
+            v_prim_texture_space(r, s, st)?;
+        }
+        0x0003_2000 => {}
+        0x0003_2001 => {}
+        0x0003_2002 => {
+            v_prim_prism(r, s, st)?;
+        }
+        0x0003_2003 => {
+            v_prim_surface_revolution(r, s, st)?;
+        }
+        0x0003_2004 => {
+            v_prim_semi_infinite_space(r, s, st)?;
+        }
+        0x0003_2005 => {
+            v_prim_ri_sphere(r, s, st)?;
+        }
+        0x0003_2006 => {
+            v_prim_ri_cone(r, s, st)?;
+        }
+        0x0003_2007 => {
+            v_prim_ri_disk(r, s, st)?;
+        }
+        0x0003_2008 => {
+            v_prim_ri_cylinder(r, s, st)?;
+        }
+        0x0003_2009 => {
+            v_prim_hyperboloid(r, s, st)?;
+        }
+        0x0003_200A => {
+            v_prim_ri_paraboloid(r, s, st)?;
+        }
+        0x0003_200B => {
+            v_prim_ri_torus(r, s, st)?;
+        }
+        0x0004_0000 => {
+            v_hier_type(r, s, st)?;
+        }
+        0x0004_0001 => {
+            v_hier_custom_type_name(r, s, st)?;
+        }
+        0x0004_0002 => {
+            v_hier_hier_status(r, s, st)?;
+        }
+        0x0004_0003 => {
+            v_hier_bounding_box(r, s, st)?;
+        }
+        0x0004_0004 => {
+            v_hier_lamp_type(r, s, st)?;
+        }
+        0x0004_0005 => {
+            v_hier_size(r, s, st)?;
+        }
+        0x0004_0006 => {
+            v_hier_shear(r, s, st)?;
+        }
+        0x0004_0007 => {
+            v_hier_local_origin(r, s, st)?;
+        }
+        0x0004_0008 => {
+            v_hier_velocity(r, s, st)?;
+        }
+        0x0004_0009 => {
+            v_hier_axes(r, s, st)?;
+        }
+        0x0004_000A => {
+            v_hier_ypr_angles(r, s, st)?;
+        }
+        0x0004_000B => {
+            v_hier_xyz_angles(r, s, st)?;
+        }
+        0x0004_000C => {
+            v_hier_translate(r, s, st)?;
+        }
+        0x0004_000D => {
+            v_hier_rel_ypr_angles(r, s, st)?;
+        }
+        0x0004_000E => {
+            v_hier_rel_xyz_angles(r, s, st)?;
+        }
+        0x0005_0000 => {
+            v_obsv_observer_hierarchy(r, s, st)?;
+        }
+        0x0005_0001 => {
+            v_obsv_target_hierarchy(r, s, st)?;
+        }
+        0x0005_0002 => {
+            v_obsv_observer(r, s, st)?;
+        }
+        0x0005_0003 => {
+            v_obsv_target(r, s, st)?;
+        }
+        0x0005_0004 => {
+            v_obsv_distance(r, s, st)?;
+        }
+        0x0005_0005 => {
+            v_obsv_orientation(r, s, st)?;
+        }
+        0x0005_0006 => {
+            v_obsv_tilt(r, s, st)?;
+        }
+        0x0005_0007 => {
+            v_obsv_field_of_view(r, s, st)?;
+        }
+        0x0005_0008 => {
+            v_obsv_recording_medium(r, s, st)?;
+        }
+        0x0005_0009 => {
+            v_obsv_focal_length(r, s, st)?;
+        }
+        0x0005_000A => {
+            v_obsv_aperture(r, s, st)?;
+        }
+        0x0005_000B => {
+            v_obsv_stop_number(r, s, st)?;
+        }
+        0x0005_000C => {
+            v_obsv_shutter_speed(r, s, st)?;
+        }
+        0x0005_000D => {
+            v_obsv_separation(r, s, st)?;
+        }
+        0x0006_0000 => {
+            v_disp_window_parms(r, s, st)?;
+        }
+        0x0006_0001 => {
+            v_disp_view_status(r, s, st)?;
+        }
+        0x0006_0002 => {
+            v_disp_frame_rate(r, s, st)?;
+        }
+        0x0007_0000 => {
+            v_back_ground_texture(r, s, st)?;
+        }
+        0x0007_0001 => {
+            v_back_sky_texture(r, s, st)?;
+        }
+        0x0007_0002 => {
+            v_back_enviro_texture(r, s, st)?;
+        }
+        0x0008_0000 => {
+            v_attr_colour_size(r, s, st)?;
+        }
+        0x0008_0001 => {
+            v_attr_diffuse(r, s, st)?;
+        }
+        0x0008_0002 => {
+            v_attr_reflect(r, s, st)?;
+        }
+        0x0008_0003 => {
+            v_attr_transmit(r, s, st)?;
+        }
+        0x0008_0004 => {
+            v_attr_ambient(r, s, st)?;
+        }
+        0x0008_0005 => {
+            v_attr_illumin(r, s, st)?;
+        }
+        0x0008_0006 => {
+            v_attr_opacity(r, s, st)?;
+        }
+        0x0008_0007 => {
+            v_attr_index_refract(r, s, st)?;
+        }
+        0x0008_1000 => {
+            v_attr_spec_high_light(r, s, st)?;
+        }
+        0x0008_1001 => {
+            v_attr_phong_high_light(r, s, st)?;
+        }
+        0x0008_1002 => {
+            v_attr_highlight_colour(r, s, st)?;
+        }
+        0x0008_2000 => {
+            v_attr_light_intensity(r, s, st)?;
+        }
+        0x0008_2001 => {
+            v_attr_light_direction(r, s, st)?;
+        }
+        0x0008_2002 => {
+            v_attr_cone_light(r, s, st)?;
+        }
+        0x0008_2003 => {
+            v_attr_area_light(r, s, st)?;
+        }
+        0x0008_301F => {
+            v_attr_fog(r, s, st)?;
+        }
+        0x0008_3020 => {
+            v_attr_depth_cue(r, s, st)?;
+        }
+        0x0008_3021 => {
+            v_attr_environ_illumin(r, s, st)?;
+        }
+        0x0008_3022 => {
+            v_attr_env_index_refract(r, s, st)?;
+        }
+        0x0009_0000 => {
+            v_txtr_default(r, s, st)?;
+        }
+        0x0009_0001 => {
+            v_txtr_render_type(r, s, st)?;
+        }
+        0x0009_0002 => {
+            v_txtr_space(r, s, st)?;
+        }
+        0x0009_0003 => {
+            v_txtr_bounding_box(r, s, st)?;
+        }
+        0x0009_0004 => {
+            v_txtr_center(r, s, st)?;
+        }
+        0x0009_0005 => {
+            v_txtr_bit_map(r, s, st)?;
+        }
+        0x0009_1000 => {
+            v_txtr_checker(r, s, st)?;
+        }
+        0x0009_1001 => {
+            v_txtr_gradient(r, s, st)?;
+        }
+        0x0009_1002 => {
+            v_txtr_brick(r, s, st)?;
+        }
+        0x0009_1003 => {
+            v_txtr_wood(r, s, st)?;
+        }
+        0x0009_2000 => {
+            v_txtr_wave(r, s, st)?;
+        }
+        0x0009_2001 => {
+            v_txtr_bump_map(r, s, st)?;
+        }
+        _ => return Ok(false),
+    }
+    Ok(true)
+}
+
 /// A record's tags not yet visited, in order; each carries the record state (R18).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TagsView<'a> {
@@ -2080,7 +2492,7 @@ fn v_tags<'a>(
     for _ in 0..n {
         let pos = r.pos;
         let value = r.u32(path)?;
-        if v_tag_body(r, s, st, value)?.is_none() {
+        if !k_tag_body(r, s, st, value)? {
             return messages::tag_unknown(pos, path, value, u64::from(i));
         }
     }
