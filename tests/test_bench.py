@@ -23,3 +23,77 @@ def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
     ])  # fmt: skip
     table = (tmp_path / "results.md").read_text()
     assert "| mesh-300 | python-pure | decode |" in table
+
+
+def _refusing_codecs() -> list[str]:
+    """The codecs `ob3d bench --file` can run here, with the floor and the Kaitai peers where built."""
+    from ob3dgen.codecs import NAMES, PROGRAMS
+    from ob3dgen.exports.kaitai import compiler
+
+    names = [n for n in NAMES if n == "python" or PROGRAMS[n].exists()]
+    names += ["python-pure", "floor"]
+    names += ["kaitai"] if compiler.python_available() is None else []
+    names += ["kaitai-js"] if compiler.js_available() is None else []
+    return names
+
+
+def test_bench_of_a_file_a_codec_refuses_is_its_error_line_not_a_traceback() -> None:
+    # ob3d bench --file printed a CalledProcessError traceback for a file a codec
+    # refused, and the C bench and the floor had written half a JSON object first
+    import struct
+
+    from conftest import REPO, ob3d_cli
+    from ob3dgen.codecs import NAMES
+
+    path = REPO / "conformance" / "corpus" / "invalid" / "bytes-after-form.ob3d"
+    data = path.read_bytes()
+    form_end = 8 + struct.unpack(">I", data[4:8])[0]
+    decoded = f"bad-size at offset {form_end}: {len(data) - form_end} bytes after the FORM (/container)"
+    for codec in _refusing_codecs():
+        done = ob3d_cli("bench", "--codec", codec, "--file", str(path), "--repeat", "1", "--json")
+        assert done.returncode == 1 and done.stdout == "", (codec, done)
+        assert "Traceback" not in done.stderr and len(done.stderr.splitlines()) == 1, (codec, done.stderr)
+        line = done.stderr.strip()
+        assert line.startswith(f"ob3d bench: {codec} decode of {path}: "), line
+        if codec in (*NAMES, "python-pure"):
+            assert line.endswith(f": {decoded}"), line  # the codec's own error line, as decode gives it
+        else:
+            assert line.split(": ", 2)[2].startswith(("refused: ", "not a valid mesh workload")), line
+
+
+def test_each_codec_given_with_a_file_is_measured_side_by_side() -> None:
+    # with --file only the first --codec was measured; the others were dropped without a word
+    from conftest import REPO, ob3d_cli
+
+    path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
+    codecs = [c for c in _refusing_codecs() if c in ("c", "rust", "ts", "python", "python-pure")]
+    args = [arg for c in codecs for arg in ("--codec", c.upper())]
+    done = ob3d_cli("bench", *args, "--codec", codecs[0], "--file", str(path), "--repeat", "2", "--json")
+    assert done.returncode == 0, done.stderr
+    rows = [json.loads(line) for line in done.stdout.splitlines()]
+    assert [r["codec"] for r in rows] == codecs  # in the order given, a codec named twice measured once
+    assert all(r["bytes"] == path.stat().st_size and r["op"] == "decode" and r["median_s"] > 0 for r in rows)
+    missing = ob3d_cli("bench", "--codec", "c", "--file", str(path.with_name("no-such-file.ob3d")))
+    assert missing.returncode == 2 and missing.stderr.strip().endswith("cannot read: No such file or directory")
+
+
+def test_the_floor_refuses_what_a_correct_decoder_of_the_mesh_refuses(tmp_path: Path) -> None:
+    # the floor read a mesh with bytes after its FORM, or a FORM whose last chunk
+    # overran it by its pad byte, as if it were whole
+    import subprocess
+
+    from ob3dgen.bench import workloads
+
+    mesh = workloads.mesh(50)
+    floor = str(harness.floor_program())
+
+    def runs(data: bytes) -> subprocess.CompletedProcess[str]:
+        path = tmp_path / "m.ob3d"
+        path.write_bytes(data)
+        return subprocess.run([floor, str(path), "1"], capture_output=True, text=True, check=False)
+
+    assert runs(mesh).returncode == 0 and json.loads(runs(mesh).stdout)["times"]
+    for broken in (mesh + b"\0\0", mesh[:-1], mesh[:4] + (len(mesh) - 7).to_bytes(4, "big") + mesh[8:-1]):
+        done = runs(broken)
+        assert done.returncode == 1 and done.stdout == "", done
+        assert done.stderr.startswith("not a valid mesh workload"), done.stderr

@@ -592,25 +592,50 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from .bench import harness
 
     if args.file:
-        codec = args.codec[0] if args.codec else "python"
+        return bench_file(args)
+    codecs = args.codec or [*CODEC_NAMES, "python-pure", "oracle", *harness.peers()]
+    sizes = [int(s) for s in args.sizes.split(",")]
+    stream_sizes = [int(s) for s in args.stream_sizes.split(",") if s]
+    try:
+        harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out), stream_sizes)
+    except harness.BenchError as exc:
+        print(f"ob3d bench: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    print((Path(args.out) / "results.md").read_text())
+    return 0
+
+
+def bench_file(args: argparse.Namespace) -> int:
+    """`ob3d bench --file F`: each --codec on F in turn, side by side in one run, a line (or JSON line) each."""
+    from .bench import harness
+
+    codecs = list(dict.fromkeys(args.codec or ["python"]))
+    for codec in codecs:
         if args.op != "decode" and codec in harness.DECODE_ONLY:
             print(f"{codec} only decodes: --op decode", file=sys.stderr)
-            return 2
+            return EXIT_USAGE
         if args.op == "view" and codec not in harness.VIEW_CODECS:
             print(f"{codec} has no view; the codecs with one: {', '.join(harness.VIEW_CODECS)}", file=sys.stderr)
-            return 2
-        m = harness.measure(codec, Path(args.file), args.op, args.repeat)
+            return EXIT_USAGE
+    if args.repeat < 1:
+        print("ob3d bench: --repeat must be at least 1", file=sys.stderr)
+        return EXIT_USAGE
+    path = Path(args.file)
+    try:
+        path.open("rb").close()  # the codecs' programs would each say so: say it once, as every command does
+    except OSError as exc:
+        raise CliIoError(args.file, "read", exc) from None
+    for codec in codecs:
+        try:
+            m = harness.measure(codec, path, args.op, args.repeat)
+        except harness.BenchError as exc:
+            print(f"ob3d bench: {exc}", file=sys.stderr)
+            return EXIT_INVALID
         result = {"codec": codec, "op": args.op, "median_s": m.median, "min_s": m.best, "bytes": m.bytes,
                   "peak_rss_mib": m.peak_rss_mib}
         print(json.dumps(result) if args.json else
               f"{codec} {args.op} {m.bytes} bytes: median {m.median:.4f} s, min {m.best:.4f} s, "
-              f"{m.mb_per_s:.1f} MB/s, peak {m.peak_rss_mib:.1f} MiB")
-        return 0
-    codecs = args.codec or [*CODEC_NAMES, "python-pure", "oracle", *harness.peers()]
-    sizes = [int(s) for s in args.sizes.split(",")]
-    stream_sizes = [int(s) for s in args.stream_sizes.split(",") if s]
-    harness.run(codecs, sizes, args.rich, args.repeat, Path(args.out), stream_sizes)
-    print((Path(args.out) / "results.md").read_text())
+              f"{m.mb_per_s:.1f} MB/s, peak {m.peak_rss_mib:.1f} MiB", flush=True)
     return 0
 
 

@@ -354,8 +354,41 @@ static double peak_rss_mib(void) {
     return kib / 1024.0;
 }
 
-/* Time `repeat` runs of one operation after one warm-up run.  Encoding
- * times ob3d_encode of a document decoded beforehand (outside the timing). */
+/* The runs of a bench: run 0 is the warm-up and is not kept.  The figures
+ * are printed only once every run has succeeded, so that a file the codec
+ * refuses gives its error line and no half-written JSON. */
+typedef struct bench_times {
+    double *at;
+    int count;
+} bench_times;
+
+static int times_new(bench_times *t, int repeat) {
+    t->count = 0;
+    t->at = repeat >= 1 && repeat <= 1000000 ? (double *)malloc(sizeof(double) * (size_t)repeat) : NULL;
+    return t->at != NULL ? 0 : -1;
+}
+
+static void times_add(bench_times *t, int run, double spent) {
+    if (run > 0) t->at[t->count++] = spent;
+}
+
+/* The figures as one JSON line (bytes left out when len is 0: streaming never holds the file). */
+static int times_print(bench_times *t, const char *op, size_t len) {
+    int k;
+    printf("{\"op\": \"%s\", ", op);
+    if (len != 0) printf("\"bytes\": %lu, ", (unsigned long)len);
+    printf("\"times\": [");
+    for (k = 0; k < t->count; k++) printf("%s%.9f", k ? ", " : "", t->at[k]);
+    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
+    free(t->at);
+    return 0;
+}
+
+static int times_fail(bench_times *t, int rc) {
+    free(t->at);
+    return rc;
+}
+
 /* One streaming decode that visits every item; the file is read through the
  * stream, never whole, so peak memory is the stream's own. */
 static int stream_all(const char *path, ob3d_error *err) {
@@ -375,23 +408,21 @@ static int stream_all(const char *path, ob3d_error *err) {
  * encoder writing FILE.copy (op restream), neither holding the file whole. */
 static int bench_stream(const char *path, const char *op, int repeat) {
     ob3d_error err;
+    bench_times t;
     int r, rc;
     char copy[4096];
-    if (strlen(path) + 6 > sizeof copy) return usage();
+    if (strlen(path) + 6 > sizeof copy || times_new(&t, repeat) != 0) return usage();
     snprintf(copy, sizeof copy, "%s.copy", path);
-    printf("{\"op\": \"%s\", \"times\": [", op);
     for (r = 0; r <= repeat; r++) {
-        double t0 = now(), t1;
+        double t0 = now();
         if (strcmp(op, "stream") == 0) {
-            if (stream_all(path, &err) != 0) return report(&err);
+            if (stream_all(path, &err) != 0) return times_fail(&t, report(&err));
         } else if ((rc = restream(path, copy)) != 0) {
-            return rc;
+            return times_fail(&t, rc);
         }
-        t1 = now();
-        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+        times_add(&t, r, now() - t0);
     }
-    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
-    return 0;
+    return times_print(&t, op, 0);
 }
 
 /* The view's figure: open (checking the whole file) and read every field
@@ -399,19 +430,18 @@ static int bench_stream(const char *path, const char *op, int repeat) {
 static int bench_view(const uint8_t *data, size_t len, int repeat) {
     ob3d_error err;
     ob3d_view v;
+    bench_times t;
     uint64_t digest = 0;
     int r;
-    printf("{\"op\": \"view\", \"bytes\": %lu, \"times\": [", (unsigned long)len);
+    if (times_new(&t, repeat) != 0) return usage();
     for (r = 0; r <= repeat; r++) {
-        double t0 = now(), t1;
-        if (ob3d_view_open(data, len, &v, &err) != 0) return report(&err);
+        double t0 = now();
+        if (ob3d_view_open(data, len, &v, &err) != 0) return times_fail(&t, report(&err));
         digest ^= ob3d_view_digest(&v);
-        t1 = now();
-        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+        times_add(&t, r, now() - t0);
     }
-    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
     fprintf(stderr, "digest %016llx\n", (unsigned long long)digest);
-    return 0;
+    return times_print(&t, "view", len);
 }
 
 /* `view FILE`: the view's check and digest against whole decode's: the
@@ -442,28 +472,32 @@ static int view_check(const uint8_t *data, size_t len) {
 static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     ob3d_error err;
     ob3d_doc *doc = NULL;
+    bench_times t;
     int r, encode = strcmp(op, "encode") == 0;
     if (strcmp(op, "view") == 0) return bench_view(data, len, repeat);
-    if (encode && ob3d_decode(data, len, NULL, &doc, &err) != 0) return report(&err);
-    printf("{\"op\": \"%s\", \"bytes\": %lu, \"times\": [", op, (unsigned long)len);
+    if (!encode && strcmp(op, "decode") != 0) return usage();
+    if (times_new(&t, repeat) != 0) return usage();
+    if (encode && ob3d_decode(data, len, NULL, &doc, &err) != 0) return times_fail(&t, report(&err));
     for (r = 0; r <= repeat; r++) {
         double t0 = now(), t1;
         if (encode) {
             ob3d_buf out = {NULL, 0, 0, 0};
-            if (ob3d_encode(doc, &out, &err) != 0) return report(&err);
+            if (ob3d_encode(doc, &out, &err) != 0) {
+                ob3d_doc_free(doc);
+                return times_fail(&t, report(&err));
+            }
             t1 = now();
             ob3d_buf_free(&out);
         } else {
             ob3d_doc *d = NULL;
-            if (ob3d_decode(data, len, NULL, &d, &err) != 0) return report(&err);
+            if (ob3d_decode(data, len, NULL, &d, &err) != 0) return times_fail(&t, report(&err));
             t1 = now();
             ob3d_doc_free(d);
         }
-        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0);
+        times_add(&t, r, t1 - t0);
     }
-    printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
     ob3d_doc_free(doc);
-    return 0;
+    return times_print(&t, op, len);
 }
 
 /* Each finding's line on stdout; 1 when one is an error, 0 when none is, -1 with err set. */

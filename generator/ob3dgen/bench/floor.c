@@ -3,7 +3,8 @@
  * coordinates and the triangles' point indices into flat arrays: the least
  * work any OB3D decoder can do on this file.  Not a general decoder.
  *
- *   floor FILE REPEAT   prints {"times": [...], "peak_rss_mib": N} */
+ *   floor FILE REPEAT   prints {"times": [...], "peak_rss_mib": N} once every run
+ *   has succeeded; a file it cannot read gives one line on stderr, exit 1 or 2. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +21,7 @@ static int decode(const uint8_t *d, size_t len, mesh_t *m) {
     size_t pos = 12, end;
     if (len < 12 || memcmp(d, "FORM", 4) || memcmp(d + 8, "OB3D", 4)) return -1;
     end = 8 + (size_t)be32(d + 4);
-    if (end > len) return -1;
+    if (end != len) return -1; /* the FORM is the whole file: nothing cut, nothing after it */
     while (pos + 8 <= end) {
         size_t size = be32(d + pos + 4), body = pos + 8, p = body + 4, i, n;
         if (size > end - body) return -1;
@@ -49,7 +50,7 @@ static int decode(const uint8_t *d, size_t len, mesh_t *m) {
         }
         pos = body + size + (size & 1);
     }
-    return 0;
+    return pos == end ? 0 : -1; /* the chunks fill the FORM, each odd one padded */
 }
 
 static double now(void) {
@@ -72,28 +73,41 @@ int main(int argc, char **argv) {
     FILE *f;
     long len;
     uint8_t *data;
+    double *times;
     int repeat, r;
-    if (argc != 3) return 2;
+    if (argc != 3 || (repeat = atoi(argv[2])) < 1 || repeat > 1000000) {
+        fprintf(stderr, "usage: floor FILE N   (time N decodes of a mesh workload after a warm-up; JSON on stdout)\n");
+        return 2;
+    }
     f = fopen(argv[1], "rb");
-    if (!f) return 2;
+    if (!f) { fprintf(stderr, "cannot read %s\n", argv[1]); return 2; }
     fseek(f, 0, SEEK_END);
     len = ftell(f);
     fseek(f, 0, SEEK_SET);
-    data = (uint8_t *)malloc((size_t)len);
-    if (!data || fread(data, 1, (size_t)len, f) != (size_t)len) return 2;
+    data = (uint8_t *)malloc(len > 0 ? (size_t)len : 1u);
+    times = (double *)malloc(sizeof(double) * (size_t)repeat);
+    if (!data || !times || len < 0 || fread(data, 1, (size_t)len, f) != (size_t)len) {
+        fprintf(stderr, "cannot read %s\n", argv[1]);
+        return 2;
+    }
     fclose(f);
-    repeat = atoi(argv[2]);
-    printf("{\"times\": [");
     for (r = 0; r <= repeat; r++) {
         mesh_t m = {0, 0, 0, 0};
         double t0 = now(), t1;
-        if (decode(data, (size_t)len, &m) != 0) { fprintf(stderr, "floor: not a mesh workload\n"); return 1; }
+        if (decode(data, (size_t)len, &m) != 0) {
+            /* the floor reads only the bench's mesh workload: a file of other chunks, or a broken one, is refused */
+            fprintf(stderr, "not a valid mesh workload (VERT records of one position tag, PRIM records of one three-point tag)\n");
+            return 1;
+        }
         t1 = now();
-        if (r > 0) printf("%s%.9f", r > 1 ? ", " : "", t1 - t0); /* run 0 is the warm-up */
+        if (r > 0) times[r - 1] = t1 - t0; /* run 0 is the warm-up */
         free(m.xyz);
         free(m.idx);
     }
+    printf("{\"times\": [");
+    for (r = 0; r < repeat; r++) printf("%s%.9f", r ? ", " : "", times[r]);
     printf("], \"peak_rss_mib\": %.2f}\n", peak_rss_mib());
+    free(times);
     free(data);
     return 0;
 }

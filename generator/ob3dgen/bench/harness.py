@@ -115,8 +115,16 @@ def command(codec: str, path: Path, op: str, repeat: int) -> list[str]:
     return [str(program), "bench", str(path), op, str(repeat)]
 
 
+class BenchError(RuntimeError):
+    """A codec that did not time its runs: it refused the file, or failed; the message is one line."""
+
+
 def measure(codec: str, path: Path, op: str, repeat: int, workload: str = "") -> Measure:
-    done = subprocess.run(command(codec, path, op, repeat), capture_output=True, text=True, check=True)
+    done = subprocess.run(command(codec, path, op, repeat), capture_output=True, text=True, check=False)
+    if done.returncode != 0:
+        lines = [line for line in done.stderr.splitlines() if line.strip() and not line.startswith("digest ")]
+        why = lines[-1] if lines else f"exit status {done.returncode}"
+        raise BenchError(f"{codec} {op} of {path}: {why}")
     result = json.loads(done.stdout)
     return Measure(
         codec,

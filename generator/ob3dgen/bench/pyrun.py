@@ -69,6 +69,20 @@ def _no_encoder(doc: Any) -> bytes:
 
 def main() -> int:
     codec, file, op, repeat = sys.argv[1], Path(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+    try:
+        return run(codec, file, op, repeat)
+    except OSError as exc:
+        print(f"{codec}: cannot read {file}: {exc.strerror}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a file the codec refuses: its error line, and no figures
+        from ob3d import Ob3dError
+
+        why = str(exc) if isinstance(exc, Ob3dError) else f"refused: {type(exc).__name__}: {exc}"
+        print(why.splitlines()[0] if why else type(exc).__name__, file=sys.stderr)
+        return 1
+
+
+def run(codec: str, file: Path, op: str, repeat: int) -> int:
     if op in ("stream", "restream"):
         return stream(file, op, repeat)
     data = file.read_bytes()

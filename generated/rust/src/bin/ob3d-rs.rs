@@ -288,28 +288,29 @@ fn bench(data: &[u8], op: &str, repeat: usize) -> ExitCode {
     for r in 0..=repeat {
         let start = std::time::Instant::now();
         // The result is dropped after the clock stops, as C frees its document outside the timing.
-        let (ok, spent) = match &doc {
+        // a run that fails gives its error line, and no figures are printed
+        let (failed, spent) = match &doc {
             Some(d) => {
                 let bytes = ob3d::encode(d);
-                (bytes.is_ok(), start.elapsed().as_secs_f64())
+                (bytes.err().map(|e| e.to_string()), start.elapsed().as_secs_f64())
             }
             // the view's figure: its check of the whole file, and a visit of every field (its digest)
             None if op == "view" => {
                 let digest = ob3d::view(data).map(|v| v.digest());
                 let spent = start.elapsed().as_secs_f64();
-                if let Ok(d) = digest {
+                if let Ok(d) = &digest {
                     eprintln!("digest {d:016x}");
                 }
-                (digest.is_ok(), spent)
+                (digest.err().map(|e| e.to_string()), spent)
             }
             None => {
                 let decoded = ob3d::decode(data, ob3d::Options::default());
-                (decoded.is_ok(), start.elapsed().as_secs_f64())
+                (decoded.err().map(|e| e.to_string()), start.elapsed().as_secs_f64())
             }
         };
-        if !ok {
-            eprintln!("ob3d-rs: the benchmark input does not decode");
-            return ExitCode::from(1);
+        if let Some(line) = failed {
+            eprintln!("{line}");
+            return ExitCode::from(EXIT_INVALID);
         }
         if r > 0 {
             times.push(format!("{spent:.9}"));

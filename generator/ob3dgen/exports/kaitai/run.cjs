@@ -38,7 +38,13 @@ if (op === "parse") {
   const times = [];
   for (let run = 0; run <= Number(repeat); run++) {
     const start = process.hrtime.bigint();
-    parse(bytes);
+    try {
+      parse(bytes);
+    } catch (e) {
+      // a file the parser refuses: why, in one line, and no figures
+      console.error(`refused: ${String(e && e.message ? e.message : e).split("\n")[0]}`);
+      process.exit(1);
+    }
     const spent = Number(process.hrtime.bigint() - start) / 1e9;
     if (run > 0) times.push(spent);
   }
