@@ -1236,6 +1236,7 @@ pub struct FloatsIter<'a> {
 impl<'a> Iterator for FloatsIter<'a> {
     type Item = FloatRef<'a>;
 
+    #[inline(always)]
     fn next(&mut self) -> Option<FloatRef<'a>> {
         if self.left == 0 {
             return None;
@@ -1256,7 +1257,7 @@ fn be_at<const N: usize>(bytes: &[u8], at: usize) -> [u8; N] {
 }
 
 /// The float of encoding `enc` at the start of `bytes` (checked by the view), and its size.
-#[inline]
+#[inline(always)]
 fn float_at(enc: Encoding, bytes: &[u8]) -> (FloatRef<'_>, usize) {
     match enc {
         Encoding::IeeeSingle => (FloatRef::IeeeSingle(u32::from_be_bytes(be_at(bytes, 0))), 4),
@@ -1302,6 +1303,7 @@ impl<'a> Reader<'a> {
         Ok(a)
     }
 
+    #[inline(always)]
     pub(crate) fn floats_ref(&mut self, enc: Encoding, n: u32, path: &str) -> Result<Floats<'a>, Error> {
         let start = self.pos;
         match fixed_size(enc) {
@@ -1319,10 +1321,12 @@ impl<'a> Reader<'a> {
         Ok(Floats { bytes, count: n, encoding: enc })
     }
 
+    #[inline(always)]
     pub(crate) fn float_ref(&mut self, enc: Encoding, path: &str) -> Result<FloatRef<'a>, Error> {
         Ok(self.floats_ref(enc, 1, path)?.iter().next().unwrap_or(FloatRef::IeeeSingle(0)))
     }
 
+    #[inline(always)]
     pub(crate) fn float_refs<const N: usize>(&mut self, enc: Encoding, path: &str) -> Result<[FloatRef<'a>; N], Error> {
         let floats = self.floats_ref(enc, N as u32, path)?;
         let mut a = [FloatRef::IeeeSingle(0); N];
