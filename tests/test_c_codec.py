@@ -88,9 +88,9 @@ def test_generated_c_compiles_with_no_warnings(compiler: str, tmp_path: Path) ->
     if shutil.which(compiler) is None:
         pytest.skip(f"{compiler} is not installed")
     for src in [*SOURCES, "cli/ob3d_c.c", "tests/test_ob3d.c", "fuzz/fuzz_decode.c"]:
-        for opt in ("-O0", "-O2"):
+        for opts in (["-O0", "-DOB3D_NO_HUGE_PAGES"], ["-O2"]):  # the arena's plain-malloc blocks too
             done = subprocess.run(
-                [compiler, "-std=c99", opt, *STRICT, "-Iinclude", "-Isrc", "-c", src, "-o", str(tmp_path / "x.o")],
+                [compiler, "-std=c99", *opts, *STRICT, "-Iinclude", "-Isrc", "-c", src, "-o", str(tmp_path / "x.o")],
                 cwd=C_DIR,
                 capture_output=True,
                 text=True,

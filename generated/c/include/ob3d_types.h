@@ -39,6 +39,7 @@ typedef struct ob3d_block {
     struct ob3d_block *next;
     size_t size;
     size_t used;
+    size_t mapped; /* its length when mapped on its own (huge pages), else 0 */
 } ob3d_block;
 
 typedef struct ob3d_arena {

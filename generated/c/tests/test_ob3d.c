@@ -341,6 +341,40 @@ static void test_arena_packs_small_arrays(void) {
     ob3d_arena_free(a);
 }
 
+/* Blocks grow with the arena (a 40 MB document is a few blocks, not 600 of
+ * 64 KiB), and an allocation larger than a block gets one of its own behind
+ * the newest, whose room the next small allocation still uses. */
+static void test_arena_blocks_grow_and_keep_their_room(void) {
+    ob3d_arena *a = ob3d_arena_new();
+    ob3d_block *b;
+    uint8_t *first, *big, *after;
+    size_t k, made = 0, blocks = 0, total = 0;
+    CHECK(a != NULL);
+    if (a == NULL) return;
+    for (k = 0; k < 1000000; k++) {
+        uint8_t *p = (uint8_t *)ob3d_arena_alloc(a, 40);
+        if (p == NULL) break;
+        p[0] = p[39] = 1; /* written at both ends: sanitizers and valgrind see each block */
+        made++;
+    }
+    CHECK(made == 1000000u);
+    for (b = a->head; b != NULL; b = b->next) blocks++;
+    CHECK(blocks < 40);
+    CHECK(ob3d_arena_used(a) == 40000000u);
+    first = (uint8_t *)ob3d_arena_alloc(a, 8);
+    big = (uint8_t *)ob3d_arena_array(a, 3000000, 16); /* 48 MB: more than any block holds */
+    after = (uint8_t *)ob3d_arena_alloc(a, 8);
+    CHECK(first != NULL && big != NULL && after == first + 8);
+    if (big != NULL) {
+        big[0] = big[48000000 - 1] = 2;
+    }
+    for (b = a->head; b != NULL; b = b->next) total += b->used;
+    CHECK(total == ob3d_arena_used(a));
+    ob3d_arena_reset(a);
+    CHECK(ob3d_arena_used(a) == 0 && a->head != NULL && a->head->next == NULL);
+    ob3d_arena_free(a);
+}
+
 int main(void) {
     test_decode_and_reencode();
     test_view_agrees_with_decode();
@@ -349,6 +383,7 @@ int main(void) {
     test_extended_nearest_double();
     test_error_text();
     test_arena_packs_small_arrays();
+    test_arena_blocks_grow_and_keep_their_room();
     test_stream_grows_its_window_for_a_large_record();
     test_writer_declares_or_patches_sizes();
     test_flags_ob3d_interpolation_names_its_values();

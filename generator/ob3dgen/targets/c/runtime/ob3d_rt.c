@@ -1,4 +1,7 @@
 /* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
+#if defined(__linux__) && !defined(_DEFAULT_SOURCE)
+#define _DEFAULT_SOURCE 1 /* posix_memalign and madvise's MADV_HUGEPAGE, for the arena's large blocks */
+#endif
 #include "ob3d_rt.h"
 #include "ob3d_messages.h" /* generated: the catalog's decode messages */
 
@@ -7,52 +10,136 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 /* ------------------------------------------------------------ arena */
 
+/* Blocks grow with the arena: each new one is a quarter of what the arena
+ * holds, from 64 KiB to 8 MiB, so that a small document takes one small
+ * block and a 200 MB one some thirty large ones. */
 #define OB3D_BLOCK_MIN ((size_t)64 * 1024)
+#define OB3D_BLOCK_MAX ((size_t)8 * 1024 * 1024)
+
+/* Where the system has transparent huge pages on request (Linux's madvise
+ * mode, the common default), a block of 2 MiB or more is mapped on its own,
+ * aligned to 2 MiB, and asks for them: writing a fresh 200 MB model then
+ * takes a few hundred page faults instead of 50,000, which was most of the
+ * time a large decode took (docs/performance.md). Elsewhere, when the
+ * mapping is refused, or built with -DOB3D_NO_HUGE_PAGES, blocks are plain
+ * malloc. */
+/* Under AddressSanitizer every block stays malloc's, which it watches the ends of. */
+#if defined(__SANITIZE_ADDRESS__) && !defined(OB3D_NO_HUGE_PAGES)
+#define OB3D_NO_HUGE_PAGES 1
+#endif
+#if defined(__has_feature) && !defined(OB3D_NO_HUGE_PAGES)
+#if __has_feature(address_sanitizer)
+#define OB3D_NO_HUGE_PAGES 1
+#endif
+#endif
+#if defined(__linux__) && defined(MADV_HUGEPAGE) && defined(MAP_ANONYMOUS) && !defined(OB3D_NO_HUGE_PAGES)
+#define OB3D_HUGE_PAGE ((size_t)2 * 1024 * 1024)
+
+static ob3d_block *block_map(size_t len) {
+    size_t span = len + OB3D_HUGE_PAGE, lead;
+    uint8_t *p = (uint8_t *)mmap(NULL, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == (uint8_t *)MAP_FAILED) return NULL;
+    /* keep the 2 MiB-aligned len bytes inside the mapping, give back the rest */
+    lead = (OB3D_HUGE_PAGE - (size_t)((uintptr_t)p & (OB3D_HUGE_PAGE - 1u))) & (OB3D_HUGE_PAGE - 1u);
+    if (lead != 0) (void)munmap(p, lead);
+    if (span - lead - len != 0) (void)munmap(p + lead + len, span - lead - len);
+    p += lead;
+    (void)madvise(p, len, MADV_HUGEPAGE); /* advice only: refused, the block is ordinary memory */
+    return (ob3d_block *)(void *)p;
+}
+#endif
 
 ob3d_arena *ob3d_arena_new(void) {
     ob3d_arena *a = (ob3d_arena *)calloc(1, sizeof(ob3d_arena));
     return a;
 }
 
+/* The capacity of the next block for an allocation of need bytes; 0 when it overflows. */
+static size_t block_cap(const ob3d_arena *a, size_t need) {
+    size_t grow = a->total / 4u;
+    if (grow < OB3D_BLOCK_MIN) grow = OB3D_BLOCK_MIN;
+    if (grow > OB3D_BLOCK_MAX) grow = OB3D_BLOCK_MAX;
+    grow -= OB3D_BLOCK_HEADER; /* a block and its header in whole pages (and at most, in huge ones) */
+    if (need > grow) grow = need;
+    return grow > SIZE_MAX - OB3D_BLOCK_HEADER ? 0 : grow;
+}
+
+/* A block of at least cap bytes after its header, its size and use set; NULL when out of memory. */
+static ob3d_block *block_new(size_t cap) {
+    ob3d_block *b = NULL;
+    size_t len = OB3D_BLOCK_HEADER + cap, mapped = 0;
+#ifdef OB3D_HUGE_PAGE
+    if (len >= OB3D_HUGE_PAGE && len <= SIZE_MAX - 2u * OB3D_HUGE_PAGE) {
+        /* not rounded up to whole huge pages: the part past the last whole one
+         * takes small pages, so that what the block leaves unused is not resident */
+        b = block_map(len);
+        if (b != NULL) mapped = len;
+    }
+#endif
+    if (b == NULL) b = (ob3d_block *)malloc(len);
+    if (b == NULL) return NULL;
+    b->size = len - OB3D_BLOCK_HEADER;
+    b->used = 0;
+    b->mapped = mapped;
+    b->next = NULL;
+    return b;
+}
+
+static void block_free(ob3d_block *b) {
+#ifdef OB3D_HUGE_PAGE
+    if (b->mapped != 0) {
+        (void)munmap((void *)b, b->mapped);
+        return;
+    }
+#endif
+    free(b);
+}
+
+/* A new block for need bytes in the region whose newest block is *head.  An
+ * allocation larger than the next block would be gets a block of its own,
+ * kept behind the newest, whose free space stays in use. */
+static void *region_alloc(ob3d_arena *a, ob3d_block **head, size_t need) {
+    size_t cap = block_cap(a, need);
+    ob3d_block *b;
+    void *p;
+    if (cap == 0) return NULL;
+    b = block_new(cap);
+    if (b == NULL) return NULL;
+    if (*head != NULL && need > block_cap(a, 0) && (*head)->size - (*head)->used >= b->size - need) {
+        b->next = (*head)->next; /* the newest block has more room left than this one would: keep it newest */
+        (*head)->next = b;
+    } else {
+        b->next = *head;
+        *head = b;
+    }
+    p = (uint8_t *)b + OB3D_BLOCK_HEADER;
+    b->used = need;
+    a->total += need;
+    return p;
+}
+
 void *ob3d_arena_alloc_block(ob3d_arena *a, size_t size) {
     size_t need = (size + 7u) & ~(size_t)7u;
-    ob3d_block *b;
+    ob3d_block *b = a->head;
     if (need < size) return NULL;
     if (need == 0) need = 8;
-    b = a->head;
-    if (b == NULL || b->size - b->used < need) {
-        size_t cap = need > OB3D_BLOCK_MIN ? need : OB3D_BLOCK_MIN;
-        if (cap > SIZE_MAX - OB3D_BLOCK_HEADER) return NULL;
-        b = (ob3d_block *)malloc(OB3D_BLOCK_HEADER + cap);
-        if (b == NULL) return NULL;
-        b->size = cap;
-        b->used = 0;
-        b->next = a->head;
-        a->head = b;
-    }
-    {
+    if (b != NULL && b->size - b->used >= need) {
         void *p = (uint8_t *)b + OB3D_BLOCK_HEADER + b->used;
         b->used += need;
         a->total += need;
         return p;
     }
+    return region_alloc(a, &a->head, need);
 }
 
 void *ob3d_arena_packed_block(ob3d_arena *a, size_t size) {
-    size_t cap = size > OB3D_BLOCK_MIN ? size : OB3D_BLOCK_MIN;
-    ob3d_block *b;
-    if (cap > SIZE_MAX - OB3D_BLOCK_HEADER) return NULL;
-    b = (ob3d_block *)malloc(OB3D_BLOCK_HEADER + cap);
-    if (b == NULL) return NULL;
-    b->size = cap;
-    b->used = size;
-    b->next = a->packed;
-    a->packed = b;
-    a->total += size;
-    return (uint8_t *)b + OB3D_BLOCK_HEADER;
+    return region_alloc(a, &a->packed, size != 0 ? size : 1u);
 }
 
 void *ob3d_arena_array(ob3d_arena *a, size_t n, size_t size) {
@@ -63,7 +150,7 @@ void *ob3d_arena_array(ob3d_arena *a, size_t n, size_t size) {
 static void free_blocks(ob3d_block *b) {
     while (b != NULL) {
         ob3d_block *next = b->next;
-        free(b);
+        block_free(b);
         b = next;
     }
 }
