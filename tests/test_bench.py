@@ -66,7 +66,9 @@ def test_each_codec_given_with_a_file_is_measured_side_by_side() -> None:
     from conftest import REPO, ob3d_cli
 
     path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
-    codecs = [c for c in _refusing_codecs() if c in ("c", "rust", "ts", "python", "python-pure")]
+    from ob3dgen.codecs import NAMES
+
+    codecs = [c for c in _refusing_codecs() if c in (*NAMES, "python-pure")]  # ours, not the peers
     args = [arg for c in codecs for arg in ("--codec", c.upper())]
     done = ob3d_cli("bench", *args, "--codec", codecs[0], "--file", str(path), "--repeat", "2", "--json")
     assert done.returncode == 0, done.stderr
