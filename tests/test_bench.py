@@ -64,10 +64,9 @@ def test_bench_of_a_file_a_codec_refuses_is_its_error_line_not_a_traceback() -> 
 def test_each_codec_given_with_a_file_is_measured_side_by_side() -> None:
     # with --file only the first --codec was measured; the others were dropped without a word
     from conftest import REPO, ob3d_cli
-
-    path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
     from ob3dgen.codecs import NAMES
 
+    path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
     codecs = [c for c in _refusing_codecs() if c in (*NAMES, "python-pure")]  # ours, not the peers
     args = [arg for c in codecs for arg in ("--codec", c.upper())]
     done = ob3d_cli("bench", *args, "--codec", codecs[0], "--file", str(path), "--repeat", "2", "--json")
