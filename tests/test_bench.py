@@ -98,3 +98,26 @@ def test_the_floor_refuses_what_a_correct_decoder_of_the_mesh_refuses(tmp_path: 
         done = runs(broken)
         assert done.returncode == 1 and done.stdout == "", done
         assert done.stderr.startswith("not a valid mesh workload"), done.stderr
+
+
+def test_a_restream_that_fails_leaves_no_copy_and_never_overwrites_one(tmp_path: Path) -> None:
+    # the Python restream left FILE.copy behind when the file was refused, and
+    # `ob3d bench --file` neither checked the copy nor removed it
+    from conftest import REPO, ob3d_cli
+    from ob3dgen.codecs import NAMES
+
+    path = tmp_path / "broken.ob3d"
+    path.write_bytes((REPO / "conformance" / "corpus" / "invalid" / "bytes-after-form.ob3d").read_bytes())
+    copy = tmp_path / "broken.ob3d.copy"
+    for codec in [c for c in _refusing_codecs() if c in NAMES]:
+        done = ob3d_cli("bench", "--codec", codec, "--file", str(path), "--op", "restream", "--repeat", "1")
+        assert done.returncode == 1 and "bad-size at offset 44" in done.stderr, (codec, done.stderr)
+        assert not copy.exists(), codec
+    copy.write_bytes(b"someone's file")
+    done = ob3d_cli("bench", "--codec", "python", "--file", str(path), "--op", "restream")
+    assert done.returncode == 2 and "move it away first" in done.stderr
+    assert copy.read_bytes() == b"someone's file"
+    good = tmp_path / "scene.ob3d"
+    good.write_bytes((REPO / "conformance" / "corpus" / "valid" / "scene.ob3d").read_bytes())
+    done = ob3d_cli("bench", "--codec", "python", "--file", str(good), "--op", "restream", "--repeat", "1")
+    assert done.returncode == 0 and not (tmp_path / "scene.ob3d.copy").exists(), done.stderr

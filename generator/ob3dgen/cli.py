@@ -625,9 +625,17 @@ def bench_file(args: argparse.Namespace) -> int:
         path.open("rb").close()  # the codecs' programs would each say so: say it once, as every command does
     except OSError as exc:
         raise CliIoError(args.file, "read", exc) from None
+    copy = path.with_name(path.name + ".copy")
+    if args.op == "restream" and copy.exists():
+        print(f"ob3d bench: restream writes {copy} and removes it, and a file of that name is there; "
+              "move it away first", file=sys.stderr)
+        return EXIT_USAGE
     for codec in codecs:
         try:
-            m = harness.measure(codec, path, args.op, args.repeat)
+            if args.op == "restream":  # writes FILE.copy, checks it is FILE, and removes it
+                m = harness.measure_restream(codec, path, args.repeat)
+            else:
+                m = harness.measure(codec, path, args.op, args.repeat)
         except harness.BenchError as exc:
             print(f"ob3d bench: {exc}", file=sys.stderr)
             return EXIT_INVALID

@@ -142,7 +142,7 @@ def measure_restream(codec: str, path: Path, repeat: int, workload: str = "") ->
     try:
         m = measure(codec, path, "restream", repeat, workload)
         if not filecmp.cmp(path, out, shallow=False):
-            raise RuntimeError(f"{codec} restream of {path} did not reproduce it")
+            raise BenchError(f"{codec} restream of {path}: the copy is not the file")
     finally:
         out.unlink(missing_ok=True)
     return m

@@ -114,8 +114,13 @@ def stream(file: Path, op: str, repeat: int) -> int:
             for _ in ob3d.stream(file):
                 pass
         else:
-            with open(f"{file}.copy", "wb") as out:
-                ob3d.copy(file, out)
+            copy = Path(f"{file}.copy")
+            try:
+                with open(copy, "wb") as out:
+                    ob3d.copy(file, out)
+            except BaseException:
+                copy.unlink(missing_ok=True)  # no partial output file, as every command promises
+                raise
         spent = time.perf_counter() - start
         if run > 0:
             times.append(spent)
