@@ -469,6 +469,8 @@ static int view_check(const uint8_t *data, size_t len) {
     return 0;
 }
 
+/* Time `repeat` runs of decode or encode after one warm-up run.  Encoding
+ * times ob3d_encode of a document decoded beforehand (outside the timing). */
 static int bench(const uint8_t *data, size_t len, const char *op, int repeat) {
     ob3d_error err;
     ob3d_doc *doc = NULL;

@@ -2,7 +2,7 @@
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_rt.c. */
 /* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
 #if defined(__linux__) && !defined(_DEFAULT_SOURCE)
-#define _DEFAULT_SOURCE 1 /* posix_memalign and madvise's MADV_HUGEPAGE, for the arena's large blocks */
+#define _DEFAULT_SOURCE 1 /* mmap's MAP_ANONYMOUS and madvise's MADV_HUGEPAGE, for the arena's large blocks */
 #endif
 #include "ob3d_rt.h"
 #include "ob3d_messages.h" /* generated: the catalog's decode messages */
@@ -20,17 +20,10 @@
 
 /* Blocks grow with the arena: each new one is a quarter of what the arena
  * holds, from 64 KiB to 8 MiB, so that a small document takes one small
- * block and a 200 MB one some thirty large ones. */
+ * block and a 200 MB one about twenty-five large ones. */
 #define OB3D_BLOCK_MIN ((size_t)64 * 1024)
 #define OB3D_BLOCK_MAX ((size_t)8 * 1024 * 1024)
 
-/* Where the system has transparent huge pages on request (Linux's madvise
- * mode, the common default), a block of 2 MiB or more is mapped on its own,
- * aligned to 2 MiB, and asks for them: writing a fresh 200 MB model then
- * takes a few hundred page faults instead of 50,000, which was most of the
- * time a large decode took (docs/performance.md). Elsewhere, when the
- * mapping is refused, or built with -DOB3D_NO_HUGE_PAGES, blocks are plain
- * malloc. */
 /* Under AddressSanitizer every block stays malloc's, which it watches the ends of. */
 #if defined(__SANITIZE_ADDRESS__) && !defined(OB3D_NO_HUGE_PAGES)
 #define OB3D_NO_HUGE_PAGES 1
@@ -40,6 +33,13 @@
 #define OB3D_NO_HUGE_PAGES 1
 #endif
 #endif
+/* Where the system has transparent huge pages on request (Linux's madvise
+ * mode, the common default), a block of 2 MiB or more is mapped on its own,
+ * aligned to 2 MiB, and asks for them: writing a fresh 200 MB model then
+ * takes a few hundred page faults instead of 50,000, which was most of the
+ * time a large decode took (docs/performance.md). Elsewhere, when the
+ * mapping is refused, or built with -DOB3D_NO_HUGE_PAGES, blocks are plain
+ * malloc. */
 #if defined(__linux__) && defined(MADV_HUGEPAGE) && defined(MAP_ANONYMOUS) && !defined(OB3D_NO_HUGE_PAGES)
 #define OB3D_HUGE_PAGE ((size_t)2 * 1024 * 1024)
 
