@@ -10,7 +10,8 @@ prints one JSON object: the op, the bytes, every run's time (after one
 warm-up run) and the process's peak resident memory.  ``stream`` visits
 every item of ``ob3d.stream(FILE)`` and ``restream`` copies it through a
 Writer to FILE.copy, neither reading the file whole, so the peak is the
-stream's own.  The garbage collector
+stream's own.  A file the codec refuses prints its error line on stderr
+and no figures, and exits 1.  The garbage collector
 is collected before and disabled during each timed run, so its pauses are
 not charged to one run at random.
 """
@@ -70,9 +71,9 @@ def _no_encoder(doc: Any) -> bytes:
 def main() -> int:
     codec, file, op, repeat = sys.argv[1], Path(sys.argv[2]), sys.argv[3], int(sys.argv[4])
     try:
-        return run(codec, file, op, repeat)
+        return time_runs(codec, file, op, repeat)
     except OSError as exc:
-        print(f"{codec}: cannot read {file}: {exc.strerror}", file=sys.stderr)
+        print(f"cannot read {file}: {exc.strerror}", file=sys.stderr)
         return 2
     except Exception as exc:  # a file the codec refuses: its error line, and no figures
         from ob3d import Ob3dError
@@ -82,7 +83,7 @@ def main() -> int:
         return 1
 
 
-def run(codec: str, file: Path, op: str, repeat: int) -> int:
+def time_runs(codec: str, file: Path, op: str, repeat: int) -> int:
     if op in ("stream", "restream"):
         return stream(file, op, repeat)
     data = file.read_bytes()
