@@ -25,7 +25,7 @@ def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
     assert "| mesh-300 | python-pure | decode |" in table
 
 
-def _refusing_codecs() -> list[str]:
+def _file_codecs() -> list[str]:
     """The codecs `ob3d bench --file` can run here, with the floor and the Kaitai peers where built."""
     from ob3dgen.codecs import NAMES, PROGRAMS
     from ob3dgen.exports.kaitai import compiler
@@ -49,7 +49,7 @@ def test_bench_of_a_file_a_codec_refuses_is_its_error_line_not_a_traceback() -> 
     data = path.read_bytes()
     form_end = 8 + struct.unpack(">I", data[4:8])[0]
     decoded = f"bad-size at offset {form_end}: {len(data) - form_end} bytes after the FORM (/container)"
-    for codec in _refusing_codecs():
+    for codec in _file_codecs():
         done = ob3d_cli("bench", "--codec", codec, "--file", str(path), "--repeat", "1", "--json")
         assert done.returncode == 1 and done.stdout == "", (codec, done)
         assert "Traceback" not in done.stderr and len(done.stderr.splitlines()) == 1, (codec, done.stderr)
@@ -67,7 +67,7 @@ def test_each_codec_given_with_a_file_is_measured_side_by_side() -> None:
     from ob3dgen.codecs import NAMES
 
     path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
-    codecs = [c for c in _refusing_codecs() if c in (*NAMES, "python-pure")]  # ours, not the peers
+    codecs = [c for c in _file_codecs() if c in (*NAMES, "python-pure")]  # ours, not the peers
     args = [arg for c in codecs for arg in ("--codec", c.upper())]
     done = ob3d_cli("bench", *args, "--codec", codecs[0], "--file", str(path), "--repeat", "2", "--json")
     assert done.returncode == 0, done.stderr
@@ -109,7 +109,7 @@ def test_a_restream_that_fails_leaves_no_copy_and_never_overwrites_one(tmp_path:
     path = tmp_path / "broken.ob3d"
     path.write_bytes((REPO / "conformance" / "corpus" / "invalid" / "bytes-after-form.ob3d").read_bytes())
     copy = tmp_path / "broken.ob3d.copy"
-    for codec in [c for c in _refusing_codecs() if c in NAMES]:
+    for codec in [c for c in _file_codecs() if c in NAMES]:
         done = ob3d_cli("bench", "--codec", codec, "--file", str(path), "--op", "restream", "--repeat", "1")
         assert done.returncode == 1 and "bad-size at offset 44" in done.stderr, (codec, done.stderr)
         assert not copy.exists(), codec

@@ -625,7 +625,7 @@ def bench_file(args: argparse.Namespace) -> int:
         path.open("rb").close()  # the codecs' programs would each say so: say it once, as every command does
     except OSError as exc:
         raise CliIoError(args.file, "read", exc) from None
-    copy = path.with_name(path.name + ".copy")
+    copy = harness.restream_copy(path)
     if args.op == "restream" and copy.exists():
         print(f"ob3d bench: restream writes {copy} and removes it, and a file of that name is there; "
               "move it away first", file=sys.stderr)

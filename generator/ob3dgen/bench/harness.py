@@ -136,9 +136,14 @@ def measure(codec: str, path: Path, op: str, repeat: int, workload: str = "") ->
     )
 
 
+def restream_copy(path: Path) -> Path:
+    """Where every codec's ``bench FILE restream`` writes its copy: FILE.copy."""
+    return path.with_name(path.name + ".copy")
+
+
 def measure_restream(codec: str, path: Path, repeat: int, workload: str = "") -> Measure:
     """Streaming decode into the streaming encoder, FILE to FILE.copy, which must reproduce it."""
-    out = Path(f"{path}.copy")
+    out = restream_copy(path)
     try:
         m = measure(codec, path, "restream", repeat, workload)
         if not filecmp.cmp(path, out, shallow=False):
