@@ -314,7 +314,7 @@ GOOD = {
 @pytest.mark.parametrize(
     ("change", "pointer", "words"),
     [
-        ({"buffers": [{"byteLength": 36, "uri": "missing.bin"}]}, "/buffers/0/uri", "cannot read missing.bin"),
+        ({"buffers": [{"byteLength": 36, "uri": "missing.bin"}]}, "/buffers/0/uri", "cannot read 'missing.bin'"),
         ({"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC2"}]}, "/accessors/0/type",
          "VEC2 where VEC3 belongs"),
         ({"accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"}]}, "/accessors/0",

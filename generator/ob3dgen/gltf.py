@@ -30,12 +30,27 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from .scene import Camera, Key, Material, Node, Placement, Scene, Vec, apply, inverse, multiply
+from .scene import IDENTITY, Camera, Key, Material, Node, Placement, Scene, Vec, apply, inverse, multiply
+from .sidefiles import SideFileError, read_beside, uri_path
+
+LOOPS_CUT = "parent links that close a loop (cut: the node is written as a root)"
 
 _COMPONENTS = {5120: ("b", 1), 5121: ("B", 1), 5122: ("h", 2), 5123: ("H", 2), 5125: ("I", 4), 5126: ("f", 4)}
 _SIZES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 _PATHS = ("translation", "rotation", "scale")
 _STATIC = {"translation": (0.0, 0.0, 0.0), "rotation": (0.0, 0.0, 0.0, 1.0), "scale": (1.0, 1.0, 1.0)}
+_INDEX_TYPES = (5121, 5123, 5125)  # unsigned byte, short and int: the only component types of indices (glTF 3.7.2.1)
+# how a normalized integer maps to a float (glTF 3.11): n / max, and at least -1 for the signed ones
+_NORMALIZED = {5120: 127.0, 5121: 255.0, 5122: 32767.0, 5123: 65535.0}
+# extensions a file may require that this reader still reads right: quantized attributes are
+# integer accessors, normalized or not, which accessor() reads like any other
+UNDERSTOOD_EXTENSIONS = ("KHR_mesh_quantization",)
+# What one file may make the reader build (vertices, indices and keyframe values): a fixed
+# allowance and so many for each byte of the file and of the buffers it reads; a small file
+# cannot ask for millions of elements (an accessor without a buffer view, one accessor used by
+# any number of meshes) while any real model is far inside it.
+BUDGET_FIXED = 1 << 18
+BUDGET_PER_BYTE = 16
 
 
 _INDEX = {"type": "integer", "minimum": 0}
@@ -70,6 +85,7 @@ SHAPE: dict[str, Any] = {
                 "indices": _INDEX, "material": _INDEX, "mode": {"type": "integer", "minimum": 0, "maximum": 6},
                 "targets": {"type": "array"}}, ["attributes"])}, ["primitives"]),
         "accessors": _list({"bufferView": _INDEX, "byteOffset": _INDEX, "componentType": {"type": "integer"},
+                            "normalized": {"type": "boolean"},
                             "count": {"type": "integer", "minimum": 1}, "type": {"enum": list(_SIZES)}},
                            ["componentType", "count", "type"]),
         "bufferViews": _list({"buffer": _INDEX, "byteOffset": _INDEX, "byteLength": {"type": "integer", "minimum": 1},
@@ -94,6 +110,7 @@ SHAPE: dict[str, Any] = {
             "samplers": _list({"input": _INDEX, "output": _INDEX,
                                "interpolation": {"enum": ["LINEAR", "STEP", "CUBICSPLINE"]}}, ["input", "output"])},
             ["channels", "samplers"]),
+        "extensionsRequired": {"type": "array", "items": {"type": "string"}},
         **{k: _OBJECTS for k in ("skins", "samplers")},
     },
 }  # fmt: skip
@@ -134,19 +151,40 @@ class _Reader:
         self.where = str(path)
         self.path = path
         self.bin: bytes | None = None
+        self.budget = BUDGET_FIXED + BUDGET_PER_BYTE * len(data)
         if data[:4] == b"glTF":
             self.doc = self._glb(data)
         else:
-            try:
-                self.doc = json.loads(data.decode("utf-8"))
-            except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-                raise GltfError(self.where, "", f"not JSON: {exc}") from None
-        problem = _shape_problem(self.doc)
+            self.doc = self._json(data, "not JSON")
+        try:
+            problem = _shape_problem(self.doc)
+        except RecursionError:
+            problem = ("", "nested too deeply to check")
         if problem is not None:
             raise GltfError(self.where, *problem)
         if self.doc["asset"]["version"].split(".")[0] != "2":
             raise GltfError(self.where, "/asset/version", "not glTF 2.0")
+        for i, name in enumerate(self.doc.get("extensionsRequired", [])):
+            if name not in UNDERSTOOD_EXTENSIONS:
+                why = f"the file needs the extension {name} to be read right, and this reader has not got it"
+                raise GltfError(self.where, f"/extensionsRequired/{i}", why)
         self.buffers: dict[int, bytes] = {}
+        self.accessors: dict[tuple[int, tuple[str, ...]], list[tuple[float, ...]]] = {}
+
+    def _json(self, text: bytes, what: str) -> Any:
+        try:
+            return json.loads(text.decode("utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise GltfError(self.where, "", f"{what}: {exc}") from None
+        except RecursionError:  # a depth bomb: [[[[...]]]] past what the parser nests
+            raise GltfError(self.where, "", f"{what}: nested too deeply") from None
+
+    def spend(self, n: int, pointer: str) -> None:
+        """Take ``n`` elements from what the file may make the reader build."""
+        self.budget -= n
+        if self.budget < 0:
+            raise self.fail(pointer, "the file asks for more vertices, indices and keys than its size can justify "
+                            f"(at most {BUDGET_FIXED} and {BUDGET_PER_BYTE} a byte read): refused")
 
     def fail(self, pointer: str, message: str) -> GltfError:
         return GltfError(self.where, pointer, message)
@@ -166,10 +204,7 @@ class _Reader:
             if len(body) < n:
                 raise self.fail("", f"a .glb chunk of {n} bytes at byte {pos} runs past the end")
             if kind == 0x4E4F534A:  # JSON
-                try:
-                    doc = json.loads(body.decode("utf-8"))
-                except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-                    raise self.fail("", f"the .glb JSON chunk is not JSON: {exc}") from None
+                doc = self._json(body, "the .glb JSON chunk is not JSON")
             elif kind == 0x004E4942:  # BIN
                 self.bin = body
             pos += 8 + n
@@ -194,17 +229,34 @@ class _Reader:
                 data = base64.b64decode(uri.split(",", 1)[1], validate=True)
             except (IndexError, ValueError):
                 raise self.fail(f"{pointer}/uri", "a data URI that is not base64") from None
-        else:
+        else:  # a file beside the glTF, by the rule of sidefiles.py; no more than the buffer's length is read
             try:
-                data = (self.path.parent / uri).read_bytes()
-            except OSError as exc:
-                raise self.fail(f"{pointer}/uri", f"cannot read {uri}: {exc.strerror}") from None
+                data = read_beside(self.path.parent, uri_path(uri), b["byteLength"])
+            except SideFileError as exc:
+                raise self.fail(f"{pointer}/uri", str(exc)) from None
+            self.budget += BUDGET_PER_BYTE * len(data)
         if len(data) < b.get("byteLength", 0):
             raise self.fail(f"{pointer}/byteLength", f"{b['byteLength']} bytes declared, {len(data)} there")
         self.buffers[index] = data
         return data
 
     def accessor(self, index: int, want: tuple[str, ...]) -> list[tuple[float, ...]]:
+        """An accessor's elements, read once however many primitives use it."""
+        key = (index, want)
+        if key not in self.accessors:
+            self.accessors[key] = self._accessor(index, want)
+        return self.accessors[key]
+
+    def indices(self, index: int) -> list[int]:
+        """An index accessor's elements: unsigned integers only (a float index is no index)."""
+        a = self.doc.get("accessors", [])
+        if isinstance(index, int) and 0 <= index < len(a) and a[index].get("componentType") not in _INDEX_TYPES:
+            raise self.fail(f"/accessors/{index}/componentType",
+                            f"indices of component type {a[index].get('componentType')}: "
+                            "an index is an unsigned byte, short or int")  # fmt: skip
+        return [int(i[0]) for i in self.accessor(index, ("SCALAR",))]
+
+    def _accessor(self, index: int, want: tuple[str, ...]) -> list[tuple[float, ...]]:
         accessors = self.doc.get("accessors", [])
         pointer = f"/accessors/{index}"
         if not isinstance(index, int) or not 0 <= index < len(accessors):
@@ -218,9 +270,8 @@ class _Reader:
             raise self.fail(f"{pointer}/componentType", f"unknown component type {a.get('componentType')}")
         code, size = _COMPONENTS[a["componentType"]]
         width, count = _SIZES[a["type"]], a.get("count", 0)
-        if "bufferView" not in a:  # all zeros; bounded, since no byte of the file backs it
-            if count > 1 << 24:
-                raise self.fail(f"{pointer}/count", f"{count} elements without a buffer view")
+        self.spend(count, pointer)
+        if "bufferView" not in a:  # all zeros, which no byte of the file backs: the budget bounds them
             return [(0.0,) * width] * count
         views = self.doc.get("bufferViews", [])
         if not 0 <= a["bufferView"] < len(views):
@@ -233,7 +284,11 @@ class _Reader:
         if end > view.get("byteOffset", 0) + view.get("byteLength", 0) or end > len(data):
             raise self.fail(pointer, f"{count} elements run past the end of their buffer view")
         fmt = "<" + code * width
-        return [struct.unpack_from(fmt, data, start + i * stride) for i in range(count)]
+        rows = [struct.unpack_from(fmt, data, start + i * stride) for i in range(count)]
+        if a.get("normalized") and a["componentType"] in _NORMALIZED:
+            top = _NORMALIZED[a["componentType"]]
+            return [tuple(max(c / top, -1.0) for c in row) for row in rows]
+        return rows
 
 
 def _placement(node: dict[str, Any]) -> Placement:
@@ -257,7 +312,11 @@ def read_gltf(path: Path, data: bytes) -> Scene:
     at: dict[int, int] = {}  # glTF node -> scene node
     first_user: dict[int, int] = {}  # glTF mesh -> the scene node that holds it
 
-    def visit(index: int, parent: int | None) -> None:
+    # depth first, in the order of the children lists, with a stack of our own: a chain of
+    # nodes as deep as the file likes is no deeper for Python
+    todo: list[tuple[int, int | None]] = [(root, None) for root in reversed(roots)]
+    while todo:
+        index, parent = todo.pop()
         if not isinstance(index, int) or not 0 <= index < len(nodes):
             raise r.fail(f"/nodes/{index}", "no such node")
         if index in at:
@@ -273,11 +332,7 @@ def read_gltf(path: Path, data: bytes) -> Scene:
             else:
                 first_user[node["mesh"]] = me
                 _primitives(r, scene, node["mesh"], me)
-        for child in node.get("children", []):
-            visit(child, me)
-
-    for root in roots:
-        visit(root, None)
+        todo.extend((child, me) for child in reversed(node.get("children", [])))
     _animations(r, scene, at)
     return scene
 
@@ -328,6 +383,7 @@ def _primitives(r: _Reader, scene: Scene, index: int, node: int) -> None:
     meshes = r.doc.get("meshes", [])
     if not isinstance(index, int) or not 0 <= index < len(meshes):
         raise r.fail(f"/meshes/{index}", "no such mesh")
+    blocks: dict[int, int] = {}  # a POSITION accessor -> where its vertices start: primitives share them
     for k, prim in enumerate(meshes[index].get("primitives", [])):
         pointer = f"/meshes/{index}/primitives/{k}"
         if prim.get("mode", 4) != 4:
@@ -343,7 +399,7 @@ def _primitives(r: _Reader, scene: Scene, index: int, node: int) -> None:
             scene.dropped["morph targets (the rest pose is kept)"] += len(prim["targets"])
         positions = r.accessor(attributes["POSITION"], ("VEC3",))
         if "indices" in prim:
-            indices = [int(i[0]) for i in r.accessor(prim["indices"], ("SCALAR",))]
+            indices = r.indices(prim["indices"])
         else:
             indices = list(range(len(positions)))
         if len(indices) % 3:
@@ -361,9 +417,13 @@ def _primitives(r: _Reader, scene: Scene, index: int, node: int) -> None:
             elif scene.material_of(node) != m:  # another material: a part of the node (R34)
                 scene.nodes.append(Node(None, node, material=m))
                 owner = len(scene.nodes) - 1
-        base = len(scene.positions)
-        for p in positions:
-            scene.add_vertex((float(p[0]), float(p[1]), float(p[2])), node)
+        r.spend(len(indices), pointer)
+        base = blocks.get(attributes["POSITION"])
+        if base is None:
+            r.spend(len(positions), pointer)
+            base = blocks[attributes["POSITION"]] = len(scene.positions)
+            for p in positions:
+                scene.add_vertex((float(p[0]), float(p[1]), float(p[2])), node)
         for t in range(0, len(indices), 3):
             scene.faces.append(([base + indices[t], base + indices[t + 1], base + indices[t + 2]], owner))
 
@@ -414,6 +474,8 @@ def _animations(r: _Reader, scene: Scene, at: dict[int, int]) -> None:
         times = [float(t[0]) for t in r.accessor(sampler["input"], ("SCALAR",))]
         want = ("VEC4",) if target["path"] == "rotation" else ("VEC3",)
         values = [tuple(float(x) for x in v) for v in r.accessor(sampler["output"], want)]
+        if target["path"] == "rotation":  # unit quaternions, as far as quantized ones can be: made exactly so
+            values = [_unit(q) for q in values]
         if len(values) != len(times) * (3 if how == "CUBICSPLINE" else 1):
             raise r.fail(f"{where}/sampler", f"{len(times)} times and {len(values)} values")
         if any(b < a for a, b in itertools.pairwise(times)) or not all(map(math.isfinite, times)):
@@ -430,14 +492,23 @@ def _animations(r: _Reader, scene: Scene, at: dict[int, int]) -> None:
         if "matrix" in static:
             raise r.fail(f"/nodes/{by_scene[n]}", "an animated node with a matrix")
         times = sorted({t for ts, _, _ in paths.values() for t in ts})
+        r.spend(len(times), f"/nodes/{by_scene[n]}")
         for t in times:
             trs = [_sample(paths[p][0], paths[p][1], paths[p][2], t) if p in paths else tuple(static.get(p, _STATIC[p]))
                    for p in _PATHS]  # fmt: skip
             scene.nodes[n].keys.append(Key(t, Placement.of_trs(*trs)))
 
 
+def _unit(q: tuple[float, ...]) -> tuple[float, ...]:
+    n = math.sqrt(sum(c * c for c in q))
+    return tuple(c / n for c in q) if n > 0 and math.isfinite(n) else q
+
+
 def _f32(x: float) -> float:
-    return float(struct.unpack("<f", struct.pack("<f", x))[0])
+    try:
+        return float(struct.unpack("<f", struct.pack("<f", x))[0])
+    except OverflowError:  # past float32's range: glTF cannot hold it, and floats() says so
+        return math.inf
 
 
 def _clamp01(x: float, scene: Scene) -> float:
@@ -521,6 +592,9 @@ def _trs(node: dict[str, Any], p: Placement) -> bool:
 
 def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
     """The scene as glTF 2.0: a .glb if ``binary``, else a .gltf with an embedded buffer."""
+    cut = scene.cut_loops()  # glTF's nodes are a forest: a loop would leave its nodes in no scene
+    if cut:
+        scene.dropped[LOOPS_CUT] += cut
     blob = _Blob()
     index: dict[int, int] = {}  # scene node -> glTF node (material parts are not nodes)
     gnodes: list[dict[str, Any]] = []
@@ -536,9 +610,14 @@ def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
         gnodes.append({"name": "polygons"})
     meshes: list[dict[str, Any]] = []
     mesh_of: dict[int | None, int] = {}
+    worlds = scene.world_matrices()
+
+    def world(node: int | None) -> list[float]:
+        return worlds[node] if node is not None and 0 <= node < len(worlds) else IDENTITY
+
     for owner, parts in by_owner.items():
         # the vertices in the owner's space: a vertex of another space is carried over (R33)
-        to_owner = inverse(scene.world(owner))
+        to_owner = inverse(world(owner))
         if to_owner is None:
             raise ValueError(f"node {owner} flattens its space: its polygons cannot be placed in it")
         used = sorted({p for faces in parts.values() for f in faces for p in f})
@@ -549,7 +628,7 @@ def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
             if vnode == owner:
                 pts.append(scene.positions[p])
             else:
-                pts.append(apply(multiply(to_owner, scene.world(vnode)), scene.positions[p]))
+                pts.append(apply(multiply(to_owner, world(vnode)), scene.positions[p]))
         position = blob.floats(pts, "VEC3", 34962, bounds=True)
         primitives = []
         for node, faces in parts.items():
@@ -571,15 +650,19 @@ def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
         if n.is_part:
             continue
         g = gnodes[index[i]]
-        if not _trs(g, n.placement) and n.keys:
+        if not all(map(math.isfinite, n.placement.matrix())):  # glTF's numbers are JSON's: finite
+            scene.dropped["placements that are not finite numbers (written as none)"] += 1
+        elif not _trs(g, n.placement) and n.keys:
             scene.dropped["keyframes of nodes whose axes are not a rotation"] += len(n.keys)
         elif n.keys:
             animated.append(i)
         if n.clone is not None and n.clone in mesh_of and "mesh" not in g:
             g["mesh"] = mesh_of[n.clone]  # the clone draws its source's mesh (R35)
-        if n.camera is not None:
+        if n.camera is not None and not (math.isfinite(n.camera.yfov) and n.camera.yfov > 0):
+            scene.dropped["cameras whose field of view is not a positive number"] += 1
+        elif n.camera is not None:
             perspective: dict[str, Any] = {"yfov": n.camera.yfov, "znear": 0.01}
-            if n.camera.aspect is not None and n.camera.aspect > 0:
+            if n.camera.aspect is not None and math.isfinite(n.camera.aspect) and n.camera.aspect > 0:
                 perspective["aspectRatio"] = n.camera.aspect
             cameras.append({"type": "perspective", "perspective": perspective})
             g["camera"] = len(cameras) - 1
@@ -608,7 +691,8 @@ def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
         if not binary:
             buffer["uri"] = "data:application/octet-stream;base64," + base64.b64encode(bytes(blob.data)).decode()
         doc["buffers"] = [buffer]
-    text = json.dumps(doc, separators=(",", ":")).encode()
+    # allow_nan=False: NaN and Infinity are not JSON, and every number above was checked to be finite
+    text = json.dumps(doc, separators=(",", ":"), allow_nan=False).encode()
     if not binary:
         return text + b"\n"
     text += b" " * (-len(text) % 4)
@@ -627,6 +711,10 @@ def _write_animation(scene: Scene, animated: list[int], index: dict[int, int], b
         good = [(t, trs) for t, trs in keys if trs is not None]
         if len(good) < len(keys):
             scene.dropped["keyframes whose axes are not a rotation"] += len(keys) - len(good)
+        finite = [(t, trs) for t, trs in good if all(map(math.isfinite, (t, *trs[0], *trs[1], *trs[2])))]
+        if len(finite) < len(good):
+            scene.dropped["keyframes that are not finite numbers"] += len(good) - len(finite)
+            good = finite
         if not good or any(b[0] <= a[0] for a, b in itertools.pairwise(good)):
             if good:
                 scene.dropped["keyframed nodes whose times do not increase"] += 1

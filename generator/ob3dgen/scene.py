@@ -217,9 +217,52 @@ class Scene:
                 m = multiply(m, p.matrix())
         return m
 
+    def world_matrices(self) -> list[Matrix]:
+        """Every node's world() at once, each parent's matrix computed once: linear in the
+        nodes however deep the hierarchy (world() of each would be its depth each)."""
+        out: list[Matrix | None] = [None] * len(self.nodes)
+        for start in range(len(self.nodes)):
+            chain: list[int] = []
+            on_chain: set[int] = set()
+            node: int | None = start
+            while node is not None and 0 <= node < len(self.nodes) and out[node] is None and node not in on_chain:
+                chain.append(node)
+                on_chain.add(node)
+                node = self.nodes[node].parent
+            known = out[node] if node is not None and 0 <= node < len(self.nodes) else None
+            m = known if known is not None else IDENTITY
+            for n in reversed(chain):
+                p = self.nodes[n].placement
+                if not p.is_identity():
+                    m = multiply(m, p.matrix())
+                out[n] = m
+        return [m if m is not None else IDENTITY for m in out]
+
+    def cut_loops(self) -> int:
+        """Make one node of each parent loop (a node that is its own ancestor) a root, so
+        that every chain ends; how many links were cut."""
+        state = [0] * len(self.nodes)  # 0 not met, 1 on the chain being followed, 2 done
+        cut = 0
+        for start in range(len(self.nodes)):
+            chain: list[int] = []
+            node: int | None = start
+            while node is not None and 0 <= node < len(self.nodes) and state[node] == 0:
+                state[node] = 1
+                chain.append(node)
+                node = self.nodes[node].parent
+            if node is not None and 0 <= node < len(self.nodes) and state[node] == 1:
+                self.nodes[node].parent = None  # back on this chain: the loop closes here
+                cut += 1
+            for n in chain:
+                state[n] = 2
+        return cut
+
     def owner(self, node: int | None) -> int | None:
-        """The node a material part's polygons belong to: itself for any other node."""
-        while node is not None and self.nodes[node].is_part:
+        """The node a material part's polygons belong to: itself for any other node
+        (a chain of parts that loops ends where it would come round again)."""
+        seen: set[int] = set()
+        while node is not None and 0 <= node < len(self.nodes) and self.nodes[node].is_part and node not in seen:
+            seen.add(node)
             node = self.nodes[node].parent
         return node
 
@@ -233,32 +276,35 @@ class Scene:
             node = self.nodes[node].parent
         return None
 
-    def world_positions(self) -> list[Vec]:
-        """Every vertex in the world's space."""
-        matrices: dict[int | None, Matrix] = {}
+    def world_positions(self, worlds: list[Matrix] | None = None) -> list[Vec]:
+        """Every vertex in the world's space (``worlds``: world_matrices(), if at hand)."""
+        worlds = self.world_matrices() if worlds is None else worlds
         out = []
         for v, p in enumerate(self.positions):
             n = self.node_of_vertex(v)
-            if n not in matrices:
-                matrices[n] = self.world(n)
-            m = matrices[n]
+            m = worlds[n] if n is not None and 0 <= n < len(worlds) else IDENTITY
             out.append(p if m == IDENTITY else apply(m, p))
         return out
 
     def clone_faces(self) -> Iterator[tuple[int, list[Vec], int | None]]:
         """For each clone (R35), each polygon it draws, in world space: (clone node, points, source polygon's node)."""
+        if not any(n.clone is not None for n in self.nodes):
+            return
+        worlds = self.world_matrices()
+        world = self.world_positions(worlds)
+        owned: dict[int | None, list[tuple[list[int], int | None]]] = {}
+        for points, node in self.faces:
+            owned.setdefault(self.owner(node), []).append((points, node))
         for i, n in enumerate(self.nodes):
             if n.clone is None or not 0 <= n.clone < len(self.nodes) or n.clone == i:
                 continue
-            back = inverse(self.world(n.clone))
+            back = inverse(worlds[n.clone])
             if back is None:  # a source flattened to nothing has no space to leave
                 continue
             # the source's vertices from the world to the source's space, then placed as the clone
-            move = multiply(self.world(i), back)
-            world = self.world_positions()
-            for points, node in self.faces:
-                if self.owner(node) == n.clone:
-                    yield i, [apply(move, world[v]) for v in points], node
+            move = multiply(worlds[i], back)
+            for points, node in owned.get(n.clone, []):
+                yield i, [apply(move, world[v]) for v in points], node
 
     def world_faces(self) -> Iterator[tuple[list[Vec], int | None]]:
         """Every polygon drawn, clones included, as world-space points and its node."""
