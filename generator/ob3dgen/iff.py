@@ -37,6 +37,10 @@ from .model import Schema
 GROUPS = (b"FORM", b"LIST", b"CAT ", b"PROP")
 RESERVED = tuple(p + bytes([d]) for p in (b"FOR", b"LIS", b"CAT") for d in b"123456789")
 WILDCARD = b"JJJJ"
+# IFF-85 sets no bound on nesting, and real files nest a few groups deep; a file that nests
+# deeper than this (12 bytes a level is enough to try) is walked no further, with a line
+# saying so, rather than exhausting the stack of this walker, of its text and of its JSON
+MAX_DEPTH = 256
 
 
 @dataclass
@@ -152,8 +156,10 @@ class Walker:
         if len(data) > pad:
             self.fail("bad-size", pad, f"{len(data) - pad} bytes after the {shown(ident)}")
 
-    def _group(self, node: Node, parent: Node | None) -> None:
+    def _group(self, node: Node, parent: Node | None, depth: int = 1) -> None:
         at, ident, size = node.offset, node.id, node.size
+        if depth > MAX_DEPTH:
+            self.fail("limit", at, f"groups nested more than {MAX_DEPTH} deep: the walk stops here")
         if size < 4:
             self.fail("bad-size", at + 4, f"{shown(ident)} ckSize {size} cannot hold its type")
         kind = self.data[at + 8 : at + 12]
@@ -184,7 +190,7 @@ class Walker:
             seen_group = seen_group or child_id in (b"FORM", b"LIST", b"CAT ")
             node.members.append(child)
             if child_id in GROUPS:
-                self._group(child, node)
+                self._group(child, node, depth + 1)
             elif self.schema is not None and ident == b"FORM" and kind == self.schema.container.form_type.encode():
                 child.meaning = self._meaning(child)
             pos = child_end

@@ -27,17 +27,15 @@ def _tree(names: list[tuple[str, int | None]]) -> Iterator[str]:
         ok = parent is not None and 0 <= parent < len(names) and parent != i
         children.setdefault(parent if ok else None, []).append(i)
     shown: set[int] = set()
-
-    def walk(i: int, depth: int) -> Iterator[str]:
+    # depth first with a stack of our own: a hierarchy as deep as the file likes
+    todo = [(root, 0) for root in reversed(children.get(None, []))]
+    while todo:
+        i, depth = todo.pop()
         if i in shown:
-            return
+            continue
         shown.add(i)
         yield f"    {'  ' * depth}{names[i][0]}"
-        for c in children.get(i, []):
-            yield from walk(c, depth + 1)
-
-    for root in children.get(None, []):
-        yield from walk(root, 0)
+        todo.extend((c, depth + 1) for c in reversed(children.get(i, [])))
     for i in range(len(names)):  # in a loop: no root reaches them
         if i not in shown:
             yield f"    {names[i][0]} (in a parent loop)"

@@ -16,10 +16,17 @@ counted, and the converter reports it; docs/convert.md lists it.
 from __future__ import annotations
 
 import math
+import re
 import struct
+from collections.abc import Iterator
 from pathlib import Path
 
 from .scene import Material, Node, Scene, Vec
+from .sidefiles import SideFileError, read_beside
+
+MTL_LIMIT = 64 << 20  # the most of a material library that is read: far past any real one
+RENAMED = "names changed to fit OBJ (white space, '#' and control characters written as _)"
+LOOPS_CUT = "parent links that close a loop (cut: the node is written as a root)"
 
 
 class ObjError(Exception):
@@ -77,11 +84,32 @@ def read_mtl(text: str, scene: Scene) -> dict[str, int]:
     return names
 
 
+def _libraries(folder: Path, line: str, args: list[str], scene: Scene) -> Iterator[str]:
+    """The text of each material library an ``mtllib`` line names: the rest of the line as one
+    name when that is a file (a name with spaces, as other readers take it), else each word.
+    Only files inside the OBJ's folder are read (sidefiles.py); any other is reported, unread."""
+    whole = line[len("mtllib") :].strip()
+    if " " in whole:
+        try:
+            yield read_beside(folder, whole, MTL_LIMIT).decode("utf-8", errors="replace")
+            return
+        except SideFileError:
+            pass  # not one name with spaces: the words, as the format says
+    for name in args:
+        try:
+            data = read_beside(folder, name, MTL_LIMIT)
+        except SideFileError as exc:
+            scene.dropped[f"material libraries not read ({exc})"] += 1
+            continue
+        yield data.decode("utf-8", errors="replace")
+
+
 def read_obj(text: str, where: str, folder: Path | None = None) -> Scene:
     """An OBJ's scene; its ``mtllib`` files are read from ``folder`` (the OBJ's own, by default)."""
     folder = Path(where).parent if folder is None else folder
     scene = Scene()
     materials: dict[str, int] = {}
+    current: int | None = None  # the material of the last usemtl: OBJ keeps it across o and g
     obj: int | None = None  # the current `o` node
     node: int | None = None  # the node faces go to
     group: int | None = None  # the `o` or `g` node that is, a material part's owner
@@ -120,26 +148,23 @@ def read_obj(text: str, where: str, folder: Path | None = None) -> Scene:
             scene.faces.append((points, node))
             if node is not None:
                 has_faces.add(node)
-        elif word == "o":
-            scene.nodes.append(Node(" ".join(args) or "object", None))
-            obj = node = group = len(scene.nodes) - 1
-        elif word == "g":
-            scene.nodes.append(Node(" ".join(args) or "default", obj))
+        elif word in ("o", "g"):
+            parent = None if word == "o" else obj
+            scene.nodes.append(Node(" ".join(args) or ("object" if word == "o" else "default"), parent))
             node = group = len(scene.nodes) - 1
+            if word == "o":
+                obj = node
+            if current is not None and scene.material_of(node) != current:
+                scene.nodes[node].material = current
         elif word == "mtllib":
-            for name in args:
-                try:
-                    mtl = (folder / name).read_text(encoding="utf-8", errors="replace")
-                except OSError:
-                    scene.dropped[f"material libraries that cannot be read ({name})"] += 1
-                    continue
+            for mtl in _libraries(folder, line, args, scene):
                 materials.update(read_mtl(mtl, scene))
         elif word == "usemtl":
             name = " ".join(args)
             if name not in materials:  # a material no library defines: kept by its name
                 materials[name] = len(scene.materials)
                 scene.materials.append(Material(name))
-            m = materials[name]
+            m = current = materials[name]
             if group is None:  # a material needs a node to hang on (R34): OBJ's own default group
                 scene.nodes.append(Node("default", None))
                 obj = node = group = len(scene.nodes) - 1
@@ -160,46 +185,83 @@ def read_obj(text: str, where: str, folder: Path | None = None) -> Scene:
     return scene
 
 
+_UNSAFE_SPACE = re.compile(r"^ | $|(?<= ) ")  # the spaces OBJ's split-and-join would lose
+
+
+def obj_name(text: str, scene: Scene | None = None) -> str:
+    """A name as one OBJ or MTL statement can carry it: line breaks of any kind, other
+    white space and control characters, '#' (a comment) and the spaces that splitting
+    would lose (leading, trailing, repeated) become '_'; the change is counted."""
+    out = "".join("_" if c == "#" or (c != " " and (c.isspace() or not c.isprintable())) else c for c in text)
+    out = _UNSAFE_SPACE.sub("_", out)
+    if out != text and scene is not None:
+        scene.dropped[RENAMED] += 1
+    return out
+
+
 def write_obj(scene: Scene, header: str, mtllib: str | None = None) -> tuple[str, str | None]:
     """The OBJ text of a scene, in world space (clones drawn as copies, R35), and
     its .mtl text when it has materials and ``mtllib`` names the file."""
-    out = [f"# {header}"]
+    mtl = write_mtl(scene.materials, header, scene) if scene.materials and mtllib is not None else None
+    return "".join(obj_lines(scene, header, mtllib)), mtl
+
+
+def obj_lines(scene: Scene, header: str, mtllib: str | None = None) -> Iterator[str]:
+    """write_obj's OBJ text a line at a time, so that what clones expand to (R35) is
+    written as it is made rather than held."""
+    cut = scene.cut_loops()
+    if cut:
+        scene.dropped[LOOPS_CUT] += cut
+    yield f"# {obj_name(header)}\n"
     if scene.materials and mtllib is not None:
-        out.append(f"mtllib {mtllib}")
+        yield f"mtllib {obj_name(mtllib, scene)}\n"
     world = scene.world_positions()
-    out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in world]
-    faces = [(points, node) for points, node in scene.faces]
-    for clone, pts, _ in scene.clone_faces():  # a clone's copy gets vertices of its own
-        faces.append((list(range(len(world), len(world) + len(pts))), clone))
-        world += pts
-        out += [f"v {_num(x)} {_num(y)} {_num(z)}" for x, y, z in pts]
+    for x, y, z in world:
+        yield f"v {_num(x)} {_num(y)} {_num(z)}\n"
     group: int | None = None
-    material: int | None = None
+    material: int | None = None  # the material of the last usemtl, which OBJ keeps until the next
+    written: int | None = None
     named: set[int | None] = set()
-    for points, node in faces:
+    names = [obj_name(n.name or "", scene) for n in scene.nodes]
+    mtl_names = [obj_name(m.name) for m in scene.materials]  # write_mtl counts what it changes
+    unmarked = 0
+
+    def face(points: list[int], node: int | None) -> Iterator[str]:
+        nonlocal group, material, written, unmarked
         owner = scene.owner(node)
         named.add(owner)
         if owner is not None and owner != group:
             n = scene.nodes[owner]
-            out.append(f"{'g' if n.parent is not None else 'o'} {n.name}")
-            group, material = owner, None
+            yield f"{'g' if n.parent is not None else 'o'} {names[owner]}\n"
+            group, written = owner, None
         m = scene.material_of(node)
-        if m is not None and m != material and mtllib is not None:
-            out.append(f"usemtl {scene.materials[m].name}")
-            material = m
-        out.append("f " + " ".join(str(p + 1) for p in points))
+        if m is not None and m != written and mtllib is not None:
+            yield f"usemtl {mtl_names[m]}\n"
+            material = written = m
+        elif m is None and material is not None and mtllib is not None:
+            unmarked += 1  # OBJ has no statement for "no material": the one in use stays
+        yield "f " + " ".join(str(p + 1) for p in points) + "\n"
+
+    for points, node in scene.faces:
+        yield from face(points, node)
+    count = len(world)
+    for clone, pts, _ in scene.clone_faces():  # a clone's copy gets vertices of its own
+        for x, y, z in pts:
+            yield f"v {_num(x)} {_num(y)} {_num(z)}\n"
+        yield from face(list(range(count, count + len(pts))), clone)
+        count += len(pts)
+    if unmarked:
+        scene.dropped["polygons without a material after one with (OBJ gives them the material in use)"] += unmarked
     # nodes no face names (an object whose faces all sit in its groups, an empty group)
     for i, n in enumerate(scene.nodes):
         if i not in named and not n.is_part:
-            out.append(f"# {'g' if n.parent is not None else 'o'} {n.name} (no faces)")
-    mtl = write_mtl(scene.materials, header) if scene.materials and mtllib is not None else None
-    return "\n".join(out) + "\n", mtl
+            yield f"# {'g' if n.parent is not None else 'o'} {names[i]} (no faces)\n"
 
 
-def write_mtl(materials: list[Material], header: str) -> str:
-    out = [f"# {header}"]
+def write_mtl(materials: list[Material], header: str, scene: Scene | None = None) -> str:
+    out = [f"# {obj_name(header)}"]
     for m in materials:
-        out.append(f"newmtl {m.name}")
+        out.append(f"newmtl {obj_name(m.name, scene)}")
         for word, attr in _COLOURS.items():
             rgb: Vec | None = getattr(m, attr)
             if rgb is not None:
@@ -209,7 +271,7 @@ def write_mtl(materials: list[Material], header: str) -> str:
             if v is not None:
                 out.append(f"{word} {_num32(v)}")
         if m.image is not None:
-            out.append(f"map_Kd {m.image}")
+            out.append(f"map_Kd {obj_name(m.image, scene)}")
     return "\n".join(out) + "\n"
 
 

@@ -232,6 +232,8 @@ def _number(v: Any) -> float | None:
 
 
 def _vec(v: Any) -> Vec | None:
+    if v is None:
+        return None
     numbers = [_number(x) for x in v]
     if len(numbers) < 3 or any(n is None for n in numbers[:3]):
         return None
@@ -243,7 +245,20 @@ class Reader:
         self.schema = schema
         self.roles = {r.name: r for r in schema.roles}
         self.scene = Scene()
-        self.settings = ob3d.settings_of(doc).values
+        settings = ob3d.settings_of(doc)
+        self.settings = settings.values
+        # what each float kind's whole-number variants are divided by (TIMEBASE, ATTBASE: R6);
+        # None where the PREF chunk gives one that is not a positive number, which reads nothing
+        self.divisors: dict[str, float | None] = {}
+        for kind in schema.float_kinds:
+            if kind.divisor is None:
+                continue
+            var = next(v for v in schema.pref.variables if v.name == kind.divisor)
+            try:
+                d = float(self.settings.get(var.name, var.default or "1"))
+            except ValueError:
+                d = math.nan
+            self.divisors[kind.name] = d if math.isfinite(d) and d > 0 else None
         self.records: dict[str, list[Any]] = defaultdict(list)  # a chunk ID's records, in file order (R4a)
         for chunk in doc.chunks:
             chunk_id = getattr(chunk, "ID", getattr(chunk, "id", "?"))
@@ -260,8 +275,23 @@ class Reader:
         for tag in tags:
             name = getattr(tag, "NAME", None)
             if name is not None:
-                out.append((name, {f.name: v for f, v in pairs(tag, self.schema.tag(name).fields)}))
+                out.append((name, {f.name: self.real(f, v) for f, v in pairs(tag, self.schema.tag(name).fields)}))
         return out
+
+    def real(self, f: Field, v: Any) -> Any:
+        """A value as the number it means: a whole-number float variant divided by its
+        kind's divisor (R6); None for one whose divisor is not a positive number."""
+        if not isinstance(f.type, FloatKind) or f.type.name not in self.divisors:
+            return v
+        if isinstance(v, list):
+            return [self.real(f, x) for x in v]
+        if not hasattr(v, "divided"):
+            return v
+        divisor = self.divisors[f.type.name]
+        if divisor is None:
+            self.scene.dropped[f"{f.type.name} values whose {f.type.divisor} is not a positive number"] += 1
+            return None
+        return v.divided(divisor)
 
     def own(self, record: Any, role: str) -> Any:
         """A record field's value, for a role that names no tag."""

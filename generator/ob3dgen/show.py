@@ -22,7 +22,7 @@ from typing import Any
 
 import ob3d
 
-from .model import Field, Schema, TagsType
+from .model import Field, FloatKind, Schema, TagsType
 from .places import Places, places
 from .values import pairs
 
@@ -134,9 +134,15 @@ def quoted(text: str) -> str:
     return f'"{inner}"'
 
 
+class _Shown(str):
+    """A value's text, made already."""
+
+
 def value_text(v: Any) -> str:
     """One value as people read it: a flag set by its names, an enum member
     by its name and number, a float by its shortest decimal."""
+    if isinstance(v, _Shown):
+        return str(v)
     if isinstance(v, enum.IntFlag):
         names = [m.name for m in type(v) if m.value and m.value & v.value == m.value and m.name]
         rest = v.value & ~sum(m.value for m in type(v) if m.name and m.value & v.value == m.value)
@@ -185,6 +191,18 @@ class Shower:
         self.paint = paint
         self.places = places(schema, doc, data) if offsets else Places()
         self.settings = ob3d.settings_of(doc)
+        # the divisor of each float kind whose PREF line sets one (TIMEBASE, ATTBASE: R6), as
+        # written and as a number (None when it is not a positive one)
+        self.bases: dict[str, tuple[str, str, float | None]] = {}
+        for kind in schema.float_kinds:
+            if kind.divisor is not None and kind.divisor in self.settings.values:
+                written = self.settings.values[kind.divisor]
+                try:
+                    d: float | None = float(written)
+                except ValueError:
+                    d = None
+                ok = d is not None and math.isfinite(d) and d > 0
+                self.bases[kind.name] = (kind.divisor, written, d if ok else None)
         self.tags = {t.name: t for t in schema.tags}
         self.chunks = {c.name: c for c in schema.chunks}
 
@@ -238,7 +256,8 @@ class Shower:
             yield f"{indent}{paint.tag(repr(tag))}{self.at(tpos)}"
             return
         units = {f.name: self.unit(f) for f in t.fields}
-        pairs = self.fields(tag, t.fields)
+        by_name = {f.name: f for f in t.fields}
+        pairs = [(n, self.meant(by_name[n], v)) for n, v in self.fields(tag, t.fields)]
         head = f"{indent}{paint.tag(t.name)}"
         if not pairs:
             yield head + self.at(tpos)
@@ -250,6 +269,20 @@ class Shower:
             yield head + self.at(tpos)
             for name, v in pairs:
                 yield from self.field(indent + "  ", name, v, units[name])
+
+    def meant(self, f: Field, v: Any) -> Any:
+        """A whole-number float variant with what it means once divided (R6), where
+        the file sets its kind's divisor: ``255/255 = 1``."""
+        if not isinstance(f.type, FloatKind) or f.type.name not in self.bases:
+            return v
+        if isinstance(v, list):
+            return [self.meant(f, x) for x in v]
+        if not hasattr(v, "divided"):
+            return v
+        var, written, d = self.bases[f.type.name]
+        if d is None:
+            return _Shown(f"{v.n} (not divided: {var}={written} is not a positive number)")
+        return _Shown(f"{v.n}/{written} = {v.divided(d)!r}")
 
     def unit(self, f: Field) -> str:
         """" degrees": the unit its PREF variable gives (as written, else its default), or ""."""

@@ -242,15 +242,17 @@ class Validator:
             name = val.what
             edges.setdefault((val.ref_chunk, name), {}).setdefault(val.home[1], (val.value, val))
         for (chunk, what), step in edges.items():
-            reported: set[int] = set()
+            done: set[int] = set()  # walked from an earlier start: its chain's end is known
             for start in sorted(step):
-                path, node = [], start
-                while node in step and node not in path:
-                    path.append(node)
+                # each node is walked once over all starts, so a chain of n links costs n, not n^3
+                path: dict[int, int] = {}  # node -> its place on this walk
+                node = start
+                while node in step and node not in path and node not in done:
+                    path[node] = len(path)
                     node = step[node][0]
-                if node in path and node not in reported:
-                    loop = path[path.index(node) :]
-                    reported.update(loop)
+                done.update(path)
+                if node in path:
+                    loop = list(path)[path[node] :]
                     first = step[loop[0]][1]
                     chain = finding_forms()["chain-step"].join(str(n) for n in [*loop, loop[0]])
                     self.add("cycle", first.at, first.path, what=what, chunk=chunk, chain=chain)
