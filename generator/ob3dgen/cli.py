@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import subprocess
 import sys
@@ -11,7 +12,7 @@ from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, output, read_input
+from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, StdoutError, guarded_stdout, output, read_input
 from .codecs import NAMES as CODEC_NAMES
 from .loader import SchemaError, load_schema
 from .model import Field, Schema, Tag
@@ -410,7 +411,6 @@ def cmd_convert(args: argparse.Namespace) -> int:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     made_by = f"ob3d convert, from {Path(args.input).name}"
-    mtl: tuple[Path, str] | None = None
     if kinds[1] == "ob3d":
         try:
             written = ob3d.encode(ob3d.from_json(sceneio.scene_to_json(_bundled(), mesh, args.float)))
@@ -424,19 +424,48 @@ def cmd_convert(args: argparse.Namespace) -> int:
             print(f"ob3d convert: {exc}", file=sys.stderr)
             return EXIT_INVALID
     else:
-        library = Path(args.output).with_suffix(".mtl") if args.output != "-" else None
-        text, mtl_text = obj.write_obj(mesh, f"converted by {made_by}", library.name if library else None)
-        written = text.encode()
-        if library is not None and mtl_text is not None:
-            mtl = (library, mtl_text)
-    if mtl is not None:  # the material library first: an OBJ never names a library that is not there
-        with output(str(mtl[0])) as f:
-            f.write(mtl[1].encode())
+        return _write_obj(args, mesh, f"converted by {made_by}")
     with output(args.output) as f:
         f.write(written)
     for line in scene.report(mesh):
         print(f"ob3d convert: {line}", file=sys.stderr)
     return EXIT_OK
+
+
+def _write_obj(args: argparse.Namespace, mesh: Scene, header: str) -> int:
+    """The OBJ a line at a time (clones expand as they are written), and its material library
+    beside it: each to a temporary file, the library put in place first (an OBJ never names a
+    library that is not there), and neither if either fails."""
+    from . import obj, scene
+
+    library = Path(args.output).with_suffix(".mtl") if args.output != "-" and mesh.materials else None
+    if library is not None and _same_file(library, args.output, args.input):
+        which = "output" if _same_file(library, args.output) else "input"
+        print(f"ob3d convert: the material library {library} would replace the {which} itself: "
+              "give the OBJ a name ending in .obj", file=sys.stderr)  # fmt: skip
+        return EXIT_USAGE
+    with contextlib.ExitStack() as files:  # left in reverse: the library is put in place first
+        f = files.enter_context(output(args.output))
+        if library is not None:
+            files.enter_context(output(str(library))).write(obj.write_mtl(mesh.materials, header, mesh).encode())
+        for line in obj.obj_lines(mesh, header, library.name if library else None):
+            f.write(line.encode())
+    for line in scene.report(mesh):
+        print(f"ob3d convert: {line}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _same_file(path: Path, *others: str) -> bool:
+    """Whether ``path`` is one of ``others`` (by name or, for files there, by inode)."""
+    for other in others:
+        if other == "-":
+            continue
+        try:
+            if path.resolve() == Path(other).resolve() or (path.exists() and path.samefile(other)):
+                return True
+        except OSError:
+            continue
+    return False
 
 
 def cmd_info(args: argparse.Namespace) -> int:
@@ -477,6 +506,22 @@ def cmd_preview(args: argparse.Namespace) -> int:
     with output(args.output) as f:
         f.write(picture)
     return EXIT_OK
+
+
+def preview_sizes() -> range:
+    from .preview import SIZES
+
+    return SIZES
+
+
+def _picture_size(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number of pixels") from None
+    if n not in preview_sizes():
+        raise argparse.ArgumentTypeError(f"{n} pixels: a side is {preview_sizes().start} to {preview_sizes().stop - 1}")
+    return n
 
 
 def cmd_copy(args: argparse.Namespace) -> int:
@@ -723,7 +768,8 @@ def parser() -> argparse.ArgumentParser:
     pv.add_argument("-o", "--output", required=True, help="the PNG to write, or - for standard output")
     pv.add_argument("--view", choices=("iso", "front", "back", "left", "right", "top", "bottom"), default="iso",
                     help="where the model is seen from (default: iso, from the front right and above)")
-    pv.add_argument("--size", type=int, default=512, help="the picture's width and height in pixels")
+    pv.add_argument("--size", type=_picture_size, default=512, help="the picture's width and height in pixels "
+                    f"({preview_sizes().start}..{preview_sizes().stop - 1}, default 512)")
     pv.set_defaults(func=cmd_preview)
 
     inf = sub.add_parser("info", help="one screen about a file: chunks, settings, hierarchy, counts, bounds, validity")
@@ -840,21 +886,44 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _stdout_failed(exc: OSError) -> int:
+    """A write to standard output the system refused: a closed pipe ends quietly, as Unix
+    tools do; anything else is the io-error line (docs/cli.md)."""
+    import errno
+
+    if exc.errno == errno.EPIPE:
+        return 0
+    print(CliIoError("-", "write", exc), file=sys.stderr)
+    return EXIT_USAGE
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    args = parser().parse_args(argv)
     try:
-        return int(args.func(args))
+        with guarded_stdout():
+            return _main(argv)
+    except StdoutError as exc:
+        return _stdout_failed(exc)
+
+
+def _main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)  # --help and --version print, and may meet a full disk
+    except SystemExit as done:
+        sys.stdout.flush()
+        return int(done.code or 0) if not isinstance(done.code, str) else EXIT_USAGE
+    try:
+        code = int(args.func(args))
+        sys.stdout.flush()
+        return code
     except CliIoError as exc:
+        if exc.path == "-" and isinstance(exc.__context__, StdoutError):
+            return _stdout_failed(exc.__context__)
         print(exc, file=sys.stderr)
         return EXIT_USAGE
     except FileNotFoundError as exc:
         # a codec program not built, a schema or template not there: one line, not a traceback
         print(f"ob3d: {f'{exc.strerror}: {exc.filename}' if exc.filename else exc}", file=sys.stderr)
         return EXIT_USAGE
-    except BrokenPipeError:
-        # `ob3d tags | head`: the reader went away; that is not our failure.
-        sys.stderr.close()
-        return 0
 
 
 if __name__ == "__main__":

@@ -10,12 +10,14 @@ or I/O error.
 from __future__ import annotations
 
 import contextlib
+import io
 import os
+import stat
 import sys
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 EXIT_OK = 0
 EXIT_INVALID = 1
@@ -26,6 +28,7 @@ class CliIoError(Exception):
     """A read or write the operating system refused; ``str`` is the CLI's line."""
 
     def __init__(self, path: str, verb: str, exc: OSError) -> None:
+        self.path = path
         words = os.strerror(exc.errno) if exc.errno else str(exc)
         super().__init__(f"io-error at {path}: cannot {verb}: {words}")
 
@@ -39,6 +42,54 @@ def read_input(path: str) -> bytes:
             return f.read()
     except OSError as exc:
         raise CliIoError(path, "read", exc) from None
+
+
+class StdoutError(OSError):
+    """A write to standard output the system refused (main() gives its line)."""
+
+
+class _StdoutRaw(io.RawIOBase):
+    """File descriptor 1, whose write errors are StdoutError, so that the CLI tells
+    a failed standard output from every other OSError however much was buffered."""
+
+    def __init__(self, fd: int) -> None:
+        self._fd = fd
+
+    def writable(self) -> bool:
+        return True
+
+    def fileno(self) -> int:
+        return self._fd
+
+    def isatty(self) -> bool:
+        return os.isatty(self._fd)
+
+    def write(self, data: Any) -> int:
+        try:
+            return os.write(self._fd, data)
+        except OSError as exc:
+            raise StdoutError(exc.errno, exc.strerror) from None
+
+
+@contextlib.contextmanager
+def guarded_stdout() -> Iterator[None]:
+    """Standard output, for the body, through _StdoutRaw (when it is the process's own:
+    a test's captured one is left as it is); flushed before it is given back."""
+    if sys.stdout is not sys.__stdout__ or sys.stdout is None:
+        yield
+        return
+    before = sys.stdout
+    before.flush()
+    sys.stdout = io.TextIOWrapper(io.BufferedWriter(_StdoutRaw(before.fileno())), encoding=before.encoding,
+                                  errors=before.errors, line_buffering=before.line_buffering)  # fmt: skip
+    try:
+        yield
+        sys.stdout.flush()
+    finally:
+        guarded, sys.stdout = sys.stdout, before
+        with contextlib.suppress(OSError):
+            guarded.flush()  # what a failure left: it goes nowhere, and says nothing more
+        guarded.detach()
 
 
 class _Output:
@@ -81,17 +132,46 @@ def _mode_for(target: Path) -> int:
         return 0o666 & ~umask
 
 
+def _written_through(path: str) -> bool:
+    """Whether ``path`` is to be opened and written as it is rather than replaced: a
+    device (/dev/null, /dev/full, a terminal), a FIFO or a socket, or a file with
+    other names (hard links), as cp, gzip and curl -o do; replacing those would
+    make a new regular file in their place."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return False  # not there (or a link to nothing): made new
+    return not stat.S_ISREG(st.st_mode) or st.st_nlink > 1
+
+
 @contextlib.contextmanager
 def output(path: str) -> Iterator[BinaryIO]:
     """Standard output for ``-``; otherwise a temporary file beside ``path``
     that replaces it only if the body finishes, so that a failed command
-    leaves no partial file (and an existing file untouched)."""
+    leaves no partial file (and an existing file untouched). A symbolic link
+    stays a link: the file it names is what is replaced. What is not a
+    regular file of one name is written through (_written_through)."""
     if path == "-":
         out = _Output(sys.stdout.buffer, path)
         yield out  # type: ignore[misc]
         out.flush()
         return
-    target = Path(path)
+    if _written_through(path):
+        try:
+            f = open(path, "wb")  # closed below, its errors named as the output's
+        except OSError as exc:
+            raise CliIoError(path, "write", exc) from None
+        out = _Output(f, path)
+        try:
+            yield out  # type: ignore[misc]
+            out.flush()
+        finally:
+            try:
+                f.close()
+            except OSError as exc:
+                raise CliIoError(path, "write", exc) from None
+        return
+    target = Path(os.path.realpath(path)) if os.path.islink(path) else Path(path)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
         # mkstemp makes the file private; the result gets the mode a plain open would

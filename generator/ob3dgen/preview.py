@@ -3,8 +3,9 @@
 For people who would rather look than read. The polygons and vertices are
 read where the schema's roles put them (obj.py); each polygon is cut into a
 fan of triangles, lit by one light from the viewer's upper left and drawn
-with a depth buffer, in an orthographic view that fits the model to the
-picture. The PNG is written by hand (zlib and CRC from the standard
+farthest first (the painter's order, so that a triangle costs one slice of
+pixels a row, never a Python step a pixel), in an orthographic view that fits
+the model to the picture. The PNG is written by hand (zlib and CRC from the standard
 library), so the toolkit needs no imaging package.
 """
 
@@ -24,6 +25,7 @@ VIEWS = {"front": (0.0, 0.0), "back": (180.0, 0.0), "left": (90.0, 0.0), "right"
          "top": (0.0, 90.0), "bottom": (0.0, -90.0), "iso": (-35.0, 30.0)}  # fmt: skip
 BACKGROUND = (245, 245, 242)
 BASE = (70.0, 130.0, 200.0)  # the colour of a polygon without a material, before shading
+SIZES = range(16, 4097)  # the picture's sides, in pixels: 4096 x 4096 is 48 MiB of rows
 
 
 def _rotate(p: Vec, yaw: float, pitch: float) -> Vec:
@@ -53,8 +55,8 @@ def render(scene: Scene, width: int = 512, height: int = 512, view: str = "iso")
     extent = max((max(abs(c) for c in p[:2]) for p in moved if all(map(math.isfinite, p))), default=1.0) or 1.0
     scale = 0.45 * min(width, height) / extent
     screen = [(width / 2 + p[0] * scale, height / 2 - p[1] * scale, p[2]) for p in moved]
-    depth = [[-math.inf] * width for _ in range(height)]
     light = _normalised((-0.4, 0.6, 0.7))
+    triangles: list[tuple[float, int, list[Vec], bytes]] = []
     for points, base in zip(faces, colours, strict=True):
         if len(points) < 3 or any(not 0 <= k < len(moved) for k in points):
             continue
@@ -62,7 +64,13 @@ def render(scene: Scene, width: int = 512, height: int = 512, view: str = "iso")
         shade = 0.25 + 0.75 * abs(sum(a * b for a, b in zip(normal, light, strict=True)))
         colour = bytes(min(255, int(c * shade + 30 * shade)) for c in base)
         for k in range(1, len(points) - 1):  # a fan from the first vertex
-            _triangle(rows, depth, [screen[points[0]], screen[points[k]], screen[points[k + 1]]], colour)
+            tri = [screen[points[0]], screen[points[k]], screen[points[k + 1]]]
+            depth = (tri[0][2] + tri[1][2] + tri[2][2]) / 3
+            if math.isfinite(depth):
+                triangles.append((depth, len(triangles), tri, colour))
+    triangles.sort(key=lambda t: (t[0], t[1]))  # the viewer looks down -z: the least z is farthest
+    for _, _, tri, colour in triangles:
+        _triangle(rows, tri, colour)
     return rows
 
 
@@ -88,28 +96,25 @@ def _colour(scene: Scene, material: int | None) -> tuple[float, float, float]:
     return (r, g, b)
 
 
-def _triangle(rows: list[bytearray], depth: list[list[float]], tri: Sequence[Vec], colour: bytes) -> None:
-    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = tri
+def _triangle(rows: list[bytearray], tri: Sequence[Vec], colour: bytes) -> None:
+    """Fill the pixels whose centres lie in the triangle, a row's run at a time."""
+    (x0, y0, _), (x1, y1, _), (x2, y2, _) = tri
     area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
     if not math.isfinite(area) or abs(area) < 1e-12:
         return
     height, width = len(rows), len(rows[0]) // 3
-    xmin, xmax = max(int(min(x0, x1, x2)), 0), min(int(max(x0, x1, x2)) + 1, width - 1)
-    ymin, ymax = max(int(min(y0, y1, y2)), 0), min(int(max(y0, y1, y2)) + 1, height - 1)
-    for y in range(ymin, ymax + 1):
+    edges = ((x0, y0, x1, y1), (x1, y1, x2, y2), (x2, y2, x0, y0))
+    top, bottom = max(math.ceil(min(y0, y1, y2) - 0.5), 0), min(math.floor(max(y0, y1, y2) - 0.5), height - 1)
+    for y in range(top, bottom + 1):
         py = y + 0.5
-        row, zrow = rows[y], depth[y]
-        for x in range(xmin, xmax + 1):
-            px = x + 0.5
-            w0 = ((x1 - px) * (y2 - py) - (x2 - px) * (y1 - py)) / area
-            w1 = ((x2 - px) * (y0 - py) - (x0 - px) * (y2 - py)) / area
-            w2 = 1.0 - w0 - w1
-            if w0 < 0 or w1 < 0 or w2 < 0:
-                continue
-            z = w0 * z0 + w1 * z1 + w2 * z2
-            if z > zrow[x]:  # nearer the viewer, who looks down -z
-                zrow[x] = z
-                row[3 * x : 3 * x + 3] = colour
+        crossings = [ax + (bx - ax) * (py - ay) / (by - ay) for ax, ay, bx, by in edges
+                     if min(ay, by) <= py <= max(ay, by) and ay != by]  # fmt: skip
+        if not crossings:
+            continue
+        left = max(math.ceil(min(crossings) - 0.5), 0)
+        right = min(math.floor(max(crossings) - 0.5), width - 1)
+        if left <= right:
+            rows[y][3 * left : 3 * right + 3] = colour * (right - left + 1)
 
 
 def png(rows: list[bytearray]) -> bytes:

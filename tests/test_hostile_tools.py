@@ -1,0 +1,513 @@
+"""The tools around the codecs on hostile input (issue 31): convert, info, iff,
+show, validate and the CLI's I/O. Every input is built here; each test is named
+after what it pins, and none may end in a traceback, a hang or a read outside
+the input's folder."""
+
+from __future__ import annotations
+
+import json
+import os
+import stat
+import struct
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+TIMEOUT = 60  # a hang is a failure: what took minutes before each fix takes a second or two now
+
+TRIANGLE = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+
+
+def run(*args: str, stdin: bytes | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    done = subprocess.run(["ob3d", *args], input=stdin.decode("latin-1") if stdin is not None else None,
+                          capture_output=True, text=True, timeout=TIMEOUT, cwd=cwd)  # fmt: skip
+    assert "Traceback" not in done.stderr, done.stderr
+    return done
+
+
+def gltf(uri: str | None = "tri.bin", **extra: Any) -> dict[str, Any]:
+    """One triangle whose buffer is ``uri``."""
+    buffer: dict[str, Any] = {"byteLength": len(TRIANGLE)}
+    if uri is not None:
+        buffer["uri"] = uri
+    return {"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+            "bufferViews": [{"buffer": 0, "byteLength": len(TRIANGLE)}], "buffers": [buffer], **extra}  # fmt: skip
+
+
+def write_json(path: Path, doc: Any) -> Path:
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def ob3d_file(path: Path, chunks: list[dict[str, Any]]) -> Path:
+    """An OB3D file of these OB3D-JSON chunks, through `ob3d encode`."""
+    source = write_json(path.with_suffix(".json"), {"format": "OB3D-JSON/1", "chunks": chunks})
+    done = run("encode", str(source), "-o", str(path))
+    assert done.returncode == 0, done.stderr
+    return path
+
+
+def single(x: float) -> str:
+    return struct.pack(">f", x).hex()
+
+
+def vertices(*points: tuple[float, float, float], parent: int | None = None) -> dict[str, Any]:
+    records = []
+    for p in points:
+        tags: list[dict[str, Any]] = [{"tag": "VERT_Position", "position": [single(c) for c in p]}]
+        if parent is not None:
+            tags.append({"tag": "OB3D_Parent", "parent": parent})
+        records.append({"tags": tags})
+    return {"id": "VERT", "records": records}
+
+
+def polygons(*faces: list[int], parent: int | None = None) -> dict[str, Any]:
+    tags = [[{"tag": "PRIM_Points", "points": f}] + ([{"tag": "OB3D_Parent", "parent": parent}] if parent is not None
+            else []) for f in faces]  # fmt: skip
+    return {"id": "PRIM", "records": [{"tags": t} for t in tags]}
+
+
+def node(name: str | None = None, parent: int | None = None, texture: int | None = None) -> dict[str, Any]:
+    tags: list[dict[str, Any]] = [{"tag": "OB3D_Name", "name": name}] if name is not None else []
+    tags.append({"tag": "HIER_Type", "type": 2})
+    if parent is not None:
+        tags.append({"tag": "OB3D_Parent", "parent": parent})
+    if texture is not None:
+        tags.append({"tag": "OB3D_Texture", "texture": texture})
+    return {"tags": tags}
+
+
+def material(name: str, diffuse: list[Any]) -> list[dict[str, Any]]:
+    """An ATTR and a TXTR chunk of one material."""
+    return [{"id": "ATTR", "records": [{"tags": [{"tag": "OB3D_Name", "name": name},
+                                                 {"tag": "ATTR_Diffuse", "diffuse": diffuse}]}]},
+            {"id": "TXTR", "records": [{"name": name, "tags": [{"tag": "TXTR_Default", "attindex": 0}]}]}]  # fmt: skip
+
+
+# ------------------------------------------------------------ files a model names
+
+
+@pytest.mark.parametrize("uri", ["/etc/passwd", "../secret/tri.bin", "sub/../../secret/tri.bin", "link.bin",
+                                 "/dev/zero", "file:///etc/passwd", "%2E%2E/secret/tri.bin"])  # fmt: skip
+def test_gltf_buffer_uri_outside_the_folder_is_refused_unread(tmp_path: Path, uri: str) -> None:
+    secret = tmp_path / "secret"
+    secret.mkdir()
+    (secret / "tri.bin").write_bytes(TRIANGLE)
+    model = tmp_path / "model"
+    model.mkdir()
+    (model / "sub").mkdir()
+    (model / "link.bin").symlink_to(secret / "tri.bin")  # a link inside that leads outside
+    out = tmp_path / "out.ob3d"
+    done = run("convert", str(write_json(model / "m.gltf", gltf(uri))), str(out))
+    assert done.returncode == 1 and not out.exists(), done.stderr
+    assert done.stderr.startswith(f"bad-gltf at {model / 'm.gltf'}: /buffers/0/uri: "), done.stderr
+    assert len(done.stderr.splitlines()) == 1
+
+
+def test_gltf_buffer_that_is_a_fifo_is_refused_without_waiting(tmp_path: Path) -> None:
+    os.mkfifo(tmp_path / "tri.bin")  # nothing will ever write to it: opening it to read would wait for ever
+    done = run("convert", str(write_json(tmp_path / "m.gltf", gltf())), str(tmp_path / "out.ob3d"))
+    assert done.returncode == 1 and "'tri.bin' is not a regular file" in done.stderr, done.stderr
+
+
+def test_gltf_buffer_uri_is_percent_decoded(tmp_path: Path) -> None:
+    (tmp_path / "Box With Spaces.bin").write_bytes(TRIANGLE)
+    out = tmp_path / "out.ob3d"
+    done = run("convert", str(write_json(tmp_path / "m.gltf", gltf("Box%20With%20Spaces.bin"))), str(out))
+    assert done.returncode == 0, done.stderr
+    assert run("info", str(out)).stdout.count("vertices: 3, polygons: 1") == 1
+
+
+def test_gltf_buffer_uri_with_a_nul_is_one_line(tmp_path: Path) -> None:
+    done = run("convert", str(write_json(tmp_path / "m.gltf", gltf("tri\u0000.bin"))), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 1 and "a file name with a NUL byte" in done.stderr, done.stderr
+
+
+def test_gltf_buffer_reads_no_more_than_its_byte_length(tmp_path: Path) -> None:
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE + b"\xff" * 100_000)  # the rest is never read, nor needed
+    done = run("convert", str(write_json(tmp_path / "m.gltf", gltf())), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize("name", ["/etc/passwd", "../elsewhere/private.mtl"])
+def test_obj_mtllib_outside_the_folder_is_not_read(tmp_path: Path, name: str) -> None:
+    (tmp_path / "elsewhere").mkdir()
+    (tmp_path / "elsewhere" / "private.mtl").write_text("newmtl secret\nKd 0.1 0.2 0.3\n" + "x 1\n" * 25)
+    model = tmp_path / "model"
+    model.mkdir()
+    (model / "m.obj").write_text(f"mtllib {name}\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl secret\nf 1 2 3\n")
+    out = tmp_path / "back.obj"
+    done = run("convert", str(model / "m.obj"), str(out))
+    assert done.returncode == 0, done.stderr
+    assert f"material libraries not read ('{name}' " in done.stderr
+    assert "statements" not in done.stderr  # nothing of the file is read, so nothing of it is counted
+    assert "0.1" not in out.read_text() + (tmp_path / "back.mtl").read_text()
+
+
+def test_obj_output_name_with_a_space_names_its_library_so_it_reads_back(tmp_path: Path) -> None:
+    (tmp_path / "m.obj").write_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n")
+    (tmp_path / "m.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    out = tmp_path / "my model.obj"
+    assert run("convert", str(tmp_path / "m.obj"), str(out)).returncode == 0
+    assert "mtllib my model.mtl\n" in out.read_text()
+    again = run("convert", str(out), str(tmp_path / "again.obj"))
+    assert again.returncode == 0 and "not read" not in again.stderr, again.stderr
+    assert "Kd 1 0 0" in (tmp_path / "again.mtl").read_text()
+
+
+# ------------------------------------------------------------ names written into OBJ and MTL
+
+
+def test_names_with_line_breaks_write_no_extra_obj_or_mtl_statements(tmp_path: Path) -> None:
+    evil = "a\nmtllib /etc/passwd\rf 1 1 1\x0cg x\x85v 9 9 9\x1c#cut  two  spaces "
+    source = ob3d_file(tmp_path / "evil.ob3d", [
+        *material(evil, [single(1), single(0), single(0)]),
+        {"id": "HIER", "records": [node(evil, texture=0)]},
+        vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=0), polygons([0, 1, 2], parent=0)])  # fmt: skip
+    out = tmp_path / "out.obj"
+    done = run("convert", str(source), str(out))
+    assert done.returncode == 0, done.stderr
+    assert "names changed to fit OBJ" in done.stderr
+    for text in (out.read_text(), (tmp_path / "out.mtl").read_text()):
+        lines = text.split("\n")  # by the strictest reader: any line break another reader might take
+        assert all(line.isprintable() for line in lines)
+        words = [line.split()[0] for line in lines if line.strip() and not line.startswith("#")]
+        assert words.count("mtllib") <= 1 and words.count("f") <= 1 and "v" not in words[4:], words
+    assert "o a_mtllib /etc/passwd_f 1 1 1_g x_v 9 9 9__cut _two _spaces_\n" in out.read_text()
+
+
+# ------------------------------------------------------------ loops and depth
+
+
+def test_material_part_that_is_its_own_parent_converts_without_hanging(tmp_path: Path) -> None:
+    source = ob3d_file(tmp_path / "loop.ob3d", [
+        *material("m", [single(1), single(0), single(0)]),
+        {"id": "HIER", "records": [node(None, parent=0, texture=0), node(None, parent=2, texture=0),
+                                   node(None, parent=1, texture=0)]},
+        vertices((0, 0, 0), (1, 0, 0), (0, 1, 0)), polygons([0, 1, 2], parent=0), polygons([0, 2, 1], parent=1)])
+    for suffix in (".obj", ".gltf", ".glb"):
+        out = tmp_path / f"out{suffix}"
+        done = run("convert", str(source), str(out))
+        assert done.returncode == 0, done.stderr
+        assert "parent links that close a loop" in done.stderr
+    doc = json.loads((tmp_path / "out.gltf").read_text())
+    reached, todo = set(), list(doc["scenes"][0]["nodes"])
+    while todo:  # every node in the scene's forest: a loop would leave its nodes out of it
+        n = todo.pop()
+        assert n not in reached
+        reached.add(n)
+        todo += doc["nodes"][n].get("children", [])
+    assert reached == set(range(len(doc["nodes"])))
+
+
+def chain(tmp_path: Path, depth: int) -> Path:
+    """A hierarchy of ``depth`` nodes, each the child of the one before, each placed one unit on."""
+    records = []
+    for i in range(depth):
+        r = node(f"n{i}", parent=i - 1 if i else None)
+        r["tags"].append({"tag": "HIER_LocalOrigin", "locorig": [single(1), single(0), single(0)]})
+        records.append(r)
+    return ob3d_file(tmp_path / "chain.ob3d", [
+        {"id": "HIER", "records": records}, vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=depth - 1),
+        polygons([0, 1, 2], parent=depth - 1)])  # fmt: skip
+
+
+def test_deep_hierarchy_converts_validates_and_shows_in_linear_time(tmp_path: Path) -> None:
+    """A 4,000-deep chain: convert took 51 s at 2,000, the reference validator 173 s, and info
+    and show raised RecursionError at about 1,000 levels."""
+    source = chain(tmp_path, 4000)
+    out = tmp_path / "out.obj"
+    assert run("convert", str(source), str(out)).returncode == 0
+    assert "v 4000 0 0\n" in out.read_text()  # 4,000 origins of one unit each, one after the other
+    assert run("validate", str(source)).returncode == 0
+    info = run("info", str(source))
+    assert info.returncode == 0 and "  " * 3999 + "n3999" in info.stdout
+    assert run("show", str(source)).returncode == 0
+    assert run("convert", str(source), str(tmp_path / "out.glb")).returncode == 0
+
+
+def test_iff_nested_deeper_than_the_limit_is_one_line(tmp_path: Path) -> None:
+    body = b"LIST" + struct.pack(">I", 4) + b"OB3D"
+    for _ in range(1000):
+        body = b"LIST" + struct.pack(">I", 4 + len(body)) + b"OB3D" + body
+    (tmp_path / "deep.iff").write_bytes(b"CAT " + struct.pack(">I", 4 + len(body)) + b"OB3D" + body)
+    for extra in ([], ["--json"]):
+        done = run("iff", str(tmp_path / "deep.iff"), *extra)
+        assert done.returncode == 1 and "groups nested more than 256 deep" in done.stdout + done.stderr
+
+
+def test_gltf_node_chain_of_2000_converts(tmp_path: Path) -> None:
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE)
+    doc = gltf(nodes=[{"children": [i + 1], "translation": [1, 0, 0]} for i in range(1999)] + [{"mesh": 0}])
+    done = run("convert", str(write_json(tmp_path / "m.gltf", doc)), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 0, done.stderr
+
+
+def test_gltf_json_nested_past_the_parser_is_one_line(tmp_path: Path) -> None:
+    (tmp_path / "bomb.gltf").write_text('{"asset":{"version":"2.0"},"extras":' + "[" * 100_000 + "]" * 100_000 + "}")
+    done = run("convert", str(tmp_path / "bomb.gltf"), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 1 and "nested too deeply" in done.stderr, done.stderr
+
+
+# ------------------------------------------------------------ amplification
+
+
+def test_small_gltf_asking_for_millions_of_elements_is_refused(tmp_path: Path) -> None:
+    """190 bytes used to take 113 s and 2.7 GB: 2^24 zeros with no buffer view, used by 50 meshes."""
+    doc = {"asset": {"version": "2.0"}, "nodes": [{"mesh": i} for i in range(50)],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}] * 50,
+           "accessors": [{"componentType": 5126, "count": 1 << 24, "type": "VEC3"}]}  # fmt: skip
+    done = run("convert", str(write_json(tmp_path / "bomb.gltf", doc)), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 1 and "than its size can justify" in done.stderr, done.stderr
+    assert not (tmp_path / "o.ob3d").exists()
+
+
+def test_primitives_sharing_a_position_accessor_share_its_vertices(tmp_path: Path) -> None:
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE)
+    doc = gltf()
+    doc["meshes"][0]["primitives"] *= 3
+    out = tmp_path / "o.ob3d"
+    assert run("convert", str(write_json(tmp_path / "m.gltf", doc)), str(out)).returncode == 0
+    assert "vertices: 3, polygons: 3" in run("info", str(out)).stdout
+
+
+# ------------------------------------------------------------ glTF values
+
+
+def test_gltf_requiring_an_extension_it_cannot_read_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE)
+    doc = gltf(extensionsRequired=["KHR_draco_mesh_compression"], extensionsUsed=["KHR_draco_mesh_compression"])
+    done = run("convert", str(write_json(tmp_path / "m.gltf", doc)), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 1 and "/extensionsRequired/0: " in done.stderr and "draco" in done.stderr, done.stderr
+
+
+@pytest.mark.parametrize("values", [[0.0, 1.9, 2.0], [0.0, float("nan"), 2.0]])
+def test_gltf_float_indices_are_refused(tmp_path: Path, values: list[float]) -> None:
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE + struct.pack("<3f", *values))
+    doc = gltf()
+    doc["buffers"][0]["byteLength"] = 48
+    doc["bufferViews"].append({"buffer": 0, "byteOffset": 36, "byteLength": 12})
+    doc["accessors"].append({"bufferView": 1, "componentType": 5126, "count": 3, "type": "SCALAR"})
+    doc["meshes"][0]["primitives"][0]["indices"] = 1
+    done = run("convert", str(write_json(tmp_path / "m.gltf", doc)), str(tmp_path / "o.ob3d"))
+    assert done.returncode == 1 and "/accessors/1/componentType: indices of component type 5126" in done.stderr
+
+
+def test_gltf_normalized_rotation_is_divided_as_the_spec_says(tmp_path: Path) -> None:
+    """glTF 3.11: a normalized signed short c is max(c / 32767, -1); a 90-degree turn about z
+    as shorts is (0, 0, 23170, 23170), which raw would be axes of length 1e9."""
+    times = struct.pack("<2f", 0.0, 1.0)
+    turns = struct.pack("<8h", 0, 0, 0, 32767, 0, 0, 23170, 23170)
+    (tmp_path / "tri.bin").write_bytes(TRIANGLE + times + turns)
+    doc = gltf(animations=[{"channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}}],
+                            "samplers": [{"input": 1, "output": 2}]}])  # fmt: skip
+    doc["buffers"][0]["byteLength"] = 36 + 8 + 16
+    doc["bufferViews"] += [{"buffer": 0, "byteOffset": 36, "byteLength": 8},
+                           {"buffer": 0, "byteOffset": 44, "byteLength": 16}]  # fmt: skip
+    doc["accessors"] += [{"bufferView": 1, "componentType": 5126, "count": 2, "type": "SCALAR"},
+                         {"bufferView": 2, "componentType": 5122, "normalized": True, "count": 2, "type": "VEC4"}]
+    out = tmp_path / "o.gltf"
+    done = run("convert", str(write_json(tmp_path / "m.gltf", doc)), str(out))
+    assert done.returncode == 0, done.stderr
+    back = json.loads(out.read_text())
+    rotation = next(c["sampler"] for c in back["animations"][0]["channels"] if c["target"]["path"] == "rotation")
+    assert back["accessors"][back["animations"][0]["samplers"][rotation]["output"]]["count"] == 2
+    # the second key, read back from the buffer the writer made: within float32 of (0, 0, s, s), s = 1/sqrt 2
+    blob = __import__("base64").b64decode(back["buffers"][0]["uri"].split(",", 1)[1])
+    acc = back["accessors"][back["animations"][0]["samplers"][rotation]["output"]]
+    view = back["bufferViews"][acc["bufferView"]]
+    q = struct.unpack_from("<4f", blob, view["byteOffset"] + 16)
+    assert max(abs(a - b) for a, b in zip(q, (0.0, 0.0, 0.70710678, 0.70710678), strict=True)) < 1e-4, q
+
+
+def test_huge_coordinate_to_gltf_is_one_line(tmp_path: Path) -> None:
+    source = tmp_path / "big.obj"
+    source.write_text("v 1e300 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    done = run("convert", str(source), str(tmp_path / "o.gltf"))
+    assert done.returncode == 1 and "not finite (or too large for float32)" in done.stderr
+    assert not (tmp_path / "o.gltf").exists()
+
+
+def test_gltf_written_holds_no_nan_or_infinity(tmp_path: Path) -> None:
+    nan = struct.pack(">f", float("nan")).hex()
+    records = [node("n")]
+    records[0]["tags"].append({"tag": "HIER_LocalOrigin", "locorig": [nan, single(0), single(0)]})
+    source = ob3d_file(tmp_path / "nan.ob3d", [
+        {"id": "HIER", "records": records}, vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=0),
+        polygons([0, 1, 2], parent=0)])  # fmt: skip
+    out = tmp_path / "o.gltf"
+    done = run("convert", str(source), str(out))
+    if done.returncode == 0:
+        json.loads(out.read_text(), parse_constant=lambda c: pytest.fail(f"{c} in the glTF"))  # type: ignore[arg-type]
+        assert "not finite" in done.stderr
+    else:
+        assert done.returncode == 1 and not out.exists()
+
+
+# ------------------------------------------------------------ OBJ statements
+
+
+def test_usemtl_is_carried_across_o_and_g_lines(tmp_path: Path) -> None:
+    (tmp_path / "m.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\no first\nf 1 2 3\ng part\nf 1 3 2\n")
+    out = tmp_path / "o.gltf"
+    assert run("convert", str(tmp_path / "m.obj"), str(out)).returncode == 0
+    doc = json.loads(out.read_text())
+    assert all(p.get("material") == 0 for m in doc["meshes"] for p in m["primitives"]), doc["meshes"]
+
+
+def test_failed_obj_write_leaves_an_existing_library_untouched(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from ob3dgen import cli, obj
+
+    (tmp_path / "m.obj").write_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n")
+    (tmp_path / "m.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    (tmp_path / "out.mtl").write_text("mine\n")
+
+    def failing(*args: Any) -> Any:
+        yield "# a first line\n"
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(obj, "obj_lines", failing)
+    with pytest.raises(OSError):
+        cli.main(["convert", str(tmp_path / "m.obj"), str(tmp_path / "out.obj")])
+    assert (tmp_path / "out.mtl").read_text() == "mine\n" and not (tmp_path / "out.obj").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.mtl", "m.obj", "out.mtl"]  # no temporary left
+
+
+def test_obj_output_named_mtl_does_not_replace_its_own_library(tmp_path: Path) -> None:
+    (tmp_path / "m.obj").write_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n")
+    (tmp_path / "m.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    for target in ("x.mtl", "m.mtl"):
+        before = (tmp_path / target).read_bytes() if (tmp_path / target).exists() else None
+        done = run("convert", "--to", "obj", str(tmp_path / "m.obj"), str(tmp_path / target))
+        assert done.returncode == 2 and "would replace the" in done.stderr, done.stderr
+        assert ((tmp_path / target).read_bytes() if (tmp_path / target).exists() else None) == before
+
+
+# ------------------------------------------------------------ ATTBASE and TIMEBASE (R6)
+
+
+def test_attbase_divides_ubyte_colours_in_convert_and_show(tmp_path: Path) -> None:
+    source = ob3d_file(tmp_path / "orange.ob3d", [
+        {"id": "PREF", "Prefs": "ATTFLOAT=UBYTE\nATTBASE=255\n"}, *material("orange", [255, 128, 0]),
+        {"id": "HIER", "records": [node("n", texture=0)]},
+        vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=0), polygons([0, 1, 2], parent=0)])  # fmt: skip
+    assert run("convert", str(source), str(tmp_path / "o.obj")).returncode == 0
+    # 128/255 as the IEEESINGLE a colour is held in, by the shortest decimal that reads back to it
+    assert "Kd 1 0.5019608 0\n" in (tmp_path / "o.mtl").read_text()
+    shown = run("show", str(source)).stdout
+    assert "[255/255 = 1.0, 128/255 = 0.5019607843137255, 0/255 = 0.0]" in shown, shown
+
+
+@pytest.mark.parametrize("base", ["0", "-1", "abc"])
+def test_attbase_that_is_not_a_positive_number_is_said(tmp_path: Path, base: str) -> None:
+    source = ob3d_file(tmp_path / "bad.ob3d", [
+        {"id": "PREF", "Prefs": f"ATTFLOAT=UBYTE\nATTBASE={base}\n"}, *material("m", [255, 128, 0]),
+        {"id": "HIER", "records": [node("n", texture=0)]},
+        vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=0), polygons([0, 1, 2], parent=0)])  # fmt: skip
+    done = run("convert", str(source), str(tmp_path / "o.obj"))
+    assert done.returncode == 0 and "ATTFLOAT values whose ATTBASE is not a positive number" in done.stderr
+    assert "Kd" not in (tmp_path / "o.mtl").read_text()
+    assert f"(not divided: ATTBASE={base.upper()} is not a positive number)" in run("show", str(source)).stdout
+
+
+def test_timebase_divides_ulongint_times(tmp_path: Path) -> None:
+    """Ticks 25 and 50 with TIMEBASE=25 and TIMEUNITS=SECONDS are 1 s and 2 s, not 25 s and 50 s."""
+    records = [node("n")]
+    records[0]["tags"] += [{"tag": "OB3D_Interpolation", "status": 2},
+                           {"tag": "OB3D_TimeStamp", "timestamp": 25},
+                           {"tag": "HIER_LocalOrigin", "locorig": [single(1), single(0), single(0)]},
+                           {"tag": "OB3D_TimeStamp", "timestamp": 50},
+                           {"tag": "HIER_LocalOrigin", "locorig": [single(2), single(0), single(0)]}]  # fmt: skip
+    source = ob3d_file(tmp_path / "keys.ob3d", [
+        {"id": "PREF", "Prefs": "TIMEUNITS=SECONDS\nTIMEFLOAT=ULONGINT\nTIMEBASE=25\n"},
+        {"id": "HIER", "records": records}, vertices((0, 0, 0), (1, 0, 0), (0, 1, 0), parent=0),
+        polygons([0, 1, 2], parent=0)])  # fmt: skip
+    out = tmp_path / "o.gltf"
+    assert run("convert", str(source), str(out)).returncode == 0
+    doc = json.loads(out.read_text())
+    times = doc["accessors"][doc["animations"][0]["samplers"][0]["input"]]
+    assert (times["min"], times["max"]) == ([1.0], [2.0])
+
+
+# ------------------------------------------------------------ output paths and standard output
+
+
+def encoded(tmp_path: Path) -> Path:
+    return ob3d_file(tmp_path / "small.ob3d", [vertices((0, 0, 0))])
+
+
+def test_output_through_a_symlink_keeps_the_link(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    (tmp_path / "real.ob3d").write_bytes(b"old")
+    (tmp_path / "link.ob3d").symlink_to("real.ob3d")
+    assert run("copy", str(source), str(tmp_path / "link.ob3d")).returncode == 0
+    assert (tmp_path / "link.ob3d").is_symlink() and (tmp_path / "real.ob3d").read_bytes() == source.read_bytes()
+
+
+def test_output_to_a_hard_link_writes_the_file_both_names_share(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    (tmp_path / "a.ob3d").write_bytes(b"old")
+    os.link(tmp_path / "a.ob3d", tmp_path / "b.ob3d")
+    assert run("copy", str(source), str(tmp_path / "b.ob3d")).returncode == 0
+    assert (tmp_path / "a.ob3d").read_bytes() == source.read_bytes() and os.stat(tmp_path / "a.ob3d").st_nlink == 2
+
+
+def test_output_to_a_fifo_writes_into_it(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    reader = subprocess.Popen(["cat", str(fifo)], stdout=subprocess.PIPE)
+    assert run("copy", str(source), str(fifo)).returncode == 0
+    assert reader.communicate(timeout=TIMEOUT)[0] == source.read_bytes()
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="making a device node needs root")
+def test_output_to_a_device_is_written_through_not_replaced(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    full = tmp_path / "full"
+    os.mknod(full, stat.S_IFCHR | 0o666, os.makedev(1, 7))  # the device /dev/full is
+    done = run("copy", str(source), str(full))
+    assert done.returncode == 2 and done.stderr == f"io-error at {full}: cannot write: No space left on device\n"
+    assert stat.S_ISCHR(os.stat(full).st_mode)
+
+
+@pytest.mark.parametrize("command", [["decode", "{file}"], ["--version"], ["tags"], ["show", "{file}"],
+                                     ["decode", "--stream", "{file}"], ["info", "{file}"], ["--help"]])  # fmt: skip
+def test_a_full_standard_output_is_one_io_error_line(tmp_path: Path, command: list[str]) -> None:
+    source = encoded(tmp_path)
+    args = [a.replace("{file}", str(source)) for a in command]
+    with open("/dev/full", "wb") as full:
+        done = subprocess.run(["ob3d", *args], stdout=full, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT)
+    assert (done.returncode, done.stderr) == (2, "io-error at -: cannot write: No space left on device\n")
+
+
+def test_a_closed_pipe_ends_quietly(tmp_path: Path) -> None:
+    done = subprocess.run(f"{sys.executable} -m ob3dgen.cli tags | head -c 10", shell=True, capture_output=True,
+                          text=True, timeout=TIMEOUT)  # fmt: skip
+    assert done.stderr == "" and len(done.stdout) == 10
+
+
+# ------------------------------------------------------------ preview
+
+
+def test_preview_of_many_picture_sized_triangles_is_linear(tmp_path: Path) -> None:
+    """2,000 triangles each covering the picture: at 0.1 s a triangle this took over 3 minutes."""
+    lines = ["v -1 -1 0", "v 1 -1 0", "v 0 1 0"]
+    lines += ["f 1 2 3"] * 2000
+    (tmp_path / "big.obj").write_text("\n".join(lines) + "\n")
+    done = run("preview", str(tmp_path / "big.obj"), "-o", str(tmp_path / "big.png"))
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "big.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("size", ["0", "-5", "60000", "ten"])
+def test_preview_size_out_of_range_is_a_usage_line(tmp_path: Path, size: str) -> None:
+    (tmp_path / "t.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    done = run("preview", str(tmp_path / "t.obj"), "-o", str(tmp_path / "t.png"), "--size", size)
+    assert done.returncode == 2 and "argument --size" in done.stderr and not (tmp_path / "t.png").exists()
