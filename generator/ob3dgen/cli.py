@@ -238,7 +238,12 @@ def cmd_generate(args: argparse.Namespace) -> int:
         print(f"no target {', '.join(unknown)}: the targets are {', '.join(e.name for e in every)}", file=sys.stderr)
         return 2
     targets = [e for e in every if not args.target or e.name in args.target]
-    files = generate.render(schema, targets)
+    try:
+        files = generate.render(schema, targets)
+    except RuntimeError as exc:  # a formatter refused what a template made: the generator's fault, said in a line
+        first = str(exc).strip().splitlines()[:2]
+        print(f"ob3d generate: {' '.join(first)} (a generator bug: please report it with the schema)", file=sys.stderr)
+        return EXIT_INVALID
     out = Path(args.out)
     docs = _checkout_docs(schema) if out.resolve() == GENERATED_DIR.resolve() and not args.target else {}
     if args.check:

@@ -138,7 +138,7 @@ def extension_meta_schema() -> dict[str, Any]:
                 "properties": {
                     "name": {"type": "string", "pattern": "^[A-Z][A-Z0-9-]*$"},
                     "title": {"type": "string"},
-                    "version": {"type": "string"},
+                    "version": {"type": "string", "pattern": "^[0-9]+(\\.[0-9]+)*$"},
                     "doc": {"type": "string"},
                     "range": {"$ref": "#/$defs/range"},
                 },

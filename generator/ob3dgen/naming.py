@@ -148,6 +148,19 @@ def chunk_word(chunk: str) -> str:
     return "ID_" + word if word[0].isdigit() else word
 
 
+def chunk_snake(chunk: str) -> str:
+    """A chunk ID in snake case as a part of a name, kept as close to the ID as it can be:
+    its own letters where it has them, else chunk_word's spelling.
+
+    >>> chunk_snake("VERT"), chunk_snake("8SVX"), chunk_snake("#!;=")
+    ('vert', '8svx', 'id_23213b3d')
+    """
+    word = snake(chunk)
+    if not word.replace("_", "").isalnum() or not word.isascii():
+        word = snake(chunk_word(chunk))
+    return word
+
+
 def wrap(text: str, width: int, prefix: str = "") -> list[str]:
     """Doc text as lines of at most ``width`` characters after ``prefix``."""
     flat = " ".join(text.split())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import jinja2
@@ -48,15 +49,70 @@ def bytes_list(data: bytes) -> str:
 def header_text(schema: Schema) -> str:
     """The one-line provenance every generated file carries: no timestamps,
     no absolute paths, so output depends on the schema alone."""
+    source = re.sub(r"[^A-Za-z0-9 ._/+-]", "_", schema.source_name)  # a file name is data: no comment ends in it
     return (
-        f"Generated from {schema.source_name}, schema version {schema.info.version}, "
+        f"Generated from {source}, schema version {schema.info.version}, "
         f"by ob3d generate v{__version__}; do not edit."
     )
 
 
-def quoted(text: str) -> str:
-    """A double-quoted string literal of ASCII text, as C and Rust both spell it."""
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+def printable(text: str) -> str:
+    """Text from a schema as it may stand in generated code: every character that is not
+    printable (control characters, line and paragraph separators, bidirectional
+    overrides, NUL), but a newline, spelled ``<U+XXXX>``. Each target's comment and
+    string filters start here, then escape what ends their own comments and literals.
+
+    >>> printable("a\\u202eb\\x00c\\nd")
+    'a<U+202E>b<U+0000>c\\nd'
+    """
+    return "".join(c if c.isprintable() or c == "\n" else f"<U+{ord(c):04X}>" for c in text)
+
+
+def one_line(text: str) -> str:
+    """Schema text for a line comment (``//``, ``#``): printable, its white space of
+    every kind (line breaks among it) folded to single spaces.
+
+    >>> one_line("a\\nb\\u2028c\\x85d")
+    'a b c d'
+    """
+    return printable(" ".join(text.split()))
+
+
+def c_quoted(text: str) -> str:
+    """A double-quoted C string literal: backslash and quote escaped, what is not printable
+    as octal escapes of its UTF-8 bytes (three digits, so no character after one is taken
+    into it), and ``??`` as ``?\\?`` (C99's trigraphs would read ``??/`` as a backslash).
+
+    >>> print(c_quoted('a"b\\\\c\\n??/'))
+    "a\\"b\\\\c\\012?\\?/"
+    """
+    out = []
+    for c in text:
+        if c in '\\"':
+            out.append("\\" + c)
+        elif c.isprintable():
+            out.append(c)
+        else:
+            out.append("".join(f"\\{b:03o}" for b in c.encode("utf-8")))
+    return '"' + "".join(out).replace("??", "?\\?") + '"'
+
+
+def rust_quoted(text: str) -> str:
+    """A double-quoted Rust string literal: backslash and quote escaped, what is not
+    printable as ``\\u{...}``.
+
+    >>> print(rust_quoted('a"b\\\\c\\n\\u202e'))
+    "a\\"b\\\\c\\u{a}\\u{202e}"
+    """
+    out = []
+    for c in text:
+        if c in '\\"':
+            out.append("\\" + c)
+        elif c.isprintable():
+            out.append(c)
+        else:
+            out.append(f"\\u{{{ord(c):x}}}")
+    return '"' + "".join(out) + '"'
 
 
 def json_tag_head(tag: Tag) -> str:

@@ -35,7 +35,7 @@ import yaml
 
 from ... import expr as E
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, StateVar, Tag
-from ...naming import snake
+from ...naming import chunk_snake, snake
 from ...plan import (
     ArrayPlan,
     FromLength,
@@ -272,7 +272,7 @@ class Description:
     def chunk_name(chunk: str, what: str = "chunk") -> str:
         """A chunk's type of ``what`` (chunk, record, tag): ``vert_record``; an
         ID that starts with a digit, which Kaitai ids may not, goes last: ``record_8svx``."""
-        word = snake(chunk)
+        word = chunk_snake(chunk)
         return f"{what}_{word}" if word[0].isdigit() else f"{word}_{what}"
 
     def chunk_type(self) -> dict[str, Any]:

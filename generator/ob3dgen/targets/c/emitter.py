@@ -26,7 +26,15 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, unnamed_value
-from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
+from ..common import (
+    ValidationTables,
+    c_quoted,
+    check_finding_kinds,
+    environment,
+    header_text,
+    printable,
+    validation_context,
+)
 from .messages import c_header
 from .naming import CNaming
 from .view import CView
@@ -75,7 +83,7 @@ class CEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment(HERE / "templates")
         env.filters["cdoc"] = cdoc
-        env.filters["cstr"] = quoted
+        env.filters["cstr"] = c_quoted
         code = CCode(schema)
         header = header_text(schema)
         context = {
@@ -111,8 +119,10 @@ def check_kinds() -> None:
 
 
 def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:
-    """Doc text safe inside a C block comment, wrapped."""
-    return ("\n" + indent).join(wrap(text.replace("*/", "* /"), width))
+    """Doc text safe inside a C block comment, wrapped: printable, no comment end or
+    start (-Wcomment), and no ``??`` that a trigraph could make a line splice of."""
+    safe = printable(text).replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+    return ("\n" + indent).join(wrap(safe, width))
 
 
 class CCode:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...naming import chunk_word, snake, upper_snake, value_type_words
+from ...naming import chunk_snake, chunk_word, snake, upper_snake, value_type_words
 
 # C and C++ keywords (C99 plus C++ so the headers compile as C++ too).
 KEYWORDS = frozenset(
@@ -104,7 +104,7 @@ class CNaming:
         return snake(name)
 
     def func(self, prefix: str, name: str) -> str:
-        return f"{prefix}_{snake(name)}"
+        return f"{prefix}_{chunk_snake(name)}"
 
     @staticmethod
     def escape(ident: str) -> str:

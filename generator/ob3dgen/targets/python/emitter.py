@@ -22,7 +22,7 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
-from ..common import environment, header_text, quoted, validation_context
+from ..common import c_quoted, environment, header_text, printable, validation_context
 from .accel import AccelCode
 from .messages import python_module
 from .naming import PythonNaming
@@ -73,7 +73,7 @@ class PythonEmitter:
         env.filters["pydoc"] = pydoc
         env.filters["pyrepr"] = pystr
         env.filters["pytuple"] = pytuple
-        env.filters["cstr"] = quoted  # for the accelerator's C
+        env.filters["cstr"] = c_quoted  # for the accelerator's C
         code = PyCode(schema)
         context = {
             "schema": schema,
@@ -127,7 +127,7 @@ def pydoc(text: str, width: int = 80, indent: str = "") -> str:
     >>> pydoc("a\\\\b")
     'a\\\\\\\\b'
     """
-    lines = wrap(text.replace("\\", "\\\\").replace('"""', '\\"""'), width)
+    lines = wrap(printable(text).replace("\\", "\\\\").replace('"""', '\\"""'), width)
     body = ("\n" + indent).join(lines)
     return body[:-1] + '\\"' if body.endswith('"') else body
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import keyword
 
-from ...naming import camel, chunk_word, snake, value_type
+from ...naming import camel, chunk_snake, chunk_word, snake, value_type
 
 KEYWORDS = frozenset(keyword.kwlist)
 
@@ -53,7 +53,7 @@ class PythonNaming:
         return name if name.endswith("Error") else name + "Error"
 
     def func(self, prefix: str, name: str) -> str:
-        return f"_{prefix}_{snake(name)}"
+        return f"_{prefix}_{chunk_snake(name)}"
 
     def state(self, name: str) -> str:
         return snake(name)

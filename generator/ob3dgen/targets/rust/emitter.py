@@ -27,7 +27,16 @@ from ...plan import (
     typed_value_sets,
 )
 from ...sample import sample, showcase, unnamed_value
-from ..common import ValidationTables, check_finding_kinds, environment, header_text, quoted, validation_context
+from ..common import (
+    ValidationTables,
+    check_finding_kinds,
+    environment,
+    header_text,
+    one_line,
+    printable,
+    rust_quoted,
+    validation_context,
+)
 from .messages import rust_module
 from .naming import RustNaming
 from .view import RustView
@@ -83,7 +92,8 @@ class RustEmitter:
     def emit(self, schema: Schema) -> dict[str, str]:
         env = environment(HERE / "templates")
         env.filters["rdoc"] = rdoc
-        env.filters["rstr"] = quoted
+        env.filters["rstr"] = rust_quoted
+        env.filters["one_line"] = one_line
         code = RustCode(schema)
         header = header_text(schema)
         context = {
@@ -162,7 +172,7 @@ def plan_values(plan: object) -> bool:
 
 def rdoc(text: str, width: int = 90, prefix: str = "/// ") -> str:
     """Doc text as Rust doc-comment lines; brackets escaped so rustdoc sees no links."""
-    safe = text.replace("[", "\\[").replace("]", "\\]").replace("<", "&lt;").replace(">", "&gt;")
+    safe = printable(text).replace("[", "\\[").replace("]", "\\]").replace("<", "&lt;").replace(">", "&gt;")
     return "\n".join(wrap(safe, width, prefix))
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...naming import camel, chunk_word, snake, upper_snake, value_type
+from ...naming import camel, chunk_snake, chunk_word, snake, upper_snake, value_type
 
 KEYWORDS = frozenset(
     """
@@ -71,4 +71,4 @@ class RustNaming:
         return snake(name)
 
     def func(self, prefix: str, name: str) -> str:
-        return f"{prefix}_{snake(name)}"
+        return f"{prefix}_{chunk_snake(name)}"

@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ...model import Field, IntType, Schema
-from ...naming import snake
+from ...naming import chunk_snake
 from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
 
 if TYPE_CHECKING:
@@ -35,7 +35,7 @@ class RustView:
     @staticmethod
     def method(chunk: str, what: str) -> str:
         """ChunkView's accessor of a chunk's records or fields: `vert_records`, `pref_fields`."""
-        word = snake(chunk)
+        word = chunk_snake(chunk)
         return f"{what}_{word}" if word[0].isdigit() else f"{word}_{what}"
 
     def lifetime(self, fields: tuple[Field, ...]) -> bool:

@@ -22,7 +22,7 @@ from ...plan import (
     model_plan,
 )
 from ...sample import sample
-from ..common import environment, header_text, validation_context
+from ..common import environment, header_text, printable, validation_context
 from .messages import ts_module
 from .naming import CHUNK_KEYS, TAG_KEYS, TsNaming
 
@@ -78,8 +78,8 @@ def tsstr(text: str) -> str:
 
 
 def tsdoc(text: str) -> str:
-    """Doc text made safe inside a /** */ comment."""
-    return text.replace("*/", "*\\/")
+    """Doc text made safe inside a /** */ comment: printable, and no comment end."""
+    return printable(text).replace("*/", "*\\/")
 
 
 class TsEmitter:
