@@ -511,3 +511,27 @@ def test_preview_size_out_of_range_is_a_usage_line(tmp_path: Path, size: str) ->
     (tmp_path / "t.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     done = run("preview", str(tmp_path / "t.obj"), "-o", str(tmp_path / "t.png"), "--size", size)
     assert done.returncode == 2 and "argument --size" in done.stderr and not (tmp_path / "t.png").exists()
+
+
+# ------------------------------------------------------------ the codecs' validators
+
+
+def test_every_validator_reads_a_charstring_time_of_64_characters_or_more(tmp_path: Path) -> None:
+    """The C validator read a CHARSTRING through a 64-byte buffer and called a longer one
+    'not a number'; a time of 70 and one of 300 characters are numbers in every codec."""
+    from ob3dgen.targets import BUILT, programs
+
+    long_one = "1." + "0" * 68  # 70 characters, the value 1
+    longer = "2." + "0" * 297 + "1"  # 300 characters, 2 and a little
+    records = [node("n")]
+    records[0]["tags"] += [{"tag": "OB3D_Interpolation", "status": 2},
+                           {"tag": "OB3D_TimeStamp", "timestamp": long_one},
+                           {"tag": "OB3D_TimeStamp", "timestamp": longer}]  # fmt: skip
+    source = ob3d_file(tmp_path / "times.ob3d", [
+        {"id": "PREF", "Prefs": "TIMEFLOAT=CHARSTRING\n"}, {"id": "HIER", "records": records}])  # fmt: skip
+    built = [c for c in BUILT if programs(Path(__file__).parent.parent / "build")[c].exists()]
+    assert "c" in built or os.environ.get("CI") != "true"
+    for codec in ["reference", "python", *built]:
+        done = run("validate", "--codec", codec, str(source))
+        assert "not a number" not in done.stdout, (codec, done.stdout)
+        assert done.returncode == 0, (codec, done.stdout, done.stderr)

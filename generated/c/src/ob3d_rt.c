@@ -364,11 +364,18 @@ double ob3d_float_value(const ob3d_float *f) {
     case OB3D_ENC_M68K_EXTENDED:
         return extended_to_double(f->aux, f->v.bits);
     case OB3D_ENC_CHARSTRING: {
-        char tmp[64];
-        if (f->aux >= sizeof tmp || !is_decimal(f->v.text, f->aux)) return NAN;
+        /* strtod needs the text NUL-terminated; a decimal of any length the format
+         * allows (up to its length field's limit) is read, as the other codecs read it */
+        char small[64];
+        char *tmp = small;
+        double value;
+        if (!is_decimal(f->v.text, f->aux)) return NAN;
+        if (f->aux >= sizeof small && (tmp = (char *)malloc((size_t)f->aux + 1)) == NULL) return NAN;
         memcpy(tmp, f->v.text, f->aux);
         tmp[f->aux] = '\0';
-        return strtod(tmp, NULL);
+        value = strtod(tmp, NULL);
+        if (tmp != small) free(tmp);
+        return value;
     }
     case OB3D_ENC_UINT8:
     case OB3D_ENC_UINT16:
