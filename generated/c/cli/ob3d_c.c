@@ -41,6 +41,28 @@ static int io_error(const char *path, const char *verb, int code) {
     return EXIT_USAGE;
 }
 
+/* The first error standard output met (0: none yet), so that main() can say it in the
+ * one io-error line however much was written after it; a closed pipe ends the program by
+ * SIGPIPE first, as Unix tools do. */
+static int stdout_errno = 0;
+
+static void stdout_failed(void) {
+    if (stdout_errno == 0) stdout_errno = errno != 0 ? errno : EIO;
+}
+
+/* n bytes to standard output. */
+static void put(const void *data, size_t n) {
+    if (n != 0 && fwrite(data, 1, n, stdout) != n) stdout_failed();
+}
+
+/* rc, or the io-error exit status when standard output failed (what printf and fputs
+ * wrote too: their errors show at the flush or in the stream's error flag). */
+static int end_stdout(int rc) {
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) stdout_failed();
+    return stdout_errno != 0 ? io_error("-", "write", stdout_errno) : rc;
+}
+
 /* The file, or standard input for "-"; NULL with errno set.  A directory is
  * refused here, since reading one gives no bytes rather than an error everywhere. */
 static FILE *open_input(const char *path) {
@@ -55,26 +77,56 @@ static FILE *open_input(const char *path) {
 }
 
 /* An output that appears only if the command succeeds: a temporary file
- * beside the target, renamed over it by finish_output, removed by drop_output. */
+ * beside the target, renamed over it by finish_output, removed by drop_output.
+ * A symbolic link stays a link: the file it names is replaced. What is not a
+ * regular file of one name (a device such as /dev/null, a FIFO, a socket, a file
+ * with hard links) is opened and written through, as cp and gzip do: replacing it
+ * would put a new regular file in its place. */
 typedef struct output {
     const char *path;
     FILE *f;
-    char tmp[4096];
+    char tmp[4096];     /* empty when written through */
+    char target[4080];  /* what tmp replaces, with room in tmp for ".part.XXXXXX" */
 } output;
 
 static int open_output(output *o, const char *path) {
     int fd;
+    struct stat st;
     o->path = path;
     o->tmp[0] = '\0';
     if (strcmp(path, "-") == 0) {
         o->f = stdout;
         return 0;
     }
-    if (strlen(path) + 16 > sizeof o->tmp) {
+    if (stat(path, &st) == 0 && (!S_ISREG(st.st_mode) || st.st_nlink > 1)) {
+        o->f = fopen(path, "wb");
+        return o->f != NULL ? 0 : -1;
+    }
+    if (strlen(path) + 16 > sizeof o->target) {
         errno = ENAMETOOLONG;
         return -1;
     }
-    snprintf(o->tmp, sizeof o->tmp, "%s.part.XXXXXX", path);
+    strcpy(o->target, path);
+    {
+        /* a link's target, resolved by readlink one step at a time (realpath would need
+         * the whole chain to exist), so that the link itself is kept */
+        char link[4096];
+        int hops = 0;
+        ssize_t n;
+        while (hops++ < 40 && (n = readlink(o->target, link, sizeof link - 1)) > 0) {
+            const char *slash = strrchr(o->target, '/');
+            link[n] = '\0';
+            if (link[0] != '/' && slash != NULL) {
+                size_t dir = (size_t)(slash - o->target) + 1;
+                if (dir + (size_t)n + 16 > sizeof o->target) break;
+                memmove(o->target + dir, link, (size_t)n + 1);
+            } else {
+                if ((size_t)n + 16 > sizeof o->target) break;
+                memcpy(o->target, link, (size_t)n + 1);
+            }
+        }
+    }
+    snprintf(o->tmp, sizeof o->tmp, "%s.part.XXXXXX", o->target);
     fd = mkstemp(o->tmp);
     if (fd < 0) return -1;
     o->f = fdopen(fd, "wb");
@@ -91,15 +143,20 @@ static int open_output(output *o, const char *path) {
 static void drop_output(output *o) {
     if (o->f != stdout) {
         fclose(o->f);
-        remove(o->tmp);
+        if (o->tmp[0] != '\0') remove(o->tmp);
     }
 }
 
 /* 0, or the io_error exit status after the output is dropped. */
 static int finish_output(output *o) {
     int code;
-    if (o->f == stdout) return fflush(stdout) == 0 ? 0 : io_error(o->path, "write", errno);
-    if (fclose(o->f) != 0 || rename(o->tmp, o->path) != 0) {
+    if (o->f == stdout) {
+        if (fflush(stdout) == 0 && !ferror(stdout)) return 0;
+        stdout_failed();
+        return 0;  /* end_stdout says it, once */
+    }
+    if (o->tmp[0] == '\0') return fclose(o->f) == 0 ? 0 : io_error(o->path, "write", errno);
+    if (fclose(o->f) != 0 || rename(o->tmp, o->target) != 0) {
         code = errno;
         remove(o->tmp);
         return io_error(o->path, "write", code);
@@ -280,6 +337,10 @@ static int stream_json(const char *path) {
     rc = ob3d_stream_to_json(st, &out, &err);
     ob3d_stream_close(st);
     if (f != stdin) fclose(f);
+    if (rc == -1 && ferror(stdout)) {  /* standard output failed, not the input */
+        stdout_failed();
+        return 0;
+    }
     return rc == -1 ? report(&err) : 0;
 }
 
@@ -328,7 +389,11 @@ static int restream(const char *in, const char *to) {
     ob3d_stream_close(st);
     if (f != stdin) fclose(f);
     if (rc == -1) {
+        int written = o.f == stdout ? ferror(stdout) : ferror(o.f);
+        int code = errno != 0 ? errno : EIO;
         drop_output(&o);
+        if (written && o.f == stdout) stdout_failed();
+        if (written) return o.f == stdout ? 0 : io_error(to, "write", code);
         return report(&err);
     }
     return finish_output(&o);
@@ -509,7 +574,7 @@ static int validate_lines(const ob3d_doc *doc, ob3d_error *err) {
     size_t k;
     int errors = 0;
     if (ob3d_validate(doc, &findings, err) != 0) return -1;
-    if (ob3d_findings_text(&findings, &text) == 0) fwrite(text.data, 1, text.len, stdout);
+    if (ob3d_findings_text(&findings, &text) == 0) put(text.data, text.len);
     for (k = 0; k < findings.count; k++) errors += strcmp(findings.items[k].severity, "error") == 0;
     ob3d_buf_free(&text);
     ob3d_findings_free(&findings);
@@ -535,7 +600,7 @@ static int usage(void) {
     return EXIT_USAGE;
 }
 
-int main(int argc, char **argv) {
+static int run(int argc, char **argv) {
     uint8_t *data = NULL;
     size_t len = 0;
     ob3d_doc *doc = NULL;
@@ -567,7 +632,7 @@ int main(int argc, char **argv) {
         options.lenient = argc > 3 && strcmp(argv[3], "--lenient") == 0;
         rc = ob3d_decode(data, len, &options, &doc, &err);
         if (rc == 0) rc = ob3d_to_json(doc, &out);
-        if (rc == 0) fwrite(out.data, 1, out.len, stdout);
+        if (rc == 0) put(out.data, out.len);
     } else if (strcmp(argv[1], "view") == 0 && argc == 3) {
         rc = view_check(data, len);
     } else if (strcmp(argv[1], "validate") == 0 && argc == 3) {
@@ -597,4 +662,8 @@ int main(int argc, char **argv) {
     ob3d_doc_free(doc);
     free(data);
     return rc;
+}
+
+int main(int argc, char **argv) {
+    return end_stdout(run(argc, argv));
 }

@@ -29,17 +29,50 @@ const EXIT_INVALID: u8 = 1;
 const EXIT_USAGE: u8 = 2;
 
 /// A read or write the system refused, and the line that says so.
-struct IoFailure(String);
+struct IoFailure {
+    line: String,
+    /// Standard output's reader went away: that ends the program quietly, as a Unix tool
+    /// ends by SIGPIPE (which Rust programs ignore, so the write says EPIPE instead).
+    closed_pipe: bool,
+}
 
 impl IoFailure {
     fn new(path: &str, verb: &str, e: std::io::Error) -> IoFailure {
-        IoFailure(ob3d::Error::io(path, verb, e).to_string())
+        let closed_pipe = path == "-" && e.kind() == std::io::ErrorKind::BrokenPipe;
+        IoFailure { line: ob3d::Error::io(path, verb, e).to_string(), closed_pipe }
     }
 
     fn report(&self) -> ExitCode {
-        eprintln!("{}", self.0);
+        if self.closed_pipe {
+            return ExitCode::SUCCESS;
+        }
+        eprintln!("{}", self.line);
         ExitCode::from(EXIT_USAGE)
     }
+}
+
+/// Text to standard output, its error the io-error line (print! would panic).
+fn say(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => IoFailure::new("-", "write", e).report(),
+    }
+}
+
+/// A codec error's line and exit status: 2 for an io-error (a write that failed, the
+/// input that could not be read), 1 for a file or document that is not valid.
+fn failed(e: &ob3d::Error) -> ExitCode {
+    if e.category == ob3d::Category::IoError {
+        if let Some(io) = &e.io {
+            return IoFailure { line: e.to_string(), closed_pipe: e.location == "-" && io.kind() == std::io::ErrorKind::BrokenPipe }
+                .report();
+        }
+        eprintln!("{e}");
+        return ExitCode::from(EXIT_USAGE);
+    }
+    eprintln!("{e}");
+    ExitCode::from(EXIT_INVALID)
 }
 
 /// The file, opened; a directory opens but fails its first read, which gives the system's words.
@@ -62,36 +95,80 @@ fn read(path: &str) -> Result<Vec<u8>, IoFailure> {
 
 /// An output that appears only if the command succeeds: a temporary file
 /// beside the target, renamed over it by `finish`, removed when dropped unfinished.
+/// A symbolic link stays a link: the file it names is replaced. What is not a
+/// regular file of one name (a device such as /dev/null, a FIFO, a socket, a file
+/// with hard links) is opened and written through, as cp and gzip do: replacing it
+/// would put a new regular file in its place.
 struct Output {
     path: String,
+    /// The file `tmp` replaces: `path`, or what its links lead to.
+    target: std::path::PathBuf,
+    /// Empty when written through.
     tmp: String,
     file: Option<File>,
 }
 
+/// Whether a path is to be written through rather than replaced.
+fn written_through(path: &str) -> bool {
+    match std::fs::metadata(path) {
+        Ok(m) => !m.is_file() || links(&m) > 1,
+        Err(_) => false,
+    }
+}
+
+#[cfg(unix)]
+fn links(m: &std::fs::Metadata) -> u64 {
+    std::os::unix::fs::MetadataExt::nlink(m)
+}
+
+#[cfg(not(unix))]
+fn links(_: &std::fs::Metadata) -> u64 {
+    1
+}
+
+/// Where a chain of symbolic links from `path` ends (the last name, which may not exist yet).
+fn link_target(path: &str) -> std::path::PathBuf {
+    let mut at = std::path::PathBuf::from(path);
+    for _ in 0..40 {
+        match std::fs::read_link(&at) {
+            Ok(next) => at = at.parent().map_or(next.clone(), |dir| dir.join(&next)),
+            Err(_) => break,
+        }
+    }
+    at
+}
+
 impl Output {
     fn create(path: &str) -> Result<Output, IoFailure> {
-        let tmp = format!("{path}.part.{}", std::process::id());
-        let file = std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&tmp)
-            .map_err(|e| IoFailure::new(path, "write", e))?;
-        Ok(Output { path: path.to_string(), tmp, file: Some(file) })
+        let fail = |e: std::io::Error| IoFailure::new(path, "write", e);
+        if written_through(path) {
+            let file = std::fs::OpenOptions::new().write(true).truncate(true).open(path).map_err(fail)?;
+            return Ok(Output { path: path.to_string(), target: path.into(), tmp: String::new(), file: Some(file) });
+        }
+        let target = link_target(path);
+        let tmp = format!("{}.part.{}", target.display(), std::process::id());
+        let file = std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp).map_err(fail)?;
+        Ok(Output { path: path.to_string(), target, tmp, file: Some(file) })
     }
 
     fn finish(mut self) -> Result<(), IoFailure> {
         let fail = |e: std::io::Error| IoFailure::new(&self.path, "write", e);
-        if let Some(f) = self.file.take() {
+        if let Some(mut f) = self.file.take() {
+            if self.tmp.is_empty() {
+                return f.flush().map_err(fail);
+            }
             f.sync_all().map_err(fail)?;
         }
-        std::fs::rename(&self.tmp, &self.path).map_err(fail)
+        std::fs::rename(&self.tmp, &self.target).map_err(fail)
     }
 }
 
 impl Drop for Output {
     fn drop(&mut self) {
         // unfinished, or finishing failed: leave nothing behind
-        let _ = std::fs::remove_file(&self.tmp);
+        if !self.tmp.is_empty() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
     }
 }
 
@@ -164,10 +241,17 @@ fn restream_command(input: &str, output: &str) -> ExitCode {
     match done {
         Ok(Ok(())) => ExitCode::SUCCESS,
         Ok(Err(e)) => e.report(),
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(EXIT_INVALID)
+        Err(e) => failed(&e),
+    }
+}
+
+/// The writer's io-error as the CLI's line for the output it was writing; any other error as it is.
+fn sink_failure(output: &str, e: ob3d::Error) -> Result<IoFailure, ob3d::Error> {
+    match &e.io {
+        Some(io) if e.category == ob3d::Category::IoError => {
+            Ok(IoFailure::new(output, "write", std::io::Error::new(io.kind(), io.to_string())))
         }
+        _ => Err(e),
     }
 }
 
@@ -176,15 +260,29 @@ fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), I
     let settings = *st.settings();
     if output == "-" {
         let w = Writer::declared(std::io::stdout().lock(), st.form_size(), Some(settings))?;
-        return Ok(restream(st, w, true)?.flush().map_err(|e| IoFailure::new(output, "write", e)));
+        return match restream(st, w, true) {
+            Ok(mut out) => Ok(out.flush().map_err(|e| IoFailure::new(output, "write", e))),
+            Err(e) => sink_failure(output, e).map(Err),
+        };
     }
     let mut out = match Output::create(output) {
         Ok(o) => o,
         Err(e) => return Ok(Err(e)),
     };
     let Some(f) = out.file.take() else { return Ok(Ok(())) };
+    if out.tmp.is_empty() && !f.metadata().is_ok_and(|m| m.is_file()) {
+        // written through a FIFO or a device, which cannot seek: the sizes the input declares
+        let w = Writer::declared(std::io::BufWriter::new(f), st.form_size(), Some(settings))?;
+        return match restream(st, w, true) {
+            Ok(done) => Ok(done.into_inner().map(drop).map_err(|e| IoFailure::new(output, "write", e.into_error()))),
+            Err(e) => sink_failure(output, e).map(Err),
+        };
+    }
     let w = Writer::new(std::io::BufWriter::new(f), Some(settings))?;
-    let written = restream(st, w, false)?.into_inner().map_err(|e| IoFailure::new(output, "write", e.into_error()));
+    let written = match restream(st, w, false) {
+        Ok(done) => done.into_inner().map_err(|e| IoFailure::new(output, "write", e.into_error())),
+        Err(e) => return sink_failure(output, e).map(Err),
+    };
     Ok(written.and_then(|f| {
         out.file = Some(f);
         out.finish()
@@ -309,13 +407,12 @@ fn bench(data: &[u8], op: &str, repeat: usize) -> ExitCode {
             times.push(format!("{spent:.9}"));
         }
     }
-    println!(
-        "{{\"op\": \"{op}\", \"bytes\": {}, \"times\": [{}], \"peak_rss_mib\": {:.2}}}",
+    say(&format!(
+        "{{\"op\": \"{op}\", \"bytes\": {}, \"times\": [{}], \"peak_rss_mib\": {:.2}}}\n",
         data.len(),
         times.join(", "),
         peak_rss_mib()
-    );
-    ExitCode::SUCCESS
+    ))
 }
 
 /// Time streaming decodes that visit every item (op `stream`), or streaming
@@ -344,17 +441,13 @@ fn bench_stream(path: &str, op: &str, repeat: usize) -> ExitCode {
             times.push(format!("{spent:.9}"));
         }
     }
-    println!("{{\"op\": \"{op}\", \"times\": [{}], \"peak_rss_mib\": {:.2}}}", times.join(", "), peak_rss_mib());
-    ExitCode::SUCCESS
+    say(&format!("{{\"op\": \"{op}\", \"times\": [{}], \"peak_rss_mib\": {:.2}}}\n", times.join(", "), peak_rss_mib()))
 }
 
 fn report(result: Result<(), ob3d::Error>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(EXIT_INVALID)
-        }
+        Err(e) => failed(&e),
     }
 }
 
@@ -370,10 +463,7 @@ fn view_check(data: &[u8]) -> ExitCode {
     };
     let seen = v.digest();
     match ob3d::decode(data, ob3d::Options::default()) {
-        Ok(doc) if ob3d::digest_of(&doc) == seen => {
-            println!("view ok: {} chunks, digest {seen:016x}", v.chunk_count());
-            ExitCode::SUCCESS
-        }
+        Ok(doc) if ob3d::digest_of(&doc) == seen => say(&format!("view ok: {} chunks, digest {seen:016x}\n", v.chunk_count())),
         Ok(doc) => {
             eprintln!("view digest {seen:016x}, decode digest {:016x}", ob3d::digest_of(&doc));
             ExitCode::from(3)
@@ -411,12 +501,10 @@ fn main() -> ExitCode {
         return serve();
     }
     if args.len() == 2 && (args[1] == "--help" || args[1] == "-h") {
-        print!("{USAGE}");
-        return ExitCode::SUCCESS;
+        return say(USAGE);
     }
     if args.len() == 2 && args[1] == "--version" {
-        println!("ob3d-rs {} (schema {} {})", ob3d::VERSION, ob3d::SCHEMA_NAME, ob3d::SCHEMA_VERSION);
-        return ExitCode::SUCCESS;
+        return say(&format!("ob3d-rs {} (schema {} {})\n", ob3d::VERSION, ob3d::SCHEMA_NAME, ob3d::SCHEMA_VERSION));
     }
     let (Some(command), Some(path)) = (args.get(1), args.get(2)) else {
         return usage();
@@ -448,13 +536,7 @@ fn main() -> ExitCode {
         "decode" => {
             let lenient = args.get(3).map(String::as_str) == Some("--lenient");
             match ob3d::decode(&data, ob3d::Options { lenient }) {
-                Ok(doc) => {
-                    let text = ob3d::to_json(&doc);
-                    match std::io::stdout().write_all(text.as_bytes()) {
-                        Ok(()) => ExitCode::SUCCESS,
-                        Err(e) => IoFailure::new("-", "write", e).report(),
-                    }
-                }
+                Ok(doc) => say(&ob3d::to_json(&doc)),
                 Err(e) => {
                     eprintln!("{e}");
                     ExitCode::from(EXIT_INVALID)
@@ -466,8 +548,9 @@ fn main() -> ExitCode {
             Ok(doc) => {
                 let findings = ob3d::validate(&doc);
                 let text: String = findings.iter().map(|f| format!("{f}\n")).collect();
-                if let Err(e) = std::io::stdout().write_all(text.as_bytes()) {
-                    return IoFailure::new("-", "write", e).report();
+                let said = say(&text);
+                if said != ExitCode::SUCCESS {
+                    return said;
                 }
                 let errors = findings.iter().any(|f| f.severity == "error");
                 if errors {
@@ -490,7 +573,8 @@ fn main() -> ExitCode {
                 }
             };
             let written = if args[4] == "-" {
-                std::io::stdout().write_all(&bytes).map_err(|e| IoFailure::new("-", "write", e))
+                let mut out = std::io::stdout().lock();
+                out.write_all(&bytes).and_then(|()| out.flush()).map_err(|e| IoFailure::new("-", "write", e))
             } else {
                 Output::create(&args[4]).and_then(|mut out| {
                     let fail = |e: std::io::Error| IoFailure::new(&args[4], "write", e);

@@ -151,25 +151,63 @@ function streamInput(where: string): { input: StreamInput; close: () => void } {
   }
 }
 
+/** Whether a path is opened and written through rather than replaced: a device
+ * (/dev/null), a FIFO, a socket, or a file with hard links, as cp and gzip do;
+ * replacing one would put a new regular file in its place. */
+function writtenThrough(where: string): boolean {
+  try {
+    const st = fs.statSync(where);
+    return !st.isFile() || st.nlink > 1;
+  } catch {
+    return false; // not there: made new
+  }
+}
+
+/** Where a chain of symbolic links from a path ends (its last name may not exist yet). */
+function linkTarget(where: string): string {
+  let at = where;
+  for (let hops = 0; hops < 40; hops++) {
+    let next: string;
+    try {
+      next = fs.readlinkSync(at);
+    } catch {
+      break;
+    }
+    at = path.resolve(path.dirname(at), next);
+  }
+  return at;
+}
+
 /** An output that appears only if the command succeeds: a temporary file beside
- * the target, renamed over it at the end (a replaced file keeps its mode). */
+ * the target, renamed over it at the end (a replaced file keeps its mode). A
+ * symbolic link stays a link: the file it names is replaced. What writtenThrough
+ * names is written as it is. */
 class Output {
   private fd: number;
   private readonly tmp: string | null;
+  private readonly target: string;
+  private readonly through: boolean;
   private position = 0;
 
   constructor(readonly where: string) {
-    if (where === "-") {
-      this.fd = 1;
+    this.target = where;
+    this.through = where !== "-" && writtenThrough(where);
+    if (where === "-" || this.through) {
       this.tmp = null;
+      try {
+        this.fd = where === "-" ? 1 : fs.openSync(where, "w");
+      } catch (err) {
+        throw ioFailure(where, "write", err);
+      }
       return;
     }
-    const dir = path.dirname(where);
-    const base = path.basename(where);
+    this.target = linkTarget(where);
+    const dir = path.dirname(this.target);
+    const base = path.basename(this.target);
     this.tmp = path.join(dir, `${base}.part.${process.pid}.${Date.now().toString(36)}`);
     let mode = 0o666;
     try {
-      mode = fs.statSync(where).mode & 0o7777;
+      mode = fs.statSync(this.target).mode & 0o7777;
     } catch {
       // a new file: 0666 less the umask, as a plain write gives it
     }
@@ -209,6 +247,10 @@ class Output {
   }
 
   drop(): void {
+    if (this.through) {
+      this.close();
+      return;
+    }
     if (this.tmp === null) return;
     try {
       fs.closeSync(this.fd);
@@ -222,11 +264,27 @@ class Output {
     }
   }
 
+  private close(): void {
+    try {
+      fs.closeSync(this.fd);
+    } catch {
+      // already closed
+    }
+  }
+
   finish(): void {
+    if (this.through) {
+      try {
+        fs.closeSync(this.fd);
+      } catch (err) {
+        throw ioFailure(this.where, "write", err);
+      }
+      return;
+    }
     if (this.tmp === null) return;
     try {
       fs.closeSync(this.fd);
-      fs.renameSync(this.tmp, this.where);
+      fs.renameSync(this.tmp, this.target);
     } catch (err) {
       this.drop();
       throw ioFailure(this.where, "write", err);
@@ -241,7 +299,7 @@ function writeStdout(text: string | Uint8Array): void {
     try {
       done += fs.writeSync(1, data, done, data.length - done);
     } catch (err) {
-      if ((err as { code?: string }).code !== "EAGAIN") throw err;
+      if ((err as { code?: string }).code !== "EAGAIN") throw ioFailure("-", "write", err);
     }
   }
 }
@@ -454,6 +512,8 @@ function run(): number {
       return EXIT_INVALID;
     }
     if (err instanceof IoFailure) {
+      // standard output's reader went away: the program ends quietly, as Unix tools do
+      if (err.where === "-" && err.verb === "write" && err.code === "EPIPE") return 0;
       process.stderr.write(err.message + "\n");
       return EXIT_USAGE;
     }
