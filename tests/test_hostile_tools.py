@@ -535,3 +535,79 @@ def test_every_validator_reads_a_charstring_time_of_64_characters_or_more(tmp_pa
         done = run("validate", "--codec", codec, str(source))
         assert "not a number" not in done.stdout, (codec, done.stdout)
         assert done.returncode == 0, (codec, done.stdout, done.stderr)
+
+
+# ------------------------------------------------------------ the codecs' own programs
+
+
+def native_programs() -> dict[str, Path]:
+    from ob3dgen.targets import BUILT, programs
+
+    found = {c: p for c, p in programs(Path(__file__).parent.parent / "build").items() if c in BUILT and p.exists()}
+    if os.environ.get("CI") == "true":
+        assert set(found) == set(BUILT), f"built programs missing under CI: {sorted(set(BUILT) - set(found))}"
+    return found
+
+
+@pytest.mark.parametrize("command", [["decode", "{file}"], ["--help"], ["--version"], ["stream", "{file}"],
+                                     ["restream", "{file}", "-"], ["encode", "{json}", "-o", "-"],
+                                     ["validate", "{bad}"]])  # fmt: skip
+def test_every_program_says_a_full_standard_output_in_one_line(tmp_path: Path, command: list[str]) -> None:
+    """ob3d-c said nothing and exited 0, ob3d-rs panicked on --help, ob3d-ts said 'internal error', exit 3."""
+    source = encoded(tmp_path)
+    bad = ob3d_file(tmp_path / "bad.ob3d", [polygons([0, 1, 2])])  # a polygon of vertices that are not there
+    json_file = tmp_path / "small.json"
+    for codec, program in native_programs().items():
+        args = [a.format(file=source, json=json_file, bad=bad) for a in command]
+        with open("/dev/full", "wb") as full:
+            done = subprocess.run([str(program), *args], stdout=full, stderr=subprocess.PIPE, text=True,
+                                  timeout=TIMEOUT)  # fmt: skip
+        assert (done.returncode, done.stderr) == (2, "io-error at -: cannot write: No space left on device\n"), codec
+
+
+def test_every_program_writes_through_links_fifos_and_devices(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    json_file = tmp_path / "small.json"
+    for codec, program in native_programs().items():
+        for verb in (["encode", str(json_file), "-o"], ["restream", str(source)]):
+            where = tmp_path / f"{codec}-{verb[0]}"
+            where.mkdir()
+            (where / "real.ob3d").write_bytes(b"old")
+            (where / "link.ob3d").symlink_to("real.ob3d")
+            os.link(where / "real.ob3d", where / "other-name.ob3d")
+            done = subprocess.run([str(program), *verb, str(where / "link.ob3d")], capture_output=True, timeout=TIMEOUT)
+            assert done.returncode == 0, (codec, done.stderr)
+            assert (where / "link.ob3d").is_symlink(), codec
+            # through the link into the file, which keeps its other name: written through, not replaced
+            assert (where / "other-name.ob3d").read_bytes() == source.read_bytes(), codec
+            fifo = where / "pipe"
+            os.mkfifo(fifo)
+            reader = subprocess.Popen(["cat", str(fifo)], stdout=subprocess.PIPE)
+            done = subprocess.run([str(program), *verb, str(fifo)], capture_output=True, timeout=TIMEOUT)
+            assert done.returncode == 0 and reader.communicate(timeout=TIMEOUT)[0] == source.read_bytes(), codec
+            assert stat.S_ISFIFO(os.stat(fifo).st_mode), codec
+            assert sorted(p.name for p in where.iterdir()) == ["link.ob3d", "other-name.ob3d", "pipe", "real.ob3d"]
+            if os.geteuid() == 0:
+                full = where / "full"
+                os.mknod(full, stat.S_IFCHR | 0o666, os.makedev(1, 7))
+                done = subprocess.run([str(program), *verb, str(full)], capture_output=True, text=True, timeout=TIMEOUT)
+                assert (done.returncode, done.stderr) == (2, f"io-error at {full}: cannot write: No space left on "
+                                                             "device\n"), codec  # fmt: skip
+                assert stat.S_ISCHR(os.stat(full).st_mode), codec
+
+
+def test_every_validator_is_linear_in_its_findings(tmp_path: Path) -> None:
+    """Each finding's offset summed the records before it: 6,000 findings took the Python
+    validator 17 s and 12,000 took 71 s, and the TypeScript one (which the inspector runs)
+    likewise. 90,000 findings now take a second or two in each, and all say the same."""
+    source = ob3d_file(tmp_path / "findings.ob3d", [polygons(*[[0, 1, 2]] * 30_000)])  # no VERT chunk at all
+    said = {}
+    for codec in ["reference", "python", *native_programs()]:
+        done = run("validate", "--codec", codec, str(source))
+        assert done.returncode == 1, (codec, done.stderr)
+        said[codec] = done.stdout
+    lines = said["python"].splitlines()
+    assert len(lines) == 90_000 and len(set(said.values())) == 1, {c: len(t) for c, t in said.items()}
+    # the last polygon's tag: 12 bytes of FORM header, 8 of chunk header, 4 of record count, 29,999
+    # records of 24 bytes (tag count, tag ID, point count, three points), then its own tag count
+    assert lines[-1].startswith(f"error R22 index at offset {24 + 24 * 29_999 + 4}: /chunks/0/records/29999/tags/0/")

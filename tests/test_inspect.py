@@ -214,3 +214,49 @@ def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
     shown = WebDriverWait(driver, 10).until(filled_in)
     assert "ATTR_Diffuse" in shown and "red" in shown
     assert _severe(driver) == []
+
+
+def test_forty_thousand_empty_chunks_open_in_linear_time(driver: Any, site: Path) -> None:
+    """Every slice of the decode refreshed every chunk node made so far, and the browser laid
+    out a tree of every chunk again after each: 40,000 empty chunks took 184 s. Now a node is
+    refreshed by the slice that made it, the tree shows a page of chunks at a time, and the
+    byte walk notes each chunk's start, so the last row is found without walking from the start."""
+    chunks = ",".join(['{"id":"VERT","records":[]}'] * 40_000)
+    doc = ob3d.from_json('{"format":"OB3D-JSON/1","chunks":[' + chunks + "]}")
+    data = ob3d.encode(doc)
+    _open(driver, site)
+    started = time.monotonic()
+    assert _show(driver, "empty.ob3d", data) == "done"
+    took = time.monotonic() - started
+    # the tree holds a page of chunks at a time, and the next page when asked
+    assert driver.execute_script("return document.querySelectorAll('#tree details.chunk').length") == 1000
+    more = driver.find_element("css selector", "#tree button.more-chunks")
+    assert more.text == "Show 1000 more of the 39000 chunks after these"
+    more.click()
+    assert driver.execute_script("return document.querySelectorAll('#tree details.chunk').length") == 2000
+    assert driver.execute_script("return document.activeElement.textContent").startswith("1000: ")
+    driver.execute_script("const h = document.getElementById('hex'); h.scrollTop = h.scrollHeight;")
+    time.sleep(0.3)
+    last = driver.execute_script("return [...document.querySelectorAll('#hex .hex-row')].pop().children[1].textContent")
+    assert last == "00 00 00 00", last  # the last chunk's record count
+    print(f"40,000 empty chunks: done in {took:.1f} s")
+    assert took < 30
+
+
+def test_ninety_thousand_findings_are_counted_not_all_drawn(driver: Any, site: Path) -> None:
+    """200,000 findings froze the page for 30 s as list items (and the TypeScript validator was
+    quadratic in them); a thousand are drawn, and the rest counted."""
+    records = ",".join(['{"tags":[{"tag":"PRIM_Points","points":[0,1,2]}]}'] * 30_000)
+    doc = ob3d.from_json('{"format":"OB3D-JSON/1","chunks":[{"id":"PRIM","records":[' + records + "]}]}")
+    data = ob3d.encode(doc)
+    want = [str(f) for f in ob3d.validate(ob3d.decode(data))]
+    assert len(want) == 90_000
+    _open(driver, site)
+    started = time.monotonic()
+    assert _show(driver, "findings.ob3d", data) == "done"
+    took = time.monotonic() - started
+    shown = driver.execute_script("return [...document.querySelectorAll('#findings li')].map(li => li.textContent)")
+    assert shown[:1000] == want[:1000]
+    assert shown[1000:] == ["… and 89000 more: `ob3d validate FILE` lists them all."]
+    print(f"90,000 findings: done in {took:.1f} s")
+    assert took < 30

@@ -114,6 +114,9 @@ class Validator:
         self.records: dict[str, int] = {}  # a chunk ID's record count, over all its chunks (R4a)
         self.keyed: dict[tuple[str, str], set[int]] = {}
         self._chunk_at: list[int] | None = None
+        # where each record of a counted chunk starts, made once for a chunk when a finding
+        # first needs it: summing the records before each finding was quadratic in findings
+        self._record_at: dict[int, list[int]] = {}
 
     # ---------------------------------------------------------------- offsets
     def offset(self, at: tuple[int, ...]) -> int:
@@ -134,9 +137,12 @@ class Validator:
                 return pos
             cut = dataclasses.replace(chunk, **{attr: getattr(chunk, attr)[: at[2]]})
             return pos + 8 + self.chunk_size(cut, self.settings)
-        pos += 8 + self.t.counted[name]  # the chunk header and its record count
-        for record in chunk.records[: at[1]]:
-            pos += self.record_size(name, record, self.settings)
+        starts = self._record_at.get(at[0])
+        if starts is None:
+            starts = self._record_at[at[0]] = [pos + 8 + self.t.counted[name]]  # past the header and count
+            for record in chunk.records[:-1]:
+                starts.append(starts[-1] + self.record_size(name, record, self.settings))
+        pos = starts[at[1]]
         if len(at) == 2 or name not in self.t.tags_last:
             return pos
         record = chunk.records[at[1]]

@@ -108,6 +108,9 @@ export class Validator {
   private readonly deferred: (() => void)[] = []; // index findings, added after the walk's own
   private readonly steps = new Map<string, Map<number, number>>();
   private chunkAt: number[] | null = null;
+  // where each record of a counted chunk starts, made once for a chunk when a finding first
+  // needs it: summing the records before each finding was quadratic in findings
+  private readonly recordAt = new Map<number, number[]>();
 
   constructor(
     private readonly t: Tables,
@@ -139,9 +142,16 @@ export class Validator {
       const cut = { ...chunk, [attr]: (chunk[attr] as unknown[]).slice(0, at[2]) };
       return pos + 8 + this.chunkSize(cut, this.settings);
     }
-    pos += 8 + this.t.counted.get(name)!; // the chunk header and its record count
     const records = chunk.records as Obj[];
-    for (const record of records.slice(0, at[1])) pos += this.recordSize(name, record, this.settings);
+    let starts = this.recordAt.get(at[0]!);
+    if (starts === undefined) {
+      starts = [pos + 8 + this.t.counted.get(name)!]; // past the chunk header and its record count
+      for (let r = 0; r + 1 < records.length; r++) {
+        starts.push(starts[r]! + this.recordSize(name, records[r]!, this.settings));
+      }
+      this.recordAt.set(at[0]!, starts);
+    }
+    pos = starts[at[1]!]!;
     if (at.length === 2 || !this.t.tagsLast.has(name)) return pos;
     const record = records[at[1]!]!;
     const attr = this.t.tagsField.get(name)![0];

@@ -13,6 +13,9 @@
   var SLICE_MS = 30; // decode in slices this long, so the page stays responsive
   var PAGE = 50; // records shown at a time in the tree
   var JSON_SHOWN = 1 << 18; // characters of OB3D-JSON shown (all of it is downloadable)
+  var FINDINGS_SHOWN = 1000; // findings drawn as list items; the rest are counted
+  var CHUNKS_PAGE = 1000; // chunk nodes put in the tree at a time: a tree of every chunk was laid out again
+  // after each slice of the decode, which made a file of many small chunks quadratic
   var VALIDATE_AT_ONCE = 4 << 20; // bytes: a larger file is validated when asked
   var $ = function (id) { return document.getElementById(id); };
   var run = 0; // which file is being shown; an older run stops when a newer starts
@@ -192,6 +195,8 @@
       var h = heads[ci], info = L.chunks[h.id];
       var href = info ? info.href : "json.html#raw";
       var resume = ci === fromChunk && fromRecord >= 0;
+      // a place to start again from, as at each record: a file of many small chunks has few records
+      if (ci > fromChunk || fromRecord < 0) yield { mark: [ci, -1, 0] };
       if (!resume) {
         yield [h.at, h.at + 4, "chunk " + ci + " " + h.id, href];
         yield [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container"];
@@ -416,11 +421,18 @@
     list.innerHTML = "";
     var findings = OB3D.validate(doc);
     if (!findings.length) list.appendChild(el("li", "", "No findings: every index, presence and order rule holds."));
-    findings.forEach(function (f) {
+    // a few thousand lines are what a reader reads; hundreds of thousands of list items
+    // froze the page for half a minute, so the rest is counted, not drawn
+    var shown = document.createDocumentFragment();
+    findings.slice(0, FINDINGS_SHOWN).forEach(function (f) {
       var li = el("li", f.severity);
       li.textContent = String(f);
-      list.appendChild(li);
+      shown.appendChild(li);
     });
+    if (findings.length > FINDINGS_SHOWN) {
+      shown.appendChild(el("li", "more", "… and " + (findings.length - FINDINGS_SHOWN) + " more: `ob3d validate FILE` lists them all."));
+    }
+    list.appendChild(shown);
     return findings.length;
   }
 
@@ -473,7 +485,7 @@
             current = c;
             var made = chunkNode(c, item.index);
             nodes.push(made);
-            $("tree").appendChild(made.node);
+            if (nodes.length <= treeShown) $("tree").appendChild(made.node);
             if (nodes.length === 1) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
           } else {
             current.records.push(item.record);
@@ -483,12 +495,37 @@
       } catch (e) {
         return failed(e);
       }
-      nodes.forEach(function (m) { m.refresh(); });
+      refresh();
       status("Decoding " + name + "… " + doc.chunks.length + " chunks so far");
       later(step);
     }
+    // the nodes this slice made, and the one before them, whose records it may have added to:
+    // refreshing every node each slice was quadratic in the chunks (184 s for 40,000)
+    var refreshed = 0, treeShown = CHUNKS_PAGE, more = null;
+    function refresh() {
+      for (var i = Math.max(0, refreshed - 1); i < nodes.length; i++) nodes[i].refresh();
+      refreshed = nodes.length;
+      var left = nodes.length - treeShown;
+      if (left > 0 && more === null) {
+        more = el("button", "more-chunks", "");
+        more.type = "button";
+        more.addEventListener("click", function () {
+          var page = document.createDocumentFragment(), first = treeShown;
+          for (var k = treeShown; k < Math.min(nodes.length, treeShown + CHUNKS_PAGE); k++) page.appendChild(nodes[k].node);
+          treeShown += CHUNKS_PAGE;
+          $("tree").insertBefore(page, more);
+          refresh();
+          nodes[first].node.querySelector("summary").focus();
+        });
+        $("tree").appendChild(more);
+      }
+      if (more !== null) {
+        more.hidden = left <= 0;
+        more.textContent = "Show " + Math.min(left, CHUNKS_PAGE) + " more of the " + left + " chunks after these";
+      }
+    }
     function decoded() {
-      nodes.forEach(function (m) { m.refresh(); });
+      refresh();
       if (!nodes.length) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
       document.body.dataset.decodeMs = String(Math.round(performance.now() - started));
       status("Decoded " + name + ": " + doc.chunks.length + " chunks; writing its OB3D-JSON…");
