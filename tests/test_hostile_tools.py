@@ -611,3 +611,41 @@ def test_every_validator_is_linear_in_its_findings(tmp_path: Path) -> None:
     # the last polygon's tag: 12 bytes of FORM header, 8 of chunk header, 4 of record count, 29,999
     # records of 24 bytes (tag count, tag ID, point count, three points), then its own tag count
     assert lines[-1].startswith(f"error R22 index at offset {24 + 24 * 29_999 + 4}: /chunks/0/records/29999/tags/0/")
+
+
+@pytest.mark.parametrize(("args", "line"), [
+    (["decode", "{file}", "--lenint"], "{p} decode: unknown option --lenint ({p} --help says how)"),
+    (["decode", "{file}", "extra"], "{p} decode: one argument too many: extra ({p} --help says how)"),
+    (["frob", "{file}"], "{p}: no command frob ({p} --help lists them)"),
+    (["bench", "{file}", "decode", "abc"], "{p} bench: N is a whole number of runs from 1 to 1000000, not abc "
+                                           "({p} --help says how)"),
+    (["encode", "{json}"], "{p} encode: needs -o OUT ({p} --help says how)"),
+    (["encode", "{json}", "-o"], "{p} encode: -o needs the file to write ({p} --help says how)"),
+    (["restream", "{file}"], "{p} restream: takes IN OUT ({p} --help says how)"),
+    (["decode"], "{p} decode: takes FILE ({p} --help says how)"),
+])  # fmt: skip
+def test_every_program_says_what_was_wrong_with_its_arguments(tmp_path: Path, args: list[str], line: str) -> None:
+    """decode --lenint and extra arguments were ignored with exit 0, an unknown command read its
+    file first, bench N=abc ran five times: now one line saying what was wrong, exit 2, nothing read."""
+    source = encoded(tmp_path)
+    for codec, program in native_programs().items():
+        argv = [a.format(file=source, json=tmp_path / "small.json") for a in args]
+        done = subprocess.run([str(program), *argv], capture_output=True, text=True, timeout=TIMEOUT)
+        assert (done.returncode, done.stdout) == (2, ""), (codec, done.stderr)
+        assert done.stderr == line.format(p=program.name) + "\n", codec
+
+
+def test_every_program_takes_options_anywhere_and_command_help(tmp_path: Path) -> None:
+    source = encoded(tmp_path)
+    want = run("decode", str(source)).stdout
+    for codec, program in native_programs().items():
+        for argv in (["decode", "--lenient", str(source)], ["decode", str(source), "--lenient"], ["decode", "--", "-"]):
+            done = subprocess.run([str(program), *argv], input=source.read_bytes(), capture_output=True,
+                                  timeout=TIMEOUT)  # fmt: skip
+            assert (done.returncode, done.stdout.decode()) == (0, want), (codec, argv, done.stderr)
+        out = tmp_path / f"{codec}.ob3d"
+        done = subprocess.run([str(program), "encode", "-o", str(out), str(tmp_path / "small.json")], timeout=TIMEOUT)
+        assert done.returncode == 0 and out.read_bytes() == source.read_bytes(), codec
+        for argv in (["decode", "--help"], ["encode", "x.json", "--help"]):
+            done = subprocess.run([str(program), *argv], capture_output=True, text=True, timeout=TIMEOUT)
+            assert done.returncode == 0 and done.stdout.startswith(f"usage: {program.name} decode FILE"), (codec, argv)

@@ -600,14 +600,102 @@ static int usage(void) {
     return EXIT_USAGE;
 }
 
+/* ------------------------------------------------------------ arguments */
+
+/* Each command: its operands, and the options it takes. Options may stand
+ * anywhere after the command, "--" ends them, "-" is an operand (standard input or
+ * output); anything else that starts with "-" is an unknown option. The same table,
+ * rules and lines are ob3d-rs's and ob3d-ts's (docs/cli.md). */
+typedef struct command {
+    const char *name;
+    int operands;
+    const char *takes; /* the operands, as the usage names them */
+    int lenient;       /* takes --lenient */
+    int out;           /* needs -o OUT */
+} command;
+
+static const command COMMANDS[] = {
+    {"decode", 1, "FILE", 1, 0},      {"encode", 1, "FILE.json", 0, 1},  {"validate", 1, "FILE", 0, 0},
+    {"view", 1, "FILE", 0, 0},        {"stream", 1, "FILE", 0, 0},       {"restream", 2, "IN OUT", 0, 0},
+    {"bench", 3, "FILE OP N", 0, 0},  {"serve", 0, "nothing", 0, 0},
+};
+
+typedef struct args {
+    const command *cmd;
+    const char *operand[3];
+    int operands;
+    int lenient;
+    int help;
+    const char *out;
+    int runs; /* bench's N */
+} args;
+
+/* One line saying what was wrong with the arguments; exit 2. */
+static int bad_args(const char *cmd, const char *what, const char *arg) {
+    fprintf(stderr, "ob3d-c %s: %s%s (ob3d-c --help says how)\n", cmd, what, arg);
+    return EXIT_USAGE;
+}
+
+/* 0 with a filled in, or the exit status after the line that says what is wrong. */
+static int parse_args(int argc, char **argv, args *a) {
+    int i, options = 1;
+    size_t k;
+    memset(a, 0, sizeof *a);
+    for (k = 0; k < sizeof COMMANDS / sizeof COMMANDS[0]; k++)
+        if (strcmp(argv[1], COMMANDS[k].name) == 0) a->cmd = &COMMANDS[k];
+    if (a->cmd == NULL) {
+        fprintf(stderr, "ob3d-c: no command %s (ob3d-c --help lists them)\n", argv[1]);
+        return EXIT_USAGE;
+    }
+    for (i = 2; i < argc; i++) {
+        const char *s = argv[i];
+        if (options && strcmp(s, "--") == 0) {
+            options = 0;
+        } else if (options && s[0] == '-' && s[1] != '\0') {
+            if (strcmp(s, "--help") == 0 || strcmp(s, "-h") == 0) {
+                a->help = 1;
+            } else if (a->cmd->lenient && strcmp(s, "--lenient") == 0) {
+                a->lenient = 1;
+            } else if (a->cmd->out && strcmp(s, "-o") == 0) {
+                if (i + 1 >= argc) return bad_args(a->cmd->name, "-o needs the file to write", "");
+                a->out = argv[++i];
+            } else {
+                return bad_args(a->cmd->name, "unknown option ", s);
+            }
+        } else if (a->operands == a->cmd->operands) {
+            return bad_args(a->cmd->name, "one argument too many: ", s);
+        } else {
+            a->operand[a->operands++] = s;
+        }
+    }
+    if (a->help) return 0;
+    if (a->operands < a->cmd->operands) return bad_args(a->cmd->name, "takes ", a->cmd->takes);
+    if (a->cmd->out && a->out == NULL) return bad_args(a->cmd->name, "needs -o OUT", "");
+    if (strcmp(a->cmd->name, "bench") == 0) {
+        const char *op = a->operand[1], *n = a->operand[2];
+        char *end = NULL;
+        long runs;
+        if (strcmp(op, "decode") != 0 && strcmp(op, "encode") != 0 && strcmp(op, "view") != 0 &&
+            strcmp(op, "stream") != 0 && strcmp(op, "restream") != 0)
+            return bad_args("bench", "OP is decode, encode, view, stream or restream, not ", op);
+        errno = 0;
+        runs = strtol(n, &end, 10);
+        if (errno != 0 || end == n || *end != '\0' || runs < 1 || runs > 1000000)
+            return bad_args("bench", "N is a whole number of runs from 1 to 1000000, not ", n);
+        a->runs = (int)runs;
+    }
+    return 0;
+}
+
 static int run(int argc, char **argv) {
     uint8_t *data = NULL;
     size_t len = 0;
     ob3d_doc *doc = NULL;
     ob3d_error err;
     ob3d_buf out = {NULL, 0, 0, 0};
+    args a;
+    const char *name, *file;
     int rc;
-    if (argc == 2 && strcmp(argv[1], "serve") == 0) return serve();
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
         fputs(USAGE, stdout);
         return 0;
@@ -616,46 +704,51 @@ static int run(int argc, char **argv) {
         printf("ob3d-c %s (schema %s %s)\n", ob3d_version(), OB3D_SCHEMA_NAME, OB3D_SCHEMA_VERSION);
         return 0;
     }
-    if (argc < 3) return usage();
-    if (strcmp(argv[1], "stream") == 0 && argc == 3) return stream_json(argv[2]);
-    if (strcmp(argv[1], "restream") == 0 && argc == 4) return restream(argv[2], argv[3]);
-    if (strcmp(argv[1], "bench") == 0 && argc == 5 && (strcmp(argv[3], "stream") == 0 || strcmp(argv[3], "restream") == 0))
-        return bench_stream(argv[2], argv[3], atoi(argv[4]));
-    if (read_file(argv[2], &data, &len) != 0) return io_error(argv[2], "read", errno);
-    if (strcmp(argv[1], "bench") == 0 && argc == 5) {
-        rc = bench(data, len, argv[3], atoi(argv[4]));
+    if (argc < 2) return usage();
+    if ((rc = parse_args(argc, argv, &a)) != 0) return rc;
+    if (a.help) {
+        fputs(USAGE, stdout);
+        return 0;
+    }
+    name = a.cmd->name;
+    file = a.operand[0];
+    if (strcmp(name, "serve") == 0) return serve();
+    if (strcmp(name, "stream") == 0) return stream_json(file);
+    if (strcmp(name, "restream") == 0) return restream(file, a.operand[1]);
+    if (strcmp(name, "bench") == 0 && (strcmp(a.operand[1], "stream") == 0 || strcmp(a.operand[1], "restream") == 0))
+        return bench_stream(file, a.operand[1], a.runs);
+    if (read_file(file, &data, &len) != 0) return io_error(file, "read", errno);
+    if (strcmp(name, "bench") == 0) {
+        rc = bench(data, len, a.operand[1], a.runs);
         free(data);
         return rc;
     }
-    if (strcmp(argv[1], "decode") == 0) {
+    if (strcmp(name, "decode") == 0) {
         ob3d_options options;
-        options.lenient = argc > 3 && strcmp(argv[3], "--lenient") == 0;
+        options.lenient = a.lenient;
         rc = ob3d_decode(data, len, &options, &doc, &err);
         if (rc == 0) rc = ob3d_to_json(doc, &out);
         if (rc == 0) put(out.data, out.len);
-    } else if (strcmp(argv[1], "view") == 0 && argc == 3) {
+    } else if (strcmp(name, "view") == 0) {
         rc = view_check(data, len);
-    } else if (strcmp(argv[1], "validate") == 0 && argc == 3) {
+    } else if (strcmp(name, "validate") == 0) {
         rc = ob3d_decode(data, len, NULL, &doc, &err);
         if (rc == 0) rc = validate_lines(doc, &err);
-    } else if (strcmp(argv[1], "encode") == 0 && argc == 5 && strcmp(argv[3], "-o") == 0) {
+    } else { /* encode */
         rc = ob3d_from_json(data, len, &doc, &err);
         if (rc == 0) rc = ob3d_encode(doc, &out, &err);
         if (rc == 0) {
             output o;
-            if (open_output(&o, argv[4]) != 0) {
-                rc = io_error(argv[4], "write", errno);
+            if (open_output(&o, a.out) != 0) {
+                rc = io_error(a.out, "write", errno);
             } else if (fwrite(out.data, 1, out.len, o.f) != out.len) {
                 int code = errno;
                 drop_output(&o);
-                rc = io_error(argv[4], "write", code);
+                rc = io_error(a.out, "write", code);
             } else {
                 rc = finish_output(&o);
             }
         }
-    } else {
-        free(data);
-        return usage();
     }
     if (rc == -1) rc = report(&err);
     ob3d_buf_free(&out);

@@ -508,22 +508,113 @@ fn usage() -> ExitCode {
     ExitCode::from(EXIT_USAGE)
 }
 
-fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().collect();
-    if args.len() == 2 && args[1] == "serve" {
-        return serve();
+/// Each command: its operands, and whether it takes `--lenient` or needs `-o OUT`. Options
+/// may stand anywhere after the command, `--` ends them, `-` is an operand (standard input
+/// or output); anything else that starts with `-` is an unknown option. The same table,
+/// rules and lines are ob3d-c's and ob3d-ts's (docs/cli.md).
+const COMMANDS: [(&str, usize, &str, bool, bool); 8] = [
+    ("decode", 1, "FILE", true, false),
+    ("encode", 1, "FILE.json", false, true),
+    ("validate", 1, "FILE", false, false),
+    ("view", 1, "FILE", false, false),
+    ("stream", 1, "FILE", false, false),
+    ("restream", 2, "IN OUT", false, false),
+    ("bench", 3, "FILE OP N", false, false),
+    ("serve", 0, "nothing", false, false),
+];
+
+/// A command's arguments, parsed.
+struct Args {
+    command: &'static str,
+    operands: Vec<String>,
+    lenient: bool,
+    help: bool,
+    out: String,
+    runs: usize,
+}
+
+/// One line saying what was wrong with the arguments; exit 2.
+fn bad_args(command: &str, what: &str) -> ExitCode {
+    eprintln!("ob3d-rs {command}: {what} (ob3d-rs --help says how)");
+    ExitCode::from(EXIT_USAGE)
+}
+
+fn parse_args(argv: &[String]) -> Result<Args, ExitCode> {
+    let Some(&(command, operands, takes, lenient, out)) = COMMANDS.iter().find(|c| c.0 == argv[1]) else {
+        eprintln!("ob3d-rs: no command {} (ob3d-rs --help lists them)", argv[1]);
+        return Err(ExitCode::from(EXIT_USAGE));
+    };
+    let mut a = Args { command, operands: Vec::new(), lenient: false, help: false, out: String::new(), runs: 0 };
+    let mut options = true;
+    let mut given_out = false;
+    let mut rest = argv[2..].iter();
+    while let Some(s) = rest.next() {
+        if options && s == "--" {
+            options = false;
+        } else if options && s.starts_with('-') && s != "-" {
+            match s.as_str() {
+                "--help" | "-h" => a.help = true,
+                "--lenient" if lenient => a.lenient = true,
+                "-o" if out => {
+                    let Some(path) = rest.next() else { return Err(bad_args(command, "-o needs the file to write")) };
+                    a.out = path.clone();
+                    given_out = true;
+                }
+                _ => return Err(bad_args(command, &format!("unknown option {s}"))),
+            }
+        } else if a.operands.len() == operands {
+            return Err(bad_args(command, &format!("one argument too many: {s}")));
+        } else {
+            a.operands.push(s.clone());
+        }
     }
-    if args.len() == 2 && (args[1] == "--help" || args[1] == "-h") {
+    if a.help {
+        return Ok(a);
+    }
+    if a.operands.len() < operands {
+        return Err(bad_args(command, &format!("takes {takes}")));
+    }
+    if out && !given_out {
+        return Err(bad_args(command, "needs -o OUT"));
+    }
+    if command == "bench" {
+        let op = a.operands[1].as_str();
+        if !["decode", "encode", "view", "stream", "restream"].contains(&op) {
+            return Err(bad_args(command, &format!("OP is decode, encode, view, stream or restream, not {op}")));
+        }
+        let n = &a.operands[2];
+        match n.parse::<usize>() {
+            Ok(runs) if (1..=1_000_000).contains(&runs) && n.bytes().all(|b| b.is_ascii_digit()) => a.runs = runs,
+            _ => return Err(bad_args(command, &format!("N is a whole number of runs from 1 to 1000000, not {n}"))),
+        }
+    }
+    Ok(a)
+}
+
+fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().collect();
+    if argv.len() == 2 && (argv[1] == "--help" || argv[1] == "-h") {
         return say(USAGE);
     }
-    if args.len() == 2 && args[1] == "--version" {
+    if argv.len() == 2 && argv[1] == "--version" {
         return say(&format!("ob3d-rs {} (schema {} {})\n", ob3d::VERSION, ob3d::SCHEMA_NAME, ob3d::SCHEMA_VERSION));
     }
-    let (Some(command), Some(path)) = (args.get(1), args.get(2)) else {
+    if argv.len() < 2 {
         return usage();
+    }
+    let a = match parse_args(&argv) {
+        Ok(a) => a,
+        Err(code) => return code,
     };
-    match (command.as_str(), args.len()) {
-        ("stream", 3) => {
+    if a.help {
+        return say(USAGE);
+    }
+    if a.command == "serve" {
+        return serve();
+    }
+    let path = &a.operands[0];
+    match a.command {
+        "stream" => {
             let mut out = std::io::stdout().lock();
             return report(if path == "-" {
                 stdin_stream().and_then(|st| stream_json(st, &mut out))
@@ -534,9 +625,9 @@ fn main() -> ExitCode {
                 }
             });
         }
-        ("restream", 4) => return restream_command(path, &args[3]),
-        ("bench", 5) if args[3] == "stream" || args[3] == "restream" => {
-            return bench_stream(path, &args[3], args[4].parse().unwrap_or(5));
+        "restream" => return restream_command(path, &a.operands[1]),
+        "bench" if a.operands[1] == "stream" || a.operands[1] == "restream" => {
+            return bench_stream(path, &a.operands[1], a.runs);
         }
         _ => {}
     }
@@ -544,10 +635,10 @@ fn main() -> ExitCode {
         Ok(d) => d,
         Err(e) => return e.report(),
     };
-    match command.as_str() {
-        "bench" if args.len() == 5 => bench(&data, &args[3], args[4].parse().unwrap_or(5)),
+    match a.command {
+        "bench" => bench(&data, &a.operands[1], a.runs),
         "decode" => {
-            let lenient = args.get(3).map(String::as_str) == Some("--lenient");
+            let lenient = a.lenient;
             match ob3d::decode(&data, ob3d::Options { lenient }) {
                 Ok(doc) => say(&ob3d::to_json(&doc)),
                 Err(e) => {
@@ -556,8 +647,8 @@ fn main() -> ExitCode {
                 }
             }
         }
-        "view" if args.len() == 3 => view_check(&data),
-        "validate" if args.len() == 3 => match ob3d::decode(&data, ob3d::Options::default()) {
+        "view" => view_check(&data),
+        "validate" => match ob3d::decode(&data, ob3d::Options::default()) {
             Ok(doc) => {
                 let findings = ob3d::validate(&doc);
                 let text: String = findings.iter().map(|f| format!("{f}\n")).collect();
@@ -577,7 +668,7 @@ fn main() -> ExitCode {
                 ExitCode::from(EXIT_INVALID)
             }
         },
-        "encode" if args.len() == 5 && args[3] == "-o" => {
+        "encode" => {
             let bytes = match ob3d::from_json(&data).and_then(|doc| ob3d::encode(&doc)) {
                 Ok(b) => b,
                 Err(e) => {
@@ -585,12 +676,12 @@ fn main() -> ExitCode {
                     return ExitCode::from(EXIT_INVALID);
                 }
             };
-            let written = if args[4] == "-" {
+            let written = if a.out == "-" {
                 let mut out = std::io::stdout().lock();
                 out.write_all(&bytes).and_then(|()| out.flush()).map_err(|e| IoFailure::new("-", "write", e))
             } else {
-                Output::create(&args[4]).and_then(|mut out| {
-                    let fail = |e: std::io::Error| IoFailure::new(&args[4], "write", e);
+                Output::create(&a.out).and_then(|mut out| {
+                    let fail = |e: std::io::Error| IoFailure::new(&a.out, "write", e);
                     out.file.as_mut().map_or(Ok(()), |f| f.write_all(&bytes)).map_err(fail)?;
                     out.finish()
                 })

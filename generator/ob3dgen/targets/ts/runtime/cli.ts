@@ -458,49 +458,122 @@ function usage(): number {
   return EXIT_USAGE;
 }
 
+/** Each command: its operands, and whether it takes --lenient or needs -o OUT. Options may
+ * stand anywhere after the command, "--" ends them, "-" is an operand (standard input or
+ * output); anything else that starts with "-" is an unknown option. The same table, rules
+ * and lines are ob3d-c's and ob3d-rs's (docs/cli.md); node:util's parseArgs has rules and
+ * words of its own, which the three programs would then not share. */
+const COMMANDS: Record<string, { operands: number; takes: string; lenient?: boolean; out?: boolean }> = {
+  decode: { operands: 1, takes: "FILE", lenient: true },
+  encode: { operands: 1, takes: "FILE.json", out: true },
+  validate: { operands: 1, takes: "FILE" },
+  stream: { operands: 1, takes: "FILE" },
+  restream: { operands: 2, takes: "IN OUT" },
+  bench: { operands: 3, takes: "FILE OP N" },
+  serve: { operands: 0, takes: "nothing" },
+};
+const BENCH_OPS = ["decode", "encode", "stream", "restream"];
+
+class BadArgs extends Error {}
+
+function badArgs(command: string, what: string): BadArgs {
+  return new BadArgs(`ob3d-ts ${command}: ${what} (ob3d-ts --help says how)`);
+}
+
+interface Args {
+  command: string;
+  operands: string[];
+  lenient: boolean;
+  help: boolean;
+  out: string | null;
+  runs: number;
+}
+
+function parseArgs(argv: string[]): Args {
+  const command = argv[0]!;
+  const spec = Object.hasOwn(COMMANDS, command) ? COMMANDS[command] : undefined;
+  if (spec === undefined) throw new BadArgs(`ob3d-ts: no command ${command} (ob3d-ts --help lists them)`);
+  const a: Args = { command, operands: [], lenient: false, help: false, out: null, runs: 0 };
+  let options = true;
+  for (let i = 1; i < argv.length; i++) {
+    const s = argv[i]!;
+    if (options && s === "--") {
+      options = false;
+    } else if (options && s.startsWith("-") && s !== "-") {
+      if (s === "--help" || s === "-h") a.help = true;
+      else if (spec.lenient && s === "--lenient") a.lenient = true;
+      else if (spec.out && s === "-o") {
+        if (i + 1 >= argv.length) throw badArgs(command, "-o needs the file to write");
+        a.out = argv[++i]!;
+      } else throw badArgs(command, `unknown option ${s}`);
+    } else if (a.operands.length === spec.operands) {
+      throw badArgs(command, `one argument too many: ${s}`);
+    } else {
+      a.operands.push(s);
+    }
+  }
+  if (a.help) return a;
+  if (a.operands.length < spec.operands) throw badArgs(command, `takes ${spec.takes}`);
+  if (spec.out && a.out === null) throw badArgs(command, "needs -o OUT");
+  if (command === "bench") {
+    const [, op, n] = a.operands as [string, string, string];
+    if (!BENCH_OPS.includes(op)) throw badArgs(command, `OP is ${BENCH_OPS.slice(0, -1).join(", ")} or restream, not ${op}`);
+    const runs = /^[0-9]+$/.test(n) ? Number(n) : Number.NaN;
+    if (!(runs >= 1 && runs <= 1_000_000)) throw badArgs(command, `N is a whole number of runs from 1 to 1000000, not ${n}`);
+    a.runs = runs;
+  }
+  return a;
+}
+
 function main(argv: string[]): number {
-  const [command, file, ...rest] = argv;
-  if (argv.length === 1 && command === "serve") return serve();
-  if (argv.length === 1 && (command === "--help" || command === "-h")) {
+  if (argv.length === 1 && (argv[0] === "--help" || argv[0] === "-h")) {
     writeStdout(USAGE);
     return 0;
   }
-  if (argv.length === 1 && command === "--version") {
+  if (argv.length === 1 && argv[0] === "--version") {
     writeStdout(`ob3d-ts ${VERSION} (schema ${SCHEMA_NAME} ${SCHEMA_VERSION})\n`);
     return 0;
   }
-  if (file === undefined) return usage();
-  if (command === "decode" && (rest.length === 0 || (rest.length === 1 && rest[0] === "--lenient"))) {
-    writeStdout(toJson(decode(readInput(file), { strict: rest.length === 0 })));
+  if (argv.length === 0) return usage();
+  const a = parseArgs(argv);
+  if (a.help) {
+    writeStdout(USAGE);
     return 0;
   }
-  if (command === "encode" && rest.length === 2 && rest[0] === "-o") {
-    const data = encode(fromJson(readInput(file)));
-    const out = new Output(rest[1]!);
-    out.write(data);
-    out.finish();
-    return 0;
-  }
-  if (command === "validate" && rest.length === 0) {
-    const findings = validate(decode(readInput(file)));
-    writeStdout(findings.map((f) => `${String(f)}\n`).join(""));
-    return findings.some((f) => f.severity === "error") ? EXIT_INVALID : 0;
-  }
-  if (command === "stream" && rest.length === 0) {
-    const { input, close } = streamInput(file);
-    try {
-      writePieces(streamToJson(stream(input)));
-    } finally {
-      close();
+  const file = a.operands[0]!;
+  switch (a.command) {
+    case "serve":
+      return serve();
+    case "decode":
+      writeStdout(toJson(decode(readInput(file), { strict: !a.lenient })));
+      return 0;
+    case "encode": {
+      const data = encode(fromJson(readInput(file)));
+      const out = new Output(a.out!);
+      out.write(data);
+      out.finish();
+      return 0;
     }
-    return 0;
+    case "validate": {
+      const findings = validate(decode(readInput(file)));
+      writeStdout(findings.map((f) => `${String(f)}\n`).join(""));
+      return findings.some((f) => f.severity === "error") ? EXIT_INVALID : 0;
+    }
+    case "stream": {
+      const { input, close } = streamInput(file);
+      try {
+        writePieces(streamToJson(stream(input)));
+      } finally {
+        close();
+      }
+      return 0;
+    }
+    case "restream":
+      restream(file, a.operands[1]!);
+      return 0;
+    default:
+      return bench(file, a.operands[1]!, a.runs);
   }
-  if (command === "restream" && rest.length === 1) {
-    restream(file, rest[0]!);
-    return 0;
-  }
-  if (command === "bench" && rest.length === 2) return bench(file, rest[0]!, Number(rest[1]));
-  return usage();
 }
 
 function run(): number {
@@ -510,6 +583,10 @@ function run(): number {
     if (err instanceof Ob3dError) {
       process.stderr.write(err.message + "\n");
       return EXIT_INVALID;
+    }
+    if (err instanceof BadArgs) {
+      process.stderr.write(err.message + "\n");
+      return EXIT_USAGE;
     }
     if (err instanceof IoFailure) {
       // standard output's reader went away: the program ends quietly, as Unix tools do
