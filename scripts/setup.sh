@@ -5,14 +5,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# From Debian: clang (strict build check, libFuzzer), valgrind, cmake, and
-# Chromium with its driver for the HTML reference's browser test.
+# From Debian: clang (strict build check, libFuzzer), valgrind, cmake,
+# Chromium with its driver for the HTML reference's browser test, and the s390x
+# cross compiler with qemu-user, which run the C codec big-endian (tests/test_cross_cpu.py).
 need=()
-for tool in clang valgrind cmake ninja chromium chromedriver; do command -v "$tool" >/dev/null || need+=("$tool"); done
+for tool in clang valgrind cmake ninja chromium chromedriver s390x-linux-gnu-gcc qemu-s390x; do
+  command -v "$tool" >/dev/null || need+=("$tool")
+done
 if [ ${#need[@]} -gt 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev valgrind cmake ninja-build \
-    chromium chromium-driver > /dev/null
+    chromium chromium-driver qemu-user gcc-s390x-linux-gnu libc6-dev-s390x-cross > /dev/null
 fi
 # The generated Python codec (its own distribution, ob3d) and the toolkit that
 # depends on it, both editable, at the exact versions of constraints.txt.

@@ -87,7 +87,14 @@ static void test_extended_nearest_double(void) {
     CHECK(ob3d_float_value(&unnormal) == 0.5);
     CHECK(isinf(ob3d_float_value(&inf)));
     CHECK(isnan(ob3d_float_value(&nan_)));
-    CHECK(ob3d_float_value(&tiny) == 4.9406564584124654e-324);
+    {
+        /* by its bits: on x87 a comparison runs in long double, where the literal
+         * 4.9406564584124654e-324 is not 2^-1074; the assignment rounds to double (C99 5.1.2.3) */
+        double v = ob3d_float_value(&tiny);
+        uint64_t bits;
+        memcpy(&bits, &v, sizeof bits);
+        CHECK(bits == 1u);
+    }
 }
 
 static void test_error_text(void) {
