@@ -649,3 +649,31 @@ def test_every_program_takes_options_anywhere_and_command_help(tmp_path: Path) -
         for argv in (["decode", "--help"], ["encode", "x.json", "--help"]):
             done = subprocess.run([str(program), *argv], capture_output=True, text=True, timeout=TIMEOUT)
             assert done.returncode == 0 and done.stdout.startswith(f"usage: {program.name} decode FILE"), (codec, argv)
+
+
+# ------------------------------------------------------------ the tool sweep
+
+
+def test_a_sample_of_the_tool_sweep_finds_nothing() -> None:
+    """`ob3d sweep --tools` in CI: a sample of every kind (the whole sweep, some 13,000 runs
+    of a process each, is the documented command)."""
+    from ob3dgen import toolsweep
+
+    tally = toolsweep.sweep(sample=211)
+    assert tally.problems == []
+    assert set(tally.runs) == set(toolsweep.KINDS) and sum(tally.runs.values()) > 50, tally.runs
+
+
+def test_the_tool_sweep_catches_what_it_looks_for(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A tool that read the file beside the model's folder, or left an output when it failed, is named."""
+    from ob3dgen import toolsweep
+
+    out = tmp_path / "out.ob3d"
+    leaked = toolsweep.Tally()
+    out.write_bytes(struct.pack(">f", toolsweep.SECRET[0]))
+    toolsweep._run(leaked, "gltf", "a probe", ["--version"], [out])
+    assert len(leaked.problems) == 1
+    assert leaked.problems[0].endswith("out.ob3d holds the file outside the model's folder")
+    left = toolsweep.Tally()
+    toolsweep._run(left, "gltf", "a probe", ["decode", str(tmp_path / "missing.ob3d")], [out])
+    assert any(p.endswith("failed and left out.ob3d") for p in left.problems), left.problems

@@ -594,6 +594,16 @@ def cmd_conformance(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    if args.tools:
+        from . import toolsweep
+
+        kinds = tuple(k for k in (args.kinds or ",".join(toolsweep.KINDS)).split(",") if k)
+        unknown = sorted(set(kinds) - set(toolsweep.KINDS))
+        if unknown:
+            print(f"ob3d sweep --tools: no kind {', '.join(unknown)}: the kinds are {', '.join(toolsweep.KINDS)}",
+                  file=sys.stderr)  # fmt: skip
+            return EXIT_USAGE
+        return toolsweep.main(args.sample, kinds, args.show)
     from ob3d_conformance import sweeps
 
     argv = ["--codec", args.codec, "--sample", str(args.sample), "--show", str(args.show)]
@@ -880,6 +890,9 @@ def parser() -> argparse.ArgumentParser:
     sw.add_argument("--sample", type=int, default=1, help="keep every Nth input of each kind (default: every one)")
     sw.add_argument("--kinds", help="comma-separated: truncate, overwrite, edge, json (default: all)")
     sw.add_argument("--show", type=int, default=10, help="disagreements to print (default 10)")
+    sw.add_argument("--tools", action="store_true",
+                    help="instead: the converter and the field tools on hostile glTF, OBJ, MTL and OB3D "
+                         "(kinds gltf, obj, mtl, ob3d)")  # fmt: skip
     sw.set_defaults(func=cmd_sweep)
 
     fz = sub.add_parser("fuzz", help="coverage-guided differential fuzzing across codecs (docs/fuzzing.md)")
