@@ -49,9 +49,13 @@ def test_generate_check_lists_stale_missing_and_unexpected_files(tmp_path: Path)
     assert "stale: python/ob3d/model.py" in result.stderr
     assert "missing: python/ob3d/schema.py" in result.stderr
     assert "unexpected: python/ob3d/stray.py" in result.stderr
-    # regenerating repairs all three, and writes only what changed
+    # regenerating repairs the two it wrote, and writes only what changed; a file it never
+    # wrote (none of its manifest's) it names and leaves, so --check names it until it goes
     fixed = run("ob3d", "generate", "--out", str(out))
-    assert "3 of" in fixed.stdout
+    assert "2 of" in fixed.stdout and "left python/ob3d/stray.py as it is" in fixed.stderr
+    assert (out / "python" / "ob3d" / "stray.py").exists()
+    assert "unexpected: python/ob3d/stray.py" in run("ob3d", "generate", "--check", "--out", str(out)).stderr
+    (out / "python" / "ob3d" / "stray.py").unlink()
     assert run("ob3d", "generate", "--check", "--out", str(out)).returncode == 0
 
 

@@ -677,3 +677,29 @@ def test_the_tool_sweep_catches_what_it_looks_for(tmp_path: Path, monkeypatch: p
     left = toolsweep.Tally()
     toolsweep._run(left, "gltf", "a probe", ["decode", str(tmp_path / "missing.ob3d")], [out])
     assert any(p.endswith("failed and left out.ob3d") for p in left.problems), left.problems
+
+
+# ------------------------------------------------------------ the generator's output folder
+
+
+def test_generate_removes_only_what_it_wrote(tmp_path: Path) -> None:
+    """ob3d generate --out DIR deleted every file under a target's folder it did not make
+    (a user's notes, node_modules, npm's lock file) and called it 'wrote'. It removes only
+    what its manifest says an earlier run wrote, says 'removed', and leaves the rest."""
+    kit = str(Path(__file__).parent / "data" / "kit_schema.yaml")
+    assert run("generate", "--schema", kit, "--out", str(tmp_path)).returncode == 0
+    (tmp_path / "python" / "NOTES.txt").write_text("mine\n")
+    (tmp_path / "ts" / "node_modules" / "x").mkdir(parents=True)
+    (tmp_path / "ts" / "node_modules" / "x" / "index.js").write_text("x\n")
+    (tmp_path / "ts" / "package-lock.json").write_text("{}\n")
+    (tmp_path / "c" / "gone.c").write_text("an earlier run's\n")
+    with open(tmp_path / ".ob3d-manifest", "a") as m:
+        m.write("c/gone.c\n../outside.txt\n")
+    (tmp_path.parent / "outside.txt").write_text("not ours\n")
+    done = run("generate", "--schema", kit, "--out", str(tmp_path))
+    assert done.returncode == 0
+    assert "removed c/gone.c" in done.stdout and "wrote c/" not in done.stdout
+    assert "left python/NOTES.txt as it is" in done.stderr
+    assert (tmp_path / "python" / "NOTES.txt").exists() and (tmp_path / "ts" / "package-lock.json").exists()
+    assert (tmp_path / "ts" / "node_modules" / "x" / "index.js").exists() and not (tmp_path / "c" / "gone.c").exists()
+    assert (tmp_path.parent / "outside.txt").exists()

@@ -259,14 +259,20 @@ def cmd_generate(args: argparse.Namespace) -> int:
             return 1
         print(f"generated/ is up to date: {len(files)} files from {display_name(schema_path)}")
         return 0
-    changed = generate.write(files, out)
+    done = generate.write(files, out)
+    changed = done.written
     for p, text in docs.items():  # the docs' tables made from the schema, in step with the code
         if p.read_text(encoding="utf-8") != text:
             p.write_text(text, encoding="utf-8")
             changed.append(p.relative_to(REPO_ROOT))
     for rel in changed:
         print(f"wrote {rel}")
-    print(f"{len(changed)} of {len(files) + len(docs)} files changed")
+    for rel in done.removed:
+        print(f"removed {rel} (an earlier ob3d generate wrote it; no target makes it now)")
+    for rel in done.left:
+        print(f"left {rel} as it is: ob3d generate did not write it", file=sys.stderr)
+    removed = f", {len(done.removed)} removed" if done.removed else ""
+    print(f"{len(changed)} of {len(files) + len(docs)} files changed{removed}")
     if args.extension:
         from .site.build import build
 

@@ -58,25 +58,63 @@ def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:
     return files
 
 
-def write(files: dict[Path, str], out: Path) -> list[Path]:
-    """Write changed files under ``out``; remove files a target no longer makes."""
-    changed: list[Path] = []
-    for rel, text in sorted(files.items()):
+MANIFEST = Path(".ob3d-manifest")  # beside the targets' folders: what ob3d generate wrote there
+
+
+@dataclass
+class Written:
+    """What write() did: files written, files it had written before and a target no longer
+    makes (removed), and files under a target's folder it never wrote (left as they are)."""
+
+    written: list[Path]
+    removed: list[Path]
+    left: list[Path]
+
+
+def _manifest_entries(out: Path) -> set[Path]:
+    """The files the manifest under ``out`` says ob3d generate wrote there (none without one);
+    an entry that would lead outside ``out`` is no entry."""
+    try:
+        text = (out / MANIFEST).read_text(encoding="utf-8")
+    except OSError:
+        return set()
+    entries = (Path(line) for line in text.splitlines() if line and not line.startswith("#"))
+    return {e for e in entries if not e.is_absolute() and ".." not in e.parts}
+
+
+def manifest_text(files: dict[Path, str], out: Path) -> str:
+    """The manifest after writing ``files``: theirs, and the earlier entries of targets not rendered now."""
+    roots = {rel.parts[0] for rel in files}
+    kept = {e for e in _manifest_entries(out) if e.parts[0] not in roots}
+    lines = sorted(p.as_posix() for p in {*files, *kept})
+    head = "# Files ob3d generate wrote here, one a line: it removes only these when a target no longer makes one.\n"
+    return head + "".join(f"{line}\n" for line in lines)
+
+
+def write(files: dict[Path, str], out: Path) -> Written:
+    """Write changed files under ``out``; remove those it wrote before that a target no longer makes."""
+    done = Written([], [], [])
+    before = _manifest_entries(out)
+    for rel, text in sorted({**files, MANIFEST: manifest_text(files, out)}.items()):
         dest = out / rel
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue
         dest.parent.mkdir(parents=True, exist_ok=True)
         dest.write_text(text, encoding="utf-8")
-        changed.append(rel)
+        if rel != MANIFEST:
+            done.written.append(rel)
     for stray in _existing(out, files):
-        (out / stray).unlink()
-        changed.append(stray)
-    return changed
+        if stray in before:
+            (out / stray).unlink()
+            done.removed.append(stray)
+        else:
+            done.left.append(stray)
+    return done
 
 
 def check(files: dict[Path, str], out: Path) -> list[Drift]:
     drift: list[Drift] = []
-    for rel, text in sorted(files.items()):
+    for rel, text in sorted({**files, MANIFEST: manifest_text(files, out)}.items()):
         dest = out / rel
         if not dest.exists():
             drift.append(Drift(rel, "missing"))
@@ -104,9 +142,12 @@ def _existing(out: Path, files: dict[Path, str]) -> list[Path]:
 def _ignored(rel: Path) -> bool:
     """Build products that live beside generated sources but are not ours:
     caches, build folders, and the lock files cargo writes on every build."""
-    build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage"}
+    build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage",
+                  "node_modules", "dist"}  # npm's and tsc's, beside the TypeScript package
     # pip's setuptools leaves NAME.egg-info beside an installed project's sources
     egg_info = any(part.endswith(".egg-info") for part in rel.parts)
     # a compiled extension (the Python package's accelerator) is built in place
     extension = rel.suffix in (".so", ".pyd") or rel.name.endswith(".partial")
-    return any(part in build_dirs for part in rel.parts) or rel.name == "Cargo.lock" or egg_info or extension
+    # lock files cargo and npm write on every build, and the tarball npm pack leaves
+    made = rel.name in ("Cargo.lock", "package-lock.json") or rel.suffix == ".tgz"
+    return any(part in build_dirs for part in rel.parts) or made or egg_info or extension
