@@ -49,3 +49,23 @@ def test_npm_pack_makes_a_package_that_installs_and_decodes(tmp_path: Path) -> N
     version = subprocess.run([str(app / "node_modules" / ".bin" / "ob3d-ts"), "--version"], capture_output=True,
                              text=True, check=True).stdout  # fmt: skip
     assert version.startswith("ob3d-ts ") and f"(schema OB3D {ob3d.SCHEMA_VERSION})" in version
+
+
+def test_npm_pack_of_a_fresh_checkout_builds_and_its_program_installs(tmp_path: Path) -> None:
+    """On a fresh checkout (no node_modules, no dist) `npm pack` failed: prepack ran tsc from
+    the PATH. And the bin named dist/cli.js, which npm checks before prepack has built it,
+    so a first publish dropped the program. Now prepack installs the dev dependencies
+    (from the registry) and the bin is a launcher of the source tree."""
+    src = tmp_path / "src"
+    shutil.copytree(REPO / "generated" / "ts", src, ignore=shutil.ignore_patterns("node_modules", "dist", "*.tgz"))
+    packed = subprocess.run(["npm", "pack", "--json"], cwd=src, capture_output=True, text=True, timeout=300)
+    assert packed.returncode == 0, packed.stderr[-2000:]
+    # prepack's own output comes first; npm's JSON report of the tarball is the last thing said
+    info = json.loads(packed.stdout[packed.stdout.rindex("[\n  {") :])[0]
+    files = {f["path"] for f in info["files"]}
+    assert {"bin/ob3d-ts.js", "dist/cli.js", "dist/index.js"} <= files
+    prefix = tmp_path / "prefix"
+    tarball = str(src / info["filename"])
+    subprocess.run(["npm", "install", "-g", "--silent", "--prefix", str(prefix), tarball], check=True, timeout=300)
+    done = subprocess.run([str(prefix / "bin" / "ob3d-ts"), "--version"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and done.stdout.startswith("ob3d-ts "), done.stderr

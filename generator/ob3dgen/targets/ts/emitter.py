@@ -116,6 +116,9 @@ class TsEmitter:
         # JSON text built by concatenation)
         files["biome.json"] = (RUNTIME / "biome.json").read_text(encoding="utf-8")
         files["LICENSE"] = LICENSE.read_text(encoding="utf-8")
+        # the program npm links: a file of the source tree, since npm checks a package's bin
+        # before prepack has built dist/ and drops one that is not there yet
+        files["bin/ob3d-ts.js"] = f'#!/usr/bin/env node\n// {header_text(schema)}\nimport "../dist/cli.js";\n'
         return files
 
 
