@@ -150,6 +150,35 @@ def test_colour_only_when_asked_or_on_a_terminal() -> None:
     assert show(path, "--color", "never").stdout == show(path).stdout
 
 
+def test_no_color_turns_auto_colour_off_on_a_terminal() -> None:
+    """NO_COLOR (no-color.org): set to anything, --color auto writes no colour even to a terminal."""
+    import os
+    import pty
+
+    path = REPO / "conformance" / "corpus" / "valid" / "hier.ob3d"
+
+    def on_a_terminal(env: dict[str, str]) -> bytes:
+        main, child = pty.openpty()
+        done = subprocess.run(["ob3d", "show", str(path)], stdout=child, stderr=subprocess.DEVNULL, env=env, timeout=60)
+        os.close(child)
+        out = b""
+        while True:
+            try:
+                piece = os.read(main, 65536)
+            except OSError:  # the terminal's other side is closed: all is read
+                break
+            if not piece:
+                break
+            out += piece
+        os.close(main)
+        assert done.returncode == 0
+        return out
+
+    plain = {k: v for k, v in os.environ.items() if k != "NO_COLOR"}
+    assert b"\x1b[" in on_a_terminal(plain)
+    assert b"\x1b[" not in on_a_terminal({**plain, "NO_COLOR": "1"})
+
+
 def test_text_is_shown_line_by_line() -> None:
     path = REPO / "conformance" / "corpus" / "valid" / "macr.ob3d"
     out = show(path).stdout

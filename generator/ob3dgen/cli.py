@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import os
 import subprocess
 import sys
 from collections.abc import Callable, Iterable, Sequence
@@ -355,7 +356,8 @@ def _print_lines(path: str, lines: Callable[[bytes], Iterable[str]]) -> int:
 def cmd_show(args: argparse.Namespace) -> int:
     from .show import show
 
-    colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty())
+    # auto: a terminal, unless NO_COLOR is set to anything (no-color.org)
+    colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty() and not os.environ.get("NO_COLOR"))
     return _print_lines(args.file, lambda data: show(_bundled(), data, args.offsets, colour))
 
 
@@ -781,7 +783,7 @@ def parser() -> argparse.ArgumentParser:
     sh.add_argument("file", help="an OB3D file, or - for standard input")
     sh.add_argument("--offsets", action="store_true", help="the byte offset of every chunk, record and tag")
     sh.add_argument("--color", choices=("auto", "always", "never"), default="auto",
-                    help="colour names (auto: only on a terminal)")
+                    help="colour names (auto: only on a terminal, and not when NO_COLOR is set)")
     sh.set_defaults(func=cmd_show)
 
     pv = sub.add_parser("preview", help="a flat-shaded PNG picture of a file's polygons")
