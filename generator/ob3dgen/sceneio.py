@@ -22,7 +22,7 @@ import ob3d
 
 from .model import Field, FloatKind, Role, Schema, TagsType
 from .scene import Camera, Key, Material, Node, Placement, Scene, Vec
-from .values import pairs
+from .values import Divisor, divided, divisors, pairs
 
 _PACK = {"ieee-single": ">f", "ieee-double": ">d"}  # the variants a converter writes, as OB3D-JSON spells their bits
 
@@ -247,18 +247,8 @@ class Reader:
         self.scene = Scene()
         settings = ob3d.settings_of(doc)
         self.settings = settings.values
-        # what each float kind's whole-number variants are divided by (TIMEBASE, ATTBASE: R6);
-        # None where the PREF chunk gives one that is not a positive number, which reads nothing
-        self.divisors: dict[str, float | None] = {}
-        for kind in schema.float_kinds:
-            if kind.divisor is None:
-                continue
-            var = next(v for v in schema.pref.variables if v.name == kind.divisor)
-            try:
-                d = float(self.settings.get(var.name, var.default or "1"))
-            except ValueError:
-                d = math.nan
-            self.divisors[kind.name] = d if math.isfinite(d) and d > 0 else None
+        # what each float kind's whole-number variants are divided by (TIMEBASE, ATTBASE: R6)
+        self.divisors = divisors(schema, self.settings)
         self.records: dict[str, list[Any]] = defaultdict(list)  # a chunk ID's records, in file order (R4a)
         for chunk in doc.chunks:
             chunk_id = getattr(chunk, "ID", getattr(chunk, "id", "?"))
@@ -281,17 +271,14 @@ class Reader:
     def real(self, f: Field, v: Any) -> Any:
         """A value as the number it means: a whole-number float variant divided by its
         kind's divisor (R6); None for one whose divisor is not a positive number."""
-        if not isinstance(f.type, FloatKind) or f.type.name not in self.divisors:
-            return v
-        if isinstance(v, list):
-            return [self.real(f, x) for x in v]
-        if not hasattr(v, "divided"):
-            return v
-        divisor = self.divisors[f.type.name]
-        if divisor is None:
-            self.scene.dropped[f"{f.type.name} values whose {f.type.divisor} is not a positive number"] += 1
+        return divided(f, v, self.divisors, lambda x, d: self._divide(f, x, d))
+
+    def _divide(self, f: Field, v: Any, d: Divisor) -> float | None:
+        if d.value is None:
+            assert isinstance(f.type, FloatKind)
+            self.scene.dropped[f"{f.type.name} values whose {d.var} is not a positive number"] += 1
             return None
-        return v.divided(divisor)
+        return float(v.divided(d.value))
 
     def own(self, record: Any, role: str) -> Any:
         """A record field's value, for a role that names no tag."""

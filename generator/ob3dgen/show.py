@@ -22,9 +22,9 @@ from typing import Any
 
 import ob3d
 
-from .model import Field, FloatKind, Schema, TagsType
+from .model import Field, Schema, TagsType
 from .places import Places, places
-from .values import pairs
+from .values import Divisor, divided, divisors, pairs
 
 _EXT_BIAS = 16383
 
@@ -138,6 +138,12 @@ class _Shown(str):
     """A value's text, made already."""
 
 
+def _divided_text(v: Any, d: Divisor) -> _Shown:
+    if d.value is None:
+        return _Shown(f"{v.n} (not divided: {d.var}={d.written} is not a positive number)")
+    return _Shown(f"{v.n}/{d.written} = {v.divided(d.value)!r}")
+
+
 def value_text(v: Any) -> str:
     """One value as people read it: a flag set by its names, an enum member
     by its name and number, a float by its shortest decimal."""
@@ -191,18 +197,8 @@ class Shower:
         self.paint = paint
         self.places = places(schema, doc, data) if offsets else Places()
         self.settings = ob3d.settings_of(doc)
-        # the divisor of each float kind whose PREF line sets one (TIMEBASE, ATTBASE: R6), as
-        # written and as a number (None when it is not a positive one)
-        self.bases: dict[str, tuple[str, str, float | None]] = {}
-        for kind in schema.float_kinds:
-            if kind.divisor is not None and kind.divisor in self.settings.values:
-                written = self.settings.values[kind.divisor]
-                try:
-                    d: float | None = float(written)
-                except ValueError:
-                    d = None
-                ok = d is not None and math.isfinite(d) and d > 0
-                self.bases[kind.name] = (kind.divisor, written, d if ok else None)
+        # the divisor of each float kind whose PREF line sets one (TIMEBASE, ATTBASE: R6)
+        self.bases = divisors(schema, self.settings.values, written_only=True)
         self.tags = {t.name: t for t in schema.tags}
         self.chunks = {c.name: c for c in schema.chunks}
 
@@ -273,16 +269,7 @@ class Shower:
     def meant(self, f: Field, v: Any) -> Any:
         """A whole-number float variant with what it means once divided (R6), where
         the file sets its kind's divisor: ``255/255 = 1``."""
-        if not isinstance(f.type, FloatKind) or f.type.name not in self.bases:
-            return v
-        if isinstance(v, list):
-            return [self.meant(f, x) for x in v]
-        if not hasattr(v, "divided"):
-            return v
-        var, written, d = self.bases[f.type.name]
-        if d is None:
-            return _Shown(f"{v.n} (not divided: {var}={written} is not a positive number)")
-        return _Shown(f"{v.n}/{written} = {v.divided(d)!r}")
+        return divided(f, v, self.bases, _divided_text)
 
     def unit(self, f: Field) -> str:
         """" degrees": the unit its PREF variable gives (as written, else its default), or ""."""

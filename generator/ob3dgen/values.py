@@ -10,9 +10,11 @@ than by spelling the Python attribute names again.
 from __future__ import annotations
 
 import dataclasses
+import math
+from collections.abc import Callable
 from typing import Any
 
-from .model import Field
+from .model import Field, FloatKind, Schema
 
 
 def pairs(obj: Any, fields: tuple[Field, ...]) -> list[tuple[Field, Any]]:
@@ -27,3 +29,39 @@ def attribute(obj: Any, fields: tuple[Field, ...], name: str) -> str:
     """The attribute of a model object holding schema field ``name``."""
     named = [f.name for f in fields if not f.derived]
     return dataclasses.fields(obj)[named.index(name)].name
+
+
+@dataclasses.dataclass(frozen=True)
+class Divisor:
+    """A float kind's divisor (TIMEBASE, ATTBASE: R6) as a file gives it."""
+
+    var: str
+    written: str
+    value: float | None  # None: not a positive number, so what it divides means nothing
+
+
+def divisors(schema: Schema, settings: dict[str, str], written_only: bool = False) -> dict[str, Divisor]:
+    """Each float kind's divisor, by kind name: as the PREF chunk writes it, or its default
+    (``written_only``: only those the PREF chunk writes)."""
+    out = {}
+    for kind in schema.float_kinds:
+        if kind.divisor is None or (written_only and kind.divisor not in settings):
+            continue
+        var = next(v for v in schema.pref.variables if v.name == kind.divisor)
+        written = settings.get(var.name, var.default or "1")
+        try:
+            d: float | None = float(written)
+        except ValueError:
+            d = None
+        out[kind.name] = Divisor(var.name, written, d if d is not None and math.isfinite(d) and d > 0 else None)
+    return out
+
+
+def divided(f: Field, v: Any, by: dict[str, Divisor], whole: Callable[[Any, Divisor], Any]) -> Any:
+    """A field's value with each whole-number float variant in it (one that has ``divided``)
+    replaced by ``whole(value, its kind's divisor)``; any other value as it is."""
+    if not isinstance(f.type, FloatKind) or f.type.name not in by:
+        return v
+    if isinstance(v, list):
+        return [divided(f, x, by, whole) for x in v]
+    return whole(v, by[f.type.name]) if hasattr(v, "divided") else v

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 import jinja2
@@ -78,6 +79,13 @@ def one_line(text: str) -> str:
     return printable(" ".join(text.split()))
 
 
+def _quoted(text: str, unprintable: Callable[[str], str]) -> str:
+    """A double-quoted literal: backslash and quote escaped, what is not printable spelled
+    by ``unprintable``, the language's own escape."""
+    out = ("\\" + c if c in '\\"' else c if c.isprintable() else unprintable(c) for c in text)
+    return '"' + "".join(out) + '"'
+
+
 def c_quoted(text: str) -> str:
     """A double-quoted C string literal: backslash and quote escaped, what is not printable
     as octal escapes of its UTF-8 bytes (three digits, so no character after one is taken
@@ -86,15 +94,8 @@ def c_quoted(text: str) -> str:
     >>> print(c_quoted('a"b\\\\c\\n??/'))
     "a\\"b\\\\c\\012?\\?/"
     """
-    out = []
-    for c in text:
-        if c in '\\"':
-            out.append("\\" + c)
-        elif c.isprintable():
-            out.append(c)
-        else:
-            out.append("".join(f"\\{b:03o}" for b in c.encode("utf-8")))
-    return '"' + "".join(out).replace("??", "?\\?") + '"'
+    octal = _quoted(text, lambda c: "".join(f"\\{b:03o}" for b in c.encode("utf-8")))
+    return octal.replace("??", "?\\?")
 
 
 def rust_quoted(text: str) -> str:
@@ -104,15 +105,7 @@ def rust_quoted(text: str) -> str:
     >>> print(rust_quoted('a"b\\\\c\\n\\u202e'))
     "a\\"b\\\\c\\u{a}\\u{202e}"
     """
-    out = []
-    for c in text:
-        if c in '\\"':
-            out.append("\\" + c)
-        elif c.isprintable():
-            out.append(c)
-        else:
-            out.append(f"\\u{{{ord(c):x}}}")
-    return '"' + "".join(out) + '"'
+    return _quoted(text, lambda c: f"\\u{{{ord(c):x}}}")
 
 
 def json_tag_head(tag: Tag) -> str:
