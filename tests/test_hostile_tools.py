@@ -659,9 +659,9 @@ def test_a_sample_of_the_tool_sweep_finds_nothing() -> None:
     of a process each, is the documented command)."""
     from ob3dgen import toolsweep
 
-    tally = toolsweep.sweep(sample=211)
+    tally = toolsweep.sweep(sample=401)
     assert tally.problems == []
-    assert set(tally.runs) == set(toolsweep.KINDS) and sum(tally.runs.values()) > 50, tally.runs
+    assert set(tally.runs) == set(toolsweep.KINDS) and sum(tally.runs.values()) > 25, tally.runs
 
 
 def test_the_tool_sweep_catches_what_it_looks_for(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

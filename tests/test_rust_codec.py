@@ -1,6 +1,7 @@
 """The generated Rust crate: rustfmt, clippy, rustdoc and cargo test clean, no
-panic on any malformed input, constant memory on a count bomb, and a short
-cargo-fuzz run (agreement with the other codecs is in test_cross_codec.py)."""
+panic on any malformed input, constant memory on a count bomb (its fuzz target's
+short run is tests/test_ossfuzz.py's, as OSS-Fuzz builds it; agreement with the
+other codecs is in test_cross_codec.py)."""
 
 from __future__ import annotations
 
@@ -95,42 +96,3 @@ def test_the_count_bomb_is_rejected_in_constant_memory(tmp_path: Path) -> None:
     assert rc == "1" and line.startswith("too-large at offset 24:")
     _, baseline, _ = peak_kib(CLI, "decode", str(small))
     assert peak < baseline + 1024
-
-
-def _cargo_fuzz_ready() -> bool:
-    if shutil.which("cargo-fuzz") is None:
-        return False
-    done = subprocess.run(["rustup", "run", "nightly", "rustc", "--version"], capture_output=True, text=True)
-    return done.returncode == 0
-
-
-@pytest.mark.skipif(not _cargo_fuzz_ready(), reason="cargo-fuzz or the nightly toolchain is not installed")
-def test_a_short_cargo_fuzz_run_finds_nothing(tmp_path: Path) -> None:
-    corpus = tmp_path / "corpus"
-    corpus.mkdir()
-    for name, (data, _, _) in {**cases.VALID, **{k: (v[0], None, None) for k, v in cases.INVALID.items()}}.items():
-        (corpus / name).write_bytes(data)
-    done = subprocess.run(
-        [
-            "cargo",
-            "+nightly",
-            "fuzz",
-            "run",
-            "decode",
-            # unoptimized: its build takes 30 s against 60 (110 in CI beside another
-            # worker), and 20 s of it still run some 50,000 inputs; the long runs of
-            # docs/fuzzing.md use the optimized build
-            "--dev",
-            "--target-dir",
-            str(REPO / "build" / "rust-fuzz"),
-            str(corpus),
-            "--",
-            "-max_total_time=20",
-            "-timeout=5",
-            "-rss_limit_mb=1024",
-        ],
-        cwd=CRATE / "fuzz",
-        capture_output=True,
-        text=True,
-    )
-    assert done.returncode == 0, done.stderr[-3000:]
