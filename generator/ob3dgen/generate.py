@@ -82,10 +82,11 @@ def _manifest_entries(out: Path) -> set[Path]:
     return {e for e in entries if not e.is_absolute() and ".." not in e.parts}
 
 
-def manifest_text(files: dict[Path, str], out: Path) -> str:
-    """The manifest after writing ``files``: theirs, and the earlier entries of targets not rendered now."""
+def manifest_text(files: dict[Path, str], before: set[Path]) -> str:
+    """The manifest after writing ``files``: theirs, and the earlier entries (``before``) of
+    targets not rendered now."""
     roots = {rel.parts[0] for rel in files}
-    kept = {e for e in _manifest_entries(out) if e.parts[0] not in roots}
+    kept = {e for e in before if e.parts[0] not in roots}
     lines = sorted(p.as_posix() for p in {*files, *kept})
     head = "# Files ob3d generate wrote here, one a line: it removes only these when a target no longer makes one.\n"
     return head + "".join(f"{line}\n" for line in lines)
@@ -95,7 +96,7 @@ def write(files: dict[Path, str], out: Path) -> Written:
     """Write changed files under ``out``; remove those it wrote before that a target no longer makes."""
     done = Written([], [], [])
     before = _manifest_entries(out)
-    for rel, text in sorted({**files, MANIFEST: manifest_text(files, out)}.items()):
+    for rel, text in sorted({**files, MANIFEST: manifest_text(files, before)}.items()):
         dest = out / rel
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue
@@ -114,7 +115,7 @@ def write(files: dict[Path, str], out: Path) -> Written:
 
 def check(files: dict[Path, str], out: Path) -> list[Drift]:
     drift: list[Drift] = []
-    for rel, text in sorted({**files, MANIFEST: manifest_text(files, out)}.items()):
+    for rel, text in sorted({**files, MANIFEST: manifest_text(files, _manifest_entries(out))}.items()):
         dest = out / rel
         if not dest.exists():
             drift.append(Drift(rel, "missing"))

@@ -33,8 +33,6 @@ from typing import Any
 from .scene import IDENTITY, Camera, Key, Material, Node, Placement, Scene, Vec, apply, inverse, multiply
 from .sidefiles import SideFileError, read_beside, uri_path
 
-LOOPS_CUT = "parent links that close a loop (cut: the node is written as a root)"
-
 _COMPONENTS = {5120: ("b", 1), 5121: ("B", 1), 5122: ("h", 2), 5123: ("H", 2), 5125: ("I", 4), 5126: ("f", 4)}
 _SIZES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 _PATHS = ("translation", "rotation", "scale")
@@ -592,9 +590,7 @@ def _trs(node: dict[str, Any], p: Placement) -> bool:
 
 def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
     """The scene as glTF 2.0: a .glb if ``binary``, else a .gltf with an embedded buffer."""
-    cut = scene.cut_loops()  # glTF's nodes are a forest: a loop would leave its nodes in no scene
-    if cut:
-        scene.dropped[LOOPS_CUT] += cut
+    scene.cut_loops()  # glTF's nodes are a forest: a loop would leave its nodes in no scene
     blob = _Blob()
     index: dict[int, int] = {}  # scene node -> glTF node (material parts are not nodes)
     gnodes: list[dict[str, Any]] = []

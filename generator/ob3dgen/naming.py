@@ -152,8 +152,8 @@ def chunk_snake(chunk: str) -> str:
     """A chunk ID in snake case as a part of a name, kept as close to the ID as it can be:
     its own letters where it has them, else chunk_word's spelling.
 
-    >>> chunk_snake("VERT"), chunk_snake("8SVX"), chunk_snake("#!;=")
-    ('vert', '8svx', 'id_23213b3d')
+    >>> chunk_snake("ABCD"), chunk_snake("8SVX"), chunk_snake("#!;=")
+    ('abcd', '8svx', 'id_23213b3d')
     """
     word = snake(chunk)
     if not word.replace("_", "").isalnum() or not word.isascii():

@@ -26,7 +26,6 @@ from .sidefiles import SideFileError, read_beside
 
 MTL_LIMIT = 64 << 20  # the most of a material library that is read: far past any real one
 RENAMED = "names changed to fit OBJ (white space, '#' and control characters written as _)"
-LOOPS_CUT = "parent links that close a loop (cut: the node is written as a root)"
 
 
 class ObjError(Exception):
@@ -209,9 +208,7 @@ def write_obj(scene: Scene, header: str, mtllib: str | None = None) -> tuple[str
 def obj_lines(scene: Scene, header: str, mtllib: str | None = None) -> Iterator[str]:
     """write_obj's OBJ text a line at a time, so that what clones expand to (R35) is
     written as it is made rather than held."""
-    cut = scene.cut_loops()
-    if cut:
-        scene.dropped[LOOPS_CUT] += cut
+    scene.cut_loops()  # every chain must end for owner() and the world matrices
     yield f"# {obj_name(header)}\n"
     if scene.materials and mtllib is not None:
         yield f"mtllib {obj_name(mtllib, scene)}\n"

@@ -240,7 +240,7 @@ class Scene:
 
     def cut_loops(self) -> int:
         """Make one node of each parent loop (a node that is its own ancestor) a root, so
-        that every chain ends; how many links were cut."""
+        that every chain ends; how many links were cut, also counted as dropped."""
         state = [0] * len(self.nodes)  # 0 not met, 1 on the chain being followed, 2 done
         cut = 0
         for start in range(len(self.nodes)):
@@ -255,6 +255,8 @@ class Scene:
                 cut += 1
             for n in chain:
                 state[n] = 2
+        if cut:
+            self.dropped["parent links that close a loop (cut: the node is written as a root)"] += cut
         return cut
 
     def owner(self, node: int | None) -> int | None:

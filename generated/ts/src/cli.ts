@@ -519,7 +519,7 @@ function parseArgs(argv: string[]): Args {
   if (spec.out && a.out === null) throw badArgs(command, "needs -o OUT");
   if (command === "bench") {
     const [, op, n] = a.operands as [string, string, string];
-    if (!BENCH_OPS.includes(op)) throw badArgs(command, `OP is ${BENCH_OPS.slice(0, -1).join(", ")} or restream, not ${op}`);
+    if (!BENCH_OPS.includes(op)) throw badArgs(command, `OP is ${BENCH_OPS.slice(0, -1).join(", ")} or ${BENCH_OPS.at(-1)}, not ${op}`);
     const runs = /^[0-9]+$/.test(n) ? Number(n) : Number.NaN;
     if (!(runs >= 1 && runs <= 1_000_000)) throw badArgs(command, `N is a whole number of runs from 1 to 1000000, not ${n}`);
     a.runs = runs;
