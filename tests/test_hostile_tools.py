@@ -21,9 +21,11 @@ TIMEOUT = 60  # a hang is a failure: what took minutes before each fix takes a s
 TRIANGLE = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
 
 
-def run(*args: str, stdin: bytes | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+def run(
+    *args: str, stdin: bytes | None = None, cwd: Path | None = None, env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess[str]:
     done = subprocess.run(["ob3d", *args], input=stdin.decode("latin-1") if stdin is not None else None,
-                          capture_output=True, text=True, timeout=TIMEOUT, cwd=cwd)  # fmt: skip
+                          capture_output=True, text=True, timeout=TIMEOUT, cwd=cwd, env=env)  # fmt: skip
     assert "Traceback" not in done.stderr, done.stderr
     return done
 
@@ -703,3 +705,51 @@ def test_generate_removes_only_what_it_wrote(tmp_path: Path) -> None:
     assert (tmp_path / "python" / "NOTES.txt").exists() and (tmp_path / "ts" / "package-lock.json").exists()
     assert (tmp_path / "ts" / "node_modules" / "x" / "index.js").exists() and not (tmp_path / "c" / "gone.c").exists()
     assert (tmp_path.parent / "outside.txt").exists()
+
+
+# ------------------------------------------------------------ the toolkit as a packager meets it (item 17)
+
+KIT = str(Path(__file__).parent / "data" / "kit_schema.yaml")
+
+
+def test_docs_without_typescript_warns_that_the_inspector_has_no_codec(tmp_path: Path) -> None:
+    """ob3d docs wrote an inspector whose codec was a comment, and said nothing. The site is
+    still written (every other page works), with one warning line saying what is missing."""
+    env = {**os.environ, "OB3D_BUILD_DIR": str(tmp_path / "no-node-modules"), "PATH": os.path.dirname(sys.executable)}
+    done = run("docs", "--schema", KIT, "--out", str(tmp_path / "site"), env=env)
+    assert done.returncode == 0, done.stderr
+    warnings = [line for line in done.stderr.splitlines() if "warning" in line]
+    assert warnings == ["ob3d docs: warning: the inspector has no codec: node is not installed"], done.stderr
+    assert (tmp_path / "site" / "index.html").is_file()
+    assert "could not be built here" in (tmp_path / "site" / "ob3d-codec.js").read_text()
+
+
+def test_build_says_each_target_as_it_goes_and_builds_only_the_target_named(tmp_path: Path) -> None:
+    """ob3d build was silent for the two minutes a whole tree takes and had no --target."""
+    tree = tmp_path / "tree"
+    assert run("generate", "--schema", KIT, "--out", str(tree)).returncode == 0
+    done = run("build", str(tree), "--target", "c")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == f"c: building {tree / 'c'} ..."
+    assert lines[1].startswith(f"c: {tree / 'build' / 'c' / 'ob3d-c'} (") and lines[1].endswith(" s)"), lines
+    assert len(lines) == 2 and (tree / "build" / "c" / "ob3d-c").is_file()
+    assert not (tree / "build" / "rust").exists() and not (tree / "build" / "ts").exists()
+    unknown = run("build", str(tree), "--target", "cobol")
+    assert unknown.returncode == 2 and "invalid choice: 'cobol'" in unknown.stderr
+    (tmp_path / "empty").mkdir()
+    empty = run("build", str(tmp_path / "empty"))
+    assert empty.returncode == 1 and empty.stderr.startswith("ob3d build: nothing to build in "), empty.stderr
+
+
+def test_decode_starts_without_importing_the_schema_loader(tmp_path: Path) -> None:
+    """ob3d decode imported the schema loader and jsonschema at start (0.55 s) though a
+    file needs only the codec; the commands that read a schema import it themselves."""
+    sample = ob3d_file(tmp_path / "one.ob3d", [vertices((0, 0, 0))])
+    script = "import sys; from ob3dgen.cli import main; sys.exit(main(['decode', sys.argv[1]]))"
+    done = subprocess.run([sys.executable, "-X", "importtime", "-c", script, str(sample)],
+                          capture_output=True, text=True, timeout=TIMEOUT)  # fmt: skip
+    assert done.returncode == 0, done.stderr[-2000:]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in done.stderr.splitlines() if line.startswith("import time:")}
+    assert "ob3d.codec" in imported  # the measurement sees what decode needs
+    assert not imported & {"ob3dgen.loader", "jsonschema", "yaml", "ob3dgen.model", "jinja2"}, sorted(imported)

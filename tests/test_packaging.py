@@ -161,9 +161,12 @@ def test_the_toolkit_works_installed_with_its_source_deleted(wheels: dict[str, P
     ob3d_cli = str(tmp_path / "venv" / "bin" / "ob3d")
     work = tmp_path / "elsewhere"
     work.mkdir()
+    # what it builds for itself goes to the user's cache, never into the folder it runs in
+    env = {k: v for k, v in os.environ.items() if k != "OB3D_BUILD_DIR"}
+    env["XDG_CACHE_HOME"] = str(tmp_path / "cache")
 
     def cli(*args: str) -> str:
-        return run([ob3d_cli, *args], cwd=work).stdout
+        return run([ob3d_cli, *args], cwd=work, env=env).stdout
 
     assert cli("--version").strip() == (
         f"ob3d {ob3d_toolkit_version()} (ob3d-toolkit), schema {ob3d.SCHEMA_NAME} {ob3d.SCHEMA_VERSION}, "
@@ -178,11 +181,15 @@ def test_the_toolkit_works_installed_with_its_source_deleted(wheels: dict[str, P
     assert "files written" in cli("docs", "--out", "site") and (work / "site" / "index.html").is_file()
     out = cli("conformance", "--codec", "python")
     assert re.search(r"^\d+ passed, 0 failed", out, re.M), out[-500:]
-    refused = subprocess.run([ob3d_cli, "generate"], cwd=work, capture_output=True, text=True, check=False)
-    assert refused.returncode == 2 and "--out" in refused.stderr
+    for command in ("generate", "docs"):
+        refused = subprocess.run([ob3d_cli, command], cwd=work, env=env, capture_output=True, text=True, check=False)
+        assert refused.returncode == 2 and "give --out DIR" in refused.stderr, (command, refused.stderr)
     # the C codec is not built here: one line saying so, not a traceback
-    unbuilt = subprocess.run([ob3d_cli, "conformance", "--codec", "c"], cwd=work, capture_output=True, text=True)
+    unbuilt = subprocess.run([ob3d_cli, "conformance", "--codec", "c"], cwd=work, env=env, capture_output=True,
+                             text=True)  # fmt: skip
     assert unbuilt.returncode == 2 and "is not built" in unbuilt.stderr and "Traceback" not in unbuilt.stderr
+    assert str(tmp_path / "cache" / "ob3d-toolkit") in unbuilt.stderr, unbuilt.stderr
+    assert sorted(p.name for p in work.iterdir()) == ["gen", "site"]  # no build/ (nor anything else) here
 
 
 def ob3d_toolkit_version() -> str:

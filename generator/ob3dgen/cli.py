@@ -13,14 +13,17 @@ from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from .build import buildable
 from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, StdoutError, guarded_stdout, output, read_input
 from .codecs import NAMES as CODEC_NAMES
-from .loader import SchemaError, load_schema
-from .model import Field, Schema, Tag
 from .paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
 
 if TYPE_CHECKING:
+    from .model import Field, Schema, Tag
     from .scene import Scene
+
+# The loader (and jsonschema under it) is imported by the commands that read a
+# schema, not at start: decode, encode and convert of a file need none of it.
 
 
 def display_name(path: Path) -> str:
@@ -41,6 +44,8 @@ def _bundled() -> Schema:
 
 
 def _load(path: Path, extensions: list[str] | None = None) -> Schema:
+    from .loader import load_schema
+
     exts = [Path(e) for e in extensions or []]
     return load_schema(path, display_name(path), exts, [display_name(e) for e in exts])
 
@@ -49,6 +54,8 @@ def _load(path: Path, extensions: list[str] | None = None) -> Schema:
 
 
 def cmd_schema_check(args: argparse.Namespace) -> int:
+    from .loader import SchemaError
+
     path = Path(args.file)
     try:
         schema = _load(path, args.extension)
@@ -70,6 +77,7 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
 
 def cmd_schema_diff(args: argparse.Namespace) -> int:
     from .diff import BREAKING, diff
+    from .loader import SchemaError
 
     base = Path(args.base) if args.base else DEFAULT_SCHEMA
     sides = [Path(args.old), Path(args.new)]
@@ -218,6 +226,7 @@ def _checkout_docs(schema: Schema) -> dict[Path, str]:
 
 def cmd_generate(args: argparse.Namespace) -> int:
     from . import generate
+    from .loader import SchemaError
 
     schema_path = Path(args.schema)
     if args.out is None:
@@ -277,7 +286,9 @@ def cmd_generate(args: argparse.Namespace) -> int:
     if args.extension:
         from .site.build import build
 
-        written = build(schema, out / "docs")
+        written, missing = build(schema, out / "docs")
+        if missing:
+            print(f"ob3d generate: warning: the reference's inspector has no codec: {missing}", file=sys.stderr)
         print(f"reference for {schema.source_name}: {len(written)} files in {out / 'docs'}")
     return 0
 
@@ -572,13 +583,14 @@ def cmd_encode(args: argparse.Namespace) -> int:
 def cmd_build(args: argparse.Namespace) -> int:
     from .build import build
 
+    def say(line: str) -> None:
+        print(line, flush=True)
+
     try:
-        made = build(Path(args.dir), strict=not args.no_werror, tests=args.test)
+        build(Path(args.dir), strict=not args.no_werror, tests=args.test, only=args.target or (), say=say)
     except RuntimeError as exc:
         print(f"ob3d build: {exc}", file=sys.stderr)
         return EXIT_INVALID
-    for name, program in made.items():
-        print(f"{name}: {program}")
     return EXIT_OK
 
 
@@ -651,7 +663,15 @@ def cmd_docs(args: argparse.Namespace) -> int:
         return EXIT_OK
     from .site.build import corpus_examples, source_text
 
-    changed = build(schema, Path(args.out), corpus_examples(EXAMPLES), source_text(schema))
+    if args.out is None:
+        if not IN_CHECKOUT:
+            print("ob3d docs: give --out DIR (build/docs is the default only in a checkout)", file=sys.stderr)
+            return EXIT_USAGE
+        args.out = str(BUILD_DIR / "docs")
+    changed, missing = build(schema, Path(args.out), corpus_examples(EXAMPLES), source_text(schema))
+    if missing:
+        # the site is still worth having: every page but the inspector works without it
+        print(f"ob3d docs: warning: the inspector has no codec: {missing}", file=sys.stderr)
     print(f"{len(changed)} files written to {args.out}; open {Path(args.out) / 'index.html'}")
     return 0
 
@@ -849,7 +869,7 @@ def parser() -> argparse.ArgumentParser:
                      help="the codec (default python)")  # fmt: skip
     enc.set_defaults(func=cmd_encode)
     docs = sub.add_parser("docs", help="build the HTML spec reference")
-    docs.add_argument("--out", default=str(BUILD_DIR / "docs"), help="where to write the site (default build/docs)")
+    docs.add_argument("--out", help="where to write the site (default build/docs in a checkout)")
     docs.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     docs.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     docs.add_argument("--json-keys", metavar="MD", help="instead: rewrite the key tables of this Markdown file")
@@ -891,6 +911,8 @@ def parser() -> argparse.ArgumentParser:
     bd.add_argument("--test", action="store_true",
                     help="also build and run the tree's own unit tests and examples, warnings as errors")
     bd.add_argument("--no-werror", action="store_true", help="with --test: do not treat warnings as errors")
+    bd.add_argument("--target", action="append", choices=buildable(), metavar="NAME",
+                    help=f"build only this target (repeatable; one of {', '.join(buildable())})")
     bd.set_defaults(func=cmd_build)
 
     sw = sub.add_parser("sweep", help="systematic differential sweeps over every codec (docs/fuzzing.md)")

@@ -5,12 +5,15 @@ The schema, meta-schema, and each target's templates and runtime sources are pac
 checkout), so an installed toolkit finds them beside its modules. A
 checkout (``pip install -e .``) reads them in place and also has
 ``generated/`` and ``build/``, the defaults of ``ob3d generate`` and of the
-compiled codecs; an installed toolkit writes where ``--out`` says and works
-in ``./build``.
+compiled codecs; an installed toolkit writes where ``--out`` says and keeps
+what it builds for itself (the codecs' programs, node_modules, bench and
+fuzz work) in a cache folder of the user's, never in whatever folder it was
+started in. ``OB3D_BUILD_DIR`` names another folder for either.
 """
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -23,4 +26,18 @@ SCHEMA_DIR = _CHECKOUT / "schema" if IN_CHECKOUT else PACKAGE_DIR / "_schema"
 DEFAULT_SCHEMA = SCHEMA_DIR / "ob3d.yaml"
 REPO_ROOT = _CHECKOUT if IN_CHECKOUT else Path.cwd()
 GENERATED_DIR = REPO_ROOT / "generated"
-BUILD_DIR = REPO_ROOT / "build"
+
+
+def _build_dir() -> Path:
+    named = os.environ.get("OB3D_BUILD_DIR")
+    if named:
+        return Path(named).resolve()
+    if IN_CHECKOUT:
+        return _CHECKOUT / "build"
+    cache = os.environ.get("XDG_CACHE_HOME") or ""
+    # the XDG rule: a relative XDG_CACHE_HOME is invalid and ignored
+    base = Path(cache) if os.path.isabs(cache) else Path.home() / ".cache"
+    return base / "ob3d-toolkit"
+
+
+BUILD_DIR = _build_dir()

@@ -464,29 +464,42 @@ def source_text(schema: Schema) -> str | None:
     return path.read_text(encoding="utf-8") if path.is_file() else None
 
 
-def codec_script(schema: Schema) -> str:
+def codec_script(schema: Schema) -> tuple[str, str | None]:
     """The inspector's codec: the generated TypeScript codec of this schema as one
-    script, or, where TypeScript is not installed, a script saying so (the page reads it)."""
+    script and None, or, where TypeScript is not installed, a script saying so
+    (the page reads it) and why it is missing."""
     from ..targets.ts.build import browser_bundle
     from ..targets.ts.emitter import TsEmitter
 
     try:
-        return browser_bundle(TsEmitter().emit(schema))
+        return browser_bundle(TsEmitter().emit(schema)), None
     except RuntimeError as exc:
         first = str(exc).splitlines()[0]
-        return f"// The TypeScript codec could not be built here ({first}); run scripts/setup.sh.\n"
+        return f"// The TypeScript codec could not be built here ({js_comment(first)}); run scripts/setup.sh.\n", first
 
 
-def build(schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None) -> list[str]:
-    """Write the site; return the files that changed."""
+def js_comment(text: str) -> str:
+    """``text`` safe inside a // comment: one line, no character that ends one.
+
+    >>> js_comment("a\\nb\\u2028c")
+    'a b c'
+    """
+    return " ".join(text.replace("\u2028", " ").replace("\u2029", " ").split())
+
+
+def build(
+    schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None
+) -> tuple[list[str], str | None]:
+    """Write the site; return the files that changed, and why the inspector has
+    no codec (None when it has one)."""
     changed = []
     out.mkdir(parents=True, exist_ok=True)
     pages = Site(schema, examples, source).pages()
-    pages["ob3d-codec.js"] = codec_script(schema)
+    pages["ob3d-codec.js"], missing = codec_script(schema)
     for name, text in sorted(pages.items()):
         dest = out / name
         if dest.exists() and dest.read_text(encoding="utf-8") == text:
             continue
         dest.write_text(text, encoding="utf-8")
         changed.append(name)
-    return changed
+    return changed, missing
