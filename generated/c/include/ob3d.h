@@ -1302,7 +1302,8 @@ OB3D_API const char *ob3d_version(void);
 
 /* Decode a FORM OB3D file.  0 and *out on success; -1 and *err otherwise. */
 OB3D_API int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob3d_doc **out, ob3d_error *err);
-/* The same for the file at path (read whole; an io-error when it cannot be). */
+/* The same for the file at path (read whole; when it cannot be, an io-error
+ * whose where is the path: "io-error at PATH: cannot read: SYSTEM WORDS"). */
 OB3D_API int ob3d_decode_file(const char *path, const ob3d_options *options, ob3d_doc **out, ob3d_error *err);
 /* Encode a document into out (appended); -1 and a bad-model *err when it cannot be written faithfully. */
 OB3D_API int ob3d_encode(const ob3d_doc *doc, ob3d_buf *out, ob3d_error *err);

@@ -2694,13 +2694,13 @@ int ob3d_decode_file(const char *path, const ob3d_options *options, ob3d_doc **o
     uint8_t chunk[65536];
     size_t got;
     int rc;
-    if (f == NULL) return ob3d_fail_io(err, strerror(errno));
+    if (f == NULL) return ob3d_fail_file(err, path, "read", strerror(errno));
     while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) ob3d_buf_put(&data, chunk, got);
     if (ferror(f) || data.failed) {
         int code = errno;
         fclose(f);
         ob3d_buf_free(&data);
-        return ob3d_fail_io(err, data.failed ? "out of memory" : strerror(code ? code : EIO));
+        return ob3d_fail_file(err, path, "read", data.failed ? "out of memory" : strerror(code ? code : EIO));
     }
     fclose(f);
     rc = ob3d_decode(data.data, data.len, options, out, err);

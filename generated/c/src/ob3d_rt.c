@@ -202,6 +202,16 @@ int ob3d_fail_io(ob3d_error *err, const char *message) {
     return -1;
 }
 
+int ob3d_fail_file(ob3d_error *err, const char *path, const char *verb, const char *words) {
+    size_t n = strlen(path);
+    ob3d_fail_model(err, NULL, "cannot %s: %s", verb, words);
+    err->category = OB3D_ERR_IO_ERROR;
+    if (n >= sizeof err->where) n = sizeof err->where - 1;
+    memcpy(err->where, path, n);
+    err->where[n] = '\0';
+    return -1;
+}
+
 int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...) {
     va_list ap;
     err->category = OB3D_ERR_BAD_MODEL;

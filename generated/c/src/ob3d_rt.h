@@ -30,6 +30,9 @@ int ob3d_fail(ob3d_error *err, ob3d_error_category category, uint64_t offset, co
 /* A model error: where is filled in by the callers (see ob3d_err_within). */
 /* An io-error: a source or sink the system would not read or write. */
 int ob3d_fail_io(ob3d_error *err, const char *message);
+/* An io-error about the file at path: "io-error at PATH: cannot VERB: SYSTEM WORDS",
+ * the CLIs' own wording (a name longer than where[] is cut). */
+int ob3d_fail_file(ob3d_error *err, const char *path, const char *verb, const char *words);
 int ob3d_fail_model(ob3d_error *err, const char *field, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))

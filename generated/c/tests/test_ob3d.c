@@ -2,6 +2,7 @@
  * Unit tests of the C codec, run by ctest, on small files made from the
  * schema's layouts (generator/ob3dgen/sample.py); the cross-codec tests
  * live in Python. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -106,6 +107,19 @@ static void test_error_text(void) {
     ob3d_error_format(&err, line, sizeof line);
     CHECK(strncmp(line, "bad-form at offset 0: ", 22) == 0);
     CHECK(strcmp(ob3d_error_category_name(OB3D_ERR_BAD_MODEL), "bad-model") == 0);
+}
+
+/* ob3d_decode_file said "io-error at /: No such file or directory": not which file, nor
+ * what failed. It says both, in the CLIs' words. */
+static void test_decode_file_error_names_the_file(void) {
+    ob3d_doc *doc = NULL;
+    ob3d_error err;
+    char line[600], want[600];
+    CHECK(ob3d_decode_file("no/such/folder/model.ob3d", NULL, &doc, &err) == -1);
+    CHECK(err.category == OB3D_ERR_IO_ERROR && doc == NULL);
+    ob3d_error_format(&err, line, sizeof line);
+    snprintf(want, sizeof want, "io-error at no/such/folder/model.ob3d: cannot read: %s", strerror(ENOENT));
+    CHECK(strcmp(line, want) == 0);
 }
 
 static void put_be(uint8_t *p, uint32_t v, size_t size) {
@@ -389,6 +403,7 @@ int main(void) {
     test_every_truncation_fails_cleanly();
     test_extended_nearest_double();
     test_error_text();
+    test_decode_file_error_names_the_file();
     test_arena_packs_small_arrays();
     test_arena_blocks_grow_and_keep_their_room();
     test_stream_grows_its_window_for_a_large_record();
