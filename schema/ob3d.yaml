@@ -29,6 +29,13 @@ schema:
   source: ob3d-rev1.txt
   attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
+  # Who publishes the generated packages, and where: every package's metadata
+  # says it.  The project has no public home yet; these are where it will be.
+  publisher:
+    authors: ["the ob3d toolkit authors"]
+    homepage: https://github.com/ob3d-toolkit/ob3d
+    repository: https://github.com/ob3d-toolkit/ob3d
+    issues: https://github.com/ob3d-toolkit/ob3d/issues
   history:
     - version: "1.31"
       date: "2026-12-12"

@@ -294,3 +294,16 @@ def test_a_shared_model_decodes_alike() -> None:
         finally:
             out.unlink(missing_ok=True)
     assert checked, "neither the teapot nor the bunny is in ../shared/models"
+
+
+@built
+def test_the_accelerator_exports_its_entry_point_alone() -> None:
+    """The accelerator exported 186 symbols (every OB3D_API function of the C codec compiled
+    into it), which another extension linking a libob3d of its own could bind to instead.
+    OB3D_NO_EXPORT empties OB3D_API there, so PyInit__accel is all that leaves it."""
+    if shutil.which("nm") is None:
+        pytest.skip("nm (binutils) is not installed")
+    listing = subprocess.run(["nm", "-D", "--defined-only", str(accel_path(PACKAGE))], capture_output=True,
+                             text=True, check=True).stdout  # fmt: skip
+    exported = {line.split()[-1] for line in listing.splitlines() if line.split()[1] in ("T", "W", "D", "B")}
+    assert exported == {"PyInit__accel"}, sorted(exported)[:20]

@@ -63,8 +63,14 @@ def wheels(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
             shutil.copy2(REPO / rel, src / rel)
     built = {"ob3d": wheel(src / "generated" / "python", out / "codec"), "toolkit": wheel(src, out / "toolkit")}
     if shutil.which("cc"):  # the codec with its accelerator compiled in (setup.py)
+        # as a user runs it: the sdist first, then the wheel from the sdist, which must carry the C codec
+        package = src / "generated" / "python"
+        before = {p.name for p in package.iterdir()}
         accel_env = {**os.environ, "OB3D_ACCEL": "1"}
-        built["ob3d-accel"] = wheel(src / "generated" / "python", out / "codec-accel", accel_env)
+        run([sys.executable, "-m", "build", "--outdir", str(out / "codec-accel"), str(package)], env=accel_env)
+        built["ob3d-accel"] = next((out / "codec-accel").glob("*.whl"))
+        left = {p.name for p in package.iterdir()} - before - {"build", "ob3d.egg-info"}
+        assert not left, f"python -m build left {sorted(left)} in generated/python"
     run([sys.executable, "-m", "build", "--sdist", "--outdir", str(out / "sdist"), str(src / "generated" / "python")])
     built["sdist"] = next((out / "sdist").glob("*.tar.gz"))
     shutil.rmtree(src.parent)  # the source copy is gone before anything is installed
@@ -118,6 +124,14 @@ def test_the_codec_wheel_built_with_its_accelerator_decodes_alike(wheels: dict[s
     run([str(py), "-m", "pip", "install", "--no-index", str(wheels["ob3d-accel"])])
     got = corpus_in(py, tmp_path)
     assert got["accelerated"]
+    # the C codec inside stays inside: the extension exports its module's entry point alone
+    so = next((tmp_path / "venv").rglob("_accel*.so"))
+    exported = {
+        line.split()[-1]
+        for line in run(["nm", "-D", "--defined-only", str(so)]).stdout.splitlines()
+        if line.split()[1] in ("T", "W", "D", "B")
+    }
+    assert exported == {"PyInit__accel"}, sorted(exported)[:20]
     want = {f.name: f.with_suffix(".json").read_text() for f in sorted((CORPUS / "valid").glob("*.ob3d"))}
     try:
         ob3d.decode(b"FORM", pure=True)
@@ -322,6 +336,59 @@ def test_add_subdirectory_builds_only_the_library(tmp_path: Path) -> None:
     check_consumer(build / "use")
     made = {p.name for p in (build / "ob3d").iterdir() if p.is_file()}
     assert not {"ob3d-c", "test_ob3d", "fuzz_replay"} & made, made
+
+
+def test_the_installed_library_names_libm_carries_its_licence_and_its_shared_cli_runs_anywhere(
+    c_installs: dict[str, Path], tmp_path: Path
+) -> None:
+    """The exported CMake target linked libm by this machine's absolute path
+    (/usr/lib/x86_64-linux-gnu/libm.so), which another machine lacks; the LICENSE was
+    not installed; the shared build's ob3d-c found libob3d only through LD_LIBRARY_PATH."""
+    licence = (REPO / "LICENSE").read_text()
+    for kind, prefix in c_installs.items():
+        targets = next(prefix.rglob("ob3dTargets.cmake")).read_text()
+        links = re.search(r'INTERFACE_LINK_LIBRARIES "([^"]*)"', targets)
+        assert links and links.group(1).split(";") == ["m"], (kind, links and links.group(1))
+        assert (prefix / "share" / "licenses" / "ob3d" / "LICENSE").read_text() == licence, kind
+    shared = c_installs["shared"]
+    moved = tmp_path / "elsewhere"  # relocated, as a package manager's staging folder is
+    shutil.copytree(shared, moved, symlinks=True)
+    env = {k: v for k, v in os.environ.items() if k != "LD_LIBRARY_PATH"}
+    assert run([str(moved / "bin" / "ob3d-c"), "--version"], env=env).stdout.startswith("ob3d-c ")
+    libs = run(["ldd", str(moved / "bin" / "ob3d-c")], env=env).stdout
+    assert str(moved / "lib") in libs.replace("/./", "/") or f"{moved}/bin/../lib" in libs, libs
+
+
+def publisher() -> dict[str, Any]:
+    """The schema's publisher block, read from the YAML here (not through the loader)."""
+    import yaml
+
+    block: dict[str, Any] = yaml.safe_load((REPO / "schema" / "ob3d.yaml").read_text())["schema"]["publisher"]
+    return block
+
+
+def test_every_package_names_its_authors_and_home() -> None:
+    """No package said who made it or where it lives; each says what the schema's publisher block says."""
+    import tomllib
+
+    pub = publisher()
+    py = tomllib.loads((REPO / "generated" / "python" / "pyproject.toml").read_text())["project"]
+    assert [a["name"] for a in py["authors"]] == pub["authors"]
+    assert py["urls"] == {"Homepage": pub["homepage"], "Repository": pub["repository"], "Issues": pub["issues"]}
+    rust = tomllib.loads((RUST_DIR / "Cargo.toml").read_text())["package"]
+    assert (rust["authors"], rust["homepage"], rust["repository"]) == (pub["authors"], pub["homepage"],
+                                                                      pub["repository"])  # fmt: skip
+    ts = json.loads((REPO / "generated" / "ts" / "package.json").read_text())
+    assert ts["author"] == ", ".join(pub["authors"]) and ts["homepage"] == pub["homepage"]
+    assert ts["repository"]["url"] == f"git+{pub['repository']}.git" and ts["bugs"]["url"] == pub["issues"]
+    assert f'HOMEPAGE_URL "{pub["homepage"]}"' in (C_DIR / "CMakeLists.txt").read_text()
+    kit = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]
+    assert kit["urls"]["Homepage"] == pub["homepage"] and [a["name"] for a in kit["authors"]] == pub["authors"]
+
+
+def test_the_installed_pkg_config_file_says_the_home(c_installs: dict[str, Path]) -> None:
+    text = next(c_installs["static"].rglob("ob3d.pc")).read_text()
+    assert f"URL: {publisher()['homepage']}\n" in text and "Description: Lossless reader and writer" in text
 
 
 # ---------------------------------------------------------------- Rust

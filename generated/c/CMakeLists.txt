@@ -1,6 +1,8 @@
 # Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
 cmake_minimum_required(VERSION 3.16)
-project(ob3d VERSION 1.37.0 LANGUAGES C)
+project(ob3d VERSION 1.37.0 LANGUAGES C
+  DESCRIPTION "Lossless reader and writer of the OB3D format, generated from its schema 1.37"
+  HOMEPAGE_URL "https://github.com/ob3d-toolkit/ob3d")
 include(GNUInstallDirs)
 
 # Built on its own, the project builds its CLI, tests and fuzz replay too;
@@ -57,10 +59,13 @@ target_include_directories(ob3d PUBLIC
 # document structs, so each one is its own ABI, as OpenSSL names libssl.so.1.1.
 set_target_properties(ob3d PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} C_VISIBILITY_PRESET hidden)
-find_library(OB3D_LIBM m)
-if(OB3D_LIBM)
-  target_link_libraries(ob3d PUBLIC ${OB3D_LIBM})
-  target_link_libraries(ob3d_objects PUBLIC ${OB3D_LIBM})
+# libm by its name, not by the path found here: the exported target and
+# ob3dConfig.cmake are read on other machines, where the path may differ.
+include(CheckLibraryExists)
+check_library_exists(m floor "" OB3D_HAVE_LIBM)
+if(OB3D_HAVE_LIBM)
+  target_link_libraries(ob3d PUBLIC m)
+  target_link_libraries(ob3d_objects PUBLIC m)
 endif()
 
 set(OB3D_PROGRAMS)
@@ -68,6 +73,9 @@ if(OB3D_BUILD_CLI)
   add_executable(ob3d-c cli/ob3d_c.c)
   target_link_libraries(ob3d-c PRIVATE ob3d)
   target_compile_options(ob3d-c PRIVATE ${OB3D_WARNINGS})
+  # installed beside a shared libob3d, the program finds it from where it is (any prefix)
+  file(RELATIVE_PATH OB3D_BIN_TO_LIB "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+  set_target_properties(ob3d-c PROPERTIES INSTALL_RPATH "$ORIGIN/${OB3D_BIN_TO_LIB}")
   list(APPEND OB3D_PROGRAMS ob3d-c)
 endif()
 
@@ -103,6 +111,7 @@ install(TARGETS ${OB3D_INSTALLED} EXPORT ob3dTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The public headers only: the runtime's internals (src/ob3d_rt.h) stay behind.
 install(FILES include/ob3d.h include/ob3d_types.h include/ob3d_errors.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ob3d)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/licenses/ob3d)
 install(EXPORT ob3dTargets NAMESPACE ob3d:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ob3d)
 
 include(CMakePackageConfigHelpers)

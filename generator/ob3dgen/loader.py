@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import difflib
 import json
-from collections.abc import Callable, Iterable, Sequence
+import re
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, cast
 
 import jsonschema
+import jsonschema.validators
 
 from . import expr as E
 from .model import (
@@ -36,6 +38,7 @@ from .model import (
     PointRule,
     Pref,
     PrefVariable,
+    Publisher,
     Ref,
     Revision,
     Role,
@@ -111,6 +114,32 @@ class SchemaError(Exception):
     def __init__(self, issues: list[Issue]) -> None:
         super().__init__("\n".join(str(i) for i in issues))
         self.issues = issues
+
+
+def _whole_pattern(validator: Any, pattern: str, instance: Any, schema: dict[str, Any]) -> Iterator[Any]:
+    """JSON Schema's ``pattern``, with ``$`` at its end meaning the end of the text.
+
+    Python's ``$`` also matches before a final newline, so ``name: "OB3D\\n"``
+    passed ``^[A-Za-z][A-Za-z0-9_-]{0,31}$`` and reached identifiers and
+    package names with its newline."""
+    del schema
+    if not validator.is_type(instance, "string"):
+        return
+    if re.search(pattern, instance) is None or (pattern.endswith("$") and instance.endswith("\n")):
+        yield jsonschema.ValidationError(f"{instance!r} does not match {pattern!r}")
+
+
+# The meta-schema's validator: draft 2020-12 with patterns that match whole texts.
+MetaValidator = jsonschema.validators.extend(  # type: ignore[no-untyped-call]
+    jsonschema.Draft202012Validator, {"pattern": _whole_pattern}
+)
+
+
+def publisher(raw: dict[str, Any] | None) -> Publisher | None:
+    """The schema's publisher block (its text checked by the meta-schema's patterns)."""
+    if raw is None:
+        return None
+    return Publisher(tuple(raw["authors"]), raw["homepage"], raw.get("repository"), raw.get("issues"))
 
 
 def meta_schema() -> dict[str, Any]:
@@ -243,11 +272,11 @@ class _Builder:
         if not isinstance(self.doc.data, dict):
             self.issue((), "a schema is a YAML mapping")
             return
-        validator = jsonschema.Draft202012Validator(meta_schema())
+        validator = MetaValidator(meta_schema())
         errors = sorted(validator.iter_errors(self.doc.data), key=lambda e: [str(p) for p in e.absolute_path])
         for err in errors:
             self.issue(tuple(err.absolute_path), err.message)
-        ext_validator = jsonschema.Draft202012Validator(extension_meta_schema())
+        ext_validator = MetaValidator(extension_meta_schema())
         for ext in self.ext_docs:
             for err in sorted(ext_validator.iter_errors(ext.data), key=lambda e: [str(p) for p in e.absolute_path]):
                 path = tuple(err.absolute_path)
@@ -911,7 +940,7 @@ class _Builder:
         return Schema(
             info=SchemaInfo(
                 info["name"], info["title"], info["revision"], info["errata_level"], info["version"], history,
-                info.get("source"), info.get("attribution"),
+                info.get("source"), info.get("attribution"), publisher(info.get("publisher")),
             ),
             container=Container(c["form_id"], c["form_type"], c["doc"], c.get("source"), tuple(c.get("errata", ()))),
             types=tuple(self.types.values()),

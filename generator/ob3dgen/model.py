@@ -32,6 +32,16 @@ class Revision:
 
 
 @dataclass(frozen=True)
+class Publisher:
+    """Who publishes the generated packages and where (every package's metadata)."""
+
+    authors: tuple[str, ...]
+    homepage: str
+    repository: str | None = None
+    issues: str | None = None
+
+
+@dataclass(frozen=True)
 class SchemaInfo:
     name: str
     title: str
@@ -41,6 +51,7 @@ class SchemaInfo:
     history: tuple[Revision, ...]
     source: str | None = None  # the source text's file name
     attribution: str | None = None  # its copyright and author line
+    publisher: Publisher | None = None
 
 
 @dataclass(frozen=True)

@@ -103,6 +103,7 @@ class CEmitter:
         if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
             typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
             files["tests/test_ob3d.c"] = env.get_template("test_ob3d.c.j2").render(context, sample=made, typed=typed)
+        files["LICENSE"] = LICENSE.read_text(encoding="utf-8")  # installed with the library
         for src, out in COPIED.items():
             text = (RUNTIME / src).read_text(encoding="utf-8")
             if src.endswith((".c", ".h")):

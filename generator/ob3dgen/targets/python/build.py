@@ -73,7 +73,9 @@ def build_accel(package: Path, c_tree: Path, strict: bool = True, python: str | 
         "-O2",
         "-shared",
         "-fPIC",
-        "-fvisibility=hidden",  # only PyInit__accel is exported (PyMODINIT_FUNC says so)
+        # only PyInit__accel is exported (PyMODINIT_FUNC says so): the codec's OB3D_API is empty
+        "-fvisibility=hidden",
+        "-DOB3D_NO_EXPORT",
         *(STRICT if strict else ["-std=c99"]),
         # Python's headers are not ours to hold to -Wconversion
         "-isystem",

@@ -17,8 +17,12 @@
 #include "ob3d_errors.h"
 
 /* What the shared library exports: everything declared OB3D_API, nothing
- * else (it is built with -fvisibility=hidden). */
-#if defined(__GNUC__) || defined(__clang__)
+ * else (it is built with -fvisibility=hidden). Compiled into another shared
+ * object that has an interface of its own (the Python accelerator), define
+ * OB3D_NO_EXPORT and the codec exports nothing. */
+#if defined(OB3D_NO_EXPORT)
+#define OB3D_API
+#elif defined(__GNUC__) || defined(__clang__)
 #define OB3D_API __attribute__((visibility("default")))
 #else
 #define OB3D_API
