@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 37
-  version: "1.37"
+  errata_level: 38
+  version: "1.38"
   source: ob3d-rev1.txt
   attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
@@ -66,6 +66,12 @@ schema:
         R37, meaning only: the steps of the reserved spline bases, so that
         the cubic-spline point count rule (R23) is data every validator checks.
       errata: [R37]
+    - version: "1.38"
+      date: "2026-12-24"
+      summary: >-
+        R38, meaning only: TIMEBASE and ATTBASE, where written, are positive
+        numbers, a rule every validator checks.
+      errata: [R38]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -246,7 +252,7 @@ pref:
         Number to divide TIMEFLOAT by to get value in TIMEUNITS (primarily
         for specifying how to convert ULONGINTs to a floating point
         quantity if desired).
-      errata: [R6]
+      errata: [R6, R38]
     STARTFRAME:
       value_type: number
       default: "1"
@@ -264,7 +270,7 @@ pref:
         convert non-floating point quantities to a floating point quantity
         if desired).  The source says "to get value in TIMEUNITS", a
         copying slip: ATTFLOATs are not times.
-      errata: [R6]
+      errata: [R6, R38]
     FLOAT:
       float_kind: FLOAT
       doc: "The variant of every FLOAT in the FORM."
@@ -716,6 +722,19 @@ errata:
       A step of 0 allows exactly 4 points. A record that does not hold
       4 + n*step points is a validation finding.
     why: "R23 states the rule, but the reserved bases have no SBAS record to give their step; these are the steps those splines are built with."
+  R38:
+    title: TIMEBASE and ATTBASE are positive numbers
+    impact: meaning
+    source: "TIMEBASE 'Number to divide TIMEFLOAT by to get value in TIMEUNITS'; ATTBASE 'Number to divide ATTFLOAT by'."
+    reading: >-
+      A PREF variable that divides a float kind's integer variants
+      (TIMEBASE, ATTBASE) holds, where a PREF line writes it, a decimal
+      of R8's form whose value is finite and above zero: `25`, `2.5`,
+      `1E3`. Any other value (`0`, `-1`, `ABC`, `1/25`, `1E999`) is a
+      validation finding, an error; decoding keeps the line as written,
+      the converters leave out the values it would divide, saying so, and
+      `ob3d show` prints them undivided.
+    why: "The source says only 'Number'. Zero cannot divide; a negative one would make unsigned colours and times negative; a text that is not a number means nothing."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.

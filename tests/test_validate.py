@@ -249,3 +249,32 @@ def test_the_command_line_gives_every_codecs_findings_and_what_they_concern(code
         ("R22 index", "PRIM", 0, "PRIM_Points"),
     ]
     assert [f["offset"] for f in report["findings"]] == [f.offset for f in reference(SCHEMA, data)]
+
+
+@pytest.mark.parametrize(
+    ("lines", "bad"),
+    [
+        # R38: where a PREF line writes them, TIMEBASE and ATTBASE are R8 decimals above zero
+        ("TIMEBASE=25\nATTBASE=255\n", []),
+        ("TIMEBASE=2.5\nATTBASE=1e3\n", []),
+        ("TIMEBASE=.5\nATTBASE=+7\n", []),
+        ("TIMEUNITS=SECONDS\n", []),  # unwritten: the default, 1
+        ("TIMEBASE=0\n", [("TIMEBASE", "0", "TIMEFLOAT")]),
+        ("ATTBASE=-1\n", [("ATTBASE", "-1", "ATTFLOAT")]),
+        ("ATTBASE=abc\nTIMEBASE=1/25\n", [("TIMEBASE", "1/25", "TIMEFLOAT"), ("ATTBASE", "ABC", "ATTFLOAT")]),
+        ("TIMEBASE=1E999\nATTBASE=inf\n", [("TIMEBASE", "1E999", "TIMEFLOAT"), ("ATTBASE", "INF", "ATTFLOAT")]),
+        ("ATTBASE=1_0\n", [("ATTBASE", "1_0", "ATTFLOAT")]),  # Python's float() takes it; R8 does not
+        ("TIMEBASE=5\nTIMEBASE=0\n", [("TIMEBASE", "0", "TIMEFLOAT")]),  # the last line of a name wins (R12)
+        ("ATTBASE=\n", [("ATTBASE", "", "ATTFLOAT")]),
+        ("ATTBASE=1\x7f" + "2" * 40 + "\n", [("ATTBASE", "1\\x7f" + "2" * 30 + "...", "ATTFLOAT")]),
+    ],
+)
+def test_a_divisor_that_is_not_a_positive_number(lines: str, bad: list[tuple[str, str, str]]) -> None:
+    """TIMEBASE or ATTBASE of 0, -1 or abc decoded, validated and showed without a word;
+    every validator now says it, at the PREF chunk, with the value as R31 quotes it."""
+    data = encoded({"id": "PREF", "Prefs": lines}, vert(1))
+    findings = [f for f in validate(SCHEMA, data) if f.rule == "R38 divisor"]
+    assert [(f.severity, f.path, f.offset) for f in findings] == [(ERROR, "/chunks/0", 12)] * len(bad)
+    assert data[12:16] == b"PREF"
+    words = "{}={} cannot divide {}'s integer variants: it must be a positive number"
+    assert [f.message for f in findings] == [words.format(*b) for b in bad]

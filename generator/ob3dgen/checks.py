@@ -56,6 +56,8 @@ class Plan:
     requires_before: dict[str, str]  # tag -> the tag it needs before it in its record (R23)
     keyframe: frozenset[str]  # tags whose first field is a keyframe time (R21)
     points: tuple[Points, ...] = ()  # point-count rules, one per chunk at most
+    pref_chunk: str = ""  # the chunk whose lines set the variables below
+    divisors: tuple[tuple[str, str], ...] = ()  # (PREF variable, float kind it divides): positive (R38)
 
     def allowed(self, schema: Schema, tag: Tag) -> tuple[str, ...]:
         """The chunks whose tag list holds ``tag`` (R19)."""
@@ -109,6 +111,8 @@ def plan(schema: Schema) -> Plan:
         requires={c.name: tuple(c.requires) for c in schema.chunks if c.requires},
         requires_before={t.name: t.requires_before for t in schema.tags if t.requires_before},
         keyframe=frozenset(t.name for t in schema.tags if t.keyframe_time),
+        pref_chunk=schema.pref.chunk,
+        divisors=tuple((k.divisor, k.name) for k in schema.float_kinds if k.divisor is not None),
     )
 
 

@@ -349,6 +349,7 @@ findings:
   index-many: {severity: error, rule: R22 index, text: "{what} is {value}, but {chunk} has {count} records"}
   keyed: {severity: error, rule: R22 index, text: "{what} is {value}, but no {chunk} record has {key} {value}"}
   cycle: {severity: error, rule: R22 cycle, text: "{what} makes a loop of {chunk} records: {chain}"}
+  divisor: {severity: error, rule: R38 divisor, text: "{variable}={value} cannot divide {floatkind}'s integer variants: it must be a positive number"}
 
 # How a finding names an array element, joins a loop's records, and is printed.
 finding_forms:

@@ -29,7 +29,7 @@ from .catalog import finding_forms, findings
 from .checks import article
 from .model import Chunk, Field, PointRule, Schema, Tag, TagsType
 from .places import Key, Places, places
-from .values import pairs
+from .values import pairs, positive_number
 
 ERROR, WARNING = "error", "warning"
 
@@ -127,6 +127,19 @@ class Validator:
             if c.name in seen and c.layout == "counted":
                 self.add("repeated", at, f"/chunks/{ci}", chunk=c.name)
             seen.add(c.name)
+        self._divisors(present)
+
+    def _divisors(self, present: list[str | None]) -> None:
+        """R38: a divisor the PREF chunk writes (TIMEBASE, ATTBASE) is a positive number."""
+        if self.schema.pref.chunk not in present:
+            return
+        ci = present.index(self.schema.pref.chunk)  # a second PREF chunk does not decode
+        written = ob3d.settings_of(self.doc).values
+        for kind in self.schema.float_kinds:
+            value = written.get(kind.divisor or "")
+            if kind.divisor is None or value is None or positive_number(value) is not None:
+                continue
+            self.add("divisor", (ci,), f"/chunks/{ci}", variable=kind.divisor, value=shown(value), floatkind=kind.name)
 
     # ------------------------------------------------------------ records and tags
     def _record(self, c: Chunk, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
@@ -256,6 +269,16 @@ class Validator:
                     first = step[loop[0]][1]
                     chain = finding_forms()["chain-step"].join(str(n) for n in [*loop, loop[0]])
                     self.add("cycle", first.at, first.path, what=what, chunk=chunk, chain=chain)
+
+
+def shown(value: str) -> str:
+    """A PREF value as messages quote it (R31): bytes outside 0x20..0x7E as \\xNN, cut after 32.
+
+    >>> shown("1\\x00" + "9" * 40) == "1\\\\x00" + "9" * 30 + "..."
+    True
+    """
+    text = "".join(c if " " <= c <= "~" else f"\\x{ord(c):02x}" for c in value[:32])
+    return text + ("..." if len(value) > 32 else "")
 
 
 def fill(text: str, **names: str) -> str:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from collections.abc import Callable
 from typing import Any
 
@@ -40,6 +41,22 @@ class Divisor:
     value: float | None  # None: not a positive number, so what it divides means nothing
 
 
+# R8's decimal: the only text a number may be in a file
+DECIMAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
+
+
+def positive_number(text: str) -> float | None:
+    """A divisor's value (R38): an R8 decimal, finite and above zero; None for any other text.
+
+    >>> [positive_number(t) for t in ("25", "2.5", "1E3", ".5", "0", "-1", "ABC", "1/25", "1E999", "INF", "1_0")]
+    [25.0, 2.5, 1000.0, 0.5, None, None, None, None, None, None, None]
+    """
+    if DECIMAL.match(text) is None:
+        return None
+    value = float(text)
+    return value if math.isfinite(value) and value > 0 else None
+
+
 def divisors(schema: Schema, settings: dict[str, str], written_only: bool = False) -> dict[str, Divisor]:
     """Each float kind's divisor, by kind name: as the PREF chunk writes it, or its default
     (``written_only``: only those the PREF chunk writes)."""
@@ -49,11 +66,7 @@ def divisors(schema: Schema, settings: dict[str, str], written_only: bool = Fals
             continue
         var = next(v for v in schema.pref.variables if v.name == kind.divisor)
         written = settings.get(var.name, var.default or "1")
-        try:
-            d: float | None = float(written)
-        except ValueError:
-            d = None
-        out[kind.name] = Divisor(var.name, written, d if d is not None and math.isfinite(d) and d > 0 else None)
+        out[kind.name] = Divisor(var.name, written, positive_number(written))
     return out
 
 

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_rt.h. */
 /* Internals of the generated C OB3D codec's runtime: not installed, not
  * exported from the shared library.
@@ -304,6 +304,8 @@ int ob3d_json_to_list(const ob3d_json *v, uint32_t fixed, ob3d_error *err, const
  * setting `name`, matched ASCII-case-insensitively (R12, R31); 0 when none does. */
 int ob3d_pref_lookup(const ob3d_text *text, const char *name, const uint8_t **value, size_t *value_len,
                      size_t *line_offset);
+/* Whether a PREF value can divide (R38): an R8 decimal, finite and above zero. */
+int ob3d_positive_decimal(const uint8_t *value, size_t len);
 /* Whether a PREF value equals an upper-case keyword, ASCII case folded (R31). */
 int ob3d_pref_is(const uint8_t *value, size_t len, const char *keyword);
 /* A PREF value as messages quote it (R31): upper-cased, bytes outside

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit. */
 /* ob3d_validate(): the meaning-level findings of a decoded document
  * (docs/validate.md). The tables are OB3D's rules, written from the
  * schema (generator/ob3dgen/checks.py); the walker below reports every
@@ -37,6 +37,8 @@ static const char *const texts[] = {
     "{what} is {value}, but no {chunk} record has {key} {value}",
     "error", "R22 cycle",
     "{what} makes a loop of {chunk} records: {chain}",
+    "error", "R38 divisor",
+    "{variable}={value} cannot divide {floatkind}'s integer variants: it must be a positive number",
 };
 
 static const uint32_t reserved_6[] = {0, 1, 2};
@@ -445,10 +447,15 @@ static const ob3d_vpoints points[] = {
     {"SPLN points", "points", 4, reserved_steps_0, 3},
 };
 
+static const char *const divisors[] = {
+    "TIMEBASE", "TIMEFLOAT",
+    "ATTBASE", "ATTFLOAT",
+};
+
 static const ob3d_vtables tables = {
     texts, "{what}[{k}]", " -> ", sites, chunk_names, 14, counted, count_size,
     tags_last, tags_field, requires, tag_names, allowed, requires_before, 102, 1,
-    points, 1};
+    points, 1, divisors, 2};
 
 /* ------------------------------------------------------------ the document's shape */
 
@@ -1123,6 +1130,12 @@ int ob3d_validate(const ob3d_doc *doc, ob3d_findings *out, ob3d_error *err) {
     if (v) {
         gather_keys(v, doc);
         ob3d_v_chunk_rules(v);
+        for (ci = 0; ci < doc->count; ci++) { /* a second PREF chunk does not decode: the first is the one */
+            if (doc->chunks[ci].kind == OB3D_CHUNK_PREF && doc->chunks[ci].u.pref != NULL) {
+                ob3d_v_divisors(v, ci, &doc->chunks[ci].u.pref->prefs);
+                break;
+            }
+        }
         walk(v, doc);
     }
     rc = ob3d_v_close(v, out, err);

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_runtime.py.
 """Target-generic runtime of the generated Python OB3D codec.
 
@@ -599,6 +599,16 @@ def pref_settings(text: str) -> dict[str, tuple[str, int]]:
             out[name.strip(_BLANKS).translate(_ASCII_UPPER)] = (value.strip(_BLANKS).translate(_ASCII_UPPER), start)
         start += len(line) + 1
     return out
+
+
+def positive_decimal(text: str) -> bool:
+    """Whether a PREF value can divide (R38): an R8 decimal, finite and above zero.
+
+    >>> [positive_decimal(t) for t in ("25", "2.5", "1E3", "0", "-1", "ABC", "1E999")]
+    [True, True, True, False, False, False, False]
+    """
+    value = CharString(text).value
+    return value is not None and math.isfinite(value) and value > 0
 
 
 def shown_value(value: str) -> str:

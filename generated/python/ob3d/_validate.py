@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_validate.py.
 """validate(doc): the meaning-level findings of a decoded document, by the
 algorithm every codec shares (docs/validate.md), over the tables the
@@ -18,6 +18,8 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
+
+from ._runtime import positive_decimal, shown_value
 
 _SLOT = re.compile(r"\{([a-z]+)\}")
 
@@ -85,6 +87,8 @@ class Tables:
     allowed: Mapping[str, frozenset[str]]  # tag -> the chunks that list it
     tags_last: frozenset[str]  # chunks whose tag list is their record's last field
     points: Mapping[str, Points]  # chunk -> its point-count rule
+    pref_chunk: str  # the chunk whose lines set the PREF variables
+    divisors: tuple[tuple[str, str], ...]  # (PREF variable, the float kind it divides): positive (R38)
 
 
 @dataclass
@@ -176,6 +180,7 @@ class Validator:
             if name in seen and name in t.counted:
                 self.add("repeated", (ci,), f"/chunks/{ci}", chunk=name)
             seen.add(name)
+        self.divisors(present)
         for ci, chunk in enumerate(self.doc.chunks):
             name = getattr(chunk, "ID", None)
             if name is None:
@@ -190,6 +195,16 @@ class Validator:
         self.indices()
         self.cycles()
         return sorted(self.found, key=lambda f: f.offset)
+
+    def divisors(self, present: list[str | None]) -> None:
+        """R38: a divisor the PREF chunk writes (TIMEBASE, ATTBASE) is a positive number."""
+        if self.t.pref_chunk not in present:
+            return
+        ci = present.index(self.t.pref_chunk)  # a second PREF chunk does not decode
+        for variable, kind in self.t.divisors:
+            value = self.settings.values.get(variable)
+            if value is not None and not positive_decimal(value):
+                self.add("divisor", (ci,), f"/chunks/{ci}", variable=variable, value=shown_value(value), floatkind=kind)
 
     def record(self, chunk: str, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
         t = self.t

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 """Constants of the schema: version, tag values, enums and flags, float kinds."""
 
 from enum import IntEnum, IntFlag
@@ -6,9 +6,9 @@ from enum import IntEnum, IntFlag
 from ._runtime import OpenEnum
 
 SCHEMA_NAME = "OB3D"
-SCHEMA_VERSION = "1.37"
+SCHEMA_VERSION = "1.38"
 SPEC_REVISION = 1
-ERRATA_LEVEL = 37
+ERRATA_LEVEL = 38
 FORM_ID = b"FORM"
 FORM_TYPE = b"OB3D"
 

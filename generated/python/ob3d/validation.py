@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 """validate(doc): the meaning-level findings of a decoded document (docs/validate.md).
 
 The tables below are OB3D's rules, written from the schema
@@ -72,6 +72,11 @@ TABLES = Tables(
             "error",
             "R22 cycle",
             "{what} makes a loop of {chunk} records: {chain}",
+        ),
+        "divisor": (
+            "error",
+            "R38 divisor",
+            "{variable}={value} cannot divide {floatkind}'s integer variants: it must be a positive number",
         ),
     },
     forms={
@@ -287,6 +292,8 @@ TABLES = Tables(
             {0: 3, 1: 1, 2: 1},
         ),
     },
+    pref_chunk="PREF",
+    divisors=(("TIMEBASE", "TIMEFLOAT"), ("ATTBASE", "ATTFLOAT"), ),
 )
 
 

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/targets/rust/runtime/check.rs.
 //! The validation runtime: the algorithm every codec's `validate()` shares
 //! (docs/validate.md), over tables and a walker the generator writes into
@@ -13,6 +13,8 @@
 use std::collections::HashMap;
 use std::fmt;
 
+use crate::runtime::{is_decimal, pref_lookup, show_value, Latin1};
+
 // The kinds of finding, in the order of the catalog's texts.
 pub(crate) const PRESENCE: usize = 0;
 pub(crate) const REPEATED: usize = 1;
@@ -26,6 +28,7 @@ pub(crate) const INDEX_ONE: usize = 8;
 pub(crate) const INDEX_MANY: usize = 9;
 pub(crate) const KEYED: usize = 10;
 pub(crate) const CYCLE: usize = 11;
+pub(crate) const DIVISOR: usize = 12;
 
 /// One meaning-level finding (docs/validate.md): a rule a file breaks and
 /// still decodes, such as an index past its chunk's records (R22).
@@ -95,6 +98,14 @@ pub(crate) struct Tables {
     pub requires_before: &'static [Option<usize>],
     pub key_count: usize,
     pub points: &'static [Points],
+    /// (PREF variable, the float kind it divides): each must be a positive number (R38).
+    pub divisors: &'static [(&'static str, &'static str)],
+}
+
+/// Whether a PREF value can divide (R38): an R8 decimal, finite and above zero.
+pub(crate) fn positive_decimal(value: &[u8]) -> bool {
+    let parsed = std::str::from_utf8(value).ok().filter(|_| is_decimal(value)).and_then(|s| s.parse::<f64>().ok());
+    parsed.is_some_and(|x| x.is_finite() && x > 0.0)
 }
 
 /// What the walker tells the runtime of a document's shape, for counts and offsets.
@@ -335,6 +346,27 @@ impl<'a> Checker<'a> {
                 self.add(1, REPEATED, ci, None, None, path.clone(), &[("chunk", self.t.chunk_names[c])]);
             }
             seen[c] = true;
+        }
+    }
+
+    /// R38: a divisor the PREF chunk `ci` writes (TIMEBASE, ATTBASE) is a positive number.
+    pub fn divisors(&mut self, ci: usize, prefs: &Latin1) {
+        for &(variable, kind) in self.t.divisors {
+            let Some((value, _)) = pref_lookup(prefs, variable) else { continue };
+            if positive_decimal(&value) {
+                continue;
+            }
+            let shown = show_value(&value);
+            let path = self.record_path(ci, None);
+            self.add(
+                1,
+                DIVISOR,
+                ci,
+                None,
+                None,
+                path,
+                &[("variable", variable), ("value", shown.as_str()), ("floatkind", kind)],
+            );
         }
     }
 

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/targets/rust/runtime/runtime.rs.
 //! Target-generic runtime of the generated Rust OB3D codec.
 //!
@@ -795,7 +795,7 @@ pub fn extended_to_f64(high: u32, mantissa: u64) -> f64 {
 }
 
 /// R8: `[+-]?(digits[.digits*]|.digits)([eE][+-]?digits)?` and nothing else.
-fn is_decimal(s: &[u8]) -> bool {
+pub(crate) fn is_decimal(s: &[u8]) -> bool {
     let mut i = 0;
     let at = |i: usize| s.get(i).copied().unwrap_or(0);
     if at(i) == b'+' || at(i) == b'-' {

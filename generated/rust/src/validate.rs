@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 //! `validate()`: the meaning-level findings of a decoded document
 //! (docs/validate.md). The tables are OB3D's rules, written from the
 //! schema (generator/ob3dgen/checks.py); the walker below reports every
@@ -29,6 +29,11 @@ static TABLES: Tables = Tables {
         ["error", "R22 index", "{what} is {value}, but {chunk} has {count} records"],
         ["error", "R22 index", "{what} is {value}, but no {chunk} record has {key} {value}"],
         ["error", "R22 cycle", "{what} makes a loop of {chunk} records: {chain}"],
+        [
+            "error",
+            "R38 divisor",
+            "{variable}={value} cannot divide {floatkind}'s integer variants: it must be a positive number",
+        ],
     ],
     element: "{what}[{k}]",
     chain_step: " -> ",
@@ -398,6 +403,7 @@ static TABLES: Tables = Tables {
     ],
     key_count: 1,
     points: &[Points { what: "SPLN points", field: "points", minimum: 4, steps: &[(0, 3), (1, 1), (2, 1)] }],
+    divisors: &[("TIMEBASE", "TIMEFLOAT"), ("ATTBASE", "ATTFLOAT")],
 };
 
 struct Doc<'a> {
@@ -828,6 +834,13 @@ pub fn validate(doc: &Document) -> Vec<Finding> {
     let mut v = Checker::new(&TABLES, &shape, kinds);
     gather_keys(&mut v, doc);
     v.chunk_rules();
+    // a second PREF chunk does not decode: the first is the one
+    if let Some((ci, prefs)) = doc.chunks.iter().enumerate().find_map(|(ci, c)| match c {
+        Chunk::Pref(pref) => Some((ci, &pref.prefs)),
+        _ => None,
+    }) {
+        v.divisors(ci, prefs);
+    }
     walk(&mut v, doc);
     v.finish()
 }

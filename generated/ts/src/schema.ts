@@ -1,10 +1,10 @@
-// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 /** Constants of the schema: version, tag values, enums and flags, float kinds. */
 
 export const SCHEMA_NAME = "OB3D";
-export const SCHEMA_VERSION = "1.37";
+export const SCHEMA_VERSION = "1.38";
 export const SPEC_REVISION = 1;
-export const ERRATA_LEVEL = 37;
+export const ERRATA_LEVEL = 38;
 export const FORM_ID = "FORM";
 export const FORM_TYPE = "OB3D";
 

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.37, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 /**
  * validate(doc): the meaning-level findings of a decoded document (docs/validate.md).
  *
@@ -27,6 +27,7 @@ const TABLES: Tables = {
     "index-many": ["error", "R22 index", "{what} is {value}, but {chunk} has {count} records"],
     "keyed": ["error", "R22 index", "{what} is {value}, but no {chunk} record has {key} {value}"],
     "cycle": ["error", "R22 cycle", "{what} makes a loop of {chunk} records: {chain}"],
+    "divisor": ["error", "R38 divisor", "{variable}={value} cannot divide {floatkind}'s integer variants: it must be a positive number"],
   },
   forms: {
     "element": "{what}[{k}]",
@@ -244,6 +245,8 @@ const TABLES: Tables = {
       },
     ],
   ]),
+  prefChunk: "PREF",
+  divisors: [["TIMEBASE", "TIMEFLOAT"], ["ATTBASE", "ATTFLOAT"]],
 };
 
 /** The findings of a decoded document, sorted by offset: each has a severity

@@ -314,6 +314,25 @@ void ob3d_v_chunk_rules(ob3d_vstate *v) {
     free(seen);
 }
 
+void ob3d_v_divisors(ob3d_vstate *v, uint32_t ci, const ob3d_text *prefs) {
+    size_t k;
+    char path[64], shown[160];
+    record_path(v, path, sizeof path, ci, -1);
+    for (k = 0; k < v->t->divisor_count; k++) {
+        const uint8_t *value;
+        size_t len, line;
+        const char *names[] = {"variable", "value", "floatkind"};
+        const char *values[3];
+        if (!ob3d_pref_lookup(prefs, v->t->divisors[2 * k], &value, &len, &line)) continue;
+        if (ob3d_positive_decimal(value, len)) continue;
+        ob3d_pref_show(value, len, shown, sizeof shown);
+        values[0] = v->t->divisors[2 * k];
+        values[1] = shown;
+        values[2] = v->t->divisors[2 * k + 1];
+        add(v, PHASE_CHUNKS, OB3D_V_DIVISOR, ci, -2, -1, path, names, values, 3);
+    }
+}
+
 /* ------------------------------------------------------------ the walk */
 
 void ob3d_v_record(ob3d_vstate *v, uint32_t ci, int64_t ri) {

@@ -20,6 +20,7 @@ enum {
     OB3D_V_INDEX_MANY,
     OB3D_V_KEYED,
     OB3D_V_CYCLE,
+    OB3D_V_DIVISOR,
     OB3D_V_KINDS
 };
 
@@ -61,6 +62,8 @@ typedef struct ob3d_vtables {
     size_t key_count; /* key fields (chunk, field) some site names */
     const ob3d_vpoints *points;
     size_t point_count;
+    const char *const *divisors; /* (PREF variable, the float kind it divides) pairs: positive (R38) */
+    size_t divisor_count;
 } ob3d_vtables;
 
 /* What the walker tells the runtime of a document's shape, for counts and offsets. */
@@ -79,6 +82,8 @@ void ob3d_v_key(ob3d_vstate *v, int key, uint64_t value);
 /* a basis record's number and step, for point rule `rule` (before the walk; the first of a number counts) */
 void ob3d_v_step(ob3d_vstate *v, int rule, uint64_t number, uint64_t step);
 void ob3d_v_chunk_rules(ob3d_vstate *v);
+/* the lines of the (first) PREF chunk, ci: each divisor they write must be a positive number (R38) */
+void ob3d_v_divisors(ob3d_vstate *v, uint32_t ci, const ob3d_text *prefs);
 /* a record (ri >= 0) or a single chunk (ri < 0) begins */
 void ob3d_v_record(ob3d_vstate *v, uint32_t ci, int64_t ri);
 void ob3d_v_tag(ob3d_vstate *v, uint32_t ti, int tag);

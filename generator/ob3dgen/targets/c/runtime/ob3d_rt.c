@@ -5,6 +5,7 @@
 #include "ob3d_rt.h"
 #include "ob3d_messages.h" /* generated: the catalog's decode messages */
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -361,6 +362,18 @@ static int is_decimal(const uint8_t *s, uint32_t n) {
         if (exp_digits == 0) return 0;
     }
     return i == n;
+}
+
+int ob3d_positive_decimal(const uint8_t *value, size_t len) {
+    ob3d_float f;
+    double x;
+    if (len > 0xFFFFFFFFu) return 0;
+    memset(&f, 0, sizeof f);
+    f.encoding = OB3D_ENC_CHARSTRING;
+    f.aux = (uint32_t)len;
+    f.v.text = value;
+    x = ob3d_float_value(&f); /* NaN for what is not a decimal (R8) */
+    return x > 0 && x <= DBL_MAX;
 }
 
 double ob3d_float_value(const ob3d_float *f) {

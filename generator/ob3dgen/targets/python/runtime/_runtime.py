@@ -599,6 +599,16 @@ def pref_settings(text: str) -> dict[str, tuple[str, int]]:
     return out
 
 
+def positive_decimal(text: str) -> bool:
+    """Whether a PREF value can divide (R38): an R8 decimal, finite and above zero.
+
+    >>> [positive_decimal(t) for t in ("25", "2.5", "1E3", "0", "-1", "ABC", "1E999")]
+    [True, True, True, False, False, False, False]
+    """
+    value = CharString(text).value
+    return value is not None and math.isfinite(value) and value > 0
+
+
 def shown_value(value: str) -> str:
     """A PREF value as messages quote it (R31): bytes outside 0x20..0x7E as
     \\xNN, cut after 32 bytes.

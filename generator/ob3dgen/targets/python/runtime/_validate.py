@@ -17,6 +17,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from ._runtime import positive_decimal, shown_value
+
 _SLOT = re.compile(r"\{([a-z]+)\}")
 
 
@@ -83,6 +85,8 @@ class Tables:
     allowed: Mapping[str, frozenset[str]]  # tag -> the chunks that list it
     tags_last: frozenset[str]  # chunks whose tag list is their record's last field
     points: Mapping[str, Points]  # chunk -> its point-count rule
+    pref_chunk: str  # the chunk whose lines set the PREF variables
+    divisors: tuple[tuple[str, str], ...]  # (PREF variable, the float kind it divides): positive (R38)
 
 
 @dataclass
@@ -174,6 +178,7 @@ class Validator:
             if name in seen and name in t.counted:
                 self.add("repeated", (ci,), f"/chunks/{ci}", chunk=name)
             seen.add(name)
+        self.divisors(present)
         for ci, chunk in enumerate(self.doc.chunks):
             name = getattr(chunk, "ID", None)
             if name is None:
@@ -188,6 +193,16 @@ class Validator:
         self.indices()
         self.cycles()
         return sorted(self.found, key=lambda f: f.offset)
+
+    def divisors(self, present: list[str | None]) -> None:
+        """R38: a divisor the PREF chunk writes (TIMEBASE, ATTBASE) is a positive number."""
+        if self.t.pref_chunk not in present:
+            return
+        ci = present.index(self.t.pref_chunk)  # a second PREF chunk does not decode
+        for variable, kind in self.t.divisors:
+            value = self.settings.values.get(variable)
+            if value is not None and not positive_decimal(value):
+                self.add("divisor", (ci,), f"/chunks/{ci}", variable=variable, value=shown_value(value), floatkind=kind)
 
     def record(self, chunk: str, ci: int, ri: int, obj: Any, path: str, home: tuple[str, int] | None) -> None:
         t = self.t

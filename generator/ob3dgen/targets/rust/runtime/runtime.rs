@@ -773,7 +773,7 @@ pub fn extended_to_f64(high: u32, mantissa: u64) -> f64 {
 }
 
 /// R8: `[+-]?(digits[.digits*]|.digits)([eE][+-]?digits)?` and nothing else.
-fn is_decimal(s: &[u8]) -> bool {
+pub(crate) fn is_decimal(s: &[u8]) -> bool {
     let mut i = 0;
     let at = |i: usize| s.get(i).copied().unwrap_or(0);
     if at(i) == b'+' || at(i) == b'-' {

@@ -7,6 +7,7 @@
 // index values; then the indices; then the loops of links into the records'
 // own chunk; all sorted by byte offset, stably.
 
+import { CharString, shownValue } from "./runtime.js";
 
 const SLOT = /\{([a-z]+)\}/g;
 
@@ -53,6 +54,14 @@ export interface Tables {
   allowed: ReadonlyMap<string, ReadonlySet<string>>; // tag -> the chunks that list it
   tagsLast: ReadonlySet<string>; // chunks whose tag list is their record's last field
   points: ReadonlyMap<string, Points>;
+  prefChunk: string; // the chunk whose lines set the PREF variables
+  divisors: readonly (readonly [string, string])[]; // (PREF variable, the float kind it divides): positive (R38)
+}
+
+/** Whether a PREF value can divide (R38): an R8 decimal, finite and above zero. */
+export function positiveDecimal(text: string): boolean {
+  const value = new CharString(text).value;
+  return value !== null && Number.isFinite(value) && value > 0;
 }
 
 /** One finding: its severity, rule, the offset and OB3D-JSON path of what it concerns, and its words. */
@@ -203,6 +212,7 @@ export class Validator {
       if (seen.has(name) && t.counted.has(name)) this.add("repeated", [ci], `/chunks/${ci}`, { chunk: name });
       seen.add(name);
     });
+    this.divisors(present);
     this.doc.chunks.forEach((chunk, ci) => {
       const name = idOf(chunk);
       if (name === null) return;
@@ -253,6 +263,19 @@ export class Validator {
     });
     const rule = t.points.get(chunk);
     if (rule !== undefined) this.points(rule, obj, obj[attr] as Obj[], at, path);
+  }
+
+  /** R38: a divisor the PREF chunk writes (TIMEBASE, ATTBASE) is a positive number. */
+  private divisors(present: readonly (string | null)[]): void {
+    const ci = present.indexOf(this.t.prefChunk); // a second PREF chunk does not decode
+    if (ci < 0) return;
+    const written = (this.settings as { values: ReadonlyMap<string, string> }).values;
+    for (const [variable, kind] of this.t.divisors) {
+      const value = written.get(variable);
+      if (value !== undefined && !positiveDecimal(value)) {
+        this.add("divisor", [ci], `/chunks/${ci}`, { variable, value: shownValue(value), floatkind: kind });
+      }
+    }
   }
 
   /** R23: a cubic spline (a record with a basis tag) holds minimum + n*step points. */
