@@ -303,6 +303,29 @@ def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
         assert f"| {t.name} |" in text
 
 
+def test_the_prose_names_the_schemas_version_and_follows_a_new_one(schema: Schema) -> None:
+    """README.md and docs/ said 1.36 (libob3d.so.1.36, `ob3d-c 1.36.0 (schema OB3D 1.36)`)
+    when the schema was 1.37: ob3d generate now writes each mention, and every rule still
+    finds the prose it was made for. A schema of another version leaves none of this one's."""
+    import dataclasses
+
+    from ob3dgen.docversions import RULES, mentions, prose, stamped
+
+    texts = {p.name: p.read_text() for p in prose(REPO)}
+    for pattern, _ in RULES:
+        assert any(pattern.search(t) for t in texts.values()), f"no prose matches {pattern.pattern}"
+    for name, text in texts.items():
+        assert stamped(text, schema) == text, f"{name} names another version than {schema.info.version}"
+    info = dataclasses.replace(schema.info, version="7.77", revision=7, errata_level=77, name="XYZ")
+    later = dataclasses.replace(schema, info=info)
+    for name, text in texts.items():
+        if not mentions(text):
+            continue
+        moved = stamped(text, later)
+        assert mentions(moved) == mentions(text) and moved.count("7.77") >= mentions(text), name
+        assert schema.info.version not in moved, f"{name} names {schema.info.version} where no rule looks"
+
+
 def _figures(page: str) -> list[list[tuple[str, int, str]]]:
     """Each layout figure's boxes as (offset label, width, name)."""
     out = []

@@ -211,8 +211,10 @@ def cmd_tags(args: argparse.Namespace) -> int:
 
 def _checkout_docs(schema: Schema) -> dict[Path, str]:
     """The checkout's docs that hold text made from the schema: the key tables
-    of docs/ob3d-json.md and docs/messages.md, by path, as they should read."""
+    of docs/ob3d-json.md, docs/messages.md and the schema's version where
+    README.md and docs/ name it, by path, as they should read."""
     from .catalog import markdown
+    from .docversions import mentions, prose, stamped
     from .jsonkeys import rewritten
 
     docs = REPO_ROOT / "docs"
@@ -221,6 +223,10 @@ def _checkout_docs(schema: Schema) -> dict[Path, str]:
         out[docs / "ob3d-json.md"] = rewritten(docs / "ob3d-json.md", schema)
     if (docs / "messages.md").is_file():
         out[docs / "messages.md"] = markdown(schema)
+    for path in prose(REPO_ROOT):  # the schema's version where the prose names it
+        text = out.get(path, path.read_text(encoding="utf-8"))
+        if mentions(text):
+            out[path] = stamped(text, schema)
     return out
 
 
