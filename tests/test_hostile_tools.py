@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import stat
 import struct
 import subprocess
@@ -479,14 +480,68 @@ def test_output_to_a_device_is_written_through_not_replaced(tmp_path: Path) -> N
     assert stat.S_ISCHR(os.stat(full).st_mode)
 
 
-@pytest.mark.parametrize("command", [["decode", "{file}"], ["--version"], ["tags"], ["show", "{file}"],
-                                     ["decode", "--stream", "{file}"], ["info", "{file}"], ["--help"]])  # fmt: skip
-def test_a_full_standard_output_is_one_io_error_line(tmp_path: Path, command: list[str]) -> None:
-    source = encoded(tmp_path)
-    args = [a.replace("{file}", str(source)) for a in command]
+# Every command of ob3d, each in a form that writes to standard output and ends in seconds.
+TOOLKIT_COMMANDS = [
+    ["--version"], ["--help"], ["tags"], ["tags", "VERT_Position"], ["schema", "check"],
+    ["schema", "diff", "{schema}", "{schema}"], ["iff", "{file}"], ["iff", "--json", "{file}"], ["show", "{file}"],
+    ["info", "{file}"], ["validate", "{bad}"], ["validate", "--json", "{bad}"], ["decode", "{file}"],
+    ["decode", "--stream", "{file}"], ["decode", "--codec", "c", "{file}"], ["copy", "{file}", "-"],
+    ["encode", "{json}", "-o", "-"], ["convert", "{mesh}", "--to", "obj", "-"],
+    ["convert", "{mesh}", "--to", "glb", "-"],
+    ["preview", "{mesh}", "-o", "-"], ["generate", "--check"], ["docs", "--messages", "{tmp}/messages.md"],
+    ["conformance", "--codec", "python", "--examples", "1"], ["sweep", "--codec", "python", "--sample", "100000"],
+    ["bench", "--file", "{file}", "--codec", "python", "--repeat", "1"],
+    ["fuzz", "--codec", "python", "--runs", "5", "--work", "{tmp}/fuzz"], ["build", "{tree}", "--target", "python"],
+    ["decode", "--help"], ["convert", "--help"],
+]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
+    """The files the commands above read, made once."""
+    tmp = tmp_path_factory.mktemp("io")
+    source = encoded(tmp)
+    mesh = ob3d_file(tmp / "mesh.ob3d", [vertices((0, 0, 0), (1, 0, 0), (0, 1, 0)), polygons([0, 1, 2])])
+    bad = ob3d_file(tmp / "bad.ob3d", [polygons([0, 1, 2])])  # a polygon of vertices that are not there
+    tree = tmp / "tree"  # a Python tree to build (its accelerator)
+    assert run("generate", "--schema", KIT, "--out", str(tree), "--target", "python").returncode == 0
+    schema = str(Path(__file__).parent.parent / "schema" / "ob3d.yaml")
+    return {"file": str(source), "mesh": str(mesh), "bad": str(bad), "json": str(tmp / "small.json"),
+            "schema": schema, "tree": str(tree), "tmp": str(tmp)}  # fmt: skip
+
+
+def closed_pipe(argv: list[str], stdin: bytes | None = None) -> subprocess.CompletedProcess[str]:
+    """``argv`` with standard output a pipe whose reader is gone before it starts."""
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        return subprocess.run(argv, stdout=write, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT * 2,
+                              input=stdin.decode("latin-1") if stdin is not None else None)  # fmt: skip
+    finally:
+        os.close(write)
+
+
+def full_disk(argv: list[str], stdin: bytes | None = None) -> subprocess.CompletedProcess[str]:
     with open("/dev/full", "wb") as full:
-        done = subprocess.run(["ob3d", *args], stdout=full, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT)
-    assert (done.returncode, done.stderr) == (2, "io-error at -: cannot write: No space left on device\n")
+        return subprocess.run(argv, stdout=full, stderr=subprocess.PIPE, text=True, timeout=TIMEOUT * 2,
+                              input=stdin.decode("latin-1") if stdin is not None else None)  # fmt: skip
+
+
+FULL = "io-error at -: cannot write: No space left on device\n"
+QUIET = (0, -signal.SIGPIPE)  # a closed pipe ends the program quietly, or by SIGPIPE as Unix tools do
+
+
+@pytest.mark.parametrize("command", TOOLKIT_COMMANDS, ids=" ".join)
+def test_every_toolkit_command_says_a_full_standard_output_in_one_line_and_ends_quietly_on_a_closed_pipe(
+    inputs: dict[str, str], command: list[str]
+) -> None:
+    """Five behaviours before: a traceback (decode, --version, tags, show), an error blaming
+    the input (decode --stream), and so on. One rule now, for every command."""
+    argv = ["ob3d", *(a.format(**inputs) for a in command)]
+    done = full_disk(argv)
+    assert (done.returncode, done.stderr) == (2, FULL)
+    done = closed_pipe(argv)
+    assert done.returncode in QUIET and done.stderr == "", (done.returncode, done.stderr[-500:])
 
 
 def test_a_closed_pipe_ends_quietly(tmp_path: Path) -> None:
@@ -551,20 +606,40 @@ def native_programs() -> dict[str, Path]:
     return found
 
 
-@pytest.mark.parametrize("command", [["decode", "{file}"], ["--help"], ["--version"], ["stream", "{file}"],
-                                     ["restream", "{file}", "-"], ["encode", "{json}", "-o", "-"],
-                                     ["validate", "{bad}"]])  # fmt: skip
-def test_every_program_says_a_full_standard_output_in_one_line(tmp_path: Path, command: list[str]) -> None:
+# Every command of every codec's program (docs/cli.md), each writing to standard output.
+PROGRAM_COMMANDS = [
+    ["decode", "{file}"], ["--help"], ["--version"], ["decode", "--help"], ["stream", "{file}"],
+    ["restream", "{file}", "-"], ["encode", "{json}", "-o", "-"], ["validate", "{bad}"], ["serve"],
+    ["bench", "{file}", "decode", "2"], ["view", "{file}"],
+]  # fmt: skip
+
+
+def serve_request(path: str) -> bytes:
+    """One decode request of the serve protocol (docs/conformance.md): length, op, file."""
+    data = Path(path).read_bytes()
+    return struct.pack("<I", len(data) + 1) + b"D" + data
+
+
+@pytest.mark.parametrize("command", PROGRAM_COMMANDS, ids=" ".join)
+def test_every_program_says_a_full_standard_output_in_one_line_and_ends_quietly_on_a_closed_pipe(
+    inputs: dict[str, str], command: list[str]
+) -> None:
     """ob3d-c said nothing and exited 0, ob3d-rs panicked on --help, ob3d-ts said 'internal error', exit 3."""
-    source = encoded(tmp_path)
-    bad = ob3d_file(tmp_path / "bad.ob3d", [polygons([0, 1, 2])])  # a polygon of vertices that are not there
-    json_file = tmp_path / "small.json"
     for codec, program in native_programs().items():
-        args = [a.format(file=source, json=json_file, bad=bad) for a in command]
-        with open("/dev/full", "wb") as full:
-            done = subprocess.run([str(program), *args], stdout=full, stderr=subprocess.PIPE, text=True,
-                                  timeout=TIMEOUT)  # fmt: skip
-        assert (done.returncode, done.stderr) == (2, "io-error at -: cannot write: No space left on device\n"), codec
+        if command[0] == "view" and "view" not in serves(codec):
+            continue
+        argv = [str(program), *(a.format(**inputs) for a in command)]
+        stdin = serve_request(inputs["file"]) if command == ["serve"] else None
+        done = full_disk(argv, stdin)
+        assert (done.returncode, done.stderr) == (2, FULL), codec
+        done = closed_pipe(argv, stdin)
+        assert done.returncode in QUIET and done.stderr == "", (codec, done.returncode, done.stderr[-500:])
+
+
+def serves(codec: str) -> tuple[str, ...]:
+    from ob3dgen.targets import target
+
+    return target(codec).serves
 
 
 def test_every_program_writes_through_links_fifos_and_devices(tmp_path: Path) -> None:

@@ -408,6 +408,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
         print(json.dumps({"errors": errors, "findings": shown}, indent=1))
     else:
         sys.stdout.write("".join(line_of(f) + "\n" for f in found))
+        sys.stdout.flush()  # a failed write is the one line said, before the summary would be
         print(f"{errors} error(s), {len(found) - errors} warning(s)", file=sys.stderr)
     return EXIT_INVALID if errors else EXIT_OK
 
@@ -971,7 +972,8 @@ def _main(argv: Sequence[str] | None = None) -> int:
         return code
     except CliIoError as exc:
         if exc.path == "-" and isinstance(exc.__context__, StdoutError):
-            return _stdout_failed(exc.__context__)
+            # main() says it, once: what the failed write left buffered fails again on the way out
+            raise exc.__context__ from None
         print(exc, file=sys.stderr)
         return EXIT_USAGE
     except FileNotFoundError as exc:

@@ -222,9 +222,11 @@ static void write_frame(char status, const uint8_t *payload, size_t n) {
     head[2] = (uint8_t)(len >> 16);
     head[3] = (uint8_t)(len >> 24);
     head[4] = (uint8_t)status;
-    fwrite(head, 1, 5, stdout);
-    if (n) fwrite(payload, 1, n, stdout);
-    fflush(stdout);
+    put(head, 5);
+    put(payload, n);
+    /* each answer is flushed for the runner waiting on it; a failure is kept with its errno */
+    errno = 0;
+    if (fflush(stdout) != 0) stdout_failed();
 }
 
 static void answer_error(const ob3d_error *err) {
@@ -244,7 +246,7 @@ static int serve(void) {
         ob3d_doc *doc = NULL;
         ob3d_error err;
         ob3d_buf out = {NULL, 0, 0, 0};
-        if (read_exact(head, 4) != 0) return 0; /* end of input: done */
+        if (stdout_errno != 0 || read_exact(head, 4) != 0) return 0; /* end of input, or no one to answer: done */
         len = (uint32_t)head[0] | (uint32_t)head[1] << 8 | (uint32_t)head[2] << 16 | (uint32_t)head[3] << 24;
         if (len == 0 || len > OB3D_MAX_FRAME) return 3;
         frame = (uint8_t *)malloc(len);

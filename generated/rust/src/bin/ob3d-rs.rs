@@ -55,11 +55,16 @@ impl IoFailure {
 
 /// Text to standard output, its error the io-error line (print! would panic).
 fn say(text: &str) -> ExitCode {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+    match write_stdout(text) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => IoFailure::new("-", "write", e).report(),
+        Err(failure) => failure.report(),
     }
+}
+
+/// `text` to standard output, or what stopped it (a closed pipe among them).
+fn write_stdout(text: &str) -> Result<(), IoFailure> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes()).and_then(|()| out.flush()).map_err(|e| IoFailure::new("-", "write", e))
 }
 
 /// A codec error's line and exit status: 2 for an io-error (a write that failed, the
@@ -329,8 +334,8 @@ fn serve() -> ExitCode {
                     Ok(d) => (b'O', ob3d::to_json(&d).into_bytes()),
                 },
             };
-            if write_frame(&mut output, status, &text).is_err() {
-                return ExitCode::from(3);
+            if let Err(e) = write_frame(&mut output, status, &text) {
+                return IoFailure::new("-", "write", e).report();
             }
             continue;
         }
@@ -346,8 +351,8 @@ fn serve() -> ExitCode {
             b'V' => ob3d::decode(payload, ob3d::Options::default())
                 .map(|d| ob3d::validate(&d).iter().map(|f| format!("{f}\n")).collect::<String>().into_bytes()),
             _ => {
-                if write_frame(&mut output, b'S', b"unknown op").is_err() {
-                    return ExitCode::from(3);
+                if let Err(e) = write_frame(&mut output, b'S', b"unknown op") {
+                    return IoFailure::new("-", "write", e).report();
                 }
                 continue;
             }
@@ -356,8 +361,8 @@ fn serve() -> ExitCode {
             Ok(bytes) => write_frame(&mut output, b'O', &bytes),
             Err(e) => write_frame(&mut output, b'F', e.to_string().as_bytes()),
         };
-        if written.is_err() {
-            return ExitCode::from(3);
+        if let Err(e) = written {
+            return IoFailure::new("-", "write", e).report(); // the runner went away, or the disk is full
         }
     }
 }
@@ -652,9 +657,8 @@ fn main() -> ExitCode {
             Ok(doc) => {
                 let findings = ob3d::validate(&doc);
                 let text: String = findings.iter().map(|f| format!("{f}\n")).collect();
-                let said = say(&text);
-                if said != ExitCode::SUCCESS {
-                    return said;
+                if let Err(failure) = write_stdout(&text) {
+                    return failure.report(); // a closed pipe ends quietly, whatever was found
                 }
                 let errors = findings.iter().any(|f| f.severity == "error");
                 if errors {
