@@ -303,6 +303,13 @@ def uses_record_state(fields: tuple[Field, ...]) -> bool:
     return any(f.is_tags or f.sets_state or (f.count is not None and f.count.kind == "context") for f in fields)
 
 
+def uses_floats(schema: Schema) -> bool:
+    """Whether some field of the model holds a float kind: a schema without
+    one gets no float helpers (each target builds with unused code an error)."""
+    fields = [f for t in schema.tags for f in t.model_fields] + [f for c in schema.chunks for f in c.model_fields]
+    return any(isinstance(f.type, FloatKind) for f in fields)
+
+
 @dataclass(frozen=True)
 class Tag:
     name: str

@@ -9,7 +9,7 @@ from pathlib import Path
 from ... import codec_version
 from ...checks import Points, Site
 from ...expr import render as render_expr
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
 from ...naming import wrap
 from ...plan import (
     ArrayPlan,
@@ -462,6 +462,9 @@ class CCode:
         return bool(t.model_fields)
 
     needs_state = staticmethod(uses_record_state)
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
 
     def encoding_const(self, encoding: str) -> str:
         return {

@@ -27,7 +27,7 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass
 
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
 from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
 from ..c.emitter import CCode
 from ..c.naming import CNaming
@@ -119,15 +119,30 @@ class AccelCode:
         return f"E_{name.upper()}"
 
     # -- values ---------------------------------------------------------------
-    def int_arrays(self) -> list[IntType]:
-        """The integer types some array of the model holds: the helpers emitted."""
-        seen: dict[tuple[int, bool], IntType] = {}
-        for fields in [t.model_fields for t in self.schema.tags] + [c.model_fields for c in self.schema.chunks]:
-            for f in fields:
-                p = model_plan(self.schema, f, (f,))
-                if isinstance(p, ArrayPlan) and isinstance(p.elem, IntType):
-                    seen.setdefault((p.elem.size, p.elem.signed), p.elem)
+    def _arrays(self) -> list[ArrayPlan]:
+        fields = [f for t in self.schema.tags for f in t.model_fields]
+        fields += [f for c in self.schema.chunks for f in c.model_fields]
+        return [p for f in fields if isinstance(p := model_plan(self.schema, f, (f,)), ArrayPlan)]
+
+    def int_arrays(self) -> list[tuple[IntType, bool]]:
+        """The integer types some array of the model holds, each with whether one
+        such array has a count (not a fixed size): the helpers emitted, and no
+        other, since an unused one fails the -Werror build."""
+        seen: dict[tuple[int, bool], tuple[IntType, bool]] = {}
+        for p in self._arrays():
+            if isinstance(p.elem, IntType):
+                key = (p.elem.size, p.elem.signed)
+                counted = seen.get(key, (p.elem, False))[1] or not isinstance(p.size, Fixed)
+                seen[key] = (p.elem, counted)
         return [seen[k] for k in sorted(seen)]
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
+
+    def float_arrays(self) -> tuple[bool, bool]:
+        """Whether the model holds an array of floats, and one with a count."""
+        floats = [p for p in self._arrays() if isinstance(p.elem, FloatKind)]
+        return bool(floats), any(not isinstance(p.size, Fixed) for p in floats)
 
     @staticmethod
     def int_helper(t: IntType) -> str:

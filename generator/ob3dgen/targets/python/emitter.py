@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ... import codec_version
 from ...expr import render as render_expr
-from ...model import Field, FloatKind, IntType, Schema, uses_record_state
+from ...model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
 from ...naming import wrap
 from ...plan import (
     ArrayPlan,
@@ -169,6 +169,9 @@ class PyCode:
         if isinstance(plan, ScalarPlan) and plan.values is not None:
             return self.naming.enum_class(plan.values.name, plan.values.kind)
         return None
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
 
     def value_types(self) -> list[str]:
         """Every enum and flags class some model field is typed by, in import order."""

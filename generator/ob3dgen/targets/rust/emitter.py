@@ -10,7 +10,7 @@ from pathlib import Path
 from ... import codec_version
 from ...checks import Points, Site
 from ...expr import render as render_expr
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_record_state
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
 from ...naming import wrap
 from ...plan import (
     ArrayPlan,
@@ -334,6 +334,9 @@ class RustCode:
         a = f"{obj}.{self.naming.field(f.name)}"
         plan = model_plan(self.schema, f, (f,))
         return f"u64::from({a}.0)" if plan_values(plan) else f"u64::from({a})"
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
 
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)

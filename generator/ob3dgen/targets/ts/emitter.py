@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ... import codec_version
 from ...expr import render as render_expr
-from ...model import Field, FloatKind, IntType, Schema, uses_record_state
+from ...model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
 from ...plan import (
     ArrayPlan,
     Fixed,
@@ -129,6 +129,9 @@ class TsCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.naming = TsNaming()
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
 
     # -- names ------------------------------------------------------------
     @staticmethod
