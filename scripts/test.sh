@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
 # Run every test: schema check, staleness of generated/, linters and type
 # checks over hand-written and generated code, then the test suite.
+#   bash scripts/test.sh          every test (what CI runs)
+#   bash scripts/test.sh --fast   the inner loop: the checks and linters, and the test
+#                                 modules that need neither a toolchain, a browser nor
+#                                 minutes (tests/conftest.py FAST); under three minutes
 set -euo pipefail
 cd "$(dirname "$0")/.."
+fast=0
+case "${1:-}" in
+  --fast) fast=1 ;;
+  "") ;;
+  *) echo "usage: bash scripts/test.sh [--fast]" >&2; exit 2 ;;
+esac
 
 ob3d schema check
 ob3d generate --check
 ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generated/python/ob3d conformance
+if [ $fast = 1 ]; then
+  exec python3 -m pytest -n 2 --dist loadfile -m "not toolchain and not browser and not slow" --durations=10
+fi
 ctest --test-dir build/c --output-on-failure
 python3 -m ob3d_conformance.corpus --check
 # (`ob3d conformance --codec all` runs in pytest: tests/test_conformance.py, and on the

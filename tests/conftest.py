@@ -24,6 +24,50 @@ requires_shared = pytest.mark.skipif(
 )
 
 
+# The suite's tiers, by module: `bash scripts/test.sh --fast` runs the modules of
+# FAST alone (the inner loop, under three minutes on two cores); the rest are
+# marked with what makes them long: building trees and packages with compilers
+# (toolchain), a real browser (browser), or minutes of properties and sweeps (slow).
+FAST = frozenset({
+    "test_catalog", "test_convert", "test_docs_examples", "test_generator", "test_gltf", "test_iff", "test_info",
+    "test_plan", "test_preview", "test_python_codec", "test_scene", "test_schema", "test_schema_diff", "test_show",
+    "test_targets", "test_typed_values", "test_validate",
+})  # fmt: skip
+TIERS: dict[str, str] = {
+    "test_accel": "toolchain", "test_c_codec": "toolchain", "test_cross_cpu": "toolchain",
+    "test_extensions": "toolchain", "test_hostile_schema": "toolchain", "test_kaitai": "toolchain",
+    "test_ossfuzz": "toolchain", "test_packaging": "toolchain", "test_rust_codec": "toolchain",
+    "test_schema_corners": "toolchain", "test_second_schema": "toolchain", "test_third_schema": "toolchain",
+    "test_ts_package": "toolchain",
+    "test_docs": "browser", "test_inspect": "browser",
+    "test_bench": "slow", "test_conformance": "slow", "test_cross_codec": "slow", "test_hostile_tools": "slow",
+    "test_reliability": "slow", "test_stream": "slow", "test_sweeps": "slow", "test_tool_memory": "slow",
+    "test_view": "slow",
+}  # fmt: skip
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    for item in items:
+        tier = TIERS.get(item.path.stem)
+        if tier is not None:
+            item.add_marker(getattr(pytest.mark, tier))
+
+
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """Under CI, a codec the registry says is built must be: a build that failed
+    once dropped its codec from every cross-codec test without a word."""
+    import os
+
+    if os.environ.get("CI") != "true":
+        return
+    from ob3dgen.paths import BUILD_DIR
+    from ob3dgen.targets import BUILT, programs
+
+    missing = [c for c, p in programs(BUILD_DIR).items() if c in BUILT and not p.exists()]
+    if missing:
+        raise pytest.UsageError(f"CI=true, but these codecs are not built under {BUILD_DIR}: {', '.join(missing)}")
+
+
 # the C and Rust codecs of a generated tree need their build tools
 needs_build_tools = pytest.mark.skipif(
     shutil.which("cmake") is None or shutil.which("cargo") is None, reason="cmake and cargo build the C and Rust codecs"

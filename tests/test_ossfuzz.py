@@ -1,7 +1,8 @@
 """.clusterfuzzlite/build.sh as OSS-Fuzz and ClusterFuzzLite run it (issue 31, item 19):
 with the variables they set ($CC, $CXX, $CFLAGS, $CXXFLAGS, $LIB_FUZZING_ENGINE,
 $OUT, $WORK, and cargo on nightly), it leaves a fuzzer and a seed corpus for each
-codec in $OUT, and each fuzzer runs on its seeds for 15 seconds and finds nothing."""
+codec in $OUT, and each fuzzer runs on its seeds for 5 seconds and finds nothing
+(this checks that the fuzzers are made and run; the long runs are docs/fuzzing.md's)."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ def test_the_oss_fuzz_build_script_makes_fuzzers_that_run(tmp_path: Path) -> Non
         assert len(list(seeds.iterdir())) > 150, name  # the conformance corpus
         # 15 s each: this is also the Rust fuzz target's run in CI (test_rust_codec's own
         # unoptimized cargo fuzz run built and ran the same target again, and was folded here)
-        ran = subprocess.run([str(out / name), "-max_total_time=15", "-timeout=5", "-rss_limit_mb=2048", str(seeds)],
+        ran = subprocess.run([str(out / name), "-max_total_time=5", "-timeout=5", "-rss_limit_mb=2048", str(seeds)],
                              capture_output=True, text=True, timeout=120)  # fmt: skip
         assert ran.returncode == 0, (name, ran.stderr[-3000:])
         assert "Done" in ran.stderr, (name, ran.stderr[-500:])

@@ -112,3 +112,25 @@ def test_the_python_builder_s_checks_catch_an_unused_import(tmp_path: Path) -> N
     module.write_text("import os\n" + module.read_text())
     with pytest.raises(RuntimeError, match=r"ruff fails (.|\n)*F401"):
         check_python(package)
+
+
+def test_every_test_module_has_its_tier() -> None:
+    """A new module is either in the inner loop (conftest.FAST) or marked with what makes
+    it long (conftest.TIERS), so that `test.sh --fast` never silently grows or shrinks."""
+    from conftest import FAST, REPO, TIERS
+
+    modules = {p.stem for p in (REPO / "tests").glob("test_*.py")}
+    assert not FAST & set(TIERS), sorted(FAST & set(TIERS))
+    assert modules == FAST | set(TIERS), (sorted(modules - FAST - set(TIERS)), sorted(FAST | set(TIERS) - modules))
+
+
+def test_under_ci_a_codec_that_is_not_built_fails_the_run(tmp_path: Path) -> None:
+    """A CI run whose TypeScript build failed once dropped ts from every cross-codec test
+    without a word; under CI=true the run now stops before the first test, naming it."""
+    import os
+
+    env = {**os.environ, "CI": "true", "OB3D_BUILD_DIR": str(tmp_path / "empty")}
+    argv = [sys.executable, "-m", "pytest", "-q", "-p", "no:xdist", str(REPO / "tests" / "test_plan.py")]
+    done = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=REPO)
+    assert done.returncode == 4, done.stdout[-1000:] + done.stderr[-1000:]
+    assert f"CI=true, but these codecs are not built under {tmp_path / 'empty'}: c, rust, ts" in done.stderr
