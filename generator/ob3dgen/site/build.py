@@ -17,10 +17,9 @@ import struct
 from pathlib import Path
 from typing import Any
 
-import jinja2
 import markupsafe
 
-from .. import __version__, catalog
+from .. import __version__, catalog, templating
 from ..model import Chunk, Field, FloatKind, IntType, Schema, TagsType
 from .inspect import layout_script
 from .spans import Walker
@@ -90,14 +89,7 @@ class Site:
         self.schema = schema
         self.examples = examples
         self.source_text = source_text  # the source specification, when it is at hand
-        self.env = jinja2.Environment(
-            loader=jinja2.FileSystemLoader(str(TEMPLATES)),
-            undefined=jinja2.StrictUndefined,
-            autoescape=True,
-            keep_trailing_newline=True,
-            trim_blocks=True,
-            lstrip_blocks=True,
-        )
+        self.env = templating.environment(TEMPLATES, autoescape=True)
         self.env.globals.update(site=self, schema=schema, version=__version__)
         self.env.filters["md"] = markdown_inline
 

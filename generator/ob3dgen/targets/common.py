@@ -9,7 +9,7 @@ from pathlib import Path
 
 import jinja2
 
-from .. import __version__
+from .. import __version__, templating
 from ..catalog import example, finding_forms, findings
 from ..checks import plan
 from ..model import Chunk, Field, Schema, Tag
@@ -17,14 +17,9 @@ from ..naming import wrap
 
 
 def environment(templates: Path, autoescape: bool = False) -> jinja2.Environment:
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(templates)),
-        undefined=jinja2.StrictUndefined,
-        keep_trailing_newline=True,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        autoescape=autoescape,
-    )
+    """A target's template environment: the shared one, with the filters and
+    globals every target's templates use."""
+    env = templating.environment(templates, autoescape)
     env.filters["wrap"] = wrap
     env.filters["hex8"] = lambda v: f"0x{v:08X}"
     env.filters["bytes_list"] = bytes_list
