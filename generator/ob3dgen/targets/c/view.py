@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from ...model import Field, IntType, Schema
 from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from .code import CCode
 from .naming import CNaming
 
 _ACCESSORS = {
@@ -20,10 +21,7 @@ _ACCESSORS = {
 
 
 class CView:
-    def __init__(self, schema: Schema, code: object) -> None:
-        from .emitter import CCode
-
-        assert isinstance(code, CCode)
+    def __init__(self, schema: Schema, code: CCode) -> None:
         self.schema = schema
         self.code = code
         self.naming: CNaming = code.naming

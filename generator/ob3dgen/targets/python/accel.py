@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
 from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
-from ..c.emitter import CCode
+from ..c.code import CCode
 from ..c.naming import CNaming
 from .naming import PythonNaming
 

@@ -6,14 +6,10 @@ and `ob3d-rs view` print the same digest for a file."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ...model import Field, IntType, Schema
 from ...naming import chunk_snake
 from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
-
-if TYPE_CHECKING:
-    from .emitter import RustCode
+from .code import RustCode
 
 
 class RustView:

@@ -1,0 +1,443 @@
+"""The C spellings of the model, used by the C templates as helpers (``c`` in
+them): the types, the statements that decode, encode and convert each field,
+and the tables.  The view's spellings (view.py) and the Python accelerator
+(targets/python/accel.py) build on them."""
+
+from __future__ import annotations
+
+from ...checks import Points, Site
+from ...expr import render as render_expr
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+from ...naming import wrap
+from ...plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    FromState,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+    typed_value_sets,
+)
+from ..common import ValidationTables, printable
+from .naming import CNaming
+
+_C_TYPES = {
+    (1, False): "uint8_t",
+    (1, True): "int8_t",
+    (2, False): "uint16_t",
+    (2, True): "int16_t",
+    (4, False): "uint32_t",
+    (4, True): "int32_t",
+}
+_READERS = {(1, False): "u8", (1, True): "i8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"}
+_WRITERS = {1: "ob3d_buf_u8", 2: "ob3d_buf_u16", 4: "ob3d_buf_u32"}
+
+
+def cdoc(text: str, width: int = 90, indent: str = " * ") -> str:
+    """Doc text safe inside a C block comment, wrapped: printable, no comment end or
+    start (-Wcomment), and no ``??`` that a trigraph could make a line splice of."""
+    safe = printable(text).replace("*/", "* /").replace("/*", "/ *").replace("??", "? ?")
+    return ("\n" + indent).join(wrap(safe, width))
+
+
+class CCode:
+    """C spellings of the model, used by the templates as helpers."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.naming = CNaming()
+
+    # -- types ------------------------------------------------------------
+    @staticmethod
+    def ctype(t: IntType) -> str:
+        return _C_TYPES[t.size, t.signed]
+
+    def member_decls(self, f: Field) -> list[str]:
+        """The struct members that hold a model field."""
+        name = self.naming.field(f.name)
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"ob3d_tags {name};"]
+            case TextPlan():
+                return [f"ob3d_text {name};"]
+            case ScalarPlan(values=values) if values is not None:
+                return [f"{self.naming.enum_type(values.name, values.kind)} {name};"]
+            case ScalarPlan(elem=elem):
+                return [f"{self.elem_type(elem)} {name};"]
+            case ArrayPlan(elem=elem, size=Fixed(n=n)):
+                return [f"{self.elem_type(elem)} {name}[{n}];"]
+            case ArrayPlan(elem=elem):
+                return [f"uint32_t {name}_count;", f"{self.elem_type(elem)} *{name};"]
+
+    def typed_enums(self) -> list[Enum]:
+        return typed_value_sets(self.schema)
+
+    def elem_type(self, elem: IntType | FloatKind) -> str:
+        return "ob3d_float" if isinstance(elem, FloatKind) else self.ctype(elem)
+
+    def note(self, f: Field) -> str:
+        base = f.type.name
+        kind = f"{base}[{f.count.source}]" if f.count is not None else base
+        return kind + (f": {f.doc}" if f.doc else "")
+
+    def kind(self, f: Field) -> str:
+        assert isinstance(f.type, FloatKind)
+        return "s->" + self.naming.float_member(f.type.name)
+
+    # -- counts -----------------------------------------------------------
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str, obj: str) -> tuple[list[str], str]:
+        """Statements binding an array's element count, and the C expression."""
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], f"{size.n}u"
+        if isinstance(size, FromLength):
+            if mode == "decode":
+                src = f"l_{self.naming.field(size.field)}"
+                return [], f"(uint64_t){src}" + (f" * {size.factor}u" if size.factor != 1 else "")
+            return [], f"{obj}->{self.naming.field(f.name)}_count"
+        lines: list[str] = []
+        for var in size.may_be_unknown:
+            assert var.missing is not None
+            st = self.naming.state(var.name)
+            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
+            if mode == "decode":
+                lines.append(f"if (!st->has_{st}) {{")
+                lines.append(
+                    f"    return ob3d_m_state_unknown(r->err, {self.naming.error_const(var.missing)}, r->pos, "
+                    f'"{f.path}", {where});'
+                )
+                lines.append("}")
+            else:
+                fail = f'ob3d_fail_model(err, "{f.name}", OB3D_T_STATE_UNKNOWN, {where})'
+                lines.append(f"if (!st->has_{st}) return {fail};")
+        return lines, render_expr(size.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
+
+    # -- decoding ---------------------------------------------------------
+    def decode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
+        """Statements reading field ``f`` into ``obj`` (or a local for derived fields)."""
+        path = f'"{f.path}"'
+        name = self.naming.field(f.name)
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {path}, {size}u) != 0) return -1;")
+            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
+                if isinstance(p, LineCountPlan):
+                    out.append(f"o_{name} = r->pos;")
+                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &l_{name}, {path}) != 0) return -1;")
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &{obj}->{name}, {path}) != 0) return -1;")
+            case ScalarPlan():
+                out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, 1, &{obj}->{name}, {path}) != 0) return -1;")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                out.append(f"if (ob3d_rd_text(r, (uint32_t)({n}), &{obj}->{name}, {path}) != 0) return -1;")
+                if p.line_count is not None:
+                    g = p.line_count
+                    gn = self.naming.field(g.name)
+                    out.append(f'if (ob3d_check_lines(r, &{obj}->{name}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                rd = _READERS[t.size, t.signed]
+                if p.fixed:
+                    out.append("{")
+                    out.append(f"    {self.ctype(t)} *tmp;")
+                    out.append(f"    if (ob3d_rd_{rd}s(r, {n}, &tmp, {path}) != 0) return -1;")
+                    out.append(f"    memcpy({obj}->{name}, tmp, sizeof {obj}->{name});")
+                    out.append("}")
+                else:
+                    out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
+                    out.append(f"{obj}->{name}_count = (uint32_t)({n});")
+                    out.append(f"if (ob3d_rd_{rd}s(r, {obj}->{name}_count, &{obj}->{name}, {path}) != 0) return -1;")
+            case ArrayPlan() as p:
+                lines, n = self.size_lines(p, "decode", obj)
+                out.extend(lines)
+                if p.fixed:
+                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, {n}, {obj}->{name}, {path}) != 0) return -1;")
+                else:
+                    out.append(
+                        f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
+                    )
+                    out.append(f"{obj}->{name}_count = (uint32_t)({n});")
+                    out.append(
+                        f"if (ob3d_rd_float_array(r, {self.kind(f)}, {obj}->{name}_count, &{obj}->{name}, "
+                        f"{path}) != 0) return -1;"
+                    )
+        for sname in f.sets_state:
+            st = self.naming.state(sname)
+            value = f"l_{name}" if f.derived else f"{obj}->{name}"
+            out.append(f"st->{st} = (uint32_t){value};")
+            if self.schema.state_var(sname).missing is not None:
+                out.append(f"st->has_{st} = 1;")
+        return out
+
+    def locals(self, fields: tuple[Field, ...]) -> list[str]:
+        """Declarations of the derived fields' locals (lengths, line counts)."""
+        out = []
+        for f in fields:
+            match field_plan(self.schema, f, fields):
+                case LengthPlan(type=t):
+                    out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
+                case LineCountPlan(type=t):
+                    out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
+                    out.append(f"size_t o_{self.naming.field(f.name)} = 0;")
+        return out
+
+    def _count_of(self, arr: Field, obj: str) -> str:
+        """The element count an encoder has of a model array (a text knows its length)."""
+        an = self.naming.field(arr.name)
+        return f"{obj}->{an}.len" if arr.text else f"{obj}->{an}_count"
+
+    # -- encoding ---------------------------------------------------------
+    def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
+        """Statements writing field ``f`` of ``obj`` to buffer ``b``."""
+        name = self.naming.field(f.name)
+        key = f'"{f.name}"'
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"if (e_tags(b, &{obj}->{name}, s, st, {size}u, err) != 0) return -1;"]
+            case LengthPlan(type=t) as p:
+                arr = p.first
+                akey = f'"{arr.name}"'
+                out.append("{")
+                out.append(f"    uint64_t n = (uint64_t){self._count_of(arr, obj)};")
+                if p.factor != 1:
+                    out.append(f"    if (n % {p.factor}u != 0) return ob3d_m_model_multiple(err, {akey}, {p.factor}u);")
+                    out.append(f"    n /= {p.factor}u;")
+                out.append(f'    if (n > {t.max_value}u) return ob3d_m_model_too_long(err, {akey}, "{t.name}");')
+                for g, k in p.others:
+                    want = "n" if k == 1 else f"n * {k}u"
+                    out.append(f"    if ((uint64_t){self._count_of(g, obj)} != {want}) {{")
+                    out.append(f'        return ob3d_m_model_parallel(err, "{g.name}", {want}, "{arr.name}");')
+                    out.append("    }")
+                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})n);")
+                for sname in f.sets_state:
+                    st = self.naming.state(sname)
+                    out.append(f"    st->{st} = (uint32_t)n;")
+                    if self.schema.state_var(sname).missing is not None:
+                        out.append(f"    st->has_{st} = 1;")
+                out.append("}")
+                return out
+            case LineCountPlan(type=t, text=text):
+                tn = self.naming.field(text.name)
+                out.append("{")
+                out.append(f"    int64_t lines = ob3d_line_count(&{obj}->{tn});")
+                out.append(f'    if (lines < 0) return ob3d_m_model_no_newline(err, "{text.name}");')
+                out.append(f'    if (lines > {t.max_value}) return ob3d_m_model_too_many_lines(err, "{text.name}");')
+                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})lines);")
+                out.append("}")
+                return out
+            case ScalarPlan(elem=IntType() as t):
+                out.append(f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name});")
+            case ScalarPlan():
+                out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, &{obj}->{name}, 1, err, {key}) != 0) return -1;")
+            case TextPlan() | ArrayPlan() as p:
+                is_text = isinstance(p, TextPlan)
+                n = f"{p.size.n}u" if isinstance(p.size, Fixed) else f"{obj}->{name}_count"
+                # a text knows its own length; a fixed array's length is its type
+                have = self._count_of(f, obj)
+                expr = ""
+                if isinstance(p.size, FromState):
+                    lines, expr = self.size_lines(p, "encode", obj)
+                    out.extend(lines)
+                elif is_text and isinstance(p.size, Fixed):
+                    expr = f"{p.size.n}u"
+                if expr:
+                    out.append(
+                        f"if ((uint64_t){have} != {expr}) return ob3d_m_model_size_rule(err, {key}, {have}, {expr});"
+                    )
+                if isinstance(p, TextPlan):
+                    out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")
+                elif isinstance(p.elem, IntType):
+                    t = p.elem
+                    out.append("{")
+                    out.append("    uint32_t k;")
+                    out.append(
+                        f"    for (k = 0; k < {n}; k++) "
+                        f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name}[k]);"
+                    )
+                    out.append("}")
+                else:
+                    out.append(
+                        f"if (ob3d_wr_floats(b, {self.kind(f)}, {obj}->{name}, {n}, err, {key}) != 0) return -1;"
+                    )
+        for sname in f.sets_state:
+            st = self.naming.state(sname)
+            out.append(f"st->{st} = (uint32_t){obj}->{name};")
+            if self.schema.state_var(sname).missing is not None:
+                out.append(f"st->has_{st} = 1;")
+        return out
+
+    # -- OB3D-JSON out ----------------------------------------------------
+    def json_out(self, f: Field, obj: str) -> list[str]:
+        """Statements appending the JSON value of a model field to ``b``."""
+        name = self.naming.field(f.name)
+        plan = model_plan(self.schema, f, (f,))
+        if isinstance(plan, TagListPlan):
+            return [f"j_tags(b, &{obj}->{name});"]
+        if isinstance(plan, TextPlan):
+            return [f"ob3d_json_string(b, {obj}->{name}.bytes, {obj}->{name}.len);"]
+        elem = plan.elem
+        scalar = (
+            "ob3d_json_float(b, &{v});"
+            if isinstance(elem, FloatKind)
+            else ("ob3d_json_int(b, (int64_t){v});" if elem.signed else "ob3d_json_uint(b, (uint64_t){v});")
+        )
+        if isinstance(plan, ScalarPlan):
+            return [scalar.format(v=f"{obj}->{name}")]
+        n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
+        return [
+            "{",
+            "    uint32_t k;",
+            "    ob3d_buf_u8(b, '[');",
+            f"    for (k = 0; k < {n}; k++) {{",
+            "        if (k) ob3d_buf_u8(b, ',');",
+            "        " + scalar.format(v=f"{obj}->{name}[k]"),
+            "    }",
+            "    ob3d_buf_u8(b, ']');",
+            "}",
+        ]
+
+    # -- OB3D-JSON in -----------------------------------------------------
+    def json_in(self, f: Field, obj: str, src: str) -> list[str]:
+        """Statements parsing a model field from the JSON object ``src``."""
+        name = self.naming.field(f.name)
+        key = f'"{f.name}"'
+        get = f"ob3d_json_get({src}, {key})"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"if (jin_tags({get}, s, a, &{obj}->{name}, err) != 0) return -1;"]
+            case TextPlan():
+                return [f"if (ob3d_json_to_text({get}, &{obj}->{name}, err, {key}) != 0) return -1;"]
+            case ScalarPlan(elem=FloatKind()):
+                return [f"if (ob3d_json_to_float({get}, {self.kind(f)}, &{obj}->{name}, err, {key}) != 0) return -1;"]
+            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
+                return [
+                    "{",
+                    f"    const ob3d_json *arr = {get};",
+                    "    uint32_t k;",
+                    f"    if (ob3d_json_to_list(arr, {n}u, err, {key}) != 0) return -1;",
+                    f"    for (k = 0; k < {n}u; k++) {{",
+                    f"        if (ob3d_json_to_float(&arr->v.items[k], {self.kind(f)}, &{obj}->{name}[k], err, {key}) "
+                    "!= 0) return -1;",
+                    "    }",
+                    "}",
+                ]
+            case ArrayPlan(elem=FloatKind()):
+                return [
+                    f"if (ob3d_json_to_floats({get}, {self.kind(f)}, a, &{obj}->{name}_count, &{obj}->{name}, "
+                    f"err, {key}) != 0) return -1;"
+                ]
+            case ScalarPlan(elem=IntType() as t):
+                return [
+                    "{",
+                    "    int64_t iv;",
+                    f"    if (ob3d_json_to_int({get}, {self._bounds(t)}, &iv, err, {key}) != 0) return -1;",
+                    f"    {obj}->{name} = ({self.ctype(t)})iv;",
+                    "}",
+                ]
+            case ArrayPlan(elem=IntType() as t) as p:
+                ct = self.ctype(t)
+                lines = [
+                    "{",
+                    f"    const ob3d_json *arr = {get};",
+                    "    uint32_t k;",
+                    "    int64_t iv;",
+                    f"    if (ob3d_json_to_list(arr, {p.size.n if isinstance(p.size, Fixed) else 0}u, err, {key}) "
+                    "!= 0) return -1;",
+                ]
+                if not p.fixed:
+                    lines += [
+                        f"    {obj}->{name}_count = arr->n;",
+                        f"    {obj}->{name} = ({ct} *)ob3d_arena_array(a, arr->n ? arr->n : 1u, sizeof({ct}));",
+                        f'    if ({obj}->{name} == NULL) return ob3d_fail_model(err, {key}, "out of memory");',
+                    ]
+                return [
+                    *lines,
+                    "    for (k = 0; k < arr->n; k++) {",
+                    f"        if (ob3d_json_to_int(&arr->v.items[k], {self._bounds(t)}, &iv, err, {key}) != 0) "
+                    "return -1;",
+                    f"        {obj}->{name}[k] = ({ct})iv;",
+                    "    }",
+                    "}",
+                ]
+        raise AssertionError(f"{f.path}: no JSON reader for its plan")
+
+    @staticmethod
+    def _bounds(t: IntType) -> str:
+        return f"INT64_C({t.min_value}), INT64_C({t.max_value})"
+
+    # -- tables -----------------------------------------------------------
+
+    def has_data(self, t: Tag) -> bool:
+        return bool(t.model_fields)
+
+    needs_state = staticmethod(uses_record_state)
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
+
+    def encoding_const(self, encoding: str) -> str:
+        return {
+            "ieee-single": "OB3D_ENC_IEEE_SINGLE",
+            "ieee-double": "OB3D_ENC_IEEE_DOUBLE",
+            "m68k-extended": "OB3D_ENC_M68K_EXTENDED",
+            "charstring": "OB3D_ENC_CHARSTRING",
+            "uint8": "OB3D_ENC_UINT8",
+            "uint16": "OB3D_ENC_UINT16",
+            "uint32": "OB3D_ENC_UINT32",
+        }[encoding]
+
+    # -- validation (ob3d_validate.c) -----------------------------------------
+    def tags_member(self, ch: Chunk) -> str | None:
+        f = ValidationTables.tags_of(ch)
+        return self.naming.field(f.name) if f is not None else None
+
+    def points_call(self, p: Points, obj: str) -> list[str]:
+        """Statements reporting a record's point count and basis to its point rule."""
+        count = f"{obj}->{self.naming.field(p.rule.count)}_count"
+        tf = ValidationTables.tags_of(self.schema.chunk(p.chunk))
+        assert tf is not None
+        tags = f"{obj}->{self.naming.field(tf.name)}"
+        basis = f"t->u.{self.naming.tag_member(p.rule.basis_tag)}->{self.naming.field(p.rule.basis_field)}"
+        return [
+            "{",
+            "    uint32_t k;",
+            "    int found = 0;",
+            "    uint64_t basis = 0;",
+            f"    for (k = 0; k < {tags}.count && !found; k++) {{",
+            f"        const ob3d_tag *t = &{tags}.items[k];",
+            f"        if (t->id == {self.naming.tag_const(p.rule.basis_tag)}) {{",
+            "            found = 1;",
+            f"            basis = (uint64_t){basis};",
+            "        }",
+            "    }",
+            f"    ob3d_v_points(v, {p.index}, (uint64_t){count}, found, basis);",
+            "}",
+        ]
+
+    def site_values(self, s: Site, obj: str, ti: str) -> list[str]:
+        """Statements reporting a site's values in ``obj`` to the runtime."""
+        name = self.naming.field(s.field.name)
+        if not s.array:
+            return [f"ob3d_v_value(v, {s.index}, {ti}, -1, (uint64_t){obj}->{name});"]
+        plan = model_plan(self.schema, s.field, (s.field,))
+        assert isinstance(plan, ArrayPlan), s
+        n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
+        return [
+            "{",
+            "    uint32_t k;",
+            f"    for (k = 0; k < {n}; k++) ob3d_v_value(v, {s.index}, {ti}, (int64_t)k, (uint64_t){obj}->{name}[k]);",
+            "}",
+        ]
+
+    def counted(self) -> list[Chunk]:
+        return [c for c in self.schema.chunks if c.layout == "counted"]

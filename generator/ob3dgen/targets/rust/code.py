@@ -1,0 +1,460 @@
+"""The Rust spellings of the model, used by the Rust templates as helpers
+(``rs`` in them): the types, the statements that decode, encode and convert
+each field, and the tables.  The view's spellings (view.py) build on them."""
+
+from __future__ import annotations
+
+import re
+
+from ...checks import Points, Site
+from ...expr import render as render_expr
+from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+from ...naming import wrap
+from ...plan import (
+    ArrayPlan,
+    Fixed,
+    FromLength,
+    FromState,
+    LengthPlan,
+    LineCountPlan,
+    ScalarPlan,
+    TagListPlan,
+    TextPlan,
+    field_plan,
+    model_plan,
+    typed_value_sets,
+)
+from ..common import ValidationTables, printable
+from .naming import RustNaming
+
+_RUST_TYPES = {
+    (1, False): "u8",
+    (1, True): "i8",
+    (2, False): "u16",
+    (2, True): "i16",
+    (4, False): "u32",
+    (4, True): "i32",
+}
+
+
+def plan_values(plan: object) -> bool:
+    """Whether a scalar's (or an array's elements') values are a typed enum or flag set."""
+    return getattr(plan, "values", None) is not None
+
+
+def rdoc(text: str, width: int = 90, prefix: str = "/// ") -> str:
+    """Doc text as Rust doc-comment lines; brackets escaped so rustdoc sees no links."""
+    safe = printable(text).replace("[", "\\[").replace("]", "\\]").replace("<", "&lt;").replace(">", "&gt;")
+    return "\n".join(wrap(safe, width, prefix))
+
+
+class RustCode:
+    """Rust spellings of the model, used by the templates as helpers."""
+
+    def __init__(self, schema: Schema) -> None:
+        self.schema = schema
+        self.naming = RustNaming()
+
+    @staticmethod
+    def rtype(t: IntType) -> str:
+        return _RUST_TYPES[t.size, t.signed]
+
+    def as_u32(self, expr: str, t: IntType) -> str:
+        """``expr`` (of type ``t``) as the u32 that record state holds."""
+        if t.size == 4 and not t.signed:
+            return expr
+        return f"{expr} as u32" if t.signed else f"u32::from({expr})"
+
+    def field_type(self, f: Field) -> str:
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return "SmallList<Tag>"
+            case TextPlan():
+                return "Latin1"
+            case ScalarPlan(values=values) if values is not None:
+                return self.naming.enum_type(values.name, values.kind)
+            case ScalarPlan(elem=elem):
+                return self.elem_type(elem)
+            case ArrayPlan(elem=elem, size=Fixed(n=n)):
+                return f"[{self.elem_type(elem)}; {n}]"
+            case ArrayPlan(elem=IntType() as elem):
+                return f"SmallArray<{self.rtype(elem)}, {self.inline_items(elem)}>"
+            case ArrayPlan(elem=elem):
+                return f"Vec<{self.elem_type(elem)}>"
+
+    # -- the model's memory --------------------------------------------------
+    # A whole-document decode makes one record and one tag per element of the
+    # file, so their sizes are its memory: a tag of at most INLINE_BYTES of data
+    # is held in the Tag itself (the largest, [Float; 3], sets Tag at 56
+    # bytes), a larger one behind a Box; a record of one tag holds it in place
+    # (SmallList), and an integer array holds up to INLINE_BYTES in place.
+    INLINE_BYTES = 48
+
+    @classmethod
+    def inline_items(cls, elem: IntType) -> int:
+        """How many integers a SmallArray holds in place within INLINE_BYTES
+        (after its two bytes of variant and length, aligned to the element).
+
+        >>> from ob3dgen.model import IntType
+        >>> RustCode.inline_items(IntType("ULONG", 4, False, "")), RustCode.inline_items(IntType("UBYTE", 1, False, ""))
+        (11, 46)
+        """
+        return (cls.INLINE_BYTES - max(2, elem.size)) // elem.size
+
+    def data_size(self, t: Tag) -> int:
+        """The bytes of a tag's data struct as rustc lays it out: fields sorted
+        by alignment need no padding but the struct's last."""
+        size, align = 0, 1
+        for f in t.model_fields:
+            match model_plan(self.schema, f, (f,)):
+                case TagListPlan():
+                    return 1 << 30  # a tag list in a tag would make Tag hold itself
+                case TextPlan():
+                    n, a = 24, 8  # Latin1: a Vec<u8>
+                case ScalarPlan(elem=FloatKind()):
+                    n, a = 16, 8
+                case ScalarPlan(elem=IntType() as e):
+                    n, a = e.size, e.size
+                case ArrayPlan(elem=FloatKind(), size=Fixed(n=k)):
+                    n, a = 16 * k, 8
+                case ArrayPlan(elem=IntType() as e, size=Fixed(n=k)):
+                    n, a = e.size * k, e.size
+                case ArrayPlan(elem=FloatKind()):
+                    n, a = 24, 8  # Vec<Float>
+                case ArrayPlan():
+                    n, a = self.INLINE_BYTES, 8  # SmallArray
+            size, align = size + n, max(align, a)
+        return -(-size // align) * align
+
+    def model_imports(self) -> list[str]:
+        """The runtime types the model's fields are spelt with."""
+        fields = [f for t in self.schema.tags for f in t.model_fields]
+        fields += [f for ch in self.schema.chunks for f in ch.model_fields]
+        spelt = " ".join(self.field_type(f) for f in fields)
+        return [name for name in ("Float", "Latin1", "SmallArray", "SmallList") if re.search(rf"\b{name}\b", spelt)]
+
+    def boxed(self, t: Tag) -> bool:
+        """Whether the Tag variant of ``t`` holds its data behind a Box."""
+        return self.data_size(t) > self.INLINE_BYTES
+
+    def tag_data(self, t: Tag) -> str:
+        """The type a Tag variant holds."""
+        name = self.naming.tag_type(t.name)
+        return f"Box<{name}>" if self.boxed(t) else name
+
+    def tag_new(self, t: Tag, value: str) -> str:
+        """``value`` (a tag's data struct) as a Tag."""
+        name = self.naming.tag_type(t.name)
+        return f"Tag::{name}(Box::new({value}))" if self.boxed(t) else f"Tag::{name}({value})"
+
+    def typed_enums(self) -> list[Enum]:
+        return typed_value_sets(self.schema)
+
+    def value_types(self) -> list[str]:
+        """The newtypes of every enum and flag set a model field is typed by."""
+        return sorted(self.naming.enum_type(e.name, e.kind) for e in self.typed_enums())
+
+    def elem_type(self, elem: IntType | FloatKind) -> str:
+        return "Float" if isinstance(elem, FloatKind) else self.rtype(elem)
+
+    def note(self, f: Field) -> str:
+        kind = f"{f.type.name}[{f.count.source}]" if f.count is not None else f.type.name
+        return kind + (f": {f.doc}" if f.doc else "")
+
+    def kind(self, f: Field) -> str:
+        assert isinstance(f.type, FloatKind)
+        return "s." + self.naming.float_member(f.type.name)
+
+    def local(self, f: Field) -> str:
+        return "f_" + self.naming.field(f.name)
+
+    def uses_settings(self, fields: tuple[Field, ...]) -> bool:
+        return any(f.is_float or f.is_tags for f in fields)
+
+    uses_state = staticmethod(uses_record_state)
+
+    # -- validation (validate.rs) ---------------------------------------------
+    def tags_member(self, ch: Chunk) -> str | None:
+        f = ValidationTables.tags_of(ch)
+        return self.naming.field(f.name) if f is not None else None
+
+    def site_values(self, s: Site, obj: str, ti: str) -> str:
+        """A statement reporting a site's values in ``obj`` to the checker."""
+        a = f"{obj}.{self.naming.field(s.field.name)}"
+        plan = model_plan(self.schema, s.field, (s.field,))
+        value = "u64::from({v}.0)" if plan_values(plan) else "u64::from({v})"
+        if not s.array:
+            return f"v.value({s.index}, {ti}, None, {value.format(v=a)});"
+        item = value.format(v="*x")
+        return f"for (k, x) in {a}.iter().enumerate() {{ v.value({s.index}, {ti}, Some(k), {item}); }}"
+
+    def points_call(self, p: Points, obj: str) -> str:
+        """A statement reporting a record's point count and basis to its point rule."""
+        tf = ValidationTables.tags_of(self.schema.chunk(p.chunk))
+        assert tf is not None
+        tag = self.naming.tag_type(p.rule.basis_tag)
+        field = self.naming.field(p.rule.basis_field)
+        basis_f = next(f for f in self.schema.tag(p.rule.basis_tag).fields if f.name == p.rule.basis_field)
+        typed = plan_values(model_plan(self.schema, basis_f, (basis_f,)))
+        value = "u64::from(b.{f}.0)" if typed else "u64::from(b.{f})"
+        find = (f"{obj}.{self.naming.field(tf.name)}.iter().find_map(|t| match t {{ "
+                f"Tag::{tag}(b) => Some({value.format(f=field)}), _ => None }})")  # fmt: skip
+        return f"v.points({p.index}, {obj}.{self.naming.field(p.rule.count)}.len() as u64, {find});"
+
+    def key_value(self, obj: str, chunk: str, key: str) -> str:
+        f = next(f for f in self.schema.chunk(chunk).record if f.name == key)
+        a = f"{obj}.{self.naming.field(f.name)}"
+        plan = model_plan(self.schema, f, (f,))
+        return f"u64::from({a}.0)" if plan_values(plan) else f"u64::from({a})"
+
+    def uses_floats(self) -> bool:
+        return uses_floats(self.schema)
+
+    def has_data(self, t: Tag) -> bool:
+        return bool(t.model_fields)
+
+    # -- counts -----------------------------------------------------------
+    def size_lines(self, p: ArrayPlan | TextPlan, mode: str) -> tuple[list[str], str]:
+        """Statements binding an array's element count (a u64), and the expression."""
+        f, size = p.field, p.size
+        if isinstance(size, Fixed):
+            return [], str(size.n)
+        if isinstance(size, FromLength):
+            src = "f_" + self.naming.field(size.field)
+            return [], f"u64::from({src})" + (f" * {size.factor}" if size.factor != 1 else "")
+        lines: list[str] = []
+        for var in size.state:
+            st = self.naming.state(var.name)
+            if var.missing is None:
+                lines.append(f"let c_{st} = u64::from(st.{st});")
+                continue
+            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
+            cat = self.naming.error_variant(var.missing)
+            if mode == "decode":
+                lines += [
+                    f"let c_{st} = match st.{st} {{",
+                    "    Some(v) => u64::from(v),",
+                    f'    None => return messages::state_unknown(Category::{cat}, r.pos, "{f.path}", {where}),',
+                    "};",
+                ]
+            else:
+                lines += [
+                    f"let c_{st} = match st.{st} {{",
+                    "    Some(v) => u64::from(v),",
+                    f'    None => return Err(Problem::new("{f.name}", messages::state_unknown_text({where}))),',
+                    "};",
+                ]
+        return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="f_")
+
+    def _set_state(self, f: Field, value: str, t: IntType) -> list[str]:
+        """Statements recording ``value`` (of type ``t``) in the state variables ``f`` sets."""
+        out = []
+        for sname in f.sets_state:
+            st = self.naming.state(sname)
+            wrapped = self.as_u32(value, t)
+            if self.schema.state_var(sname).missing is not None:
+                out.append(f"st.{st} = Some({wrapped});")
+            else:
+                out.append(f"st.{st} = {wrapped};")
+        return out
+
+    # -- decoding ---------------------------------------------------------
+    def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        path = f'"{f.path}"'
+        v = self.local(f)
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                out.append(f"let {v} = d_tags(r, s, st, i, {path}, {size})?;")
+            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
+                if isinstance(p, LineCountPlan):
+                    out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
+                out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
+                out += self._set_state(f, v, t)
+            case ScalarPlan(elem=IntType() as t, values=values):
+                read = f"r.{self.rtype(t)}({path})?"
+                if values is not None:
+                    read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
+                out.append(f"let {v} = {read};")
+                out += self._set_state(f, f"{v}.0" if values is not None else v, t)
+            case ScalarPlan():
+                out.append(f"let {v} = r.float({self.kind(f)}, {path})?;")
+            case TextPlan() as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let {v} = r.text({n}, {path})?;")
+                if p.line_count is not None:
+                    g = p.line_count
+                    gn = self.naming.field(g.name)
+                    out.append(f'r.check_lines(&{v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
+            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
+                rt = self.rtype(t)
+                out.append(f"let {v}: [{rt}; {n}] = {{")
+                out.append(f"    let list = r.{rt}s({n}, {path})?;")
+                out.append("    r.int_array(list)")
+                out.append("};")
+            case ArrayPlan(elem=IntType() as t) as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.int_list::<{self.rtype(t)}, {self.inline_items(t)}>(n_{v} as u32, {path})?;")
+            case ArrayPlan(size=Fixed(n=n)):
+                out.append(f"let {v} = r.float_array::<{n}>({self.kind(f)}, {path})?;")
+            case ArrayPlan() as p:
+                lines, n = self.size_lines(p, "decode")
+                out.extend(lines)
+                out.append(f"let n_{v} = {n};")
+                out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {path}, "{f.name}")?;')
+                out.append(f"let {v} = r.floats({self.kind(f)}, n_{v} as u32, {path})?;")
+        return out
+
+    def _len_of(self, arr: Field, obj: str) -> str:
+        """The element count an encoder has of a model array (a text's is its bytes')."""
+        an = self.naming.field(arr.name)
+        return f"{obj}.{an}.0.len()" if arr.text else f"{obj}.{an}.len()"
+
+    # -- encoding ---------------------------------------------------------
+    def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
+        name = self.naming.field(f.name)
+        key = f'"{f.name}"'
+        out: list[str] = []
+        match field_plan(self.schema, f, fields):
+            case TagListPlan(count_size=size):
+                return [f"e_tags(out, &{obj}.{name}, s, st, {size})?;"]
+            case LengthPlan(type=t) as p:
+                arr = p.first
+                akey = f'"{arr.name}"'
+                out.append(f"let n_{name} = {self._len_of(arr, obj)};")
+                if p.factor != 1:
+                    out.append(f"if n_{name} % {p.factor} != 0 {{")
+                    out.append(f"    return Err(messages::model_multiple({akey}, {p.factor}));")
+                    out.append("}")
+                    out.append(f"let n_{name} = n_{name} / {p.factor};")
+                out.append(f"let v_{name} = {self.rtype(t)}::try_from(n_{name})")
+                out.append(f'    .map_err(|_| messages::model_too_long({akey}, "{t.name}"))?;')
+                for g, k in p.others:
+                    want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
+                    out.append(f"if {self._len_of(g, obj)} != {want} {{")
+                    out.append(f'    return Err(messages::model_parallel("{g.name}", {want} as u64, "{arr.name}"));')
+                    out.append("}")
+                out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
+                return out + self._set_state(f, f"v_{name}", t)
+            case LineCountPlan(type=t, text=text):
+                tn = self.naming.field(text.name)
+                out.append(f'let lines = {self.rtype(t)}::try_from(line_count(&{obj}.{tn}, "{text.name}")?)')
+                out.append(f'    .map_err(|_| messages::model_too_many_lines("{text.name}"))?;')
+                out.append("out.extend_from_slice(&lines.to_be_bytes());")
+                return out
+            case ScalarPlan(elem=IntType() as t, values=values):
+                raw = f"{obj}.{name}.0" if values is not None else f"{obj}.{name}"
+                out.append(f"out.extend_from_slice(&{raw}.to_be_bytes());")
+                out += self._set_state(f, raw, t)
+            case ScalarPlan():
+                out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{obj}.{name}), {key})?;")
+            case TextPlan() | ArrayPlan() as p:
+                have = self._len_of(f, obj)
+                expr = ""
+                if isinstance(p.size, FromState):
+                    lines, expr = self.size_lines(p, "encode")
+                    out.extend(lines)
+                elif isinstance(p, TextPlan) and isinstance(p.size, Fixed):
+                    expr = f"{p.size.n}u64"  # a fixed array's length is its type; a text's is not
+                if expr:
+                    out.append(f"if {have} as u64 != {expr} {{")
+                    out.append(f"    return Err(messages::model_size_rule({key}, {have} as u64, {expr}));")
+                    out.append("}")
+                if isinstance(p, TextPlan):
+                    out.append(f"out.extend_from_slice(&{obj}.{name}.0);")
+                elif isinstance(p.elem, IntType):
+                    out.append(f"for v in &{obj}.{name} {{")
+                    out.append("    out.extend_from_slice(&v.to_be_bytes());")
+                    out.append("}")
+                else:
+                    out.append(f"write_floats(out, {self.kind(f)}, &{obj}.{name}, {key})?;")
+        return out
+
+    # -- OB3D-JSON --------------------------------------------------------
+    def json_out(self, f: Field, obj: str) -> str:
+        a = f"{obj}.{self.naming.field(f.name)}"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return f"j_tags(o, &{a});"
+            case TextPlan():
+                return f"json_string(o, {a}.as_bytes());"
+            case ArrayPlan(elem=FloatKind()):
+                return f"json_floats_out(o, &{a});"
+            case ScalarPlan(elem=FloatKind()):
+                return f"json_float(o, &{a});"
+            case ArrayPlan():
+                return f"json_ints_out(o, &{a});"
+            case ScalarPlan(values=values):
+                return f"json_num(o, {a}.0);" if values is not None else f"json_num(o, {a});"
+
+    def json_in(self, f: Field, src: str) -> list[str]:
+        """Statements binding local ``f_<name>`` from the JSON object ``src``."""
+        v = self.local(f)
+        key = f'"{f.name}"'
+        get = f"json_field({src}, {key})?"
+        match model_plan(self.schema, f, (f,)):
+            case TagListPlan():
+                return [f"let {v} = jin_tags({get}, s)?;"]
+            case TextPlan():
+                return [f"let {v} = json_text({get}, {key})?;"]
+            case ScalarPlan(elem=FloatKind()):
+                return [f"let {v} = json_float_in({get}, {self.kind(f)}, {key})?;"]
+            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
+                return [
+                    f"let {v}: [Float; {n}] = json_floats({get}, {self.kind(f)}, Some({n}), {key})?",
+                    "    .try_into()",
+                    f"    .map_err(|v: Vec<Float>| messages::model_size_rule({key}, v.len() as u64, {n}))?;",
+                ]
+            case ArrayPlan(elem=FloatKind()):
+                return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
+            case ScalarPlan(elem=IntType() as t, values=values):
+                read = f"json_int({get}, {t.min_value}, {t.max_value}, {key})? as {self.rtype(t)}"
+                if values is not None:
+                    read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
+                return [f"let {v} = {read};"]
+            case ArrayPlan(elem=IntType() as t) as p:
+                rt, lo, hi = self.rtype(t), t.min_value, t.max_value
+                fixed = p.size.n if isinstance(p.size, Fixed) else None
+                into = f"Vec<{rt}>" if fixed else f"SmallArray<{rt}, {self.inline_items(t)}>"
+                lines = [
+                    f"let {v}: {into} = json_list({get}, {f'Some({fixed})' if fixed else 'None'}, {key})?",
+                    "    .iter()",
+                    f"    .map(|x| json_int(x, {lo}, {hi}, {key}).map(|n| n as {rt}))",
+                    "    .collect::<Result<_, _>>()?;",
+                ]
+                if fixed:
+                    lines += [
+                        f"let {v}: [{rt}; {fixed}] =",
+                        f"    {v}.try_into().map_err(|v: Vec<{rt}>| {{",
+                        f"        messages::model_size_rule({key}, v.len() as u64, {fixed})",
+                        "    })?;",
+                    ]
+                return lines
+        raise AssertionError(f"{f.path}: no JSON reader for its plan")
+
+    def init(self, fields: tuple[Field, ...]) -> str:
+        """A struct literal's fields from the locals."""
+        return ", ".join(f"{self.naming.field(f.name)}: {self.local(f)}" for f in fields if not f.derived)
+
+    @staticmethod
+    def encoding(enc: str) -> str:
+        return {
+            "ieee-single": "IeeeSingle",
+            "ieee-double": "IeeeDouble",
+            "m68k-extended": "M68kExtended",
+            "charstring": "CharString",
+            "uint8": "UInt8",
+            "uint16": "UInt16",
+            "uint32": "UInt32",
+        }[enc]
+
+    def state_type(self, name: str) -> str:
+        return "Option<u32>" if self.schema.state_var(name).missing else "u32"
+
+    def state_default(self, name: str) -> str:
+        var = self.schema.state_var(name)
+        return "None" if var.missing else str(var.default or 0)
