@@ -18,6 +18,7 @@ ob3d schema check
 ob3d generate --check
 ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generated/python/ob3d conformance
+lint-imports  # the layers contract of pyproject.toml's [tool.importlinter]
 if [ $fast = 1 ]; then
   exec python3 -m pytest -n 2 --dist loadfile -m "not toolchain and not browser and not slow" --durations=10
 fi

@@ -135,3 +135,16 @@ def test_a_message_whose_params_and_text_disagree_is_refused(tmp_path, monkeypat
     finally:
         catalog.messages.cache_clear()
         catalog.phrases.cache_clear()
+
+
+def test_no_message_parameter_is_a_keyword_of_a_target_language() -> None:
+    """A parameter is an argument name in every target's rendering of its message; the
+    catalog checked this itself by importing the target registry, which made an import
+    cycle (catalog -> targets -> common -> catalog). The catalog is the toolkit's own
+    data, so the check is a test, over every registered target's keywords."""
+    from ob3dgen.catalog import messages
+    from ob3dgen.targets import ALL_KEYWORDS
+
+    assert {"match", "fn", "def", "int", "const"} <= ALL_KEYWORDS  # each language's words are there
+    clashes = {m.id: sorted({p for p, _ in m.params} & ALL_KEYWORDS) for m in messages()}
+    assert not {mid: c for mid, c in clashes.items() if c}

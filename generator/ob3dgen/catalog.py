@@ -19,7 +19,6 @@ import yaml
 
 from .model import Schema
 from .paths import PACKAGE_DIR
-from .targets import ALL_KEYWORDS
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
@@ -90,9 +89,8 @@ def messages() -> tuple[Message, ...]:
         named = [p for p in _PARAM.findall(m["text"]) if p not in ("FORM_TYPE", "PREF_CHUNK")]
         if sorted(named) != sorted(declared) or any(t not in _TYPES for t in declared.values()):
             raise ValueError(f"messages.yaml: {mid}: the text names {named}, params declare {declared}")
-        clash = sorted(set(named) & ALL_KEYWORDS)
-        if clash:  # a parameter is an argument name in every target's rendering
-            raise ValueError(f"messages.yaml: {mid}: {clash} is a keyword of a target language")
+        # a parameter is an argument name in every target's rendering: tests/test_catalog.py
+        # holds the names to every target's keywords (the catalog is the toolkit's, not a schema's)
         params = tuple((p, declared[p]) for p in named)
         out.append(Message(mid, m["category"], m["text"], params, m.get("doc", ""), tuple(m.get("targets") or ())))
     return tuple(out)

@@ -11,18 +11,11 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
 
 from .model import Schema
 from .naming import splitting
-
-
-class Emitter(Protocol):
-    name: str
-
-    def emit(self, schema: Schema) -> dict[str, str]:
-        """Files of this target, keyed by path relative to generated/<name>/."""
-        ...
+from .targets import TARGETS
+from .targets.target import Emitter
 
 
 @dataclass(frozen=True)
@@ -36,8 +29,6 @@ class Drift:
 
 def emitters() -> list[Emitter]:
     """Every registered target's emitter, in registry order."""
-    from .targets import TARGETS
-
     return [t.make_emitter() for t in TARGETS]
 
 

@@ -7,10 +7,21 @@ import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:
-    from ..generate import Emitter
+    from ..model import Schema
+
+
+class Emitter(Protocol):
+    """What renders one target (or export) from a schema: ``targets/<name>/emitter.py``'s
+    ``EMITTER``. Here, beside the record, so that neither it nor generate.py imports the other."""
+
+    name: str
+
+    def emit(self, schema: Schema) -> dict[str, str]:
+        """Files of this target, keyed by path relative to generated/<name>/."""
+        ...
 
 # The commands of the CLI contract (docs/cli.md): a program serving one of
 # these answers it as every other target does, byte for byte.
