@@ -826,7 +826,7 @@ def parser() -> argparse.ArgumentParser:
     inf.add_argument("file", help="an OB3D file, or - for standard input")
     inf.set_defaults(func=cmd_info)
 
-    val = sub.add_parser("validate", help="the meaning-level rules (R19, R21, R22, R23) a decodable file breaks")
+    val = sub.add_parser("validate", help="the meaning-level rules (R19, R21, R22, R23, R38) a decodable file breaks")
     val.add_argument("file", help="an OB3D file, or - for standard input")
     val.add_argument("--json", action="store_true", help="the findings as JSON")
     whose = "whose validator: the toolkit's reference (default, which reads the schema), or a codec's"
