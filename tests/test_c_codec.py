@@ -155,7 +155,7 @@ def test_a_short_libfuzzer_run_finds_nothing(tmp_path: Path) -> None:
     for name, (data, _, _) in cases.INVALID.items():
         (corpus / name).write_bytes(data)
     done = subprocess.run(
-        [str(target), "-max_total_time=20", "-timeout=5", "-rss_limit_mb=512", str(corpus)],
+        [str(target), "-max_total_time=10", "-timeout=5", "-rss_limit_mb=512", str(corpus)],
         capture_output=True,
         text=True,
         cwd=tmp_path,

@@ -736,7 +736,7 @@ def test_a_sample_of_the_tool_sweep_finds_nothing() -> None:
     of a process each, is the documented command)."""
     from ob3dgen import toolsweep
 
-    tally = toolsweep.sweep(sample=401)
+    tally = toolsweep.sweep(sample=701)
     assert tally.problems == []
     assert set(tally.runs) == set(toolsweep.KINDS) and sum(tally.runs.values()) > 25, tally.runs
 

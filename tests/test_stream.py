@@ -107,14 +107,18 @@ def _each(check: Callable[[corpus.Entry], None], entries: list[corpus.Entry]) ->
 @pytest.mark.parametrize("codec", CLI_CODECS)
 def test_the_stream_command_writes_the_decode_text_on_the_whole_corpus(codec: str) -> None:
     def check(e: corpus.Entry) -> None:
-        whole = _cli(codec, "decode", str(e.input_path))
+        # a valid file's decode text is the corpus's JSON; only a refused file needs decode run
+        # for its error line (a process less per file: 300 of them for each codec)
+        if e.kind == "valid":
+            want = (0, e.json_path.read_bytes(), b"")
+        else:
+            whole = _cli(codec, "decode", str(e.input_path))
+            want = (whole.returncode, whole.stdout, whole.stderr)
+            assert whole.returncode != 0, e.name
         from_file = _cli(codec, "stream", str(e.input_path))
         from_pipe = _cli(codec, "stream", "-", stdin=e.input_path.read_bytes())  # spooled: a pipe cannot seek
         for streamed in (from_file, from_pipe):
-            assert (streamed.returncode, streamed.stdout, streamed.stderr) == (
-                whole.returncode, whole.stdout, whole.stderr), e.name
-        if e.kind == "valid":
-            assert whole.stdout == e.json_path.read_bytes(), e.name
+            assert (streamed.returncode, streamed.stdout, streamed.stderr) == want, e.name
 
     _each(check, [e for e in ENTRIES if e.kind in ("valid", "invalid")])
 
