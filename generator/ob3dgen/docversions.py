@@ -36,7 +36,7 @@ RULES: tuple[tuple[re.Pattern[str], Callable[[Schema], str]], ...] = (
 def stamped(text: str, schema: Schema) -> str:
     """``text`` with every version mention a rule finds written from ``schema``."""
     for pattern, write in RULES:
-        text = pattern.sub(lambda _m, w=write: w(schema), text)  # type: ignore[misc]
+        text = pattern.sub(write(schema).replace("\\", "\\\\"), text)  # a backslash would start a group reference
     return text
 
 

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from collections.abc import Callable
 from typing import Any
+
+import ob3d
 
 from .model import Field, FloatKind, Schema
 
@@ -41,20 +42,14 @@ class Divisor:
     value: float | None  # None: not a positive number, so what it divides means nothing
 
 
-# R8's decimal: the only text a number may be in a file
-DECIMAL = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
-
-
 def positive_number(text: str) -> float | None:
     """A divisor's value (R38): an R8 decimal, finite and above zero; None for any other text.
 
     >>> [positive_number(t) for t in ("25", "2.5", "1E3", ".5", "0", "-1", "ABC", "1/25", "1E999", "INF", "1_0")]
     [25.0, 2.5, 1000.0, 0.5, None, None, None, None, None, None, None]
     """
-    if DECIMAL.match(text) is None:
-        return None
-    value = float(text)
-    return value if math.isfinite(value) and value > 0 else None
+    value = ob3d.CharString(text).value  # the codec's R8 reading: None for what is not a decimal
+    return value if value is not None and math.isfinite(value) and value > 0 else None
 
 
 def divisors(schema: Schema, settings: dict[str, str], written_only: bool = False) -> dict[str, Divisor]:

@@ -382,6 +382,10 @@ class CCode:
 
     needs_state = staticmethod(uses_record_state)
 
+    def any_tag_data(self) -> bool:
+        """Whether some tag has fields (else e_tags reads neither settings nor state)."""
+        return any(self.has_data(t) for t in self.schema.tags)
+
     def uses_floats(self) -> bool:
         return uses_floats(self.schema)
 

@@ -210,6 +210,10 @@ class RustCode:
     def uses_floats(self) -> bool:
         return uses_floats(self.schema)
 
+    def any_tag_data(self) -> bool:
+        """Whether some tag has fields (else the tag walkers read nothing of theirs)."""
+        return any(self.has_data(t) for t in self.schema.tags)
+
     def has_data(self, t: Tag) -> bool:
         return bool(t.model_fields)
 
