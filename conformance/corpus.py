@@ -24,10 +24,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ob3dgen.expr import evaluate
-from ob3dgen.loader import load_schema
-from ob3dgen.model import Field, FloatKind, IntType, Schema, Tag, TagsType
 from ob3dgen.paths import DEFAULT_SCHEMA
+from ob3dgen.schema.expr import evaluate
+from ob3dgen.schema.loader import load_schema
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, Tag, TagsType
 
 from . import handmade
 from .oracle import Oracle

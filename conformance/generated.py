@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 from ob3dgen import targets
-from ob3dgen.build import programs
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
+from ob3dgen.targets.build import programs
 
 from .properties import Codecs, Requester, run
 from .protocol import InProcess, Testee

@@ -19,8 +19,8 @@ from collections.abc import Callable
 from typing import Any
 
 import construct as cs
-from ob3dgen.expr import Expr, evaluate
-from ob3dgen.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
+from ob3dgen.schema.expr import Expr, evaluate
+from ob3dgen.schema.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
 
 Plain = dict[str, Any]
 

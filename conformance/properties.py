@@ -29,7 +29,7 @@ from typing import Any, Protocol
 
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 
 from .protocol import Answer
 from .strategies import Documents

@@ -210,8 +210,8 @@ def corpus_tests(
 
 
 def property_tests(codecs: Codecs, examples: int) -> Iterable[Result]:
-    from ob3dgen.loader import load_schema
     from ob3dgen.paths import DEFAULT_SCHEMA
+    from ob3dgen.schema.loader import load_schema
 
     from .properties import run
 

@@ -14,8 +14,8 @@ from __future__ import annotations
 from typing import Any
 
 from hypothesis import strategies as st
-from ob3dgen.expr import evaluate
-from ob3dgen.model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType
+from ob3dgen.schema.expr import evaluate
+from ob3dgen.schema.model import Chunk, Field, FloatKind, IntType, Schema, Tag, TagsType
 
 Plain = dict[str, Any]
 

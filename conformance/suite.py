@@ -3,7 +3,7 @@ C and Rust codecs as long-lived programs speaking the protocol."""
 
 from __future__ import annotations
 
-from ob3dgen.codecs import NAMES, PROGRAMS
+from ob3dtools.codecs import NAMES, PROGRAMS
 
 from .properties import Codecs, Requester
 from .protocol import InProcess, Testee

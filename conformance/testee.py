@@ -15,7 +15,7 @@ import sys
 import warnings
 from collections.abc import Callable
 
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 
 from .protocol import OPS, Answer
 
@@ -47,8 +47,8 @@ def python_handler() -> Callable[[str, bytes], Answer]:
 
 def oracle_handler(schema: Schema | None = None) -> Callable[[str, bytes], Answer]:
     """The oracle knows valid from invalid, but not error categories."""
-    from ob3dgen.loader import load_schema
     from ob3dgen.paths import DEFAULT_SCHEMA
+    from ob3dgen.schema.loader import load_schema
 
     from .oracle import Oracle, OracleError
 

@@ -17,7 +17,7 @@ esac
 ob3d schema check
 ob3d generate --check
 ruff check generator generated/python conformance tests
-mypy generator/ob3dgen generated/python/ob3d conformance
+mypy generator/ob3dgen generator/ob3dtools generated/python/ob3d conformance
 lint-imports  # the layers contract of pyproject.toml's [tool.importlinter]
 if [ $fast = 1 ]; then
   exec python3 -m pytest -n 2 --dist loadfile -m "not toolchain and not browser and not slow" --durations=10

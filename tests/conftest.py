@@ -13,8 +13,8 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # conftest itself
 
-from ob3dgen.loader import load_schema  # noqa: E402
-from ob3dgen.model import Schema  # noqa: E402
+from ob3dgen.schema.loader import load_schema  # noqa: E402
+from ob3dgen.schema.model import Schema  # noqa: E402
 
 SHARED = REPO.parent / "shared"
 # shared/ sits beside the project on our machines but is not part of it: a clone
@@ -76,7 +76,7 @@ needs_build_tools = pytest.mark.skipif(
 
 def ob3d_cli(*args: str) -> subprocess.CompletedProcess[str]:
     """``ob3d ARGS`` of this checkout, its output captured."""
-    return subprocess.run([sys.executable, "-m", "ob3dgen.cli", *args], capture_output=True, text=True, check=False)
+    return subprocess.run([sys.executable, "-m", "ob3dtools.cli", *args], capture_output=True, text=True, check=False)
 
 
 def generated_tree(schema_path: Path, out: Path) -> Path:

@@ -23,9 +23,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.properties import mutations
 from ob3d_conformance.strategies import Documents
-from ob3dgen.bench import workloads
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 from ob3dgen.targets.python.build import accel_path, build_accel, can_build
+from ob3dtools.bench import workloads
 
 CORPUS = REPO / "conformance" / "corpus"
 PACKAGE = REPO / "generated" / "python"
@@ -216,7 +216,7 @@ def test_a_copy_of_the_package_without_its_extension_does_not_borrow_this_one(tm
 def test_the_pure_python_reference_passes_the_conformance_suite_on_its_own() -> None:
     # the accelerated codec is `--codec python` in test_conformance.py; this is the decoder under it
     env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
-    argv = [sys.executable, "-m", "ob3dgen.cli", "conformance", "--codec", "python"]
+    argv = [sys.executable, "-m", "ob3dtools.cli", "conformance", "--codec", "python"]
     done = subprocess.run(argv, capture_output=True, text=True, env=env, check=False)
     assert done.returncode == 0, done.stdout[-3000:]
     passed, failed, skipped = (int(w) for w in done.stdout.strip().splitlines()[-1].replace(",", "").split()[::2])
@@ -265,7 +265,7 @@ def test_OB3D_PURE_PYTHON_turns_it_off_and_the_version_line_says_which() -> None
     env = {**os.environ, "OB3D_PURE_PYTHON": "1"}
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True)
     assert done.stdout.strip() == "False"
-    version = [sys.executable, "-m", "ob3dgen.cli", "--version"]
+    version = [sys.executable, "-m", "ob3dtools.cli", "--version"]
     pure = subprocess.run(version, capture_output=True, text=True, env=env, check=True).stdout.strip()
     assert pure.endswith(f"Python codec {ob3d.__version__}")
     if ob3d.ACCELERATED:
@@ -279,7 +279,7 @@ def test_a_shared_model_decodes_alike() -> None:
     models = SHARED / "models"
     if not models.is_dir():
         pytest.skip("../shared is not beside this clone")
-    from ob3dgen.cli import main
+    from ob3dtools.cli.main import main
 
     checked = 0
     for name, variant in (("teapot.obj", "double"), ("stanford-bunny.obj", "single")):

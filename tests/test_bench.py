@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ob3dgen.bench import harness
+from ob3dtools.bench import harness
 
 
 def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
@@ -27,8 +27,8 @@ def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
 
 def _file_codecs() -> list[str]:
     """The codecs `ob3d bench --file` can run here, with the floor and the Kaitai peers where built."""
-    from ob3dgen.codecs import NAMES, PROGRAMS
     from ob3dgen.exports.kaitai import compiler
+    from ob3dtools.codecs import NAMES, PROGRAMS
 
     names = [n for n in NAMES if n == "python" or PROGRAMS[n].exists()]
     names += ["python-pure", "floor"]
@@ -43,7 +43,7 @@ def test_bench_of_a_file_a_codec_refuses_is_its_error_line_not_a_traceback() -> 
     import struct
 
     from conftest import REPO, ob3d_cli
-    from ob3dgen.codecs import NAMES
+    from ob3dtools.codecs import NAMES
 
     path = REPO / "conformance" / "corpus" / "invalid" / "bytes-after-form.ob3d"
     data = path.read_bytes()
@@ -64,7 +64,7 @@ def test_bench_of_a_file_a_codec_refuses_is_its_error_line_not_a_traceback() -> 
 def test_each_codec_given_with_a_file_is_measured_side_by_side() -> None:
     # with --file only the first --codec was measured; the others were dropped without a word
     from conftest import REPO, ob3d_cli
-    from ob3dgen.codecs import NAMES
+    from ob3dtools.codecs import NAMES
 
     path = REPO / "conformance" / "corpus" / "valid" / "scene.ob3d"
     codecs = [c for c in _file_codecs() if c in (*NAMES, "python-pure")]  # ours, not the peers
@@ -83,7 +83,7 @@ def test_the_floor_refuses_what_a_correct_decoder_of_the_mesh_refuses(tmp_path: 
     # overran it by its pad byte, as if it were whole
     import subprocess
 
-    from ob3dgen.bench import workloads
+    from ob3dtools.bench import workloads
 
     mesh = workloads.mesh(50)
     floor = str(harness.floor_program())
@@ -104,7 +104,7 @@ def test_a_restream_that_fails_leaves_no_copy_and_never_overwrites_one(tmp_path:
     # the Python restream left FILE.copy behind when the file was refused, and
     # `ob3d bench --file` neither checked the copy nor removed it
     from conftest import REPO, ob3d_cli
-    from ob3dgen.codecs import NAMES
+    from ob3dtools.codecs import NAMES
 
     path = tmp_path / "broken.ob3d"
     path.write_bytes((REPO / "conformance" / "corpus" / "invalid" / "bytes-after-form.ob3d").read_bytes())

@@ -8,8 +8,9 @@ import re
 
 import pytest
 from conftest import REPO
-from ob3dgen import catalog, targets
-from ob3dgen.loader import load_schema
+from ob3dgen import targets
+from ob3dgen.catalog import catalog
+from ob3dgen.schema.loader import load_schema
 from ob3dgen.targets.c.messages import c_header
 from ob3dgen.targets.python.messages import python_module
 from ob3dgen.targets.rust.messages import rust_module
@@ -142,7 +143,7 @@ def test_no_message_parameter_is_a_keyword_of_a_target_language() -> None:
     catalog checked this itself by importing the target registry, which made an import
     cycle (catalog -> targets -> common -> catalog). The catalog is the toolkit's own
     data, so the check is a test, over every registered target's keywords."""
-    from ob3dgen.catalog import messages
+    from ob3dgen.catalog.catalog import messages
     from ob3dgen.targets import ALL_KEYWORDS
 
     assert {"match", "fn", "def", "int", "const"} <= ALL_KEYWORDS  # each language's words are there

@@ -19,8 +19,8 @@ from ob3d_conformance.oracle import Oracle
 from ob3d_conformance.properties import Codecs, run
 from ob3d_conformance.protocol import Testee
 from ob3d_conformance.suite import our_codecs
-from ob3dgen.codecs import PROGRAMS
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
+from ob3dtools.codecs import PROGRAMS
 
 ENTRIES = corpus.load()
 TOY = REPO / "conformance" / "examples"

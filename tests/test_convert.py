@@ -13,10 +13,10 @@ from pathlib import Path
 import ob3d
 import pytest
 from conftest import REPO
-from ob3dgen import obj, sceneio
-from ob3dgen.loader import load_schema
+from ob3dgen.schema.loader import load_schema
 from ob3dgen.targets import BUILT, programs
-from ob3dgen.validate import ERROR, validate
+from ob3dtools.inspect.validate import ERROR, validate
+from ob3dtools.scene import obj, sceneio
 
 MODELS = REPO.parent / "shared" / "models"
 OBJS = ["cube/cube.obj", "spot/spot_quadrangulated.obj", "teapot/teapot.obj", "stanford-bunny/stanford-bunny.obj"]

@@ -11,7 +11,7 @@ from concurrent.futures import ThreadPoolExecutor
 import ob3d
 import pytest
 from ob3d_conformance import handmade as cases
-from ob3dgen.codecs import PROGRAMS, BinaryCodec
+from ob3dtools.codecs import PROGRAMS, BinaryCodec
 
 BUILT = [name for name, path in PROGRAMS.items() if path.exists()]
 pytestmark = pytest.mark.skipif(not BUILT, reason="no compiled codec is built: run scripts/setup.sh")

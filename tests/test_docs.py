@@ -13,10 +13,10 @@ from urllib.parse import unquote, urlparse
 import markupsafe
 import pytest
 from conftest import REPO
-from ob3dgen.cli import EXAMPLES
-from ob3dgen.loader import load_schema
-from ob3dgen.model import Schema
+from ob3dgen.schema.loader import load_schema
+from ob3dgen.schema.model import Schema
 from ob3dgen.site.build import Site, build, corpus_examples, source_text
+from ob3dtools.cli.main import EXAMPLES
 
 ARTIFACTS = REPO / "build" / "artifacts"
 
@@ -277,7 +277,7 @@ def test_a_field_with_a_unit_says_so_and_links_its_pref_variable(site: Path, sch
 def test_the_reference_publishes_the_message_catalog(site: Path, schema: Schema) -> None:
     """Third-party readers match these words: every message of the catalog is
     on messages.html with the schema's constants filled in, under its category."""
-    from ob3dgen import catalog
+    from ob3dgen.catalog import catalog
 
     page = parse(site / "messages.html")
     text = html.unescape((site / "messages.html").read_text())
@@ -295,7 +295,7 @@ def test_the_reference_publishes_the_message_catalog(site: Path, schema: Schema)
 def test_the_json_key_tables_are_the_schemas(schema: Schema) -> None:
     """docs/ob3d-json.md lists every chunk's and tag's keys; they are made from
     the schema, so a revision that forgets `ob3d generate` (which rewrites them) fails here."""
-    from ob3dgen.jsonkeys import BEGIN, END, tables
+    from ob3dgen.site.jsonkeys import BEGIN, END, tables
 
     text = (REPO / "docs" / "ob3d-json.md").read_text()
     assert BEGIN + text.split(BEGIN, 1)[1].split(END, 1)[0] + END == tables(schema)
@@ -309,7 +309,7 @@ def test_the_prose_names_the_schemas_version_and_follows_a_new_one(schema: Schem
     finds the prose it was made for. A schema of another version leaves none of this one's."""
     import dataclasses
 
-    from ob3dgen.docversions import RULES, mentions, prose, stamped
+    from ob3dgen.site.docversions import RULES, mentions, prose, stamped
 
     texts = {p.name: p.read_text() for p in prose(REPO)}
     for pattern, _ in RULES:

@@ -21,8 +21,8 @@ from ob3d_conformance.oracle import Oracle
 from ob3d_conformance.properties import Codecs, run
 from ob3d_conformance.protocol import InProcess, Testee
 from ob3d_conformance.testee import oracle_handler
-from ob3dgen.loader import SchemaError, load_schema
-from ob3dgen.model import Schema
+from ob3dgen.schema.loader import SchemaError, load_schema
+from ob3dgen.schema.model import Schema
 from ob3dgen.targets.python.build import build_accel, can_build
 
 EXAMPLE = REPO / "examples" / "example-modeller.yaml"

@@ -14,7 +14,7 @@ import pytest
 from conftest import REPO
 from ob3d_conformance.filebytes import counted, f32, form, record, tag, u16
 from ob3dgen import generate
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 
 
 def run(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
@@ -117,7 +117,7 @@ def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Sche
     )
     path = tmp_path / "ob3d.yaml"
     path.write_text(text)
-    from ob3dgen.loader import load_schema
+    from ob3dgen.schema.loader import load_schema
 
     edited = generate.render(load_schema(path, "schema/ob3d.yaml"), generate.emitters())
     base = generate.render(schema, generate.emitters())

@@ -18,11 +18,11 @@ import numpy as np
 import ob3d
 import pytest
 from conftest import REPO
-from ob3dgen import gltf, sceneio
-from ob3dgen.loader import load_schema
-from ob3dgen.scene import Scene
+from ob3dgen.schema.loader import load_schema
 from ob3dgen.targets import programs
-from ob3dgen.validate import ERROR, validate
+from ob3dtools.inspect.validate import ERROR, validate
+from ob3dtools.scene import gltf, sceneio
+from ob3dtools.scene.scene import Scene
 
 MODELS = REPO.parent / "shared" / "models"
 GLTFS = ["Box/Box.gltf", "BoxAnimated/BoxAnimated.gltf", "SimpleMeshes/SimpleMeshes.gltf",

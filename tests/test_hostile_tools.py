@@ -364,7 +364,8 @@ def test_usemtl_is_carried_across_o_and_g_lines(tmp_path: Path) -> None:
 
 
 def test_failed_obj_write_leaves_an_existing_library_untouched(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from ob3dgen import cli, obj
+    from ob3dtools.cli import main as cli
+    from ob3dtools.scene import obj
 
     (tmp_path / "m.obj").write_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n")
     (tmp_path / "m.mtl").write_text("newmtl red\nKd 1 0 0\n")
@@ -545,7 +546,7 @@ def test_every_toolkit_command_says_a_full_standard_output_in_one_line_and_ends_
 
 
 def test_a_closed_pipe_ends_quietly(tmp_path: Path) -> None:
-    done = subprocess.run(f"{sys.executable} -m ob3dgen.cli tags | head -c 10", shell=True, capture_output=True,
+    done = subprocess.run(f"{sys.executable} -m ob3dtools.cli tags | head -c 10", shell=True, capture_output=True,
                           text=True, timeout=TIMEOUT)  # fmt: skip
     assert done.stderr == "" and len(done.stdout) == 10
 
@@ -734,7 +735,7 @@ def test_every_program_takes_options_anywhere_and_command_help(tmp_path: Path) -
 def test_a_sample_of_the_tool_sweep_finds_nothing() -> None:
     """`ob3d sweep --tools` in CI: a sample of every kind (the whole sweep, some 13,000 runs
     of a process each, is the documented command)."""
-    from ob3dgen import toolsweep
+    from ob3dtools import toolsweep
 
     tally = toolsweep.sweep(sample=701)
     assert tally.problems == []
@@ -743,7 +744,7 @@ def test_a_sample_of_the_tool_sweep_finds_nothing() -> None:
 
 def test_the_tool_sweep_catches_what_it_looks_for(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A tool that read the file beside the model's folder, or left an output when it failed, is named."""
-    from ob3dgen import toolsweep
+    from ob3dtools import toolsweep
 
     out = tmp_path / "out.ob3d"
     leaked = toolsweep.Tally()
@@ -821,10 +822,11 @@ def test_decode_starts_without_importing_the_schema_loader(tmp_path: Path) -> No
     """ob3d decode imported the schema loader and jsonschema at start (0.55 s) though a
     file needs only the codec; the commands that read a schema import it themselves."""
     sample = ob3d_file(tmp_path / "one.ob3d", [vertices((0, 0, 0))])
-    script = "import sys; from ob3dgen.cli import main; sys.exit(main(['decode', sys.argv[1]]))"
+    script = "import sys; from ob3dtools.cli.main import main; sys.exit(main(['decode', sys.argv[1]]))"
     done = subprocess.run([sys.executable, "-X", "importtime", "-c", script, str(sample)],
                           capture_output=True, text=True, timeout=TIMEOUT)  # fmt: skip
     assert done.returncode == 0, done.stderr[-2000:]
     imported = {line.rsplit("|", 1)[-1].strip() for line in done.stderr.splitlines() if line.startswith("import time:")}
     assert "ob3d.codec" in imported  # the measurement sees what decode needs
-    assert not imported & {"ob3dgen.loader", "jsonschema", "yaml", "ob3dgen.model", "jinja2"}, sorted(imported)
+    unneeded = {"ob3dgen.schema.loader", "jsonschema", "yaml", "ob3dgen.schema.model", "jinja2"}
+    assert not imported & unneeded, sorted(imported)

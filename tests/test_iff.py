@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 from conftest import REPO
-from ob3dgen import iff
-from ob3dgen.loader import load_schema
+from ob3dgen.schema.loader import load_schema
+from ob3dtools.inspect import iff
 
 SAMPLES = REPO.parent / "shared" / "iff-samples"
 needs_samples = pytest.mark.skipif(not SAMPLES.is_dir(), reason="../shared/iff-samples is not beside the checkout")

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import ob3d
 from conftest import REPO
-from ob3dgen import iff
-from ob3dgen.loader import load_schema
+from ob3dgen.schema.loader import load_schema
+from ob3dtools.inspect import iff
 
 SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
 VALID = REPO / "conformance" / "corpus" / "valid"

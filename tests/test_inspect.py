@@ -15,9 +15,9 @@ import ob3d
 import pytest
 from conftest import REPO
 from ob3d_conformance import corpus
-from ob3dgen.bench import workloads
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 from ob3dgen.site.build import build
+from ob3dtools.bench import workloads
 from test_docs import ARTIFACTS, _browser
 
 pytestmark = [

@@ -16,10 +16,10 @@ from conftest import REPO
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.strategies import Documents
+from ob3dgen.codegen.naming import splitting
 from ob3dgen.exports.kaitai import compiler, unsaid
 from ob3dgen.exports.kaitai.values import document, same_values
-from ob3dgen.model import Schema
-from ob3dgen.naming import splitting
+from ob3dgen.schema.model import Schema
 
 KSY = REPO / "generated" / "kaitai" / "ob3d.ksy"
 CORPUS = REPO / "conformance" / "corpus"

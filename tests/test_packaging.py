@@ -23,7 +23,7 @@ import pytest
 from conftest import REPO
 from ob3d.model import VertChunk
 from ob3d_conformance.corpus import CORPUS
-from ob3dgen.codecs import PROGRAMS
+from ob3dtools.codecs import PROGRAMS
 
 C_DIR = REPO / "generated" / "c"
 RUST_DIR = REPO / "generated" / "rust"
@@ -432,7 +432,7 @@ def test_the_doctests_and_examples_run(tmp_path: Path) -> None:
 
 
 def clis() -> list[tuple[str, list[str]]]:
-    out = [("ob3d", [sys.executable, "-m", "ob3dgen.cli"])]
+    out = [("ob3d", [sys.executable, "-m", "ob3dtools.cli"])]
     out += [(n, [str(p)]) for n, p in (("ob3d-c", PROGRAMS["c"]), ("ob3d-rs", PROGRAMS["rust"])) if p.exists()]
     return out
 

@@ -1,4 +1,4 @@
-"""The field plan (generator/ob3dgen/plan.py): one decision per field that
+"""The field plan (generator/ob3dgen/ir/plan.py): one decision per field that
 every emitter matches on.  Expected plans are read off the source text's
 structs (OB3D) and the test schemas' own field lines, not from the code."""
 
@@ -6,9 +6,7 @@ from __future__ import annotations
 
 import pytest
 from conftest import REPO
-from ob3dgen.loader import load_schema
-from ob3dgen.model import IntType, Schema
-from ob3dgen.plan import (
+from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -20,6 +18,8 @@ from ob3dgen.plan import (
     TextPlan,
     field_plan,
 )
+from ob3dgen.schema.loader import load_schema
+from ob3dgen.schema.model import IntType, Schema
 
 SCHEMAS = {
     "ob3d": REPO / "schema" / "ob3d.yaml",

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 from conftest import REPO
-from ob3dgen.preview import BACKGROUND, png, render
-from ob3dgen.scene import Scene as Mesh
+from ob3dtools.scene.preview import BACKGROUND, png, render
+from ob3dtools.scene.scene import Scene as Mesh
 
 MODELS = REPO.parent / "shared" / "models"
 
@@ -93,7 +93,7 @@ def test_a_file_without_polygons_writes_nothing(tmp_path: Path) -> None:
 def test_the_hierarchy_places_what_is_drawn() -> None:
     """Two triangles, one placed by its node (origin (3, 0, 0), axes a quarter turn about Z,
     R33): the picture is the one of the same triangles with the placement worked out by hand."""
-    from ob3dgen.scene import Node, Placement
+    from ob3dtools.scene.scene import Node, Placement
 
     quarter = ((0.0, 1.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
     placed = Mesh(nodes=[Node("n", None, Placement((3.0, 0.0, 0.0), quarter))])
@@ -113,7 +113,7 @@ def test_the_hierarchy_places_what_is_drawn() -> None:
 
 def test_a_polygon_is_drawn_in_its_materials_diffuse_colour() -> None:
     """A red attribute (diffuse 1 0 0) on the polygon's node (R34): the middle pixel is red."""
-    from ob3dgen.scene import Material, Node
+    from ob3dtools.scene.scene import Material, Node
 
     scene = Mesh(nodes=[Node("n", None, material=0)], materials=[Material("red", diffuse=(1.0, 0.0, 0.0))])
     for p in ((-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)):

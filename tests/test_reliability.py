@@ -22,7 +22,7 @@ from conftest import REPO
 from ob3d_conformance.properties import Codecs
 from ob3d_conformance.protocol import Answer
 from ob3d_conformance.suite import close, our_codecs
-from ob3dgen.codecs import NAMES, PROGRAMS
+from ob3dtools.codecs import NAMES, PROGRAMS
 
 BUILT = tuple(n for n in NAMES if n == "python" or PROGRAMS[n].exists())
 FILE_OPS = ("decode", "lenient", "stream")
@@ -292,16 +292,17 @@ def test_a_raw_chunk_with_a_bad_id_and_bad_raw_names_the_id_first(codecs: Codecs
 
 def run_ob3d(*args: str, stdin: bytes = b"") -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "ob3dgen.cli", *args], input=stdin.decode(), capture_output=True, text=True, check=False
+        [sys.executable, "-m", "ob3dtools.cli", *args], input=stdin.decode(), capture_output=True, text=True,
+        check=False,
     )
 
 
 def programs() -> list[list[str]]:
     """Every CLI: ob3d with each codec, and the C and Rust programs themselves."""
-    out = [[sys.executable, "-m", "ob3dgen.cli", "decode", "--codec", name] for name in BUILT]
+    out = [[sys.executable, "-m", "ob3dtools.cli", "decode", "--codec", name] for name in BUILT]
     out += [[str(PROGRAMS[n]), "decode"] for n in BUILT if n != "python"]
     out += [[str(PROGRAMS[n]), "stream"] for n in BUILT if n != "python"]
-    out += [[sys.executable, "-m", "ob3dgen.cli", "decode", "--stream"]]
+    out += [[sys.executable, "-m", "ob3dtools.cli", "decode", "--stream"]]
     return out
 
 
@@ -328,8 +329,8 @@ def test_decode_reads_standard_input(tmp_path: Path) -> None:
 
 
 def copy_commands(src: Path, out: Path) -> list[list[str]]:
-    cmds = [[sys.executable, "-m", "ob3dgen.cli", "copy", str(src), str(out), "--codec", n] for n in BUILT]
-    cmds += [[sys.executable, "-m", "ob3dgen.cli", "encode", str(src), "-o", str(out), "--codec", n] for n in BUILT]
+    cmds = [[sys.executable, "-m", "ob3dtools.cli", "copy", str(src), str(out), "--codec", n] for n in BUILT]
+    cmds += [[sys.executable, "-m", "ob3dtools.cli", "encode", str(src), "-o", str(out), "--codec", n] for n in BUILT]
     cmds += [[str(PROGRAMS[n]), "restream", str(src), str(out)] for n in BUILT if n != "python"]
     cmds += [[str(PROGRAMS[n]), "encode", str(src), "-o", str(out)] for n in BUILT if n != "python"]
     return cmds
@@ -509,7 +510,7 @@ def test_whole_document_memory_of_the_mesh_stays_within_four_times_the_file() ->
     huge pages add the last, partly written one of each region (3.99x). C is
     held under 4.1x: how a machine's kernel backs the arena's pages moves the
     peak by a MiB or two, and the bound is there so that the model does not grow."""
-    from ob3dgen.bench import workloads
+    from ob3dtools.bench import workloads
 
     path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
     mib = path.stat().st_size / (1 << 20)
@@ -533,7 +534,7 @@ def test_a_document_larger_than_an_encoders_first_buffer_encodes_alike(codecs: C
     """The TypeScript encoder wrote a tag ID through a DataView taken before its
     buffer grew: documents under its first 4 KiB encoded, and most larger ones,
     but the bench's 1000-vertex mesh, whose buffer grows at a tag ID, failed."""
-    from ob3dgen.bench import workloads
+    from ob3dtools.bench import workloads
 
     for n in (1000, 3000):
         data = workloads.mesh(n)

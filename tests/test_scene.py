@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from ob3dgen.scene import Material, Node, Placement, Scene, apply, inverse, multiply
+from ob3dtools.scene.scene import Material, Node, Placement, Scene, apply, inverse, multiply
 
 # axes of a quarter turn about Z: X goes to +Y, Y to -X
 QUARTER = ((0.0, 1.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0))

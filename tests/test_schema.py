@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from conftest import REPO, SHARED, requires_shared
 from ob3d_conformance import spec_tables
-from ob3dgen.loader import SchemaError, load_schema
-from ob3dgen.model import Schema
+from ob3dgen.schema.loader import SchemaError, load_schema
+from ob3dgen.schema.model import Schema
 
 INVALID = sorted((REPO / "schema" / "invalid").glob("*.yaml"))
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 from conftest import REPO
-from ob3dgen.diff import diff
-from ob3dgen.loader import SchemaError, load_schema
+from ob3dgen.schema.diff import diff
+from ob3dgen.schema.loader import SchemaError, load_schema
 
 BASE = REPO / "schema" / "ob3d.yaml"
 TEXT = BASE.read_text()

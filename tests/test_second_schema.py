@@ -22,9 +22,9 @@ from conftest import REPO, generated_tree, needs_build_tools, ob3d_cli
 from ob3d_conformance.filebytes import chunk
 from ob3d_conformance.generated import generated_codecs, run_generated
 from ob3d_conformance.properties import run
-from ob3dgen.build import build, programs
-from ob3dgen.loader import load_schema
-from ob3dgen.model import Schema
+from ob3dgen.schema.loader import load_schema
+from ob3dgen.schema.model import Schema
+from ob3dgen.targets.build import build, programs
 
 SCHEMA = REPO / "tests" / "data" / "crate_schema.yaml"
 needs_tools = needs_build_tools

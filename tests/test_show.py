@@ -15,9 +15,9 @@ import ob3d
 import pytest
 from conftest import REPO
 from ob3d_conformance import spec_tables
-from ob3dgen.loader import load_schema
-from ob3dgen.show import _decimal, double, extended, single
-from ob3dgen.show import show as show_lines
+from ob3dgen.codegen.valuetext import _decimal, double, extended, single
+from ob3dgen.schema.loader import load_schema
+from ob3dtools.inspect.show import show as show_lines
 
 VALID = sorted((REPO / "conformance" / "corpus" / "valid").glob("*.ob3d"))
 INVALID = sorted((REPO / "conformance" / "corpus" / "invalid").glob("*.ob3d"))

@@ -20,9 +20,9 @@ import pytest
 from conftest import REPO
 from ob3d_conformance import corpus
 from ob3d_conformance.suite import close, our_codecs
-from ob3dgen.bench import workloads
-from ob3dgen.codecs import PROGRAMS
 from ob3dgen.targets import BUILT, NAMES
+from ob3dtools.bench import workloads
+from ob3dtools.codecs import PROGRAMS
 
 ENTRIES = corpus.load()
 

@@ -17,7 +17,7 @@ from ob3d_conformance.properties import Codecs
 from ob3d_conformance.protocol import Answer, InProcess
 from ob3d_conformance.suite import close, our_codecs
 from ob3d_conformance.testee import python_handler
-from ob3dgen.codecs import NAMES, PROGRAMS
+from ob3dtools.codecs import NAMES, PROGRAMS
 
 BUILT = tuple(n for n in NAMES if n == "python" or PROGRAMS[n].exists())
 

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 from conftest import REPO
 from ob3dgen import targets
-from ob3dgen.build import programs
 from ob3dgen.generate import emitters
+from ob3dgen.targets.build import programs
 
 
 def test_generate_emits_every_registered_target_in_order() -> None:
@@ -34,7 +34,7 @@ def test_the_programs_of_a_tree_are_the_registry_s() -> None:
 
 def test_the_cli_offers_exactly_the_registered_codecs() -> None:
     usage = subprocess.run(
-        [sys.executable, "-m", "ob3dgen.cli", "decode", "--help"], capture_output=True, text=True, check=True
+        [sys.executable, "-m", "ob3dtools.cli", "decode", "--help"], capture_output=True, text=True, check=True
     ).stdout
     offered = re.search(r"--codec \{([^}]*)\}", usage)
     assert offered is not None, usage
@@ -48,7 +48,7 @@ def test_no_other_source_file_spells_the_target_list() -> None:
     listed = re.compile(rf'"(?:{names})",\s*"(?:{names})"')
     program_paths = [t.program for t in targets.TARGETS if t.program]
     offenders = []
-    for folder in ("generator/ob3dgen", "conformance", "tests", "scripts"):
+    for folder in ("generator/ob3dgen", "generator/ob3dtools", "conformance", "tests", "scripts"):
         for path in (REPO / folder).rglob("*"):
             if path.suffix not in (".py", ".sh") or path.name in ("registry.py", "test_targets.py"):
                 continue

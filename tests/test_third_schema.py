@@ -18,8 +18,8 @@ from conftest import REPO, generated_tree, needs_build_tools, ob3d_cli
 from ob3d_conformance.filebytes import chunk
 from ob3d_conformance.generated import generated_codecs
 from ob3d_conformance.properties import Codecs
-from ob3dgen.loader import load_schema
-from ob3dgen.model import Schema
+from ob3dgen.schema.loader import load_schema
+from ob3dgen.schema.model import Schema
 
 SCHEMA = REPO / "tests" / "data" / "kit_schema.yaml"
 needs_tools = needs_build_tools

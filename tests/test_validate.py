@@ -14,10 +14,10 @@ import ob3d
 import pytest
 from conftest import REPO
 from ob3d_conformance import spec_tables
-from ob3dgen.loader import load_schema
+from ob3dgen.schema.loader import load_schema
 from ob3dgen.targets import BUILT, NAMES, programs
-from ob3dgen.validate import ERROR, WARNING, Finding
-from ob3dgen.validate import validate as reference
+from ob3dtools.inspect.validate import ERROR, WARNING, Finding
+from ob3dtools.inspect.validate import validate as reference
 
 SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
 PROGRAMS = {codec: p for codec, p in programs(REPO / "build").items() if p.exists()}

@@ -20,9 +20,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from ob3d_conformance.properties import mutations
 from ob3d_conformance.strategies import Documents
-from ob3dgen.codecs import PROGRAMS
-from ob3dgen.model import Schema
+from ob3dgen.schema.model import Schema
 from ob3dgen.targets import TARGETS
+from ob3dtools.codecs import PROGRAMS
 
 # the codecs with a view, and their programs; C's under AddressSanitizer when
 # that build is there, so that a view never reads out of bounds unseen
@@ -207,7 +207,7 @@ def test_records_are_found_whether_or_not_their_tags_were_visited(tmp_path: Path
     include, lib = REPO / "generated" / "c" / "include", REPO / "build" / "c" / "libob3d.a"
     subprocess.run(["cc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", str(include), str(source), str(lib),
                     "-lm", "-o", str(exe)], check=True)  # fmt: skip
-    from ob3dgen.loader import load_schema
+    from ob3dgen.schema.loader import load_schema
 
     tags = {t.name: t.value for t in load_schema(REPO / "schema" / "ob3d.yaml").tags}
     checked = 0

@@ -1,4 +1,4 @@
-"""ob3dgen: the schema loader, model, emitters and ``ob3d`` CLI of the ob3d toolkit."""
+"""ob3dgen: the schema compiler of the ob3d toolkit: schema, IR, catalog, codegen, targets, exports, reference."""
 
 __version__ = "0.2.0"
 

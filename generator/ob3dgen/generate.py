@@ -12,8 +12,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from .model import Schema
-from .naming import splitting
+from ob3dgen.codegen.naming import splitting
+from ob3dgen.schema.model import Schema
+
 from .targets import TARGETS
 from .targets.target import Emitter
 

@@ -19,8 +19,11 @@ from typing import Any
 
 import markupsafe
 
-from .. import __version__, catalog, templating
-from ..model import Chunk, Field, FloatKind, IntType, Schema, TagsType
+from ob3dgen import __version__
+from ob3dgen.catalog import catalog
+from ob3dgen.codegen import templating
+from ob3dgen.schema.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
+
 from .inspect import layout_script
 from .spans import Walker
 

@@ -12,9 +12,10 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from ..expr import BinOp, CtxRef, Expr, FieldRef, Num
-from ..model import Field, FloatKind, IntType, Schema, TagsType
-from ..plan import ScalarPlan, model_plan
+from ob3dgen.ir.plan import ScalarPlan, model_plan
+from ob3dgen.schema.expr import BinOp, CtxRef, Expr, FieldRef, Num
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, TagsType
+
 from ..targets.ts.naming import CHUNK_KEYS, TAG_KEYS, TsNaming
 
 

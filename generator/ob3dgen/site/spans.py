@@ -7,9 +7,9 @@ from __future__ import annotations
 import struct
 from dataclasses import dataclass
 
-from ..expr import evaluate
-from ..model import Field, FloatKind, IntType, Schema, TagsType
-from ..show import double, extended, quoted, single
+from ob3dgen.codegen.valuetext import double, extended, quoted, single
+from ob3dgen.schema.expr import evaluate
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, TagsType
 
 
 @dataclass(frozen=True)

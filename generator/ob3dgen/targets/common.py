@@ -9,11 +9,12 @@ from pathlib import Path
 
 import jinja2
 
-from .. import __version__, templating
-from ..catalog import example, finding_forms, findings
-from ..checks import plan
-from ..model import Chunk, Field, Schema, Tag
-from ..naming import wrap
+from ob3dgen import __version__
+from ob3dgen.catalog.catalog import example, finding_forms, findings
+from ob3dgen.codegen import templating
+from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir.checks import plan
+from ob3dgen.schema.model import Chunk, Field, Schema, Tag
 
 
 def environment(templates: Path, autoescape: bool = False) -> jinja2.Environment:

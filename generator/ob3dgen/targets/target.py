@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 if TYPE_CHECKING:
-    from ..model import Schema
+    from ob3dgen.schema.model import Schema
 
 
 class Emitter(Protocol):

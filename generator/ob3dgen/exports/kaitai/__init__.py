@@ -33,10 +33,8 @@ from typing import Any
 
 import yaml
 
-from ... import expr as E
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, StateVar, Tag
-from ...naming import chunk_snake, snake
-from ...plan import (
+from ob3dgen.codegen.naming import chunk_snake, snake
+from ob3dgen.ir.plan import (
     ArrayPlan,
     FromLength,
     FromState,
@@ -48,6 +46,9 @@ from ...plan import (
     TextPlan,
     field_plan,
 )
+from ob3dgen.schema import expr as E
+from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, StateVar, Tag
+
 from ...targets.common import header_text
 
 

@@ -15,8 +15,8 @@ import enum
 import struct
 from typing import Any
 
-from ...model import Chunk, Field, FloatKind, Schema
-from ...naming import snake
+from ob3dgen.codegen.naming import snake
+from ob3dgen.schema.model import Chunk, Field, FloatKind, Schema
 
 FORMAT = "OB3D-JSON/1"
 

@@ -5,11 +5,9 @@ and the tables.  The view's spellings (view.py) and the Python accelerator
 
 from __future__ import annotations
 
-from ...checks import Points, Site
-from ...expr import render as render_expr
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
-from ...naming import wrap
-from ...plan import (
+from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir.checks import Points, Site
+from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -23,6 +21,9 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
+from ob3dgen.schema.expr import render as render_expr
+from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+
 from ..common import ValidationTables, printable
 from .naming import CNaming
 

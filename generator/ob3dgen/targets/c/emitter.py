@@ -6,9 +6,10 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from ob3dgen.ir.sample import sample, unnamed_value
+from ob3dgen.schema.model import Schema
+
 from ... import codec_version
-from ...model import Schema
-from ...sample import sample, unnamed_value
 from ..common import c_quoted, check_finding_kinds, environment, header_text, validation_context
 from .code import CCode, cdoc
 from .messages import c_header

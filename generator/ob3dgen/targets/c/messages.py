@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ...catalog import messages, phrases, quoted, split
-from ...model import Schema
+from ob3dgen.catalog.catalog import messages, phrases, quoted, split
+from ob3dgen.schema.model import Schema
 
 _TYPES = {"count": "uint64_t ", "int": "int64_t ", "hex8": "uint32_t ", "text": "const char *"}
 _FORMATS = {"count": "%llu", "int": "%lld", "hex8": "%08lx", "text": "%s"}

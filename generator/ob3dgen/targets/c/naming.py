@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...naming import chunk_snake, chunk_word, snake, upper_snake, value_type_words
+from ob3dgen.codegen.naming import chunk_snake, chunk_word, snake, upper_snake, value_type_words
 
 # C and C++ keywords (C99 plus C++ so the headers compile as C++ too).
 KEYWORDS = frozenset(

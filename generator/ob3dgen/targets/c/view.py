@@ -10,8 +10,9 @@ so a view meets a broken file's first problem exactly where decode does.
 
 from __future__ import annotations
 
-from ...model import Field, IntType, Schema
-from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from ob3dgen.schema.model import Field, IntType, Schema
+
 from .code import CCode
 from .naming import CNaming
 

@@ -27,8 +27,9 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass
 
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
-from ...plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
+from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
+from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
+
 from ..c.code import CCode
 from ..c.naming import CNaming
 from .naming import PythonNaming

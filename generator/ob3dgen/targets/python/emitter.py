@@ -5,11 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from ... import codec_version
-from ...expr import render as render_expr
-from ...model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
-from ...naming import wrap
-from ...plan import (
+from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -22,6 +19,10 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
+from ob3dgen.schema.expr import render as render_expr
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
+
+from ... import codec_version
 from ..common import c_quoted, environment, header_text, printable, validation_context
 from .accel import AccelCode
 from .messages import python_module

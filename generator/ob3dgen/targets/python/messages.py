@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import textwrap
 
-from ...catalog import braced, messages, phrases, quoted
-from ...model import Schema
+from ob3dgen.catalog.catalog import braced, messages, phrases, quoted
+from ob3dgen.schema.model import Schema
 
 _TYPES = {"count": "int", "int": "int", "hex8": "int", "text": "str"}
 

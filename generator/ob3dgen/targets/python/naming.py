@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import keyword
 
-from ...naming import camel, chunk_snake, chunk_word, snake, value_type
+from ob3dgen.codegen.naming import camel, chunk_snake, chunk_word, snake, value_type
 
 KEYWORDS = frozenset(keyword.kwlist)
 

@@ -6,11 +6,9 @@ from __future__ import annotations
 
 import re
 
-from ...checks import Points, Site
-from ...expr import render as render_expr
-from ...model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
-from ...naming import wrap
-from ...plan import (
+from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir.checks import Points, Site
+from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -24,6 +22,9 @@ from ...plan import (
     model_plan,
     typed_value_sets,
 )
+from ob3dgen.schema.expr import render as render_expr
+from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+
 from ..common import ValidationTables, printable
 from .naming import RustNaming
 
@@ -95,7 +96,7 @@ class RustCode:
         """How many integers a SmallArray holds in place within INLINE_BYTES
         (after its two bytes of variant and length, aligned to the element).
 
-        >>> from ob3dgen.model import IntType
+        >>> from ob3dgen.schema.model import IntType
         >>> RustCode.inline_items(IntType("ULONG", 4, False, "")), RustCode.inline_items(IntType("UBYTE", 1, False, ""))
         (11, 46)
         """

@@ -7,9 +7,10 @@ import re
 import subprocess
 from pathlib import Path
 
+from ob3dgen.ir.sample import sample, showcase, unnamed_value
+from ob3dgen.schema.model import Schema
+
 from ... import codec_version
-from ...model import Schema
-from ...sample import sample, showcase, unnamed_value
 from ..common import (
     check_finding_kinds,
     environment,

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ...catalog import braced, messages, phrases, quoted
-from ...model import Schema
+from ob3dgen.catalog.catalog import braced, messages, phrases, quoted
+from ob3dgen.schema.model import Schema
 
 _TYPES = {"count": "u64", "int": "i64", "hex8": "u32", "text": "&str"}
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...naming import camel, chunk_snake, chunk_word, snake, upper_snake, value_type
+from ob3dgen.codegen.naming import camel, chunk_snake, chunk_word, snake, upper_snake, value_type
 
 KEYWORDS = frozenset(
     """

@@ -6,9 +6,10 @@ and `ob3d-rs view` print the same digest for a file."""
 
 from __future__ import annotations
 
-from ...model import Field, IntType, Schema
-from ...naming import chunk_snake
-from ...plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from ob3dgen.codegen.naming import chunk_snake
+from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from ob3dgen.schema.model import Field, IntType, Schema
+
 from .code import RustCode
 
 

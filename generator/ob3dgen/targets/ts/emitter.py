@@ -6,10 +6,7 @@ import json
 import re
 from pathlib import Path
 
-from ... import codec_version
-from ...expr import render as render_expr
-from ...model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
-from ...plan import (
+from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
     FromLength,
@@ -21,7 +18,11 @@ from ...plan import (
     field_plan,
     model_plan,
 )
-from ...sample import sample
+from ob3dgen.ir.sample import sample
+from ob3dgen.schema.expr import render as render_expr
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
+
+from ... import codec_version
 from ..common import environment, header_text, printable, validation_context
 from .messages import ts_module
 from .naming import CHUNK_KEYS, TAG_KEYS, TsNaming

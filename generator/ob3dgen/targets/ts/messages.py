@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from ...catalog import messages, phrases, quoted, split
-from ...model import Schema
+from ob3dgen.catalog.catalog import messages, phrases, quoted, split
+from ob3dgen.schema.model import Schema
+
 from .naming import lower_camel
 
 _TYPES = {"count": "number", "int": "number", "hex8": "number", "text": "string"}

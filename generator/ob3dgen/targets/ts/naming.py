@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...naming import camel, chunk_word, snake, value_type
+from ob3dgen.codegen.naming import camel, chunk_word, snake, value_type
 
 # ECMAScript's reserved words, strict mode's, and TypeScript's own type keywords
 # that cannot name a value.

@@ -32,7 +32,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
-from .model import Schema
+from ob3dgen.schema.model import Schema
 
 GROUPS = (b"FORM", b"LIST", b"CAT ", b"PROP")
 RESERVED = tuple(p + bytes([d]) for p in (b"FOR", b"LIS", b"CAT") for d in b"123456789")

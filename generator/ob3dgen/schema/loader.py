@@ -19,6 +19,8 @@ from typing import Any, cast
 import jsonschema
 import jsonschema.validators
 
+from ob3dgen.paths import SCHEMA_DIR
+
 from . import expr as E
 from .model import (
     Chunk,
@@ -51,7 +53,6 @@ from .model import (
     TagsType,
     ValueRange,
 )
-from .paths import SCHEMA_DIR
 from .yamlsrc import Document, Location, Path_, YamlError, json_pointer
 from .yamlsrc import load as load_yaml
 

@@ -18,8 +18,9 @@ from __future__ import annotations
 import struct
 from dataclasses import dataclass
 
-from .expr import evaluate
-from .model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, TagsType
+from ob3dgen.schema.expr import evaluate
+from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, TagsType
+
 from .plan import (
     ArrayPlan,
     Fixed,

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .model import Chunk, Field, PointRule, Schema, Tag, TagsType
+from ob3dgen.schema.model import Chunk, Field, PointRule, Schema, Tag, TagsType
 
 
 @dataclass(frozen=True)

@@ -11,8 +11,8 @@ import tempfile
 from pathlib import Path
 from typing import Protocol
 
-from . import targets
-from .paths import BUILD_DIR
+from ob3dgen import targets
+from ob3dgen.paths import BUILD_DIR
 
 
 class Codec(Protocol):

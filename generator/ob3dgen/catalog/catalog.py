@@ -17,8 +17,8 @@ from pathlib import Path
 
 import yaml
 
-from .model import Schema
-from .paths import PACKAGE_DIR
+from ob3dgen.paths import PACKAGE_DIR
+from ob3dgen.schema.model import Schema
 
 CATALOG = PACKAGE_DIR / "messages.yaml"
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")

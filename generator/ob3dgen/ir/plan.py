@@ -26,8 +26,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TypeAlias
 
-from .expr import Expr
-from .model import Enum, Field, FloatKind, IntType, Schema, StateVar, TagsType
+from ob3dgen.schema.expr import Expr
+from ob3dgen.schema.model import Enum, Field, FloatKind, IntType, Schema, StateVar, TagsType
 
 
 @dataclass(frozen=True)

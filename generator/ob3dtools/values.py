@@ -15,8 +15,7 @@ from collections.abc import Callable
 from typing import Any
 
 import ob3d
-
-from .model import Field, FloatKind, Schema
+from ob3dgen.schema.model import Field, FloatKind, Schema
 
 
 def pairs(obj: Any, fields: tuple[Field, ...]) -> list[tuple[Field, Any]]:

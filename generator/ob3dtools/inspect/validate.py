@@ -24,12 +24,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import ob3d
+from ob3dgen.catalog.catalog import finding_forms, findings
+from ob3dgen.ir.checks import article
+from ob3dgen.schema.model import Chunk, Field, PointRule, Schema, Tag, TagsType
 
-from .catalog import finding_forms, findings
-from .checks import article
-from .model import Chunk, Field, PointRule, Schema, Tag, TagsType
+from ob3dtools.values import pairs, positive_number
+
 from .places import Key, Places, places
-from .values import pairs, positive_number
 
 ERROR, WARNING = "error", "warning"
 

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import ob3d
+from ob3dgen.schema.model import Chunk, Schema, TagsType
 
-from .model import Chunk, Schema, TagsType
-from .values import attribute
+from ob3dtools.values import attribute
 
 Key = tuple[int, ...]  # (chunk,), (chunk, record) or (chunk, record, tag); a single chunk's tags: (chunk, -1, tag)
 

@@ -13,9 +13,10 @@ import math
 from collections.abc import Iterator
 
 import ob3d
+from ob3dgen.schema.model import Schema
 
-from .model import Schema
-from .sceneio import doc_to_scene
+from ob3dtools.scene.sceneio import doc_to_scene
+
 from .validate import ERROR, Validator
 
 

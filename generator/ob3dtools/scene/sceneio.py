@@ -19,10 +19,11 @@ from collections import Counter, defaultdict
 from typing import Any
 
 import ob3d
+from ob3dgen.schema.model import Field, FloatKind, Role, Schema, TagsType
 
-from .model import Field, FloatKind, Role, Schema, TagsType
+from ob3dtools.values import Divisor, divided, divisors, pairs
+
 from .scene import Camera, Key, Material, Node, Placement, Scene, Vec
-from .values import Divisor, divided, divisors, pairs
 
 _PACK = {"ieee-single": ">f", "ieee-double": ">d"}  # the variants a converter writes, as OB3D-JSON spells their bits
 

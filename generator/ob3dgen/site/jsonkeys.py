@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .model import Field, FloatKind, Schema
-from .targets.common import json_tag_keys
+from ob3dgen.schema.model import Field, FloatKind, Schema
+from ob3dgen.targets.common import json_tag_keys
 
 BEGIN = "<!-- keys: made from the schema by `ob3d docs --json-keys`; do not edit by hand -->"
 END = "<!-- end of keys -->"

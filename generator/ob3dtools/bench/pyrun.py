@@ -1,6 +1,6 @@
 """Time the Python codec, the construct oracle or the Kaitai Struct parser in this process.
 
-    python -m ob3dgen.bench.pyrun python|python-pure|oracle|kaitai FILE decode|encode|stream|restream REPEAT
+    python -m ob3dtools.bench.pyrun python|python-pure|oracle|kaitai FILE decode|encode|stream|restream REPEAT
 
 (the Kaitai parser, compiled from generated/kaitai/ob3d.ksy, only decodes; python
 is ``ob3d.decode`` as a user gets it, accelerated where ob3d._accel is built, and
@@ -44,9 +44,8 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
     if codec == "kaitai":
         return kaitai_decode(), _no_encoder
     from ob3d_conformance.oracle import Oracle
-
-    from ..loader import load_schema
-    from ..paths import DEFAULT_SCHEMA
+    from ob3dgen.paths import DEFAULT_SCHEMA
+    from ob3dgen.schema.loader import load_schema
 
     oracle = Oracle(load_schema(DEFAULT_SCHEMA))
     return oracle.decode, oracle.encode
@@ -55,8 +54,8 @@ def codec_ops(codec: str) -> tuple[Callable[[bytes], Any], Callable[[Any], bytes
 def kaitai_decode() -> Callable[[bytes], Any]:
     """The Kaitai-generated parser's whole-file read (its seq is read eagerly,
     every field of every record, as a Kaitai user's ``from_bytes`` does)."""
-    from ..exports.kaitai import compiler
-    from ..paths import GENERATED_DIR
+    from ob3dgen.exports.kaitai import compiler
+    from ob3dgen.paths import GENERATED_DIR
 
     ksy = next((GENERATED_DIR / "kaitai").glob("*.ksy"))
     root = compiler.root_class(compiler.load(compiler.python_parser(ksy)))

@@ -15,7 +15,7 @@ import re
 from collections.abc import Callable
 from pathlib import Path
 
-from .model import Schema
+from ob3dgen.schema.model import Schema
 
 V = r"\d+\.\d+"  # a schema version: revision and errata level
 

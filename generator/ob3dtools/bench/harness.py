@@ -20,9 +20,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..codecs import PROGRAMS
-from ..paths import BUILD_DIR, GENERATED_DIR, PACKAGE_DIR
-from ..targets import TARGETS
+from ob3dgen.paths import BUILD_DIR, GENERATED_DIR
+from ob3dgen.targets import TARGETS
+
+from ob3dtools.codecs import PROGRAMS
+
 from . import workloads
 
 BENCH_DIR = BUILD_DIR / "bench"
@@ -78,7 +80,7 @@ def ops_of(codec: str) -> tuple[str, ...]:
 def peers() -> list[str]:
     """The peers that can run here (the Kaitai parser needs node, its compiler
     and its Python runtime: scripts/setup.sh installs them)."""
-    from ..exports.kaitai import compiler
+    from ob3dgen.exports.kaitai import compiler
 
     why = compiler.python_available()
     if why:
@@ -92,7 +94,7 @@ def peers() -> list[str]:
 
 def floor_program() -> Path:
     exe = BENCH_DIR / "floor"
-    src = PACKAGE_DIR / "bench" / "floor.c"
+    src = Path(__file__).with_name("floor.c")
     if not exe.exists() or exe.stat().st_mtime < src.stat().st_mtime:
         BENCH_DIR.mkdir(parents=True, exist_ok=True)
         subprocess.run(["cc", "-O2", "-o", str(exe), str(src)], check=True)
@@ -103,9 +105,9 @@ def command(codec: str, path: Path, op: str, repeat: int) -> list[str]:
     if codec == "floor":
         return [str(floor_program()), str(path), str(repeat)]
     if codec in ("python", "python-pure", "oracle", "kaitai"):
-        return [sys.executable, "-m", "ob3dgen.bench.pyrun", codec, str(path), op, str(repeat)]
+        return [sys.executable, "-m", "ob3dtools.bench.pyrun", codec, str(path), op, str(repeat)]
     if codec == "kaitai-js":
-        from ..exports.kaitai import compiler
+        from ob3dgen.exports.kaitai import compiler
 
         ksy = next((GENERATED_DIR / "kaitai").glob("*.ksy"))
         return compiler.js_command(compiler.js_parser(ksy), "bench", str(path), str(repeat))

@@ -13,14 +13,17 @@ from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .build import buildable
+from ob3dgen.paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
+from ob3dgen.targets.build import buildable
+
+from ob3dtools.codecs import NAMES as CODEC_NAMES
+
 from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, StdoutError, guarded_stdout, output, read_input
-from .codecs import NAMES as CODEC_NAMES
-from .paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT, REPO_ROOT
 
 if TYPE_CHECKING:
-    from .model import Field, Schema, Tag
-    from .scene import Scene
+    from ob3dgen.schema.model import Field, Schema, Tag
+
+    from ob3dtools.scene.scene import Scene
 
 # The loader (and jsonschema under it) is imported by the commands that read a
 # schema, not at start: decode, encode and convert of a file need none of it.
@@ -44,7 +47,7 @@ def _bundled() -> Schema:
 
 
 def _load(path: Path, extensions: list[str] | None = None) -> Schema:
-    from .loader import load_schema
+    from ob3dgen.schema.loader import load_schema
 
     exts = [Path(e) for e in extensions or []]
     return load_schema(path, display_name(path), exts, [display_name(e) for e in exts])
@@ -54,7 +57,7 @@ def _load(path: Path, extensions: list[str] | None = None) -> Schema:
 
 
 def cmd_schema_check(args: argparse.Namespace) -> int:
-    from .loader import SchemaError
+    from ob3dgen.schema.loader import SchemaError
 
     path = Path(args.file)
     try:
@@ -76,8 +79,8 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
 
 
 def cmd_schema_diff(args: argparse.Namespace) -> int:
-    from .diff import BREAKING, diff
-    from .loader import SchemaError
+    from ob3dgen.schema.diff import BREAKING, diff
+    from ob3dgen.schema.loader import SchemaError
 
     base = Path(args.base) if args.base else DEFAULT_SCHEMA
     sides = [Path(args.old), Path(args.new)]
@@ -213,9 +216,9 @@ def _checkout_docs(schema: Schema) -> dict[Path, str]:
     """The checkout's docs that hold text made from the schema: the key tables
     of docs/ob3d-json.md, docs/messages.md and the schema's version where
     README.md and docs/ name it, by path, as they should read."""
-    from .catalog import markdown
-    from .docversions import mentions, prose, stamped
-    from .jsonkeys import rewritten
+    from ob3dgen.catalog.catalog import markdown
+    from ob3dgen.site.docversions import mentions, prose, stamped
+    from ob3dgen.site.jsonkeys import rewritten
 
     docs = REPO_ROOT / "docs"
     out: dict[Path, str] = {}
@@ -231,8 +234,8 @@ def _checkout_docs(schema: Schema) -> dict[Path, str]:
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
-    from . import generate
-    from .loader import SchemaError
+    from ob3dgen import generate
+    from ob3dgen.schema.loader import SchemaError
 
     schema_path = Path(args.schema)
     if args.out is None:
@@ -290,7 +293,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
     removed = f", {len(done.removed)} removed" if done.removed else ""
     print(f"{len(changed)} of {len(files) + len(docs)} files changed{removed}")
     if args.extension:
-        from .site.build import build
+        from ob3dgen.site.build import build
 
         written, missing = build(schema, out / "docs")
         if missing:
@@ -303,7 +306,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_decode(args: argparse.Namespace) -> int:
-    from .codecs import PROGRAMS, codec
+    from ob3dtools.codecs import PROGRAMS, codec
 
     if args.stream:
         # one record at a time, the text written as it is made: an error ends it early, exit 1
@@ -341,7 +344,7 @@ def cmd_decode(args: argparse.Namespace) -> int:
 
 
 def cmd_iff(args: argparse.Namespace) -> int:
-    from . import iff
+    from ob3dtools.inspect import iff
 
     data = read_input(args.file)
     walked = iff.walk(data, _load(Path(args.schema), args.extension))
@@ -371,7 +374,7 @@ def _print_lines(path: str, lines: Callable[[bytes], Iterable[str]]) -> int:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
-    from .show import show
+    from ob3dtools.inspect.show import show
 
     # auto: a terminal, unless NO_COLOR is set to anything (no-color.org)
     colour = args.color == "always" or (args.color == "auto" and sys.stdout.isatty() and not os.environ.get("NO_COLOR"))
@@ -381,7 +384,7 @@ def cmd_show(args: argparse.Namespace) -> int:
 def cmd_validate(args: argparse.Namespace) -> int:
     import ob3d
 
-    from .validate import ERROR, concerns, findings_of_lines, validate
+    from ob3dtools.inspect.validate import ERROR, concerns, findings_of_lines, validate
 
     data = read_input(args.file)
     try:
@@ -392,7 +395,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
             found = [{k: getattr(f, k) for k in ("severity", "rule", "offset", "path", "message")}
                      for f in ob3d.validate(doc)]  # fmt: skip
         else:
-            from .codecs import PROGRAMS
+            from ob3dtools.codecs import PROGRAMS
 
             done = subprocess.run([str(PROGRAMS[args.codec]), "validate", "-"], input=data, capture_output=True)
             if done.returncode not in (EXIT_OK, EXIT_INVALID):
@@ -414,8 +417,9 @@ def cmd_validate(args: argparse.Namespace) -> int:
 
 
 def line_of(finding: dict[str, object]) -> str:
-    from .catalog import finding_forms
-    from .validate import fill
+    from ob3dgen.catalog.catalog import finding_forms
+
+    from ob3dtools.inspect.validate import fill
 
     return fill(finding_forms()["line"], **{k: str(v) for k, v in finding.items()})
 
@@ -426,7 +430,7 @@ _FORMATS = {".obj": "obj", ".ob3d": "ob3d", ".iff": "ob3d", ".gltf": "gltf", ".g
 def cmd_convert(args: argparse.Namespace) -> int:
     import ob3d
 
-    from . import gltf, obj, scene, sceneio
+    from ob3dtools.scene import gltf, obj, scene, sceneio
 
     kinds = []
     for path, given in ((args.input, args.source), (args.output, args.to)):
@@ -467,7 +471,7 @@ def _write_obj(args: argparse.Namespace, mesh: Scene, header: str) -> int:
     """The OBJ a line at a time (clones expand as they are written), and its material library
     beside it: each to a temporary file, the library put in place first (an OBJ never names a
     library that is not there), and neither if either fails."""
-    from . import obj, scene
+    from ob3dtools.scene import obj, scene
 
     library = Path(args.output).with_suffix(".mtl") if args.output != "-" and mesh.materials else None
     if library is not None and _same_file(library, args.output, args.input):
@@ -500,7 +504,7 @@ def _same_file(path: Path, *others: str) -> bool:
 
 
 def cmd_info(args: argparse.Namespace) -> int:
-    from .info import info
+    from ob3dtools.inspect.info import info
 
     return _print_lines(args.file, lambda data: info(_bundled(), data, args.file))
 
@@ -509,7 +513,7 @@ def _read_mesh(kind: str, path: str, data: bytes) -> Scene:
     """The vertices, polygons and nodes of a model file; raises its format's error."""
     import ob3d
 
-    from . import gltf, obj, sceneio
+    from ob3dtools.scene import gltf, obj, sceneio
 
     if kind == "obj":
         return obj.read_obj(data.decode("utf-8", errors="replace"), path)
@@ -521,7 +525,7 @@ def _read_mesh(kind: str, path: str, data: bytes) -> Scene:
 def cmd_preview(args: argparse.Namespace) -> int:
     import ob3d
 
-    from . import obj, preview
+    from ob3dtools.scene import obj, preview
 
     data = read_input(args.file)
     kind = "obj" if Path(args.file).suffix.lower() == ".obj" else "ob3d"
@@ -540,7 +544,7 @@ def cmd_preview(args: argparse.Namespace) -> int:
 
 
 def preview_sizes() -> range:
-    from .preview import SIZES
+    from ob3dtools.scene.preview import SIZES
 
     return SIZES
 
@@ -556,7 +560,7 @@ def _picture_size(text: str) -> int:
 
 
 def cmd_copy(args: argparse.Namespace) -> int:
-    from .codecs import PROGRAMS
+    from ob3dtools.codecs import PROGRAMS
 
     if args.codec != "python":
         return subprocess.call([str(PROGRAMS[args.codec]), "restream", args.input, args.output])
@@ -575,7 +579,7 @@ def cmd_copy(args: argparse.Namespace) -> int:
 
 
 def cmd_encode(args: argparse.Namespace) -> int:
-    from .codecs import codec
+    from ob3dtools.codecs import codec
 
     text = read_input(args.file)
     ok, data, message = codec(args.codec).encode(text)
@@ -588,7 +592,7 @@ def cmd_encode(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
-    from .build import build
+    from ob3dgen.targets.build import build
 
     def say(line: str) -> None:
         print(line, flush=True)
@@ -622,7 +626,7 @@ def cmd_conformance(args: argparse.Namespace) -> int:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     if args.tools:
-        from . import toolsweep
+        from ob3dtools import toolsweep
 
         kinds = tuple(k for k in (args.kinds or ",".join(toolsweep.KINDS)).split(",") if k)
         unknown = sorted(set(kinds) - set(toolsweep.KINDS))
@@ -649,11 +653,11 @@ EXAMPLES = ("pref-doubles", "attfloat-charstring", "attr", "back", "hier")
 
 
 def cmd_docs(args: argparse.Namespace) -> int:
-    from .site.build import build
+    from ob3dgen.site.build import build
 
     schema = _load(Path(args.schema), args.extension)
     if args.messages:
-        from .catalog import markdown
+        from ob3dgen.catalog.catalog import markdown
 
         target = Path(args.messages)
         text = markdown(schema)
@@ -663,12 +667,12 @@ def cmd_docs(args: argparse.Namespace) -> int:
         print(f"{args.messages}: message catalog {'already up to date' if same else 'written'}")
         return EXIT_OK
     if args.json_keys:
-        from .jsonkeys import rewrite
+        from ob3dgen.site.jsonkeys import rewrite
 
         rewritten = rewrite(Path(args.json_keys), schema)
         print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
         return EXIT_OK
-    from .site.build import corpus_examples, source_text
+    from ob3dgen.site.build import corpus_examples, source_text
 
     if args.out is None:
         if not IN_CHECKOUT:
@@ -684,7 +688,7 @@ def cmd_docs(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import harness
+    from ob3dtools.bench import harness
 
     if args.file:
         return bench_file(args)
@@ -702,7 +706,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 def bench_file(args: argparse.Namespace) -> int:
     """`ob3d bench --file F`: each --codec on F in turn, side by side in one run, a line (or JSON line) each."""
-    from .bench import harness
+    from ob3dtools.bench import harness
 
     codecs = list(dict.fromkeys(args.codec or ["python"]))
     for codec in codecs:
@@ -744,7 +748,7 @@ def bench_file(args: argparse.Namespace) -> int:
 
 def version_text() -> str:
     """The toolkit's version, the schema's, and the codec's."""
-    from . import __version__
+    from ob3dgen import __version__
 
     try:
         import ob3d

@@ -9,17 +9,17 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from . import targets
+from . import registry
 
 
 def programs(tree: Path) -> dict[str, Path]:
     """The command-line programs of a generated tree, by target name."""
-    return targets.programs(tree / "build")
+    return registry.programs(tree / "build")
 
 
 def buildable() -> tuple[str, ...]:
     """The targets with a builder, in the registry's order."""
-    return tuple(t.name for t in targets.TARGETS if t.builder is not None)
+    return tuple(t.name for t in registry.TARGETS if t.builder is not None)
 
 
 def build(
@@ -40,7 +40,7 @@ def build(
     for name in only:
         if not (tree / name).is_dir():
             raise RuntimeError(f"{tree} has no {name}/: ob3d generate --out {tree} writes it")
-    for t in targets.TARGETS:
+    for t in registry.TARGETS:
         program = t.program_in(tree / "build")
         if t.builder is None or not (tree / t.name).is_dir() or (only and t.name not in only):
             continue

@@ -1,0 +1,2 @@
+"""The schema layer: YAML with locations, the loader's passes, the typed model,
+count expressions, and the differ between two versions."""
