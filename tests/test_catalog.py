@@ -1,4 +1,4 @@
-"""The message catalog (generator/ob3dgen/messages.yaml): each decode message
+"""The message catalog (generator/ob3dgen/catalog/messages.yaml): each decode message
 is declared once and rendered into every target, which call it rather than
 spell it; docs/messages.md is made from it."""
 

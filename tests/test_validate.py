@@ -24,7 +24,7 @@ PROGRAMS = {codec: p for codec, p in programs(REPO / "build").items() if p.exist
 
 
 def validate(schema: object, data: bytes, tmp: Path | None = None) -> list[Finding]:
-    """The reference's findings (ob3dgen/validate.py, which reads the schema), after
+    """The reference's findings (ob3dtools/inspect/validate.py, which reads the schema), after
     checking that every codec's validate() reports the same lines: the Python
     codec's ob3d.validate, and `validate` of each built codec's program."""
     findings = reference(SCHEMA, data)

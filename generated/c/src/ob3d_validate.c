@@ -1,7 +1,7 @@
 /* Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit. */
 /* ob3d_validate(): the meaning-level findings of a decoded document
  * (docs/validate.md). The tables are OB3D's rules, written from the
- * schema (generator/ob3dgen/checks.py); the walker below reports every
+ * schema (generator/ob3dgen/ir/checks.py); the walker below reports every
  * record, tag, index value and keyframe time to the runtime (ob3d_check.c),
  * the same algorithm as the Python and Rust codecs', so all three report the
  * same findings in the same order. */

@@ -2,7 +2,7 @@
 """validate(doc): the meaning-level findings of a decoded document (docs/validate.md).
 
 The tables below are OB3D's rules, written from the schema
-(generator/ob3dgen/checks.py); the walk over them is ``_validate.py``, the
+(generator/ob3dgen/ir/checks.py); the walk over them is ``_validate.py``, the
 same algorithm as the C and Rust codecs', so all three report the same
 findings in the same order.
 """

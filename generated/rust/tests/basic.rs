@@ -1,6 +1,6 @@
 // Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 //! Tests of the Rust codec on small files made from the schema's layouts
-//! (generator/ob3dgen/sample.py); the cross-codec tests live in Python.
+//! (generator/ob3dgen/ir/sample.py); the cross-codec tests live in Python.
 
 use ob3d::{decode, encode, from_json, record_size, to_json, Category, Chunk, Options, Record, Settings, Writer};
 use ob3d::{Item, Stream};

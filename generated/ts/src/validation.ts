@@ -3,7 +3,7 @@
  * validate(doc): the meaning-level findings of a decoded document (docs/validate.md).
  *
  * The tables below are OB3D's rules, written from the schema
- * (generator/ob3dgen/checks.py); the walk over them is validate.ts, the same
+ * (generator/ob3dgen/ir/checks.py); the walk over them is validate.ts, the same
  * algorithm as the other codecs', so all report the same findings in the same order.
  */
 

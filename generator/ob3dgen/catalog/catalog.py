@@ -17,10 +17,9 @@ from pathlib import Path
 
 import yaml
 
-from ob3dgen.paths import PACKAGE_DIR
 from ob3dgen.schema.model import Schema
 
-CATALOG = PACKAGE_DIR / "messages.yaml"
+CATALOG = Path(__file__).with_name("messages.yaml")
 _PARAM = re.compile(r"\{([A-Za-z_]+)\}")
 _TYPES = ("count", "int", "hex8", "text")
 
@@ -185,7 +184,7 @@ def markdown(schema: Schema) -> str:
         "# Decode error messages",
         "",
         "<!-- Made by `ob3d docs --messages docs/messages.md` from",
-        "generator/ob3dgen/messages.yaml; tests/test_catalog.py fails when it is stale. -->",
+        "generator/ob3dgen/catalog/messages.yaml; tests/test_catalog.py fails when it is stale. -->",
         "",
         "Every codec of this toolkit reports a file it refuses as one line,",
         "`category at offset N: message (/schema/path)` ([ob3d-json.md](ob3d-json.md),",

@@ -16,7 +16,7 @@ def c_header(schema: Schema, header: str, error_const: dict[str, str]) -> str:
     that fails with it."""
     out = [
         f"/* {header} */",
-        "/* The message catalog (generator/ob3dgen/messages.yaml): each function fails",
+        "/* The message catalog (generator/ob3dgen/catalog/messages.yaml): each function fails",
         " * with a decode error's category and message, as every codec writes them. */",
         "#ifndef OB3D_MESSAGES_H",
         "#define OB3D_MESSAGES_H",

@@ -14,7 +14,7 @@ def python_module(schema: Schema, header: str) -> str:
     """ob3d/_messages.py: one function per message, giving (category, text)."""
     lines = [
         f"# {header}",
-        '"""The message catalog (generator/ob3dgen/messages.yaml): each function gives',
+        '"""The message catalog (generator/ob3dgen/catalog/messages.yaml): each function gives',
         "a decode error's category and message, as every codec writes them.\"\"\"",
         "",
         "from __future__ import annotations",

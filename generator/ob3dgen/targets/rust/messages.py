@@ -12,7 +12,7 @@ def rust_module(schema: Schema, header: str, variant: dict[str, str]) -> str:
     """src/messages.rs: one function per message that fails with it."""
     out = [
         f"// {header}",
-        "//! The message catalog (generator/ob3dgen/messages.yaml): each function fails",
+        "//! The message catalog (generator/ob3dgen/catalog/messages.yaml): each function fails",
         "//! with a decode error's category and message, as every codec writes them.",
         "",
         "// A schema may leave some unused (no state without a default, no text).",

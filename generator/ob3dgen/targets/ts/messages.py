@@ -23,7 +23,7 @@ def ts_module(schema: Schema, header: str) -> str:
     """src/messages.ts: one function per message, giving [category, words]."""
     out = [
         f"// {header}",
-        "// The message catalog (generator/ob3dgen/messages.yaml): each function gives",
+        "// The message catalog (generator/ob3dgen/catalog/messages.yaml): each function gives",
         "// a decode error's category and words, as every codec writes them.",
         "",
         "/** A message of the catalog: its error category and its words. */",
