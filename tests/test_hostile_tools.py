@@ -483,7 +483,8 @@ def test_output_to_a_device_is_written_through_not_replaced(tmp_path: Path) -> N
 
 # Every command of ob3d, each in a form that writes to standard output and ends in seconds.
 TOOLKIT_COMMANDS = [
-    ["--version"], ["--help"], ["tags"], ["tags", "VERT_Position"], ["schema", "check"],
+    ["--version"], ["--help"], ["tags"], ["tags", "VERT_Position"], ["schema", "check"], ["schema", "plan"],
+    ["schema", "plan", "--json"],
     ["schema", "diff", "{schema}", "{schema}"], ["iff", "{file}"], ["iff", "--json", "{file}"], ["show", "{file}"],
     ["info", "{file}"], ["validate", "{bad}"], ["validate", "--json", "{bad}"], ["decode", "{file}"],
     ["decode", "--stream", "{file}"], ["decode", "--codec", "c", "{file}"], ["copy", "{file}", "-"],

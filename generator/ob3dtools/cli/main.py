@@ -75,6 +75,29 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
     return 0
 
 
+# ---------------------------------------------------------------- schema plan
+
+
+def cmd_schema_plan(args: argparse.Namespace) -> int:
+    from ob3dgen.ir.publish import plan_data, plan_lines
+    from ob3dgen.schema.loader import SchemaError
+
+    path = Path(args.file)
+    try:
+        schema = _load(path, args.extension)
+    except SchemaError as exc:
+        for issue in exc.issues:
+            print(issue, file=sys.stderr)
+        print(f"{display_name(path)}: {len(exc.issues)} problem(s)", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(plan_data(schema), indent=1))
+    else:
+        for line in plan_lines(schema):
+            print(line)
+    return 0
+
+
 # ---------------------------------------------------------------- schema diff
 
 
@@ -786,6 +809,12 @@ def parser() -> argparse.ArgumentParser:
     chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     chk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     chk.set_defaults(func=cmd_schema_check)
+
+    splan = ssub.add_parser("plan", help="the plan every target renders: each field's decode, encode and JSON steps")
+    splan.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
+    splan.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
+    splan.add_argument("--json", action="store_true", help="as JSON, for generators of other languages (docs/plan.md)")
+    splan.set_defaults(func=cmd_schema_plan)
 
     sdiff = ssub.add_parser("diff", help="classify the differences of two schemas; exit 1 if one breaks unversioned")
     sdiff.add_argument("old", help="the earlier schema")
