@@ -4,23 +4,14 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
+from typing import assert_never
 
 from ob3dgen.codegen.naming import wrap
-from ob3dgen.ir.plan import (
-    ArrayPlan,
-    Fixed,
-    FromLength,
-    LengthPlan,
-    LineCountPlan,
-    ScalarPlan,
-    TagListPlan,
-    TextPlan,
-    field_plan,
-    model_plan,
-    typed_value_sets,
-)
+from ob3dgen.ir import ops
+from ob3dgen.ir.layout import plan_of
+from ob3dgen.ir.plan import ArrayPlan, Fixed, FromLength, LengthPlan, ScalarPlan, Size, TextPlan, typed_value_sets
 from ob3dgen.schema.expr import render as render_expr
-from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, StateVar, uses_floats, uses_record_state
 
 from ... import codec_version
 from ..common import c_quoted, environment, header_text, printable, validation_context
@@ -139,6 +130,7 @@ class PyCode:
 
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
+        self.plan = plan_of(schema)
         self.naming = PythonNaming()
 
     def accel_fingerprint(self) -> str:
@@ -166,7 +158,7 @@ class PyCode:
         """The enum or flags class typing a scalar integer field, if any."""
         if f.derived:
             return None
-        plan = model_plan(self.schema, f, (f,))
+        plan = self.plan.model(f)
         if isinstance(plan, ScalarPlan) and plan.values is not None:
             return self.naming.enum_class(plan.values.name, plan.values.kind)
         return None
@@ -189,72 +181,71 @@ class PyCode:
         return f"list[{base}]" if f.is_array else base
 
     # -- counts -----------------------------------------------------------
-    def size_lines(self, p: ArrayPlan | TextPlan, mode: str) -> tuple[list[str], str]:
-        """Statements binding the element count of an array field, and the
-        expression naming it.  ``mode`` is 'decode' or 'encode'."""
-        f, size = p.field, p.size
+    def count(self, f: Field, size: Size, mode: str) -> str:
+        """The expression naming the element count of array (or text) ``f``.
+        ``mode`` is 'decode' or 'encode'; state a size reads is bound first
+        (its ``LoadState`` steps, to locals ``c_<name>``)."""
         if isinstance(size, Fixed):
-            return [], str(size.n)
+            return str(size.n)
         if isinstance(size, FromLength):
             if mode == "decode":
                 src = "v_" + self.naming.field(size.field)
-                return [], src if size.factor == 1 else f"{src} * {size.factor}"
-            return [], f"len(t.{self.attr(f)})"
-        lines: list[str] = []
-        for var in size.state:
-            local = "c_" + self.naming.state(var.name)
-            lines.append(f"{local} = st.{self.naming.state(var.name)}")
-            if var.missing is not None:
-                where = pystr(f.path.split("/")[2])
-                lines.append(f"if {local} is None:")
-                if mode == "decode":
-                    message = f"M.state_unknown({pystr(var.missing)}, {where}, {pystr(var.name)})"
-                    lines += ["    fail_with(", f"        {message},", "        r.pos,"]
-                    lines += [f"        {pystr(f.path)},", "    )"]
-                else:
-                    message = f'M.state_unknown("bad-model", {where}, {pystr(var.name)})[1]'
-                    lines.append(f"    raise ModelProblem({message}, {pystr(f.name)})")
-        return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="v_")
+                return src if size.factor == 1 else f"{src} * {size.factor}"
+            return f"len(t.{self.attr(f)})"
+        return render_expr(size.expr, ctx_prefix="c_", field_prefix="v_")
+
+    def load_state(self, f: Field, var: StateVar, mode: str) -> list[str]:
+        """A ``LoadState`` step: the record-state variable a size reads, into a local."""
+        local = "c_" + self.naming.state(var.name)
+        lines = [f"{local} = st.{self.naming.state(var.name)}"]
+        if var.missing is not None:
+            where = pystr(f.path.split("/")[2])
+            lines.append(f"if {local} is None:")
+            if mode == "decode":
+                message = f"M.state_unknown({pystr(var.missing)}, {where}, {pystr(var.name)})"
+                lines += ["    fail_with(", f"        {message},", "        r.pos,"]
+                lines += [f"        {pystr(f.path)},", "    )"]
+            else:
+                message = f'M.state_unknown("bad-model", {where}, {pystr(var.name)})[1]'
+                lines.append(f"    raise ModelProblem({message}, {pystr(f.name)})")
+        return lines
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
-        """Statements reading field ``f`` into its local variable."""
+        """Statements reading field ``f`` into its local variable: its decode steps."""
         v, path = self.var(f), repr(f.path)
+        plan = self.plan.field(f)
+        size = plan.size if isinstance(plan, (ArrayPlan, TextPlan)) else Fixed(1)
+        n = self.count(f, size, "decode")
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                out.append(f"{v} = _d_tags(r, s, st, i, {path}, {size})")
-            case LineCountPlan(type=t):
-                out.append(f"o_{self.naming.field(f.name)} = r.pos")
-                out.append(self._read_int(v, t, path))
-            case LengthPlan(type=t):
-                out.append(self._read_int(v, t, path))
-            case ScalarPlan(elem=IntType() as t, values=values):
-                out.append(self._read_int(v, t, path))
-                if values is not None:  # typed after the read: the value may be one the type does not name
+        for op in ops.decode_ops(plan, self.schema.state):
+            match op:
+                case ops.ReadTags(count_size=width):
+                    out.append(f"{v} = _d_tags(r, s, st, i, {path}, {width})")
+                case ops.MarkOffset():
+                    out.append(f"o_{self.naming.field(f.name)} = r.pos")
+                case ops.ReadInt(type=t):
+                    out.append(self._read_int(v, t, path))
+                case ops.AsValues(values=values):  # after the read: the value may be one the type does not name
                     out.append(f"{v} = {self.naming.enum_class(values.name, values.kind)}({v})")
-            case ScalarPlan():
-                out.append(f"{v} = {self.kind(f)}.read(r, {path})")
-            case TextPlan() as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"{v} = r.text({n}, {path})")
-                if p.line_count is not None:
-                    g = p.line_count
-                    out.append(f"check_lines({v}, {self.var(g)}, o_{self.naming.field(g.name)}, {g.path!r})")
-            case ArrayPlan(elem=elem) as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                if isinstance(elem, IntType):
-                    if not p.fixed:
-                        out.append(f"r.check_count({n}, {elem.size}, {path}, {f.name!r})")
-                    out.append(f"{v} = r.ints({elem.size}, {elem.signed}, {n}, {path})")
-                else:
-                    if not p.fixed:
-                        out.append(f"r.check_count({n}, {f.elem_min_size}, {path}, {f.name!r})")
+                case ops.ReadFloat():
+                    out.append(f"{v} = {self.kind(f)}.read(r, {path})")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f"r.check_count({n}, {width}, {path}, {f.name!r})")
+                case ops.ReadText():
+                    out.append(f"{v} = r.text({n}, {path})")
+                case ops.ReadInts(type=t):
+                    out.append(f"{v} = r.ints({t.size}, {t.signed}, {n}, {path})")
+                case ops.ReadFloats():
                     out.append(f"{v} = {self.kind(f)}.read_n(r, {n}, {path})")
-        for name in f.sets_state:
-            out.append(f"st.{self.naming.state(name)} = {v}")
+                case ops.CheckLines(counter=g):
+                    out.append(f"check_lines({v}, {self.var(g)}, o_{self.naming.field(g.name)}, {g.path!r})")
+                case ops.SetState(var=var):
+                    out.append(f"st.{self.naming.state(var.name)} = {v}")
+                case _:
+                    assert_never(op)
         return out
 
     @staticmethod
@@ -270,99 +261,103 @@ class PyCode:
         return f"length(t.{self.attr(arr)}, {pystr(arr.name)}{', True' if arr.text else ''})"
 
     def encode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
-        """Statements writing field ``f`` of model object ``t`` to ``out``."""
-        name = repr(f.name)
+        """Statements writing field ``f`` of model object ``t`` to ``out``: its encode steps."""
+        name, v, a = repr(f.name), self.var(f), f"t.{self.attr(f)}"
+        plan = self.plan.field(f)
+        size = plan.size if isinstance(plan, (ArrayPlan, TextPlan)) else Fixed(1)
+        # what SetState stores: a length's value, or the model's own
+        value = v if isinstance(plan, LengthPlan) else a
         out: list[str] = []
-        value = ""
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                return [f"_e_tags(out, t.{self.attr(f)}, s, st, {size})"]
-            case LengthPlan(type=t) as p:
-                arr, v = p.first, self.var(f)
-                counted = self.length_of(arr)
-                if p.factor == 1:
-                    out.append(f"{v} = {counted}")
-                else:
-                    out.append(f"{v}, rem = divmod({counted}, {p.factor})")
+        for op in ops.encode_ops(plan, self.schema.state):
+            match op:
+                case ops.WriteTags(count_size=width):
+                    out.append(f"_e_tags(out, {a}, s, st, {width})")
+                case ops.CountOf(array=arr):
+                    assert isinstance(plan, LengthPlan)
+                    counted, k = self.length_of(arr), plan.factor
+                    out.append(f"{v} = {counted}" if k == 1 else f"{v}, rem = divmod({counted}, {k})")
+                case ops.CheckMultiple(factor=k, array=arr):
                     out.append("if rem:")
-                    out.append(f"    raise ModelProblem(M.model_multiple({p.factor})[1], {pystr(arr.name)})")
-                # the array is what the model holds, so it is what the message names (as in every codec)
-                out.append(f"if {v} > {t.max_value}:")
-                out.append(f"    raise ModelProblem(M.model_too_long({pystr(t.name)})[1], {pystr(arr.name)})")
-                for g, k in p.others:
+                    out.append(f"    raise ModelProblem(M.model_multiple({k})[1], {pystr(arr.name)})")
+                case ops.CheckMax(type=t, rule="too-long", array=arr):
+                    # the array is what the model holds, so it is what the message names (as in every codec)
+                    out.append(f"if {v} > {t.max_value}:")
+                    out.append(f"    raise ModelProblem(M.model_too_long({pystr(t.name)})[1], {pystr(arr.name)})")
+                case ops.CheckMax(type=t, array=text):
+                    out.append(f"if {v} > {t.max_value}:")
+                    out.append(f"    raise ModelProblem(M.model_too_many_lines()[1], {pystr(text.name)})")
+                case ops.CheckParallel(other=g, factor=k, array=arr):
                     want = v if k == 1 else f"{v} * {k}"
                     out.append(f"if {self.length_of(g)} != {want}:")
                     message = f"M.model_parallel({want}, {pystr(arr.name)})[1]"
                     out.append(f"    raise ModelProblem({message}, {pystr(g.name)})")
-                out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
-                value = v
-            case LineCountPlan(type=t, text=text):
-                v = self.var(f)
-                out.append(f"{v} = line_count(t.{self.attr(text)}, {pystr(text.name)})")
-                out.append(f"if {v} > {t.max_value}:")
-                out.append(f"    raise ModelProblem(M.model_too_many_lines()[1], {pystr(text.name)})")
-                out.append(f"put_int(out, {v}, {t.size}, {t.signed}, {name})")
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"put_int(out, t.{self.attr(f)}, {t.size}, {t.signed}, {name})")
-                value = f"t.{self.attr(f)}"
-            case ScalarPlan():
-                out.append(f"{self.kind(f)}.write_n(out, (t.{self.attr(f)},), {name})")
-                value = f"t.{self.attr(f)}"
-            case TextPlan() | ArrayPlan() as p:
-                if not isinstance(p.size, FromLength):
-                    lines, n = self.size_lines(p, "encode")
-                    out.extend(lines)
-                    need = "need_text_len" if isinstance(p, TextPlan) else "need_len"
-                    out.append(f"{need}(t.{self.attr(f)}, {n}, {name})")
-                if isinstance(p, TextPlan):
-                    out.append(f"out += latin1(t.{self.attr(f)}, {name})")
-                elif isinstance(p.elem, IntType):
-                    out.append(f"put_ints(out, t.{self.attr(f)}, {p.elem.size}, {p.elem.signed}, {name})")
-                else:
-                    out.append(f"{self.kind(f)}.write_n(out, t.{self.attr(f)}, {name})")
-        for sname in f.sets_state:
-            out.append(f"st.{self.naming.state(sname)} = {value}")
+                case ops.CountLines(text=text):
+                    out.append(f"{v} = line_count(t.{self.attr(text)}, {pystr(text.name)})")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "encode"))
+                case ops.CheckSize():
+                    need = "need_text_len" if isinstance(plan, TextPlan) else "need_len"
+                    out.append(f"{need}({a}, {self.count(f, size, 'encode')}, {name})")
+                case ops.WriteInt(type=t):
+                    out.append(f"put_int(out, {v if f.derived else a}, {t.size}, {t.signed}, {name})")
+                case ops.WriteFloat():
+                    out.append(f"{self.kind(f)}.write_n(out, ({a},), {name})")
+                case ops.WriteText():
+                    out.append(f"out += latin1({a}, {name})")
+                case ops.WriteInts(type=t):
+                    out.append(f"put_ints(out, {a}, {t.size}, {t.signed}, {name})")
+                case ops.WriteFloats():
+                    out.append(f"{self.kind(f)}.write_n(out, {a}, {name})")
+                case ops.SetState(var=var):
+                    out.append(f"st.{self.naming.state(var.name)} = {value}")
+                case _:
+                    assert_never(op)
         return out
 
     # -- OB3D-JSON --------------------------------------------------------
     def json_out(self, f: Field, obj: str) -> str:
         """Expression giving the canonical JSON text of a model field."""
         a = f"{obj}.{self.attr(f)}"
-        match model_plan(self.schema, f, (f,)):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"_j_tags({a})"
-            case TextPlan():
+            case ops.JsonText():
                 return f"json_string({a})"
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return f"json_float({a})"
-            case ArrayPlan(elem=FloatKind()):
+            case ops.JsonFloats():
                 return f'"[" + ",".join([json_float(x) for x in {a}]) + "]"'
-            case ArrayPlan():
+            case ops.JsonInts():
                 return f'"[" + ",".join(map(str, {a})) + "]"'
-            case ScalarPlan(values=values):
+            case ops.JsonInt(values=values):
                 # an enum or flags member is written as its number: str() of one
                 # names it on Python 3.10, which the codec supports
                 return f"str(int({a}))" if values is not None else f"str({a})"
+            case unknown:
+                assert_never(unknown)
 
     def json_in(self, f: Field, obj: str) -> str:
         """Expression parsing a model field from the JSON object ``obj``."""
         tok, name = f"{obj}[{f.name!r}]", repr(f.name)
-        match model_plan(self.schema, f, (f,)):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"_jin_tags({tok}, s)"
-            case TextPlan():
+            case ops.JsonText():
                 return f"json_text({tok}, {name})"
-            case ScalarPlan(elem=IntType() as t, values=values):
+            case ops.JsonInt(type=t, values=values):
                 read = f"json_int({tok}, {t.min_value}, {t.max_value}, {name})"
                 return f"{self.naming.enum_class(values.name, values.kind)}({read})" if values else read
-            case ScalarPlan():
+            case ops.JsonFloat():
                 return f"{self.kind(f)}.from_json({tok}, {name})"
-            case ArrayPlan(elem=elem) as p:
-                # a fixed size is checked as the list is read, before its elements, as in every codec
-                fixed = f", {p.size.n}" if isinstance(p.size, Fixed) else ""
-                if isinstance(elem, IntType):
-                    return f"json_ints({tok}, {elem.min_value}, {elem.max_value}, {name}{fixed})"
-                return f"{self.kind(f)}.from_json_list({tok}, {name}{fixed})"
+            # a fixed size is checked as the list is read, before its elements, as in every codec
+            case ops.JsonInts(type=t, fixed=fixed):
+                n = f", {fixed}" if fixed is not None else ""
+                return f"json_ints({tok}, {t.min_value}, {t.max_value}, {name}{n})"
+            case ops.JsonFloats(fixed=fixed):
+                n = f", {fixed}" if fixed is not None else ""
+                return f"{self.kind(f)}.from_json_list({tok}, {name}{n})"
+            case unknown:
+                assert_never(unknown)
 
     # -- lint-clean spellings ----------------------------------------------
     @staticmethod

@@ -5,22 +5,14 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
+from typing import assert_never
 
-from ob3dgen.ir.plan import (
-    ArrayPlan,
-    Fixed,
-    FromLength,
-    LengthPlan,
-    LineCountPlan,
-    ScalarPlan,
-    TagListPlan,
-    TextPlan,
-    field_plan,
-    model_plan,
-)
+from ob3dgen.ir import ops
+from ob3dgen.ir.layout import plan_of
+from ob3dgen.ir.plan import ArrayPlan, Fixed, FromLength, LengthPlan, ScalarPlan, Size, TextPlan
 from ob3dgen.ir.sample import sample
 from ob3dgen.schema.expr import render as render_expr
-from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, uses_floats, uses_record_state
+from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, StateVar, uses_floats, uses_record_state
 
 from ... import codec_version
 from ..common import environment, header_text, printable, validation_context
@@ -129,6 +121,7 @@ class TsCode:
 
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
+        self.plan = plan_of(schema)
         self.naming = TsNaming()
 
     def uses_floats(self) -> bool:
@@ -161,79 +154,79 @@ class TsCode:
             return "Tag[]"
         if f.text:
             return "string"
-        plan = model_plan(self.schema, f, (f,))
+        plan = self.plan.model(f)
         if isinstance(plan, ScalarPlan) and plan.values is not None:
             return self.naming.enum_type(plan.values.name, plan.values.kind)
         base = "FloatValue" if f.is_float else "number"
         return f"{base}[]" if f.is_array else base
 
     # -- counts -----------------------------------------------------------
-    def size_lines(self, p: ArrayPlan | TextPlan, mode: str, obj: str = "t") -> tuple[list[str], str]:
-        """Statements binding the element count of an array field, and the
-        expression naming it.  ``mode`` is 'decode' or 'encode'."""
-        f, size = p.field, p.size
+    def count(self, f: Field, size: Size, mode: str, obj: str = "t") -> str:
+        """The expression naming the element count of array (or text) ``f``;
+        state a size reads is bound first (``load_state``).  ``mode`` is
+        'decode' or 'encode'."""
         if isinstance(size, Fixed):
-            return [], str(size.n)
+            return str(size.n)
         if isinstance(size, FromLength):
             if mode == "decode":
                 src = "v_" + size.field
-                return [], src if size.factor == 1 else f"{src} * {size.factor}"
-            return [], f"{obj}.{self.attr(f)}.length"
-        lines: list[str] = []
+                return src if size.factor == 1 else f"{src} * {size.factor}"
+            return f"{obj}.{self.attr(f)}.length"
         # a local per field: several fields of one function may read the same variable
-        prefix = f"c_{f.name}_"
-        for var in size.state:
-            local = prefix + var.name
-            if var.missing is None:
-                lines.append(f"const {local} = st.{self.naming.state(var.name)};")
-                continue
-            where = tsstr(f.path.split("/")[2])
-            lines.append(f"const {local} = st.{self.naming.state(var.name)};")
-            lines.append(f"if ({local} === null) {{")
-            if mode == "decode":
-                message = f"M.stateUnknown({tsstr(var.missing)}, {where}, {tsstr(var.name)})"
-                lines.append(f"  failWith({message}, r.pos, {tsstr(f.path)});")
-            else:
-                message = f'M.stateUnknown("bad-model", {where}, {tsstr(var.name)})[1]'
-                lines.append(f"  throw new ModelProblem({message}, {tsstr(f.name)});")
-            lines.append("}")
-        return lines, render_expr(size.expr, ctx_prefix=prefix, field_prefix="v_")
+        return render_expr(size.expr, ctx_prefix=f"c_{f.name}_", field_prefix="v_")
+
+    def load_state(self, f: Field, var: StateVar, mode: str) -> list[str]:
+        """A ``LoadState`` step: the record-state variable a size reads, into a local."""
+        local = f"c_{f.name}_{var.name}"
+        lines = [f"const {local} = st.{self.naming.state(var.name)};"]
+        if var.missing is None:
+            return lines
+        where = tsstr(f.path.split("/")[2])
+        lines.append(f"if ({local} === null) {{")
+        if mode == "decode":
+            message = f"M.stateUnknown({tsstr(var.missing)}, {where}, {tsstr(var.name)})"
+            lines.append(f"  failWith({message}, r.pos, {tsstr(f.path)});")
+        else:
+            message = f'M.stateUnknown("bad-model", {where}, {tsstr(var.name)})[1]'
+            lines.append(f"  throw new ModelProblem({message}, {tsstr(f.name)});")
+        lines.append("}")
+        return lines
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
-        """Statements reading field ``f`` into its local constant."""
+        """Statements reading field ``f`` into its local constant: its decode steps."""
         v, path = self.var(f), tsstr(f.path)
+        plan = self.plan.field(f)
+        n = self.count(f, plan.size, "decode") if isinstance(plan, (ArrayPlan, TextPlan)) else ""
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                out.append(f"const {v} = dTags(r, s, st, i, {path}, {size});")
-            case LineCountPlan(type=t):
-                out.append(f"const o_{f.name} = r.pos;")
-                out.append(f"const {v} = {self._read_int(t, path)};")
-            case LengthPlan(type=t) | ScalarPlan(elem=IntType() as t):
-                out.append(f"const {v} = {self._read_int(t, path)};")
-            case ScalarPlan():
-                out.append(f"const {v} = {self.kind(f)}.read(r, {path});")
-            case TextPlan() as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"const {v} = r.text({n}, {path});")
-                if p.line_count is not None:
-                    g = p.line_count
-                    out.append(f"checkLines({v}, {self.var(g)}, o_{g.name}, {tsstr(g.path)});")
-            case ArrayPlan(elem=elem) as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                if isinstance(elem, IntType):
-                    if not p.fixed:
-                        out.append(f"r.checkCount({n}, {elem.size}, {path}, {tsstr(f.name)});")
-                    out.append(f"const {v} = r.ints({elem.size}, {self._bool(elem.signed)}, {n}, {path});")
-                else:
-                    if not p.fixed:
-                        out.append(f"r.checkCount({n}, {f.elem_min_size}, {path}, {tsstr(f.name)});")
+        for op in ops.decode_ops(plan, self.schema.state):
+            match op:
+                case ops.ReadTags(count_size=width):
+                    out.append(f"const {v} = dTags(r, s, st, i, {path}, {width});")
+                case ops.MarkOffset():
+                    out.append(f"const o_{f.name} = r.pos;")
+                case ops.ReadInt(type=t):
+                    out.append(f"const {v} = {self._read_int(t, path)};")
+                case ops.AsValues():
+                    pass  # a TypeScript enum member is its number
+                case ops.ReadFloat():
+                    out.append(f"const {v} = {self.kind(f)}.read(r, {path});")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f"r.checkCount({n}, {width}, {path}, {tsstr(f.name)});")
+                case ops.ReadText():
+                    out.append(f"const {v} = r.text({n}, {path});")
+                case ops.ReadInts(type=t):
+                    out.append(f"const {v} = r.ints({t.size}, {self._bool(t.signed)}, {n}, {path});")
+                case ops.ReadFloats():
                     out.append(f"const {v} = {self.kind(f)}.readN(r, {n}, {path});")
-        for name in f.sets_state:
-            out.append(f"st.{self.naming.state(name)} = {v};")
+                case ops.CheckLines(counter=g):
+                    out.append(f"checkLines({v}, {self.var(g)}, o_{g.name}, {tsstr(g.path)});")
+                case ops.SetState(var=var):
+                    out.append(f"st.{self.naming.state(var.name)} = {v};")
+                case _:
+                    assert_never(op)
         return out
 
     @staticmethod
@@ -247,102 +240,106 @@ class TsCode:
 
     # -- encoding ---------------------------------------------------------
     def encode(self, f: Field, fields: tuple[Field, ...], obj: str = "t", tag: bool = False) -> list[str]:
-        """Statements writing field ``f`` of model object ``obj`` to ``out``."""
-        name = tsstr(f.name)
+        """Statements writing field ``f`` of model object ``obj`` to ``out``: its encode steps."""
+        name, v = tsstr(f.name), self.var(f)
+
         def prop(g: Field) -> str:
             return f"{obj}.{self.tag_attr(g) if tag else self.attr(g)}"
 
+        plan = self.plan.field(f)
+        value = v if isinstance(plan, LengthPlan) else prop(f)  # what SetState stores
         out: list[str] = []
-        value = ""
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                return [f"eTags(out, {prop(f)}, s, st, {size});"]
-            case LengthPlan(type=t) as p:
-                arr, v = p.first, self.var(f)
-                if p.factor == 1:
-                    out.append(f"const {v} = lengthOf({prop(arr)}, {tsstr(arr.name)});")
-                else:
-                    out.append(f"const {v} = lengthOf({prop(arr)}, {tsstr(arr.name)}) / {p.factor};")
+        for op in ops.encode_ops(plan, self.schema.state):
+            match op:
+                case ops.WriteTags(count_size=width):
+                    out.append(f"eTags(out, {prop(f)}, s, st, {width});")
+                case ops.CountOf(array=arr):
+                    assert isinstance(plan, LengthPlan)
+                    divided = "" if plan.factor == 1 else f" / {plan.factor}"
+                    out.append(f"const {v} = lengthOf({prop(arr)}, {tsstr(arr.name)}){divided};")
+                case ops.CheckMultiple(factor=k, array=arr):
                     out.append(f"if (!Number.isInteger({v})) {{")
-                    out.append(f"  throw new ModelProblem(M.modelMultiple({p.factor})[1], {tsstr(arr.name)});")
+                    out.append(f"  throw new ModelProblem(M.modelMultiple({k})[1], {tsstr(arr.name)});")
                     out.append("}")
-                # the array is what the model holds, so it is what the message names (as in every codec)
-                out.append(f"if ({v} > {t.max_value}) {{")
-                out.append(f"  throw new ModelProblem(M.modelTooLong({tsstr(t.name)})[1], {tsstr(arr.name)});")
-                out.append("}")
-                for g, k in p.others:
+                case ops.CheckMax(type=t, rule="too-long", array=arr):
+                    # the array is what the model holds, so it is what the message names (as in every codec)
+                    out.append(f"if ({v} > {t.max_value}) {{")
+                    out.append(f"  throw new ModelProblem(M.modelTooLong({tsstr(t.name)})[1], {tsstr(arr.name)});")
+                    out.append("}")
+                case ops.CheckMax(type=t, array=text):
+                    out.append(f"if ({v} > {t.max_value}) {{")
+                    out.append(f"  throw new ModelProblem(M.modelTooManyLines()[1], {tsstr(text.name)});")
+                    out.append("}")
+                case ops.CheckParallel(other=g, factor=k, array=arr):
                     want = v if k == 1 else f"{v} * {k}"
                     out.append(f"if (lengthOf({prop(g)}, {tsstr(g.name)}) !== {want}) {{")
                     message = f"M.modelParallel({want}, {tsstr(arr.name)})[1]"
                     out.append(f"  throw new ModelProblem({message}, {tsstr(g.name)});")
                     out.append("}")
-                out.append(f"putInt(out, {v}, {t.size}, {self._bool(t.signed)}, {name});")
-                value = v
-            case LineCountPlan(type=t, text=text):
-                v = self.var(f)
-                out.append(f"const {v} = lineCount({prop(text)}, {tsstr(text.name)});")
-                out.append(f"if ({v} > {t.max_value}) {{")
-                out.append(f"  throw new ModelProblem(M.modelTooManyLines()[1], {tsstr(text.name)});")
-                out.append("}")
-                out.append(f"putInt(out, {v}, {t.size}, {self._bool(t.signed)}, {name});")
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"putInt(out, {prop(f)}, {t.size}, {self._bool(t.signed)}, {name});")
-                value = prop(f)
-            case ScalarPlan():
-                out.append(f"{self.kind(f)}.writeN(out, [{prop(f)}], {name});")
-                value = prop(f)
-            case TextPlan() | ArrayPlan() as p:
-                if not isinstance(p.size, FromLength):
-                    lines, n = self.size_lines(p, "encode", obj)
-                    out.extend(lines)
-                    need = "needTextLen" if isinstance(p, TextPlan) else "needLen"
-                    out.append(f"{need}({prop(f)}, {n}, {name});")
-                if isinstance(p, TextPlan):
+                case ops.CountLines(text=text):
+                    out.append(f"const {v} = lineCount({prop(text)}, {tsstr(text.name)});")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "encode"))
+                case ops.CheckSize(size=size):
+                    need = "needTextLen" if isinstance(plan, TextPlan) else "needLen"
+                    out.append(f"{need}({prop(f)}, {self.count(f, size, 'encode', obj)}, {name});")
+                case ops.WriteInt(type=t):
+                    out.append(f"putInt(out, {v if f.derived else prop(f)}, {t.size}, {self._bool(t.signed)}, {name});")
+                case ops.WriteFloat():
+                    out.append(f"{self.kind(f)}.writeN(out, [{prop(f)}], {name});")
+                case ops.WriteText():
                     out.append(f"out.bytes(latin1({prop(f)}, {name}));")
-                elif isinstance(p.elem, IntType):
-                    out.append(f"putInts(out, {prop(f)}, {p.elem.size}, {self._bool(p.elem.signed)}, {name});")
-                else:
+                case ops.WriteInts(type=t):
+                    out.append(f"putInts(out, {prop(f)}, {t.size}, {self._bool(t.signed)}, {name});")
+                case ops.WriteFloats():
                     out.append(f"{self.kind(f)}.writeN(out, {prop(f)}, {name});")
-        for sname in f.sets_state:
-            out.append(f"st.{self.naming.state(sname)} = {value};")
+                case ops.SetState(var=var):
+                    out.append(f"st.{self.naming.state(var.name)} = {value};")
+                case _:
+                    assert_never(op)
         return out
 
     # -- OB3D-JSON --------------------------------------------------------
     def json_out(self, f: Field, obj: str, tag: bool = False) -> str:
         """Expression giving the canonical JSON text of a model field."""
         a = f"{obj}.{self.tag_attr(f) if tag else self.attr(f)}"
-        match model_plan(self.schema, f, (f,)):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"jTags({a})"
-            case TextPlan():
+            case ops.JsonText():
                 return f"jsonString({a})"
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return f"jsonFloat({a})"
-            case ArrayPlan(elem=FloatKind()):
+            case ops.JsonFloats():
                 return f"jsonFloats({a})"
-            case ArrayPlan():
+            case ops.JsonInts():
                 return f"jsonInts({a})"
-            case ScalarPlan():
+            case ops.JsonInt():
                 return f"String({a})"
+            case unknown:
+                assert_never(unknown)
 
     def json_in(self, f: Field, obj: str) -> str:
         """Expression parsing a model field from the JSON object ``obj``."""
         tok, name = f"{obj}.get({tsstr(f.name)})", tsstr(f.name)
-        match model_plan(self.schema, f, (f,)):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"jinTags({tok}, s)"
-            case TextPlan():
+            case ops.JsonText():
                 return f"jsonText({tok}, {name})"
-            case ScalarPlan(elem=IntType() as t):
+            case ops.JsonInt(type=t):
                 return f"jsonInt({tok}, {t.min_value}, {t.max_value}, {name})"
-            case ScalarPlan():
+            case ops.JsonFloat():
                 return f"{self.kind(f)}.fromJson({tok}!, {name})"
-            case ArrayPlan(elem=elem) as p:
-                # a fixed size is checked as the list is read, before its elements, as in every codec
-                fixed = f", {p.size.n}" if isinstance(p.size, Fixed) else ""
-                if isinstance(elem, IntType):
-                    return f"jsonIntList({tok}, {elem.min_value}, {elem.max_value}, {name}{fixed})"
-                return f"{self.kind(f)}.fromJsonList({tok}!, {name}{fixed})"
+            # a fixed size is checked as the list is read, before its elements, as in every codec
+            case ops.JsonInts(type=t, fixed=fixed):
+                n = f", {fixed}" if fixed is not None else ""
+                return f"jsonIntList({tok}, {t.min_value}, {t.max_value}, {name}{n})"
+            case ops.JsonFloats(fixed=fixed):
+                n = f", {fixed}" if fixed is not None else ""
+                return f"{self.kind(f)}.fromJsonList({tok}!, {name}{n})"
+            case unknown:
+                assert_never(unknown)
 
     # -- whole bodies, and the parameters they use ----------------------------
     def decode_all(self, fields: tuple[Field, ...]) -> list[str]:
