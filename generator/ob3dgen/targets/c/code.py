@@ -5,8 +5,12 @@ and the tables.  The view's spellings (view.py) and the Python accelerator
 
 from __future__ import annotations
 
+from typing import assert_never
+
 from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir import ops
 from ob3dgen.ir.checks import Points, Site
+from ob3dgen.ir.layout import plan_of
 from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
@@ -15,14 +19,24 @@ from ob3dgen.ir.plan import (
     LengthPlan,
     LineCountPlan,
     ScalarPlan,
+    Size,
     TagListPlan,
     TextPlan,
-    field_plan,
-    model_plan,
     typed_value_sets,
 )
 from ob3dgen.schema.expr import render as render_expr
-from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+from ob3dgen.schema.model import (
+    Chunk,
+    Enum,
+    Field,
+    FloatKind,
+    IntType,
+    Schema,
+    StateVar,
+    Tag,
+    uses_floats,
+    uses_record_state,
+)
 
 from ..common import ValidationTables, printable
 from .naming import CNaming
@@ -51,6 +65,7 @@ class CCode:
 
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
+        self.plan = plan_of(schema)
         self.naming = CNaming()
 
     # -- types ------------------------------------------------------------
@@ -61,7 +76,7 @@ class CCode:
     def member_decls(self, f: Field) -> list[str]:
         """The struct members that hold a model field."""
         name = self.naming.field(f.name)
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return [f"ob3d_tags {name};"]
             case TextPlan():
@@ -91,99 +106,99 @@ class CCode:
         return "s->" + self.naming.float_member(f.type.name)
 
     # -- counts -----------------------------------------------------------
-    def size_lines(self, p: ArrayPlan | TextPlan, mode: str, obj: str) -> tuple[list[str], str]:
-        """Statements binding an array's element count, and the C expression."""
-        f, size = p.field, p.size
+    def count(self, f: Field, size: Size, mode: str, obj: str) -> str:
+        """The C expression of an array's (or text's) element count; ``mode`` is
+        'decode' or 'encode'.  State a size reads is in ``st`` itself, checked
+        first where it may be unset (``load_state``)."""
         if isinstance(size, Fixed):
-            return [], f"{size.n}u"
+            return f"{size.n}u"
         if isinstance(size, FromLength):
             if mode == "decode":
                 src = f"l_{self.naming.field(size.field)}"
-                return [], f"(uint64_t){src}" + (f" * {size.factor}u" if size.factor != 1 else "")
-            return [], f"{obj}->{self.naming.field(f.name)}_count"
-        lines: list[str] = []
-        for var in size.may_be_unknown:
-            assert var.missing is not None
-            st = self.naming.state(var.name)
-            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
-            if mode == "decode":
-                lines.append(f"if (!st->has_{st}) {{")
-                lines.append(
-                    f"    return ob3d_m_state_unknown(r->err, {self.naming.error_const(var.missing)}, r->pos, "
-                    f'"{f.path}", {where});'
-                )
-                lines.append("}")
-            else:
-                fail = f'ob3d_fail_model(err, "{f.name}", OB3D_T_STATE_UNKNOWN, {where})'
-                lines.append(f"if (!st->has_{st}) return {fail};")
-        return lines, render_expr(size.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
+                return f"(uint64_t){src}" + (f" * {size.factor}u" if size.factor != 1 else "")
+            return f"{obj}->{self.naming.field(f.name)}_count"
+        return render_expr(size.expr, ctx_prefix="(uint64_t)st->", field_prefix="l_")
+
+    def load_state(self, f: Field, var: StateVar, mode: str) -> list[str]:
+        """A ``LoadState`` step: C reads the state in place, so only a variable
+        without a default is checked, to be set."""
+        if var.missing is None:
+            return []
+        st = self.naming.state(var.name)
+        where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
+        if mode == "encode":
+            return [f'if (!st->has_{st}) return ob3d_fail_model(err, "{f.name}", OB3D_T_STATE_UNKNOWN, {where});']
+        return [
+            f"if (!st->has_{st}) {{",
+            f"    return ob3d_m_state_unknown(r->err, {self.naming.error_const(var.missing)}, r->pos, "
+            f'"{f.path}", {where});',
+            "}",
+        ]
+
+    def set_state(self, var: StateVar, value: str) -> list[str]:
+        st = self.naming.state(var.name)
+        return [f"st->{st} = (uint32_t){value};"] + ([f"st->has_{st} = 1;"] if var.missing is not None else [])
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
-        """Statements reading field ``f`` into ``obj`` (or a local for derived fields)."""
+        """Statements reading field ``f`` into ``obj`` (or a local for derived
+        fields): its decode steps."""
         path = f'"{f.path}"'
         name = self.naming.field(f.name)
+        plan = self.plan.field(f)
+        n = self.count(f, plan.size, "decode", obj) if isinstance(plan, (ArrayPlan, TextPlan)) else ""
+        fixed = isinstance(plan, ArrayPlan) and plan.fixed
+        into = f"l_{name}" if f.derived else f"{obj}->{name}"
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {path}, {size}u) != 0) return -1;")
-            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
-                if isinstance(p, LineCountPlan):
+        for op in ops.decode_ops(plan, self.schema.state):
+            match op:
+                case ops.ReadTags(count_size=width):
+                    out.append(f"if (d_tags(r, s, st, i, &{obj}->{name}, {path}, {width}u) != 0) return -1;")
+                case ops.MarkOffset():
                     out.append(f"o_{name} = r->pos;")
-                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &l_{name}, {path}) != 0) return -1;")
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &{obj}->{name}, {path}) != 0) return -1;")
-            case ScalarPlan():
-                out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, 1, &{obj}->{name}, {path}) != 0) return -1;")
-            case TextPlan() as p:
-                lines, n = self.size_lines(p, "decode", obj)
-                out.extend(lines)
-                out.append(f"if (ob3d_rd_text(r, (uint32_t)({n}), &{obj}->{name}, {path}) != 0) return -1;")
-                if p.line_count is not None:
-                    g = p.line_count
-                    gn = self.naming.field(g.name)
-                    out.append(f'if (ob3d_check_lines(r, &{obj}->{name}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
-            case ArrayPlan(elem=IntType() as t) as p:
-                lines, n = self.size_lines(p, "decode", obj)
-                out.extend(lines)
-                rd = _READERS[t.size, t.signed]
-                if p.fixed:
+                case ops.ReadInt(type=t):
+                    out.append(f"if (ob3d_rd_{_READERS[t.size, t.signed]}(r, &{into}, {path}) != 0) return -1;")
+                case ops.AsValues():
+                    pass  # the member's type is the enum's; C converts on assignment
+                case ops.ReadFloat():
+                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, 1, &{into}, {path}) != 0) return -1;")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f'if (ob3d_rd_check_count(r, {n}, {width}u, {path}, "{f.name}") != 0) return -1;')
+                    out.append(f"{obj}->{name}_count = (uint32_t)({n});")
+                case ops.ReadText():
+                    out.append(f"if (ob3d_rd_text(r, (uint32_t)({n}), &{into}, {path}) != 0) return -1;")
+                case ops.ReadInts(type=t) if fixed:  # into the struct's own array
                     out.append("{")
                     out.append(f"    {self.ctype(t)} *tmp;")
-                    out.append(f"    if (ob3d_rd_{rd}s(r, {n}, &tmp, {path}) != 0) return -1;")
-                    out.append(f"    memcpy({obj}->{name}, tmp, sizeof {obj}->{name});")
+                    out.append(f"    if (ob3d_rd_{_READERS[t.size, t.signed]}s(r, {n}, &tmp, {path}) != 0) return -1;")
+                    out.append(f"    memcpy({into}, tmp, sizeof {into});")
                     out.append("}")
-                else:
-                    out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
-                    out.append(f"{obj}->{name}_count = (uint32_t)({n});")
-                    out.append(f"if (ob3d_rd_{rd}s(r, {obj}->{name}_count, &{obj}->{name}, {path}) != 0) return -1;")
-            case ArrayPlan() as p:
-                lines, n = self.size_lines(p, "decode", obj)
-                out.extend(lines)
-                if p.fixed:
-                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, {n}, {obj}->{name}, {path}) != 0) return -1;")
-                else:
+                case ops.ReadInts(type=t):
+                    rd = _READERS[t.size, t.signed]
+                    out.append(f"if (ob3d_rd_{rd}s(r, {into}_count, &{into}, {path}) != 0) return -1;")
+                case ops.ReadFloats() if fixed:
+                    out.append(f"if (ob3d_rd_floats(r, {self.kind(f)}, {n}, {into}, {path}) != 0) return -1;")
+                case ops.ReadFloats():
                     out.append(
-                        f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
-                    )
-                    out.append(f"{obj}->{name}_count = (uint32_t)({n});")
-                    out.append(
-                        f"if (ob3d_rd_float_array(r, {self.kind(f)}, {obj}->{name}_count, &{obj}->{name}, "
+                        f"if (ob3d_rd_float_array(r, {self.kind(f)}, {into}_count, &{into}, "
                         f"{path}) != 0) return -1;"
                     )
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            value = f"l_{name}" if f.derived else f"{obj}->{name}"
-            out.append(f"st->{st} = (uint32_t){value};")
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st->has_{st} = 1;")
+                case ops.CheckLines(counter=g):
+                    gn = self.naming.field(g.name)
+                    out.append(f'if (ob3d_check_lines(r, &{into}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
+                case ops.SetState(var=var):
+                    out.extend(self.set_state(var, into))
+                case _:
+                    assert_never(op)
         return out
 
     def locals(self, fields: tuple[Field, ...]) -> list[str]:
         """Declarations of the derived fields' locals (lengths, line counts)."""
         out = []
         for f in fields:
-            match field_plan(self.schema, f, fields):
+            match self.plan.field(f):
                 case LengthPlan(type=t):
                     out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
                 case LineCountPlan(type=t):
@@ -198,90 +213,69 @@ class CCode:
 
     # -- encoding ---------------------------------------------------------
     def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
-        """Statements writing field ``f`` of ``obj`` to buffer ``b``."""
+        """Statements writing field ``f`` of ``obj`` to buffer ``b``: its encode
+        steps.  A length or line count is worked out in a block of its own."""
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
+        plan = self.plan.field(f)
+        own = f"{obj}->{name}"
+        value = {LengthPlan: "n", LineCountPlan: "lines"}.get(type(plan), own)  # what is written, and SetState stores
+        n = f"{plan.size.n}u" if isinstance(plan, ArrayPlan) and isinstance(plan.size, Fixed) else f"{own}_count"
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
-            case TagListPlan(count_size=size):
-                return [f"if (e_tags(b, &{obj}->{name}, s, st, {size}u, err) != 0) return -1;"]
-            case LengthPlan(type=t) as p:
-                arr = p.first
-                akey = f'"{arr.name}"'
-                out.append("{")
-                out.append(f"    uint64_t n = (uint64_t){self._count_of(arr, obj)};")
-                if p.factor != 1:
-                    out.append(f"    if (n % {p.factor}u != 0) return ob3d_m_model_multiple(err, {akey}, {p.factor}u);")
-                    out.append(f"    n /= {p.factor}u;")
-                out.append(f'    if (n > {t.max_value}u) return ob3d_m_model_too_long(err, {akey}, "{t.name}");')
-                for g, k in p.others:
+        for op in ops.encode_ops(plan, self.schema.state):
+            match op:
+                case ops.WriteTags(count_size=width):
+                    out.append(f"if (e_tags(b, &{own}, s, st, {width}u, err) != 0) return -1;")
+                case ops.CountOf(array=arr):
+                    out.append(f"uint64_t n = (uint64_t){self._count_of(arr, obj)};")
+                case ops.CheckMultiple(factor=k, array=arr):
+                    out.append(f'if (n % {k}u != 0) return ob3d_m_model_multiple(err, "{arr.name}", {k}u);')
+                    out.append(f"n /= {k}u;")
+                case ops.CheckMax(type=t, rule="too-long", array=arr):
+                    out.append(f'if (n > {t.max_value}u) return ob3d_m_model_too_long(err, "{arr.name}", "{t.name}");')
+                case ops.CheckMax(type=t, array=text):
+                    out.append(f'if (lines > {t.max_value}) return ob3d_m_model_too_many_lines(err, "{text.name}");')
+                case ops.CheckParallel(other=g, factor=k, array=arr):
                     want = "n" if k == 1 else f"n * {k}u"
-                    out.append(f"    if ((uint64_t){self._count_of(g, obj)} != {want}) {{")
-                    out.append(f'        return ob3d_m_model_parallel(err, "{g.name}", {want}, "{arr.name}");')
-                    out.append("    }")
-                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})n);")
-                for sname in f.sets_state:
-                    st = self.naming.state(sname)
-                    out.append(f"    st->{st} = (uint32_t)n;")
-                    if self.schema.state_var(sname).missing is not None:
-                        out.append(f"    st->has_{st} = 1;")
-                out.append("}")
-                return out
-            case LineCountPlan(type=t, text=text):
-                tn = self.naming.field(text.name)
-                out.append("{")
-                out.append(f"    int64_t lines = ob3d_line_count(&{obj}->{tn});")
-                out.append(f'    if (lines < 0) return ob3d_m_model_no_newline(err, "{text.name}");')
-                out.append(f'    if (lines > {t.max_value}) return ob3d_m_model_too_many_lines(err, "{text.name}");')
-                out.append(f"    {_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]})lines);")
-                out.append("}")
-                return out
-            case ScalarPlan(elem=IntType() as t):
-                out.append(f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name});")
-            case ScalarPlan():
-                out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, &{obj}->{name}, 1, err, {key}) != 0) return -1;")
-            case TextPlan() | ArrayPlan() as p:
-                is_text = isinstance(p, TextPlan)
-                n = f"{p.size.n}u" if isinstance(p.size, Fixed) else f"{obj}->{name}_count"
-                # a text knows its own length; a fixed array's length is its type
-                have = self._count_of(f, obj)
-                expr = ""
-                if isinstance(p.size, FromState):
-                    lines, expr = self.size_lines(p, "encode", obj)
-                    out.extend(lines)
-                elif is_text and isinstance(p.size, Fixed):
-                    expr = f"{p.size.n}u"
-                if expr:
-                    out.append(
-                        f"if ((uint64_t){have} != {expr}) return ob3d_m_model_size_rule(err, {key}, {have}, {expr});"
-                    )
-                if isinstance(p, TextPlan):
-                    out.append(f"ob3d_buf_put(b, {obj}->{name}.bytes, {obj}->{name}.len);")
-                elif isinstance(p.elem, IntType):
-                    t = p.elem
+                    out.append(f"if ((uint64_t){self._count_of(g, obj)} != {want}) {{")
+                    out.append(f'    return ob3d_m_model_parallel(err, "{g.name}", {want}, "{arr.name}");')
+                    out.append("}")
+                case ops.CountLines(text=text):
+                    out.append(f"int64_t lines = ob3d_line_count(&{obj}->{self.naming.field(text.name)});")
+                    out.append(f'if (lines < 0) return ob3d_m_model_no_newline(err, "{text.name}");')
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "encode"))
+                case ops.CheckSize(size=size) if isinstance(plan, TextPlan) or isinstance(size, FromState):
+                    have, want = self._count_of(f, obj), self.count(f, size, "encode", obj)
+                    fail = f"ob3d_m_model_size_rule(err, {key}, {have}, {want})"
+                    out.append(f"if ((uint64_t){have} != {want}) return {fail};")
+                case ops.CheckSize():
+                    pass  # a fixed array's length is its C type's
+                case ops.WriteInt(type=t):
+                    out.append(f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){value});")
+                case ops.WriteFloat():
+                    out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, &{own}, 1, err, {key}) != 0) return -1;")
+                case ops.WriteText():
+                    out.append(f"ob3d_buf_put(b, {own}.bytes, {own}.len);")
+                case ops.WriteInts(type=t):
                     out.append("{")
                     out.append("    uint32_t k;")
-                    out.append(
-                        f"    for (k = 0; k < {n}; k++) "
-                        f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){obj}->{name}[k]);"
-                    )
+                    put = f"{_WRITERS[t.size]}(b, ({_C_TYPES[t.size, False]}){own}[k]);"
+                    out.append(f"    for (k = 0; k < {n}; k++) {put}")
                     out.append("}")
-                else:
-                    out.append(
-                        f"if (ob3d_wr_floats(b, {self.kind(f)}, {obj}->{name}, {n}, err, {key}) != 0) return -1;"
-                    )
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            out.append(f"st->{st} = (uint32_t){obj}->{name};")
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st->has_{st} = 1;")
-        return out
+                case ops.WriteFloats():
+                    out.append(f"if (ob3d_wr_floats(b, {self.kind(f)}, {own}, {n}, err, {key}) != 0) return -1;")
+                case ops.SetState(var=var):
+                    out.extend(self.set_state(var, value))
+                case _:
+                    assert_never(op)
+        return ["{", *("    " + line for line in out), "}"] if f.derived else out
 
     # -- OB3D-JSON out ----------------------------------------------------
     def json_out(self, f: Field, obj: str) -> list[str]:
         """Statements appending the JSON value of a model field to ``b``."""
         name = self.naming.field(f.name)
-        plan = model_plan(self.schema, f, (f,))
+        plan = self.plan.model(f)
         if isinstance(plan, TagListPlan):
             return [f"j_tags(b, &{obj}->{name});"]
         if isinstance(plan, TextPlan):
@@ -313,7 +307,7 @@ class CCode:
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         get = f"ob3d_json_get({src}, {key})"
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return [f"if (jin_tags({get}, s, a, &{obj}->{name}, err) != 0) return -1;"]
             case TextPlan():
@@ -434,7 +428,7 @@ class CCode:
         name = self.naming.field(s.field.name)
         if not s.array:
             return [f"ob3d_v_value(v, {s.index}, {ti}, -1, (uint64_t){obj}->{name});"]
-        plan = model_plan(self.schema, s.field, (s.field,))
+        plan = self.plan.model(s.field)
         assert isinstance(plan, ArrayPlan), s
         n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
         return [

@@ -10,7 +10,10 @@ so a view meets a broken file's first problem exactly where decode does.
 
 from __future__ import annotations
 
-from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from typing import assert_never
+
+from ob3dgen.ir import ops
+from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan
 from ob3dgen.schema.model import Field, IntType, Schema
 
 from .code import CCode
@@ -24,6 +27,7 @@ _ACCESSORS = {
 class CView:
     def __init__(self, schema: Schema, code: CCode) -> None:
         self.schema = schema
+        self.plan = code.plan
         self.code = code
         self.naming: CNaming = code.naming
 
@@ -45,7 +49,7 @@ class CView:
     # -- the structs ---------------------------------------------------------
     def member_decls(self, f: Field) -> list[str]:
         name = self.naming.field(f.name)
-        match field_plan(self.schema, f, (f,)):
+        match self.plan.field(f):
             case TagListPlan():
                 return [f"ob3d_tags_view {name};"]
             case TextPlan():
@@ -71,7 +75,7 @@ class CView:
         out = self.code.locals(fields)
         for f in fields:
             name = self.naming.field(f.name)
-            match field_plan(self.schema, f, fields):
+            match self.plan.field(f):
                 case ScalarPlan(elem=IntType() as t):
                     out.append(f"{self.code.ctype(t)} x_{name} = 0;")
                 case TextPlan():
@@ -86,40 +90,43 @@ class CView:
 
     def read(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
         """Statements reading field ``f`` and, when ``obj`` is not NULL, storing
-        it in that view struct: the decoder's (``CCode.decode``) checks in its
+        it in that view struct: the decoder's steps (``CCode.decode``) in its
         order, nothing copied.  The checking pass gives NULL and stores nothing."""
+        plan = self.plan.field(f)
+        if isinstance(plan, (LengthPlan, LineCountPlan)):
+            # lengths and line counts are locals, read (and set state) exactly as decode does
+            return self.code.decode(f, fields, obj)
         path = f'"{f.path}"'
         name = self.naming.field(f.name)
         x = f"x_{name}"
-        plan = field_plan(self.schema, f, fields)
+        n = self.code.count(f, plan.size, "decode", obj) if isinstance(plan, (ArrayPlan, TextPlan)) else ""
+        fixed = isinstance(plan, ArrayPlan) and plan.fixed
+        # a value read into its local is stored whole once every check passed, before any state is set
+        store = f"if ({obj}) {obj}->{name} = {x};"
+        steps = ops.decode_ops(plan, self.schema.state)
+        sets = [op.var for op in steps if isinstance(op, ops.SetState)]
         out: list[str] = []
-        match plan:
-            case TagListPlan(count_size=size):
-                out.append(f"if (v_tags(r, s, st, i, {obj} ? &{obj}->{name} : NULL, {path}, {size}u) != 0) return -1;")
-            case LengthPlan() | LineCountPlan():
-                # lengths and line counts are locals, read (and set state) exactly as decode does
-                return self.code.decode(f, fields, obj)
-            case ScalarPlan(elem=IntType() as t, values=values):
-                out.append(f"if (ob3d_rd_{_ACCESSORS[t.size, t.signed]}(r, &{x}, {path}) != 0) return -1;")
-                typed = f"({self.naming.enum_type(values.name, values.kind)}){x}" if values is not None else x
-                out.append(f"if ({obj}) {obj}->{name} = {typed};")
-            case ScalarPlan():
-                out.append(
-                    f"if (ob3d_vw_floats(r, {self.code.kind(f)}, 1, {obj} ? &{obj}->{name} : NULL, {path}) != 0) "
-                    "return -1;"
-                )
-            case TextPlan() as p:
-                lines, n = self.code.size_lines(p, "decode", obj)
-                out.extend(lines)
-                out.append(f"if (ob3d_vw_text(r, (uint32_t)({n}), &{x}, {path}) != 0) return -1;")
-                if p.line_count is not None:
-                    g = self.naming.field(p.line_count.name)
-                    out.append(f'if (ob3d_check_lines(r, &{x}, l_{g}, o_{g}, "{p.line_count.path}") != 0) return -1;')
-                out.append(f"if ({obj}) {obj}->{name} = {x};")
-            case ArrayPlan(elem=IntType() as t) as p:
-                lines, n = self.code.size_lines(p, "decode", obj)
-                out.extend(lines)
-                if p.fixed:
+        for op in [op for op in steps if not isinstance(op, ops.SetState)]:
+            match op:
+                case ops.ReadTags(count_size=width):
+                    into = f"{obj} ? &{obj}->{name} : NULL"
+                    out.append(f"if (v_tags(r, s, st, i, {into}, {path}, {width}u) != 0) return -1;")
+                    store = ""
+                case ops.ReadInt(type=t):
+                    out.append(f"if (ob3d_rd_{_ACCESSORS[t.size, t.signed]}(r, &{x}, {path}) != 0) return -1;")
+                case ops.AsValues(values=values):
+                    store = f"if ({obj}) {obj}->{name} = ({self.naming.enum_type(values.name, values.kind)}){x};"
+                case ops.ReadFloat():
+                    into = f"{obj} ? &{obj}->{name} : NULL"
+                    out.append(f"if (ob3d_vw_floats(r, {self.code.kind(f)}, 1, {into}, {path}) != 0) return -1;")
+                    store = ""
+                case ops.LoadState(var=var):
+                    out.extend(self.code.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f'if (ob3d_rd_check_count(r, {n}, {width}u, {path}, "{f.name}") != 0) return -1;')
+                case ops.ReadText():
+                    out.append(f"if (ob3d_vw_text(r, (uint32_t)({n}), &{x}, {path}) != 0) return -1;")
+                case ops.ReadInts(type=t) if fixed:
                     get = _ACCESSORS[t.size, t.signed]
                     out += [
                         "{",
@@ -130,29 +137,26 @@ class CView:
                         f"        for (k = 0; k < {n}; k++) {obj}->{name}[k] = ob3d_array_{get}(&a, k);",
                         "}",
                     ]
-                else:
-                    out.append(f'if (ob3d_rd_check_count(r, {n}, {t.size}u, {path}, "{f.name}") != 0) return -1;')
+                    store = ""
+                case ops.ReadInts(type=t):
                     out.append(f"if (ob3d_vw_array(r, (uint32_t)({n}), {t.size}u, &{x}, {path}) != 0) return -1;")
-                    out.append(f"if ({obj}) {obj}->{name} = {x};")
-            case ArrayPlan() as p:
-                lines, n = self.code.size_lines(p, "decode", obj)
-                out.extend(lines)
-                kind = self.code.kind(f)
-                if p.fixed:
+                case ops.ReadFloats() if fixed:
                     into = f"{obj} ? {obj}->{name} : NULL"
-                    out.append(f"if (ob3d_vw_floats(r, {kind}, {n}, {into}, {path}) != 0) return -1;")
-                else:
-                    out.append(
-                        f'if (ob3d_rd_check_count(r, {n}, {f.elem_min_size}u, {path}, "{f.name}") != 0) return -1;'
-                    )
+                    out.append(f"if (ob3d_vw_floats(r, {self.code.kind(f)}, {n}, {into}, {path}) != 0) return -1;")
+                    store = ""
+                case ops.ReadFloats():
+                    kind = self.code.kind(f)
                     out.append(f"if (ob3d_vw_float_array(r, {kind}, (uint32_t)({n}), &{x}, {path}) != 0) return -1;")
-                    out.append(f"if ({obj}) {obj}->{name} = {x};")
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            value = f"l_{name}" if f.derived else x
-            out.append(f"st->{st} = (uint32_t){value};")
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st->has_{st} = 1;")
+                case ops.CheckLines(counter=g):
+                    gn = self.naming.field(g.name)
+                    out.append(f'if (ob3d_check_lines(r, &{x}, l_{gn}, o_{gn}, "{g.path}") != 0) return -1;')
+                case ops.MarkOffset() | ops.SetState():
+                    raise AssertionError(f"{f.path}: {op} belongs to a derived field")
+                case _:
+                    assert_never(op)
+        out += [store] if store else []
+        for var in sets:
+            out.extend(self.code.set_state(var, x))
         return out
 
     # -- the digest ---------------------------------------------------------------
@@ -161,7 +165,7 @@ class CView:
         ``side`` is "doc" (a decoded document's struct) or "view"."""
         name = self.naming.field(f.name)
         value = f"{obj}->{name}"
-        match field_plan(self.schema, f, (f,)):
+        match self.plan.field(f):
             case TagListPlan():
                 return [f"dg_tags_{side}(h, {'v, ' if side == 'view' else ''}&{value});"]
             case TextPlan():
@@ -206,4 +210,4 @@ class CView:
 
     def loops(self, fields: tuple[Field, ...]) -> bool:
         """Whether a digest of these fields needs the loop counter ``k``."""
-        return any(isinstance(field_plan(self.schema, f, (f,)), ArrayPlan) for f in fields if not f.derived)
+        return any(isinstance(self.plan.field(f), ArrayPlan) for f in fields if not f.derived)

@@ -27,7 +27,8 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass
 
-from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, model_plan, typed_value_sets
+from ob3dgen.ir.layout import plan_of
+from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, typed_value_sets
 from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
 
 from ..c.code import CCode
@@ -66,6 +67,7 @@ class AccelCode:
 
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
+        self.plan = plan_of(schema)
         self.c = CNaming()
         self.py = PythonNaming()
 
@@ -123,7 +125,7 @@ class AccelCode:
     def _arrays(self) -> list[ArrayPlan]:
         fields = [f for t in self.schema.tags for f in t.model_fields]
         fields += [f for c in self.schema.chunks for f in c.model_fields]
-        return [p for f in fields if isinstance(p := model_plan(self.schema, f, (f,)), ArrayPlan)]
+        return [p for f in fields if isinstance(p := self.plan.model(f), ArrayPlan)]
 
     def int_arrays(self) -> list[tuple[IntType, bool]]:
         """The integer types some array of the model holds, each with whether one
@@ -162,7 +164,7 @@ class AccelCode:
     def value(self, f: Field, obj: str) -> str:
         """A new reference to the Python value of model field ``f`` of ``obj``."""
         name = self.c.field(f.name)
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return f"p_tags(&{obj}->{name})"
             case TextPlan():
@@ -187,7 +189,7 @@ class AccelCode:
         encoder then decides), -1 a Python error."""
         name = self.c.field(f.name)
         v = f"slot(o, {k.const}, {i})"
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return f"s_tags({v}, a, &{obj}->{name})"
             case TextPlan():
@@ -210,7 +212,7 @@ class AccelCode:
 
     def has_int_scalar(self, fields: tuple[Field, ...]) -> bool:
         """Whether some field is one integer (its reader needs a local to read into)."""
-        plans = [model_plan(self.schema, f, (f,)) for f in fields]
+        plans = [self.plan.model(f) for f in fields]
         return any(isinstance(p, ScalarPlan) and isinstance(p.elem, IntType) for p in plans)
 
     def c_enum(self, values: Enum) -> str:

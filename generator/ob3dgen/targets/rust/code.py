@@ -8,6 +8,7 @@ import re
 
 from ob3dgen.codegen.naming import wrap
 from ob3dgen.ir.checks import Points, Site
+from ob3dgen.ir.layout import plan_of
 from ob3dgen.ir.plan import (
     ArrayPlan,
     Fixed,
@@ -18,8 +19,6 @@ from ob3dgen.ir.plan import (
     ScalarPlan,
     TagListPlan,
     TextPlan,
-    field_plan,
-    model_plan,
     typed_value_sets,
 )
 from ob3dgen.schema.expr import render as render_expr
@@ -54,6 +53,7 @@ class RustCode:
 
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
+        self.plan = plan_of(schema)
         self.naming = RustNaming()
 
     @staticmethod
@@ -67,7 +67,7 @@ class RustCode:
         return f"{expr} as u32" if t.signed else f"u32::from({expr})"
 
     def field_type(self, f: Field) -> str:
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return "SmallList<Tag>"
             case TextPlan():
@@ -107,7 +107,7 @@ class RustCode:
         by alignment need no padding but the struct's last."""
         size, align = 0, 1
         for f in t.model_fields:
-            match model_plan(self.schema, f, (f,)):
+            match self.plan.model(f):
                 case TagListPlan():
                     return 1 << 30  # a tag list in a tag would make Tag hold itself
                 case TextPlan():
@@ -182,7 +182,7 @@ class RustCode:
     def site_values(self, s: Site, obj: str, ti: str) -> str:
         """A statement reporting a site's values in ``obj`` to the checker."""
         a = f"{obj}.{self.naming.field(s.field.name)}"
-        plan = model_plan(self.schema, s.field, (s.field,))
+        plan = self.plan.model(s.field)
         value = "u64::from({v}.0)" if plan_values(plan) else "u64::from({v})"
         if not s.array:
             return f"v.value({s.index}, {ti}, None, {value.format(v=a)});"
@@ -196,7 +196,7 @@ class RustCode:
         tag = self.naming.tag_type(p.rule.basis_tag)
         field = self.naming.field(p.rule.basis_field)
         basis_f = next(f for f in self.schema.tag(p.rule.basis_tag).fields if f.name == p.rule.basis_field)
-        typed = plan_values(model_plan(self.schema, basis_f, (basis_f,)))
+        typed = plan_values(self.plan.model(basis_f))
         value = "u64::from(b.{f}.0)" if typed else "u64::from(b.{f})"
         find = (f"{obj}.{self.naming.field(tf.name)}.iter().find_map(|t| match t {{ "
                 f"Tag::{tag}(b) => Some({value.format(f=field)}), _ => None }})")  # fmt: skip
@@ -205,7 +205,7 @@ class RustCode:
     def key_value(self, obj: str, chunk: str, key: str) -> str:
         f = next(f for f in self.schema.chunk(chunk).record if f.name == key)
         a = f"{obj}.{self.naming.field(f.name)}"
-        plan = model_plan(self.schema, f, (f,))
+        plan = self.plan.model(f)
         return f"u64::from({a}.0)" if plan_values(plan) else f"u64::from({a})"
 
     def uses_floats(self) -> bool:
@@ -268,7 +268,7 @@ class RustCode:
         path = f'"{f.path}"'
         v = self.local(f)
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
+        match self.plan.field(f):
             case TagListPlan(count_size=size):
                 out.append(f"let {v} = d_tags(r, s, st, i, {path}, {size})?;")
             case LengthPlan(type=t) | LineCountPlan(type=t) as p:
@@ -324,7 +324,7 @@ class RustCode:
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
+        match self.plan.field(f):
             case TagListPlan(count_size=size):
                 return [f"e_tags(out, &{obj}.{name}, s, st, {size})?;"]
             case LengthPlan(type=t) as p:
@@ -382,7 +382,7 @@ class RustCode:
     # -- OB3D-JSON --------------------------------------------------------
     def json_out(self, f: Field, obj: str) -> str:
         a = f"{obj}.{self.naming.field(f.name)}"
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return f"j_tags(o, &{a});"
             case TextPlan():
@@ -401,7 +401,7 @@ class RustCode:
         v = self.local(f)
         key = f'"{f.name}"'
         get = f"json_field({src}, {key})?"
-        match model_plan(self.schema, f, (f,)):
+        match self.plan.model(f):
             case TagListPlan():
                 return [f"let {v} = jin_tags({get}, s)?;"]
             case TextPlan():

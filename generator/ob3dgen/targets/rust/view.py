@@ -7,7 +7,7 @@ and `ob3d-rs view` print the same digest for a file."""
 from __future__ import annotations
 
 from ob3dgen.codegen.naming import chunk_snake
-from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan, field_plan
+from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan
 from ob3dgen.schema.model import Field, IntType, Schema
 
 from .code import RustCode
@@ -16,6 +16,7 @@ from .code import RustCode
 class RustView:
     def __init__(self, schema: Schema, code: RustCode) -> None:
         self.schema = schema
+        self.plan = code.plan
         self.code = code
         self.naming = code.naming
 
@@ -40,7 +41,7 @@ class RustView:
         for f in fields:
             if f.derived:
                 continue
-            match field_plan(self.schema, f, (f,)):
+            match self.plan.field(f):
                 case ScalarPlan(elem=IntType()) | ArrayPlan(elem=IntType(), size=Fixed()):
                     continue
                 case _:
@@ -57,7 +58,7 @@ class RustView:
 
     # -- types -----------------------------------------------------------------
     def field_type(self, f: Field) -> str:
-        match field_plan(self.schema, f, (f,)):
+        match self.plan.field(f):
             case TagListPlan():
                 return "TagsView<'a>"
             case TextPlan():
@@ -85,7 +86,7 @@ class RustView:
         path = f'"{f.path}"'
         v = self.code.local(f)
         out: list[str] = []
-        match field_plan(self.schema, f, fields):
+        match self.plan.field(f):
             case TagListPlan(count_size=size):
                 out.append(f"let {v} = v_tags(r, s, st, i, {path}, {size})?;")
             case LengthPlan() | LineCountPlan() | ScalarPlan(elem=IntType()):
@@ -123,7 +124,7 @@ class RustView:
         """Statements mixing field ``f`` of ``obj`` into ``h``, as the C library's digest does;
         ``side`` is "doc" (the model's struct) or "view"."""
         value = f"{obj}.{self.naming.field(f.name)}"
-        plan = field_plan(self.schema, f, (f,))
+        plan = self.plan.field(f)
         match plan:
             case TagListPlan():
                 return [f"dg_tags_{side}(h, &{value});"]
