@@ -5,8 +5,10 @@ each field, and the tables.  The view's spellings (view.py) build on them."""
 from __future__ import annotations
 
 import re
+from typing import assert_never
 
 from ob3dgen.codegen.naming import wrap
+from ob3dgen.ir import ops
 from ob3dgen.ir.checks import Points, Site
 from ob3dgen.ir.layout import plan_of
 from ob3dgen.ir.plan import (
@@ -17,12 +19,24 @@ from ob3dgen.ir.plan import (
     LengthPlan,
     LineCountPlan,
     ScalarPlan,
+    Size,
     TagListPlan,
     TextPlan,
     typed_value_sets,
 )
 from ob3dgen.schema.expr import render as render_expr
-from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats, uses_record_state
+from ob3dgen.schema.model import (
+    Chunk,
+    Enum,
+    Field,
+    FloatKind,
+    IntType,
+    Schema,
+    StateVar,
+    Tag,
+    uses_floats,
+    uses_record_state,
+)
 
 from ..common import ValidationTables, printable
 from .naming import RustNaming
@@ -219,99 +233,88 @@ class RustCode:
         return bool(t.model_fields)
 
     # -- counts -----------------------------------------------------------
-    def size_lines(self, p: ArrayPlan | TextPlan, mode: str) -> tuple[list[str], str]:
-        """Statements binding an array's element count (a u64), and the expression."""
-        f, size = p.field, p.size
+    def count(self, size: Size) -> str:
+        """The expression of an array's (or text's) element count, a u64; state a
+        size reads is bound first, to locals ``c_<name>`` (``load_state``)."""
         if isinstance(size, Fixed):
-            return [], str(size.n)
+            return str(size.n)
         if isinstance(size, FromLength):
             src = "f_" + self.naming.field(size.field)
-            return [], f"u64::from({src})" + (f" * {size.factor}" if size.factor != 1 else "")
-        lines: list[str] = []
-        for var in size.state:
-            st = self.naming.state(var.name)
-            if var.missing is None:
-                lines.append(f"let c_{st} = u64::from(st.{st});")
-                continue
-            where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
-            cat = self.naming.error_variant(var.missing)
-            if mode == "decode":
-                lines += [
-                    f"let c_{st} = match st.{st} {{",
-                    "    Some(v) => u64::from(v),",
-                    f'    None => return messages::state_unknown(Category::{cat}, r.pos, "{f.path}", {where}),',
-                    "};",
-                ]
-            else:
-                lines += [
-                    f"let c_{st} = match st.{st} {{",
-                    "    Some(v) => u64::from(v),",
-                    f'    None => return Err(Problem::new("{f.name}", messages::state_unknown_text({where}))),',
-                    "};",
-                ]
-        return lines, render_expr(size.expr, ctx_prefix="c_", field_prefix="f_")
+            return f"u64::from({src})" + (f" * {size.factor}" if size.factor != 1 else "")
+        return render_expr(size.expr, ctx_prefix="c_", field_prefix="f_")
 
-    def _set_state(self, f: Field, value: str, t: IntType) -> list[str]:
-        """Statements recording ``value`` (of type ``t``) in the state variables ``f`` sets."""
-        out = []
-        for sname in f.sets_state:
-            st = self.naming.state(sname)
-            wrapped = self.as_u32(value, t)
-            if self.schema.state_var(sname).missing is not None:
-                out.append(f"st.{st} = Some({wrapped});")
-            else:
-                out.append(f"st.{st} = {wrapped};")
-        return out
+    def load_state(self, f: Field, var: StateVar, mode: str) -> list[str]:
+        """A ``LoadState`` step: the record-state variable a size reads, as a u64."""
+        st = self.naming.state(var.name)
+        if var.missing is None:
+            return [f"let c_{st} = u64::from(st.{st});"]
+        where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
+        if mode == "decode":
+            cat = self.naming.error_variant(var.missing)
+            unset = f'return messages::state_unknown(Category::{cat}, r.pos, "{f.path}", {where})'
+        else:
+            unset = f'return Err(Problem::new("{f.name}", messages::state_unknown_text({where})))'
+        return [f"let c_{st} = match st.{st} {{", "    Some(v) => u64::from(v),", f"    None => {unset},", "};"]
+
+    def set_state(self, var: StateVar, value: str, t: IntType) -> str:
+        """A ``SetState`` step: ``value`` (of type ``t``) recorded in a state variable."""
+        wrapped = self.as_u32(value, t)
+        return f"st.{self.naming.state(var.name)} = " + (f"Some({wrapped});" if var.missing else f"{wrapped};")
 
     # -- decoding ---------------------------------------------------------
     def decode(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
+        """Statements reading field ``f`` into its local: its decode steps."""
         path = f'"{f.path}"'
         v = self.local(f)
+        plan = self.plan.field(f)
+        n = self.count(plan.size) if isinstance(plan, (ArrayPlan, TextPlan)) else ""
+        fixed = isinstance(plan, ArrayPlan) and isinstance(plan.size, Fixed)
+        typed = isinstance(plan, ScalarPlan) and plan.values is not None
         out: list[str] = []
-        match self.plan.field(f):
-            case TagListPlan(count_size=size):
-                out.append(f"let {v} = d_tags(r, s, st, i, {path}, {size})?;")
-            case LengthPlan(type=t) | LineCountPlan(type=t) as p:
-                if isinstance(p, LineCountPlan):
+        for op in ops.decode_ops(plan, self.schema.state):
+            match op:
+                case ops.ReadTags(count_size=width):
+                    out.append(f"let {v} = d_tags(r, s, st, i, {path}, {width})?;")
+                case ops.MarkOffset():
                     out.append(f"let o_{self.naming.field(f.name)} = r.pos;")
-                out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
-                out += self._set_state(f, v, t)
-            case ScalarPlan(elem=IntType() as t, values=values):
-                read = f"r.{self.rtype(t)}({path})?"
-                if values is not None:
-                    read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
-                out.append(f"let {v} = {read};")
-                out += self._set_state(f, f"{v}.0" if values is not None else v, t)
-            case ScalarPlan():
-                out.append(f"let {v} = r.float({self.kind(f)}, {path})?;")
-            case TextPlan() as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let {v} = r.text({n}, {path})?;")
-                if p.line_count is not None:
-                    g = p.line_count
+                case ops.ReadInt(type=t) if typed:
+                    pass  # read inside its enum's constructor (AsValues)
+                case ops.ReadInt(type=t):
+                    out.append(f"let {v} = r.{self.rtype(t)}({path})?;")
+                case ops.AsValues(values=values):
+                    assert isinstance(plan, ScalarPlan) and isinstance(plan.elem, IntType)
+                    read = f"r.{self.rtype(plan.elem)}({path})?"
+                    out.append(f"let {v} = {self.naming.enum_type(values.name, values.kind)}({read});")
+                case ops.ReadFloat():
+                    out.append(f"let {v} = r.float({self.kind(f)}, {path})?;")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f"let n_{v} = {n};")
+                    out.append(f'r.check_count(n_{v}, {width}, {path}, "{f.name}")?;')
+                case ops.ReadText():
+                    out.append(f"let {v} = r.text({n}, {path})?;")
+                case ops.ReadInts(type=t) if fixed:
+                    rt = self.rtype(t)
+                    out.append(f"let {v}: [{rt}; {n}] = {{")
+                    out.append(f"    let list = r.{rt}s({n}, {path})?;")
+                    out.append("    r.int_array(list)")
+                    out.append("};")
+                case ops.ReadInts(type=t):
+                    items = f"{self.rtype(t)}, {self.inline_items(t)}"
+                    out.append(f"let {v} = r.int_list::<{items}>(n_{v} as u32, {path})?;")
+                case ops.ReadFloats() if fixed:
+                    out.append(f"let {v} = r.float_array::<{n}>({self.kind(f)}, {path})?;")
+                case ops.ReadFloats():
+                    out.append(f"let {v} = r.floats({self.kind(f)}, n_{v} as u32, {path})?;")
+                case ops.CheckLines(counter=g):
                     gn = self.naming.field(g.name)
                     out.append(f'r.check_lines(&{v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
-            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
-                rt = self.rtype(t)
-                out.append(f"let {v}: [{rt}; {n}] = {{")
-                out.append(f"    let list = r.{rt}s({n}, {path})?;")
-                out.append("    r.int_array(list)")
-                out.append("};")
-            case ArrayPlan(elem=IntType() as t) as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let n_{v} = {n};")
-                out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
-                out.append(f"let {v} = r.int_list::<{self.rtype(t)}, {self.inline_items(t)}>(n_{v} as u32, {path})?;")
-            case ArrayPlan(size=Fixed(n=n)):
-                out.append(f"let {v} = r.float_array::<{n}>({self.kind(f)}, {path})?;")
-            case ArrayPlan() as p:
-                lines, n = self.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let n_{v} = {n};")
-                out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {path}, "{f.name}")?;')
-                out.append(f"let {v} = r.floats({self.kind(f)}, n_{v} as u32, {path})?;")
+                case ops.SetState(var=var):
+                    assert isinstance(plan, (LengthPlan, ScalarPlan)) and isinstance(plan.field.type, IntType)
+                    out.append(self.set_state(var, f"{v}.0" if typed else v, plan.field.type))
+                case _:
+                    assert_never(op)
         return out
 
     def _len_of(self, arr: Field, obj: str) -> str:
@@ -321,62 +324,66 @@ class RustCode:
 
     # -- encoding ---------------------------------------------------------
     def encode(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
+        """Statements writing field ``f`` of ``obj`` to ``out``: its encode steps."""
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
+        plan = self.plan.field(f)
+        own = f"{obj}.{name}"
+        raw = f"{own}.0" if isinstance(plan, ScalarPlan) and plan.values is not None else own
+        value = {LengthPlan: f"v_{name}", LineCountPlan: "lines"}.get(type(plan), raw)  # written, and SetState's
         out: list[str] = []
-        match self.plan.field(f):
-            case TagListPlan(count_size=size):
-                return [f"e_tags(out, &{obj}.{name}, s, st, {size})?;"]
-            case LengthPlan(type=t) as p:
-                arr = p.first
-                akey = f'"{arr.name}"'
-                out.append(f"let n_{name} = {self._len_of(arr, obj)};")
-                if p.factor != 1:
-                    out.append(f"if n_{name} % {p.factor} != 0 {{")
-                    out.append(f"    return Err(messages::model_multiple({akey}, {p.factor}));")
+        for op in ops.encode_ops(plan, self.schema.state):
+            match op:
+                case ops.WriteTags(count_size=width):
+                    out.append(f"e_tags(out, &{own}, s, st, {width})?;")
+                case ops.CountOf(array=arr):
+                    out.append(f"let n_{name} = {self._len_of(arr, obj)};")
+                case ops.CheckMultiple(factor=k, array=arr):
+                    out.append(f"if n_{name} % {k} != 0 {{")
+                    out.append(f'    return Err(messages::model_multiple("{arr.name}", {k}));')
                     out.append("}")
-                    out.append(f"let n_{name} = n_{name} / {p.factor};")
-                out.append(f"let v_{name} = {self.rtype(t)}::try_from(n_{name})")
-                out.append(f'    .map_err(|_| messages::model_too_long({akey}, "{t.name}"))?;')
-                for g, k in p.others:
+                    out.append(f"let n_{name} = n_{name} / {k};")
+                case ops.CheckMax(type=t, rule="too-long", array=arr):  # the conversion to the length's type
+                    out.append(f"let v_{name} = {self.rtype(t)}::try_from(n_{name})")
+                    out.append(f'    .map_err(|_| messages::model_too_long("{arr.name}", "{t.name}"))?;')
+                case ops.CheckMax(array=text):  # the conversion CountLines began
+                    out.append(f'    .map_err(|_| messages::model_too_many_lines("{text.name}"))?;')
+                case ops.CheckParallel(other=g, factor=k, array=arr):
                     want = f"n_{name}" if k == 1 else f"n_{name} * {k}"
                     out.append(f"if {self._len_of(g, obj)} != {want} {{")
                     out.append(f'    return Err(messages::model_parallel("{g.name}", {want} as u64, "{arr.name}"));')
                     out.append("}")
-                out.append(f"out.extend_from_slice(&v_{name}.to_be_bytes());")
-                return out + self._set_state(f, f"v_{name}", t)
-            case LineCountPlan(type=t, text=text):
-                tn = self.naming.field(text.name)
-                out.append(f'let lines = {self.rtype(t)}::try_from(line_count(&{obj}.{tn}, "{text.name}")?)')
-                out.append(f'    .map_err(|_| messages::model_too_many_lines("{text.name}"))?;')
-                out.append("out.extend_from_slice(&lines.to_be_bytes());")
-                return out
-            case ScalarPlan(elem=IntType() as t, values=values):
-                raw = f"{obj}.{name}.0" if values is not None else f"{obj}.{name}"
-                out.append(f"out.extend_from_slice(&{raw}.to_be_bytes());")
-                out += self._set_state(f, raw, t)
-            case ScalarPlan():
-                out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{obj}.{name}), {key})?;")
-            case TextPlan() | ArrayPlan() as p:
-                have = self._len_of(f, obj)
-                expr = ""
-                if isinstance(p.size, FromState):
-                    lines, expr = self.size_lines(p, "encode")
-                    out.extend(lines)
-                elif isinstance(p, TextPlan) and isinstance(p.size, Fixed):
-                    expr = f"{p.size.n}u64"  # a fixed array's length is its type; a text's is not
-                if expr:
-                    out.append(f"if {have} as u64 != {expr} {{")
-                    out.append(f"    return Err(messages::model_size_rule({key}, {have} as u64, {expr}));")
+                case ops.CountLines(text=text):
+                    assert isinstance(plan, LineCountPlan)
+                    counted = f'line_count(&{obj}.{self.naming.field(text.name)}, "{text.name}")?'
+                    out.append(f"let lines = {self.rtype(plan.type)}::try_from({counted})")
+                case ops.LoadState(var=var):
+                    out.extend(self.load_state(f, var, "encode"))
+                case ops.CheckSize(size=size) if isinstance(plan, TextPlan) or isinstance(size, FromState):
+                    have = self._len_of(f, obj)
+                    want = f"{size.n}u64" if isinstance(size, Fixed) else self.count(size)
+                    out.append(f"if {have} as u64 != {want} {{")
+                    out.append(f"    return Err(messages::model_size_rule({key}, {have} as u64, {want}));")
                     out.append("}")
-                if isinstance(p, TextPlan):
-                    out.append(f"out.extend_from_slice(&{obj}.{name}.0);")
-                elif isinstance(p.elem, IntType):
-                    out.append(f"for v in &{obj}.{name} {{")
+                case ops.CheckSize():
+                    pass  # a fixed array's length is its Rust type's
+                case ops.WriteInt():
+                    out.append(f"out.extend_from_slice(&{value}.to_be_bytes());")
+                case ops.WriteFloat():
+                    out.append(f"write_floats(out, {self.kind(f)}, std::slice::from_ref(&{own}), {key})?;")
+                case ops.WriteText():
+                    out.append(f"out.extend_from_slice(&{own}.0);")
+                case ops.WriteInts():
+                    out.append(f"for v in &{own} {{")
                     out.append("    out.extend_from_slice(&v.to_be_bytes());")
                     out.append("}")
-                else:
-                    out.append(f"write_floats(out, {self.kind(f)}, &{obj}.{name}, {key})?;")
+                case ops.WriteFloats():
+                    out.append(f"write_floats(out, {self.kind(f)}, &{own}, {key})?;")
+                case ops.SetState(var=var):
+                    assert isinstance(plan, (LengthPlan, ScalarPlan)) and isinstance(plan.field.type, IntType)
+                    out.append(self.set_state(var, value, plan.field.type))
+                case _:
+                    assert_never(op)
         return out
 
     # -- OB3D-JSON --------------------------------------------------------

@@ -6,7 +6,10 @@ and `ob3d-rs view` print the same digest for a file."""
 
 from __future__ import annotations
 
+from typing import assert_never
+
 from ob3dgen.codegen.naming import chunk_snake
+from ob3dgen.ir import ops
 from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan
 from ob3dgen.schema.model import Field, IntType, Schema
 
@@ -82,41 +85,44 @@ class RustView:
 
     # -- reading ---------------------------------------------------------------
     def read(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
-        """Statements binding field ``f``'s local, as ``RustCode.decode`` does, borrowing."""
+        """Statements binding field ``f``'s local: ``RustCode.decode``'s steps, borrowing."""
+        plan = self.plan.field(f)
+        integer = isinstance(plan, ScalarPlan) and isinstance(plan.elem, IntType)
+        if integer or isinstance(plan, (LengthPlan, LineCountPlan)):
+            return self.code.decode(f, fields)  # an integer is read as decode reads it
         path = f'"{f.path}"'
         v = self.code.local(f)
+        n = self.code.count(plan.size) if isinstance(plan, (ArrayPlan, TextPlan)) else ""
+        fixed = isinstance(plan, ArrayPlan) and isinstance(plan.size, Fixed)
         out: list[str] = []
-        match self.plan.field(f):
-            case TagListPlan(count_size=size):
-                out.append(f"let {v} = v_tags(r, s, st, i, {path}, {size})?;")
-            case LengthPlan() | LineCountPlan() | ScalarPlan(elem=IntType()):
-                out.extend(self.code.decode(f, fields))
-            case ScalarPlan():
-                out.append(f"let {v} = r.float_ref({self.code.kind(f)}, {path})?;")
-            case TextPlan() as p:
-                lines, n = self.code.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let {v} = r.text_ref({n}, {path})?;")
-                if p.line_count is not None:
-                    g = p.line_count
+        for op in ops.decode_ops(plan, self.schema.state):
+            match op:
+                case ops.ReadTags(count_size=width):
+                    out.append(f"let {v} = v_tags(r, s, st, i, {path}, {width})?;")
+                case ops.ReadFloat():
+                    out.append(f"let {v} = r.float_ref({self.code.kind(f)}, {path})?;")
+                case ops.LoadState(var=var):
+                    out.extend(self.code.load_state(f, var, "decode"))
+                case ops.CheckCount(elem_min_size=width):
+                    out.append(f"let n_{v} = {n};")
+                    out.append(f'r.check_count(n_{v}, {width}, {path}, "{f.name}")?;')
+                case ops.ReadText():
+                    out.append(f"let {v} = r.text_ref({n}, {path})?;")
+                case ops.ReadInts(type=t) if fixed:
+                    out.append(f"let {v}: [{self.code.rtype(t)}; {n}] = r.int_array_ref({path})?;")
+                case ops.ReadInts(type=t):
+                    out.append(f"let {v} = r.ints_ref::<{self.code.rtype(t)}>(n_{v} as u32, {path})?;")
+                case ops.ReadFloats() if fixed:
+                    out.append(f"let {v} = r.float_refs::<{n}>({self.code.kind(f)}, {path})?;")
+                case ops.ReadFloats():
+                    out.append(f"let {v} = r.floats_ref({self.code.kind(f)}, n_{v} as u32, {path})?;")
+                case ops.CheckLines(counter=g):
                     gn = self.naming.field(g.name)
                     out.append(f'r.check_lines_ref({v}, u64::from(f_{gn}), o_{gn}, "{g.path}")?;')
-            case ArrayPlan(elem=IntType() as t, size=Fixed(n=n)):
-                out.append(f"let {v}: [{self.code.rtype(t)}; {n}] = r.int_array_ref({path})?;")
-            case ArrayPlan(elem=IntType() as t) as p:
-                lines, n = self.code.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let n_{v} = {n};")
-                out.append(f'r.check_count(n_{v}, {t.size}, {path}, "{f.name}")?;')
-                out.append(f"let {v} = r.ints_ref::<{self.code.rtype(t)}>(n_{v} as u32, {path})?;")
-            case ArrayPlan(size=Fixed(n=n)):
-                out.append(f"let {v} = r.float_refs::<{n}>({self.code.kind(f)}, {path})?;")
-            case ArrayPlan() as p:
-                lines, n = self.code.size_lines(p, "decode")
-                out.extend(lines)
-                out.append(f"let n_{v} = {n};")
-                out.append(f'r.check_count(n_{v}, {f.elem_min_size}, {path}, "{f.name}")?;')
-                out.append(f"let {v} = r.floats_ref({self.code.kind(f)}, n_{v} as u32, {path})?;")
+                case ops.MarkOffset() | ops.ReadInt() | ops.AsValues() | ops.SetState():
+                    raise AssertionError(f"{f.path}: {op} is an integer's, read by decode")
+                case _:
+                    assert_never(op)
         return out
 
     # -- the digest ---------------------------------------------------------------
