@@ -42,7 +42,9 @@ Encode:
 
 OB3D-JSON, in and out, is one conversion per model field (``json_op``):
 integers are range-checked by their type, a fixed array's length is
-checked as the list is read, before its elements.
+checked as the list is read, before its elements.  The Python
+accelerator's conversions between the C model and the Python one are the
+same conversions, and render the same steps.
 """
 
 from __future__ import annotations

@@ -275,20 +275,23 @@ class CCode:
     def json_out(self, f: Field, obj: str) -> list[str]:
         """Statements appending the JSON value of a model field to ``b``."""
         name = self.naming.field(f.name)
-        plan = self.plan.model(f)
-        if isinstance(plan, TagListPlan):
-            return [f"j_tags(b, &{obj}->{name});"]
-        if isinstance(plan, TextPlan):
-            return [f"ob3d_json_string(b, {obj}->{name}.bytes, {obj}->{name}.len);"]
-        elem = plan.elem
-        scalar = (
-            "ob3d_json_float(b, &{v});"
-            if isinstance(elem, FloatKind)
-            else ("ob3d_json_int(b, (int64_t){v});" if elem.signed else "ob3d_json_uint(b, (uint64_t){v});")
-        )
-        if isinstance(plan, ScalarPlan):
-            return [scalar.format(v=f"{obj}->{name}")]
-        n = f"{plan.size.n}u" if isinstance(plan.size, Fixed) else f"{obj}->{name}_count"
+        scalar = "ob3d_json_float(b, &{v});"
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
+                return [f"j_tags(b, &{obj}->{name});"]
+            case ops.JsonText():
+                return [f"ob3d_json_string(b, {obj}->{name}.bytes, {obj}->{name}.len);"]
+            case ops.JsonFloat():
+                return [scalar.format(v=f"{obj}->{name}")]
+            case ops.JsonInt(type=t):
+                return [self._json_int(t).format(v=f"{obj}->{name}")]
+            case ops.JsonFloats(fixed=fixed):
+                pass
+            case ops.JsonInts(type=t, fixed=fixed):
+                scalar = self._json_int(t)
+            case unknown:
+                assert_never(unknown)
+        n = f"{fixed}u" if fixed is not None else f"{obj}->{name}_count"
         return [
             "{",
             "    uint32_t k;",
@@ -301,20 +304,24 @@ class CCode:
             "}",
         ]
 
+    @staticmethod
+    def _json_int(t: IntType) -> str:
+        return "ob3d_json_int(b, (int64_t){v});" if t.signed else "ob3d_json_uint(b, (uint64_t){v});"
+
     # -- OB3D-JSON in -----------------------------------------------------
     def json_in(self, f: Field, obj: str, src: str) -> list[str]:
         """Statements parsing a model field from the JSON object ``src``."""
         name = self.naming.field(f.name)
         key = f'"{f.name}"'
         get = f"ob3d_json_get({src}, {key})"
-        match self.plan.model(f):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return [f"if (jin_tags({get}, s, a, &{obj}->{name}, err) != 0) return -1;"]
-            case TextPlan():
+            case ops.JsonText():
                 return [f"if (ob3d_json_to_text({get}, &{obj}->{name}, err, {key}) != 0) return -1;"]
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return [f"if (ob3d_json_to_float({get}, {self.kind(f)}, &{obj}->{name}, err, {key}) != 0) return -1;"]
-            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
+            case ops.JsonFloats(fixed=n) if n is not None:
                 return [
                     "{",
                     f"    const ob3d_json *arr = {get};",
@@ -326,12 +333,12 @@ class CCode:
                     "    }",
                     "}",
                 ]
-            case ArrayPlan(elem=FloatKind()):
+            case ops.JsonFloats():
                 return [
                     f"if (ob3d_json_to_floats({get}, {self.kind(f)}, a, &{obj}->{name}_count, &{obj}->{name}, "
                     f"err, {key}) != 0) return -1;"
                 ]
-            case ScalarPlan(elem=IntType() as t):
+            case ops.JsonInt(type=t):
                 return [
                     "{",
                     "    int64_t iv;",
@@ -339,17 +346,16 @@ class CCode:
                     f"    {obj}->{name} = ({self.ctype(t)})iv;",
                     "}",
                 ]
-            case ArrayPlan(elem=IntType() as t) as p:
+            case ops.JsonInts(type=t, fixed=fixed):
                 ct = self.ctype(t)
                 lines = [
                     "{",
                     f"    const ob3d_json *arr = {get};",
                     "    uint32_t k;",
                     "    int64_t iv;",
-                    f"    if (ob3d_json_to_list(arr, {p.size.n if isinstance(p.size, Fixed) else 0}u, err, {key}) "
-                    "!= 0) return -1;",
+                    f"    if (ob3d_json_to_list(arr, {fixed or 0}u, err, {key}) != 0) return -1;",
                 ]
-                if not p.fixed:
+                if fixed is None:
                     lines += [
                         f"    {obj}->{name}_count = arr->n;",
                         f"    {obj}->{name} = ({ct} *)ob3d_arena_array(a, arr->n ? arr->n : 1u, sizeof({ct}));",
@@ -364,7 +370,8 @@ class CCode:
                     "    }",
                     "}",
                 ]
-        raise AssertionError(f"{f.path}: no JSON reader for its plan")
+            case unknown:
+                assert_never(unknown)
 
     @staticmethod
     def _bounds(t: IntType) -> str:

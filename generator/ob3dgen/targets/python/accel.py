@@ -26,9 +26,11 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
+from typing import assert_never
 
+from ob3dgen.ir import ops
 from ob3dgen.ir.layout import plan_of
-from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, TagListPlan, TextPlan, typed_value_sets
+from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, typed_value_sets
 from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
 
 from ..c.code import CCode
@@ -162,25 +164,29 @@ class AccelCode:
         return f"PyLong_FromLong((long){v})" if t.signed else f"p_u32((uint32_t){v})"
 
     def value(self, f: Field, obj: str) -> str:
-        """A new reference to the Python value of model field ``f`` of ``obj``."""
+        """A new reference to the Python value of model field ``f`` of ``obj``
+        (the field's one conversion, as OB3D-JSON's: ``ops.json_op``)."""
         name = self.c.field(f.name)
-        match self.plan.model(f):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"p_tags(&{obj}->{name})"
-            case TextPlan():
+            case ops.JsonText():
                 return f"p_text(&{obj}->{name})"
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return f"p_float(&{obj}->{name})"
-            case ScalarPlan(elem=IntType() as t, values=values) if values is not None:
+            case ops.JsonInt(type=t, values=values) if values is not None:
                 enum = self.enum_const(self.py.enum_class(values.name, values.kind))
                 return f"p_enum({enum}, {self.int_value(t, f'{obj}->{name}')})"
-            case ScalarPlan(elem=IntType() as t):
+            case ops.JsonInt(type=t):
                 return self.int_value(t, f"{obj}->{name}")
-            case ArrayPlan(elem=elem, size=size):
-                n = f"{size.n}u" if isinstance(size, Fixed) else f"{obj}->{name}_count"
-                helper = "p_floats" if isinstance(elem, FloatKind) else self.int_helper(elem)
-                return f"{helper}({obj}->{name}, {n})"
-        raise AssertionError(f"{f.path}: no Python value for its plan")
+            case ops.JsonInts(type=t, fixed=fixed):
+                n = f"{fixed}u" if fixed is not None else f"{obj}->{name}_count"
+                return f"{self.int_helper(t)}({obj}->{name}, {n})"
+            case ops.JsonFloats(fixed=fixed):
+                n = f"{fixed}u" if fixed is not None else f"{obj}->{name}_count"
+                return f"p_floats({obj}->{name}, {n})"
+            case unknown:
+                assert_never(unknown)
 
     # -- back: the Python model into the C model, for encode -------------------
     def store(self, f: Field, k: PyClass, i: int, obj: str) -> str:
@@ -189,26 +195,27 @@ class AccelCode:
         encoder then decides), -1 a Python error."""
         name = self.c.field(f.name)
         v = f"slot(o, {k.const}, {i})"
-        match self.plan.model(f):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"s_tags({v}, a, &{obj}->{name})"
-            case TextPlan():
+            case ops.JsonText():
                 return f"s_text({v}, a, &{obj}->{name})"
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return f"s_float({v}, a, &{obj}->{name})"
-            case ScalarPlan(elem=IntType() as t, values=values):
+            case ops.JsonInt(type=t, values=values):
                 ctype = self.c_enum(values) if values is not None else self.ctype(t)
                 bounds = f"INT64_C({t.min_value}), INT64_C({t.max_value})"
                 return f"s_int({v}, {bounds}, &iv) ? 1 : ({obj}->{name} = ({ctype})iv, 0)"
-            case ArrayPlan(elem=elem, size=size):
-                if isinstance(size, Fixed):
-                    target = f"{obj}->{name}"
-                    if isinstance(elem, FloatKind):
-                        return f"s_floats_fixed({v}, a, {target}, {size.n}u)"
-                    return f"{self.int_reader(elem)}_fixed({v}, {target}, {size.n}u)"
-                helper = "s_floats" if isinstance(elem, FloatKind) else self.int_reader(elem)
-                return f"{helper}({v}, a, &{obj}->{name}, &{obj}->{name}_count)"
-        raise AssertionError(f"{f.path}: no C value for its plan")
+            case ops.JsonInts(type=t, fixed=fixed) if fixed is not None:
+                return f"{self.int_reader(t)}_fixed({v}, {obj}->{name}, {fixed}u)"
+            case ops.JsonFloats(fixed=fixed) if fixed is not None:
+                return f"s_floats_fixed({v}, a, {obj}->{name}, {fixed}u)"
+            case ops.JsonInts(type=t):
+                return f"{self.int_reader(t)}({v}, a, &{obj}->{name}, &{obj}->{name}_count)"
+            case ops.JsonFloats():
+                return f"s_floats({v}, a, &{obj}->{name}, &{obj}->{name}_count)"
+            case unknown:
+                assert_never(unknown)
 
     def has_int_scalar(self, fields: tuple[Field, ...]) -> bool:
         """Whether some field is one integer (its reader needs a local to read into)."""

@@ -389,48 +389,49 @@ class RustCode:
     # -- OB3D-JSON --------------------------------------------------------
     def json_out(self, f: Field, obj: str) -> str:
         a = f"{obj}.{self.naming.field(f.name)}"
-        match self.plan.model(f):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return f"j_tags(o, &{a});"
-            case TextPlan():
+            case ops.JsonText():
                 return f"json_string(o, {a}.as_bytes());"
-            case ArrayPlan(elem=FloatKind()):
+            case ops.JsonFloats():
                 return f"json_floats_out(o, &{a});"
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return f"json_float(o, &{a});"
-            case ArrayPlan():
+            case ops.JsonInts():
                 return f"json_ints_out(o, &{a});"
-            case ScalarPlan(values=values):
+            case ops.JsonInt(values=values):
                 return f"json_num(o, {a}.0);" if values is not None else f"json_num(o, {a});"
+            case unknown:
+                assert_never(unknown)
 
     def json_in(self, f: Field, src: str) -> list[str]:
         """Statements binding local ``f_<name>`` from the JSON object ``src``."""
         v = self.local(f)
         key = f'"{f.name}"'
         get = f"json_field({src}, {key})?"
-        match self.plan.model(f):
-            case TagListPlan():
+        match ops.json_op(self.plan.model(f)):
+            case ops.JsonTags():
                 return [f"let {v} = jin_tags({get}, s)?;"]
-            case TextPlan():
+            case ops.JsonText():
                 return [f"let {v} = json_text({get}, {key})?;"]
-            case ScalarPlan(elem=FloatKind()):
+            case ops.JsonFloat():
                 return [f"let {v} = json_float_in({get}, {self.kind(f)}, {key})?;"]
-            case ArrayPlan(elem=FloatKind(), size=Fixed(n=n)):
+            case ops.JsonFloats(fixed=n) if n is not None:
                 return [
                     f"let {v}: [Float; {n}] = json_floats({get}, {self.kind(f)}, Some({n}), {key})?",
                     "    .try_into()",
                     f"    .map_err(|v: Vec<Float>| messages::model_size_rule({key}, v.len() as u64, {n}))?;",
                 ]
-            case ArrayPlan(elem=FloatKind()):
+            case ops.JsonFloats():
                 return [f"let {v} = json_floats({get}, {self.kind(f)}, None, {key})?;"]
-            case ScalarPlan(elem=IntType() as t, values=values):
+            case ops.JsonInt(type=t, values=values):
                 read = f"json_int({get}, {t.min_value}, {t.max_value}, {key})? as {self.rtype(t)}"
                 if values is not None:
                     read = f"{self.naming.enum_type(values.name, values.kind)}({read})"
                 return [f"let {v} = {read};"]
-            case ArrayPlan(elem=IntType() as t) as p:
+            case ops.JsonInts(type=t, fixed=fixed):
                 rt, lo, hi = self.rtype(t), t.min_value, t.max_value
-                fixed = p.size.n if isinstance(p.size, Fixed) else None
                 into = f"Vec<{rt}>" if fixed else f"SmallArray<{rt}, {self.inline_items(t)}>"
                 lines = [
                     f"let {v}: {into} = json_list({get}, {f'Some({fixed})' if fixed else 'None'}, {key})?",
@@ -446,7 +447,8 @@ class RustCode:
                         "    })?;",
                     ]
                 return lines
-        raise AssertionError(f"{f.path}: no JSON reader for its plan")
+            case unknown:
+                assert_never(unknown)
 
     def init(self, fields: tuple[Field, ...]) -> str:
         """A struct literal's fields from the locals."""
