@@ -20,14 +20,10 @@ GEN = REPO / "generator" / "ob3dgen"
 # Where a target's own code lives: its folder, targets/<name>/ (but for
 # messages.py, which renders the catalog, so spells it by design).
 SOURCES = [p for t in targets.TARGETS for p in (GEN / "targets" / t.name).rglob("*") if p.name != "messages.py"]
-# The generated unit tests pin the words the codec gives, as tests may.
-TEST_TEMPLATES = {"test_ob3d.c.j2", "basic.rs.j2"}
-CALLS = {
-    "python": r"M\.{id}\(",
-    "c": r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)",
-    "rust": r"messages::{id}(_text)?\(",
-    "ts": r"M\.{camel}\(",
-}
+# The generated unit tests pin the words the codec gives, as tests may (each
+# target's record names its test templates).
+TEST_TEMPLATES = {name for t in targets.TARGETS for name in t.test_templates}
+CALLS = {t.name: t.catalog_call for t in targets.TARGETS}
 
 
 def call_pattern(target: str, m: catalog.Message) -> str:
@@ -67,7 +63,6 @@ def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
     or, bypassing the message, this one.  The calls are looked for in the
     target's folder (emitter, templates and runtime), since a schema may need only some
     (OB3D has no parallel arrays)."""
-    assert set(CALLS) == set(targets.NAMES)  # a new target says how it calls the catalog
     files = [p for p in (GEN / "targets" / target).rglob("*") if p.name != "messages.py"]
     code = "\n".join(p.read_text(encoding="utf-8", errors="replace") for p in files if p.is_file())
     missing = [
@@ -76,7 +71,7 @@ def test_every_target_calls_every_message_of_the_catalog(target: str) -> None:
         if catalog.meets(m, target) and not re.search(call_pattern(target, m), code)
     ]
     assert missing == []
-    prefix = {"python": "M.P_", "c": "OB3D_P_", "rust": "messages::P_", "ts": "M.P_"}[target]
+    prefix = targets.target(target).phrase_prefix
     assert [p.id for p in catalog.phrases() if prefix + p.ident.upper() not in code] == []
 
 

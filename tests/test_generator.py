@@ -126,3 +126,26 @@ def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Sche
     # comments on the Rust constant and type, and on the TypeScript interface and TagId; no code changes
     assert changed == ["c/include/ob3d.h", "python/ob3d/model.py", "python/ob3d/schema.py", "rust/src/consts.rs",
                        "rust/src/model.rs", "ts/src/model.ts", "ts/src/schema.ts"]
+
+
+# Paths a build or a tool leaves in a tree, and paths that are ours: git's own
+# reading of each tree's .gitignore (written from its target's record) is the
+# independent check of the matcher ob3d generate --check uses.
+LEFT_BY_TOOLS = [
+    "rust/target/release/ob3d-rs", "rust/Cargo.lock", "rust/fuzz/Cargo.lock", "rust/fuzz/target/x",
+    "rust/fuzz/artifacts/fuzz_decode/crash-1", "rust/fuzz/corpus/fuzz_decode/a", "ts/node_modules/typescript/x.js",
+    "ts/dist/index.js", "ts/package-lock.json", "ts/ob3d-1.38.0.tgz", "python/ob3d.egg-info/PKG-INFO",
+    "python/ob3d/_accel.cpython-311-x86_64-linux-gnu.so", "python/ob3d/_accel.so.partial",
+]  # fmt: skip
+OURS = ["rust/src/target.rs", "rust/fuzz/fuzz_targets/fuzz_decode.rs", "ts/src/dist.ts", "python/ob3d/codec.py",
+        "python/ob3d/sub/_accel.so", "c/src/ob3d_codec.c"]  # fmt: skip
+
+
+@pytest.mark.skipif(not (REPO / ".git").exists() or shutil.which("git") is None, reason="git reads .gitignore")
+def test_each_trees_gitignore_ignores_what_its_tools_leave_and_nothing_of_ours() -> None:
+    paths = [f"generated/{p}" for p in LEFT_BY_TOOLS + OURS]
+    done = subprocess.run(["git", "check-ignore", "--no-index", *paths], cwd=REPO, capture_output=True, text=True)
+    by_git = set(done.stdout.split())
+    assert by_git == {f"generated/{p}" for p in LEFT_BY_TOOLS}
+    ours = {p for p in LEFT_BY_TOOLS + OURS if generate._ignored(Path(p))}
+    assert ours == set(LEFT_BY_TOOLS)

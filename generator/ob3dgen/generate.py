@@ -8,9 +8,10 @@ unexpected file without touching any.
 
 from __future__ import annotations
 
+import fnmatch
 from collections.abc import Iterable
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 from ob3dgen.codegen.naming import splitting
 from ob3dgen.schema.model import Schema
@@ -43,11 +44,41 @@ def exporters() -> list[Emitter]:
 
 def render(schema: Schema, targets: Iterable[Emitter]) -> dict[Path, str]:
     files: dict[Path, str] = {}
+    records = {t.name: t for t in TARGETS}
     with splitting(dict(schema.words)):
         for target in targets:
             for rel, text in target.emit(schema).items():
                 files[Path(target.name) / rel] = text
+            record = records.get(target.name)
+            if record is not None and record.ignores:
+                files[Path(target.name) / ".gitignore"] = gitignore(record.ignores)
     return files
+
+
+def gitignore(patterns: tuple[str, ...]) -> str:
+    """A tree's .gitignore: what its build and tools leave in it (its target's record)."""
+    head = "# What building and testing this tree leaves in it; ob3d generate writes this file.\n"
+    return head + "".join(f"{p}\n" for p in patterns)
+
+
+def ignored_by(pattern: str, rel: PurePosixPath) -> bool:
+    """Whether a path inside a tree is one .gitignore's ``pattern`` ignores: a
+    pattern without an inner slash names a file or folder at any depth, one with
+    a slash a path from the tree's top; a trailing slash, folders only (so what
+    they hold).
+
+    >>> [ignored_by("target/", PurePosixPath(p)) for p in ("target/x.rlib", "fuzz/target/y", "target")]
+    [True, True, False]
+    >>> [ignored_by("ob3d/_accel*.so", PurePosixPath(p)) for p in ("ob3d/_accel.abi3.so", "x/ob3d/_accel.so")]
+    [True, False]
+    """
+    folder = pattern.endswith("/")
+    pattern = pattern.rstrip("/")
+    parts = rel.parts[:-1] if folder else rel.parts  # a folder pattern never names the file itself
+    if "/" not in pattern:
+        return any(fnmatch.fnmatchcase(part, pattern) for part in parts)
+    depth = pattern.count("/") + 1
+    return len(parts) >= depth and fnmatch.fnmatchcase("/".join(rel.parts[:depth]), pattern)
 
 
 MANIFEST = Path(".ob3d-manifest")  # beside the targets' folders: what ob3d generate wrote there
@@ -133,14 +164,12 @@ def _existing(out: Path, files: dict[Path, str]) -> list[Path]:
 
 
 def _ignored(rel: Path) -> bool:
-    """Build products that live beside generated sources but are not ours:
-    caches, build folders, and the lock files cargo writes on every build."""
-    build_dirs = {"__pycache__", "target", "build", ".mypy_cache", ".ruff_cache", "artifacts", "corpus", "coverage",
-                  "node_modules", "dist"}  # npm's and tsc's, beside the TypeScript package
-    # pip's setuptools leaves NAME.egg-info beside an installed project's sources
-    egg_info = any(part.endswith(".egg-info") for part in rel.parts)
-    # a compiled extension (the Python package's accelerator) is built in place
-    extension = rel.suffix in (".so", ".pyd") or rel.name.endswith(".partial")
-    # lock files cargo and npm write on every build, and the tarball npm pack leaves
-    made = rel.name in ("Cargo.lock", "package-lock.json") or rel.suffix == ".tgz"
-    return any(part in build_dirs for part in rel.parts) or made or egg_info or extension
+    """What ob3d generate --check never calls unexpected: caches any Python or
+    build tool leaves anywhere, and what a target's record says its build and
+    tools leave in its tree (``Target.ignores``)."""
+    anywhere = {"__pycache__", ".mypy_cache", ".ruff_cache", "build"}
+    if any(part in anywhere for part in rel.parts):
+        return True
+    record = next((t for t in TARGETS if t.name == rel.parts[0]), None)
+    inside = PurePosixPath(*rel.parts[1:])
+    return record is not None and any(ignored_by(p, inside) for p in record.ignores)

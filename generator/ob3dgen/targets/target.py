@@ -41,6 +41,20 @@ class Target:
     # tree's own unit tests and examples; None: nothing to build
     builder: Callable[[Path, Path, bool, bool], None] | None
     serves: tuple[str, ...]
+    # How its code calls a message of the catalog, as a regular expression over
+    # the message's identifier ({id}, {ID} upper-cased, {camel}), and the prefix
+    # of a phrase's constant: tests/test_catalog.py holds every target to the
+    # catalog by them (a target never spells a message's words itself).
+    catalog_call: str
+    phrase_prefix: str
+    # Its templates of the tree's own unit tests, which pin the words the codec
+    # gives (as tests may), so the catalog check passes over them.
+    test_templates: frozenset[str] = frozenset()
+    # What its build and its tools leave inside its generated tree, in
+    # .gitignore's spelling (a pattern without an inner slash matches at any
+    # depth; one ending in a slash, folders only): written to the tree's own
+    # .gitignore, and never called an unexpected file by ob3d generate --check.
+    ignores: tuple[str, ...] = ()
 
     def make_emitter(self) -> Emitter:
         """Its emitter: the one class of ``targets/<name>/emitter.py`` named ``EMITTER``

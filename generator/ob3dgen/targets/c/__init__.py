@@ -12,4 +12,7 @@ TARGET = Target(
     program="c/ob3d-c",
     builder=build.build_c,
     serves=(*CONTRACT, *OPTIONAL),
+    catalog_call=r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)",
+    phrase_prefix="OB3D_P_",
+    test_templates=frozenset({"test_ob3d.c.j2"}),
 )

@@ -22,4 +22,8 @@ TARGET = Target(
     program=None,  # the toolkit's own CLI runs it
     builder=_build,  # only the optional accelerator, in place (build.py)
     serves=("decode", "encode", "stream"),
+    catalog_call=r"M\.{id}\(",
+    phrase_prefix="M.P_",
+    # pip's metadata of an editable install, and the accelerator compiled in place
+    ignores=("*.egg-info/", "ob3d/_accel*.so", "ob3d/_accel*.pyd", "ob3d/*.partial"),
 )

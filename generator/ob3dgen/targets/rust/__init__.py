@@ -12,4 +12,9 @@ TARGET = Target(
     program="rust/release/ob3d-rs",
     builder=build.build_rust,
     serves=(*CONTRACT, *OPTIONAL),
+    catalog_call=r"messages::{id}(_text)?\(",
+    phrase_prefix="messages::P_",
+    test_templates=frozenset({"basic.rs.j2"}),
+    # cargo's lock files and build folders, and cargo-fuzz's findings
+    ignores=("Cargo.lock", "target/", "fuzz/artifacts/", "fuzz/corpus/", "fuzz/coverage/"),
 )

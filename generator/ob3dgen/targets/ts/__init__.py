@@ -12,4 +12,8 @@ TARGET = Target(
     program="ts/ob3d-ts",
     builder=build.build_ts,
     serves=CONTRACT,
+    catalog_call=r"M\.{camel}\(",
+    phrase_prefix="M.P_",
+    # npm's and tsc's: the compiler and types, the build, what npm pack makes
+    ignores=("node_modules/", "dist/", "package-lock.json", "*.tgz"),
 )
