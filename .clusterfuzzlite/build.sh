@@ -2,7 +2,7 @@
 # Build every fuzz target of the generated codecs into $OUT, each with a seed corpus
 # of the conformance corpus, as OSS-Fuzz and ClusterFuzzLite call it: with $CC, $CXX,
 # $CFLAGS, $CXXFLAGS, $LIB_FUZZING_ENGINE and $OUT set (and cargo on nightly with the
-# sanitizer flags in RUSTFLAGS). Tested by tests/test_ossfuzz.py with those variables.
+# sanitizer flags in RUSTFLAGS). Tested by tests/codecs/test_ossfuzz.py with those variables.
 #
 #   ob3d_c_decode      generated/c/fuzz/fuzz_decode.c: decode, encode, re-decode, validate,
 #                      stream and view must agree on any input

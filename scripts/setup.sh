@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 # From Debian: clang (strict build check, libFuzzer), valgrind, cmake,
 # Chromium with its driver for the HTML reference's browser test, and the s390x
-# cross compiler with qemu-user, which run the C codec big-endian (tests/test_cross_cpu.py).
+# cross compiler with qemu-user, which run the C codec big-endian (tests/codecs/test_cross_cpu.py).
 need=()
 for tool in clang valgrind cmake ninja chromium chromedriver s390x-linux-gnu-gcc qemu-s390x; do
   command -v "$tool" >/dev/null || need+=("$tool")
@@ -31,10 +31,10 @@ bash scripts/build_c.sh
 bash scripts/build_rust.sh
 # the Python codec's optional accelerator (ob3d._accel over the C codec), compiled in place
 python3 -m ob3dgen.targets.python.build generated/python generated/c --strict
-# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/test_gltf.py);
+# The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/tools/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
-# (tests/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
-# which compile and run generated/kaitai/ob3d.ksy for tests/test_kaitai.py and ob3d bench; and the
+# (tests/site/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
+# which compile and run generated/kaitai/ob3d.ksy for tests/compiler/test_kaitai.py and ob3d bench; and the
 # TypeScript compiler with Node's types and the Biome linter, which build and check the TypeScript
 # target (generated/ts). One install,
 # since npm --no-save drops what the prefix held before

@@ -24,8 +24,8 @@ if [ $fast = 1 ]; then
 fi
 ctest --test-dir build/c --output-on-failure
 python3 -m ob3d_conformance.corpus --check
-# (`ob3d conformance --codec all` runs in pytest: tests/test_conformance.py, and on the
-# pure-Python reference under the accelerator in tests/test_accel.py)
+# (`ob3d conformance --codec all` runs in pytest: tests/conformance/test_conformance.py, and on the
+# pure-Python reference under the accelerator in tests/codecs/test_accel.py)
 # two workers, each taking whole modules (--dist loadfile), so a module's fixtures
 # (a generated tree built once, a browser) are made once; the slowest are listed,
 # since CI must stay under about 20 minutes

@@ -88,7 +88,7 @@ def messages() -> tuple[Message, ...]:
         named = [p for p in _PARAM.findall(m["text"]) if p not in ("FORM_TYPE", "PREF_CHUNK")]
         if sorted(named) != sorted(declared) or any(t not in _TYPES for t in declared.values()):
             raise ValueError(f"messages.yaml: {mid}: the text names {named}, params declare {declared}")
-        # a parameter is an argument name in every target's rendering: tests/test_catalog.py
+        # a parameter is an argument name in every target's rendering: tests/compiler/test_catalog.py
         # holds the names to every target's keywords (the catalog is the toolkit's, not a schema's)
         params = tuple((p, declared[p]) for p in named)
         out.append(Message(mid, m["category"], m["text"], params, m.get("doc", ""), tuple(m.get("targets") or ())))
@@ -184,7 +184,7 @@ def markdown(schema: Schema) -> str:
         "# Decode error messages",
         "",
         "<!-- Made by `ob3d docs --messages docs/messages.md` from",
-        "generator/ob3dgen/catalog/messages.yaml; tests/test_catalog.py fails when it is stale. -->",
+        "generator/ob3dgen/catalog/messages.yaml; tests/compiler/test_catalog.py fails when it is stale. -->",
         "",
         "Every codec of this toolkit reports a file it refuses as one line,",
         "`category at offset N: message (/schema/path)` ([ob3d-json.md](ob3d-json.md),",

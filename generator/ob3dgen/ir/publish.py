@@ -38,7 +38,9 @@ PLAN_VERSION = 1
 
 
 def _kebab(name: str) -> str:
-    """>>> _kebab("CheckMultiple"), _kebab("ReadInts")
+    """A step's class name as its JSON kind.
+
+    >>> _kebab("CheckMultiple"), _kebab("ReadInts")
     ('check-multiple', 'read-ints')
     """
     return re.sub(r"(?<!^)(?=[A-Z])", "-", name).lower()

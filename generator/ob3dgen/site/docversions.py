@@ -5,7 +5,7 @@ the prose says which: the package version, the shared library's name, what
 ``--version`` prints.  ``ob3d generate`` rewrites each such mention from the
 schema, and ``ob3d generate --check`` calls a stale one stale, as it does the
 key tables of docs/ob3d-json.md.  Each rule is one line of prose; a rule the
-docs no longer match is a test failure (tests/test_docs.py), so a rewording
+docs no longer match is a test failure (tests/site/test_docs.py), so a rewording
 cannot leave a number behind unnoticed.
 """
 

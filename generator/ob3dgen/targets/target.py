@@ -43,7 +43,7 @@ class Target:
     serves: tuple[str, ...]
     # How its code calls a message of the catalog, as a regular expression over
     # the message's identifier ({id}, {ID} upper-cased, {camel}), and the prefix
-    # of a phrase's constant: tests/test_catalog.py holds every target to the
+    # of a phrase's constant: tests/compiler/test_catalog.py holds every target to the
     # catalog by them (a target never spells a message's words itself).
     catalog_call: str
     phrase_prefix: str

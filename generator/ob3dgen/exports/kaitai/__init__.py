@@ -3,7 +3,7 @@
 Kaitai Struct users get OB3D in their Web IDE and their compiler's targets;
 we get the parser they would pick instead of ours, to measure against
 (``ob3d bench``) and to check (its values must equal our decoder's on the
-corpus, ``tests/test_kaitai.py``).
+corpus, ``tests/compiler/test_kaitai.py``).
 
 The description is a plain structure dumped as YAML, built in the order a
 reader meets the bytes: the FORM, its chunks, each chunk's records, their

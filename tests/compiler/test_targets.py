@@ -119,7 +119,7 @@ def test_every_test_module_has_its_tier() -> None:
     it long (conftest.TIERS), so that `test.sh --fast` never silently grows or shrinks."""
     from conftest import FAST, REPO, TIERS
 
-    modules = {p.stem for p in (REPO / "tests").glob("test_*.py")}
+    modules = {p.stem for p in (REPO / "tests").rglob("test_*.py")}
     assert not FAST & set(TIERS), sorted(FAST & set(TIERS))
     assert modules == FAST | set(TIERS), (sorted(modules - FAST - set(TIERS)), sorted(FAST | set(TIERS) - modules))
 

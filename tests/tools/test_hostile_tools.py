@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import REPO
 
 TIMEOUT = 60  # a hang is a failure: what took minutes before each fix takes a second or two now
 
@@ -507,7 +508,7 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     bad = ob3d_file(tmp / "bad.ob3d", [polygons([0, 1, 2])])  # a polygon of vertices that are not there
     tree = tmp / "tree"  # a Python tree to build (its accelerator)
     assert run("generate", "--schema", KIT, "--out", str(tree), "--target", "python").returncode == 0
-    schema = str(Path(__file__).parent.parent / "schema" / "ob3d.yaml")
+    schema = str(REPO / "schema" / "ob3d.yaml")
     return {"file": str(source), "mesh": str(mesh), "bad": str(bad), "json": str(tmp / "small.json"),
             "schema": schema, "tree": str(tree), "tmp": str(tmp)}  # fmt: skip
 
@@ -588,7 +589,7 @@ def test_every_validator_reads_a_charstring_time_of_64_characters_or_more(tmp_pa
                            {"tag": "OB3D_TimeStamp", "timestamp": longer}]  # fmt: skip
     source = ob3d_file(tmp_path / "times.ob3d", [
         {"id": "PREF", "Prefs": "TIMEFLOAT=CHARSTRING\n"}, {"id": "HIER", "records": records}])  # fmt: skip
-    built = [c for c in BUILT if programs(Path(__file__).parent.parent / "build")[c].exists()]
+    built = [c for c in BUILT if programs(REPO / "build")[c].exists()]
     assert "c" in built or os.environ.get("CI") != "true"
     for codec in ["reference", "python", *built]:
         done = run("validate", "--codec", codec, str(source))
@@ -602,7 +603,7 @@ def test_every_validator_reads_a_charstring_time_of_64_characters_or_more(tmp_pa
 def native_programs() -> dict[str, Path]:
     from ob3dgen.targets import BUILT, programs
 
-    found = {c: p for c, p in programs(Path(__file__).parent.parent / "build").items() if c in BUILT and p.exists()}
+    found = {c: p for c, p in programs(REPO / "build").items() if c in BUILT and p.exists()}
     if os.environ.get("CI") == "true":
         assert set(found) == set(BUILT), f"built programs missing under CI: {sorted(set(BUILT) - set(found))}"
     return found
@@ -765,7 +766,7 @@ def test_generate_removes_only_what_it_wrote(tmp_path: Path) -> None:
     """ob3d generate --out DIR deleted every file under a target's folder it did not make
     (a user's notes, node_modules, npm's lock file) and called it 'wrote'. It removes only
     what its manifest says an earlier run wrote, says 'removed', and leaves the rest."""
-    kit = str(Path(__file__).parent / "data" / "kit_schema.yaml")
+    kit = str(REPO / "tests" / "data" / "kit_schema.yaml")
     assert run("generate", "--schema", kit, "--out", str(tmp_path)).returncode == 0
     (tmp_path / "python" / "NOTES.txt").write_text("mine\n")
     (tmp_path / "ts" / "node_modules" / "x").mkdir(parents=True)
@@ -786,7 +787,7 @@ def test_generate_removes_only_what_it_wrote(tmp_path: Path) -> None:
 
 # ------------------------------------------------------------ the toolkit as a packager meets it (item 17)
 
-KIT = str(Path(__file__).parent / "data" / "kit_schema.yaml")
+KIT = str(REPO / "tests" / "data" / "kit_schema.yaml")
 
 
 def test_docs_without_typescript_warns_that_the_inspector_has_no_codec(tmp_path: Path) -> None:

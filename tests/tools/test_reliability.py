@@ -413,7 +413,7 @@ READER_CASES = {
 
 
 def test_every_row_of_the_documented_reader_is_what_every_codec_says(codecs: Codecs) -> None:
-    doc = (Path(__file__).resolve().parent.parent / "docs" / "ob3d-json.md").read_text()
+    doc = (REPO / "docs" / "ob3d-json.md").read_text()
     reading = doc.split("## Reading", 1)[1].split("After the text is read", 1)[0]  # the reader's own table
     rows = [r.split("|")[1].strip() for r in reading.splitlines() if r.startswith("| `")]
     documented = [r.strip("`").replace("\\\\", "\\") for part in rows for r in part.split(" / ")]
@@ -423,7 +423,7 @@ def test_every_row_of_the_documented_reader_is_what_every_codec_says(codecs: Cod
 
 
 def test_the_protocol_example_of_the_conformance_guide_is_what_every_codec_says(codecs: Codecs) -> None:
-    guide = (Path(__file__).resolve().parent.parent / "docs" / "conformance.md").read_text()
+    guide = (REPO / "docs" / "conformance.md").read_text()
     line = re.search(r"A 2-byte input\s+answers `F` with `([^`]+)`", guide)
     assert line, "the example moved"
     assert file_answer(codecs, b"FO") == line.group(1)

@@ -6,7 +6,7 @@ tests, and the whole conformance corpus decoded, validated and encoded back,
 with byte-identical JSON, findings and error lines to the x86-64 build.
 
 CI runs s390x (scripts/setup.sh installs its compiler and qemu); every CPU is
-`OB3D_CROSS=s390x,i386,armhf,m68k python3 -m pytest tests/test_cross_cpu.py`,
+`OB3D_CROSS=s390x,i386,armhf,m68k python3 -m pytest tests/codecs/test_cross_cpu.py`,
 after `apt-get install qemu-user gcc-<triple> libc6-dev-<arch>-cross` for each
 (docs/fuzzing.md lists them)."""
 
