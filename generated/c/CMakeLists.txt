@@ -30,7 +30,7 @@ endif()
 # The sources once, as objects: the library (static or, with
 # BUILD_SHARED_LIBS, shared) is made of them, and the unit tests, which
 # also test the runtime's internals, link them directly.
-add_library(ob3d_objects OBJECT src/ob3d_rt.c src/ob3d_codec.c src/ob3d_json.c src/ob3d_check.c src/ob3d_validate.c)
+add_library(ob3d_objects OBJECT src/ob3d_rt.c src/ob3d_container.c src/ob3d_codec.c src/ob3d_json.c src/ob3d_check.c src/ob3d_validate.c)
 target_include_directories(ob3d_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)

@@ -17,7 +17,8 @@ C_DIR = REPO / "generated" / "c"
 CLI = REPO / "build" / "c" / "ob3d-c"
 ASAN_CLI = REPO / "build" / "c-asan" / "ob3d-c"
 STRICT = ["-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow", "-Werror"]
-SOURCES = ["src/ob3d_rt.c", "src/ob3d_codec.c", "src/ob3d_json.c", "src/ob3d_check.c", "src/ob3d_validate.c"]
+# the library: every source file of src/, runtime and generated alike
+SOURCES = sorted(str(p.relative_to(C_DIR)) for p in (C_DIR / "src").glob("*.c"))
 
 pytestmark = pytest.mark.skipif(not CLI.exists(), reason="build/c is not built: run scripts/setup.sh")
 

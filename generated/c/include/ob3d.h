@@ -1378,9 +1378,7 @@ OB3D_API void ob3d_stream_close(ob3d_stream *st);
 
 /* ------------------------------------------------------------ streaming encode */
 
-/* A size or count left for the writer to patch in (the sink must seek). */
-#define OB3D_UNKNOWN UINT64_MAX
-
+/* OB3D_UNKNOWN (ob3d_types.h): a size or count left for the writer to patch in. */
 typedef struct ob3d_writer ob3d_writer;
 
 /* Start a FORM on sink.  form_size is its ckSize, or OB3D_UNKNOWN to patch

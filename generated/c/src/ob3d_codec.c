@@ -9,6 +9,7 @@
  */
 #include "ob3d.h"
 #include "ob3d_rt.h"
+#include "ob3d_container.h"
 #include "ob3d_messages.h"
 
 #include <errno.h>
@@ -1565,35 +1566,10 @@ static int d_txtr_bump_map(ob3d_reader *r, const ob3d_settings *s, rec_state *st
 }
 
 /* A tag list: its count, count_size bytes wide as the schema gives this field, then the tags. */
-/* A count of 1, 2 or 4 bytes (the schema's count_type), read into a uint32_t. */
-static int rd_count(ob3d_reader *r, unsigned size, uint32_t *out, const char *path) {
-    uint8_t u8 = 0;
-    uint16_t u16 = 0;
-    int rc;
-    if (size == 4u) return ob3d_rd_u32(r, out, path);
-    rc = size == 2u ? ob3d_rd_u16(r, &u16, path) : ob3d_rd_u8(r, &u8, path);
-    *out = size == 2u ? u16 : u8;
-    return rc;
-}
-
-/* The largest count a count field of size bytes holds. */
-static uint32_t count_max(unsigned size) { return size >= 4u ? 0xFFFFFFFFu : (uint32_t)((1u << (8u * size)) - 1u); }
-
-/* A count written size bytes wide; bad-model at field when it does not fit. */
-static int wr_count(ob3d_buf *b, uint64_t n, unsigned size, const char *field, ob3d_error *err) {
-    if (size < 8u && n >> (8u * size) != 0) {
-        return ob3d_m_model_int_range(err, field, (int64_t)n, 8u * size, "unsigned");
-    }
-    if (size == 4u) ob3d_buf_u32(b, (uint32_t)n);
-    else if (size == 2u) ob3d_buf_u16(b, (uint16_t)n);
-    else ob3d_buf_u8(b, (uint8_t)n);
-    return 0;
-}
-
 static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t i, ob3d_tags *out,
                   const char *path, unsigned count_size) {
     uint32_t n = 0, k;
-    if (rd_count(r, count_size, &n, path) != 0) return -1;
+    if (ob3d_rd_count(r, count_size, &n, path) != 0) return -1;
     if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
     out->count = n;
     out->items = (ob3d_tag *)ob3d_arena_array(r->arena, n ? n : 1u, sizeof(ob3d_tag));
@@ -1922,12 +1898,6 @@ static int d_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_
 
 /* ------------------------------------------------------------ chunk decoders */
 
-static int end_check(ob3d_reader *r, const char *path) {
-    if (r->pos != r->end) {
-        return ob3d_m_records_leftover(r->err, r->pos, path, (uint64_t)(r->end - r->pos));
-    }
-    return 0;
-}
 
 static int dc_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     ob3d_pref_chunk *c = (ob3d_pref_chunk *)ob3d_arena_alloc(r->arena, sizeof *c);
@@ -1945,7 +1915,7 @@ static int dc_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         if (ob3d_rd_text(r, (uint32_t)((uint64_t)l_prefsize), &c->prefs, "/chunks/PREF/record/2") != 0) return -1;
         if (ob3d_check_lines(r, &c->prefs, l_preflines, o_preflines, "/chunks/PREF/record/0") != 0) return -1;
     }
-    return end_check(r, "/chunks/PREF");
+    return ob3d_end_check(r, "/chunks/PREF");
 }
 
 /* One MACR record, i of its chunk, into rec (zeroed by the caller). */
@@ -1974,7 +1944,7 @@ static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.macr = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0)
             return -1;
         c->count = count;
@@ -1986,7 +1956,7 @@ static int dc_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_macr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/MACR");
+    return ob3d_end_check(r, "/chunks/MACR");
 }
 
 /* One SBAS record, i of its chunk, into rec (zeroed by the caller). */
@@ -2007,7 +1977,7 @@ static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.sbas = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0)
             return -1;
         c->count = count;
@@ -2019,7 +1989,7 @@ static int dc_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_sbas(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/SBAS");
+    return ob3d_end_check(r, "/chunks/SBAS");
 }
 
 /* One TRGB record, i of its chunk, into rec (zeroed by the caller). */
@@ -2042,7 +2012,7 @@ static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.trgb = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0)
             return -1;
         c->count = count;
@@ -2054,7 +2024,7 @@ static int dc_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_trgb(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/TRGB");
+    return ob3d_end_check(r, "/chunks/TRGB");
 }
 
 /* One VERT record, i of its chunk, into rec (zeroed by the caller). */
@@ -2076,7 +2046,7 @@ static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.vert = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0)
             return -1;
         c->count = count;
@@ -2088,7 +2058,7 @@ static int dc_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_vert(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/VERT");
+    return ob3d_end_check(r, "/chunks/VERT");
 }
 
 /* One EDGE record, i of its chunk, into rec (zeroed by the caller). */
@@ -2115,7 +2085,7 @@ static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.edge = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0)
             return -1;
         c->count = count;
@@ -2127,7 +2097,7 @@ static int dc_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_edge(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/EDGE");
+    return ob3d_end_check(r, "/chunks/EDGE");
 }
 
 /* One SPLN record, i of its chunk, into rec (zeroed by the caller). */
@@ -2156,7 +2126,7 @@ static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.spln = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0)
             return -1;
         c->count = count;
@@ -2168,7 +2138,7 @@ static int dc_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_spln(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/SPLN");
+    return ob3d_end_check(r, "/chunks/SPLN");
 }
 
 /* One PRIM record, i of its chunk, into rec (zeroed by the caller). */
@@ -2190,7 +2160,7 @@ static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.prim = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0)
             return -1;
         c->count = count;
@@ -2202,7 +2172,7 @@ static int dc_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_prim(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/PRIM");
+    return ob3d_end_check(r, "/chunks/PRIM");
 }
 
 /* One HIER record, i of its chunk, into rec (zeroed by the caller). */
@@ -2224,7 +2194,7 @@ static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.hier = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0)
             return -1;
         c->count = count;
@@ -2236,7 +2206,7 @@ static int dc_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_hier(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/HIER");
+    return ob3d_end_check(r, "/chunks/HIER");
 }
 
 /* One ATTR record, i of its chunk, into rec (zeroed by the caller). */
@@ -2258,7 +2228,7 @@ static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.attr = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0)
             return -1;
         c->count = count;
@@ -2270,7 +2240,7 @@ static int dc_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_attr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/ATTR");
+    return ob3d_end_check(r, "/chunks/ATTR");
 }
 
 /* One TXTR record, i of its chunk, into rec (zeroed by the caller). */
@@ -2295,7 +2265,7 @@ static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.txtr = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0)
             return -1;
         c->count = count;
@@ -2307,7 +2277,7 @@ static int dc_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_txtr(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/TXTR");
+    return ob3d_end_check(r, "/chunks/TXTR");
 }
 
 static int dc_back(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
@@ -2323,7 +2293,7 @@ static int dc_back(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
         state_init(st);
         if (d_tags(r, s, st, i, &c->tags, "/chunks/BACK/record/0", 4u) != 0) return -1;
     }
-    return end_check(r, "/chunks/BACK");
+    return ob3d_end_check(r, "/chunks/BACK");
 }
 
 /* One OBSV record, i of its chunk, into rec (zeroed by the caller). */
@@ -2345,7 +2315,7 @@ static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.obsv = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0)
             return -1;
         c->count = count;
@@ -2357,7 +2327,7 @@ static int dc_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_obsv(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/OBSV");
+    return ob3d_end_check(r, "/chunks/OBSV");
 }
 
 /* One DISP record, i of its chunk, into rec (zeroed by the caller). */
@@ -2379,7 +2349,7 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     out->u.disp = c;
     {
         uint32_t count = 0, i;
-        if (rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
+        if (ob3d_rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
         if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0)
             return -1;
         c->count = count;
@@ -2391,7 +2361,7 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
             if (dr_disp(r, s, &c->records[i], i) != 0) return -1;
         }
     }
-    return end_check(r, "/chunks/DISP");
+    return ob3d_end_check(r, "/chunks/DISP");
 }
 
 typedef int (*chunk_decoder)(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out);
@@ -2439,27 +2409,8 @@ static const chunk_entry *entry_by_kind(ob3d_chunk_kind kind) {
 
 /* ------------------------------------------------------------ files */
 
-static uint32_t be32(const uint8_t *p) {
-    return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
-}
-
-/* An ID for messages: its text when printable, else its hex. */
-static void describe(const uint8_t *id, char out[16]) {
-    int printable = 1, k;
-    for (k = 0; k < 4; k++) printable &= id[k] >= 0x20 && id[k] <= 0x7E;
-    if (printable) {
-        memcpy(out, id, 4);
-        out[4] = '\0';
-    } else {
-        snprintf(out, 16, "0x%02x%02x%02x%02x", id[0], id[1], id[2], id[3]);
-    }
-}
-
-typedef struct chunk_head {
-    size_t pos;
-    size_t body;
-    uint32_t size;
-} chunk_head;
+static const ob3d_container container = {"FORM", "OB3D",
+                                         "PREF", "/chunks/PREF"};
 
 const char *ob3d_version(void) { return OB3D_VERSION; }
 
@@ -2489,65 +2440,6 @@ static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
     return 0;
 }
 
-/* R27's first step: the FORM header of an input of len bytes (head holds
- * its first min(len, 12) bytes); the FORM's end, or -1. */
-static int check_form(const uint8_t *head, uint64_t len, uint64_t *end, ob3d_error *err) {
-    uint32_t form_size;
-    char a[16], b[16], start[40];
-    if (len < 12) return ob3d_m_form_short(err, 0, "/container", len);
-    if (memcmp(head, "FORM", 4) != 0) {
-        describe(head, a);
-        if (memcmp(head, "LIST", 4) == 0 || memcmp(head, "CAT ", 4) == 0 || memcmp(head, "FOR4", 4) == 0) {
-            describe(head + 8, b);
-            snprintf(start, sizeof start, "%s %s", a, b);
-            return ob3d_m_form_not_iff(err, 0, "/container", start);
-        }
-        return ob3d_m_form_not_iff(err, 0, "/container", a);
-    }
-    form_size = be32(head + 4);
-    if (form_size < 4) return ob3d_m_form_size_small(err, 4, "/container", form_size);
-    if (memcmp(head + 8, "OB3D", 4) != 0) {
-        describe(head + 8, a);
-        return ob3d_m_form_other_type(err, 8, "/container", a);
-    }
-    *end = 8u + (uint64_t)form_size;
-    if (len < *end) return ob3d_m_form_size_past(err, 4, "/container", form_size, *end - len);
-    if (len > *end) return ob3d_m_form_trailing(err, *end, "/container", len - *end);
-    return 0;
-}
-
-/* One step of the walk over chunk headers (R4, R27): the header at pos
- * (head holds min(8, end - pos) bytes of it); its size and where the next
- * header starts, or -1. */
-static int check_head(const uint8_t *head, uint64_t pos, uint64_t end, uint32_t *size, uint64_t *next,
-                      ob3d_error *err) {
-    uint64_t body;
-    char a[16];
-    if (end - pos < 8) {
-        return ob3d_m_chunk_stray(err, pos, "/container", end - pos);
-    }
-    *size = be32(head + 4);
-    body = pos + 8;
-    describe(head, a);
-    if ((uint64_t)*size > end - body) {
-        return ob3d_m_chunk_size_past(err, pos + 4, "/container", a, *size);
-    }
-    *next = body + *size;
-    if (*size & 1u) {
-        if (*next >= end) {
-            return ob3d_m_chunk_pad_missing(err, *next, "/container", a);
-        }
-        (*next)++;
-    }
-    return 0;
-}
-
-static int is_pref(const uint8_t *id) { return memcmp(id, "PREF", 4) == 0; }
-
-static int second_pref(uint64_t pos, ob3d_error *err) {
-    return ob3d_m_pref_second(err, pos, "/chunks/PREF");
-}
-
 /* The settings of a PREF text whose chunk body starts at body; bad-pref at the offending line. */
 static int pref_text_settings(ob3d_reader *r, uint64_t body, const ob3d_text *text, ob3d_settings *s) {
     size_t bad_line = 0;
@@ -2565,52 +2457,24 @@ static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_setti
     return pref_text_settings(r, body, &ch->u.pref->prefs, s);
 }
 
-/* The walk over every chunk header of the FORM ending at end (R4, R27): each
- * header into heads (when it is not NULL), their number, and the PREF chunk's
- * index (-1: none) and header offset; a second PREF is an error. */
-static int walk_heads(const uint8_t *buf, uint64_t end, chunk_head *heads, uint32_t *count, long *pref_index,
-                      uint64_t *pref_pos, ob3d_error *err) {
-    uint64_t pos = 12;
-    *count = 0;
-    *pref_index = -1;
-    while (pos < end) {
-        uint32_t size = 0;
-        uint64_t next = 0;
-        if (check_head(buf + pos, pos, end, &size, &next, err) != 0) return -1;
-        if (is_pref(buf + pos)) {
-            if (*pref_index >= 0) return second_pref(pos, err);
-            *pref_index = (long)*count;
-            *pref_pos = pos;
-        }
-        if (heads != NULL) {
-            heads[*count].pos = (size_t)pos;
-            heads[*count].body = (size_t)pos + 8u;
-            heads[*count].size = size;
-        }
-        (*count)++;
-        pos = next;
-    }
-    return 0;
-}
-
 static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
     uint32_t n = 0, k;
     uint64_t end = 0, pref_pos = 0;
     size_t cap;
     long pref_index = -1;
-    chunk_head *heads = NULL;
+    ob3d_chunk_head *heads = NULL;
     ob3d_settings settings;
     char a[16];
     int rc = -1;
     ob3d_reader r;
 
-    if (check_form(buf, len, &end, err) != 0) return -1;
+    if (ob3d_check_form(&container, buf, len, &end, err) != 0) return -1;
 
     /* the walk over every chunk header (R4, R27); at most one chunk per 8 bytes */
     cap = (size_t)(end - 12u) / 8u + 1u;
-    heads = (chunk_head *)malloc(cap * sizeof(chunk_head));
+    heads = (ob3d_chunk_head *)malloc(cap * sizeof(ob3d_chunk_head));
     if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-    if (walk_heads(buf, end, heads, &n, &pref_index, &pref_pos, err) != 0) goto done;
+    if (ob3d_walk_heads(&container, buf, end, heads, &n, &pref_index, &pref_pos, err) != 0) goto done;
 
     doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(ob3d_chunk));
     doc->warnings = (const char **)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(char *));
@@ -2626,13 +2490,13 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
     r.err = err;
     r.starved = 0;
     if (pref_index >= 0) {
-        chunk_head *h = &heads[pref_index];
+        ob3d_chunk_head *h = &heads[pref_index];
         r.pos = h->body;
         r.end = r.limit = h->body + h->size;
         if (decode_pref(&r, h->body, &doc->chunks[pref_index], &settings) != 0) goto done;
     }
     for (k = 0; k < n; k++) {
-        chunk_head *h = &heads[k];
+        ob3d_chunk_head *h = &heads[k];
         ob3d_chunk *ch = &doc->chunks[k];
         const chunk_entry *e;
         if ((long)k == pref_index) continue;
@@ -2647,7 +2511,7 @@ static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *optio
             {
                 char line[1024], note[1200];
                 ob3d_error_format(err, line, sizeof line);
-                describe(buf + h->pos, a);
+                ob3d_describe_id(buf + h->pos, a);
                 snprintf(note, sizeof note, "chunk %lu (%s) kept verbatim: %s", (unsigned long)k, a, line);
                 memset(err, 0, sizeof *err);
                 if (add_warning(doc, n, note) != 0) {
@@ -2792,79 +2656,28 @@ typedef union any_record {
     ob3d_disp_record disp;
 } any_record;
 
-/* How far ahead of a record the window is refilled, and its first size:
- * most records are far smaller, and a larger one makes the window grow
- * (ob3d_reader.starved).  The fuzz build makes both tiny, so that nearly
- * every record meets the window's end. */
-#ifndef OB3D_STREAM_AHEAD
-#define OB3D_STREAM_AHEAD ((size_t)16 * 1024)
-#endif
-#ifndef OB3D_STREAM_WINDOW
-#define OB3D_STREAM_WINDOW ((size_t)256 * 1024)
-#endif
-
+/* The walk (ob3d_container.c) does the reading; the stream holds what the
+ * schema's types decode it into. */
 struct ob3d_stream {
-    ob3d_source src;
-    ob3d_window win;
-    ob3d_arena *keep;    /* the PREF chunk: it lives as long as the stream */
-    ob3d_arena *scratch; /* the current item */
+    ob3d_walk walk;
     ob3d_settings settings;
     ob3d_chunk pref;
-    long pref_index;
-    uint64_t end;         /* the FORM's end */
-    uint64_t next_head;   /* the next chunk header */
-    uint32_t chunk_index; /* of the next chunk */
-    int failed;
-    ob3d_error failure;
-    /* the counted chunk being streamed */
+    uint32_t current; /* the chunk of the last item */
     const counted_info *counted;
-    uint32_t count, next_record, current;
-    uint64_t rec_pos, body_end;
     ob3d_chunk chunk;
     any_record record;
 };
 
-/* A reader over the window, positioned at file offset at, bounded by limit. */
-static void window_reader(ob3d_stream *st, uint64_t at, uint64_t limit, ob3d_reader *r, ob3d_error *err) {
-    r->buf = st->win.buf;
-    r->pos = (size_t)(at - st->win.base);
-    r->end = st->win.len;
-    r->limit = (size_t)(limit - st->win.base);
-    r->arena = st->scratch;
-    r->err = err;
-    r->starved = 0;
-}
-
-/* Errors inside the window count from its start: make them file offsets. */
-static int window_fail(ob3d_stream *st, ob3d_error *err) {
-    if (err->has_offset) err->offset += st->win.base;
-    st->failed = 1;
-    st->failure = *err;
-    return -1;
-}
-
-static int stream_fail(ob3d_stream *st, ob3d_error *err) {
-    st->failed = 1;
-    st->failure = *err;
-    return -1;
-}
-
 void ob3d_stream_close(ob3d_stream *st) {
     if (st == NULL) return;
-    ob3d_source_close(&st->src);
-    ob3d_window_free(&st->win);
-    ob3d_arena_free(st->keep);
-    ob3d_arena_free(st->scratch);
+    ob3d_walk_close(&st->walk);
     free(st);
 }
 
 int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
     ob3d_stream *st;
-    uint8_t head[12];
-    uint64_t pos, pref_pos = 0;
-    uint32_t pref_size = 0;
+    ob3d_walk *w;
     ob3d_reader r;
-    size_t got;
     memset(err, 0, sizeof *err);
     *out = NULL;
     st = (ob3d_stream *)calloc(1, sizeof *st);
@@ -2872,54 +2685,16 @@ int ob3d_stream_open(ob3d_source *src, ob3d_stream **out, ob3d_error *err) {
         ob3d_source_close(src);
         return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
     }
-    st->src = *src; /* the stream owns the source from here on: the caller's copy is emptied */
-    src->ctx = NULL;
-    st->win.src = &st->src;
-    st->keep = ob3d_arena_new();
-    st->scratch = ob3d_arena_new();
-    st->pref_index = -1;
-    if (st->keep == NULL || st->scratch == NULL) {
-        ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-        goto fail;
+    w = &st->walk;
+    if (ob3d_walk_open(w, &container, src, err) != 0) {
+        free(st);
+        return -1;
     }
     default_settings(&st->settings);
-    got = st->src.read_at(st->src.ctx, 0, head, 12);
-    if (got < 12 && got != st->src.size) {
-        ob3d_m_source_failed(err, got, "/container");
-        goto fail;
-    }
-    if (check_form(head, st->src.size, &st->end, err) != 0) goto fail;
-    /* the walk (R27) reads every header before any content; it keeps only
-     * where PREF is, so its memory does not grow with the file */
-    for (pos = 12; pos < st->end;) {
-        uint64_t next = 0;
-        uint32_t size = 0;
-        size_t want = st->end - pos < 8 ? (size_t)(st->end - pos) : 8u;
-        if (st->src.read_at(st->src.ctx, pos, head, want) != want) {
-            ob3d_m_source_failed(err, pos, "/container");
-            goto fail;
-        }
-        if (check_head(head, pos, st->end, &size, &next, err) != 0) goto fail;
-        if (is_pref(head)) {
-            if (st->pref_index >= 0) {
-                second_pref(pos, err);
-                goto fail;
-            }
-            st->pref_index = (long)st->chunk_index;
-            pref_pos = pos;
-            pref_size = size;
-        }
-        st->chunk_index++;
-        pos = next;
-    }
-    st->chunk_index = 0;
-    st->next_head = 12;
-    if (st->pref_index >= 0) {
-        if (ob3d_window_load(&st->win, pref_pos + 8, pref_size, err) != 0) goto fail;
-        window_reader(st, pref_pos + 8, pref_pos + 8 + pref_size, &r, err);
-        r.arena = st->keep;
+    if (w->pref_index >= 0) {
+        if (ob3d_walk_load(w, w->pref_body, w->pref_size, w->keep, &r, err) != 0) goto fail;
         if (decode_pref(&r, 0, &st->pref, &st->settings) != 0) {
-            if (err->has_offset) err->offset += st->win.base;
+            if (err->has_offset) err->offset += w->win.base;
             goto fail;
         }
     }
@@ -2932,113 +2707,77 @@ fail:
 
 const ob3d_settings *ob3d_stream_settings(const ob3d_stream *st) { return &st->settings; }
 
-uint64_t ob3d_stream_form_size(const ob3d_stream *st) { return st->end - 8u; }
+uint64_t ob3d_stream_form_size(const ob3d_stream *st) { return st->walk.end - 8u; }
 
-/* The next record of the counted chunk being streamed. */
-static int next_record(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
-    const counted_info *info = st->counted;
-    uint64_t left = st->body_end - st->rec_pos;
-    size_t want = left < OB3D_STREAM_WINDOW ? (size_t)left : OB3D_STREAM_WINDOW;
-    size_t ahead = want < OB3D_STREAM_AHEAD ? want : OB3D_STREAM_AHEAD;
-    ob3d_reader r;
-    if (st->rec_pos < st->win.base || st->rec_pos - st->win.base > st->win.len ||
-        st->win.len - (size_t)(st->rec_pos - st->win.base) < ahead) {
-        if (ob3d_window_load(&st->win, st->rec_pos, want, err) != 0) return stream_fail(st, err);
-    }
-    for (;;) {
-        ob3d_arena_reset(st->scratch);
-        memset(&st->record, 0, info->record_size);
-        window_reader(st, st->rec_pos, st->body_end, &r, err);
-        if (decode_record(info->kind, &r, &st->settings, &st->record, st->next_record) == 0) break;
-        if (!r.starved) return window_fail(st, err);
-        /* the record runs past the window: hold more of it and decode it again */
-        {
-            size_t held = st->win.len - (size_t)(st->rec_pos - st->win.base);
-            size_t more = held > SIZE_MAX / 2 ? SIZE_MAX : held * 2;
-            if (more < OB3D_STREAM_WINDOW) more = OB3D_STREAM_WINDOW;
-            if (more > left) more = (size_t)left;
-            if (ob3d_window_load(&st->win, st->rec_pos, more, err) != 0) return stream_fail(st, err);
-        }
-    }
-    memset(item, 0, sizeof *item);
-    item->kind = OB3D_ITEM_RECORD;
-    item->chunk_index = st->current;
-    memcpy(item->id, st->chunk.id, 4);
-    item->chunk_kind = info->kind;
-    item->offset = st->rec_pos;
-    item->index = st->next_record;
-    item->record.any = &st->record;
-    st->rec_pos = st->win.base + r.pos;
-    st->next_record++;
-    return 1;
+/* One record of the chunk being streamed, decoded into st->record (ob3d_walk_record's callback). */
+static int stream_record(void *ctx, ob3d_reader *r) {
+    ob3d_stream *st = (ob3d_stream *)ctx;
+    memset(&st->record, 0, st->counted->record_size);
+    return decode_record(st->counted->kind, r, &st->settings, &st->record, st->walk.next_record);
 }
 
 int ob3d_stream_next(ob3d_stream *st, ob3d_item *item, ob3d_error *err) {
-    uint8_t head[8];
-    uint64_t body;
-    uint32_t size;
+    ob3d_walk *w = &st->walk;
+    uint8_t id[4];
+    uint64_t offset = 0;
+    uint32_t size = 0;
     ob3d_reader r;
     const chunk_entry *entry;
+    int rc;
     memset(err, 0, sizeof *err);
-    if (st->failed) {
-        *err = st->failure;
+    if (w->failed) {
+        *err = w->failure;
         return -1;
     }
     if (st->counted != NULL) {
-        if (st->next_record < st->count) return next_record(st, item, err);
-        if (st->rec_pos != st->body_end) {
-            ob3d_m_records_leftover(err, st->rec_pos, st->counted->path, st->body_end - st->rec_pos);
-            return stream_fail(st, err);
+        if (w->next_record < w->count) {
+            uint32_t index = w->next_record;
+            if (ob3d_walk_record(w, stream_record, st, &offset, err) != 0) return -1;
+            memset(item, 0, sizeof *item);
+            item->kind = OB3D_ITEM_RECORD;
+            item->chunk_index = st->current;
+            memcpy(item->id, st->chunk.id, 4);
+            item->chunk_kind = st->counted->kind;
+            item->offset = offset;
+            item->index = index;
+            item->record.any = &st->record;
+            return 1;
         }
         st->counted = NULL;
+        if (ob3d_walk_end_records(w, err) != 0) return -1;
     }
-    if (st->next_head >= st->end) return 0;
-    /* the walk has checked every header already */
-    if (st->src.read_at(st->src.ctx, st->next_head, head, 8) != 8) {
-        ob3d_m_source_failed(err, st->next_head, "/container");
-        return stream_fail(st, err);
-    }
-    size = be32(head + 4);
-    body = st->next_head + 8;
+    rc = ob3d_walk_next_chunk(w, id, &offset, &size, err);
+    if (rc <= 0) return rc;
     memset(item, 0, sizeof *item);
     item->kind = OB3D_ITEM_CHUNK;
-    item->chunk_index = st->current = st->chunk_index++;
-    memcpy(item->id, head, 4);
-    item->offset = st->next_head;
+    item->chunk_index = st->current = w->chunk_index - 1u;
+    memcpy(item->id, id, 4);
+    item->offset = offset;
     item->size = size;
-    st->next_head = body + size + (size & 1u);
-    ob3d_arena_reset(st->scratch);
     memset(&st->chunk, 0, sizeof st->chunk);
-    memcpy(st->chunk.id, head, 4);
-    entry = entry_by_id(head);
+    memcpy(st->chunk.id, id, 4);
+    entry = entry_by_id(id);
     st->chunk.kind = entry != NULL ? entry->kind : OB3D_CHUNK_RAW;
     item->chunk_kind = st->chunk.kind;
-    if ((long)item->chunk_index == st->pref_index) {
+    if ((long)item->chunk_index == w->pref_index) {
         item->chunk = &st->pref;
         return 1;
     }
     st->counted = counted_of(st->chunk.kind);
     if (st->counted != NULL) {
-        size_t want = size < OB3D_STREAM_WINDOW ? size : OB3D_STREAM_WINDOW;
-        if (ob3d_window_load(&st->win, body, want, err) != 0) return stream_fail(st, err);
-        window_reader(st, body, body + size, &r, err);
-        if (rd_count(&r, st->counted->count_size, &st->count, st->counted->count_path) != 0 ||
-            ob3d_rd_check_count(&r, st->count, st->counted->min_size, st->counted->path, st->counted->count_name) != 0)
-            return window_fail(st, err);
-        st->next_record = 0;
-        st->rec_pos = body + st->counted->count_size;
-        st->body_end = body + size;
-        item->records = st->count;
+        if (ob3d_walk_begin_records(w, offset + 8u, size, st->counted->count_size, st->counted->min_size,
+                                    st->counted->path, st->counted->count_path, st->counted->count_name, err) != 0)
+            return -1;
+        item->records = w->count;
         return 1;
     }
     /* a chunk without records comes whole */
-    if (ob3d_window_load(&st->win, body, size, err) != 0) return stream_fail(st, err);
+    if (ob3d_walk_load(w, offset + 8u, size, w->scratch, &r, err) != 0) return -1;
     if (entry == NULL) {
         st->chunk.u.raw.len = size;
-        st->chunk.u.raw.data = st->win.buf;
-    } else {
-        window_reader(st, body, body + size, &r, err);
-        if (entry->decode(&r, &st->settings, &st->chunk) != 0) return window_fail(st, err);
+        st->chunk.u.raw.data = w->win.buf;
+    } else if (entry->decode(&r, &st->settings, &st->chunk) != 0) {
+        return ob3d_walk_window_fail(w, err);
     }
     item->chunk = &st->chunk;
     return 1;
@@ -4080,7 +3819,7 @@ static int e_tags(ob3d_buf *b, const ob3d_tags *tags, const ob3d_settings *s, re
                   ob3d_error *err) {
     uint32_t k;
     if (tags->count != 0 && tags->items == NULL) return ob3d_fail_model(err, "tags", "tags missing");
-    if (wr_count(b, tags->count, count_size, "tags", err) != 0) return -1;
+    if (ob3d_wr_count(b, tags->count, count_size, "tags", err) != 0) return -1;
     for (k = 0; k < tags->count; k++) {
         const ob3d_tag *t = &tags->items[k];
         int rc = 0;
@@ -4651,7 +4390,7 @@ static int ec_macr(ob3d_buf *b, const ob3d_macr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_macr_record *rec = &c->records[i];
         if (er_macr(b, rec, s, NULL, err) != 0) {
@@ -4677,7 +4416,7 @@ static int ec_sbas(ob3d_buf *b, const ob3d_sbas_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_sbas_record *rec = &c->records[i];
         if (er_sbas(b, rec, s, NULL, err) != 0) {
@@ -4708,7 +4447,7 @@ static int ec_trgb(ob3d_buf *b, const ob3d_trgb_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_trgb_record *rec = &c->records[i];
         if (er_trgb(b, rec, s, NULL, err) != 0) {
@@ -4732,7 +4471,7 @@ static int ec_vert(ob3d_buf *b, const ob3d_vert_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_vert_record *rec = &c->records[i];
         rec_state state;
@@ -4763,7 +4502,7 @@ static int ec_edge(ob3d_buf *b, const ob3d_edge_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_edge_record *rec = &c->records[i];
         rec_state state;
@@ -4801,7 +4540,7 @@ static int ec_spln(ob3d_buf *b, const ob3d_spln_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_spln_record *rec = &c->records[i];
         rec_state state;
@@ -4828,7 +4567,7 @@ static int ec_prim(ob3d_buf *b, const ob3d_prim_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_prim_record *rec = &c->records[i];
         rec_state state;
@@ -4855,7 +4594,7 @@ static int ec_hier(ob3d_buf *b, const ob3d_hier_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_hier_record *rec = &c->records[i];
         rec_state state;
@@ -4882,7 +4621,7 @@ static int ec_attr(ob3d_buf *b, const ob3d_attr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_attr_record *rec = &c->records[i];
         rec_state state;
@@ -4915,7 +4654,7 @@ static int ec_txtr(ob3d_buf *b, const ob3d_txtr_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_txtr_record *rec = &c->records[i];
         rec_state state;
@@ -4952,7 +4691,7 @@ static int ec_obsv(ob3d_buf *b, const ob3d_obsv_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_obsv_record *rec = &c->records[i];
         rec_state state;
@@ -4979,7 +4718,7 @@ static int ec_disp(ob3d_buf *b, const ob3d_disp_chunk *c, const ob3d_settings *s
     (void)s;
     uint32_t i;
     if (c->count != 0 && c->records == NULL) return ob3d_fail_model(err, "records", "records missing");
-    if (wr_count(b, c->count, 4u, "records", err) != 0) return -1;
+    if (ob3d_wr_count(b, c->count, 4u, "records", err) != 0) return -1;
     for (i = 0; i < c->count; i++) {
         const ob3d_disp_record *rec = &c->records[i];
         rec_state state;
@@ -5090,26 +4829,17 @@ int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
     uint32_t k;
     memset(err, 0, sizeof *err);
     if (ob3d_settings_of(doc, &settings, err) != 0) return -1;
-    ob3d_buf_put(b, "FORM\0\0\0\0OB3D", 12);
+    ob3d_buf_put(b, container.form_id, 4);
+    ob3d_buf_u32(b, 0);
+    ob3d_buf_put(b, container.form_type, 4);
     for (k = 0; k < doc->count; k++) {
         const ob3d_chunk *ch = &doc->chunks[k];
-        size_t at = b->len, size;
-        ob3d_buf_put(b, ch->id, 4);
-        ob3d_buf_u32(b, 0);
-        if (encode_chunk(b, ch, &settings, err) != 0) {
+        size_t at = ob3d_frame_open(b, ch->id);
+        if (encode_chunk(b, ch, &settings, err) != 0 || ob3d_frame_close(b, at, err) != 0) {
             ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
             b->len = start;
             return -1;
         }
-        size = b->len - at - 8;
-        if (size > 0xFFFFFFFFu) {
-            b->len = start;
-            ob3d_m_chunk_too_big(err, NULL);
-            ob3d_err_within(err, "/chunks/%lu", (unsigned long)k);
-            return -1;
-        }
-        ob3d_buf_patch_u32(b, at + 4, (uint32_t)size);
-        if (size & 1u) ob3d_buf_u8(b, 0);
     }
     if (b->len - start - 8 > 0xFFFFFFFFu) {
         b->len = start;
@@ -5216,109 +4946,38 @@ int ob3d_chunk_size(const ob3d_chunk *chunk, const ob3d_settings *s, uint64_t *s
     return rc;
 }
 
-/* Bytes gathered before they go to the sink. */
-#define OB3D_WRITER_FLUSH ((size_t)64 * 1024)
-
+/* The framing is the runtime's (ob3d_out, ob3d_container.c); the writer
+ * adds the settings every float is written in and the record encoders. */
 struct ob3d_writer {
-    ob3d_sink sink;
-    ob3d_buf buf;      /* written, not yet given to the sink */
-    uint64_t flushed;  /* given to the sink */
-    uint64_t form_declared;
+    ob3d_out out;
     ob3d_settings settings;
-    uint32_t chunks;
-    int failed;
     int seen_pref;
-    /* the chunk of records being written */
-    const counted_info *counted;
-    uint64_t chunk_at, size_declared, count_declared;
-    uint32_t records;
+    const counted_info *counted; /* the chunk of records being written */
 };
-
-static uint64_t writer_pos(const ob3d_writer *w) { return w->flushed + w->buf.len; }
-
-static int writer_fail(ob3d_writer *w, ob3d_error *err) {
-    (void)err;
-    w->failed = 1;
-    return -1;
-}
-
-static int writer_flush(ob3d_writer *w, size_t threshold, ob3d_error *err) {
-    if (w->buf.failed) {
-        ob3d_fail_model(err, NULL, "out of memory");
-        return writer_fail(w, err);
-    }
-    if (w->buf.len < threshold || w->buf.len == 0) return 0;
-    if (w->sink.write(w->sink.ctx, w->buf.data, w->buf.len) != 0) {
-        ob3d_fail_io(err, "the sink failed while writing");
-        return writer_fail(w, err);
-    }
-    w->flushed += w->buf.len;
-    w->buf.len = 0;
-    return 0;
-}
-
-/* Put a size or count at a place already written, in the buffer or through the sink. */
-/* Patch the n-byte (1, 2 or 4) big-endian value at `at`, in the buffer or in the sink. */
-static int writer_patch_n(ob3d_writer *w, uint64_t at, uint32_t v, unsigned n, ob3d_error *err) {
-    uint8_t p[4];
-    unsigned k;
-    for (k = 0; k < n; k++) p[k] = (uint8_t)(v >> (8u * (n - 1u - k)));
-    if (at >= w->flushed) {
-        memcpy(w->buf.data + (size_t)(at - w->flushed), p, n);
-        return 0;
-    }
-    if (w->sink.write_at == NULL || w->sink.write_at(w->sink.ctx, w->sink.origin + at, p, n) != 0) {
-        ob3d_fail_io(err, "the sink failed while patching a size");
-        return writer_fail(w, err);
-    }
-    return 0;
-}
-
-static int writer_patch(ob3d_writer *w, uint64_t at, uint32_t v, ob3d_error *err) {
-    return writer_patch_n(w, at, v, 4u, err);
-}
-
-static int writer_usable(ob3d_writer *w, int in_records, ob3d_error *err) {
-    memset(err, 0, sizeof *err);
-    if (w->failed) return ob3d_m_writer_failed(err, NULL);
-    if (in_records && w->counted == NULL) return ob3d_m_writer_no_chunk(err, NULL);
-    if (!in_records && w->counted != NULL) {
-        ob3d_m_writer_chunk_open(err, NULL);
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
-        return -1;
-    }
-    return 0;
-}
 
 int ob3d_writer_open(const ob3d_sink *sink, uint64_t form_size, const ob3d_settings *settings, ob3d_writer **out,
                      ob3d_error *err) {
     ob3d_writer *w;
     memset(err, 0, sizeof *err);
     *out = NULL;
-    if (form_size == OB3D_UNKNOWN && sink->write_at == NULL)
-        return ob3d_m_writer_unseekable_form(err, NULL);
-    if (form_size != OB3D_UNKNOWN && (form_size < 4 || form_size > 0xFFFFFFFFu))
-        return ob3d_m_writer_form_size(err, NULL);
     w = (ob3d_writer *)calloc(1, sizeof *w);
     if (w == NULL) return ob3d_fail_model(err, NULL, "out of memory");
-    w->sink = *sink;
-    w->form_declared = form_size;
+    if (ob3d_out_open(&w->out, &container, sink, form_size, err) != 0) {
+        free(w);
+        return -1;
+    }
     if (settings != NULL) {
         w->settings = *settings;
     } else {
         default_settings(&w->settings);
     }
-    ob3d_buf_put(&w->buf, "FORM", 4);
-    ob3d_buf_u32(&w->buf, form_size == OB3D_UNKNOWN ? 0u : (uint32_t)form_size);
-    ob3d_buf_put(&w->buf, "OB3D", 4);
     *out = w;
     return 0;
 }
 
 int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) {
     size_t at;
-    uint64_t size;
-    if (writer_usable(w, 0, err) != 0) return -1;
+    if (ob3d_out_usable(&w->out, 0, err) != 0) return -1;
     if (chunk->kind == OB3D_CHUNK_PREF) {
         /* its settings size the floats of every chunk, also of those before it (R4) */
         ob3d_settings mine;
@@ -5326,7 +4985,7 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
             ob3d_fail_model(err, NULL, "%s", OB3D_T_PREF_SECOND);
         } else if (chunk->u.pref != NULL &&
                    ob3d_settings_from_pref(chunk->u.pref, &mine, err) == 0) {
-            if (w->chunks != 0 && memcmp(&mine, &w->settings, sizeof mine) != 0) {
+            if (w->out.chunks != 0 && memcmp(&mine, &w->settings, sizeof mine) != 0) {
                 ob3d_m_writer_pref_differs(err, NULL, "ob3d_writer_open");
             } else {
                 w->settings = mine;
@@ -5334,123 +4993,59 @@ int ob3d_writer_chunk(ob3d_writer *w, const ob3d_chunk *chunk, ob3d_error *err) 
         }
         w->seen_pref = 1;
         if (err->category != OB3D_ERR_NONE) {
-            ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+            ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->out.chunks);
             return -1;
         }
     }
-    at = w->buf.len;
-    ob3d_buf_put(&w->buf, chunk->id, 4);
-    ob3d_buf_u32(&w->buf, 0);
-    if (encode_chunk(&w->buf, chunk, &w->settings, err) != 0) {
-        w->buf.len = at;
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+    at = ob3d_frame_open(&w->out.buf, chunk->id);
+    if (encode_chunk(&w->out.buf, chunk, &w->settings, err) != 0) {
+        w->out.buf.len = at;
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->out.chunks);
         return -1;
     }
-    size = w->buf.len - at - 8;
-    if (size > 0xFFFFFFFFu) {
-        w->buf.len = at;
-        ob3d_m_chunk_too_big(err, NULL);
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
-        return -1;
-    }
-    ob3d_buf_patch_u32(&w->buf, at + 4, (uint32_t)size);
-    if (size & 1u) ob3d_buf_u8(&w->buf, 0);
-    w->chunks++;
-    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+    return ob3d_out_chunk_end(&w->out, at, err);
 }
 
 int ob3d_writer_begin(ob3d_writer *w, ob3d_chunk_kind kind, uint64_t count, uint64_t size, ob3d_error *err) {
-    if (writer_usable(w, 0, err) != 0) return -1;
-    w->counted = counted_of(kind);
-    if (w->counted == NULL) {
+    const counted_info *counted;
+    if (ob3d_out_usable(&w->out, 0, err) != 0) return -1;
+    counted = counted_of(kind);
+    if (counted == NULL) {
         ob3d_m_not_records(err, NULL);
-    } else if ((count == OB3D_UNKNOWN || size == OB3D_UNKNOWN) && w->sink.write_at == NULL) {
-        ob3d_m_writer_unseekable_chunk(err, NULL);
-    } else if (size != OB3D_UNKNOWN && size > 0xFFFFFFFFu) {
-        ob3d_m_writer_size_beyond(err, NULL);
-    } else if (count != OB3D_UNKNOWN && count > count_max(w->counted->count_size)) {
-        ob3d_m_writer_count_beyond(err, NULL, count_max(w->counted->count_size));
-    }
-    if (err->category != OB3D_ERR_NONE) {
-        w->counted = NULL;
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->out.chunks);
         return -1;
     }
-    w->chunk_at = writer_pos(w);
-    w->size_declared = size;
-    w->count_declared = count;
-    w->records = 0;
-    ob3d_buf_put(&w->buf, entry_by_kind(kind)->id, 4); /* counted_of found it: a chunk of the schema */
-    ob3d_buf_u32(&w->buf, size == OB3D_UNKNOWN ? 0u : (uint32_t)size);
-    wr_count(&w->buf, count == OB3D_UNKNOWN ? 0u : count, w->counted->count_size, "records", err); /* fits: checked */
-    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+    /* counted_of found it: a chunk of the schema */
+    if (ob3d_out_records_begin(&w->out, entry_by_kind(kind)->id, counted->count_size, count, size,
+                               err) != 0)
+        return -1;
+    w->counted = counted;
+    return 0;
 }
 
 int ob3d_writer_record(ob3d_writer *w, const void *record, ob3d_error *err) {
     size_t at;
-    if (writer_usable(w, 1, err) != 0) return -1;
-    if (w->count_declared != OB3D_UNKNOWN && w->records >= w->count_declared) {
-        ob3d_m_writer_more_records(err, NULL, w->count_declared);
-    } else if (w->records == count_max(w->counted->count_size)) {
-        ob3d_m_writer_records_max(err, NULL, count_max(w->counted->count_size));
-    } else {
-        at = w->buf.len;
-        if (encode_record(w->counted->kind, &w->buf, record, &w->settings, err) != 0) {
-            w->buf.len = at;
-            ob3d_err_within(err, "/records/%lu", (unsigned long)w->records);
-        }
-    }
-    if (err->category != OB3D_ERR_NONE) {
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
+    if (ob3d_out_usable(&w->out, 1, err) != 0 || ob3d_out_record_room(&w->out, err) != 0) return -1;
+    at = w->out.buf.len;
+    if (encode_record(w->counted->kind, &w->out.buf, record, &w->settings, err) != 0) {
+        w->out.buf.len = at;
+        ob3d_err_within(err, "/records/%lu", (unsigned long)w->out.records);
+        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->out.chunks);
         return -1;
     }
-    w->records++;
-    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+    return ob3d_out_record_done(&w->out, err);
 }
 
 int ob3d_writer_end(ob3d_writer *w, ob3d_error *err) {
-    uint64_t size;
-    if (writer_usable(w, 1, err) != 0) return -1;
-    size = writer_pos(w) - w->chunk_at - 8;
-    if (size > 0xFFFFFFFFu) {
-        ob3d_m_chunk_too_big(err, NULL);
-    } else if (w->size_declared != OB3D_UNKNOWN && size != w->size_declared) {
-        ob3d_m_writer_bytes_written(err, NULL, size, w->size_declared);
-    } else if (w->count_declared != OB3D_UNKNOWN && w->records != w->count_declared) {
-        ob3d_m_writer_records_written(err, NULL, w->records, w->count_declared);
-    }
-    if (err->category != OB3D_ERR_NONE) {
-        ob3d_err_within(err, "/chunks/%lu", (unsigned long)w->chunks);
-        return writer_fail(w, err);
-    }
-    if (w->size_declared == OB3D_UNKNOWN && writer_patch(w, w->chunk_at + 4, (uint32_t)size, err) != 0) return -1;
-    if (w->count_declared == OB3D_UNKNOWN &&
-        writer_patch_n(w, w->chunk_at + 8, w->records, w->counted->count_size, err) != 0)
-        return -1;
-    if (size & 1u) ob3d_buf_u8(&w->buf, 0);
+    if (ob3d_out_usable(&w->out, 1, err) != 0 || ob3d_out_records_end(&w->out, err) != 0) return -1;
     w->counted = NULL;
-    w->chunks++;
-    return writer_flush(w, OB3D_WRITER_FLUSH, err);
+    return 0;
 }
 
 int ob3d_writer_close(ob3d_writer *w, ob3d_error *err) {
-    int rc = -1;
-    uint64_t size;
+    int rc;
     if (w == NULL) return 0;
-    if (writer_usable(w, 0, err) != 0) goto done;
-    size = writer_pos(w) - 8;
-    if (size > 0xFFFFFFFFu) {
-        ob3d_m_form_too_big(err, "chunks");
-        goto done;
-    }
-    if (w->form_declared != OB3D_UNKNOWN && size != w->form_declared) {
-        ob3d_m_writer_form_written(err, "chunks", size, w->form_declared);
-        goto done;
-    }
-    if (w->form_declared == OB3D_UNKNOWN && writer_patch(w, 4, (uint32_t)size, err) != 0) goto done;
-    rc = writer_flush(w, 0, err);
-done:
-    ob3d_buf_free(&w->buf);
+    rc = ob3d_out_close(&w->out, err);
     free(w);
     return rc;
 }
@@ -6938,7 +6533,7 @@ static int v_tag_body(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uin
 static int v_tags(ob3d_reader *r, const ob3d_settings *s, rec_state *st, uint32_t i, ob3d_tags_view *out,
                   const char *path, unsigned count_size) {
     uint32_t n = 0, k;
-    if (rd_count(r, count_size, &n, path) != 0) return -1;
+    if (ob3d_rd_count(r, count_size, &n, path) != 0) return -1;
     if (ob3d_rd_check_count(r, n, 4u, path, "numtags") != 0) return -1;
     if (out != NULL) {
         out->count = n;
@@ -6963,7 +6558,7 @@ int ob3d_view_tag(const ob3d_view *v, ob3d_tags_view *tags, ob3d_tag_view *out) 
     ob3d_reader r;
     ob3d_error err;
     if (tags->count == 0) return 0;
-    out->id = be32(tags->at);
+    out->id = ob3d_get_be32(tags->at);
     out->body = tags->at + 4;
     out->state = tags->state;
     view_reader(v, out->body, &r, &err);
@@ -6984,7 +6579,7 @@ static const uint8_t *skip_tags(const ob3d_view *v, const ob3d_tags_view *tags) 
     uint32_t k;
     view_reader(v, tags->at, &r, &err);
     for (k = 0; k < tags->count; k++) {
-        uint32_t id = be32(r.buf + r.pos);
+        uint32_t id = ob3d_get_be32(r.buf + r.pos);
         r.pos += 4;
         (void)v_tag_body(&r, &v->settings, &st, id, NULL);
     }
@@ -8009,7 +7604,7 @@ static int vf_pref(ob3d_reader *r, const ob3d_settings *s, ob3d_pref_chunk_view 
 
 static int vc_pref(ob3d_reader *r, const ob3d_settings *s) {
     if (vf_pref(r, s, NULL) != 0) return -1;
-    return end_check(r, "/chunks/PREF");
+    return ob3d_end_check(r, "/chunks/PREF");
 }
 
 int ob3d_view_pref_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_pref_chunk_view *out) {
@@ -8045,12 +7640,12 @@ static int vr_macr(ob3d_reader *r, const ob3d_settings *s, ob3d_macr_record_view
 
 static int vc_macr(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/MACR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 8u, "/chunks/MACR", "NumMacros") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_macr(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/MACR");
+    return ob3d_end_check(r, "/chunks/MACR");
 }
 
 
@@ -8083,12 +7678,12 @@ static int vr_sbas(ob3d_reader *r, const ob3d_settings *s, ob3d_sbas_record_view
 
 static int vc_sbas(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/SBAS/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 36u, "/chunks/SBAS", "NumSBASes") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_sbas(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/SBAS");
+    return ob3d_end_check(r, "/chunks/SBAS");
 }
 
 
@@ -8120,12 +7715,12 @@ static int vr_trgb(ob3d_reader *r, const ob3d_settings *s, ob3d_trgb_record_view
 
 static int vc_trgb(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/TRGB/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 2u, "/chunks/TRGB", "NumTRGBs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_trgb(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/TRGB");
+    return ob3d_end_check(r, "/chunks/TRGB");
 }
 
 
@@ -8155,12 +7750,12 @@ static int vr_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view
 
 static int vc_vert(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/VERT/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/VERT", "NumVERTs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_vert(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/VERT");
+    return ob3d_end_check(r, "/chunks/VERT");
 }
 
 
@@ -8173,7 +7768,7 @@ static int vo_vert(ob3d_reader *r, const ob3d_settings *s, ob3d_vert_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/VERT/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/VERT/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8218,12 +7813,12 @@ static int vr_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view
 
 static int vc_edge(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/EDGE/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 12u, "/chunks/EDGE", "NumEDGEs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_edge(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/EDGE");
+    return ob3d_end_check(r, "/chunks/EDGE");
 }
 
 
@@ -8243,7 +7838,7 @@ static int vo_edge(ob3d_reader *r, const ob3d_settings *s, ob3d_edge_record_view
         if (rec)
             for (k = 0; k < 2u; k++) rec->points[k] = ob3d_array_u32(&a, k);
     }
-    if (rd_count(r, 4u, &n, "/chunks/EDGE/record/1") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/EDGE/record/1") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8289,12 +7884,12 @@ static int vr_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view
 
 static int vc_spln(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/SPLN/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 8u, "/chunks/SPLN", "NumSPLNs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_spln(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/SPLN");
+    return ob3d_end_check(r, "/chunks/SPLN");
 }
 
 
@@ -8315,7 +7910,7 @@ static int vo_spln(ob3d_reader *r, const ob3d_settings *s, ob3d_spln_record_view
     if (ob3d_rd_check_count(r, (uint64_t)l_numpts, 4u, "/chunks/SPLN/record/1", "points") != 0) return -1;
     if (ob3d_vw_array(r, (uint32_t)((uint64_t)l_numpts), 4u, &x_points, "/chunks/SPLN/record/1") != 0) return -1;
     if (rec) rec->points = x_points;
-    if (rd_count(r, 4u, &n, "/chunks/SPLN/record/2") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/SPLN/record/2") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8353,12 +7948,12 @@ static int vr_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view
 
 static int vc_prim(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/PRIM/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/PRIM", "NumPRIMs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_prim(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/PRIM");
+    return ob3d_end_check(r, "/chunks/PRIM");
 }
 
 
@@ -8371,7 +7966,7 @@ static int vo_prim(ob3d_reader *r, const ob3d_settings *s, ob3d_prim_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/PRIM/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/PRIM/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8409,12 +8004,12 @@ static int vr_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view
 
 static int vc_hier(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/HIER/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/HIER", "NumHiers") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_hier(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/HIER");
+    return ob3d_end_check(r, "/chunks/HIER");
 }
 
 
@@ -8427,7 +8022,7 @@ static int vo_hier(ob3d_reader *r, const ob3d_settings *s, ob3d_hier_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/HIER/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/HIER/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8465,12 +8060,12 @@ static int vr_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view
 
 static int vc_attr(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/ATTR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/ATTR", "NumATTRs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_attr(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/ATTR");
+    return ob3d_end_check(r, "/chunks/ATTR");
 }
 
 
@@ -8483,7 +8078,7 @@ static int vo_attr(ob3d_reader *r, const ob3d_settings *s, ob3d_attr_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/ATTR/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/ATTR/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8526,12 +8121,12 @@ static int vr_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view
 
 static int vc_txtr(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/TXTR/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 6u, "/chunks/TXTR", "NumTXTRs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_txtr(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/TXTR");
+    return ob3d_end_check(r, "/chunks/TXTR");
 }
 
 
@@ -8549,7 +8144,7 @@ static int vo_txtr(ob3d_reader *r, const ob3d_settings *s, ob3d_txtr_record_view
     if (ob3d_rd_u16(r, &l_namelen, "/chunks/TXTR/record/0") != 0) return -1;
     if (ob3d_vw_text(r, (uint32_t)((uint64_t)l_namelen), &x_name, "/chunks/TXTR/record/1") != 0) return -1;
     if (rec) rec->name = x_name;
-    if (rd_count(r, 4u, &n, "/chunks/TXTR/record/2") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/TXTR/record/2") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8587,7 +8182,7 @@ static int vf_back(ob3d_reader *r, const ob3d_settings *s, ob3d_back_chunk_view 
 
 static int vc_back(ob3d_reader *r, const ob3d_settings *s) {
     if (vf_back(r, s, NULL) != 0) return -1;
-    return end_check(r, "/chunks/BACK");
+    return ob3d_end_check(r, "/chunks/BACK");
 }
 
 int ob3d_view_back_chunk(const ob3d_view *v, const ob3d_chunk_view *c, ob3d_back_chunk_view *out) {
@@ -8612,12 +8207,12 @@ static int vr_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view
 
 static int vc_obsv(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/OBSV/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/OBSV", "NumOBSVs") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_obsv(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/OBSV");
+    return ob3d_end_check(r, "/chunks/OBSV");
 }
 
 
@@ -8630,7 +8225,7 @@ static int vo_obsv(ob3d_reader *r, const ob3d_settings *s, ob3d_obsv_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/OBSV/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/OBSV/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8668,12 +8263,12 @@ static int vr_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view
 
 static int vc_disp(ob3d_reader *r, const ob3d_settings *s) {
     uint32_t count = 0, i;
-    if (rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &count, "/chunks/DISP/count") != 0) return -1;
     if (ob3d_rd_check_count(r, count, 4u, "/chunks/DISP", "NumDisps") != 0) return -1;
     for (i = 0; i < count; i++) {
         if (vr_disp(r, s, NULL, i) != 0) return -1;
     }
-    return end_check(r, "/chunks/DISP");
+    return ob3d_end_check(r, "/chunks/DISP");
 }
 
 
@@ -8686,7 +8281,7 @@ static int vo_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_disp_record_view
     (void)s;
     (void)i;
     state_init(st);
-    if (rd_count(r, 4u, &n, "/chunks/DISP/record/0") != 0) return -1;
+    if (ob3d_rd_count(r, 4u, &n, "/chunks/DISP/record/0") != 0) return -1;
     rec->tags.count = n;
     rec->tags.at = r->buf + r->pos;
     rec->tags.state = *st;
@@ -8753,7 +8348,7 @@ static chunk_checker checker_of(ob3d_chunk_kind kind) {
 static int view_pref(ob3d_reader *r, uint64_t body, ob3d_settings *s) {
     ob3d_pref_chunk_view pref;
     memset(&pref, 0, sizeof pref);
-    if (vf_pref(r, s, &pref) != 0 || end_check(r, "/chunks/PREF") != 0) return -1;
+    if (vf_pref(r, s, &pref) != 0 || ob3d_end_check(r, "/chunks/PREF") != 0) return -1;
     return pref_text_settings(r, body, &pref.prefs, s);
 }
 
@@ -8764,9 +8359,9 @@ int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *e
     ob3d_reader r;
     memset(err, 0, sizeof *err);
     memset(out, 0, sizeof *out);
-    if (check_form(buf, len, &end, err) != 0) return -1;
+    if (ob3d_check_form(&container, buf, len, &end, err) != 0) return -1;
     /* the headers first, as decode walks them (R4, R27), then PREF, then the rest in order */
-    if (walk_heads(buf, end, NULL, &n, &pref_index, &pref_pos, err) != 0) return -1;
+    if (ob3d_walk_heads(&container, buf, end, NULL, &n, &pref_index, &pref_pos, err) != 0) return -1;
     default_settings(&out->settings);
     r.buf = buf;
     r.arena = NULL;
@@ -8774,13 +8369,13 @@ int ob3d_view_open(const uint8_t *buf, size_t len, ob3d_view *out, ob3d_error *e
     r.starved = 0;
     if (pref_index >= 0) {
         r.pos = (size_t)pref_pos + 8u;
-        r.end = r.limit = r.pos + be32(buf + pref_pos + 4);
+        r.end = r.limit = r.pos + ob3d_get_be32(buf + pref_pos + 4);
         if (view_pref(&r, pref_pos + 8u, &out->settings) != 0) return -1;
     }
     for (pos = 12; pos < end;) {
-        uint32_t size = be32(buf + pos + 4);
+        uint32_t size = ob3d_get_be32(buf + pos + 4);
         const chunk_entry *e = entry_by_id(buf + pos);
-        if (e != NULL && !is_pref(buf + pos)) {
+        if (e != NULL && !ob3d_is_pref(&container, buf + pos)) {
             r.pos = (size_t)pos + 8u;
             r.end = r.limit = r.pos + size;
             if (checker_of(e->kind)(&r, &out->settings) != 0) return -1;
@@ -8804,7 +8399,7 @@ int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out) {
     const chunk_entry *e;
     if (pos >= v->len) return 0;
     memcpy(out->id, v->buf + pos, 4);
-    out->size = be32(v->buf + pos + 4);
+    out->size = ob3d_get_be32(v->buf + pos + 4);
     out->body = v->buf + pos + 8;
     out->offset = pos;
     out->count = 0;
@@ -8812,40 +8407,40 @@ int ob3d_view_chunk(const ob3d_view *v, size_t *cursor, ob3d_chunk_view *out) {
     out->kind = e != NULL ? e->kind : OB3D_CHUNK_RAW;
     switch (out->kind) {
     case OB3D_CHUNK_MACR:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_SBAS:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_TRGB:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_VERT:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_EDGE:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_SPLN:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_PRIM:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_HIER:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_ATTR:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_TXTR:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_OBSV:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     case OB3D_CHUNK_DISP:
-        out->count = be32(out->body);
+        out->count = ob3d_get_be32(out->body);
         break;
     default:
         break;

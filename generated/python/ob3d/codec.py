@@ -9,20 +9,28 @@ bytes left in its chunk before anything is allocated (R28).
 
 from __future__ import annotations
 
-import contextlib
 import importlib
 import io
-import mmap
 import os
-import shutil
 import struct
-import tempfile
 import warnings
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, BinaryIO, NoReturn
 
 from . import _messages as M
+from ._container import (
+    RELEASE_EVERY,
+    Container,
+    Head,
+    describe,
+    find_pref,
+    form_end,
+    headers,
+    mapped,
+    release,
+    walk,
+)
 from ._runtime import (
     FloatCodec,
     ModelProblem,
@@ -191,9 +199,14 @@ from .schema import (
 )
 
 _U32 = struct.Struct(">I")
-_FORM = b'FORM'
-_FORM_TYPE = b'OB3D'
-_PREF = b'PREF'
+_CONTAINER = Container(
+    b'FORM',
+    b'OB3D',
+    b'PREF',
+    "/chunks/PREF",
+)
+_FORM = _CONTAINER.form_id
+_FORM_TYPE = _CONTAINER.form_type
 
 
 class Settings:
@@ -2373,72 +2386,6 @@ _RECORD_ENCODERS: dict[str, tuple[int, Callable[[bytearray, Any, Settings], None
 # ---------------------------------------------------------------- files
 
 
-def _describe(ident: bytes) -> str:
-    """An ID for messages: its text when printable, else its hex."""
-    if all(0x20 <= b <= 0x7E for b in ident):
-        return ident.decode("ascii")
-    return "0x" + ident.hex()
-
-
-def _form_end(buf: Any) -> int:
-    """R27 step 1: the FORM header; the offset where the FORM ends."""
-    size_in = len(buf)
-    if size_in < 12:
-        fail_with(M.form_short(size_in), 0, "/container")
-    if buf[0:4] != _FORM:
-        kind = _describe(buf[0:4])
-        if buf[0:4] in (b"LIST", b"CAT ", b"FOR4"):
-            kind += " " + _describe(buf[8:12])
-        fail_with(M.form_not_iff(kind), 0, "/container")
-    form_size: int = _U32.unpack_from(buf, 4)[0]
-    if form_size < 4:
-        fail_with(M.form_size_small(form_size), 4, "/container")
-    if buf[8:12] != _FORM_TYPE:
-        fail_with(M.form_other_type(_describe(buf[8:12])), 8, "/container")
-    end = 8 + form_size
-    if size_in < end:
-        fail_with(M.form_size_past(form_size, end - size_in), 4, "/container")
-    if size_in > end:
-        fail_with(M.form_trailing(size_in - end), end, "/container")
-    return end
-
-
-def _headers(buf: Any, end: int) -> Iterator[tuple[bytes, int, int]]:
-    """R27 step 2, one chunk header at a time: (ID, body offset, ckSize)."""
-    pos = 12
-    while pos < end:
-        if end - pos < 8:
-            fail_with(M.chunk_stray(end - pos), pos, "/container")
-        ident = bytes(buf[pos:pos + 4])
-        size = _U32.unpack_from(buf, pos + 4)[0]
-        body = pos + 8
-        if size > end - body:
-            fail_with(M.chunk_size_past(_describe(ident), size), pos + 4, "/container")
-        nxt = body + size
-        if size & 1:
-            if nxt >= end:
-                fail_with(M.chunk_pad_missing(_describe(ident)), nxt, "/container")
-            nxt += 1
-        yield ident, body, size
-        pos = nxt
-
-
-def _find_pref(buf: Any, end: int) -> tuple[int, int, int]:
-    """R27 steps 2 and 3 without keeping the headers (so streaming memory does
-    not grow with the number of chunks): (index, body, size) of the one PREF
-    chunk, or index -1."""
-    found = (-1, 0, 0)
-    released = 0
-    for index, (ident, body, size) in enumerate(_headers(buf, end)):
-        if ident == _PREF:
-            if found[0] >= 0:
-                fail_with(M.pref_second(), body - 8, "/chunks/PREF")
-            found = (index, body, size)
-        if body - released > _RELEASE_EVERY:
-            released = _release(buf, released, body)
-    return found
-
-
 def _read_pref(buf: Any, body: int, size: int) -> tuple[Settings, Chunk]:
     """R27 step 3: the PREF chunk and the float settings it makes (R4, R6)."""
     decoded = _d_pref(Reader(buf, body, body + size), DEFAULT_SETTINGS)
@@ -2449,16 +2396,9 @@ def _read_pref(buf: Any, body: int, size: int) -> tuple[Settings, Chunk]:
     return settings, decoded
 
 
-def _walk(buf: Any) -> tuple[list[tuple[bytes, int, int]], int, Settings, Chunk | None]:
+def _walk(buf: Any) -> tuple[list[Head], int, Settings, Chunk | None]:
     """R27 steps 1 to 3: the FORM header, every chunk header, and the PREF chunk."""
-    heads: list[tuple[bytes, int, int]] = []
-    pref_index = -1
-    for head in _headers(buf, _form_end(buf)):
-        if head[0] == _PREF:
-            if pref_index >= 0:
-                fail_with(M.pref_second(), head[1] - 8, "/chunks/PREF")
-            pref_index = len(heads)
-        heads.append(head)
+    heads, pref_index = walk(buf, _CONTAINER)
     if pref_index < 0:
         return heads, pref_index, DEFAULT_SETTINGS, None
     _, body, size = heads[pref_index]
@@ -2525,7 +2465,7 @@ def decode(data: bytes | bytearray | memoryview, strict: bool = True, *, pure: b
         except Ob3dError as exc:
             if strict:
                 raise
-            note = f"chunk {index} ({_describe(ident)}) kept verbatim: {exc}"
+            note = f"chunk {index} ({describe(ident)}) kept verbatim: {exc}"
             doc.warnings.append(note)
             warnings.warn(note, stacklevel=2)
             chunks.append(RawChunk(ident.decode("latin-1"), buf[body:body + size]))
@@ -2558,9 +2498,6 @@ class StreamRecord:
     record: Any
 
 
-_RELEASE_EVERY = 16 << 20  # give back decoded pages every 16 MiB
-
-
 def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | StreamRecord]:
     """Decode a file one record at a time, in memory independent of its size.
 
@@ -2569,13 +2506,13 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
     moves on.  Checks and errors are those of strict ``decode``, met in the
     same order; records already yielded stay valid.
     """
-    with _mapped(source) as buf:
-        end = _form_end(buf)
-        pref_index, pref_body, pref_size = _find_pref(buf, end)
+    with mapped(source) as buf:
+        end = form_end(buf, _CONTAINER)
+        pref_index, pref_body, pref_size = find_pref(buf, end, _CONTAINER)
         settings, pref_chunk = _read_pref(buf, pref_body, pref_size) if pref_index >= 0 else (DEFAULT_SETTINGS, None)
         form_size = end - 8
         released = 0
-        for index, (ident, body, size) in enumerate(_headers(buf, end)):
+        for index, (ident, body, size) in enumerate(headers(buf, end)):
             name = ident.decode("latin-1")
             entry = _RECORD_DECODERS.get(ident)
             if entry is None or index == pref_index:
@@ -2597,43 +2534,9 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
             yield StreamChunk(index, name, body - 8, size, None, count, settings, form_size)
             for i in range(count):
                 yield StreamRecord(index, name, i, decode_record(r, settings, i))
-                if r.pos - released > _RELEASE_EVERY:
-                    released = _release(buf, released, r.pos)
+                if r.pos - released > RELEASE_EVERY:
+                    released = release(buf, released, r.pos)
             _end(r, path)
-
-
-@contextlib.contextmanager
-def _mapped(source: str | os.PathLike[str] | BinaryIO) -> Iterator[Any]:
-    with contextlib.ExitStack() as stack:
-        if isinstance(source, (str, os.PathLike)):
-            f: BinaryIO = stack.enter_context(open(source, "rb"))
-        else:
-            f = source
-        try:
-            fd = f.fileno()
-            f.seek(0, os.SEEK_END)
-            seekable = True
-        except (OSError, AttributeError, io.UnsupportedOperation):
-            seekable = False
-        if not seekable:
-            spool = stack.enter_context(tempfile.TemporaryFile())
-            shutil.copyfileobj(f, spool, 1 << 20)
-            spool.flush()
-            f, fd = spool, spool.fileno()
-        if os.fstat(fd).st_size == 0:
-            yield b""
-            return
-        mapping = stack.enter_context(mmap.mmap(fd, 0, access=mmap.ACCESS_READ))
-        yield mapping
-
-
-def _release(buf: Any, start: int, upto: int) -> int:
-    """Give back the pages of ``buf`` before ``upto`` (the kernel reads them again if asked)."""
-    page = mmap.PAGESIZE
-    end = upto // page * page
-    if isinstance(buf, mmap.mmap) and end > start and hasattr(mmap, "MADV_DONTNEED"):
-        buf.madvise(mmap.MADV_DONTNEED, start, end - start)
-    return max(start, end)
 
 
 def _pref_of(chunk: PrefChunk, index: int) -> Settings:

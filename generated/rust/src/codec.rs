@@ -6,6 +6,7 @@
 //! each chunk's content in file order.  Every count is checked against the
 //! bytes left in its chunk before anything is allocated (R28).
 
+use crate::container::{describe, id4, Container};
 use crate::errors::Category;
 use crate::messages;
 use crate::model::*;
@@ -141,8 +142,8 @@ pub(crate) fn pref_settings(chunk: &Chunk) -> Option<Result<Settings, Problem>> 
 }
 
 /// The FORM's ID and form type.
-pub(crate) const FORM_ID: [u8; 4] = *b"FORM";
-pub(crate) const FORM_TYPE: [u8; 4] = *b"OB3D";
+pub(crate) const CONTAINER: Container =
+    Container { form_id: *b"FORM", form_type: *b"OB3D", pref_id: *b"PREF", pref_path: "/chunks/PREF" };
 
 /// Record state (R18, R26): set by context tags, read by size rules.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -1376,96 +1377,6 @@ pub(crate) fn counted_info(id: &[u8]) -> Option<CountedInfo> {
 
 // ------------------------------------------------------------------ files
 
-pub(crate) fn be32(buf: &[u8], at: usize) -> u32 {
-    let mut a = [0u8; 4];
-    if let Some(b) = buf.get(at..at + 4) {
-        a.copy_from_slice(b);
-    }
-    u32::from_be_bytes(a)
-}
-
-/// An ID for messages: its text when printable, else its hex.
-fn describe(id: &[u8]) -> String {
-    if id.iter().all(|b| (0x20..=0x7E).contains(b)) {
-        id.iter().map(|&b| char::from(b)).collect()
-    } else {
-        let mut s = String::from("0x");
-        for b in id {
-            s.push_str(&format!("{b:02x}"));
-        }
-        s
-    }
-}
-
-pub(crate) fn id4(buf: &[u8], at: usize) -> [u8; 4] {
-    let mut a = [0u8; 4];
-    if let Some(b) = buf.get(at..at + 4) {
-        a.copy_from_slice(b);
-    }
-    a
-}
-
-/// R27's first step: the FORM header of an input of `len` bytes (`head`
-/// holds its first bytes); the FORM's end.
-pub(crate) fn check_form(head: &[u8], len: u64) -> Result<u64, Error> {
-    if len < 12 {
-        return messages::form_short(0, "/container", len);
-    }
-    let id = id4(head, 0);
-    if &id != b"FORM" {
-        let mut kind = describe(&id);
-        if [b"LIST", b"CAT ", b"FOR4"].contains(&&id) {
-            kind = format!("{kind} {}", describe(&id4(head, 8)));
-        }
-        return messages::form_not_iff(0, "/container", &kind);
-    }
-    let form_size = be32(head, 4);
-    if form_size < 4 {
-        return messages::form_size_small(4, "/container", u64::from(form_size));
-    }
-    if &id4(head, 8) != b"OB3D" {
-        return messages::form_other_type(8, "/container", &describe(&id4(head, 8)));
-    }
-    let end = 8 + u64::from(form_size);
-    if len < end {
-        return messages::form_size_past(4, "/container", u64::from(form_size), end - len);
-    }
-    if len > end {
-        return messages::form_trailing(end as usize, "/container", len - end);
-    }
-    Ok(end)
-}
-
-/// One step of the walk over chunk headers (R4, R27): the header at `pos`
-/// (`head` holds up to 8 of its bytes); its size and where the next starts.
-pub(crate) fn check_head(head: &[u8], pos: u64, end: u64) -> Result<(u32, u64), Error> {
-    if end - pos < 8 {
-        return messages::chunk_stray(pos as usize, "/container", end - pos);
-    }
-    let id = id4(head, 0);
-    let size = be32(head, 4);
-    let body = pos + 8;
-    if u64::from(size) > end - body {
-        return messages::chunk_size_past(pos as usize + 4, "/container", &describe(&id), u64::from(size));
-    }
-    let mut next = body + u64::from(size);
-    if size & 1 == 1 {
-        if next >= end {
-            return messages::chunk_pad_missing(next as usize, "/container", &describe(&id));
-        }
-        next += 1;
-    }
-    Ok((size, next))
-}
-
-pub(crate) fn is_pref(head: &[u8]) -> bool {
-    head.get(..4) == Some(b"PREF".as_slice())
-}
-
-pub(crate) fn second_pref<T>(pos: usize) -> Result<T, Error> {
-    messages::pref_second(pos, "/chunks/PREF")
-}
-
 /// Decode the PREF chunk at `r` (bounded to it), whose body starts at `body` as errors count, and its settings.
 pub(crate) fn decode_pref(r: &mut Reader<'_>, body: usize) -> Result<(Chunk, Settings), Error> {
     let decoded = dc_pref(r, &Settings::default())?;
@@ -1497,22 +1408,7 @@ pub(crate) fn pref_text_settings(text: &Latin1, body: usize) -> Result<Settings,
 /// # Ok::<(), ob3d::Error>(())
 /// ```
 pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
-    let end = check_form(buf, buf.len() as u64)? as usize;
-    let mut heads: Vec<(usize, usize, usize)> = Vec::new();
-    let mut pref_index: Option<usize> = None;
-    let mut pos = 12;
-    while pos < end {
-        let head = buf.get(pos..end.min(pos + 8)).unwrap_or(&[]);
-        let (size, next) = check_head(head, pos as u64, end as u64)?;
-        if is_pref(head) {
-            if pref_index.is_some() {
-                return second_pref(pos);
-            }
-            pref_index = Some(heads.len());
-        }
-        heads.push((pos, pos + 8, size as usize));
-        pos = next as usize;
-    }
+    let (heads, pref_index) = CONTAINER.walk(buf)?;
 
     let mut settings = Settings::default();
     let mut pref_chunk = None;

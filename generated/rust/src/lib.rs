@@ -17,6 +17,7 @@
 mod check;
 mod codec;
 pub mod consts;
+mod container;
 mod errors;
 mod json;
 mod messages;

@@ -4,11 +4,12 @@
 //! and then chunks, records and tags are visited in file order with their
 //! fields read from the file's bytes, allocating nothing.
 
-use crate::codec::{check_form, check_head, end_check, id4, is_pref, pref_text_settings, second_pref, Settings, State};
+use crate::codec::{end_check, pref_text_settings, Settings, State, CONTAINER};
 use crate::consts::{
     DispViewStatusFlags, HierLampTypeEnum, HierStatusFlags, HierTypeEnum, Ob3dInterpolationFlags,
     PrimPolySmoothingEnum, PrimRevolutionAxisEnum, SbasBasisNumberEnum, TxtrRenderTypeFlags,
 };
+use crate::container::{be32, id4};
 use crate::errors::Category;
 use crate::messages;
 use crate::model::{Chunk, Document, Tag};
@@ -2873,22 +2874,8 @@ pub struct View<'a> {
 /// # Ok::<(), ob3d::Error>(())
 /// ```
 pub fn view(buf: &[u8]) -> Result<View<'_>, Error> {
-    let end = check_form(buf, buf.len() as u64)? as usize;
-    let mut pref_at = None;
     let mut count = 0u32;
-    let mut pos = 12;
-    while pos < end {
-        let head = buf.get(pos..end.min(pos + 8)).unwrap_or(&[]);
-        let (size, next) = check_head(head, pos as u64, end as u64)?;
-        if is_pref(head) {
-            if pref_at.is_some() {
-                return second_pref(pos);
-            }
-            pref_at = Some((pos + 8, size as usize));
-        }
-        count += 1;
-        pos = next as usize;
-    }
+    let pref_at = CONTAINER.walk_each(buf, |_| count += 1)?.map(|(_, (_, body, size))| (body, size));
     let mut settings = Settings::default();
     if let Some((body, size)) = pref_at {
         let r = &mut Reader::new(buf, body, body + size);
@@ -2896,11 +2883,12 @@ pub fn view(buf: &[u8]) -> Result<View<'_>, Error> {
         end_check(r, "/chunks/PREF")?;
         settings = pref_text_settings(&Latin1(pref.prefs.to_vec()), body)?;
     }
+    let end = buf.len();
     let mut pos = 12;
     while pos < end {
-        let size = crate::codec::be32(buf, pos + 4) as usize;
+        let size = be32(buf, pos + 4) as usize;
         let head = buf.get(pos..pos + 4).unwrap_or(&[]);
-        if let Some(check) = checker(head).filter(|_| !is_pref(head)) {
+        if let Some(check) = checker(head).filter(|_| !CONTAINER.is_pref(head)) {
             check(&mut Reader::new(buf, pos + 8, pos + 8 + size), &settings)?;
         }
         pos += 8 + size + (size & 1);
@@ -3039,7 +3027,7 @@ impl<'a> Iterator for ChunksView<'a> {
             return None;
         }
         let at = self.at;
-        let size = crate::codec::be32(self.buf, at + 4) as usize;
+        let size = be32(self.buf, at + 4) as usize;
         let body = self.buf.get(at + 8..at + 8 + size)?;
         self.at = at + 8 + size + (size & 1);
         let counted = match &id4(self.buf, at) {

@@ -8,6 +8,7 @@
  * bytes left in its chunk before anything is allocated (R28).
  */
 
+import { type Container, type Input, findPref, formEnd, headers, memoryInput, walk, windowed } from "./container.js";
 import * as M from "./messages.js";
 import {
   ByteSink,
@@ -17,7 +18,6 @@ import {
   Reader,
   type Source,
   checkLines,
-  describeId,
   failModel,
   failWith,
   floatCodec,
@@ -33,9 +33,12 @@ import {
 import type * as T from "./model.js";
 import { FLOAT_KINDS, VARIANT_ENCODINGS } from "./schema.js";
 
-const FORM = [70, 79, 82, 77];
-const FORM_TYPE = [79, 66, 51, 68];
-const PREF = [80, 82, 69, 70];
+const CONTAINER: Container = {
+  formId: [70, 79, 82, 77],
+  formType: [79, 66, 51, 68],
+  prefId: [80, 82, 69, 70],
+  prefPath: "/chunks/PREF",
+};
 
 /** The FORM-wide settings of its PREF chunk: the codec of each float kind
  * (R6) and every PREF variable as written (R12). */
@@ -2445,91 +2448,6 @@ function encodeKnownChunk(out: ByteSink, chunk: T.Chunk, s: Settings): void {
 
 // ---------------------------------------------------------------- files
 
-/** A big-endian ULONG: a ckSize, or a chunk ID as the number it is looked up by. */
-function u32At(buf: Uint8Array, at: number): number {
-  return ((buf[at]! << 24) | (buf[at + 1]! << 16) | (buf[at + 2]! << 8) | buf[at + 3]!) >>> 0;
-}
-
-function sameId(buf: Uint8Array, at: number, id: readonly number[]): boolean {
-  return buf[at] === id[0] && buf[at + 1] === id[1] && buf[at + 2] === id[2] && buf[at + 3] === id[3];
-}
-
-/** Where the decoder reads a file from: its size and bytes at any offset. */
-interface Input {
-  size: number;
-  at(offset: number, length: number): Uint8Array;
-}
-
-function memoryInput(data: Uint8Array): Input {
-  return { size: data.length, at: (offset, length) => data.subarray(offset, offset + length) };
-}
-
-/** R27 step 1: the FORM header; the offset where the FORM ends. */
-function formEnd(input: Input): number {
-  const sizeIn = input.size;
-  if (sizeIn < 12) failWith(M.formShort(sizeIn), 0, "/container");
-  const head = input.at(0, 12);
-  if (!sameId(head, 0, FORM)) {
-    let kind = describeId(head, 0);
-    const id = String.fromCharCode(...head.subarray(0, 4));
-    if (id === "LIST" || id === "CAT " || id === "FOR4") kind += " " + describeId(head, 8);
-    failWith(M.formNotIff(kind), 0, "/container");
-  }
-  const formSize = u32At(head, 4);
-  if (formSize < 4) failWith(M.formSizeSmall(formSize), 4, "/container");
-  if (!sameId(head, 8, FORM_TYPE)) failWith(M.formOtherType(describeId(head, 8)), 8, "/container");
-  const formEndAt = 8 + formSize;
-  if (sizeIn < formEndAt) failWith(M.formSizePast(formSize, formEndAt - sizeIn), 4, "/container");
-  if (sizeIn > formEndAt) failWith(M.formTrailing(sizeIn - formEndAt), formEndAt, "/container");
-  return formEndAt;
-}
-
-/** One chunk header: its ID (as a number and as text), body offset and ckSize. */
-interface Head {
-  id: number;
-  name: string;
-  described: string;
-  body: number;
-  size: number;
-}
-
-/** R27 step 2, one chunk header at a time. */
-function* headers(input: Input, formEndAt: number): Generator<Head> {
-  let pos = 12;
-  while (pos < formEndAt) {
-    if (formEndAt - pos < 8) failWith(M.chunkStray(formEndAt - pos), pos, "/container");
-    const head = input.at(pos, 8);
-    const size = u32At(head, 4);
-    const body = pos + 8;
-    const described = describeId(head, 0);
-    if (size > formEndAt - body) failWith(M.chunkSizePast(described, size), pos + 4, "/container");
-    let next = body + size;
-    if (size & 1) {
-      if (next >= formEndAt) failWith(M.chunkPadMissing(described), next, "/container");
-      next += 1;
-    }
-    yield { id: u32At(head, 0), name: String.fromCharCode(...head.subarray(0, 4)), described, body, size };
-    pos = next;
-  }
-}
-
-const PREF_ID = u32At(Uint8Array.from(PREF), 0);
-
-/** R27 steps 2 and 3 without keeping the headers (so streaming memory does not
- * grow with the number of chunks): [index, body, size] of the one PREF chunk, or index -1. */
-function findPref(input: Input, formEndAt: number): [number, number, number] {
-  let found: [number, number, number] = [-1, 0, 0];
-  let index = 0;
-  for (const h of headers(input, formEndAt)) {
-    if (h.id === PREF_ID) {
-      if (found[0] >= 0) failWith(M.prefSecond(), h.body - 8, "/chunks/PREF");
-      found = [index, h.body, h.size];
-    }
-    index++;
-  }
-  return found;
-}
-
 /** R27 step 3: the PREF chunk and the float settings it makes (R4, R6). */
 function readPref(input: Input, body: number, size: number): [Settings, T.Chunk] {
   const decoded = dPref(new Reader(input.at(body, size), body, body + size, null, body), DEFAULT_SETTINGS);
@@ -2557,15 +2475,7 @@ export interface DecodeOptions {
 export function decode(data: Uint8Array, options: DecodeOptions = {}): T.Document {
   const strict = options.strict ?? true;
   const input = memoryInput(data);
-  const heads: Head[] = [];
-  let prefIndex = -1;
-  for (const h of headers(input, formEnd(input))) {
-    if (h.id === PREF_ID) {
-      if (prefIndex >= 0) failWith(M.prefSecond(), h.body - 8, "/chunks/PREF");
-      prefIndex = heads.length;
-    }
-    heads.push(h);
-  }
+  const [heads, prefIndex] = walk(input, CONTAINER);
   let settings = DEFAULT_SETTINGS;
   let pref: T.Chunk | null = null;
   if (prefIndex >= 0) [settings, pref] = readPref(input, heads[prefIndex]!.body, heads[prefIndex]!.size);
@@ -2621,29 +2531,6 @@ export interface StreamRecord {
   record: AnyRecord;
 }
 
-/** A Source read through a window, so that walking many small chunk headers
- * is not a read each. */
-function windowed(size: number, source: Source): Input {
-  const held = new Uint8Array(1 << 16);
-  let base = 0;
-  let window = held.subarray(0, 0);
-  return {
-    size,
-    at(offset: number, length: number): Uint8Array {
-      if (length > held.length) {
-        // a whole chunk body larger than the window: its own buffer, which the caller keeps
-        const own = new Uint8Array(length);
-        return own.subarray(0, source.readInto(own, offset));
-      }
-      if (offset < base || offset + length > base + window.length) {
-        window = held.subarray(0, source.readInto(held.subarray(0, Math.min(held.length, size - offset)), offset));
-        base = offset;
-      }
-      return window.subarray(offset - base, offset - base + length);
-    },
-  };
-}
-
 /** A file to stream: its bytes in memory, or a size and a Source (a file read piece by piece). */
 export type StreamInput = Uint8Array | { size: number; source: Source };
 
@@ -2655,8 +2542,8 @@ export type StreamInput = Uint8Array | { size: number; source: Source };
 export function* stream(file: StreamInput): Generator<StreamChunk | StreamRecord> {
   const source: Source | null = file instanceof Uint8Array ? null : file.source;
   const input: Input = file instanceof Uint8Array ? memoryInput(file) : windowed(file.size, file.source);
-  const formEndAt = formEnd(input);
-  const [prefIndex, prefBody, prefSize] = findPref(input, formEndAt);
+  const formEndAt = formEnd(input, CONTAINER);
+  const [prefIndex, prefBody, prefSize] = findPref(input, formEndAt, CONTAINER);
   const [settings, pref] = prefIndex >= 0 ? readPref(input, prefBody, prefSize) : [DEFAULT_SETTINGS, null];
   const formSize = formEndAt - 8;
   let index = 0;
@@ -2795,9 +2682,9 @@ export function encode(doc: T.Document): Uint8Array {
     }
   });
   const out = new ByteSink();
-  out.bytes(Uint8Array.from(FORM));
+  out.bytes(Uint8Array.from(CONTAINER.formId));
   out.u32(0);
-  out.bytes(Uint8Array.from(FORM_TYPE));
+  out.bytes(Uint8Array.from(CONTAINER.formType));
   doc.chunks.forEach((chunk, index) => {
     putChunk(out, chunk, settings, index);
   });
@@ -2866,9 +2753,9 @@ export class Writer {
     this.sink = sink;
     this.formSize = formSize;
     this.current = settings ?? DEFAULT_SETTINGS;
-    this.buf.bytes(Uint8Array.from(FORM));
+    this.buf.bytes(Uint8Array.from(CONTAINER.formId));
     this.buf.u32(formSize ?? 0);
-    this.buf.bytes(Uint8Array.from(FORM_TYPE));
+    this.buf.bytes(Uint8Array.from(CONTAINER.formType));
   }
 
   get settings(): Settings {

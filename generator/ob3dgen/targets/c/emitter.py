@@ -33,6 +33,8 @@ COPIED = {
     "ob3d_types.h": "include/ob3d_types.h",
     "ob3d_rt.h": "src/ob3d_rt.h",
     "ob3d_rt.c": "src/ob3d_rt.c",
+    "ob3d_container.h": "src/ob3d_container.h",
+    "ob3d_container.c": "src/ob3d_container.c",
     "ob3d_check.h": "src/ob3d_check.h",
     "ob3d_check.c": "src/ob3d_check.c",
     "ob3d_c.c": "cli/ob3d_c.c",

@@ -76,7 +76,7 @@ class PythonEmitter:
         }
         context.update(validation_context(schema))
         files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
-        for name in ("_runtime.py", "_validate.py"):
+        for name in ("_runtime.py", "_container.py", "_validate.py"):
             runtime = (RUNTIME / name).read_text(encoding="utf-8")
             files[f"ob3d/{name}"] = (
                 f"# {header_text(schema)}\n# Copied from generator/ob3dgen/targets/python/runtime/{name}.\n" + runtime

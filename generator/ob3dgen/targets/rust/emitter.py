@@ -42,6 +42,7 @@ GENERATED = {
 
 COPIED = {
     "runtime.rs": "src/runtime.rs",
+    "container.rs": "src/container.rs",
     "check.rs": "src/check.rs",
     "stream.rs": "src/stream.rs",
     "ob3d_rs.rs": "src/bin/ob3d-rs.rs",

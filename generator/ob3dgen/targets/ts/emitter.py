@@ -35,7 +35,12 @@ MODULES = {
     "README.md.j2": "README.md",
     "test.mjs.j2": "test/basic.test.mjs",
 }
-RUNTIME_FILES = {"runtime.ts": "src/runtime.ts", "validate.ts": "src/validate.ts", "cli.ts": "src/cli.ts"}
+RUNTIME_FILES = {
+    "runtime.ts": "src/runtime.ts",
+    "container.ts": "src/container.ts",
+    "validate.ts": "src/validate.ts",
+    "cli.ts": "src/cli.ts",
+}
 
 _IMPORT_LIST = re.compile(r"import \{\n((?:  (?:type )?\w+,\n)+)\} from (\"[./\w]+\");\n")
 

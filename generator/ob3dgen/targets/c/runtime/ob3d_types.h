@@ -221,6 +221,9 @@ typedef struct ob3d_sink {
     int (*write_at)(void *ctx, uint64_t offset, const uint8_t *data, size_t n); /* NULL: cannot seek */
 } ob3d_sink;
 
+/* A size or count left for the writer to patch in (the sink must seek). */
+#define OB3D_UNKNOWN UINT64_MAX
+
 /* A sink appending to an open file; seekable when the file is. */
 OB3D_API void ob3d_sink_file(FILE *f, ob3d_sink *out);
 /* A sink appending to a growable buffer (always seekable). */

@@ -6,9 +6,9 @@
 //! that grows only as far as the largest record needs.
 
 use crate::codec::{
-    be32, check_form, check_head, chunk_decoder, counted_info, decode_pref, encode_chunk, encode_record, id4, is_pref,
-    pref_settings, second_pref, CountedInfo, Settings, FORM_ID, FORM_TYPE,
+    chunk_decoder, counted_info, decode_pref, encode_chunk, encode_record, pref_settings, CountedInfo, Settings, CONTAINER,
 };
+use crate::container::{be32, check_head, id4};
 use crate::errors::Category;
 use crate::messages;
 use crate::json::{chunk_json, record_json, FORMAT};
@@ -124,7 +124,7 @@ impl<R: Read + Seek> Stream<R> {
         if let Some(dst) = head.get_mut(..got) {
             src.seek(SeekFrom::Start(0)).and_then(|_| src.read_exact(dst)).or_else(|e| io_fail(0, e))?;
         }
-        let end = check_form(&head, len)?;
+        let end = CONTAINER.check_form(&head, len)?;
         // The walk keeps only where PREF is, so its memory does not grow with the file.
         let mut pref_at: Option<(u32, u64, u32)> = None;
         let mut pos = 12;
@@ -136,9 +136,9 @@ impl<R: Read + Seek> Stream<R> {
                 src.seek(SeekFrom::Start(pos)).and_then(|_| src.read_exact(dst)).or_else(|e| io_fail(pos, e))?;
             }
             let (size, next) = check_head(head.get(..want).unwrap_or(&[]), pos, end)?;
-            if is_pref(&head) {
+            if CONTAINER.is_pref(&head) {
                 if pref_at.is_some() {
-                    return second_pref(pos as usize);
+                    return CONTAINER.second_pref(pos as usize);
                 }
                 pref_at = Some((index, pos, size));
             }
@@ -440,9 +440,9 @@ impl<W: Write> Writer<W> {
 
     fn make(sink: W, form_size: Option<u32>, settings: Option<Settings>) -> Writer<W> {
         let mut buf = Vec::with_capacity(FLUSH_AT + 1024);
-        buf.extend_from_slice(&FORM_ID);
+        buf.extend_from_slice(&CONTAINER.form_id);
         buf.extend_from_slice(&form_size.unwrap_or(0).to_be_bytes());
-        buf.extend_from_slice(&FORM_TYPE);
+        buf.extend_from_slice(&CONTAINER.form_type);
         Writer {
             sink,
             patch: None,
