@@ -5,7 +5,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ob3dtools.bench import harness
+import pytest
+from ob3dtools.bench import compare, harness, workloads
+from ob3dtools.codecs import PROGRAMS
 
 
 def test_a_small_run_reports_each_measure_once(tmp_path: Path) -> None:
@@ -121,3 +123,27 @@ def test_a_restream_that_fails_leaves_no_copy_and_never_overwrites_one(tmp_path:
     good.write_bytes((REPO / "conformance" / "corpus" / "valid" / "scene.ob3d").read_bytes())
     done = ob3d_cli("bench", "--codec", "python", "--file", str(good), "--op", "restream", "--repeat", "1")
     assert done.returncode == 0 and not (tmp_path / "scene.ob3d.copy").exists(), done.stderr
+
+
+def test_compare_times_a_snapshot_against_the_current_build_and_rejects_a_broken_one(tmp_path: Path) -> None:
+    """The before/after bench (issue 34): the same build on both sides, two rounds, each a row."""
+    codecs = ["python-pure", *(["c"] if PROGRAMS["c"].exists() else [])]
+    kept = compare.snapshot(tmp_path / "before")
+    assert tmp_path / "before" / "python" in kept
+    mesh = workloads.write(tmp_path, "mesh-200.ob3d", workloads.mesh(200))
+    before = compare.Build(tmp_path / "before", tmp_path / "before" / "python")
+    rows = compare.compare(before, compare.CURRENT, codecs, [("mesh-200", mesh)], rounds=2)
+    ops = [r.split(" | ")[1:3] for r in rows]
+    want = [["python-pure", "decode"], ["python-pure", "encode"], ["python-pure", "stream"]]
+    if "c" in codecs:
+        want += [["c", op] for op in ("decode", "encode", "view", "stream", "restream")]
+    assert ops == want
+    for r in rows:  # nine cells: three names, then medians, a ratio, minimums, a ratio
+        cells = r.strip("| ").split(" | ")
+        assert len(cells) == 9 and all(float(c) >= 0 for c in cells[3:])
+        assert float(cells[5]) > 0 and float(cells[8]) > 0  # ratios of positive times
+    # a before tree without the codec is one line naming it, not a traceback
+    broken = compare.Build(tmp_path / "none", tmp_path / "none" / "python")
+    if "c" in codecs:
+        with pytest.raises(SystemExit, match=r"^c decode of .*mesh-200.ob3d"):
+            compare.compare(broken, compare.CURRENT, ["c"], [("mesh-200", mesh)], rounds=1)
