@@ -4,6 +4,7 @@ tools read it, and no other source file spells the list out."""
 
 from __future__ import annotations
 
+import importlib
 import re
 import shutil
 import subprocess
@@ -13,6 +14,7 @@ from pathlib import Path
 import pytest
 from conftest import REPO
 from ob3dgen import targets
+from ob3dgen.codegen.imports import prune_imports
 from ob3dgen.generate import emitters
 from ob3dgen.targets.build import programs
 
@@ -134,3 +136,24 @@ def test_under_ci_a_codec_that_is_not_built_fails_the_run(tmp_path: Path) -> Non
     done = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=REPO)
     assert done.returncode == 4, done.stdout[-1000:] + done.stderr[-1000:]
     assert f"CI=true, but these codecs are not built under {tmp_path / 'empty'}: c, rust, ts" in done.stderr
+
+
+# Each target's spelling of an import list, pruned by the one codegen/imports.py:
+# (target, generated text, what is left of it).
+PRUNED = [
+    ("python", "from ._runtime import (\n    a,\n    b,\n)\nx = a\n", "from ._runtime import (\n    a,\n)\nx = a\n"),
+    ("python", "from ._runtime import (\n    b,\n)\nx = a\n", "x = a\n"),
+    ("python", "from ._runtime import (\n    ab,\n)\nx = abc\n", "x = abc\n"),  # a longer name is not a use
+    ("rust", "use crate::runtime::{a, b, Cc};\nfn f() { a(); Cc::x(); }",
+     "use crate::runtime::{a, Cc};\nfn f() { a(); Cc::x(); }"),
+    ("rust", "use crate::runtime::{b};\nfn f() {}", "\nfn f() {}"),
+    ("ts", 'import {\n  a,\n  b,\n  type C,\n} from "./x.js";\nconst y: C = a;\n',
+     'import {\n  a,\n  type C,\n} from "./x.js";\nconst y: C = a;\n'),
+    ("ts", 'import {\n  a,\n} from "./x.js";\nconst y = z.a;\n', "const y = z.a;\n"),  # a member is not a use
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("target", "text", "left"), PRUNED)
+def test_each_target_s_import_lists_keep_only_the_names_the_module_uses(target: str, text: str, left: str) -> None:
+    emitter = importlib.import_module(f"ob3dgen.targets.{target}.emitter")
+    assert prune_imports(text, emitter.IMPORTS) == left

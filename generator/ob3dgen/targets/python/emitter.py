@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 from typing import assert_never
 
+from ob3dgen.codegen.imports import ImportList, lines, prune_imports
 from ob3dgen.codegen.naming import wrap
 from ob3dgen.ir import ops
 from ob3dgen.ir.layout import plan_of
@@ -34,27 +35,12 @@ MODULES = {
 }
 
 
-_IMPORT_LIST = re.compile(r"from (\.\w+) import \(\n((?:    \w+,\n)+)\)\n")
-
-
-def prune_imports(text: str) -> str:
-    r"""Drop the runtime names a module never uses: the templates import
-    what any schema may need, and ruff would refuse the rest.
-
-    >>> print(prune_imports("from ._runtime import (\n    a,\n    b,\n)\nx = a\n"), end="")
-    from ._runtime import (
-        a,
-    )
-    x = a
-    """
-
-    def keep(m: re.Match[str]) -> str:
-        rest = text[: m.start()] + text[m.end() :]
-        names = [x.strip().rstrip(",") for x in m.group(2).splitlines()]
-        used = [x for x in names if re.search(rf"\b{re.escape(x)}\b", rest)]
-        return f"from {m.group(1)} import (\n" + "".join(f"    {x},\n" for x in used) + ")\n" if used else ""
-
-    return _IMPORT_LIST.sub(keep, text)
+# how a Python module's import lists are spelled (codegen/imports.py prunes them)
+IMPORTS = ImportList(
+    re.compile(r"from (?P<module>\.\w+) import \(\n(?P<names>(?:    \w+,\n)+)\)\n"),
+    lines,
+    lambda module, names: f"from {module} import (\n" + "".join(f"    {x},\n" for x in names) + ")\n",
+)
 
 
 class PythonEmitter:
@@ -75,7 +61,7 @@ class PythonEmitter:
             "version": codec_version(schema.info.version),
         }
         context.update(validation_context(schema))
-        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
+        files = {out: prune_imports(env.get_template(tmpl).render(context), IMPORTS) for tmpl, out in MODULES.items()}
         for name in ("_runtime.py", "_container.py", "_validate.py"):
             runtime = (RUNTIME / name).read_text(encoding="utf-8")
             files[f"ob3d/{name}"] = (

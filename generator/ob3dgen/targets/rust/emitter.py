@@ -7,6 +7,7 @@ import re
 import subprocess
 from pathlib import Path
 
+from ob3dgen.codegen.imports import ImportList, prune_imports
 from ob3dgen.ir.sample import sample, showcase, unnamed_value
 from ob3dgen.schema.model import Schema
 
@@ -79,7 +80,7 @@ class RustEmitter:
             **validation_context(schema),
         }
         check_kinds()
-        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in GENERATED.items()}
+        files = {out: prune_imports(env.get_template(tmpl).render(context), IMPORTS) for tmpl, out in GENERATED.items()}
         variants = {e.name: code.naming.error_variant(e.name) for e in schema.errors}
         files["src/messages.rs"] = rust_module(schema, header, variants)
         made = sample(schema)
@@ -104,25 +105,12 @@ class RustEmitter:
         return files
 
 
-_USE_LIST = re.compile(r"use crate::(\w+)::\{([^}]*)\};")
-
-
-def prune_imports(text: str) -> str:
-    r"""Drop the names of a ``use crate::m::{...}`` list that the file never
-    uses: a schema without, say, fixed-size float arrays needs no ``Float``
-    in its JSON module, and clippy -D warnings would refuse the import.
-
-    >>> prune_imports("use crate::runtime::{a, b, Cc};\nfn f() { a(); Cc::x(); }")
-    'use crate::runtime::{a, Cc};\nfn f() { a(); Cc::x(); }'
-    """
-
-    def keep(m: re.Match[str]) -> str:
-        rest = text[: m.start()] + text[m.end() :]
-        names = [x.strip() for x in m.group(2).split(",") if x.strip()]
-        used = [x for x in names if re.search(rf"\b{re.escape(x)}\b", rest)]
-        return f"use crate::{m.group(1)}::{{{', '.join(used)}}};" if used else ""
-
-    return _USE_LIST.sub(keep, text)
+# how a Rust module's use lists are spelled (codegen/imports.py prunes them)
+IMPORTS = ImportList(
+    re.compile(r"use crate::(?P<module>\w+)::\{(?P<names>[^}]*)\};"),
+    lambda names: [x.strip() for x in names.split(",") if x.strip()],
+    lambda module, names: f"use crate::{module}::{{{', '.join(names)}}};",
+)
 
 
 def rustfmt(text: str, config: Path) -> str:

@@ -7,6 +7,7 @@ import re
 from pathlib import Path
 from typing import assert_never
 
+from ob3dgen.codegen.imports import ImportList, lines, prune_imports
 from ob3dgen.ir import ops
 from ob3dgen.ir.layout import plan_of
 from ob3dgen.ir.plan import ArrayPlan, Fixed, FromLength, LengthPlan, ScalarPlan, Size, TextPlan
@@ -42,28 +43,14 @@ RUNTIME_FILES = {
     "cli.ts": "src/cli.ts",
 }
 
-_IMPORT_LIST = re.compile(r"import \{\n((?:  (?:type )?\w+,\n)+)\} from (\"[./\w]+\");\n")
-
-
-def prune_imports(text: str) -> str:
-    r"""Drop the names a module imports but never uses: the templates import
-    what any schema may need, and tsc's noUnusedLocals would refuse the rest.
-
-    >>> print(prune_imports('import {\n  a,\n  b,\n  type C,\n} from "./x.js";\nconst y: C = a;\n'), end="")
-    import {
-      a,
-      type C,
-    } from "./x.js";
-    const y: C = a;
-    """
-
-    def keep(m: re.Match[str]) -> str:
-        rest = text[: m.start()] + text[m.end() :]
-        names = [x.strip().rstrip(",") for x in m.group(1).splitlines()]
-        used = [x for x in names if re.search(rf"(?<![\w.]){re.escape(x.split()[-1])}\b", rest)]
-        return "import {\n" + "".join(f"  {x},\n" for x in used) + f"}} from {m.group(2)};\n" if used else ""
-
-    return _IMPORT_LIST.sub(keep, text)
+# how a TypeScript module's import lists are spelled (codegen/imports.py prunes them)
+IMPORTS = ImportList(
+    re.compile(r"import \{\n(?P<names>(?:  (?:type )?\w+,\n)+)\} from (?P<module>\"[./\w]+\");\n"),
+    lines,
+    lambda module, names: "import {\n" + "".join(f"  {x},\n" for x in names) + f"}} from {module};\n",
+    bound=lambda entry: entry.split()[-1],  # "type C" binds C
+    use=r"(?<![\w.])",  # not a member access: x.a is not a use of a
+)
 
 
 def tsstr(text: str) -> str:
@@ -99,7 +86,7 @@ class TsEmitter:
             "tag_keys": TAG_KEYS,
         }
         context.update(validation_context(schema))
-        files = {out: prune_imports(env.get_template(tmpl).render(context)) for tmpl, out in MODULES.items()}
+        files = {out: prune_imports(env.get_template(tmpl).render(context), IMPORTS) for tmpl, out in MODULES.items()}
         for name, out in RUNTIME_FILES.items():
             runtime = (RUNTIME / name).read_text(encoding="utf-8")
             shebang = ""
