@@ -1,7 +1,8 @@
 # Generated from schema/ob3d.yaml, schema version 1.38, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_container.py.
-"""The IFF container walk: the FORM header, every chunk header and the one
-settings chunk (R27), the same for whole decoding and for streaming.
+"""The IFF container: its walk (the FORM header, every chunk header and the
+one settings chunk, R27), the same for whole decoding and for streaming, and
+the stream writer's framing (``FormWriter``).
 
 Hand-written and format-agnostic: what the schema decides of its container
 (the FORM's ID and type, the settings chunk's ID) comes in a ``Container``;
@@ -17,12 +18,13 @@ import os
 import shutil
 import struct
 import tempfile
-from collections.abc import Iterator
+from abc import ABC, abstractmethod
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Any, BinaryIO
+from typing import Any, BinaryIO, Generic, NoReturn, TypeVar
 
 from . import _messages as M
-from ._runtime import fail_with
+from ._runtime import ModelProblem, fail_model, fail_with
 
 _U32 = struct.Struct(">I")
 RELEASE_EVERY = 16 << 20  # streaming gives back decoded pages every 16 MiB
@@ -81,7 +83,7 @@ def headers(buf: Any, end: int) -> Iterator[Head]:
     while pos < end:
         if end - pos < 8:
             fail_with(M.chunk_stray(end - pos), pos, "/container")
-        ident = bytes(buf[pos:pos + 4])
+        ident = bytes(buf[pos : pos + 4])
         size = _U32.unpack_from(buf, pos + 4)[0]
         body = pos + 8
         if size > end - body:
@@ -157,3 +159,183 @@ def release(buf: Any, start: int, upto: int) -> int:
     if isinstance(buf, mmap.mmap) and end > start and hasattr(mmap, "MADV_DONTNEED"):
         buf.madvise(mmap.MADV_DONTNEED, start, end - start)
     return max(start, end)
+
+
+def seekable(dest: BinaryIO) -> bool:
+    """Whether the writer can patch what it wrote to ``dest`` before."""
+    try:
+        dest.tell()
+        return dest.seekable()
+    except (OSError, AttributeError, io.UnsupportedOperation):
+        return False
+
+
+S = TypeVar("S")
+RecordEncoder = Callable[[bytearray, Any, S], None]
+FLUSH_AT = 1 << 16  # bytes gathered before they go to the destination
+
+
+class FormWriter(ABC, Generic[S]):
+    """The stream writer's framing, for settings of type S: the FORM header,
+    chunk headers and record counts, sizes and counts patched where they were
+    not declared (or checked where they were), bytes gathered before they go
+    to the destination.  The codec's Writer says how a chunk is encoded, what
+    settings it makes, and which chunks hold records."""
+
+    def __init__(self, dest: BinaryIO, form_size: int | None, settings: S, container: Container) -> None:
+        self._origin: int | None = dest.tell() if seekable(dest) else None
+        if form_size is None and self._origin is None:
+            fail_model("/", M.writer_unseekable_form()[1])
+        if form_size is not None and not 4 <= form_size <= 0xFFFFFFFF:
+            fail_model("/", M.writer_form_size()[1])
+        self._dest = dest
+        self._form_size = form_size
+        self._settings = settings
+        self._buf = bytearray(container.form_id + _U32.pack(form_size or 0) + container.form_type)
+        self._flushed = 0
+        self._chunks = 0
+        self._failed = False
+        self._closed = False
+        # the chunk of records being written: its encoder, header offset, declared count and size
+        self._open: tuple[RecordEncoder[S], int, int | None, int | None] | None = None
+        self._records = 0
+        self._count_width = 4
+
+    # what the codec's Writer says
+
+    def _chunk_settings(self, chunk: Any, index: int) -> S:
+        """The settings chunk ``index`` is written in, and every later one (R4)."""
+        return self._settings
+
+    @abstractmethod
+    def _put_chunk(self, out: bytearray, chunk: Any, settings: S, index: int) -> None:
+        """Append one framed chunk to out; BadModelError at /chunks/index."""
+
+    @abstractmethod
+    def _record_encoder(self, chunk_id: str) -> tuple[int, RecordEncoder[S]] | None:
+        """The count width and record encoder of a chunk of records; None for any other ID."""
+
+    # the framing
+
+    @property
+    def settings(self) -> S:
+        return self._settings
+
+    def _usable(self, in_records: bool) -> None:
+        if self._failed or self._closed:
+            fail_model("/", M.writer_failed()[1])
+        if in_records and self._open is None:
+            fail_model("/", M.writer_no_chunk()[1])
+        if not in_records and self._open is not None:
+            fail_model(f"/chunks/{self._chunks}", M.writer_chunk_open()[1])
+
+    def _fail(self, path: str, message: str) -> NoReturn:
+        self._failed = True
+        fail_model(path, message)
+
+    def _flush(self, threshold: int = FLUSH_AT) -> None:
+        if len(self._buf) >= threshold and self._buf:
+            self._dest.write(self._buf)
+            self._flushed += len(self._buf)
+            self._buf = bytearray()
+
+    def _patch(self, at: int, value: int, width: int = 4) -> None:
+        """Patch a big-endian value already written: a size, or a count of its schema width."""
+        data = value.to_bytes(width, "big")
+        if at >= self._flushed:
+            self._buf[at - self._flushed : at - self._flushed + width] = data
+            return
+        assert self._origin is not None
+        back = self._dest.tell()
+        self._dest.seek(self._origin + at)
+        self._dest.write(data)
+        self._dest.seek(back)
+
+    def chunk(self, chunk: Any) -> None:
+        """A whole chunk of any kind."""
+        self._usable(False)
+        index = self._chunks
+        self._settings = self._chunk_settings(chunk, index)
+        self._put_chunk(self._buf, chunk, self._settings, index)
+        self._chunks += 1
+        self._flush()
+
+    def begin(self, chunk_id: str, count: int | None = None, size: int | None = None) -> None:
+        """Open a chunk of records: its count and ckSize, or None to patch them."""
+        self._usable(False)
+        path = f"/chunks/{self._chunks}"
+        entry = self._record_encoder(chunk_id)
+        if entry is None:
+            fail_model(path, M.not_records()[1])
+        if (count is None or size is None) and self._origin is None:
+            fail_model(path, M.writer_unseekable_chunk()[1])
+        width = entry[0]
+        count_max = (1 << (8 * width)) - 1
+        if size is not None and not 0 <= size <= 0xFFFFFFFF:
+            fail_model(path, M.writer_size_beyond()[1])
+        if count is not None and not 0 <= count <= count_max:
+            fail_model(path, M.writer_count_beyond(count_max)[1])
+        self._open = (entry[1], self._flushed + len(self._buf), count, size)
+        self._count_width = width
+        self._records = 0
+        self._buf += chunk_id.encode("latin-1") + _U32.pack(size or 0) + (count or 0).to_bytes(width, "big")
+        self._flush()
+
+    def record(self, record: Any) -> None:
+        """One record of the open chunk."""
+        self._usable(True)
+        assert self._open is not None
+        encode_record, _, count, _ = self._open
+        path = f"/chunks/{self._chunks}"
+        if count is not None and self._records >= count:
+            fail_model(path, M.writer_more_records(count)[1])
+        count_max = (1 << (8 * self._count_width)) - 1
+        if self._records == count_max:
+            fail_model(path, M.writer_records_max(count_max)[1])
+        start = len(self._buf)
+        try:
+            encode_record(self._buf, record, self._settings)
+        except ModelProblem as p:
+            del self._buf[start:]
+            fail_model(f"{path}/records/{self._records}{p.path}", p.message)
+        self._records += 1
+        if len(self._buf) >= FLUSH_AT:
+            self._flush()
+
+    def end(self) -> None:
+        """Close the chunk of records: declared values are checked, unknown ones patched."""
+        self._usable(True)
+        assert self._open is not None
+        _, at, count, declared = self._open
+        path = f"/chunks/{self._chunks}"
+        size = self._flushed + len(self._buf) - at - 8
+        if size > 0xFFFFFFFF:
+            self._fail(path, M.chunk_too_big()[1])
+        if declared is not None and size != declared:
+            self._fail(path, M.writer_bytes_written(size, declared)[1])
+        if count is not None and self._records != count:
+            self._fail(path, M.writer_records_written(self._records, count)[1])
+        if declared is None:
+            self._patch(at + 4, size)
+        if count is None:
+            self._patch(at + 8, self._records, self._count_width)
+        if size & 1:
+            self._buf.append(0)
+        self._open = None
+        self._chunks += 1
+        self._flush()
+
+    def close(self) -> None:
+        """Finish the FORM and write the last bytes; the destination stays open."""
+        if self._closed:
+            return
+        self._usable(False)
+        size = self._flushed + len(self._buf) - 8
+        if size > 0xFFFFFFFF:
+            self._fail("/chunks", M.form_too_big()[1])
+        if self._form_size is not None and size != self._form_size:
+            self._fail("/chunks", M.writer_form_written(size, self._form_size)[1])
+        if self._form_size is None:
+            self._patch(4, size)
+        self._flush(0)
+        self._closed = True

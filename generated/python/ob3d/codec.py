@@ -10,25 +10,27 @@ bytes left in its chunk before anything is allocated (R28).
 from __future__ import annotations
 
 import importlib
-import io
 import os
 import struct
 import warnings
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Any, BinaryIO, NoReturn
+from typing import Any, BinaryIO
 
 from . import _messages as M
 from ._container import (
     RELEASE_EVERY,
     Container,
+    FormWriter,
     Head,
+    RecordEncoder,
     describe,
     find_pref,
     form_end,
     headers,
     mapped,
     release,
+    seekable,
     walk,
 )
 from ._runtime import (
@@ -2641,10 +2643,7 @@ def chunk_size(chunk: Chunk, settings: Settings = DEFAULT_SETTINGS) -> int:
     return int(_U32.unpack_from(out, 4)[0])
 
 
-_FLUSH_AT = 1 << 16
-
-
-class Writer:
+class Writer(FormWriter[Settings]):
     """Write a FORM OB3D file chunk by chunk and record by record, in memory
     independent of its size.
 
@@ -2661,27 +2660,14 @@ class Writer:
             for record in records:
                 w.record(record)
             w.end()
+
+    The framing (``begin``, ``record``, ``end``, ``close``) is the runtime's
+    (``_container.FormWriter``); this class adds the schema's chunks.
     """
 
     def __init__(self, dest: BinaryIO, form_size: int | None = None, settings: Settings | None = None) -> None:
-        self._origin: int | None = dest.tell() if _seekable(dest) else None
-        if form_size is None and self._origin is None:
-            fail_model("/", M.writer_unseekable_form()[1])
-        if form_size is not None and not 4 <= form_size <= 0xFFFFFFFF:
-            fail_model("/", M.writer_form_size()[1])
-        self._dest = dest
-        self._form_size = form_size
-        self._settings = settings if settings is not None else DEFAULT_SETTINGS
-        self._buf = bytearray(_FORM + _U32.pack(form_size or 0) + _FORM_TYPE)
-        self._flushed = 0
-        self._chunks = 0
+        super().__init__(dest, form_size, settings if settings is not None else DEFAULT_SETTINGS, _CONTAINER)
         self._seen_pref = False
-        self._failed = False
-        self._closed = False
-        # the chunk of records being written
-        self._open: tuple[Callable[[bytearray, Any, Settings], None], int, int | None, int | None] | None = None
-        self._records = 0
-        self._count_width = 4
 
     def __enter__(self) -> Writer:
         return self
@@ -2690,135 +2676,26 @@ class Writer:
         if kind is None:
             self.close()
 
-    @property
-    def settings(self) -> Settings:
-        return self._settings
-
-    def _usable(self, in_records: bool) -> None:
-        if self._failed or self._closed:
-            fail_model("/", M.writer_failed()[1])
-        if in_records and self._open is None:
-            fail_model("/", M.writer_no_chunk()[1])
-        if not in_records and self._open is not None:
-            fail_model(f"/chunks/{self._chunks}", M.writer_chunk_open()[1])
-
-    def _fail(self, path: str, message: str) -> NoReturn:
-        self._failed = True
-        fail_model(path, message)
-
-    def _flush(self, threshold: int = _FLUSH_AT) -> None:
-        if len(self._buf) >= threshold and self._buf:
-            self._dest.write(self._buf)
-            self._flushed += len(self._buf)
-            self._buf = bytearray()
-
-    def _patch(self, at: int, value: int, width: int = 4) -> None:
-        """Patch a big-endian value already written: a size, or a count of its schema width."""
-        data = value.to_bytes(width, "big")
-        if at >= self._flushed:
-            self._buf[at - self._flushed : at - self._flushed + width] = data
-            return
-        assert self._origin is not None
-        back = self._dest.tell()
-        self._dest.seek(self._origin + at)
-        self._dest.write(data)
-        self._dest.seek(back)
-
     def chunk(self, chunk: Chunk) -> None:
         """A whole chunk of any kind."""
-        self._usable(False)
-        index = self._chunks
-        if type(chunk) is PrefChunk:
-            if self._seen_pref:
-                fail_model(f"/chunks/{index}", M.pref_second()[1])
-            mine = _pref_of(chunk, index)
-            if index and mine.encodings() != self._settings.encodings():
-                fail_model(f"/chunks/{index}", M.writer_pref_differs("Writer")[1])
-            self._settings = mine
-            self._seen_pref = True
-        _put_chunk(self._buf, chunk, self._settings, index)
-        self._chunks += 1
-        self._flush()
+        super().chunk(chunk)
 
-    def begin(self, chunk_id: str, count: int | None = None, size: int | None = None) -> None:
-        """Open a chunk of records: its count and ckSize, or None to patch them."""
-        self._usable(False)
-        path = f"/chunks/{self._chunks}"
-        entry = _RECORD_ENCODERS.get(chunk_id)
-        if entry is None:
-            fail_model(path, M.not_records()[1])
-        if (count is None or size is None) and self._origin is None:
-            fail_model(path, M.writer_unseekable_chunk()[1])
-        width = entry[0]
-        count_max = (1 << (8 * width)) - 1
-        if size is not None and not 0 <= size <= 0xFFFFFFFF:
-            fail_model(path, M.writer_size_beyond()[1])
-        if count is not None and not 0 <= count <= count_max:
-            fail_model(path, M.writer_count_beyond(count_max)[1])
-        self._open = (entry[1], self._flushed + len(self._buf), count, size)
-        self._count_width = width
-        self._records = 0
-        self._buf += chunk_id.encode("latin-1") + _U32.pack(size or 0) + (count or 0).to_bytes(width, "big")
-        self._flush()
+    def _chunk_settings(self, chunk: Chunk, index: int) -> Settings:
+        if type(chunk) is not PrefChunk:
+            return self._settings
+        if self._seen_pref:
+            fail_model(f"/chunks/{index}", M.pref_second()[1])
+        mine = _pref_of(chunk, index)
+        if index and mine.encodings() != self._settings.encodings():
+            fail_model(f"/chunks/{index}", M.writer_pref_differs("Writer")[1])
+        self._seen_pref = True
+        return mine
 
-    def record(self, record: Any) -> None:
-        """One record of the open chunk."""
-        self._usable(True)
-        assert self._open is not None
-        encode_record, _, count, _ = self._open
-        path = f"/chunks/{self._chunks}"
-        if count is not None and self._records >= count:
-            fail_model(path, M.writer_more_records(count)[1])
-        count_max = (1 << (8 * self._count_width)) - 1
-        if self._records == count_max:
-            fail_model(path, M.writer_records_max(count_max)[1])
-        start = len(self._buf)
-        try:
-            encode_record(self._buf, record, self._settings)
-        except ModelProblem as p:
-            del self._buf[start:]
-            fail_model(f"{path}/records/{self._records}{p.path}", p.message)
-        self._records += 1
-        if len(self._buf) >= _FLUSH_AT:
-            self._flush()
+    def _put_chunk(self, out: bytearray, chunk: Chunk, settings: Settings, index: int) -> None:
+        _put_chunk(out, chunk, settings, index)
 
-    def end(self) -> None:
-        """Close the chunk of records: declared values are checked, unknown ones patched."""
-        self._usable(True)
-        assert self._open is not None
-        _, at, count, declared = self._open
-        path = f"/chunks/{self._chunks}"
-        size = self._flushed + len(self._buf) - at - 8
-        if size > 0xFFFFFFFF:
-            self._fail(path, M.chunk_too_big()[1])
-        if declared is not None and size != declared:
-            self._fail(path, M.writer_bytes_written(size, declared)[1])
-        if count is not None and self._records != count:
-            self._fail(path, M.writer_records_written(self._records, count)[1])
-        if declared is None:
-            self._patch(at + 4, size)
-        if count is None:
-            self._patch(at + 8, self._records, self._count_width)
-        if size & 1:
-            self._buf.append(0)
-        self._open = None
-        self._chunks += 1
-        self._flush()
-
-    def close(self) -> None:
-        """Finish the FORM and write the last bytes; the destination stays open."""
-        if self._closed:
-            return
-        self._usable(False)
-        size = self._flushed + len(self._buf) - 8
-        if size > 0xFFFFFFFF:
-            self._fail("/chunks", M.form_too_big()[1])
-        if self._form_size is not None and size != self._form_size:
-            self._fail("/chunks", M.writer_form_written(size, self._form_size)[1])
-        if self._form_size is None:
-            self._patch(4, size)
-        self._flush(0)
-        self._closed = True
+    def _record_encoder(self, chunk_id: str) -> tuple[int, RecordEncoder[Settings]] | None:
+        return _RECORD_ENCODERS.get(chunk_id)
 
 
 def copy(source: str | os.PathLike[str] | BinaryIO, dest: BinaryIO) -> None:
@@ -2828,7 +2705,7 @@ def copy(source: str | os.PathLike[str] | BinaryIO, dest: BinaryIO) -> None:
     the source's otherwise."""
     writer: Writer | None = None
     open_records = False
-    declared = not _seekable(dest)
+    declared = not seekable(dest)
     for item in stream(source):
         if type(item) is StreamChunk:
             if writer is None:
@@ -2850,11 +2727,3 @@ def copy(source: str | os.PathLike[str] | BinaryIO, dest: BinaryIO) -> None:
     if open_records:
         writer.end()
     writer.close()
-
-
-def _seekable(dest: BinaryIO) -> bool:
-    try:
-        dest.tell()
-        return dest.seekable()
-    except (OSError, AttributeError, io.UnsupportedOperation):
-        return False

@@ -8,7 +8,19 @@
  * bytes left in its chunk before anything is allocated (R28).
  */
 
-import { type Container, type Input, findPref, formEnd, headers, memoryInput, walk, windowed } from "./container.js";
+import {
+  type Container,
+  FormWriter,
+  type Input,
+  type RecordEncoder,
+  type Sink,
+  findPref,
+  formEnd,
+  headers,
+  memoryInput,
+  walk,
+  windowed,
+} from "./container.js";
 import * as M from "./messages.js";
 import {
   ByteSink,
@@ -2382,7 +2394,7 @@ const RECORD_DECODERS = new Map<number, RecordDecoder>([
 ]);
 
 /** Chunks of records by ID: their count width and record encoder, for the streaming writer. */
-const RECORD_ENCODERS = new Map<string, { countSize: number; encode: (out: ByteSink, t: never, s: Settings) => void }>([
+const RECORD_ENCODERS = new Map<string, RecordEncoder<Settings>>([
   ["MACR", { countSize: 4, encode: erMacr }],
   ["SBAS", { countSize: 4, encode: erSbas }],
   ["TRGB", { countSize: 4, encode: erTrgb }],
@@ -2717,14 +2729,6 @@ export function chunkSize(chunk: T.Chunk, settings: Settings = DEFAULT_SETTINGS)
   return out.dv.getUint32(4);
 }
 
-/** Where a Writer puts its bytes; one with `writeAt` can seek, and gets its sizes patched. */
-export interface Sink {
-  write(data: Uint8Array): void;
-  writeAt?: (at: number, data: Uint8Array) => void;
-}
-
-const FLUSH_AT = 1 << 16;
-
 /**
  * Write a FORM OB3D file chunk by chunk and record by
  * record, in memory independent of its size.
@@ -2734,154 +2738,30 @@ const FLUSH_AT = 1 << 16;
  * them), and each is checked against what was written.  `settings` size the
  * floats (R4); without them they come from a PREF chunk written first.
  */
-export class Writer {
-  private readonly sink: Sink;
-  private readonly formSize: number | undefined;
-  private current: Settings;
-  private buf = new ByteSink(FLUSH_AT * 2);
-  private flushed = 0;
-  private chunks = 0;
+export class Writer extends FormWriter<Settings, T.Chunk, AnyRecord> {
   private seenPref = false;
-  private failed = false;
-  private closed = false;
-  private open: { encode: (out: ByteSink, t: never, s: Settings) => void; at: number; count?: number; size?: number; width: number } | null = null;
-  private records = 0;
 
   constructor(sink: Sink, formSize?: number, settings?: Settings) {
-    if (formSize === undefined && sink.writeAt === undefined) failModel("/", M.writerUnseekableForm()[1]);
-    if (formSize !== undefined && !(formSize >= 4 && formSize <= 0xffffffff)) failModel("/", M.writerFormSize()[1]);
-    this.sink = sink;
-    this.formSize = formSize;
-    this.current = settings ?? DEFAULT_SETTINGS;
-    this.buf.bytes(Uint8Array.from(CONTAINER.formId));
-    this.buf.u32(formSize ?? 0);
-    this.buf.bytes(Uint8Array.from(CONTAINER.formType));
+    super(sink, formSize, settings ?? DEFAULT_SETTINGS, CONTAINER);
   }
 
-  get settings(): Settings {
-    return this.current;
-  }
-
-  private usable(inRecords: boolean): void {
-    if (this.failed || this.closed) failModel("/", M.writerFailed()[1]);
-    if (inRecords && this.open === null) failModel("/", M.writerNoChunk()[1]);
-    if (!inRecords && this.open !== null) failModel(`/chunks/${this.chunks}`, M.writerChunkOpen()[1]);
-  }
-
-  private fail(path: string, message: string): never {
-    this.failed = true;
-    failModel(path, message);
-  }
-
-  private flush(threshold = FLUSH_AT): void {
-    if (this.buf.len >= threshold && this.buf.len > 0) {
-      this.sink.write(this.buf.view().slice());
-      this.flushed += this.buf.len;
-      this.buf.truncate(0);
+  protected chunkSettings(chunk: T.Chunk, index: number): Settings {
+    if (!(typeof chunk === "object" && chunk !== null && isPref(chunk))) return this.current;
+    if (this.seenPref) failModel(`/chunks/${index}`, M.prefSecond()[1]);
+    const mine = prefOf(chunk, index);
+    if (index && mine.encodings().join() !== this.current.encodings().join()) {
+      failModel(`/chunks/${index}`, M.writerPrefDiffers("Writer")[1]);
     }
+    this.seenPref = true;
+    return mine;
   }
 
-  /** Patch a big-endian value already written: a size, or a count of its schema width. */
-  private patch(at: number, value: number, width = 4): void {
-    const data = new Uint8Array(width);
-    for (let k = 0; k < width; k++) data[k] = Math.floor(value / 2 ** (8 * (width - 1 - k))) & 0xff;
-    if (at >= this.flushed) {
-      this.buf.buf.set(data, at - this.flushed);
-      return;
-    }
-    this.sink.writeAt!(at, data);
+  protected putChunk(out: ByteSink, chunk: T.Chunk, settings: Settings, index: number): void {
+    putChunk(out, chunk, settings, index);
   }
 
-  /** A whole chunk of any kind. */
-  chunk(chunk: T.Chunk): void {
-    this.usable(false);
-    const index = this.chunks;
-    if (typeof chunk === "object" && chunk !== null && isPref(chunk)) {
-      if (this.seenPref) failModel(`/chunks/${index}`, M.prefSecond()[1]);
-      const mine = prefOf(chunk, index);
-      if (index && mine.encodings().join() !== this.current.encodings().join()) {
-        failModel(`/chunks/${index}`, M.writerPrefDiffers("Writer")[1]);
-      }
-      this.current = mine;
-      this.seenPref = true;
-    }
-    putChunk(this.buf, chunk, this.current, index);
-    this.chunks++;
-    this.flush();
-  }
-
-  /** Open a chunk of records: its count and ckSize, or undefined to patch them. */
-  begin(chunkId: string, count?: number, size?: number): void {
-    this.usable(false);
-    const path = `/chunks/${this.chunks}`;
-    const entry = RECORD_ENCODERS.get(chunkId);
-    if (entry === undefined) failModel(path, M.notRecords()[1]);
-    if ((count === undefined || size === undefined) && this.sink.writeAt === undefined) {
-      failModel(path, M.writerUnseekableChunk()[1]);
-    }
-    const width = entry.countSize;
-    const countMax = 2 ** (8 * width) - 1;
-    if (size !== undefined && !(size >= 0 && size <= 0xffffffff)) failModel(path, M.writerSizeBeyond()[1]);
-    if (count !== undefined && !(count >= 0 && count <= countMax)) failModel(path, M.writerCountBeyond(countMax)[1]);
-    this.open = { encode: entry.encode, at: this.flushed + this.buf.len, count, size, width };
-    this.records = 0;
-    this.buf.bytes(latin1(chunkId));
-    this.buf.u32(size ?? 0);
-    putInt(this.buf, count ?? 0, width, false, "count");
-    this.flush();
-  }
-
-  /** One record of the open chunk. */
-  record(record: AnyRecord): void {
-    this.usable(true);
-    const open = this.open!;
-    const path = `/chunks/${this.chunks}`;
-    if (open.count !== undefined && this.records >= open.count) failModel(path, M.writerMoreRecords(open.count)[1]);
-    const countMax = 2 ** (8 * open.width) - 1;
-    if (this.records === countMax) failModel(path, M.writerRecordsMax(countMax)[1]);
-    const start = this.buf.len;
-    try {
-      open.encode(this.buf, record as never, this.current);
-    } catch (p) {
-      if (p instanceof ModelProblem) {
-        this.buf.truncate(start);
-        failModel(`${path}/records/${this.records}${p.path}`, p.message);
-      }
-      throw p;
-    }
-    this.records++;
-    this.flush();
-  }
-
-  /** Close the chunk of records: declared values are checked, unknown ones patched. */
-  end(): void {
-    this.usable(true);
-    const open = this.open!;
-    const path = `/chunks/${this.chunks}`;
-    const size = this.flushed + this.buf.len - open.at - 8;
-    if (size > 0xffffffff) this.fail(path, M.chunkTooBig()[1]);
-    if (open.size !== undefined && size !== open.size) this.fail(path, M.writerBytesWritten(size, open.size)[1]);
-    if (open.count !== undefined && this.records !== open.count) {
-      this.fail(path, M.writerRecordsWritten(this.records, open.count)[1]);
-    }
-    if (open.size === undefined) this.patch(open.at + 4, size);
-    if (open.count === undefined) this.patch(open.at + 8, this.records, open.width);
-    if (size & 1) this.buf.u8(0);
-    this.open = null;
-    this.chunks++;
-    this.flush();
-  }
-
-  /** Finish the FORM and write the last bytes. */
-  close(): void {
-    if (this.closed) return;
-    this.usable(false);
-    const size = this.flushed + this.buf.len - 8;
-    if (size > 0xffffffff) this.fail("/chunks", M.formTooBig()[1]);
-    if (this.formSize !== undefined && size !== this.formSize) this.fail("/chunks", M.writerFormWritten(size, this.formSize)[1]);
-    if (this.formSize === undefined) this.patch(4, size);
-    this.flush(0);
-    this.closed = true;
+  protected recordEncoder(chunkId: string): RecordEncoder<Settings> | undefined {
+    return RECORD_ENCODERS.get(chunkId);
   }
 }
 

@@ -4,12 +4,14 @@
  * The IFF container walk: the FORM header, every chunk header and the one
  * settings chunk (R27), the same for whole decoding and for streaming.
  *
+ * The stream writer's framing (`FormWriter`) is here too.
+ *
  * Hand-written and format-agnostic: what the schema decides of its
  * container (the FORM's ID and type, the settings chunk's ID) comes in a
  * `Container`; the messages are the catalog's, as in every codec.
  */
 import * as M from "./messages.js";
-import { type Source, describeId, failWith } from "./runtime.js";
+import { ByteSink, ModelProblem, type Source, describeId, failModel, failWith, latin1, putInt } from "./runtime.js";
 
 /** What the schema says of its container: IDs as their four bytes. */
 export interface Container {
@@ -145,4 +147,177 @@ export function findPref(input: Input, formEndAt: number, c: Container): [number
     index++;
   }
   return found;
+}
+
+// ---------------------------------------------------------------- the stream writer's framing
+
+/** Where a Writer puts its bytes; one with `writeAt` can seek, and gets its sizes patched. */
+export interface Sink {
+  write(data: Uint8Array): void;
+  writeAt?: (at: number, data: Uint8Array) => void;
+}
+
+/** A chunk of records' count width and record encoder. */
+export interface RecordEncoder<S> {
+  countSize: number;
+  encode: (out: ByteSink, t: never, s: S) => void;
+}
+
+const FLUSH_AT = 1 << 16; // bytes gathered before they go to the sink
+
+/**
+ * The stream writer's framing, for settings of type S, chunks of type C and
+ * records of type R: the FORM header, chunk headers and record counts,
+ * sizes and counts patched where they were not declared (or checked where
+ * they were), bytes gathered before they go to the sink.  The codec's Writer
+ * says how a chunk is encoded, what settings it makes, and which chunks hold
+ * records.
+ */
+export abstract class FormWriter<S, C, R> {
+  private readonly sink: Sink;
+  private readonly formSize: number | undefined;
+  protected current: S;
+  private buf = new ByteSink(FLUSH_AT * 2);
+  private flushed = 0;
+  private chunks = 0;
+  private failed = false;
+  private closed = false;
+  private open: { encode: (out: ByteSink, t: never, s: S) => void; at: number; count?: number; size?: number; width: number } | null = null;
+  private records = 0;
+
+  constructor(sink: Sink, formSize: number | undefined, settings: S, c: Container) {
+    if (formSize === undefined && sink.writeAt === undefined) failModel("/", M.writerUnseekableForm()[1]);
+    if (formSize !== undefined && !(formSize >= 4 && formSize <= 0xffffffff)) failModel("/", M.writerFormSize()[1]);
+    this.sink = sink;
+    this.formSize = formSize;
+    this.current = settings;
+    this.buf.bytes(Uint8Array.from(c.formId));
+    this.buf.u32(formSize ?? 0);
+    this.buf.bytes(Uint8Array.from(c.formType));
+  }
+
+  /** The settings chunk `index` is written in, and every later one (R4). */
+  protected abstract chunkSettings(chunk: C, index: number): S;
+  /** Append one framed chunk to out; BadModelError at /chunks/index. */
+  protected abstract putChunk(out: ByteSink, chunk: C, settings: S, index: number): void;
+  /** The count width and record encoder of a chunk of records; undefined for any other ID. */
+  protected abstract recordEncoder(chunkId: string): RecordEncoder<S> | undefined;
+
+  get settings(): S {
+    return this.current;
+  }
+
+  private usable(inRecords: boolean): void {
+    if (this.failed || this.closed) failModel("/", M.writerFailed()[1]);
+    if (inRecords && this.open === null) failModel("/", M.writerNoChunk()[1]);
+    if (!inRecords && this.open !== null) failModel(`/chunks/${this.chunks}`, M.writerChunkOpen()[1]);
+  }
+
+  private fail(path: string, message: string): never {
+    this.failed = true;
+    failModel(path, message);
+  }
+
+  private flush(threshold = FLUSH_AT): void {
+    if (this.buf.len >= threshold && this.buf.len > 0) {
+      this.sink.write(this.buf.view().slice());
+      this.flushed += this.buf.len;
+      this.buf.truncate(0);
+    }
+  }
+
+  /** Patch a big-endian value already written: a size, or a count of its schema width. */
+  private patch(at: number, value: number, width = 4): void {
+    const data = new Uint8Array(width);
+    for (let k = 0; k < width; k++) data[k] = Math.floor(value / 2 ** (8 * (width - 1 - k))) & 0xff;
+    if (at >= this.flushed) {
+      this.buf.buf.set(data, at - this.flushed);
+      return;
+    }
+    this.sink.writeAt!(at, data);
+  }
+
+  /** A whole chunk of any kind. */
+  chunk(chunk: C): void {
+    this.usable(false);
+    const index = this.chunks;
+    this.current = this.chunkSettings(chunk, index);
+    this.putChunk(this.buf, chunk, this.current, index);
+    this.chunks++;
+    this.flush();
+  }
+
+  /** Open a chunk of records: its count and ckSize, or undefined to patch them. */
+  begin(chunkId: string, count?: number, size?: number): void {
+    this.usable(false);
+    const path = `/chunks/${this.chunks}`;
+    const entry = this.recordEncoder(chunkId);
+    if (entry === undefined) failModel(path, M.notRecords()[1]);
+    if ((count === undefined || size === undefined) && this.sink.writeAt === undefined) {
+      failModel(path, M.writerUnseekableChunk()[1]);
+    }
+    const width = entry.countSize;
+    const countMax = 2 ** (8 * width) - 1;
+    if (size !== undefined && !(size >= 0 && size <= 0xffffffff)) failModel(path, M.writerSizeBeyond()[1]);
+    if (count !== undefined && !(count >= 0 && count <= countMax)) failModel(path, M.writerCountBeyond(countMax)[1]);
+    this.open = { encode: entry.encode, at: this.flushed + this.buf.len, count, size, width };
+    this.records = 0;
+    this.buf.bytes(latin1(chunkId));
+    this.buf.u32(size ?? 0);
+    putInt(this.buf, count ?? 0, width, false, "count");
+    this.flush();
+  }
+
+  /** One record of the open chunk. */
+  record(record: R): void {
+    this.usable(true);
+    const open = this.open!;
+    const path = `/chunks/${this.chunks}`;
+    if (open.count !== undefined && this.records >= open.count) failModel(path, M.writerMoreRecords(open.count)[1]);
+    const countMax = 2 ** (8 * open.width) - 1;
+    if (this.records === countMax) failModel(path, M.writerRecordsMax(countMax)[1]);
+    const start = this.buf.len;
+    try {
+      open.encode(this.buf, record as never, this.current);
+    } catch (p) {
+      if (p instanceof ModelProblem) {
+        this.buf.truncate(start);
+        failModel(`${path}/records/${this.records}${p.path}`, p.message);
+      }
+      throw p;
+    }
+    this.records++;
+    this.flush();
+  }
+
+  /** Close the chunk of records: declared values are checked, unknown ones patched. */
+  end(): void {
+    this.usable(true);
+    const open = this.open!;
+    const path = `/chunks/${this.chunks}`;
+    const size = this.flushed + this.buf.len - open.at - 8;
+    if (size > 0xffffffff) this.fail(path, M.chunkTooBig()[1]);
+    if (open.size !== undefined && size !== open.size) this.fail(path, M.writerBytesWritten(size, open.size)[1]);
+    if (open.count !== undefined && this.records !== open.count) {
+      this.fail(path, M.writerRecordsWritten(this.records, open.count)[1]);
+    }
+    if (open.size === undefined) this.patch(open.at + 4, size);
+    if (open.count === undefined) this.patch(open.at + 8, this.records, open.width);
+    if (size & 1) this.buf.u8(0);
+    this.open = null;
+    this.chunks++;
+    this.flush();
+  }
+
+  /** Finish the FORM and write the last bytes. */
+  close(): void {
+    if (this.closed) return;
+    this.usable(false);
+    const size = this.flushed + this.buf.len - 8;
+    if (size > 0xffffffff) this.fail("/chunks", M.formTooBig()[1]);
+    if (this.formSize !== undefined && size !== this.formSize) this.fail("/chunks", M.writerFormWritten(size, this.formSize)[1]);
+    if (this.formSize === undefined) this.patch(4, size);
+    this.flush(0);
+    this.closed = true;
+  }
 }

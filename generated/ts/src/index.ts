@@ -35,7 +35,8 @@ export {
   stream,
   streamFrom,
 } from "./codec.js";
-export type { AnyRecord, DecodeOptions, Sink, StreamChunk, StreamInput, StreamRecord } from "./codec.js";
+export type { AnyRecord, DecodeOptions, StreamChunk, StreamInput, StreamRecord } from "./codec.js";
+export type { Sink } from "./container.js";
 export { FORMAT, chunkToJson, fromJson, recordToJson, streamToJson, toJson } from "./json.js";
 export { Finding, validate } from "./validation.js";
 export * from "./schema.js";
