@@ -1,12 +1,14 @@
-"""Shared fixtures: the repo's schema, loaded once, and paths to shared/."""
+"""Shared fixtures: the repo's schema, loaded once, every built codec for
+cross-codec tests, and paths to shared/."""
 
 from __future__ import annotations
 
 import shutil
 import subprocess
 import sys
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pytest
 
@@ -15,6 +17,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # conftest itself
 
 from ob3dgen.schema.loader import load_schema  # noqa: E402
 from ob3dgen.schema.model import Schema  # noqa: E402
+
+if TYPE_CHECKING:
+    from ob3d_conformance.properties import Codecs
 
 SHARED = REPO.parent / "shared"
 # shared/ sits beside the project on our machines but is not part of it: a clone
@@ -41,7 +46,8 @@ TIERS: dict[str, str] = {
     "test_ts_package": "toolchain",
     "test_docs": "browser", "test_inspect": "browser",
     "test_bench": "slow", "test_conformance": "slow", "test_cross_codec": "slow", "test_hostile_tools": "slow",
-    "test_reliability": "slow", "test_stream": "slow", "test_sweeps": "slow", "test_tool_memory": "slow",
+    "test_json_reader": "slow", "test_agreement": "slow", "test_memory_bounds": "slow",
+    "test_cli_io": "slow", "test_stream": "slow", "test_sweeps": "slow", "test_tool_memory": "slow",
     "test_view": "slow",
 }  # fmt: skip
 
@@ -89,6 +95,17 @@ def generated_tree(schema_path: Path, out: Path) -> Path:
         done = ob3d_cli(*args)
         assert done.returncode == 0, (args, done.stderr[-3000:])
     return out
+
+
+@pytest.fixture(scope="module")
+def codecs() -> Iterator[Codecs]:
+    """Every built codec behind the testee protocol, for one module's cross-codec tests."""
+    from agreement import BUILT
+    from ob3d_conformance.suite import close, our_codecs
+
+    group = our_codecs(BUILT)
+    yield group
+    close(group)
 
 
 @pytest.fixture(scope="session")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import ob3d
 import pytest
-from test_reliability import peak_mib
+from agreement import peak_mib
 
 ALLOWANCE_MIB = 120  # the interpreter, the toolkit and the codec imported
 PER_BYTE = 100
