@@ -145,5 +145,8 @@ def test_compare_times_a_snapshot_against_the_current_build_and_rejects_a_broken
     # a before tree without the codec is one line naming it, not a traceback
     broken = compare.Build(tmp_path / "none", tmp_path / "none" / "python")
     if "c" in codecs:
-        with pytest.raises(SystemExit, match=r"^c decode of .*mesh-200.ob3d"):
+        with pytest.raises(SystemExit, match=r"^c decode of .*mesh-200.ob3d.*is not built$"):
             compare.compare(broken, compare.CURRENT, ["c"], [("mesh-200", mesh)], rounds=1)
+    # and one without the Python package would time whatever ob3d the interpreter finds
+    with pytest.raises(SystemExit, match=r"^python-pure decode of .*holds no ob3d package$"):
+        compare.compare(broken, compare.CURRENT, ["python-pure"], [("mesh-200", mesh)], rounds=1)

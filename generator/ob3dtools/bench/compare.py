@@ -100,6 +100,9 @@ def times(build: Build, codec: str, path: Path, op: str) -> list[float]:
     argv, env = command(build, codec, path, op)
     if env is None and not Path(argv[0]).exists():
         raise SystemExit(f"{codec} {op} of {path} ({build.build_dir}): {argv[0]} is not built")
+    if env is not None and not (build.python_tree / "ob3d" / "__init__.py").exists():
+        # without it the interpreter would find some other ob3d and time that one
+        raise SystemExit(f"{codec} {op} of {path} ({build.build_dir}): {build.python_tree} holds no ob3d package")
     done = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=BENCH_DIR, check=False)
     if done.returncode != 0:
         lines = done.stderr.strip().splitlines() or [f"exit status {done.returncode}"]
