@@ -4829,9 +4829,7 @@ int ob3d_encode(const ob3d_doc *doc, ob3d_buf *b, ob3d_error *err) {
     uint32_t k;
     memset(err, 0, sizeof *err);
     if (ob3d_settings_of(doc, &settings, err) != 0) return -1;
-    ob3d_buf_put(b, container.form_id, 4);
-    ob3d_buf_u32(b, 0);
-    ob3d_buf_put(b, container.form_type, 4);
+    ob3d_form_header(b, &container, 0); /* its size is patched in below */
     for (k = 0; k < doc->count; k++) {
         const ob3d_chunk *ch = &doc->chunks[k];
         size_t at = ob3d_frame_open(b, ch->id);

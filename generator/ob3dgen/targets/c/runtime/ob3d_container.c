@@ -209,7 +209,6 @@ int ob3d_walk_begin_records(ob3d_walk *w, uint64_t body, uint32_t size, unsigned
     if (ob3d_rd_count(&r, count_size, &w->count, count_path) != 0 ||
         ob3d_rd_check_count(&r, w->count, min_size, path, count_name) != 0)
         return ob3d_walk_window_fail(w, err);
-    w->in_records = 1;
     w->records_path = path;
     w->next_record = 0;
     w->rec_pos = body + count_size;
@@ -218,7 +217,6 @@ int ob3d_walk_begin_records(ob3d_walk *w, uint64_t body, uint32_t size, unsigned
 }
 
 int ob3d_walk_end_records(ob3d_walk *w, ob3d_error *err) {
-    w->in_records = 0;
     if (w->rec_pos != w->body_end) {
         ob3d_m_records_leftover(err, w->rec_pos, w->records_path, w->body_end - w->rec_pos);
         return ob3d_walk_fail(w, err);
@@ -246,6 +244,12 @@ int ob3d_walk_fill(ob3d_walk *w, int grow, ob3d_error *err) {
 
 /* Bytes gathered before they go to the sink. */
 #define OB3D_WRITER_FLUSH ((size_t)64 * 1024)
+
+void ob3d_form_header(ob3d_buf *b, const ob3d_container *c, uint32_t size) {
+    ob3d_buf_put(b, c->form_id, 4);
+    ob3d_buf_u32(b, size);
+    ob3d_buf_put(b, c->form_type, 4);
+}
 
 size_t ob3d_frame_open(ob3d_buf *b, const char *id) {
     size_t at = b->len;
@@ -315,9 +319,7 @@ int ob3d_out_open(ob3d_out *o, const ob3d_container *c, const ob3d_sink *sink, u
     if (form_size != OB3D_UNKNOWN && (form_size < 4 || form_size > 0xFFFFFFFFu)) return ob3d_m_writer_form_size(err, NULL);
     o->sink = *sink;
     o->form_declared = form_size;
-    ob3d_buf_put(&o->buf, c->form_id, 4);
-    ob3d_buf_u32(&o->buf, form_size == OB3D_UNKNOWN ? 0u : (uint32_t)form_size);
-    ob3d_buf_put(&o->buf, c->form_type, 4);
+    ob3d_form_header(&o->buf, c, form_size == OB3D_UNKNOWN ? 0u : (uint32_t)form_size);
     return 0;
 }
 

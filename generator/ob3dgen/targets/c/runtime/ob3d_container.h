@@ -108,8 +108,7 @@ typedef struct ob3d_walk {
     uint32_t chunk_index; /* of the next chunk */
     int failed;
     ob3d_error failure;
-    /* the chunk of records being streamed */
-    int in_records;
+    /* the chunk of records being streamed (the codec knows whether there is one) */
     uint32_t count, next_record;
     uint64_t rec_pos, body_end;
     const char *records_path;
@@ -184,6 +183,8 @@ static inline int ob3d_walk_record(ob3d_walk *w, ob3d_record_decoder decode, voi
 
 /* ------------------------------------------------------------ writing */
 
+/* The container's FORM header, with ckSize size, appended to b. */
+void ob3d_form_header(ob3d_buf *b, const ob3d_container *c, uint32_t size);
 /* A chunk header whose size is to come, appended to b; where it starts. */
 size_t ob3d_frame_open(ob3d_buf *b, const char *id);
 /* The chunk opened at `at` ends here: its size patched in, its pad byte
