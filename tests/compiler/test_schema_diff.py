@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import re
 import subprocess
 import textwrap
 from pathlib import Path
@@ -12,19 +11,25 @@ import pytest
 from conftest import REPO
 from ob3dgen.schema.diff import diff
 from ob3dgen.schema.loader import SchemaError, load_schema
+from revising import free_tag
 
 BASE = REPO / "schema" / "ob3d.yaml"
 TEXT = BASE.read_text()
+SCHEMA = load_schema(BASE, "schema/ob3d.yaml")
 
+
+OFFSET, FREE = free_tag(SCHEMA, "VERT_TagBase")
+# the bit above DISP_ViewStatus's highest: free whatever a revision has added
+FREE_BIT = 2 * max(v.value for v in SCHEMA.enum("DISP_ViewStatus").values)
 NEW_TAG = textwrap.indent(
-    textwrap.dedent("""\
+    textwrap.dedent(f"""\
     VERT_Colour:
       base: VERT_TagBase
-      offset: 2
-      value: 0x00010002
+      offset: {OFFSET}
+      value: {FREE:#010x}
       doc: "vertex colour"
       fields:
-        - {name: rgb, type: ATTFLOAT, count: ctx.cols}
+        - {{name: rgb, type: ATTFLOAT, count: ctx.cols}}
     """),
     "  ",
 )
@@ -32,7 +37,7 @@ NEW_TAG = textwrap.indent(
 EDITS = {
     "new tag at an unused value": (
         [("  # ---- SPLN_TagBase+ (0x00020000)", NEW_TAG + "  # ---- SPLN_TagBase+ (0x00020000)")],
-        [("compatible", "/tags/VERT_Colour", "tag added at an unused value (0x00010002)")],
+        [("compatible", "/tags/VERT_Colour", f"tag added at an unused value ({FREE:#010x})")],
     ),
     "changed tag value": (
         [("    offset: 31\n    value: 0x0008301F", "    offset: 30\n    value: 0x0008301E")],
@@ -104,7 +109,7 @@ EDITS = {
                 '      - {name: HT_GROUP, value: 11, doc: "a group"}',
             )
         ],
-        [("compatible", "/enums/HIER_Type/HT_GROUP", "enum value added")],
+        [("compatible", "/enums/HIER_Type/HT_GROUP", "enum value added (0xb)")],
     ),
     "enum value changed": (
         [("{name: HT_CUSTOM, value: 6,", "{name: HT_CUSTOM, value: 99,")],  # 99: far from any revision's next value
@@ -139,7 +144,7 @@ EDITS = {
                 "    tags: [BACK_GroundTexture, BACK_SkyTexture]",
             )
         ],
-        [("meaning", "/chunks/BACK/tags", "tags its description lists changed (R19)")],
+        [("meaning", "/chunks/BACK/tags", "tags its description lists changed (R19): -BACK_EnviroTexture")],
     ),
     "reserved range moved": (
         [("    from: 0x000A0000\n    to: 0x000AFFFF", "    from: 0x000A0000\n    to: 0x000A7FFF")],
@@ -149,6 +154,55 @@ EDITS = {
         [('VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags."}',
           'VERT_TagBase:          {value: 0x00010000, doc: "Vertex tags, one record per vertex."}')],
         [("compatible", "/tag_bases/VERT_TagBase", "doc changed")],
+    ),
+    "integer type widened": (
+        [("  BOOL:\n    size: 2\n", "  BOOL:\n    size: 4\n")],
+        [("breaking", "/types/BOOL/size", "size changed (bytes)")],
+    ),
+    "integer type signedness": (
+        [("  WORD:  {size: 2, signed: true,", "  WORD:  {size: 2, signed: false,")],
+        [("breaking", "/types/WORD/signed", "signedness changed")],
+    ),
+    "PREF variable added": (
+        [("    DISTANCEUNITS:\n", '    LIGHTUNITS:\n      values: [LUX, CANDELA]\n      doc: "units of light"\n    DISTANCEUNITS:\n')],
+        [("compatible", "/pref/variables/LIGHTUNITS", "PREF variable added")],
+    ),
+    "PREF variable removed": (
+        [('    STARTFRAME:\n      value_type: number\n      default: "1"\n      doc: "1 (or whatever)."\n      errata: [R6]\n', "")],
+        [("meaning", "/pref/variables/STARTFRAME", "PREF variable removed")],
+    ),
+    "PREF default": (
+        [('    FRAMERATE:\n      value_type: number\n      default: "60"', '    FRAMERATE:\n      value_type: number\n      default: "50"')],
+        [("meaning", "/pref/variables/FRAMERATE/default", "default changed")],
+    ),
+    "PREF values": (
+        [("      values: [FRAMES, SECONDS]", "      values: [FRAMES, SECONDS, TICKS]"),
+         ("INCHES, FEET, YARDS, MILES]", "INCHES, FEET, YARDS]")],
+        [("meaning", "/pref/variables/DISTANCEUNITS/values", "value MILES no longer allowed"),
+         ("compatible", "/pref/variables/TIMEUNITS/values", "value TICKS now allowed")],
+    ),
+    "enum opened": (
+        [("    kind: enum\n    type: UWORD\n    open: true\n", "    kind: enum\n    type: UWORD\n")],
+        [("meaning", "/enums/SBAS_BasisNumber/open", "whether other values are allowed changed")],
+    ),
+    "enum reserved range": (
+        [('      - {from: 0x00000010, to: 0x00000800, doc: "reserved for interpolation',
+          '      - {from: 0x00000020, to: 0x00000800, doc: "reserved for interpolation')],
+        [("meaning", "/enums/OB3D_Interpolation/reserved", "reserved values changed")],
+    ),
+    "flag bit added": (
+        [('      - {name: VOLUMERENDER, value: 0x00000800, doc: "volume rendering"}',
+          f'      - {{name: TESTBIT, value: {FREE_BIT:#010x}, doc: "a test bit"}}\n'
+          '      - {name: VOLUMERENDER, value: 0x00000800, doc: "volume rendering"}')],
+        [("compatible", "/enums/DISP_ViewStatus/TESTBIT", f"flag bit added ({FREE_BIT:#x})")],
+    ),
+    "chunk rule": (
+        [("minimum: 4, steps: {0: 3, 1: 1, 2: 1}}", "minimum: 4, steps: {0: 3, 1: 1, 2: 2}}")],
+        [("meaning", "/chunks/SPLN/rules/cubic-numpts", "rule changed")],
+    ),
+    "record count widened": (
+        [("    count: {name: NumTRGBs, type: ULONG}", "    count: {name: NumTRGBs, type: UWORD}")],
+        [("breaking", "/chunks/TRGB", "layout or record count changed")],
     ),
     "history entry": (
         [("format category; the io-error category joins the error table.",
@@ -192,6 +246,9 @@ def test_the_cli_exits_1_on_a_breaking_change_and_speaks_json(tmp_path: Path) ->
     assert done.returncode == 1
     report = json.loads(done.stdout)
     assert report["breaking"] == 1
+    version = SCHEMA.info.version
+    assert report["versions"] == [version, version]
+    assert report["refused"] == done.stderr.strip() and "need a new revision" in report["refused"]
     assert report["changes"] == [
         {
             "class": "breaking",
@@ -203,22 +260,54 @@ def test_the_cli_exits_1_on_a_breaking_change_and_speaks_json(tmp_path: Path) ->
     ]
     compatible = edited(tmp_path, EDITS["doc changed"][0])
     done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(compatible)], capture_output=True, text=True)
-    assert done.returncode == 0
     assert done.stdout.splitlines()[0] == "compatible /tags/OBSV_Tilt: doc changed"
+    assert done.returncode == 1, "any change needs a later version"
+    version = SCHEMA.info.version
+    assert done.stderr == f"1 change(s) need a higher errata level: schema {version} -> {version}\n"
 
 
-def test_a_breaking_change_needs_a_new_version(tmp_path: Path) -> None:
-    path = edited(tmp_path, EDITS["changed tag value"][0])
-    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(path)], capture_output=True, text=True)
-    assert done.returncode == 1 and "need a new schema version" in done.stderr
-    text = path.read_text()
-    old = re.search(r'^  version: "([0-9.]+)"', text, re.M)
-    assert old
-    bumped = tmp_path / "bumped.yaml"
-    bumped.write_text(text.replace(f'  version: "{old.group(1)}"', '  version: "9.99"', 1))
-    done = subprocess.run(["ob3d", "schema", "diff", str(BASE), str(bumped)], capture_output=True, text=True)
+def bumped(tmp_path: Path, path: Path, *flags: str) -> Path:
+    """A copy of a schema file with its version raised by `ob3d schema bump`."""
+    out = tmp_path / f"bumped{len(list(tmp_path.iterdir()))}.yaml"
+    out.write_text(path.read_text())
+    done = subprocess.run(["ob3d", "schema", "bump", str(out), *flags, "--summary", "a test", "--date", "2027-01-01"],
+                          capture_output=True, text=True)  # fmt: skip
     assert done.returncode == 0, done.stderr
-    assert "breaking   /tags/ATTR_Fog/value: tag value changed" in done.stdout
+    return out
+
+
+def test_the_version_rule(tmp_path: Path) -> None:
+    """A breaking change needs a new revision, any other a higher errata level,
+    and a version never goes down (docs/revisions.md)."""
+    import yaml
+
+    info = yaml.safe_load(TEXT)["schema"]
+    revision, level = info["revision"], info["errata_level"]
+    path = edited(tmp_path, EDITS["changed tag value"][0])
+
+    def diff_cli(old: Path, new: Path) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(["ob3d", "schema", "diff", str(old), str(new)], capture_output=True, text=True)
+
+    done = diff_cli(BASE, path)
+    assert done.returncode == 1
+    assert done.stderr == (
+        f"1 breaking change(s) need a new revision: schema {revision}.{level} -> {revision}.{level} "
+        f"keeps revision {revision}\n"
+    )
+    minor = bumped(tmp_path, path, "--errata-level")
+    done = diff_cli(BASE, minor)
+    assert done.returncode == 1 and f"-> {revision}.{level + 1} keeps revision {revision}" in done.stderr
+    major = bumped(tmp_path, path, "--revision")
+    done = diff_cli(BASE, major)
+    assert done.returncode == 0, done.stderr
+    assert "breaking   /tags/ATTR_Fog/value: tag value changed: 0x0008301f -> 0x0008301e" in done.stdout
+    assert f"compatible /schema/version: version: {revision}.{level} -> {revision + 1}.{level + 1}" in done.stdout
+    assert f"compatible /schema/history/{revision + 1}.{level + 1}: history entry added" in done.stdout
+    down = diff_cli(major, BASE)
+    assert down.returncode == 1
+    assert down.stderr == f"the schema version goes down: {revision + 1}.{level + 1} -> {revision}.{level}\n"
+    doc_only = bumped(tmp_path, edited(tmp_path, EDITS["doc changed"][0]), "--errata-level")
+    assert diff_cli(BASE, doc_only).returncode == 0
 
 
 def test_a_narrower_tag_count_is_breaking(tmp_path: Path) -> None:
@@ -305,7 +394,9 @@ def test_two_extension_files_are_compared_against_the_base_schema(tmp_path: Path
     done = subprocess.run(cmd, capture_output=True, text=True)
     assert done.returncode == 1, done.stdout + done.stderr
     assert "breaking   /tags/EXMOD_Tint/value: tag value changed" in done.stdout
-    assert "need a new extension EXAMPLE-MODELLER version: both are 1.0" in done.stderr
+    assert done.stderr == (
+        "1 breaking change(s) need a new major version: extension EXAMPLE-MODELLER 1.0 -> 1.0 keeps major version 1\n"
+    )
     bumped = _ext_edit(tmp_path, "bumped.yaml", [("    offset: 2\n    value: 0x000C0002", "    offset: 9\n    value: 0x000C0009"),
                                                  ('  version: "1.0"', '  version: "2.0"')])  # fmt: skip
     done = subprocess.run(["ob3d", "schema", "diff", str(EXTENSION), str(bumped)], capture_output=True, text=True)
@@ -347,3 +438,14 @@ def test_a_unit_change_is_meaning_only(tmp_path: Path) -> None:
     path = edited(tmp_path, [("{name: tilt, type: FLOAT, unit: ANGLEUNITS}", "{name: tilt, type: FLOAT}")])
     got = [(c.klass, c.path, c.what) for c in diff(load_schema(BASE, "schema/ob3d.yaml"), load_schema(path, "e.yaml"))]
     assert got == [("meaning", "/tags/OBSV_Tilt/fields/0", "unit changed")]
+
+
+def test_schema_bump_refuses_what_would_not_load_and_leaves_the_file(tmp_path: Path) -> None:
+    copy = tmp_path / "ob3d.yaml"
+    copy.write_text(TEXT)
+    done = subprocess.run(["ob3d", "schema", "bump", str(copy), "--revision", "--summary", "x", "--erratum", "R999"],
+                          capture_output=True, text=True)  # fmt: skip
+    assert done.returncode == 1
+    assert "erratum R999 is not defined under /errata" in done.stderr
+    assert done.stderr.splitlines()[-1] == "ob3d schema bump: ob3d.yaml left as it was"
+    assert copy.read_text() == TEXT and sorted(p.name for p in tmp_path.iterdir()) == ["ob3d.yaml"]

@@ -12,15 +12,19 @@ Every difference gets one of three classes:
 - ``compatible``: nothing a reader of the old schema relies on changes (a
   new tag at an unused value, a new chunk, enum value, variant or error
   category, any doc text).
+
+The version rule (`version_verdict`) reads the classes: a breaking change
+needs a new revision, any other change a higher errata level, and a version
+never goes down.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, TypeVar
 
-from .model import Field, Schema
+from .model import Field, PointRule, Rule, Schema, version_key
 
 BREAKING, MEANING, COMPATIBLE = "breaking", "meaning", "compatible"
 T = TypeVar("T")
@@ -46,6 +50,24 @@ def _by_name(items: tuple[T, ...], key: Callable[[T], str]) -> dict[str, T]:
     return {key(i): i for i in items}
 
 
+def _paired(
+    old: tuple[T, ...], new: tuple[T, ...], key: Callable[[T], str], path: str, what: str, klass: tuple[str, str],
+    out: list[Change],
+) -> Iterator[tuple[str, T, T]]:
+    """Items of two schemas matched by name: an item on one side only is
+    reported here (``klass``: the classes of a removal and an addition); the
+    pairs on both sides are yielded with their path, for the caller to compare."""
+    a_items, b_items = _by_name(old, key), _by_name(new, key)
+    for name in sorted(a_items.keys() | b_items.keys()):
+        p = f"{path}/{name}"
+        if name not in b_items:
+            out.append(Change(klass[0], p, f"{what} removed"))
+        elif name not in a_items:
+            out.append(Change(klass[1], p, f"{what} added"))
+        else:
+            yield p, a_items[name], b_items[name]
+
+
 def _wire(f: Field) -> tuple[Any, ...]:
     """Everything about a field that decides bytes (its name does not)."""
     count = None if f.count is None else (f.count.kind, f.count.value, f.count.factor, str(f.count.expr))
@@ -55,12 +77,22 @@ def _wire(f: Field) -> tuple[Any, ...]:
     return (f.type.name, width, count, f.length_factor, f.lines_of is not None, f.length_of is not None)
 
 
+def _shown(fields: tuple[Field, ...]) -> str:
+    """Fields as the spec's structs spell them: `UWORD numpts; ULONG points[numpts]`,
+    a tag list with its count's type, `tags(ULONG) tags`."""
+
+    def one(f: Field) -> str:
+        width = getattr(getattr(f.type, "count_type", None), "name", None)
+        kind = f"{f.type.name}({width})" if width else f.type.name
+        return f"{kind} {f.name}" + (f"[{f.count.source}]" if f.count else "")
+
+    return "; ".join(one(f) for f in fields) or "(no fields)"
+
+
 def _fields(path: str, old: tuple[Field, ...], new: tuple[Field, ...], out: list[Change]) -> None:
     if [_wire(f) for f in old] != [_wire(f) for f in new]:
-        shown_old = "; ".join(f"{f.type.name} {f.name}" + (f"[{f.count.source}]" if f.count else "") for f in old)
-        shown_new = "; ".join(f"{f.type.name} {f.name}" + (f"[{f.count.source}]" if f.count else "") for f in new)
         out.append(
-            Change(BREAKING, path, "layout changed (type, order, count rule or float kind)", shown_old, shown_new)
+            Change(BREAKING, path, "layout changed (type, order, count rule or float kind)", _shown(old), _shown(new))
         )
         return
     for i, (a, b) in enumerate(zip(old, new, strict=True)):
@@ -95,6 +127,20 @@ def _header(old: Schema, new: Schema, out: list[Change]) -> None:
         )
 
 
+def _types(old: Schema, new: Schema, out: list[Change]) -> None:
+    """The integer types decide how many bytes every field of theirs takes, and
+    how those bytes read; a field's own type is compared with its layout."""
+    pairs = _paired(old.types, new.types, lambda t: t.name, "/types", "integer type", (BREAKING, COMPATIBLE), out)
+    for p, a, b in pairs:
+        if a.size != b.size:
+            out.append(Change(BREAKING, f"{p}/size", "size changed (bytes)", str(a.size), str(b.size)))
+        if a.signed != b.signed:
+            shown = {True: "signed", False: "unsigned"}
+            out.append(Change(BREAKING, f"{p}/signed", "signedness changed", shown[a.signed], shown[b.signed]))
+        if a.doc != b.doc:
+            out.append(Change(COMPATIBLE, p, "doc changed"))
+
+
 def _variants(old: Schema, new: Schema, out: list[Change]) -> None:
     ov, nv = _by_name(old.float_variants, lambda v: v.name), _by_name(new.float_variants, lambda v: v.name)
     for name in sorted(ov.keys() | nv.keys()):
@@ -103,8 +149,16 @@ def _variants(old: Schema, new: Schema, out: list[Change]) -> None:
             out.append(Change(BREAKING, p, "float variant removed"))
         elif name not in ov:
             out.append(Change(COMPATIBLE, p, "float variant added"))
-        elif (ov[name].encoding, ov[name].size) != (nv[name].encoding, nv[name].size):
+        elif ov[name].encoding != nv[name].encoding:
             out.append(Change(BREAKING, p, "encoding changed", ov[name].encoding, nv[name].encoding))
+        elif (ov[name].size, ov[name].min_size) != (nv[name].size, nv[name].min_size):
+            shown = [
+                f"{v.size} bytes" if v.size is not None else f"at least {v.min_size} bytes"
+                for v in (ov[name], nv[name])
+            ]
+            out.append(Change(BREAKING, p, "size changed", *shown))
+        elif ov[name].doc != nv[name].doc:
+            out.append(Change(COMPATIBLE, p, "doc changed"))
 
 
 def _kinds(old: Schema, new: Schema, out: list[Change]) -> None:
@@ -131,6 +185,36 @@ def _kinds(old: Schema, new: Schema, out: list[Change]) -> None:
             out.append(Change(BREAKING, f"{p}/pref", "PREF variable changed", a.pref, b.pref))
         if a.divisor != b.divisor:
             out.append(Change(MEANING, f"{p}/divisor", "divisor changed", str(a.divisor), str(b.divisor)))
+        if a.doc != b.doc:
+            out.append(Change(COMPATIBLE, p, "doc changed"))
+
+
+def _pref(old: Schema, new: Schema, out: list[Change]) -> None:
+    """PREF variables (R6, R12): unknown names are kept, so a new variable reads
+    in an old codec; what a line may hold, and what holds where no line says,
+    is meaning; the variable a float kind is sized by is bytes (see _kinds)."""
+    if (old.pref.chunk, old.pref.field) != (new.pref.chunk, new.pref.field):
+        was, now = f"{old.pref.chunk}.{old.pref.field}", f"{new.pref.chunk}.{new.pref.field}"
+        out.append(Change(BREAKING, "/pref", "the chunk and field the settings are in changed", was, now))
+    if old.pref.doc != new.pref.doc:
+        out.append(Change(COMPATIBLE, "/pref", "doc changed"))
+    variables = old.pref.variables, new.pref.variables
+    # a removed variable's lines are kept as unknown (R12): meaning, not bytes
+    pairs = _paired(*variables, lambda v: v.name, "/pref/variables", "PREF variable", (MEANING, COMPATIBLE), out)
+    for p, a, b in pairs:
+        if a.float_kind != b.float_kind:
+            out.append(Change(BREAKING, f"{p}/float_kind", "the float kind it sizes changed", str(a.float_kind),
+                              str(b.float_kind)))  # fmt: skip
+        if a.default != b.default and a.float_kind is None:
+            out.append(Change(MEANING, f"{p}/default", "default changed", str(a.default), str(b.default)))
+        if a.value_type != b.value_type:
+            out.append(Change(MEANING, f"{p}/value_type", "value type changed", str(a.value_type), str(b.value_type)))
+        for v in a.values:
+            if v not in b.values:
+                out.append(Change(MEANING, f"{p}/values", f"value {v} no longer allowed"))
+        for v in b.values:
+            if v not in a.values:
+                out.append(Change(COMPATIBLE, f"{p}/values", f"value {v} now allowed"))
         if a.doc != b.doc:
             out.append(Change(COMPATIBLE, p, "doc changed"))
 
@@ -204,17 +288,51 @@ def _chunks(old: Schema, new: Schema, out: list[Change]) -> None:
             continue
         a, b = oc[name], nc[name]
         if (a.layout, a.count_type) != (b.layout, b.count_type):
-            out.append(Change(BREAKING, p, "layout changed", a.layout, b.layout))
+            shown = [c.layout + (f" ({c.count_type.name} {c.count_name})" if c.count_type else "") for c in (a, b)]
+            out.append(Change(BREAKING, p, "layout or record count changed", *shown))
+        elif a.count_name != b.count_name:
+            out.append(Change(MEANING, p, "record count renamed", str(a.count_name), str(b.count_name)))
         _fields(f"{p}/record", a.record, b.record, out)
         if a.tags != b.tags:
-            out.append(Change(MEANING, f"{p}/tags", "tags its description lists changed (R19)"))
-        if (a.presence, a.requires, a.max_occurs) != (b.presence, b.requires, b.max_occurs):
-            out.append(Change(MEANING, p, "presence rules changed"))
+            moved = [f"+{t}" for t in b.tags if t not in a.tags] + [f"-{t}" for t in a.tags if t not in b.tags]
+            what = f"tags its description lists changed (R19): {' '.join(moved) or 'reordered'}"
+            out.append(Change(MEANING, f"{p}/tags", what))
+        rules_a = (a.presence, a.requires, a.max_occurs, a.max_occurs_error, a.position)
+        rules_b = (b.presence, b.requires, b.max_occurs, b.max_occurs_error, b.position)
+        if rules_a != rules_b:
+            shown = [
+                f"presence {r[0]}, requires {list(r[1])}, at most {r[2]}, position {r[4]}" for r in (rules_a, rules_b)
+            ]
+            out.append(Change(MEANING, p, "presence rules changed", *shown))
+        _rules(f"{p}/rules", a.rules, b.rules, out)
         if a.doc != b.doc:
             out.append(Change(COMPATIBLE, p, "doc changed"))
 
 
+def _rules(path: str, old: tuple[Rule, ...], new: tuple[Rule, ...], out: list[Change]) -> None:
+    """A chunk's rules decide what validate refuses, never how bytes read."""
+    orr, nr = _by_name(old, lambda r: r.id), _by_name(new, lambda r: r.id)
+    for rid in sorted(orr.keys() | nr.keys()):
+        a, b = orr.get(rid), nr.get(rid)
+        if b is None:
+            out.append(Change(MEANING, f"{path}/{rid}", "rule removed: validate accepts what it broke"))
+        elif a is None:
+            out.append(Change(MEANING, f"{path}/{rid}", "rule added: validate refuses what breaks it"))
+        elif a.points != b.points:
+            out.append(Change(MEANING, f"{path}/{rid}", "rule changed", _points(a.points), _points(b.points)))
+        elif (a.doc, a.errata) != (b.doc, b.errata):
+            out.append(Change(COMPATIBLE, f"{path}/{rid}", "doc changed"))
+
+
+def _points(rule: PointRule | None) -> str:
+    if rule is None:
+        return "(none)"
+    steps = "".join(f", {k}: {v}" for k, v in rule.steps)
+    return f"{rule.count} = {rule.minimum} + n*{rule.basis_tag}.{rule.basis_field}->{rule.step}{steps}"
+
+
 def _enums(old: Schema, new: Schema, out: list[Change]) -> None:
+    member = {"enum": "enum value", "flags": "flag bit"}
     oe, ne = _by_name(old.enums, lambda e: e.name), _by_name(new.enums, lambda e: e.name)
     for name in sorted(oe.keys() | ne.keys()):
         p = f"/enums/{name}"
@@ -224,15 +342,27 @@ def _enums(old: Schema, new: Schema, out: list[Change]) -> None:
         if name not in oe:
             out.append(Change(COMPATIBLE, p, "enum added"))
             continue
-        a_vals, b_vals = {v.name: v.value for v in oe[name].values}, {v.name: v.value for v in ne[name].values}
+        a, b = oe[name], ne[name]
+        if a.kind != b.kind:
+            out.append(Change(MEANING, p, "kind changed (one value or bits OR-ed)", a.kind, b.kind))
+        if a.type.name != b.type.name:
+            out.append(Change(BREAKING, f"{p}/type", "type changed", a.type.name, b.type.name))
+        if a.open != b.open:
+            shown = {True: "open (other values allowed)", False: "closed"}
+            out.append(Change(MEANING, f"{p}/open", "whether other values are allowed changed", shown[a.open],
+                              shown[b.open]))  # fmt: skip
+        ranges = [", ".join(f"{r.start:#x}..{r.end:#x}" for r in e.reserved) or "(none)" for e in (a, b)]
+        if ranges[0] != ranges[1]:
+            out.append(Change(MEANING, f"{p}/reserved", "reserved values changed", *ranges))
+        a_vals, b_vals = {v.name: v.value for v in a.values}, {v.name: v.value for v in b.values}
         for v in sorted(a_vals.keys() | b_vals.keys()):
             if v not in b_vals:
-                out.append(Change(MEANING, f"{p}/{v}", "enum value removed"))
+                out.append(Change(MEANING, f"{p}/{v}", f"{member[a.kind]} removed"))
             elif v not in a_vals:
-                out.append(Change(COMPATIBLE, f"{p}/{v}", "enum value added"))
+                out.append(Change(COMPATIBLE, f"{p}/{v}", f"{member[b.kind]} added ({b_vals[v]:#x})"))
             elif a_vals[v] != b_vals[v]:
                 out.append(Change(MEANING, f"{p}/{v}", "enum value changed", hex(a_vals[v]), hex(b_vals[v])))
-        if oe[name].doc != ne[name].doc:
+        if a.doc != b.doc:
             out.append(Change(COMPATIBLE, p, "doc changed"))
 
 
@@ -258,24 +388,18 @@ def _errata(old: Schema, new: Schema, out: list[Change]) -> None:
 def _reserved(old: Schema, new: Schema, out: list[Change]) -> None:
     """Reserved tag ranges decide who may define which values (R17): moving
     one changes what an extension or a revision may do, not any bytes."""
-    orr = _by_name(old.reserved_ranges, lambda r: r.name or f"{r.start:#010x}")
-    nrr = _by_name(new.reserved_ranges, lambda r: r.name or f"{r.start:#010x}")
-    for name in sorted(orr.keys() | nrr.keys()):
-        p = f"/reserved_tag_ranges/{name}"
-        a, b = orr.get(name), nrr.get(name)
-        if a is None:
-            out.append(Change(MEANING, p, "reserved range added"))
-        elif b is None:
-            out.append(Change(MEANING, p, "reserved range removed"))
-        else:
-            if (a.start, a.end) != (b.start, b.end):
-                shown = f"{a.start:#010x}..{a.end:#010x}", f"{b.start:#010x}..{b.end:#010x}"
-                out.append(Change(MEANING, p, "reserved range moved", *shown))
-            if a.revisions != b.revisions:
-                what = "whether revisions may use it"
-                out.append(Change(MEANING, f"{p}/revisions", what, str(a.revisions), str(b.revisions)))
-            if a.doc != b.doc:
-                out.append(Change(COMPATIBLE, p, "doc changed"))
+    ranges = old.reserved_ranges, new.reserved_ranges
+    pairs = _paired(*ranges, lambda r: r.name or f"{r.start:#010x}", "/reserved_tag_ranges", "reserved range",
+                    (MEANING, MEANING), out)  # fmt: skip
+    for p, a, b in pairs:
+        if (a.start, a.end) != (b.start, b.end):
+            shown = f"{a.start:#010x}..{a.end:#010x}", f"{b.start:#010x}..{b.end:#010x}"
+            out.append(Change(MEANING, p, "reserved range moved", *shown))
+        if a.revisions != b.revisions:
+            what = "whether revisions may use it"
+            out.append(Change(MEANING, f"{p}/revisions", what, str(a.revisions), str(b.revisions)))
+        if a.doc != b.doc:
+            out.append(Change(COMPATIBLE, p, "doc changed"))
 
 
 def _bases(old: Schema, new: Schema, out: list[Change]) -> None:
@@ -342,7 +466,28 @@ def _roles_and_naming(old: Schema, new: Schema, out: list[Change]) -> None:
 def diff(old: Schema, new: Schema) -> list[Change]:
     """Every difference between two schemas, classified."""
     out: list[Change] = []
-    for section in (_header, _history, _extensions, _variants, _kinds, _state, _tags, _bases, _reserved, _chunks,
-                    _enums, _errors, _errata, _roles_and_naming):  # fmt: skip
+    for section in (_header, _history, _extensions, _types, _variants, _kinds, _pref, _state, _tags, _bases,
+                    _reserved, _chunks, _enums, _errors, _errata, _roles_and_naming):  # fmt: skip
         section(old, new, out)
     return out
+
+
+def version_verdict(
+    changes: list[Change], old_version: str, new_version: str, what: str, major: str, minor: str
+) -> str | None:
+    """The version rule (docs/revisions.md): a version never goes down; any
+    change needs a later version; a breaking one a new major part (``major``:
+    the schema's revision, an extension's first number), the others at least
+    the minor part (``minor``: the errata level).  None when the new version
+    is right for the changes, else one line that says why it is not."""
+    was, now = version_key(old_version), version_key(new_version)
+    if now < was:
+        return f"the {what} version goes down: {old_version} -> {new_version}"
+    counted = [c for c in changes if not c.path.endswith("/version")]
+    breaking = sum(c.klass == BREAKING for c in counted)
+    if breaking and now[0] <= was[0]:
+        moved = f"{what} {old_version} -> {new_version}"
+        return f"{breaking} breaking change(s) need a new {major}: {moved} keeps {major} {was[0]}"
+    if counted and now <= was:
+        return f"{len(counted)} change(s) need a higher {minor}: {what} {old_version} -> {new_version}"
+    return None

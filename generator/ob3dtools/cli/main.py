@@ -102,7 +102,7 @@ def cmd_schema_plan(args: argparse.Namespace) -> int:
 
 
 def cmd_schema_diff(args: argparse.Namespace) -> int:
-    from ob3dgen.schema.diff import BREAKING, diff
+    from ob3dgen.schema.diff import BREAKING, diff, version_verdict
     from ob3dgen.schema.loader import SchemaError
 
     base = Path(args.base) if args.base else DEFAULT_SCHEMA
@@ -115,21 +115,23 @@ def cmd_schema_diff(args: argparse.Namespace) -> int:
         return 2
     changes = diff(old, new)
     breaking = sum(c.klass == BREAKING for c in changes)
+    if all(is_ext):  # two versions of one extension: its own version is the one to bump
+        versions = [s.extensions[-1].version for s in (old, new)]
+        what, major, minor = f"extension {new.extensions[-1].name}", "major version", "minor version"
+    else:
+        versions, what, major, minor = [old.info.version, new.info.version], "schema", "revision", "errata level"
+    refused = version_verdict(changes, versions[0], versions[1], what, major, minor)
     if args.json:
-        print(json.dumps({"breaking": breaking, "changes": [c.as_json() for c in changes]}, indent=1))
+        report = {"breaking": breaking, "versions": versions, "refused": refused}
+        print(json.dumps({**report, "changes": [c.as_json() for c in changes]}, indent=1))
     else:
         for c in changes:
             print(c)
         counts = {k: sum(c.klass == k for c in changes) for k in ("breaking", "meaning", "compatible")}
         print(f"{len(changes)} changes: {counts['breaking']} breaking, {counts['meaning']} meaning only, "
               f"{counts['compatible']} compatible")
-    if all(is_ext):  # two versions of one extension: its own version is the one to bump
-        versions = [s.extensions[-1].version for s in (old, new)]
-        what = f"extension {new.extensions[-1].name}"
-    else:
-        versions, what = [old.info.version, new.info.version], "schema"
-    if breaking and versions[0] == versions[1]:
-        print(f"{breaking} breaking change(s) need a new {what} version: both are {versions[1]}", file=sys.stderr)
+    if refused:
+        print(refused, file=sys.stderr)
         return 1
     return 0
 
