@@ -9,9 +9,9 @@ schema:
   title: A probe
   revision: 1
   errata_level: 1
-  version: "0.1"
+  version: "1.1"
   history:
-    - {version: "0.1", date: "2026-12-17", summary: "first", errata: [R1]}
+    - {version: "1.1", date: "2026-12-17", summary: "first", errata: [R1]}
 container: {form_id: FORM, form_type: "FEW ", byte_order: big, pad_to: 2, id_length: 4, doc: "IFF-85."}
 types:
   UBYTE: {size: 1, signed: false, doc: "u8"}

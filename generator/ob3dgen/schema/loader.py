@@ -9,6 +9,7 @@ passes it depends on found nothing, so messages never cascade.
 from __future__ import annotations
 
 import difflib
+import itertools
 import json
 import re
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -22,6 +23,7 @@ import jsonschema.validators
 from ob3dgen.paths import SCHEMA_DIR
 
 from . import expr as E
+from .digest import digest
 from .model import (
     Chunk,
     Container,
@@ -52,6 +54,7 @@ from .model import (
     TagBase,
     TagsType,
     ValueRange,
+    version_key,
 )
 from .yamlsrc import Document, Location, Path_, YamlError, json_pointer
 from .yamlsrc import load as load_yaml
@@ -246,6 +249,7 @@ class _Builder:
             ("meta-schema", self.pass_meta),
             ("extensions", self.pass_extensions),
             ("errata-refs", self.pass_errata_refs),
+            ("version", self.pass_version),
             ("errors", self.pass_errors),
             ("types", self.pass_types),
             ("enums", self.pass_enums),
@@ -338,6 +342,20 @@ class _Builder:
         for path, loc in ext.locations.items():
             if path[: len(prefix)] == prefix:
                 self.doc.locations[path] = loc
+
+    def pass_version(self) -> None:
+        """The version is revision.errata_level (docs/revisions.md), the history
+        says what each version brought, oldest first, and names the current one."""
+        info = self.raw["schema"]
+        want = f"{info['revision']}.{info['errata_level']}"
+        if info["version"] != want:
+            self.issue(("schema", "version"), f"version {info['version']} is not revision.errata_level ({want})")
+        versions = [h["version"] for h in info["history"]]
+        if info["version"] not in versions:
+            self.issue(("schema", "history"), f"the history has no entry for version {info['version']}")
+        for i, (a, b) in enumerate(itertools.pairwise(versions)):
+            if version_key(b) <= version_key(a):
+                self.issue(("schema", "history", i + 1, "version"), f"version {b} does not come after {a}")
 
     def pass_errata_refs(self) -> None:
         known = set(self.raw["errata"])
@@ -965,6 +983,7 @@ class _Builder:
             source_name=" + ".join([self.doc.file, *(e.file for e in self.ext_infos)]),
             words=tuple((part, tuple(split.split())) for part, split in r.get("naming", {}).get("words", {}).items()),
             roles=tuple(self.roles),
+            digest=digest([self.doc.text, *(e.doc.text for e in self.ext_infos)]),
             extensions=tuple(
                 Extension(
                     e.name,

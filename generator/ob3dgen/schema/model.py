@@ -13,6 +13,11 @@ from typing import Literal, TypeAlias
 from .expr import Expr
 
 
+def version_key(version: str) -> tuple[int, ...]:
+    """A dotted version as numbers, so that 1.10 comes after 1.9."""
+    return tuple(int(part) for part in version.split("."))
+
+
 @dataclass(frozen=True)
 class Erratum:
     id: str
@@ -447,6 +452,8 @@ class Schema:
     # name part -> its words, where capitals do not split it (`naming: words:`)
     words: tuple[tuple[str, tuple[str, ...]], ...] = ()
     roles: tuple[Role, ...] = ()
+    # the source texts' digest (schema/digest.py): what every built program answers
+    digest: str = ""
 
     def role(self, name: str) -> Role:
         for r in self.roles:

@@ -41,6 +41,7 @@ class Document:
     data: Any
     locations: dict[Path_, Location]
     file: str
+    text: str = ""
 
     def where(self, path: Path_) -> Location:
         """The location of ``path``, or of its nearest ancestor that has one."""
@@ -76,7 +77,7 @@ def loads(text: str, file: str) -> Document:
         raise YamlError(Location(file, line, col), str(exc.problem)) from exc
     finally:
         loader.dispose()
-    return Document(data, locations, file)
+    return Document(data, locations, file, text)
 
 
 def _loc(node: yaml.Node, file: str) -> Location:

@@ -75,6 +75,45 @@ def cmd_schema_check(args: argparse.Namespace) -> int:
     return 0
 
 
+# ---------------------------------------------------------------- schema bump
+
+
+def cmd_schema_bump(args: argparse.Namespace) -> int:
+    """Raise the version in the schema's own text, then load it: a bump that
+    leaves the schema invalid writes nothing."""
+    import datetime
+
+    from ob3dgen.schema.bump import BumpError, bump
+    from ob3dgen.schema.loader import SchemaError, load_schema
+
+    path = Path(args.file)
+    text = read_input(str(path)).decode("utf-8", errors="replace")
+    date = args.date or datetime.date.today().isoformat()
+    try:
+        done = bump(text, revision=args.revision, summary=args.summary, errata=args.erratum or [], date=date)
+    except BumpError as exc:
+        print(f"ob3d schema bump: {display_name(path)}: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    scratch = path.with_name(f".{path.name}.bump")
+    try:
+        scratch.write_text(done.text, encoding="utf-8")
+        load_schema(scratch, display_name(path))
+    except SchemaError as exc:
+        for issue in exc.issues:
+            print(issue, file=sys.stderr)
+        print(f"ob3d schema bump: {display_name(path)} left as it was", file=sys.stderr)
+        return EXIT_INVALID
+    except OSError as exc:
+        raise CliIoError(str(scratch), "write", exc) from None
+    finally:
+        with contextlib.suppress(OSError):
+            scratch.unlink()
+    with output(str(path)) as out:
+        out.write(done.text.encode("utf-8"))
+    print(f"{display_name(path)}: version {done.old_version} -> {done.new_version}")
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------- schema plan
 
 
@@ -811,6 +850,16 @@ def parser() -> argparse.ArgumentParser:
     chk.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
     chk.add_argument("--extension", action="append", metavar="FILE", help="an extension schema (repeatable)")
     chk.set_defaults(func=cmd_schema_check)
+
+    sbump = ssub.add_parser("bump", help="raise the version (revision or errata level) and add its history entry")
+    sbump.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
+    level = sbump.add_mutually_exclusive_group(required=True)
+    level.add_argument("--revision", action="store_true", help="a breaking change: raise the revision")
+    level.add_argument("--errata-level", action="store_true", help="no breaking change: raise the errata level only")
+    sbump.add_argument("--summary", required=True, help="what the version brings (the history entry)")
+    sbump.add_argument("--erratum", action="append", metavar="RID", help="an erratum the version brings (repeatable)")
+    sbump.add_argument("--date", metavar="YYYY-MM-DD", help="the entry's date (default: today)")
+    sbump.set_defaults(func=cmd_schema_bump)
 
     splan = ssub.add_parser("plan", help="the plan every target renders: each field's decode, encode and JSON steps")
     splan.add_argument("file", nargs="?", default=str(DEFAULT_SCHEMA), help="the schema (default: the toolkit's own)")
