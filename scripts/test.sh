@@ -22,6 +22,13 @@ lint-imports  # the layers contract of pyproject.toml's [tool.importlinter]
 if [ $fast = 1 ]; then
   exec python3 -m pytest -n 2 --dist loadfile -m "not toolchain and not browser and not slow" --durations=10
 fi
+# the programs the tests run, built from generated/ as it stands (incremental, so quick
+# when nothing changed); every test session also refuses a program whose schema digest
+# is not the schema's in hand (tests/conftest.py), so a stale build cannot be tested
+bash scripts/build_c.sh
+bash scripts/build_rust.sh
+python3 -m ob3dgen.targets.python.build generated/python generated/c --strict
+if [ -x build/node/node_modules/typescript/bin/tsc ]; then bash scripts/build_ts.sh; fi
 ctest --test-dir build/c --output-on-failure
 python3 -m ob3d_conformance.corpus --check
 # (`ob3d conformance --codec all` runs in pytest: tests/conformance/test_conformance.py, and on the

@@ -35,8 +35,8 @@ requires_shared = pytest.mark.skipif(
 # (toolchain), a real browser (browser), or minutes of properties and sweeps (slow).
 FAST = frozenset({
     "test_catalog", "test_convert", "test_docs_examples", "test_generator", "test_gltf", "test_iff", "test_info",
-    "test_ir", "test_plan", "test_preview", "test_python_codec", "test_scene", "test_schema", "test_schema_diff",
-    "test_show", "test_targets", "test_typed_values", "test_validate",
+    "test_ir", "test_plan", "test_preview", "test_python_codec", "test_revision_drill", "test_scene", "test_schema",
+    "test_schema_diff", "test_show", "test_targets", "test_typed_values", "test_validate",
 })  # fmt: skip
 TIERS: dict[str, str] = {
     "test_accel": "toolchain", "test_c_codec": "toolchain", "test_cross_cpu": "toolchain",
@@ -60,15 +60,24 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
-    """Under CI, a codec the registry says is built must be: a build that failed
-    once dropped its codec from every cross-codec test without a word."""
+    """A built program must be built from the schema in hand (it answers the
+    schema's digest): the tests would test stale code.  Under CI, a codec the
+    registry says is built must be: a build that failed once dropped its codec
+    from every cross-codec test without a word."""
     import os
 
-    if os.environ.get("CI") != "true":
-        return
     from ob3dgen.paths import BUILD_DIR
     from ob3dgen.targets import BUILT, programs
+    from ob3dtools.codecs import StaleBuild, check_built
 
+    for program in programs(BUILD_DIR).values():
+        if program.exists():
+            try:
+                check_built(program)
+            except StaleBuild as exc:
+                raise pytest.UsageError(str(exc)) from None
+    if os.environ.get("CI") != "true":
+        return
     missing = [c for c, p in programs(BUILD_DIR).items() if c in BUILT and not p.exists()]
     if missing:
         raise pytest.UsageError(f"CI=true, but these codecs are not built under {BUILD_DIR}: {', '.join(missing)}")

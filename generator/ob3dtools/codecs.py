@@ -12,7 +12,39 @@ from pathlib import Path
 from typing import Protocol
 
 from ob3dgen import targets
-from ob3dgen.paths import BUILD_DIR
+from ob3dgen.paths import BUILD_DIR, DEFAULT_SCHEMA
+from ob3dgen.schema.digest import digest
+
+
+class StaleBuild(RuntimeError):
+    """A program built from another schema than the one in hand: its answers
+    would test stale code (docs/revisions.md)."""
+
+
+_checked: dict[tuple[Path, float], str] = {}
+
+
+def built_digest(program: Path) -> str:
+    """The schema digest a built program answers on its `--version` line (cached
+    while the program file is unchanged)."""
+    key = (program, program.stat().st_mtime)
+    if key not in _checked:
+        done = subprocess.run([str(program), "--version"], capture_output=True, text=True, check=False, timeout=60)
+        said = [line.split()[-1] for line in done.stdout.splitlines() if line.startswith("schema digest ")]
+        _checked[key] = said[0] if said else "(none)"
+    return _checked[key]
+
+
+def check_built(program: Path, schema: Path = DEFAULT_SCHEMA) -> None:
+    """Refuse, in one line, a program that is missing or was built from another schema."""
+    if not program.exists():
+        raise FileNotFoundError(f"{program} is not built (scripts/setup.sh builds it in a checkout)")
+    want, got = digest([schema.read_text(encoding="utf-8")]), built_digest(program)
+    if got != want:
+        raise StaleBuild(
+            f"{program} was built from schema digest {got}, not {want} ({schema.name} in hand): "
+            "run `ob3d generate` and scripts/setup.sh (or `ob3d build`) again"
+        )
 
 
 class Codec(Protocol):
@@ -56,10 +88,12 @@ class BinaryCodec:
     def __init__(self, name: str, program: Path) -> None:
         self.name = name
         self.program = program
+        self._checked = False
 
     def _run(self, args: list[str], data: bytes, suffix: str) -> subprocess.CompletedProcess[bytes]:
-        if not self.program.exists():
-            raise FileNotFoundError(f"{self.program} is not built (scripts/setup.sh builds it in a checkout)")
+        if not self._checked:  # once: the schema read and hashed, the program asked, per codec
+            check_built(self.program)
+            self._checked = True
         with tempfile.NamedTemporaryFile(suffix=suffix) as f:
             f.write(data)
             f.flush()

@@ -24,6 +24,8 @@ extern "C" {
 
 #define OB3D_SCHEMA_NAME "OB3D"
 #define OB3D_SCHEMA_VERSION "1.38"
+/* The digest of the schema text this code was generated from (ob3d-c --version). */
+#define OB3D_SCHEMA_DIGEST "9e28714cd8debb57"
 #define OB3D_SPEC_REVISION 1
 #define OB3D_ERRATA_LEVEL 38
 /* The library's version: the schema's and a release number (1.38.0). */

@@ -7,6 +7,8 @@ from ._runtime import OpenEnum
 
 SCHEMA_NAME = "OB3D"
 SCHEMA_VERSION = "1.38"
+# the digest of the schema text this package was generated from
+SCHEMA_DIGEST = "9e28714cd8debb57"
 SPEC_REVISION = 1
 ERRATA_LEVEL = 38
 FORM_ID = b"FORM"

@@ -49,6 +49,8 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub const SCHEMA_NAME: &str = "OB3D";
 /// The schema version: spec revision and errata level.
 pub const SCHEMA_VERSION: &str = "1.38";
+/// The digest of the schema text this crate was generated from (`ob3d-rs --version`).
+pub const SCHEMA_DIGEST: &str = "9e28714cd8debb57";
 /// The revision of the source specification.
 pub const SPEC_REVISION: u32 = 1;
 /// How many errata the schema applies.

@@ -3,6 +3,8 @@
 
 export const SCHEMA_NAME = "OB3D";
 export const SCHEMA_VERSION = "1.38";
+/** The digest of the schema text this package was generated from (`ob3d-ts --version`). */
+export const SCHEMA_DIGEST = "9e28714cd8debb57";
 export const SPEC_REVISION = 1;
 export const ERRATA_LEVEL = 38;
 export const FORM_ID = "FORM";

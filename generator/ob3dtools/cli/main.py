@@ -17,6 +17,7 @@ from ob3dgen.paths import BUILD_DIR, DEFAULT_SCHEMA, GENERATED_DIR, IN_CHECKOUT,
 from ob3dgen.targets.build import buildable
 
 from ob3dtools.codecs import NAMES as CODEC_NAMES
+from ob3dtools.codecs import StaleBuild
 
 from .cliio import EXIT_INVALID, EXIT_OK, EXIT_USAGE, CliIoError, StdoutError, guarded_stdout, output, read_input
 
@@ -1063,6 +1064,9 @@ def _main(argv: Sequence[str] | None = None) -> int:
     except FileNotFoundError as exc:
         # a codec program not built, a schema or template not there: one line, not a traceback
         print(f"ob3d: {f'{exc.strerror}: {exc.filename}' if exc.filename else exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except StaleBuild as exc:  # a codec program built from another schema
+        print(f"ob3d: {exc}", file=sys.stderr)
         return EXIT_USAGE
 
 

@@ -602,7 +602,13 @@ fn main() -> ExitCode {
         return say(USAGE);
     }
     if argv.len() == 2 && argv[1] == "--version" {
-        return say(&format!("ob3d-rs {} (schema {} {})\n", ob3d::VERSION, ob3d::SCHEMA_NAME, ob3d::SCHEMA_VERSION));
+        return say(&format!(
+            "ob3d-rs {} (schema {} {})\nschema digest {}\n",
+            ob3d::VERSION,
+            ob3d::SCHEMA_NAME,
+            ob3d::SCHEMA_VERSION,
+            ob3d::SCHEMA_DIGEST
+        ));
     }
     if argv.len() < 2 {
         return usage();

@@ -701,7 +701,8 @@ static int run(int argc, char **argv) {
         return 0;
     }
     if (argc == 2 && strcmp(argv[1], "--version") == 0) {
-        printf("ob3d-c %s (schema %s %s)\n", ob3d_version(), OB3D_SCHEMA_NAME, OB3D_SCHEMA_VERSION);
+        printf("ob3d-c %s (schema %s %s)\nschema digest %s\n", ob3d_version(), OB3D_SCHEMA_NAME, OB3D_SCHEMA_VERSION,
+               OB3D_SCHEMA_DIGEST);
         return 0;
     }
     if (argc < 2) return usage();

@@ -19,6 +19,7 @@ import * as fs from "node:fs";
 import * as path from "node:path";
 import {
   Ob3dError,
+  SCHEMA_DIGEST,
   SCHEMA_NAME,
   SCHEMA_VERSION,
   VERSION,
@@ -531,7 +532,7 @@ function main(argv: string[]): number {
     return 0;
   }
   if (argv.length === 1 && argv[0] === "--version") {
-    writeStdout(`ob3d-ts ${VERSION} (schema ${SCHEMA_NAME} ${SCHEMA_VERSION})\n`);
+    writeStdout(`ob3d-ts ${VERSION} (schema ${SCHEMA_NAME} ${SCHEMA_VERSION})\nschema digest ${SCHEMA_DIGEST}\n`);
     return 0;
   }
   if (argv.length === 0) return usage();
