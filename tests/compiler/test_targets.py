@@ -103,12 +103,13 @@ def test_the_package_ships_every_target_folder() -> None:
 def test_the_python_builder_s_checks_catch_an_unused_import(tmp_path: Path) -> None:
     """`ob3d build --test` ran no static check on a tree's Python, so a schema
     without point rules generated validation.py with two unused imports and
-    nothing said so; now mypy --strict and ruff's F rules run on it."""
+    nothing said so; now mypy --strict and ruff, with the package's rules, run on it."""
     from ob3dgen.targets.python.build import check_python
 
     package = tmp_path / "python"
     skip = shutil.ignore_patterns("*.so", "__pycache__")
     shutil.copytree(REPO / "generated" / "python" / "ob3d", package / "ob3d", ignore=skip)
+    shutil.copyfile(REPO / "generated" / "python" / "pyproject.toml", package / "pyproject.toml")  # its ruff rules
     check_python(package)  # the checked-in package is clean
     module = package / "ob3d" / "validation.py"
     module.write_text("import os\n" + module.read_text())

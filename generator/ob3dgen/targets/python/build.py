@@ -95,11 +95,13 @@ def build_accel(package: Path, c_tree: Path, strict: bool = True, python: str | 
 
 
 def check_python(src: Path) -> None:
-    """``ob3d build --test``: the package passes mypy --strict and pyflakes' checks
-    (ruff's F rules: unused imports, undefined names), as the checked-in one
-    does in CI; a schema without, say, point rules once left unused imports.
-    Left out where a tool is not installed (both are the dev extra's)."""
-    runs = (("mypy", "--strict", "--no-incremental", "ob3d"), ("ruff", "check", "--isolated", "--select", "F", "ob3d"))
+    """``ob3d build --test``: the package passes mypy --strict and ruff with the
+    rules its pyproject.toml names, as the checked-in one does in CI; a schema
+    without, say, point rules once left unused imports, and one more float
+    kind once a line too long.  Left out where a tool is not installed (both
+    are the dev extra's)."""
+    # the package's own rules, named: without them ruff would take its defaults
+    runs = (("mypy", "--strict", "--no-incremental", "ob3d"), ("ruff", "check", "--config", "pyproject.toml", "ob3d"))
     for tool, *args in runs:
         if importlib.util.find_spec(tool) is None:
             continue

@@ -19,6 +19,7 @@ from ..common import c_quoted, environment, header_text, printable, validation_c
 from .accel import AccelCode
 from .messages import python_module
 from .naming import PythonNaming
+from .wrap import wrapped
 
 HERE = Path(__file__).resolve().parent
 RUNTIME = HERE / "runtime"  # copied into every tree as it is
@@ -61,6 +62,7 @@ class PythonEmitter:
             "version": codec_version(schema.info.version),
         }
         context.update(validation_context(schema))
+        # rendered, unused imports pruned (long lines are broken below, wrap.py says why)
         files = {out: prune_imports(env.get_template(tmpl).render(context), IMPORTS) for tmpl, out in MODULES.items()}
         for name in ("_runtime.py", "_container.py", "_validate.py"):
             runtime = (RUNTIME / name).read_text(encoding="utf-8")
@@ -68,6 +70,8 @@ class PythonEmitter:
                 f"# {header_text(schema)}\n# Copied from generator/ob3dgen/targets/python/runtime/{name}.\n" + runtime
             )
         files["ob3d/_messages.py"] = python_module(schema, header_text(schema))
+        # every module's long lines broken, the runtime copies' and the catalog's headers too
+        files.update({k: wrapped(v) for k, v in files.items() if k.endswith(".py")})
         files["ob3d/py.typed"] = ""
         # a distribution of its own: pip install generated/python (or the wheel built from it)
         # (setup.py only builds the optional accelerator into a wheel when asked)
