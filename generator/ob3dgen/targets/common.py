@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+import textwrap
 from collections.abc import Callable
 from pathlib import Path
 
@@ -30,7 +31,29 @@ def environment(templates: Path, autoescape: bool = False) -> jinja2.Environment
     env.globals["message_example"] = example
     env.globals["json_tag_keys"] = json_tag_keys
     env.globals["json_keys"] = json_keys
+    env.globals["changelog"] = changelog
     return env
+
+
+def changelog(schema: Schema) -> str:
+    """The schema's history, latest first, as a Markdown list: the changes a
+    package's README carries to its readers with each release (a summary is
+    the schema's text, so `<`, `>` and `&` are escaped, never markup).
+
+    >>> from types import SimpleNamespace as NS
+    >>> h = [NS(version="1.1", date="2026-01-01", summary="first <b>", errata=("R1",)),
+    ...      NS(version="1.2", date="2026-02-01", summary="R2: more", errata=("R2",))]
+    >>> print(changelog(NS(info=NS(history=h))))  # doctest: +NORMALIZE_WHITESPACE
+    - **1.2** (2026-02-01): R2: more
+    - **1.1** (2026-01-01): first &lt;b&gt;
+    """
+    lines = []
+    for h in reversed(schema.info.history):
+        text = " ".join(h.summary.split()).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+        entry = f"- **{h.version}** ({h.date}): {text}"
+        first, *rest = textwrap.wrap(entry, 78, subsequent_indent="  ", break_on_hyphens=False, break_long_words=False)
+        lines += [first, *rest]
+    return "\n".join(lines)
 
 
 def bytes_list(data: bytes) -> str:
