@@ -16,6 +16,7 @@ from pathlib import Path
 from ob3dgen import targets
 from ob3dgen.schema.model import Schema
 from ob3dgen.targets.build import programs
+from ob3dtools.codecs import StaleBuild, built_digest
 
 from .properties import Codecs, Requester, run
 from .protocol import InProcess, Testee
@@ -35,6 +36,10 @@ def generated_codecs(tree: Path, schema: Schema, names: tuple[str, ...] = NAMES)
             program = programs(tree)[name]
             if not program.exists():
                 raise FileNotFoundError(f"{program} is not built: run ob3d build {tree}")
+            built = built_digest(program)
+            if built != schema.digest:
+                raise StaleBuild(f"{program} was built from schema digest {built}, not {schema.digest} of "
+                                 f"{schema.source_name}: run ob3d generate and ob3d build {tree}")
             members[name] = Testee([str(program), "serve"])
     members["oracle"] = InProcess(oracle_handler(schema))
     return Codecs(members, validity_only={"oracle"})

@@ -3,7 +3,7 @@ C and Rust codecs as long-lived programs speaking the protocol."""
 
 from __future__ import annotations
 
-from ob3dtools.codecs import NAMES, PROGRAMS
+from ob3dtools.codecs import NAMES, PROGRAMS, check_built
 
 from .properties import Codecs, Requester
 from .protocol import InProcess, Testee
@@ -21,8 +21,7 @@ def our_codecs(names: tuple[str, ...] = ALL) -> Codecs:
             members[name] = InProcess(oracle_handler())
         else:
             program = PROGRAMS[name]
-            if not program.exists():
-                raise FileNotFoundError(f"{program} is not built (scripts/setup.sh builds it in a checkout)")
+            check_built(program)
             members[name] = Testee([str(program), "serve"])
     return Codecs(members, validity_only={"oracle"} & set(names))
 
