@@ -13,6 +13,7 @@ name that matches no test, is itself a failure, so lists only shrink.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shlex
 import subprocess
@@ -269,6 +270,23 @@ def read_failure_list(path: Path | None) -> set[str]:
     return names
 
 
+def write_failure_list(path: Path, results: list[Result]) -> str:
+    """Rewrite a failure list as the run found it: its leading comment kept,
+    then every test that failed, sorted.  Says what changed."""
+    before = read_failure_list(path) if path.is_file() else set()
+    text = path.read_text() if path.is_file() else ""
+    header = []
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        header.append(line)
+    failed = sorted(r.name for r in results if r.outcome == "failed")
+    path.write_text("".join(f"{line}\n" for line in [*header, *failed]))
+    added, gone = len(set(failed) - before), len(before - set(failed))
+    shown = os.path.relpath(path) if path.is_absolute() and not os.path.relpath(path).startswith("..") else path
+    return f"wrote {shown}: {len(failed)} expected failures ({added} added, {gone} removed)"
+
+
 def judge(results: list[Result], expected_failures: set[str]) -> tuple[list[str], list[Result]]:
     """Apply the failure list: the unexpected outcomes, and the final results."""
     problems: list[str] = []
@@ -327,6 +345,7 @@ def run_targets(
     failure_list: Path | None,
     junit: Path | None,
     quiet: bool = False,
+    update: bool = False,
 ) -> int:
     entries = load()
     results: list[Result] = []
@@ -344,6 +363,9 @@ def run_targets(
             results.append(r)
             progress.step(r)
     progress.end()
+    if update and failure_list is not None:
+        print(write_failure_list(failure_list, results))
+        return 0
     problems, final = judge(results, read_failure_list(failure_list))
     if junit is not None:
         write_junit(junit, "ob3d-conformance", final)
@@ -371,6 +393,7 @@ def run_cli(
     failure_list: Path | None,
     junit: Path | None,
     examples: int,
+    update: bool = False,
 ) -> int:
     from .suite import ALL, close, our_codecs
 
@@ -398,7 +421,7 @@ def run_cli(
             opened.append(everything)
             property_codecs = everything
     try:
-        return run_targets(targets, property_codecs, examples, failure_list, junit)
+        return run_targets(targets, property_codecs, examples, failure_list, junit, update=update)
     finally:
         for group in opened:
             close(group)

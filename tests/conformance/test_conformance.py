@@ -235,3 +235,23 @@ def test_reader_mode_lists_no_streaming_tests() -> None:
 
     names = _results(lambda op, data: Answer("failure", b"truncated at offset 0: x"), stream=False)
     assert names and not [n for n in names if ".Stream." in n]
+
+
+def test_a_failure_list_is_rewritten_as_the_run_finds_it(tmp_path: Path) -> None:
+    """`--update-failure-list` (what `ob3d refresh` runs after a revision): the
+    list becomes the failing tests, sorted, its leading comment kept; a stale
+    entry goes and a missing one comes back."""
+    from ob3d_conformance.examplereaders import EXAMPLE_READERS
+
+    reader = next(r for r in EXAMPLE_READERS if r.role == "--reader")
+    listed = (TOY / reader.failure_list).read_text()
+    header = [line for line in listed.splitlines() if line.startswith("#")]
+    names = [line for line in listed.splitlines() if line and not line.startswith("#")]
+    stale = tmp_path / "stale.failures"
+    stale.write_text("\n".join([*header, *names[1:], "Required.Decode.no-such-entry"]) + "\n")
+    argv = reader.argv()
+    argv[argv.index("--failure-list") + 1] = str(stale)
+    done = conformance(*argv, "--update-failure-list")
+    assert done.returncode == 0, done.stdout[-2000:]
+    assert done.stdout.splitlines()[-1].endswith(f"{len(names)} expected failures (1 added, 1 removed)")
+    assert stale.read_text() == listed  # the committed list is what the run finds, sorted

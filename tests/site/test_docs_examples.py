@@ -6,7 +6,6 @@ exactly what it prints, standard output then standard error."""
 from __future__ import annotations
 
 import re
-import shlex
 import struct
 import subprocess
 from pathlib import Path
@@ -14,32 +13,14 @@ from pathlib import Path
 import pytest
 from conftest import REPO
 from ob3dgen.targets import BUILT
+from ob3dtools import docexamples
 
-FENCE = re.compile(r"^```[a-z]*\n(.*?)^```", re.M | re.S)
-
-
-def examples() -> list[tuple[str, str, str]]:
-    out = []
-    for page in sorted((REPO / "docs").glob("*.md")):
-        for block in FENCE.findall(page.read_text(encoding="utf-8")):
-            lines = block.splitlines()
-            starts = [i for i, line in enumerate(lines) if line.startswith("$ ")]
-            for k, i in enumerate(starts):
-                if not lines[i].startswith("$ ob3d "):
-                    continue  # the tools' examples; a shell's own (`echo $?`) depend on what came before
-                end = starts[k + 1] if k + 1 < len(starts) else len(lines)
-                expected = "\n".join(lines[i + 1 : end]).rstrip("\n")
-                out.append((page.name, lines[i][2:], expected))
-    return out
-
-
-def _files_here(command: str) -> bool:
-    """Whether every file the command names exists (an example on a user's own file is not run)."""
-    words = [w for w in shlex.split(command.split("|")[0]) if "/" in w or w.endswith((".ob3d", ".obj", ".gltf"))]
-    return all((REPO / w).exists() for w in words)
-
-
-CASES = [e for e in examples() if _files_here(e[1])]
+CASES = [
+    (page.name, ex.command, ex.shown)
+    for page in docexamples.pages(REPO)
+    for ex in docexamples.examples(page)
+    if docexamples.runnable(ex, REPO)
+]
 
 
 def test_the_tool_pages_have_examples_that_run_here() -> None:
@@ -121,3 +102,23 @@ def test_the_example_of_ob3d_json_md_is_what_every_codec_writes_and_reads(tmp_pa
         assert made.returncode == 0 and out.read_bytes() == data, (codec, made.stderr)
         read = subprocess.run(["ob3d", "decode", "--codec", codec, str(doc)], capture_output=True, text=True)
         assert read.stdout == text, codec
+
+
+def test_refresh_writes_what_a_stale_example_prints_now(tmp_path: Path) -> None:
+    """`ob3d refresh` rewrites an example's shown output, and only that: a schema
+    revision that changes what a tool prints needs no hand edit of the page."""
+    from ob3dtools import docexamples
+
+    page = tmp_path / "docs" / "page.md"
+    page.parent.mkdir()
+    before = "Text.\n\n```\n$ ob3d tags VERT_Position\nan old answer\n$ echo kept\nkept\n```\n\nMore text.\n"
+    page.write_text(before)
+    after = docexamples.refreshed(page, tmp_path)
+    head, tail = before.split("an old answer\n")
+    assert after.startswith(head) and after.endswith(tail)
+    shown = after[len(head) : -len(tail)]
+    # VERT_Position is the spec's first VERT tag, VERT_TagBase + 0 (R15)
+    assert shown.startswith("0x00010000  VERT_Position") and shown.endswith("\n") and shown.count("\n") == 1
+    # an example whose page shows nothing gets its output on lines of their own
+    page.write_text("```\n$ ob3d tags VERT_Position\n```\n")
+    assert docexamples.refreshed(page, tmp_path).startswith("```\n$ ob3d tags VERT_Position\n0x00010000  VERT_Position")

@@ -367,6 +367,44 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return 0
 
 
+# ---------------------------------------------------------------- refresh
+
+
+def cmd_refresh(args: argparse.Namespace) -> int:
+    """What is made by running the built tools, after `ob3d generate` and
+    `ob3d build` (docs/revisions.md): the conformance corpus, the example
+    readers' failure lists, and the docs' worked examples."""
+    from ob3d_conformance.examplereaders import EXAMPLE_READERS
+
+    from ob3dtools import docexamples
+
+    if not IN_CHECKOUT:
+        print("ob3d refresh: rewrites files of a checkout; run it in one", file=sys.stderr)
+        return EXIT_USAGE
+    steps = [[sys.executable, "-m", "ob3d_conformance.corpus"]]
+    steps += [[sys.executable, "-m", "ob3dtools.cli", "conformance", *r.argv(), "--update-failure-list"]
+              for r in EXAMPLE_READERS]  # fmt: skip
+    for argv in steps:
+        done = subprocess.run(argv, cwd=REPO_ROOT, capture_output=True, text=True)
+        last = (done.stdout.strip().splitlines() or [""])[-1]
+        if done.returncode != 0:
+            print(f"ob3d refresh: {' '.join(argv[1:4])} failed: {done.stderr.strip() or last}", file=sys.stderr)
+            return EXIT_INVALID
+        print(last)
+    for page in docexamples.pages(REPO_ROOT):
+        try:
+            text = docexamples.refreshed(page, REPO_ROOT)
+        except subprocess.TimeoutExpired as exc:
+            print(f"ob3d refresh: {page.name}: `{exc.cmd[-1]}` ran past {exc.timeout:.0f} s; page left as it was",
+                  file=sys.stderr)  # fmt: skip
+            return EXIT_INVALID
+        if text != page.read_text(encoding="utf-8"):
+            with output(str(page)) as out:
+                out.write(text.encode("utf-8"))
+            print(f"wrote {page.relative_to(REPO_ROOT)}: its examples' output as the tools print it now")
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------- codecs
 
 
@@ -686,7 +724,11 @@ def cmd_conformance(args: argparse.Namespace) -> int:
     examples = args.examples or (10000 if args.deep else 300)
     failure_list = Path(args.failure_list) if args.failure_list else None
     junit = Path(args.junit) if args.junit else None
-    return int(run_cli(args.reader, args.writer, args.testee, args.codec, failure_list, junit, examples))
+    if args.update_failure_list and failure_list is None:
+        print("ob3d conformance: --update-failure-list needs --failure-list FILE", file=sys.stderr)
+        return EXIT_USAGE
+    update = args.update_failure_list
+    return int(run_cli(args.reader, args.writer, args.testee, args.codec, failure_list, junit, examples, update))
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -993,10 +1035,16 @@ def parser() -> argparse.ArgumentParser:
                       help="the codecs of a tree ob3d generate --out wrote (and ob3d build built), for --schema")
     conf.add_argument("--schema", default=str(DEFAULT_SCHEMA), help="with --generated: the schema DIR was made from")
     conf.add_argument("--failure-list", metavar="FILE", help="tests expected to fail, one name a line")
+    conf.add_argument("--update-failure-list", action="store_true",
+                      help="rewrite --failure-list FILE with the tests that fail now (its leading comment kept)")
     conf.add_argument("--junit", metavar="FILE", help="write a JUnit XML report")
     conf.add_argument("--deep", action="store_true", help="10,000 examples per property instead of 300")
     conf.add_argument("--examples", type=int, help="examples per property")
     conf.set_defaults(func=cmd_conformance)
+
+    rf = sub.add_parser("refresh", help="after generate and build: rewrite the corpus, the example readers' "
+                        "failure lists and the docs' worked examples from what the tools do now")
+    rf.set_defaults(func=cmd_refresh)
 
     bd = sub.add_parser("build", help="build the codecs of a tree ob3d generate --out wrote (the targets that need it)")
     bd.add_argument("dir", help="the tree (one folder per target); programs go to DIR/build/<target>")
