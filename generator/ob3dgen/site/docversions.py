@@ -1,4 +1,5 @@
-"""The schema's version where the checkout's prose names it (README.md, docs/).
+"""The schema's version where the checkout's prose names it (README.md, docs/,
+and the codec pin of pyproject.toml).
 
 A new schema version is a new release of every codec (docs/extensions.md), and
 the prose says which: the package version, the shared library's name, what
@@ -30,21 +31,30 @@ RULES: tuple[tuple[re.Pattern[str], Callable[[Schema], str]], ...] = (
     (re.compile(rf"`{V}` is revision \d+ with \d+ errata"),
      lambda s: f"`{s.info.version}` is revision {s.info.revision} with {s.info.errata_level} errata"),
     (re.compile(rf"\({V}\.0 for {V}\)"), lambda s: f"({s.info.version}.0 for {s.info.version})"),
+    # the toolkit's pin of the codec (pyproject.toml): from this schema version to the next revision
+    (re.compile(rf'"ob3d>={V}\.0,<\d+"'), lambda s: f'"ob3d>={s.info.version}.0,<{s.info.revision + 1}"'),
+)
+# what the schema holds, where the README counts it: no version in them, but stale all the same
+FACTS: tuple[tuple[re.Pattern[str], Callable[[Schema], str]], ...] = (
+    (re.compile(r"\b\d+ chunks, \d+ tags\b"), lambda s: f"{len(s.chunks)} chunks, {len(s.tags)} tags"),
+    (re.compile(r"\berrata R1\.\.R\d+\b"), lambda s: f"errata R1..{s.errata[-1].id}"),
 )
 
 
 def stamped(text: str, schema: Schema) -> str:
     """``text`` with every version mention a rule finds written from ``schema``."""
-    for pattern, write in RULES:
+    for pattern, write in (*RULES, *FACTS):
         text = pattern.sub(write(schema).replace("\\", "\\\\"), text)  # a backslash would start a group reference
     return text
 
 
 def mentions(text: str) -> int:
-    """How many version mentions the rules find in ``text``."""
-    return sum(len(pattern.findall(text)) for pattern, _ in RULES)
+    """How many mentions of the version (or of what the schema holds) the rules find in ``text``."""
+    return sum(len(pattern.findall(text)) for pattern, _ in (*RULES, *FACTS))
 
 
 def prose(root: Path) -> list[Path]:
-    """The checkout's prose files: README.md and docs/*.md."""
-    return [p for p in [root / "README.md", *sorted((root / "docs").glob("*.md"))] if p.is_file()]
+    """The checkout's files that name the schema's version: README.md,
+    docs/*.md, and pyproject.toml (the toolkit's pin of the codec)."""
+    named = [root / "README.md", *sorted((root / "docs").glob("*.md")), root / "pyproject.toml"]
+    return [p for p in named if p.is_file()]

@@ -881,7 +881,7 @@ class _VersionAction(argparse.Action):
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="ob3d",
-        description="The ob3d toolkit for FORM OB3D revision 1.",
+        description="The ob3d toolkit for FORM OB3D (--version names the schema's revision and errata level).",
         epilog="Exit status: 0 done, 1 an invalid file or document, 2 a usage or I/O error (docs/cli.md).",
     )
     p.add_argument("--version", action=_VersionAction, help="show the toolkit's, the schema's and the codec's versions")
