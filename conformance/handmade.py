@@ -9,9 +9,12 @@ Used by every codec's tests and by the conformance corpus builder.
 from __future__ import annotations
 
 import struct
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .filebytes import chunk, counted, f32, f64, form, i16, pref, record, tag, text, u8, u16, u32
+
+if TYPE_CHECKING:
+    from ob3dgen.schema.model import Schema
 
 # Tag values, typed from the spec's table (see spec_tables.py).
 from .spec_tables import TAGS as T
@@ -1115,3 +1118,59 @@ INVALID_JSON: dict[str, tuple[str, str]] = {
         "PREF text must end in a newline (R12)",
     ),
 }
+
+
+# the cases the HTML reference shows decoded (ob3d docs): PREF's variants, ATTR with
+# ATTR_ColourSize, CHARSTRING floats, the single BACK chunk and a HIER with keyframes
+REFERENCE_EXAMPLES = ("pref-doubles", "attfloat-charstring", "attr", "back", "hier")
+
+
+# ------------------------------------------------------------------ after a revision
+# The cases above are typed from the structs of the source text's revision
+# (REVISION).  A later revision that changes some of those bytes (a breaking
+# change, which `ob3d schema diff` names) makes them files of the old
+# revision, not of the schema in hand: the construct oracle, which reads the
+# schema, says which, and they are left out of every codec's tests and the
+# corpus, each named in LEFT_OUT with why.  For the source's own revision
+# every case must read as written, and a test says so.
+REVISION = 1
+LEFT_OUT: dict[str, str] = {}
+WRITTEN = dict(VALID)  # every valid case as written, whatever the schema in hand reads
+
+
+def left_out(schema: Schema) -> dict[str, str]:
+    """The cases ``schema`` reads otherwise than written (none for REVISION
+    itself), each with why."""
+    from .oracle import Oracle, OracleError
+
+    if schema.info.revision == REVISION:
+        return {}
+    oracle = Oracle(schema)
+    out: dict[str, str] = {}
+    for name, (data, expected, _) in VALID.items():
+        try:
+            same, why = oracle.decode(data) == expected, "it decodes to other values"
+        except OracleError as exc:
+            same, why = False, str(exc).splitlines()[0]
+        if not same:
+            out[name] = f"revision {schema.info.revision} reads this revision {REVISION} file otherwise: {why}"
+    for name, (data, _, _) in INVALID.items():
+        try:
+            oracle.decode(data)
+        except OracleError:
+            continue
+        out[name] = f"revision {schema.info.revision} reads this file revision {REVISION} refuses"
+    return out
+
+
+def _leave_out() -> None:
+    from ob3dgen.paths import DEFAULT_SCHEMA
+    from ob3dgen.schema.loader import load_schema
+
+    LEFT_OUT.update(left_out(load_schema(DEFAULT_SCHEMA, "schema/ob3d.yaml")))
+    for name in LEFT_OUT:
+        VALID.pop(name, None)
+        INVALID.pop(name, None)
+
+
+_leave_out()

@@ -3,7 +3,14 @@
 Nothing here is read from the schema: these are the independent values the
 schema is checked against.  Tag values are base + printed offset (R15), with
 PRIM_SurfBasis at offset 0 (R16).
+
+They are the source text's revision (REVISION).  A schema of that revision
+must match them exactly; a later revision's schema (docs/revisions.md) must
+keep every item of theirs it still has as they say, and what it adds is its
+own (tests/compiler/test_schema.py), so that a revision needs no edit here.
 """
+
+REVISION = 1
 
 TAGS = {
     # OB3D_TagBase+ (0x00000000)
@@ -250,3 +257,31 @@ WIRE_RESOLUTIONS = [
     "R25",
     "R26",
 ]
+
+# R6: each float kind's variants, its divisor, and the variants' sizes
+FLOAT_KINDS = {
+    "COORFLOAT": ["IEEESINGLE", "IEEEDOUBLE", "IEEEEXTENDED", "CHARSTRING"],
+    "TIMEFLOAT": ["IEEESINGLE", "CHARSTRING", "ULONGINT"],
+    "ATTFLOAT": ["IEEESINGLE", "CHARSTRING", "UBYTE", "UWORDINT", "ULONGINT"],
+    "FLOAT": ["IEEESINGLE", "CHARSTRING"],
+}
+DIVISORS = {"COORFLOAT": None, "TIMEFLOAT": "TIMEBASE", "ATTFLOAT": "ATTBASE", "FLOAT": None}
+VARIANT_SIZES = {
+    "IEEESINGLE": 4,
+    "IEEEDOUBLE": 8,
+    "IEEEEXTENDED": 12,
+    "CHARSTRING": None,
+    "UBYTE": 1,
+    "UWORDINT": 2,
+    "ULONGINT": 4,
+}
+# R6: the defaults of the PREF variables that are not float kinds
+PREF_DEFAULTS = {
+    "TIMEUNITS": "FRAMES",
+    "FRAMERATE": "60",
+    "TIMEBASE": "1",
+    "STARTFRAME": "1",
+    "ATTBASE": "1",
+    "ANGLEUNITS": "DEGREES",
+    "DISTANCEUNITS": None,
+}

@@ -72,8 +72,10 @@ def peak_mib(argv: list[str]) -> float:
     probe = (
         "import resource, subprocess, sys\n"
         "done = subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL)\n"
-        "assert done.returncode == 0, done\n"
-        "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
+        "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, done.returncode)\n"
     )
+    # the command's own error says why it failed (a file of another layout once gave only "exit status 1")
     out = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True, text=True, check=True)
-    return int(out.stdout) / 1024
+    peak, status = out.stdout.split()
+    assert status == "0", f"{argv[0]} {' '.join(argv[1:])[:80]} exited {status}: {out.stderr.strip()[-500:]}"
+    return int(peak) / 1024

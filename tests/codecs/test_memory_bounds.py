@@ -11,7 +11,10 @@ from pathlib import Path
 
 from agreement import BUILT, chunk, form, peak_mib
 from conftest import REPO
+from ob3dgen.schema.loader import load_schema
 from ob3dtools.codecs import PROGRAMS
+
+SCHEMA = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
 
 # ---------------------------------------------------------------- 7
 
@@ -52,7 +55,9 @@ def test_whole_document_memory_stays_within_the_documented_bound(tmp_path: Path)
     files, so that a regression in the per-record cost shows."""
     n = 1_000_000
     path = tmp_path / "empty-records.ob3d"
-    path.write_bytes(form(chunk(b"TRGB", struct.pack(">I", n) + b"\0\0" * n)))  # TRGB: UWORD NumColours each
+    # TRGB: a NumColours of 0 each, its record's one field (UWORD in revision 1)
+    width = next(f.type.size for f in SCHEMA.chunk("TRGB").record if f.name == "NumColours")
+    path.write_bytes(form(chunk(b"TRGB", struct.pack(">I", n) + b"\0" * width * n)))
     mib = path.stat().st_size / (1 << 20)
     baseline = peak_mib([sys.executable, "-c", "import ob3d"])
     decode = "import ob3d, sys\nob3d.decode(open(sys.argv[1], 'rb').read())\n"

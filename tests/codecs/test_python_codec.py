@@ -89,8 +89,10 @@ def test_error_text_names_category_offset_and_schema_path() -> None:
 
 
 def test_cases_cover_every_chunk_and_every_tag() -> None:
+    """Of the source's revision: the cases as written, a later revision's schema
+    leaving out those it reads otherwise (handmade.LEFT_OUT)."""
     seen_chunks, seen_tags = set(), set()
-    for _, expected, _ in cases.VALID.values():
+    for _, expected, _ in cases.WRITTEN.values():
         for c in expected["chunks"]:
             seen_chunks.add(c["id"])
             for r in c.get("records", [c]):

@@ -52,7 +52,9 @@ def test_cargo_test_passes() -> None:
     assert done.returncode == 0, done.stdout + done.stderr
     # tests/basic.rs: decoding, errors, streaming, the writer, typed values, the view and the
     # model's small lists and sizes
-    assert "test result: ok. 21 passed;" in done.stdout
+    # (counted in the file, since how many the sample makes follows the schema)
+    tests = (CRATE / "tests" / "basic.rs").read_text().count("#[test]")
+    assert tests >= 20 and f"test result: ok. {tests} passed;" in done.stdout
 
 
 def test_the_library_has_no_dependencies_and_no_unsafe() -> None:

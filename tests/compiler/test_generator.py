@@ -14,7 +14,9 @@ import pytest
 from conftest import REPO
 from ob3d_conformance.filebytes import counted, f32, form, record, tag, u16
 from ob3dgen import generate
+from ob3dgen.schema.loader import load_schema
 from ob3dgen.schema.model import Schema
+from revising import free_tag
 
 
 def run(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess[str]:
@@ -59,15 +61,16 @@ def test_generate_check_lists_stale_missing_and_unexpected_files(tmp_path: Path)
     assert run("ob3d", "generate", "--check", "--out", str(out)).returncode == 0
 
 
-NEW_TAG = textwrap.dedent("""\
+OFFSET, FREE = free_tag(load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml"), "VERT_TagBase")
+NEW_TAG = textwrap.dedent(f"""\
       VERT_Colour:
         base: VERT_TagBase
-        offset: 2
-        value: 0x00010002
+        offset: {OFFSET}
+        value: {FREE:#010x}
         doc: "a test-only tag: vertex colour components and a weight"
         fields:
-          - {name: rgb, type: ATTFLOAT, count: ctx.cols}
-          - {name: weight, type: UWORD}
+          - {{name: rgb, type: ATTFLOAT, count: ctx.cols}}
+          - {{name: weight, type: UWORD}}
     """)
 
 
@@ -89,7 +92,7 @@ def test_a_tag_added_to_the_schema_reaches_the_python_codec(tmp_path: Path) -> N
     out = tmp_path / "gen"
     result = run("ob3d", "generate", "--schema", str(schema), "--out", str(out), "--target", "python")
     assert result.returncode == 0, result.stderr
-    data = form(counted(b"VERT", record(tag(0x00080000, u16(2)), tag(0x00010002, f32(0.5, 1.0) + u16(7)))))
+    data = form(counted(b"VERT", record(tag(0x00080000, u16(2)), tag(FREE, f32(0.5, 1.0) + u16(7)))))
     probe = textwrap.dedent(f"""\
         import json, ob3d
         data = {data!r}
@@ -109,6 +112,47 @@ def test_a_tag_added_to_the_schema_reaches_the_python_codec(tmp_path: Path) -> N
         ob3d.decode(data)
 
 
+def _wide_schema(tmp_path: Path, n: int) -> Path:
+    """The minimal schema with ``n`` float kinds of long names, each with its
+    PREF variable and a tag of a field of every kind: lists the templates write
+    on one line grow with each."""
+    text = (REPO / "tests" / "data" / "minimal_schema.yaml").read_text()
+    kinds = [f"WIDEFLOATKIND{i:02}" for i in range(n)]
+    text = text.replace(
+        "float_kinds:\n",
+        "float_kinds:\n" + "".join(f"  {k}: {{pref: {k}, variants: [IEEESINGLE], default: IEEESINGLE, doc: \"k\"}}\n"
+                                     for k in kinds),
+    )
+    text = text.replace(
+        "  variables:\n", "  variables:\n" + "".join(f"    {k}: {{float_kind: {k}, doc: \"v\"}}\n" for k in kinds)
+    )
+    fields = "".join(f"      - {{name: a_rather_long_field_name_{i:02}, type: {k}}}\n" for i, k in enumerate(kinds))
+    text = text.replace("    tags: [X_Size, X_Colour]", "    tags: [X_Size, X_Colour, X_Wide]")
+    text = text.rstrip("\n") + (
+        "\n  X_Wide:\n    base: X_TagBase\n    offset: 2\n    value: 0x00010002\n"
+        f"    doc: \"one field of each kind\"\n    fields:\n{fields}"
+    )
+    path = tmp_path / "wide.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_generated_python_stays_lint_clean_however_many_kinds_and_fields(tmp_path: Path) -> None:
+    """One more float kind once pushed a line of codec.py past 120 columns, and
+    ruff stopped test.sh at generated/ (issue 29): the emitter breaks long lines."""
+    out = tmp_path / "gen"
+    made = run("ob3d", "generate", "--schema", str(_wide_schema(tmp_path, 12)), "--out", str(out), "--target", "python")
+    assert made.returncode == 0, made.stderr
+    longest = max(len(line) for f in (out / "python" / "ob3d").glob("*.py") for line in f.read_text().splitlines())
+    assert longest <= 120
+    linted = run(sys.executable, "-m", "ruff", "check", "ob3d", cwd=out / "python")  # its pyproject's rules
+    assert linted.returncode == 0, linted.stdout
+    probe = "import ob3d; print(len(ob3d.Settings({}).encodings()))"
+    env = {**os.environ, "PYTHONPATH": str(out / "python")}
+    ran = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert ran.returncode == 0 and ran.stdout.strip() == "13", ran.stderr
+
+
 def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Schema) -> None:
     text = (
         (REPO / "schema" / "ob3d.yaml")
@@ -119,9 +163,15 @@ def test_changing_a_doc_changes_only_generated_docs(tmp_path: Path, schema: Sche
     path.write_text(text)
     from ob3dgen.schema.loader import load_schema
 
-    edited = generate.render(load_schema(path, "schema/ob3d.yaml"), generate.emitters())
+    revised = load_schema(path, "schema/ob3d.yaml")
+    edited = generate.render(revised, generate.emitters())
     base = generate.render(schema, generate.emitters())
-    changed = sorted(str(k) for k in base if base[k] != edited[k])
+    # the schema digest, which every target carries and every built program answers, changes
+    # with the text; beside it, only docs do
+    assert revised.digest != schema.digest
+    digests = {str(k) for k in base if schema.digest in base[k]}
+    assert digests == {"c/include/ob3d.h", "python/ob3d/schema.py", "rust/src/lib.rs", "ts/src/schema.ts"}
+    changed = sorted(str(k) for k in base if base[k].replace(schema.digest, revised.digest) != edited[k])
     # the tag's comments in the C header, its docstrings in the Python model and TagId, its doc
     # comments on the Rust constant and type, and on the TypeScript interface and TagId; no code changes
     assert changed == ["c/include/ob3d.h", "python/ob3d/model.py", "python/ob3d/schema.py", "rust/src/consts.rs",

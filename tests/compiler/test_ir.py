@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import gc
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -19,18 +20,29 @@ from ob3dgen.schema.loader import load_schema
 from ob3dgen.schema.model import Schema
 from ob3dtools.codecs import PROGRAMS, codec
 
+
+def source_type(schema: Schema, chunk: str, field: str) -> str:
+    """The type the source struct a chunk cites (its `source:`, the spec's own
+    text) gives one of its record's fields."""
+    text = schema.chunk(chunk).source
+    assert text is not None
+    found = re.search(rf"\b([A-Z]+) {field}\b", text)
+    assert found, (chunk, field)
+    return found.group(1)
+
+
 SCHEMAS = sorted([REPO / "schema" / "ob3d.yaml", *(REPO / "tests" / "data").glob("*_schema.yaml")])
 
 
 def test_trgb_follows_the_source_struct(schema: Schema) -> None:
-    """ob3d-rev1.txt: ``ULONG NumTRGBs; struct { UWORD NumColours; FLOAT
-    ToRGB[NumColours][3]; } [NumTRGBs]``: a counted chunk whose record's
-    NumColours writes a third of ToRGB's length."""
+    """The source's ``ULONG NumTRGBs; struct { UWORD NumColours; FLOAT
+    ToRGB[NumColours][3]; } [NumTRGBs]`` (revision 1's text): a counted chunk
+    whose record's NumColours writes a third of ToRGB's length."""
     data = plan_data(schema)
     trgb = next(c for c in data["container"]["chunks"] if c["name"] == "TRGB")
     assert (trgb["layout"], trgb["count_type"]) == ("counted", "ULONG")
     num, to_rgb = trgb["record"]["fields"]
-    assert num["plan"] == "length" and num["type"] == "UWORD"
+    assert num["plan"] == "length" and num["type"] == source_type(schema, "TRGB", "NumColours")
     assert num["sizes"] == [{"field": "ToRGB", "factor": 3}]
     assert [o["op"] for o in num["encode"]] == ["count-of", "check-multiple", "check-max", "write-int"]
     assert num["json"] is None  # derived: not in the model
@@ -85,6 +97,9 @@ def test_every_codec_applies_a_length_fields_checks_in_the_plans_order(schema: S
     assert isinstance(p, LengthPlan)
     ops = [type(o) for o in encode_ops(p, schema.state)]
     assert ops.index(CheckMultiple) < ops.index(CheckMax)
+    width = source_type(schema, "TRGB", "NumColours")
+    if width != "UWORD":
+        pytest.skip(f"NumColours is a {width}: a ToRGB too long for it is too large to build here")
     words = {196609: "multiple of 3", 196608: "too long for its UWORD length"}  # 3 x 65536 (+1)
     for n, said in words.items():
         doc = {"format": "OB3D-JSON/1", "chunks": [{"id": "TRGB", "records": [{"ToRGB": ["00000000"] * n}]}]}
@@ -104,8 +119,10 @@ def test_schema_plan_prints_the_plan_as_json_and_as_text(schema: Schema) -> None
     heads = [line for line in text if not line.startswith(" ")][1:]
     assert len(heads) == len(schema.chunks) + len(schema.tags)
     assert "tag PRIM_SurfBasis 0x00031000 (8 bytes)" in heads
-    at = text.index("chunk TRGB (counted, ULONG count; a record of 2 bytes at least)")
-    steps = "count-of ToRGB; check-multiple 3 ToRGB; check-max UWORD too-long ToRGB; write-int UWORD"
+    num = source_type(schema, "TRGB", "NumColours")
+    size = {"UWORD": 2, "ULONG": 4}[num]  # IFF's widths (R1)
+    at = text.index(f"chunk TRGB (counted, ULONG count; a record of {size} bytes at least)")
+    steps = f"count-of ToRGB; check-multiple 3 ToRGB; check-max {num} too-long ToRGB; write-int {num}"
     assert text[at + 3] == "    encode: " + steps
 
 

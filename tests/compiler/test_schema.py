@@ -6,6 +6,7 @@ import json
 import re
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import REPO, SHARED, requires_shared
@@ -16,18 +17,35 @@ from ob3dgen.schema.model import Schema
 INVALID = sorted((REPO / "schema" / "invalid").glob("*.yaml"))
 
 
+def as_the_source_says(got: dict[str, Any], table: dict[str, Any], schema: Schema) -> None:
+    """``got`` (from the schema) against ``table`` (typed from the source text):
+    equal for the source's own revision; for a later one, the same wherever
+    both name an item, what the revision adds being its own."""
+    if schema.info.revision == spec_tables.REVISION:
+        assert got == table
+    else:
+        assert {k: v for k, v in got.items() if k in table} == {k: v for k, v in table.items() if k in got}
+
+
 def test_every_tag_has_the_value_the_spec_prints(schema: Schema) -> None:
-    # spec_tables.TAGS is typed from the source text, so a revision updates it beside the schema
-    assert {t.name: t.value for t in schema.tags} == spec_tables.TAGS
+    as_the_source_says({t.name: t.value for t in schema.tags}, spec_tables.TAGS, schema)
 
 
 def test_the_chunk_ids_are_the_specs(schema: Schema) -> None:
-    assert [c.name for c in schema.chunks] == spec_tables.CHUNKS
+    names = [c.name for c in schema.chunks]
+    if schema.info.revision == spec_tables.REVISION:
+        assert names == spec_tables.CHUNKS
+    else:  # the source's chunks a revision keeps stay in the source's order
+        assert [n for n in names if n in spec_tables.CHUNKS] == [c for c in spec_tables.CHUNKS if c in names]
 
 
 def test_every_enum_and_flag_value(schema: Schema) -> None:
     got = {e.name: {v.name: v.value for v in e.values} for e in schema.enums}
-    assert got == spec_tables.ENUMS
+    if schema.info.revision == spec_tables.REVISION:
+        assert got == spec_tables.ENUMS
+    for name, members in spec_tables.ENUMS.items():  # a revision may add members: the source's keep their values
+        if name in got:
+            as_the_source_says(got[name], members, schema)
     for name, ranges in spec_tables.RESERVED.items():
         assert [(r.start, r.end) for r in schema.enum(name).reserved] == ranges
 
@@ -43,42 +61,15 @@ def test_tag_layouts_with_every_kind_of_size_rule(schema: Schema, tag: str) -> N
 
 def test_float_kinds_follow_r6(schema: Schema) -> None:
     kinds = {k.name: [v.name for v in k.variants] for k in schema.float_kinds}
-    assert kinds == {
-        "COORFLOAT": ["IEEESINGLE", "IEEEDOUBLE", "IEEEEXTENDED", "CHARSTRING"],
-        "TIMEFLOAT": ["IEEESINGLE", "CHARSTRING", "ULONGINT"],
-        "ATTFLOAT": ["IEEESINGLE", "CHARSTRING", "UBYTE", "UWORDINT", "ULONGINT"],
-        "FLOAT": ["IEEESINGLE", "CHARSTRING"],
-    }
-    assert all(k.default.name == "IEEESINGLE" for k in schema.float_kinds)
-    assert {k.name: k.divisor for k in schema.float_kinds} == {
-        "COORFLOAT": None,
-        "TIMEFLOAT": "TIMEBASE",
-        "ATTFLOAT": "ATTBASE",
-        "FLOAT": None,
-    }
-    sizes = {v.name: v.size for v in schema.float_variants}
-    assert sizes == {
-        "IEEESINGLE": 4,
-        "IEEEDOUBLE": 8,
-        "IEEEEXTENDED": 12,
-        "CHARSTRING": None,
-        "UBYTE": 1,
-        "UWORDINT": 2,
-        "ULONGINT": 4,
-    }
+    as_the_source_says(kinds, spec_tables.FLOAT_KINDS, schema)
+    assert all(k.default.name == "IEEESINGLE" for k in schema.float_kinds if k.name in spec_tables.FLOAT_KINDS)
+    as_the_source_says({k.name: k.divisor for k in schema.float_kinds}, spec_tables.DIVISORS, schema)
+    as_the_source_says({v.name: v.size for v in schema.float_variants}, spec_tables.VARIANT_SIZES, schema)
 
 
 def test_pref_defaults_follow_r6(schema: Schema) -> None:
     defaults = {v.name: v.default for v in schema.pref.variables if v.float_kind is None}
-    assert defaults == {
-        "TIMEUNITS": "FRAMES",
-        "FRAMERATE": "60",
-        "TIMEBASE": "1",
-        "STARTFRAME": "1",
-        "ATTBASE": "1",
-        "ANGLEUNITS": "DEGREES",
-        "DISTANCEUNITS": None,
-    }
+    as_the_source_says(defaults, spec_tables.PREF_DEFAULTS, schema)
 
 
 def test_context_rules_of_r18(schema: Schema) -> None:
@@ -133,7 +124,7 @@ def test_the_typed_resolution_lists_match_resolutions_md() -> None:
 
 
 def test_the_schema_version_names_revision_and_errata_level(schema: Schema) -> None:
-    assert schema.info.revision == 1
+    assert schema.info.revision >= spec_tables.REVISION  # the loader checks the rest; this is what it follows from
     assert schema.info.version == f"{schema.info.revision}.{schema.info.errata_level}"
     assert schema.info.history[-1].version == schema.info.version
     assert len(schema.errata) == schema.info.errata_level + 1  # R1..R{errata_level} and R4a
@@ -167,9 +158,13 @@ def test_each_invalid_schema_fails_with_its_documented_error(path: Path) -> None
     assert str(err.value.issues[0]) == expect.group(1)
 
 
+# the tags of the schema file, counted in its text (each has a `base:`), not by the loader
+TAGS_IN_TEXT = len(re.findall(r"^  \w+:\n    base: ", (REPO / "schema" / "ob3d.yaml").read_text(), re.M))
+
+
 def test_schema_check_cli_exit_codes() -> None:
     ok = subprocess.run(["ob3d", "schema", "check"], capture_output=True, text=True)
-    assert ok.returncode == 0 and f"{len(spec_tables.TAGS)} tags" in ok.stdout
+    assert ok.returncode == 0 and f"{TAGS_IN_TEXT} tags" in ok.stdout
     bad = subprocess.run(["ob3d", "schema", "check", str(INVALID[0])], capture_output=True, text=True)
     assert bad.returncode == 1
     assert re.match(r"schema/invalid/[\w-]+\.yaml:\d+:\d+: /", bad.stderr)
@@ -177,7 +172,9 @@ def test_schema_check_cli_exit_codes() -> None:
 
 def test_tags_cli_lists_and_looks_up() -> None:
     listing = json.loads(subprocess.run(["ob3d", "tags", "--json"], capture_output=True, text=True, check=True).stdout)
-    assert len(listing) == len(spec_tables.TAGS)
+    assert len(listing) == TAGS_IN_TEXT >= len(spec_tables.TAGS)
+    values = {t["name"]: int(t["value"], 16) for t in listing}
+    assert all(values[name] == value for name, value in spec_tables.TAGS.items() if name in values)
     by_value = json.loads(
         subprocess.run(["ob3d", "tags", "0x00083020", "--json"], capture_output=True, text=True, check=True).stdout
     )
@@ -212,19 +209,24 @@ def test_independent_mistakes_are_all_reported_in_one_run_with_the_near_name(tmp
 
 def test_every_tag_carries_its_declaration_line_as_the_source_prints_it(schema: Schema) -> None:
     """Each tag's `source` starts with its name and its offset from its base (R15;
-    the one the source misprints is amended by R16), and, where the source text is
-    beside the checkout, is a run of its words."""
-    for t in schema.tags:
+    the one the source misprints is amended by R16), and, where the source text the
+    schema cites is beside the checkout, is a run of its words.  A tag or chunk
+    without one is one a later revision than the source's added."""
+    cited = [t for t in schema.tags if t.source is not None or t.name in spec_tables.TAGS]
+    chunks = [c for c in schema.chunks if c.source is not None or c.name in spec_tables.CHUNKS]
+    if schema.info.revision == spec_tables.REVISION:
+        assert len(cited) == len(schema.tags) and len(chunks) == len(schema.chunks)
+    for t in cited:
         assert t.source is not None and t.source.split()[0] == t.name, t.name
         assert t.source.split()[1] == str(t.offset) or "R16" in t.errata, t.name
-    spec = SHARED / "spec" / "ob3d-rev1.txt"
+    spec = SHARED / "spec" / str(schema.info.source)
     if not spec.exists():
-        pytest.skip("../shared/spec is not beside the checkout")
+        pytest.skip(f"../shared/spec/{schema.info.source} is not beside the checkout")
     words = " ".join(spec.read_text(encoding="utf-8").split())
-    for t in schema.tags:
+    for t in cited:
         assert t.source is not None and " ".join(t.source.split()) in words, t.name
     # and each chunk its structure, comments and all (regression: stripped, with {...} cuts)
-    for c in schema.chunks:
+    for c in chunks:
         assert c.source is not None and c.source.startswith(f"struct {c.name}struct {{"), c.name
         assert " ".join(c.source.split()) in words and "{...}" not in c.source, c.name
     # R16: PRIM_SurfBasis is printed at offset 5, and the page can show it

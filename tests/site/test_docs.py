@@ -13,10 +13,10 @@ from urllib.parse import unquote, urlparse
 import markupsafe
 import pytest
 from conftest import REPO
+from ob3d_conformance.handmade import REFERENCE_EXAMPLES as EXAMPLES
 from ob3dgen.schema.loader import load_schema
 from ob3dgen.schema.model import Schema
 from ob3dgen.site.build import Site, build, corpus_examples, source_text
-from ob3dtools.cli.main import EXAMPLES
 
 ARTIFACTS = REPO / "build" / "artifacts"
 
@@ -309,10 +309,10 @@ def test_the_prose_names_the_schemas_version_and_follows_a_new_one(schema: Schem
     finds the prose it was made for. A schema of another version leaves none of this one's."""
     import dataclasses
 
-    from ob3dgen.site.docversions import RULES, mentions, prose, stamped
+    from ob3dgen.site.docversions import FACTS, RULES, mentions, prose, stamped
 
     texts = {p.name: p.read_text() for p in prose(REPO)}
-    for pattern, _ in RULES:
+    for pattern, _ in (*RULES, *FACTS):
         assert any(pattern.search(t) for t in texts.values()), f"no prose matches {pattern.pattern}"
     for name, text in texts.items():
         assert stamped(text, schema) == text, f"{name} names another version than {schema.info.version}"
@@ -322,7 +322,8 @@ def test_the_prose_names_the_schemas_version_and_follows_a_new_one(schema: Schem
         if not mentions(text):
             continue
         moved = stamped(text, later)
-        assert mentions(moved) == mentions(text) and moved.count("7.77") >= mentions(text), name
+        versions = sum(len(pattern.findall(text)) for pattern, _ in RULES)
+        assert mentions(moved) == mentions(text) and moved.count("7.77") >= versions, name
         assert schema.info.version not in moved, f"{name} names {schema.info.version} where no rule looks"
 
 

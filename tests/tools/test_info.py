@@ -71,8 +71,9 @@ def test_a_parent_loop_is_shown_and_fails_validation(tmp_path: Path) -> None:
     out = info(write(tmp_path, hier)).stdout.splitlines()
     assert "    a (in a parent loop)" in out and "    b (in a parent loop)" in out
     assert out[-1] == "  validation: 1 error(s), 0 warning(s) (ob3d validate)"
-    assert "  settings: COORFLOAT=IEEESINGLE, TIMEFLOAT=IEEESINGLE, ATTFLOAT=IEEESINGLE, FLOAT=IEEESINGLE" \
-        " (no PREF chunk: the defaults)" in out
+    schema = load_schema(REPO / "schema" / "ob3d.yaml", "schema/ob3d.yaml")
+    kinds = ", ".join(f"{k.name}={k.default.name}" for k in schema.float_kinds)  # R6: IEEESINGLE, each
+    assert f"  settings: {kinds} (no PREF chunk: the defaults)" in out
 
 
 def test_a_file_the_codec_refuses() -> None:

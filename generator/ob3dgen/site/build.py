@@ -435,8 +435,10 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
     return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n</main>\n</body>\n</html>\n"
 
 
-def corpus_examples(names: tuple[str, ...]) -> tuple[Example, ...]:
-    """The conformance corpus's valid files of these names, as the reference shows them."""
+def corpus_examples(names: tuple[str, ...], form_type: str | None = None) -> tuple[Example, ...]:
+    """The conformance corpus's valid files of these names, as the reference shows them;
+    with ``form_type``, only files of that FORM type (another schema's reference shows
+    none of the corpus's)."""
     from ob3d_conformance.corpus import CORPUS
 
     manifest = json.loads((CORPUS / "MANIFEST.json").read_text(encoding="utf-8"))
@@ -446,6 +448,7 @@ def corpus_examples(names: tuple[str, ...]) -> tuple[Example, ...]:
         Example(n, (valid / f"{n}.ob3d").read_bytes(), what.get(n, ""), (valid / f"{n}.json").read_text("utf-8"))
         for n in names
         if (valid / f"{n}.ob3d").exists()
+        and (form_type is None or (valid / f"{n}.ob3d").read_bytes()[8:12] == form_type.encode("latin-1"))
     )
 
 

@@ -754,11 +754,6 @@ def cmd_fuzz(args: argparse.Namespace) -> int:
     return int(fuzz.run(args.codec, args.seconds, args.runs, Path(args.work)))
 
 
-# the corpus files shown decoded in the reference: PREF's variants, ATTR with ATTR_ColourSize,
-# CHARSTRING floats, the single BACK chunk and a HIER with keyframes
-EXAMPLES = ("pref-doubles", "attfloat-charstring", "attr", "back", "hier")
-
-
 def cmd_docs(args: argparse.Namespace) -> int:
     from ob3dgen.site.build import build
 
@@ -779,6 +774,7 @@ def cmd_docs(args: argparse.Namespace) -> int:
         rewritten = rewrite(Path(args.json_keys), schema)
         print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
         return EXIT_OK
+    from ob3d_conformance.handmade import REFERENCE_EXAMPLES
     from ob3dgen.site.build import corpus_examples, source_text
 
     if args.out is None:
@@ -786,7 +782,8 @@ def cmd_docs(args: argparse.Namespace) -> int:
             print("ob3d docs: give --out DIR (build/docs is the default only in a checkout)", file=sys.stderr)
             return EXIT_USAGE
         args.out = str(BUILD_DIR / "docs")
-    changed, missing = build(schema, Path(args.out), corpus_examples(EXAMPLES), source_text(schema))
+    examples = corpus_examples(REFERENCE_EXAMPLES, schema.container.form_type)
+    changed, missing = build(schema, Path(args.out), examples, source_text(schema))
     if missing:
         # the site is still worth having: every page but the inspector works without it
         print(f"ob3d docs: warning: the inspector has no codec: {missing}", file=sys.stderr)
