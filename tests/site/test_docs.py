@@ -165,6 +165,40 @@ def _browser():  # type: ignore[no-untyped-def]
     return webdriver.Chrome(service=Service(shutil.which("chromedriver") or "/usr/bin/chromedriver"), options=options)
 
 
+# one page of each kind the site has
+PAGE_KINDS = ("index.html", "tag-ATTR_Diffuse.html", "tag-HIER_Axes.html", "chunk-TXTR.html", "json.html",
+              "errata.html", "floats.html", "messages.html", "enums.html", "pref.html", "values.html",
+              "container.html", "source.html", "all.html", "inspect.html")  # fmt: skip
+
+# What a page's form gets wrong, as a browser lays it out: a word of a table cell
+# split over two lines, a diagram wider than its column, a diagram's label wider
+# than its box or cut short.
+FORM_FAULTS = """
+const out = [];
+const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+  if (!n.parentElement.closest("td, th")) continue;
+  for (const m of n.data.matchAll(/[\\p{L}\\p{N}_]+/gu)) {
+    const r = document.createRange();
+    r.setStart(n, m.index);
+    r.setEnd(n, m.index + m[0].length);
+    const tops = new Set([...r.getClientRects()].map(c => Math.round(c.top)));
+    if (tops.size > 1) out.push(["word broken", m[0]]);
+  }
+}
+for (const svg of document.querySelectorAll("figure.layout svg")) {
+  if (svg.getClientRects().length === 0) continue;  // a variant not shown
+  const column = svg.closest("figure").clientWidth;
+  if (svg.getBoundingClientRect().width > column + 0.5) out.push(["diagram too wide", svg.id || ""]);
+  for (const t of svg.querySelectorAll("text:not(.offset)")) {
+    const box = t.parentElement.querySelector("rect").getBBox().width;
+    if (t.getComputedTextLength() > box || t.textContent.includes("\u2026")) out.push(["label cut", t.textContent]);
+  }
+}
+return out.slice(0, 20);
+"""
+
+
 @pytest.mark.skipif(
     shutil.which("chromium") is None or shutil.which("chromedriver") is None,
     reason="Chromium and chromedriver are not installed",
@@ -224,21 +258,29 @@ def test_in_a_real_browser(site: Path) -> None:
         assert driver.switch_to.active_element.text.startswith("HT_LAMP")
         box.send_keys(Keys.ENTER)
         assert driver.current_url.endswith("enums.html#HIER_Type-HT_LAMP"), driver.current_url
-        driver.get((site / "tag-ATTR_Diffuse.html").as_uri())
+        # a screenshot of each kind of page on both screens, for a reviewer's eye
         for label, (w, h) in {"desktop": (1280, 900), "phone": (390, 844)}.items():
             driver.set_window_size(w, h)
-            shot = ARTIFACTS / f"tag-ATTR_Diffuse-{label}.png"
-            driver.save_screenshot(str(shot))
-            assert shot.stat().st_size > 10_000
+            for page in PAGE_KINDS:
+                driver.get((site / page).as_uri())
+                shot = ARTIFACTS / f"{page[: -len('.html')]}-{label}.png"
+                driver.save_screenshot(str(shot))
+                assert shot.stat().st_size > 10_000
         # the phone layout does not scroll sideways, on any page (regression: json.html was
-        # 967 px wide, errata.html 482 px, at 390 px)
-        wide = []
-        for page in sorted(p.name for p in site.glob("*.html")):
-            driver.get((site / page).as_uri())
-            width = driver.execute_script("return document.documentElement.scrollWidth")
-            if width > driver.execute_script("return window.innerWidth"):
-                wide.append((page, width))
+        # 967 px wide, errata.html 482 px, at 390 px); on a phone and a desktop no table
+        # breaks a word (regression: 466 words broken mid-word at 1280 px, 2,514 at 390),
+        # no diagram is wider than its column and no label is wider than its box
+        wide, broken = [], []
+        for w in (390, 1280):
+            driver.set_window_size(w, 900)
+            for page in sorted(p.name for p in site.glob("*.html")):
+                driver.get((site / page).as_uri())
+                width = driver.execute_script("return document.documentElement.scrollWidth")
+                if w == 390 and width > driver.execute_script("return window.innerWidth"):
+                    wide.append((page, width))
+                broken += [(w, page, *b) for b in driver.execute_script(FORM_FAULTS)]
         assert wide == []
+        assert broken == []
         # the skip link is the first thing the keyboard reaches, and it leads to the content
         driver.get((site / "errata.html").as_uri())
         first = driver.execute_script("return document.querySelector('a[href]')")
@@ -327,29 +369,52 @@ def test_the_prose_names_the_schemas_version_and_follows_a_new_one(schema: Schem
         assert schema.info.version not in moved, f"{name} names {schema.info.version} where no rule looks"
 
 
-def _figures(page: str) -> list[list[tuple[str, int, str]]]:
-    """Each layout figure's boxes as (offset label, width, name)."""
+def _figures(page: str) -> list[list[tuple[str, int, str, int]]]:
+    """Each layout figure's parts as (offset label, bytes, name, px drawn over all its rows)."""
     out = []
-    for fig in re.findall(r'<figure class="layout" tabindex="0">(.*?)</figure>', page, re.DOTALL):
-        boxes = re.findall(r'<text x="0" y="-4" class="offset">([^<]*)</text>\s*<rect width="(\d+)"[^>]*></rect>\s*'
-                           r'<text[^>]*class="name">([^<]*)</text>', fig)  # fmt: skip
-        out.append([(at, int(w), name) for at, w, name in boxes])
+    for fig in re.findall(r'<figure class="layout">(.*?)</figure>', page, re.DOTALL):
+        parts = []
+        for chunk in fig.split('<g class="part" ')[1:]:
+            m = re.match(r'data-name="([^"]*)" data-bytes="(\d+)" data-at="([^"]*)">', chunk)
+            assert m, chunk[:80]
+            drawn = sum(int(w) for w in re.findall(r'<rect width="(\d+)"', chunk))
+            parts.append((m[3], int(m[2]), html.unescape(m[1]), drawn))
+        out.append(parts)
     return out
 
 
 def test_byte_diagrams_are_to_scale_with_offsets_headers_and_a_variant_each(site: Path) -> None:
-    """HIER_Axes (COORFLOAT axes[3][3]): the tag value at 0 (4 bytes), the axes at 4:
+    """HIER_Axes (COORFLOAT axes[9], a 3 × 3 matrix): the tag value at 0 (4 bytes), the axes at 4:
     36 bytes as IEEESINGLE, 72 as IEEEDOUBLE, 108 as IEEEEXTENDED (the spec's sizes,
-    R6/R7), each width 30 px a byte. VERT: ID, ckSize and the record count at 0, 4,
-    8, then the record's numtags at 12."""
+    R6/R7), each drawn PX px a byte over its rows. VERT: ID, ckSize and the record
+    count at 0, 4, 8, then the record's numtags at 12."""
     px = Site.PX
     axes = _figures((site / "tag-HIER_Axes.html").read_text(encoding="utf-8"))
-    assert [f[0] for f in axes] == [("0", 4 * px, "tag value")] * 4
-    assert [(f[1][0], f[1][1]) for f in axes[:3]] == [("4", 36 * px), ("4", 72 * px), ("4", 108 * px)]
+    assert [f[0] for f in axes] == [("0", 4, "tag value", 4 * px)] * 4
+    assert [f[1] for f in axes[:3]] == [("4", n, "axes[9]", n * px) for n in (36, 72, 108)]
     vert = _figures((site / "chunk-VERT.html").read_text(encoding="utf-8"))[0]
-    assert [(at, w) for at, w, _ in vert[:4]] == [("0", 4 * px), ("4", 4 * px), ("8", 4 * px), ("12", 4 * px)]
-    assert [n for _, _, n in vert[:4]] == ["ID", "ckSize", "NumVERTs", "numtags"]
+    assert [(at, n, name) for at, n, name, _ in vert[:4]] == [
+        ("0", 4, "ID"), ("4", 4, "ckSize"), ("8", 4, "NumVERTs"), ("12", 4, "numtags")]  # fmt: skip
     assert vert[-1][2] == "pad"
+    assert all(drawn == n * px for figure in [*axes, vert] for _, n, _, drawn in figure)
+
+
+def test_a_wide_diagram_wraps_into_rows_and_names_what_it_cannot_label_in_a_key(site: Path) -> None:
+    """HIER_Axes as IEEEEXTENDED is 4 + 108 bytes: in rows of 16 bytes that is 7 rows
+    (112 / 16), the axes starting in the first row after the tag value and going on
+    in six more. A 1-byte pad is 24 px, too narrow for "pad", "UBYTE" and "0 or 1 B":
+    it is numbered and the key under the figure names it."""
+    page = (site / "tag-HIER_Axes.html").read_text(encoding="utf-8")
+    figures = re.findall(r'<figure class="layout">(.*?)</figure>', page, re.DOTALL)
+    extended = next(f for f in figures if "floats as IEEEEXTENDED" in f)
+    rows = sorted({int(y) for y in re.findall(r'<g transform="translate\(\d+,(\d+)\)">', extended)})
+    assert len(rows) == 7 and rows == [rows[0] + i * Site.PITCH for i in range(7)]
+    widths = [int(w) for w in re.findall(r'viewBox="0 0 (\d+) (\d+)"', extended)[0]]
+    assert widths[0] <= 16 * Site.PX + 2
+    vert = (site / "chunk-VERT.html").read_text(encoding="utf-8")
+    keys = re.findall(r'<li value="(\d+)"><code>([^<]*)</code>([^<]*)</li>', vert)
+    assert ("pad", " UBYTE, 0 or 1 B") in [(name, rest) for _, name, rest in keys]
+    assert "…" not in "".join(re.findall(r"<svg.*?</svg>", vert + page, re.DOTALL))
 
 
 AXE = REPO / "build" / "node" / "node_modules" / "axe-core" / "axe.min.js"
@@ -363,9 +428,6 @@ def test_axe_finds_no_serious_or_critical_violation_on_any_page_kind(site: Path)
     """axe-core on every kind of page, on a desktop and a phone screen (regressions: a
     scrollable diagram or example no keyboard could reach; the single-page edition's
     variant switches lost their labels when their ids were prefixed)."""
-    kinds = ["index.html", "tag-ATTR_Diffuse.html", "tag-HIER_Axes.html", "chunk-TXTR.html", "json.html",
-             "errata.html", "floats.html", "messages.html", "enums.html", "pref.html", "values.html",
-             "container.html", "all.html", "inspect.html"]  # fmt: skip
     script = AXE.read_text(encoding="utf-8")
     driver = _browser()
     driver.set_script_timeout(120)
@@ -373,7 +435,7 @@ def test_axe_finds_no_serious_or_critical_violation_on_any_page_kind(site: Path)
     try:
         for width in (1280, 390):
             driver.set_window_size(width, 900)
-            for page in kinds:
+            for page in PAGE_KINDS:
                 driver.get((site / page).as_uri())
                 driver.execute_script(script)
                 violations = driver.execute_async_script(

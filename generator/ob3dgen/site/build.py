@@ -22,6 +22,7 @@ import markupsafe
 from ob3dgen import __version__
 from ob3dgen.catalog import catalog
 from ob3dgen.codegen import templating
+from ob3dgen.schema import expr as E
 from ob3dgen.schema.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
 
 from .inspect import layout_script
@@ -177,7 +178,11 @@ class Site:
                 out.append((f"state {sv.name}", "container.html#state"))
         return out
 
-    PX = 30  # pixels per byte: the diagrams are drawn to scale
+    PX = 24  # pixels per byte: the diagrams are drawn to scale
+    ROW = 16  # bytes a row: 384 px, which a phone's column shows at nine tenths
+    PITCH = 78  # px from one row to the next: the offsets above, the box, a gap
+    CHAR = 6.7  # px a character of the diagrams' 11 px monospace labels (0.6 em) and a margin
+    PAD = 8  # px a label keeps clear of its box's sides
 
     def layout_variants(self, fields: tuple[Field, ...]) -> list[str]:
         """The float variants a switch offers for a layout: every variant some float field may take."""
@@ -189,16 +194,23 @@ class Site:
         default = kinds[0].default.name if kinds else None
         return sorted(seen, key=lambda n: n != default)  # the default first
 
-    def layout_svg(
-        self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (), variant: str | None = None,
-        tail: tuple[tuple[str, str, int, str], ...] = (),
-    ) -> dict[str, Any]:  # fmt: skip
-        """A byte layout drawn to scale: ``head`` (the tag value, or a chunk's header
-        and count), the fields in file order with every float in ``variant`` where
-        its kind allows it (else its kind's default), then ``tail``; each box says
-        its offset while the offsets are fixed; variable parts are dashed. A
-        ``tail`` part is (name, type, bytes drawn, what its size is): it varies."""
-        parts: list[tuple[str, str, int, bool, str]] = []  # name, type, bytes drawn, variable, size text
+    def context_default(self, f: Field) -> int | None:
+        """How many elements a context-sized array holds when no earlier tag set
+        its state (R18, R26): the count evaluated with the state's defaults, or
+        None where a variable has none (its size cannot be known)."""
+        assert f.count is not None and f.count.expr is not None
+        defaults = {v.name: v.default for v in self.schema.state}
+        return E.evaluate(f.count.expr, defaults)
+
+    def layout_parts(self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (),
+                     variant: str | None = None, tail: tuple[tuple[str, str, int, str], ...] = ()
+                     ) -> list[tuple[str, str, int, bool, str]]:  # fmt: skip
+        """(name, type, bytes drawn, variable, size text) of each part of a layout:
+        ``head`` (the tag value, or a chunk's header and count), the fields in file
+        order with every float in ``variant`` where its kind allows it (else its
+        kind's default), then ``tail``, whose parts (name, type, bytes drawn, what
+        its size is) vary."""
+        parts: list[tuple[str, str, int, bool, str]] = []
         for name, typ, size in head:
             parts.append((name, typ, size, False, f"{size} B"))
         for f in fields:
@@ -206,7 +218,7 @@ class Site:
                 assert isinstance(f.type, TagsType)
                 n = f.type.count_type.size
                 parts.append(("numtags", f.type.count_type.name, n, False, f"{n} B"))
-                parts.append((f.name, "tag…", 4, True, "4 + data each"))
+                parts.append((f.name, "tags", 4, True, "4 + data each"))
                 continue
             if isinstance(f.type, FloatKind):
                 chosen = next((v for v in f.type.variants if v.name == variant), f.type.default)
@@ -223,29 +235,57 @@ class Site:
             elif f.count.kind == "fixed":
                 n = f.count.value or 0
                 parts.append((f"{f.name}[{n}]", typ, n * elem, elem_var, f"{n} × {elem}{plus} B"))
+            elif f.count.kind == "context" and (n := self.context_default(f) or 0) > 0:
+                # drawn at the size it has by default; the page states the rule beside the figure
+                name = f"{f.name}[{self.count_text(f)}]"
+                parts.append((name, typ, n * elem, True, f"{n} × {elem}{plus} B by default"))
             else:
                 parts.append((f"{f.name}[{self.count_text(f)}]", typ, elem, True, f"{elem}{plus} B each"))
         for name, typ, drawn, size_text in tail:
             parts.append((name, typ, drawn, True, size_text))
-        boxes, x, offset, known = [], 0, 0, True
-        for name, typ, size, variable, size_text in parts:
-            w = size * self.PX
-            label_w = min(w, 180)  # a long array's labels sit near its start, where a reader sees them
-            boxes.append({
-                "x": x, "w": w, "mid": label_w // 2, "name": self._fit(name, label_w), "full": name,
-                "type": self._fit(typ, label_w), "size": self._fit(size_text, label_w), "dashed": variable,
-                "at": str(offset) if known else "",
-            })  # fmt: skip
-            x += w
+        return parts
+
+    def fits(self, text: str, width: int) -> bool:
+        """Whether a label sits inside a box ``width`` px wide, whole."""
+        return len(text) * self.CHAR + self.PAD <= width
+
+    def layout_svg(
+        self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (), variant: str | None = None,
+        tail: tuple[tuple[str, str, int, str], ...] = (),
+    ) -> dict[str, Any]:  # fmt: skip
+        """A byte layout drawn to scale in rows of ROW bytes, a part that does not end
+        in its row going on in the next (so the figure fits a phone's column and
+        prints within the page): each part says its offset while the offsets are
+        fixed; variable parts are dashed. A label is never cut: a part too narrow
+        for its name, type and size shows a number, and the key under the figure
+        says them."""
+        boxes: list[dict[str, Any]] = []
+        key: list[dict[str, Any]] = []
+        x, row, offset, known = 0, 0, 0, True
+        for name, typ, size, variable, size_text in self.layout_parts(fields, head, variant, tail):
+            segments: list[dict[str, Any]] = []
+            part = {"name": name, "type": typ, "size": size_text, "bytes": size, "dashed": variable,
+                    "at": str(offset) if known else "", "segments": segments}  # fmt: skip
+            left = size
+            while left > 0:
+                if x == self.ROW:
+                    x, row = 0, row + 1
+                n = min(left, self.ROW - x)
+                segments.append({"x": x * self.PX, "y": row * self.PITCH + 16, "w": n * self.PX,
+                                 "first": left == size, "labels": ()})  # fmt: skip
+                x, left = x + n, left - n
+            widest = max(segments, key=lambda g: int(g["w"]))  # the labels go where there is most room
+            labels = (name, typ, size_text)
+            if all(self.fits(t, widest["w"]) for t in labels if t):
+                widest["labels"] = labels
+            else:
+                key.append({"n": len(key) + 1, "name": name, "type": typ, "size": size_text})
+                widest["labels"] = (str(len(key)), "", "")
+            boxes.append(part)
             offset += size
             known = known and not variable
-        return {"boxes": boxes, "width": max(x + 40, 100), "variant": variant}
-
-    @staticmethod
-    def _fit(text: str, width: int) -> str:
-        """A label cut to its box (about 6.4 px a character at 11-12 px), whole when it fits."""
-        room = max(1, int((width - 6) / 6.4))
-        return text if len(text) <= room else text[: max(1, room - 1)] + "…"
+        width = self.ROW * self.PX + 2 if row else x * self.PX + 2
+        return {"boxes": boxes, "key": key, "width": width, "height": (row + 1) * self.PITCH, "variant": variant}
 
     def layouts(self, fields: tuple[Field, ...], head: tuple[tuple[str, str, int], ...] = (),
                 tail: tuple[tuple[str, str, int, str], ...] = ()) -> list[dict[str, Any]]:  # fmt: skip
@@ -378,7 +418,7 @@ class Site:
         shown = [(e, self.example_rows(e)) for e in self.examples]
         page("json.html", "json.html.j2", examples=shown)
         for c in s.chunks:
-            more = (("more records…", "", 4, "each as this one"),) if c.layout == "counted" else ()
+            more = (("more records", "", 4, "each as this one"),) if c.layout == "counted" else ()
             layouts = self.layouts(c.record, self.chunk_head(c), (*more, ("pad", "UBYTE", 1, "0 or 1 B")))
             page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, layouts=layouts)
         for t in s.tags:
@@ -387,6 +427,7 @@ class Site:
         out["inspect.js"] = (TEMPLATES / "inspect.js").read_text()
         out["inspect-layout.js"] = layout_script(s)
         out["search.js"] = self.search_index() + (TEMPLATES / "search.js").read_text()
+        out["page.js"] = (TEMPLATES / "page.js").read_text()
         out["style.css"] = (TEMPLATES / "style.css").read_text()
         out["schema.json"] = schema_json(s)
         out["all.html"] = one_page(s, out)
@@ -432,7 +473,8 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
         body.append(f'<section id="{stem}" class="page">\n{_LINK.sub(fix, m.group(1))}</section>')
     head = pages["index.html"].split('<main id="main" tabindex="-1">')[0]
     head = re.sub(r"<title>.*?</title>", f"<title>All pages — {schema.info.name} reference</title>", head, count=1)
-    return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n</main>\n</body>\n</html>\n"
+    foot = "</main>" + pages["index.html"].split("</main>")[1]  # the footer and the scripts: search works here too
+    return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n" + foot
 
 
 def corpus_examples(names: tuple[str, ...], form_type: str | None = None) -> tuple[Example, ...]:
