@@ -6,8 +6,10 @@ import html
 import json
 import re
 import shutil
+import struct
 from html.parser import HTMLParser
 from pathlib import Path
+from typing import Any
 from urllib.parse import unquote, urlparse
 
 import markupsafe
@@ -285,6 +287,77 @@ def test_in_a_real_browser(site: Path) -> None:
         driver.get((site / "errata.html").as_uri())
         first = driver.execute_script("return document.querySelector('a[href]')")
         assert first.get_attribute("class") == "skip" and first.get_attribute("href").endswith("#main")
+    finally:
+        driver.quit()
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+    reason="Chromium and chromedriver are not installed",
+)
+def test_search_finds_what_readers_paste(site: Path) -> None:
+    """What a reader pastes (issue 30): an error line as a codec prints it, whole or
+    just its message, finds its message first, then the category, erratum and chunk
+    it names; a category name; a PREF line; a record count and ckSize; a tag value as
+    four bytes (ATTR_Fog is ATTR_EnviroTagBase 0x00083000 + 31, the spec's line 303);
+    a value no tag has finds its base; American spellings find British words. No
+    match says so; a long list scrolls within the screen and says how many more; "/"
+    goes to the box; all.html searches too (on a phone's screen here)."""
+    import ob3d
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+
+    body = b"OB3D" + b"VERT" + struct.pack(">I", 16) + struct.pack(">III", 1, 1, 0x000B0003) + bytes(4)
+    with pytest.raises(ob3d.Ob3dError) as bad:
+        ob3d.decode(b"FORM" + struct.pack(">I", len(body)) + body)
+    line = str(bad.value)
+    assert line.startswith("unknown-tag at offset 28: ")
+    driver = _browser()
+    try:
+        for page, width in (("index.html", 1280), ("all.html", 390)):
+            driver.set_window_size(width, 844)
+            driver.get((site / page).as_uri())
+            box = driver.find_element(By.ID, "q")
+
+            def results(query: str, box: Any = box) -> list[tuple[str, str]]:
+                box.clear()
+                box.send_keys(query)
+                found = driver.find_elements(By.CSS_SELECTOR, "#results a")
+                return [(a.text, urlparse(a.get_attribute("href")).path.rsplit("/", 1)[-1]
+                         + "#" + urlparse(a.get_attribute("href")).fragment) for a in found]  # fmt: skip
+
+            whole = results(line)
+            assert whole[0][1] == "messages.html#message-tag-unknown", whole
+            assert [h for _, h in whole[1:4]] == ["messages.html#category-unknown-tag", "errata.html#R17",
+                                                  "chunk-VERT.html#"], whole  # fmt: skip
+            message = line.split(": ", 1)[1].split(" (R17)")[0]
+            assert results(message)[0][1] == "messages.html#message-tag-unknown"
+            assert results("unknown-tag")[0][1] == "messages.html#category-unknown-tag"
+            pref = results("COORFLOAT=IEEEDOUBLE")
+            assert pref[0][1] == "pref.html#COORFLOAT" and "floats.html#variant-IEEEDOUBLE" in [h for _, h in pref]
+            assert results("NumVERTs")[0][1] == "chunk-VERT.html#"
+            assert results("ckSize")[0][1] == "container.html#container"
+            assert results("00 08 30 1F")[0][0] == "ATTR_Fog 0x0008301F"
+            assert results("0x0008301f")[0][0] == "ATTR_Fog 0x0008301F"
+            assert results("00 08 7F 00")[0][0] == "ATTR_EnviroTagBase 0x00083000"
+            snippet = driver.find_element(By.CSS_SELECTOR, "#results .snippet").text
+            assert "No tag has the value 0x00087f00" in snippet and "+ 0x4f00" in snippet, snippet
+            assert "ATTR_ColourSize 0x00080000" in [n for n, _ in results("color")]
+            assert results("xyzzy") == []
+            assert driver.find_element(By.CSS_SELECTOR, "#results li.none").text == "No matches for \u201cxyzzy\u201d"
+            results("the")  # a word in nearly everything
+            more = driver.find_element(By.CSS_SELECTOR, "#results li.more").text
+            assert re.fullmatch(r"\d+ more: add a word to narrow the search", more), more
+            panel = driver.execute_script(
+                "const r = document.getElementById('results'); return [r.scrollHeight > r.clientHeight, "
+                "r.getBoundingClientRect().bottom <= window.innerHeight, getComputedStyle(r).overflowY]"
+            )
+            assert panel == [True, True, "auto"], panel
+            box.send_keys(Keys.ESCAPE)
+            driver.find_element(By.TAG_NAME, "h1").click()
+            driver.switch_to.active_element.send_keys("/")
+            assert driver.switch_to.active_element.get_attribute("id") == "q"
+            assert box.get_attribute("value") == ""
     finally:
         driver.quit()
 

@@ -15,7 +15,7 @@ import math
 import re
 import struct
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import markupsafe
 
@@ -318,7 +318,7 @@ class Site:
         return out
 
     def search_index(self) -> str:
-        items = []
+        items: list[dict[str, Any]] = []
         s = self.schema
         for t in s.tags:
             doc = f"{t.doc} {t.source or ''}".strip()
@@ -326,8 +326,16 @@ class Site:
             for f in t.fields:
                 where = f"{self.tag_page(t.name)}#field-{f.name}"
                 items.append({"n": f.name, "v": "", "d": f"{t.name}: {f.doc or f.type.name}", "u": where, "k": "field"})
+        for b in s.tag_bases:  # a tag value no tag has still finds its family
+            items.append({"n": b.name, "v": self.hex(b.value), "d": b.doc, "u": "values.html", "k": "tag base"})
+        for band in s.reserved_ranges:
+            items.append({"n": band.name, "v": self.hex(band.start), "e": self.hex(band.end), "d": band.doc,
+                          "u": "values.html", "k": "reserved range"})  # fmt: skip
         for c in s.chunks:
             items.append({"n": c.name, "v": "", "d": c.doc, "u": self.chunk_page(c.name), "k": "chunk"})
+            if c.count_name:
+                doc = f"{c.name}: the number of records, a {c.count_type.name if c.count_type else ''} before them"
+                items.append({"n": c.count_name, "v": "", "d": doc, "u": self.chunk_page(c.name), "k": "record count"})
             for f in c.record:
                 where = f"{self.chunk_page(c.name)}#field-{f.name}"
                 items.append({"n": f.name, "v": "", "d": f"{c.name}: {f.doc or f.type.name}", "u": where, "k": "field"})
@@ -347,12 +355,44 @@ class Site:
             items.append({"n": fv.name, "v": "", "d": fv.doc, "u": where, "k": "float variant"})
         for pv in s.pref.variables:
             items.append({"n": pv.name, "v": "", "d": pv.doc, "u": f"pref.html#{pv.name}", "k": "PREF variable"})
-        for m in catalog.messages():  # found by their words, as a user meets them
+        header = (("ID", "the chunk's four-character ID"), ("ckSize", "the bytes of data after it, pad not counted"))
+        for head, what in header:
+            doc = f"Every chunk's header: {what}. {s.container.doc}"  # the IFF-85 header, the same in every schema
+            items.append({"n": head, "v": "", "d": doc, "u": "container.html#container", "k": "chunk header"})
+        for e in s.errors:
+            where = f"messages.html#category-{e.name}"
+            items.append({"n": e.name, "v": "", "d": e.doc, "u": where, "k": "error category"})
+        for m in catalog.messages():  # found by their words, and by a whole error line pasted
             text = m.filled(self.schema)
-            items.append({"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"})
+            pattern, literal = self.message_pattern(text, dict(m.params))
+            item = {"n": m.id, "v": "", "d": text, "u": f"messages.html#message-{m.id}", "k": "message"}
+            items.append(item | ({"p": pattern, "l": literal} if literal >= 12 else {}))
         for w in catalog.findings().values():
             items.append({"n": w.id, "v": w.rule, "d": w.text, "u": f"messages.html#finding-{w.id}", "k": "finding"})
         return "window.OB3D_INDEX = " + json.dumps(items, ensure_ascii=True, separators=(",", ":")) + ";\n"
+
+    # what each kind of message parameter is in an error line (messages.html says the kinds)
+    _PARAM_PATTERNS: ClassVar[dict[str, str]] = {"count": r"\d+", "int": r"-?\d+", "hex8": "[0-9a-f]{8}", "text": ".+?"}
+
+    @classmethod
+    def message_pattern(cls, text: str, params: dict[str, str]) -> tuple[str, int]:
+        r"""A JavaScript regular expression an error line of this message matches, and
+        how many literal characters it holds (a message of few is not matched whole).
+
+        >>> print(*Site.message_pattern("tag 0x{v} (R17)", {"v": "hex8"}))
+        tag 0x[0-9a-f]{8}(?: \(R17\))? 12
+        """
+        out, literal = [], 0
+        for k, piece in enumerate(re.split(r"\{([A-Za-z_]+)\}", text)):
+            if k % 2:
+                out.append(cls._PARAM_PATTERNS[params.get(piece, "text")])
+            else:
+                out.append(re.sub(r"[.*+?^${}()|[\]\\/]", lambda m: "\\" + m.group(0), piece))
+                literal += len(piece)
+        pattern = "".join(out)
+        # an erratum the message cites at its end is often left off what is pasted
+        cited = re.search(r" \\\(R\d+[a-z]?\\\)$", pattern)
+        return (pattern[: cited.start()] + f"(?:{cited.group(0)})?" if cited else pattern), literal
 
     def source_lines(self) -> list[tuple[int, str, list[tuple[str, str]]]]:
         """The source text's lines, each with the tag it declares and the errata that amend it."""
