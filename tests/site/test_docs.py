@@ -536,3 +536,72 @@ def test_the_source_text_page_links_each_declaration_to_its_tag_and_errata(site:
     assert line is not None
     assert 'href="tag-PRIM_SurfBasis.html"' in line.group(1) and 'href="errata.html#R16"' in line.group(1)
     assert page.count('<li id="L') == len(source_text(schema).splitlines())  # type: ignore[union-attr]
+
+
+def _meaning(page: str, field: str) -> list[str]:
+    """The paragraphs of a field's meaning cell, as text."""
+    row = re.search(rf'<tr id="field-{field}">(.*?)</tr>', page, re.DOTALL)
+    assert row is not None, field
+    cell = re.findall(r"<td>(.*?)</td>", row.group(1), re.DOTALL)[-1]
+    paragraphs = re.findall(r"<p[^>]*>(.*?)</p>", cell, re.DOTALL)
+    return [" ".join(html.unescape(re.sub(r"<[^>]+>", "", p)).split()) for p in paragraphs]
+
+
+def test_the_wording_is_exact_one_meaning_a_paragraph(site: Path, schema: Schema) -> None:
+    """A tag's size is exact where it is fixed (PRIM_SurfBasis: the tag value and a
+    UWORD and a UWORD, 8 bytes, as the issue found it) and given for each float
+    variant where floats vary it (HIER_Axes, nine COORFLOATs: 4 + 9 × 4, 8, 12 bytes,
+    and at least 4 + 9 × 2 as CHARSTRING, whose length is a UWORD, R8); a meaning
+    cell gives the spec's words, then each rule of ours on a line of its own (they
+    were glued: "number of lines in Prefs Line count of Prefs"); TRGB's NumColours
+    counts colours, ToRGB holds three factors each (FLOAT ToRGB[NumColours][3]);
+    the errata are listed by their ids alone, not numbered beside them."""
+
+    def size(tag: str) -> str:
+        page = (site / f"tag-{tag}.html").read_text(encoding="utf-8")
+        m = re.search(r"<dt>Bytes</dt><dd>(.*?)</dd>", page)
+        assert m is not None
+        return re.sub(r"<[^>]+>", "", m.group(1))
+
+    assert size("PRIM_SurfBasis").endswith("; exactly 8 bytes in all")
+    axes = f"in all: {4 + 36} bytes with floats as IEEESINGLE (the default); {4 + 72} as IEEEDOUBLE; "
+    assert size("HIER_Axes").endswith(axes + f"{4 + 108} as IEEEEXTENDED; at least {4 + 18} as CHARSTRING")
+    pref = (site / "chunk-PREF.html").read_text(encoding="utf-8")
+    rule = "Written from the data (R12): the number of lines of Prefs."
+    assert _meaning(pref, "preflines") == ["number of lines in Prefs", rule, "Errata: R12"]
+    assert 'href="pref.html"' in pref and 'href="floats.html"' in pref
+    trgb = (site / "chunk-TRGB.html").read_text(encoding="utf-8")
+    assert _meaning(trgb, "NumColours")[1] == "Written from the data (R13): ToRGB holds 3 × this many elements."
+    errata = (site / "errata.html").read_text(encoding="utf-8")
+    toc = re.search(r'<nav aria-label="Errata" class="toc">(.*?)</nav>', errata, re.DOTALL)
+    assert toc is not None and "<ol" not in toc.group(1)
+    assert len(re.findall(r"<li><a href=\"#(R\d+[a-z]?)\">\1\. ", toc.group(1))) == len(schema.errata)
+
+
+def test_each_erratum_says_where_it_stands_in_the_source(site: Path, schema: Schema) -> None:
+    """Every erratum is linked at a line of the source text, or its entry says why it
+    is at none. R7 quotes "IEEEEXTENDED (96 bit)", which the source prints on the
+    COORFLOAT line of its PREF table; R2 ("The structs show no alignment rule") fills
+    a gap and stands at no line; R27 starts from R25."""
+    text = source_text(schema)
+    if text is None:
+        pytest.skip("the source text (../shared/spec) is not beside the checkout")
+    lines = text.splitlines()
+    errata = (site / "errata.html").read_text(encoding="utf-8")
+    source = (site / "source.html").read_text(encoding="utf-8")
+    at_lines = set(re.findall(r'class="erratum" href="errata.html#(R\d+[a-z]?)"', source))
+    for e in schema.errata:
+        entry = re.search(rf'<section id="{e.id}" class="erratum-entry">(.*?)</section>', errata, re.DOTALL)
+        assert entry is not None, e.id
+        where = re.search(r"<dt>In the source</dt><dd>(.*?)</dd>", entry.group(1))
+        assert where is not None, e.id
+        linked = [int(n) for n in re.findall(r'href="source.html#L(\d+)"', where.group(1))]
+        if e.id in at_lines:
+            assert linked, e.id
+        else:
+            assert not linked and where.group(1).startswith("at no line: it "), (e.id, where.group(1))
+    r7 = re.search(r'<section id="R7".*?<dt>In the source</dt><dd>(.*?)</dd>', errata, re.DOTALL)
+    assert r7 is not None
+    assert any("IEEEEXTENDED (96 bit)" in lines[int(n) - 1] for n in re.findall(r"#L(\d+)", r7.group(1)))
+    assert "R2" not in at_lines and "R7" in at_lines
+    assert 'it refines <a href="#R25">R25</a>' in errata.split('<section id="R27"')[1].split("</section>")[0]

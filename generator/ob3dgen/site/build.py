@@ -23,7 +23,7 @@ from ob3dgen import __version__
 from ob3dgen.catalog import catalog
 from ob3dgen.codegen import templating
 from ob3dgen.schema import expr as E
-from ob3dgen.schema.model import Chunk, Field, FloatKind, IntType, Schema, TagsType
+from ob3dgen.schema.model import Chunk, Erratum, Field, FloatKind, IntType, Schema, TagsType
 
 from .inspect import layout_script
 from .spans import Walker
@@ -245,6 +245,50 @@ class Site:
             parts.append((name, typ, drawn, True, size_text))
         return parts
 
+    def fields_size(self, fields: tuple[Field, ...], variant: str | None) -> tuple[int, bool]:
+        """The bytes of these fields at the least, every float in ``variant`` where its
+        kind allows it (else its kind's default), and whether that is all they can take:
+        an array of a length or of context may be empty (R28), tags and texts vary."""
+        total, exact = 0, True
+        for f in fields:
+            if isinstance(f.type, TagsType):
+                total, exact = total + f.type.count_type.size, False
+                continue
+            if isinstance(f.type, FloatKind):
+                chosen = next((v for v in f.type.variants if v.name == variant), f.type.default)
+                elem, fixed = chosen.size or chosen.min_size, chosen.size is not None
+            else:
+                assert isinstance(f.type, IntType)
+                elem, fixed = f.type.size, True
+            if f.text or (f.count is not None and f.count.kind != "fixed"):
+                exact = False
+                continue
+            total += elem * (f.count.value if f.count is not None else 1)
+            exact = exact and fixed
+        return total, exact
+
+    def tag_size_text(self, fields: tuple[Field, ...], head: int = 4) -> str:
+        """How many bytes a tag takes in all, its value included: exactly or at least,
+        for each float variant its floats may take."""
+
+        def amount(n: int, exact: bool) -> str:
+            return f"{n}" if exact else f"at least {n}"
+
+        variants = self.layout_variants(fields)
+        if not variants:
+            n, exact = self.fields_size(fields, None)
+            return f"{'exactly' if exact else 'at least'} {n + head} bytes in all"
+        groups: dict[tuple[int, bool], list[str]] = {}  # variants of the same size named together
+        for k, v in enumerate(variants):
+            n, exact = self.fields_size(fields, v)
+            groups.setdefault((n + head, exact), []).append(f"{v} (the default)" if k == 0 else v)
+        if len(groups) == 1:
+            [(n, exact)] = groups
+            return f"{'exactly' if exact else 'at least'} {n} bytes in all, whatever the variant of its floats"
+        shown = [f"{amount(n, exact)} as {', '.join(names[:-1]) + ' or ' if names[:-1] else ''}{names[-1]}"
+                 for (n, exact), names in groups.items()]  # fmt: skip
+        return "in all: " + "; ".join(shown).replace(" as ", " bytes with floats as ", 1)
+
     def fits(self, text: str, width: int) -> bool:
         """Whether a label sits inside a box ``width`` px wide, whole."""
         return len(text) * self.CHAR + self.PAD <= width
@@ -395,29 +439,90 @@ class Site:
         return (pattern[: cited.start()] + f"(?:{cited.group(0)})?" if cited else pattern), literal
 
     def source_lines(self) -> list[tuple[int, str, list[tuple[str, str]]]]:
-        """The source text's lines, each with the tag it declares and the errata that amend it."""
+        """The source text's lines, each with the tag or chunk it declares and the errata that amend it."""
         if self.source_text is None:
             return []
         tags = {t.name: t for t in self.schema.tags}
         head = re.compile(r"^([A-Za-z0-9]+_[A-Za-z0-9_]+) \d+\b")
-        quotes = []  # (erratum, a quoted fragment of the source it amends)
-        for e in self.schema.errata:
-            for q in re.findall(r"'([^']{12,})'", e.source) + re.findall(r'"([^"]{12,})"', e.source):
-                quotes.append((e.id, " ".join(q.split())))
+        flat_lines = [" ".join(line.split()) for line in self.source_text.splitlines()]
+        # a chunk's declaration is where its struct starts: the first line holding the
+        # first words of the schema's copy (the source's structs run over lines)
+        chunk_at: dict[int, Chunk] = {}
+        for c in self.schema.chunks:
+            words = (c.source or "").split()
+            for n in range(min(len(words), 3), 1, -1):
+                start = " ".join(words[:n])
+                hit = next((k for k, flat in enumerate(flat_lines) if start in flat), None)
+                if hit is not None:
+                    chunk_at.setdefault(hit, c)
+                    break
+        # the PREF table: the run of lines that each start with a PREF variable's name
+        # (a lone line starting so is a field of a struct: "FLOAT thetamax;")
+        pref = {pv.name: pv for pv in self.schema.pref.variables}
+        kinds = {k.name: k for k in self.schema.float_kinds}
+        starts = [bool(flat.split()) and flat.split()[0] in pref for flat in flat_lines]
+        table: set[int] = set()
+        run: list[int] = []
+        for k, starting in enumerate([*starts, False]):
+            if starting:
+                run.append(k)
+                continue
+            if len(run) >= 3:
+                table.update(run)
+            run = []
+        quotes = [(rid, q.casefold()) for rid, q in self.erratum_quotes()]
         out = []
-        for n, line in enumerate(self.source_text.splitlines(), 1):
+        for n, (line, flat) in enumerate(zip(self.source_text.splitlines(), flat_lines, strict=True), 1):
             notes: list[tuple[str, str]] = []
             m = head.match(line)
             if m and m.group(1) in tags:
                 t = tags[m.group(1)]
                 notes.append((t.name, self.tag_page(t.name)))
                 notes += [(r, f"errata.html#{r}") for r in self.amending(t)]
-            flat = " ".join(line.split())
+            if (declared := chunk_at.get(n - 1)) is not None:
+                notes.append((declared.name, self.chunk_page(declared.name)))
+                linked = {label for label, _ in notes}
+                notes += [(r, f"errata.html#{r}") for r in self.amending(declared) if r not in linked]
+            if n - 1 in table:
+                name = flat.split()[0]
+                notes.append((name, f"pref.html#{name}"))
+                ids = set(pref[name].errata) | set(kinds[name].errata if name in kinds else ())
+                notes += [(e.id, f"errata.html#{e.id}") for e in self.schema.errata if e.id in ids]
             for rid, q in quotes:
-                if q in flat and (rid, f"errata.html#{rid}") not in notes:
+                if q in flat.casefold() and (rid, f"errata.html#{rid}") not in notes:
                     notes.append((rid, f"errata.html#{rid}"))
             out.append((n, line, notes))
         return out
+
+    def erratum_quotes(self) -> list[tuple[str, str]]:
+        """(erratum, a piece of the source it quotes): what it says the source printed,
+        whole, and each quotation in it (a piece shorter than 12 characters could
+        stand anywhere and is left out), and each part of it between "..." (of 16
+        characters or more: a struct's parts recur in every struct)."""
+        out = []
+        for e in self.schema.errata:
+            text = " ".join(e.source.split())
+            quoted = [text.rstrip("."), *re.findall(r"'([^']+)'", text), *re.findall(r'"([^"]+)"', text),
+                      *re.findall(r"`([^`]+)`", text)]  # fmt: skip
+            parts = text.replace("`", "").split("...") if "..." in text else []
+            pieces = [(q, 12) for q in quoted] + [(p, 16) for p in parts]
+            for q in dict.fromkeys(q.strip(" .") for q, least in pieces if len(q.strip(" .")) >= least):
+                out.append((e.id, q))
+        return out
+
+    def refines(self, e: Erratum) -> str | None:
+        """The erratum another one starts from, where what it says the source printed is an erratum's words."""
+        m = re.match(r"(R\d+[a-z]?)\b", e.source)
+        return m.group(1) if m and any(r.id == m.group(1) for r in self.schema.errata) else None
+
+    def erratum_lines(self) -> dict[str, list[int]]:
+        """The source lines each erratum is linked at."""
+        at: dict[str, list[int]] = {e.id: [] for e in self.schema.errata}
+        for n, _, notes in self.source_lines():
+            for label, href in notes:
+                if href.startswith("errata.html#"):
+                    at[label].append(n)
+        return at
 
     def example_rows(self, example: Example) -> list[dict[str, Any]]:
         data = example.data
