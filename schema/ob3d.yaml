@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 38
-  version: "1.38"
+  errata_level: 39
+  version: "1.39"
   source: ob3d-rev1.txt
   attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
@@ -72,6 +72,14 @@ schema:
         R38, meaning only: TIMEBASE and ATTBASE, where written, are positive
         numbers, a rule every validator checks.
       errata: [R38]
+    - version: "1.39"
+      date: "2026-12-25"
+      summary: >-
+        R39, meaning only (no byte changes): the names of the enum
+        members the source gives only as numbers (HIER_LampType,
+        PRIM_PolySmoothing, SBAS_BasisNumber) are the schema's, marked
+        names: ours, and the reference says so.
+      errata: [R39]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -735,9 +743,22 @@ errata:
       the converters leave out the values it would divide, saying so, and
       `ob3d show` prints them undivided.
     why: "The source says only 'Number'. Zero cannot divide; a negative one would make unsigned colours and times negative; a text that is not a number means nothing."
+  R39:
+    title: Names of the members the source numbers only
+    impact: meaning
+    source: "HIER_LampType '0 - directional light source 1 - point source (inverse square law) ...'; PRIM_PolySmoothing '0 - no smoothing 1 - Phong normal smoothing'; SBAS '0 Bezier spline 1 Uniform non-rational B-spline 2 Catmull-Rom spline'."
+    reading: >-
+      The source gives the members of these three as numbers and meanings,
+      with no names. The names OB3D-JSON and the codecs use for them
+      (DIRECTIONAL, POINT, CONICAL, CYLINDRICAL, AREA; NONE, PHONG; BEZIER,
+      BSPLINE, CATMULL_ROM) are the schema's, marked `names: ours`, and the
+      reference says so beside each; the numbers are the source's.
+    why: "A reader must know which names another program may also use (the source's) and which are only this toolkit's, so as not to take ours for the spec's."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.
+# `names: ours` means the source gives the members as numbers and meanings
+# only, and the names are the schema's (R39).
 enums:
   OB3D_Interpolation:
     kind: flags
@@ -784,6 +805,8 @@ enums:
   HIER_LampType:
     kind: enum
     type: UWORD
+    names: ours
+    errata: [R39]
     doc: "Lamp type/behaviour."
     values:
       - {name: DIRECTIONAL, value: 0, doc: "directional light source"}
@@ -823,6 +846,8 @@ enums:
   PRIM_PolySmoothing:
     kind: enum
     type: UWORD
+    names: ours
+    errata: [R39]
     doc: "The type of normal smoothing to use when rendering polygons."
     values:
       - {name: NONE, value: 0, doc: "no smoothing"}
@@ -839,11 +864,12 @@ enums:
     kind: enum
     type: UWORD
     open: true
+    names: ours
     doc: >-
       "I believe three basis numbers should be reserved for these common
       splines ... Any other type can be defined at will, allowing for
       custom splines."
-    errata: [R30]
+    errata: [R30, R39]
     values:
       - {name: BEZIER, value: 0, doc: "Bezier spline"}
       - {name: BSPLINE, value: 1, doc: "Uniform non-rational B-spline"}

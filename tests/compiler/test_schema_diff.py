@@ -185,6 +185,12 @@ EDITS = {
         [("    kind: enum\n    type: UWORD\n    open: true\n", "    kind: enum\n    type: UWORD\n")],
         [("meaning", "/enums/SBAS_BasisNumber/open", "whether other values are allowed changed")],
     ),
+    "enum member names": (
+        [("    type: UWORD\n    names: ours\n    errata: [R39]\n    doc: \"The type of normal smoothing",
+          "    type: UWORD\n    doc: \"The type of normal smoothing")],
+        [("compatible", "/enums/PRIM_PolySmoothing/names", "who named the members changed"),
+         ("compatible", "/enums/PRIM_PolySmoothing", "doc changed")],
+    ),
     "enum reserved range": (
         [('      - {from: 0x00000010, to: 0x00000800, doc: "reserved for interpolation',
           '      - {from: 0x00000020, to: 0x00000800, doc: "reserved for interpolation')],

@@ -605,3 +605,19 @@ def test_each_erratum_says_where_it_stands_in_the_source(site: Path, schema: Sch
     assert any("IEEEEXTENDED (96 bit)" in lines[int(n) - 1] for n in re.findall(r"#L(\d+)", r7.group(1)))
     assert "R2" not in at_lines and "R7" in at_lines
     assert 'it refines <a href="#R25">R25</a>' in errata.split('<section id="R27"')[1].split("</section>")[0]
+
+
+def test_enum_member_names_the_source_never_gives_are_marked_ours(site: Path, schema: Schema) -> None:
+    """The source prints HIER_LampType's members as '0 - directional light source 1 -
+    point source ...' (no names) and HIER_Type's as HT_EMPTY, HT_PATH, ... (names): the
+    first are marked as our names, on the enums page and on the tag page, the second
+    are not."""
+    enums = (site / "enums.html").read_text(encoding="utf-8")
+    mark = '<span class="badge ours">our name</span>'
+    assert f"<code>DIRECTIONAL</code> {mark}</th>" in enums
+    assert "<code>HT_EMPTY</code></th>" in enums
+    lamp = (site / "tag-HIER_LampType.html").read_text(encoding="utf-8")
+    assert f"<code>POINT</code> {mark}" in lamp and "the names are ours" in lamp
+    marked = {e.name for e in schema.enums if e.names == "ours"}
+    assert marked == {"HIER_LampType", "PRIM_PolySmoothing", "SBAS_BasisNumber"}
+    assert enums.count(mark) == sum(len(e.values) + 1 for e in schema.enums if e.names == "ours")  # and its note

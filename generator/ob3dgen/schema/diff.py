@@ -351,6 +351,8 @@ def _enums(old: Schema, new: Schema, out: list[Change]) -> None:
             shown = {True: "open (other values allowed)", False: "closed"}
             out.append(Change(MEANING, f"{p}/open", "whether other values are allowed changed", shown[a.open],
                               shown[b.open]))  # fmt: skip
+        if a.names != b.names:
+            out.append(Change(COMPATIBLE, f"{p}/names", "who named the members changed", a.names, b.names))
         ranges = [", ".join(f"{r.start:#x}..{r.end:#x}" for r in e.reserved) or "(none)" for e in (a, b)]
         if ranges[0] != ranges[1]:
             out.append(Change(MEANING, f"{p}/reserved", "reserved values changed", *ranges))
@@ -362,7 +364,7 @@ def _enums(old: Schema, new: Schema, out: list[Change]) -> None:
                 out.append(Change(COMPATIBLE, f"{p}/{v}", f"{member[b.kind]} added ({b_vals[v]:#x})"))
             elif a_vals[v] != b_vals[v]:
                 out.append(Change(MEANING, f"{p}/{v}", "enum value changed", hex(a_vals[v]), hex(b_vals[v])))
-        if a.doc != b.doc:
+        if (a.doc, a.errata) != (b.doc, b.errata):
             out.append(Change(COMPATIBLE, p, "doc changed"))
 
 

@@ -503,6 +503,7 @@ class _Builder:
                 bool(e.get("open", False)),
                 e["doc"],
                 tuple(e.get("errata", ())),
+                e.get("names", "source"),
             )
 
     def pass_tag_values(self) -> None:

@@ -191,6 +191,9 @@ class Enum:
     open: bool
     doc: str
     errata: tuple[str, ...] = ()
+    # "ours" where the source gives its members as numbers and meanings only and
+    # the schema chose their names (R39): the reference marks them so
+    names: Literal["source", "ours"] = "source"
 
     @property
     def distinct(self) -> tuple[EnumValue, ...]:
