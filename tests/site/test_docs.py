@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 import re
@@ -10,7 +11,7 @@ import struct
 from html.parser import HTMLParser
 from pathlib import Path
 from typing import Any
-from urllib.parse import unquote, urlparse
+from urllib.parse import parse_qs, unquote, urlparse
 
 import markupsafe
 import pytest
@@ -18,7 +19,7 @@ from conftest import REPO
 from ob3d_conformance.handmade import REFERENCE_EXAMPLES as EXAMPLES
 from ob3dgen.schema.loader import load_schema
 from ob3dgen.schema.model import Schema
-from ob3dgen.site.build import Site, build, corpus_examples, source_text
+from ob3dgen.site.build import Site, build, corpus_examples, corpus_item_examples, source_text
 
 ARTIFACTS = REPO / "build" / "artifacts"
 
@@ -46,7 +47,7 @@ def parse(path: Path) -> Links:
 @pytest.fixture(scope="module")
 def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
     out = tmp_path_factory.mktemp("site")
-    build(schema, out, corpus_examples(EXAMPLES), source_text(schema))
+    build(schema, out, corpus_examples(EXAMPLES), source_text(schema), corpus_item_examples(schema))
     return out
 
 
@@ -56,6 +57,12 @@ def test_every_tag_chunk_and_erratum_has_its_place(site: Path, schema: Schema) -
     assert len(list(site.glob("chunk-*.html"))) == len(schema.chunks)
     errata_ids = parse(site / "errata.html").ids
     assert {e.id for e in schema.errata} <= errata_ids
+
+
+def _carries_a_file(target: str, fragment: str) -> bool:
+    """An address of the inspector with a file in it (a worked example's link): its
+    fragment is the file, not an anchor."""
+    return target == "inspect.html" and "bytes" in parse_qs(fragment)
 
 
 def test_every_page_and_anchor_is_reachable_from_the_index_and_every_link_resolves(site: Path, schema: Schema) -> None:
@@ -75,7 +82,9 @@ def test_every_page_and_anchor_is_reachable_from_the_index_and_every_link_resolv
             assert not url.scheme and not url.netloc, f"{page} links outside the site: {href}"
             target = unquote(url.path) or page
             assert (site / target).exists(), f"{page}: {href} leads nowhere"
-            if url.fragment:
+            if url.fragment and _carries_a_file(target, url.fragment):
+                assert base64.b64decode(parse_qs(url.fragment)["bytes"][0])[:4] == b"FORM", href
+            elif url.fragment:
                 assert url.fragment in parse(site / target).ids, f"{page}: #{url.fragment} is not in {target}"
                 linked_anchors.add(f"{target}#{url.fragment}")
             if target not in seen_pages:
@@ -230,7 +239,7 @@ def test_in_a_real_browser(site: Path) -> None:
                 assert url.scheme == "file", href
                 target = Path(unquote(url.path))
                 assert target.exists(), href
-                if url.fragment:
+                if url.fragment and not _carries_a_file(target.name, url.fragment):
                     assert url.fragment in parse(target).ids, href
         driver.get((site / "index.html").as_uri())
         box = driver.find_element(By.ID, "q")

@@ -16,7 +16,7 @@ import pytest
 from conftest import REPO
 from ob3d_conformance import corpus
 from ob3dgen.schema.model import Schema
-from ob3dgen.site.build import build
+from ob3dgen.site.build import build, corpus_item_examples
 from ob3dtools.bench import workloads
 from test_docs import ARTIFACTS, _browser
 
@@ -31,7 +31,7 @@ pytestmark = [
 @pytest.fixture(scope="module")
 def site(tmp_path_factory: pytest.TempPathFactory, schema: Schema) -> Path:
     out = tmp_path_factory.mktemp("site")
-    build(schema, out)
+    build(schema, out, item_examples=corpus_item_examples(schema))
     return out
 
 
@@ -75,6 +75,35 @@ def _show(driver: Any, name: str, data: bytes) -> str:
 
 def _severe(driver: Any) -> list[Any]:
     return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def test_a_worked_example_opens_in_the_inspector_from_its_page(driver: Any, site: Path) -> None:
+    """Every tag page's worked example is the corpus file made for the tag, and its
+    "Open it in the inspector" link carries that file: the inspector shows the same
+    OB3D-JSON as the Python codec. An address whose bytes are not base64, or too
+    many, is one line of status, not a page error."""
+    import html
+    import re
+
+    for tag in ("HIER_Axes", "PRIM_Points", "OB3D_Name"):
+        page = (site / f"tag-{tag}.html").read_text(encoding="utf-8")
+        href = re.search(r'<a href="(inspect.html#[^"]+)">Open it in the inspector</a>', page)
+        assert href is not None, tag
+        data = (corpus.CORPUS / "valid" / f"tag-{corpus.slug(tag)}.ob3d").read_bytes()
+        shown_bytes = "".join(re.findall(r'<tr id="tag-[^"]*"[^>]*><td><code>\d+</code></td><td><code>([^<]*)</code>',
+                                         page)).replace(" ", "")  # fmt: skip
+        assert bytes.fromhex(shown_bytes) == data, tag
+        driver.get("about:blank")  # a page load each time: a hash change alone would race the last file's state
+        driver.get((site / "inspect.html").as_uri() + "#" + html.unescape(href.group(1)).split("#", 1)[1])
+        assert _wait(driver) == "done", tag
+        shown = driver.execute_script("return document.getElementById('json').textContent")
+        assert shown == ob3d.to_json(ob3d.decode(data)), tag
+    for address, said in (("#name=x.ob3d&bytes=%%%", "not base64"), ("#bytes=" + "A" * (1 << 20 | 4), "more than")):
+        driver.get("about:blank")
+        driver.get((site / "inspect.html").as_uri() + address)
+        time.sleep(0.2)
+        assert said in driver.execute_script("return document.getElementById('status').textContent"), address
+    assert _severe(driver) == []
 
 
 def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: Path) -> None:

@@ -9,11 +9,13 @@ OB3D-JSON with a decoded example.  Same schema, same bytes.
 
 from __future__ import annotations
 
+import base64
 import dataclasses
 import json
 import math
 import re
 import struct
+import urllib.parse
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -89,9 +91,11 @@ class Example:
 
 
 class Site:
-    def __init__(self, schema: Schema, examples: tuple[Example, ...] = (), source_text: str | None = None) -> None:
+    def __init__(self, schema: Schema, examples: tuple[Example, ...] = (), source_text: str | None = None,
+                 item_examples: dict[str, Example] | None = None) -> None:  # fmt: skip
         self.schema = schema
         self.examples = examples
+        self.item_examples = item_examples or {}  # a tag's or chunk's own worked example, by its name
         self.source_text = source_text  # the source specification, when it is at hand
         self.env = templating.environment(TEMPLATES, autoescape=True)
         self.env.globals.update(site=self, schema=schema, version=__version__)
@@ -524,6 +528,18 @@ class Site:
                     at[label].append(n)
         return at
 
+    def worked_example(self, item: str, page: str) -> dict[str, Any] | None:
+        """A tag's or chunk's worked example: the corpus file, its rows with those of
+        this item marked, and the inspector's address that opens it."""
+        e = self.item_examples.get(item)
+        if e is None:
+            return None
+        rows = self.example_rows(e)
+        for r in rows:
+            r["this"] = r["href"].split("#")[0] == page
+        opened = urllib.parse.urlencode({"name": f"{e.name}.ob3d", "bytes": base64.b64encode(e.data).decode("ascii")})
+        return {"example": e, "rows": rows, "inspect": f"inspect.html#{opened}"}
+
     def example_rows(self, example: Example) -> list[dict[str, Any]]:
         data = example.data
         rows = []
@@ -565,9 +581,12 @@ class Site:
         for c in s.chunks:
             more = (("more records", "", 4, "each as this one"),) if c.layout == "counted" else ()
             layouts = self.layouts(c.record, self.chunk_head(c), (*more, ("pad", "UBYTE", 1, "0 or 1 B")))
-            page(self.chunk_page(c.name), "chunk.html.j2", chunk=c, layouts=layouts)
+            name = self.chunk_page(c.name)
+            page(name, "chunk.html.j2", chunk=c, layouts=layouts, worked=self.worked_example(c.name, name))
         for t in s.tags:
-            page(self.tag_page(t.name), "tag.html.j2", tag=t, layouts=self.layouts(t.fields, self.tag_head()))
+            name = self.tag_page(t.name)
+            page(name, "tag.html.j2", tag=t, layouts=self.layouts(t.fields, self.tag_head()),
+                 worked=self.worked_example(t.name, name))  # fmt: skip
         page("inspect.html", "inspect.html.j2")
         out["inspect.js"] = (TEMPLATES / "inspect.js").read_text()
         out["inspect-layout.js"] = layout_script(s)
@@ -610,8 +629,8 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
             kind, target, anchor = link.group(1), link.group(2), link.group(3) or ""
             if kind in ("id", "for", "aria-labelledby"):  # an element's own name, and the names that point at one
                 return f'{kind}="{stem}--{target}"'
-            if "://" in target or (target and (target not in pages or not target.endswith(".html"))):
-                return link.group(0)  # a file of its own (schema.json, style.css) or elsewhere
+            if "://" in target or (target and target not in order):
+                return link.group(0)  # a file of its own (schema.json, style.css, the inspector) or elsewhere
             page = target[: -len(".html")] if target else stem
             return f'href="#{page}--{anchor[1:]}"' if anchor else f'href="#{page}"'
 
@@ -637,6 +656,26 @@ def corpus_examples(names: tuple[str, ...], form_type: str | None = None) -> tup
         if (valid / f"{n}.ob3d").exists()
         and (form_type is None or (valid / f"{n}.ob3d").read_bytes()[8:12] == form_type.encode("latin-1"))
     )
+
+
+def corpus_item_examples(schema: Schema) -> dict[str, Example]:
+    """Each tag's and chunk's own file of the conformance corpus, by the item's name:
+    a tag's is the file made for it (tag-NAME), a chunk's the hand-made file named
+    after it (or the first whose name starts so). Only files of the schema's FORM type."""
+    from ob3d_conformance.corpus import CORPUS, slug
+
+    valid = CORPUS / "valid"
+    wanted = {t.name: [f"tag-{slug(t.name)}"] for t in schema.tags}
+    for c in schema.chunks:
+        wanted[c.name] = [slug(c.name), *sorted(p.stem for p in valid.glob(f"{slug(c.name)}-*.ob3d"))]
+    names = tuple(dict.fromkeys(n for options in wanted.values() for n in options))
+    found = {e.name: e for e in corpus_examples(names, schema.container.form_type)}
+    out = {}
+    for item, options in wanted.items():
+        hit = next((found[n] for n in options if n in found), None)
+        if hit is not None:
+            out[item] = hit
+    return out
 
 
 def source_text(schema: Schema) -> str | None:
@@ -673,13 +712,14 @@ def js_comment(text: str) -> str:
 
 
 def build(
-    schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None
-) -> tuple[list[str], str | None]:
+    schema: Schema, out: Path, examples: tuple[Example, ...] = (), source: str | None = None,
+    item_examples: dict[str, Example] | None = None,
+) -> tuple[list[str], str | None]:  # fmt: skip
     """Write the site; return the files that changed, and why the inspector has
     no codec (None when it has one)."""
     changed = []
     out.mkdir(parents=True, exist_ok=True)
-    pages = Site(schema, examples, source).pages()
+    pages = Site(schema, examples, source, item_examples).pages()
     pages["ob3d-codec.js"], missing = codec_script(schema)
     for name, text in sorted(pages.items()):
         dest = out / name

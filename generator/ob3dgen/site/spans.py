@@ -64,7 +64,7 @@ class Walker:
         d = self.data
         self.add(0, 4, "FORM", "container.html#container", 0)
         self.add(4, 8, f"ckSize {self.u32(4)}", "container.html#container", 0)
-        self.add(8, 12, "form type OB3D", "container.html#container", 0)
+        self.add(8, 12, f"form type {self.schema.container.form_type}", "container.html#container", 0)
         heads = []
         pos = 12
         while pos + 8 <= len(d):

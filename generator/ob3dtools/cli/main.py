@@ -775,7 +775,7 @@ def cmd_docs(args: argparse.Namespace) -> int:
         print(f"{args.json_keys}: key tables {'rewritten' if rewritten else 'already up to date'}")
         return EXIT_OK
     from ob3d_conformance.handmade import REFERENCE_EXAMPLES
-    from ob3dgen.site.build import corpus_examples, source_text
+    from ob3dgen.site.build import corpus_examples, corpus_item_examples, source_text
 
     if args.out is None:
         if not IN_CHECKOUT:
@@ -783,7 +783,7 @@ def cmd_docs(args: argparse.Namespace) -> int:
             return EXIT_USAGE
         args.out = str(BUILD_DIR / "docs")
     examples = corpus_examples(REFERENCE_EXAMPLES, schema.container.form_type)
-    changed, missing = build(schema, Path(args.out), examples, source_text(schema))
+    changed, missing = build(schema, Path(args.out), examples, source_text(schema), corpus_item_examples(schema))
     if missing:
         # the site is still worth having: every page but the inspector works without it
         print(f"ob3d docs: warning: the inspector has no codec: {missing}", file=sys.stderr)

@@ -606,5 +606,24 @@
     });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";
+    linked();
+    window.addEventListener("hashchange", linked);  // another example opened while here
   });
+
+  // A file the address carries (the reference's worked examples link here so):
+  // #name=N.ob3d&bytes=BASE64.  The address is input like any file: its length is
+  // bounded before it is decoded, and what is not base64 is said, not thrown.
+  var LINKED_MAX = 1 << 20;  // base64 characters: 768 KiB of file
+  function linked() {
+    var given = new URLSearchParams(window.location.hash.slice(1));
+    var b64 = given.get("bytes");
+    if (b64 === null) return;
+    var name = (given.get("name") || "linked.ob3d").slice(0, 200);
+    if (b64.length > LINKED_MAX) { status("The address holds more than " + LINKED_MAX + " characters of file: open the file instead."); return; }
+    var bin;
+    try { bin = window.atob(b64); } catch (e) { status("The address's bytes are not base64: no file to show."); return; }
+    var buf = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
+    show(name, buf);
+  }
 })();
