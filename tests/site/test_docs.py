@@ -630,3 +630,89 @@ def test_enum_member_names_the_source_never_gives_are_marked_ours(site: Path, sc
     marked = {e.name for e in schema.enums if e.names == "ours"}
     assert marked == {"HIER_LampType", "PRIM_PolySmoothing", "SBAS_BasisNumber"}
     assert enums.count(mark) == sum(len(e.values) + 1 for e in schema.enums if e.names == "ours")  # and its note
+
+
+def test_sections_are_numbered_with_permalinks_and_all_html_has_contents(site: Path) -> None:
+    """Every section heading of every page (the inspector aside) carries its number
+    and a permalink to its own id on that page; all.html opens with a table of
+    contents that links each page it holds, by its title."""
+    for path in sorted(site.glob("*.html")):
+        if path.name in ("inspect.html", "all.html"):
+            continue
+        page = path.read_text(encoding="utf-8")
+        ids = set(re.findall(r' id="([^"]+)"', page))
+        h2 = re.findall(r'<h2[^>]*><span class="secno">(\d+)</span> .*? <a class="permalink" href="#([^"]+)"', page)
+        assert [n for n, _ in h2] == [str(k) for k in range(1, len(h2) + 1)], path.name
+        assert all(anchor in ids for _, anchor in h2), path.name
+        assert page.count("<h2") == len(h2), path.name
+    axes = (site / "tag-HIER_Axes.html").read_text(encoding="utf-8")
+    assert '<h2><span class="secno">2</span> Fields <a class="permalink" href="#fields"' in axes
+    everything = (site / "all.html").read_text(encoding="utf-8")
+    contents = re.search(r'<nav class="toc contents"[^>]*>(.*?)</nav>', everything, re.DOTALL)
+    assert contents is not None
+    listed = re.findall(r'<li><a href="#([^"]+)">', contents.group(1))
+    assert listed == re.findall(r'<section id="([^"]+)" class="page">', everything)
+    assert "tag-HIER_Axes" in listed and len(listed) == len(list(site.glob("*.html"))) - 2
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+    reason="Chromium and chromedriver are not installed",
+)
+def test_print_numbers_its_pages_and_keeps_all_html_within_reason(site: Path) -> None:
+    """On paper: A4 pages numbered 'n / N' (the browser keeps the @page rule's margin
+    box), diagrams within the page; all.html printed 173 pages before it had a table
+    of contents, and must stay below 250 with one; a tag page is a few pages."""
+    driver = _browser()
+    try:
+        counts = {}
+        for page in ("tag-HIER_Axes.html", "all.html"):
+            driver.get((site / page).as_uri())
+            pdf = driver.execute_cdp_cmd("Page.printToPDF", {"preferCSSPageSize": True})
+            counts[page] = len(re.findall(rb"/Type\s*/Page[^s]", base64.b64decode(pdf["data"])))
+        # a file:// sheet's rules are closed to scripts: the same text, parsed by the browser here
+        margin = driver.execute_script(
+            "const s = document.createElement('style'); s.textContent = arguments[0]; document.head.appendChild(s);"
+            "for (const r of s.sheet.cssRules) { const inner = r.cssRules ? [...r.cssRules] : [];"
+            " for (const p of [r, ...inner]) if (p instanceof CSSPageRule) return p.cssText; } return null;",
+            (site / "style.css").read_text(encoding="utf-8"),
+        )
+    finally:
+        driver.quit()
+    assert margin is not None and "@bottom-center" in margin and "counter(page)" in margin, margin
+    assert 1 <= counts["tag-HIER_Axes.html"] <= 4, counts
+    assert counts["all.html"] < 250, counts
+
+
+@pytest.mark.skipif(
+    shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+    reason="Chromium and chromedriver are not installed",
+)
+def test_a_sidebar_of_chunks_and_tags_beside_the_text_on_a_wide_screen(site: Path, schema: Schema) -> None:
+    """At 1280 px every page has a sidebar listing each chunk with the tags its list
+    names; on a tag's page its chunks are open and its own entry is marked and
+    scrolled into the sidebar's view. A phone's column has no room: no sidebar."""
+    html_page = (site / "tag-HIER_Axes.html").read_text(encoding="utf-8")
+    bar = re.search(r'<nav class="sidebar"[^>]*>(.*?)</nav>', html_page, re.DOTALL)
+    assert bar is not None
+    for c in schema.chunks:
+        assert f'<a href="chunk-{c.name}.html">{c.name} chunk</a>' in bar.group(1), c.name
+        assert all(f'href="tag-{t}.html"' in bar.group(1) for t in c.tags), c.name
+    assert '<a href="tag-HIER_Axes.html" aria-current="page">HIER_Axes</a>' in bar.group(1)
+    driver = _browser()
+    try:
+        driver.set_window_size(1280, 900)
+        driver.get((site / "tag-HIER_Axes.html").as_uri())
+        seen = driver.execute_script(
+            "const bar = document.querySelector('.sidebar'), here = bar.querySelector('[aria-current=page]');"
+            "const b = bar.getBoundingClientRect(), h = here.getBoundingClientRect();"
+            "return [getComputedStyle(bar).display, here.closest('details').open,"
+            " h.top >= b.top && h.bottom <= b.bottom,"
+            " b.right <= document.querySelector('main').getBoundingClientRect().left + 1]"
+        )
+        assert seen == ["block", True, True, True], seen
+        driver.set_window_size(390, 844)
+        driver.get((site / "tag-HIER_Axes.html").as_uri())
+        assert driver.execute_script("return getComputedStyle(document.querySelector('.sidebar')).display") == "none"
+    finally:
+        driver.quit()

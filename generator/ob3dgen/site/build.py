@@ -100,6 +100,7 @@ class Site:
         self.env = templating.environment(TEMPLATES, autoescape=True)
         self.env.globals.update(site=self, schema=schema, version=__version__)
         self.env.filters["md"] = markdown_inline
+        self.env.filters["tag_page"] = self.tag_page
 
     # -- helpers used by the templates -------------------------------------
     def amending(self, item: Any) -> list[str]:
@@ -594,6 +595,8 @@ class Site:
         out["page.js"] = (TEMPLATES / "page.js").read_text()
         out["style.css"] = (TEMPLATES / "style.css").read_text()
         out["schema.json"] = schema_json(s)
+        for name in [n for n in out if n.endswith(".html") and n != "inspect.html"]:
+            out[name] = number_sections(out[name])
         out["all.html"] = one_page(s, out)
         return out
 
@@ -609,6 +612,45 @@ def schema_json(schema: Schema) -> str:
     return json.dumps(dataclasses.asdict(schema), indent=1, default=plain, ensure_ascii=False) + "\n"
 
 
+_HEADING = re.compile(r'(<section id="([^"]+)"[^>]*>\s*)?<h([23])((?: [^>]*)?)>(.*?)</h\3>', re.DOTALL)
+
+
+def number_sections(page: str) -> str:
+    """Number a page's sections (2, 2.1, ...) and give each heading a permalink, as a
+    specification's reader cites them: the id of the heading, else of the section
+    it opens, else one made from its words."""
+    head, main, rest = page.partition('<main id="main" tabindex="-1">')
+    if not rest:
+        return page
+    used = set(re.findall(r'id="([^"]+)"', rest))
+    counts = [0, 0]
+
+    def one(m: re.Match[str]) -> str:
+        opening, section, level, attrs, text = m.group(1) or "", m.group(2), int(m.group(3)), m.group(4), m.group(5)
+        if level == 2:
+            counts[0], counts[1] = counts[0] + 1, 0
+        elif counts[0]:
+            counts[1] += 1
+        else:
+            return m.group(0)  # a subsection before any section: left as it is
+        number = f"{counts[0]}" if level == 2 else f"{counts[0]}.{counts[1]}"
+        own = re.search(r' id="([^"]+)"', attrs)
+        anchor = own.group(1) if own else section
+        if anchor is None:
+            words = re.sub(r"<[^>]+>", "", text)
+            anchor = base = "s-" + (re.sub(r"[^A-Za-z0-9]+", "-", words).strip("-").lower() or number)
+            k = 2
+            while anchor in used:
+                anchor, k = f"{base}-{k}", k + 1
+            used.add(anchor)
+            attrs += f' id="{anchor}"'
+        link = f'<a class="permalink" href="#{anchor}" aria-label="Section {number}: a link to it">§</a>'
+        return f'{opening}<h{level}{attrs}><span class="secno">{number}</span> {text} {link}</h{level}>'
+
+    body, end, tail = rest.partition("</main>")
+    return head + main + _HEADING.sub(one, body) + end + tail
+
+
 _MAIN = re.compile(r'<main id="main" tabindex="-1">\n(.*)</main>', re.DOTALL)
 _LINK = re.compile(r'(href|id|for|aria-labelledby)="([^"#]*)(#[^"]*)?"')
 
@@ -618,7 +660,8 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
     page a section, its ids prefixed with the page's name so none collide."""
     # the inspector is an application, not reading: its scripts and controls stay on their page
     order = [n for n in pages if n.endswith(".html") and n != "inspect.html"]
-    body = []
+    body: list[str] = []
+    contents: list[str] = []  # each page's title, linked: the table of contents
     for name in order:
         m = _MAIN.search(pages[name])
         if m is None:
@@ -635,10 +678,14 @@ def one_page(schema: Schema, pages: dict[str, str]) -> str:
             return f'href="#{page}--{anchor[1:]}"' if anchor else f'href="#{page}"'
 
         body.append(f'<section id="{stem}" class="page">\n{_LINK.sub(fix, m.group(1))}</section>')
+        title = re.search(r"<h1[^>]*>(.*?)</h1>", m.group(1), re.DOTALL)
+        contents.append(f'<li><a href="#{stem}">{title.group(1) if title else stem}</a></li>')
     head = pages["index.html"].split('<main id="main" tabindex="-1">')[0]
     head = re.sub(r"<title>.*?</title>", f"<title>All pages — {schema.info.name} reference</title>", head, count=1)
     foot = "</main>" + pages["index.html"].split("</main>")[1]  # the footer and the scripts: search works here too
-    return head + '<main id="main" tabindex="-1">\n' + "\n".join(body) + "\n" + foot
+    toc = ('<nav class="toc contents" aria-labelledby="contents"><h1 id="contents">All pages</h1>\n<ol>\n'
+           + "\n".join(contents) + "\n</ol>\n</nav>\n")  # fmt: skip
+    return head + '<main id="main" tabindex="-1">\n' + toc + "\n".join(body) + "\n" + foot
 
 
 def corpus_examples(names: tuple[str, ...], form_type: str | None = None) -> tuple[Example, ...]:
