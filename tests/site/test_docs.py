@@ -179,7 +179,7 @@ def _browser():  # type: ignore[no-untyped-def]
 # one page of each kind the site has
 PAGE_KINDS = ("index.html", "tag-ATTR_Diffuse.html", "tag-HIER_Axes.html", "chunk-TXTR.html", "json.html",
               "errata.html", "floats.html", "messages.html", "enums.html", "pref.html", "values.html",
-              "container.html", "source.html", "all.html", "inspect.html")  # fmt: skip
+              "container.html", "source.html", "reader.html", "all.html", "inspect.html")  # fmt: skip
 
 # What a page's form gets wrong, as a browser lays it out: a word of a table cell
 # split over two lines, a diagram wider than its column, a diagram's label wider
@@ -716,3 +716,24 @@ def test_a_sidebar_of_chunks_and_tags_beside_the_text_on_a_wide_screen(site: Pat
         assert driver.execute_script("return getComputedStyle(document.querySelector('.sidebar')).display") == "none"
     finally:
         driver.quit()
+
+
+def test_the_writing_a_reader_page_walks_a_decode_each_step_linked_to_its_rule(site: Path, schema: Schema) -> None:
+    """reader.html goes header, chunks, PREF, records, tags, fields, findings, and
+    checking, in that order; the steps cite their rules (the pad byte R1, PREF first
+    R4, an unknown tag ends the decode R17, context sizes R18) and the chunk list
+    gives each chunk's layout as the source's structs do (VERT: 'ULONG NumVERTs')."""
+    page = (site / "reader.html").read_text(encoding="utf-8")
+    sections = re.findall(r'<section id="([^"]+)">', page)
+    assert sections == ["header", "chunks", "pref", "layouts", "tags", "fields", "after", "check"]
+
+    def section(name: str) -> str:
+        return page.split(f'<section id="{name}">')[1].split("</section>")[0]
+
+    assert 'href="errata.html#R1"' in section("chunks") and 'href="errata.html#R4"' in section("chunks")
+    assert 'href="errata.html#R17"' in section("tags") and "messages.html#category-unknown-tag" in section("tags")
+    assert 'href="errata.html#R18"' in section("fields")
+    assert '<a href="chunk-VERT.html">VERT</a>: a ULONG <code>NumVERTs</code>, then that many records' in page
+    assert all(f'href="chunk-{c.name}.html"' in section("layouts") for c in schema.chunks)
+    assert "ob3d conformance --testee" in section("check")
+    assert 'href="reader.html"' in (site / "index.html").read_text(encoding="utf-8")

@@ -568,6 +568,7 @@ class Site:
 
         page("index.html", "index.html.j2")
         page("container.html", "container.html.j2")
+        page("reader.html", "reader.html.j2")
         page("floats.html", "floats.html.j2", examples=worked_examples(s))
         page("pref.html", "pref.html.j2")
         page("enums.html", "enums.html.j2")
