@@ -47,6 +47,9 @@ def driver(site: Path) -> Any:
 
 
 def _open(driver: Any, site: Path) -> None:
+    """The inspector, empty: the file an earlier test showed is kept for the tab's session."""
+    driver.get((site / "inspect.html").as_uri())
+    driver.execute_script("window.sessionStorage.clear()")
     driver.get((site / "inspect.html").as_uri())
     assert driver.execute_script("return document.body.dataset.state") == "ready"
 
@@ -104,6 +107,28 @@ def test_a_worked_example_opens_in_the_inspector_from_its_page(driver: Any, site
         time.sleep(0.2)
         assert said in driver.execute_script("return document.getElementById('status').textContent"), address
     assert _severe(driver) == []
+
+
+def test_the_file_survives_back_and_reference_links_open_beside_the_inspector(driver: Any, site: Path) -> None:
+    """A reader follows a link to the reference and comes Back: the inspector shows the
+    same file again (it was lost). Every reference link the inspector makes opens in
+    one tab kept for the reference, not over the inspector."""
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "vert.ob3d").read_bytes()
+    assert _show(driver, "vert.ob3d", data) == "done"
+    targets = driver.execute_script(
+        "return [...new Set([...document.querySelectorAll('#inspection a[href]')].map(a => a.target))]"
+    )
+    assert targets == ["ob3d-reference"], targets
+    driver.get((site / "chunk-VERT.html").as_uri())
+    driver.back()
+    assert _wait(driver) == "done"
+    shown = driver.execute_script("return document.getElementById('json').textContent")
+    assert shown == ob3d.to_json(ob3d.decode(data))
+    assert "vert.ob3d" in driver.execute_script("return document.getElementById('status').textContent")
+    driver.get((site / "inspect.html").as_uri())  # a new load, no page cache: the session's copy
+    assert _wait(driver) == "done"
+    assert driver.execute_script("return document.getElementById('json').textContent") == shown
 
 
 def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: Path) -> None:

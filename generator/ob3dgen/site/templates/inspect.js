@@ -26,9 +26,13 @@
     if (text !== undefined) e.textContent = text;
     return e;
   }
+  // A reference page opens beside the inspector, in one tab kept for them all, so
+  // reading about a field never loses the file being inspected.
   function link(href, text) {
     var a = el("a", "", text);
     a.href = href;
+    a.target = "ob3d-reference";
+    a.rel = "noopener";
     return a;
   }
   function hex2(b) { return (b < 16 ? "0" : "") + b.toString(16); }
@@ -440,7 +444,31 @@
 
   function status(text) { $("status").textContent = text; }
 
+  // The file shown is kept for this tab's session (when small enough to be kept),
+  // so that Back, or a reload, shows it again rather than an empty page.
+  var KEPT_MAX = 4 << 20;  // bytes
+  function keep(name, buf) {
+    try {
+      if (buf.length > KEPT_MAX) { window.sessionStorage.removeItem("ob3d-inspect"); return; }
+      var bin = "";
+      for (var i = 0; i < buf.length; i += 8192) bin += String.fromCharCode.apply(null, buf.subarray(i, i + 8192));
+      window.sessionStorage.setItem("ob3d-inspect", JSON.stringify({ name: name, bytes: window.btoa(bin) }));
+    } catch (e) { /* storage full or refused: the file is simply not kept */ }
+  }
+  function kept() {
+    var held;
+    try { held = JSON.parse(window.sessionStorage.getItem("ob3d-inspect") || "null"); } catch (e) { held = null; }
+    if (!held || typeof held.name !== "string" || typeof held.bytes !== "string" || held.bytes.length > LINKED_MAX * 6) return false;
+    var bin;
+    try { bin = window.atob(held.bytes); } catch (e) { return false; }
+    var buf = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
+    show(held.name.slice(0, 200), buf);
+    return true;
+  }
+
   function show(name, buf) {
+    keep(name, buf);
     var token = ++run;
     var started = performance.now();
     document.body.dataset.state = "decoding";
@@ -606,7 +634,7 @@
     });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";
-    linked();
+    if (!linked()) kept();
     window.addEventListener("hashchange", linked);  // another example opened while here
   });
 
@@ -617,13 +645,14 @@
   function linked() {
     var given = new URLSearchParams(window.location.hash.slice(1));
     var b64 = given.get("bytes");
-    if (b64 === null) return;
+    if (b64 === null) return false;
     var name = (given.get("name") || "linked.ob3d").slice(0, 200);
-    if (b64.length > LINKED_MAX) { status("The address holds more than " + LINKED_MAX + " characters of file: open the file instead."); return; }
+    if (b64.length > LINKED_MAX) { status("The address holds more than " + LINKED_MAX + " characters of file: open the file instead."); return true; }
     var bin;
-    try { bin = window.atob(b64); } catch (e) { status("The address's bytes are not base64: no file to show."); return; }
+    try { bin = window.atob(b64); } catch (e) { status("The address's bytes are not base64: no file to show."); return true; }
     var buf = new Uint8Array(bin.length);
     for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
     show(name, buf);
+    return true;
   }
 })();
