@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # Run every test: schema check, staleness of generated/, linters and type
 # checks over hand-written and generated code, then the test suite.
-#   bash scripts/test.sh          every test (what CI runs)
+#   bash scripts/test.sh          every test but the deep ones (what CI runs)
 #   bash scripts/test.sh --fast   the inner loop: the checks and linters, and the test
 #                                 modules that need neither a toolchain, a browser nor
 #                                 minutes (tests/conftest.py FAST); under three minutes
+#   bash scripts/test.sh --deep   every test and the deep ones too (pyproject's deep
+#                                 marker: the checks of the checks), about three more
+#                                 minutes; before a release
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0
+select=(-m "not deep")
 case "${1:-}" in
   --fast) fast=1 ;;
+  --deep) select=() ;;
   "") ;;
-  *) echo "usage: bash scripts/test.sh [--fast]" >&2; exit 2 ;;
+  *) echo "usage: bash scripts/test.sh [--fast | --deep]" >&2; exit 2 ;;
 esac
 
 ob3d schema check
@@ -36,4 +41,4 @@ python3 -m ob3d_conformance.corpus --check
 # two workers, each taking whole modules (--dist loadfile), so a module's fixtures
 # (a generated tree built once, a browser) are made once; the slowest are listed,
 # since CI must stay under about 20 minutes
-python3 -m pytest -n 2 --dist loadfile --durations=30
+python3 -m pytest -n 2 --dist loadfile --durations=30 "${select[@]}"

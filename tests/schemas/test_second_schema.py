@@ -184,6 +184,7 @@ def broken_copy(tree: Path, dest: Path, rel: str, old: str, new: str) -> Path:
 
 
 @needs_tools
+@pytest.mark.deep  # three minutes of building broken codecs: the properties' own check, not the codecs'
 @pytest.mark.parametrize(
     ("rel", "old", "new"),
     [
