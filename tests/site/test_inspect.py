@@ -6,6 +6,7 @@ a 1M-vertex mesh keeps the page responsive; the keyboard alone gets through it."
 from __future__ import annotations
 
 import base64
+import re
 import shutil
 import time
 from pathlib import Path
@@ -86,7 +87,6 @@ def test_a_worked_example_opens_in_the_inspector_from_its_page(driver: Any, site
     OB3D-JSON as the Python codec. An address whose bytes are not base64, or too
     many, is one line of status, not a page error."""
     import html
-    import re
 
     for tag in ("HIER_Axes", "PRIM_Points", "OB3D_Name"):
         page = (site / f"tag-{tag}.html").read_text(encoding="utf-8")
@@ -144,6 +144,12 @@ def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: P
         except ob3d.Ob3dError as exc:
             assert state == "error", e.name
             assert driver.execute_script("return document.getElementById('error-line').textContent") == str(exc)
+            # the line's category and the errata it cites, linked to the reference
+            links = driver.execute_script(
+                "return [...document.querySelectorAll('#error-links a')].map(a => a.getAttribute('href'))"
+            )
+            cited = [f"errata.html#{r}" for r in re.findall(r"\((R\d+[a-z]?)\)", exc.message)]
+            assert links == [f"messages.html#category-{exc.category}", *cited], e.name
             if exc.offset is not None and exc.offset < len(data):
                 # the byte the error names is the one marked in the hex view
                 marked = driver.execute_script(

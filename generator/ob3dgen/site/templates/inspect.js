@@ -467,6 +467,22 @@
     return true;
   }
 
+  // What the error line means, linked: its category's entry in the catalog, and the
+  // errata its message cites ("(R17)").
+  function explain(e) {
+    var box = $("error-links");
+    box.textContent = "";
+    box.appendChild(document.createTextNode("The category: "));
+    box.appendChild(link("messages.html#category-" + encodeURIComponent(e.category), e.category));
+    var cited = e.message.match(/\(R[0-9]+[a-z]?\)/g) || [];
+    cited.forEach(function (c, k) {
+      var rid = c.slice(1, -1);
+      box.appendChild(document.createTextNode(k === 0 ? "; the erratum it cites: " : ", "));
+      box.appendChild(link("errata.html#" + rid, rid));
+    });
+    box.appendChild(document.createTextNode("."));
+  }
+
   function show(name, buf) {
     keep(name, buf);
     var token = ++run;
@@ -490,6 +506,7 @@
       document.body.dataset.state = "error";
       $("error").hidden = false;
       $("error-line").textContent = e.message;
+      explain(e);
       status(name + " is not a valid file.");
       var mark = e.offset === null ? -1 : e.offset;
       var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark));
