@@ -156,6 +156,15 @@ def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: P
                     "const m = document.getElementById('error-byte'); return m && m.textContent"
                 )
                 assert marked == f"{data[exc.offset]:02x}", e.name
+            if exc.offset is not None and data:
+                # a marked byte says what is wrong there, even when the error is past the end
+                # (regression: 9 of 33 invalid files showed no marked byte)
+                said = driver.execute_script(
+                    "const m = document.querySelector('#hex mark[data-error]'); return m && m.dataset.error"
+                )
+                assert said is not None and said.endswith(str(exc)), e.name
+                if exc.offset >= len(data):
+                    assert said.startswith("the file ends here: "), e.name
         else:
             assert state == "done", e.name
             shown = driver.execute_script("return document.getElementById('json').textContent")

@@ -362,20 +362,27 @@
     }
     return out;
   }
-  function rawRows(buf, mark) {
+  // Sixteen bytes a line with their ASCII beside them, the byte an error names
+  // marked with what it says; an error past the last byte (the file ends where a
+  // field wanted more) marks the last byte, which is where the file stops short.
+  function rawRows(buf, mark, why) {
+    var shown = mark >= buf.length ? buf.length - 1 : mark;
     return function (first, last) {
       var rows = [];
       for (var line = first; line < last; line++) {
         var r = el("div", "hex-row"), at = line * 16;
         r.appendChild(el("code", "off", String(at)));
-        var bytes = el("code", "bytes");
+        var bytes = el("code", "bytes"), text = "";
         for (var i = at; i < Math.min(buf.length, at + 16); i++) {
-          var b = el(i === mark ? "mark" : "span", "", hex2(buf[i]));
+          var b = el(i === shown ? "mark" : "span", "", hex2(buf[i]));
           if (i === mark) b.id = "error-byte";
+          if (i === shown) b.dataset.error = shown === mark ? why : "the file ends here: " + why;
           bytes.appendChild(b);
           bytes.appendChild(document.createTextNode(" "));
+          text += buf[i] >= 0x20 && buf[i] < 0x7f ? String.fromCharCode(buf[i]) : ".";
         }
         r.appendChild(bytes);
+        r.appendChild(el("code", "ascii", text));
         rows.push(r);
       }
       return rows;
@@ -509,10 +516,12 @@
       explain(e);
       status(name + " is not a valid file.");
       var mark = e.offset === null ? -1 : e.offset;
-      var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark));
+      var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark, e.message));
       view.draw();
-      if (mark >= 0) view.scrollTo(Math.floor(mark / 16));
-      $("hex-note").textContent = "The bytes, sixteen to a line; the error's offset is marked.";
+      if (mark >= 0) view.scrollTo(Math.floor(Math.min(mark, buf.length - 1) / 16));
+      $("hex-note").textContent = mark >= buf.length
+        ? "The bytes, sixteen to a line with their ASCII; the error is past the end, so the last byte is marked."
+        : "The bytes, sixteen to a line with their ASCII; the error's offset is marked.";
     }
     function step() {
       if (token !== run) return;
