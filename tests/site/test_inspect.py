@@ -131,6 +131,37 @@ def test_the_file_survives_back_and_reference_links_open_beside_the_inspector(dr
     assert driver.execute_script("return document.getElementById('json').textContent") == shown
 
 
+def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -> None:
+    """Offsets as a hex dump or an error line gives them, decimal or 0x hex: in a valid
+    file the marked row is the byte range holding the byte (the ranges of vert.ob3d's
+    walk, computed here from its ckSize fields); in a broken one, the line of sixteen.
+    An offset past the end is answered, not followed."""
+    from selenium.webdriver.common.by import By
+
+    def go(offset: str) -> tuple[str | None, str]:
+        box = driver.find_element(By.ID, "goto-offset")
+        box.clear()
+        box.send_keys(offset)
+        driver.find_element(By.CSS_SELECTOR, "#goto button").click()
+        at = "#hex .hex-row.at .off"
+        row = driver.execute_script("const r = document.querySelector(arguments[0]); return r && r.textContent", at)
+        return row, driver.execute_script("return document.getElementById('goto-note').textContent")
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "vert.ob3d").read_bytes()
+    assert _show(driver, "vert.ob3d", data) == "done"
+    assert go("0") == ("0", "Byte 0 (0x0) is in the marked row.")
+    assert go("0x9")[0] == "8"  # inside the form type, bytes 8..11
+    assert go("14")[0] == "12"  # inside the first chunk's ID, bytes 12..15
+    note = go(str(len(data)))[1]
+    assert "Give an offset from 0 to" in note and str(len(data) - 1) in note
+    assert "Give an offset" in go("twelve")[1]
+    broken = data[:-3]  # ends inside the last field
+    assert _show(driver, "short.ob3d", broken) == "error"
+    assert go("0x1d")[0] == "16"
+    assert _severe(driver) == []
+
+
 def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: Path) -> None:
     _open(driver, site)
     checked = 0

@@ -279,7 +279,7 @@
     var spacer = el("div", "hex-spacer");
     box.innerHTML = "";
     box.appendChild(spacer);
-    var self = { count: count, total: 0 };
+    var self = { count: count, total: 0, highlight: -1 };
     // Browsers cap an element's height (Chromium near 2**25 px): beyond TALL the
     // scroll position stands for a row in proportion, not row for row.
     function factor() {
@@ -295,6 +295,7 @@
       var rows = row(first, last);
       rows.forEach(function (r, k) {
         r.style.top = box.scrollTop + (first + k - at) * ROW + "px";
+        if (first + k === self.highlight) r.classList.add("at");
         spacer.appendChild(r);
       });
     }
@@ -345,6 +346,25 @@
       }
     }
     step();
+  }
+  // The index of the range holding byte `off`: from the last note at or before it, walked.
+  function spanAt(buf, heads, variants, notes, off) {
+    var lo = 0, hi = notes.length - 1;
+    while (lo < hi) {
+      var mid = (lo + hi + 1) >> 1;
+      if (notes[mid][3] <= off) lo = mid;
+      else hi = mid - 1;
+    }
+    var note = notes[lo], k = note[0], last = k;
+    var it = spans(buf, heads, variants, note[1], note[2], note[3]);
+    for (var n = it.next(); !n.done; n = it.next()) {
+      if (n.value.mark) continue;
+      if (n.value[0] > off) break;
+      last = k;
+      if (off < n.value[1]) return k;
+      k++;
+    }
+    return last;
   }
   function spansFrom(buf, heads, variants, notes, first, last) {
     var lo = 0, hi = notes.length - 1;
@@ -492,6 +512,7 @@
 
   function show(name, buf) {
     keep(name, buf);
+    located = null;
     var token = ++run;
     var started = performance.now();
     document.body.dataset.state = "decoding";
@@ -517,6 +538,7 @@
       status(name + " is not a valid file.");
       var mark = e.offset === null ? -1 : e.offset;
       var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark, e.message));
+      located = { view: view, size: buf.length, row: function (off) { return Math.floor(off / 16); } };
       view.draw();
       if (mark >= 0) view.scrollTo(Math.floor(Math.min(mark, buf.length - 1) / 16));
       $("hex-note").textContent = mark >= buf.length
@@ -622,6 +644,7 @@
         if (view === null) view = HexView($("hex"), count, function (first, last) {
           return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
         });
+        located = { view: view, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); } };
         view.count = count;
         view.draw();
         $("hex-note").textContent = count + " byte ranges" + (complete ? "" : " so far") + ", each linked to the schema's page for it.";
@@ -632,6 +655,21 @@
       });
     }
     later(step);
+  }
+
+  // Go to offset: decimal or 0x hex, as a hex dump or an error line gives it.
+  var located = null;  // the bytes view of the file shown, and how to find a byte's row in it
+  function goTo(text) {
+    var t = text.trim(), off = /^0x[0-9a-f]+$/i.test(t) ? parseInt(t, 16) : /^[0-9]+$/.test(t) ? parseInt(t, 10) : NaN;
+    if (located === null) { $("goto-note").textContent = "No file yet."; return; }
+    if (isNaN(off) || off >= located.size) {
+      $("goto-note").textContent = "Give an offset from 0 to " + (located.size - 1) + ", in decimal or as 0x hex.";
+      return;
+    }
+    var row = located.row(off);
+    located.view.highlight = row;
+    located.view.scrollTo(row);
+    $("goto-note").textContent = "Byte " + off + " (0x" + off.toString(16) + ") is in the marked row.";
   }
 
   function open(file) {
@@ -658,6 +696,7 @@
       e.preventDefault();
       if (e.dataTransfer.files.length) open(e.dataTransfer.files[0]);
     });
+    $("goto").addEventListener("submit", function (e) { e.preventDefault(); goTo($("goto-offset").value); });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";
     if (!linked()) kept();
