@@ -6,8 +6,10 @@ a 1M-vertex mesh keeps the page responsive; the keyboard alone gets through it."
 from __future__ import annotations
 
 import base64
+import math
 import re
 import shutil
+import struct
 import time
 from pathlib import Path
 from typing import Any
@@ -156,6 +158,29 @@ def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -
     note = go(str(len(data)))[1]
     assert "Give an offset from 0 to" in note and str(len(data) - 1) in note
     assert "Give an offset" in go("twelve")[1]
+    # the data inspector at the cursor, each reading computed here from the bytes themselves
+    axes = (corpus.CORPUS / "valid" / "tag-hier-axes.ob3d").read_bytes()
+    assert _show(driver, "tag-hier-axes.ob3d", axes) == "done"
+    go("32")
+    read = dict(driver.execute_script(
+        "return [...document.querySelectorAll('#data-inspector tbody tr')].map(r => [r.cells[0].textContent,"
+        " r.cells[1].textContent])"))  # fmt: skip
+    at = axes[32:]
+    exponent, mantissa = int.from_bytes(at[0:2], "big") & 0x7FFF, int.from_bytes(at[4:12], "big")
+    want = {
+        "UBYTE": at[0], "UWORD": int.from_bytes(at[:2], "big"), "WORD": int.from_bytes(at[:2], "big", signed=True),
+        "ULONG": int.from_bytes(at[:4], "big"), "LONG": int.from_bytes(at[:4], "big", signed=True),
+        "IEEESINGLE": struct.unpack(">f", at[:4])[0], "IEEEDOUBLE": struct.unpack(">d", at[:8])[0],
+        "IEEEEXTENDED": math.ldexp(mantissa, exponent - 16383 - 63) * (-1 if at[0] & 0x80 else 1),
+    }  # fmt: skip
+    for name, value in want.items():
+        assert float(read[name]) == value, (name, read[name], value)
+    assert read["IEEESINGLE"] == "1"  # 3F 80 00 00
+    go(str(len(axes) - 2))
+    read = dict(driver.execute_script(
+        "return [...document.querySelectorAll('#data-inspector tbody tr')].map(r => [r.cells[0].textContent,"
+        " r.cells[1].textContent])"))  # fmt: skip
+    assert read["ULONG"] == "past the end" and read["UWORD"] != "past the end"
     broken = data[:-3]  # ends inside the last field
     assert _show(driver, "short.ob3d", broken) == "error"
     assert go("0x1d")[0] == "16"

@@ -67,6 +67,13 @@ def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chu
             for k in schema.float_kinds
         },
         "state": {v.name: v.default for v in schema.state},
+        # what the data inspector reads at an offset: each integer type, each float variant of a fixed size
+        "types": [{"name": t.name, "size": t.size, "signed": t.signed} for t in schema.types],
+        "variants": [
+            {"name": v.name, "encoding": v.encoding, "size": v.size}
+            for v in schema.float_variants
+            if v.size is not None
+        ],
         "chunks": {
             c.name: {
                 "layout": c.layout,

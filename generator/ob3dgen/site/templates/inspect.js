@@ -513,6 +513,7 @@
   function show(name, buf) {
     keep(name, buf);
     located = null;
+    $("data-inspector").hidden = true;
     var token = ++run;
     var started = performance.now();
     document.body.dataset.state = "decoding";
@@ -538,7 +539,7 @@
       status(name + " is not a valid file.");
       var mark = e.offset === null ? -1 : e.offset;
       var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark, e.message));
-      located = { view: view, size: buf.length, row: function (off) { return Math.floor(off / 16); } };
+      located = { view: view, buf: buf, size: buf.length, row: function (off) { return Math.floor(off / 16); } };
       view.draw();
       if (mark >= 0) view.scrollTo(Math.floor(Math.min(mark, buf.length - 1) / 16));
       $("hex-note").textContent = mark >= buf.length
@@ -644,7 +645,7 @@
         if (view === null) view = HexView($("hex"), count, function (first, last) {
           return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
         });
-        located = { view: view, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); } };
+        located = { view: view, buf: buf, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); } };
         view.count = count;
         view.draw();
         $("hex-note").textContent = count + " byte ranges" + (complete ? "" : " so far") + ", each linked to the schema's page for it.";
@@ -670,6 +671,44 @@
     located.view.highlight = row;
     located.view.scrollTo(row);
     $("goto-note").textContent = "Byte " + off + " (0x" + off.toString(16) + ") is in the marked row.";
+    inspectAt(located.buf, off);
+  }
+
+  // The data inspector: what the bytes at an offset read as, in every integer type
+  // and every fixed-size float variant of the schema, big-endian; "" where they run
+  // past the end.
+  function readAt(buf, off, size, encoding, signed) {
+    if (off + size > buf.length) return "";
+    var d = new DataView(buf.buffer, buf.byteOffset + off, size);
+    switch (encoding) {
+      case "ieee-single": return shortest32(d.getFloat32(0));
+      case "ieee-double": return String(d.getFloat64(0));
+      case "m68k-extended": {
+        var bits = 0n;
+        for (var i = 0; i < 12; i++) bits = (bits << 8n) | BigInt(buf[off + i]);
+        return String(OB3D.extendedToNumber(bits));
+      }
+      default: {
+        var v = size === 1 ? (signed ? d.getInt8(0) : d.getUint8(0))
+          : size === 2 ? (signed ? d.getInt16(0) : d.getUint16(0))
+          : size === 4 ? (signed ? d.getInt32(0) : d.getUint32(0)) : null;
+        return v === null ? "" : String(v);
+      }
+    }
+  }
+  function inspectAt(buf, off) {
+    var body = $("data-inspector").querySelector("tbody");
+    body.textContent = "";
+    var rows = L.types.map(function (t) { return [t.name, readAt(buf, off, t.size, "int", t.signed)]; })
+      .concat(L.variants.map(function (v) { return [v.name, readAt(buf, off, v.size, v.encoding, false)]; }));
+    rows.forEach(function (r) {
+      var tr = el("tr");
+      tr.appendChild(el("th", "", r[0])).setAttribute("scope", "row");
+      tr.appendChild(el("td", "", r[1] === "" ? "past the end" : r[1]));
+      body.appendChild(tr);
+    });
+    $("data-inspector").hidden = false;
+    $("data-inspector-caption").textContent = "At byte " + off + " (0x" + off.toString(16) + "), big-endian";
   }
 
   function open(file) {
