@@ -133,6 +133,34 @@ def test_the_file_survives_back_and_reference_links_open_beside_the_inspector(dr
     assert driver.execute_script("return document.getElementById('json').textContent") == shown
 
 
+def test_a_lenient_reading_shows_what_follows_an_unknown_tag(driver: Any, site: Path) -> None:
+    """R17: a lenient reader keeps the chunk it cannot read as raw bytes and reads the
+    rest. With the box ticked, the strict error line stays and the OB3D-JSON below is
+    the Python codec's lenient decode of the same file, for every invalid corpus file
+    with an unknown tag; ticking it after the error shows it at once."""
+    from selenium.webdriver.common.by import By
+
+    _open(driver, site)
+    unknown = [e for e in corpus.load() if e.kind == "invalid" and e.category == "unknown-tag"]
+    assert unknown
+    box = driver.find_element(By.ID, "lenient")
+    for k, e in enumerate(unknown):
+        data = e.input_path.read_bytes()
+        if k == 0:
+            assert _show(driver, e.name, data) == "error"
+            box.click()  # ticked after the error: the same file, read again
+            assert _wait(driver) == "error"
+        else:
+            assert _show(driver, e.name, data) == "error"
+        with pytest.warns(UserWarning, match="kept verbatim"):  # the Python codec says what it kept
+            want = ob3d.to_json(ob3d.decode(data, strict=False))
+        assert driver.execute_script("return document.getElementById('json').textContent") == want, e.name
+        note = driver.execute_script("return document.getElementById('lenient-note').textContent")
+        assert note.startswith("Read leniently (R17): ") and " kept as raw bytes" in note, note
+    box.click()
+    assert _severe(driver) == []
+
+
 def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -> None:
     """Offsets as a hex dump or an error line gives them, decimal or 0x hex: in a valid
     file the marked row is the byte range holding the byte (the ranges of vert.ob3d's

@@ -510,7 +510,9 @@
     box.appendChild(document.createTextNode("."));
   }
 
+  var last = null;  // the file shown, shown again when the lenient box changes
   function show(name, buf) {
+    last = [name, buf];
     keep(name, buf);
     located = null;
     $("data-inspector").hidden = true;
@@ -519,6 +521,7 @@
     document.body.dataset.state = "decoding";
     ["tree", "findings", "json"].forEach(function (id) { $(id).innerHTML = ""; });
     $("error").hidden = true;
+    $("lenient-note").textContent = "";
     $("download").hidden = true;
     $("inspection").hidden = false;
     status("Decoding " + name + " (" + buf.length + " bytes)…");
@@ -537,6 +540,7 @@
       $("error-line").textContent = e.message;
       explain(e);
       status(name + " is not a valid file.");
+      if ($("lenient").checked) lenient();
       var mark = e.offset === null ? -1 : e.offset;
       var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark, e.message));
       located = { view: view, buf: buf, size: buf.length, row: function (off) { return Math.floor(off / 16); } };
@@ -545,6 +549,22 @@
       $("hex-note").textContent = mark >= buf.length
         ? "The bytes, sixteen to a line with their ASCII; the error is past the end, so the last byte is marked."
         : "The bytes, sixteen to a line with their ASCII; the error's offset is marked.";
+    }
+    // R17's lenient reading: a chunk that cannot be read is kept whole, as raw bytes,
+    // and what follows it is read; shown as OB3D-JSON beside the strict error.
+    function lenient() {
+      var kept;
+      try { kept = OB3D.decode(buf, { strict: false }); } catch (x) {
+        if (!(x instanceof OB3D.Ob3dError)) throw x;
+        $("lenient-note").textContent = "Read leniently too, it fails: " + x.message;
+        return;
+      }
+      var raw = kept.chunks.filter(function (c) { return c.raw !== undefined; }).length;
+      var text = OB3D.toJson(kept);
+      $("inspection").hidden = false;
+      $("json").textContent = text.length > JSON_SHOWN ? text.slice(0, JSON_SHOWN) + "\n…" : text;
+      $("lenient-note").textContent = "Read leniently (R17): " + kept.chunks.length + " chunks, " + raw +
+        " kept as raw bytes; their OB3D-JSON is below.";
     }
     function step() {
       if (token !== run) return;
@@ -734,6 +754,9 @@
     drop.addEventListener("drop", function (e) {
       e.preventDefault();
       if (e.dataTransfer.files.length) open(e.dataTransfer.files[0]);
+    });
+    $("lenient").addEventListener("change", function () {
+      if (last !== null && document.body.dataset.state === "error") show(last[0], last[1]);
     });
     $("goto").addEventListener("submit", function (e) { e.preventDefault(); goTo($("goto-offset").value); });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
