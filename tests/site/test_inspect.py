@@ -209,6 +209,23 @@ def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -
         "return [...document.querySelectorAll('#data-inspector tbody tr')].map(r => [r.cells[0].textContent,"
         " r.cells[1].textContent])"))  # fmt: skip
     assert read["ULONG"] == "past the end" and read["UWORD"] != "past the end"
+    # Find: a tag by name, a value, bytes; again for the next place, wrapping round
+    def find(what: str) -> str:
+        box = driver.find_element(By.ID, "find-what")
+        box.clear()
+        box.send_keys(what)
+        driver.find_element(By.CSS_SELECTOR, "#find button").click()
+        return str(driver.execute_script("return document.getElementById('goto-note').textContent"))
+
+    tag_at = axes.find(bytes.fromhex("00040009"))  # HIER_Axes, 0x00040009 by the spec's table
+    assert find("HIER_Axes").startswith(f"Found at byte {tag_at} ")
+    places = [k for k in range(len(axes) - 3) if axes[k : k + 4] == b"\0\0\0\1"]
+    assert len(places) >= 2
+    founds = [find("00 00 00 01"), find("0x00000001"), find("00000001")]
+    expected = [places[n % len(places)] for n in range(3)]
+    assert founds == [f"Found at byte {k} (0x{k:x}); Find again for the next." for k in expected]
+    assert find("de ad be ef") == "Not in the file: de ad be ef"
+    assert find("not a pattern").startswith("Find a tag's name")
     broken = data[:-3]  # ends inside the last field
     assert _show(driver, "short.ob3d", broken) == "error"
     assert go("0x1d")[0] == "16"

@@ -515,6 +515,7 @@
     last = [name, buf];
     keep(name, buf);
     located = null;
+    foundAt = -1;
     $("data-inspector").hidden = true;
     var token = ++run;
     var started = performance.now();
@@ -731,6 +732,42 @@
     $("data-inspector-caption").textContent = "At byte " + off + " (0x" + off.toString(16) + "), big-endian";
   }
 
+  // Find: a tag by name, a 32-bit value (0x...), or bytes as a hex dump writes them
+  // ("00 08 00 01"); each Find goes to the next place after the last one, then wraps.
+  var foundAt = -1;
+  function pattern(text) {
+    var t = text.trim();
+    if (tagByName[t]) { var v = Number(Object.keys(L.tags).filter(function (k) { return L.tags[k].name === t; })[0]); return [v >>> 24, (v >>> 16) & 255, (v >>> 8) & 255, v & 255]; }
+    if (/^0x[0-9a-f]{1,8}$/i.test(t)) { var n = parseInt(t, 16); return [n >>> 24, (n >>> 16) & 255, (n >>> 8) & 255, n & 255]; }
+    var pairs = t.replace(/\s+/g, "");
+    if (pairs.length && pairs.length <= 64 && pairs.length % 2 === 0 && /^[0-9a-f]+$/i.test(pairs)) {
+      var out = [];
+      for (var i = 0; i < pairs.length; i += 2) out.push(parseInt(pairs.slice(i, i + 2), 16));
+      return out;
+    }
+    return null;
+  }
+  function find(text) {
+    var want = pattern(text);
+    if (located === null) { $("goto-note").textContent = "No file yet."; return; }
+    if (want === null) { $("goto-note").textContent = "Find a tag's name, a value as 0x hex, or bytes as hex pairs."; return; }
+    var buf = located.buf;
+    function at(start) {
+      for (var i = start; i + want.length <= buf.length; i++) {
+        var k = 0;
+        while (k < want.length && buf[i + k] === want[k]) k++;
+        if (k === want.length) return i;
+      }
+      return -1;
+    }
+    var hit = at(foundAt + 1);
+    if (hit < 0) hit = at(0);
+    if (hit < 0) { $("goto-note").textContent = "Not in the file: " + text.trim(); return; }
+    foundAt = hit;
+    goTo(String(hit));
+    $("goto-note").textContent = "Found at byte " + hit + " (0x" + hit.toString(16) + "); Find again for the next.";
+  }
+
   function open(file) {
     var reader = new FileReader();
     reader.onload = function () { show(file.name, new Uint8Array(reader.result)); };
@@ -759,6 +796,7 @@
       if (last !== null && document.body.dataset.state === "error") show(last[0], last[1]);
     });
     $("goto").addEventListener("submit", function (e) { e.preventDefault(); goTo($("goto-offset").value); });
+    $("find").addEventListener("submit", function (e) { e.preventDefault(); find($("find-what").value); });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";
     if (!linked()) kept();
