@@ -386,6 +386,30 @@ def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
     assert _severe(driver) == []
 
 
+def test_tab_walks_the_byte_rows_without_losing_the_focus(driver: Any, site: Path) -> None:
+    """The byte view draws only the rows on screen and draws them again as it scrolls:
+    Tab through its links lost the focus after about 18 rows (the row it was on was
+    remade). Sixty Tabs from the first row stay in the view, one row further each."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "scene.ob3d").read_bytes()
+    assert _show(driver, "scene.ob3d", data) == "done"
+    count = driver.execute_script("return document.getElementById('hex-note').textContent")
+    assert int(count.split()[0]) > 70, count
+    driver.execute_script("document.querySelector('#hex .hex-row a').focus()")
+    offsets = []  # the offset of the row holding the focus, after each Tab
+    for step in range(60):
+        ActionChains(driver).send_keys(Keys.TAB).perform()
+        time.sleep(0.02)  # the scroll's redraw comes in the next frame
+        offsets.append(driver.execute_script(
+            "const a = document.activeElement, r = a && a.closest('#hex .hex-row');"
+            "return r ? Number(r.querySelector('.off').textContent) : null"))  # fmt: skip
+        assert offsets[-1] is not None, (step, offsets)
+    assert offsets == sorted(set(offsets)), offsets  # a row further each time
+
+
 def test_forty_thousand_empty_chunks_open_in_linear_time(driver: Any, site: Path) -> None:
     """Every slice of the decode refreshed every chunk node made so far, and the browser laid
     out a tree of every chunk again after each: 40,000 empty chunks took 184 s. Now a node is

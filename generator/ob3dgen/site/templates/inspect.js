@@ -291,12 +291,21 @@
       var at = (box.scrollTop * factor()) / ROW; // the row at the top of the screen
       var first = Math.max(0, Math.floor(at) - 5);
       var last = Math.min(self.count, first + Math.ceil(box.clientHeight / ROW) + 10);
+      // the rows are made again on every scroll: a row's link the keyboard is on is
+      // remade focused, or Tab past the drawn rows dropped the focus (after ~18 rows)
+      var held = document.activeElement, was = -1;
+      if (held && spacer.contains(held) && held.closest(".hex-row")) was = Number(held.closest(".hex-row").dataset.i);
       while (spacer.firstChild) spacer.removeChild(spacer.firstChild);
       var rows = row(first, last);
       rows.forEach(function (r, k) {
         r.style.top = box.scrollTop + (first + k - at) * ROW + "px";
+        r.dataset.i = String(first + k);
         if (first + k === self.highlight) r.classList.add("at");
         spacer.appendChild(r);
+        if (first + k === was) {
+          var again = r.querySelector("a");
+          if (again) again.focus({ preventScroll: true });
+        }
       });
     }
     box.addEventListener("scroll", function () { window.requestAnimationFrame(draw); });
