@@ -386,6 +386,45 @@ def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
     assert _severe(driver) == []
 
 
+def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> None:
+    """Opening a chunk in the tree marks its first bytes, 12 (after the FORM header);
+    opening its first record marks byte 24 (the chunk's 8-byte header and its ULONG
+    record count after it); clicking a byte range opens and marks its record in the
+    tree, and the line under the bytes says which bytes, how many, and what they are."""
+    from selenium.webdriver.common.by import By
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "attr.ob3d").read_bytes()
+    assert _show(driver, "attr.ob3d", data) == "done"
+
+    def marked() -> Any:
+        return driver.execute_script(
+            "const r = document.querySelector('#hex .hex-row.at .off'); return r && r.textContent"
+        )
+
+    def line() -> str:
+        return str(driver.execute_script("return document.getElementById('selection').textContent"))
+
+    driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()
+    assert marked() == "12" and line() == "Selected chunk 0 ATTR: from byte 12 (0xc).", (marked(), line())
+    driver.find_element(By.CSS_SELECTOR, "#tree details.record > summary").click()
+    assert marked() == "24" and line().startswith("Selected chunk 0 ATTR, record 0: from byte 24"), line()
+    driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()  # closed again
+    tag = data.find(bytes.fromhex("00080001"), 24)  # ATTR_Diffuse's value, in record 0
+    row = driver.execute_script(
+        "return [...document.querySelectorAll('#hex .hex-row')]"
+        ".find(r => r.querySelector('.off').textContent === arguments[0])",
+        str(tag),
+    )
+    row.find_element(By.CSS_SELECTOR, ".bytes").click()
+    what = "4 bytes: tag ATTR_Diffuse (0x00080001); in chunk 0, record 0."
+    assert line() == f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
+    selected = driver.execute_script("return [...document.querySelectorAll('#tree .selected')].map(s => s.textContent)")
+    assert selected == ["record 0"], selected
+    assert driver.execute_script("return document.querySelector('#tree details.chunk').open") is True
+    assert _severe(driver) == []
+
+
 def test_tab_walks_the_byte_rows_without_losing_the_focus(driver: Any, site: Path) -> None:
     """The byte view draws only the rows on screen and draws them again as it scrolls:
     Tab through its links lost the focus after about 18 rows (the row it was on was

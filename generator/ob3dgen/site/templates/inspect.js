@@ -105,21 +105,22 @@
     if (ul.childNodes.length) li.appendChild(ul);
     return li;
   }
-  function recordsInto(box, c, info, from) {
+  function recordsInto(box, c, info, from, index) {
     var upto = Math.min(c.records.length, from + PAGE);
     for (var i = from; i < upto; i++) {
       var d = el("details", "record");
       var s = el("summary", "", "record " + i);
       d.appendChild(s);
-      (function (d, r) {
-        d.addEventListener("toggle", function () {
+      (function (d, r, ri) {
+        d.addEventListener("toggle", function (e) {
           if (d.open && d.childNodes.length === 1) {
             var ul = el("ul");
             fieldItems(ul, info.fields, r);
             d.appendChild(ul);
           }
+          if (d.open && treeOpened && !quietly(d, e)) treeOpened(index, ri);
         });
-      })(d, c.records[i]);
+      })(d, c.records[i], i);
       box.appendChild(d);
     }
     if (upto < c.records.length) {
@@ -127,7 +128,7 @@
       more.type = "button";
       more.addEventListener("click", function () {
         more.remove();
-        recordsInto(box, c, info, upto);
+        recordsInto(box, c, info, upto, index);
         var next = box.querySelectorAll("details.record")[upto];
         if (next) next.querySelector("summary").focus();
       });
@@ -149,10 +150,11 @@
       note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + c.records.length + " records" : "";
     }
     fill();
-    d.addEventListener("toggle", function () {
+    d.addEventListener("toggle", function (e) {
+      if (d.open && treeOpened && !quietly(d, e)) treeOpened(index, -1);
       if (!d.open || body.childNodes.length) return;
       if (info === null) body.appendChild(el("p", "", "Unknown to the schema: its bytes are kept and written back as they are (R3)."));
-      else if (info.layout === "counted") recordsInto(body, c, info, 0);
+      else if (info.layout === "counted") recordsInto(body, c, info, 0, index);
       else {
         var ul = el("ul");
         fieldItems(ul, info.fields, c);
@@ -356,6 +358,48 @@
     }
     step();
   }
+  // Where chunk ci, or its record ri, starts; and which chunk and record hold a byte; and
+  // the byte range [start, end, label] holding it: each walked from the chunk's start.
+  function chunkOf(heads, off) {
+    for (var ci = 0; ci < heads.length; ci++) {
+      var h = heads[ci];
+      if (off >= h.at && off < h.body + h.size + (h.size & 1)) return ci;
+    }
+    return -1;
+  }
+  function placeOf(buf, heads, variants, ci, ri) {
+    if (ri < 0) return heads[ci] ? heads[ci].at : -1;
+    var it = spans(buf, heads, variants, ci, -1, 0);
+    for (var n = it.next(); !n.done; n = it.next()) {
+      var m = n.value.mark;
+      if (m && m[0] !== ci) break;
+      if (m && m[1] === ri) return m[2];
+    }
+    return -1;
+  }
+  function whereIs(buf, heads, variants, off) {
+    var ci = chunkOf(heads, off), ri = -1;
+    if (ci < 0) return null;
+    var it = spans(buf, heads, variants, ci, -1, 0);
+    for (var n = it.next(); !n.done; n = it.next()) {
+      var m = n.value.mark;
+      if (m && m[0] !== ci) break;
+      if (m && m[1] >= 0 && m[2] <= off) ri = m[1];
+      if (!m && n.value[0] > off) break;
+    }
+    return [ci, ri];
+  }
+  function spanOf(buf, heads, variants, off) {
+    var ci = chunkOf(heads, off);
+    var it = spans(buf, heads, variants, ci < 0 ? 0 : ci, -1, 0);
+    if (ci < 0 && off < 12) it = spans(buf, heads, variants, 0, -1, 0);
+    for (var n = it.next(); !n.done; n = it.next()) {
+      if (n.value.mark) continue;
+      if (n.value[0] <= off && off < n.value[1]) return n.value;
+    }
+    return [off, off + 1, "byte " + off];
+  }
+
   // The index of the range holding byte `off`: from the last note at or before it, walked.
   function spanAt(buf, heads, variants, notes, off) {
     var lo = 0, hi = notes.length - 1;
@@ -525,6 +569,9 @@
     keep(name, buf);
     located = null;
     foundAt = -1;
+    treeOpened = null;
+    selectBytes = null;
+    said("");
     $("data-inspector").hidden = true;
     var token = ++run;
     var started = performance.now();
@@ -676,6 +723,22 @@
           return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
         });
         located = { view: view, buf: buf, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); } };
+        if (complete) {
+          treeOpened = function (ci, ri) {
+            var at = placeOf(buf, heads, variants, ci, ri);
+            if (at < 0) return;
+            goTo(String(at));
+            said("Selected " + (ri < 0 ? "chunk " + ci + " " + heads[ci].id : "chunk " + ci + " " + heads[ci].id + ", record " + ri) +
+              ": from byte " + at + " (0x" + at.toString(16) + ").");
+          };
+          selectBytes = function (off) {
+            var span = spanOf(buf, heads, variants, off), where = whereIs(buf, heads, variants, off);
+            goTo(String(off));
+            var node = where ? selectInTree(where[0], where[1]) : null;
+            said("Selected bytes " + span[0] + "–" + (span[1] - 1) + " (0x" + span[0].toString(16) + "–0x" + (span[1] - 1).toString(16) +
+              "), " + (span[1] - span[0]) + " bytes: " + span[2] + (node ? "; in " + node : "") + ".");
+          };
+        }
         view.count = count;
         view.draw();
         $("hex-note").textContent = count + " byte ranges" + (complete ? "" : " so far") + ", each linked to the schema's page for it.";
@@ -687,6 +750,46 @@
     }
     later(step);
   }
+
+  // One selection for the tree and the bytes: opening a chunk or a record in the
+  // tree marks its first byte range; clicking a byte range opens and marks its
+  // chunk and record in the tree. The line under the bytes says what is selected.
+  var treeOpened = null;  // (chunk, record or -1), set for a valid file once its bytes are walked
+  var selectBytes = null;  // (offset), likewise
+  // A node the bytes' selection opens does not select its first bytes in turn: its
+  // toggle (the browser's, which comes later) is quiet, and so is the one sent at
+  // once to fill the node in.
+  function quietly(d, e) {
+    if (!e.isTrusted) return true;
+    var quiet = d.dataset.quiet === "1";
+    delete d.dataset.quiet;
+    return quiet;
+  }
+  function openQuietly(d) {
+    if (!d.open) { d.dataset.quiet = "1"; d.open = true; }
+    d.dispatchEvent(new Event("toggle"));
+  }
+  function selectInTree(ci, ri) {
+    var prior = document.querySelectorAll("#tree .selected");
+    for (var p = 0; p < prior.length; p++) { prior[p].classList.remove("selected"); prior[p].removeAttribute("aria-current"); }
+    var chunk = document.querySelectorAll("#tree details.chunk")[ci];
+    if (!chunk) return null;
+    openQuietly(chunk);
+    var target = chunk;
+    if (ri >= 0) {
+      var record = chunk.querySelectorAll("details.record")[ri];
+      if (record) {
+        openQuietly(record);
+        target = record;
+      }
+    }
+    var summary = target.querySelector("summary");
+    summary.classList.add("selected");
+    summary.setAttribute("aria-current", "true");
+    summary.scrollIntoView({ block: "nearest" });
+    return target === chunk ? "chunk " + ci : "chunk " + ci + ", record " + ri;
+  }
+  function said(text) { $("selection").textContent = text; }
 
   // Go to offset: decimal or 0x hex, as a hex dump or an error line gives it.
   var located = null;  // the bytes view of the file shown, and how to find a byte's row in it
@@ -806,6 +909,11 @@
     });
     $("goto").addEventListener("submit", function (e) { e.preventDefault(); goTo($("goto-offset").value); });
     $("find").addEventListener("submit", function (e) { e.preventDefault(); find($("find-what").value); });
+    $("hex").addEventListener("click", function (e) {
+      var row = e.target.closest ? e.target.closest(".hex-row") : null;
+      if (!row || e.target.closest("a") || !selectBytes) return;
+      selectBytes(Number(row.querySelector(".off").textContent));
+    });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";
     if (!linked()) kept();
