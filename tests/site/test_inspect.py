@@ -371,7 +371,7 @@ def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
         focus = press(Keys.TAB)
         if focus.tag_name == "summary":
             break
-    assert focus.text == "record 0"
+    assert focus.text.startswith("record 0")
     press(Keys.ENTER)  # open the record: its tags and values
     # The page fills a record in when it opens; under load (CI's two workers) the
     # first read came before that and saw only the summary, so wait for it.
@@ -420,9 +420,31 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     what = "4 bytes: tag ATTR_Diffuse (0x00080001); in chunk 0, record 0."
     assert line() == f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
     selected = driver.execute_script("return [...document.querySelectorAll('#tree .selected')].map(s => s.textContent)")
-    assert selected == ["record 0"], selected
+    assert len(selected) == 1 and selected[0].startswith("record 0"), selected
     assert driver.execute_script("return document.querySelector('#tree details.chunk').open") is True
     assert _severe(driver) == []
+
+
+def test_a_record_summary_shows_its_name(driver: Any, site: Path) -> None:
+    """Records were all 'record N': a scene's hierarchy nodes now say their names, the
+    first text their tags hold (OB3D_Name's), as the Python codec decodes them."""
+    import json
+
+    from selenium.webdriver.common.by import By
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "scene.ob3d").read_bytes()
+    assert _show(driver, "scene.ob3d", data) == "done"
+    doc = json.loads(ob3d.to_json(ob3d.decode(data)))
+    index, hier = next((i, c) for i, c in enumerate(doc["chunks"]) if c["id"] == "HIER")
+    names = [next(t["name"] for t in r["tags"] if t["tag"] == "OB3D_Name") for r in hier["records"]]
+    driver.find_elements(By.CSS_SELECTOR, "#tree details.chunk > summary")[index].click()
+    shown = driver.execute_script(
+        "return [...document.querySelectorAll('#tree details.chunk')[arguments[0]]"
+        ".querySelectorAll('details.record > summary')].map(s => s.textContent)",
+        index,
+    )
+    assert shown == [f'record {i}: OB3D_Name "{n}"' for i, n in enumerate(names)], shown
 
 
 def test_tab_walks_the_byte_rows_without_losing_the_focus(driver: Any, site: Path) -> None:

@@ -105,11 +105,28 @@
     if (ul.childNodes.length) li.appendChild(ul);
     return li;
   }
+  // What names a record, for its summary: the first text its tags hold (a name, in
+  // OB3D's case), cut short; "" when none has one.
+  function recordName(info, r) {
+    var list = info.fields.filter(function (f) { return f.kind === "tags"; })[0];
+    var tags = list ? r[list.prop] || [] : [];
+    for (var i = 0; i < tags.length; i++) {
+      var t = tagByName[tags[i].tag];
+      var text = t ? t.fields.filter(function (f) { return f.kind === "text" && f.prop !== null; })[0] : null;
+      if (text && typeof tags[i][text.prop] === "string") {
+        var v = tags[i][text.prop];
+        return t.name + " " + JSON.stringify(v.length > 40 ? v.slice(0, 40) + "…" : v);
+      }
+    }
+    return "";
+  }
   function recordsInto(box, c, info, from, index) {
     var upto = Math.min(c.records.length, from + PAGE);
     for (var i = from; i < upto; i++) {
       var d = el("details", "record");
+      var named = recordName(info, c.records[i]);
       var s = el("summary", "", "record " + i);
+      if (named) s.appendChild(el("span", "note", ": " + named));
       d.appendChild(s);
       (function (d, r, ri) {
         d.addEventListener("toggle", function (e) {
