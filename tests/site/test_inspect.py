@@ -272,7 +272,7 @@ def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: P
             assert shown == want, e.name
             findings = driver.execute_script(
                 "return [...document.querySelectorAll('#findings li.error, #findings li.warning')]"
-                ".map(li => li.textContent)"
+                ".map(li => li.querySelector('.line').textContent)"
             )
             assert findings == [str(f) for f in ob3d.validate(ob3d.decode(data))], e.name
         checked += 1
@@ -425,6 +425,29 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     assert _severe(driver) == []
 
 
+def test_a_finding_leads_to_its_bytes_and_its_chunk_says_it_has_findings(driver: Any, site: Path) -> None:
+    """back.ob3d's three textures index a TXTR chunk the file lacks (R22): three
+    findings, at the offsets the Python codec gives. 'its bytes' selects the range at the offset and
+    its chunk in the tree; the chunk's summary counts its findings."""
+    from selenium.webdriver.common.by import By
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "back.ob3d").read_bytes()
+    want = ob3d.validate(ob3d.decode(data))
+    assert len(want) == 3
+    assert _show(driver, "back.ob3d", data) == "done"
+    summary = driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").text
+    assert summary.endswith("· 3 findings"), summary
+    driver.find_elements(By.CSS_SELECTOR, "#findings button.to-bytes")[1].click()
+    line = driver.execute_script("return document.getElementById('selection').textContent")
+    assert line.startswith(f"Selected bytes {want[1].offset}–"), line
+    marked = driver.execute_script(
+        "const r = document.querySelector('#hex .hex-row.at .off'); return r && r.textContent"
+    )
+    assert int(marked) <= want[1].offset, marked
+    assert _severe(driver) == []
+
+
 def test_a_record_summary_shows_its_name(driver: Any, site: Path) -> None:
     """Records were all 'record N': a scene's hierarchy nodes now say their names, the
     first text their tags hold (OB3D_Name's), as the Python codec decodes them."""
@@ -510,7 +533,9 @@ def test_ninety_thousand_findings_are_counted_not_all_drawn(driver: Any, site: P
     started = time.monotonic()
     assert _show(driver, "findings.ob3d", data) == "done"
     took = time.monotonic() - started
-    shown = driver.execute_script("return [...document.querySelectorAll('#findings li')].map(li => li.textContent)")
+    shown = driver.execute_script(
+        "return [...document.querySelectorAll('#findings li')].map(li => (li.querySelector('.line') || li).textContent)"
+    )
     assert shown[:1000] == want[:1000]
     assert shown[1000:] == ["… and 89000 more: `ob3d validate FILE` lists them all."]
     print(f"90,000 findings: done in {took:.1f} s")

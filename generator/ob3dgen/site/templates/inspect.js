@@ -378,11 +378,14 @@
   // Where chunk ci, or its record ri, starts; and which chunk and record hold a byte; and
   // the byte range [start, end, label] holding it: each walked from the chunk's start.
   function chunkOf(heads, off) {
-    for (var ci = 0; ci < heads.length; ci++) {
-      var h = heads[ci];
-      if (off >= h.at && off < h.body + h.size + (h.size & 1)) return ci;
+    var lo = 0, hi = heads.length - 1;  // the chunks stand in file order: the last at or before off
+    while (lo < hi) {
+      var mid = (lo + hi + 1) >> 1;
+      if (heads[mid].at <= off) lo = mid;
+      else hi = mid - 1;
     }
-    return -1;
+    var h = heads[lo];
+    return h && off >= h.at && off < h.body + h.size + (h.size & 1) ? lo : -1;
   }
   function placeOf(buf, heads, variants, ci, ri) {
     if (ri < 0) return heads[ci] ? heads[ci].at : -1;
@@ -517,7 +520,9 @@
     step();
   }
 
-  function validateInto(doc) {
+  // Each finding with a button to its bytes (and so to its node in the tree); each
+  // chunk of the tree says how many findings stand in it.
+  function validateInto(doc, heads) {
     var list = $("findings");
     list.innerHTML = "";
     var findings = OB3D.validate(doc);
@@ -527,8 +532,21 @@
     var shown = document.createDocumentFragment();
     findings.slice(0, FINDINGS_SHOWN).forEach(function (f) {
       var li = el("li", f.severity);
-      li.textContent = String(f);
+      li.appendChild(el("span", "line", String(f)));
+      var go = el("button", "to-bytes", "its bytes");
+      go.type = "button";
+      go.addEventListener("click", function () {
+        if (selectBytes) selectBytes(f.offset); else goTo(String(f.offset));
+      });
+      li.appendChild(document.createTextNode(" "));
+      li.appendChild(go);
       shown.appendChild(li);
+    });
+    var per = {};
+    findings.forEach(function (f) { var ci = chunkOf(heads, f.offset); if (ci >= 0) per[ci] = (per[ci] || 0) + 1; });
+    var chunks = document.querySelectorAll("#tree details.chunk > summary");
+    Object.keys(per).forEach(function (ci) {
+      if (chunks[ci]) chunks[ci].appendChild(el("span", "findings-note", " · " + per[ci] + (per[ci] === 1 ? " finding" : " findings")));
     });
     if (findings.length > FINDINGS_SHOWN) {
       shown.appendChild(el("li", "more", "… and " + (findings.length - FINDINGS_SHOWN) + " more: `ob3d validate FILE` lists them all."));
@@ -723,12 +741,12 @@
       // validation is one pass over the whole document: a large one waits to be asked
       var found = "";
       if (buf.length <= VALIDATE_AT_ONCE) {
-        found = ", " + validateInto(doc) + " findings";
+        found = ", " + validateInto(doc, heads) + " findings";
       } else {
         var ask = el("button", "", "Validate (" + Math.round(buf.length / 1e6) + " MB: the page waits a few seconds)");
         ask.type = "button";
         ask.id = "validate";
-        ask.addEventListener("click", function () { ask.remove(); validateInto(doc); });
+        ask.addEventListener("click", function () { ask.remove(); validateInto(doc, heads); });
         var li = el("li");
         li.appendChild(ask);
         $("findings").appendChild(li);
