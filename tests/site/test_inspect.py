@@ -186,6 +186,11 @@ def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -
     note = go(str(len(data)))[1]
     assert "Give an offset from 0 to" in note and str(len(data) - 1) in note
     assert "Give an offset" in go("twelve")[1]
+    # a chunk, or a record of one: vert.ob3d's chunk 0 starts at 12, its record 0 after
+    # the chunk's 8-byte header and its ULONG count, at 24
+    assert go("chunk 0") == ("12", "chunk 0 starts at byte 12 (0xc).")
+    assert go("chunk 0 record 0") == ("24", "chunk 0 record 0 starts at byte 24 (0x18).")
+    assert go("chunk 9 record 0")[1] == "The file has no chunk 9 record 0."
     # the data inspector at the cursor, each reading computed here from the bytes themselves
     axes = (corpus.CORPUS / "valid" / "tag-hier-axes.ob3d").read_bytes()
     assert _show(driver, "tag-hier-axes.ob3d", axes) == "done"

@@ -757,7 +757,8 @@
         if (view === null) view = HexView($("hex"), count, function (first, last) {
           return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
         });
-        located = { view: view, buf: buf, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); } };
+        located = { view: view, buf: buf, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); },
+          place: function (ci, ri) { return placeOf(buf, heads, variants, ci, ri); } };
         if (complete) {
           treeOpened = function (ci, ri) {
             var at = placeOf(buf, heads, variants, ci, ri);
@@ -831,8 +832,19 @@
   function goTo(text) {
     var t = text.trim(), off = /^0x[0-9a-f]+$/i.test(t) ? parseInt(t, 16) : /^[0-9]+$/.test(t) ? parseInt(t, 10) : NaN;
     if (located === null) { $("goto-note").textContent = "No file yet."; return; }
+    // "chunk C" or "chunk C record R", as the tree and the selection line name them
+    var named = /^chunk\s+(\d+)(?:\s*,?\s*record\s+(\d+))?$/i.exec(t);
+    if (named && located.place) {
+      var ci = Number(named[1]), ri = named[2] === undefined ? -1 : Number(named[2]);
+      var at = located.place(ci, ri);
+      if (at < 0) { $("goto-note").textContent = "The file has no " + t + "."; return; }
+      goTo(String(at));
+      selectInTree(ci, ri);
+      $("goto-note").textContent = t + " starts at byte " + at + " (0x" + at.toString(16) + ").";
+      return;
+    }
     if (isNaN(off) || off >= located.size) {
-      $("goto-note").textContent = "Give an offset from 0 to " + (located.size - 1) + ", in decimal or as 0x hex.";
+      $("goto-note").textContent = "Give an offset from 0 to " + (located.size - 1) + ", in decimal or as 0x hex, or a chunk and record (chunk 1 record 0).";
       return;
     }
     var row = located.row(off);
