@@ -410,11 +410,24 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     def line() -> str:
         return str(driver.execute_script("return document.getElementById('selection').textContent"))
 
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    def settles(want: Any) -> Any:
+        # a details' toggle event comes a task after the click: under CI's load, later still
+        try:
+            return WebDriverWait(driver, 10).until(lambda d: (marked(), line()) if want(marked(), line()) else None)
+        except Exception:
+            return (marked(), line())
+
     driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()
-    assert marked() == "12" and line() == "Selected chunk 0 ATTR: from byte 12 (0xc).", (marked(), line())
+    got = settles(lambda m, t: m == "12" and t == "Selected chunk 0 ATTR: from byte 12 (0xc).")
+    assert got == ("12", "Selected chunk 0 ATTR: from byte 12 (0xc)."), got
     driver.find_element(By.CSS_SELECTOR, "#tree details.record > summary").click()
-    assert marked() == "24" and line().startswith("Selected chunk 0 ATTR, record 0: from byte 24"), line()
+    got = settles(lambda m, t: m == "24" and t.startswith("Selected chunk 0 ATTR, record 0: from byte 24"))
+    assert got[0] == "24" and got[1].startswith("Selected chunk 0 ATTR, record 0: from byte 24"), got
     driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()  # closed again
+    closed = "return !document.querySelector('#tree details.chunk').open"
+    WebDriverWait(driver, 10).until(lambda d: d.execute_script(closed))
     tag = data.find(bytes.fromhex("00080001"), 24)  # ATTR_Diffuse's value, in record 0
     row = driver.execute_script(
         "return [...document.querySelectorAll('#hex .hex-row')]"
@@ -423,7 +436,9 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     )
     row.find_element(By.CSS_SELECTOR, ".bytes").click()
     what = "4 bytes: tag ATTR_Diffuse (0x00080001); in chunk 0, record 0."
-    assert line() == f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
+    expected = f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
+    time.sleep(0.3)  # the tree's own toggles, quiet, come a task later: they must not change the line
+    assert line() == expected
     selected = driver.execute_script("return [...document.querySelectorAll('#tree .selected')].map(s => s.textContent)")
     assert len(selected) == 1 and selected[0].startswith("record 0"), selected
     assert driver.execute_script("return document.querySelector('#tree details.chunk').open") is True
@@ -451,6 +466,27 @@ def test_a_finding_leads_to_its_bytes_and_its_chunk_says_it_has_findings(driver:
     )
     assert int(marked) <= want[1].offset, marked
     assert _severe(driver) == []
+
+
+def test_the_summary_says_what_ob3d_info_says_first(driver: Any, site: Path) -> None:
+    """The size, the chunks with their records and the PREF settings, word for word as
+    `ob3d info` prints them, for every valid file of the corpus."""
+    from ob3dgen.schema.loader import load_schema
+    from ob3dtools.inspect.info import info
+
+    schema = load_schema(REPO / "schema" / "ob3d.yaml")
+    _open(driver, site)
+    checked = 0
+    for e in corpus.load():
+        if e.kind != "valid":
+            continue
+        data = e.input_path.read_bytes()
+        assert _show(driver, e.name, data) == "done", e.name
+        want = list(info(schema, data, e.name))[:3]
+        shown = driver.execute_script("return document.getElementById('summary').textContent").split("\n")
+        assert shown == want, e.name
+        checked += 1
+    assert checked > 100
 
 
 def test_a_record_summary_shows_its_name(driver: Any, site: Path) -> None:

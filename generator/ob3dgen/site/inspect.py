@@ -58,6 +58,8 @@ def _field(schema: Schema, f: Field, reserved: frozenset[str]) -> dict[str, Any]
 def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chunk-{}.html") -> dict[str, Any]:
     return {
         "form": {"id": schema.container.form_id, "type": schema.container.form_type},
+        "pref": schema.pref.chunk,
+        "kindOrder": [k.name for k in schema.float_kinds],  # "kinds" below is keyed, and sorted
         "kinds": {
             k.name: {
                 "pref": k.pref,

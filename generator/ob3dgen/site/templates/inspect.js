@@ -559,6 +559,33 @@
 
   function status(text) { $("status").textContent = text; }
 
+  // What `ob3d info` says first of a file: its size and chunks, the records of each
+  // kind of chunk, and the PREF settings its floats are read with.
+  function summary(name, buf, doc, settings) {
+    var counts = new Map();
+    doc.chunks.forEach(function (c) {
+      var n = c.records ? c.records.length : 1;
+      counts.set(c.id, (counts.get(c.id) || 0) + n);
+    });
+    var parts = [];
+    counts.forEach(function (n, id) {
+      var info = L.chunks[id];
+      parts.push(info && info.layout === "counted" ? id + " " + n + " record" + (n === 1 ? "" : "s") : id);
+    });
+    var prefs = {}, chosen = L.kindOrder.map(function (k) {
+      var kind = L.kinds[k], given = settings.values.get(kind.pref);
+      prefs[kind.pref] = true;
+      return kind.pref + "=" + (given !== undefined && kind.variants[given] ? given : kind.default);
+    });
+    settings.values.forEach(function (v, k) { if (!prefs[k]) chosen.push(k + "=" + v); });
+    var hasPref = doc.chunks.some(function (c) { return c.id === L.pref; });
+    return [
+      name + ": FORM " + L.form.type + ", " + buf.length + " bytes, " + doc.chunks.length + " chunks",
+      "  chunks: " + (parts.join(", ") || "none"),
+      "  settings: " + chosen.join(", ") + (hasPref ? "" : " (no " + L.pref + " chunk: the defaults)"),
+    ];
+  }
+
   // The file shown is kept for this tab's session (when small enough to be kept),
   // so that Back, or a reload, shows it again rather than an empty page.
   var KEPT_MAX = 4 << 20;  // bytes
@@ -611,7 +638,7 @@
     var token = ++run;
     var started = performance.now();
     document.body.dataset.state = "decoding";
-    ["tree", "findings", "json"].forEach(function (id) { $(id).innerHTML = ""; });
+    ["tree", "findings", "json", "summary"].forEach(function (id) { $(id).innerHTML = ""; });
     $("error").hidden = true;
     $("lenient-note").textContent = "";
     $("download").hidden = true;
@@ -715,6 +742,7 @@
     }
     function decoded() {
       refresh();
+      $("summary").textContent = summary(name, buf, doc, settings).join("\n");
       if (!nodes.length) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
       document.body.dataset.decodeMs = String(Math.round(performance.now() - started));
       status("Decoded " + name + ": " + doc.chunks.length + " chunks; writing its OB3D-JSON…");
