@@ -502,12 +502,18 @@ def test_a_record_summary_shows_its_name(driver: Any, site: Path) -> None:
     doc = json.loads(ob3d.to_json(ob3d.decode(data)))
     index, hier = next((i, c) for i, c in enumerate(doc["chunks"]) if c["id"] == "HIER")
     names = [next(t["name"] for t in r["tags"] if t["tag"] == "OB3D_Name") for r in hier["records"]]
+    from selenium.webdriver.support.ui import WebDriverWait
+
     driver.find_elements(By.CSS_SELECTOR, "#tree details.chunk > summary")[index].click()
-    shown = driver.execute_script(
-        "return [...document.querySelectorAll('#tree details.chunk')[arguments[0]]"
-        ".querySelectorAll('details.record > summary')].map(s => s.textContent)",
-        index,
-    )
+
+    def records(d: Any) -> Any:  # the chunk fills its records in on its toggle, a task after the click
+        return d.execute_script(
+            "return [...document.querySelectorAll('#tree details.chunk')[arguments[0]]"
+            ".querySelectorAll('details.record > summary')].map(s => s.textContent)",
+            index,
+        ) or None
+
+    shown = WebDriverWait(driver, 10).until(records)
     assert shown == [f'record {i}: OB3D_Name "{n}"' for i, n in enumerate(names)], shown
 
 
