@@ -429,12 +429,15 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     closed = "return !document.querySelector('#tree details.chunk').open"
     WebDriverWait(driver, 10).until(lambda d: d.execute_script(closed))
     tag = data.find(bytes.fromhex("00080001"), 24)  # ATTR_Diffuse's value, in record 0
-    row = driver.execute_script(
-        "return [...document.querySelectorAll('#hex .hex-row')]"
-        ".find(r => r.querySelector('.off').textContent === arguments[0])",
+    # found and clicked in one step: the view remakes its rows as it scrolls, so a row
+    # fetched first could be gone by the click
+    clicked = driver.execute_script(
+        "const r = [...document.querySelectorAll('#hex .hex-row')]"
+        ".find(r => r.querySelector('.off').textContent === arguments[0]);"
+        "if (!r) return false; r.querySelector('.bytes').click(); return true;",
         str(tag),
     )
-    row.find_element(By.CSS_SELECTOR, ".bytes").click()
+    assert clicked, tag
     what = "4 bytes: tag ATTR_Diffuse (0x00080001); in chunk 0, record 0."
     expected = f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
     time.sleep(0.3)  # the tree's own toggles, quiet, come a task later: they must not change the line
