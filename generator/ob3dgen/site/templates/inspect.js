@@ -412,7 +412,6 @@
   function spanOf(buf, heads, variants, off) {
     var ci = chunkOf(heads, off);
     var it = spans(buf, heads, variants, ci < 0 ? 0 : ci, -1, 0);
-    if (ci < 0 && off < 12) it = spans(buf, heads, variants, 0, -1, 0);
     for (var n = it.next(); !n.done; n = it.next()) {
       if (n.value.mark) continue;
       if (n.value[0] <= off && off < n.value[1]) return n.value;
@@ -597,14 +596,19 @@
       window.sessionStorage.setItem("ob3d-inspect", JSON.stringify({ name: name, bytes: window.btoa(bin) }));
     } catch (e) { /* storage full or refused: the file is simply not kept */ }
   }
+  function fromBase64(text) {  // the bytes, or null where the text is not base64
+    var bin;
+    try { bin = window.atob(text); } catch (e) { return null; }
+    var buf = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
+    return buf;
+  }
   function kept() {
     var held;
     try { held = JSON.parse(window.sessionStorage.getItem("ob3d-inspect") || "null"); } catch (e) { held = null; }
     if (!held || typeof held.name !== "string" || typeof held.bytes !== "string" || held.bytes.length > LINKED_MAX * 6) return false;
-    var bin;
-    try { bin = window.atob(held.bytes); } catch (e) { return false; }
-    var buf = new Uint8Array(bin.length);
-    for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
+    var buf = fromBase64(held.bytes);
+    if (buf === null) return false;
     show(held.name.slice(0, 200), buf);
     return true;
   }
@@ -924,8 +928,9 @@
   var foundAt = -1;
   function pattern(text) {
     var t = text.trim();
-    if (tagByName[t]) { var v = Number(Object.keys(L.tags).filter(function (k) { return L.tags[k].name === t; })[0]); return [v >>> 24, (v >>> 16) & 255, (v >>> 8) & 255, v & 255]; }
-    if (/^0x[0-9a-f]{1,8}$/i.test(t)) { var n = parseInt(t, 16); return [n >>> 24, (n >>> 16) & 255, (n >>> 8) & 255, n & 255]; }
+    function ulong(n) { return [n >>> 24, (n >>> 16) & 255, (n >>> 8) & 255, n & 255]; }
+    if (tagByName[t]) return ulong(Number(Object.keys(L.tags).filter(function (k) { return L.tags[k].name === t; })[0]));
+    if (/^0x[0-9a-f]{1,8}$/i.test(t)) return ulong(parseInt(t, 16));
     var pairs = t.replace(/\s+/g, "");
     if (pairs.length && pairs.length <= 64 && pairs.length % 2 === 0 && /^[0-9a-f]+$/i.test(pairs)) {
       var out = [];
@@ -1005,10 +1010,8 @@
     if (b64 === null) return false;
     var name = (given.get("name") || "linked.ob3d").slice(0, 200);
     if (b64.length > LINKED_MAX) { status("The address holds more than " + LINKED_MAX + " characters of file: open the file instead."); return true; }
-    var bin;
-    try { bin = window.atob(b64); } catch (e) { status("The address's bytes are not base64: no file to show."); return true; }
-    var buf = new Uint8Array(bin.length);
-    for (var i = 0; i < bin.length; i++) buf[i] = bin.charCodeAt(i);
+    var buf = fromBase64(b64);
+    if (buf === null) { status("The address's bytes are not base64: no file to show."); return true; }
     show(name, buf);
     return true;
   }
