@@ -170,6 +170,7 @@ def _browser():  # type: ignore[no-untyped-def]
         "--disable-background-networking",
         "--disable-component-update",
         "--disable-sync",
+        "--enable-precise-memory-info",  # performance.memory as it is, not rounded (the inspector's heap is measured)
     ):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})

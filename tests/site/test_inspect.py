@@ -21,7 +21,7 @@ from ob3d_conformance import corpus
 from ob3dgen.schema.model import Schema
 from ob3dgen.site.build import build, corpus_item_examples
 from ob3dtools.bench import workloads
-from test_docs import ARTIFACTS, _browser
+from test_docs import ARTIFACTS, AXE, _browser
 
 pytestmark = [
     pytest.mark.skipif(shutil.which("chromium") is None or shutil.which("chromedriver") is None,
@@ -233,7 +233,12 @@ def test_go_to_offset_marks_the_row_holding_that_byte(driver: Any, site: Path) -
     assert find("not a pattern").startswith("Find a tag's name")
     broken = data[:-3]  # ends inside the last field
     assert _show(driver, "short.ob3d", broken) == "error"
+    # the FORM's ckSize now claims 3 bytes more than there are (4-7, marked): from byte 8
+    # on the file is bytes alone, sixteen a line from there; in the classic grid, from 0
+    assert go("0x1d")[0] == "24"
+    driver.find_element(By.ID, "grid").click()
     assert go("0x1d")[0] == "16"
+    driver.find_element(By.ID, "grid").click()
     assert _severe(driver) == []
 
 
@@ -285,6 +290,94 @@ def test_every_corpus_file_shows_what_the_python_codec_says(driver: Any, site: P
     assert _severe(driver) == []
 
 
+# The field each invalid corpus file's error blames, read off its bytes by the spec's
+# layout (a chunk header is ID and ckSize at +0 and +4, a counted chunk's count at +8;
+# the PREF chunk's UWORD PrefLines, ULONG PrefSize and text follow its header): the
+# lying count or length, all of an unknown tag, what is left of a field cut short,
+# the header field whose size runs past the end. Not the codec's offset, which for a
+# count that claims too much is where the counted things would start (R28).
+BLAMED = {
+    "bytes-after-form": (44, 46, "the 2 bytes after the FORM"),
+    "charstring-past-chunk": (68, 70, "a CHARSTRING whose UWORD length says 9000"),
+    "chunk-past-form": (16, 20, "VERT's ckSize 100"),
+    "cols-bomb": (32, 34, "ATTR_ColourSize's cols 65535, which sizes the ATTR_Diffuse after it"),
+    "count-bomb": (20, 24, "NumVERTs 0xffffffff"),
+    "fixed-field-truncated": (32, 40, "the 8 bytes left of a 12-byte field"),
+    "form-claims-more": (4, 8, "the FORM's ckSize"),
+    "form-size-below-4": (4, 8, "the FORM's ckSize 2"),
+    "leftover-bytes": (28, 30, "the 2 bytes after the last record"),
+    "maclines-mismatch": (31, 33, "MacLines 2, for a one-line macro"),
+    "missing-pad": (16, 20, "the odd ckSize whose pad byte is missing"),
+    "name-past-chunk": (32, 34, "OB3D_Name's length 500"),
+    "not-form": (0, 4, "LIST, where FORM stands"),
+    "not-ob3d": (8, 12, "the form type LWO2"),
+    "numpts-bomb": (32, 36, "PRIM_Points' numpts 0x10000000"),
+    "numtags-bomb": (24, 28, "the record's tag count 0x40000000"),
+    "nurbweights-without-points": (28, 32, "the PRIM_NURBWeights tag, with no PRIM_Points before it (R18)"),
+    "one-tag-in-two-bytes": (24, 28, "a tag count of 1 with 2 bytes left"),
+    "pref-no-final-newline": (20, 22, "PrefLines"),
+    "preflines-mismatch": (20, 22, "PrefLines 3, for a one-line text"),
+    "prefsize-past-chunk": (22, 26, "PrefSize 1000"),
+    "records-past-chunk": (20, 24, "NumEDGEs 3, with room for one"),
+    "second-pref": (48, 52, "the second PREF chunk's ID"),
+    "short-input": (0, 11, "all 11 bytes: a FORM header takes 12"),
+    "spln-weights-outside-spln": (28, 32, "the SPLN_NURBWeights tag, with no SPLN_NURBPoints count before it"),
+    "stray-bytes": (24, 30, "6 bytes that cannot hold a chunk header"),
+    "surfx-tag-without-extension": (28, 32, "the unknown tag 0x000a0000"),
+    "tag-value-truncated": (36, 38, "the 2 bytes left of a 4-byte tag value"),
+    "unknown-tag": (28, 32, "the unknown tag 0x000b0003"),
+}
+# where a PREF line breaks a rule the byte walk does not know (R6), the whole text
+BLAMED_TEXT = ("pref-bad-variant", "pref-ubyteint", "pref-variant-of-other-kind")
+
+
+def test_a_broken_file_keeps_its_labels_and_marks_the_whole_failing_field(driver: Any, site: Path) -> None:
+    """Everything before the failure was an unlabelled hex dump, and one byte of the
+    failing field (or none: 9 of 33 files) was marked. Now the ranges before it keep
+    their labels and links, every byte of the field to blame is marked and says the
+    error line, and what follows the failure is bytes alone; the classic grid marks
+    the same bytes. Checked for every invalid file of the corpus."""
+    from selenium.webdriver.common.by import By
+
+    _open(driver, site)
+    invalid = [e for e in corpus.load() if e.kind == "invalid"]
+    assert {e.name for e in invalid} == set(BLAMED) | set(BLAMED_TEXT)
+    grid = driver.find_element(By.ID, "grid")
+    driver.execute_script("const h = document.getElementById('hex'); h.style.height = '4000px';")
+    for e in invalid:
+        data = e.input_path.read_bytes()
+        with pytest.raises(ob3d.Ob3dError) as caught:
+            ob3d.decode(data)
+        if e.name in BLAMED:
+            want = BLAMED[e.name][:2]
+        else:  # the PREF text: after the chunk header and its UWORD and ULONG
+            want = (26, 26 + int.from_bytes(data[22:26], "big"))
+        assert _show(driver, e.name, data) == "error", e.name
+        for mode in ("ranges", "grid"):
+            rows = driver.execute_script(
+                "return [...document.querySelectorAll('#hex .hex-row')].map(r => [Number(r.querySelector('.off')"
+                ".textContent), !!r.querySelector('a'), [...r.querySelectorAll('mark')].map(m => [Number("
+                "m.dataset.at === undefined ? -1 : m.dataset.at), m.textContent, m.dataset.error])])"
+            )
+            marked = [m for _, _, marks in rows for m in marks]
+            # a row of a range shows its first sixteen bytes; the grid, every byte
+            shown = data[want[0] : want[1]] if mode == "grid" else data[want[0] : min(want[1], want[0] + 16)]
+            assert [m[1] for m in marked] == [f"{b:02x}" for b in shown], (e.name, mode, marked)
+            past = caught.value.offset is not None and caught.value.offset >= len(data)
+            assert all(m[2] == ("the file ends here: " if past else "") + str(caught.value) for m in marked), e.name
+            if mode == "ranges":
+                # labelled up to the failing field; the rows after the failure, bytes alone
+                assert all(linked for at, linked, _ in rows if at < want[0]), (e.name, rows)
+                if caught.value.category not in ("count-mismatch", "bad-pref"):  # not rules checked after a whole field
+                    after = max(want[1], caught.value.offset or 0)
+                    assert not any(linked for at, linked, _ in rows if at >= after), (e.name, rows)
+                grid.click()
+            else:
+                assert [m[0] for m in marked] == list(range(*want)), e.name  # the grid's bytes say where they are
+                grid.click()
+    assert _severe(driver) == []
+
+
 def test_the_bytes_of_a_file_link_to_their_schema_pages(driver: Any, site: Path) -> None:
     _open(driver, site)
     valid = next(e for e in corpus.load() if e.kind == "valid" and e.name == "attr")
@@ -315,26 +408,44 @@ def test_the_bytes_of_a_file_link_to_their_schema_pages(driver: Any, site: Path)
     assert _severe(driver) == []
 
 
-def test_a_million_vertex_mesh_keeps_the_page_responsive(driver: Any, site: Path) -> None:
+def test_a_million_vertex_mesh_shows_its_bytes_first_and_holds_little(driver: Any, site: Path) -> None:
+    """The 68 MB mesh: its bytes pane stayed empty for 24.6 s while the whole OB3D-JSON
+    text was built, and the page held 1.13 GB of JS heap (16x the file). Now a byte range
+    shows within 3 s (0.04 s measured here), the page is done within 20 s (2.9 s) and holds
+    at most 6x the file (1.2x): a page of records a chunk is kept, the others are read again
+    when shown; validation and the OB3D-JSON wait to be asked. The page answers
+    throughout, and a progress bar says how far the decode is."""
     path = workloads.write(REPO / "build" / "bench", "mesh-1000000.ob3d", workloads.mesh(1_000_000))
+    size = path.stat().st_size
     _open(driver, site)
     started = time.monotonic()
     driver.find_element("id", "file").send_keys(str(path))
     # while it decodes, the page answers: no script waits long for the main thread
-    waits = []
+    waits, progress = [], []
     while driver.execute_script("return document.body.dataset.state") not in ("done", "error"):
         t0 = time.monotonic()
-        driver.execute_script("return document.getElementById('status').textContent")
+        progress.append(driver.execute_script(
+            "const p = document.getElementById('progress'); return p.hidden ? null : p.value"))  # fmt: skip
         waits.append(time.monotonic() - t0)
         assert time.monotonic() - started < 240, "the mesh did not finish"
         time.sleep(0.2)
+    took = time.monotonic() - started
     assert driver.execute_script("return document.body.dataset.state") == "done"
-    tree_ms = int(driver.execute_script("return document.body.dataset.treeMs"))
-    decode_ms = int(driver.execute_script("return document.body.dataset.decodeMs"))
-    print(f"1M-vertex mesh: tree first painted after {tree_ms} ms, decoded in {decode_ms} ms; "
-          f"longest wait for the page {max(waits):.3f} s over {len(waits)} probes")  # fmt: skip
-    assert tree_ms < 2000
+    dataset = driver.execute_script("return Object.assign({}, document.body.dataset)")
+    heap = driver.execute_script("return performance.memory.usedJSHeapSize")
+    print(f"1M-vertex mesh ({size / 1e6:.0f} MB): first byte range after {dataset['bytesMs']} ms, tree after "
+          f"{dataset['treeMs']} ms, decoded in {dataset['decodeMs']} ms, done in {took:.1f} s; JS heap "
+          f"{heap / 1e6:.0f} MB ({heap / size:.2f}x the file); longest wait for the page {max(waits):.3f} s "
+          f"over {len(waits)} probes")  # fmt: skip
+    assert int(dataset["bytesMs"]) < 3000 and int(dataset["treeMs"]) < 2000
+    assert took < 20
+    assert heap <= 6 * size
+    seen = [p for p in progress if p is not None]
+    assert seen == sorted(seen) and all(0 <= p <= 1 for p in seen), seen  # it only goes forward
+    assert driver.execute_script("return document.getElementById('progress').hidden") is True
     assert driver.find_element("id", "validate").text.startswith("Validate")  # a large file waits to be asked
+    assert driver.find_element("id", "write-json").text.startswith("Write the OB3D-JSON")
+    assert driver.execute_script("return document.getElementById('json').textContent") == ""
     assert len(waits) > 3 and max(waits) < 1.0
     # the hex view holds only the rows on screen, and scrolls to the end of the file
     rows = driver.execute_script("return document.querySelectorAll('#hex .hex-row').length")
@@ -347,47 +458,138 @@ def test_a_million_vertex_mesh_keeps_the_page_responsive(driver: Any, site: Path
     )
     # the file ends with the last triangle's three ULONG point indices
     tail = path.read_bytes()[-12:]
-    assert last[0] == str(path.stat().st_size - 12) and last[1] == tail.hex(" "), last
+    assert last[0] == str(size - 12) and last[1] == tail.hex(" "), last
     assert last[2] == "points (ULONG)", last
+    # records past the kept page are read again when shown: the mesh's vertex i stands
+    # at (i mod 1000, i div 1000, 0) on its 1000-wide grid (workloads.mesh)
+    vert = next(i for i, c in enumerate(driver.find_elements("css selector", "#tree > .chunk")) if "VERT" in c.text)
+    driver.find_elements("css selector", "#tree > .chunk > .row")[vert].click()
+    driver.find_element("css selector", "#tree .chunk[aria-expanded=true] > ul > .more").click()
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    def record(d: Any) -> Any:
+        rows = d.find_elements("css selector", "#tree .chunk[aria-expanded=true] > ul > .record")
+        return rows[50] if len(rows) > 50 else None
+
+    shown = WebDriverWait(driver, 20).until(record)
+    assert shown.text.startswith("record 50") and shown.get_attribute("aria-selected") == "true", shown.text
+    shown.find_element("css selector", ".row").click()
+    for _ in range(2):  # the tag list, then its tag
+        shown.find_elements("css selector", "[aria-expanded=false] > .row > .twisty")[0].click()
+    values = shown.text
+    assert "position = [50, 0, 0]" in values, values
     assert _severe(driver) == []
 
 
 def test_the_keyboard_alone_opens_the_tree(driver: Any, site: Path) -> None:
+    """The WAI-ARIA tree pattern: Tab enters the tree at its first chunk (one item in
+    the Tab order), Right opens it, Down reaches record 0 and selects it (the bytes
+    follow), Right opens the record to its tags and values, Left closes it, Home and
+    End reach the first and the last item shown; aria-expanded, aria-selected and
+    aria-level say so throughout. Tab from the selected item reaches its reference
+    link, then leaves the tree."""
+    import json
+
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.keys import Keys
 
     _open(driver, site)
     valid = next(e for e in corpus.load() if e.kind == "valid" and e.name == "attr")
-    _show(driver, valid.name, valid.input_path.read_bytes())
+    assert _show(driver, valid.name, valid.input_path.read_bytes()) == "done"
 
     def press(key: str) -> Any:
         ActionChains(driver).send_keys(key).perform()  # a key press, to whatever has the focus
         return driver.switch_to.active_element
 
+    def attrs(item: Any) -> tuple[str | None, ...]:
+        return tuple(item.get_attribute(a) for a in ("role", "aria-level", "aria-expanded", "aria-selected"))
+
     driver.execute_script("document.getElementById('file').focus()")  # where a keyboard user opened the file
     focus = driver.switch_to.active_element
     for _ in range(40):  # Tab on: the first chunk of the tree
         focus = press(Keys.TAB)
-        if focus.tag_name == "summary":
+        if focus.get_attribute("role") == "treeitem":
             break
-    assert focus.tag_name == "summary" and "ATTR" in focus.text, focus.text
-    focus = press(Keys.ENTER)  # open the chunk: its records appear
-    for _ in range(3):  # past the chunk's own link
-        focus = press(Keys.TAB)
-        if focus.tag_name == "summary":
-            break
-    assert focus.text.startswith("record 0")
-    press(Keys.ENTER)  # open the record: its tags and values
-    # The page fills a record in when it opens; under load (CI's two workers) the
-    # first read came before that and saw only the summary, so wait for it.
-    from selenium.webdriver.support.ui import WebDriverWait
-
-    def filled_in(d: Any) -> str | None:
-        text = str(d.execute_script("return document.querySelector('details.record[open]').textContent"))
-        return text if "ATTR_Diffuse" in text else None
-
-    shown = WebDriverWait(driver, 10).until(filled_in)
+    assert attrs(focus) == ("treeitem", "1", "false", "false") and focus.text.startswith("0: ATTR"), focus.text
+    in_tab_order = "return document.querySelectorAll('#tree [role=treeitem][tabindex=\"0\"]').length"
+    assert driver.execute_script(in_tab_order) == 1
+    focus = press(Keys.ARROW_RIGHT)  # opens it, the focus stays
+    assert attrs(focus)[:3] == ("treeitem", "1", "true")
+    focus = press(Keys.ARROW_DOWN)
+    assert attrs(focus) == ("treeitem", "2", "false", "true") and focus.text.startswith("record 0"), focus.text
+    line = driver.execute_script("return document.getElementById('selection').textContent")
+    assert line.startswith("Selected chunk 0 ATTR, record 0: from byte 24"), line  # the bytes follow the tree
+    focus = press(Keys.ARROW_RIGHT)
+    assert attrs(focus)[2] == "true"
+    focus = press(Keys.ARROW_RIGHT)  # into the record: its first item, the tag list
+    assert attrs(focus)[1] == "3" and focus.text.startswith("tags ("), focus.text
+    focus = press(Keys.ARROW_RIGHT)
+    focus = press(Keys.ARROW_RIGHT)
+    first = json.loads(ob3d.to_json(ob3d.decode(valid.input_path.read_bytes())))["chunks"][0]["records"][0]["tags"][0]
+    assert attrs(focus)[1] == "4" and focus.text == first["tag"], focus.text  # its first tag, as Python reads it
+    shown = driver.execute_script("return document.querySelector('#tree .record').textContent")
     assert "ATTR_Diffuse" in shown and "red" in shown
+    focus = press(Keys.ARROW_LEFT)  # to its parent, the tag list
+    assert attrs(focus)[1] == "3"
+    focus = press(Keys.ARROW_LEFT)  # closes it
+    assert attrs(focus)[2] == "false"
+    focus = press(Keys.END)
+    last = driver.execute_script(
+        "const all = [...document.querySelectorAll('#tree [role=treeitem]')]"
+        ".filter(li => !li.parentNode.closest('ul[hidden]')); return all[all.length - 1]"
+    )
+    assert focus == last
+    focus = press(Keys.HOME)
+    assert focus.text.startswith("0: ATTR")
+    focus = press(Keys.TAB)  # its reference link
+    assert focus.tag_name == "a" and focus.get_attribute("href").endswith("chunk-ATTR.html"), focus.tag_name
+    focus = press(Keys.TAB)  # out of the tree
+    assert driver.execute_script("return !document.getElementById('tree').contains(arguments[0])", focus)
+    assert _severe(driver) == []
+
+
+def test_the_bytes_take_the_arrow_keys_and_say_which_row_is_selected(driver: Any, site: Path) -> None:
+    """The byte view is a WAI-ARIA grid whose rows say their place (aria-rowindex of
+    aria-rowcount: only the rows on screen exist) and which is selected. Down selects
+    the next range, Up the one before; in the classic grid, Right the next byte and
+    Down the byte sixteen on. vert.ob3d's ranges, from its bytes: FORM 0-3, ckSize 4-7,
+    the form type 8-11, the chunk ID 12-15."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "vert.ob3d").read_bytes()
+    assert _show(driver, "vert.ob3d", data) == "done"
+
+    def press(key: str) -> tuple[Any, ...]:
+        ActionChains(driver).send_keys(key).perform()
+        return tuple(driver.execute_script(
+            "const r = document.querySelector('#hex [role=row][aria-selected=true]'); return [r &&"
+            " r.getAttribute('aria-rowindex'), document.getElementById('selection').textContent]"))  # fmt: skip
+
+    grid = driver.find_element("id", "hex")
+    assert grid.get_attribute("role") == "grid"
+    count = int(driver.execute_script("return document.getElementById('hex-note').textContent").split()[0])
+    assert grid.get_attribute("aria-rowcount") == str(count)
+    driver.execute_script("document.getElementById('hex').focus()")
+    row, line = press(Keys.HOME)
+    assert row == "1" and line.startswith("Selected bytes 0–3 (0x0–0x3), 4 bytes: FORM"), line
+    row, line = press(Keys.ARROW_DOWN)
+    assert row == "2" and line.startswith("Selected bytes 4–7 "), line
+    row, line = press(Keys.ARROW_DOWN)
+    row, line = press(Keys.ARROW_DOWN)
+    assert row == "4" and line.startswith("Selected bytes 12–15 "), line
+    row, line = press(Keys.ARROW_UP)
+    assert row == "3" and line.startswith("Selected bytes 8–11 "), line
+    driver.find_element("id", "grid").click()
+    driver.execute_script("document.getElementById('hex').focus()")
+    row, line = press(Keys.ARROW_RIGHT)  # byte 9: still the form type, in line 1
+    assert row == "1" and line.startswith("Selected bytes 8–11 "), line
+    row, line = press(Keys.ARROW_DOWN)  # byte 25, in line 2
+    assert row == "2" and "Selected bytes" in line
+    shaded = driver.execute_script("return [...document.querySelectorAll('#hex .sel')].map(b => Number(b.dataset.at))")
+    assert 25 in shaded, shaded
+    driver.find_element("id", "grid").click()
     assert _severe(driver) == []
 
 
@@ -419,14 +621,14 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
         except Exception:
             return (marked(), line())
 
-    driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()
+    driver.find_element(By.CSS_SELECTOR, "#tree > .chunk > .row").click()
     got = settles(lambda m, t: m == "12" and t == "Selected chunk 0 ATTR: from byte 12 (0xc).")
     assert got == ("12", "Selected chunk 0 ATTR: from byte 12 (0xc)."), got
-    driver.find_element(By.CSS_SELECTOR, "#tree details.record > summary").click()
+    driver.find_element(By.CSS_SELECTOR, "#tree .record > .row").click()
     got = settles(lambda m, t: m == "24" and t.startswith("Selected chunk 0 ATTR, record 0: from byte 24"))
     assert got[0] == "24" and got[1].startswith("Selected chunk 0 ATTR, record 0: from byte 24"), got
-    driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").click()  # closed again
-    closed = "return !document.querySelector('#tree details.chunk').open"
+    driver.find_element(By.CSS_SELECTOR, "#tree > .chunk > .row").click()  # closed again
+    closed = "return document.querySelector('#tree > .chunk').getAttribute('aria-expanded') === 'false'"
     WebDriverWait(driver, 10).until(lambda d: d.execute_script(closed))
     tag = data.find(bytes.fromhex("00080001"), 24)  # ATTR_Diffuse's value, in record 0
     # found and clicked in one step: the view remakes its rows as it scrolls, so a row
@@ -444,7 +646,10 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
     assert line() == expected
     selected = driver.execute_script("return [...document.querySelectorAll('#tree .selected')].map(s => s.textContent)")
     assert len(selected) == 1 and selected[0].startswith("record 0"), selected
-    assert driver.execute_script("return document.querySelector('#tree details.chunk').open") is True
+    opened = "return document.querySelector('#tree > .chunk').getAttribute('aria-expanded')"
+    assert driver.execute_script(opened) == "true"
+    chosen = "return document.querySelector('#tree .record').getAttribute('aria-selected')"
+    assert driver.execute_script(chosen) == "true"
     assert _severe(driver) == []
 
 
@@ -459,7 +664,7 @@ def test_a_finding_leads_to_its_bytes_and_its_chunk_says_it_has_findings(driver:
     want = ob3d.validate(ob3d.decode(data))
     assert len(want) == 3
     assert _show(driver, "back.ob3d", data) == "done"
-    summary = driver.find_element(By.CSS_SELECTOR, "#tree details.chunk > summary").text
+    summary = driver.find_element(By.CSS_SELECTOR, "#tree > .chunk > .row").text
     assert summary.endswith("· 3 findings"), summary
     driver.find_elements(By.CSS_SELECTOR, "#findings button.to-bytes")[1].click()
     line = driver.execute_script("return document.getElementById('selection').textContent")
@@ -507,12 +712,12 @@ def test_a_record_summary_shows_its_name(driver: Any, site: Path) -> None:
     names = [next(t["name"] for t in r["tags"] if t["tag"] == "OB3D_Name") for r in hier["records"]]
     from selenium.webdriver.support.ui import WebDriverWait
 
-    driver.find_elements(By.CSS_SELECTOR, "#tree details.chunk > summary")[index].click()
+    driver.find_elements(By.CSS_SELECTOR, "#tree > .chunk > .row")[index].click()
 
-    def records(d: Any) -> Any:  # the chunk fills its records in on its toggle, a task after the click
+    def records(d: Any) -> Any:
         return d.execute_script(
-            "return [...document.querySelectorAll('#tree details.chunk')[arguments[0]]"
-            ".querySelectorAll('details.record > summary')].map(s => s.textContent)",
+            "return [...document.querySelectorAll('#tree > .chunk')[arguments[0]]"
+            ".querySelectorAll('.record > .row')].map(s => s.textContent)",
             index,
         ) or None
 
@@ -557,11 +762,11 @@ def test_forty_thousand_empty_chunks_open_in_linear_time(driver: Any, site: Path
     assert _show(driver, "empty.ob3d", data) == "done"
     took = time.monotonic() - started
     # the tree holds a page of chunks at a time, and the next page when asked
-    assert driver.execute_script("return document.querySelectorAll('#tree details.chunk').length") == 1000
-    more = driver.find_element("css selector", "#tree button.more-chunks")
+    assert driver.execute_script("return document.querySelectorAll('#tree > .chunk').length") == 1000
+    more = driver.find_element("css selector", "#tree .more-chunks")
     assert more.text == "Show 1000 more of the 39000 chunks after these"
     more.click()
-    assert driver.execute_script("return document.querySelectorAll('#tree details.chunk').length") == 2000
+    assert driver.execute_script("return document.querySelectorAll('#tree > .chunk').length") == 2000
     assert driver.execute_script("return document.activeElement.textContent").startswith("1000: ")
     driver.execute_script("const h = document.getElementById('hex'); h.scrollTop = h.scrollHeight;")
     time.sleep(0.3)
@@ -590,3 +795,36 @@ def test_ninety_thousand_findings_are_counted_not_all_drawn(driver: Any, site: P
     assert shown[1000:] == ["… and 89000 more: `ob3d validate FILE` lists them all."]
     print(f"90,000 findings: done in {took:.1f} s")
     assert took < 30
+
+
+@pytest.mark.skipif(not AXE.exists(), reason="axe-core is not installed (scripts/setup.sh puts it in build/node)")
+def test_axe_finds_no_serious_violation_in_a_file_shown(driver: Any, site: Path) -> None:
+    """axe-core on the inspector as it is used, not only empty: a valid file with its
+    tree opened to a tag's values and a range selected (tree, treeitem, group, grid,
+    row and gridcell roles), in both byte views, and a broken file, at 1280 and 390 px."""
+    from selenium.webdriver.common.by import By
+
+    script = AXE.read_text(encoding="utf-8")
+    found = []
+    for width in (1280, 390):
+        driver.set_window_size(width, 1000)
+        for name, kind in (("attr", "valid"), ("unknown-tag", "invalid")):
+            _open(driver, site)
+            data = (corpus.CORPUS / kind / f"{name}.ob3d").read_bytes()
+            _show(driver, name, data)
+            for item in ("#tree > .chunk > .row", "#tree .record > .row"):
+                rows = driver.find_elements(By.CSS_SELECTOR, item)
+                if rows:
+                    rows[0].click()
+            for grid in (False, True):
+                if grid:
+                    driver.find_element(By.ID, "grid").click()
+                driver.execute_script(script)
+                violations = driver.execute_async_script(
+                    "const done = arguments[0]; axe.run(document).then(r => done(r.violations.map("
+                    "v => [v.id, v.impact, v.nodes.slice(0, 3).map(n => n.target.join(' '))])));"
+                )
+                found += [(width, name, grid, *v) for v in violations if v[1] in ("serious", "critical")]
+            driver.find_element(By.ID, "grid").click()
+    driver.set_window_size(1280, 1000)
+    assert found == []

@@ -46,6 +46,7 @@ def _field(schema: Schema, f: Field, reserved: frozenset[str]) -> dict[str, Any]
     else:
         assert isinstance(f.type, FloatKind)
         out.update(kind="float", floatKind=f.type.name)
+    out["min"] = f.elem_min_size  # R28: a count of these is bounded by the bytes left over this
     if f.sets_state:
         out["sets"] = list(f.sets_state)
     if not f.derived:
@@ -81,6 +82,7 @@ def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chu
                 "layout": c.layout,
                 "countName": c.count_name,
                 "countSize": c.count_type.size if c.count_type else 0,
+                "recordMin": c.record_min_size,
                 "href": chunk_href.format(c.name),
                 "fields": [_field(schema, f, CHUNK_KEYS) for f in c.record],
             }

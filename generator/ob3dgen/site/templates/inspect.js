@@ -16,7 +16,7 @@
   var FINDINGS_SHOWN = 1000; // findings drawn as list items; the rest are counted
   var CHUNKS_PAGE = 1000; // chunk nodes put in the tree at a time: a tree of every chunk was laid out again
   // after each slice of the decode, which made a file of many small chunks quadratic
-  var VALIDATE_AT_ONCE = 4 << 20; // bytes: a larger file is validated when asked
+  var AT_ONCE = 4 << 20; // bytes: a larger file is validated, and its OB3D-JSON written, when asked
   var $ = function (id) { return document.getElementById(id); };
   var run = 0; // which file is being shown; an older run stops when a newer starts
 
@@ -75,35 +75,132 @@
 
   // ---------------------------------------------------------------- the tree
 
-  function fieldItems(parent, fields, obj) {
+  // The WAI-ARIA tree pattern: #tree is role=tree; each chunk, record, tag and value
+  // is an li role=treeitem with its aria-level, aria-expanded where it holds more,
+  // and aria-selected; one item at a time is in the Tab order (a roving tabindex),
+  // with its own reference link after it. The arrow keys, Home and End move through
+  // the items shown, Right and Left open and close, Enter and Space open or act.
+  // What an item holds is made when it is first opened.
+  var fills = new WeakMap();  // item -> function (group) that makes what it holds
+  var acts = new WeakMap();  // item -> what selecting it (or Enter on it) does
+  function treeItem(level, cls, parts, fill, act) {
+    var li = el("li", cls);
+    li.setAttribute("role", "treeitem");
+    li.setAttribute("aria-level", String(level));
+    li.setAttribute("aria-selected", "false");
+    li.tabIndex = -1;
+    var row = el("span", "row");
+    // the triangle that opens it: a target of its own, as a tag's name is its link
+    if (fill) row.appendChild(el("span", "twisty")).setAttribute("aria-hidden", "true");
+    parts.forEach(function (p) {
+      if (typeof p === "string") p = document.createTextNode(p);
+      if (p.tagName === "A") p.tabIndex = -1;  // in the Tab order while its item is
+      row.appendChild(p);
+    });
+    li.appendChild(row);
+    if (fill) {
+      li.setAttribute("aria-expanded", "false");
+      fills.set(li, fill);
+    }
+    if (act) acts.set(li, act);
+    return li;
+  }
+  function expand(li, open) {
+    if (!li.hasAttribute("aria-expanded")) return;
+    var group = li.querySelector(":scope > ul");
+    if (open && !group) {
+      group = el("ul");
+      group.setAttribute("role", "group");
+      fills.get(li)(group);
+      li.appendChild(group);
+    }
+    if (group) group.hidden = !open;
+    li.setAttribute("aria-expanded", String(open));
+  }
+  function isOpen(li) { return li.getAttribute("aria-expanded") === "true"; }
+  // The selected item: the one in the Tab order, and what the bytes show (byUser:
+  // chosen in the tree, so the bytes follow; else the bytes chose it).
+  function select(li, byUser) {
+    var tree = $("tree");
+    tree.querySelectorAll('[aria-selected="true"]').forEach(function (p) {
+      p.setAttribute("aria-selected", "false");
+      p.tabIndex = -1;
+      p.querySelector(":scope > .row").classList.remove("selected");
+      var a = p.querySelector(":scope > .row a");
+      if (a) a.tabIndex = -1;
+    });
+    tree.querySelectorAll('[role="treeitem"][tabindex="0"]').forEach(function (p) { p.tabIndex = -1; });
+    li.setAttribute("aria-selected", "true");
+    li.tabIndex = 0;
+    li.querySelector(":scope > .row").classList.add("selected");
+    var own = li.querySelector(":scope > .row a");
+    if (own) own.tabIndex = 0;
+    if (byUser) {
+      li.focus();
+      var act = acts.get(li);
+      if (act && !li.classList.contains("more")) act();
+    } else li.scrollIntoView({ block: "nearest" });
+  }
+  function shownItems() {
+    return Array.prototype.filter.call($("tree").querySelectorAll('[role="treeitem"]'), function (li) {
+      return !li.parentNode.closest("ul[hidden]");
+    });
+  }
+  function treeKey(e) {
+    var li = e.target.closest ? e.target.closest('[role="treeitem"]') : null;
+    if (!li || e.target.tagName === "A" || e.altKey || e.ctrlKey || e.metaKey) return;
+    var items = shownItems(), k = items.indexOf(li), to = null;
+    switch (e.key) {
+      case "ArrowDown": to = items[k + 1]; break;
+      case "ArrowUp": to = items[k - 1]; break;
+      case "Home": to = items[0]; break;
+      case "End": to = items[items.length - 1]; break;
+      case "ArrowRight":
+        if (li.hasAttribute("aria-expanded") && !isOpen(li)) expand(li, true);
+        else if (isOpen(li)) to = li.querySelector(':scope > ul > [role="treeitem"]');
+        break;
+      case "ArrowLeft":
+        if (isOpen(li)) expand(li, false);
+        else to = li.parentNode.closest('[role="treeitem"]');
+        break;
+      case "Enter":
+      case " ":
+        if (li.classList.contains("more")) acts.get(li)();
+        else expand(li, !isOpen(li));
+        break;
+      default:
+        return;
+    }
+    e.preventDefault();
+    if (to) select(to, true);
+  }
+  function treeClick(e) {
+    var li = e.target.closest ? e.target.closest('[role="treeitem"]') : null;
+    if (!li || e.target.closest("a")) return;  // a link opens its page, beside
+    if (li.classList.contains("more")) { acts.get(li)(); return; }
+    expand(li, !isOpen(li));
+    select(li, true);
+  }
+
+  function fieldItems(parent, level, fields, obj, act) {
     fields.forEach(function (f) {
       if (f.prop === null) return; // a length or count: the data says it
       if (f.kind === "tags") {
         var tags = obj[f.prop];
-        var li = el("li");
-        li.appendChild(el("span", "name", f.name + " (" + tags.length + ")"));
-        var ul = el("ul");
-        tags.forEach(function (t) { ul.appendChild(tagItem(t)); });
-        li.appendChild(ul);
-        parent.appendChild(li);
+        parent.appendChild(treeItem(level, "", [el("span", "name", f.name + " (" + tags.length + ")")], tags.length ? function (ul) {
+          tags.forEach(function (t) { ul.appendChild(tagItem(t, level + 1, act)); });
+        } : null, act));
         return;
       }
-      var item = el("li");
-      item.appendChild(el("span", "name", f.name + " = "));
-      item.appendChild(el("span", "value", valueText(f, obj[f.prop])));
-      parent.appendChild(item);
+      parent.appendChild(treeItem(level, "", [el("span", "name", f.name + " = "), el("span", "value", valueText(f, obj[f.prop]))], null, act));
     });
   }
   var tagByName = {};
   Object.keys(L.tags).forEach(function (v) { tagByName[L.tags[v].name] = L.tags[v]; });
-  function tagItem(t) {
+  function tagItem(t, level, act) {
     var info = tagByName[t.tag];
-    var li = el("li", "tag");
-    li.appendChild(link(info.href, t.tag));
-    var ul = el("ul");
-    fieldItems(ul, info.fields, t);
-    if (ul.childNodes.length) li.appendChild(ul);
-    return li;
+    var shown = info.fields.some(function (f) { return f.prop !== null; });
+    return treeItem(level, "tag", [link(info.href, t.tag)], shown ? function (ul) { fieldItems(ul, level + 1, info.fields, t, act); } : null, act);
   }
   // What names a record, for its summary: the first text its tags hold (a name, in
   // OB3D's case), cut short; "" when none has one.
@@ -120,65 +217,70 @@
     }
     return "";
   }
-  function recordsInto(box, c, info, from, index) {
-    var upto = Math.min(c.records.length, from + PAGE);
-    for (var i = from; i < upto; i++) {
-      var d = el("details", "record");
-      var named = recordName(info, c.records[i]);
-      var s = el("summary", "", "record " + i);
-      if (named) s.appendChild(el("span", "note", ": " + named));
-      d.appendChild(s);
-      (function (d, r, ri) {
-        d.addEventListener("toggle", function (e) {
-          if (d.open && d.childNodes.length === 1) {
-            var ul = el("ul");
-            fieldItems(ul, info.fields, r);
-            d.appendChild(ul);
-          }
-          if (d.open && treeOpened && !quietly(d, e)) treeOpened(index, ri);
-        });
-      })(d, c.records[i], i);
-      box.appendChild(d);
-    }
-    if (upto < c.records.length) {
-      var more = el("button", "more", "Show records " + upto + "–" + Math.min(c.records.length, upto + PAGE) + " of " + c.records.length);
-      more.type = "button";
-      more.addEventListener("click", function () {
-        more.remove();
-        recordsInto(box, c, info, upto, index);
-        var next = box.querySelectorAll("details.record")[upto];
-        if (next) next.querySelector("summary").focus();
+  function treeSelected(ci, ri) { return function () { if (treeOpened) treeOpened(ci, ri); }; }
+  // The records a counted chunk holds: a large file keeps only the first page of each
+  // chunk's (c.total says how many there are), and reads the others again when shown.
+  function recordCount(c) { return c.total !== undefined ? c.total : c.records.length; }
+  function recordsInto(box, c, info, from, index, then) {
+    var total = recordCount(c), upto = Math.min(total, from + PAGE);
+    if (upto <= c.records.length) return shown(c.records.slice(from, upto));
+    var wait = treeItem(2, "more", ["Reading records " + from + "–" + (upto - 1) + " from the file again…"], null, null);
+    box.appendChild(wait);
+    recordsOf(index, from, upto, function (got) {
+      wait.remove();
+      shown(got);
+    });
+    function shown(list) {
+      list.forEach(function (r, k) {
+        var i = from + k, named = recordName(info, r), act = treeSelected(index, i);
+        var parts = ["record " + i];
+        if (named) parts.push(el("span", "note", ": " + named));
+        box.appendChild(treeItem(2, "record", parts, function (ul) { fieldItems(ul, 3, info.fields, r, act); }, act));
       });
-      box.appendChild(more);
+      if (upto < total) {
+        var more = treeItem(2, "more", ["Show records " + upto + "–" + Math.min(total, upto + PAGE) + " of " + total], null, function () {
+          more.remove();
+          recordsInto(box, c, info, upto, index, function () { select(box.querySelectorAll(":scope > .record")[upto], true); });
+        });
+        box.appendChild(more);
+      }
+      if (then) then();
     }
   }
+  // Records from..to-1 of chunk ci of the file shown, read again by the codec's stream
+  // (in slices, as the first reading was); done(records), unless another file came.
+  function recordsOf(ci, from, to, done) {
+    var items = OB3D.stream(last[1]), got = [], token = run;
+    function step() {
+      if (token !== run) return;
+      var until = performance.now() + SLICE_MS;
+      for (var k = 0; ; k++) {
+        var n = items.next();
+        if (n.done) return done(got);
+        var item = n.value;
+        if (item.kind === "record" && item.chunkIndex === ci && item.index >= from) {
+          got.push(item.record);
+          if (got.length === to - from) return done(got);
+        }
+        if ((k & 1023) === 1023 && performance.now() > until) return later(step);
+      }
+    }
+    step();
+  }
   function chunkNode(c, index) {
-    var d = el("details", "chunk");
-    var s = el("summary");
     var info = "raw" in c ? null : L.chunks[c.id];
-    s.appendChild(el("span", "", index + ": "));
-    s.appendChild(info ? link(info.href, c.id) : el("span", "", JSON.stringify(c.id)));
     var note = el("span", "note");
-    s.appendChild(note);
-    d.appendChild(s);
-    var body = el("div", "chunk-body");
-    d.appendChild(body);
+    var parts = [index + ": ", info ? link(info.href, c.id) : el("span", "", JSON.stringify(c.id)), note];
+    var node = treeItem(1, "chunk", parts, function (ul) {
+      if (info === null) ul.appendChild(treeItem(2, "", ["Unknown to the schema: its bytes are kept and written back as they are (R3)."], null, null));
+      else if (info.layout === "counted") recordsInto(ul, c, info, 0, index);
+      else fieldItems(ul, 2, info.fields, c, treeSelected(index, -1));
+    }, treeSelected(index, -1));
     function fill() {
-      note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + c.records.length + " records" : "";
+      note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + recordCount(c) + " records" : "";
     }
     fill();
-    d.addEventListener("toggle", function (e) {
-      if (d.open && treeOpened && !quietly(d, e)) treeOpened(index, -1);
-      if (!d.open || body.childNodes.length) return;
-      if (info === null) body.appendChild(el("p", "", "Unknown to the schema: its bytes are kept and written back as they are (R3)."));
-      else if (info.layout === "counted") recordsInto(body, c, info, 0, index);
-      else {
-        var ul = el("ul");
-        fieldItems(ul, info.fields, c);
-        body.appendChild(ul);
-      }
-    });
-    return { node: d, refresh: fill };
+    return { node: node, refresh: fill };
   }
 
   // ---------------------------------------------------------------- the byte walk
@@ -188,6 +290,11 @@
     for (var k = 0; k < size; k++) v = v * 256 + buf[at + k];
     return v;
   }
+  function ascii(buf, at, size) {
+    var s = "";
+    for (var k = at; k < Math.min(buf.length, at + size); k++) s += buf[k] >= 0x20 && buf[k] < 0x7f ? String.fromCharCode(buf[k]) : ".";
+    return s;
+  }
   function evaluate(e, state, local) {
     if (typeof e === "number") return e;
     if (e[0] === "ctx") return state[e[1]];
@@ -195,6 +302,14 @@
     var a = evaluate(e[1], state, local), b = evaluate(e[2], state, local);
     if (a === null || a === undefined || b === null || b === undefined) return null;
     return e[0] === "+" ? a + b : a * b;
+  }
+  // The range of the field a count expression reads (the first it names), to blame
+  // when the count claims more than the chunk holds.
+  function countedBy(e, stateSpans, localSpans) {
+    if (typeof e === "number") return null;
+    if (e[0] === "ctx") return stateSpans[e[1]] || null;
+    if (e[0] === "field") return localSpans[e[1]] || null;
+    return countedBy(e[1], stateSpans, localSpans) || countedBy(e[2], stateSpans, localSpans);
   }
   // The variant of each float kind: the codec's own reading of the PREF chunk.
   function prefVariants(settings) {
@@ -206,10 +321,57 @@
     return out;
   }
 
-  // Every byte range of a valid file, in order: [start, end, label, href].
-  // Items marked {mark: [chunk, record, pos]} are where a record starts (not ranges).
-  function* spans(buf, heads, variants, fromChunk, fromRecord, fromPos) {
-    if (fromChunk === 0 && fromRecord < 0) {
+  // A walk over a file's bytes: the chunks its container holds (heads), the float
+  // variants its PREF chunk chose; for a broken file, where the codec failed (failAt),
+  // what of the container could be read after the last whole chunk (tail), and
+  // from where on it is bytes alone (rawFrom). A valid file has no failure, no tail.
+  var RAW = -2; // a place to resume at in the bytes after a failure: [RAW, -1, offset]
+  // R27 steps 1 and 2, as the codec takes them: the FORM header, then every chunk
+  // header to the FORM's end; where they do not hold together, the field to blame.
+  // failAt is -1 for a file the codec reads.
+  function walkOf(buf, variants, failAt) {
+    var w = { buf: buf, heads: [], variants: variants, header: false, tail: [], rawFrom: -1, failAt: failAt };
+    var n = buf.length, href = "container.html#container";
+    function stop(span, at) {
+      w.tail.push(span, { stop: span, at: at });
+      w.rawFrom = Math.max(at, span[1]);
+      return w;
+    }
+    if (n < 12) return stop([0, n, n + " bytes: a FORM header takes 12", href], 0);
+    var id = ascii(buf, 0, 4), size = u(buf, 4, 4), type = ascii(buf, 8, 4);
+    if (id !== L.form.id) return stop([0, 4, "chunk ID " + JSON.stringify(id) + ", not " + L.form.id, href], 0);
+    w.tail.push([0, 4, L.form.id, href]);
+    if (size < 4) return stop([4, 8, "ckSize " + size + ": too small for a form type", href], 4);
+    if (8 + size > n) return stop([4, 8, "ckSize " + size + ": claims more than the file holds", href], 4);
+    w.tail.push([4, 8, "ckSize " + size, href]);
+    if (type !== L.form.type) return stop([8, 12, "form type " + JSON.stringify(type) + ", not " + L.form.type, href], 8);
+    w.header = true;
+    w.tail = [];
+    var end = 8 + size, pos = 12;
+    while (pos < end) {
+      if (end - pos < 8) return stop([pos, end, (end - pos) + " stray bytes: a chunk header takes 8", href], pos);
+      var ci = w.heads.length, cid = ascii(buf, pos, 4), csize = u(buf, pos + 4, 4), info = L.chunks[cid];
+      var label = "chunk " + ci + " " + cid, ckHref = info ? info.href : "json.html#raw";
+      if (csize > end - pos - 8 || (csize & 1 && csize === end - pos - 8)) {
+        w.tail.push([pos, pos + 4, label, ckHref]);
+        return stop([pos + 4, pos + 8, "ckSize " + csize + (csize > end - pos - 8 ? ": runs past the FORM's end" : ": odd, and its pad byte is missing"), href],
+          csize > end - pos - 8 ? pos + 4 : end);
+      }
+      w.heads.push({ at: pos, id: cid, body: pos + 8, size: csize });
+      pos += 8 + csize + (csize & 1);
+    }
+    if (end + (size & 1) < n) return stop([end, n, (n - end) + " bytes after the FORM's end", href], end);
+    return w;
+  }
+
+  // Every byte range of a file, in order: [start, end, label, href], label null for
+  // bytes that are only bytes (after a failure). Items {mark: [chunk, record, pos]}
+  // are places to start again from; {stop: range, at} is where the bytes do not hold
+  // together, the range the field to blame.
+  function* spans(w, fromChunk, fromRecord, fromPos) {
+    var buf = w.buf, heads = w.heads, variants = w.variants;
+    if (fromChunk === RAW) { yield* rawLines(w, fromPos); return; }
+    if (fromChunk === 0 && fromRecord < 0 && w.header) {
       yield [0, 4, "FORM", "container.html#container"];
       yield [4, 8, "ckSize " + u(buf, 4, 4), "container.html#container"];
       yield [8, 12, "form type " + L.form.type, "container.html#container"];
@@ -217,76 +379,153 @@
     for (var ci = fromChunk; ci < heads.length; ci++) {
       var h = heads[ci], info = L.chunks[h.id];
       var href = info ? info.href : "json.html#raw";
-      var resume = ci === fromChunk && fromRecord >= 0;
+      var resume = ci === fromChunk && fromRecord >= 0, limit = h.body + h.size;
+      var sizeSpan = [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container"];
       // a place to start again from, as at each record: a file of many small chunks has few records
       if (ci > fromChunk || fromRecord < 0) yield { mark: [ci, -1, 0] };
       if (!resume) {
         yield [h.at, h.at + 4, "chunk " + ci + " " + h.id, href];
-        yield [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container"];
+        yield sizeSpan;
+        if (w.failAt >= h.at && w.failAt < h.body) {  // failed at its header (a second PREF, R4)
+          yield* rawLines(w, h.body);
+          return;
+        }
       }
+      var out = [], pos = h.body;
       if (!info) {
-        yield [h.body, h.body + h.size, "unknown chunk data, kept verbatim (R3)", "errata.html#R3"];
+        out.push([h.body, limit, "unknown chunk data, kept verbatim (R3)", "errata.html#R3"]);
+        pos = limit;
       } else if (info.layout === "counted") {
-        var pos = h.body, count = u(buf, pos, info.countSize), first = 0;
+        var first = 0, count = -1, countSpan = null;
         if (resume) {
           pos = fromPos;
           first = fromRecord;
+          count = u(buf, h.body, info.countSize);
+          countSpan = [h.body, h.body + info.countSize, info.countName + " " + count, href + "#record"];
+        } else if (info.countSize > limit - pos) {
+          var cut = [pos, limit, info.countName + ": " + info.countSize + " bytes needed, " + (limit - pos) + " left", href + "#record"];
+          if (pos < limit) out.push(cut);
+          out.push({ stop: pos < limit ? cut : sizeSpan, at: pos });
+          pos = -1;
         } else {
-          yield [pos, pos + info.countSize, info.countName + " " + count, href + "#record"];
+          count = u(buf, pos, info.countSize);
+          countSpan = [pos, pos + info.countSize, info.countName + " " + count, href + "#record"];
+          out.push(countSpan);
           pos += info.countSize;
+          if (count * info.recordMin > limit - pos) {  // R28: checked before the first record
+            out.push({ stop: countSpan, at: pos });
+            pos = -1;
+          }
         }
-        for (var ri = first; ri < count; ri++) {
-          yield { mark: [ci, ri, pos] };
-          var out = [];
-          pos = fields(buf, variants, info.fields, pos, Object.assign({}, L.state), href + "#record", "record " + ri + ": ", out);
+        for (var ri = first; pos >= 0 && ri < count; ri++) {
+          out.push({ mark: [ci, ri, pos] });
+          pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, countSpan, href + "#record", "record " + ri + ": ", out);
+          if (pos < 0) break;  // what the record gave is yielded below, with its stop
           for (var k = 0; k < out.length; k++) yield out[k];
+          out = [];
         }
       } else {
-        var single = [];
-        fields(buf, variants, info.fields, h.body, Object.assign({}, L.state), href + "#record", "", single);
-        for (var j = 0; j < single.length; j++) yield single[j];
+        pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, sizeSpan, href + "#record", "", out);
       }
-      if (h.size & 1) yield [h.body + h.size, h.body + h.size + 1, "pad byte (R1)", "errata.html#R1"];
-    }
-  }
-  function fields(buf, variants, list, pos, state, href, prefix, out) {
-    var local = {};
-    list.forEach(function (f) {
-      var start = pos;
-      if (f.kind === "tags") {
-        var n = u(buf, pos, f.size);
-        out.push([pos, pos + f.size, prefix + f.name + " count " + n, href]);
-        pos += f.size;
-        prefix = "";
-        for (var i = 0; i < n; i++) {
-          var value = u(buf, pos, 4), tag = L.tags[String(value)];
-          out.push([pos, pos + 4, "tag " + tag.name + " (0x" + value.toString(16).padStart(8, "0") + ")", tag.href]);
-          pos = fields(buf, variants, tag.fields, pos + 4, state, tag.href + "#fields", "", out);
+      if (pos >= 0 && pos < limit) {
+        var left = [pos, limit, (limit - pos) + " bytes after the chunk's last field (R13)", "errata.html#R13"];
+        out.push(left, { stop: left, at: pos });
+      }
+      for (var j = 0; j < out.length; j++) {
+        yield out[j];
+        if (out[j].stop && out[j].at === w.failAt) {  // the codec's failure: from here on, bytes alone
+          yield* rawLines(w, Math.max(out[j].at, out[j].stop[1]));
+          return;
         }
+      }
+      var stopped = out.length && out[out.length - 1].stop ? out[out.length - 1] : null;
+      if (stopped) yield* rawLines(w, Math.max(stopped.at, stopped.stop[1]), limit + (h.size & 1));
+      else if (h.size & 1) yield [limit, limit + 1, "pad byte (R1)", "errata.html#R1"];
+      if (w.failAt >= h.at && w.failAt < limit + (h.size & 1)) {  // failed here, by a rule the walk does not check
+        yield* rawLines(w, limit + (h.size & 1));
         return;
       }
+    }
+    for (var t = 0; t < w.tail.length; t++) yield w.tail[t];
+    if (w.rawFrom >= 0) yield* rawLines(w, w.rawFrom);
+  }
+  // Sixteen bytes a line from `from` to `to` (the file's end), after a failure; a
+  // place to start again from every 256 lines.
+  function* rawLines(w, from, to) {
+    var end = to === undefined ? w.buf.length : Math.min(to, w.buf.length);
+    for (var at = from, k = 0; at < end; at += 16, k++) {
+      if (to === undefined && (k & 255) === 0) yield { mark: [RAW, -1, at] };
+      yield [at, Math.min(end, at + 16), null, null];
+    }
+  }
+  // The fields of a record or a tag from pos, their ranges pushed to out; the offset
+  // after them, or -1 where they do not fit (a stop pushed, blaming the whole field:
+  // the count or length that claimed the missing bytes, the four bytes of an unknown
+  // tag, a field cut short; `owner` when nothing at all is left for a field).
+  function fields(w, list, pos, limit, state, stateSpans, owner, href, prefix, out) {
+    var buf = w.buf, local = {}, localSpans = {};
+    function stop(span, at, fresh) {  // fresh: a range not yet given, given here
+      if (fresh) out.push(span);
+      out.push({ stop: span, at: at });
+      return -1;
+    }
+    function short(f, need, at) {
+      var span = at < limit ? [at, limit, prefix + f.name + ": " + need + " bytes needed, " + (limit - at) + " left", href] : owner;
+      return stop(span, at, at < limit);
+    }
+    for (var fi = 0; fi < list.length; fi++) {
+      var f = list[fi], start = pos, label = "";
+      if (f.kind === "tags") {
+        if (f.size > limit - pos) return short(f, f.size, pos);
+        var n = u(buf, pos, f.size), countSpan = [pos, pos + f.size, prefix + f.name + " count " + n, href];
+        out.push(countSpan);
+        pos += f.size;
+        prefix = "";
+        if (n * 4 > limit - pos) return stop(countSpan, pos);  // R28: a tag is at least its value
+        for (var i = 0; i < n; i++) {
+          if (4 > limit - pos) return pos < limit ? short({ name: "tag" }, 4, pos) : stop(countSpan, pos);
+          var value = u(buf, pos, 4), tag = L.tags[String(value)], hexValue = "0x" + value.toString(16).padStart(8, "0");
+          if (!tag) return stop([pos, pos + 4, "tag " + hexValue + ": not defined by the schema (R17)", "errata.html#R17"], pos, true);
+          var tagSpan = [pos, pos + 4, "tag " + tag.name + " (" + hexValue + ")", tag.href];
+          out.push(tagSpan);
+          pos = fields(w, tag.fields, pos + 4, limit, state, stateSpans, tagSpan, tag.href + "#fields", "", out);
+          if (pos < 0) return -1;
+        }
+        continue;
+      }
       var n1 = f.count === undefined ? 1 : evaluate(f.count, state, local);
+      var counter = Array.isArray(f.count) ? countedBy(f.count, stateSpans, localSpans) : null;
+      if (n1 === null || n1 === undefined) return stop(owner, pos);  // a count no field before has given (R18)
+      // R28: a count read from the file is bounded by the bytes left, before anything is read
+      if (Array.isArray(f.count) && n1 * f.min > limit - pos) return stop(counter || owner, pos);
       if (f.kind === "float") {
-        var v = variants[f.floatKind];
+        var v = w.variants[f.floatKind];
+        // floats of a fixed size are read as one array, so the whole of it must fit
+        if (v.size && n1 * v.size > limit - pos) return counter ? stop(counter, pos) : short(f, n1 * v.size, pos);
         for (var k = 0; k < n1; k++) {
-          var size = v.size ? v.size : 2 + u(buf, pos, 2);
           var name = f.count === undefined ? f.name : f.name + "[" + k + "]";
+          if ((v.size || 2) > limit - pos) return short({ name: name }, v.size || 2, pos);
+          var size = v.size ? v.size : 2 + u(buf, pos, 2);
+          if (size > limit - pos) return stop([pos, limit, prefix + name + ": text of " + (size - 2) + " bytes, " + (limit - pos - 2) + " left", href], pos + 2, true);
           out.push([pos, pos + size, prefix + name + " (" + f.floatKind + " " + v.encoding + ")", href]);
           prefix = "";
           pos += size;
         }
-        return;
+        continue;
       }
-      if (f.kind === "text") pos += n1;
-      else {
-        if (f.count === undefined) local[f.name] = f.signed ? (u(buf, pos, f.size) << (32 - 8 * f.size)) >> (32 - 8 * f.size) : u(buf, pos, f.size);
-        pos += n1 * f.size;
+      var bytes = f.kind === "text" ? n1 : n1 * f.size;
+      if (bytes > limit - pos) return counter ? stop(counter, pos) : short(f, bytes, pos);
+      if (f.kind !== "text" && f.count === undefined) {
+        local[f.name] = f.signed ? (u(buf, pos, f.size) << (32 - 8 * f.size)) >> (32 - 8 * f.size) : u(buf, pos, f.size);
+        label = " = " + (f.enum ? enumText(f.enum, local[f.name]) : local[f.name]);
       }
-      (f.sets || []).forEach(function (s) { state[s] = local[f.name]; });
-      var shown = f.name in local ? " = " + (f.enum ? enumText(f.enum, local[f.name]) : local[f.name]) : "";
-      out.push([start, pos, prefix + f.name + " (" + f.what + ")" + shown, href]);
+      pos += bytes;
+      var span = [start, pos, prefix + f.name + " (" + f.what + ")" + label, href];
+      localSpans[f.name] = span;
+      (f.sets || []).forEach(function (s) { state[s] = local[f.name]; stateSpans[s] = span; });
+      out.push(span);
       prefix = "";
-    });
+    }
     return pos;
   }
 
@@ -296,6 +535,7 @@
   // millions of ranges scrolls as one of ten.
   function HexView(box, count, row) {
     var spacer = el("div", "hex-spacer");
+    spacer.setAttribute("role", "rowgroup");
     box.innerHTML = "";
     box.appendChild(spacer);
     var self = { count: count, total: 0, highlight: -1 };
@@ -307,6 +547,7 @@
     }
     function draw() {
       spacer.style.height = Math.min(self.count * ROW, TALL) + "px";
+      box.setAttribute("aria-rowcount", String(self.count));
       var at = (box.scrollTop * factor()) / ROW; // the row at the top of the screen
       var first = Math.max(0, Math.floor(at) - 5);
       var last = Math.min(self.count, first + Math.ceil(box.clientHeight / ROW) + 10);
@@ -319,6 +560,11 @@
       rows.forEach(function (r, k) {
         r.style.top = box.scrollTop + (first + k - at) * ROW + "px";
         r.dataset.i = String(first + k);
+        // a grid of rows (WAI-ARIA), of which only those on screen exist: each says its place
+        r.setAttribute("role", "row");
+        r.setAttribute("aria-rowindex", String(first + k + 1));
+        r.setAttribute("aria-selected", String(first + k === self.highlight));
+        for (var c = 0; c < r.children.length; c++) r.children[c].setAttribute("role", "gridcell");
         if (first + k === self.highlight) r.classList.add("at");
         spacer.appendChild(r);
         if (first + k === was) {
@@ -335,29 +581,55 @@
     };
     return self;
   }
-  function hexBytes(buf, start, end) {
-    var s = "";
-    for (var i = start; i < Math.min(end, start + 16); i++) s += (i > start ? " " : "") + hex2(buf[i]);
-    return s + (end - start > 16 ? " … " + (end - start) + " bytes" : "");
+  // The bytes of a range as the row shows them, each its own element: the first
+  // sixteen, or the first eight and those round the error's offset when it stands
+  // further in; the bytes of the failing field marked, each saying what is wrong.
+  function bytesCell(w, s, e, mark) {
+    var cell = el("code", "bytes"), at = [];
+    var fail = w.failAt >= s + 16 && w.failAt < e;
+    for (var i = s; i < Math.min(e, s + (fail ? 8 : 16)); i++) at.push(i);
+    if (fail) {
+      at.push(-1);
+      for (var j = Math.max(s + 8, w.failAt - 3); j < Math.min(e, w.failAt + 5); j++) at.push(j);
+    }
+    at.forEach(function (i, k) {
+      if (k) cell.appendChild(document.createTextNode(" "));
+      if (i < 0) { cell.appendChild(document.createTextNode("…")); return; }
+      var b = el(mark && i >= mark.from && i < mark.to ? "mark" : "span", "", hex2(w.buf[i]));
+      if (b.tagName === "MARK") b.dataset.error = mark.why;
+      if (i === w.failAt) b.id = "error-byte";
+      cell.appendChild(b);
+    });
+    var last = at.length ? at[at.length - 1] : s;
+    if (e - 1 > last) cell.appendChild(document.createTextNode(" … " + (e - s) + " bytes"));
+    return cell;
   }
-  function spanRow(buf, s) {
+  function spanRow(w, s, mark) {
     var r = el("div", "hex-row");
     r.appendChild(el("code", "off", String(s[0])));
-    r.appendChild(el("code", "bytes", hexBytes(buf, s[0], s[1])));
-    r.appendChild(link(s[3], s[2]));
+    r.appendChild(bytesCell(w, s[0], s[1], mark));
+    r.appendChild(el("code", "ascii", ascii(w.buf, s[0], Math.min(16, s[1] - s[0]))));
+    var label = el("span", "label");
+    if (s[2] !== null) label.appendChild(link(s[3], s[2]));
+    else {
+      r.classList.add("unread");
+      label.textContent = "not read: after the failure";
+    }
+    r.appendChild(label);
     return r;
   }
-  // The ranges of a valid file, walked once to count them and to note where
-  // records start, so that any row is found again by walking from the nearest note.
-  function indexSpans(buf, heads, variants, token, done) {
-    var it = spans(buf, heads, variants, 0, -1, 0);
-    var notes = [[0, 0, -1, 0]], k = 0, lastNote = 0;
+  // The ranges of a file, walked once to count them and to note where records start,
+  // so that any row is found again by walking from the nearest note; for a broken
+  // file, the walk also finds the field to blame (see `blame`).
+  function indexSpans(w, alive, done) {
+    var it = spans(w, 0, -1, 0);
+    var notes = [[0, 0, -1, 0]], k = 0, lastNote = 0, blame = { stop: null, holding: null, before: null };
     function step() {
-      if (token !== run) return;
+      if (!alive()) return;
       var until = performance.now() + SLICE_MS;
       for (;;) {
         var n = it.next();
-        if (n.done) return done(k, notes, true);
+        if (n.done) return done(k, notes, true, blamed(w, blame));
         var s = n.value;
         if (s.mark) {
           if (k - lastNote >= 256) {
@@ -366,14 +638,30 @@
           }
           continue;
         }
+        if (s.stop) {
+          if (s.at === w.failAt && blame.stop === null) blame.stop = s.stop;
+          continue;
+        }
+        if (w.failAt >= 0 && s[2] !== null) {
+          if (blame.holding === null && s[0] <= w.failAt && w.failAt < s[1]) blame.holding = s;
+          if (s[1] <= w.failAt) blame.before = s;
+        }
         k++;
         if ((k & 1023) === 0 && performance.now() > until) {
-          done(k, notes, false);
+          done(k, notes, false, null);
           return later(step);
         }
       }
     }
     step();
+  }
+  // The field a broken file's error blames: where the walk stopped at the offset the
+  // codec gives, the field it stopped on; else the labelled range holding the offset
+  // (a rule the walk does not check: a PREF line, a line count); else, past the
+  // file's end, the last range before it.
+  function blamed(w, blame) {
+    var s = blame.stop || blame.holding || (w.failAt >= w.buf.length ? blame.before : null);
+    return s ? { from: s[0], to: s[1] } : null;
   }
   // Where chunk ci, or its record ri, starts; and which chunk and record hold a byte; and
   // the byte range [start, end, label] holding it: each walked from the chunk's start.
@@ -387,9 +675,9 @@
     var h = heads[lo];
     return h && off >= h.at && off < h.body + h.size + (h.size & 1) ? lo : -1;
   }
-  function placeOf(buf, heads, variants, ci, ri) {
-    if (ri < 0) return heads[ci] ? heads[ci].at : -1;
-    var it = spans(buf, heads, variants, ci, -1, 0);
+  function placeOf(w, ci, ri) {
+    if (ri < 0) return w.heads[ci] ? w.heads[ci].at : -1;
+    var it = spans(w, ci, -1, 0);
     for (var n = it.next(); !n.done; n = it.next()) {
       var m = n.value.mark;
       if (m && m[0] !== ci) break;
@@ -397,30 +685,30 @@
     }
     return -1;
   }
-  function whereIs(buf, heads, variants, off) {
-    var ci = chunkOf(heads, off), ri = -1;
+  function whereIs(w, off) {
+    var ci = chunkOf(w.heads, off), ri = -1;
     if (ci < 0) return null;
-    var it = spans(buf, heads, variants, ci, -1, 0);
+    var it = spans(w, ci, -1, 0);
     for (var n = it.next(); !n.done; n = it.next()) {
       var m = n.value.mark;
       if (m && m[0] !== ci) break;
       if (m && m[1] >= 0 && m[2] <= off) ri = m[1];
-      if (!m && n.value[0] > off) break;
+      if (!m && !n.value.stop && n.value[0] > off) break;
     }
     return [ci, ri];
   }
-  function spanOf(buf, heads, variants, off) {
-    var ci = chunkOf(heads, off);
-    var it = spans(buf, heads, variants, ci < 0 ? 0 : ci, -1, 0);
+  function spanOf(w, off) {
+    var ci = chunkOf(w.heads, off);
+    var it = spans(w, ci < 0 ? 0 : ci, -1, 0);
     for (var n = it.next(); !n.done; n = it.next()) {
-      if (n.value.mark) continue;
+      if (n.value.mark || n.value.stop) continue;
       if (n.value[0] <= off && off < n.value[1]) return n.value;
     }
     return [off, off + 1, "byte " + off];
   }
 
   // The index of the range holding byte `off`: from the last note at or before it, walked.
-  function spanAt(buf, heads, variants, notes, off) {
+  function spanAt(w, notes, off) {
     var lo = 0, hi = notes.length - 1;
     while (lo < hi) {
       var mid = (lo + hi + 1) >> 1;
@@ -428,9 +716,9 @@
       else hi = mid - 1;
     }
     var note = notes[lo], k = note[0], last = k;
-    var it = spans(buf, heads, variants, note[1], note[2], note[3]);
+    var it = spans(w, note[1], note[2], note[3]);
     for (var n = it.next(); !n.done; n = it.next()) {
-      if (n.value.mark) continue;
+      if (n.value.mark || n.value.stop) continue;
       if (n.value[0] > off) break;
       last = k;
       if (off < n.value[1]) return k;
@@ -438,7 +726,7 @@
     }
     return last;
   }
-  function spansFrom(buf, heads, variants, notes, first, last) {
+  function spansFrom(w, notes, first, last) {
     var lo = 0, hi = notes.length - 1;
     while (lo < hi) {
       var mid = (lo + hi + 1) >> 1;
@@ -446,39 +734,113 @@
       else hi = mid - 1;
     }
     var note = notes[lo], k = note[0], out = [];
-    var it = spans(buf, heads, variants, note[1], note[2], note[3]);
+    var it = spans(w, note[1], note[2], note[3]);
     for (var n = it.next(); !n.done && k < last; n = it.next()) {
-      if (n.value.mark) continue;
+      if (n.value.mark || n.value.stop) continue;
       if (k >= first) out.push(n.value);
       k++;
     }
     return out;
   }
-  // Sixteen bytes a line with their ASCII beside them, the byte an error names
-  // marked with what it says; an error past the last byte (the file ends where a
-  // field wanted more) marks the last byte, which is where the file stops short.
-  function rawRows(buf, mark, why) {
-    var shown = mark >= buf.length ? buf.length - 1 : mark;
+  // The classic grid: sixteen bytes a line with their ASCII beside them; the failing
+  // field's bytes marked, each saying what is wrong, and the selected range's shaded.
+  function gridRows(w, mark, selected) {
     return function (first, last) {
       var rows = [];
       for (var line = first; line < last; line++) {
         var r = el("div", "hex-row"), at = line * 16;
         r.appendChild(el("code", "off", String(at)));
-        var bytes = el("code", "bytes"), text = "";
-        for (var i = at; i < Math.min(buf.length, at + 16); i++) {
-          var b = el(i === shown ? "mark" : "span", "", hex2(buf[i]));
-          if (i === mark) b.id = "error-byte";
-          if (i === shown) b.dataset.error = shown === mark ? why : "the file ends here: " + why;
+        var bytes = el("code", "bytes");
+        for (var i = at; i < Math.min(w.buf.length, at + 16); i++) {
+          var b = el(mark && i >= mark.from && i < mark.to ? "mark" : "span", "", hex2(w.buf[i]));
+          if (b.tagName === "MARK") b.dataset.error = mark.why;
+          if (i === w.failAt) b.id = "error-byte";
+          if (selected() && i >= selected()[0] && i < selected()[1]) b.className = "sel";
+          b.dataset.at = String(i);
           bytes.appendChild(b);
           bytes.appendChild(document.createTextNode(" "));
-          text += buf[i] >= 0x20 && buf[i] < 0x7f ? String.fromCharCode(buf[i]) : ".";
         }
         r.appendChild(bytes);
-        r.appendChild(el("code", "ascii", text));
+        r.appendChild(el("code", "ascii", ascii(w.buf, at, 16)));
         rows.push(r);
       }
       return rows;
     };
+  }
+
+  // ---------------------------------------------------------------- the bytes pane
+
+  // The bytes of the file shown, valid or broken: walked once (see indexSpans), then
+  // shown as its ranges or as the classic grid (the "grid" box), with one selection
+  // for the tree and the bytes. finished() when the walk is done.
+  var pane = null;  // { w, notes, count, mark, selected: [start, end] or null }
+  function bytesOf(w, token, why, finished) {
+    pane = { w: w, notes: null, count: 0, mark: null, selected: null, view: null };
+    var mine = pane;
+    indexSpans(w, function () { return token === run && pane === mine; }, function (count, notes, complete, blame) {
+      mine.count = count;
+      mine.notes = notes;
+      if (!complete && w.failAt >= 0) return;  // a broken file is drawn once its failing field is known
+      if (complete && w.failAt >= 0) mine.mark = failing(w, blame, why);
+      if (mine.view === null && !document.body.dataset.bytesMs) document.body.dataset.bytesMs = String(Math.round(performance.now() - shownAt));
+      if (mine.view === null || !complete) drawPane();
+      else { mine.view.count = count; mine.view.draw(); }
+      if (complete) {
+        treeOpened = function (ci, ri) {
+          var at = placeOf(w, ci, ri);
+          if (at < 0) return;
+          goTo(String(at));
+          said("Selected " + (ri < 0 ? "chunk " + ci + " " + w.heads[ci].id : "chunk " + ci + " " + w.heads[ci].id + ", record " + ri) +
+            ": from byte " + at + " (0x" + at.toString(16) + ").");
+        };
+        selectBytes = function (off) {
+          var span = spanOf(w, off), where = whereIs(w, off);
+          mine.selected = [span[0], span[1]];
+          mine.cursor = off;
+          goTo(String(off));
+          var node = where ? selectInTree(where[0], where[1]) : null;
+          said("Selected bytes " + span[0] + "–" + (span[1] - 1) + " (0x" + span[0].toString(16) + "–0x" + (span[1] - 1).toString(16) +
+            "), " + (span[1] - span[0]) + " bytes: " + (span[2] === null ? "not read, after the failure" : span[2]) + (node ? "; in " + node : "") + ".");
+        };
+        finished();
+      }
+    });
+  }
+  // What the bytes pane marks of a broken file: the field to blame, each byte of it
+  // saying the error; with none found, the byte the error names (the last byte, when
+  // the error stands past the end: where the file stops short).
+  function failing(w, blame, why) {
+    var n = w.buf.length, past = w.failAt >= n;
+    var said = (past ? "the file ends here: " : "") + why;
+    if (blame) return { from: blame.from, to: blame.to, why: said };
+    if (!n) return null;
+    var at = past ? n - 1 : w.failAt;
+    return { from: at, to: at + 1, why: said };
+  }
+  // The view of the pane in the mode chosen: a row a range, or sixteen bytes a row.
+  function drawPane() {
+    var p = pane, w = p.w, grid = $("grid").checked;
+    if (grid) {
+      p.view = HexView($("hex"), Math.ceil(w.buf.length / 16), gridRows(w, p.mark, function () { return pane.selected; }));
+      p.row = function (off) { return Math.floor(off / 16); };
+    } else {
+      p.view = HexView($("hex"), p.count, function (first, last) {
+        return spansFrom(w, p.notes, first, last).map(function (s) { return spanRow(w, s, p.mark); });
+      });
+      p.row = function (off) { return spanAt(w, p.notes, off); };
+    }
+    located = { view: p.view, buf: w.buf, size: w.buf.length, row: p.row, place: function (ci, ri) { return placeOf(w, ci, ri); } };
+    // in the new mode, the selection (or the failing field) is where the eye was
+    var shown = p.selected ? p.selected[0] : p.mark ? p.mark.from : -1;
+    if (shown >= 0 && w.buf.length) {
+      p.view.highlight = p.selected ? p.row(p.selected[0]) : -1;
+      p.view.scrollTo(p.row(Math.min(shown, w.buf.length - 1)));
+    } else p.view.draw();
+    var broken = w.failAt >= 0;
+    $("hex-note").textContent = grid
+      ? "The bytes, sixteen to a line with their ASCII" + (broken ? "; the failing field is marked." : "; click a byte to select its range.")
+      : p.count + " byte ranges, each linked to the schema's page for it" +
+        (broken ? ", up to the failure; the failing field is marked, and what follows it is bytes alone." : ".");
   }
 
   // ---------------------------------------------------------------- OB3D-JSON
@@ -543,7 +905,7 @@
     });
     var per = {};
     findings.forEach(function (f) { var ci = chunkOf(heads, f.offset); if (ci >= 0) per[ci] = (per[ci] || 0) + 1; });
-    var chunks = document.querySelectorAll("#tree details.chunk > summary");
+    var chunks = document.querySelectorAll("#tree > .chunk > .row");
     Object.keys(per).forEach(function (ci) {
       if (chunks[ci]) chunks[ci].appendChild(el("span", "findings-note", " · " + per[ci] + (per[ci] === 1 ? " finding" : " findings")));
     });
@@ -563,7 +925,7 @@
   function summary(name, buf, doc, settings) {
     var counts = new Map();
     doc.chunks.forEach(function (c) {
-      var n = c.records ? c.records.length : 1;
+      var n = c.records ? recordCount(c) : 1;
       counts.set(c.id, (counts.get(c.id) || 0) + n);
     });
     var parts = [];
@@ -630,10 +992,12 @@
   }
 
   var last = null;  // the file shown, shown again when the lenient box changes
+  var shownAt = 0;  // when it was given (performance.now())
   function show(name, buf) {
     last = [name, buf];
     keep(name, buf);
     located = null;
+    pane = null;
     foundAt = -1;
     treeOpened = null;
     selectBytes = null;
@@ -641,6 +1005,8 @@
     $("data-inspector").hidden = true;
     var token = ++run;
     var started = performance.now();
+    shownAt = started;
+    ["bytesMs", "treeMs", "decodeMs"].forEach(function (k) { delete document.body.dataset[k]; });
     document.body.dataset.state = "decoding";
     ["tree", "findings", "json", "summary"].forEach(function (id) { $(id).innerHTML = ""; });
     $("error").hidden = true;
@@ -648,7 +1014,14 @@
     $("download").hidden = true;
     $("inspection").hidden = false;
     status("Decoding " + name + " (" + buf.length + " bytes)…");
-    var doc = { chunks: [] }, nodes = [], current = null, items = null;
+    var doc = { chunks: [] }, nodes = [], current = null, items = null, bytes = false, got = 0;
+    // a large file keeps a page of records a chunk, not all: its tree reads the others again
+    // when shown, and validation and the OB3D-JSON decode it whole when asked
+    var lazy = buf.length > AT_ONCE;
+    $("write-json").hidden = true;
+    $("json-note").textContent = "";
+    $("progress").hidden = false;
+    $("progress").value = 0;
     var heads = []; // where each chunk stands, as the stream met it
     var settings = OB3D.DEFAULT_SETTINGS;
     try {
@@ -658,20 +1031,18 @@
     }
     function failed(e) {
       if (!(e instanceof OB3D.Ob3dError)) throw e;
-      document.body.dataset.state = "error";
+      $("progress").hidden = true;
       $("error").hidden = false;
       $("error-line").textContent = e.message;
       explain(e);
-      status(name + " is not a valid file.");
+      status(name + " is not a valid file; its bytes are being walked to the failure…");
       if ($("lenient").checked) lenient();
-      var mark = e.offset === null ? -1 : e.offset;
-      var view = HexView($("hex"), Math.ceil(buf.length / 16), rawRows(buf, mark, e.message));
-      located = { view: view, buf: buf, size: buf.length, row: function (off) { return Math.floor(off / 16); } };
-      view.draw();
-      if (mark >= 0) view.scrollTo(Math.floor(Math.min(mark, buf.length - 1) / 16));
-      $("hex-note").textContent = mark >= buf.length
-        ? "The bytes, sixteen to a line with their ASCII; the error is past the end, so the last byte is marked."
-        : "The bytes, sixteen to a line with their ASCII; the error's offset is marked.";
+      // the chunks before the failure, read with the settings the codec had reached
+      var w = walkOf(buf, prefVariants(settings), e.offset === null ? -1 : e.offset);
+      bytesOf(w, token, e.message, function () {
+        status(name + " is not a valid file.");
+        document.body.dataset.state = "error";
+      });
     }
     // R17's lenient reading: a chunk that cannot be read is kept whole, as raw bytes,
     // and what follows it is read; shown as OB3D-JSON beside the strict error.
@@ -699,16 +1070,21 @@
           var item = n.value;
           if (item.kind === "chunk") {
             var c = item.value !== null ? item.value : { id: item.id, records: [] };
+            if (item.value === null && lazy) c.total = item.records;
             doc.chunks.push(c);
-            heads.push({ at: item.offset, id: item.id, body: item.offset + 8, size: item.size });
+            heads.push({ at: item.offset, id: item.id, body: item.offset + 8, size: item.size, records: item.records });
+            got = 0;
             settings = item.settings;
             current = c;
+            if (!bytes) startBytes();
             var made = chunkNode(c, item.index);
             nodes.push(made);
             if (nodes.length <= treeShown) $("tree").appendChild(made.node);
+            if (nodes.length === 1) made.node.tabIndex = 0;  // where Tab enters the tree
             if (nodes.length === 1) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
           } else {
-            current.records.push(item.record);
+            if (!lazy || current.records.length < PAGE) current.records.push(item.record);
+            got++;
           }
           if ((k & 255) === 255 && performance.now() > until) break;
         }
@@ -716,6 +1092,8 @@
         return failed(e);
       }
       refresh();
+      var h = heads[heads.length - 1];
+      $("progress").value = h ? (h.at + (h.records ? h.size * got / h.records : 0)) / buf.length : 0;
       status("Decoding " + name + "… " + doc.chunks.length + " chunks so far");
       later(step);
     }
@@ -727,30 +1105,69 @@
       refreshed = nodes.length;
       var left = nodes.length - treeShown;
       if (left > 0 && more === null) {
-        more = el("button", "more-chunks", "");
-        more.type = "button";
-        more.addEventListener("click", function () {
+        more = treeItem(1, "more more-chunks", [""], null, function () {
           var page = document.createDocumentFragment(), first = treeShown;
           for (var k = treeShown; k < Math.min(nodes.length, treeShown + CHUNKS_PAGE); k++) page.appendChild(nodes[k].node);
           treeShown += CHUNKS_PAGE;
           $("tree").insertBefore(page, more);
           refresh();
-          nodes[first].node.querySelector("summary").focus();
+          select(nodes[first].node, true);
         });
         $("tree").appendChild(more);
       }
       if (more !== null) {
         more.hidden = left <= 0;
-        more.textContent = "Show " + Math.min(left, CHUNKS_PAGE) + " more of the " + left + " chunks after these";
+        more.querySelector(".row").textContent = "Show " + Math.min(left, CHUNKS_PAGE) + " more of the " + left + " chunks after these";
       }
     }
+    // The bytes are shown as soon as the PREF chunk has given the floats' sizes (the
+    // stream's first chunk): a large file's bytes need not wait for its tree.
+    var bytesDone = false, textDone = false, found = "";
+    function startBytes() {
+      bytes = true;
+      bytesOf(walkOf(buf, prefVariants(settings), -1), token, "", function () { bytesDone = true; finish(); });
+    }
+    function finish() {
+      if (!bytesDone || !textDone || token !== run || document.body.dataset.state === "error") return;
+      $("progress").hidden = true;
+      document.body.dataset.state = "done";
+      status(name + ": " + doc.chunks.length + " chunks" + found + ".");
+    }
+    // the document whole: a large file's read again for what needs all of it, when asked
+    function whole() { return lazy ? OB3D.decode(buf) : doc; }
     function decoded() {
       refresh();
+      $("progress").value = 1;
       $("summary").textContent = summary(name, buf, doc, settings).join("\n");
       if (!nodes.length) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
       document.body.dataset.decodeMs = String(Math.round(performance.now() - started));
-      status("Decoded " + name + ": " + doc.chunks.length + " chunks; writing its OB3D-JSON…");
-      jsonPieces(doc, token, function (pieces) { written(pieces); });
+      if (!bytes) startBytes();
+      // validation and the OB3D-JSON are a pass over the whole document each: a large one waits to be asked
+      if (buf.length <= AT_ONCE) found = ", " + validateInto(doc, heads) + " findings";
+      else {
+        var ask = el("button", "", "Validate (" + Math.round(buf.length / 1e6) + " MB: the page waits a few seconds)");
+        ask.type = "button";
+        ask.id = "validate";
+        ask.addEventListener("click", function () { ask.remove(); validateInto(whole(), heads); });
+        var li = el("li");
+        li.appendChild(ask);
+        $("findings").appendChild(li);
+      }
+      if (buf.length <= AT_ONCE) {
+        status("Decoded " + name + ": " + doc.chunks.length + " chunks; writing its OB3D-JSON…");
+        jsonPieces(doc, token, function (pieces) { written(pieces); textDone = true; finish(); });
+        return;
+      }
+      var write = $("write-json");
+      write.hidden = false;
+      write.textContent = "Write the OB3D-JSON (of " + Math.round(buf.length / 1e6) + " MB of file: some seconds, and memory)";
+      write.onclick = function () {
+        write.hidden = true;
+        $("json-note").textContent = "Writing the OB3D-JSON…";
+        jsonPieces(whole(), token, written);
+      };
+      textDone = true;
+      finish();
     }
     function written(pieces) {
       var shown = "", total = 0;
@@ -770,51 +1187,6 @@
         a.click();
         a.remove();
       };
-      // validation is one pass over the whole document: a large one waits to be asked
-      var found = "";
-      if (buf.length <= VALIDATE_AT_ONCE) {
-        found = ", " + validateInto(doc, heads) + " findings";
-      } else {
-        var ask = el("button", "", "Validate (" + Math.round(buf.length / 1e6) + " MB: the page waits a few seconds)");
-        ask.type = "button";
-        ask.id = "validate";
-        ask.addEventListener("click", function () { ask.remove(); validateInto(doc, heads); });
-        var li = el("li");
-        li.appendChild(ask);
-        $("findings").appendChild(li);
-      }
-      var variants = prefVariants(settings);
-      var view = null;
-      indexSpans(buf, heads, variants, token, function (count, notes, complete) {
-        if (view === null) view = HexView($("hex"), count, function (first, last) {
-          return spansFrom(buf, heads, variants, notes, first, last).map(function (s) { return spanRow(buf, s); });
-        });
-        located = { view: view, buf: buf, size: buf.length, row: function (off) { return spanAt(buf, heads, variants, notes, off); },
-          place: function (ci, ri) { return placeOf(buf, heads, variants, ci, ri); } };
-        if (complete) {
-          treeOpened = function (ci, ri) {
-            var at = placeOf(buf, heads, variants, ci, ri);
-            if (at < 0) return;
-            goTo(String(at));
-            said("Selected " + (ri < 0 ? "chunk " + ci + " " + heads[ci].id : "chunk " + ci + " " + heads[ci].id + ", record " + ri) +
-              ": from byte " + at + " (0x" + at.toString(16) + ").");
-          };
-          selectBytes = function (off) {
-            var span = spanOf(buf, heads, variants, off), where = whereIs(buf, heads, variants, off);
-            goTo(String(off));
-            var node = where ? selectInTree(where[0], where[1]) : null;
-            said("Selected bytes " + span[0] + "–" + (span[1] - 1) + " (0x" + span[0].toString(16) + "–0x" + (span[1] - 1).toString(16) +
-              "), " + (span[1] - span[0]) + " bytes: " + span[2] + (node ? "; in " + node : "") + ".");
-          };
-        }
-        view.count = count;
-        view.draw();
-        $("hex-note").textContent = count + " byte ranges" + (complete ? "" : " so far") + ", each linked to the schema's page for it.";
-        if (complete) {
-          document.body.dataset.state = "done";
-          status(name + ": " + doc.chunks.length + " chunks" + found + ".");
-        }
-      });
     }
     later(step);
   }
@@ -824,38 +1196,40 @@
   // chunk and record in the tree. The line under the bytes says what is selected.
   var treeOpened = null;  // (chunk, record or -1), set for a valid file once its bytes are walked
   var selectBytes = null;  // (offset), likewise
-  // A node the bytes' selection opens does not select its first bytes in turn: its
-  // toggle (the browser's, which comes later) is quiet, and so is the one sent at
-  // once to fill the node in.
-  function quietly(d, e) {
-    if (!e.isTrusted) return true;
-    var quiet = d.dataset.quiet === "1";
-    delete d.dataset.quiet;
-    return quiet;
-  }
-  function openQuietly(d) {
-    if (!d.open) { d.dataset.quiet = "1"; d.open = true; }
-    d.dispatchEvent(new Event("toggle"));
-  }
+  // The bytes' selection opens and selects the chunk and record holding it (which
+  // selects no bytes in turn).
   function selectInTree(ci, ri) {
-    var prior = document.querySelectorAll("#tree .selected");
-    for (var p = 0; p < prior.length; p++) { prior[p].classList.remove("selected"); prior[p].removeAttribute("aria-current"); }
-    var chunk = document.querySelectorAll("#tree details.chunk")[ci];
+    var chunk = $("tree").querySelectorAll(":scope > .chunk")[ci];
     if (!chunk) return null;
-    openQuietly(chunk);
+    expand(chunk, true);
     var target = chunk;
     if (ri >= 0) {
-      var record = chunk.querySelectorAll("details.record")[ri];
+      var record = chunk.querySelectorAll(":scope > ul > .record")[ri];
       if (record) {
-        openQuietly(record);
+        expand(record, true);
         target = record;
       }
     }
-    var summary = target.querySelector("summary");
-    summary.classList.add("selected");
-    summary.setAttribute("aria-current", "true");
-    summary.scrollIntoView({ block: "nearest" });
+    select(target, false);
     return target === chunk ? "chunk " + ci : "chunk " + ci + ", record " + ri;
+  }
+  // The arrow keys in the bytes move the selection: a range at a time (a byte at a
+  // time, and a line, in the grid); Home and End to the first and the last.
+  function hexKey(e) {
+    if (!selectBytes || pane === null || e.altKey || e.ctrlKey || e.metaKey) return;
+    var n = pane.w.buf.length, grid = $("grid").checked, sel = pane.selected, at = pane.cursor === undefined ? -1 : pane.cursor;
+    var moves = grid
+      ? { ArrowDown: at + 16, ArrowUp: at - 16, ArrowRight: at + 1, ArrowLeft: at - 1 }
+      : { ArrowDown: sel ? sel[1] : 0, ArrowUp: sel ? sel[0] - 1 : 0 };
+    moves.Home = 0;
+    moves.End = n - 1;
+    if (!(e.key in moves)) return;
+    e.preventDefault();
+    var to = at < 0 && e.key !== "End" ? 0 : moves[e.key];
+    if (to < 0 || to >= n) return;
+    $("hex").focus({ preventScroll: true });
+    selectBytes(to);
+    if (!grid) pane.cursor = pane.selected[0];  // a range is entered at its start
   }
   function said(text) { $("selection").textContent = text; }
 
@@ -920,6 +1294,7 @@
       body.appendChild(tr);
     });
     $("data-inspector").hidden = false;
+    if (window.ob3dMarkTables) window.ob3dMarkTables();  // a tab stop, if it scrolls
     $("data-inspector-caption").textContent = "At byte " + off + " (0x" + off.toString(16) + "), big-endian";
   }
 
@@ -987,12 +1362,17 @@
     $("lenient").addEventListener("change", function () {
       if (last !== null && document.body.dataset.state === "error") show(last[0], last[1]);
     });
+    $("tree").addEventListener("keydown", treeKey);
+    $("hex").addEventListener("keydown", hexKey);
+    $("tree").addEventListener("click", treeClick);
+    $("grid").addEventListener("change", function () { if (pane !== null && pane.notes !== null) drawPane(); });
     $("goto").addEventListener("submit", function (e) { e.preventDefault(); goTo($("goto-offset").value); });
     $("find").addEventListener("submit", function (e) { e.preventDefault(); find($("find-what").value); });
     $("hex").addEventListener("click", function (e) {
       var row = e.target.closest ? e.target.closest(".hex-row") : null;
       if (!row || e.target.closest("a") || !selectBytes) return;
-      selectBytes(Number(row.querySelector(".off").textContent));
+      var at = e.target.dataset && e.target.dataset.at !== undefined ? e.target.dataset.at : row.querySelector(".off").textContent;
+      selectBytes(Number(at));
     });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
     document.body.dataset.state = "ready";

@@ -16,6 +16,7 @@
   }
   mark();
   window.addEventListener("resize", mark);
+  window.ob3dMarkTables = mark;  // for a page that shows a table later (the inspector's data inspector)
   // the sidebar opens at this page's own entry
   var bar = document.querySelector(".sidebar"), here = bar && bar.querySelector('[aria-current="page"]');
   if (here && bar.scrollHeight > bar.clientHeight) { bar.scrollTop = Math.max(0, here.offsetTop - bar.clientHeight / 3); }
