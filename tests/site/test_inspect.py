@@ -445,6 +445,7 @@ def test_a_million_vertex_mesh_shows_its_bytes_first_and_holds_little(driver: An
     assert driver.execute_script("return document.getElementById('progress').hidden") is True
     assert driver.find_element("id", "validate").text.startswith("Validate")  # a large file waits to be asked
     assert driver.find_element("id", "write-json").text.startswith("Write the OB3D-JSON")
+    assert driver.find_element("id", "draw").text.startswith("Draw the polygons")  # the preview too
     assert driver.execute_script("return document.getElementById('json').textContent") == ""
     assert len(waits) > 3 and max(waits) < 1.0
     # the hex view holds only the rows on screen, and scrolls to the end of the file
@@ -808,11 +809,11 @@ def test_axe_finds_no_serious_violation_in_a_file_shown(driver: Any, site: Path)
     found = []
     for width in (1280, 390):
         driver.set_window_size(width, 1000)
-        for name, kind in (("attr", "valid"), ("unknown-tag", "invalid")):
+        for name, kind in (("attr", "valid"), ("scene", "valid"), ("unknown-tag", "invalid")):
             _open(driver, site)
             data = (corpus.CORPUS / kind / f"{name}.ob3d").read_bytes()
             _show(driver, name, data)
-            for item in ("#tree > .chunk > .row", "#tree .record > .row"):
+            for item in ("#tree > .chunk > .row > .twisty", "#tree .record > .row > .twisty"):
                 rows = driver.find_elements(By.CSS_SELECTOR, item)
                 if rows:
                     rows[0].click()
@@ -825,6 +826,77 @@ def test_axe_finds_no_serious_violation_in_a_file_shown(driver: Any, site: Path)
                     "v => [v.id, v.impact, v.nodes.slice(0, 3).map(n => n.target.join(' '))])));"
                 )
                 found += [(width, name, grid, *v) for v in violations if v[1] in ("serious", "critical")]
+                # nothing shown makes the page itself scroll sideways
+                page = "const d = document.documentElement; return d.scrollWidth - d.clientWidth"
+                wide = driver.execute_script(page)
+                if wide > 0:
+                    found.append((width, name, grid, "page wider than the window", wide))
             driver.find_element(By.ID, "grid").click()
     driver.set_window_size(1280, 1000)
     assert found == []
+
+
+def _placed_scene() -> bytes:
+    """Two triangles: one at the world's origin, one in a node placed at x = 10 with its
+    axes turned a quarter about z and twice as long (R33), and a clone of that node
+    placed at y = -8 (R35): three triangles drawn, one of them the clone's."""
+    from ob3dgen.schema.loader import load_schema
+    from ob3dtools.scene.scene import Node, Placement, Scene
+    from ob3dtools.scene.sceneio import scene_to_json
+
+    scene = Scene()
+    scene.nodes.append(Node("placed", None, Placement((10.0, 0.0, 0.0), ((0, 1, 0), (-1, 0, 0), (0, 0, 1)), (2, 2, 2))))
+    scene.nodes.append(Node("clone", None, Placement((0.0, -8.0, 0.0)), clone=0))
+    for node in (None, 0):
+        first = len(scene.positions)
+        for p in ((0.0, 0.0, 0.0), (3.0, 0.0, 1.0), (0.0, 2.0, -1.0)):
+            scene.add_vertex(p, node)
+        scene.faces.append(([first, first + 1, first + 2], node))
+    schema = load_schema(REPO / "schema" / "ob3d.yaml")
+    return ob3d.encode(ob3d.from_json(scene_to_json(schema, scene)))
+
+
+def test_the_preview_draws_what_ob3d_preview_draws(driver: Any, site: Path) -> None:
+    """The rendered preview: the polygons where the roles put them, placed by their nodes
+    (R33) and clones (R35), in the iso view, covering the pixels the Python preview
+    covers (an implementation of its own, in ob3dtools.scene.preview) with at least 95%
+    overlap; for the corpus scene, a hand-made placed scene and, beside the checkout,
+    the Khronos milk truck (nodes and instanced wheels), the teapot and spot."""
+    from ob3dgen.schema.loader import load_schema
+    from ob3dtools.scene.gltf import read_gltf
+    from ob3dtools.scene.obj import read_obj
+    from ob3dtools.scene.preview import BACKGROUND, render
+    from ob3dtools.scene.sceneio import doc_to_scene, scene_to_json
+
+    schema = load_schema(REPO / "schema" / "ob3d.yaml")
+    files = {"scene": (corpus.CORPUS / "valid" / "scene.ob3d").read_bytes(), "placed": _placed_scene()}
+    models = REPO.parent / "shared" / "models"
+    for rel in ("CesiumMilkTruck/CesiumMilkTruck.gltf", "teapot/teapot.obj", "spot/spot_quadrangulated.obj"):
+        path = models / rel
+        if path.is_file():
+            gltf = rel.endswith(".gltf")
+            read = read_gltf(path, path.read_bytes()) if gltf else read_obj(path.read_text(), rel, path.parent)
+            files[rel] = ob3d.encode(ob3d.from_json(scene_to_json(schema, read)))
+    _open(driver, site)
+    for name, data in files.items():
+        rows = render(doc_to_scene(schema, ob3d.decode(data)), 512, 512)
+        want = {(x, y) for y, r in enumerate(rows) for x in range(512) if tuple(r[3 * x : 3 * x + 3]) != BACKGROUND}
+        assert _show(driver, name, data) == "done", name
+        drawn = driver.execute_script(
+            "const c = document.getElementById('preview'); if (c.hidden) return null;"
+            "const g = c.getContext('2d').getImageData(0, 0, c.width, c.height).data, out = [];"
+            "for (let i = 0; i < c.width * c.height; i++) if (Math.abs(g[4 * i] - 245) + Math.abs(g[4 * i + 1] - 245)"
+            " + Math.abs(g[4 * i + 2] - 242) > 30) out.push(i); return out;"
+        )
+        assert drawn is not None, name
+        got = {(i % 512, i // 512) for i in drawn}
+        overlap = len(want & got) / len(want | got)
+        print(f"{name}: {len(got)} pixels drawn, {len(want)} by ob3d preview, overlap {overlap:.3f}")
+        assert len(want) > 1000 and overlap >= 0.95, (name, overlap)
+    note = driver.execute_script("return document.getElementById('preview-note').textContent")
+    assert note.split(" ")[0].isdigit() and "(R33)" in note
+    # the placed scene's three triangles, the clone's among them
+    assert _show(driver, "placed", files["placed"]) == "done"
+    note = driver.execute_script("return document.getElementById('preview-note').textContent")
+    assert note.startswith("3 polygons"), note
+    assert _severe(driver) == []

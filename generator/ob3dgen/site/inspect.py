@@ -96,6 +96,15 @@ def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chu
             }
             for t in schema.tags
         },
+        # where the 3-D facts are (the preview draws the polygons by them, as `ob3d preview` does)
+        "roles": {
+            r.name: {
+                "chunk": r.chunk,
+                "tag": r.tag,
+                "prop": TsNaming().field(r.field, TAG_KEYS if r.tag is not None else CHUNK_KEYS),
+            }
+            for r in schema.roles
+        },
         "enums": {
             e.name: {"kind": e.kind, "href": f"enums.html#{e.name}", "values": {str(v.value): v.name for v in e.values}}
             for e in schema.enums

@@ -277,7 +277,7 @@
       else fieldItems(ul, 2, info.fields, c, treeSelected(index, -1));
     }, treeSelected(index, -1));
     function fill() {
-      note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + recordCount(c) + " records" : "";
+      note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + recordCount(c) + (recordCount(c) === 1 ? " record" : " records") : "";
     }
     fill();
     return { node: node, refresh: fill };
@@ -843,6 +843,202 @@
         (broken ? ", up to the failure; the failing field is marked, and what follows it is bytes alone." : ".");
   }
 
+  // ---------------------------------------------------------------- the preview
+
+  // A flat-shaded picture of the file's polygons, drawn as `ob3d preview` draws them:
+  // the vertices and polygons where the schema's roles put them, each vertex placed
+  // in the world by its node's chain (R33: a point p of a node is origin + sum of
+  // size[i] * p[i] * axes[i] in its parent's), in its "iso" view fitted to the
+  // picture, each polygon a fan of triangles lit from the upper left, farthest first.
+  // A clone (R35) draws its source's own polygons in its own space. Unlike `ob3d
+  // preview`, the picture has one colour: no materials (R34).
+  var BACKGROUND = "rgb(245, 245, 242)", BASE = [70, 130, 200], YAW = -35, PITCH = 30;
+  function num(v) {
+    if (v === null || v === undefined) return null;
+    var x = v instanceof OB3D.UInt8 || v instanceof OB3D.UInt16 || v instanceof OB3D.UInt32 ? v.n : v.value;
+    return typeof x === "number" && isFinite(x) ? x : null;
+  }
+  function vec(list) {
+    if (!list || list.length < 3) return null;
+    var out = [num(list[0]), num(list[1]), num(list[2])];
+    return out.every(function (x) { return x !== null; }) ? out : null;
+  }
+  function chunkRecords(doc, chunk) {
+    var out = [];
+    doc.chunks.forEach(function (c) {
+      if (c.id === chunk && c.records) for (var i = 0; i < c.records.length; i++) out.push(c.records[i]);
+    });
+    return out;
+  }
+  function tagsOf(record) {
+    var list = null;
+    Object.keys(record).forEach(function (k) { if (Array.isArray(record[k]) && list === null) list = record[k]; });
+    return list || [];
+  }
+  function first(tags, role, upto) {
+    var r = L.roles[role];
+    for (var i = 0; i < (upto === undefined ? tags.length : upto); i++) if (tags[i].tag === r.tag) return tags[i][r.prop];
+    return undefined;
+  }
+  // Each node's matrix to the world: [3x3 by columns, then the origin], its chain
+  // followed to a root; a chain that comes round again stops there.
+  function worlds(doc) {
+    var R = L.roles, nodes = chunkRecords(doc, R["node-name"].chunk).map(function (rec) {
+      var tags = tagsOf(rec), cut = tags.findIndex(function (t) { return t.tag === R["node-keyframe"].tag; });
+      if (cut < 0) cut = tags.length;
+      var origin = vec(first(tags, "node-origin", cut)) || [0, 0, 0], size = vec(first(tags, "node-size", cut)) || [1, 1, 1];
+      var a = first(tags, "node-axes", cut), axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+      if (a && a.length >= 9) {
+        var rows = [vec(a.slice(0, 3)), vec(a.slice(3, 6)), vec(a.slice(6, 9))];
+        if (rows.every(Boolean)) axes = rows;
+      }
+      var m = [];
+      for (var i = 0; i < 3; i++) m.push(axes[i][0] * size[i], axes[i][1] * size[i], axes[i][2] * size[i]);
+      var name = first(tags, "node-name", cut), parent = first(tags, "node-parent", cut), texture = first(tags, "node-texture", cut);
+      var placed = origin.some(Boolean) || size.some(function (x) { return x !== 1; }) ||
+        axes.some(function (r, i) { return r.some(function (x, j) { return x !== (i === j ? 1 : 0); }); });
+      // a node with no name, a parent, a texture and no placement of its own is a material part of its parent (R34)
+      var part = name === undefined && parent !== undefined && texture !== undefined && !placed;
+      return { parent: parent, clone: first(tags, "node-clone", cut), part: part, local: m.concat(origin) };
+    });
+    var out = new Array(nodes.length);
+    for (var start = 0; start < nodes.length; start++) {  // each chain walked once, without recursion
+      var chain = [], on = {}, n = start;
+      while (typeof n === "number" && n >= 0 && n < nodes.length && !out[n] && !on[n]) {
+        chain.push(n);
+        on[n] = true;
+        n = nodes[n].parent;
+      }
+      var m = typeof n === "number" && out[n] ? out[n] : null;  // a chain that loops has its root where it closes
+      for (var k = chain.length - 1; k >= 0; k--) {
+        m = m ? compose(m, nodes[chain[k]].local) : nodes[chain[k]].local;
+        out[chain[k]] = m;
+      }
+    }
+    return { nodes: nodes, worlds: out };
+  }
+  function apply(m, p) {
+    return [m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9], m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10], m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11]];
+  }
+  function compose(a, b) {  // a after b
+    var cols = [apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(0, 3)),
+      apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(3, 6)),
+      apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(6, 9))];
+    return cols[0].concat(cols[1], cols[2], apply(a, b.slice(9, 12)));
+  }
+  function inverse(m) {  // of an affine matrix, or null where it flattens space
+    var a = [[m[0], m[3], m[6]], [m[1], m[4], m[7]], [m[2], m[5], m[8]]];
+    var det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+      a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    if (det === 0 || !isFinite(det)) return null;
+    var inv = [0, 1, 2].map(function (r) {
+      return [0, 1, 2].map(function (c) {
+        return (a[(c + 1) % 3][(r + 1) % 3] * a[(c + 2) % 3][(r + 2) % 3] - a[(c + 1) % 3][(r + 2) % 3] * a[(c + 2) % 3][(r + 1) % 3]) / det;
+      });
+    });
+    var t = [0, 1, 2].map(function (r) { return -(inv[r][0] * m[9] + inv[r][1] * m[10] + inv[r][2] * m[11]); });
+    return [inv[0][0], inv[1][0], inv[2][0], inv[0][1], inv[1][1], inv[2][1], inv[0][2], inv[1][2], inv[2][2], t[0], t[1], t[2]];
+  }
+  // The polygons, as lists of world-space points, clones' included; how many were left out.
+  function polygons(doc) {
+    var R = L.roles, tree = worlds(doc), nodes = tree.nodes, placed = tree.worlds, positions = [];
+    function node(n) { return typeof n === "number" && n >= 0 && n < nodes.length ? n : null; }
+    chunkRecords(doc, R["vertex-position"].chunk).forEach(function (rec) {
+      var tags = tagsOf(rec), p = vec(first(tags, "vertex-position")) || [0, 0, 0], n = node(first(tags, "vertex-node"));
+      positions.push(n !== null ? apply(placed[n], p) : p);
+    });
+    var faces = [], owned = {}, left = 0;
+    function owner(n) {  // the node a material part's polygons belong to: up the chain of parts
+      var seen = {};
+      while (n !== null && nodes[n].part && !seen[n]) { seen[n] = true; n = node(nodes[n].parent); }
+      return n;
+    }
+    chunkRecords(doc, R["polygon-points"].chunk).forEach(function (rec) {
+      var tags = tagsOf(rec), pts = first(tags, "polygon-points");
+      if (pts === undefined) return;
+      if (pts.length < 3 || !pts.every(function (k) { return k >= 0 && k < positions.length; })) { left++; return; }
+      var face = pts.map(function (k) { return positions[k]; }), by = String(owner(node(first(tags, "polygon-node"))));
+      faces.push(face);
+      (owned[by] = owned[by] || []).push(face);
+    });
+    nodes.forEach(function (n, i) {  // R35: from the world to the source's space, then placed as the clone
+      var c = node(n.clone);
+      if (c === null || c === i || !owned[String(c)]) return;
+      var back = inverse(placed[c]);
+      if (back === null) return;
+      var move = compose(placed[i], back);
+      owned[String(c)].forEach(function (f) { faces.push(f.map(function (p) { return apply(move, p); })); });
+    });
+    return { faces: faces, left: left };
+  }
+  function drawScene(doc, canvas) {
+    var got = polygons(doc), faces = got.faces, w = canvas.width, h = canvas.height, ctx = canvas.getContext("2d");
+    ctx.fillStyle = BACKGROUND;
+    ctx.fillRect(0, 0, w, h);
+    var lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    faces.forEach(function (f) {
+      f.forEach(function (p) {
+        if (!p.every(isFinite)) return;
+        for (var i = 0; i < 3; i++) { lo[i] = Math.min(lo[i], p[i]); hi[i] = Math.max(hi[i], p[i]); }
+      });
+    });
+    if (!faces.length || lo[0] === Infinity) return got;
+    var yaw = YAW * Math.PI / 180, pitch = PITCH * Math.PI / 180, cy = Math.cos(yaw), sy = Math.sin(yaw), cp = Math.cos(pitch), sp = Math.sin(pitch);
+    var centre = [0, 1, 2].map(function (i) { return (lo[i] + hi[i]) / 2; }), extent = 0;
+    var moved = faces.map(function (f) {
+      return f.map(function (p) {
+        var x = p[0] - centre[0], y = p[1] - centre[1], z = p[2] - centre[2];
+        var x1 = cy * x + sy * z, z1 = -sy * x + cy * z;  // yaw about y
+        var y2 = cp * y - sp * z1, z2 = sp * y + cp * z1;  // pitch about x
+        if (isFinite(x1) && isFinite(y2)) extent = Math.max(extent, Math.abs(x1), Math.abs(y2));
+        return [x1, y2, z2];
+      });
+    });
+    var scale = 0.45 * Math.min(w, h) / (extent || 1), light = [-0.4, 0.6, 0.7], ln = Math.hypot(light[0], light[1], light[2]);
+    light = light.map(function (c) { return c / ln; });
+    var triangles = [];
+    moved.forEach(function (f) {
+      var a = f[0], b = f[1], c = f[2];
+      var u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+      var n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]], nl = Math.hypot(n[0], n[1], n[2]);
+      var shade = 0.25 + 0.75 * (nl > 0 ? Math.abs(n[0] * light[0] + n[1] * light[1] + n[2] * light[2]) / nl : light[2]);
+      var colour = "rgb(" + BASE.map(function (x) { return Math.min(255, Math.floor(x * shade + 30 * shade)); }).join(",") + ")";
+      for (var k = 1; k < f.length - 1; k++) {
+        var tri = [f[0], f[k], f[k + 1]], depth = (tri[0][2] + tri[1][2] + tri[2][2]) / 3;
+        if (isFinite(depth)) triangles.push([depth, triangles.length, tri, colour]);
+      }
+    });
+    triangles.sort(function (p, q) { return p[0] - q[0] || p[1] - q[1]; });  // the least z is farthest
+    triangles.forEach(function (t) {
+      ctx.fillStyle = t[3];
+      ctx.beginPath();
+      t[2].forEach(function (p, k) {
+        var x = w / 2 + p[0] * scale, y = h / 2 - p[1] * scale;
+        if (k) ctx.lineTo(x, y); else ctx.moveTo(x, y);
+      });
+      ctx.closePath();
+      ctx.fill();
+    });
+    return got;
+  }
+  // Drawn at once for a file of a few MB; a larger one when asked.
+  function previewInto(doc, large, whole) {
+    var canvas = $("preview"), note = $("preview-note"), ask = $("draw");
+    function draw(d) {
+      var got = drawScene(d, canvas);
+      canvas.hidden = !got.faces.length;
+      note.textContent = got.faces.length
+        ? got.faces.length + " polygons" + (got.left ? " (" + got.left + " left out: fewer than 3 vertices, or a vertex not there)" : "") +
+          ", placed by their nodes (R33) and clones (R35), in one colour; `ob3d preview` draws their materials (R34) too."
+        : "No polygons to draw" + (got.left ? " (" + got.left + " left out)" : "") + ".";
+    }
+    canvas.hidden = true;
+    ask.hidden = !large;
+    note.textContent = "";
+    if (!large) return draw(doc);
+    ask.onclick = function () { ask.hidden = true; draw(whole()); };
+  }
+
   // ---------------------------------------------------------------- OB3D-JSON
 
   // The canonical text in pieces (a record a piece), made in slices; done(pieces).
@@ -1019,6 +1215,8 @@
     // when shown, and validation and the OB3D-JSON decode it whole when asked
     var lazy = buf.length > AT_ONCE;
     $("write-json").hidden = true;
+    ["preview", "draw"].forEach(function (id) { $(id).hidden = true; });
+    $("preview-note").textContent = "";
     $("json-note").textContent = "";
     $("progress").hidden = false;
     $("progress").value = 0;
@@ -1142,6 +1340,7 @@
       if (!nodes.length) document.body.dataset.treeMs = String(Math.round(performance.now() - started));
       document.body.dataset.decodeMs = String(Math.round(performance.now() - started));
       if (!bytes) startBytes();
+      previewInto(doc, lazy, whole);
       // validation and the OB3D-JSON are a pass over the whole document each: a large one waits to be asked
       if (buf.length <= AT_ONCE) found = ", " + validateInto(doc, heads) + " findings";
       else {
