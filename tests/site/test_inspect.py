@@ -353,6 +353,11 @@ def test_a_broken_file_keeps_its_labels_and_marks_the_whole_failing_field(driver
         else:  # the PREF text: after the chunk header and its UWORD and ULONG
             want = (26, 26 + int.from_bytes(data[22:26], "big"))
         assert _show(driver, e.name, data) == "error", e.name
+        if e.name == "unknown-tag":  # its VERT chunk claims one record (NumVERTs 1, bytes 20-23), which fails
+            note = driver.execute_script("return document.querySelector('#tree > .chunk .note').textContent")
+            assert note == " 0 of 1 records read before the failure", note
+        hidden = "return ['summary', 'preview'].map(id => document.getElementById(id).closest('section').hidden)"
+        assert driver.execute_script(hidden) == [True, True]  # nothing to sum up or draw
         for mode in ("ranges", "grid"):
             rows = driver.execute_script(
                 "return [...document.querySelectorAll('#hex .hex-row')].map(r => [Number(r.querySelector('.off')"
@@ -831,6 +836,8 @@ def test_axe_finds_no_serious_violation_in_a_file_shown(driver: Any, site: Path)
                 wide = driver.execute_script(page)
                 if wide > 0:
                     found.append((width, name, grid, "page wider than the window", wide))
+                ARTIFACTS.mkdir(parents=True, exist_ok=True)  # for a reviewer: each view at each width
+                driver.save_screenshot(str(ARTIFACTS / f"inspect-{name}-{'grid' if grid else 'ranges'}-{width}.png"))
             driver.find_element(By.ID, "grid").click()
     driver.set_window_size(1280, 1000)
     assert found == []

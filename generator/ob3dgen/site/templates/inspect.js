@@ -280,7 +280,9 @@
       note.textContent = info === null ? " kept verbatim, " + c.raw.length + " bytes" : info.layout === "counted" ? " " + recordCount(c) + (recordCount(c) === 1 ? " record" : " records") : "";
     }
     fill();
-    return { node: node, refresh: fill };
+    // a broken file's last chunk: how many of the records it claims were read before the failure
+    function cut(total) { note.textContent = " " + c.records.length + " of " + total + " records read before the failure"; }
+    return { node: node, refresh: fill, cut: cut };
   }
 
   // ---------------------------------------------------------------- the byte walk
@@ -1216,6 +1218,7 @@
     var lazy = buf.length > AT_ONCE;
     $("write-json").hidden = true;
     ["preview", "draw"].forEach(function (id) { $(id).hidden = true; });
+    ["summary", "preview"].forEach(function (id) { $(id).closest("section").hidden = false; });
     $("preview-note").textContent = "";
     $("json-note").textContent = "";
     $("progress").hidden = false;
@@ -1230,6 +1233,10 @@
     function failed(e) {
       if (!(e instanceof OB3D.Ob3dError)) throw e;
       $("progress").hidden = true;
+      if (nodes.length) refresh();
+      var h = heads[heads.length - 1];
+      if (h && h.records && nodes.length) nodes[nodes.length - 1].cut(h.records);
+      ["summary", "preview"].forEach(function (id) { $(id).closest("section").hidden = true; });
       $("error").hidden = false;
       $("error-line").textContent = e.message;
       explain(e);
