@@ -27,10 +27,6 @@ pip=(python3 -m pip install --quiet --disable-pip-version-check -c constraints.t
 
 ob3d schema check
 ob3d generate
-bash scripts/build_c.sh
-bash scripts/build_rust.sh
-# the Python codec's optional accelerator (ob3d._accel over the C codec), compiled in place
-python3 -m ob3dgen.targets.python.build generated/python generated/c --strict
 # The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/tools/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
 # (tests/site/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
@@ -46,8 +42,12 @@ if command -v npm >/dev/null && [ $missing = 1 ]; then
   npm install --prefix build/node --no-save --no-audit --no-fund --silent "${node_packages[@]}" \
     || echo "npm packages not installed: the glTF validation, accessibility and Kaitai tests will skip"
 fi
-# the TypeScript target needs the compiler installed just above
-if [ -x build/node/node_modules/typescript/bin/tsc ]; then bash scripts/build_ts.sh; else echo "TypeScript not installed: the ts codec is not built"; fi
+# Every target, built through the registry (each target's folder says how, targets/<name>/):
+# the Python codec's accelerator in place, the C library, CLI and unit tests with a
+# sanitized copy (build/c, build/c-asan), the Rust crate and CLI (build/rust), the
+# TypeScript package (build/ts, with the compiler installed just above); each with its
+# own tests, warnings as errors. A target whose tools are missing here is said and left.
+ob3d build generated --into build --test --sanitized --skip-missing
 # the HTML reference, whose inspector carries the TypeScript codec compiled for the browser
 ob3d docs --out build/docs
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)

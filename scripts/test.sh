@@ -30,11 +30,8 @@ fi
 # the programs the tests run, built from generated/ as it stands (incremental, so quick
 # when nothing changed); every test session also refuses a program whose schema digest
 # is not the schema's in hand (tests/conftest.py), so a stale build cannot be tested
-bash scripts/build_c.sh
-bash scripts/build_rust.sh
-python3 -m ob3dgen.targets.python.build generated/python generated/c --strict
-if [ -x build/node/node_modules/typescript/bin/tsc ]; then bash scripts/build_ts.sh; fi
-ctest --test-dir build/c --output-on-failure
+# (and each target's own unit tests run: the C library's ctest, the crate's cargo test, ...)
+ob3d build generated --into build --test --sanitized --skip-missing
 python3 -m ob3d_conformance.corpus --check
 # (`ob3d conformance --codec all` runs in pytest: tests/conformance/test_conformance.py, and on the
 # pure-Python reference under the accelerator in tests/codecs/test_accel.py)

@@ -820,6 +820,35 @@ def test_build_says_each_target_as_it_goes_and_builds_only_the_target_named(tmp_
     assert empty.returncode == 1 and empty.stderr.startswith("ob3d build: nothing to build in "), empty.stderr
 
 
+def test_build_into_a_folder_of_its_own_with_the_sanitized_copy_and_past_missing_tools(tmp_path: Path) -> None:
+    """setup.sh built the checkout through scripts of its own, one a target, which
+    re-implemented the registry's builders: it is now `ob3d build generated --into build
+    --test --sanitized --skip-missing`. --into puts each target under OUT/<target>,
+    --sanitized adds the C record's sanitizer copy (OUT/c-asan), and --skip-missing says
+    which target a machine cannot build and goes on."""
+    tree, out = tmp_path / "tree", tmp_path / "out"
+    assert run("generate", "--schema", KIT, "--out", str(tree)).returncode == 0
+    done = run("build", str(tree), "--target", "c", "--into", str(out), "--sanitized")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[1].startswith(f"c: {out / 'c' / 'ob3d-c'} ("), lines
+    assert lines[2].startswith(f"c: sanitized, {out / 'c-asan'} ("), lines
+    assert (out / "c" / "ob3d-c").is_file() and (out / "c-asan" / "ob3d-c").is_file()
+    assert not (tree / "build").exists()
+    # the sanitized copy is one: AddressSanitizer's runtime is linked into it
+    assert b"__asan_init" in (out / "c-asan" / "ob3d-c").read_bytes()
+    assert b"__asan_init" not in (out / "c" / "ob3d-c").read_bytes()
+    # no tool on the PATH but the interpreter: each target that needs one is said and left
+    env = {**os.environ, "OB3D_BUILD_DIR": str(tmp_path / "no-node-modules"), "PATH": os.path.dirname(sys.executable)}
+    bare = run("build", str(tree), "--into", str(tmp_path / "bare"), "--skip-missing", env=env)
+    assert bare.returncode == 0, bare.stderr
+    said = [line for line in bare.stdout.splitlines() if "not built" in line]
+    assert said == ["c: not built: cmake is not installed", "rust: not built: cargo is not installed",
+                    "ts: not built: node is not installed"], bare.stdout  # fmt: skip
+    strict = run("build", str(tree), "--into", str(tmp_path / "bare"), "--target", "c", env=env)
+    assert strict.returncode == 1 and strict.stderr == "ob3d build: cmake is not installed\n", strict.stderr
+
+
 def test_decode_starts_without_importing_the_schema_loader(tmp_path: Path) -> None:
     """ob3d decode imported the schema loader and jsonschema at start (0.55 s) though a
     file needs only the codec; the commands that read a schema import it themselves."""

@@ -55,6 +55,10 @@ class Target:
     # depth; one ending in a slash, folders only): written to the tree's own
     # .gitignore, and never called an unexpected file by ob3d generate --check.
     ignores: tuple[str, ...] = ()
+    # (source dir, build dir): a second build, with the language's sanitizers, of what
+    # the toolkit's own tests run under them (``ob3d build --sanitized`` makes it, in
+    # <build dir>-asan); None: the target has none
+    sanitized_builder: Callable[[Path, Path], None] | None = None
 
     def make_emitter(self) -> Emitter:
         """Its emitter: the one class of ``targets/<name>/emitter.py`` named ``EMITTER``

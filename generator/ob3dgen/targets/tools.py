@@ -14,6 +14,10 @@ def run(argv: list[str], env: dict[str, str] | None = None, cwd: Path | None = N
         raise RuntimeError(f"{' '.join(argv[:3])} failed:\n{done.stdout[-3000:]}{done.stderr[-3000:]}")
 
 
+class Missing(RuntimeError):
+    """A tool a builder needs is not installed (``ob3d build --skip-missing`` goes on without that target)."""
+
+
 def need(tool: str) -> None:
     if shutil.which(tool) is None:
-        raise RuntimeError(f"{tool} is not installed")
+        raise Missing(f"{tool} is not installed")

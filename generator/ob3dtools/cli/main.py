@@ -701,7 +701,8 @@ def cmd_build(args: argparse.Namespace) -> int:
         print(line, flush=True)
 
     try:
-        build(Path(args.dir), strict=not args.no_werror, tests=args.test, only=args.target or (), say=say)
+        build(Path(args.dir), strict=not args.no_werror, tests=args.test, only=args.target or (), say=say,
+              into=Path(args.into) if args.into else None, sanitized=args.sanitized, skip_missing=args.skip_missing)
     except RuntimeError as exc:
         print(f"ob3d build: {exc}", file=sys.stderr)
         return EXIT_INVALID
@@ -1045,6 +1046,11 @@ def parser() -> argparse.ArgumentParser:
 
     bd = sub.add_parser("build", help="build the codecs of a tree ob3d generate --out wrote (the targets that need it)")
     bd.add_argument("dir", help="the tree (one folder per target); programs go to DIR/build/<target>")
+    bd.add_argument("--into", metavar="OUT", help="build under OUT/<target> instead (setup.sh: generated/ into build/)")
+    bd.add_argument("--sanitized", action="store_true",
+                    help="also a copy built with the language's sanitizers, where a target has one (OUT/<target>-asan)")
+    bd.add_argument("--skip-missing", action="store_true",
+                    help="say and pass over a target whose compiler or tools are not installed, rather than fail")
     bd.add_argument("--test", action="store_true",
                     help="also build and run the tree's own unit tests and examples, warnings as errors")
     bd.add_argument("--no-werror", action="store_true", help="with --test: do not treat warnings as errors")

@@ -15,4 +15,5 @@ TARGET = Target(
     catalog_call=r"(ob3d_m_{id}\(|OB3D_T_{ID}\b)",
     phrase_prefix="OB3D_P_",
     test_templates=frozenset({"test_ob3d.c.j2"}),
+    sanitized_builder=build.build_c_sanitized,
 )

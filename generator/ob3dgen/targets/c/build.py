@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 from ..tools import need, run
+
+
+def _generator() -> list[str]:
+    """Ninja where it is installed (a build of many small files goes faster), else CMake's default."""
+    return ["-G", "Ninja"] if shutil.which("ninja") else []
 
 
 def build_c(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
@@ -14,7 +20,16 @@ def build_c(src: Path, out: Path, strict: bool, tests: bool = False) -> None:
     need("cmake")
     flags = ["-DCMAKE_BUILD_TYPE=Release", f"-DOB3D_BUILD_TESTS={'ON' if tests else 'OFF'}",
              f"-DOB3D_WERROR={'ON' if strict and tests else 'OFF'}"]  # fmt: skip
-    run(["cmake", "-S", str(src), "-B", str(out), *flags])
+    run(["cmake", "-S", str(src), "-B", str(out), *_generator(), *flags])
     run(["cmake", "--build", str(out)])
     if tests:
         run(["ctest", "--test-dir", str(out), "--output-on-failure"])
+
+
+def build_c_sanitized(src: Path, out: Path) -> None:
+    """A Debug build with AddressSanitizer and UndefinedBehaviorSanitizer, warnings as
+    errors, its unit tests built (the toolkit's tests run the CLI and them under it)."""
+    need("cmake")
+    flags = ["-DCMAKE_BUILD_TYPE=Debug", "-DOB3D_SANITIZE=ON", "-DOB3D_BUILD_TESTS=ON", "-DOB3D_WERROR=ON"]
+    run(["cmake", "-S", str(src), "-B", str(out), *_generator(), *flags])
+    run(["cmake", "--build", str(out)])
