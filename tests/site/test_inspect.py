@@ -646,7 +646,7 @@ def test_the_tree_and_the_bytes_are_one_selection(driver: Any, site: Path) -> No
         str(tag),
     )
     assert clicked, tag
-    what = "4 bytes: tag ATTR_Diffuse (0x00080001); in chunk 0, record 0."
+    what = "4 bytes: tag ATTR_Diffuse (0x00080001) (/tags/ATTR_Diffuse); in chunk 0, record 0."
     expected = f"Selected bytes {tag}–{tag + 3} (0x{tag:x}–0x{tag + 3:x}), {what}"
     time.sleep(0.3)  # the tree's own toggles, quiet, come a task later: they must not change the line
     assert line() == expected
@@ -840,6 +840,9 @@ def test_axe_finds_no_serious_violation_in_a_file_shown(driver: Any, site: Path)
                 driver.save_screenshot(str(ARTIFACTS / f"inspect-{name}-{'grid' if grid else 'ranges'}-{width}.png"))
             driver.find_element(By.ID, "grid").click()
     driver.set_window_size(1280, 1000)
+    # axe reads the stylesheets by XHR, which file:// refuses: those log lines are axe's, not the
+    # page's, and the browser keeps them for the next test's look at its log (the preview's failed)
+    driver.get_log("browser")
     assert found == []
 
 
@@ -906,4 +909,25 @@ def test_the_preview_draws_what_ob3d_preview_draws(driver: Any, site: Path) -> N
     assert _show(driver, "placed", files["placed"]) == "done"
     note = driver.execute_script("return document.getElementById('preview-note').textContent")
     assert note.startswith("3 polygons"), note
+    assert _severe(driver) == []
+
+
+def test_the_selection_line_says_a_floats_value_and_its_schema_path(driver: Any, site: Path) -> None:
+    """Floats showed no value in the bytes pane. A float's row and the selection line
+    now say the value its PREF variant reads, as struct reads the same bytes here, and
+    the line names the field's schema path as the error lines do (/tags/T/fields/N)."""
+    import struct
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "tag-hier-axes.ob3d").read_bytes()
+    assert _show(driver, "tag-hier-axes.ob3d", data) == "done"
+    at = data.find(bytes.fromhex("00040009")) + 4  # HIER_Axes' value, then its nine COORFLOATs (IEEESINGLE)
+    for k in range(9):
+        off = at + 4 * k
+        driver.execute_script("window.ob3dSelectBytes(arguments[0])", off)
+        line = driver.execute_script("return document.getElementById('selection').textContent")
+        value = struct.unpack(">f", data[off : off + 4])[0]
+        shown = re.search(r": axes\[(\d)\] \(COORFLOAT ieee-single\) = (\S+) \(/tags/HIER_Axes/fields/0\); ", line)
+        assert shown is not None, line
+        assert int(shown.group(1)) == k and float(shown.group(2)) == value, line
     assert _severe(driver) == []

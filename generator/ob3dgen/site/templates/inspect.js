@@ -374,19 +374,19 @@
     var buf = w.buf, heads = w.heads, variants = w.variants;
     if (fromChunk === RAW) { yield* rawLines(w, fromPos); return; }
     if (fromChunk === 0 && fromRecord < 0 && w.header) {
-      yield [0, 4, "FORM", "container.html#container"];
-      yield [4, 8, "ckSize " + u(buf, 4, 4), "container.html#container"];
-      yield [8, 12, "form type " + L.form.type, "container.html#container"];
+      yield [0, 4, "FORM", "container.html#container", "/container"];
+      yield [4, 8, "ckSize " + u(buf, 4, 4), "container.html#container", "/container"];
+      yield [8, 12, "form type " + L.form.type, "container.html#container", "/container"];
     }
     for (var ci = fromChunk; ci < heads.length; ci++) {
       var h = heads[ci], info = L.chunks[h.id];
       var href = info ? info.href : "json.html#raw";
       var resume = ci === fromChunk && fromRecord >= 0, limit = h.body + h.size;
-      var sizeSpan = [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container"];
+      var sizeSpan = [h.at + 4, h.at + 8, "ckSize " + h.size, "container.html#container", "/container"];
       // a place to start again from, as at each record: a file of many small chunks has few records
       if (ci > fromChunk || fromRecord < 0) yield { mark: [ci, -1, 0] };
       if (!resume) {
-        yield [h.at, h.at + 4, "chunk " + ci + " " + h.id, href];
+        yield [h.at, h.at + 4, "chunk " + ci + " " + h.id, href, info ? "/chunks/" + h.id : "/container"];
         yield sizeSpan;
         if (w.failAt >= h.at && w.failAt < h.body) {  // failed at its header (a second PREF, R4)
           yield* rawLines(w, h.body);
@@ -403,7 +403,7 @@
           pos = fromPos;
           first = fromRecord;
           count = u(buf, h.body, info.countSize);
-          countSpan = [h.body, h.body + info.countSize, info.countName + " " + count, href + "#record"];
+          countSpan = [h.body, h.body + info.countSize, info.countName + " " + count, href + "#record", "/chunks/" + h.id];
         } else if (info.countSize > limit - pos) {
           var cut = [pos, limit, info.countName + ": " + info.countSize + " bytes needed, " + (limit - pos) + " left", href + "#record"];
           if (pos < limit) out.push(cut);
@@ -411,7 +411,7 @@
           pos = -1;
         } else {
           count = u(buf, pos, info.countSize);
-          countSpan = [pos, pos + info.countSize, info.countName + " " + count, href + "#record"];
+          countSpan = [pos, pos + info.countSize, info.countName + " " + count, href + "#record", "/chunks/" + h.id];
           out.push(countSpan);
           pos += info.countSize;
           if (count * info.recordMin > limit - pos) {  // R28: checked before the first record
@@ -421,13 +421,13 @@
         }
         for (var ri = first; pos >= 0 && ri < count; ri++) {
           out.push({ mark: [ci, ri, pos] });
-          pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, countSpan, href + "#record", "record " + ri + ": ", out);
+          pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, countSpan, href + "#record", "/chunks/" + h.id + "/record", "record " + ri + ": ", out);
           if (pos < 0) break;  // what the record gave is yielded below, with its stop
           for (var k = 0; k < out.length; k++) yield out[k];
           out = [];
         }
       } else {
-        pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, sizeSpan, href + "#record", "", out);
+        pos = fields(w, info.fields, pos, limit, Object.assign({}, L.state), {}, sizeSpan, href + "#record", "/chunks/" + h.id + "/record", "", out);
       }
       if (pos >= 0 && pos < limit) {
         var left = [pos, limit, (limit - pos) + " bytes after the chunk's last field (R13)", "errata.html#R13"];
@@ -464,7 +464,7 @@
   // after them, or -1 where they do not fit (a stop pushed, blaming the whole field:
   // the count or length that claimed the missing bytes, the four bytes of an unknown
   // tag, a field cut short; `owner` when nothing at all is left for a field).
-  function fields(w, list, pos, limit, state, stateSpans, owner, href, prefix, out) {
+  function fields(w, list, pos, limit, state, stateSpans, owner, href, path, prefix, out) {
     var buf = w.buf, local = {}, localSpans = {};
     function stop(span, at, fresh) {  // fresh: a range not yet given, given here
       if (fresh) out.push(span);
@@ -479,7 +479,7 @@
       var f = list[fi], start = pos, label = "";
       if (f.kind === "tags") {
         if (f.size > limit - pos) return short(f, f.size, pos);
-        var n = u(buf, pos, f.size), countSpan = [pos, pos + f.size, prefix + f.name + " count " + n, href];
+        var n = u(buf, pos, f.size), countSpan = [pos, pos + f.size, prefix + f.name + " count " + n, href, path + "/" + fi];
         out.push(countSpan);
         pos += f.size;
         prefix = "";
@@ -488,9 +488,9 @@
           if (4 > limit - pos) return pos < limit ? short({ name: "tag" }, 4, pos) : stop(countSpan, pos);
           var value = u(buf, pos, 4), tag = L.tags[String(value)], hexValue = "0x" + value.toString(16).padStart(8, "0");
           if (!tag) return stop([pos, pos + 4, "tag " + hexValue + ": not defined by the schema (R17)", "errata.html#R17"], pos, true);
-          var tagSpan = [pos, pos + 4, "tag " + tag.name + " (" + hexValue + ")", tag.href];
+          var tagSpan = [pos, pos + 4, "tag " + tag.name + " (" + hexValue + ")", tag.href, "/tags/" + tag.name];
           out.push(tagSpan);
-          pos = fields(w, tag.fields, pos + 4, limit, state, stateSpans, tagSpan, tag.href + "#fields", "", out);
+          pos = fields(w, tag.fields, pos + 4, limit, state, stateSpans, tagSpan, tag.href + "#fields", "/tags/" + tag.name + "/fields", "", out);
           if (pos < 0) return -1;
         }
         continue;
@@ -509,7 +509,8 @@
           if ((v.size || 2) > limit - pos) return short({ name: name }, v.size || 2, pos);
           var size = v.size ? v.size : 2 + u(buf, pos, 2);
           if (size > limit - pos) return stop([pos, limit, prefix + name + ": text of " + (size - 2) + " bytes, " + (limit - pos - 2) + " left", href], pos + 2, true);
-          out.push([pos, pos + size, prefix + name + " (" + f.floatKind + " " + v.encoding + ")", href]);
+          // its value is read when the row is drawn (floatText): the walk of a million floats stays a walk
+          out.push([pos, pos + size, prefix + name + " (" + f.floatKind + " " + v.encoding + ")", href, path + "/" + fi, v]);
           prefix = "";
           pos += size;
         }
@@ -522,7 +523,7 @@
         label = " = " + (f.enum ? enumText(f.enum, local[f.name]) : local[f.name]);
       }
       pos += bytes;
-      var span = [start, pos, prefix + f.name + " (" + f.what + ")" + label, href];
+      var span = [start, pos, prefix + f.name + " (" + f.what + ")" + label, href, path + "/" + fi];
       localSpans[f.name] = span;
       (f.sets || []).forEach(function (s) { state[s] = local[f.name]; stateSpans[s] = span; });
       out.push(span);
@@ -606,13 +607,23 @@
     if (e - 1 > last) cell.appendChild(document.createTextNode(" … " + (e - s) + " bytes"));
     return cell;
   }
+  // A range's label as its row and the selection line say it: a float's with the value
+  // its variant reads (the walk leaves it to be read here, for the rows drawn).
+  function spanLabel(w, s) {
+    var v = s[5];
+    if (!v) return s[2];
+    if (v.size) return s[2] + " = " + readAt(w.buf, s[0], v.size, v.encoding, false);
+    var text = "";
+    for (var i = s[0] + 2; i < s[1]; i++) text += String.fromCharCode(w.buf[i]);
+    return s[2] + " = " + JSON.stringify(text);
+  }
   function spanRow(w, s, mark) {
     var r = el("div", "hex-row");
     r.appendChild(el("code", "off", String(s[0])));
     r.appendChild(bytesCell(w, s[0], s[1], mark));
     r.appendChild(el("code", "ascii", ascii(w.buf, s[0], Math.min(16, s[1] - s[0]))));
     var label = el("span", "label");
-    if (s[2] !== null) label.appendChild(link(s[3], s[2]));
+    if (s[2] !== null) label.appendChild(link(s[3], spanLabel(w, s)));
     else {
       r.classList.add("unread");
       label.textContent = "not read: after the failure";
@@ -802,7 +813,8 @@
           goTo(String(off));
           var node = where ? selectInTree(where[0], where[1]) : null;
           said("Selected bytes " + span[0] + "–" + (span[1] - 1) + " (0x" + span[0].toString(16) + "–0x" + (span[1] - 1).toString(16) +
-            "), " + (span[1] - span[0]) + " bytes: " + (span[2] === null ? "not read, after the failure" : span[2]) + (node ? "; in " + node : "") + ".");
+            "), " + (span[1] - span[0]) + " bytes: " + (span[2] === null ? "not read, after the failure" : spanLabel(w, span)) +
+            (span[4] ? " (" + span[4] + ")" : "") + (node ? "; in " + node : "") + ".");
         };
         finished();
       }
@@ -1581,6 +1593,7 @@
       selectBytes(Number(at));
     });
     window.ob3dInspect = show; // for scripts and tests: show(name, Uint8Array)
+    window.ob3dSelectBytes = function (off) { if (selectBytes) selectBytes(off); };  // as a click on that byte
     document.body.dataset.state = "ready";
     if (!linked()) kept();
     window.addEventListener("hashchange", linked);  // another example opened while here
