@@ -4,7 +4,9 @@ the differential properties) against any reader, writer or testee.
 Test names are stable: ``Required.Decode.<entry>``, ``Required.Reject.<entry>``,
 ``Recommended.Category.<entry>``, ``Recommended.Canonical.<entry>``,
 ``Required.Encode.<entry>``, ``Required.RejectModel.<entry>``,
-``Required.Property.<property>``.  Required tests decide conformance;
+``Required.Property.<property>``, and for our own codecs (``--codec all``)
+``Required.Agreement.<codec>.<entry>`` and ``Required.Agreement.<codec>.mutated``.
+Required tests decide conformance;
 Recommended ones are reported the same way.  A failure list names tests that
 are expected to fail, one a line; a listed test that passes, or a listed
 name that matches no test, is itself a failure, so lists only shrink.
@@ -210,6 +212,64 @@ def corpus_tests(
             )
 
 
+MUTATED = 150  # seeded bit flips and truncations of the corpus's valid files, for the agreement
+
+
+def mutated(entries: list[Entry], n: int = MUTATED) -> list[bytes]:
+    """``n`` files made from the valid corpus files, each cut short (three in ten) or
+    with one to three bits flipped, from one seed: the same files on every run."""
+    import random
+
+    rng = random.Random(99)
+    files = [e.input_path.read_bytes() for e in entries if e.kind == "valid"]
+    out = []
+    for _ in range(n):
+        data = bytearray(rng.choice(files))
+        if rng.random() < 0.3:
+            data = data[: rng.randrange(len(data))]
+        else:
+            for _ in range(rng.randint(1, 3)):
+                data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
+        out.append(bytes(data))
+    return out
+
+
+# OB3D-JSON no corpus file holds, which the encoders must refuse alike (bad-model)
+MODEL_ERRORS = (
+    b"not json",
+    b'{"format":"OB3D-JSON/1"}',
+    b'{"format":"OB3D-JSON/1","chunks":[{"id":"ZZZZ"}]}',
+)
+
+
+def agreement_tests(codecs: Codecs, entries: list[Entry]) -> Iterable[Result]:
+    """Our codecs against the first (the Python codec), beyond what a third-party
+    reader is held to: for every corpus file the same answer byte for byte, strictly
+    and leniently (R17), so the same JSON and the same error line, category, offset
+    and message; for every invalid OB3D-JSON file, and MODEL_ERRORS, the same encoder
+    line; and the same answers for the mutated files (this was a test module of its
+    own, tests/conformance/test_cross_codec.py, which a CI run without a codec skipped)."""
+    (ref_name, ref), *others = codecs.exact()
+
+    def said(a: Answer) -> str:
+        return f"{a.status}: {a.payload[:300].decode('utf-8', 'replace')}"
+
+    cases = [(e.name, ("encode",) if e.kind == "invalid-json" else ("decode", "lenient"), [e.input_path.read_bytes()])
+             for e in entries]  # fmt: skip
+    cases += [("mutated", ("decode",), mutated(entries)), ("model-errors", ("encode",), list(MODEL_ERRORS))]
+    for entry, ops, inputs in cases:
+        asked = [(op, data, ref.request(op, data)) for op in ops for data in inputs]  # the reference, once
+        for name, c in others:
+            start, problem = time.monotonic(), ""
+            for op, data, want in asked:
+                got = c.request(op, data)
+                if (got.status, got.payload) != (want.status, want.payload):
+                    problem = f"{op} of {data[:24].hex()}...: {name} says {said(got)}; {ref_name} says {said(want)}"
+                    break
+            yield Result(f"Required.Agreement.{name}.{entry}", "failed" if problem else "passed", problem,
+                         time.monotonic() - start)
+
+
 def property_tests(codecs: Codecs, examples: int) -> Iterable[Result]:
     from ob3dgen.paths import DEFAULT_SCHEMA
     from ob3dgen.schema.loader import load_schema
@@ -346,16 +406,22 @@ def run_targets(
     junit: Path | None,
     quiet: bool = False,
     update: bool = False,
+    agreement: Codecs | None = None,
 ) -> int:
     entries = load()
     results: list[Result] = []
     several = len(targets) > 1
     total = sum(len(entries) * 2 for _ in targets) + (4 if property_codecs else 0)
+    total += (len(entries) + 2) * (len(agreement.exact()) - 1) if agreement is not None else 0
     progress = Progress(total)
     for t in targets:
         for r in corpus_tests(t.codec, entries, t.decode, t.encode, stream=t.label != "reader"):
             if several:
                 r.name = f"{t.label}/{r.name}"
+            results.append(r)
+            progress.step(r)
+    if agreement is not None:
+        for r in agreement_tests(agreement, entries):
             results.append(r)
             progress.step(r)
     if property_codecs is not None:
@@ -421,7 +487,9 @@ def run_cli(
             opened.append(everything)
             property_codecs = everything
     try:
-        return run_targets(targets, property_codecs, examples, failure_list, junit, update=update)
+        # our codecs agree with each other exactly, where a third-party reader need only conform
+        return run_targets(targets, property_codecs, examples, failure_list, junit, update=update,
+                           agreement=property_codecs if codec == "all" else None)
     finally:
         for group in opened:
             close(group)

@@ -45,7 +45,7 @@ TIERS: dict[str, str] = {
     "test_schema_corners": "toolchain", "test_second_schema": "toolchain", "test_third_schema": "toolchain",
     "test_ts_package": "toolchain",
     "test_docs": "browser", "test_inspect": "browser",
-    "test_bench": "slow", "test_conformance": "slow", "test_cross_codec": "slow", "test_hostile_tools": "slow",
+    "test_bench": "slow", "test_conformance": "slow", "test_hostile_tools": "slow",
     "test_json_reader": "slow", "test_agreement": "slow", "test_memory_bounds": "slow",
     "test_cli_io": "slow", "test_stream": "slow", "test_sweeps": "slow", "test_tool_memory": "slow",
     "test_view": "slow",

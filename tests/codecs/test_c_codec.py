@@ -1,6 +1,6 @@
 """The generated C codec: ctest, sanitizers, valgrind, strict compilers, constant
-memory on a count bomb, and a short fuzz run (agreement with the other codecs
-is in test_cross_codec.py)."""
+memory on a count bomb, and a short fuzz run (its agreement with the other codecs
+is `ob3d conformance --codec all`'s, tests/conformance/test_conformance.py)."""
 
 from __future__ import annotations
 

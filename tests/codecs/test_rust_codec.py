@@ -1,7 +1,7 @@
 """The generated Rust crate: rustfmt, clippy, rustdoc and cargo test clean, no
 panic on any malformed input, constant memory on a count bomb (its fuzz target's
 short run is tests/codecs/test_ossfuzz.py's, as OSS-Fuzz builds it; agreement with the
-other codecs is in test_cross_codec.py)."""
+other codecs is `ob3d conformance --codec all`'s)."""
 
 from __future__ import annotations
 

@@ -82,6 +82,37 @@ def test_all_our_codecs_pass_and_the_counts_are_printed() -> None:
         assert f"Required.Property.{prop}: 300 examples" in done.stdout
 
 
+def test_the_agreement_catches_a_codec_whose_error_line_differs_by_one_character() -> None:
+    """Our codecs must give Python's answers byte for byte (tests/conformance/test_cross_codec.py
+    held them to it, and was skipped by a run without a compiled codec; it is now part of
+    `ob3d conformance --codec all`). A codec that says one invalid file's error one
+    character differently, or reads one mutated file otherwise, fails exactly those checks."""
+    from ob3d_conformance.protocol import Answer, InProcess
+    from ob3d_conformance.runner import MUTATED, agreement_tests, mutated
+    from ob3d_conformance.testee import python_handler
+
+    entries = [e for e in ENTRIES if e.name in ("unknown-tag", "vert", "json-unknown-tag")]
+    python, flipped = python_handler(), mutated(entries)  # made from the valid files among them, seeded
+    assert len(flipped) == MUTATED and len(set(flipped)) > MUTATED // 2 and flipped == mutated(entries)
+    unknown = (corpus.CORPUS / "invalid" / "unknown-tag.ob3d").read_bytes()
+
+    def off_by_one(op: str, data: bytes) -> Answer:
+        a = python(op, data)
+        if data == unknown and op == "decode":  # "tag 0x000b0003 in record 0 ..." with record 1
+            return Answer(a.status, a.payload.replace(b"record 0", b"record 1"))
+        if data == flipped[7]:
+            return Answer("ok" if a.status == "failure" else "failure", a.payload)
+        return a
+
+    fine = {r.name: r.outcome for r in agreement_tests(Codecs({"python": InProcess(python), "twin": InProcess(python)}),
+                                                        entries)}  # fmt: skip
+    assert set(fine.values()) == {"passed"} and len(fine) == len(entries) + 2, fine
+    results = list(agreement_tests(Codecs({"python": InProcess(python), "odd": InProcess(off_by_one)}), entries))
+    failed = {r.name: r.detail for r in results if r.outcome == "failed"}
+    assert set(failed) == {"Required.Agreement.odd.unknown-tag", "Required.Agreement.odd.mutated"}, failed
+    assert "record 1" in failed["Required.Agreement.odd.unknown-tag"], failed
+
+
 def test_the_toy_reader_passes_with_its_failure_list(tmp_path: Path) -> None:
     reader = f"{sys.executable} {TOY / 'toy_reader.py'} {{file}}"
     done = conformance(
