@@ -12,31 +12,24 @@ from __future__ import annotations
 import importlib
 import os
 import struct
-import warnings
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, BinaryIO
 
 from . import _messages as M
 from ._container import (
-    RELEASE_EVERY,
     Container,
     FormWriter,
-    Head,
     RecordEncoder,
-    describe,
-    find_pref,
-    form_end,
-    headers,
-    mapped,
-    release,
+    Tables,
+    decode_file,
+    end_of_records,
     seekable,
-    walk,
+    stream_file,
 )
 from ._runtime import (
     FloatCodec,
     ModelProblem,
-    Ob3dError,
     Reader,
     check_lines,
     fail,
@@ -1821,9 +1814,7 @@ def _e_tags(out: bytearray, tags: list[Tag], s: Settings, st: _State, count_size
 # ---------------------------------------------------------------- chunks
 
 
-def _end(r: Reader, path: str) -> None:
-    if r.pos != r.end:
-        fail_with(M.records_leftover(r.end - r.pos), r.pos, path)
+_end = end_of_records
 
 
 def _d_pref(r: Reader, s: Settings) -> PrefChunk:
@@ -2398,14 +2389,6 @@ def _read_pref(buf: Any, body: int, size: int) -> tuple[Settings, Chunk]:
     return settings, decoded
 
 
-def _walk(buf: Any) -> tuple[list[Head], int, Settings, Chunk | None]:
-    """R27 steps 1 to 3: the FORM header, every chunk header, and the PREF chunk."""
-    heads, pref_index = walk(buf, _CONTAINER)
-    if pref_index < 0:
-        return heads, pref_index, DEFAULT_SETTINGS, None
-    _, body, size = heads[pref_index]
-    settings, pref_chunk = _read_pref(buf, body, size)
-    return heads, pref_index, settings, pref_chunk
 
 
 def _accelerator() -> Any:
@@ -2449,28 +2432,8 @@ def decode(data: bytes | bytearray | memoryview, strict: bool = True, *, pure: b
         made: Document | None = _ACCEL.decode(data)
         if made is not None:
             return made
-    buf = bytes(data)
-    heads, pref_index, settings, pref_chunk = _walk(buf)
     doc = Document()
-    chunks = doc.chunks
-    for index, (ident, body, size) in enumerate(heads):
-        if index == pref_index:
-            assert pref_chunk is not None
-            chunks.append(pref_chunk)
-            continue
-        dec = _CHUNK_DECODERS.get(ident)
-        if dec is None:
-            chunks.append(RawChunk(ident.decode("latin-1"), buf[body:body + size]))
-            continue
-        try:
-            chunks.append(dec(Reader(buf, body, body + size), settings))
-        except Ob3dError as exc:
-            if strict:
-                raise
-            note = f"chunk {index} ({describe(ident)}) kept verbatim: {exc}"
-            doc.warnings.append(note)
-            warnings.warn(note, stacklevel=2)
-            chunks.append(RawChunk(ident.decode("latin-1"), buf[body:body + size]))
+    doc.chunks, doc.warnings = decode_file(_TABLES, bytes(data), strict)
     return doc
 
 
@@ -2500,6 +2463,12 @@ class StreamRecord:
     record: Any
 
 
+# what the file walks of the runtime (_container.py) need of this schema
+_TABLES: Tables[Settings, Chunk] = Tables(
+    _CONTAINER, DEFAULT_SETTINGS, _read_pref, _CHUNK_DECODERS, _RECORD_DECODERS, RawChunk, StreamChunk, StreamRecord
+)
+
+
 def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | StreamRecord]:
     """Decode a file one record at a time, in memory independent of its size.
 
@@ -2508,37 +2477,7 @@ def stream(source: str | os.PathLike[str] | BinaryIO) -> Iterator[StreamChunk | 
     moves on.  Checks and errors are those of strict ``decode``, met in the
     same order; records already yielded stay valid.
     """
-    with mapped(source) as buf:
-        end = form_end(buf, _CONTAINER)
-        pref_index, pref_body, pref_size = find_pref(buf, end, _CONTAINER)
-        settings, pref_chunk = _read_pref(buf, pref_body, pref_size) if pref_index >= 0 else (DEFAULT_SETTINGS, None)
-        form_size = end - 8
-        released = 0
-        for index, (ident, body, size) in enumerate(headers(buf, end)):
-            name = ident.decode("latin-1")
-            entry = _RECORD_DECODERS.get(ident)
-            if entry is None or index == pref_index:
-                if index == pref_index:
-                    value = pref_chunk
-                else:
-                    dec = _CHUNK_DECODERS.get(ident)
-                    if dec is None:
-                        value = RawChunk(name, bytes(buf[body:body + size]))
-                    else:
-                        value = dec(Reader(buf, body, body + size), settings)
-                yield StreamChunk(index, name, body - 8, size, value, 0, settings, form_size)
-                continue
-            count_size, min_size, count_name, decode_record = entry
-            r = Reader(buf, body, body + size)
-            path = f"/chunks/{name}"
-            count = r.read_int(count_size, False, path + "/count")
-            r.check_count(count, min_size, path, count_name)
-            yield StreamChunk(index, name, body - 8, size, None, count, settings, form_size)
-            for i in range(count):
-                yield StreamRecord(index, name, i, decode_record(r, settings, i))
-                if r.pos - released > RELEASE_EVERY:
-                    released = release(buf, released, r.pos)
-            _end(r, path)
+    return stream_file(_TABLES, source)
 
 
 def _pref_of(chunk: PrefChunk, index: int) -> Settings:

@@ -10,16 +10,19 @@
 
 import {
   type Container,
+  type DecodeTables,
   FormWriter,
   type Input,
+  type RecordDecoder,
   type RecordEncoder,
   type Sink,
-  findPref,
-  formEnd,
-  headers,
-  memoryInput,
-  walk,
-  windowed,
+  type StreamChunk as Chunk0,
+  type StreamInput,
+  type StreamRecord as Record0,
+  decodeFile,
+  end,
+  gather,
+  streamFile,
 } from "./container.js";
 import * as M from "./messages.js";
 import {
@@ -28,7 +31,6 @@ import {
   ModelProblem,
   Ob3dError,
   Reader,
-  type Source,
   checkLines,
   failModel,
   failWith,
@@ -1859,9 +1861,6 @@ function eTags(out: ByteSink, tags: T.Tag[], s: Settings, st: State, countSize: 
 
 // ---------------------------------------------------------------- chunks
 
-function end(r: Reader, path: string): void {
-  if (r.pos !== r.end) failWith(M.recordsLeftover(r.end - r.pos), r.pos, path);
-}
 
 function dPref(r: Reader, _s: Settings): T.PrefChunk {
   const o_preflines = r.pos;
@@ -2367,18 +2366,11 @@ const CHUNK_DECODERS = new Map<number, (r: Reader, s: Settings) => T.Chunk>([
   [0x44495350, dDisp],
 ]);
 
-interface RecordDecoder {
-  countSize: number;
-  minSize: number;
-  countName: string;
-  decode: (r: Reader, s: Settings, i: number) => AnyRecord;
-}
-
 /** A record of any chunk of records. */
 export type AnyRecord = T.MacrRecord | T.SbasRecord | T.TrgbRecord | T.VertRecord | T.EdgeRecord | T.SplnRecord | T.PrimRecord | T.HierRecord | T.AttrRecord | T.TxtrRecord | T.ObsvRecord | T.DispRecord;
 
 /** Chunks of records: what streaming reads one record at a time. */
-const RECORD_DECODERS = new Map<number, RecordDecoder>([
+const RECORD_DECODERS = new Map<number, RecordDecoder<Settings, AnyRecord>>([
   [0x4D414352, { countSize: 4, minSize: 8, countName: "NumMacros", decode: drMacr }],
   [0x53424153, { countSize: 4, minSize: 36, countName: "NumSBASes", decode: drSbas }],
   [0x54524742, { countSize: 4, minSize: 2, countName: "NumTRGBs", decode: drTrgb }],
@@ -2485,104 +2477,38 @@ export interface DecodeOptions {
  * `Document.warnings`; framing and PREF errors stay fatal.
  */
 export function decode(data: Uint8Array, options: DecodeOptions = {}): T.Document {
-  const strict = options.strict ?? true;
-  const input = memoryInput(data);
-  const [heads, prefIndex] = walk(input, CONTAINER);
-  let settings = DEFAULT_SETTINGS;
-  let pref: T.Chunk | null = null;
-  if (prefIndex >= 0) [settings, pref] = readPref(input, heads[prefIndex]!.body, heads[prefIndex]!.size);
-  const doc: T.Document = { chunks: [] };
-  const warnings: string[] = [];
-  heads.forEach((h, index) => {
-    if (index === prefIndex) {
-      doc.chunks.push(pref!);
-      return;
-    }
-    const dec = CHUNK_DECODERS.get(h.id);
-    if (dec === undefined) {
-      doc.chunks.push({ id: h.name, raw: data.slice(h.body, h.body + h.size) });
-      return;
-    }
-    try {
-      doc.chunks.push(dec(new Reader(data, h.body, h.body + h.size), settings));
-    } catch (exc) {
-      if (strict || !(exc instanceof Ob3dError)) throw exc;
-      warnings.push(`chunk ${index} (${h.described}) kept verbatim: ${exc.message}`);
-      doc.chunks.push({ id: h.name, raw: data.slice(h.body, h.body + h.size) });
-    }
-  });
-  if (warnings.length) doc.warnings = warnings;
-  return doc;
+  return decodeFile(TABLES, data, options.strict ?? true);
 }
+
+/** What the file walks of the runtime (container.ts) need of this schema. */
+const TABLES: DecodeTables<Settings, T.Chunk, AnyRecord> = {
+  container: CONTAINER,
+  defaultSettings: DEFAULT_SETTINGS,
+  readPref,
+  chunkDecoders: CHUNK_DECODERS,
+  recordDecoders: RECORD_DECODERS,
+  raw: (id, raw) => ({ id, raw }),
+};
 
 // ---------------------------------------------------------------- streaming decode
 
 /** A chunk met while streaming: its place, ID and size; `value` is the whole
  * chunk for chunks without records (PREF, unknown ones), and null for chunks
  * of records, whose `records` StreamRecords follow. */
-export interface StreamChunk {
-  kind: "chunk";
-  index: number;
-  id: string;
-  offset: number;
-  size: number;
-  value: T.Chunk | null;
-  records: number;
-  /** The file's, from its PREF chunk (R4): what a Writer copying it needs. */
-  settings: Settings;
-  /** The FORM's ckSize, which a Writer to a destination that cannot seek needs. */
-  formSize: number;
-}
+export type StreamChunk = Chunk0<Settings, T.Chunk>;
 
 /** One record of the chunk `chunkIndex`, decoded on its own. */
-export interface StreamRecord {
-  kind: "record";
-  chunkIndex: number;
-  id: string;
-  index: number;
-  record: AnyRecord;
-}
+export type StreamRecord = Record0<AnyRecord>;
 
-/** A file to stream: its bytes in memory, or a size and a Source (a file read piece by piece). */
-export type StreamInput = Uint8Array | { size: number; source: Source };
+export type { StreamInput };
 
 /**
  * Decode a file one record at a time, in memory independent of its size when
  * it is read through a Source.  Checks and errors are those of strict
  * `decode`, met in the same order; records already yielded stay valid.
  */
-export function* stream(file: StreamInput): Generator<StreamChunk | StreamRecord> {
-  const source: Source | null = file instanceof Uint8Array ? null : file.source;
-  const input: Input = file instanceof Uint8Array ? memoryInput(file) : windowed(file.size, file.source);
-  const formEndAt = formEnd(input, CONTAINER);
-  const [prefIndex, prefBody, prefSize] = findPref(input, formEndAt, CONTAINER);
-  const [settings, pref] = prefIndex >= 0 ? readPref(input, prefBody, prefSize) : [DEFAULT_SETTINGS, null];
-  const formSize = formEndAt - 8;
-  let index = 0;
-  for (const h of headers(input, formEndAt)) {
-    const entry = RECORD_DECODERS.get(h.id);
-    if (entry === undefined || index === prefIndex) {
-      let value: T.Chunk;
-      if (index === prefIndex) {
-        value = pref!;
-      } else {
-        const dec = CHUNK_DECODERS.get(h.id);
-        const body = input.at(h.body, h.size);
-        value = dec === undefined ? { id: h.name, raw: body.slice() } : dec(new Reader(body, h.body, h.body + h.size, null, h.body), settings);
-      }
-      yield { kind: "chunk", index, id: h.name, offset: h.body - 8, size: h.size, value, records: 0, settings, formSize };
-      index++;
-      continue;
-    }
-    const r = source === null ? new Reader(file as Uint8Array, h.body, h.body + h.size) : new Reader(new Uint8Array(0), h.body, h.body + h.size, source, h.body);
-    const path = `/chunks/${h.name}`;
-    const count = r.readInt(entry.countSize, false, path + "/count");
-    r.checkCount(count, entry.minSize, path, entry.countName);
-    yield { kind: "chunk", index, id: h.name, offset: h.body - 8, size: h.size, value: null, records: count, settings, formSize };
-    for (let i = 0; i < count; i++) yield { kind: "record", chunkIndex: index, id: h.name, index: i, record: entry.decode(r, settings, i) };
-    end(r, path);
-    index++;
-  }
+export function stream(file: StreamInput): Generator<StreamChunk | StreamRecord> {
+  return streamFile(TABLES, file);
 }
 
 /**
@@ -2597,27 +2523,7 @@ export function* stream(file: StreamInput): Generator<StreamChunk | StreamRecord
 export async function* streamFrom(
   input: ReadableStream<Uint8Array> | AsyncIterable<Uint8Array>,
 ): AsyncGenerator<StreamChunk | StreamRecord> {
-  const pieces: Uint8Array[] = [];
-  let size = 0;
-  if ("getReader" in input) {
-    const reader = input.getReader();
-    for (let next = await reader.read(); !next.done; next = await reader.read()) {
-      pieces.push(next.value);
-      size += next.value.length;
-    }
-  } else {
-    for await (const piece of input) {
-      pieces.push(piece);
-      size += piece.length;
-    }
-  }
-  const whole = new Uint8Array(size);
-  let at = 0;
-  for (const piece of pieces) {
-    whole.set(piece, at);
-    at += piece.length;
-  }
-  yield* stream(whole);
+  yield* stream(await gather(input));
 }
 
 // ---------------------------------------------------------------- encoding

@@ -11,7 +11,18 @@
  * `Container`; the messages are the catalog's, as in every codec.
  */
 import * as M from "./messages.js";
-import { ByteSink, ModelProblem, type Source, describeId, failModel, failWith, latin1, putInt } from "./runtime.js";
+import {
+  ByteSink,
+  ModelProblem,
+  Ob3dError,
+  Reader,
+  type Source,
+  describeId,
+  failModel,
+  failWith,
+  latin1,
+  putInt,
+} from "./runtime.js";
 
 /** What the schema says of its container: IDs as their four bytes. */
 export interface Container {
@@ -147,6 +158,165 @@ export function findPref(input: Input, formEndAt: number, c: Container): [number
     index++;
   }
   return found;
+}
+
+// ---------------------------------------------------------------- decoding files
+
+/** A chunk of records, for streaming: its count's width and name, the least a
+ * record takes (R28's bound) and the decoder of one record. */
+export interface RecordDecoder<S, R> {
+  countSize: number;
+  minSize: number;
+  countName: string;
+  decode: (r: Reader, s: S, i: number) => R;
+}
+
+/**
+ * What a schema's codec gives the file walks below, for settings of type S,
+ * chunks of type C and records of type R: its container, how its settings
+ * chunk is read (R27 step 3), its chunk decoders and those of its chunks of
+ * records by ID (the 32-bit value of the four bytes), and the chunk that
+ * keeps an unknown or unreadable chunk's bytes verbatim.
+ */
+export interface DecodeTables<S, C, R> {
+  container: Container;
+  defaultSettings: S;
+  readPref: (input: Input, body: number, size: number) => [S, C];
+  chunkDecoders: ReadonlyMap<number, (r: Reader, s: S) => C>;
+  recordDecoders: ReadonlyMap<number, RecordDecoder<S, R>>;
+  raw: (id: string, bytes: Uint8Array) => C;
+}
+
+/** A chunk's records end where its ckSize says (R13). */
+export function end(r: Reader, path: string): void {
+  if (r.pos !== r.end) failWith(M.recordsLeftover(r.end - r.pos), r.pos, path);
+}
+
+/** Whole decoding (R27): the container, the settings chunk, then every chunk in
+ * file order; not strict, a chunk whose content cannot be read is kept verbatim
+ * and named in `warnings`, while framing and settings errors stay fatal. */
+export function decodeFile<S, C, R>(t: DecodeTables<S, C, R>, data: Uint8Array, strict: boolean): { chunks: C[]; warnings?: string[] } {
+  const input = memoryInput(data);
+  const [heads, prefIndex] = walk(input, t.container);
+  let settings = t.defaultSettings;
+  let pref: C | null = null;
+  if (prefIndex >= 0) [settings, pref] = t.readPref(input, heads[prefIndex]!.body, heads[prefIndex]!.size);
+  const doc: { chunks: C[]; warnings?: string[] } = { chunks: [] };
+  const warnings: string[] = [];
+  heads.forEach((h, index) => {
+    if (index === prefIndex) {
+      doc.chunks.push(pref!);
+      return;
+    }
+    const dec = t.chunkDecoders.get(h.id);
+    if (dec === undefined) {
+      doc.chunks.push(t.raw(h.name, data.slice(h.body, h.body + h.size)));
+      return;
+    }
+    try {
+      doc.chunks.push(dec(new Reader(data, h.body, h.body + h.size), settings));
+    } catch (exc) {
+      if (strict || !(exc instanceof Ob3dError)) throw exc;
+      warnings.push(`chunk ${index} (${h.described}) kept verbatim: ${exc.message}`);
+      doc.chunks.push(t.raw(h.name, data.slice(h.body, h.body + h.size)));
+    }
+  });
+  if (warnings.length) doc.warnings = warnings;
+  return doc;
+}
+
+/** A chunk met while streaming: its place, ID and size; `value` is the whole
+ * chunk for chunks without records (the settings chunk, unknown ones), and null
+ * for chunks of records, whose `records` StreamRecords follow. */
+export interface StreamChunk<S, C> {
+  kind: "chunk";
+  index: number;
+  id: string;
+  offset: number;
+  size: number;
+  value: C | null;
+  records: number;
+  /** The file's, from its settings chunk (R4): what a Writer copying it needs. */
+  settings: S;
+  /** The FORM's ckSize, which a Writer to a destination that cannot seek needs. */
+  formSize: number;
+}
+
+/** One record of the chunk `chunkIndex`, decoded on its own. */
+export interface StreamRecord<R> {
+  kind: "record";
+  chunkIndex: number;
+  id: string;
+  index: number;
+  record: R;
+}
+
+/** A file to stream: its bytes in memory, or a size and a Source (a file read piece by piece). */
+export type StreamInput = Uint8Array | { size: number; source: Source };
+
+/** Streaming decode: a record at a time, in memory independent of the file's size
+ * when it is read through a Source; the checks and errors of strict decodeFile,
+ * met in the same order. */
+export function* streamFile<S, C, R>(t: DecodeTables<S, C, R>, file: StreamInput): Generator<StreamChunk<S, C> | StreamRecord<R>> {
+  const source: Source | null = file instanceof Uint8Array ? null : file.source;
+  const input: Input = file instanceof Uint8Array ? memoryInput(file) : windowed(file.size, file.source);
+  const formEndAt = formEnd(input, t.container);
+  const [prefIndex, prefBody, prefSize] = findPref(input, formEndAt, t.container);
+  const [settings, pref] = prefIndex >= 0 ? t.readPref(input, prefBody, prefSize) : [t.defaultSettings, null];
+  const formSize = formEndAt - 8;
+  let index = 0;
+  for (const h of headers(input, formEndAt)) {
+    const entry = t.recordDecoders.get(h.id);
+    if (entry === undefined || index === prefIndex) {
+      let value: C;
+      if (index === prefIndex) {
+        value = pref!;
+      } else {
+        const dec = t.chunkDecoders.get(h.id);
+        const body = input.at(h.body, h.size);
+        value = dec === undefined ? t.raw(h.name, body.slice()) : dec(new Reader(body, h.body, h.body + h.size, null, h.body), settings);
+      }
+      yield { kind: "chunk", index, id: h.name, offset: h.body - 8, size: h.size, value, records: 0, settings, formSize };
+      index++;
+      continue;
+    }
+    const r = source === null ? new Reader(file as Uint8Array, h.body, h.body + h.size) : new Reader(new Uint8Array(0), h.body, h.body + h.size, source, h.body);
+    const path = `/chunks/${h.name}`;
+    const count = r.readInt(entry.countSize, false, path + "/count");
+    r.checkCount(count, entry.minSize, path, entry.countName);
+    yield { kind: "chunk", index, id: h.name, offset: h.body - 8, size: h.size, value: null, records: count, settings, formSize };
+    for (let i = 0; i < count; i++) yield { kind: "record", chunkIndex: index, id: h.name, index: i, record: entry.decode(r, settings, i) };
+    end(r, path);
+    index++;
+  }
+}
+
+/** A file that arrives in pieces (a ReadableStream, or any async iterable of
+ * Uint8Array), gathered whole: R27 checks the FORM's size against the whole
+ * input and walks every chunk header before the first chunk's content, so no
+ * item is known good before the last piece has arrived. */
+export async function gather(input: ReadableStream<Uint8Array> | AsyncIterable<Uint8Array>): Promise<Uint8Array> {
+  const pieces: Uint8Array[] = [];
+  let size = 0;
+  if ("getReader" in input) {
+    const reader = input.getReader();
+    for (let next = await reader.read(); !next.done; next = await reader.read()) {
+      pieces.push(next.value);
+      size += next.value.length;
+    }
+  } else {
+    for await (const piece of input) {
+      pieces.push(piece);
+      size += piece.length;
+    }
+  }
+  const whole = new Uint8Array(size);
+  let at = 0;
+  for (const piece of pieces) {
+    whole.set(piece, at);
+    at += piece.length;
+  }
+  return whole;
 }
 
 // ---------------------------------------------------------------- the stream writer's framing

@@ -16,13 +16,14 @@ import os
 import shutil
 import struct
 import tempfile
+import warnings
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, BinaryIO, Generic, NoReturn, TypeVar
 
 from . import _messages as M
-from ._runtime import ModelProblem, fail_model, fail_with
+from ._runtime import ModelProblem, Ob3dError, Reader, fail_model, fail_with
 
 _U32 = struct.Struct(">I")
 RELEASE_EVERY = 16 << 20  # streaming gives back decoded pages every 16 MiB
@@ -169,6 +170,112 @@ def seekable(dest: BinaryIO) -> bool:
 
 
 S = TypeVar("S")
+C = TypeVar("C")
+
+
+# ---------------------------------------------------------------- decoding files
+
+
+@dataclass(frozen=True, slots=True)
+class Tables(Generic[S, C]):
+    """What a schema's codec gives the file walks below, for settings of type S and
+    chunks of type C: its container, how its settings chunk is read (R27 step 3),
+    its chunk decoders and those of its chunks of records by ID, each of the latter
+    as (count size, least record size for R28, count name, record decoder), and the
+    chunk that keeps an unknown or unreadable chunk's bytes verbatim; and the items
+    streaming yields, the codec's own classes."""
+
+    container: Container
+    default_settings: S
+    read_pref: Callable[[Any, int, int], tuple[S, C]]
+    chunk_decoders: dict[bytes, Callable[[Reader, S], C]]
+    record_decoders: dict[bytes, tuple[int, int, str, Callable[[Reader, S, int], Any]]]
+    raw: Callable[[str, bytes], C]
+    stream_chunk: Callable[..., Any]  # (index, id, offset, size, value, records, settings, form size)
+    stream_record: Callable[[int, str, int, Any], Any]  # (chunk index, id, index, record)
+
+
+def end_of_records(r: Reader, path: str) -> None:
+    """A chunk's records end where its ckSize says (R13)."""
+    if r.pos != r.end:
+        fail_with(M.records_leftover(r.end - r.pos), r.pos, path)
+
+
+def decode_file(t: Tables[S, C], buf: bytes, strict: bool) -> tuple[list[C], list[str]]:
+    """Whole decoding (R27): the container, the settings chunk, then every chunk in
+    file order; the chunks and the warnings. Not strict, a chunk whose content cannot
+    be read is kept verbatim and named in a warning (said to ``warnings`` too), while
+    framing and settings errors stay fatal."""
+    heads, pref_index = walk(buf, t.container)
+    settings, pref_chunk = t.default_settings, None
+    if pref_index >= 0:
+        _, body, size = heads[pref_index]
+        settings, pref_chunk = t.read_pref(buf, body, size)
+    chunks: list[C] = []
+    notes: list[str] = []
+    for index, (ident, body, size) in enumerate(heads):
+        if index == pref_index:
+            assert pref_chunk is not None
+            chunks.append(pref_chunk)
+            continue
+        dec = t.chunk_decoders.get(ident)
+        if dec is None:
+            chunks.append(t.raw(ident.decode("latin-1"), buf[body : body + size]))
+            continue
+        try:
+            chunks.append(dec(Reader(buf, body, body + size), settings))
+        except Ob3dError as exc:
+            if strict:
+                raise
+            note = f"chunk {index} ({describe(ident)}) kept verbatim: {exc}"
+            notes.append(note)
+            warnings.warn(note, stacklevel=3)
+            chunks.append(t.raw(ident.decode("latin-1"), buf[body : body + size]))
+    return chunks, notes
+
+
+def stream_file(t: Tables[S, C], source: str | os.PathLike[str] | BinaryIO) -> Iterator[Any]:
+    """Streaming decode: a record at a time, the file memory-mapped (a stream that
+    cannot be, spooled first) and decoded pages given back as it goes; the checks and
+    errors of strict decoding, in the same order. Its items are the codec's own
+    StreamChunk and StreamRecord (``t`` makes them)."""
+    with mapped(source) as buf:
+        end = form_end(buf, t.container)
+        pref_index, pref_body, pref_size = find_pref(buf, end, t.container)
+        settings, pref_chunk = t.read_pref(buf, pref_body, pref_size) if pref_index >= 0 else (t.default_settings, None)
+        form_size = end - 8
+        released = 0
+        make_record = t.stream_record  # once, not an attribute a record
+        for index, (ident, body, size) in enumerate(headers(buf, end)):
+            name = ident.decode("latin-1")
+            entry = t.record_decoders.get(ident)
+            if entry is None or index == pref_index:
+                value: C | None
+                if index == pref_index:
+                    value = pref_chunk
+                else:
+                    dec = t.chunk_decoders.get(ident)
+                    if dec is None:
+                        value = t.raw(name, bytes(buf[body : body + size]))
+                    else:
+                        value = dec(Reader(buf, body, body + size), settings)
+                yield t.stream_chunk(index, name, body - 8, size, value, 0, settings, form_size)
+                continue
+            count_size, min_size, count_name, decode_record = entry
+            r = Reader(buf, body, body + size)
+            path = f"/chunks/{name}"
+            count = r.read_int(count_size, False, path + "/count")
+            r.check_count(count, min_size, path, count_name)
+            yield t.stream_chunk(index, name, body - 8, size, None, count, settings, form_size)
+            for i in range(count):
+                yield make_record(index, name, i, decode_record(r, settings, i))
+                if r.pos - released > RELEASE_EVERY:
+                    released = release(buf, released, r.pos)
+            end_of_records(r, path)
+
+
+# ---------------------------------------------------------------- the stream writer's framing
+
 RecordEncoder = Callable[[bytearray, Any, S], None]
 FLUSH_AT = 1 << 16  # bytes gathered before they go to the destination
 
