@@ -931,3 +931,35 @@ def test_the_selection_line_says_a_floats_value_and_its_schema_path(driver: Any,
         assert shown is not None, line
         assert int(shown.group(1)) == k and float(shown.group(2)) == value, line
     assert _severe(driver) == []
+
+
+def test_a_tag_in_the_tree_selects_its_own_bytes(driver: Any, site: Path) -> None:
+    """A tag's item selected only its record's first bytes. Now it selects the tag's
+    own range, its value and its fields, as Wireshark's tree does a field's: in
+    attr.ob3d, record 0's second tag is ATTR_Diffuse (value 0x00080001) with its
+    three ATTFLOATs (no PREF: IEEESINGLE, 4 bytes each, and cols is 3 until the
+    ATTR_ColourSize after it), 16 bytes; a value under it selects the same."""
+    import json
+
+    _open(driver, site)
+    data = (corpus.CORPUS / "valid" / "attr.ob3d").read_bytes()
+    assert _show(driver, "attr.ob3d", data) == "done"
+    record = json.loads(ob3d.to_json(ob3d.decode(data)))["chunks"][0]["records"][0]
+    assert record["tags"][1]["tag"] == "ATTR_Diffuse" and len(record["tags"][1]["diffuse"]) == 3
+    at = data.find(bytes.fromhex("00080001"), 24)
+    want = f"Selected chunk 0 ATTR, record 0, tag 1: bytes {at}–{at + 15} (0x{at:x}–0x{at + 15:x}), 16 bytes."
+    pick = (  # opens what holds the item, then clicks the item's row itself (not its link)
+        "const chunk = document.querySelector('#tree > .chunk > .row'); chunk.click();"
+        "document.querySelector('#tree .record > .row').click();"
+        "const list = document.querySelector('#tree .record > ul > [aria-expanded] > .row'); list.click();"
+        "const tag = document.querySelectorAll('#tree .record .tag')[1]; tag.querySelector(':scope > .row').click();"
+        "if (arguments[0]) tag.querySelector(':scope > ul > li > .row').click();"
+        "return document.getElementById('selection').textContent"
+    )
+    assert driver.execute_script(pick, False) == want
+    row = "const r = document.querySelector('#hex .hex-row.at .off'); return r && r.textContent"
+    assert driver.execute_script(row) == str(at)
+    _open(driver, site)
+    assert _show(driver, "attr.ob3d", data) == "done"
+    assert driver.execute_script(pick, True) == want  # its value, diffuse = [...]
+    assert _severe(driver) == []

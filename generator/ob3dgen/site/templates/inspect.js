@@ -188,7 +188,7 @@
       if (f.kind === "tags") {
         var tags = obj[f.prop];
         parent.appendChild(treeItem(level, "", [el("span", "name", f.name + " (" + tags.length + ")")], tags.length ? function (ul) {
-          tags.forEach(function (t) { ul.appendChild(tagItem(t, level + 1, act)); });
+          tags.forEach(function (t, k) { ul.appendChild(tagItem(t, level + 1, tagSelected(act, k))); });
         } : null, act));
         return;
       }
@@ -217,7 +217,17 @@
     }
     return "";
   }
-  function treeSelected(ci, ri) { return function () { if (treeOpened) treeOpened(ci, ri); }; }
+  function treeSelected(ci, ri) {
+    var act = function () { if (treeOpened) treeOpened(ci, ri); };
+    act.where = [ci, ri];  // what a tag under it selects its own bytes by
+    return act;
+  }
+  // A tag's item, and its values', select the tag's own bytes: its value and its fields.
+  function tagSelected(act, k) {
+    if (!act.where) return act;
+    var ci = act.where[0], ri = act.where[1];
+    return function () { if (tagOpened) tagOpened(ci, ri, k); };
+  }
   // The records a counted chunk holds: a large file keeps only the first page of each
   // chunk's (c.total says how many there are), and reads the others again when shown.
   function recordCount(c) { return c.total !== undefined ? c.total : c.records.length; }
@@ -799,6 +809,31 @@
       if (mine.view === null || !complete) drawPane();
       else { mine.view.count = count; mine.view.draw(); }
       if (complete) {
+        tagOpened = function (ci, ri, k) {
+          var at = placeOf(w, ci, ri), seen = -1, from = -1, to = -1;
+          if (at < 0) return;
+          // the record's ranges from its start: its k-th tag's value (path /tags/NAME), then that tag's fields
+          var it = spans(w, ci, ri, ri < 0 ? 0 : at);
+          for (var n = it.next(); !n.done; n = it.next()) {
+            var s = n.value;
+            if (s.mark) {
+              if (s.mark[0] !== ci || (s.mark[1] !== ri && s.mark[1] >= 0)) break;
+              continue;
+            }
+            if (s.stop || s[2] === null) break;
+            if (s[4] && s[4].split("/").length === 3 && s[4].indexOf("/tags/") === 0 && ++seen > k) break;
+            if (seen === k) {
+              if (from < 0) from = s[0];
+              to = s[1];
+            }
+          }
+          if (from < 0) return;
+          mine.selected = [from, to];
+          mine.cursor = from;
+          goTo(String(from));
+          said("Selected chunk " + ci + " " + w.heads[ci].id + (ri < 0 ? "" : ", record " + ri) + ", tag " + k + ": bytes " + from + "–" + (to - 1) +
+            " (0x" + from.toString(16) + "–0x" + (to - 1).toString(16) + "), " + (to - from) + " bytes.");
+        };
         treeOpened = function (ci, ri) {
           var at = placeOf(w, ci, ri);
           if (at < 0) return;
@@ -1210,6 +1245,7 @@
     pane = null;
     foundAt = -1;
     treeOpened = null;
+    tagOpened = null;
     selectBytes = null;
     said("");
     $("data-inspector").hidden = true;
@@ -1413,6 +1449,7 @@
   // tree marks its first byte range; clicking a byte range opens and marks its
   // chunk and record in the tree. The line under the bytes says what is selected.
   var treeOpened = null;  // (chunk, record or -1), set for a valid file once its bytes are walked
+  var tagOpened = null;  // (chunk, record, tag), likewise
   var selectBytes = null;  // (offset), likewise
   // The bytes' selection opens and selects the chunk and record holding it (which
   // selects no bytes in turn).
