@@ -1814,16 +1814,13 @@ def _e_tags(out: bytearray, tags: list[Tag], s: Settings, st: _State, count_size
 # ---------------------------------------------------------------- chunks
 
 
-_end = end_of_records
-
-
 def _d_pref(r: Reader, s: Settings) -> PrefChunk:
     o_preflines = r.pos
     v_preflines = r.read_int(2, False, '/chunks/PREF/record/0')
     v_prefsize = r.u32('/chunks/PREF/record/1')
     v_prefs = r.text(v_prefsize, '/chunks/PREF/record/2')
     check_lines(v_prefs, v_preflines, o_preflines, '/chunks/PREF/record/0')
-    _end(r, "/chunks/PREF")
+    end_of_records(r, "/chunks/PREF")
     return PrefChunk(v_prefs)
 
 
@@ -1856,7 +1853,7 @@ def _d_macr(r: Reader, s: Settings) -> MacrChunk:
     r.check_count(count, 8, "/chunks/MACR", "NumMacros")
     decode_record = _dr_macr
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/MACR")
+    end_of_records(r, "/chunks/MACR")
     return MacrChunk(records)
 
 
@@ -1904,7 +1901,7 @@ def _d_sbas(r: Reader, s: Settings) -> SbasChunk:
     r.check_count(count, 36, "/chunks/SBAS", "NumSBASes")
     decode_record = _dr_sbas
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/SBAS")
+    end_of_records(r, "/chunks/SBAS")
     return SbasChunk(records)
 
 
@@ -1941,7 +1938,7 @@ def _d_trgb(r: Reader, s: Settings) -> TrgbChunk:
     r.check_count(count, 2, "/chunks/TRGB", "NumTRGBs")
     decode_record = _dr_trgb
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/TRGB")
+    end_of_records(r, "/chunks/TRGB")
     return TrgbChunk(records)
 
 
@@ -1980,7 +1977,7 @@ def _d_vert(r: Reader, s: Settings) -> VertChunk:
     r.check_count(count, 4, "/chunks/VERT", "NumVERTs")
     decode_record = _dr_vert
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/VERT")
+    end_of_records(r, "/chunks/VERT")
     return VertChunk(records)
 
 
@@ -2015,7 +2012,7 @@ def _d_edge(r: Reader, s: Settings) -> EdgeChunk:
     r.check_count(count, 12, "/chunks/EDGE", "NumEDGEs")
     decode_record = _dr_edge
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/EDGE")
+    end_of_records(r, "/chunks/EDGE")
     return EdgeChunk(records)
 
 
@@ -2055,7 +2052,7 @@ def _d_spln(r: Reader, s: Settings) -> SplnChunk:
     r.check_count(count, 8, "/chunks/SPLN", "NumSPLNs")
     decode_record = _dr_spln
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/SPLN")
+    end_of_records(r, "/chunks/SPLN")
     return SplnChunk(records)
 
 
@@ -2095,7 +2092,7 @@ def _d_prim(r: Reader, s: Settings) -> PrimChunk:
     r.check_count(count, 4, "/chunks/PRIM", "NumPRIMs")
     decode_record = _dr_prim
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/PRIM")
+    end_of_records(r, "/chunks/PRIM")
     return PrimChunk(records)
 
 
@@ -2129,7 +2126,7 @@ def _d_hier(r: Reader, s: Settings) -> HierChunk:
     r.check_count(count, 4, "/chunks/HIER", "NumHiers")
     decode_record = _dr_hier
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/HIER")
+    end_of_records(r, "/chunks/HIER")
     return HierChunk(records)
 
 
@@ -2163,7 +2160,7 @@ def _d_attr(r: Reader, s: Settings) -> AttrChunk:
     r.check_count(count, 4, "/chunks/ATTR", "NumATTRs")
     decode_record = _dr_attr
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/ATTR")
+    end_of_records(r, "/chunks/ATTR")
     return AttrChunk(records)
 
 
@@ -2199,7 +2196,7 @@ def _d_txtr(r: Reader, s: Settings) -> TxtrChunk:
     r.check_count(count, 6, "/chunks/TXTR", "NumTXTRs")
     decode_record = _dr_txtr
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/TXTR")
+    end_of_records(r, "/chunks/TXTR")
     return TxtrChunk(records)
 
 
@@ -2231,7 +2228,7 @@ def _d_back(r: Reader, s: Settings) -> BackChunk:
     st = _State()
     i = 0
     v_tags = _d_tags(r, s, st, i, '/chunks/BACK/record/0', 4)
-    _end(r, "/chunks/BACK")
+    end_of_records(r, "/chunks/BACK")
     return BackChunk(v_tags)
 
 
@@ -2252,7 +2249,7 @@ def _d_obsv(r: Reader, s: Settings) -> ObsvChunk:
     r.check_count(count, 4, "/chunks/OBSV", "NumOBSVs")
     decode_record = _dr_obsv
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/OBSV")
+    end_of_records(r, "/chunks/OBSV")
     return ObsvChunk(records)
 
 
@@ -2286,7 +2283,7 @@ def _d_disp(r: Reader, s: Settings) -> DispChunk:
     r.check_count(count, 4, "/chunks/DISP", "NumDisps")
     decode_record = _dr_disp
     records = [decode_record(r, s, i) for i in range(count)]
-    _end(r, "/chunks/DISP")
+    end_of_records(r, "/chunks/DISP")
     return DispChunk(records)
 
 

@@ -35,6 +35,7 @@ import {
   validate,
 } from "./index.js";
 import type { Sink, StreamInput } from "./index.js";
+import { joined } from "./runtime.js";
 
 const EXIT_INVALID = 1;
 const EXIT_USAGE = 2;
@@ -107,13 +108,7 @@ function readAll(fd: number): Uint8Array {
     parts.push(chunk.subarray(0, got));
     total += got;
   }
-  const out = new Uint8Array(total);
-  let at = 0;
-  for (const p of parts) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
+  return joined(parts, total);
 }
 
 /** The file, or standard input for "-". */

@@ -347,6 +347,17 @@ export class Reader {
 
 /** ISO-8859-1 bytes as text: each byte the character of that code (R9).
  * (TextDecoder's "latin1" is windows-1252, which this is not.) */
+/** Pieces read one after another, as one array of their `size` bytes in all. */
+export function joined(pieces: readonly Uint8Array[], size: number): Uint8Array {
+  const out = new Uint8Array(size);
+  let at = 0;
+  for (const p of pieces) {
+    out.set(p, at);
+    at += p.length;
+  }
+  return out;
+}
+
 export function latin1Text(buf: Uint8Array, start: number, end: number): string {
   let out = "";
   for (let i = start; i < end; i += 8192) {

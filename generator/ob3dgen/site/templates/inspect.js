@@ -597,6 +597,14 @@
   // The bytes of a range as the row shows them, each its own element: the first
   // sixteen, or the first eight and those round the error's offset when it stands
   // further in; the bytes of the failing field marked, each saying what is wrong.
+  // One byte as either view shows it: marked, and saying the error, where it is of the
+  // failing field; the error's own byte named.
+  function byteEl(w, i, mark) {
+    var b = el(mark && i >= mark.from && i < mark.to ? "mark" : "span", "", hex2(w.buf[i]));
+    if (b.tagName === "MARK") b.dataset.error = mark.why;
+    if (i === w.failAt) b.id = "error-byte";
+    return b;
+  }
   function bytesCell(w, s, e, mark) {
     var cell = el("code", "bytes"), at = [];
     var fail = w.failAt >= s + 16 && w.failAt < e;
@@ -607,11 +615,7 @@
     }
     at.forEach(function (i, k) {
       if (k) cell.appendChild(document.createTextNode(" "));
-      if (i < 0) { cell.appendChild(document.createTextNode("…")); return; }
-      var b = el(mark && i >= mark.from && i < mark.to ? "mark" : "span", "", hex2(w.buf[i]));
-      if (b.tagName === "MARK") b.dataset.error = mark.why;
-      if (i === w.failAt) b.id = "error-byte";
-      cell.appendChild(b);
+      cell.appendChild(i < 0 ? document.createTextNode("…") : byteEl(w, i, mark));
     });
     var last = at.length ? at[at.length - 1] : s;
     if (e - 1 > last) cell.appendChild(document.createTextNode(" … " + (e - s) + " bytes"));
@@ -775,10 +779,8 @@
         r.appendChild(el("code", "off", String(at)));
         var bytes = el("code", "bytes");
         for (var i = at; i < Math.min(w.buf.length, at + 16); i++) {
-          var b = el(mark && i >= mark.from && i < mark.to ? "mark" : "span", "", hex2(w.buf[i]));
-          if (b.tagName === "MARK") b.dataset.error = mark.why;
-          if (i === w.failAt) b.id = "error-byte";
-          if (selected() && i >= selected()[0] && i < selected()[1]) b.className = "sel";
+          var b = byteEl(w, i, mark), sel = selected();
+          if (sel && i >= sel[0] && i < sel[1]) b.className = "sel";
           b.dataset.at = String(i);
           bytes.appendChild(b);
           bytes.appendChild(document.createTextNode(" "));
@@ -969,11 +971,9 @@
   function apply(m, p) {
     return [m[0] * p[0] + m[3] * p[1] + m[6] * p[2] + m[9], m[1] * p[0] + m[4] * p[1] + m[7] * p[2] + m[10], m[2] * p[0] + m[5] * p[1] + m[8] * p[2] + m[11]];
   }
-  function compose(a, b) {  // a after b
-    var cols = [apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(0, 3)),
-      apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(3, 6)),
-      apply([a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, 0, 0], b.slice(6, 9))];
-    return cols[0].concat(cols[1], cols[2], apply(a, b.slice(9, 12)));
+  function compose(a, b) {  // a after b: b's axes through a's linear part, b's origin through a
+    var linear = a.slice(0, 9).concat([0, 0, 0]);
+    return apply(linear, b.slice(0, 3)).concat(apply(linear, b.slice(3, 6)), apply(linear, b.slice(6, 9)), apply(a, b.slice(9, 12)));
   }
   function inverse(m) {  // of an affine matrix, or null where it flattens space
     var a = [[m[0], m[3], m[6]], [m[1], m[4], m[7]], [m[2], m[5], m[8]]];

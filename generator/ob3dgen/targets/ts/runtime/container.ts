@@ -18,6 +18,7 @@ import {
   describeId,
   failModel,
   failWith,
+  joined,
   latin1,
   putInt,
 } from "./runtime.js";
@@ -308,13 +309,7 @@ export async function gather(input: ReadableStream<Uint8Array> | AsyncIterable<U
       size += piece.length;
     }
   }
-  const whole = new Uint8Array(size);
-  let at = 0;
-  for (const piece of pieces) {
-    whole.set(piece, at);
-    at += piece.length;
-  }
-  return whole;
+  return joined(pieces, size);
 }
 
 // ---------------------------------------------------------------- the stream writer's framing
