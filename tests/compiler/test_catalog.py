@@ -10,11 +10,11 @@ import pytest
 from conftest import REPO
 from ob3dgen import targets
 from ob3dgen.catalog import catalog
+from ob3dgen.codegen.naming import lower_camel
 from ob3dgen.schema.loader import load_schema
 from ob3dgen.targets.c.messages import c_header
 from ob3dgen.targets.python.messages import python_module
 from ob3dgen.targets.rust.messages import rust_module
-from ob3dgen.targets.ts.naming import lower_camel
 
 GEN = REPO / "generator" / "ob3dgen"
 # Where a target's own code lives: its folder, targets/<name>/ (but for

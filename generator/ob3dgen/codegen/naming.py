@@ -1,18 +1,21 @@
-"""The words of a schema name, and the case changes every naming policy is
-made of.  Each target's policy, with its keywords, is
-``targets/<name>/naming.py``: templates never change case themselves; they
-ask the policy of their target, so a collision or a keyword is handled in
-one place.
+"""The words of a schema name, the case changes names are made of, and the
+one ``Namer`` every target spells its identifiers with.  A target's naming
+is data, ``targets/<name>/naming.py``'s ``RULES``: its keywords and, for
+each kind of symbol, a case and the form the cased name stands in.
+Templates never change case themselves; they ask their target's namer, so a
+collision or a keyword is handled in one place.
 """
 
 from __future__ import annotations
 
 import re
 import textwrap
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from contextvars import ContextVar
+from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import Literal
 
 _WORD = re.compile(r"[A-Z]+(?=[A-Z][a-z])|[A-Z]?[a-z]+|[A-Z]+|[0-9]+")
 
@@ -98,6 +101,16 @@ def upper_snake(name: str) -> str:
     return "_".join(w.upper() for w in words(name))
 
 
+def lower_camel(ident: str) -> str:
+    """``form_short`` -> ``formShort``; ``to_rgb`` -> ``toRgb``.
+
+    >>> lower_camel("count_too_large"), lower_camel("short")
+    ('countTooLarge', 'short')
+    """
+    head, *rest = ident.split("_")
+    return head + "".join(w[:1].upper() + w[1:] for w in rest)
+
+
 def value_type_words(name: str) -> list[str]:
     """The words of an enum or flag set's name, once each: schema names
     repeat a word where the tag's prefix meets its own name.
@@ -112,19 +125,6 @@ def value_type_words(name: str) -> list[str]:
         if not out or out[-1].lower() != w.lower():
             out.append(w)
     return out
-
-
-def value_type(name: str, kind: str) -> str:
-    """The type name of an enum (``...Enum``) or flag set (``...Flags``): the
-    suffix keeps it apart from the tag it is named after (HIER_Type the tag
-    holds a HIER_Type value).
-
-    >>> value_type("HIER_Type", "enum")
-    'HierTypeEnum'
-    >>> value_type("HIER_HierStatus", "flags")
-    'HierStatusFlags'
-    """
-    return "".join(w[:1].upper() + w[1:].lower() for w in value_type_words(name)) + kind.title()
 
 
 def chunk_word(chunk: str) -> str:
@@ -165,3 +165,159 @@ def wrap(text: str, width: int, prefix: str = "") -> list[str]:
     """Doc text as lines of at most ``width`` characters after ``prefix``."""
     flat = " ".join(text.split())
     return [prefix + line for line in textwrap.wrap(flat, width - len(prefix))] or [prefix.rstrip()]
+
+
+# -- one namer, configured by data per target ----------------------------
+
+# The cases a rule may name: each takes the name (a chunk ID made a word
+# first where the rule says so) and gives the cased identifier.
+CASES: Mapping[str, Callable[[str], str]] = MappingProxyType(
+    {
+        "camel": camel,  # OB3D_Name -> Ob3dName
+        "snake": snake,  # OB3D_Name -> ob3d_name
+        "upper_snake": upper_snake,  # OB3D_Name -> OB3D_NAME
+        "lower_camel": lambda name: lower_camel(snake(name)),  # OB3D_Name -> ob3dName
+        "upper": str.upper,  # as written, upper case: enum members
+        "lower": str.lower,
+        "lower_snake": lambda name: snake(name.lower()),
+        "chunk_snake": chunk_snake,  # a chunk ID's own letters in snake case where it has them
+    }
+)
+
+Case = Literal["camel", "snake", "upper_snake", "lower_camel", "upper", "lower", "lower_snake", "chunk_snake"]
+
+
+@dataclass(frozen=True)
+class Rule:
+    """How one kind of symbol is spelled.
+
+    ``form`` places the cased name (``{}``) among the target's ``{prefix}``
+    (``{PREFIX}`` upper case), an enum's or flag set's ``{kind}`` (``{Kind}``
+    title case), a helper's ``{fn}`` and an enum member's ``{owner}`` (the
+    enum's words, its prefix word dropped, upper case).  ``once``: a suffix
+    the cased name already ends with is not added again (``io-error`` is
+    ``IoError``).
+    ``chunk``: the name is a chunk ID, made a word first (``chunk_word``).
+    ``escape``: a keyword or a reserved name takes the namer's escape suffix.
+    ``words``: ``"value"`` spells an enum or flag set by its words once
+    each (``value_type_words``), the target's prefix word dropped where
+    the form spells the prefix itself; ``"category"`` an error category's
+    words (``bad-size``)."""
+
+    case: Case
+    form: str = "{}"
+    chunk: bool = False
+    escape: bool = False
+    words: Literal["name", "value", "category"] = "name"
+    once: bool = False
+
+
+Symbol = Literal[
+    "tag_type", "tag_member", "tag_const", "chunk_type", "record_type", "chunk_const", "chunk_member",
+    "chunk_variant", "field", "enum_type", "enum_member", "error_type", "func", "state", "float_member",
+]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class NamingRules:
+    """A target's naming as data: its keywords, the names its generated code
+    takes for itself, its library prefix (C's runtime spells ``ob3d_``), and
+    a rule for each kind of symbol it names."""
+
+    keywords: frozenset[str]
+    rules: Mapping[Symbol, Rule]
+    reserved: frozenset[str] = field(default_factory=frozenset)
+    prefix: str = ""
+    escape_suffix: str = "_"
+
+
+class Namer:
+    """The identifiers of one target, by its ``NamingRules``.
+
+    >>> n = Namer(NamingRules(frozenset({"type"}), {
+    ...     "field": Rule("snake", escape=True), "chunk_type": Rule("camel", "{}Chunk", chunk=True),
+    ...     "enum_type": Rule("camel", "{prefix}_{}{Kind}", words="value"),
+    ...     "error_type": Rule("camel", "{}Error", words="category", once=True)}, prefix="x"))
+    >>> n.field("Type"), n.field("ToRGB"), n.chunk_type("8SVX")
+    ('type_', 'to_rgb', 'Id8svxChunk')
+    >>> n.enum_type("HIER_HierStatus", "flags"), n.error_type("io-error"), n.error_type("bad-size")
+    ('x_HierStatusFlags', 'IoError', 'BadSizeError')
+    """
+
+    def __init__(self, rules: NamingRules) -> None:
+        self.naming = rules
+        self.prefix = rules.prefix
+
+    def spell(self, symbol: Symbol, name: str, reserved: frozenset[str] = frozenset(), **parts: str) -> str:
+        rule = self.naming.rules[symbol]
+        if rule.words == "value":
+            words = value_type_words(name)
+            if "{prefix}" in rule.form.lower() and len(words) > 1 and words[0].lower() == self.prefix.lower():
+                words = words[1:]  # the prefix stands once
+            base = "_".join(words)
+        elif rule.words == "category":
+            base = name.replace("-", "_")
+        else:
+            base = chunk_word(name) if rule.chunk else name
+        ident = CASES[rule.case](base)
+        if rule.escape and (ident in self.naming.keywords or ident in self.naming.reserved or ident in reserved):
+            ident += self.naming.escape_suffix
+        head, _, tail = rule.form.partition("{}")
+        values = {"prefix": self.prefix, "PREFIX": self.prefix.upper(), **parts}
+        head, tail = head.format(**values), tail.format(**values)
+        return head + ident + ("" if rule.once and ident.endswith(tail) else tail)
+
+    # one method per kind of symbol, so a template's call says what it names
+    def tag_type(self, tag: str) -> str:
+        return self.spell("tag_type", tag)
+
+    def tag_member(self, tag: str) -> str:
+        return self.spell("tag_member", tag)
+
+    def tag_const(self, tag: str) -> str:
+        return self.spell("tag_const", tag)
+
+    def chunk_type(self, chunk: str) -> str:
+        return self.spell("chunk_type", chunk)
+
+    def record_type(self, chunk: str) -> str:
+        return self.spell("record_type", chunk)
+
+    def chunk_const(self, chunk: str) -> str:
+        return self.spell("chunk_const", chunk)
+
+    def chunk_member(self, chunk: str) -> str:
+        return self.spell("chunk_member", chunk)
+
+    def chunk_variant(self, chunk: str) -> str:
+        return self.spell("chunk_variant", chunk)
+
+    def field(self, name: str, reserved: frozenset[str] = frozenset()) -> str:
+        """A model field, escaped from the keywords, the target's reserved
+        names and the keys its model object has already (``reserved``)."""
+        return self.spell("field", name, reserved)
+
+    def enum_type(self, enum: str, kind: str) -> str:
+        return self.spell("enum_type", enum, kind=kind, Kind=kind.title())
+
+    def enum_member(self, enum: str, member: str) -> str:
+        owner = "_".join(w.upper() for w in self._owner(enum))
+        return self.spell("enum_member", member, owner=owner)
+
+    def _owner(self, enum: str) -> list[str]:
+        words = value_type_words(enum)
+        return words[1:] if len(words) > 1 and words[0].lower() == self.prefix.lower() else words
+
+    def error_type(self, category: str) -> str:
+        return self.spell("error_type", category)
+
+    def func(self, fn: str, name: str) -> str:
+        """A module-private helper: ``fn`` says what it does (``d`` decodes,
+        ``e`` encodes, ...), ``name`` whose it is (a chunk or a tag)."""
+        return self.spell("func", name, fn=fn)
+
+    def state(self, name: str) -> str:
+        return self.spell("state", name)
+
+    def float_member(self, kind: str) -> str:
+        return self.spell("float_member", kind)

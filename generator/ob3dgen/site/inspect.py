@@ -16,7 +16,7 @@ from ob3dgen.ir.plan import ScalarPlan, model_plan
 from ob3dgen.schema.expr import BinOp, CtxRef, Expr, FieldRef, Num
 from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, TagsType
 
-from ..targets.ts.naming import CHUNK_KEYS, TAG_KEYS, TsNaming
+from ..targets.ts.naming import CHUNK_KEYS, TAG_KEYS, ts_namer
 
 
 def _expr(e: Expr) -> Any:
@@ -32,7 +32,7 @@ def _expr(e: Expr) -> Any:
 
 
 def _field(schema: Schema, f: Field, reserved: frozenset[str]) -> dict[str, Any]:
-    out: dict[str, Any] = {"name": f.name, "prop": None if f.derived else TsNaming().field(f.name, reserved)}
+    out: dict[str, Any] = {"name": f.name, "prop": None if f.derived else ts_namer().field(f.name, reserved)}
     if isinstance(f.type, TagsType):
         out.update(kind="tags", size=f.type.count_type.size)
         return out
@@ -101,7 +101,7 @@ def layout(schema: Schema, tag_href: str = "tag-{}.html", chunk_href: str = "chu
             r.name: {
                 "chunk": r.chunk,
                 "tag": r.tag,
-                "prop": TsNaming().field(r.field, TAG_KEYS if r.tag is not None else CHUNK_KEYS),
+                "prop": ts_namer().field(r.field, TAG_KEYS if r.tag is not None else CHUNK_KEYS),
             }
             for r in schema.roles
         },

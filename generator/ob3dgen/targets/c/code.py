@@ -39,7 +39,7 @@ from ob3dgen.schema.model import (
 )
 
 from ..common import ValidationTables, printable
-from .naming import CNaming
+from .naming import c_namer
 
 _C_TYPES = {
     (1, False): "uint8_t",
@@ -66,7 +66,7 @@ class CCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.plan = plan_of(schema)
-        self.naming = CNaming()
+        self.naming = c_namer()
 
     # -- types ------------------------------------------------------------
     @staticmethod
@@ -130,7 +130,7 @@ class CCode:
             return [f'if (!st->has_{st}) return ob3d_fail_model(err, "{f.name}", OB3D_T_STATE_UNKNOWN, {where});']
         return [
             f"if (!st->has_{st}) {{",
-            f"    return ob3d_m_state_unknown(r->err, {self.naming.error_const(var.missing)}, r->pos, "
+            f"    return ob3d_m_state_unknown(r->err, {self.naming.error_type(var.missing)}, r->pos, "
             f'"{f.path}", {where});',
             "}",
         ]

@@ -63,7 +63,7 @@ class CEmitter:
         }
         check_kinds()
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
-        consts = {e.name: code.naming.error_const(e.name) for e in schema.errors}
+        consts = {e.name: code.naming.error_type(e.name) for e in schema.errors}
         files["src/ob3d_messages.h"] = c_header(schema, header, consts)
         made = sample(schema)
         if made is not None:  # a schema with no counted chunk has nothing for these tests to decode

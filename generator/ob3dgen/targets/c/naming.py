@@ -1,8 +1,8 @@
-"""The C target's naming policy."""
+"""The C target's naming, as data for the one Namer (codegen/naming.py)."""
 
 from __future__ import annotations
 
-from ob3dgen.codegen.naming import chunk_snake, chunk_word, snake, upper_snake, value_type_words
+from ob3dgen.codegen.naming import Namer, NamingRules, Rule
 
 # C and C++ keywords (C99 plus C++ so the headers compile as C++ too).
 KEYWORDS = frozenset(
@@ -14,98 +14,42 @@ public virtual friend try catch throw using explicit mutable export true false
 """.split()
 )
 
+RULES = NamingRules(
+    KEYWORDS,
+    {
+        "tag_type": Rule("snake", "{prefix}_{}"),
+        "tag_member": Rule("snake"),
+        "tag_const": Rule("upper_snake", "{PREFIX}_TAG_{}"),
+        "chunk_type": Rule("snake", "{prefix}_{}_chunk", chunk=True),
+        "record_type": Rule("snake", "{prefix}_{}_record", chunk=True),
+        "chunk_const": Rule("upper_snake", "{PREFIX}_CHUNK_{}", chunk=True),
+        "chunk_member": Rule("snake", chunk=True, escape=True),
+        "field": Rule("snake", escape=True),
+        "enum_type": Rule("lower", "{prefix}_{}_{kind}", words="value"),
+        "enum_member": Rule("upper", "{PREFIX}_{owner}_{}"),
+        "error_type": Rule("upper", "{PREFIX}_ERR_{}", words="category"),
+        "float_member": Rule("lower", escape=True),
+        "state": Rule("snake"),
+        "func": Rule("chunk_snake", "{fn}_{}"),
+    },
+    # every public name of the library, whose runtime files (runtime/) spell it
+    prefix="ob3d",
+)
 
-class CNaming:
-    """Identifiers of the generated C library: everything prefixed ``ob3d_``."""
 
-    prefix = "ob3d"
+def c_namer() -> Namer:
+    """Identifiers of the generated C library: everything prefixed ``ob3d_``.
 
-    def tag_struct(self, tag: str) -> str:
-        """Example.
-
-        >>> CNaming().tag_struct("PRIM_NURBWeights")
-        'ob3d_prim_nurb_weights'
-        """
-        return f"{self.prefix}_{snake(tag)}"
-
-    def tag_member(self, tag: str) -> str:
-        return snake(tag)
-
-    def tag_const(self, tag: str) -> str:
-        """Example.
-
-        >>> CNaming().tag_const("ABCD_Position")
-        'OB3D_TAG_ABCD_POSITION'
-        """
-        return f"{self.prefix.upper()}_TAG_{upper_snake(tag)}"
-
-    def chunk_struct(self, chunk: str) -> str:
-        return f"{self.prefix}_{snake(chunk_word(chunk))}_chunk"
-
-    def record_struct(self, chunk: str) -> str:
-        return f"{self.prefix}_{snake(chunk_word(chunk))}_record"
-
-    def chunk_const(self, chunk: str) -> str:
-        """Example.
-
-        >>> CNaming().chunk_const("A-B ")
-        'OB3D_CHUNK_A_B'
-        """
-        return f"{self.prefix.upper()}_CHUNK_{upper_snake(chunk_word(chunk))}"
-
-    def chunk_member(self, chunk: str) -> str:
-        return self.escape(snake(chunk_word(chunk)))
-
-    def field(self, name: str) -> str:
-        """Example.
-
-        >>> CNaming().field("ToRGB")
-        'to_rgb'
-        >>> CNaming().field("default")
-        'default_'
-        """
-        return self.escape(snake(name))
-
-    def enum_const(self, enum: str, member: str) -> str:
-        """Example.
-
-        >>> CNaming().enum_const("ABCD_Kind", "K_EMPTY")
-        'OB3D_ABCD_KIND_K_EMPTY'
-        >>> CNaming().enum_const("OB3D_Interpolation", "LINEAR")
-        'OB3D_INTERPOLATION_LINEAR'
-        >>> CNaming().enum_const("HIER_HierStatus", "HEEDGES")
-        'OB3D_HIER_STATUS_HEEDGES'
-        """
-        parts = [w.upper() for w in value_type_words(enum)]
-        if parts[0] == self.prefix.upper() and len(parts) > 1:
-            parts = parts[1:]  # the library prefix stands once
-        return f"{self.prefix.upper()}_{'_'.join(parts)}_{member.upper()}"
-
-    def enum_type(self, enum: str, kind: str) -> str:
-        """Example.
-
-        >>> CNaming().enum_type("HIER_Type", "enum")
-        'ob3d_hier_type_enum'
-        >>> CNaming().enum_type("OB3D_Interpolation", "flags")
-        'ob3d_interpolation_flags'
-        """
-        parts = [w.lower() for w in value_type_words(enum)]
-        if parts[0] == self.prefix and len(parts) > 1:
-            parts = parts[1:]
-        return f"{self.prefix}_{'_'.join(parts)}_{kind}"
-
-    def error_const(self, category: str) -> str:
-        return f"{self.prefix.upper()}_ERR_{category.upper().replace('-', '_')}"
-
-    def float_member(self, kind: str) -> str:
-        return self.escape(kind.lower())
-
-    def state(self, name: str) -> str:
-        return snake(name)
-
-    def func(self, prefix: str, name: str) -> str:
-        return f"{prefix}_{chunk_snake(name)}"
-
-    @staticmethod
-    def escape(ident: str) -> str:
-        return ident + "_" if ident in KEYWORDS else ident
+    >>> n = c_namer()
+    >>> n.tag_type("PRIM_NURBWeights"), n.tag_const("ABCD_Position"), n.chunk_const("A-B ")
+    ('ob3d_prim_nurb_weights', 'OB3D_TAG_ABCD_POSITION', 'OB3D_CHUNK_A_B')
+    >>> n.field("ToRGB"), n.field("default")
+    ('to_rgb', 'default_')
+    >>> n.enum_member("ABCD_Kind", "K_EMPTY"), n.enum_member("OB3D_Interpolation", "LINEAR")
+    ('OB3D_ABCD_KIND_K_EMPTY', 'OB3D_INTERPOLATION_LINEAR')
+    >>> n.enum_member("HIER_HierStatus", "HEEDGES"), n.enum_type("HIER_Type", "enum")
+    ('OB3D_HIER_STATUS_HEEDGES', 'ob3d_hier_type_enum')
+    >>> n.enum_type("OB3D_Interpolation", "flags"), n.error_type("bad-size")
+    ('ob3d_interpolation_flags', 'OB3D_ERR_BAD_SIZE')
+    """
+    return Namer(RULES)

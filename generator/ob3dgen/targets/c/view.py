@@ -12,12 +12,12 @@ from __future__ import annotations
 
 from typing import assert_never
 
+from ob3dgen.codegen.naming import Namer
 from ob3dgen.ir import ops
 from ob3dgen.ir.plan import ArrayPlan, Fixed, LengthPlan, LineCountPlan, ScalarPlan, TagListPlan, TextPlan
 from ob3dgen.schema.model import Field, IntType, Schema
 
 from .code import CCode
-from .naming import CNaming
 
 _ACCESSORS = {
     (1, False): "u8", (1, True): "i8", (2, False): "u16", (2, True): "i16", (4, False): "u32", (4, True): "i32"
@@ -29,17 +29,17 @@ class CView:
         self.schema = schema
         self.plan = code.plan
         self.code = code
-        self.naming: CNaming = code.naming
+        self.naming: Namer = code.naming
 
     # -- names -------------------------------------------------------------
     def tag_view(self, tag: str) -> str:
-        return f"{self.naming.tag_struct(tag)}_view"
+        return f"{self.naming.tag_type(tag)}_view"
 
     def record_view(self, chunk: str) -> str:
-        return f"{self.naming.record_struct(chunk)}_view"
+        return f"{self.naming.record_type(chunk)}_view"
 
     def chunk_view(self, chunk: str) -> str:
-        return f"{self.naming.chunk_struct(chunk)}_view"
+        return f"{self.naming.chunk_type(chunk)}_view"
 
     def opener(self, struct: str) -> str:
         """The public function filling a view struct: ob3d_vert_position_view -> ob3d_view_vert_position."""

@@ -34,8 +34,8 @@ from ob3dgen.ir.plan import ArrayPlan, Fixed, ScalarPlan, typed_value_sets
 from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, uses_floats
 
 from ..c.code import CCode
-from ..c.naming import CNaming
-from .naming import PythonNaming
+from ..c.naming import c_namer
+from .naming import python_namer
 
 # the float value classes of _runtime.py, by encoding, with the one slot each keeps
 FLOAT_CLASSES = {
@@ -70,8 +70,8 @@ class AccelCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.plan = plan_of(schema)
-        self.c = CNaming()
-        self.py = PythonNaming()
+        self.c = c_namer()
+        self.py = python_namer()
 
     def fingerprint(self) -> str:
         """What the package and its extension must agree on, digested: the
@@ -94,15 +94,15 @@ class AccelCode:
         return tuple(self.py.field(f.name) for f in fields)
 
     def tag_class(self, t: Tag) -> PyClass:
-        return PyClass("model", self.py.tag_class(t.name), self.slots(t.model_fields))
+        return PyClass("model", self.py.tag_type(t.name), self.slots(t.model_fields))
 
     def record_class(self, ch: Chunk) -> PyClass:
-        return PyClass("model", self.py.record_class(ch.name), self.slots(ch.model_fields))
+        return PyClass("model", self.py.record_type(ch.name), self.slots(ch.model_fields))
 
     def chunk_class(self, ch: Chunk) -> PyClass:
         if ch.layout == "counted":
-            return PyClass("model", self.py.chunk_class(ch.name), ("records",))
-        return PyClass("model", self.py.chunk_class(ch.name), self.slots(ch.model_fields))
+            return PyClass("model", self.py.chunk_type(ch.name), ("records",))
+        return PyClass("model", self.py.chunk_type(ch.name), self.slots(ch.model_fields))
 
     def classes(self) -> list[PyClass]:
         """Every class the extension makes, in table order."""
@@ -117,7 +117,7 @@ class AccelCode:
 
     def enums(self) -> list[str]:
         """The enum and flag classes (of schema.py) typed scalars are made by calling."""
-        return [self.py.enum_class(e.name, e.kind) for e in typed_value_sets(self.schema)]
+        return [self.py.enum_type(e.name, e.kind) for e in typed_value_sets(self.schema)]
 
     @staticmethod
     def enum_const(name: str) -> str:
@@ -175,7 +175,7 @@ class AccelCode:
             case ops.JsonFloat():
                 return f"p_float(&{obj}->{name})"
             case ops.JsonInt(type=t, values=values) if values is not None:
-                enum = self.enum_const(self.py.enum_class(values.name, values.kind))
+                enum = self.enum_const(self.py.enum_type(values.name, values.kind))
                 return f"p_enum({enum}, {self.int_value(t, f'{obj}->{name}')})"
             case ops.JsonInt(type=t):
                 return self.int_value(t, f"{obj}->{name}")

@@ -18,7 +18,7 @@ from ... import codec_version
 from ..common import c_quoted, environment, header_text, printable, validation_context
 from .accel import AccelCode
 from .messages import python_module
-from .naming import PythonNaming
+from .naming import python_namer
 from .wrap import wrapped
 
 HERE = Path(__file__).resolve().parent
@@ -121,7 +121,7 @@ class PyCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.plan = plan_of(schema)
-        self.naming = PythonNaming()
+        self.naming = python_namer()
 
     def accel_fingerprint(self) -> str:
         """The model's digest that ob3d._accel must have been built for."""
@@ -136,7 +136,7 @@ class PyCode:
 
     def kind(self, f: Field) -> str:
         assert isinstance(f.type, FloatKind)
-        return "s." + self.naming.float_attr(f.type.name)
+        return "s." + self.naming.float_member(f.type.name)
 
     # -- types ------------------------------------------------------------
     def type_note(self, f: Field) -> str:
@@ -150,7 +150,7 @@ class PyCode:
             return None
         plan = self.plan.model(f)
         if isinstance(plan, ScalarPlan) and plan.values is not None:
-            return self.naming.enum_class(plan.values.name, plan.values.kind)
+            return self.naming.enum_type(plan.values.name, plan.values.kind)
         return None
 
     def uses_floats(self) -> bool:
@@ -158,7 +158,7 @@ class PyCode:
 
     def value_types(self) -> list[str]:
         """Every enum and flags class some model field is typed by, in import order."""
-        return self.isort_order([self.naming.enum_class(e.name, e.kind) for e in typed_value_sets(self.schema)])
+        return self.isort_order([self.naming.enum_type(e.name, e.kind) for e in typed_value_sets(self.schema)])
 
     def annotation(self, f: Field) -> str:
         if (typed := self.value_type(f)) is not None:
@@ -217,7 +217,7 @@ class PyCode:
                 case ops.ReadInt(type=t):
                     out.append(self._read_int(v, t, path))
                 case ops.AsValues(values=values):  # after the read: the value may be one the type does not name
-                    out.append(f"{v} = {self.naming.enum_class(values.name, values.kind)}({v})")
+                    out.append(f"{v} = {self.naming.enum_type(values.name, values.kind)}({v})")
                 case ops.ReadFloat():
                     out.append(f"{v} = {self.kind(f)}.read(r, {path})")
                 case ops.LoadState(var=var):
@@ -336,7 +336,7 @@ class PyCode:
                 return f"json_text({tok}, {name})"
             case ops.JsonInt(type=t, values=values):
                 read = f"json_int({tok}, {t.min_value}, {t.max_value}, {name})"
-                return f"{self.naming.enum_class(values.name, values.kind)}({read})" if values else read
+                return f"{self.naming.enum_type(values.name, values.kind)}({read})" if values else read
             case ops.JsonFloat():
                 return f"{self.kind(f)}.from_json({tok}, {name})"
             # a fixed size is checked as the list is read, before its elements, as in every codec
@@ -365,18 +365,18 @@ class PyCode:
 
     def model_names(self) -> list[str]:
         """Every tag, record and chunk class of model.py."""
-        names = [self.naming.tag_class(t.name) for t in self.schema.tags]
+        names = [self.naming.tag_type(t.name) for t in self.schema.tags]
         for c in self.schema.chunks:
-            names.append(self.naming.chunk_class(c.name))
+            names.append(self.naming.chunk_type(c.name))
             if c.layout == "counted":
-                names.append(self.naming.record_class(c.name))
+                names.append(self.naming.record_type(c.name))
         return names
 
     def error_classes(self) -> list[str]:
-        return self.isort_order([self.naming.error_class(e.name) for e in self.schema.errors])
+        return self.isort_order([self.naming.error_type(e.name) for e in self.schema.errors])
 
     def settings_slots(self) -> list[str]:
-        return sorted([self.naming.float_attr(k.name) for k in self.schema.float_kinds] + ["values"])
+        return sorted([self.naming.float_member(k.name) for k in self.schema.float_kinds] + ["values"])
 
     def state_slots(self) -> list[str]:
         return sorted(self.naming.state(v.name) for v in self.schema.state)

@@ -39,7 +39,7 @@ from ob3dgen.schema.model import (
 )
 
 from ..common import ValidationTables, printable
-from .naming import RustNaming
+from .naming import rust_namer
 
 _RUST_TYPES = {
     (1, False): "u8",
@@ -68,7 +68,7 @@ class RustCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.plan = plan_of(schema)
-        self.naming = RustNaming()
+        self.naming = rust_namer()
 
     @staticmethod
     def rtype(t: IntType) -> str:
@@ -250,7 +250,7 @@ class RustCode:
             return [f"let c_{st} = u64::from(st.{st});"]
         where = f"\"{f.path.split('/')[2]}\", \"{var.name}\""
         if mode == "decode":
-            cat = self.naming.error_variant(var.missing)
+            cat = self.naming.error_type(var.missing)
             unset = f'return messages::state_unknown(Category::{cat}, r.pos, "{f.path}", {where})'
         else:
             unset = f'return Err(Problem::new("{f.name}", messages::state_unknown_text({where})))'

@@ -81,7 +81,7 @@ class RustEmitter:
         }
         check_kinds()
         files = {out: prune_imports(env.get_template(tmpl).render(context), IMPORTS) for tmpl, out in GENERATED.items()}
-        variants = {e.name: code.naming.error_variant(e.name) for e in schema.errors}
+        variants = {e.name: code.naming.error_type(e.name) for e in schema.errors}
         files["src/messages.rs"] = rust_module(schema, header, variants)
         made = sample(schema)
         if made is not None:  # a schema with no counted chunk has nothing for these tests to decode

@@ -1,8 +1,8 @@
-"""The Rust target's naming policy."""
+"""The Rust target's naming, as data for the one Namer (codegen/naming.py)."""
 
 from __future__ import annotations
 
-from ob3dgen.codegen.naming import camel, chunk_snake, chunk_word, snake, upper_snake, value_type
+from ob3dgen.codegen.naming import Namer, NamingRules, Rule
 
 KEYWORDS = frozenset(
     """
@@ -12,63 +12,32 @@ macro override priv typeof unsized virtual yield try
 """.split()
 )
 
+RULES = NamingRules(
+    KEYWORDS,
+    {
+        "tag_type": Rule("camel"),
+        "chunk_type": Rule("camel", "{}Chunk", chunk=True),
+        "record_type": Rule("camel", "{}Record", chunk=True),
+        "chunk_variant": Rule("camel", chunk=True),
+        "field": Rule("snake", escape=True),
+        "tag_const": Rule("upper_snake"),
+        "enum_type": Rule("camel", "{}{Kind}", words="value"),
+        "enum_member": Rule("upper"),
+        "error_type": Rule("camel", words="category"),
+        "float_member": Rule("lower_snake", escape=True),
+        "state": Rule("snake"),
+        "func": Rule("chunk_snake", "{fn}_{}"),
+    },
+)
 
-class RustNaming:
-    """Identifiers of the generated Rust crate."""
 
-    def tag_type(self, tag: str) -> str:
-        """Example.
+def rust_namer() -> Namer:
+    """Identifiers of the generated Rust crate.
 
-        >>> RustNaming().tag_type("SPLN_NURB_Order")
-        'SplnNurbOrder'
-        """
-        return camel(tag)
-
-    def chunk_type(self, chunk: str) -> str:
-        return camel(chunk_word(chunk)) + "Chunk"
-
-    def record_type(self, chunk: str) -> str:
-        return camel(chunk_word(chunk)) + "Record"
-
-    def chunk_variant(self, chunk: str) -> str:
-        """Example.
-
-        >>> RustNaming().chunk_variant("8SVX")
-        'Id8svx'
-        """
-        return camel(chunk_word(chunk))
-
-    def field(self, name: str) -> str:
-        """Example.
-
-        >>> RustNaming().field("type")
-        'type_'
-        """
-        ident = snake(name)
-        return ident + "_" if ident in KEYWORDS else ident
-
-    def tag_const(self, tag: str) -> str:
-        return upper_snake(tag)
-
-    def enum_type(self, enum: str, kind: str) -> str:
-        """Example.
-
-        >>> RustNaming().enum_type("DISP_ViewStatus", "flags")
-        'DispViewStatusFlags'
-        """
-        return value_type(enum, kind)
-
-    def enum_const(self, member: str) -> str:
-        return member.upper()
-
-    def error_variant(self, category: str) -> str:
-        return camel(category.replace("-", "_"))
-
-    def float_member(self, kind: str) -> str:
-        return self.field(kind.lower())
-
-    def state(self, name: str) -> str:
-        return snake(name)
-
-    def func(self, prefix: str, name: str) -> str:
-        return f"{prefix}_{chunk_snake(name)}"
+    >>> n = rust_namer()
+    >>> n.tag_type("SPLN_NURB_Order"), n.chunk_variant("8SVX"), n.field("type")
+    ('SplnNurbOrder', 'Id8svx', 'type_')
+    >>> n.enum_type("DISP_ViewStatus", "flags"), n.error_type("bad-size")
+    ('DispViewStatusFlags', 'BadSize')
+    """
+    return Namer(RULES)

@@ -18,7 +18,7 @@ from ob3dgen.schema.model import Field, FloatKind, IntType, Schema, StateVar, us
 from ... import codec_version
 from ..common import environment, header_text, printable, validation_context
 from .messages import ts_module
-from .naming import CHUNK_KEYS, TAG_KEYS, TsNaming
+from .naming import CHUNK_KEYS, TAG_KEYS, ts_namer
 
 HERE = Path(__file__).resolve().parent
 RUNTIME = HERE / "runtime"  # copied into every tree as it is
@@ -114,7 +114,7 @@ class TsCode:
     def __init__(self, schema: Schema) -> None:
         self.schema = schema
         self.plan = plan_of(schema)
-        self.naming = TsNaming()
+        self.naming = ts_namer()
 
     def uses_floats(self) -> bool:
         return uses_floats(self.schema)
@@ -134,7 +134,7 @@ class TsCode:
 
     def kind(self, f: Field) -> str:
         assert isinstance(f.type, FloatKind)
-        return "s." + self.naming.float_attr(f.type.name)
+        return "s." + self.naming.float_member(f.type.name)
 
     # -- types ------------------------------------------------------------
     def type_note(self, f: Field) -> str:

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 from ob3dgen.catalog.catalog import messages, phrases, quoted, split
+from ob3dgen.codegen.naming import lower_camel
 from ob3dgen.schema.model import Schema
-
-from .naming import lower_camel
 
 _TYPES = {"count": "number", "int": "number", "hex8": "number", "text": "string"}
 
