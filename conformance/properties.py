@@ -164,6 +164,20 @@ def same_findings(codecs: Codecs, data: bytes) -> None:
         )
 
 
+def same_file(codecs: Codecs, data: bytes) -> None:
+    """A testee that streams and writes (``R``) gives back every valid file
+    byte for byte, one record at a time (R24); one that does not answers
+    skipped."""
+    for name, codec in codecs.exact():
+        a = codec.request("restream", data)
+        _require(a.status in ("ok", "failure", "skipped"), f"{name} {a.status}: {a.text[:300]}")
+        _require(a.status != "failure", f"{name} cannot restream {_shown(data)}: {a.text[:300]}")
+        _require(
+            a.status == "skipped" or a.payload == data,
+            f"{name} restreams {_shown(data)} as {_shown(a.payload)}",
+        )
+
+
 def mutations(data: bytes) -> st.SearchStrategy[bytes]:
     """Truncations, bit flips, and edited sizes and counts of a valid file."""
     offsets = _size_offsets(data)
@@ -203,6 +217,43 @@ def mutations(data: bytes) -> st.SearchStrategy[bytes]:
     return st.one_of(cut, boundary, flips, values.map(edit))
 
 
+# What the edits of a JSON text put in: its syntax, digits, escapes, white
+# space, and bytes no OB3D-JSON text holds (NUL, DEL, a UTF-8 pair, a byte
+# order mark's first byte, a byte UTF-8 never has)
+_JSON_BYTES = list(b'{}[]":,0123456789-+.eE\\/ntfuabr \t\n\x00\x7f\xc3\xa9\xef\xff')
+
+
+def json_mutations(text: bytes) -> st.SearchStrategy[bytes]:
+    """Truncations, and replaced, inserted and deleted bytes, of a valid
+    OB3D-JSON text; and the JSON reader's regressions (docs/ob3d-json.md),
+    which hold for any schema: a byte order mark, a key given twice, arrays
+    nested past the reader's depth."""
+    at = st.integers(0, max(0, len(text) - 1))
+    byte = st.sampled_from(_JSON_BYTES)
+    cut = at.map(lambda i: text[:i])
+    put = st.tuples(at, byte).map(lambda a: text[: a[0]] + bytes([a[1]]) + text[a[0] + 1 :])
+    insert = st.tuples(at, byte).map(lambda a: text[: a[0]] + bytes([a[1]]) + text[a[0] :])
+    drop = at.map(lambda i: text[:i] + text[i + 1 :])
+    deep = st.tuples(at, st.sampled_from([63, 64, 65, 300])).map(lambda a: text[: a[0]] + b"[" * a[1] + text[a[0] :])
+    twice = text.replace(b'{"format":', b'{"format":"OB3D-JSON/1","format":', 1)
+    return st.one_of(cut, put, insert, drop, deep, st.sampled_from([b"\xef\xbb\xbf" + text, twice]))
+
+
+def same_refusal(codecs: Codecs, text: bytes) -> None:
+    """Every codec encodes an edited OB3D-JSON text alike: the same bytes,
+    or the same error line (``bad-model at /path: message``)."""
+    answers = {name: codec.request("encode", text) for name, codec in codecs.exact()}
+    for name, a in answers.items():
+        _healthy(name, a)
+    (ref_name, ref), *rest = answers.items()
+    for name, a in rest:
+        _require(
+            (a.status, a.payload) == (ref.status, ref.payload),
+            f"{ref_name} and {name} encode the text {text[:300]!r} differently:\n {ref_name}: {_encoding(ref)}\n"
+            f" {name}: {_encoding(a)}",
+        )
+
+
 def _size_offsets(data: bytes) -> list[int]:
     """Offsets of the FORM size, every chunk size and every chunk's first ULONG (a record count)."""
     out = [4]
@@ -240,7 +291,7 @@ def _describe(exc: BaseException) -> str:
 def run(
     schema: Schema, codecs: Codecs, examples: int, *, stop_at_first: bool = False, shrink: bool = True
 ) -> list[Report]:
-    """Run the five properties with hypothesis; return one report each (or up
+    """Run the seven properties with hypothesis; return one report each (or up
     to the first failure with `stop_at_first`).  Runs are derandomized, so a
     CI failure reproduces; `shrink=False` skips hypothesis' shrinking."""
     docs = Documents(schema).documents()
@@ -288,6 +339,8 @@ def run(
 
     one("same-findings", findings_of_bytes, docs)
 
+    one("restream", lambda d: same_file(codecs, reference_bytes(codecs, d)), docs)
+
     ref = codecs.exact()[0][1]
 
     @st.composite
@@ -298,4 +351,10 @@ def run(
         return draw(mutations(data))
 
     one("mutations", lambda data: same_outcome(codecs, data), mutated())
+
+    @st.composite
+    def edited(draw: st.DrawFn) -> bytes:
+        return draw(json_mutations(canonical(draw(docs)).encode("ascii")))
+
+    one("json-mutations", lambda text: same_refusal(codecs, text), edited())
     return reports

@@ -25,7 +25,8 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "encode": b"E", "validate": b"V", "view": b"Z"}
+OPS = {"decode": b"D", "lenient": b"L", "stream": b"S", "restream": b"R", "encode": b"E", "validate": b"V",
+       "view": b"Z"}  # fmt: skip
 
 
 @dataclass(frozen=True)

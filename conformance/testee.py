@@ -30,6 +30,10 @@ def python_handler() -> Callable[[str, bytes], Answer]:
             if op == "stream":
                 text = "".join(ob3d.stream_to_json(ob3d.stream(io.BytesIO(payload))))
                 return Answer("ok", text.encode("ascii"))
+            if op == "restream":
+                out = io.BytesIO()  # seekable: the writer patches its sizes
+                ob3d.copy(io.BytesIO(payload), out)
+                return Answer("ok", out.getvalue())
             if op == "validate":
                 lines = "".join(f"{f}\n" for f in ob3d.validate(ob3d.decode(payload)))
                 return Answer("ok", lines.encode("utf-8"))
@@ -58,7 +62,7 @@ def oracle_handler(schema: Schema | None = None) -> Callable[[str, bytes], Answe
         try:
             if op == "encode":
                 return Answer("ok", oracle.encode(json.loads(payload)))
-            if op in ("lenient", "stream", "validate"):
+            if op in ("lenient", "stream", "restream", "validate"):
                 return Answer("skipped", f"the oracle has no {op} mode".encode())
             return Answer("ok", canonical(oracle.decode(payload)).encode("ascii"))
         except (OracleError, KeyError, ValueError, TypeError) as exc:

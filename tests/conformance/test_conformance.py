@@ -194,8 +194,12 @@ def test_a_crashing_testee_is_restarted_and_the_case_fails(tmp_path: Path) -> No
         ("codec.py", "self.cols: int = 3", "self.cols: int = 2"),
         # a float variant: UWORDINT read and written as one byte
         ("schema.py", '"UWORDINT": "uint16"', '"UWORDINT": "uint8"'),
+        # the streaming writer patches a chunk's record count one too high: whole-file
+        # encode and decode are right, so only the restream property can see it
+        ("_container.py", "self._patch(at + 8, self._records, self._count_width)",
+         "self._patch(at + 8, self._records + 1, self._count_width)"),
     ],
-    ids=["size-rule", "float-variant"],
+    ids=["size-rule", "float-variant", "restream-count"],
 )
 def test_the_properties_catch_a_broken_codec(schema: Schema, tmp_path: Path, patch: tuple[str, str, str]) -> None:
     broken = tmp_path / "ob3d"
@@ -215,6 +219,9 @@ def test_the_properties_catch_a_broken_codec(schema: Schema, tmp_path: Path, pat
         testee.close()
     failed = [r.name for r in reports if r.failure]
     assert failed, "no property noticed the broken codec"
+    if module == "_container.py":
+        assert failed == ["restream"], reports
+        assert "broken restreams the " in str(reports[-1].failure), reports[-1].failure
 
 
 # ---------------------------------------------------------------- the suite's verdicts (issue 17)

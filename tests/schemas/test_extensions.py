@@ -164,7 +164,9 @@ def test_the_properties_hold_over_base_plus_extension(built: Path) -> None:
         for _, c in codecs.all():
             if isinstance(c, Testee):
                 c.close()
-    assert [r.failure for r in reports] == [None] * 5
+    assert {r.name: r.failure for r in reports} == dict.fromkeys(
+        ["roundtrip", "same-bytes", "same-json", "same-findings", "restream", "mutations", "json-mutations"]
+    )
 
 
 def test_base_codecs_reject_extension_tags_strictly_and_keep_them_leniently() -> None:

@@ -26,4 +26,4 @@ def test_the_schema_builds_every_target_and_its_codecs_agree(name: str, tmp_path
         pytest.skip("cmake or cargo is not installed: generated, not built")
     done = ob3d_cli("conformance", "--generated", str(tree), "--schema", str(schema), "--codec", "all",
                     "--examples", "30")  # fmt: skip
-    assert done.returncode == 0 and "5 passed, 0 failed" in done.stdout, done.stdout[-3000:] + done.stderr[-2000:]
+    assert done.returncode == 0 and "7 passed, 0 failed" in done.stdout, done.stdout[-3000:] + done.stderr[-2000:]

@@ -169,7 +169,7 @@ def test_the_properties_pass_over_every_codec_generated_for_it(tree: Path) -> No
     args = ("--generated", str(tree), "--schema", str(SCHEMA), "--codec", "all", "--examples", "150")
     done = ob3d("conformance", *args)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-2000:]
-    assert "5 passed, 0 failed" in done.stdout, done.stdout
+    assert "7 passed, 0 failed" in done.stdout, done.stdout
 
 
 def broken_copy(tree: Path, dest: Path, rel: str, old: str, new: str) -> Path:

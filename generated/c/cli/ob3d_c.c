@@ -235,9 +235,42 @@ static void answer_error(const ob3d_error *err) {
     write_frame('F', (const uint8_t *)line, n);
 }
 
+/* Write each item of st again, as it comes, to sink: the records of a
+ * counted chunk one at a time, so memory does not grow with the file.  A
+ * seekable sink gets its sizes patched; any other the sizes the input declares. */
+static int copy_items(ob3d_stream *st, ob3d_sink *sink, ob3d_error *err) {
+    ob3d_writer *w = NULL;
+    ob3d_item item;
+    int open_records = 0;
+    int rc = ob3d_writer_open(sink, sink->write_at ? OB3D_UNKNOWN : ob3d_stream_form_size(st),
+                              ob3d_stream_settings(st), &w, err);
+    while (rc == 0 && (rc = ob3d_stream_next(st, &item, err)) == 1) {
+        if (item.kind == OB3D_ITEM_CHUNK) {
+            rc = open_records ? ob3d_writer_end(w, err) : 0;
+            open_records = item.chunk == NULL;
+            if (rc == 0 && item.chunk != NULL) rc = ob3d_writer_chunk(w, item.chunk, err);
+            if (rc == 0 && item.chunk == NULL) {
+                rc = ob3d_writer_begin(w, item.chunk_kind, sink->write_at ? OB3D_UNKNOWN : item.records,
+                                       sink->write_at ? OB3D_UNKNOWN : item.size, err);
+            }
+        } else {
+            rc = ob3d_writer_record(w, item.record.any, err);
+        }
+    }
+    if (rc == 0 && open_records) rc = ob3d_writer_end(w, err);
+    if (w != NULL) {
+        ob3d_error close_err;
+        if (ob3d_writer_close(w, &close_err) != 0 && rc == 0) {
+            *err = close_err;
+            rc = -1;
+        }
+    }
+    return rc;
+}
+
 /* Frames of a little-endian u32 length, then an op byte and its payload:
  * 'D' decode, 'L' decode leniently, 'S' decode one record at a time,
- * 'V' validate, 'Z' through the zero-copy view, 'E' encode OB3D-JSON.  Answers are an
+ * 'R' decode and write again one record at a time, 'V' validate, 'Z' through the zero-copy view, 'E' encode OB3D-JSON.  Answers are an
  * 'O' (ok), 'F' (the error line) or 'S' (skipped) byte and a payload. */
 static int serve(void) {
     for (;;) {
@@ -269,6 +302,19 @@ static int serve(void) {
             ob3d_sink_buf(&out, &sink);
             if (ob3d_source_memory(frame + 1, len - 1, &src, &err) == 0 && ob3d_stream_open(&src, &st, &err) == 0 &&
                 ob3d_stream_to_json(st, &sink, &err) == 0) {
+                write_frame('O', out.data, out.len);
+            } else {
+                answer_error(&err);
+            }
+            ob3d_stream_close(st);
+        } else if (frame[0] == 'R') {
+            /* through the streaming decoder and writer into memory, whose sizes are patched */
+            ob3d_source src;
+            ob3d_stream *st = NULL;
+            ob3d_sink sink;
+            ob3d_sink_buf(&out, &sink);
+            if (ob3d_source_memory(frame + 1, len - 1, &src, &err) == 0 && ob3d_stream_open(&src, &st, &err) == 0 &&
+                copy_items(st, &sink, &err) == 0) {
                 write_frame('O', out.data, out.len);
             } else {
                 answer_error(&err);
@@ -351,11 +397,9 @@ static int restream(const char *in, const char *to) {
     FILE *f;
     output o;
     ob3d_stream *st = NULL;
-    ob3d_writer *w = NULL;
     ob3d_error err;
-    ob3d_item item;
     ob3d_sink sink;
-    int rc = open_stream(in, &f, &st, &err), open_records = 0;
+    int rc = open_stream(in, &f, &st, &err);
     if (rc != 0) return rc == -1 ? report(&err) : rc;
     if (open_output(&o, to) != 0) {
         int code = errno;
@@ -364,30 +408,7 @@ static int restream(const char *in, const char *to) {
         return io_error(to, "write", code);
     }
     ob3d_sink_file(o.f, &sink);
-    /* a seekable sink gets its sizes patched; any other the sizes the input declares */
-    rc = ob3d_writer_open(&sink, sink.write_at ? OB3D_UNKNOWN : ob3d_stream_form_size(st),
-                          ob3d_stream_settings(st), &w, &err);
-    while (rc == 0 && (rc = ob3d_stream_next(st, &item, &err)) == 1) {
-        if (item.kind == OB3D_ITEM_CHUNK) {
-            rc = open_records ? ob3d_writer_end(w, &err) : 0;
-            open_records = item.chunk == NULL;
-            if (rc == 0 && item.chunk != NULL) rc = ob3d_writer_chunk(w, item.chunk, &err);
-            if (rc == 0 && item.chunk == NULL) {
-                rc = ob3d_writer_begin(w, item.chunk_kind, sink.write_at ? OB3D_UNKNOWN : item.records,
-                                       sink.write_at ? OB3D_UNKNOWN : item.size, &err);
-            }
-        } else {
-            rc = ob3d_writer_record(w, item.record.any, &err);
-        }
-    }
-    if (rc == 0 && open_records) rc = ob3d_writer_end(w, &err);
-    if (w != NULL) {
-        ob3d_error close_err;
-        if (ob3d_writer_close(w, &close_err) != 0 && rc == 0) {
-            err = close_err;
-            rc = -1;
-        }
-    }
+    rc = copy_items(st, &sink, &err);
     ob3d_stream_close(st);
     if (f != stdin) fclose(f);
     if (rc == -1) {

@@ -366,6 +366,22 @@ function frame(status: string, payload: Uint8Array): void {
 
 const latin = (text: string): Uint8Array => Buffer.from(text, "latin1");
 
+/** Bytes in memory that a Writer can seek back into, so its sizes are patched. */
+function memorySink(): { sink: Sink; bytes: () => Uint8Array } {
+  let buf = new Uint8Array(4096);
+  let len = 0;
+  const write = (data: Uint8Array): void => {
+    if (len + data.length > buf.length) {
+      const grown = new Uint8Array(Math.max(buf.length * 2, len + data.length));
+      grown.set(buf.subarray(0, len));
+      buf = grown;
+    }
+    buf.set(data, len);
+    len += data.length;
+  };
+  return { sink: { write, writeAt: (at, data) => buf.set(data, at) }, bytes: () => buf.slice(0, len) };
+}
+
 /** Answer one request: [status, payload]. */
 function answer(op: string, body: Uint8Array): [string, Uint8Array] {
   try {
@@ -375,6 +391,11 @@ function answer(op: string, body: Uint8Array): [string, Uint8Array] {
         return ["O", latin(toJson(decode(body, { strict: op === "D" })))];
       case "S":
         return ["O", latin([...streamToJson(stream(body))].join(""))];
+      case "R": {
+        const memory = memorySink();
+        copy(body, memory.sink);
+        return ["O", memory.bytes()];
+      }
       case "E":
         return ["O", encode(fromJson(body))];
       case "V":

@@ -295,8 +295,8 @@ fn write_out<R: Read + Seek>(st: Stream<R>, output: &str) -> Result<Result<(), I
 }
 
 /// Frames of a little-endian u32 length, then an op byte and its payload:
-/// `D` decode, `L` decode leniently, `S` decode one record at a time, `V`
-/// validate, `Z` through the zero-copy view, `E` encode OB3D-JSON.  Answers are an
+/// `D` decode, `L` decode leniently, `S` decode one record at a time, `R`
+/// decode and write again one record at a time, `V` validate, `Z` through the zero-copy view, `E` encode OB3D-JSON.  Answers are an
 /// `O` (ok), `F` (the error line) or `S` (skipped) byte and a payload.
 fn serve() -> ExitCode {
     let mut input = std::io::stdin().lock();
@@ -337,6 +337,11 @@ fn serve() -> ExitCode {
                 let mut text = Vec::new();
                 Stream::new(std::io::Cursor::new(payload)).and_then(|st| stream_json(st, &mut text)).map(|()| text)
             }
+            b'R' => Stream::new(std::io::Cursor::new(payload)).and_then(|st| {
+                // into memory, which seeks: the sizes are patched
+                let w = Writer::new(std::io::Cursor::new(Vec::new()), Some(*st.settings()))?;
+                restream(st, w, false).map(std::io::Cursor::into_inner)
+            }),
             b'E' => ob3d::from_json(payload).and_then(|d| ob3d::encode(&d)),
             b'V' => ob3d::decode(payload, ob3d::Options::default())
                 .map(|d| ob3d::validate(&d).iter().map(|f| format!("{f}\n")).collect::<String>().into_bytes()),
