@@ -6,7 +6,7 @@
 //! each chunk's content in file order.  Every count is checked against the
 //! bytes left in its chunk before anything is allocated (R28).
 
-use crate::container::{describe, id4, Container};
+use crate::container::{Container, FileDecoders};
 use crate::errors::Category;
 use crate::messages;
 use crate::model::*;
@@ -1408,43 +1408,13 @@ pub(crate) fn pref_text_settings(text: &Latin1, body: usize) -> Result<Settings,
 /// # Ok::<(), ob3d::Error>(())
 /// ```
 pub fn decode(buf: &[u8], options: Options) -> Result<Document, Error> {
-    let (heads, pref_index) = CONTAINER.walk(buf)?;
-
-    let mut settings = Settings::default();
-    let mut pref_chunk = None;
-    if let Some(k) = pref_index {
-        let (_, body, size) = heads.get(k).copied().unwrap_or_default();
-        let (decoded, found) = decode_pref(&mut Reader::new(buf, body, body + size), body)?;
-        settings = found;
-        pref_chunk = Some(decoded);
-    }
-
-    let mut doc = Document::default();
-    for (k, &(pos, body, size)) in heads.iter().enumerate() {
-        if Some(k) == pref_index {
-            if let Some(c) = pref_chunk.take() {
-                doc.chunks.push(c);
-            }
-            continue;
-        }
-        let id = id4(buf, pos);
-        let data = buf.get(body..body + size).unwrap_or(&[]);
-        if let Some(decoder) = chunk_decoder(&id) {
-            match decoder(&mut Reader::new(buf, body, body + size), &settings) {
-                Ok(chunk) => {
-                    doc.chunks.push(chunk);
-                    continue;
-                }
-                Err(e) if options.lenient => {
-                    doc.warnings.push(format!("chunk {k} ({}) kept verbatim: {e}", describe(&id)))
-                }
-                Err(e) => return Err(e),
-            }
-        }
-        doc.chunks.push(Chunk::Raw(RawChunk { id, data: data.to_vec() }));
-    }
-    Ok(doc)
+    let (chunks, warnings) = CONTAINER.decode_chunks(buf, options.lenient, &FILE_DECODERS)?;
+    Ok(Document { chunks, warnings })
 }
+
+/// The schema's decoders, for the container's whole-file walk.
+const FILE_DECODERS: FileDecoders<Chunk, Settings> =
+    FileDecoders { pref: decode_pref, chunk: chunk_decoder, raw: |id, data| Chunk::Raw(RawChunk { id, data }) };
 
 // ------------------------------------------------------------------ tag encoders
 

@@ -8,7 +8,7 @@
 //! messages are the catalog's, as in every codec.
 
 use crate::messages;
-use crate::runtime::Error;
+use crate::runtime::{Error, Reader};
 
 /// What the schema says of its container.
 pub(crate) struct Container {
@@ -124,7 +124,72 @@ impl Container {
         let pref = self.walk_each(buf, |h| heads.push(h))?;
         Ok((heads, pref.map(|(k, _)| k)))
     }
+
+    /// A whole file's chunks, in file order, and what a lenient decode kept
+    /// verbatim: the walk (R27), the settings chunk first, then every other
+    /// chunk read with its settings, one the schema does not define kept raw
+    /// (R3).  Strict, the first problem is the answer; lenient, a chunk whose
+    /// content cannot be read is kept raw and named in a warning (R17), while
+    /// framing and settings errors stay fatal.
+    pub(crate) fn decode_chunks<C, S: Default>(
+        &self,
+        buf: &[u8],
+        lenient: bool,
+        d: &FileDecoders<C, S>,
+    ) -> Result<(Vec<C>, Vec<String>), Error> {
+        let (heads, pref_index) = self.walk(buf)?;
+
+        let mut settings = S::default();
+        let mut pref_chunk = None;
+        if let Some(k) = pref_index {
+            let (_, body, size) = heads.get(k).copied().unwrap_or_default();
+            let (decoded, found) = (d.pref)(&mut Reader::new(buf, body, body + size), body)?;
+            settings = found;
+            pref_chunk = Some(decoded);
+        }
+
+        let mut chunks = Vec::new();
+        let mut warnings = Vec::new();
+        for (k, &(pos, body, size)) in heads.iter().enumerate() {
+            if Some(k) == pref_index {
+                if let Some(c) = pref_chunk.take() {
+                    chunks.push(c);
+                }
+                continue;
+            }
+            let id = id4(buf, pos);
+            let data = buf.get(body..body + size).unwrap_or(&[]);
+            if let Some(decoder) = (d.chunk)(&id) {
+                match decoder(&mut Reader::new(buf, body, body + size), &settings) {
+                    Ok(chunk) => {
+                        chunks.push(chunk);
+                        continue;
+                    }
+                    Err(e) if lenient => warnings.push(format!("chunk {k} ({}) kept verbatim: {e}", describe(&id))),
+                    Err(e) => return Err(e),
+                }
+            }
+            chunks.push((d.raw)(id, data.to_vec()));
+        }
+        Ok((chunks, warnings))
+    }
 }
+
+/// What a whole-file decode needs of the schema (`codec.rs` holds its):
+/// the settings chunk's decoder, given where its body starts (errors count
+/// from there), which gives the chunk and its settings; the decoder of each
+/// chunk ID the schema defines; and how a chunk is kept raw.
+pub(crate) struct FileDecoders<C, S> {
+    pub(crate) pref: PrefDecoder<C, S>,
+    pub(crate) chunk: fn(&[u8]) -> Option<Decoder<C, S>>,
+    pub(crate) raw: fn([u8; 4], Vec<u8>) -> C,
+}
+
+/// The settings chunk's decoder: the chunk and the settings it gives.
+pub(crate) type PrefDecoder<C, S> = fn(&mut Reader<'_>, usize) -> Result<(C, S), Error>;
+
+/// A chunk's decoder, given the file's settings.
+pub(crate) type Decoder<C, S> = fn(&mut Reader<'_>, &S) -> Result<C, Error>;
 
 /// One step of the walk over chunk headers (R4, R27): the header at `pos`
 /// (`head` holds up to 8 of its bytes); its size and where the next starts.
