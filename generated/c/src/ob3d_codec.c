@@ -2364,12 +2364,10 @@ static int dc_disp(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out) {
     return ob3d_end_check(r, "/chunks/DISP");
 }
 
-typedef int (*chunk_decoder)(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out);
-
 typedef struct chunk_entry {
     char id[5];
     ob3d_chunk_kind kind;
-    chunk_decoder decode;
+    ob3d_chunk_decoder decode;
 } chunk_entry;
 
 static const chunk_entry chunk_table[] = {
@@ -2431,15 +2429,6 @@ void ob3d_doc_free(ob3d_doc *doc) {
     free(doc);
 }
 
-static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
-    size_t len = strlen(text);
-    char *copy = (char *)ob3d_arena_alloc(doc->arena, len + 1);
-    if (copy == NULL || doc->warning_count >= capacity) return -1;
-    memcpy(copy, text, len + 1);
-    doc->warnings[doc->warning_count++] = copy;
-    return 0;
-}
-
 /* The settings of a PREF text whose chunk body starts at body; bad-pref at the offending line. */
 static int pref_text_settings(ob3d_reader *r, uint64_t body, const ob3d_text *text, ob3d_settings *s) {
     size_t bad_line = 0;
@@ -2457,86 +2446,15 @@ static int decode_pref(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_setti
     return pref_text_settings(r, body, &ch->u.pref->prefs, s);
 }
 
-static int decode_body(const uint8_t *buf, size_t len, const ob3d_options *options, ob3d_doc *doc, ob3d_error *err) {
-    uint32_t n = 0, k;
-    uint64_t end = 0, pref_pos = 0;
-    size_t cap;
-    long pref_index = -1;
-    ob3d_chunk_head *heads = NULL;
-    ob3d_settings settings;
-    char a[16];
-    int rc = -1;
-    ob3d_reader r;
-
-    if (ob3d_check_form(&container, buf, len, &end, err) != 0) return -1;
-
-    /* the walk over every chunk header (R4, R27); at most one chunk per 8 bytes */
-    cap = (size_t)(end - 12u) / 8u + 1u;
-    heads = (ob3d_chunk_head *)malloc(cap * sizeof(ob3d_chunk_head));
-    if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-    if (ob3d_walk_heads(&container, buf, end, heads, &n, &pref_index, &pref_pos, err) != 0) goto done;
-
-    doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(ob3d_chunk));
-    doc->warnings = (const char **)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(char *));
-    if (doc->chunks == NULL || doc->warnings == NULL) {
-        ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-        goto done;
-    }
-    memset(doc->chunks, 0, (n ? n : 1u) * sizeof(ob3d_chunk));
-    doc->count = n;
-    default_settings(&settings);
-    r.buf = buf;
-    r.arena = doc->arena;
-    r.err = err;
-    r.starved = 0;
-    if (pref_index >= 0) {
-        ob3d_chunk_head *h = &heads[pref_index];
-        r.pos = h->body;
-        r.end = r.limit = h->body + h->size;
-        if (decode_pref(&r, h->body, &doc->chunks[pref_index], &settings) != 0) goto done;
-    }
-    for (k = 0; k < n; k++) {
-        ob3d_chunk_head *h = &heads[k];
-        ob3d_chunk *ch = &doc->chunks[k];
-        const chunk_entry *e;
-        if ((long)k == pref_index) continue;
-        memcpy(ch->id, buf + h->pos, 4);
-        e = entry_by_id(buf + h->pos);
-        if (e != NULL) {
-            r.pos = h->body;
-            r.end = r.limit = h->body + h->size;
-            ch->kind = e->kind;
-            if (e->decode(&r, &settings, ch) == 0) continue;
-            if (!(options != NULL && options->lenient)) goto done;
-            {
-                char line[1024], note[1200];
-                ob3d_error_format(err, line, sizeof line);
-                ob3d_describe_id(buf + h->pos, a);
-                snprintf(note, sizeof note, "chunk %lu (%s) kept verbatim: %s", (unsigned long)k, a, line);
-                memset(err, 0, sizeof *err);
-                if (add_warning(doc, n, note) != 0) {
-                    ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-                    goto done;
-                }
-            }
-        }
-        {
-            uint8_t *copy = (uint8_t *)ob3d_arena_alloc(doc->arena, h->size ? h->size : 1u);
-            if (copy == NULL) {
-                ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-                goto done;
-            }
-            if (h->size) memcpy(copy, buf + h->body, h->size);
-            ch->kind = OB3D_CHUNK_RAW;
-            ch->u.raw.len = h->size;
-            ch->u.raw.data = copy;
-        }
-    }
-    rc = 0;
-done:
-    free(heads);
-    return rc;
+/* The decoder of the schema's chunk with this ID, and its kind; NULL for any other (R3). */
+static ob3d_chunk_decoder decoder_of(const uint8_t *id, ob3d_chunk_kind *kind) {
+    const chunk_entry *e = entry_by_id(id);
+    if (e == NULL) return NULL;
+    *kind = e->kind;
+    return e->decode;
 }
+
+static const ob3d_file_decoders file_decoders = {decode_pref, decoder_of, default_settings};
 
 int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob3d_doc **out, ob3d_error *err) {
     ob3d_doc *doc;
@@ -2544,7 +2462,7 @@ int ob3d_decode(const uint8_t *data, size_t len, const ob3d_options *options, ob
     *out = NULL;
     doc = ob3d_doc_new();
     if (doc == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
-    if (decode_body(data, len, options, doc, err) != 0) {
+    if (ob3d_decode_chunks(&container, &file_decoders, data, len, options != NULL && options->lenient, doc, err) != 0) {
         ob3d_doc_free(doc);
         return -1;
     }

@@ -12,6 +12,7 @@
 #ifndef OB3D_CONTAINER_H
 #define OB3D_CONTAINER_H
 
+#include "ob3d.h"
 #include "ob3d_rt.h"
 
 #ifdef __cplusplus
@@ -54,6 +55,29 @@ int ob3d_is_pref(const ob3d_container *c, const uint8_t *id);
  * offset; a second PREF is an error. */
 int ob3d_walk_heads(const ob3d_container *c, const uint8_t *buf, uint64_t end, ob3d_chunk_head *heads,
                     uint32_t *count, long *pref_index, uint64_t *pref_pos, ob3d_error *err);
+
+/* A chunk's decoder: the chunk at r (bounded to it), read with the file's settings, into out. */
+typedef int (*ob3d_chunk_decoder)(ob3d_reader *r, const ob3d_settings *s, ob3d_chunk *out);
+
+/* What a whole-file decode needs of the schema (ob3d_codec.c holds its). */
+typedef struct ob3d_file_decoders {
+    /* the settings chunk at r (bounded to it), whose body starts at body as
+     * errors count, into ch, and the settings it gives into s */
+    int (*pref)(ob3d_reader *r, uint64_t body, ob3d_chunk *ch, ob3d_settings *s);
+    /* the decoder of the schema's chunk with this ID, and its kind; NULL for any other */
+    ob3d_chunk_decoder (*chunk)(const uint8_t *id, ob3d_chunk_kind *kind);
+    /* the settings of a file without a settings chunk */
+    void (*defaults)(ob3d_settings *s);
+} ob3d_file_decoders;
+
+/* A whole file's chunks, in file order, into doc (its arena owns them): the
+ * walk (R27), the settings chunk first, then every other chunk read with its
+ * settings, one the schema does not define kept raw (R3).  Strict, the first
+ * problem is the answer; lenient, a chunk whose content cannot be read is
+ * kept raw and named in doc's warnings (R17), while framing and settings
+ * errors stay fatal.  0, or -1 and *err. */
+int ob3d_decode_chunks(const ob3d_container *c, const ob3d_file_decoders *d, const uint8_t *buf, size_t len,
+                       int lenient, ob3d_doc *doc, ob3d_error *err);
 
 /* A count of 1, 2 or 4 bytes (the schema's count_type), read into a
  * uint32_t.  This and the end check are inline: every record list has them. */

@@ -103,6 +103,100 @@ int ob3d_leftover(ob3d_reader *r, const char *path) {
     return ob3d_m_records_leftover(r->err, r->pos, path, (uint64_t)(r->end - r->pos));
 }
 
+/* ------------------------------------------------------------ the whole-file decode */
+
+static int add_warning(ob3d_doc *doc, uint32_t capacity, const char *text) {
+    size_t len = strlen(text);
+    char *copy = (char *)ob3d_arena_alloc(doc->arena, len + 1);
+    if (copy == NULL || doc->warning_count >= capacity) return -1;
+    memcpy(copy, text, len + 1);
+    doc->warnings[doc->warning_count++] = copy;
+    return 0;
+}
+
+int ob3d_decode_chunks(const ob3d_container *c, const ob3d_file_decoders *d, const uint8_t *buf, size_t len,
+                       int lenient, ob3d_doc *doc, ob3d_error *err) {
+    uint32_t n = 0, k;
+    uint64_t end = 0, pref_pos = 0;
+    size_t cap;
+    long pref_index = -1;
+    ob3d_chunk_head *heads = NULL;
+    ob3d_settings settings;
+    char a[16];
+    int rc = -1;
+    ob3d_reader r;
+
+    if (ob3d_check_form(c, buf, len, &end, err) != 0) return -1;
+
+    /* the walk over every chunk header (R4, R27); at most one chunk per 8 bytes */
+    cap = (size_t)(end - 12u) / 8u + 1u;
+    heads = (ob3d_chunk_head *)malloc(cap * sizeof(ob3d_chunk_head));
+    if (heads == NULL) return ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+    if (ob3d_walk_heads(c, buf, end, heads, &n, &pref_index, &pref_pos, err) != 0) goto done;
+
+    doc->chunks = (ob3d_chunk *)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(ob3d_chunk));
+    doc->warnings = (const char **)ob3d_arena_array(doc->arena, n ? n : 1u, sizeof(char *));
+    if (doc->chunks == NULL || doc->warnings == NULL) {
+        ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+        goto done;
+    }
+    memset(doc->chunks, 0, (n ? n : 1u) * sizeof(ob3d_chunk));
+    doc->count = n;
+    d->defaults(&settings);
+    r.buf = buf;
+    r.arena = doc->arena;
+    r.err = err;
+    r.starved = 0;
+    if (pref_index >= 0) {
+        ob3d_chunk_head *h = &heads[pref_index];
+        r.pos = h->body;
+        r.end = r.limit = h->body + h->size;
+        if (d->pref(&r, h->body, &doc->chunks[pref_index], &settings) != 0) goto done;
+    }
+    for (k = 0; k < n; k++) {
+        ob3d_chunk_head *h = &heads[k];
+        ob3d_chunk *ch = &doc->chunks[k];
+        ob3d_chunk_decoder decode;
+        ob3d_chunk_kind kind;
+        if ((long)k == pref_index) continue;
+        memcpy(ch->id, buf + h->pos, 4);
+        decode = d->chunk(buf + h->pos, &kind);
+        if (decode != NULL) {
+            r.pos = h->body;
+            r.end = r.limit = h->body + h->size;
+            ch->kind = kind;
+            if (decode(&r, &settings, ch) == 0) continue;
+            if (!lenient) goto done;
+            {
+                char line[1024], note[1200];
+                ob3d_error_format(err, line, sizeof line);
+                ob3d_describe_id(buf + h->pos, a);
+                snprintf(note, sizeof note, "chunk %lu (%s) kept verbatim: %s", (unsigned long)k, a, line);
+                memset(err, 0, sizeof *err);
+                if (add_warning(doc, n, note) != 0) {
+                    ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+                    goto done;
+                }
+            }
+        }
+        {
+            uint8_t *copy = (uint8_t *)ob3d_arena_alloc(doc->arena, h->size ? h->size : 1u);
+            if (copy == NULL) {
+                ob3d_fail(err, OB3D_ERR_TOO_LARGE, 0, "/container", "out of memory");
+                goto done;
+            }
+            if (h->size) memcpy(copy, buf + h->body, h->size);
+            ch->kind = OB3D_CHUNK_RAW;
+            ch->u.raw.len = h->size;
+            ch->u.raw.data = copy;
+        }
+    }
+    rc = 0;
+done:
+    free(heads);
+    return rc;
+}
+
 /* ------------------------------------------------------------ the stream reader's walk */
 
 void ob3d_walk_close(ob3d_walk *w) {
