@@ -270,8 +270,9 @@ static int copy_items(ob3d_stream *st, ob3d_sink *sink, ob3d_error *err) {
 
 /* Frames of a little-endian u32 length, then an op byte and its payload:
  * 'D' decode, 'L' decode leniently, 'S' decode one record at a time,
- * 'R' decode and write again one record at a time, 'V' validate, 'Z' through the zero-copy view, 'E' encode OB3D-JSON.  Answers are an
- * 'O' (ok), 'F' (the error line) or 'S' (skipped) byte and a payload. */
+ * 'R' decode and write again one record at a time, 'V' validate, 'Z' through
+ * the zero-copy view, 'E' encode OB3D-JSON.  Answers are an 'O' (ok), 'F'
+ * (the error line) or 'S' (skipped) byte and a payload. */
 static int serve(void) {
     for (;;) {
         uint8_t head[4], *frame;
