@@ -447,3 +447,11 @@ class CCode:
 
     def counted(self) -> list[Chunk]:
         return [c for c in self.schema.chunks if c.layout == "counted"]
+
+    def has_records(self) -> bool:
+        """Whether the schema has a chunk of records: C has no empty union or array."""
+        return bool(self.counted())
+
+    def skips_tags(self) -> bool:
+        """Whether a view's record cursor skips a record's tags: a chunk of records ends in them."""
+        return any(c.record and c.record[-1].is_tags for c in self.counted())

@@ -62,11 +62,13 @@ class CEmitter:
             **validation_context(schema),
         }
         check_kinds()
+        made = sample(schema)
+        # a schema with no counted chunk has nothing for the unit tests to decode
+        context["unit_tests"] = made is not None
         files = {out: env.get_template(tmpl).render(context) for tmpl, out in GENERATED.items()}
         consts = {e.name: code.naming.error_type(e.name) for e in schema.errors}
         files["src/ob3d_messages.h"] = c_header(schema, header, consts)
-        made = sample(schema)
-        if made is not None:  # a schema with no counted chunk has nothing for these tests to decode
+        if made is not None:
             typed = [(e, unnamed_value(e)) for e in code.typed_enums()]
             files["tests/test_ob3d.c"] = env.get_template("test_ob3d.c.j2").render(context, sample=made, typed=typed)
         files["LICENSE"] = LICENSE.read_text(encoding="utf-8")  # installed with the library

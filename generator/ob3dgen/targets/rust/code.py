@@ -472,3 +472,8 @@ class RustCode:
     def state_default(self, name: str) -> str:
         var = self.schema.state_var(name)
         return "None" if var.missing else str(var.default or 0)
+
+    def has_records(self) -> bool:
+        """Whether the schema has a chunk of records: a match on an empty Record
+        must be on the value (``*record``), which a reference to it is not."""
+        return any(c.layout == "counted" for c in self.schema.chunks)

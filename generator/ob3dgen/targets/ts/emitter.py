@@ -116,6 +116,10 @@ class TsCode:
         self.plan = plan_of(schema)
         self.naming = ts_namer()
 
+    def has_records(self) -> bool:
+        """Whether the schema has a chunk of records (its record helpers are otherwise unused)."""
+        return any(c.layout == "counted" for c in self.schema.chunks)
+
     def uses_floats(self) -> bool:
         return uses_floats(self.schema)
 
