@@ -133,3 +133,39 @@ def test_schema_plan_of_a_bad_schema_says_where_in_one_line_each(tmp_path: Path)
     assert done.stderr.splitlines()[-1].endswith("bad-count-operator.yaml: 1 problem(s)")
     missing = ob3d_cli("schema", "plan", str(tmp_path / "none.yaml"))
     assert missing.returncode == 2 and len(missing.stderr.splitlines()) == 1 and "Traceback" not in missing.stderr
+
+
+def _ir_names() -> set[str]:
+    """The classes of the IR a renderer matches on: the field plans and sizes, and the lowered steps."""
+    import inspect
+
+    from ob3dgen.ir import ops, plan
+
+    return {name for module in (plan, ops) for name, obj in vars(module).items()
+            if inspect.isclass(obj) and obj.__module__ == module.__name__}  # fmt: skip
+
+
+def test_every_match_on_the_ir_ends_in_assert_never() -> None:
+    """Issue 34: a new kind of field is one IR case plus one render case per
+    target, and mypy names every match that misses it, because each match on a
+    plan, a size or a step ends in ``assert_never`` of what it matched; a
+    ``case _:`` that returns would take the new kind silently."""
+    import ast
+
+    names = _ir_names()
+    assert {"ArrayPlan", "TextPlan", "Fixed", "FromState", "ReadInts", "CheckMax"} <= names
+    unchecked = []
+    for path in sorted((REPO / "generator" / "ob3dgen").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Match):
+                continue
+            used = {n.id for c in node.cases for n in ast.walk(c.pattern) if isinstance(n, ast.Name)}
+            if not used & names:
+                continue  # a match on something else (a string, a schema node)
+            last = node.cases[-1]
+            # `case x:` or `case _:`, unguarded, whose body is assert_never of what was matched
+            ends = (isinstance(last.pattern, ast.MatchAs) and last.pattern.pattern is None and last.guard is None
+                    and ast.unparse(last.body[-1]).startswith("assert_never("))  # fmt: skip
+            if not ends:
+                unchecked.append(f"{path.relative_to(REPO)}:{node.lineno}")
+    assert not unchecked, unchecked

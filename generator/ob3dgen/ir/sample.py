@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
+from typing import assert_never
 
 from ob3dgen.schema.expr import evaluate
 from ob3dgen.schema.model import Chunk, Enum, Field, FloatKind, IntType, Schema, Tag, TagsType
@@ -74,7 +75,8 @@ def _fields(schema: Schema, fields: tuple[Field, ...], state: dict[str, int | No
                 out += _uint(1, t.size)
                 for var in f.sets_state:
                     state[var] = 1
-            case ScalarPlan(elem=FloatKind() as kind):
+            case ScalarPlan(elem=kind):  # a float
+                assert isinstance(kind, FloatKind)
                 out += _float_zero(kind)
             case ArrayPlan() | TextPlan() as p:
                 count = _count(p, state, lengths)
@@ -86,6 +88,8 @@ def _fields(schema: Schema, fields: tuple[Field, ...], state: dict[str, int | No
                     out += bytes(count * p.elem.size)
                 else:
                     out += _float_zero(p.elem) * count
+            case unknown:
+                assert_never(unknown)
     return out
 
 

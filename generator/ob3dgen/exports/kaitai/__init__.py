@@ -29,13 +29,14 @@ Kaitai allows (expressions can index arrays but not search them, so each
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import Any, assert_never
 
 import yaml
 
 from ob3dgen.codegen.naming import chunk_snake, snake
 from ob3dgen.ir.plan import (
     ArrayPlan,
+    Fixed,
     FromLength,
     FromState,
     LengthPlan,
@@ -368,13 +369,16 @@ class Description:
                     )
                 case TextPlan(size=size, line_count=None):
                     out.append({"id": fid, "type": "str", "size": self.size(size, owner), **doc})
-                case TextPlan(size=size, line_count=Field() as counter):
+                case TextPlan(size=size, line_count=counter):
+                    assert counter is not None
                     # read as lines too, so that their number can be checked against its count (R12)
                     out.append({"id": fid, "type": "lined_text", "size": self.size(size, owner), **doc})
                     out.append({"id": f"{fid}_lines_counted", "size": 0,
                                 "valid": {"expr": f"{snake(counter.name)} == {fid}.lines.size"},
                                 "doc": f"{counter.name} is the number of lines of {f.name} (R12)"})  # fmt: skip
                     self.lined_text = True
+                case unknown:
+                    assert_never(unknown)
         return out
 
     def int_type(self, t: IntType) -> str:
@@ -397,8 +401,10 @@ class Description:
                 if owner is None:
                     return _render(e, lambda name: f"ctx_{name}")
                 return _render(e, lambda name: self.state_arg(self.schema.state_var(name), owner, in_record=True))
-            case _:
-                return size.n
+            case Fixed(n=n):
+                return n
+            case unknown:
+                assert_never(unknown)
 
     @staticmethod
     def enum_id(e: Enum) -> str:

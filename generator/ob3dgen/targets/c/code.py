@@ -89,6 +89,8 @@ class CCode:
                 return [f"{self.elem_type(elem)} {name}[{n}];"]
             case ArrayPlan(elem=elem):
                 return [f"uint32_t {name}_count;", f"{self.elem_type(elem)} *{name};"]
+            case unknown:
+                assert_never(unknown)
 
     def typed_enums(self) -> list[Enum]:
         return typed_value_sets(self.schema)
@@ -204,6 +206,10 @@ class CCode:
                 case LineCountPlan(type=t):
                     out.append(f"{self.ctype(t)} l_{self.naming.field(f.name)} = 0;")
                     out.append(f"size_t o_{self.naming.field(f.name)} = 0;")
+                case TagListPlan() | ScalarPlan() | TextPlan() | ArrayPlan():
+                    pass  # in the model: decoded into its struct, no local
+                case unknown:
+                    assert_never(unknown)
         return out
 
     def _count_of(self, arr: Field, obj: str) -> str:

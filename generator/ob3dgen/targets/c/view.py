@@ -64,8 +64,10 @@ class CView:
                 return [f"ob3d_array_view {name};"]
             case ArrayPlan():
                 return [f"ob3d_floats_view {name};"]
-            case _:
+            case LengthPlan() | LineCountPlan():
                 raise AssertionError(f"{f.path}: derived fields have no member")
+            case unknown:
+                assert_never(unknown)
 
     # -- reading ---------------------------------------------------------------
     def locals(self, fields: tuple[Field, ...]) -> list[str]:
@@ -84,8 +86,10 @@ class CView:
                     out.append(f"ob3d_array_view x_{name} = {{NULL, 0}};")
                 case ArrayPlan(size=size) if not isinstance(size, Fixed):
                     out.append(f"ob3d_floats_view x_{name} = {{NULL, 0, 0}};")
-                case _:
-                    pass
+                case TagListPlan() | ScalarPlan() | ArrayPlan() | LengthPlan() | LineCountPlan():
+                    pass  # read straight into the struct, or a derived local the decoder declares
+                case unknown:
+                    assert_never(unknown)
         return out
 
     def read(self, f: Field, fields: tuple[Field, ...], obj: str) -> list[str]:
@@ -205,8 +209,10 @@ class CView:
                     f"dg_int(h, (int64_t){value}_count);",
                     f"for (k = 0; k < {value}_count; k++) dg_float(h, &{value}[k]);",
                 ]
-            case _:
-                return []
+            case LengthPlan() | LineCountPlan():
+                return []  # derived: not in the model, so not in its digest
+            case unknown:
+                assert_never(unknown)
 
     def loops(self, fields: tuple[Field, ...]) -> bool:
         """Whether a digest of these fields needs the loop counter ``k``."""

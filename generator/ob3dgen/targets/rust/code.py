@@ -96,6 +96,8 @@ class RustCode:
                 return f"SmallArray<{self.rtype(elem)}, {self.inline_items(elem)}>"
             case ArrayPlan(elem=elem):
                 return f"Vec<{self.elem_type(elem)}>"
+            case unknown:
+                assert_never(unknown)
 
     # -- the model's memory --------------------------------------------------
     # A whole-document decode makes one record and one tag per element of the
@@ -128,7 +130,8 @@ class RustCode:
                     n, a = 24, 8  # Latin1: a Vec<u8>
                 case ScalarPlan(elem=FloatKind()):
                     n, a = 16, 8
-                case ScalarPlan(elem=IntType() as e):
+                case ScalarPlan(elem=e):  # an integer
+                    assert isinstance(e, IntType)
                     n, a = e.size, e.size
                 case ArrayPlan(elem=FloatKind(), size=Fixed(n=k)):
                     n, a = 16 * k, 8
@@ -138,6 +141,8 @@ class RustCode:
                     n, a = 24, 8  # Vec<Float>
                 case ArrayPlan():
                     n, a = self.INLINE_BYTES, 8  # SmallArray
+                case unknown:
+                    assert_never(unknown)
             size, align = size + n, max(align, a)
         return -(-size // align) * align
 

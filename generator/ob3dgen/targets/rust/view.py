@@ -47,8 +47,12 @@ class RustView:
             match self.plan.field(f):
                 case ScalarPlan(elem=IntType()) | ArrayPlan(elem=IntType(), size=Fixed()):
                     continue
-                case _:
+                case TagListPlan() | TextPlan() | ScalarPlan() | ArrayPlan():
                     return True
+                case LengthPlan() | LineCountPlan():
+                    continue  # derived: skipped above
+                case unknown:
+                    assert_never(unknown)
         return False
 
     def tags_borrow(self) -> bool:
@@ -80,8 +84,10 @@ class RustView:
                 return f"Ints<'a, {self.code.rtype(t)}>"
             case ArrayPlan():
                 return "Floats<'a>"
-            case _:
+            case LengthPlan() | LineCountPlan():
                 raise AssertionError(f"{f.path}: a derived field has no member")
+            case unknown:
+                assert_never(unknown)
 
     # -- reading ---------------------------------------------------------------
     def read(self, f: Field, fields: tuple[Field, ...]) -> list[str]:
@@ -154,5 +160,7 @@ class RustView:
                 each = f"for x in {value}.iter() {{" if side == "view" else f"for x in &{value} {{"
                 mix = "    dg_float_view(h, &x);" if side == "view" else "    dg_float_doc(h, x);"
                 return [f"dg_int(h, {value}.len() as i64);", each, mix, "}"]
-            case _:
-                return []
+            case LengthPlan() | LineCountPlan():
+                return []  # derived: not in the model, so not in its digest
+            case unknown:
+                assert_never(unknown)
