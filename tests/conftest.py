@@ -52,11 +52,18 @@ TIERS: dict[str, str] = {
 }  # fmt: skip
 
 
+# Modules of minutes that run first, so that under -n 2 one worker runs them
+# while the other takes the rest (the drill, last in file order, once ran alone
+# for its five minutes at the end of the CI run).
+FIRST = ("test_drill",)
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     for item in items:
         tier = TIERS.get(item.path.stem)
         if tier is not None:
             item.add_marker(getattr(pytest.mark, tier))
+    items.sort(key=lambda item: item.path.stem not in FIRST)  # stable: file order otherwise
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
