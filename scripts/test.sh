@@ -25,7 +25,7 @@ ruff check generator generated/python conformance tests
 mypy generator/ob3dgen generator/ob3dtools generated/python/ob3d conformance
 lint-imports  # the layers contract of pyproject.toml's [tool.importlinter]
 if [ $fast = 1 ]; then
-  exec python3 -m pytest -n 2 --dist loadfile -m "not toolchain and not browser and not slow" --durations=10
+  exec python3 -m pytest -n 2 --dist loadfile --no-loadscope-reorder -m "not toolchain and not browser and not slow" --durations=10
 fi
 # the programs the tests run, built from generated/ as it stands (incremental, so quick
 # when nothing changed); every test session also refuses a program whose schema digest
@@ -36,6 +36,7 @@ python3 -m ob3d_conformance.corpus --check
 # (`ob3d conformance --codec all` runs in pytest: tests/conformance/test_conformance.py, and on the
 # pure-Python reference under the accelerator in tests/codecs/test_accel.py)
 # two workers, each taking whole modules (--dist loadfile), so a module's fixtures
-# (a generated tree built once, a browser) are made once; the slowest are listed,
-# since CI must stay under about 20 minutes
-python3 -m pytest -n 2 --dist loadfile --durations=30 "${select[@]}"
+# (a generated tree built once, a browser) are made once, in the order tests/conftest.py
+# gives (the revision drill first, so that it runs beside the rest: --no-loadscope-reorder);
+# the slowest are listed, since CI must stay under about 20 minutes
+python3 -m pytest -n 2 --dist loadfile --no-loadscope-reorder --durations=30 "${select[@]}"

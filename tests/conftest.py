@@ -6,6 +6,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -53,8 +54,10 @@ TIERS: dict[str, str] = {
 
 
 # Modules of minutes that run first, so that under -n 2 one worker runs them
-# while the other takes the rest (the drill, last in file order, once ran alone
-# for its five minutes at the end of the CI run).
+# while the other takes the rest.  xdist's --dist loadfile would hand out the
+# modules with the most tests first and so the one-test drill last, where it
+# once ran alone for its five minutes at the end of the CI run; scripts/test.sh
+# passes --no-loadscope-reorder and this order keeps xdist's otherwise.
 FIRST = ("test_drill",)
 
 
@@ -63,7 +66,9 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
         tier = TIERS.get(item.path.stem)
         if tier is not None:
             item.add_marker(getattr(pytest.mark, tier))
-    items.sort(key=lambda item: item.path.stem not in FIRST)  # stable: file order otherwise
+    counts = Counter(item.path for item in items)
+    # FIRST, then the modules with the most tests (xdist's own order), then file order
+    items.sort(key=lambda item: (item.path.stem not in FIRST, -counts[item.path]))
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
