@@ -6,7 +6,7 @@
 //! each chunk's content in file order.  Every count is checked against the
 //! bytes left in its chunk before anything is allocated (R28).
 
-use crate::container::{Container, FileDecoders};
+use crate::container::{Container, Decoder, FileDecoders};
 use crate::errors::Category;
 use crate::messages;
 use crate::model::*;
@@ -1240,9 +1240,7 @@ fn dc_disp(r: &mut Reader<'_>, s: &Settings) -> Result<Chunk, Error> {
     Ok(Chunk::Disp(DispChunk { records }))
 }
 
-pub(crate) type ChunkDecoder = fn(&mut Reader<'_>, &Settings) -> Result<Chunk, Error>;
-
-pub(crate) fn chunk_decoder(id: &[u8]) -> Option<ChunkDecoder> {
+pub(crate) fn chunk_decoder(id: &[u8]) -> Option<Decoder<Chunk, Settings>> {
     match id {
         b"PREF" => Some(dc_pref),
         b"MACR" => Some(dc_macr),

@@ -35,7 +35,7 @@ import {
   validate,
 } from "./index.js";
 import type { Sink, StreamInput } from "./index.js";
-import { joined } from "./runtime.js";
+import { ByteSink, joined } from "./runtime.js";
 
 const EXIT_INVALID = 1;
 const EXIT_USAGE = 2;
@@ -368,18 +368,8 @@ const latin = (text: string): Uint8Array => Buffer.from(text, "latin1");
 
 /** Bytes in memory that a Writer can seek back into, so its sizes are patched. */
 function memorySink(): { sink: Sink; bytes: () => Uint8Array } {
-  let buf = new Uint8Array(4096);
-  let len = 0;
-  const write = (data: Uint8Array): void => {
-    if (len + data.length > buf.length) {
-      const grown = new Uint8Array(Math.max(buf.length * 2, len + data.length));
-      grown.set(buf.subarray(0, len));
-      buf = grown;
-    }
-    buf.set(data, len);
-    len += data.length;
-  };
-  return { sink: { write, writeAt: (at, data) => buf.set(data, at) }, bytes: () => buf.slice(0, len) };
+  const out = new ByteSink();
+  return { sink: { write: (d) => out.bytes(d), writeAt: (at, d) => out.buf.set(d, at) }, bytes: () => out.view() };
 }
 
 /** Answer one request: [status, payload]. */

@@ -200,8 +200,8 @@ class Rule:
     ``chunk``: the name is a chunk ID, made a word first (``chunk_word``).
     ``escape``: a keyword or a reserved name takes the namer's escape suffix.
     ``words``: ``"value"`` spells an enum or flag set by its words once
-    each (``value_type_words``), the target's prefix word dropped where
-    the form spells the prefix itself; ``"category"`` an error category's
+    each (``value_type_words``), the target's prefix word, if it has one,
+    dropped; ``"category"`` an error category's
     words (``bad-size``)."""
 
     case: Case
@@ -246,15 +246,15 @@ class Namer:
 
     def __init__(self, rules: NamingRules) -> None:
         self.naming = rules
-        self.prefix = rules.prefix
+
+    @property
+    def prefix(self) -> str:
+        return self.naming.prefix
 
     def spell(self, symbol: Symbol, name: str, reserved: frozenset[str] = frozenset(), **parts: str) -> str:
         rule = self.naming.rules[symbol]
         if rule.words == "value":
-            words = value_type_words(name)
-            if "{prefix}" in rule.form.lower() and len(words) > 1 and words[0].lower() == self.prefix.lower():
-                words = words[1:]  # the prefix stands once
-            base = "_".join(words)
+            base = "_".join(self._value_words(name))
         elif rule.words == "category":
             base = name.replace("-", "_")
         else:
@@ -301,12 +301,13 @@ class Namer:
         return self.spell("enum_type", enum, kind=kind, Kind=kind.title())
 
     def enum_member(self, enum: str, member: str) -> str:
-        owner = "_".join(w.upper() for w in self._owner(enum))
+        owner = "_".join(w.upper() for w in self._value_words(enum))
         return self.spell("enum_member", member, owner=owner)
 
-    def _owner(self, enum: str) -> list[str]:
+    def _value_words(self, enum: str) -> list[str]:
+        """An enum's words once each, the target's prefix word dropped: the prefix stands once."""
         words = value_type_words(enum)
-        return words[1:] if len(words) > 1 and words[0].lower() == self.prefix.lower() else words
+        return words[1:] if self.prefix and len(words) > 1 and words[0].lower() == self.prefix.lower() else words
 
     def error_type(self, category: str) -> str:
         return self.spell("error_type", category)

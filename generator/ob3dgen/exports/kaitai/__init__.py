@@ -408,7 +408,7 @@ class Description:
 
     @staticmethod
     def enum_id(e: Enum) -> str:
-        """An enum's id: `_enum` keeps it apart from the tag named like it (HIER_Type's HierType)."""
+        """An enum's id: `_enum` keeps it apart from the tag named like it (ABCD_Type's AbcdType)."""
         return f"{snake(e.name)}_enum"
 
     @staticmethod

@@ -41,15 +41,15 @@ def c_namer() -> Namer:
     """Identifiers of the generated C library: everything prefixed ``ob3d_``.
 
     >>> n = c_namer()
-    >>> n.tag_type("PRIM_NURBWeights"), n.tag_const("ABCD_Position"), n.chunk_const("A-B ")
-    ('ob3d_prim_nurb_weights', 'OB3D_TAG_ABCD_POSITION', 'OB3D_CHUNK_A_B')
+    >>> n.tag_type("ABCD_NURBWeights"), n.tag_const("ABCD_Position"), n.chunk_const("A-B ")
+    ('ob3d_abcd_nurb_weights', 'OB3D_TAG_ABCD_POSITION', 'OB3D_CHUNK_A_B')
     >>> n.field("ToRGB"), n.field("default")
     ('to_rgb', 'default_')
-    >>> n.enum_member("ABCD_Kind", "K_EMPTY"), n.enum_member("OB3D_Interpolation", "LINEAR")
-    ('OB3D_ABCD_KIND_K_EMPTY', 'OB3D_INTERPOLATION_LINEAR')
-    >>> n.enum_member("HIER_HierStatus", "HEEDGES"), n.enum_type("HIER_Type", "enum")
-    ('OB3D_HIER_STATUS_HEEDGES', 'ob3d_hier_type_enum')
-    >>> n.enum_type("OB3D_Interpolation", "flags"), n.error_type("bad-size")
-    ('ob3d_interpolation_flags', 'OB3D_ERR_BAD_SIZE')
+    >>> n.enum_member("ABCD_Kind", "K_EMPTY"), n.enum_member("OB3D_Mode", "LINEAR")
+    ('OB3D_ABCD_KIND_K_EMPTY', 'OB3D_MODE_LINEAR')
+    >>> n.enum_member("ABCD_AbcdStatus", "SHOWN"), n.enum_type("ABCD_Type", "enum")
+    ('OB3D_ABCD_STATUS_SHOWN', 'ob3d_abcd_type_enum')
+    >>> n.enum_type("OB3D_Mode", "flags"), n.error_type("bad-size")
+    ('ob3d_mode_flags', 'OB3D_ERR_BAD_SIZE')
     """
     return Namer(RULES)

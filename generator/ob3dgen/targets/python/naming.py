@@ -33,7 +33,7 @@ def python_namer() -> Namer:
     >>> n = python_namer()
     >>> n.field("type"), n.field("from"), n.field("self"), n.error_type("bad-size"), n.error_type("io-error")
     ('type', 'from_', 'self_', 'BadSizeError', 'IoError')
-    >>> n.enum_type("HIER_Type", "enum"), n.enum_type("HIER_HierStatus", "flags")
-    ('HierTypeEnum', 'HierStatusFlags')
+    >>> n.enum_type("ABCD_Type", "enum"), n.enum_type("ABCD_AbcdStatus", "flags")
+    ('AbcdTypeEnum', 'AbcdStatusFlags')
     """
     return Namer(RULES)

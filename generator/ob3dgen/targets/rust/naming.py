@@ -35,9 +35,9 @@ def rust_namer() -> Namer:
     """Identifiers of the generated Rust crate.
 
     >>> n = rust_namer()
-    >>> n.tag_type("SPLN_NURB_Order"), n.chunk_variant("8SVX"), n.field("type")
-    ('SplnNurbOrder', 'Id8svx', 'type_')
-    >>> n.enum_type("DISP_ViewStatus", "flags"), n.error_type("bad-size")
-    ('DispViewStatusFlags', 'BadSize')
+    >>> n.tag_type("ABCD_NURB_Order"), n.chunk_variant("8SVX"), n.field("type")
+    ('AbcdNurbOrder', 'Id8svx', 'type_')
+    >>> n.enum_type("ABCD_ViewStatus", "flags"), n.error_type("bad-size")
+    ('AbcdViewStatusFlags', 'BadSize')
     """
     return Namer(RULES)

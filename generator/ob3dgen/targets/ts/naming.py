@@ -37,9 +37,9 @@ def ts_namer() -> Namer:
     """Identifiers of the generated TypeScript package.
 
     >>> n = ts_namer()
-    >>> n.tag_type("PRIM_NURBWeights"), n.field("FocalLength"), n.field("ToRGB"), n.field("tag", TAG_KEYS)
-    ('PrimNurbWeights', 'focalLength', 'toRgb', 'tag_')
-    >>> n.func("dr", "VERT"), n.func("e", "OB3D_Name")
-    ('drVert', 'eOb3dName')
+    >>> n.tag_type("ABCD_NURBWeights"), n.field("FocalLength"), n.field("ToRGB"), n.field("tag", TAG_KEYS)
+    ('AbcdNurbWeights', 'focalLength', 'toRgb', 'tag_')
+    >>> n.func("dr", "ABCD"), n.func("e", "ABCD_Name")
+    ('drAbcd', 'eAbcdName')
     """
     return Namer(RULES)
