@@ -6,6 +6,8 @@ files by this test's own small parser, not by the converter's."""
 
 from __future__ import annotations
 
+import json
+import math
 import struct
 import subprocess
 from pathlib import Path
@@ -195,3 +197,20 @@ def test_an_unknown_format_is_a_usage_error(tmp_path: Path) -> None:
     src.write_text("")
     done = convert(src, tmp_path / "b.ob3d")
     assert done.returncode == 2 and "give --from or --to" in done.stderr
+
+
+def test_a_negative_zero_keeps_its_sign_through_the_reader() -> None:
+    """Regression: the OB3D reader once read each coordinate as ``float(x or 0.0)``, so a -0.0
+    (IEEE bits 80000000) came back as 0.0 and a converted file lost the sign bit; the Blender
+    extension's byte-for-byte round trip of the teapot found it."""
+    # VERT, one record: VERT_Position (0x00010000) at (1, -0, -0.5) as IEEESINGLE, the default variant
+    body = struct.pack(">III", 1, 1, 0x00010000) + struct.pack(">fff", 1.0, -0.0, -0.5)
+    data = b"FORM" + struct.pack(">I", 4 + 8 + len(body)) + b"OB3D" + b"VERT" + struct.pack(">I", len(body)) + body
+    scene = sceneio.doc_to_scene(SCHEMA, ob3d.decode(data))
+    [(x, y, z)] = scene.positions
+    assert (x, z) == (1.0, -0.5) and y == 0.0 and math.copysign(1.0, y) == -1.0
+    again = json.loads(
+        ob3d.to_json(ob3d.decode(ob3d.encode(ob3d.from_json(sceneio.scene_to_json(SCHEMA, scene, "single")))))
+    )
+    [vert] = [c for c in again["chunks"] if c["id"] == "VERT"]
+    assert vert["records"][0]["tags"][0]["position"] == ["3f800000", "80000000", "bf000000"]

@@ -236,9 +236,10 @@ def _vec(v: Any) -> Vec | None:
     if v is None:
         return None
     numbers = [_number(x) for x in v]
-    if len(numbers) < 3 or any(n is None for n in numbers[:3]):
+    x, y, z = numbers[:3] if len(numbers) >= 3 else (None, None, None)
+    if x is None or y is None or z is None:
         return None
-    return (float(numbers[0] or 0.0), float(numbers[1] or 0.0), float(numbers[2] or 0.0))
+    return (x, y, z)  # as they are: a -0.0 keeps its sign
 
 
 class Reader:
