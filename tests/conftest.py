@@ -35,9 +35,9 @@ requires_shared = pytest.mark.skipif(
 # marked with what makes them long: building trees and packages with compilers
 # (toolchain), a real browser (browser), or minutes of properties and sweeps (slow).
 FAST = frozenset({
-    "test_catalog", "test_convert", "test_docs_examples", "test_generator", "test_gltf", "test_iff", "test_info",
-    "test_ir", "test_plan", "test_preview", "test_python_codec", "test_revision_drill", "test_scene", "test_schema",
-    "test_schema_diff", "test_show", "test_targets", "test_typed_values", "test_validate",
+    "test_catalog", "test_convert", "test_docs_examples", "test_frozen", "test_generator", "test_gltf", "test_iff",
+    "test_info", "test_ir", "test_plan", "test_preview", "test_python_codec", "test_revision_drill", "test_scene",
+    "test_schema", "test_schema_diff", "test_show", "test_targets", "test_typed_values", "test_validate",
 })  # fmt: skip
 TIERS: dict[str, str] = {
     "test_accel": "toolchain", "test_c_codec": "toolchain", "test_cross_cpu": "toolchain",
