@@ -219,6 +219,9 @@ def main() -> int:
         venv = scratch / "venv"
         run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], scratch)
         env = {**os.environ, "PATH": f"{venv / 'bin'}{os.pathsep}{os.environ['PATH']}", "VIRTUAL_ENV": str(venv)}
+        bpy = REPO / "build" / "bpy" / "bin" / "python"
+        if bpy.exists() and "OB3D_BPY" not in env:  # Blender as a module: the checkout's, not 400 MB again
+            env["OB3D_BPY"] = str(bpy)
         env.pop("PYTHONPATH", None)
         env_src = {**env, "PYTHONPATH": str(clone / "generator")}
         run([sys.executable, "-m", "ob3dtools.cli", "schema", "bump", "schema/ob3d.yaml", "--revision",

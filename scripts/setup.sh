@@ -27,6 +27,21 @@ pip=(python3 -m pip install --quiet --disable-pip-version-check -c constraints.t
 
 ob3d schema check
 ob3d generate
+# Blender as a Python module (bpy: CPython 3.13 only, a 400 MB wheel) in a virtual environment of its
+# own, for the Blender extension's tests (tests/tools/test_blender.py), downloaded while the rest is built;
+# OB3D_BPY names a Python that has it already (the revision drill's clone uses the checkout's)
+mkdir -p build
+bpy_job=
+py313=$(ls -d "$HOME"/.pyenv/versions/3.13*/bin/python3.13 2>/dev/null | tail -1 || true)
+[ -n "$py313" ] || py313=$(command -v python3.13 || true)
+if [ -n "${OB3D_BPY:-}" ]; then
+  "$OB3D_BPY" -c "import bpy" 2>/dev/null || echo "OB3D_BPY=$OB3D_BPY cannot import bpy: the Blender tests will skip"
+elif [ -n "$py313" ] && ! build/bpy/bin/python -c "import bpy" 2>/dev/null; then
+  ( rm -rf build/bpy && "$py313" -m venv build/bpy \
+    && build/bpy/bin/python -m pip install --quiet --disable-pip-version-check -c constraints-blender.txt bpy ) \
+    > build/bpy.log 2>&1 &
+  bpy_job=$!
+fi
 # The Khronos glTF-Validator, which every glTF the converter writes must pass (tests/tools/test_gltf.py);
 # axe-core, the accessibility checker the HTML reference's browser test runs on every page kind
 # (tests/site/test_docs.py); and kaitai-struct-compiler with the runtime of the JavaScript parsers it makes,
@@ -53,6 +68,10 @@ ob3d docs --out build/docs
 # cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
 if ! command -v cargo-fuzz >/dev/null; then
   cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"
+fi
+
+if [ -n "$bpy_job" ]; then
+  wait "$bpy_job" || echo "bpy not installed (build/bpy.log): the Blender extension's tests will skip"
 fi
 
 # A smoke test of the main job: a file built from the docs' example.

@@ -44,7 +44,7 @@ TIERS: dict[str, str] = {
     "test_extensions": "toolchain", "test_hostile_schema": "toolchain", "test_kaitai": "toolchain",
     "test_ossfuzz": "toolchain", "test_packaging": "toolchain", "test_rust_codec": "toolchain",
     "test_schema_corners": "toolchain", "test_second_schema": "toolchain", "test_third_schema": "toolchain",
-    "test_ts_package": "toolchain", "test_drill": "toolchain",
+    "test_ts_package": "toolchain", "test_drill": "toolchain", "test_blender": "toolchain",
     "test_docs": "browser", "test_inspect": "browser",
     "test_bench": "slow", "test_conformance": "slow", "test_hostile_tools": "slow",
     "test_json_reader": "slow", "test_agreement": "slow", "test_memory_bounds": "slow",

@@ -606,6 +606,26 @@ def _same_file(path: Path, *others: str) -> bool:
     return False
 
 
+def cmd_blender(args: argparse.Namespace) -> int:
+    """The Blender extension's zip (docs/blender.md), from the toolkit's schema and the codec it has."""
+    import ob3d
+    import ob3d.schema
+
+    from ob3dtools.blender import package
+
+    try:
+        name, data = package.build(_bundled(), Path(ob3d.__file__).parent, ob3d.__version__, ob3d.schema.SCHEMA_DIGEST)
+    except package.PackageError as exc:
+        print(f"ob3d blender: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    out = Path(args.out) / name
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    with output(str(out)) as f:
+        f.write(data)
+    print(out)
+    return EXIT_OK
+
+
 def cmd_info(args: argparse.Namespace) -> int:
     from ob3dtools.inspect.info import info
 
@@ -968,6 +988,10 @@ def parser() -> argparse.ArgumentParser:
     conv.add_argument("--float", choices=("double", "single"), default="double",
                       help="coordinates in OB3D as IEEEDOUBLE (every OBJ decimal survives) or IEEESINGLE")
     conv.set_defaults(func=cmd_convert)
+
+    bl = sub.add_parser("blender", help="build the Blender extension: File > Import and > Export (docs/blender.md)")
+    bl.add_argument("--out", default=str(BUILD_DIR / "blender"), help="where the zip goes (default: build/blender)")
+    bl.set_defaults(func=cmd_blender)
 
     gen = sub.add_parser("generate", help="regenerate generated/ from the schema")
     gen.add_argument("--check", action="store_true", help="exit 1 listing stale or missing files; write nothing")

@@ -242,9 +242,15 @@ def _vec(v: Any) -> Vec | None:
     return (x, y, z)  # as they are: a -0.0 keeps its sign
 
 
+def mapped_chunks(schema: Schema) -> set[str]:
+    """The chunks a scene is read from and written to (the roles'), and PREF."""
+    return {role.chunk for role in schema.roles} | {schema.pref.chunk}
+
+
 class Reader:
-    def __init__(self, schema: Schema, doc: ob3d.Document) -> None:
+    def __init__(self, schema: Schema, doc: ob3d.Document, count_unmapped: bool = True) -> None:
         self.schema = schema
+        self.count_unmapped = count_unmapped  # False: the caller keeps the other chunks itself
         self.roles = {r.name: r for r in schema.roles}
         self.scene = Scene()
         settings = ob3d.settings_of(doc)
@@ -256,7 +262,7 @@ class Reader:
             chunk_id = getattr(chunk, "ID", getattr(chunk, "id", "?"))
             if hasattr(chunk, "records"):
                 self.records[chunk_id].extend(chunk.records)
-            elif chunk_id != schema.pref.chunk:  # PREF only says how the floats were written
+            elif chunk_id != schema.pref.chunk and count_unmapped:  # PREF only says how the floats were written
                 self.scene.dropped[f"{chunk_id} chunks"] += 1
         self.used: set[tuple[str, str]] = set()  # (chunk, tag) the scene took
 
@@ -387,7 +393,7 @@ class Reader:
         self.polygons()
         self.cameras()
         for chunk_id, recs in self.records.items():
-            if chunk_id not in {role.chunk for role in self.schema.roles}:
+            if chunk_id not in mapped_chunks(self.schema) and self.count_unmapped:
                 scene.dropped[f"{chunk_id} records"] += len(recs)
         self.unused()
         return scene
@@ -455,9 +461,10 @@ class Reader:
                         self.scene.dropped[f"{name} tags"] += 1
 
 
-def doc_to_scene(schema: Schema, doc: ob3d.Document) -> Scene:
-    """The scene of a decoded document; what it cannot hold is counted as dropped."""
-    return Reader(schema, doc).read()
+def doc_to_scene(schema: Schema, doc: ob3d.Document, count_unmapped: bool = True) -> Scene:
+    """The scene of a decoded document; what it cannot hold is counted as dropped
+    (the chunks no role names too, unless the caller keeps them: ``count_unmapped``)."""
+    return Reader(schema, doc, count_unmapped).read()
 
 
 def is_finite(p: Vec) -> bool:
