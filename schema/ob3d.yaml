@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 39
-  version: "1.39"
+  errata_level: 40
+  version: "1.40"
   source: ob3d-rev1.txt
   attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
@@ -80,6 +80,13 @@ schema:
         PRIM_PolySmoothing, SBAS_BasisNumber) are the schema's, marked
         names: ours, and the reference says so.
       errata: [R39]
+    - version: "1.40"
+      date: "2026-12-25"
+      summary: >-
+        R40, meaning only (no byte changes): a file's world is +Y up, as
+        glTF's; a program whose world is another, such as Blender's +Z
+        up, turns it by a signed permutation of the coordinates.
+      errata: [R40]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -754,6 +761,20 @@ errata:
       BSPLINE, CATMULL_ROM) are the schema's, marked `names: ours`, and the
       reference says so beside each; the numbers are the source's.
     why: "A reader must know which names another program may also use (the source's) and which are only this toolkit's, so as not to take ours for the spec's."
+  R40:
+    title: The world's up axis
+    impact: meaning
+    source: "HIER_Axes 'normalized axes, row 0 - X axis row 1 - Y axis row 2 - Z axis'; VERT_Position 'position of vertex'; R36 (an observer looks along -Z with +Y up)."
+    reading: >-
+      The source names the three axes but not which of them is up. A
+      file's world is +Y up, -Z forward and right-handed, as glTF's is:
+      the converters carry coordinates to and from glTF unchanged, and a
+      program whose world is another (Blender's is +Z up) turns every
+      position and placement by the rotation that takes +Y to its up,
+      (x, y, z) to (x, -z, y) for +Z up, as Blender's own glTF importer
+      does. The rotation only permutes and negates coordinates, so no
+      value is rounded by it.
+    why: "Observers already look along -Z with +Y up (R36), and glTF, the format the converters meet, is +Y up; a model turned on its side by one program and not by another is the disagreement a reading must prevent."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.
