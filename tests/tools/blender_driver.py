@@ -68,7 +68,12 @@ def main() -> int:
 def _render(png: str) -> bool:
     scene = bpy.context.scene
     scene.render.engine = "BLENDER_WORKBENCH"
-    scene.render.resolution_x, scene.render.resolution_y = 640, 480
+    scene.render.resolution_x, scene.render.resolution_y = 480, 360
+    scene.render.image_settings.color_mode = "RGB"
+    scene.render.dither_intensity = 0.0  # no noise: a smaller PNG
+    scene.render.image_settings.compression = 100
+    scene.world = bpy.data.worlds.new("backdrop")
+    scene.world.color = (0.72, 0.74, 0.78)
     scene.render.filepath = png
     cam_data = bpy.data.cameras.new("view")
     cam = bpy.data.objects.new("view", cam_data)
@@ -76,9 +81,7 @@ def _render(png: str) -> bool:
     scene.camera = cam
     cam.rotation_euler = (1.1, 0.0, 0.8)
     bpy.context.view_layer.update()
-    for area_obj in [o for o in scene.objects if o.type == "MESH"]:
-        area_obj.select_set(True)
-    bpy.ops.view3d.camera_to_view_selected() if False else _frame(cam)
+    _frame(cam)
     scene.display.shading.light = "STUDIO"
     scene.display.shading.color_type = "MATERIAL"
     bpy.ops.render.render(write_still=True)
