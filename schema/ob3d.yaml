@@ -24,8 +24,8 @@ schema:
   name: OB3D
   title: FORM OB3D IFF 3-D Object Format
   revision: 1
-  errata_level: 40
-  version: "1.40"
+  errata_level: 41
+  version: "1.41"
   source: ob3d-rev1.txt
   attribution: "Copyright (c) Hyperion Entertainment and contributors. FORM OB3D (revision 1), by Roberto Speranza."
   resolutions: RESOLUTIONS.md
@@ -87,6 +87,15 @@ schema:
         glTF's; a program whose world is another, such as Blender's +Z
         up, turns it by a signed permutation of the coordinates.
       errata: [R40]
+    - version: "1.41"
+      date: "2026-12-25"
+      summary: >-
+        R41, meaning only (no byte changes): a time in FRAMES is (t -
+        STARTFRAME) / FRAMERATE seconds and an angle in DEGREES pi/180
+        radians, said as each PREF unit variable's scales (units:); the
+        edge-points role, which carries EDGE records to the converters
+        and the Blender extension.
+      errata: [R41]
 
 roles:
   # Where OB3D carries the 3-D facts the converters (ob3d convert) read and
@@ -99,6 +108,7 @@ roles:
   node-kind: {chunk: HIER, tag: HIER_Type, field: type, value: HT_OBJECT, doc: "a node that holds geometry"}
   # A node's placement in its parent's space (R33), and what stands in it.
   vertex-node: {chunk: VERT, tag: OB3D_Parent, field: parent, doc: "the hierarchy node whose space a vertex stands in (R33)"}
+  edge-points: {chunk: EDGE, field: points, doc: "an edge's two vertices (a wireframe's line): a field of the record itself"}
   node-origin: {chunk: HIER, tag: HIER_LocalOrigin, field: locorig, doc: "where a node's origin is in its parent's space (R33)"}
   node-axes: {chunk: HIER, tag: HIER_Axes, field: axes, doc: "a node's X, Y and Z axes in its parent's space, one per row (R33)"}
   node-size: {chunk: HIER, tag: HIER_Size, field: size, doc: "the length of each of a node's axes (R33)"}
@@ -251,7 +261,11 @@ pref:
       values: [FRAMES, SECONDS]
       default: FRAMES
       doc: "FRAMES or SECONDS depending on application."
-      errata: [R6]
+      # what a time in each unit is in the one with no scale (R41): (t - offset) * factor / per
+      units:
+        SECONDS: {}
+        FRAMES: {offset: STARTFRAME, per: FRAMERATE}
+      errata: [R6, R41]
     FRAMERATE:
       value_type: number
       default: "60"
@@ -296,7 +310,10 @@ pref:
       values: [DEGREES, RADIANS]
       default: DEGREES
       doc: "Unit of every angle."
-      errata: [R6]
+      units:
+        RADIANS: {}
+        DEGREES: {factor: 0.017453292519943295}  # pi / 180, the double nearest
+      errata: [R6, R41]
     DISTANCEUNITS:
       values: [MILLIMETRES, CENTIMETRES, METRES, KILOMETRES, INCHES, FEET, YARDS, MILES]
       doc: "Unit of every distance; unset by default."
@@ -775,6 +792,19 @@ errata:
       does. The rotation only permutes and negates coordinates, so no
       value is rounded by it.
     why: "Observers already look along -Z with +Y up (R36), and glTF, the format the converters meet, is +Y up; a model turned on its side by one program and not by another is the disagreement a reading must prevent."
+  R41:
+    title: A time in frames, an angle in degrees
+    impact: meaning
+    source: "TIMEUNITS 'FRAMES or SECONDS depending on application'; FRAMERATE 'Frames per second'; STARTFRAME '1 (or whatever)'; ANGLEUNITS 'DEGREES or RADIANS'."
+    reading: >-
+      A time in FRAMES counts frames, FRAMERATE of them a second, frame
+      STARTFRAME being time 0: t frames are (t - STARTFRAME) / FRAMERATE
+      seconds. An angle in DEGREES is pi / 180 radians a degree. A reader
+      that wants seconds or radians converts so (the schema says it as
+      each PREF unit's scale); a FRAMERATE that is not a positive number
+      gives no time in seconds, and the converters leave such keyframes
+      out, saying so.
+    why: "FRAMES and DEGREES are the defaults, so most files that keyframe a node or frame a camera use them, and a program that works in seconds and radians must read them alike; STARTFRAME is the frame the source's animations begin at, so it is time 0."
 
 # Enumerations (one value each) and flag sets (bits OR-ed together).
 # `open: true` means other values are allowed and have no fixed meaning.

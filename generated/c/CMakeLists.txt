@@ -1,7 +1,7 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 cmake_minimum_required(VERSION 3.16)
-project(ob3d VERSION 1.40.0 LANGUAGES C
-  DESCRIPTION "Lossless reader and writer of the OB3D format, generated from its schema 1.40"
+project(ob3d VERSION 1.41.0 LANGUAGES C
+  DESCRIPTION "Lossless reader and writer of the OB3D format, generated from its schema 1.41"
   HOMEPAGE_URL "https://github.com/ob3d-toolkit/ob3d")
 include(GNUInstallDirs)
 
@@ -55,7 +55,7 @@ add_library(ob3d::ob3d ALIAS ob3d)
 target_include_directories(ob3d PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ob3d>)
-# libob3d.so.1.40: every schema version may change the layout of the
+# libob3d.so.1.41: every schema version may change the layout of the
 # document structs, so each one is its own ABI, as OpenSSL names libssl.so.1.1.
 set_target_properties(ob3d PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} C_VISIBILITY_PRESET hidden)

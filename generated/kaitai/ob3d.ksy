@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 meta:
   id: ob3d
   title: FORM OB3D IFF 3-D Object Format
@@ -8,7 +8,7 @@ meta:
   endian: be
   encoding: ISO-8859-1
 doc: |
-  FORM OB3D IFF 3-D Object Format (schema 1.40), as read by the reference toolkit ob3d; every field's
+  FORM OB3D IFF 3-D Object Format (schema 1.41), as read by the reference toolkit ob3d; every field's
   doc gives the schema's meaning, and the errata (R1..) are the toolkit's readings of the source.
 
   What this description cannot carry:

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 """The optional accelerator in a wheel: ``OB3D_ACCEL=1 pip install .`` (or
 ``OB3D_ACCEL=1 python -m build``) compiles ob3d/_accel.c with the C codec
 into the wheel, which is then for this platform and Python only.  Without

@@ -168,8 +168,10 @@ EDITS = {
         [("compatible", "/pref/variables/LIGHTUNITS", "PREF variable added")],
     ),
     "PREF variable removed": (
-        [('    STARTFRAME:\n      value_type: number\n      default: "1"\n      doc: "1 (or whatever)."\n      errata: [R6]\n', "")],
-        [("meaning", "/pref/variables/STARTFRAME", "PREF variable removed")],
+        [('    STARTFRAME:\n      value_type: number\n      default: "1"\n      doc: "1 (or whatever)."\n      errata: [R6]\n', ""),
+         ("FRAMES: {offset: STARTFRAME, per: FRAMERATE}", "FRAMES: {per: FRAMERATE}")],
+        [("meaning", "/pref/variables/STARTFRAME", "PREF variable removed"),
+         ("meaning", "/pref/variables/TIMEUNITS/units", "unit scales changed")],
     ),
     "PREF default": (
         [('    FRAMERATE:\n      value_type: number\n      default: "60"', '    FRAMERATE:\n      value_type: number\n      default: "50"')],

@@ -214,3 +214,56 @@ def test_a_negative_zero_keeps_its_sign_through_the_reader() -> None:
     )
     [vert] = [c for c in again["chunks"] if c["id"] == "VERT"]
     assert vert["records"][0]["tags"][0]["position"] == ["3f800000", "80000000", "bf000000"]
+
+
+def _round_trip(scene: sceneio.Scene, prefs: str | None = None) -> sceneio.Scene:
+    """A scene written as OB3D, its PREF text replaced by ``prefs`` (when given), and read back."""
+    doc = json.loads(sceneio.scene_to_json(SCHEMA, scene, "single"))
+    if prefs is not None:
+        doc["chunks"] = [c for c in doc["chunks"] if c["id"] != "PREF"]
+        doc["chunks"].insert(0, {"id": "PREF", "Prefs": prefs})
+    return sceneio.doc_to_scene(SCHEMA, ob3d.decode(ob3d.encode(ob3d.from_json(json.dumps(doc)))))
+
+
+def _animated(times: list[float], fov: float) -> sceneio.Scene:
+    from ob3dtools.scene.scene import Camera, Key, Node, Placement, Scene
+
+    keys = [Key(t, Placement(origin=(float(i), 0.0, 0.0))) for i, t in enumerate(times)]
+    return Scene(nodes=[Node("n", None, keys=keys, camera=Camera(fov))])
+
+
+def test_times_in_frames_and_angles_in_degrees_are_read_in_seconds_and_radians() -> None:
+    """R41: t frames are (t - STARTFRAME) / FRAMERATE seconds; a degree is pi/180 radians. FRAMES and
+    DEGREES are the defaults, so a file that says neither is read so too (STARTFRAME 1, FRAMERATE 60)."""
+    frames = _animated([26.0, 51.0], 90.0)
+    read = _round_trip(frames, "TIMEUNITS=FRAMES\nFRAMERATE=25\nSTARTFRAME=1\nANGLEUNITS=DEGREES\n")
+    [n] = read.nodes
+    assert [k.time for k in n.keys] == [1.0, 2.0]  # (26 - 1) / 25, (51 - 1) / 25
+    assert n.camera is not None and n.camera.yfov == pytest.approx(math.pi / 2, rel=1e-15)
+    [n] = _round_trip(_animated([61.0, 121.0], 45.0), "").nodes  # the defaults
+    assert [k.time for k in n.keys] == [1.0, 2.0] and n.camera is not None
+    assert n.camera.yfov == pytest.approx(math.pi / 4, rel=1e-15)
+    [n] = _round_trip(_animated([0.5, 1.25], 0.75)).nodes  # as the converter writes: seconds and radians
+    assert [k.time for k in n.keys] == [0.5, 1.25] and n.camera is not None and n.camera.yfov == 0.75
+
+
+def test_a_frame_rate_that_is_not_a_positive_number_gives_no_times() -> None:
+    for rate in ("0", "-25", "ABC"):
+        scene = _round_trip(_animated([26.0, 51.0], 1.0), f"TIMEUNITS=FRAMES\nFRAMERATE={rate}\nANGLEUNITS=RADIANS\n")
+        assert scene.nodes[0].keys == [], rate
+        assert scene.dropped["keyframes whose time cannot be read in SECONDS"] == 1, (rate, scene.dropped)
+
+
+def test_edges_go_through_ob3d_and_out_to_obj_as_lines() -> None:
+    from ob3dtools.scene.scene import Scene
+
+    scene = Scene(edges=[(0, 1), (1, 2)])
+    for p in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 0.0)):
+        scene.add_vertex(p)
+    again = _round_trip(scene)
+    assert again.edges == [(0, 1), (1, 2)]
+    lines = [line for line in obj.obj_lines(again, "test") if line.startswith("l ")]
+    assert lines == ["l 1 2\n", "l 2 3\n"]  # OBJ counts from 1
+    scene.edges.append((2, 7))
+    broken = _round_trip(scene)
+    assert broken.edges == [(0, 1), (1, 2)] and broken.dropped["edges naming a vertex that is not there"] == 1

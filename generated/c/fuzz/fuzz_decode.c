@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/fuzz_decode.c. */
 /* libFuzzer target: decode arbitrary bytes; when decoding succeeds, encode
  * must succeed and decoding the result must give the same OB3D-JSON, and the

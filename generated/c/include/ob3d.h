@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit. */
 /* FORM OB3D IFF 3-D Object Format (revision 1): the generated C codec.
  *
  * ob3d_decode() reads a file into an ob3d_doc whose memory all comes from one
@@ -23,15 +23,15 @@ extern "C" {
 #endif
 
 #define OB3D_SCHEMA_NAME "OB3D"
-#define OB3D_SCHEMA_VERSION "1.40"
+#define OB3D_SCHEMA_VERSION "1.41"
 /* The digest of the schema text this code was generated from (ob3d-c --version). */
-#define OB3D_SCHEMA_DIGEST "2d6a9bbac681d2f6"
+#define OB3D_SCHEMA_DIGEST "fc8bdc586ed4ce41"
 #define OB3D_SPEC_REVISION 1
-#define OB3D_ERRATA_LEVEL 40
-/* The library's version: the schema's and a release number (1.40.0). */
-#define OB3D_VERSION "1.40.0"
+#define OB3D_ERRATA_LEVEL 41
+/* The library's version: the schema's and a release number (1.41.0). */
+#define OB3D_VERSION "1.41.0"
 #define OB3D_VERSION_MAJOR 1
-#define OB3D_VERSION_MINOR 40
+#define OB3D_VERSION_MINOR 41
 #define OB3D_VERSION_PATCH 0
 /* The "format" value of OB3D-JSON texts (docs/ob3d-json.md). */
 #define OB3D_JSON_FORMAT "OB3D-JSON/1"

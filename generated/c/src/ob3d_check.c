@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_check.c. */
 /* The validation runtime (ob3d_check.h): chunk rules, each record's tags in
  * file order, the indices and the loops, as the Python and Rust codecs do

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit. */
 /* Decode and encode FORM OB3D files.
  *
  * The decoder follows R27: the FORM header, then a walk over every chunk

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_container.h. */
 /* Internals of the generated C codec's runtime: the IFF container a schema
  * declares, walked the same way by the whole-file decoder, the view, the

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit. */
 /* OB3D-JSON (docs/ob3d-json.md): the canonical text of a document, and
  * parsing it back.  The writer's output is byte-identical to every other
  * codec's; the reader accepts any JSON with the same content. */

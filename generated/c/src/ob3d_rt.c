@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
  * Copied from generator/ob3dgen/targets/c/runtime/ob3d_rt.c. */
 /* Target-generic runtime of the generated C OB3D codec: see ob3d_rt.h. */
 #if defined(__linux__) && !defined(_DEFAULT_SOURCE)

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
  * Unit tests of the C codec, run by ctest, on small files made from the
  * schema's layouts (generator/ob3dgen/ir/sample.py); the cross-codec tests
  * live in Python. */

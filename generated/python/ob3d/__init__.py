@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 """FORM OB3D IFF 3-D Object Format (revision 1): the generated Python codec.
 
 ``decode(data)`` reads an OB3D file into a ``Document``; ``encode(doc)``
@@ -49,7 +49,7 @@ from .model import Chunk, Document, RawChunk, Tag
 from .schema import ERRATA_LEVEL, SCHEMA_NAME, SCHEMA_VERSION, SPEC_REVISION, TagId
 from .validation import validate
 
-__version__ = "1.40.0"
+__version__ = "1.41.0"
 
 __all__ = [
     "ACCELERATED",

@@ -1,4 +1,4 @@
-/* Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit. */
+/* Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit. */
 /* ob3d._accel: the optional accelerator of ob3d.decode and ob3d.encode
  * (docs/performance.md).
  *
@@ -28,7 +28,7 @@
 
 /* The model this module was generated for, digested (accel.py's fingerprint()):
  * codec.py passes its own to bind(). */
-#define MODEL_FINGERPRINT "50e23fa308f1ac37968c71171055c2f1"
+#define MODEL_FINGERPRINT "5997d268dc7b3698ca119bf3fa182c9c"
 
 /* ------------------------------------------------------------ the classes */
 

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_container.py.
 """The IFF container: its walk (the FORM header, every chunk header and the
 one settings chunk, R27), the same for whole decoding and for streaming, and

@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 # Copied from generator/ob3dgen/targets/python/runtime/_validate.py.
 """validate(doc): the meaning-level findings of a decoded document, by the
 algorithm every codec shares (docs/validate.md), over the tables the

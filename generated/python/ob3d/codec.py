@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 """Decode and encode FORM OB3D files.
 
 The decoder follows R27: the FORM header, then a walk over every chunk
@@ -2399,7 +2399,7 @@ def _accelerator() -> Any:
         # give another package's), built for this very model
         if os.path.dirname(os.path.abspath(accel.__file__ or "")) != os.path.dirname(os.path.abspath(__file__)):
             return None
-        accel.bind("50e23fa308f1ac37968c71171055c2f1")
+        accel.bind("5997d268dc7b3698ca119bf3fa182c9c")
     except ImportError:
         return None
     return accel

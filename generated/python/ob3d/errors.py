@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 """The error categories of the schema (R25), one exception class each.
 
 Every codec reports the same categories; ``str(err)`` is

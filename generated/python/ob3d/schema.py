@@ -1,4 +1,4 @@
-# Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+# Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 """Constants of the schema: version, tag values, enums and flags, float kinds."""
 
 from enum import IntEnum, IntFlag
@@ -6,11 +6,11 @@ from enum import IntEnum, IntFlag
 from ._runtime import OpenEnum
 
 SCHEMA_NAME = "OB3D"
-SCHEMA_VERSION = "1.40"
+SCHEMA_VERSION = "1.41"
 # the digest of the schema text this package was generated from
-SCHEMA_DIGEST = "2d6a9bbac681d2f6"
+SCHEMA_DIGEST = "fc8bdc586ed4ce41"
 SPEC_REVISION = 1
-ERRATA_LEVEL = 40
+ERRATA_LEVEL = 41
 FORM_ID = b"FORM"
 FORM_TYPE = b"OB3D"
 

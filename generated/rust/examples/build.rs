@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 //! Build a document in code and write it: a PREF chunk choosing
 //! IEEEDOUBLE for COORFLOAT, and one VERT record with the tag VERT_Position.
 //!

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 //! Read a file through the zero-copy view (nothing decoded, nothing
 //! allocated per record) and print the values of every VERT_Position tag,
 //! line for line as the `decode` example prints them.

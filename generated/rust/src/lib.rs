@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 #![doc = include_str!("../README.md")]
 //!
 //! [`decode`] reads a FORM OB3D file into a [`Document`]; [`encode`] writes it
@@ -48,10 +48,10 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// The schema this crate was generated from.
 pub const SCHEMA_NAME: &str = "OB3D";
 /// The schema version: spec revision and errata level.
-pub const SCHEMA_VERSION: &str = "1.40";
+pub const SCHEMA_VERSION: &str = "1.41";
 /// The digest of the schema text this crate was generated from (`ob3d-rs --version`).
-pub const SCHEMA_DIGEST: &str = "2d6a9bbac681d2f6";
+pub const SCHEMA_DIGEST: &str = "fc8bdc586ed4ce41";
 /// The revision of the source specification.
 pub const SPEC_REVISION: u32 = 1;
 /// How many errata the schema applies.
-pub const ERRATA_LEVEL: u32 = 40;
+pub const ERRATA_LEVEL: u32 = 41;

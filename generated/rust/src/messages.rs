@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 //! The message catalog (generator/ob3dgen/catalog/messages.yaml): each function fails
 //! with a decode error's category and message, as every codec writes them.
 

@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 //! `validate()`: the meaning-level findings of a decoded document
 //! (docs/validate.md). The tables are OB3D's rules, written from the
 //! schema (generator/ob3dgen/ir/checks.py); the walker below reports every

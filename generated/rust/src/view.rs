@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 //! The zero-copy view: [`view`] checks a whole file with the decoder's
 //! checks, in the decoder's order (the same first error as [`crate::decode`]),
 //! and then chunks, records and tags are visited in file order with their

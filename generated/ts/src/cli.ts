@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/targets/ts/runtime/cli.ts.
 // ob3d-ts: the TypeScript codec's command line (docs/cli.md), the same
 // contract as ob3d-c and ob3d-rs:

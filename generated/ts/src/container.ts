@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 // Copied from generator/ob3dgen/targets/ts/runtime/container.ts.
 /**
  * The IFF container walk: the FORM header, every chunk header and the one

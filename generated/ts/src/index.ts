@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 /**
  * FORM OB3D IFF 3-D Object Format (revision 1): the generated TypeScript codec.
  *
@@ -43,4 +43,4 @@ export * from "./schema.js";
 export type * from "./model.js";
 
 /** This codec's version: the schema's revision and errata level, and the generator's. */
-export const VERSION = "1.40.0";
+export const VERSION = "1.41.0";

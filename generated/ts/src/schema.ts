@@ -1,12 +1,12 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 /** Constants of the schema: version, tag values, enums and flags, float kinds. */
 
 export const SCHEMA_NAME = "OB3D";
-export const SCHEMA_VERSION = "1.40";
+export const SCHEMA_VERSION = "1.41";
 /** The digest of the schema text this package was generated from (`ob3d-ts --version`). */
-export const SCHEMA_DIGEST = "2d6a9bbac681d2f6";
+export const SCHEMA_DIGEST = "fc8bdc586ed4ce41";
 export const SPEC_REVISION = 1;
-export const ERRATA_LEVEL = 40;
+export const ERRATA_LEVEL = 41;
 export const FORM_ID = "FORM";
 export const FORM_TYPE = "OB3D";
 

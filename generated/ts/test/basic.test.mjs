@@ -1,4 +1,4 @@
-// Generated from schema/ob3d.yaml, schema version 1.40, by ob3d generate v0.2.0; do not edit.
+// Generated from schema/ob3d.yaml, schema version 1.41, by ob3d generate v0.2.0; do not edit.
 // The package's own tests (node --test), on the schema's sample file: a
 // record of MACR written by the generator from the schema alone.
 import assert from "node:assert/strict";

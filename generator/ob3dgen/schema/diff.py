@@ -215,6 +215,8 @@ def _pref(old: Schema, new: Schema, out: list[Change]) -> None:
         for v in b.values:
             if v not in a.values:
                 out.append(Change(COMPATIBLE, f"{p}/values", f"value {v} now allowed"))
+        if a.units != b.units:  # what a time in FRAMES is in seconds (R41): meaning, not bytes
+            out.append(Change(MEANING, f"{p}/units", "unit scales changed"))
         if a.doc != b.doc:
             out.append(Change(COMPATIBLE, p, "doc changed"))
 

@@ -53,6 +53,7 @@ from .model import (
     Tag,
     TagBase,
     TagsType,
+    UnitScale,
     ValueRange,
     version_key,
 )
@@ -455,6 +456,7 @@ class _Builder:
                 )
             if pv.get("values") and pv.get("default") is not None and pv["default"] not in pv["values"]:
                 self.issue(("pref", "variables", name, "default"), "default is not one of the values")
+            self.check_units(name, pv, pref_vars)
         pchunk = self.raw["pref"]["chunk"]
         if pchunk not in self.raw["chunks"]:
             self.issue(("pref", "chunk"), f"chunk {pchunk!r} is not defined")
@@ -462,6 +464,24 @@ class _Builder:
             f["name"] == self.raw["pref"]["field"] and f.get("text") for f in self.raw["chunks"][pchunk]["record"]
         ):
             self.issue(("pref", "field"), f"{pchunk} has no text field {self.raw['pref']['field']!r}")
+
+    def check_units(self, name: str, pv: dict[str, Any], pref_vars: dict[str, Any]) -> None:
+        """A unit variable's scales (R41): each a value of the variable, exactly one with no
+        scale (the unit the others are said in), offsets and pers numbers or number variables."""
+        units = pv.get("units")
+        if units is None:
+            return
+        path: Path_ = ("pref", "variables", name, "units")
+        for unit, scale in units.items():
+            if unit not in pv.get("values", []):
+                self.issue((*path, unit), f"{unit!r} is not one of {name}'s values")
+            for key in ("offset", "per"):
+                ref = scale.get(key)
+                if isinstance(ref, str) and pref_vars.get(ref, {}).get("value_type") != "number":
+                    self.issue((*path, unit, key), f"{ref!r} must be a numeric PREF variable or a number")
+        bases = [unit for unit, scale in units.items() if not scale]
+        if len(bases) != 1:
+            self.issue(path, f"exactly one unit must have no scale (the one the others are said in), not {len(bases)}")
 
     def pass_enums(self) -> None:
         for name, e in self.raw["enums"].items():
@@ -954,6 +974,7 @@ class _Builder:
                 v.get("default"),
                 v["doc"],
                 tuple(v.get("errata", ())),
+                tuple(UnitScale(u, **scale) for u, scale in v.get("units", {}).items()),
             )
             for n, v in pref["variables"].items()
         )

@@ -124,6 +124,22 @@ class FloatKind:
 
 
 @dataclass(frozen=True)
+class UnitScale:
+    """What a value in ``unit`` is in its variable's unit that has no scale:
+    (x - offset) * factor / per, where offset and per are numbers or the names
+    of number variables (FRAMES: offset STARTFRAME, per FRAMERATE; R41)."""
+
+    unit: str
+    offset: str | float | None = None
+    factor: float | None = None
+    per: str | float | None = None
+
+    @property
+    def is_base(self) -> bool:
+        return self.offset is None and self.factor is None and self.per is None
+
+
+@dataclass(frozen=True)
 class PrefVariable:
     name: str
     values: tuple[str, ...]
@@ -132,6 +148,7 @@ class PrefVariable:
     default: str | None
     doc: str
     errata: tuple[str, ...] = ()
+    units: tuple[UnitScale, ...] = ()  # for a variable that names a unit: how its units convert
 
 
 @dataclass(frozen=True)

@@ -591,6 +591,8 @@ def _trs(node: dict[str, Any], p: Placement) -> bool:
 def write_gltf(scene: Scene, binary: bool, generator: str) -> bytes:
     """The scene as glTF 2.0: a .glb if ``binary``, else a .gltf with an embedded buffer."""
     scene.cut_loops()  # glTF's nodes are a forest: a loop would leave its nodes in no scene
+    if scene.edges:  # glTF has lines, but of a mesh's own vertices in a node: not written yet
+        scene.dropped["edges (EDGE records)"] += len(scene.edges)
     blob = _Blob()
     index: dict[int, int] = {}  # scene node -> glTF node (material parts are not nodes)
     gnodes: list[dict[str, Any]] = []

@@ -215,6 +215,8 @@ def obj_lines(scene: Scene, header: str, mtllib: str | None = None) -> Iterator[
     world = scene.world_positions()
     for x, y, z in world:
         yield f"v {_num(x)} {_num(y)} {_num(z)}\n"
+    for a, b in scene.edges:  # a wireframe's lines (EDGE)
+        yield f"l {a + 1} {b + 1}\n"
     group: int | None = None
     material: int | None = None  # the material of the last usemtl, which OBJ keeps until the next
     written: int | None = None

@@ -192,6 +192,7 @@ class Scene:
     positions: list[Vec] = field(default_factory=list)
     vertex_nodes: list[int | None] = field(default_factory=list)  # the space each vertex stands in
     faces: list[tuple[list[int], int | None]] = field(default_factory=list)  # 0-based vertices, node
+    edges: list[tuple[int, int]] = field(default_factory=list)  # a wireframe's lines: two 0-based vertices
     nodes: list[Node] = field(default_factory=list)
     materials: list[Material] = field(default_factory=list)
     dropped: Counter[str] = field(default_factory=Counter)

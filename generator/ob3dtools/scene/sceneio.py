@@ -16,6 +16,7 @@ import json
 import math
 import struct
 from collections import Counter, defaultdict
+from collections.abc import Callable
 from typing import Any
 
 import ob3d
@@ -182,6 +183,7 @@ class Writer:
             if node is not None:
                 tags.append(self.tag(("vertex-node", node)))
             vertices.append(self.record(r["vertex-position"].chunk, tags))
+        edges = [self.record(r["edge-points"].chunk, [], ("edge-points", list(e))) for e in scene.edges]
         faces = []
         for face, node in scene.faces:
             tags = [self.tag(("polygon-points", face))]
@@ -198,7 +200,8 @@ class Writer:
         chunks: list[dict[str, Any]] = []
         body = [(r["attribute-name"].chunk, self.attributes), (r["texture-name"].chunk, textures),
                 (r["node-name"].chunk, nodes), (r["vertex-position"].chunk, vertices),
-                (r["polygon-points"].chunk, faces), (r["camera-node"].chunk, cameras)]  # fmt: skip
+                (r["edge-points"].chunk, edges), (r["polygon-points"].chunk, faces),
+                (r["camera-node"].chunk, cameras)]  # fmt: skip
         if self.pref:
             text = "".join(f"{k}={v}\n" for k, v in self.pref.items())
             chunks.append({"id": self.schema.pref.chunk, self.schema.pref.field: text})
@@ -299,12 +302,39 @@ class Reader:
         self.used.add((r.chunk, r.tag))
         return next((fields[r.field] for name, fields in tags if name == r.tag), None)
 
-    def in_unit(self, role: str) -> bool:
-        """Whether the file's PREF puts the role's values in the unit the role reads them in."""
+    def in_unit(self, role: str) -> Callable[[float], float] | None:
+        """How a value of the role, in the unit the file's PREF says, becomes one in the unit
+        the role reads it in, by the unit variable's scales (R41: frames to seconds, degrees
+        to radians); None where it cannot (no scale, or a FRAMERATE that is not a positive number)."""
         r = self.roles[role]
         unit = role_field(self.schema, r).unit
         var = next(v for v in self.schema.pref.variables if v.name == unit)
-        return self.settings.get(var.name, var.default) == r.unit
+        have = self.settings.get(var.name, var.default)
+        if have == r.unit:
+            return lambda x: x
+        scales = {u.unit: u for u in var.units}
+        if have not in scales or r.unit not in scales or not scales[r.unit].is_base:
+            return None
+        scale = scales[have]
+        offset, per = self.number(scale.offset, 0.0), self.number(scale.per, 1.0)
+        factor = 1.0 if scale.factor is None else scale.factor
+        if offset is None or per is None or not per > 0:
+            return None
+        return lambda x: (x - offset) * factor / per
+
+    def number(self, ref: str | float | None, absent: float) -> float | None:
+        """A number of a unit's scale: itself, or the PREF variable it names (its default where
+        the file sets none); None for a value that is not a finite number (R8, R38)."""
+        if ref is None:
+            return absent
+        if not isinstance(ref, str):
+            return float(ref)
+        var = next(v for v in self.schema.pref.variables if v.name == ref)
+        try:
+            x = float(str(self.settings.get(ref, var.default)))
+        except ValueError:
+            return None
+        return x if math.isfinite(x) else None
 
     def placement(self, tags: list[tuple[str, dict[str, Any]]], start: Placement) -> Placement:
         origin, axes, size = start.origin, start.axes, start.size
@@ -335,8 +365,9 @@ class Reader:
         if name is None and (parent is None or texture is None or node.placement != Placement()):
             node.name = "node"  # not a material part (R34): a node with no name
         if cut < len(tags):
-            if not self.in_unit("node-keyframe"):
-                self.scene.dropped[f"keyframes not in {keyframe.unit}"] += 1
+            seconds = self.in_unit("node-keyframe")
+            if seconds is None:
+                self.scene.dropped[f"keyframes whose time cannot be read in {keyframe.unit}"] += 1
                 return node
             before = node.placement
             starts = [i for i, (name, _) in enumerate(tags) if name == keyframe.tag] + [len(tags)]
@@ -344,7 +375,7 @@ class Reader:
                 time = _number(tags[a][1][keyframe.field])
                 before = self.placement(tags[a + 1 : b], before)
                 if time is not None:
-                    node.keys.append(Key(time, before))
+                    node.keys.append(Key(seconds(time), before))
         return node
 
     def material(self, record: Any) -> Material:
@@ -390,6 +421,7 @@ class Reader:
             if n.clone is not None and not 0 <= n.clone < count:
                 n.clone = None
         self.vertices()
+        self.edges()
         self.polygons()
         self.cameras()
         for chunk_id, recs in self.records.items():
@@ -415,6 +447,15 @@ class Reader:
                 scene.dropped["positions that are not numbers (written as 0 0 0)"] += 1
                 p = (0.0, 0.0, 0.0)
             scene.add_vertex(p, node)
+
+    def edges(self) -> None:
+        r, scene = self.roles, self.scene
+        for record in self.records.get(r["edge-points"].chunk, []):
+            a, b = self.own(record, "edge-points")
+            if 0 <= a < len(scene.positions) and 0 <= b < len(scene.positions):
+                scene.edges.append((a, b))
+            else:  # `ob3d validate` names it (R22)
+                scene.dropped["edges naming a vertex that is not there"] += 1
 
     def polygons(self) -> None:
         r, scene = self.roles, self.scene
@@ -443,13 +484,14 @@ class Reader:
             if node is None or not 0 <= node < len(scene.nodes) or fov is None or _number(fov) is None:
                 scene.dropped["observers without a node or a field of view"] += 1
                 continue
-            if not self.in_unit("camera-fov"):
-                scene.dropped[f"observers whose field of view is not in {r['camera-fov'].unit}"] += 1
+            radians = self.in_unit("camera-fov")
+            if radians is None:
+                scene.dropped[f"observers whose field of view cannot be read in {r['camera-fov'].unit}"] += 1
                 continue
             aspect = None
             if width is not None and height is not None and _number(height):
                 aspect = (_number(width) or 0.0) / (_number(height) or 1.0)
-            scene.nodes[node].camera = Camera(_number(fov) or 0.0, aspect)
+            scene.nodes[node].camera = Camera(radians(_number(fov) or 0.0), aspect)
 
     def unused(self) -> None:
         """Count the tags of the role chunks that no role took (a HIER_XYZAngles, a TXTR_Checker...)."""
