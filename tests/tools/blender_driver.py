@@ -7,6 +7,7 @@ extension operator, then carry out jobs, one JSON object per line of a job file:
     {"render": PATH, "png": OUT}                     import, frame it, render with Workbench
     "select": [NAME, ...]                            export those objects only
     "light": true                                    add a point light before the export
+    "nudge": NAME                                    move it up by 1 and give its material a new colour
 
 and print one JSON line per job: {"job": i, "ok": bool, "reports": [...], "error": line}.
 Usage: python blender_driver.py ZIP JOBS (with BLENDER_USER_RESOURCES set to a scratch folder).
@@ -51,6 +52,11 @@ def main() -> int:
         if ok and job.get("light"):  # a kind of object OB3D has no place for
             light = bpy.data.objects.new("lamp", bpy.data.lights.new("lamp", "POINT"))
             bpy.context.scene.collection.objects.link(light)
+        if ok and "nudge" in job:  # an edit in Blender: a move up (+Z) and a new base colour
+            obj = bpy.data.objects[job["nudge"]]
+            obj.location.z += 1.0
+            bsdf = next(n for n in obj.material_slots[0].material.node_tree.nodes if n.type == "BSDF_PRINCIPLED")
+            bsdf.inputs["Base Color"].default_value = (0.25, 0.5, 0.75, 1.0)
         for obj in bpy.context.scene.objects:
             obj.select_set(obj.name in job.get("select", ()))
         if ok and "export" in job:

@@ -34,7 +34,7 @@ from ob3dgen.schema.model import Schema
 from ob3dtools.blender import package
 from ob3dtools.inspect.validate import validate
 from ob3dtools.scene import gltf, obj, sceneio
-from ob3dtools.scene.scene import Node, Scene
+from ob3dtools.scene.scene import Key, Node, Scene
 
 CORPUS = REPO / "conformance" / "corpus"
 # the Python that has bpy: scripts/setup.sh's, or OB3D_BPY's
@@ -219,9 +219,17 @@ def blender(built: tuple[str, bytes], work: Path, schema: Schema) -> Blender:
         scene.add_vertex((float(i), 0.0, 0.0), i)
     names.write_bytes(bytes(ob3d.encode(ob3d.from_json(sceneio.scene_to_json(schema, scene, "single")))))
     jobs.append({"import": str(names), "export": str(work / "out" / "names.ob3d")})
+    wire = work / "edges.ob3d"  # a triangle of node 0 with an edge on it, a loose edge, and one of no node
+    scene = Scene(nodes=[Node("wire", None)], faces=[([0, 1, 2], 0)], edges=[(3, 0), (0, 1), (4, 5)])
+    for p, node in (((0.0, 0.0, 0.0), 0), ((1.0, 0.0, 0.0), 0), ((0.0, 1.0, 0.0), 0), ((0.0, 0.0, 1.0), 0),
+                    ((2.0, 0.0, 0.0), None), ((2.0, 1.0, 0.0), None)):  # fmt: skip
+        scene.add_vertex(p, node)
+    wire.write_bytes(bytes(ob3d.encode(ob3d.from_json(sceneio.scene_to_json(schema, scene, "single")))))
+    jobs.append({"import": str(wire), "export": str(work / "out" / "edges.ob3d")})
     teapot = work / "models" / "teapot-single.ob3d"
     jobs.append({"import": str(teapot), "select": ["Top"], "export": str(work / "out" / "top.ob3d")})
     jobs.append({"import": str(teapot), "light": True, "export": str(work / "out" / "lit.ob3d")})
+    jobs.append({"import": str(teapot), "nudge": "Top", "export": str(work / "out" / "nudged.ob3d")})
     (work / "jobs.jsonl").write_text("".join(json.dumps(j) + "\n" for j in jobs), encoding="utf-8")
     env = {**os.environ, "BLENDER_USER_RESOURCES": str(work / "resources")}
     done = subprocess.run([str(BPY), str(DRIVER), str(work / "ext.zip"), str(work / "jobs.jsonl")],
@@ -296,13 +304,19 @@ def _scene(schema: Schema, path: Path) -> Scene:
     return scene
 
 
+def _in_time(keys: list[Key]) -> list[Key]:
+    """Keyframes as Blender can hold them: finite times, in time order, the last of a time kept."""
+    by_time = {k.time: k for k in keys if math.isfinite(k.time)}
+    return [by_time[t] for t in sorted(by_time)]
+
+
 def _facts(scene: Scene) -> dict[str, Any]:
     """A scene's values, hierarchy and references, in the file's order."""
     nodes = []
     for n in scene.nodes:
         p = n.placement
         camera = (n.camera.yfov, n.camera.aspect) if n.camera else None
-        keys = [(k.time, k.placement.origin, k.placement.axes, k.placement.size) for k in n.keys]
+        keys = [(k.time, k.placement.origin, k.placement.axes, k.placement.size) for k in _in_time(n.keys)]
         nodes.append((n.name, n.parent, p.origin, p.axes, p.size, n.material, n.clone, camera, keys))
     materials = [tuple(vars(m).values()) for m in scene.materials]
     return {"positions": scene.positions, "vertex spaces": scene.vertex_nodes, "polygons": scene.faces,
@@ -356,7 +370,7 @@ def test_what_was_written_validates_and_decodes_alike(blender: Blender, schema: 
 
 
 def test_the_chunks_no_role_names_come_back(blender: Blender) -> None:
-    """A chunk the scene does not carry (SPLN, EDGE, MACR, BACK...) is kept by the import and
+    """A chunk the scene does not carry (SPLN, MACR, BACK...) is kept by the import and
     written back by the export, as the file had it."""
     from ob3dgen.paths import DEFAULT_SCHEMA
     from ob3dgen.schema.loader import load_schema
@@ -384,7 +398,7 @@ def test_bytes_come_back_where_the_exporters_choices_are_the_files(blender: Blen
     identical = []
     for a in blender.answers:
         spec = a["spec"]
-        if "/models/" not in spec.get("import", "") or "select" in spec or "light" in spec:
+        if "/models/" not in spec.get("import", "") or {"select", "light", "nudge"} & spec.keys():
             continue
         assert a["ok"], a
         before, after = Path(spec["import"]).read_bytes(), Path(spec["export"]).read_bytes()
@@ -476,3 +490,31 @@ def test_names_blender_cannot_hold_come_back(blender: Blender, schema: Schema) -
     assert a["ok"] and a["objects"] == len(NAMES)
     written = [n.name for n in _scene(schema, Path(a["spec"]["export"])).nodes]
     assert written == list(NAMES)
+
+
+def test_what_is_changed_in_blender_is_what_is_written(blender: Blender, schema: Schema, work: Path) -> None:
+    """The values import kept stand only while Blender shows what import made of them: moved up
+    by 1 in Blender (+Z) is 1 along OB3D's +Y (R40); a new base colour is the new diffuse colour."""
+    [a] = [a for a in blender.answers if "nudge" in a["spec"]]
+    assert a["ok"], a
+    before, after = _scene(schema, work / "models" / "teapot-single.ob3d"), _scene(schema, Path(a["spec"]["export"]))
+    [top_before] = [n for n in before.nodes if n.name == "Top"]
+    [top_after] = [n for n in after.nodes if n.name == "Top"]
+    x, y, z = top_before.placement.origin
+    assert top_after.placement.origin == (x, y + 1.0, z) and top_after.placement.axes == top_before.placement.axes
+    assert [m.diffuse for m in after.materials] == [(0.25, 0.5, 0.75)]
+    assert [m.ambient for m in after.materials] == [m.ambient for m in before.materials]  # untouched: as it was
+    # Top's vertices stand in the world in the file: they move with it, the others stay
+    top = [n.name for n in before.nodes].index("Top")
+    moved = {v for points, node in before.faces if before.owner(node) == top for v in points}
+    want = [(p[0], p[1] + 1.0, p[2]) if v in moved else p for v, p in enumerate(before.positions)]
+    assert moved and _close(after.positions, want) and after.faces == before.faces
+
+
+def test_edges_are_mesh_edges_and_come_back(blender: Blender, schema: Schema, work: Path) -> None:
+    """EDGE records (edge-points) are edges of the mesh of their first vertex's node, a polygon's own
+    edges are not written, and the file comes back byte for byte."""
+    [a] = [a for a in blender.answers if a["spec"].get("import", "").endswith("/edges.ob3d")]
+    assert a["ok"] and not [line for line in a["printed"] if line.startswith(("Warning", "Error"))], a["printed"]
+    assert _scene(schema, Path(a["spec"]["export"])).edges == [(3, 0), (0, 1), (4, 5)]
+    assert Path(a["spec"]["export"]).read_bytes() == (work / "edges.ob3d").read_bytes()

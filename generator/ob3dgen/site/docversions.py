@@ -31,6 +31,9 @@ RULES: tuple[tuple[re.Pattern[str], Callable[[Schema], str]], ...] = (
     (re.compile(rf"`{V}` is revision \d+ with \d+ errata"),
      lambda s: f"`{s.info.version}` is revision {s.info.revision} with {s.info.errata_level} errata"),
     (re.compile(rf"\({V}\.0 for {V}\)"), lambda s: f"({s.info.version}.0 for {s.info.version})"),
+    # the Blender extension's zip and its wheels' versions (docs/blender.md)
+    (re.compile(rf"\bio_scene_ob3d-{V}\.0\.zip\b"), lambda s: f"io_scene_ob3d-{s.info.version}.0.zip"),
+    (re.compile(rf"`{V}\.0\+g1234\.\.\.`"), lambda s: f"`{s.info.version}.0+g1234...`"),
     # the toolkit's pin of the codec (pyproject.toml): from this schema version to the next revision
     (re.compile(rf'"ob3d>={V}\.0,<\d+"'), lambda s: f'"ob3d>={s.info.version}.0,<{s.info.revision + 1}"'),
 )

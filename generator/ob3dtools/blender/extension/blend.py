@@ -192,7 +192,10 @@ def read_material(mat: Any) -> Material:
     given: dict[str, Any] = {k: (tuple(v) if isinstance(v, list) else v) for k, v in kept.items() if k != "name"}
     m = Material(name, **given)
     for attr, value in shown.items():
-        if attr == "emission_strength" or (attr in was and _close(was[attr], value)):
+        same = attr in was and _close(was[attr], value)
+        if attr == "emission":  # the colour times its strength: either may have been changed
+            same = same and _close(was.get("emission_strength"), shown.get("emission_strength"))
+        if attr == "emission_strength" or same:
             continue  # as import made it: the file's value (or its absence) stands
         if attr == "emission":
             strength = shown.get("emission_strength", 1.0)
@@ -224,13 +227,24 @@ def _fcurves(obj: Any) -> list[Any]:
 
 
 def _key_frames(obj: Any, node: Node, fps: float, report: Report) -> None:
-    kept = []
+    kept: list[list[Any]] = []  # [frame, the F-curves' values there, the time, the placement]
+    at: dict[float, int] = {}  # a frame's key in kept
     for key in node.keys:
-        _place(obj, key.placement, report)
         frame = key.time * fps
+        if not math.isfinite(frame):
+            report.add("keyframes whose time is not a finite number")
+            continue
+        if kept and frame < kept[-1][0]:
+            report.add("keyframes earlier than the one before them (Blender keeps keys in time order)")
+        if _f32(frame) in at:
+            report.add("keyframes at the time of another (Blender keeps the last)")
+            del kept[at[_f32(frame)]]
+            at = {k[0]: i for i, k in enumerate(kept)}
+        _place(obj, key.placement, report)
         for path in ("location", "rotation_quaternion", "scale"):
             obj.keyframe_insert(path, frame=frame)
         # what the F-curves now hold at the key, and what the file said: written back while they hold it
+        at[_f32(frame)] = len(kept)
         kept.append([_f32(frame), [*obj.location, *obj.rotation_quaternion, *obj.scale], key.time,
                      _placement(key.placement)])  # fmt: skip
     for fc in _fcurves(obj):
@@ -260,9 +274,12 @@ def import_document(context: Any, schema: Schema, doc: Any, name: str) -> Report
     meshes: dict[int | None, Any] = {}
     worlds = scene.world_matrices()
     loose = set(range(len(scene.positions))) - {v for points, _ in scene.faces for v in points}
+    lines: dict[int | None, list[int]] = {}  # owner node -> its edges: those of its first vertex's space
+    for k, (a, _) in enumerate(scene.edges):
+        lines.setdefault(scene.owner(scene.node_of_vertex(a)), []).append(k)
     for i, n in enumerate(nodes):
         if not n.is_part:
-            meshes[i] = _mesh(scene, i, owned.get(i, []), loose, worlds, materials, report)
+            meshes[i] = _mesh(scene, i, owned.get(i, []), lines.get(i, []), loose, worlds, materials, report)
     for i, n in enumerate(nodes):
         if n.is_part:
             continue
@@ -295,8 +312,8 @@ def import_document(context: Any, schema: Schema, doc: Any, name: str) -> Report
         cam = bpy.data.objects.new(f"{obj.name} camera", _camera(n.camera, obj.name))  # at a node with polygons
         coll.objects.link(cam)
         cam.parent, cam["ob3d_camera_of"] = obj, i
-    if None in owned or any(scene.node_of_vertex(v) is None for v in loose):
-        mesh = _mesh(scene, None, owned.get(None, []), loose, worlds, materials, report)
+    if None in owned or None in lines or any(scene.node_of_vertex(v) is None for v in loose):
+        mesh = _mesh(scene, None, owned.get(None, []), lines.get(None, []), loose, worlds, materials, report)
         if mesh is not None:
             obj = bpy.data.objects.new(name, mesh)
             coll.objects.link(obj)
@@ -329,12 +346,13 @@ def _camera(c: Camera, name: str) -> Any:
     return cam
 
 
-def _mesh(scene: Scene, i: int | None, faces: list[int], loose: set[int], worlds: list[list[float]],
-          materials: list[Any], report: Report) -> Any:  # fmt: skip
-    """The mesh of node i's own polygons and its parts' (None: those of no node) and of the
-    vertices in its space that no polygon uses (``loose``), in the node's space; None for a
-    node that has neither.  Each vertex keeps its index and its space in the file."""
+def _mesh(scene: Scene, i: int | None, faces: list[int], edges: list[int], loose: set[int],
+          worlds: list[list[float]], materials: list[Any], report: Report) -> Any:  # fmt: skip
+    """The mesh of node i's own polygons and its parts' (None: those of no node), its edges, and
+    the vertices in its space that no polygon uses (``loose``), in the node's space; None for a
+    node that has none.  Each vertex, edge and polygon keeps its index in the file."""
     used = {v for f in faces for v in scene.faces[f][0]}
+    used |= {v for k in edges for v in scene.edges[k]}
     used |= {v for v in loose if scene.owner(scene.node_of_vertex(v)) == i}
     if not used:
         return None
@@ -355,7 +373,11 @@ def _mesh(scene: Scene, i: int | None, faces: list[int], loose: set[int], worlds
     slot_of: dict[int | None, int] = {i: 0}
     slot_of.update((j, k + 1) for k, j in enumerate(parts))
     mesh = bpy.data.meshes.new(scene.nodes[i].name or "node" if i is not None else "mesh")
-    mesh.from_pydata(points, [], [[local[v] for v in scene.faces[f][0]] for f in faces])
+    lines = [(local[scene.edges[k][0]], local[scene.edges[k][1]]) for k in edges]
+    mesh.from_pydata(points, lines, [[local[v] for v in scene.faces[f][0]] for f in faces])
+    # the file's edges come first (a polygon's own edges after them): their index in the file, plus 1
+    numbers = [k + 1 for k in edges] + [0] * (len(mesh.edges) - len(edges))
+    mesh.attributes.new("ob3d_edge", "INT", "EDGE").data.foreach_set("value", numbers[: len(mesh.edges)])
     mesh.attributes.new("ob3d_vertex", "INT", "POINT").data.foreach_set("value", order)
     spaces = [-1 if scene.node_of_vertex(v) is None else scene.node_of_vertex(v) for v in order]
     mesh.attributes.new("ob3d_space", "INT", "POINT").data.foreach_set("value", spaces)
@@ -366,9 +388,10 @@ def _mesh(scene: Scene, i: int | None, faces: list[int], loose: set[int], worlds
         mesh.materials.append(materials[mi] if mi is not None else None)
     if i is not None:
         mesh["ob3d_parts"] = parts
-    before = len(mesh.polygons)
+    before, lines_before = len(mesh.polygons), len(mesh.edges)
     mesh.validate(clean_customdata=False)
     report.add("polygons Blender cannot hold (a vertex twice, or fewer than 3)", before - len(mesh.polygons))
+    report.add("edges Blender cannot hold (from a vertex to itself, or twice)", lines_before - len(mesh.edges))
     mesh.update()
     return mesh
 
@@ -478,6 +501,7 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
     # the geometry: each source mesh once, in its node's space, in the file's order where it came from one
     vertices: list[tuple[float, int, Vec, int | None, int]] = []
     faces: list[tuple[float, int, list[int], int | None]] = []
+    lines: list[tuple[float, int, int, int]] = []
     for e in entries:
         if e.obj is None or e.obj.type != "MESH" or e.clone_obj is not None:
             continue
@@ -485,9 +509,9 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
         for p in entries:
             if p.part_of is e:
                 slot_nodes[p.slot] = index[id(p)]
-        _export_mesh(e.obj, depsgraph, index[id(e)], slot_nodes, vertices, faces)
+        _export_mesh(e.obj, depsgraph, index[id(e)], slot_nodes, vertices, faces, lines)
     for o in world_geometry:
-        _export_mesh(o, depsgraph, None, [None], vertices, faces)
+        _export_mesh(o, depsgraph, None, [None], vertices, faces, lines)
     vertices.sort(key=lambda v: (v[0], v[1]))
     where = _place_vertices(
         out,
@@ -496,6 +520,8 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
     )
     faces.sort(key=lambda f: (f[0], f[1]))
     out.faces = [([where[seq] for seq in pts], node) for _, _, pts, node in faces]
+    lines.sort(key=lambda e: (e[0], e[1]))
+    out.edges = [(where[a], where[b]) for _, _, a, b in lines]
     out.materials = [read_material(m) for m in sorted(materials, key=lambda m: m.get("ob3d_index", INF))]
     order = sorted(materials, key=lambda m: m.get("ob3d_index", INF))
     for n in out.nodes:
@@ -667,8 +693,10 @@ def _place_vertices(out: Scene, vertices: list[tuple[float, int, Vec, int | None
 
 def _export_mesh(o: Any, depsgraph: Any, node: int | None, slot_nodes: list[int | None],
                  vertices: list[tuple[float, int, Vec, int | None, int]],
-                 faces: list[tuple[float, int, list[int], int | None]]) -> None:  # fmt: skip
-    """An object's evaluated mesh into the file's vertex and polygon lists, each with its sort key."""
+                 faces: list[tuple[float, int, list[int], int | None]],
+                 lines: list[tuple[float, int, int, int]]) -> None:  # fmt: skip
+    """An object's evaluated mesh into the file's vertex, polygon and edge lists, each with its
+    sort key: its edges are those import made from EDGE records and those no polygon has."""
     evaluated = o.evaluated_get(depsgraph)
     mesh = evaluated.to_mesh()
     try:
@@ -682,5 +710,11 @@ def _export_mesh(o: Any, depsgraph: Any, node: int | None, slot_nodes: list[int 
             at = float(forig[k]) if forig else INF
             slot = poly.material_index if poly.material_index < len(slot_nodes) else 0
             faces.append((at, fbase + k, [base + v for v in poly.vertices], slot_nodes[slot]))
+        eorig, ebase = _ints(mesh, "ob3d_edge", "EDGE"), len(lines)
+        for k, edge in enumerate(mesh.edges):
+            number = eorig[k] if eorig else 0
+            if number > 0 or edge.is_loose:
+                a, b = edge.vertices
+                lines.append((float(number - 1) if number > 0 else INF, ebase + k, base + a, base + b))
     finally:
         evaluated.to_mesh_clear()
