@@ -222,6 +222,10 @@ def main() -> int:
         bpy = REPO / "build" / "bpy" / "bin" / "python"
         if bpy.exists() and "OB3D_BPY" not in env:  # Blender as a module: the checkout's, not 400 MB again
             env["OB3D_BPY"] = str(bpy)
+        node = REPO / "build" / "node"
+        if node.is_dir():  # the npm packages setup.sh installs: the checkout's, not installed again
+            (clone / "build").mkdir()
+            (clone / "build" / "node").symlink_to(node)
         env.pop("PYTHONPATH", None)
         env_src = {**env, "PYTHONPATH": str(clone / "generator")}
         run([sys.executable, "-m", "ob3dtools.cli", "schema", "bump", "schema/ob3d.yaml", "--revision",

@@ -65,10 +65,7 @@ fi
 ob3d build generated --into build --test --sanitized --skip-missing
 # the HTML reference, whose inspector carries the TypeScript codec compiled for the browser
 ob3d docs --out build/docs
-# cargo-fuzz for the Rust fuzz target (built from crates.io; nightly runs it)
-if ! command -v cargo-fuzz >/dev/null; then
-  cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the Rust fuzz test will skip"
-fi
+# (cargo-fuzz, which only the deep tier's OSS-Fuzz build test needs, is built by scripts/test.sh --deep)
 
 if [ -n "$bpy_job" ]; then
   wait "$bpy_job" || echo "bpy not installed (build/bpy.log): the Blender extension's tests will skip"

@@ -6,15 +6,21 @@
 #                                 modules that need neither a toolchain, a browser nor
 #                                 minutes (tests/conftest.py FAST); under three minutes
 #   bash scripts/test.sh --deep   every test and the deep ones too (pyproject's deep
-#                                 marker: the checks of the checks), about three more
-#                                 minutes; before a release
+#                                 marker: the checks of the checks, and the OSS-Fuzz
+#                                 build of the fuzzers), about five more minutes; before a release
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0
 select=(-m "not deep")
 case "${1:-}" in
   --fast) fast=1 ;;
-  --deep) select=() ;;
+  --deep)
+    select=()
+    # cargo-fuzz, for the OSS-Fuzz build script's test (tests/codecs/test_ossfuzz.py; nightly runs it):
+    # built from crates.io, two minutes the first time, so here rather than in setup.sh and CI
+    if ! command -v cargo-fuzz >/dev/null; then
+      cargo install --quiet --locked cargo-fuzz@0.13.2 || echo "cargo-fuzz not installed: the OSS-Fuzz test will skip"
+    fi ;;
   "") ;;
   *) echo "usage: bash scripts/test.sh [--fast | --deep]" >&2; exit 2 ;;
 esac

@@ -42,7 +42,7 @@ FAST = frozenset({
 TIERS: dict[str, str] = {
     "test_accel": "toolchain", "test_c_codec": "toolchain", "test_cross_cpu": "toolchain",
     "test_extensions": "toolchain", "test_hostile_schema": "toolchain", "test_kaitai": "toolchain",
-    "test_ossfuzz": "toolchain", "test_packaging": "toolchain", "test_rust_codec": "toolchain",
+    "test_ossfuzz": "deep", "test_packaging": "toolchain", "test_rust_codec": "toolchain",
     "test_schema_corners": "toolchain", "test_second_schema": "toolchain", "test_third_schema": "toolchain",
     "test_ts_package": "toolchain", "test_drill": "toolchain", "test_blender": "toolchain",
     "test_docs": "browser", "test_inspect": "browser",
