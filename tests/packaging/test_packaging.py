@@ -15,10 +15,12 @@ import shutil
 import subprocess
 import sys
 import venv
+import zipfile
 from pathlib import Path
 from typing import Any
 
 import ob3d
+import ob3d.schema
 import pytest
 from conftest import REPO
 from ob3d.model import VertChunk
@@ -203,7 +205,18 @@ def test_the_toolkit_works_installed_with_its_source_deleted(wheels: dict[str, P
                              text=True)  # fmt: skip
     assert unbuilt.returncode == 2 and "is not built" in unbuilt.stderr and "Traceback" not in unbuilt.stderr
     assert str(tmp_path / "cache" / "ob3d-toolkit") in unbuilt.stderr, unbuilt.stderr
-    assert sorted(p.name for p in work.iterdir()) == ["gen", "site"]  # no build/ (nor anything else) here
+    # the Blender extension's zip, from the installed toolkit and codec alone (docs/blender.md)
+    built = work / cli("blender", "--out", "ext").strip()  # (the path as given: relative here)
+    assert built.parent == work / "ext" and built.name == f"io_scene_ob3d-{VERSION}.zip"
+    with zipfile.ZipFile(built) as z:
+        names = set(z.namelist())
+        frozen_schema = z.read("schema.json")
+    assert {"blender_manifest.toml", "__init__.py", "blend.py"} <= names
+    assert sum(n.startswith("wheels/") for n in names) == 2
+    from ob3dgen.schema import frozen
+
+    assert frozen.load_schema(frozen_schema).digest == ob3d.schema.SCHEMA_DIGEST
+    assert sorted(p.name for p in work.iterdir()) == ["ext", "gen", "site"]  # no build/ (nor anything else) here
 
 
 def ob3d_toolkit_version() -> str:
