@@ -25,6 +25,7 @@ chooses, where OB3D and Blender differ:
 
 import json
 import math
+import struct
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -32,7 +33,7 @@ from typing import Any
 import bpy  # type: ignore[import-not-found]
 import ob3d
 from bpy_extras import anim_utils  # type: ignore[import-not-found]
-from mathutils import Matrix, Quaternion  # type: ignore[import-not-found]
+from mathutils import Euler, Matrix, Quaternion  # type: ignore[import-not-found]
 from ob3dgen.schema.model import FloatKind, Schema
 
 from ob3dtools.scene import sceneio
@@ -273,13 +274,24 @@ def import_document(context: Any, schema: Schema, doc: Any, name: str) -> Report
     objects: list[Any] = [None] * len(nodes)
     meshes: dict[int | None, Any] = {}
     worlds = scene.world_matrices()
-    loose = set(range(len(scene.positions))) - {v for points, _ in scene.faces for v in points}
-    lines: dict[int | None, list[int]] = {}  # owner node -> its edges: those of its first vertex's space
+    # each owner's edges (those of its first vertex's space), loose vertices and material parts,
+    # gathered once: a scan of every node for each would be quadratic in a file of many nodes
+    lines: dict[int | None, list[int]] = {}
     for k, (a, _) in enumerate(scene.edges):
         lines.setdefault(scene.owner(scene.node_of_vertex(a)), []).append(k)
+    used = {v for points, _ in scene.faces for v in points}
+    loose: dict[int | None, list[int]] = {}
+    for v in range(len(scene.positions)):
+        if v not in used:
+            loose.setdefault(scene.owner(scene.node_of_vertex(v)), []).append(v)
+    parts: dict[int | None, list[int]] = {}
+    for j, n in enumerate(nodes):
+        if n.is_part:
+            parts.setdefault(scene.owner(j), []).append(j)
     for i, n in enumerate(nodes):
         if not n.is_part:
-            meshes[i] = _mesh(scene, i, owned.get(i, []), lines.get(i, []), loose, worlds, materials, report)
+            meshes[i] = _mesh(scene, i, owned.get(i, []), lines.get(i, []), loose.get(i, []), parts.get(i, []),
+                              worlds, materials, report)  # fmt: skip
     for i, n in enumerate(nodes):
         if n.is_part:
             continue
@@ -312,8 +324,9 @@ def import_document(context: Any, schema: Schema, doc: Any, name: str) -> Report
         cam = bpy.data.objects.new(f"{obj.name} camera", _camera(n.camera, obj.name))  # at a node with polygons
         coll.objects.link(cam)
         cam.parent, cam["ob3d_camera_of"] = obj, i
-    if None in owned or None in lines or any(scene.node_of_vertex(v) is None for v in loose):
-        mesh = _mesh(scene, None, owned.get(None, []), lines.get(None, []), loose, worlds, materials, report)
+    if None in owned or None in lines or None in loose:
+        mesh = _mesh(scene, None, owned.get(None, []), lines.get(None, []), loose.get(None, []), [], worlds,
+                     materials, report)  # fmt: skip
         if mesh is not None:
             obj = bpy.data.objects.new(name, mesh)
             coll.objects.link(obj)
@@ -346,14 +359,14 @@ def _camera(c: Camera, name: str) -> Any:
     return cam
 
 
-def _mesh(scene: Scene, i: int | None, faces: list[int], edges: list[int], loose: set[int],
+def _mesh(scene: Scene, i: int | None, faces: list[int], edges: list[int], loose: list[int], parts: list[int],
           worlds: list[list[float]], materials: list[Any], report: Report) -> Any:  # fmt: skip
-    """The mesh of node i's own polygons and its parts' (None: those of no node), its edges, and
-    the vertices in its space that no polygon uses (``loose``), in the node's space; None for a
-    node that has none.  Each vertex, edge and polygon keeps its index in the file."""
+    """The mesh of node i's own polygons and its material ``parts``' (None: those of no node), its
+    edges, and the vertices in its space that no polygon uses (``loose``), in the node's space; None
+    for a node that has none.  Each vertex, edge and polygon keeps its index in the file."""
     used = {v for f in faces for v in scene.faces[f][0]}
     used |= {v for k in edges for v in scene.edges[k]}
-    used |= {v for v in loose if scene.owner(scene.node_of_vertex(v)) == i}
+    used |= set(loose)
     if not used:
         return None
     order = sorted(used)
@@ -369,7 +382,6 @@ def _mesh(scene: Scene, i: int | None, faces: list[int], edges: list[int], loose
         if not all(math.isfinite(c) for c in p):
             report.add("vertices whose position is not a finite number (Blender holds them at 0 0 0)")
         points.append(to_b(p))
-    parts = [j for j, n in enumerate(scene.nodes) if n.is_part and scene.owner(j) == i] if i is not None else []
     slot_of: dict[int | None, int] = {i: 0}
     slot_of.update((j, k + 1) for k, j in enumerate(parts))
     mesh = bpy.data.meshes.new(scene.nodes[i].name or "node" if i is not None else "mesh")
@@ -485,7 +497,12 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
     entries.sort(key=lambda e: e.key)
     index = {id(e): i for i, e in enumerate(entries)}
     out = Scene()
-    materials: list[Any] = []
+    # the materials in the file's order where they came from one, the others after in first use
+    used_materials: list[Any] = []
+    for e in entries:
+        if e.material is not None and e.material not in used_materials:
+            used_materials.append(e.material)
+    materials = sorted(used_materials, key=lambda m: m.get("ob3d_index", INF))
     for e in entries:
         if e.part_of is not None:
             e.node.parent = index[id(e.part_of)]
@@ -494,21 +511,22 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
         if e.clone_obj is not None:
             e.node.clone = index[id(of_obj[e.clone_obj.name])]
         if e.material is not None:
-            if e.material not in materials:
-                materials.append(e.material)
             e.node.material = materials.index(e.material)
         out.nodes.append(e.node)
     # the geometry: each source mesh once, in its node's space, in the file's order where it came from one
     vertices: list[tuple[float, int, Vec, int | None, int]] = []
     faces: list[tuple[float, int, list[int], int | None]] = []
     lines: list[tuple[float, int, int, int]] = []
+    parts_of: dict[int, list[_Entry]] = {}
+    for p in entries:
+        if p.part_of is not None:
+            parts_of.setdefault(id(p.part_of), []).append(p)
     for e in entries:
         if e.obj is None or e.obj.type != "MESH" or e.clone_obj is not None:
             continue
         slot_nodes: list[int | None] = [index[id(e)]] * max(1, len(e.obj.material_slots))
-        for p in entries:
-            if p.part_of is e:
-                slot_nodes[p.slot] = index[id(p)]
+        for p in parts_of.get(id(e), []):
+            slot_nodes[p.slot] = index[id(p)]
         _export_mesh(e.obj, depsgraph, index[id(e)], slot_nodes, vertices, faces, lines)
     for o in world_geometry:
         _export_mesh(o, depsgraph, None, [None], vertices, faces, lines)
@@ -522,11 +540,7 @@ def export_scene(context: Any, schema: Schema, objects: Iterable[Any], precision
     out.faces = [([where[seq] for seq in pts], node) for _, _, pts, node in faces]
     lines.sort(key=lambda e: (e[0], e[1]))
     out.edges = [(where[a], where[b]) for _, _, a, b in lines]
-    out.materials = [read_material(m) for m in sorted(materials, key=lambda m: m.get("ob3d_index", INF))]
-    order = sorted(materials, key=lambda m: m.get("ob3d_index", INF))
-    for n in out.nodes:
-        if n.material is not None:
-            n.material = order.index(materials[n.material])
+    out.materials = [read_material(m) for m in materials]
     text = sceneio.scene_to_json(schema, out, precision)
     for what, count in out.dropped.items():
         report.add(what, count)
@@ -613,7 +627,7 @@ def _export_keys(o: Any, parent: Any, fps: float) -> list[Key]:
         if o.rotation_mode == "QUATERNION":
             rot = Quaternion(quat)
         elif o.rotation_mode in ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"):
-            rot = _euler(euler, o.rotation_mode).to_quaternion()
+            rot = Euler(euler, o.rotation_mode).to_quaternion()
         else:
             rot = o.rotation_quaternion
         m = o.matrix_parent_inverse @ Matrix.LocRotScale(loc, rot, scale)
@@ -625,15 +639,7 @@ def _export_keys(o: Any, parent: Any, fps: float) -> list[Key]:
     return keys
 
 
-def _euler(v: list[float], order: str) -> Any:
-    from mathutils import Euler
-
-    return Euler(v, order)
-
-
 def _f32(x: float) -> float:
-    import struct
-
     return float(struct.unpack("<f", struct.pack("<f", x))[0])
 
 
